@@ -1,0 +1,48 @@
+// Launching Debian's Chromium through playwright-core, and opening the page with
+// watchers for console errors and for requests that leave the page's origin.
+import { chromium } from 'playwright-core';
+
+const FLAGS = [
+  '--no-sandbox',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
+/** Starts headless Chromium (CHROMIUM_PATH or /usr/bin/chromium). */
+export function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    args: FLAGS,
+    headless: true,
+  });
+}
+
+/**
+ * Opens `url` in a new context and page. Resolves to { context, page, consoleErrors,
+ * externalRequests }; requests outside the page's origin are recorded and aborted.
+ */
+export async function openPage(browser, url, { viewport = { width: 1280, height: 900 } } = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const origin = new URL(url).origin;
+  const consoleErrors = [];
+  const externalRequests = [];
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') consoleErrors.push(msg.text());
+  });
+  page.on('pageerror', (err) => consoleErrors.push(String(err)));
+  await context.route('**/*', (route) => {
+    const target = route.request().url();
+    if (target.startsWith(origin) || target.startsWith('data:') || target.startsWith('blob:')) {
+      return route.continue();
+    }
+    externalRequests.push(target);
+    return route.abort();
+  });
+  await page.goto(url);
+  return { context, page, consoleErrors, externalRequests };
+}
