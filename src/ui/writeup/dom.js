@@ -1,0 +1,70 @@
+// A small element builder for the write-up: text always goes in as text nodes (never
+// innerHTML), and formulas are typeset by KaTeX from the page's own TeX strings.
+import katex from 'katex';
+
+/** A marker for inline math inside `h` children. */
+export const m = (tex) => ({ tex, display: false });
+/** A marker for a display formula inside `h` children. */
+export const M = (tex) => ({ tex, display: true });
+
+/** Typesets `tex` into a new element (span inline, div display); throws on TeX errors. */
+export function typeset(tex, display = false) {
+  const el = document.createElement(display ? 'div' : 'span');
+  el.className = display ? 'math-display' : 'math-inline';
+  katex.render(tex, el, { displayMode: display, throwOnError: true, output: 'htmlAndMathml' });
+  return el;
+}
+
+/**
+ * Creates an element. `props`: attributes (`class`, `id`, `aria-*`, …; `on*` functions become
+ * listeners; `dataset` an object). Children: strings (text), numbers, math markers, nodes,
+ * arrays of those, or null/false (skipped).
+ */
+export function h(tag, props = {}, ...children) {
+  const el = document.createElement(tag);
+  for (const [key, value] of Object.entries(props ?? {})) {
+    if (value === undefined || value === null || value === false) continue;
+    if (key.startsWith('on') && typeof value === 'function') {
+      el.addEventListener(key.slice(2).toLowerCase(), value);
+    } else if (key === 'dataset') Object.assign(el.dataset, value);
+    else if (key === 'text') el.textContent = value;
+    else el.setAttribute(key, value === true ? '' : String(value));
+  }
+  append(el, children);
+  return el;
+}
+
+/** Appends `children` (as in `h`) to `el`. */
+export function append(el, children) {
+  for (const child of children.flat(Infinity)) {
+    if (child === null || child === undefined || child === false) continue;
+    if (typeof child === 'string' || typeof child === 'number') {
+      el.appendChild(document.createTextNode(String(child)));
+    } else if (child instanceof Node) el.appendChild(child);
+    else if (typeof child.tex === 'string') el.appendChild(typeset(child.tex, child.display));
+    else throw new TypeError('h: unsupported child');
+  }
+  return el;
+}
+
+/** Replaces the children of `el`. */
+export function replace(el, ...children) {
+  el.replaceChildren();
+  return append(el, children);
+}
+
+/** Formats a number for the page: fixed digits for moderate values, exponent otherwise. */
+export function fmt(x, digits = 4) {
+  if (!Number.isFinite(x)) return String(x);
+  if (x === 0) return '0';
+  const a = Math.abs(x);
+  if (a >= 1e-3 && a < 1e5) return x.toFixed(digits).replace(/\.?0+$/, '') || '0';
+  return x.toExponential(Math.max(1, digits - 2)).replace('e', ' × 10^').replace('^+', '^');
+}
+
+/** Formats a number as TeX (exponents typeset). */
+export function fmtTex(x, digits = 4) {
+  const s = fmt(x, digits);
+  const i = s.indexOf(' × 10^');
+  return i < 0 ? s : `${s.slice(0, i)}\\times 10^{${s.slice(i + 6)}}`;
+}
