@@ -1,0 +1,371 @@
+import { nearestRotationQuaternion } from './eigen.js';
+
+/**
+ * Rotation matrices and rotation vectors.
+ *
+ * Layout: a matrix is 9 numbers in gl-matrix's mat3 order, column-major, R[col * 3 + row];
+ * a vector is 3 numbers. Results are Float64Array unless an `out` is passed.
+ *
+ * Notation of the assignment: phi = theta * u, theta = |phi| the angle, u the unit axis.
+ *
+ *   hat(phi) = [phi]x = |  0   -z    y |        vee([phi]x) = phi
+ *                      |  z    0   -x |
+ *                      | -y    x    0 |
+ *
+ *   phiToR (Rodrigues, eq. 6.2):  R = I + A [phi]x + B [phi]x^2,
+ *                                 A = sin(theta) / theta,  B = (1 - cos(theta)) / theta^2
+ *     with 1 - cos(theta) written 2 sin^2(theta / 2), and Taylor series of A, B and cos(theta)
+ *     below SMALL_ANGLE, where sin(theta) / theta and the division by theta^2 lose digits.
+ *
+ *   RToPhi (eq. 5.8 and 6.8):     cos(theta) = (trace R - 1) / 2,  u = vee(R - R^T) / (2 sin theta)
+ *     Both formulas fail where they matter: acos of the trace loses every digit of a small
+ *     theta (theta = 1e-8 gives trace = 3 exactly), and dividing by sin(theta) fails near pi.
+ *     So RToPhi goes through the unit quaternion q = (w, v) = (cos(theta/2), sin(theta/2) u),
+ *     extracted by Shepperd's method (the largest of w, |x|, |y|, |z| is found from the
+ *     diagonal, the others from sums and differences of off-diagonal entries), then
+ *     theta = 2 atan2(|v|, w), accurate to rounding at every angle including 0 and pi.
+ */
+
+/** Angles below this use Taylor series in phiToR (error of the truncated series < 1e-17). */
+export const SMALL_ANGLE = 1e-4;
+
+/** Largest ‖RᵀR − I‖_F accepted for a rotation (typed or imported values carry ~7 digits). */
+export const ORTHOGONALITY_TOLERANCE = 1e-6;
+
+/** Largest |det R − 1| accepted for a rotation. */
+export const DETERMINANT_TOLERANCE = 1e-6;
+
+/** Returns a new 3×3 identity matrix. */
+export function identity(out = new Float64Array(9)) {
+  out[0] = 1;
+  out[1] = 0;
+  out[2] = 0;
+  out[3] = 0;
+  out[4] = 1;
+  out[5] = 0;
+  out[6] = 0;
+  out[7] = 0;
+  out[8] = 1;
+  return out;
+}
+
+/** Returns the skew-symmetric matrix [phi]x, so that hat(phi)·v = phi × v. */
+export function hat(phi, out = new Float64Array(9)) {
+  const [x, y, z] = phi;
+  out[0] = 0;
+  out[1] = z;
+  out[2] = -y;
+  out[3] = -z;
+  out[4] = 0;
+  out[5] = x;
+  out[6] = y;
+  out[7] = -x;
+  out[8] = 0;
+  return out;
+}
+
+/** Returns the vector of the skew-symmetric part of K, the inverse of hat on skew matrices. */
+export function vee(K, out = new Float64Array(3)) {
+  out[0] = 0.5 * (K[5] - K[7]);
+  out[1] = 0.5 * (K[6] - K[2]);
+  out[2] = 0.5 * (K[1] - K[3]);
+  return out;
+}
+
+/** Returns the product A·B of two 3×3 matrices (out may alias A or B). */
+export function multiply(A, B, out = new Float64Array(9)) {
+  const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8]; // prettier-ignore
+  const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8]; // prettier-ignore
+  out[0] = a0 * b0 + a3 * b1 + a6 * b2;
+  out[1] = a1 * b0 + a4 * b1 + a7 * b2;
+  out[2] = a2 * b0 + a5 * b1 + a8 * b2;
+  out[3] = a0 * b3 + a3 * b4 + a6 * b5;
+  out[4] = a1 * b3 + a4 * b4 + a7 * b5;
+  out[5] = a2 * b3 + a5 * b4 + a8 * b5;
+  out[6] = a0 * b6 + a3 * b7 + a6 * b8;
+  out[7] = a1 * b6 + a4 * b7 + a7 * b8;
+  out[8] = a2 * b6 + a5 * b7 + a8 * b8;
+  return out;
+}
+
+/** Returns Aᵀ·B without forming the transpose (out may alias A or B). */
+export function multiplyTransposeA(A, B, out = new Float64Array(9)) {
+  const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8]; // prettier-ignore
+  const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8]; // prettier-ignore
+  out[0] = a0 * b0 + a1 * b1 + a2 * b2;
+  out[1] = a3 * b0 + a4 * b1 + a5 * b2;
+  out[2] = a6 * b0 + a7 * b1 + a8 * b2;
+  out[3] = a0 * b3 + a1 * b4 + a2 * b5;
+  out[4] = a3 * b3 + a4 * b4 + a5 * b5;
+  out[5] = a6 * b3 + a7 * b4 + a8 * b5;
+  out[6] = a0 * b6 + a1 * b7 + a2 * b8;
+  out[7] = a3 * b6 + a4 * b7 + a5 * b8;
+  out[8] = a6 * b6 + a7 * b7 + a8 * b8;
+  return out;
+}
+
+/** Returns the transpose of a 3×3 matrix (out may alias M). */
+export function transpose(M, out = new Float64Array(9)) {
+  const m1 = M[1], m2 = M[2], m5 = M[5]; // prettier-ignore
+  out[0] = M[0];
+  out[1] = M[3];
+  out[2] = M[6];
+  out[3] = m1;
+  out[4] = M[4];
+  out[5] = M[7];
+  out[6] = m2;
+  out[7] = m5;
+  out[8] = M[8];
+  return out;
+}
+
+/** Returns M·v for a 3×3 matrix and a 3-vector. */
+export function apply(M, v, out = new Float64Array(3)) {
+  const x = v[0], y = v[1], z = v[2]; // prettier-ignore
+  out[0] = M[0] * x + M[3] * y + M[6] * z;
+  out[1] = M[1] * x + M[4] * y + M[7] * z;
+  out[2] = M[2] * x + M[5] * y + M[8] * z;
+  return out;
+}
+
+/** Returns the determinant of a 3×3 matrix. */
+export function det(M) {
+  return (
+    M[0] * (M[4] * M[8] - M[7] * M[5]) -
+    M[3] * (M[1] * M[8] - M[7] * M[2]) +
+    M[6] * (M[1] * M[5] - M[4] * M[2])
+  );
+}
+
+/** Returns ‖MᵀM − I‖_F, zero for a rotation (or a reflection). */
+export function orthogonalityError(M) {
+  let sum = 0;
+  for (let i = 0; i < 3; i++) {
+    for (let j = i; j < 3; j++) {
+      const g = M[i * 3] * M[j * 3] + M[i * 3 + 1] * M[j * 3 + 1] + M[i * 3 + 2] * M[j * 3 + 2];
+      const e = i === j ? g - 1 : g;
+      sum += i === j ? e * e : 2 * e * e;
+    }
+  }
+  return Math.sqrt(sum);
+}
+
+/** Returns the column-major matrix of a 3×3 array of rows, rows[i][j] = R(i, j). */
+export function fromRows(rows, out = new Float64Array(9)) {
+  for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) out[j * 3 + i] = rows[i][j];
+  return out;
+}
+
+/** Returns the 3×3 array of rows, rows[i][j] = R(i, j), of a column-major matrix. */
+export function toRows(R) {
+  return [0, 1, 2].map((i) => [R[i], R[3 + i], R[6 + i]]);
+}
+
+/** Returns why M is not a rotation matrix, or null when it is one (within the tolerances). */
+export function rotationProblem(M) {
+  if (M == null || typeof M.length !== 'number') return 'is not an array of 9 numbers';
+  if (M.length !== 9) return `has ${M.length} entries instead of 9`;
+  for (let k = 0; k < 9; k++) {
+    if (typeof M[k] !== 'number' || !Number.isFinite(M[k])) {
+      return `has a non-finite entry at row ${(k % 3) + 1}, column ${Math.floor(k / 3) + 1}`;
+    }
+  }
+  const d = det(M);
+  if (d <= 0) return `has determinant ${d.toPrecision(4)} ≤ 0 (a reflection or singular)`;
+  const e = orthogonalityError(M);
+  if (e > ORTHOGONALITY_TOLERANCE) {
+    return `is not orthogonal: ‖RᵀR − I‖ = ${e.toExponential(2)} > ${ORTHOGONALITY_TOLERANCE}`;
+  }
+  if (Math.abs(d - 1) > DETERMINANT_TOLERANCE) return `has determinant ${d} instead of 1`;
+  return null;
+}
+
+/** Returns true when M is a rotation matrix within the documented tolerances. */
+export function isRotation(M) {
+  return rotationProblem(M) === null;
+}
+
+/** Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise. */
+export function assertRotation(M, what = 'R') {
+  const problem = rotationProblem(M);
+  if (problem) throw new RangeError(`${what} is not a rotation matrix: it ${problem}`);
+  return M;
+}
+
+/** Throws a RangeError naming `what` unless v is 3 finite numbers. */
+export function assertVector3(v, what = 'phi') {
+  if (v == null || typeof v.length !== 'number' || v.length !== 3) {
+    throw new RangeError(`${what} must be 3 numbers, got ${describe(v)}`);
+  }
+  for (let k = 0; k < 3; k++) {
+    if (typeof v[k] !== 'number' || !Number.isFinite(v[k])) {
+      throw new RangeError(`${what} must be 3 finite numbers; entry ${k + 1} is ${v[k]}`);
+    }
+  }
+  return v;
+}
+
+function describe(v) {
+  if (v == null) return String(v);
+  if (typeof v.length === 'number') return `${v.length} entries`;
+  return typeof v;
+}
+
+/** Fills out with R = exp([phi]x) without checking phi (for hot loops over trusted data). */
+export function phiToRUnchecked(x, y, z, out) {
+  const t2 = x * x + y * y + z * z;
+  let A, B, c;
+  if (t2 < SMALL_ANGLE * SMALL_ANGLE) {
+    // Taylor series: sin(t)/t and (1 - cos t)/t^2 cancel catastrophically as t -> 0.
+    A = 1 - (t2 / 6) * (1 - t2 / 20);
+    B = 0.5 - (t2 / 24) * (1 - t2 / 30);
+    c = 1 - (t2 / 2) * (1 - t2 / 12);
+  } else {
+    const t = Math.sqrt(t2);
+    const s = Math.sin(0.5 * t);
+    A = Math.sin(t) / t;
+    B = (2 * s * s) / t2;
+    c = 1 - 2 * s * s;
+  }
+  const Bxy = B * x * y, Bxz = B * x * z, Byz = B * y * z; // prettier-ignore
+  const Ax = A * x, Ay = A * y, Az = A * z; // prettier-ignore
+  out[0] = c + B * x * x;
+  out[1] = Bxy + Az;
+  out[2] = Bxz - Ay;
+  out[3] = Bxy - Az;
+  out[4] = c + B * y * y;
+  out[5] = Byz + Ax;
+  out[6] = Bxz + Ay;
+  out[7] = Byz - Ax;
+  out[8] = c + B * z * z;
+  return out;
+}
+
+/** Returns the rotation matrix R = exp([phi]x) of the rotation vector phi (eq. 6.2). */
+export function phiToR(phi, out = new Float64Array(9)) {
+  assertVector3(phi);
+  return phiToRUnchecked(phi[0], phi[1], phi[2], out);
+}
+
+/**
+ * Fills q = [w, x, y, z] with the unit quaternion of R, w ≥ 0, without checking R.
+ * Shepperd's method: the largest of 4w², 4x², 4y², 4z² comes from the diagonal, and the
+ * three other components from off-diagonal sums or differences divided by it, so no
+ * division is by a small number.
+ */
+export function quaternionOfRUnchecked(R, q) {
+  const m00 = R[0], m10 = R[1], m20 = R[2], m01 = R[3], m11 = R[4], m21 = R[5], m02 = R[6], m12 = R[7], m22 = R[8]; // prettier-ignore
+  const trace = m00 + m11 + m22;
+  let w, x, y, z;
+  if (trace >= m00 && trace >= m11 && trace >= m22) {
+    const r = Math.sqrt(1 + trace);
+    const s = 0.5 / r;
+    w = 0.5 * r;
+    x = (m21 - m12) * s;
+    y = (m02 - m20) * s;
+    z = (m10 - m01) * s;
+  } else if (m00 >= m11 && m00 >= m22) {
+    const r = Math.sqrt(1 + m00 - m11 - m22);
+    const s = 0.5 / r;
+    x = 0.5 * r;
+    w = (m21 - m12) * s;
+    y = (m01 + m10) * s;
+    z = (m02 + m20) * s;
+  } else if (m11 >= m22) {
+    const r = Math.sqrt(1 - m00 + m11 - m22);
+    const s = 0.5 / r;
+    y = 0.5 * r;
+    w = (m02 - m20) * s;
+    x = (m01 + m10) * s;
+    z = (m12 + m21) * s;
+  } else {
+    const r = Math.sqrt(1 - m00 - m11 + m22);
+    const s = 0.5 / r;
+    z = 0.5 * r;
+    w = (m10 - m01) * s;
+    x = (m02 + m20) * s;
+    y = (m12 + m21) * s;
+  }
+  // q and -q are the same rotation; w >= 0 picks theta in [0, pi].
+  if (w < 0) {
+    w = -w;
+    x = -x;
+    y = -y;
+    z = -z;
+  }
+  // Renormalise: for R orthogonal to within rounding this changes q by ~1e-16 only.
+  const n = Math.sqrt(w * w + x * x + y * y + z * z);
+  q[0] = w / n;
+  q[1] = x / n;
+  q[2] = y / n;
+  q[3] = z / n;
+  return q;
+}
+
+const scratchQ = new Float64Array(4);
+
+/** Fills out with phi = log(R), |phi| ∈ [0, pi], without checking R (for trusted data). */
+export function RToPhiUnchecked(R, out) {
+  const q = quaternionOfRUnchecked(R, scratchQ);
+  const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
+  const s = Math.sqrt(x * x + y * y + z * z);
+  if (s === 0) {
+    out[0] = 0;
+    out[1] = 0;
+    out[2] = 0;
+    return out;
+  }
+  // theta = 2 atan2(s, w) is accurate for every theta; for tiny s, atan2(s, w) / s -> 1 / w
+  // with no loss, since atan2 returns s / w to full relative precision there.
+  const k = (2 * Math.atan2(s, w)) / s;
+  out[0] = k * x;
+  out[1] = k * y;
+  out[2] = k * z;
+  return out;
+}
+
+/**
+ * Returns the rotation vector phi = theta·u of the rotation matrix R, with theta ∈ [0, pi].
+ * At theta = pi exactly, phi and −phi are the same rotation; the result is the one whose
+ * component of largest magnitude is positive (the quaternion component Shepperd's method
+ * takes from the diagonal is positive). Throws a RangeError if R is not a rotation.
+ */
+export function RToPhi(R, out = new Float64Array(3)) {
+  assertRotation(R);
+  return RToPhiUnchecked(R, out);
+}
+
+/** Returns the rotation angle in [0, pi] between two rotations, |log(Aᵀ·B)|. */
+export function angleBetween(A, B) {
+  const M = multiplyTransposeA(A, B, scratchM);
+  const q = quaternionOfRUnchecked(M, scratchQ);
+  return 2 * Math.atan2(Math.hypot(q[1], q[2], q[3]), q[0]);
+}
+
+const scratchM = new Float64Array(9);
+
+/** Returns the rotation matrix of the unit quaternion q = [w, x, y, z]. */
+export function RFromQuaternion(q, out = new Float64Array(9)) {
+  const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
+  out[0] = 1 - 2 * (y * y + z * z);
+  out[1] = 2 * (x * y + w * z);
+  out[2] = 2 * (x * z - w * y);
+  out[3] = 2 * (x * y - w * z);
+  out[4] = 1 - 2 * (x * x + z * z);
+  out[5] = 2 * (y * z + w * x);
+  out[6] = 2 * (x * z + w * y);
+  out[7] = 2 * (y * z - w * x);
+  out[8] = 1 - 2 * (x * x + y * y);
+  return out;
+}
+
+/**
+ * Returns the rotation nearest to the 3×3 matrix M (Frobenius norm), its orthogonal polar
+ * factor when det M > 0. This is how a direct-R matrix can be repaired after the fact.
+ */
+export function nearestRotation(M, out = new Float64Array(9)) {
+  for (let k = 0; k < 9; k++) {
+    if (!Number.isFinite(M[k])) throw new RangeError('nearestRotation: M has a non-finite entry');
+  }
+  return RFromQuaternion(nearestRotationQuaternion(M), out);
+}

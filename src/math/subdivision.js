@@ -1,0 +1,106 @@
+/**
+ * One step of interpolating subdivision: a new value between every two consecutive values.
+ *
+ *   linear (eq. 1, 2):     x(i + 1/2) = (x(i) + x(i+1)) / 2
+ *   4-point (eq. 3, 4, 6): x(i + 1/2) = −w x(i−1) + (1/2 + w) x(i) + (1/2 + w) x(i+1) − w x(i+2)
+ *     with the tension w = 1/16 of the assignment: (−1, 9, 9, −1) / 16. w = 0 is linear.
+ *
+ * Open ends: a missing neighbour is the end value itself (the index is clamped), as in the
+ * first and last lines of eq. 3 (its x(n+1) is a misprint for x(n); compare eq. 6).
+ * Closed paths: indices wrap around, and a value is inserted after the last one too.
+ * Repeating the step (eq. 5) uses the new values as they are: the inputs stay at even indices.
+ */
+
+/** The tension of the assignment's 4-point rule: weights (−1, 9, 9, −1) / 16. */
+export const FOUR_POINT_TENSION = 1 / 16;
+
+/** The rules `subdivide` knows. */
+export const RULES = Object.freeze(['linear', 'four-point']);
+
+/** Returns the weight w for a rule name and options, throwing a RangeError for a bad one. */
+export function tensionOf(rule, tension) {
+  if (rule === 'linear') return 0;
+  if (rule !== 'four-point') {
+    throw new RangeError(`unknown subdivision rule "${rule}"; expected one of ${RULES.join(', ')}`);
+  }
+  const w = tension ?? FOUR_POINT_TENSION;
+  if (typeof w !== 'number' || !Number.isFinite(w)) {
+    throw new RangeError(`tension must be a finite number, got ${w}`);
+  }
+  return w;
+}
+
+/** Returns how many values one step makes of n: 2n − 1 (open) or 2n (closed). */
+export function subdividedCount(n, closed = false) {
+  return closed ? 2 * n : 2 * n - 1;
+}
+
+/**
+ * One subdivision step on n values of `dim` numbers stored flat in `src` (value i at
+ * i·dim … i·dim + dim − 1), written to `out` (length subdividedCount(n)·dim). No checks.
+ */
+export function subdivideFlat(src, n, dim, w, closed, out) {
+  const a = -w;
+  const b = 0.5 + w;
+  const m = closed ? n : n - 1;
+  for (let i = 0; i < n; i++) {
+    const o = 2 * i * dim;
+    for (let d = 0; d < dim; d++) out[o + d] = src[i * dim + d];
+  }
+  for (let i = 0; i < m; i++) {
+    let i0, i2, i3;
+    if (closed) {
+      i0 = (i + n - 1) % n;
+      i2 = (i + 1) % n;
+      i3 = (i + 2) % n;
+    } else {
+      i0 = i > 0 ? i - 1 : 0;
+      i2 = i + 1;
+      i3 = i + 2 < n ? i + 2 : n - 1;
+    }
+    const p0 = i0 * dim, p1 = i * dim, p2 = i2 * dim, p3 = i3 * dim; // prettier-ignore
+    const o = (2 * i + 1) * dim;
+    for (let d = 0; d < dim; d++) {
+      out[o + d] = a * (src[p0 + d] + src[p3 + d]) + b * (src[p1 + d] + src[p2 + d]);
+    }
+  }
+  return out;
+}
+
+/**
+ * Returns one subdivision step of `values` (n ≥ 2 arrays of equal length): 2n − 1 arrays
+ * (2n when closed), the inputs unchanged at even indices. `rule` is 'linear' or 'four-point';
+ * options: `tension` (4-point w, default 1/16) and `closed` (indices wrap around).
+ */
+export function subdivide(values, rule, { tension, closed = false } = {}) {
+  const w = tensionOf(rule, tension);
+  if (!Array.isArray(values) || values.length < 2) {
+    throw new RangeError(`subdivide needs at least 2 values, got ${describeCount(values)}`);
+  }
+  const n = values.length;
+  const dim = values[0]?.length;
+  if (!Number.isInteger(dim) || dim < 1) {
+    throw new RangeError('subdivide: each value must be a non-empty array of numbers');
+  }
+  const src = new Float64Array(n * dim);
+  values.forEach((v, i) => {
+    if (v?.length !== dim) {
+      throw new RangeError(`subdivide: value ${i} has ${v?.length} numbers, value 0 has ${dim}`);
+    }
+    for (let d = 0; d < dim; d++) {
+      if (typeof v[d] !== 'number' || !Number.isFinite(v[d])) {
+        throw new RangeError(`subdivide: value ${i} has a non-finite number at ${d}: ${v[d]}`);
+      }
+      src[i * dim + d] = v[d];
+    }
+  });
+  const count = subdividedCount(n, closed);
+  const out = subdivideFlat(src, n, dim, w, closed, new Float64Array(count * dim));
+  return Array.from({ length: count }, (_, k) =>
+    k % 2 === 0 ? Array.from(values[k / 2]) : Array.from(out.subarray(k * dim, (k + 1) * dim)),
+  );
+}
+
+function describeCount(values) {
+  return Array.isArray(values) ? `${values.length}` : `${typeof values}`;
+}
