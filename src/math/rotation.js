@@ -211,8 +211,11 @@ function describe(v) {
   return typeof v;
 }
 
-/** Fills out with R = exp([phi]x) without checking phi (for hot loops over trusted data). */
-export function phiToRUnchecked(x, y, z, out) {
+/**
+ * Writes R = exp([phi]x) into out[o … o + 8] without checking phi (for hot loops over
+ * trusted data) and returns out.
+ */
+export function phiToRUnchecked(x, y, z, out, o = 0) {
   const t2 = x * x + y * y + z * z;
   let A, B, c;
   if (t2 < SMALL_ANGLE * SMALL_ANGLE) {
@@ -229,15 +232,15 @@ export function phiToRUnchecked(x, y, z, out) {
   }
   const Bxy = B * x * y, Bxz = B * x * z, Byz = B * y * z; // prettier-ignore
   const Ax = A * x, Ay = A * y, Az = A * z; // prettier-ignore
-  out[0] = c + B * x * x;
-  out[1] = Bxy + Az;
-  out[2] = Bxz - Ay;
-  out[3] = Bxy - Az;
-  out[4] = c + B * y * y;
-  out[5] = Byz + Ax;
-  out[6] = Bxz + Ay;
-  out[7] = Byz - Ax;
-  out[8] = c + B * z * z;
+  out[o] = c + B * x * x;
+  out[o + 1] = Bxy + Az;
+  out[o + 2] = Bxz - Ay;
+  out[o + 3] = Bxy - Az;
+  out[o + 4] = c + B * y * y;
+  out[o + 5] = Byz + Ax;
+  out[o + 6] = Bxz + Ay;
+  out[o + 7] = Byz - Ax;
+  out[o + 8] = c + B * z * z;
   return out;
 }
 
@@ -253,8 +256,8 @@ export function phiToR(phi, out = new Float64Array(9)) {
  * three other components from off-diagonal sums or differences divided by it, so no
  * division is by a small number.
  */
-export function quaternionOfRUnchecked(R, q) {
-  const m00 = R[0], m10 = R[1], m20 = R[2], m01 = R[3], m11 = R[4], m21 = R[5], m02 = R[6], m12 = R[7], m22 = R[8]; // prettier-ignore
+export function quaternionOfRUnchecked(R, q, o = 0) {
+  const m00 = R[o], m10 = R[o + 1], m20 = R[o + 2], m01 = R[o + 3], m11 = R[o + 4], m21 = R[o + 5], m02 = R[o + 6], m12 = R[o + 7], m22 = R[o + 8]; // prettier-ignore
   const trace = m00 + m11 + m22;
   let w, x, y, z;
   if (trace >= m00 && trace >= m11 && trace >= m22) {
@@ -304,23 +307,26 @@ export function quaternionOfRUnchecked(R, q) {
 
 const scratchQ = new Float64Array(4);
 
-/** Fills out with phi = log(R), |phi| ∈ [0, pi], without checking R (for trusted data). */
-export function RToPhiUnchecked(R, out) {
-  const q = quaternionOfRUnchecked(R, scratchQ);
+/**
+ * Writes phi = log(R), |phi| ∈ [0, pi], of the matrix at R[ro … ro + 8] into out[o … o + 2]
+ * without checking R (for trusted data) and returns out.
+ */
+export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
+  const q = quaternionOfRUnchecked(R, scratchQ, ro);
   const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
   const s = Math.sqrt(x * x + y * y + z * z);
   if (s === 0) {
-    out[0] = 0;
-    out[1] = 0;
-    out[2] = 0;
+    out[o] = 0;
+    out[o + 1] = 0;
+    out[o + 2] = 0;
     return out;
   }
   // theta = 2 atan2(s, w) is accurate for every theta; for tiny s, atan2(s, w) / s -> 1 / w
   // with no loss, since atan2 returns s / w to full relative precision there.
   const k = (2 * Math.atan2(s, w)) / s;
-  out[0] = k * x;
-  out[1] = k * y;
-  out[2] = k * z;
+  out[o] = k * x;
+  out[o + 1] = k * y;
+  out[o + 2] = k * z;
   return out;
 }
 
