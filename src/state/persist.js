@@ -10,8 +10,8 @@
 //     where `state` is what app.getSnapshot() returns (docs/ARCHITECTURE.md).
 //   keyframes file: { format: 'pose-interpolation/keyframes', version: 1,
 //                     rotationLayout: 'column-major', keyframes: [{ position, rotation }] }
-import { SCHEMES, MAX_LEVELS } from '../math/path.js';
-import { det } from '../math/rotation.js';
+import { MAX_KEYFRAMES, MAX_LEVELS, SCHEMES } from '../math/path.js';
+import { det, orthogonalityError } from '../math/rotation.js';
 
 export const FORMAT_VERSION = 1;
 export const STATE_FORMAT = 'pose-interpolation/state';
@@ -19,9 +19,9 @@ export const KEYFRAMES_FORMAT = 'pose-interpolation/keyframes';
 export const STORAGE_KEY = 'pose-interpolation:state';
 /** The URL query parameter that carries a shared setup. */
 export const LINK_PARAM = 'state';
-/** More keyframes than this is refused: the page stays responsive at 8 levels up to here. */
-export const MAX_KEYFRAMES = 64;
-/** Longest link or file accepted; a real setup of MAX_KEYFRAMES is about 40 kB. */
+/** More keyframes than this is refused (the limit of densify). */
+export { MAX_KEYFRAMES };
+/** Longest link or file accepted; a setup of MAX_KEYFRAMES keyframes is about 40 kB. */
 export const MAX_TEXT_LENGTH = 200_000;
 /** ‖RᵀR − I‖_F and |det R − 1| allowed in imported rotations (typed or rounded numbers). */
 export const ROTATION_TOLERANCE = 1e-6;
@@ -43,20 +43,6 @@ const fail = (message) => {
 };
 
 const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
-
-/** ‖RᵀR − I‖_F of 9 column-major numbers. */
-function orthogonalityError(R) {
-  let sum = 0;
-  for (let i = 0; i < 3; i++) {
-    for (let j = 0; j < 3; j++) {
-      let dot = 0;
-      for (let k = 0; k < 3; k++) dot += R[i * 3 + k] * R[j * 3 + k];
-      const d = dot - (i === j ? 1 : 0);
-      sum += d * d;
-    }
-  }
-  return Math.sqrt(sum);
-}
 
 /** Checks an array of `length` finite numbers; `what` names it in the message. */
 function checkNumbers(value, length, what) {
@@ -151,6 +137,7 @@ export function checkSnapshot(state) {
     } else clean[key] = checkPlainValue(value, key, 0);
   }
   if (!clean.keyframes) fail('The state has no keyframes.');
+  if (clean.closed && clean.keyframes.length < 3) fail('A closed path needs at least 3 keyframes.');
   return clean;
 }
 

@@ -127,7 +127,9 @@ describe('checkKeyframes', () => {
       position: [i, 0, 0],
       rotation: rotZ(0),
     }));
-    expect(messageOf(() => checkKeyframes(many))).toMatch(/Too many keyframes: 65/);
+    expect(messageOf(() => checkKeyframes(many))).toMatch(
+      new RegExp(`Too many keyframes: ${MAX_KEYFRAMES + 1}`),
+    );
     expect(checkKeyframes(many.slice(0, MAX_KEYFRAMES))).toHaveLength(MAX_KEYFRAMES);
   });
 
@@ -209,6 +211,8 @@ describe('checkSnapshot', () => {
     const { keyframes: _k, ...rest } = snapshot();
     expect(messageOf(() => checkSnapshot(rest))).toMatch(/no keyframes/);
     expect(messageOf(() => checkSnapshot({ ...snapshot(), closed: 'yes' }))).toMatch(/closed/);
+    const two = { ...snapshot(), closed: true, keyframes: keyframes().slice(0, 2) };
+    expect(messageOf(() => checkSnapshot(two))).toMatch(/closed path needs at least 3/);
   });
 
   it('passes other settings through when they are plain values, and refuses the rest', () => {
