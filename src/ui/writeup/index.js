@@ -1,0 +1,174 @@
+// The class page around the sketch: "Save and share", the live views (plots, φ-ball) and the
+// write-up (sections 1–6) with its live parts. One entry point, initPage(app), called from
+// src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
+import 'katex/dist/katex.min.css';
+import '../../styles/page.css';
+import { diagnose } from '../../math/diagnostics.js';
+import { densify, SCHEMES } from '../../math/path.js';
+import { RToPhiUnchecked } from '../../math/rotation.js';
+import { createDirectR } from '../directR.js';
+import { createInvariance } from '../invariance.js';
+import { createPhiBall } from '../phiBall.js';
+import { createPlots } from '../plots.js';
+import { createSharingToolbar, createStatus, restoreOnLoad, startAutosave } from '../sharing.js';
+import { createStepThrough } from '../stepThrough.js';
+import { h } from './dom.js';
+import { createPresentToggle } from './present.js';
+import { createRodriguesTable } from './rodriguesTable.js';
+import { buildSections } from './sections.js';
+import { createSideBySide } from './sideBySide.js';
+import { readSettings } from './settings.js';
+
+/** Milliseconds of quiet after a change before the slower figures are recomputed. */
+const SLOW_DELAY = 150;
+
+const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
+
+/** localStorage, or null where the browser blocks it. */
+function browserStorage() {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+}
+
+const CONTENTS = [
+  ['problem', 'The problem'],
+  ['rodrigues', 'Rotation matrix ⇄ rotation vector'],
+  ['subdivision', 'Subdivision'],
+  ['direct-r', 'What goes wrong with direct-R'],
+  ['strange-movements', 'Strange movements'],
+  ['smoothness', 'Linear vs 4-point'],
+];
+
+/**
+ * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
+ * keeps every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
+ */
+export function initPage(
+  app,
+  {
+    root = document.getElementById('writeup'),
+    storage = browserStorage(),
+    location = window.location,
+    history = window.history,
+  } = {},
+) {
+  const status = createStatus();
+  const toolbar = createSharingToolbar(app, { status, location });
+  toolbar.querySelector('.toolbar-row:last-of-type').appendChild(createPresentToggle(storage));
+  const plots = createPlots();
+  const ball = createPhiBall();
+  const step = createStepThrough(app);
+  const directR = createDirectR();
+  const invariance = createInvariance(app);
+  const sideBySide = createSideBySide(app, status);
+
+  const live = h(
+    'section',
+    { id: 'live', class: 'live', 'aria-labelledby': 'live-title' },
+    h('h2', { id: 'live-title' }, 'Live views'),
+    h(
+      'p',
+      { class: 'toolbar-note' },
+      'For the scheme shown in the sketch (and the comparison scheme in compare mode). ',
+      'The lines follow the animation; dashed lines mark jumps across θ = π.',
+    ),
+    h('div', { class: 'live-grid' }, plots.element, ball.element),
+  );
+  const contents = h(
+    'nav',
+    { class: 'contents', 'aria-label': 'Sections' },
+    h(
+      'ol',
+      {},
+      CONTENTS.map(([id, title]) => h('li', {}, h('a', { href: `#${id}` }, title))),
+    ),
+  );
+  const sections = buildSections({
+    rodriguesTable: createRodriguesTable(),
+    stepThrough: step.element,
+    directR: directR.element,
+    repair: directR.repairElement,
+    invariance: invariance.element,
+    sideBySide: sideBySide.element,
+  });
+  root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
+
+  const stats = { updateMs: 0, slowMs: 0 };
+
+  /** Recomputes what depends on the keyframes and settings (once per animation frame). */
+  const refresh = () => {
+    const start = performance.now();
+    const settings = readSettings(app);
+    const stepT = 1 / 2 ** settings.levels;
+    const currentDiag = diagnose({ rotations: app.frames.rotations, step: stepT });
+    let compare = null;
+    if (settings.compareScheme) {
+      const frames = densify(settings.keyframes, { ...settings, scheme: settings.compareScheme });
+      compare = {
+        label: labelOf(settings.compareScheme),
+        diag: diagnose(frames),
+      };
+    }
+    const current = { label: labelOf(settings.scheme), diag: currentDiag };
+    plots.update({ current, compare });
+    ball.update({
+      current: { label: current.label, phi: currentDiag.phi, crossings: currentDiag.crossings },
+      compare: compare && {
+        label: compare.label,
+        phi: compare.diag.phi,
+        crossings: compare.diag.crossings,
+      },
+      keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
+    });
+    directR.update(settings.keyframes, settings);
+    step.update();
+    stats.updateMs = performance.now() - start;
+  };
+
+  /** The slower figures: invariance for five schemes, the repaired direct-R. */
+  const refreshSlow = () => {
+    const start = performance.now();
+    const settings = readSettings(app);
+    invariance.update();
+    directR.updateRepair(settings.keyframes, settings);
+    stats.slowMs = performance.now() - start;
+    root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);
+  };
+
+  let dirty = true;
+  let slowTimer = null;
+  const markDirty = () => {
+    dirty = true;
+    clearTimeout(slowTimer);
+    slowTimer = setTimeout(refreshSlow, SLOW_DELAY);
+  };
+
+  restoreOnLoad(app, { storage, location, history, status });
+  if (storage) startAutosave(app, storage, status);
+  app.subscribe((_app, change) => {
+    if (change?.kind !== 'playback') markDirty();
+  });
+  markDirty();
+
+  const tick = () => {
+    if (dirty) {
+      dirty = false;
+      try {
+        refresh();
+      } catch (err) {
+        status.error(`The live figures could not be updated: ${err.message}`);
+      }
+    }
+    const i = app.frameIndex ?? 0;
+    plots.setTime(i / 2 ** app.levels);
+    ball.setFrame(i);
+    step.followFrame(i);
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+
+  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh };
+}

@@ -1,0 +1,25 @@
+// What the page's live parts need to know about the user's setup, read through `app`.
+
+/**
+ * Returns { keyframes, scheme, levels, closed, compareScheme } of the app. `closed` and
+ * `compareScheme` come from the snapshot (null compare scheme: compare mode is off).
+ */
+export function readSettings(app) {
+  const snapshot = typeof app.getSnapshot === 'function' ? app.getSnapshot() : {};
+  return {
+    keyframes: app.keyframes,
+    scheme: app.scheme,
+    levels: app.levels,
+    closed: Boolean(app.closed ?? snapshot.closed),
+    compareScheme: app.compareScheme ?? snapshot.compareScheme ?? null,
+  };
+}
+
+/** The parameter t (keyframe units) of frame i of `frames` ({ step }). */
+export const tOfFrame = (frames, i) => i * (frames.step ?? 1);
+
+/** Reads a CSS custom property of the document (theme colours for canvases). */
+export function cssColor(name, fallback) {
+  const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  return value || fallback;
+}
