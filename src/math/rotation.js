@@ -228,7 +228,7 @@ export function phiToRUnchecked(x, y, z, out, o = 0) {
     const s = Math.sin(0.5 * t);
     A = Math.sin(t) / t;
     B = (2 * s * s) / t2;
-    c = 1 - 2 * s * s;
+    c = Math.cos(t);
   }
   const Bxy = B * x * y, Bxz = B * x * z, Byz = B * y * z; // prettier-ignore
   const Ax = A * x, Ay = A * y, Az = A * z; // prettier-ignore

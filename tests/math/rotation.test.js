@@ -1,0 +1,244 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  angleBetween,
+  assertRotation,
+  det,
+  fromRows,
+  hat,
+  identity,
+  isRotation,
+  multiply,
+  multiplyTransposeA,
+  nearestRotation,
+  orthogonalityError,
+  phiToR,
+  RFromQuaternion,
+  RToPhi,
+  toRows,
+  transpose,
+  vee,
+  apply,
+} from '../../src/math/rotation.js';
+import { expectClose, maxAbsDiff } from '../helpers/close.js';
+import { EDGE_CASES, rotationVector, unitQuaternion } from '../helpers/rotations.js';
+
+/** R from the half-angle quaternion: an independent way to the same matrix. */
+function referenceR(theta, axis) {
+  const s = Math.sin(theta / 2);
+  return RFromQuaternion([Math.cos(theta / 2), s * axis[0], s * axis[1], s * axis[2]]);
+}
+
+const scale = (v, k) => v.map((c) => c * k);
+const entry = (R, row, col) => R[col * 3 + row];
+
+describe('phiToR', () => {
+  it('turns 90° about z into the matrix sending x to y', () => {
+    const R = phiToR([0, 0, Math.PI / 2]);
+    expectClose(toRows(R).flat(), [0, -1, 0, 1, 0, 0, 0, 0, 1], 1e-16);
+  });
+
+  it('turns 90° about x and about y into the right matrices', () => {
+    expectClose(toRows(phiToR([Math.PI / 2, 0, 0])).flat(), [1, 0, 0, 0, 0, -1, 0, 1, 0], 1e-16);
+    expectClose(toRows(phiToR([0, Math.PI / 2, 0])).flat(), [0, 0, 1, 0, 1, 0, -1, 0, 0], 1e-16);
+  });
+
+  it('permutes the axes for 120° about (1,1,1)/√3', () => {
+    const t = (2 * Math.PI) / 3 / Math.sqrt(3);
+    const R = phiToR([t, t, t]);
+    expectClose(apply(R, [1, 0, 0]), [0, 1, 0], 1e-15);
+    expectClose(apply(R, [0, 1, 0]), [0, 0, 1], 1e-15);
+    expectClose(apply(R, [0, 0, 1]), [1, 0, 0], 1e-15);
+  });
+
+  it('gives the identity, with no NaN, for phi = 0', () => {
+    expect(Array.from(phiToR([0, 0, 0]))).toEqual(Array.from(identity()));
+  });
+
+  it.each(EDGE_CASES)('matches the quaternion formula at %s', (_name, theta, axis) => {
+    expectClose(phiToR(scale(axis, theta)), referenceR(theta, axis), 1e-15);
+  });
+
+  it('is exact at tiny angles, where R = I + [phi]x + ½[phi]x² to rounding', () => {
+    const phi = [1e-12, -2e-12, 3e-12];
+    const K = hat(phi);
+    const K2 = multiply(K, K);
+    const R = phiToR(phi);
+    // Off the diagonal, entries of size 1e-12 are exact to 1e-28; diagonal entries are
+    // within an ulp of 1, so there the series is only seen to 1e-16.
+    for (const k of [1, 2, 3, 5, 6, 7]) expectClose(R[k], K[k] + 0.5 * K2[k], 1e-28);
+    for (const k of [0, 4, 8]) expectClose(R[k], 1 + 0.5 * K2[k], 1.2e-16);
+  });
+
+  it('gives RᵀR = I and det R = 1 for every phi (property)', () => {
+    fc.assert(
+      fc.property(rotationVector(20), (phi) => {
+        const R = phiToR(phi);
+        return orthogonalityError(R) < 2e-15 && Math.abs(det(R) - 1) < 2e-15;
+      }),
+      { numRuns: 2000 },
+    );
+  });
+
+  it('writes into out and returns it', () => {
+    const out = new Float64Array(9);
+    expect(phiToR([0.1, 0.2, 0.3], out)).toBe(out);
+  });
+
+  it('refuses NaN, infinities and wrong lengths with a RangeError', () => {
+    expect(() => phiToR([NaN, 0, 0])).toThrow(/finite/);
+    expect(() => phiToR([0, Infinity, 0])).toThrow(RangeError);
+    expect(() => phiToR([1, 2])).toThrow(/3 numbers/);
+    expect(() => phiToR(null)).toThrow(RangeError);
+  });
+});
+
+describe('RToPhi', () => {
+  it.each(EDGE_CASES)('recovers phi to 1e-15 at %s', (_name, theta, axis) => {
+    const phi = RToPhi(referenceR(theta, axis));
+    const expected = scale(axis, theta);
+    // At exactly pi, phi and -phi are the same rotation: either sign is right.
+    const err = Math.min(
+      maxAbsDiff(phi, expected),
+      theta === Math.PI ? maxAbsDiff(phi, scale(expected, -1)) : Infinity,
+    );
+    expect(err).toBeLessThanOrEqual(1e-15 * Math.max(1, theta));
+  });
+
+  it('keeps every digit of theta = 1e-12, where acos of the trace returns 0', () => {
+    const R = phiToR([0, 0, 1e-12]);
+    expect(Math.acos((R[0] + R[4] + R[8] - 1) / 2)).toBe(0);
+    expectClose(RToPhi(R), [0, 0, 1e-12], 1e-27);
+  });
+
+  it('returns the vector whose largest component is positive at theta = pi exactly', () => {
+    expectClose(RToPhi(fromRows([[1, 0, 0], [0, -1, 0], [0, 0, -1]])), [Math.PI, 0, 0], 1e-15); // prettier-ignore
+    expectClose(RToPhi(fromRows([[-1, 0, 0], [0, -1, 0], [0, 0, 1]])), [0, 0, Math.PI], 1e-15); // prettier-ignore
+    // phiToR([-pi, 0, 0]) is not exactly a half turn: sin(pi) = 1.2e-16 in float64 leaves it
+    // a turn by pi - 1.2e-16 about -x, and RToPhi reports just that.
+    expectClose(RToPhi(phiToR([-Math.PI, 0, 0])), [-Math.PI, 0, 0], 1e-15);
+  });
+
+  it('gives |phi| = pi − 1e-10 to rounding just below pi', () => {
+    const phi = RToPhi(referenceR(Math.PI - 1e-10, [0, 0.6, 0.8]));
+    expectClose(Math.hypot(...phi), Math.PI - 1e-10, 1e-15);
+  });
+
+  it('inverts phiToR for |phi| < pi (property)', () => {
+    fc.assert(
+      fc.property(rotationVector(Math.PI - 1e-6), (phi) => {
+        return maxAbsDiff(RToPhi(phiToR(phi)), phi) < 4e-15;
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it('is inverted by phiToR for every rotation (property)', () => {
+    fc.assert(
+      fc.property(unitQuaternion, (q) => {
+        const R = RFromQuaternion(q);
+        return maxAbsDiff(phiToR(RToPhi(R)), R) < 4e-15;
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it('gives |phi| ≤ pi for every rotation (property)', () => {
+    fc.assert(
+      fc.property(rotationVector(30), (phi) => Math.hypot(...RToPhi(phiToR(phi))) <= Math.PI),
+      { numRuns: 1000 },
+    );
+  });
+
+  it('refuses matrices that are not rotations, saying why', () => {
+    expect(() => RToPhi(new Float64Array(8))).toThrow(/8 entries instead of 9/);
+    expect(() => RToPhi([1, 0, 0, 0, 1, 0, 0, 0, NaN])).toThrow(
+      /non-finite entry at row 3, column 3/,
+    );
+    expect(() => RToPhi(fromRows([[-1, 0, 0], [0, 1, 0], [0, 0, 1]]))).toThrow(/determinant/); // prettier-ignore
+    expect(() => RToPhi(fromRows([[2, 0, 0], [0, 1, 0], [0, 0, 0.5]]))).toThrow(/not orthogonal/); // prettier-ignore
+    expect(() => RToPhi(new Float64Array(9))).toThrow(/determinant 0\.000 ≤ 0/);
+    expect(() => RToPhi('not a matrix')).toThrow(RangeError);
+  });
+
+  it('accepts a rotation rounded to 8 digits, as typed or imported values are', () => {
+    const R = Array.from(phiToR([0.3, -0.4, 1.2])).map((c) => Number(c.toFixed(8)));
+    expect(isRotation(R)).toBe(true);
+    expectClose(RToPhi(R), [0.3, -0.4, 1.2], 1e-7);
+  });
+});
+
+describe('hat and vee', () => {
+  it('make hat(phi)·v the cross product phi × v', () => {
+    expectClose(apply(hat([1, 2, 3]), [4, 5, 6]), [2 * 6 - 3 * 5, 3 * 4 - 1 * 6, 1 * 5 - 2 * 4], 0);
+  });
+
+  it('are inverse to each other', () => {
+    expectClose(vee(hat([0.1, -0.2, 0.3])), [0.1, -0.2, 0.3], 0);
+  });
+});
+
+describe('multiply, multiplyTransposeA and transpose', () => {
+  it('compose rotations: exp(a u) exp(b u) = exp((a + b) u)', () => {
+    expectClose(multiply(phiToR([0, 0, 0.3]), phiToR([0, 0, 0.4])), phiToR([0, 0, 0.7]), 1e-15);
+  });
+
+  it('use the column-major layout R[col * 3 + row]', () => {
+    const R = fromRows([[1, 2, 3], [4, 5, 6], [7, 8, 9]]); // prettier-ignore
+    expect(entry(R, 0, 1)).toBe(2);
+    expect(Array.from(R)).toEqual([1, 4, 7, 2, 5, 8, 3, 6, 9]);
+    expect(toRows(transpose(R))).toEqual([[1, 4, 7], [2, 5, 8], [3, 6, 9]]); // prettier-ignore
+  });
+
+  it('give AᵀB from multiplyTransposeA', () => {
+    const A = phiToR([0.2, 0.5, -1]);
+    const B = phiToR([1, 0.1, 0.3]);
+    expectClose(multiplyTransposeA(A, B), multiply(transpose(A), B), 1e-16);
+  });
+});
+
+describe('angleBetween', () => {
+  it('is the angle of the relative rotation, also past pi/2', () => {
+    expectClose(angleBetween(phiToR([0, 0, 0.1]), phiToR([0, 0, 2.9])), 2.8, 1e-15);
+    expectClose(angleBetween(phiToR([0, 0, 170 * (Math.PI / 180)]), phiToR([0, 0, -170 * (Math.PI / 180)])), 20 * (Math.PI / 180), 1e-14); // prettier-ignore
+  });
+});
+
+describe('nearestRotation', () => {
+  it('returns a rotation unchanged', () => {
+    const R = phiToR([0.4, -1.1, 2.0]);
+    expectClose(nearestRotation(R), R, 1e-15);
+  });
+
+  it('returns the polar factor Q of M = Q·S for S symmetric positive definite', () => {
+    const Q = phiToR([1.2, 0.3, -0.7]);
+    const S = fromRows([[1.3, 0.2, 0.1], [0.2, 0.8, -0.1], [0.1, -0.1, 1.1]]); // prettier-ignore
+    expectClose(nearestRotation(multiply(Q, S)), Q, 1e-14);
+  });
+
+  it('returns a rotation closer to M than any other (property)', () => {
+    const M = fromRows([[0.9, -0.3, 0.2], [0.4, 0.7, 0.1], [-0.2, 0.3, 1.2]]); // prettier-ignore
+    const R = nearestRotation(M);
+    const d = (A) => Math.hypot(...Array.from(A, (c, k) => c - M[k]));
+    fc.assert(fc.property(unitQuaternion, (q) => d(RFromQuaternion(q)) >= d(R) - 1e-12));
+    expect(orthogonalityError(R)).toBeLessThan(1e-15);
+    expect(det(R)).toBeCloseTo(1, 14);
+  });
+
+  it('still gives a rotation for a reflection and for a singular matrix', () => {
+    expect(isRotation(nearestRotation(fromRows([[-1, 0, 0], [0, 1, 0], [0, 0, 1]])))).toBe(true); // prettier-ignore
+    expect(isRotation(nearestRotation(new Float64Array(9).fill(1)))).toBe(true);
+  });
+
+  it('refuses NaN', () => {
+    expect(() => nearestRotation([NaN, 0, 0, 0, 1, 0, 0, 0, 1])).toThrow(/non-finite/);
+  });
+});
+
+describe('assertRotation', () => {
+  it('names what it checks in its message', () => {
+    expect(() => assertRotation([1, 0, 0], 'keyframe 2: rotation')).toThrow(
+      'keyframe 2: rotation is not a rotation matrix: it has 3 entries instead of 9',
+    );
+  });
+});
