@@ -1,0 +1,230 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { densify, frameCount, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import {
+  angleBetween,
+  det,
+  isRotation,
+  multiply,
+  orthogonalityError,
+  phiToR,
+  RToPhi,
+} from '../../src/math/rotation.js';
+import { expectClose, maxAbsDiff } from '../helpers/close.js';
+import { rotationVector } from '../helpers/rotations.js';
+
+const deg = Math.PI / 180;
+const IDS = SCHEMES.map((s) => s.id);
+
+/** Four keyframes with large, non-commuting turns: the schemes differ visibly here. */
+const LARGE_TURNS = [
+  { position: [0, 0, 0], rotation: phiToR([0, 0, 0]) },
+  { position: [2, 1, 0], rotation: phiToR([100 * deg, 0, 0]) },
+  { position: [4, 0, 1], rotation: phiToR([0, 120 * deg, 40 * deg]) },
+  { position: [6, -1, 0], rotation: phiToR([-30 * deg, 20 * deg, 150 * deg]) },
+];
+
+const turnAll = (keyframes, G, side) =>
+  keyframes.map((k) => ({
+    position: k.position,
+    rotation: side === 'left' ? multiply(G, k.rotation) : multiply(k.rotation, G),
+  }));
+
+/** Largest angle between corresponding rotations of two lists. */
+const worstAngle = (as, bs) => Math.max(...as.map((A, i) => angleBetween(A, bs[i])));
+
+describe('densify', () => {
+  it.each(IDS)('makes (n − 1)·2^levels + 1 frames with %s, n·2^levels when closed', (scheme) => {
+    for (const levels of [0, 1, 3, 5]) {
+      expect(densify(LARGE_TURNS, { scheme, levels }).count).toBe(3 * 2 ** levels + 1);
+      const closed = densify(LARGE_TURNS, { scheme, levels, closed: true });
+      expect(closed.rotations).toHaveLength(4 * 2 ** levels);
+      expect(closed.positions).toHaveLength(frameCount(4, levels, true));
+    }
+  });
+
+  it.each(IDS)('keeps the keyframes exactly at frames k·2^levels with %s', (scheme) => {
+    const f = densify(LARGE_TURNS, { scheme, levels: 4 });
+    LARGE_TURNS.forEach((k, i) => {
+      expect(Array.from(f.positions[i * 16])).toEqual(k.position);
+      expect(Array.from(f.rotations[i * 16])).toEqual(Array.from(k.rotation));
+    });
+  });
+
+  it('returns views into flat position and rotation data, with the parameter step', () => {
+    const f = densify(LARGE_TURNS, { scheme: 'four-point', levels: 2 });
+    expect(f.positionData).toHaveLength(13 * 3);
+    expect(f.rotationData).toHaveLength(13 * 9);
+    expect(f.rotations[5].buffer).toBe(f.rotationData.buffer);
+    expect(f.step).toBe(0.25);
+  });
+
+  it('gives level L − 1 at the even frames of level L (repeating the step, eq. 5)', () => {
+    for (const scheme of IDS) {
+      const coarse = densify(LARGE_TURNS, { scheme, levels: 2 });
+      const fine = densify(LARGE_TURNS, { scheme, levels: 3 });
+      coarse.rotations.forEach((R, i) => expect(maxAbsDiff(fine.rotations[2 * i], R)).toBe(0));
+    }
+  });
+
+  it('linear: the new frame is R((phi_0 + phi_1) / 2) (eq. 2)', () => {
+    const a = [0.3, -0.2, 0.9];
+    const b = [-0.5, 1.1, 0.2];
+    const f = densify(
+      [
+        { position: [0, 0, 0], rotation: phiToR(a) },
+        { position: [2, 4, 6], rotation: phiToR(b) },
+      ],
+      { scheme: 'linear', levels: 1 },
+    );
+    expectClose(f.positions[1], [1, 2, 3], 0);
+    expectClose(f.rotations[1], phiToR(a.map((c, k) => (c + b[k]) / 2)), 1e-15);
+  });
+
+  it('four-point: the new frames are R of the 4-point rule on phi (eq. 4)', () => {
+    const phis = LARGE_TURNS.map((k) => RToPhi(k.rotation));
+    const f = densify(LARGE_TURNS, { scheme: 'four-point', levels: 1 });
+    const mid = phis[0].map(
+      (_, d) => (-phis[0][d] + 9 * phis[1][d] + 9 * phis[2][d] - phis[3][d]) / 16,
+    );
+    expectClose(f.rotations[3], phiToR(mid), 1e-15);
+  });
+
+  it('direct-r: gives matrices that are not rotations, det ≠ 1 (measured here: worst |det R − 1| = 0.89)', () => {
+    const f = densify(LARGE_TURNS, { scheme: 'direct-r', levels: 3 });
+    const worst = Math.max(...f.rotations.map((R) => Math.abs(det(R) - 1)));
+    expect(worst).toBeGreaterThan(0.3);
+    expect(f.rotations.filter((R) => !isRotation(R)).length).toBeGreaterThan(20);
+  });
+
+  it('direct-r: is the 4-point rule on the nine entries (eq. 6)', () => {
+    const f = densify(LARGE_TURNS, { scheme: 'direct-r', levels: 1 });
+    const [R0, R1, R2, R3] = LARGE_TURNS.map((k) => k.rotation);
+    expectClose(
+      f.rotations[3],
+      R0.map((_, k) => (-R0[k] + 9 * R1[k] + 9 * R2[k] - R3[k]) / 16),
+      1e-16,
+    );
+  });
+
+  it.each(['linear', 'four-point', 'slerp', 'log-exp'])(
+    '%s: every frame is a rotation (property)',
+    (scheme) => {
+      fc.assert(
+        fc.property(fc.array(rotationVector(), { minLength: 2, maxLength: 6 }), (phis) => {
+          const keyframes = phis.map((phi, i) => ({ position: [i, 0, 0], rotation: phiToR(phi) }));
+          const f = densify(keyframes, { scheme, levels: 3 });
+          return f.rotations.every(
+            (R) => orthogonalityError(R) < 1e-13 && Math.abs(det(R) - 1) < 1e-13,
+          );
+        }),
+        { numRuns: 60 },
+      );
+    },
+  );
+
+  it('slerp: moves at constant angular speed along the shortest arc within a segment', () => {
+    const f = densify(LARGE_TURNS, { scheme: 'slerp', levels: 4 });
+    for (let seg = 0; seg < 3; seg++) {
+      const total = angleBetween(LARGE_TURNS[seg].rotation, LARGE_TURNS[seg + 1].rotation);
+      for (let k = 0; k < 16; k++) {
+        const i = seg * 16 + k;
+        expectClose(angleBetween(f.rotations[i], f.rotations[i + 1]), total / 16, 1e-13);
+      }
+    }
+  });
+
+  it('log-exp: turning every keyframe by G on the left turns the path by G', () => {
+    const G = phiToR([0.7, -1.9, 0.4]);
+    const path = densify(LARGE_TURNS, { scheme: 'log-exp', levels: 4 });
+    const turned = densify(turnAll(LARGE_TURNS, G, 'left'), { scheme: 'log-exp', levels: 4 });
+    expect(
+      worstAngle(
+        turned.rotations,
+        path.rotations.map((R) => multiply(G, R)),
+      ),
+    ).toBeLessThan(1e-13);
+  });
+
+  it('log-exp: turning every keyframe by G on the right turns the path by G', () => {
+    const G = phiToR([0.7, -1.9, 0.4]);
+    const path = densify(LARGE_TURNS, { scheme: 'log-exp', levels: 4 });
+    const turned = densify(turnAll(LARGE_TURNS, G, 'right'), { scheme: 'log-exp', levels: 4 });
+    expect(
+      worstAngle(
+        turned.rotations,
+        path.rotations.map((R) => multiply(R, G)),
+      ),
+    ).toBeLessThan(1e-13);
+  });
+
+  it('four-point (the seed): depends on the world frame, by 0.1 rad or more here', () => {
+    const G = phiToR([0.7, -1.9, 0.4]);
+    const path = densify(LARGE_TURNS, { scheme: 'four-point', levels: 4 });
+    const turned = densify(turnAll(LARGE_TURNS, G, 'left'), { scheme: 'four-point', levels: 4 });
+    const gap = worstAngle(
+      turned.rotations,
+      path.rotations.map((R) => multiply(G, R)),
+    );
+    // Measured: 0.23 rad (13°) between S(G·R) and G·S(R); log-exp and SLERP: 5e-16.
+    expect(gap).toBeGreaterThan(0.1);
+  });
+
+  it('log-exp: reproduces uniform rotation about a fixed axis away from the ends', () => {
+    const u = [0.36, 0.48, 0.8];
+    const omega = 50 * deg;
+    const keyframes = Array.from({ length: 6 }, (_, k) => ({
+      position: [k, 0, 0],
+      rotation: phiToR(u.map((c) => c * omega * k)),
+    }));
+    const f = densify(keyframes, { scheme: 'log-exp', levels: 3 });
+    // The duplicated end keyframes bend the path within 2 intervals of each end (t < 2, t > 3).
+    for (let i = 16; i <= 24; i++) {
+      const expected = phiToR(u.map((c) => c * omega * (i / 8)));
+      expect(angleBetween(f.rotations[i], expected)).toBeLessThan(1e-14);
+    }
+  });
+
+  it('four-point and slerp take different ways from 170° to 190° about z (θ = π crossing)', () => {
+    const keyframes = [170, 190].map((a, i) => ({
+      position: [i, 0, 0],
+      rotation: phiToR([0, 0, a * deg]),
+    }));
+    const mid4 = densify(keyframes, { scheme: 'four-point', levels: 1 }).rotations[1];
+    const midS = densify(keyframes, { scheme: 'slerp', levels: 1 }).rotations[1];
+    // phi goes from 170° to −170° through 0: the midpoint is the identity, the long way.
+    expect(angleBetween(mid4, phiToR([0, 0, 0]))).toBeLessThan(1e-14);
+    expect(angleBetween(midS, phiToR([0, 0, Math.PI]))).toBeLessThan(1e-14);
+  });
+
+  it('refuses bad input with a clear message', () => {
+    const one = [LARGE_TURNS[0]];
+    expect(() => densify(one, { scheme: 'linear', levels: 1 })).toThrow(
+      /at least 2 keyframes are needed, got 1/,
+    );
+    expect(() =>
+      densify(LARGE_TURNS.slice(0, 2), { scheme: 'linear', levels: 1, closed: true }),
+    ).toThrow(/closed/);
+    expect(() => densify(LARGE_TURNS, { scheme: 'cubic', levels: 1 })).toThrow(
+      /unknown scheme "cubic"/,
+    );
+    expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 9 })).toThrow(
+      /from 0 to 8, got 9/,
+    );
+    expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 1.5 })).toThrow(/whole number/);
+    const nan = [
+      ...LARGE_TURNS.slice(0, 3),
+      { position: [0, NaN, 0], rotation: phiToR([0, 0, 0]) },
+    ];
+    expect(() => densify(nan, { scheme: 'linear', levels: 1 })).toThrow(
+      /keyframe 4: position must be 3 finite numbers/,
+    );
+    const scaled = [LARGE_TURNS[0], { position: [1, 0, 0], rotation: [2, 0, 0, 0, 2, 0, 0, 0, 2] }];
+    expect(() => densify(scaled, { scheme: 'linear', levels: 1 })).toThrow(
+      /keyframe 2: rotation is not a rotation matrix/,
+    );
+    const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
+    expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(/at most 100 keyframes/);
+    expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
+  });
+});
