@@ -120,9 +120,15 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
     n = count;
   }
 
+  // The per-frame views are made on first use: the sketch reads the flat data directly.
+  let positions, rotations;
   return {
-    positions: views(pos, 3, n),
-    rotations: views(rot, 9, n),
+    get positions() {
+      return (positions ??= views(pos, 3, n));
+    },
+    get rotations() {
+      return (rotations ??= views(rot, 9, n));
+    },
     positionData: pos,
     rotationData: rot,
     count: n,

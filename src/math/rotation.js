@@ -251,12 +251,13 @@ export function phiToR(phi, out = new Float64Array(9)) {
 }
 
 /**
- * Fills q = [w, x, y, z] with the unit quaternion of R, w ≥ 0, without checking R.
+ * Fills q = [w, x, y, z] with a positive multiple of the quaternion of R, w ≥ 0, without
+ * checking R; the scale does not matter to RToPhi or angleBetween, which only take ratios.
  * Shepperd's method: the largest of 4w², 4x², 4y², 4z² comes from the diagonal, and the
  * three other components from off-diagonal sums or differences divided by it, so no
  * division is by a small number.
  */
-export function quaternionOfRUnchecked(R, q, o = 0) {
+function scaledQuaternionOfR(R, q, o = 0) {
   const m00 = R[o], m10 = R[o + 1], m20 = R[o + 2], m01 = R[o + 3], m11 = R[o + 4], m21 = R[o + 5], m02 = R[o + 6], m12 = R[o + 7], m22 = R[o + 8]; // prettier-ignore
   const trace = m00 + m11 + m22;
   let w, x, y, z;
@@ -296,12 +297,19 @@ export function quaternionOfRUnchecked(R, q, o = 0) {
     y = -y;
     z = -z;
   }
-  // Renormalise: for R orthogonal to within rounding this changes q by ~1e-16 only.
-  const n = Math.sqrt(w * w + x * x + y * y + z * z);
-  q[0] = w / n;
-  q[1] = x / n;
-  q[2] = y / n;
-  q[3] = z / n;
+  q[0] = w;
+  q[1] = x;
+  q[2] = y;
+  q[3] = z;
+  return q;
+}
+
+/** Fills q = [w, x, y, z] with the unit quaternion of R, w ≥ 0, without checking R. */
+export function quaternionOfRUnchecked(R, q = new Float64Array(4), o = 0) {
+  scaledQuaternionOfR(R, q, o);
+  // For R orthogonal to within rounding this changes q by ~1e-16 only.
+  const n = Math.hypot(q[0], q[1], q[2], q[3]);
+  for (let k = 0; k < 4; k++) q[k] /= n;
   return q;
 }
 
@@ -312,7 +320,7 @@ const scratchQ = new Float64Array(4);
  * without checking R (for trusted data) and returns out.
  */
 export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
-  const q = quaternionOfRUnchecked(R, scratchQ, ro);
+  const q = scaledQuaternionOfR(R, scratchQ, ro);
   const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
   const s = Math.sqrt(x * x + y * y + z * z);
   if (s === 0) {
@@ -344,7 +352,7 @@ export function RToPhi(R, out = new Float64Array(3)) {
 /** Returns the rotation angle in [0, pi] between two rotations, |log(Aᵀ·B)|. */
 export function angleBetween(A, B) {
   const M = multiplyTransposeA(A, B, scratchM);
-  const q = quaternionOfRUnchecked(M, scratchQ);
+  const q = scaledQuaternionOfR(M, scratchQ);
   return 2 * Math.atan2(Math.hypot(q[1], q[2], q[3]), q[0]);
 }
 
