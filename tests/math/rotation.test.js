@@ -21,7 +21,7 @@ import {
   apply,
 } from '../../src/math/rotation.js';
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
-import { EDGE_CASES, rotationVector, unitQuaternion } from '../helpers/rotations.js';
+import { EDGE_CASES, rotationVector, unitAxis, unitQuaternion } from '../helpers/rotations.js';
 
 /** R from the half-angle quaternion: an independent way to the same matrix. */
 function referenceR(theta, axis) {
@@ -128,6 +128,18 @@ describe('RToPhi', () => {
     fc.assert(
       fc.property(rotationVector(Math.PI - 1e-6), (phi) => {
         return maxAbsDiff(RToPhi(phiToR(phi)), phi) < 4e-15;
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it('recovers phi to 2e-15 for angles within 1e-3 of pi, up to the sign at pi (property)', () => {
+    const angle = fc.double({ min: 0, max: 1e-3, noNaN: true }).map((d) => Math.PI - d * d * 1e3);
+    fc.assert(
+      fc.property(unitAxis, angle, (u, theta) => {
+        const phi = scale(u, theta);
+        const back = RToPhi(phiToR(phi));
+        return Math.min(maxAbsDiff(back, phi), maxAbsDiff(back, scale(phi, -1))) < 2e-15;
       }),
       { numRuns: 3000 },
     );
