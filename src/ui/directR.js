@@ -7,6 +7,7 @@ import { densify } from '../math/path.js';
 import { angleBetween, apply, det, nearestRotation } from '../math/rotation.js';
 import { fmt, h, replace } from './writeup/dom.js';
 import { cssColor } from './writeup/settings.js';
+import { project } from './phiBall.js';
 
 const DEG = 180 / Math.PI;
 
@@ -56,8 +57,11 @@ const CUBE = Array.from({ length: 8 }, (_, k) => [k & 1 ? 1 : -1, k & 2 ? 1 : -1
 
 /** Draws a cube under matrix M (with its axes) in one half of the canvas. */
 function drawCube(ctx, M, cx, cy, scale, colours) {
-  // A fixed oblique view: screen = (x − 0.5 y, z − 0.35 y) keeps all three axes visible.
-  const view = (p) => [cx + scale * (p[0] - 0.5 * p[1]), cy - scale * (p[2] - 0.35 * p[1])];
+  // The default view of the φ-ball, so the two pictures are seen from the same side.
+  const view = (p) => {
+    const [u, v] = project(p[0], p[1], p[2], -0.6, 0.35);
+    return [cx + scale * u, cy - scale * v];
+  };
   const corners = CUBE.map((c) => view(apply(M, c, new Float64Array(3))));
   ctx.strokeStyle = colours.fg;
   ctx.lineWidth = 1.5;

@@ -23,16 +23,17 @@ function readTheme() {
 
 /**
  * The plot data of one diagnosed path: speed (degrees per keyframe interval) against the
- * midpoints speedT, and |det R − 1| (floored at DET_FLOOR) against t.
+ * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t.
  */
 export function plotSeries(diag) {
   const speed = Array.from(diag.angularSpeed, (w) => w * DEG);
   const detDeviation = Array.from(diag.det, (d) => Math.max(DET_FLOOR, Math.abs(d - 1)));
-  return { speedT: Array.from(diag.speedT), speed, t: Array.from(diag.t), detDeviation };
+  const logDet = detDeviation.map(Math.log10);
+  return { speedT: Array.from(diag.speedT), speed, t: Array.from(diag.t), detDeviation, logDet };
 }
 
 /** Creates one uPlot in `host`. */
-function makePlot(host, { title, yLabel, log, theme, markers }) {
+function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
@@ -43,7 +44,13 @@ function makePlot(host, { title, yLabel, log, theme, markers }) {
     title,
     width: 400,
     height: 200,
-    scales: { x: { time: false }, y: log ? { distr: 3 } : {} },
+    scales: {
+      x: { time: false, range: () => xRange() },
+      // log10 values from the rounding floor up to at least 1, so rotations lie flat at the bottom.
+      y: log
+        ? { range: (_u, _min, max) => [Math.log10(DET_FLOOR), Math.max(0, Math.ceil(max))] }
+        : {},
+    },
     legend: { live: false },
     cursor: { drag: { x: false, y: false } },
     axes: [
@@ -56,6 +63,8 @@ function makePlot(host, { title, yLabel, log, theme, markers }) {
       {
         label: yLabel,
         stroke: () => theme().fg,
+        incrs: log ? [1, 2, 4, 8] : undefined,
+        values: log ? (_u, splits) => splits.map((v) => (v === 0 ? '1' : `1e${v}`)) : undefined,
         grid: { stroke: () => theme().grid },
         ticks: { stroke: () => theme().grid },
         size: 60,
@@ -82,7 +91,15 @@ function makePlot(host, { title, yLabel, log, theme, markers }) {
       ],
     },
   };
-  const plot = new uPlot(opts, [[0, 1], [0, 0], [null, null]], host);
+  const plot = new uPlot(
+    opts,
+    [
+      [0, 1],
+      [0, 0],
+      [null, null],
+    ],
+    host,
+  );
   const cursor = h('div', { class: 'plot-time', 'aria-hidden': 'true' });
   plot.over.appendChild(cursor);
   return { plot, cursor };
@@ -112,6 +129,7 @@ export function createPlots() {
     log: false,
     theme: () => theme,
     markers,
+    xRange: () => range,
   });
   const detPlot = makePlot(detHost, {
     title: '|det R − 1| (log scale)',
@@ -119,6 +137,7 @@ export function createPlots() {
     log: true,
     theme: () => theme,
     markers,
+    xRange: () => range,
   });
   let lastT = 0;
   let range = [0, 1];
@@ -155,12 +174,16 @@ export function createPlots() {
       crossingTimes = current.diag.crossings.map((c) => c.t);
       if (compare) crossingTimes = crossingTimes.concat(compare.diag.crossings.map((c) => c.t));
       range = [a.t[0], a.t[a.t.length - 1]];
-      speed.plot.setSeries(1, { label: current.label });
-      speed.plot.setSeries(2, { label: compare ? compare.label : '(compare off)' });
-      detPlot.plot.setSeries(1, { label: current.label });
-      detPlot.plot.setSeries(2, { label: compare ? compare.label : '(compare off)' });
+      for (const p of [speed.plot, detPlot.plot]) {
+        p.series[1].label = current.label;
+        p.series[2].label = compare ? compare.label : 'compare off';
+        p.setSeries(2, { show: Boolean(compare) });
+        p.root.querySelectorAll('.u-legend .u-label').forEach((el, k) => {
+          el.textContent = p.series[k + 1]?.label ?? el.textContent;
+        });
+      }
       speed.plot.setData([a.speedT, a.speed, b ? b.speed : a.speed.map(() => null)]);
-      detPlot.plot.setData([a.t, a.detDeviation, b ? b.detDeviation : a.t.map(() => null)]);
+      detPlot.plot.setData([a.t, a.logDet, b ? b.logDet : a.t.map(() => null)]);
       const maxSpeed = Math.max(...a.speed);
       const maxDet = Math.max(...a.detDeviation);
       const crossings = current.diag.crossings.length;

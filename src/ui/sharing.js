@@ -43,7 +43,7 @@ const reason = (err) => (err instanceof PersistError ? err.message : String(err.
  * is removed from the address once read, so that a reload uses the saved state.
  */
 export function restoreOnLoad(app, { storage, location, history, status }) {
-  let fromLink = null;
+  let fromLink;
   try {
     fromLink = readLink(location.href);
   } catch (err) {
@@ -123,8 +123,8 @@ export function applyImport(app, text, fileName) {
   return `Loaded ${parsed.keyframes.length} keyframes from “${fileName}”.`;
 }
 
-/** The toolbar "Save and share": buttons and the link field. */
-export function createSharingToolbar(app, { status, location }) {
+/** The toolbar "Save and share": buttons, the link field, and `extras` (more buttons). */
+export function createSharingToolbar(app, { status, location, extras = [] }) {
   const linkField = h('input', {
     id: 'share-link',
     type: 'text',
@@ -242,6 +242,7 @@ export function createSharingToolbar(app, { status, location }) {
         { id: 'export-frames-json' },
       ),
       button('Save PNG', savePng, { id: 'save-png' }),
+      ...extras,
     ),
     status.element,
   );

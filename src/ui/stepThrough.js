@@ -141,7 +141,7 @@ export function createStepThrough(app) {
     output,
   );
 
-  let current = 0;
+  let current = null;
   const show = (index) => {
     const frames = app.frames;
     const count = frames.rotations.length;
@@ -180,8 +180,10 @@ export function createStepThrough(app) {
       const count = app.frames.rotations.length;
       range.max = String(count - 1);
       number.max = String(count - 1);
-      range.setAttribute('aria-valuetext', `frame ${current} of ${count - 1}`);
+      // First shown: the frame the first pass inserts between keyframes 1 and 2.
+      if (current === null) current = 2 ** Math.max(0, app.levels - 1);
       show(Math.min(current, count - 1));
+      range.setAttribute('aria-valuetext', `frame ${current} of ${count - 1}`);
     },
     followFrame(i) {
       if (follow.checked && i !== current) show(i);

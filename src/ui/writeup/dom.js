@@ -59,12 +59,11 @@ export function fmt(x, digits = 4) {
   if (x === 0) return '0';
   const a = Math.abs(x);
   if (a >= 1e-3 && a < 1e5) return x.toFixed(digits).replace(/\.?0+$/, '') || '0';
-  return x.toExponential(Math.max(1, digits - 2)).replace('e', ' × 10^').replace('^+', '^');
+  const [mantissa, exponent] = x.toExponential(Math.max(1, digits - 2)).split('e');
+  const sup = String(Number(exponent)).replace(/[-0-9]/g, (c) => SUPERSCRIPT[c]);
+  return `${mantissa} × 10${sup}`;
 }
 
-/** Formats a number as TeX (exponents typeset). */
-export function fmtTex(x, digits = 4) {
-  const s = fmt(x, digits);
-  const i = s.indexOf(' × 10^');
-  return i < 0 ? s : `${s.slice(0, i)}\\times 10^{${s.slice(i + 6)}}`;
-}
+const SUPERSCRIPT = {
+  '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹',
+}; // prettier-ignore

@@ -56,8 +56,11 @@ export function initPage(
   } = {},
 ) {
   const status = createStatus();
-  const toolbar = createSharingToolbar(app, { status, location });
-  toolbar.querySelector('.toolbar-row:last-of-type').appendChild(createPresentToggle(storage));
+  const toolbar = createSharingToolbar(app, {
+    status,
+    location,
+    extras: [createPresentToggle(storage)],
+  });
   const plots = createPlots();
   const ball = createPhiBall();
   const step = createStepThrough(app);

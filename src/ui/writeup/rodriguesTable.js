@@ -2,7 +2,7 @@
 // (θ from arccos of the trace, eq. 5.8; u by dividing by 2 sin θ, eq. 6.8) against the
 // page's RToPhi, on the angles where the textbook formulas break.
 import { phiToR, RToPhi } from '../../math/rotation.js';
-import { h, m } from './dom.js';
+import { fmt, h, m } from './dom.js';
 
 /** The textbook RTophi: eq. 5.8 and 6.8 as written, with no care at the ends. */
 export function textbookRToPhi(R) {
@@ -48,8 +48,7 @@ export function tableRows() {
 /** The table as a figure. */
 export function createRodriguesTable() {
   const rows = tableRows();
-  const cell = (e) =>
-    Number.isNaN(e) ? 'NaN' : e === 0 ? '0' : e.toExponential(1).replace('e', ' × 10^');
+  const cell = (e) => (Number.isNaN(e) ? 'NaN' : e === 0 ? '0' : fmt(e, 3));
   return h(
     'figure',
     { class: 'table-figure', id: 'rodrigues-table' },
@@ -85,9 +84,9 @@ export function createRodriguesTable() {
       'figcaption',
       {},
       'Computed in your browser just now: ',
-      m('|\\vec\\phi\\,\' - \\vec\\phi|'),
+      m("|\\vec\\phi\\,' - \\vec\\phi|"),
       ' after ',
-      m('\\vec\\phi \\to \\mathbf{R} \\to \\vec\\phi\\,\''),
+      m("\\vec\\phi \\to \\mathbf{R} \\to \\vec\\phi\\,'"),
       ' about the axis (2, −3, 6)/7. The page’s RToPhi goes through a quaternion (Shepperd’s ',
       'method picks the largest component, so nothing is divided by a small number) and takes ',
       m('\\theta = 2\\operatorname{atan2}(\\lVert \\mathbf{q}_v \\rVert, q_w)'),

@@ -6,13 +6,18 @@ const sec = (id, number, title, ...body) =>
   h(
     'section',
     { id, class: 'writeup-section', 'aria-labelledby': `${id}-title` },
-    h('h2', { id: `${id}-title` }, h('span', { class: 'section-number' }, `${number}.`), ' ', title),
+    h(
+      'h2',
+      { id: `${id}-title` },
+      h('span', { class: 'section-number' }, `${number}.`),
+      ' ',
+      title,
+    ),
     ...body,
   );
 
 const p = (...children) => h('p', {}, ...children);
 const a = (href, ...children) => h('a', { href }, ...children);
-const aside = (...children) => h('aside', { class: 'note' }, ...children);
 
 /** 1. The problem. */
 function problem() {
@@ -63,24 +68,35 @@ function rodrigues(slots) {
     2,
     'Rotation matrix ⇄ rotation vector',
     p(
-      'With the cross-product matrix ',
-      m(
-        '[\\mathbf{u}]_\\times = \\begin{pmatrix} 0 & -u_3 & u_2 \\\\ u_3 & 0 & -u_1 \\\\ -u_2 & u_1 & 0 \\end{pmatrix}',
-      ),
-      ', so that ',
+      'Write ',
+      m('[\\mathbf{u}]_\\times'),
+      ' for the cross-product matrix, so that ',
       m('[\\mathbf{u}]_\\times \\mathbf{v} = \\mathbf{u} \\times \\mathbf{v}'),
-      ', the rotation by ',
+      ' (the assignment’s code calls it ',
+      h('code', {}, 'hat'),
+      ', and its inverse ',
+      h('code', {}, 'vee'),
+      '):',
+    ),
+    M(
+      '[\\mathbf{u}]_\\times = \\begin{pmatrix} 0 & -u_3 & u_2 \\\\ u_3 & 0 & -u_1 \\\\ -u_2 & u_1 & 0 \\end{pmatrix}.',
+    ),
+    p(
+      'The rotation by ',
       m('\\theta'),
       ' about the unit axis ',
       m('\\mathbf{u}'),
       ' is Rodrigues’ formula (the course’s eq. 6.2), the ',
       h('code', {}, 'phiToR'),
-      ' of the assignment:',
+      ' of the assignment, with ',
+      m('\\theta = \\lVert\\vec\\phi\\rVert'),
+      ' and ',
+      m('\\mathbf{u} = \\vec\\phi/\\theta'),
+      ':',
     ),
     M(
-      '\\mathbf{R} = \\mathbf{I} + \\sin\\theta\\,[\\mathbf{u}]_\\times + (1-\\cos\\theta)\\,[\\mathbf{u}]_\\times^2 ' +
-        '= \\mathbf{I} + \\frac{\\sin\\theta}{\\theta}[\\vec\\phi]_\\times + \\frac{1-\\cos\\theta}{\\theta^2}[\\vec\\phi]_\\times^2, ' +
-        '\\qquad \\theta = \\lVert\\vec\\phi\\rVert. \\tag{6.2}',
+      '\\begin{aligned}\\mathbf{R} &= \\mathbf{I} + \\sin\\theta\\,[\\mathbf{u}]_\\times + (1-\\cos\\theta)\\,[\\mathbf{u}]_\\times^2 \\\\ ' +
+        '&= \\mathbf{I} + \\frac{\\sin\\theta}{\\theta}[\\vec\\phi]_\\times + \\frac{1-\\cos\\theta}{\\theta^2}[\\vec\\phi]_\\times^2.\\end{aligned} \\tag{6.2}',
     ),
     p(
       'Going back (',
@@ -189,11 +205,13 @@ function subdivision(slots) {
     p(
       'The 4-point rule also looks one frame further on each side. Its weights are those of the ',
       'cubic through the four points, evaluated at the middle, so it reproduces cubic motion ',
-      'exactly:',
+      'exactly. Equation (4) is the same rule for ',
+      m('\\vec\\phi'),
+      ':',
     ),
     M(
       '\\mathbf{x}(i+\\tfrac12) = \\frac{-\\mathbf{x}(i-1) + 9\\,\\mathbf{x}(i) + 9\\,\\mathbf{x}(i+1) - \\mathbf{x}(i+2)}{16}, ' +
-        '\\quad\\text{and the same for } \\vec\\phi. \\tag{3, 4}',
+        '\\tag{3}',
     ),
     p(
       'At the ends the missing neighbour is the end frame itself: the first line of (3) reads ',
