@@ -118,8 +118,8 @@ export function checkSnapshot(state) {
   const clean = {};
   for (const [key, value] of Object.entries(state)) {
     if (key === 'keyframes') clean.keyframes = checkKeyframes(value);
-    else if (key === 'scheme' || key === 'compareScheme') {
-      if (key === 'compareScheme' && value === null) clean[key] = null;
+    else if (key === 'scheme' || key === 'compare') {
+      if (key === 'compare' && value === null) clean[key] = null;
       else if (!SCHEME_IDS.has(value)) {
         fail(
           `Unknown ${key === 'scheme' ? 'scheme' : 'comparison scheme'} ` +

@@ -169,13 +169,16 @@ export function createInvariance(app) {
         ? `S(G·R) and G·S(R) agree (largest entry difference ${fmt(mine.gap.entries, 2)}, rounding only).`
         : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * DEG, 3)}°: the path depends on the world frame.`);
     if (overlay.checked) {
+      const closed = settings.closed;
       app.setOverlay(OVERLAY_TURNED_FIRST, mine.gap.turnedFirst, {
         color: '#8e44ad',
         label: 'S(G·R)',
+        closed,
       });
       app.setOverlay(OVERLAY_TURNED_AFTER, mine.gap.turnedAfter, {
         color: '#16a085',
         label: 'G·S(R)',
+        closed,
       });
     }
   };

@@ -36,7 +36,7 @@ const snapshot = () => ({
   keyframes: keyframes(),
   scheme: 'four-point',
   levels: 4,
-  compareScheme: 'log-exp',
+  compare: 'log-exp',
   closed: false,
   view: { ghosts: true, path: false },
 });
@@ -193,10 +193,10 @@ describe('checkSnapshot', () => {
     expect(messageOf(() => checkSnapshot({ ...snapshot(), scheme: 'cubic' }))).toMatch(
       /Unknown scheme “cubic”; known: linear, four-point, direct-r, slerp, log-exp/,
     );
-    expect(messageOf(() => checkSnapshot({ ...snapshot(), compareScheme: 3 }))).toMatch(
+    expect(messageOf(() => checkSnapshot({ ...snapshot(), compare: 3 }))).toMatch(
       /Unknown comparison scheme “3”/,
     );
-    expect(checkSnapshot({ ...snapshot(), compareScheme: null }).compareScheme).toBe(null);
+    expect(checkSnapshot({ ...snapshot(), compare: null }).compare).toBe(null);
   });
 
   it('refuses levels that are not whole numbers from 0 to 8', () => {

@@ -23,7 +23,7 @@ export function createFakeApp({ canvas = null, keyframes = defaultKeyframes() } 
     keyframes: copyKeyframes(keyframes),
     scheme: 'four-point',
     levels: 4,
-    compareScheme: null,
+    compare: null,
     closed: false,
     view: { ghosts: true },
   };
@@ -50,6 +50,12 @@ export function createFakeApp({ canvas = null, keyframes = defaultKeyframes() } 
     get levels() {
       return state.levels;
     },
+    get closed() {
+      return state.closed;
+    },
+    get compare() {
+      return state.compare;
+    },
     setScheme(id) {
       validateScheme(id);
       state.scheme = id;
@@ -62,9 +68,9 @@ export function createFakeApp({ canvas = null, keyframes = defaultKeyframes() } 
       recompute();
       emit('settings');
     },
-    setCompareScheme(id) {
+    setCompare(id) {
       if (id !== null) validateScheme(id);
-      state.compareScheme = id;
+      state.compare = id;
       emit('settings');
     },
     setKeyframes(list) {

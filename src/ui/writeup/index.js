@@ -151,8 +151,10 @@ export function initPage(
 
   restoreOnLoad(app, { storage, location, history, status });
   if (storage) startAutosave(app, storage, status);
+  // Only keyframes and settings change what the page shows; view changes include the page's
+  // own overlays, which must not trigger a recomputation of themselves.
   app.subscribe((_app, change) => {
-    if (change?.kind !== 'playback') markDirty();
+    if (change?.kind !== 'playback' && change?.kind !== 'view') markDirty();
   });
   markDirty();
 

@@ -1,17 +1,16 @@
 // What the page's live parts need to know about the user's setup, read through `app`.
 
 /**
- * Returns { keyframes, scheme, levels, closed, compareScheme } of the app. `closed` and
- * `compareScheme` come from the snapshot (null compare scheme: compare mode is off).
+ * Returns { keyframes, scheme, levels, closed, compareScheme } of the app; compareScheme is
+ * `app.compare` (null when compare mode is off).
  */
 export function readSettings(app) {
-  const snapshot = typeof app.getSnapshot === 'function' ? app.getSnapshot() : {};
   return {
     keyframes: app.keyframes,
     scheme: app.scheme,
     levels: app.levels,
-    closed: Boolean(app.closed ?? snapshot.closed),
-    compareScheme: app.compareScheme ?? snapshot.compareScheme ?? null,
+    closed: Boolean(app.closed),
+    compareScheme: app.compare ?? null,
   };
 }
 

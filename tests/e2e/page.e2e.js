@@ -1,0 +1,605 @@
+// The class page in Chromium, used as a person would: saving and sharing, bad links and files,
+// the live direct-R figures, the plots, the φ-ball, the step-through, the invariance control,
+// exports, present mode, the theme, accessibility, and the built page from a sub-folder.
+import { cp, mkdtemp, readFile, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { AxeBuilder } from '@axe-core/playwright';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+import { startStaticServer } from './static-server.js';
+
+/** Column-major rotation about z by `a` radians. */
+const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
+/** Column-major rotation about x by `a` radians. */
+const rotX = (a) => [1, 0, 0, 0, Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a)];
+
+/** A setup unlike the default, to tell restored state from a fresh page. */
+const CUSTOM_KEYFRAMES = [
+  { position: [-2, 0, 0], rotation: rotZ(0.3) },
+  { position: [0, 1.5, 0.5], rotation: rotX(2.5) },
+  { position: [2, -0.5, 0], rotation: rotZ(-2.8) },
+];
+
+/** Records Content-Security-Policy violations from the first script on. */
+async function watchCsp(context) {
+  await context.addInitScript(() => {
+    window.__cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) =>
+      window.__cspViolations.push(`${e.violatedDirective} ${e.blockedURI}`),
+    );
+  });
+}
+
+/** Opens the page and waits until the sketch and the write-up are up. */
+async function open(browser, url = inject('baseURL'), options) {
+  const opened = await openPage(browser, url, options);
+  await ready(opened.page);
+  return opened;
+}
+
+async function ready(page) {
+  await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
+  await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
+}
+
+/** Applies the custom setup through the controls and the console handle. */
+async function applyCustomSetup(page) {
+  await page.evaluate((k) => window.app.setKeyframes(k), CUSTOM_KEYFRAMES);
+  await page.getByRole('radio', { name: 'SLERP' }).check();
+  await page.evaluate(() => window.app.setLevels(3));
+}
+
+const setupOf = (page) =>
+  page.evaluate(() => ({
+    keyframes: window.app.keyframes.map((k) => ({
+      position: Array.from(k.position),
+      rotation: Array.from(k.rotation),
+    })),
+    scheme: window.app.scheme,
+    levels: window.app.levels,
+  }));
+
+/** expect.poll with room for a busy machine (Vitest's default waits only 1 s). */
+const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options });
+
+/** The text of the page's error line. */
+const errorText = (page) => page.locator('#page-status .status-error').textContent();
+
+/** base64url of UTF-8 text, as the page writes links. */
+const b64 = (text) => Buffer.from(text, 'utf8').toString('base64url');
+
+const stateText = (state, version = 1) =>
+  JSON.stringify({ format: 'pose-interpolation/state', version, state });
+
+const keyframesText = (keyframes, version = 1) =>
+  JSON.stringify({ format: 'pose-interpolation/keyframes', version, keyframes });
+
+/** Counts pixels of a canvas that differ from its most common colour. */
+const inkOf = (page, selector) =>
+  page.evaluate((sel) => {
+    const c = document.querySelector(sel);
+    const copy = document.createElement('canvas');
+    copy.width = c.width;
+    copy.height = c.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(c, 0, 0);
+    const data = ctx.getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i + 3] > 0) ink++;
+    return ink;
+  }, selector);
+
+const canvasHash = (page, selector) =>
+  page.evaluate((sel) => document.querySelector(sel).toDataURL().length, selector);
+
+describe('the class page', () => {
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+
+  it('typesets the write-up with KaTeX under the CSP, with no error and no outside request', async () => {
+    const context = await browser.newContext();
+    await watchCsp(context);
+    const origin = new URL(inject('baseURL')).origin;
+    const outside = [];
+    await context.route('**/*', (route) => {
+      const target = route.request().url();
+      if (target.startsWith(origin) || /^(data|blob):/.test(target)) return route.continue();
+      outside.push(target);
+      return route.abort();
+    });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    await page.goto(inject('baseURL'));
+    await ready(page);
+    for (const id of [
+      'problem',
+      'rodrigues',
+      'subdivision',
+      'direct-r',
+      'strange-movements',
+      'smoothness',
+    ]) {
+      expect(await page.locator(`#${id} h2`).count(), id).toBe(1);
+    }
+    expect(await page.locator('#writeup .katex').count()).toBeGreaterThan(60);
+    // The seed's equation numbers are typeset as tags.
+    const tags = (await page.locator('#writeup .katex-display .katex-tag').allTextContents()).map(
+      (t) => t.replace(/\s/g, ''),
+    );
+    for (const tag of ['(1,2)', '(3)', '(5)', '(6)', '(6.2)', '(5.8)', '(6.8)']) {
+      expect(tags).toContain(tag);
+    }
+    await page.evaluate(() => document.fonts.ready);
+    expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+    expect(await page.evaluate(() => window.__cspViolations)).toEqual([]);
+    expect(errors).toEqual([]);
+    expect(outside).toEqual([]);
+    await context.close();
+  });
+
+  it('restores the last setup on reload', async () => {
+    const { page, context } = await open(browser);
+    await applyCustomSetup(page);
+    const before = await setupOf(page);
+    expect(before.scheme).toBe('slerp');
+    await page.reload();
+    await ready(page);
+    expect(await setupOf(page)).toEqual(before);
+    await context.close();
+  });
+
+  it('opens a copied link with the same setup in a fresh browser context', async () => {
+    const { page, context } = await open(browser);
+    await context.grantPermissions(['clipboard-read', 'clipboard-write']);
+    await applyCustomSetup(page);
+    await page.getByRole('button', { name: 'Copy link' }).click();
+    await expect
+      .poll(() => page.locator('#page-status .status-info').textContent())
+      .toMatch(/Link copied|in the field/);
+    const link = await page.getByRole('textbox', { name: 'Link to this setup' }).inputValue();
+    const clipboard = await page.evaluate(() => navigator.clipboard.readText());
+    expect(clipboard).toBe(link);
+    expect(link).toMatch(/\?state=[A-Za-z0-9_-]+$/);
+    const before = await setupOf(page);
+    await context.close();
+
+    const other = await open(browser, link);
+    expect(await setupOf(other.page)).toEqual(before);
+    expect(await other.page.locator('#page-status .status-info').textContent()).toMatch(
+      /Opened the setup shared in the link/,
+    );
+    // The address bar drops the setup once it is applied, so a reload uses the saved state.
+    expect(other.page.url()).not.toContain('state=');
+    await other.context.close();
+  });
+
+  it('refuses each kind of bad link with a message and keeps the setup', async () => {
+    const { page, context } = await open(browser);
+    await applyCustomSetup(page);
+    const before = await setupOf(page);
+    const base = inject('baseURL');
+    const good = { keyframes: CUSTOM_KEYFRAMES, scheme: 'linear', levels: 2 };
+    const tooMany = Array.from({ length: 101 }, (_, i) => ({
+      position: [i, 0, 0],
+      rotation: rotZ(0),
+    }));
+    const cases = [
+      ['not base64', 'abc$def', /damaged/],
+      ['cut short', b64(stateText(good)).slice(0, 57), /not valid JSON|damaged/],
+      ['not JSON', b64('hello'), /not valid JSON/],
+      [
+        'tampered matrix',
+        b64(
+          stateText({
+            ...good,
+            keyframes: [
+              { ...CUSTOM_KEYFRAMES[0], rotation: rotZ(0).map((x) => 2 * x) },
+              CUSTOM_KEYFRAMES[1],
+            ],
+          }),
+        ),
+        /Keyframe 1: the matrix is not a rotation/,
+      ],
+      ['NaN', b64(stateText(good).replace('"levels":2', '"levels":NaN')), /not valid JSON/],
+      [
+        'wrong shape',
+        b64(
+          stateText({
+            ...good,
+            keyframes: [{ position: [1, 2], rotation: rotZ(0) }, CUSTOM_KEYFRAMES[1]],
+          }),
+        ),
+        /Keyframe 1: the position must have 3 numbers, not 2/,
+      ],
+      [
+        'too many keyframes',
+        b64(stateText({ ...good, keyframes: tooMany })),
+        /Too many keyframes: 101/,
+      ],
+      ['old format', b64(stateText(good, 0)), /version 0, an old format/],
+      ['newer format', b64(stateText(good, 2)), /version 2, newer than this page/],
+      ['unknown scheme', b64(stateText({ ...good, scheme: 'bezier' })), /Unknown scheme “bezier”/],
+    ];
+    for (const [name, code, message] of cases) {
+      await page.goto(`${base}?state=${code}`);
+      await ready(page);
+      expect(await errorText(page), name).toMatch(message);
+      expect(await errorText(page), name).toMatch(/Nothing was changed/);
+      expect(await setupOf(page), name).toEqual(before);
+    }
+    await context.close();
+  });
+
+  it('refuses each kind of bad keyframes file with a message and keeps the keyframes', async () => {
+    const { page, context } = await open(browser);
+    await applyCustomSetup(page);
+    const before = await setupOf(page);
+    const rotation = rotZ(0.5);
+    const cases = [
+      ['not JSON', '{ "format": ', /not valid JSON/],
+      [
+        'a bare list',
+        JSON.stringify(CUSTOM_KEYFRAMES),
+        /is not a pose-interpolation\/keyframes object/,
+      ],
+      [
+        'wrong shape',
+        keyframesText([
+          { position: [0, 0, 0], rotation: rotation.slice(0, 6) },
+          CUSTOM_KEYFRAMES[1],
+        ]),
+        /Keyframe 1: the rotation must have 9 numbers, not 6/,
+      ],
+      [
+        'NaN written as text',
+        keyframesText([{ position: [0, 'NaN', 0], rotation }, CUSTOM_KEYFRAMES[1]]),
+        /Keyframe 1: the position, entry 2, is not a number/,
+      ],
+      [
+        'a huge number',
+        keyframesText([{ position: [0, 0, 0], rotation }, CUSTOM_KEYFRAMES[1]]).replace(
+          '"position":[0,0,0]',
+          '"position":[0,1e999,0]',
+        ),
+        /not a finite number/,
+      ],
+      [
+        'not a rotation',
+        keyframesText([
+          CUSTOM_KEYFRAMES[0],
+          { position: [0, 0, 0], rotation: [1, 0, 0, 0.3, 1, 0, 0, 0, 1] },
+        ]),
+        /Keyframe 2: the matrix is not a rotation/,
+      ],
+      [
+        'a mirror',
+        keyframesText([
+          CUSTOM_KEYFRAMES[0],
+          { position: [0, 0, 0], rotation: [-1, 0, 0, 0, 1, 0, 0, 0, 1] },
+        ]),
+        /det R = -1/,
+      ],
+      [
+        'too many keyframes',
+        keyframesText(Array.from({ length: 150 }, (_, i) => ({ position: [i, 0, 0], rotation }))),
+        /Too many keyframes: 150/,
+      ],
+      ['one keyframe', keyframesText([CUSTOM_KEYFRAMES[0]]), /At least 2 keyframes/],
+      ['old format', keyframesText(CUSTOM_KEYFRAMES, 0), /version 0, an old format/],
+    ];
+    for (const [name, text, message] of cases) {
+      await page.setInputFiles('#import-file', {
+        name: `${name}.json`,
+        mimeType: 'application/json',
+        buffer: Buffer.from(text),
+      });
+      await poll(() => errorText(page)).toMatch(message);
+      expect(await errorText(page), name).toContain(`“${name}.json”`);
+      expect(await setupOf(page), name).toEqual(before);
+    }
+    await context.close();
+  });
+
+  it('exports the keyframes and imports them back', async () => {
+    const { page, context } = await open(browser);
+    await applyCustomSetup(page);
+    const before = await setupOf(page);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Export keyframes' }).click(),
+    ]);
+    const text = await readFile(await download.path(), 'utf8');
+    expect(JSON.parse(text).keyframes).toEqual(before.keyframes);
+    await page.evaluate(() => window.app.setKeyframes(window.app.keyframes.slice(0, 2)));
+    await page.setInputFiles('#import-file', {
+      name: 'mine.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(text),
+    });
+    await expect
+      .poll(() => page.locator('#page-status .status-info').textContent())
+      .toMatch(/Loaded 3 keyframes from “mine.json”/);
+    expect((await setupOf(page)).keyframes).toEqual(before.keyframes);
+    await context.close();
+  });
+
+  it('exports the dense frames as CSV with one row a frame', async () => {
+    const { page, context } = await open(browser);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Export frames (CSV)' }).click(),
+    ]);
+    const rows = (await readFile(await download.path(), 'utf8')).trim().split('\n');
+    const frames = await page.evaluate(() => ({
+      count: window.app.frames.rotations.length,
+      last: Array.from(window.app.frames.positions.at(-1)),
+    }));
+    expect(rows).toHaveLength(frames.count + 1);
+    expect(rows.at(-1).split(',').slice(2, 5).map(Number)).toEqual(frames.last);
+    await context.close();
+  });
+
+  it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
+    const { page, context } = await open(browser);
+    await page.getByRole('radio', { name: 'Direct R' }).check();
+    await page.evaluate(() => window.app.setLevels(5));
+    await page.waitForFunction(
+      () => document.getElementById('direct-r-figures').dataset.levels === '5',
+    );
+    const shown = await page.evaluate(() =>
+      Object.fromEntries(
+        [...document.querySelectorAll('#direct-r-figures dd')].map((d) => [
+          d.dataset.figure,
+          Number(d.dataset.value),
+        ]),
+      ),
+    );
+    // Figures recomputed here from the frames the sketch draws.
+    const fromFrames = await page.evaluate(() => {
+      const det = (M) =>
+        M[0] * (M[4] * M[8] - M[7] * M[5]) -
+        M[3] * (M[1] * M[8] - M[7] * M[2]) +
+        M[6] * (M[1] * M[5] - M[4] * M[2]);
+      const gram = (M) =>
+        [0, 1, 2].flatMap((i) =>
+          [0, 1, 2].map(
+            (j) => M[i * 3] * M[j * 3] + M[i * 3 + 1] * M[j * 3 + 1] + M[i * 3 + 2] * M[j * 3 + 2],
+          ),
+        );
+      // Eigenvalues of the symmetric 3×3 RᵀR (trigonometric method): squared singular values.
+      const eig = (A) => {
+        const p1 = A[1] ** 2 + A[2] ** 2 + A[5] ** 2;
+        const q = (A[0] + A[4] + A[8]) / 3;
+        const p2 = (A[0] - q) ** 2 + (A[4] - q) ** 2 + (A[8] - q) ** 2 + 2 * p1;
+        const p = Math.sqrt(p2 / 6);
+        if (p < 1e-300) return [q, q, q];
+        const B = A.map((a, k) => (a - (k % 4 === 0 ? q : 0)) / p);
+        const r = Math.max(-1, Math.min(1, det(B) / 2));
+        const phi = Math.acos(r) / 3;
+        const e1 = q + 2 * p * Math.cos(phi);
+        const e3 = q + 2 * p * Math.cos(phi + (2 * Math.PI) / 3);
+        return [e1, 3 * q - e1 - e3, e3];
+      };
+      let detDeviation = 0;
+      let orthogonality = 0;
+      let sigmaMin = Infinity;
+      let sigmaMax = 0;
+      for (const R of window.app.frames.rotations) {
+        detDeviation = Math.max(detDeviation, Math.abs(det(R) - 1));
+        const G = gram(R);
+        orthogonality = Math.max(
+          orthogonality,
+          Math.sqrt(G.reduce((s, g, k) => s + (g - (k % 4 === 0 ? 1 : 0)) ** 2, 0)),
+        );
+        const e = eig(G);
+        sigmaMax = Math.max(sigmaMax, Math.sqrt(e[0]));
+        sigmaMin = Math.min(sigmaMin, Math.sqrt(Math.max(0, e[2])));
+      }
+      return {
+        detDeviation,
+        orthogonality,
+        sigmaMin,
+        sigmaMax,
+        count: window.app.frames.rotations.length,
+      };
+    });
+    expect(fromFrames.count).toBe(97);
+    for (const key of ['detDeviation', 'orthogonality', 'sigmaMin', 'sigmaMax']) {
+      expect(Math.abs(shown[key] - fromFrames[key]), key).toBeLessThan(1e-9);
+    }
+    expect(shown.detDeviation).toBeGreaterThan(0.01);
+    expect(await page.locator('#direct-r-figures').textContent()).toContain(
+      shown.sigmaMin.toFixed(4).replace(/\.?0+$/, ''),
+    );
+    await context.close();
+  });
+
+  it('draws both plots, moves their cursor with the animation, and redraws for direct-R', async () => {
+    const { page, context } = await open(browser);
+    const speedInk = await inkOf(page, '#plot-speed canvas');
+    const detInk = await inkOf(page, '#plot-det canvas');
+    expect(speedInk).toBeGreaterThan(2000);
+    expect(detInk).toBeGreaterThan(2000);
+    const before = await canvasHash(page, '#plot-det canvas');
+    await page.getByRole('radio', { name: 'Direct R' }).check();
+    await poll(() => canvasHash(page, '#plot-det canvas')).not.toBe(before);
+    expect(await page.locator('#plot-det figcaption').textContent()).toMatch(/Direct R: largest/);
+    const cursor = () =>
+      page.locator('#plot-speed .plot-time').evaluate((el) => el.style.transform);
+    const positions = new Set();
+    for (let k = 0; k < 6; k++) {
+      await page.evaluate((t) => window.app.setTime(t), k / 6);
+      positions.add(await cursor());
+      await page.waitForTimeout(250);
+    }
+    expect(positions.size).toBeGreaterThan(1);
+    await context.close();
+  });
+
+  it('shows the φ-ball, marks a θ = π crossing, and turns with the arrow keys', async () => {
+    const { page, context } = await open(browser);
+    expect(await inkOf(page, '#phi-ball canvas')).toBeGreaterThan(3000);
+    await page.evaluate(
+      (k) => window.app.setKeyframes(k),
+      [
+        { position: [-1, 0, 0], rotation: rotZ((170 * Math.PI) / 180) },
+        { position: [1, 0, 0], rotation: rotZ((190 * Math.PI) / 180) },
+        { position: [2, 1, 0], rotation: rotZ((200 * Math.PI) / 180) },
+      ],
+    );
+    await page.getByRole('radio', { name: 'SLERP' }).check();
+    await expect
+      .poll(() => page.locator('#phi-ball figcaption').textContent())
+      .toMatch(/jumps across θ = π/);
+    const before = await canvasHash(page, '#phi-ball canvas');
+    await page.locator('#phi-ball canvas').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    expect(await canvasHash(page, '#phi-ball canvas')).not.toBe(before);
+    await context.close();
+  });
+
+  it('steps through an inserted frame and matches the frame the sketch draws', async () => {
+    const { page, context } = await open(browser);
+    await page.getByLabel('Frame number').fill('5');
+    await page.getByLabel('Frame number').press('Enter');
+    const output = page.locator('.step-output');
+    await poll(() => output.textContent()).toMatch(/Frame 5 of \d+ .* was inserted by pass/);
+    expect(Number(await output.getAttribute('data-difference'))).toBeLessThan(1e-12);
+    expect(await output.locator('tbody tr').count()).toBe(4);
+    expect(await output.textContent()).toContain('9/16');
+    await page.getByLabel('Frame number').fill('0');
+    await page.getByLabel('Frame number').press('Enter');
+    await poll(() => output.textContent()).toMatch(/is keyframe 1/);
+    await context.close();
+  });
+
+  it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {
+    const { page, context } = await open(browser);
+    await page.getByRole('radio', { name: '4-point' }).check();
+    const summary = page.locator('#invariance-summary');
+    await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
+    await page.getByLabel(/Overlay S\(G·R\)/).check();
+    await expect
+      .poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort()))
+      .toEqual(['invariance-turned-after', 'invariance-turned-first']);
+    await page.getByRole('radio', { name: 'Log-exp 4-point' }).check();
+    await poll(() => summary.textContent()).toMatch(/^Log-exp 4-point: .* agree/);
+    expect(Number(await summary.getAttribute('data-entries'))).toBeLessThan(1e-12);
+    await page.getByLabel(/Overlay S\(G·R\)/).uncheck();
+    expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
+    await context.close();
+  });
+
+  it('saves a PNG of the sketch that is not blank', async () => {
+    const { page, context } = await open(browser);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Save PNG' }).click(),
+    ]);
+    const bytes = await readFile(await download.path());
+    expect(bytes.subarray(1, 4).toString()).toBe('PNG');
+    const colours = await page.evaluate(async (b64png) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64png}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      const d = ctx.getImageData(0, 0, c.width, c.height).data;
+      const seen = new Set();
+      for (let i = 0; i < d.length; i += 4 * 97)
+        seen.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      return seen.size;
+    }, bytes.toString('base64'));
+    expect(colours).toBeGreaterThan(20);
+    await context.close();
+  });
+
+  it('captures linear and 4-point side by side and restores the scheme', async () => {
+    const { page, context } = await open(browser);
+    await page.getByRole('radio', { name: 'SLERP' }).check();
+    await page.getByRole('button', { name: 'Capture linear and 4-point side by side' }).click();
+    await poll(() => page.locator('#side-by-side img').count()).toBe(2);
+    const alts = await page
+      .locator('#side-by-side img')
+      .evaluateAll((els) => els.map((e) => e.alt));
+    expect(alts[0]).toMatch(/Linear scheme/);
+    expect(alts[1]).toMatch(/4-point scheme/);
+    expect(await page.evaluate(() => window.app.scheme)).toBe('slerp');
+    await context.close();
+  });
+
+  it('turns present mode on with a toggle button and keeps it on reload', async () => {
+    const { page, context } = await open(browser);
+    const size = () =>
+      page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
+    const normal = await size();
+    const toggle = page.getByRole('button', { name: 'Present (large type)' });
+    await toggle.click();
+    expect(await toggle.getAttribute('aria-pressed')).toBe('true');
+    expect(await size()).toBeGreaterThan(normal * 1.3);
+    await page.reload();
+    await ready(page);
+    expect(await size()).toBeGreaterThan(normal * 1.3);
+    await context.close();
+  });
+
+  it('follows a dark system theme', async () => {
+    const context = await browser.newContext({ colorScheme: 'dark' });
+    const page = await context.newPage();
+    await page.goto(inject('baseURL'));
+    await ready(page);
+    const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+    const [r, g, b] = bg.match(/\d+/g).map(Number);
+    expect(r + g + b).toBeLessThan(150);
+    await context.close();
+  });
+
+  it('has no serious or critical accessibility violations (axe-core)', async () => {
+    for (const colorScheme of ['light', 'dark']) {
+      const context = await browser.newContext({ colorScheme });
+      const page = await context.newPage();
+      await page.goto(inject('baseURL'));
+      await ready(page);
+      const results = await new AxeBuilder({ page }).analyze();
+      const bad = results.violations
+        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+      expect(bad, colorScheme).toEqual([]);
+      await context.close();
+    }
+  });
+
+  it('works from a sub-folder of a plain static server with no outside request', async () => {
+    const root = await mkdtemp(join(tmpdir(), 'pose-site-'));
+    await cp('dist', join(root, 'class', 'pose'), { recursive: true });
+    const server = await startStaticServer(root);
+    try {
+      const url = `${server.url}class/pose/`;
+      const { page, context, consoleErrors, externalRequests } = await openPage(browser, url);
+      const failed = [];
+      page.on('response', (r) => r.status() >= 400 && failed.push(r.url()));
+      await page.reload();
+      await ready(page);
+      await page.evaluate(() => document.fonts.ready);
+      expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+      expect(await inkOf(page, '#plot-speed canvas')).toBeGreaterThan(2000);
+      expect(failed).toEqual([]);
+      expect(consoleErrors).toEqual([]);
+      expect(externalRequests).toEqual([]);
+      await context.close();
+    } finally {
+      await server.close();
+      await rm(root, { recursive: true, force: true });
+    }
+  });
+});
