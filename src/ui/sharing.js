@@ -39,28 +39,42 @@ const reason = (err) => (err instanceof PersistError ? err.message : String(err.
 
 /**
  * Applies the setup of the page address or, if there is none, the one saved in `storage`.
- * A bad link or bad saved state is reported and leaves the app as it is. The setup parameter
- * is removed from the address once read, so that a reload uses the saved state.
+ * A bad link is reported and the saved setup is used instead; bad saved state is reported
+ * and the page keeps its default. The setup parameter is removed from the address once read,
+ * so that a reload uses the saved state. Returns where the setup came from.
  */
 export function restoreOnLoad(app, { storage, location, history, status }) {
-  let fromLink;
+  let fromLink = null;
+  let linkError = null;
   try {
     fromLink = readLink(location.href);
   } catch (err) {
-    status.error(`This link could not be opened: ${reason(err)} Nothing was changed.`);
-    history.replaceState(history.state, '', withoutLink(location.href));
-    return 'bad-link';
+    linkError = reason(err);
   }
+  if (fromLink || linkError) history.replaceState(history.state, '', withoutLink(location.href));
   if (fromLink) {
     try {
       app.loadSnapshot(fromLink);
       status.info('Opened the setup shared in the link.');
+      return 'link';
     } catch (err) {
-      status.error(`This link could not be opened: ${reason(err)} Nothing was changed.`);
+      linkError = reason(err);
     }
-    history.replaceState(history.state, '', withoutLink(location.href));
-    return 'link';
   }
+  const restored = restoreFromStorage(app, storage);
+  if (linkError) {
+    status.error(`This link could not be opened: ${linkError} Nothing was changed.`);
+    return 'bad-link';
+  }
+  if (restored instanceof Error) {
+    status.error(`${reason(restored)} The page starts from the default setup.`);
+    return 'bad-storage';
+  }
+  return restored;
+}
+
+/** Applies the saved setup: 'storage', 'none', or the Error that stopped it. */
+function restoreFromStorage(app, storage) {
   if (!storage) return 'none';
   try {
     const saved = loadFromStorage(storage);
@@ -68,8 +82,7 @@ export function restoreOnLoad(app, { storage, location, history, status }) {
     app.loadSnapshot(saved);
     return 'storage';
   } catch (err) {
-    status.error(`${reason(err)} The page starts from the default setup.`);
-    return 'bad-storage';
+    return err;
   }
 }
 
@@ -161,7 +174,11 @@ export function createSharingToolbar(app, { status, location, extras = [] }) {
     try {
       status.info(applyImport(app, await readFileText(file), file.name));
     } catch (err) {
-      status.error(`${reason(err)} Nothing was changed.`);
+      const text = reason(err);
+      const named = text.includes(`“${file.name}”`)
+        ? text
+        : `The file “${file.name}” was not loaded: ${text}`;
+      status.error(`${named} Nothing was changed.`);
     }
   });
 

@@ -5,8 +5,8 @@ import { cp, mkdtemp, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { AxeBuilder } from '@axe-core/playwright';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
+import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser } from './browser.js';
 import { startStaticServer } from './static-server.js';
 
 /** Column-major rotation about z by `a` radians. */
@@ -31,11 +31,41 @@ async function watchCsp(context) {
   });
 }
 
-/** Opens the page and waits until the sketch and the write-up are up. */
-async function open(browser, url = inject('baseURL'), options) {
-  const opened = await openPage(browser, url, options);
-  await ready(opened.page);
-  return opened;
+/** Contexts opened by the current test, closed after it even when it fails. */
+const openContexts = new Set();
+
+/**
+ * Opens `url` in a new context, as tests/e2e/browser.js does but with room for a busy
+ * machine; records console errors, failed responses, CSP violations (window.__cspViolations)
+ * and requests off the page's origin (aborted). Waits until the sketch and write-up are up.
+ */
+async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } = {}) {
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+    colorScheme,
+  });
+  openContexts.add(context);
+  context.setDefaultTimeout(90_000);
+  context.setDefaultNavigationTimeout(90_000);
+  await watchCsp(context);
+  const origin = new URL(url).origin;
+  const consoleErrors = [];
+  const externalRequests = [];
+  const failedRequests = [];
+  await context.route('**/*', (route) => {
+    const target = route.request().url();
+    if (target.startsWith(origin) || /^(data|blob):/.test(target)) return route.continue();
+    externalRequests.push(target);
+    return route.abort();
+  });
+  const page = await context.newPage();
+  page.on('console', (m) => m.type() === 'error' && consoleErrors.push(m.text()));
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  page.on('response', (r) => r.status() >= 400 && failedRequests.push(`${r.status()} ${r.url()}`));
+  await page.goto(url);
+  await ready(page);
+  return { context, page, consoleErrors, externalRequests, failedRequests };
 }
 
 async function ready(page) {
@@ -99,24 +129,13 @@ describe('the class page', () => {
     browser = await launchBrowser();
   });
   afterAll(() => browser?.close());
+  afterEach(async () => {
+    for (const context of openContexts) await context.close().catch(() => {});
+    openContexts.clear();
+  }, 120_000);
 
   it('typesets the write-up with KaTeX under the CSP, with no error and no outside request', async () => {
-    const context = await browser.newContext();
-    await watchCsp(context);
-    const origin = new URL(inject('baseURL')).origin;
-    const outside = [];
-    await context.route('**/*', (route) => {
-      const target = route.request().url();
-      if (target.startsWith(origin) || /^(data|blob):/.test(target)) return route.continue();
-      outside.push(target);
-      return route.abort();
-    });
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(String(e)));
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    await page.goto(inject('baseURL'));
-    await ready(page);
+    const { page, consoleErrors, externalRequests, failedRequests } = await open(browser);
     for (const id of [
       'problem',
       'rodrigues',
@@ -138,10 +157,10 @@ describe('the class page', () => {
     await page.evaluate(() => document.fonts.ready);
     expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
     expect(await page.evaluate(() => window.__cspViolations)).toEqual([]);
-    expect(errors).toEqual([]);
-    expect(outside).toEqual([]);
-    await context.close();
-  });
+    expect(consoleErrors).toEqual([]);
+    expect(externalRequests).toEqual([]);
+    expect(failedRequests).toEqual([]);
+  }, 120_000);
 
   it('restores the last setup on reload', async () => {
     const { page, context } = await open(browser);
@@ -152,7 +171,7 @@ describe('the class page', () => {
     await ready(page);
     expect(await setupOf(page)).toEqual(before);
     await context.close();
-  });
+  }, 120_000);
 
   it('opens a copied link with the same setup in a fresh browser context', async () => {
     const { page, context } = await open(browser);
@@ -177,7 +196,7 @@ describe('the class page', () => {
     // The address bar drops the setup once it is applied, so a reload uses the saved state.
     expect(other.page.url()).not.toContain('state=');
     await other.context.close();
-  });
+  }, 120_000);
 
   it('refuses each kind of bad link with a message and keeps the setup', async () => {
     const { page, context } = await open(browser);
@@ -234,7 +253,7 @@ describe('the class page', () => {
       expect(await setupOf(page), name).toEqual(before);
     }
     await context.close();
-  });
+  }, 120_000);
 
   it('refuses each kind of bad keyframes file with a message and keeps the keyframes', async () => {
     const { page, context } = await open(browser);
@@ -304,7 +323,7 @@ describe('the class page', () => {
       expect(await setupOf(page), name).toEqual(before);
     }
     await context.close();
-  });
+  }, 120_000);
 
   it('exports the keyframes and imports them back', async () => {
     const { page, context } = await open(browser);
@@ -327,7 +346,7 @@ describe('the class page', () => {
       .toMatch(/Loaded 3 keyframes from “mine.json”/);
     expect((await setupOf(page)).keyframes).toEqual(before.keyframes);
     await context.close();
-  });
+  }, 120_000);
 
   it('exports the dense frames as CSV with one row a frame', async () => {
     const { page, context } = await open(browser);
@@ -343,7 +362,7 @@ describe('the class page', () => {
     expect(rows).toHaveLength(frames.count + 1);
     expect(rows.at(-1).split(',').slice(2, 5).map(Number)).toEqual(frames.last);
     await context.close();
-  });
+  }, 120_000);
 
   it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
     const { page, context } = await open(browser);
@@ -418,7 +437,7 @@ describe('the class page', () => {
       shown.sigmaMin.toFixed(4).replace(/\.?0+$/, ''),
     );
     await context.close();
-  });
+  }, 120_000);
 
   it('draws both plots, moves their cursor with the animation, and redraws for direct-R', async () => {
     const { page, context } = await open(browser);
@@ -440,7 +459,7 @@ describe('the class page', () => {
     }
     expect(positions.size).toBeGreaterThan(1);
     await context.close();
-  });
+  }, 120_000);
 
   it('shows the φ-ball, marks a θ = π crossing, and turns with the arrow keys', async () => {
     const { page, context } = await open(browser);
@@ -463,7 +482,7 @@ describe('the class page', () => {
     await page.keyboard.press('ArrowRight');
     expect(await canvasHash(page, '#phi-ball canvas')).not.toBe(before);
     await context.close();
-  });
+  }, 120_000);
 
   it('steps through an inserted frame and matches the frame the sketch draws', async () => {
     const { page, context } = await open(browser);
@@ -478,11 +497,11 @@ describe('the class page', () => {
     await page.getByLabel('Frame number').press('Enter');
     await poll(() => output.textContent()).toMatch(/is keyframe 1/);
     await context.close();
-  });
+  }, 120_000);
 
   it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: '4-point' }).check();
+    await page.getByRole('radio', { name: '4-point', exact: true }).check();
     const summary = page.locator('#invariance-summary');
     await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
     await page.getByLabel(/Overlay S\(G·R\)/).check();
@@ -495,7 +514,7 @@ describe('the class page', () => {
     await page.getByLabel(/Overlay S\(G·R\)/).uncheck();
     expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
     await context.close();
-  });
+  }, 120_000);
 
   it('saves a PNG of the sketch that is not blank', async () => {
     const { page, context } = await open(browser);
@@ -522,7 +541,7 @@ describe('the class page', () => {
     }, bytes.toString('base64'));
     expect(colours).toBeGreaterThan(20);
     await context.close();
-  });
+  }, 120_000);
 
   it('captures linear and 4-point side by side and restores the scheme', async () => {
     const { page, context } = await open(browser);
@@ -536,7 +555,7 @@ describe('the class page', () => {
     expect(alts[1]).toMatch(/4-point scheme/);
     expect(await page.evaluate(() => window.app.scheme)).toBe('slerp');
     await context.close();
-  });
+  }, 120_000);
 
   it('turns present mode on with a toggle button and keeps it on reload', async () => {
     const { page, context } = await open(browser);
@@ -551,25 +570,18 @@ describe('the class page', () => {
     await ready(page);
     expect(await size()).toBeGreaterThan(normal * 1.3);
     await context.close();
-  });
+  }, 120_000);
 
   it('follows a dark system theme', async () => {
-    const context = await browser.newContext({ colorScheme: 'dark' });
-    const page = await context.newPage();
-    await page.goto(inject('baseURL'));
-    await ready(page);
+    const { page } = await open(browser, inject('baseURL'), { colorScheme: 'dark' });
     const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
     const [r, g, b] = bg.match(/\d+/g).map(Number);
     expect(r + g + b).toBeLessThan(150);
-    await context.close();
-  });
+  }, 120_000);
 
   it('has no serious or critical accessibility violations (axe-core)', async () => {
     for (const colorScheme of ['light', 'dark']) {
-      const context = await browser.newContext({ colorScheme });
-      const page = await context.newPage();
-      await page.goto(inject('baseURL'));
-      await ready(page);
+      const { page, context } = await open(browser, inject('baseURL'), { colorScheme });
       const results = await new AxeBuilder({ page }).analyze();
       const bad = results.violations
         .filter((v) => v.impact === 'serious' || v.impact === 'critical')
@@ -577,7 +589,7 @@ describe('the class page', () => {
       expect(bad, colorScheme).toEqual([]);
       await context.close();
     }
-  });
+  }, 120_000);
 
   it('works from a sub-folder of a plain static server with no outside request', async () => {
     const root = await mkdtemp(join(tmpdir(), 'pose-site-'));
@@ -585,21 +597,16 @@ describe('the class page', () => {
     const server = await startStaticServer(root);
     try {
       const url = `${server.url}class/pose/`;
-      const { page, context, consoleErrors, externalRequests } = await openPage(browser, url);
-      const failed = [];
-      page.on('response', (r) => r.status() >= 400 && failed.push(r.url()));
-      await page.reload();
-      await ready(page);
+      const { page, consoleErrors, externalRequests, failedRequests } = await open(browser, url);
       await page.evaluate(() => document.fonts.ready);
       expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
       expect(await inkOf(page, '#plot-speed canvas')).toBeGreaterThan(2000);
-      expect(failed).toEqual([]);
+      expect(failedRequests).toEqual([]);
       expect(consoleErrors).toEqual([]);
       expect(externalRequests).toEqual([]);
-      await context.close();
     } finally {
       await server.close();
       await rm(root, { recursive: true, force: true });
     }
-  });
+  }, 120_000);
 });
