@@ -174,6 +174,7 @@ export function createPlots() {
       crossingTimes = current.diag.crossings.map((c) => c.t);
       if (compare) crossingTimes = crossingTimes.concat(compare.diag.crossings.map((c) => c.t));
       range = [a.t[0], a.t[a.t.length - 1]];
+      element.classList.toggle('no-compare', !compare);
       for (const p of [speed.plot, detPlot.plot]) {
         p.series[1].label = current.label;
         p.series[2].label = compare ? compare.label : 'compare off';
