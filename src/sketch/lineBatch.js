@@ -1,0 +1,57 @@
+// A growable array of line segments laid out for one instanced WebGL draw: per segment the
+// two end points, a width in CSS pixels (floats) and an RGBA colour (bytes), 32 bytes in all.
+// Writers fill it in place, so updating thousands of segments allocates nothing.
+
+/** Bytes per segment: 7 float32 (start, end, width) + 4 uint8 (colour). */
+export const SEGMENT_BYTES = 32;
+const FLOATS = SEGMENT_BYTES / 4;
+
+/** Creates an empty batch with room for `capacity` segments (it grows when needed). */
+export function createLineBatch(capacity = 1024) {
+  const batch = { count: 0, capacity: 0, buffer: null, f32: null, u8: null, version: 0 };
+  reserve(batch, capacity);
+  return batch;
+}
+
+/** Makes room for at least `capacity` segments, keeping the ones written. */
+export function reserve(batch, capacity) {
+  if (capacity <= batch.capacity) return;
+  const size = Math.max(capacity, batch.capacity * 2);
+  const buffer = new ArrayBuffer(size * SEGMENT_BYTES);
+  const u8 = new Uint8Array(buffer);
+  if (batch.u8) u8.set(batch.u8.subarray(0, batch.count * SEGMENT_BYTES));
+  batch.buffer = buffer;
+  batch.u8 = u8;
+  batch.f32 = new Float32Array(buffer);
+  batch.capacity = size;
+}
+
+/** Forgets every segment (the memory stays). */
+export function clearBatch(batch) {
+  batch.count = 0;
+  batch.version++;
+}
+
+/**
+ * Appends the segment a→b, `width` CSS pixels wide, colour (r, g, b, a) in 0..1.
+ * Colours are stored premultiplied by alpha, as p5's canvas expects.
+ */
+export function pushSegment(batch, ax, ay, az, bx, by, bz, width, r, g, b, a) {
+  if (batch.count === batch.capacity) reserve(batch, batch.count + 1);
+  const i = batch.count * FLOATS;
+  const f = batch.f32;
+  f[i] = ax;
+  f[i + 1] = ay;
+  f[i + 2] = az;
+  f[i + 3] = bx;
+  f[i + 4] = by;
+  f[i + 5] = bz;
+  f[i + 6] = width;
+  const c = batch.count * SEGMENT_BYTES + 28;
+  const u = batch.u8;
+  u[c] = Math.round(r * a * 255);
+  u[c + 1] = Math.round(g * a * 255);
+  u[c + 2] = Math.round(b * a * 255);
+  u[c + 3] = Math.round(a * 255);
+  batch.count++;
+}

@@ -1,0 +1,37 @@
+// An orbit camera around a target in a z-up world: yaw about z, pitch above the ground plane,
+// distance from the target. Pure numbers; the sketch turns them into p5's camera().
+
+/** Pitch stays this far from straight up/down, where the up vector would be undefined. */
+const PITCH_LIMIT = Math.PI / 2 - 0.02;
+/** Radians of turn per CSS pixel of drag. */
+export const ORBIT_SENSITIVITY = 0.008;
+/** Nearest and farthest camera distances, in world units. */
+export const DISTANCE_RANGE = [3, 60];
+
+/** A camera looking at the origin from the front-right, slightly above. */
+export function createOrbit({ yaw = -1.05, pitch = 0.42, distance = 13, target = [0, 0, 0.9] } = {}) {
+  return { yaw, pitch, distance, target: Array.from(target) };
+}
+
+/** Turns the camera for a drag of (dx, dy) CSS pixels; returns `orbit`. */
+export function orbitBy(orbit, dx, dy) {
+  orbit.yaw -= dx * ORBIT_SENSITIVITY;
+  orbit.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, orbit.pitch + dy * ORBIT_SENSITIVITY));
+  return orbit;
+}
+
+/** Moves the camera nearer (factor < 1) or farther (factor > 1), within DISTANCE_RANGE. */
+export function zoomBy(orbit, factor) {
+  const [near, far] = DISTANCE_RANGE;
+  orbit.distance = Math.max(near, Math.min(far, orbit.distance * factor));
+  return orbit;
+}
+
+/** The eye position of `orbit`. */
+export function eyeOf(orbit, out = new Float64Array(3)) {
+  const { yaw, pitch, distance, target } = orbit;
+  out[0] = target[0] + distance * Math.cos(pitch) * Math.cos(yaw);
+  out[1] = target[1] + distance * Math.cos(pitch) * Math.sin(yaw);
+  out[2] = target[2] + distance * Math.sin(pitch);
+  return out;
+}

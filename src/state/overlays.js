@@ -1,0 +1,47 @@
+// Overlays: extra paths and objects drawn in their own colour (compare mode, the invariance
+// view, the self-check). Checked here so the sketch can draw them without further tests.
+
+/** Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws. */
+export function parseColor(color) {
+  if (typeof color === 'string') {
+    const hex = color.trim().replace(/^#/, '');
+    const full = hex.length === 3 ? [...hex].map((c) => c + c).join('') : hex;
+    if (/^[0-9a-fA-F]{6}$/.test(full)) {
+      return [0, 2, 4].map((k) => parseInt(full.slice(k, k + 2), 16) / 255);
+    }
+  } else if (
+    Array.isArray(color) &&
+    color.length === 3 &&
+    color.every((c) => typeof c === 'number' && c >= 0 && c <= 255)
+  ) {
+    return color.map((c) => c / 255);
+  }
+  throw new Error(`a colour must be '#rrggbb' or [r, g, b] from 0 to 255 (got ${JSON.stringify(color)})`);
+}
+
+function isFiniteArray(value, length) {
+  if (!(Array.isArray(value) || ArrayBuffer.isView(value)) || value.length !== length) return false;
+  for (let k = 0; k < length; k++) if (!Number.isFinite(value[k])) return false;
+  return true;
+}
+
+/**
+ * Checks overlay frames `{ positions, rotations }` (equal lengths ≥ 1; 3 and 9 finite numbers
+ * each; rotations need not be rotations, so direct-R can be overlaid). Throws an Error.
+ */
+export function validateFrames(frames, what = 'overlay frames') {
+  if (!frames || !Array.isArray(frames.positions) || !Array.isArray(frames.rotations)) {
+    throw new Error(`${what} must be { positions: [...], rotations: [...] }`);
+  }
+  const { positions, rotations } = frames;
+  if (positions.length === 0 || positions.length !== rotations.length) {
+    throw new Error(`${what}: positions and rotations must be non-empty and of equal length`);
+  }
+  positions.forEach((p, i) => {
+    if (!isFiniteArray(p, 3)) throw new Error(`${what}: position ${i} must be 3 finite numbers`);
+  });
+  rotations.forEach((R, i) => {
+    if (!isFiniteArray(R, 9)) throw new Error(`${what}: rotation ${i} must be 9 finite numbers`);
+  });
+  return frames;
+}

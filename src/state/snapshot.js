@@ -1,0 +1,39 @@
+// Snapshots: a JSON-able record of everything the user set, for saving and sharing.
+import { validateKeyframes } from './keyframes.js';
+import { VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
+
+/** Format version written into every snapshot. */
+export const SNAPSHOT_VERSION = 1;
+
+/**
+ * Checks a snapshot and returns it normalised (every field present), or throws an Error with
+ * a message naming the bad field. Missing optional fields take the values in `defaults`.
+ */
+export function validateSnapshot(snapshot, defaults) {
+  if (snapshot === null || typeof snapshot !== 'object' || Array.isArray(snapshot)) {
+    throw new Error('a snapshot must be an object');
+  }
+  if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
+    throw new Error(`snapshot version ${snapshot.version} is not supported (expected ${SNAPSHOT_VERSION})`);
+  }
+  const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
+  const keyframes = validateKeyframes(snapshot.keyframes);
+  const scheme = validateScheme(pick('scheme'));
+  const levels = validateLevels(pick('levels'));
+  const closed = pick('closed');
+  if (typeof closed !== 'boolean') throw new Error('snapshot.closed must be true or false');
+  const compare = pick('compare');
+  if (compare !== null) validateScheme(compare, 'snapshot.compare');
+  const view = { ...defaults.view };
+  const given = pick('view');
+  if (given === null || typeof given !== 'object') throw new Error('snapshot.view must be an object');
+  for (const [layer, on] of Object.entries(given)) {
+    if (!VIEW_LAYERS.includes(layer)) throw new Error(`snapshot.view: unknown layer '${layer}'`);
+    if (typeof on !== 'boolean') throw new Error(`snapshot.view.${layer} must be true or false`);
+    view[layer] = on;
+  }
+  const speed = validateSpeed(pick('speed'));
+  const loop = pick('loop');
+  if (typeof loop !== 'boolean') throw new Error('snapshot.loop must be true or false');
+  return { version: SNAPSHOT_VERSION, keyframes, scheme, levels, closed, compare, view, speed, loop };
+}

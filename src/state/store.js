@@ -1,0 +1,439 @@
+// The one state object of the page and everything derived from it. Controls and the sketch
+// change it only through these methods; every change notifies the subscribers once.
+// The dense frames (and the compare overlay) are recomputed here, and only here, when the
+// keyframes or a setting change; drawing code only reads them.
+import { densify } from '../math/path.js';
+import { copyKeyframes, MIN_KEYFRAMES, MAX_KEYFRAMES, validateKeyframes, validateKeyframe } from './keyframes.js';
+import { parseColor, validateFrames } from './overlays.js';
+import { advanceTime, frameIndexAt } from './playback.js';
+import { findPreset, PRESETS } from './presets.js';
+import { createRollingMedian } from './rollingMedian.js';
+import { MAX_LEVELS, VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
+import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
+import { createUndoStack } from './undoStack.js';
+
+/** Overlay id used by compare mode. */
+export const COMPARE_OVERLAY = 'compare';
+/** Colour of the compare overlay. */
+export const COMPARE_COLOR = '#d6336c';
+
+const DEFAULTS = {
+  scheme: 'four-point',
+  levels: 4,
+  closed: false,
+  compare: null,
+  view: { keyframes: true, ghosts: true, path: true, object: true },
+  speed: 0.5,
+  loop: true,
+};
+
+/**
+ * Creates the store. Options: `preset` (id of the starting keyframes, default 'default').
+ * Returns the object that main.js extends into `window.app` (see docs/ARCHITECTURE.md).
+ */
+export function createStore({ preset = 'default' } = {}) {
+  const start = findPreset(preset) ?? PRESETS[0];
+  const state = {
+    keyframes: validateKeyframes(start.keyframes()),
+    scheme: DEFAULTS.scheme,
+    levels: DEFAULTS.levels,
+    closed: start.closed,
+    compare: DEFAULTS.compare,
+    view: { ...DEFAULTS.view },
+    speed: DEFAULTS.speed,
+    loop: DEFAULTS.loop,
+    playing: true,
+    time: 0,
+    selected: 0,
+  };
+  const overlays = new Map();
+  const listeners = new Set();
+  const history = createUndoStack();
+  const computeTimes = createRollingMedian(60);
+  let frames = null;
+  let framesVersion = 0;
+  let overlaysVersion = 0;
+  let lastComputeMs = 0;
+  let gesture = null;
+  let app = null;
+
+  function recompute() {
+    const t0 = performance.now();
+    const options = { levels: state.levels, closed: state.closed };
+    frames = densify(state.keyframes, { ...options, scheme: state.scheme });
+    if (state.compare) {
+      overlays.set(COMPARE_OVERLAY, {
+        frames: densify(state.keyframes, { ...options, scheme: state.compare }),
+        color: parseColor(COMPARE_COLOR),
+        label: `Compare: ${state.compare}`,
+      });
+      overlaysVersion++;
+    } else if (overlays.delete(COMPARE_OVERLAY)) {
+      overlaysVersion++;
+    }
+    lastComputeMs = performance.now() - t0;
+    computeTimes.add(lastComputeMs);
+    framesVersion++;
+  }
+
+  function notify(kind) {
+    let failure = null;
+    for (const fn of [...listeners]) {
+      try {
+        fn(app ?? store, { kind });
+      } catch (err) {
+        failure ??= err;
+      }
+    }
+    if (failure) throw failure;
+  }
+
+  function editValue() {
+    return { keyframes: copyKeyframes(state.keyframes), closed: state.closed, selected: state.selected };
+  }
+
+  function restore(value) {
+    state.keyframes = copyKeyframes(value.keyframes);
+    state.closed = value.closed;
+    state.selected = Math.min(value.selected, state.keyframes.length - 1);
+    recompute();
+    notify('keyframes');
+  }
+
+  /** Applies an edit of the keyframes, recording one undo step unless inside a gesture. */
+  function commitKeyframes(keyframes, { closed = state.closed, selected = state.selected } = {}) {
+    if (!gesture) history.record(editValue());
+    else gesture.changed = true;
+    state.keyframes = keyframes;
+    state.closed = closed;
+    state.selected = Math.max(-1, Math.min(selected, keyframes.length - 1));
+    recompute();
+    notify('keyframes');
+  }
+
+  function checkIndex(i) {
+    if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
+      throw new RangeError(`no keyframe ${i} (there are ${state.keyframes.length}, from 0)`);
+    }
+  }
+
+  const store = {
+    get keyframes() {
+      return copyKeyframes(state.keyframes);
+    },
+    get keyframeCount() {
+      return state.keyframes.length;
+    },
+    /** The dense frames now drawn, `{ positions, rotations }` (read-only: do not modify). */
+    get frames() {
+      return frames;
+    },
+    get scheme() {
+      return state.scheme;
+    },
+    get levels() {
+      return state.levels;
+    },
+    get closed() {
+      return state.closed;
+    },
+    get compare() {
+      return state.compare;
+    },
+    get view() {
+      return { ...state.view };
+    },
+    get speed() {
+      return state.speed;
+    },
+    get loop() {
+      return state.loop;
+    },
+    get playing() {
+      return state.playing;
+    },
+    get time() {
+      return state.time;
+    },
+    get frameIndex() {
+      return frameIndexAt(state.time, frames.positions.length, state.closed);
+    },
+    get selected() {
+      return state.selected;
+    },
+    get canUndo() {
+      return history.canUndo;
+    },
+    get canRedo() {
+      return history.canRedo;
+    },
+    /** Increases whenever `frames` is recomputed. */
+    get framesVersion() {
+      return framesVersion;
+    },
+    /** Increases whenever an overlay is set, changed or removed. */
+    get overlaysVersion() {
+      return overlaysVersion;
+    },
+    /** Milliseconds of the last recomputation of the frames (and compare overlay). */
+    get lastComputeMs() {
+      return lastComputeMs;
+    },
+    /** Median over the last 60 recomputations, in milliseconds. */
+    get computeMs() {
+      return computeTimes.median();
+    },
+    /** The overlays as [id, { frames, color: [r, g, b] in 0..1, label }] pairs. */
+    get overlays() {
+      return [...overlays.entries()];
+    },
+    get presets() {
+      return PRESETS.map(({ id, label, note, closed }) => ({ id, label, note, closed }));
+    },
+
+    /** Sets the `this` the subscribers receive (window.app once main.js has built it). */
+    bindHandle(handle) {
+      app = handle;
+    },
+
+    subscribe(fn) {
+      if (typeof fn !== 'function') throw new TypeError('subscribe needs a function');
+      listeners.add(fn);
+      return () => listeners.delete(fn);
+    },
+
+    setScheme(id) {
+      validateScheme(id);
+      if (id === state.scheme) return;
+      state.scheme = id;
+      recompute();
+      notify('settings');
+    },
+    setLevels(n) {
+      validateLevels(n);
+      if (n === state.levels) return;
+      state.levels = n;
+      recompute();
+      notify('settings');
+    },
+    setCompare(id) {
+      if (id !== null) validateScheme(id, 'compare scheme');
+      if (id === state.compare) return;
+      state.compare = id;
+      recompute();
+      notify('settings');
+    },
+    setClosed(closed) {
+      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      if (closed === state.closed) return;
+      commitKeyframes(state.keyframes, { closed });
+    },
+    setView(layer, on) {
+      if (!VIEW_LAYERS.includes(layer)) {
+        throw new Error(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
+      }
+      if (typeof on !== 'boolean') throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
+      if (state.view[layer] === on) return;
+      state.view[layer] = on;
+      notify('view');
+    },
+
+    /** Replaces every keyframe (validated: throws and changes nothing on bad input). */
+    setKeyframes(list) {
+      commitKeyframes(validateKeyframes(list));
+    },
+    /**
+     * Changes keyframe i's position and/or rotation (validated). Inside a gesture (a drag)
+     * the changes are one undo step together.
+     */
+    updateKeyframe(i, { position, rotation }) {
+      checkIndex(i);
+      const current = state.keyframes[i];
+      const next = validateKeyframe(
+        { position: position ?? current.position, rotation: rotation ?? current.rotation },
+        `keyframe ${i + 1}`,
+      );
+      const keyframes = state.keyframes.slice();
+      keyframes[i] = next;
+      commitKeyframes(keyframes);
+    },
+    /** Inserts a keyframe after `after` (default: the selected one) and selects it. */
+    insertKeyframe(after = state.selected, keyframe) {
+      if (state.keyframes.length >= MAX_KEYFRAMES) {
+        throw new Error(`at most ${MAX_KEYFRAMES} keyframes are supported`);
+      }
+      const n = state.keyframes.length;
+      const i = Number.isInteger(after) && after >= 0 && after < n ? after : n - 1;
+      let kf = keyframe;
+      if (kf === undefined) {
+        // Between i and the next keyframe: the dense frame halfway along that interval;
+        // after the last keyframe of an open path, one step further along its direction.
+        const span = 2 ** state.levels;
+        const at = (i + 0.5) * span;
+        const count = frames.positions.length;
+        if (i < n - 1 || state.closed) {
+          const k = Math.round(at) % count;
+          kf = { position: Array.from(frames.positions[k]), rotation: state.keyframes[i].rotation };
+        } else {
+          const a = state.keyframes[n - 2].position;
+          const b = state.keyframes[n - 1].position;
+          const position = b.map((x, d) => Math.max(-40, Math.min(40, 2 * x - a[d])));
+          kf = { position, rotation: state.keyframes[n - 1].rotation };
+        }
+      }
+      const next = validateKeyframe(kf, 'new keyframe');
+      const keyframes = state.keyframes.slice();
+      keyframes.splice(i + 1, 0, next);
+      commitKeyframes(keyframes, { selected: i + 1 });
+    },
+    /** Deletes keyframe i (default: the selected one); refuses below MIN_KEYFRAMES. */
+    deleteKeyframe(i = state.selected) {
+      if (state.keyframes.length <= MIN_KEYFRAMES) {
+        throw new Error(`a path needs at least ${MIN_KEYFRAMES} keyframes; none was deleted`);
+      }
+      checkIndex(i);
+      const keyframes = state.keyframes.slice();
+      keyframes.splice(i, 1);
+      commitKeyframes(keyframes, { selected: Math.min(i, keyframes.length - 1) });
+    },
+    /** Selects keyframe i (or none with -1). */
+    select(i) {
+      if (i !== -1) checkIndex(i);
+      if (i === state.selected) return;
+      state.selected = i;
+      notify('view');
+    },
+    loadPreset(id) {
+      const preset = findPreset(id);
+      if (!preset) throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
+      commitKeyframes(validateKeyframes(preset.keyframes()), { closed: preset.closed, selected: 0 });
+      state.time = 0;
+    },
+
+    /** Starts a gesture: the keyframe edits until endGesture() are one undo step. */
+    beginGesture() {
+      if (gesture) return;
+      gesture = { before: editValue(), changed: false };
+    },
+    endGesture() {
+      if (!gesture) return;
+      const { before, changed } = gesture;
+      gesture = null;
+      if (changed) history.record(before);
+    },
+    get inGesture() {
+      return gesture !== null;
+    },
+    undo() {
+      this.endGesture();
+      const value = history.undo(editValue());
+      if (value) restore(value);
+      return value !== null;
+    },
+    redo() {
+      this.endGesture();
+      const value = history.redo(editValue());
+      if (value) restore(value);
+      return value !== null;
+    },
+
+    play() {
+      if (state.playing) return;
+      if (!state.loop && state.time >= 1) state.time = 0;
+      state.playing = true;
+      notify('playback');
+    },
+    pause() {
+      if (!state.playing) return;
+      state.playing = false;
+      notify('playback');
+    },
+    setSpeed(speed) {
+      validateSpeed(speed);
+      state.speed = speed;
+      notify('playback');
+    },
+    setLoop(loop) {
+      if (typeof loop !== 'boolean') throw new TypeError('loop must be true or false');
+      state.loop = loop;
+      notify('playback');
+    },
+    /** Moves playback to time t in [0, 1]. */
+    setTime(t) {
+      if (typeof t !== 'number' || !(t >= 0 && t <= 1)) {
+        throw new RangeError(`time must be a number from 0 to 1 (got ${t})`);
+      }
+      state.time = t;
+      notify('playback');
+    },
+    /** Advances playback by dtSeconds of wall time (called by the sketch once a frame). */
+    advance(dtSeconds) {
+      if (!state.playing || !(dtSeconds > 0)) return;
+      const segments = state.closed ? state.keyframes.length : state.keyframes.length - 1;
+      const { time, ended } = advanceTime(state.time, Math.min(dtSeconds, 0.25), {
+        speed: state.speed,
+        segments,
+        loop: state.loop,
+      });
+      state.time = time;
+      if (ended) state.playing = false;
+      notify('playback');
+    },
+
+    /**
+     * Sets (or with null removes) an extra path and object drawn in `color`. The frames are
+     * checked, then kept as given (do not modify them afterwards; set them again instead).
+     */
+    setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id) } = {}) {
+      if (typeof id !== 'string' || id === '') throw new Error('an overlay needs a non-empty string id');
+      if (overlayFrames === null) {
+        if (overlays.delete(id)) {
+          overlaysVersion++;
+          notify('view');
+        }
+        return;
+      }
+      validateFrames(overlayFrames, `overlay '${id}'`);
+      overlays.set(id, { frames: overlayFrames, color: parseColor(color), label: String(label) });
+      overlaysVersion++;
+      notify('view');
+    },
+
+    getSnapshot() {
+      return {
+        version: SNAPSHOT_VERSION,
+        keyframes: copyKeyframes(state.keyframes),
+        scheme: state.scheme,
+        levels: state.levels,
+        closed: state.closed,
+        compare: state.compare,
+        view: { ...state.view },
+        speed: state.speed,
+        loop: state.loop,
+      };
+    },
+    /** Applies a snapshot (one undo step for its keyframes), or throws and changes nothing. */
+    loadSnapshot(snapshot) {
+      const s = validateSnapshot(snapshot, DEFAULTS);
+      history.record(editValue());
+      state.keyframes = s.keyframes;
+      state.closed = s.closed;
+      state.selected = Math.min(Math.max(state.selected, 0), s.keyframes.length - 1);
+      state.scheme = s.scheme;
+      state.levels = s.levels;
+      state.compare = s.compare;
+      state.view = { ...s.view };
+      state.speed = s.speed;
+      state.loop = s.loop;
+      recompute();
+      notify('keyframes');
+      notify('settings');
+      notify('view');
+    },
+  };
+
+  recompute();
+  return store;
+}
+
+export { MAX_LEVELS };

@@ -1,0 +1,45 @@
+// A bounded undo/redo history of whole values (here: the keyframe list and the closed flag).
+// Each entry is the value *before* an edit; undo swaps it with the current value.
+
+/** Largest number of steps kept; the oldest are dropped first. */
+export const UNDO_LIMIT = 200;
+
+/**
+ * Creates an empty history. `record(before)` is called before every edit with the value the
+ * edit replaces; `undo(current)` / `redo(current)` return the value to restore, or null.
+ * @param {number} [limit]
+ */
+export function createUndoStack(limit = UNDO_LIMIT) {
+  const past = [];
+  const future = [];
+  return {
+    /** Remembers the value an edit is about to replace and forgets the redo branch. */
+    record(before) {
+      past.push(before);
+      if (past.length > limit) past.shift();
+      future.length = 0;
+    },
+    /** Returns the value before the last edit (and keeps `current` for redo), or null. */
+    undo(current) {
+      if (past.length === 0) return null;
+      future.push(current);
+      return past.pop();
+    },
+    /** Returns the value the last undo replaced (and keeps `current` for undo), or null. */
+    redo(current) {
+      if (future.length === 0) return null;
+      past.push(current);
+      return future.pop();
+    },
+    get canUndo() {
+      return past.length > 0;
+    },
+    get canRedo() {
+      return future.length > 0;
+    },
+    clear() {
+      past.length = 0;
+      future.length = 0;
+    },
+  };
+}
