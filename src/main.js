@@ -1,12 +1,10 @@
-import p5 from './sketch/p5.js';
+// Wiring: create the state, the sketch and the controls, and expose them as window.app.
+import { createStore } from './state/store.js';
+import { createSketch } from './sketch/sketch.js';
+import { createAppHandle } from './state/appHandle.js';
 
-new p5((p) => {
-  p.setup = () => {
-    p.createCanvas(640, 400, p.WEBGL);
-  };
-  p.draw = () => {
-    p.background(240);
-    p.rotateY(p.frameCount * 0.01);
-    p.box(100);
-  };
-}, document.getElementById('sketch'));
+const store = createStore();
+const view = await createSketch(store, document.getElementById('sketch'));
+const app = createAppHandle(store, view);
+store.bindHandle(app);
+window.app = app;

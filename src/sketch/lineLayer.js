@@ -1,7 +1,8 @@
 // A raw WebGL2 layer drawing line batches as screen-space quads (any width, anti-aliased
 // edges) with one instanced draw call per batch. It shares p5's canvas and depth buffer but
 // keeps its own program and vertex array object, so p5's attribute bookkeeping (which lives in
-// the default vertex array) is untouched; the blend switch p5 caches is restored after drawing.
+// the default vertex array) is untouched. p5 caches the program it last bound and the blend
+// switch, so both are restored after drawing.
 import { SEGMENT_BYTES } from './lineBatch.js';
 
 const VERTEX = `#version 300 es
@@ -28,15 +29,15 @@ void main() {
   float len = length(dir);
   dir = len > 1e-5 ? dir / len : vec2(1.0, 0.0);
   vec2 normal = vec2(-dir.y, dir.x);
-  float half = 0.5 * aWidth * uDensity;
-  float reach = half + 1.0;  // one more pixel for the soft edge
+  float halfWidth = 0.5 * aWidth * uDensity;
+  float reach = halfWidth + 1.0;  // one more pixel for the soft edge
   vec4 p = mix(p0, p1, aCorner.x);
-  vec2 offset = normal * aCorner.y * reach + dir * (aCorner.x * 2.0 - 1.0) * half;
+  vec2 offset = normal * aCorner.y * reach + dir * (aCorner.x * 2.0 - 1.0) * halfWidth;
   p.xy += offset / (uViewport * 0.5) * p.w;
   gl_Position = p;
   vColor = aColor;
   vAcross = aCorner.y * reach;
-  vHalf = half;
+  vHalf = halfWidth;
 }`;
 
 const FRAGMENT = `#version 300 es
@@ -120,6 +121,7 @@ export function createLineLayer(gl) {
       if (batch.count === 0) return;
       const slot = slotFor(batch);
       const blending = gl.isEnabled(gl.BLEND);
+      const previousProgram = gl.getParameter(gl.CURRENT_PROGRAM);
       gl.useProgram(program);
       gl.bindVertexArray(slot.vao);
       if (slot.version !== batch.version) {
@@ -141,6 +143,7 @@ export function createLineLayer(gl) {
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, batch.count);
       gl.bindVertexArray(null);
+      gl.useProgram(previousProgram);
       if (!blending) gl.disable(gl.BLEND);
     },
   };

@@ -57,13 +57,23 @@ export function createStore({ preset = 'default' } = {}) {
   let gesture = null;
   let app = null;
 
-  function recompute() {
+  /** Computes the frames (and compare frames) for `next`; throws without touching state. */
+  function derive(next) {
     const t0 = performance.now();
-    const options = { levels: state.levels, closed: state.closed };
-    frames = densify(state.keyframes, { ...options, scheme: state.scheme });
-    if (state.compare) {
+    const options = { levels: next.levels, closed: next.closed };
+    const main = densify(next.keyframes, { ...options, scheme: next.scheme });
+    const compare = next.compare ? densify(next.keyframes, { ...options, scheme: next.compare }) : null;
+    return { main, compare, ms: performance.now() - t0 };
+  }
+
+  /** Applies `changes` to the state once their frames are computed (all or nothing). */
+  function apply(changes) {
+    const derived = derive({ ...state, ...changes });
+    Object.assign(state, changes);
+    frames = derived.main;
+    if (derived.compare) {
       overlays.set(COMPARE_OVERLAY, {
-        frames: densify(state.keyframes, { ...options, scheme: state.compare }),
+        frames: derived.compare,
         color: parseColor(COMPARE_COLOR),
         label: `Compare: ${state.compare}`,
       });
@@ -71,7 +81,7 @@ export function createStore({ preset = 'default' } = {}) {
     } else if (overlays.delete(COMPARE_OVERLAY)) {
       overlaysVersion++;
     }
-    lastComputeMs = performance.now() - t0;
+    lastComputeMs = derived.ms;
     computeTimes.add(lastComputeMs);
     framesVersion++;
   }
@@ -93,21 +103,20 @@ export function createStore({ preset = 'default' } = {}) {
   }
 
   function restore(value) {
-    state.keyframes = copyKeyframes(value.keyframes);
-    state.closed = value.closed;
-    state.selected = Math.min(value.selected, state.keyframes.length - 1);
-    recompute();
+    apply({
+      keyframes: copyKeyframes(value.keyframes),
+      closed: value.closed,
+      selected: Math.min(value.selected, value.keyframes.length - 1),
+    });
     notify('keyframes');
   }
 
   /** Applies an edit of the keyframes, recording one undo step unless inside a gesture. */
   function commitKeyframes(keyframes, { closed = state.closed, selected = state.selected } = {}) {
-    if (!gesture) history.record(editValue());
+    const before = editValue();
+    apply({ keyframes, closed, selected: Math.max(-1, Math.min(selected, keyframes.length - 1)) });
+    if (!gesture) history.record(before);
     else gesture.changed = true;
-    state.keyframes = keyframes;
-    state.closed = closed;
-    state.selected = Math.max(-1, Math.min(selected, keyframes.length - 1));
-    recompute();
     notify('keyframes');
   }
 
@@ -205,22 +214,19 @@ export function createStore({ preset = 'default' } = {}) {
     setScheme(id) {
       validateScheme(id);
       if (id === state.scheme) return;
-      state.scheme = id;
-      recompute();
+      apply({ scheme: id });
       notify('settings');
     },
     setLevels(n) {
       validateLevels(n);
       if (n === state.levels) return;
-      state.levels = n;
-      recompute();
+      apply({ levels: n });
       notify('settings');
     },
     setCompare(id) {
       if (id !== null) validateScheme(id, 'compare scheme');
       if (id === state.compare) return;
-      state.compare = id;
-      recompute();
+      apply({ compare: id });
       notify('settings');
     },
     setClosed(closed) {
@@ -288,8 +294,11 @@ export function createStore({ preset = 'default' } = {}) {
     },
     /** Deletes keyframe i (default: the selected one); refuses below MIN_KEYFRAMES. */
     deleteKeyframe(i = state.selected) {
-      if (state.keyframes.length <= MIN_KEYFRAMES) {
-        throw new Error(`a path needs at least ${MIN_KEYFRAMES} keyframes; none was deleted`);
+      const least = state.closed ? MIN_KEYFRAMES + 1 : MIN_KEYFRAMES;
+      if (state.keyframes.length <= least) {
+        throw new Error(
+          `a${state.closed ? ' closed' : ''} path needs at least ${least} keyframes; none was deleted`,
+        );
       }
       checkIndex(i);
       const keyframes = state.keyframes.slice();
@@ -306,8 +315,8 @@ export function createStore({ preset = 'default' } = {}) {
     loadPreset(id) {
       const preset = findPreset(id);
       if (!preset) throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
-      commitKeyframes(validateKeyframes(preset.keyframes()), { closed: preset.closed, selected: 0 });
       state.time = 0;
+      commitKeyframes(validateKeyframes(preset.keyframes()), { closed: preset.closed, selected: 0 });
     },
 
     /** Starts a gesture: the keyframe edits until endGesture() are one undo step. */
@@ -415,24 +424,26 @@ export function createStore({ preset = 'default' } = {}) {
     /** Applies a snapshot (one undo step for its keyframes), or throws and changes nothing. */
     loadSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
-      history.record(editValue());
-      state.keyframes = s.keyframes;
-      state.closed = s.closed;
-      state.selected = Math.min(Math.max(state.selected, 0), s.keyframes.length - 1);
-      state.scheme = s.scheme;
-      state.levels = s.levels;
-      state.compare = s.compare;
-      state.view = { ...s.view };
-      state.speed = s.speed;
-      state.loop = s.loop;
-      recompute();
+      const before = editValue();
+      apply({
+        keyframes: s.keyframes,
+        closed: s.closed,
+        selected: Math.min(Math.max(state.selected, 0), s.keyframes.length - 1),
+        scheme: s.scheme,
+        levels: s.levels,
+        compare: s.compare,
+        view: { ...s.view },
+        speed: s.speed,
+        loop: s.loop,
+      });
+      history.record(before);
       notify('keyframes');
       notify('settings');
       notify('view');
     },
   };
 
-  recompute();
+  apply({});
   return store;
 }
 

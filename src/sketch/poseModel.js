@@ -1,0 +1,83 @@
+// The object whose pose is interpolated: a small plane (nose along its x axis, wings along y,
+// fin up z) carrying its own axis triad (x red, y green, z blue), so yaw, pitch and roll are
+// all visible. Built once per body colour with buildGeometry and drawn with model().
+import { AXIS_COLORS } from './lineWriters.js';
+
+/** Length of the triad arrows, in world units (the plane is about 1 unit long). */
+export const TRIAD_LENGTH = 0.75;
+
+const rgb = (c) => c.map((x) => Math.round(x * 255));
+
+function arrow(p, axis, color) {
+  // p5's cylinder and cone stand along +y; turn them onto the wanted axis.
+  p.push();
+  if (axis === 0) p.rotateZ(-Math.PI / 2);
+  if (axis === 2) p.rotateX(Math.PI / 2);
+  p.fill(...rgb(color));
+  p.translate(0, TRIAD_LENGTH / 2, 0);
+  p.cylinder(0.022, TRIAD_LENGTH, 8, 1);
+  p.translate(0, TRIAD_LENGTH / 2 + 0.06, 0);
+  p.cone(0.055, 0.13, 10, 1);
+  p.pop();
+}
+
+function plane(p, body, trim) {
+  p.fill(...body);
+  p.box(0.9, 0.13, 0.13); // fuselage
+  p.push();
+  p.translate(0.46, 0, 0);
+  p.fill(...trim);
+  p.box(0.06, 0.1, 0.1); // nose
+  p.pop();
+  p.fill(...body);
+  p.push();
+  p.translate(0.05, 0, 0.02);
+  p.box(0.26, 1.1, 0.03); // wings
+  p.pop();
+  p.push();
+  p.translate(-0.38, 0, 0.03);
+  p.box(0.14, 0.42, 0.025); // tail plane
+  p.translate(0, 0, 0.12);
+  p.fill(...trim);
+  p.box(0.14, 0.025, 0.22); // fin (up = +z)
+  p.pop();
+}
+
+/**
+ * Returns a function `geometryFor(bodyColor)` ([r, g, b] in 0..1) that builds, once per
+ * colour, the plane with its triad, and caches it.
+ */
+export function createPoseModels(p) {
+  const cache = new Map();
+  return function geometryFor(bodyColor) {
+    const key = bodyColor.join(',');
+    let geometry = cache.get(key);
+    if (!geometry) {
+      const body = rgb(bodyColor);
+      const trim = body.map((x) => Math.round(x * 0.55));
+      geometry = p.buildGeometry(() => {
+        p.noStroke();
+        plane(p, body, trim);
+        AXIS_COLORS.forEach((c, axis) => arrow(p, axis, c));
+      });
+      cache.set(key, geometry);
+    }
+    return geometry;
+  };
+}
+
+/**
+ * Draws `geometry` at `position` with the 3×3 matrix R (column-major), which need not be a
+ * rotation: a direct-R frame shows its shrinking and shear on the model itself.
+ */
+export function drawPose(p, geometry, position, R, scale = 1) {
+  p.push();
+  p.applyMatrix(
+    R[0] * scale, R[1] * scale, R[2] * scale, 0,
+    R[3] * scale, R[4] * scale, R[5] * scale, 0,
+    R[6] * scale, R[7] * scale, R[8] * scale, 0,
+    position[0], position[1], position[2], 1,
+  );
+  p.model(geometry);
+  p.pop();
+}

@@ -1,0 +1,21 @@
+// window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
+// timings). Documented in docs/ARCHITECTURE.md and the README.
+
+/**
+ * Builds the handle from the store and the sketch's view handle. Reading a property always
+ * gives the current value (keyframes and snapshots as copies).
+ */
+export function createAppHandle(store, view) {
+  const app = Object.create(store);
+  Object.defineProperties(app, {
+    canvas: { get: () => view.canvas, enumerable: true },
+    stats: { get: () => view.stats, enumerable: true },
+    camera: { get: () => view.camera, enumerable: true },
+    hovered: { get: () => view.hovered, enumerable: true },
+    dragMode: { get: () => view.dragMode, enumerable: true },
+  });
+  app.screenPositionOf = (i) => view.screenPositionOf(i);
+  app.p5 = view.p5;
+  app.setDragMode = (mode) => view.setDragMode(mode);
+  return app;
+}
