@@ -1,10 +1,30 @@
-// Wiring: create the state, the sketch and the controls, and expose them as window.app.
+// Wiring: create the state, the sketch and the controls, and expose them as window.app
+// (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
+import './styles/app.css';
 import { createStore } from './state/store.js';
-import { createSketch } from './sketch/sketch.js';
 import { createAppHandle } from './state/appHandle.js';
+import { createSketch } from './sketch/sketch.js';
+import { createControls } from './ui/controls.js';
+import { installShortcuts } from './ui/controlsShortcuts.js';
+import { createKeyframePanel } from './ui/keyframePanel.js';
+
+const message = document.getElementById('app-message');
+/** Shows a short message under the sketch; kind 'error' marks a refusal. */
+function say(text, kind = 'info') {
+  message.textContent = text;
+  message.dataset.kind = kind;
+}
 
 const store = createStore();
 const view = await createSketch(store, document.getElementById('sketch'));
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
+
+createControls(app, document.getElementById('controls'), say);
+createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
+installShortcuts(app, say);
+
+// ---- Other parts of the page: one line each, filled in when the branches are merged. ----
+// e.g. initWriteup(app);
+// ---- end of other parts ----

@@ -83,7 +83,13 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
       if (index < 0) return false;
       const kf = store.keyframes[index];
       const normal = viewDirection(camera.matrices.view);
-      const ray = screenRay(camera.matrices.inverse, x, y, camera.matrices.width, camera.matrices.height);
+      const ray = screenRay(
+        camera.matrices.inverse,
+        x,
+        y,
+        camera.matrices.width,
+        camera.matrices.height,
+      );
       const hit = intersectRayPlane(ray, kf.position, normal) ?? kf.position;
       const centre = screenPosition(kf.position);
       dragging = {

@@ -42,7 +42,12 @@ export function ghostStride(frameCount, maxGhosts) {
  * `tint` mixes each axis colour toward white (0 = pure, 1 = white); `colors` replaces the
  * axis colours by one [r, g, b] for all three.
  */
-export function writeTriads(batch, positions, rotations, { stride = 1, size, width, alpha, tint = 0, color = null, skip = 0 }) {
+export function writeTriads(
+  batch,
+  positions,
+  rotations,
+  { stride = 1, size, width, alpha, tint = 0, color = null, skip = 0 },
+) {
   const n = positions.length;
   reserve(batch, batch.count + 3 * Math.ceil(n / stride));
   const palette = AXIS_COLORS.map((c) => {

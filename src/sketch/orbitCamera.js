@@ -9,7 +9,12 @@ export const ORBIT_SENSITIVITY = 0.008;
 export const DISTANCE_RANGE = [3, 60];
 
 /** A camera looking at the origin from the front-right, slightly above. */
-export function createOrbit({ yaw = -1.05, pitch = 0.42, distance = 13, target = [0, 0, 0.9] } = {}) {
+export function createOrbit({
+  yaw = -1.05,
+  pitch = 0.42,
+  distance = 13,
+  target = [0, 0, 0.9],
+} = {}) {
   return { yaw, pitch, distance, target: Array.from(target) };
 }
 

@@ -123,7 +123,9 @@ export function trackballRotation(a, b, view) {
   const angle = Math.atan2(s, c);
   if (s < 1e-12) return phiToR([0, 0, 0]);
   // World axis = Vᵀ · view axis; V's rows are view[0,4,8], view[1,5,9], view[2,6,10].
-  const w = [0, 1, 2].map((k) => view[k * 4] * axis[0] + view[k * 4 + 1] * axis[1] + view[k * 4 + 2] * axis[2]);
+  const w = [0, 1, 2].map(
+    (k) => view[k * 4] * axis[0] + view[k * 4 + 1] * axis[1] + view[k * 4 + 2] * axis[2],
+  );
   const k = angle / s;
   return phiToR([w[0] * k, w[1] * k, w[2] * k]);
 }

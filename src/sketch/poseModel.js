@@ -73,10 +73,22 @@ export function createPoseModels(p) {
 export function drawPose(p, geometry, position, R, scale = 1) {
   p.push();
   p.applyMatrix(
-    R[0] * scale, R[1] * scale, R[2] * scale, 0,
-    R[3] * scale, R[4] * scale, R[5] * scale, 0,
-    R[6] * scale, R[7] * scale, R[8] * scale, 0,
-    position[0], position[1], position[2], 1,
+    R[0] * scale,
+    R[1] * scale,
+    R[2] * scale,
+    0,
+    R[3] * scale,
+    R[4] * scale,
+    R[5] * scale,
+    0,
+    R[6] * scale,
+    R[7] * scale,
+    R[8] * scale,
+    0,
+    position[0],
+    position[1],
+    position[2],
+    1,
   );
   p.model(geometry);
   p.pop();

@@ -48,7 +48,13 @@ export function createSketch(store, container) {
       }
 
       function updateCursor() {
-        const c = drag.dragging ? 'grabbing' : orbiting ? 'move' : drag.hovered >= 0 ? 'grab' : 'default';
+        const c = drag.dragging
+          ? 'grabbing'
+          : orbiting
+            ? 'move'
+            : drag.hovered >= 0
+              ? 'grab'
+              : 'default';
         if (p.canvas.style.cursor !== c) p.canvas.style.cursor = c;
       }
 
@@ -76,7 +82,8 @@ export function createSketch(store, container) {
       function handlePointerUp(event) {
         drag.stopDragging();
         orbiting = null;
-        if (p.canvas.hasPointerCapture(event.pointerId)) p.canvas.releasePointerCapture(event.pointerId);
+        if (p.canvas.hasPointerCapture(event.pointerId))
+          p.canvas.releasePointerCapture(event.pointerId);
         const [x, y] = pointerPosition(event);
         drag.handleHover(x, y);
         updateCursor();
@@ -90,7 +97,12 @@ export function createSketch(store, container) {
       /** Arrow keys move the selected keyframe in the view plane; with Shift they turn it. */
       function handleKey(event) {
         const i = store.selected;
-        const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+        const arrows = {
+          ArrowLeft: [-1, 0],
+          ArrowRight: [1, 0],
+          ArrowUp: [0, 1],
+          ArrowDown: [0, -1],
+        };
         const step = arrows[event.key];
         if (!step || i < 0 || event.ctrlKey || event.metaKey || event.altKey) return;
         event.preventDefault();
@@ -130,8 +142,18 @@ export function createSketch(store, container) {
         const keyframes = store.keyframes;
         keyframes.forEach((kf, i) => {
           const color =
-            i === drag.hovered ? HOVER_COLOR : i === store.selected ? SELECTED_COLOR : KEYFRAME_COLOR;
-          drawPose(p, geometryFor(color), kf.position, kf.rotation, i === store.selected ? 1.08 : 1);
+            i === drag.hovered
+              ? HOVER_COLOR
+              : i === store.selected
+                ? SELECTED_COLOR
+                : KEYFRAME_COLOR;
+          drawPose(
+            p,
+            geometryFor(color),
+            kf.position,
+            kf.rotation,
+            i === store.selected ? 1.08 : 1,
+          );
         });
       }
 
@@ -142,7 +164,13 @@ export function createSketch(store, container) {
         for (const [, overlay] of store.overlays) {
           const n = overlay.frames.positions.length;
           const j = Math.min(n - 1, Math.round(store.time * (n - 1)));
-          drawPose(p, geometryFor(overlay.color), overlay.frames.positions[j], overlay.frames.rotations[j], 0.9);
+          drawPose(
+            p,
+            geometryFor(overlay.color),
+            overlay.frames.positions[j],
+            overlay.frames.rotations[j],
+            0.9,
+          );
         }
       }
 
@@ -232,7 +260,11 @@ export function createSketch(store, container) {
             drawMs: drawTimes.median(),
             computeMs: store.computeMs,
             ghostStride: batches.ghostStride,
-            segments: batches.path.count + batches.ghosts.count + batches.overlays.count + batches.grid.count,
+            segments:
+              batches.path.count +
+              batches.ghosts.count +
+              batches.overlays.count +
+              batches.grid.count,
           };
         },
         get camera() {
@@ -246,7 +278,8 @@ export function createSketch(store, container) {
         },
         /** 'move' (Shift turns) or 'turn' (Shift moves). */
         setDragMode(mode) {
-          if (mode !== 'move' && mode !== 'turn') throw new Error(`drag mode must be 'move' or 'turn'`);
+          if (mode !== 'move' && mode !== 'turn')
+            throw new Error(`drag mode must be 'move' or 'turn'`);
           dragMode = mode;
         },
         /** The p5 instance, for console experiments. */

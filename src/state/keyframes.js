@@ -54,11 +54,7 @@ export function validateKeyframe(kf, what = 'keyframe') {
     if (!finiteVector(kf.rotation, 9)) {
       throw new Error(`${what}: rotation must be 9 finite numbers (column-major 3×3)`);
     }
-    try {
-      assertRotation(Array.from(kf.rotation), `${what}: rotation`);
-    } catch (err) {
-      throw new Error(err.message);
-    }
+    assertRotation(Array.from(kf.rotation), `${what}: rotation`);
     rotation = Array.from(kf.rotation);
   } else if (kf.phi !== undefined) {
     if (!finiteVector(kf.phi, 3)) throw new Error(`${what}: phi must be three finite numbers`);

@@ -16,7 +16,9 @@ export function parseColor(color) {
   ) {
     return color.map((c) => c / 255);
   }
-  throw new Error(`a colour must be '#rrggbb' or [r, g, b] from 0 to 255 (got ${JSON.stringify(color)})`);
+  throw new Error(
+    `a colour must be '#rrggbb' or [r, g, b] from 0 to 255 (got ${JSON.stringify(color)})`,
+  );
 }
 
 function isFiniteArray(value, length) {

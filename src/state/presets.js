@@ -10,7 +10,8 @@ const Z = [0, 0, 1];
 function pose(position, ...turns) {
   // turns are [axis, degrees] pairs, applied in the body frame from left to right.
   let R = fromAxisAngleDegrees(Z, 0);
-  for (const [axis, degrees] of turns) R = Array.from(multiply(R, fromAxisAngleDegrees(axis, degrees)));
+  for (const [axis, degrees] of turns)
+    R = Array.from(multiply(R, fromAxisAngleDegrees(axis, degrees)));
   return { position, rotation: R };
 }
 

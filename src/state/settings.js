@@ -36,7 +36,9 @@ export function validateSpeed(speed) {
     speed < SPEED_RANGE[0] ||
     speed > SPEED_RANGE[1]
   ) {
-    throw new RangeError(`speed must be from ${SPEED_RANGE[0]} to ${SPEED_RANGE[1]} (got ${speed})`);
+    throw new RangeError(
+      `speed must be from ${SPEED_RANGE[0]} to ${SPEED_RANGE[1]} (got ${speed})`,
+    );
   }
   return speed;
 }

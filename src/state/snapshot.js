@@ -14,7 +14,9 @@ export function validateSnapshot(snapshot, defaults) {
     throw new Error('a snapshot must be an object');
   }
   if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
-    throw new Error(`snapshot version ${snapshot.version} is not supported (expected ${SNAPSHOT_VERSION})`);
+    throw new Error(
+      `snapshot version ${snapshot.version} is not supported (expected ${SNAPSHOT_VERSION})`,
+    );
   }
   const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
   const keyframes = validateKeyframes(snapshot.keyframes);
@@ -26,7 +28,8 @@ export function validateSnapshot(snapshot, defaults) {
   if (compare !== null) validateScheme(compare, 'snapshot.compare');
   const view = { ...defaults.view };
   const given = pick('view');
-  if (given === null || typeof given !== 'object') throw new Error('snapshot.view must be an object');
+  if (given === null || typeof given !== 'object')
+    throw new Error('snapshot.view must be an object');
   for (const [layer, on] of Object.entries(given)) {
     if (!VIEW_LAYERS.includes(layer)) throw new Error(`snapshot.view: unknown layer '${layer}'`);
     if (typeof on !== 'boolean') throw new Error(`snapshot.view.${layer} must be true or false`);
@@ -35,5 +38,15 @@ export function validateSnapshot(snapshot, defaults) {
   const speed = validateSpeed(pick('speed'));
   const loop = pick('loop');
   if (typeof loop !== 'boolean') throw new Error('snapshot.loop must be true or false');
-  return { version: SNAPSHOT_VERSION, keyframes, scheme, levels, closed, compare, view, speed, loop };
+  return {
+    version: SNAPSHOT_VERSION,
+    keyframes,
+    scheme,
+    levels,
+    closed,
+    compare,
+    view,
+    speed,
+    loop,
+  };
 }

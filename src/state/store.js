@@ -3,12 +3,24 @@
 // The dense frames (and the compare overlay) are recomputed here, and only here, when the
 // keyframes or a setting change; drawing code only reads them.
 import { densify } from '../math/path.js';
-import { copyKeyframes, MIN_KEYFRAMES, MAX_KEYFRAMES, validateKeyframes, validateKeyframe } from './keyframes.js';
+import {
+  copyKeyframes,
+  MIN_KEYFRAMES,
+  MAX_KEYFRAMES,
+  validateKeyframes,
+  validateKeyframe,
+} from './keyframes.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { advanceTime, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
 import { createRollingMedian } from './rollingMedian.js';
-import { MAX_LEVELS, VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
+import {
+  MAX_LEVELS,
+  VIEW_LAYERS,
+  validateLevels,
+  validateScheme,
+  validateSpeed,
+} from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -62,7 +74,9 @@ export function createStore({ preset = 'default' } = {}) {
     const t0 = performance.now();
     const options = { levels: next.levels, closed: next.closed };
     const main = densify(next.keyframes, { ...options, scheme: next.scheme });
-    const compare = next.compare ? densify(next.keyframes, { ...options, scheme: next.compare }) : null;
+    const compare = next.compare
+      ? densify(next.keyframes, { ...options, scheme: next.compare })
+      : null;
     return { main, compare, ms: performance.now() - t0 };
   }
 
@@ -99,7 +113,11 @@ export function createStore({ preset = 'default' } = {}) {
   }
 
   function editValue() {
-    return { keyframes: copyKeyframes(state.keyframes), closed: state.closed, selected: state.selected };
+    return {
+      keyframes: copyKeyframes(state.keyframes),
+      closed: state.closed,
+      selected: state.selected,
+    };
   }
 
   function restore(value) {
@@ -238,7 +256,8 @@ export function createStore({ preset = 'default' } = {}) {
       if (!VIEW_LAYERS.includes(layer)) {
         throw new Error(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
       }
-      if (typeof on !== 'boolean') throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
+      if (typeof on !== 'boolean')
+        throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
       if (state.view[layer] === on) return;
       state.view[layer] = on;
       notify('view');
@@ -259,6 +278,8 @@ export function createStore({ preset = 'default' } = {}) {
         { position: position ?? current.position, rotation: rotation ?? current.rotation },
         `keyframe ${i + 1}`,
       );
+      const same = (a, b) => a.every((x, k) => x === b[k]);
+      if (same(next.position, current.position) && same(next.rotation, current.rotation)) return;
       const keyframes = state.keyframes.slice();
       keyframes[i] = next;
       commitKeyframes(keyframes);
@@ -314,9 +335,13 @@ export function createStore({ preset = 'default' } = {}) {
     },
     loadPreset(id) {
       const preset = findPreset(id);
-      if (!preset) throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
+      if (!preset)
+        throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
       state.time = 0;
-      commitKeyframes(validateKeyframes(preset.keyframes()), { closed: preset.closed, selected: 0 });
+      commitKeyframes(validateKeyframes(preset.keyframes()), {
+        closed: preset.closed,
+        selected: 0,
+      });
     },
 
     /** Starts a gesture: the keyframe edits until endGesture() are one undo step. */
@@ -394,7 +419,8 @@ export function createStore({ preset = 'default' } = {}) {
      * checked, then kept as given (do not modify them afterwards; set them again instead).
      */
     setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id) } = {}) {
-      if (typeof id !== 'string' || id === '') throw new Error('an overlay needs a non-empty string id');
+      if (typeof id !== 'string' || id === '')
+        throw new Error('an overlay needs a non-empty string id');
       if (overlayFrames === null) {
         if (overlays.delete(id)) {
           overlaysVersion++;
