@@ -41,10 +41,10 @@ export function rebuildFrames(batches, frames, closed) {
   });
 }
 
-/** Rewrites the overlay batch from the store's overlays ([id, { frames, color }] pairs). */
-export function rebuildOverlays(batches, overlays, closed) {
+/** Rewrites the overlay batch from the store's overlays ([id, { frames, color, closed }]). */
+export function rebuildOverlays(batches, overlays) {
   clearBatch(batches.overlays);
-  for (const [, { frames, color }] of overlays) {
+  for (const [, { frames, color, closed }] of overlays) {
     writePath(batches.overlays, frames.positions, { color: [...color, 0.9], width: 2.5, closed });
     writeTriads(batches.overlays, frames.positions, frames.rotations, {
       stride: ghostStride(frames.positions.length, MAX_OVERLAY_GHOSTS),

@@ -90,6 +90,7 @@ export function createStore({ preset = 'default' } = {}) {
         frames: derived.compare,
         color: parseColor(COMPARE_COLOR),
         label: `Compare: ${state.compare}`,
+        closed: state.closed,
       });
       overlaysVersion++;
     } else if (overlays.delete(COMPARE_OVERLAY)) {
@@ -418,7 +419,7 @@ export function createStore({ preset = 'default' } = {}) {
      * Sets (or with null removes) an extra path and object drawn in `color`. The frames are
      * checked, then kept as given (do not modify them afterwards; set them again instead).
      */
-    setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id) } = {}) {
+    setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
       if (typeof id !== 'string' || id === '')
         throw new Error('an overlay needs a non-empty string id');
       if (overlayFrames === null) {
@@ -429,7 +430,9 @@ export function createStore({ preset = 'default' } = {}) {
         return;
       }
       validateFrames(overlayFrames, `overlay '${id}'`);
-      overlays.set(id, { frames: overlayFrames, color: parseColor(color), label: String(label) });
+      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      const parsed = parseColor(color);
+      overlays.set(id, { frames: overlayFrames, color: parsed, label: String(label), closed });
       overlaysVersion++;
       notify('view');
     },

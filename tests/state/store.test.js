@@ -1,0 +1,250 @@
+import { describe, expect, it, vi } from 'vitest';
+import { COMPARE_OVERLAY, createStore } from '../../src/state/store.js';
+import { PRESETS } from '../../src/state/presets.js';
+import { isRotation } from '../../src/math/rotation.js';
+import { expectClose } from '../helpers/close.js';
+
+const I = [1, 0, 0, 0, 1, 0, 0, 0, 1];
+
+describe('createStore', () => {
+  it('starts from the default preset with frames for its scheme and levels', () => {
+    const store = createStore();
+    expect(store.keyframeCount).toBe(4);
+    expect(store.frames.positions.length).toBe(3 * 2 ** store.levels + 1);
+    expect(store.scheme).toBe('four-point');
+  });
+
+  it('keeps the keyframes exactly at multiples of 2^levels', () => {
+    const store = createStore();
+    const span = 2 ** store.levels;
+    store.keyframes.forEach((kf, i) => {
+      expectClose(store.frames.positions[i * span], kf.position, 0);
+      expectClose(store.frames.rotations[i * span], kf.rotation, 1e-15);
+    });
+  });
+
+  it('hands out copies of the keyframes that cannot change the state', () => {
+    const store = createStore();
+    store.keyframes[0].position[0] = 99;
+    expect(store.keyframes[0].position[0]).not.toBe(99);
+  });
+});
+
+describe('settings', () => {
+  it('recomputes the frames when the scheme changes, and only then', () => {
+    const store = createStore();
+    const version = store.framesVersion;
+    store.setScheme('four-point');
+    expect(store.framesVersion).toBe(version);
+    store.setScheme('direct-r');
+    expect(store.framesVersion).toBe(version + 1);
+    const dets = store.frames.rotations.map((R) => isRotation(R));
+    expect(dets).toContain(false);
+  });
+
+  it('refuses an unknown scheme and keeps the old one', () => {
+    const store = createStore();
+    expect(() => store.setScheme('cubic')).toThrow(/scheme must be one of/);
+    expect(store.scheme).toBe('four-point');
+  });
+
+  it('accepts levels 0 and 8 and refuses 9 with a message', () => {
+    const store = createStore();
+    store.setLevels(0);
+    expect(store.frames.positions.length).toBe(4);
+    store.setLevels(8);
+    expect(store.frames.positions.length).toBe(3 * 256 + 1);
+    expect(() => store.setLevels(9)).toThrow(/from 0 to 8/);
+    expect(() => store.setLevels(2.5)).toThrow(RangeError);
+    expect(store.levels).toBe(8);
+  });
+
+  it('notifies subscribers with the kind of change, and stops after unsubscribing', () => {
+    const store = createStore();
+    const seen = [];
+    const stop = store.subscribe((_, change) => seen.push(change.kind));
+    store.setScheme('slerp');
+    store.setView('ghosts', false);
+    store.updateKeyframe(1, { position: [0, 0, 1] });
+    stop();
+    store.setScheme('linear');
+    expect(seen).toEqual(['settings', 'view', 'keyframes']);
+  });
+
+  it('computes the compare overlay with the second scheme and removes it again', () => {
+    const store = createStore();
+    store.setCompare('linear');
+    const [[id, overlay]] = store.overlays;
+    expect(id).toBe(COMPARE_OVERLAY);
+    expect(overlay.frames.scheme).toBe('linear');
+    expect(overlay.frames.positions.length).toBe(store.frames.positions.length);
+    store.setCompare(null);
+    expect(store.overlays).toEqual([]);
+  });
+});
+
+describe('editing keyframes', () => {
+  it('undoes and redoes a position edit', () => {
+    const store = createStore();
+    const before = store.keyframes[1].position;
+    store.updateKeyframe(1, { position: [0, 0, 2] });
+    expect(store.keyframes[1].position).toEqual([0, 0, 2]);
+    expect(store.undo()).toBe(true);
+    expect(store.keyframes[1].position).toEqual(before);
+    expect(store.redo()).toBe(true);
+    expect(store.keyframes[1].position).toEqual([0, 0, 2]);
+  });
+
+  it('makes a whole gesture one undo step', () => {
+    const store = createStore();
+    const before = store.keyframes[2].position;
+    store.beginGesture();
+    for (let k = 1; k <= 10; k++) store.updateKeyframe(2, { position: [k / 10, 0, 1] });
+    store.endGesture();
+    expect(store.keyframes[2].position).toEqual([1, 0, 1]);
+    store.undo();
+    expect(store.keyframes[2].position).toEqual(before);
+    expect(store.canUndo).toBe(false);
+  });
+
+  it('records no step for a gesture that changed nothing', () => {
+    const store = createStore();
+    store.beginGesture();
+    store.endGesture();
+    expect(store.canUndo).toBe(false);
+  });
+
+  it('refuses a bad rotation without changing anything', () => {
+    const store = createStore();
+    const before = store.keyframes;
+    const version = store.framesVersion;
+    expect(() => store.updateKeyframe(0, { rotation: [1, 0, 0, 0, 1, 0, 0, 0, -1] })).toThrow(
+      /not a rotation/,
+    );
+    expect(store.keyframes).toEqual(before);
+    expect(store.framesVersion).toBe(version);
+    expect(store.canUndo).toBe(false);
+  });
+
+  it('inserts a keyframe after the selected one on the path and selects it', () => {
+    const store = createStore();
+    store.select(1);
+    const middle = store.frames.positions[1.5 * 2 ** store.levels];
+    store.insertKeyframe();
+    expect(store.keyframeCount).toBe(5);
+    expect(store.selected).toBe(2);
+    expectClose(store.keyframes[2].position, middle, 0);
+  });
+
+  it('deletes the selected keyframe but never goes below two', () => {
+    const store = createStore();
+    store.deleteKeyframe();
+    store.deleteKeyframe();
+    expect(store.keyframeCount).toBe(2);
+    expect(() => store.deleteKeyframe()).toThrow(/at least 2 keyframes/);
+    expect(store.keyframeCount).toBe(2);
+  });
+
+  it('keeps three keyframes on a closed path', () => {
+    const store = createStore({ preset: 'closed-loop' });
+    while (store.keyframeCount > 3) store.deleteKeyframe(0);
+    expect(() => store.deleteKeyframe(0)).toThrow(/closed path needs at least 3/);
+  });
+
+  it('refuses setKeyframes with a single keyframe and keeps the old ones', () => {
+    const store = createStore();
+    const before = store.keyframes;
+    expect(() => store.setKeyframes([{ position: [0, 0, 0], rotation: I }])).toThrow(/at least 2/);
+    expect(store.keyframes).toEqual(before);
+  });
+});
+
+describe('presets', () => {
+  it.each(PRESETS.map((p) => [p.id, p]))('loads %s with valid keyframes', (id, preset) => {
+    const store = createStore();
+    store.loadPreset(id);
+    expect(store.closed).toBe(preset.closed);
+    expect(store.keyframes.every((kf) => isRotation(kf.rotation))).toBe(true);
+    store.undo();
+    expect(store.keyframeCount).toBe(4);
+  });
+
+  it('has a θ = π crossing whose φ flips sign between two keyframes', () => {
+    const store = createStore({ preset: 'crossing-pi' });
+    // 170° and 190° about z: the stored matrices' z-turns are ±170°.
+    const R2 = store.keyframes[2].rotation;
+    const R3 = store.keyframes[3].rotation;
+    expectClose(Math.atan2(R2[1], R2[0]), (170 * Math.PI) / 180, 1e-12);
+    expectClose(Math.atan2(R3[1], R3[0]), (-170 * Math.PI) / 180, 1e-12);
+  });
+});
+
+describe('overlays', () => {
+  it('stores an overlay with its colour parsed and removes it with null', () => {
+    const store = createStore();
+    const listener = vi.fn();
+    store.subscribe(listener);
+    const frames = { positions: [[0, 0, 0]], rotations: [I] };
+    store.setOverlay('check', frames, { color: '#ff8000', label: 'Your answer' });
+    expect(store.overlays).toEqual([
+      ['check', { frames, color: [1, 128 / 255, 0], label: 'Your answer', closed: false }],
+    ]);
+    store.setOverlay('check', null);
+    expect(store.overlays).toEqual([]);
+    expect(listener).toHaveBeenCalledTimes(2);
+  });
+
+  it('refuses frames of unequal lengths and bad colours', () => {
+    const store = createStore();
+    expect(() => store.setOverlay('x', { positions: [[0, 0, 0]], rotations: [] })).toThrow(
+      /equal length/,
+    );
+    expect(() =>
+      store.setOverlay('x', { positions: [[0, 0, 0]], rotations: [I] }, { color: 'blue' }),
+    ).toThrow(/colour/);
+    expect(store.overlays).toEqual([]);
+  });
+});
+
+describe('snapshots', () => {
+  it('restores everything the user set', () => {
+    const a = createStore();
+    a.setScheme('log-exp');
+    a.setLevels(6);
+    a.setCompare('slerp');
+    a.setView('path', false);
+    a.updateKeyframe(0, { position: [1, 2, 3] });
+    const snapshot = JSON.parse(JSON.stringify(a.getSnapshot()));
+    const b = createStore();
+    b.loadSnapshot(snapshot);
+    expect(b.getSnapshot()).toEqual(a.getSnapshot());
+    expect(b.frames.positions.length).toBe(a.frames.positions.length);
+  });
+
+  it('refuses a bad snapshot and changes nothing', () => {
+    const store = createStore();
+    const before = store.getSnapshot();
+    const bad = { ...before, levels: 12 };
+    expect(() => store.loadSnapshot(bad)).toThrow(/from 0 to 8/);
+    expect(() => store.loadSnapshot({ ...before, view: { fog: true } })).toThrow(/unknown layer/);
+    expect(store.getSnapshot()).toEqual(before);
+  });
+});
+
+describe('playback', () => {
+  it('advances time while playing and not while paused', () => {
+    const store = createStore();
+    store.advance(0.2);
+    expectClose(store.time, (0.2 * store.speed) / 3, 1e-15);
+    store.pause();
+    store.advance(0.2);
+    expectClose(store.time, (0.2 * store.speed) / 3, 1e-15);
+  });
+
+  it('maps time to the frame index', () => {
+    const store = createStore();
+    store.setTime(1);
+    expect(store.frameIndex).toBe(store.frames.positions.length - 1);
+    expect(() => store.setTime(2)).toThrow(/from 0 to 1/);
+  });
+});
