@@ -1,0 +1,277 @@
+import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+import {
+  changedPixels,
+  dragOnCanvas,
+  drawnPixels,
+  freeze,
+  nextFrames,
+  readPixels,
+  waitForApp,
+} from './sketchHelpers.js';
+
+const SCHEMES = [
+  ['Linear', 'linear'],
+  ['Direct R', 'direct-r'],
+  ['SLERP', 'slerp'],
+  ['Log-exp 4-point', 'log-exp'],
+  ['4-point', 'four-point'],
+];
+
+describe('the interactive sketch', () => {
+  let browser;
+  let opened;
+  let page;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+  beforeEach(async () => {
+    opened = await openPage(browser, inject('baseURL'));
+    page = opened.page;
+    await waitForApp(page);
+  });
+  afterEach(() => opened?.context.close());
+
+  it('loads with no console error and no request off its origin, and exposes window.app', async () => {
+    const members = await page.evaluate(() =>
+      [
+        'keyframes',
+        'frames',
+        'scheme',
+        'levels',
+        'setScheme',
+        'setLevels',
+        'setKeyframes',
+        'screenPositionOf',
+        'stats',
+        'subscribe',
+        'setOverlay',
+        'getSnapshot',
+        'loadSnapshot',
+        'time',
+        'frameIndex',
+        'canvas',
+      ].filter((name) => window.app[name] === undefined),
+    );
+    expect(members).toEqual([]);
+    expect(await page.evaluate(() => window.app.canvas instanceof HTMLCanvasElement)).toBe(true);
+    expect(opened.consoleErrors).toEqual([]);
+    expect(opened.externalRequests).toEqual([]);
+  });
+
+  it('draws a scene that is not blank, with the keyframes in their own colour', async () => {
+    await freeze(page);
+    const shot = await readPixels(page);
+    expect(drawnPixels(shot)).toBeGreaterThan(shot.data.length * 0.01);
+    const orange = await page.evaluate(() => {
+      const c = document.createElement('canvas');
+      const src = window.app.canvas;
+      c.width = src.width;
+      c.height = src.height;
+      const ctx = c.getContext('2d');
+      ctx.drawImage(src, 0, 0);
+      const d = ctx.getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let k = 0; k < d.length; k += 4)
+        if (d[k] > 180 && d[k + 1] > 60 && d[k + 1] < 150 && d[k + 2] < 70) n++;
+      return n;
+    });
+    expect(orange).toBeGreaterThan(200);
+  });
+
+  it('changes the picture for each scheme chosen in the labelled radio group', async () => {
+    await freeze(page);
+    const still = await readPixels(page);
+    await nextFrames(page, 3);
+    expect(changedPixels(still, await readPixels(page))).toBe(0);
+    let before = still;
+    for (const [name, id] of SCHEMES) {
+      await page.getByRole('radio', { name, exact: true }).check();
+      await nextFrames(page, 3);
+      expect(await page.evaluate(() => window.app.scheme)).toBe(id);
+      const after = await readPixels(page);
+      expect(changedPixels(before, after), `pixels changed by ${name}`).toBeGreaterThan(20);
+      before = after;
+    }
+  });
+
+  it('moves keyframe i, and not the camera, when it is dragged with the mouse', async () => {
+    await freeze(page);
+    const i = 2;
+    const start = await page.evaluate(
+      (k) => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+        at: window.app.screenPositionOf(k),
+      }),
+      i,
+    );
+    const before = await readPixels(page);
+    await dragOnCanvas(page, start.at, { x: start.at.x + 90, y: start.at.y - 60 });
+    const end = await page.evaluate(
+      (k) => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+        at: window.app.screenPositionOf(k),
+      }),
+      i,
+    );
+    expect(end.camera).toEqual(start.camera);
+    expect(end.keyframes[i].position).not.toEqual(start.keyframes[i].position);
+    expect(end.keyframes[i].rotation).toEqual(start.keyframes[i].rotation);
+    end.keyframes.forEach((kf, k) => {
+      if (k !== i) expect(kf).toEqual(start.keyframes[k]);
+    });
+    expect(Math.abs(end.at.x - (start.at.x + 90))).toBeLessThan(2);
+    expect(Math.abs(end.at.y - (start.at.y - 60))).toBeLessThan(2);
+    expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(50);
+    // The whole drag is one undo step.
+    await page.keyboard.press('Control+z');
+    expect(await page.evaluate(() => window.app.keyframes)).toEqual(start.keyframes);
+  });
+
+  it('orbits the camera, and moves no keyframe, when empty space is dragged', async () => {
+    await freeze(page);
+    const start = await page.evaluate(() => ({
+      keyframes: window.app.keyframes,
+      camera: window.app.camera,
+    }));
+    await dragOnCanvas(page, { x: 60, y: 480 }, { x: 200, y: 440 });
+    const end = await page.evaluate(() => ({
+      keyframes: window.app.keyframes,
+      camera: window.app.camera,
+    }));
+    expect(end.keyframes).toEqual(start.keyframes);
+    expect(end.camera.yaw).not.toBe(start.camera.yaw);
+  });
+
+  it('turns a keyframe about its centre when it is dragged with Shift held', async () => {
+    await freeze(page);
+    const i = 1;
+    const start = await page.evaluate(
+      (k) => ({ kf: window.app.keyframes[k], at: window.app.screenPositionOf(k) }),
+      i,
+    );
+    await dragOnCanvas(page, start.at, { x: start.at.x + 70, y: start.at.y + 10 }, { shift: true });
+    const end = await page.evaluate((k) => window.app.keyframes[k], i);
+    expect(end.position).toEqual(start.kf.position);
+    const change = end.rotation.reduce((s, x, k) => s + Math.abs(x - start.kf.rotation[k]), 0);
+    expect(change).toBeGreaterThan(0.3);
+  });
+
+  it('highlights the keyframe under the pointer and changes the cursor', async () => {
+    await freeze(page);
+    const at = await page.evaluate(() => window.app.screenPositionOf(0));
+    const box = await page.locator('#sketch canvas').boundingBox();
+    const before = await readPixels(page);
+    await page.mouse.move(box.x + at.x, box.y + at.y);
+    await nextFrames(page, 3);
+    expect(await page.evaluate(() => window.app.hovered)).toBe(0);
+    expect(await page.evaluate(() => window.app.canvas.style.cursor)).toBe('grab');
+    expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(3);
+    await page.mouse.move(box.x + 5, box.y + 5);
+    await nextFrames(page, 2);
+    expect(await page.evaluate(() => window.app.canvas.style.cursor)).toBe('default');
+  });
+
+  it('adds, deletes, undoes and redoes keyframes with the buttons, never below two', async () => {
+    await freeze(page);
+    const count = () => page.evaluate(() => window.app.keyframeCount);
+    await page.getByRole('button', { name: 'Add keyframe' }).click();
+    expect(await count()).toBe(5);
+    await page.getByRole('button', { name: 'Undo' }).click();
+    expect(await count()).toBe(4);
+    await page.getByRole('button', { name: 'Redo' }).click();
+    expect(await count()).toBe(5);
+    const remove = page.getByRole('button', { name: 'Delete keyframe' });
+    for (let k = 0; k < 3; k++) await remove.click();
+    expect(await count()).toBe(2);
+    expect(await remove.isDisabled()).toBe(true);
+    await page.keyboard.press('Delete');
+    expect(await count()).toBe(2);
+    await page.keyboard.press('Control+z');
+    expect(await count()).toBe(3);
+    await page.keyboard.press('Control+Shift+z');
+    expect(await count()).toBe(2);
+  });
+
+  it('refuses a typed value that is not a number and keeps the old one', async () => {
+    await freeze(page);
+    const field = page.getByRole('textbox', { name: 'Keyframe 2 x', exact: true });
+    const old = await field.inputValue();
+    const before = await page.evaluate(() => window.app.keyframes[1]);
+    await field.fill('abc');
+    await field.press('Enter');
+    await expect.poll(() => page.locator('#app-message').textContent()).toMatch(/not a number/);
+    expect(await page.locator('#app-message').getAttribute('data-kind')).toBe('error');
+    expect(await field.inputValue()).toBe(old);
+    expect(await page.evaluate(() => window.app.keyframes[1])).toEqual(before);
+  });
+
+  it('refuses a zero rotation axis and accepts a good angle', async () => {
+    await freeze(page);
+    // Keyframe 1 is the identity, shown as 0° about (0, 0, 1): a zero z leaves no axis.
+    const before = await page.evaluate(() => window.app.keyframes[0]);
+    const z = page.getByRole('textbox', { name: 'Keyframe 1 axis z', exact: true });
+    await z.fill('0');
+    await z.press('Enter');
+    expect(await page.locator('#app-message').textContent()).toMatch(/axis must not be zero/);
+    expect(await z.inputValue()).toBe('1.000');
+    expect(await page.evaluate(() => window.app.keyframes[0])).toEqual(before);
+    const angle = page.getByRole('textbox', { name: 'Keyframe 3 angle (degrees)', exact: true });
+    await angle.fill('45');
+    await angle.press('Enter');
+    await nextFrames(page, 1);
+    expect(await angle.inputValue()).toBe('45.0');
+  });
+
+  it('renders at subdivision levels 0 and 8 and refuses 9 with a message', async () => {
+    await freeze(page);
+    const slider = page.getByRole('slider', { name: 'Subdivision levels' });
+    await slider.fill('0');
+    await nextFrames(page, 3);
+    expect(await page.evaluate(() => window.app.frames.positions.length)).toBe(4);
+    const zero = await readPixels(page);
+    expect(drawnPixels(zero)).toBeGreaterThan(zero.data.length * 0.005);
+    await slider.fill('8');
+    await nextFrames(page, 3);
+    expect(await page.evaluate(() => window.app.frames.positions.length)).toBe(3 * 256 + 1);
+    const eight = await readPixels(page);
+    expect(changedPixels(zero, eight)).toBeGreaterThan(100);
+    const refusal = await page.evaluate(() => {
+      try {
+        window.app.setLevels(9);
+        return null;
+      } catch (err) {
+        return err.message;
+      }
+    });
+    expect(refusal).toMatch(/from 0 to 8/);
+    expect(await page.evaluate(() => window.app.levels)).toBe(8);
+  });
+
+  it('overlays a second scheme in compare mode', async () => {
+    await freeze(page);
+    const before = await readPixels(page);
+    await page.getByRole('combobox', { name: 'Compare with' }).selectOption('direct-r');
+    await nextFrames(page, 3);
+    const overlays = await page.evaluate(() =>
+      window.app.overlays.map(([id, o]) => [id, o.frames.scheme]),
+    );
+    expect(overlays).toEqual([['compare', 'direct-r']]);
+    expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(50);
+  });
+
+  it('moves the selected keyframe with the arrow keys once the canvas has focus', async () => {
+    await freeze(page);
+    const before = await page.evaluate(() => window.app.keyframes[0].position);
+    await page.locator('#sketch canvas').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowUp');
+    const after = await page.evaluate(() => window.app.keyframes[0].position);
+    const moved = Math.hypot(...after.map((x, k) => x - before[k]));
+    expect(moved).toBeGreaterThan(0.13);
+    expect(moved).toBeLessThan(0.15);
+  });
+});
