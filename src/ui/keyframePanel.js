@@ -75,6 +75,13 @@ export function createKeyframePanel(app, container, say) {
         else angle = value;
         app.updateKeyframe(i, { rotation: fromAxisAngleDegrees(axis, angle) });
       }
+      // Show the value as stored: φ is kept with θ in [0°, 180°], so 200° reads back as 160°
+      // about the opposite axis.
+      const stored = displayValues(app.keyframes[i]);
+      rows[i].inputs.forEach((other, k) => {
+        const f = FIELDS[k];
+        other.value = format(stored[f.group][f.index], f.digits);
+      });
       say(`Set ${name} to ${value}.`);
     } catch (err) {
       say(
