@@ -1,0 +1,94 @@
+// Speed figures of the sketch in headless Chromium: at 20 keyframes × 8 levels (4,865 frames),
+// the time to recompute the path and rewrite the drawn buffers after a drag move, and the
+// JavaScript time of one draw() with every layer shown (and with a compare overlay).
+// Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
+import { build } from 'vite';
+import { launchBrowser, openPage } from '../tests/e2e/browser.js';
+import { startStaticServer } from '../tests/e2e/static-server.js';
+
+if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
+const server = await startStaticServer('dist');
+const browser = await launchBrowser();
+const { page, consoleErrors } = await openPage(browser, server.url);
+await page.waitForFunction(() => window.app && window.app.canvas, null, { timeout: 30_000 });
+
+const frames = (n) =>
+  page.evaluate(
+    (count) =>
+      new Promise((resolve) => {
+        const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
+        step(count);
+      }),
+    n,
+  );
+
+/** 20 keyframes on a helix with sizeable, varied turns (deterministic). */
+await page.evaluate(() => {
+  const list = Array.from({ length: 20 }, (_, k) => {
+    const a = k * 0.55;
+    return {
+      position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
+      phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
+    };
+  });
+  window.app.setKeyframes(list);
+  window.app.setLevels(8);
+  window.app.pause();
+  window.app.setTime(0.4);
+});
+await frames(5);
+
+async function dragMoves(scheme, moves = 70) {
+  await page.evaluate((id) => window.app.setScheme(id), scheme);
+  await frames(2);
+  const box = await page.locator('#sketch canvas').boundingBox();
+  const at = await page.evaluate(() => window.app.screenPositionOf(7));
+  await page.mouse.move(box.x + at.x, box.y + at.y);
+  await page.mouse.down();
+  for (let k = 1; k <= moves; k++) {
+    await page.mouse.move(box.x + at.x + 40 * Math.sin(k / 9), box.y + at.y + 25 * Math.cos(k / 7));
+    await frames(1);
+  }
+  await page.mouse.up();
+  return page.evaluate(() => window.app.stats);
+}
+
+async function idleDraws(count = 70) {
+  await frames(count);
+  return page.evaluate(() => window.app.stats);
+}
+
+const rows = [];
+for (const scheme of ['four-point', 'log-exp']) {
+  const s = await dragMoves(scheme);
+  rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, null, s.ghostStride]);
+}
+const idle = await idleDraws();
+rows.push(['draw(), every layer', null, null, idle.drawMs, idle.ghostStride]);
+await page.evaluate(() => window.app.setCompare('direct-r'));
+const compare = await dragMoves('four-point');
+const compareIdle = await idleDraws();
+rows.push(['drag move + compare', compare.updateMs, compare.computeMs, null, compare.ghostStride]);
+rows.push(['draw(), + compare overlay', null, null, compareIdle.drawMs, compareIdle.ghostStride]);
+
+const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
+console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over the last 60 frames');
+console.log(
+  'case'.padEnd(28),
+  'update ms'.padStart(10),
+  'densify ms'.padStart(10),
+  'draw ms'.padStart(9),
+  'ghost stride'.padStart(13),
+);
+for (const [name, update, compute, draw, stride] of rows) {
+  console.log(
+    name.padEnd(28),
+    fmt(update).padStart(10),
+    fmt(compute).padStart(10),
+    fmt(draw).padStart(9),
+    String(stride).padStart(13),
+  );
+}
+if (consoleErrors.length) console.log('console errors:', consoleErrors);
+await browser.close();
+await server.close();
