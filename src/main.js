@@ -5,6 +5,7 @@ import { createStore } from './state/store.js';
 import { createAppHandle } from './state/appHandle.js';
 import { createSketch } from './sketch/sketch.js';
 import { createControls } from './ui/controls.js';
+import { createLegend } from './ui/controlsLegend.js';
 import { installShortcuts } from './ui/controlsShortcuts.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
 
@@ -21,6 +22,7 @@ const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
 
+createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);

@@ -15,7 +15,7 @@ import {
 /** Smallest pick radius around a keyframe's centre, CSS pixels. */
 const MIN_PICK_RADIUS = 14;
 /** World radius of a keyframe for picking (about half the plane's length). */
-const PICK_WORLD_RADIUS = 0.55;
+const PICK_WORLD_RADIUS = 0.7;
 /** Radius of the trackball used to turn a keyframe, CSS pixels. */
 const TRACKBALL_RADIUS = 90;
 

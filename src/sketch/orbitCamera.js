@@ -10,10 +10,10 @@ export const DISTANCE_RANGE = [3, 60];
 
 /** A camera looking at the origin from the front-right, slightly above. */
 export function createOrbit({
-  yaw = -1.05,
-  pitch = 0.42,
-  distance = 13,
-  target = [0, 0, 0.9],
+  yaw = -1.15,
+  pitch = 0.52,
+  distance = 10,
+  target = [0, 0, 0.8],
 } = {}) {
   return { yaw, pitch, distance, target: Array.from(target) };
 }

@@ -3,7 +3,9 @@
 // all visible. Built once per body colour with buildGeometry and drawn with model().
 import { AXIS_COLORS } from './lineWriters.js';
 
-/** Length of the triad arrows, in world units (the plane is about 1 unit long). */
+/** Size of the drawn plane relative to its model (about 1 unit long). */
+export const MODEL_SCALE = 1.3;
+/** Length of the triad arrows in model units. */
 export const TRIAD_LENGTH = 0.75;
 
 const rgb = (c) => c.map((x) => Math.round(x * 255));
@@ -70,7 +72,8 @@ export function createPoseModels(p) {
  * Draws `geometry` at `position` with the 3×3 matrix R (column-major), which need not be a
  * rotation: a direct-R frame shows its shrinking and shear on the model itself.
  */
-export function drawPose(p, geometry, position, R, scale = 1) {
+export function drawPose(p, geometry, position, R, size = 1) {
+  const scale = size * MODEL_SCALE;
   p.push();
   p.applyMatrix(
     R[0] * scale,

@@ -9,7 +9,7 @@ export const MAX_GHOSTS = 520;
 /** Most ghosts drawn per overlay. */
 export const MAX_OVERLAY_GHOSTS = 130;
 const PATH_COLOR = [0.2, 0.23, 0.27, 0.9];
-const GHOST_SIZE = 0.34;
+const GHOST_SIZE = 0.42;
 
 /** Creates the batches; `grid` is filled now, the others by the rebuild functions. */
 export function createSceneBatches() {

@@ -15,7 +15,7 @@ import { createSceneCamera } from './sceneCamera.js';
 const KEYFRAME_COLOR = [0.99, 0.49, 0.08];
 const HOVER_COLOR = [1, 0.83, 0.23];
 const SELECTED_COLOR = [0.91, 0.35, 0.05];
-const OBJECT_COLOR = [0.93, 0.95, 0.97];
+const OBJECT_COLOR = [0.66, 0.8, 0.95];
 const BACKGROUND = [248, 249, 250];
 /** World units an arrow key moves the selected keyframe; degrees Shift+arrow turns it. */
 const NUDGE_STEP = 0.1;

@@ -2,7 +2,7 @@
 // change it only through these methods; every change notifies the subscribers once.
 // The dense frames (and the compare overlay) are recomputed here, and only here, when the
 // keyframes or a setting change; drawing code only reads them.
-import { densify } from '../math/path.js';
+import { densify, SCHEMES } from '../math/path.js';
 import {
   copyKeyframes,
   MIN_KEYFRAMES,
@@ -89,7 +89,7 @@ export function createStore({ preset = 'default' } = {}) {
       overlays.set(COMPARE_OVERLAY, {
         frames: derived.compare,
         color: parseColor(COMPARE_COLOR),
-        label: `Compare: ${state.compare}`,
+        label: `Compare: ${SCHEMES.find((x) => x.id === state.compare).label}`,
         closed: state.closed,
       });
       overlaysVersion++;
