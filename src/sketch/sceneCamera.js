@@ -22,10 +22,17 @@ export function createSceneCamera(p) {
     inverse: new Float64Array(16),
     width: 1,
     height: 1,
+    /** Increases whenever the matrices change. */
+    version: 0,
   };
   const eye = new Float64Array(3);
 
+  let drawn = '';
   function update() {
+    const key = `${orbit.yaw},${orbit.pitch},${orbit.distance},${p.width},${p.height}`;
+    if (key === drawn) return;
+    drawn = key;
+    matrices.version++;
     matrices.width = p.width;
     matrices.height = p.height;
     cam.perspective(FOV, p.width / p.height, NEAR, FAR);

@@ -7,6 +7,7 @@ import { createRollingMedian } from '../state/rollingMedian.js';
 import { fromAxisAngleDegrees } from '../state/keyframes.js';
 import { multiply } from '../math/rotation.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
+import { createKeyframeLabels } from './keyframeLabels.js';
 import { createLineLayer } from './lineLayer.js';
 import { createPoseModels, drawPose } from './poseModel.js';
 import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
@@ -34,6 +35,7 @@ export function createSketch(store, container) {
       let lines;
       let batches;
       let geometryFor;
+      let labels;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       let dragMode = 'move';
@@ -184,6 +186,7 @@ export function createSketch(store, container) {
           lines = createLineLayer(p.drawingContext);
           batches = createSceneBatches();
           geometryFor = createPoseModels(p);
+          labels = createKeyframeLabels(container);
           [KEYFRAME_COLOR, HOVER_COLOR, SELECTED_COLOR, OBJECT_COLOR].forEach(geometryFor);
           const canvas = p.canvas;
           canvas.tabIndex = 0;
@@ -238,6 +241,15 @@ export function createSketch(store, container) {
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
         if (view.keyframes) drawKeyframes();
+        const labelKey = view.keyframes
+          ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
+          : 'hidden';
+        labels.update(
+          labelKey,
+          () =>
+            view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
+          store.selected,
+        );
         if (view.object) drawObjects();
         drawTimes.add(performance.now() - t1);
       };

@@ -50,11 +50,11 @@ export const PRESETS = [
     note: 'Turning through 170° then 190°: φ jumps to the other side and the φ-schemes flip.',
     closed: false,
     keyframes: () => [
-      pose([-3.5, 0, 1], [Z, 110]),
-      pose([-1.5, 1, 1], [Z, 150]),
-      pose([0.5, 0, 1], [Z, 170]),
-      pose([2, -1, 1], [Z, 190]),
-      pose([3.5, 0, 1], [Z, 230]),
+      pose([-4.4, 0, 1], [Z, 110]),
+      pose([-2.2, 1.2, 1.2], [Z, 150]),
+      pose([0, 0, 1.4], [Z, 170]),
+      pose([2.2, -1.2, 1.2], [Z, 190]),
+      pose([4.4, 0, 1], [Z, 230]),
     ],
   },
   {
