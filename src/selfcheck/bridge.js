@@ -1,0 +1,138 @@
+/**
+ * The bridge between a student's functions and the page's math.
+ *
+ * The assignment's Processing signatures work on arrays of rows: `float[][] phiToR(float[] phi)`
+ * and `float[] RTophi(float[][] R)`, with R[i][j] the entry in row i, column j. The page's math
+ * (src/math/rotation.js) uses gl-matrix's column-major mat3, R[col * 3 + row]. The bridge
+ * converts both ways and checks every value a student's function returns, so that a wrong
+ * shape or a NaN becomes a clear message instead of garbage further down.
+ */
+
+/** An error in what a student's function returned or threw, with the function's name. */
+export class StudentCodeError extends Error {
+  /**
+   * @param {string} message what went wrong, in words for the student
+   * @param {{ fn?: string, kind?: string }} [details] the function's name and the kind of fault
+   */
+  constructor(message, { fn, kind = 'output' } = {}) {
+    super(message);
+    this.name = 'StudentCodeError';
+    this.fn = fn;
+    this.kind = kind;
+  }
+}
+
+/** Returns a fresh 3×3 array of rows, rows[i][j] = R(i, j), of a column-major mat3. */
+export function mat3ToRows(R) {
+  return [
+    [R[0], R[3], R[6]],
+    [R[1], R[4], R[7]],
+    [R[2], R[5], R[8]],
+  ];
+}
+
+/** Returns a short description of a value's shape for messages ("2 rows", "a number"). */
+export function describeShape(value) {
+  if (value === undefined) return 'undefined (did you forget `return`?)';
+  if (value === null) return 'null';
+  if (typeof value === 'number') return `the number ${value}`;
+  if (ArrayBuffer.isView(value) || Array.isArray(value)) return `an array of ${value.length}`;
+  return `a ${typeof value}`;
+}
+
+function isArrayLike(value) {
+  return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
+}
+
+/**
+ * Returns the column-major Float64Array(9) of a student's 3×3 array of rows, or throws a
+ * StudentCodeError saying what is wrong with its shape or entries. NaN and ±Infinity are
+ * reported as such (`kind: 'nan'`), since they are the usual symptom of a division by zero.
+ */
+export function rowsToMat3(rows, fn = 'phiToR') {
+  if (!isArrayLike(rows) || rows.length !== 3) {
+    throw new StudentCodeError(
+      `${fn} must return 3 rows (an array of 3 arrays of 3 numbers), but returned ${describeShape(rows)}`,
+      { fn, kind: 'shape' },
+    );
+  }
+  const out = new Float64Array(9);
+  for (let i = 0; i < 3; i++) {
+    const row = rows[i];
+    if (!isArrayLike(row) || row.length !== 3) {
+      throw new StudentCodeError(
+        `${fn} must return 3 rows of 3 numbers, but row ${i} is ${describeShape(row)}`,
+        { fn, kind: 'shape' },
+      );
+    }
+    for (let j = 0; j < 3; j++) {
+      const v = row[j];
+      if (typeof v !== 'number') {
+        throw new StudentCodeError(
+          `${fn} returned R[${i}][${j}] = ${describeShape(v)}, not a number`,
+          {
+            fn,
+            kind: 'shape',
+          },
+        );
+      }
+      if (!Number.isFinite(v)) {
+        throw new StudentCodeError(`${fn} returned R[${i}][${j}] = ${v}`, { fn, kind: 'nan' });
+      }
+      out[j * 3 + i] = v;
+    }
+  }
+  return out;
+}
+
+/** Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one. */
+export function toPhi(phi, fn = 'RTophi') {
+  if (!isArrayLike(phi) || phi.length !== 3) {
+    throw new StudentCodeError(`${fn} must return 3 numbers, but returned ${describeShape(phi)}`, {
+      fn,
+      kind: 'shape',
+    });
+  }
+  const out = new Float64Array(3);
+  for (let k = 0; k < 3; k++) {
+    const v = phi[k];
+    if (typeof v !== 'number') {
+      throw new StudentCodeError(`${fn} returned phi[${k}] = ${describeShape(v)}, not a number`, {
+        fn,
+        kind: 'shape',
+      });
+    }
+    if (!Number.isFinite(v)) {
+      throw new StudentCodeError(`${fn} returned phi[${k}] = ${v}`, { fn, kind: 'nan' });
+    }
+    out[k] = v;
+  }
+  return out;
+}
+
+function callStudent(fn, name, arg) {
+  try {
+    return fn(arg);
+  } catch (error) {
+    if (error instanceof StudentCodeError) throw error;
+    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    throw new StudentCodeError(`${name} threw ${message}`, { fn: name, kind: 'threw' });
+  }
+}
+
+/**
+ * Wraps a student's `phiToR(phi) → rows` and `RTophi(rows) → phi` into functions on the page's
+ * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
+ * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
+ * checks the result; anything wrong, or thrown, becomes a StudentCodeError.
+ */
+export function wrapStudentFunctions({ phiToR, RTophi }) {
+  return {
+    phiToR(phi) {
+      return rowsToMat3(callStudent(phiToR, 'phiToR', [phi[0], phi[1], phi[2]]), 'phiToR');
+    },
+    RToPhi(R) {
+      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
+    },
+  };
+}

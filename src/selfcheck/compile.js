@@ -1,0 +1,78 @@
+/**
+ * Turning the text a student typed into two functions. This is where student code is
+ * evaluated, so it is only ever called inside the self-check worker (src/selfcheck/worker.js),
+ * after the worker has locked itself down (src/selfcheck/lockdown.js).
+ */
+import { StudentCodeError } from './bridge.js';
+
+/** The functions a student's code must define, by the assignment's names. */
+export const REQUIRED_FUNCTIONS = Object.freeze(['phiToR', 'RTophi']);
+
+/** Longest code accepted, in characters (far beyond any real implementation). */
+export const MAX_SOURCE_LENGTH = 100_000;
+
+/**
+ * Returns a message when the source uses a word that could load code or reach the network
+ * from inside the worker (dynamic `import(…)`, `import.meta`), or null. Keywords cannot be
+ * spelled with escapes, so a plain search for the word is enough.
+ */
+export function forbiddenSyntax(source) {
+  if (/\bimport\s*[(.]/.test(source)) {
+    return '`import` is not available in the self-check: phiToR and RTophi need only Math.';
+  }
+  return null;
+}
+
+/**
+ * Compiles a student's source, in strict mode, into `{ phiToR, RTophi }` (their own
+ * functions, taking and returning arrays of rows). Throws a StudentCodeError with a message
+ * for a syntax error, code that throws while it is defined, or a missing function.
+ * `makeFunction` is the Function constructor (passed in so the worker can keep it after
+ * removing it from the global scope).
+ */
+export function compileStudentCode(source, makeFunction = Function) {
+  if (typeof source !== 'string') {
+    throw new StudentCodeError('The code must be text.', { kind: 'compile' });
+  }
+  if (source.length > MAX_SOURCE_LENGTH) {
+    throw new StudentCodeError(`The code is longer than ${MAX_SOURCE_LENGTH} characters.`, {
+      kind: 'compile',
+    });
+  }
+  const forbidden = forbiddenSyntax(source);
+  if (forbidden) throw new StudentCodeError(forbidden, { kind: 'compile' });
+  let factory;
+  try {
+    factory = makeFunction(
+      `"use strict";\n${source}\n;return {` +
+        REQUIRED_FUNCTIONS.map(
+          (name) => `${name}: typeof ${name} === 'function' ? ${name} : undefined`,
+        ).join(', ') +
+        '};',
+    );
+  } catch (error) {
+    const hint = /\bfloat\b|\[\]\s*\w+\s*\(/.test(source)
+      ? ' This is JavaScript, not Processing: write `function phiToR(phi) { … }` without types.'
+      : '';
+    throw new StudentCodeError(`Your code does not parse: ${error.message}.${hint}`, {
+      kind: 'compile',
+    });
+  }
+  let functions;
+  try {
+    functions = factory();
+  } catch (error) {
+    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    throw new StudentCodeError(`Your code threw while it was being defined: ${message}`, {
+      kind: 'compile',
+    });
+  }
+  const missing = REQUIRED_FUNCTIONS.filter((name) => typeof functions[name] !== 'function');
+  if (missing.length > 0) {
+    throw new StudentCodeError(
+      `Define ${missing.map((name) => `function ${name}(…)`).join(' and ')}: the check calls them by these names.`,
+      { kind: 'compile' },
+    );
+  }
+  return functions;
+}
