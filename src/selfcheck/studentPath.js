@@ -2,8 +2,9 @@
  * The `linear` and `four-point` schemes run on a student's functions: the algorithm of the
  * assignment's subdivide() and of src/math/path.js, where at every level each frame's R is
  * converted to φ (RTophi), the rule is applied to the φ (eq. 2 or 4) and to the positions
- * (eq. 1 or 3), and every φ is converted back (phiToR). The rule itself is the page's
- * `subdivide`; only the conversions are the student's.
+ * (eq. 1 or 3), and the new φ are converted back (phiToR); the frames already there keep
+ * their R, as in path.js. The rule itself is the page's `subdivide`; only the conversions
+ * are the student's.
  */
 import { subdivide } from '../math/subdivision.js';
 import { packFrames } from './frames.js';
@@ -34,7 +35,8 @@ export function densifyWith(keyframes, { scheme, levels, closed = false, tension
       rule,
       { tension, closed },
     );
-    rotations = phis.map((phi) => convert.phiToR(phi));
+    const previous = rotations;
+    rotations = phis.map((phi, k) => (k % 2 === 0 ? previous[k / 2] : convert.phiToR(phi)));
   }
   return {
     positions: positions.map((p) => Float64Array.from(p)),

@@ -7,7 +7,7 @@
  *                                                    → { type: 'paths', paths: { [scheme]: { frames, deviation, frame } } }
  * Any failure of the student's code answers { type: 'error', kind, fn, message }.
  */
-import { phiToR, RToPhi } from '../math/rotation.js';
+import { densify } from '../math/path.js';
 import { StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { runChecks } from './checks.js';
 import { compileStudentCode } from './compile.js';
@@ -53,11 +53,11 @@ function schemesOf(request) {
 function referencePaths(request) {
   const reference = {};
   for (const scheme of schemesOf(request)) {
-    reference[scheme] = densifyWith(
-      request.keyframes,
-      { scheme, levels: request.levels, closed: request.closed },
-      { phiToR, RToPhi },
-    );
+    reference[scheme] = densify(request.keyframes, {
+      scheme,
+      levels: request.levels,
+      closed: request.closed,
+    });
   }
   return reference;
 }

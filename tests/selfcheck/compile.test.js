@@ -1,0 +1,65 @@
+import { describe, expect, it } from 'vitest';
+import { compileStudentCode, forbiddenSyntax } from '../../src/selfcheck/compile.js';
+import { CORRECT } from './students.js';
+
+describe('compileStudentCode', () => {
+  it('returns the two functions a student defined', () => {
+    const fns = compileStudentCode(CORRECT);
+    expect(fns.phiToR([0, 0, 0])).toEqual([
+      [1, 0, 0],
+      [0, 1, 0],
+      [0, 0, 1],
+    ]);
+    expect(fns.RTophi([[1, 0, 0], [0, 1, 0], [0, 0, 1]])).toEqual([0, 0, 0]); // prettier-ignore
+  });
+
+  it('accepts functions written as const arrow functions', () => {
+    const fns = compileStudentCode('const phiToR = (p) => p; const RTophi = (R) => R;');
+    expect(fns.RTophi(5)).toBe(5);
+  });
+
+  it('names the missing function', () => {
+    expect(() => compileStudentCode('function phiToR(phi) { return phi; }')).toThrow(
+      'Define function RTophi(…): the check calls them by these names.',
+    );
+  });
+
+  it('reports a syntax error and points Processing code to JavaScript', () => {
+    expect(() => compileStudentCode('float[][] phiToR(float phi[]) { }')).toThrow(
+      /does not parse: .*This is JavaScript, not Processing/,
+    );
+  });
+
+  it('runs in strict mode, so an undeclared variable is an error, not a global', () => {
+    const fns = compileStudentCode(
+      'function phiToR(phi) { theta = 1; return phi; } function RTophi(R) { return R; }',
+    );
+    expect(() => fns.phiToR([0, 0, 0])).toThrow(/theta is not defined/);
+  });
+
+  it('reports code that throws while it is defined', () => {
+    expect(() => compileStudentCode('throw new Error("boom");')).toThrow(
+      'Your code threw while it was being defined: Error: boom',
+    );
+  });
+
+  it('refuses dynamic import before running anything', () => {
+    let ran = false;
+    const make = () => () => {
+      ran = true;
+      return {};
+    };
+    expect(() =>
+      compileStudentCode('import("https://example.com/x.js"); function phiToR(){}', make),
+    ).toThrow(/`import` is not available/);
+    expect(ran).toBe(false);
+  });
+});
+
+describe('forbiddenSyntax', () => {
+  it('finds import( and import.meta but not words that contain "import"', () => {
+    expect(forbiddenSyntax('x = import ("a")')).not.toBeNull();
+    expect(forbiddenSyntax('import.meta.url')).not.toBeNull();
+    expect(forbiddenSyntax('// an important note on imports')).toBeNull();
+  });
+});

@@ -1,0 +1,38 @@
+import { describe, expect, it } from 'vitest';
+import { CODE_KEY, loadCode, saveCode } from '../../src/selfcheck/storage.js';
+
+function memoryStorage() {
+  const map = new Map();
+  return {
+    getItem: (k) => (map.has(k) ? map.get(k) : null),
+    setItem: (k, v) => map.set(k, String(v)),
+    map,
+  };
+}
+
+describe('saveCode and loadCode', () => {
+  it('keep the code under the documented key', () => {
+    const storage = memoryStorage();
+    expect(saveCode('function phiToR() {}', storage)).toBeNull();
+    expect(storage.map.get(CODE_KEY)).toBe('function phiToR() {}');
+    expect(loadCode(storage)).toBe('function phiToR() {}');
+  });
+
+  it('return null from an empty storage', () => {
+    expect(loadCode(memoryStorage())).toBeNull();
+  });
+
+  it('report a full or blocked storage instead of throwing', () => {
+    const full = {
+      getItem() {
+        throw new Error('SecurityError');
+      },
+      setItem() {
+        throw new Error('QuotaExceededError');
+      },
+    };
+    expect(saveCode('x', full)).toBe('QuotaExceededError');
+    expect(loadCode(full)).toBeNull();
+    expect(saveCode('x', undefined)).toBe('this browser offers no local storage');
+  });
+});
