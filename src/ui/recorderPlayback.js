@@ -1,0 +1,35 @@
+/**
+ * Taking over the animation for a recording and giving it back unchanged: the playback time
+ * and whether it was playing are saved first and restored afterwards, so that recording a
+ * loop leaves the screen as it was. Uses the app's playback methods (play, pause, setTime,
+ * time, playing, speed) of docs/ARCHITECTURE.md.
+ */
+
+/** Returns what playback is now: `{ time, playing }`. */
+export function savePlayback(app) {
+  return { time: app.time, playing: Boolean(app.playing) };
+}
+
+/** Puts playback back to a saved `{ time, playing }`. */
+export function restorePlayback(app, saved) {
+  app.pause();
+  app.setTime(saved.time);
+  if (saved.playing) app.play();
+}
+
+/** Returns the number of keyframe intervals one loop runs through. */
+export function loopSegments(app) {
+  const n = app.keyframes.length;
+  return Math.max(1, app.closed ? n : n - 1);
+}
+
+/** Returns the length of one loop at the app's speed (keyframe intervals a second), in s. */
+export function loopSeconds(app) {
+  const speed = app.speed > 0 ? app.speed : 1;
+  return loopSegments(app) / speed;
+}
+
+/** Resolves once the sketch has drawn a new frame (after two animation frames). */
+export function nextDrawn() {
+  return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+}
