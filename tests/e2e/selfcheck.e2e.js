@@ -1,0 +1,260 @@
+// The self-check panel in Chromium, used as a student would: paste code into the labelled
+// text area, press the buttons, read the rows; and the page around it must not notice.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+import { CORRECT, ENDLESS, NAIVE, NAIVE_UNGUARDED } from '../selfcheck/students.js';
+
+const CHECK_IDS = [
+  'known-values',
+  'orthogonality',
+  'round-trip',
+  'small-angles',
+  'near-pi',
+  'half-turn',
+  'zero-vector',
+  'shapes',
+];
+
+async function open(browser) {
+  const opened = await openPage(browser, inject('baseURL'));
+  await opened.page.waitForFunction(() => window.app?.canvas);
+  await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
+  return opened;
+}
+
+async function paste(page, code) {
+  await page.getByLabel('Your phiToR and RTophi').fill(code);
+}
+
+/** Presses "Run checks" and resolves to the status line once the run is over. */
+async function runChecks(page) {
+  await page.getByRole('button', { name: 'Run checks' }).click();
+  await page.waitForFunction(() => {
+    const s = document.querySelector('#self-check [role="status"]');
+    return s && s.dataset.kind !== 'busy' && s.textContent !== '';
+  });
+  return page.locator('#self-check [role="status"]').first().textContent();
+}
+
+/** Returns { id: { status, error, hint, link } } from the results table. */
+function readRows(page) {
+  return page.evaluate(() => {
+    const rows = {};
+    for (const tr of document.querySelectorAll('#self-check tr[data-check]')) {
+      const hint = document.querySelector(`#self-check tr[data-hint-for="${tr.dataset.check}"]`);
+      rows[tr.dataset.check] = {
+        status: tr.dataset.status,
+        shown: tr.querySelector('.check-status').textContent,
+        error: tr.querySelector('.check-error').textContent,
+        input: tr.querySelector('.check-input').textContent,
+        hint: hint?.querySelector('p').textContent ?? null,
+        link: hint?.querySelector('a').getAttribute('href') ?? null,
+      };
+    }
+    return rows;
+  });
+}
+
+describe('the self-check panel', () => {
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+
+  it('passes every check for a correct implementation, and its 4-point path matches to 1e-9', async () => {
+    const { page, context, consoleErrors, externalRequests } = await open(browser);
+    await paste(page, CORRECT);
+    expect(await runChecks(page)).toBe('All 8 checks pass.');
+    const rows = await readRows(page);
+    expect(Object.keys(rows)).toEqual(CHECK_IDS);
+    for (const id of CHECK_IDS) {
+      expect(rows[id].status, id).toBe('pass');
+      expect(rows[id].shown).toBe('✓ Pass');
+      expect(rows[id].hint).toBeNull();
+    }
+
+    await page.evaluate(() => window.app.setScheme('four-point'));
+    const before = await page.locator('canvas').first().screenshot();
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    await page.waitForFunction(() => window.app.overlays.some(([id]) => id === 'self-check'));
+    const deviation = await page.evaluate(() => {
+      const overlay = window.app.overlays.find(([id]) => id === 'self-check')[1];
+      const ref = window.app.frames;
+      let worst = 0;
+      for (let i = 0; i < ref.rotations.length; i++) {
+        for (let k = 0; k < 9; k++) {
+          worst = Math.max(worst, Math.abs(overlay.frames.rotations[i][k] - ref.rotations[i][k]));
+        }
+        for (let k = 0; k < 3; k++) {
+          worst = Math.max(worst, Math.abs(overlay.frames.positions[i][k] - ref.positions[i][k]));
+        }
+      }
+      return { worst, count: overlay.frames.rotations.length, expected: ref.rotations.length };
+    });
+    expect(deviation.count).toBe(deviation.expected);
+    expect(deviation.worst).toBeLessThan(1e-9);
+    const shown = await page.locator('.self-check-deviation').textContent();
+    expect(shown).toMatch(/^Largest deviation from the page’s path: Linear \d\.\de-1\d \(frame \d+\), 4-point \d\.\de-1\d \(frame \d+\)\.$/); // prettier-ignore
+    const shownDeviation = Number(await page.locator('.self-check-deviation').getAttribute('data-four-point')); // prettier-ignore
+    expect(shownDeviation).toBeLessThan(1e-9);
+    await page.waitForTimeout(300);
+    const after = await page.locator('canvas').first().screenshot();
+    expect(after.equals(before)).toBe(false);
+
+    await page.getByRole('button', { name: 'Hide my path' }).click();
+    expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
+    expect(consoleErrors).toEqual([]);
+    expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+
+  it('fails exactly the small-angle, near-π and exactly-π checks of the naive version, with hints', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await paste(page, NAIVE);
+    expect(await runChecks(page)).toBe('5 of 8 checks pass.');
+    const rows = await readRows(page);
+    const failed = CHECK_IDS.filter((id) => rows[id].status === 'fail');
+    expect(failed).toEqual(['small-angles', 'near-pi', 'half-turn']);
+    expect(rows['small-angles'].hint).toMatch(/acos of the trace loses small angles/);
+    expect(rows['small-angles'].link).toBe('#rodrigues');
+    expect(rows['small-angles'].error).toBe('1.0e0 (relative to θ)');
+    expect(rows['small-angles'].input).toMatch(/θ = 1e-(8|10|12) about .*R = \[\[1, /);
+    expect(rows['near-pi'].hint).toMatch(/sin θ → 0/);
+    expect(rows['near-pi'].link).toBe('#strange-movements');
+    expect(rows['half-turn'].hint).toMatch(/R − Rᵀ = 0/);
+    expect(rows['half-turn'].link).toBe('#strange-movements');
+    expect(await page.getByRole('link', { name: /Read more/ }).count()).toBe(3);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  it('stops an endless loop after about 2 s and reports it while the page keeps drawing', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await page.evaluate(() => window.app.play());
+    await paste(page, ENDLESS);
+    const watch = page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const start = performance.now();
+          const t0 = window.app.time;
+          let frames = 0;
+          const tick = () => {
+            frames++;
+            if (performance.now() - start < 1500) requestAnimationFrame(tick);
+            else resolve({ frames, moved: window.app.time !== t0 });
+          };
+          requestAnimationFrame(tick);
+        }),
+    );
+    const clicked = Date.now();
+    const status = await runChecks(page);
+    const elapsed = Date.now() - clicked;
+    const { frames, moved } = await watch;
+    expect(status).toMatch(/ran for more than 2 s and was stopped/);
+    expect(await page.locator('#self-check [role="status"]').getAttribute('data-kind')).toBe('timeout'); // prettier-ignore
+    expect(elapsed).toBeGreaterThanOrEqual(2000);
+    expect(elapsed).toBeLessThan(6000);
+    expect(frames).toBeGreaterThan(5);
+    expect(moved).toBe(true);
+    expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  it.each([
+    ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /`document` is not available here/], // prettier-ignore
+    ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
+    ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
+    ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
+    ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
+    ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
+    ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
+    ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /`import` is not available/], // prettier-ignore
+    ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
+    ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
+    ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore
+  ])(
+    'reports code that reaches for %s as an error and changes nothing on the page',
+    async (_name, phiToR, message) => {
+      const { page, context, consoleErrors, externalRequests } = await open(browser);
+      await page.evaluate(() => localStorage.setItem('test-sentinel', 'kept'));
+      const before = await page.evaluate(() => ({
+        title: document.title,
+        keyframes: JSON.stringify(window.app.keyframes),
+        sections: [...document.querySelectorAll('section')].map((s) => s.id),
+        sketch: Boolean(document.querySelector('canvas')),
+      }));
+      await paste(page, `${phiToR}\nfunction RTophi(R) { return [0, 0, 0]; }`);
+      await runChecks(page);
+      const text = await page.locator('#self-check').textContent();
+      expect(text).toMatch(message);
+      const after = await page.evaluate(() => ({
+        title: document.title,
+        keyframes: JSON.stringify(window.app.keyframes),
+        sections: [...document.querySelectorAll('section')].map((s) => s.id),
+        sketch: Boolean(document.querySelector('canvas')),
+      }));
+      expect(after).toEqual(before);
+      expect(await page.evaluate(() => localStorage.getItem('test-sentinel'))).toBe('kept');
+      await page.getByRole('button', { name: 'Animate with my functions' }).click();
+      await page.waitForFunction(() =>
+        document
+          .querySelector('#self-check [role="status"]')
+          .textContent.startsWith('Your path could not be drawn'),
+      );
+      expect(await page.locator('#self-check [role="status"]').textContent()).toMatch(message);
+      expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
+      await page.waitForTimeout(200);
+      expect(externalRequests).toEqual([]);
+      expect(consoleErrors).toEqual([]);
+      await context.close();
+    },
+  );
+
+  it('never lets a broken implementation break the page: a NaN path is refused and reported', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await paste(page, NAIVE_UNGUARDED.replace('const k = theta', 'const k = NaN * theta'));
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    await page.waitForFunction(() => document.querySelector('#self-check [role="status"]').dataset.kind === 'error'); // prettier-ignore
+    expect(await page.locator('#self-check [role="status"]').textContent()).toMatch(
+      /^Your path could not be drawn: RTophi returned phi\[0\] = NaN \(while computing the linear path\)$/,
+    );
+    expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
+    const a = await page.locator('canvas').first().screenshot();
+    await page.waitForTimeout(400);
+    const b = await page.locator('canvas').first().screenshot();
+    expect(a.equals(b)).toBe(false);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  it('keeps the code over a reload, and asks in a dialog before resetting the template', async () => {
+    const { page, context } = await open(browser);
+    const code = `${CORRECT}\n// my own note ${Date.now()}\n`;
+    await paste(page, code);
+    await page.reload();
+    await page.getByRole('button', { name: 'Run checks' }).waitFor();
+    expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
+
+    await page.getByRole('button', { name: 'Reset template' }).click();
+    const dialog = page.getByRole('dialog', { name: 'Discard your code?' });
+    await dialog.waitFor();
+    await dialog.getByRole('button', { name: 'Keep my code' }).click();
+    expect(await dialog.isVisible()).toBe(false);
+    expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
+
+    await page.getByRole('button', { name: 'Reset template' }).click();
+    await page.keyboard.press('Escape');
+    expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
+
+    await page.getByRole('button', { name: 'Reset template' }).click();
+    await dialog.getByRole('button', { name: 'Discard and reset' }).click();
+    const reset = await page.getByLabel('Your phiToR and RTophi').inputValue();
+    expect(reset).toMatch(/^\/\/ Complete the two functions of the assignment/);
+    await page.reload();
+    await page.getByRole('button', { name: 'Run checks' }).waitFor();
+    expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(reset);
+    await context.close();
+  });
+});
