@@ -10,19 +10,19 @@ import { el } from './selfCheckPanelElements.js';
  */
 export function createResetDialog() {
   const title = el('h3', { id: 'self-check-reset-title', text: 'Discard your code?' });
-  const form = el('form', { method: 'dialog' }, [
+  const keep = el('button', { type: 'button', autofocus: true, text: 'Keep my code' });
+  const discard = el('button', { type: 'button', text: 'Discard and reset' });
+  // Buttons that close the dialog themselves: a <form method="dialog"> would count as a
+  // form submission, which the page's Content Security Policy (form-action 'none') blocks.
+  const dialog = el('dialog', { id: 'self-check-reset-dialog', 'aria-labelledby': title.id }, [
     title,
     el('p', {
       text: 'Your phiToR and RTophi will be replaced by the empty template. This cannot be undone.',
     }),
-    el('div', { className: 'self-check-dialog-buttons' }, [
-      el('button', { type: 'submit', value: 'keep', autofocus: true, text: 'Keep my code' }),
-      el('button', { type: 'submit', value: 'discard', text: 'Discard and reset' }),
-    ]),
+    el('div', { className: 'self-check-dialog-buttons' }, [keep, discard]),
   ]);
-  const dialog = el('dialog', { id: 'self-check-reset-dialog', 'aria-labelledby': title.id }, [
-    form,
-  ]);
+  keep.addEventListener('click', () => dialog.close('keep'));
+  discard.addEventListener('click', () => dialog.close('discard'));
   function ask() {
     return new Promise((resolve) => {
       dialog.returnValue = 'keep';

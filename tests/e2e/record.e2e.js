@@ -77,16 +77,15 @@ async function open(browser) {
   return opened;
 }
 
-/** Returns the bytes of the file behind the download link of the record panel. */
+/** Clicks the download link of the record panel and returns the file's bytes and name. */
 async function downloadedBytes(page) {
   const link = page.locator('#record a[download]');
   await link.waitFor();
-  const bytes = await page.evaluate(async () => {
-    const href = document.querySelector('#record a[download]').href;
-    const buffer = await (await fetch(href)).arrayBuffer();
-    return Array.from(new Uint8Array(buffer));
-  });
-  return { bytes: Uint8Array.from(bytes), name: await link.getAttribute('download') };
+  const [download] = await Promise.all([page.waitForEvent('download'), link.click()]);
+  const stream = await download.createReadStream();
+  const chunks = [];
+  for await (const chunk of stream) chunks.push(chunk);
+  return { bytes: new Uint8Array(Buffer.concat(chunks)), name: download.suggestedFilename() };
 }
 
 async function waitForRecording(page) {
