@@ -110,13 +110,18 @@ export function toPhi(phi, fn = 'RTophi') {
   return out;
 }
 
-function callStudent(fn, name, arg) {
+function callStudent(fn, name, arg, locate) {
   try {
     return fn(arg);
   } catch (error) {
-    if (error instanceof StudentCodeError) throw error;
+    if (error instanceof StudentCodeError) {
+      // A forbidden global's getter throws this; keep its message, name the function.
+      throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
+    }
     const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
-    throw new StudentCodeError(`${name} threw ${message}`, { fn: name, kind: 'threw' });
+    const line = locate(error);
+    const where = line ? ` at line ${line}` : '';
+    throw new StudentCodeError(`${name} threw ${message}${where}`, { fn: name, kind: 'threw' });
   }
 }
 
@@ -124,15 +129,17 @@ function callStudent(fn, name, arg) {
  * Wraps a student's `phiToR(phi) → rows` and `RTophi(rows) → phi` into functions on the page's
  * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
  * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
- * checks the result; anything wrong, or thrown, becomes a StudentCodeError.
+ * checks the result; anything wrong, or thrown, becomes a StudentCodeError. `locate(error)`
+ * may return the line of the student's source an error came from (see compile.js).
  */
-export function wrapStudentFunctions({ phiToR, RTophi }) {
+export function wrapStudentFunctions({ phiToR, RTophi }, { locate = () => null } = {}) {
   return {
     phiToR(phi) {
-      return rowsToMat3(callStudent(phiToR, 'phiToR', [phi[0], phi[1], phi[2]]), 'phiToR');
+      const rows = callStudent(phiToR, 'phiToR', [phi[0], phi[1], phi[2]], locate);
+      return rowsToMat3(rows, 'phiToR');
     },
     RToPhi(R) {
-      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
+      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R), locate), 'RTophi');
     },
   };
 }

@@ -11,6 +11,20 @@ export const REQUIRED_FUNCTIONS = Object.freeze(['phiToR', 'RTophi']);
 /** Longest code accepted, in characters (far beyond any real implementation). */
 export const MAX_SOURCE_LENGTH = 100_000;
 
+/** Lines the Function constructor and our "use strict" put before the student's first line. */
+const LINES_BEFORE_SOURCE = 3;
+
+/**
+ * Returns the line of the student's source where `error` was thrown (1-based), read from
+ * V8's stack ("<anonymous>:line:column" for code made by the Function constructor), or null.
+ */
+export function sourceLineOf(error) {
+  const match = /<anonymous>:(\d+):\d+/.exec(String(error?.stack ?? ''));
+  if (!match) return null;
+  const line = Number(match[1]) - LINES_BEFORE_SOURCE;
+  return line >= 1 ? line : null;
+}
+
 /**
  * Returns a message when the source uses a word that could load code or reach the network
  * from inside the worker (dynamic `import(…)`, `import.meta`), or null. Keywords cannot be
@@ -63,7 +77,9 @@ export function compileStudentCode(source, makeFunction = Function) {
     functions = factory();
   } catch (error) {
     const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
-    throw new StudentCodeError(`Your code threw while it was being defined: ${message}`, {
+    const line = sourceLineOf(error);
+    const where = line ? ` (line ${line})` : '';
+    throw new StudentCodeError(`Your code threw while it was being defined: ${message}${where}`, {
       kind: 'compile',
     });
   }

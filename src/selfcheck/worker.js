@@ -10,7 +10,7 @@
 import { densify } from '../math/path.js';
 import { StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { runChecks } from './checks.js';
-import { compileStudentCode } from './compile.js';
+import { compileStudentCode, sourceLineOf } from './compile.js';
 import { lockDown } from './lockdown.js';
 import { densifyWith, largestDeviation, STUDENT_SCHEMES } from './studentPath.js';
 import { packFrames } from './frames.js';
@@ -32,7 +32,9 @@ function answer(request) {
   try {
     if (request?.type === 'animate') reference = referencePaths(request);
     const makeFunction = lockDown(self);
-    const student = wrapStudentFunctions(compileStudentCode(request?.source, makeFunction));
+    const student = wrapStudentFunctions(compileStudentCode(request?.source, makeFunction), {
+      locate: sourceLineOf,
+    });
     if (request.type === 'check') return [{ type: 'checks', rows: runChecks(student) }, []];
     if (request.type === 'animate') return animate(request, student, reference);
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];

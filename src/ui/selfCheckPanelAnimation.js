@@ -100,6 +100,10 @@ export function createAnimation(app, container, { report, getSource }) {
 
   async function animate(source) {
     current?.cancel();
+    // Beside the page's path of the same scheme when the page shows linear or 4-point.
+    if (app.scheme in STUDENT_SCHEMES) {
+      radios.forEach((radio) => (radio.checked = radio.value === app.scheme));
+    }
     const run = runInWorker(animationRequest(app, source));
     current = run;
     const answer = await run.result;

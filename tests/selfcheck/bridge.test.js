@@ -119,3 +119,18 @@ describe('wrapStudentFunctions', () => {
     expect(seen.rows[0][1]).toBe(R[3]);
   });
 });
+
+describe('wrapStudentFunctions with a locator', () => {
+  it('names the line a student’s function threw from', () => {
+    const wrapped = wrapStudentFunctions(
+      {
+        phiToR: () => {
+          throw new RangeError('bad');
+        },
+        RTophi: () => [0, 0, 0],
+      },
+      { locate: () => 12 },
+    );
+    expect(() => wrapped.phiToR([0, 0, 0])).toThrow('phiToR threw RangeError: bad at line 12');
+  });
+});

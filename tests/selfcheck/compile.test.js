@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { compileStudentCode, forbiddenSyntax } from '../../src/selfcheck/compile.js';
+import { compileStudentCode, forbiddenSyntax, sourceLineOf } from '../../src/selfcheck/compile.js';
 import { CORRECT } from './students.js';
 
 describe('compileStudentCode', () => {
@@ -61,5 +61,30 @@ describe('forbiddenSyntax', () => {
     expect(forbiddenSyntax('x = import ("a")')).not.toBeNull();
     expect(forbiddenSyntax('import.meta.url')).not.toBeNull();
     expect(forbiddenSyntax('// an important note on imports')).toBeNull();
+  });
+});
+
+describe('sourceLineOf', () => {
+  it('finds the line of the student’s code an error was thrown from', () => {
+    const fns = compileStudentCode(
+      'function phiToR(phi) {\n  const R = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];\n  return R[3][0];\n}\nfunction RTophi(R) { return R; }',
+    );
+    let caught;
+    try {
+      fns.phiToR([0, 0, 0]);
+    } catch (error) {
+      caught = error;
+    }
+    expect(caught).toBeInstanceOf(TypeError);
+    expect(sourceLineOf(caught)).toBe(3);
+  });
+
+  it('adds the line to an error thrown while the code is defined', () => {
+    expect(() => compileStudentCode('const a = 1;\n\nnull.x;')).toThrow(/\(line 3\)$/);
+  });
+
+  it('returns null for an error that did not come from the student’s code', () => {
+    expect(sourceLineOf(new Error('elsewhere'))).toBeNull();
+    expect(sourceLineOf(undefined)).toBeNull();
   });
 });
