@@ -229,6 +229,20 @@ describe('the self-check panel', () => {
     await context.close();
   });
 
+  it('names the line of a runtime error in the student’s code', async () => {
+    const { page, context } = await open(browser);
+    await paste(
+      page,
+      'function phiToR(phi) {\n  const R = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];\n  return R[phi.length][0];\n}\nfunction RTophi(R) { return [0, 0, 0]; }',
+    );
+    await runChecks(page);
+    const rows = await readRows(page);
+    expect(rows['known-values'].error).toBe(
+      "phiToR threw TypeError: Cannot read properties of undefined (reading '0') at line 3",
+    );
+    await context.close();
+  });
+
   it('keeps the code over a reload, and asks in a dialog before resetting the template', async () => {
     const { page, context } = await open(browser);
     const code = `${CORRECT}\n// my own note ${Date.now()}\n`;
