@@ -133,15 +133,19 @@ describe('the self-check panel', () => {
     const { page, context, consoleErrors } = await open(browser);
     await page.evaluate(() => window.app.play());
     await paste(page, ENDLESS);
+    // Counts the animation frames the page draws while the run lasts (until the status is
+    // no longer "busy"): student code on the main thread would leave this at 0 or 1.
     const watch = page.evaluate(
       () =>
         new Promise((resolve) => {
-          const start = performance.now();
+          const status = document.querySelector('#self-check [role="status"]');
           const t0 = window.app.time;
           let frames = 0;
+          let seenBusy = false;
           const tick = () => {
             frames++;
-            if (performance.now() - start < 1500) requestAnimationFrame(tick);
+            seenBusy ||= status.dataset.kind === 'busy';
+            if (!seenBusy || status.dataset.kind === 'busy') requestAnimationFrame(tick);
             else resolve({ frames, moved: window.app.time !== t0 });
           };
           requestAnimationFrame(tick);
@@ -155,48 +159,53 @@ describe('the self-check panel', () => {
     expect(await page.locator('#self-check [role="status"]').getAttribute('data-kind')).toBe('timeout'); // prettier-ignore
     expect(elapsed).toBeGreaterThanOrEqual(2000);
     expect(elapsed).toBeLessThan(6000);
-    expect(frames).toBeGreaterThan(5);
+    expect(frames).toBeGreaterThan(3);
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
     expect(consoleErrors).toEqual([]);
     await context.close();
   });
 
-  it.each([
-    ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /`document` is not available here/], // prettier-ignore
-    ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
-    ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
-    ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
-    ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
-    ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
-    ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
-    ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /`import` is not available/], // prettier-ignore
-    ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
-    ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
-    ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore
-  ])(
-    'reports code that reaches for %s as an error and changes nothing on the page',
-    async (_name, phiToR, message) => {
-      const { page, context, consoleErrors, externalRequests } = await open(browser);
-      await page.evaluate(() => localStorage.setItem('test-sentinel', 'kept'));
-      const before = await page.evaluate(() => ({
+  describe('code that reaches for the page or the network', () => {
+    let opened;
+    let before;
+    const pageState = () =>
+      opened.page.evaluate(() => ({
         title: document.title,
         keyframes: JSON.stringify(window.app.keyframes),
         sections: [...document.querySelectorAll('section')].map((s) => s.id),
         sketch: Boolean(document.querySelector('canvas')),
+        sentinel: localStorage.getItem('test-sentinel'),
       }));
+    beforeAll(async () => {
+      opened = await open(browser);
+      await opened.page.evaluate(() => localStorage.setItem('test-sentinel', 'kept'));
+      before = await pageState();
+    });
+    afterAll(async () => {
+      expect(opened.externalRequests).toEqual([]);
+      expect(opened.consoleErrors).toEqual([]);
+      await opened.context.close();
+    });
+
+    it.each([
+      ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /`document` is not available here/], // prettier-ignore
+      ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
+      ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
+      ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
+      ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
+      ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
+      ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
+      ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /`import` is not available/], // prettier-ignore
+      ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
+      ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
+      ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore
+    ])('reports %s as an error and changes nothing on the page', async (_name, phiToR, message) => {
+      const { page } = opened;
       await paste(page, `${phiToR}\nfunction RTophi(R) { return [0, 0, 0]; }`);
       await runChecks(page);
-      const text = await page.locator('#self-check').textContent();
-      expect(text).toMatch(message);
-      const after = await page.evaluate(() => ({
-        title: document.title,
-        keyframes: JSON.stringify(window.app.keyframes),
-        sections: [...document.querySelectorAll('section')].map((s) => s.id),
-        sketch: Boolean(document.querySelector('canvas')),
-      }));
-      expect(after).toEqual(before);
-      expect(await page.evaluate(() => localStorage.getItem('test-sentinel'))).toBe('kept');
+      expect(await page.locator('#self-check').textContent()).toMatch(message);
+      expect(await pageState()).toEqual(before);
       await page.getByRole('button', { name: 'Animate with my functions' }).click();
       await page.waitForFunction(() =>
         document
@@ -205,12 +214,10 @@ describe('the self-check panel', () => {
       );
       expect(await page.locator('#self-check [role="status"]').textContent()).toMatch(message);
       expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
-      await page.waitForTimeout(200);
-      expect(externalRequests).toEqual([]);
-      expect(consoleErrors).toEqual([]);
-      await context.close();
-    },
-  );
+      expect(await pageState()).toEqual(before);
+      expect(opened.externalRequests).toEqual([]);
+    });
+  });
 
   it('never lets a broken implementation break the page: a NaN path is refused and reported', async () => {
     const { page, context, consoleErrors } = await open(browser);
@@ -254,16 +261,24 @@ describe('the self-check panel', () => {
     await page.getByRole('button', { name: 'Reset template' }).click();
     const dialog = page.getByRole('dialog', { name: 'Discard your code?' });
     await dialog.waitFor();
+    const status = page.locator('#self-check [role="status"]').first();
     await dialog.getByRole('button', { name: 'Keep my code' }).click();
-    expect(await dialog.isVisible()).toBe(false);
+    await page.waitForFunction(() => !document.querySelector('#self-check-reset-dialog').open);
+    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
+    await page.evaluate(
+      () => (document.querySelector('#self-check [role="status"]').textContent = ''),
+    );
     await page.getByRole('button', { name: 'Reset template' }).click();
+    await dialog.waitFor();
     await page.keyboard.press('Escape');
+    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.getByRole('button', { name: 'Discard and reset' }).click();
+    await expect.poll(() => status.textContent()).toBe('The template is back.');
     const reset = await page.getByLabel('Your phiToR and RTophi').inputValue();
     expect(reset).toMatch(/^\/\/ Complete the two functions of the assignment/);
     await page.reload();
