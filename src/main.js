@@ -7,6 +7,8 @@ import { createSketch } from './sketch/sketch.js';
 import { createControls } from './ui/controls.js';
 import { installShortcuts } from './ui/controlsShortcuts.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
+import { initSelfCheck } from './ui/selfCheckPanel.js';
+import { initRecorder } from './ui/recorder.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -27,4 +29,6 @@ installShortcuts(app, say);
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
 // e.g. initWriteup(app);
+initSelfCheck(app);
+initRecorder(app);
 // ---- end of other parts ----
