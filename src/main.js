@@ -1,12 +1,36 @@
-import p5 from './sketch/p5.js';
+// Wiring: create the state, the sketch and the controls, and expose them as window.app
+// (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
+import './styles/app.css';
+import { createStore } from './state/store.js';
+import { createAppHandle } from './state/appHandle.js';
+import { createSketch } from './sketch/sketch.js';
+import { createControls } from './ui/controls.js';
+import { createLegend } from './ui/controlsLegend.js';
+import { installShortcuts } from './ui/controlsShortcuts.js';
+import { createKeyframePanel } from './ui/keyframePanel.js';
+import { initSelfCheck } from './ui/selfCheckPanel.js';
+import { initRecorder } from './ui/recorder.js';
 
-new p5((p) => {
-  p.setup = () => {
-    p.createCanvas(640, 400, p.WEBGL);
-  };
-  p.draw = () => {
-    p.background(240);
-    p.rotateY(p.frameCount * 0.01);
-    p.box(100);
-  };
-}, document.getElementById('sketch'));
+const message = document.getElementById('app-message');
+/** Shows a short message under the sketch; kind 'error' marks a refusal. */
+function say(text, kind = 'info') {
+  message.textContent = text;
+  message.dataset.kind = kind;
+}
+
+const store = createStore();
+const view = await createSketch(store, document.getElementById('sketch'));
+const app = createAppHandle(store, view);
+store.bindHandle(app);
+window.app = app;
+
+createLegend(app, document.getElementById('app-legend'));
+createControls(app, document.getElementById('controls'), say);
+createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
+installShortcuts(app, say);
+
+// ---- Other parts of the page: one line each, filled in when the branches are merged. ----
+// e.g. initWriteup(app);
+initSelfCheck(app);
+initRecorder(app);
+// ---- end of other parts ----
