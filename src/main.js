@@ -10,6 +10,7 @@ import { installShortcuts } from './ui/controlsShortcuts.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
 import { initSelfCheck } from './ui/selfCheckPanel.js';
 import { initRecorder } from './ui/recorder.js';
+import { initPage } from './ui/writeup/index.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -30,7 +31,7 @@ createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
-// e.g. initWriteup(app);
+initPage(app);
 initSelfCheck(app);
 initRecorder(app);
 // ---- end of other parts ----

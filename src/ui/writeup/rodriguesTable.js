@@ -21,12 +21,12 @@ export function phiError(phi, exact, atPi) {
 
 /** The test angles: tiny, small, ordinary, within 1e-10 of π, and π. */
 export const TABLE_ANGLES = [
-  ['10^{-12}', 1e-12],
-  ['10^{-8}', 1e-8],
-  ['10^{-5}', 1e-5],
-  ['\\pi/2', Math.PI / 2],
-  ['\\pi - 10^{-10}', Math.PI - 1e-10],
-  ['\\pi', Math.PI],
+  ['10⁻¹²', 1e-12],
+  ['10⁻⁸', 1e-8],
+  ['10⁻⁵', 1e-5],
+  ['π/2', Math.PI / 2],
+  ['π − 10⁻¹⁰', Math.PI - 1e-10],
+  ['π', Math.PI],
 ];
 
 /** Rows { label, theta, textbook, careful } of errors for an oblique axis. */
@@ -61,7 +61,7 @@ export function createRodriguesTable() {
         h(
           'tr',
           {},
-          h('th', { scope: 'col' }, m('\\theta')),
+          h('th', { scope: 'col' }, 'θ'),
           h('th', { scope: 'col' }, 'error of (5.8) + (6.8) as written'),
           h('th', { scope: 'col' }, 'error of this page’s RToPhi'),
         ),
@@ -73,7 +73,7 @@ export function createRodriguesTable() {
           h(
             'tr',
             {},
-            h('th', { scope: 'row' }, m(r.label)),
+            h('th', { scope: 'row' }, r.label),
             h('td', { dataset: { error: String(r.textbook) } }, cell(r.textbook)),
             h('td', { dataset: { error: String(r.careful) } }, cell(r.careful)),
           ),

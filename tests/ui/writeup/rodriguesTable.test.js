@@ -14,11 +14,11 @@ describe('tableRows', () => {
 
   it('shows the textbook formulas failing at tiny angles and at π', () => {
     // The trace rounds to exactly 3, so θ = 0 and (6.8) divides 0 by 0.
-    expect(rows['10^{-12}'].textbook).toBeNaN();
-    expect(rows['10^{-8}'].textbook).toBeNaN();
+    expect(rows['10⁻¹²'].textbook).toBeNaN();
+    expect(rows['10⁻⁸'].textbook).toBeNaN();
     // sin θ ≈ 1e-10 carries the rounding of the entries: the axis comes out huge.
-    expect(rows['\\pi - 10^{-10}'].textbook).toBeGreaterThan(1e3);
-    expect(rows['\\pi'].textbook).toBeGreaterThan(0.1);
+    expect(rows['π − 10⁻¹⁰'].textbook).toBeGreaterThan(1e3);
+    expect(rows['π'].textbook).toBeGreaterThan(0.1);
   });
 
   it('shows the page’s RToPhi exact to rounding everywhere', () => {
