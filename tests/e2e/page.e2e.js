@@ -73,10 +73,14 @@ async function ready(page) {
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
 }
 
+/** The scheme radio button named `name` among the sketch's controls. */
+const schemeRadio = (page, name) =>
+  page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
+
 /** Applies the custom setup through the controls and the console handle. */
 async function applyCustomSetup(page) {
   await page.evaluate((k) => window.app.setKeyframes(k), CUSTOM_KEYFRAMES);
-  await page.getByRole('radio', { name: 'SLERP' }).check();
+  await schemeRadio(page, 'SLERP').check();
   await page.evaluate(() => window.app.setLevels(3));
 }
 
@@ -366,7 +370,7 @@ describe('the class page', () => {
 
   it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: 'Direct R' }).check();
+    await schemeRadio(page, 'Direct R').check();
     await page.evaluate(() => window.app.setLevels(5));
     await page.waitForFunction(
       () => document.getElementById('direct-r-figures').dataset.levels === '5',
@@ -446,7 +450,7 @@ describe('the class page', () => {
     expect(speedInk).toBeGreaterThan(2000);
     expect(detInk).toBeGreaterThan(2000);
     const before = await canvasHash(page, '#plot-det canvas');
-    await page.getByRole('radio', { name: 'Direct R' }).check();
+    await schemeRadio(page, 'Direct R').check();
     await poll(() => canvasHash(page, '#plot-det canvas')).not.toBe(before);
     expect(await page.locator('#plot-det figcaption').textContent()).toMatch(/Direct R: largest/);
     const cursor = () =>
@@ -472,7 +476,7 @@ describe('the class page', () => {
         { position: [2, 1, 0], rotation: rotZ((200 * Math.PI) / 180) },
       ],
     );
-    await page.getByRole('radio', { name: 'SLERP' }).check();
+    await schemeRadio(page, 'SLERP').check();
     await expect
       .poll(() => page.locator('#phi-ball figcaption').textContent())
       .toMatch(/jumps across θ = π/);
@@ -501,14 +505,14 @@ describe('the class page', () => {
 
   it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: '4-point', exact: true }).check();
+    await schemeRadio(page, '4-point').check();
     const summary = page.locator('#invariance-summary');
     await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
     await page.getByLabel(/Overlay S\(G·R\)/).check();
     await expect
       .poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort()))
       .toEqual(['invariance-turned-after', 'invariance-turned-first']);
-    await page.getByRole('radio', { name: 'Log-exp 4-point' }).check();
+    await schemeRadio(page, 'Log-exp 4-point').check();
     await poll(() => summary.textContent()).toMatch(/^Log-exp 4-point: .* agree/);
     expect(Number(await summary.getAttribute('data-entries'))).toBeLessThan(1e-12);
     await page.getByLabel(/Overlay S\(G·R\)/).uncheck();
@@ -545,7 +549,7 @@ describe('the class page', () => {
 
   it('captures linear and 4-point side by side and restores the scheme', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: 'SLERP' }).check();
+    await schemeRadio(page, 'SLERP').check();
     await page.getByRole('button', { name: 'Capture linear and 4-point side by side' }).click();
     await poll(() => page.locator('#side-by-side img').count()).toBe(2);
     const alts = await page
