@@ -14,11 +14,12 @@ const DEG = 180 / Math.PI;
 /**
  * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
  * detDeviation, sigmaMin, sigmaMax, orthogonality }, worstIndex (the frame with the smallest
- * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }.
+ * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }. `shown` ({ frames, diag })
+ * passes direct-R frames already densified and diagnosed for the same keyframes and settings.
  */
-export function directRFigures(keyframes, { levels, closed = false }) {
-  const frames = densify(keyframes, { scheme: 'direct-r', levels, closed });
-  const diag = diagnose(frames);
+export function directRFigures(keyframes, { levels, closed = false }, shown = null) {
+  const frames = shown?.frames ?? densify(keyframes, { scheme: 'direct-r', levels, closed });
+  const diag = shown?.diag ?? diagnose(frames);
   let worstIndex = 0;
   let notRotations = 0;
   for (let i = 0; i < diag.count; i++) {
@@ -107,9 +108,9 @@ export function createDirectR() {
     element,
     repairElement: repair,
     state,
-    /** Recomputes the figures (fast part: densify and diagnose). */
-    update(keyframes, settings) {
-      const f = directRFigures(keyframes, settings);
+    /** Recomputes the figures (densify and diagnose, or `shown` frames and diagnostics). */
+    update(keyframes, settings, shown = null) {
+      const f = directRFigures(keyframes, settings, shown);
       state.figures = f;
       const w = f.worst;
       const tWorst = f.worstIndex * f.frames.step;

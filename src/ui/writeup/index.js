@@ -21,6 +21,13 @@ import { readSettings } from './settings.js';
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
+/**
+ * Above this many frames a refresh of the live views costs tens of milliseconds (diagnosing
+ * 4,865 direct-R frames takes about 100 ms here), so during a drag they wait for a pause of
+ * LARGE_DELAY ms instead of following every animation frame.
+ */
+const LARGE_PATH = 1200;
+const LARGE_DELAY = 200;
 
 const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
 
@@ -126,9 +133,12 @@ export function initPage(
       },
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
-    directR.update(settings.keyframes, settings);
+    // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
+    const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
+    directR.update(settings.keyframes, settings, shown);
     step.update();
     stats.updateMs = performance.now() - start;
+    root.dataset.updateMs = stats.updateMs.toFixed(2);
   };
 
   /** The slower figures: invariance for five schemes, the repaired direct-R. */
@@ -138,15 +148,24 @@ export function initPage(
     invariance.update();
     directR.updateRepair(settings.keyframes, settings);
     stats.slowMs = performance.now() - start;
+    root.dataset.slowMs = stats.slowMs.toFixed(2);
     root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);
   };
 
   let dirty = true;
   let slowTimer = null;
+  let fastTimer = null;
   const markDirty = () => {
-    dirty = true;
+    const frames = app.frames;
+    const large = (frames.count ?? frames.rotations.length) > LARGE_PATH;
+    clearTimeout(fastTimer);
+    if (large) {
+      fastTimer = setTimeout(() => {
+        dirty = true;
+      }, LARGE_DELAY);
+    } else dirty = true;
     clearTimeout(slowTimer);
-    slowTimer = setTimeout(refreshSlow, SLOW_DELAY);
+    slowTimer = setTimeout(refreshSlow, large ? 2 * LARGE_DELAY : SLOW_DELAY);
   };
 
   restoreOnLoad(app, { storage, location, history, status });
