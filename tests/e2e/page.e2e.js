@@ -182,9 +182,9 @@ describe('the class page', () => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     await applyCustomSetup(page);
     await page.getByRole('button', { name: 'Copy link' }).click();
-    await expect
-      .poll(() => page.locator('#page-status .status-info').textContent())
-      .toMatch(/Link copied|in the field/);
+    await poll(() => page.locator('#page-status .status-info').textContent()).toMatch(
+      /Link copied|in the field/,
+    );
     const link = await page.getByRole('textbox', { name: 'Link to this setup' }).inputValue();
     const clipboard = await page.evaluate(() => navigator.clipboard.readText());
     expect(clipboard).toBe(link);
@@ -345,9 +345,9 @@ describe('the class page', () => {
       mimeType: 'application/json',
       buffer: Buffer.from(text),
     });
-    await expect
-      .poll(() => page.locator('#page-status .status-info').textContent())
-      .toMatch(/Loaded 3 keyframes from “mine.json”/);
+    await poll(() => page.locator('#page-status .status-info').textContent()).toMatch(
+      /Loaded 3 keyframes from “mine.json”/,
+    );
     expect((await setupOf(page)).keyframes).toEqual(before.keyframes);
     await context.close();
   }, 120_000);
@@ -477,9 +477,13 @@ describe('the class page', () => {
       ],
     );
     await schemeRadio(page, 'SLERP').check();
-    await expect
-      .poll(() => page.locator('#phi-ball figcaption').textContent())
-      .toMatch(/jumps across θ = π/);
+    await poll(() => page.locator('#phi-ball figcaption').textContent()).toMatch(
+      /jumps across θ = π/,
+    );
+    // 170° to 190° about z: φ goes from 170° to −170°, the long way round.
+    expect(await page.locator('#keyframe-detours').textContent()).toMatch(
+      /long way from keyframe 1 to 2 \(\|Δφ\| = 340° for a turn of 20°\)/,
+    );
     const before = await canvasHash(page, '#phi-ball canvas');
     await page.locator('#phi-ball canvas').focus();
     await page.keyboard.press('ArrowRight');
@@ -509,9 +513,10 @@ describe('the class page', () => {
     const summary = page.locator('#invariance-summary');
     await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
     await page.getByLabel(/Overlay S\(G·R\)/).check();
-    await expect
-      .poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort()))
-      .toEqual(['invariance-turned-after', 'invariance-turned-first']);
+    await poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort())).toEqual([
+      'invariance-turned-after',
+      'invariance-turned-first',
+    ]);
     await schemeRadio(page, 'Log-exp 4-point').check();
     await poll(() => summary.textContent()).toMatch(/^Log-exp 4-point: .* agree/);
     expect(Number(await summary.getAttribute('data-entries'))).toBeLessThan(1e-12);

@@ -3,7 +3,7 @@
 // src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
-import { diagnose } from '../../math/diagnostics.js';
+import { diagnose, keyframeDetours } from '../../math/diagnostics.js';
 import { densify, SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import { createDirectR } from '../directR.js';
@@ -49,6 +49,26 @@ const CONTENTS = [
   ['smoothness', 'Linear vs 4-point'],
 ];
 
+const DEG = 180 / Math.PI;
+
+/** Says, for the current keyframes, where averaging φ takes the long way round. */
+function describeDetours(element, keyframes) {
+  const longWays = keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+  element.dataset.count = String(longWays.length);
+  element.textContent = longWays.length
+    ? 'For the current keyframes, φ takes the long way ' +
+      longWays
+        .map(
+          (d) =>
+            `from keyframe ${d.index + 1} to ${d.index + 2} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
+            `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
+        )
+        .join('; ') +
+      ': the linear and 4-point schemes swing the object round there, SLERP and log-exp do not.'
+    : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
+      '“Crossing θ = π” preset to see the long way.';
+}
+
 /**
  * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
  * keeps every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
@@ -74,6 +94,7 @@ export function initPage(
   const directR = createDirectR();
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
+  const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
 
   const live = h(
     'section',
@@ -102,6 +123,7 @@ export function initPage(
     directR: directR.element,
     repair: directR.repairElement,
     invariance: invariance.element,
+    detours,
     sideBySide: sideBySide.element,
   });
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
@@ -136,6 +158,7 @@ export function initPage(
     // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
     const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
     directR.update(settings.keyframes, settings, shown);
+    describeDetours(detours, settings.keyframes);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);

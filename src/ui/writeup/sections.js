@@ -378,6 +378,7 @@ function strange(slots) {
       'Because every pass converts to φ again, the same happens between dense frames whenever ',
       'a path comes near θ = π. The plots mark each such crossing.',
     ),
+    slots.detours,
     p(
       'The cure is to pick, for each frame, the representative ',
       m('\\vec\\phi - 2\\pi\\,\\vec\\phi/\\lVert\\vec\\phi\\rVert'),
