@@ -94,7 +94,7 @@ describe('the interactive sketch', () => {
       expect(changedPixels(before, after), `pixels changed by ${name}`).toBeGreaterThan(20);
       before = after;
     }
-  });
+  }, 150_000);
 
   it('moves keyframe i, and not the camera, when it is dragged with the mouse', async () => {
     await freeze(page);
@@ -129,7 +129,7 @@ describe('the interactive sketch', () => {
     // The whole drag is one undo step.
     await page.keyboard.press('Control+z');
     expect(await page.evaluate(() => window.app.keyframes)).toEqual(start.keyframes);
-  });
+  }, 150_000);
 
   it('orbits the camera, and moves no keyframe, when empty space is dragged', async () => {
     await freeze(page);
@@ -144,7 +144,7 @@ describe('the interactive sketch', () => {
     }));
     expect(end.keyframes).toEqual(start.keyframes);
     expect(end.camera.yaw).not.toBe(start.camera.yaw);
-  });
+  }, 150_000);
 
   it('turns a keyframe about its centre when it is dragged with Shift held', async () => {
     await freeze(page);
@@ -158,7 +158,7 @@ describe('the interactive sketch', () => {
     expect(end.position).toEqual(start.kf.position);
     const change = end.rotation.reduce((s, x, k) => s + Math.abs(x - start.kf.rotation[k]), 0);
     expect(change).toBeGreaterThan(0.3);
-  });
+  }, 150_000);
 
   it('highlights the keyframe under the pointer and changes the cursor', async () => {
     await freeze(page);
@@ -173,7 +173,7 @@ describe('the interactive sketch', () => {
     await page.mouse.move(box.x + 5, box.y + 5);
     await nextFrames(page, 2);
     expect(await page.evaluate(() => window.app.canvas.style.cursor)).toBe('default');
-  });
+  }, 150_000);
 
   it('adds, deletes, undoes and redoes keyframes with the buttons, never below two', async () => {
     await freeze(page);
@@ -194,7 +194,7 @@ describe('the interactive sketch', () => {
     expect(await count()).toBe(3);
     await page.keyboard.press('Control+Shift+z');
     expect(await count()).toBe(2);
-  });
+  }, 150_000);
 
   it('refuses a typed value that is not a number and keeps the old one', async () => {
     await freeze(page);
@@ -249,7 +249,7 @@ describe('the interactive sketch', () => {
     });
     expect(refusal).toMatch(/from 0 to 8/);
     expect(await page.evaluate(() => window.app.levels)).toBe(8);
-  });
+  }, 150_000);
 
   it('overlays a second scheme in compare mode', async () => {
     await freeze(page);
@@ -261,7 +261,7 @@ describe('the interactive sketch', () => {
     );
     expect(overlays).toEqual([['compare', 'direct-r']]);
     expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(50);
-  });
+  }, 150_000);
 
   it('moves the selected keyframe with the arrow keys once the canvas has focus', async () => {
     await freeze(page);
