@@ -5,7 +5,7 @@ import { clearBatch, createLineBatch } from './lineBatch.js';
 import { ghostStride, writeGrid, writePath, writeTriads, writeWorldAxes } from './lineWriters.js';
 
 /** Most ghosts drawn for the main path; above this every 2nd, 4th… frame gets one. */
-export const MAX_GHOSTS = 520;
+export const MAX_GHOSTS = 320;
 /** Most ghosts drawn per overlay. */
 export const MAX_OVERLAY_GHOSTS = 130;
 const PATH_COLOR = [0.2, 0.23, 0.27, 0.9];

@@ -3,6 +3,7 @@
 // The dense frames come from the store; draw() only reads them, and the line batches are
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
+import { frameIndexAt } from '../state/playback.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
 import { fromAxisAngleDegrees } from '../state/keyframes.js';
 import { multiply } from '../math/rotation.js';
@@ -164,8 +165,7 @@ export function createSketch(store, container) {
         const k = store.frameIndex;
         drawPose(p, geometryFor(OBJECT_COLOR), positions[k], rotations[k]);
         for (const [, overlay] of store.overlays) {
-          const n = overlay.frames.positions.length;
-          const j = Math.min(n - 1, Math.round(store.time * (n - 1)));
+          const j = frameIndexAt(store.time, overlay.frames.positions.length, overlay.closed);
           drawPose(
             p,
             geometryFor(overlay.color),
