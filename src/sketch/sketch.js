@@ -3,30 +3,29 @@
 // The dense frames come from the store; draw() only reads them, and the line batches are
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
-import { frameIndexAt } from '../state/playback.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
-import { fromAxisAngleDegrees } from '../state/keyframes.js';
-import { multiply } from '../math/rotation.js';
+import { attachCanvasInput } from './canvasInput.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
 import { createLineLayer } from './lineLayer.js';
-import { createPoseModels, drawPose } from './poseModel.js';
+import {
+  drawKeyframes,
+  drawObjects,
+  HOVER_COLOR,
+  KEYFRAME_COLOR,
+  OBJECT_COLOR,
+  SELECTED_COLOR,
+} from './poseLayer.js';
+import { createPoseModels } from './poseModel.js';
 import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
 import { createSceneCamera } from './sceneCamera.js';
 
-const KEYFRAME_COLOR = [0.99, 0.49, 0.08];
-const HOVER_COLOR = [1, 0.83, 0.23];
-const SELECTED_COLOR = [0.91, 0.35, 0.05];
-const OBJECT_COLOR = [0.66, 0.8, 0.95];
 const BACKGROUND = [248, 249, 250];
-/** World units an arrow key moves the selected keyframe; degrees Shift+arrow turns it. */
-const NUDGE_STEP = 0.1;
-const NUDGE_DEGREES = 5;
 const HEIGHT = 540;
 
 /**
  * Creates the sketch in `container` for `store`. Resolves, once p5's setup has run, to the
- * view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode, hovered }.
+ * view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode, hovered, p5 }.
  */
 export function createSketch(store, container) {
   return new Promise((resolve, reject) => {
@@ -40,95 +39,9 @@ export function createSketch(store, container) {
       let drawnFrames = -1;
       let drawnOverlays = -1;
       let dragMode = 'move';
-      let orbiting = null;
       const drawTimes = createRollingMedian(60);
       const updateTimes = createRollingMedian(60);
       const canvasWidth = () => Math.max(320, Math.floor(container.clientWidth || 960));
-
-      function pointerPosition(event) {
-        const rect = p.canvas.getBoundingClientRect();
-        return [event.clientX - rect.left, event.clientY - rect.top];
-      }
-
-      function updateCursor() {
-        const c = drag.dragging
-          ? 'grabbing'
-          : orbiting
-            ? 'move'
-            : drag.hovered >= 0
-              ? 'grab'
-              : 'default';
-        if (p.canvas.style.cursor !== c) p.canvas.style.cursor = c;
-      }
-
-      function handlePointerDown(event) {
-        if (event.button !== 0) return;
-        p.canvas.focus({ preventScroll: true });
-        const [x, y] = pointerPosition(event);
-        const mode = (dragMode === 'turn') !== event.shiftKey ? 'turn' : 'move';
-        if (!drag.handlePress(x, y, mode)) orbiting = { x, y };
-        p.canvas.setPointerCapture(event.pointerId);
-        updateCursor();
-        event.preventDefault();
-      }
-
-      function handlePointerMove(event) {
-        const [x, y] = pointerPosition(event);
-        if (drag.dragging) drag.handleDrag(x, y);
-        else if (orbiting) {
-          camera.orbitBy(x - orbiting.x, y - orbiting.y);
-          orbiting = { x, y };
-        } else drag.handleHover(x, y);
-        updateCursor();
-      }
-
-      function handlePointerUp(event) {
-        drag.stopDragging();
-        orbiting = null;
-        if (p.canvas.hasPointerCapture(event.pointerId))
-          p.canvas.releasePointerCapture(event.pointerId);
-        const [x, y] = pointerPosition(event);
-        drag.handleHover(x, y);
-        updateCursor();
-      }
-
-      function handleWheel(event) {
-        event.preventDefault();
-        camera.zoomBy(Math.exp(Math.max(-1, Math.min(1, event.deltaY * 0.0015))));
-      }
-
-      /** Arrow keys move the selected keyframe in the view plane; with Shift they turn it. */
-      function handleKey(event) {
-        const i = store.selected;
-        const arrows = {
-          ArrowLeft: [-1, 0],
-          ArrowRight: [1, 0],
-          ArrowUp: [0, 1],
-          ArrowDown: [0, -1],
-        };
-        const step = arrows[event.key];
-        if (!step || i < 0 || event.ctrlKey || event.metaKey || event.altKey) return;
-        event.preventDefault();
-        const { view } = camera.matrices;
-        const right = [view[0], view[4], view[8]];
-        const up = [view[1], view[5], view[9]];
-        const kf = store.keyframes[i];
-        try {
-          if (event.shiftKey) {
-            // Left/right turn about the camera's up axis, up/down about its right axis.
-            const axis = step[0] !== 0 ? up : right;
-            const Q = fromAxisAngleDegrees(axis, NUDGE_DEGREES * (step[0] || -step[1]));
-            store.updateKeyframe(i, { rotation: Array.from(multiply(Q, kf.rotation)) });
-          } else {
-            const position = kf.position.map(
-              (x, k) => x + NUDGE_STEP * (step[0] * right[k] + step[1] * up[k]),
-            );
-            store.updateKeyframe(i, { position });
-          }
-        } catch {
-          // At the edge of the allowed region: the keyframe stays where it is.
-        }
-      }
 
       function refreshBatches() {
         if (store.framesVersion === drawnFrames && store.overlaysVersion === drawnOverlays) return;
@@ -139,41 +52,6 @@ export function createSketch(store, container) {
         drawnFrames = store.framesVersion;
         drawnOverlays = store.overlaysVersion;
         updateTimes.add(computeMs + performance.now() - t0);
-      }
-
-      function drawKeyframes() {
-        const keyframes = store.keyframes;
-        keyframes.forEach((kf, i) => {
-          const color =
-            i === drag.hovered
-              ? HOVER_COLOR
-              : i === store.selected
-                ? SELECTED_COLOR
-                : KEYFRAME_COLOR;
-          drawPose(
-            p,
-            geometryFor(color),
-            kf.position,
-            kf.rotation,
-            i === store.selected ? 1.08 : 1,
-          );
-        });
-      }
-
-      function drawObjects() {
-        const { positions, rotations } = store.frames;
-        const k = store.frameIndex;
-        drawPose(p, geometryFor(OBJECT_COLOR), positions[k], rotations[k]);
-        for (const [, overlay] of store.overlays) {
-          const j = frameIndexAt(store.time, overlay.frames.positions.length, overlay.closed);
-          drawPose(
-            p,
-            geometryFor(overlay.color),
-            overlay.frames.positions[j],
-            overlay.frames.rotations[j],
-            0.9,
-          );
-        }
       }
 
       p.setup = () => {
@@ -195,19 +73,9 @@ export function createSketch(store, container) {
             'aria-label',
             'Keyframes (orange), the interpolated path, its ghost frames and the moving object. ' +
               'Drag a keyframe to move it, Shift+drag to turn it, drag elsewhere to orbit. ' +
-              'Arrow keys move the selected keyframe, Shift+arrows turn it.',
+              '[ and ] select a keyframe; arrow keys move it, Shift+arrows turn it.',
           );
-          canvas.addEventListener('pointerdown', handlePointerDown);
-          canvas.addEventListener('pointermove', handlePointerMove);
-          canvas.addEventListener('pointerup', handlePointerUp);
-          canvas.addEventListener('pointercancel', handlePointerUp);
-          canvas.addEventListener('pointerleave', () => {
-            drag.clearHover();
-            updateCursor();
-          });
-          canvas.addEventListener('wheel', handleWheel, { passive: false });
-          canvas.addEventListener('keydown', handleKey);
-          canvas.addEventListener('contextmenu', (event) => event.preventDefault());
+          attachCanvasInput(canvas, { store, camera, drag, getDragMode: () => dragMode });
         } catch (err) {
           reject(err);
           return;
@@ -240,7 +108,7 @@ export function createSketch(store, container) {
         if (view.path) lines.draw(batches.path, viewProj, density);
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
-        if (view.keyframes) drawKeyframes();
+        if (view.keyframes) drawKeyframes(p, store, geometryFor, drag.hovered);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';
@@ -250,7 +118,7 @@ export function createSketch(store, container) {
             view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
           store.selected,
         );
-        if (view.object) drawObjects();
+        if (view.object) drawObjects(p, store, geometryFor);
         drawTimes.add(performance.now() - t1);
       };
 

@@ -9,6 +9,7 @@ import {
   readPixels,
   waitForApp,
 } from './sketchHelpers.js';
+import { expectClose as expectCloseTo } from '../helpers/close.js';
 
 const SCHEMES = [
   ['Linear', 'linear'],
@@ -263,15 +264,18 @@ describe('the interactive sketch', () => {
     expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(50);
   }, 150_000);
 
-  it('moves the selected keyframe with the arrow keys once the canvas has focus', async () => {
+  it('selects a keyframe with ] and moves it with the arrow keys once the canvas has focus', async () => {
     await freeze(page);
-    const before = await page.evaluate(() => window.app.keyframes[0].position);
+    const before = await page.evaluate(() => window.app.keyframes);
     await page.locator('#sketch canvas').focus();
+    await page.keyboard.press(']');
+    expect(await page.evaluate(() => window.app.selected)).toBe(1);
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowUp');
-    const after = await page.evaluate(() => window.app.keyframes[0].position);
-    const moved = Math.hypot(...after.map((x, k) => x - before[k]));
-    expect(moved).toBeGreaterThan(0.13);
-    expect(moved).toBeLessThan(0.15);
+    const after = await page.evaluate(() => window.app.keyframes);
+    const moved = Math.hypot(...after[1].position.map((x, k) => x - before[1].position[k]));
+    // The camera axes come from p5's float32 view matrix.
+    expectCloseTo(moved, 0.1 * Math.SQRT2, 1e-6);
+    expect(after[0]).toEqual(before[0]);
   });
 });

@@ -1,0 +1,101 @@
+// Pointer, wheel and key input on the canvas. The handlers only delegate: a press on a
+// keyframe starts a drag (the camera stays still), a press elsewhere orbits, the wheel zooms,
+// [ and ] select the previous or next keyframe, arrow keys nudge the selected one.
+import { nudge } from './keyNudge.js';
+
+/** Radians of zoom per wheel pixel (as a factor exp(deltaY · ZOOM_RATE)). */
+const ZOOM_RATE = 0.0015;
+
+/**
+ * Listens on `canvas`. `getDragMode()` is 'move' or 'turn' (Shift swaps them).
+ * Returns { get orbiting } for the cursor.
+ */
+export function attachCanvasInput(canvas, { store, camera, drag, getDragMode }) {
+  let orbiting = null;
+
+  const pointerPosition = (event) => {
+    const rect = canvas.getBoundingClientRect();
+    return [event.clientX - rect.left, event.clientY - rect.top];
+  };
+
+  function updateCursor() {
+    let cursor = 'default';
+    if (drag.dragging) cursor = 'grabbing';
+    else if (orbiting) cursor = 'move';
+    else if (drag.hovered >= 0) cursor = 'grab';
+    if (canvas.style.cursor !== cursor) canvas.style.cursor = cursor;
+  }
+
+  function handlePointerDown(event) {
+    if (event.button !== 0) return;
+    canvas.focus({ preventScroll: true });
+    const [x, y] = pointerPosition(event);
+    const mode = (getDragMode() === 'turn') !== event.shiftKey ? 'turn' : 'move';
+    if (!drag.handlePress(x, y, mode)) orbiting = { x, y };
+    canvas.setPointerCapture(event.pointerId);
+    updateCursor();
+    event.preventDefault();
+  }
+
+  function handlePointerMove(event) {
+    const [x, y] = pointerPosition(event);
+    if (drag.dragging) drag.handleDrag(x, y);
+    else if (orbiting) {
+      camera.orbitBy(x - orbiting.x, y - orbiting.y);
+      orbiting = { x, y };
+    } else drag.handleHover(x, y);
+    updateCursor();
+  }
+
+  function handlePointerUp(event) {
+    drag.stopDragging();
+    orbiting = null;
+    if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+    drag.handleHover(...pointerPosition(event));
+    updateCursor();
+  }
+
+  function handleWheel(event) {
+    event.preventDefault();
+    camera.zoomBy(Math.exp(Math.max(-1, Math.min(1, event.deltaY * ZOOM_RATE))));
+  }
+
+  function handleKey(event) {
+    if (event.ctrlKey || event.metaKey || event.altKey) return;
+    if (event.key === '[' || event.key === ']') {
+      // Select the previous / next keyframe, wrapping around.
+      const n = store.keyframeCount;
+      const from = store.selected < 0 ? 0 : store.selected;
+      store.select((from + (event.key === ']' ? 1 : n - 1)) % n);
+      event.preventDefault();
+      return;
+    }
+    const i = store.selected;
+    if (i < 0) return;
+    const change = nudge(store.keyframes[i], event.key, event.shiftKey, camera.matrices.view);
+    if (!change) return;
+    event.preventDefault();
+    try {
+      store.updateKeyframe(i, change);
+    } catch {
+      // At the edge of the allowed region: the keyframe stays where it is.
+    }
+  }
+
+  canvas.addEventListener('pointerdown', handlePointerDown);
+  canvas.addEventListener('pointermove', handlePointerMove);
+  canvas.addEventListener('pointerup', handlePointerUp);
+  canvas.addEventListener('pointercancel', handlePointerUp);
+  canvas.addEventListener('pointerleave', () => {
+    drag.clearHover();
+    updateCursor();
+  });
+  canvas.addEventListener('wheel', handleWheel, { passive: false });
+  canvas.addEventListener('keydown', handleKey);
+  canvas.addEventListener('contextmenu', (event) => event.preventDefault());
+  return {
+    get orbiting() {
+      return orbiting !== null;
+    },
+  };
+}
