@@ -28,6 +28,7 @@ createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
+say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
 // e.g. initWriteup(app);
