@@ -19,7 +19,7 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
-const view = await createSketch(store, document.getElementById('sketch'));
+const view = await createSketch(store, document.getElementById('sketch'), { say });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;

@@ -1,16 +1,21 @@
 // Pointer, wheel and key input on the canvas. The handlers only delegate: a press on a
 // keyframe starts a drag (the camera stays still), a press elsewhere orbits, the wheel zooms,
+// a double-click on the path adds a keyframe there,
 // [ and ] select the previous or next keyframe, arrow keys nudge the selected one.
+import { nearestRotation } from '../math/rotation.js';
 import { nudge } from './keyNudge.js';
+import { intervalOfFrame, nearestFrameOnScreen } from './pathPick.js';
 
 /** Radians of zoom per wheel pixel (as a factor exp(deltaY · ZOOM_RATE)). */
 const ZOOM_RATE = 0.0015;
+/** How near the path (CSS pixels) a double-click must be to add a keyframe there. */
+const PATH_PICK_RADIUS = 10;
 
 /**
  * Listens on `canvas`. `getDragMode()` is 'move' or 'turn' (Shift swaps them).
  * Returns { get orbiting } for the cursor.
  */
-export function attachCanvasInput(canvas, { store, camera, drag, getDragMode }) {
+export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, say }) {
   let orbiting = null;
 
   const pointerPosition = (event) => {
@@ -60,6 +65,25 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode }) 
     camera.zoomBy(Math.exp(Math.max(-1, Math.min(1, event.deltaY * ZOOM_RATE))));
   }
 
+  /** A double-click on the path inserts a keyframe there, in the interval it falls in. */
+  function handleDoubleClick(event) {
+    const [x, y] = pointerPosition(event);
+    if (drag.keyframeAt(x, y) >= 0) return;
+    const { viewProj, width, height } = camera.matrices;
+    const { positions, rotations } = store.frames;
+    const k = nearestFrameOnScreen(positions, viewProj, width, height, x, y, PATH_PICK_RADIUS);
+    if (k < 0) return;
+    const after = Math.min(intervalOfFrame(k, store.levels), store.keyframeCount - 1);
+    try {
+      // Direct-R frames are not rotations; the new keyframe takes the nearest rotation.
+      const rotation = Array.from(nearestRotation(rotations[k]));
+      store.insertKeyframe(after, { position: Array.from(positions[k]), rotation });
+      say?.(`Added keyframe ${after + 2} on the path.`);
+    } catch (err) {
+      say?.(err.message, 'error');
+    }
+  }
+
   function handleKey(event) {
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     if (event.key === '[' || event.key === ']') {
@@ -92,6 +116,7 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode }) 
   });
   canvas.addEventListener('wheel', handleWheel, { passive: false });
   canvas.addEventListener('keydown', handleKey);
+  canvas.addEventListener('dblclick', handleDoubleClick);
   canvas.addEventListener('contextmenu', (event) => event.preventDefault());
   return {
     get orbiting() {

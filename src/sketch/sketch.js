@@ -24,10 +24,10 @@ const BACKGROUND = [248, 249, 250];
 const HEIGHT = 540;
 
 /**
- * Creates the sketch in `container` for `store`. Resolves, once p5's setup has run, to the
+ * Creates the sketch in `container` for `store`; `say(message, kind)` shows messages. Resolves, once p5's setup has run, to the
  * view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode, hovered, p5 }.
  */
-export function createSketch(store, container) {
+export function createSketch(store, container, { say } = {}) {
   return new Promise((resolve, reject) => {
     new p5((p) => {
       let camera;
@@ -72,10 +72,11 @@ export function createSketch(store, container) {
           canvas.setAttribute(
             'aria-label',
             'Keyframes (orange), the interpolated path, its ghost frames and the moving object. ' +
-              'Drag a keyframe to move it, Shift+drag to turn it, drag elsewhere to orbit. ' +
+              'Drag a keyframe to move it, Shift+drag to turn it, drag elsewhere to orbit, ' +
+              'double-click the path to add a keyframe. ' +
               '[ and ] select a keyframe; arrow keys move it, Shift+arrows turn it.',
           );
-          attachCanvasInput(canvas, { store, camera, drag, getDragMode: () => dragMode });
+          attachCanvasInput(canvas, { store, camera, drag, getDragMode: () => dragMode, say });
         } catch (err) {
           reject(err);
           return;
@@ -131,6 +132,11 @@ export function createSketch(store, container) {
           const kf = store.keyframes[i];
           if (!kf) throw new RangeError(`no keyframe ${i} (there are ${store.keyframeCount})`);
           const s = drag.screenPosition(kf.position);
+          return s ? { x: s[0], y: s[1] } : null;
+        },
+        /** World point [x, y, z] in CSS pixels relative to the canvas, { x, y }, or null. */
+        screenPositionOfPoint(point) {
+          const s = drag.screenPosition(point);
           return s ? { x: s[0], y: s[1] } : null;
         },
         /** Medians over the last 60: { updateMs, drawMs, ghostStride }. */

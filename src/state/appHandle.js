@@ -15,6 +15,7 @@ export function createAppHandle(store, view) {
     dragMode: { get: () => view.dragMode, enumerable: true },
   });
   app.screenPositionOf = (i) => view.screenPositionOf(i);
+  app.screenPositionOfPoint = (point) => view.screenPositionOfPoint(point);
   app.p5 = view.p5;
   app.setDragMode = (mode) => view.setDragMode(mode);
   return app;

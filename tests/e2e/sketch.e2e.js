@@ -197,6 +197,25 @@ describe('the interactive sketch', () => {
     expect(await count()).toBe(2);
   }, 150_000);
 
+  it('adds a keyframe where the path is double-clicked', async () => {
+    await freeze(page);
+    const target = await page.evaluate(() => {
+      const k = 1.5 * 2 ** window.app.levels;
+      const p = window.app.frames.positions[k];
+      return { at: window.app.screenPositionOfPoint(Array.from(p)), position: Array.from(p) };
+    });
+    const box = await page.locator('#sketch canvas').boundingBox();
+    await page.mouse.dblclick(box.x + target.at.x, box.y + target.at.y);
+    await nextFrames(page, 2);
+    const after = await page.evaluate(() => ({
+      n: window.app.keyframeCount,
+      kf: window.app.keyframes[2],
+    }));
+    expect(after.n).toBe(5);
+    const offset = Math.hypot(...after.kf.position.map((x, k) => x - target.position[k]));
+    expect(offset).toBeLessThan(0.2);
+  }, 150_000);
+
   it('refuses a typed value that is not a number and keeps the old one', async () => {
     await freeze(page);
     const field = page.getByRole('textbox', { name: 'Keyframe 2 x', exact: true });
