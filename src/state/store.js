@@ -3,6 +3,7 @@
 // The dense frames (and the compare overlay) are recomputed here, and only here, when the
 // keyframes or a setting change; drawing code only reads them.
 import { densify, SCHEMES } from '../math/path.js';
+import { nearestRotation } from '../math/rotation.js';
 import {
   copyKeyframes,
   MIN_KEYFRAMES,
@@ -301,7 +302,11 @@ export function createStore({ preset = 'default' } = {}) {
         const count = frames.positions.length;
         if (i < n - 1 || state.closed) {
           const k = Math.round(at) % count;
-          kf = { position: Array.from(frames.positions[k]), rotation: state.keyframes[i].rotation };
+          // Direct-R frames are not rotations: take the nearest one.
+          kf = {
+            position: Array.from(frames.positions[k]),
+            rotation: Array.from(nearestRotation(frames.rotations[k])),
+          };
         } else {
           const a = state.keyframes[n - 2].position;
           const b = state.keyframes[n - 1].position;

@@ -129,11 +129,22 @@ describe('editing keyframes', () => {
   it('inserts a keyframe after the selected one on the path and selects it', () => {
     const store = createStore();
     store.select(1);
-    const middle = store.frames.positions[1.5 * 2 ** store.levels];
+    const k = 1.5 * 2 ** store.levels;
+    const middle = store.frames.positions[k];
+    const turn = store.frames.rotations[k];
     store.insertKeyframe();
     expect(store.keyframeCount).toBe(5);
     expect(store.selected).toBe(2);
     expectClose(store.keyframes[2].position, middle, 0);
+    expectClose(store.keyframes[2].rotation, turn, 1e-12);
+  });
+
+  it('inserts a true rotation even on a direct-R path', () => {
+    const store = createStore({ preset: 'large-turns' });
+    store.setScheme('direct-r');
+    store.select(1);
+    store.insertKeyframe();
+    expect(isRotation(store.keyframes[2].rotation)).toBe(true);
   });
 
   it('deletes the selected keyframe but never goes below two', () => {
