@@ -38,9 +38,10 @@ await page.evaluate(() => {
 });
 await frames(5);
 
-async function dragMoves(scheme, moves = 70) {
+async function dragMoves(scheme, moves = 40) {
   await page.evaluate((id) => window.app.setScheme(id), scheme);
   await frames(2);
+  await page.evaluate(() => window.app.resetStats());
   const box = await page.locator('#sketch canvas').boundingBox();
   const at = await page.evaluate(() => window.app.screenPositionOf(7));
   await page.mouse.move(box.x + at.x, box.y + at.y);
@@ -53,7 +54,8 @@ async function dragMoves(scheme, moves = 70) {
   return page.evaluate(() => window.app.stats);
 }
 
-async function idleDraws(count = 70) {
+async function idleDraws(count = 40) {
+  await page.evaluate(() => window.app.resetStats());
   await frames(count);
   return page.evaluate(() => window.app.stats);
 }
@@ -72,7 +74,7 @@ rows.push(['drag move + compare', compare.updateMs, compare.computeMs, null, com
 rows.push(['draw(), + compare overlay', null, null, compareIdle.drawMs, compareIdle.ghostStride]);
 
 const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
-console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over the last 60 frames');
+console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over 40 frames per case');
 console.log(
   'case'.padEnd(28),
   'update ms'.padStart(10),

@@ -153,6 +153,12 @@ export function createSketch(store, container, { say } = {}) {
               batches.grid.count,
           };
         },
+        /** Forgets the timings behind `stats` (for benchmarks). */
+        resetStats() {
+          drawTimes.clear();
+          updateTimes.clear();
+          store.clearComputeTimes();
+        },
         get camera() {
           return camera.orbit;
         },

@@ -18,5 +18,6 @@ export function createAppHandle(store, view) {
   app.screenPositionOfPoint = (point) => view.screenPositionOfPoint(point);
   app.p5 = view.p5;
   app.setDragMode = (mode) => view.setDragMode(mode);
+  app.resetStats = () => view.resetStats();
   return app;
 }

@@ -15,6 +15,10 @@ export function createRollingMedian(size = 60) {
       const mid = sorted.length >> 1;
       return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
     },
+    /** Forgets every sample. */
+    clear() {
+      samples.length = 0;
+    },
     get count() {
       return samples.length;
     },

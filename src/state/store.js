@@ -220,6 +220,10 @@ export function createStore({ preset = 'default' } = {}) {
       return PRESETS.map(({ id, label, note, closed }) => ({ id, label, note, closed }));
     },
 
+    /** Forgets the recomputation timings (for benchmarks). */
+    clearComputeTimes() {
+      computeTimes.clear();
+    },
     /** Sets the `this` the subscribers receive (window.app once main.js has built it). */
     bindHandle(handle) {
       app = handle;
