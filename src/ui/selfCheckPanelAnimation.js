@@ -14,7 +14,7 @@ import { formatError, schemeLabel } from './selfCheckPanelFormat.js';
 export const OVERLAY_ID = 'self-check';
 
 /** The colour of the student's path and object. */
-export const OVERLAY_COLOR = '#e8590c';
+export const OVERLAY_COLOR = '#1098ad';
 
 /** Returns the request that asks the worker for the student's paths of the app's keyframes. */
 export function animationRequest(app, source) {
@@ -126,7 +126,7 @@ export function createAnimation(app, container, { report, getSource }) {
       return { type: 'error', message: error.message };
     }
     showDeviations(answer);
-    report(`Your ${schemeLabel(chosenScheme())} path is drawn in orange.`, 'ok');
+    report(`Your ${schemeLabel(chosenScheme())} path is drawn in teal.`, 'ok');
     return answer;
   }
 
