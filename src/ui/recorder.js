@@ -6,7 +6,7 @@
  */
 import '../styles/selfcheck.css';
 import { el, sectionById } from './selfCheckPanelElements.js';
-import { recordGif } from './recorderGif.js';
+import { GIF_WIDTH, GIF_WIDTHS, recordGif } from './recorderGif.js';
 import { restorePlayback, savePlayback } from './recorderPlayback.js';
 import { recordWebm, webmType } from './recorderWebm.js';
 
@@ -30,6 +30,11 @@ export function initRecorder(app) {
   const webmButton = el('button', { type: 'button', text: 'Record WebM video' });
   const gifButton = el('button', { type: 'button', text: 'Record animated GIF' });
   const stopButton = el('button', { type: 'button', text: 'Stop recording', disabled: true });
+  const gifWidth = el(
+    'select',
+    { id: 'record-gif-width' },
+    GIF_WIDTHS.map((w) => el('option', { value: w, selected: w === GIF_WIDTH, text: `${w} px` })),
+  );
   const progress = el('progress', { id: 'record-progress', max: 1, value: 0, 'aria-label': 'Recording progress' }); // prettier-ignore
   const status = el('p', { className: 'record-status', role: 'status', 'aria-live': 'polite' });
   const output = el('div', { className: 'record-output' });
@@ -43,7 +48,13 @@ export function initRecorder(app) {
         'The video plays the loop in real time at the chosen speed; the GIF steps through it ' +
         'frame by frame. Playback is put back where it was afterwards.',
     }),
-    el('div', { className: 'record-actions' }, [webmButton, gifButton, stopButton]),
+    el('div', { className: 'record-actions' }, [
+      webmButton,
+      gifButton,
+      el('label', { for: gifWidth.id, text: 'GIF width' }),
+      gifWidth,
+      stopButton,
+    ]),
     el('p', {}, [progress]),
     status,
     output,
@@ -84,7 +95,7 @@ export function initRecorder(app) {
     if (controller) return null;
     controller = new AbortController();
     const saved = savePlayback(app);
-    webmButton.disabled = gifButton.disabled = true;
+    webmButton.disabled = gifButton.disabled = gifWidth.disabled = true;
     stopButton.disabled = false;
     section.setAttribute('aria-busy', 'true');
     progress.value = 0;
@@ -97,7 +108,11 @@ export function initRecorder(app) {
     let blob;
     try {
       const recordLoop = kind === 'webm' ? recordWebm : recordGif;
-      blob = await recordLoop(app, { onProgress, signal: controller.signal });
+      blob = await recordLoop(app, {
+        onProgress,
+        signal: controller.signal,
+        width: Number(gifWidth.value),
+      });
       show(kind, blob);
       report(
         controller.signal.aborted
@@ -112,7 +127,7 @@ export function initRecorder(app) {
       restorePlayback(app, saved);
       controller = null;
       webmButton.disabled = !webmType();
-      gifButton.disabled = false;
+      gifButton.disabled = gifWidth.disabled = false;
       stopButton.disabled = true;
       section.removeAttribute('aria-busy');
     }

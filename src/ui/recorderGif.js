@@ -10,7 +10,8 @@ import { loopSeconds, nextDrawn } from './recorderPlayback.js';
 export const GIF_FPS = 20;
 export const GIF_MAX_FRAMES = 150;
 
-/** Width of the GIF in pixels (the canvas is scaled down to it, never up). */
+/** Widths offered for the GIF in pixels, and the default (the canvas is never scaled up). */
+export const GIF_WIDTHS = Object.freeze([320, 480, 640, 800]);
 export const GIF_WIDTH = 480;
 
 /** Returns how many frames and what delay (ms) a loop of `seconds` gets. */
@@ -20,13 +21,16 @@ export function gifTiming(seconds) {
 }
 
 /**
- * Steps `app` through one loop and resolves to the GIF as a Blob. `onProgress(fraction)`
- * is called after each frame; `signal.aborted` stops early. The caller saves and restores
+ * Steps `app` through one loop and resolves to the GIF as a Blob, `width` pixels wide.
+ * `onProgress(fraction)` is called after each frame; `signal.aborted` stops early. The caller saves and restores
  * playback.
  */
-export async function recordGif(app, { onProgress = () => {}, signal } = {}) {
+export async function recordGif(
+  app,
+  { onProgress = () => {}, signal, width: wanted = GIF_WIDTH } = {},
+) {
   const source = app.canvas;
-  const scale = Math.min(1, GIF_WIDTH / source.width);
+  const scale = Math.min(1, wanted / source.width);
   const width = Math.max(1, Math.round(source.width * scale));
   const height = Math.max(1, Math.round(source.height * scale));
   const copy = document.createElement('canvas');

@@ -143,11 +143,15 @@ describe('the record panel', () => {
       const segments = window.app.closed ? window.app.keyframes.length : window.app.keyframes.length - 1; // prettier-ignore
       return Math.max(2, Math.min(150, Math.round((segments / window.app.speed) * 20)));
     });
+    await page.getByLabel('GIF width').selectOption('320');
     await page.getByRole('button', { name: 'Record animated GIF' }).click();
     await waitForRecording(page);
     const { bytes, name } = await downloadedBytes(page);
     expect(name).toMatch(/\.gif$/);
     expect(String.fromCharCode(...bytes.slice(0, 6))).toBe('GIF89a');
+    const canvas = await page.evaluate(() => [window.app.canvas.width, window.app.canvas.height]);
+    expect(bytes[6] | (bytes[7] << 8)).toBe(320);
+    expect(bytes[8] | (bytes[9] << 8)).toBe(Math.round((canvas[1] * 320) / canvas[0]));
     expect(countGifFrames(bytes)).toBe(expected);
     expect(await page.getByRole('img', { name: /Animated GIF of one loop/ }).isVisible()).toBe(
       true,
