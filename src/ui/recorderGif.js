@@ -4,7 +4,7 @@
  * the drawing is, and the GIF plays at the page's speed.
  */
 import { applyPalette, GIFEncoder, quantize } from 'gifenc';
-import { loopSeconds, nextDrawn } from './recorderPlayback.js';
+import { drawNow, loopSeconds } from './recorderPlayback.js';
 
 /** Frames per second of the GIF, and the most frames one GIF may have. */
 export const GIF_FPS = 20;
@@ -45,7 +45,7 @@ export async function recordGif(
     // Closed paths wrap, so t = 1 is t = 0 again; open ones end on their last frame.
     const t = app.closed ? i / frames : i / (frames - 1);
     app.setTime(t);
-    await nextDrawn();
+    await drawNow(app);
     context.fillStyle = '#ffffff';
     context.fillRect(0, 0, width, height);
     context.drawImage(source, 0, 0, width, height);
@@ -57,6 +57,8 @@ export async function recordGif(
       repeat: 0,
     });
     onProgress((i + 1) / frames);
+    // Let the page breathe between frames: input, the progress bar, the stop button.
+    await new Promise((resolve) => setTimeout(resolve, 0));
   }
   gif.finish();
   return new Blob([gif.bytes()], { type: 'image/gif' });

@@ -33,3 +33,16 @@ export function loopSeconds(app) {
 export function nextDrawn() {
   return new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
 }
+
+/**
+ * Has the sketch draw the current state now: `app.p5.redraw()` runs draw() at once, so the
+ * canvas can be read in the same task (p5's WEBGL canvas keeps its drawing buffer). Without
+ * it, waits for the next frames. Resolves when the canvas shows the current time.
+ */
+export async function drawNow(app) {
+  if (typeof app.p5?.redraw === 'function') {
+    app.p5.redraw();
+    return;
+  }
+  await nextDrawn();
+}

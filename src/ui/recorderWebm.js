@@ -41,15 +41,20 @@ export async function recordWebm(app, { onProgress = () => {}, signal } = {}) {
   await nextDrawn();
   recorder.start(250);
   app.play();
-  const limitMs = 2 * loopSeconds(app) * 1000 + 3000;
+  // The sketch's clock takes at most 0.25 s a frame, so a slow machine plays the loop more
+  // slowly than loopSeconds: wait for the loop to end, unless playback stalls for 5 s.
+  const limitMs = Math.max(60_000, 10_000 * loopSeconds(app));
   const started = performance.now();
   let last = 0;
+  let lastMoved = started;
   // Done when the loop wraps around (time falls back) or an open path stops at its end.
   for (;;) {
     await nextDrawn();
     const time = app.time;
+    const now = performance.now();
     if (signal?.aborted || time < last - 0.5 || !app.playing || time >= 1) break;
-    if (performance.now() - started > limitMs) break;
+    if (now - started > limitMs || now - lastMoved > 5000) break;
+    if (time !== last) lastMoved = now;
     last = time;
     onProgress(time);
   }

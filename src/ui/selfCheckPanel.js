@@ -100,6 +100,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
       report('Running the checks…', 'busy');
       results.replaceChildren();
       const answer = await runInWorker({ type: 'check', source: code.value }).result;
+      status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
         report(answer.message, answer.type === 'timeout' ? 'timeout' : 'error');
         return answer;

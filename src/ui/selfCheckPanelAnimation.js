@@ -107,6 +107,7 @@ export function createAnimation(app, container, { report, getSource }) {
     const run = runInWorker(animationRequest(app, source));
     current = run;
     const answer = await run.result;
+    deviations.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
     if (current !== run || answer.type === 'cancelled') return answer;
     current = null;
     if (answer.type !== 'paths') {

@@ -106,7 +106,7 @@ describe('the record panel', () => {
   it('records a valid WebM of several frames and leaves the screen as it was', async () => {
     const { page, context, consoleErrors } = await open(browser);
     await page.evaluate(() => {
-      window.app.setSpeed(3);
+      window.app.setSpeed(1.5);
       window.app.pause();
       window.app.setTime(0.37);
     });
