@@ -7,6 +7,7 @@ import { createRollingMedian } from '../state/rollingMedian.js';
 import { fromAxisAngleDegrees } from '../state/keyframes.js';
 import { multiply } from '../math/rotation.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
+import { createKeyframeLabels } from './keyframeLabels.js';
 import { createLineLayer } from './lineLayer.js';
 import { createPoseModels, drawPose } from './poseModel.js';
 import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
@@ -15,7 +16,7 @@ import { createSceneCamera } from './sceneCamera.js';
 const KEYFRAME_COLOR = [0.99, 0.49, 0.08];
 const HOVER_COLOR = [1, 0.83, 0.23];
 const SELECTED_COLOR = [0.91, 0.35, 0.05];
-const OBJECT_COLOR = [0.93, 0.95, 0.97];
+const OBJECT_COLOR = [0.66, 0.8, 0.95];
 const BACKGROUND = [248, 249, 250];
 /** World units an arrow key moves the selected keyframe; degrees Shift+arrow turns it. */
 const NUDGE_STEP = 0.1;
@@ -34,6 +35,7 @@ export function createSketch(store, container) {
       let lines;
       let batches;
       let geometryFor;
+      let labels;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       let dragMode = 'move';
@@ -184,6 +186,7 @@ export function createSketch(store, container) {
           lines = createLineLayer(p.drawingContext);
           batches = createSceneBatches();
           geometryFor = createPoseModels(p);
+          labels = createKeyframeLabels(container);
           [KEYFRAME_COLOR, HOVER_COLOR, SELECTED_COLOR, OBJECT_COLOR].forEach(geometryFor);
           const canvas = p.canvas;
           canvas.tabIndex = 0;
@@ -238,6 +241,15 @@ export function createSketch(store, container) {
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
         if (view.keyframes) drawKeyframes();
+        const labelKey = view.keyframes
+          ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
+          : 'hidden';
+        labels.update(
+          labelKey,
+          () =>
+            view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
+          store.selected,
+        );
         if (view.object) drawObjects();
         drawTimes.add(performance.now() - t1);
       };
