@@ -51,9 +51,10 @@ export function createAnimation(app, container, { report, getSource }) {
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
   const fieldset = el('fieldset', { className: 'self-check-scheme' }, [
-    el('legend', { text: 'Draw my path for' }),
+    el('legend', { text: 'Which of my paths to draw' }),
+    // Names of their own ("My linear path"), apart from the sketch's scheme radios.
     ...radios.map((radio) =>
-      el('label', { for: radio.id }, [radio, ` ${schemeLabel(radio.value)}`]),
+      el('label', { for: radio.id }, [radio, ` My ${schemeLabel(radio.value).toLowerCase()} path`]),
     ),
   ]);
   const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });

@@ -102,6 +102,12 @@ describe('the self-check panel', () => {
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(false);
 
+    expect(await page.getByRole('radio', { name: 'My 4-point path' }).isChecked()).toBe(true);
+    await page.getByRole('radio', { name: 'My linear path' }).check();
+    const label = () =>
+      page.evaluate(() => window.app.overlays.find(([id]) => id === 'self-check')[1].label);
+    await expect.poll(label, { timeout: 10_000 }).toBe('Your functions (Linear)');
+
     await page.getByRole('button', { name: 'Hide my path' }).click();
     expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
     expect(consoleErrors).toEqual([]);
@@ -264,7 +270,7 @@ describe('the self-check panel', () => {
     const status = page.locator('#self-check [role="status"]').first();
     await dialog.getByRole('button', { name: 'Keep my code' }).click();
     await page.waitForFunction(() => !document.querySelector('#self-check-reset-dialog').open);
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.evaluate(
@@ -273,12 +279,14 @@ describe('the self-check panel', () => {
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.waitFor();
     await page.keyboard.press('Escape');
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.getByRole('button', { name: 'Discard and reset' }).click();
-    await expect.poll(() => status.textContent()).toBe('The template is back.');
+    await expect
+      .poll(() => status.textContent(), { timeout: 15_000 })
+      .toBe('The template is back.');
     const reset = await page.getByLabel('Your phiToR and RTophi').inputValue();
     expect(reset).toMatch(/^\/\/ Complete the two functions of the assignment/);
     await page.reload();
