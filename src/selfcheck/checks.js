@@ -146,7 +146,8 @@ export const CHECKS = Object.freeze([
 
 /**
  * Runs one check against the wrapped student functions and returns its row:
- * `{ id, title, what, tolerance, count, status, worst, failedFns, hint }`, where `worst` is
+ * `{ id, title, what, tolerance, count, failures, status, worst, failedFns, hint }` (count
+ * and failures in inputs), where `worst` is
  * `{ error, label, fn, input, message? }` (the first exception, else the largest error).
  */
 export function runCheck(check, student, tolerance = TOLERANCE) {
@@ -154,6 +155,7 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
   let worst = null;
   let thrown = null;
   const failedFns = new Set();
+  let failures = 0;
   for (const probe of probes) {
     let error;
     try {
@@ -161,6 +163,7 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
     } catch (caught) {
       if (!(caught instanceof StudentCodeError)) throw caught;
       failedFns.add(caught.fn ?? probe.fn);
+      failures++;
       thrown ??= {
         error: null,
         label: probe.label,
@@ -171,7 +174,10 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
       continue;
     }
     const failed = !(error <= tolerance);
-    if (failed) failedFns.add(probe.fn);
+    if (failed) {
+      failedFns.add(probe.fn);
+      failures++;
+    }
     if (worst === null || isWorse(error, worst.error)) {
       worst = { error, label: probe.label, fn: probe.fn, input: reportable(probe.input) };
     }
@@ -185,6 +191,7 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
     what: check.what,
     tolerance,
     count: probes.length,
+    failures,
     status,
     worst: thrown ?? worst,
     failedFns: [...failedFns],

@@ -6,6 +6,11 @@
 import { el } from './selfCheckPanelElements.js';
 import { formatError, formatInput } from './selfCheckPanelFormat.js';
 
+/** Returns "60 inputs", or "12 of 60 inputs fail" for a failed check. */
+export function inputsText({ count, failures = 0 }) {
+  return failures > 0 ? `${failures} of ${count} inputs fail` : `${count} inputs`;
+}
+
 /** Returns the `<table>` of the rows of a run (see src/selfcheck/checks.js). */
 export function renderResults(rows) {
   const body = el('tbody');
@@ -20,7 +25,7 @@ export function renderResults(rows) {
         [
           el('th', { scope: 'row' }, [
             el('span', { className: 'check-title', text: row.title }),
-            el('span', { className: 'check-what', text: `${row.what}; ${row.count} inputs` }),
+            el('span', { className: 'check-what', text: `${row.what}; ${inputsText(row)}` }),
           ]),
           el('td', { className: 'check-status' }, [pass ? '✓ Pass' : '✗ Fail']),
           el('td', { className: 'check-error' }, [

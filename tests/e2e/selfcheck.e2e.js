@@ -115,6 +115,34 @@ describe('the self-check panel', () => {
     await context.close();
   });
 
+  it('computes my path again when the keyframes or the levels change', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await paste(page, CORRECT);
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    const overlayCount = () =>
+      page.evaluate(
+        () => window.app.overlays.find(([id]) => id === 'self-check')?.[1].frames.rotations.length,
+      );
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(await page.evaluate(() => window.app.frames.rotations.length)); // prettier-ignore
+    await page.evaluate(() => window.app.setLevels(2));
+    const expected = await page.evaluate(() => window.app.frames.rotations.length);
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(expected);
+    await page.evaluate(() => {
+      const keyframes = window.app.keyframes;
+      keyframes[1].position = keyframes[1].position.map((x) => x + 1);
+      window.app.setKeyframes(keyframes);
+    });
+    const matches = () =>
+      page.evaluate(() => {
+        const overlay = window.app.overlays.find(([id]) => id === 'self-check')[1].frames;
+        const ref = window.app.frames;
+        return overlay.positions.every((p, i) => p.every((x, k) => Math.abs(x - ref.positions[i][k]) < 1e-12)); // prettier-ignore
+      });
+    await expect.poll(matches, { timeout: 20_000 }).toBe(true);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
   it('fails exactly the small-angle, near-π and exactly-π checks of the naive version, with hints', async () => {
     const { page, context, consoleErrors } = await open(browser);
     await paste(page, NAIVE);

@@ -37,6 +37,15 @@ describe('runChecks', () => {
     for (const id of failed) expect(rows[id].failedFns).toEqual(['RTophi']);
   });
 
+  it('counts the failing inputs: none where a check passes, only RTophi’s where it fails', () => {
+    const rows = byId(runChecks(studentFrom(NAIVE)));
+    expect(rows['known-values'].failures).toBe(0);
+    const small = rows['small-angles'];
+    // Every small-angle case has one phiToR and one RTophi input; phiToR passes them all.
+    expect(small.failures).toBeGreaterThanOrEqual(18);
+    expect(small.failures).toBeLessThanOrEqual(small.count / 2);
+  });
+
   it('reports the naive version’s lost small angle as a relative error of 1 at θ ≤ 1e-8', () => {
     const row = byId(runChecks(studentFrom(NAIVE)))['small-angles'];
     expect(row.worst.error).toBe(1);
