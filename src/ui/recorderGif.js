@@ -4,13 +4,14 @@
  * the drawing is, and the GIF plays at the page's speed.
  */
 import { applyPalette, GIFEncoder, quantize } from 'gifenc';
-import { loopSeconds, nextDrawn } from './recorderPlayback.js';
+import { drawNow, loopSeconds } from './recorderPlayback.js';
 
 /** Frames per second of the GIF, and the most frames one GIF may have. */
 export const GIF_FPS = 20;
 export const GIF_MAX_FRAMES = 150;
 
-/** Width of the GIF in pixels (the canvas is scaled down to it, never up). */
+/** Widths offered for the GIF in pixels, and the default (the canvas is never scaled up). */
+export const GIF_WIDTHS = Object.freeze([320, 480, 640, 800]);
 export const GIF_WIDTH = 480;
 
 /** Returns how many frames and what delay (ms) a loop of `seconds` gets. */
@@ -20,13 +21,16 @@ export function gifTiming(seconds) {
 }
 
 /**
- * Steps `app` through one loop and resolves to the GIF as a Blob. `onProgress(fraction)`
- * is called after each frame; `signal.aborted` stops early. The caller saves and restores
+ * Steps `app` through one loop and resolves to the GIF as a Blob, `width` pixels wide.
+ * `onProgress(fraction)` is called after each frame; `signal.aborted` stops early. The caller saves and restores
  * playback.
  */
-export async function recordGif(app, { onProgress = () => {}, signal } = {}) {
+export async function recordGif(
+  app,
+  { onProgress = () => {}, signal, width: wanted = GIF_WIDTH } = {},
+) {
   const source = app.canvas;
-  const scale = Math.min(1, GIF_WIDTH / source.width);
+  const scale = Math.min(1, wanted / source.width);
   const width = Math.max(1, Math.round(source.width * scale));
   const height = Math.max(1, Math.round(source.height * scale));
   const copy = document.createElement('canvas');
@@ -41,7 +45,7 @@ export async function recordGif(app, { onProgress = () => {}, signal } = {}) {
     // Closed paths wrap, so t = 1 is t = 0 again; open ones end on their last frame.
     const t = app.closed ? i / frames : i / (frames - 1);
     app.setTime(t);
-    await nextDrawn();
+    await drawNow(app);
     context.fillStyle = '#ffffff';
     context.fillRect(0, 0, width, height);
     context.drawImage(source, 0, 0, width, height);
@@ -53,6 +57,8 @@ export async function recordGif(app, { onProgress = () => {}, signal } = {}) {
       repeat: 0,
     });
     onProgress((i + 1) / frames);
+    // Let the page breathe between frames: input, the progress bar, the stop button.
+    await new Promise((resolve) => setTimeout(resolve, 0));
   }
   gif.finish();
   return new Blob([gif.bytes()], { type: 'image/gif' });

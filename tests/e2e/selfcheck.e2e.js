@@ -102,10 +102,44 @@ describe('the self-check panel', () => {
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(false);
 
+    expect(await page.getByRole('radio', { name: 'My 4-point path' }).isChecked()).toBe(true);
+    await page.getByRole('radio', { name: 'My linear path' }).check();
+    const label = () =>
+      page.evaluate(() => window.app.overlays.find(([id]) => id === 'self-check')[1].label);
+    await expect.poll(label, { timeout: 10_000 }).toBe('Your functions (Linear)');
+
     await page.getByRole('button', { name: 'Hide my path' }).click();
     expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+
+  it('computes my path again when the keyframes or the levels change', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await paste(page, CORRECT);
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    const overlayCount = () =>
+      page.evaluate(
+        () => window.app.overlays.find(([id]) => id === 'self-check')?.[1].frames.rotations.length,
+      );
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(await page.evaluate(() => window.app.frames.rotations.length)); // prettier-ignore
+    await page.evaluate(() => window.app.setLevels(2));
+    const expected = await page.evaluate(() => window.app.frames.rotations.length);
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(expected);
+    await page.evaluate(() => {
+      const keyframes = window.app.keyframes;
+      keyframes[1].position = keyframes[1].position.map((x) => x + 1);
+      window.app.setKeyframes(keyframes);
+    });
+    const matches = () =>
+      page.evaluate(() => {
+        const overlay = window.app.overlays.find(([id]) => id === 'self-check')[1].frames;
+        const ref = window.app.frames;
+        return overlay.positions.every((p, i) => p.every((x, k) => Math.abs(x - ref.positions[i][k]) < 1e-12)); // prettier-ignore
+      });
+    await expect.poll(matches, { timeout: 20_000 }).toBe(true);
+    expect(consoleErrors).toEqual([]);
     await context.close();
   });
 
@@ -264,7 +298,7 @@ describe('the self-check panel', () => {
     const status = page.locator('#self-check [role="status"]').first();
     await dialog.getByRole('button', { name: 'Keep my code' }).click();
     await page.waitForFunction(() => !document.querySelector('#self-check-reset-dialog').open);
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.evaluate(
@@ -273,12 +307,14 @@ describe('the self-check panel', () => {
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.waitFor();
     await page.keyboard.press('Escape');
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.getByRole('button', { name: 'Discard and reset' }).click();
-    await expect.poll(() => status.textContent()).toBe('The template is back.');
+    await expect
+      .poll(() => status.textContent(), { timeout: 15_000 })
+      .toBe('The template is back.');
     const reset = await page.getByLabel('Your phiToR and RTophi').inputValue();
     expect(reset).toMatch(/^\/\/ Complete the two functions of the assignment/);
     await page.reload();
