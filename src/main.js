@@ -20,7 +20,7 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
-const view = await createSketch(store, document.getElementById('sketch'));
+const view = await createSketch(store, document.getElementById('sketch'), { say });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
@@ -29,6 +29,7 @@ createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
+say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
 initPage(app);
