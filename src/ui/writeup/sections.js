@@ -376,7 +376,10 @@ function strange(slots) {
       ': the object swings back through 340° instead of turning on by 20°. In the φ-ball view ',
       'the path dives through the centre of the ball instead of stepping across its surface. ',
       'Because every pass converts to φ again, the same happens between dense frames whenever ',
-      'a path comes near θ = π. The plots mark each such crossing.',
+      'a path comes near θ = π. The plots mark each such crossing. (Computing φ itself near ',
+      'θ = π, where dividing by sin θ fails, is in ',
+      a('#near-pi', 'section 2'),
+      '.)',
     ),
     slots.detours,
     p(
