@@ -370,19 +370,27 @@ describe('the class page', () => {
 
   it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
     const { page, context } = await open(browser);
-    await schemeRadio(page, 'Direct R').check();
+    const figures = () =>
+      page.evaluate(() =>
+        Object.fromEntries(
+          [...document.querySelectorAll('#direct-r-figures dd')].map((d) => [
+            d.dataset.figure,
+            Number(d.dataset.value),
+          ]),
+        ),
+      );
+    // First with the sketch on 4-point: the page densifies direct-R on its own.
+    await schemeRadio(page, '4-point').check();
     await page.evaluate(() => window.app.setLevels(5));
     await page.waitForFunction(
       () => document.getElementById('direct-r-figures').dataset.levels === '5',
     );
-    const shown = await page.evaluate(() =>
-      Object.fromEntries(
-        [...document.querySelectorAll('#direct-r-figures dd')].map((d) => [
-          d.dataset.figure,
-          Number(d.dataset.value),
-        ]),
-      ),
-    );
+    const ownPass = await figures();
+    await schemeRadio(page, 'Direct R').check();
+    await poll(() => page.evaluate(() => window.app.scheme)).toBe('direct-r');
+    await page.waitForTimeout(500);
+    const shown = await figures();
+    expect(shown).toEqual(ownPass);
     // Figures recomputed here from the frames the sketch draws.
     const fromFrames = await page.evaluate(() => {
       const det = (M) =>
