@@ -22,12 +22,13 @@ import { readSettings } from './settings.js';
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
 /**
- * Above this many frames a refresh of the live views costs tens of milliseconds (diagnosing
- * 4,865 direct-R frames takes about 100 ms here), so during a drag they wait for a pause of
- * LARGE_DELAY ms instead of following every animation frame.
+ * A refresh of the live views that took longer than this (ms) is too slow to repeat at every
+ * animation frame of a drag (at 20 keyframes it takes about 20 ms at 5 levels and 100–300 ms
+ * at 8 here, mostly diagnosing the direct-R frames); the views then wait for a pause of
+ * PAUSE_DELAY ms in the changes instead, and the sketch keeps its frame rate.
  */
-const LARGE_PATH = 1200;
-const LARGE_DELAY = 200;
+const FRAME_BUDGET = 6;
+const PAUSE_DELAY = 150;
 
 const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
 
@@ -179,16 +180,15 @@ export function initPage(
   let slowTimer = null;
   let fastTimer = null;
   const markDirty = () => {
-    const frames = app.frames;
-    const large = (frames.count ?? frames.rotations.length) > LARGE_PATH;
+    const heavy = stats.updateMs > FRAME_BUDGET;
     clearTimeout(fastTimer);
-    if (large) {
+    if (heavy) {
       fastTimer = setTimeout(() => {
         dirty = true;
-      }, LARGE_DELAY);
+      }, PAUSE_DELAY);
     } else dirty = true;
     clearTimeout(slowTimer);
-    slowTimer = setTimeout(refreshSlow, large ? 2 * LARGE_DELAY : SLOW_DELAY);
+    slowTimer = setTimeout(refreshSlow, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
   restoreOnLoad(app, { storage, location, history, status });
