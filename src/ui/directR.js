@@ -3,13 +3,16 @@
 // of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
 // rotation compared with log-exp.
 import { diagnose } from '../math/diagnostics.js';
-import { densify } from '../math/path.js';
+import { densify, frameCount } from '../math/path.js';
 import { angleBetween, apply, det, nearestRotation } from '../math/rotation.js';
 import { fmt, h, replace } from './writeup/dom.js';
 import { cssColor } from './writeup/settings.js';
 import { project } from './phiBall.js';
 
 const DEG = 180 / Math.PI;
+
+/** The number of frames densify makes for n keyframes with { levels, closed }. */
+const densifyCount = (n, { levels, closed = false }) => frameCount(n, levels, closed);
 
 /**
  * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
@@ -153,7 +156,8 @@ export function createDirectR() {
     },
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
     updateRepair(keyframes, settings) {
-      if (!state.figures) return;
+      const count = state.figures?.frames.rotations.length;
+      if (count !== densifyCount(keyframes.length, settings)) this.update(keyframes, settings);
       const r = repairFigures(state.figures, keyframes, settings);
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =

@@ -166,6 +166,27 @@ describe('the class page', () => {
     expect(failedRequests).toEqual([]);
   }, 120_000);
 
+  it('keeps every live view in step, with no error, as levels and keyframes change', async () => {
+    const { page, consoleErrors } = await open(browser);
+    const updated = () =>
+      page.evaluate(() => Number(document.getElementById('writeup').dataset.updated));
+    for (const change of [
+      () => window.app.setLevels(2),
+      () => window.app.setKeyframes(window.app.keyframes.slice(0, 2)),
+      () => window.app.setLevels(6),
+      () => window.app.setLevels(1),
+    ]) {
+      const before = await updated();
+      await page.evaluate(change);
+      await poll(updated).toBeGreaterThan(before);
+    }
+    expect(await page.locator('#direct-r-figures').getAttribute('data-levels')).toBe('1');
+    expect(
+      await page.locator('#direct-r-figures dd[data-figure=notRotations]').textContent(),
+    ).toMatch(/ of 3$/);
+    expect(consoleErrors).toEqual([]);
+  }, 120_000);
+
   it('restores the last setup on reload', async () => {
     const { page, context } = await open(browser);
     await applyCustomSetup(page);

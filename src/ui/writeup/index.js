@@ -167,6 +167,13 @@ export function initPage(
 
   /** The slower figures: invariance for five schemes, the repaired direct-R. */
   const refreshSlow = () => {
+    // The repair reuses the direct-R frames of the fast refresh: bring those up to date first.
+    if (dirty || fastPending) {
+      clearTimeout(fastTimer);
+      fastPending = false;
+      dirty = false;
+      refresh();
+    }
     const start = performance.now();
     const settings = readSettings(app);
     invariance.update();
@@ -179,11 +186,14 @@ export function initPage(
   let dirty = true;
   let slowTimer = null;
   let fastTimer = null;
+  let fastPending = false;
   const markDirty = () => {
     const heavy = stats.updateMs > FRAME_BUDGET;
     clearTimeout(fastTimer);
     if (heavy) {
+      fastPending = true;
       fastTimer = setTimeout(() => {
+        fastPending = false;
         dirty = true;
       }, PAUSE_DELAY);
     } else dirty = true;
