@@ -165,6 +165,7 @@ export function createControls(app, container, say) {
     step: '0.05',
     on: { input: () => attempt(() => app.setSpeed(Number(speed.value))) },
   });
+  const speedOut = el('output', { for: speedId });
   const timeId = uid('time');
   const time = el('input', {
     type: 'range',
@@ -191,6 +192,7 @@ export function createControls(app, container, say) {
     time,
     el('label', { for: speedId, text: 'Speed' }),
     speed,
+    speedOut,
     el('span', { class: 'choice' }, [loop, el('label', { for: loopId, text: 'Loop' })]),
   ]);
 
@@ -240,6 +242,7 @@ export function createControls(app, container, say) {
     play.textContent = app.playing ? 'Pause' : 'Play';
     if (document.activeElement !== time) time.value = String(Math.round(app.time * TIME_STEPS));
     if (document.activeElement !== speed) speed.value = String(app.speed);
+    speedOut.textContent = `${app.speed.toFixed(2)} keyframes/s`;
     loop.checked = app.loop;
   }
 

@@ -128,7 +128,8 @@ export function createKeyframePanel(app, container, say) {
       FIELDS.forEach((field, k) => {
         const input = rows[i].inputs[k];
         if (document.activeElement === input) return;
-        input.value = format(shown[field.group][field.index], field.digits);
+        const text = format(shown[field.group][field.index], field.digits);
+        if (input.value !== text) input.value = text;
       });
       rows[i].tr.classList.toggle('selected', i === app.selected);
       if (i === app.selected) rows[i].tr.setAttribute('aria-current', 'true');

@@ -88,7 +88,7 @@ describe('the interactive sketch', () => {
     expect(changedPixels(still, await readPixels(page))).toBe(0);
     let before = still;
     for (const [name, id] of SCHEMES) {
-      await page.getByRole('radio', { name, exact: true }).check();
+      await page.locator('#app').getByRole('radio', { name, exact: true }).check();
       await nextFrames(page, 3);
       expect(await page.evaluate(() => window.app.scheme)).toBe(id);
       const after = await readPixels(page);
@@ -179,13 +179,13 @@ describe('the interactive sketch', () => {
   it('adds, deletes, undoes and redoes keyframes with the buttons, never below two', async () => {
     await freeze(page);
     const count = () => page.evaluate(() => window.app.keyframeCount);
-    await page.getByRole('button', { name: 'Add keyframe' }).click();
+    await page.locator('#app').getByRole('button', { name: 'Add keyframe' }).click();
     expect(await count()).toBe(5);
-    await page.getByRole('button', { name: 'Undo' }).click();
+    await page.locator('#app').getByRole('button', { name: 'Undo' }).click();
     expect(await count()).toBe(4);
-    await page.getByRole('button', { name: 'Redo' }).click();
+    await page.locator('#app').getByRole('button', { name: 'Redo' }).click();
     expect(await count()).toBe(5);
-    const remove = page.getByRole('button', { name: 'Delete keyframe' });
+    const remove = page.locator('#app').getByRole('button', { name: 'Delete keyframe' });
     for (let k = 0; k < 3; k++) await remove.click();
     expect(await count()).toBe(2);
     expect(await remove.isDisabled()).toBe(true);
@@ -218,7 +218,7 @@ describe('the interactive sketch', () => {
 
   it('refuses a typed value that is not a number and keeps the old one', async () => {
     await freeze(page);
-    const field = page.getByRole('textbox', { name: 'Keyframe 2 x', exact: true });
+    const field = page.locator('#app').getByRole('textbox', { name: 'Keyframe 2 x', exact: true });
     const old = await field.inputValue();
     const before = await page.evaluate(() => window.app.keyframes[1]);
     await field.fill('abc');
@@ -233,13 +233,15 @@ describe('the interactive sketch', () => {
     await freeze(page);
     // Keyframe 1 is the identity, shown as 0° about (0, 0, 1): a zero z leaves no axis.
     const before = await page.evaluate(() => window.app.keyframes[0]);
-    const z = page.getByRole('textbox', { name: 'Keyframe 1 axis z', exact: true });
+    const z = page.locator('#app').getByRole('textbox', { name: 'Keyframe 1 axis z', exact: true });
     await z.fill('0');
     await z.press('Enter');
     expect(await page.locator('#app-message').textContent()).toMatch(/axis must not be zero/);
     expect(await z.inputValue()).toBe('1.000');
     expect(await page.evaluate(() => window.app.keyframes[0])).toEqual(before);
-    const angle = page.getByRole('textbox', { name: 'Keyframe 3 angle (degrees)', exact: true });
+    const angle = page
+      .locator('#app')
+      .getByRole('textbox', { name: 'Keyframe 3 angle (degrees)', exact: true });
     await angle.fill('45');
     await angle.press('Enter');
     await nextFrames(page, 1);
@@ -248,7 +250,7 @@ describe('the interactive sketch', () => {
 
   it('renders at subdivision levels 0 and 8 and refuses 9 with a message', async () => {
     await freeze(page);
-    const slider = page.getByRole('slider', { name: 'Subdivision levels' });
+    const slider = page.locator('#app').getByRole('slider', { name: 'Subdivision levels' });
     await slider.fill('0');
     await nextFrames(page, 3);
     expect(await page.evaluate(() => window.app.frames.positions.length)).toBe(4);
@@ -274,7 +276,10 @@ describe('the interactive sketch', () => {
   it('overlays a second scheme in compare mode', async () => {
     await freeze(page);
     const before = await readPixels(page);
-    await page.getByRole('combobox', { name: 'Compare with' }).selectOption('direct-r');
+    await page
+      .locator('#app')
+      .getByRole('combobox', { name: 'Compare with' })
+      .selectOption('direct-r');
     await nextFrames(page, 3);
     const overlays = await page.evaluate(() =>
       window.app.overlays.map(([id, o]) => [id, o.frames.scheme]),
