@@ -6,9 +6,24 @@
 export const SEGMENT_BYTES = 32;
 const FLOATS = SEGMENT_BYTES / 4;
 
+const packBytes = new Uint8Array(4);
+const packWord = new Uint32Array(packBytes.buffer);
+
+/**
+ * The colour (r, g, b, a) in 0..1 as the 4 bytes the layer reads (premultiplied by alpha),
+ * packed into one 32-bit word in the platform's byte order.
+ */
+export function packColor(r, g, b, a) {
+  packBytes[0] = Math.round(r * a * 255);
+  packBytes[1] = Math.round(g * a * 255);
+  packBytes[2] = Math.round(b * a * 255);
+  packBytes[3] = Math.round(a * 255);
+  return packWord[0];
+}
+
 /** Creates an empty batch with room for `capacity` segments (it grows when needed). */
 export function createLineBatch(capacity = 1024) {
-  const batch = { count: 0, capacity: 0, buffer: null, f32: null, u8: null, version: 0 };
+  const batch = { count: 0, capacity: 0, buffer: null, f32: null, u8: null, u32: null, version: 0 };
   reserve(batch, capacity);
   return batch;
 }
@@ -23,6 +38,7 @@ export function reserve(batch, capacity) {
   batch.buffer = buffer;
   batch.u8 = u8;
   batch.f32 = new Float32Array(buffer);
+  batch.u32 = new Uint32Array(buffer);
   batch.capacity = size;
 }
 
@@ -47,11 +63,6 @@ export function pushSegment(batch, ax, ay, az, bx, by, bz, width, r, g, b, a) {
   f[i + 4] = by;
   f[i + 5] = bz;
   f[i + 6] = width;
-  const c = batch.count * SEGMENT_BYTES + 28;
-  const u = batch.u8;
-  u[c] = Math.round(r * a * 255);
-  u[c + 1] = Math.round(g * a * 255);
-  u[c + 2] = Math.round(b * a * 255);
-  u[c + 3] = Math.round(a * 255);
+  batch.u32[i + 7] = packColor(r, g, b, a);
   batch.count++;
 }

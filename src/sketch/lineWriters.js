@@ -1,6 +1,8 @@
 // What the line layer shows, written into line batches: the path through the dense
 // positions, ghost triads (each frame's R applied to the body axes) and the ground grid.
-import { pushSegment, reserve } from './lineBatch.js';
+import { packColor, pushSegment, reserve, SEGMENT_BYTES } from './lineBatch.js';
+
+const FLOATS = SEGMENT_BYTES / 4;
 
 /** Axis colours of the triads: x red, y green, z blue. */
 export const AXIS_COLORS = [
@@ -94,4 +96,69 @@ export function writeWorldAxes(batch, { length, width }) {
     e[axis] = length;
     pushSegment(batch, 0, 0, 0.002, e[0], e[1], e[2] + 0.002, width, r, g, b, 1);
   });
+}
+
+/**
+ * Like writePath, for positions stored flat (3 numbers a frame, as densify's `positionData`):
+ * one tight loop over one typed array, for the 4,865-frame paths of a drag.
+ */
+export function writePathFlat(batch, data, count, { color, width, closed = false }) {
+  const segments = closed ? count : count - 1;
+  if (segments <= 0) return;
+  reserve(batch, batch.count + segments);
+  const colour = packColor(...color);
+  const f = batch.f32;
+  const u32 = batch.u32;
+  let i = batch.count * FLOATS;
+  for (let k = 0; k < segments; k++) {
+    const a = 3 * k;
+    const b = k + 1 === count ? 0 : a + 3;
+    f[i] = data[a];
+    f[i + 1] = data[a + 1];
+    f[i + 2] = data[a + 2];
+    f[i + 3] = data[b];
+    f[i + 4] = data[b + 1];
+    f[i + 5] = data[b + 2];
+    f[i + 6] = width;
+    u32[i + 7] = colour;
+    i += FLOATS;
+  }
+  batch.count += segments;
+}
+
+/**
+ * Like writeTriads, for frames stored flat (densify's `positionData`, 3 numbers a frame, and
+ * `rotationData`, 9 a frame).
+ */
+export function writeTriadsFlat(
+  batch,
+  positionData,
+  rotationData,
+  count,
+  { stride = 1, size, width, alpha, tint = 0 },
+) {
+  reserve(batch, batch.count + 3 * Math.ceil(count / stride));
+  const colours = AXIS_COLORS.map((c) => packColor(...c.map((x) => x + (1 - x) * tint), alpha));
+  const f = batch.f32;
+  const u32 = batch.u32;
+  let i = batch.count * FLOATS;
+  let drawn = 0;
+  for (let k = 0; k < count; k += stride) {
+    const p = 3 * k;
+    const r = 9 * k;
+    for (let axis = 0; axis < 3; axis++) {
+      const c = r + 3 * axis;
+      f[i] = positionData[p];
+      f[i + 1] = positionData[p + 1];
+      f[i + 2] = positionData[p + 2];
+      f[i + 3] = positionData[p] + size * rotationData[c];
+      f[i + 4] = positionData[p + 1] + size * rotationData[c + 1];
+      f[i + 5] = positionData[p + 2] + size * rotationData[c + 2];
+      f[i + 6] = width;
+      u32[i + 7] = colours[axis];
+      i += FLOATS;
+    }
+    drawn += 3;
+  }
+  batch.count += drawn;
 }

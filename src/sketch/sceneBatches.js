@@ -2,7 +2,15 @@
 // through every dense frame, ghost triads at a subset of frames, and the overlays' paths and
 // ghosts in their own colours. The ground grid is written once.
 import { clearBatch, createLineBatch } from './lineBatch.js';
-import { ghostStride, writeGrid, writePath, writeTriads, writeWorldAxes } from './lineWriters.js';
+import {
+  ghostStride,
+  writeGrid,
+  writePath,
+  writePathFlat,
+  writeTriads,
+  writeTriadsFlat,
+  writeWorldAxes,
+} from './lineWriters.js';
 
 /** Most ghosts drawn for the main path; above this every 2nd, 4th… frame gets one. */
 export const MAX_GHOSTS = 320;
@@ -25,14 +33,15 @@ export function createSceneBatches() {
   return batches;
 }
 
-/** Rewrites the path and ghost batches from `frames`. */
+/** Rewrites the path and ghost batches from densify's `frames` (read from its flat arrays). */
 export function rebuildFrames(batches, frames, closed) {
+  const { positionData, rotationData, count } = frames;
   clearBatch(batches.path);
-  writePath(batches.path, frames.positions, { color: PATH_COLOR, width: 2.5, closed });
+  writePathFlat(batches.path, positionData, count, { color: PATH_COLOR, width: 2.5, closed });
   clearBatch(batches.ghosts);
-  const stride = ghostStride(frames.positions.length, MAX_GHOSTS);
+  const stride = ghostStride(count, MAX_GHOSTS);
   batches.ghostStride = stride;
-  writeTriads(batches.ghosts, frames.positions, frames.rotations, {
+  writeTriadsFlat(batches.ghosts, positionData, rotationData, count, {
     stride,
     size: GHOST_SIZE,
     width: 1.6,

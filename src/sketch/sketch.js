@@ -41,6 +41,7 @@ export function createSketch(store, container, { say } = {}) {
       let dragMode = 'move';
       const drawTimes = createRollingMedian(60);
       const updateTimes = createRollingMedian(60);
+      const fillTimes = createRollingMedian(60);
       const canvasWidth = () => Math.max(320, Math.floor(container.clientWidth || 960));
 
       function refreshBatches() {
@@ -51,7 +52,9 @@ export function createSketch(store, container, { say } = {}) {
         if (store.overlaysVersion !== drawnOverlays) rebuildOverlays(batches, store.overlays);
         drawnFrames = store.framesVersion;
         drawnOverlays = store.overlaysVersion;
-        updateTimes.add(computeMs + performance.now() - t0);
+        const fillMs = performance.now() - t0;
+        fillTimes.add(fillMs);
+        updateTimes.add(computeMs + fillMs);
       }
 
       p.setup = () => {
@@ -145,6 +148,7 @@ export function createSketch(store, container, { say } = {}) {
             updateMs: updateTimes.median(),
             drawMs: drawTimes.median(),
             computeMs: store.computeMs,
+            fillMs: fillTimes.median(),
             ghostStride: batches.ghostStride,
             segments:
               batches.path.count +
@@ -157,6 +161,7 @@ export function createSketch(store, container, { say } = {}) {
         resetStats() {
           drawTimes.clear();
           updateTimes.clear();
+          fillTimes.clear();
           store.clearComputeTimes();
         },
         get camera() {

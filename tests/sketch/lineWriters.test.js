@@ -1,6 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { createLineBatch, pushSegment, SEGMENT_BYTES } from '../../src/sketch/lineBatch.js';
-import { ghostStride, writePath, writeTriads } from '../../src/sketch/lineWriters.js';
+import {
+  ghostStride,
+  writePath,
+  writePathFlat,
+  writeTriads,
+  writeTriadsFlat,
+} from '../../src/sketch/lineWriters.js';
 import { expectClose } from '../helpers/close.js';
 
 const segment = (batch, i) => Array.from(batch.f32.subarray(i * 8, i * 8 + 7));
@@ -88,5 +94,34 @@ describe('ghostStride', () => {
     expect(stride).toBe(16);
     expect(Math.ceil((19 * 256 + 1) / stride)).toBeLessThanOrEqual(520);
     expect(256 % stride).toBe(0);
+  });
+});
+
+describe('writePathFlat and writeTriadsFlat', () => {
+  const n = 17;
+  const positionData = new Float64Array(3 * n).map((_, k) => Math.sin(k));
+  const rotationData = new Float64Array(9 * n).map((_, k) => Math.cos(k));
+  const positions = Array.from({ length: n }, (_, k) => positionData.subarray(3 * k, 3 * k + 3));
+  const rotations = Array.from({ length: n }, (_, k) => rotationData.subarray(9 * k, 9 * k + 9));
+  const bytes = (batch) => Array.from(batch.u8.subarray(0, batch.count * SEGMENT_BYTES));
+
+  it.each([false, true])('write the same path as writePath (closed: %s)', (closed) => {
+    const a = createLineBatch();
+    const b = createLineBatch();
+    const options = { color: [0.2, 0.4, 0.6, 0.9], width: 2.5, closed };
+    writePath(a, positions, options);
+    writePathFlat(b, positionData, n, options);
+    expect(b.count).toBe(a.count);
+    expect(bytes(b)).toEqual(bytes(a));
+  });
+
+  it('write the same triads as writeTriads', () => {
+    const a = createLineBatch();
+    const b = createLineBatch();
+    const options = { stride: 4, size: 0.4, width: 1.6, alpha: 0.75, tint: 0.45 };
+    writeTriads(a, positions, rotations, options);
+    writeTriadsFlat(b, positionData, rotationData, n, options);
+    expect(b.count).toBe(a.count);
+    expect(bytes(b)).toEqual(bytes(a));
   });
 });
