@@ -1,6 +1,7 @@
 // Speed figures of the sketch in headless Chromium: at 20 keyframes × 8 levels (4,865 frames),
 // the time to recompute the path and rewrite the drawn buffers after a drag move, and the
 // JavaScript time of one draw() with every layer shown (and with a compare overlay).
+// update = densify (the store) + rewriting the line buffers (the sketch).
 // Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
 import { build } from 'vite';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
@@ -63,15 +64,29 @@ async function idleDraws(count = 40) {
 const rows = [];
 for (const scheme of ['four-point', 'log-exp']) {
   const s = await dragMoves(scheme);
-  rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, null, s.ghostStride]);
+  rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
 }
 const idle = await idleDraws();
-rows.push(['draw(), every layer', null, null, idle.drawMs, idle.ghostStride]);
+rows.push(['draw(), every layer', null, null, null, idle.drawMs, idle.ghostStride]);
 await page.evaluate(() => window.app.setCompare('direct-r'));
 const compare = await dragMoves('four-point');
 const compareIdle = await idleDraws();
-rows.push(['drag move + compare', compare.updateMs, compare.computeMs, null, compare.ghostStride]);
-rows.push(['draw(), + compare overlay', null, null, compareIdle.drawMs, compareIdle.ghostStride]);
+rows.push([
+  'drag move + compare',
+  compare.updateMs,
+  compare.computeMs,
+  compare.fillMs,
+  null,
+  compare.ghostStride,
+]);
+rows.push([
+  'draw(), + compare overlay',
+  null,
+  null,
+  null,
+  compareIdle.drawMs,
+  compareIdle.ghostStride,
+]);
 
 const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
 console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over 40 frames per case');
@@ -79,14 +94,16 @@ console.log(
   'case'.padEnd(28),
   'update ms'.padStart(10),
   'densify ms'.padStart(10),
+  'buffers ms'.padStart(10),
   'draw ms'.padStart(9),
   'ghost stride'.padStart(13),
 );
-for (const [name, update, compute, draw, stride] of rows) {
+for (const [name, update, compute, fill, draw, stride] of rows) {
   console.log(
     name.padEnd(28),
     fmt(update).padStart(10),
     fmt(compute).padStart(10),
+    fmt(fill).padStart(10),
     fmt(draw).padStart(9),
     String(stride).padStart(13),
   );
