@@ -96,7 +96,9 @@ async function waitForRecording(page) {
   );
 }
 
-describe('the record panel', () => {
+// Each test loads the whole page in software WebGL and plays or steps a loop: more than the
+// default minute on a busy two-core machine.
+describe('the record panel', { timeout: 180_000 }, () => {
   let browser;
   beforeAll(async () => {
     browser = await launchBrowser();

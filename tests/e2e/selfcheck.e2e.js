@@ -55,7 +55,9 @@ function readRows(page) {
   });
 }
 
-describe('the self-check panel', () => {
+// Each test loads the whole page (sketch, write-up, plots) in software WebGL; on a busy
+// two-core machine a load alone can take 20 s, so the tests get more than the default minute.
+describe('the self-check panel', { timeout: 180_000 }, () => {
   let browser;
   beforeAll(async () => {
     browser = await launchBrowser();
@@ -185,14 +187,15 @@ describe('the self-check panel', () => {
           requestAnimationFrame(tick);
         }),
     );
-    const clicked = Date.now();
     const status = await runChecks(page);
-    const elapsed = Date.now() - clicked;
     const { frames, moved } = await watch;
     expect(status).toMatch(/ran for more than 2 s and was stopped/);
-    expect(await page.locator('#self-check [role="status"]').getAttribute('data-kind')).toBe('timeout'); // prettier-ignore
-    expect(elapsed).toBeGreaterThanOrEqual(2000);
-    expect(elapsed).toBeLessThan(6000);
+    const shown = page.locator('#self-check [role="status"]');
+    expect(await shown.getAttribute('data-kind')).toBe('timeout');
+    // The time from handing the code to the worker until it was stopped.
+    const ranMs = Number(await shown.getAttribute('data-elapsed-ms'));
+    expect(ranMs).toBeGreaterThanOrEqual(2000);
+    expect(ranMs).toBeLessThan(3500);
     expect(frames).toBeGreaterThan(3);
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
