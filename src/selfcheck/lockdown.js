@@ -49,6 +49,7 @@ export const BLOCKED_GLOBALS = Object.freeze([
   'caches',
   'cookieStore',
   'postMessage',
+  'navigator',
   'setTimeout',
   'setInterval',
   'eval',
@@ -76,9 +77,14 @@ export function lockDown(scope = globalThis) {
     Object.defineProperty(scope, name, throwingGetter(name, NOT_IN_WORKER));
   }
   for (const name of BLOCKED_GLOBALS) {
-    if (name in scope || name === 'Function' || name === 'eval') {
-      Object.defineProperty(scope, name, throwingGetter(name, NO_NETWORK));
+    // Chromium keeps some of these (fetch, importScripts, indexedDB, caches) on the global
+    // scope's prototypes, where Object.getPrototypeOf(globalThis).fetch would still find them.
+    for (let owner = Object.getPrototypeOf(scope); owner; owner = Object.getPrototypeOf(owner)) {
+      if (Object.hasOwn(owner, name)) {
+        Object.defineProperty(owner, name, throwingGetter(name, NO_NETWORK));
+      }
     }
+    Object.defineProperty(scope, name, throwingGetter(name, NO_NETWORK));
   }
   // `(function () {}).constructor` and its async and generator kin would make code from text.
   const kinds = [function () {}, async function () {}, function* () {}, async function* () {}].map(

@@ -230,6 +230,8 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
       ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
       ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
+      ['fetch on the global scope’s prototype', 'function phiToR(phi) { Object.getPrototypeOf(globalThis).fetch.call(globalThis, "https://example.com/"); return phi; }', /`fetch` is switched off/], // prettier-ignore
+      ['navigator', 'function phiToR(phi) { navigator.locks.request("x", () => {}); return phi; }', /`navigator` is switched off/], // prettier-ignore
       ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
       ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
       ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
