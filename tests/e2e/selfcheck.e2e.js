@@ -232,6 +232,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
       ['fetch on the global scope’s prototype', 'function phiToR(phi) { Object.getPrototypeOf(globalThis).fetch.call(globalThis, "https://example.com/"); return phi; }', /`fetch` is switched off/], // prettier-ignore
       ['navigator', 'function phiToR(phi) { navigator.locks.request("x", () => {}); return phi; }', /`navigator` is switched off/], // prettier-ignore
+      ['FontFace', 'function phiToR(phi) { new FontFace("x", "url(https://example.com/f.woff2)").load(); return phi; }', /`FontFace` is switched off/], // prettier-ignore
       ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
       ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
       ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
