@@ -10,6 +10,7 @@ import { installShortcuts } from './ui/controlsShortcuts.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
 import { initSelfCheck } from './ui/selfCheckPanel.js';
 import { initRecorder } from './ui/recorder.js';
+import { initPage } from './ui/writeup/index.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -19,7 +20,7 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
-const view = await createSketch(store, document.getElementById('sketch'));
+const view = await createSketch(store, document.getElementById('sketch'), { say });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
@@ -28,9 +29,10 @@ createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
+say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
-// e.g. initWriteup(app);
+initPage(app);
 initSelfCheck(app);
 initRecorder(app);
 // ---- end of other parts ----

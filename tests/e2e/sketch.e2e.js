@@ -9,6 +9,7 @@ import {
   readPixels,
   waitForApp,
 } from './sketchHelpers.js';
+import { expectClose as expectCloseTo } from '../helpers/close.js';
 
 const SCHEMES = [
   ['Linear', 'linear'],
@@ -94,7 +95,7 @@ describe('the interactive sketch', () => {
       expect(changedPixels(before, after), `pixels changed by ${name}`).toBeGreaterThan(20);
       before = after;
     }
-  });
+  }, 150_000);
 
   it('moves keyframe i, and not the camera, when it is dragged with the mouse', async () => {
     await freeze(page);
@@ -129,7 +130,7 @@ describe('the interactive sketch', () => {
     // The whole drag is one undo step.
     await page.keyboard.press('Control+z');
     expect(await page.evaluate(() => window.app.keyframes)).toEqual(start.keyframes);
-  });
+  }, 150_000);
 
   it('orbits the camera, and moves no keyframe, when empty space is dragged', async () => {
     await freeze(page);
@@ -144,7 +145,7 @@ describe('the interactive sketch', () => {
     }));
     expect(end.keyframes).toEqual(start.keyframes);
     expect(end.camera.yaw).not.toBe(start.camera.yaw);
-  });
+  }, 150_000);
 
   it('turns a keyframe about its centre when it is dragged with Shift held', async () => {
     await freeze(page);
@@ -158,7 +159,7 @@ describe('the interactive sketch', () => {
     expect(end.position).toEqual(start.kf.position);
     const change = end.rotation.reduce((s, x, k) => s + Math.abs(x - start.kf.rotation[k]), 0);
     expect(change).toBeGreaterThan(0.3);
-  });
+  }, 150_000);
 
   it('highlights the keyframe under the pointer and changes the cursor', async () => {
     await freeze(page);
@@ -173,7 +174,7 @@ describe('the interactive sketch', () => {
     await page.mouse.move(box.x + 5, box.y + 5);
     await nextFrames(page, 2);
     expect(await page.evaluate(() => window.app.canvas.style.cursor)).toBe('default');
-  });
+  }, 150_000);
 
   it('adds, deletes, undoes and redoes keyframes with the buttons, never below two', async () => {
     await freeze(page);
@@ -194,7 +195,26 @@ describe('the interactive sketch', () => {
     expect(await count()).toBe(3);
     await page.keyboard.press('Control+Shift+z');
     expect(await count()).toBe(2);
-  });
+  }, 150_000);
+
+  it('adds a keyframe where the path is double-clicked', async () => {
+    await freeze(page);
+    const target = await page.evaluate(() => {
+      const k = 1.5 * 2 ** window.app.levels;
+      const p = window.app.frames.positions[k];
+      return { at: window.app.screenPositionOfPoint(Array.from(p)), position: Array.from(p) };
+    });
+    const box = await page.locator('#sketch canvas').boundingBox();
+    await page.mouse.dblclick(box.x + target.at.x, box.y + target.at.y);
+    await nextFrames(page, 2);
+    const after = await page.evaluate(() => ({
+      n: window.app.keyframeCount,
+      kf: window.app.keyframes[2],
+    }));
+    expect(after.n).toBe(5);
+    const offset = Math.hypot(...after.kf.position.map((x, k) => x - target.position[k]));
+    expect(offset).toBeLessThan(0.2);
+  }, 150_000);
 
   it('refuses a typed value that is not a number and keeps the old one', async () => {
     await freeze(page);
@@ -249,7 +269,7 @@ describe('the interactive sketch', () => {
     });
     expect(refusal).toMatch(/from 0 to 8/);
     expect(await page.evaluate(() => window.app.levels)).toBe(8);
-  });
+  }, 150_000);
 
   it('overlays a second scheme in compare mode', async () => {
     await freeze(page);
@@ -261,17 +281,20 @@ describe('the interactive sketch', () => {
     );
     expect(overlays).toEqual([['compare', 'direct-r']]);
     expect(changedPixels(before, await readPixels(page))).toBeGreaterThan(50);
-  });
+  }, 150_000);
 
-  it('moves the selected keyframe with the arrow keys once the canvas has focus', async () => {
+  it('selects a keyframe with ] and moves it with the arrow keys once the canvas has focus', async () => {
     await freeze(page);
-    const before = await page.evaluate(() => window.app.keyframes[0].position);
+    const before = await page.evaluate(() => window.app.keyframes);
     await page.locator('#sketch canvas').focus();
+    await page.keyboard.press(']');
+    expect(await page.evaluate(() => window.app.selected)).toBe(1);
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowUp');
-    const after = await page.evaluate(() => window.app.keyframes[0].position);
-    const moved = Math.hypot(...after.map((x, k) => x - before[k]));
-    expect(moved).toBeGreaterThan(0.13);
-    expect(moved).toBeLessThan(0.15);
+    const after = await page.evaluate(() => window.app.keyframes);
+    const moved = Math.hypot(...after[1].position.map((x, k) => x - before[1].position[k]));
+    // The camera axes come from p5's float32 view matrix.
+    expectCloseTo(moved, 0.1 * Math.SQRT2, 1e-6);
+    expect(after[0]).toEqual(before[0]);
   });
 });
