@@ -3,7 +3,8 @@
 // The page works offline and sends no request off its origin, and it does not load the
 // friendly-error system at all (src/sketch/p5.js), so this plugin replaces that fetch with a
 // resolved promise. It fails the build loudly if a p5 upgrade moves the code it patches.
-const TARGET = /node_modules[\\/]p5[\\/]dist[\\/]fes-[^\\/]+\.js$/;
+// The dev server adds a query (?v=…) to the module id.
+const TARGET = /node_modules[\\/]p5[\\/]dist[\\/]fes-[^\\/?]+\.js(\?.*)?$/;
 const START = 'let translationPromise = new Promise(async (resolve) => {';
 
 /** Returns `code` with p5's translation fetch replaced by `Promise.resolve()`. */

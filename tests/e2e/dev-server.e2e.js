@@ -1,0 +1,32 @@
+// The README's first command starts Vite's dev server: the page must work there too,
+// with p5's modules served one by one through the offline plugin.
+import { createServer } from 'vite';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+
+describe('the page on the dev server (npm run dev)', () => {
+  let browser;
+  let server;
+  beforeAll(async () => {
+    server = await createServer({ logLevel: 'silent', server: { port: 0, host: '127.0.0.1' } });
+    await server.listen();
+    browser = await launchBrowser();
+  });
+  afterAll(async () => {
+    await browser?.close();
+    await server?.close();
+  });
+
+  it('loads the sketch with no console error and no request off its origin', async () => {
+    const { port } = server.httpServer.address();
+    const { page, context, consoleErrors, externalRequests } = await openPage(
+      browser,
+      `http://127.0.0.1:${port}/`,
+    );
+    await page.waitForFunction(() => window.app?.frames?.count > 0, null, { timeout: 90_000 });
+    expect(await page.evaluate(() => window.app.keyframes.length)).toBeGreaterThanOrEqual(2);
+    expect(consoleErrors).toEqual([]);
+    expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+});
