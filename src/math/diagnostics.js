@@ -20,6 +20,8 @@ import {
 /** Below this ‖RᵀR − I‖_F a frame counts as a rotation: singular values are 1 to rounding. */
 const ROTATION_EPSILON = 1e-12;
 
+const sigma = new Float64Array(3);
+
 /** Returns |a − b| for 3-vectors stored flat at offsets i and j. */
 function distance3(data, i, j) {
   return Math.hypot(data[i] - data[j], data[i + 1] - data[j + 1], data[i + 2] - data[j + 2]);
@@ -56,7 +58,7 @@ export function diagnose(frames) {
       sigmaMax[i] = 1;
       repaired[i] = R;
     } else {
-      const s = singularValues(R);
+      const s = singularValues(R, sigma);
       sigmaMax[i] = s[0];
       sigmaMin[i] = s[2];
       repaired[i] = nearestRotation(R);

@@ -63,17 +63,55 @@ export function symmetricEigen(A, n) {
   };
 }
 
-/** Returns the singular values of a 3×3 column-major matrix M, largest first. */
-export function singularValues(M) {
-  // MᵀM in row-major order; it is symmetric, so row- or column-major does not matter.
-  const G = new Float64Array(9);
+const G = new Float64Array(9);
+const PAIRS = [0, 1, 0, 2, 1, 2];
+
+/**
+ * Returns the singular values of a 3×3 column-major matrix M, largest first (into `out`
+ * when given): the square roots of the eigenvalues of MᵀM, by cyclic Jacobi on a scratch
+ * matrix with no allocation (the page diagnoses thousands of frames per change).
+ */
+export function singularValues(M, out = new Array(3)) {
+  // MᵀM; it is symmetric, so row- or column-major does not matter.
   for (let i = 0; i < 3; i++) {
-    for (let j = 0; j < 3; j++) {
-      G[i * 3 + j] =
+    for (let j = i; j < 3; j++) {
+      G[i * 3 + j] = G[j * 3 + i] =
         M[i * 3] * M[j * 3] + M[i * 3 + 1] * M[j * 3 + 1] + M[i * 3 + 2] * M[j * 3 + 2];
     }
   }
-  return symmetricEigen(G, 3).values.map((l) => Math.sqrt(Math.max(0, l)));
+  for (let sweep = 0; sweep < MAX_SWEEPS; sweep++) {
+    const off = G[1] * G[1] + G[2] * G[2] + G[5] * G[5];
+    const diag = G[0] * G[0] + G[4] * G[4] + G[8] * G[8];
+    if (off <= 1e-32 * diag || off === 0) break;
+    for (let k = 0; k < 6; k += 2) {
+      const p = PAIRS[k];
+      const q = PAIRS[k + 1];
+      const apq = G[p * 3 + q];
+      if (apq === 0) continue;
+      const tau = (G[q * 4] - G[p * 4]) / (2 * apq);
+      const t = Math.sign(tau || 1) / (Math.abs(tau) + Math.sqrt(1 + tau * tau));
+      const c = 1 / Math.sqrt(1 + t * t);
+      const s = t * c;
+      const r = 3 - p - q;
+      const arp = G[r * 3 + p];
+      const arq = G[r * 3 + q];
+      G[p * 4] -= t * apq;
+      G[q * 4] += t * apq;
+      G[p * 3 + q] = G[q * 3 + p] = 0;
+      G[r * 3 + p] = G[p * 3 + r] = c * arp - s * arq;
+      G[r * 3 + q] = G[q * 3 + r] = s * arp + c * arq;
+    }
+  }
+  let a = Math.sqrt(Math.max(0, G[0]));
+  let b = Math.sqrt(Math.max(0, G[4]));
+  let c = Math.sqrt(Math.max(0, G[8]));
+  if (a < b) [a, b] = [b, a];
+  if (b < c) [b, c] = [c, b];
+  if (a < b) [a, b] = [b, a];
+  out[0] = a;
+  out[1] = b;
+  out[2] = c;
+  return out;
 }
 
 /**

@@ -1,4 +1,5 @@
 import { nearestRotationQuaternion } from './eigen.js';
+import { polarFactor } from './polar.js';
 
 /**
  * Rotation matrices and rotation vectors.
@@ -381,5 +382,8 @@ export function nearestRotation(M, out = new Float64Array(9)) {
   for (let k = 0; k < 9; k++) {
     if (!Number.isFinite(M[k])) throw new RangeError('nearestRotation: M has a non-finite entry');
   }
+  // Newton's polar iteration is fast; for det M ≤ 0 or nearly singular M, Horn's
+  // eigenvector method gives the nearest rotation for every M.
+  if (polarFactor(M, out)) return out;
   return RFromQuaternion(nearestRotationQuaternion(M), out);
 }
