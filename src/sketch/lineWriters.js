@@ -135,10 +135,12 @@ export function writeTriadsFlat(
   positionData,
   rotationData,
   count,
-  { stride = 1, size, width, alpha, tint = 0 },
+  { stride = 1, size, width, alpha, tint = 0, color = null },
 ) {
   reserve(batch, batch.count + 3 * Math.ceil(count / stride));
-  const colours = AXIS_COLORS.map((c) => packColor(...c.map((x) => x + (1 - x) * tint), alpha));
+  const colours = AXIS_COLORS.map((c) =>
+    packColor(...(color ?? c).map((x) => x + (1 - x) * tint), alpha),
+  );
   const f = batch.f32;
   const u32 = batch.u32;
   let i = batch.count * FLOATS;

@@ -54,14 +54,25 @@ export function rebuildFrames(batches, frames, closed) {
 export function rebuildOverlays(batches, overlays) {
   clearBatch(batches.overlays);
   for (const [, { frames, color, closed }] of overlays) {
-    writePath(batches.overlays, frames.positions, { color: [...color, 0.9], width: 2.5, closed });
-    writeTriads(batches.overlays, frames.positions, frames.rotations, {
-      stride: ghostStride(frames.positions.length, MAX_OVERLAY_GHOSTS),
+    const path = { color: [...color, 0.9], width: 2.5, closed };
+    const count = frames.positions.length;
+    const ghosts = {
+      stride: ghostStride(count, MAX_OVERLAY_GHOSTS),
       size: GHOST_SIZE * 0.8,
       width: 1.4,
       alpha: 0.6,
       tint: 0.3,
       color,
-    });
+    };
+    // Frames from densify carry flat arrays; overlays built by hand may only have the lists.
+    const flat =
+      frames.positionData?.length === 3 * count && frames.rotationData?.length === 9 * count;
+    if (flat) {
+      writePathFlat(batches.overlays, frames.positionData, count, path);
+      writeTriadsFlat(batches.overlays, frames.positionData, frames.rotationData, count, ghosts);
+    } else {
+      writePath(batches.overlays, frames.positions, path);
+      writeTriads(batches.overlays, frames.positions, frames.rotations, ghosts);
+    }
   }
 }

@@ -115,10 +115,10 @@ describe('writePathFlat and writeTriadsFlat', () => {
     expect(bytes(b)).toEqual(bytes(a));
   });
 
-  it('write the same triads as writeTriads', () => {
+  it.each([null, [0.8, 0.2, 0.4]])('write the same triads as writeTriads (colour %s)', (color) => {
     const a = createLineBatch();
     const b = createLineBatch();
-    const options = { stride: 4, size: 0.4, width: 1.6, alpha: 0.75, tint: 0.45 };
+    const options = { stride: 4, size: 0.4, width: 1.6, alpha: 0.75, tint: 0.45, color };
     writeTriads(a, positions, rotations, options);
     writeTriadsFlat(b, positionData, rotationData, n, options);
     expect(b.count).toBe(a.count);
