@@ -10,6 +10,7 @@ import { installShortcuts } from './ui/controlsShortcuts.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
 import { initSelfCheck } from './ui/selfCheckPanel.js';
 import { initRecorder } from './ui/recorder.js';
+import { initPage } from './ui/writeup/index.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -31,7 +32,7 @@ installShortcuts(app, say);
 say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
-// e.g. initWriteup(app);
+initPage(app);
 initSelfCheck(app);
 initRecorder(app);
 // ---- end of other parts ----

@@ -14,7 +14,7 @@ import { formatError, schemeLabel } from './selfCheckPanelFormat.js';
 export const OVERLAY_ID = 'self-check';
 
 /** The colour of the student's path and object. */
-export const OVERLAY_COLOR = '#e8590c';
+export const OVERLAY_COLOR = '#1098ad';
 
 /** Returns the request that asks the worker for the student's paths of the app's keyframes. */
 export function animationRequest(app, source) {
@@ -51,9 +51,10 @@ export function createAnimation(app, container, { report, getSource }) {
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
   const fieldset = el('fieldset', { className: 'self-check-scheme' }, [
-    el('legend', { text: 'Draw my path for' }),
+    el('legend', { text: 'Which of my paths to draw' }),
+    // Names of their own ("My linear path"), apart from the sketch's scheme radios.
     ...radios.map((radio) =>
-      el('label', { for: radio.id }, [radio, ` ${schemeLabel(radio.value)}`]),
+      el('label', { for: radio.id }, [radio, ` My ${schemeLabel(radio.value).toLowerCase()} path`]),
     ),
   ]);
   const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });
@@ -107,6 +108,7 @@ export function createAnimation(app, container, { report, getSource }) {
     const run = runInWorker(animationRequest(app, source));
     current = run;
     const answer = await run.result;
+    deviations.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
     if (current !== run || answer.type === 'cancelled') return answer;
     current = null;
     if (answer.type !== 'paths') {
@@ -126,7 +128,7 @@ export function createAnimation(app, container, { report, getSource }) {
       return { type: 'error', message: error.message };
     }
     showDeviations(answer);
-    report(`Your ${schemeLabel(chosenScheme())} path is drawn in orange.`, 'ok');
+    report(`Your ${schemeLabel(chosenScheme())} path is drawn in teal.`, 'ok');
     return answer;
   }
 

@@ -96,7 +96,9 @@ async function waitForRecording(page) {
   );
 }
 
-describe('the record panel', () => {
+// Each test loads the whole page in software WebGL and plays or steps a loop: more than the
+// default minute on a busy two-core machine.
+describe('the record panel', { timeout: 180_000 }, () => {
   let browser;
   beforeAll(async () => {
     browser = await launchBrowser();
@@ -106,7 +108,7 @@ describe('the record panel', () => {
   it('records a valid WebM of several frames and leaves the screen as it was', async () => {
     const { page, context, consoleErrors } = await open(browser);
     await page.evaluate(() => {
-      window.app.setSpeed(3);
+      window.app.setSpeed(1.5);
       window.app.pause();
       window.app.setTime(0.37);
     });
@@ -143,11 +145,15 @@ describe('the record panel', () => {
       const segments = window.app.closed ? window.app.keyframes.length : window.app.keyframes.length - 1; // prettier-ignore
       return Math.max(2, Math.min(150, Math.round((segments / window.app.speed) * 20)));
     });
+    await page.getByLabel('GIF width').selectOption('320');
     await page.getByRole('button', { name: 'Record animated GIF' }).click();
     await waitForRecording(page);
     const { bytes, name } = await downloadedBytes(page);
     expect(name).toMatch(/\.gif$/);
     expect(String.fromCharCode(...bytes.slice(0, 6))).toBe('GIF89a');
+    const canvas = await page.evaluate(() => [window.app.canvas.width, window.app.canvas.height]);
+    expect(bytes[6] | (bytes[7] << 8)).toBe(320);
+    expect(bytes[8] | (bytes[9] << 8)).toBe(Math.round((canvas[1] * 320) / canvas[0]));
     expect(countGifFrames(bytes)).toBe(expected);
     expect(await page.getByRole('img', { name: /Animated GIF of one loop/ }).isVisible()).toBe(
       true,

@@ -55,7 +55,9 @@ function readRows(page) {
   });
 }
 
-describe('the self-check panel', () => {
+// Each test loads the whole page (sketch, write-up, plots) in software WebGL; on a busy
+// two-core machine a load alone can take 20 s, so the tests get more than the default minute.
+describe('the self-check panel', { timeout: 180_000 }, () => {
   let browser;
   beforeAll(async () => {
     browser = await launchBrowser();
@@ -102,10 +104,44 @@ describe('the self-check panel', () => {
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(false);
 
+    expect(await page.getByRole('radio', { name: 'My 4-point path' }).isChecked()).toBe(true);
+    await page.getByRole('radio', { name: 'My linear path' }).check();
+    const label = () =>
+      page.evaluate(() => window.app.overlays.find(([id]) => id === 'self-check')[1].label);
+    await expect.poll(label, { timeout: 10_000 }).toBe('Your functions (Linear)');
+
     await page.getByRole('button', { name: 'Hide my path' }).click();
     expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+
+  it('computes my path again when the keyframes or the levels change', async () => {
+    const { page, context, consoleErrors } = await open(browser);
+    await paste(page, CORRECT);
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    const overlayCount = () =>
+      page.evaluate(
+        () => window.app.overlays.find(([id]) => id === 'self-check')?.[1].frames.rotations.length,
+      );
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(await page.evaluate(() => window.app.frames.rotations.length)); // prettier-ignore
+    await page.evaluate(() => window.app.setLevels(2));
+    const expected = await page.evaluate(() => window.app.frames.rotations.length);
+    await expect.poll(overlayCount, { timeout: 20_000 }).toBe(expected);
+    await page.evaluate(() => {
+      const keyframes = window.app.keyframes;
+      keyframes[1].position = keyframes[1].position.map((x) => x + 1);
+      window.app.setKeyframes(keyframes);
+    });
+    const matches = () =>
+      page.evaluate(() => {
+        const overlay = window.app.overlays.find(([id]) => id === 'self-check')[1].frames;
+        const ref = window.app.frames;
+        return overlay.positions.every((p, i) => p.every((x, k) => Math.abs(x - ref.positions[i][k]) < 1e-12)); // prettier-ignore
+      });
+    await expect.poll(matches, { timeout: 20_000 }).toBe(true);
+    expect(consoleErrors).toEqual([]);
     await context.close();
   });
 
@@ -151,14 +187,15 @@ describe('the self-check panel', () => {
           requestAnimationFrame(tick);
         }),
     );
-    const clicked = Date.now();
     const status = await runChecks(page);
-    const elapsed = Date.now() - clicked;
     const { frames, moved } = await watch;
     expect(status).toMatch(/ran for more than 2 s and was stopped/);
-    expect(await page.locator('#self-check [role="status"]').getAttribute('data-kind')).toBe('timeout'); // prettier-ignore
-    expect(elapsed).toBeGreaterThanOrEqual(2000);
-    expect(elapsed).toBeLessThan(6000);
+    const shown = page.locator('#self-check [role="status"]');
+    expect(await shown.getAttribute('data-kind')).toBe('timeout');
+    // The time from handing the code to the worker until it was stopped.
+    const ranMs = Number(await shown.getAttribute('data-elapsed-ms'));
+    expect(ranMs).toBeGreaterThanOrEqual(2000);
+    expect(ranMs).toBeLessThan(3500);
     expect(frames).toBeGreaterThan(3);
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
@@ -193,6 +230,9 @@ describe('the self-check panel', () => {
       ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
       ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
       ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
+      ['fetch on the global scope’s prototype', 'function phiToR(phi) { Object.getPrototypeOf(globalThis).fetch.call(globalThis, "https://example.com/"); return phi; }', /`fetch` is switched off/], // prettier-ignore
+      ['navigator', 'function phiToR(phi) { navigator.locks.request("x", () => {}); return phi; }', /`navigator` is switched off/], // prettier-ignore
+      ['FontFace', 'function phiToR(phi) { new FontFace("x", "url(https://example.com/f.woff2)").load(); return phi; }', /`FontFace` is switched off/], // prettier-ignore
       ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
       ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
       ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
@@ -264,7 +304,7 @@ describe('the self-check panel', () => {
     const status = page.locator('#self-check [role="status"]').first();
     await dialog.getByRole('button', { name: 'Keep my code' }).click();
     await page.waitForFunction(() => !document.querySelector('#self-check-reset-dialog').open);
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.evaluate(
@@ -273,12 +313,14 @@ describe('the self-check panel', () => {
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.waitFor();
     await page.keyboard.press('Escape');
-    await expect.poll(() => status.textContent()).toBe('Your code was kept.');
+    await expect.poll(() => status.textContent(), { timeout: 15_000 }).toBe('Your code was kept.');
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(code);
 
     await page.getByRole('button', { name: 'Reset template' }).click();
     await dialog.getByRole('button', { name: 'Discard and reset' }).click();
-    await expect.poll(() => status.textContent()).toBe('The template is back.');
+    await expect
+      .poll(() => status.textContent(), { timeout: 15_000 })
+      .toBe('The template is back.');
     const reset = await page.getByLabel('Your phiToR and RTophi').inputValue();
     expect(reset).toMatch(/^\/\/ Complete the two functions of the assignment/);
     await page.reload();
