@@ -71,6 +71,7 @@ export function createAnimation(app, container, { report, getSource }) {
     app.setOverlay(OVERLAY_ID, paths[scheme].frames, {
       color: OVERLAY_COLOR,
       label: `Your functions (${schemeLabel(scheme)})`,
+      closed: paths.closed,
     });
     shown = true;
     hideButton.disabled = false;
@@ -105,7 +106,8 @@ export function createAnimation(app, container, { report, getSource }) {
     if (app.scheme in STUDENT_SCHEMES) {
       radios.forEach((radio) => (radio.checked = radio.value === app.scheme));
     }
-    const run = runInWorker(animationRequest(app, source));
+    const request = animationRequest(app, source);
+    const run = runInWorker(request);
     current = run;
     const answer = await run.result;
     deviations.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
@@ -117,7 +119,7 @@ export function createAnimation(app, container, { report, getSource }) {
       return answer;
     }
     try {
-      paths = {};
+      paths = { closed: request.closed };
       for (const [scheme, p] of Object.entries(answer.paths)) {
         paths[scheme] = { ...p, frames: unpackFrames(p.frames) };
       }
