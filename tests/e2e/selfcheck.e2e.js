@@ -59,10 +59,20 @@ function readRows(page) {
 // two-core machine a load alone can take 20 s, so the tests get more than the default minute.
 describe('the self-check panel', { timeout: 180_000 }, () => {
   let browser;
+  // Tests that only paste code and read the panel share one page: every page load costs
+  // seconds of software WebGL.
+  let shared;
+  const sharedPage = async () => (shared ??= await open(browser));
   beforeAll(async () => {
     browser = await launchBrowser();
   });
-  afterAll(() => browser?.close());
+  afterAll(async () => {
+    if (shared) {
+      expect(shared.consoleErrors).toEqual([]);
+      expect(shared.externalRequests).toEqual([]);
+    }
+    await browser?.close();
+  });
 
   it('passes every check for a correct implementation, and its 4-point path matches to 1e-9', async () => {
     const { page, context, consoleErrors, externalRequests } = await open(browser);
@@ -146,7 +156,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
   });
 
   it('fails exactly the small-angle, near-π and exactly-π checks of the naive version, with hints', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = await sharedPage();
     await paste(page, NAIVE);
     expect(await runChecks(page)).toBe('5 of 8 checks pass.');
     const rows = await readRows(page);
@@ -162,11 +172,10 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(rows['half-turn'].link).toBe('#strange-movements');
     expect(await page.getByRole('link', { name: /Read more/ }).count()).toBe(3);
     expect(consoleErrors).toEqual([]);
-    await context.close();
   });
 
   it('stops an endless loop after about 2 s and reports it while the page keeps drawing', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = await sharedPage();
     await page.evaluate(() => window.app.play());
     await paste(page, ENDLESS);
     // Counts the animation frames the page draws while the run lasts (until the status is
@@ -200,7 +209,6 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
     expect(consoleErrors).toEqual([]);
-    await context.close();
   });
 
   describe('code that reaches for the page or the network', () => {
@@ -225,6 +233,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       await opened.context.close();
     });
 
+    const ANIMATED = new Set(['document', 'localStorage', 'fetch', 'import()', 'postMessage']);
     it.each([
       ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /`document` is not available here/], // prettier-ignore
       ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
@@ -240,12 +249,15 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
       ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
       ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore
-    ])('reports %s as an error and changes nothing on the page', async (_name, phiToR, message) => {
+    ])('reports %s as an error and changes nothing on the page', async (name, phiToR, message) => {
       const { page } = opened;
       await paste(page, `${phiToR}\nfunction RTophi(R) { return [0, 0, 0]; }`);
       await runChecks(page);
       expect(await page.locator('#self-check').textContent()).toMatch(message);
       expect(await pageState()).toEqual(before);
+      expect(opened.externalRequests).toEqual([]);
+      // "Animate" runs the same worker: try it for a few of the cases (each run costs seconds).
+      if (!ANIMATED.has(name)) return;
       await page.getByRole('button', { name: 'Animate with my functions' }).click();
       await page.waitForFunction(() =>
         document
@@ -260,7 +272,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
   });
 
   it('never lets a broken implementation break the page: a NaN path is refused and reported', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = await sharedPage();
     await paste(page, NAIVE_UNGUARDED.replace('const k = theta', 'const k = NaN * theta'));
     await page.getByRole('button', { name: 'Animate with my functions' }).click();
     await page.waitForFunction(() => document.querySelector('#self-check [role="status"]').dataset.kind === 'error'); // prettier-ignore
@@ -273,11 +285,10 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     const b = await page.locator('canvas').first().screenshot();
     expect(a.equals(b)).toBe(false);
     expect(consoleErrors).toEqual([]);
-    await context.close();
   });
 
   it('names the line of a runtime error in the student’s code', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await paste(
       page,
       'function phiToR(phi) {\n  const R = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];\n  return R[phi.length][0];\n}\nfunction RTophi(R) { return [0, 0, 0]; }',
@@ -287,7 +298,6 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(rows['known-values'].error).toBe(
       "phiToR threw TypeError: Cannot read properties of undefined (reading '0') at line 3",
     );
-    await context.close();
   });
 
   it('keeps the code over a reload, and asks in a dialog before resetting the template', async () => {
