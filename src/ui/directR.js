@@ -3,7 +3,7 @@
 // of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
 // rotation compared with log-exp.
 import { diagnose } from '../math/diagnostics.js';
-import { densify } from '../math/path.js';
+import { densify, frameCount } from '../math/path.js';
 import { angleBetween, apply, det, nearestRotation } from '../math/rotation.js';
 import { fmt, h, replace } from './writeup/dom.js';
 import { cssColor } from './writeup/settings.js';
@@ -11,14 +11,18 @@ import { project } from './phiBall.js';
 
 const DEG = 180 / Math.PI;
 
+/** The number of frames densify makes for n keyframes with { levels, closed }. */
+const densifyCount = (n, { levels, closed = false }) => frameCount(n, levels, closed);
+
 /**
  * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
  * detDeviation, sigmaMin, sigmaMax, orthogonality }, worstIndex (the frame with the smallest
- * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }.
+ * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }. `shown` ({ frames, diag })
+ * passes direct-R frames already densified and diagnosed for the same keyframes and settings.
  */
-export function directRFigures(keyframes, { levels, closed = false }) {
-  const frames = densify(keyframes, { scheme: 'direct-r', levels, closed });
-  const diag = diagnose(frames);
+export function directRFigures(keyframes, { levels, closed = false }, shown = null) {
+  const frames = shown?.frames ?? densify(keyframes, { scheme: 'direct-r', levels, closed });
+  const diag = shown?.diag ?? diagnose(frames);
   let worstIndex = 0;
   let notRotations = 0;
   for (let i = 0; i < diag.count; i++) {
@@ -107,9 +111,9 @@ export function createDirectR() {
     element,
     repairElement: repair,
     state,
-    /** Recomputes the figures (fast part: densify and diagnose). */
-    update(keyframes, settings) {
-      const f = directRFigures(keyframes, settings);
+    /** Recomputes the figures (densify and diagnose, or `shown` frames and diagnostics). */
+    update(keyframes, settings, shown = null) {
+      const f = directRFigures(keyframes, settings, shown);
       state.figures = f;
       const w = f.worst;
       const tWorst = f.worstIndex * f.frames.step;
@@ -152,7 +156,8 @@ export function createDirectR() {
     },
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
     updateRepair(keyframes, settings) {
-      if (!state.figures) return;
+      const count = state.figures?.frames.rotations.length;
+      if (count !== densifyCount(keyframes.length, settings)) this.update(keyframes, settings);
       const r = repairFigures(state.figures, keyframes, settings);
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =

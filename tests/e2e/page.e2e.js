@@ -73,10 +73,14 @@ async function ready(page) {
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
 }
 
+/** The scheme radio button named `name` among the sketch's controls. */
+const schemeRadio = (page, name) =>
+  page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
+
 /** Applies the custom setup through the controls and the console handle. */
 async function applyCustomSetup(page) {
   await page.evaluate((k) => window.app.setKeyframes(k), CUSTOM_KEYFRAMES);
-  await page.getByRole('radio', { name: 'SLERP' }).check();
+  await schemeRadio(page, 'SLERP').check();
   await page.evaluate(() => window.app.setLevels(3));
 }
 
@@ -162,6 +166,27 @@ describe('the class page', () => {
     expect(failedRequests).toEqual([]);
   }, 120_000);
 
+  it('keeps every live view in step, with no error, as levels and keyframes change', async () => {
+    const { page, consoleErrors } = await open(browser);
+    const updated = () =>
+      page.evaluate(() => Number(document.getElementById('writeup').dataset.updated));
+    for (const change of [
+      () => window.app.setLevels(2),
+      () => window.app.setKeyframes(window.app.keyframes.slice(0, 2)),
+      () => window.app.setLevels(6),
+      () => window.app.setLevels(1),
+    ]) {
+      const before = await updated();
+      await page.evaluate(change);
+      await poll(updated).toBeGreaterThan(before);
+    }
+    expect(await page.locator('#direct-r-figures').getAttribute('data-levels')).toBe('1');
+    expect(
+      await page.locator('#direct-r-figures dd[data-figure=notRotations]').textContent(),
+    ).toMatch(/ of 3$/);
+    expect(consoleErrors).toEqual([]);
+  }, 120_000);
+
   it('restores the last setup on reload', async () => {
     const { page, context } = await open(browser);
     await applyCustomSetup(page);
@@ -178,9 +203,9 @@ describe('the class page', () => {
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     await applyCustomSetup(page);
     await page.getByRole('button', { name: 'Copy link' }).click();
-    await expect
-      .poll(() => page.locator('#page-status .status-info').textContent())
-      .toMatch(/Link copied|in the field/);
+    await poll(() => page.locator('#page-status .status-info').textContent()).toMatch(
+      /Link copied|in the field/,
+    );
     const link = await page.getByRole('textbox', { name: 'Link to this setup' }).inputValue();
     const clipboard = await page.evaluate(() => navigator.clipboard.readText());
     expect(clipboard).toBe(link);
@@ -341,9 +366,9 @@ describe('the class page', () => {
       mimeType: 'application/json',
       buffer: Buffer.from(text),
     });
-    await expect
-      .poll(() => page.locator('#page-status .status-info').textContent())
-      .toMatch(/Loaded 3 keyframes from “mine.json”/);
+    await poll(() => page.locator('#page-status .status-info').textContent()).toMatch(
+      /Loaded 3 keyframes from “mine.json”/,
+    );
     expect((await setupOf(page)).keyframes).toEqual(before.keyframes);
     await context.close();
   }, 120_000);
@@ -366,19 +391,27 @@ describe('the class page', () => {
 
   it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: 'Direct R' }).check();
+    const figures = () =>
+      page.evaluate(() =>
+        Object.fromEntries(
+          [...document.querySelectorAll('#direct-r-figures dd')].map((d) => [
+            d.dataset.figure,
+            Number(d.dataset.value),
+          ]),
+        ),
+      );
+    // First with the sketch on 4-point: the page densifies direct-R on its own.
+    await schemeRadio(page, '4-point').check();
     await page.evaluate(() => window.app.setLevels(5));
     await page.waitForFunction(
       () => document.getElementById('direct-r-figures').dataset.levels === '5',
     );
-    const shown = await page.evaluate(() =>
-      Object.fromEntries(
-        [...document.querySelectorAll('#direct-r-figures dd')].map((d) => [
-          d.dataset.figure,
-          Number(d.dataset.value),
-        ]),
-      ),
-    );
+    const ownPass = await figures();
+    await schemeRadio(page, 'Direct R').check();
+    await poll(() => page.evaluate(() => window.app.scheme)).toBe('direct-r');
+    await page.waitForTimeout(500);
+    const shown = await figures();
+    expect(shown).toEqual(ownPass);
     // Figures recomputed here from the frames the sketch draws.
     const fromFrames = await page.evaluate(() => {
       const det = (M) =>
@@ -446,7 +479,7 @@ describe('the class page', () => {
     expect(speedInk).toBeGreaterThan(2000);
     expect(detInk).toBeGreaterThan(2000);
     const before = await canvasHash(page, '#plot-det canvas');
-    await page.getByRole('radio', { name: 'Direct R' }).check();
+    await schemeRadio(page, 'Direct R').check();
     await poll(() => canvasHash(page, '#plot-det canvas')).not.toBe(before);
     expect(await page.locator('#plot-det figcaption').textContent()).toMatch(/Direct R: largest/);
     const cursor = () =>
@@ -472,10 +505,14 @@ describe('the class page', () => {
         { position: [2, 1, 0], rotation: rotZ((200 * Math.PI) / 180) },
       ],
     );
-    await page.getByRole('radio', { name: 'SLERP' }).check();
-    await expect
-      .poll(() => page.locator('#phi-ball figcaption').textContent())
-      .toMatch(/jumps across θ = π/);
+    await schemeRadio(page, 'SLERP').check();
+    await poll(() => page.locator('#phi-ball figcaption').textContent()).toMatch(
+      /jumps across θ = π/,
+    );
+    // 170° to 190° about z: φ goes from 170° to −170°, the long way round.
+    expect(await page.locator('#keyframe-detours').textContent()).toMatch(
+      /long way from keyframe 1 to 2 \(\|Δφ\| = 340° for a turn of 20°\)/,
+    );
     const before = await canvasHash(page, '#phi-ball canvas');
     await page.locator('#phi-ball canvas').focus();
     await page.keyboard.press('ArrowRight');
@@ -501,14 +538,15 @@ describe('the class page', () => {
 
   it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: '4-point', exact: true }).check();
+    await schemeRadio(page, '4-point').check();
     const summary = page.locator('#invariance-summary');
     await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
     await page.getByLabel(/Overlay S\(G·R\)/).check();
-    await expect
-      .poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort()))
-      .toEqual(['invariance-turned-after', 'invariance-turned-first']);
-    await page.getByRole('radio', { name: 'Log-exp 4-point' }).check();
+    await poll(() => page.evaluate(() => window.app.overlays.map(([id]) => id).sort())).toEqual([
+      'invariance-turned-after',
+      'invariance-turned-first',
+    ]);
+    await schemeRadio(page, 'Log-exp 4-point').check();
     await poll(() => summary.textContent()).toMatch(/^Log-exp 4-point: .* agree/);
     expect(Number(await summary.getAttribute('data-entries'))).toBeLessThan(1e-12);
     await page.getByLabel(/Overlay S\(G·R\)/).uncheck();
@@ -545,7 +583,7 @@ describe('the class page', () => {
 
   it('captures linear and 4-point side by side and restores the scheme', async () => {
     const { page, context } = await open(browser);
-    await page.getByRole('radio', { name: 'SLERP' }).check();
+    await schemeRadio(page, 'SLERP').check();
     await page.getByRole('button', { name: 'Capture linear and 4-point side by side' }).click();
     await poll(() => page.locator('#side-by-side img').count()).toBe(2);
     const alts = await page

@@ -3,7 +3,7 @@
 // src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
-import { diagnose } from '../../math/diagnostics.js';
+import { diagnose, keyframeDetours } from '../../math/diagnostics.js';
 import { densify, SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import { createDirectR } from '../directR.js';
@@ -21,6 +21,14 @@ import { readSettings } from './settings.js';
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
+/**
+ * A refresh of the live views that took longer than this (ms) is too slow to repeat at every
+ * animation frame of a drag (at 20 keyframes it takes about 20 ms at 5 levels and 100–300 ms
+ * at 8 here, mostly diagnosing the direct-R frames); the views then wait for a pause of
+ * PAUSE_DELAY ms in the changes instead, and the sketch keeps its frame rate.
+ */
+const FRAME_BUDGET = 6;
+const PAUSE_DELAY = 150;
 
 const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
 
@@ -41,6 +49,26 @@ const CONTENTS = [
   ['strange-movements', 'Strange movements'],
   ['smoothness', 'Linear vs 4-point'],
 ];
+
+const DEG = 180 / Math.PI;
+
+/** Says, for the current keyframes, where averaging φ takes the long way round. */
+function describeDetours(element, keyframes) {
+  const longWays = keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+  element.dataset.count = String(longWays.length);
+  element.textContent = longWays.length
+    ? 'For the current keyframes, φ takes the long way ' +
+      longWays
+        .map(
+          (d) =>
+            `from keyframe ${d.index + 1} to ${d.index + 2} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
+            `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
+        )
+        .join('; ') +
+      ': the linear and 4-point schemes swing the object round there, SLERP and log-exp do not.'
+    : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
+      '“Crossing θ = π” preset to see the long way.';
+}
 
 /**
  * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
@@ -67,6 +95,7 @@ export function initPage(
   const directR = createDirectR();
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
+  const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
 
   const live = h(
     'section',
@@ -95,6 +124,7 @@ export function initPage(
     directR: directR.element,
     repair: directR.repairElement,
     invariance: invariance.element,
+    detours,
     sideBySide: sideBySide.element,
   });
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
@@ -126,27 +156,49 @@ export function initPage(
       },
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
-    directR.update(settings.keyframes, settings);
+    // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
+    const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
+    directR.update(settings.keyframes, settings, shown);
+    describeDetours(detours, settings.keyframes);
     step.update();
     stats.updateMs = performance.now() - start;
+    root.dataset.updateMs = stats.updateMs.toFixed(2);
   };
 
   /** The slower figures: invariance for five schemes, the repaired direct-R. */
   const refreshSlow = () => {
+    // The repair reuses the direct-R frames of the fast refresh: bring those up to date first.
+    if (dirty || fastPending) {
+      clearTimeout(fastTimer);
+      fastPending = false;
+      dirty = false;
+      refresh();
+    }
     const start = performance.now();
     const settings = readSettings(app);
     invariance.update();
     directR.updateRepair(settings.keyframes, settings);
     stats.slowMs = performance.now() - start;
+    root.dataset.slowMs = stats.slowMs.toFixed(2);
     root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);
   };
 
   let dirty = true;
   let slowTimer = null;
+  let fastTimer = null;
+  let fastPending = false;
   const markDirty = () => {
-    dirty = true;
+    const heavy = stats.updateMs > FRAME_BUDGET;
+    clearTimeout(fastTimer);
+    if (heavy) {
+      fastPending = true;
+      fastTimer = setTimeout(() => {
+        fastPending = false;
+        dirty = true;
+      }, PAUSE_DELAY);
+    } else dirty = true;
     clearTimeout(slowTimer);
-    slowTimer = setTimeout(refreshSlow, SLOW_DELAY);
+    slowTimer = setTimeout(refreshSlow, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
   restoreOnLoad(app, { storage, location, history, status });
