@@ -43,6 +43,7 @@ export async function openPage(browser, url, { viewport = { width: 1280, height:
     externalRequests.push(target);
     return route.abort();
   });
-  await page.goto(url);
+  // Software WebGL on two shared cores can make a first load slow; wait for it.
+  await page.goto(url, { timeout: 90_000 });
   return { context, page, consoleErrors, externalRequests };
 }
