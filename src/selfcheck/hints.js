@@ -1,18 +1,18 @@
 /**
  * The short lessons shown under a failed check: what usually causes the failure and what to
  * do instead, with a link to the write-up's section on it (#rodrigues for the formulas and
- * small angles, #strange-movements for θ ≈ π). Keyed by check id, then by the function that
+ * small angles, #near-pi for the numerical care at θ ≈ π). Keyed by check id, then by the function that
  * failed ('phiToR', 'RTophi'), with 'any' as the fallback.
  */
 
 /** The write-up's anchors the hints link to (sections made by the write-up). */
 export const ANCHORS = Object.freeze({
   rodrigues: '#rodrigues',
-  strangeMovements: '#strange-movements',
+  nearPi: '#near-pi',
 });
 
 const FORMULAS = { anchor: ANCHORS.rodrigues, linkText: 'Rodrigues’ formula and its inverse' };
-const NEAR_PI = { anchor: ANCHORS.strangeMovements, linkText: 'Strange movements near θ = π' };
+const NEAR_PI = { anchor: ANCHORS.nearPi, linkText: 'Numerical care near θ = π' };
 
 const HINTS = {
   'known-values': {

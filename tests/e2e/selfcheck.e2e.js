@@ -167,9 +167,9 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(rows['small-angles'].error).toBe('1.0e0 (relative to θ)');
     expect(rows['small-angles'].input).toMatch(/θ = 1e-(8|10|12) about .*R = \[\[1, /);
     expect(rows['near-pi'].hint).toMatch(/sin θ → 0/);
-    expect(rows['near-pi'].link).toBe('#strange-movements');
+    expect(rows['near-pi'].link).toBe('#near-pi');
     expect(rows['half-turn'].hint).toMatch(/R − Rᵀ = 0/);
-    expect(rows['half-turn'].link).toBe('#strange-movements');
+    expect(rows['half-turn'].link).toBe('#near-pi');
     expect(await page.getByRole('link', { name: /Read more/ }).count()).toBe(3);
     expect(consoleErrors).toEqual([]);
   });

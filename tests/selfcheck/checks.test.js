@@ -59,8 +59,8 @@ describe('runChecks', () => {
     expect(rows['small-angles'].hint.text).toMatch(/acos of the trace/);
     expect(rows['small-angles'].hint.anchor).toBe('#rodrigues');
     expect(rows['near-pi'].hint.text).toMatch(/sin θ → 0/);
-    expect(rows['near-pi'].hint.anchor).toBe('#strange-movements');
-    expect(rows['half-turn'].hint.anchor).toBe('#strange-movements');
+    expect(rows['near-pi'].hint.anchor).toBe('#near-pi');
+    expect(rows['half-turn'].hint.anchor).toBe('#near-pi');
     expect(rows['known-values'].hint).toBeNull();
   });
 
