@@ -88,6 +88,47 @@ rows.push([
   compareIdle.ghostStride,
 ]);
 
+/**
+ * Baseline in the same page: the same ghost triads and path drawn the straightforward way,
+ * with p5's immediate-mode line() and beginShape()/vertex() calls (JavaScript time, median).
+ */
+async function immediateModeBaseline(runs = 15) {
+  return page.evaluate((count) => {
+    const { p5: p, frames, stats } = window.app;
+    const pos = frames.positionData;
+    const rot = frames.rotationData;
+    const n = frames.count;
+    const stride = stats.ghostStride;
+    const times = [];
+    for (let r = 0; r < count; r++) {
+      const t0 = performance.now();
+      p.push();
+      p.strokeWeight(1);
+      for (let i = 0; i < n; i += stride) {
+        const x = pos[i * 3], y = pos[i * 3 + 1], z = pos[i * 3 + 2]; // prettier-ignore
+        for (let axis = 0; axis < 3; axis++) {
+          p.stroke(axis === 0 ? 230 : 90, axis === 1 ? 200 : 90, axis === 2 ? 230 : 90);
+          const c = i * 9 + axis * 3;
+          p.line(x, y, z, x + 0.3 * rot[c], y + 0.3 * rot[c + 1], z + 0.3 * rot[c + 2]);
+        }
+      }
+      p.noFill();
+      p.stroke(40);
+      p.beginShape();
+      for (let i = 0; i < n; i++) p.vertex(pos[i * 3], pos[i * 3 + 1], pos[i * 3 + 2]);
+      p.endShape();
+      p.pop();
+      times.push(performance.now() - t0);
+    }
+    times.sort((a, b) => a - b);
+    return times[Math.floor(times.length / 2)];
+  }, runs);
+}
+
+await page.evaluate(() => window.app.setCompare(null));
+const baselineMs = await immediateModeBaseline();
+rows.push(['baseline: p5 line()/vertex()', null, null, null, baselineMs, idle.ghostStride]);
+
 const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
 console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over 40 frames per case');
 console.log(

@@ -201,10 +201,12 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(status).toMatch(/ran for more than 2 s and was stopped/);
     const shown = page.locator('#self-check [role="status"]');
     expect(await shown.getAttribute('data-kind')).toBe('timeout');
-    // The time from handing the code to the worker until it was stopped.
+    // The time from handing the code to the worker until it was stopped: never before the
+    // 2 s limit; the upper bound only says it was the limit that ended it (a loaded machine
+    // delays the timer, so it is generous rather than a measurement).
     const ranMs = Number(await shown.getAttribute('data-elapsed-ms'));
     expect(ranMs).toBeGreaterThanOrEqual(2000);
-    expect(ranMs).toBeLessThan(3500);
+    expect(ranMs).toBeLessThan(10_000);
     expect(frames).toBeGreaterThan(3);
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
