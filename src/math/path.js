@@ -16,14 +16,7 @@
  * The keyframes stay exactly at indices k·2^levels. Frames are returned as views into two
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
-import {
-  assertRotation,
-  assertVector3,
-  multiply,
-  multiplyTransposeA,
-  phiToRUnchecked,
-  RToPhiUnchecked,
-} from './rotation.js';
+import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
 import { FOUR_POINT_TENSION, subdividedCount, subdivideFlat } from './subdivision.js';
 
 /** The schemes, in the order the page lists them, with their labels. */
@@ -162,27 +155,42 @@ function phiSubdivision(rot, n, w, closed, out) {
   }
 }
 
-const Ri = new Float64Array(9);
-const Rj = new Float64Array(9);
 const rel = new Float64Array(9);
 const relPhi = new Float64Array(3);
 const E = new Float64Array(9);
 
+/** Writes R_iᵀ R_j of the rotations at offsets a = 9i and b = 9j of `rot` into `out`. */
+function relativeRotation(rot, a, b, out) {
+  for (let col = 0; col < 3; col++) {
+    const bx = rot[b + col * 3], by = rot[b + col * 3 + 1], bz = rot[b + col * 3 + 2]; // prettier-ignore
+    for (let row = 0; row < 3; row++) {
+      out[col * 3 + row] =
+        rot[a + row * 3] * bx + rot[a + row * 3 + 1] * by + rot[a + row * 3 + 2] * bz;
+    }
+  }
+  return out;
+}
+
 /** Writes R_i · exp(Σ_j c_j log(R_iᵀ R_j)) for the neighbours j and weights c into out at k. */
 function geodesicCombination(rot, i, neighbours, weights, out, k) {
-  Ri.set(rot.subarray(i * 9, i * 9 + 9));
   let x = 0, y = 0, z = 0; // prettier-ignore
   for (let m = 0; m < neighbours.length; m++) {
     const j = neighbours[m];
     if (j === i || weights[m] === 0) continue;
-    Rj.set(rot.subarray(j * 9, j * 9 + 9));
-    RToPhiUnchecked(multiplyTransposeA(Ri, Rj, rel), relPhi);
+    RToPhiUnchecked(relativeRotation(rot, i * 9, j * 9, rel), relPhi);
     x += weights[m] * relPhi[0];
     y += weights[m] * relPhi[1];
     z += weights[m] * relPhi[2];
   }
   phiToRUnchecked(x, y, z, E);
-  out.set(multiply(Ri, E, rel), k * 9);
+  const a = i * 9;
+  const o = k * 9;
+  for (let col = 0; col < 3; col++) {
+    const ex = E[col * 3], ey = E[col * 3 + 1], ez = E[col * 3 + 2]; // prettier-ignore
+    for (let row = 0; row < 3; row++) {
+      out[o + col * 3 + row] = rot[a + row] * ex + rot[a + 3 + row] * ey + rot[a + 6 + row] * ez;
+    }
+  }
 }
 
 function neighbourIndices(i, n, closed) {
