@@ -3,7 +3,7 @@
 // turned afterwards. A scheme that does not depend on the world frame gives the same frames.
 import { densify, SCHEMES } from '../math/path.js';
 import { angleBetween, apply, multiply, phiToR } from '../math/rotation.js';
-import { fmt, h, replace } from './writeup/dom.js';
+import { fmt, h, replace, tableHead } from './writeup/dom.js';
 import { readSettings } from './writeup/settings.js';
 
 const DEG = 180 / Math.PI;
@@ -128,17 +128,7 @@ export function createInvariance(app) {
     });
     replace(
       table,
-      h(
-        'thead',
-        {},
-        h(
-          'tr',
-          {},
-          h('th', { scope: 'col' }, 'scheme'),
-          h('th', { scope: 'col' }, 'largest angle between S(G·R) and G·S(R)'),
-          h('th', { scope: 'col' }, 'largest entry difference'),
-        ),
-      ),
+      tableHead('scheme', 'largest angle between S(G·R) and G·S(R)', 'largest entry difference'),
       h(
         'tbody',
         {},

@@ -4,7 +4,7 @@
 import { densify } from '../math/path.js';
 import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../math/rotation.js';
 import { FOUR_POINT_TENSION } from '../math/subdivision.js';
-import { fmt, h, m, replace } from './writeup/dom.js';
+import { fmt, h, m, replace, tableHead } from './writeup/dom.js';
 import { readSettings } from './writeup/settings.js';
 
 const W = FOUR_POINT_TENSION;
@@ -249,17 +249,7 @@ function describe(info, settings, index, count, difference) {
     h(
       'table',
       { class: 'numbers' },
-      h(
-        'thead',
-        {},
-        h(
-          'tr',
-          {},
-          h('th', { scope: 'col' }, `frame of pass ${prevPass}`),
-          h('th', { scope: 'col' }, 'weight'),
-          h('th', { scope: 'col' }, valueHead),
-        ),
-      ),
+      tableHead(`frame of pass ${prevPass}`, 'weight', valueHead),
       h('tbody', {}, rows),
     ),
     h('p', { class: 'step-result' }, ...resultLine),

@@ -109,7 +109,7 @@ const stateText = (state, version = 1) =>
 const keyframesText = (keyframes, version = 1) =>
   JSON.stringify({ format: 'pose-interpolation/keyframes', version, keyframes });
 
-/** Counts pixels of a canvas that differ from its most common colour. */
+/** Counts the pixels of a canvas that anything was drawn on (alpha above 0). */
 const inkOf = (page, selector) =>
   page.evaluate((sel) => {
     const c = document.querySelector(sel);

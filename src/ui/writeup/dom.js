@@ -47,6 +47,19 @@ export function append(el, children) {
   return el;
 }
 
+/** Returns a table head with one row of column headers (strings or math markers). */
+export function tableHead(...labels) {
+  return h(
+    'thead',
+    {},
+    h(
+      'tr',
+      {},
+      labels.map((label) => h('th', { scope: 'col' }, label)),
+    ),
+  );
+}
+
 /** Replaces the children of `el`. */
 export function replace(el, ...children) {
   el.replaceChildren();

@@ -2,7 +2,7 @@
 // (θ from arccos of the trace, eq. 5.8; u by dividing by 2 sin θ, eq. 6.8) against the
 // page's RToPhi, on the angles where the textbook formulas break.
 import { phiToR, RToPhi } from '../../math/rotation.js';
-import { fmt, h, m } from './dom.js';
+import { fmt, h, m, tableHead } from './dom.js';
 
 /** The textbook RTophi: eq. 5.8 and 6.8 as written, with no care at the ends. */
 export function textbookRToPhi(R) {
@@ -55,17 +55,7 @@ export function createRodriguesTable() {
     h(
       'table',
       { class: 'numbers' },
-      h(
-        'thead',
-        {},
-        h(
-          'tr',
-          {},
-          h('th', { scope: 'col' }, 'θ'),
-          h('th', { scope: 'col' }, 'error of (5.8) + (6.8) as written'),
-          h('th', { scope: 'col' }, 'error of this page’s RToPhi'),
-        ),
-      ),
+      tableHead('θ', 'error of (5.8) + (6.8) as written', 'error of this page’s RToPhi'),
       h(
         'tbody',
         {},
