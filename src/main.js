@@ -4,13 +4,15 @@ import './styles/app.css';
 import { createStore } from './state/store.js';
 import { createAppHandle } from './state/appHandle.js';
 import { createSketch } from './sketch/sketch.js';
-import { createControls } from './ui/controls.js';
-import { createLegend } from './ui/controlsLegend.js';
-import { installShortcuts } from './ui/controlsShortcuts.js';
-import { createKeyframePanel } from './ui/keyframePanel.js';
-import { initSelfCheck } from './ui/selfCheckPanel.js';
-import { initRecorder } from './ui/recorder.js';
-import { initPage } from './ui/writeup/index.js';
+import {
+  createControls,
+  createKeyframePanel,
+  createLegend,
+  installShortcuts,
+} from './ui/controls/index.js';
+import { initSelfCheck } from './ui/selfcheck/index.js';
+import { initRecorder } from './ui/recorder/index.js';
+import { initPage } from './ui/page/index.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */

@@ -1,0 +1,172 @@
+// Live direct-R figures for the current keyframes: densify with 'direct-r', diagnose, and show
+// the worst |det R − 1|, the smallest and largest singular values and ‖RᵀR − I‖_F; a picture
+// of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
+// rotation compared with log-exp.
+import { diagnose } from '../../../math/diagnostics.js';
+import { densify, frameCount } from '../../../math/path.js';
+import { angleBetween, apply, det, nearestRotation } from '../../../math/rotation.js';
+import { fmt, h, replace } from '../../dom.js';
+import { cssColor } from '../settings.js';
+import { project } from './phiBall.js';
+
+const DEG = 180 / Math.PI;
+
+/** The number of frames densify makes for n keyframes with { levels, closed }. */
+const densifyCount = (n, { levels, closed = false }) => frameCount(n, levels, closed);
+
+/**
+ * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
+ * detDeviation, sigmaMin, sigmaMax, orthogonality }, worstIndex (the frame with the smallest
+ * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }. `shown` ({ frames, diag })
+ * passes direct-R frames already densified and diagnosed for the same keyframes and settings.
+ */
+export function directRFigures(keyframes, { levels, closed = false }, shown = null) {
+  const frames = shown?.frames ?? densify(keyframes, { scheme: 'direct-r', levels, closed });
+  const diag = shown?.diag ?? diagnose(frames);
+  let worstIndex = 0;
+  let notRotations = 0;
+  for (let i = 0; i < diag.count; i++) {
+    if (diag.sigmaMin[i] < diag.sigmaMin[worstIndex]) worstIndex = i;
+    if (diag.orthogonality[i] > 1e-9) notRotations++;
+  }
+  return { frames, diag, worst: diag.worst, worstIndex, notRotations };
+}
+
+/**
+ * The repair of direct-R by the nearest rotation, against log-exp: { largestAngle (radians,
+ * between repaired direct-R and log-exp frames), at (its frame), smallestDet (of the direct-R
+ * matrices; the projection breaks down when it nears 0) }.
+ */
+export function repairFigures(figures, keyframes, { levels, closed = false }) {
+  const reference = densify(keyframes, { scheme: 'log-exp', levels, closed });
+  let largestAngle = 0;
+  let at = 0;
+  let smallestDet = Infinity;
+  const repaired = new Float64Array(9);
+  figures.frames.rotations.forEach((M, i) => {
+    smallestDet = Math.min(smallestDet, det(M));
+    const angle = angleBetween(nearestRotation(M, repaired), reference.rotations[i]);
+    if (angle > largestAngle) {
+      largestAngle = angle;
+      at = i;
+    }
+  });
+  return { largestAngle, at, smallestDet };
+}
+
+const CUBE_EDGES = [
+  [0, 1], [1, 3], [3, 2], [2, 0], [4, 5], [5, 7], [7, 6], [6, 4], [0, 4], [1, 5], [2, 6], [3, 7],
+]; // prettier-ignore
+const CUBE = Array.from({ length: 8 }, (_, k) => [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1]);
+
+/** Draws a cube under matrix M (with its axes) in one half of the canvas. */
+function drawCube(ctx, M, cx, cy, scale, colours) {
+  // The default view of the φ-ball, so the two pictures are seen from the same side.
+  const view = (p) => {
+    const [u, v] = project(p[0], p[1], p[2], -0.6, 0.35);
+    return [cx + scale * u, cy - scale * v];
+  };
+  const corners = CUBE.map((c) => view(apply(M, c, new Float64Array(3))));
+  ctx.strokeStyle = colours.fg;
+  ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  for (const [a, b] of CUBE_EDGES) {
+    ctx.moveTo(...corners[a]);
+    ctx.lineTo(...corners[b]);
+  }
+  ctx.stroke();
+  const origin = view([0, 0, 0]);
+  [colours.x, colours.y, colours.z].forEach((colour, axis) => {
+    const e = [0, 0, 0];
+    e[axis] = 1.6;
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 3;
+    ctx.beginPath();
+    ctx.moveTo(...origin);
+    ctx.lineTo(...view(apply(M, e, new Float64Array(3))));
+    ctx.stroke();
+  });
+}
+
+/** The panel. Returns { element, update(keyframes, settings), figures }. */
+export function createDirectR() {
+  const list = h('dl', { class: 'figures', id: 'direct-r-figures' });
+  const canvas = h('canvas', { class: 'cube-picture', width: '440', height: '220', role: 'img' });
+  const caption = h('figcaption', {});
+  const repair = h('p', { id: 'direct-r-repair', class: 'figures-note' });
+  const element = h(
+    'div',
+    { class: 'direct-r' },
+    list,
+    h('figure', { class: 'cube-figure' }, canvas, caption),
+  );
+  const state = { figures: null };
+
+  const item = (key, label, value, text) => [
+    h('dt', {}, label),
+    h('dd', { dataset: { figure: key, value: String(value) } }, text),
+  ];
+
+  return {
+    element,
+    repairElement: repair,
+    state,
+    /** Recomputes the figures (densify and diagnose, or `shown` frames and diagnostics). */
+    update(keyframes, settings, shown = null) {
+      const f = directRFigures(keyframes, settings, shown);
+      state.figures = f;
+      const w = f.worst;
+      const tWorst = f.worstIndex * f.frames.step;
+      replace(
+        list,
+        item('detDeviation', 'worst |det R − 1|', w.detDeviation, fmt(w.detDeviation, 4)),
+        item('sigmaMin', 'smallest singular value', w.sigmaMin, fmt(w.sigmaMin, 4)),
+        item('sigmaMax', 'largest singular value', w.sigmaMax, fmt(w.sigmaMax, 4)),
+        item('orthogonality', 'worst ‖RᵀR − I‖', w.orthogonality, fmt(w.orthogonality, 4)),
+        item(
+          'notRotations',
+          'frames that are not rotations',
+          f.notRotations,
+          `${f.notRotations} of ${f.diag.count}`,
+        ),
+      );
+      list.dataset.levels = String(settings.levels);
+      const M = f.frames.rotations[f.worstIndex];
+      const Q = nearestRotation(M);
+      const ctx = canvas.getContext('2d');
+      ctx.clearRect(0, 0, canvas.width, canvas.height);
+      const colours = {
+        fg: cssColor('--fg', '#222'),
+        x: cssColor('--axis-x', '#d33'),
+        y: cssColor('--axis-y', '#2a2'),
+        z: cssColor('--axis-z', '#36f'),
+      };
+      drawCube(ctx, M, 110, 120, 48, colours);
+      drawCube(ctx, Q, 330, 120, 48, colours);
+      ctx.fillStyle = colours.fg;
+      ctx.font = '13px system-ui, sans-serif';
+      ctx.fillText('direct-R frame', 60, 18);
+      ctx.fillText('nearest rotation', 280, 18);
+      const text =
+        `Left: a cube under the direct-R matrix at t = ${fmt(tWorst, 4)}, the frame with the ` +
+        `smallest singular value (${fmt(w.sigmaMin, 3)}, det ${fmt(det(M), 3)}). ` +
+        'Right: the same cube under the nearest rotation (polar factor).';
+      caption.textContent = text;
+      canvas.setAttribute('aria-label', text);
+    },
+    /** Recomputes the repair figures (slower: a nearest rotation per frame). */
+    updateRepair(keyframes, settings) {
+      const count = state.figures?.frames.rotations.length;
+      if (count !== densifyCount(keyframes.length, settings)) this.update(keyframes, settings);
+      const r = repairFigures(state.figures, keyframes, settings);
+      repair.dataset.largestAngle = String(r.largestAngle);
+      repair.textContent =
+        `For the current keyframes, repaired direct-R differs from log-exp by up to ` +
+        `${fmt(r.largestAngle * DEG, 3)}° (at t = ${fmt(r.at * state.figures.frames.step, 4)}); ` +
+        `the smallest det of the unrepaired matrices is ${fmt(r.smallestDet, 4)}` +
+        (r.smallestDet <= 0.05
+          ? ': close to singular, where the nearest rotation is no longer well defined.'
+          : '.');
+    },
+  };
+}

@@ -1,0 +1,187 @@
+// The invariance control: turn every keyframe by the same rotation G (x ↦ Gx, R ↦ GR) and
+// compare S(G·R), the scheme run on the turned keyframes, with G·S(R), the original path
+// turned afterwards. A scheme that does not depend on the world frame gives the same frames.
+import { densify, SCHEMES } from '../../../math/path.js';
+import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
+import { fmt, h, replace, tableHead } from '../../dom.js';
+import { readSettings } from '../settings.js';
+
+const DEG = 180 / Math.PI;
+export const AXES = {
+  x: [1, 0, 0],
+  y: [0, 1, 0],
+  z: [0, 0, 1],
+  oblique: [1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)],
+};
+export const OVERLAY_TURNED_FIRST = 'invariance-turned-first';
+export const OVERLAY_TURNED_AFTER = 'invariance-turned-after';
+
+/** The rotation G by `degrees` about the named axis. */
+export function rotationG(axis, degrees) {
+  const u = AXES[axis];
+  const a = degrees / DEG;
+  return phiToR([u[0] * a, u[1] * a, u[2] * a]);
+}
+
+/** Keyframes turned by G. */
+export function turnKeyframes(keyframes, G) {
+  return keyframes.map((k) => ({
+    position: Array.from(apply(G, k.position)),
+    rotation: Array.from(multiply(G, k.rotation)),
+  }));
+}
+
+/** Frames ({ positions, rotations }) turned by G. */
+export function turnFrames(frames, G) {
+  return {
+    positions: frames.positions.map((p) => apply(G, p)),
+    rotations: frames.rotations.map((R) => multiply(G, R)),
+    step: frames.step,
+  };
+}
+
+/**
+ * The gap between S(G·R) and G·S(R) for one scheme: { turnedFirst, turnedAfter, angle (largest,
+ * radians; for direct-R undefined), entries (largest |entry| difference), position }.
+ */
+export function invarianceGap(keyframes, G, { scheme, levels, closed = false }) {
+  const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
+  const turnedAfter = turnFrames(densify(keyframes, { scheme, levels, closed }), G);
+  let angle = 0;
+  let entries = 0;
+  let position = 0;
+  for (let i = 0; i < turnedFirst.count; i++) {
+    const A = turnedFirst.rotations[i];
+    const B = turnedAfter.rotations[i];
+    for (let e = 0; e < 9; e++) entries = Math.max(entries, Math.abs(A[e] - B[e]));
+    if (scheme !== 'direct-r') angle = Math.max(angle, angleBetween(A, B));
+    const p = turnedFirst.positions[i];
+    const q = turnedAfter.positions[i];
+    position = Math.max(position, Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+  }
+  return {
+    turnedFirst,
+    turnedAfter,
+    angle: scheme === 'direct-r' ? undefined : angle,
+    entries,
+    position,
+  };
+}
+
+/** The panel. Returns { element, update(app) }. */
+export function createInvariance(app) {
+  const axis = h(
+    'select',
+    { id: 'invariance-axis' },
+    h('option', { value: 'x' }, 'x axis'),
+    h('option', { value: 'y' }, 'y axis'),
+    h('option', { value: 'z' }, 'z axis'),
+    h('option', { value: 'oblique', selected: true }, '(1, 1, 1)/√3'),
+  );
+  const angle = h('input', {
+    id: 'invariance-angle',
+    type: 'range',
+    min: '-180',
+    max: '180',
+    step: '5',
+    value: '90',
+  });
+  const angleText = h('output', { for: 'invariance-angle', id: 'invariance-angle-text' }, '90°');
+  const overlay = h('input', { id: 'invariance-overlay', type: 'checkbox' });
+  const table = h('table', { class: 'numbers', id: 'invariance-table' });
+  const summary = h('p', { id: 'invariance-summary', 'aria-live': 'polite' });
+  const element = h(
+    'div',
+    { class: 'invariance', id: 'invariance' },
+    h(
+      'div',
+      { class: 'control-row' },
+      h('label', { for: 'invariance-axis' }, 'Turn the world by G about'),
+      axis,
+      h('label', { for: 'invariance-angle' }, 'by'),
+      angle,
+      angleText,
+    ),
+    h(
+      'div',
+      { class: 'control-row' },
+      h(
+        'label',
+        { class: 'inline' },
+        overlay,
+        ' Overlay S(G·R) (purple) and G·S(R) (green) in the sketch',
+      ),
+    ),
+    summary,
+    table,
+  );
+
+  const G = () => rotationG(axis.value, Number(angle.value));
+
+  const refresh = () => {
+    const settings = readSettings(app);
+    const g = G();
+    angleText.textContent = `${angle.value}°`;
+    const rows = SCHEMES.map(({ id, label }) => {
+      const gap = invarianceGap(app.keyframes, g, { ...settings, scheme: id });
+      return { id, label, gap };
+    });
+    replace(
+      table,
+      tableHead('scheme', 'largest angle between S(G·R) and G·S(R)', 'largest entry difference'),
+      h(
+        'tbody',
+        {},
+        rows.map(({ id, label, gap }) =>
+          h(
+            'tr',
+            {
+              class: id === settings.scheme ? 'current' : null,
+              dataset: { scheme: id, angle: String(gap.angle ?? ''), entries: String(gap.entries) },
+            },
+            h('th', { scope: 'row' }, label, id === settings.scheme ? ' (shown)' : ''),
+            h(
+              'td',
+              {},
+              gap.angle === undefined ? '— (not rotations)' : `${fmt(gap.angle * DEG, 3)}°`,
+            ),
+            h('td', {}, fmt(gap.entries, 3)),
+          ),
+        ),
+      ),
+    );
+    const mine = rows.find((r) => r.id === settings.scheme);
+    const invariant = mine.gap.entries < 1e-9;
+    summary.dataset.entries = String(mine.gap.entries);
+    summary.textContent =
+      `${mine.label}: ` +
+      (invariant
+        ? `S(G·R) and G·S(R) agree (largest entry difference ${fmt(mine.gap.entries, 2)}, rounding only).`
+        : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * DEG, 3)}°: the path depends on the world frame.`);
+    if (overlay.checked) {
+      const closed = settings.closed;
+      app.setOverlay(OVERLAY_TURNED_FIRST, mine.gap.turnedFirst, {
+        color: '#8e44ad',
+        label: 'S(G·R)',
+        closed,
+      });
+      app.setOverlay(OVERLAY_TURNED_AFTER, mine.gap.turnedAfter, {
+        color: '#16a085',
+        label: 'G·S(R)',
+        closed,
+      });
+    }
+  };
+
+  overlay.addEventListener('change', () => {
+    if (!overlay.checked) {
+      app.setOverlay(OVERLAY_TURNED_FIRST, null);
+      app.setOverlay(OVERLAY_TURNED_AFTER, null);
+    }
+    refresh();
+  });
+  axis.addEventListener('change', refresh);
+  angle.addEventListener('input', refresh);
+
+  return { element, update: refresh };
+}

@@ -1,0 +1,217 @@
+// The two plots beside the sketch (uPlot): angular speed and |det R − 1| against t, for the
+// current scheme and, in compare mode, the comparison scheme; a cursor line that follows the
+// animation; dashed markers where φ jumps across θ = π.
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+import { h } from '../../dom.js';
+import { cssColor } from '../settings.js';
+
+/** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
+export const DET_FLOOR = 1e-17;
+const DEG = 180 / Math.PI;
+
+/** Theme colours, re-read when the system theme changes. */
+function readTheme() {
+  return {
+    fg: cssColor('--fg', '#222'),
+    grid: cssColor('--grid', 'rgba(0,0,0,0.1)'),
+    current: cssColor('--current', '#0a5fbf'),
+    compare: cssColor('--compare', '#c0392b'),
+    warn: cssColor('--warn', '#b35c00'),
+  };
+}
+
+/**
+ * The plot data of one diagnosed path: speed (degrees per keyframe interval) against the
+ * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t.
+ */
+export function plotSeries(diag) {
+  const speed = Array.from(diag.angularSpeed, (w) => w * DEG);
+  const detDeviation = Array.from(diag.det, (d) => Math.max(DET_FLOOR, Math.abs(d - 1)));
+  const logDet = detDeviation.map(Math.log10);
+  return { speedT: Array.from(diag.speedT), speed, t: Array.from(diag.t), detDeviation, logDet };
+}
+
+/** Creates one uPlot in `host`. */
+function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
+  const series = (label, key) => ({
+    label,
+    stroke: () => theme()[key],
+    width: 2,
+    points: { show: false },
+  });
+  const opts = {
+    title,
+    width: 400,
+    height: 200,
+    scales: {
+      x: { time: false, range: () => xRange() },
+      // log10 values from the rounding floor up to at least 1, so rotations lie flat at the bottom.
+      y: log
+        ? { range: (_u, _min, max) => [Math.log10(DET_FLOOR), Math.max(0, Math.ceil(max))] }
+        : {},
+    },
+    legend: { live: false },
+    cursor: { drag: { x: false, y: false } },
+    axes: [
+      {
+        label: 't (keyframe intervals)',
+        stroke: () => theme().fg,
+        grid: { stroke: () => theme().grid },
+        ticks: { stroke: () => theme().grid },
+      },
+      {
+        label: yLabel,
+        stroke: () => theme().fg,
+        incrs: log ? [1, 2, 4, 8] : undefined,
+        values: log ? (_u, splits) => splits.map((v) => (v === 0 ? '1' : `1e${v}`)) : undefined,
+        grid: { stroke: () => theme().grid },
+        ticks: { stroke: () => theme().grid },
+        size: 60,
+      },
+    ],
+    series: [{}, series('current', 'current'), series('compare', 'compare')],
+    hooks: {
+      draw: [
+        (u) => {
+          const { ctx } = u;
+          ctx.save();
+          ctx.strokeStyle = theme().warn;
+          ctx.setLineDash([4, 4]);
+          ctx.lineWidth = 1.5 * devicePixelRatio;
+          for (const t of markers()) {
+            const x = u.valToPos(t, 'x', true);
+            ctx.beginPath();
+            ctx.moveTo(x, u.bbox.top);
+            ctx.lineTo(x, u.bbox.top + u.bbox.height);
+            ctx.stroke();
+          }
+          ctx.restore();
+        },
+      ],
+    },
+  };
+  const plot = new uPlot(
+    opts,
+    [
+      [0, 1],
+      [0, 0],
+      [null, null],
+    ],
+    host,
+  );
+  const cursor = h('div', { class: 'plot-time', 'aria-hidden': 'true' });
+  plot.over.appendChild(cursor);
+  return { plot, cursor };
+}
+
+/**
+ * Creates the plots. Returns { element, update({ current, compare }), setTime(t) } where
+ * current/compare are { scheme, label, diag } (compare may be null).
+ */
+export function createPlots() {
+  let theme = readTheme();
+  let crossingTimes = [];
+  const markers = () => crossingTimes;
+  const speedHost = h('div', { class: 'plot-host' });
+  const detHost = h('div', { class: 'plot-host' });
+  const speedCaption = h('figcaption', {});
+  const detCaption = h('figcaption', {});
+  const element = h(
+    'div',
+    { class: 'plots', id: 'plots' },
+    h('figure', { class: 'plot', id: 'plot-speed' }, speedHost, speedCaption),
+    h('figure', { class: 'plot', id: 'plot-det' }, detHost, detCaption),
+  );
+  const speed = makePlot(speedHost, {
+    title: 'Angular speed',
+    yLabel: '° per interval',
+    log: false,
+    theme: () => theme,
+    markers,
+    xRange: () => range,
+  });
+  const detPlot = makePlot(detHost, {
+    title: '|det R − 1| (log scale)',
+    yLabel: '|det R − 1|',
+    log: true,
+    theme: () => theme,
+    markers,
+    xRange: () => range,
+  });
+  let lastT = 0;
+  let range = [0, 1];
+
+  const placeCursor = ({ plot, cursor }) => {
+    const x = plot.valToPos(lastT, 'x');
+    cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
+  };
+
+  const resize = () => {
+    for (const [p, host] of [
+      [speed, speedHost],
+      [detPlot, detHost],
+    ]) {
+      const width = Math.max(240, Math.floor(host.clientWidth));
+      p.plot.setSize({ width, height: Math.round(Math.min(240, Math.max(160, width * 0.5))) });
+      placeCursor(p);
+    }
+  };
+  new ResizeObserver(resize).observe(element);
+  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
+    theme = readTheme();
+    speed.plot.redraw(false);
+    detPlot.plot.redraw(false);
+  });
+
+  return {
+    element,
+    /** Shows the diagnostics of the current (and compare) path. */
+    update({ current, compare }) {
+      theme = readTheme();
+      const a = plotSeries(current.diag);
+      const b = compare ? plotSeries(compare.diag) : null;
+      crossingTimes = current.diag.crossings.map((c) => c.t);
+      if (compare) crossingTimes = crossingTimes.concat(compare.diag.crossings.map((c) => c.t));
+      range = [a.t[0], a.t[a.t.length - 1]];
+      element.classList.toggle('no-compare', !compare);
+      for (const p of [speed.plot, detPlot.plot]) {
+        p.series[1].label = current.label;
+        p.series[2].label = compare ? compare.label : 'compare off';
+        p.setSeries(2, { show: Boolean(compare) });
+        p.root.querySelectorAll('.u-legend .u-label').forEach((el, k) => {
+          el.textContent = p.series[k + 1]?.label ?? el.textContent;
+        });
+      }
+      speed.plot.setData([a.speedT, a.speed, b ? b.speed : a.speed.map(() => null)]);
+      detPlot.plot.setData([a.t, a.logDet, b ? b.logDet : a.t.map(() => null)]);
+      const maxSpeed = Math.max(...a.speed);
+      const maxDet = Math.max(...a.detDeviation);
+      const crossings = current.diag.crossings.length;
+      speedCaption.textContent =
+        `Angular speed of ${current.label}` +
+        (compare ? ` (blue) and ${compare.label} (red)` : '') +
+        ` against t; largest ${maxSpeed.toFixed(1)}° per interval` +
+        (crossings ? `; ${crossings} jump${crossings > 1 ? 's' : ''} across θ = π (dashed)` : '') +
+        '.';
+      detCaption.textContent =
+        `How far det R is from 1 for ${current.label}: largest ${maxDet.toExponential(1)}` +
+        (maxDet <= 1e-12 ? ' (rounding only: every frame is a rotation).' : '.');
+      speed.plot.root.setAttribute('role', 'img');
+      speed.plot.root.setAttribute('aria-label', speedCaption.textContent);
+      detPlot.plot.root.setAttribute('role', 'img');
+      detPlot.plot.root.setAttribute('aria-label', detCaption.textContent);
+      placeCursor(speed);
+      placeCursor(detPlot);
+    },
+    /** Moves the cursor line to parameter t. */
+    setTime(t) {
+      if (t === lastT) return;
+      lastT = Math.min(range[1], Math.max(range[0], t));
+      placeCursor(speed);
+      placeCursor(detPlot);
+    },
+    resize,
+    plots: [speed.plot, detPlot.plot],
+  };
+}

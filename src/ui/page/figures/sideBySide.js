@@ -1,0 +1,69 @@
+// Side-by-side images of the sketch with the linear and the 4-point scheme, captured from the
+// canvas for a report (the assignment's extra credit 3). The user's scheme is restored.
+import { h, replace } from '../../dom.js';
+
+const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+
+/** Resolves to a PNG Blob of the canvas. */
+const capture = (canvas) =>
+  new Promise((resolve, reject) =>
+    canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture failed'))), 'image/png'),
+  );
+
+/** The panel. Returns { element, captureBoth() }. */
+export function createSideBySide(app, status) {
+  const gallery = h('div', { class: 'side-by-side', id: 'side-by-side' });
+  const urls = [];
+  const captureBoth = async () => {
+    if (!app.canvas) {
+      status.error('There is no sketch to capture yet.');
+      return;
+    }
+    const before = app.scheme;
+    const shots = [];
+    try {
+      for (const [scheme, label] of [
+        ['linear', 'Linear'],
+        ['four-point', '4-point'],
+      ]) {
+        app.setScheme(scheme);
+        await nextFrame();
+        await nextFrame();
+        shots.push({ label, blob: await capture(app.canvas) });
+      }
+    } catch (err) {
+      status.error(`The sketch could not be captured: ${err.message}.`);
+    } finally {
+      app.setScheme(before);
+    }
+    urls.splice(0).forEach((u) => URL.revokeObjectURL(u));
+    replace(
+      gallery,
+      shots.map(({ label, blob }) => {
+        const url = URL.createObjectURL(blob);
+        urls.push(url);
+        return h(
+          'figure',
+          {},
+          h('img', {
+            src: url,
+            alt: `The sketch with the ${label} scheme at ${app.levels} levels: keyframes, path and ghost frames.`,
+          }),
+          h('figcaption', {}, `${label}, ${app.levels} levels`),
+        );
+      }),
+    );
+    if (shots.length === 2) status.info('Captured the linear and the 4-point path side by side.');
+  };
+  const element = h(
+    'div',
+    {},
+    h(
+      'button',
+      { type: 'button', id: 'capture-side-by-side', onclick: captureBoth },
+      'Capture linear and 4-point side by side',
+    ),
+    gallery,
+  );
+  return { element, captureBoth };
+}

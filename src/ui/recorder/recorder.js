@@ -1,0 +1,142 @@
+/**
+ * The "Record" panel: one loop of the current setup as a WebM video (MediaRecorder) or an
+ * animated GIF (gifenc), with a progress bar, a preview and a download link, for the class
+ * web page the assignment asks for. Playback is given back exactly as it was. Call
+ * `initRecorder(app)` once from src/main.js; it fills `<section id="record">`.
+ */
+import '../../styles/selfcheck.css';
+import { el, sectionById } from '../selfcheck/elements.js';
+import { GIF_WIDTH, GIF_WIDTHS, recordGif } from './gif.js';
+import { restorePlayback, savePlayback } from './playback.js';
+import { recordWebm, webmType } from './webm.js';
+
+/** Returns a byte count as "1.2 MB" or "830 kB". */
+export function formatBytes(bytes) {
+  if (bytes >= 1e6) return `${(bytes / 1e6).toFixed(1)} MB`;
+  return `${Math.max(1, Math.round(bytes / 1e3))} kB`;
+}
+
+/**
+ * Builds the record panel for `app` (canvas, keyframes, closed, speed, scheme, time, playing,
+ * play, pause, setTime) and returns `{ record(kind), section }` with kind 'webm' or 'gif';
+ * `record` resolves to the Blob, or null when it failed or was stopped.
+ */
+export function initRecorder(app) {
+  const section = sectionById('record', 'Record the animation');
+  section.classList.add('record');
+  section.setAttribute('aria-labelledby', 'record-title');
+  section.removeAttribute('aria-label');
+
+  const webmButton = el('button', { type: 'button', text: 'Record WebM video' });
+  const gifButton = el('button', { type: 'button', text: 'Record animated GIF' });
+  const stopButton = el('button', { type: 'button', text: 'Stop recording', disabled: true });
+  const gifWidth = el(
+    'select',
+    { id: 'record-gif-width' },
+    GIF_WIDTHS.map((w) => el('option', { value: w, selected: w === GIF_WIDTH, text: `${w} px` })),
+  );
+  const progress = el('progress', { id: 'record-progress', max: 1, value: 0, 'aria-label': 'Recording progress' }); // prettier-ignore
+  const status = el('p', { className: 'record-status', role: 'status', 'aria-live': 'polite' });
+  const output = el('div', { className: 'record-output' });
+  if (!webmType()) webmButton.disabled = true;
+
+  section.append(
+    el('h2', { id: 'record-title', text: 'Record the animation' }),
+    el('p', {
+      text:
+        'Capture one loop of the current keyframes and scheme, for your project’s web page. ' +
+        'The video plays the loop in real time at the chosen speed; the GIF steps through it ' +
+        'frame by frame. Playback is put back where it was afterwards.',
+    }),
+    el('div', { className: 'record-actions' }, [
+      webmButton,
+      gifButton,
+      el('label', { for: gifWidth.id, text: 'GIF width' }),
+      gifWidth,
+      stopButton,
+    ]),
+    el('p', {}, [progress]),
+    status,
+    output,
+  );
+
+  let controller = null;
+  const urls = [];
+
+  function report(text, kind = 'ok') {
+    status.textContent = text;
+    status.dataset.kind = kind;
+  }
+
+  function show(kind, blob) {
+    for (const url of urls.splice(0)) URL.revokeObjectURL(url);
+    const url = URL.createObjectURL(blob);
+    urls.push(url);
+    const name = `pose-interpolation-${app.scheme ?? 'path'}.${kind}`;
+    const preview =
+      kind === 'webm'
+        ? el('video', { src: url, controls: true, muted: true, loop: true, playsinline: true, 'aria-label': 'The recorded video' }) // prettier-ignore
+        : el('img', { src: url, alt: `Animated GIF of one loop of the ${app.scheme ?? ''} path` });
+    output.replaceChildren(
+      el('figure', {}, [
+        preview,
+        el('figcaption', {}, [
+          el('a', {
+            href: url,
+            download: name,
+            text: `Download ${name} (${formatBytes(blob.size)})`,
+          }),
+        ]),
+      ]),
+    );
+  }
+
+  async function record(kind) {
+    if (controller) return null;
+    controller = new AbortController();
+    const saved = savePlayback(app);
+    webmButton.disabled = gifButton.disabled = gifWidth.disabled = true;
+    stopButton.disabled = false;
+    section.setAttribute('aria-busy', 'true');
+    progress.value = 0;
+    const label = kind === 'webm' ? 'video' : 'GIF';
+    report(`Recording the ${label}…`, 'busy');
+    const onProgress = (fraction) => {
+      progress.value = fraction;
+      report(`Recording the ${label}: ${Math.round(fraction * 100)} %`, 'busy');
+    };
+    let blob;
+    try {
+      const recordLoop = kind === 'webm' ? recordWebm : recordGif;
+      blob = await recordLoop(app, {
+        onProgress,
+        signal: controller.signal,
+        width: Number(gifWidth.value),
+      });
+      show(kind, blob);
+      report(
+        controller.signal.aborted
+          ? `Stopped: the ${label} holds the part recorded so far.`
+          : `The ${label} is ready (${formatBytes(blob.size)}).`,
+        'ok',
+      );
+    } catch (error) {
+      report(`The ${label} could not be recorded: ${error.message}`, 'error');
+      blob = null;
+    } finally {
+      restorePlayback(app, saved);
+      controller = null;
+      webmButton.disabled = !webmType();
+      gifButton.disabled = gifWidth.disabled = false;
+      stopButton.disabled = true;
+      section.removeAttribute('aria-busy');
+    }
+    return blob;
+  }
+
+  webmButton.addEventListener('click', () => record('webm'));
+  gifButton.addEventListener('click', () => record('gif'));
+  stopButton.addEventListener('click', () => controller?.abort());
+
+  return { section, record };
+}

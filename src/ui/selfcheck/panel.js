@@ -1,0 +1,141 @@
+/**
+ * The panel "Check your own functions": a student pastes phiToR and RTophi, runs the checks
+ * (in a worker, with a time limit), reads which cases fail and why, and animates the sketch
+ * with their functions. The code is kept in localStorage. Call `initSelfCheck(app)` once
+ * from src/main.js; it fills `<section id="self-check">` (created if the page has none).
+ */
+import '../../styles/selfcheck.css';
+import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
+import { loadCode, saveCode } from '../../selfcheck/storage.js';
+import { TEMPLATE } from '../../selfcheck/template.js';
+import { createAnimation } from './animation.js';
+import { el, sectionById } from './elements.js';
+import { summarize } from './format.js';
+import { createResetDialog } from './reset.js';
+import { renderResults } from './results.js';
+
+/**
+ * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
+ * scheme, subscribe, setOverlay) and returns `{ runChecks(), animate(), section }`.
+ */
+export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
+  const section = sectionById('self-check', 'Check your own functions');
+  section.classList.add('self-check');
+  section.setAttribute('aria-labelledby', 'self-check-title');
+  section.removeAttribute('aria-label');
+
+  const code = el('textarea', {
+    id: 'self-check-code',
+    className: 'self-check-code',
+    spellcheck: 'false',
+    autocomplete: 'off',
+    autocapitalize: 'off',
+    rows: 24,
+    'aria-describedby': 'self-check-about',
+  });
+  const saved = loadCode(storage);
+  code.value = saved ?? TEMPLATE;
+
+  const status = el('p', { className: 'self-check-status', role: 'status', 'aria-live': 'polite' });
+  const savedNote = el('p', { className: 'self-check-saved', 'aria-live': 'polite' });
+  const results = el('div', { className: 'self-check-results-box' });
+  const runButton = el('button', { type: 'button', text: 'Run checks' });
+  const animateButton = el('button', { type: 'button', text: 'Animate with my functions' });
+  const resetButton = el('button', { type: 'button', text: 'Reset template' });
+  const animationBox = el('div', { className: 'self-check-animation' });
+  const reset = createResetDialog();
+
+  section.append(
+    el('h2', { id: 'self-check-title', text: 'Check your own functions' }),
+    el('p', { id: 'self-check-about', className: 'self-check-about' }, [
+      'Write the assignment’s ',
+      el('code', { text: 'phiToR(phi)' }),
+      ' and ',
+      el('code', { text: 'RTophi(R)' }),
+      ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
+        'They are checked on the cases that break naive code and can drive the animation. ' +
+        `Your code runs in a separate worker with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s. ` +
+        'It is kept in this browser only.',
+    ]),
+    el('label', {
+      for: code.id,
+      className: 'self-check-code-label',
+      text: 'Your phiToR and RTophi',
+    }),
+    code,
+    savedNote,
+    el('div', { className: 'self-check-actions' }, [runButton, animateButton, resetButton]),
+    status,
+    results,
+    animationBox,
+    reset.dialog,
+  );
+
+  function report(text, kind = 'ok') {
+    status.textContent = text;
+    status.dataset.kind = kind;
+  }
+
+  const animation = createAnimation(app, animationBox, { report, getSource: () => code.value });
+
+  code.addEventListener('input', () => {
+    const problem = saveCode(code.value, storage);
+    savedNote.textContent = problem ? `Could not keep your code in this browser: ${problem}` : '';
+    savedNote.dataset.kind = problem ? 'error' : 'ok';
+  });
+
+  async function busy(button, work) {
+    section.setAttribute('aria-busy', 'true');
+    button.disabled = true;
+    try {
+      return await work();
+    } finally {
+      button.disabled = false;
+      section.removeAttribute('aria-busy');
+    }
+  }
+
+  async function runChecks() {
+    return busy(runButton, async () => {
+      report('Running the checks…', 'busy');
+      results.replaceChildren();
+      const answer = await runInWorker({ type: 'check', source: code.value }).result;
+      status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
+      if (answer.type !== 'checks') {
+        report(answer.message, answer.type === 'timeout' ? 'timeout' : 'error');
+        return answer;
+      }
+      results.replaceChildren(renderResults(answer.rows));
+      const allPass = answer.rows.every((row) => row.status === 'pass');
+      report(summarize(answer.rows), allPass ? 'ok' : 'fail');
+      return answer;
+    });
+  }
+
+  async function animate() {
+    return busy(animateButton, async () => {
+      report('Computing your path…', 'busy');
+      return animation.animate(code.value);
+    });
+  }
+
+  runButton.addEventListener('click', runChecks);
+  animateButton.addEventListener('click', animate);
+  resetButton.addEventListener('click', async () => {
+    if (!(await reset.ask())) {
+      report('Your code was kept.', 'ok');
+      return;
+    }
+    code.value = TEMPLATE;
+    const problem = saveCode(code.value, storage);
+    results.replaceChildren();
+    animation.hide();
+    report(
+      problem ? `The template is back, but could not be kept: ${problem}` : 'The template is back.',
+      'ok',
+    );
+    code.focus();
+  });
+
+  return { section, runChecks, animate, hide: animation.hide };
+}

@@ -1,0 +1,266 @@
+// Saving and sharing on the page: restore on load (link first, then this browser's storage),
+// save on every change, "Copy link", export/import of keyframes, export of the dense frames
+// and "Save PNG". Bad input is reported in the status line and changes nothing.
+import {
+  PersistError,
+  linkFor,
+  loadFromStorage,
+  parseImport,
+  readLink,
+  saveToStorage,
+  serializeKeyframes,
+  serializeState,
+  withoutLink,
+} from '../../state/persist.js';
+import { downloadName, framesToCsv, framesToJson } from './formats.js';
+import { readSettings } from '../page/settings.js';
+import { h } from '../dom.js';
+
+/** A status line with a polite region for news and an alert region for errors. */
+export function createStatus() {
+  const info = h('p', { class: 'status-info', role: 'status', 'aria-live': 'polite' });
+  const error = h('p', { class: 'status-error', role: 'alert', 'aria-live': 'assertive' });
+  const element = h('div', { class: 'status', id: 'page-status' }, info, error);
+  return {
+    element,
+    info(message) {
+      error.textContent = '';
+      info.textContent = message;
+    },
+    error(message) {
+      info.textContent = '';
+      error.textContent = message;
+    },
+  };
+}
+
+/** The message for an error thrown while reading outside input. */
+const reason = (err) => (err instanceof PersistError ? err.message : String(err.message ?? err));
+
+/**
+ * Applies the setup of the page address or, if there is none, the one saved in `storage`.
+ * A bad link is reported and the saved setup is used instead; bad saved state is reported
+ * and the page keeps its default. The setup parameter is removed from the address once read,
+ * so that a reload uses the saved state. Returns where the setup came from.
+ */
+export function restoreOnLoad(app, { storage, location, history, status }) {
+  let fromLink = null;
+  let linkError = null;
+  try {
+    fromLink = readLink(location.href);
+  } catch (err) {
+    linkError = reason(err);
+  }
+  if (fromLink || linkError) history.replaceState(history.state, '', withoutLink(location.href));
+  if (fromLink) {
+    try {
+      app.loadSnapshot(fromLink);
+      status.info('Opened the setup shared in the link.');
+      return 'link';
+    } catch (err) {
+      linkError = reason(err);
+    }
+  }
+  const restored = restoreFromStorage(app, storage);
+  if (linkError) {
+    status.error(`This link could not be opened: ${linkError} Nothing was changed.`);
+    return 'bad-link';
+  }
+  if (restored instanceof Error) {
+    status.error(`${reason(restored)} The page starts from the default setup.`);
+    return 'bad-storage';
+  }
+  return restored;
+}
+
+/** Applies the saved setup: 'storage', 'none', or the Error that stopped it. */
+function restoreFromStorage(app, storage) {
+  if (!storage) return 'none';
+  try {
+    const saved = loadFromStorage(storage);
+    if (!saved) return 'none';
+    app.loadSnapshot(saved);
+    return 'storage';
+  } catch (err) {
+    return err;
+  }
+}
+
+/** Saves the setup in `storage` after every change (coalesced within one task). */
+export function startAutosave(app, storage, status) {
+  let pending = false;
+  let warned = false;
+  const save = () => {
+    pending = false;
+    const problem = saveToStorage(storage, app.getSnapshot());
+    if (problem && !warned) {
+      warned = true;
+      status.error(`${problem} Use “Copy link” or “Export keyframes” to keep it.`);
+    }
+  };
+  return app.subscribe((_app, change) => {
+    if (change?.kind === 'playback' || pending) return;
+    pending = true;
+    queueMicrotask(save);
+  });
+}
+
+/** Offers `text` (or a Blob) as a download called `name`. */
+export function download(name, content, type) {
+  const blob = content instanceof Blob ? content : new Blob([content], { type });
+  const url = URL.createObjectURL(blob);
+  const link = h('a', { href: url, download: name, hidden: true });
+  document.body.appendChild(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** Reads a chosen file as text, refusing files too large to be a setup. */
+async function readFileText(file) {
+  if (file.size > 1_000_000) {
+    throw new PersistError(`The file “${file.name}” is too large (${file.size} bytes).`);
+  }
+  return file.text();
+}
+
+/** Applies an imported file: keyframes replace the keyframes, a state file the whole setup. */
+export function applyImport(app, text, fileName) {
+  const what = `The file “${fileName}”`;
+  const parsed = parseImport(text, what);
+  if (parsed.state) {
+    app.loadSnapshot(parsed.state);
+    return `Loaded the setup from “${fileName}”.`;
+  }
+  app.setKeyframes(parsed.keyframes);
+  return `Loaded ${parsed.keyframes.length} keyframes from “${fileName}”.`;
+}
+
+/** The toolbar "Save and share": buttons, the link field, and `extras` (more buttons). */
+export function createSharingToolbar(app, { status, location, extras = [] }) {
+  const linkField = h('input', {
+    id: 'share-link',
+    type: 'text',
+    readonly: true,
+    class: 'share-link',
+    'aria-label': 'Link to this setup',
+    placeholder: 'Press “Copy link” to make a link to this setup',
+  });
+
+  const copyLink = async () => {
+    const link = linkFor(app.getSnapshot(), location.href);
+    linkField.value = link;
+    try {
+      await navigator.clipboard.writeText(link);
+      status.info(`Link copied (${link.length} characters). Anyone who opens it sees this setup.`);
+    } catch {
+      linkField.select();
+      status.info('The link is in the field beside the button: copy it from there.');
+    }
+  };
+
+  const fileInput = h('input', {
+    id: 'import-file',
+    type: 'file',
+    accept: '.json,application/json',
+    class: 'visually-hidden',
+    tabindex: '-1',
+    'aria-hidden': 'true',
+  });
+  fileInput.addEventListener('change', async () => {
+    const file = fileInput.files?.[0];
+    fileInput.value = '';
+    if (!file) return;
+    try {
+      status.info(applyImport(app, await readFileText(file), file.name));
+    } catch (err) {
+      const text = reason(err);
+      const named = text.includes(`“${file.name}”`)
+        ? text
+        : `The file “${file.name}” was not loaded: ${text}`;
+      status.error(`${named} Nothing was changed.`);
+    }
+  });
+
+  const settings = () => readSettings(app);
+  const button = (label, onclick, extra = {}) =>
+    h('button', { type: 'button', onclick, ...extra }, label);
+
+  const savePng = () => {
+    const canvas = app.canvas;
+    if (!canvas) {
+      status.error('There is no sketch to capture yet.');
+      return;
+    }
+    canvas.toBlob((blob) => {
+      if (!blob) status.error('The browser could not capture the sketch.');
+      else {
+        download(downloadName(settings(), 'sketch', 'png'), blob);
+        status.info('Saved a PNG of the sketch.');
+      }
+    }, 'image/png');
+  };
+
+  return h(
+    'section',
+    { id: 'share', class: 'toolbar', 'aria-labelledby': 'share-title' },
+    h('h2', { id: 'share-title', class: 'toolbar-title' }, 'Save and share'),
+    h(
+      'p',
+      { class: 'toolbar-note' },
+      'Your setup is saved in this browser after every change and comes back on reload.',
+    ),
+    h(
+      'div',
+      { class: 'toolbar-row' },
+      button('Copy link', copyLink, { id: 'copy-link' }),
+      linkField,
+    ),
+    h(
+      'div',
+      { class: 'toolbar-row' },
+      button(
+        'Export keyframes',
+        () => {
+          download(
+            downloadName(settings(), 'keyframes', 'json'),
+            serializeKeyframes(app.keyframes),
+            'application/json',
+          );
+        },
+        { id: 'export-keyframes' },
+      ),
+      button('Import keyframes…', () => fileInput.click(), { id: 'import-keyframes' }),
+      fileInput,
+      button(
+        'Export setup',
+        () =>
+          download(
+            downloadName(settings(), 'setup', 'json'),
+            serializeState(app.getSnapshot()),
+            'application/json',
+          ),
+        { id: 'export-setup' },
+      ),
+      button(
+        'Export frames (CSV)',
+        () =>
+          download(downloadName(settings(), 'frames', 'csv'), framesToCsv(app.frames), 'text/csv'),
+        { id: 'export-csv' },
+      ),
+      button(
+        'Export frames (JSON)',
+        () =>
+          download(
+            downloadName(settings(), 'frames', 'json'),
+            framesToJson(app.frames, settings()),
+            'application/json',
+          ),
+        { id: 'export-frames-json' },
+      ),
+      button('Save PNG', savePng, { id: 'save-png' }),
+      ...extras,
+    ),
+    status.element,
+  );
+}
