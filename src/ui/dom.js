@@ -80,3 +80,18 @@ export function fmt(x, digits = 4) {
 const SUPERSCRIPT = {
   '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹',
 }; // prettier-ignore
+
+let nextId = 0;
+/** A unique id for label/input pairs. */
+export function uid(prefix) {
+  nextId += 1;
+  return `${prefix}-${nextId}`;
+}
+
+/** Returns the element with `id`, creating a `<section id>` at the end of `<body>` if missing. */
+export function sectionById(id, label) {
+  return (
+    document.getElementById(id) ??
+    document.body.appendChild(h('section', { id, 'aria-label': label }))
+  );
+}

@@ -4,7 +4,7 @@
 import { SCHEMES } from '../../math/path.js';
 import { frameCount } from '../../math/path.js';
 import { MAX_LEVELS, SPEED_RANGE } from '../../state/settings.js';
-import { el, uid } from './controlsDom.js';
+import { h, uid } from '../dom.js';
 
 const LAYER_LABELS = {
   keyframes: 'Keyframes',
@@ -34,189 +34,179 @@ export function createControls(app, container, say) {
   // Scheme.
   const schemeName = uid('scheme');
   const schemeRadios = SCHEMES.map(({ id, label }) => {
-    const input = el('input', {
+    const input = h('input', {
       type: 'radio',
       name: schemeName,
       value: id,
       id: uid('scheme'),
-      on: { change: () => attempt(() => app.setScheme(id)) },
+      onchange: () => attempt(() => app.setScheme(id)),
     });
-    return { id, input, label: el('label', { for: input.id, text: label }) };
+    return { id, input, label: h('label', { for: input.id, text: label }) };
   });
-  const schemeGroup = el('fieldset', { class: 'control-group schemes' }, [
-    el('legend', { text: 'Interpolation scheme' }),
-    ...schemeRadios.map(({ input, label }) => el('span', { class: 'choice' }, [input, label])),
+  const schemeGroup = h('fieldset', { class: 'control-group schemes' }, [
+    h('legend', { text: 'Interpolation scheme' }),
+    ...schemeRadios.map(({ input, label }) => h('span', { class: 'choice' }, [input, label])),
   ]);
 
   // Levels.
   const levelsId = uid('levels');
-  const levels = el('input', {
+  const levels = h('input', {
     type: 'range',
     id: levelsId,
     min: '0',
     max: String(MAX_LEVELS),
     step: '1',
     'aria-describedby': `${levelsId}-out`,
-    on: {
-      input: () => {
-        const n = Number(levels.value);
-        if (!attempt(() => app.setLevels(n))) levels.value = String(app.levels);
-      },
+    oninput: () => {
+      const n = Number(levels.value);
+      if (!attempt(() => app.setLevels(n))) levels.value = String(app.levels);
     },
   });
-  const levelsOut = el('output', { id: `${levelsId}-out`, for: levelsId });
+  const levelsOut = h('output', { id: `${levelsId}-out`, for: levelsId });
   const compareId = uid('compare');
-  const compare = el(
+  const compare = h(
     'select',
     {
       id: compareId,
-      on: {
-        change: () => attempt(() => app.setCompare(compare.value === '' ? null : compare.value)),
-      },
+      onchange: () => attempt(() => app.setCompare(compare.value === '' ? null : compare.value)),
     },
     [
-      el('option', { value: '', text: 'nothing' }),
-      ...SCHEMES.map((s) => el('option', { value: s.id, text: s.label })),
+      h('option', { value: '', text: 'nothing' }),
+      ...SCHEMES.map((s) => h('option', { value: s.id, text: s.label })),
     ],
   );
   const closedId = uid('closed');
-  const closed = el('input', {
+  const closed = h('input', {
     type: 'checkbox',
     id: closedId,
-    on: {
-      change: () => {
-        if (!attempt(() => app.setClosed(closed.checked))) closed.checked = app.closed;
-      },
+    onchange: () => {
+      if (!attempt(() => app.setClosed(closed.checked))) closed.checked = app.closed;
     },
   });
-  const subdivision = el('div', { class: 'control-group' }, [
-    el('label', { for: levelsId, text: 'Subdivision levels' }),
+  const subdivision = h('div', { class: 'control-group' }, [
+    h('label', { for: levelsId, text: 'Subdivision levels' }),
     levels,
     levelsOut,
-    el('span', { class: 'control-row' }, [
-      el('label', { for: compareId, text: 'Compare with' }),
+    h('span', { class: 'control-row' }, [
+      h('label', { for: compareId, text: 'Compare with' }),
       compare,
     ]),
-    el('span', { class: 'control-row' }, [
+    h('span', { class: 'control-row' }, [
       closed,
-      el('label', { for: closedId, text: 'Closed loop' }),
+      h('label', { for: closedId, text: 'Closed loop' }),
     ]),
   ]);
 
   // Layers.
   const layerBoxes = Object.entries(LAYER_LABELS).map(([layer, text]) => {
-    const input = el('input', {
+    const input = h('input', {
       type: 'checkbox',
       id: uid('layer'),
-      on: { change: () => attempt(() => app.setView(layer, input.checked)) },
+      onchange: () => attempt(() => app.setView(layer, input.checked)),
     });
     return {
       layer,
       input,
-      node: el('span', { class: 'choice' }, [input, el('label', { for: input.id, text })]),
+      node: h('span', { class: 'choice' }, [input, h('label', { for: input.id, text })]),
     };
   });
-  const layers = el('fieldset', { class: 'control-group' }, [
-    el('legend', { text: 'Show' }),
+  const layers = h('fieldset', { class: 'control-group' }, [
+    h('legend', { text: 'Show' }),
     ...layerBoxes.map((b) => b.node),
   ]);
 
   // Presets.
   const presetId = uid('preset');
-  const presetNote = el('p', { class: 'control-note', id: `${presetId}-note` });
-  const preset = el(
+  const presetNote = h('p', { class: 'control-note', id: `${presetId}-note` });
+  const preset = h(
     'select',
     {
       id: presetId,
       'aria-describedby': presetNote.id,
-      on: {
-        change: () => {
-          if (preset.value === '') return;
-          const chosen = app.presets.find((p) => p.id === preset.value);
-          if (attempt(() => app.loadPreset(preset.value))) {
-            presetNote.textContent = chosen.note;
-            say(`Loaded the preset “${chosen.label}”.`);
-          }
-        },
+      onchange: () => {
+        if (preset.value === '') return;
+        const chosen = app.presets.find((p) => p.id === preset.value);
+        if (attempt(() => app.loadPreset(preset.value))) {
+          presetNote.textContent = chosen.note;
+          say(`Loaded the preset “${chosen.label}”.`);
+        }
       },
     },
     [
-      el('option', { value: '', text: 'choose…' }),
-      ...app.presets.map((p) => el('option', { value: p.id, text: p.label })),
+      h('option', { value: '', text: 'choose…' }),
+      ...app.presets.map((p) => h('option', { value: p.id, text: p.label })),
     ],
   );
-  const presets = el('div', { class: 'control-group' }, [
-    el('label', { for: presetId, text: 'Preset' }),
+  const presets = h('div', { class: 'control-group' }, [
+    h('label', { for: presetId, text: 'Preset' }),
     preset,
     presetNote,
   ]);
 
   // Playback.
-  const play = el('button', {
+  const play = h('button', {
     type: 'button',
-    on: { click: () => (app.playing ? app.pause() : app.play()) },
+    onclick: () => (app.playing ? app.pause() : app.play()),
   });
   const speedId = uid('speed');
-  const speed = el('input', {
+  const speed = h('input', {
     type: 'range',
     id: speedId,
     min: String(SPEED_RANGE[0]),
     max: '3',
     step: '0.05',
-    on: { input: () => attempt(() => app.setSpeed(Number(speed.value))) },
+    oninput: () => attempt(() => app.setSpeed(Number(speed.value))),
   });
-  const speedOut = el('output', { for: speedId });
+  const speedOut = h('output', { for: speedId });
   const timeId = uid('time');
-  const time = el('input', {
+  const time = h('input', {
     type: 'range',
     id: timeId,
     min: '0',
     max: String(TIME_STEPS),
     step: '1',
-    on: {
-      input: () => {
-        app.pause();
-        attempt(() => app.setTime(Number(time.value) / TIME_STEPS));
-      },
+    oninput: () => {
+      app.pause();
+      attempt(() => app.setTime(Number(time.value) / TIME_STEPS));
     },
   });
   const loopId = uid('loop');
-  const loop = el('input', {
+  const loop = h('input', {
     type: 'checkbox',
     id: loopId,
-    on: { change: () => attempt(() => app.setLoop(loop.checked)) },
+    onchange: () => attempt(() => app.setLoop(loop.checked)),
   });
-  const playback = el('div', { class: 'control-group playback' }, [
+  const playback = h('div', { class: 'control-group playback' }, [
     play,
-    el('label', { for: timeId, text: 'Time' }),
+    h('label', { for: timeId, text: 'Time' }),
     time,
-    el('label', { for: speedId, text: 'Speed' }),
+    h('label', { for: speedId, text: 'Speed' }),
     speed,
     speedOut,
-    el('span', { class: 'choice' }, [loop, el('label', { for: loopId, text: 'Loop' })]),
+    h('span', { class: 'choice' }, [loop, h('label', { for: loopId, text: 'Loop' })]),
   ]);
 
   // Editing.
   const button = (text, action) =>
-    el('button', { type: 'button', text, on: { click: () => attempt(action) } });
+    h('button', { type: 'button', text, onclick: () => attempt(action) });
   const add = button('Add keyframe', () => app.insertKeyframe());
   const remove = button('Delete keyframe', () => app.deleteKeyframe());
   const undo = button('Undo', () => app.undo());
   const redo = button('Redo', () => app.redo());
   const turnId = uid('turn');
-  const turn = el('input', {
+  const turn = h('input', {
     type: 'checkbox',
     id: turnId,
-    on: { change: () => app.setDragMode(turn.checked ? 'turn' : 'move') },
+    onchange: () => app.setDragMode(turn.checked ? 'turn' : 'move'),
   });
-  const editing = el('div', { class: 'control-group editing' }, [
+  const editing = h('div', { class: 'control-group editing' }, [
     add,
     remove,
     undo,
     redo,
-    el('span', { class: 'choice' }, [
+    h('span', { class: 'choice' }, [
       turn,
-      el('label', { for: turnId, text: 'Dragging turns keyframes (Shift swaps)' }),
+      h('label', { for: turnId, text: 'Dragging turns keyframes (Shift swaps)' }),
     ]),
   ]);
 

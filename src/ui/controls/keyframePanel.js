@@ -2,7 +2,7 @@
 // degrees, editable by typing. A bad value is refused with a message and the old value is
 // put back; the rows follow dragging, undo and presets through app.subscribe.
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../state/keyframes.js';
-import { el } from './controlsDom.js';
+import { h } from '../dom.js';
 
 const FIELDS = [
   { key: 'x', label: 'x', group: 'position', index: 0, digits: 2 },
@@ -28,13 +28,13 @@ function displayValues(kf) {
 
 /** Builds the panel into `container`; `say(message, kind)` shows messages. */
 export function createKeyframePanel(app, container, say) {
-  const tbody = el('tbody');
-  const table = el('table', { class: 'keyframe-table' }, [
-    el('caption', { text: 'Keyframes: position and rotation φ = θu (axis u, angle θ)' }),
-    el('thead', {}, [
-      el('tr', {}, [
-        el('th', { scope: 'col', text: '#' }),
-        ...FIELDS.map((f) => el('th', { scope: 'col', text: f.label })),
+  const tbody = h('tbody');
+  const table = h('table', { class: 'keyframe-table' }, [
+    h('caption', { text: 'Keyframes: position and rotation φ = θu (axis u, angle θ)' }),
+    h('thead', {}, [
+      h('tr', {}, [
+        h('th', { scope: 'col', text: '#' }),
+        ...FIELDS.map((f) => h('th', { scope: 'col', text: f.label })),
       ]),
     ]),
     tbody,
@@ -96,25 +96,23 @@ export function createKeyframePanel(app, container, say) {
     tbody.replaceChildren();
     rows = app.keyframes.map((_, i) => {
       const inputs = FIELDS.map((field) => {
-        const input = el('input', {
+        const input = h('input', {
           type: 'text',
           inputmode: 'decimal',
           size: '6',
           'aria-label': `Keyframe ${i + 1} ${field.label}`,
-          on: {
-            change: () => commit(i, field, input),
-            focus: () => {
-              if (app.selected !== i) app.select(i);
-            },
-            keydown: (event) => {
-              if (event.key === 'Enter') input.dispatchEvent(new Event('change'));
-            },
+          onchange: () => commit(i, field, input),
+          onfocus: () => {
+            if (app.selected !== i) app.select(i);
+          },
+          onkeydown: (event) => {
+            if (event.key === 'Enter') input.dispatchEvent(new Event('change'));
           },
         });
         return input;
       });
-      const header = el('th', { scope: 'row', text: String(i + 1) });
-      const tr = el('tr', {}, [header, ...inputs.map((input) => el('td', {}, [input]))]);
+      const header = h('th', { scope: 'row', text: String(i + 1) });
+      const tr = h('tr', {}, [header, ...inputs.map((input) => h('td', {}, [input]))]);
       tbody.append(tr);
       return { tr, inputs };
     });

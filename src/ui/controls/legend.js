@@ -1,5 +1,5 @@
 // The legend under the sketch: what each colour means, with one entry per overlay.
-import { el } from './controlsDom.js';
+import { h } from '../dom.js';
 
 const FIXED = [
   ['#fd7e14', 'keyframes'],
@@ -19,11 +19,11 @@ const hex = (rgb) =>
 
 /** Builds the legend into `container` and keeps it in step with the overlays. */
 export function createLegend(app, container) {
-  const list = el('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' });
+  const list = h('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' });
   container.append(list);
   const item = (color, text) =>
-    el('li', {}, [
-      el('span', { class: 'swatch', style: `background:${color}`, 'aria-hidden': 'true' }),
+    h('li', {}, [
+      h('span', { class: 'swatch', style: `background:${color}`, 'aria-hidden': 'true' }),
       text,
     ]);
   let shown = -1;

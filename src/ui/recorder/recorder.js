@@ -4,8 +4,8 @@
  * web page the assignment asks for. Playback is given back exactly as it was. Call
  * `initRecorder(app)` once from src/main.js; it fills `<section id="record">`.
  */
-import '../../styles/selfcheck.css';
-import { el, sectionById } from '../selfcheck/elements.js';
+import '../../styles/recorder.css';
+import { h, sectionById } from '../dom.js';
 import { GIF_WIDTH, GIF_WIDTHS, recordGif } from './gif.js';
 import { restorePlayback, savePlayback } from './playback.js';
 import { recordWebm, webmType } from './webm.js';
@@ -27,35 +27,35 @@ export function initRecorder(app) {
   section.setAttribute('aria-labelledby', 'record-title');
   section.removeAttribute('aria-label');
 
-  const webmButton = el('button', { type: 'button', text: 'Record WebM video' });
-  const gifButton = el('button', { type: 'button', text: 'Record animated GIF' });
-  const stopButton = el('button', { type: 'button', text: 'Stop recording', disabled: true });
-  const gifWidth = el(
+  const webmButton = h('button', { type: 'button', text: 'Record WebM video' });
+  const gifButton = h('button', { type: 'button', text: 'Record animated GIF' });
+  const stopButton = h('button', { type: 'button', text: 'Stop recording', disabled: true });
+  const gifWidth = h(
     'select',
     { id: 'record-gif-width' },
-    GIF_WIDTHS.map((w) => el('option', { value: w, selected: w === GIF_WIDTH, text: `${w} px` })),
+    GIF_WIDTHS.map((w) => h('option', { value: w, selected: w === GIF_WIDTH, text: `${w} px` })),
   );
-  const progress = el('progress', { id: 'record-progress', max: 1, value: 0, 'aria-label': 'Recording progress' }); // prettier-ignore
-  const status = el('p', { className: 'record-status', role: 'status', 'aria-live': 'polite' });
-  const output = el('div', { className: 'record-output' });
+  const progress = h('progress', { id: 'record-progress', max: 1, value: 0, 'aria-label': 'Recording progress' }); // prettier-ignore
+  const status = h('p', { class: 'record-status', role: 'status', 'aria-live': 'polite' });
+  const output = h('div', { class: 'record-output' });
   if (!webmType()) webmButton.disabled = true;
 
   section.append(
-    el('h2', { id: 'record-title', text: 'Record the animation' }),
-    el('p', {
+    h('h2', { id: 'record-title', text: 'Record the animation' }),
+    h('p', {
       text:
         'Capture one loop of the current keyframes and scheme, for your project’s web page. ' +
         'The video plays the loop in real time at the chosen speed; the GIF steps through it ' +
         'frame by frame. Playback is put back where it was afterwards.',
     }),
-    el('div', { className: 'record-actions' }, [
+    h('div', { class: 'record-actions' }, [
       webmButton,
       gifButton,
-      el('label', { for: gifWidth.id, text: 'GIF width' }),
+      h('label', { for: gifWidth.id, text: 'GIF width' }),
       gifWidth,
       stopButton,
     ]),
-    el('p', {}, [progress]),
+    h('p', {}, [progress]),
     status,
     output,
   );
@@ -75,13 +75,13 @@ export function initRecorder(app) {
     const name = `pose-interpolation-${app.scheme ?? 'path'}.${kind}`;
     const preview =
       kind === 'webm'
-        ? el('video', { src: url, controls: true, muted: true, loop: true, playsinline: true, 'aria-label': 'The recorded video' }) // prettier-ignore
-        : el('img', { src: url, alt: `Animated GIF of one loop of the ${app.scheme ?? ''} path` });
+        ? h('video', { src: url, controls: true, muted: true, loop: true, playsinline: true, 'aria-label': 'The recorded video' }) // prettier-ignore
+        : h('img', { src: url, alt: `Animated GIF of one loop of the ${app.scheme ?? ''} path` });
     output.replaceChildren(
-      el('figure', {}, [
+      h('figure', {}, [
         preview,
-        el('figcaption', {}, [
-          el('a', {
+        h('figcaption', {}, [
+          h('a', {
             href: url,
             download: name,
             text: `Download ${name} (${formatBytes(blob.size)})`,

@@ -7,7 +7,7 @@
 import { runInWorker } from '../../selfcheck/client.js';
 import { unpackFrames } from '../../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../../selfcheck/studentPath.js';
-import { el } from './elements.js';
+import { h } from '../dom.js';
 import { formatError, schemeLabel } from './format.js';
 
 /** The overlay id of the student's path. */
@@ -41,7 +41,7 @@ export function createAnimation(app, container, { report, getSource }) {
   let current = null;
   let shown = false;
   const radios = Object.keys(STUDENT_SCHEMES).map((scheme) =>
-    el('input', {
+    h('input', {
       type: 'radio',
       name: 'self-check-scheme',
       value: scheme,
@@ -50,15 +50,15 @@ export function createAnimation(app, container, { report, getSource }) {
   );
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
-  const fieldset = el('fieldset', { className: 'self-check-scheme' }, [
-    el('legend', { text: 'Which of my paths to draw' }),
+  const fieldset = h('fieldset', { class: 'self-check-scheme' }, [
+    h('legend', { text: 'Which of my paths to draw' }),
     // Names of their own ("My linear path"), apart from the sketch's scheme radios.
     ...radios.map((radio) =>
-      el('label', { for: radio.id }, [radio, ` My ${schemeLabel(radio.value).toLowerCase()} path`]),
+      h('label', { for: radio.id }, [radio, ` My ${schemeLabel(radio.value).toLowerCase()} path`]),
     ),
   ]);
-  const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });
-  const hideButton = el('button', { type: 'button', text: 'Hide my path', disabled: true });
+  const deviations = h('p', { class: 'self-check-deviation', 'aria-live': 'polite' });
+  const hideButton = h('button', { type: 'button', text: 'Hide my path', disabled: true });
   container.append(fieldset, deviations, hideButton);
 
   function chosenScheme() {

@@ -9,7 +9,7 @@ import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
 import { loadCode, saveCode } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';
-import { el, sectionById } from './elements.js';
+import { h, sectionById } from '../dom.js';
 import { summarize } from './format.js';
 import { createResetDialog } from './reset.js';
 import { renderResults } from './results.js';
@@ -24,9 +24,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   section.setAttribute('aria-labelledby', 'self-check-title');
   section.removeAttribute('aria-label');
 
-  const code = el('textarea', {
+  const code = h('textarea', {
     id: 'self-check-code',
-    className: 'self-check-code',
+    class: 'self-check-code',
     spellcheck: 'false',
     autocomplete: 'off',
     autocapitalize: 'off',
@@ -36,35 +36,35 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const saved = loadCode(storage);
   code.value = saved ?? TEMPLATE;
 
-  const status = el('p', { className: 'self-check-status', role: 'status', 'aria-live': 'polite' });
-  const savedNote = el('p', { className: 'self-check-saved', 'aria-live': 'polite' });
-  const results = el('div', { className: 'self-check-results-box' });
-  const runButton = el('button', { type: 'button', text: 'Run checks' });
-  const animateButton = el('button', { type: 'button', text: 'Animate with my functions' });
-  const resetButton = el('button', { type: 'button', text: 'Reset template' });
-  const animationBox = el('div', { className: 'self-check-animation' });
+  const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
+  const savedNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
+  const results = h('div', { class: 'self-check-results-box' });
+  const runButton = h('button', { type: 'button', text: 'Run checks' });
+  const animateButton = h('button', { type: 'button', text: 'Animate with my functions' });
+  const resetButton = h('button', { type: 'button', text: 'Reset template' });
+  const animationBox = h('div', { class: 'self-check-animation' });
   const reset = createResetDialog();
 
   section.append(
-    el('h2', { id: 'self-check-title', text: 'Check your own functions' }),
-    el('p', { id: 'self-check-about', className: 'self-check-about' }, [
+    h('h2', { id: 'self-check-title', text: 'Check your own functions' }),
+    h('p', { id: 'self-check-about', class: 'self-check-about' }, [
       'Write the assignment’s ',
-      el('code', { text: 'phiToR(phi)' }),
+      h('code', { text: 'phiToR(phi)' }),
       ' and ',
-      el('code', { text: 'RTophi(R)' }),
+      h('code', { text: 'RTophi(R)' }),
       ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
         'They are checked on the cases that break naive code and can drive the animation. ' +
         `Your code runs in a separate worker with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s. ` +
         'It is kept in this browser only.',
     ]),
-    el('label', {
+    h('label', {
       for: code.id,
-      className: 'self-check-code-label',
+      class: 'self-check-code-label',
       text: 'Your phiToR and RTophi',
     }),
     code,
     savedNote,
-    el('div', { className: 'self-check-actions' }, [runButton, animateButton, resetButton]),
+    h('div', { class: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
     results,
     animationBox,
