@@ -1,3 +1,4 @@
+import { mat3, vec3 } from 'gl-matrix';
 import { nearestRotationQuaternion } from './eigen.js';
 import { polarFactor } from './polar.js';
 
@@ -75,21 +76,13 @@ export function vee(K, out = new Float64Array(3)) {
 
 /** Returns the product A·B of two 3×3 matrices (out may alias A or B). */
 export function multiply(A, B, out = new Float64Array(9)) {
-  const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8]; // prettier-ignore
-  const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8]; // prettier-ignore
-  out[0] = a0 * b0 + a3 * b1 + a6 * b2;
-  out[1] = a1 * b0 + a4 * b1 + a7 * b2;
-  out[2] = a2 * b0 + a5 * b1 + a8 * b2;
-  out[3] = a0 * b3 + a3 * b4 + a6 * b5;
-  out[4] = a1 * b3 + a4 * b4 + a7 * b5;
-  out[5] = a2 * b3 + a5 * b4 + a8 * b5;
-  out[6] = a0 * b6 + a3 * b7 + a6 * b8;
-  out[7] = a1 * b6 + a4 * b7 + a7 * b8;
-  out[8] = a2 * b6 + a5 * b7 + a8 * b8;
-  return out;
+  return mat3.multiply(out, A, B);
 }
 
-/** Returns Aᵀ·B without forming the transpose (out may alias A or B). */
+/**
+ * Returns Aᵀ·B without forming the transpose (out may alias A or B); hand-written because
+ * gl-matrix has no fused transpose-multiply and the step-through calls it per frame.
+ */
 export function multiplyTransposeA(A, B, out = new Float64Array(9)) {
   const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8]; // prettier-ignore
   const b0 = B[0], b1 = B[1], b2 = B[2], b3 = B[3], b4 = B[4], b5 = B[5], b6 = B[6], b7 = B[7], b8 = B[8]; // prettier-ignore
@@ -107,35 +100,17 @@ export function multiplyTransposeA(A, B, out = new Float64Array(9)) {
 
 /** Returns the transpose of a 3×3 matrix (out may alias M). */
 export function transpose(M, out = new Float64Array(9)) {
-  const m1 = M[1], m2 = M[2], m5 = M[5]; // prettier-ignore
-  out[0] = M[0];
-  out[1] = M[3];
-  out[2] = M[6];
-  out[3] = m1;
-  out[4] = M[4];
-  out[5] = M[7];
-  out[6] = m2;
-  out[7] = m5;
-  out[8] = M[8];
-  return out;
+  return mat3.transpose(out, M);
 }
 
 /** Returns M·v for a 3×3 matrix and a 3-vector. */
 export function apply(M, v, out = new Float64Array(3)) {
-  const x = v[0], y = v[1], z = v[2]; // prettier-ignore
-  out[0] = M[0] * x + M[3] * y + M[6] * z;
-  out[1] = M[1] * x + M[4] * y + M[7] * z;
-  out[2] = M[2] * x + M[5] * y + M[8] * z;
-  return out;
+  return vec3.transformMat3(out, v, M);
 }
 
 /** Returns the determinant of a 3×3 matrix. */
 export function det(M) {
-  return (
-    M[0] * (M[4] * M[8] - M[7] * M[5]) -
-    M[3] * (M[1] * M[8] - M[7] * M[2]) +
-    M[6] * (M[1] * M[5] - M[4] * M[2])
-  );
+  return mat3.determinant(M);
 }
 
 /** Returns ‖MᵀM − I‖_F, zero for a rotation (or a reflection). */

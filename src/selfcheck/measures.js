@@ -3,6 +3,7 @@
  * column-major mat3, vectors 3 numbers; NaN never compares as small (it propagates to NaN,
  * which the checks treat as a failure).
  */
+import { mat3 } from 'gl-matrix';
 
 /** Returns max |A_k − B_k| over the nine entries. */
 export function matrixDistance(A, B) {
@@ -55,11 +56,7 @@ export function rotationDefect(R) {
       worst = maxOrNaN(worst, Math.abs(g - (i === j ? 1 : 0)));
     }
   }
-  const d =
-    R[0] * (R[4] * R[8] - R[7] * R[5]) -
-    R[3] * (R[1] * R[8] - R[7] * R[2]) +
-    R[6] * (R[1] * R[5] - R[4] * R[2]);
-  return maxOrNaN(worst, Math.abs(d - 1));
+  return maxOrNaN(worst, Math.abs(mat3.determinant(R) - 1));
 }
 
 function maxOrNaN(a, b) {

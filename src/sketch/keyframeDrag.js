@@ -8,9 +8,9 @@ import {
   screenRay,
   trackballRotation,
   trackballVector,
-  turnedBy,
   viewDirection,
 } from './picking.js';
+import { multiply } from '../math/rotation.js';
 
 /** Smallest pick radius around a keyframe's centre, CSS pixels. */
 const MIN_PICK_RADIUS = 14;
@@ -115,7 +115,7 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
         const { centre, startVector, startRotation } = dragging;
         const v = trackballVector(x, y, centre[0], centre[1], TRACKBALL_RADIUS);
         const Q = trackballRotation(startVector, v, camera.matrices.view);
-        store.updateKeyframe(index, { rotation: Array.from(turnedBy(Q, startRotation)) });
+        store.updateKeyframe(index, { rotation: Array.from(multiply(Q, startRotation)) });
         return;
       }
       const { matrices } = camera;

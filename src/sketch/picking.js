@@ -2,43 +2,26 @@
 // the ray under the pointer, moving a point in the plane facing the camera and turning a
 // keyframe with a trackball. Matrices are 4×4 column-major (m[col * 4 + row]), as p5 and
 // gl-matrix store them; screen y grows downward, view-space y upward.
-import { mat4 } from 'gl-matrix';
-import { multiply, phiToR } from '../math/rotation.js';
+import { mat3, vec3, vec4 } from 'gl-matrix';
+import { phiToR } from '../math/rotation.js';
 
-/** out = a · b for 4×4 column-major matrices. */
-export function multiplyMat4(a, b, out = new Float64Array(16)) {
-  return mat4.multiply(out, a, b);
-}
-
-/** The inverse of a 4×4 matrix, or null when it is singular. */
-export function invertMat4(m, out = new Float64Array(16)) {
-  return mat4.invert(out, m);
-}
+const clip = new Float64Array(4);
 
 /**
  * Projects world point p with viewProj to CSS pixels of a width × height canvas.
  * Returns [x, y, depth] (depth: NDC z in −1..1, smaller is nearer), or null behind the camera.
  */
 export function projectToScreen(viewProj, p, width, height, out = new Float64Array(3)) {
-  const m = viewProj;
-  const x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-  const y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-  const z = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
-  const w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+  clip[0] = p[0];
+  clip[1] = p[1];
+  clip[2] = p[2];
+  clip[3] = 1;
+  const [x, y, z, w] = vec4.transformMat4(clip, clip, viewProj);
   if (!(w > 1e-9)) return null;
   out[0] = ((x / w + 1) / 2) * width;
   out[1] = ((1 - y / w) / 2) * height;
   out[2] = z / w;
   return out;
-}
-
-function unproject(inv, nx, ny, nz) {
-  const m = inv;
-  const x = m[0] * nx + m[4] * ny + m[8] * nz + m[12];
-  const y = m[1] * nx + m[5] * ny + m[9] * nz + m[13];
-  const z = m[2] * nx + m[6] * ny + m[10] * nz + m[14];
-  const w = m[3] * nx + m[7] * ny + m[11] * nz + m[15];
-  return [x / w, y / w, z / w];
 }
 
 /**
@@ -48,24 +31,20 @@ function unproject(inv, nx, ny, nz) {
 export function screenRay(invViewProj, x, y, width, height) {
   const nx = (2 * x) / width - 1;
   const ny = 1 - (2 * y) / height;
-  const near = unproject(invViewProj, nx, ny, -1);
-  const far = unproject(invViewProj, nx, ny, 1);
-  const d = [far[0] - near[0], far[1] - near[1], far[2] - near[2]];
-  const length = Math.hypot(d[0], d[1], d[2]);
-  return { origin: near, direction: [d[0] / length, d[1] / length, d[2] / length] };
+  // vec3.transformMat4 divides by w: NDC back to world points on the near and far planes.
+  const near = vec3.transformMat4([0, 0, 0], [nx, ny, -1], invViewProj);
+  const far = vec3.transformMat4([0, 0, 0], [nx, ny, 1], invViewProj);
+  const direction = vec3.normalize([0, 0, 0], vec3.subtract([0, 0, 0], far, near));
+  return { origin: near, direction };
 }
 
 /** Where `ray` meets the plane through `point` with normal `normal`, or null if parallel. */
 export function intersectRayPlane(ray, point, normal) {
   const { origin, direction } = ray;
-  const denom = direction[0] * normal[0] + direction[1] * normal[1] + direction[2] * normal[2];
+  const denom = vec3.dot(direction, normal);
   if (Math.abs(denom) < 1e-12) return null;
-  const t =
-    ((point[0] - origin[0]) * normal[0] +
-      (point[1] - origin[1]) * normal[1] +
-      (point[2] - origin[2]) * normal[2]) /
-    denom;
-  return [origin[0] + t * direction[0], origin[1] + t * direction[1], origin[2] + t * direction[2]];
+  const t = vec3.dot(vec3.subtract([0, 0, 0], point, origin), normal) / denom;
+  return vec3.scaleAndAdd([0, 0, 0], origin, direction, t);
 }
 
 /**
@@ -73,9 +52,7 @@ export function intersectRayPlane(ray, point, normal) {
  * of its rotation part, negated (the camera looks down its −z axis).
  */
 export function viewDirection(view) {
-  const d = [-view[2], -view[6], -view[10]];
-  const length = Math.hypot(d[0], d[1], d[2]);
-  return [d[0] / length, d[1] / length, d[2] / length];
+  return vec3.normalize([0, 0, 0], [-view[2], -view[6], -view[10]]);
 }
 
 /**
@@ -117,20 +94,12 @@ export function trackballVector(x, y, cx, cy, radius) {
  * world space through the view matrix's rotation V: Q_world = Vᵀ · Q_view · V.
  */
 export function trackballRotation(a, b, view) {
-  const axis = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-  const s = Math.hypot(axis[0], axis[1], axis[2]);
-  const c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  const angle = Math.atan2(s, c);
+  const axis = vec3.cross([0, 0, 0], a, b);
+  const s = vec3.length(axis);
+  const angle = Math.atan2(s, vec3.dot(a, b));
   if (s < 1e-12) return phiToR([0, 0, 0]);
-  // World axis = Vᵀ · view axis; V's rows are view[0,4,8], view[1,5,9], view[2,6,10].
-  const w = [0, 1, 2].map(
-    (k) => view[k * 4] * axis[0] + view[k * 4 + 1] * axis[1] + view[k * 4 + 2] * axis[2],
-  );
-  const k = angle / s;
-  return phiToR([w[0] * k, w[1] * k, w[2] * k]);
-}
-
-/** R turned by the world rotation Q: Q · R (the keyframe turns about its own centre). */
-export function turnedBy(Q, R) {
-  return multiply(Q, R);
+  // World axis = Vᵀ · view axis, V the rotation part of the view matrix.
+  const Vt = mat3.transpose(new Float64Array(9), mat3.fromMat4(new Float64Array(9), view));
+  const w = vec3.transformMat3([0, 0, 0], axis, Vt);
+  return phiToR(vec3.scale(w, w, angle / s));
 }

@@ -2,8 +2,8 @@
 // the matrices picking needs. p5 flips y in its projection (screen y down, a mirror image of
 // a right-handed world); yScale = −1 undoes that so the world is drawn right-handed, as in
 // the assignment's figures.
+import { mat4 } from 'gl-matrix';
 import { createOrbit, eyeOf, orbitBy, zoomBy } from './orbitCamera.js';
-import { invertMat4, multiplyMat4 } from './picking.js';
 
 /** Vertical field of view, radians. */
 const FOV = 0.72;
@@ -40,8 +40,8 @@ export function createSceneCamera(p) {
     const [tx, ty, tz] = orbit.target;
     cam.camera(eye[0], eye[1], eye[2], tx, ty, tz, 0, 0, 1);
     matrices.view.set(cam.cameraMatrix.mat4);
-    multiplyMat4(cam.projMatrix.mat4, cam.cameraMatrix.mat4, matrices.viewProj);
-    invertMat4(matrices.viewProj, matrices.inverse);
+    mat4.multiply(matrices.viewProj, cam.projMatrix.mat4, cam.cameraMatrix.mat4);
+    mat4.invert(matrices.inverse, matrices.viewProj);
   }
 
   update();

@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { mat4 } from 'gl-matrix';
 import { intervalOfFrame, nearestFrameOnScreen } from '../../src/sketch/pathPick.js';
-import { multiplyMat4, projectToScreen } from '../../src/sketch/picking.js';
+import { projectToScreen } from '../../src/sketch/picking.js';
 
 const W = 600;
 const H = 400;
 const view = mat4.lookAt(new Float64Array(16), [0, -8, 3], [0, 0, 0], [0, 0, 1]);
 const proj = mat4.perspective(new Float64Array(16), 0.8, W / H, 0.1, 100);
-const viewProj = multiplyMat4(proj, view);
+const viewProj = mat4.multiply(new Float64Array(16), proj, view);
 const positions = Array.from({ length: 33 }, (_, k) => [-2 + k / 8, 0, 0]);
 
 describe('nearestFrameOnScreen', () => {

@@ -3,8 +3,6 @@ import fc from 'fast-check';
 import { mat4 } from 'gl-matrix';
 import {
   intersectRayPlane,
-  invertMat4,
-  multiplyMat4,
   pickNearest,
   projectToScreen,
   screenRay,
@@ -22,8 +20,8 @@ const H = 500;
 function cameraAt(eye) {
   const view = mat4.lookAt(new Float64Array(16), eye, [0, 0, 0], [0, 0, 1]);
   const proj = mat4.perspective(new Float64Array(16), 0.8, W / H, 0.1, 100);
-  const viewProj = multiplyMat4(proj, view);
-  return { view, viewProj, inverse: invertMat4(viewProj) };
+  const viewProj = mat4.multiply(new Float64Array(16), proj, view);
+  return { view, viewProj, inverse: mat4.invert(new Float64Array(16), viewProj) };
 }
 
 const coordinate = fc.double({ min: -3, max: 3, noNaN: true });
