@@ -33,8 +33,7 @@ createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
 say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
-// ---- Other parts of the page: one line each, filled in when the branches are merged. ----
+// The parts of the page around the sketch.
 initPage(app);
 initSelfCheck(app);
 initRecorder(app);
-// ---- end of other parts ----

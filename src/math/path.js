@@ -17,7 +17,7 @@
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
 import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
-import { FOUR_POINT_TENSION, subdividedCount, subdivideFlat } from './subdivision.js';
+import { subdividedCount, subdivideFlat, tensionOf } from './subdivision.js';
 
 /** The schemes, in the order the page lists them, with their labels. */
 export const SCHEMES = Object.freeze([
@@ -88,10 +88,7 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
   validateScheme(scheme);
   validateLevels(levels);
   validateKeyframes(keyframes, { closed });
-  const w = tension ?? FOUR_POINT_TENSION;
-  if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
-  }
+  const w = tensionOf('four-point', tension);
   const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
   const rotationWeight = scheme === 'linear' ? 0 : w;
 

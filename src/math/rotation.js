@@ -280,15 +280,6 @@ function scaledQuaternionOfR(R, q, o = 0) {
   return q;
 }
 
-/** Fills q = [w, x, y, z] with the unit quaternion of R, w ≥ 0, without checking R. */
-export function quaternionOfRUnchecked(R, q = new Float64Array(4), o = 0) {
-  scaledQuaternionOfR(R, q, o);
-  // For R orthogonal to within rounding this changes q by ~1e-16 only.
-  const n = Math.hypot(q[0], q[1], q[2], q[3]);
-  for (let k = 0; k < 4; k++) q[k] /= n;
-  return q;
-}
-
 const scratchQ = new Float64Array(4);
 
 /**

@@ -7,7 +7,6 @@
  * are the student's.
  */
 import { subdivide } from '../math/subdivision.js';
-import { packFrames } from './frames.js';
 
 /** The schemes that can run on a student's phiToR and RTophi, with their subdivision rule. */
 export const STUDENT_SCHEMES = Object.freeze({ linear: 'linear', 'four-point': 'four-point' });
@@ -66,9 +65,4 @@ export function largestDeviation(frames, reference) {
     }
   }
   return { deviation, frame };
-}
-
-/** Returns densifyWith's frames packed for transfer (see frames.js). */
-export function packedStudentPath(keyframes, options, convert) {
-  return packFrames(densifyWith(keyframes, options, convert));
 }

@@ -1,4 +1,4 @@
-// The shared edge-case fixture for rotations (STYLE.md): angles where naive code breaks,
+// The shared edge-case fixture for rotations: angles where naive code breaks,
 // about axis-aligned and oblique axes, and fast-check generators.
 import fc from 'fast-check';
 

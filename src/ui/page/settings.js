@@ -14,9 +14,6 @@ export function readSettings(app) {
   };
 }
 
-/** The parameter t (keyframe units) of frame i of `frames` ({ step }). */
-export const tOfFrame = (frames, i) => i * (frames.step ?? 1);
-
 /** Reads a CSS custom property of the document (theme colours for canvases). */
 export function cssColor(name, fallback) {
   const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();

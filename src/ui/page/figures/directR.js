@@ -11,9 +11,6 @@ import { project } from './phiBall.js';
 
 const DEG = 180 / Math.PI;
 
-/** The number of frames densify makes for n keyframes with { levels, closed }. */
-const densifyCount = (n, { levels, closed = false }) => frameCount(n, levels, closed);
-
 /**
  * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
  * detDeviation, sigmaMin, sigmaMax, orthogonality }, worstIndex (the frame with the smallest
@@ -157,7 +154,8 @@ export function createDirectR() {
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
     updateRepair(keyframes, settings) {
       const count = state.figures?.frames.rotations.length;
-      if (count !== densifyCount(keyframes.length, settings)) this.update(keyframes, settings);
+      if (count !== frameCount(keyframes.length, settings.levels, settings.closed))
+        this.update(keyframes, settings);
       const r = repairFigures(state.figures, keyframes, settings);
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =
