@@ -1,9 +1,11 @@
 // The one state object of the page and everything derived from it. Controls and the sketch
 // change it only through these methods; every change notifies the subscribers once.
-// The dense frames (and the compare overlay) are recomputed here, and only here, when the
-// keyframes or a setting change; drawing code only reads them.
-import { densify, SCHEMES } from '../math/path.js';
+// Derived data (the dense frames of the shown and compared schemes, other schemes' frames,
+// earlier passes, diagnostics) comes from derived.js, computed when the keyframes or a
+// setting change and read by the views; the playback clock is playback.js's.
+import { SCHEMES } from '../math/path.js';
 import { nearestRotation } from '../math/rotation.js';
+import { createDerived } from './derived.js';
 import {
   copyKeyframes,
   MIN_KEYFRAMES,
@@ -12,16 +14,9 @@ import {
   validateKeyframe,
 } from './keyframes.js';
 import { parseColor, validateFrames } from './overlays.js';
-import { advanceTime, frameIndexAt } from './playback.js';
+import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
-import { createRollingMedian } from './rollingMedian.js';
-import {
-  MAX_LEVELS,
-  VIEW_LAYERS,
-  validateLevels,
-  validateScheme,
-  validateSpeed,
-} from './settings.js';
+import { MAX_LEVELS, VIEW_LAYERS, validateLevels, validateScheme } from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -53,42 +48,35 @@ export function createStore({ preset = 'default' } = {}) {
     closed: start.closed,
     compare: DEFAULTS.compare,
     view: { ...DEFAULTS.view },
-    speed: DEFAULTS.speed,
-    loop: DEFAULTS.loop,
-    playing: true,
-    time: 0,
     selected: 0,
   };
+  const clock = createClock({ speed: DEFAULTS.speed, loop: DEFAULTS.loop });
+  const derived = createDerived();
   const overlays = new Map();
   const listeners = new Set();
   const history = createUndoStack();
-  const computeTimes = createRollingMedian(60);
   let frames = null;
   let framesVersion = 0;
   let overlaysVersion = 0;
-  let lastComputeMs = 0;
   let gesture = null;
   let app = null;
 
-  /** Computes the frames (and compare frames) for `next`; throws without touching state. */
-  function derive(next) {
-    const t0 = performance.now();
-    const options = { levels: next.levels, closed: next.closed };
-    const main = densify(next.keyframes, { ...options, scheme: next.scheme });
-    const compare = next.compare
-      ? densify(next.keyframes, { ...options, scheme: next.compare })
-      : null;
-    return { main, compare, ms: performance.now() - t0 };
-  }
-
   /** Applies `changes` to the state once their frames are computed (all or nothing). */
   function apply(changes) {
-    const derived = derive({ ...state, ...changes });
+    const next = { ...state, ...changes };
+    const computed = derived.compute({
+      keyframes: next.keyframes,
+      scheme: next.scheme,
+      levels: next.levels,
+      closed: next.closed,
+      compare: next.compare,
+    });
     Object.assign(state, changes);
-    frames = derived.main;
-    if (derived.compare) {
+    derived.accept(computed);
+    frames = computed.frames;
+    if (computed.compareFrames) {
       overlays.set(COMPARE_OVERLAY, {
-        frames: derived.compare,
+        frames: computed.compareFrames,
         color: parseColor(COMPARE_COLOR),
         label: `Compare: ${SCHEMES.find((x) => x.id === state.compare).label}`,
         closed: state.closed,
@@ -97,8 +85,6 @@ export function createStore({ preset = 'default' } = {}) {
     } else if (overlays.delete(COMPARE_OVERLAY)) {
       overlaysVersion++;
     }
-    lastComputeMs = derived.ms;
-    computeTimes.add(lastComputeMs);
     framesVersion++;
   }
 
@@ -173,19 +159,19 @@ export function createStore({ preset = 'default' } = {}) {
       return { ...state.view };
     },
     get speed() {
-      return state.speed;
+      return clock.speed;
     },
     get loop() {
-      return state.loop;
+      return clock.loop;
     },
     get playing() {
-      return state.playing;
+      return clock.playing;
     },
     get time() {
-      return state.time;
+      return clock.time;
     },
     get frameIndex() {
-      return frameIndexAt(state.time, frames.positions.length, state.closed);
+      return frameIndexAt(clock.time, frames.count, state.closed);
     },
     get selected() {
       return state.selected;
@@ -204,13 +190,27 @@ export function createStore({ preset = 'default' } = {}) {
     get overlaysVersion() {
       return overlaysVersion;
     },
+    /**
+     * The dense frames of `scheme` for the current keyframes, at `levels` passes (default the
+     * current level; `levels − 1` is the previous pass). Computed once per change (read-only).
+     */
+    framesOf(scheme, levels = state.levels) {
+      validateScheme(scheme);
+      validateLevels(levels);
+      return derived.framesOf(scheme, levels);
+    },
+    /** The diagnostics (src/math/diagnostics.js) of `framesOf(scheme)`, once per change. */
+    diagnosticsOf(scheme = state.scheme) {
+      validateScheme(scheme);
+      return derived.diagnosticsOf(scheme);
+    },
     /** Milliseconds of the last recomputation of the frames (and compare overlay). */
     get lastComputeMs() {
-      return lastComputeMs;
+      return derived.lastComputeMs;
     },
     /** Median over the last 60 recomputations, in milliseconds. */
     get computeMs() {
-      return computeTimes.median();
+      return derived.computeMs;
     },
     /** The overlays as [id, { frames, color: [r, g, b] in 0..1, label }] pairs. */
     get overlays() {
@@ -222,7 +222,7 @@ export function createStore({ preset = 'default' } = {}) {
 
     /** Forgets the recomputation timings (for benchmarks). */
     clearComputeTimes() {
-      computeTimes.clear();
+      derived.clearComputeTimes();
     },
     /** Sets the `this` the subscribers receive (window.app once main.js has built it). */
     bindHandle(handle) {
@@ -347,7 +347,7 @@ export function createStore({ preset = 'default' } = {}) {
       const preset = findPreset(id);
       if (!preset)
         throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
-      state.time = 0;
+      clock.setTime(0);
       commitKeyframes(validateKeyframes(preset.keyframes()), {
         closed: preset.closed,
         selected: 0,
@@ -382,46 +382,28 @@ export function createStore({ preset = 'default' } = {}) {
     },
 
     play() {
-      if (state.playing) return;
-      if (!state.loop && state.time >= 1) state.time = 0;
-      state.playing = true;
-      notify('playback');
+      if (clock.play()) notify('playback');
     },
     pause() {
-      if (!state.playing) return;
-      state.playing = false;
-      notify('playback');
+      if (clock.pause()) notify('playback');
     },
     setSpeed(speed) {
-      validateSpeed(speed);
-      state.speed = speed;
+      clock.setSpeed(speed);
       notify('playback');
     },
     setLoop(loop) {
-      if (typeof loop !== 'boolean') throw new TypeError('loop must be true or false');
-      state.loop = loop;
+      clock.setLoop(loop);
       notify('playback');
     },
     /** Moves playback to time t in [0, 1]. */
     setTime(t) {
-      if (typeof t !== 'number' || !(t >= 0 && t <= 1)) {
-        throw new RangeError(`time must be a number from 0 to 1 (got ${t})`);
-      }
-      state.time = t;
+      clock.setTime(t);
       notify('playback');
     },
     /** Advances playback by dtSeconds of wall time (called by the sketch once a frame). */
     advance(dtSeconds) {
-      if (!state.playing || !(dtSeconds > 0)) return;
       const segments = state.closed ? state.keyframes.length : state.keyframes.length - 1;
-      const { time, ended } = advanceTime(state.time, Math.min(dtSeconds, 0.25), {
-        speed: state.speed,
-        segments,
-        loop: state.loop,
-      });
-      state.time = time;
-      if (ended) state.playing = false;
-      notify('playback');
+      if (clock.advance(dtSeconds, segments)) notify('playback');
     },
 
     /**
@@ -455,8 +437,8 @@ export function createStore({ preset = 'default' } = {}) {
         closed: state.closed,
         compare: state.compare,
         view: { ...state.view },
-        speed: state.speed,
-        loop: state.loop,
+        speed: clock.speed,
+        loop: clock.loop,
       };
     },
     /** Applies a snapshot (one undo step for its keyframes), or throws and changes nothing. */
@@ -471,9 +453,9 @@ export function createStore({ preset = 'default' } = {}) {
         levels: s.levels,
         compare: s.compare,
         view: { ...s.view },
-        speed: s.speed,
-        loop: s.loop,
       });
+      clock.setSpeed(s.speed);
+      clock.setLoop(s.loop);
       history.record(before);
       notify('keyframes');
       notify('settings');

@@ -1,20 +1,12 @@
 import { describe, expect, it } from 'vitest';
 import { CODE_KEY, loadCode, saveCode } from '../../src/selfcheck/storage.js';
-
-function memoryStorage() {
-  const map = new Map();
-  return {
-    getItem: (k) => (map.has(k) ? map.get(k) : null),
-    setItem: (k, v) => map.set(k, String(v)),
-    map,
-  };
-}
+import { memoryStorage } from '../helpers/memoryStorage.js';
 
 describe('saveCode and loadCode', () => {
   it('keep the code under the documented key', () => {
     const storage = memoryStorage();
     expect(saveCode('function phiToR() {}', storage)).toBeNull();
-    expect(storage.map.get(CODE_KEY)).toBe('function phiToR() {}');
+    expect(storage.items.get(CODE_KEY)).toBe('function phiToR() {}');
     expect(loadCode(storage)).toBe('function phiToR() {}');
   });
 

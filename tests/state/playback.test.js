@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { advanceTime, frameIndexAt } from '../../src/state/playback.js';
+import { advanceTime, createClock, frameIndexAt } from '../../src/state/playback.js';
 import { expectClose } from '../helpers/close.js';
 
 describe('advanceTime', () => {
@@ -36,5 +36,43 @@ describe('frameIndexAt', () => {
 
   it('is 0 for a single frame', () => {
     expect(frameIndexAt(0.7, 1, false)).toBe(0);
+  });
+});
+
+describe('createClock', () => {
+  it('plays, pauses and reports whether anything changed', () => {
+    const clock = createClock({ speed: 1, loop: true });
+    expect(clock.playing).toBe(true);
+    expect(clock.play()).toBe(false);
+    expect(clock.pause()).toBe(true);
+    expect(clock.pause()).toBe(false);
+    expect(clock.advance(0.1, 4)).toBe(false);
+    expect(clock.time).toBe(0);
+  });
+
+  it('advances by wall time, at most a quarter second at once', () => {
+    const clock = createClock({ speed: 1, loop: true });
+    expect(clock.advance(0.1, 4)).toBe(true);
+    expectClose(clock.time, 0.025, 1e-15);
+    clock.advance(10, 4);
+    expectClose(clock.time, 0.025 + 0.25 / 4, 1e-15);
+  });
+
+  it('stops at the end without loop and starts over on play', () => {
+    const clock = createClock({ speed: 8, loop: false });
+    clock.setTime(0.99);
+    clock.advance(0.25, 1);
+    expect(clock.time).toBe(1);
+    expect(clock.playing).toBe(false);
+    clock.play();
+    expect(clock.time).toBe(0);
+  });
+
+  it('refuses bad values with a message and keeps the old ones', () => {
+    const clock = createClock({ speed: 1, loop: true });
+    expect(() => clock.setSpeed(100)).toThrow(/speed must be from/);
+    expect(() => clock.setTime(1.5)).toThrow(/time must be a number from 0 to 1/);
+    expect(() => clock.setLoop('yes')).toThrow(TypeError);
+    expect([clock.speed, clock.time, clock.loop]).toEqual([1, 0, true]);
   });
 });

@@ -1,6 +1,8 @@
 import { describe, expect, it, vi } from 'vitest';
 import { COMPARE_OVERLAY, createStore } from '../../src/state/store.js';
 import { PRESETS } from '../../src/state/presets.js';
+import { diagnose } from '../../src/math/diagnostics.js';
+import { densify } from '../../src/math/path.js';
 import { isRotation } from '../../src/math/rotation.js';
 import { expectClose } from '../helpers/close.js';
 
@@ -257,5 +259,51 @@ describe('playback', () => {
     store.setTime(1);
     expect(store.frameIndex).toBe(store.frames.positions.length - 1);
     expect(() => store.setTime(2)).toThrow(/from 0 to 1/);
+  });
+});
+
+describe('derived data', () => {
+  it('gives the frames of any scheme and earlier pass as densify makes them', () => {
+    const store = createStore();
+    const options = { levels: store.levels, closed: store.closed };
+    for (const scheme of ['linear', 'direct-r', 'log-exp']) {
+      const expected = densify(store.keyframes, { ...options, scheme });
+      expect(Array.from(store.framesOf(scheme).rotationData)).toEqual(
+        Array.from(expected.rotationData),
+      );
+    }
+    const previous = densify(store.keyframes, { ...options, scheme: 'slerp', levels: 2 });
+    expect(store.framesOf('slerp', 2).count).toBe(previous.count);
+    expect(Array.from(store.framesOf('slerp', 2).positionData)).toEqual(
+      Array.from(previous.positionData),
+    );
+  });
+
+  it('computes each thing once per change: the shown and compared frames are the ones drawn', () => {
+    const store = createStore();
+    store.setCompare('slerp');
+    expect(store.framesOf(store.scheme)).toBe(store.frames);
+    const compare = store.overlays.find(([id]) => id === COMPARE_OVERLAY)[1];
+    expect(store.framesOf('slerp')).toBe(compare.frames);
+    const diagnostics = store.diagnosticsOf('direct-r');
+    expect(store.diagnosticsOf('direct-r')).toBe(diagnostics);
+    expect(diagnostics).toEqual(diagnose(store.framesOf('direct-r')));
+    expect(store.framesOf('log-exp', 3)).toBe(store.framesOf('log-exp', 3));
+  });
+
+  it('forgets everything derived from the old setup on a change', () => {
+    const store = createStore();
+    const before = store.framesOf('log-exp');
+    const diagnostics = store.diagnosticsOf();
+    store.updateKeyframe(1, { position: [0, 2, 0] });
+    expect(store.framesOf('log-exp')).not.toBe(before);
+    expect(store.diagnosticsOf()).not.toBe(diagnostics);
+    expect(Array.from(store.framesOf('log-exp').positions[2 ** store.levels])).toEqual([0, 2, 0]);
+  });
+
+  it('refuses an unknown scheme or level with a message', () => {
+    const store = createStore();
+    expect(() => store.framesOf('cubic')).toThrow(/scheme must be one of/);
+    expect(() => store.framesOf('linear', 9)).toThrow(RangeError);
   });
 });

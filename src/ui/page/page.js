@@ -3,8 +3,8 @@
 // src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
-import { diagnose, keyframeDetours } from '../../math/diagnostics.js';
-import { densify, SCHEMES } from '../../math/path.js';
+import { keyframeDetours } from '../../math/diagnostics.js';
+import { SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
   createDirectR,
@@ -137,19 +137,22 @@ export function initPage(
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
 
   const stats = { updateMs: 0, slowMs: 0 };
+  // The store's direct-R frames and diagnostics (the shown ones when the sketch shows direct-R).
+  const directRShown = () => ({
+    frames: app.framesOf('direct-r'),
+    diag: app.diagnosticsOf('direct-r'),
+  });
 
   /** Recomputes what depends on the keyframes and settings (once per animation frame). */
   const refresh = () => {
     const start = performance.now();
     const settings = readSettings(app);
-    const stepT = 1 / 2 ** settings.levels;
-    const currentDiag = diagnose({ rotations: app.frames.rotations, step: stepT });
+    const currentDiag = app.diagnosticsOf(settings.scheme);
     let compare = null;
     if (settings.compareScheme) {
-      const frames = densify(settings.keyframes, { ...settings, scheme: settings.compareScheme });
       compare = {
         label: labelOf(settings.compareScheme),
-        diag: diagnose(frames),
+        diag: app.diagnosticsOf(settings.compareScheme),
       };
     }
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
@@ -163,9 +166,7 @@ export function initPage(
       },
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
-    // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
-    const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
-    directR.update(settings.keyframes, settings, shown);
+    directR.update(settings, directRShown());
     describeDetours(detours, settings.keyframes);
     step.update();
     stats.updateMs = performance.now() - start;
@@ -184,7 +185,7 @@ export function initPage(
     const start = performance.now();
     const settings = readSettings(app);
     invariance.update();
-    directR.updateRepair(settings.keyframes, settings);
+    directR.updateRepair(settings, app.framesOf('log-exp'), directRShown());
     stats.slowMs = performance.now() - start;
     root.dataset.slowMs = stats.slowMs.toFixed(2);
     root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);

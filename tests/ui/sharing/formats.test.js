@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { densify } from '../../../src/math/path.js';
 import { downloadName, framesToCsv, framesToJson } from '../../../src/ui/sharing/formats.js';
-import { defaultKeyframes } from '../fakeApp.js';
+import { defaultKeyframes } from '../../helpers/app.js';
 
 const frames = densify(defaultKeyframes(), { scheme: 'direct-r', levels: 2 });
 

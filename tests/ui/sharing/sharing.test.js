@@ -7,7 +7,8 @@ import {
   toBase64Url,
 } from '../../../src/state/persist.js';
 import { applyImport, restoreOnLoad, startAutosave } from '../../../src/ui/sharing/sharing.js';
-import { createFakeApp, defaultKeyframes } from '../fakeApp.js';
+import { createTestApp, defaultKeyframes } from '../../helpers/app.js';
+import { memoryStorage } from '../../helpers/memoryStorage.js';
 
 const PAGE = 'https://example.org/pose/';
 
@@ -22,11 +23,6 @@ const fakeStatus = () => ({
   },
 });
 
-const memoryStorage = (entries = {}) => {
-  const items = new Map(Object.entries(entries));
-  return { getItem: (k) => items.get(k) ?? null, setItem: (k, v) => items.set(k, v), items };
-};
-
 const fakeHistory = () => ({
   state: null,
   urls: [],
@@ -35,20 +31,20 @@ const fakeHistory = () => ({
   },
 });
 
-/** A saved setup unlike the fake app's default. */
+/** A saved setup unlike the test app's default. */
 function savedSetup() {
-  const other = createFakeApp({ keyframes: defaultKeyframes().slice(1) });
+  const other = createTestApp({ keyframes: defaultKeyframes().slice(1) });
   other.setScheme('slerp');
   return other.getSnapshot();
 }
 
 describe('restoreOnLoad', () => {
   it('applies the setup of a link, reports it and removes it from the address', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const status = fakeStatus();
     const history = fakeHistory();
     const link = linkFor(savedSetup(), PAGE);
-    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(createFakeApp().getSnapshot()) });
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(createTestApp().getSnapshot()) });
     expect(restoreOnLoad(app, { storage, location: { href: link }, history, status })).toBe('link');
     expect(app.scheme).toBe('slerp');
     expect(app.keyframes).toHaveLength(3);
@@ -57,7 +53,7 @@ describe('restoreOnLoad', () => {
   });
 
   it('falls back to the saved setup when the link is bad, and says why', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const status = fakeStatus();
     const storage = memoryStorage({ [STORAGE_KEY]: serializeState(savedSetup()) });
     const bad = `${PAGE}?state=${toBase64Url('{"format":"pose-interpolation/state","version":0}')}`;
@@ -73,7 +69,7 @@ describe('restoreOnLoad', () => {
   });
 
   it('restores the saved setup when there is no link, silently', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const status = fakeStatus();
     const storage = memoryStorage({ [STORAGE_KEY]: serializeState(savedSetup()) });
     const history = fakeHistory();
@@ -86,7 +82,7 @@ describe('restoreOnLoad', () => {
   });
 
   it('keeps the default and reports damaged storage', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const before = app.getSnapshot();
     const status = fakeStatus();
     const storage = memoryStorage({ [STORAGE_KEY]: '{"format":' });
@@ -98,7 +94,7 @@ describe('restoreOnLoad', () => {
   });
 
   it('changes nothing when the app refuses a linked setup it cannot take', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const before = app.getSnapshot();
     app.loadSnapshot = () => {
       throw new Error('a closed path needs 3 keyframes');
@@ -113,7 +109,7 @@ describe('restoreOnLoad', () => {
 
 describe('startAutosave', () => {
   it('saves after every change but playback, once per burst', async () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const storage = memoryStorage();
     let writes = 0;
     const setItem = storage.setItem;
@@ -133,7 +129,7 @@ describe('startAutosave', () => {
   });
 
   it('warns once when the browser refuses to store', async () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const status = fakeStatus();
     const storage = {
       setItem() {
@@ -152,7 +148,7 @@ describe('startAutosave', () => {
 
 describe('applyImport', () => {
   it('replaces the keyframes from a keyframes file and says how many', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const k = defaultKeyframes().slice(0, 3);
     expect(applyImport(app, serializeKeyframes(k), 'k.json')).toBe(
       'Loaded 3 keyframes from “k.json”.',
@@ -161,13 +157,13 @@ describe('applyImport', () => {
   });
 
   it('loads a whole setup from a state file', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     applyImport(app, serializeState(savedSetup()), 's.json');
     expect(app.scheme).toBe('slerp');
   });
 
   it('throws, changing nothing, on a bad file', () => {
-    const app = createFakeApp();
+    const app = createTestApp();
     const before = app.getSnapshot();
     expect(() => applyImport(app, '[1, 2]', 'x.json')).toThrow(/The file “x.json” is not/);
     expect(app.getSnapshot()).toEqual(before);

@@ -2,8 +2,6 @@
 // the worst |det R − 1|, the smallest and largest singular values and ‖RᵀR − I‖_F; a picture
 // of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
 // rotation compared with log-exp.
-import { diagnose } from '../../../math/diagnostics.js';
-import { densify, frameCount } from '../../../math/path.js';
 import { angleBetween, apply, det, nearestRotation } from '../../../math/rotation.js';
 import { fmt, h, replace } from '../../dom.js';
 import { cssColor } from '../settings.js';
@@ -12,14 +10,12 @@ import { project } from './phiBall.js';
 const DEG = 180 / Math.PI;
 
 /**
- * The direct-R figures of `keyframes` with { levels, closed }: { frames, diag, worst: {
- * detDeviation, sigmaMin, sigmaMax, orthogonality }, worstIndex (the frame with the smallest
- * singular value), notRotations (frames with ‖RᵀR − I‖ > 1e-9) }. `shown` ({ frames, diag })
- * passes direct-R frames already densified and diagnosed for the same keyframes and settings.
+ * The direct-R figures of the direct-R `frames` and their diagnostics `diag` (the store's
+ * framesOf / diagnosticsOf): { frames, diag, worst: { detDeviation, sigmaMin, sigmaMax,
+ * orthogonality }, worstIndex (the frame with the smallest singular value), notRotations
+ * (frames with ‖RᵀR − I‖ > 1e-9) }.
  */
-export function directRFigures(keyframes, { levels, closed = false }, shown = null) {
-  const frames = shown?.frames ?? densify(keyframes, { scheme: 'direct-r', levels, closed });
-  const diag = shown?.diag ?? diagnose(frames);
+export function directRFigures({ frames, diag }) {
   let worstIndex = 0;
   let notRotations = 0;
   for (let i = 0; i < diag.count; i++) {
@@ -30,12 +26,12 @@ export function directRFigures(keyframes, { levels, closed = false }, shown = nu
 }
 
 /**
- * The repair of direct-R by the nearest rotation, against log-exp: { largestAngle (radians,
- * between repaired direct-R and log-exp frames), at (its frame), smallestDet (of the direct-R
- * matrices; the projection breaks down when it nears 0) }.
+ * The repair of direct-R by the nearest rotation, against the log-exp frames `reference` of the
+ * same keyframes and settings: { largestAngle (radians, between repaired direct-R and log-exp
+ * frames), at (its frame), smallestDet (of the direct-R matrices; the projection breaks down
+ * when it nears 0) }.
  */
-export function repairFigures(figures, keyframes, { levels, closed = false }) {
-  const reference = densify(keyframes, { scheme: 'log-exp', levels, closed });
+export function repairFigures(figures, reference) {
   let largestAngle = 0;
   let at = 0;
   let smallestDet = Infinity;
@@ -85,7 +81,10 @@ function drawCube(ctx, M, cx, cy, scale, colours) {
   });
 }
 
-/** The panel. Returns { element, update(keyframes, settings), figures }. */
+/**
+ * The panel. Returns { element, repairElement, update(settings, shown), updateRepair(settings,
+ * logExp, shown) }; `shown` is { frames, diag } of direct-R, `logExp` the log-exp frames.
+ */
 export function createDirectR() {
   const list = h('dl', { class: 'figures', id: 'direct-r-figures' });
   const canvas = h('canvas', { class: 'cube-picture', width: '440', height: '220', role: 'img' });
@@ -108,9 +107,9 @@ export function createDirectR() {
     element,
     repairElement: repair,
     state,
-    /** Recomputes the figures (densify and diagnose, or `shown` frames and diagnostics). */
-    update(keyframes, settings, shown = null) {
-      const f = directRFigures(keyframes, settings, shown);
+    /** Shows the figures of the direct-R frames and diagnostics `shown`. */
+    update(settings, shown) {
+      const f = directRFigures(shown);
       state.figures = f;
       const w = f.worst;
       const tWorst = f.worstIndex * f.frames.step;
@@ -152,11 +151,9 @@ export function createDirectR() {
       canvas.setAttribute('aria-label', text);
     },
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
-    updateRepair(keyframes, settings) {
-      const count = state.figures?.frames.rotations.length;
-      if (count !== frameCount(keyframes.length, settings.levels, settings.closed))
-        this.update(keyframes, settings);
-      const r = repairFigures(state.figures, keyframes, settings);
+    updateRepair(settings, logExp, shown) {
+      if (state.figures?.frames !== shown.frames) this.update(settings, shown);
+      const r = repairFigures(state.figures, logExp);
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =
         `For the current keyframes, repaired direct-R differs from log-exp by up to ` +

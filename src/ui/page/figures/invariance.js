@@ -42,11 +42,13 @@ export function turnFrames(frames, G) {
 
 /**
  * The gap between S(G·R) and G·S(R) for one scheme: { turnedFirst, turnedAfter, angle (largest,
- * radians; for direct-R undefined), entries (largest |entry| difference), position }.
+ * radians; for direct-R undefined), entries (largest |entry| difference), position }. `frames`
+ * is S(R), the frames of `keyframes` with these settings (the store's framesOf); S(G·R), of
+ * keyframes the user never set, is computed here.
  */
-export function invarianceGap(keyframes, G, { scheme, levels, closed = false }) {
+export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
-  const turnedAfter = turnFrames(densify(keyframes, { scheme, levels, closed }), G);
+  const turnedAfter = turnFrames(frames, G);
   let angle = 0;
   let entries = 0;
   let position = 0;
@@ -123,7 +125,7 @@ export function createInvariance(app) {
     const g = G();
     angleText.textContent = `${angle.value}°`;
     const rows = SCHEMES.map(({ id, label }) => {
-      const gap = invarianceGap(app.keyframes, g, { ...settings, scheme: id });
+      const gap = invarianceGap(app.keyframes, g, { ...settings, scheme: id }, app.framesOf(id));
       return { id, label, gap };
     });
     replace(

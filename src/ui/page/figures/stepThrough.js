@@ -1,7 +1,6 @@
 // Step-through: for any frame of the dense path, the pass of subdivision that inserted it, its
 // parents in the previous pass, their weights and values, and the result, checked against
 // the frame the sketch draws (`app.frames`).
-import { densify } from '../../../math/path.js';
 import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
@@ -24,18 +23,19 @@ function twos(i) {
 const logOf = (R) => Array.from(RToPhiUnchecked(R, new Float64Array(3)));
 
 /**
- * Explains frame `index` of the path of `keyframes` with { scheme, levels, closed }.
+ * Explains frame `index` of the path with { scheme, levels, closed }; `framesAt(level)` gives
+ * the frames of the same keyframes and scheme after `level` passes (the store's framesOf).
  * Returns { kind: 'keyframe', keyframe } for a keyframe, and otherwise { kind: 'inserted',
  * pass, indexInPass, t, parents: [{ index, t, weight, phi?, R, relative? }], base?, combined,
  * position, R } where `combined` is what the rule produced (φ for the φ-schemes, the matrix for
  * direct-R, the combined relative log for SLERP and log-exp) and R the resulting matrix.
  */
-export function explainFrame(keyframes, { scheme, levels, closed = false }, index) {
+export function explainFrame({ scheme, levels, closed = false }, index, framesAt) {
   const perKey = 2 ** levels;
   if (index % perKey === 0) return { kind: 'keyframe', keyframe: index / perKey };
   const pass = levels - twos(index);
   const indexInPass = index / 2 ** (levels - pass);
-  const previous = densify(keyframes, { scheme, levels: pass - 1, closed });
+  const previous = framesAt(pass - 1);
   const n = previous.count;
   const p = (indexInPass - 1) / 2;
   const at = (q) => (closed ? (q + n) % n : Math.min(n - 1, Math.max(0, q)));
@@ -149,7 +149,7 @@ export function createStepThrough(app) {
     range.value = String(current);
     number.value = String(current);
     const settings = readSettings(app);
-    const info = explainFrame(app.keyframes, settings, current);
+    const info = explainFrame(settings, current, (level) => app.framesOf(settings.scheme, level));
     if (info.kind === 'keyframe') {
       replace(
         output,

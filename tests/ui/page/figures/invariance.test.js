@@ -7,9 +7,15 @@ import {
   turnKeyframes,
 } from '../../../../src/ui/page/figures/invariance.js';
 import { expectClose } from '../../../helpers/close.js';
-import { defaultKeyframes } from '../../fakeApp.js';
+import { createTestApp, defaultKeyframes } from '../../../helpers/app.js';
 
 const keyframes = defaultKeyframes();
+
+/** invarianceGap with S(R) from the store's frames of `list`. */
+function gapOf(list, G, { scheme, levels }) {
+  const app = createTestApp({ keyframes: list, levels });
+  return invarianceGap(list, G, { scheme, levels }, app.framesOf(scheme));
+}
 
 describe('rotationG', () => {
   it('turns by the given degrees about the named axis', () => {
@@ -40,7 +46,7 @@ describe('invarianceGap', () => {
   const G = rotationG('oblique', 90);
   it('is rounding only for log-exp, SLERP and direct-R', () => {
     for (const scheme of ['log-exp', 'slerp', 'direct-r']) {
-      const gap = invarianceGap(keyframes, G, { scheme, levels: 3 });
+      const gap = gapOf(keyframes, G, { scheme, levels: 3 });
       expect(gap.entries, scheme).toBeLessThan(1e-12);
       expect(gap.position, scheme).toBeLessThan(1e-12);
     }
@@ -48,14 +54,14 @@ describe('invarianceGap', () => {
 
   it('is large for the φ-schemes on the default keyframes (the path depends on the frame)', () => {
     for (const scheme of ['linear', 'four-point']) {
-      const gap = invarianceGap(keyframes, G, { scheme, levels: 3 });
+      const gap = gapOf(keyframes, G, { scheme, levels: 3 });
       expect(gap.angle, scheme).toBeGreaterThan(0.1);
       expect(gap.position, scheme).toBeLessThan(1e-12);
     }
   });
 
   it('leaves the angle undefined for direct-R, whose frames are not rotations', () => {
-    expect(invarianceGap(keyframes, G, { scheme: 'direct-r', levels: 1 }).angle).toBe(undefined);
+    expect(gapOf(keyframes, G, { scheme: 'direct-r', levels: 1 }).angle).toBe(undefined);
   });
 
   it('is zero for the φ-schemes when G turns about the common axis of the keyframes', () => {
@@ -63,7 +69,7 @@ describe('invarianceGap', () => {
       position: [i, 0, 0],
       rotation: rotationG('z', (a * 180) / Math.PI),
     }));
-    const gap = invarianceGap(sameAxis, rotationG('z', 40), { scheme: 'four-point', levels: 3 });
+    const gap = gapOf(sameAxis, rotationG('z', 40), { scheme: 'four-point', levels: 3 });
     expect(gap.angle).toBeLessThan(1e-12);
   });
 });

@@ -1,14 +1,23 @@
 import { describe, expect, it } from 'vitest';
 import { densify, SCHEMES } from '../../../../src/math/path.js';
 import { explainFrame, largestDifference } from '../../../../src/ui/page/figures/stepThrough.js';
-import { defaultKeyframes } from '../../fakeApp.js';
+import { createTestApp, defaultKeyframes } from '../../../helpers/app.js';
 
 const keyframes = defaultKeyframes();
+
+const apps = new Map();
+/** explainFrame with the earlier passes from a store holding `list` and `settings`. */
+function explain(list, settings, index) {
+  const key = JSON.stringify([list, settings]);
+  if (!apps.has(key)) apps.set(key, createTestApp({ keyframes: list, ...settings }));
+  const app = apps.get(key);
+  return explainFrame(settings, index, (level) => app.framesOf(settings.scheme, level));
+}
 
 describe('explainFrame', () => {
   it('names keyframes as keyframes, at every multiple of 2^levels', () => {
     for (const k of [0, 1, 2, 3]) {
-      expect(explainFrame(keyframes, { scheme: 'four-point', levels: 3 }, k * 8)).toEqual({
+      expect(explain(keyframes, { scheme: 'four-point', levels: 3 }, k * 8)).toEqual({
         kind: 'keyframe',
         keyframe: k,
       });
@@ -17,30 +26,30 @@ describe('explainFrame', () => {
 
   it('finds the pass that inserted a frame and its index in that pass', () => {
     // Frame 12 of a 3-level path: 12 = 3·4, so pass 1 inserted it as its frame 3.
-    const info = explainFrame(keyframes, { scheme: 'four-point', levels: 3 }, 12);
+    const info = explain(keyframes, { scheme: 'four-point', levels: 3 }, 12);
     expect(info).toMatchObject({ kind: 'inserted', pass: 1, indexInPass: 3, t: 1.5 });
     expect(info.parents.map((p) => p.index)).toEqual([0, 1, 2, 3]);
-    const odd = explainFrame(keyframes, { scheme: 'four-point', levels: 3 }, 5);
+    const odd = explain(keyframes, { scheme: 'four-point', levels: 3 }, 5);
     expect(odd).toMatchObject({ pass: 3, indexInPass: 5 });
     expect(odd.parents.map((p) => p.index)).toEqual([1, 2, 3, 4]);
   });
 
   it('clamps the parents at the ends as the seed does (x(0) twice)', () => {
-    const info = explainFrame(keyframes, { scheme: 'four-point', levels: 2 }, 2);
+    const info = explain(keyframes, { scheme: 'four-point', levels: 2 }, 2);
     expect(info.parents.map((p) => p.index)).toEqual([0, 0, 1, 2]);
     expect(info.parents.map((p) => p.weight)).toEqual([-1 / 16, 9 / 16, 9 / 16, -1 / 16]);
-    const last = explainFrame(keyframes, { scheme: 'four-point', levels: 1 }, 5);
+    const last = explain(keyframes, { scheme: 'four-point', levels: 1 }, 5);
     expect(last.parents.map((p) => p.index)).toEqual([1, 2, 3, 3]);
   });
 
   it('wraps the parents around on a closed path', () => {
-    const info = explainFrame(keyframes, { scheme: 'four-point', levels: 1, closed: true }, 7);
+    const info = explain(keyframes, { scheme: 'four-point', levels: 1, closed: true }, 7);
     expect(info.parents.map((p) => p.index)).toEqual([2, 3, 0, 1]);
   });
 
   it('uses two parents with weights 1/2 for linear and SLERP', () => {
     for (const scheme of ['linear', 'slerp']) {
-      const info = explainFrame(keyframes, { scheme, levels: 2 }, 6);
+      const info = explain(keyframes, { scheme, levels: 2 }, 6);
       expect(info.parents.map((p) => [p.index, p.weight])).toEqual([
         [1, 0.5],
         [2, 0.5],
@@ -56,7 +65,7 @@ describe('explainFrame', () => {
         let worst = 0;
         let worstPosition = 0;
         for (let i = 1; i < frames.count; i++) {
-          const info = explainFrame(keyframes, { scheme: id, levels, closed }, i);
+          const info = explain(keyframes, { scheme: id, levels, closed }, i);
           if (info.kind === 'keyframe') continue;
           worst = Math.max(worst, largestDifference(info.R, frames.rotations[i]));
           const p = frames.positions[i];
@@ -72,7 +81,7 @@ describe('explainFrame', () => {
   });
 
   it('combines φ with the 4-point weights for the seed scheme', () => {
-    const info = explainFrame(keyframes, { scheme: 'four-point', levels: 1 }, 3);
+    const info = explain(keyframes, { scheme: 'four-point', levels: 1 }, 3);
     const expected = [0, 1, 2].map(
       (c) =>
         (-info.parents[0].phi[c] +

@@ -1,0 +1,110 @@
+// Everything the page shows that follows from the keyframes and settings, in one place: the
+// dense frames of any scheme (at the current level or an earlier pass) and their diagnostics.
+// The store computes the shown and compared frames at once on every change (so bad input
+// throws before anything changes) and the rest on first use; each lives until the next change.
+import { diagnose } from '../math/diagnostics.js';
+import { densify } from '../math/path.js';
+import { createRollingMedian } from './rollingMedian.js';
+
+/**
+ * @typedef {ReturnType<typeof densify>} Frames
+ * @typedef {ReturnType<typeof diagnose>} Diagnostics
+ * @typedef {{ keyframes: import('./keyframes.js').Keyframe[], scheme: string, levels: number,
+ *   closed: boolean, compare: string | null }} Setup
+ * @typedef {{ setup: Setup, frames: Frames, compareFrames: Frames | null, ms: number }} Computed
+ */
+
+/** Creates the cache of derived data, with the timings of its eager recomputations. */
+export function createDerived() {
+  const computeTimes = createRollingMedian(60);
+  let lastComputeMs = 0;
+  /** @type {Setup | null} */
+  let setup = null;
+  /** @type {Map<string, Frames>} */
+  let frames = new Map();
+  /** @type {Map<string, Diagnostics>} */
+  let diagnostics = new Map();
+
+  const key = (/** @type {string} */ scheme, /** @type {number} */ levels) => `${scheme}@${levels}`;
+
+  /**
+   * Densifies `next` with its scheme and compare scheme; throws a clear error for bad input
+   * and changes nothing. Pass the result to `accept`.
+   * @param {Setup} next
+   * @returns {Computed}
+   */
+  function compute(next) {
+    const t0 = performance.now();
+    const options = { levels: next.levels, closed: next.closed };
+    const shown = densify(next.keyframes, { ...options, scheme: next.scheme });
+    const compareFrames = next.compare
+      ? densify(next.keyframes, { ...options, scheme: next.compare })
+      : null;
+    return { setup: next, frames: shown, compareFrames, ms: performance.now() - t0 };
+  }
+
+  /**
+   * Makes `computed` the current data and forgets everything derived from the old setup.
+   * @param {Computed} computed
+   */
+  function accept(computed) {
+    setup = computed.setup;
+    frames = new Map([[key(setup.scheme, setup.levels), computed.frames]]);
+    if (computed.compareFrames) {
+      frames.set(key(/** @type {string} */ (setup.compare), setup.levels), computed.compareFrames);
+    }
+    diagnostics = new Map();
+    lastComputeMs = computed.ms;
+    computeTimes.add(computed.ms);
+  }
+
+  /**
+   * The frames of `scheme` for the current keyframes, at `levels` passes (default: the
+   * current level; `levels − 1` is the previous pass). Read-only.
+   * @param {string} scheme
+   * @param {number} [levels]
+   * @returns {Frames}
+   */
+  function framesOf(scheme, levels = setup.levels) {
+    const k = key(scheme, levels);
+    let f = frames.get(k);
+    if (!f) {
+      f = densify(setup.keyframes, { scheme, levels, closed: setup.closed });
+      frames.set(k, f);
+    }
+    return f;
+  }
+
+  /**
+   * The diagnostics of `framesOf(scheme)` (current level). Read-only.
+   * @param {string} scheme
+   * @returns {Diagnostics}
+   */
+  function diagnosticsOf(scheme) {
+    let d = diagnostics.get(scheme);
+    if (!d) {
+      d = diagnose(framesOf(scheme));
+      diagnostics.set(scheme, d);
+    }
+    return d;
+  }
+
+  return {
+    compute,
+    accept,
+    framesOf,
+    diagnosticsOf,
+    /** Milliseconds of the last eager recomputation (shown and compared frames). */
+    get lastComputeMs() {
+      return lastComputeMs;
+    },
+    /** Median over the last 60 eager recomputations, in milliseconds. */
+    get computeMs() {
+      return computeTimes.median();
+    },
+    /** Forgets the recomputation timings (for benchmarks). */
+    clearComputeTimes() {
+      computeTimes.clear();
+    },
+  };
+}
