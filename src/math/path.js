@@ -16,6 +16,7 @@
  * The keyframes stay exactly at indices k·2^levels. Frames are returned as views into two
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
+import { InputError } from './errors.js';
 import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
 import { subdividedCount, subdivideFlat, tensionOf } from './subdivision.js';
 
@@ -46,12 +47,12 @@ export function validateKeyframes(keyframes, { closed = false } = {}) {
   if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
   const least = closed ? 3 : 2;
   if (keyframes.length < least) {
-    throw new RangeError(
+    throw new InputError(
       `at least ${least} keyframes are needed${closed ? ' for a closed path' : ''}, got ${keyframes.length}`,
     );
   }
   if (keyframes.length > MAX_KEYFRAMES) {
-    throw new RangeError(`at most ${MAX_KEYFRAMES} keyframes are allowed, got ${keyframes.length}`);
+    throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are allowed, got ${keyframes.length}`);
   }
   keyframes.forEach((k, i) => {
     if (k == null || typeof k !== 'object')
@@ -65,7 +66,7 @@ export function validateKeyframes(keyframes, { closed = false } = {}) {
 /** Throws a clear RangeError unless `levels` is an integer in [0, MAX_LEVELS]. */
 export function validateLevels(levels) {
   if (!Number.isInteger(levels) || levels < 0 || levels > MAX_LEVELS) {
-    throw new RangeError(`levels must be a whole number from 0 to ${MAX_LEVELS}, got ${levels}`);
+    throw new InputError(`levels must be a whole number from 0 to ${MAX_LEVELS}, got ${levels}`);
   }
   return levels;
 }
@@ -73,7 +74,7 @@ export function validateLevels(levels) {
 /** Throws a clear RangeError unless `scheme` is one of SCHEMES' ids. */
 export function validateScheme(scheme) {
   if (!SCHEME_IDS.includes(scheme)) {
-    throw new RangeError(`unknown scheme "${scheme}"; expected one of ${SCHEME_IDS.join(', ')}`);
+    throw new InputError(`unknown scheme "${scheme}"; expected one of ${SCHEME_IDS.join(', ')}`);
   }
   return scheme;
 }

@@ -1,3 +1,4 @@
+import { InputError } from './errors.js';
 import { mat3, vec3 } from 'gl-matrix';
 import { nearestRotationQuaternion } from './eigen.js';
 import { polarFactor } from './polar.js';
@@ -164,18 +165,18 @@ export function isRotation(M) {
 /** Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise. */
 export function assertRotation(M, what = 'R') {
   const problem = rotationProblem(M);
-  if (problem) throw new RangeError(`${what} is not a rotation matrix: it ${problem}`);
+  if (problem) throw new InputError(`${what} is not a rotation matrix: it ${problem}`);
   return M;
 }
 
 /** Throws a RangeError naming `what` unless v is 3 finite numbers. */
 export function assertVector3(v, what = 'phi') {
   if (v == null || typeof v.length !== 'number' || v.length !== 3) {
-    throw new RangeError(`${what} must be 3 numbers, got ${describe(v)}`);
+    throw new InputError(`${what} must be 3 numbers, got ${describe(v)}`);
   }
   for (let k = 0; k < 3; k++) {
     if (typeof v[k] !== 'number' || !Number.isFinite(v[k])) {
-      throw new RangeError(`${what} must be 3 finite numbers; entry ${k + 1} is ${v[k]}`);
+      throw new InputError(`${what} must be 3 finite numbers; entry ${k + 1} is ${v[k]}`);
     }
   }
   return v;
@@ -346,7 +347,7 @@ export function RFromQuaternion(q, out = new Float64Array(9)) {
  */
 export function nearestRotation(M, out = new Float64Array(9)) {
   for (let k = 0; k < 9; k++) {
-    if (!Number.isFinite(M[k])) throw new RangeError('nearestRotation: M has a non-finite entry');
+    if (!Number.isFinite(M[k])) throw new InputError('nearestRotation: M has a non-finite entry');
   }
   // Newton's polar iteration is fast; for det M ≤ 0 or nearly singular M, Horn's
   // eigenvector method gives the nearest rotation for every M.

@@ -1,3 +1,4 @@
+import { InputError } from './errors.js';
 /**
  * One step of interpolating subdivision: a new value between every two consecutive values.
  *
@@ -21,11 +22,11 @@ export const RULES = Object.freeze(['linear', 'four-point']);
 export function tensionOf(rule, tension) {
   if (rule === 'linear') return 0;
   if (rule !== 'four-point') {
-    throw new RangeError(`unknown subdivision rule "${rule}"; expected one of ${RULES.join(', ')}`);
+    throw new InputError(`unknown subdivision rule "${rule}"; expected one of ${RULES.join(', ')}`);
   }
   const w = tension ?? FOUR_POINT_TENSION;
   if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
+    throw new InputError(`tension must be a finite number, got ${w}`);
   }
   return w;
 }
@@ -75,21 +76,21 @@ export function subdivideFlat(src, n, dim, w, closed, out) {
 export function subdivide(values, rule, { tension, closed = false } = {}) {
   const w = tensionOf(rule, tension);
   if (!Array.isArray(values) || values.length < 2) {
-    throw new RangeError(`subdivide needs at least 2 values, got ${describeCount(values)}`);
+    throw new InputError(`subdivide needs at least 2 values, got ${describeCount(values)}`);
   }
   const n = values.length;
   const dim = values[0]?.length;
   if (!Number.isInteger(dim) || dim < 1) {
-    throw new RangeError('subdivide: each value must be a non-empty array of numbers');
+    throw new InputError('subdivide: each value must be a non-empty array of numbers');
   }
   const src = new Float64Array(n * dim);
   values.forEach((v, i) => {
     if (v?.length !== dim) {
-      throw new RangeError(`subdivide: value ${i} has ${v?.length} numbers, value 0 has ${dim}`);
+      throw new InputError(`subdivide: value ${i} has ${v?.length} numbers, value 0 has ${dim}`);
     }
     for (let d = 0; d < dim; d++) {
       if (typeof v[d] !== 'number' || !Number.isFinite(v[d])) {
-        throw new RangeError(`subdivide: value ${i} has a non-finite number at ${d}: ${v[d]}`);
+        throw new InputError(`subdivide: value ${i} has a non-finite number at ${d}: ${v[d]}`);
       }
       src[i * dim + d] = v[d];
     }

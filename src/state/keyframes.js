@@ -1,5 +1,6 @@
 // Keyframes as the state holds them: { position: [x, y, z], rotation: R } with R a mat3
 // (9 numbers, column-major). Validation, copying and the axis–angle form the panel shows.
+import { InputError } from '../math/errors.js';
 import { assertRotation, phiToR, RToPhi } from '../math/rotation.js';
 
 /** Fewest keyframes a path needs. */
@@ -34,10 +35,10 @@ function finiteVector(value, length) {
  */
 export function validatePosition(position, what = 'position') {
   if (!finiteVector(position, 3)) {
-    throw new Error(`${what} must be three finite numbers [x, y, z]`);
+    throw new InputError(`${what} must be three finite numbers [x, y, z]`);
   }
   if (Array.from(position).some((x) => Math.abs(x) > POSITION_LIMIT)) {
-    throw new Error(`${what} must lie within ±${POSITION_LIMIT} on every axis`);
+    throw new InputError(`${what} must lie within ±${POSITION_LIMIT} on every axis`);
   }
   return Array.from(position);
 }
@@ -47,32 +48,32 @@ export function validatePosition(position, what = 'position') {
  * Accepts `rotation` (9 numbers, column-major) or, for console users, `phi` (3 numbers, θu).
  */
 export function validateKeyframe(kf, what = 'keyframe') {
-  if (kf === null || typeof kf !== 'object') throw new Error(`${what} must be an object`);
+  if (kf === null || typeof kf !== 'object') throw new InputError(`${what} must be an object`);
   const position = validatePosition(kf.position, `${what}: position`);
   let rotation;
   if (kf.rotation !== undefined) {
     if (!finiteVector(kf.rotation, 9)) {
-      throw new Error(`${what}: rotation must be 9 finite numbers (column-major 3×3)`);
+      throw new InputError(`${what}: rotation must be 9 finite numbers (column-major 3×3)`);
     }
     assertRotation(Array.from(kf.rotation), `${what}: rotation`);
     rotation = Array.from(kf.rotation);
   } else if (kf.phi !== undefined) {
-    if (!finiteVector(kf.phi, 3)) throw new Error(`${what}: phi must be three finite numbers`);
+    if (!finiteVector(kf.phi, 3)) throw new InputError(`${what}: phi must be three finite numbers`);
     rotation = Array.from(phiToR(Array.from(kf.phi)));
   } else {
-    throw new Error(`${what} needs a rotation (9 numbers) or a phi (3 numbers)`);
+    throw new InputError(`${what} needs a rotation (9 numbers) or a phi (3 numbers)`);
   }
   return { position, rotation };
 }
 
 /** Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws. */
 export function validateKeyframes(list) {
-  if (!Array.isArray(list)) throw new Error('keyframes must be an array');
+  if (!Array.isArray(list)) throw new InputError('keyframes must be an array');
   if (list.length < MIN_KEYFRAMES) {
-    throw new Error(`a path needs at least ${MIN_KEYFRAMES} keyframes (got ${list.length})`);
+    throw new InputError(`a path needs at least ${MIN_KEYFRAMES} keyframes (got ${list.length})`);
   }
   if (list.length > MAX_KEYFRAMES) {
-    throw new Error(`at most ${MAX_KEYFRAMES} keyframes are supported (got ${list.length})`);
+    throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are supported (got ${list.length})`);
   }
   return list.map((kf, i) => validateKeyframe(kf, `keyframe ${i + 1}`));
 }
@@ -93,12 +94,12 @@ export function toAxisAngleDegrees(R) {
  * Throws an Error for a zero or non-finite axis or a non-finite angle.
  */
 export function fromAxisAngleDegrees(axis, angle) {
-  if (!finiteVector(axis, 3)) throw new Error('the axis must be three finite numbers');
+  if (!finiteVector(axis, 3)) throw new InputError('the axis must be three finite numbers');
   if (typeof angle !== 'number' || !Number.isFinite(angle)) {
-    throw new Error('the angle must be a finite number of degrees');
+    throw new InputError('the angle must be a finite number of degrees');
   }
   const length = Math.hypot(axis[0], axis[1], axis[2]);
-  if (length < 1e-9) throw new Error('the axis must not be zero');
+  if (length < 1e-9) throw new InputError('the axis must not be zero');
   const s = (angle * Math.PI) / 180 / length;
   return Array.from(phiToR([axis[0] * s, axis[1] * s, axis[2] * s]));
 }

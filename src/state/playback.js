@@ -1,4 +1,5 @@
 // The playback clock: a parameter time in [0, 1] along the dense frames, advanced by wall time.
+import { InputError } from '../math/errors.js';
 import { validateSpeed } from './settings.js';
 
 /**
@@ -68,7 +69,7 @@ export function createClock({ speed, loop, playing = true, time = 0 }) {
     /** @param {number} t the time in [0, 1] */
     setTime(t) {
       if (typeof t !== 'number' || !(t >= 0 && t <= 1)) {
-        throw new RangeError(`time must be a number from 0 to 1 (got ${t})`);
+        throw new InputError(`time must be a number from 0 to 1 (got ${t})`);
       }
       clock.time = t;
     },

@@ -1,4 +1,5 @@
 // The settings a user picks, with their allowed values and defaults.
+import { InputError } from '../math/errors.js';
 
 /** Scheme ids, in the order the controls list them (see src/math/path.js). */
 export const SCHEME_IDS = ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'];
@@ -12,7 +13,9 @@ export const SPEED_RANGE = [0.05, 8];
 /** Throws an Error unless `id` is a scheme id. */
 export function validateScheme(id, what = 'scheme') {
   if (!SCHEME_IDS.includes(id)) {
-    throw new Error(`${what} must be one of ${SCHEME_IDS.join(', ')} (got ${JSON.stringify(id)})`);
+    throw new InputError(
+      `${what} must be one of ${SCHEME_IDS.join(', ')} (got ${JSON.stringify(id)})`,
+    );
   }
   return id;
 }
@@ -20,7 +23,7 @@ export function validateScheme(id, what = 'scheme') {
 /** Throws a RangeError unless `n` is an integer from 0 to MAX_LEVELS; returns it. */
 export function validateLevels(n) {
   if (typeof n !== 'number' || !Number.isInteger(n) || n < 0 || n > MAX_LEVELS) {
-    throw new RangeError(
+    throw new InputError(
       `subdivision levels must be a whole number from 0 to ${MAX_LEVELS} (got ${String(n)}); ` +
         `each level doubles the frames, and more than ${MAX_LEVELS} would freeze the page`,
     );
@@ -36,7 +39,7 @@ export function validateSpeed(speed) {
     speed < SPEED_RANGE[0] ||
     speed > SPEED_RANGE[1]
   ) {
-    throw new RangeError(
+    throw new InputError(
       `speed must be from ${SPEED_RANGE[0]} to ${SPEED_RANGE[1]} (got ${speed})`,
     );
   }

@@ -1,4 +1,5 @@
 // Snapshots: a JSON-able record of everything the user set, for saving and sharing.
+import { InputError } from '../math/errors.js';
 import { validateKeyframes } from './keyframes.js';
 import { VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
 
@@ -11,10 +12,10 @@ export const SNAPSHOT_VERSION = 1;
  */
 export function validateSnapshot(snapshot, defaults) {
   if (snapshot === null || typeof snapshot !== 'object' || Array.isArray(snapshot)) {
-    throw new Error('a snapshot must be an object');
+    throw new InputError('a snapshot must be an object');
   }
   if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
-    throw new Error(
+    throw new InputError(
       `snapshot version ${snapshot.version} is not supported (expected ${SNAPSHOT_VERSION})`,
     );
   }
@@ -23,21 +24,23 @@ export function validateSnapshot(snapshot, defaults) {
   const scheme = validateScheme(pick('scheme'));
   const levels = validateLevels(pick('levels'));
   const closed = pick('closed');
-  if (typeof closed !== 'boolean') throw new Error('snapshot.closed must be true or false');
+  if (typeof closed !== 'boolean') throw new InputError('snapshot.closed must be true or false');
   const compare = pick('compare');
   if (compare !== null) validateScheme(compare, 'snapshot.compare');
   const view = { ...defaults.view };
   const given = pick('view');
   if (given === null || typeof given !== 'object')
-    throw new Error('snapshot.view must be an object');
+    throw new InputError('snapshot.view must be an object');
   for (const [layer, on] of Object.entries(given)) {
-    if (!VIEW_LAYERS.includes(layer)) throw new Error(`snapshot.view: unknown layer '${layer}'`);
-    if (typeof on !== 'boolean') throw new Error(`snapshot.view.${layer} must be true or false`);
+    if (!VIEW_LAYERS.includes(layer))
+      throw new InputError(`snapshot.view: unknown layer '${layer}'`);
+    if (typeof on !== 'boolean')
+      throw new InputError(`snapshot.view.${layer} must be true or false`);
     view[layer] = on;
   }
   const speed = validateSpeed(pick('speed'));
   const loop = pick('loop');
-  if (typeof loop !== 'boolean') throw new Error('snapshot.loop must be true or false');
+  if (typeof loop !== 'boolean') throw new InputError('snapshot.loop must be true or false');
   return {
     version: SNAPSHOT_VERSION,
     keyframes,

@@ -3,6 +3,7 @@
 // Derived data (the dense frames of the shown and compared schemes, other schemes' frames,
 // earlier passes, diagnostics) comes from derived.js, computed when the keyframes or a
 // setting change and read by the views; the playback clock is playback.js's.
+import { InputError } from '../math/errors.js';
 import { SCHEMES } from '../math/path.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
@@ -128,7 +129,7 @@ export function createStore({ preset = 'default' } = {}) {
 
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
-      throw new RangeError(`no keyframe ${i} (there are ${state.keyframes.length}, from 0)`);
+      throw new InputError(`no keyframe ${i} (there are ${state.keyframes.length}, from 0)`);
     }
   }
 
@@ -260,7 +261,7 @@ export function createStore({ preset = 'default' } = {}) {
     },
     setView(layer, on) {
       if (!VIEW_LAYERS.includes(layer)) {
-        throw new Error(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
+        throw new InputError(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
       }
       if (typeof on !== 'boolean')
         throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
@@ -293,7 +294,7 @@ export function createStore({ preset = 'default' } = {}) {
     /** Inserts a keyframe after `after` (default: the selected one) and selects it. */
     insertKeyframe(after = state.selected, keyframe) {
       if (state.keyframes.length >= MAX_KEYFRAMES) {
-        throw new Error(`at most ${MAX_KEYFRAMES} keyframes are supported`);
+        throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are supported`);
       }
       const n = state.keyframes.length;
       const i = Number.isInteger(after) && after >= 0 && after < n ? after : n - 1;
@@ -327,7 +328,7 @@ export function createStore({ preset = 'default' } = {}) {
     deleteKeyframe(i = state.selected) {
       const least = state.closed ? MIN_KEYFRAMES + 1 : MIN_KEYFRAMES;
       if (state.keyframes.length <= least) {
-        throw new Error(
+        throw new InputError(
           `a${state.closed ? ' closed' : ''} path needs at least ${least} keyframes; none was deleted`,
         );
       }
@@ -346,7 +347,7 @@ export function createStore({ preset = 'default' } = {}) {
     loadPreset(id) {
       const preset = findPreset(id);
       if (!preset)
-        throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
+        throw new InputError(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
       clock.setTime(0);
       commitKeyframes(validateKeyframes(preset.keyframes()), {
         closed: preset.closed,
@@ -412,7 +413,7 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
       if (typeof id !== 'string' || id === '')
-        throw new Error('an overlay needs a non-empty string id');
+        throw new InputError('an overlay needs a non-empty string id');
       if (overlayFrames === null) {
         if (overlays.delete(id)) {
           overlaysVersion++;
