@@ -17,6 +17,8 @@ import {
   RToPhiUnchecked,
 } from './rotation.js';
 
+/** @typedef {import('./types.js').Mat3} Mat3 */
+
 /** Below this ‖RᵀR − I‖_F a frame counts as a rotation: singular values are 1 to rounding. */
 const ROTATION_EPSILON = 1e-12;
 
@@ -33,6 +35,7 @@ function distance3(data, i, j) {
  *   speedT, angularSpeed, crossings, worst }. `angularSpeed[i]` is the angle from frame i to
  * i + 1 divided by the parameter step (radians per keyframe interval), at `speedT[i]`;
  * `crossings` lists { index, t } where φ jumps across θ = π between frames index and index+1.
+ * @param {{ rotations: Mat3[], step?: number }} frames
  */
 export function diagnose(frames) {
   const { rotations } = frames;
@@ -117,6 +120,8 @@ export function diagnose(frames) {
  * Returns, for each pair of consecutive keyframe rotations, { index, phiDistance, angle,
  * longWay }: |φ_{i+1} − φ_i|, the true angle between them, and whether interpolating φ takes
  * the long way round (as from 170° to 190° about one axis, which φ sees as 170° to −170°).
+ * @param {Mat3[]} rotations
+ * @returns {{ index: number, phiDistance: number, angle: number, longWay: boolean }[]}
  */
 export function keyframeDetours(rotations) {
   const phi = new Float64Array(rotations.length * 3);

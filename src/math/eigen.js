@@ -1,3 +1,4 @@
+/** @typedef {import('./types.js').Mat3} Mat3 */
 /**
  * Eigen-decomposition of small symmetric matrices by cyclic Jacobi rotations, and what it
  * gives for 3×3 matrices: singular values and the nearest rotation.
@@ -13,6 +14,9 @@ const MAX_SWEEPS = 60;
  * Returns { values, vectors } of the symmetric n×n matrix A (row-major, length n²): values in
  * descending order and the unit eigenvectors as the rows of `vectors` (vectors[k] for values[k]).
  * A is not modified.
+ * @param {ArrayLike<number>} A row-major, n × n
+ * @param {number} n
+ * @returns {{ values: number[], vectors: number[][] }}
  */
 export function symmetricEigen(A, n) {
   const a = Float64Array.from(A);
@@ -70,6 +74,9 @@ const PAIRS = [0, 1, 0, 2, 1, 2];
  * Returns the singular values of a 3×3 column-major matrix M, largest first (into `out`
  * when given): the square roots of the eigenvalues of MᵀM, by cyclic Jacobi on a scratch
  * matrix with no allocation (the page diagnoses thousands of frames per change).
+ * @param {Mat3} M
+ * @param {number[] | Float64Array} [out]
+ * @returns {number[] | Float64Array}
  */
 export function singularValues(M, out = new Array(3)) {
   // MᵀM; it is symmetric, so row- or column-major does not matter.
@@ -119,6 +126,8 @@ export function singularValues(M, out = new Array(3)) {
  * trace(RᵀM). For det M > 0 it is the orthogonal polar factor of M. Written as Horn's
  * quaternion problem: trace(R(q)ᵀM) = qᵀNq with N symmetric 4×4, so q is N's top eigenvector.
  * This holds for every M, including singular ones and those with det M < 0.
+ * @param {Mat3} M
+ * @returns {number[]} [w, x, y, z], w ≥ 0
  */
 export function nearestRotationQuaternion(M) {
   const m00 = M[0], m10 = M[1], m20 = M[2], m01 = M[3], m11 = M[4], m21 = M[5], m02 = M[6], m12 = M[7], m22 = M[8]; // prettier-ignore

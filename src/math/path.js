@@ -20,6 +20,13 @@ import { InputError } from './errors.js';
 import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
 import { subdividedCount, subdivideFlat, tensionOf } from './subdivision.js';
 
+/**
+ * @typedef {import('./types.js').Keyframe} Keyframe
+ * @typedef {{ readonly positions: Float64Array[], readonly rotations: Float64Array[],
+ *   positionData: Float64Array, rotationData: Float64Array, count: number, step: number,
+ *   scheme: string, levels: number, closed: boolean }} Frames the dense frames of densify
+ */
+
 /** The schemes, in the order the page lists them, with their labels. */
 export const SCHEMES = Object.freeze([
   { id: 'linear', label: 'Linear' },
@@ -37,12 +44,23 @@ export const MAX_LEVELS = 8;
 /** The most keyframes densify accepts. */
 export const MAX_KEYFRAMES = 100;
 
-/** Returns the number of frames `levels` steps make of n keyframes. */
+/**
+ * Returns the number of frames `levels` steps make of n keyframes.
+ * @param {number} n
+ * @param {number} levels
+ * @param {boolean} [closed]
+ * @returns {number}
+ */
 export function frameCount(n, levels, closed = false) {
   return closed ? n * 2 ** levels : (n - 1) * 2 ** levels + 1;
 }
 
-/** Throws a clear Error unless `keyframes` is a valid list; returns it. */
+/**
+ * Throws a clear Error unless `keyframes` is a valid list; returns it.
+ * @param {*} keyframes any value
+ * @param {{ closed?: boolean }} [options]
+ * @returns {Keyframe[]}
+ */
 export function validateKeyframes(keyframes, { closed = false } = {}) {
   if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
   const least = closed ? 3 : 2;
@@ -63,7 +81,11 @@ export function validateKeyframes(keyframes, { closed = false } = {}) {
   return keyframes;
 }
 
-/** Throws a clear RangeError unless `levels` is an integer in [0, MAX_LEVELS]. */
+/**
+ * Throws a clear RangeError unless `levels` is an integer in [0, MAX_LEVELS].
+ * @param {*} levels any value
+ * @returns {number}
+ */
 export function validateLevels(levels) {
   if (!Number.isInteger(levels) || levels < 0 || levels > MAX_LEVELS) {
     throw new InputError(`levels must be a whole number from 0 to ${MAX_LEVELS}, got ${levels}`);
@@ -71,7 +93,11 @@ export function validateLevels(levels) {
   return levels;
 }
 
-/** Throws a clear RangeError unless `scheme` is one of SCHEMES' ids. */
+/**
+ * Throws a clear RangeError unless `scheme` is one of SCHEMES' ids.
+ * @param {*} scheme any value
+ * @returns {string}
+ */
 export function validateScheme(scheme) {
   if (!SCHEME_IDS.includes(scheme)) {
     throw new InputError(`unknown scheme "${scheme}"; expected one of ${SCHEME_IDS.join(', ')}`);
@@ -84,6 +110,10 @@ export function validateScheme(scheme) {
  * { positions, rotations, positionData, rotationData, count, step, scheme, levels, closed },
  * with (n − 1)·2^levels + 1 frames (n·2^levels when closed); `step` is the parameter step
  * between frames in keyframe units. Throws a clear Error for bad input.
+ * @param {Keyframe[]} keyframes
+ * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean }} [options]
+ *   scheme and levels are required (checked here)
+ * @returns {Frames}
  */
 export function densify(keyframes, { scheme, levels, tension, closed = false } = {}) {
   validateScheme(scheme);

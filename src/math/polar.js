@@ -1,3 +1,4 @@
+/** @typedef {import('./types.js').Mat3} Mat3 */
 /**
  * The orthogonal polar factor of a 3×3 matrix, M = Q·S with Q a rotation and S symmetric
  * positive definite (for det M > 0), by Higham's scaled Newton iteration
@@ -16,6 +17,9 @@ const CONVERGED = 1e-14;
 /**
  * Writes the polar factor of M into out and returns true, or returns false without a
  * result when det M ≤ 0 or M is too close to singular for the iteration to be trusted.
+ * @param {Mat3} M
+ * @param {Mat3} out
+ * @returns {boolean}
  */
 export function polarFactor(M, out) {
   let a0 = M[0], a1 = M[1], a2 = M[2], a3 = M[3], a4 = M[4], a5 = M[5], a6 = M[6], a7 = M[7], a8 = M[8]; // prettier-ignore

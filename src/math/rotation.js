@@ -3,6 +3,8 @@ import { mat3, vec3 } from 'gl-matrix';
 import { nearestRotationQuaternion } from './eigen.js';
 import { polarFactor } from './polar.js';
 
+/** @typedef {import('./types.js').Mat3} Mat3 @typedef {import('./types.js').Vec3} Vec3 */
+
 /**
  * Rotation matrices and rotation vectors.
  *
@@ -38,7 +40,11 @@ export const ORTHOGONALITY_TOLERANCE = 1e-6;
 /** Largest |det R − 1| accepted for a rotation. */
 export const DETERMINANT_TOLERANCE = 1e-6;
 
-/** Returns a new 3×3 identity matrix. */
+/**
+ * Returns a new 3×3 identity matrix.
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function identity(out = new Float64Array(9)) {
   out[0] = 1;
   out[1] = 0;
@@ -52,7 +58,12 @@ export function identity(out = new Float64Array(9)) {
   return out;
 }
 
-/** Returns the skew-symmetric matrix [phi]x, so that hat(phi)·v = phi × v. */
+/**
+ * Returns the skew-symmetric matrix [phi]x, so that hat(phi)·v = phi × v.
+ * @param {Vec3} phi
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function hat(phi, out = new Float64Array(9)) {
   const [x, y, z] = phi;
   out[0] = 0;
@@ -67,7 +78,12 @@ export function hat(phi, out = new Float64Array(9)) {
   return out;
 }
 
-/** Returns the vector of the skew-symmetric part of K, the inverse of hat on skew matrices. */
+/**
+ * Returns the vector of the skew-symmetric part of K, the inverse of hat on skew matrices.
+ * @param {Mat3} K
+ * @param {Vec3} [out]
+ * @returns {Vec3}
+ */
 export function vee(K, out = new Float64Array(3)) {
   out[0] = 0.5 * (K[5] - K[7]);
   out[1] = 0.5 * (K[6] - K[2]);
@@ -75,14 +91,25 @@ export function vee(K, out = new Float64Array(3)) {
   return out;
 }
 
-/** Returns the product A·B of two 3×3 matrices (out may alias A or B). */
+/**
+ * Returns the product A·B of two 3×3 matrices (out may alias A or B).
+ * @param {Mat3} A
+ * @param {Mat3} B
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function multiply(A, B, out = new Float64Array(9)) {
-  return mat3.multiply(out, A, B);
+  mat3.multiply(out, A, B);
+  return out;
 }
 
 /**
  * Returns Aᵀ·B without forming the transpose (out may alias A or B); hand-written because
  * gl-matrix has no fused transpose-multiply and the step-through calls it per frame.
+ * @param {Mat3} A
+ * @param {Mat3} B
+ * @param {Mat3} [out]
+ * @returns {Mat3}
  */
 export function multiplyTransposeA(A, B, out = new Float64Array(9)) {
   const a0 = A[0], a1 = A[1], a2 = A[2], a3 = A[3], a4 = A[4], a5 = A[5], a6 = A[6], a7 = A[7], a8 = A[8]; // prettier-ignore
@@ -99,22 +126,43 @@ export function multiplyTransposeA(A, B, out = new Float64Array(9)) {
   return out;
 }
 
-/** Returns the transpose of a 3×3 matrix (out may alias M). */
+/**
+ * Returns the transpose of a 3×3 matrix (out may alias M).
+ * @param {Mat3} M
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function transpose(M, out = new Float64Array(9)) {
-  return mat3.transpose(out, M);
+  mat3.transpose(out, M);
+  return out;
 }
 
-/** Returns M·v for a 3×3 matrix and a 3-vector. */
+/**
+ * Returns M·v for a 3×3 matrix and a 3-vector.
+ * @param {Mat3} M
+ * @param {Vec3} v
+ * @param {Vec3} [out]
+ * @returns {Vec3}
+ */
 export function apply(M, v, out = new Float64Array(3)) {
-  return vec3.transformMat3(out, v, M);
+  vec3.transformMat3(out, v, M);
+  return out;
 }
 
-/** Returns the determinant of a 3×3 matrix. */
+/**
+ * Returns the determinant of a 3×3 matrix.
+ * @param {Mat3} M
+ * @returns {number}
+ */
 export function det(M) {
   return mat3.determinant(M);
 }
 
-/** Returns ‖MᵀM − I‖_F, zero for a rotation (or a reflection). */
+/**
+ * Returns ‖MᵀM − I‖_F, zero for a rotation (or a reflection).
+ * @param {Mat3} M
+ * @returns {number}
+ */
 export function orthogonalityError(M) {
   let sum = 0;
   for (let i = 0; i < 3; i++) {
@@ -127,18 +175,31 @@ export function orthogonalityError(M) {
   return Math.sqrt(sum);
 }
 
-/** Returns the column-major matrix of a 3×3 array of rows, rows[i][j] = R(i, j). */
+/**
+ * Returns the column-major matrix of a 3×3 array of rows, rows[i][j] = R(i, j).
+ * @param {number[][]} rows
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function fromRows(rows, out = new Float64Array(9)) {
   for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) out[j * 3 + i] = rows[i][j];
   return out;
 }
 
-/** Returns the 3×3 array of rows, rows[i][j] = R(i, j), of a column-major matrix. */
+/**
+ * Returns the 3×3 array of rows, rows[i][j] = R(i, j), of a column-major matrix.
+ * @param {Mat3} R
+ * @returns {number[][]}
+ */
 export function toRows(R) {
   return [0, 1, 2].map((i) => [R[i], R[3 + i], R[6 + i]]);
 }
 
-/** Returns why M is not a rotation matrix, or null when it is one (within the tolerances). */
+/**
+ * Returns why M is not a rotation matrix, or null when it is one (within the tolerances).
+ * @param {*} M any value
+ * @returns {string | null}
+ */
 export function rotationProblem(M) {
   if (M == null || typeof M.length !== 'number') return 'is not an array of 9 numbers';
   if (M.length !== 9) return `has ${M.length} entries instead of 9`;
@@ -157,19 +218,33 @@ export function rotationProblem(M) {
   return null;
 }
 
-/** Returns true when M is a rotation matrix within the documented tolerances. */
+/**
+ * Returns true when M is a rotation matrix within the documented tolerances.
+ * @param {*} M any value
+ * @returns {boolean}
+ */
 export function isRotation(M) {
   return rotationProblem(M) === null;
 }
 
-/** Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise. */
+/**
+ * Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise.
+ * @param {*} M any value
+ * @param {string} [what]
+ * @returns {Mat3}
+ */
 export function assertRotation(M, what = 'R') {
   const problem = rotationProblem(M);
   if (problem) throw new InputError(`${what} is not a rotation matrix: it ${problem}`);
   return M;
 }
 
-/** Throws a RangeError naming `what` unless v is 3 finite numbers. */
+/**
+ * Throws a RangeError naming `what` unless v is 3 finite numbers.
+ * @param {*} v any value
+ * @param {string} [what]
+ * @returns {Vec3}
+ */
 export function assertVector3(v, what = 'phi') {
   if (v == null || typeof v.length !== 'number' || v.length !== 3) {
     throw new InputError(`${what} must be 3 numbers, got ${describe(v)}`);
@@ -191,6 +266,12 @@ function describe(v) {
 /**
  * Writes R = exp([phi]x) into out[o … o + 8] without checking phi (for hot loops over
  * trusted data) and returns out.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {Mat3} out
+ * @param {number} [o]
+ * @returns {Mat3}
  */
 export function phiToRUnchecked(x, y, z, out, o = 0) {
   const t2 = x * x + y * y + z * z;
@@ -221,7 +302,12 @@ export function phiToRUnchecked(x, y, z, out, o = 0) {
   return out;
 }
 
-/** Returns the rotation matrix R = exp([phi]x) of the rotation vector phi (eq. 6.2). */
+/**
+ * Returns the rotation matrix R = exp([phi]x) of the rotation vector phi (eq. 6.2).
+ * @param {Vec3} phi
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function phiToR(phi, out = new Float64Array(9)) {
   assertVector3(phi);
   return phiToRUnchecked(phi[0], phi[1], phi[2], out);
@@ -286,6 +372,11 @@ const scratchQ = new Float64Array(4);
 /**
  * Writes phi = log(R), |phi| ∈ [0, pi], of the matrix at R[ro … ro + 8] into out[o … o + 2]
  * without checking R (for trusted data) and returns out.
+ * @param {Mat3} R
+ * @param {Vec3} out
+ * @param {number} [ro]
+ * @param {number} [o]
+ * @returns {Vec3}
  */
 export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
   const q = scaledQuaternionOfR(R, scratchQ, ro);
@@ -311,13 +402,21 @@ export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
  * At theta = pi exactly, phi and −phi are the same rotation; the result is the one whose
  * component of largest magnitude is positive (the quaternion component Shepperd's method
  * takes from the diagonal is positive). Throws a RangeError if R is not a rotation.
+ * @param {Mat3} R
+ * @param {Vec3} [out]
+ * @returns {Vec3}
  */
 export function RToPhi(R, out = new Float64Array(3)) {
   assertRotation(R);
   return RToPhiUnchecked(R, out);
 }
 
-/** Returns the rotation angle in [0, pi] between two rotations, |log(Aᵀ·B)|. */
+/**
+ * Returns the rotation angle in [0, pi] between two rotations, |log(Aᵀ·B)|.
+ * @param {Mat3} A
+ * @param {Mat3} B
+ * @returns {number}
+ */
 export function angleBetween(A, B) {
   const M = multiplyTransposeA(A, B, scratchM);
   const q = scaledQuaternionOfR(M, scratchQ);
@@ -326,7 +425,12 @@ export function angleBetween(A, B) {
 
 const scratchM = new Float64Array(9);
 
-/** Returns the rotation matrix of the unit quaternion q = [w, x, y, z]. */
+/**
+ * Returns the rotation matrix of the unit quaternion q = [w, x, y, z].
+ * @param {ArrayLike<number>} q
+ * @param {Mat3} [out]
+ * @returns {Mat3}
+ */
 export function RFromQuaternion(q, out = new Float64Array(9)) {
   const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
   out[0] = 1 - 2 * (y * y + z * z);
@@ -344,6 +448,9 @@ export function RFromQuaternion(q, out = new Float64Array(9)) {
 /**
  * Returns the rotation nearest to the 3×3 matrix M (Frobenius norm), its orthogonal polar
  * factor when det M > 0. This is how a direct-R matrix can be repaired after the fact.
+ * @param {Mat3} M
+ * @param {Mat3} [out]
+ * @returns {Mat3}
  */
 export function nearestRotation(M, out = new Float64Array(9)) {
   for (let k = 0; k < 9; k++) {

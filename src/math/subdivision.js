@@ -18,7 +18,12 @@ export const FOUR_POINT_TENSION = 1 / 16;
 /** The rules `subdivide` knows. */
 export const RULES = Object.freeze(['linear', 'four-point']);
 
-/** Returns the weight w for a rule name and options, throwing a RangeError for a bad one. */
+/**
+ * Returns the weight w for a rule name and options, throwing a RangeError for a bad one.
+ * @param {string} rule
+ * @param {number} [tension]
+ * @returns {number}
+ */
 export function tensionOf(rule, tension) {
   if (rule === 'linear') return 0;
   if (rule !== 'four-point') {
@@ -31,7 +36,12 @@ export function tensionOf(rule, tension) {
   return w;
 }
 
-/** Returns how many values one step makes of n: 2n − 1 (open) or 2n (closed). */
+/**
+ * Returns how many values one step makes of n: 2n − 1 (open) or 2n (closed).
+ * @param {number} n
+ * @param {boolean} [closed]
+ * @returns {number}
+ */
 export function subdividedCount(n, closed = false) {
   return closed ? 2 * n : 2 * n - 1;
 }
@@ -39,6 +49,14 @@ export function subdividedCount(n, closed = false) {
 /**
  * One subdivision step on n values of `dim` numbers stored flat in `src` (value i at
  * i·dim … i·dim + dim − 1), written to `out` (length subdividedCount(n)·dim). No checks.
+ * @template {Float64Array} T
+ * @param {Float64Array} src
+ * @param {number} n
+ * @param {number} dim
+ * @param {number} w
+ * @param {boolean} closed
+ * @param {T} out
+ * @returns {T}
  */
 export function subdivideFlat(src, n, dim, w, closed, out) {
   const a = -w;
@@ -72,6 +90,10 @@ export function subdivideFlat(src, n, dim, w, closed, out) {
  * Returns one subdivision step of `values` (n ≥ 2 arrays of equal length): 2n − 1 arrays
  * (2n when closed), the inputs unchanged at even indices. `rule` is 'linear' or 'four-point';
  * options: `tension` (4-point w, default 1/16) and `closed` (indices wrap around).
+ * @param {ArrayLike<number>[]} values
+ * @param {string} rule
+ * @param {{ tension?: number, closed?: boolean }} [options]
+ * @returns {number[][]}
  */
 export function subdivide(values, rule, { tension, closed = false } = {}) {
   const w = tensionOf(rule, tension);

@@ -1,9 +1,21 @@
+/**
+ * @typedef {ReturnType<typeof import('./store.js').createStore>} Store
+ * @typedef {{ canvas: HTMLCanvasElement | null, stats: object, camera: object | null,
+ *   hovered: number, dragMode: string, p5: object | null,
+ *   screenPositionOf(i: number): { x: number, y: number } | null,
+ *   screenPositionOfPoint(point: ArrayLike<number>): { x: number, y: number } | null,
+ *   setDragMode(mode: string): void, resetStats(): void }} View what the sketch adds
+ * @typedef {Store & View} App window.app: the store's state and methods and the sketch's view
+ */
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
 // timings). Documented in docs/ARCHITECTURE.md and the README.
 
 /**
  * Builds the handle from the store and the sketch's view handle. Reading a property always
  * gives the current value (keyframes and snapshots as copies).
+ * @param {Store} store
+ * @param {View} view
+ * @returns {App}
  */
 export function createAppHandle(store, view) {
   const app = Object.create(store);

@@ -7,9 +7,9 @@ import { densify } from '../math/path.js';
 import { createRollingMedian } from './rollingMedian.js';
 
 /**
- * @typedef {ReturnType<typeof densify>} Frames
+ * @typedef {import('../math/path.js').Frames} Frames
  * @typedef {ReturnType<typeof diagnose>} Diagnostics
- * @typedef {{ keyframes: import('./keyframes.js').Keyframe[], scheme: string, levels: number,
+ * @typedef {{ keyframes: import('../math/types.js').Keyframe[], scheme: string, levels: number,
  *   closed: boolean, compare: string | null }} Setup
  * @typedef {{ setup: Setup, frames: Frames, compareFrames: Frames | null, ms: number }} Computed
  */

@@ -3,6 +3,11 @@
 import { InputError } from '../math/errors.js';
 import { assertRotation, phiToR, RToPhi } from '../math/rotation.js';
 
+/**
+ * @typedef {import('../math/types.js').Keyframe} Keyframe
+ * @typedef {import('../math/types.js').Mat3} Mat3
+ */
+
 /** Fewest keyframes a path needs. */
 export const MIN_KEYFRAMES = 2;
 /** Most keyframes accepted (at 8 levels, 32 keyframes already make 7,937 frames). */
@@ -10,28 +15,52 @@ export const MAX_KEYFRAMES = 32;
 /** Positions are refused beyond this distance from the origin on any axis (world units). */
 export const POSITION_LIMIT = 50;
 
-/** Copies one keyframe into plain arrays. */
+/**
+ * Copies one keyframe into plain arrays.
+ * @param {Keyframe} kf
+ * @returns {{ position: number[], rotation: number[] }}
+ */
 export function copyKeyframe(kf) {
   return { position: Array.from(kf.position), rotation: Array.from(kf.rotation) };
 }
 
-/** Copies a keyframe list. */
+/**
+ * Copies a keyframe list.
+ * @param {Keyframe[]} list
+ * @returns {{ position: number[], rotation: number[] }[]}
+ */
 export function copyKeyframes(list) {
   return list.map(copyKeyframe);
 }
 
+/**
+ * True when `value` is an array or typed array of `length` finite numbers.
+ * @param {any} value
+ * @param {number} length
+ * @returns {boolean}
+ */
 function finiteVector(value, length) {
+  if (!isList(value)) return false;
   return (
-    (Array.isArray(value) || ArrayBuffer.isView(value)) &&
     value.length === length &&
     Array.from(value).every((x) => typeof x === 'number' && Number.isFinite(x))
   );
 }
 
 /**
+ * An array or a typed array (a plain boolean, so `value` keeps its type).
+ * @param {any} value
+ * @returns {boolean}
+ */
+export function isList(value) {
+  return Array.isArray(value) || ArrayBuffer.isView(value);
+}
+
+/**
  * Checks a position and returns it as a plain array, or throws an Error naming `what`.
  * @param {ArrayLike<number>} position
  * @param {string} [what]
+ * @returns {number[]}
  */
 export function validatePosition(position, what = 'position') {
   if (!finiteVector(position, 3)) {
@@ -46,6 +75,9 @@ export function validatePosition(position, what = 'position') {
 /**
  * Checks one keyframe and returns a plain copy, or throws an Error naming `what`.
  * Accepts `rotation` (9 numbers, column-major) or, for console users, `phi` (3 numbers, θu).
+ * @param {*} kf any value
+ * @param {string} [what]
+ * @returns {{ position: number[], rotation: number[] }}
  */
 export function validateKeyframe(kf, what = 'keyframe') {
   if (kf === null || typeof kf !== 'object') throw new InputError(`${what} must be an object`);
@@ -66,7 +98,11 @@ export function validateKeyframe(kf, what = 'keyframe') {
   return { position, rotation };
 }
 
-/** Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws. */
+/**
+ * Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws.
+ * @param {*} list any value
+ * @returns {{ position: number[], rotation: number[] }[]}
+ */
 export function validateKeyframes(list) {
   if (!Array.isArray(list)) throw new InputError('keyframes must be an array');
   if (list.length < MIN_KEYFRAMES) {
@@ -81,6 +117,8 @@ export function validateKeyframes(list) {
 /**
  * The axis and angle (degrees) of R, as the panel shows them: θ in [0°, 180°] and a unit
  * axis; at θ = 0 the axis is reported as [0, 0, 1].
+ * @param {Mat3} R
+ * @returns {{ axis: number[], angle: number }}
  */
 export function toAxisAngleDegrees(R) {
   const phi = RToPhi(Array.from(R));
@@ -92,6 +130,9 @@ export function toAxisAngleDegrees(R) {
 /**
  * R from an axis (any non-zero length, normalised here) and an angle in degrees.
  * Throws an Error for a zero or non-finite axis or a non-finite angle.
+ * @param {ArrayLike<number>} axis
+ * @param {number} angle degrees
+ * @returns {number[]}
  */
 export function fromAxisAngleDegrees(axis, angle) {
   if (!finiteVector(axis, 3)) throw new InputError('the axis must be three finite numbers');

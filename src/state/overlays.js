@@ -1,8 +1,13 @@
 // Overlays: extra paths and objects drawn in their own colour (compare mode, the invariance
 // view, the self-check). Checked here so the sketch can draw them without further tests.
 import { InputError } from '../math/errors.js';
+import { isList } from './keyframes.js';
 
-/** Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws. */
+/**
+ * Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws.
+ * @param {*} color any value
+ * @returns {number[]} [r, g, b] in 0..1
+ */
 export function parseColor(color) {
   if (typeof color === 'string') {
     const hex = color.trim().replace(/^#/, '');
@@ -22,8 +27,12 @@ export function parseColor(color) {
   );
 }
 
+/**
+ * @param {any} value
+ * @param {number} length
+ */
 function isFiniteArray(value, length) {
-  if (!(Array.isArray(value) || ArrayBuffer.isView(value)) || value.length !== length) return false;
+  if (!isList(value) || value.length !== length) return false;
   for (let k = 0; k < length; k++) if (!Number.isFinite(value[k])) return false;
   return true;
 }
@@ -31,6 +40,9 @@ function isFiniteArray(value, length) {
 /**
  * Checks overlay frames `{ positions, rotations }` (equal lengths ≥ 1; 3 and 9 finite numbers
  * each; rotations need not be rotations, so direct-R can be overlaid). Throws an Error.
+ * @param {any} frames any value
+ * @param {string} [what]
+ * @returns {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }}
  */
 export function validateFrames(frames, what = 'overlay frames') {
   if (!frames || !Array.isArray(frames.positions) || !Array.isArray(frames.rotations)) {

@@ -6,6 +6,9 @@ import { validateSpeed } from './settings.js';
  * Advances `time` by `dtSeconds` at `speed` keyframe intervals per second over `segments`
  * intervals. With `loop` it wraps to [0, 1); otherwise it stops at 1.
  * @returns {{ time: number, ended: boolean }}
+ * @param {number} time
+ * @param {number} dtSeconds
+ * @param {{ speed: number, segments: number, loop: boolean }} options
  */
 export function advanceTime(time, dtSeconds, { speed, segments, loop }) {
   const next = time + (dtSeconds * speed) / Math.max(1, segments);
@@ -17,6 +20,10 @@ export function advanceTime(time, dtSeconds, { speed, segments, loop }) {
 /**
  * The index into `count` dense frames shown at `time`: open paths run from frame 0 (time 0) to
  * the last frame (time 1); closed paths wrap, so time 1 is frame 0 again.
+ * @param {number} time
+ * @param {number} count
+ * @param {boolean} closed
+ * @returns {number}
  */
 export function frameIndexAt(time, count, closed) {
   if (count <= 1) return 0;

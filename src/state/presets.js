@@ -98,7 +98,11 @@ export const PRESETS = [
   },
 ];
 
-/** The preset with this id, or undefined. */
+/**
+ * The preset with this id, or undefined.
+ * @param {string} id
+ * @returns {(typeof PRESETS)[number] | undefined}
+ */
 export function findPreset(id) {
   return PRESETS.find((preset) => preset.id === id);
 }

@@ -1,6 +1,9 @@
 // Medians over the last few samples, for app.stats (robust to the odd garbage-collection pause).
 
-/** Creates a window of the last `size` samples; `add(x)` stores one, `median()` reads them. */
+/**
+ * Creates a window of the last `size` samples; `add(x)` stores one, `median()` reads them.
+ * @param {number} [size]
+ */
 export function createRollingMedian(size = 60) {
   const samples = [];
   return {

@@ -10,7 +10,12 @@ export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
 /** Playback speeds accepted, in keyframe intervals per second. */
 export const SPEED_RANGE = [0.05, 8];
 
-/** Throws an Error unless `id` is a scheme id. */
+/**
+ * Throws an Error unless `id` is a scheme id.
+ * @param {*} id any value
+ * @param {string} [what]
+ * @returns {string}
+ */
 export function validateScheme(id, what = 'scheme') {
   if (!SCHEME_IDS.includes(id)) {
     throw new InputError(
@@ -20,7 +25,11 @@ export function validateScheme(id, what = 'scheme') {
   return id;
 }
 
-/** Throws a RangeError unless `n` is an integer from 0 to MAX_LEVELS; returns it. */
+/**
+ * Throws a RangeError unless `n` is an integer from 0 to MAX_LEVELS; returns it.
+ * @param {*} n any value
+ * @returns {number}
+ */
 export function validateLevels(n) {
   if (typeof n !== 'number' || !Number.isInteger(n) || n < 0 || n > MAX_LEVELS) {
     throw new InputError(
@@ -31,7 +40,11 @@ export function validateLevels(n) {
   return n;
 }
 
-/** Throws an Error unless `speed` is a number within SPEED_RANGE; returns it. */
+/**
+ * Throws an Error unless `speed` is a number within SPEED_RANGE; returns it.
+ * @param {*} speed any value
+ * @returns {number}
+ */
 export function validateSpeed(speed) {
   if (
     typeof speed !== 'number' ||

@@ -3,12 +3,22 @@ import { InputError } from '../math/errors.js';
 import { validateKeyframes } from './keyframes.js';
 import { VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
 
+/**
+ * What the user set, as saved and shared (docs/ARCHITECTURE.md).
+ * @typedef {{ version?: number, keyframes: import('../math/types.js').Keyframe[], scheme: string,
+ *   levels: number, closed: boolean, compare: string | null, view: Record<string, boolean>,
+ *   speed: number, loop: boolean }} Snapshot
+ */
+
 /** Format version written into every snapshot. */
 export const SNAPSHOT_VERSION = 1;
 
 /**
  * Checks a snapshot and returns it normalised (every field present), or throws an Error with
  * a message naming the bad field. Missing optional fields take the values in `defaults`.
+ * @param {*} snapshot any value
+ * @param {Omit<Snapshot, 'keyframes'>} defaults
+ * @returns {Snapshot & { version: number }}
  */
 export function validateSnapshot(snapshot, defaults) {
   if (snapshot === null || typeof snapshot !== 'object' || Array.isArray(snapshot)) {

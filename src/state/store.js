@@ -39,6 +39,7 @@ const DEFAULTS = {
 /**
  * Creates the store. Options: `preset` (id of the starting keyframes, default 'default').
  * Returns the object that main.js extends into `window.app` (see docs/ARCHITECTURE.md).
+ * @param {{ preset?: string }} [options]
  */
 export function createStore({ preset = 'default' } = {}) {
   const start = findPreset(preset) ?? PRESETS[0];
@@ -194,13 +195,18 @@ export function createStore({ preset = 'default' } = {}) {
     /**
      * The dense frames of `scheme` for the current keyframes, at `levels` passes (default the
      * current level; `levels − 1` is the previous pass). Computed once per change (read-only).
+     * @param {string} scheme
+     * @param {number} [levels]
      */
     framesOf(scheme, levels = state.levels) {
       validateScheme(scheme);
       validateLevels(levels);
       return derived.framesOf(scheme, levels);
     },
-    /** The diagnostics (src/math/diagnostics.js) of `framesOf(scheme)`, once per change. */
+    /**
+     * The diagnostics (src/math/diagnostics.js) of `framesOf(scheme)`, once per change.
+     * @param {string} [scheme]
+     */
     diagnosticsOf(scheme = state.scheme) {
       validateScheme(scheme);
       return derived.diagnosticsOf(scheme);
@@ -225,40 +231,63 @@ export function createStore({ preset = 'default' } = {}) {
     clearComputeTimes() {
       derived.clearComputeTimes();
     },
-    /** Sets the `this` the subscribers receive (window.app once main.js has built it). */
+    /**
+     * Sets the `this` the subscribers receive (window.app once main.js has built it).
+     * @param {object} handle
+     */
     bindHandle(handle) {
       app = handle;
     },
 
+    /**
+     * @param {(app: object, change: { kind: 'keyframes' | 'settings' | 'view' | 'playback' }) => void} fn
+     * @returns {() => boolean} unsubscribes
+     */
     subscribe(fn) {
       if (typeof fn !== 'function') throw new TypeError('subscribe needs a function');
       listeners.add(fn);
       return () => listeners.delete(fn);
     },
 
+    /**
+     * @param {string} id
+     */
     setScheme(id) {
       validateScheme(id);
       if (id === state.scheme) return;
       apply({ scheme: id });
       notify('settings');
     },
+    /**
+     * @param {number} n
+     */
     setLevels(n) {
       validateLevels(n);
       if (n === state.levels) return;
       apply({ levels: n });
       notify('settings');
     },
+    /**
+     * @param {string | null} id
+     */
     setCompare(id) {
       if (id !== null) validateScheme(id, 'compare scheme');
       if (id === state.compare) return;
       apply({ compare: id });
       notify('settings');
     },
+    /**
+     * @param {boolean} closed
+     */
     setClosed(closed) {
       if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
       if (closed === state.closed) return;
       commitKeyframes(state.keyframes, { closed });
     },
+    /**
+     * @param {string} layer
+     * @param {boolean} on
+     */
     setView(layer, on) {
       if (!VIEW_LAYERS.includes(layer)) {
         throw new InputError(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
@@ -270,13 +299,18 @@ export function createStore({ preset = 'default' } = {}) {
       notify('view');
     },
 
-    /** Replaces every keyframe (validated: throws and changes nothing on bad input). */
+    /**
+     * Replaces every keyframe (validated: throws and changes nothing on bad input).
+     * @param {({ position: ArrayLike<number>, rotation?: ArrayLike<number>, phi?: ArrayLike<number> })[]} list
+     */
     setKeyframes(list) {
       commitKeyframes(validateKeyframes(list));
     },
     /**
      * Changes keyframe i's position and/or rotation (validated). Inside a gesture (a drag)
      * the changes are one undo step together.
+     * @param {number} i
+     * @param {{ position?: ArrayLike<number>, rotation?: ArrayLike<number> }} change
      */
     updateKeyframe(i, { position, rotation }) {
       checkIndex(i);
@@ -291,7 +325,11 @@ export function createStore({ preset = 'default' } = {}) {
       keyframes[i] = next;
       commitKeyframes(keyframes);
     },
-    /** Inserts a keyframe after `after` (default: the selected one) and selects it. */
+    /**
+     * Inserts a keyframe after `after` (default: the selected one) and selects it.
+     * @param {number} [after]
+     * @param {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} [keyframe]
+     */
     insertKeyframe(after = state.selected, keyframe) {
       if (state.keyframes.length >= MAX_KEYFRAMES) {
         throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are supported`);
@@ -324,7 +362,10 @@ export function createStore({ preset = 'default' } = {}) {
       keyframes.splice(i + 1, 0, next);
       commitKeyframes(keyframes, { selected: i + 1 });
     },
-    /** Deletes keyframe i (default: the selected one); refuses below MIN_KEYFRAMES. */
+    /**
+     * Deletes keyframe i (default: the selected one); refuses below MIN_KEYFRAMES.
+     * @param {number} [i]
+     */
     deleteKeyframe(i = state.selected) {
       const least = state.closed ? MIN_KEYFRAMES + 1 : MIN_KEYFRAMES;
       if (state.keyframes.length <= least) {
@@ -337,13 +378,19 @@ export function createStore({ preset = 'default' } = {}) {
       keyframes.splice(i, 1);
       commitKeyframes(keyframes, { selected: Math.min(i, keyframes.length - 1) });
     },
-    /** Selects keyframe i (or none with -1). */
+    /**
+     * Selects keyframe i (or none with -1).
+     * @param {number} i
+     */
     select(i) {
       if (i !== -1) checkIndex(i);
       if (i === state.selected) return;
       state.selected = i;
       notify('view');
     },
+    /**
+     * @param {string} id
+     */
     loadPreset(id) {
       const preset = findPreset(id);
       if (!preset)
@@ -369,12 +416,18 @@ export function createStore({ preset = 'default' } = {}) {
     get inGesture() {
       return gesture !== null;
     },
+    /**
+     * @returns {boolean} whether anything changed
+     */
     undo() {
       this.endGesture();
       const value = history.undo(editValue());
       if (value) restore(value);
       return value !== null;
     },
+    /**
+     * @returns {boolean} whether anything changed
+     */
     redo() {
       this.endGesture();
       const value = history.redo(editValue());
@@ -388,20 +441,32 @@ export function createStore({ preset = 'default' } = {}) {
     pause() {
       if (clock.pause()) notify('playback');
     },
+    /**
+     * @param {number} speed
+     */
     setSpeed(speed) {
       clock.setSpeed(speed);
       notify('playback');
     },
+    /**
+     * @param {boolean} loop
+     */
     setLoop(loop) {
       clock.setLoop(loop);
       notify('playback');
     },
-    /** Moves playback to time t in [0, 1]. */
+    /**
+     * Moves playback to time t in [0, 1].
+     * @param {number} t
+     */
     setTime(t) {
       clock.setTime(t);
       notify('playback');
     },
-    /** Advances playback by dtSeconds of wall time (called by the sketch once a frame). */
+    /**
+     * Advances playback by dtSeconds of wall time (called by the sketch once a frame).
+     * @param {number} dtSeconds
+     */
     advance(dtSeconds) {
       const segments = state.closed ? state.keyframes.length : state.keyframes.length - 1;
       if (clock.advance(dtSeconds, segments)) notify('playback');
@@ -410,6 +475,9 @@ export function createStore({ preset = 'default' } = {}) {
     /**
      * Sets (or with null removes) an extra path and object drawn in `color`. The frames are
      * checked, then kept as given (do not modify them afterwards; set them again instead).
+     * @param {string} id
+     * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] } | null} overlayFrames
+     * @param {{ color?: string | number[], label?: string, closed?: boolean }} [options]
      */
     setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
       if (typeof id !== 'string' || id === '')
@@ -429,6 +497,9 @@ export function createStore({ preset = 'default' } = {}) {
       notify('view');
     },
 
+    /**
+     * @returns {import('./snapshot.js').Snapshot}
+     */
     getSnapshot() {
       return {
         version: SNAPSHOT_VERSION,
@@ -442,7 +513,10 @@ export function createStore({ preset = 'default' } = {}) {
         loop: clock.loop,
       };
     },
-    /** Applies a snapshot (one undo step for its keyframes), or throws and changes nothing. */
+    /**
+     * Applies a snapshot (one undo step for its keyframes), or throws and changes nothing.
+     * @param {*} snapshot any value
+     */
     loadSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
       const before = editValue();
