@@ -95,3 +95,9 @@ export function sectionById(id, label) {
     document.body.appendChild(h('section', { id, 'aria-label': label }))
   );
 }
+
+/** Reads a CSS custom property of the document (theme colours for canvases). */
+export function cssColor(name, fallback) {
+  const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  return value || fallback;
+}

@@ -24,7 +24,7 @@ import {
 import { h } from '../dom.js';
 import { createPresentToggle } from './present.js';
 import { buildSections } from './sections/index.js';
-import { readSettings } from './settings.js';
+import { readSettings } from '../setup.js';
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;

@@ -13,7 +13,7 @@ import {
   withoutLink,
 } from '../../state/persist.js';
 import { downloadName, framesToCsv, framesToJson } from './formats.js';
-import { readSettings } from '../page/settings.js';
+import { readSettings } from '../setup.js';
 import { h } from '../dom.js';
 
 /** A status line with a polite region for news and an alert region for errors. */

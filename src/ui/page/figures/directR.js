@@ -3,8 +3,7 @@
 // of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
 // rotation compared with log-exp.
 import { angleBetween, apply, det, nearestRotation } from '../../../math/rotation.js';
-import { fmt, h, replace } from '../../dom.js';
-import { cssColor } from '../settings.js';
+import { cssColor, fmt, h, replace } from '../../dom.js';
 import { project } from './phiBall.js';
 
 const DEG = 180 / Math.PI;

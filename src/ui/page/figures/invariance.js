@@ -4,7 +4,7 @@
 import { densify, SCHEMES } from '../../../math/path.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
 import { fmt, h, replace, tableHead } from '../../dom.js';
-import { readSettings } from '../settings.js';
+import { readSettings } from '../../setup.js';
 
 const DEG = 180 / Math.PI;
 export const AXES = {

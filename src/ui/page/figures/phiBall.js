@@ -2,8 +2,7 @@
 // canvas with an orthographic view the user can turn (drag, or arrow keys when focused).
 // Opposite points of the sphere |φ| = π are the same rotation, so a path that crosses θ = π
 // leaves the picture on one side and comes back on the other: the jump is drawn dashed.
-import { h } from '../../dom.js';
-import { cssColor } from '../settings.js';
+import { cssColor, h } from '../../dom.js';
 
 /** Radians the view turns per pixel of drag and per arrow key press. */
 const DRAG_RATE = 0.01;

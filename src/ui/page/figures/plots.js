@@ -3,8 +3,7 @@
 // animation; dashed markers where φ jumps across θ = π.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import { h } from '../../dom.js';
-import { cssColor } from '../settings.js';
+import { cssColor, h } from '../../dom.js';
 
 /** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
 export const DET_FLOOR = 1e-17;

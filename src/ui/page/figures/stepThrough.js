@@ -4,7 +4,7 @@
 import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
-import { readSettings } from '../settings.js';
+import { readSettings } from '../../setup.js';
 
 const W = FOUR_POINT_TENSION;
 const FOUR_POINT_WEIGHTS = [-W, 0.5 + W, 0.5 + W, -W];

@@ -1,4 +1,4 @@
-// What the page's live parts need to know about the user's setup, read through `app`.
+// The user's setup as the page's live parts need it, read through `app`.
 
 /**
  * Returns { keyframes, scheme, levels, closed, compareScheme } of the app; compareScheme is
@@ -12,10 +12,4 @@ export function readSettings(app) {
     closed: Boolean(app.closed),
     compareScheme: app.compare ?? null,
   };
-}
-
-/** Reads a CSS custom property of the document (theme colours for canvases). */
-export function cssColor(name, fallback) {
-  const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  return value || fallback;
 }
