@@ -2,7 +2,7 @@
 // dense frames of any scheme (at the current level or an earlier pass) and their diagnostics.
 // The store computes the shown and compared frames at once on every change (so bad input
 // throws before anything changes) and the rest on first use; each lives until the next change.
-import { diagnose } from '../math/diagnostics.js';
+import { diagnose, keyframeDetours } from '../math/diagnostics.js';
 import { densify } from '../math/path.js';
 import { createRollingMedian } from './rollingMedian.js';
 
@@ -24,6 +24,8 @@ export function createDerived() {
   let frames = new Map();
   /** @type {Map<string, Diagnostics>} */
   let diagnostics = new Map();
+  /** @type {ReturnType<typeof keyframeDetours> | null} */
+  let detours = null;
 
   const key = (/** @type {string} */ scheme, /** @type {number} */ levels) => `${scheme}@${levels}`;
 
@@ -54,6 +56,7 @@ export function createDerived() {
       frames.set(key(/** @type {string} */ (setup.compare), setup.levels), computed.compareFrames);
     }
     diagnostics = new Map();
+    detours = null;
     lastComputeMs = computed.ms;
     computeTimes.add(computed.ms);
   }
@@ -94,6 +97,11 @@ export function createDerived() {
     accept,
     framesOf,
     diagnosticsOf,
+    /** Where φ takes the long way between consecutive keyframes (diagnostics.js). */
+    keyframeDetours() {
+      detours ??= keyframeDetours(setup.keyframes.map((k) => k.rotation));
+      return detours;
+    },
     /** Milliseconds of the last eager recomputation (shown and compared frames). */
     get lastComputeMs() {
       return lastComputeMs;

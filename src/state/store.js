@@ -211,6 +211,10 @@ export function createStore({ preset = 'default' } = {}) {
       validateScheme(scheme);
       return derived.diagnosticsOf(scheme);
     },
+    /** For each two consecutive keyframes, whether φ takes the long way (diagnostics.js). */
+    get keyframeDetours() {
+      return derived.keyframeDetours();
+    },
     /** Milliseconds of the last recomputation of the frames (and compare overlay). */
     get lastComputeMs() {
       return derived.lastComputeMs;

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { COMPARE_OVERLAY, createStore } from '../../src/state/store.js';
 import { PRESETS } from '../../src/state/presets.js';
-import { diagnose } from '../../src/math/diagnostics.js';
+import { diagnose, keyframeDetours } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
 import { isRotation } from '../../src/math/rotation.js';
 import { expectClose } from '../helpers/close.js';
@@ -305,5 +305,16 @@ describe('derived data', () => {
     const store = createStore();
     expect(() => store.framesOf('cubic')).toThrow(/scheme must be one of/);
     expect(() => store.framesOf('linear', 9)).toThrow(RangeError);
+  });
+});
+
+describe('keyframeDetours', () => {
+  it('says where φ takes the long way, once per change of the keyframes', () => {
+    const store = createStore();
+    const detours = store.keyframeDetours;
+    expect(store.keyframeDetours).toBe(detours);
+    expect(detours).toEqual(keyframeDetours(store.keyframes.map((k) => k.rotation)));
+    store.loadPreset('crossing-pi');
+    expect(store.keyframeDetours.some((d) => d.longWay)).toBe(true);
   });
 });

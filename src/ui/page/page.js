@@ -3,7 +3,6 @@
 // src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
-import { keyframeDetours } from '../../math/diagnostics.js';
 import { SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
@@ -60,8 +59,8 @@ const CONTENTS = [
 const DEG = 180 / Math.PI;
 
 /** Says, for the current keyframes, where averaging φ takes the long way round. */
-function describeDetours(element, keyframes) {
-  const longWays = keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+function describeDetours(element, detours) {
+  const longWays = detours.filter((d) => d.longWay);
   element.dataset.count = String(longWays.length);
   element.textContent = longWays.length
     ? 'For the current keyframes, φ takes the long way ' +
@@ -167,7 +166,7 @@ export function initPage(
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
     directR.update(settings, directRShown());
-    describeDetours(detours, settings.keyframes);
+    describeDetours(detours, app.keyframeDetours);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);
