@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import { AxeBuilder } from '@axe-core/playwright';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser } from './browser.js';
+import { nextFrames } from './sketchHelpers.js';
 import { startStaticServer } from './static-server.js';
 
 /** Column-major rotation about z by `a` radians. */
@@ -94,6 +95,10 @@ const setupOf = (page) =>
     levels: window.app.levels,
   }));
 
+/** How many refreshes of the live figures have completed (#writeup[data-updated]). */
+const updatedCount = (page) =>
+  page.evaluate(() => Number(document.getElementById('writeup').dataset.updated));
+
 /** expect.poll with room for a busy machine (Vitest's default waits only 1 s). */
 const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options });
 
@@ -129,10 +134,36 @@ const canvasHash = (page, selector) =>
 
 describe('the class page', () => {
   let browser;
+  let shared = null;
   beforeAll(async () => {
     browser = await launchBrowser();
   });
-  afterAll(() => browser?.close());
+  afterAll(async () => {
+    await shared?.context.close();
+    await browser?.close();
+  });
+
+  /**
+   * One page for the tests that only change the setup, opened by the first of them; each
+   * later one starts from the default setup again, once the live views have refreshed.
+   */
+  async function sharedPage() {
+    if (!shared) {
+      shared = await open(browser);
+      openContexts.delete(shared.context);
+      shared.initial = await shared.page.evaluate(() => window.app.getSnapshot());
+      return shared;
+    }
+    const before = await updatedCount(shared.page);
+    await shared.page.evaluate((snapshot) => {
+      window.app.loadSnapshot(snapshot);
+      window.app.select(0);
+      window.app.setTime(0);
+      window.app.play();
+    }, shared.initial);
+    await poll(() => updatedCount(shared.page)).toBeGreaterThan(before);
+    return shared;
+  }
   afterEach(async () => {
     for (const context of openContexts) await context.close().catch(() => {});
     openContexts.clear();
@@ -167,7 +198,7 @@ describe('the class page', () => {
   }, 120_000);
 
   it('keeps every live view in step, with no error, as levels and keyframes change', async () => {
-    const { page, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = await sharedPage();
     const updated = () =>
       page.evaluate(() => Number(document.getElementById('writeup').dataset.updated));
     for (const change of [
@@ -281,7 +312,7 @@ describe('the class page', () => {
   }, 120_000);
 
   it('refuses each kind of bad keyframes file with a message and keeps the keyframes', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await applyCustomSetup(page);
     const before = await setupOf(page);
     const rotation = rotZ(0.5);
@@ -347,11 +378,10 @@ describe('the class page', () => {
       expect(await errorText(page), name).toContain(`“${name}.json”`);
       expect(await setupOf(page), name).toEqual(before);
     }
-    await context.close();
   }, 120_000);
 
   it('exports the keyframes and imports them back', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await applyCustomSetup(page);
     const before = await setupOf(page);
     const [download] = await Promise.all([
@@ -370,11 +400,10 @@ describe('the class page', () => {
       /Loaded 3 keyframes from “mine.json”/,
     );
     expect((await setupOf(page)).keyframes).toEqual(before.keyframes);
-    await context.close();
   }, 120_000);
 
   it('exports the dense frames as CSV with one row a frame', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const [download] = await Promise.all([
       page.waitForEvent('download'),
       page.getByRole('button', { name: 'Export frames (CSV)' }).click(),
@@ -386,11 +415,10 @@ describe('the class page', () => {
     }));
     expect(rows).toHaveLength(frames.count + 1);
     expect(rows.at(-1).split(',').slice(2, 5).map(Number)).toEqual(frames.last);
-    await context.close();
   }, 120_000);
 
   it('shows direct-R figures that match app.frames when the sketch shows direct-R', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const figures = () =>
       page.evaluate(() =>
         Object.fromEntries(
@@ -400,16 +428,18 @@ describe('the class page', () => {
           ]),
         ),
       );
-    // First with the sketch on 4-point: the page densifies direct-R on its own.
+    // First with the sketch on 4-point: the figures use the store's direct-R frames.
     await schemeRadio(page, '4-point').check();
+    const first = await updatedCount(page);
     await page.evaluate(() => window.app.setLevels(5));
-    await page.waitForFunction(
-      () => document.getElementById('direct-r-figures').dataset.levels === '5',
-    );
+    await poll(() => updatedCount(page)).toBeGreaterThan(first);
+    expect(await page.locator('#direct-r-figures').getAttribute('data-levels')).toBe('5');
     const ownPass = await figures();
+    const updated = await updatedCount(page);
     await schemeRadio(page, 'Direct R').check();
     await poll(() => page.evaluate(() => window.app.scheme)).toBe('direct-r');
-    await page.waitForTimeout(500);
+    // The figures must have been refreshed after the change before they are compared.
+    await poll(() => updatedCount(page)).toBeGreaterThan(updated);
     const shown = await figures();
     expect(shown).toEqual(ownPass);
     // Figures recomputed here from the frames the sketch draws.
@@ -469,11 +499,10 @@ describe('the class page', () => {
     expect(await page.locator('#direct-r-figures').textContent()).toContain(
       shown.sigmaMin.toFixed(4).replace(/\.?0+$/, ''),
     );
-    await context.close();
   }, 120_000);
 
   it('draws both plots, moves their cursor with the animation, and redraws for direct-R', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const speedInk = await inkOf(page, '#plot-speed canvas');
     const detInk = await inkOf(page, '#plot-det canvas');
     expect(speedInk).toBeGreaterThan(2000);
@@ -487,15 +516,14 @@ describe('the class page', () => {
     const positions = new Set();
     for (let k = 0; k < 6; k++) {
       await page.evaluate((t) => window.app.setTime(t), k / 6);
+      await nextFrames(page, 2);
       positions.add(await cursor());
-      await page.waitForTimeout(250);
     }
     expect(positions.size).toBeGreaterThan(1);
-    await context.close();
   }, 120_000);
 
   it('shows the φ-ball, marks a θ = π crossing, and turns with the arrow keys', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     expect(await inkOf(page, '#phi-ball canvas')).toBeGreaterThan(3000);
     await page.evaluate(
       (k) => window.app.setKeyframes(k),
@@ -518,11 +546,10 @@ describe('the class page', () => {
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
     expect(await canvasHash(page, '#phi-ball canvas')).not.toBe(before);
-    await context.close();
   }, 120_000);
 
   it('steps through an inserted frame and matches the frame the sketch draws', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await page.getByLabel('Frame number').fill('5');
     await page.getByLabel('Frame number').press('Enter');
     const output = page.locator('.step-output');
@@ -533,11 +560,10 @@ describe('the class page', () => {
     await page.getByLabel('Frame number').fill('0');
     await page.getByLabel('Frame number').press('Enter');
     await poll(() => output.textContent()).toMatch(/is keyframe 1/);
-    await context.close();
   }, 120_000);
 
   it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await schemeRadio(page, '4-point').check();
     const summary = page.locator('#invariance-summary');
     await poll(() => summary.textContent()).toMatch(/^4-point: .* differ by up to/);
@@ -551,11 +577,10 @@ describe('the class page', () => {
     expect(Number(await summary.getAttribute('data-entries'))).toBeLessThan(1e-12);
     await page.getByLabel(/Overlay S\(G·R\)/).uncheck();
     expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
-    await context.close();
   }, 120_000);
 
   it('saves a PNG of the sketch that is not blank', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const [download] = await Promise.all([
       page.waitForEvent('download'),
       page.getByRole('button', { name: 'Save PNG' }).click(),
@@ -578,21 +603,20 @@ describe('the class page', () => {
       return seen.size;
     }, bytes.toString('base64'));
     expect(colours).toBeGreaterThan(20);
-    await context.close();
   }, 120_000);
 
   it('captures linear and 4-point side by side and restores the scheme', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await schemeRadio(page, 'SLERP').check();
     await page.getByRole('button', { name: 'Capture linear and 4-point side by side' }).click();
-    await poll(() => page.locator('#side-by-side img').count()).toBe(2);
+    // Two captures of the software-rendered canvas: slow on a busy machine.
+    await poll(() => page.locator('#side-by-side img').count(), { timeout: 60_000 }).toBe(2);
     const alts = await page
       .locator('#side-by-side img')
       .evaluateAll((els) => els.map((e) => e.alt));
     expect(alts[0]).toMatch(/Linear scheme/);
     expect(alts[1]).toMatch(/4-point scheme/);
     expect(await page.evaluate(() => window.app.scheme)).toBe('slerp');
-    await context.close();
   }, 120_000);
 
   it('turns present mode on with a toggle button and keeps it on reload', async () => {

@@ -2,6 +2,7 @@
 // expected frames, and the screen exactly as it was before the recording.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
+import { nextFrames } from './sketchHelpers.js';
 
 const EBML = 0x1a45dfa3;
 const SEGMENT = 0x18538067;
@@ -112,7 +113,7 @@ describe('the record panel', { timeout: 180_000 }, () => {
       window.app.pause();
       window.app.setTime(0.37);
     });
-    await page.waitForTimeout(300);
+    await nextFrames(page, 3);
     const before = await page.locator('canvas').first().screenshot();
     await page.getByRole('button', { name: 'Record WebM video' }).click();
     expect(await page.locator('#record-progress').isVisible()).toBe(true);
@@ -127,7 +128,7 @@ describe('the record panel', { timeout: 180_000 }, () => {
     expect(countBlocks(bytes)).toBeGreaterThan(1);
 
     expect(await page.evaluate(() => [window.app.time, window.app.playing])).toEqual([0.37, false]);
-    await page.waitForTimeout(300);
+    await nextFrames(page, 3);
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(true);
     expect(consoleErrors).toEqual([]);

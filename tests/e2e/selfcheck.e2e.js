@@ -2,6 +2,7 @@
 // text area, press the buttons, read the rows; and the page around it must not notice.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
+import { nextFrames } from './sketchHelpers.js';
 import { CORRECT, ENDLESS, NAIVE, NAIVE_UNGUARDED } from '../selfcheck/students.js';
 
 const CHECK_IDS = [
@@ -110,7 +111,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(shown).toMatch(/^Largest deviation from the page’s path: Linear \d\.\de-1\d \(frame \d+\), 4-point \d\.\de-1\d \(frame \d+\)\.$/); // prettier-ignore
     const shownDeviation = Number(await page.locator('.self-check-deviation').getAttribute('data-four-point')); // prettier-ignore
     expect(shownDeviation).toBeLessThan(1e-9);
-    await page.waitForTimeout(300);
+    await nextFrames(page, 3);
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(false);
 
@@ -282,8 +283,11 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       /^Your path could not be drawn: RTophi returned phi\[0\] = NaN \(while computing the linear path\)$/,
     );
     expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
+    const t0 = await page.evaluate(() => window.app.time);
     const a = await page.locator('canvas').first().screenshot();
-    await page.waitForTimeout(400);
+    // The animation goes on: wait until it has moved on and been drawn.
+    await page.waitForFunction((t) => Math.abs(window.app.time - t) > 0.01, t0);
+    await nextFrames(page, 2);
     const b = await page.locator('canvas').first().screenshot();
     expect(a.equals(b)).toBe(false);
     expect(consoleErrors).toEqual([]);

@@ -1,5 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
+import { nextFrames } from './sketchHelpers.js';
 
 describe('the built page', () => {
   let browser;
@@ -14,7 +15,11 @@ describe('the built page', () => {
       inject('baseURL'),
     );
     await page.waitForSelector('canvas');
-    await page.waitForTimeout(500);
+    // Every part of the page has run once: the write-up's first refresh and a few sketch frames.
+    await page.waitForFunction(
+      () => Number(document.getElementById('writeup').dataset.updated) > 0,
+    );
+    await nextFrames(page, 3);
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
     await context.close();
