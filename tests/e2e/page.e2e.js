@@ -635,21 +635,30 @@ describe('the class page', () => {
   }, 120_000);
 
   it('follows a dark system theme', async () => {
-    const { page } = await open(browser, inject('baseURL'), { colorScheme: 'dark' });
-    const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-    const [r, g, b] = bg.match(/\d+/g).map(Number);
-    expect(r + g + b).toBeLessThan(150);
+    const { page } = await sharedPage();
+    await page.emulateMedia({ colorScheme: 'dark' });
+    try {
+      const bg = await page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+      const [r, g, b] = bg.match(/\d+/g).map(Number);
+      expect(r + g + b).toBeLessThan(150);
+    } finally {
+      await page.emulateMedia({ colorScheme: 'light' });
+    }
   }, 120_000);
 
   it('has no serious or critical accessibility violations (axe-core)', async () => {
-    for (const colorScheme of ['light', 'dark']) {
-      const { page, context } = await open(browser, inject('baseURL'), { colorScheme });
-      const results = await new AxeBuilder({ page }).analyze();
-      const bad = results.violations
-        .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-        .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-      expect(bad, colorScheme).toEqual([]);
-      await context.close();
+    const { page } = await sharedPage();
+    try {
+      for (const colorScheme of ['light', 'dark']) {
+        await page.emulateMedia({ colorScheme });
+        const results = await new AxeBuilder({ page }).analyze();
+        const bad = results.violations
+          .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+          .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+        expect(bad, colorScheme).toEqual([]);
+      }
+    } finally {
+      await page.emulateMedia({ colorScheme: 'light' });
     }
   }, 120_000);
 
