@@ -40,21 +40,18 @@ export const ORTHOGONALITY_TOLERANCE = 1e-6;
 /** Largest |det R − 1| accepted for a rotation. */
 export const DETERMINANT_TOLERANCE = 1e-6;
 
+// gl-matrix's mat3 and vec3 do the generic products here (into our Float64Array outs).
+// phiToR and RToPhi are written out because they need our numerics: Taylor series near
+// theta = 0 and Shepperd's method (gl-matrix's quat.getAxisAngle takes acos, which loses
+// every digit of a small theta).
+
 /**
  * Returns a new 3×3 identity matrix.
  * @param {Mat3} [out]
  * @returns {Mat3}
  */
 export function identity(out = new Float64Array(9)) {
-  out[0] = 1;
-  out[1] = 0;
-  out[2] = 0;
-  out[3] = 0;
-  out[4] = 1;
-  out[5] = 0;
-  out[6] = 0;
-  out[7] = 0;
-  out[8] = 1;
+  mat3.identity(out);
   return out;
 }
 
