@@ -11,13 +11,42 @@
  *   log-exp     eq. 3 / R_i exp(Σ_j w_j log(R_iᵀ R_j)) over the 4-point neighbours j with the
  *               4-point weights w_j. Always a rotation; unchanged by turning every keyframe by
  *               the same G on either side (log(R_iᵀ R_j) does not see a left G, and conjugates
- *               by a right G); and exact for uniform rotation about a fixed axis.
+ *               by a right G).
+ *
+ * Where each guarantee ends. The logarithm of a relative rotation has many values, the
+ * representatives ψ + 2πk ψ/|ψ|; the principal one (|ψ| ≤ π) is the right one only for
+ * rotations less than π apart. The adjacent relative rotations R_iᵀ R_{i±1} are taken
+ * principal, so SLERP and log-exp need consecutive frames less than π apart. The
+ * non-adjacent R_iᵀ R_{i+2} = (R_iᵀ R_{i+1})(R_{i+1}ᵀ R_{i+2}) is more than π away whenever
+ * the two turns add up past π (any uniform turn above 90° an interval); its logarithm is
+ * taken on the branch that continues the adjacent ones: the product q_i q_{i+1} of their
+ * unit quaternions (each with w ≥ 0, the short arcs) is the quaternion of R_iᵀ R_{i+2}
+ * reached continuously along the two arcs, and 2 atan2(|v|, w) of it is below π when w ≥ 0
+ * and between π and 2π when w < 0, the representative ψ − 2π ψ/|ψ| that continues them.
+ * (Since both w ≥ 0, the product is never −1, where the axis would be undefined.) Then:
+ *   - log-exp is continuous in the keyframes wherever consecutive keyframes are less than π
+ *     apart, open or closed;
+ *   - uniform rotation about a fixed axis at any angle below π per interval is reproduced
+ *     to rounding on the interior (frames whose 4-point stencil reaches no clamped open end)
+ *     and everywhere on a closed loop;
+ *   - at consecutive keyframes exactly π apart the shortest arc is not unique, for SLERP as
+ *     for log-exp, and near π a small turn of a keyframe can flip it (diagnostics.js flags
+ *     such intervals).
+ * The φ-schemes (linear, four-point) average φ itself and take the long way round wherever
+ * consecutive φ are far apart in the ball, though the rotations are close (θ near π).
  *
  * The keyframes stay exactly at indices k·2^levels. Frames are returned as views into two
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
-import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
-import { FOUR_POINT_TENSION, subdividedCount, subdivideFlat } from './subdivision.js';
+import {
+  assertRotation,
+  assertVector3,
+  phiToRUnchecked,
+  quaternionToPhiUnchecked,
+  RToPhiUnchecked,
+  scaledQuaternionOfR,
+} from './rotation.js';
+import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 
 /** The schemes, in the order the page lists them, with their labels. */
 export const SCHEMES = Object.freeze([
@@ -88,10 +117,7 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
   validateScheme(scheme);
   validateLevels(levels);
   validateKeyframes(keyframes, { closed });
-  const w = tension ?? FOUR_POINT_TENSION;
-  if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
-  }
+  const w = validateTension(tension);
   const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
   const rotationWeight = scheme === 'linear' ? 0 : w;
 
@@ -157,6 +183,7 @@ function phiSubdivision(rot, n, w, closed, out) {
 
 const rel = new Float64Array(9);
 const relPhi = new Float64Array(3);
+const scratchQ = new Float64Array(4);
 const E = new Float64Array(9);
 
 /** Writes R_iᵀ R_j of the rotations at offsets a = 9i and b = 9j of `rot` into `out`. */
@@ -171,17 +198,8 @@ function relativeRotation(rot, a, b, out) {
   return out;
 }
 
-/** Writes R_i · exp(Σ_j c_j log(R_iᵀ R_j)) for the neighbours j and weights c into out at k. */
-function geodesicCombination(rot, i, neighbours, weights, out, k) {
-  let x = 0, y = 0, z = 0; // prettier-ignore
-  for (let m = 0; m < neighbours.length; m++) {
-    const j = neighbours[m];
-    if (j === i || weights[m] === 0) continue;
-    RToPhiUnchecked(relativeRotation(rot, i * 9, j * 9, rel), relPhi);
-    x += weights[m] * relPhi[0];
-    y += weights[m] * relPhi[1];
-    z += weights[m] * relPhi[2];
-  }
+/** Writes R_i · exp([x, y, z]x) into out at frame k, R_i the rotation at frame i of rot. */
+function turnBy(rot, i, x, y, z, out, k) {
   phiToRUnchecked(x, y, z, E);
   const a = i * 9;
   const o = k * 9;
@@ -193,9 +211,27 @@ function geodesicCombination(rot, i, neighbours, weights, out, k) {
   }
 }
 
-function neighbourIndices(i, n, closed) {
-  if (closed) return [(i + n - 1) % n, i, (i + 1) % n, (i + 2) % n];
-  return [i > 0 ? i - 1 : 0, i, i + 1, i + 2 < n ? i + 2 : n - 1];
+/**
+ * The adjacent relative rotations of one level: for each interval i (n − 1 open, n closed)
+ * the scaled quaternion q_i of R_iᵀ R_{i+1} (w ≥ 0, 4 numbers from i·4) and its principal
+ * logarithm L_i (3 numbers from i·3). Grown as needed, reused across calls.
+ */
+let adjacentQ = new Float64Array(0);
+let adjacentL = new Float64Array(0);
+
+function adjacentLogs(rot, n, closed) {
+  const m = closed ? n : n - 1;
+  if (adjacentQ.length < m * 4) {
+    adjacentQ = new Float64Array(m * 4);
+    adjacentL = new Float64Array(m * 3);
+  }
+  for (let i = 0; i < m; i++) {
+    relativeRotation(rot, i * 9, ((i + 1) % n) * 9, rel);
+    scaledQuaternionOfR(rel, scratchQ);
+    adjacentQ.set(scratchQ, i * 4);
+    quaternionToPhiUnchecked(scratchQ[0], scratchQ[1], scratchQ[2], scratchQ[3], adjacentL, i * 3);
+  }
+  return m;
 }
 
 const ORIENTATION_STEP = {
@@ -204,18 +240,55 @@ const ORIENTATION_STEP = {
   'direct-r': (rot, n, w, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
   slerp: (rot, n, _w, closed, out) => {
     copyEven(rot, n, out);
-    const m = closed ? n : n - 1;
+    const m = adjacentLogs(rot, n, closed);
+    const L = adjacentL;
     for (let i = 0; i < m; i++) {
-      geodesicCombination(rot, i, [(i + 1) % n], [0.5], out, 2 * i + 1);
+      turnBy(rot, i, 0.5 * L[i * 3], 0.5 * L[i * 3 + 1], 0.5 * L[i * 3 + 2], out, 2 * i + 1);
     }
   },
   'log-exp': (rot, n, w, closed, out) => {
     copyEven(rot, n, out);
-    const m = closed ? n : n - 1;
-    const weights = [-w, 0.5 + w, 0.5 + w, -w];
+    const m = adjacentLogs(rot, n, closed);
+    const Q = adjacentQ;
+    const L = adjacentL;
+    const b = 0.5 + w;
     for (let i = 0; i < m; i++) {
-      // At an open end a clamped neighbour repeats R_i (log 0) or R_{i+1} (its weights add).
-      geodesicCombination(rot, i, neighbourIndices(i, n, closed), weights, out, 2 * i + 1);
+      // log(R_iᵀ R_{i+1}) = L_i, weight ½ + w.
+      let x = b * L[i * 3];
+      let y = b * L[i * 3 + 1];
+      let z = b * L[i * 3 + 2];
+      // log(R_iᵀ R_{i−1}) = −L_{i−1}, weight −w; at an open start the clamped neighbour is
+      // R_i itself, log 0.
+      if (closed || i > 0) {
+        const p = ((i + m - 1) % m) * 3;
+        x += w * L[p];
+        y += w * L[p + 1];
+        z += w * L[p + 2];
+      }
+      if (closed || i + 2 < n) {
+        // log(R_iᵀ R_{i+2}) on the branch continuing L_i and L_{i+1} (top of this module),
+        // weight −w.
+        const a = i * 4;
+        const c = ((i + 1) % m) * 4;
+        const aw = Q[a], ax = Q[a + 1], ay = Q[a + 2], az = Q[a + 3]; // prettier-ignore
+        const cw = Q[c], cx = Q[c + 1], cy = Q[c + 2], cz = Q[c + 3]; // prettier-ignore
+        quaternionToPhiUnchecked(
+          aw * cw - ax * cx - ay * cy - az * cz,
+          aw * cx + ax * cw + ay * cz - az * cy,
+          aw * cy - ax * cz + ay * cw + az * cx,
+          aw * cz + ax * cy - ay * cx + az * cw,
+          relPhi,
+        );
+        x -= w * relPhi[0];
+        y -= w * relPhi[1];
+        z -= w * relPhi[2];
+      } else {
+        // At an open end the clamped R_{i+2} is R_{i+1}: its weight joins L_i's.
+        x -= w * L[i * 3];
+        y -= w * L[i * 3 + 1];
+        z -= w * L[i * 3 + 2];
+      }
+      turnBy(rot, i, x, y, z, out, 2 * i + 1);
     }
   },
 };

@@ -25,10 +25,20 @@ import { polarFactor } from './polar.js';
  *     extracted by Shepperd's method (the largest of w, |x|, |y|, |z| is found from the
  *     diagonal, the others from sums and differences of off-diagonal entries), then
  *     theta = 2 atan2(|v|, w), accurate to rounding at every angle including 0 and pi.
+ *
+ *   The extremes of double precision: |phi|^2 overflows beyond |phi| ≈ 1.3e154 and |v|^2
+ *   underflows below |v| ≈ 1.5e-154, so there both functions take the norm scaled by the
+ *   largest component. phiToR accepts every finite phi: exp is defined for every phi, and
+ *   sin and cos reduce a huge angle mod 2pi exactly (JavaScript's Math.sin does for every
+ *   finite double); beyond 1e154 one unit in the last place of theta exceeds 2pi, so the
+ *   angle then carries no information, but the result is still a rotation.
  */
 
 /** Angles below this use Taylor series in phiToR (error of the truncated series < 1e-17). */
 export const SMALL_ANGLE = 1e-4;
+
+/** Below this, x² + y² + z² may have underflowed: the norm is then scaled (see norm3). */
+const TINY_SQUARE = 1e-290;
 
 /** Largest ‖RᵀR − I‖_F accepted for a rotation (typed or imported values carry ~7 digits). */
 export const ORTHOGONALITY_TOLERANCE = 1e-6;
@@ -213,11 +223,24 @@ function describe(v) {
 }
 
 /**
+ * Returns |(x, y, z)| with no overflow or underflow of the squares: the components are
+ * divided by the largest before squaring. Infinity only when the norm itself overflows.
+ */
+export function norm3(x, y, z) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  if (m === 0 || m === Infinity) return m;
+  const a = x / m, b = y / m, c = z / m; // prettier-ignore
+  return m * Math.sqrt(a * a + b * b + c * c);
+}
+
+/**
  * Writes R = exp([phi]x) into out[o … o + 8] without checking phi (for hot loops over
  * trusted data) and returns out.
  */
 export function phiToRUnchecked(x, y, z, out, o = 0) {
   const t2 = x * x + y * y + z * z;
+  // |phi| beyond ≈ 1.3e154: theta² overflows to Infinity (and Infinity / Infinity is NaN).
+  if (t2 === Infinity) return phiToRHuge(x, y, z, out, o);
   let A, B, c;
   if (t2 < SMALL_ANGLE * SMALL_ANGLE) {
     // Taylor series: sin(t)/t and (1 - cos t)/t^2 cancel catastrophically as t -> 0.
@@ -245,7 +268,38 @@ export function phiToRUnchecked(x, y, z, out, o = 0) {
   return out;
 }
 
-/** Returns the rotation matrix R = exp([phi]x) of the rotation vector phi (eq. 6.2). */
+/**
+ * phiToR for a finite phi whose theta² overflows: R = cos(theta) I + sin(theta) [u]x +
+ * (1 − cos(theta)) u uᵀ with the unit axis u and the half angle theta / 2 formed from the
+ * components divided by the largest, so neither overflows (theta itself may, above 1.8e308).
+ */
+function phiToRHuge(x, y, z, out, o) {
+  const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
+  const a = x / m, b = y / m, d = z / m; // prettier-ignore
+  const r = Math.sqrt(a * a + b * b + d * d);
+  const half = 0.5 * m * r;
+  const sh = Math.sin(half);
+  const ch = Math.cos(half);
+  const s = 2 * sh * ch;
+  const B = 2 * sh * sh;
+  const c = 1 - B;
+  const ux = a / r, uy = b / r, uz = d / r; // prettier-ignore
+  out[o] = c + B * ux * ux;
+  out[o + 1] = B * ux * uy + s * uz;
+  out[o + 2] = B * ux * uz - s * uy;
+  out[o + 3] = B * ux * uy - s * uz;
+  out[o + 4] = c + B * uy * uy;
+  out[o + 5] = B * uy * uz + s * ux;
+  out[o + 6] = B * ux * uz + s * uy;
+  out[o + 7] = B * uy * uz - s * ux;
+  out[o + 8] = c + B * uz * uz;
+  return out;
+}
+
+/**
+ * Returns the rotation matrix R = exp([phi]x) of the rotation vector phi (eq. 6.2), for
+ * every finite phi (a huge angle is reduced mod 2pi, see the top of this module).
+ */
 export function phiToR(phi, out = new Float64Array(9)) {
   assertVector3(phi);
   return phiToRUnchecked(phi[0], phi[1], phi[2], out);
@@ -258,7 +312,7 @@ export function phiToR(phi, out = new Float64Array(9)) {
  * three other components from off-diagonal sums or differences divided by it, so no
  * division is by a small number.
  */
-function scaledQuaternionOfR(R, q, o = 0) {
+export function scaledQuaternionOfR(R, q, o = 0) {
   const m00 = R[o], m10 = R[o + 1], m20 = R[o + 2], m01 = R[o + 3], m11 = R[o + 4], m21 = R[o + 5], m02 = R[o + 6], m12 = R[o + 7], m22 = R[o + 8]; // prettier-ignore
   const trace = m00 + m11 + m22;
   let w, x, y, z;
@@ -322,8 +376,18 @@ const scratchQ = new Float64Array(4);
  */
 export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
   const q = scaledQuaternionOfR(R, scratchQ, ro);
-  const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
-  const s = Math.sqrt(x * x + y * y + z * z);
+  return quaternionToPhiUnchecked(q[0], q[1], q[2], q[3], out, o);
+}
+
+/**
+ * Writes phi = 2 atan2(|v|, w) v / |v| of a positive multiple of the quaternion (w, v) into
+ * out[o … o + 2] and returns out. With w ≥ 0, |phi| ∈ [0, pi] (the principal logarithm);
+ * with w < 0, |phi| ∈ (pi, 2pi): the representative phi − 2pi phi/|phi| of the same rotation.
+ */
+export function quaternionToPhiUnchecked(w, x, y, z, out, o = 0) {
+  const s2 = x * x + y * y + z * z;
+  // Below TINY_SQUARE the squares may have underflowed (theta = 1e-200 gives s2 = 0).
+  const s = s2 < TINY_SQUARE ? norm3(x, y, z) : Math.sqrt(s2);
   if (s === 0) {
     out[o] = 0;
     out[o + 1] = 0;

@@ -14,6 +14,28 @@
 /** The tension of the assignment's 4-point rule: weights (−1, 9, 9, −1) / 16. */
 export const FOUR_POINT_TENSION = 1 / 16;
 
+/**
+ * The largest tension accepted. The 4-point rule converges to a continuous curve for
+ * 0 ≤ w < 1/4 (Dyn, Gregory & Levin 1987), C¹ for 0 < w < (√5 − 1)/8; beyond, each level
+ * amplifies the differences, and a huge w overflows to NaN. The page uses 0 and 1/16.
+ */
+export const MAX_TENSION = 0.25;
+
+/** Returns the tension (default FOUR_POINT_TENSION), throwing a RangeError unless 0 ≤ w < 1/4. */
+export function validateTension(tension) {
+  const w = tension ?? FOUR_POINT_TENSION;
+  if (typeof w !== 'number' || !Number.isFinite(w)) {
+    throw new RangeError(`tension must be a finite number, got ${w}`);
+  }
+  if (!(w >= 0 && w < MAX_TENSION)) {
+    throw new RangeError(
+      `tension must be from 0 (linear) up to, not including, ${MAX_TENSION} ` +
+        `(the assignment's 4-point rule uses 1/16 = 0.0625), got ${w}`,
+    );
+  }
+  return w;
+}
+
 /** The rules `subdivide` knows. */
 export const RULES = Object.freeze(['linear', 'four-point']);
 
@@ -23,11 +45,7 @@ export function tensionOf(rule, tension) {
   if (rule !== 'four-point') {
     throw new RangeError(`unknown subdivision rule "${rule}"; expected one of ${RULES.join(', ')}`);
   }
-  const w = tension ?? FOUR_POINT_TENSION;
-  if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
-  }
-  return w;
+  return validateTension(tension);
 }
 
 /** Returns how many values one step makes of n: 2n − 1 (open) or 2n (closed). */
