@@ -7,6 +7,15 @@
  *
  * For a frame that is not a rotation (direct-R), θ, φ and the speed are those of its
  * nearest rotation, the rotation a renderer that repairs the matrix would show.
+ *
+ * A closed path is diagnosed as the loop it is: the interval from the last frame (or
+ * keyframe) back to the first counts like every other, exactly as in the same loop unrolled
+ * (its first frame repeated at the end of an open path).
+ *
+ * Where two consecutive keyframes are within NEAR_HALF_TURN of π apart, the shortest arc
+ * between them is (nearly) ambiguous for every scheme, SLERP and log-exp included: a small
+ * turn of either keyframe can make the path go round the other way. Both functions flag
+ * such intervals (`nearHalfTurns`, `nearHalfTurn`).
  */
 import { singularValues } from './eigen.js';
 import {
@@ -20,6 +29,9 @@ import {
 /** Below this ‖RᵀR − I‖_F a frame counts as a rotation: singular values are 1 to rounding. */
 const ROTATION_EPSILON = 1e-12;
 
+/** Keyframes turned by more than π minus this (5°) are flagged as nearly a half turn apart. */
+export const NEAR_HALF_TURN = (5 * Math.PI) / 180;
+
 const sigma = new Float64Array(3);
 
 /** Returns |a − b| for 3-vectors stored flat at offsets i and j. */
@@ -28,15 +40,19 @@ function distance3(data, i, j) {
 }
 
 /**
- * Returns per-frame diagnostics of `frames` ({ rotations, step } as densify returns):
- * { count, t, det, orthogonality, sigmaMin, sigmaMax, theta, distanceToPi, phi,
- *   speedT, angularSpeed, crossings, worst }. `angularSpeed[i]` is the angle from frame i to
- * i + 1 divided by the parameter step (radians per keyframe interval), at `speedT[i]`;
- * `crossings` lists { index, t } where φ jumps across θ = π between frames index and index+1.
+ * Returns per-frame diagnostics of `frames` ({ rotations, step, closed } as densify returns):
+ * { count, closed, t, det, orthogonality, sigmaMin, sigmaMax, theta, distanceToPi, phi,
+ *   speedT, angularSpeed, crossings, nearHalfTurns, worst }. `angularSpeed[i]` is the angle
+ * from frame i to i + 1 (to frame 0 after the last one of a closed path) divided by the
+ * parameter step (radians per keyframe interval), at `speedT[i]`; `crossings` lists
+ * { index, t } where φ jumps across θ = π between frames index and index + 1;
+ * `nearHalfTurns` lists { index, t0, t1, angle } for the keyframe intervals [t0, t1] whose
+ * keyframes (the frames at whole t) are within NEAR_HALF_TURN of π apart.
  */
 export function diagnose(frames) {
   const { rotations } = frames;
   const step = frames.step ?? 1;
+  const closed = Boolean(frames.closed);
   const n = rotations.length;
   const t = new Float64Array(n);
   const detR = new Float64Array(n);
@@ -68,17 +84,20 @@ export function diagnose(frames) {
     distanceToPi[i] = Math.PI - theta[i];
   }
 
-  const speedT = new Float64Array(Math.max(0, n - 1));
-  const angularSpeed = new Float64Array(Math.max(0, n - 1));
+  const intervals = closed && n > 1 ? n : Math.max(0, n - 1);
+  const speedT = new Float64Array(intervals);
+  const angularSpeed = new Float64Array(intervals);
   const crossings = [];
-  for (let i = 0; i + 1 < n; i++) {
-    const angle = angleBetween(repaired[i], repaired[i + 1]);
+  for (let i = 0; i < intervals; i++) {
+    const j = (i + 1) % n;
+    const angle = angleBetween(repaired[i], repaired[j]);
     speedT[i] = (i + 0.5) * step;
     angularSpeed[i] = angle / step;
     // Across θ = π, φ flips to about −φ while the rotation barely moves.
-    const jump = distance3(phi, i * 3, (i + 1) * 3);
+    const jump = distance3(phi, i * 3, j * 3);
     if (jump > Math.PI && jump > 4 * angle) crossings.push({ index: i, t: (i + 0.5) * step });
   }
+  const nearHalfTurns = findNearHalfTurns(repaired, step, closed);
 
   let worstDet = 0;
   let worstOrthogonality = 0;
@@ -93,6 +112,7 @@ export function diagnose(frames) {
 
   return {
     count: n,
+    closed,
     t,
     det: detR,
     orthogonality,
@@ -104,6 +124,7 @@ export function diagnose(frames) {
     speedT,
     angularSpeed,
     crossings,
+    nearHalfTurns,
     worst: {
       detDeviation: worstDet,
       orthogonality: worstOrthogonality,
@@ -114,18 +135,43 @@ export function diagnose(frames) {
 }
 
 /**
- * Returns, for each pair of consecutive keyframe rotations, { index, phiDistance, angle,
- * longWay }: |φ_{i+1} − φ_i|, the true angle between them, and whether interpolating φ takes
- * the long way round (as from 170° to 190° about one axis, which φ sees as 170° to −170°).
+ * The keyframe intervals of a dense path whose keyframes (every 1/step-th frame) are within
+ * NEAR_HALF_TURN of π apart, as { index, t0, t1, angle }; none when 1/step is not whole.
  */
-export function keyframeDetours(rotations) {
-  const phi = new Float64Array(rotations.length * 3);
+function findNearHalfTurns(rotations, step, closed) {
+  const stride = Math.round(1 / step);
+  if (!(stride >= 1) || Math.abs(stride * step - 1) > 1e-12) return [];
+  const keyframes = [];
+  for (let k = 0; k < rotations.length; k += stride) keyframes.push(rotations[k]);
+  return keyframeDetours(keyframes, { closed })
+    .filter((d) => d.nearHalfTurn)
+    .map(({ index, angle }) => ({ index, t0: index, t1: index + 1, angle }));
+}
+
+/**
+ * Returns, for each pair of consecutive keyframe rotations (and the last and first when
+ * `closed`), { index, phiDistance, angle, longWay, nearHalfTurn }: |φ_{i+1} − φ_i|, the true
+ * angle between them, whether interpolating φ takes the long way round (as from 170° to 190°
+ * about one axis, which φ sees as 170° to −170°), and whether they are within NEAR_HALF_TURN
+ * of π apart, where the shortest arc itself is nearly ambiguous.
+ */
+export function keyframeDetours(rotations, { closed = false } = {}) {
+  const n = rotations.length;
+  const phi = new Float64Array(n * 3);
   rotations.forEach((R, i) => RToPhiUnchecked(R, phi, 0, i * 3));
   const out = [];
-  for (let i = 0; i + 1 < rotations.length; i++) {
-    const phiDistance = distance3(phi, i * 3, (i + 1) * 3);
-    const angle = angleBetween(rotations[i], rotations[i + 1]);
-    out.push({ index: i, phiDistance, angle, longWay: phiDistance - angle > Math.PI / 2 });
+  const pairs = closed && n > 1 ? n : n - 1;
+  for (let i = 0; i < pairs; i++) {
+    const j = (i + 1) % n;
+    const phiDistance = distance3(phi, i * 3, j * 3);
+    const angle = angleBetween(rotations[i], rotations[j]);
+    out.push({
+      index: i,
+      phiDistance,
+      angle,
+      longWay: phiDistance - angle > Math.PI / 2,
+      nearHalfTurn: angle > Math.PI - NEAR_HALF_TURN,
+    });
   }
   return out;
 }

@@ -28,7 +28,8 @@ export function project(x, y, z, yaw, pitch) {
 
 /**
  * Creates the view. Returns { element, canvas, update({ current, compare, keyframePhi }),
- * setFrame(i) }: current/compare are { label, phi (flat, 3 a frame), crossings }.
+ * setFrame(i) }: current/compare are { label, phi (flat, 3 a frame), crossings, closed };
+ * a closed path is drawn back from its last frame to its first.
  */
 export function createPhiBall() {
   const canvas = h('canvas', {
@@ -118,13 +119,15 @@ export function createPhiBall() {
 
     // Segments in three batches (front, behind the centre plane, jumps): three strokes a path.
     const drawPath = (path, colour, width) => {
-      const { phi, crossings } = path;
+      const { phi, crossings, closed } = path;
       const jumps = new Set(crossings.map((cr) => cr.index));
       const n = phi.length / 3;
+      const segments = closed && n > 1 ? n : n - 1;
       const batches = [new Path2D(), new Path2D(), new Path2D()];
       let a = toScreen(phi[0], phi[1], phi[2]);
-      for (let i = 0; i + 1 < n; i++) {
-        const b = toScreen(phi[i * 3 + 3], phi[i * 3 + 4], phi[i * 3 + 5]);
+      for (let i = 0; i < segments; i++) {
+        const j = ((i + 1) % n) * 3;
+        const b = toScreen(phi[j], phi[j + 1], phi[j + 2]);
         const batch = batches[jumps.has(i) ? 2 : a[2] < 0 && b[2] < 0 ? 1 : 0];
         batch.moveTo(a[0], a[1]);
         batch.lineTo(b[0], b[1]);

@@ -1,6 +1,7 @@
 // The two plots beside the sketch (uPlot): angular speed and |det R − 1| against t, for the
 // current scheme and, in compare mode, the comparison scheme; a cursor line that follows the
-// animation; dashed markers where φ jumps across θ = π.
+// animation; dashed markers where φ jumps across θ = π; shaded bands over the keyframe
+// intervals whose keyframes are nearly a half turn apart (the shortest arc is ambiguous).
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { h } from './writeup/dom.js';
@@ -23,17 +24,32 @@ function readTheme() {
 
 /**
  * The plot data of one diagnosed path: speed (degrees per keyframe interval) against the
- * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t.
+ * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t. A closed path
+ * ends where it started: its first frame is repeated at the end of t, one step on.
  */
 export function plotSeries(diag) {
   const speed = Array.from(diag.angularSpeed, (w) => w * DEG);
   const detDeviation = Array.from(diag.det, (d) => Math.max(DET_FLOOR, Math.abs(d - 1)));
+  const t = Array.from(diag.t);
+  if (diag.closed && t.length > 1) {
+    t.push(2 * t[t.length - 1] - t[t.length - 2]);
+    detDeviation.push(detDeviation[0]);
+  }
   const logDet = detDeviation.map(Math.log10);
-  return { speedT: Array.from(diag.speedT), speed, t: Array.from(diag.t), detDeviation, logDet };
+  return { speedT: Array.from(diag.speedT), speed, t, detDeviation, logDet };
+}
+
+/** The keyframe intervals [t0, t1] to shade: nearly a half turn apart, in either path. */
+export function halfTurnBands(current, compare) {
+  const bands = new Map();
+  for (const diag of [current, compare]) {
+    for (const b of diag?.nearHalfTurns ?? []) bands.set(b.index, [b.t0, b.t1]);
+  }
+  return [...bands.values()];
 }
 
 /** Creates one uPlot in `host`. */
-function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
+function makePlot(host, { title, yLabel, log, theme, markers, bands, xRange }) {
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
@@ -76,6 +92,13 @@ function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
         (u) => {
           const { ctx } = u;
           ctx.save();
+          ctx.fillStyle = theme().warn;
+          ctx.globalAlpha = 0.15;
+          for (const [t0, t1] of bands()) {
+            const x0 = u.valToPos(t0, 'x', true);
+            ctx.fillRect(x0, u.bbox.top, u.valToPos(t1, 'x', true) - x0, u.bbox.height);
+          }
+          ctx.globalAlpha = 1;
           ctx.strokeStyle = theme().warn;
           ctx.setLineDash([4, 4]);
           ctx.lineWidth = 1.5 * devicePixelRatio;
@@ -112,7 +135,9 @@ function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
 export function createPlots() {
   let theme = readTheme();
   let crossingTimes = [];
+  let halfTurns = [];
   const markers = () => crossingTimes;
+  const bands = () => halfTurns;
   const speedHost = h('div', { class: 'plot-host' });
   const detHost = h('div', { class: 'plot-host' });
   const speedCaption = h('figcaption', {});
@@ -129,6 +154,7 @@ export function createPlots() {
     log: false,
     theme: () => theme,
     markers,
+    bands,
     xRange: () => range,
   });
   const detPlot = makePlot(detHost, {
@@ -137,6 +163,7 @@ export function createPlots() {
     log: true,
     theme: () => theme,
     markers,
+    bands,
     xRange: () => range,
   });
   let lastT = 0;
@@ -173,6 +200,7 @@ export function createPlots() {
       const b = compare ? plotSeries(compare.diag) : null;
       crossingTimes = current.diag.crossings.map((c) => c.t);
       if (compare) crossingTimes = crossingTimes.concat(compare.diag.crossings.map((c) => c.t));
+      halfTurns = halfTurnBands(current.diag, compare?.diag);
       range = [a.t[0], a.t[a.t.length - 1]];
       element.classList.toggle('no-compare', !compare);
       for (const p of [speed.plot, detPlot.plot]) {
@@ -193,6 +221,9 @@ export function createPlots() {
         (compare ? ` (blue) and ${compare.label} (red)` : '') +
         ` against t; largest ${maxSpeed.toFixed(1)}° per interval` +
         (crossings ? `; ${crossings} jump${crossings > 1 ? 's' : ''} across θ = π (dashed)` : '') +
+        (halfTurns.length
+          ? `; keyframes nearly a half turn apart (shaded, ${halfTurns.length} interval${halfTurns.length > 1 ? 's' : ''}): the shortest arc is ambiguous there`
+          : '') +
         '.';
       detCaption.textContent =
         `How far det R is from 1 for ${current.label}: largest ${maxDet.toExponential(1)}` +

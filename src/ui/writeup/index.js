@@ -52,22 +52,44 @@ const CONTENTS = [
 
 const DEG = 180 / Math.PI;
 
-/** Says, for the current keyframes, where averaging φ takes the long way round. */
-function describeDetours(element, keyframes) {
-  const longWays = keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+/**
+ * Says, for the current keyframes, where averaging φ takes the long way round, and where
+ * consecutive keyframes are nearly a half turn apart (the shortest arc is then ambiguous).
+ */
+function describeDetours(element, keyframes, closed) {
+  const detours = keyframeDetours(
+    keyframes.map((k) => k.rotation),
+    { closed },
+  );
+  const longWays = detours.filter((d) => d.longWay);
   element.dataset.count = String(longWays.length);
   element.textContent = longWays.length
     ? 'For the current keyframes, φ takes the long way ' +
       longWays
         .map(
           (d) =>
-            `from keyframe ${d.index + 1} to ${d.index + 2} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
+            `from keyframe ${d.index + 1} to ${((d.index + 1) % keyframes.length) + 1} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
             `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
         )
         .join('; ') +
       ': the linear and 4-point schemes swing the object round there, SLERP and log-exp do not.'
     : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
       '“Crossing θ = π” preset to see the long way.';
+  const halfTurns = detours.filter((d) => d.nearHalfTurn);
+  element.dataset.halfTurns = String(halfTurns.length);
+  if (halfTurns.length) element.textContent += ' ' + halfTurnNote(halfTurns, keyframes.length);
+}
+
+/** The note on keyframes nearly a half turn apart, where no scheme can promise a side. */
+function halfTurnNote(halfTurns, n) {
+  const pairs = halfTurns.map(
+    (d) => `${d.index + 1} to ${((d.index + 1) % n) + 1} (${(d.angle * DEG).toFixed(1)}°)`,
+  );
+  return (
+    `Keyframes ${pairs.join('; ')} are nearly a half turn apart: the shortest arc between ` +
+    'them is almost ambiguous, so every scheme, SLERP and log-exp too, can swing round the ' +
+    'other way at a small turn of either (shaded in the plots).'
+  );
 }
 
 /**
@@ -136,7 +158,11 @@ export function initPage(
     const start = performance.now();
     const settings = readSettings(app);
     const stepT = 1 / 2 ** settings.levels;
-    const currentDiag = diagnose({ rotations: app.frames.rotations, step: stepT });
+    const currentDiag = diagnose({
+      rotations: app.frames.rotations,
+      step: stepT,
+      closed: settings.closed,
+    });
     let compare = null;
     if (settings.compareScheme) {
       const frames = densify(settings.keyframes, { ...settings, scheme: settings.compareScheme });
@@ -148,18 +174,14 @@ export function initPage(
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
     plots.update({ current, compare });
     ball.update({
-      current: { label: current.label, phi: currentDiag.phi, crossings: currentDiag.crossings },
-      compare: compare && {
-        label: compare.label,
-        phi: compare.diag.phi,
-        crossings: compare.diag.crossings,
-      },
+      current: { label: current.label, ...currentDiag },
+      compare: compare && { label: compare.label, ...compare.diag },
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
     // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
     const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
     directR.update(settings.keyframes, settings, shown);
-    describeDetours(detours, settings.keyframes);
+    describeDetours(detours, settings.keyframes, settings.closed);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);
