@@ -11,7 +11,8 @@ import {
   RToPhi,
 } from '../../src/math/rotation.js';
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
-import { rotationVector } from '../helpers/rotations.js';
+import { logExpReference } from '../helpers/logExpReference.js';
+import { rotationVector, unitAxis } from '../helpers/rotations.js';
 
 const deg = Math.PI / 180;
 const IDS = SCHEMES.map((s) => s.id);
@@ -226,5 +227,185 @@ describe('densify', () => {
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
     expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(/at most 100 keyframes/);
     expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
+  });
+});
+
+/** n keyframes turning uniformly by `alpha` (radians) an interval about the unit axis u. */
+const uniformTurn = (u, alpha, n) =>
+  Array.from({ length: n }, (_, k) => ({
+    position: [k, 0, 0],
+    rotation: phiToR(u.map((c) => c * alpha * k)),
+  }));
+
+/**
+ * Largest angle, in degrees, between the frames of f and exp(t·alpha·u) at their t, over
+ * the frames with t in [from, to].
+ */
+function uniformDeviationDegrees(f, u, alpha, from = -Infinity, to = Infinity) {
+  let worst = 0;
+  for (let k = 0; k < f.count; k++) {
+    const t = k * f.step;
+    if (t < from || t > to) continue;
+    const expected = phiToR(u.map((c) => c * alpha * t));
+    worst = Math.max(worst, angleBetween(f.rotations[k], expected) / deg);
+  }
+  return worst;
+}
+
+/** A random rotation R_0, then each keyframe turned from the one before by at most maxTurn. */
+const chainOfTurns = (maxTurn, { minLength = 3, maxLength = 6 } = {}) =>
+  fc
+    .tuple(rotationVector(), fc.array(rotationVector(maxTurn), { minLength, maxLength }))
+    .map(([start, turns]) => {
+      let R = phiToR(start);
+      const keyframes = [{ position: [0, 0, 0], rotation: R }];
+      turns.forEach((turn, k) => {
+        R = multiply(R, phiToR(turn));
+        keyframes.push({ position: [k + 1, 0, 0], rotation: R });
+      });
+      return keyframes;
+    });
+
+const turnPerInterval = fc.double({ min: 0, max: 179, minExcluded: true, noNaN: true });
+
+describe('densify with log-exp where keyframes are far apart', () => {
+  it('reproduces uniform rotation to 1e-9° on the interior at every turn in (0°, 179°] an interval (property)', () => {
+    fc.assert(
+      fc.property(unitAxis, turnPerInterval, (u, degrees) => {
+        const f = densify(uniformTurn(u, degrees * deg, 8), { scheme: 'log-exp', levels: 3 });
+        // The clamped end keyframes bend the path within 2 intervals of each end.
+        return uniformDeviationDegrees(f, u, degrees * deg, 2, 5) <= 1e-9;
+      }),
+      { numRuns: 200 },
+    );
+  });
+
+  it.each([89, 91, 120, 150, 170, 179, 179.9])(
+    'reproduces uniform rotation at %s° an interval about an oblique axis (was 22.5° off above 90°)',
+    (degrees) => {
+      const u = [1, -2, 3].map((c) => c / Math.sqrt(14));
+      const f = densify(uniformTurn(u, degrees * deg, 9), { scheme: 'log-exp', levels: 4 });
+      // Measured: at most 1.5e-12° (at 179.9°).
+      expect(uniformDeviationDegrees(f, u, degrees * deg, 2, 6)).toBeLessThanOrEqual(1e-9);
+    },
+  );
+
+  it('reproduces uniform rotation on every frame of a closed loop, n keyframes k/n of a turn apart (property)', () => {
+    const loop = fc
+      .integer({ min: 3, max: MAX_KEYFRAMES })
+      .chain((n) => fc.tuple(fc.constant(n), fc.integer({ min: 1, max: Math.floor((n - 1) / 2) })));
+    fc.assert(
+      fc.property(unitAxis, loop, (u, [n, k]) => {
+        const alpha = (2 * Math.PI * k) / n;
+        const f = densify(uniformTurn(u, alpha, n), { scheme: 'log-exp', levels: 2, closed: true });
+        return uniformDeviationDegrees(f, u, alpha) <= 1e-9;
+      }),
+      { numRuns: 40 },
+    );
+  });
+
+  it('reproduces a closed loop of 99 keyframes 178.2° apart (49/99 of a turn) to 1e-9°', () => {
+    const u = [0.36, 0.48, 0.8];
+    const alpha = (2 * Math.PI * 49) / 99;
+    const f = densify(uniformTurn(u, alpha, 99), { scheme: 'log-exp', levels: 3, closed: true });
+    // Measured: 4.7e-12°.
+    expect(uniformDeviationDegrees(f, u, alpha)).toBeLessThanOrEqual(1e-9);
+  });
+
+  it.each([false, true])(
+    'agrees with a reference that follows the branch of log(R_iᵀR_{i+2}) by continuation, closed = %s (property)',
+    (closed) => {
+      fc.assert(
+        fc.property(chainOfTurns(179 * deg), (keyframes) => {
+          const f = densify(keyframes, { scheme: 'log-exp', levels: 2, closed });
+          const ref = logExpReference(
+            keyframes.map((k) => k.rotation),
+            2,
+            closed,
+          );
+          return worstAngle(f.rotations, ref) < 1e-12;
+        }),
+        { numRuns: 60 },
+      );
+    },
+  );
+
+  it.each([false, true])(
+    'is unchanged by turning every keyframe by G on either side at turns up to 179°, closed = %s (property)',
+    (closed) => {
+      fc.assert(
+        fc.property(chainOfTurns(179 * deg), rotationVector(), (keyframes, g) => {
+          const G = phiToR(g);
+          const f = densify(keyframes, { scheme: 'log-exp', levels: 3, closed });
+          const left = densify(turnAll(keyframes, G, 'left'), { scheme: 'log-exp', levels: 3, closed }); // prettier-ignore
+          const right = densify(turnAll(keyframes, G, 'right'), { scheme: 'log-exp', levels: 3, closed }); // prettier-ignore
+          return (
+            worstAngle(
+              left.rotations,
+              f.rotations.map((R) => multiply(G, R)),
+            ) < 1e-12 &&
+            worstAngle(
+              right.rotations,
+              f.rotations.map((R) => multiply(R, G)),
+            ) < 1e-12
+          );
+        }),
+        { numRuns: 60 },
+      );
+    },
+  );
+
+  it.each([false, true])(
+    'moves every frame by at most 0.1° when the keyframe at 180° about z turns to 180.1° (0°, 90°, 180°, 270°), closed = %s',
+    (closed) => {
+      const aboutZ = (angles) =>
+        angles.map((a, i) => ({ position: [i, 0, 0], rotation: phiToR([0, 0, a * deg]) }));
+      const before = densify(aboutZ([0, 90, 180, 270]), { scheme: 'log-exp', levels: 5, closed });
+      const after = densify(aboutZ([0, 90, 180.1, 270]), { scheme: 'log-exp', levels: 5, closed });
+      // About one axis log-exp is the 4-point rule on the angle, whose basis function peaks at
+      // 1 on its own keyframe: the keyframe itself moves by 0.1°, every other frame by less
+      // (measured before the fix: 22.5°).
+      const change = before.rotations.map((R, k) => angleBetween(R, after.rotations[k]) / deg);
+      expect(Math.max(...change)).toBeLessThanOrEqual(0.1 + 1e-12);
+      expectClose(change[64], 0.1, 1e-12);
+    },
+  );
+
+  it('stays continuous where the nearest-to-L_i + L_{i+1} choice of branch would jump', () => {
+    // With 175° about z, then about (0.6, 0, 0.8): the representative of log(R_0ᵀR_2) nearest
+    // to L_0 + L_1 jumps from one branch to the other as the second turn passes 160.55°.
+    const keyframesFor = (second) => {
+      const R1 = phiToR([0, 0, 175 * deg]);
+      const R2 = multiply(R1, phiToR([0.6 * second * deg, 0, 0.8 * second * deg]));
+      return [phiToR([0, 0, 0]), R1, R2, multiply(R2, phiToR([0.3, 0.2, 0.1]))].map(
+        (rotation, i) => ({ position: [i, 0, 0], rotation }),
+      );
+    };
+    const a = densify(keyframesFor(160.5), { scheme: 'log-exp', levels: 4 });
+    const b = densify(keyframesFor(160.6), { scheme: 'log-exp', levels: 4 });
+    // Measured: 0.08°, for a keyframe turned by 0.1°.
+    expect(worstAngle(a.rotations, b.rotations) / deg).toBeLessThan(0.2);
+  });
+
+  it('changes every frame by at most 3 times a small turn of one keyframe, at turns up to 179° (property)', () => {
+    fc.assert(
+      fc.property(
+        chainOfTurns(179 * deg, { minLength: 3, maxLength: 5 }),
+        fc.nat(),
+        unitAxis,
+        fc.boolean(),
+        (keyframes, which, u, closed) => {
+          const delta = 1e-7;
+          const i = which % keyframes.length;
+          const moved = keyframes.map((k, j) =>
+            j === i ? { ...k, rotation: multiply(k.rotation, phiToR(u.map((c) => c * delta))) } : k,
+          );
+          const a = densify(keyframes, { scheme: 'log-exp', levels: 3, closed });
+          const b = densify(moved, { scheme: 'log-exp', levels: 3, closed });
+          return worstAngle(a.rotations, b.rotations) <= 3 * delta;
+        },
+      ),
+      { numRuns: 200 },
+    );
   });
 });
