@@ -224,6 +224,15 @@ describe('densify', () => {
     expect(() => densify(scaled, { scheme: 'linear', levels: 1 })).toThrow(
       /keyframe 2: rotation is not a rotation matrix/,
     );
+    // A tension of 1e308 used to give NaN frames; the page only ever uses 0 and 1/16.
+    for (const scheme of IDS) {
+      expect(() => densify(LARGE_TURNS, { scheme, levels: 1, tension: 1e308 })).toThrow(
+        /tension must be from 0 \(linear\) up to, not including, 0\.25/,
+      );
+    }
+    expect(() => densify(LARGE_TURNS, { scheme: 'log-exp', levels: 1, tension: -1 })).toThrow(
+      RangeError,
+    );
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
     expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(/at most 100 keyframes/);
     expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);

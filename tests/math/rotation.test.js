@@ -85,6 +85,42 @@ describe('phiToR', () => {
     expect(phiToR([0.1, 0.2, 0.3], out)).toBe(out);
   });
 
+  it('reduces an angle beyond 1.3e154, where theta² overflows, mod 2pi: no NaN', () => {
+    // 1e155 / 2 is exact, so the half-angle quaternion is the same rotation, reduced by Math.sin.
+    for (const [axis, k] of [
+      [[1, 0, 0], 0],
+      [[0, 1, 0], 1],
+      [[0, 0, 1], 2],
+    ]) {
+      const phi = [0, 0, 0];
+      phi[k] = 1e155;
+      expectClose(phiToR(phi), referenceR(1e155, axis), 1e-15);
+      phi[k] = -1.5e300;
+      expectClose(phiToR(phi), referenceR(1.5e300, scale(axis, -1)), 1e-15);
+    }
+  });
+
+  it('gives a rotation about phi for every huge phi, even when |phi| itself overflows', () => {
+    for (const phi of [
+      [3e200, -4e200, 12e200],
+      [1.7e308, 1.7e308, -1.7e308],
+      [Number.MAX_VALUE, Number.MAX_VALUE, Number.MAX_VALUE],
+    ]) {
+      const R = phiToR(phi);
+      expect(R.every(Number.isFinite)).toBe(true);
+      expect(orthogonalityError(R)).toBeLessThan(1e-15);
+      expectClose(det(R), 1, 1e-15);
+      const u = scale(phi, 1 / Math.max(...phi.map(Math.abs)));
+      expectClose(apply(R, u), u, 1e-15);
+    }
+  });
+
+  it('agrees on both sides of the overflow of theta² (|phi| = 1.3e154 … 1.35e154)', () => {
+    for (const theta of [1.3e154, 1.34078e154, 1.34079e154, 1.35e154]) {
+      expectClose(phiToR([0, theta, 0]), referenceR(theta, [0, 1, 0]), 1e-15);
+    }
+  });
+
   it('refuses NaN, infinities and wrong lengths with a RangeError', () => {
     expect(() => phiToR([NaN, 0, 0])).toThrow(/finite/);
     expect(() => phiToR([0, Infinity, 0])).toThrow(RangeError);
@@ -110,6 +146,18 @@ describe('RToPhi', () => {
     expect(Math.acos((R[0] + R[4] + R[8] - 1) / 2)).toBe(0);
     expectClose(RToPhi(R), [0, 0, 1e-12], 1e-27);
   });
+
+  it.each([1e-160, 1e-200, 1e-300])(
+    'keeps theta = %s, where the squares of the quaternion underflow',
+    (theta) => {
+      const u = [1, -2, 3].map((c) => c / Math.sqrt(14));
+      const R = referenceR(theta, u);
+      const phi = RToPhi(R);
+      expectClose(Math.hypot(...phi) / theta, 1, 1e-15);
+      for (let k = 0; k < 3; k++) expectClose(phi[k] / theta, u[k], 1e-15);
+      expectClose(RToPhi(phiToR([0, 0, theta])), [0, 0, theta], theta * 1e-15);
+    },
+  );
 
   it('returns the vector whose largest component is positive at theta = pi exactly', () => {
     expectClose(RToPhi(fromRows([[1, 0, 0], [0, -1, 0], [0, 0, -1]])), [Math.PI, 0, 0], 1e-15); // prettier-ignore

@@ -1,6 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { subdivide, subdividedCount } from '../../src/math/subdivision.js';
+import {
+  FOUR_POINT_TENSION,
+  MAX_TENSION,
+  subdivide,
+  subdividedCount,
+} from '../../src/math/subdivision.js';
 import { expectClose } from '../helpers/close.js';
 
 const cubic = (t) => 0.5 * t * t * t - 2 * t * t + t - 3;
@@ -76,6 +81,18 @@ describe('subdivide', () => {
     expect(out[7]).toEqual([-10]);
     // between x0 = 0 and x1 = 16, neighbours x3 = −16 and x2 = 0: (16 + 0 + 144 − 0)/16
     expect(out[1]).toEqual([10]);
+  });
+
+  it('accepts a tension from 0 up to, not including, 1/4 and refuses any other', () => {
+    for (const tension of [0, FOUR_POINT_TENSION, 0.2499]) {
+      expect(() => subdivide([[1], [2]], 'four-point', { tension })).not.toThrow();
+    }
+    for (const tension of [MAX_TENSION, -0.01, 1e308, -Infinity]) {
+      expect(() => subdivide([[1], [2]], 'four-point', { tension })).toThrow(RangeError);
+    }
+    expect(() => subdivide([[1], [2]], 'four-point', { tension: 1e308 })).toThrow(
+      /tension must be from 0 \(linear\) up to, not including, 0\.25 .*got 1e\+308/,
+    );
   });
 
   it('refuses bad input with a clear message', () => {
