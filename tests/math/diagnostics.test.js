@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { diagnose, keyframeDetours } from '../../src/math/diagnostics.js';
+import { diagnose, keyframeDetours, NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
 import { det, phiToR } from '../../src/math/rotation.js';
+import { findPreset } from '../../src/state/presets.js';
 import { expectClose } from '../helpers/close.js';
 
 const deg = Math.PI / 180;
@@ -63,5 +64,94 @@ describe('keyframeDetours', () => {
     expect(detours.map((d) => d.longWay)).toEqual([false, true]);
     expectClose(detours[1].angle, 20 * deg, 1e-14);
     expectClose(detours[1].phiDistance, 340 * deg, 1e-14);
+  });
+
+  it('covers the pair from the last keyframe back to the first of a closed path, as unrolled', () => {
+    const rotations = aboutZ([0, 100, 150, 190]).map((k) => k.rotation);
+    const closed = keyframeDetours(rotations, { closed: true });
+    expect(closed).toHaveLength(4);
+    expect(closed).toEqual(keyframeDetours([...rotations, rotations[0]]));
+    // 190° back to 0° is a turn of 170°, seen by φ as −170° to 0°: the short way.
+    expectClose(closed[3].angle, 170 * deg, 1e-13);
+    expect(closed.map((d) => d.longWay)).toEqual([false, false, true, false]);
+  });
+});
+
+/** The frames of a closed path listed as the open path of the same loop, unrolled. */
+const unrolled = (frames) => ({
+  rotations: [...frames.rotations, frames.rotations[0]],
+  step: frames.step,
+});
+
+describe('diagnose on closed paths', () => {
+  it('gives a closed path of 4 keyframes 32 speed samples for its 32 intervals at 3 levels', () => {
+    const frames = densify(aboutZ([0, 40, 80, 120]), { scheme: 'slerp', levels: 3, closed: true });
+    const d = diagnose(frames);
+    expect(d.closed).toBe(true);
+    expect(d.count).toBe(32);
+    expect(d.angularSpeed).toHaveLength(32);
+    expectClose(d.speedT[31], 31.5 / 8, 0);
+    // The closing interval turns back by 120°, 8 steps of 15°.
+    expectClose(d.angularSpeed[31], 120 * deg, 1e-13);
+  });
+
+  it.each(['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'])(
+    'agrees with the same loop unrolled, for %s',
+    (scheme) => {
+      const keyframes = aboutZ([100, 150, 190, 250]).map((k, i) => ({
+        ...k,
+        rotation: i === 1 ? phiToR([0.4, -0.3, 150 * deg]) : k.rotation,
+      }));
+      const frames = densify(keyframes, { scheme, levels: 3, closed: true });
+      const closed = diagnose(frames);
+      const open = diagnose(unrolled(frames));
+      expect(Array.from(closed.angularSpeed)).toEqual(Array.from(open.angularSpeed));
+      expect(Array.from(closed.speedT)).toEqual(Array.from(open.speedT));
+      expect(closed.crossings).toEqual(open.crossings);
+      expect(closed.nearHalfTurns).toEqual(open.nearHalfTurns);
+      for (const key of ['t', 'det', 'theta', 'sigmaMin', 'sigmaMax', 'orthogonality']) {
+        expect(Array.from(closed[key])).toEqual(Array.from(open[key]).slice(0, closed.count));
+      }
+    },
+  );
+
+  it('marks the θ = π crossing on the closing interval (from 260° back to 100° through 180°)', () => {
+    const frames = densify(aboutZ([100, 140, 190, 230, 260]), {
+      scheme: 'slerp',
+      levels: 2,
+      closed: true,
+    });
+    const d = diagnose(frames);
+    // Slerp crosses θ = π from 140° to 190° (interval 1) and again on the way back from 260°
+    // to 100° (interval 4, frames 16 … 19 and back to frame 0).
+    expect(d.crossings.map((c) => Math.floor(c.t))).toEqual([1, 4]);
+    expect(d.crossings[1].index).toBeGreaterThanOrEqual(16);
+  });
+});
+
+describe('nearHalfTurns', () => {
+  it('flags keyframe intervals within 5° of a half turn, and no others', () => {
+    const frames = densify(aboutZ([0, 176, 180, 356]), { scheme: 'slerp', levels: 2 });
+    const d = diagnose(frames);
+    expect(d.nearHalfTurns.map((b) => [b.index, b.t0, b.t1])).toEqual([
+      [0, 0, 1],
+      [2, 2, 3],
+    ]);
+    expectClose(d.nearHalfTurns[0].angle, 176 * deg, 1e-13);
+    expect(NEAR_HALF_TURN).toBeCloseTo(5 * deg, 15);
+  });
+
+  it('flags the closing interval of a closed path', () => {
+    const frames = densify(aboutZ([0, 60, 120, 182]), { scheme: 'log-exp', levels: 1, closed: true }); // prettier-ignore
+    expect(diagnose(frames).nearHalfTurns.map((b) => [b.index, b.t0, b.t1])).toEqual([[3, 3, 4]]);
+  });
+
+  it('flags the 178.3° turn of the "Large turns" preset', () => {
+    const rotations = findPreset('large-turns')
+      .keyframes()
+      .map((k) => k.rotation);
+    const flagged = keyframeDetours(rotations).filter((d) => d.nearHalfTurn);
+    expect(flagged.map((d) => d.index)).toEqual([1]);
+    expectClose(flagged[0].angle / deg, 178.27, 0.01);
   });
 });
