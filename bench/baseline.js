@@ -60,6 +60,23 @@ function step(list, w, combine) {
 
 const relLog = (A, B) => RToPhi(matMul(transpose(A), B));
 
+/** Of the logarithms phi + 2πk·phi/|phi| of one rotation, the one nearest to `near`. */
+function nearestRepresentative(phi, near) {
+  const theta = Math.hypot(phi[0], phi[1], phi[2]);
+  if (theta === 0) return phi;
+  const u = phi.map((c) => c / theta);
+  const along = u[0] * near[0] + u[1] * near[1] + u[2] * near[2];
+  const k = Math.round((along - theta) / (2 * Math.PI));
+  return u.map((c) => c * (theta + 2 * Math.PI * k));
+}
+
+/** log(R_bᵀ R_d) on the branch the two short arcs b → c → d predict (first order). */
+const farLog = (b, c, d) =>
+  nearestRepresentative(
+    relLog(b, d),
+    relLog(b, c).map((x, k) => x + relLog(c, d)[k]),
+  );
+
 const ORIENTATION = {
   linear: (Rs) => step(Rs.map(RToPhi), 0, fourPoint).map(phiToR),
   'four-point': (Rs) => step(Rs.map(RToPhi), 1 / 16, fourPoint).map(phiToR),
@@ -67,7 +84,8 @@ const ORIENTATION = {
   slerp: (Rs) => step(Rs, 0, (_a, b, c) => matMul(b, phiToR(relLog(b, c).map((x) => x / 2)))),
   'log-exp': (Rs) =>
     step(Rs, 1 / 16, (a, b, c, d, w) => {
-      const phi = fourPoint(relLog(b, a), [0, 0, 0], relLog(b, c), relLog(b, d), w);
+      const far = d === c ? relLog(b, c) : farLog(b, c, d);
+      const phi = fourPoint(relLog(b, a), [0, 0, 0], relLog(b, c), far, w);
       return matMul(b, phiToR(phi));
     }),
 };

@@ -1,5 +1,6 @@
 // npm run bench: densify 20 keyframes × 8 levels (4,865 frames) with each scheme, timed beside
-// the straightforward baseline of bench/baseline.js in the same run. Prints medians.
+// the straightforward baseline of bench/baseline.js in the same run. Prints medians, and the
+// largest entry difference between the two paths, to show that both compute the same frames.
 import { densify, SCHEMES } from '../src/math/path.js';
 import { phiToR, toRows } from '../src/math/rotation.js';
 import { densifyBaseline } from './baseline.js';
@@ -15,15 +16,20 @@ const baselineKeyframes = keyframes.map((k) => ({
   rotation: toRows(k.rotation),
 }));
 
-/** Median milliseconds of fn over repeated runs after a warm-up, for about `budgetMs`. */
-function time(fn, budgetMs = 600) {
+/**
+ * Median milliseconds of one call of fn, for about `budgetMs`, after a warm-up. Counted in
+ * CPU time of this process (batches of `batch` calls, process.cpuUsage has ~1 ms grain), so
+ * that other processes on a busy machine do not inflate the figures.
+ */
+function time(fn, budgetMs = 600, batch = 10) {
   for (let k = 0; k < 5; k++) fn();
   const samples = [];
   const start = performance.now();
   while (performance.now() - start < budgetMs || samples.length < 10) {
-    const t0 = performance.now();
-    fn();
-    samples.push(performance.now() - t0);
+    const before = process.cpuUsage();
+    for (let k = 0; k < batch; k++) fn();
+    const used = process.cpuUsage(before);
+    samples.push((used.user + used.system) / 1000 / batch);
   }
   samples.sort((a, b) => a - b);
   return samples[Math.floor(samples.length / 2)];
@@ -31,11 +37,30 @@ function time(fn, budgetMs = 600) {
 
 const frames = (N - 1) * 2 ** LEVELS + 1;
 console.log(
-  `densify: ${N} keyframes × ${LEVELS} levels = ${frames} frames (median of repeated runs)\n`,
+  `densify: ${N} keyframes × ${LEVELS} levels = ${frames} frames (median CPU time of repeated runs)\n`,
 );
+/** Largest entry difference between our rotations and the baseline's (its rows). */
+function largestDifference(ours, base) {
+  let worst = 0;
+  ours.rotations.forEach((R, k) => {
+    const rows = base.rotations[k];
+    for (let i = 0; i < 3; i++)
+      for (let j = 0; j < 3; j++) worst = Math.max(worst, Math.abs(R[j * 3 + i] - rows[i][j]));
+  });
+  return worst;
+}
+
 const rows = SCHEMES.map(({ id }) => {
   const ours = time(() => densify(keyframes, { scheme: id, levels: LEVELS }));
-  const base = time(() => densifyBaseline(baselineKeyframes, { scheme: id, levels: LEVELS }));
+  const base = time(
+    () => densifyBaseline(baselineKeyframes, { scheme: id, levels: LEVELS }),
+    600,
+    1,
+  );
+  const same = largestDifference(
+    densify(keyframes, { scheme: id, levels: LEVELS }),
+    densifyBaseline(baselineKeyframes, { scheme: id, levels: LEVELS }),
+  );
   return {
     scheme: id,
     ms: ours.toFixed(3),
@@ -43,6 +68,8 @@ const rows = SCHEMES.map(({ id }) => {
     'baseline ms': base.toFixed(3),
     'baseline ns/frame': ((base * 1e6) / frames).toFixed(0),
     'speed-up': `${(base / ours).toFixed(1)}×`,
+    // The two compute the same frames: only the textbook formulas' rounding differs.
+    'max |ΔR|': same.toExponential(0),
   };
 });
 console.table(rows);
