@@ -521,6 +521,48 @@ describe('the class page', () => {
     await context.close();
   }, 120_000);
 
+  it('says where keyframes are nearly a half turn apart and shades that interval in the plots', async () => {
+    const { page, context } = await open(browser);
+    await page.getByLabel('Preset', { exact: true }).selectOption({ label: 'Large turns' });
+    await schemeRadio(page, 'Log-exp 4-point').check();
+    const note = page.locator('#keyframe-detours');
+    await poll(() => note.getAttribute('data-half-turns')).toBe('1');
+    expect(await note.textContent()).toMatch(
+      /Keyframes 2 to 3 \(178\.3°\) are nearly a half turn apart/,
+    );
+    await poll(() => page.locator('#plot-speed figcaption').textContent()).toMatch(
+      /nearly a half turn apart \(shaded, 1 interval\)/,
+    );
+    // The band over t in [1, 2] of t in [0, 3] tints every pixel of its columns with the warning
+    // colour; a column over t = 0.5 has only the curve and the grid.
+    const tinted = (t) =>
+      page.evaluate((t) => {
+        const canvas = document.querySelector('#plot-speed canvas');
+        const over = document.querySelector('#plot-speed .u-over').getBoundingClientRect();
+        const box = canvas.getBoundingClientRect();
+        const scale = canvas.width / box.width;
+        const x = Math.round((over.left - box.left + (t / 3) * over.width) * scale);
+        const top = Math.round((over.top - box.top) * scale);
+        const height = Math.round(over.height * scale);
+        const copy = document.createElement('canvas');
+        copy.width = canvas.width;
+        copy.height = canvas.height;
+        const ctx = copy.getContext('2d');
+        ctx.drawImage(canvas, 0, 0);
+        const data = ctx.getImageData(x, top, 1, height).data;
+        let count = 0;
+        for (let k = 0; k < data.length; k += 4) {
+          if (data[k + 3] > 0 && data[k] > data[k + 2] + 50) count++;
+        }
+        return { count, height };
+      }, t);
+    const inside = await tinted(1.5);
+    const outside = await tinted(0.5);
+    expect(inside.count).toBeGreaterThan(0.8 * inside.height);
+    expect(outside.count).toBeLessThan(0.2 * outside.height);
+    await context.close();
+  }, 120_000);
+
   it('steps through an inserted frame and matches the frame the sketch draws', async () => {
     const { page, context } = await open(browser);
     await page.getByLabel('Frame number').fill('5');
