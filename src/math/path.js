@@ -25,7 +25,10 @@
  * and between π and 2π when w < 0, the representative ψ − 2π ψ/|ψ| that continues them.
  * (Since both w ≥ 0, the product is never −1, where the axis would be undefined.) Then:
  *   - log-exp is continuous in the keyframes wherever consecutive keyframes are less than π
- *     apart, open or closed;
+ *     apart, open or closed. A keyframe turned by δ moves no frame by more than about δ while
+ *     the turns stay below 170°; where two turns near π add up to nearly a full turn, the
+ *     logarithm of R_iᵀR_{i+2} (|ψ| near 2π) turns its axis by δ / sin(|ψ|/2), and frames move
+ *     by up to 2δ at 175° and 10δ at 179° a turn (measured; still continuous);
  *   - uniform rotation about a fixed axis at any angle below π per interval is reproduced
  *     to rounding on the interior (frames whose 4-point stencil reaches no clamped open end)
  *     and everywhere on a closed loop;

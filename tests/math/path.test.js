@@ -1,5 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import { densify, frameCount, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
 import {
   angleBetween,
@@ -396,10 +397,10 @@ describe('densify with log-exp where keyframes are far apart', () => {
     expect(worstAngle(a.rotations, b.rotations) / deg).toBeLessThan(0.2);
   });
 
-  it('changes every frame by at most 3 times a small turn of one keyframe, at turns up to 179° (property)', () => {
+  it('changes every frame by at most 3 times a small turn of one keyframe, at turns up to 175° (property)', () => {
     fc.assert(
       fc.property(
-        chainOfTurns(179 * deg, { minLength: 3, maxLength: 5 }),
+        chainOfTurns(180 * deg - NEAR_HALF_TURN, { minLength: 3, maxLength: 5 }),
         fc.nat(),
         unitAxis,
         fc.boolean(),
@@ -417,4 +418,32 @@ describe('densify with log-exp where keyframes are far apart', () => {
       { numRuns: 200 },
     );
   });
+
+  it.each([
+    [175, 1.5, 3],
+    [179, 5, 12],
+  ])(
+    'amplifies a keyframe turn by more as two turns about one axis near 180° (%s° twice: %s× to %s×)',
+    (degrees, least, most) => {
+      // R_1ᵀR_3 then lies near a full turn, where the direction of its logarithm (|ψ| near
+      // 2π) moves by δ / sin(|ψ|/2) for a turn δ across it: continuous, but the 4-point weight
+      // 1/16 of it grows like 1 / (π − turn). Within NEAR_HALF_TURN the page flags the turn.
+      const turns = [0, 0, degrees, degrees];
+      let R = phiToR([0, 0, 0]);
+      const keyframes = turns.map((t, i) => {
+        R = multiply(R, phiToR([0, t * deg, 0]));
+        return { position: [i, 0, 0], rotation: R };
+      });
+      const delta = 1e-7;
+      const moved = keyframes.map((k, j) =>
+        j === 3 ? { ...k, rotation: multiply(k.rotation, phiToR([delta, 0, 0])) } : k,
+      );
+      const a = densify(keyframes, { scheme: 'log-exp', levels: 3 });
+      const b = densify(moved, { scheme: 'log-exp', levels: 3 });
+      const gain = worstAngle(a.rotations, b.rotations) / delta;
+      // Measured: 2.0× at 175°, 10.3× at 179°.
+      expect(gain).toBeGreaterThan(least);
+      expect(gain).toBeLessThan(most);
+    },
+  );
 });
