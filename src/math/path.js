@@ -44,6 +44,7 @@
 import {
   assertRotation,
   assertVector3,
+  logOfQuaternionProduct,
   phiToRUnchecked,
   quaternionToPhiUnchecked,
   RToPhiUnchecked,
@@ -271,17 +272,7 @@ const ORIENTATION_STEP = {
       if (closed || i + 2 < n) {
         // log(R_iᵀ R_{i+2}) on the branch continuing L_i and L_{i+1} (top of this module),
         // weight −w.
-        const a = i * 4;
-        const c = ((i + 1) % m) * 4;
-        const aw = Q[a], ax = Q[a + 1], ay = Q[a + 2], az = Q[a + 3]; // prettier-ignore
-        const cw = Q[c], cx = Q[c + 1], cy = Q[c + 2], cz = Q[c + 3]; // prettier-ignore
-        quaternionToPhiUnchecked(
-          aw * cw - ax * cx - ay * cy - az * cz,
-          aw * cx + ax * cw + ay * cz - az * cy,
-          aw * cy - ax * cz + ay * cw + az * cx,
-          aw * cz + ax * cy - ay * cx + az * cw,
-          relPhi,
-        );
+        logOfQuaternionProduct(Q, i * 4, Q, ((i + 1) % m) * 4, relPhi);
         x -= w * relPhi[0];
         y -= w * relPhi[1];
         z -= w * relPhi[2];

@@ -403,6 +403,38 @@ export function quaternionToPhiUnchecked(w, x, y, z, out, o = 0) {
   return out;
 }
 
+const scratchQA = new Float64Array(4);
+const scratchQB = new Float64Array(4);
+
+/**
+ * Returns log(Aᵀ C) on the branch that continues the short arcs A → B → C: the logarithm of
+ * the quaternion product of Aᵀ B and Bᵀ C (each with w ≥ 0), |phi| < 2pi. This is how
+ * log-exp takes the logarithm of R_iᵀ R_{i+2} (see path.js); no checks.
+ */
+export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
+  const a = scaledQuaternionOfR(multiplyTransposeA(A, B, scratchM), scratchQA);
+  const c = scaledQuaternionOfR(multiplyTransposeA(B, C, scratchM), scratchQB);
+  return logOfQuaternionProduct(a, 0, c, 0, out);
+}
+
+/**
+ * Writes the logarithm of the product q_a·q_c of the quaternions stored at a[ao … ao + 3] and
+ * c[co … co + 3] ([w, x, y, z], any positive scale) into out[o … o + 2] and returns out; by
+ * quaternionToPhiUnchecked, |phi| < 2pi and above pi when the product has w < 0.
+ */
+export function logOfQuaternionProduct(a, ao, c, co, out, o = 0) {
+  const aw = a[ao], ax = a[ao + 1], ay = a[ao + 2], az = a[ao + 3]; // prettier-ignore
+  const cw = c[co], cx = c[co + 1], cy = c[co + 2], cz = c[co + 3]; // prettier-ignore
+  return quaternionToPhiUnchecked(
+    aw * cw - ax * cx - ay * cy - az * cz,
+    aw * cx + ax * cw + ay * cz - az * cy,
+    aw * cy - ax * cz + ay * cw + az * cx,
+    aw * cz + ax * cy - ay * cx + az * cw,
+    out,
+    o,
+  );
+}
+
 /**
  * Returns the rotation vector phi = theta·u of the rotation matrix R, with theta ∈ [0, pi].
  * At theta = pi exactly, phi and −phi are the same rotation; the result is the one whose

@@ -2,7 +2,13 @@
 // parents in the previous pass, their weights and values, and the result, checked against
 // the frame the sketch draws (`app.frames`).
 import { densify } from '../math/path.js';
-import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../math/rotation.js';
+import {
+  continuedRelativeLog,
+  multiply,
+  multiplyTransposeA,
+  phiToR,
+  RToPhiUnchecked,
+} from '../math/rotation.js';
 import { FOUR_POINT_TENSION } from '../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from './writeup/dom.js';
 import { readSettings } from './writeup/settings.js';
@@ -74,6 +80,12 @@ export function explainFrame(keyframes, { scheme, levels, closed = false }, inde
     const Rb = previous.rotations[at(p)];
     for (const parent of parents) {
       parent.relative = logOf(multiplyTransposeA(Rb, previous.rotations[parent.index]));
+    }
+    // Log-exp takes the far parent R_{p+2} on the branch continuing the arcs through R_{p+1}.
+    const [, , near, far] = parents;
+    if (scheme === 'log-exp' && far.index !== near.index) {
+      const Rn = previous.rotations[near.index];
+      far.relative = Array.from(continuedRelativeLog(Rb, Rn, previous.rotations[far.index]));
     }
     combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.relative[c], 0));
     R = Array.from(multiply(Rb, phiToR(combined)));
@@ -226,7 +238,8 @@ function describe(info, settings, index, count, difference) {
           ? 'the 4-point rule (6) on the entries of R'
           : scheme === 'slerp'
             ? 'SLERP: half of the relative rotation to the next frame'
-            : 'log-exp: the 4-point weights on the relative rotations';
+            : 'log-exp: the 4-point weights on the relative rotations (the last one on the ' +
+              'branch that continues the two arcs before it, past π when they add up past π)';
   const resultLine =
     scheme === 'direct-r'
       ? ['R = Σ w·R = ', m(matrixTex(info.R))]

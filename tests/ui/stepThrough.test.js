@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { densify, SCHEMES } from '../../src/math/path.js';
+import { phiToR } from '../../src/math/rotation.js';
 import { explainFrame, largestDifference } from '../../src/ui/stepThrough.js';
 import { defaultKeyframes } from './fakeApp.js';
 
@@ -67,6 +68,21 @@ describe('explainFrame', () => {
         }
         expect(worst, `${id}, closed ${closed}`).toBeLessThan(1e-13);
         expect(worstPosition, `${id}, closed ${closed}`).toBeLessThan(1e-13);
+      }
+    }
+  });
+
+  it('reproduces log-exp at 150° an interval, where log(R_iᵀR_{i+2}) is past a half turn', () => {
+    const uniform = Array.from({ length: 5 }, (_, k) => ({
+      position: [k, 0, 0],
+      rotation: Array.from(phiToR([0, 0, (150 * k * Math.PI) / 180])),
+    }));
+    for (const closed of [false, true]) {
+      const frames = densify(uniform, { scheme: 'log-exp', levels: 2, closed });
+      for (let i = 1; i < frames.count; i++) {
+        const info = explainFrame(uniform, { scheme: 'log-exp', levels: 2, closed }, i);
+        if (info.kind === 'keyframe') continue;
+        expect(largestDifference(info.R, frames.rotations[i])).toBeLessThan(1e-13);
       }
     }
   });
