@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   angleBetween,
   assertRotation,
+  continuedRelativeLog,
   det,
   fromRows,
   hat,
@@ -13,6 +14,7 @@ import {
   nearestRotation,
   orthogonalityError,
   phiToR,
+  quaternionToPhiUnchecked,
   RFromQuaternion,
   RToPhi,
   toRows,
@@ -225,6 +227,41 @@ describe('RToPhi', () => {
     const R = Array.from(phiToR([0.3, -0.4, 1.2])).map((c) => Number(c.toFixed(8)));
     expect(isRotation(R)).toBe(true);
     expectClose(RToPhi(R), [0.3, -0.4, 1.2], 1e-7);
+  });
+});
+
+describe('quaternionToPhiUnchecked', () => {
+  it('gives the principal log for w ≥ 0 and phi − 2pi phi/|phi| for w < 0, at any scale', () => {
+    const u = [2, -1, 2].map((c) => c / 3);
+    const q = [Math.cos(0.5), ...u.map((c) => c * Math.sin(0.5))];
+    expectClose(quaternionToPhiUnchecked(...q.map((c) => 3 * c), new Float64Array(3)), u, 1e-15);
+    const minus = quaternionToPhiUnchecked(...q.map((c) => -c), new Float64Array(3));
+    expectClose(minus, scale(u, 1 - 2 * Math.PI), 1e-14);
+    expectClose(phiToR(minus), phiToR(u), 1e-15);
+  });
+});
+
+describe('continuedRelativeLog', () => {
+  it('continues two 150° arcs about z to 300°, where the principal log gives −60°', () => {
+    const Rz = (d) => phiToR([0, 0, (d * Math.PI) / 180]);
+    expectClose(
+      continuedRelativeLog(Rz(0), Rz(150), Rz(300)),
+      [0, 0, (300 * Math.PI) / 180],
+      1e-14,
+    );
+    expectClose(RToPhi(Rz(300)), [0, 0, (-60 * Math.PI) / 180], 1e-14);
+  });
+
+  it('is the principal log of AᵀC while the two arcs add up to less than pi (property)', () => {
+    fc.assert(
+      fc.property(rotationVector(), rotationVector(1.5), rotationVector(1.5), (a, b, c) => {
+        const A = phiToR(a);
+        const B = multiply(A, phiToR(b));
+        const C = multiply(B, phiToR(c));
+        return maxAbsDiff(continuedRelativeLog(A, B, C), RToPhi(multiplyTransposeA(A, C))) < 1e-14;
+      }),
+      { numRuns: 500 },
+    );
   });
 });
 
