@@ -99,7 +99,10 @@ export function createDerived() {
     diagnosticsOf,
     /** Where φ takes the long way between consecutive keyframes (diagnostics.js). */
     keyframeDetours() {
-      detours ??= keyframeDetours(setup.keyframes.map((k) => k.rotation));
+      detours ??= keyframeDetours(
+        setup.keyframes.map((k) => k.rotation),
+        { closed: setup.closed },
+      );
       return detours;
     },
     /** Milliseconds of the last eager recomputation (shown and compared frames). */

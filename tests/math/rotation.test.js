@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   angleBetween,
   assertRotation,
+  continuedRelativeLog,
   det,
   fromRows,
   hat,
@@ -13,6 +14,7 @@ import {
   nearestRotation,
   orthogonalityError,
   phiToR,
+  quaternionToPhiUnchecked,
   RFromQuaternion,
   RToPhi,
   toRows,
@@ -85,6 +87,42 @@ describe('phiToR', () => {
     expect(phiToR([0.1, 0.2, 0.3], out)).toBe(out);
   });
 
+  it('reduces an angle beyond 1.3e154, where theta² overflows, mod 2pi: no NaN', () => {
+    // 1e155 / 2 is exact, so the half-angle quaternion is the same rotation, reduced by Math.sin.
+    for (const [axis, k] of [
+      [[1, 0, 0], 0],
+      [[0, 1, 0], 1],
+      [[0, 0, 1], 2],
+    ]) {
+      const phi = [0, 0, 0];
+      phi[k] = 1e155;
+      expectClose(phiToR(phi), referenceR(1e155, axis), 1e-15);
+      phi[k] = -1.5e300;
+      expectClose(phiToR(phi), referenceR(1.5e300, scale(axis, -1)), 1e-15);
+    }
+  });
+
+  it('gives a rotation about phi for every huge phi, even when |phi| itself overflows', () => {
+    for (const phi of [
+      [3e200, -4e200, 12e200],
+      [1.7e308, 1.7e308, -1.7e308],
+      [Number.MAX_VALUE, Number.MAX_VALUE, Number.MAX_VALUE],
+    ]) {
+      const R = phiToR(phi);
+      expect(R.every(Number.isFinite)).toBe(true);
+      expect(orthogonalityError(R)).toBeLessThan(1e-15);
+      expectClose(det(R), 1, 1e-15);
+      const u = scale(phi, 1 / Math.max(...phi.map(Math.abs)));
+      expectClose(apply(R, u), u, 1e-15);
+    }
+  });
+
+  it('agrees on both sides of the overflow of theta² (|phi| = 1.3e154 … 1.35e154)', () => {
+    for (const theta of [1.3e154, 1.34078e154, 1.34079e154, 1.35e154]) {
+      expectClose(phiToR([0, theta, 0]), referenceR(theta, [0, 1, 0]), 1e-15);
+    }
+  });
+
   it('refuses NaN, infinities and wrong lengths with a RangeError', () => {
     expect(() => phiToR([NaN, 0, 0])).toThrow(/finite/);
     expect(() => phiToR([0, Infinity, 0])).toThrow(RangeError);
@@ -110,6 +148,18 @@ describe('RToPhi', () => {
     expect(Math.acos((R[0] + R[4] + R[8] - 1) / 2)).toBe(0);
     expectClose(RToPhi(R), [0, 0, 1e-12], 1e-27);
   });
+
+  it.each([1e-160, 1e-200, 1e-300])(
+    'keeps theta = %s, where the squares of the quaternion underflow',
+    (theta) => {
+      const u = [1, -2, 3].map((c) => c / Math.sqrt(14));
+      const R = referenceR(theta, u);
+      const phi = RToPhi(R);
+      expectClose(Math.hypot(...phi) / theta, 1, 1e-15);
+      for (let k = 0; k < 3; k++) expectClose(phi[k] / theta, u[k], 1e-15);
+      expectClose(RToPhi(phiToR([0, 0, theta])), [0, 0, theta], theta * 1e-15);
+    },
+  );
 
   it('returns the vector whose largest component is positive at theta = pi exactly', () => {
     expectClose(RToPhi(fromRows([[1, 0, 0], [0, -1, 0], [0, 0, -1]])), [Math.PI, 0, 0], 1e-15); // prettier-ignore
@@ -177,6 +227,41 @@ describe('RToPhi', () => {
     const R = Array.from(phiToR([0.3, -0.4, 1.2])).map((c) => Number(c.toFixed(8)));
     expect(isRotation(R)).toBe(true);
     expectClose(RToPhi(R), [0.3, -0.4, 1.2], 1e-7);
+  });
+});
+
+describe('quaternionToPhiUnchecked', () => {
+  it('gives the principal log for w ≥ 0 and phi − 2pi phi/|phi| for w < 0, at any scale', () => {
+    const u = [2, -1, 2].map((c) => c / 3);
+    const q = [Math.cos(0.5), ...u.map((c) => c * Math.sin(0.5))];
+    expectClose(quaternionToPhiUnchecked(...q.map((c) => 3 * c), new Float64Array(3)), u, 1e-15);
+    const minus = quaternionToPhiUnchecked(...q.map((c) => -c), new Float64Array(3));
+    expectClose(minus, scale(u, 1 - 2 * Math.PI), 1e-14);
+    expectClose(phiToR(minus), phiToR(u), 1e-15);
+  });
+});
+
+describe('continuedRelativeLog', () => {
+  it('continues two 150° arcs about z to 300°, where the principal log gives −60°', () => {
+    const Rz = (d) => phiToR([0, 0, (d * Math.PI) / 180]);
+    expectClose(
+      continuedRelativeLog(Rz(0), Rz(150), Rz(300)),
+      [0, 0, (300 * Math.PI) / 180],
+      1e-14,
+    );
+    expectClose(RToPhi(Rz(300)), [0, 0, (-60 * Math.PI) / 180], 1e-14);
+  });
+
+  it('is the principal log of AᵀC while the two arcs add up to less than pi (property)', () => {
+    fc.assert(
+      fc.property(rotationVector(), rotationVector(1.5), rotationVector(1.5), (a, b, c) => {
+        const A = phiToR(a);
+        const B = multiply(A, phiToR(b));
+        const C = multiply(B, phiToR(c));
+        return maxAbsDiff(continuedRelativeLog(A, B, C), RToPhi(multiplyTransposeA(A, C))) < 1e-14;
+      }),
+      { numRuns: 500 },
+    );
   });
 });
 

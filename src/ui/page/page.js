@@ -58,8 +58,11 @@ const CONTENTS = [
 
 const DEG = 180 / Math.PI;
 
-/** Says, for the current keyframes, where averaging φ takes the long way round. */
-function describeDetours(element, detours) {
+/**
+ * Says, for the current keyframes, where averaging φ takes the long way round, and where
+ * consecutive keyframes are nearly a half turn apart (the shortest arc is then ambiguous).
+ */
+function describeDetours(element, detours, keyframeCount) {
   const longWays = detours.filter((d) => d.longWay);
   element.dataset.count = String(longWays.length);
   element.textContent = longWays.length
@@ -67,13 +70,28 @@ function describeDetours(element, detours) {
       longWays
         .map(
           (d) =>
-            `from keyframe ${d.index + 1} to ${d.index + 2} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
+            `from keyframe ${d.index + 1} to ${((d.index + 1) % keyframeCount) + 1} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
             `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
         )
         .join('; ') +
       ': the linear and 4-point schemes swing the object round there, SLERP and log-exp do not.'
     : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
       '“Crossing θ = π” preset to see the long way.';
+  const halfTurns = detours.filter((d) => d.nearHalfTurn);
+  element.dataset.halfTurns = String(halfTurns.length);
+  if (halfTurns.length) element.textContent += ' ' + halfTurnNote(halfTurns, keyframeCount);
+}
+
+/** The note on keyframes nearly a half turn apart, where no scheme can promise a side. */
+function halfTurnNote(halfTurns, n) {
+  const pairs = halfTurns.map(
+    (d) => `${d.index + 1} to ${((d.index + 1) % n) + 1} (${(d.angle * DEG).toFixed(1)}°)`,
+  );
+  return (
+    `Keyframes ${pairs.join('; ')} are nearly a half turn apart: the shortest arc between ` +
+    'them is almost ambiguous, so every scheme, SLERP and log-exp too, can swing round the ' +
+    'other way at a small turn of either (shaded in the plots).'
+  );
 }
 
 /**
@@ -157,16 +175,12 @@ export function initPage(
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
     plots.update({ current, compare });
     ball.update({
-      current: { label: current.label, phi: currentDiag.phi, crossings: currentDiag.crossings },
-      compare: compare && {
-        label: compare.label,
-        phi: compare.diag.phi,
-        crossings: compare.diag.crossings,
-      },
+      current: { label: current.label, ...currentDiag },
+      compare: compare && { label: compare.label, ...compare.diag },
       keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
     });
     directR.update(settings, directRShown());
-    describeDetours(detours, app.keyframeDetours);
+    describeDetours(detours, app.keyframeDetours, settings.keyframes.length);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);
