@@ -16,10 +16,42 @@ export class StudentCodeError extends Error {
    */
   constructor(message, { fn, kind = 'output' } = {}) {
     super(message);
-    this.name = 'StudentCodeError';
     this.fn = fn;
     this.kind = kind;
   }
+}
+// On the prototype, not assigned in the constructor: once the worker has frozen
+// Error.prototype, assigning `name` to an instance would throw (its `name` is read-only there).
+Object.defineProperty(StudentCodeError.prototype, 'name', { value: 'StudentCodeError' });
+
+/** Longest text of a student's error kept in a message, in characters. */
+export const MAX_ERROR_TEXT = 300;
+
+/** Returns `text` cut to `max` characters, with an ellipsis when it was longer. */
+export function clip(text, max = MAX_ERROR_TEXT) {
+  const s = String(text);
+  return s.length > max ? `${s.slice(0, max - 1)}…` : s;
+}
+
+/**
+ * Returns what went wrong when a student's code threw `error`: `{ kind, text }`, with kind
+ * 'memory' (an allocation the browser refused), 'recursion' (the call stack overflowed) or
+ * 'threw', and text "Name: message", cut to MAX_ERROR_TEXT.
+ */
+export function describeThrown(error) {
+  const isError = error instanceof Error;
+  const text = clip(isError ? `${error.name}: ${error.message}` : String(error));
+  if (error instanceof RangeError) {
+    if (
+      /allocation failed|Invalid (typed )?array length|Invalid string length|out of memory/i.test(
+        text,
+      )
+    ) {
+      return { kind: 'memory', text };
+    }
+    if (/Maximum call stack size exceeded/.test(text)) return { kind: 'recursion', text };
+  }
+  return { kind: 'threw', text };
 }
 
 /** Returns a fresh 3×3 array of rows, rows[i][j] = R(i, j), of a column-major mat3. */
@@ -110,6 +142,16 @@ export function toPhi(phi, fn = 'RTophi') {
   return out;
 }
 
+const THROWN_AS = {
+  memory: (name, text, where) =>
+    `${name} ran out of memory: ${text}${where}. It asked for more memory than the browser gives ` +
+    'it; phiToR and RTophi need only a few small arrays.',
+  recursion: (name, text, where) =>
+    `${name} calls itself without end: ${text}${where}. Look for a call that never reaches a case ` +
+    'that returns.',
+  threw: (name, text, where) => `${name} threw ${text}${where}`,
+};
+
 function callStudent(fn, name, arg, locate) {
   try {
     return fn(arg);
@@ -118,10 +160,10 @@ function callStudent(fn, name, arg, locate) {
       // A forbidden global's getter throws this; keep its message, name the function.
       throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
     }
-    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    const { kind, text } = describeThrown(error);
     const line = locate(error);
     const where = line ? ` at line ${line}` : '';
-    throw new StudentCodeError(`${name} threw ${message}${where}`, { fn: name, kind: 'threw' });
+    throw new StudentCodeError(THROWN_AS[kind](name, text, where), { fn: name, kind });
   }
 }
 
@@ -130,15 +172,22 @@ function callStudent(fn, name, arg, locate) {
  * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
  * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
  * checks the result; anything wrong, or thrown, becomes a StudentCodeError. `locate(error)`
- * may return the line of the student's source an error came from (see compile.js).
+ * may return the line of the student's source an error came from (see compile.js);
+ * `onCall(fn, input)` is told before each call (the worker reports it, so that a call that
+ * never returns can be named).
  */
-export function wrapStudentFunctions({ phiToR, RTophi }, { locate = () => null } = {}) {
+export function wrapStudentFunctions(
+  { phiToR, RTophi },
+  { locate = () => null, onCall = () => {} } = {},
+) {
   return {
     phiToR(phi) {
-      const rows = callStudent(phiToR, 'phiToR', [phi[0], phi[1], phi[2]], locate);
-      return rowsToMat3(rows, 'phiToR');
+      const input = [phi[0], phi[1], phi[2]];
+      onCall('phiToR', input);
+      return rowsToMat3(callStudent(phiToR, 'phiToR', [input[0], input[1], input[2]], locate));
     },
     RToPhi(R) {
+      onCall('RTophi', R);
       return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R), locate), 'RTophi');
     },
   };

@@ -5,7 +5,7 @@
  * pass or fail, the worst error, the input that produced it, and a hint when it fails.
  */
 import { identity, phiToR, RFromQuaternion, RToPhi } from '../math/rotation.js';
-import { mat3ToRows, StudentCodeError } from './bridge.js';
+import { clip, mat3ToRows, StudentCodeError } from './bridge.js';
 import {
   beyondPiCases,
   halfTurnCases,
@@ -145,10 +145,21 @@ export const CHECKS = Object.freeze([
 ]);
 
 /**
+ * Returns the hint of a failed check: the one for the function that failed, RTophi's when
+ * both did (its near-π and small-angle care is the usual cause), else the check's general one.
+ */
+export function hintForFailure(checkId, failedFns) {
+  const fns = failedFns.filter((fn) => fn !== 'both');
+  const fn = fns.length === 1 ? fns[0] : fns.includes('RTophi') ? 'RTophi' : fns[0];
+  return hintFor(checkId, fn ?? 'any');
+}
+
+/**
  * Runs one check against the wrapped student functions and returns its row:
  * `{ id, title, what, tolerance, count, failures, status, worst, failedFns, hint }` (count
  * and failures in inputs), where `worst` is
- * `{ error, label, fn, input, message? }` (the first exception, else the largest error).
+ * `{ index, error, label, fn, input, message? }` (the first exception, else the largest
+ * error; index is the probe's place in `check.probes()`).
  */
 export function runCheck(check, student, tolerance = TOLERANCE) {
   const probes = check.probes();
@@ -156,7 +167,8 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
   let thrown = null;
   const failedFns = new Set();
   let failures = 0;
-  for (const probe of probes) {
+  for (let index = 0; index < probes.length; index++) {
+    const probe = probes[index];
     let error;
     try {
       error = probe.run(student);
@@ -165,6 +177,7 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
       failedFns.add(caught.fn ?? probe.fn);
       failures++;
       thrown ??= {
+        index,
         error: null,
         label: probe.label,
         fn: caught.fn ?? probe.fn,
@@ -179,12 +192,10 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
       failures++;
     }
     if (worst === null || isWorse(error, worst.error)) {
-      worst = { error, label: probe.label, fn: probe.fn, input: reportable(probe.input) };
+      worst = { index, error, label: probe.label, fn: probe.fn, input: reportable(probe.input) };
     }
   }
   const status = failedFns.size === 0 ? 'pass' : 'fail';
-  const fns = [...failedFns].filter((fn) => fn !== 'both');
-  const hintFn = fns.length === 1 ? fns[0] : fns.includes('RTophi') ? 'RTophi' : fns[0];
   return {
     id: check.id,
     title: check.title,
@@ -195,7 +206,7 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
     status,
     worst: thrown ?? worst,
     failedFns: [...failedFns],
-    hint: status === 'fail' ? hintFor(check.id, hintFn ?? 'any') : null,
+    hint: status === 'fail' ? hintForFailure(check.id, [...failedFns]) : null,
   };
 }
 
@@ -206,11 +217,33 @@ function isWorse(error, than) {
 }
 
 /** Returns an input as the student sees it: φ as 3 numbers, R as 3 rows. */
-function reportable({ phi, R }) {
+export function reportable({ phi, R }) {
   return phi ? { phi: Array.from(phi) } : { R: mat3ToRows(R) };
 }
 
 /** Runs every check and returns the rows, in order. */
 export function runChecks(student, tolerance = TOLERANCE) {
   return CHECKS.map((check) => runCheck(check, student, tolerance));
+}
+
+/**
+ * Returns the facts of a row that only the worker knows, as it sends them to the page:
+ * `{ id, count, failures, status, failedFns, worst: { index, error, fn, message? } }`. The page
+ * adds the rest from its own tables (protocol.js).
+ */
+export function rowFacts(row) {
+  const worst = row.worst && {
+    index: row.worst.index,
+    error: row.worst.error,
+    fn: row.worst.fn,
+    ...(row.worst.message === undefined ? {} : { message: clip(row.worst.message, 600) }),
+  };
+  return {
+    id: row.id,
+    count: row.count,
+    failures: row.failures,
+    status: row.status,
+    failedFns: row.failedFns,
+    worst,
+  };
 }

@@ -1,8 +1,11 @@
 /**
- * The page's side of the self-check worker: start a fresh worker for each request, give the
- * student's code a time limit, and always come back with an answer (never a rejection), so a
- * broken or endless implementation can only ever produce a message in the panel.
+ * The page's side of the self-check: start a fresh supervisor for each request (which starts
+ * the worker that runs the student's code and keeps its time limit, see supervisor.js), read
+ * its answer with the page's own checks (protocol.js), and always come back with an answer
+ * (never a rejection), so a broken, endless or hostile implementation can only ever produce
+ * a message in the panel.
  */
+import { readAnswer } from './protocol.js';
 
 /** How long a student's code may run before the worker is stopped, in ms. */
 export const TIME_LIMIT_MS = 2000;
@@ -10,36 +13,43 @@ export const TIME_LIMIT_MS = 2000;
 /** How long the worker itself may take to start (loading its module), in ms. */
 export const START_LIMIT_MS = 15000;
 
-/** Starts the self-check worker (Vite bundles it as its own module file). */
-export function createSelfCheckWorker() {
-  return new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+/**
+ * How much longer than the limits the page waits for the supervisor before giving up on it,
+ * in ms: the supervisor keeps the time limit; this is only for a supervisor that died.
+ */
+const PAGE_MARGIN_MS = 10000;
+
+/** Starts the self-check's supervisor (Vite bundles it, and the worker it starts, as files). */
+export function createSupervisor() {
+  return new Worker(new URL('./supervisor.js', import.meta.url), { type: 'module' });
 }
 
 /**
- * Sends `request` to a fresh worker and resolves to its answer, or to
- * `{ type: 'timeout', message }` after `timeLimitMs`, or `{ type: 'error', kind, message }` if
- * the worker fails. The worker is terminated in every case. Returns `{ result, cancel }`.
+ * Sends `request` (see protocol.js for the types) to a fresh supervisor and resolves to the
+ * answer the panel may show: the validated answer, `{ type: 'timeout', message }` after
+ * `timeLimitMs` of the student's code, or `{ type: 'error', kind, message }`; each with
+ * `elapsedMs`, the time the student's code ran. The workers are terminated in every case.
+ * Returns `{ result, cancel }`.
  */
 export function runInWorker(
   request,
   {
     timeLimitMs = TIME_LIMIT_MS,
     startLimitMs = START_LIMIT_MS,
-    createWorker = createSelfCheckWorker,
+    createWorker = createSupervisor,
   } = {},
 ) {
   let finish;
   const result = new Promise((resolve) => {
     let worker;
-    let timer;
+    let timer = 0;
     let done = false;
-    let startedAt = 0;
     finish = (answer) => {
       if (done) return;
       done = true;
       clearTimeout(timer);
       worker?.terminate();
-      resolve({ ...answer, elapsedMs: startedAt ? performance.now() - startedAt : 0 });
+      resolve({ elapsedMs: 0, ...answer });
     };
     try {
       worker = createWorker();
@@ -48,35 +58,20 @@ export function runInWorker(
       return;
     }
     timer = setTimeout(
-      () => finish({ type: 'error', kind: 'internal', message: 'The worker did not start.' }),
-      startLimitMs,
+      () => finish({ type: 'error', kind: 'internal', message: 'The self-check did not answer.' }),
+      startLimitMs + timeLimitMs + PAGE_MARGIN_MS,
     );
-    worker.addEventListener('message', (event) => {
-      if (event.data?.type === 'ready') {
-        clearTimeout(timer);
-        startedAt = performance.now();
-        worker.postMessage(request);
-        timer = setTimeout(
-          () =>
-            finish({
-              type: 'timeout',
-              message:
-                `Your code ran for more than ${timeLimitMs / 1000} s and was stopped. ` +
-                'Is there a loop that never ends (a while whose condition stays true)?',
-            }),
-          timeLimitMs,
-        );
-        return;
-      }
-      finish(event.data ?? { type: 'error', kind: 'internal', message: 'empty answer' });
-    });
+    worker.addEventListener('message', (event) =>
+      finish(readAnswer(request, event.data, { timeLimitMs })),
+    );
     worker.addEventListener('error', (event) => {
       event.preventDefault();
-      finish({ type: 'error', kind: 'threw', message: event.message || 'The worker failed.' });
+      finish({ type: 'error', kind: 'internal', message: event.message || 'The worker failed.' });
     });
     worker.addEventListener('messageerror', () =>
       finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
     );
+    worker.postMessage({ request, timeLimitMs, startLimitMs });
   });
   return { result, cancel: () => finish({ type: 'cancelled', message: 'Cancelled.' }) };
 }

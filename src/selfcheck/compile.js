@@ -3,7 +3,7 @@
  * evaluated, so it is only ever called inside the self-check worker (src/selfcheck/worker.js),
  * after the worker has locked itself down (src/selfcheck/lockdown.js).
  */
-import { StudentCodeError } from './bridge.js';
+import { describeThrown, StudentCodeError } from './bridge.js';
 
 /** The functions a student's code must define, by the assignment's names. */
 export const REQUIRED_FUNCTIONS = Object.freeze(['phiToR', 'RTophi']);
@@ -26,13 +26,20 @@ export function sourceLineOf(error) {
 }
 
 /**
- * Returns a message when the source uses a word that could load code or reach the network
- * from inside the worker (dynamic `import(…)`, `import.meta`), or null. Keywords cannot be
- * spelled with escapes, so a plain search for the word is enough.
+ * Returns a message when the source contains the word `import` anywhere (code, comment or
+ * string), or null. Dynamic `import(…)` is syntax, not a global, so the lockdown cannot
+ * remove it, and the worker has no Content Security Policy to stop what it loads; a search
+ * for the keyword in the tokens would have to agree with the engine's own parser on every
+ * comment and regular expression (`import/**\/(…)`, `import //⏎(…)`). A keyword cannot be
+ * written with escapes (`\u0069mport` is a SyntaxError) and code generation is gone once the
+ * worker is locked down, so refusing the bare word anywhere is a check that cannot be fooled.
  */
 export function forbiddenSyntax(source) {
-  if (/\bimport\s*[(.]/.test(source)) {
-    return '`import` is not available in the self-check: phiToR and RTophi need only Math.';
+  if (/\bimport\b/.test(source)) {
+    return (
+      'The word `import` cannot be used in the self-check, not even in a comment or a string: ' +
+      'your code may not load other code. phiToR and RTophi need only Math.'
+    );
   }
   return null;
 }
@@ -68,7 +75,7 @@ export function compileStudentCode(source, makeFunction = Function) {
     const hint = /\bfloat\b|\[\]\s*\w+\s*\(/.test(source)
       ? ' This is JavaScript, not Processing: write `function phiToR(phi) { … }` without types.'
       : '';
-    throw new StudentCodeError(`Your code does not parse: ${error.message}.${hint}`, {
+    throw new StudentCodeError(`Your code does not parse: ${describeThrown(error).text}.${hint}`, {
       kind: 'compile',
     });
   }
@@ -76,11 +83,21 @@ export function compileStudentCode(source, makeFunction = Function) {
   try {
     functions = factory();
   } catch (error) {
-    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    if (error instanceof StudentCodeError) {
+      throw new StudentCodeError(`Your code threw while it was being defined: ${error.message}`, {
+        kind: 'forbidden',
+      });
+    }
+    const { kind, text } = describeThrown(error);
     const line = sourceLineOf(error);
     const where = line ? ` (line ${line})` : '';
-    throw new StudentCodeError(`Your code threw while it was being defined: ${message}${where}`, {
-      kind: 'compile',
+    const what = {
+      memory: 'Your code ran out of memory while it was being defined',
+      recursion: 'Your code called a function without end while it was being defined',
+      threw: 'Your code threw while it was being defined',
+    }[kind];
+    throw new StudentCodeError(`${what}: ${text}${where}`, {
+      kind: kind === 'threw' ? 'compile' : kind,
     });
   }
   const missing = REQUIRED_FUNCTIONS.filter((name) => typeof functions[name] !== 'function');

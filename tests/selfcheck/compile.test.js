@@ -51,8 +51,23 @@ describe('compileStudentCode', () => {
     };
     expect(() =>
       compileStudentCode('import("https://example.com/x.js"); function phiToR(){}', make),
-    ).toThrow(/`import` is not available/);
+    ).toThrow(/The word `import` cannot be used in the self-check/);
     expect(ran).toBe(false);
+  });
+
+  it('names the kind of a thrown RangeError: memory, or a call without end', () => {
+    expect(() => compileStudentCode('"x".repeat(2 ** 40);')).toThrow(
+      /^Your code ran out of memory while it was being defined: RangeError: Invalid string length/,
+    );
+    expect(() => compileStudentCode('function f() { return f() + 1; }\nf();')).toThrow(
+      /^Your code called a function without end while it was being defined: RangeError: Maximum call stack size exceeded/,
+    );
+  });
+
+  it('reports a syntax error as such, with the parser’s words', () => {
+    expect(() => compileStudentCode('function phiToR(phi) { return [1, 2; }')).toThrow(
+      /^Your code does not parse: SyntaxError: /,
+    );
   });
 });
 
@@ -61,6 +76,22 @@ describe('forbiddenSyntax', () => {
     expect(forbiddenSyntax('x = import ("a")')).not.toBeNull();
     expect(forbiddenSyntax('import.meta.url')).not.toBeNull();
     expect(forbiddenSyntax('// an important note on imports')).toBeNull();
+  });
+
+  it.each([
+    ['a comment between the keyword and the parenthesis', 'import/**/("http://127.0.0.1:8081/")'],
+    ['a line comment and a new line', 'import //\n("http://127.0.0.1:8081/")'],
+    ['a data: module with a static import', 'import("data:text/javascript,import \'http://x/\'")'],
+    ['the word in a string', 'const s = "import";'],
+    ['the word in a comment', '// import nothing'],
+    ['the word after a $', '$import'],
+  ])('refuses %s', (_, source) => {
+    expect(forbiddenSyntax(source)).toMatch(/The word `import` cannot be used/);
+  });
+
+  it('needs no other spelling: an escaped keyword does not parse', () => {
+    expect(() => new Function('\\u0069mport("x")')).toThrow(SyntaxError);
+    expect(() => new Function('imp\\u006frt("x")')).toThrow(SyntaxError);
   });
 });
 

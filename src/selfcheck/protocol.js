@@ -1,0 +1,240 @@
+/**
+ * The page's reading of the self-check's answers. The worker that ran a student's code is
+ * not trusted: what it sends is checked here, on the page, against what the page knows
+ * itself (the checks, their inputs, the keyframes it asked about), and only facts are taken
+ * from it. Titles, descriptions, inputs, hints and their links come from the page's own
+ * tables; the deviation of a student's path is computed here from the frames; every count,
+ * length, type and string is bounded. An answer that does not fit becomes an error message,
+ * so nothing of it reaches the panel or the sketch.
+ *
+ * Answer shapes, per request type (see worker.js for the requests):
+ *   check    { type: 'checks', rows: [{ id, count, failures, status, failedFns,
+ *                                       worst: { index, error, fn, message? } }] }
+ *            one row per entry of CHECKS, in order; `index` is the worst probe's place in
+ *            the check's probes().
+ *   animate  { type: 'paths', paths: { [scheme]: { count, positions, rotations } } }
+ *            one packed path (frames.js) per requested scheme.
+ *   any      { type: 'timeout', elapsedMs, running } or { type: 'error', kind, fn?, message }.
+ * A new kind of check adds its reader to ANSWERS and its handler to worker.js.
+ */
+import { densify } from '../math/path.js';
+import { clip } from './bridge.js';
+import { CHECKS, hintForFailure, reportable, TOLERANCE } from './checks.js';
+import { unpackFrames } from './frames.js';
+import { largestDeviation, STUDENT_SCHEMES } from './studentPath.js';
+
+/** Longest message taken from the worker, in characters. */
+export const MAX_MESSAGE_LENGTH = 600;
+
+/** The kinds of error the worker and the supervisor report. */
+export const ERROR_KINDS = Object.freeze([
+  'compile',
+  'forbidden',
+  'shape',
+  'nan',
+  'threw',
+  'memory',
+  'recursion',
+  'output',
+  'crashed',
+  'internal',
+]);
+
+const FUNCTION_NAMES = Object.freeze(['phiToR', 'RTophi', 'both']);
+
+/** An answer that does not have the shape the page expects. */
+class InvalidAnswer extends Error {}
+
+function expect(condition, what) {
+  if (!condition) throw new InvalidAnswer(what);
+}
+
+function isRecord(value) {
+  return typeof value === 'object' && value !== null && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
+}
+
+function isCount(value, max) {
+  return Number.isInteger(value) && value >= 0 && value <= max;
+}
+
+const probeCache = new Map();
+
+/** The probes of a check, computed once on the page (they are the same on every run). */
+function probesOf(check) {
+  if (!probeCache.has(check.id)) probeCache.set(check.id, check.probes());
+  return probeCache.get(check.id);
+}
+
+/** Returns the full row of `check` from the worker's facts (see runCheck in checks.js). */
+function readRow(check, facts) {
+  const probes = probesOf(check);
+  expect(isRecord(facts) && facts.id === check.id, `row of ${check.id}`);
+  expect(facts.count === probes.length, `${probes.length} inputs in ${check.id}`);
+  expect(isCount(facts.failures, probes.length), `failures of ${check.id}`);
+  const pass = facts.failures === 0;
+  expect(facts.status === (pass ? 'pass' : 'fail'), `status of ${check.id}`);
+  const failedFns = facts.failedFns;
+  expect(
+    Array.isArray(failedFns) &&
+      failedFns.length === new Set(failedFns).size &&
+      failedFns.length <= FUNCTION_NAMES.length &&
+      failedFns.every((fn) => FUNCTION_NAMES.includes(fn)) &&
+      (failedFns.length === 0) === pass,
+    `failed functions of ${check.id}`,
+  );
+  const worst = facts.worst;
+  expect(isRecord(worst) && isCount(worst.index, probes.length - 1), `worst input of ${check.id}`);
+  expect(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
+  const probe = probes[worst.index];
+  const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
+  if (worst.message !== undefined) {
+    expect(typeof worst.message === 'string' && !pass, `message of ${check.id}`);
+    Object.assign(row, { error: null, message: clip(worst.message, MAX_MESSAGE_LENGTH) });
+  } else {
+    expect(typeof worst.error === 'number', `worst error of ${check.id}`);
+    // A passing check's worst error is within the tolerance, or it would not pass.
+    expect(!pass || worst.error <= TOLERANCE, `worst error of ${check.id}`);
+    row.error = worst.error;
+  }
+  return {
+    id: check.id,
+    title: check.title,
+    what: check.what,
+    tolerance: TOLERANCE,
+    count: probes.length,
+    failures: facts.failures,
+    status: facts.status,
+    worst: { index: worst.index, ...row },
+    failedFns: [...failedFns],
+    hint: pass ? null : hintForFailure(check.id, failedFns),
+  };
+}
+
+function readChecks(request, answer) {
+  const rows = answer.rows;
+  expect(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
+  return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])) };
+}
+
+function readPaths(request, answer) {
+  const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
+  const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
+  expect(
+    sent.length === schemes.length && schemes.every((s) => sent.includes(s)),
+    `the paths ${schemes.join(', ')}`,
+  );
+  const paths = {};
+  for (const scheme of schemes) {
+    const packed = answer.paths[scheme];
+    // The page's own path of the same keyframes: the count every answer must have, and what
+    // the deviation is measured against.
+    const reference = densify(request.keyframes, {
+      scheme,
+      levels: request.levels,
+      closed: request.closed,
+    });
+    expect(isRecord(packed) && packed.count === reference.rotations.length, `${reference.rotations.length} frames of the ${scheme} path`); // prettier-ignore
+    let frames;
+    try {
+      frames = unpackFrames(packed);
+    } catch (error) {
+      throw new InvalidAnswer(`the ${scheme} path (${error.message})`);
+    }
+    const { deviation, frame } = largestDeviation(frames, reference);
+    paths[scheme] = { frames: packed, deviation, frame };
+  }
+  return { type: 'paths', paths };
+}
+
+/** How each request type's answer is read: the type it must have and its reader. */
+export const ANSWERS = Object.freeze({
+  check: { type: 'checks', read: readChecks },
+  animate: { type: 'paths', read: readPaths },
+});
+
+function formatInput(input) {
+  if (input.length === 3) return `phi = [${input.join(', ')}]`;
+  return `R = [[${input[0]}, ${input[3]}, ${input[6]}], [${input[1]}, ${input[4]}, ${input[7]}], [${input[2]}, ${input[5]}, ${input[8]}]]`; // prettier-ignore
+}
+
+/**
+ * Returns the message of a time-out, from the worker's last progress report `running`:
+ * what was running when the limit ended it.
+ */
+export function timeoutMessage(running, timeLimitMs) {
+  const limit = `${timeLimitMs / 1000} s`;
+  const loop = 'Is there a loop that never ends (a while whose condition stays true)?';
+  if (isRecord(running) && running.stage === 'define') {
+    return (
+      `Your code was stopped after ${limit} while it was being defined: the code outside ` +
+      `phiToR and RTophi runs once, first, and had not finished. ${loop}`
+    );
+  }
+  const call = isRecord(running) && running.stage === 'call' ? running : null;
+  const input = call?.input;
+  if (
+    call &&
+    (call.fn === 'phiToR' || call.fn === 'RTophi') &&
+    isCount(call.call, Number.MAX_SAFE_INTEGER) &&
+    Array.isArray(input) &&
+    (input.length === 3 || input.length === 9) &&
+    input.every((x) => typeof x === 'number')
+  ) {
+    const returned = call.call - 1;
+    const before =
+      returned === 0 ? 'its first call' : `call ${call.call} (the ${returned} before it returned)`;
+    return (
+      `Your code was stopped after ${limit}: ${call.fn} had not returned from ${before}, ` +
+      `with ${formatInput(input)}. ${loop} If earlier calls returned, look for a loop whose ` +
+      'end depends on the input, or for an array that keeps growing.'
+    );
+  }
+  return `Your code ran for more than ${limit} and was stopped. ${loop}`;
+}
+
+function crashMessage(text) {
+  const detail = typeof text === 'string' && text ? ` (${clip(text, 200)})` : '';
+  return (
+    `The worker running your code stopped without an answer${detail}. This usually means ` +
+    'your code used up the memory the browser gives it: look for an array or a string that ' +
+    'keeps growing.'
+  );
+}
+
+/**
+ * Returns the answer the panel may show for `answer` (as the supervisor sent it) to
+ * `request`: the validated answer with `elapsedMs`, or `{ type: 'timeout', message }`, or
+ * `{ type: 'error', kind, fn?, message }` — also when the answer does not fit, with kind
+ * 'invalid' and a message saying what did not.
+ */
+export function readAnswer(request, answer, { timeLimitMs }) {
+  const elapsedMs =
+    isRecord(answer) && Number.isFinite(answer.elapsedMs) && answer.elapsedMs >= 0
+      ? answer.elapsedMs
+      : 0;
+  try {
+    expect(isRecord(answer), 'an answer');
+    if (answer.type === 'timeout') {
+      return { type: 'timeout', message: timeoutMessage(answer.running, timeLimitMs), elapsedMs };
+    }
+    if (answer.type === 'error') {
+      expect(ERROR_KINDS.includes(answer.kind), 'a known kind of error');
+      expect(typeof answer.message === 'string', 'an error message');
+      const message =
+        answer.kind === 'crashed' ? crashMessage(answer.message) : clip(answer.message, MAX_MESSAGE_LENGTH); // prettier-ignore
+      const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
+      return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
+    }
+    const expected = Object.hasOwn(ANSWERS, request.type) ? ANSWERS[request.type] : null;
+    expect(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
+    return { ...expected.read(request, answer), elapsedMs };
+  } catch (error) {
+    if (!(error instanceof InvalidAnswer)) throw error;
+    return {
+      type: 'error',
+      kind: 'invalid',
+      message: `The self-check's answer was refused: it did not have ${error.message}. Nothing of it is shown.`,
+      elapsedMs,
+    };
+  }
+}

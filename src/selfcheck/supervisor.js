@@ -1,0 +1,83 @@
+/**
+ * The self-check's supervisor: a worker of the page's own that starts the worker running the
+ * student's code (worker.js), hands it the request, and terminates it when the time limit is
+ * over. The limit is kept here rather than on the page's main thread because the main thread
+ * can be busy for seconds (drawing while playback runs, a long write-up refresh, a loaded
+ * machine): measured before this, a 2 s limit kept by the page ended an endless loop after
+ * 13–50 s. This thread does nothing else, so its timer fires on time whatever the page does.
+ *
+ * page → supervisor   { request, timeLimitMs, startLimitMs }
+ * supervisor → page   the worker's answer with `elapsedMs` added (time from handing over the
+ *                     request to the answer), or
+ *                     { type: 'timeout', elapsedMs, running } when the limit ended it, where
+ *                     `running` is the worker's last progress report
+ *                     ({ stage: 'define' } or { stage: 'call', fn, call, input }), or
+ *                     { type: 'error', kind: 'crashed' | 'internal', message }.
+ */
+const post = self.postMessage.bind(self);
+
+self.addEventListener('message', (event) => supervise(event.data ?? {}), { once: true });
+
+function supervise({ request, timeLimitMs, startLimitMs }) {
+  let worker;
+  let timer = 0;
+  let startedAt = 0;
+  let running = null;
+  let done = false;
+  const finish = (message, transfer = []) => {
+    if (done) return;
+    done = true;
+    clearTimeout(timer);
+    worker?.terminate();
+    post({ ...message, elapsedMs: startedAt ? performance.now() - startedAt : 0 }, transfer);
+  };
+  try {
+    worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  } catch (error) {
+    finish({ type: 'error', kind: 'internal', message: `The worker could not start: ${error}` });
+    return;
+  }
+  timer = setTimeout(
+    () => finish({ type: 'error', kind: 'internal', message: 'The worker did not start.' }),
+    startLimitMs,
+  );
+  worker.addEventListener('message', (message) => {
+    const data = message.data;
+    if (data?.type === 'ready') {
+      clearTimeout(timer);
+      startedAt = performance.now();
+      worker.postMessage(request);
+      timer = setTimeout(() => finish({ type: 'timeout', running }), timeLimitMs);
+      return;
+    }
+    if (data?.type === 'progress') {
+      running = data;
+      return;
+    }
+    finish(data ?? { type: 'error', kind: 'internal', message: 'empty answer' }, buffersOf(data));
+  });
+  worker.addEventListener('error', (error) => {
+    error.preventDefault();
+    finish({
+      type: 'error',
+      kind: 'crashed',
+      message: error.message || 'The worker running your code stopped without an answer.',
+      running,
+    });
+  });
+  worker.addEventListener('messageerror', () =>
+    finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
+  );
+}
+
+/** The frame buffers of a 'paths' answer, handed on to the page without a copy. */
+function buffersOf(data) {
+  if (data?.type !== 'paths' || typeof data.paths !== 'object' || data.paths === null) return [];
+  const buffers = [];
+  for (const path of Object.values(data.paths)) {
+    for (const array of [path?.positions, path?.rotations]) {
+      if (ArrayBuffer.isView(array) && !buffers.includes(array.buffer)) buffers.push(array.buffer);
+    }
+  }
+  return buffers;
+}
