@@ -186,6 +186,7 @@ function hiddenIntrinsics() {
     proto('a'.matchAll(/a/g)),
     proto(proto(Int8Array)),
   ];
+  const Iterator = globalThis.Iterator;
   if (typeof Iterator === 'function' && typeof Iterator.from === 'function') {
     found.push(proto(Iterator.from({ next: () => ({ done: true }) })));
     found.push(proto([].values().map((x) => x)));
