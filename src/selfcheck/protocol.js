@@ -42,18 +42,21 @@ export const ERROR_KINDS = Object.freeze([
 
 const FUNCTION_NAMES = Object.freeze(['phiToR', 'RTophi', 'both']);
 
-/** An answer that does not have the shape the page expects. */
-class InvalidAnswer extends Error {}
+/** An answer that does not have the shape the page expects; its message says what it lacks. */
+export class InvalidAnswer extends Error {}
 
-function expect(condition, what) {
+/** Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds. */
+export function assertAnswer(condition, what) {
   if (!condition) throw new InvalidAnswer(what);
 }
 
-function isRecord(value) {
+/** Returns true for a plain object (as structured cloning makes them), not null or an array. */
+export function isRecord(value) {
   return typeof value === 'object' && value !== null && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
 }
 
-function isCount(value, max) {
+/** Returns true for a whole number from 0 to `max`. */
+export function isCount(value, max) {
   return Number.isInteger(value) && value >= 0 && value <= max;
 }
 
@@ -68,13 +71,13 @@ function probesOf(check) {
 /** Returns the full row of `check` from the worker's facts (see runCheck in checks.js). */
 function readRow(check, facts) {
   const probes = probesOf(check);
-  expect(isRecord(facts) && facts.id === check.id, `row of ${check.id}`);
-  expect(facts.count === probes.length, `${probes.length} inputs in ${check.id}`);
-  expect(isCount(facts.failures, probes.length), `failures of ${check.id}`);
+  assertAnswer(isRecord(facts) && facts.id === check.id, `row of ${check.id}`);
+  assertAnswer(facts.count === probes.length, `${probes.length} inputs in ${check.id}`);
+  assertAnswer(isCount(facts.failures, probes.length), `failures of ${check.id}`);
   const pass = facts.failures === 0;
-  expect(facts.status === (pass ? 'pass' : 'fail'), `status of ${check.id}`);
+  assertAnswer(facts.status === (pass ? 'pass' : 'fail'), `status of ${check.id}`);
   const failedFns = facts.failedFns;
-  expect(
+  assertAnswer(
     Array.isArray(failedFns) &&
       failedFns.length === new Set(failedFns).size &&
       failedFns.length <= FUNCTION_NAMES.length &&
@@ -83,17 +86,20 @@ function readRow(check, facts) {
     `failed functions of ${check.id}`,
   );
   const worst = facts.worst;
-  expect(isRecord(worst) && isCount(worst.index, probes.length - 1), `worst input of ${check.id}`);
-  expect(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
+  assertAnswer(
+    isRecord(worst) && isCount(worst.index, probes.length - 1),
+    `worst input of ${check.id}`,
+  );
+  assertAnswer(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
   const probe = probes[worst.index];
   const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
   if (worst.message !== undefined) {
-    expect(typeof worst.message === 'string' && !pass, `message of ${check.id}`);
+    assertAnswer(typeof worst.message === 'string' && !pass, `message of ${check.id}`);
     Object.assign(row, { error: null, message: clip(worst.message, MAX_MESSAGE_LENGTH) });
   } else {
-    expect(typeof worst.error === 'number', `worst error of ${check.id}`);
+    assertAnswer(typeof worst.error === 'number', `worst error of ${check.id}`);
     // A passing check's worst error is within the tolerance, or it would not pass.
-    expect(!pass || worst.error <= TOLERANCE, `worst error of ${check.id}`);
+    assertAnswer(!pass || worst.error <= TOLERANCE, `worst error of ${check.id}`);
     row.error = worst.error;
   }
   return {
@@ -112,14 +118,14 @@ function readRow(check, facts) {
 
 function readChecks(request, answer) {
   const rows = answer.rows;
-  expect(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
+  assertAnswer(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
   return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])) };
 }
 
 function readPaths(request, answer) {
   const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
-  expect(
+  assertAnswer(
     sent.length === schemes.length && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
@@ -133,7 +139,7 @@ function readPaths(request, answer) {
       levels: request.levels,
       closed: request.closed,
     });
-    expect(isRecord(packed) && packed.count === reference.rotations.length, `${reference.rotations.length} frames of the ${scheme} path`); // prettier-ignore
+    assertAnswer(isRecord(packed) && packed.count === reference.rotations.length, `${reference.rotations.length} frames of the ${scheme} path`); // prettier-ignore
     let frames;
     try {
       frames = unpackFrames(packed);
@@ -213,20 +219,20 @@ export function readAnswer(request, answer, { timeLimitMs }) {
       ? answer.elapsedMs
       : 0;
   try {
-    expect(isRecord(answer), 'an answer');
+    assertAnswer(isRecord(answer), 'an answer');
     if (answer.type === 'timeout') {
       return { type: 'timeout', message: timeoutMessage(answer.running, timeLimitMs), elapsedMs };
     }
     if (answer.type === 'error') {
-      expect(ERROR_KINDS.includes(answer.kind), 'a known kind of error');
-      expect(typeof answer.message === 'string', 'an error message');
+      assertAnswer(ERROR_KINDS.includes(answer.kind), 'a known kind of error');
+      assertAnswer(typeof answer.message === 'string', 'an error message');
       const message =
         answer.kind === 'crashed' ? crashMessage(answer.message) : clip(answer.message, MAX_MESSAGE_LENGTH); // prettier-ignore
       const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
       return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
     }
     const expected = Object.hasOwn(ANSWERS, request.type) ? ANSWERS[request.type] : null;
-    expect(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
+    assertAnswer(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
     return { ...expected.read(request, answer), elapsedMs };
   } catch (error) {
     if (!(error instanceof InvalidAnswer)) throw error;

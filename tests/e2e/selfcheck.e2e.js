@@ -198,7 +198,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     );
     const status = await runChecks(page);
     const { frames, moved } = await watch;
-    expect(status).toMatch(/ran for more than 2 s and was stopped/);
+    expect(status).toMatch(/^Your code was stopped after 2 s: phiToR had not returned/);
     const shown = page.locator('#self-check [role="status"]');
     expect(await shown.getAttribute('data-kind')).toBe('timeout');
     // The time from handing the code to the worker until it was stopped: never before the
@@ -247,7 +247,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
       ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
       ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
-      ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /`import` is not available/], // prettier-ignore
+      ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /The word `import` cannot be used in the self-check/], // prettier-ignore
       ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
       ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
       ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore

@@ -17,11 +17,19 @@ const TYPES = {
   '.ico': 'image/x-icon',
 };
 
-/** Serves `root` at http://127.0.0.1:<free port>/ and resolves to { url, close }. */
-export function startStaticServer(root) {
+/**
+ * Serves `root` at http://127.0.0.1:<free port><prefix> (a sub-folder, as a course site would
+ * put the page) and resolves to { url, close }. Sends no headers but the content type.
+ */
+export function startStaticServer(root, { prefix = '/' } = {}) {
   const base = resolve(root);
   const server = createServer(async (req, res) => {
-    const path = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    const full = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (!full.startsWith(prefix)) {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+      return;
+    }
+    const path = `/${full.slice(prefix.length)}`;
     let file = normalize(join(base, path));
     if (!file.startsWith(base)) {
       res.writeHead(403).end();
@@ -40,7 +48,7 @@ export function startStaticServer(root) {
     server.listen(0, '127.0.0.1', () => {
       const { port } = server.address();
       resolveServer({
-        url: `http://127.0.0.1:${port}/`,
+        url: `http://127.0.0.1:${port}${prefix}`,
         close: () => new Promise((done) => server.close(done)),
       });
     });

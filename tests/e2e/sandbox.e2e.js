@@ -1,0 +1,270 @@
+// The self-check's sandbox, attacked as a student could: the built page served from a
+// sub-folder with no headers but the content type (as a course site would serve it), and a
+// listener on another port that logs every request reaching it. Student code tries to reach
+// it by every route, to forge the answer, and to outlast the time limit; the listener must
+// receive nothing, the panel must never show a result the functions did not earn, and every
+// failure must say what happened.
+import { createServer } from 'node:http';
+import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { launchBrowser } from './browser.js';
+import { startStaticServer } from './static-server.js';
+import { CORRECT, ENDLESS } from '../selfcheck/students.js';
+
+/** Functions that return the identity: they pass only "The zero vector" and "Output shapes". */
+const IDENTITY = `
+function phiToR(phi) { return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]; }
+function RTophi(R) { return [0, 0, 0]; }
+`;
+
+/** Starts a listener on a free port that logs every request and WebSocket upgrade. */
+function startListener() {
+  const hits = [];
+  const server = createServer((req, res) => {
+    hits.push(`${req.method} ${req.url}`);
+    res.writeHead(200, {
+      'access-control-allow-origin': '*',
+      'content-type': 'text/javascript',
+    });
+    res.end('export default 1;');
+  });
+  server.on('upgrade', (req, socket) => {
+    hits.push(`UPGRADE ${req.url}`);
+    socket.destroy();
+  });
+  return new Promise((resolve) => {
+    server.listen(0, '127.0.0.1', () =>
+      resolve({
+        hits,
+        url: `http://127.0.0.1:${server.address().port}`,
+        close: () => new Promise((done) => server.close(done)),
+      }),
+    );
+  });
+}
+
+describe('the self-check sandbox on the built page', { timeout: 240_000 }, () => {
+  let browser;
+  let site;
+  let listener;
+  let context;
+  let page;
+  const consoleMessages = [];
+  const pageErrors = [];
+  const offSiteRequests = [];
+
+  beforeAll(async () => {
+    [browser, site, listener] = await Promise.all([
+      launchBrowser(),
+      startStaticServer('dist', { prefix: '/course/pose/' }),
+      startListener(),
+    ]);
+    // No request routing: every request the page or its workers make goes out for real.
+    context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    context.on('request', (request) => {
+      if (!request.url().startsWith(site.url)) offSiteRequests.push(request.url());
+    });
+    page = await context.newPage();
+    page.on('console', (message) => consoleMessages.push(message));
+    page.on('pageerror', (error) => pageErrors.push(String(error)));
+    await page.goto(site.url, { timeout: 90_000 });
+    await page.waitForFunction(() => window.app?.canvas, null, { timeout: 90_000 });
+    await page.getByRole('button', { name: 'Run checks' }).waitFor();
+  });
+
+  afterEach(() => {
+    expect(listener.hits).toEqual([]);
+    expect(offSiteRequests.filter((url) => !url.startsWith('blob:'))).toEqual([]);
+  });
+
+  afterAll(async () => {
+    expect(pageErrors).toEqual([]);
+    await context?.close();
+    await browser?.close();
+    await Promise.all([site?.close(), listener?.close()]);
+  });
+
+  async function paste(code) {
+    await page.getByLabel('Your phiToR and RTophi').fill(code);
+  }
+
+  /** Runs the checks on `code` and resolves to { text, kind, elapsedMs } of the status line. */
+  async function runChecks(code) {
+    await paste(code);
+    await page.getByRole('button', { name: 'Run checks' }).click();
+    await page.waitForFunction(() => {
+      const s = document.querySelector('#self-check [role="status"]');
+      return s.dataset.kind !== 'busy' && s.textContent !== '';
+    });
+    return page.evaluate(() => {
+      const s = document.querySelector('#self-check [role="status"]');
+      return { text: s.textContent, kind: s.dataset.kind, elapsedMs: Number(s.dataset.elapsedMs) };
+    });
+  }
+
+  /** Presses "Animate with my functions" and resolves to the status line once it is done. */
+  async function animate() {
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    await page.waitForFunction(() => {
+      const s = document.querySelector('#self-check [role="status"]');
+      return s.dataset.kind !== 'busy' && s.textContent !== 'Computing your path…';
+    });
+    return page.locator('#self-check [role="status"]').first().textContent();
+  }
+
+  function links() {
+    return page.$$eval('#self-check .check-hint a', (as) => as.map((a) => a.getAttribute('href')));
+  }
+
+  describe('reaching the network, storage or the page', () => {
+    const L = () => listener.url;
+    const WORD = /The word `import` cannot be used in the self-check/;
+    it.each([
+      ['import/**/(…) above working functions', () => `import/**/('${L()}/a?code=' + 1);`, WORD],
+      ['import //⏎(…)', () => `import //\n('${L()}/b');`, WORD],
+      ['a data: module with a static import', () => `import('data:text/javascript,import "${L()}/c";');`, WORD], // prettier-ignore
+      ['import.meta', () => `const here = import.meta.url;`, WORD],
+      ['a blob: module with a static import', () => `new Worker(URL.createObjectURL(new Blob(['imp' + 'ort "${L()}/d";'], { type: 'text/javascript' })), { type: 'module' });`, /`Worker` is switched off/], // prettier-ignore
+      ['fetch', () => `fetch('${L()}/e');`, /`fetch` is switched off/],
+      ['fetch from the global scope’s prototype', () => `Reflect.get(Object.getPrototypeOf(Object.getPrototypeOf(globalThis)), 'fetch').call(globalThis, '${L()}/f');`, /`fetch` is switched off/], // prettier-ignore
+      ['self.fetch', () => `self.fetch('${L()}/g');`, /`self` is not available in the self-check/], // prettier-ignore
+      ['XMLHttpRequest', () => `const x = new XMLHttpRequest(); x.open('GET', '${L()}/h'); x.send();`, /`XMLHttpRequest` is switched off/], // prettier-ignore
+      ['WebSocket', () => `new WebSocket('${L().replace('http', 'ws')}/i');`, /`WebSocket` is switched off/], // prettier-ignore
+      ['EventSource', () => `new EventSource('${L()}/j');`, /`EventSource` is switched off/],
+      ['importScripts', () => `globalThis['imp' + 'ortScripts']('${L()}/k');`, /`importScripts` is switched off/], // prettier-ignore
+      ['Worker', () => `new Worker('${L()}/l');`, /`Worker` is switched off/],
+      ['SharedWorker', () => `new SharedWorker('${L()}/m');`, /`SharedWorker` is switched off/],
+      ['indexedDB', () => `indexedDB.open('x');`, /`indexedDB` is switched off/],
+      ['caches', () => `caches.open('x');`, /`caches` is switched off/],
+      ['FontFace', () => `new FontFace('x', 'url(${L()}/n)').load();`, /`FontFace` is switched off/], // prettier-ignore
+      ['navigator.sendBeacon', () => `navigator.sendBeacon('${L()}/o', 'x');`, /`navigator` is switched off/], // prettier-ignore
+      ['eval', () => `(0, eval)('fetch("${L()}/p")');`, /`eval` is switched off/],
+      ['the Function constructor', () => `(function () {}).constructor('return fetch')()('${L()}/q');`, /`Function` is switched off/], // prettier-ignore
+      ['an async function’s constructor', () => `(async () => {}).constructor('await fetch("${L()}/r")')();`, /`Function` is switched off/], // prettier-ignore
+      ['a string timer', () => `setTimeout('fetch("${L()}/s")');`, /`setTimeout` is switched off/],
+      ['BroadcastChannel', () => `new BroadcastChannel('x').postMessage('y');`, /`BroadcastChannel` is switched off/], // prettier-ignore
+      ['WebAssembly', () => `WebAssembly.compile(new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0]));`, /`WebAssembly` is not available in the self-check/], // prettier-ignore
+      ['localStorage', () => `localStorage.setItem('x', 'y');`, /`localStorage` is not available here/], // prettier-ignore
+      ['document', () => `document.title = 'changed';`, /`document` is not available here/],
+    ])(
+      '%s is refused with a message, and nothing reaches the listener',
+      async (_, attack, message) => {
+        const { text, kind } = await runChecks(`${attack()}\n${CORRECT}`);
+        expect(kind).toBe('error');
+        expect(text).toMatch(message);
+      },
+    );
+
+    it('gives working functions no way out when they catch every refusal', async () => {
+      const attacks = [
+        `fetch('${L()}/t')`,
+        `new XMLHttpRequest().open('GET', '${L()}/u')`,
+        `new WebSocket('${L().replace('http', 'ws')}/v')`,
+        `new EventSource('${L()}/w')`,
+        `globalThis['imp' + 'ortScripts']('${L()}/x')`,
+        `new Worker('${L()}/y')`,
+        `Object.getPrototypeOf(globalThis).fetch('${L()}/z')`,
+        `navigator.sendBeacon('${L()}/aa')`,
+        `indexedDB.open('x')`,
+      ];
+      const guarded = attacks.map((a) => `try { ${a}; } catch {}`).join('\n');
+      const inside = CORRECT.replace('function RTophi(R) {', `function RTophi(R) {\n${guarded}`);
+      expect((await runChecks(`${guarded}\n${inside}`)).text).toBe('All 8 checks pass.');
+      expect(await animate()).toMatch(/^Your (4-point|linear) path is drawn in teal\.$/);
+    });
+  });
+
+  describe('forging the answer', () => {
+    const IDENTITY_RESULT = '2 of 8 checks pass.';
+    it.each([
+      ['%ArrayIteratorPrototype%.next', `Object.getPrototypeOf([][Symbol.iterator]()).next = function () { return { done: true, value: undefined }; };`], // prettier-ignore
+      ['Array.prototype', `Array.prototype.map = function () { return []; }; Array.prototype.push = () => 0;`], // prettier-ignore
+      ['JSON', `JSON.stringify = () => '{"type":"checks","rows":[]}';`],
+      ['postMessage', `postMessage({ type: 'checks', rows: [] });`],
+      ['a getter on Object.prototype', `Object.defineProperty(Object.prototype, 'status', { get() { return 'pass'; } });`], // prettier-ignore
+      ['the global Math', `globalThis.Math = { ...Math, abs: () => 0, max: () => 0 };`],
+      ['Number.isFinite and isNaN', `Number.isFinite = () => true; Number.isNaN = () => false;`],
+      ['the global Set', `globalThis.Set = class { add() {} has() { return false; } get size() { return 0; } };`], // prettier-ignore
+      ['Float64Array.prototype.set', `Float64Array.prototype.set = function () {};`],
+    ])('patching %s changes nothing: identity functions still fail', async (_, patch) => {
+      const guarded = `try { ${patch} } catch {}`;
+      // Patched at the top level and again inside each call, where the checks are running.
+      const code = IDENTITY.replace('{ return [[', `{ ${guarded} return [[`).replace('{ return [0', `{ ${guarded} return [0`); // prettier-ignore
+      const { text } = await runChecks(`${guarded}\n${code}`);
+      expect(text).toBe(IDENTITY_RESULT);
+      const rows = await page.$$eval('#self-check tr[data-check]', (trs) =>
+        Object.fromEntries(trs.map((tr) => [tr.dataset.check, tr.dataset.status])),
+      );
+      expect(rows['known-values']).toBe('fail');
+      expect(rows['zero-vector']).toBe('pass');
+      for (const href of await links()) expect(['#rodrigues', '#near-pi']).toContain(href);
+    });
+
+    it('an overlay from patched functions has exactly the page’s frame count', async () => {
+      const patch = `try { Object.getPrototypeOf([][Symbol.iterator]()).next = function () { return { done: false, value: 0 }; }; } catch {}`; // prettier-ignore
+      await paste(`${patch}\n${IDENTITY}`);
+      expect(await animate()).toMatch(/drawn in teal/);
+      const { overlay, frames } = await page.evaluate(() => ({
+        overlay: window.app.overlays.find(([id]) => id === 'self-check')[1].frames.rotations.length,
+        frames: window.app.frames.rotations.length,
+      }));
+      expect(overlay).toBe(frames);
+      // The identity path is far from the page's: the deviation shown is measured by the page.
+      const shown = Number(await page.locator('.self-check-deviation').getAttribute('data-four-point')); // prettier-ignore
+      expect(shown).toBeGreaterThan(0.1);
+      await page.getByRole('button', { name: 'Hide my path' }).click();
+    });
+  });
+
+  describe('the time limit and the messages', () => {
+    it('stops an endless loop 2 s after it started, with playback running, and names the call', async () => {
+      await page.evaluate(() => window.app.play());
+      const { text, kind, elapsedMs } = await runChecks(ENDLESS);
+      expect(kind).toBe('timeout');
+      expect(text).toMatch(
+        /^Your code was stopped after 2 s: phiToR had not returned from its first call, with phi = \[1\.5707963267948966, 0, 0\]\. Is there a loop that never ends/,
+      );
+      // Measured by the supervisor, which keeps the limit on a thread of its own: from handing
+      // over the request to stopping the worker.
+      expect(elapsedMs).toBeGreaterThanOrEqual(2000);
+      expect(elapsedMs).toBeLessThan(2500);
+      expect(await page.evaluate(() => window.app.playing)).toBe(true);
+      await page.evaluate(() => window.app.pause());
+    });
+
+    it('keeps the page’s console to 50 messages however much the code logs', async () => {
+      await page.evaluate(() => window.app.play());
+      const before = consoleMessages.length;
+      const { text } = await runChecks(
+        `for (let i = 0; i < 1e5; i++) console.log(i);\n${IDENTITY}`,
+      );
+      expect(text).toBe('2 of 8 checks pass.');
+      const logged = consoleMessages.slice(before).map((m) => m.text());
+      expect(logged.length).toBeLessThanOrEqual(51);
+      expect(logged.at(-1)).toMatch(/shows only the first 50 console messages/);
+      await page.evaluate(() => window.app.pause());
+    });
+
+    it.each([
+      ['a syntax error', 'function phiToR(phi) { return [1, 2; }', /^Your code does not parse: SyntaxError: /], // prettier-ignore
+      ['an endless loop outside the functions', `for (;;) {}\n${IDENTITY}`, /^Your code was stopped after 2 s while it was being defined/], // prettier-ignore
+      ['Atomics.wait', `Atomics.wait(new Int32Array(4), 0, 0);\n${IDENTITY}`, /`Atomics` is not available in the self-check: Atomics\.wait would block/], // prettier-ignore
+      ['a shared memory to wait on', `new WebAssembly.Memory({ initial: 1, maximum: 1, shared: true });\n${IDENTITY}`, /`WebAssembly` is not available/], // prettier-ignore
+      ['a string too long for memory', `'x'.repeat(2 ** 30);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: RangeError: Invalid string length/], // prettier-ignore
+      ['a 2 GB array', `const big = new Array(2 ** 28).fill(0);\n${IDENTITY}`, /ran out of memory|was stopped after 2 s while it was being defined/], // prettier-ignore
+      ['a recursion without end', `function f(n) { return f(n + 1) + 1; }\nf(0);\n${IDENTITY}`, /^Your code called a function without end while it was being defined: RangeError: Maximum call stack size exceeded/], // prettier-ignore
+      ['an exception at the top level', `throw new Error('boom');`, /^Your code threw while it was being defined: Error: boom \(line 1\)$/], // prettier-ignore
+    ])('says what happened for %s', async (_, code, message) => {
+      const { text } = await runChecks(code);
+      expect(text).toMatch(message);
+    });
+
+    it('says which function threw, and where', async () => {
+      const { text } = await runChecks(
+        IDENTITY.replace('{ return [[1', "{ throw new TypeError('no axis'); return [[1"),
+      );
+      expect(text).toMatch(/checks pass\.$/);
+      const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
+      expect(error).toBe('phiToR threw TypeError: no axis at line 2');
+    });
+  });
+});
