@@ -271,6 +271,8 @@ export function lockDown(scope = globalThis) {
   for (const proto of kinds) {
     Object.defineProperty(proto, 'constructor', throwingGetter('Function', NO_NETWORK));
   }
-  freezeAll([scope, ...hiddenIntrinsics()]);
+  // StudentCodeError too: the student's code can catch one (from a getter above) and reach
+  // its class through `constructor`.
+  freezeAll([scope, StudentCodeError, ...hiddenIntrinsics()]);
   return makeFunction;
 }
