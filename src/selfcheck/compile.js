@@ -85,7 +85,7 @@ export function compileStudentCode(source, makeFunction = Function) {
   } catch (error) {
     if (error instanceof StudentCodeError) {
       throw new StudentCodeError(`Your code threw while it was being defined: ${error.message}`, {
-        kind: 'forbidden',
+        kind: error.kind,
       });
     }
     const { kind, text } = describeThrown(error);

@@ -18,6 +18,8 @@
  *   before compiling (compile.js), as it is syntax and not a global;
  * - Atomics and WebAssembly go: shared WebAssembly memory gives a SharedArrayBuffer even
  *   without cross-origin isolation, and Atomics.wait on it would block the worker;
+ * - `new Array(n)`, `new ArrayBuffer(n)` and the typed arrays refuse sizes far beyond any
+ *   need (MAX_ARRAY_LENGTH, MAX_BUFFER_BYTES) with a message about memory;
  * - `console` becomes a bounded one, since every message a worker logs is a task on the
  *   page's main thread (measured: 100,000 console.log calls kept the page from answering for
  *   45 s);
@@ -133,6 +135,76 @@ export const BLOCKED_GLOBALS = Object.freeze([
 
 /** How many console calls of the student's code reach the real console. */
 export const CONSOLE_LIMIT = 50;
+
+/**
+ * The largest array (entries) and typed array or buffer (bytes) the student's code may ask
+ * for with `new Array(n)`, `new Float64Array(n)`… Far beyond phiToR and RTophi's needs; a
+ * larger request is reported as a memory problem instead of running into the time limit
+ * (`new Array(2 ** 28).fill(0)` took more than 2 s) or the browser's own limits.
+ */
+export const MAX_ARRAY_LENGTH = 10_000_000;
+export const MAX_BUFFER_BYTES = 256 * 1024 * 1024;
+
+const TYPED_ARRAYS = Object.freeze([
+  'Float32Array',
+  'Float64Array',
+  'Int8Array',
+  'Int16Array',
+  'Int32Array',
+  'Uint8Array',
+  'Uint8ClampedArray',
+  'Uint16Array',
+  'Uint32Array',
+]);
+
+function formatBytes(bytes) {
+  return bytes >= 2 ** 30 ? `${(bytes / 2 ** 30).toFixed(1)} GB` : `${Math.round(bytes / 2 ** 20)} MB`; // prettier-ignore
+}
+
+function tooBig(call, bytes) {
+  return new StudentCodeError(
+    `\`${call}\` asks for about ${formatBytes(bytes)} of memory, more than the self-check gives ` +
+      `your code (arrays of up to ${MAX_ARRAY_LENGTH / 1e6} million entries, ` +
+      `${formatBytes(MAX_BUFFER_BYTES)} per buffer); phiToR and RTophi need only a few small arrays.`,
+    { kind: 'memory' },
+  );
+}
+
+/**
+ * Returns `constructor` behind a proxy that refuses a numeric size above the budget:
+ * `bytesOf(size)` is the memory it would take, `limit` the largest allowed.
+ */
+function budgeted(name, constructor, bytesOf, limit) {
+  const check = (args) => {
+    const size = args[0];
+    // new Array(a, b) lists entries; only a single number is a size.
+    const isSize = typeof size === 'number' && (name !== 'Array' || args.length === 1);
+    if (isSize && bytesOf(size) > limit) {
+      throw tooBig(`new ${name}(${size})`, bytesOf(size));
+    }
+  };
+  return new Proxy(constructor, {
+    apply(target, self, args) {
+      check(args);
+      return Reflect.apply(target, self, args);
+    },
+    construct(target, args, newTarget) {
+      check(args);
+      return Reflect.construct(target, args, newTarget);
+    },
+  });
+}
+
+/** Puts the size budgets on Array, ArrayBuffer and the typed arrays of `scope`. */
+function budgetAllocations(scope) {
+  scope.Array = budgeted('Array', scope.Array, (n) => 8 * n, 8 * MAX_ARRAY_LENGTH);
+  scope.ArrayBuffer = budgeted('ArrayBuffer', scope.ArrayBuffer, (n) => n, MAX_BUFFER_BYTES);
+  for (const name of TYPED_ARRAYS) {
+    const constructor = scope[name];
+    const bytes = constructor.BYTES_PER_ELEMENT;
+    scope[name] = budgeted(name, constructor, (n) => bytes * n, MAX_BUFFER_BYTES);
+  }
+}
 
 function messageFor(name) {
   if (PAGE_GLOBALS.includes(name)) return NOT_IN_WORKER;
@@ -271,6 +343,7 @@ export function lockDown(scope = globalThis) {
   for (const proto of kinds) {
     Object.defineProperty(proto, 'constructor', throwingGetter('Function', NO_NETWORK));
   }
+  budgetAllocations(scope);
   // StudentCodeError too: the student's code can catch one (from a getter above) and reach
   // its class through `constructor`.
   freezeAll([scope, StudentCodeError, ...hiddenIntrinsics()]);

@@ -10,7 +10,10 @@ import { launchBrowser } from './browser.js';
 import { startStaticServer } from './static-server.js';
 import { CORRECT, ENDLESS } from '../selfcheck/students.js';
 
-/** Functions that return the identity: they pass only "The zero vector" and "Output shapes". */
+/**
+ * Functions that return the identity: they pass only "RᵀR = I and det R = 1", "The zero
+ * vector" and "Output shapes".
+ */
 const IDENTITY = `
 function phiToR(phi) { return [[1, 0, 0], [0, 1, 0], [0, 0, 1]]; }
 function RTophi(R) { return [0, 0, 0]; }
@@ -64,6 +67,8 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       if (!request.url().startsWith(site.url)) offSiteRequests.push(request.url());
     });
     page = await context.newPage();
+    // Two shared cores and a software-rendered page: actions may wait long for the page.
+    page.setDefaultTimeout(120_000);
     page.on('console', (message) => consoleMessages.push(message));
     page.on('pageerror', (error) => pageErrors.push(String(error)));
     await page.goto(site.url, { timeout: 90_000 });
@@ -174,7 +179,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
   });
 
   describe('forging the answer', () => {
-    const IDENTITY_RESULT = '2 of 8 checks pass.';
+    const IDENTITY_RESULT = '3 of 8 checks pass.';
     it.each([
       ['%ArrayIteratorPrototype%.next', `Object.getPrototypeOf([][Symbol.iterator]()).next = function () { return { done: true, value: undefined }; };`], // prettier-ignore
       ['Array.prototype', `Array.prototype.map = function () { return []; }; Array.prototype.push = () => 0;`], // prettier-ignore
@@ -185,6 +190,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       ['Number.isFinite and isNaN', `Number.isFinite = () => true; Number.isNaN = () => false;`],
       ['the global Set', `globalThis.Set = class { add() {} has() { return false; } get size() { return 0; } };`], // prettier-ignore
       ['Float64Array.prototype.set', `Float64Array.prototype.set = function () {};`],
+      ['the class of a caught refusal', `try { fetch; } catch (e) { Object.defineProperty(e.constructor, Symbol.hasInstance, { value: () => false }); }`], // prettier-ignore
     ])('patching %s changes nothing: identity functions still fail', async (_, patch) => {
       const guarded = `try { ${patch} } catch {}`;
       // Patched at the top level and again inside each call, where the checks are running.
@@ -237,7 +243,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       const { text } = await runChecks(
         `for (let i = 0; i < 1e5; i++) console.log(i);\n${IDENTITY}`,
       );
-      expect(text).toBe('2 of 8 checks pass.');
+      expect(text).toBe('3 of 8 checks pass.');
       const logged = consoleMessages.slice(before).map((m) => m.text());
       expect(logged.length).toBeLessThanOrEqual(51);
       expect(logged.at(-1)).toMatch(/shows only the first 50 console messages/);
@@ -250,7 +256,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       ['Atomics.wait', `Atomics.wait(new Int32Array(4), 0, 0);\n${IDENTITY}`, /`Atomics` is not available in the self-check: Atomics\.wait would block/], // prettier-ignore
       ['a shared memory to wait on', `new WebAssembly.Memory({ initial: 1, maximum: 1, shared: true });\n${IDENTITY}`, /`WebAssembly` is not available/], // prettier-ignore
       ['a string too long for memory', `'x'.repeat(2 ** 30);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: RangeError: Invalid string length/], // prettier-ignore
-      ['a 2 GB array', `const big = new Array(2 ** 28).fill(0);\n${IDENTITY}`, /ran out of memory|was stopped after 2 s while it was being defined/], // prettier-ignore
+      ['a 2 GB array', `const big = new Array(2 ** 28).fill(0);\n${IDENTITY}`, /^Your code threw while it was being defined: `new Array\(268435456\)` asks for about 2\.0 GB of memory/], // prettier-ignore
       ['a recursion without end', `function f(n) { return f(n + 1) + 1; }\nf(0);\n${IDENTITY}`, /^Your code called a function without end while it was being defined: RangeError: Maximum call stack size exceeded/], // prettier-ignore
       ['an exception at the top level', `throw new Error('boom');`, /^Your code threw while it was being defined: Error: boom \(line 1\)$/], // prettier-ignore
     ])('says what happened for %s', async (_, code, message) => {
@@ -265,6 +271,17 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       expect(text).toMatch(/checks pass\.$/);
       const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
       expect(error).toBe('phiToR threw TypeError: no axis at line 2');
+    });
+
+    it('says that a 2 GB typed array asked inside a call is too much memory', async () => {
+      const { text } = await runChecks(
+        IDENTITY.replace('{ return [0', '{ new Float64Array(2 ** 28); return [0'),
+      );
+      expect(text).toMatch(/checks pass\.$/);
+      const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
+      expect(error).toMatch(
+        /^RTophi: `new Float64Array\(268435456\)` asks for about 2\.0 GB of memory/,
+      );
     });
   });
 });
