@@ -1,6 +1,6 @@
 /** The code the panel starts with: the assignment's two functions, to be completed. */
 export const TEMPLATE = `// Complete the two functions of the assignment, in JavaScript.
-// phi is an array of 3 numbers, phi = theta * u (eq. 6.2).
+// phi is an array of 3 numbers, phi = theta * u; phiToR is Rodrigues' formula (eq. 6.2).
 // R is a 3×3 array of rows: R[i][j] is row i, column j.
 
 function phiToR(phi) {

@@ -13,6 +13,16 @@ import { createPlots } from '../plots.js';
 import { createSharingToolbar, createStatus, restoreOnLoad, startAutosave } from '../sharing.js';
 import { createStepThrough } from '../stepThrough.js';
 import { h } from './dom.js';
+import { computeFacts, slowFactsSteps } from './facts.js';
+import { createAntipodalFigure } from './figures/antipodalFigure.js';
+import { createColumnsFigure } from './figures/columnsFigure.js';
+import {
+  createCrossingsNote,
+  createNearPiTable,
+  createReDerivingNote,
+} from './figures/factTables.js';
+import { createGeodesicFigure } from './figures/geodesicFigure.js';
+import { createVelocityFigure } from './figures/velocityFigure.js';
 import { createPresentToggle } from './present.js';
 import { createRodriguesTable } from './rodriguesTable.js';
 import { buildSections } from './sections.js';
@@ -71,6 +81,31 @@ function describeDetours(element, keyframes) {
 }
 
 /**
+ * Computes the write-up's slower figures in small batches between frames, so the page stays
+ * responsive, and fills their notes; sets `root.dataset.slowFacts` to 'ready' when done.
+ */
+function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
+  const steps = slowFactsSteps();
+  const next = () => {
+    try {
+      const step = steps.next();
+      if (!step.done) {
+        setTimeout(next, 0);
+        return;
+      }
+      crossingsNote.fill(step.value.crossings);
+      reDerivingNote.fill(step.value.reDeriving, step.value.sets);
+      root.dataset.slowFacts = 'ready';
+    } catch (err) {
+      status.error(
+        `The write-up's figures on random keyframes could not be computed: ${err.message}`,
+      );
+    }
+  };
+  setTimeout(next, 0);
+}
+
+/**
  * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
  * keeps every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
  */
@@ -96,6 +131,13 @@ export function initPage(
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
+  const facts = computeFacts();
+  const geodesic = createGeodesicFigure();
+  const columns = createColumnsFigure();
+  const antipodal = createAntipodalFigure();
+  const velocity = createVelocityFigure();
+  const crossingsNote = createCrossingsNote();
+  const reDerivingNote = createReDerivingNote();
 
   const live = h(
     'section',
@@ -118,16 +160,28 @@ export function initPage(
       CONTENTS.map(([id, title]) => h('li', {}, h('a', { href: `#${id}` }, title))),
     ),
   );
-  const sections = buildSections({
-    rodriguesTable: createRodriguesTable(),
-    stepThrough: step.element,
-    directR: directR.element,
-    repair: directR.repairElement,
-    invariance: invariance.element,
-    detours,
-    sideBySide: sideBySide.element,
-  });
+  const sections = buildSections(
+    {
+      rodriguesTable: createRodriguesTable(),
+      nearPiTable: createNearPiTable(facts.nearPi),
+      geodesic: geodesic.element,
+      columns: columns.element,
+      antipodal: antipodal.element,
+      velocity: velocity.element,
+      crossings: crossingsNote.element,
+      reDeriving: reDerivingNote.element,
+      stepThrough: step.element,
+      directR: directR.element,
+      repair: directR.repairElement,
+      invariance: invariance.element,
+      detours,
+      sideBySide: sideBySide.element,
+    },
+    facts,
+  );
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
+  antipodal.show(150);
+  fillSlowFacts(root, { crossingsNote, reDerivingNote }, status);
 
   const stats = { updateMs: 0, slowMs: 0 };
 
@@ -160,6 +214,9 @@ export function initPage(
     const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
     directR.update(settings.keyframes, settings, shown);
     describeDetours(detours, settings.keyframes);
+    geodesic.update(settings.keyframes);
+    columns.update(settings.keyframes);
+    velocity.update(app.frames, current.label);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);

@@ -1,7 +1,7 @@
 // A table computed in the reader's browser: the textbook inverse of Rodrigues' formula
 // (θ from arccos of the trace, eq. 5.8; u by dividing by 2 sin θ, eq. 6.8) against the
 // page's RToPhi, on the angles where the textbook formulas break.
-import { phiToR, RToPhi } from '../../math/rotation.js';
+import { hat, multiply, phiToR, RToPhi } from '../../math/rotation.js';
 import { fmt, h, m, tableHead } from './dom.js';
 
 /** The textbook RTophi: eq. 5.8 and 6.8 as written, with no care at the ends. */
@@ -10,6 +10,27 @@ export function textbookRToPhi(R) {
   const s = 2 * Math.sin(theta);
   const u = [(R[5] - R[7]) / s, (R[6] - R[2]) / s, (R[1] - R[3]) / s];
   return u.map((x) => theta * x);
+}
+
+/** The textbook phiToR: eq. 6.2 as written, sin θ/θ and (1 − cos θ)/θ² with no series. */
+export function textbookPhiToR(phi) {
+  const theta = Math.hypot(phi[0], phi[1], phi[2]);
+  const A = Math.sin(theta) / theta;
+  const B = (1 - Math.cos(theta)) / (theta * theta);
+  const K = hat(phi);
+  const K2 = multiply(K, K);
+  return Array.from(K, (k, e) => (e % 4 === 0 ? 1 : 0) + A * k + B * K2[e]);
+}
+
+/**
+ * The atan2 form of RTophi: θ = atan2(½‖vee(R − Rᵀ)‖, ½(tr R − 1)) and φ = θ·v/‖v‖ with
+ * v = ½ vee(R − Rᵀ), the axis still from the skew part only.
+ */
+export function atan2RToPhi(R) {
+  const v = [0.5 * (R[5] - R[7]), 0.5 * (R[6] - R[2]), 0.5 * (R[1] - R[3])];
+  const s = Math.hypot(...v);
+  const theta = Math.atan2(s, 0.5 * (R[0] + R[4] + R[8] - 1));
+  return v.map((x) => (s === 0 ? 0 : (x * theta) / s));
 }
 
 /** Error of φ' against φ, allowing −φ at θ = π (the same rotation). */
@@ -78,9 +99,11 @@ export function createRodriguesTable() {
       ' after ',
       m("\\vec\\phi \\to \\mathbf{R} \\to \\vec\\phi\\,'"),
       ' about the axis (2, −3, 6)/7. NaN: the trace rounded to exactly 3, so θ = 0 and (6.8) ',
-      'divided 0 by 0. Near π, ',
+      'divided 0 by 0. Near π the textbook φ keeps its direction and gets the wrong length: ',
+      m('\\arccos'),
+      ' is as steep at −1 as at +1 (the next table follows it closer to π). At π exactly, ',
       m('\\sin\\theta'),
-      ' is as small as the rounding of the entries, and the axis is lost. The page’s RToPhi goes through a quaternion (Shepperd’s ',
+      ' is as small as the rounding of the entries and the axis is lost too. The page’s RToPhi goes through a quaternion (Shepperd’s ',
       'method picks the largest component, so nothing is divided by a small number) and takes ',
       m('\\theta = 2\\operatorname{atan2}(\\lVert \\mathbf{q}_v \\rVert, q_w)'),
       ', which keeps small angles.',
