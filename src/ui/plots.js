@@ -33,7 +33,7 @@ export function plotSeries(diag) {
 }
 
 /** Creates one uPlot in `host`. */
-function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
+function makePlot(host, { title, yLabel, log, theme, markers, xRange, bands = () => [] }) {
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
@@ -76,6 +76,14 @@ function makePlot(host, { title, yLabel, log, theme, markers, xRange }) {
         (u) => {
           const { ctx } = u;
           ctx.save();
+          // Shaded: intervals where a φ-scheme takes the long way between keyframes.
+          ctx.fillStyle = theme().warn;
+          ctx.globalAlpha = 0.14;
+          for (const [t0, t1] of bands()) {
+            const x0 = u.valToPos(t0, 'x', true);
+            ctx.fillRect(x0, u.bbox.top, u.valToPos(t1, 'x', true) - x0, u.bbox.height);
+          }
+          ctx.globalAlpha = 1;
           ctx.strokeStyle = theme().warn;
           ctx.setLineDash([4, 4]);
           ctx.lineWidth = 1.5 * devicePixelRatio;
@@ -113,6 +121,7 @@ export function createPlots() {
   let theme = readTheme();
   let crossingTimes = [];
   const markers = () => crossingTimes;
+  let longWays = [];
   const speedHost = h('div', { class: 'plot-host' });
   const detHost = h('div', { class: 'plot-host' });
   const speedCaption = h('figcaption', {});
@@ -130,6 +139,7 @@ export function createPlots() {
     theme: () => theme,
     markers,
     xRange: () => range,
+    bands: () => longWays,
   });
   const detPlot = makePlot(detHost, {
     title: '|det R − 1| (log scale)',
@@ -166,8 +176,12 @@ export function createPlots() {
 
   return {
     element,
-    /** Shows the diagnostics of the current (and compare) path. */
-    update({ current, compare }) {
+    /**
+     * Shows the diagnostics of the current (and compare) path; `longWays` lists [t0, t1]
+     * intervals to shade on the speed plot.
+     */
+    update({ current, compare, longWays: bands = [] }) {
+      longWays = bands;
       theme = readTheme();
       const a = plotSeries(current.diag);
       const b = compare ? plotSeries(compare.diag) : null;
@@ -193,6 +207,9 @@ export function createPlots() {
         (compare ? ` (blue) and ${compare.label} (red)` : '') +
         ` against t; largest ${maxSpeed.toFixed(1)}° per interval` +
         (crossings ? `; ${crossings} jump${crossings > 1 ? 's' : ''} across θ = π (dashed)` : '') +
+        (bands.length
+          ? `; shaded: ${bands.length} interval${bands.length > 1 ? 's' : ''} where φ takes the long way`
+          : '') +
         '.';
       detCaption.textContent =
         `How far det R is from 1 for ${current.label}: largest ${maxDet.toExponential(1)}` +

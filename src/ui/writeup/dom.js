@@ -71,7 +71,11 @@ export function fmt(x, digits = 4) {
   if (!Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
   const a = Math.abs(x);
-  if (a >= 1e-3 && a < 1e5) return x.toFixed(digits).replace(/\.?0+$/, '') || '0';
+  if (a >= 1e-3 && a < 1e5) {
+    // Trailing zeros go only after a decimal point: 340 stays 340.
+    const fixed = x.toFixed(digits);
+    return fixed.includes('.') ? fixed.replace(/\.?0+$/, '') : fixed;
+  }
   const [mantissa, exponent] = x.toExponential(Math.max(1, digits - 2)).split('e');
   const sup = String(Number(exponent)).replace(/[-0-9]/g, (c) => SUPERSCRIPT[c]);
   return `${mantissa} × 10${sup}`;

@@ -62,9 +62,15 @@ const CONTENTS = [
 
 const DEG = 180 / Math.PI;
 
+/** The schemes that average φ itself, and so take the long way where φ does. */
+const PHI_SCHEMES = new Set(['linear', 'four-point']);
+
+/** The keyframe intervals where averaging φ takes the long way round. */
+const longWaysOf = (keyframes) =>
+  keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+
 /** Says, for the current keyframes, where averaging φ takes the long way round. */
-function describeDetours(element, keyframes) {
-  const longWays = keyframeDetours(keyframes.map((k) => k.rotation)).filter((d) => d.longWay);
+function describeDetours(element, longWays) {
   element.dataset.count = String(longWays.length);
   element.textContent = longWays.length
     ? 'For the current keyframes, φ takes the long way ' +
@@ -200,7 +206,13 @@ export function initPage(
       };
     }
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
-    plots.update({ current, compare });
+    const longWays = longWaysOf(settings.keyframes);
+    const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.has(s));
+    plots.update({
+      current,
+      compare,
+      longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
+    });
     ball.update({
       current: { label: current.label, phi: currentDiag.phi, crossings: currentDiag.crossings },
       compare: compare && {
@@ -213,7 +225,7 @@ export function initPage(
     // When the sketch shows direct-R, its frames are the direct-R frames: no second pass.
     const shown = settings.scheme === 'direct-r' ? { frames: app.frames, diag: currentDiag } : null;
     directR.update(settings.keyframes, settings, shown);
-    describeDetours(detours, settings.keyframes);
+    describeDetours(detours, longWays);
     geodesic.update(settings.keyframes);
     columns.update(settings.keyframes);
     velocity.update(app.frames, current.label);

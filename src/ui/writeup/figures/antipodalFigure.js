@@ -15,8 +15,8 @@ import {
 } from './canvas.js';
 
 const DEG = Math.PI / 180;
-/** The axis of the figure, the oblique axis of the write-up's examples. */
-export const ANTIPODAL_AXIS = [2, -3, 6].map((x) => x / 7);
+/** The axis of the figure: oblique, and seen side-on in the φ-ball's default view. */
+export const ANTIPODAL_AXIS = [1, 2, 2].map((x) => x / 3);
 
 /**
  * The object turned by `degrees` about the unit `axis`: { R, phi (log R, |φ| ≤ π), theta
@@ -56,7 +56,7 @@ export function createAntipodalFigure() {
     h(
       'div',
       { class: 'control-row' },
-      h('label', { for: 'antipodal-angle' }, 'Turn about u = (2, −3, 6)/7 by'),
+      h('label', { for: 'antipodal-angle' }, 'Turn about u = (1, 2, 2)/3 by'),
       slider,
       output,
     ),

@@ -4,7 +4,7 @@
 import { fmt, h, m, replace, tableHead } from '../dom.js';
 
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
-const deltaLabel = (d) => `π − ${fmt(d, 1).replace('1 × ', '')}`;
+const deltaLabel = (d) => `π − ${fmt(d, 1).replace(/^1\.0 × /, '')}`;
 
 /** The near-π table from facts.nearPi rows. */
 export function createNearPiTable(rows) {
