@@ -176,6 +176,23 @@ export function initPage(
       velocity: velocity.element,
       crossings: crossingsNote.element,
       reDeriving: reDerivingNote.element,
+      showSameAxis: h(
+        'p',
+        {},
+        h(
+          'button',
+          {
+            type: 'button',
+            id: 'show-same-axis',
+            onclick: () => {
+              app.loadPreset('same-axis');
+              app.setScheme('four-point');
+              status.info('Loaded “Same axis” with 4-point: see the angular-speed plot.');
+            },
+          },
+          'Show it: load “Same axis” with 4-point',
+        ),
+      ),
       stepThrough: step.element,
       directR: directR.element,
       repair: directR.repairElement,

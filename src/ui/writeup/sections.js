@@ -387,6 +387,7 @@ function subdivision(slots, facts) {
       '. This is one of the “strange movements” the assignment asks about: load that preset, ',
       'choose 4-point, and watch the angular-speed plot.',
     ),
+    slots.showSameAxis,
     p(
       h('strong', {}, 'Repeating it. '),
       'The next pass works on the new, denser list: its neighbours are the frames of the ',

@@ -1,0 +1,132 @@
+// The write-up's own figures in Chromium, used as a person would: the slider of the glued
+// ball, the G·R / R·G toggle, the pair of keyframes of the geodesic figure, the angular
+// velocity figure, the shaded long way on the speed plot, the "Show it" button, and the
+// figures computed after the page is shown. One page, shared by the tests in order.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+
+/** expect.poll with room for a busy machine. */
+const poll = (fn) => expect.poll(fn, { timeout: 30_000 });
+
+/** A cheap fingerprint of a canvas's pixels. */
+const canvasHash = (page, selector) =>
+  page.evaluate((sel) => document.querySelector(sel).toDataURL().length, selector);
+
+const schemeRadio = (page, name) =>
+  page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
+
+const updated = (page) =>
+  page.evaluate(() => Number(document.getElementById('writeup').dataset.updated ?? 0));
+
+describe('the write-up’s figures', () => {
+  let browser;
+  let page;
+  let consoleErrors;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+    ({ page, consoleErrors } = await openPage(browser, inject('baseURL')));
+    page.setDefaultTimeout(90_000);
+    await page.waitForFunction(() => window.app?.canvas && document.querySelector('#problem'));
+    await page.waitForFunction(
+      () => Number(document.getElementById('writeup').dataset.updated) > 0,
+    );
+  }, 180_000);
+  afterAll(() => browser?.close());
+
+  it('fills in the figures on random near-π keyframes once computed', async () => {
+    await page.waitForFunction(
+      () => document.getElementById('writeup').dataset.slowFacts === 'ready',
+    );
+    const crossings = page.locator('#crossings-note');
+    expect(await crossings.textContent()).toMatch(/the linear rule jumps across θ = π 0 times/);
+    expect(Number(await crossings.getAttribute('data-four-point'))).toBeGreaterThan(0);
+    const note = page.locator('#re-deriving-note');
+    expect(Number(await note.getAttribute('data-linear'))).toBeLessThan(1e-9);
+    expect(Number(await note.getAttribute('data-four-point'))).toBeGreaterThan(1);
+  });
+
+  it('quotes figures the page computed: 340° for a 20° turn, 7/16, and the near-π table', async () => {
+    const strange = await page.locator('#strange-movements').textContent();
+    expect(strange).toMatch(/swings back through 340° instead of turning on by 20°/);
+    expect(strange).toMatch(/0°, 170°, 340°, 510°/);
+    expect(await page.locator('#subdivision').textContent()).toContain('7/16');
+    expect(await page.locator('#near-pi-table tbody tr').count()).toBe(5);
+    const tenth = page.locator('#near-pi-table tr[data-delta="1e-10"] td').first();
+    expect(Number(await tenth.getAttribute('data-length-error'))).toBeGreaterThan(1e6);
+    expect(await page.locator('#subdivide-pseudocode').textContent()).toMatch(/min\(i\+2, n−1\)/);
+  });
+
+  it('turns the object past 180° with the slider: φ comes back from the other side', async () => {
+    const figure = page.locator('#antipodal-figure');
+    const before = await canvasHash(page, '#antipodal-figure canvas');
+    await page.getByLabel('Turn about u = (1, 2, 2)/3 by').fill('200');
+    await poll(() => figure.getAttribute('data-flipped')).toBe('true');
+    expect(Number(await figure.getAttribute('data-theta'))).toBeCloseTo(160, 9);
+    expect(await page.locator('#antipodal-caption').textContent()).toMatch(
+      /Past 180°, RTophi gives the same rotation as 160° about −u/,
+    );
+    expect(await page.locator('#antipodal-angle-text').textContent()).toBe('200°');
+    expect(await canvasHash(page, '#antipodal-figure canvas')).not.toBe(before);
+    await page.getByLabel('Turn about u = (1, 2, 2)/3 by').fill('90');
+    await poll(() => figure.getAttribute('data-flipped')).toBe('false');
+  });
+
+  it('turns a keyframe about the world’s z or its own z with the G·R / R·G toggle', async () => {
+    const figure = page.locator('#columns-figure');
+    const matrix = () => page.locator('#columns-matrix').textContent();
+    const alone = await matrix();
+    await page.getByLabel('G·R: turn about the world’s z').check();
+    await poll(() => figure.getAttribute('data-side')).toBe('world');
+    expect(await page.locator('#columns-caption').textContent()).toMatch(/heights .* stay/);
+    const world = await matrix();
+    await page.getByLabel('R·G: turn about the object’s own z').check();
+    await poll(() => figure.getAttribute('data-side')).toBe('body');
+    const body = await matrix();
+    expect(new Set([alone, world, body]).size).toBe(3);
+    expect(await page.locator('#columns-caption').textContent()).toMatch(/own z axis/);
+  });
+
+  it('shows the straight line in φ as the geodesic from R = I, and not otherwise', async () => {
+    const figure = page.locator('#geodesic-figure');
+    await page.getByLabel('Between keyframes').selectOption({ label: '1 and 2' });
+    await poll(() => figure.getAttribute('data-parallel')).toBe('true');
+    expect(Number(await figure.getAttribute('data-largest-angle'))).toBeLessThan(1e-9);
+    await page.getByLabel('Between keyframes').selectOption({ label: '2 and 3' });
+    await poll(() => figure.getAttribute('data-parallel')).toBe('false');
+    expect(Number(await figure.getAttribute('data-largest-angle'))).toBeGreaterThan(1);
+    expect(await page.locator('#geodesic-caption').textContent()).toMatch(/not the shortest arc/);
+  });
+
+  it('shades the long way on the speed plot for linear, and the ω turn at its keyframes', async () => {
+    const before = await updated(page);
+    await page.evaluate(() => {
+      const rotZ = (d) => {
+        const a = (d * Math.PI) / 180;
+        return [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
+      };
+      window.app.setKeyframes([
+        { position: [-1, 0, 0], rotation: rotZ(150) },
+        { position: [0, 0, 0], rotation: rotZ(170) },
+        { position: [1, 0, 0], rotation: rotZ(190) },
+      ]);
+    });
+    await schemeRadio(page, 'Linear').check();
+    await poll(() => updated(page)).toBeGreaterThan(before);
+    await poll(() => page.locator('#plot-speed figcaption').textContent()).toMatch(
+      /shaded: 1 interval where φ takes the long way/,
+    );
+    // The linear detour turns the object back about −z: ω reverses at keyframe 2.
+    await poll(() =>
+      page.locator('#velocity-figure').getAttribute('data-largest-turn').then(Number),
+    ).toBeCloseTo(180, 6);
+    await schemeRadio(page, 'SLERP').check();
+    await poll(() => page.locator('#plot-speed figcaption').textContent()).not.toMatch(/shaded/);
+  });
+
+  it('loads the “Same axis” preset with 4-point from the Show it button', async () => {
+    await page.getByRole('button', { name: 'Show it: load “Same axis” with 4-point' }).click();
+    await poll(() => page.evaluate(() => window.app.scheme)).toBe('four-point');
+    expect(await page.evaluate(() => window.app.keyframes.length)).toBe(4);
+    expect(consoleErrors).toEqual([]);
+  });
+});
