@@ -28,6 +28,10 @@ export function prepareCanvas(canvas, width, height) {
   const dpr = globalThis.devicePixelRatio || 1;
   if (canvas.width !== Math.round(width * dpr)) canvas.width = Math.round(width * dpr);
   if (canvas.height !== Math.round(height * dpr)) canvas.height = Math.round(height * dpr);
+  // Shown at its CSS size, shrinking with a narrow column and keeping its proportions.
+  canvas.style.width = `${width}px`;
+  canvas.style.maxWidth = '100%';
+  canvas.style.height = 'auto';
   canvas.style.aspectRatio = `${width} / ${height}`;
   const ctx = canvas.getContext('2d');
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);

@@ -30,15 +30,15 @@ export function relativeTurn(Ri, Rj) {
   return { phi, angle, axis: Array.from(phi, (x) => (angle === 0 ? 0 : x / angle)) };
 }
 
-const TEX_COLOURS = ['#d0312d', '#22892f', '#2a5bd7'];
-
-/** TeX of R with each column in its axis colour. */
-export function columnsTex(R) {
-  const rows = [0, 1, 2].map((r) =>
-    [0, 1, 2].map((c) => `\\textcolor{${TEX_COLOURS[c]}}{${fmt(R[c * 3 + r], 3)}}`).join(' & '),
-  );
+/** TeX of the 3×3 matrix R (column-major), three decimals. */
+export function matrixTex(R) {
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => fmt(R[c * 3 + r], 3)).join(' & '));
   return `\\begin{pmatrix}${rows.join(' \\\\ ')}\\end{pmatrix}`;
 }
+
+/** A signature of the keyframes' rotations, to redraw only when they change. */
+export const rotationsKey = (keyframes) =>
+  keyframes.map((k) => Array.from(k.rotation).join(',')).join(';');
 
 /** The figure. Returns { element, update(keyframes) }. */
 export function createColumnsFigure() {
@@ -58,6 +58,7 @@ export function createColumnsFigure() {
   });
   const canvas = h('canvas', { class: 'figure-canvas', role: 'img' });
   const matrix = h('div', { class: 'columns-matrix', id: 'columns-matrix' });
+  const legend = h('p', { class: 'columns-legend' });
   const caption = h('figcaption', { id: 'columns-caption', 'aria-live': 'polite' });
   const element = h(
     'figure',
@@ -69,11 +70,12 @@ export function createColumnsFigure() {
       h('legend', {}, 'Turn it by G, a quarter turn about z'),
       radios.map((r) => r.element),
     ),
-    h('div', { class: 'columns-row' }, canvas, matrix),
+    h('div', { class: 'columns-row' }, canvas, h('div', {}, matrix, legend)),
     caption,
   );
   let keyframes = [];
   let chosen = 1;
+  let drawnKey = null;
 
   const side = () => radios.find((r) => r.input.checked)?.input.value ?? 'none';
 
@@ -101,8 +103,19 @@ export function createColumnsFigure() {
     replace(
       matrix,
       m(
-        `${s === 'none' ? '\\mathbf{R}' : s === 'world' ? '\\mathbf{G}\\mathbf{R}' : '\\mathbf{R}\\mathbf{G}'} = ${columnsTex(shown)}`,
+        `${s === 'none' ? '\\mathbf{R}' : s === 'world' ? '\\mathbf{G}\\mathbf{R}' : '\\mathbf{R}\\mathbf{G}'} = ${matrixTex(shown)}`,
       ),
+    );
+    replace(
+      legend,
+      ['x (nose)', 'y (left wing)', 'z (top)'].map((name, k) => [
+        h('span', {
+          class: 'swatch',
+          style: `display:inline-block;width:0.8em;height:0.8em;background:${colours.axes[k]}`,
+          'aria-hidden': 'true',
+        }),
+        ` column ${k + 1}: the object’s ${name} `,
+      ]),
     );
     const cols = columnsOf(shown);
     const next = i + 1 < keyframes.length ? i + 1 : null;
@@ -142,6 +155,9 @@ export function createColumnsFigure() {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
     update(next) {
+      const key = rotationsKey(next);
+      if (key === drawnKey) return;
+      drawnKey = key;
       keyframes = next;
       if (select.options.length !== keyframes.length) {
         replace(

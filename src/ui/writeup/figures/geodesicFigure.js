@@ -4,6 +4,7 @@
 import { angularVelocities, slerp, worldTurn } from '../../../math/geodesic.js';
 import { angleBetween, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { fmt, h, m, replace } from '../dom.js';
+import { rotationsKey } from './columnsFigure.js';
 import {
   ballView,
   drawArrow,
@@ -90,6 +91,7 @@ export function createGeodesicFigure() {
   let keyframes = [];
   // First shown: keyframes 2 and 3, since a path from R = I (φ = 0) is straight in φ.
   let chosen = 1;
+  let drawnKey = null;
 
   const draw = () => {
     const i = Math.min(chosen, keyframes.length - 2);
@@ -120,8 +122,7 @@ export function createGeodesicFigure() {
     replace(
       caption,
       `Keyframe ${i + 1} to ${i + 2} in the φ-ball: the φ-linear path (red, dashed) and SLERP `,
-      '(blue), whose world angular velocity ',
-      m('\\boldsymbol\\omega = \\log(\\mathbf{R}_{i+1}\\mathbf{R}_i^\\mathsf{T})'),
+      `(blue), whose world angular velocity ω = log(R${i + 2} R${i + 1}ᵀ)`,
       ` = ${vec(c.omega)} per interval (arrow; ${fmt(omegaDeg, 1)}° per interval) is the same `,
       `at every t, to ${fmt(c.spread * DEG, 2)}°. `,
       c.parallel && c.largestAngle < 1e-9
@@ -152,6 +153,9 @@ export function createGeodesicFigure() {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
     update(next) {
+      const key = rotationsKey(next);
+      if (key === drawnKey) return;
+      drawnKey = key;
       keyframes = next;
       const options = keyframes.slice(0, -1).map((_, k) => [String(k), `${k + 1} and ${k + 2}`]);
       if (select.options.length !== options.length) {

@@ -2,9 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { apply, multiply, phiToR } from '../../../../src/math/rotation.js';
 import {
   columnsOf,
-  columnsTex,
+  matrixTex,
   QUARTER_TURN_Z,
   relativeTurn,
+  rotationsKey,
   turnedBy,
 } from '../../../../src/ui/writeup/figures/columnsFigure.js';
 import { expectClose } from '../../../helpers/close.js';
@@ -55,10 +56,19 @@ describe('relativeTurn', () => {
   });
 });
 
-describe('columnsTex', () => {
-  it('colours each column and keeps the row order', () => {
-    const tex = columnsTex([1, 0, 0, 0, 1, 0, 0, 0, 1]);
-    expect(tex.split('\\\\')).toHaveLength(3);
-    expect(tex).toContain('\\textcolor{#d0312d}{1}');
+describe('matrixTex', () => {
+  it('writes the rows of the column-major matrix', () => {
+    const tex = matrixTex([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+    expect(tex).toBe('\\begin{pmatrix}1 & 4 & 7 \\\\ 2 & 5 & 8 \\\\ 3 & 6 & 9\\end{pmatrix}');
+  });
+});
+
+describe('rotationsKey', () => {
+  it('changes when a rotation changes and not otherwise', () => {
+    const a = [{ rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1] }];
+    const b = [{ rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1] }];
+    const c = [{ rotation: [1, 0, 0, 0, 0, 1, 0, -1, 0] }];
+    expect(rotationsKey(a)).toBe(rotationsKey(b));
+    expect(rotationsKey(a)).not.toBe(rotationsKey(c));
   });
 });
