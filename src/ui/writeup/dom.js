@@ -71,7 +71,8 @@ export function fmt(x, digits = 4) {
   if (!Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
   const a = Math.abs(x);
-  if (a >= 1e-3 && a < 1e5) {
+  // Fixed digits only where they keep a significant digit (0.001 with 2 digits is 1.0 × 10⁻³).
+  if (a >= Math.max(1e-3, 10 ** -digits) && a < 1e5) {
     // Trailing zeros go only after a decimal point: 340 stays 340.
     const fixed = x.toFixed(digits);
     return fixed.includes('.') ? fixed.replace(/\.?0+$/, '') : fixed;

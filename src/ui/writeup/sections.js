@@ -22,6 +22,8 @@ const a = (href, ...children) => h('a', { href }, ...children);
 /** A figure the page computed, as text: degrees by default. */
 const deg = (x, digits = 1) => `${fmt(x, digits)}°`;
 const num = (x, digits = 2) => fmt(x, digits);
+/** A power of ten the page computed with, as 10⁻³. */
+const decade = (x) => fmt(x, 2).replace(/^1\.0 × /, '');
 
 /** 1. The problem. */
 function problem(slots) {
@@ -201,9 +203,9 @@ function rodrigues(slots, facts) {
       ', where (6.2) is 0/0: as written it matches this page’s careful version to ',
       num(z.largest),
       ' (rounding) for every θ from ',
-      num(z.from, 0),
+      decade(z.from),
       ' down to ',
-      num(z.to, 0),
+      decade(z.to),
       ', and to ',
       num(z.atPi),
       ' at θ = π (computed just now). ',
@@ -252,7 +254,7 @@ function rodrigues(slots, facts) {
         ' from θ = ',
         num(small.from),
         ' to ',
-        num(small.to, 0),
+        decade(small.to),
         '. Its one failure is 0/0 when the trace rounds to exactly 3, which here happens for θ ',
         'up to ',
         num(small.traceThree),
@@ -600,7 +602,7 @@ function directR(slots, facts) {
       m('\\mathbf{R}_i'),
       ', log-exp is not time-symmetric: run on the keyframes in reverse order, its path moves ',
       'by ',
-      deg(rev.thirty, 2),
+      deg(rev.thirty, 3),
       ' for turns of 30° about x, y, z and x in turn, and by ',
       deg(rev.nonCommuting, 2),
       ` on the “Non-commuting” preset (at ${rev.levels} levels, computed just now). SLERP, `,

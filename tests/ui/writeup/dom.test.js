@@ -13,4 +13,10 @@ describe('fmt', () => {
     expect(fmt(1.1e-16, 2)).toBe('1.1 × 10⁻¹⁶');
     expect(fmt(2.6e6, 3)).toBe('2.6 × 10⁶');
   });
+
+  it('never rounds a small number to 0: it switches to a power of ten', () => {
+    expect(fmt(0.001, 2)).toBe('1.0 × 10⁻³');
+    expect(fmt(0.004, 2)).toBe('4.0 × 10⁻³');
+    expect(fmt(0.5, 0)).toBe('5.0 × 10⁻¹');
+  });
 });
