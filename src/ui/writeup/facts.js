@@ -203,7 +203,10 @@ export function seededRandom(seed) {
   };
 }
 
-/** The near-π sets: 4 keyframes each, random axes, angles from 165° to 180°. */
+/** The angles (degrees) of the keyframes of the near-π sets. */
+export const NEAR_PI_ANGLES = Object.freeze({ from: 165, to: 180 });
+
+/** The near-π sets: 4 keyframes each, random axes, angles in NEAR_PI_ANGLES. */
 export function nearPiSets(count = 200, seed = 13) {
   const random = seededRandom(seed);
   const unit = () => {
@@ -214,7 +217,10 @@ export function nearPiSets(count = 200, seed = 13) {
     }
   };
   return Array.from({ length: count }, () =>
-    Array.from({ length: 4 }, (_, k) => pose([k, 0, 0], about(unit(), 165 + 15 * random()))),
+    Array.from({ length: 4 }, (_, k) => {
+      const { from, to } = NEAR_PI_ANGLES;
+      return pose([k, 0, 0], about(unit(), from + (to - from) * random()));
+    }),
   );
 }
 
@@ -399,7 +405,7 @@ export function* slowFactsSteps(batch = 20) {
       : r;
     yield start + part.length;
   }
-  return { sets: sets.length, crossings, reDeriving };
+  return { sets: sets.length, angles: NEAR_PI_ANGLES, crossings, reDeriving };
 }
 
 /** The slow figures at once (for tests and scripts). */

@@ -99,7 +99,7 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
         setTimeout(next, 0);
         return;
       }
-      crossingsNote.fill(step.value.crossings);
+      crossingsNote.fill(step.value.crossings, step.value.angles);
       reDerivingNote.fill(step.value.reDeriving, step.value.sets);
       root.dataset.slowFacts = 'ready';
     } catch (err) {

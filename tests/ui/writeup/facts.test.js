@@ -11,6 +11,7 @@ import {
   fullTurns,
   logExpReversal,
   longWay,
+  NEAR_PI_ANGLES,
   nearPiRows,
   nearPiSets,
   phiAveragingFrames,
@@ -130,7 +131,7 @@ describe('smallestDirectRDet', () => {
 });
 
 describe('nearPiSets', () => {
-  it('is the same at every build (seeded) and has angles from 165° to 180°', () => {
+  it('is the same at every build (seeded) and has angles in NEAR_PI_ANGLES', () => {
     const a = nearPiSets(5);
     const b = nearPiSets(5);
     expect(a).toEqual(b);
@@ -138,8 +139,8 @@ describe('nearPiSets', () => {
     for (const set of a) {
       for (const k of set) {
         const angle = (angleBetween(identity, k.rotation) * 180) / Math.PI;
-        expect(angle).toBeGreaterThanOrEqual(165 - 1e-9);
-        expect(angle).toBeLessThanOrEqual(180 + 1e-9);
+        expect(angle).toBeGreaterThanOrEqual(NEAR_PI_ANGLES.from - 1e-9);
+        expect(angle).toBeLessThanOrEqual(NEAR_PI_ANGLES.to + 1e-9);
       }
     }
   });

@@ -64,12 +64,13 @@ export function createCrossingsNote() {
   element.textContent = 'Counting jumps across θ = π on random keyframes near θ = π…';
   return {
     element,
-    fill(c) {
+    fill(c, angles) {
       element.dataset.linear = String(c.linear);
       element.dataset.fourPoint = String(c['four-point']);
       replace(
         element,
-        `Counted just now on ${c.sets} random sets of 4 keyframes with angles from 165° to 180° `,
+        `Counted just now on ${c.sets} random sets of 4 keyframes with angles from ${angles.from}° `,
+        `to ${angles.to}° `,
         `about random axes, at ${c.levels} levels: the linear rule jumps across θ = π `,
         `${c.linear} times, the 4-point rule ${c['four-point']} times.`,
       );
