@@ -33,7 +33,11 @@ describe('the write-up’s figures', () => {
   }, 180_000);
   afterAll(() => browser?.close());
 
-  it('fills in the figures on random near-π keyframes once computed', async () => {
+  it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
+    expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
+      undefined,
+    );
+    await page.locator('#re-deriving-note').scrollIntoViewIfNeeded();
     await page.waitForFunction(
       () => document.getElementById('writeup').dataset.slowFacts === 'ready',
     );

@@ -88,8 +88,27 @@ function describeDetours(element, longWays) {
 
 /**
  * Computes the write-up's slower figures in small batches between frames, so the page stays
- * responsive, and fills their notes; sets `root.dataset.slowFacts` to 'ready' when done.
+ * responsive, once the reader comes near either of their notes (a page load never pays for
+ * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
  */
+function fillSlowFactsWhenNear(root, notes, status) {
+  const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
+  if (typeof IntersectionObserver !== 'function') {
+    fillSlowFacts(root, notes, status);
+    return;
+  }
+  const observer = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      observer.disconnect();
+      fillSlowFacts(root, notes, status);
+    },
+    { rootMargin: '600px 0px' },
+  );
+  for (const target of targets) observer.observe(target);
+}
+
+/** Computes the slower figures in batches between frames and fills their notes. */
 function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
   const steps = slowFactsSteps();
   const next = () => {
@@ -204,7 +223,7 @@ export function initPage(
   );
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
   antipodal.show(150);
-  fillSlowFacts(root, { crossingsNote, reDerivingNote }, status);
+  fillSlowFactsWhenNear(root, { crossingsNote, reDerivingNote }, status);
 
   const stats = { updateMs: 0, slowMs: 0 };
 
