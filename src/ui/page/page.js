@@ -21,6 +21,16 @@ import {
   startAutosave,
 } from '../sharing/index.js';
 import { h } from '../dom.js';
+import { computeFacts, slowFactsSteps } from './facts.js';
+import { createAntipodalFigure } from './figures/antipodalFigure.js';
+import { createColumnsFigure } from './figures/columnsFigure.js';
+import {
+  createCrossingsNote,
+  createNearPiTable,
+  createReDerivingNote,
+} from './figures/factTables.js';
+import { createGeodesicFigure } from './figures/geodesicFigure.js';
+import { createVelocityFigure } from './figures/velocityFigure.js';
 import { createPresentToggle } from './present.js';
 import { buildSections } from './sections/index.js';
 import { readSettings } from '../setup.js';
@@ -57,6 +67,9 @@ const CONTENTS = [
 ];
 
 const DEG = 180 / Math.PI;
+
+/** The schemes that average φ itself, and so take the long way where φ does. */
+const PHI_SCHEMES = new Set(['linear', 'four-point']);
 
 /**
  * Says, for the current keyframes, where averaging φ takes the long way round, and where
@@ -95,6 +108,50 @@ function halfTurnNote(halfTurns, n) {
 }
 
 /**
+ * Computes the write-up's slower figures in small batches between frames, so the page stays
+ * responsive, once the reader comes near either of their notes (a page load never pays for
+ * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
+ */
+function fillSlowFactsWhenNear(root, notes, status) {
+  const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
+  if (typeof IntersectionObserver !== 'function') {
+    fillSlowFacts(root, notes, status);
+    return;
+  }
+  const observer = new IntersectionObserver(
+    (entries) => {
+      if (!entries.some((e) => e.isIntersecting)) return;
+      observer.disconnect();
+      fillSlowFacts(root, notes, status);
+    },
+    { rootMargin: '600px 0px' },
+  );
+  for (const target of targets) observer.observe(target);
+}
+
+/** Computes the slower figures in batches between frames and fills their notes. */
+function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
+  const steps = slowFactsSteps();
+  const next = () => {
+    try {
+      const step = steps.next();
+      if (!step.done) {
+        setTimeout(next, 0);
+        return;
+      }
+      crossingsNote.fill(step.value.crossings, step.value.angles);
+      reDerivingNote.fill(step.value.reDeriving, step.value.sets);
+      root.dataset.slowFacts = 'ready';
+    } catch (err) {
+      status.error(
+        `The write-up's figures on random keyframes could not be computed: ${err.message}`,
+      );
+    }
+  };
+  setTimeout(next, 0);
+}
+
+/**
  * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
  * keeps every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
  */
@@ -120,6 +177,13 @@ export function initPage(
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
+  const facts = computeFacts();
+  const geodesic = createGeodesicFigure();
+  const columns = createColumnsFigure();
+  const antipodal = createAntipodalFigure();
+  const velocity = createVelocityFigure();
+  const crossingsNote = createCrossingsNote();
+  const reDerivingNote = createReDerivingNote();
 
   const live = h(
     'section',
@@ -142,16 +206,45 @@ export function initPage(
       CONTENTS.map(([id, title]) => h('li', {}, h('a', { href: `#${id}` }, title))),
     ),
   );
-  const sections = buildSections({
-    rodriguesTable: createRodriguesTable(),
-    stepThrough: step.element,
-    directR: directR.element,
-    repair: directR.repairElement,
-    invariance: invariance.element,
-    detours,
-    sideBySide: sideBySide.element,
-  });
+  const sections = buildSections(
+    {
+      rodriguesTable: createRodriguesTable(),
+      nearPiTable: createNearPiTable(facts.nearPi),
+      geodesic: geodesic.element,
+      columns: columns.element,
+      antipodal: antipodal.element,
+      velocity: velocity.element,
+      crossings: crossingsNote.element,
+      reDeriving: reDerivingNote.element,
+      showSameAxis: h(
+        'p',
+        {},
+        h(
+          'button',
+          {
+            type: 'button',
+            id: 'show-same-axis',
+            onclick: () => {
+              app.loadPreset('same-axis');
+              app.setScheme('four-point');
+              status.info('Loaded “Same axis” with 4-point: see the angular-speed plot.');
+            },
+          },
+          'Show it: load “Same axis” with 4-point',
+        ),
+      ),
+      stepThrough: step.element,
+      directR: directR.element,
+      repair: directR.repairElement,
+      invariance: invariance.element,
+      detours,
+      sideBySide: sideBySide.element,
+    },
+    facts,
+  );
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
+  antipodal.show(150);
+  fillSlowFactsWhenNear(root, { crossingsNote, reDerivingNote }, status);
 
   const stats = { updateMs: 0, slowMs: 0 };
   // The store's direct-R frames and diagnostics (the shown ones when the sketch shows direct-R).
@@ -173,7 +266,13 @@ export function initPage(
       };
     }
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
-    plots.update({ current, compare });
+    const longWays = app.keyframeDetours.filter((d) => d.longWay);
+    const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.has(s));
+    plots.update({
+      current,
+      compare,
+      longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
+    });
     ball.update({
       current: { label: current.label, ...currentDiag },
       compare: compare && { label: compare.label, ...compare.diag },
@@ -181,6 +280,9 @@ export function initPage(
     });
     directR.update(settings, directRShown());
     describeDetours(detours, app.keyframeDetours, settings.keyframes.length);
+    geodesic.update(settings.keyframes);
+    columns.update(settings.keyframes);
+    velocity.update(app.frames, current.label);
     step.update();
     stats.updateMs = performance.now() - start;
     root.dataset.updateMs = stats.updateMs.toFixed(2);

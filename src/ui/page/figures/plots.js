@@ -48,7 +48,7 @@ export function halfTurnBands(current, compare) {
 }
 
 /** Creates one uPlot in `host`. */
-function makePlot(host, { title, yLabel, log, theme, markers, bands, xRange }) {
+function makePlot(host, { title, yLabel, log, theme, markers, xRange, bands = () => [] }) {
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
@@ -91,8 +91,9 @@ function makePlot(host, { title, yLabel, log, theme, markers, bands, xRange }) {
         (u) => {
           const { ctx } = u;
           ctx.save();
+          // Shaded: keyframes nearly a half turn apart, and where a φ-scheme takes the long way.
           ctx.fillStyle = theme().warn;
-          ctx.globalAlpha = 0.15;
+          ctx.globalAlpha = 0.14;
           for (const [t0, t1] of bands()) {
             const x0 = u.valToPos(t0, 'x', true);
             ctx.fillRect(x0, u.bbox.top, u.valToPos(t1, 'x', true) - x0, u.bbox.height);
@@ -136,7 +137,8 @@ export function createPlots() {
   let crossingTimes = [];
   let halfTurns = [];
   const markers = () => crossingTimes;
-  const bands = () => halfTurns;
+  let longWays = [];
+  const bands = () => halfTurns.concat(longWays);
   const speedHost = h('div', { class: 'plot-host' });
   const detHost = h('div', { class: 'plot-host' });
   const speedCaption = h('figcaption', {});
@@ -162,7 +164,7 @@ export function createPlots() {
     log: true,
     theme: () => theme,
     markers,
-    bands,
+    bands: () => halfTurns,
     xRange: () => range,
   });
   let lastT = 0;
@@ -192,8 +194,12 @@ export function createPlots() {
 
   return {
     element,
-    /** Shows the diagnostics of the current (and compare) path. */
-    update({ current, compare }) {
+    /**
+     * Shows the diagnostics of the current (and compare) path; `longWays` lists [t0, t1]
+     * intervals to shade on the speed plot.
+     */
+    update({ current, compare, longWays: bands = [] }) {
+      longWays = bands;
       theme = readTheme();
       const a = plotSeries(current.diag);
       const b = compare ? plotSeries(compare.diag) : null;
@@ -222,6 +228,9 @@ export function createPlots() {
         (crossings ? `; ${crossings} jump${crossings > 1 ? 's' : ''} across θ = π (dashed)` : '') +
         (halfTurns.length
           ? `; keyframes nearly a half turn apart (shaded, ${halfTurns.length} interval${halfTurns.length > 1 ? 's' : ''}): the shortest arc is ambiguous there`
+          : '') +
+        (bands.length
+          ? `; shaded: ${bands.length} interval${bands.length > 1 ? 's' : ''} where φ takes the long way`
           : '') +
         '.';
       detCaption.textContent =
