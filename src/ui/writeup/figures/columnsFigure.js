@@ -30,9 +30,10 @@ export function relativeTurn(Ri, Rj) {
   return { phi, angle, axis: Array.from(phi, (x) => (angle === 0 ? 0 : x / angle)) };
 }
 
-/** TeX of the 3×3 matrix R (column-major), three decimals. */
+/** TeX of the 3×3 matrix R (column-major), three decimals (rounding-level entries as 0). */
 export function matrixTex(R) {
-  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => fmt(R[c * 3 + r], 3)).join(' & '));
+  const entry = (x) => (Math.abs(x) < 5e-4 ? '0' : fmt(x, 3));
+  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => entry(R[c * 3 + r])).join(' & '));
   return `\\begin{pmatrix}${rows.join(' \\\\ ')}\\end{pmatrix}`;
 }
 

@@ -63,6 +63,14 @@ describe('matrixTex', () => {
   });
 });
 
+describe('matrixTex at rounding level', () => {
+  it('writes entries below half the last digit as 0', () => {
+    expect(matrixTex([1, 3.9e-17, 0, -2e-4, 1, 0, 0, 0, 1])).toBe(
+      '\\begin{pmatrix}1 & 0 & 0 \\\\ 0 & 1 & 0 \\\\ 0 & 0 & 1\\end{pmatrix}',
+    );
+  });
+});
+
 describe('rotationsKey', () => {
   it('changes when a rotation changes and not otherwise', () => {
     const a = [{ rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1] }];
