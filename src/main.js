@@ -11,6 +11,7 @@ import { createKeyframePanel } from './ui/keyframePanel.js';
 import { initSelfCheck } from './ui/selfCheckPanel.js';
 import { initRecorder } from './ui/recorder.js';
 import { initPage } from './ui/writeup/index.js';
+import { browserStorage } from './state/storage.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -32,7 +33,9 @@ installShortcuts(app, say);
 say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
 // ---- Other parts of the page: one line each, filled in when the branches are merged. ----
-initPage(app);
-initSelfCheck(app);
+// null when the browser blocks site data: every part then works without saving.
+const storage = browserStorage();
+initPage(app, { storage });
+initSelfCheck(app, { storage });
 initRecorder(app);
 // ---- end of other parts ----

@@ -17,7 +17,8 @@
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
 import { assertRotation, assertVector3, phiToRUnchecked, RToPhiUnchecked } from './rotation.js';
-import { FOUR_POINT_TENSION, subdividedCount, subdivideFlat } from './subdivision.js';
+import { subdividedCount, subdivideFlat, tensionOf } from './subdivision.js';
+import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
 
 /** The schemes, in the order the page lists them, with their labels. */
 export const SCHEMES = Object.freeze([
@@ -30,11 +31,8 @@ export const SCHEMES = Object.freeze([
 
 const SCHEME_IDS = SCHEMES.map((s) => s.id);
 
-/** The most subdivision levels densify accepts (20 keyframes × 8 levels = 4,865 frames). */
-export const MAX_LEVELS = 8;
-
-/** The most keyframes densify accepts. */
-export const MAX_KEYFRAMES = 100;
+/** The most subdivision levels and keyframes densify accepts (reasons in limits.js). */
+export { MAX_KEYFRAMES, MAX_LEVELS };
 
 /** Returns the number of frames `levels` steps make of n keyframes. */
 export function frameCount(n, levels, closed = false) {
@@ -44,7 +42,7 @@ export function frameCount(n, levels, closed = false) {
 /** Throws a clear Error unless `keyframes` is a valid list; returns it. */
 export function validateKeyframes(keyframes, { closed = false } = {}) {
   if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
-  const least = closed ? 3 : 2;
+  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
   if (keyframes.length < least) {
     throw new RangeError(
       `at least ${least} keyframes are needed${closed ? ' for a closed path' : ''}, got ${keyframes.length}`,
@@ -88,10 +86,7 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
   validateScheme(scheme);
   validateLevels(levels);
   validateKeyframes(keyframes, { closed });
-  const w = tension ?? FOUR_POINT_TENSION;
-  if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
-  }
+  const w = tensionOf('four-point', tension);
   const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
   const rotationWeight = scheme === 'linear' ? 0 : w;
 

@@ -1,4 +1,5 @@
 import { nearestRotationQuaternion } from './eigen.js';
+import { ROTATION_TOLERANCE } from './limits.js';
 import { polarFactor } from './polar.js';
 
 /**
@@ -30,11 +31,9 @@ import { polarFactor } from './polar.js';
 /** Angles below this use Taylor series in phiToR (error of the truncated series < 1e-17). */
 export const SMALL_ANGLE = 1e-4;
 
-/** Largest ‖RᵀR − I‖_F accepted for a rotation (typed or imported values carry ~7 digits). */
-export const ORTHOGONALITY_TOLERANCE = 1e-6;
-
-/** Largest |det R − 1| accepted for a rotation. */
-export const DETERMINANT_TOLERANCE = 1e-6;
+/** Largest ‖RᵀR − I‖_F and |det R − 1| accepted for a rotation (reason in limits.js). */
+export const ORTHOGONALITY_TOLERANCE = ROTATION_TOLERANCE;
+export const DETERMINANT_TOLERANCE = ROTATION_TOLERANCE;
 
 /** Returns a new 3×3 identity matrix. */
 export function identity(out = new Float64Array(9)) {

@@ -11,6 +11,8 @@
  * Repeating the step (eq. 5) uses the new values as they are: the inputs stay at even indices.
  */
 
+import { TENSION_RANGE } from './limits.js';
+
 /** The tension of the assignment's 4-point rule: weights (−1, 9, 9, −1) / 16. */
 export const FOUR_POINT_TENSION = 1 / 16;
 
@@ -24,8 +26,10 @@ export function tensionOf(rule, tension) {
     throw new RangeError(`unknown subdivision rule "${rule}"; expected one of ${RULES.join(', ')}`);
   }
   const w = tension ?? FOUR_POINT_TENSION;
-  if (typeof w !== 'number' || !Number.isFinite(w)) {
-    throw new RangeError(`tension must be a finite number, got ${w}`);
+  if (typeof w !== 'number' || !(w >= TENSION_RANGE[0] && w < TENSION_RANGE[1])) {
+    throw new RangeError(
+      `tension must be a number from ${TENSION_RANGE[0]} to below ${TENSION_RANGE[1]}, got ${w}`,
+    );
   }
   return w;
 }

@@ -3,9 +3,10 @@
  * student's code a time limit, and always come back with an answer (never a rejection), so a
  * broken or endless implementation can only ever produce a message in the panel.
  */
+import { TIME_LIMIT_MS } from '../math/limits.js';
 
-/** How long a student's code may run before the worker is stopped, in ms. */
-export const TIME_LIMIT_MS = 2000;
+/** How long a student's code may run, in ms (the reason is in src/math/limits.js). */
+export { TIME_LIMIT_MS };
 
 /** How long the worker itself may take to start (loading its module), in ms. */
 export const START_LIMIT_MS = 15000;

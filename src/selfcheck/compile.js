@@ -4,12 +4,13 @@
  * after the worker has locked itself down (src/selfcheck/lockdown.js).
  */
 import { StudentCodeError } from './bridge.js';
+import { MAX_SOURCE_LENGTH } from '../math/limits.js';
 
 /** The functions a student's code must define, by the assignment's names. */
 export const REQUIRED_FUNCTIONS = Object.freeze(['phiToR', 'RTophi']);
 
-/** Longest code accepted, in characters (far beyond any real implementation). */
-export const MAX_SOURCE_LENGTH = 100_000;
+/** Longest code accepted, in characters (the reason is in src/math/limits.js). */
+export { MAX_SOURCE_LENGTH };
 
 /** Lines the Function constructor and our "use strict" put before the student's first line. */
 const LINES_BEFORE_SOURCE = 3;

@@ -1,13 +1,16 @@
 // Keyframes as the state holds them: { position: [x, y, z], rotation: R } with R a mat3
 // (9 numbers, column-major). Validation, copying and the axis–angle form the panel shows.
-import { assertRotation, phiToR, RToPhi } from '../math/rotation.js';
+import {
+  MAX_KEYFRAMES,
+  MIN_KEYFRAMES,
+  MIN_KEYFRAMES_CLOSED,
+  POSITION_LIMIT,
+  ROTATION_TOLERANCE,
+} from '../math/limits.js';
+import { det, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
+import { MESSAGES, refuse } from './messages.js';
 
-/** Fewest keyframes a path needs. */
-export const MIN_KEYFRAMES = 2;
-/** Most keyframes accepted (at 8 levels, 32 keyframes already make 7,937 frames). */
-export const MAX_KEYFRAMES = 32;
-/** Positions are refused beyond this distance from the origin on any axis (world units). */
-export const POSITION_LIMIT = 50;
+export { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED, POSITION_LIMIT };
 
 /** Copies one keyframe into plain arrays. */
 export function copyKeyframe(kf) {
@@ -19,62 +22,81 @@ export function copyKeyframes(list) {
   return list.map(copyKeyframe);
 }
 
-function finiteVector(value, length) {
-  return (
-    (Array.isArray(value) || ArrayBuffer.isView(value)) &&
-    value.length === length &&
-    Array.from(value).every((x) => typeof x === 'number' && Number.isFinite(x))
-  );
+const isList = (value) => Array.isArray(value) || ArrayBuffer.isView(value);
+
+/** Checks `length` finite numbers and returns them as a plain array; `what` names them. */
+function checkNumbers(value, length, what) {
+  if (!isList(value)) refuse(MESSAGES.notAList(what, length));
+  if (value.length !== length) refuse(MESSAGES.wrongLength(what, length, value.length));
+  const out = Array.from(value);
+  out.forEach((x, i) => {
+    if (typeof x !== 'number') refuse(MESSAGES.notANumber(what, i + 1));
+    if (!Number.isFinite(x)) refuse(MESSAGES.notFinite(what, i + 1, x));
+  });
+  return out;
 }
 
 /**
- * Checks a position and returns it as a plain array, or throws an Error naming `what`.
+ * Checks a position and returns it as a plain array, or throws an InputError naming `what`
+ * ("Keyframe 2").
  * @param {ArrayLike<number>} position
  * @param {string} [what]
  */
-export function validatePosition(position, what = 'position') {
-  if (!finiteVector(position, 3)) {
-    throw new Error(`${what} must be three finite numbers [x, y, z]`);
+export function validatePosition(position, what = 'The keyframe') {
+  const out = checkNumbers(position, 3, `${what}: the position`);
+  if (out.some((x) => Math.abs(x) > POSITION_LIMIT)) refuse(MESSAGES.tooFar(what, POSITION_LIMIT));
+  return out;
+}
+
+/** Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major. */
+function validateRotation(rotation, what) {
+  let R = rotation;
+  if (Array.isArray(R) && R.length === 3 && R.every(isList)) {
+    const rows = R.map((row, r) => checkNumbers(row, 3, `${what}: row ${r + 1} of the rotation`));
+    R = [0, 1, 2].flatMap((c) => rows.map((row) => row[c]));
   }
-  if (Array.from(position).some((x) => Math.abs(x) > POSITION_LIMIT)) {
-    throw new Error(`${what} must lie within ±${POSITION_LIMIT} on every axis`);
+  R = checkNumbers(R, 9, `${what}: the rotation`);
+  const d = det(R);
+  const e = orthogonalityError(R);
+  if (Math.abs(d - 1) > ROTATION_TOLERANCE || e > ROTATION_TOLERANCE) {
+    refuse(MESSAGES.notRotation(what, d, e));
   }
-  return Array.from(position);
+  return R;
 }
 
 /**
- * Checks one keyframe and returns a plain copy, or throws an Error naming `what`.
- * Accepts `rotation` (9 numbers, column-major) or, for console users, `phi` (3 numbers, θu).
+ * Checks one keyframe and returns a plain copy, or throws an InputError naming `what`.
+ * Accepts `rotation` (9 numbers column-major, or 3 rows) or, for console users, `phi`
+ * (3 numbers, θu).
  */
-export function validateKeyframe(kf, what = 'keyframe') {
-  if (kf === null || typeof kf !== 'object') throw new Error(`${what} must be an object`);
-  const position = validatePosition(kf.position, `${what}: position`);
-  let rotation;
-  if (kf.rotation !== undefined) {
-    if (!finiteVector(kf.rotation, 9)) {
-      throw new Error(`${what}: rotation must be 9 finite numbers (column-major 3×3)`);
-    }
-    assertRotation(Array.from(kf.rotation), `${what}: rotation`);
-    rotation = Array.from(kf.rotation);
-  } else if (kf.phi !== undefined) {
-    if (!finiteVector(kf.phi, 3)) throw new Error(`${what}: phi must be three finite numbers`);
-    rotation = Array.from(phiToR(Array.from(kf.phi)));
-  } else {
-    throw new Error(`${what} needs a rotation (9 numbers) or a phi (3 numbers)`);
+export function validateKeyframe(kf, what = 'The keyframe') {
+  if (kf === null || typeof kf !== 'object' || Array.isArray(kf)) {
+    refuse(MESSAGES.keyframeNotObject(what));
   }
+  const position = validatePosition(kf.position, what);
+  let rotation;
+  if (kf.rotation !== undefined) rotation = validateRotation(kf.rotation, what);
+  else if (kf.phi !== undefined) {
+    rotation = Array.from(phiToR(checkNumbers(kf.phi, 3, `${what}: the rotation vector phi`)));
+  } else refuse(MESSAGES.keyframeNoRotation(what));
   return { position, rotation };
 }
 
-/** Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws. */
-export function validateKeyframes(list) {
-  if (!Array.isArray(list)) throw new Error('keyframes must be an array');
-  if (list.length < MIN_KEYFRAMES) {
-    throw new Error(`a path needs at least ${MIN_KEYFRAMES} keyframes (got ${list.length})`);
-  }
-  if (list.length > MAX_KEYFRAMES) {
-    throw new Error(`at most ${MAX_KEYFRAMES} keyframes are supported (got ${list.length})`);
-  }
-  return list.map((kf, i) => validateKeyframe(kf, `keyframe ${i + 1}`));
+/** Throws an InputError unless a path of `count` keyframes (closed or not) is allowed. */
+export function validateKeyframeCount(count, closed = false) {
+  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+  if (count < least) refuse(MESSAGES.tooFewKeyframes(least, count, closed));
+  if (count > MAX_KEYFRAMES) refuse(MESSAGES.tooManyKeyframes(count, MAX_KEYFRAMES));
+}
+
+/**
+ * Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws an
+ * InputError. `closed` asks for the closed path's minimum.
+ */
+export function validateKeyframes(list, { closed = false } = {}) {
+  if (!Array.isArray(list)) refuse(MESSAGES.keyframesNotList());
+  validateKeyframeCount(list.length, closed);
+  return list.map((kf, i) => validateKeyframe(kf, `Keyframe ${i + 1}`));
 }
 
 /**
@@ -90,15 +112,15 @@ export function toAxisAngleDegrees(R) {
 
 /**
  * R from an axis (any non-zero length, normalised here) and an angle in degrees.
- * Throws an Error for a zero or non-finite axis or a non-finite angle.
+ * Throws an InputError for a zero or non-finite axis or a non-finite angle.
  */
 export function fromAxisAngleDegrees(axis, angle) {
-  if (!finiteVector(axis, 3)) throw new Error('the axis must be three finite numbers');
-  if (typeof angle !== 'number' || !Number.isFinite(angle)) {
-    throw new Error('the angle must be a finite number of degrees');
+  if (!isList(axis) || axis.length !== 3 || !Array.from(axis).every(Number.isFinite)) {
+    refuse(MESSAGES.axisNotNumbers());
   }
+  if (typeof angle !== 'number' || !Number.isFinite(angle)) refuse(MESSAGES.angleNotNumber());
   const length = Math.hypot(axis[0], axis[1], axis[2]);
-  if (length < 1e-9) throw new Error('the axis must not be zero');
+  if (length < 1e-9) refuse(MESSAGES.axisZero());
   const s = (angle * Math.PI) / 180 / length;
   return Array.from(phiToR([axis[0] * s, axis[1] * s, axis[2] * s]));
 }

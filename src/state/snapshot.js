@@ -1,52 +1,56 @@
-// Snapshots: a JSON-able record of everything the user set, for saving and sharing.
+// Snapshots: a JSON-able record of everything the user set, for saving and sharing. The one
+// check of a setup, whether it comes from a link, a file, this browser's storage or the
+// console: the same mistake gets the same message wherever it is caught.
 import { validateKeyframes } from './keyframes.js';
-import { VIEW_LAYERS, validateLevels, validateScheme, validateSpeed } from './settings.js';
+import { MESSAGES, refuse } from './messages.js';
+import {
+  validateBoolean,
+  validateLayer,
+  validateLevels,
+  validateScheme,
+  validateSpeed,
+} from './settings.js';
 
 /** Format version written into every snapshot. */
 export const SNAPSHOT_VERSION = 1;
 
+const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
 /**
- * Checks a snapshot and returns it normalised (every field present), or throws an Error with
- * a message naming the bad field. Missing optional fields take the values in `defaults`.
+ * Checks a snapshot and returns a clean copy, or throws an InputError saying what is wrong.
+ * A missing field takes its value in `defaults`; with no default it stays missing (so a file
+ * that gives only keyframes and levels is read as just that). Fields the page does not know
+ * are left out.
  */
-export function validateSnapshot(snapshot, defaults) {
-  if (snapshot === null || typeof snapshot !== 'object' || Array.isArray(snapshot)) {
-    throw new Error('a snapshot must be an object');
-  }
+export function validateSnapshot(snapshot, defaults = {}) {
+  if (!isPlainObject(snapshot)) refuse(MESSAGES.setupNotObject());
   if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
-    throw new Error(
-      `snapshot version ${snapshot.version} is not supported (expected ${SNAPSHOT_VERSION})`,
-    );
+    refuse(MESSAGES.setupVersion(snapshot.version, SNAPSHOT_VERSION));
   }
+  const has = (key) => snapshot[key] !== undefined || defaults[key] !== undefined;
   const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
-  const keyframes = validateKeyframes(snapshot.keyframes);
-  const scheme = validateScheme(pick('scheme'));
-  const levels = validateLevels(pick('levels'));
-  const closed = pick('closed');
-  if (typeof closed !== 'boolean') throw new Error('snapshot.closed must be true or false');
-  const compare = pick('compare');
-  if (compare !== null) validateScheme(compare, 'snapshot.compare');
-  const view = { ...defaults.view };
-  const given = pick('view');
-  if (given === null || typeof given !== 'object')
-    throw new Error('snapshot.view must be an object');
-  for (const [layer, on] of Object.entries(given)) {
-    if (!VIEW_LAYERS.includes(layer)) throw new Error(`snapshot.view: unknown layer '${layer}'`);
-    if (typeof on !== 'boolean') throw new Error(`snapshot.view.${layer} must be true or false`);
-    view[layer] = on;
+  if (snapshot.keyframes === undefined) refuse(MESSAGES.noKeyframes());
+  const clean = { version: SNAPSHOT_VERSION };
+  const closed = has('closed') ? validateBoolean(pick('closed'), 'closed') : false;
+  clean.keyframes = validateKeyframes(snapshot.keyframes, { closed });
+  if (has('scheme')) clean.scheme = validateScheme(pick('scheme'));
+  if (has('levels')) clean.levels = validateLevels(pick('levels'));
+  if (has('closed')) clean.closed = closed;
+  if (has('compare')) {
+    const compare = pick('compare');
+    clean.compare = compare === null ? null : validateScheme(compare, 'comparison scheme');
   }
-  const speed = validateSpeed(pick('speed'));
-  const loop = pick('loop');
-  if (typeof loop !== 'boolean') throw new Error('snapshot.loop must be true or false');
-  return {
-    version: SNAPSHOT_VERSION,
-    keyframes,
-    scheme,
-    levels,
-    closed,
-    compare,
-    view,
-    speed,
-    loop,
-  };
+  if (has('view')) {
+    const view = { ...defaults.view };
+    const given = pick('view');
+    if (!isPlainObject(given)) refuse(MESSAGES.viewNotObject());
+    for (const [layer, on] of Object.entries(given)) {
+      validateLayer(layer, on);
+      view[layer] = on;
+    }
+    clean.view = view;
+  }
+  if (has('speed')) clean.speed = validateSpeed(pick('speed'));
+  if (has('loop')) clean.loop = validateBoolean(pick('loop'), 'loop');
+  return clean;
 }

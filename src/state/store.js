@@ -7,17 +7,20 @@ import { nearestRotation } from '../math/rotation.js';
 import {
   copyKeyframes,
   MIN_KEYFRAMES,
+  MIN_KEYFRAMES_CLOSED,
   MAX_KEYFRAMES,
   validateKeyframes,
   validateKeyframe,
 } from './keyframes.js';
+import { MESSAGES, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { advanceTime, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
 import { createRollingMedian } from './rollingMedian.js';
 import {
   MAX_LEVELS,
-  VIEW_LAYERS,
+  validateBoolean,
+  validateLayer,
   validateLevels,
   validateScheme,
   validateSpeed,
@@ -248,22 +251,21 @@ export function createStore({ preset = 'default' } = {}) {
       notify('settings');
     },
     setCompare(id) {
-      if (id !== null) validateScheme(id, 'compare scheme');
+      if (id !== null) validateScheme(id, 'comparison scheme');
       if (id === state.compare) return;
       apply({ compare: id });
       notify('settings');
     },
     setClosed(closed) {
-      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      validateBoolean(closed, 'closed');
       if (closed === state.closed) return;
+      if (closed && state.keyframes.length < MIN_KEYFRAMES_CLOSED) {
+        refuse(MESSAGES.tooFewKeyframes(MIN_KEYFRAMES_CLOSED, state.keyframes.length, true));
+      }
       commitKeyframes(state.keyframes, { closed });
     },
     setView(layer, on) {
-      if (!VIEW_LAYERS.includes(layer)) {
-        throw new Error(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
-      }
-      if (typeof on !== 'boolean')
-        throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
+      validateLayer(layer, on);
       if (state.view[layer] === on) return;
       state.view[layer] = on;
       notify('view');
@@ -271,7 +273,7 @@ export function createStore({ preset = 'default' } = {}) {
 
     /** Replaces every keyframe (validated: throws and changes nothing on bad input). */
     setKeyframes(list) {
-      commitKeyframes(validateKeyframes(list));
+      commitKeyframes(validateKeyframes(list, { closed: state.closed }));
     },
     /**
      * Changes keyframe i's position and/or rotation (validated). Inside a gesture (a drag)
@@ -282,7 +284,7 @@ export function createStore({ preset = 'default' } = {}) {
       const current = state.keyframes[i];
       const next = validateKeyframe(
         { position: position ?? current.position, rotation: rotation ?? current.rotation },
-        `keyframe ${i + 1}`,
+        `Keyframe ${i + 1}`,
       );
       const same = (a, b) => a.every((x, k) => x === b[k]);
       if (same(next.position, current.position) && same(next.rotation, current.rotation)) return;
@@ -292,9 +294,7 @@ export function createStore({ preset = 'default' } = {}) {
     },
     /** Inserts a keyframe after `after` (default: the selected one) and selects it. */
     insertKeyframe(after = state.selected, keyframe) {
-      if (state.keyframes.length >= MAX_KEYFRAMES) {
-        throw new Error(`at most ${MAX_KEYFRAMES} keyframes are supported`);
-      }
+      if (state.keyframes.length >= MAX_KEYFRAMES) refuse(MESSAGES.cannotInsert(MAX_KEYFRAMES));
       const n = state.keyframes.length;
       const i = Number.isInteger(after) && after >= 0 && after < n ? after : n - 1;
       let kf = keyframe;
@@ -318,19 +318,15 @@ export function createStore({ preset = 'default' } = {}) {
           kf = { position, rotation: state.keyframes[n - 1].rotation };
         }
       }
-      const next = validateKeyframe(kf, 'new keyframe');
+      const next = validateKeyframe(kf, 'The new keyframe');
       const keyframes = state.keyframes.slice();
       keyframes.splice(i + 1, 0, next);
       commitKeyframes(keyframes, { selected: i + 1 });
     },
     /** Deletes keyframe i (default: the selected one); refuses below MIN_KEYFRAMES. */
     deleteKeyframe(i = state.selected) {
-      const least = state.closed ? MIN_KEYFRAMES + 1 : MIN_KEYFRAMES;
-      if (state.keyframes.length <= least) {
-        throw new Error(
-          `a${state.closed ? ' closed' : ''} path needs at least ${least} keyframes; none was deleted`,
-        );
-      }
+      const least = state.closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+      if (state.keyframes.length <= least) refuse(MESSAGES.cannotDelete(least, state.closed));
       checkIndex(i);
       const keyframes = state.keyframes.slice();
       keyframes.splice(i, 1);
@@ -398,7 +394,7 @@ export function createStore({ preset = 'default' } = {}) {
       notify('playback');
     },
     setLoop(loop) {
-      if (typeof loop !== 'boolean') throw new TypeError('loop must be true or false');
+      validateBoolean(loop, 'loop');
       state.loop = loop;
       notify('playback');
     },

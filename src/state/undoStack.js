@@ -1,8 +1,9 @@
 // A bounded undo/redo history of whole values (here: the keyframe list and the closed flag).
 // Each entry is the value *before* an edit; undo swaps it with the current value.
+import { UNDO_LIMIT } from '../math/limits.js';
 
-/** Largest number of steps kept; the oldest are dropped first. */
-export const UNDO_LIMIT = 200;
+/** Most steps kept, the oldest dropped first (the reason is in src/math/limits.js). */
+export { UNDO_LIMIT };
 
 /**
  * Creates an empty history. `record(before)` is called before every edit with the value the

@@ -3,6 +3,7 @@
 // follow every change of state through app.subscribe.
 import { SCHEMES } from '../math/path.js';
 import { frameCount } from '../math/path.js';
+import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
 import { MAX_LEVELS, SPEED_RANGE } from '../state/settings.js';
 import { el, uid } from './controlsDom.js';
 
@@ -232,7 +233,9 @@ export function createControls(app, container, say) {
     const view = app.view;
     for (const { layer, input } of layerBoxes) input.checked = view[layer];
     updatePlayback();
-    remove.disabled = app.keyframeCount <= (app.closed ? 3 : 2) || app.selected < 0;
+    add.disabled = app.keyframeCount >= MAX_KEYFRAMES;
+    const least = app.closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+    remove.disabled = app.keyframeCount <= least || app.selected < 0;
     undo.disabled = !app.canUndo;
     redo.disabled = !app.canRedo;
     turn.checked = app.dragMode === 'turn';

@@ -1,7 +1,11 @@
 // The keyframe panel: one row per keyframe with its position and φ as axis and angle in
-// degrees, editable by typing. A bad value is refused with a message and the old value is
-// put back; the rows follow dragging, undo and presets through app.subscribe.
+// degrees, editable by typing. Enter or Tab commits a cell once, exactly as typed (one undo
+// step), and the cell keeps showing what was typed while the value is unchanged. A bad value
+// is refused with a message and the old value is put back; the rows follow dragging, undo
+// and presets through app.subscribe.
+import { POSITION_LIMIT } from '../math/limits.js';
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../state/keyframes.js';
+import { MESSAGES, messageOf } from '../state/messages.js';
 import { el } from './controlsDom.js';
 
 const FIELDS = [
@@ -30,7 +34,12 @@ function displayValues(kf) {
 export function createKeyframePanel(app, container, say) {
   const tbody = el('tbody');
   const table = el('table', { class: 'keyframe-table' }, [
-    el('caption', { text: 'Keyframes: position and rotation φ = θu (axis u, angle θ)' }),
+    el('caption', {
+      text:
+        'Keyframes: position (within ±' +
+        POSITION_LIMIT +
+        ' on each axis) and rotation φ = θu (axis u, angle θ)',
+    }),
     el('thead', {}, [
       el('tr', {}, [
         el('th', { scope: 'col', text: '#' }),
@@ -41,25 +50,43 @@ export function createKeyframePanel(app, container, say) {
   ]);
   container.append(table);
   let rows = [];
+  /** Per cell: the text last typed and committed there, and the value it stands for. */
+  const typedText = new WeakMap();
+  /** Per cell: the text the page last put there (a change event with it commits nothing). */
+  const shownText = new WeakMap();
 
   function format(value, digits) {
     const s = value.toFixed(digits);
     return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
   }
 
+  /** What a cell shows: the text the user typed while the value is still theirs, else rounded. */
+  function cellText(input, field, value) {
+    const typed = typedText.get(input);
+    if (typed && Math.abs(typed.value - value) <= 1e-9 * Math.max(1, Math.abs(value))) {
+      return typed.text;
+    }
+    typedText.delete(input);
+    return format(value, field.digits);
+  }
+
+  function show(input, field, value) {
+    const text = cellText(input, field, value);
+    if (input.value !== text) input.value = text;
+    shownText.set(input, text);
+  }
+
+  /** Commits the text of one cell, once: nothing happens when it is what the cell shows. */
   function commit(i, field, input) {
+    if (input.value === shownText.get(input)) return;
     const value = parseTypedNumber(input.value);
-    const name = `keyframe ${i + 1} ${field.label}`;
+    const name = `Keyframe ${i + 1} ${field.label}`;
     const kf = app.keyframes[i];
     const shown = displayValues(kf);
-    const restore = () => {
-      input.value = format(shown[field.group][field.index], field.digits);
-    };
+    const before = shown[field.group][field.index];
+    const restore = () => show(input, field, before);
     if (!Number.isFinite(value)) {
-      say(
-        `“${input.value}” is not a number; ${name} stays ${format(shown[field.group][field.index], field.digits)}.`,
-        'error',
-      );
+      say(`${MESSAGES.typedNotNumber(input.value)} ${name} stays ${cellText(input, field, before)}.`, 'error'); // prettier-ignore
       restore();
       return;
     }
@@ -76,18 +103,16 @@ export function createKeyframePanel(app, container, say) {
         app.updateKeyframe(i, { rotation: fromAxisAngleDegrees(axis, angle) });
       }
       // Show the value as stored: φ is kept with θ in [0°, 180°], so 200° reads back as 160°
-      // about the opposite axis.
+      // about the opposite axis; a value kept as typed reads back as typed.
+      typedText.set(input, { text: input.value.trim(), value });
       const stored = displayValues(app.keyframes[i]);
       rows[i].inputs.forEach((other, k) => {
         const f = FIELDS[k];
-        other.value = format(stored[f.group][f.index], f.digits);
+        show(other, f, stored[f.group][f.index]);
       });
-      say(`Set ${name} to ${value}.`);
+      say(`Set ${name.toLowerCase()} to ${input.value.trim()}.`);
     } catch (err) {
-      say(
-        `${err.message}; ${name} stays ${format(shown[field.group][field.index], field.digits)}.`,
-        'error',
-      );
+      say(`${messageOf(err)} ${name} stays ${cellText(input, field, before)}.`, 'error');
       restore();
     }
   }
@@ -106,8 +131,10 @@ export function createKeyframePanel(app, container, say) {
             focus: () => {
               if (app.selected !== i) app.select(i);
             },
+            // Enter commits at once; the change event the browser may send after it then
+            // finds the cell showing what it holds and commits nothing.
             keydown: (event) => {
-              if (event.key === 'Enter') input.dispatchEvent(new Event('change'));
+              if (event.key === 'Enter') commit(i, field, input);
             },
           },
         });
@@ -127,9 +154,8 @@ export function createKeyframePanel(app, container, say) {
       const shown = displayValues(kf);
       FIELDS.forEach((field, k) => {
         const input = rows[i].inputs[k];
-        if (document.activeElement === input) return;
-        const text = format(shown[field.group][field.index], field.digits);
-        if (input.value !== text) input.value = text;
+        if (document.activeElement === input && input.value !== shownText.get(input)) return;
+        show(input, field, shown[field.group][field.index]);
       });
       rows[i].tr.classList.toggle('selected', i === app.selected);
       if (i === app.selected) rows[i].tr.setAttribute('aria-current', 'true');

@@ -79,7 +79,8 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const animation = createAnimation(app, animationBox, { report, getSource: () => code.value });
 
   code.addEventListener('input', () => {
-    const problem = saveCode(code.value, storage);
+    // Without storage the page has already said, once, that saving is off.
+    const problem = storage ? saveCode(code.value, storage) : null;
     savedNote.textContent = problem ? `Could not keep your code in this browser: ${problem}` : '';
     savedNote.dataset.kind = problem ? 'error' : 'ok';
   });

@@ -1,17 +1,11 @@
-// Saving and sharing on the page: restore on load (link first, then this browser's storage),
-// save on every change, "Copy link", export/import of keyframes, export of the dense frames
-// and "Save PNG". Bad input is reported in the status line and changes nothing.
-import {
-  PersistError,
-  linkFor,
-  loadFromStorage,
-  parseImport,
-  readLink,
-  saveToStorage,
-  serializeKeyframes,
-  serializeState,
-  withoutLink,
-} from '../state/persist.js';
+// The toolbar "Save and share": "Copy link", export/import of keyframes and setups, export of
+// the dense frames and "Save PNG". Bad input is reported in the status line and changes
+// nothing. Restoring and saving the setup is sharingSession.js.
+import { MAX_FILE_BYTES } from '../math/limits.js';
+import { parseImport, serializeKeyframes, serializeState } from '../state/formats.js';
+import { linkFor } from '../state/links.js';
+import { MESSAGES, messageOf, refuse } from '../state/messages.js';
+import { SAVING_OFF } from './sharingSession.js';
 import { downloadName, framesToCsv, framesToJson } from './sharingFormats.js';
 import { readSettings } from './writeup/settings.js';
 import { h } from './writeup/dom.js';
@@ -34,77 +28,6 @@ export function createStatus() {
   };
 }
 
-/** The message for an error thrown while reading outside input. */
-const reason = (err) => (err instanceof PersistError ? err.message : String(err.message ?? err));
-
-/**
- * Applies the setup of the page address or, if there is none, the one saved in `storage`.
- * A bad link is reported and the saved setup is used instead; bad saved state is reported
- * and the page keeps its default. The setup parameter is removed from the address once read,
- * so that a reload uses the saved state. Returns where the setup came from.
- */
-export function restoreOnLoad(app, { storage, location, history, status }) {
-  let fromLink = null;
-  let linkError = null;
-  try {
-    fromLink = readLink(location.href);
-  } catch (err) {
-    linkError = reason(err);
-  }
-  if (fromLink || linkError) history.replaceState(history.state, '', withoutLink(location.href));
-  if (fromLink) {
-    try {
-      app.loadSnapshot(fromLink);
-      status.info('Opened the setup shared in the link.');
-      return 'link';
-    } catch (err) {
-      linkError = reason(err);
-    }
-  }
-  const restored = restoreFromStorage(app, storage);
-  if (linkError) {
-    status.error(`This link could not be opened: ${linkError} Nothing was changed.`);
-    return 'bad-link';
-  }
-  if (restored instanceof Error) {
-    status.error(`${reason(restored)} The page starts from the default setup.`);
-    return 'bad-storage';
-  }
-  return restored;
-}
-
-/** Applies the saved setup: 'storage', 'none', or the Error that stopped it. */
-function restoreFromStorage(app, storage) {
-  if (!storage) return 'none';
-  try {
-    const saved = loadFromStorage(storage);
-    if (!saved) return 'none';
-    app.loadSnapshot(saved);
-    return 'storage';
-  } catch (err) {
-    return err;
-  }
-}
-
-/** Saves the setup in `storage` after every change (coalesced within one task). */
-export function startAutosave(app, storage, status) {
-  let pending = false;
-  let warned = false;
-  const save = () => {
-    pending = false;
-    const problem = saveToStorage(storage, app.getSnapshot());
-    if (problem && !warned) {
-      warned = true;
-      status.error(`${problem} Use “Copy link” or “Export keyframes” to keep it.`);
-    }
-  };
-  return app.subscribe((_app, change) => {
-    if (change?.kind === 'playback' || pending) return;
-    pending = true;
-    queueMicrotask(save);
-  });
-}
-
 /** Offers `text` (or a Blob) as a download called `name`. */
 export function download(name, content, type) {
   const blob = content instanceof Blob ? content : new Blob([content], { type });
@@ -118,9 +41,7 @@ export function download(name, content, type) {
 
 /** Reads a chosen file as text, refusing files too large to be a setup. */
 async function readFileText(file) {
-  if (file.size > 1_000_000) {
-    throw new PersistError(`The file “${file.name}” is too large (${file.size} bytes).`);
-  }
+  if (file.size > MAX_FILE_BYTES) refuse(MESSAGES.fileTooLarge(file.name, file.size));
   return file.text();
 }
 
@@ -136,8 +57,11 @@ export function applyImport(app, text, fileName) {
   return `Loaded ${parsed.keyframes.length} keyframes from “${fileName}”.`;
 }
 
-/** The toolbar "Save and share": buttons, the link field, and `extras` (more buttons). */
-export function createSharingToolbar(app, { status, location, extras = [] }) {
+/**
+ * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
+ * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
+ */
+export function createSharingToolbar(app, { status, location, savingOff = false, extras = [] }) {
   const linkField = h('input', {
     id: 'share-link',
     type: 'text',
@@ -174,7 +98,7 @@ export function createSharingToolbar(app, { status, location, extras = [] }) {
     try {
       status.info(applyImport(app, await readFileText(file), file.name));
     } catch (err) {
-      const text = reason(err);
+      const text = messageOf(err);
       const named = text.includes(`“${file.name}”`)
         ? text
         : `The file “${file.name}” was not loaded: ${text}`;
@@ -207,8 +131,10 @@ export function createSharingToolbar(app, { status, location, extras = [] }) {
     h('h2', { id: 'share-title', class: 'toolbar-title' }, 'Save and share'),
     h(
       'p',
-      { class: 'toolbar-note' },
-      'Your setup is saved in this browser after every change and comes back on reload.',
+      { class: 'toolbar-note', id: 'saving-note', dataset: { saving: savingOff ? 'off' : 'on' } },
+      savingOff
+        ? SAVING_OFF
+        : 'Your setup is saved in this browser after every change and comes back on reload.',
     ),
     h(
       'div',

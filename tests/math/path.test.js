@@ -224,7 +224,9 @@ describe('densify', () => {
       /keyframe 2: rotation is not a rotation matrix/,
     );
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
-    expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(/at most 100 keyframes/);
+    expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(
+      new RegExp(`at most ${MAX_KEYFRAMES} keyframes`),
+    );
     expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
   });
 });

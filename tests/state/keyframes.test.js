@@ -6,6 +6,9 @@ import {
   validateKeyframes,
 } from '../../src/state/keyframes.js';
 import { phiToR } from '../../src/math/rotation.js';
+import { MAX_KEYFRAMES, ROTATION_TOLERANCE } from '../../src/math/limits.js';
+import { InputError } from '../../src/state/messages.js';
+import { refusalOf } from './refusal.js';
 import { expectClose } from '../helpers/close.js';
 
 const I = [1, 0, 0, 0, 1, 0, 0, 0, 1];
@@ -23,24 +26,26 @@ describe('validateKeyframes', () => {
   });
 
   it('refuses fewer than two keyframes with a message', () => {
-    expect(() => validateKeyframes([kf(0)])).toThrow(/at least 2 keyframes/);
+    expect(() => validateKeyframes([kf(0)])).toThrow(/At least 2 keyframes are needed, not 1\./);
   });
 
   it('names the keyframe whose position is not finite', () => {
     expect(() => validateKeyframes([kf(0), { position: [0, NaN, 0], rotation: I }])).toThrow(
-      /keyframe 2: position/,
+      /^Keyframe 2: the position, entry 2, is not a finite number \(NaN\)\.$/,
     );
   });
 
   it('refuses a matrix that is not a rotation', () => {
     const scaled = I.map((x) => 2 * x);
     expect(() => validateKeyframes([kf(0), { position: [0, 0, 0], rotation: scaled }])).toThrow(
-      /keyframe 2: rotation is not a rotation/,
+      /Keyframe 2: the matrix is not a rotation \(det R = 8\.00000/,
     );
   });
 
   it('refuses positions far outside the scene', () => {
-    expect(() => validateKeyframe({ position: [1e6, 0, 0], rotation: I })).toThrow(/within ±50/);
+    expect(() => validateKeyframe({ position: [1e6, 0, 0], rotation: I })).toThrow(
+      /The keyframe: the position is too far away \(beyond ±50 on an axis/,
+    );
   });
 
   it('accepts phi in place of a rotation and converts it', () => {
@@ -76,5 +81,79 @@ describe('fromAxisAngleDegrees', () => {
   it('refuses a zero axis and a non-finite angle', () => {
     expect(() => fromAxisAngleDegrees([0, 0, 0], 30)).toThrow(/axis must not be zero/);
     expect(() => fromAxisAngleDegrees([1, 0, 0], NaN)).toThrow(/finite number of degrees/);
+  });
+});
+
+describe('validateKeyframes on input from outside', () => {
+  const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
+  const list = () => [
+    { position: [0, 0, 0], rotation: rotZ(0.1) },
+    { position: [1, 2, 3], rotation: rotZ(2.9) },
+    { position: [-1, 0.5, 1e-9], rotation: rotZ(Math.PI) },
+  ];
+  it('accepts a rotation written as three rows and stores it column-major', () => {
+    const R = rotZ(0.3);
+    const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => R[c * 3 + r]));
+    const out = validateKeyframes([{ position: [0, 0, 0], rotation: rows }, list()[1]]);
+    expect(out[0].rotation).toEqual(R);
+  });
+
+  it('accepts exactly MAX_KEYFRAMES and refuses one more', () => {
+    const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => list()[0]);
+    expect(validateKeyframes(many.slice(1))).toHaveLength(MAX_KEYFRAMES);
+    expect(refusalOf(() => validateKeyframes(many))).toBe(
+      `Too many keyframes: ${MAX_KEYFRAMES + 1}; the page takes at most ${MAX_KEYFRAMES}.`,
+    );
+  });
+
+  it('refuses wrong shapes, naming the keyframe and the part', () => {
+    const k = list();
+    k[1].position = [1, 2];
+    expect(refusalOf(() => validateKeyframes(k))).toBe(
+      'Keyframe 2: the position must have 3 numbers, not 2.',
+    );
+    const r = list();
+    r[2].rotation = r[2].rotation.slice(0, 8);
+    expect(refusalOf(() => validateKeyframes(r))).toBe(
+      'Keyframe 3: the rotation must have 9 numbers, not 8.',
+    );
+    expect(refusalOf(() => validateKeyframes('abc'))).toBe('The keyframes must be a list.');
+    expect(refusalOf(() => validateKeyframes([1, 2]))).toBe(
+      'Keyframe 1 must be an object with a position and a rotation.',
+    );
+  });
+
+  it('refuses NaN, infinities, strings and null among the numbers', () => {
+    const cases = [
+      [(k) => (k[0].position = [0, NaN, 0]), 'Keyframe 1: the position, entry 2, is not a finite number (NaN).'], // prettier-ignore
+      [(k) => (k[0].rotation = [...k[0].rotation.slice(0, 8), Infinity]), 'Keyframe 1: the rotation, entry 9, is not a finite number (Infinity).'], // prettier-ignore
+      [(k) => (k[1].position = [0, '1', 0]), 'Keyframe 2: the position, entry 2, is not a number.'], // prettier-ignore
+      [(k) => (k[1].position = [0, null, 0]), 'Keyframe 2: the position, entry 2, is not a number.'], // prettier-ignore
+    ];
+    for (const [spoil, message] of cases) {
+      const k = list();
+      spoil(k);
+      expect(refusalOf(() => validateKeyframes(k))).toBe(message);
+    }
+  });
+
+  it('refuses a matrix that is not a rotation: scaled, sheared, reflected', () => {
+    const k = list();
+    k[0].rotation = rotZ(0.1).map((x) => 0.9 * x);
+    expect(refusalOf(() => validateKeyframes(k))).toMatch(
+      /^Keyframe 1: the matrix is not a rotation \(det R = 0\.729/,
+    );
+    k[0].rotation = [-1, 0, 0, 0, 1, 0, 0, 0, 1];
+    expect(refusalOf(() => validateKeyframes(k))).toMatch(/det R = -1\.0/);
+    k[0].rotation = [1, 0, 0, 0.2, 1, 0, 0, 0, 1];
+    expect(refusalOf(() => validateKeyframes(k))).toMatch(/^Keyframe 1: the matrix is not a/);
+  });
+
+  it('accepts rotations rounded to about seven digits, at the edge of ROTATION_TOLERANCE', () => {
+    const k = list();
+    k[1].rotation = k[1].rotation.map((x) => Math.round(x * 1e7) / 1e7);
+    expect(() => validateKeyframes(k)).not.toThrow();
+    k[1].rotation = rotZ(2.9).map((x, i) => (i === 0 ? x * (1 + 10 * ROTATION_TOLERANCE) : x));
+    expect(() => validateKeyframes(k)).toThrow(InputError);
   });
 });

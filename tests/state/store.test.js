@@ -1,5 +1,6 @@
 import { describe, expect, it, vi } from 'vitest';
 import { COMPARE_OVERLAY, createStore } from '../../src/state/store.js';
+import { InputError } from '../../src/state/messages.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { isRotation } from '../../src/math/rotation.js';
 import { expectClose } from '../helpers/close.js';
@@ -44,7 +45,7 @@ describe('settings', () => {
 
   it('refuses an unknown scheme and keeps the old one', () => {
     const store = createStore();
-    expect(() => store.setScheme('cubic')).toThrow(/scheme must be one of/);
+    expect(() => store.setScheme('cubic')).toThrow(/Unknown scheme “cubic”; known schemes: linear/);
     expect(store.scheme).toBe('four-point');
   });
 
@@ -55,7 +56,7 @@ describe('settings', () => {
     store.setLevels(8);
     expect(store.frames.positions.length).toBe(3 * 256 + 1);
     expect(() => store.setLevels(9)).toThrow(/from 0 to 8/);
-    expect(() => store.setLevels(2.5)).toThrow(RangeError);
+    expect(() => store.setLevels(2.5)).toThrow(InputError);
     expect(store.levels).toBe(8);
   });
 
@@ -152,20 +153,26 @@ describe('editing keyframes', () => {
     store.deleteKeyframe();
     store.deleteKeyframe();
     expect(store.keyframeCount).toBe(2);
-    expect(() => store.deleteKeyframe()).toThrow(/at least 2 keyframes/);
+    expect(() => store.deleteKeyframe()).toThrow(
+      /An open path needs at least 2 keyframes, so none was deleted\./,
+    );
     expect(store.keyframeCount).toBe(2);
   });
 
   it('keeps three keyframes on a closed path', () => {
     const store = createStore({ preset: 'closed-loop' });
     while (store.keyframeCount > 3) store.deleteKeyframe(0);
-    expect(() => store.deleteKeyframe(0)).toThrow(/closed path needs at least 3/);
+    expect(() => store.deleteKeyframe(0)).toThrow(
+      /A closed path needs at least 3 keyframes, so none was deleted\./,
+    );
   });
 
   it('refuses setKeyframes with a single keyframe and keeps the old ones', () => {
     const store = createStore();
     const before = store.keyframes;
-    expect(() => store.setKeyframes([{ position: [0, 0, 0], rotation: I }])).toThrow(/at least 2/);
+    expect(() => store.setKeyframes([{ position: [0, 0, 0], rotation: I }])).toThrow(
+      /At least 2 keyframes are needed, not 1\./,
+    );
     expect(store.keyframes).toEqual(before);
   });
 });
@@ -237,7 +244,9 @@ describe('snapshots', () => {
     const before = store.getSnapshot();
     const bad = { ...before, levels: 12 };
     expect(() => store.loadSnapshot(bad)).toThrow(/from 0 to 8/);
-    expect(() => store.loadSnapshot({ ...before, view: { fog: true } })).toThrow(/unknown layer/);
+    expect(() => store.loadSnapshot({ ...before, view: { fog: true } })).toThrow(
+      /Unknown layer “fog”; the layers are keyframes, ghosts, path and object\./,
+    );
     expect(store.getSnapshot()).toEqual(before);
   });
 });

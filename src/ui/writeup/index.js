@@ -10,7 +10,10 @@ import { createDirectR } from '../directR.js';
 import { createInvariance } from '../invariance.js';
 import { createPhiBall } from '../phiBall.js';
 import { createPlots } from '../plots.js';
-import { createSharingToolbar, createStatus, restoreOnLoad, startAutosave } from '../sharing.js';
+import { browserStorage } from '../../state/storage.js';
+import { createSharingToolbar, createStatus, download } from '../sharing.js';
+import { createSavedWorkBanners } from '../sharingBanner.js';
+import { startSavedWork } from '../sharingSession.js';
 import { createStepThrough } from '../stepThrough.js';
 import { h } from './dom.js';
 import { createPresentToggle } from './present.js';
@@ -31,15 +34,6 @@ const FRAME_BUDGET = 6;
 const PAUSE_DELAY = 150;
 
 const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
-
-/** localStorage, or null where the browser blocks it. */
-function browserStorage() {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
 
 const CONTENTS = [
   ['problem', 'The problem'],
@@ -87,6 +81,7 @@ export function initPage(
   const toolbar = createSharingToolbar(app, {
     status,
     location,
+    savingOff: !storage,
     extras: [createPresentToggle(storage)],
   });
   const plots = createPlots();
@@ -201,8 +196,9 @@ export function initPage(
     slowTimer = setTimeout(refreshSlow, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
-  restoreOnLoad(app, { storage, location, history, status });
-  if (storage) startAutosave(app, storage, status);
+  const savedWork = startSavedWork(app, { storage, location, history, status, win: window });
+  const banners = createSavedWorkBanners(savedWork, { download });
+  (document.getElementById('app') ?? root).before(banners);
   // Only keyframes and settings change what the page shows; view changes include the page's
   // own overlays, which must not trigger a recomputation of themselves.
   app.subscribe((_app, change) => {
@@ -227,5 +223,5 @@ export function initPage(
   };
   requestAnimationFrame(tick);
 
-  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh };
+  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh, savedWork };
 }

@@ -1,0 +1,85 @@
+// Every limit of the page, in one place, with the reason for its value. Each layer reads its
+// limits from here: the math (densify, the 4-point rule), the state (keyframes, settings), the
+// files and links (text sizes), the storage, the keyframe table and the self-check. A limit
+// changed here changes everywhere at once, so a value accepted by one layer is never refused
+// by the next one with another message. (Here in src/math because the math may not import
+// from the state; everything else may import from the math.)
+
+/** Fewest keyframes of an open path: one interval needs two ends. */
+export const MIN_KEYFRAMES = 2;
+
+/** Fewest keyframes of a closed path: with two, the loop would go there and back. */
+export const MIN_KEYFRAMES_CLOSED = 3;
+
+/**
+ * Most keyframes. Measured in headless Chromium (bench/limits.js, 2 shared cores, software
+ * WebGL) at MAX_LEVELS: at 24 keyframes × 8 levels (5,889 frames) draw() takes about 4 ms
+ * and a drag move about 5 ms, so dragging keeps a steady 60 frames a second; at 32 (7,937
+ * frames) the write-up's slower figures blocked the page for about 1 s after each change and
+ * draw() rose to 7–8 ms. A class example needs far fewer (the presets use 4 to 8).
+ */
+export const MAX_KEYFRAMES = 24;
+
+/**
+ * Most subdivision levels: each level doubles the frames; 8 levels put 256 frames in each
+ * interval, finer than the eye can follow, and a ninth would double every cost above.
+ */
+export const MAX_LEVELS = 8;
+
+/**
+ * Largest |coordinate| of a keyframe position, in world units, on every axis. The sketch's
+ * grid is 20 units across and the camera fits about ±40; beyond ±50 a keyframe leaves the
+ * view and cannot be dragged back.
+ */
+export const POSITION_LIMIT = 50;
+
+/**
+ * ‖RᵀR − I‖_F and |det R − 1| allowed in a rotation given from outside: about what 7 typed
+ * significant digits leave, while any real mistake (a sign, a swapped entry) is far larger.
+ */
+export const ROTATION_TOLERANCE = 1e-6;
+
+/**
+ * Range of the 4-point tension w, weights (−w, ½ + w, ½ + w, −w): w = 0 is linear; the limit
+ * curves are C¹ for 0 < w < (√5 − 1)/8 (Dyn, Levin & Gregory 1987), and stop being smooth
+ * above it. The assignment's w = 1/16 lies well inside.
+ */
+export const TENSION_RANGE = Object.freeze([0, (Math.sqrt(5) - 1) / 8]);
+
+/** Playback speeds, in keyframe intervals per second: from a slow study to a quick preview. */
+export const SPEED_RANGE = Object.freeze([0.05, 8]);
+
+/**
+ * Longest link or file text read, in characters. A setup at MAX_KEYFRAMES is about 10 kB of
+ * JSON (14 kB as a link); this leaves room for hand-formatted files and refuses anything that
+ * could only be a mistake or an attack before it is parsed.
+ */
+export const MAX_TEXT_LENGTH = 200_000;
+
+/** Largest file read from disk, in bytes (UTF-8 may take up to 4 bytes a character). */
+export const MAX_FILE_BYTES = 4 * MAX_TEXT_LENGTH;
+
+/**
+ * Longest text of a setting kept in a snapshot besides the known ones, and most entries of a
+ * list or an object there: room for any setting the page has, none for a payload.
+ */
+export const MAX_SETTING_LENGTH = 200;
+export const MAX_SETTING_ENTRIES = 100;
+
+/** Undo steps kept: a long session of edits, at a few kB each. */
+export const UNDO_LIMIT = 200;
+
+/**
+ * Longest self-check source, in characters: the two functions take 2–5 kB; 100,000 leaves
+ * room for comments and helpers and keeps compiling instant.
+ */
+export const MAX_SOURCE_LENGTH = 100_000;
+
+/**
+ * How long a student's code may run, in ms: a correct implementation passes every check in
+ * well under 100 ms, so 2 s only stops code that loops or hangs.
+ */
+export const TIME_LIMIT_MS = 2000;
+
+/** Random rotations per self-check round trip: enough to hit every branch of a logarithm. */
+export const SELF_CHECK_RANDOM_COUNT = 200;

@@ -1,0 +1,93 @@
+// What people read when the page refuses something they gave it (a typed value, a link, a
+// file, a saved setup, a console call), and the one error class that carries it. Every
+// message is a whole sentence, in words a person uses (never an internal name), and the same
+// mistake gets the same sentence wherever it is caught, because every layer builds it here.
+
+/** Bad input from a person (or a link, a file, a saved setup); `message` is for people. */
+export class InputError extends Error {
+  constructor(message) {
+    super(asSentence(message));
+    this.name = 'InputError';
+  }
+}
+
+/** Throws an InputError with `message`. */
+export function refuse(message) {
+  throw new InputError(message);
+}
+
+/** `text` with a capital first letter and a full stop (kept if it ends in . ! or ?). */
+export function asSentence(text) {
+  const t = String(text).trim();
+  if (t === '') return t;
+  const first = t[0].toUpperCase() + t.slice(1);
+  return /[.!?]\)?$/.test(first) ? first : `${first}.`;
+}
+
+/** The message of any error, as a sentence: ours as written, others made into one. */
+export function messageOf(err) {
+  if (err instanceof InputError) return err.message;
+  return asSentence(err?.message ?? String(err));
+}
+
+/** `a, b, c and d`. */
+export function listWords(words) {
+  const w = words.map(String);
+  return w.length < 2 ? w.join('') : `${w.slice(0, -1).join(', ')} and ${w.at(-1)}`;
+}
+
+/** A value from outside, quoted and cut short, safe to put in a message (shown as text). */
+export function quote(value, max = 40) {
+  const s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
+  return `“${s.length > max ? `${s.slice(0, max)}…` : s}”`;
+}
+
+/** The sentences themselves, one per kind of mistake. */
+export const MESSAGES = Object.freeze({
+  notAList: (what, length) => `${what} must be a list of ${length} numbers.`,
+  wrongLength: (what, length, got) => `${what} must have ${length} numbers, not ${got}.`,
+  notANumber: (what, entry) => `${what}, entry ${entry}, is not a number.`,
+  notFinite: (what, entry, value) => `${what}, entry ${entry}, is not a finite number (${value}).`,
+  keyframeNotObject: (what) => `${what} must be an object with a position and a rotation.`,
+  keyframeNoRotation: (what) =>
+    `${what} needs a rotation (9 numbers, or 3 rows of 3) or a rotation vector phi (3 numbers).`,
+  tooFar: (what, limit) =>
+    `${what}: the position is too far away (beyond ±${limit} on an axis, outside the scene).`,
+  notRotation: (what, d, e) =>
+    `${what}: the matrix is not a rotation (det R = ${d.toPrecision(6)}, ` +
+    `‖RᵀR − I‖ = ${e.toExponential(2)}; a rotation has det 1 and RᵀR = I).`,
+  keyframesNotList: () => 'The keyframes must be a list.',
+  tooFewKeyframes: (least, got, closed) =>
+    closed
+      ? `A closed path needs at least ${least} keyframes, not ${got}.`
+      : `At least ${least} keyframes are needed, not ${got}.`,
+  tooManyKeyframes: (got, most) => `Too many keyframes: ${got}; the page takes at most ${most}.`,
+  cannotDelete: (least, closed) =>
+    `A${closed ? ' closed' : 'n open'} path needs at least ${least} keyframes, so none was deleted.`,
+  cannotInsert: (most) => `The page takes at most ${most} keyframes, so none was added.`,
+  noKeyframes: () => 'The setup has no keyframes.',
+  setupNotObject: () => 'The setup must be an object of settings.',
+  setupVersion: (got, known) =>
+    `The setup has version ${quote(got, 20)}, which this page does not read (it reads version ${known}).`,
+  unknownScheme: (what, value, ids) =>
+    `Unknown ${what} ${quote(value)}; known schemes: ${listWords(ids)}.`,
+  levels: (most) => `The subdivision levels must be a whole number from 0 to ${most}.`,
+  trueOrFalse: (name) => `The setting “${name}” must be true or false.`,
+  viewNotObject: () => 'The setting “view” must give each layer as true (shown) or false (hidden).',
+  unknownLayer: (value, layers) =>
+    `Unknown layer ${quote(value)}; the layers are ${listWords(layers)}.`,
+  layerOnOff: (layer) => `The layer “${layer}” must be shown (true) or hidden (false).`,
+  speed: ([low, high]) =>
+    `The speed must be a number from ${low} to ${high} keyframe intervals a second.`,
+  tension: ([low, high]) =>
+    `The tension must be a number from ${low} to ${high.toFixed(3)} (the assignment uses 1/16).`,
+  axisNotNumbers: () => 'The axis must be three finite numbers.',
+  axisZero: () => 'The axis must not be zero.',
+  angleNotNumber: () => 'The angle must be a finite number of degrees.',
+  typedNotNumber: (text) => `${quote(text)} is not a number.`,
+  textEmpty: (what) => `${what} is empty.`,
+  textTooLong: (what, length, most) =>
+    `${what} is too large (${length} characters; at most ${most}).`,
+  fileTooLarge: (name, bytes) => `The file “${name}” is too large (${bytes} bytes).`,
+  notJson: (what, detail) => `${what} is not valid JSON (${detail}).`,
+});

@@ -1,0 +1,261 @@
+// Whose setup the page shows, and where changes are saved. Three rules keep the user's work:
+// - A shared link is shown as a shared setup: the user's own saved setup stays as it was
+//   until they choose "Keep it" (the shared one, with their edits, becomes their own) or
+//   "Back to my setup". Meanwhile the address bar carries the shared setup with the edits, so
+//   a reload shows it again.
+// - A saved setup that cannot be read is kept under a backup key, offered for download, and
+//   removed only when the user discards it; while it cannot be kept aside, nothing is saved.
+// - Several tabs: every tab that shows the user's own setup follows the latest change made in
+//   any of them (the `storage` event); a tab showing a shared setup keeps it.
+// Without storage (site data blocked) the page works and says once that saving is off.
+// No DOM here: sharingBanner.js shows this state, so the rules are tested in Node.
+import { linkFor, readLink, withoutLink } from '../state/links.js';
+import { messageOf } from '../state/messages.js';
+import {
+  BACKUP_KEY,
+  STORAGE_KEY,
+  discardUnreadable,
+  keepAside,
+  openSaved,
+  parseSaved,
+  readBackup,
+  saveToStorage,
+} from '../state/storage.js';
+
+/** Milliseconds without change before the address bar is brought up to date (shared mode). */
+export const ADDRESS_DELAY = 300;
+
+/** Sentence shown once when the browser keeps no data for the page. */
+export const SAVING_OFF =
+  'Saving is off: this browser blocks this page from keeping data, so your setup will not ' +
+  'come back after a reload. Use “Copy link” or “Export setup” to keep it.';
+
+/**
+ * Restores the setup on load (a link first, then this browser's save) and keeps saving it.
+ * `storage` may be null (blocked). Returns the session: `state()` ({ shared, savingOff,
+ * paused, unreadable: { reason, kept } | null, origin }), `keep()`, `backToMine()`,
+ * `discard()`, `unreadableText()`, `onStorage(event)` and `subscribe(fn)` for the banner.
+ */
+export function startSavedWork(app, { storage, location, history, status, win = null }) {
+  const listeners = new Set();
+  const fallback = app.getSnapshot();
+  let shared = false;
+  let unreadable = null;
+  let applyingRemote = false;
+  let pending = false;
+  let warned = false;
+  let addressTimer = null;
+  let origin = 'none';
+
+  const changed = () => listeners.forEach((fn) => fn(session.state()));
+  const setAddress = (href) => history.replaceState(history.state, '', href);
+  /** The current address carrying the current setup (the #section kept). */
+  const sharedAddress = () => {
+    const url = new URL(linkFor(app.getSnapshot(), location.href));
+    url.hash = new URL(location.href).hash;
+    return url.href;
+  };
+
+  function noteUnreadable(opened) {
+    unreadable = { reason: opened.reason, kept: opened.kept };
+  }
+
+  /** Shows the backup kept by an earlier visit, with the reason it could not be read. */
+  function findBackup() {
+    const backup = storage && readBackup(storage);
+    if (!backup || unreadable) return;
+    let reason;
+    try {
+      parseSaved(backup.text);
+      reason = 'It was kept aside by an earlier visit.';
+    } catch (err) {
+      reason = messageOf(err);
+    }
+    unreadable = { reason, kept: true };
+  }
+
+  function applyOwn() {
+    if (!storage) return 'none';
+    const opened = openSaved(storage);
+    if (opened.kind === 'saved') {
+      try {
+        app.loadSnapshot(opened.snapshot);
+        return 'storage';
+      } catch (err) {
+        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }); // prettier-ignore
+        return 'bad-storage';
+      }
+    }
+    if (opened.kind === 'unreadable') {
+      noteUnreadable(opened);
+      return 'bad-storage';
+    }
+    if (opened.kind === 'blocked') {
+      storage = null;
+      return 'none';
+    }
+    return 'none';
+  }
+
+  // ---- On load ----
+  let fromLink = null;
+  let linkError = null;
+  try {
+    fromLink = readLink(location.href);
+  } catch (err) {
+    linkError = messageOf(err);
+  }
+  if (fromLink) {
+    try {
+      app.loadSnapshot(fromLink);
+      shared = true;
+      origin = 'link';
+      status.info('Opened the setup shared in the link. Your own setup is kept as it was.');
+    } catch (err) {
+      linkError = messageOf(err);
+    }
+  }
+  if (!shared) {
+    if (linkError) setAddress(withoutLink(location.href));
+    origin = applyOwn();
+    if (linkError) {
+      status.error(`This link could not be opened: ${linkError} Nothing was changed.`);
+      origin = 'bad-link';
+    }
+  } else if (storage) {
+    // The user's own save is not loaded, but an unreadable one is still kept aside now.
+    const opened = openSaved(storage);
+    if (opened.kind === 'unreadable') noteUnreadable(opened);
+    if (opened.kind === 'blocked') storage = null;
+  }
+  findBackup();
+
+  function save() {
+    pending = false;
+    if (!storage || shared || (unreadable && !unreadable.kept)) return;
+    const problem = saveToStorage(storage, app.getSnapshot());
+    if (problem && !warned) {
+      warned = true;
+      status.error(`${problem} Use “Copy link” or “Export setup” to keep it.`);
+    }
+  }
+
+  app.subscribe((_app, change) => {
+    if (change?.kind === 'playback' || applyingRemote) return;
+    if (shared) {
+      clearTimeout(addressTimer);
+      addressTimer = setTimeout(() => setAddress(sharedAddress()), ADDRESS_DELAY);
+      return;
+    }
+    if (pending) return;
+    pending = true;
+    queueMicrotask(save);
+  });
+
+  function leaveShared() {
+    shared = false;
+    clearTimeout(addressTimer);
+    setAddress(withoutLink(location.href));
+  }
+
+  const session = {
+    state() {
+      return {
+        shared,
+        savingOff: !storage,
+        paused: Boolean(storage && unreadable && !unreadable.kept),
+        unreadable: unreadable && { ...unreadable },
+        origin,
+      };
+    },
+    subscribe(fn) {
+      listeners.add(fn);
+      return () => listeners.delete(fn);
+    },
+    /** "Keep it": the shared setup, as it is now, becomes the user's own. */
+    keep() {
+      if (!shared) return;
+      leaveShared();
+      if (!storage) status.info('You keep this setup here. ' + SAVING_OFF);
+      else if (unreadable && !unreadable.kept) {
+        status.info('You keep this setup; it is saved once the unreadable save is discarded.');
+      } else {
+        save();
+        status.info('This setup is now your own, saved in this browser.');
+      }
+      changed();
+    },
+    /** "Back to my setup": the user's own setup (the latest saved, or the page's default). */
+    backToMine() {
+      if (!shared) return;
+      leaveShared();
+      const opened = storage ? openSaved(storage) : { kind: 'none' };
+      applyingRemote = true;
+      try {
+        app.loadSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
+      } finally {
+        applyingRemote = false;
+      }
+      if (opened.kind === 'unreadable') noteUnreadable(opened);
+      status.info(
+        opened.kind === 'saved'
+          ? 'Back to your own setup.'
+          : 'Back to the page’s starting setup (no setup of yours was saved).',
+      );
+      changed();
+    },
+    /** The text of the unreadable save, for "Download the unreadable save". */
+    unreadableText() {
+      if (!storage) return null;
+      const backup = readBackup(storage);
+      if (backup) return backup.text;
+      try {
+        return storage.getItem(STORAGE_KEY);
+      } catch {
+        return null;
+      }
+    },
+    /** "Discard": forgets the unreadable save; saving goes on over the user's key. */
+    discard() {
+      if (!unreadable || !storage) return;
+      const problem = discardUnreadable(storage);
+      if (problem) {
+        status.error(problem);
+        return;
+      }
+      unreadable = null;
+      status.info('The unreadable save was discarded.');
+      save();
+      changed();
+    },
+    /** Follows changes made in another tab of this page (window's `storage` event). */
+    onStorage(event) {
+      if (!storage || event.storageArea !== storage) return;
+      if (event.key === BACKUP_KEY) {
+        if (event.newValue === null && unreadable?.kept) unreadable = null;
+        else if (event.newValue !== null) findBackup();
+        changed();
+        return;
+      }
+      if (event.key !== STORAGE_KEY || event.newValue === null || shared) return;
+      let snapshot;
+      try {
+        snapshot = parseSaved(event.newValue);
+      } catch (err) {
+        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, event.newValue) });
+        changed();
+        return;
+      }
+      applyingRemote = true;
+      try {
+        app.loadSnapshot(snapshot);
+      } finally {
+        applyingRemote = false;
+      }
+      status.info('Your setup was changed in another tab; this tab shows the change too.');
+      changed();
+    },
+  };
+  win?.addEventListener('storage', (event) => session.onStorage(event));
+  return session;
+}

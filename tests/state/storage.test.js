@@ -1,0 +1,116 @@
+import { describe, expect, it } from 'vitest';
+import { serializeState } from '../../src/state/formats.js';
+import {
+  BACKUP_KEY,
+  STORAGE_KEY,
+  browserStorage,
+  discardUnreadable,
+  keepAside,
+  loadFromStorage,
+  openSaved,
+  readBackup,
+  saveToStorage,
+} from '../../src/state/storage.js';
+import { memoryStorage } from '../helpers/memoryStorage.js';
+import { snapshot } from './fixtures.js';
+import { refusalOf } from './refusal.js';
+
+const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{';
+
+describe('browserStorage', () => {
+  it('returns localStorage when the browser offers it', () => {
+    const storage = memoryStorage();
+    expect(browserStorage({ localStorage: storage })).toBe(storage);
+  });
+
+  it('returns null, without throwing, when reading localStorage throws (site data blocked)', () => {
+    const win = {
+      get localStorage() {
+        throw new DOMException('The operation is insecure.', 'SecurityError');
+      },
+    };
+    expect(browserStorage(win)).toBe(null);
+    expect(browserStorage({})).toBe(null);
+  });
+});
+
+describe('saveToStorage and loadFromStorage', () => {
+  it('restore exactly what was saved, to the last digit', () => {
+    const storage = memoryStorage();
+    const s = snapshot();
+    s.keyframes[0].position = [1 / 3, 0.1 + 0.2, 1e-300];
+    expect(saveToStorage(storage, s)).toBe(null);
+    expect(storage.items.has(STORAGE_KEY)).toBe(true);
+    expect(loadFromStorage(storage)).toEqual({ version: 1, ...s });
+  });
+
+  it('return null when nothing was saved', () => {
+    expect(loadFromStorage(memoryStorage())).toBe(null);
+  });
+
+  it('report, and do not throw, when the browser refuses to store', () => {
+    const full = memoryStorage({}, { failOn: ['setItem'] });
+    expect(saveToStorage(full, snapshot())).toBe(
+      'The setup could not be saved in this browser (QuotaExceededError).',
+    );
+  });
+
+  it('refuse stored text that was damaged, naming the storage', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED });
+    expect(refusalOf(() => loadFromStorage(storage))).toMatch(
+      /^The setup saved in this browser is not valid JSON/,
+    );
+  });
+
+  it('refuse storage that cannot be read at all', () => {
+    const blocked = memoryStorage({}, { failOn: ['getItem'] });
+    expect(refusalOf(() => loadFromStorage(blocked))).toBe(
+      'The setup saved in this browser cannot be read (SecurityError: storage is blocked).',
+    );
+  });
+});
+
+describe('openSaved', () => {
+  it('tells a missing, a readable, an unreadable and a blocked save apart', () => {
+    expect(openSaved(memoryStorage())).toEqual({ kind: 'none' });
+    const good = memoryStorage({ [STORAGE_KEY]: serializeState(snapshot()) });
+    expect(openSaved(good)).toEqual({ kind: 'saved', snapshot: { version: 1, ...snapshot() } });
+    const bad = openSaved(memoryStorage({ [STORAGE_KEY]: DAMAGED }));
+    expect(bad).toMatchObject({ kind: 'unreadable', kept: true });
+    expect(bad.reason).toMatch(/^The setup saved in this browser is not valid JSON/);
+    expect(openSaved(memoryStorage({}, { failOn: ['getItem'] })).kind).toBe('blocked');
+  });
+
+  it('copies an unreadable save under the backup key, leaving the original in place', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED });
+    openSaved(storage);
+    expect(storage.items.get(BACKUP_KEY)).toBe(DAMAGED);
+    expect(storage.items.get(STORAGE_KEY)).toBe(DAMAGED);
+  });
+});
+
+describe('keepAside', () => {
+  it('never overwrites another unreadable text already kept', () => {
+    const storage = memoryStorage({ [BACKUP_KEY]: 'first' });
+    expect(keepAside(storage, 'second')).toBe(false);
+    expect(storage.items.get(BACKUP_KEY)).toBe('first');
+    expect(keepAside(storage, 'first')).toBe(true);
+  });
+
+  it('says the text is not safe when the backup cannot be written', () => {
+    expect(keepAside(memoryStorage({}, { failOn: ['setItem'] }), 'text')).toBe(false);
+  });
+});
+
+describe('discardUnreadable', () => {
+  it('removes the backup and an unreadable own save, but never a readable one', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, [BACKUP_KEY]: DAMAGED });
+    expect(discardUnreadable(storage)).toBe(null);
+    expect(storage.items.size).toBe(0);
+    const good = serializeState(snapshot());
+    const mixed = memoryStorage({ [STORAGE_KEY]: good, [BACKUP_KEY]: DAMAGED });
+    discardUnreadable(mixed);
+    expect(mixed.items.get(STORAGE_KEY)).toBe(good);
+    expect(readBackup(mixed)).toBe(null);
+  });
+});

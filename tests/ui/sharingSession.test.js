@@ -1,0 +1,292 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { serializeState } from '../../src/state/formats.js';
+import { linkFor, toBase64Url } from '../../src/state/links.js';
+import { BACKUP_KEY, STORAGE_KEY } from '../../src/state/storage.js';
+import { createStore } from '../../src/state/store.js';
+import { ADDRESS_DELAY, SAVING_OFF, startSavedWork } from '../../src/ui/sharingSession.js';
+import { memoryStorage, sharedTabs } from '../helpers/memoryStorage.js';
+
+const PAGE = 'https://example.org/pose/';
+const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{"keyf';
+
+/** A status line that remembers what it was told. */
+const fakeStatus = () => ({
+  messages: [],
+  info(m) {
+    this.messages.push(['info', m]);
+  },
+  error(m) {
+    this.messages.push(['error', m]);
+  },
+});
+
+/** The address bar: `location.href` follows history.replaceState, as in a browser. */
+function addressBar(href) {
+  const location = { href };
+  const history = {
+    state: null,
+    replaceState(_s, _t, url) {
+      location.href = new URL(url, location.href).href;
+    },
+  };
+  return { location, history };
+}
+
+/** A setup unlike the store's default. */
+function mySetup() {
+  const app = createStore({ preset: 'closed-loop' });
+  app.setScheme('slerp');
+  app.updateKeyframe(0, { position: [1 / 3, 0.1 + 0.2, -2] });
+  return app.getSnapshot();
+}
+
+function sharedSetup() {
+  const app = createStore();
+  app.setLevels(2);
+  app.updateKeyframe(1, { position: [1.234567, -0.004, 3] });
+  return app.getSnapshot();
+}
+
+/** Opens the page: a fresh store, the session, its status line. */
+function openPage({ href = PAGE, storage = memoryStorage(), win = null } = {}) {
+  const app = createStore();
+  const status = fakeStatus();
+  const bar = addressBar(href);
+  const session = startSavedWork(app, { storage, status, win, ...bar });
+  return { app, status, session, storage, ...bar };
+}
+
+const settle = () => new Promise((resolve) => queueMicrotask(resolve));
+const saved = (storage) => JSON.parse(storage.items.get(STORAGE_KEY)).state;
+
+describe('startSavedWork on load', () => {
+  it('restores the saved setup when there is no link, silently and to the last digit', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app, status, session } = openPage({ storage });
+    expect(app.getSnapshot()).toEqual(mySetup());
+    expect(status.messages).toEqual([]);
+    expect(session.state()).toMatchObject({ shared: false, origin: 'storage', unreadable: null });
+  });
+
+  it('saves after every change but playback, once per burst', async () => {
+    const { app, storage } = openPage();
+    app.setLevels(3);
+    app.setScheme('linear');
+    await settle();
+    expect(saved(storage)).toMatchObject({ levels: 3, scheme: 'linear' });
+    storage.items.clear();
+    app.setTime(0.5);
+    await settle();
+    expect(storage.items.size).toBe(0);
+  });
+
+  it('refuses a bad link, says why in one sentence, and opens the saved setup', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app, status, location, session } = openPage({ href: `${PAGE}?state=abc$`, storage });
+    expect(app.getSnapshot()).toEqual(mySetup());
+    expect(status.messages).toEqual([
+      [
+        'error',
+        'This link could not be opened: The link is damaged: its state part has characters ' +
+          'or a length base64 cannot have. Nothing was changed.',
+      ],
+    ]);
+    expect(location.href).toBe(PAGE);
+    expect(session.state().origin).toBe('bad-link');
+  });
+});
+
+describe('a shared link', () => {
+  const linkTo = (snapshot) => linkFor(snapshot, PAGE);
+
+  it('is shown, and the user’s own save is left as it was, whatever they change', async () => {
+    const mine = serializeState(mySetup());
+    const storage = memoryStorage({ [STORAGE_KEY]: mine });
+    const { app, status, session } = openPage({ href: linkTo(sharedSetup()), storage });
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(session.state()).toMatchObject({ shared: true, origin: 'link' });
+    expect(status.messages[0][1]).toMatch(/^Opened the setup shared in the link\./);
+    app.setScheme('log-exp');
+    app.updateKeyframe(0, { position: [2, 2, 2] });
+    await settle();
+    expect(storage.items.get(STORAGE_KEY)).toBe(mine);
+  });
+
+  it('keeps the edited shared setup in the address, so a reload shows it again', async () => {
+    vi.useFakeTimers();
+    try {
+      const { app, location } = openPage({ href: linkTo(sharedSetup()) + '#near-pi' });
+      app.setScheme('log-exp');
+      vi.advanceTimersByTime(ADDRESS_DELAY + 1);
+      expect(location.href).toMatch(/#near-pi$/);
+      const reload = openPage({ href: location.href });
+      expect(reload.app.scheme).toBe('log-exp');
+      expect(reload.app.keyframes).toEqual(sharedSetup().keyframes);
+      expect(reload.session.state().shared).toBe(true);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
+  it('becomes the user’s own with “Keep it”, edits included, and is saved from then on', async () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app, session, location } = openPage({ href: linkTo(sharedSetup()), storage });
+    app.setScheme('log-exp');
+    session.keep();
+    expect(session.state().shared).toBe(false);
+    expect(location.href).toBe(PAGE);
+    expect(saved(storage)).toEqual({ ...sharedSetup(), scheme: 'log-exp' });
+    app.setLevels(5);
+    await settle();
+    expect(saved(storage).levels).toBe(5);
+  });
+
+  it('goes back to the user’s own setup with “Back to my setup”', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app, session, location, status } = openPage({ href: linkTo(sharedSetup()), storage });
+    session.backToMine();
+    expect(app.getSnapshot()).toEqual(mySetup());
+    expect(location.href).toBe(PAGE);
+    expect(session.state().shared).toBe(false);
+    expect(status.messages.at(-1)).toEqual(['info', 'Back to your own setup.']);
+  });
+
+  it('goes back to the page’s starting setup when the user had saved none', () => {
+    const { app, session, storage } = openPage({ href: linkTo(sharedSetup()) });
+    session.backToMine();
+    expect(app.getSnapshot()).toEqual(createStore().getSnapshot());
+    expect(storage.items.has(STORAGE_KEY)).toBe(false);
+  });
+});
+
+describe('an unreadable save', () => {
+  it('is kept under the backup key and never overwritten by later changes', async () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED });
+    const { app, session } = openPage({ storage });
+    expect(app.getSnapshot()).toEqual(createStore().getSnapshot());
+    const { unreadable } = session.state();
+    expect(unreadable.kept).toBe(true);
+    expect(unreadable.reason).toMatch(/^The setup saved in this browser is not valid JSON/);
+    app.setLevels(2);
+    await settle();
+    expect(storage.items.get(BACKUP_KEY)).toBe(DAMAGED);
+    expect(saved(storage).levels).toBe(2);
+    expect(session.unreadableText()).toBe(DAMAGED);
+  });
+
+  it('is offered again on the next visit, until the user discards it', () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED });
+    openPage({ storage });
+    const again = openPage({ storage });
+    expect(again.session.state().unreadable).not.toBe(null);
+    again.session.discard();
+    expect(storage.items.has(BACKUP_KEY)).toBe(false);
+    expect(openPage({ storage }).session.state().unreadable).toBe(null);
+  });
+
+  it('pauses saving while it cannot be kept aside, so it is not overwritten', async () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, [BACKUP_KEY]: 'an older one' });
+    const { app, session } = openPage({ storage });
+    expect(session.state()).toMatchObject({ paused: true, unreadable: { kept: false } });
+    app.setLevels(2);
+    await settle();
+    expect(storage.items.get(STORAGE_KEY)).toBe(DAMAGED);
+    expect(storage.items.get(BACKUP_KEY)).toBe('an older one');
+    session.discard();
+    expect(saved(storage).levels).toBe(2);
+  });
+});
+
+describe('storage blocked', () => {
+  it('lets the page work without saving, and the page’s note says so', async () => {
+    const { app, session, status } = openPage({ storage: null });
+    expect(session.state()).toMatchObject({ savingOff: true, shared: false });
+    app.setLevels(2);
+    await settle();
+    expect(status.messages).toEqual([]);
+    expect(SAVING_OFF).toMatch(/^Saving is off: .*\.$/);
+  });
+
+  it('treats storage whose reads throw as blocked', () => {
+    const { session } = openPage({ storage: memoryStorage({}, { failOn: ['getItem'] }) });
+    expect(session.state().savingOff).toBe(true);
+  });
+
+  it('still opens a shared link, and “Keep it” says that saving is off', () => {
+    const { app, session, status } = openPage({ href: linkFor(sharedSetup(), PAGE), storage: null }); // prettier-ignore
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    session.keep();
+    expect(status.messages.at(-1)[1]).toContain(SAVING_OFF);
+  });
+});
+
+describe('two tabs', () => {
+  let tabs;
+  let storage;
+  beforeEach(() => {
+    storage = memoryStorage();
+    tabs = sharedTabs(storage);
+  });
+  afterEach(() => vi.useRealTimers());
+
+  const openTab = (href = PAGE) => {
+    const win = tabs.open();
+    return openPage({ href, storage: win.storage, win });
+  };
+
+  it('follow each other: a change in one shows in the other, and is not saved back', async () => {
+    const a = openTab();
+    const b = openTab();
+    a.app.setScheme('linear');
+    await settle();
+    expect(b.app.scheme).toBe('linear');
+    expect(b.status.messages.at(-1)[1]).toMatch(/changed in another tab/);
+    b.app.updateKeyframe(0, { position: [1.5, 0, 0] });
+    await settle();
+    expect(a.app.keyframes[0].position).toEqual([1.5, 0, 0]);
+    expect(saved(storage).keyframes[0].position).toEqual([1.5, 0, 0]);
+  });
+
+  it('leave a tab showing a shared setup alone, and “Back to my setup” takes the latest', async () => {
+    const a = openTab();
+    const shared = openTab(linkFor(sharedSetup(), PAGE));
+    a.app.setScheme('linear');
+    await settle();
+    expect(shared.app.scheme).toBe(sharedSetup().scheme);
+    shared.session.backToMine();
+    expect(shared.app.scheme).toBe('linear');
+  });
+
+  it('hide the unreadable-save banner in every tab once one discards it', () => {
+    storage.items.set(STORAGE_KEY, DAMAGED);
+    const a = openTab();
+    const b = openTab();
+    expect(b.session.state().unreadable).not.toBe(null);
+    a.session.discard();
+    expect(b.session.state().unreadable).toBe(null);
+  });
+
+  it('keep an unreadable text written by another tab aside instead of applying it', () => {
+    const a = openTab();
+    const before = a.app.getSnapshot();
+    const other = tabs.open();
+    other.storage.setItem(STORAGE_KEY, DAMAGED);
+    expect(a.app.getSnapshot()).toEqual(before);
+    expect(a.session.state().unreadable.kept).toBe(true);
+    expect(storage.items.get(BACKUP_KEY)).toBe(DAMAGED);
+  });
+});
+
+describe('what held', () => {
+  it('refuses a tampered link and keeps the saved setup', () => {
+    const bad = sharedSetup();
+    bad.keyframes[0].rotation[0] = 2;
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const href = `${PAGE}?state=${toBase64Url(serializeState(bad))}`;
+    const { app, status } = openPage({ href, storage });
+    expect(app.getSnapshot()).toEqual(mySetup());
+    expect(status.messages[0][1]).toMatch(
+      /^This link could not be opened: Keyframe 1: the matrix is not a rotation .*\. Nothing was changed\.$/,
+    );
+  });
+});
