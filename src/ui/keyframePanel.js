@@ -25,6 +25,24 @@ export function parseTypedNumber(text) {
   return Number(t);
 }
 
+/** A value rounded to `digits` decimals for a cell, with no "-0.00". */
+export function formatCell(value, digits) {
+  const s = value.toFixed(digits);
+  return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
+}
+
+/**
+ * What a cell shows for `value`: the text typed there, `typed = { text, value }`, while the
+ * value is still the one typed (to rounding of the conversion to R and back), else the
+ * value rounded to `digits`.
+ */
+export function textFor(typed, value, digits) {
+  if (typed && Math.abs(typed.value - value) <= 1e-9 * Math.max(1, Math.abs(value))) {
+    return typed.text;
+  }
+  return formatCell(value, digits);
+}
+
 function displayValues(kf) {
   const { axis, angle } = toAxisAngleDegrees(kf.rotation);
   return { position: kf.position, axis, angle: [angle] };
@@ -55,19 +73,10 @@ export function createKeyframePanel(app, container, say) {
   /** Per cell: the text the page last put there (a change event with it commits nothing). */
   const shownText = new WeakMap();
 
-  function format(value, digits) {
-    const s = value.toFixed(digits);
-    return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
-  }
-
-  /** What a cell shows: the text the user typed while the value is still theirs, else rounded. */
   function cellText(input, field, value) {
-    const typed = typedText.get(input);
-    if (typed && Math.abs(typed.value - value) <= 1e-9 * Math.max(1, Math.abs(value))) {
-      return typed.text;
-    }
-    typedText.delete(input);
-    return format(value, field.digits);
+    const text = textFor(typedText.get(input), value, field.digits);
+    if (text !== typedText.get(input)?.text) typedText.delete(input);
+    return text;
   }
 
   function show(input, field, value) {

@@ -245,7 +245,7 @@ describe('the interactive sketch', () => {
     await angle.fill('45');
     await angle.press('Enter');
     await nextFrames(page, 1);
-    expect(await angle.inputValue()).toBe('45.0');
+    expect(await angle.inputValue()).toBe('45');
   });
 
   it('renders at subdivision levels 0 and 8 and refuses 9 with a message', async () => {
