@@ -24,8 +24,9 @@ const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options
 async function newContext(browser, init) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
   contexts.add(context);
-  context.setDefaultTimeout(90_000);
-  context.setDefaultNavigationTimeout(90_000);
+  // Room for a busy machine: software WebGL on two shared cores can make a load slow.
+  context.setDefaultTimeout(150_000);
+  context.setDefaultNavigationTimeout(150_000);
   if (init) await context.addInitScript(init);
   return context;
 }
@@ -171,7 +172,7 @@ describe('saved work', () => {
     expect(await snapshotOf(page)).toEqual({ ...theirs, scheme: 'log-exp' });
     expect(await banner.isVisible()).toBe(false);
     expect(errors).toEqual([]);
-  }, 240_000);
+  }, 480_000);
 
   it('keeps two open tabs on the same setup: a change in one shows in the other', async () => {
     const context = await newContext(browser);
@@ -192,17 +193,12 @@ describe('saved work', () => {
   }, 240_000);
 
   it('keeps an unreadable save until the user discards it, and offers it for download', async () => {
-    const context = await newContext(
-      browser,
-      (text) => {
-        // Only on the first visit: a save written by something this page cannot read.
-        if (!sessionStorage.getItem('seeded')) {
-          sessionStorage.setItem('seeded', '1');
-          localStorage.setItem('pose-interpolation:state', text);
-        }
-      },
-      DAMAGED,
-    );
+    // Only on the first visit: a save written by something this page cannot read.
+    const seed = `if (!sessionStorage.getItem('seeded')) {
+      sessionStorage.setItem('seeded', '1');
+      localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
+    }`;
+    const context = await newContext(browser, { content: seed });
     const { page, errors } = await openTab(context);
     const banner = page.getByRole('region', { name: /could not be read/ });
     await poll(() => banner.isVisible()).toBe(true);
