@@ -3,18 +3,19 @@
 // dragging, the write-up's refresh (#writeup[data-update-ms]) and its slower figures
 // (#writeup[data-slow-ms]), and the longest main-thread task. The baseline row is the
 // default setup (6 keyframes × 4 levels) measured the same way in the same page.
-// Usage: node bench/limits.js [--no-build] [counts…]   (prints a table; not a test)
+// Usage: node bench/limits.js [--no-build] [--dist=DIR] [counts…]   (prints a table; not a test)
 import { build } from 'vite';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
 
 const args = process.argv.slice(2);
-if (!args.includes('--no-build')) await build({ logLevel: 'warn' });
+const dist = args.find((a) => a.startsWith('--dist='))?.slice('--dist='.length) ?? 'dist';
+if (!args.includes('--no-build')) await build({ logLevel: 'warn', build: { outDir: dist } });
 const asked = args.filter((a) => /^\d+$/.test(a)).map(Number);
 const counts = asked.length ? asked : [8, 16, MAX_KEYFRAMES];
 
-const server = await startStaticServer('dist');
+const server = await startStaticServer(dist);
 const browser = await launchBrowser();
 const { page, consoleErrors } = await openPage(browser, server.url);
 await page.waitForFunction(() => window.app && window.app.canvas, null, { timeout: 60_000 });
@@ -118,9 +119,6 @@ async function measure(n, levels) {
   return { n, levels, ...drag, ...after };
 }
 
-const rows = [await measure(6, 4)];
-for (const n of counts) rows.push(await measure(n, MAX_LEVELS));
-
 const f = (x, w = 9) => (Number.isFinite(x) ? x.toFixed(1) : '—').padStart(w);
 console.log('medians over a 30-move drag of keyframe 2; write-up figures after the drag');
 console.log(
@@ -134,7 +132,9 @@ console.log(
   'slow figs'.padStart(9),
   'longest'.padStart(9),
 );
-rows.forEach((r, i) => {
+const cases = [[6, 4], ...counts.map((n) => [n, MAX_LEVELS])];
+for (const [i, [n, levels]] of cases.entries()) {
+  const r = await measure(n, levels);
   console.log(
     `${r.n} × ${r.levels}${i === 0 ? ' (baseline)' : ''}`.padEnd(20),
     String(r.frames).padStart(7),
@@ -146,7 +146,7 @@ rows.forEach((r, i) => {
     f(r.slowMs),
     f(r.longest),
   );
-});
+}
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();
 await server.close();

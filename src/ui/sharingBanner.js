@@ -57,7 +57,8 @@ export function createSavedWorkBanners(session, { download }) {
   function act(fn) {
     const hadFocus = element.contains(document.activeElement);
     fn();
-    if (hadFocus && !element.contains(document.activeElement)) {
+    // A hidden banner keeps focus on its button until the next rendering: move it now.
+    if (hadFocus && document.activeElement?.closest('.banner')?.hidden !== false) {
       document.getElementById('copy-link')?.focus();
     }
   }

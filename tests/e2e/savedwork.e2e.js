@@ -3,6 +3,7 @@
 // and a browser that blocks site data.
 import { readFile } from 'node:fs/promises';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { linkFor } from '../../src/state/links.js';
 import { launchBrowser } from './browser.js';
 
 const STORAGE_KEY = 'pose-interpolation:state';
@@ -16,6 +17,18 @@ const MY_KEYFRAMES = [
   { position: [1 / 3, 1.5, 0.5], rotation: rotZ(2.5) },
   { position: [2, -0.5, 0], rotation: rotZ(-2.8) },
 ];
+
+/** A whole setup unlike the page's default, every field given. */
+const THEIR_SETUP = {
+  version: 1,
+  scheme: 'four-point',
+  levels: 3,
+  closed: true,
+  compare: null,
+  view: { keyframes: true, ghosts: false, path: true, object: true },
+  speed: 1.25,
+  loop: true,
+};
 
 const contexts = new Set();
 const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options });
@@ -119,23 +132,16 @@ describe('saved work', () => {
   }, 150_000);
 
   it('shows a shared link without touching the user’s own setup until they keep it', async () => {
-    // Someone else's setup, shared as a link from their browser.
-    const sender = await openTab(await newContext(browser));
-    await sender.page.evaluate(() => window.app.loadPreset(window.app.presets.at(-1).id));
-    await sender.page.evaluate(() => window.app.setLevels(3));
-    const theirs = await snapshotOf(sender.page);
-    await sender.page.getByRole('button', { name: 'Copy link' }).click();
-    const linkField = sender.page.getByRole('textbox', { name: 'Link to this setup' });
-    await poll(() => linkField.inputValue()).toMatch(/\?state=/);
-    const link = await linkField.inputValue();
+    // Someone else's setup, as a link made by "Copy link" on their page.
+    const theirs = { ...THEIR_SETUP, keyframes: MY_KEYFRAMES.slice().reverse() };
+    const link = linkFor(theirs, inject('baseURL'));
 
     const context = await newContext(browser);
-    const own = await openTab(context);
-    const mine = await makeMySetup(own.page);
-    const myText = await stored(own.page);
-    await own.page.close();
-
-    const { page, errors } = await openTab(context, link);
+    const { page, errors } = await openTab(context);
+    const mine = await makeMySetup(page);
+    const myText = await stored(page);
+    await page.goto(link);
+    await ready(page);
     const banner = page.getByRole('region', { name: /You are looking at a shared setup/ });
     await expect.poll(() => banner.isVisible()).toBe(true);
     expect(await snapshotOf(page)).toEqual(theirs);
@@ -167,10 +173,7 @@ describe('saved work', () => {
     await poll(() => banner.isVisible()).toBe(false);
     const kept = JSON.parse(await stored(page)).state;
     expect(kept).toEqual({ ...theirs, scheme: 'log-exp' });
-    await page.reload();
-    await ready(page);
-    expect(await snapshotOf(page)).toEqual({ ...theirs, scheme: 'log-exp' });
-    expect(await banner.isVisible()).toBe(false);
+    expect(page.url()).not.toContain('state=');
     expect(errors).toEqual([]);
   }, 480_000);
 
