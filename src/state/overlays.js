@@ -1,5 +1,6 @@
 // Overlays: extra paths and objects drawn in their own colour (compare mode, the invariance
 // view, the self-check). Checked here so the sketch can draw them without further tests.
+import { quote, refuse } from './messages.js';
 
 /** Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws. */
 export function parseColor(color) {
@@ -16,9 +17,7 @@ export function parseColor(color) {
   ) {
     return color.map((c) => c / 255);
   }
-  throw new Error(
-    `a colour must be '#rrggbb' or [r, g, b] from 0 to 255 (got ${JSON.stringify(color)})`,
-  );
+  return refuse(`The colour ${quote(color)} is not '#rrggbb' or [r, g, b] from 0 to 255.`);
 }
 
 function isFiniteArray(value, length) {
@@ -31,19 +30,19 @@ function isFiniteArray(value, length) {
  * Checks overlay frames `{ positions, rotations }` (equal lengths ≥ 1; 3 and 9 finite numbers
  * each; rotations need not be rotations, so direct-R can be overlaid). Throws an Error.
  */
-export function validateFrames(frames, what = 'overlay frames') {
+export function validateFrames(frames, what = 'The overlay') {
   if (!frames || !Array.isArray(frames.positions) || !Array.isArray(frames.rotations)) {
-    throw new Error(`${what} must be { positions: [...], rotations: [...] }`);
+    refuse(`${what} must be frames: { positions: [...], rotations: [...] }.`);
   }
   const { positions, rotations } = frames;
   if (positions.length === 0 || positions.length !== rotations.length) {
-    throw new Error(`${what}: positions and rotations must be non-empty and of equal length`);
+    refuse(`${what}: the positions and rotations must be non-empty lists of equal length.`);
   }
   positions.forEach((p, i) => {
-    if (!isFiniteArray(p, 3)) throw new Error(`${what}: position ${i} must be 3 finite numbers`);
+    if (!isFiniteArray(p, 3)) refuse(`${what}: position ${i + 1} must be 3 finite numbers.`);
   });
   rotations.forEach((R, i) => {
-    if (!isFiniteArray(R, 9)) throw new Error(`${what}: rotation ${i} must be 9 finite numbers`);
+    if (!isFiniteArray(R, 9)) refuse(`${what}: rotation ${i + 1} must be 9 finite numbers.`);
   });
   return frames;
 }

@@ -12,7 +12,7 @@ import {
   validateKeyframes,
   validateKeyframe,
 } from './keyframes.js';
-import { MESSAGES, refuse } from './messages.js';
+import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { advanceTime, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
@@ -145,7 +145,7 @@ export function createStore({ preset = 'default' } = {}) {
 
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
-      throw new RangeError(`no keyframe ${i} (there are ${state.keyframes.length}, from 0)`);
+      refuse(`There is no keyframe ${i} (there are ${state.keyframes.length}, numbered from 0).`);
     }
   }
 
@@ -342,7 +342,9 @@ export function createStore({ preset = 'default' } = {}) {
     loadPreset(id) {
       const preset = findPreset(id);
       if (!preset)
-        throw new Error(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
+        refuse(
+          `Unknown preset ${quote(id)}; the presets are ${listWords(PRESETS.map((p) => p.id))}.`,
+        );
       state.time = 0;
       commitKeyframes(validateKeyframes(preset.keyframes()), {
         closed: preset.closed,
@@ -401,7 +403,7 @@ export function createStore({ preset = 'default' } = {}) {
     /** Moves playback to time t in [0, 1]. */
     setTime(t) {
       if (typeof t !== 'number' || !(t >= 0 && t <= 1)) {
-        throw new RangeError(`time must be a number from 0 to 1 (got ${t})`);
+        refuse('The time must be a number from 0 to 1.');
       }
       state.time = t;
       notify('playback');
@@ -426,7 +428,7 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
       if (typeof id !== 'string' || id === '')
-        throw new Error('an overlay needs a non-empty string id');
+        refuse('An overlay needs a name (a string that is not empty).');
       if (overlayFrames === null) {
         if (overlays.delete(id)) {
           overlaysVersion++;
@@ -434,8 +436,8 @@ export function createStore({ preset = 'default' } = {}) {
         }
         return;
       }
-      validateFrames(overlayFrames, `overlay '${id}'`);
-      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      validateFrames(overlayFrames, `The overlay ${quote(id)}`);
+      validateBoolean(closed, 'closed');
       const parsed = parseColor(color);
       overlays.set(id, { frames: overlayFrames, color: parsed, label: String(label), closed });
       overlaysVersion++;
