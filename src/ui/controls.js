@@ -6,6 +6,7 @@ import { frameCount } from '../math/path.js';
 import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
 import { MAX_LEVELS, SPEED_RANGE } from '../state/settings.js';
 import { el, uid } from './controlsDom.js';
+import { messageOf } from '../state/messages.js';
 
 const LAYER_LABELS = {
   keyframes: 'Keyframes',
@@ -27,7 +28,7 @@ export function createControls(app, container, say) {
       action();
       return true;
     } catch (err) {
-      say(err.message, 'error');
+      say(messageOf(err), 'error');
       return false;
     }
   };

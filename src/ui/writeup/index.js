@@ -21,6 +21,7 @@ import { createRodriguesTable } from './rodriguesTable.js';
 import { buildSections } from './sections.js';
 import { createSideBySide } from './sideBySide.js';
 import { readSettings } from './settings.js';
+import { messageOf } from '../../state/messages.js';
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
@@ -212,7 +213,7 @@ export function initPage(
       try {
         refresh();
       } catch (err) {
-        status.error(`The live figures could not be updated: ${err.message}`);
+        status.error(`The live figures could not be updated. ${messageOf(err)}`);
       }
     }
     const i = app.frameIndex ?? 0;

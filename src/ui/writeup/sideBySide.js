@@ -1,6 +1,7 @@
 // Side-by-side images of the sketch with the linear and the 4-point scheme, captured from the
 // canvas for a report (the assignment's extra credit 3). The user's scheme is restored.
 import { h, replace } from './dom.js';
+import { messageOf } from '../../state/messages.js';
 
 const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
 
@@ -32,7 +33,7 @@ export function createSideBySide(app, status) {
         shots.push({ label, blob: await capture(app.canvas) });
       }
     } catch (err) {
-      status.error(`The sketch could not be captured: ${err.message}.`);
+      status.error(`The sketch could not be captured. ${messageOf(err)}`);
     } finally {
       app.setScheme(before);
     }
