@@ -1,5 +1,6 @@
 // Keyboard shortcuts of the page: Ctrl/Cmd+Z undo, Shift+Ctrl/Cmd+Z or Ctrl+Y redo, Delete
 // (or Backspace) deletes the selected keyframe. Text fields keep their own undo and keys.
+import { messageOf } from '../state/messages.js';
 
 function isTextField(target) {
   if (!(target instanceof HTMLElement)) return false;
@@ -32,7 +33,7 @@ export function installShortcuts(app, say, doc = document) {
         say(`Deleted a keyframe; ${app.keyframeCount} left.`);
       }
     } catch (err) {
-      say(err.message, 'error');
+      say(messageOf(err), 'error');
     }
   };
   doc.addEventListener('keydown', handleKey);
