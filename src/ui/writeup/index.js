@@ -183,18 +183,29 @@ export function initPage(
   let slowTimer = null;
   let fastTimer = null;
   let fastPending = false;
+  // A heavy refresh waits for the end of a drag (not only a pause in it), so that the sketch
+  // keeps its frame rate while a keyframe is held at the limits of src/math/limits.js.
+  const fastLater = () => {
+    if (app.inGesture) fastTimer = setTimeout(fastLater, PAUSE_DELAY);
+    else {
+      fastPending = false;
+      dirty = true;
+    }
+  };
+  const slowLater = () => {
+    if (app.inGesture && Math.max(stats.updateMs, stats.slowMs) > FRAME_BUDGET) {
+      slowTimer = setTimeout(slowLater, PAUSE_DELAY);
+    } else refreshSlow();
+  };
   const markDirty = () => {
     const heavy = stats.updateMs > FRAME_BUDGET;
     clearTimeout(fastTimer);
     if (heavy) {
       fastPending = true;
-      fastTimer = setTimeout(() => {
-        fastPending = false;
-        dirty = true;
-      }, PAUSE_DELAY);
+      fastTimer = setTimeout(fastLater, PAUSE_DELAY);
     } else dirty = true;
     clearTimeout(slowTimer);
-    slowTimer = setTimeout(refreshSlow, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
+    slowTimer = setTimeout(slowLater, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
   const savedWork = startSavedWork(app, { storage, location, history, status, win: window });
