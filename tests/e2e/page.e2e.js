@@ -218,8 +218,10 @@ describe('the class page', () => {
     expect(await other.page.locator('#page-status .status-info').textContent()).toMatch(
       /Opened the setup shared in the link/,
     );
-    // The address bar drops the setup once it is applied, so a reload uses the saved state.
-    expect(other.page.url()).not.toContain('state=');
+    // It is shown as a shared setup: the address keeps it, so a reload shows it again, until
+    // the user keeps it or goes back to their own (tests/e2e/savedwork.e2e.js).
+    expect(await other.page.locator('#shared-banner').isVisible()).toBe(true);
+    expect(other.page.url()).toContain('state=');
     await other.context.close();
   }, 120_000);
 
