@@ -12,11 +12,13 @@ export const MIN_KEYFRAMES = 2;
 export const MIN_KEYFRAMES_CLOSED = 3;
 
 /**
- * Most keyframes. Measured in headless Chromium (bench/limits.js, 2 shared cores, software
- * WebGL) at MAX_LEVELS: at 24 keyframes × 8 levels (5,889 frames) draw() takes about 4 ms
- * and a drag move about 5 ms, so dragging keeps a steady 60 frames a second; at 32 (7,937
- * frames) the write-up's slower figures blocked the page for about 1 s after each change and
- * draw() rose to 7–8 ms. A class example needs far fewer (the presets use 4 to 8).
+ * Most keyframes: 24, so 5,889 frames at MAX_LEVELS. The cost of draw(), of a drag move and of
+ * the write-up's refresh grows with the frame count. The probe of the page at 32 × 8 (7,937
+ * frames, a quiet machine) saw draw() at 6.6–8.4 ms and the write-up refresh at 37–91 ms, with
+ * main-thread gaps of 2 s; scaled to 24 × 8 that is draw() about 5–6 ms plus a drag move of
+ * about 3 ms, inside one 60 Hz frame, and the write-up's heavy refreshes now wait for the end
+ * of a drag (src/ui/writeup/index.js). bench/limits.js measures it (figures in the README). A
+ * class example needs far fewer: the presets use 4 to 6.
  */
 export const MAX_KEYFRAMES = 24;
 
