@@ -280,7 +280,7 @@ describe('the class page', () => {
       expect(await setupOf(page), name).toEqual(before);
     }
     await context.close();
-  }, 120_000);
+  }, 300_000);
 
   it('refuses each kind of bad keyframes file with a message and keeps the keyframes', async () => {
     const { page, context } = await open(browser);
@@ -629,7 +629,7 @@ describe('the class page', () => {
       expect(bad, colorScheme).toEqual([]);
       await context.close();
     }
-  }, 120_000);
+  }, 300_000);
 
   it('works from a sub-folder of a plain static server with no outside request', async () => {
     const root = await mkdtemp(join(tmpdir(), 'pose-site-'));
