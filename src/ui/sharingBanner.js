@@ -2,6 +2,7 @@
 // setup — Keep it / Back to my setup", and the unreadable save kept aside with "Download the
 // unreadable save" and "Discard". Real buttons in labelled regions, so they work from the
 // keyboard; when a banner closes, focus moves to the "Copy link" button rather than the body.
+import { SAVING_OFF } from './sharingSession.js';
 import { h } from './writeup/dom.js';
 
 /**
@@ -72,6 +73,12 @@ export function createSavedWorkBanners(session, { download }) {
         (state.unreadable.kept
           ? 'Your changes are saved as usual; the unreadable text stays aside.'
           : 'Nothing is saved in this browser until you discard it, so that it is not overwritten.');
+    }
+    // Storage that turned out unreadable at load is as good as blocked: say so in the note.
+    const note = document.getElementById('saving-note');
+    if (state.savingOff && note && note.dataset.saving !== 'off') {
+      note.textContent = SAVING_OFF;
+      note.dataset.saving = 'off';
     }
     element.dataset.shared = String(state.shared);
     element.dataset.unreadable = String(Boolean(state.unreadable));
