@@ -13,6 +13,7 @@ import {
 import { initSelfCheck } from './ui/selfcheck/index.js';
 import { initRecorder } from './ui/recorder/index.js';
 import { initPage } from './ui/page/index.js';
+import { browserStorage } from './state/storage.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -33,7 +34,9 @@ createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
 say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
 
-// The parts of the page around the sketch.
-initPage(app);
-initSelfCheck(app);
+// The parts of the page around the sketch; storage is null when the browser blocks site
+// data, and every part then works without saving.
+const storage = browserStorage();
+initPage(app, { storage });
+initSelfCheck(app, { storage });
 initRecorder(app);

@@ -52,6 +52,7 @@ import {
   scaledQuaternionOfR,
 } from './rotation.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
+import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
 
 /**
  * @typedef {import('./types.js').Keyframe} Keyframe
@@ -71,11 +72,8 @@ export const SCHEMES = Object.freeze([
 
 const SCHEME_IDS = SCHEMES.map((s) => s.id);
 
-/** The most subdivision levels densify accepts (20 keyframes × 8 levels = 4,865 frames). */
-export const MAX_LEVELS = 8;
-
-/** The most keyframes densify accepts. */
-export const MAX_KEYFRAMES = 100;
+/** The most subdivision levels and keyframes densify accepts (reasons in limits.js). */
+export { MAX_KEYFRAMES, MAX_LEVELS };
 
 /**
  * Returns the number of frames `levels` steps make of n keyframes.
@@ -96,7 +94,7 @@ export function frameCount(n, levels, closed = false) {
  */
 export function validateKeyframes(keyframes, { closed = false } = {}) {
   if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
-  const least = closed ? 3 : 2;
+  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
   if (keyframes.length < least) {
     throw new InputError(
       `at least ${least} keyframes are needed${closed ? ' for a closed path' : ''}, got ${keyframes.length}`,

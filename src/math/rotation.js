@@ -1,6 +1,7 @@
 import { InputError } from './errors.js';
 import { mat3, vec3 } from 'gl-matrix';
 import { nearestRotationQuaternion } from './eigen.js';
+import { ROTATION_TOLERANCE } from './limits.js';
 import { polarFactor } from './polar.js';
 
 /** @typedef {import('./types.js').Mat3} Mat3 @typedef {import('./types.js').Vec3} Vec3 */
@@ -44,11 +45,9 @@ export const SMALL_ANGLE = 1e-4;
 /** Below this, x² + y² + z² may have underflowed: the norm is then scaled (see norm3). */
 const TINY_SQUARE = 1e-290;
 
-/** Largest ‖RᵀR − I‖_F accepted for a rotation (typed or imported values carry ~7 digits). */
-export const ORTHOGONALITY_TOLERANCE = 1e-6;
-
-/** Largest |det R − 1| accepted for a rotation. */
-export const DETERMINANT_TOLERANCE = 1e-6;
+/** Largest ‖RᵀR − I‖_F and |det R − 1| accepted for a rotation (reason in limits.js). */
+export const ORTHOGONALITY_TOLERANCE = ROTATION_TOLERANCE;
+export const DETERMINANT_TOLERANCE = ROTATION_TOLERANCE;
 
 // gl-matrix's mat3 and vec3 do the generic products here (into our Float64Array outs).
 // phiToR and RToPhi are written out because they need our numerics: Taylor series near

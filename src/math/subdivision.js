@@ -12,25 +12,23 @@ import { InputError } from './errors.js';
  * Repeating the step (eq. 5) uses the new values as they are: the inputs stay at even indices.
  */
 
+import { TENSION_RANGE } from './limits.js';
+
 /** The tension of the assignment's 4-point rule: weights (−1, 9, 9, −1) / 16. */
 export const FOUR_POINT_TENSION = 1 / 16;
 
-/**
- * The largest tension accepted. The 4-point rule converges to a continuous curve for
- * 0 ≤ w < 1/4 (Dyn, Gregory & Levin 1987), C¹ for 0 < w < (√5 − 1)/8; beyond, each level
- * amplifies the differences, and a huge w overflows to NaN. The page uses 0 and 1/16.
- */
-export const MAX_TENSION = 0.25;
+/** The largest tension accepted, not included (the reason is in limits.js). */
+export const MAX_TENSION = TENSION_RANGE[1];
 
-/** Returns the tension (default FOUR_POINT_TENSION), throwing a RangeError unless 0 ≤ w < 1/4. */
+/** Returns the tension (default FOUR_POINT_TENSION), throwing an InputError unless 0 ≤ w < MAX_TENSION. */
 export function validateTension(tension) {
   const w = tension ?? FOUR_POINT_TENSION;
   if (typeof w !== 'number' || !Number.isFinite(w)) {
     throw new InputError(`tension must be a finite number, got ${w}`);
   }
-  if (!(w >= 0 && w < MAX_TENSION)) {
+  if (!(w >= TENSION_RANGE[0] && w < MAX_TENSION)) {
     throw new InputError(
-      `tension must be from 0 (linear) up to, not including, ${MAX_TENSION} ` +
+      `tension must be from 0 (linear) up to, not including, ${MAX_TENSION.toFixed(4)} ` +
         `(the assignment's 4-point rule uses 1/16 = 0.0625), got ${w}`,
     );
   }

@@ -1,7 +1,7 @@
 // Overlays: extra paths and objects drawn in their own colour (compare mode, the invariance
 // view, the self-check). Checked here so the sketch can draw them without further tests.
-import { InputError } from '../math/errors.js';
 import { isList } from './keyframes.js';
+import { quote, refuse } from './messages.js';
 
 /**
  * Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws.
@@ -22,9 +22,7 @@ export function parseColor(color) {
   ) {
     return color.map((c) => c / 255);
   }
-  throw new InputError(
-    `a colour must be '#rrggbb' or [r, g, b] from 0 to 255 (got ${JSON.stringify(color)})`,
-  );
+  return refuse(`The colour ${quote(color)} is not '#rrggbb' or [r, g, b] from 0 to 255.`);
 }
 
 /**
@@ -44,21 +42,19 @@ function isFiniteArray(value, length) {
  * @param {string} [what]
  * @returns {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }}
  */
-export function validateFrames(frames, what = 'overlay frames') {
+export function validateFrames(frames, what = 'The overlay') {
   if (!frames || !Array.isArray(frames.positions) || !Array.isArray(frames.rotations)) {
-    throw new InputError(`${what} must be { positions: [...], rotations: [...] }`);
+    refuse(`${what} must be frames: { positions: [...], rotations: [...] }.`);
   }
   const { positions, rotations } = frames;
   if (positions.length === 0 || positions.length !== rotations.length) {
-    throw new InputError(`${what}: positions and rotations must be non-empty and of equal length`);
+    refuse(`${what}: the positions and rotations must be non-empty lists of equal length.`);
   }
   positions.forEach((p, i) => {
-    if (!isFiniteArray(p, 3))
-      throw new InputError(`${what}: position ${i} must be 3 finite numbers`);
+    if (!isFiniteArray(p, 3)) refuse(`${what}: position ${i + 1} must be 3 finite numbers.`);
   });
   rotations.forEach((R, i) => {
-    if (!isFiniteArray(R, 9))
-      throw new InputError(`${what}: rotation ${i} must be 9 finite numbers`);
+    if (!isFiniteArray(R, 9)) refuse(`${what}: rotation ${i + 1} must be 9 finite numbers.`);
   });
   return frames;
 }

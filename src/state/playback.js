@@ -1,6 +1,6 @@
 // The playback clock: a parameter time in [0, 1] along the dense frames, advanced by wall time.
 import { InputError } from '../math/errors.js';
-import { validateSpeed } from './settings.js';
+import { validateBoolean, validateSpeed } from './settings.js';
 
 /**
  * Advances `time` by `dtSeconds` at `speed` keyframe intervals per second over `segments`
@@ -70,7 +70,7 @@ export function createClock({ speed, loop, playing = true, time = 0 }) {
     },
     /** @param {boolean} next */
     setLoop(next) {
-      if (typeof next !== 'boolean') throw new TypeError('loop must be true or false');
+      validateBoolean(next, 'loop');
       clock.loop = next;
     },
     /** @param {number} t the time in [0, 1] */

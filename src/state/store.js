@@ -3,21 +3,28 @@
 // Derived data (the dense frames of the shown and compared schemes, other schemes' frames,
 // earlier passes, diagnostics) comes from derived.js, computed when the keyframes or a
 // setting change and read by the views; the playback clock is playback.js's.
-import { InputError } from '../math/errors.js';
 import { SCHEMES } from '../math/path.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
 import {
   copyKeyframes,
   MIN_KEYFRAMES,
+  MIN_KEYFRAMES_CLOSED,
   MAX_KEYFRAMES,
   validateKeyframes,
   validateKeyframe,
 } from './keyframes.js';
+import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
-import { MAX_LEVELS, VIEW_LAYERS, validateLevels, validateScheme } from './settings.js';
+import {
+  MAX_LEVELS,
+  validateBoolean,
+  validateLayer,
+  validateLevels,
+  validateScheme,
+} from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -130,7 +137,7 @@ export function createStore({ preset = 'default' } = {}) {
 
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
-      throw new InputError(`no keyframe ${i} (there are ${state.keyframes.length}, from 0)`);
+      refuse(`There is no keyframe ${i} (there are ${state.keyframes.length}, numbered from 0).`);
     }
   }
 
@@ -275,7 +282,7 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {string | null} id
      */
     setCompare(id) {
-      if (id !== null) validateScheme(id, 'compare scheme');
+      if (id !== null) validateScheme(id, 'comparison scheme');
       if (id === state.compare) return;
       apply({ compare: id });
       notify('settings');
@@ -284,8 +291,11 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {boolean} closed
      */
     setClosed(closed) {
-      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      validateBoolean(closed, 'closed');
       if (closed === state.closed) return;
+      if (closed && state.keyframes.length < MIN_KEYFRAMES_CLOSED) {
+        refuse(MESSAGES.tooFewKeyframes(MIN_KEYFRAMES_CLOSED, state.keyframes.length, true));
+      }
       commitKeyframes(state.keyframes, { closed });
     },
     /**
@@ -293,11 +303,7 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {boolean} on
      */
     setView(layer, on) {
-      if (!VIEW_LAYERS.includes(layer)) {
-        throw new InputError(`unknown layer '${layer}' (layers: ${VIEW_LAYERS.join(', ')})`);
-      }
-      if (typeof on !== 'boolean')
-        throw new TypeError(`${layer} must be shown (true) or hidden (false)`);
+      validateLayer(layer, on);
       if (state.view[layer] === on) return;
       state.view[layer] = on;
       notify('view');
@@ -308,7 +314,7 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {({ position: ArrayLike<number>, rotation?: ArrayLike<number>, phi?: ArrayLike<number> })[]} list
      */
     setKeyframes(list) {
-      commitKeyframes(validateKeyframes(list));
+      commitKeyframes(validateKeyframes(list, { closed: state.closed }));
     },
     /**
      * Changes keyframe i's position and/or rotation (validated). Inside a gesture (a drag)
@@ -321,7 +327,7 @@ export function createStore({ preset = 'default' } = {}) {
       const current = state.keyframes[i];
       const next = validateKeyframe(
         { position: position ?? current.position, rotation: rotation ?? current.rotation },
-        `keyframe ${i + 1}`,
+        `Keyframe ${i + 1}`,
       );
       const same = (a, b) => a.every((x, k) => x === b[k]);
       if (same(next.position, current.position) && same(next.rotation, current.rotation)) return;
@@ -335,9 +341,7 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} [keyframe]
      */
     insertKeyframe(after = state.selected, keyframe) {
-      if (state.keyframes.length >= MAX_KEYFRAMES) {
-        throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are supported`);
-      }
+      if (state.keyframes.length >= MAX_KEYFRAMES) refuse(MESSAGES.cannotInsert(MAX_KEYFRAMES));
       const n = state.keyframes.length;
       const i = Number.isInteger(after) && after >= 0 && after < n ? after : n - 1;
       let kf = keyframe;
@@ -361,7 +365,7 @@ export function createStore({ preset = 'default' } = {}) {
           kf = { position, rotation: state.keyframes[n - 1].rotation };
         }
       }
-      const next = validateKeyframe(kf, 'new keyframe');
+      const next = validateKeyframe(kf, 'The new keyframe');
       const keyframes = state.keyframes.slice();
       keyframes.splice(i + 1, 0, next);
       commitKeyframes(keyframes, { selected: i + 1 });
@@ -371,12 +375,8 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {number} [i]
      */
     deleteKeyframe(i = state.selected) {
-      const least = state.closed ? MIN_KEYFRAMES + 1 : MIN_KEYFRAMES;
-      if (state.keyframes.length <= least) {
-        throw new InputError(
-          `a${state.closed ? ' closed' : ''} path needs at least ${least} keyframes; none was deleted`,
-        );
-      }
+      const least = state.closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+      if (state.keyframes.length <= least) refuse(MESSAGES.cannotDelete(least, state.closed));
       checkIndex(i);
       const keyframes = state.keyframes.slice();
       keyframes.splice(i, 1);
@@ -398,7 +398,9 @@ export function createStore({ preset = 'default' } = {}) {
     loadPreset(id) {
       const preset = findPreset(id);
       if (!preset)
-        throw new InputError(`no preset '${id}' (presets: ${PRESETS.map((p) => p.id).join(', ')})`);
+        refuse(
+          `Unknown preset ${quote(id)}; the presets are ${listWords(PRESETS.map((p) => p.id))}.`,
+        );
       clock.setTime(0);
       commitKeyframes(validateKeyframes(preset.keyframes()), {
         closed: preset.closed,
@@ -485,7 +487,7 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
       if (typeof id !== 'string' || id === '')
-        throw new InputError('an overlay needs a non-empty string id');
+        refuse('An overlay needs a name (a string that is not empty).');
       if (overlayFrames === null) {
         if (overlays.delete(id)) {
           overlaysVersion++;
@@ -493,8 +495,8 @@ export function createStore({ preset = 'default' } = {}) {
         }
         return;
       }
-      validateFrames(overlayFrames, `overlay '${id}'`);
-      if (typeof closed !== 'boolean') throw new TypeError('closed must be true or false');
+      validateFrames(overlayFrames, `The overlay ${quote(id)}`);
+      validateBoolean(closed, 'closed');
       const parsed = parseColor(color);
       overlays.set(id, { frames: overlayFrames, color: parsed, label: String(label), closed });
       overlaysVersion++;

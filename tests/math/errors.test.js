@@ -20,10 +20,10 @@ describe('InputError', () => {
     }
   });
 
-  it('stays a RangeError with its message for people', () => {
+  it('stays a RangeError whose message is a sentence for people', () => {
     const error = new InputError('levels must be a whole number from 0 to 8');
     expect(error).toBeInstanceOf(RangeError);
-    expect(error.message).toBe('levels must be a whole number from 0 to 8');
+    expect(error.message).toBe('Levels must be a whole number from 0 to 8.');
   });
 
   it('leaves mistakes of the calling code as TypeError', () => {

@@ -202,13 +202,13 @@ describe('densify', () => {
   it('refuses bad input with a clear message', () => {
     const one = [LARGE_TURNS[0]];
     expect(() => densify(one, { scheme: 'linear', levels: 1 })).toThrow(
-      /at least 2 keyframes are needed, got 1/,
+      /at least 2 keyframes are needed, got 1/i,
     );
     expect(() =>
       densify(LARGE_TURNS.slice(0, 2), { scheme: 'linear', levels: 1, closed: true }),
     ).toThrow(/closed/);
     expect(() => densify(LARGE_TURNS, { scheme: 'cubic', levels: 1 })).toThrow(
-      /unknown scheme "cubic"/,
+      /unknown scheme "cubic"/i,
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 9 })).toThrow(
       /from 0 to 8, got 9/,
@@ -219,23 +219,25 @@ describe('densify', () => {
       { position: [0, NaN, 0], rotation: phiToR([0, 0, 0]) },
     ];
     expect(() => densify(nan, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 4: position must be 3 finite numbers/,
+      /keyframe 4: position must be 3 finite numbers/i,
     );
     const scaled = [LARGE_TURNS[0], { position: [1, 0, 0], rotation: [2, 0, 0, 0, 2, 0, 0, 0, 2] }];
     expect(() => densify(scaled, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 2: rotation is not a rotation matrix/,
+      /keyframe 2: rotation is not a rotation matrix/i,
     );
     // A tension of 1e308 used to give NaN frames; the page only ever uses 0 and 1/16.
     for (const scheme of IDS) {
       expect(() => densify(LARGE_TURNS, { scheme, levels: 1, tension: 1e308 })).toThrow(
-        /tension must be from 0 \(linear\) up to, not including, 0\.25/,
+        /tension must be from 0 \(linear\) up to, not including, 0\.1545/i,
       );
     }
     expect(() => densify(LARGE_TURNS, { scheme: 'log-exp', levels: 1, tension: -1 })).toThrow(
       RangeError,
     );
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
-    expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(/at most 100 keyframes/);
+    expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(
+      new RegExp(`at most ${MAX_KEYFRAMES} keyframes`, 'i'),
+    );
     expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
   });
 });
@@ -314,11 +316,11 @@ describe('densify with log-exp where keyframes are far apart', () => {
     );
   });
 
-  it('reproduces a closed loop of 99 keyframes 178.2° apart (49/99 of a turn) to 1e-9°', () => {
+  it('reproduces a closed loop of 23 keyframes 172.2° apart (11/23 of a turn, the nearest to 180° within MAX_KEYFRAMES) to 1e-9°', () => {
     const u = [0.36, 0.48, 0.8];
-    const alpha = (2 * Math.PI * 49) / 99;
-    const f = densify(uniformTurn(u, alpha, 99), { scheme: 'log-exp', levels: 3, closed: true });
-    // Measured: 4.7e-12°.
+    const alpha = (2 * Math.PI * 11) / 23;
+    const f = densify(uniformTurn(u, alpha, 23), { scheme: 'log-exp', levels: 3, closed: true });
+    // Measured with 99 keyframes at 178.2° when the limit allowed them: 4.7e-12°.
     expect(uniformDeviationDegrees(f, u, alpha)).toBeLessThanOrEqual(1e-9);
   });
 

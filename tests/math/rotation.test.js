@@ -335,7 +335,7 @@ describe('nearestRotation', () => {
 describe('assertRotation', () => {
   it('names what it checks in its message', () => {
     expect(() => assertRotation([1, 0, 0], 'keyframe 2: rotation')).toThrow(
-      'keyframe 2: rotation is not a rotation matrix: it has 3 entries instead of 9',
+      'Keyframe 2: rotation is not a rotation matrix: it has 3 entries instead of 9.',
     );
   });
 });

@@ -83,15 +83,15 @@ describe('subdivide', () => {
     expect(out[1]).toEqual([10]);
   });
 
-  it('accepts a tension from 0 up to, not including, 1/4 and refuses any other', () => {
-    for (const tension of [0, FOUR_POINT_TENSION, 0.2499]) {
+  it('accepts a tension from 0 up to, not including, MAX_TENSION and refuses any other', () => {
+    for (const tension of [0, FOUR_POINT_TENSION, MAX_TENSION - 1e-12]) {
       expect(() => subdivide([[1], [2]], 'four-point', { tension })).not.toThrow();
     }
     for (const tension of [MAX_TENSION, -0.01, 1e308, -Infinity]) {
       expect(() => subdivide([[1], [2]], 'four-point', { tension })).toThrow(RangeError);
     }
     expect(() => subdivide([[1], [2]], 'four-point', { tension: 1e308 })).toThrow(
-      /tension must be from 0 \(linear\) up to, not including, 0\.25 .*got 1e\+308/,
+      /tension must be from 0 \(linear\) up to, not including, 0\.1545 .*got 1e\+308/i,
     );
   });
 
@@ -99,8 +99,8 @@ describe('subdivide', () => {
     expect(() => subdivide([[1]], 'linear')).toThrow(/at least 2 values, got 1/);
     expect(() => subdivide([[1], [2, 3]], 'linear')).toThrow(/value 1 has 2 numbers/);
     expect(() => subdivide([[1], [NaN]], 'linear')).toThrow(/non-finite/);
-    expect(() => subdivide([[1], [2]], 'cubic')).toThrow(/unknown subdivision rule "cubic"/);
-    expect(() => subdivide([[1], [2]], 'four-point', { tension: NaN })).toThrow(/tension/);
+    expect(() => subdivide([[1], [2]], 'cubic')).toThrow(/unknown subdivision rule "cubic"/i);
+    expect(() => subdivide([[1], [2]], 'four-point', { tension: NaN })).toThrow(/tension/i);
     expect(() => subdivide('12', 'linear')).toThrow(RangeError);
   });
 });

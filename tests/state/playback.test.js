@@ -70,9 +70,9 @@ describe('createClock', () => {
 
   it('refuses bad values with a message and keeps the old ones', () => {
     const clock = createClock({ speed: 1, loop: true });
-    expect(() => clock.setSpeed(100)).toThrow(/speed must be from/);
-    expect(() => clock.setTime(1.5)).toThrow(/time must be a number from 0 to 1/);
-    expect(() => clock.setLoop('yes')).toThrow(TypeError);
+    expect(() => clock.setSpeed(100)).toThrow(/speed must be a number from/i);
+    expect(() => clock.setTime(1.5)).toThrow(/time must be a number from 0 to 1/i);
+    expect(() => clock.setLoop('yes')).toThrow(/loop/i);
     expect([clock.speed, clock.time, clock.loop]).toEqual([1, 0, true]);
   });
 });

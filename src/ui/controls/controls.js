@@ -3,7 +3,9 @@
 // follow every change of state through app.subscribe.
 import { SCHEMES } from '../../math/path.js';
 import { frameCount } from '../../math/path.js';
+import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../../math/limits.js';
 import { MAX_LEVELS, SPEED_RANGE } from '../../state/settings.js';
+import { messageOf } from '../../state/messages.js';
 import { h, uid } from '../dom.js';
 
 const LAYER_LABELS = {
@@ -26,7 +28,7 @@ export function createControls(app, container, say) {
       action();
       return true;
     } catch (err) {
-      say(err.message, 'error');
+      say(messageOf(err), 'error');
       return false;
     }
   };
@@ -222,7 +224,9 @@ export function createControls(app, container, say) {
     const view = app.view;
     for (const { layer, input } of layerBoxes) input.checked = view[layer];
     updatePlayback();
-    remove.disabled = app.keyframeCount <= (app.closed ? 3 : 2) || app.selected < 0;
+    add.disabled = app.keyframeCount >= MAX_KEYFRAMES;
+    const least = app.closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+    remove.disabled = app.keyframeCount <= least || app.selected < 0;
     undo.disabled = !app.canUndo;
     redo.disabled = !app.canRedo;
     turn.checked = app.dragMode === 'turn';

@@ -14,11 +14,14 @@ import {
   createSideBySide,
   createStepThrough,
 } from './figures/index.js';
+import { browserStorage } from '../../state/storage.js';
+import { messageOf } from '../../state/messages.js';
 import {
+  createSavedWorkBanners,
   createSharingToolbar,
   createStatus,
-  restoreOnLoad,
-  startAutosave,
+  download,
+  startSavedWork,
 } from '../sharing/index.js';
 import { h } from '../dom.js';
 import { computeFacts, slowFactsSteps } from './facts.js';
@@ -47,15 +50,6 @@ const FRAME_BUDGET = 6;
 const PAUSE_DELAY = 150;
 
 const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
-
-/** localStorage, or null where the browser blocks it. */
-function browserStorage() {
-  try {
-    return window.localStorage;
-  } catch {
-    return null;
-  }
-}
 
 const CONTENTS = [
   ['problem', 'The problem'],
@@ -168,6 +162,7 @@ export function initPage(
   const toolbar = createSharingToolbar(app, {
     status,
     location,
+    savingOff: !storage,
     extras: [createPresentToggle(storage)],
   });
   const plots = createPlots();
@@ -310,22 +305,34 @@ export function initPage(
   let slowTimer = null;
   let fastTimer = null;
   let fastPending = false;
+  // A heavy refresh waits for the end of a drag (not only a pause in it), so that the sketch
+  // keeps its frame rate while a keyframe is held at the limits of src/math/limits.js.
+  const fastLater = () => {
+    if (app.inGesture) fastTimer = setTimeout(fastLater, PAUSE_DELAY);
+    else {
+      fastPending = false;
+      dirty = true;
+    }
+  };
+  const slowLater = () => {
+    if (app.inGesture && Math.max(stats.updateMs, stats.slowMs) > FRAME_BUDGET) {
+      slowTimer = setTimeout(slowLater, PAUSE_DELAY);
+    } else refreshSlow();
+  };
   const markDirty = () => {
     const heavy = stats.updateMs > FRAME_BUDGET;
     clearTimeout(fastTimer);
     if (heavy) {
       fastPending = true;
-      fastTimer = setTimeout(() => {
-        fastPending = false;
-        dirty = true;
-      }, PAUSE_DELAY);
+      fastTimer = setTimeout(fastLater, PAUSE_DELAY);
     } else dirty = true;
     clearTimeout(slowTimer);
-    slowTimer = setTimeout(refreshSlow, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
+    slowTimer = setTimeout(slowLater, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
-  restoreOnLoad(app, { storage, location, history, status });
-  if (storage) startAutosave(app, storage, status);
+  const savedWork = startSavedWork(app, { storage, location, history, status, win: window });
+  const banners = createSavedWorkBanners(savedWork, { download });
+  (document.getElementById('app') ?? root).before(banners);
   // Only keyframes and settings change what the page shows; view changes include the page's
   // own overlays, which must not trigger a recomputation of themselves.
   app.subscribe((_app, change) => {
@@ -339,7 +346,7 @@ export function initPage(
       try {
         refresh();
       } catch (err) {
-        status.error(`The live figures could not be updated: ${err.message}`);
+        status.error(`The live figures could not be updated. ${messageOf(err)}`);
       }
     }
     const i = app.frameIndex ?? 0;
@@ -350,5 +357,5 @@ export function initPage(
   };
   requestAnimationFrame(tick);
 
-  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh };
+  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh, savedWork };
 }

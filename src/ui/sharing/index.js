@@ -1,2 +1,5 @@
-// "Save and share": the toolbar, the status line, restoring on load and saving on change.
-export { createSharingToolbar, createStatus, restoreOnLoad, startAutosave } from './sharing.js';
+// "Save and share": the toolbar and status line, the user's own setup kept safe across links,
+// tabs and unreadable saves (session.js), and its banners.
+export { applyImport, createSharingToolbar, createStatus, download } from './sharing.js';
+export { createSavedWorkBanners } from './banner.js';
+export { SAVING_OFF, startSavedWork } from './session.js';
