@@ -1,16 +1,20 @@
 // Wiring: create the state, the sketch and the controls, and expose them as window.app
 // (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
+// The parts below the sketch (the write-up with KaTeX, its uPlot plots, the self-check and the
+// recorder) are separate chunks, loaded after the sketch's first frame (src/ui/lazy.js).
+import './styles/page.css';
 import './styles/app.css';
+import './styles/lazy.css';
+import './styles/devices.css';
 import { createStore } from './state/store.js';
 import { createAppHandle } from './state/appHandle.js';
 import { createSketch } from './sketch/sketch.js';
 import { createControls } from './ui/controls.js';
 import { createLegend } from './ui/controlsLegend.js';
 import { installShortcuts } from './ui/controlsShortcuts.js';
+import { followInput, pointerHint } from './ui/inputHints.js';
 import { createKeyframePanel } from './ui/keyframePanel.js';
-import { initSelfCheck } from './ui/selfCheckPanel.js';
-import { initRecorder } from './ui/recorder.js';
-import { initPage } from './ui/writeup/index.js';
+import { loadPart } from './ui/lazy.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -20,7 +24,11 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
-const view = await createSketch(store, document.getElementById('sketch'), { say });
+const onTouchMode = (mode) => {
+  if (mode === 'turn') say('Turning the keyframe: drag to turn it, lift the finger to stop.');
+};
+const sketchElement = document.getElementById('sketch');
+const view = await createSketch(store, sketchElement, { say, onTouchMode });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
@@ -29,10 +37,30 @@ createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
-say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
+const input = followInput((next, previous) => {
+  // Swap the pointer hint for the other input's, unless another message replaced it.
+  if (message.textContent === pointerHint(previous)) say(pointerHint(next));
+});
+say(pointerHint(input));
 
-// ---- Other parts of the page: one line each, filled in when the branches are merged. ----
-initPage(app);
-initSelfCheck(app);
-initRecorder(app);
+// ---- Other parts of the page: one chunk each, built after the sketch's first frame. ----
+const byId = (id) => document.getElementById(id);
+loadPart(
+  byId('writeup'),
+  'write-up',
+  () => import('./ui/writeup/index.js').then((m) => m.initPage(app)),
+  view.firstFrame,
+);
+loadPart(
+  byId('self-check'),
+  'self-check',
+  () => import('./ui/selfCheckPanel.js').then((m) => m.initSelfCheck(app)),
+  view.firstFrame,
+);
+loadPart(
+  byId('record'),
+  'recorder',
+  () => import('./ui/recorder.js').then((m) => m.initRecorder(app)),
+  view.firstFrame,
+);
 // ---- end of other parts ----

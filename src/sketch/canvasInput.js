@@ -31,8 +31,11 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
     if (canvas.style.cursor !== cursor) canvas.style.cursor = cursor;
   }
 
+  // Touches are handled by touchInput.js (drag, orbit, pinch, long press).
+  const isTouch = (event) => event.pointerType === 'touch';
+
   function handlePointerDown(event) {
-    if (event.button !== 0) return;
+    if (event.button !== 0 || isTouch(event)) return;
     canvas.focus({ preventScroll: true });
     const [x, y] = pointerPosition(event);
     const mode = (getDragMode() === 'turn') !== event.shiftKey ? 'turn' : 'move';
@@ -43,6 +46,7 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
   }
 
   function handlePointerMove(event) {
+    if (isTouch(event)) return;
     const [x, y] = pointerPosition(event);
     if (drag.dragging) drag.handleDrag(x, y);
     else if (orbiting) {
@@ -53,6 +57,7 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
   }
 
   function handlePointerUp(event) {
+    if (isTouch(event)) return;
     drag.stopDragging();
     orbiting = null;
     if (canvas.hasPointerCapture(event.pointerId)) canvas.releasePointerCapture(event.pointerId);

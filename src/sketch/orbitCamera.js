@@ -1,12 +1,16 @@
 // An orbit camera around a target in a z-up world: yaw about z, pitch above the ground plane,
 // distance from the target. Pure numbers; the sketch turns them into p5's camera().
+import { orbitAxes } from './fitView.js';
 
 /** Pitch stays this far from straight up/down, where the up vector would be undefined. */
 const PITCH_LIMIT = Math.PI / 2 - 0.02;
 /** Radians of turn per CSS pixel of drag. */
 export const ORBIT_SENSITIVITY = 0.008;
-/** Nearest and farthest camera distances, in world units. */
-export const DISTANCE_RANGE = [3, 60];
+/**
+ * Nearest and farthest camera distances, in world units: the far end frames keyframes
+ * spread over the whole allowed region (±50 on every axis) on a narrow phone canvas.
+ */
+export const DISTANCE_RANGE = [1.5, 400];
 
 /** A camera looking at the origin from the front-right, slightly above. */
 export function createOrbit({
@@ -29,6 +33,19 @@ export function orbitBy(orbit, dx, dy) {
 export function zoomBy(orbit, factor) {
   const [near, far] = DISTANCE_RANGE;
   orbit.distance = Math.max(near, Math.min(far, orbit.distance * factor));
+  return orbit;
+}
+
+/**
+ * Moves the target in the view plane for a drag of (dx, dy) CSS pixels on a canvas
+ * `height` pixels high with vertical field of view `fovY`: the scene follows the pointer
+ * at the target's depth. Returns `orbit`.
+ */
+export function panBy(orbit, dx, dy, height, fovY) {
+  const { yaw, pitch, distance, target } = orbit;
+  const perPixel = (2 * distance * Math.tan(fovY / 2)) / height;
+  const { right, up } = orbitAxes(yaw, pitch);
+  for (let k = 0; k < 3; k++) target[k] += perPixel * (-dx * right[k] + dy * up[k]);
   return orbit;
 }
 

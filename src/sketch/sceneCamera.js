@@ -2,12 +2,16 @@
 // the matrices picking needs. p5 flips y in its projection (screen y down, a mirror image of
 // a right-handed world); yScale = −1 undoes that so the world is drawn right-handed, as in
 // the assignment's figures.
-import { createOrbit, eyeOf, orbitBy, zoomBy } from './orbitCamera.js';
+import { fitOrbit } from './fitView.js';
+import { createOrbit, DISTANCE_RANGE, eyeOf, orbitBy, panBy, zoomBy } from './orbitCamera.js';
 import { invertMat4, multiplyMat4 } from './picking.js';
 
 /** Vertical field of view, radians. */
 const FOV = 0.72;
-const NEAR = 0.1;
+/** Near and far planes, as shares of the orbit distance (within NEAR_RANGE and from FAR). */
+const NEAR_SHARE = 0.01;
+const NEAR_RANGE = [0.05, 1];
+const FAR_SHARE = 4;
 const FAR = 400;
 
 /** Creates the camera on sketch `p` and makes it current. */
@@ -26,18 +30,21 @@ export function createSceneCamera(p) {
     version: 0,
   };
   const eye = new Float64Array(3);
+  /** Whether the person moved the camera (orbit, zoom, pan) since the last fit. */
+  let movedByUser = false;
 
   let drawn = '';
   function update() {
-    const key = `${orbit.yaw},${orbit.pitch},${orbit.distance},${p.width},${p.height}`;
+    const [tx, ty, tz] = orbit.target;
+    const key = `${orbit.yaw},${orbit.pitch},${orbit.distance},${tx},${ty},${tz},${p.width},${p.height}`;
     if (key === drawn) return;
     drawn = key;
     matrices.version++;
     matrices.width = p.width;
     matrices.height = p.height;
-    cam.perspective(FOV, p.width / p.height, NEAR, FAR);
+    const near = Math.min(NEAR_RANGE[1], Math.max(NEAR_RANGE[0], orbit.distance * NEAR_SHARE));
+    cam.perspective(FOV, p.width / p.height, near, Math.max(FAR, orbit.distance * FAR_SHARE));
     eyeOf(orbit, eye);
-    const [tx, ty, tz] = orbit.target;
     cam.camera(eye[0], eye[1], eye[2], tx, ty, tz, 0, 0, 1);
     matrices.view.set(cam.cameraMatrix.mat4);
     multiplyMat4(cam.projMatrix.mat4, cam.cameraMatrix.mat4, matrices.viewProj);
@@ -51,12 +58,43 @@ export function createSceneCamera(p) {
     /** Turns the camera for a drag of (dx, dy) CSS pixels. */
     orbitBy(dx, dy) {
       orbitBy(orbit, dx, dy);
+      movedByUser = true;
       update();
     },
     /** Zooms by `factor` (< 1 nearer). */
     zoomBy(factor) {
       zoomBy(orbit, factor);
+      movedByUser = true;
       update();
+    },
+    /** Moves the target in the view plane for a drag of (dx, dy) CSS pixels. */
+    panBy(dx, dy) {
+      panBy(orbit, dx, dy, p.height, FOV);
+      movedByUser = true;
+      update();
+    },
+    /**
+     * Frames the points of `data` (flat x, y, z, `count` of them) for the canvas's aspect
+     * ratio, keeping the camera's yaw and pitch. Returns whether the camera changed.
+     */
+    fit(data, count) {
+      const framing = fitOrbit(data, count, {
+        yaw: orbit.yaw,
+        pitch: orbit.pitch,
+        fovY: FOV,
+        aspect: p.width / p.height,
+      });
+      movedByUser = false;
+      if (!framing) return false;
+      const [near, far] = DISTANCE_RANGE;
+      orbit.target = framing.target;
+      orbit.distance = Math.max(near, Math.min(far, framing.distance));
+      update();
+      return true;
+    },
+    /** Whether the person moved the camera since the last fit. */
+    get movedByUser() {
+      return movedByUser;
     },
     /** A copy of the orbit: { yaw, pitch, distance, target }. */
     get orbit() {

@@ -5,6 +5,7 @@
 import p5 from './p5.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
 import { attachCanvasInput } from './canvasInput.js';
+import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
 import { createLineLayer } from './lineLayer.js';
@@ -19,15 +20,19 @@ import {
 import { createPoseModels } from './poseModel.js';
 import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
 import { createSceneCamera } from './sceneCamera.js';
+import { attachTouchInput } from './touchInput.js';
 
 const BACKGROUND = [248, 249, 250];
-const HEIGHT = 540;
+/** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
+const HEIGHT_CHANGE_IGNORED = 120;
 
 /**
- * Creates the sketch in `container` for `store`; `say(message, kind)` shows messages. Resolves, once p5's setup has run, to the
- * view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode, hovered, p5 }.
+ * Creates the sketch in `container` for `store`; `say(message, kind)` shows messages,
+ * `onTouchMode(mode)` hears what a finger on a keyframe will do. Resolves, once p5's setup has
+ * run, to the view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode,
+ * hovered, fitView(), firstFrame (a promise), p5 }.
  */
-export function createSketch(store, container, { say } = {}) {
+export function createSketch(store, container, { say, onTouchMode } = {}) {
   return new Promise((resolve, reject) => {
     new p5((p) => {
       let camera;
@@ -42,7 +47,16 @@ export function createSketch(store, container, { say } = {}) {
       const drawTimes = createRollingMedian(60);
       const updateTimes = createRollingMedian(60);
       const fillTimes = createRollingMedian(60);
-      const canvasWidth = () => Math.max(320, Math.floor(container.clientWidth || 960));
+      let windowHeight = window.innerHeight;
+      const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
+      let resolveFirstFrame;
+      const firstFrame = new Promise((resolve) => (resolveFirstFrame = resolve));
+
+      /** Frames every keyframe and the whole path; returns whether the camera changed. */
+      function fitView() {
+        const { positionData, count } = store.frames;
+        return camera.fit(positionData, count);
+      }
 
       function refreshBatches() {
         if (store.framesVersion === drawnFrames && store.overlaysVersion === drawnOverlays) return;
@@ -59,7 +73,8 @@ export function createSketch(store, container, { say } = {}) {
 
       p.setup = () => {
         try {
-          p.createCanvas(canvasWidth(), HEIGHT, p.WEBGL);
+          const size = canvasSize();
+          p.createCanvas(size.width, size.height, p.WEBGL);
           p.setAttributes({ antialias: true, version: 2 });
           p.pixelDensity(Math.min(2, window.devicePixelRatio || 1));
           camera = createSceneCamera(p);
@@ -75,11 +90,20 @@ export function createSketch(store, container, { say } = {}) {
           canvas.setAttribute(
             'aria-label',
             'Keyframes (orange), the interpolated path, its ghost frames and the moving object. ' +
-              'Drag a keyframe to move it, Shift+drag to turn it, drag elsewhere to orbit, ' +
-              'double-click the path to add a keyframe. ' +
-              '[ and ] select a keyframe; arrow keys move it, Shift+arrows turn it.',
+              'Drag a keyframe to move it, Shift+drag (or a long press) to turn it, drag ' +
+              'elsewhere to orbit, pinch or use the wheel to zoom, double-click the path to ' +
+              'add a keyframe. [ and ] select a keyframe; arrow keys move it, Shift+arrows ' +
+              'turn it; F fits the view.',
           );
           attachCanvasInput(canvas, { store, camera, drag, getDragMode: () => dragMode, say });
+          attachTouchInput(canvas, {
+            camera,
+            drag,
+            getDragMode: () => dragMode,
+            onModeChange: onTouchMode,
+          });
+          fitView();
+          new ResizeObserver(resize).observe(container);
         } catch (err) {
           reject(err);
           return;
@@ -87,13 +111,17 @@ export function createSketch(store, container, { say } = {}) {
         resolve(handle);
       };
 
-      p.windowResized = () => {
-        const width = canvasWidth();
-        if (width !== p.width) {
-          p.resizeCanvas(width, HEIGHT);
-          camera.update();
-        }
-      };
+      /** Follows the container's width and the window's height; refits unless the camera moved. */
+      function resize() {
+        if (Math.abs(window.innerHeight - windowHeight) >= HEIGHT_CHANGE_IGNORED)
+          windowHeight = window.innerHeight;
+        const { width, height } = canvasSize();
+        if (width === p.width && height === p.height) return;
+        p.resizeCanvas(width, height);
+        if (camera.movedByUser) camera.update();
+        else fitView();
+      }
+      p.windowResized = resize;
 
       p.draw = () => {
         if (!geometryFor) return;
@@ -124,6 +152,11 @@ export function createSketch(store, container, { say } = {}) {
         );
         if (view.object) drawObjects(p, store, geometryFor);
         drawTimes.add(performance.now() - t1);
+        if (resolveFirstFrame) {
+          performance.mark('first-sketch-frame');
+          resolveFirstFrame();
+          resolveFirstFrame = null;
+        }
       };
 
       const handle = {
@@ -179,6 +212,9 @@ export function createSketch(store, container, { say } = {}) {
             throw new Error(`drag mode must be 'move' or 'turn'`);
           dragMode = mode;
         },
+        fitView,
+        /** Resolves after the first draw(). */
+        firstFrame,
         /** The p5 instance, for console experiments. */
         p5: p,
       };

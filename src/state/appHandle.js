@@ -19,5 +19,15 @@ export function createAppHandle(store, view) {
   app.p5 = view.p5;
   app.setDragMode = (mode) => view.setDragMode(mode);
   app.resetStats = () => view.resetStats();
+  /** Frames every keyframe and the whole path (the "Fit view" control). */
+  app.fitView = () => view.fitView();
+  // A new scene (a preset, an imported file, a link, setKeyframes) is framed at once.
+  for (const name of ['setKeyframes', 'loadPreset', 'loadSnapshot']) {
+    app[name] = (...args) => {
+      const result = store[name](...args);
+      view.fitView();
+      return result;
+    };
+  }
   return app;
 }

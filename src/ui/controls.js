@@ -199,6 +199,8 @@ export function createControls(app, container, say) {
   // Editing.
   const button = (text, action) =>
     el('button', { type: 'button', text, on: { click: () => attempt(action) } });
+  const fit = button('Fit view', () => app.fitView());
+  fit.title = 'Frame every keyframe and the whole path (F)';
   const add = button('Add keyframe', () => app.insertKeyframe());
   const remove = button('Delete keyframe', () => app.deleteKeyframe());
   const undo = button('Undo', () => app.undo());
@@ -210,13 +212,17 @@ export function createControls(app, container, say) {
     on: { change: () => app.setDragMode(turn.checked ? 'turn' : 'move') },
   });
   const editing = el('div', { class: 'control-group editing' }, [
+    fit,
     add,
     remove,
     undo,
     redo,
     el('span', { class: 'choice' }, [
       turn,
-      el('label', { for: turnId, text: 'Dragging turns keyframes (Shift swaps)' }),
+      el('label', { for: turnId }, [
+        'Dragging turns keyframes',
+        el('span', { class: 'mouse-only', text: ' (Shift swaps)' }),
+      ]),
     ]),
   ]);
 

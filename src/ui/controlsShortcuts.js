@@ -1,5 +1,6 @@
 // Keyboard shortcuts of the page: Ctrl/Cmd+Z undo, Shift+Ctrl/Cmd+Z or Ctrl+Y redo, Delete
-// (or Backspace) deletes the selected keyframe. Text fields keep their own undo and keys.
+// (or Backspace) deletes the selected keyframe, F fits the view. Text fields keep their own
+// undo and keys.
 
 function isTextField(target) {
   if (!(target instanceof HTMLElement)) return false;
@@ -25,6 +26,9 @@ export function installShortcuts(app, say, doc = document) {
       } else if (mod && key === 'y') {
         event.preventDefault();
         if (!app.redo()) say('Nothing to redo.');
+      } else if (!mod && key === 'f' && !event.shiftKey) {
+        event.preventDefault();
+        app.fitView();
       } else if (!mod && (event.key === 'Delete' || event.key === 'Backspace')) {
         if (app.selected < 0) return;
         event.preventDefault();

@@ -9,7 +9,7 @@ import { RToPhiUnchecked } from '../../math/rotation.js';
 import { createDirectR } from '../directR.js';
 import { createInvariance } from '../invariance.js';
 import { createPhiBall } from '../phiBall.js';
-import { createPlots } from '../plots.js';
+import { createPlots } from '../lazyPlots.js';
 import { createSharingToolbar, createStatus, restoreOnLoad, startAutosave } from '../sharing.js';
 import { createStepThrough } from '../stepThrough.js';
 import { h } from './dom.js';

@@ -1,0 +1,138 @@
+// Touch input on the canvas (pointer events of pointerType 'touch'; the mouse and pen stay
+// with canvasInput.js). One finger on a keyframe drags it, one finger on empty space orbits,
+// two fingers pinch to zoom and move together to pan. A long press on a keyframe, or the
+// "Dragging turns keyframes" toggle, turns the keyframe instead of moving it.
+
+/** CSS pixels a finger may wander before a press on a keyframe becomes a drag. */
+export const TOUCH_SLOP = 8;
+/** Milliseconds a finger must rest on a keyframe for the drag to turn it. */
+export const LONG_PRESS_MS = 450;
+
+/**
+ * Listens on `canvas` for touches. `getDragMode()` is 'move' or 'turn'; `onModeChange(mode)`
+ * reports the pending touch's mode ('move', 'turn', or null when no keyframe is held), so the
+ * page can say what the finger will do.
+ */
+export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChange }) {
+  /** Active touches: pointerId → [x, y] in canvas CSS pixels. */
+  const touches = new Map();
+  /** One finger: { kind: 'keyframe' | 'orbit', start, last, mode, started, timer }. */
+  let single = null;
+  /** Two fingers: the distance and midpoint of the previous move. */
+  let pinch = null;
+
+  const positionOf = (event) => {
+    const rect = canvas.getBoundingClientRect();
+    return [event.clientX - rect.left, event.clientY - rect.top];
+  };
+
+  function setMode(mode) {
+    canvas.dataset.touchMode = mode ?? '';
+    onModeChange?.(mode);
+  }
+
+  function endSingle() {
+    if (!single) return;
+    clearTimeout(single.timer);
+    if (single.started) drag.stopDragging();
+    single = null;
+    setMode(null);
+  }
+
+  function pinchState() {
+    const [a, b] = [...touches.values()];
+    return {
+      distance: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])),
+      mid: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2],
+    };
+  }
+
+  function handleDown(event) {
+    if (event.pointerType !== 'touch') return;
+    event.preventDefault();
+    canvas.setPointerCapture?.(event.pointerId);
+    const at = positionOf(event);
+    touches.set(event.pointerId, at);
+    if (touches.size === 1) {
+      const index = drag.keyframeAt(at[0], at[1]);
+      if (index >= 0) {
+        const mode = getDragMode();
+        single = { kind: 'keyframe', start: at, last: at, mode, started: false, timer: 0 };
+        // A finger that rests on the keyframe turns it; one that moves at once moves it.
+        if (mode === 'move') {
+          single.timer = setTimeout(() => {
+            if (single && !single.started) {
+              single.mode = 'turn';
+              setMode('turn');
+            }
+          }, LONG_PRESS_MS);
+        }
+        setMode(mode);
+      } else {
+        single = { kind: 'orbit', start: at, last: at };
+      }
+      return;
+    }
+    // A second finger ends whatever the first one did and starts a pinch.
+    endSingle();
+    if (touches.size === 2) pinch = pinchState();
+  }
+
+  function handleMove(event) {
+    if (event.pointerType !== 'touch' || !touches.has(event.pointerId)) return;
+    event.preventDefault();
+    const at = positionOf(event);
+    touches.set(event.pointerId, at);
+    if (pinch && touches.size === 2) {
+      const next = pinchState();
+      camera.zoomBy(pinch.distance / next.distance);
+      camera.panBy(next.mid[0] - pinch.mid[0], next.mid[1] - pinch.mid[1]);
+      pinch = next;
+      return;
+    }
+    if (!single) return;
+    if (single.kind === 'orbit') {
+      camera.orbitBy(at[0] - single.last[0], at[1] - single.last[1]);
+      single.last = at;
+      return;
+    }
+    if (!single.started) {
+      const moved = Math.hypot(at[0] - single.start[0], at[1] - single.start[1]);
+      if (moved < TOUCH_SLOP) return;
+      clearTimeout(single.timer);
+      // Grab at the first touch point, so the keyframe keeps its offset under the finger.
+      single.started = drag.handlePress(single.start[0], single.start[1], single.mode);
+      if (!single.started) {
+        single = { kind: 'orbit', start: at, last: at };
+        setMode(null);
+        return;
+      }
+    }
+    drag.handleDrag(at[0], at[1]);
+  }
+
+  function handleUp(event) {
+    if (event.pointerType !== 'touch' || !touches.has(event.pointerId)) return;
+    touches.delete(event.pointerId);
+    if (canvas.hasPointerCapture?.(event.pointerId)) canvas.releasePointerCapture(event.pointerId);
+    if (touches.size < 2) pinch = null;
+    if (touches.size > 0) return;
+    // A tap on a keyframe selects it, as a click does (an empty gesture: no undo step).
+    if (single?.kind === 'keyframe' && !single.started) {
+      if (drag.handlePress(single.start[0], single.start[1], single.mode)) single.started = true;
+    }
+    // A finger left over from a pinch did nothing until it was lifted (no sudden orbit).
+    endSingle();
+  }
+
+  canvas.addEventListener('pointerdown', handleDown);
+  canvas.addEventListener('pointermove', handleMove);
+  canvas.addEventListener('pointerup', handleUp);
+  canvas.addEventListener('pointercancel', handleUp);
+  return {
+    /** Whether a finger is on the canvas. */
+    get active() {
+      return touches.size > 0;
+    },
+  };
+}

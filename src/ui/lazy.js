@@ -1,0 +1,67 @@
+// Loading the parts of the page below the sketch after its first frame: each part is a
+// separate chunk (a dynamic import), requested when its element nears the viewport or when
+// the browser is next idle after the first frame, whichever comes first. When a part is built
+// its element gets data-loaded (the signal tests wait for); a part that fails to load says
+// so in its element, and the rest of the page keeps working.
+
+/** How near the viewport (CSS pixels) a part's element must come for it to load at once. */
+const NEAR_VIEWPORT = '800px';
+/** Longest wait (ms) for an idle moment before a part is loaded anyway. */
+const IDLE_TIMEOUT = 1500;
+
+const idle = (fn) =>
+  window.requestIdleCallback
+    ? window.requestIdleCallback(fn, { timeout: IDLE_TIMEOUT })
+    : setTimeout(fn, 1);
+
+/**
+ * Resolves once `after` has resolved and then either `element` comes within NEAR_VIEWPORT of
+ * the viewport or the browser is idle.
+ */
+export function whenNeeded(element, after) {
+  return after.then(
+    () =>
+      new Promise((resolve) => {
+        let done = false;
+        const finish = () => {
+          if (done) return;
+          done = true;
+          observer?.disconnect();
+          resolve();
+        };
+        const observer = window.IntersectionObserver
+          ? new IntersectionObserver(
+              (entries) => entries.some((e) => e.isIntersecting) && finish(),
+              {
+                rootMargin: NEAR_VIEWPORT,
+              },
+            )
+          : null;
+        observer?.observe(element);
+        idle(finish);
+      }),
+  );
+}
+
+/**
+ * Loads the part shown in `element` once it is needed (see whenNeeded): `load()` imports the
+ * chunk and builds the part. Sets element.dataset.loaded when it is built. Resolves to what
+ * `load` returned, or null after showing why it failed.
+ */
+export async function loadPart(element, what, load, after) {
+  await whenNeeded(element, after);
+  try {
+    const part = await load();
+    element.dataset.loaded = 'true';
+    return part;
+  } catch (err) {
+    const note = document.createElement('p');
+    note.className = 'part-error';
+    note.setAttribute('role', 'alert');
+    note.textContent = `The ${what} could not be loaded (${err.message}). Reload the page to try again.`;
+    element.append(note);
+    element.dataset.loadError = err.message;
+    console.error(err);
+    return null;
+  }
+}

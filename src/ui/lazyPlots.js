@@ -1,0 +1,46 @@
+// The live plots as a separate chunk (uPlot): createPlots() returns at once the interface of
+// plots.js's createPlots, with an element that reserves the plots' room; uPlot and the plots
+// are loaded when that element nears the viewport or the browser is idle (src/ui/lazy.js),
+// then shown with the latest data and time.
+import { loadPart } from './lazy.js';
+
+/** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */
+export function createPlots() {
+  const element = document.createElement('div');
+  element.className = 'plots-slot';
+  element.id = 'plots-slot';
+  let real = null;
+  let lastData = null;
+  let lastT = null;
+  const ready = new Promise((resolve) => requestAnimationFrame(resolve));
+  loadPart(
+    element,
+    'plots',
+    () =>
+      import('./plots.js').then((m) => {
+        real = m.createPlots();
+        element.append(real.element);
+        if (lastData) real.update(lastData);
+        if (lastT !== null) real.setTime(lastT);
+        return real;
+      }),
+    ready,
+  );
+  return {
+    element,
+    update(data) {
+      lastData = data;
+      real?.update(data);
+    },
+    setTime(t) {
+      lastT = t;
+      real?.setTime(t);
+    },
+    resize() {
+      real?.resize();
+    },
+    get plots() {
+      return real ? real.plots : [];
+    },
+  };
+}
