@@ -138,17 +138,27 @@ function views(data, dim, n) {
   return list;
 }
 
-/** Copies the n input rotations to the even slots of out. */
+/** Copies the n input rotations to the even slots of out (a plain loop: no subarray views). */
 function copyEven(rot, n, out) {
-  for (let i = 0; i < n; i++) out.set(rot.subarray(i * 9, i * 9 + 9), 2 * i * 9);
+  for (let i = 0; i < n; i++) {
+    const a = i * 9;
+    const b = 2 * a;
+    for (let k = 0; k < 9; k++) out[b + k] = rot[a + k];
+  }
 }
+
+/** Scratch φ of one level (before and after the rule), reused across levels and calls. */
+let phiScratch = new Float64Array(0);
+let densePhiScratch = new Float64Array(0);
 
 /** Subdivision on phi: R -> phi, the rule, phi -> R for the new frames (the seed's method). */
 function phiSubdivision(rot, n, w, closed, out) {
-  const phi = new Float64Array(n * 3);
-  for (let i = 0; i < n; i++) RToPhiUnchecked(rot, phi, i * 9, i * 3);
   const count = subdividedCount(n, closed);
-  const dense = subdivideFlat(phi, n, 3, w, closed, new Float64Array(count * 3));
+  if (phiScratch.length < n * 3) phiScratch = new Float64Array(n * 3);
+  if (densePhiScratch.length < count * 3) densePhiScratch = new Float64Array(count * 3);
+  const phi = phiScratch;
+  for (let i = 0; i < n; i++) RToPhiUnchecked(rot, phi, i * 9, i * 3);
+  const dense = subdivideFlat(phi, n, 3, w, closed, densePhiScratch);
   copyEven(rot, n, out);
   for (let k = 1; k < count; k += 2) {
     phiToRUnchecked(dense[k * 3], dense[k * 3 + 1], dense[k * 3 + 2], out, k * 9);

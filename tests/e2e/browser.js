@@ -24,9 +24,14 @@ export function launchBrowser() {
 /**
  * Opens `url` in a new context and page. Resolves to { context, page, consoleErrors,
  * externalRequests }; requests outside the page's origin are recorded and aborted.
+ * `device` adds context options such as { isMobile: true, hasTouch: true }.
  */
-export async function openPage(browser, url, { viewport = { width: 1280, height: 900 } } = {}) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+export async function openPage(
+  browser,
+  url,
+  { viewport = { width: 1280, height: 900 }, device = {} } = {},
+) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1, ...device });
   const page = await context.newPage();
   const origin = new URL(url).origin;
   const consoleErrors = [];

@@ -88,3 +88,15 @@ export async function dragOnCanvas(page, from, to, { steps = 12, shift = false }
   if (shift) await page.keyboard.up('Shift');
   await nextFrames(page, 2);
 }
+
+/** Waits until the parts loaded after the first frame (write-up, plots, self-check, recorder) are built. */
+export async function waitForParts(page) {
+  await page.waitForFunction(
+    () =>
+      ['#writeup', '#plots-slot', '#self-check', '#record'].every(
+        (s) => document.querySelector(s)?.dataset.loaded === 'true',
+      ),
+    null,
+    { timeout: 60_000 },
+  );
+}

@@ -1,0 +1,19 @@
+// The first-frame baseline of bench/firstFrame.js: the same p5 build as the page
+// (src/sketch/p5.js), a WEBGL canvas of the page's size, one box, one frame.
+import p5 from '../../src/sketch/p5.js';
+
+new p5((p) => {
+  p.setup = () => {
+    p.createCanvas(1200, 540, p.WEBGL);
+    p.setAttributes({ antialias: true, version: 2 });
+  };
+  p.draw = () => {
+    p.background(248, 249, 250);
+    p.normalMaterial();
+    p.rotateX(0.5);
+    p.rotateY(0.7);
+    p.box(120);
+    performance.mark('first-sketch-frame');
+    p.noLoop();
+  };
+}, document.getElementById('sketch'));

@@ -1,0 +1,100 @@
+// Time to the sketch's first frame, beside a bare p5 WEBGL page drawing one box (bench/bare),
+// both built by Vite and served from 127.0.0.1, each load in a fresh browser context, the two
+// pages alternating in the same run. Both pages mark 'first-sketch-frame' at the end of their
+// first draw(); the figure is that mark's time from the start of navigation. Also prints the
+// bundle: what the page loads before its first frame and what comes later as chunks.
+// Usage: node bench/firstFrame.js [--no-build] [--runs N]
+import { mkdtemp, readdir, readFile, rm, stat } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { build } from 'vite';
+import { p5Offline } from '../build/p5-offline.js';
+import { launchBrowser } from '../tests/e2e/browser.js';
+import { startStaticServer } from '../tests/e2e/static-server.js';
+
+const runsArg = process.argv.indexOf('--runs');
+const RUNS = runsArg > 0 ? Number(process.argv[runsArg + 1]) : 7;
+
+if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
+const bareDir = await mkdtemp(join(tmpdir(), 'bare-p5-'));
+await build({
+  configFile: false,
+  root: new URL('./bare', import.meta.url).pathname,
+  base: './',
+  logLevel: 'warn',
+  plugins: [p5Offline()],
+  build: { outDir: bareDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2500 },
+});
+
+const page = await startStaticServer('dist');
+const bare = await startStaticServer(bareDir);
+const browser = await launchBrowser();
+
+/** Milliseconds from navigation start to the first frame, in a fresh context. */
+async function firstFrame(url) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const tab = await context.newPage();
+  await tab.goto(url, { timeout: 90_000 });
+  const ms = await tab.evaluate(
+    () =>
+      new Promise((resolve) => {
+        const read = () => {
+          const [mark] = performance.getEntriesByName('first-sketch-frame');
+          if (mark) resolve(mark.startTime);
+          else requestAnimationFrame(read);
+        };
+        read();
+      }),
+  );
+  await context.close();
+  return ms;
+}
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+await firstFrame(page.url); // warm the server's file cache and the browser's compile cache
+await firstFrame(bare.url);
+const times = { page: [], bare: [] };
+for (let r = 0; r < RUNS; r++) {
+  // Alternate the order so that neither page always runs on a machine just warmed up.
+  const order = r % 2 ? ['bare', 'page'] : ['page', 'bare'];
+  for (const which of order)
+    times[which].push(await firstFrame((which === 'page' ? page : bare).url));
+}
+await browser.close();
+await page.close();
+await bare.close();
+
+const p = median(times.page);
+const b = median(times.bare);
+console.log(`first sketch frame, median of ${RUNS} fresh contexts each (ms from navigation start)`);
+console.log(`  page (dist/)              ${p.toFixed(0).padStart(6)} ms`);
+console.log(`  bare p5 WEBGL, one box    ${b.toFixed(0).padStart(6)} ms`);
+console.log(`  ratio                     ${(p / b).toFixed(2).padStart(6)}×   (goal ≤ 1.2×)`);
+
+/** Sizes of the files in dist/assets, split by whether index.html loads them at once. */
+async function bundleSizes(dir) {
+  const html = await readFile(join(dir, 'index.html'), 'utf8');
+  const eager = new Set([...html.matchAll(/(?:src|href)="\.\/assets\/([^"]+)"/g)].map((m) => m[1]));
+  const rows = { eager: { raw: 0, gzip: 0 }, lazy: { raw: 0, gzip: 0 } };
+  for (const name of await readdir(join(dir, 'assets'))) {
+    if (!/\.(js|css)$/.test(name) || name.startsWith('worker-')) continue;
+    const data = await readFile(join(dir, 'assets', name));
+    const row = rows[eager.has(name) ? 'eager' : 'lazy'];
+    row.raw += (await stat(join(dir, 'assets', name))).size;
+    row.gzip += gzipSync(data).length;
+  }
+  return rows;
+}
+const kb = (n) => `${(n / 1000).toFixed(1)} kB`;
+const sizes = await bundleSizes('dist');
+console.log('bundle (JS and CSS in dist/assets, not counting the self-check worker and fonts)');
+for (const [name, what] of [
+  ['eager', 'before the first frame'],
+  ['lazy', 'chunks loaded after it'],
+]) {
+  console.log(
+    `  ${what.padEnd(24)} ${kb(sizes[name].raw).padStart(10)}  (gzip ${kb(sizes[name].gzip)})`,
+  );
+}
+await rm(bareDir, { recursive: true, force: true });

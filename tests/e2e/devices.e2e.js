@@ -1,0 +1,247 @@
+// The page on phones and tablets, in Chromium emulating touch screens (isMobile, hasTouch):
+// no sideways scrolling, a camera that frames every keyframe, real touches (CDP
+// Input.dispatchTouchEvent) that drag, orbit, pinch and turn, and the parts loaded after the
+// first frame still working.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+import { nextFrames, waitForApp, waitForParts } from './sketchHelpers.js';
+
+const PHONE = { width: 390, height: 844 };
+const TOUCH = { isMobile: true, hasTouch: true };
+
+/** Opens the page as a touch device of `viewport` size, once every lazy part is built. */
+async function openTouch(browser, viewport) {
+  const opened = await openPage(browser, inject('baseURL'), { viewport, device: TOUCH });
+  await waitForApp(opened.page);
+  await waitForParts(opened.page);
+  return opened;
+}
+
+/** Which keyframes are drawn inside the canvas (their centres, canvas CSS pixels). */
+const keyframesOutside = (page) =>
+  page.evaluate(() => {
+    const { clientWidth: w, clientHeight: h } = window.app.canvas;
+    return window.app.keyframes
+      .map((_, i) => [i, window.app.screenPositionOf(i)])
+      .filter(([, s]) => !s || s.x < 0 || s.y < 0 || s.x > w || s.y > h)
+      .map(([i]) => i);
+  });
+
+/** Sends real touches: `steps` is a list of touch-point lists in canvas CSS pixels. */
+async function touch(page, cdp, steps) {
+  const box = await page.locator('#sketch canvas').boundingBox();
+  const toViewport = (points) =>
+    points.map(({ x, y }, id) => ({ x: box.x + x, y: box.y + y, id, radiusX: 4, radiusY: 4 }));
+  for (let k = 0; k < steps.length; k++) {
+    const type = k === 0 ? 'touchStart' : 'touchMove';
+    await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: toViewport(steps[k]) });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await nextFrames(page, 2);
+}
+
+/** A straight one-finger path from `from` to `to` in `n` moves. */
+const line = (from, to, n = 10) =>
+  Array.from({ length: n + 1 }, (_, k) => [
+    { x: from.x + ((to.x - from.x) * k) / n, y: from.y + ((to.y - from.y) * k) / n },
+  ]);
+
+/** 20 keyframes spread over 76 units (well inside the ±50 limits). */
+const WIDE = Array.from({ length: 20 }, (_, k) => ({
+  position: [-38 + 4 * k, 6 * Math.sin(k), 1 + (k % 3)],
+  phi: [0, 0, 0.3 * k],
+}));
+
+describe('the page on a touch screen', () => {
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+
+  it.each([320, 390, 768])('has no sideways scrolling at %i px', async (width) => {
+    const { page, context, consoleErrors } = await openTouch(browser, { width, height: 844 });
+    const { scrollWidth, innerWidth, canvasWidth } = await page.evaluate(() => ({
+      scrollWidth: document.documentElement.scrollWidth,
+      innerWidth: window.innerWidth,
+      canvasWidth: window.app.canvas.getBoundingClientRect().width,
+    }));
+    expect(innerWidth).toBe(width);
+    expect(scrollWidth).toBeLessThanOrEqual(innerWidth);
+    expect(canvasWidth).toBeGreaterThan(width * 0.9);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  describe('on a 390 × 844 phone', () => {
+    let opened;
+    let page;
+    let cdp;
+    beforeAll(async () => {
+      opened = await openTouch(browser, PHONE);
+      page = opened.page;
+      cdp = await opened.context.newCDPSession(page);
+      await page.evaluate(() => window.app.pause());
+    });
+    afterAll(() => opened?.context.close());
+
+    it('shows every keyframe inside the canvas, on a screen-suited canvas', async () => {
+      expect(await keyframesOutside(page)).toEqual([]);
+      const { width, height } = await page.evaluate(() => ({
+        width: window.app.canvas.clientWidth,
+        height: window.app.canvas.clientHeight,
+      }));
+      expect(height).toBeLessThan(844 * 0.65);
+      expect(height).toBeGreaterThan(width * 0.6);
+    });
+
+    it('speaks of fingers, not of Shift or the wheel, and gives 44 px targets', async () => {
+      const hint = await page.locator('#app-message').textContent();
+      expect(hint).toMatch(/finger/);
+      expect(hint).not.toMatch(/Shift|wheel/);
+      await expect
+        .poll(() => page.getByLabel('Dragging turns keyframes', { exact: true }).count())
+        .toBe(1);
+      const small = await page.evaluate(() =>
+        [...document.querySelectorAll('#app :is(button, select, .choice, .control-row)')]
+          .filter((e) => e.getClientRects().length > 0)
+          .map((e) => [e.textContent.trim().slice(0, 20), e.getBoundingClientRect().height])
+          .filter(([, h]) => h < 44),
+      );
+      expect(small).toEqual([]);
+    });
+
+    it('frames every keyframe after a preset and after a wide setKeyframes', async () => {
+      await page.getByLabel('Preset').selectOption({ label: 'Large turns' });
+      await nextFrames(page, 2);
+      expect(await keyframesOutside(page)).toEqual([]);
+      await page.evaluate((list) => window.app.setKeyframes(list), WIDE);
+      await nextFrames(page, 2);
+      expect(await keyframesOutside(page)).toEqual([]);
+      await page.getByLabel('Preset').selectOption({ label: 'Default' });
+      await nextFrames(page, 2);
+      expect(await keyframesOutside(page)).toEqual([]);
+    });
+
+    it('drags exactly the touched keyframe with one finger, and not the camera', async () => {
+      const before = await page.evaluate(() => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+        at: window.app.screenPositionOf(1),
+      }));
+      await touch(page, cdp, line(before.at, { x: before.at.x + 40, y: before.at.y + 30 }));
+      const after = await page.evaluate(() => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+        at: window.app.screenPositionOf(1),
+      }));
+      expect(after.camera).toEqual(before.camera);
+      expect(Math.hypot(after.at.x - before.at.x - 40, after.at.y - before.at.y - 30)).toBeLessThan(
+        3,
+      );
+      after.keyframes.forEach((kf, i) => {
+        if (i === 1) expect(kf.position).not.toEqual(before.keyframes[i].position);
+        else expect(kf).toEqual(before.keyframes[i]);
+      });
+      expect(after.keyframes[1].rotation).toEqual(before.keyframes[1].rotation);
+      await page.evaluate(() => window.app.undo());
+    });
+
+    it('turns a keyframe after a long press, and with the toggle, without moving it', async () => {
+      const before = await page.evaluate(() => ({
+        kf: window.app.keyframes[2],
+        at: window.app.screenPositionOf(2),
+      }));
+      const box = await page.locator('#sketch canvas').boundingBox();
+      const point = (dx) => [{ x: box.x + before.at.x + dx, y: box.y + before.at.y, id: 0 }];
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: point(0) });
+      await page.waitForFunction(() => window.app.canvas.dataset.touchMode === 'turn');
+      for (let dx = 6; dx <= 60; dx += 6) {
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: point(dx) });
+      }
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+      await nextFrames(page, 2);
+      const turned = await page.evaluate(() => window.app.keyframes[2]);
+      expect(turned.position).toEqual(before.kf.position);
+      expect(turned.rotation).not.toEqual(before.kf.rotation);
+      expect(await page.locator('#app-message').textContent()).toMatch(/Turning/);
+
+      await page.getByLabel('Dragging turns keyframes', { exact: true }).tap();
+      const start = await page.evaluate(() => window.app.keyframes[2]);
+      await touch(page, cdp, line(before.at, { x: before.at.x, y: before.at.y + 50 }));
+      const again = await page.evaluate(() => window.app.keyframes[2]);
+      expect(again.position).toEqual(start.position);
+      expect(again.rotation).not.toEqual(start.rotation);
+      await page.getByLabel('Dragging turns keyframes', { exact: true }).tap();
+      expect(await page.evaluate(() => window.app.dragMode)).toBe('move');
+    });
+
+    it('zooms and pans with a two-finger pinch, moving no keyframe', async () => {
+      const before = await page.evaluate(() => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+      }));
+      const box = await page.locator('#sketch canvas').boundingBox();
+      const c = { x: box.width / 2, y: box.height / 2 };
+      // Fingers 60 px apart spread to 260 px while their midpoint moves 30 px to the right.
+      const steps = Array.from({ length: 11 }, (_, k) => {
+        const half = 30 + 10 * k;
+        const mid = c.x + 3 * k;
+        return [
+          { x: mid - half, y: c.y + 20 },
+          { x: mid + half, y: c.y - 20 },
+        ];
+      });
+      await touch(page, cdp, steps);
+      const after = await page.evaluate(() => ({
+        keyframes: window.app.keyframes,
+        camera: window.app.camera,
+      }));
+      expect(after.keyframes).toEqual(before.keyframes);
+      expect(after.camera.distance).toBeLessThan(before.camera.distance * 0.5);
+      expect(after.camera.target).not.toEqual(before.camera.target);
+      expect(after.camera.yaw).toBe(before.camera.yaw);
+    });
+
+    it('orbits with one finger on empty space, and Fit view brings every keyframe back', async () => {
+      const yaw = await page.evaluate(() => window.app.camera.yaw);
+      // The pinch above zoomed in: some keyframes are off the canvas. Orbit from a corner.
+      await touch(page, cdp, line({ x: 8, y: 8 }, { x: 150, y: 60 }));
+      expect(await page.evaluate(() => window.app.camera.yaw)).not.toBe(yaw);
+      expect((await keyframesOutside(page)).length).toBeGreaterThan(0);
+      await page.getByRole('button', { name: 'Fit view' }).tap();
+      await nextFrames(page, 2);
+      expect(await keyframesOutside(page)).toEqual([]);
+    });
+
+    it('keeps the moved camera when the canvas is resized, and refits a new scene', async () => {
+      await touch(page, cdp, line({ x: 8, y: 8 }, { x: 60, y: 8 }));
+      const moved = await page.evaluate(() => window.app.camera);
+      await page.setViewportSize({ width: 600, height: 844 });
+      await page.waitForFunction(() => window.app.canvas.clientWidth > 500);
+      await nextFrames(page, 2);
+      expect(await page.evaluate(() => window.app.camera)).toEqual(moved);
+      await page.evaluate((list) => window.app.setKeyframes(list), WIDE);
+      await page.setViewportSize(PHONE);
+      await page.waitForFunction(() => window.app.canvas.clientWidth < 400);
+      await nextFrames(page, 2);
+      expect(await keyframesOutside(page)).toEqual([]);
+    });
+
+    it('builds the write-up, plots, self-check and recorder after the first frame', async () => {
+      const parts = await page.evaluate(() => ({
+        katex: document.querySelectorAll('#writeup .katex').length,
+        plots: document.querySelectorAll('#plot-speed canvas, #plot-det canvas').length,
+        firstFrame: performance.getEntriesByName('first-sketch-frame').length,
+      }));
+      expect(parts.katex).toBeGreaterThan(10);
+      expect(parts.plots).toBeGreaterThanOrEqual(2);
+      expect(parts.firstFrame).toBe(1);
+      await page.getByRole('button', { name: 'Run checks' }).tap();
+      await page.waitForFunction(
+        () => document.querySelectorAll('#self-check [data-check]').length > 5,
+      );
+      expect(await page.getByRole('button', { name: 'Record WebM video' }).isVisible()).toBe(true);
+    });
+  });
+});
