@@ -1,32 +1,62 @@
 // The solid planes: the keyframes (orange; yellow under the pointer, darker when selected),
-// the moving object at the current frame, and each overlay's object in its colour.
+// the moving object at the current frame, and each overlay's object in its colour. They are
+// written as instances of meshLayer.js (one draw call for all of them).
 import { frameIndexAt } from '../state/playback.js';
-import { drawPose } from './poseModel.js';
+import { INSTANCE_FLOATS, writeInstance } from './meshLayer.js';
+import { MODEL_SCALE } from './poseModel.js';
 
 export const KEYFRAME_COLOR = [0.99, 0.49, 0.08];
 export const HOVER_COLOR = [1, 0.83, 0.23];
 export const SELECTED_COLOR = [0.91, 0.35, 0.05];
 export const OBJECT_COLOR = [0.66, 0.8, 0.95];
 
-/** Draws every keyframe; `hovered` is the index under the pointer or −1. */
-export function drawKeyframes(p, store, geometryFor, hovered) {
+/** Grows `instances` (a Float32Array) to hold `count` instances; returns it or a new one. */
+function ensureRoom(instances, count) {
+  if (instances.length >= count * INSTANCE_FLOATS) return instances;
+  const grown = new Float32Array(2 * count * INSTANCE_FLOATS);
+  grown.set(instances);
+  return grown;
+}
+
+/**
+ * Writes the instances to draw: the keyframes when `showKeyframes` (`hovered` is the index
+ * under the pointer or −1), then the moving object and the overlays' objects at the current
+ * playback time when `showObjects`. Returns { instances (maybe grown), count }.
+ */
+export function writePoses(instances, store, { hovered, showKeyframes, showObjects }) {
+  let count = 0;
+  const overlays = showObjects ? store.overlays.map(([, overlay]) => overlay) : [];
+  const keyframeCount = showKeyframes ? store.keyframeCount : 0;
+  const out = ensureRoom(instances, keyframeCount + (showObjects ? 1 + overlays.length : 0));
+  // Keyframe i is dense frame i·2^levels in every scheme: read it there, with no copy.
+  const { positionData, rotationData } = store.frames;
+  const stride = 2 ** store.levels;
   const selected = store.selected;
-  store.keyframes.forEach((kf, i) => {
+  for (let i = 0; i < keyframeCount; i++) {
     let color = KEYFRAME_COLOR;
     if (i === hovered) color = HOVER_COLOR;
     else if (i === selected) color = SELECTED_COLOR;
-    drawPose(p, geometryFor(color), kf.position, kf.rotation, i === selected ? 1.08 : 1);
-  });
-}
-
-/** Draws the moving object and the overlays' objects at the current playback time. */
-export function drawObjects(p, store, geometryFor) {
-  const { positions, rotations } = store.frames;
-  const k = store.frameIndex;
-  drawPose(p, geometryFor(OBJECT_COLOR), positions[k], rotations[k]);
-  for (const [, overlay] of store.overlays) {
-    const { frames, color, closed } = overlay;
-    const j = frameIndexAt(store.time, frames.positions.length, closed);
-    drawPose(p, geometryFor(color), frames.positions[j], frames.rotations[j], 0.9);
+    const scale = (i === selected ? 1.08 : 1) * MODEL_SCALE;
+    const f = i * stride;
+    writeInstance(out, count++, rotationData, f * 9, positionData, f * 3, scale, color);
   }
+  if (showObjects) {
+    const k = store.frameIndex;
+    writeInstance(
+      out,
+      count++,
+      rotationData,
+      k * 9,
+      positionData,
+      k * 3,
+      MODEL_SCALE,
+      OBJECT_COLOR,
+    );
+    for (const { frames, color, closed } of overlays) {
+      const j = frameIndexAt(store.time, frames.positions.length, closed);
+      const scale = 0.9 * MODEL_SCALE;
+      writeInstance(out, count++, frames.rotations[j], 0, frames.positions[j], 0, scale, color);
+    }
+  }
+  return { instances: out, count };
 }

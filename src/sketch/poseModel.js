@@ -1,7 +1,8 @@
 // The object whose pose is interpolated: a small plane (nose along its x axis, wings along y,
 // fin up z) carrying its own axis triad (x red, y green, z blue), so yaw, pitch and roll are
-// all visible. Built once per body colour with buildGeometry and drawn with model().
+// all visible. Built once with buildGeometry and drawn by meshLayer.js in any body colour.
 import { AXIS_COLORS } from './lineWriters.js';
+import { BODY_MARKER, TRIM_MARKER } from './meshLayer.js';
 
 /** Size of the drawn plane relative to its model (about 1 unit long). */
 export const MODEL_SCALE = 1.3;
@@ -46,53 +47,13 @@ function plane(p, body, trim) {
 }
 
 /**
- * Returns a function `geometryFor(bodyColor)` ([r, g, b] in 0..1) that builds, once per
- * colour, the plane with its triad, and caches it.
+ * The plane with its triad as one p5.Geometry whose body and trim carry meshLayer.js's marker
+ * colours, so that one mesh serves every body colour (meshFromGeometry reads it back).
  */
-export function createPoseModels(p) {
-  const cache = new Map();
-  return function geometryFor(bodyColor) {
-    const key = bodyColor.join(',');
-    let geometry = cache.get(key);
-    if (!geometry) {
-      const body = rgb(bodyColor);
-      const trim = body.map((x) => Math.round(x * 0.55));
-      geometry = p.buildGeometry(() => {
-        p.noStroke();
-        plane(p, body, trim);
-        AXIS_COLORS.forEach((c, axis) => arrow(p, axis, c));
-      });
-      cache.set(key, geometry);
-    }
-    return geometry;
-  };
-}
-
-/**
- * Draws `geometry` at `position` with the 3×3 matrix R (column-major), which need not be a
- * rotation: a direct-R frame shows its shrinking and shear on the model itself.
- */
-export function drawPose(p, geometry, position, R, size = 1) {
-  const scale = size * MODEL_SCALE;
-  p.push();
-  p.applyMatrix(
-    R[0] * scale,
-    R[1] * scale,
-    R[2] * scale,
-    0,
-    R[3] * scale,
-    R[4] * scale,
-    R[5] * scale,
-    0,
-    R[6] * scale,
-    R[7] * scale,
-    R[8] * scale,
-    0,
-    position[0],
-    position[1],
-    position[2],
-    1,
-  );
-  p.model(geometry);
-  p.pop();
+export function buildPoseMesh(p) {
+  return p.buildGeometry(() => {
+    p.noStroke();
+    plane(p, BODY_MARKER, TRIM_MARKER);
+    AXIS_COLORS.forEach((c, axis) => arrow(p, axis, c));
+  });
 }

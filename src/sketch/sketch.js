@@ -9,20 +9,26 @@ import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
 import { createLineLayer } from './lineLayer.js';
-import {
-  drawKeyframes,
-  drawObjects,
-  HOVER_COLOR,
-  KEYFRAME_COLOR,
-  OBJECT_COLOR,
-  SELECTED_COLOR,
-} from './poseLayer.js';
-import { createPoseModels } from './poseModel.js';
+import { createMeshLayer, meshFromGeometry } from './meshLayer.js';
+import { writePoses } from './poseLayer.js';
+import { buildPoseMesh } from './poseModel.js';
 import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
 import { createSceneCamera } from './sceneCamera.js';
 import { attachTouchInput } from './touchInput.js';
 
 const BACKGROUND = [248, 249, 250];
+/** p5's ambientLight(120) and two directional lights, for the solid models (meshLayer.js). */
+const LIGHTS = {
+  ambient: [120 / 255, 120 / 255, 120 / 255],
+  directions: [
+    [0.35, 0.5, -1],
+    [-0.5, -0.3, 0.6],
+  ],
+  colors: [
+    [1, 1, 1],
+    [90 / 255, 90 / 255, 100 / 255],
+  ],
+};
 /** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
 const HEIGHT_CHANGE_IGNORED = 120;
 
@@ -39,7 +45,8 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       let drag;
       let lines;
       let batches;
-      let geometryFor;
+      let meshes;
+      let instances = new Float32Array(0);
       let labels;
       let drawnFrames = -1;
       let drawnOverlays = -1;
@@ -81,9 +88,8 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
           lines = createLineLayer(p.drawingContext);
           batches = createSceneBatches();
-          geometryFor = createPoseModels(p);
+          meshes = createMeshLayer(p.drawingContext, meshFromGeometry(buildPoseMesh(p)));
           labels = createKeyframeLabels(container);
-          [KEYFRAME_COLOR, HOVER_COLOR, SELECTED_COLOR, OBJECT_COLOR].forEach(geometryFor);
           const canvas = p.canvas;
           canvas.tabIndex = 0;
           canvas.setAttribute('role', 'img');
@@ -124,23 +130,26 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       p.windowResized = resize;
 
       p.draw = () => {
-        if (!geometryFor) return;
+        if (!meshes) return;
         store.advance(p.deltaTime / 1000);
         refreshBatches();
         const t1 = performance.now();
         const view = store.view;
         p.background(...BACKGROUND);
         camera.update();
-        p.ambientLight(120);
-        p.directionalLight(255, 255, 255, 0.35, 0.5, -1);
-        p.directionalLight(90, 90, 100, -0.5, -0.3, 0.6);
         const density = p.pixelDensity();
         const { viewProj } = camera.matrices;
         lines.draw(batches.grid, viewProj, density);
         if (view.path) lines.draw(batches.path, viewProj, density);
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
-        if (view.keyframes) drawKeyframes(p, store, geometryFor, drag.hovered);
+        const poses = writePoses(instances, store, {
+          hovered: drag.hovered,
+          showKeyframes: view.keyframes,
+          showObjects: view.object,
+        });
+        instances = poses.instances;
+        meshes.draw(instances, poses.count, viewProj, LIGHTS);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';
@@ -150,7 +159,6 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
             view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
           store.selected,
         );
-        if (view.object) drawObjects(p, store, geometryFor);
         drawTimes.add(performance.now() - t1);
         if (resolveFirstFrame) {
           performance.mark('first-sketch-frame');

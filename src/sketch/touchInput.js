@@ -16,7 +16,7 @@ export const LONG_PRESS_MS = 450;
 export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChange }) {
   /** Active touches: pointerId → [x, y] in canvas CSS pixels. */
   const touches = new Map();
-  /** One finger: { kind: 'keyframe' | 'orbit', start, last, mode, started, timer }. */
+  /** One finger: { kind: 'keyframe' | 'orbit', start, last, mode, started, downAt, timer }. */
   let single = null;
   /** Two fingers: the distance and midpoint of the previous move. */
   let pinch = null;
@@ -57,14 +57,14 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
       const index = drag.keyframeAt(at[0], at[1]);
       if (index >= 0) {
         const mode = getDragMode();
-        single = { kind: 'keyframe', start: at, last: at, mode, started: false, timer: 0 };
-        // A finger that rests on the keyframe turns it; one that moves at once moves it.
+        const downAt = event.timeStamp;
+        single = { kind: 'keyframe', start: at, last: at, mode, started: false, downAt, timer: 0 };
+        // A finger that rests on the keyframe turns it; one that moves at once moves it. The
+        // timer only tells the person; the drag decides from the events' own times, so a busy
+        // page that is late with its timers cannot change what a quick drag does.
         if (mode === 'move') {
           single.timer = setTimeout(() => {
-            if (single && !single.started) {
-              single.mode = 'turn';
-              setMode('turn');
-            }
+            if (single && !single.started) setMode('turn');
           }, LONG_PRESS_MS);
         }
         setMode(mode);
@@ -100,6 +100,10 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
       const moved = Math.hypot(at[0] - single.start[0], at[1] - single.start[1]);
       if (moved < TOUCH_SLOP) return;
       clearTimeout(single.timer);
+      if (single.mode === 'move' && event.timeStamp - single.downAt >= LONG_PRESS_MS) {
+        single.mode = 'turn';
+      }
+      setMode(single.mode);
       // Grab at the first touch point, so the keyframe keeps its offset under the finger.
       single.started = drag.handlePress(single.start[0], single.start[1], single.mode);
       if (!single.started) {

@@ -27,18 +27,36 @@ const keyframesOutside = (page) =>
       .map(([i]) => i);
   });
 
-/** Sends real touches: `steps` is a list of touch-point lists in canvas CSS pixels. */
-async function touch(page, cdp, steps) {
+/**
+ * Sends real touches: `steps` is a list of touch-point lists in canvas CSS pixels, 16 ms
+ * apart in the events' own time stamps (from `holdMs` after the first), however long the
+ * busy machine takes to deliver them. The fingers are lifted even when a step fails.
+ */
+async function touch(page, cdp, steps, { holdMs = 0 } = {}) {
   const box = await page.locator('#sketch canvas').boundingBox();
   const toViewport = (points) =>
     points.map(({ x, y }, id) => ({ x: box.x + x, y: box.y + y, id, radiusX: 4, radiusY: 4 }));
-  for (let k = 0; k < steps.length; k++) {
-    const type = k === 0 ? 'touchStart' : 'touchMove';
-    await cdp.send('Input.dispatchTouchEvent', { type, touchPoints: toViewport(steps[k]) });
+  const start = Date.now() / 1000;
+  const at = (k) => start + (k === 0 ? 0 : holdMs / 1000 + 0.016 * k);
+  try {
+    for (let k = 0; k < steps.length; k++) {
+      const type = k === 0 ? 'touchStart' : 'touchMove';
+      const touchPoints = toViewport(steps[k]);
+      await cdp.send('Input.dispatchTouchEvent', { type, touchPoints, timestamp: at(k) });
+    }
+  } finally {
+    await cdp.send('Input.dispatchTouchEvent', {
+      type: 'touchEnd',
+      touchPoints: [],
+      timestamp: at(steps.length),
+    });
   }
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
   await nextFrames(page, 2);
 }
+
+/** The "Dragging turns keyframes" checkbox (its Shift hint is hidden on a touch screen). */
+const turnToggle = (page) =>
+  page.getByRole('checkbox', { name: 'Dragging turns keyframes', exact: true });
 
 /** A straight one-finger path from `from` to `to` in `n` moves. */
 const line = (from, to, n = 10) =>
@@ -99,9 +117,7 @@ describe('the page on a touch screen', () => {
       const hint = await page.locator('#app-message').textContent();
       expect(hint).toMatch(/finger/);
       expect(hint).not.toMatch(/Shift|wheel/);
-      await expect
-        .poll(() => page.getByLabel('Dragging turns keyframes', { exact: true }).count())
-        .toBe(1);
+      expect(await turnToggle(page).count()).toBe(1);
       const small = await page.evaluate(() =>
         [...document.querySelectorAll('#app :is(button, select, .choice, .control-row)')]
           .filter((e) => e.getClientRects().length > 0)
@@ -152,27 +168,22 @@ describe('the page on a touch screen', () => {
         kf: window.app.keyframes[2],
         at: window.app.screenPositionOf(2),
       }));
-      const box = await page.locator('#sketch canvas').boundingBox();
-      const point = (dx) => [{ x: box.x + before.at.x + dx, y: box.y + before.at.y, id: 0 }];
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: point(0) });
-      await page.waitForFunction(() => window.app.canvas.dataset.touchMode === 'turn');
-      for (let dx = 6; dx <= 60; dx += 6) {
-        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: point(dx) });
-      }
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-      await nextFrames(page, 2);
+      // Held for 800 ms (in the events' time) before it moves.
+      await touch(page, cdp, line(before.at, { x: before.at.x + 60, y: before.at.y }), {
+        holdMs: 800,
+      });
       const turned = await page.evaluate(() => window.app.keyframes[2]);
       expect(turned.position).toEqual(before.kf.position);
       expect(turned.rotation).not.toEqual(before.kf.rotation);
       expect(await page.locator('#app-message').textContent()).toMatch(/Turning/);
 
-      await page.getByLabel('Dragging turns keyframes', { exact: true }).tap();
+      await turnToggle(page).tap();
       const start = await page.evaluate(() => window.app.keyframes[2]);
       await touch(page, cdp, line(before.at, { x: before.at.x, y: before.at.y + 50 }));
       const again = await page.evaluate(() => window.app.keyframes[2]);
       expect(again.position).toEqual(start.position);
       expect(again.rotation).not.toEqual(start.rotation);
-      await page.getByLabel('Dragging turns keyframes', { exact: true }).tap();
+      await turnToggle(page).tap();
       expect(await page.evaluate(() => window.app.dragMode)).toBe('move');
     });
 

@@ -1,0 +1,188 @@
+// The solid models (keyframes, the moving object, overlay objects) in one instanced WebGL2
+// draw call: p5's push / applyMatrix / model / pop cost about 60 µs of JavaScript per model,
+// which at 20 keyframes took most of a frame's budget. The mesh is the plane of poseModel.js,
+// built once by p5's buildGeometry and read back; each instance carries its 3×3 matrix (which
+// need not be a rotation: direct-R frames show their shear), its position and body colour.
+// Lighting follows p5's default (ambientLight(120) and the two directional lights of
+// sketch.js): colour = base · (ambient + 0.73 · Σ max(0, −L·N) · C), computed in world space.
+// Like lineLayer.js it keeps its own program and vertex array, and restores what p5 caches.
+
+const VERTEX = `#version 300 es
+in vec3 aPosition;
+in vec3 aNormal;
+in vec3 aColor;       // the fixed colour (the axis arrows)
+in float aTint;       // 0: aColor, 1: the body colour, 2: the body's trim (darker)
+in vec3 aCol0;
+in vec3 aCol1;
+in vec3 aCol2;
+in vec3 aOffset;
+in vec3 aBody;
+uniform mat4 uViewProj;
+out vec3 vNormal;
+out vec3 vColor;
+void main() {
+  mat3 M = mat3(aCol0, aCol1, aCol2);
+  gl_Position = uViewProj * vec4(M * aPosition + aOffset, 1.0);
+  vNormal = transpose(inverse(M)) * aNormal;
+  vColor = aTint < 0.5 ? aColor : (aTint < 1.5 ? aBody : aBody * 0.55);
+}`;
+
+const FRAGMENT = `#version 300 es
+precision mediump float;
+in vec3 vNormal;
+in vec3 vColor;
+uniform vec3 uAmbient;
+uniform vec3 uLightDir[2];
+uniform vec3 uLightColor[2];
+out vec4 outColor;
+void main() {
+  vec3 n = normalize(gl_FrontFacing ? vNormal : -vNormal);
+  vec3 diffuse = vec3(0.0);
+  for (int j = 0; j < 2; j++) diffuse += max(0.0, dot(-uLightDir[j], n)) * uLightColor[j];
+  outColor = vec4(vColor * (uAmbient + 0.73 * diffuse), 1.0);
+}`;
+
+/** Floats per instance: the matrix's three columns, the position, the body colour. */
+export const INSTANCE_FLOATS = 15;
+/** Floats per vertex: position, normal, fixed colour, tint. */
+const VERTEX_FLOATS = 10;
+/** Marker colours (0..255) the mesh is built with, to tell body and trim from fixed colours. */
+export const BODY_MARKER = [1, 2, 3];
+export const TRIM_MARKER = [4, 5, 6];
+
+function compile(gl, type, source) {
+  const shader = gl.createShader(type);
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
+    throw new Error(`mesh shader: ${gl.getShaderInfoLog(shader)}`);
+  }
+  return shader;
+}
+
+/**
+ * The interleaved vertices and triangle indices of a p5.Geometry built with BODY_MARKER and
+ * TRIM_MARKER fills: { vertices: Float32Array, indices: Uint16Array | Uint32Array }.
+ */
+export function meshFromGeometry(geometry) {
+  const { vertices, vertexNormals, vertexColors, faces } = geometry;
+  const data = new Float32Array(vertices.length * VERTEX_FLOATS);
+  const same = (c, marker) => marker.every((m, k) => Math.round(c[k] * 255) === m);
+  vertices.forEach((v, i) => {
+    const n = vertexNormals[i];
+    const c = vertexColors.slice(i * 4, i * 4 + 3);
+    const tint = same(c, BODY_MARKER) ? 1 : same(c, TRIM_MARKER) ? 2 : 0;
+    data.set([v.x, v.y, v.z, n.x, n.y, n.z, c[0], c[1], c[2], tint], i * VERTEX_FLOATS);
+  });
+  const Index = vertices.length > 65535 ? Uint32Array : Uint16Array;
+  return { vertices: data, indices: Index.from(faces.flat()) };
+}
+
+/**
+ * Writes instance k of `out` (a Float32Array of INSTANCE_FLOATS per instance): the 3×3
+ * column-major R scaled by `scale`, at `position`, with `body` colour ([r, g, b] in 0..1).
+ * `rotations` and `positions` may be flat arrays read at offsets ro and po.
+ */
+export function writeInstance(out, k, R, ro, position, po, scale, body) {
+  const o = k * INSTANCE_FLOATS;
+  for (let j = 0; j < 9; j++) out[o + j] = R[ro + j] * scale;
+  out[o + 9] = position[po];
+  out[o + 10] = position[po + 1];
+  out[o + 11] = position[po + 2];
+  out[o + 12] = body[0];
+  out[o + 13] = body[1];
+  out[o + 14] = body[2];
+}
+
+/**
+ * Creates the layer on WebGL2 context `gl` for `mesh` (meshFromGeometry). Returns
+ * { draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],
+ * directions: [[x, y, z] × 2], colors: [[r, g, b] × 2] } in 0..1.
+ */
+export function createMeshLayer(gl, mesh) {
+  const program = gl.createProgram();
+  gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, VERTEX));
+  gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, FRAGMENT));
+  gl.linkProgram(program);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
+    throw new Error(`mesh program: ${gl.getProgramInfoLog(program)}`);
+  }
+  const loc = (name) => gl.getAttribLocation(program, name);
+  const uniform = (name) => gl.getUniformLocation(program, name);
+  const uViewProj = uniform('uViewProj');
+  const uAmbient = uniform('uAmbient');
+  const uLightDir = uniform('uLightDir');
+  const uLightColor = uniform('uLightColor');
+
+  const vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  const vertexBuffer = gl.createBuffer();
+  gl.bindBuffer(gl.ARRAY_BUFFER, vertexBuffer);
+  gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
+  const perVertex = (name, size, offset) => {
+    gl.enableVertexAttribArray(loc(name));
+    gl.vertexAttribPointer(loc(name), size, gl.FLOAT, false, VERTEX_FLOATS * 4, offset * 4);
+  };
+  perVertex('aPosition', 3, 0);
+  perVertex('aNormal', 3, 3);
+  perVertex('aColor', 3, 6);
+  perVertex('aTint', 1, 9);
+  const instanceBuffer = gl.createBuffer();
+  gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
+  const perInstance = (name, offset) => {
+    gl.enableVertexAttribArray(loc(name));
+    gl.vertexAttribPointer(loc(name), 3, gl.FLOAT, false, INSTANCE_FLOATS * 4, offset * 4);
+    gl.vertexAttribDivisor(loc(name), 1);
+  };
+  perInstance('aCol0', 0);
+  perInstance('aCol1', 3);
+  perInstance('aCol2', 6);
+  perInstance('aOffset', 9);
+  perInstance('aBody', 12);
+  const indexBuffer = gl.createBuffer();
+  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
+  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
+  gl.bindVertexArray(null);
+  const indexType = mesh.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
+  let capacity = 0;
+  const viewProj32 = new Float32Array(16);
+  const lightData = { dir: new Float32Array(6), color: new Float32Array(6) };
+
+  return {
+    /** Draws the first `count` instances of `instances` (see writeInstance). */
+    draw(instances, count, viewProj, lights) {
+      if (count === 0) return;
+      const previousProgram = gl.getParameter(gl.CURRENT_PROGRAM);
+      const depth = gl.isEnabled(gl.DEPTH_TEST);
+      const blending = gl.isEnabled(gl.BLEND);
+      const culling = gl.isEnabled(gl.CULL_FACE);
+      gl.useProgram(program);
+      gl.bindVertexArray(vao);
+      gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
+      if (instances.byteLength > capacity) {
+        gl.bufferData(gl.ARRAY_BUFFER, instances.byteLength, gl.DYNAMIC_DRAW);
+        capacity = instances.byteLength;
+      }
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, instances, 0, count * INSTANCE_FLOATS);
+      viewProj32.set(viewProj);
+      gl.uniformMatrix4fv(uViewProj, false, viewProj32);
+      gl.uniform3fv(uAmbient, lights.ambient);
+      lights.directions.forEach((d, j) => {
+        const length = Math.hypot(d[0], d[1], d[2]);
+        for (let k = 0; k < 3; k++) lightData.dir[j * 3 + k] = d[k] / length;
+        lightData.color.set(lights.colors[j], j * 3);
+      });
+      gl.uniform3fv(uLightDir, lightData.dir);
+      gl.uniform3fv(uLightColor, lightData.color);
+      gl.enable(gl.DEPTH_TEST);
+      gl.disable(gl.BLEND);
+      gl.disable(gl.CULL_FACE);
+      gl.drawElementsInstanced(gl.TRIANGLES, mesh.indices.length, indexType, 0, count);
+      gl.bindVertexArray(null);
+      gl.useProgram(previousProgram);
+      if (!depth) gl.disable(gl.DEPTH_TEST);
+      if (blending) gl.enable(gl.BLEND);
+      if (culling) gl.enable(gl.CULL_FACE);
+    },
+  };
+}
