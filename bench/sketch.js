@@ -12,6 +12,10 @@ const server = await startStaticServer('dist');
 const browser = await launchBrowser();
 const { page, consoleErrors } = await openPage(browser, server.url);
 await page.waitForFunction(() => window.app && window.app.canvas, null, { timeout: 30_000 });
+// Let the parts loaded after the first frame arrive, so that they do not land inside a timing.
+await page.waitForFunction(() => document.getElementById('record')?.dataset.loaded, null, {
+  timeout: 60_000,
+});
 
 const frames = (n) =>
   page.evaluate(
@@ -62,7 +66,7 @@ async function idleDraws(count = 40) {
 }
 
 const rows = [];
-for (const scheme of ['four-point', 'log-exp']) {
+for (const scheme of ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp']) {
   const s = await dragMoves(scheme);
   rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
 }
@@ -149,6 +153,9 @@ for (const [name, update, compute, fill, draw, stride] of rows) {
     String(stride).padStart(13),
   );
 }
+console.log(
+  'goals: update ≤ 2 ms for every scheme, draw() ≤ 0.6 ms of JavaScript with every layer',
+);
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();
 await server.close();

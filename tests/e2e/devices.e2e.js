@@ -27,17 +27,29 @@ const keyframesOutside = (page) =>
       .map(([i]) => i);
   });
 
+/** Touch points in canvas CSS pixels → viewport touch points for CDP. */
+async function viewportPoints(page) {
+  await page.locator('#sketch canvas').scrollIntoViewIfNeeded();
+  const box = await page.locator('#sketch canvas').boundingBox();
+  return (points) =>
+    points.map(({ x, y }, id) => ({ x: box.x + x, y: box.y + y, id, radiusX: 4, radiusY: 4 }));
+}
+
+/** The time stamp (s) of the last touch event sent, so that stamps never go backwards. */
+let lastStamp = 0;
+
 /**
  * Sends real touches: `steps` is a list of touch-point lists in canvas CSS pixels, 16 ms
- * apart in the events' own time stamps (from `holdMs` after the first), however long the
- * busy machine takes to deliver them. The fingers are lifted even when a step fails.
+ * apart in the events' own time stamps (all in the past), however long the busy machine
+ * takes to deliver them: a quick drag stays quick. The fingers are lifted even if a step fails.
  */
-async function touch(page, cdp, steps, { holdMs = 0 } = {}) {
-  const box = await page.locator('#sketch canvas').boundingBox();
-  const toViewport = (points) =>
-    points.map(({ x, y }, id) => ({ x: box.x + x, y: box.y + y, id, radiusX: 4, radiusY: 4 }));
-  const start = Date.now() / 1000;
-  const at = (k) => start + (k === 0 ? 0 : holdMs / 1000 + 0.016 * k);
+async function touch(page, cdp, steps) {
+  const toViewport = await viewportPoints(page);
+  const start = Math.max(lastStamp + 0.001, Date.now() / 1000 - 0.016 * (steps.length + 1));
+  const at = (k) => {
+    lastStamp = start + 0.016 * k;
+    return lastStamp;
+  };
   try {
     for (let k = 0; k < steps.length; k++) {
       const type = k === 0 ? 'touchStart' : 'touchMove';
@@ -102,6 +114,22 @@ describe('the page on a touch screen', () => {
       await page.evaluate(() => window.app.pause());
     });
     afterAll(() => opened?.context.close());
+
+    it('builds the write-up, plots, self-check and recorder after the first frame', async () => {
+      const parts = await page.evaluate(() => ({
+        katex: document.querySelectorAll('#writeup .katex').length,
+        plots: document.querySelectorAll('#plot-speed canvas, #plot-det canvas').length,
+        firstFrame: performance.getEntriesByName('first-sketch-frame').length,
+      }));
+      expect(parts.katex).toBeGreaterThan(10);
+      expect(parts.plots).toBeGreaterThanOrEqual(2);
+      expect(parts.firstFrame).toBe(1);
+      await page.getByRole('button', { name: 'Run checks' }).tap();
+      await page.waitForFunction(
+        () => document.querySelectorAll('#self-check [data-check]').length > 5,
+      );
+      expect(await page.getByRole('button', { name: 'Record WebM video' }).isVisible()).toBe(true);
+    });
 
     it('shows every keyframe inside the canvas, on a screen-suited canvas', async () => {
       expect(await keyframesOutside(page)).toEqual([]);
@@ -168,10 +196,20 @@ describe('the page on a touch screen', () => {
         kf: window.app.keyframes[2],
         at: window.app.screenPositionOf(2),
       }));
-      // Held for 800 ms (in the events' time) before it moves.
-      await touch(page, cdp, line(before.at, { x: before.at.x + 60, y: before.at.y }), {
-        holdMs: 800,
-      });
+      // The finger rests until the page says it will turn the keyframe, then moves.
+      const toViewport = await viewportPoints(page);
+      const send = (type, points) =>
+        cdp.send('Input.dispatchTouchEvent', { type, touchPoints: toViewport(points) });
+      const steps = line(before.at, { x: before.at.x + 60, y: before.at.y });
+      await send('touchStart', steps[0]);
+      try {
+        await page.waitForFunction(() => window.app.canvas.dataset.touchMode === 'turn');
+        for (const points of steps.slice(1)) await send('touchMove', points);
+      } finally {
+        await send('touchEnd', []);
+        lastStamp = Date.now() / 1000;
+      }
+      await nextFrames(page, 2);
       const turned = await page.evaluate(() => window.app.keyframes[2]);
       expect(turned.position).toEqual(before.kf.position);
       expect(turned.rotation).not.toEqual(before.kf.rotation);
@@ -237,22 +275,6 @@ describe('the page on a touch screen', () => {
       await page.waitForFunction(() => window.app.canvas.clientWidth < 400);
       await nextFrames(page, 2);
       expect(await keyframesOutside(page)).toEqual([]);
-    });
-
-    it('builds the write-up, plots, self-check and recorder after the first frame', async () => {
-      const parts = await page.evaluate(() => ({
-        katex: document.querySelectorAll('#writeup .katex').length,
-        plots: document.querySelectorAll('#plot-speed canvas, #plot-det canvas').length,
-        firstFrame: performance.getEntriesByName('first-sketch-frame').length,
-      }));
-      expect(parts.katex).toBeGreaterThan(10);
-      expect(parts.plots).toBeGreaterThanOrEqual(2);
-      expect(parts.firstFrame).toBe(1);
-      await page.getByRole('button', { name: 'Run checks' }).tap();
-      await page.waitForFunction(
-        () => document.querySelectorAll('#self-check [data-check]').length > 5,
-      );
-      expect(await page.getByRole('button', { name: 'Record WebM video' }).isVisible()).toBe(true);
     });
   });
 });

@@ -71,6 +71,8 @@ async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } 
 async function ready(page) {
   await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
+  // The plots are a chunk of their own, built when they near the viewport or at idle time.
+  await page.waitForFunction(() => document.getElementById('plots-slot')?.dataset.loaded);
 }
 
 /** The scheme radio button named `name` among the sketch's controls. */
