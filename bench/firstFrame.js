@@ -3,7 +3,8 @@
 // pages alternating in the same run. Both pages mark 'first-sketch-frame' at the end of their
 // first draw(); the figure is that mark's time from the start of navigation. Also prints the
 // bundle: what the page loads before its first frame and what comes later as chunks.
-// Usage: node bench/firstFrame.js [--no-build] [--runs N]
+// Usage: node bench/firstFrame.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build
+// of the page to time instead of dist/, e.g. one of an older commit)
 import { mkdtemp, readdir, readFile, rm, stat } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -15,8 +16,10 @@ import { startStaticServer } from '../tests/e2e/static-server.js';
 
 const runsArg = process.argv.indexOf('--runs');
 const RUNS = runsArg > 0 ? Number(process.argv[runsArg + 1]) : 7;
+const dirArg = process.argv.indexOf('--dir');
+const DIST = dirArg > 0 ? process.argv[dirArg + 1] : 'dist';
 
-if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
+if (!process.argv.includes('--no-build') && dirArg < 0) await build({ logLevel: 'warn' });
 const bareDir = await mkdtemp(join(tmpdir(), 'bare-p5-'));
 await build({
   configFile: false,
@@ -27,13 +30,22 @@ await build({
   build: { outDir: bareDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2500 },
 });
 
-const page = await startStaticServer('dist');
+const page = await startStaticServer(DIST);
 const bare = await startStaticServer(bareDir);
 const browser = await launchBrowser();
 
 /** Milliseconds from navigation start to the first frame, in a fresh context. */
 async function firstFrame(url) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  // A build without the mark (one from before app.fitView, --dir): the first animation frame
+  // in which window.app exists, the frame of p5's first draw() there, to within one frame.
+  await context.addInitScript(() => {
+    const watch = () => {
+      if (window.app?.canvas) window.__firstFrameFallback = performance.now();
+      else requestAnimationFrame(watch);
+    };
+    requestAnimationFrame(watch);
+  });
   const tab = await context.newPage();
   await tab.goto(url, { timeout: 90_000 });
   const ms = await tab.evaluate(
@@ -42,7 +54,9 @@ async function firstFrame(url) {
         const read = () => {
           const [mark] = performance.getEntriesByName('first-sketch-frame');
           if (mark) resolve(mark.startTime);
-          else requestAnimationFrame(read);
+          else if (window.__firstFrameFallback && !window.app.fitView) {
+            resolve(window.__firstFrameFallback);
+          } else requestAnimationFrame(read);
         };
         read();
       }),
@@ -68,7 +82,7 @@ await bare.close();
 const p = median(times.page);
 const b = median(times.bare);
 console.log(`first sketch frame, median of ${RUNS} fresh contexts each (ms from navigation start)`);
-console.log(`  page (dist/)              ${p.toFixed(0).padStart(6)} ms`);
+console.log(`  page (${DIST})`.padEnd(28) + `${p.toFixed(0).padStart(6)} ms`);
 console.log(`  bare p5 WEBGL, one box    ${b.toFixed(0).padStart(6)} ms`);
 console.log(`  ratio                     ${(p / b).toFixed(2).padStart(6)}×   (goal ≤ 1.2×)`);
 
@@ -87,7 +101,7 @@ async function bundleSizes(dir) {
   return rows;
 }
 const kb = (n) => `${(n / 1000).toFixed(1)} kB`;
-const sizes = await bundleSizes('dist');
+const sizes = await bundleSizes(DIST);
 console.log('bundle (JS and CSS in dist/assets, not counting the self-check worker and fonts)');
 for (const [name, what] of [
   ['eager', 'before the first frame'],

@@ -103,6 +103,23 @@ describe('the page on a touch screen', () => {
     await context.close();
   });
 
+  it('keeps the desktop canvas and fits the view with the F key after a wheel zoom', async () => {
+    const { page, context } = await openPage(browser, inject('baseURL'));
+    await waitForApp(page);
+    expect(await page.evaluate(() => window.app.canvas.clientHeight)).toBe(540);
+    expect(await keyframesOutside(page)).toEqual([]);
+    const box = await page.locator('#sketch canvas').boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    for (let k = 0; k < 6; k++) await page.mouse.wheel(0, -400);
+    await nextFrames(page, 2);
+    expect((await keyframesOutside(page)).length).toBeGreaterThan(0);
+    await page.locator('#sketch canvas').focus();
+    await page.keyboard.press('f');
+    await nextFrames(page, 2);
+    expect(await keyframesOutside(page)).toEqual([]);
+    await context.close();
+  });
+
   describe('on a 390 × 844 phone', () => {
     let opened;
     let page;
