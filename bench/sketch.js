@@ -65,6 +65,9 @@ async function idleDraws(count = 40) {
   return page.evaluate(() => window.app.stats);
 }
 
+// A first drag that is not timed: the first scheme's figures would otherwise include the
+// compilation of the whole drag path.
+await dragMoves('four-point', 20);
 const rows = [];
 for (const scheme of ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp']) {
   const s = await dragMoves(scheme);
