@@ -44,12 +44,15 @@ const input = followInput((next, previous) => {
 say(pointerHint(input));
 
 // ---- Other parts of the page: one chunk each, built after the sketch's first frame. ----
+// The write-up comes at once after it (it also restores the saved or linked setup), the
+// self-check and the recorder when they near the viewport or the browser is idle.
 const byId = (id) => document.getElementById(id);
 loadPart(
   byId('writeup'),
   'write-up',
   () => import('./ui/writeup/index.js').then((m) => m.initPage(app)),
   view.firstFrame,
+  { soon: true },
 );
 loadPart(
   byId('self-check'),

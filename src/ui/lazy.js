@@ -16,9 +16,11 @@ const idle = (fn) =>
 
 /**
  * Resolves once `after` has resolved and then either `element` comes within NEAR_VIEWPORT of
- * the viewport or the browser is idle.
+ * the viewport or the browser is idle; with `soon`, in the next task after `after` (which,
+ * after the first frame's draw(), runs once that frame is painted).
  */
-export function whenNeeded(element, after) {
+export function whenNeeded(element, after, { soon = false } = {}) {
+  if (soon) return after.then(() => new Promise((resolve) => setTimeout(resolve, 0)));
   return after.then(
     () =>
       new Promise((resolve) => {
@@ -44,12 +46,12 @@ export function whenNeeded(element, after) {
 }
 
 /**
- * Loads the part shown in `element` once it is needed (see whenNeeded): `load()` imports the
- * chunk and builds the part. Sets element.dataset.loaded when it is built. Resolves to what
- * `load` returned, or null after showing why it failed.
+ * Loads the part shown in `element` once it is needed (see whenNeeded; `options.soon`): `load()`
+ * imports the chunk and builds the part. Sets element.dataset.loaded when it is built.
+ * Resolves to what `load` returned, or null after showing why it failed.
  */
-export async function loadPart(element, what, load, after) {
-  await whenNeeded(element, after);
+export async function loadPart(element, what, load, after, options) {
+  await whenNeeded(element, after, options);
   try {
     const part = await load();
     element.dataset.loaded = 'true';

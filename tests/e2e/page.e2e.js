@@ -71,7 +71,10 @@ async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } 
 async function ready(page) {
   await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
-  // The plots are a chunk of their own, built when they near the viewport or at idle time.
+}
+
+/** The plots are a chunk of their own, built when they near the viewport or at idle time. */
+async function plotsReady(page) {
   await page.waitForFunction(() => document.getElementById('plots-slot')?.dataset.loaded);
 }
 
@@ -476,6 +479,7 @@ describe('the class page', () => {
 
   it('draws both plots, moves their cursor with the animation, and redraws for direct-R', async () => {
     const { page, context } = await open(browser);
+    await plotsReady(page);
     const speedInk = await inkOf(page, '#plot-speed canvas');
     const detInk = await inkOf(page, '#plot-det canvas');
     expect(speedInk).toBeGreaterThan(2000);
@@ -640,6 +644,7 @@ describe('the class page', () => {
       const { page, consoleErrors, externalRequests, failedRequests } = await open(browser, url);
       await page.evaluate(() => document.fonts.ready);
       expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+      await plotsReady(page);
       expect(await inkOf(page, '#plot-speed canvas')).toBeGreaterThan(2000);
       expect(failedRequests).toEqual([]);
       expect(consoleErrors).toEqual([]);
