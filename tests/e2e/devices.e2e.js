@@ -275,7 +275,10 @@ describe('the page on a touch screen', () => {
       await touch(page, cdp, line({ x: 8, y: 8 }, { x: 150, y: 60 }));
       expect(await page.evaluate(() => window.app.camera.yaw)).not.toBe(yaw);
       expect((await keyframesOutside(page)).length).toBeGreaterThan(0);
+      const orbited = JSON.stringify(await page.evaluate(() => window.app.camera));
       await page.getByRole('button', { name: 'Fit view' }).tap();
+      // The signal that the tap has landed: the camera moves.
+      await page.waitForFunction((before) => JSON.stringify(window.app.camera) !== before, orbited);
       await nextFrames(page, 2);
       expect(await keyframesOutside(page)).toEqual([]);
     });
