@@ -1,6 +1,11 @@
 // Wiring: create the state, the sketch and the controls, and expose them as window.app
 // (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
+// The parts below the sketch (the write-up with KaTeX, its uPlot plots, the self-check and the
+// recorder) are separate chunks, loaded after the sketch's first frame (src/ui/lazy.js).
+import './styles/page.css';
 import './styles/app.css';
+import './styles/lazy.css';
+import './styles/devices.css';
 import { createStore } from './state/store.js';
 import { createAppHandle } from './state/appHandle.js';
 import { createSketch } from './sketch/sketch.js';
@@ -8,11 +13,11 @@ import {
   createControls,
   createKeyframePanel,
   createLegend,
+  followInput,
   installShortcuts,
+  pointerHint,
 } from './ui/controls/index.js';
-import { initSelfCheck } from './ui/selfcheck/index.js';
-import { initRecorder } from './ui/recorder/index.js';
-import { initPage } from './ui/page/index.js';
+import { loadPart } from './ui/lazy.js';
 import { browserStorage } from './state/storage.js';
 
 const message = document.getElementById('app-message');
@@ -23,7 +28,11 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
-const view = await createSketch(store, document.getElementById('sketch'), { say });
+const onTouchMode = (mode) => {
+  if (mode === 'turn') say('Turning the keyframe: drag to turn it, lift the finger to stop.');
+};
+const sketchElement = document.getElementById('sketch');
+const view = await createSketch(store, sketchElement, { say, onTouchMode });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
@@ -32,11 +41,35 @@ createLegend(app, document.getElementById('app-legend'));
 createControls(app, document.getElementById('controls'), say);
 createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
 installShortcuts(app, say);
-say('Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit.');
+const input = followInput((next, previous) => {
+  // Swap the pointer hint for the other input's, unless another message replaced it.
+  if (message.textContent === pointerHint(previous)) say(pointerHint(next));
+});
+say(pointerHint(input));
 
-// The parts of the page around the sketch; storage is null when the browser blocks site
-// data, and every part then works without saving.
+// The parts of the page around the sketch: one chunk each, built after the sketch's first
+// frame. `storage` is null when the browser blocks site data; every part then works without
+// saving.
 const storage = browserStorage();
-initPage(app, { storage });
-initSelfCheck(app, { storage });
-initRecorder(app);
+// The write-up comes at once after it (it also restores the saved or linked setup), the
+// self-check and the recorder when they near the viewport or the browser is idle.
+const byId = (id) => document.getElementById(id);
+loadPart(
+  byId('writeup'),
+  'write-up',
+  () => import('./ui/page/index.js').then((m) => m.initPage(app, { storage })),
+  view.firstFrame,
+  { soon: true },
+);
+loadPart(
+  byId('self-check'),
+  'self-check',
+  () => import('./ui/selfcheck/index.js').then((m) => m.initSelfCheck(app, { storage })),
+  view.firstFrame,
+);
+loadPart(
+  byId('record'),
+  'recorder',
+  () => import('./ui/recorder/index.js').then((m) => m.initRecorder(app)),
+  view.firstFrame,
+);

@@ -4,7 +4,7 @@
  *   hovered: number, dragMode: string, p5: object | null,
  *   screenPositionOf(i: number): { x: number, y: number } | null,
  *   screenPositionOfPoint(point: ArrayLike<number>): { x: number, y: number } | null,
- *   setDragMode(mode: string): void, resetStats(): void }} View what the sketch adds
+ *   setDragMode(mode: string): void, resetStats(): void, fitView(): void }} View what the sketch adds
  * @typedef {Store & View} App window.app: the store's state and methods and the sketch's view
  */
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
@@ -31,5 +31,15 @@ export function createAppHandle(store, view) {
   app.p5 = view.p5;
   app.setDragMode = (mode) => view.setDragMode(mode);
   app.resetStats = () => view.resetStats();
+  /** Frames every keyframe and the whole path (the "Fit view" control). */
+  app.fitView = () => view.fitView();
+  // A new scene (a preset, an imported file, a link, setKeyframes) is framed at once.
+  for (const name of ['setKeyframes', 'loadPreset', 'loadSnapshot']) {
+    app[name] = (...args) => {
+      const result = store[name](...args);
+      view.fitView();
+      return result;
+    };
+  }
   return app;
 }

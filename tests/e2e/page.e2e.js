@@ -74,6 +74,11 @@ async function ready(page) {
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
 }
 
+/** The plots are a chunk of their own, built when they near the viewport or at idle time. */
+async function plotsReady(page) {
+  await page.waitForFunction(() => document.getElementById('plots-slot')?.dataset.loaded);
+}
+
 /** The scheme radio button named `name` among the sketch's controls. */
 const schemeRadio = (page, name) =>
   page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
@@ -505,6 +510,7 @@ describe('the class page', () => {
 
   it('draws both plots, moves their cursor with the animation, and redraws for direct-R', async () => {
     const { page } = await sharedPage();
+    await plotsReady(page);
     const speedInk = await inkOf(page, '#plot-speed canvas');
     const detInk = await inkOf(page, '#plot-det canvas');
     expect(speedInk).toBeGreaterThan(2000);
@@ -715,6 +721,7 @@ describe('the class page', () => {
       const { page, consoleErrors, externalRequests, failedRequests } = await open(browser, url);
       await page.evaluate(() => document.fonts.ready);
       expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+      await plotsReady(page);
       expect(await inkOf(page, '#plot-speed canvas')).toBeGreaterThan(2000);
       expect(failedRequests).toEqual([]);
       expect(consoleErrors).toEqual([]);

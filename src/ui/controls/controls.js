@@ -191,6 +191,8 @@ export function createControls(app, container, say) {
   // Editing.
   const button = (text, action) =>
     h('button', { type: 'button', text, onclick: () => attempt(action) });
+  const fit = button('Fit view', () => app.fitView());
+  fit.title = 'Frame every keyframe and the whole path (F)';
   const add = button('Add keyframe', () => app.insertKeyframe());
   const remove = button('Delete keyframe', () => app.deleteKeyframe());
   const undo = button('Undo', () => app.undo());
@@ -202,13 +204,17 @@ export function createControls(app, container, say) {
     onchange: () => app.setDragMode(turn.checked ? 'turn' : 'move'),
   });
   const editing = h('div', { class: 'control-group editing' }, [
+    fit,
     add,
     remove,
     undo,
     redo,
     h('span', { class: 'choice' }, [
       turn,
-      h('label', { for: turnId, text: 'Dragging turns keyframes (Shift swaps)' }),
+      h('label', { for: turnId }, [
+        'Dragging turns keyframes',
+        h('span', { class: 'mouse-only', text: ' (Shift swaps)' }),
+      ]),
     ]),
   ]);
 

@@ -4,3 +4,4 @@ export { createControls } from './controls.js';
 export { createLegend } from './legend.js';
 export { createKeyframePanel } from './keyframePanel.js';
 export { installShortcuts } from './shortcuts.js';
+export { followInput, pointerHint } from './inputHints.js';

@@ -2,7 +2,7 @@
 export { createDirectR } from './directR.js';
 export { createInvariance } from './invariance.js';
 export { createPhiBall } from './phiBall.js';
-export { createPlots } from './plots.js';
+export { createPlots } from './lazyPlots.js';
 export { createRodriguesTable } from './rodriguesTable.js';
 export { createSideBySide } from './sideBySide.js';
 export { createStepThrough } from './stepThrough.js';
