@@ -1,18 +1,19 @@
-// A small element builder for the write-up: text always goes in as text nodes (never
-// innerHTML), and formulas are typeset by KaTeX from the page's own TeX strings.
-import katex from 'katex';
+// The page's one element builder: text always goes in as text nodes (never innerHTML), and
+// formulas are typeset from the page's own TeX strings by the typesetter the write-up installs
+// (src/ui/page/tex.js, KaTeX), so the sketch's controls use this module without loading KaTeX.
 
 /** A marker for inline math inside `h` children. */
 export const m = (tex) => ({ tex, display: false });
 /** A marker for a display formula inside `h` children. */
 export const M = (tex) => ({ tex, display: true });
 
-/** Typesets `tex` into a new element (span inline, div display); throws on TeX errors. */
-export function typeset(tex, display = false) {
-  const el = document.createElement(display ? 'div' : 'span');
-  el.className = display ? 'math-display' : 'math-inline';
-  katex.render(tex, el, { displayMode: display, throwOnError: true, output: 'htmlAndMathml' });
-  return el;
+let typesetter = () => {
+  throw new TypeError('h: a math child needs the typesetter of src/ui/page/tex.js');
+};
+
+/** Installs `fn(tex, display)`, which returns an element, as the typesetter of math children. */
+export function useTypesetter(fn) {
+  typesetter = fn;
 }
 
 /**
@@ -41,7 +42,7 @@ export function append(el, children) {
     if (typeof child === 'string' || typeof child === 'number') {
       el.appendChild(document.createTextNode(String(child)));
     } else if (child instanceof Node) el.appendChild(child);
-    else if (typeof child.tex === 'string') el.appendChild(typeset(child.tex, child.display));
+    else if (typeof child.tex === 'string') el.appendChild(typesetter(child.tex, child.display));
     else throw new TypeError('h: unsupported child');
   }
   return el;

@@ -3,6 +3,7 @@
 // src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
+import './tex.js';
 import { SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
