@@ -8,6 +8,13 @@ import { StudentCodeError } from './bridge.js';
 /** The functions a student's code must define, by the assignment's names. */
 export const REQUIRED_FUNCTIONS = Object.freeze(['phiToR', 'RTophi']);
 
+/** The functions a student may define as well (checked when written; see subdivideChecks.js). */
+export const OPTIONAL_FUNCTIONS = Object.freeze([
+  'subdivide',
+  'subdivideLinear',
+  'subdivideDirect',
+]);
+
 /** Longest code accepted, in characters (far beyond any real implementation). */
 export const MAX_SOURCE_LENGTH = 100_000;
 
@@ -59,9 +66,9 @@ export function compileStudentCode(source, makeFunction = Function) {
   try {
     factory = makeFunction(
       `"use strict";\n${source}\n;return {` +
-        REQUIRED_FUNCTIONS.map(
-          (name) => `${name}: typeof ${name} === 'function' ? ${name} : undefined`,
-        ).join(', ') +
+        [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS]
+          .map((name) => `${name}: typeof ${name} === 'function' ? ${name} : undefined`)
+          .join(', ') +
         '};',
     );
   } catch (error) {

@@ -1,0 +1,161 @@
+/**
+ * The bridge between a student's subdivide functions and the page's layout.
+ *
+ * A student writes, in the assignment's shapes, `subdivide(positions, rotations)`,
+ * `subdivideLinear(…)` and `subdivideDirect(…)`: `positions` a list of [x, y, z], `rotations` a
+ * list of 3×3 arrays of rows (R[i][j] row i, column j), n + 1 frames in, and
+ * `{ positions, rotations }` with 2n + 1 frames out. The wrapper hands each call fresh plain
+ * arrays, checks every value that comes back (shapes and finite numbers, not the count: that
+ * is a graded check), and says whether the call wrote into the arrays it was given.
+ * Frames on the page's side are `{ positions: Float64Array(3)[], rotations: Float64Array(9)[] }`,
+ * rotations column-major (src/math/rotation.js).
+ */
+import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError } from './bridge.js';
+
+/** The student's subdivide functions: their names, the page's scheme each one is, its rule. */
+export const SUBDIVIDE_VARIANTS = Object.freeze([
+  { fn: 'subdivide', scheme: 'four-point', label: '4-point rule on x and φ (eqs. 3–5)' },
+  { fn: 'subdivideLinear', scheme: 'linear', label: 'linear rule on x and φ (eqs. 1, 2)' },
+  { fn: 'subdivideDirect', scheme: 'direct-r', label: '4-point rule on the entries of R (eq. 6)' },
+]);
+
+/** Most frames a call may return, relative to the 2n + 1 it should (a runaway list stops here). */
+const EXTRA_FRAMES = 64;
+
+function isArrayLike(value) {
+  return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
+}
+
+function callStudent(fn, name, args, locate) {
+  try {
+    return fn(...args);
+  } catch (error) {
+    if (error instanceof StudentCodeError) {
+      throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
+    }
+    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
+    const line = locate(error);
+    const where = line ? ` at line ${line}` : '';
+    throw new StudentCodeError(`${name} threw ${message}${where}`, { fn: name, kind: 'threw' });
+  }
+}
+
+function shapeError(message, fn) {
+  return new StudentCodeError(message, { fn, kind: 'shape' });
+}
+
+/** Returns the Float64Array(3) of a returned position, or throws saying what is wrong. */
+function toPosition(p, fn, k) {
+  if (!isArrayLike(p) || p.length !== 3) {
+    throw shapeError(`${fn} returned positions[${k}] = ${describeShape(p)}, not [x, y, z]`, fn);
+  }
+  const out = new Float64Array(3);
+  for (let d = 0; d < 3; d++) {
+    if (typeof p[d] !== 'number') {
+      throw shapeError(`${fn} returned positions[${k}][${d}] = ${describeShape(p[d])}`, fn);
+    }
+    if (!Number.isFinite(p[d])) {
+      throw new StudentCodeError(`${fn} returned positions[${k}][${d}] = ${p[d]}`, {
+        fn,
+        kind: 'nan',
+      });
+    }
+    out[d] = p[d];
+  }
+  return out;
+}
+
+function toRotation(rows, fn, k) {
+  try {
+    return rowsToMat3(rows, fn);
+  } catch (error) {
+    error.message = `rotations[${k}]: ${error.message}`;
+    throw error;
+  }
+}
+
+/** Returns the list `value` of a result, checked to be a list of at most `most` entries. */
+function resultList(result, key, fn, most) {
+  const list = result?.[key];
+  if (!isArrayLike(list)) {
+    throw shapeError(
+      `${fn} must return { positions, rotations }, but its ${key} is ${describeShape(list)}`,
+      fn,
+    );
+  }
+  if (list.length > most) {
+    throw shapeError(`${fn} returned ${list.length} ${key}, far more than the 2n + 1 expected`, fn);
+  }
+  return list;
+}
+
+/** Returns a description of the first difference between the arrays given and the arrays now. */
+function inputChange(given, positions, rotations) {
+  if (positions.length !== given.positions.length) {
+    return `positions had ${given.positions.length} entries and has ${positions.length} after the call`;
+  }
+  if (rotations.length !== given.rotations.length) {
+    return `rotations had ${given.rotations.length} entries and has ${rotations.length} after the call`;
+  }
+  for (let k = 0; k < positions.length; k++) {
+    for (let d = 0; d < 3; d++) {
+      if (!Object.is(positions[k]?.[d], given.positions[k][d])) {
+        return `positions[${k}][${d}] was ${given.positions[k][d]} and is ${positions[k]?.[d]} after the call`;
+      }
+    }
+    for (let i = 0; i < 3; i++) {
+      for (let j = 0; j < 3; j++) {
+        if (!Object.is(rotations[k]?.[i]?.[j], given.rotations[k][i][j])) {
+          return `rotations[${k}][${i}][${j}] was ${given.rotations[k][i][j]} and is ${rotations[k]?.[i]?.[j]} after the call`;
+        }
+      }
+    }
+  }
+  return null;
+}
+
+/**
+ * Wraps a student's subdivide function `fn` (named `name`) into
+ * `(frames) → { positions, rotations, inputChange }` on the page's layout: `positions` and
+ * `rotations` as the student returned them (any count), `inputChange` null or a sentence on
+ * what the call changed in its arguments. Throws a StudentCodeError for a wrong shape, a
+ * non-finite number or an exception.
+ */
+export function wrapStudentSubdivide(fn, name, { locate = () => null } = {}) {
+  return (frames) => {
+    const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
+    const rotations = frames.rotations.map((R) => mat3ToRows(R));
+    const given = {
+      positions: positions.map((p) => p.slice()),
+      rotations: rotations.map((rows) => rows.map((row) => row.slice())),
+    };
+    const result = callStudent(fn, name, [positions, rotations], locate);
+    const most = 2 * frames.positions.length + EXTRA_FRAMES;
+    const outPositions = Array.from(resultList(result, 'positions', name, most), (p, k) =>
+      toPosition(p, name, k),
+    );
+    const outRotations = Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
+      toRotation(rows, name, k),
+    );
+    return {
+      positions: outPositions,
+      rotations: outRotations,
+      inputChange: inputChange(given, positions, rotations),
+    };
+  };
+}
+
+/**
+ * Returns `{ [fn]: wrapped | undefined }` for the three subdivide functions of a compiled
+ * student source (`{ subdivide?, subdivideLinear?, subdivideDirect? }`, see compile.js).
+ */
+export function wrapStudentSubdivides(compiled, options = {}) {
+  const wrapped = {};
+  for (const { fn } of SUBDIVIDE_VARIANTS) {
+    wrapped[fn] =
+      typeof compiled?.[fn] === 'function'
+        ? wrapStudentSubdivide(compiled[fn], fn, options)
+        : undefined;
+  }
+  return wrapped;
+}
