@@ -31,6 +31,8 @@ function callStudent(fn, name, args, locate) {
     return fn(...args);
   } catch (error) {
     if (error instanceof StudentCodeError) {
+      if (error.fn) throw error;
+      // A forbidden global's getter throws this; keep its message, name the function.
       throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
     }
     const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
@@ -131,17 +133,21 @@ export function wrapStudentSubdivide(fn, name, { locate = () => null } = {}) {
     };
     const result = callStudent(fn, name, [positions, rotations], locate);
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
-    const outPositions = Array.from(resultList(result, 'positions', name, most), (p, k) =>
-      toPosition(p, name, k),
+    // Reading the result can run the student's code too (getters, proxies): name it as theirs.
+    return callStudent(
+      () => ({
+        positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>
+          toPosition(p, name, k),
+        ),
+        rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
+          toRotation(rows, name, k),
+        ),
+        inputChange: inputChange(given, positions, rotations),
+      }),
+      name,
+      [],
+      locate,
     );
-    const outRotations = Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
-      toRotation(rows, name, k),
-    );
-    return {
-      positions: outPositions,
-      rotations: outRotations,
-      inputChange: inputChange(given, positions, rotations),
-    };
   };
 }
 

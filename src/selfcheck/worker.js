@@ -2,7 +2,7 @@
  * The self-check worker: the only place a student's code runs. One worker serves one request
  * and is then terminated by the page (src/selfcheck/client.js), which also stops it after the
  * time limit. Requests:
- *   { type: 'check', source }                        → { type: 'checks', rows }
+ *   { type: 'check', source }                        → { type: 'checks', rows, subdivideRows }
  *   { type: 'animate', source, keyframes, levels, closed, schemes }
  *                                                    → { type: 'paths', paths: { [scheme]: { frames, deviation, frame } } }
  * Any failure of the student's code answers { type: 'error', kind, fn, message }.
@@ -14,6 +14,10 @@ import { compileStudentCode, sourceLineOf } from './compile.js';
 import { lockDown } from './lockdown.js';
 import { densifyWith, largestDeviation, STUDENT_SCHEMES } from './studentPath.js';
 import { packFrames } from './frames.js';
+// subdivide: the student's subdivide functions (issue 11)
+import { wrapStudentSubdivides } from './subdivideBridge.js';
+import { runSubdivideChecks } from './subdivideChecks.js';
+import { addStudentSubdividePaths, subdivideReferencePaths } from './subdividePaths.js';
 
 const post = self.postMessage.bind(self);
 let served = false;
@@ -31,12 +35,19 @@ function answer(request) {
   let reference = null;
   try {
     if (request?.type === 'animate') reference = referencePaths(request);
+    if (request?.type === 'animate') Object.assign(reference, subdivideReferencePaths(request));
     const makeFunction = lockDown(self);
-    const student = wrapStudentFunctions(compileStudentCode(request?.source, makeFunction), {
-      locate: sourceLineOf,
-    });
-    if (request.type === 'check') return [{ type: 'checks', rows: runChecks(student) }, []];
-    if (request.type === 'animate') return animate(request, student, reference);
+    const compiled = compileStudentCode(request?.source, makeFunction);
+    const student = wrapStudentFunctions(compiled, { locate: sourceLineOf });
+    const subdivides = wrapStudentSubdivides(compiled, { locate: sourceLineOf });
+    if (request.type === 'check') {
+      const subdivideRows = runSubdivideChecks(student, subdivides);
+      return [{ type: 'checks', rows: runChecks(student), subdivideRows }, []];
+    }
+    if (request.type === 'animate') {
+      const answer = animate(request, student, reference);
+      return addStudentSubdividePaths(answer, request, subdivides, reference);
+    }
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];
   } catch (error) {
     if (error instanceof StudentCodeError) {

@@ -13,6 +13,7 @@ import { el, sectionById } from './selfCheckPanelElements.js';
 import { summarize } from './selfCheckPanelFormat.js';
 import { createResetDialog } from './selfCheckPanelReset.js';
 import { renderResults } from './selfCheckPanelResults.js';
+import { renderSubdivideResults } from './selfCheckPanelSubdivide.js';
 
 /**
  * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
@@ -39,6 +40,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const status = el('p', { className: 'self-check-status', role: 'status', 'aria-live': 'polite' });
   const savedNote = el('p', { className: 'self-check-saved', 'aria-live': 'polite' });
   const results = el('div', { className: 'self-check-results-box' });
+  const subdivideResults = el('div', { className: 'self-check-subdivide-box' });
   const runButton = el('button', { type: 'button', text: 'Run checks' });
   const animateButton = el('button', { type: 'button', text: 'Animate with my functions' });
   const resetButton = el('button', { type: 'button', text: 'Reset template' });
@@ -54,6 +56,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
       el('code', { text: 'RTophi(R)' }),
       ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
         'They are checked on the cases that break naive code and can drive the animation. ' +
+        'You may add subdivide, subdivideLinear and subdivideDirect (see the end of the template): each one you write is checked too, and animated. ' +
         `Your code runs in a separate worker with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s. ` +
         'It is kept in this browser only.',
     ]),
@@ -67,6 +70,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     el('div', { className: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
     results,
+    subdivideResults,
     animationBox,
     reset.dialog,
   );
@@ -99,6 +103,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     return busy(runButton, async () => {
       report('Running the checks…', 'busy');
       results.replaceChildren();
+      subdivideResults.replaceChildren();
       const answer = await runInWorker({ type: 'check', source: code.value }).result;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
@@ -106,6 +111,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
         return answer;
       }
       results.replaceChildren(renderResults(answer.rows));
+      subdivideResults.replaceChildren(renderSubdivideResults(answer.subdivideRows));
       const allPass = answer.rows.every((row) => row.status === 'pass');
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
       return answer;
@@ -129,6 +135,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     code.value = TEMPLATE;
     const problem = saveCode(code.value, storage);
     results.replaceChildren();
+    subdivideResults.replaceChildren();
     animation.hide();
     report(
       problem ? `The template is back, but could not be kept: ${problem}` : 'The template is back.',

@@ -7,14 +7,29 @@
 import { runInWorker } from '../selfcheck/client.js';
 import { unpackFrames } from '../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../selfcheck/studentPath.js';
+import { validateAnimationPaths } from '../selfcheck/subdivideAnswer.js';
 import { el } from './selfCheckPanelElements.js';
-import { formatError, schemeLabel } from './selfCheckPanelFormat.js';
+import { formatError, formatNumber, schemeLabel } from './selfCheckPanelFormat.js';
 
 /** The overlay id of the student's path. */
 export const OVERLAY_ID = 'self-check';
 
 /** The colour of the student's path and object. */
 export const OVERLAY_COLOR = '#1098ad';
+
+/** The paths the panel can draw: linear and 4-point, and direct R when subdivideDirect is written. */
+const ANIMATED_SCHEMES = [...Object.keys(STUDENT_SCHEMES), 'direct-r'];
+
+/** Returns "(frame 12, t = 1.5)": where a path deviates most, as a frame and in keyframe units. */
+function whereText(p, levels) {
+  if (!p.source) return `(frame ${p.frame})`;
+  return `(frame ${p.frame}, t = ${formatNumber(p.frame / 2 ** levels)})`;
+}
+
+/** Returns the accessible name of a path's radio: "My linear path", "My direct-R path". */
+function radioLabel(scheme) {
+  return `My ${scheme === 'direct-r' ? 'direct-R' : schemeLabel(scheme).toLowerCase()} path`;
+}
 
 /** Returns the request that asks the worker for the student's paths of the app's keyframes. */
 export function animationRequest(app, source) {
@@ -40,37 +55,42 @@ export function createAnimation(app, container, { report, getSource }) {
   let paths = null;
   let current = null;
   let shown = false;
-  const radios = Object.keys(STUDENT_SCHEMES).map((scheme) =>
+  const radios = ANIMATED_SCHEMES.map((scheme) =>
     el('input', {
       type: 'radio',
       name: 'self-check-scheme',
       value: scheme,
       id: `self-check-scheme-${scheme}`,
+      disabled: scheme === 'direct-r',
     }),
   );
+  const directRadio = radios.find((radio) => radio.value === 'direct-r');
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
   const fieldset = el('fieldset', { className: 'self-check-scheme' }, [
     el('legend', { text: 'Which of my paths to draw' }),
     // Names of their own ("My linear path"), apart from the sketch's scheme radios.
     ...radios.map((radio) =>
-      el('label', { for: radio.id }, [radio, ` My ${schemeLabel(radio.value).toLowerCase()} path`]),
+      el('label', { for: radio.id }, [radio, ` ${radioLabel(radio.value)}`]),
     ),
   ]);
   const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });
+  const notes = el('p', { className: 'self-check-subdivide-notes', 'aria-live': 'polite' });
   const hideButton = el('button', { type: 'button', text: 'Hide my path', disabled: true });
-  container.append(fieldset, deviations, hideButton);
+  container.append(fieldset, deviations, notes, hideButton);
 
   function chosenScheme() {
-    return radios.find((radio) => radio.checked)?.value ?? 'four-point';
+    const scheme = radios.find((radio) => radio.checked)?.value ?? 'four-point';
+    return paths && !paths[scheme] ? 'four-point' : scheme;
   }
 
   function draw() {
     if (!paths) return;
     const scheme = chosenScheme();
+    const { fn } = paths[scheme];
     app.setOverlay(OVERLAY_ID, paths[scheme].frames, {
       color: OVERLAY_COLOR,
-      label: `Your functions (${schemeLabel(scheme)})`,
+      label: `Your ${fn ?? 'functions'} (${schemeLabel(scheme)})`,
       closed: paths.closed,
     });
     shown = true;
@@ -83,21 +103,27 @@ export function createAnimation(app, container, { report, getSource }) {
     shown = false;
     hideButton.disabled = true;
     deviations.textContent = '';
+    notes.textContent = '';
+    directRadio.disabled = true;
     app.setOverlay(OVERLAY_ID, null);
   }
 
-  function showDeviations(answer) {
+  function showDeviations(checked, levels) {
     deviations.textContent =
       'Largest deviation from the page’s path: ' +
-      Object.entries(answer.paths)
-        .map(
-          ([scheme, p]) => `${schemeLabel(scheme)} ${formatError(p.deviation)} (frame ${p.frame})`,
-        )
+      Object.entries(checked.paths)
+        .map(([scheme, p]) => {
+          const made = p.fn ? ` from your ${p.fn}` : '';
+          return `${schemeLabel(scheme)}${made} ${formatError(p.deviation)} ${whereText(p, levels)}`;
+        })
         .join(', ') +
       '.';
-    for (const [scheme, p] of Object.entries(answer.paths)) {
-      deviations.dataset[scheme === 'linear' ? 'linear' : 'fourPoint'] = String(p.deviation);
+    const keys = { linear: 'linear', 'four-point': 'fourPoint', 'direct-r': 'directR' };
+    for (const [scheme, p] of Object.entries(checked.paths)) {
+      deviations.dataset[keys[scheme]] = String(p.deviation);
+      deviations.dataset[`${keys[scheme]}Source`] = p.source ?? 'conversions';
     }
+    notes.textContent = checked.notes.join(' ');
   }
 
   async function animate(source) {
@@ -118,19 +144,25 @@ export function createAnimation(app, container, { report, getSource }) {
       report(`Your path could not be drawn: ${answer.message}`, 'error');
       return answer;
     }
+    let checked;
     try {
+      checked = validateAnimationPaths(answer, request);
       paths = { closed: request.closed };
-      for (const [scheme, p] of Object.entries(answer.paths)) {
+      for (const [scheme, p] of Object.entries(checked.paths)) {
         paths[scheme] = { ...p, frames: unpackFrames(p.frames) };
       }
+      directRadio.disabled = !paths['direct-r'];
+      if (app.scheme === 'direct-r' && paths['direct-r']) directRadio.checked = true;
       draw();
     } catch (error) {
       hide();
       report(`Your path could not be drawn: ${error.message}`, 'error');
       return { type: 'error', message: error.message };
     }
-    showDeviations(answer);
-    report(`Your ${schemeLabel(chosenScheme())} path is drawn in teal.`, 'ok');
+    showDeviations(checked, request.levels);
+    const { fn } = paths[chosenScheme()];
+    const made = fn ? `, made by your ${fn} applied ${request.levels} times,` : '';
+    report(`Your ${schemeLabel(chosenScheme())} path${made} is drawn in teal.`, 'ok');
     return answer;
   }
 

@@ -34,7 +34,8 @@ export function summarize(rows) {
   return `${passed} of ${rows.length} checks pass.`;
 }
 
-/** Returns the label of a scheme id the student's functions can run: "Linear", "4-point". */
+/** Returns the label of a scheme id the student's functions can run: "Linear", "4-point", "Direct R". */
 export function schemeLabel(scheme) {
+  if (scheme === 'direct-r') return 'Direct R';
   return scheme === 'linear' ? 'Linear' : '4-point';
 }

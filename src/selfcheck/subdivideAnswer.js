@@ -1,0 +1,159 @@
+/**
+ * The page's check of what the worker sends back about a student's subdivide functions: the
+ * rows of the subdivide checks and the paths of "Animate with my functions". The worker ran
+ * student code, so nothing it sends is trusted: every field is checked (known names, bounded
+ * counts and text lengths, finite numbers, links only to the write-up's own #anchors) and a
+ * fresh copy of only the known fields is returned. Anything else throws an Error whose message
+ * the panel shows.
+ */
+import { frameCount } from '../math/path.js';
+import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
+import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
+
+/** Most rows the subdivide checks can give (three functions, seven checks each). */
+export const MAX_ROWS = 24;
+
+const FNS = new Set(SUBDIVIDE_VARIANTS.map((v) => v.fn));
+const SCHEME_OF = Object.fromEntries(SUBDIVIDE_VARIANTS.map((v) => [v.fn, v.scheme]));
+const CHECK_IDS = new Set(['count', 'even', 'values', 'ends', 'levels', 'inputs', 'averages-r', 'lines', 'cubics', 'missing']); // prettier-ignore
+const STATUSES = new Set(['pass', 'fail', 'missing']);
+const ANCHORS = new Set(Object.values(SUBDIVIDE_ANCHORS));
+const PATH_SCHEMES = new Set(['linear', 'four-point', 'direct-r']);
+
+function fail(what) {
+  throw new Error(`The self-check sent back a malformed answer (${what}).`);
+}
+
+function text(value, what, most, { optional = false } = {}) {
+  if (optional && (value === undefined || value === null)) return null;
+  if (typeof value !== 'string' || value.length > most) fail(what);
+  return value;
+}
+
+function integer(value, what, most) {
+  if (!Number.isInteger(value) || value < 0 || value > most) fail(what);
+  return value;
+}
+
+function number(value, what, { optional = false } = {}) {
+  if (optional && (value === undefined || value === null)) return null;
+  if (typeof value !== 'number' || Number.isNaN(value)) fail(what);
+  return value;
+}
+
+function isPlainObject(value) {
+  return value !== null && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
+}
+
+function finite(value, what) {
+  if (!Number.isFinite(value)) fail(what);
+  return value;
+}
+
+/** A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only. */
+function values(value, what) {
+  if (!Array.isArray(value) || value.length !== 3) fail(what);
+  return value.map((entry) => {
+    if (!Array.isArray(entry)) return finite(entry, what);
+    if (entry.length !== 3) fail(what);
+    return entry.map((v) => finite(v, what));
+  });
+}
+
+function worstOf(worst, what) {
+  if (worst === null || worst === undefined) return null;
+  if (!isPlainObject(worst)) fail(what);
+  const out = {
+    error: number(worst.error, `${what} error`, { optional: true }),
+    label: text(worst.label, `${what} label`, 300),
+  };
+  if (worst.message !== undefined) out.message = text(worst.message, `${what} message`, 1000);
+  if (worst.frame !== undefined) out.frame = integer(worst.frame, `${what} frame`, 1e6);
+  if (worst.quantity !== undefined) {
+    if (worst.quantity !== 'position' && worst.quantity !== 'rotation') fail(`${what} quantity`);
+    out.quantity = worst.quantity;
+  }
+  if (worst.yours !== undefined) out.yours = values(worst.yours, `${what} values`);
+  if (worst.rule !== undefined) out.rule = values(worst.rule, `${what} values`);
+  return out;
+}
+
+function hintOf(hint, what) {
+  if (hint === null || hint === undefined) return null;
+  if (!isPlainObject(hint) || !ANCHORS.has(hint.anchor)) fail(`${what} link`);
+  return {
+    text: text(hint.text, `${what} text`, 2000),
+    anchor: hint.anchor,
+    linkText: text(hint.linkText, `${what} link text`, 200),
+  };
+}
+
+/** Returns a checked copy of one row of runSubdivideChecks, or throws. */
+export function validateSubdivideRow(row, index = 0) {
+  const what = `row ${index + 1}`;
+  if (!isPlainObject(row)) fail(what);
+  if (!FNS.has(row.fn) || !CHECK_IDS.has(row.check) || row.id !== `${row.fn}:${row.check}`) {
+    fail(`${what} name`);
+  }
+  if (!STATUSES.has(row.status) || (row.status === 'missing') !== (row.check === 'missing')) {
+    fail(`${what} status`);
+  }
+  const count = integer(row.count, `${what} count`, 1e6);
+  const failures = integer(row.failures, `${what} failures`, count);
+  if ((row.status === 'fail') !== failures > 0) fail(`${what} status`);
+  const out = {
+    id: row.id,
+    fn: row.fn,
+    check: row.check,
+    title: text(row.title, `${what} title`, 300),
+    what: text(row.what, `${what} description`, 300),
+    tolerance: number(row.tolerance, `${what} tolerance`),
+    count,
+    failures,
+    status: row.status,
+    worst: worstOf(row.worst, `${what} worst`),
+    hint: hintOf(row.hint, `${what} hint`),
+    note: text(row.note, `${what} note`, 600, { optional: true }),
+  };
+  if (row.worstDet !== undefined) out.worstDet = number(row.worstDet, `${what} det`);
+  return out;
+}
+
+/** Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws. */
+export function validateSubdivideRows(rows) {
+  if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
+  return rows.map((row, i) => validateSubdivideRow(row, i));
+}
+
+/**
+ * Checks the paths of an 'animate' answer against its `request` (keyframes, levels, closed):
+ * known schemes only, each with the frame count the request makes, a deviation and its frame
+ * in range, and `source`/`fn` naming a subdivide function of that scheme. Returns
+ * `{ paths, notes }` (the frames themselves are unpacked and checked by unpackFrames), or throws.
+ */
+export function validateAnimationPaths(answer, request) {
+  const paths = answer?.paths;
+  if (!isPlainObject(paths)) fail('paths');
+  const count = frameCount(request.keyframes.length, request.levels, request.closed);
+  const out = {};
+  for (const [scheme, path] of Object.entries(paths)) {
+    if (!PATH_SCHEMES.has(scheme) || !isPlainObject(path)) fail(`path ${scheme}`);
+    if (path.frames?.count !== count) fail(`${scheme} frame count`);
+    const checked = {
+      frames: path.frames,
+      deviation: number(path.deviation, `${scheme} deviation`),
+      frame: integer(path.frame, `${scheme} frame`, count - 1),
+    };
+    if (path.source !== undefined || path.fn !== undefined) {
+      if (path.source !== 'subdivide' || SCHEME_OF[path.fn] !== scheme) fail(`${scheme} source`);
+      checked.source = 'subdivide';
+      checked.fn = path.fn;
+    } else if (scheme === 'direct-r') {
+      fail('direct-r source');
+    }
+    out[scheme] = checked;
+  }
+  const notes = answer.subdivideNotes ?? [];
+  if (!Array.isArray(notes) || notes.length > SUBDIVIDE_VARIANTS.length + 1) fail('notes');
+  return { paths: out, notes: notes.map((note, i) => text(note, `note ${i + 1}`, 1000)) };
+}

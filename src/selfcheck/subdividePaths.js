@@ -1,0 +1,82 @@
+/**
+ * "Animate with my functions" with the whole student pipeline: for each subdivide function the
+ * student wrote, the keyframes go through it `levels` times (it calls their own phiToR and
+ * RTophi), and the result is compared with the page's path of the same scheme. Runs in the
+ * worker; the answer's paths keep the shape of studentPath.js's, with `source: 'subdivide'`
+ * and the function's name added.
+ */
+import { densify } from '../math/path.js';
+import { StudentCodeError } from './bridge.js';
+import { packFrames } from './frames.js';
+import { largestDeviation } from './studentPath.js';
+import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
+import { framesOf } from './subdivideReference.js';
+
+/**
+ * Returns the page's direct-R path of an 'animate' request (`{ keyframes, levels, closed }`),
+ * to compute before any student code runs; the linear and 4-point ones the worker makes anyway.
+ */
+export function subdivideReferencePaths(request) {
+  if (request?.closed) return {};
+  return { 'direct-r': densify(request.keyframes, { scheme: 'direct-r', levels: request.levels }) };
+}
+
+/**
+ * Returns `{ positions, rotations }` of `keyframes` put through a wrapped student subdivide
+ * `levels` times. Throws a StudentCodeError when a pass does not return 2n + 1 frames.
+ */
+export function subdivideTimes(wrapped, fn, keyframes, levels) {
+  let frames = framesOf(keyframes);
+  for (let level = 1; level <= levels; level++) {
+    const m = frames.positions.length;
+    const result = wrapped(frames);
+    const p = result.positions.length;
+    const r = result.rotations.length;
+    if (p !== 2 * m - 1 || r !== 2 * m - 1) {
+      throw new StudentCodeError(
+        `${fn} returned ${p} positions and ${r} rotations for ${m} frames at level ${level} (2n + 1 = ${2 * m - 1} expected)`,
+        { fn, kind: 'shape' },
+      );
+    }
+    frames = result;
+  }
+  return frames;
+}
+
+/**
+ * Adds the student's own paths to the worker's answer `[message, transfer]` of an 'animate'
+ * request: for each written subdivide function, `message.paths[scheme]` becomes
+ * `{ frames, deviation, frame, source: 'subdivide', fn }`. A function that fails leaves the
+ * path made with the page's rule (or none, for direct R) and a sentence in
+ * `message.subdivideNotes`. Closed paths keep the page's rule: the assignment's subdivide is
+ * for open ones.
+ */
+export function addStudentSubdividePaths([message, transfer], request, subdivides, reference) {
+  if (message?.type !== 'paths') return [message, transfer];
+  const notes = [];
+  const written = SUBDIVIDE_VARIANTS.filter(({ fn }) => subdivides?.[fn]);
+  if (request.closed && written.length > 0) {
+    notes.push(
+      'Your subdivide functions are for open paths (the ends repeat), so this closed loop is drawn with the page’s rule and your phiToR and RTophi.',
+    );
+  }
+  for (const { fn, scheme } of request.closed ? [] : written) {
+    let frames;
+    try {
+      frames = subdivideTimes(subdivides[fn], fn, request.keyframes, request.levels);
+    } catch (error) {
+      if (!(error instanceof StudentCodeError)) throw error;
+      const instead = message.paths[scheme] ? ' It is drawn with the page’s rule instead.' : '';
+      notes.push(
+        `Your ${fn} could not make the path: ${error.message.replace(/\.$/, '')}.${instead}`,
+      );
+      continue;
+    }
+    const ref = reference[scheme] ?? densify(request.keyframes, { scheme, levels: request.levels });
+    const packed = packFrames(frames);
+    transfer.push(packed.positions.buffer, packed.rotations.buffer);
+    message.paths[scheme] = { frames: packed, ...largestDeviation(frames, ref), source: 'subdivide', fn }; // prettier-ignore
+  }
+  if (notes.length > 0) message.subdivideNotes = notes;
+  return [message, transfer];
+}

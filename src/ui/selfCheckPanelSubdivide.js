@@ -1,0 +1,138 @@
+/**
+ * The results of the student's subdivide functions, below the conversion checks: one group of
+ * rows per function (or one "not written yet" row), each check with pass/fail in words and a
+ * symbol, its worst error, where it failed first (the frame, the student's value and the
+ * rule's), a hint with a link to the write-up, and for subdivideDirect the worst det. The rows
+ * are checked (src/selfcheck/subdivideAnswer.js) before anything is shown.
+ */
+import { validateSubdivideRows } from '../selfcheck/subdivideAnswer.js';
+import { SUBDIVIDE_VARIANTS } from '../selfcheck/subdivideBridge.js';
+import { el } from './selfCheckPanelElements.js';
+import { formatError, formatNumber } from './selfCheckPanelFormat.js';
+import { inputsText } from './selfCheckPanelResults.js';
+
+const STATUS_TEXT = { pass: '✓ Pass', fail: '✗ Fail', missing: '○ Not written yet' };
+
+/** Returns a position or a rotation (3 rows) as code text. */
+export function formatValues(values) {
+  const list = (v) => `[${v.map(formatNumber).join(', ')}]`;
+  return Array.isArray(values[0]) ? `[${values.map(list).join(', ')}]` : list(values);
+}
+
+/** Returns the "where" text of a row's worst case: the input, the frame and both values. */
+export function whereText(worst) {
+  if (!worst) return '';
+  const parts = [worst.label];
+  if (worst.frame !== undefined) parts.push(`frame ${worst.frame}`);
+  if (worst.yours && worst.rule) {
+    const name = worst.quantity === 'rotation' ? 'R' : 'x';
+    parts.push(`your ${name} = ${formatValues(worst.yours)}, the rule’s ${formatValues(worst.rule)}`); // prettier-ignore
+  }
+  return parts.join('; ');
+}
+
+/** Returns the summary of one function's rows: "subdivide: 6 of 7 checks pass." */
+export function summarizeFunction(fn, rows) {
+  if (rows.length === 1 && rows[0].status === 'missing') return `${fn}: not written yet.`;
+  const passed = rows.filter((row) => row.status === 'pass').length;
+  if (passed === rows.length) return `${fn}: all ${rows.length} checks pass.`;
+  return `${fn}: ${passed} of ${rows.length} checks pass.`;
+}
+
+function rowElements(row) {
+  const worst = row.worst;
+  const error = worst?.message ?? (row.status === 'missing' ? '—' : formatError(worst?.error));
+  const cells = [
+    el(
+      'tr',
+      {
+        className: `check ${row.status}`,
+        'data-subdivide-check': row.id,
+        'data-status': row.status,
+      },
+      [
+        // prettier-ignore
+        el('th', { scope: 'row' }, [
+        el('span', { className: 'check-title', text: row.title }),
+        el('span', {
+          className: 'check-what',
+          text: row.status === 'missing' ? row.what : `${row.what}; ${inputsText(row).replace('inputs', 'comparisons')}`, // prettier-ignore
+        }),
+      ]),
+        el('td', { className: 'check-status', text: STATUS_TEXT[row.status] }),
+        el('td', { className: 'check-error', text: error }),
+        el('td', { className: 'check-input', text: whereText(worst) || '—' }),
+      ],
+    ),
+  ];
+  if (row.note) {
+    cells.push(
+      el('tr', { className: 'check-note', 'data-subdivide-note-for': row.id }, [
+        el('td', { colspan: 4, text: row.note }),
+      ]),
+    );
+  }
+  if (row.status === 'fail' && row.hint) {
+    cells.push(
+      el('tr', { className: 'check-hint', 'data-subdivide-hint-for': row.id }, [
+        el('td', { colspan: 4 }, [
+          el('p', { text: row.hint.text }),
+          el('a', { href: row.hint.anchor, text: `Read more: ${row.hint.linkText}` }),
+        ]),
+      ]),
+    );
+  }
+  return cells;
+}
+
+/**
+ * Returns the element showing the subdivide rows of a run, or a message saying why they cannot
+ * be shown when the answer is malformed.
+ */
+export function renderSubdivideResults(untrustedRows) {
+  let rows;
+  try {
+    rows = validateSubdivideRows(untrustedRows ?? []);
+  } catch (error) {
+    return el('p', { className: 'self-check-subdivide-error', 'data-kind': 'error', text: error.message }); // prettier-ignore
+  }
+  const title = el('h3', { id: 'self-check-subdivide-title', text: 'Your subdivide functions' });
+  const groups = SUBDIVIDE_VARIANTS.map((variant) => ({
+    variant,
+    rows: rows.filter((row) => row.fn === variant.fn),
+  })).filter((group) => group.rows.length > 0);
+  const summary = el('p', {
+    className: 'self-check-subdivide-summary',
+    text: groups.map(({ variant, rows: r }) => summarizeFunction(variant.fn, r)).join(' '),
+  });
+  const bodies = groups.map(({ variant, rows: r }) =>
+    el('tbody', { 'data-fn': variant.fn }, [
+      el('tr', { className: 'check-group' }, [
+        el('th', { scope: 'rowgroup', colspan: 4 }, [
+          el('code', { text: variant.fn }),
+          ` — the ${variant.label}`,
+        ]),
+      ]),
+      ...r.flatMap(rowElements),
+    ]),
+  );
+  const table = el('table', { className: 'self-check-results self-check-subdivide-results' }, [
+    el('caption', {
+      text: 'Checked with your own phiToR and RTophi, one pass at a time; values to 1e-12 unless the check says otherwise',
+    }),
+    el('thead', {}, [
+      el('tr', {}, [
+        el('th', { scope: 'col', text: 'Check' }),
+        el('th', { scope: 'col', text: 'Result' }),
+        el('th', { scope: 'col', text: 'Worst error' }),
+        el('th', { scope: 'col', text: 'Where' }),
+      ]),
+    ]),
+    ...bodies,
+  ]);
+  return el('section', { className: 'self-check-subdivide', 'aria-labelledby': title.id }, [
+    title,
+    summary,
+    table,
+  ]);
+}
