@@ -205,7 +205,10 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
 function singlePasses(wrapped, scheme, student, calls) {
   return singlePassCases().map(({ label, frames }) => {
     const run = attempt(() => wrapped(frames));
-    if (run.error) return { label, frames, failure: run.error.message };
+    if (run.error) {
+      calls.push({ label, thrown: run.error.message });
+      return { label, frames, failure: run.error.message };
+    }
     calls.push({ label, inputChange: run.value.inputChange });
     if (!hasCount(run.value, frames.positions.length)) {
       return { label, frames, result: run.value, failure: null, wrongCount: true };
@@ -248,6 +251,7 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
       const label = `${caseLabel}, level ${level} (${m} frames in)`;
       const run = attempt(() => wrapped(frames));
       if (run.error) {
+        calls.push({ label, thrown: run.error.message });
         levels.fail(label, run.error.message, 'threw');
         break;
       }
@@ -290,7 +294,10 @@ function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   const m = frames.positions.length;
   const label = `the frames of level 2 again, every rotation turned by ${TURN.label}`;
   const run = attempt(() => wrapped(frames));
-  if (run.error) return levels.fail(label, run.error.message, 'threw');
+  if (run.error) {
+    calls.push({ label, thrown: run.error.message });
+    return levels.fail(label, run.error.message, 'threw');
+  }
   calls.push({ label, inputChange: run.value.inputChange });
   if (!hasCount(run.value, m)) return levels.fail(label, countMessage(run.value, m), 'levels');
   const reference = attempt(() => referencePass(frames, scheme, student));
@@ -378,7 +385,11 @@ function variantRows(variant, wrapped, student) {
     }
   }
   repeatedPasses(wrapped, scheme, student, tallies, calls, det);
-  for (const { label, inputChange } of calls) {
+  for (const { label, inputChange, thrown } of calls) {
+    if (thrown) {
+      tallies.inputs.fail(label, thrown, 'threw');
+      continue;
+    }
     tallies.inputs.add(
       inputChange ? Infinity : 0,
       () => ({ label, message: inputChange ?? 'unchanged' }),
