@@ -11,16 +11,25 @@
  * checks grade the conversions).
  */
 import { phiToR } from '../math/rotation.js';
-import { subdivide } from '../math/subdivision.js';
+import { FOUR_POINT_TENSION, subdivideFlat } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
 import { randomPhi, seededRandom } from './random.js';
 
-/** Rules of the three variants, as src/math/subdivision.js names them: [positions, rotations]. */
-const RULES = Object.freeze({
-  'four-point': ['four-point', 'four-point'],
-  linear: ['linear', 'linear'],
-  'direct-r': ['four-point', 'four-point'],
+/** The weight w of each variant's rule (subdivision.js): [positions, rotations]. */
+const WEIGHTS = Object.freeze({
+  'four-point': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
+  linear: [0, 0],
+  'direct-r': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
 });
+
+/** Returns one open pass of the rule with weight w on a list of values of `dim` numbers. */
+function subdivideList(values, dim, w) {
+  const n = values.length;
+  const src = new Float64Array(n * dim);
+  values.forEach((v, i) => src.set(v, i * dim));
+  const out = subdivideFlat(src, n, dim, w, false, new Float64Array((2 * n - 1) * dim));
+  return Array.from({ length: 2 * n - 1 }, (_, k) => out.subarray(k * dim, (k + 1) * dim));
+}
 
 /** Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`. */
 export function framesOf(keyframes) {
@@ -36,15 +45,15 @@ export function framesOf(keyframes) {
  * (`phis`: the rule's φ at every index, null for direct-r).
  */
 export function referencePass(frames, scheme, convert) {
-  const [positionRule, rotationRule] = RULES[scheme];
-  const positions = subdivide(frames.positions, positionRule).map((p) => Float64Array.from(p));
+  const [positionWeight, rotationWeight] = WEIGHTS[scheme];
+  const positions = subdivideList(frames.positions, 3, positionWeight);
   if (scheme === 'direct-r') {
-    const rotations = subdivide(frames.rotations, rotationRule).map((R) => Float64Array.from(R));
-    return { positions, rotations, phis: null };
+    return { positions, rotations: subdivideList(frames.rotations, 9, rotationWeight), phis: null };
   }
-  const phis = subdivide(
+  const phis = subdivideList(
     frames.rotations.map((R) => convert.RToPhi(R)),
-    rotationRule,
+    3,
+    rotationWeight,
   );
   const rotations = phis.map((phi, k) =>
     k % 2 === 0 ? Float64Array.from(frames.rotations[k / 2]) : convert.phiToR(phi),
