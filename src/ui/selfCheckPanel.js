@@ -41,6 +41,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const savedNote = el('p', { className: 'self-check-saved', 'aria-live': 'polite' });
   const results = el('div', { className: 'self-check-results-box' });
   const subdivideResults = el('div', { className: 'self-check-subdivide-box' });
+  const subdivideStatus = el('p', { className: 'self-check-subdivide-summary', 'aria-live': 'polite' }); // prettier-ignore
   const runButton = el('button', { type: 'button', text: 'Run checks' });
   const animateButton = el('button', { type: 'button', text: 'Animate with my functions' });
   const resetButton = el('button', { type: 'button', text: 'Reset template' });
@@ -69,6 +70,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     savedNote,
     el('div', { className: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
+    subdivideStatus,
     results,
     subdivideResults,
     animationBox,
@@ -104,6 +106,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
       report('Running the checks…', 'busy');
       results.replaceChildren();
       subdivideResults.replaceChildren();
+      subdivideStatus.textContent = '';
       const answer = await runInWorker({ type: 'check', source: code.value }).result;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
@@ -111,7 +114,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
         return answer;
       }
       results.replaceChildren(renderResults(answer.rows));
-      subdivideResults.replaceChildren(renderSubdivideResults(answer.subdivideRows));
+      const subdivide = renderSubdivideResults(answer.subdivideRows);
+      subdivideResults.replaceChildren(subdivide.element);
+      subdivideStatus.textContent = subdivide.summary;
       const allPass = answer.rows.every((row) => row.status === 'pass');
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
       return answer;
@@ -136,6 +141,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     const problem = saveCode(code.value, storage);
     results.replaceChildren();
     subdivideResults.replaceChildren();
+    subdivideStatus.textContent = '';
     animation.hide();
     report(
       problem ? `The template is back, but could not be kept: ${problem}` : 'The template is back.',

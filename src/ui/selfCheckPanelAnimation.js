@@ -103,6 +103,7 @@ export function createAnimation(app, container, { report, getSource }) {
     shown = false;
     hideButton.disabled = true;
     deviations.textContent = '';
+    for (const key of Object.keys(deviations.dataset)) delete deviations.dataset[key];
     notes.textContent = '';
     directRadio.disabled = true;
     app.setOverlay(OVERLAY_ID, null);

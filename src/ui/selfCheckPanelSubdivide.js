@@ -86,25 +86,27 @@ function rowElements(row) {
 }
 
 /**
- * Returns the element showing the subdivide rows of a run, or a message saying why they cannot
- * be shown when the answer is malformed.
+ * Returns `{ element, summary }`: the element showing the subdivide rows of a run and the
+ * sentence summing them up (for the panel's status), or a message saying why they cannot be
+ * shown when the answer is malformed.
  */
 export function renderSubdivideResults(untrustedRows) {
   let rows;
   try {
     rows = validateSubdivideRows(untrustedRows ?? []);
   } catch (error) {
-    return el('p', { className: 'self-check-subdivide-error', 'data-kind': 'error', text: error.message }); // prettier-ignore
+    const message = `Your subdivide results cannot be shown: ${error.message}`;
+    return {
+      element: el('p', { className: 'self-check-subdivide-error', 'data-kind': 'error', text: message }), // prettier-ignore
+      summary: message,
+    };
   }
   const title = el('h3', { id: 'self-check-subdivide-title', text: 'Your subdivide functions' });
   const groups = SUBDIVIDE_VARIANTS.map((variant) => ({
     variant,
     rows: rows.filter((row) => row.fn === variant.fn),
   })).filter((group) => group.rows.length > 0);
-  const summary = el('p', {
-    className: 'self-check-subdivide-summary',
-    text: groups.map(({ variant, rows: r }) => summarizeFunction(variant.fn, r)).join(' '),
-  });
+  const summary = groups.map(({ variant, rows: r }) => summarizeFunction(variant.fn, r)).join(' ');
   const bodies = groups.map(({ variant, rows: r }) =>
     el('tbody', { 'data-fn': variant.fn }, [
       el('tr', { className: 'check-group' }, [
@@ -130,9 +132,14 @@ export function renderSubdivideResults(untrustedRows) {
     ]),
     ...bodies,
   ]);
-  return el('section', { className: 'self-check-subdivide', 'aria-labelledby': title.id }, [
-    title,
-    summary,
-    table,
-  ]);
+  const element = el(
+    'section',
+    { className: 'self-check-subdivide', 'aria-labelledby': title.id },
+    [
+      // prettier-ignore
+      title,
+      table,
+    ],
+  );
+  return { element, summary };
 }

@@ -103,6 +103,9 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
     expect(await page.locator('.self-check-subdivide-summary').textContent()).toBe(
       'subdivide: all 7 checks pass. subdivideLinear: all 6 checks pass. subdivideDirect: all 7 checks pass.',
     );
+    // How long the worker took for all the checks (printed for the record; no timing assertion).
+    const ms = await page.locator('#self-check [role="status"]').first().getAttribute('data-elapsed-ms'); // prettier-ignore
+    console.log(`all checks with three subdivide functions: ${ms} ms in the worker`);
     const rows = await readRows(page);
     expect(Object.keys(rows)).toHaveLength(20);
     for (const [id, row] of Object.entries(rows)) {
