@@ -172,7 +172,10 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
       window.app.setLevels(3);
     });
     await paste(page, ALL_CORRECT);
-    const before = await page.locator('canvas').first().screenshot();
+    const canvas = page.locator('canvas').first();
+    await canvas.scrollIntoViewIfNeeded();
+    // A loaded machine draws slowly: the screenshot waits for the canvas to hold still.
+    const before = await canvas.screenshot({ timeout: 60_000 });
     await page.getByRole('button', { name: 'Animate with my functions' }).click();
     await expect.poll(() => overlay(page).then((o) => o?.label), { timeout: 20_000 }).toBe('Your subdivide (4-point)'); // prettier-ignore
     const drawn = await overlay(page);
@@ -189,7 +192,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
       'Your 4-point path, made by your subdivide applied 3 times, is drawn in teal.',
     );
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)))); // prettier-ignore
-    const after = await page.locator('canvas').first().screenshot();
+    const after = await canvas.screenshot({ timeout: 60_000 });
     expect(after.equals(before)).toBe(false);
 
     const direct = page.getByRole('radio', { name: 'My direct-R path' });
