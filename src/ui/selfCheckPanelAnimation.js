@@ -77,7 +77,8 @@ export function createAnimation(app, container, { report, getSource }) {
   const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });
   const notes = el('p', { className: 'self-check-subdivide-notes', 'aria-live': 'polite' });
   const hideButton = el('button', { type: 'button', text: 'Hide my path', disabled: true });
-  container.append(fieldset, deviations, notes, hideButton);
+  const worstButton = el('button', { type: 'button', text: 'Go to the largest deviation', disabled: true }); // prettier-ignore
+  container.append(fieldset, deviations, notes, worstButton, hideButton);
 
   function chosenScheme() {
     const scheme = radios.find((radio) => radio.checked)?.value ?? 'four-point';
@@ -95,6 +96,7 @@ export function createAnimation(app, container, { report, getSource }) {
     });
     shown = true;
     hideButton.disabled = false;
+    worstButton.disabled = false;
   }
 
   function hide() {
@@ -102,6 +104,7 @@ export function createAnimation(app, container, { report, getSource }) {
     paths = null;
     shown = false;
     hideButton.disabled = true;
+    worstButton.disabled = true;
     deviations.textContent = '';
     for (const key of Object.keys(deviations.dataset)) delete deviations.dataset[key];
     notes.textContent = '';
@@ -167,7 +170,22 @@ export function createAnimation(app, container, { report, getSource }) {
     return answer;
   }
 
+  /** Pauses playback at the frame where the drawn path is farthest from the page's. */
+  function goToWorst() {
+    if (!paths) return;
+    const scheme = chosenScheme();
+    const { frame, frames } = paths[scheme];
+    const count = frames.positions.length;
+    app.pause?.();
+    app.setTime(paths.closed ? frame / count : frame / Math.max(1, count - 1));
+    report(
+      `Paused at frame ${frame}, where your ${schemeLabel(scheme)} path is farthest from the page’s.`,
+      'ok',
+    );
+  }
+
   for (const radio of radios) radio.addEventListener('change', draw);
+  worstButton.addEventListener('click', goToWorst);
   hideButton.addEventListener('click', () => {
     hide();
     report('Your path is hidden.', 'ok');

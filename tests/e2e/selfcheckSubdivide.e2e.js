@@ -215,6 +215,13 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
     const drawn = await overlay(page);
     expect(drawn.label).toBe('Your subdivide (4-point)');
     expect(drawn.worst).toBeGreaterThan(0.05);
+    await page.getByRole('button', { name: 'Go to the largest deviation' }).click();
+    const frame = Number(/4-point from your subdivide \S+ \(frame (\d+)/.exec(await deviation.textContent())[1]); // prettier-ignore
+    await expect.poll(() => page.evaluate(() => window.app.frameIndex), { timeout: 10_000 }).toBe(frame); // prettier-ignore
+    expect(await page.evaluate(() => window.app.playing)).toBe(false);
+    expect(await page.locator('#self-check [role="status"]').first().textContent()).toBe(
+      `Paused at frame ${frame}, where your 4-point path is farthest from the page’s.`,
+    );
     // The linear path still comes from the page's rule with the student's conversions.
     expect(await deviation.getAttribute('data-linear-source')).toBe('conversions');
     expect(await deviation.textContent()).toMatch(/^Largest deviation from the page’s path: Linear \d\.\de-\d+ \(frame \d+\), 4-point from your subdivide \d\.\de-\d \(frame \d+, t = [\d.]+\)\.$/); // prettier-ignore
