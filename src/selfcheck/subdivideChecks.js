@@ -54,6 +54,19 @@ const CHECK_TEXT = {
   cubics: ['Cubics', 'keyframes on cubics in x and φ: x(1.5) and φ(1.5) on them, to 1e-9'],
 };
 
+/** What differs for one variant: linear has no end rule; direct R's R are in averages-r. */
+const VARIANT_TEXT = {
+  linear: {
+    values: 'the rule’s x and φ at every inserted frame, to 1e-12 (linear needs no end rule)',
+  },
+  'direct-r': {
+    values: 'the inserted positions by eq. (3), to 1e-12, away from the ends (R: “Averages R”)',
+    ends: 'the first and last inserted positions repeat the end value (R: “Averages R”)',
+    levels: 'each pass on the previous pass’s frames (7, 13, … 193): counts, positions',
+    'averages-r': 'inserted R are eq. (6) on the entries, to 1e-12, at every level',
+  },
+};
+
 /** The checks of each variant, in the order they are shown. */
 const CHECKS_OF = {
   'four-point': ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'cubics'],
@@ -432,7 +445,8 @@ function detNote(det) {
 }
 
 function rowOf(variant, id, tally, { det }) {
-  const [title, what] = CHECK_TEXT[id];
+  const [title, generalWhat] = CHECK_TEXT[id];
+  const what = VARIANT_TEXT[variant.scheme]?.[id] ?? generalWhat;
   const status = tally.failures > 0 ? 'fail' : 'pass';
   const row = {
     id: `${variant.fn}:${id}`,
