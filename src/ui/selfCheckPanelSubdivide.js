@@ -132,14 +132,8 @@ export function renderSubdivideResults(untrustedRows) {
     ]),
     ...bodies,
   ]);
-  const element = el(
-    'section',
-    { className: 'self-check-subdivide', 'aria-labelledby': title.id },
-    [
-      // prettier-ignore
-      title,
-      table,
-    ],
-  );
+  // A group inside the panel's own section, not a section (a landmark) of its own.
+  const attributes = { className: 'self-check-subdivide', role: 'group', 'aria-labelledby': title.id }; // prettier-ignore
+  const element = el('div', attributes, [title, table]);
   return { element, summary };
 }
