@@ -15,7 +15,18 @@ export const MAX_ROWS = 24;
 
 const FNS = new Set(SUBDIVIDE_VARIANTS.map((v) => v.fn));
 const SCHEME_OF = Object.fromEntries(SUBDIVIDE_VARIANTS.map((v) => [v.fn, v.scheme]));
-const CHECK_IDS = new Set(['count', 'even', 'values', 'ends', 'levels', 'inputs', 'averages-r', 'lines', 'cubics', 'missing']); // prettier-ignore
+const CHECK_IDS = new Set([
+  'count',
+  'even',
+  'values',
+  'ends',
+  'levels',
+  'inputs',
+  'averages-r',
+  'lines',
+  'cubics',
+  'missing',
+]);
 const STATUSES = new Set(['pass', 'fail', 'missing']);
 const ANCHORS = new Set(Object.values(SUBDIVIDE_ANCHORS));
 const PATH_SCHEMES = new Set(['linear', 'four-point', 'direct-r']);
@@ -42,7 +53,9 @@ function number(value, what, { optional = false } = {}) {
 }
 
 function isPlainObject(value) {
-  return value !== null && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
+  return (
+    value !== null && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype
+  );
 }
 
 function finite(value, what) {

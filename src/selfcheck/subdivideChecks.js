@@ -116,7 +116,13 @@ function vectorDetail(label, frame, quantity, yours, rule) {
 }
 
 function rotationDetail(label, frame, yours, rule) {
-  return () => ({ label, frame, quantity: 'rotation', yours: mat3ToRows(yours), rule: mat3ToRows(rule) }); // prettier-ignore
+  return () => ({
+    label,
+    frame,
+    quantity: 'rotation',
+    yours: mat3ToRows(yours),
+    rule: mat3ToRows(rule),
+  });
 }
 
 /** Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`. */
@@ -155,7 +161,10 @@ function compareKept(tally, label, frames, result, { rotations = true } = {}) {
     tally.add(vectorDistance(q, p), vectorDetail(label, 2 * i, 'position', q, p));
     if (!rotations) return;
     const R = result.rotations[2 * i];
-    tally.add(matrixDistance(R, frames.rotations[i]), rotationDetail(label, 2 * i, R, frames.rotations[i])); // prettier-ignore
+    tally.add(
+      matrixDistance(R, frames.rotations[i]),
+      rotationDetail(label, 2 * i, R, frames.rotations[i]),
+    );
   });
 }
 
@@ -168,7 +177,6 @@ function compareInserted(
   indices,
   { positions = true, rotations = true, hintKey = null, positionHintKey = hintKey } = {},
 ) {
-  // prettier-ignore
   for (const i of indices) {
     const k = 2 * i + 1;
     if (positions) {
@@ -257,7 +265,6 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
     index,
     { label: caseLabel, frames: start, levels: passes },
   ] of repeatedCases().entries()) {
-    // prettier-ignore
     let frames = start;
     for (let level = 1; level <= passes; level++) {
       const m = frames.positions.length;
@@ -287,7 +294,14 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
         positionHintKey: 'levels',
       });
       if (direct) {
-        compareInserted(tallies['averages-r'], label, result, reference.value, insertedIndices(m, 'all'), { positions: false }); // prettier-ignore
+        compareInserted(
+          tallies['averages-r'],
+          label,
+          result,
+          reference.value,
+          insertedIndices(m, 'all'),
+          { positions: false },
+        );
         trackDet(det, result.rotations, label);
       }
       if (!direct && level === 2 && index === 0) {
@@ -355,7 +369,9 @@ function variantRows(variant, wrapped, student) {
   const calls = [];
   const det = { deviation: -1, det: NaN, label: '', frame: 0 };
   const singles = singlePasses(wrapped, scheme, student, calls);
-  const singleChecks = CHECKS_OF[scheme].filter((id) => ['count', 'even', 'values', 'ends', 'averages-r'].includes(id)); // prettier-ignore
+  const singleChecks = CHECKS_OF[scheme].filter((id) =>
+    ['count', 'even', 'values', 'ends', 'averages-r'].includes(id),
+  );
   const valueIndices = scheme === 'linear' ? 'all' : 'inner';
   for (const run of singles) {
     const m = run.frames.positions.length;
@@ -393,7 +409,14 @@ function variantRows(variant, wrapped, student) {
       }
     }
     if (direct) {
-      compareInserted(tallies['averages-r'], run.label, result, reference, insertedIndices(m, 'all'), { positions: false }); // prettier-ignore
+      compareInserted(
+        tallies['averages-r'],
+        run.label,
+        result,
+        reference,
+        insertedIndices(m, 'all'),
+        { positions: false },
+      );
       trackDet(det, result.rotations, run.label);
     }
   }

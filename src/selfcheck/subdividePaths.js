@@ -75,7 +75,12 @@ export function addStudentSubdividePaths([message, transfer], request, subdivide
     const ref = reference[scheme] ?? densify(request.keyframes, { scheme, levels: request.levels });
     const packed = packFrames(frames);
     transfer.push(packed.positions.buffer, packed.rotations.buffer);
-    message.paths[scheme] = { frames: packed, ...largestDeviation(frames, ref), source: 'subdivide', fn }; // prettier-ignore
+    message.paths[scheme] = {
+      frames: packed,
+      ...largestDeviation(frames, ref),
+      source: 'subdivide',
+      fn,
+    };
   }
   if (notes.length > 0) message.subdivideNotes = notes;
   return [message, transfer];

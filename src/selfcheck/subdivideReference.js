@@ -94,7 +94,10 @@ export const END_READINGS = Object.freeze([
  */
 export function endValueWith(values, end, outside) {
   const last = values.length - 1;
-  const [a, b, c] = end === 0 ? [values[0], values[1], values[2] ?? values[1]] : [values[last], values[last - 1], values[last - 2] ?? values[last - 1]]; // prettier-ignore
+  const [a, b, c] =
+    end === 0
+      ? [values[0], values[1], values[2] ?? values[1]]
+      : [values[last], values[last - 1], values[last - 2] ?? values[last - 1]];
   return Array.from(a, (_, d) => (-outside[d] + 9 * a[d] + 9 * b[d] - c[d]) / 16);
 }
 
@@ -166,7 +169,10 @@ export function repeatedCases() {
 }
 
 /** The turn every rotation of a pass's output is given before it goes in again (re-derived φ). */
-export const TURN = Object.freeze({ label: '0.4 rad about (1, 2, 2)/3', phi: [0.4 / 3, 0.8 / 3, 0.8 / 3] }); // prettier-ignore
+export const TURN = Object.freeze({
+  label: '0.4 rad about (1, 2, 2)/3',
+  phi: [0.4 / 3, 0.8 / 3, 0.8 / 3],
+});
 
 /** Returns x(t) = a + b t + c t² + d t³ (c = d = 0 for a line) at t for coefficient rows. */
 export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {

@@ -41,7 +41,10 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const savedNote = el('p', { className: 'self-check-saved', 'aria-live': 'polite' });
   const results = el('div', { className: 'self-check-results-box' });
   const subdivideResults = el('div', { className: 'self-check-subdivide-box' });
-  const subdivideStatus = el('p', { className: 'self-check-subdivide-summary', 'aria-live': 'polite' }); // prettier-ignore
+  const subdivideStatus = el('p', {
+    className: 'self-check-subdivide-summary',
+    'aria-live': 'polite',
+  });
   const runButton = el('button', { type: 'button', text: 'Run checks' });
   const animateButton = el('button', { type: 'button', text: 'Animate with my functions' });
   const resetButton = el('button', { type: 'button', text: 'Reset template' });

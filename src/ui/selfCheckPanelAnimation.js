@@ -77,7 +77,11 @@ export function createAnimation(app, container, { report, getSource }) {
   const deviations = el('p', { className: 'self-check-deviation', 'aria-live': 'polite' });
   const notes = el('p', { className: 'self-check-subdivide-notes', 'aria-live': 'polite' });
   const hideButton = el('button', { type: 'button', text: 'Hide my path', disabled: true });
-  const worstButton = el('button', { type: 'button', text: 'Go to the largest deviation', disabled: true }); // prettier-ignore
+  const worstButton = el('button', {
+    type: 'button',
+    text: 'Go to the largest deviation',
+    disabled: true,
+  });
   container.append(fieldset, deviations, notes, worstButton, hideButton);
 
   function chosenScheme() {

@@ -26,7 +26,9 @@ export function whereText(worst) {
   if (worst.frame !== undefined) parts.push(`frame ${worst.frame}`);
   if (worst.yours && worst.rule) {
     const name = worst.quantity === 'rotation' ? 'R' : 'x';
-    parts.push(`your ${name} = ${formatValues(worst.yours)}, the rule’s ${formatValues(worst.rule)}`); // prettier-ignore
+    parts.push(
+      `your ${name} = ${formatValues(worst.yours)}, the rule’s ${formatValues(worst.rule)}`,
+    );
   }
   return parts.join('; ');
 }
@@ -51,14 +53,16 @@ function rowElements(row) {
         'data-status': row.status,
       },
       [
-        // prettier-ignore
         el('th', { scope: 'row' }, [
-        el('span', { className: 'check-title', text: row.title }),
-        el('span', {
-          className: 'check-what',
-          text: row.status === 'missing' ? row.what : `${row.what}; ${inputsText(row).replace('inputs', 'comparisons')}`, // prettier-ignore
-        }),
-      ]),
+          el('span', { className: 'check-title', text: row.title }),
+          el('span', {
+            className: 'check-what',
+            text:
+              row.status === 'missing'
+                ? row.what
+                : `${row.what}; ${inputsText(row).replace('inputs', 'comparisons')}`,
+          }),
+        ]),
         el('td', { className: 'check-status', text: STATUS_TEXT[row.status] }),
         el('td', { className: 'check-error', text: error }),
         el('td', { className: 'check-input', text: whereText(worst) || '—' }),
@@ -97,7 +101,11 @@ export function renderSubdivideResults(untrustedRows) {
   } catch (error) {
     const message = `Your subdivide results cannot be shown: ${error.message}`;
     return {
-      element: el('p', { className: 'self-check-subdivide-error', 'data-kind': 'error', text: message }), // prettier-ignore
+      element: el('p', {
+        className: 'self-check-subdivide-error',
+        'data-kind': 'error',
+        text: message,
+      }),
       summary: message,
     };
   }
@@ -133,7 +141,11 @@ export function renderSubdivideResults(untrustedRows) {
     ...bodies,
   ]);
   // A group inside the panel's own section, not a section (a landmark) of its own.
-  const attributes = { className: 'self-check-subdivide', role: 'group', 'aria-labelledby': title.id }; // prettier-ignore
+  const attributes = {
+    className: 'self-check-subdivide',
+    role: 'group',
+    'aria-labelledby': title.id,
+  };
   const element = el('div', attributes, [title, table]);
   return { element, summary };
 }
