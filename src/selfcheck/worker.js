@@ -45,8 +45,8 @@ function answer(request) {
       return [{ type: 'checks', rows: runChecks(student), subdivideRows }, []];
     }
     if (request.type === 'animate') {
-      const answer = animate(request, student, reference);
-      return addStudentSubdividePaths(answer, request, subdivides, reference);
+      const paths = animate(request, student, reference);
+      return addStudentSubdividePaths(paths, request, subdivides, reference);
     }
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];
   } catch (error) {
