@@ -14,18 +14,27 @@ import { runSubdivideChecks } from '../src/selfcheck/subdivideChecks.js';
 import { subdivideTimes } from '../src/selfcheck/subdividePaths.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
 
-/** Median milliseconds of fn over repeated runs after a warm-up, for about `budgetMs`. */
+/**
+ * Median wall milliseconds of fn over repeated runs after a warm-up, for about `budgetMs`, its
+ * worst, and the mean CPU milliseconds of the process per run (less swayed by a busy machine).
+ */
 function time(fn, budgetMs = 1500) {
   for (let k = 0; k < 3; k++) fn();
   const samples = [];
   const start = performance.now();
+  const cpu0 = process.cpuUsage();
   while (performance.now() - start < budgetMs || samples.length < 5) {
     const t0 = performance.now();
     fn();
     samples.push(performance.now() - t0);
   }
+  const cpu = process.cpuUsage(cpu0);
   samples.sort((a, b) => a - b);
-  return { median: samples[Math.floor(samples.length / 2)], worst: samples.at(-1) };
+  return {
+    median: samples[Math.floor(samples.length / 2)],
+    worst: samples.at(-1),
+    cpu: (cpu.user + cpu.system) / 1000 / samples.length,
+  };
 }
 
 const compiled = compileStudentCode(ALL_CORRECT);
@@ -36,8 +45,8 @@ const conversions = time(() => runChecks(student));
 const subdivide = time(() => runSubdivideChecks(student, subdivides));
 console.log('self-check, one "Run checks" (median and worst of repeated runs, ms)\n');
 console.table([
-  { part: 'conversion checks (baseline)', ms: conversions.median.toFixed(1), 'worst ms': conversions.worst.toFixed(1) }, // prettier-ignore
-  { part: 'subdivide checks, 3 functions', ms: subdivide.median.toFixed(1), 'worst ms': subdivide.worst.toFixed(1), 'vs baseline': `${(subdivide.median / conversions.median).toFixed(1)}×` }, // prettier-ignore
+  { part: 'conversion checks (baseline)', ms: conversions.median.toFixed(1), 'worst ms': conversions.worst.toFixed(1), 'cpu ms': conversions.cpu.toFixed(1) }, // prettier-ignore
+  { part: 'subdivide checks, 3 functions', ms: subdivide.median.toFixed(1), 'worst ms': subdivide.worst.toFixed(1), 'cpu ms': subdivide.cpu.toFixed(1), 'vs baseline (cpu)': `${(subdivide.cpu / conversions.cpu).toFixed(1)}×`, 'vs baseline': `${(subdivide.median / conversions.median).toFixed(1)}×` }, // prettier-ignore
 ]);
 
 const N = 20;

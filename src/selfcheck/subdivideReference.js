@@ -22,13 +22,24 @@ const WEIGHTS = Object.freeze({
   'direct-r': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
 });
 
-/** Returns one open pass of the rule with weight w on a list of values of `dim` numbers. */
+/**
+ * Returns one open pass of the rule with weight w on a list of values of `dim` numbers, as plain
+ * arrays (many small typed-array views cost more than the pass itself).
+ */
 function subdivideList(values, dim, w) {
   const n = values.length;
   const src = new Float64Array(n * dim);
-  values.forEach((v, i) => src.set(v, i * dim));
+  for (let i = 0; i < n; i++) {
+    for (let d = 0; d < dim; d++) src[i * dim + d] = values[i][d];
+  }
   const out = subdivideFlat(src, n, dim, w, false, new Float64Array((2 * n - 1) * dim));
-  return Array.from({ length: 2 * n - 1 }, (_, k) => out.subarray(k * dim, (k + 1) * dim));
+  const list = new Array(2 * n - 1);
+  for (let k = 0; k < list.length; k++) {
+    const v = new Array(dim);
+    for (let d = 0; d < dim; d++) v[d] = out[k * dim + d];
+    list[k] = v;
+  }
+  return list;
 }
 
 /** Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`. */
@@ -56,7 +67,7 @@ export function referencePass(frames, scheme, convert) {
     rotationWeight,
   );
   const rotations = phis.map((phi, k) =>
-    k % 2 === 0 ? Float64Array.from(frames.rotations[k / 2]) : convert.phiToR(phi),
+    k % 2 === 0 ? frames.rotations[k / 2] : convert.phiToR(phi),
   );
   return { positions, rotations, phis };
 }
