@@ -22,6 +22,8 @@ import { clip } from './bridge.js';
 import { CHECKS, hintForFailure, reportable, TOLERANCE } from './checks.js';
 import { unpackFrames } from './frames.js';
 import { largestDeviation, STUDENT_SCHEMES } from './studentPath.js';
+import { validateSubdivideRows } from './subdivideAnswer.js';
+import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 
 /** Longest message taken from the worker, in characters. */
 export const MAX_MESSAGE_LENGTH = 600;
@@ -119,19 +121,43 @@ function readRow(check, facts) {
 function readChecks(request, answer) {
   const rows = answer.rows;
   assertAnswer(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
-  return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])) };
+  let subdivideRows;
+  try {
+    subdivideRows = validateSubdivideRows(answer.subdivideRows);
+  } catch (error) {
+    throw new InvalidAnswer(`well-formed rows for the subdivide functions (${error.message})`);
+  }
+  return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])), subdivideRows };
 }
+
+/** The scheme each student subdivide function draws: subdivide → four-point, … */
+const SCHEME_OF_FN = Object.freeze(
+  Object.fromEntries(SUBDIVIDE_VARIANTS.map((v) => [v.fn, v.scheme])),
+);
+
+/** Longest list of notes on the student's subdivide paths (one a function, and one more). */
+const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
 
 function readPaths(request, answer) {
   const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
+  // Direct R is drawn only from the student's own subdivideDirect, on an open path.
+  const direct = sent.includes('direct-r') && !request.closed;
   assertAnswer(
-    sent.length === schemes.length && schemes.every((s) => sent.includes(s)),
+    sent.length === schemes.length + (direct ? 1 : 0) && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
   const paths = {};
-  for (const scheme of schemes) {
+  for (const scheme of direct ? [...schemes, 'direct-r'] : schemes) {
     const packed = answer.paths[scheme];
+    assertAnswer(isRecord(packed), `the ${scheme} path`);
+    const fromSubdivide = packed.source !== undefined || packed.fn !== undefined;
+    if (fromSubdivide || scheme === 'direct-r') {
+      assertAnswer(
+        packed.source === 'subdivide' && SCHEME_OF_FN[packed.fn] === scheme,
+        `the function that made the ${scheme} path`,
+      );
+    }
     // The page's own path of the same keyframes: the count every answer must have, and what
     // the deviation is measured against.
     const reference = densify(request.keyframes, {
@@ -139,7 +165,7 @@ function readPaths(request, answer) {
       levels: request.levels,
       closed: request.closed,
     });
-    assertAnswer(isRecord(packed) && packed.count === reference.rotations.length, `${reference.rotations.length} frames of the ${scheme} path`); // prettier-ignore
+    assertAnswer(packed.count === reference.rotations.length, `${reference.rotations.length} frames of the ${scheme} path`); // prettier-ignore
     let frames;
     try {
       frames = unpackFrames(packed);
@@ -147,9 +173,20 @@ function readPaths(request, answer) {
       throw new InvalidAnswer(`the ${scheme} path (${error.message})`);
     }
     const { deviation, frame } = largestDeviation(frames, reference);
-    paths[scheme] = { frames: packed, deviation, frame };
+    const { count, positions, rotations } = packed;
+    paths[scheme] = { frames: { count, positions, rotations }, deviation, frame };
+    if (fromSubdivide) Object.assign(paths[scheme], { source: 'subdivide', fn: packed.fn });
   }
-  return { type: 'paths', paths };
+  const notes = answer.subdivideNotes ?? [];
+  assertAnswer(
+    Array.isArray(notes) && notes.length <= MAX_NOTES && notes.every((n) => typeof n === 'string'),
+    'notes on the subdivide paths',
+  );
+  return {
+    type: 'paths',
+    paths,
+    subdivideNotes: notes.map((note) => clip(note, MAX_MESSAGE_LENGTH)),
+  };
 }
 
 /** How each request type's answer is read: the type it must have and its reader. */

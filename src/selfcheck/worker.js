@@ -7,7 +7,8 @@
  *                        { type: 'progress', stage: 'define' } before the student's code runs;
  *                        { type: 'progress', stage: 'call', fn, call, input } before each call
  *                        of a student's function (so a call that never returns can be named);
- *   supervisor → worker  one request, handled by HANDLERS[request.type];
+ *   supervisor → worker  one request, handled by HANDLERS[request.type] (a check also
+ *                        grades the student's subdivide functions, subdivideChecks.js);
  *   worker → supervisor  the answer, or { type: 'error', kind, fn?, message }.
  * Everything the answer is built with is captured or frozen before the student's code runs
  * (lockdown.js); the page checks the answer again (protocol.js) before it shows anything.
@@ -18,6 +19,9 @@ import { compileStudentCode, sourceLineOf } from './compile.js';
 import { packFrames } from './frames.js';
 import { lockDown } from './lockdown.js';
 import { densifyWith, STUDENT_SCHEMES } from './studentPath.js';
+import { wrapStudentSubdivides } from './subdivideBridge.js';
+import { runSubdivideChecks } from './subdivideChecks.js';
+import { addStudentSubdividePaths } from './subdividePaths.js';
 
 const post = self.postMessage.bind(self);
 let served = false;
@@ -28,8 +32,16 @@ let served = false;
  * kind of check adds its handler here and its answer's validation in protocol.js.
  */
 const HANDLERS = Object.freeze({
-  check: (request, student) => [{ type: 'checks', rows: runChecks(student).map(rowFacts) }, []],
-  animate,
+  check: (request, student, subdivides) => [
+    {
+      type: 'checks',
+      rows: runChecks(student).map(rowFacts),
+      subdivideRows: runSubdivideChecks(student, subdivides),
+    },
+    [],
+  ],
+  animate: (request, student, subdivides) =>
+    addStudentSubdividePaths(animate(request, student), request, subdivides),
 });
 
 self.addEventListener('message', (event) => {
@@ -52,14 +64,16 @@ function answer(request) {
     const makeFunction = lockDown(self);
     post({ type: 'progress', stage: 'define' });
     const calls = { phiToR: 0, RTophi: 0 };
-    const student = wrapStudentFunctions(compileStudentCode(request.source, makeFunction), {
+    const compiled = compileStudentCode(request.source, makeFunction);
+    const subdivides = wrapStudentSubdivides(compiled, { locate: sourceLineOf });
+    const student = wrapStudentFunctions(compiled, {
       locate: sourceLineOf,
       onCall(fn, input) {
         calls[fn]++;
         post({ type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(input) });
       },
     });
-    return handler(request, student);
+    return handler(request, student, subdivides);
   } catch (error) {
     if (error instanceof StudentCodeError) {
       return [

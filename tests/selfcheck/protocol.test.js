@@ -13,7 +13,12 @@ const checkRequest = { type: 'check', source: '' };
 
 /** The answer the worker sends for a student's source, before structured cloning. */
 function checksAnswer(source) {
-  return { type: 'checks', rows: runChecks(studentFrom(source)).map(rowFacts), elapsedMs: 12 };
+  return {
+    type: 'checks',
+    rows: runChecks(studentFrom(source)).map(rowFacts),
+    subdivideRows: [],
+    elapsedMs: 12,
+  };
 }
 
 const keyframes = [

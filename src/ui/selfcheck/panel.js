@@ -13,6 +13,7 @@ import { h, sectionById } from '../dom.js';
 import { summarize } from './format.js';
 import { createResetDialog } from './reset.js';
 import { renderResults } from './results.js';
+import { renderSubdivideResults } from './subdivide.js';
 
 /**
  * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
@@ -39,6 +40,11 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
   const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
   const savedNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
   const results = h('div', { class: 'self-check-results-box' });
+  const subdivideResults = h('div', { class: 'self-check-subdivide-box' });
+  const subdivideStatus = h('p', {
+    class: 'self-check-subdivide-summary',
+    'aria-live': 'polite',
+  });
   const runButton = h('button', { type: 'button', text: 'Run checks' });
   const animateButton = h('button', { type: 'button', text: 'Animate with my functions' });
   const resetButton = h('button', { type: 'button', text: 'Reset template' });
@@ -54,6 +60,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
       h('code', { text: 'RTophi(R)' }),
       ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
         'They are checked on the cases that break naive code and can drive the animation. ' +
+        'You may add subdivide, subdivideLinear and subdivideDirect (see the end of the template): each one you write is checked too, and animated. ' +
         `Your code runs in a separate worker with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s. ` +
         'It is kept in this browser only.',
     ]),
@@ -66,7 +73,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     savedNote,
     h('div', { class: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
+    subdivideStatus,
     results,
+    subdivideResults,
     animationBox,
     reset.dialog,
   );
@@ -100,6 +109,8 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     return busy(runButton, async () => {
       report('Running the checks…', 'busy');
       results.replaceChildren();
+      subdivideResults.replaceChildren();
+      subdivideStatus.textContent = '';
       const answer = await runInWorker({ type: 'check', source: code.value }).result;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
@@ -107,6 +118,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
         return answer;
       }
       results.replaceChildren(renderResults(answer.rows));
+      const subdivide = renderSubdivideResults(answer.subdivideRows);
+      subdivideResults.replaceChildren(subdivide.element);
+      subdivideStatus.textContent = subdivide.summary;
       const allPass = answer.rows.every((row) => row.status === 'pass');
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
       return answer;
@@ -130,6 +144,8 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     code.value = TEMPLATE;
     const problem = saveCode(code.value, storage);
     results.replaceChildren();
+    subdivideResults.replaceChildren();
+    subdivideStatus.textContent = '';
     animation.hide();
     report(
       problem ? `The template is back, but could not be kept: ${problem}` : 'The template is back.',
