@@ -12,13 +12,12 @@ export const MIN_KEYFRAMES = 2;
 export const MIN_KEYFRAMES_CLOSED = 3;
 
 /**
- * Most keyframes: 24, so 5,889 frames at MAX_LEVELS. The cost of draw(), of a drag move and of
- * the write-up's refresh grows with the frame count. The probe of the page at 32 × 8 (7,937
- * frames, a quiet machine) saw draw() at 6.6–8.4 ms and the write-up refresh at 37–91 ms, with
- * main-thread gaps of 2 s; scaled to 24 × 8 that is draw() about 5–6 ms plus a drag move of
- * about 3 ms, inside one 60 Hz frame, and the write-up's heavy refreshes now wait for the end
- * of a drag (src/ui/writeup/index.js). bench/limits.js measures it (figures in the README). A
- * class example needs far fewer: the presets use 4 to 6.
+ * Most keyframes: 24, so 5,889 frames at MAX_LEVELS. Measured by bench/limits.js (headless
+ * Chromium, software WebGL, 2 shared cores): at 24 × 8 draw() takes 1.8 ms and a drag move
+ * 3.2 ms (medians), 5 ms a frame, so a laptop three times slower still draws at 60 Hz; at
+ * 32 × 8 it is 6.1 ms. The write-up's refresh (90 ms) and slower figures (260 ms) wait for the
+ * end of a drag (src/ui/writeup/index.js), so they never stall one. A class example needs far
+ * fewer: the presets use 4 to 6.
  */
 export const MAX_KEYFRAMES = 24;
 
