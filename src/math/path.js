@@ -12,6 +12,10 @@
  *               4-point weights w_j. Always a rotation; unchanged by turning every keyframe by
  *               the same G on either side (log(R_iᵀ R_j) does not see a left G, and conjugates
  *               by a right G).
+ *   six-point   the 6-point rule (rules.js) on x / on phi, as four-point does with 4 points
+ *   log-exp-6   the 6-point rule / through relative rotations from the SLERP midpoint (rules.js)
+ *   b-spline    the cubic B-spline on x / with geodesic averages on SO(3) (rules.js): it does
+ *               not pass through the keyframes, so they are not at k·2^levels (but the ends are)
  *
  * Where each guarantee ends. The logarithm of a relative rotation has many values, the
  * representatives ψ + 2πk ψ/|ψ|; the principal one (|ψ| ≤ π) is the right one only for
@@ -51,6 +55,13 @@ import {
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from './rotation.js';
+import {
+  bSplineFlat,
+  bSplineRotationStep,
+  relativeRotationStep,
+  SIX_POINT_WEIGHTS,
+  sixPointFlat,
+} from './rules.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 
 /**
@@ -67,7 +78,15 @@ export const SCHEMES = Object.freeze([
   { id: 'direct-r', label: 'Direct R' },
   { id: 'slerp', label: 'SLERP' },
   { id: 'log-exp', label: 'Log-exp 4-point' },
+  { id: 'six-point', label: '6-point' },
+  { id: 'log-exp-6', label: 'Log-exp 6-point' },
+  { id: 'b-spline', label: 'B-spline' },
 ]);
+
+/** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */
+export const INTERPOLATING = Object.freeze(
+  SCHEMES.map((s) => s.id).filter((id) => id !== 'b-spline'),
+);
 
 const SCHEME_IDS = SCHEMES.map((s) => s.id);
 
@@ -166,7 +185,14 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
 
   for (let level = 0; level < levels; level++) {
     const count = subdividedCount(n, closed);
-    const nextPos = subdivideFlat(pos, n, 3, positionWeight, closed, new Float64Array(count * 3));
+    const nextPos = (POSITION_STEP[scheme] ?? subdivideFlat)(
+      pos,
+      n,
+      3,
+      positionWeight,
+      closed,
+      new Float64Array(count * 3),
+    );
     const nextRot = new Float64Array(count * 9);
     ORIENTATION_STEP[scheme](rot, n, rotationWeight, closed, nextRot);
     pos = nextPos;
@@ -204,12 +230,19 @@ function copyEven(rot, n, out) {
   for (let i = 0; i < n; i++) out.set(rot.subarray(i * 9, i * 9 + 9), 2 * i * 9);
 }
 
+/** The position steps of the schemes whose rule is not the 4-point family's. */
+const POSITION_STEP = {
+  'six-point': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
+  'log-exp-6': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
+  'b-spline': (src, n, dim, _w, closed, out) => bSplineFlat(src, n, dim, closed, out),
+};
+
 /** Subdivision on phi: R -> phi, the rule, phi -> R for the new frames (the seed's method). */
-function phiSubdivision(rot, n, w, closed, out) {
+function phiSubdivision(rot, n, w, closed, out, step = subdivideFlat) {
   const phi = new Float64Array(n * 3);
   for (let i = 0; i < n; i++) RToPhiUnchecked(rot, phi, i * 9, i * 3);
   const count = subdividedCount(n, closed);
-  const dense = subdivideFlat(phi, n, 3, w, closed, new Float64Array(count * 3));
+  const dense = step(phi, n, 3, w, closed, new Float64Array(count * 3));
   copyEven(rot, n, out);
   for (let k = 1; k < count; k += 2) {
     phiToRUnchecked(dense[k * 3], dense[k * 3 + 1], dense[k * 3 + 2], out, k * 9);
@@ -272,6 +305,11 @@ function adjacentLogs(rot, n, closed) {
 const ORIENTATION_STEP = {
   linear: phiSubdivision,
   'four-point': phiSubdivision,
+  'six-point': (rot, n, w, closed, out) =>
+    phiSubdivision(rot, n, w, closed, out, POSITION_STEP['six-point']),
+  'log-exp-6': (rot, n, _w, closed, out) =>
+    relativeRotationStep(rot, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out),
+  'b-spline': (rot, n, _w, closed, out) => bSplineRotationStep(rot, n, closed, out),
   'direct-r': (rot, n, w, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
   slerp: (rot, n, _w, closed, out) => {
     copyEven(rot, n, out);

@@ -2,7 +2,16 @@
 import { InputError } from '../math/errors.js';
 
 /** Scheme ids, in the order the controls list them (see src/math/path.js). */
-export const SCHEME_IDS = ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'];
+export const SCHEME_IDS = [
+  'linear',
+  'four-point',
+  'direct-r',
+  'slerp',
+  'log-exp',
+  'six-point',
+  'log-exp-6',
+  'b-spline',
+];
 /** Subdivision levels accepted: 0 (keyframes only) to this many passes. */
 export const MAX_LEVELS = 8;
 /** The layers a user can show or hide. */

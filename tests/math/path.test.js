@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
-import { densify, frameCount, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import { densify, frameCount, INTERPOLATING, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
 import {
   angleBetween,
   det,
@@ -45,7 +45,7 @@ describe('densify', () => {
     }
   });
 
-  it.each(IDS)('keeps the keyframes exactly at frames k·2^levels with %s', (scheme) => {
+  it.each(INTERPOLATING)('keeps the keyframes exactly at frames k·2^levels with %s', (scheme) => {
     const f = densify(LARGE_TURNS, { scheme, levels: 4 });
     LARGE_TURNS.forEach((k, i) => {
       expect(Array.from(f.positions[i * 16])).toEqual(k.position);
@@ -62,7 +62,7 @@ describe('densify', () => {
   });
 
   it('gives level L − 1 at the even frames of level L (repeating the step, eq. 5)', () => {
-    for (const scheme of IDS) {
+    for (const scheme of INTERPOLATING) {
       const coarse = densify(LARGE_TURNS, { scheme, levels: 2 });
       const fine = densify(LARGE_TURNS, { scheme, levels: 3 });
       coarse.rotations.forEach((R, i) => expect(maxAbsDiff(fine.rotations[2 * i], R)).toBe(0));
