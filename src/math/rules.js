@@ -122,8 +122,10 @@ export function bSplineFlat(src, n, dim, closed, out) {
     valueAt(src, n, dim, i - 1, closed, before, 0);
     valueAt(src, n, dim, i + 1, closed, after, 0);
     const o = 2 * i * dim;
+    // An open end stays exactly (its reflected ghosts average to it, up to rounding).
+    const end = !closed && (i === 0 || i === n - 1);
     for (let d = 0; d < dim; d++) {
-      out[o + d] = (before[d] + 6 * src[i * dim + d] + after[d]) / 8;
+      out[o + d] = end ? src[i * dim + d] : (before[d] + 6 * src[i * dim + d] + after[d]) / 8;
     }
     if (closed || i < n - 1) {
       for (let d = 0; d < dim; d++) out[o + dim + d] = (src[i * dim + d] + after[d]) / 2;
