@@ -8,10 +8,11 @@
  *   direct-r    eq. 3 / eq. 6: the 4-point rule on the nine entries of R, with no repair. The
  *               results are not rotations: that is the mistake the page explains.
  *   slerp       eq. 1 / the midpoint of the shortest arc, R_i exp(½ log(R_iᵀ R_{i+1}))
- *   log-exp     eq. 3 / R_i exp(Σ_j w_j log(R_iᵀ R_j)) over the 4-point neighbours j with the
- *               4-point weights w_j. Always a rotation; unchanged by turning every keyframe by
- *               the same G on either side (log(R_iᵀ R_j) does not see a left G, and conjugates
- *               by a right G).
+ *   log-exp     eq. 3 / M exp(Σ_j w_j log(Mᵀ R_j)) over the 4-point neighbours j with the
+ *               4-point weights w_j, anchored at M = R_i exp(½ log(R_iᵀ R_{i+1})), the SLERP
+ *               midpoint, so that reversed keyframes give the reversed path (rules.js). Always
+ *               a rotation; unchanged by turning every keyframe by the same G on either side
+ *               (log(Mᵀ R_j) does not see a left G, and conjugates by a right G).
  *   six-point   the 6-point rule (rules.js) on x / on phi, as four-point does with 4 points
  *   log-exp-6   the 6-point rule / through relative rotations from the SLERP midpoint (rules.js)
  *   b-spline    the cubic B-spline on x / with geodesic averages on SO(3) (rules.js): it does
@@ -21,35 +22,33 @@
  * representatives ψ + 2πk ψ/|ψ|; the principal one (|ψ| ≤ π) is the right one only for
  * rotations less than π apart. The adjacent relative rotations R_iᵀ R_{i±1} are taken
  * principal, so SLERP and log-exp need consecutive frames less than π apart. The
- * non-adjacent R_iᵀ R_{i+2} = (R_iᵀ R_{i+1})(R_{i+1}ᵀ R_{i+2}) is more than π away whenever
- * the two turns add up past π (any uniform turn above 90° an interval); its logarithm is
- * taken on the branch that continues the adjacent ones: the product q_i q_{i+1} of their
- * unit quaternions (each with w ≥ 0, the short arcs) is the quaternion of R_iᵀ R_{i+2}
- * reached continuously along the two arcs, and 2 atan2(|v|, w) of it is below π when w ≥ 0
- * and between π and 2π when w < 0, the representative ψ − 2π ψ/|ψ| that continues them.
- * (Since both w ≥ 0, the product is never −1, where the axis would be undefined.) Then:
+ * outer parents are 1½ intervals from the midpoint M: Mᵀ R_{i+2} = (Mᵀ R_{i+1})(R_{i+1}ᵀ R_{i+2})
+ * is more than π away whenever the half turn and the next turn add up past π; its logarithm is
+ * taken on the branch that continues the arcs: the product of their unit quaternions (each
+ * with w ≥ 0, the short arcs) is the quaternion of Mᵀ R_{i+2} reached continuously along
+ * them, and 2 atan2(|v|, w) of it is below π when w ≥ 0 and between π and 2π when w < 0, the
+ * representative ψ − 2π ψ/|ψ| that continues them (likewise Mᵀ R_{i−1}). Then:
  *   - log-exp is continuous in the keyframes wherever consecutive keyframes are less than π
- *     apart, open or closed. A keyframe turned by δ moves no frame by more than about δ while
- *     the turns stay below 170°; where two turns near π add up to nearly a full turn, the
- *     logarithm of R_iᵀR_{i+2} (|ψ| near 2π) turns its axis by δ / sin(|ψ|/2), and frames move
- *     by up to 2δ at 175° and 10δ at 179° a turn (measured; still continuous);
+ *     apart, open or closed; the outer logarithms stay below 1½ π, away from a full turn,
+ *     and a keyframe turned by δ moves no frame by more than δ for turns about one axis up to
+ *     179.9° (measured; anchored at R_i, R_iᵀR_{i+2} came near a full turn and frames moved
+ *     by up to 10δ at 179°);
  *   - uniform rotation about a fixed axis at any angle below π per interval is reproduced
  *     to rounding on the interior (frames whose 4-point stencil reaches no clamped open end)
- *     and everywhere on a closed loop;
+ *     and everywhere on a closed loop; log-exp-6 reproduces it everywhere (rules.js);
  *   - at consecutive keyframes exactly π apart the shortest arc is not unique, for SLERP as
  *     for log-exp, and near π a small turn of a keyframe can flip it (diagnostics.js flags
  *     such intervals).
  * The φ-schemes (linear, four-point) average φ itself and take the long way round wherever
  * consecutive φ are far apart in the ball, though the rotations are close (θ near π).
  *
- * The keyframes stay exactly at indices k·2^levels. Frames are returned as views into two
+ * The keyframes stay exactly at indices k·2^levels (but for the B-spline's inner ones). Frames are returned as views into two
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
 import { InputError } from './errors.js';
 import {
   assertRotation,
   assertVector3,
-  logOfQuaternionProduct,
   phiToRUnchecked,
   quaternionToPhiUnchecked,
   RToPhiUnchecked,
@@ -58,6 +57,7 @@ import {
 import {
   bSplineFlat,
   bSplineRotationStep,
+  fourPointWeights,
   relativeRotationStep,
   SIX_POINT_WEIGHTS,
   sixPointFlat,
@@ -250,7 +250,6 @@ function phiSubdivision(rot, n, w, closed, out, step = subdivideFlat) {
 }
 
 const rel = new Float64Array(9);
-const relPhi = new Float64Array(3);
 const scratchQ = new Float64Array(4);
 const E = new Float64Array(9);
 
@@ -319,39 +318,6 @@ const ORIENTATION_STEP = {
       turnBy(rot, i, 0.5 * L[i * 3], 0.5 * L[i * 3 + 1], 0.5 * L[i * 3 + 2], out, 2 * i + 1);
     }
   },
-  'log-exp': (rot, n, w, closed, out) => {
-    copyEven(rot, n, out);
-    const m = adjacentLogs(rot, n, closed);
-    const Q = adjacentQ;
-    const L = adjacentL;
-    const b = 0.5 + w;
-    for (let i = 0; i < m; i++) {
-      // log(R_iᵀ R_{i+1}) = L_i, weight ½ + w.
-      let x = b * L[i * 3];
-      let y = b * L[i * 3 + 1];
-      let z = b * L[i * 3 + 2];
-      // log(R_iᵀ R_{i−1}) = −L_{i−1}, weight −w; at an open start the clamped neighbour is
-      // R_i itself, log 0.
-      if (closed || i > 0) {
-        const p = ((i + m - 1) % m) * 3;
-        x += w * L[p];
-        y += w * L[p + 1];
-        z += w * L[p + 2];
-      }
-      if (closed || i + 2 < n) {
-        // log(R_iᵀ R_{i+2}) on the branch continuing L_i and L_{i+1} (top of this module),
-        // weight −w.
-        logOfQuaternionProduct(Q, i * 4, Q, ((i + 1) % m) * 4, relPhi);
-        x -= w * relPhi[0];
-        y -= w * relPhi[1];
-        z -= w * relPhi[2];
-      } else {
-        // At an open end the clamped R_{i+2} is R_{i+1}: its weight joins L_i's.
-        x -= w * L[i * 3];
-        y -= w * L[i * 3 + 1];
-        z -= w * L[i * 3 + 2];
-      }
-      turnBy(rot, i, x, y, z, out, 2 * i + 1);
-    }
-  },
+  'log-exp': (rot, n, w, closed, out) =>
+    relativeRotationStep(rot, n, closed, fourPointWeights(w), -1, 'clamp', out),
 };

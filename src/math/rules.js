@@ -35,11 +35,15 @@
  * Where the guarantees end. Relative rotations are products of the adjacent short-arc
  * quaternions (each w ≥ 0), continued along the arcs; their logarithm 2 atan2(|v|, w) is
  * the continued one while the continued angle is below 2π. From the midpoint the farthest
- * keyframe of the 4-point stencil is 1½ intervals away, of the 6-point 2½: uniform rotation
- * is exact below π a turn (the adjacent arcs' own limit) for the 4-point rule and below
- * 2π / 2.5 = 144° a turn for the 6-point rule, everywhere on a closed loop and wherever the
- * stencil meets no reflected ghost on an open one (reflection continues uniform rotation,
- * so open ends are exact too). The B-spline needs only adjacent arcs: below π a turn.
+ * keyframe of the 4-point stencil is 1½ intervals away, of the 6-point 2½: the outer
+ * logarithms are on the continued branch for turns below π a turn (the adjacent arcs' own
+ * limit) with the 4-point rule and below 2π / 2.5 = 144° a turn with the 6-point rule; past
+ * 144° the 6-point rule's outermost logarithms wrap by 2π, and a small change of keyframes
+ * near there can jump the path. Uniform rotation is still exact below π a turn with both
+ * rules (the two outermost logarithms wrap by opposite multiples of 2π, which cancel under
+ * the equal weights), everywhere on a closed loop and, with the 6-point rule's reflected
+ * ghosts (which continue uniform rotation), up to the open ends too.
+ * The B-spline needs only adjacent arcs: below π a turn.
  */
 import { quaternionToPhiUnchecked, scaledQuaternionOfR } from './rotation.js';
 

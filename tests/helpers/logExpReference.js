@@ -1,6 +1,7 @@
-// An independent log-exp 4-point step for the tests, written the slow, plain way: every
-// relative rotation is a matrix product and a principal logarithm (RToPhi), and the
-// logarithm of R_iᵀ R_{i+2} is followed along the arcs R_iᵀ R_{i+1} exp(s L_{i+1}),
+// An independent log-exp 4-point step for the tests, written the slow, plain way, anchored
+// at M, the SLERP midpoint of R_i and R_{i+1}: every relative rotation is a matrix product
+// and a principal logarithm (RToPhi), and the logarithms of Mᵀ R_{i−1} and Mᵀ R_{i+2} are
+// followed along the arcs Mᵀ R_j exp(s L) from the inner parent R_j,
 // s = 0 … 1 in small steps, keeping at each step the representative ψ + 2πk ψ/|ψ| nearest
 // to the one before: the branch that continues the adjacent relative rotations, found by
 // continuation rather than by the quaternion product src/math/path.js uses.
@@ -41,20 +42,20 @@ function logExpLevel(rotations, w, closed) {
     out.push(rotations[i]);
     if (i >= m) continue;
     const Ri = rotations[i];
-    const prev = closed ? rotations[(i + n - 1) % n] : rotations[Math.max(0, i - 1)];
     const next = rotations[(i + 1) % n];
+    // The anchor: M, the SLERP midpoint of R_i and R_{i+1}.
+    const M = multiply(Ri, phiToR(RToPhi(multiplyTransposeA(Ri, next)).map((c) => c / 2)));
+    const fromM = (R) => RToPhi(multiplyTransposeA(M, R));
+    const hasPrev = closed || i > 0;
+    const hasFar = closed || i + 2 < n;
     const logs = [
-      [-w, RToPhi(multiplyTransposeA(Ri, prev))],
-      [0.5 + w, RToPhi(multiplyTransposeA(Ri, next))],
-      [
-        -w,
-        closed || i + 2 < n
-          ? continuedLog(Ri, next, rotations[(i + 2) % n])
-          : RToPhi(multiplyTransposeA(Ri, next)),
-      ],
+      [-w, hasPrev ? continuedLog(M, Ri, rotations[(i + n - 1) % n]) : fromM(Ri)],
+      [0.5 + w, fromM(Ri)],
+      [0.5 + w, fromM(next)],
+      [-w, hasFar ? continuedLog(M, next, rotations[(i + 2) % n]) : fromM(next)],
     ];
     const sum = [0, 1, 2].map((d) => logs.reduce((acc, [c, phi]) => acc + c * phi[d], 0));
-    out.push(multiply(Ri, phiToR(sum)));
+    out.push(multiply(M, phiToR(sum)));
   }
   return out;
 }

@@ -419,15 +419,13 @@ describe('densify with log-exp where keyframes are far apart', () => {
     );
   });
 
-  it.each([
-    [175, 1.5, 3],
-    [179, 5, 12],
-  ])(
-    'amplifies a keyframe turn by more as two turns about one axis near 180° (%s° twice: %s× to %s×)',
-    (degrees, least, most) => {
-      // R_1ᵀR_3 then lies near a full turn, where the direction of its logarithm (|ψ| near
-      // 2π) moves by δ / sin(|ψ|/2) for a turn δ across it: continuous, but the 4-point weight
-      // 1/16 of it grows like 1 / (π − turn). Within NEAR_HALF_TURN the page flags the turn.
+  it.each([170, 175, 179, 179.9])(
+    'moves no frame by more than a keyframe turn, for two turns about one axis of %s°',
+    (degrees) => {
+      // Anchored at the midpoint M of R_1 and R_2, the far parent R_3 is 1½ turns from M,
+      // below 270°: far from the full turn where the direction of a logarithm is sensitive.
+      // (Anchored at R_1, R_1ᵀR_3 lay near a full turn: measured gains 2.0× at 175°, 10.3×
+      // at 179°.)
       const turns = [0, 0, degrees, degrees];
       let R = phiToR([0, 0, 0]);
       const keyframes = turns.map((t, i) => {
@@ -441,9 +439,7 @@ describe('densify with log-exp where keyframes are far apart', () => {
       const a = densify(keyframes, { scheme: 'log-exp', levels: 3 });
       const b = densify(moved, { scheme: 'log-exp', levels: 3 });
       const gain = worstAngle(a.rotations, b.rotations) / delta;
-      // Measured: 2.0× at 175°, 10.3× at 179°.
-      expect(gain).toBeGreaterThan(least);
-      expect(gain).toBeLessThan(most);
+      expect(gain).toBeLessThan(1 + 1e-6);
     },
   );
 });

@@ -185,7 +185,7 @@ describe('the C² rules', () => {
 });
 
 describe('reversal symmetry', () => {
-  it.each(['log-exp-6', 'b-spline', 'slerp'])(
+  it.each(['log-exp', 'log-exp-6', 'b-spline', 'slerp'])(
     'gives the reversed path for reversed keyframes with %s, open and closed',
     (scheme) => {
       fc.assert(
@@ -204,4 +204,13 @@ describe('reversal symmetry', () => {
       );
     },
   );
+});
+
+describe('log-exp on the non-commuting preset', () => {
+  it('gives the reversed path for the reversed keyframes (it was 2.78° off anchored at R_i)', () => {
+    const keyframes = PRESETS.find((p) => p.id === 'non-commuting').keyframes();
+    const a = densify(keyframes, { scheme: 'log-exp', levels: 5 });
+    const b = densify([...keyframes].reverse(), { scheme: 'log-exp', levels: 5 });
+    expect(reversalAsymmetry(a, b)).toBeLessThan(1e-12);
+  });
 });

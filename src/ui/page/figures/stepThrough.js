@@ -74,18 +74,30 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
       parents.reduce((s, q) => s + q.weight * q.R[e], 0),
     );
     R = combined;
+  } else if (scheme === 'log-exp') {
+    // Log-exp: relative rotations from M, the SLERP midpoint of R_p and R_{p+1} (the same
+    // seen from either, so reversed keyframes give the reversed path); the outer parents on
+    // the branch continuing the arcs through the inner ones (src/math/rules.js).
+    const [outerLeft, left, right, outerRight] = parents;
+    const M = multiply(
+      left.R,
+      phiToR(logOf(multiplyTransposeA(left.R, right.R)).map((c) => c / 2)),
+    );
+    base = 'M';
+    left.relative = logOf(multiplyTransposeA(M, left.R));
+    right.relative = logOf(multiplyTransposeA(M, right.R));
+    const outer = (q, inner) =>
+      q.index === inner.index ? inner.relative : Array.from(continuedRelativeLog(M, inner.R, q.R));
+    outerLeft.relative = outer(outerLeft, left);
+    outerRight.relative = outer(outerRight, right);
+    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.relative[c], 0));
+    R = Array.from(multiply(M, phiToR(combined)));
   } else {
-    // SLERP and log-exp: relative rotations log(R_pᵀ R_j) from the left parent p.
+    // SLERP: relative rotations log(R_pᵀ R_j) from the left parent p.
     base = p;
     const Rb = previous.rotations[at(p)];
     for (const parent of parents) {
       parent.relative = logOf(multiplyTransposeA(Rb, previous.rotations[parent.index]));
-    }
-    // Log-exp takes the far parent R_{p+2} on the branch continuing the arcs through R_{p+1}.
-    const [, , near, far] = parents;
-    if (scheme === 'log-exp' && far.index !== near.index) {
-      const Rn = previous.rotations[near.index];
-      far.relative = Array.from(continuedRelativeLog(Rb, Rn, previous.rotations[far.index]));
     }
     combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.relative[c], 0));
     R = Array.from(multiply(Rb, phiToR(combined)));
@@ -117,6 +129,12 @@ const matrixTex = (R) =>
     .join(' \\\\ ')}\\end{pmatrix}`;
 const weightText = (w) =>
   ({ [-W]: '−1/16', [0.5 + W]: '9/16', 0.5: '1/2' })[w] ?? fmt(w, 4).replace('-', '−');
+
+/** The schemes the step-through explains: the assignment's (4-point stencils at most). */
+export const STEPPED = ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'];
+const STEP_NOTE =
+  'The step-through explains the assignment’s schemes (linear, 4-point, direct R, SLERP, ' +
+  'log-exp); the 6-point and B-spline rules are in “Smoother than 4-point”.';
 
 /** The step-through panel. Returns { element, update(app), followFrame(i) }. */
 export function createStepThrough(app) {
@@ -161,6 +179,11 @@ export function createStepThrough(app) {
     range.value = String(current);
     number.value = String(current);
     const settings = readSettings(app);
+    if (!STEPPED.includes(settings.scheme)) {
+      replace(output, h('p', {}, STEP_NOTE));
+      output.dataset.kind = 'not-stepped';
+      return null;
+    }
     const info = explainFrame(settings, current, (level) => app.framesOf(settings.scheme, level));
     if (info.kind === 'keyframe') {
       replace(
@@ -204,6 +227,9 @@ export function createStepThrough(app) {
   };
 }
 
+/** The name of the rotation the relative rotations start from: R_p, or M (log-exp). */
+const baseName = (base) => (base === 'M' ? 'M' : `R_${base}`);
+
 /** The explanation of an inserted frame as page elements. */
 function describe(info, settings, index, count, difference) {
   const { scheme } = settings;
@@ -212,7 +238,7 @@ function describe(info, settings, index, count, difference) {
     scheme === 'direct-r'
       ? 'R (entries combined)'
       : scheme === 'slerp' || scheme === 'log-exp'
-        ? `log(R_${info.base}ᵀ R_j)`
+        ? `log(${baseName(info.base)}ᵀ R_j)`
         : 'φ = RToPhi(R)';
   const rows = info.parents.map((q) =>
     h(
@@ -238,14 +264,15 @@ function describe(info, settings, index, count, difference) {
           ? 'the 4-point rule (6) on the entries of R'
           : scheme === 'slerp'
             ? 'SLERP: half of the relative rotation to the next frame'
-            : 'log-exp: the 4-point weights on the relative rotations (the last one on the ' +
-              'branch that continues the two arcs before it, past π when they add up past π)';
+            : 'log-exp: the 4-point weights on the rotations relative to M, the SLERP midpoint ' +
+              'of the two middle parents (the outer ones on the branch that continues the ' +
+              'arcs, past π when they add up past π)';
   const resultLine =
     scheme === 'direct-r'
       ? ['R = Σ w·R = ', m(matrixTex(info.R))]
       : scheme === 'slerp' || scheme === 'log-exp'
         ? [
-            `Σ w·log = ${vec(info.combined)}, R = R_${info.base} · exp(Σ w·log) = `,
+            `Σ w·log = ${vec(info.combined)}, R = ${baseName(info.base)} · exp(Σ w·log) = `,
             m(matrixTex(info.R)),
           ]
         : [`φ = Σ w·φ = ${vec(info.combined)}, R = phiToR(φ) = `, m(matrixTex(info.R))];

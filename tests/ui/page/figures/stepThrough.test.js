@@ -1,7 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { densify, SCHEMES } from '../../../../src/math/path.js';
 import { phiToR } from '../../../../src/math/rotation.js';
-import { explainFrame, largestDifference } from '../../../../src/ui/page/figures/stepThrough.js';
+import {
+  explainFrame,
+  largestDifference,
+  STEPPED,
+} from '../../../../src/ui/page/figures/stepThrough.js';
 import { createTestApp, defaultKeyframes } from '../../../helpers/app.js';
 
 const keyframes = defaultKeyframes();
@@ -58,8 +62,9 @@ describe('explainFrame', () => {
     }
   });
 
-  it('reproduces every inserted frame of densify, for every scheme, to rounding', () => {
-    for (const { id } of SCHEMES) {
+  it('reproduces every inserted frame of densify, for every scheme it steps, to rounding', () => {
+    expect(STEPPED).toEqual(SCHEMES.map((s) => s.id).slice(0, 5));
+    for (const id of STEPPED) {
       for (const closed of [false, true]) {
         const levels = 3;
         const frames = densify(keyframes, { scheme: id, levels, closed });
