@@ -70,24 +70,94 @@ function nearestRepresentative(phi, near) {
   return u.map((c) => c * (theta + 2 * Math.PI * k));
 }
 
-/** log(R_bᵀ R_d) on the branch the two short arcs b → c → d predict (first order). */
-const farLog = (b, c, d) =>
-  nearestRepresentative(
-    relLog(b, d),
-    relLog(b, c).map((x, k) => x + relLog(c, d)[k]),
-  );
-
 const ORIENTATION = {
   linear: (Rs) => step(Rs.map(RToPhi), 0, fourPoint).map(phiToR),
   'four-point': (Rs) => step(Rs.map(RToPhi), 1 / 16, fourPoint).map(phiToR),
   'direct-r': (Rs) => step(Rs, 1 / 16, fourPointM),
   slerp: (Rs) => step(Rs, 0, (_a, b, c) => matMul(b, phiToR(relLog(b, c).map((x) => x / 2)))),
-  'log-exp': (Rs) =>
-    step(Rs, 1 / 16, (a, b, c, d, w) => {
-      const far = d === c ? relLog(b, c) : farLog(b, c, d);
-      const phi = fourPoint(relLog(b, a), [0, 0, 0], relLog(b, c), far, w);
-      return matMul(b, phiToR(phi));
-    }),
+  'log-exp': (Rs) => relativeStep(Rs, [-1 / 16, 9 / 16, 9 / 16, -1 / 16], -1, clampAt),
+  'six-point': (Rs) => step6(Rs.map(RToPhi), reflectAt).map(phiToR),
+  'log-exp-6': (Rs) => relativeStep(Rs, SIX, -2, reflectRotationAt),
+  'b-spline': (Rs) => {
+    const n = Rs.length;
+    const out = [];
+    for (let i = 0; i < n; i++) {
+      const R = Rs[i];
+      const a = relLog(R, reflectRotationAt(Rs, i - 1));
+      const c = relLog(R, reflectRotationAt(Rs, i + 1));
+      out.push(i === 0 || i === n - 1 ? R : matMul(R, phiToR(a.map((x, k) => (x + c[k]) / 8))));
+      if (i < n - 1) out.push(matMul(R, phiToR(c.map((x) => x / 2))));
+    }
+    return out;
+  },
+};
+
+const SIX = [3, -25, 150, 150, -25, 3].map((x) => x / 256);
+const clampAt = (list, j) => list[Math.min(list.length - 1, Math.max(0, j))];
+/** Value j of a list past its ends: the point reflection 2x_e − x_{2e−j} through the end e. */
+function reflectAt(list, j) {
+  const e = j < 0 ? 0 : list.length - 1;
+  if (j >= 0 && j < list.length) return list[j];
+  return list[e].map((x, k) => 2 * x - reflectAt(list, 2 * e - j)[k]);
+}
+/** Rotation j past the ends: the geodesic reflection R_e R_{2e−j}ᵀ R_e through the end e. */
+function reflectRotationAt(list, j) {
+  const e = j < 0 ? 0 : list.length - 1;
+  if (j >= 0 && j < list.length) return list[j];
+  return matMul(matMul(list[e], transpose(reflectRotationAt(list, 2 * e - j))), list[e]);
+}
+
+function step6(list, at) {
+  const out = [];
+  for (let i = 0; i < list.length - 1; i++) {
+    out.push(list[i]);
+    const stencil = SIX.map((_, k) => at(list, i - 2 + k));
+    out.push(list[i].map((_, d) => stencil.reduce((s, x, k) => s + SIX[k] * x[d], 0)));
+  }
+  out.push(list.at(-1));
+  return out;
+}
+
+/** Inserted frames M exp(Σ w log(Mᵀ R_j)), M the SLERP midpoint, logs followed outwards. */
+function relativeStep(Rs, weights, first, at) {
+  const out = [];
+  for (let i = 0; i < Rs.length - 1; i++) {
+    out.push(Rs[i]);
+    const M = matMul(Rs[i], phiToR(relLog(Rs[i], Rs[i + 1]).map((x) => x / 2)));
+    const logs = new Map([
+      [i, relLog(M, Rs[i])],
+      [i + 1, relLog(M, Rs[i + 1])],
+    ]);
+    for (let j = i + 2; j < i + first + weights.length; j++) {
+      const predicted = logs.get(j - 1).map((x, k) => x + relLog(at(Rs, j - 1), at(Rs, j))[k]);
+      logs.set(j, nearestRepresentative(relLog(M, at(Rs, j)), predicted));
+    }
+    for (let j = i - 1; j >= i + first; j--) {
+      const predicted = logs.get(j + 1).map((x, k) => x + relLog(at(Rs, j + 1), at(Rs, j))[k]);
+      logs.set(j, nearestRepresentative(relLog(M, at(Rs, j)), predicted));
+    }
+    const phi = [0, 1, 2].map((d) => weights.reduce((s, w, k) => s + w * logs.get(i + first + k)[d], 0)); // prettier-ignore
+    out.push(matMul(M, phiToR(phi)));
+  }
+  out.push(Rs.at(-1));
+  return out;
+}
+
+/** Positions of the schemes whose rule is not the 4-point family's. */
+const POSITION = {
+  'six-point': (xs) => step6(xs, reflectAt),
+  'log-exp-6': (xs) => step6(xs, reflectAt),
+  'b-spline': (xs) => {
+    const out = [];
+    for (let i = 0; i < xs.length; i++) {
+      const a = reflectAt(xs, i - 1);
+      const c = reflectAt(xs, i + 1);
+      const end = i === 0 || i === xs.length - 1;
+      out.push(end ? xs[i] : xs[i].map((x, k) => (a[k] + 6 * x + c[k]) / 8));
+      if (i < xs.length - 1) out.push(xs[i].map((x, k) => (x + c[k]) / 2));
+    }
+    return out;
+  },
 };
 
 /** Densifies [{ position, rotation: float[3][3] }] the straightforward way. */
@@ -96,7 +166,7 @@ export function densifyBaseline(keyframes, { scheme, levels }) {
   let rotations = keyframes.map((k) => k.rotation);
   const w = scheme === 'linear' || scheme === 'slerp' ? 0 : 1 / 16;
   for (let l = 0; l < levels; l++) {
-    positions = step(positions, w, fourPoint);
+    positions = POSITION[scheme] ? POSITION[scheme](positions) : step(positions, w, fourPoint);
     rotations = ORIENTATION[scheme](rotations);
   }
   return { positions, rotations };
