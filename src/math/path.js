@@ -71,16 +71,34 @@ import { subdividedCount, subdivideFlat, validateTension } from './subdivision.j
  *   scheme: string, levels: number, closed: boolean }} Frames the dense frames of densify
  */
 
-/** The schemes, in the order the page lists them, with their labels. */
+/**
+ * The schemes, in the order the page lists them, with their labels, the subdivision rule
+ * and what it averages (φ as in the assignment, the entries of R, or relative rotations).
+ */
 export const SCHEMES = Object.freeze([
-  { id: 'linear', label: 'Linear' },
-  { id: 'four-point', label: '4-point' },
-  { id: 'direct-r', label: 'Direct R' },
-  { id: 'slerp', label: 'SLERP' },
-  { id: 'log-exp', label: 'Log-exp 4-point' },
-  { id: 'six-point', label: '6-point' },
-  { id: 'log-exp-6', label: 'Log-exp 6-point' },
-  { id: 'b-spline', label: 'B-spline' },
+  { id: 'linear', label: 'Linear', rule: 'linear', averages: 'phi' },
+  { id: 'four-point', label: '4-point', rule: 'four-point', averages: 'phi' },
+  { id: 'direct-r', label: 'Direct R', rule: 'four-point', averages: 'entries' },
+  { id: 'slerp', label: 'SLERP', rule: 'linear', averages: 'relative' },
+  { id: 'log-exp', label: 'Log-exp 4-point', rule: 'four-point', averages: 'relative' },
+  { id: 'six-point', label: '6-point', rule: 'six-point', averages: 'phi' },
+  { id: 'log-exp-6', label: 'Log-exp 6-point', rule: 'six-point', averages: 'relative' },
+  { id: 'b-spline', label: 'B-spline', rule: 'b-spline', averages: 'relative' },
+]);
+
+/** The rules of SCHEMES, with their labels and what kind of rule they are. */
+export const SCHEME_RULES = Object.freeze([
+  { id: 'linear', label: 'Linear (C⁰)' },
+  { id: 'four-point', label: '4-point (C¹)' },
+  { id: 'six-point', label: '6-point (C²)' },
+  { id: 'b-spline', label: 'B-spline (C², approximating)' },
+]);
+
+/** What the rules of SCHEMES average, with labels. */
+export const SCHEME_AVERAGES = Object.freeze([
+  { id: 'phi', label: 'φ' },
+  { id: 'entries', label: 'entries of R' },
+  { id: 'relative', label: 'relative rotations' },
 ]);
 
 /** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */

@@ -1,7 +1,7 @@
 // The sketch's controls: scheme, subdivision levels, compare mode, layers, presets, playback
 // and editing buttons. Real labelled HTML elements; they write settings through `app` and
 // follow every change of state through app.subscribe.
-import { SCHEMES } from '../../math/path.js';
+import { SCHEME_AVERAGES, SCHEME_RULES, SCHEMES } from '../../math/path.js';
 import { frameCount } from '../../math/path.js';
 import { MAX_LEVELS, SPEED_RANGE } from '../../state/settings.js';
 import { h, uid } from '../dom.js';
@@ -43,9 +43,10 @@ export function createControls(app, container, say) {
     });
     return { id, input, label: h('label', { for: input.id, text: label }) };
   });
+  // One radio group, laid out as rule × what it averages, so that the structure shows.
   const schemeGroup = h('fieldset', { class: 'control-group schemes' }, [
     h('legend', { text: 'Interpolation scheme' }),
-    ...schemeRadios.map(({ input, label }) => h('span', { class: 'choice' }, [input, label])),
+    schemeGrid(schemeRadios),
   ]);
 
   // Levels.
@@ -239,4 +240,37 @@ export function createControls(app, container, say) {
   app.subscribe((_, change) => (change.kind === 'playback' ? updatePlayback() : update()));
   update();
   return { update };
+}
+
+/** The scheme radios in a table: a row a rule, a column what it averages. */
+function schemeGrid(radios) {
+  const cell = (rule, averages) => {
+    const found = SCHEMES.filter((s) => s.rule === rule && s.averages === averages);
+    return h(
+      'td',
+      {},
+      found.map((s) => {
+        const { input, label } = radios.find((r) => r.id === s.id);
+        return h('span', { class: 'choice' }, [input, label]);
+      }),
+    );
+  };
+  return h('table', { class: 'scheme-grid' }, [
+    h('thead', {}, [
+      h('tr', {}, [
+        h('th', { scope: 'col', text: 'rule ↓  averages →' }),
+        ...SCHEME_AVERAGES.map((a) => h('th', { scope: 'col', text: a.label })),
+      ]),
+    ]),
+    h(
+      'tbody',
+      {},
+      SCHEME_RULES.map((r) =>
+        h('tr', {}, [
+          h('th', { scope: 'row', text: r.label }),
+          ...SCHEME_AVERAGES.map((a) => cell(r.id, a.id)),
+        ]),
+      ),
+    ),
+  ]);
 }
