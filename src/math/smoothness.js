@@ -9,7 +9,7 @@
  * doubles with each level (its corners). The angle between consecutive ω shows corners too:
  * it shrinks like h for a C¹ path and stays for a C⁰ path.
  */
-import { RToPhiUnchecked } from './rotation.js';
+import { angleBetween, RToPhiUnchecked } from './rotation.js';
 
 /**
  * @typedef {{ t: Float64Array, acceleration: Float64Array, turn: Float64Array,
@@ -68,4 +68,53 @@ export function angularAcceleration({ rotationData, count, step, closed }) {
     }
   }
   return { t, acceleration, turn, largest, largestAt };
+}
+
+/** The levels the smoothness summary measures. */
+export const SUMMARY_LEVELS = Object.freeze([4, 5, 6, 7, 8]);
+
+/**
+ * Returns how smooth a scheme is on these keyframes: the largest |ω̇| at each of
+ * SUMMARY_LEVELS, whether it grows (by more than 10% from level 6 to 8), the largest angle
+ * (radians) and distance between a keyframe and its frame k·2^levels (0 when the path passes
+ * through the keyframes), and the overshoot: how far the path goes outside the keyframes'
+ * bounding box. `framesAt(levels)` gives the scheme's frames after that many passes.
+ * @param {import('./types.js').Keyframe[]} keyframes
+ * @param {(levels: number) => { rotationData: Float64Array, positionData: Float64Array,
+ *   count: number, step: number, closed: boolean }} framesAt
+ * @returns {{ largest: number[], grows: boolean, keyframeAngle: number,
+ *   keyframeDistance: number, overshoot: number }}
+ */
+export function summarizeSmoothness(keyframes, framesAt) {
+  const largest = SUMMARY_LEVELS.map((levels) => angularAcceleration(framesAt(levels)).largest);
+  const at = (L) => largest[SUMMARY_LEVELS.indexOf(L)];
+  const finest = framesAt(SUMMARY_LEVELS.at(-1));
+  const per = 2 ** SUMMARY_LEVELS.at(-1);
+  let keyframeAngle = 0;
+  let keyframeDistance = 0;
+  keyframes.forEach((k, i) => {
+    const o = i * per;
+    const R = finest.rotationData.subarray(o * 9, o * 9 + 9);
+    keyframeAngle = Math.max(keyframeAngle, angleBetween(k.rotation, R));
+    const p = finest.positionData;
+    keyframeDistance = Math.max(
+      keyframeDistance,
+      Math.hypot(
+        p[o * 3] - k.position[0],
+        p[o * 3 + 1] - k.position[1],
+        p[o * 3 + 2] - k.position[2],
+      ),
+    );
+  });
+  let overshoot = 0;
+  for (let d = 0; d < 3; d++) {
+    const xs = keyframes.map((k) => k.position[d]);
+    const lo = Math.min(...xs);
+    const hi = Math.max(...xs);
+    for (let f = 0; f < finest.count; f++) {
+      const x = finest.positionData[f * 3 + d];
+      overshoot = Math.max(overshoot, lo - x, x - hi);
+    }
+  }
+  return { largest, grows: at(8) > 1.1 * at(6), keyframeAngle, keyframeDistance, overshoot };
 }

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { densify } from '../../src/math/path.js';
 import { angleBetween, multiply, phiToR } from '../../src/math/rotation.js';
 import { sixPointFlat } from '../../src/math/rules.js';
-import { angularAcceleration } from '../../src/math/smoothness.js';
+import { angularAcceleration, summarizeSmoothness } from '../../src/math/smoothness.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { expectClose } from '../helpers/close.js';
 import { rotationVector, unitAxis } from '../helpers/rotations.js';
@@ -212,5 +212,28 @@ describe('log-exp on the non-commuting preset', () => {
     const a = densify(keyframes, { scheme: 'log-exp', levels: 5 });
     const b = densify([...keyframes].reverse(), { scheme: 'log-exp', levels: 5 });
     expect(reversalAsymmetry(a, b)).toBeLessThan(1e-12);
+  });
+});
+
+describe('summarizeSmoothness', () => {
+  const keyframes = PRESETS.find((p) => p.id === 'default').keyframes();
+  const summary = (scheme) =>
+    summarizeSmoothness(keyframes, (levels) => densify(keyframes, { scheme, levels }));
+
+  it('says the linear rule grows and hits the keyframes, the B-spline stays and misses them', () => {
+    const linear = summary('linear');
+    expect(linear.grows).toBe(true);
+    expect(linear.largest[4] / linear.largest[3]).toBeCloseTo(2, 1);
+    expect([linear.keyframeAngle, linear.keyframeDistance]).toEqual([0, 0]);
+    const bSpline = summary('b-spline');
+    expect(bSpline.grows).toBe(false);
+    expect(bSpline.keyframeAngle).toBeGreaterThan(10 * deg);
+    expect(bSpline.keyframeDistance).toBeGreaterThan(0.5);
+    expect(bSpline.overshoot).toBe(0);
+  });
+
+  it('finds the 6-point rule’s overshoot past the keyframes’ box', () => {
+    expect(summary('six-point').overshoot).toBeGreaterThan(1e-3);
+    expect(summary('six-point').grows).toBe(false);
   });
 });

@@ -197,6 +197,12 @@ describe('checkSnapshot', () => {
       /Unknown comparison scheme “3”/,
     );
     expect(checkSnapshot({ ...snapshot(), compare: null }).compare).toBe(null);
+    for (const id of ['six-point', 'log-exp-6', 'b-spline']) {
+      expect(checkSnapshot({ ...snapshot(), scheme: id, compare: id })).toMatchObject({
+        scheme: id,
+        compare: id,
+      });
+    }
   });
 
   it('refuses levels that are not whole numbers from 0 to 8', () => {

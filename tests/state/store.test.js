@@ -44,6 +44,21 @@ describe('settings', () => {
     expect(dets).toContain(false);
   });
 
+  it.each(['six-point', 'log-exp-6', 'b-spline'])(
+    'takes the scheme %s, compares with it, and carries it through a snapshot',
+    (id) => {
+      const store = createStore();
+      store.setScheme(id);
+      expect(store.frames.scheme).toBe(id);
+      store.setCompare(id);
+      expect(store.overlays.find(([key]) => key === COMPARE_OVERLAY)[1].frames.scheme).toBe(id);
+      const snap = JSON.parse(JSON.stringify(store.getSnapshot()));
+      const other = createStore();
+      other.loadSnapshot(snap);
+      expect([other.scheme, other.compare]).toEqual([id, id]);
+    },
+  );
+
   it('refuses an unknown scheme and keeps the old one', () => {
     const store = createStore();
     expect(() => store.setScheme('cubic')).toThrow(/scheme must be one of/);

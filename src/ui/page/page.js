@@ -12,6 +12,7 @@ import {
   createPlots,
   createRodriguesTable,
   createSideBySide,
+  createSmoothnessTable,
   createStepThrough,
 } from './figures/index.js';
 import {
@@ -54,6 +55,7 @@ const CONTENTS = [
   ['direct-r', 'What goes wrong with direct-R'],
   ['strange-movements', 'Strange movements'],
   ['smoothness', 'Linear vs 4-point'],
+  ['smoother', 'Smoother than 4-point'],
 ];
 
 const DEG = 180 / Math.PI;
@@ -119,6 +121,7 @@ export function initPage(
   const directR = createDirectR();
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
+  const smoothness = createSmoothnessTable(app);
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
 
   const live = h(
@@ -150,6 +153,7 @@ export function initPage(
     invariance: invariance.element,
     detours,
     sideBySide: sideBySide.element,
+    smoothnessTable: smoothness.element,
   });
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
 
@@ -198,6 +202,7 @@ export function initPage(
     const start = performance.now();
     const settings = readSettings(app);
     invariance.update();
+    smoothness.update();
     directR.updateRepair(settings, app.framesOf('log-exp'), directRShown());
     stats.slowMs = performance.now() - start;
     root.dataset.slowMs = stats.slowMs.toFixed(2);

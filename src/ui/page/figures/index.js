@@ -6,3 +6,4 @@ export { createPlots } from './plots.js';
 export { createRodriguesTable } from './rodriguesTable.js';
 export { createSideBySide } from './sideBySide.js';
 export { createStepThrough } from './stepThrough.js';
+export { createSmoothnessTable } from './smoothnessTable.js';

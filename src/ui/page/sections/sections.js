@@ -1,6 +1,7 @@
 // The text of the write-up, sections 1–6, with the assignment's equations and their numbers.
 // `slots` holds the live parts (step-through, direct-R figures, …) placed inside the sections.
 import { h, m, M } from '../../dom.js';
+import { smoother } from './smoother.js';
 
 const sec = (id, number, title, ...body) =>
   h(
@@ -466,5 +467,6 @@ export function buildSections(slots) {
     directR(slots),
     strange(slots),
     smoothness(slots),
+    smoother(slots),
   ];
 }

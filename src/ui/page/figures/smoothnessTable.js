@@ -1,0 +1,60 @@
+// The live smoothness table of "Smoother than 4-point": for each scheme that gives rotations,
+// the largest angular acceleration |ω̇| at levels 4…8 of the current keyframes, whether it
+// grows, whether the keyframes are hit, and the worst overshoot (src/math/smoothness.js).
+import { SCHEMES } from '../../../math/path.js';
+import { SUMMARY_LEVELS, summarizeSmoothness } from '../../../math/smoothness.js';
+import { fmt, h, replace } from '../../dom.js';
+
+const DEG = 180 / Math.PI;
+/** Direct-R gives no rotations, so it has no angular acceleration. */
+const MEASURED = SCHEMES.filter((s) => s.id !== 'direct-r');
+
+/** The smoothness table. Returns { element, update() }. */
+export function createSmoothnessTable(app) {
+  const body = h('tbody');
+  const element = h(
+    'table',
+    { class: 'smoothness-table', id: 'smoothness-table' },
+    h('caption', {}, 'Measured on the current keyframes (recomputed when they change)'),
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'col' }, 'scheme'),
+        SUMMARY_LEVELS.map((L) => h('th', { scope: 'col' }, `max |ω̇|, L = ${L}`)),
+        h('th', { scope: 'col' }, 'as L grows'),
+        h('th', { scope: 'col' }, 'keyframes'),
+        h('th', { scope: 'col' }, 'worst overshoot'),
+      ),
+    ),
+    body,
+  );
+  const update = () => {
+    const keyframes = app.keyframes;
+    replace(
+      body,
+      MEASURED.map(({ id, label }) => {
+        const s = summarizeSmoothness(keyframes, (levels) => app.framesOf(id, levels));
+        const hit = s.keyframeAngle < 1e-9 && s.keyframeDistance < 1e-9;
+        return h(
+          'tr',
+          { 'data-scheme': id, 'data-value': JSON.stringify(s) },
+          h('th', { scope: 'row' }, label),
+          s.largest.map((x) => h('td', {}, fmt(x, 2))),
+          h('td', {}, s.grows ? 'grows' : 'bounded'),
+          h(
+            'td',
+            {},
+            hit
+              ? 'hit'
+              : `missed by up to ${fmt(s.keyframeAngle * DEG, 3)}°, ${fmt(s.keyframeDistance, 3)}`,
+          ),
+          h('td', {}, fmt(s.overshoot, 3)),
+        );
+      }),
+    );
+  };
+  return { element, update };
+}
