@@ -6,6 +6,7 @@ import '../../styles/page.css';
 import { SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
+  createAccelerationPlot,
   createDirectR,
   createInvariance,
   createPhiBall,
@@ -122,6 +123,7 @@ export function initPage(
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
   const smoothness = createSmoothnessTable(app);
+  const acceleration = createAccelerationPlot();
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
 
   const live = h(
@@ -154,6 +156,7 @@ export function initPage(
     detours,
     sideBySide: sideBySide.element,
     smoothnessTable: smoothness.element,
+    acceleration: acceleration.element,
   });
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
 
@@ -178,6 +181,7 @@ export function initPage(
     }
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
     plots.update({ current, compare });
+    acceleration.update({ label: current.label, frames: app.frames });
     ball.update({
       current: { label: current.label, ...currentDiag },
       compare: compare && { label: compare.label, ...compare.diag },
@@ -247,6 +251,7 @@ export function initPage(
     }
     const i = app.frameIndex ?? 0;
     plots.setTime(i / 2 ** app.levels);
+    acceleration.setTime(i / 2 ** app.levels);
     ball.setFrame(i);
     step.followFrame(i);
     requestAnimationFrame(tick);

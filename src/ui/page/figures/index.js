@@ -7,3 +7,4 @@ export { createRodriguesTable } from './rodriguesTable.js';
 export { createSideBySide } from './sideBySide.js';
 export { createStepThrough } from './stepThrough.js';
 export { createSmoothnessTable } from './smoothnessTable.js';
+export { createAccelerationPlot } from './accelerationPlot.js';

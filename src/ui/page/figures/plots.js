@@ -48,7 +48,7 @@ export function halfTurnBands(current, compare) {
 }
 
 /** Creates one uPlot in `host`. */
-function makePlot(host, { title, yLabel, log, theme, markers, bands, xRange }) {
+export function makePlot(host, { title, yLabel, log, theme, markers, bands, xRange }) {
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],

@@ -88,6 +88,7 @@ export function smoother(slots) {
       m('C^2'),
       ' rules.',
     ),
+    slots.acceleration,
     slots.smoothnessTable,
   );
 }
