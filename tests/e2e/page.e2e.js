@@ -522,6 +522,39 @@ describe('the class page', () => {
     expect(positions.size).toBeGreaterThan(1);
   }, 120_000);
 
+  it('plots |ω̇| for the scheme clicked and tables which rules stay bounded as L grows', async () => {
+    const { page } = await sharedPage();
+    const before = await updatedCount(page);
+    await schemeRadio(page, '6-point').click();
+    await poll(() => updatedCount(page)).toBeGreaterThan(before);
+    expect(await page.evaluate(() => window.app.scheme)).toBe('six-point');
+    expect(await inkOf(page, '#plot-acceleration canvas')).toBeGreaterThan(2000);
+    await poll(() => page.locator('#plot-acceleration figcaption').textContent()).toMatch(
+      /^6-point at \d levels: largest \|ω̇\|/,
+    );
+    const row = (id) => page.locator(`#smoothness-table tr[data-scheme="${id}"]`);
+    for (const id of ['six-point', 'log-exp-6', 'b-spline']) {
+      await expect.poll(() => row(id).textContent()).toMatch(/bounded/);
+    }
+    for (const id of ['linear', 'four-point', 'log-exp']) {
+      expect(await row(id).textContent()).toMatch(/grows/);
+    }
+    expect(await row('b-spline').textContent()).toMatch(/missed by up to/);
+    expect(await row('six-point').textContent()).toMatch(/hit/);
+    const cursor = () =>
+      page
+        .locator('#plot-acceleration .plot-time')
+        .first()
+        .evaluate((el) => el.style.transform);
+    const positions = new Set();
+    for (let k = 0; k < 4; k++) {
+      await page.evaluate((t) => window.app.setTime(t), k / 4);
+      await nextFrames(page, 2);
+      positions.add(await cursor());
+    }
+    expect(positions.size).toBeGreaterThan(1);
+  }, 120_000);
+
   it('shows the φ-ball, marks a θ = π crossing, and turns with the arrow keys', async () => {
     const { page } = await sharedPage();
     expect(await inkOf(page, '#phi-ball canvas')).toBeGreaterThan(3000);
