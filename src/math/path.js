@@ -8,49 +8,60 @@
  *   direct-r    eq. 3 / eq. 6: the 4-point rule on the nine entries of R, with no repair. The
  *               results are not rotations: that is the mistake the page explains.
  *   slerp       eq. 1 / the midpoint of the shortest arc, R_i exp(½ log(R_iᵀ R_{i+1}))
- *   log-exp     eq. 3 / R_i exp(Σ_j w_j log(R_iᵀ R_j)) over the 4-point neighbours j with the
- *               4-point weights w_j. Always a rotation; unchanged by turning every keyframe by
- *               the same G on either side (log(R_iᵀ R_j) does not see a left G, and conjugates
- *               by a right G).
+ *   log-exp     eq. 3 / M exp(Σ_j w_j log(Mᵀ R_j)) over the 4-point neighbours j with the
+ *               4-point weights w_j, anchored at M = R_i exp(½ log(R_iᵀ R_{i+1})), the SLERP
+ *               midpoint, so that reversed keyframes give the reversed path (rules.js). Always
+ *               a rotation; unchanged by turning every keyframe by the same G on either side
+ *               (log(Mᵀ R_j) does not see a left G, and conjugates by a right G).
+ *   six-point   the 6-point rule (rules.js) on x / on phi, as four-point does with 4 points
+ *   log-exp-6   the 6-point rule / through relative rotations from the SLERP midpoint (rules.js)
+ *   b-spline    the cubic B-spline on x / with geodesic averages on SO(3) (rules.js): it does
+ *               not pass through the keyframes, so they are not at k·2^levels (but the ends are)
  *
  * Where each guarantee ends. The logarithm of a relative rotation has many values, the
  * representatives ψ + 2πk ψ/|ψ|; the principal one (|ψ| ≤ π) is the right one only for
  * rotations less than π apart. The adjacent relative rotations R_iᵀ R_{i±1} are taken
  * principal, so SLERP and log-exp need consecutive frames less than π apart. The
- * non-adjacent R_iᵀ R_{i+2} = (R_iᵀ R_{i+1})(R_{i+1}ᵀ R_{i+2}) is more than π away whenever
- * the two turns add up past π (any uniform turn above 90° an interval); its logarithm is
- * taken on the branch that continues the adjacent ones: the product q_i q_{i+1} of their
- * unit quaternions (each with w ≥ 0, the short arcs) is the quaternion of R_iᵀ R_{i+2}
- * reached continuously along the two arcs, and 2 atan2(|v|, w) of it is below π when w ≥ 0
- * and between π and 2π when w < 0, the representative ψ − 2π ψ/|ψ| that continues them.
- * (Since both w ≥ 0, the product is never −1, where the axis would be undefined.) Then:
+ * outer parents are 1½ intervals from the midpoint M: Mᵀ R_{i+2} = (Mᵀ R_{i+1})(R_{i+1}ᵀ R_{i+2})
+ * is more than π away whenever the half turn and the next turn add up past π; its logarithm is
+ * taken on the branch that continues the arcs: the product of their unit quaternions (each
+ * with w ≥ 0, the short arcs) is the quaternion of Mᵀ R_{i+2} reached continuously along
+ * them, and 2 atan2(|v|, w) of it is below π when w ≥ 0 and between π and 2π when w < 0, the
+ * representative ψ − 2π ψ/|ψ| that continues them (likewise Mᵀ R_{i−1}). Then:
  *   - log-exp is continuous in the keyframes wherever consecutive keyframes are less than π
- *     apart, open or closed. A keyframe turned by δ moves no frame by more than about δ while
- *     the turns stay below 170°; where two turns near π add up to nearly a full turn, the
- *     logarithm of R_iᵀR_{i+2} (|ψ| near 2π) turns its axis by δ / sin(|ψ|/2), and frames move
- *     by up to 2δ at 175° and 10δ at 179° a turn (measured; still continuous);
+ *     apart, open or closed; the outer logarithms stay below 1½ π, away from a full turn,
+ *     and a keyframe turned by δ moves no frame by more than δ for turns about one axis up to
+ *     179.9° (measured; anchored at R_i, R_iᵀR_{i+2} came near a full turn and frames moved
+ *     by up to 10δ at 179°);
  *   - uniform rotation about a fixed axis at any angle below π per interval is reproduced
  *     to rounding on the interior (frames whose 4-point stencil reaches no clamped open end)
- *     and everywhere on a closed loop;
+ *     and everywhere on a closed loop; log-exp-6 reproduces it everywhere (rules.js);
  *   - at consecutive keyframes exactly π apart the shortest arc is not unique, for SLERP as
  *     for log-exp, and near π a small turn of a keyframe can flip it (diagnostics.js flags
  *     such intervals).
  * The φ-schemes (linear, four-point) average φ itself and take the long way round wherever
  * consecutive φ are far apart in the ball, though the rotations are close (θ near π).
  *
- * The keyframes stay exactly at indices k·2^levels. Frames are returned as views into two
+ * The keyframes stay exactly at indices k·2^levels (but for the B-spline's inner ones). Frames are returned as views into two
  * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
  */
 import { InputError } from './errors.js';
 import {
   assertRotation,
   assertVector3,
-  logOfQuaternionProduct,
   phiToRUnchecked,
   quaternionToPhiUnchecked,
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from './rotation.js';
+import {
+  bSplineFlat,
+  bSplineRotationStep,
+  fourPointWeights,
+  relativeRotationStep,
+  SIX_POINT_WEIGHTS,
+  sixPointFlat,
+} from './rules.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
 
@@ -61,14 +72,40 @@ import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '
  *   scheme: string, levels: number, closed: boolean }} Frames the dense frames of densify
  */
 
-/** The schemes, in the order the page lists them, with their labels. */
+/**
+ * The schemes, in the order the page lists them, with their labels, the subdivision rule
+ * and what it averages (φ as in the assignment, the entries of R, or relative rotations).
+ */
 export const SCHEMES = Object.freeze([
-  { id: 'linear', label: 'Linear' },
-  { id: 'four-point', label: '4-point' },
-  { id: 'direct-r', label: 'Direct R' },
-  { id: 'slerp', label: 'SLERP' },
-  { id: 'log-exp', label: 'Log-exp 4-point' },
+  { id: 'linear', label: 'Linear', rule: 'linear', averages: 'phi' },
+  { id: 'four-point', label: '4-point', rule: 'four-point', averages: 'phi' },
+  { id: 'direct-r', label: 'Direct R', rule: 'four-point', averages: 'entries' },
+  { id: 'slerp', label: 'SLERP', rule: 'linear', averages: 'relative' },
+  { id: 'log-exp', label: 'Log-exp 4-point', rule: 'four-point', averages: 'relative' },
+  { id: 'six-point', label: '6-point', rule: 'six-point', averages: 'phi' },
+  { id: 'log-exp-6', label: 'Log-exp 6-point', rule: 'six-point', averages: 'relative' },
+  { id: 'b-spline', label: 'B-spline', rule: 'b-spline', averages: 'relative' },
 ]);
+
+/** The rules of SCHEMES, with their labels and what kind of rule they are. */
+export const SCHEME_RULES = Object.freeze([
+  { id: 'linear', label: 'Linear (C⁰)' },
+  { id: 'four-point', label: '4-point (C¹)' },
+  { id: 'six-point', label: '6-point (C²)' },
+  { id: 'b-spline', label: 'B-spline (C², approximating)' },
+]);
+
+/** What the rules of SCHEMES average, with labels. */
+export const SCHEME_AVERAGES = Object.freeze([
+  { id: 'phi', label: 'φ' },
+  { id: 'entries', label: 'entries of R' },
+  { id: 'relative', label: 'relative rotations' },
+]);
+
+/** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */
+export const INTERPOLATING = Object.freeze(
+  SCHEMES.map((s) => s.id).filter((id) => id !== 'b-spline'),
+);
 
 const SCHEME_IDS = SCHEMES.map((s) => s.id);
 
@@ -164,7 +201,14 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
 
   for (let level = 0; level < levels; level++) {
     const count = subdividedCount(n, closed);
-    const nextPos = subdivideFlat(pos, n, 3, positionWeight, closed, new Float64Array(count * 3));
+    const nextPos = (POSITION_STEP[scheme] ?? subdivideFlat)(
+      pos,
+      n,
+      3,
+      positionWeight,
+      closed,
+      new Float64Array(count * 3),
+    );
     const nextRot = new Float64Array(count * 9);
     ORIENTATION_STEP[scheme](rot, n, rotationWeight, closed, nextRot);
     pos = nextPos;
@@ -206,18 +250,25 @@ function copyEven(rot, n, out) {
   }
 }
 
+/** The position steps of the schemes whose rule is not the 4-point family's. */
+const POSITION_STEP = {
+  'six-point': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
+  'log-exp-6': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
+  'b-spline': (src, n, dim, _w, closed, out) => bSplineFlat(src, n, dim, closed, out),
+};
+
 /** Scratch φ of one level (before and after the rule), reused across levels and calls. */
 let phiScratch = new Float64Array(0);
 let densePhiScratch = new Float64Array(0);
 
 /** Subdivision on phi: R -> phi, the rule, phi -> R for the new frames (the seed's method). */
-function phiSubdivision(rot, n, w, closed, out) {
+function phiSubdivision(rot, n, w, closed, out, step = subdivideFlat) {
   const count = subdividedCount(n, closed);
   if (phiScratch.length < n * 3) phiScratch = new Float64Array(n * 3);
   if (densePhiScratch.length < count * 3) densePhiScratch = new Float64Array(count * 3);
   const phi = phiScratch;
   for (let i = 0; i < n; i++) RToPhiUnchecked(rot, phi, i * 9, i * 3);
-  const dense = subdivideFlat(phi, n, 3, w, closed, densePhiScratch);
+  const dense = step(phi, n, 3, w, closed, densePhiScratch);
   copyEven(rot, n, out);
   for (let k = 1; k < count; k += 2) {
     phiToRUnchecked(dense[k * 3], dense[k * 3 + 1], dense[k * 3 + 2], out, k * 9);
@@ -225,7 +276,6 @@ function phiSubdivision(rot, n, w, closed, out) {
 }
 
 const rel = new Float64Array(9);
-const relPhi = new Float64Array(3);
 const scratchQ = new Float64Array(4);
 const E = new Float64Array(9);
 
@@ -280,6 +330,11 @@ function adjacentLogs(rot, n, closed) {
 const ORIENTATION_STEP = {
   linear: phiSubdivision,
   'four-point': phiSubdivision,
+  'six-point': (rot, n, w, closed, out) =>
+    phiSubdivision(rot, n, w, closed, out, POSITION_STEP['six-point']),
+  'log-exp-6': (rot, n, _w, closed, out) =>
+    relativeRotationStep(rot, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out),
+  'b-spline': (rot, n, _w, closed, out) => bSplineRotationStep(rot, n, closed, out),
   'direct-r': (rot, n, w, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
   slerp: (rot, n, _w, closed, out) => {
     copyEven(rot, n, out);
@@ -289,39 +344,6 @@ const ORIENTATION_STEP = {
       turnBy(rot, i, 0.5 * L[i * 3], 0.5 * L[i * 3 + 1], 0.5 * L[i * 3 + 2], out, 2 * i + 1);
     }
   },
-  'log-exp': (rot, n, w, closed, out) => {
-    copyEven(rot, n, out);
-    const m = adjacentLogs(rot, n, closed);
-    const Q = adjacentQ;
-    const L = adjacentL;
-    const b = 0.5 + w;
-    for (let i = 0; i < m; i++) {
-      // log(R_iᵀ R_{i+1}) = L_i, weight ½ + w.
-      let x = b * L[i * 3];
-      let y = b * L[i * 3 + 1];
-      let z = b * L[i * 3 + 2];
-      // log(R_iᵀ R_{i−1}) = −L_{i−1}, weight −w; at an open start the clamped neighbour is
-      // R_i itself, log 0.
-      if (closed || i > 0) {
-        const p = ((i + m - 1) % m) * 3;
-        x += w * L[p];
-        y += w * L[p + 1];
-        z += w * L[p + 2];
-      }
-      if (closed || i + 2 < n) {
-        // log(R_iᵀ R_{i+2}) on the branch continuing L_i and L_{i+1} (top of this module),
-        // weight −w.
-        logOfQuaternionProduct(Q, i * 4, Q, ((i + 1) % m) * 4, relPhi);
-        x -= w * relPhi[0];
-        y -= w * relPhi[1];
-        z -= w * relPhi[2];
-      } else {
-        // At an open end the clamped R_{i+2} is R_{i+1}: its weight joins L_i's.
-        x -= w * L[i * 3];
-        y -= w * L[i * 3 + 1];
-        z -= w * L[i * 3 + 2];
-      }
-      turnBy(rot, i, x, y, z, out, 2 * i + 1);
-    }
-  },
+  'log-exp': (rot, n, w, closed, out) =>
+    relativeRotationStep(rot, n, closed, fourPointWeights(w), -1, 'clamp', out),
 };

@@ -3,7 +3,16 @@ import { MAX_LEVELS, SPEED_RANGE } from '../math/limits.js';
 import { MESSAGES, refuse } from './messages.js';
 
 /** Scheme ids, in the order the controls list them (see src/math/path.js). */
-export const SCHEME_IDS = ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'];
+export const SCHEME_IDS = [
+  'linear',
+  'four-point',
+  'direct-r',
+  'slerp',
+  'log-exp',
+  'six-point',
+  'log-exp-6',
+  'b-spline',
+];
 /** The layers a user can show or hide. */
 export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
 export { MAX_LEVELS, SPEED_RANGE };

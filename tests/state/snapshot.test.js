@@ -14,7 +14,7 @@ const envelope = (state) =>
 describe('validateSnapshot', () => {
   it('refuses an unknown scheme and an unknown comparison scheme', () => {
     expect(refusalOf(() => validateSnapshot({ ...snapshot(), scheme: 'cubic' }))).toBe(
-      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp and log-exp.',
+      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
     );
     expect(refusalOf(() => validateSnapshot({ ...snapshot(), compare: 3 }))).toMatch(
       /^Unknown comparison scheme “3”/,

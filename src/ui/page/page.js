@@ -7,12 +7,14 @@ import './tex.js';
 import { SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
+  createAccelerationPlot,
   createDirectR,
   createInvariance,
   createPhiBall,
   createPlots,
   createRodriguesTable,
   createSideBySide,
+  createSmoothnessTable,
   createStepThrough,
 } from './figures/index.js';
 import { browserStorage } from '../../state/storage.js';
@@ -59,6 +61,7 @@ const CONTENTS = [
   ['direct-r', 'What goes wrong with direct-R'],
   ['strange-movements', 'Strange movements'],
   ['smoothness', 'Linear vs 4-point'],
+  ['smoother', 'Smoother than 4-point'],
 ];
 
 const DEG = 180 / Math.PI;
@@ -172,6 +175,8 @@ export function initPage(
   const directR = createDirectR();
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
+  const smoothness = createSmoothnessTable(app);
+  const acceleration = createAccelerationPlot();
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
   const facts = computeFacts();
   const geodesic = createGeodesicFigure();
@@ -235,6 +240,8 @@ export function initPage(
       invariance: invariance.element,
       detours,
       sideBySide: sideBySide.element,
+      smoothnessTable: smoothness.element,
+      acceleration: acceleration.element,
     },
     facts,
   );
@@ -269,6 +276,7 @@ export function initPage(
       compare,
       longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
     });
+    acceleration.update({ label: current.label, frames: app.frames });
     ball.update({
       current: { label: current.label, ...currentDiag },
       compare: compare && { label: compare.label, ...compare.diag },
@@ -296,6 +304,7 @@ export function initPage(
     const start = performance.now();
     const settings = readSettings(app);
     invariance.update();
+    smoothness.update();
     directR.updateRepair(settings, app.framesOf('log-exp'), directRShown());
     stats.slowMs = performance.now() - start;
     root.dataset.slowMs = stats.slowMs.toFixed(2);
@@ -352,6 +361,7 @@ export function initPage(
     }
     const i = app.frameIndex ?? 0;
     plots.setTime(i / 2 ** app.levels);
+    acceleration.setTime(i / 2 ** app.levels);
     ball.setFrame(i);
     step.followFrame(i);
     requestAnimationFrame(tick);

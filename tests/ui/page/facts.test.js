@@ -223,11 +223,10 @@ describe('velocityCorner', () => {
 });
 
 describe('logExpReversal', () => {
-  it('moves log-exp by a tenth of a degree for 30° turns and by degrees on Non-commuting', () => {
+  it('moves log-exp, anchored at the SLERP midpoint, by rounding only when the keyframes are reversed', () => {
     const r = logExpReversal();
-    expect(r.thirty).toBeGreaterThan(0.01);
-    expect(r.thirty).toBeLessThan(1);
-    expect(r.nonCommuting).toBeGreaterThan(1);
+    expect(r.thirty).toBeLessThan(1e-9);
+    expect(r.nonCommuting).toBeLessThan(1e-9);
   });
 
   it('has SLERP symmetric, as the write-up says', () => {

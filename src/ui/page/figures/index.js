@@ -6,3 +6,5 @@ export { createPlots } from './lazyPlots.js';
 export { createRodriguesTable } from './rodriguesTable.js';
 export { createSideBySide } from './sideBySide.js';
 export { createStepThrough } from './stepThrough.js';
+export { createSmoothnessTable } from './smoothnessTable.js';
+export { createAccelerationPlot } from './accelerationPlot.js';

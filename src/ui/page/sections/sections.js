@@ -2,6 +2,7 @@
 // `slots` holds the live parts (step-through, direct-R figures, …) placed inside the sections;
 // `facts` the figures the text quotes, computed by the page's math (../facts.js), never typed in.
 import { fmt, h, m, M } from '../../dom.js';
+import { smoother } from './smoother.js';
 
 const sec = (id, number, title, ...body) =>
   h(
@@ -582,16 +583,22 @@ function directR(slots, facts) {
       ),
     ),
     M(
-      '\\mathbf{R}(i+\\tfrac12) = \\mathbf{R}_i \\exp\\Bigl(\\textstyle\\sum_j w_j \\log(\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_j)\\Bigr), ' +
-        '\\qquad w = \\bigl(-\\tfrac1{16}, \\tfrac9{16}, \\tfrac9{16}, -\\tfrac1{16}\\bigr).',
+      '\\mathbf{R}(i+\\tfrac12) = \\mathbf{M} \\exp\\Bigl(\\textstyle\\sum_j w_j \\log(\\mathbf{M}^\\mathsf{T}\\mathbf{R}_j)\\Bigr), ' +
+        '\\qquad \\mathbf{M} = \\mathbf{R}_i \\exp\\bigl(\\tfrac12 \\log(\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_{i+1})\\bigr), ' +
+        '\\qquad w = \\bigl(-\\tfrac1{16}, \\tfrac9{16}, \\tfrac9{16}, -\\tfrac1{16}\\bigr),',
+    ),
+    p(
+      'anchored at the SLERP midpoint ',
+      m('\\mathbf{M}'),
+      ' of the two middle parents (section 7 says why the anchor matters).',
     ),
     p(
       'The logarithms of neighbours, ',
       m('\\log(\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_{i+1})'),
       ', are the short turns between them whenever consecutive keyframes are less than π apart. ',
-      'The relative rotation two frames on, ',
-      m('\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_{i+2}'),
-      ', exceeds π for turns above 90° per interval; its logarithm is then taken on the branch ',
+      'The outer parents are one and a half intervals from the anchor: ',
+      m('\\mathbf{M}^\\mathsf{T}\\mathbf{R}_{i+2}'),
+      ' exceeds π for turns above 120° per interval; its logarithm is then taken on the branch ',
       'that continues the adjacent ones. So log-exp is exact for uniform rotation at any turn ',
       'below 180° per interval. Where consecutive keyframes are themselves nearly π apart, the ',
       'shortest arc between them is ambiguous for every scheme, SLERP included, and the page ',
@@ -600,13 +607,15 @@ function directR(slots, facts) {
     p(
       'Anchored at ',
       m('\\mathbf{R}_i'),
-      ', log-exp is not time-symmetric: run on the keyframes in reverse order, its path moves ',
-      'by ',
+      ' instead, the rule would treat the two middle parents unequally, and reversing the ',
+      'keyframes would move the path by degrees. Anchored at ',
+      m('\\mathbf{M}'),
+      ', it is time-symmetric: run on the keyframes in reverse order, the path moves by ',
       deg(rev.thirty, 3),
       ' for turns of 30° about x, y, z and x in turn, and by ',
       deg(rev.nonCommuting, 2),
-      ` on the “Non-commuting” preset (at ${rev.levels} levels, computed just now). SLERP, `,
-      'which uses two neighbours only, is symmetric.',
+      ` on the “Non-commuting” preset (at ${rev.levels} levels, computed just now): rounding. `,
+      'SLERP, which uses two neighbours only, is symmetric too.',
     ),
     slots.repair,
   );
@@ -829,7 +838,7 @@ function smoothness(slots, facts) {
   );
 }
 
-/** All six sections, in order, with the live parts placed and the computed `facts` quoted. */
+/** All seven sections, in order, with the live parts placed and the computed `facts` quoted. */
 export function buildSections(slots, facts) {
   return [
     problem(slots),
@@ -838,5 +847,6 @@ export function buildSections(slots, facts) {
     directR(slots, facts),
     strange(slots, facts),
     smoothness(slots, facts),
+    smoother(slots),
   ];
 }
