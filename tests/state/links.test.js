@@ -90,7 +90,7 @@ describe('linkFor and readLink', () => {
     const code = toBase64Url(serializeState(s));
     expect(refusalOf(() => readLink(`${PAGE}?state=${code}`))).toBe(
       'Unknown scheme “<img src=x onerror=alert(1)>”; known schemes: linear, four-point, ' +
-        'direct-r, slerp and log-exp.',
+        'direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
     );
   });
 });
