@@ -246,6 +246,8 @@ describe('saved work', () => {
     await expect.poll(() => page.locator('#saving-note').textContent()).toMatch(/^Saving is off/);
     // The self-check and Record sections are there and answer.
     await expect.poll(() => page.getByRole('textbox', { name: 'Your phiToR and RTophi' }).isVisible()).toBe(true); // prettier-ignore
+    // Record is a chunk of its own, built when it nears the viewport or the browser is idle.
+    await page.waitForFunction(() => document.getElementById('record')?.dataset.loaded);
     expect(await page.getByRole('button', { name: 'Record animated GIF' }).isVisible()).toBe(true);
     await page.getByRole('textbox', { name: 'Your phiToR and RTophi' }).press('End');
     await page.keyboard.type(' ');

@@ -35,6 +35,18 @@ export function createAccelerationPlot() {
     const x = plot.valToPos(lastT, 'x');
     cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
   };
+  // The plots follow their box's width, as the speed plot does (phones included).
+  const resize = () => {
+    for (const [p, host] of [
+      [acceleration, accelerationHost],
+      [turn, turnHost],
+    ]) {
+      const width = Math.max(240, Math.floor(host.clientWidth));
+      p.plot.setSize({ width, height: Math.round(Math.min(240, Math.max(160, width * 0.5))) });
+      place(p);
+    }
+  };
+  new ResizeObserver(resize).observe(element);
   return {
     element,
     /** Shows the frames of the scheme shown (`label` its name). */

@@ -436,7 +436,12 @@ function subdivision(slots, facts) {
     ),
     h(
       'pre',
-      { class: 'pseudocode', id: 'subdivide-pseudocode' },
+      {
+        class: 'pseudocode',
+        id: 'subdivide-pseudocode',
+        tabindex: '0',
+        'aria-label': 'Pseudocode of subdivide()',
+      },
       h(
         'code',
         {},
@@ -584,8 +589,10 @@ function directR(slots, facts) {
     ),
     M(
       '\\mathbf{R}(i+\\tfrac12) = \\mathbf{M} \\exp\\Bigl(\\textstyle\\sum_j w_j \\log(\\mathbf{M}^\\mathsf{T}\\mathbf{R}_j)\\Bigr), ' +
-        '\\qquad \\mathbf{M} = \\mathbf{R}_i \\exp\\bigl(\\tfrac12 \\log(\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_{i+1})\\bigr), ' +
         '\\qquad w = \\bigl(-\\tfrac1{16}, \\tfrac9{16}, \\tfrac9{16}, -\\tfrac1{16}\\bigr),',
+    ),
+    M(
+      '\\mathbf{M} = \\mathbf{R}_i \\exp\\bigl(\\tfrac12 \\log(\\mathbf{R}_i^\\mathsf{T}\\mathbf{R}_{i+1})\\bigr),',
     ),
     p(
       'anchored at the SLERP midpoint ',
