@@ -6,6 +6,7 @@
 // Usage: node bench/limits.js [--no-build] [--dist=DIR] [counts…]   (prints a table; not a test)
 import { build } from 'vite';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
+import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
 
@@ -26,15 +27,7 @@ await page.evaluate(() => {
   }).observe({ type: 'longtask', buffered: false });
 });
 
-const frames = (n) =>
-  page.evaluate(
-    (count) =>
-      new Promise((resolve) => {
-        const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
-        step(count);
-      }),
-    n,
-  );
+const frames = (n) => nextFrames(page, n);
 
 /** Waits until the write-up's slower figures have been refreshed once more. */
 async function writeupSettled() {

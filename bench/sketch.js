@@ -5,6 +5,7 @@
 // Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
 import { build } from 'vite';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
+import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
 if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
@@ -17,15 +18,7 @@ await page.waitForFunction(() => document.getElementById('record')?.dataset.load
   timeout: 60_000,
 });
 
-const frames = (n) =>
-  page.evaluate(
-    (count) =>
-      new Promise((resolve) => {
-        const step = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => step(k - 1)));
-        step(count);
-      }),
-    n,
-  );
+const frames = (n) => nextFrames(page, n);
 
 /** 20 keyframes on a helix with sizeable, varied turns (deterministic). */
 await page.evaluate(() => {

@@ -2,6 +2,7 @@
 // text area, press the buttons, read the rows; and the page around it must not notice.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
+import { paste, runChecks } from './selfcheckHelpers.js';
 import { nextFrames } from './sketchHelpers.js';
 import { CORRECT, ENDLESS, NAIVE, NAIVE_UNGUARDED } from '../selfcheck/students.js';
 
@@ -21,20 +22,6 @@ async function open(browser) {
   await opened.page.waitForFunction(() => window.app?.canvas);
   await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
   return opened;
-}
-
-async function paste(page, code) {
-  await page.getByLabel('Your phiToR and RTophi').fill(code);
-}
-
-/** Presses "Run checks" and resolves to the status line once the run is over. */
-async function runChecks(page) {
-  await page.getByRole('button', { name: 'Run checks' }).click();
-  await page.waitForFunction(() => {
-    const s = document.querySelector('#self-check [role="status"]');
-    return s && s.dataset.kind !== 'busy' && s.textContent !== '';
-  });
-  return page.locator('#self-check [role="status"]').first().textContent();
 }
 
 /** Returns { id: { status, error, hint, link } } from the results table. */

@@ -5,19 +5,12 @@ import { AxeBuilder } from '@axe-core/playwright';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
 import { CORRECT } from '../selfcheck/students.js';
+import { paste, runChecks } from './selfcheckHelpers.js';
 import { ALL_CORRECT, SUBDIVIDE_DIRECT_AS_PHI, SUBDIVIDE_TYPO } from '../selfcheck/subdivideStudents.js'; // prettier-ignore
 
-async function paste(page, code) {
-  await page.getByLabel('Your phiToR and RTophi').fill(code);
-}
-
 /** Presses "Run checks" and resolves once the run is over and the subdivide rows are shown. */
-async function runChecks(page) {
-  await page.getByRole('button', { name: 'Run checks' }).click();
-  await page.waitForFunction(() => {
-    const s = document.querySelector('#self-check [role="status"]');
-    return s && s.dataset.kind !== 'busy' && s.textContent !== '';
-  });
+async function runSubdivideChecks(page) {
+  await runChecks(page);
   await page.locator('.self-check-subdivide').waitFor();
 }
 
@@ -80,7 +73,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   it('says “not written yet” for each subdivide function the code does not define', async () => {
     const { page } = opened;
     await paste(page, CORRECT);
-    await runChecks(page);
+    await runSubdivideChecks(page);
     expect(await page.locator('#self-check [role="status"]').first().textContent()).toBe(
       'All 8 checks pass.',
     );
@@ -99,7 +92,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   it('passes every check of correct subdivide functions, and says direct R’s frames are not rotations', async () => {
     const { page } = opened;
     await paste(page, ALL_CORRECT);
-    await runChecks(page);
+    await runSubdivideChecks(page);
     expect(await page.locator('.self-check-subdivide-summary').textContent()).toBe(
       'subdivide: all 7 checks pass. subdivideLinear: all 6 checks pass. subdivideDirect: all 7 checks pass.',
     );
@@ -131,7 +124,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   it('fails the end rule of x(n+1) read as 0 with the typo hint, whose link works from the keyboard', async () => {
     const { page } = opened;
     await paste(page, CORRECT + SUBDIVIDE_TYPO);
-    await runChecks(page);
+    await runSubdivideChecks(page);
     const rows = await readRows(page);
     const failed = Object.keys(rows).filter((id) => rows[id].status === 'fail');
     expect(failed).toEqual(['subdivide:ends']);
@@ -155,7 +148,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   it('fails only “Averages R” for a subdivideDirect that averages φ', async () => {
     const { page } = opened;
     await paste(page, CORRECT + SUBDIVIDE_DIRECT_AS_PHI);
-    await runChecks(page);
+    await runSubdivideChecks(page);
     const rows = await readRows(page);
     expect(Object.keys(rows).filter((id) => rows[id].status === 'fail')).toEqual([
       'subdivideDirect:averages-r',
