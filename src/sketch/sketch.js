@@ -110,6 +110,8 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           });
           fitView();
           new ResizeObserver(resize).observe(container);
+          p.noLoop();
+          requestAnimationFrame(tick);
         } catch (err) {
           reject(err);
           return;
@@ -129,14 +131,47 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       }
       p.windowResized = resize;
 
+      /**
+       * What the picture depends on. draw() repaints only when it changed: a paused, untouched
+       * sketch costs no rendering (a phone's battery, a slow machine's other work), and the
+       * canvas keeps showing the last picture.
+       */
+      let drawnKey = '';
+      function pictureKey(view) {
+        const { version } = camera.matrices;
+        return (
+          `${store.framesVersion}:${store.overlaysVersion}:${version}:${store.time}:` +
+          `${store.selected}:${drag.hovered}:${view.path}${view.ghosts}${view.keyframes}` +
+          `${view.object}:${p.width}x${p.height}@${p.pixelDensity()}`
+        );
+      }
+
+      /**
+       * The sketch's own animation loop (p5's is off): it advances playback and has p5 draw
+       * only when the picture changed. p5 clears its depth buffer before every draw(), so even
+       * an empty draw() makes the browser composite the canvas again (most of a slow
+       * machine's time, measured: 180 % of a core here, against 14 % for this loop).
+       */
+      let lastTick = null;
+      function tick(now) {
+        requestAnimationFrame(tick);
+        const dt = lastTick === null ? 0 : (now - lastTick) / 1000;
+        lastTick = now;
+        store.advance(dt);
+        camera.update();
+        if (pictureKey(store.view) !== drawnKey) p.redraw();
+      }
+
       p.draw = () => {
         if (!meshes) return;
-        store.advance(p.deltaTime / 1000);
+        const view = store.view;
+        camera.update();
+        const key = pictureKey(view);
+        if (key === drawnKey) return;
+        drawnKey = key;
         refreshBatches();
         const t1 = performance.now();
-        const view = store.view;
         p.background(...BACKGROUND);
-        camera.update();
         const density = p.pixelDensity();
         const { viewProj } = camera.matrices;
         lines.draw(batches.grid, viewProj, density);
