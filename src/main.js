@@ -19,6 +19,7 @@ import {
 } from './ui/controls/index.js';
 import { loadPart } from './ui/lazy.js';
 import { browserStorage } from './state/storage.js';
+import { restoreSetup } from './ui/sharing/session.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -28,6 +29,15 @@ function say(text, kind = 'info') {
 }
 
 const store = createStore();
+// The saved or linked setup is restored before the sketch's first frame (the messages about
+// it wait for the write-up's status line). `storage` is null when the browser blocks site
+// data; every part then works without saving.
+const restored = restoreSetup(store, {
+  storage: browserStorage(),
+  location: window.location,
+  history: window.history,
+});
+const storage = restored.storage;
 const onTouchMode = (mode) => {
   if (mode === 'turn') say('Turning the keyframe: drag to turn it, lift the finger to stop.');
 };
@@ -46,18 +56,17 @@ const input = followInput((next, previous) => {
   if (message.textContent === pointerHint(previous)) say(pointerHint(next));
 });
 say(pointerHint(input));
+// A person who asked their system for reduced motion gets a still object until they press Play.
+if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches) app.pause();
 
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
-// frame. `storage` is null when the browser blocks site data; every part then works without
-// saving.
-const storage = browserStorage();
-// The write-up comes at once after it (it also restores the saved or linked setup), the
-// self-check and the recorder when they near the viewport or the browser is idle.
+// frame. The write-up comes at once after it (it goes on saving the setup), the self-check
+// and the recorder when they near the viewport or the browser is idle.
 const byId = (id) => document.getElementById(id);
 loadPart(
   byId('writeup'),
   'write-up',
-  () => import('./ui/page/index.js').then((m) => m.initPage(app, { storage })),
+  () => import('./ui/page/index.js').then((m) => m.initPage(app, { storage, restored })),
   view.firstFrame,
   { soon: true },
 );

@@ -137,6 +137,8 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
        * canvas keeps showing the last picture.
        */
       let drawnKey = '';
+      /** Pictures drawn since the start (stats.draws). */
+      let drawCount = 0;
       function pictureKey(view) {
         const { version } = camera.matrices;
         return (
@@ -195,6 +197,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           store.selected,
         );
         drawTimes.add(performance.now() - t1);
+        drawCount++;
         if (resolveFirstFrame) {
           performance.mark('first-sketch-frame');
           resolveFirstFrame();
@@ -218,7 +221,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           const s = drag.screenPosition(point);
           return s ? { x: s[0], y: s[1] } : null;
         },
-        /** Medians over the last 60: { updateMs, drawMs, ghostStride }. */
+        /** Medians over the last 60 ({ updateMs, drawMs, computeMs, fillMs }), ghostStride, segments, and the pictures drawn so far (draws). */
         get stats() {
           return {
             updateMs: updateTimes.median(),
@@ -226,6 +229,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
             computeMs: store.computeMs,
             fillMs: fillTimes.median(),
             ghostStride: batches.ghostStride,
+            draws: drawCount,
             segments:
               batches.path.count +
               batches.ghosts.count +

@@ -22,16 +22,30 @@ export function launchBrowser() {
 }
 
 /**
+ * Options of a new browser context: a 1280 × 900 desktop at device scale 1 that asks for
+ * reduced motion, so the page starts paused (tests that need playback press Play) and an
+ * idle page leaves the two cores to the test; `extra` adds or overrides options.
+ */
+export function contextOptions(extra = {}) {
+  return {
+    viewport: { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+    reducedMotion: 'reduce',
+    ...extra,
+  };
+}
+
+/**
  * Opens `url` in a new context and page. Resolves to { context, page, consoleErrors,
  * externalRequests }; requests outside the page's origin are recorded and aborted.
- * `device` adds context options such as { isMobile: true, hasTouch: true }.
+ * `device` adds context options such as { isMobile: true, hasTouch: true } (see contextOptions).
  */
 export async function openPage(
   browser,
   url,
   { viewport = { width: 1280, height: 900 }, device = {} } = {},
 ) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1, ...device });
+  const context = await browser.newContext(contextOptions({ viewport, ...device }));
   const page = await context.newPage();
   const origin = new URL(url).origin;
   const consoleErrors = [];

@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { AxeBuilder } from '@axe-core/playwright';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser } from './browser.js';
+import { contextOptions, launchBrowser } from './browser.js';
 import { nextFrames } from './sketchHelpers.js';
 import { startStaticServer } from './static-server.js';
 
@@ -41,11 +41,7 @@ const openContexts = new Set();
  * and requests off the page's origin (aborted). Waits until the sketch and write-up are up.
  */
 async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } = {}) {
-  const context = await browser.newContext({
-    viewport: { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-    colorScheme,
-  });
+  const context = await browser.newContext(contextOptions({ colorScheme }));
   openContexts.add(context);
   context.setDefaultTimeout(90_000);
   context.setDefaultNavigationTimeout(90_000);
@@ -230,6 +226,19 @@ describe('the class page', () => {
     expect(before.scheme).toBe('slerp');
     await page.reload();
     await ready(page);
+    expect(await setupOf(page)).toEqual(before);
+    await context.close();
+  }, 120_000);
+
+  it('restores the saved setup before the write-up arrives, even if it never does', async () => {
+    const { page, context } = await open(browser);
+    await applyCustomSetup(page);
+    const before = await setupOf(page);
+    // The page's chunk (the write-up, its status line, the saving session) cannot load.
+    await context.route(/\/assets\/page-[^/]*\.js$/, (route) => route.abort());
+    await page.reload();
+    await page.waitForFunction(() => document.getElementById('writeup').dataset.loadError);
+    expect(await page.evaluate(() => window.app.stats.draws)).toBeGreaterThan(0);
     expect(await setupOf(page)).toEqual(before);
     await context.close();
   }, 120_000);

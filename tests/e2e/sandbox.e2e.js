@@ -6,7 +6,7 @@
 // failure must say what happened.
 import { createServer } from 'node:http';
 import { afterAll, afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from './browser.js';
+import { contextOptions, launchBrowser } from './browser.js';
 import { startStaticServer } from './static-server.js';
 import { CORRECT, ENDLESS } from '../selfcheck/students.js';
 
@@ -62,7 +62,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       startListener(),
     ]);
     // No request routing: every request the page or its workers make goes out for real.
-    context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    context = await browser.newContext(contextOptions());
     context.on('request', (request) => {
       if (!request.url().startsWith(site.url)) offSiteRequests.push(request.url());
     });

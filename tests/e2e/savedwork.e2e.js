@@ -4,7 +4,7 @@
 import { readFile } from 'node:fs/promises';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
 import { linkFor } from '../../src/state/links.js';
-import { launchBrowser } from './browser.js';
+import { contextOptions, launchBrowser } from './browser.js';
 
 const STORAGE_KEY = 'pose-interpolation:state';
 const BACKUP_KEY = 'pose-interpolation:state-unreadable';
@@ -35,7 +35,7 @@ const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options
 
 /** A new browser context (one "browser profile"); `init` runs before the page's scripts. */
 async function newContext(browser, init) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const context = await browser.newContext(contextOptions());
   contexts.add(context);
   // Room for a busy machine: software WebGL on two shared cores can make a load slow.
   context.setDefaultTimeout(150_000);

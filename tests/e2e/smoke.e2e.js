@@ -1,6 +1,6 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
-import { nextFrames } from './sketchHelpers.js';
+import { nextFrames, waitForApp, waitForParts } from './sketchHelpers.js';
 
 describe('the built page', () => {
   let browser;
@@ -22,6 +22,44 @@ describe('the built page', () => {
     await nextFrames(page, 3);
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('playback on load', () => {
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+
+  it('plays at once, and keeps drawing while it plays', async () => {
+    const { page, context } = await openPage(browser, inject('baseURL'), {
+      device: { reducedMotion: 'no-preference' },
+    });
+    await waitForApp(page);
+    expect(await page.evaluate(() => window.app.playing)).toBe(true);
+    const draws = await page.evaluate(() => window.app.stats.draws);
+    await nextFrames(page, 10);
+    expect(await page.evaluate(() => window.app.stats.draws)).toBeGreaterThan(draws + 5);
+    await context.close();
+  });
+
+  it('starts paused when the system asks for reduced motion, and then draws nothing new', async () => {
+    const { page, context } = await openPage(browser, inject('baseURL'));
+    await waitForApp(page);
+    await waitForParts(page);
+    expect(await page.evaluate(() => window.app.playing)).toBe(false);
+    await expect
+      .poll(() => page.getByRole('button', { name: 'Play', exact: true }).count())
+      .toBe(1);
+    const still = await page.evaluate(() => [window.app.time, window.app.stats.draws]);
+    await nextFrames(page, 10);
+    expect(await page.evaluate(() => [window.app.time, window.app.stats.draws])).toEqual(still);
+    // A change is drawn at once, and only once.
+    await page.evaluate(() => window.app.setLevels(2));
+    await nextFrames(page, 5);
+    expect(await page.evaluate(() => window.app.stats.draws)).toBe(still[1] + 1);
     await context.close();
   });
 });

@@ -150,8 +150,9 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
 }
 
 /**
- * Builds the page into `root` (default #writeup), restores the saved or linked setup, and
- * keeps every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
+ * Builds the page into `root` (default #writeup), goes on saving the setup that main.js
+ * restored (`restored`, from restoreSetup; without it the setup is restored here), and keeps
+ * every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
  */
 export function initPage(
   app,
@@ -160,6 +161,7 @@ export function initPage(
     storage = browserStorage(),
     location = window.location,
     history = window.history,
+    restored = null,
   } = {},
 ) {
   const status = createStatus();
@@ -340,7 +342,14 @@ export function initPage(
     slowTimer = setTimeout(slowLater, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
-  const savedWork = startSavedWork(app, { storage, location, history, status, win: window });
+  const savedWork = startSavedWork(app, {
+    storage,
+    location,
+    history,
+    status,
+    win: window,
+    restored,
+  });
   const banners = createSavedWorkBanners(savedWork, { download });
   (document.getElementById('app') ?? root).before(banners);
   // Only keyframes and settings change what the page shows; view changes include the page's

@@ -31,21 +31,110 @@ export const SAVING_OFF =
   'come back after a reload. Use “Copy link” or “Export setup” to keep it.';
 
 /**
- * Restores the setup on load (a link first, then this browser's save) and keeps saving it.
+ * @typedef {{ shared: boolean, origin: string, unreadable: { reason: string, kept: boolean } | null,
+ *   storage: Storage | null, notes: { kind: 'info' | 'error', text: string }[],
+ *   fallback: object, framesVersion: number }} Restored what restoreSetup found and did (fallback:
+ *   the page's starting setup; framesVersion: the app's, once restored)
+ */
+
+/**
+ * Restores the setup on load, before the sketch's first frame: a link first, then this
+ * browser's save. `app` needs only getSnapshot and loadSnapshot (the store will do). Returns
+ * what startSavedWork continues from; the messages for the person wait in `notes` until the
+ * page's status line exists. `storage` may be null (blocked).
+ * @returns {Restored}
+ */
+export function restoreSetup(app, { storage, location, history }) {
+  const fallback = app.getSnapshot();
+  let shared = false;
+  let unreadable = null;
+  let origin = 'none';
+  const notes = [];
+  const noteUnreadable = (opened) => {
+    unreadable = { reason: opened.reason, kept: opened.kept };
+  };
+
+  function applyOwn() {
+    if (!storage) return 'none';
+    const opened = openSaved(storage);
+    if (opened.kind === 'saved') {
+      try {
+        app.loadSnapshot(opened.snapshot);
+        return 'storage';
+      } catch (err) {
+        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }); // prettier-ignore
+        return 'bad-storage';
+      }
+    }
+    if (opened.kind === 'unreadable') {
+      noteUnreadable(opened);
+      return 'bad-storage';
+    }
+    if (opened.kind === 'blocked') storage = null;
+    return 'none';
+  }
+
+  let fromLink = null;
+  let linkError = null;
+  try {
+    fromLink = readLink(location.href);
+  } catch (err) {
+    linkError = messageOf(err);
+  }
+  if (fromLink) {
+    try {
+      app.loadSnapshot(fromLink);
+      shared = true;
+      origin = 'link';
+      notes.push({
+        kind: 'info',
+        text: 'Opened the setup shared in the link. Your own setup is kept as it was.',
+      });
+    } catch (err) {
+      linkError = messageOf(err);
+    }
+  }
+  if (!shared) {
+    if (linkError) history.replaceState(history.state, '', withoutLink(location.href));
+    origin = applyOwn();
+    if (linkError) {
+      notes.push({
+        kind: 'error',
+        text: `This link could not be opened: ${linkError} Nothing was changed.`,
+      });
+      origin = 'bad-link';
+    }
+  } else if (storage) {
+    // The user's own save is not loaded, but an unreadable one is still kept aside now.
+    const opened = openSaved(storage);
+    if (opened.kind === 'unreadable') noteUnreadable(opened);
+    if (opened.kind === 'blocked') storage = null;
+  }
+  const framesVersion = app.framesVersion ?? 0;
+  return { shared, origin, unreadable, storage, notes, fallback, framesVersion };
+}
+
+/**
+ * Keeps saving the setup that restoreSetup restored (`restored`; without it, restores now).
  * `storage` may be null (blocked). Returns the session: `state()` ({ shared, savingOff,
  * paused, unreadable: { reason, kept } | null, origin }), `keep()`, `backToMine()`,
  * `discard()`, `unreadableText()`, `onStorage(event)` and `subscribe(fn)` for the banner.
  */
-export function startSavedWork(app, { storage, location, history, status, win = null }) {
+export function startSavedWork(
+  app,
+  { storage, location, history, status, win = null, restored = null },
+) {
   const listeners = new Set();
-  const fallback = app.getSnapshot();
-  let shared = false;
-  let unreadable = null;
+  const start = restored ?? restoreSetup(app, { storage, location, history });
+  const fallback = start.fallback;
+  storage = start.storage;
+  let shared = start.shared;
+  let unreadable = start.unreadable;
+  const origin = start.origin;
   let applyingRemote = false;
   let pending = false;
   let warned = false;
   let addressTimer = null;
-  let origin = 'none';
 
   const changed = () => listeners.forEach((fn) => fn(session.state()));
   const setAddress = (href) => history.replaceState(history.state, '', href);
@@ -74,60 +163,7 @@ export function startSavedWork(app, { storage, location, history, status, win = 
     unreadable = { reason, kept: true };
   }
 
-  function applyOwn() {
-    if (!storage) return 'none';
-    const opened = openSaved(storage);
-    if (opened.kind === 'saved') {
-      try {
-        app.loadSnapshot(opened.snapshot);
-        return 'storage';
-      } catch (err) {
-        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }); // prettier-ignore
-        return 'bad-storage';
-      }
-    }
-    if (opened.kind === 'unreadable') {
-      noteUnreadable(opened);
-      return 'bad-storage';
-    }
-    if (opened.kind === 'blocked') {
-      storage = null;
-      return 'none';
-    }
-    return 'none';
-  }
-
-  // ---- On load ----
-  let fromLink = null;
-  let linkError = null;
-  try {
-    fromLink = readLink(location.href);
-  } catch (err) {
-    linkError = messageOf(err);
-  }
-  if (fromLink) {
-    try {
-      app.loadSnapshot(fromLink);
-      shared = true;
-      origin = 'link';
-      status.info('Opened the setup shared in the link. Your own setup is kept as it was.');
-    } catch (err) {
-      linkError = messageOf(err);
-    }
-  }
-  if (!shared) {
-    if (linkError) setAddress(withoutLink(location.href));
-    origin = applyOwn();
-    if (linkError) {
-      status.error(`This link could not be opened: ${linkError} Nothing was changed.`);
-      origin = 'bad-link';
-    }
-  } else if (storage) {
-    // The user's own save is not loaded, but an unreadable one is still kept aside now.
-    const opened = openSaved(storage);
-    if (opened.kind === 'unreadable') noteUnreadable(opened);
-    if (opened.kind === 'blocked') storage = null;
-  }
+  for (const note of start.notes) status[note.kind](note.text);
   findBackup();
 
   function save() {
@@ -140,8 +176,8 @@ export function startSavedWork(app, { storage, location, history, status, win = 
     }
   }
 
-  app.subscribe((_app, change) => {
-    if (change?.kind === 'playback' || applyingRemote) return;
+  /** Saves the change (or, for a shared setup, brings the address bar up to date). */
+  function follow() {
     if (shared) {
       clearTimeout(addressTimer);
       addressTimer = setTimeout(() => setAddress(sharedAddress()), ADDRESS_DELAY);
@@ -150,7 +186,12 @@ export function startSavedWork(app, { storage, location, history, status, win = 
     if (pending) return;
     pending = true;
     queueMicrotask(save);
+  }
+  app.subscribe((_app, change) => {
+    if (change?.kind !== 'playback' && !applyingRemote) follow();
   });
+  // Edits made between the restore and now (the page's parts load after the first frame).
+  if ((app.framesVersion ?? 0) !== start.framesVersion) follow();
 
   function leaveShared() {
     shared = false;

@@ -3,7 +3,12 @@ import { serializeState } from '../../../src/state/formats.js';
 import { linkFor, toBase64Url } from '../../../src/state/links.js';
 import { BACKUP_KEY, STORAGE_KEY } from '../../../src/state/storage.js';
 import { createStore } from '../../../src/state/store.js';
-import { ADDRESS_DELAY, SAVING_OFF, startSavedWork } from '../../../src/ui/sharing/session.js';
+import {
+  ADDRESS_DELAY,
+  SAVING_OFF,
+  restoreSetup,
+  startSavedWork,
+} from '../../../src/ui/sharing/session.js';
 import { memoryStorage, sharedTabs } from '../../helpers/memoryStorage.js';
 
 const PAGE = 'https://example.org/pose/';
@@ -93,6 +98,48 @@ describe('startSavedWork on load', () => {
     ]);
     expect(location.href).toBe(PAGE);
     expect(session.state().origin).toBe('bad-link');
+  });
+});
+
+describe('restoreSetup before the first frame, startSavedWork once the page has loaded', () => {
+  it('restores a link at once and holds its message until the status line exists', () => {
+    const app = createStore();
+    const bar = addressBar(linkFor(sharedSetup(), PAGE));
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const restored = restoreSetup(app, { storage, ...bar });
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(restored).toMatchObject({ shared: true, origin: 'link', unreadable: null });
+    const status = fakeStatus();
+    const session = startSavedWork(app, { storage, status, restored, ...bar });
+    expect(status.messages).toEqual([
+      ['info', 'Opened the setup shared in the link. Your own setup is kept as it was.'],
+    ]);
+    expect(session.state()).toMatchObject({ shared: true, origin: 'link' });
+    // "Back to my setup" finds the user's save; the page's default is the one before the link.
+    session.backToMine();
+    expect(app.getSnapshot()).toEqual(mySetup());
+  });
+
+  it('saves an edit made between the restore and the start of saving', async () => {
+    const app = createStore();
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const bar = addressBar(PAGE);
+    const restored = restoreSetup(app, { storage, ...bar });
+    app.setLevels(2);
+    startSavedWork(app, { storage, status: fakeStatus(), restored, ...bar });
+    await settle();
+    expect(saved(storage)).toMatchObject({ ...mySetup(), levels: 2 });
+  });
+
+  it('goes back to the page’s starting setup, not the restored one, when nothing was saved', () => {
+    const app = createStore();
+    const start = app.getSnapshot();
+    const storage = memoryStorage();
+    const bar = addressBar(linkFor(sharedSetup(), PAGE));
+    const restored = restoreSetup(app, { storage, ...bar });
+    const session = startSavedWork(app, { storage, status: fakeStatus(), restored, ...bar });
+    session.backToMine();
+    expect(app.getSnapshot()).toEqual(start);
   });
 });
 
