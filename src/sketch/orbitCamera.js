@@ -22,6 +22,13 @@ export function createOrbit({
   return { yaw, pitch, distance, target: Array.from(target) };
 }
 
+/** Keeps the pitch and the distance of `orbit` within their ranges; returns `orbit`. */
+export function limitOrbit(orbit) {
+  orbit.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, orbit.pitch));
+  orbit.distance = Math.max(DISTANCE_RANGE[0], Math.min(DISTANCE_RANGE[1], orbit.distance));
+  return orbit;
+}
+
 /** Turns the camera for a drag of (dx, dy) CSS pixels; returns `orbit`. */
 export function orbitBy(orbit, dx, dy) {
   orbit.yaw -= dx * ORBIT_SENSITIVITY;

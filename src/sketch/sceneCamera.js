@@ -4,7 +4,15 @@
 // the assignment's figures.
 import { mat4 } from 'gl-matrix';
 import { fitOrbit } from './fitView.js';
-import { createOrbit, DISTANCE_RANGE, eyeOf, orbitBy, panBy, zoomBy } from './orbitCamera.js';
+import {
+  createOrbit,
+  DISTANCE_RANGE,
+  eyeOf,
+  limitOrbit,
+  orbitBy,
+  panBy,
+  zoomBy,
+} from './orbitCamera.js';
 
 /** Vertical field of view, radians. */
 const FOV = 0.72;
@@ -91,6 +99,20 @@ export function createSceneCamera(p) {
       orbit.distance = Math.max(near, Math.min(far, framing.distance));
       update();
       return true;
+    },
+    /**
+     * Puts the camera at `next` ({ yaw, pitch, distance, target }, as `orbit` gives it), with
+     * the pitch and distance kept within their ranges; counts as a move by the person.
+     */
+    set(next) {
+      const { yaw, pitch, distance, target } = next ?? {};
+      const numbers = [yaw, pitch, distance, ...(Array.isArray(target) ? target : [])];
+      if (numbers.length !== 6 || !numbers.every(Number.isFinite)) {
+        throw new TypeError('a camera needs finite yaw, pitch, distance and a target [x, y, z]');
+      }
+      limitOrbit(Object.assign(orbit, { yaw, pitch, distance, target: [...target] }));
+      movedByUser = true;
+      update();
     },
     /** Whether the person moved the camera since the last fit. */
     get movedByUser() {

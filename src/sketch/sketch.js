@@ -247,6 +247,10 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         get camera() {
           return camera.orbit;
         },
+        /** Puts the camera at an orbit as `camera` gives it (console experiments, tests). */
+        setCamera(orbit) {
+          camera.set(orbit);
+        },
         get hovered() {
           return drag.hovered;
         },

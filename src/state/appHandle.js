@@ -4,7 +4,8 @@
  *   hovered: number, dragMode: string, p5: object | null,
  *   screenPositionOf(i: number): { x: number, y: number } | null,
  *   screenPositionOfPoint(point: ArrayLike<number>): { x: number, y: number } | null,
- *   setDragMode(mode: string): void, resetStats(): void, fitView(): void }} View what the sketch adds
+ *   setDragMode(mode: string): void, setCamera(orbit: object): void, resetStats(): void,
+ *   fitView(): void }} View what the sketch adds
  * @typedef {Store & View} App window.app: the store's state and methods and the sketch's view
  */
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
@@ -30,6 +31,7 @@ export function createAppHandle(store, view) {
   app.screenPositionOfPoint = (point) => view.screenPositionOfPoint(point);
   app.p5 = view.p5;
   app.setDragMode = (mode) => view.setDragMode(mode);
+  app.setCamera = (orbit) => view.setCamera(orbit);
   app.resetStats = () => view.resetStats();
   /** Frames every keyframe and the whole path (the "Fit view" control). */
   app.fitView = () => view.fitView();

@@ -66,6 +66,25 @@ async function touch(page, cdp, steps) {
   await nextFrames(page, 2);
 }
 
+/**
+ * Taps the middle of `locator` with one finger: touchStart and touchEnd 50 ms apart in the
+ * events' own time stamps. (Playwright's tap() leaves the stamps to the browser: on a busy
+ * machine its touchEnd can come half a second late, which the browser reads as a long press
+ * and turns into no click.)
+ */
+async function tap(cdp, locator) {
+  await locator.scrollIntoViewIfNeeded();
+  const box = await locator.boundingBox();
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  const send = (type, touchPoints) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints, timestamp: lastStamp });
+  lastStamp = Math.max(lastStamp + 0.001, Date.now() / 1000 - 0.1);
+  await send('touchStart', [{ x, y, id: 0, radiusX: 4, radiusY: 4 }]);
+  lastStamp += 0.05;
+  await send('touchEnd', []);
+}
+
 /** The "Dragging turns keyframes" checkbox (its Shift hint is hidden on a touch screen). */
 const turnToggle = (page) =>
   page.getByRole('checkbox', { name: 'Dragging turns keyframes', exact: true });
@@ -276,9 +295,7 @@ describe('the page on a touch screen', () => {
       expect(await page.evaluate(() => window.app.camera.yaw)).not.toBe(yaw);
       expect((await keyframesOutside(page)).length).toBeGreaterThan(0);
       const orbited = JSON.stringify(await page.evaluate(() => window.app.camera));
-      // Headless Chromium does not turn a synthetic tap on the button right after this gesture
-      // into a click at 390 px; the button is pressed with a click.
-      await page.getByRole('button', { name: 'Fit view' }).click();
+      await tap(cdp, page.getByRole('button', { name: 'Fit view' }));
       // The signal that the tap has landed: the camera moves.
       await page.waitForFunction((before) => JSON.stringify(window.app.camera) !== before, orbited);
       await nextFrames(page, 2);
