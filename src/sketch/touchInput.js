@@ -129,6 +129,10 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
     endSingle();
   }
 
+  // A finger moving on the canvas is the sketch's alone: the browser makes no scroll or fling
+  // of it (touch-action: none prevents the scroll, but a quick flick still started an unseen
+  // fling, and the next tap anywhere on the page went to stopping it instead of clicking).
+  canvas.addEventListener('touchmove', (event) => event.preventDefault(), { passive: false });
   canvas.addEventListener('pointerdown', handleDown);
   canvas.addEventListener('pointermove', handleMove);
   canvas.addEventListener('pointerup', handleUp);

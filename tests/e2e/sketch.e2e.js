@@ -1,4 +1,4 @@
-import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
+import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
 import {
   changedPixels,
@@ -7,7 +7,10 @@ import {
   freeze,
   nextFrames,
   readPixels,
+  resetPage,
+  startingState,
   waitForApp,
+  waitForParts,
 } from './sketchHelpers.js';
 import { expectClose as expectCloseTo } from '../helpers/close.js';
 
@@ -27,12 +30,17 @@ describe('the interactive sketch', () => {
     browser = await launchBrowser();
   });
   afterAll(() => browser?.close());
-  beforeEach(async () => {
+  let start;
+  // One page for every test: each starts from the page as it loaded (resetPage).
+  beforeAll(async () => {
     opened = await openPage(browser, inject('baseURL'));
     page = opened.page;
     await waitForApp(page);
+    await waitForParts(page);
+    start = await startingState(page);
   });
-  afterEach(() => opened?.context.close());
+  afterAll(() => opened?.context.close());
+  beforeEach(() => resetPage(page, start));
 
   it('loads with no console error and no request off its origin, and exposes window.app', async () => {
     const members = await page.evaluate(() =>

@@ -100,3 +100,39 @@ export async function waitForParts(page) {
     { timeout: 60_000 },
   );
 }
+
+/**
+ * What `resetPage` puts back: the setup, the selection and the camera as the page has them now
+ * (call it once the page has loaded).
+ */
+export function startingState(page) {
+  return page.evaluate(() => ({
+    snapshot: window.app.getSnapshot(),
+    selected: window.app.selected,
+    camera: window.app.camera,
+  }));
+}
+
+/**
+ * Puts a page shared by several tests back to `start` (from startingState): the setup
+ * (scheme, levels, compare, view, keyframes), the selection, the camera, the drag mode,
+ * paused at t = 0.37, scrolled to the top, with the pointer off the canvas, no focus and no
+ * message. The undo
+ * history keeps the earlier tests' steps: a test undoes only what it did.
+ */
+export async function resetPage(page, start) {
+  await page.mouse.move(0, 0);
+  await page.evaluate(({ snapshot, selected, camera }) => {
+    const { app } = window;
+    app.loadSnapshot(snapshot);
+    app.select(selected);
+    app.setCamera(camera);
+    app.setDragMode('move');
+    app.pause();
+    app.setTime(0.37);
+    document.activeElement?.blur();
+    document.getElementById('app-message').textContent = '';
+    window.scrollTo(0, 0);
+  }, start);
+  await nextFrames(page, 2);
+}
