@@ -270,7 +270,9 @@ describe('the class page', () => {
     await other.context.close();
   }, 120_000);
 
-  it('refuses each kind of bad link with a message and keeps the setup', async () => {
+  // Every kind of bad link is refused in tests/ui/sharing/session.test.js; here one of each
+  // layer (the encoding, the content, the limits) goes through a real page load.
+  it('refuses a bad link on load with a message and keeps the setup', async () => {
     const { page, context } = await open(browser);
     await applyCustomSetup(page);
     const before = await setupOf(page);
@@ -280,42 +282,17 @@ describe('the class page', () => {
       position: [i, 0, 0],
       rotation: rotZ(0),
     }));
+    const tampered = {
+      ...good,
+      keyframes: [
+        { ...CUSTOM_KEYFRAMES[0], rotation: rotZ(0).map((x) => 2 * x) },
+        CUSTOM_KEYFRAMES[1],
+      ],
+    };
     const cases = [
       ['not base64', 'abc$def', /damaged/],
-      ['cut short', b64(stateText(good)).slice(0, 57), /not valid JSON|damaged/],
-      ['not JSON', b64('hello'), /not valid JSON/],
-      [
-        'tampered matrix',
-        b64(
-          stateText({
-            ...good,
-            keyframes: [
-              { ...CUSTOM_KEYFRAMES[0], rotation: rotZ(0).map((x) => 2 * x) },
-              CUSTOM_KEYFRAMES[1],
-            ],
-          }),
-        ),
-        /Keyframe 1: the matrix is not a rotation/,
-      ],
-      ['NaN', b64(stateText(good).replace('"levels":2', '"levels":NaN')), /not valid JSON/],
-      [
-        'wrong shape',
-        b64(
-          stateText({
-            ...good,
-            keyframes: [{ position: [1, 2], rotation: rotZ(0) }, CUSTOM_KEYFRAMES[1]],
-          }),
-        ),
-        /Keyframe 1: the position must have 3 numbers, not 2/,
-      ],
-      [
-        'too many keyframes',
-        b64(stateText({ ...good, keyframes: tooMany })),
-        /Too many keyframes: 101/,
-      ],
-      ['old format', b64(stateText(good, 0)), /version 0, an old format/],
-      ['newer format', b64(stateText(good, 2)), /version 2, newer than this page/],
-      ['unknown scheme', b64(stateText({ ...good, scheme: 'bezier' })), /Unknown scheme “bezier”/],
+      ['tampered matrix', b64(stateText(tampered)), /Keyframe 1: the matrix is not a rotation/],
+      ['too many keyframes', b64(stateText({ ...good, keyframes: tooMany })), /keyframes: 101/],
     ];
     for (const [name, code, message] of cases) {
       await page.goto(`${base}?state=${code}`);
@@ -323,6 +300,7 @@ describe('the class page', () => {
       expect(await errorText(page), name).toMatch(message);
       expect(await errorText(page), name).toMatch(/Nothing was changed/);
       expect(await setupOf(page), name).toEqual(before);
+      expect(new URL(page.url()).search, name).toBe('');
     }
     await context.close();
   }, 300_000);

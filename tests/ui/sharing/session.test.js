@@ -10,6 +10,7 @@ import {
   startSavedWork,
 } from '../../../src/ui/sharing/session.js';
 import { memoryStorage, sharedTabs } from '../../helpers/memoryStorage.js';
+import { keyframes, rotZ } from '../../state/fixtures.js';
 
 const PAGE = 'https://example.org/pose/';
 const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{"keyf';
@@ -98,6 +99,56 @@ describe('startSavedWork on load', () => {
     ]);
     expect(location.href).toBe(PAGE);
     expect(session.state().origin).toBe('bad-link');
+  });
+});
+
+describe('every kind of bad link', () => {
+  const good = { keyframes: keyframes().slice(0, 2), scheme: 'linear', levels: 2 };
+  const stateText = (state, version = 1) =>
+    JSON.stringify({ format: 'pose-interpolation/state', version, state });
+  const code = (text) => toBase64Url(text);
+  const tooMany = Array.from({ length: 101 }, (_, i) => ({
+    position: [i, 0, 0],
+    rotation: rotZ(0),
+  }));
+  const withKeyframe = (first) => ({ ...good, keyframes: [first, good.keyframes[1]] });
+  it.each([
+    ['not base64', 'abc$def', /damaged/],
+    ['cut short', code(stateText(good)).slice(0, 57), /not valid JSON|damaged/],
+    ['not JSON', code('hello'), /not valid JSON/],
+    [
+      'a tampered matrix',
+      code(stateText(withKeyframe({ position: [0, 0, 0], rotation: rotZ(0).map((x) => 2 * x) }))),
+      /Keyframe 1: the matrix is not a rotation/,
+    ],
+    ['NaN', code(stateText(good).replace('"levels":2', '"levels":NaN')), /not valid JSON/],
+    [
+      'a wrong shape',
+      code(stateText(withKeyframe({ position: [1, 2], rotation: rotZ(0) }))),
+      /Keyframe 1: the position must have 3 numbers, not 2/,
+    ],
+    [
+      'too many keyframes',
+      code(stateText({ ...good, keyframes: tooMany })),
+      /Too many keyframes: 101/,
+    ],
+    ['an old format', code(stateText(good, 0)), /version 0, an old format/],
+    ['a newer format', code(stateText(good, 2)), /version 2, newer than this page/],
+    [
+      'an unknown scheme',
+      code(stateText({ ...good, scheme: 'bezier' })),
+      /Unknown scheme “bezier”/,
+    ],
+  ])('refuses %s with one error that says why, and keeps the saved setup', (_, state, why) => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app, status, location } = openPage({ href: `${PAGE}?state=${state}`, storage });
+    expect(app.getSnapshot()).toEqual(mySetup());
+    expect(status.messages).toHaveLength(1);
+    const [kind, text] = status.messages[0];
+    expect(kind).toBe('error');
+    expect(text).toMatch(why);
+    expect(text).toMatch(/^This link could not be opened: .* Nothing was changed\.$/);
+    expect(location.href).toBe(PAGE);
   });
 });
 
