@@ -118,6 +118,16 @@ describe('the page on a touch screen', () => {
     expect(innerWidth).toBe(width);
     expect(scrollWidth).toBeLessThanOrEqual(innerWidth);
     expect(canvasWidth).toBeGreaterThan(width * 0.9);
+    // Every scheme is in sight, not behind a sideways scroll of the grid (stacked on a phone).
+    const hidden = await page.evaluate(() => {
+      const grid = document.querySelector('#app .scheme-grid');
+      const box = grid.getBoundingClientRect();
+      return [...grid.querySelectorAll('input[type=radio]')]
+        .map((r) => [r.labels[0].textContent, r.labels[0].getBoundingClientRect()])
+        .filter(([, b]) => b.left < box.left || b.right > box.right + 0.5 || b.width === 0)
+        .map(([name]) => name);
+    });
+    expect(hidden).toEqual([]);
     expect(consoleErrors).toEqual([]);
     await context.close();
   });

@@ -252,13 +252,18 @@ export function createControls(app, container, say) {
   return { update };
 }
 
-/** The scheme radios in a table: a row a rule, a column what it averages. */
+/**
+ * The scheme radios in a table: a row a rule, a column what it averages (stacked on a phone,
+ * src/styles/devices.css).
+ */
 function schemeGrid(radios) {
   const cell = (rule, averages) => {
     const found = SCHEMES.filter((s) => s.rule === rule && s.averages === averages);
+    const label = SCHEME_AVERAGES.find((a) => a.id === averages).label;
     return h(
       'td',
-      {},
+      // On a phone the grid is stacked, a rule a row: each choice then says what it averages.
+      { 'data-averages': found.length ? label : null },
       found.map((s) => {
         const { input, label } = radios.find((r) => r.id === s.id);
         return h('span', { class: 'choice' }, [input, label]);
