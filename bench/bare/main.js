@@ -1,11 +1,11 @@
 // The first-frame baseline of bench/firstFrame.js: the same p5 build as the page
-// (src/sketch/p5.js), a WEBGL canvas of the page's size, one box, one frame.
+// (src/sketch/p5.js), a WEBGL canvas of the page's size (p5's default context attributes:
+// one context, made once), one box, one frame.
 import p5 from '../../src/sketch/p5.js';
 
 new p5((p) => {
   p.setup = () => {
     p.createCanvas(1200, 540, p.WEBGL);
-    p.setAttributes({ antialias: true, version: 2 });
   };
   p.draw = () => {
     p.background(248, 249, 250);

@@ -81,8 +81,11 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       p.setup = () => {
         try {
           const size = canvasSize();
+          // The context's attributes are given before the canvas is made: p5's setAttributes()
+          // after createCanvas() makes the WebGL context a second time (100–250 ms of a slow
+          // machine's first frame). p5 merges these with its defaults (WebGL 2 and the rest).
+          p._glAttributes = { antialias: true };
           p.createCanvas(size.width, size.height, p.WEBGL);
-          p.setAttributes({ antialias: true, version: 2 });
           p.pixelDensity(Math.min(2, window.devicePixelRatio || 1));
           camera = createSceneCamera(p);
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });

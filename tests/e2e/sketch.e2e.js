@@ -65,6 +65,17 @@ describe('the interactive sketch', () => {
     );
     expect(members).toEqual([]);
     expect(await page.evaluate(() => window.app.canvas instanceof HTMLCanvasElement)).toBe(true);
+    // The context was made with the page's attributes (src/sketch/sketch.js sets them before
+    // createCanvas): WebGL 2, antialiased lines, a buffer kept between pictures.
+    const attributes = await page.evaluate(() => ({
+      webgl2: window.app.canvas.getContext('webgl2') !== null,
+      ...window.app.canvas.getContext('webgl2').getContextAttributes(),
+    }));
+    expect(attributes).toMatchObject({
+      webgl2: true,
+      antialias: true,
+      preserveDrawingBuffer: true,
+    });
     expect(opened.consoleErrors).toEqual([]);
     expect(opened.externalRequests).toEqual([]);
   });
@@ -267,6 +278,7 @@ describe('the interactive sketch', () => {
     await slider.fill('8');
     await nextFrames(page, 3);
     expect(await page.evaluate(() => window.app.frames.positions.length)).toBe(3 * 256 + 1);
+    await expect.poll(() => page.locator('#controls').textContent()).toContain('8 (769 frames)');
     const eight = await readPixels(page);
     expect(changedPixels(zero, eight)).toBeGreaterThan(100);
     const refusal = await page.evaluate(() => {

@@ -225,7 +225,7 @@ export function createControls(app, container, say) {
     for (const { id, input } of schemeRadios) input.checked = id === app.scheme;
     levels.value = String(app.levels);
     const frames = frameCount(app.keyframeCount, app.levels, app.closed);
-    levelsOut.textContent = `${app.levels} (${frames.toLocaleString('en')} frames)`;
+    levelsOut.textContent = `${app.levels} (${withCommas(frames)} frames)`;
     compare.value = app.compare ?? '';
     closed.checked = app.closed;
     const view = app.view;
@@ -251,6 +251,12 @@ export function createControls(app, container, say) {
   update();
   return { update };
 }
+
+/**
+ * `n` with a comma every three digits (4,865). Not toLocaleString: the first use of the
+ * browser's number formatting costs 30–85 ms here, before the sketch's first frame.
+ */
+const withCommas = (n) => String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
 
 /**
  * The scheme radios in a table: a row a rule, a column what it averages (stacked on a phone,
