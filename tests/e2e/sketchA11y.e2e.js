@@ -5,25 +5,25 @@ import { waitForApp } from './sketchHelpers.js';
 
 describe('the sketch section', () => {
   let browser;
+  let page;
+  // One page for both tests: axe only reads it, and the Tab walk starts from the top.
   beforeAll(async () => {
     browser = await launchBrowser();
+    ({ page } = await openPage(browser, inject('baseURL')));
+    await waitForApp(page);
   });
   afterAll(() => browser?.close());
 
   it('has no accessibility violations found by axe', async () => {
-    const { page, context } = await openPage(browser, inject('baseURL'));
-    await waitForApp(page);
     const results = await new AxeBuilder({ page }).include('#app').analyze();
     const summary = results.violations.map(
       (v) => `${v.id}: ${v.nodes.map((n) => n.target).join(' ')}`,
     );
     expect(summary).toEqual([]);
-    await context.close();
   }, 120_000);
 
   it('reaches the controls and the canvas with the Tab key', async () => {
-    const { page, context } = await openPage(browser, inject('baseURL'));
-    await waitForApp(page);
+    await page.evaluate(() => document.activeElement?.blur());
     const reached = new Set();
     for (let k = 0; k < 40; k++) {
       await page.keyboard.press('Tab');
@@ -46,6 +46,5 @@ describe('the sketch section', () => {
     ]) {
       expect(reached).toContain(name);
     }
-    await context.close();
   }, 120_000);
 });
