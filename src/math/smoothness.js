@@ -89,23 +89,9 @@ export function summarizeSmoothness(keyframes, framesAt) {
   const largest = SUMMARY_LEVELS.map((levels) => angularAcceleration(framesAt(levels)).largest);
   const at = (L) => largest[SUMMARY_LEVELS.indexOf(L)];
   const finest = framesAt(SUMMARY_LEVELS.at(-1));
-  const per = 2 ** SUMMARY_LEVELS.at(-1);
-  let keyframeAngle = 0;
-  let keyframeDistance = 0;
-  keyframes.forEach((k, i) => {
-    const o = i * per;
-    const R = finest.rotationData.subarray(o * 9, o * 9 + 9);
-    keyframeAngle = Math.max(keyframeAngle, angleBetween(k.rotation, R));
-    const p = finest.positionData;
-    keyframeDistance = Math.max(
-      keyframeDistance,
-      Math.hypot(
-        p[o * 3] - k.position[0],
-        p[o * 3 + 1] - k.position[1],
-        p[o * 3 + 2] - k.position[2],
-      ),
-    );
-  });
+  const misses = keyframeMisses(keyframes, finest);
+  const keyframeAngle = Math.max(0, ...misses.map((miss) => miss.angle));
+  const keyframeDistance = Math.max(0, ...misses.map((miss) => miss.distance));
   let overshoot = 0;
   for (let d = 0; d < 3; d++) {
     const xs = keyframes.map((k) => k.position[d]);
@@ -117,4 +103,56 @@ export function summarizeSmoothness(keyframes, framesAt) {
     }
   }
   return { largest, grows: at(8) > 1.1 * at(6), keyframeAngle, keyframeDistance, overshoot };
+}
+
+/**
+ * @typedef {{ index: number, frame: number, point: number[], distance: number, angle: number,
+ *   nearest: number }} KeyframeMiss
+ */
+
+/**
+ * Returns, for each keyframe k, how far the path misses it: `frame` = k·2^levels, the frame at
+ * its parameter t = k (where an interpolating path passes through it), `point` that frame's
+ * position, `distance` between the two positions, `angle` (radians) between their rotations,
+ * and `nearest`, the distance from the keyframe to the nearest point of the path (the polyline
+ * through the frames, closing when closed), never more than `distance`.
+ * @param {import('./types.js').Keyframe[]} keyframes
+ * @param {{ positionData: Float64Array, rotationData: Float64Array, count: number,
+ *   step: number, closed: boolean }} frames
+ * @returns {KeyframeMiss[]}
+ */
+export function keyframeMisses(keyframes, { positionData, rotationData, count, step, closed }) {
+  return keyframes.map((k, index) => {
+    // step = 1 / 2^levels: keyframe k's parameter is frame k·2^levels.
+    const frame = Math.round(index / step);
+    const point = Array.from(positionData.subarray(frame * 3, frame * 3 + 3));
+    const [x, y, z] = k.position;
+    const R = rotationData.subarray(frame * 9, frame * 9 + 9);
+    return {
+      index,
+      frame,
+      point,
+      distance: Math.hypot(point[0] - x, point[1] - y, point[2] - z),
+      angle: angleBetween(k.rotation, R),
+      nearest: distanceToPolyline(x, y, z, positionData, count, closed),
+    };
+  });
+}
+
+/** The distance from (x, y, z) to the polyline through `count` points stored flat in `data`. */
+function distanceToPolyline(x, y, z, data, count, closed) {
+  let best = Infinity;
+  const segments = closed ? count : count - 1;
+  if (segments <= 0) return Math.hypot(data[0] - x, data[1] - y, data[2] - z);
+  for (let s = 0; s < segments; s++) {
+    const a = s * 3;
+    const b = ((s + 1) % count) * 3;
+    const ux = data[b] - data[a], uy = data[b + 1] - data[a + 1], uz = data[b + 2] - data[a + 2]; // prettier-ignore
+    const vx = x - data[a], vy = y - data[a + 1], vz = z - data[a + 2]; // prettier-ignore
+    const uu = ux * ux + uy * uy + uz * uz;
+    // The foot of the perpendicular, kept on the segment (a segment of length 0 is its start).
+    const f = uu > 0 ? Math.min(1, Math.max(0, (ux * vx + uy * vy + uz * vz) / uu)) : 0;
+    best = Math.min(best, Math.hypot(vx - f * ux, vy - f * uy, vz - f * uz));
+  }
+  return best;
 }

@@ -8,6 +8,7 @@ import { attachCanvasInput } from './canvasInput.js';
 import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
+import { createKeyframeMisses } from './keyframeMisses.js';
 import { createLineLayer } from './lineLayer.js';
 import { createMeshLayer, meshFromGeometry } from './meshLayer.js';
 import { writePoses } from './poseLayer.js';
@@ -48,6 +49,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       let meshes;
       let instances = new Float32Array(0);
       let labels;
+      let misses;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       let dragMode = 'move';
@@ -69,7 +71,10 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         if (store.framesVersion === drawnFrames && store.overlaysVersion === drawnOverlays) return;
         const t0 = performance.now();
         const computeMs = store.framesVersion !== drawnFrames ? store.lastComputeMs : 0;
-        if (store.framesVersion !== drawnFrames) rebuildFrames(batches, store.frames, store.closed);
+        if (store.framesVersion !== drawnFrames) {
+          rebuildFrames(batches, store.frames, store.closed);
+          misses.rebuild(store);
+        }
         if (store.overlaysVersion !== drawnOverlays) rebuildOverlays(batches, store.overlays);
         drawnFrames = store.framesVersion;
         drawnOverlays = store.overlaysVersion;
@@ -90,6 +95,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           batches = createSceneBatches();
           meshes = createMeshLayer(p.drawingContext, meshFromGeometry(buildPoseMesh(p)));
           labels = createKeyframeLabels(container);
+          misses = createKeyframeMisses(container);
           const canvas = p.canvas;
           canvas.tabIndex = 0;
           canvas.setAttribute('role', 'img');
@@ -143,6 +149,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         if (view.path) lines.draw(batches.path, viewProj, density);
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
+        if (view.keyframes) lines.draw(misses.batch, viewProj, density);
         const poses = writePoses(instances, store, {
           hovered: drag.hovered,
           showKeyframes: view.keyframes,
@@ -159,6 +166,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
             view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
           store.selected,
         );
+        misses.place(labelKey, (point) => drag.screenPosition(point), view.keyframes);
         drawTimes.add(performance.now() - t1);
         if (resolveFirstFrame) {
           performance.mark('first-sketch-frame');

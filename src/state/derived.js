@@ -3,7 +3,8 @@
 // The store computes the shown and compared frames at once on every change (so bad input
 // throws before anything changes) and the rest on first use; each lives until the next change.
 import { diagnose, keyframeDetours } from '../math/diagnostics.js';
-import { densify } from '../math/path.js';
+import { densify, INTERPOLATING } from '../math/path.js';
+import { keyframeMisses } from '../math/smoothness.js';
 import { createRollingMedian } from './rollingMedian.js';
 
 /**
@@ -12,6 +13,14 @@ import { createRollingMedian } from './rollingMedian.js';
  * @typedef {{ keyframes: import('../math/types.js').Keyframe[], scheme: string, levels: number,
  *   closed: boolean, compare: string | null }} Setup
  * @typedef {{ setup: Setup, frames: Frames, compareFrames: Frames | null, ms: number }} Computed
+ */
+
+/** The colour of the marks from each keyframe to an approximating path (sketch, legend). */
+export const KEYFRAME_MISS_COLOR = '#9c36b5';
+
+/**
+ * @typedef {{ scheme: string, levels: number, misses: import('../math/smoothness.js').KeyframeMiss[],
+ *   largestDistance: number, largestAngle: number }} KeyframeDistances
  */
 
 /** Creates the cache of derived data, with the timings of its eager recomputations. */
@@ -26,6 +35,8 @@ export function createDerived() {
   let diagnostics = new Map();
   /** @type {ReturnType<typeof keyframeDetours> | null} */
   let detours = null;
+  /** @type {KeyframeDistances | null | undefined} */
+  let distances;
 
   const key = (/** @type {string} */ scheme, /** @type {number} */ levels) => `${scheme}@${levels}`;
 
@@ -57,6 +68,7 @@ export function createDerived() {
     }
     diagnostics = new Map();
     detours = null;
+    distances = undefined;
     lastComputeMs = computed.ms;
     computeTimes.add(computed.ms);
   }
@@ -104,6 +116,26 @@ export function createDerived() {
         { closed: setup.closed },
       );
       return detours;
+    },
+    /**
+     * How far the path of an approximating scheme (the B-spline), shown or compared (the
+     * shown one first), misses each keyframe (smoothness.js's keyframeMisses); null when both
+     * schemes pass through the keyframes.
+     * @returns {KeyframeDistances | null}
+     */
+    keyframeDistances() {
+      if (distances !== undefined) return distances;
+      const scheme = [setup.scheme, setup.compare].find((s) => s && !INTERPOLATING.includes(s));
+      if (!scheme) return (distances = null);
+      const misses = keyframeMisses(setup.keyframes, framesOf(scheme));
+      distances = {
+        scheme,
+        levels: setup.levels,
+        misses,
+        largestDistance: Math.max(...misses.map((m) => m.distance)),
+        largestAngle: Math.max(...misses.map((m) => m.angle)),
+      };
+      return distances;
     },
     /** Milliseconds of the last eager recomputation (shown and compared frames). */
     get lastComputeMs() {

@@ -222,6 +222,13 @@ export function createStore({ preset = 'default' } = {}) {
     get keyframeDetours() {
       return derived.keyframeDetours();
     },
+    /**
+     * How far the B-spline path (shown or compared) misses each keyframe, or null when
+     * neither scheme is approximating (derived.js).
+     */
+    get keyframeDistances() {
+      return derived.keyframeDistances();
+    },
     /** Milliseconds of the last recomputation of the frames (and compare overlay). */
     get lastComputeMs() {
       return derived.lastComputeMs;

@@ -1,4 +1,6 @@
 // The legend under the sketch: what each colour means, with one entry per overlay.
+import { KEYFRAME_MISS_COLOR } from '../../state/derived.js';
+import { SCHEMES } from '../../math/path.js';
 import { h } from '../dom.js';
 
 const FIXED = [
@@ -17,6 +19,18 @@ const hex = (rgb) =>
     )
     .join('')}`;
 
+/** The legend's entry for the marks from the keyframes to an approximating path, or ''. */
+export function missesText(distances) {
+  if (!distances) return '';
+  const label = SCHEMES.find((s) => s.id === distances.scheme)?.label ?? distances.scheme;
+  const deg = (distances.largestAngle * 180) / Math.PI;
+  return (
+    `${label} misses the keyframes: thin lines from each keyframe to the frame at its time, ` +
+    `up to ${distances.largestDistance.toFixed(3)} away and ${deg.toFixed(1)}° turned ` +
+    `(at ${distances.levels} levels)`
+  );
+}
+
 /** Builds the legend into `container` and keeps it in step with the overlays. */
 export function createLegend(app, container) {
   const list = h('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' });
@@ -26,13 +40,15 @@ export function createLegend(app, container) {
       h('span', { class: 'swatch', style: `background:${color}`, 'aria-hidden': 'true' }),
       text,
     ]);
-  let shown = -1;
+  let shown = '';
   function update() {
-    if (app.overlaysVersion === shown) return;
-    shown = app.overlaysVersion;
+    const misses = missesText(app.keyframeDistances);
+    if (`${app.overlaysVersion}:${misses}` === shown) return;
+    shown = `${app.overlaysVersion}:${misses}`;
     list.replaceChildren(
       ...FIXED.map(([color, text]) => item(color, text)),
       ...app.overlays.map(([, overlay]) => item(hex(overlay.color), overlay.label)),
+      ...(misses ? [item(KEYFRAME_MISS_COLOR, misses)] : []),
     );
   }
   app.subscribe((_, change) => {

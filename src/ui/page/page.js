@@ -176,7 +176,7 @@ export function initPage(
   const invariance = createInvariance(app);
   const sideBySide = createSideBySide(app, status);
   const smoothness = createSmoothnessTable(app);
-  const acceleration = createAccelerationPlot();
+  const acceleration = createAccelerationPlot(app);
   const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
   const facts = computeFacts();
   const geodesic = createGeodesicFigure();
@@ -276,7 +276,7 @@ export function initPage(
       compare,
       longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
     });
-    acceleration.update({ label: current.label, frames: app.frames });
+    acceleration.update({ label: current.label });
     ball.update({
       current: { label: current.label, ...currentDiag },
       compare: compare && { label: compare.label, ...compare.diag },

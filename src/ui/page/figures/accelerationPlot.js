@@ -1,8 +1,11 @@
 // The angular-acceleration view of "Smoother than 4-point": |ω̇| and the angle between
 // consecutive ω against t for the scheme shown, with a cursor that follows the animation like
-// the speed plot's. Spikes that grow with the level are the corners of a C⁰ or C¹ path.
+// the speed plot's, and its own level slider (the sketch's level until the reader moves it),
+// with the largest |ω̇| at that level beside it. Spikes that grow with the level are the
+// corners of a C⁰ or C¹ path; a C² path's stay bounded.
+import { MAX_LEVELS } from '../../../math/limits.js';
 import { angularAcceleration } from '../../../math/smoothness.js';
-import { cssColor, h } from '../../dom.js';
+import { cssColor, fmt, h } from '../../dom.js';
 import { makePlot } from './plots.js';
 
 const DEG = 180 / Math.PI;
@@ -14,18 +17,58 @@ const theme = () => ({
   warn: cssColor('--warn', '#b35c00'),
 });
 
-/** The plots. Returns { element, update({ label, frames }), setTime(t) }. */
-export function createAccelerationPlot() {
+/**
+ * The angular acceleration of the shown scheme's path at `levels` passes, for the current
+ * keyframes (the store's frames, computed once per change): angularAcceleration's result
+ * with the frames.
+ * @param {{ scheme: string, framesOf(scheme: string, levels?: number): any }} app
+ * @param {number} levels
+ */
+export function accelerationAt(app, levels) {
+  const frames = app.framesOf(app.scheme, levels);
+  return { frames, ...angularAcceleration(frames) };
+}
+
+/**
+ * The plots and their level slider. Returns { element, update({ label }), setTime(t),
+ * setLevel(levels) } (setLevel: as if the reader moved the slider).
+ */
+export function createAccelerationPlot(app) {
   const accelerationHost = h('div', { class: 'plot-host' });
   const turnHost = h('div', { class: 'plot-host' });
   const caption = h('figcaption', {});
+  const slider = h('input', {
+    id: 'acceleration-level',
+    type: 'range',
+    min: '0',
+    max: String(MAX_LEVELS),
+    step: '1',
+    value: String(app.levels),
+  });
+  const largestText = h('output', {
+    id: 'acceleration-largest',
+    for: 'acceleration-level',
+    'aria-live': 'polite',
+  });
+  const followNote = h('span', { class: 'toolbar-note', id: 'acceleration-level-note' });
   const element = h(
     'figure',
     { class: 'plots no-compare', id: 'plot-acceleration' },
+    h(
+      'div',
+      { class: 'control-row' },
+      h('label', { for: 'acceleration-level' }, 'Level of these plots'),
+      slider,
+      largestText,
+      followNote,
+    ),
     accelerationHost,
     turnHost,
     caption,
   );
+  // null: the plots follow the sketch's level; a number once the reader moved the slider.
+  let chosen = null;
+  let label = '';
   let range = [0, 1];
   const common = { log: false, theme, markers: () => [], bands: () => [], xRange: () => range };
   const acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
@@ -47,25 +90,48 @@ export function createAccelerationPlot() {
     }
   };
   new ResizeObserver(resize).observe(element);
+  const draw = () => {
+    const levels = chosen ?? app.levels;
+    slider.value = String(levels);
+    slider.setAttribute('aria-valuetext', `${levels} levels`);
+    const a = accelerationAt(app, levels);
+    const { frames } = a;
+    const t = Array.from(a.t);
+    range = t.length > 1 ? [t[0], t[t.length - 1]] : [0, 1];
+    acceleration.plot.setData([t, Array.from(a.acceleration), t.map(() => null)]);
+    turn.plot.setData([t, Array.from(a.turn, (x) => x * DEG), t.map(() => null)]);
+    caption.textContent =
+      `${label} at ${frames.levels} levels: largest |ω̇| ${a.largest.toFixed(2)} at t = ` +
+      `${a.largestAt.toFixed(3)}. Move the level: the spikes of linear and 4-point rules ` +
+      'grow, those of the 6-point and B-spline rules stay.';
+    largestText.textContent = `largest |ω̇| = ${fmt(a.largest, 2)} rad per interval²`;
+    largestText.dataset.value = String(a.largest);
+    largestText.dataset.levels = String(frames.levels);
+    followNote.textContent =
+      chosen === null ? '(the sketch’s level)' : `(the sketch shows ${app.levels})`;
+    element.dataset.value = String(a.largest);
+    element.dataset.levels = String(frames.levels);
+    for (const p of [acceleration, turn]) {
+      p.plot.root.setAttribute('role', 'img');
+      p.plot.root.setAttribute('aria-label', caption.textContent);
+      place(p);
+    }
+  };
+  slider.addEventListener('input', () => {
+    chosen = Number(slider.value);
+    if (label) draw();
+  });
   return {
     element,
-    /** Shows the frames of the scheme shown (`label` its name). */
-    update({ label, frames }) {
-      const a = angularAcceleration(frames);
-      const t = Array.from(a.t);
-      range = t.length > 1 ? [t[0], t[t.length - 1]] : [0, 1];
-      acceleration.plot.setData([t, Array.from(a.acceleration), t.map(() => null)]);
-      turn.plot.setData([t, Array.from(a.turn, (x) => x * DEG), t.map(() => null)]);
-      caption.textContent =
-        `${label} at ${frames.levels} levels: largest |ω̇| ${a.largest.toFixed(2)} at t = ` +
-        `${a.largestAt.toFixed(3)}. Raise the levels: the spikes of linear and 4-point rules ` +
-        'grow, those of the 6-point and B-spline rules stay.';
-      element.dataset.value = String(a.largest);
-      for (const p of [acceleration, turn]) {
-        p.plot.root.setAttribute('role', 'img');
-        p.plot.root.setAttribute('aria-label', caption.textContent);
-        place(p);
-      }
+    /** Shows the scheme shown (`label` its name) at the slider's level. */
+    update({ label: name }) {
+      label = name;
+      draw();
+    },
+    /** Shows `levels` (0 … MAX_LEVELS) as if the reader had moved the slider there. */
+    setLevel(levels) {
+      slider.value = String(levels);
+      slider.dispatchEvent(new Event('input'));
     },
     /** Moves the cursor line to parameter t. */
     setTime(t) {

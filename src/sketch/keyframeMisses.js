@@ -1,0 +1,101 @@
+// The B-spline's price in the sketch: an approximating path does not pass through its
+// keyframes, so each keyframe gets a thin line to the frame at its own parameter t = k (where
+// the object is when the animation reaches that keyframe's time), and a tag beside it with
+// that distance and the angle between the two orientations. The store computes the misses
+// (app.keyframeDistances); this layer only draws them.
+import { KEYFRAME_MISS_COLOR } from '../state/derived.js';
+import { clearBatch, createLineBatch, pushSegment } from './lineBatch.js';
+
+const DEG = 180 / Math.PI;
+/** A miss shorter than this (world units) and smaller than MIN_ANGLE gets neither line nor tag. */
+const MIN_DISTANCE = 1e-9;
+const MIN_ANGLE = 1e-9;
+const LINE_WIDTH = 1.5;
+const COLOR = [1, 3, 5].map((i) => parseInt(KEYFRAME_MISS_COLOR.slice(i, i + 2), 16) / 255);
+
+/** Whether a keyframe's miss is large enough to show. */
+const shown = (miss) => miss.distance > MIN_DISTANCE || miss.angle > MIN_ANGLE;
+
+/** The tag of one miss: distance (3 decimals) and angle (1 decimal, degrees). */
+export function missText(miss) {
+  return `${miss.distance.toFixed(3)} · ${(miss.angle * DEG).toFixed(1)}°`;
+}
+
+/**
+ * Appends, for each miss in `distances` (app.keyframeDistances, or null for none) that is
+ * large enough to see, the segment from the keyframe's position to the frame at its time.
+ * Returns the number of segments written.
+ * @param {ReturnType<typeof createLineBatch>} batch
+ * @param {{ misses: { point: number[], distance: number, angle: number }[] } | null} distances
+ * @param {{ position: ArrayLike<number> }[]} keyframes
+ */
+export function writeKeyframeMisses(batch, distances, keyframes) {
+  if (!distances) return 0;
+  const [r, g, b] = COLOR;
+  let written = 0;
+  for (const miss of distances.misses) {
+    if (!shown(miss)) continue;
+    const k = keyframes[miss.index].position;
+    const p = miss.point;
+    pushSegment(batch, k[0], k[1], k[2], p[0], p[1], p[2], LINE_WIDTH, r, g, b, 0.95);
+    written++;
+  }
+  return written;
+}
+
+/**
+ * Creates the layer: its line batch and its tags over the canvas in `container` (which must be
+ * positioned). Returns { batch, rebuild(store), place(version, screenPosition, visible) }.
+ */
+export function createKeyframeMisses(container) {
+  const batch = createLineBatch(32);
+  const layer = document.createElement('div');
+  layer.className = 'keyframe-labels keyframe-misses';
+  layer.setAttribute('aria-hidden', 'true');
+  container.append(layer);
+  const tags = [];
+  let distances = null;
+  let keyframes = [];
+  let key = '';
+
+  return {
+    batch,
+    /** Rewrites the lines and tag texts from the store's current misses. */
+    rebuild(store) {
+      distances = store.keyframeDistances;
+      keyframes = store.keyframes;
+      clearBatch(batch);
+      writeKeyframeMisses(batch, distances, keyframes);
+      const misses = distances ? distances.misses : [];
+      while (tags.length < misses.length) {
+        const span = document.createElement('span');
+        span.className = 'keyframe-label keyframe-miss';
+        span.style.color = KEYFRAME_MISS_COLOR;
+        span.style.fontWeight = '400';
+        layer.append(span);
+        tags.push(span);
+      }
+      tags.forEach((span, i) => {
+        const miss = misses[i];
+        span.dataset.show = String(Boolean(miss && shown(miss)));
+        if (miss) span.textContent = missText(miss);
+      });
+      key = '';
+    },
+    /**
+     * Places each tag below its keyframe; `screenPosition(point)` gives [x, y] CSS pixels or
+     * null. `version` identifies the camera and frames: nothing is done when it has not changed.
+     */
+    place(version, screenPosition, visible) {
+      if (version === key) return;
+      key = version;
+      tags.forEach((span, i) => {
+        const s =
+          visible && span.dataset.show === 'true' ? screenPosition(keyframes[i].position) : null;
+        span.hidden = !s;
+        if (s)
+          span.style.transform = `translate(${Math.round(s[0] + 14)}px, ${Math.round(s[1] + 6)}px)`;
+      });
+    },
+  };
+}
