@@ -1,6 +1,8 @@
-// Step-through: for any frame of the dense path, the pass of subdivision that inserted it, its
-// parents in the previous pass, their weights and values, and the result, checked against
-// the frame the sketch draws (`app.frames`).
+// Step-through: for any frame of the dense path, the pass of subdivision that inserted it (or,
+// for the B-spline, moved it), its parents in the previous pass, their weights and values,
+// the end rule where the stencil reaches past an open end, and the result, checked against
+// the frame the sketch draws (`app.frames`). The wider rules are explained in
+// stepThroughRules.js.
 import {
   continuedRelativeLog,
   multiply,
@@ -8,9 +10,12 @@ import {
   phiToR,
   RToPhiUnchecked,
 } from '../../../math/rotation.js';
+import { SCHEMES } from '../../../math/path.js';
+import { SIX_POINT_WEIGHTS } from '../../../math/rules.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
+import { explainBSpline, explainSixPoint } from './stepThroughRules.js';
 
 const W = FOUR_POINT_TENSION;
 const FOUR_POINT_WEIGHTS = [-W, 0.5 + W, 0.5 + W, -W];
@@ -32,18 +37,39 @@ const logOf = (R) => Array.from(RToPhiUnchecked(R, new Float64Array(3)));
  * Explains frame `index` of the path with { scheme, levels, closed }; `framesAt(level)` gives
  * the frames of the same keyframes and scheme after `level` passes (the store's framesOf).
  * Returns { kind: 'keyframe', keyframe } for a keyframe, and otherwise { kind: 'inserted',
- * pass, indexInPass, t, parents: [{ index, t, weight, phi?, R, relative? }], base?, combined,
- * position, R } where `combined` is what the rule produced (φ for the φ-schemes, the matrix for
- * direct-R, the combined relative log for SLERP and log-exp) and R the resulting matrix.
+ * pass, indexInPass, t, parents: [{ index, t, weight, phi?, R, relative?, through?, of? }],
+ * base?, combined, position, R } where `combined` is what the rule produced (φ for the
+ * φ-schemes, the matrix for direct-R, the combined relative log for SLERP and the log-exp
+ * rules) and R the resulting matrix. A parent with `through` is a ghost past an open end, the
+ * reflection of frame `of` through frame `through`. The B-spline recomputes every frame at
+ * every pass: its even frames are { kind: 'moved', rule: 'even', keyframe? (when at keyframe
+ * k's time), end (an open end, which stays) … } and its odd ones { kind: 'inserted', rule:
+ * 'odd', … }, both of the last pass.
  */
 export function explainFrame({ scheme, levels, closed = false }, index, framesAt) {
   const perKey = 2 ** levels;
+  if (scheme === 'b-spline') {
+    if (levels === 0) return { kind: 'keyframe', keyframe: index };
+    const info = explainBSpline(framesAt(levels - 1), index, closed);
+    return {
+      kind: info.rule === 'even' ? 'moved' : 'inserted',
+      pass: levels,
+      indexInPass: index,
+      t: index / perKey,
+      ...(index % perKey === 0 ? { keyframe: index / perKey } : {}),
+      ...info,
+    };
+  }
   if (index % perKey === 0) return { kind: 'keyframe', keyframe: index / perKey };
   const pass = levels - twos(index);
   const indexInPass = index / 2 ** (levels - pass);
   const previous = framesAt(pass - 1);
   const n = previous.count;
   const p = (indexInPass - 1) / 2;
+  if (scheme === 'six-point' || scheme === 'log-exp-6') {
+    const info = explainSixPoint(scheme, previous, p, closed);
+    return { kind: 'inserted', pass, indexInPass, t: index / perKey, ...info };
+  }
   const at = (q) => (closed ? (q + n) % n : Math.min(n - 1, Math.max(0, q)));
   const twoPoint = scheme === 'linear' || scheme === 'slerp';
   const indices = twoPoint ? [p, p + 1].map(at) : [p - 1, p, p + 1, p + 2].map(at);
@@ -127,14 +153,19 @@ const matrixTex = (R) =>
   `\\begin{pmatrix}${[0, 1, 2]
     .map((r) => [0, 1, 2].map((c) => fmt(R[c * 3 + r], 3)).join(' & '))
     .join(' \\\\ ')}\\end{pmatrix}`;
-const weightText = (w) =>
-  ({ [-W]: '−1/16', [0.5 + W]: '9/16', 0.5: '1/2' })[w] ?? fmt(w, 4).replace('-', '−');
+/** The weights as fractions: the 4-point rule's sixteenths, the 6-point rule's 256ths. */
+const FRACTIONS = new Map([
+  [-W, '−1/16'],
+  [0.5 + W, '9/16'],
+  [0.5, '1/2'],
+  [1 / 8, '1/8'],
+  [6 / 8, '6/8'],
+  ...SIX_POINT_WEIGHTS.map((w) => [w, `${Math.round(w * 256)}/256`.replace('-', '−')]),
+]);
+const weightText = (w) => FRACTIONS.get(w) ?? fmt(w, 4).replace('-', '−');
 
-/** The schemes the step-through explains: the assignment's (4-point stencils at most). */
-export const STEPPED = ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp'];
-const STEP_NOTE =
-  'The step-through explains the assignment’s schemes (linear, 4-point, direct R, SLERP, ' +
-  'log-exp); the 6-point and B-spline rules are in “Smoother than 4-point”.';
+/** The schemes the step-through explains: every scheme of the page. */
+export const STEPPED = SCHEMES.map((s) => s.id);
 
 /** The step-through panel. Returns { element, update(app), followFrame(i) }. */
 export function createStepThrough(app) {
@@ -179,11 +210,6 @@ export function createStepThrough(app) {
     range.value = String(current);
     number.value = String(current);
     const settings = readSettings(app);
-    if (!STEPPED.includes(settings.scheme)) {
-      replace(output, h('p', {}, STEP_NOTE));
-      output.dataset.kind = 'not-stepped';
-      return null;
-    }
     const info = explainFrame(settings, current, (level) => app.framesOf(settings.scheme, level));
     if (info.kind === 'keyframe') {
       replace(
@@ -200,7 +226,7 @@ export function createStepThrough(app) {
     }
     const drawn = frames.rotations[current];
     const difference = largestDifference(info.R, drawn);
-    output.dataset.kind = 'inserted';
+    output.dataset.kind = info.kind;
     output.dataset.difference = String(difference);
     replace(output, describe(info, settings, current, count, difference));
     return info;
@@ -230,68 +256,130 @@ export function createStepThrough(app) {
 /** The name of the rotation the relative rotations start from: R_p, or M (log-exp). */
 const baseName = (base) => (base === 'M' ? 'M' : `R_${base}`);
 
-/** The explanation of an inserted frame as page elements. */
+/** The schemes whose step combines relative rotations log(baseᵀ R_j). */
+const RELATIVE = new Set(['slerp', 'log-exp', 'log-exp-6', 'b-spline']);
+/** The schemes whose step combines φ = RToPhi(R). */
+const PHI = new Set(['linear', 'four-point', 'six-point']);
+
+/** What each scheme's step does, in words (the B-spline's by its even or odd rule). */
+function ruleText(scheme, info) {
+  switch (scheme) {
+    case 'linear':
+      return 'the linear rule (2) on φ';
+    case 'four-point':
+      return 'the 4-point rule (4) on φ';
+    case 'direct-r':
+      return 'the 4-point rule (6) on the entries of R';
+    case 'slerp':
+      return 'SLERP: half of the relative rotation to the next frame';
+    case 'log-exp':
+      return (
+        'log-exp: the 4-point weights on the rotations relative to M, the SLERP midpoint ' +
+        'of the two middle parents (the outer ones on the branch that continues the ' +
+        'arcs, past π when they add up past π)'
+      );
+    case 'six-point':
+      return 'the 6-point rule (3, −25, 150, 150, −25, 3)/256 on φ, as the assignment’s 4-point rule on φ';
+    case 'log-exp-6':
+      return (
+        'log-exp 6-point: the 6-point weights (3, −25, 150, 150, −25, 3)/256 on the rotations ' +
+        'relative to M, the SLERP midpoint of the two middle parents (the outer ones continued ' +
+        'along the arcs)'
+      );
+    default:
+      return info.rule === 'even'
+        ? 'the B-spline’s even rule (1, 6, 1)/8: a geodesic average about the old frame, R_i exp(Σ w·log(R_iᵀ R_j))'
+        : 'the B-spline’s odd rule (1, 1)/2: the midpoint of two old frames, for rotations the SLERP midpoint';
+  }
+}
+
+/** The first sentence: which pass made the frame, how, and from what. */
+function introText(info, settings, index, count) {
+  const prevPass = info.pass - 1;
+  const from = `Its parents are frames of pass ${prevPass}${prevPass === 0 ? ' (the keyframes)' : ''}:`;
+  const rule = ruleText(settings.scheme, info);
+  const head = `Frame ${index} of ${count - 1} (t = ${fmt(info.t, 6)})`;
+  if (info.kind === 'moved') {
+    const i = index / 2;
+    const at =
+      info.keyframe === undefined
+        ? ''
+        : info.end
+          ? ` It is keyframe ${info.keyframe + 1}, at an open end: the even rule reads a ghost past the end, the reflection of the frame on the other side, and the three average to the end frame itself, so the path starts and ends at the end keyframes.`
+          : ` It sits at keyframe ${info.keyframe + 1}’s time (t = ${info.keyframe}) but is not keyframe ${info.keyframe + 1}: the B-spline moves every old frame at every pass, the price of a C² path with no overshoot.`;
+    return `${head} is frame ${i} of pass ${prevPass}, moved by pass ${info.pass} of ${settings.levels} with ${rule}.${at} ${from}`;
+  }
+  const every =
+    settings.scheme === 'b-spline'
+      ? ' (the B-spline recomputes every frame at every pass, so each frame comes from the last one)'
+      : '';
+  return `${head} was inserted by pass ${info.pass} of ${settings.levels}, as frame ${info.indexInPass} of that pass${every}, with ${rule}. ${from}`;
+}
+
+/** How the stencil met the ends, or null when it stayed inside the path. */
+function endText(info, settings) {
+  const ghosts = info.parents.filter((q) => q.through !== undefined);
+  if (ghosts.length) {
+    const list = ghosts.map((q) => `${q.index} = the reflection of frame ${q.of} through frame ${q.through}`).join('; '); // prettier-ignore
+    const how = PHI.has(settings.scheme)
+      ? 'for φ and positions 2x_e − x_k'
+      : 'for positions 2x_e − x_k, for rotations along the geodesic, R_eᵀ R_ghost = (R_eᵀ R_k)⁻¹';
+    return `The stencil reaches past the open end, where the end rule reads ghosts (${how}): ${list}. Ghosts continue a straight line and a uniform turn, so lines stay lines up to the ends.`;
+  }
+  const indices = info.parents.map((q) => q.index);
+  if (!settings.closed && new Set(indices).size < indices.length) {
+    return 'The stencil reaches past the open end, where the end frame is read again in place of the missing one (the assignment’s clamped end, eq. 3).';
+  }
+  if (settings.closed && indices.some((j, k) => k > 0 && j < indices[k - 1])) {
+    return 'The path is a closed loop: the stencil wraps around from the last frame to the first.';
+  }
+  return null;
+}
+
+/** The explanation of an inserted (or moved) frame as page elements. */
 function describe(info, settings, index, count, difference) {
   const { scheme } = settings;
   const prevPass = info.pass - 1;
+  const relative = RELATIVE.has(scheme);
   const valueHead =
     scheme === 'direct-r'
       ? 'R (entries combined)'
-      : scheme === 'slerp' || scheme === 'log-exp'
+      : relative
         ? `log(${baseName(info.base)}ᵀ R_j)`
         : 'φ = RToPhi(R)';
   const rows = info.parents.map((q) =>
     h(
       'tr',
-      {},
-      h('td', {}, `${q.index} (t = ${fmt(q.t, 5)})`),
-      h('td', {}, weightText(q.weight)),
+      q.through === undefined ? {} : { class: 'ghost' },
       h(
         'td',
         {},
-        scheme === 'direct-r'
-          ? m(matrixTex(q.R))
-          : vec(scheme === 'slerp' || scheme === 'log-exp' ? q.relative : q.phi),
+        `${q.index} (t = ${fmt(q.t, 5)})`,
+        q.through === undefined ? '' : `, ghost of ${q.of}`,
       ),
+      h('td', {}, weightText(q.weight)),
+      h('td', {}, scheme === 'direct-r' ? m(matrixTex(q.R)) : vec(relative ? q.relative : q.phi)),
     ),
   );
-  const rule =
-    scheme === 'linear'
-      ? 'the linear rule (2) on φ'
-      : scheme === 'four-point'
-        ? 'the 4-point rule (4) on φ'
-        : scheme === 'direct-r'
-          ? 'the 4-point rule (6) on the entries of R'
-          : scheme === 'slerp'
-            ? 'SLERP: half of the relative rotation to the next frame'
-            : 'log-exp: the 4-point weights on the rotations relative to M, the SLERP midpoint ' +
-              'of the two middle parents (the outer ones on the branch that continues the ' +
-              'arcs, past π when they add up past π)';
   const resultLine =
     scheme === 'direct-r'
       ? ['R = Σ w·R = ', m(matrixTex(info.R))]
-      : scheme === 'slerp' || scheme === 'log-exp'
+      : relative
         ? [
             `Σ w·log = ${vec(info.combined)}, R = ${baseName(info.base)} · exp(Σ w·log) = `,
             m(matrixTex(info.R)),
           ]
         : [`φ = Σ w·φ = ${vec(info.combined)}, R = phiToR(φ) = `, m(matrixTex(info.R))];
+  const ends = endText(info, settings);
   return [
-    h(
-      'p',
-      {},
-      `Frame ${index} of ${count - 1} (t = ${fmt(info.t, 6)}) was inserted by pass ${info.pass} `,
-      `of ${settings.levels}, as frame ${info.indexInPass} of that pass, with ${rule}. `,
-      `Its parents are frames of pass ${prevPass}`,
-      prevPass === 0 ? ' (the keyframes)' : '',
-      ':',
-    ),
+    h('p', {}, introText(info, settings, index, count)),
     h(
       'table',
       { class: 'numbers' },
       tableHead(`frame of pass ${prevPass}`, 'weight', valueHead),
       h('tbody', {}, rows),
     ),
+    ends && h('p', { class: 'step-ends' }, ends),
     h('p', { class: 'step-result' }, ...resultLine),
     h(
       'p',

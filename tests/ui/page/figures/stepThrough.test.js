@@ -1,23 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { densify, SCHEMES } from '../../../../src/math/path.js';
 import { phiToR } from '../../../../src/math/rotation.js';
-import {
-  explainFrame,
-  largestDifference,
-  STEPPED,
-} from '../../../../src/ui/page/figures/stepThrough.js';
-import { createTestApp, defaultKeyframes } from '../../../helpers/app.js';
+import { largestDifference, STEPPED } from '../../../../src/ui/page/figures/stepThrough.js';
+import { defaultKeyframes } from '../../../helpers/app.js';
+import { explain } from '../../../helpers/explain.js';
 
 const keyframes = defaultKeyframes();
-
-const apps = new Map();
-/** explainFrame with the earlier passes from a store holding `list` and `settings`. */
-function explain(list, settings, index) {
-  const key = JSON.stringify([list, settings]);
-  if (!apps.has(key)) apps.set(key, createTestApp({ keyframes: list, ...settings }));
-  const app = apps.get(key);
-  return explainFrame(settings, index, (level) => app.framesOf(settings.scheme, level));
-}
 
 describe('explainFrame', () => {
   it('names keyframes as keyframes, at every multiple of 2^levels', () => {
@@ -63,7 +51,7 @@ describe('explainFrame', () => {
   });
 
   it('reproduces every inserted frame of densify, for every scheme it steps, to rounding', () => {
-    expect(STEPPED).toEqual(SCHEMES.map((s) => s.id).slice(0, 5));
+    expect(STEPPED).toEqual(SCHEMES.map((s) => s.id));
     for (const id of STEPPED) {
       for (const closed of [false, true]) {
         const levels = 3;
