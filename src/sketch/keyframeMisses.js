@@ -2,7 +2,8 @@
 // keyframes, so each keyframe gets a thin line to the frame at its own parameter t = k (where
 // the object is when the animation reaches that keyframe's time), and a tag beside it with
 // that distance and the angle between the two orientations. The store computes the misses
-// (app.keyframeDistances); this layer only draws them.
+// (app.keyframeDistances); this layer only draws them, over the models (no depth test), so
+// that a keyframe's model or the moving object never hides its line.
 import { KEYFRAME_MISS_COLOR } from '../state/derived.js';
 import { clearBatch, createLineBatch, pushSegment } from './lineBatch.js';
 
@@ -10,7 +11,9 @@ const DEG = 180 / Math.PI;
 /** A miss shorter than this (world units) and smaller than MIN_ANGLE gets neither line nor tag. */
 const MIN_DISTANCE = 1e-9;
 const MIN_ANGLE = 1e-9;
-const LINE_WIDTH = 1.5;
+const LINE_WIDTH = 2;
+/** The dot at the frame the line ends at (a segment of length 0 is drawn as a square). */
+const DOT_WIDTH = 7;
 const COLOR = [1, 3, 5].map((i) => parseInt(KEYFRAME_MISS_COLOR.slice(i, i + 2), 16) / 255);
 
 /** Whether a keyframe's miss is large enough to show. */
@@ -24,7 +27,7 @@ export function missText(miss) {
 /**
  * Appends, for each miss in `distances` (app.keyframeDistances, or null for none) that is
  * large enough to see, the segment from the keyframe's position to the frame at its time.
- * Returns the number of segments written.
+ * with a dot at that frame. Returns the number of keyframes marked.
  * @param {ReturnType<typeof createLineBatch>} batch
  * @param {{ misses: { point: number[], distance: number, angle: number }[] } | null} distances
  * @param {{ position: ArrayLike<number> }[]} keyframes
@@ -37,7 +40,8 @@ export function writeKeyframeMisses(batch, distances, keyframes) {
     if (!shown(miss)) continue;
     const k = keyframes[miss.index].position;
     const p = miss.point;
-    pushSegment(batch, k[0], k[1], k[2], p[0], p[1], p[2], LINE_WIDTH, r, g, b, 0.95);
+    pushSegment(batch, k[0], k[1], k[2], p[0], p[1], p[2], LINE_WIDTH, r, g, b, 1);
+    pushSegment(batch, p[0], p[1], p[2], p[0], p[1], p[2], DOT_WIDTH, r, g, b, 1);
     written++;
   }
   return written;
@@ -45,7 +49,8 @@ export function writeKeyframeMisses(batch, distances, keyframes) {
 
 /**
  * Creates the layer: its line batch and its tags over the canvas in `container` (which must be
- * positioned). Returns { batch, rebuild(store), place(version, screenPosition, visible) }.
+ * positioned). Returns { batch, rebuild(store), draw(lines, gl, viewProj, density),
+ * place(version, screenPosition, visible) }.
  */
 export function createKeyframeMisses(container) {
   const batch = createLineBatch(32);
@@ -60,6 +65,14 @@ export function createKeyframeMisses(container) {
 
   return {
     batch,
+    /** Draws the lines with the line layer `lines` over everything drawn so far. */
+    draw(lines, gl, viewProj, density) {
+      if (batch.count === 0) return;
+      const depth = gl.isEnabled(gl.DEPTH_TEST);
+      gl.disable(gl.DEPTH_TEST);
+      lines.draw(batch, viewProj, density);
+      if (depth) gl.enable(gl.DEPTH_TEST);
+    },
     /** Rewrites the lines and tag texts from the store's current misses. */
     rebuild(store) {
       distances = store.keyframeDistances;

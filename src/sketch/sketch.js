@@ -149,7 +149,6 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         if (view.path) lines.draw(batches.path, viewProj, density);
         if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
         lines.draw(batches.overlays, viewProj, density);
-        if (view.keyframes) lines.draw(misses.batch, viewProj, density);
         const poses = writePoses(instances, store, {
           hovered: drag.hovered,
           showKeyframes: view.keyframes,
@@ -157,6 +156,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         });
         instances = poses.instances;
         meshes.draw(instances, poses.count, viewProj, LIGHTS);
+        if (view.keyframes) misses.draw(lines, p.drawingContext, viewProj, density);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';

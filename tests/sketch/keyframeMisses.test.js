@@ -6,16 +6,20 @@ import { createTestApp } from '../helpers/app.js';
 const segment = (batch, i) => Array.from(batch.f32.subarray(i * 8, i * 8 + 6));
 
 describe('writeKeyframeMisses', () => {
-  it('draws a line from each missed keyframe to the B-spline frame at its time', () => {
+  it('draws a line from each missed keyframe to the B-spline frame at its time, and a dot there', () => {
     const app = createTestApp({ scheme: 'b-spline', levels: 4 });
     const batch = createLineBatch(1);
     const written = writeKeyframeMisses(batch, app.keyframeDistances, app.keyframes);
     // The open ends stay on their keyframes: only the two inner keyframes are missed.
     expect(written).toBe(2);
-    expect(batch.count).toBe(2);
+    expect(batch.count).toBe(4);
     [1, 2].forEach((k, i) => {
-      const expected = [...app.keyframes[k].position, ...app.frames.positions[k * 16]];
-      segment(batch, i).forEach((x, c) => expect(Math.abs(x - expected[c])).toBeLessThan(1e-6));
+      const point = Array.from(app.frames.positions[k * 16]);
+      const line = [...app.keyframes[k].position, ...point];
+      segment(batch, 2 * i).forEach((x, c) => expect(Math.abs(x - line[c])).toBeLessThan(1e-6));
+      // The dot: a segment of length 0 at the frame.
+      const dot = [...point, ...point];
+      segment(batch, 2 * i + 1).forEach((x, c) => expect(Math.abs(x - dot[c])).toBeLessThan(1e-6));
     });
   });
 

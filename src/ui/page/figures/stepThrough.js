@@ -256,6 +256,9 @@ export function createStepThrough(app) {
 /** The name of the rotation the relative rotations start from: R_p, or M (log-exp). */
 const baseName = (base) => (base === 'M' ? 'M' : `R_${base}`);
 
+/** A number as text with a true minus sign. */
+const minus = (x) => String(x).replace('-', '−');
+
 /** The schemes whose step combines relative rotations log(baseᵀ R_j). */
 const RELATIVE = new Set(['slerp', 'log-exp', 'log-exp-6', 'b-spline']);
 /** The schemes whose step combines φ = RToPhi(R). */
@@ -320,7 +323,7 @@ function introText(info, settings, index, count) {
 function endText(info, settings) {
   const ghosts = info.parents.filter((q) => q.through !== undefined);
   if (ghosts.length) {
-    const list = ghosts.map((q) => `${q.index} = the reflection of frame ${q.of} through frame ${q.through}`).join('; '); // prettier-ignore
+    const list = ghosts.map((q) => `${minus(q.index)} = the reflection of frame ${minus(q.of)} through frame ${q.through}`).join('; '); // prettier-ignore
     const how = PHI.has(settings.scheme)
       ? 'for φ and positions 2x_e − x_k'
       : 'for positions 2x_e − x_k, for rotations along the geodesic, R_eᵀ R_ghost = (R_eᵀ R_k)⁻¹';
@@ -354,8 +357,8 @@ function describe(info, settings, index, count, difference) {
       h(
         'td',
         {},
-        `${q.index} (t = ${fmt(q.t, 5)})`,
-        q.through === undefined ? '' : `, ghost of ${q.of}`,
+        `${minus(q.index)} (t = ${minus(fmt(q.t, 5))})`,
+        q.through === undefined ? '' : `, ghost of ${minus(q.of)}`,
       ),
       h('td', {}, weightText(q.weight)),
       h('td', {}, scheme === 'direct-r' ? m(matrixTex(q.R)) : vec(relative ? q.relative : q.phi)),
