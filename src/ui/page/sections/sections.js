@@ -459,7 +459,9 @@ function subdivision(slots, facts) {
     p(
       'Pick any frame of the current path. If it was inserted, you see the pass that made it, its ',
       'parents in the previous pass, the weights, the values that were combined, and the result, ',
-      'checked against the frame the sketch draws.',
+      'checked against the frame the sketch draws. It explains every scheme of the sketch, the ',
+      'rules of section 7 too: the six parents of the 6-point rule and the ghosts past an open ',
+      'end, and the B-spline, which moves the old frames as well.',
     ),
     slots.stepThrough,
   );
