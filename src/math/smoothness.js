@@ -141,18 +141,22 @@ export function keyframeMisses(keyframes, { positionData, rotationData, count, s
 
 /** The distance from (x, y, z) to the polyline through `count` points stored flat in `data`. */
 function distanceToPolyline(x, y, z, data, count, closed) {
-  let best = Infinity;
   const segments = closed ? count : count - 1;
   if (segments <= 0) return Math.hypot(data[0] - x, data[1] - y, data[2] - z);
+  // Squared distances in the loop (positions are at most 50 units: no overflow), one root.
+  let best = Infinity;
   for (let s = 0; s < segments; s++) {
     const a = s * 3;
-    const b = ((s + 1) % count) * 3;
+    const b = s + 1 === count ? 0 : a + 3;
     const ux = data[b] - data[a], uy = data[b + 1] - data[a + 1], uz = data[b + 2] - data[a + 2]; // prettier-ignore
     const vx = x - data[a], vy = y - data[a + 1], vz = z - data[a + 2]; // prettier-ignore
     const uu = ux * ux + uy * uy + uz * uz;
+    const uv = ux * vx + uy * vy + uz * vz;
     // The foot of the perpendicular, kept on the segment (a segment of length 0 is its start).
-    const f = uu > 0 ? Math.min(1, Math.max(0, (ux * vx + uy * vy + uz * vz) / uu)) : 0;
-    best = Math.min(best, Math.hypot(vx - f * ux, vy - f * uy, vz - f * uz));
+    const f = uu > 0 ? Math.min(1, Math.max(0, uv / uu)) : 0;
+    const dx = vx - f * ux, dy = vy - f * uy, dz = vz - f * uz; // prettier-ignore
+    const d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < best) best = d2;
   }
-  return best;
+  return Math.sqrt(best);
 }

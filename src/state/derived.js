@@ -20,7 +20,7 @@ export const KEYFRAME_MISS_COLOR = '#9c36b5';
 
 /**
  * @typedef {{ scheme: string, levels: number, misses: import('../math/smoothness.js').KeyframeMiss[],
- *   largestDistance: number, largestAngle: number }} KeyframeDistances
+ *   largestDistance: number, largestAngle: number, largestNearest: number }} KeyframeDistances
  */
 
 /** Creates the cache of derived data, with the timings of its eager recomputations. */
@@ -134,6 +134,7 @@ export function createDerived() {
         misses,
         largestDistance: Math.max(...misses.map((m) => m.distance)),
         largestAngle: Math.max(...misses.map((m) => m.angle)),
+        largestNearest: Math.max(...misses.map((m) => m.nearest)),
       };
       return distances;
     },

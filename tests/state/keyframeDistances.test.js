@@ -71,6 +71,7 @@ describe('app.keyframeDistances', () => {
     expect(d.misses).toEqual(keyframeMisses(app.keyframes, app.framesOf('b-spline')));
     expect(d.largestDistance).toBe(Math.max(...d.misses.map((m) => m.distance)));
     expect(d.largestAngle).toBe(Math.max(...d.misses.map((m) => m.angle)));
+    expect(d.largestNearest).toBe(Math.max(...d.misses.map((m) => m.nearest)));
     expect(app.keyframeDistances).toBe(d);
     app.setLevels(5);
     expect(app.keyframeDistances.levels).toBe(5);

@@ -26,7 +26,8 @@ export function missesText(distances) {
   const deg = (distances.largestAngle * 180) / Math.PI;
   return (
     `${label} misses the keyframes: thin lines from each keyframe to the frame at its time, ` +
-    `up to ${distances.largestDistance.toFixed(3)} away and ${deg.toFixed(1)}° turned ` +
+    `up to ${distances.largestDistance.toFixed(3)} away and ${deg.toFixed(1)}° turned; the ` +
+    `path passes up to ${distances.largestNearest.toFixed(3)} from a keyframe at its nearest ` +
     `(at ${distances.levels} levels)`
   );
 }

@@ -10,6 +10,7 @@ describe('missesText', () => {
     expect(text).toMatch(/^B-spline misses the keyframes: thin lines from each keyframe/);
     expect(text).toContain(`up to ${d.largestDistance.toFixed(3)} away`);
     expect(text).toContain(`${((d.largestAngle * 180) / Math.PI).toFixed(1)}° turned`);
+    expect(text).toContain(`passes up to ${d.largestNearest.toFixed(3)} from a keyframe`);
     expect(text).toContain('(at 4 levels)');
   });
 
