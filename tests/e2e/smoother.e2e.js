@@ -213,7 +213,10 @@ describe('smoother than 4-point', () => {
     await page.getByLabel('Frame number').fill('16');
     await page.getByLabel('Frame number').press('Enter');
     await poll(() => output.getAttribute('data-kind')).toBe('moved');
-    expect(await output.textContent()).toMatch(/is not keyframe 2/);
+    const miss = await page.evaluate(() => window.app.keyframeDistances.misses[1]);
+    expect(await output.textContent()).toContain(
+      `is not keyframe 2 (it is ${miss.distance.toFixed(3)} away from it and turned by ${((miss.angle * 180) / Math.PI).toFixed(1)}°`,
+    );
     expect(await output.locator('tbody td:nth-child(2)').allTextContents()).toEqual(['1/8', '6/8', '1/8']); // prettier-ignore
     expect(Number(await output.getAttribute('data-difference'))).toBeLessThan(1e-12);
     await page.getByLabel('Frame number').fill('17');

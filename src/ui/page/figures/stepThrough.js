@@ -228,7 +228,12 @@ export function createStepThrough(app) {
     const difference = largestDifference(info.R, drawn);
     output.dataset.kind = info.kind;
     output.dataset.difference = String(difference);
-    replace(output, describe(info, settings, current, count, difference));
+    // At a keyframe's time, the B-spline's miss of that keyframe, as the sketch draws it.
+    const miss =
+      info.keyframe !== undefined && !info.end
+        ? (app.keyframeDistances?.misses[info.keyframe] ?? null)
+        : null;
+    replace(output, describe(info, settings, current, count, difference, miss));
     return info;
   };
 
@@ -296,8 +301,14 @@ function ruleText(scheme, info) {
   }
 }
 
+/** How far a frame is from the keyframe at its time, or '' (no miss known). */
+const missText = (miss) =>
+  miss
+    ? ` (it is ${miss.distance.toFixed(3)} away from it and turned by ${((miss.angle * 180) / Math.PI).toFixed(1)}°, the grape line in the sketch)`
+    : '';
+
 /** The first sentence: which pass made the frame, how, and from what. */
-function introText(info, settings, index, count) {
+function introText(info, settings, index, count, miss) {
   const prevPass = info.pass - 1;
   const from = `Its parents are frames of pass ${prevPass}${prevPass === 0 ? ' (the keyframes)' : ''}:`;
   const rule = ruleText(settings.scheme, info);
@@ -309,7 +320,7 @@ function introText(info, settings, index, count) {
         ? ''
         : info.end
           ? ` It is keyframe ${info.keyframe + 1}, at an open end: the even rule reads a ghost past the end, the reflection of the frame on the other side, and the three average to the end frame itself, so the path starts and ends at the end keyframes.`
-          : ` It sits at keyframe ${info.keyframe + 1}’s time (t = ${info.keyframe}) but is not keyframe ${info.keyframe + 1}: the B-spline moves every old frame at every pass, the price of a C² path with no overshoot.`;
+          : ` It sits at keyframe ${info.keyframe + 1}’s time (t = ${info.keyframe}) but is not keyframe ${info.keyframe + 1}${missText(miss)}: the B-spline moves every old frame at every pass, the price of a C² path with no overshoot.`;
     return `${head} is frame ${i} of pass ${prevPass}, moved by pass ${info.pass} of ${settings.levels} with ${rule}.${at} ${from}`;
   }
   const every =
@@ -340,7 +351,7 @@ function endText(info, settings) {
 }
 
 /** The explanation of an inserted (or moved) frame as page elements. */
-function describe(info, settings, index, count, difference) {
+function describe(info, settings, index, count, difference, miss) {
   const { scheme } = settings;
   const prevPass = info.pass - 1;
   const relative = RELATIVE.has(scheme);
@@ -375,7 +386,7 @@ function describe(info, settings, index, count, difference) {
         : [`φ = Σ w·φ = ${vec(info.combined)}, R = phiToR(φ) = `, m(matrixTex(info.R))];
   const ends = endText(info, settings);
   return [
-    h('p', {}, introText(info, settings, index, count)),
+    h('p', {}, introText(info, settings, index, count, miss)),
     h(
       'table',
       { class: 'numbers' },
