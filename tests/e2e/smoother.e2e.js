@@ -22,6 +22,9 @@ const largestShown = (page) =>
     levels: Number(el.dataset.levels),
   }));
 
+/** The plots' caption, which names the scheme and level plotted. */
+const caption = (page) => page.locator('#plot-acceleration figcaption').textContent();
+
 /** A short fingerprint of the |ω̇| plot's pixels. */
 const plotPicture = (page) =>
   page
@@ -118,7 +121,8 @@ describe('smoother than 4-point', () => {
     await chooseScheme(page, 'Linear', 'linear');
     const sketchLevels = await page.evaluate(() => window.app.levels);
     // It starts at the sketch's level.
-    await poll(() => largestShown(page).then((s) => s.levels)).toBe(sketchLevels);
+    await poll(() => caption(page)).toMatch(new RegExp(`^Linear at ${sketchLevels} levels`));
+    expect((await largestShown(page)).levels).toBe(sketchLevels);
     expect(Number(await levelSlider(page).inputValue())).toBe(sketchLevels);
     const before = await largestShown(page);
     const pictureBefore = await plotPicture(page);
@@ -129,7 +133,7 @@ describe('smoother than 4-point', () => {
     expect(after.text).toMatch(/^largest \|ω̇\| = [\d.]+ rad per interval²$/);
     expect(after.text).not.toBe(before.text);
     expect(await plotPicture(page)).not.toBe(pictureBefore);
-    await poll(() => page.locator('#plot-acceleration figcaption').textContent()).toMatch(
+    expect(await caption(page)).toMatch(
       new RegExp(`^Linear at ${sketchLevels + 2} levels: largest`),
     );
     // The sketch keeps its own level.
@@ -140,16 +144,14 @@ describe('smoother than 4-point', () => {
   it('keeps its level when the scheme changes, and shows C² rules bounded as it rises', async () => {
     await slideTo(page, 6);
     await chooseScheme(page, '6-point', 'six-point');
-    await poll(() => page.locator('#plot-acceleration figcaption').textContent()).toMatch(
-      /^6-point at 6 levels/,
-    );
+    await poll(() => caption(page)).toMatch(/^6-point at 6 levels/);
     const at6 = await largestShown(page);
     await slideTo(page, 8);
     const at8 = await largestShown(page);
     expect(at8.value).toBeLessThan(1.1 * at6.value);
     expect(at8.value).toBeGreaterThan(0);
     await chooseScheme(page, '4-point', 'four-point');
-    await poll(() => largestShown(page).then((s) => s.text)).not.toBe(at8.text);
+    await poll(() => caption(page)).toMatch(/^4-point at 8 levels/);
     const fourAt8 = await largestShown(page);
     await slideTo(page, 6);
     expect(fourAt8.value).toBeGreaterThan(1.5 * (await largestShown(page)).value);
