@@ -139,6 +139,20 @@ describe('smoother than 4-point', () => {
     // The sketch keeps its own level.
     expect(await page.evaluate(() => window.app.levels)).toBe(sketchLevels);
     expect(await page.getByLabel('Subdivision levels').inputValue()).toBe(String(sketchLevels));
+    // The sketch's level moves, the plots' does not, until they are told to follow again.
+    await page.getByLabel('Subdivision levels').fill(String(sketchLevels - 1));
+    await page.waitForFunction((n) => window.app.levels === n, sketchLevels - 1);
+    await poll(() => page.locator('#acceleration-level-note').textContent()).toBe(
+      `(the sketch shows ${sketchLevels - 1})`,
+    );
+    expect((await largestShown(page)).levels).toBe(sketchLevels + 2);
+    await page.getByRole('button', { name: 'Follow the sketch’s level' }).click();
+    await poll(() => largestShown(page).then((s) => s.levels)).toBe(sketchLevels - 1);
+    expect(await page.getByRole('button', { name: 'Follow the sketch’s level' }).isDisabled()).toBe(
+      true,
+    );
+    await page.getByLabel('Subdivision levels').fill(String(sketchLevels));
+    await poll(() => largestShown(page).then((s) => s.levels)).toBe(sketchLevels);
   }, 120_000);
 
   it('keeps its level when the scheme changes, and shows C² rules bounded as it rises', async () => {

@@ -43,6 +43,16 @@ describe('keyframeMisses', () => {
     }
   });
 
+  it('misses every keyframe of a closed B-spline loop, which has no ends to keep', () => {
+    const frames = densify(keyframes, { scheme: 'b-spline', levels: 4, closed: true });
+    const misses = keyframeMisses(keyframes, frames);
+    expect(misses.map((m) => m.frame)).toEqual([0, 16, 32, 48]);
+    for (const m of misses) {
+      expect(m.distance).toBeGreaterThan(0.05);
+      expect(m.nearest).toBeLessThanOrEqual(m.distance + 1e-15);
+    }
+  });
+
   it('finds the nearest point inside a segment, not only at frames', () => {
     const line = [
       { position: [0, 0, 0], rotation: keyframes[0].rotation },

@@ -51,6 +51,11 @@ export function createAccelerationPlot(app) {
     'aria-live': 'polite',
   });
   const followNote = h('span', { class: 'toolbar-note', id: 'acceleration-level-note' });
+  const follow = h(
+    'button',
+    { type: 'button', id: 'acceleration-follow', disabled: true },
+    'Follow the sketch’s level',
+  );
   const element = h(
     'figure',
     { class: 'plots no-compare', id: 'plot-acceleration' },
@@ -61,6 +66,7 @@ export function createAccelerationPlot(app) {
       slider,
       largestText,
       followNote,
+      follow,
     ),
     accelerationHost,
     turnHost,
@@ -109,6 +115,7 @@ export function createAccelerationPlot(app) {
     largestText.dataset.levels = String(frames.levels);
     followNote.textContent =
       chosen === null ? '(the sketch’s level)' : `(the sketch shows ${app.levels})`;
+    follow.disabled = chosen === null;
     element.dataset.value = String(a.largest);
     element.dataset.levels = String(frames.levels);
     for (const p of [acceleration, turn]) {
@@ -120,6 +127,11 @@ export function createAccelerationPlot(app) {
   slider.addEventListener('input', () => {
     chosen = Number(slider.value);
     if (label) draw();
+  });
+  follow.addEventListener('click', () => {
+    chosen = null;
+    if (label) draw();
+    slider.focus();
   });
   return {
     element,
