@@ -1,4 +1,5 @@
-// The legend under the sketch: what each colour means, with one entry per overlay.
+// The legend under the sketch: what each colour means, with one entry per overlay and one for
+// the marks of an approximating scheme's misses of the keyframes (app.keyframeDistances).
 import { KEYFRAME_MISS_COLOR } from '../../state/derived.js';
 import { SCHEMES } from '../../math/path.js';
 import { h } from '../dom.js';
