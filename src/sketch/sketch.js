@@ -8,6 +8,7 @@ import { attachCanvasInput } from './canvasInput.js';
 import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
+import { createKeyframeMisses } from './keyframeMisses.js';
 import { createLineLayer } from './lineLayer.js';
 import { createMeshLayer, meshFromGeometry } from './meshLayer.js';
 import { writePoses } from './poseLayer.js';
@@ -48,6 +49,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       let meshes;
       let instances = new Float32Array(0);
       let labels;
+      let misses;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       let dragMode = 'move';
@@ -69,7 +71,10 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         if (store.framesVersion === drawnFrames && store.overlaysVersion === drawnOverlays) return;
         const t0 = performance.now();
         const computeMs = store.framesVersion !== drawnFrames ? store.lastComputeMs : 0;
-        if (store.framesVersion !== drawnFrames) rebuildFrames(batches, store.frames, store.closed);
+        if (store.framesVersion !== drawnFrames) {
+          rebuildFrames(batches, store.frames, store.closed);
+          misses.rebuild(store);
+        }
         if (store.overlaysVersion !== drawnOverlays) rebuildOverlays(batches, store.overlays);
         drawnFrames = store.framesVersion;
         drawnOverlays = store.overlaysVersion;
@@ -93,6 +98,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           batches = createSceneBatches();
           meshes = createMeshLayer(p.drawingContext, meshFromGeometry(buildPoseMesh(p)));
           labels = createKeyframeLabels(container);
+          misses = createKeyframeMisses(container);
           const canvas = p.canvas;
           canvas.tabIndex = 0;
           canvas.setAttribute('role', 'img');
@@ -190,6 +196,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         });
         instances = poses.instances;
         meshes.draw(instances, poses.count, viewProj, LIGHTS);
+        if (view.keyframes) misses.draw(lines, p.drawingContext, viewProj, density);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';
@@ -199,6 +206,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
             view.keyframes ? store.keyframes.map((kf) => drag.screenPosition(kf.position)) : [],
           store.selected,
         );
+        misses.place(labelKey, (point) => drag.screenPosition(point), view.keyframes);
         drawTimes.add(performance.now() - t1);
         drawCount++;
         if (resolveFirstFrame) {
