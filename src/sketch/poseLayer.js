@@ -1,6 +1,7 @@
 // The solid planes: the keyframes (orange; yellow under the pointer, darker when selected),
 // the moving object at the current frame, and each overlay's object in its colour. They are
 // written as instances of meshLayer.js (one draw call for all of them).
+import { INTERPOLATING } from '../math/path.js';
 import { frameIndexAt } from '../state/playback.js';
 import { INSTANCE_FLOATS, writeInstance } from './meshLayer.js';
 import { MODEL_SCALE } from './poseModel.js';
@@ -28,8 +29,11 @@ export function writePoses(instances, store, { hovered, showKeyframes, showObjec
   const overlays = showObjects ? store.overlays.map(([, overlay]) => overlay) : [];
   const keyframeCount = showKeyframes ? store.keyframeCount : 0;
   const out = ensureRoom(instances, keyframeCount + (showObjects ? 1 + overlays.length : 0));
-  // Keyframe i is dense frame i·2^levels in every scheme: read it there, with no copy.
-  const { positionData, rotationData } = store.frames;
+  // Keyframe i is dense frame i·2^levels in every interpolating scheme: read it there, with no
+  // copy. The B-spline's path misses its inner keyframes: they are drawn where they are (where
+  // they are picked and dragged), apart from the path.
+  const { positionData, rotationData, scheme } = store.frames;
+  const own = INTERPOLATING.includes(scheme) || !keyframeCount ? null : store.keyframes;
   const stride = 2 ** store.levels;
   const selected = store.selected;
   for (let i = 0; i < keyframeCount; i++) {
@@ -38,7 +42,8 @@ export function writePoses(instances, store, { hovered, showKeyframes, showObjec
     else if (i === selected) color = SELECTED_COLOR;
     const scale = (i === selected ? 1.08 : 1) * MODEL_SCALE;
     const f = i * stride;
-    writeInstance(out, count++, rotationData, f * 9, positionData, f * 3, scale, color);
+    if (own) writeInstance(out, count++, own[i].rotation, 0, own[i].position, 0, scale, color);
+    else writeInstance(out, count++, rotationData, f * 9, positionData, f * 3, scale, color);
   }
   if (showObjects) {
     const k = store.frameIndex;
