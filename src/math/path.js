@@ -42,25 +42,34 @@
  * The φ-schemes (linear, four-point) average φ itself and take the long way round wherever
  * consecutive φ are far apart in the ball, though the rotations are close (θ near π).
  *
- * The keyframes stay exactly at indices k·2^levels (but for the B-spline's inner ones). Frames are returned as views into two
- * flat Float64Arrays (`positionData`, 3 numbers a frame; `rotationData`, 9 a frame).
+ * How the levels run. The rotations are not rebuilt as matrices at every level: the φ-schemes
+ * keep each frame's φ from level to level (phiLevels), the relative-rotation schemes keep unit
+ * quaternions (quaternionLevels, rules.js), and the matrices are made once, at the end. The
+ * frames are those of the level-by-level matrix steps to rounding (tests/math/path.test.js
+ * checks them against such steps, tests/helpers/matrixLevels.js), at a fraction of the cost.
+ *
+ * The keyframes stay exactly at indices k·2^levels (but for the B-spline's inner ones). Frames
+ * are returned as views into two flat Float64Arrays (`positionData`, 3 numbers a frame;
+ * `rotationData`, 9 a frame).
  */
 import { InputError } from './errors.js';
+import { quatNormalize, quatToR } from './quaternion.js';
 import {
   assertRotation,
   assertVector3,
   phiToRUnchecked,
-  quaternionToPhiUnchecked,
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from './rotation.js';
 import {
+  adjacentQuaternions,
   bSplineFlat,
-  bSplineRotationStep,
+  bSplineQuaternionStep,
   fourPointWeights,
-  relativeRotationStep,
+  relativeQuaternionStep,
   SIX_POINT_WEIGHTS,
   sixPointFlat,
+  slerpQuaternionStep,
 } from './rules.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
@@ -191,30 +200,16 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
   const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
   const rotationWeight = scheme === 'linear' ? 0 : w;
 
-  let n = keyframes.length;
-  let pos = new Float64Array(n * 3);
-  let rot = new Float64Array(n * 9);
+  const n0 = keyframes.length;
+  const keyPos = new Float64Array(n0 * 3);
+  const keyRot = new Float64Array(n0 * 9);
   keyframes.forEach((k, i) => {
-    pos.set(k.position, i * 3);
-    rot.set(k.rotation, i * 9);
+    keyPos.set(k.position, i * 3);
+    keyRot.set(k.rotation, i * 9);
   });
-
-  for (let level = 0; level < levels; level++) {
-    const count = subdividedCount(n, closed);
-    const nextPos = (POSITION_STEP[scheme] ?? subdivideFlat)(
-      pos,
-      n,
-      3,
-      positionWeight,
-      closed,
-      new Float64Array(count * 3),
-    );
-    const nextRot = new Float64Array(count * 9);
-    ORIENTATION_STEP[scheme](rot, n, rotationWeight, closed, nextRot);
-    pos = nextPos;
-    rot = nextRot;
-    n = count;
-  }
+  const n = frameCount(n0, levels, closed);
+  const pos = densifyPositions(keyPos, n0, scheme, positionWeight, levels, closed);
+  const rot = densifyRotations(keyRot, n0, scheme, rotationWeight, levels, closed);
 
   // The per-frame views are made on first use: the sketch reads the flat data directly.
   let positions, rotations;
@@ -241,13 +236,15 @@ function views(data, dim, n) {
   return list;
 }
 
-/** Copies the n input rotations to the even slots of out (a plain loop: no subarray views). */
-function copyEven(rot, n, out) {
-  for (let i = 0; i < n; i++) {
-    const a = i * 9;
-    const b = 2 * a;
-    for (let k = 0; k < 9; k++) out[b + k] = rot[a + k];
-  }
+/**
+ * Scratch buffers, grown as needed and reused across levels and calls: densify allocates
+ * only its two outputs (and small arrays near open ends of the wide rules).
+ */
+const scratch = { a: new Float64Array(0), b: new Float64Array(0), c: new Float64Array(0) };
+
+function grown(name, length) {
+  if (scratch[name].length < length) scratch[name] = new Float64Array(length);
+  return scratch[name];
 }
 
 /** The position steps of the schemes whose rule is not the 4-point family's. */
@@ -257,93 +254,138 @@ const POSITION_STEP = {
   'b-spline': (src, n, dim, _w, closed, out) => bSplineFlat(src, n, dim, closed, out),
 };
 
-/** Scratch φ of one level (before and after the rule), reused across levels and calls. */
-let phiScratch = new Float64Array(0);
-let densePhiScratch = new Float64Array(0);
-
-/** Subdivision on phi: R -> phi, the rule, phi -> R for the new frames (the seed's method). */
-function phiSubdivision(rot, n, w, closed, out, step = subdivideFlat) {
-  const count = subdividedCount(n, closed);
-  if (phiScratch.length < n * 3) phiScratch = new Float64Array(n * 3);
-  if (densePhiScratch.length < count * 3) densePhiScratch = new Float64Array(count * 3);
-  const phi = phiScratch;
-  for (let i = 0; i < n; i++) RToPhiUnchecked(rot, phi, i * 9, i * 3);
-  const dense = step(phi, n, 3, w, closed, densePhiScratch);
-  copyEven(rot, n, out);
-  for (let k = 1; k < count; k += 2) {
-    phiToRUnchecked(dense[k * 3], dense[k * 3 + 1], dense[k * 3 + 2], out, k * 9);
+/**
+ * Runs `levels` steps of `step(src, n, dim, w, closed, out)` on n0 values of `dim` numbers,
+ * between two scratch buffers, the last level into a new array, which it returns.
+ */
+function levelsOf(step, values, n0, dim, w, levels, closed, names = ['a', 'b']) {
+  const total = frameCount(n0, levels, closed);
+  let src = values;
+  let n = n0;
+  for (let level = 0; level < levels; level++) {
+    const count = subdividedCount(n, closed);
+    const out = level === levels - 1 ? new Float64Array(total * dim) : grown(names[level % 2], count * dim); // prettier-ignore
+    step(src, n, dim, w, closed, out);
+    src = out;
+    n = count;
   }
+  return levels === 0 ? values : src;
 }
 
-const rel = new Float64Array(9);
-const scratchQ = new Float64Array(4);
-const E = new Float64Array(9);
-
-/** Writes R_iᵀ R_j of the rotations at offsets a = 9i and b = 9j of `rot` into `out`. */
-function relativeRotation(rot, a, b, out) {
-  for (let col = 0; col < 3; col++) {
-    const bx = rot[b + col * 3], by = rot[b + col * 3 + 1], bz = rot[b + col * 3 + 2]; // prettier-ignore
-    for (let row = 0; row < 3; row++) {
-      out[col * 3 + row] =
-        rot[a + row * 3] * bx + rot[a + row * 3 + 1] * by + rot[a + row * 3 + 2] * bz;
-    }
-  }
-  return out;
+function densifyPositions(keyPos, n0, scheme, w, levels, closed) {
+  return levelsOf(POSITION_STEP[scheme] ?? subdivideFlat, keyPos, n0, 3, w, levels, closed);
 }
 
-/** Writes R_i · exp([x, y, z]x) into out at frame k, R_i the rotation at frame i of rot. */
-function turnBy(rot, i, x, y, z, out, k) {
-  phiToRUnchecked(x, y, z, E);
-  const a = i * 9;
-  const o = k * 9;
-  for (let col = 0; col < 3; col++) {
-    const ex = E[col * 3], ey = E[col * 3 + 1], ez = E[col * 3 + 2]; // prettier-ignore
-    for (let row = 0; row < 3; row++) {
-      out[o + col * 3 + row] = rot[a + row] * ex + rot[a + 3 + row] * ey + rot[a + 6 + row] * ez;
-    }
+function densifyRotations(keyRot, n0, scheme, w, levels, closed) {
+  if (levels === 0) return keyRot;
+  if (scheme === 'direct-r') return levelsOf(subdivideFlat, keyRot, n0, 9, w, levels, closed);
+  const rot = PHI_RULE[scheme]
+    ? phiLevels(keyRot, n0, PHI_RULE[scheme], w, levels, closed)
+    : quaternionLevels(keyRot, n0, QUATERNION_STEP[scheme], w, levels, closed);
+  // The keyframes stay exactly (the B-spline keeps only its open ends): their matrices are
+  // copied rather than rebuilt from φ or q, which would change them by rounding.
+  const stride = 2 ** levels;
+  for (let i = 0; i < n0; i++) {
+    if (scheme === 'b-spline' && (closed || (i > 0 && i < n0 - 1))) continue;
+    for (let k = 0; k < 9; k++) rot[i * stride * 9 + k] = keyRot[i * 9 + k];
   }
+  return rot;
 }
+
+/** The rules on φ of the φ-schemes, as steps on n vectors of 3 numbers. */
+const PHI_RULE = {
+  linear: subdivideFlat,
+  'four-point': subdivideFlat,
+  'six-point': POSITION_STEP['six-point'],
+};
 
 /**
- * The adjacent relative rotations of one level: for each interval i (n − 1 open, n closed)
- * the scaled quaternion q_i of R_iᵀ R_{i+1} (w ≥ 0, 4 numbers from i·4) and its principal
- * logarithm L_i (3 numbers from i·3). Grown as needed, reused across calls.
+ * Below this |φ| a frame's φ is its own principal logarithm: log(exp(φ)) = φ to rounding,
+ * far from the half turn where RToPhi would wrap it or flip its sign.
  */
-let adjacentQ = new Float64Array(0);
-let adjacentL = new Float64Array(0);
+const PRINCIPAL_PHI = Math.PI - 1e-6;
 
-function adjacentLogs(rot, n, closed) {
-  const m = closed ? n : n - 1;
-  if (adjacentQ.length < m * 4) {
-    adjacentQ = new Float64Array(m * 4);
-    adjacentL = new Float64Array(m * 3);
+/**
+ * The seed's method, R → φ, the rule on φ, φ → R for the new frames at every level, done
+ * without the matrices in between: each frame keeps the φ it was made from (C, the
+ * keyframes' RToPhi), and a level's rule reads the principal φ of every frame, log(exp(C)),
+ * which is C itself below PRINCIPAL_PHI; only frames near or past a half turn go through the
+ * matrix, as before. The matrices are built once at the end, R = exp(C), the same matrices
+ * as each level's φ → R gave.
+ */
+function phiLevels(keyRot, n0, rule, w, levels, closed) {
+  const total = frameCount(n0, levels, closed);
+  let made = grown('a', total * 3);
+  let next = grown('b', total * 3);
+  const principal = grown('c', total * 3);
+  for (let i = 0; i < n0; i++) RToPhiUnchecked(keyRot, made, i * 9, i * 3);
+  let n = n0;
+  for (let level = 0; level < levels; level++) {
+    const stride = 2 ** level;
+    for (let i = 0; i < n; i++) {
+      const o = i * 3;
+      const x = made[o], y = made[o + 1], z = made[o + 2]; // prettier-ignore
+      if (x * x + y * y + z * z < PRINCIPAL_PHI * PRINCIPAL_PHI || i % stride === 0) {
+        // Keyframes hold RToPhi of their matrix already.
+        principal[o] = x;
+        principal[o + 1] = y;
+        principal[o + 2] = z;
+      } else {
+        phiToRUnchecked(x, y, z, rotScratch);
+        RToPhiUnchecked(rotScratch, principal, 0, o);
+      }
+    }
+    rule(principal, n, 3, w, closed, next);
+    for (let i = 0; i < n; i++) {
+      next[6 * i] = made[3 * i];
+      next[6 * i + 1] = made[3 * i + 1];
+      next[6 * i + 2] = made[3 * i + 2];
+    }
+    [made, next] = [next, made];
+    n = subdividedCount(n, closed);
   }
-  for (let i = 0; i < m; i++) {
-    relativeRotation(rot, i * 9, ((i + 1) % n) * 9, rel);
-    scaledQuaternionOfR(rel, scratchQ);
-    adjacentQ.set(scratchQ, i * 4);
-    quaternionToPhiUnchecked(scratchQ[0], scratchQ[1], scratchQ[2], scratchQ[3], adjacentL, i * 3);
+  const rot = new Float64Array(total * 9);
+  for (let k = 0; k < total; k++) {
+    phiToRUnchecked(made[3 * k], made[3 * k + 1], made[3 * k + 2], rot, k * 9);
   }
-  return m;
+  return rot;
 }
 
-const ORIENTATION_STEP = {
-  linear: phiSubdivision,
-  'four-point': phiSubdivision,
-  'six-point': (rot, n, w, closed, out) =>
-    phiSubdivision(rot, n, w, closed, out, POSITION_STEP['six-point']),
-  'log-exp-6': (rot, n, _w, closed, out) =>
-    relativeRotationStep(rot, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out),
-  'b-spline': (rot, n, _w, closed, out) => bSplineRotationStep(rot, n, closed, out),
-  'direct-r': (rot, n, w, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
-  slerp: (rot, n, _w, closed, out) => {
-    copyEven(rot, n, out);
-    const m = adjacentLogs(rot, n, closed);
-    const L = adjacentL;
-    for (let i = 0; i < m; i++) {
-      turnBy(rot, i, 0.5 * L[i * 3], 0.5 * L[i * 3 + 1], 0.5 * L[i * 3 + 2], out, 2 * i + 1);
-    }
-  },
-  'log-exp': (rot, n, w, closed, out) =>
-    relativeRotationStep(rot, n, closed, fourPointWeights(w), -1, 'clamp', out),
+const rotScratch = new Float64Array(9);
+
+/** The rotation rules' steps on unit quaternions (rules.js). */
+const QUATERNION_STEP = {
+  slerp: (Q, _A, n, _w, closed, out) => slerpQuaternionStep(Q, n, closed, out),
+  'log-exp': (Q, A, n, w, closed, out) =>
+    relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out),
+  'log-exp-6': (Q, A, n, _w, closed, out) =>
+    relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out),
+  'b-spline': (Q, A, n, _w, closed, out) => bSplineQuaternionStep(Q, A, n, closed, out),
 };
+
+/**
+ * The relative-rotation schemes on unit quaternions from level to level (quaternion.js):
+ * the keyframes' quaternions (Shepperd's method, rotation.js), `levels` steps, and the
+ * matrices once at the end.
+ */
+function quaternionLevels(keyRot, n0, step, w, levels, closed) {
+  const total = frameCount(n0, levels, closed);
+  let Q = grown('a', total * 4);
+  let next = grown('b', total * 4);
+  const A = grown('c', total * 4);
+  for (let i = 0; i < n0; i++) {
+    scaledQuaternionOfR(keyRot, rotScratch, i * 9);
+    for (let c = 0; c < 4; c++) Q[i * 4 + c] = rotScratch[c];
+    quatNormalize(Q, i * 4);
+  }
+  let n = n0;
+  for (let level = 0; level < levels; level++) {
+    adjacentQuaternions(Q, n, closed, A);
+    step(Q, A, n, w, closed, next);
+    [Q, next] = [next, Q];
+    n = subdividedCount(n, closed);
+  }
+  const rot = new Float64Array(total * 9);
+  for (let k = 0; k < total; k++) quatToR(Q, k * 4, rot, k * 9);
+  return rot;
+}

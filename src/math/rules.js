@@ -45,7 +45,8 @@
  * ghosts (which continue uniform rotation), up to the open ends too.
  * The B-spline needs only adjacent arcs: below π a turn.
  */
-import { quaternionToPhiUnchecked, scaledQuaternionOfR } from './rotation.js';
+import { quatExp, quatHalf, quatMultiply, quatNormalize, quatShortRelative } from './quaternion.js';
+import { quaternionToPhiUnchecked } from './rotation.js';
 
 /** The 6-point weights on x(i−2) … x(i+3). */
 export const SIX_POINT_WEIGHTS = Object.freeze([3 / 256, -25 / 256, 150 / 256, 150 / 256, -25 / 256, 3 / 256]); // prettier-ignore
@@ -138,109 +139,123 @@ export function bSplineFlat(src, n, dim, closed, out) {
   return out;
 }
 
-// Quaternions [w, x, y, z] as plain arrays: the rotation rules build short products of them.
+// The rotation rules, on unit quaternions (quaternion.js): frame i of a level at Q[4i …], the
+// short-arc relative rotation of interval i, R_iᵀ R_{i+1}, at A[4i …] (adjacentQuaternions).
+// Each step writes the next level's quaternions; densify turns them into matrices at the end.
 
-function qmul(a, b) {
-  return [
-    a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-    a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-    a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-    a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-  ];
-}
-
-function conj(q) {
-  return [q[0], -q[1], -q[2], -q[3]];
-}
-
-function normalize(q) {
-  const s = Math.hypot(q[0], q[1], q[2], q[3]);
-  return [q[0] / s, q[1] / s, q[2] / s, q[3] / s];
-}
-
-/** The square root (half the angle, same axis) of a unit quaternion with w ≥ 0. */
-function halfOf(q) {
-  return normalize([1 + q[0], q[1], q[2], q[3]]);
-}
-
-const logOut = new Float64Array(3);
-
-/** The logarithm phi of a unit quaternion, |phi| < 2π (above π when w < 0). */
-function qlog(q) {
-  quaternionToPhiUnchecked(q[0], q[1], q[2], q[3], logOut, 0);
-  return [logOut[0], logOut[1], logOut[2]];
-}
-
-/** The unit quaternion of the rotation vector phi. */
-function qexp(x, y, z) {
-  const theta = Math.hypot(x, y, z);
-  // sin(θ/2)/θ → 1/2 − θ²/48 below 1e-4, where the quotient loses digits.
-  const k = theta < 1e-4 ? 0.5 - (theta * theta) / 48 : Math.sin(theta / 2) / theta;
-  return [Math.cos(theta / 2), k * x, k * y, k * z];
-}
-
-/** The unit quaternions (w ≥ 0) of R_iᵀ R_{i+1}, one an interval (n − 1 open, n closed). */
-function adjacentQuaternions(rot, n, closed) {
+/**
+ * Writes the short-arc quaternions (w ≥ 0) of R_iᵀ R_{i+1} of n frames into A, one an
+ * interval (n − 1 open, n closed), and returns the number of intervals.
+ * @param {Float64Array} Q
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {Float64Array} A
+ * @returns {number}
+ */
+export function adjacentQuaternions(Q, n, closed, A) {
   const m = closed ? n : n - 1;
-  const Q = new Array(m);
-  const rel = new Float64Array(9);
-  const q = new Float64Array(4);
-  for (let i = 0; i < m; i++) {
-    const a = i * 9;
-    const b = ((i + 1) % n) * 9;
-    for (let col = 0; col < 3; col++) {
-      for (let row = 0; row < 3; row++) {
-        let s = 0;
-        for (let k = 0; k < 3; k++) s += rot[a + row * 3 + k] * rot[b + col * 3 + k];
-        rel[col * 3 + row] = s;
-      }
-    }
-    scaledQuaternionOfR(rel, q);
-    Q[i] = normalize(Array.from(q));
-  }
-  return Q;
+  for (let i = 0; i < m; i++) quatShortRelative(Q, i * 4, Q, ((i + 1) % n) * 4, A, i * 4);
+  return m;
+}
+
+/** Writes a ⊗ conj(b) into out[o …] (out may alias a). */
+function multiplyConj(a, ao, b, bo, out, o) {
+  const aw = a[ao], ax = a[ao + 1], ay = a[ao + 2], az = a[ao + 3]; // prettier-ignore
+  const bw = b[bo], bx = -b[bo + 1], by = -b[bo + 2], bz = -b[bo + 3]; // prettier-ignore
+  out[o] = aw * bw - ax * bx - ay * by - az * bz;
+  out[o + 1] = aw * bx + ax * bw + ay * bz - az * by;
+  out[o + 2] = aw * by - ax * bz + ay * bw + az * bx;
+  out[o + 3] = aw * bz + ax * by - ay * bx + az * bw;
 }
 
 /**
- * The quaternion of R_aᵀ R_j (a a real index, j any), continued along the short arcs between
- * them; past an open end, R_j is the geodesic reflection of a real rotation through the end.
+ * Returns the quaternion of R_aᵀ R_j (a a real frame, j any), continued along the short arcs
+ * between them; past an open end, R_j is the geodesic reflection of a real frame through the
+ * end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The general case, for the intervals near open ends.
  */
-function relative(Q, n, closed, a, j) {
-  if (!closed && j < 0) return qmul(relative(Q, n, closed, a, 0), conj(relative(Q, n, closed, 0, -j))); // prettier-ignore
-  if (!closed && j > n - 1) {
-    const e = n - 1;
-    return qmul(relative(Q, n, closed, a, e), conj(relative(Q, n, closed, e, 2 * e - j)));
+function continuedRelative(A, n, closed, a, j) {
+  if (!closed && (j < 0 || j > n - 1)) {
+    const e = j < 0 ? 0 : n - 1;
+    const q = continuedRelative(A, n, closed, a, e);
+    multiplyConj(q, 0, continuedRelative(A, n, closed, e, 2 * e - j), 0, q, 0);
+    return q;
   }
-  let q = [1, 0, 0, 0];
-  if (j > a) for (let k = a; k < j; k++) q = qmul(q, Q[wrap(k, n)]);
-  else for (let k = a - 1; k >= j; k--) q = qmul(q, conj(Q[wrap(k, n)]));
+  const q = Float64Array.of(1, 0, 0, 0);
+  if (j > a) for (let k = a; k < j; k++) quatMultiply(q, 0, A, wrap(k, n) * 4, q, 0);
+  else for (let k = a - 1; k >= j; k--) multiplyConj(q, 0, A, wrap(k, n) * 4, q, 0);
   return q;
 }
 
-/** Writes R_i · R(q) (q a unit quaternion) into out at frame k. */
-function turnByQuaternion(rot, i, q, out, k) {
-  const [w, x, y, z] = q;
-  const E = [
-    1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y),
-    2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x),
-    2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y),
-  ]; // prettier-ignore
-  const a = i * 9;
-  const o = k * 9;
-  for (let col = 0; col < 3; col++) {
-    for (let row = 0; row < 3; row++) {
-      out[o + col * 3 + row] =
-        rot[a + row] * E[col * 3] + rot[a + 3 + row] * E[col * 3 + 1] + rot[a + 6 + row] * E[col * 3 + 2]; // prettier-ignore
-    }
+const h = new Float64Array(4);
+const hConj = new Float64Array(4);
+const arm = new Float64Array(8);
+const sum = new Float64Array(3);
+const logScratch = new Float64Array(3);
+const e = new Float64Array(4);
+
+/** Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum. */
+function addLog(q, o, weight) {
+  quaternionToPhiUnchecked(q[o], q[o + 1], q[o + 2], q[o + 3], logScratch, 0);
+  sum[0] += weight * logScratch[0];
+  sum[1] += weight * logScratch[1];
+  sum[2] += weight * logScratch[2];
+}
+
+/**
+ * Writes the SLERP midpoint of frames i and i + 1 (wrapped) of Q, normalize(q_i ± q_{i+1})
+ * with the sign of the short arc, into out at frame k.
+ */
+function midpoint(Q, n, i, out, k) {
+  const a = i * 4;
+  const b = ((i + 1) % n) * 4;
+  const o = k * 4;
+  const dot = Q[a] * Q[b] + Q[a + 1] * Q[b + 1] + Q[a + 2] * Q[b + 2] + Q[a + 3] * Q[b + 3];
+  const s = dot < 0 ? -1 : 1;
+  for (let c = 0; c < 4; c++) out[o + c] = Q[a + c] + s * Q[b + c];
+  quatNormalize(out, o);
+}
+
+/** Copies the n quaternions of Q to the even frames of out. */
+function copyEven(Q, n, out) {
+  for (let i = 0; i < n; i++) {
+    const a = i * 4;
+    const b = 2 * a;
+    out[b] = Q[a];
+    out[b + 1] = Q[a + 1];
+    out[b + 2] = Q[a + 2];
+    out[b + 3] = Q[a + 3];
   }
 }
 
 /**
- * One interpolating step on n rotations (flat mat3s in rot) into out: inputs at even frames,
- * the frame between R_i and R_{i+1} from the weights on R_{i+first} … (anchored at the SLERP
- * midpoint, see the top of this module). `ends`: 'reflect' (geodesic ghosts) or 'clamp'
- * (the end rotation itself, the assignment's eq. 3). No checks.
- * @param {Float64Array} rot
+ * One SLERP step on n unit quaternions: inputs at even frames, the midpoint of the short arc
+ * between consecutive ones at odd frames (n − 1 open, n closed). No checks.
+ * @param {Float64Array} Q
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {Float64Array} out
+ * @returns {Float64Array}
+ */
+export function slerpQuaternionStep(Q, n, closed, out) {
+  copyEven(Q, n, out);
+  const m = closed ? n : n - 1;
+  for (let i = 0; i < m; i++) midpoint(Q, n, i, out, 2 * i + 1);
+  return out;
+}
+
+/**
+ * One interpolating step on n unit quaternions Q (A their adjacentQuaternions) into out:
+ * inputs at even frames, the frame between R_i and R_{i+1} is M exp(Σ_j w_j log(Mᵀ R_j)) over
+ * R_{i+first} …, M the SLERP midpoint (see the top of this module). `ends`: 'reflect'
+ * (geodesic ghosts) or 'clamp' (the end rotation itself, the assignment's eq. 3). No checks.
+ *
+ * With M = R_i h (h the half of A_i), Mᵀ R_{i+1} = h and Mᵀ R_i = conj(h): their logarithms
+ * are opposite, so under symmetric weights the two inner terms cancel exactly and are not
+ * formed. Ring r ≥ 1 reaches Mᵀ R_{i+1+r} = h A_{i+1} … A_{i+r} and Mᵀ R_{i−r} =
+ * conj(h) conj(A_{i−1}) … conj(A_{i−r}), products of short arcs taken on their continued
+ * branch by the logarithm.
+ * @param {Float64Array} Q
+ * @param {Float64Array} A
  * @param {number} n
  * @param {boolean} closed
  * @param {readonly number[]} weights summing to 1, symmetric
@@ -249,46 +264,86 @@ function turnByQuaternion(rot, i, q, out, k) {
  * @param {Float64Array} out
  * @returns {Float64Array}
  */
-export function relativeRotationStep(rot, n, closed, weights, first, ends, out) {
-  const Q = adjacentQuaternions(rot, n, closed);
-  const m = Q.length;
-  for (let i = 0; i < n; i++) out.set(rot.subarray(i * 9, i * 9 + 9), 2 * i * 9);
+export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, out) {
+  copyEven(Q, n, out);
+  const m = closed ? n : n - 1;
+  const rings = -first;
   for (let i = 0; i < m; i++) {
-    const h = halfOf(Q[i]);
-    const toMidpoint = conj(h); // Mᵀ R_i
-    let x = 0, y = 0, z = 0; // prettier-ignore
-    for (let k = 0; k < weights.length; k++) {
-      let j = i + first + k;
-      if (!closed && ends === 'clamp') j = Math.min(n - 1, Math.max(0, j));
-      const L = qlog(qmul(toMidpoint, relative(Q, n, closed, i, j)));
-      x += weights[k] * L[0];
-      y += weights[k] * L[1];
-      z += weights[k] * L[2];
+    quatHalf(A, i * 4, h, 0);
+    hConj[0] = h[0];
+    hConj[1] = -h[1];
+    hConj[2] = -h[2];
+    hConj[3] = -h[3];
+    sum[0] = 0;
+    sum[1] = 0;
+    sum[2] = 0;
+    if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
+      // Away from open ends: extend both arms by one adjacent arc a ring.
+      arm.set(h, 0);
+      arm.set(hConj, 4);
+      for (let r = 1; r <= rings; r++) {
+        quatMultiply(arm, 0, A, wrap(i + r, n) * 4, arm, 0);
+        multiplyConj(arm, 4, A, wrap(i - r, n) * 4, arm, 4);
+        addLog(arm, 0, weights[1 - first + r]);
+        addLog(arm, 4, weights[-first - r]);
+      }
+    } else {
+      for (let r = 1; r <= rings; r++) {
+        let right = i + 1 + r;
+        let left = i - r;
+        if (ends === 'clamp') {
+          right = Math.min(n - 1, right);
+          left = Math.max(0, left);
+        }
+        quatMultiply(h, 0, continuedRelative(A, n, closed, i + 1, right), 0, arm, 0);
+        quatMultiply(hConj, 0, continuedRelative(A, n, closed, i, left), 0, arm, 4);
+        addLog(arm, 0, weights[1 - first + r]);
+        addLog(arm, 4, weights[-first - r]);
+      }
     }
-    turnByQuaternion(rot, i, qmul(h, qexp(x, y, z)), out, 2 * i + 1);
+    quatExp(sum[0], sum[1], sum[2], e, 0);
+    const o = (2 * i + 1) * 4;
+    quatMultiply(Q, i * 4, h, 0, out, o);
+    quatMultiply(out, o, e, 0, out, o);
+    quatNormalize(out, o);
   }
   return out;
 }
 
+let adjacentLogs = new Float64Array(0);
+
 /**
- * One cubic B-spline step on n rotations (flat mat3s in rot) into out, with geodesic
- * averages (see the top of this module); open ends stay. No checks.
- * @param {Float64Array} rot
+ * One cubic B-spline step on n unit quaternions Q (A their adjacentQuaternions) into out,
+ * with geodesic averages (see the top of this module): frame i moves to
+ * R_i exp((log(R_iᵀ R_{i+1}) + log(R_iᵀ R_{i−1})) / 8) = R_i exp((L_i − L_{i−1}) / 8), the new
+ * odd frames are SLERP midpoints; open ends stay (their reflected ghosts give L_{−1} = L_0).
+ * No checks.
+ * @param {Float64Array} Q
+ * @param {Float64Array} A
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} out
  * @returns {Float64Array}
  */
-export function bSplineRotationStep(rot, n, closed, out) {
-  const Q = adjacentQuaternions(rot, n, closed);
-  const m = Q.length;
+export function bSplineQuaternionStep(Q, A, n, closed, out) {
+  const m = closed ? n : n - 1;
+  if (adjacentLogs.length < m * 3) adjacentLogs = new Float64Array(m * 3);
+  const L = adjacentLogs;
+  for (let i = 0; i < m; i++) {
+    quaternionToPhiUnchecked(A[i * 4], A[i * 4 + 1], A[i * 4 + 2], A[i * 4 + 3], L, i * 3);
+  }
   for (let i = 0; i < n; i++) {
-    const before = relative(Q, n, closed, i, i - 1);
-    const after = relative(Q, n, closed, i, i + 1);
-    const a = qlog(before);
-    const b = qlog(after);
-    turnByQuaternion(rot, i, qexp((a[0] + b[0]) / 8, (a[1] + b[1]) / 8, (a[2] + b[2]) / 8), out, 2 * i); // prettier-ignore
-    if (i < m) turnByQuaternion(rot, i, halfOf(Q[i]), out, 2 * i + 1);
+    const o = 2 * i * 4;
+    if (!closed && (i === 0 || i === n - 1)) {
+      for (let c = 0; c < 4; c++) out[o + c] = Q[i * 4 + c];
+    } else {
+      const a = i * 3;
+      const b = wrap(i - 1, n) * 3;
+      quatExp((L[a] - L[b]) / 8, (L[a + 1] - L[b + 1]) / 8, (L[a + 2] - L[b + 2]) / 8, e, 0);
+      quatMultiply(Q, i * 4, e, 0, out, o);
+      quatNormalize(out, o);
+    }
+    if (i < m) midpoint(Q, n, i, out, 2 * i + 1);
   }
   return out;
 }

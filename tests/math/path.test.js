@@ -2,18 +2,22 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import { densify, frameCount, INTERPOLATING, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import { densifyBaseline } from '../../bench/baseline.js';
 import {
   angleBetween,
   det,
+  fromRows,
   isRotation,
   multiply,
   orthogonalityError,
   phiToR,
   RToPhi,
+  toRows,
 } from '../../src/math/rotation.js';
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
 import { logExpReference } from '../helpers/logExpReference.js';
-import { rotationVector, unitAxis } from '../helpers/rotations.js';
+import { matrixLevels } from '../helpers/matrixLevels.js';
+import { EDGE_ANGLES, rotationVector, unitAxis } from '../helpers/rotations.js';
 
 const deg = Math.PI / 180;
 const IDS = SCHEMES.map((s) => s.id);
@@ -444,4 +448,100 @@ describe('densify with log-exp where keyframes are far apart', () => {
       expect(gain).toBeLessThan(1 + 1e-6);
     },
   );
+});
+
+/** n keyframes each turned from the one before by `turn(k)` (a rotation vector). */
+const chainOf = (n, turn, start = [0.3, -0.2, 0.5]) => {
+  let R = phiToR(start);
+  return Array.from({ length: n }, (_, k) => {
+    if (k > 0) R = multiply(R, phiToR(turn(k)));
+    return { position: [k, Math.sin(k), 0], rotation: R };
+  });
+};
+
+/** Largest entry difference between densify's rotations and the level-by-level matrix steps. */
+const fastPathGap = (keyframes, scheme, levels, closed) =>
+  maxAbsDiff(
+    densify(keyframes, { scheme, levels, closed }).rotationData,
+    matrixLevels(
+      keyframes.map((k) => k.rotation),
+      scheme,
+      levels,
+      closed,
+    ),
+  );
+
+// densify carries φ (φ-schemes) and unit quaternions (relative-rotation schemes) from level to
+// level and builds the matrices once; tests/helpers/matrixLevels.js takes each step on the
+// matrices, R → φ or R_iᵀR_j → q at every level. They are the same algorithm: the frames agree
+// to rounding at the edges of every guarantee.
+describe('densify, carrying φ and quaternions from level to level', () => {
+  const edgeTurns = EDGE_ANGLES.filter(([, t]) => t < Math.PI);
+  const axis = [1, -2, 3].map((c) => c / Math.sqrt(14));
+  const cases = edgeTurns.flatMap(([name, theta]) => [
+    [`uniform turns of ${name}`, () => axis.map((c) => c * theta)],
+    [`turns of ${name} about changing axes`, (k) => [Math.cos(k), Math.sin(k), 0.5].map((c) => (c * theta) / Math.hypot(Math.cos(k), Math.sin(k), 0.5))], // prettier-ignore
+  ]);
+
+  it.each(IDS)(
+    'agrees with the matrix steps to 1e-12 at tiny turns and turns near π, %s',
+    (scheme) => {
+      for (const [name, turn] of cases) {
+        for (const closed of [false, true]) {
+          const gap = fastPathGap(chainOf(6, turn), scheme, 4, closed);
+          expect(gap, `${name}, closed = ${closed}`).toBeLessThanOrEqual(1e-12);
+        }
+      }
+    },
+  );
+
+  it.each(IDS)('agrees with the matrix steps at the ends: 2 and 3 keyframes, %s', (scheme) => {
+    const turn = (k) => [0.4 * k, -0.7, 1.1];
+    expect(fastPathGap(chainOf(2, turn), scheme, 5, false)).toBeLessThanOrEqual(1e-12);
+    expect(fastPathGap(chainOf(3, turn), scheme, 5, false)).toBeLessThanOrEqual(1e-12);
+    expect(fastPathGap(chainOf(3, turn), scheme, 5, true)).toBeLessThanOrEqual(1e-12);
+  });
+
+  it.each(IDS)(
+    'agrees with the matrix steps on random keyframes up to 179° apart, open and closed, %s (property)',
+    (scheme) => {
+      fc.assert(
+        fc.property(
+          chainOfTurns(179 * deg, { minLength: 2, maxLength: 7 }),
+          fc.boolean(),
+          (keyframes, closed) => {
+            if (closed && keyframes.length < 3) return true;
+            return fastPathGap(keyframes, scheme, 3, closed) <= 1e-12;
+          },
+        ),
+        { numRuns: 40 },
+      );
+    },
+  );
+
+  it('agrees with the matrix steps where φ of the frames crosses the half turn (φ-schemes)', () => {
+    // About one axis from 100° to 260°: the φ-schemes' frames pass |φ| = π, where RToPhi wraps.
+    const about = (degrees) => degrees.map((a, i) => ({ position: [i, 0, 0], rotation: phiToR(axis.map((c) => c * a * deg)) })); // prettier-ignore
+    for (const scheme of ['linear', 'four-point', 'six-point']) {
+      for (const list of [
+        [100, 150, 179.99, 200, 260],
+        [0, 120, 180, 240, 300],
+      ]) {
+        expect(fastPathGap(about(list), scheme, 5, false), `${scheme} ${list}`).toBeLessThanOrEqual(1e-12); // prettier-ignore
+      }
+    }
+  });
+
+  it('agrees with the textbook baseline of bench/baseline.js at moderate turns', () => {
+    const keyframes = chainOf(8, (k) => [Math.sin(k), 0.8 * Math.cos(2 * k), 0.3]);
+    const rows = keyframes.map((k) => ({ position: k.position, rotation: toRows(k.rotation) }));
+    for (const scheme of IDS) {
+      const ours = densify(keyframes, { scheme, levels: 4 });
+      const base = densifyBaseline(rows, { scheme, levels: 4 });
+      const gap = Math.max(
+        ...base.rotations.map((R, k) => maxAbsDiff(ours.rotations[k], fromRows(R))),
+      );
+      expect(gap, scheme).toBeLessThanOrEqual(1e-12);
+    }
+  });
 });

@@ -15,13 +15,15 @@ const keyframes = [
 
 describe('densifyWith', () => {
   it.each(['linear', 'four-point'])(
-    'with the page’s functions gives the page’s %s path exactly',
+    'with the page’s functions gives the page’s %s path to rounding',
     (scheme) => {
       for (const closed of [false, true]) {
         const mine = densifyWith(keyframes, { scheme, levels: 4, closed }, { phiToR, RToPhi });
         const page = densify(keyframes, { scheme, levels: 4, closed });
         expect(mine.rotations.length).toBe(page.count);
-        expect(largestDeviation(mine, page).deviation).toBe(0);
+        // densify keeps each frame's φ from level to level instead of converting R → φ again
+        // (the same φ to rounding, src/math/path.js): measured 1.2e-15 at most here.
+        expect(largestDeviation(mine, page).deviation).toBeLessThan(1e-14);
       }
     },
   );
