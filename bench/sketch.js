@@ -4,6 +4,7 @@
 // update = densify (the store) + rewriting the line buffers (the sketch).
 // Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
 import { build } from 'vite';
+import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
@@ -62,7 +63,7 @@ async function idleDraws(count = 40) {
 // compilation of the whole drag path.
 await dragMoves('four-point', 20);
 const rows = [];
-for (const scheme of ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp']) {
+for (const scheme of SCHEMES.map((s) => s.id)) {
   const s = await dragMoves(scheme);
   rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
 }

@@ -42,6 +42,12 @@ import { polarFactor } from './polar.js';
 /** Angles below this use Taylor series in phiToR (error of the truncated series < 1e-17). */
 export const SMALL_ANGLE = 1e-4;
 
+/**
+ * Below this tan(theta/2) (theta ≈ 3.6°) quaternionToPhiUnchecked takes atan from its series:
+ * as accurate as atan2 and several times cheaper, for the many small turns of dense paths.
+ */
+export const SERIES_HALF_TAN = 1 / 32;
+
 /** Below this, x² + y² + z² may have underflowed: the norm is then scaled (see norm3). */
 const TINY_SQUARE = 1e-290;
 
@@ -437,22 +443,38 @@ export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
  * with w < 0, |phi| ∈ (pi, 2pi): the representative phi − 2pi phi/|phi| of the same rotation.
  */
 export function quaternionToPhiUnchecked(w, x, y, z, out, o = 0) {
-  const s2 = x * x + y * y + z * z;
-  // Below TINY_SQUARE the squares may have underflowed (theta = 1e-200 gives s2 = 0).
-  const s = s2 < TINY_SQUARE ? norm3(x, y, z) : Math.sqrt(s2);
-  if (s === 0) {
-    out[o] = 0;
-    out[o + 1] = 0;
-    out[o + 2] = 0;
-    return out;
-  }
-  // theta = 2 atan2(s, w) is accurate for every theta; for tiny s, atan2(s, w) / s -> 1 / w
-  // with no loss, since atan2 returns s / w to full relative precision there.
-  const k = (2 * Math.atan2(s, w)) / s;
+  const k = logScale(w, x, y, z);
   out[o] = k * x;
   out[o + 1] = k * y;
   out[o + 2] = k * z;
   return out;
+}
+
+/**
+ * Returns k = 2 atan2(|v|, w) / |v| (0 when v = 0), so that phi = k v is the logarithm of a
+ * positive multiple of the quaternion (w, v), as quaternionToPhiUnchecked writes it.
+ * @param {number} w
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @returns {number}
+ */
+export function logScale(w, x, y, z) {
+  const s2 = x * x + y * y + z * z;
+  if (w > 0 && s2 < SERIES_HALF_TAN * SERIES_HALF_TAN * (w * w)) {
+    // A small turn, t = tan(theta/2) = |v|/w below SERIES_HALF_TAN: theta/2 = atan(t) =
+    // t (1 − t²/3 + t⁴/5 − …) to t¹⁰ (the rest is below 1e-19 relative), so k =
+    // 2 atan(t) / (t w), with no atan2 and no division by |v|; the squares may underflow
+    // here (t² = 0 then), v itself does not.
+    const t2 = s2 / (w * w);
+    return (2 / w) * (1 - t2 * (1 / 3 - t2 * (1 / 5 - t2 * (1 / 7 - t2 * (1 / 9 - t2 / 11)))));
+  }
+  // Below TINY_SQUARE the squares may have underflowed (theta = 1e-200 gives s2 = 0).
+  const s = s2 < TINY_SQUARE ? norm3(x, y, z) : Math.sqrt(s2);
+  if (s === 0) return 0;
+  // theta = 2 atan2(s, w) is accurate for every theta; for tiny s, atan2(s, w) / s -> 1 / w
+  // with no loss, since atan2 returns s / w to full relative precision there.
+  return (2 * Math.atan2(s, w)) / s;
 }
 
 const scratchQA = new Float64Array(4);

@@ -46,7 +46,7 @@
  * The B-spline needs only adjacent arcs: below π a turn.
  */
 import { quatExp, quatHalf, quatMultiply, quatNormalize, quatShortRelative } from './quaternion.js';
-import { quaternionToPhiUnchecked } from './rotation.js';
+import { logScale, quaternionToPhiUnchecked } from './rotation.js';
 
 /** The 6-point weights on x(i−2) … x(i+3). */
 export const SIX_POINT_WEIGHTS = Object.freeze([3 / 256, -25 / 256, 150 / 256, 150 / 256, -25 / 256, 3 / 256]); // prettier-ignore
@@ -91,19 +91,27 @@ const ghost = new Float64Array(16);
  */
 export function sixPointFlat(src, n, dim, closed, out) {
   const m = closed ? n : n - 1;
+  const [w0, w1, w2] = SIX_POINT_WEIGHTS;
   for (let i = 0; i < n; i++) for (let d = 0; d < dim; d++) out[2 * i * dim + d] = src[i * dim + d];
   for (let i = 0; i < m; i++) {
     const o = (2 * i + 1) * dim;
+    if (i >= 2 && i + 3 < n) {
+      // The interior: all six neighbours are real, open or closed; the weights are symmetric.
+      const p = i * dim;
+      for (let d = 0; d < dim; d++) {
+        const q = p + d;
+        out[o + d] =
+          w0 * (src[q - 2 * dim] + src[q + 3 * dim]) +
+          w1 * (src[q - dim] + src[q + 2 * dim]) +
+          w2 * (src[q] + src[q + dim]);
+      }
+      continue;
+    }
     for (let d = 0; d < dim; d++) out[o + d] = 0;
     for (let k = 0; k < 6; k++) {
-      const j = i - 2 + k;
+      valueAt(src, n, dim, i - 2 + k, closed, ghost, 0);
       const w = SIX_POINT_WEIGHTS[k];
-      if (!closed && j >= 0 && j < n) {
-        for (let d = 0; d < dim; d++) out[o + d] += w * src[j * dim + d];
-      } else {
-        valueAt(src, n, dim, j, closed, ghost, 0);
-        for (let d = 0; d < dim; d++) out[o + d] += w * ghost[d];
-      }
+      for (let d = 0; d < dim; d++) out[o + d] += w * ghost[d];
     }
   }
   return out;
@@ -121,19 +129,22 @@ export function sixPointFlat(src, n, dim, closed, out) {
  * @returns {T}
  */
 export function bSplineFlat(src, n, dim, closed, out) {
-  const before = new Float64Array(dim);
-  const after = new Float64Array(dim);
   for (let i = 0; i < n; i++) {
-    valueAt(src, n, dim, i - 1, closed, before, 0);
-    valueAt(src, n, dim, i + 1, closed, after, 0);
     const o = 2 * i * dim;
-    // An open end stays exactly (its reflected ghosts average to it, up to rounding).
-    const end = !closed && (i === 0 || i === n - 1);
-    for (let d = 0; d < dim; d++) {
-      out[o + d] = end ? src[i * dim + d] : (before[d] + 6 * src[i * dim + d] + after[d]) / 8;
+    const p = i * dim;
+    if (closed || (i > 0 && i < n - 1)) {
+      const before = (closed ? wrap(i - 1, n) : i - 1) * dim;
+      const after = (closed ? wrap(i + 1, n) : i + 1) * dim;
+      for (let d = 0; d < dim; d++) {
+        out[o + d] = (src[before + d] + 6 * src[p + d] + src[after + d]) / 8;
+      }
+    } else {
+      // An open end stays exactly (its reflected ghosts average to it, up to rounding).
+      for (let d = 0; d < dim; d++) out[o + d] = src[p + d];
     }
     if (closed || i < n - 1) {
-      for (let d = 0; d < dim; d++) out[o + dim + d] = (src[i * dim + d] + after[d]) / 2;
+      const after = (closed ? wrap(i + 1, n) : i + 1) * dim;
+      for (let d = 0; d < dim; d++) out[o + dim + d] = (src[p + d] + src[after + d]) / 2;
     }
   }
   return out;
@@ -190,15 +201,14 @@ const h = new Float64Array(4);
 const hConj = new Float64Array(4);
 const arm = new Float64Array(8);
 const sum = new Float64Array(3);
-const logScratch = new Float64Array(3);
 const e = new Float64Array(4);
 
 /** Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum. */
 function addLog(q, o, weight) {
-  quaternionToPhiUnchecked(q[o], q[o + 1], q[o + 2], q[o + 3], logScratch, 0);
-  sum[0] += weight * logScratch[0];
-  sum[1] += weight * logScratch[1];
-  sum[2] += weight * logScratch[2];
+  const k = weight * logScale(q[o], q[o + 1], q[o + 2], q[o + 3]);
+  sum[0] += k * q[o + 1];
+  sum[1] += k * q[o + 2];
+  sum[2] += k * q[o + 3];
 }
 
 /**
@@ -270,24 +280,43 @@ export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, ou
   const rings = -first;
   for (let i = 0; i < m; i++) {
     quatHalf(A, i * 4, h, 0);
-    hConj[0] = h[0];
-    hConj[1] = -h[1];
-    hConj[2] = -h[2];
-    hConj[3] = -h[3];
     sum[0] = 0;
     sum[1] = 0;
     sum[2] = 0;
     if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
-      // Away from open ends: extend both arms by one adjacent arc a ring.
-      arm.set(h, 0);
-      arm.set(hConj, 4);
+      // Away from open ends: extend both arms by one adjacent arc a ring, in scalars.
+      let rw = h[0], rx = h[1], ry = h[2], rz = h[3]; // prettier-ignore
+      let lw = h[0], lx = -h[1], ly = -h[2], lz = -h[3]; // prettier-ignore
       for (let r = 1; r <= rings; r++) {
-        quatMultiply(arm, 0, A, wrap(i + r, n) * 4, arm, 0);
-        multiplyConj(arm, 4, A, wrap(i - r, n) * 4, arm, 4);
-        addLog(arm, 0, weights[1 - first + r]);
-        addLog(arm, 4, weights[-first - r]);
+        const b = wrap(i + r, n) * 4;
+        const bw = A[b], bx = A[b + 1], by = A[b + 2], bz = A[b + 3]; // prettier-ignore
+        const rw2 = rw * bw - rx * bx - ry * by - rz * bz;
+        const rx2 = rw * bx + rx * bw + ry * bz - rz * by;
+        const ry2 = rw * by - rx * bz + ry * bw + rz * bx;
+        rz = rw * bz + rx * by - ry * bx + rz * bw;
+        rw = rw2;
+        rx = rx2;
+        ry = ry2;
+        const c = wrap(i - r, n) * 4;
+        const cw = A[c], cx = -A[c + 1], cy = -A[c + 2], cz = -A[c + 3]; // prettier-ignore
+        const lw2 = lw * cw - lx * cx - ly * cy - lz * cz;
+        const lx2 = lw * cx + lx * cw + ly * cz - lz * cy;
+        const ly2 = lw * cy - lx * cz + ly * cw + lz * cx;
+        lz = lw * cz + lx * cy - ly * cx + lz * cw;
+        lw = lw2;
+        lx = lx2;
+        ly = ly2;
+        const kr = weights[1 - first + r] * logScale(rw, rx, ry, rz);
+        const kl = weights[-first - r] * logScale(lw, lx, ly, lz);
+        sum[0] += kr * rx + kl * lx;
+        sum[1] += kr * ry + kl * ly;
+        sum[2] += kr * rz + kl * lz;
       }
     } else {
+      hConj[0] = h[0];
+      hConj[1] = -h[1];
+      hConj[2] = -h[2];
+      hConj[3] = -h[3];
       for (let r = 1; r <= rings; r++) {
         let right = i + 1 + r;
         let left = i - r;

@@ -14,7 +14,9 @@ import {
   nearestRotation,
   orthogonalityError,
   phiToR,
+  logScale,
   quaternionToPhiUnchecked,
+  SERIES_HALF_TAN,
   RFromQuaternion,
   RToPhi,
   toRows,
@@ -238,6 +240,50 @@ describe('quaternionToPhiUnchecked', () => {
     const minus = quaternionToPhiUnchecked(...q.map((c) => -c), new Float64Array(3));
     expectClose(minus, scale(u, 1 - 2 * Math.PI), 1e-14);
     expectClose(phiToR(minus), phiToR(u), 1e-15);
+  });
+});
+
+describe('logScale', () => {
+  /** 2 atan2(|v|, w) / |v| written plainly, for comparison (the norm scaled against underflow). */
+  const plain = (w, v) => {
+    const s = Math.max(...v.map(Math.abs)) * Math.hypot(...v.map((c) => c / Math.max(...v.map(Math.abs)))); // prettier-ignore
+    return (2 * Math.atan2(s, w)) / s;
+  };
+  const axis = [1, -2, 3].map((c) => c / Math.sqrt(14));
+
+  it('agrees with 2 atan2(|v|, w)/|v| to 2 ulps on both sides of SERIES_HALF_TAN, where it switches to the series', () => {
+    for (const t of [
+      SERIES_HALF_TAN * (1 - 1e-12),
+      SERIES_HALF_TAN,
+      SERIES_HALF_TAN * (1 + 1e-12),
+      1e-3,
+      1e-8,
+    ]) {
+      const halfTurn = Math.atan(t);
+      for (const scaleBy of [1, 3, 1e-3]) {
+        const w = scaleBy * Math.cos(halfTurn);
+        const v = axis.map((c) => c * scaleBy * Math.sin(halfTurn));
+        const expected = plain(w, v);
+        expectClose(logScale(w, ...v), expected, 4.5e-16 * expected);
+      }
+    }
+  });
+
+  it('keeps every digit of a turn whose squares underflow (|v| = 1e-200)', () => {
+    const v = axis.map((c) => c * 1e-200);
+    expectClose(logScale(1, ...v), 2, 0);
+    expect(quaternionToPhiUnchecked(1, ...v, new Float64Array(3))[0]).toBe(2 * v[0]);
+  });
+
+  it.each(EDGE_CASES)('gives phi = theta·u for the quaternion of %s', (_name, theta, u) => {
+    const w = Math.cos(theta / 2);
+    const v = u.map((c) => c * Math.sin(theta / 2));
+    const k = logScale(w, ...v);
+    expectClose(
+      v.map((c) => c * k),
+      scale(u, theta),
+      4e-16 * Math.max(theta, 1e-300),
+    );
   });
 });
 
