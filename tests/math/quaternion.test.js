@@ -67,13 +67,14 @@ describe('quatShortRelative', () => {
     );
   });
 
-  it('gives the identity for a frame and itself, and a turn below π for any two (property)', () => {
+  it('gives the identity for a frame and itself, and a turn of at most π for any two (property)', () => {
     fc.assert(
       fc.property(rotationVector(), rotationVector(), (phiA, phiB) => {
         const a = exp(phiA);
         const q = quatShortRelative(a, 0, exp(phiB), 0, new Float64Array(4), 0);
         const self = quatShortRelative(a, 0, a, 0, new Float64Array(4), 0);
-        return Math.hypot(...log(q)) <= Math.PI && Math.hypot(...log(self)) < 1e-15;
+        // |log q| is at most π, up to the rounding of k·v.
+        return Math.hypot(...log(q)) <= Math.PI * (1 + 4e-16) && Math.hypot(...log(self)) < 1e-15;
       }),
     );
   });
