@@ -466,8 +466,9 @@ export function logScale(w, x, y, z) {
     // t (1 − t²/3 + t⁴/5 − …) to t¹⁰ (the rest is below 1e-19 relative), so k =
     // 2 atan(t) / (t w), with no atan2 and no division by |v|; the squares may underflow
     // here (t² = 0 then), v itself does not.
-    const t2 = s2 / (w * w);
-    return (2 / w) * (1 - t2 * (1 / 3 - t2 * (1 / 5 - t2 * (1 / 7 - t2 * (1 / 9 - t2 / 11)))));
+    const inverse = 1 / w;
+    const t2 = s2 * inverse * inverse;
+    return 2 * inverse * (1 - t2 * (1 / 3 - t2 * (1 / 5 - t2 * (1 / 7 - t2 * (1 / 9 - t2 / 11)))));
   }
   // Below TINY_SQUARE the squares may have underflowed (theta = 1e-200 gives s2 = 0).
   const s = s2 < TINY_SQUARE ? norm3(x, y, z) : Math.sqrt(s2);

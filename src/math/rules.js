@@ -56,9 +56,14 @@ export function fourPointWeights(w) {
   return [-w, 0.5 + w, 0.5 + w, -w];
 }
 
-/** The index a stencil reads for neighbour j of n values: wrapped, or −1 past an open end. */
+/** The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1. */
 function wrap(j, n) {
   return ((j % n) + n) % n;
+}
+
+/** wrap for −n ≤ j < 2n, the stencils' reach, without the slow integer divisions. */
+function wrapNear(j, n) {
+  return j < 0 ? j + n : j >= n ? j - n : j;
 }
 
 /**
@@ -133,8 +138,8 @@ export function bSplineFlat(src, n, dim, closed, out) {
     const o = 2 * i * dim;
     const p = i * dim;
     if (closed || (i > 0 && i < n - 1)) {
-      const before = (closed ? wrap(i - 1, n) : i - 1) * dim;
-      const after = (closed ? wrap(i + 1, n) : i + 1) * dim;
+      const before = wrapNear(i - 1, n) * dim;
+      const after = wrapNear(i + 1, n) * dim;
       for (let d = 0; d < dim; d++) {
         out[o + d] = (src[before + d] + 6 * src[p + d] + src[after + d]) / 8;
       }
@@ -143,7 +148,7 @@ export function bSplineFlat(src, n, dim, closed, out) {
       for (let d = 0; d < dim; d++) out[o + d] = src[p + d];
     }
     if (closed || i < n - 1) {
-      const after = (closed ? wrap(i + 1, n) : i + 1) * dim;
+      const after = wrapNear(i + 1, n) * dim;
       for (let d = 0; d < dim; d++) out[o + dim + d] = (src[p + d] + src[after + d]) / 2;
     }
   }
@@ -165,7 +170,7 @@ export function bSplineFlat(src, n, dim, closed, out) {
  */
 export function adjacentQuaternions(Q, n, closed, A) {
   const m = closed ? n : n - 1;
-  for (let i = 0; i < m; i++) quatShortRelative(Q, i * 4, Q, ((i + 1) % n) * 4, A, i * 4);
+  for (let i = 0; i < m; i++) quatShortRelative(Q, i * 4, Q, wrapNear(i + 1, n) * 4, A, i * 4);
   return m;
 }
 
@@ -217,7 +222,7 @@ function addLog(q, o, weight) {
  */
 function midpoint(Q, n, i, out, k) {
   const a = i * 4;
-  const b = ((i + 1) % n) * 4;
+  const b = wrapNear(i + 1, n) * 4;
   const o = k * 4;
   const dot = Q[a] * Q[b] + Q[a + 1] * Q[b + 1] + Q[a + 2] * Q[b + 2] + Q[a + 3] * Q[b + 3];
   const s = dot < 0 ? -1 : 1;
@@ -288,7 +293,7 @@ export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, ou
       let rw = h[0], rx = h[1], ry = h[2], rz = h[3]; // prettier-ignore
       let lw = h[0], lx = -h[1], ly = -h[2], lz = -h[3]; // prettier-ignore
       for (let r = 1; r <= rings; r++) {
-        const b = wrap(i + r, n) * 4;
+        const b = wrapNear(i + r, n) * 4;
         const bw = A[b], bx = A[b + 1], by = A[b + 2], bz = A[b + 3]; // prettier-ignore
         const rw2 = rw * bw - rx * bx - ry * by - rz * bz;
         const rx2 = rw * bx + rx * bw + ry * bz - rz * by;
@@ -297,7 +302,7 @@ export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, ou
         rw = rw2;
         rx = rx2;
         ry = ry2;
-        const c = wrap(i - r, n) * 4;
+        const c = wrapNear(i - r, n) * 4;
         const cw = A[c], cx = -A[c + 1], cy = -A[c + 2], cz = -A[c + 3]; // prettier-ignore
         const lw2 = lw * cw - lx * cx - ly * cy - lz * cz;
         const lx2 = lw * cx + lx * cw + ly * cz - lz * cy;
@@ -367,7 +372,7 @@ export function bSplineQuaternionStep(Q, A, n, closed, out) {
       for (let c = 0; c < 4; c++) out[o + c] = Q[i * 4 + c];
     } else {
       const a = i * 3;
-      const b = wrap(i - 1, n) * 3;
+      const b = wrapNear(i - 1, n) * 3;
       quatExp((L[a] - L[b]) / 8, (L[a + 1] - L[b + 1]) / 8, (L[a + 2] - L[b + 2]) / 8, e, 0);
       quatMultiply(Q, i * 4, e, 0, out, o);
       quatNormalize(out, o);
