@@ -8,13 +8,15 @@
  *   log(q) = 2 atan2(|v|, w) v / |v|   (quaternionToPhiUnchecked in rotation.js): accurate at
  *     every angle, |phi| ≤ pi when w ≥ 0 and in (pi, 2pi) when w < 0, the representative that
  *     continues a product of short arcs past a half turn (see path.js)
- *   exp(phi) = [cos(theta/2), sin(theta/2)/theta · phi], with the Taylor series of
- *     sin(theta/2)/theta below SMALL_ANGLE, where the quotient loses digits
+ *   exp(phi) = [cos(theta/2), sin(theta/2)/theta · phi], with the Taylor series of both
+ *     below SERIES_ANGLE: as accurate as sin and cos there (the quotient would lose digits
+ *     for tiny theta), and cheaper, for the many small turns of dense paths
  *   SLERP midpoint of q_0 and q_1 (q_0·q_1 ≥ 0): normalize(q_0 + q_1); the half of a short-arc
  *     relative rotation q (w ≥ 0): normalize([1 + w, v]), which has no cancellation at any
  *     angle up to pi (1 + w ≥ 1)
  */
-import { SMALL_ANGLE } from './rotation.js';
+/** Below this angle quatExp takes cos(theta/2) and sin(theta/2)/theta from their series. */
+export const SERIES_ANGLE = 1 / 16;
 
 /**
  * Writes a ⊗ b (quaternions at a[ao …] and b[bo …]) into out[o … o + 3] and returns out;
@@ -88,10 +90,12 @@ export function quatNormalize(q, o) {
 export function quatExp(x, y, z, out, o) {
   const t2 = x * x + y * y + z * z;
   let c, k;
-  if (t2 < SMALL_ANGLE * SMALL_ANGLE) {
-    // cos(t/2) and sin(t/2)/t to t⁴: the next terms are below 1e-18 here.
-    c = 1 - (t2 / 8) * (1 - t2 / 48);
-    k = 0.5 - (t2 / 48) * (1 - t2 / 80);
+  if (t2 < SERIES_ANGLE * SERIES_ANGLE) {
+    // cos(t/2) and sin(t/2)/t from their series in u = t²/4 ≤ 1/1024, to u⁴: the next
+    // terms are below 1e-21 (no cancellation: sin(t/2)/t never divides by t).
+    const u = t2 / 4;
+    c = 1 - (u / 2) * (1 - (u / 12) * (1 - (u / 30) * (1 - u / 56)));
+    k = 0.5 * (1 - (u / 6) * (1 - (u / 20) * (1 - (u / 42) * (1 - u / 72))));
   } else {
     const t = Math.sqrt(t2);
     c = Math.cos(0.5 * t);

@@ -75,6 +75,7 @@ export function subdividedCount(n, closed = false) {
  * @returns {T}
  */
 export function subdivideFlat(src, n, dim, w, closed, out) {
+  if (dim === 3) return subdivideFlat3(src, n, w, closed, out);
   const a = -w;
   const b = 0.5 + w;
   const m = closed ? n : n - 1;
@@ -98,6 +99,30 @@ export function subdivideFlat(src, n, dim, w, closed, out) {
     for (let d = 0; d < dim; d++) {
       out[o + d] = a * (src[p0 + d] + src[p3 + d]) + b * (src[p1 + d] + src[p2 + d]);
     }
+  }
+  return out;
+}
+
+/** subdivideFlat for vectors of 3 numbers (positions, φ), written out: the hot case. */
+function subdivideFlat3(src, n, w, closed, out) {
+  const a = -w;
+  const b = 0.5 + w;
+  const m = closed ? n : n - 1;
+  for (let i = 0; i < n; i++) {
+    out[6 * i] = src[3 * i];
+    out[6 * i + 1] = src[3 * i + 1];
+    out[6 * i + 2] = src[3 * i + 2];
+  }
+  for (let i = 0; i < m; i++) {
+    // Neighbours i − 1 and i + 2 wrap when closed and are clamped to the ends when open.
+    const p0 = 3 * (i > 0 ? i - 1 : closed ? n - 1 : 0);
+    const p1 = 3 * i;
+    const p2 = 3 * (i + 1 < n ? i + 1 : 0);
+    const p3 = 3 * (i + 2 < n ? i + 2 : closed ? i + 2 - n : n - 1);
+    const o = 6 * i + 3;
+    out[o] = a * (src[p0] + src[p3]) + b * (src[p1] + src[p2]);
+    out[o + 1] = a * (src[p0 + 1] + src[p3 + 1]) + b * (src[p1 + 1] + src[p2 + 1]);
+    out[o + 2] = a * (src[p0 + 2] + src[p3 + 2]) + b * (src[p1 + 2] + src[p2 + 2]);
   }
   return out;
 }

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, it } from 'vitest';
 import {
   quatExp,
+  SERIES_ANGLE,
   quatHalf,
   quatMultiply,
   quatShortRelative,
@@ -36,11 +37,18 @@ describe('quatExp', () => {
     },
   );
 
-  it('is a unit quaternion on both sides of the series threshold (1e-4)', () => {
-    for (const theta of [1e-4 * (1 - 1e-12), 1e-4, 1e-4 * (1 + 1e-12)]) {
-      const q = exp([theta, 0, 0]);
-      expectClose(Math.hypot(...q), 1, 2e-16);
-      expectClose(q[1], Math.sin(theta / 2), 1e-20);
+  it('agrees with cos and sin to 2 ulps on both sides of SERIES_ANGLE, where it switches to the series', () => {
+    for (const theta of [
+      SERIES_ANGLE * (1 - 1e-12),
+      SERIES_ANGLE,
+      SERIES_ANGLE * (1 + 1e-12),
+      1e-3,
+      1e-9,
+    ]) {
+      const q = exp([0, theta, 0]);
+      expectClose(q[0], Math.cos(theta / 2), 2.3e-16);
+      expectClose(q[2], Math.sin(theta / 2), 4.5e-16 * Math.sin(theta / 2));
+      expectClose(Math.hypot(...q), 1, 2.3e-16);
     }
   });
 });
