@@ -285,13 +285,12 @@ export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, ou
   const rings = -first;
   for (let i = 0; i < m; i++) {
     quatHalf(A, i * 4, h, 0);
-    sum[0] = 0;
-    sum[1] = 0;
-    sum[2] = 0;
     if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
       // Away from open ends: extend both arms by one adjacent arc a ring, in scalars.
-      let rw = h[0], rx = h[1], ry = h[2], rz = h[3]; // prettier-ignore
-      let lw = h[0], lx = -h[1], ly = -h[2], lz = -h[3]; // prettier-ignore
+      const hw = h[0], hx = h[1], hy = h[2], hz = h[3]; // prettier-ignore
+      let sx = 0, sy = 0, sz = 0; // prettier-ignore
+      let rw = hw, rx = hx, ry = hy, rz = hz; // prettier-ignore
+      let lw = hw, lx = -hx, ly = -hy, lz = -hz; // prettier-ignore
       for (let r = 1; r <= rings; r++) {
         const b = wrapNear(i + r, n) * 4;
         const bw = A[b], bx = A[b + 1], by = A[b + 2], bz = A[b + 3]; // prettier-ignore
@@ -313,11 +312,17 @@ export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, ou
         ly = ly2;
         const kr = weights[1 - first + r] * logScale(rw, rx, ry, rz);
         const kl = weights[-first - r] * logScale(lw, lx, ly, lz);
-        sum[0] += kr * rx + kl * lx;
-        sum[1] += kr * ry + kl * ly;
-        sum[2] += kr * rz + kl * lz;
+        sx += kr * rx + kl * lx;
+        sy += kr * ry + kl * ly;
+        sz += kr * rz + kl * lz;
       }
+      sum[0] = sx;
+      sum[1] = sy;
+      sum[2] = sz;
     } else {
+      sum[0] = 0;
+      sum[1] = 0;
+      sum[2] = 0;
       hConj[0] = h[0];
       hConj[1] = -h[1];
       hConj[2] = -h[2];
