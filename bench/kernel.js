@@ -2,7 +2,9 @@
 // at each level R → φ, the 4-point rule on positions and on φ, φ → R for the new frames),
 // written straight on Float64Arrays: one pass per level, no generic dimension loop, no
 // allocation per level beyond that level's output. Both use the same rotation conversions
-// (src/math/rotation.js), so the gap is what densify's generality costs. Goal: within 1.2×.
+// (src/math/rotation.js). densify also keeps each frame's φ from level to level instead of
+// converting every R back to φ (the same φ to rounding, src/math/path.js), which the kernel,
+// as the seed does, repeats at every level. Goal: within 1.2×.
 // Usage: node bench/kernel.js
 import { densify } from '../src/math/path.js';
 import { phiToR, phiToRUnchecked, RToPhiUnchecked } from '../src/math/rotation.js';

@@ -3,6 +3,7 @@
 // JavaScript time of one draw() with every layer shown (and with a compare overlay).
 // update = densify (the store) + rewriting the line buffers (the sketch).
 // Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
+import { loadavg } from 'node:os';
 import { build } from 'vite';
 import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
@@ -132,6 +133,12 @@ rows.push(['baseline: p5 line()/vertex()', null, null, null, baselineMs, idle.gh
 
 const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
 console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over 40 frames per case');
+// Wall-clock times in a page on a shared machine: the load says how much other work ran.
+console.log(
+  `load average ${loadavg()
+    .map((x) => x.toFixed(2))
+    .join(', ')} (1, 5, 15 min)`,
+);
 console.log(
   'case'.padEnd(28),
   'update ms'.padStart(10),
