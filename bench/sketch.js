@@ -3,7 +3,9 @@
 // JavaScript time of one draw() with every layer shown (and with a compare overlay).
 // update = densify (the store) + rewriting the line buffers (the sketch).
 // Usage: node bench/sketch.js [--no-build]   (prints a small table; not a test)
+import { loadavg } from 'node:os';
 import { build } from 'vite';
+import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
@@ -62,7 +64,7 @@ async function idleDraws(count = 40) {
 // compilation of the whole drag path.
 await dragMoves('four-point', 20);
 const rows = [];
-for (const scheme of ['linear', 'four-point', 'direct-r', 'slerp', 'log-exp']) {
+for (const scheme of SCHEMES.map((s) => s.id)) {
   const s = await dragMoves(scheme);
   rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
 }
@@ -131,6 +133,12 @@ rows.push(['baseline: p5 line()/vertex()', null, null, null, baselineMs, idle.gh
 
 const fmt = (x) => (x === null ? '' : x.toFixed(2).padStart(8));
 console.log('sketch at 20 keyframes × 8 levels (4,865 frames), medians over 40 frames per case');
+// Wall-clock times in a page on a shared machine: the load says how much other work ran.
+console.log(
+  `load average ${loadavg()
+    .map((x) => x.toFixed(2))
+    .join(', ')} (1, 5, 15 min)`,
+);
 console.log(
   'case'.padEnd(28),
   'update ms'.padStart(10),
