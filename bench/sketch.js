@@ -54,10 +54,24 @@ async function dragMoves(scheme, moves = 40) {
   return page.evaluate(() => window.app.stats);
 }
 
+/**
+ * `count` frames of playback: the sketch draws only when the picture changes, and a moving
+ * object changes it at every frame, so each of these frames is one whole draw().
+ */
 async function idleDraws(count = 40) {
-  await page.evaluate(() => window.app.resetStats());
+  const before = await page.evaluate(() => {
+    window.app.resetStats();
+    window.app.play();
+    return window.app.stats.draws;
+  });
   await frames(count);
-  return page.evaluate(() => window.app.stats);
+  const stats = await page.evaluate(() => {
+    window.app.pause();
+    window.app.setTime(0.4);
+    return window.app.stats;
+  });
+  if (stats.draws - before < count / 2) throw new Error(`only ${stats.draws - before} draws`);
+  return stats;
 }
 
 // A first drag that is not timed: the first scheme's figures would otherwise include the
