@@ -721,7 +721,11 @@ describe('the class page', () => {
     try {
       for (const colorScheme of ['light', 'dark']) {
         await page.emulateMedia({ colorScheme });
-        const results = await new AxeBuilder({ page }).analyze();
+        // Every rule in the light theme; the dark theme changes only colours, so its pass runs
+        // the rules that read colours.
+        const axe = new AxeBuilder({ page });
+        if (colorScheme === 'dark') axe.withRules(['color-contrast', 'link-in-text-block']);
+        const results = await axe.analyze();
         const bad = results.violations
           .filter((v) => v.impact === 'serious' || v.impact === 'critical')
           .map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
