@@ -63,7 +63,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
   });
 
   it('passes every check for a correct implementation, and its 4-point path matches to 1e-9', async () => {
-    const { page, context, consoleErrors, externalRequests } = await open(browser);
+    const { page, consoleErrors, externalRequests } = await sharedPage();
     await paste(page, CORRECT);
     expect(await runChecks(page)).toBe('All 8 checks pass.');
     const rows = await readRows(page);
@@ -112,11 +112,11 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(await page.evaluate(() => window.app.overlays.some(([id]) => id === 'self-check'))).toBe(false); // prettier-ignore
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
-    await context.close();
   });
 
   it('computes my path again when the keyframes or the levels change', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = await sharedPage();
+    const start = await page.evaluate(() => window.app.getSnapshot());
     await paste(page, CORRECT);
     await page.getByRole('button', { name: 'Animate with my functions' }).click();
     const overlayCount = () =>
@@ -140,7 +140,9 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       });
     await expect.poll(matches, { timeout: 20_000 }).toBe(true);
     expect(consoleErrors).toEqual([]);
-    await context.close();
+    // The shared page as it was for the next tests.
+    await page.getByRole('button', { name: 'Hide my path' }).click();
+    await page.evaluate((snapshot) => window.app.loadSnapshot(snapshot), start);
   });
 
   it('fails exactly the small-angle, near-π and exactly-π checks of the naive version, with hints', async () => {
