@@ -146,7 +146,8 @@ describe('the class page', () => {
 
   /**
    * One page for the tests that only change the setup, opened by the first of them; each
-   * later one starts from the default setup again, once the live views have refreshed.
+   * later one starts from the default setup again, paused at t = 0 (as the page loads for a
+   * system that asks for reduced motion), once the live views have refreshed.
    */
   async function sharedPage() {
     if (!shared) {
@@ -159,8 +160,8 @@ describe('the class page', () => {
     await shared.page.evaluate((snapshot) => {
       window.app.loadSnapshot(snapshot);
       window.app.select(0);
+      window.app.pause();
       window.app.setTime(0);
-      window.app.play();
     }, shared.initial);
     await poll(() => updatedCount(shared.page)).toBeGreaterThan(before);
     return shared;
@@ -171,7 +172,8 @@ describe('the class page', () => {
   }, 120_000);
 
   it('typesets the write-up with KaTeX under the CSP, with no error and no outside request', async () => {
-    const { page, consoleErrors, externalRequests, failedRequests } = await open(browser);
+    // The first test to ask for the shared page: it is fresh, as open() gives it.
+    const { page, consoleErrors, externalRequests, failedRequests } = await sharedPage();
     for (const id of [
       'problem',
       'rodrigues',
@@ -577,7 +579,8 @@ describe('the class page', () => {
   }, 120_000);
 
   it('says where keyframes are nearly a half turn apart and shades that interval in the plots', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
+    await plotsReady(page);
     await page.getByLabel('Preset', { exact: true }).selectOption({ label: 'Large turns' });
     await schemeRadio(page, 'Log-exp 4-point').check();
     const note = page.locator('#keyframe-detours');
@@ -615,7 +618,6 @@ describe('the class page', () => {
     const outside = await tinted(0.5);
     expect(inside.count).toBeGreaterThan(0.8 * inside.height);
     expect(outside.count).toBeLessThan(0.2 * outside.height);
-    await context.close();
   }, 120_000);
 
   it('steps through an inserted frame and matches the frame the sketch draws', async () => {
