@@ -201,6 +201,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);
     expect(consoleErrors).toEqual([]);
+    await page.evaluate(() => window.app.pause());
   });
 
   describe('code that reaches for the page or the network', () => {
