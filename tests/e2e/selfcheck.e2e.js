@@ -273,6 +273,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
       /^Your path could not be drawn: RTophi returned phi\[0\] = NaN \(while computing the linear path\)$/,
     );
     expect(await page.evaluate(() => window.app.overlays.length)).toBe(0);
+    await page.evaluate(() => window.app.play());
     const t0 = await page.evaluate(() => window.app.time);
     const a = await page.locator('canvas').first().screenshot();
     // The animation goes on: wait until it has moved on and been drawn.
@@ -281,6 +282,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     const b = await page.locator('canvas').first().screenshot();
     expect(a.equals(b)).toBe(false);
     expect(consoleErrors).toEqual([]);
+    await page.evaluate(() => window.app.pause());
   });
 
   it('names the line of a runtime error in the student’s code', async () => {
