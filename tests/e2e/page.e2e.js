@@ -632,6 +632,17 @@ describe('the class page', () => {
     await page.getByLabel('Frame number').fill('0');
     await page.getByLabel('Frame number').press('Enter');
     await poll(() => output.textContent()).toMatch(/is keyframe 1/);
+    // A refresh of the live views while the reader is typing leaves the typed number alone.
+    await page.getByLabel('Frame number').fill('3');
+    const before = await updatedCount(page);
+    await page.evaluate(() => {
+      const [first] = window.app.keyframes;
+      window.app.updateKeyframe(0, { position: first.position.map((x) => x + 0.25) });
+    });
+    await poll(() => updatedCount(page)).toBeGreaterThan(before);
+    expect(await page.getByLabel('Frame number').inputValue()).toBe('3');
+    await page.getByLabel('Frame number').press('Enter');
+    await poll(() => output.textContent()).toMatch(/^Frame 3 of \d+ .* was inserted by pass/);
   }, 120_000);
 
   it('shows the invariance gap: large for 4-point, rounding for log-exp, with overlays', async () => {

@@ -40,20 +40,16 @@ async function chooseScheme(page, name, id) {
 }
 
 /**
- * Types frame `n` into the step-through and presses Enter, until the panel shows it. Once, in
- * a full run, the panel still showed the frame it had after the Enter (the scheme had just
- * changed; the cause is not found): a person would type it again, and so does this.
+ * Types frame `n` into the step-through, presses Enter, and waits until the panel shows it.
+ * (A refresh of the live views used to overwrite a number being typed: src/ui/page/figures/
+ * stepThrough.js now leaves the focused field alone.)
  */
 async function showFrame(page, n) {
   const field = page.getByLabel('Frame number');
+  await field.fill(String(n));
+  await field.press('Enter');
   const output = page.locator('#step-through .step-output');
-  await poll(async () => {
-    const text = await output.textContent();
-    if (text.startsWith(`Frame ${n} of`)) return true;
-    await field.fill(String(n));
-    await field.press('Enter');
-    return false;
-  }).toBe(true);
+  await poll(() => output.textContent()).toMatch(new RegExp(`^Frame ${n} of`));
 }
 
 /** Moves the slider with the keyboard, as a person would, to `levels`. */

@@ -203,12 +203,14 @@ export function createStepThrough(app) {
   );
 
   let current = null;
-  const show = (index) => {
+  /** Shows frame `index`; `typed`: it comes from the number field (else a refresh shows it). */
+  const show = (index, typed = false) => {
     const frames = app.frames;
     const count = frames.rotations.length;
     current = Math.max(0, Math.min(count - 1, Math.round(index)));
     range.value = String(current);
-    number.value = String(current);
+    // A refresh of the live views leaves alone a number the reader is still typing.
+    if (typed || document.activeElement !== number) number.value = String(current);
     const settings = readSettings(app);
     const info = explainFrame(settings, current, (level) => app.framesOf(settings.scheme, level));
     if (info.kind === 'keyframe') {
@@ -238,7 +240,7 @@ export function createStepThrough(app) {
   };
 
   range.addEventListener('input', () => show(Number(range.value)));
-  number.addEventListener('change', () => show(Number(number.value)));
+  number.addEventListener('change', () => show(Number(number.value), true));
 
   return {
     element,
