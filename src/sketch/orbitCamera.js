@@ -32,15 +32,14 @@ export function limitOrbit(orbit) {
 /** Turns the camera for a drag of (dx, dy) CSS pixels; returns `orbit`. */
 export function orbitBy(orbit, dx, dy) {
   orbit.yaw -= dx * ORBIT_SENSITIVITY;
-  orbit.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, orbit.pitch + dy * ORBIT_SENSITIVITY));
-  return orbit;
+  orbit.pitch += dy * ORBIT_SENSITIVITY;
+  return limitOrbit(orbit);
 }
 
 /** Moves the camera nearer (factor < 1) or farther (factor > 1), within DISTANCE_RANGE. */
 export function zoomBy(orbit, factor) {
-  const [near, far] = DISTANCE_RANGE;
-  orbit.distance = Math.max(near, Math.min(far, orbit.distance * factor));
-  return orbit;
+  orbit.distance *= factor;
+  return limitOrbit(orbit);
 }
 
 /**

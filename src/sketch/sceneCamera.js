@@ -4,15 +4,7 @@
 // the assignment's figures.
 import { mat4 } from 'gl-matrix';
 import { fitOrbit } from './fitView.js';
-import {
-  createOrbit,
-  DISTANCE_RANGE,
-  eyeOf,
-  limitOrbit,
-  orbitBy,
-  panBy,
-  zoomBy,
-} from './orbitCamera.js';
+import { createOrbit, eyeOf, limitOrbit, orbitBy, panBy, zoomBy } from './orbitCamera.js';
 
 /** Vertical field of view, radians. */
 const FOV = 0.72;
@@ -94,9 +86,9 @@ export function createSceneCamera(p) {
       });
       movedByUser = false;
       if (!framing) return false;
-      const [near, far] = DISTANCE_RANGE;
       orbit.target = framing.target;
-      orbit.distance = Math.max(near, Math.min(far, framing.distance));
+      orbit.distance = framing.distance;
+      limitOrbit(orbit);
       update();
       return true;
     },

@@ -30,6 +30,9 @@ export const SAVING_OFF =
   'Saving is off: this browser blocks this page from keeping data, so your setup will not ' +
   'come back after a reload. Use “Copy link” or “Export setup” to keep it.';
 
+/** What the banner says of a save that cannot be read: { reason, kept (aside, as a backup) }. */
+const unreadableOf = ({ reason, kept }) => ({ reason, kept });
+
 /**
  * @typedef {{ shared: boolean, origin: string, unreadable: { reason: string, kept: boolean } | null,
  *   storage: Storage | null, notes: { kind: 'info' | 'error', text: string }[],
@@ -50,9 +53,6 @@ export function restoreSetup(app, { storage, location, history }) {
   let unreadable = null;
   let origin = 'none';
   const notes = [];
-  const noteUnreadable = (opened) => {
-    unreadable = { reason: opened.reason, kept: opened.kept };
-  };
 
   function applyOwn() {
     if (!storage) return 'none';
@@ -62,12 +62,12 @@ export function restoreSetup(app, { storage, location, history }) {
         app.loadSnapshot(opened.snapshot);
         return 'storage';
       } catch (err) {
-        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }); // prettier-ignore
+        unreadable = { reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }; // prettier-ignore
         return 'bad-storage';
       }
     }
     if (opened.kind === 'unreadable') {
-      noteUnreadable(opened);
+      unreadable = unreadableOf(opened);
       return 'bad-storage';
     }
     if (opened.kind === 'blocked') storage = null;
@@ -107,7 +107,7 @@ export function restoreSetup(app, { storage, location, history }) {
   } else if (storage) {
     // The user's own save is not loaded, but an unreadable one is still kept aside now.
     const opened = openSaved(storage);
-    if (opened.kind === 'unreadable') noteUnreadable(opened);
+    if (opened.kind === 'unreadable') unreadable = unreadableOf(opened);
     if (opened.kind === 'blocked') storage = null;
   }
   const framesVersion = app.framesVersion ?? 0;
@@ -144,10 +144,6 @@ export function startSavedWork(
     url.hash = new URL(location.href).hash;
     return url.href;
   };
-
-  function noteUnreadable(opened) {
-    unreadable = { reason: opened.reason, kept: opened.kept };
-  }
 
   /** Shows the backup kept by an earlier visit, with the reason it could not be read. */
   function findBackup() {
@@ -237,7 +233,7 @@ export function startSavedWork(
       } finally {
         applyingRemote = false;
       }
-      if (opened.kind === 'unreadable') noteUnreadable(opened);
+      if (opened.kind === 'unreadable') unreadable = unreadableOf(opened);
       status.info(
         opened.kind === 'saved'
           ? 'Back to your own setup.'
@@ -283,7 +279,7 @@ export function startSavedWork(
       try {
         snapshot = parseSaved(event.newValue);
       } catch (err) {
-        noteUnreadable({ reason: messageOf(err), kept: keepAside(storage, event.newValue) });
+        unreadable = { reason: messageOf(err), kept: keepAside(storage, event.newValue) };
         changed();
         return;
       }
