@@ -164,6 +164,22 @@ describe('the interactive sketch', () => {
     }));
     expect(end.keyframes).toEqual(start.keyframes);
     expect(end.camera.yaw).not.toBe(start.camera.yaw);
+    // app.setCamera: an orbit past its ranges is brought inside them; a broken one is refused.
+    const set = await page.evaluate(() => {
+      window.app.setCamera({ yaw: 0, pitch: 9, distance: 1e6, target: [0, 0, 0] });
+      const camera = window.app.camera;
+      let refusal = null;
+      try {
+        window.app.setCamera({ yaw: NaN, pitch: 0, distance: 5, target: [0, 0, 0] });
+      } catch (err) {
+        refusal = `${err.name}: ${err.message}`;
+      }
+      return { camera, refusal, after: window.app.camera };
+    });
+    expect(set.camera.pitch).toBeLessThan(Math.PI / 2);
+    expect(set.camera.distance).toBe(400);
+    expect(set.refusal).toMatch(/^TypeError: a camera needs finite yaw/);
+    expect(set.after).toEqual(set.camera);
   }, 150_000);
 
   it('turns a keyframe about its centre when it is dragged with Shift held', async () => {

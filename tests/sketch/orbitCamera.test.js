@@ -3,6 +3,7 @@ import {
   createOrbit,
   DISTANCE_RANGE,
   eyeOf,
+  limitOrbit,
   orbitBy,
   zoomBy,
 } from '../../src/sketch/orbitCamera.js';
@@ -41,5 +42,22 @@ describe('zoomBy', () => {
     expect(orbit.distance).toBe(DISTANCE_RANGE[0]);
     zoomBy(orbit, 1e9);
     expect(orbit.distance).toBe(DISTANCE_RANGE[1]);
+  });
+});
+
+describe('limitOrbit', () => {
+  it('keeps the pitch short of straight up and down, and the distance within its range', () => {
+    const [near, far] = DISTANCE_RANGE;
+    const up = limitOrbit(createOrbit({ pitch: 10, distance: 1e9 }));
+    expect(up.pitch).toBeLessThan(Math.PI / 2);
+    expect(up.pitch).toBeGreaterThan(Math.PI / 2 - 0.05);
+    expect(up.distance).toBe(far);
+    const down = limitOrbit(createOrbit({ pitch: -10, distance: 0 }));
+    expect(down.pitch).toBe(-up.pitch);
+    expect(down.distance).toBe(near);
+    // Inside its ranges an orbit is left exactly as it was.
+    expect(limitOrbit(createOrbit({ pitch: 0.3, distance: 7 }))).toEqual(
+      createOrbit({ pitch: 0.3, distance: 7 }),
+    );
   });
 });
