@@ -731,12 +731,17 @@ describe('the class page', () => {
 
   it('has no serious or critical accessibility violations (axe-core)', async () => {
     const { page } = await sharedPage();
+    // Sections far from the viewport are not rendered (content-visibility: auto), and axe
+    // cannot read the colours of what is not rendered: render every section for the check.
+    const renderAll = await page.addStyleTag({
+      content: '.writeup-section { content-visibility: visible !important; }',
+    });
     try {
       for (const colorScheme of ['light', 'dark']) {
         await page.emulateMedia({ colorScheme });
         // Every rule in the light theme; the dark theme changes only colours, so its pass runs
-        // the rules that read colours.
-        const axe = new AxeBuilder({ page });
+        // the rules that read colours. Only violations are collected in full (resultTypes).
+        const axe = new AxeBuilder({ page }).options({ resultTypes: ['violations'] });
         if (colorScheme === 'dark') axe.withRules(['color-contrast', 'link-in-text-block']);
         const results = await axe.analyze();
         const bad = results.violations
@@ -745,6 +750,7 @@ describe('the class page', () => {
         expect(bad, colorScheme).toEqual([]);
       }
     } finally {
+      await renderAll.evaluate((style) => style.remove());
       await page.emulateMedia({ colorScheme: 'light' });
     }
   }, 300_000);

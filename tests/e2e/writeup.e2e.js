@@ -1,7 +1,7 @@
 // The write-up's own figures in Chromium, used as a person would: the slider of the glued
 // ball, the G·R / R·G toggle, the pair of keyframes of the geodesic figure, the angular
 // velocity figure, the shaded long way on the speed plot, the "Show it" button, and the
-// figures computed after the page is shown. One page, shared by the tests in order.
+// figures computed after the page is shown, the sections rendered only near the viewport. One page, shared by the tests in order.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
 
@@ -32,6 +32,36 @@ describe('the write-up’s figures', () => {
     );
   }, 180_000);
   afterAll(() => browser?.close());
+
+  it('renders a far section only once the reader comes near it, and keeps its real height', async () => {
+    // content-visibility: auto; checkVisibility says whether the browser skips the contents
+    // of the section (the heading is one of them).
+    const rendered = (id) =>
+      page.evaluate(
+        (sel) =>
+          document
+            .getElementById(sel)
+            .firstElementChild.checkVisibility({ contentVisibilityAuto: true }),
+        id,
+      );
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    expect(await rendered('smoother')).toBe(false);
+    expect(await rendered('direct-r')).toBe(false);
+    // Its text is in the page all along (find-in-page and screen readers reach it).
+    expect(await page.locator('#smoother').textContent()).toMatch(/B-spline/);
+    await page.locator('#smoother').scrollIntoViewIfNeeded();
+    await poll(() => rendered('smoother')).toBe(true);
+    const height = await page.evaluate(
+      () => document.getElementById('smoother').getBoundingClientRect().height,
+    );
+    expect(height).not.toBe(2000);
+    expect(height).toBeGreaterThan(500);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await poll(() => rendered('smoother')).toBe(false);
+    expect(
+      await page.evaluate(() => document.getElementById('smoother').getBoundingClientRect().height),
+    ).toBe(height);
+  });
 
   it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
     expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
