@@ -4,11 +4,11 @@
 import { cp, mkdtemp, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { AxeBuilder } from '@axe-core/playwright';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
 import { contextOptions, launchBrowser } from './browser.js';
 import { nextFrames } from './sketchHelpers.js';
 import { startStaticServer } from './static-server.js';
+import { axeOn } from './axe.js';
 
 /** Column-major rotation about z by `a` radians. */
 const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
@@ -740,8 +740,8 @@ describe('the class page', () => {
       for (const colorScheme of ['light', 'dark']) {
         await page.emulateMedia({ colorScheme });
         // Every rule in the light theme; the dark theme changes only colours, so its pass runs
-        // the rules that read colours. Only violations are collected in full (resultTypes).
-        const axe = new AxeBuilder({ page }).options({ resultTypes: ['violations'] });
+        // the rules that read colours.
+        const axe = axeOn(page);
         if (colorScheme === 'dark') axe.withRules(['color-contrast', 'link-in-text-block']);
         const results = await axe.analyze();
         const bad = results.violations

@@ -97,17 +97,25 @@ async function waitForRecording(page) {
   );
 }
 
-// Each test loads the whole page in software WebGL and plays or steps a loop: more than the
-// default minute on a busy two-core machine.
+// The tests share one page: each sets the speed, time and playback it records from, and
+// checks the page gives them back. Each plays or steps a whole loop in software WebGL: more
+// than the default minute on a busy two-core machine.
 describe('the record panel', { timeout: 180_000 }, () => {
   let browser;
+  let opened;
   beforeAll(async () => {
     browser = await launchBrowser();
-  });
+    opened = await open(browser);
+  }, 180_000);
   afterAll(() => browser?.close());
+  /** The shared page, with the console errors of this test only. */
+  const shared = () => {
+    opened.consoleErrors.length = 0;
+    return opened;
+  };
 
   it('records a valid WebM of several frames and leaves the screen as it was', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = shared();
     await page.evaluate(() => {
       window.app.setSpeed(1.5);
       window.app.pause();
@@ -132,11 +140,10 @@ describe('the record panel', { timeout: 180_000 }, () => {
     const after = await page.locator('canvas').first().screenshot();
     expect(after.equals(before)).toBe(true);
     expect(consoleErrors).toEqual([]);
-    await context.close();
   });
 
   it('records an animated GIF, one frame per step of the loop, and resumes playing', async () => {
-    const { page, context, consoleErrors } = await open(browser);
+    const { page, consoleErrors } = shared();
     await page.evaluate(() => {
       window.app.setSpeed(3);
       window.app.setTime(0.5);
@@ -161,11 +168,10 @@ describe('the record panel', { timeout: 180_000 }, () => {
     );
     expect(await page.evaluate(() => window.app.playing)).toBe(true);
     expect(consoleErrors).toEqual([]);
-    await context.close();
   });
 
   it('stops a recording on request and still gives back the playback state', async () => {
-    const { page, context } = await open(browser);
+    const { page } = shared();
     await page.evaluate(() => {
       window.app.setSpeed(0.2);
       window.app.pause();
@@ -180,6 +186,5 @@ describe('the record panel', { timeout: 180_000 }, () => {
     expect(countGifFrames(bytes)).toBeGreaterThan(0);
     expect(countGifFrames(bytes)).toBeLessThan(150);
     expect(await page.evaluate(() => [window.app.time, window.app.playing])).toEqual([0.8, false]);
-    await context.close();
   });
 });

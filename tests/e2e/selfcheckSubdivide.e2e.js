@@ -1,12 +1,12 @@
 // The student's subdivide functions in the self-check panel, in Chromium, used as a student
 // would: paste code into the labelled text area, press the buttons, read the rows and the
 // hints, follow a hint's link from the keyboard, animate and pick the path to draw.
-import { AxeBuilder } from '@axe-core/playwright';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
 import { CORRECT } from '../selfcheck/students.js';
 import { paste, runChecks } from './selfcheckHelpers.js';
 import { ALL_CORRECT, SUBDIVIDE_DIRECT_AS_PHI, SUBDIVIDE_TYPO } from '../selfcheck/subdivideStudents.js'; // prettier-ignore
+import { axeOn } from './axe.js';
 
 /** Presses "Run checks" and resolves once the run is over and the subdivide rows are shown. */
 async function runSubdivideChecks(page) {
@@ -117,7 +117,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
       'Worst error',
       'Where',
     ]);
-    const results = await new AxeBuilder({ page }).include('.self-check-subdivide').analyze();
+    const results = await axeOn(page).include('.self-check-subdivide').analyze();
     expect(results.violations.map((v) => `${v.id}: ${v.help}`)).toEqual([]);
   });
 

@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { AxeBuilder } from '@axe-core/playwright';
 import { launchBrowser, openPage } from './browser.js';
 import { waitForApp } from './sketchHelpers.js';
+import { axeOn } from './axe.js';
 
 describe('the sketch section', () => {
   let browser;
@@ -15,7 +15,7 @@ describe('the sketch section', () => {
   afterAll(() => browser?.close());
 
   it('has no accessibility violations found by axe', async () => {
-    const results = await new AxeBuilder({ page }).include('#app').analyze();
+    const results = await axeOn(page).include('#app').analyze();
     const summary = results.violations.map(
       (v) => `${v.id}: ${v.nodes.map((n) => n.target).join(' ')}`,
     );
