@@ -145,9 +145,10 @@ describe('the class page', () => {
   });
 
   /**
-   * One page for the tests that only change the setup, opened by the first of them; each
-   * later one starts from the default setup again, paused at t = 0 (as the page loads for a
-   * system that asks for reduced motion), once the live views have refreshed.
+   * One page for the tests that change the setup, reload the page or open a link in it,
+   * opened by the first of them; each later one starts from the default setup again, paused
+   * at t = 0 (as the page loads for a system that asks for reduced motion), once the live
+   * views have refreshed. Tests that need an empty storage or a fresh context open their own.
    */
   async function sharedPage() {
     if (!shared) {
@@ -222,14 +223,13 @@ describe('the class page', () => {
   }, 120_000);
 
   it('restores the last setup on reload', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await applyCustomSetup(page);
     const before = await setupOf(page);
     expect(before.scheme).toBe('slerp');
     await page.reload();
     await ready(page);
     expect(await setupOf(page)).toEqual(before);
-    await context.close();
   }, 120_000);
 
   it('restores the saved setup before the write-up arrives, even if it never does', async () => {
@@ -246,7 +246,7 @@ describe('the class page', () => {
   }, 120_000);
 
   it('opens a copied link with the same setup in a fresh browser context', async () => {
-    const { page, context } = await open(browser);
+    const { page, context } = await sharedPage();
     await context.grantPermissions(['clipboard-read', 'clipboard-write']);
     await applyCustomSetup(page);
     await page.getByRole('button', { name: 'Copy link' }).click();
@@ -258,7 +258,7 @@ describe('the class page', () => {
     expect(clipboard).toBe(link);
     expect(link).toMatch(/\?state=[A-Za-z0-9_-]+$/);
     const before = await setupOf(page);
-    await context.close();
+    await context.clearPermissions();
 
     const other = await open(browser, link);
     expect(await setupOf(other.page)).toEqual(before);
@@ -275,7 +275,7 @@ describe('the class page', () => {
   // Every kind of bad link is refused in tests/ui/sharing/session.test.js; here one of each
   // layer (the encoding, the content, the limits) goes through a real page load.
   it('refuses a bad link on load with a message and keeps the setup', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     await applyCustomSetup(page);
     const before = await setupOf(page);
     const base = inject('baseURL');
@@ -304,7 +304,6 @@ describe('the class page', () => {
       expect(await setupOf(page), name).toEqual(before);
       expect(new URL(page.url()).search, name).toBe('');
     }
-    await context.close();
   }, 300_000);
 
   it('refuses each kind of bad keyframes file with a message and keeps the keyframes', async () => {
@@ -703,7 +702,7 @@ describe('the class page', () => {
   }, 120_000);
 
   it('turns present mode on with a toggle button and keeps it on reload', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const size = () =>
       page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize));
     const normal = await size();
@@ -714,7 +713,10 @@ describe('the class page', () => {
     await page.reload();
     await ready(page);
     expect(await size()).toBeGreaterThan(normal * 1.3);
-    await context.close();
+    // The shared page goes back to normal type for the tests after this one.
+    await toggle.click();
+    expect(await toggle.getAttribute('aria-pressed')).toBe('false');
+    expect(await size()).toBe(normal);
   }, 120_000);
 
   it('follows a dark system theme', async () => {
