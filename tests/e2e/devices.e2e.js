@@ -101,6 +101,31 @@ const WIDE = Array.from({ length: 20 }, (_, k) => ({
   phi: [0, 0, 0.3 * k],
 }));
 
+/**
+ * Checks that a page `width` CSS pixels wide does not scroll sideways, that its canvas takes
+ * nearly the whole width, and that every scheme's label is inside the (stacked) grid.
+ */
+async function expectNoSidewaysScroll(page, width) {
+  const { scrollWidth, innerWidth, canvasWidth } = await page.evaluate(() => ({
+    scrollWidth: document.documentElement.scrollWidth,
+    innerWidth: window.innerWidth,
+    canvasWidth: window.app.canvas.getBoundingClientRect().width,
+  }));
+  expect(innerWidth).toBe(width);
+  expect(scrollWidth).toBeLessThanOrEqual(innerWidth);
+  expect(canvasWidth).toBeGreaterThan(width * 0.9);
+  // Every scheme is in sight, not behind a sideways scroll of the grid (stacked on a phone).
+  const hidden = await page.evaluate(() => {
+    const grid = document.querySelector('#app .scheme-grid');
+    const box = grid.getBoundingClientRect();
+    return [...grid.querySelectorAll('input[type=radio]')]
+      .map((r) => [r.labels[0].textContent, r.labels[0].getBoundingClientRect()])
+      .filter(([, b]) => b.left < box.left || b.right > box.right + 0.5 || b.width === 0)
+      .map(([name]) => name);
+  });
+  expect(hidden).toEqual([]);
+}
+
 describe('the page on a touch screen', () => {
   let browser;
   beforeAll(async () => {
@@ -108,26 +133,9 @@ describe('the page on a touch screen', () => {
   });
   afterAll(() => browser?.close());
 
-  it.each([320, 390, 768])('has no sideways scrolling at %i px', async (width) => {
+  it.each([320, 768])('has no sideways scrolling at %i px', async (width) => {
     const { page, context, consoleErrors } = await openTouch(browser, { width, height: 844 });
-    const { scrollWidth, innerWidth, canvasWidth } = await page.evaluate(() => ({
-      scrollWidth: document.documentElement.scrollWidth,
-      innerWidth: window.innerWidth,
-      canvasWidth: window.app.canvas.getBoundingClientRect().width,
-    }));
-    expect(innerWidth).toBe(width);
-    expect(scrollWidth).toBeLessThanOrEqual(innerWidth);
-    expect(canvasWidth).toBeGreaterThan(width * 0.9);
-    // Every scheme is in sight, not behind a sideways scroll of the grid (stacked on a phone).
-    const hidden = await page.evaluate(() => {
-      const grid = document.querySelector('#app .scheme-grid');
-      const box = grid.getBoundingClientRect();
-      return [...grid.querySelectorAll('input[type=radio]')]
-        .map((r) => [r.labels[0].textContent, r.labels[0].getBoundingClientRect()])
-        .filter(([, b]) => b.left < box.left || b.right > box.right + 0.5 || b.width === 0)
-        .map(([name]) => name);
-    });
-    expect(hidden).toEqual([]);
+    await expectNoSidewaysScroll(page, width);
     expect(consoleErrors).toEqual([]);
     await context.close();
   });
@@ -160,6 +168,11 @@ describe('the page on a touch screen', () => {
       await page.evaluate(() => window.app.pause());
     });
     afterAll(() => opened?.context.close());
+
+    it('has no sideways scrolling at 390 px', async () => {
+      await expectNoSidewaysScroll(page, PHONE.width);
+      expect(opened.consoleErrors).toEqual([]);
+    });
 
     it('builds the write-up, plots, self-check and recorder after the first frame', async () => {
       const parts = await page.evaluate(() => ({

@@ -47,8 +47,8 @@ function readRows(page) {
 // two-core machine a load alone can take 20 s, so the tests get more than the default minute.
 describe('the self-check panel', { timeout: 180_000 }, () => {
   let browser;
-  // Tests that only paste code and read the panel share one page: every page load costs
-  // seconds of software WebGL.
+  // The tests share one page (every page load costs seconds of software WebGL): each pastes
+  // its own code, and the one that reloads the page comes last.
   let shared;
   const sharedPage = async () => (shared ??= await open(browser));
   beforeAll(async () => {
@@ -216,14 +216,13 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
         sentinel: localStorage.getItem('test-sentinel'),
       }));
     beforeAll(async () => {
-      opened = await open(browser);
+      opened = await sharedPage();
       await opened.page.evaluate(() => localStorage.setItem('test-sentinel', 'kept'));
       before = await pageState();
     });
     afterAll(async () => {
       expect(opened.externalRequests).toEqual([]);
       expect(opened.consoleErrors).toEqual([]);
-      await opened.context.close();
     });
 
     const ANIMATED = new Set(['document', 'localStorage', 'fetch', 'import()', 'postMessage']);
@@ -299,7 +298,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
   });
 
   it('keeps the code over a reload, and asks in a dialog before resetting the template', async () => {
-    const { page, context } = await open(browser);
+    const { page } = await sharedPage();
     const code = `${CORRECT}\n// my own note ${Date.now()}\n`;
     await paste(page, code);
     await page.reload();
@@ -334,6 +333,5 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     await page.reload();
     await page.getByRole('button', { name: 'Run checks' }).waitFor();
     expect(await page.getByLabel('Your phiToR and RTophi').inputValue()).toBe(reset);
-    await context.close();
   });
 });
