@@ -338,5 +338,22 @@ describe('the page on a touch screen', () => {
       await nextFrames(page, 2);
       expect(await keyframesOutside(page)).toEqual([]);
     });
+
+    // On a phone a section is about 3,500 px tall and holds 2,000 px until it is rendered: a
+    // jump by the estimates lands sections away (the second and later jumps, mostly).
+    it('lands on the section of a #fragment typed into the address, and of each tapped link', async () => {
+      const offset = (id) =>
+        page.evaluate(
+          (sel) => Math.abs(document.getElementById(sel).getBoundingClientRect().top - 16),
+          id,
+        );
+      await page.evaluate(() => (window.location.hash = '#smoothness'));
+      await expect.poll(() => offset('smoothness'), { timeout: 20_000 }).toBeLessThan(1);
+      for (const id of ['strange-movements', 'direct-r', 'rodrigues']) {
+        await tap(cdp, page.locator(`nav.contents a[href="#${id}"]`));
+        await expect.poll(() => offset(id), { timeout: 20_000 }).toBeLessThan(1);
+      }
+      await page.evaluate(() => window.scrollTo(0, 0));
+    });
   });
 });

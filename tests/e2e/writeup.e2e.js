@@ -63,6 +63,21 @@ describe('the write-up’s figures', () => {
     ).toBe(height);
   });
 
+  it('lands on the target of every in-page link, though far sections were never rendered', async () => {
+    // Sections hold an estimated height until rendered: a jump must not land by the estimate.
+    const top = (id) =>
+      page.evaluate((sel) => document.getElementById(sel).getBoundingClientRect().top, id);
+    const contents = page.getByRole('navigation', { name: 'Sections' });
+    await contents.getByRole('link', { name: 'Smoother than 4-point' }).click();
+    await poll(() => top('smoother')).toBeCloseTo(16, 0); // its scroll-margin-top, 1rem
+    await contents.getByRole('link', { name: 'What goes wrong with direct-R' }).click();
+    await poll(() => top('direct-r')).toBeCloseTo(16, 0);
+    // A link in the text, to a part of section 2 from section 5.
+    await page.locator('#strange-movements a[href="#near-pi"]').click();
+    await poll(() => top('near-pi')).toBeCloseTo(0, 0);
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
   it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
     expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
       undefined,

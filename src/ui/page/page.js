@@ -106,6 +106,29 @@ function halfTurnNote(halfTurns, n) {
 }
 
 /**
+ * The write-up's sections far from the viewport are skipped and hold an estimated height
+ * (content-visibility: auto in src/styles/page.css), so a jump to an in-page link's target would
+ * land where the estimates put it, sections away on a phone. Before the first jump (a link
+ * followed by click or Enter, or a new #fragment in the address), every section is rendered
+ * for good, one layout of the whole write-up, and the jump lands on its target.
+ */
+function renderSectionsBeforeJumps(root) {
+  const renderAll = () => {
+    root.classList.add('sections-rendered');
+    document.removeEventListener('click', onClick, true);
+  };
+  const onClick = (event) => {
+    if (event.target instanceof Element && event.target.closest('a[href^="#"]')) renderAll();
+  };
+  document.addEventListener('click', onClick, true);
+  window.addEventListener('hashchange', () => {
+    if (root.classList.contains('sections-rendered')) return;
+    renderAll();
+    document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();
+  });
+}
+
+/**
  * Computes the write-up's slower figures in small batches between frames, so the page stays
  * responsive, once the reader comes near either of their notes (a page load never pays for
  * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
@@ -249,6 +272,7 @@ export function initPage(
   );
   root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
   antipodal.show(150);
+  renderSectionsBeforeJumps(root);
   fillSlowFactsWhenNear(root, { crossingsNote, reDerivingNote }, status);
 
   const stats = { updateMs: 0, slowMs: 0 };
