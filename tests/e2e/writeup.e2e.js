@@ -63,21 +63,6 @@ describe('the write-up’s figures', () => {
     ).toBe(height);
   });
 
-  it('lands on the target of every in-page link, though far sections were never rendered', async () => {
-    // Sections hold an estimated height until rendered: a jump must not land by the estimate.
-    const top = (id) =>
-      page.evaluate((sel) => document.getElementById(sel).getBoundingClientRect().top, id);
-    const contents = page.getByRole('navigation', { name: 'Sections' });
-    await contents.getByRole('link', { name: 'Smoother than 4-point' }).click();
-    await poll(() => top('smoother')).toBeCloseTo(16, 0); // its scroll-margin-top, 1rem
-    await contents.getByRole('link', { name: 'What goes wrong with direct-R' }).click();
-    await poll(() => top('direct-r')).toBeCloseTo(16, 0);
-    // A link in the text, to a part of section 2 from section 5.
-    await page.locator('#strange-movements a[href="#near-pi"]').click();
-    await poll(() => top('near-pi')).toBeCloseTo(0, 0);
-    await page.evaluate(() => window.scrollTo(0, 0));
-  });
-
   it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
     expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
       undefined,
@@ -92,6 +77,59 @@ describe('the write-up’s figures', () => {
     const note = page.locator('#re-deriving-note');
     expect(Number(await note.getAttribute('data-linear'))).toBeLessThan(1e-9);
     expect(Number(await note.getAttribute('data-four-point'))).toBeGreaterThan(1);
+  });
+
+  it('shows the whole focus ring of a control at the left edge of a section', async () => {
+    // A section clips what it paints (its content-visibility contains paint): the ring of the
+    // "Show it" button, flush with the section's left edge, is drawn in its clip margin.
+    const button = page.locator('#show-same-axis');
+    await button.focus();
+    await page.keyboard.press('Shift+Tab');
+    await page.keyboard.press('Tab');
+    expect(await button.evaluate((b) => b.matches(':focus-visible'))).toBe(true);
+    const box = await button.boundingBox();
+    const sectionLeft = await page.evaluate(
+      () => document.getElementById('subdivision').getBoundingClientRect().left,
+    );
+    expect(box.x - sectionLeft).toBeLessThan(1);
+    // The 5 px left of the button: the ring is 3 px wide, 2 px away from it.
+    const strip = await page.screenshot({
+      clip: { x: box.x - 5, y: box.y + 4, width: 5, height: box.height - 8 },
+    });
+    const ring = await button.evaluate(async (b, png) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${png}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      [c.width, c.height] = [img.width, img.height];
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      const data = ctx.getImageData(0, 0, c.width, c.height).data;
+      const [r, g, bl] = getComputedStyle(b).outlineColor.match(/\d+/g).map(Number);
+      let n = 0;
+      for (let k = 0; k < data.length; k += 4) {
+        if (Math.abs(data[k] - r) + Math.abs(data[k + 1] - g) + Math.abs(data[k + 2] - bl) < 60)
+          n++;
+      }
+      return { n, rows: c.height };
+    }, strip.toString('base64'));
+    expect(ring.n).toBeGreaterThanOrEqual(2 * ring.rows);
+    await button.blur();
+  });
+
+  it('lands on the target of every in-page link, though far sections were never rendered', async () => {
+    // Sections hold an estimated height until rendered: a jump must not land by the estimate.
+    const top = (id) =>
+      page.evaluate((sel) => document.getElementById(sel).getBoundingClientRect().top, id);
+    const contents = page.getByRole('navigation', { name: 'Sections' });
+    await contents.getByRole('link', { name: 'Smoother than 4-point' }).click();
+    await poll(() => top('smoother')).toBeCloseTo(16, 0); // its scroll-margin-top, 1rem
+    await contents.getByRole('link', { name: 'What goes wrong with direct-R' }).click();
+    await poll(() => top('direct-r')).toBeCloseTo(16, 0);
+    // A link in the text, to a part of section 2 from section 5.
+    await page.locator('#strange-movements a[href="#near-pi"]').click();
+    await poll(() => top('near-pi')).toBeCloseTo(0, 0);
+    await page.evaluate(() => window.scrollTo(0, 0));
   });
 
   it('quotes figures the page computed: 340° for a 20° turn, 7/16, and the near-π table', async () => {
