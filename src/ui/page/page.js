@@ -37,6 +37,7 @@ import {
 } from './figures/factTables.js';
 import { createGeodesicFigure } from './figures/geodesicFigure.js';
 import { createVelocityFigure } from './figures/velocityFigure.js';
+import { renderSectionsBeforeJumps } from './jumps.js';
 import { createPresentToggle } from './present.js';
 import { buildSections } from './sections/index.js';
 import { readSettings } from '../setup.js';
@@ -103,29 +104,6 @@ function halfTurnNote(halfTurns, n) {
     'them is almost ambiguous, so every scheme, SLERP and log-exp too, can swing round the ' +
     'other way at a small turn of either (shaded in the plots).'
   );
-}
-
-/**
- * The write-up's sections far from the viewport are skipped and hold an estimated height
- * (content-visibility: auto in src/styles/page.css), so a jump to an in-page link's target would
- * land where the estimates put it, sections away on a phone. Before the first jump (a link
- * followed by click or Enter, or a new #fragment in the address), every section is rendered
- * for good, one layout of the whole write-up, and the jump lands on its target.
- */
-function renderSectionsBeforeJumps(root) {
-  const renderAll = () => {
-    root.classList.add('sections-rendered');
-    document.removeEventListener('click', onClick, true);
-  };
-  const onClick = (event) => {
-    if (event.target instanceof Element && event.target.closest('a[href^="#"]')) renderAll();
-  };
-  document.addEventListener('click', onClick, true);
-  window.addEventListener('hashchange', () => {
-    if (root.classList.contains('sections-rendered')) return;
-    renderAll();
-    document.getElementById(decodeURIComponent(location.hash.slice(1)))?.scrollIntoView();
-  });
 }
 
 /**

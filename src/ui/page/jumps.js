@@ -1,0 +1,37 @@
+// Jumps within the write-up. Its sections far from the viewport are skipped and hold an
+// estimated height (content-visibility: auto in src/styles/page.css), so a jump to an in-page
+// link's target would land where the estimates put it, sections away on a phone.
+
+/** The element a `#fragment` names, or null (also for a fragment that is not valid %-encoding). */
+function targetOf(doc, hash) {
+  let id = hash.slice(1);
+  try {
+    id = decodeURIComponent(id);
+  } catch {
+    // Not %-encoded text: the id is the fragment as it is written.
+  }
+  return id ? doc.getElementById(id) : null;
+}
+
+/**
+ * Before the first jump (an in-page link followed by click or Enter, or a new #fragment in
+ * the address), renders every section of `root` for good (`root.sections-rendered`, one
+ * layout of the whole write-up), so that the jump lands on its target.
+ */
+export function renderSectionsBeforeJumps(root, { doc = document, win = window } = {}) {
+  const onClick = (event) => {
+    if (event.target?.closest?.('a[href^="#"]')) renderAll();
+  };
+  const onHashChange = () => {
+    renderAll();
+    // The browser has already scrolled by the estimates: scroll again, now that they are gone.
+    targetOf(doc, win.location.hash)?.scrollIntoView();
+  };
+  const renderAll = () => {
+    root.classList.add('sections-rendered');
+    doc.removeEventListener('click', onClick, true);
+    win.removeEventListener('hashchange', onHashChange);
+  };
+  doc.addEventListener('click', onClick, true);
+  win.addEventListener('hashchange', onHashChange);
+}

@@ -1,0 +1,73 @@
+import { describe, expect, it } from 'vitest';
+import { renderSectionsBeforeJumps } from '../../../src/ui/page/jumps.js';
+
+/** A write-up, its document (with elements by id) and its window, as plain event targets. */
+function fakePage(ids = []) {
+  const classes = new Set();
+  const root = { classList: { add: (c) => classes.add(c) } };
+  const scrolled = [];
+  const elements = new Map(ids.map((id) => [id, { scrollIntoView: () => scrolled.push(id) }]));
+  const doc = Object.assign(new EventTarget(), { getElementById: (id) => elements.get(id) ?? null }); // prettier-ignore
+  const win = Object.assign(new EventTarget(), { location: { hash: '' } });
+  renderSectionsBeforeJumps(root, { doc, win });
+  /** Dispatches a click whose target has `closest` answer `link`. */
+  const click = (link) => {
+    const event = new Event('click');
+    Object.defineProperty(event, 'target', { value: { closest: () => link } });
+    doc.dispatchEvent(event);
+  };
+  const hash = (value) => {
+    win.location.hash = value;
+    win.dispatchEvent(new Event('hashchange'));
+  };
+  return { rendered: () => classes.has('sections-rendered'), scrolled, click, hash };
+}
+
+describe('renderSectionsBeforeJumps', () => {
+  it('renders every section when an in-page link is followed, and not for other clicks', () => {
+    const page = fakePage();
+    page.click(null);
+    expect(page.rendered()).toBe(false);
+    page.click({ href: '#direct-r' });
+    expect(page.rendered()).toBe(true);
+    expect(page.scrolled).toEqual([]);
+  });
+
+  it('renders every section for a new #fragment, then scrolls to its target again', () => {
+    const page = fakePage(['near-pi']);
+    page.hash('#near-pi');
+    expect(page.rendered()).toBe(true);
+    expect(page.scrolled).toEqual(['near-pi']);
+  });
+
+  it('decodes a %-encoded fragment', () => {
+    const page = fakePage(['θ-notes']);
+    page.hash(`#${encodeURIComponent('θ-notes')}`);
+    expect(page.scrolled).toEqual(['θ-notes']);
+  });
+
+  it('takes a fragment that is not valid %-encoding as written, and does not throw', () => {
+    const page = fakePage(['%E0%A4%A']);
+    expect(() => page.hash('#%E0%A4%A')).not.toThrow();
+    expect(page.rendered()).toBe(true);
+    expect(page.scrolled).toEqual(['%E0%A4%A']);
+  });
+
+  it('scrolls nowhere for an empty fragment or one that names nothing', () => {
+    const empty = fakePage(['']);
+    empty.hash('#');
+    expect(empty.rendered()).toBe(true);
+    expect(empty.scrolled).toEqual([]);
+    const unknown = fakePage();
+    unknown.hash('#nowhere');
+    expect(unknown.scrolled).toEqual([]);
+  });
+
+  it('does its work once: later jumps are left to the browser', () => {
+    const page = fakePage(['problem', 'smoother']);
+    page.hash('#problem');
+    page.hash('#smoother');
+    page.click({ href: '#smoother' });
+    expect(page.scrolled).toEqual(['problem']);
+  });
+});
