@@ -12,6 +12,7 @@ import {
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from '../../../math/rotation.js';
+import { quatHalf, quatMultiply, quatNormalize } from '../../../math/quaternion.js';
 import { SIX_POINT_WEIGHTS } from '../../../math/rules.js';
 
 /** The B-spline's even rule (1, 6, 1)/8 and odd rule (1, 1)/2. */
@@ -42,20 +43,12 @@ function vectorAt(values, j, closed) {
   return mirror.map((x, c) => 2 * values[place.through][c] - x);
 }
 
-// Unit quaternions [w, x, y, z] of relative rotations, continued along the short arcs.
-const qmul = (a, b) => [
-  a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-  a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-  a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-  a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-];
-const conj = (q) => [q[0], -q[1], -q[2], -q[3]];
-const unit = (q) => {
-  const s = Math.hypot(q[0], q[1], q[2], q[3]);
-  return q.map((c) => c / s);
-};
+// Unit quaternions [w, x, y, z] of relative rotations, continued along the short arcs
+// (src/math/quaternion.js; a new Float64Array for each, as an explanation is built once).
+const qmul = (a, b) => quatMultiply(a, 0, b, 0, new Float64Array(4), 0);
+const conj = (q) => Float64Array.of(q[0], -q[1], -q[2], -q[3]);
 /** The short-arc (w ≥ 0) unit quaternion of Aᵀ B. */
-const arc = (A, B) => unit(Array.from(scaledQuaternionOfR(multiplyTransposeA(A, B), [0, 0, 0, 0])));
+const arc = (A, B) => quatNormalize(scaledQuaternionOfR(multiplyTransposeA(A, B), new Float64Array(4)), 0); // prettier-ignore
 /** The logarithm of a unit quaternion, |φ| < 2π (past π when w < 0: the continued branch). */
 const qlog = (q) => Array.from(quaternionToPhiUnchecked(q[0], q[1], q[2], q[3], [0, 0, 0]));
 
@@ -70,7 +63,7 @@ function along(rotations, closed, a, j) {
     const e = place.through;
     return qmul(along(rotations, closed, a, e), conj(along(rotations, closed, e, place.of)));
   }
-  let q = [1, 0, 0, 0];
+  let q = Float64Array.of(1, 0, 0, 0);
   const step = (k) => arc(rotations[wrap(k, n)], rotations[wrap(k + 1, n)]);
   if (j > a) for (let k = a; k < j; k++) q = qmul(q, step(k));
   else for (let k = a - 1; k >= j; k--) q = qmul(q, conj(step(k)));
@@ -111,7 +104,7 @@ export function explainSixPoint(scheme, previous, p, closed) {
   // log-exp-6: relative rotations from M, the outer ones continued along the arcs.
   const rotations = previous.rotations;
   const q = arc(rotations[p], rotations[wrap(p + 1, n)]);
-  const half = unit([1 + q[0], q[1], q[2], q[3]]); // the square root of R_pᵀ R_{p+1}
+  const half = quatHalf(q, 0, new Float64Array(4), 0); // the square root of R_pᵀ R_{p+1}
   const M = multiply(rotations[p], phiToR(qlog(half)));
   for (const [k, parent] of parents.entries()) {
     parent.relative = qlog(qmul(conj(half), along(rotations, closed, p, offsets[k])));
