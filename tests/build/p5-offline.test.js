@@ -15,6 +15,14 @@ describe('removeTranslationFetch', () => {
     expect(patched).toContain('static translationPromise = translationPromise;');
   });
 
+  it("removes p5's load-time use of localStorage (a probe write and an unguarded read)", () => {
+    const code = readFileSync(`${dist}/${fesFile}`, 'utf8');
+    expect(code).toContain('window.localStorage.getItem(');
+    const patched = removeTranslationFetch(code);
+    expect(patched).not.toMatch(/localStorage/);
+    expect(patched).not.toContain('storageAvailable("localStorage")');
+  });
+
   it('fails loudly when a p5 upgrade moves the code it patches', () => {
     expect(() => removeTranslationFetch('export const x = 1;')).toThrow(/check the p5 version/);
   });
