@@ -77,6 +77,9 @@ export const MESSAGES = Object.freeze({
   axisZero: () => 'The axis must not be zero.',
   angleNotNumber: () => 'The angle must be a finite number of degrees.',
   typedNotNumber: (text) => `${quote(text)} is not a number.`,
+  typedAmbiguous: (text) =>
+    `${quote(text)} could mean ${text.replace(/,/g, '')} or ${text.replace(',', '.')}: type it without the comma, or with a decimal point.`,
+  typedTooLarge: (text) => `${quote(text)} is too large.`,
   textEmpty: (what) => `${what} is empty.`,
   textTooLong: (what, length, most) =>
     `${what} is too large (${length} characters; at most ${most}).`,

@@ -18,11 +18,24 @@ const FIELDS = [
   { key: 'angle', label: 'angle (degrees)', group: 'angle', index: 0, digits: 1 },
 ];
 
-/** Parses a typed number ("1.5", "-2", "1e-3"; a comma is read as a decimal point), or NaN. */
-export function parseTypedNumber(text) {
-  const t = String(text).trim().replace(',', '.');
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t)) return NaN;
-  return Number(t);
+/** A number as typed: digits with one optional decimal point and an exponent. */
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+/** "1,000" and "-12,500": a thousands separator in English, a decimal comma elsewhere. */
+const THOUSANDS = /^[+-]?[1-9]\d{0,2},\d{3}$/;
+
+/**
+ * Reads a typed number ("1.5", "-2", "1e-3"; a comma is read as a decimal point, "0,25"):
+ * `{ value }`, or `{ problem }` with the sentence saying why it is not taken ("1,000" is
+ * refused because it reads as a thousand or as one).
+ */
+export function readTypedNumber(text) {
+  const typed = String(text).trim();
+  if (THOUSANDS.test(typed)) return { problem: MESSAGES.typedAmbiguous(typed) };
+  const t = typed.replace(',', '.');
+  if (!NUMBER.test(t)) return { problem: MESSAGES.typedNotNumber(typed) };
+  const value = Number(t);
+  if (!Number.isFinite(value)) return { problem: MESSAGES.typedTooLarge(typed) };
+  return { value };
 }
 
 /** A value rounded to `digits` decimals for a cell, with no "-0.00". */
@@ -88,17 +101,22 @@ export function createKeyframePanel(app, container, say) {
   /** Commits the text of one cell, once: nothing happens when it is what the cell shows. */
   function commit(i, field, input) {
     if (input.value === shownText.get(input)) return;
-    const value = parseTypedNumber(input.value);
+    // Read once: the update below redraws the table, this cell included.
+    const text = input.value.trim();
+    const { value, problem } = readTypedNumber(text);
     const name = `Keyframe ${i + 1} ${field.label}`;
     const kf = app.keyframes[i];
     const shown = displayValues(kf);
     const before = shown[field.group][field.index];
     const restore = () => show(input, field, before);
-    if (!Number.isFinite(value)) {
-      say(`${MESSAGES.typedNotNumber(input.value)} ${name} stays ${cellText(input, field, before)}.`, 'error'); // prettier-ignore
+    if (problem) {
+      say(`${problem} ${name} stays ${cellText(input, field, before)}.`, 'error');
       restore();
       return;
     }
+    const previous = typedText.get(input);
+    // Kept before the update, so that the redraw it causes shows the digits typed.
+    typedText.set(input, { text, value });
     try {
       if (field.group === 'position') {
         const position = kf.position.slice();
@@ -113,14 +131,15 @@ export function createKeyframePanel(app, container, say) {
       }
       // Show the value as stored: φ is kept with θ in [0°, 180°], so 200° reads back as 160°
       // about the opposite axis; a value kept as typed reads back as typed.
-      typedText.set(input, { text: input.value.trim(), value });
       const stored = displayValues(app.keyframes[i]);
       rows[i].inputs.forEach((other, k) => {
         const f = FIELDS[k];
         show(other, f, stored[f.group][f.index]);
       });
-      say(`Set ${name.toLowerCase()} to ${input.value.trim()}.`);
+      say(`Set ${name.toLowerCase()} to ${value}.`);
     } catch (err) {
+      if (previous) typedText.set(input, previous);
+      else typedText.delete(input);
       say(`${messageOf(err)} ${name} stays ${cellText(input, field, before)}.`, 'error');
       restore();
     }

@@ -1,20 +1,35 @@
 import { describe, expect, it } from 'vitest';
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../../src/state/keyframes.js';
 import { createStore } from '../../../src/state/store.js';
-import { formatCell, parseTypedNumber, textFor } from '../../../src/ui/controls/keyframePanel.js';
+import { formatCell, readTypedNumber, textFor } from '../../../src/ui/controls/keyframePanel.js';
 
-describe('parseTypedNumber', () => {
+describe('readTypedNumber', () => {
   it('reads every digit typed, a comma as a decimal point, and exponents', () => {
-    expect(parseTypedNumber('1.234567')).toBe(1.234567);
-    expect(parseTypedNumber(' 0,004 ')).toBe(0.004);
-    expect(parseTypedNumber('-2e-3')).toBe(-0.002);
-    expect(parseTypedNumber('33.33')).toBe(33.33);
+    expect(readTypedNumber('1.234567')).toEqual({ value: 1.234567 });
+    expect(readTypedNumber(' 0,004 ')).toEqual({ value: 0.004 });
+    expect(readTypedNumber('1,2345')).toEqual({ value: 1.2345 });
+    expect(readTypedNumber('-2e-3')).toEqual({ value: -0.002 });
+    expect(readTypedNumber('33.33')).toEqual({ value: 33.33 });
+    expect(readTypedNumber('5.')).toEqual({ value: 5 });
   });
 
-  it('refuses what is not a number', () => {
-    for (const text of ['', 'abc', '1.2.3', '--1', 'Infinity', '0x10']) {
-      expect(parseTypedNumber(text), text).toBeNaN();
+  it('refuses what is not a number, saying so', () => {
+    for (const text of ['', 'abc', '1.2.3', '--1', 'Infinity', '0x10', '1,5,5', '1.000,5']) {
+      expect(readTypedNumber(text), text).toEqual({ problem: `“${text}” is not a number.` });
     }
+  });
+
+  it('refuses a number too large for a float64 (1e999)', () => {
+    expect(readTypedNumber('1e999')).toEqual({ problem: '“1e999” is too large.' });
+  });
+
+  it('refuses a comma before three digits, which reads as a thousand or as one', () => {
+    expect(readTypedNumber('1,000').problem).toBe(
+      '“1,000” could mean 1000 or 1.000: type it without the comma, or with a decimal point.',
+    );
+    expect(readTypedNumber('-12,500').problem).toMatch(/could mean -12500 or -12\.500/);
+    // A leading zero cannot be a thousands separator's: 0,004 is taken.
+    expect(readTypedNumber('0,500')).toEqual({ value: 0.5 });
   });
 });
 
