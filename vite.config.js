@@ -1,10 +1,36 @@
 import { defineConfig } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
-  plugins: [p5Offline()],
+  plugins: [
+    p5Offline(),
+    // A service worker that precaches the built page, so that after one visit the page, the
+    // self-check (its workers and QuickJS's WebAssembly) and the recorder work with the
+    // network off, on a course site that sends no cache headers. A new build is offered, never
+    // forced: src/ui/offline/ registers the worker and shows the offer.
+    VitePWA({
+      // Workbox's production build, also when the browser tests build with NODE_ENV=test (its
+      // development build logs every request).
+      mode: 'production',
+      injectRegister: false,
+      registerType: 'prompt',
+      manifest: false,
+      workbox: {
+        // KaTeX's fonts come in three formats; browsers that run the page read the woff2 ones.
+        globPatterns: ['**/*.{html,js,css,svg,wasm,woff2}'],
+        // The sketch's chunk (p5) is about 0.8 MB; the default limit is 2 MiB.
+        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+        // A link (index.html?state=…, or the folder itself) is the same page.
+        navigateFallback: 'index.html',
+        cleanupOutdatedCaches: true,
+        clientsClaim: true,
+        inlineWorkboxRuntime: true,
+      },
+    }),
+  ],
   // The dev server would pre-bundle p5 without plugins, so p5 is served module by module
   // through them; its CommonJS dependencies still need pre-bundling to be importable.
   optimizeDeps: {

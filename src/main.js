@@ -20,6 +20,7 @@ import {
 import { loadPart } from './ui/lazy.js';
 import { browserStorage } from './state/storage.js';
 import { restoreSetup } from './ui/sharing/session.js';
+import { startOffline } from './ui/offline/index.js';
 
 const message = document.getElementById('app-message');
 /** Shows a short message under the sketch; kind 'error' marks a refusal. */
@@ -58,6 +59,11 @@ const input = followInput((next, previous) => {
 say(pointerHint(input));
 // A person who asked their system for reduced motion gets a still object until they press Play.
 if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches) app.pause();
+
+// Offline after one visit: the service worker precaches the built page after the first frame
+// (there is none on the dev server; MODE, not PROD, which follows NODE_ENV and so is false in
+// the build the browser tests make).
+if (import.meta.env.MODE === 'production') view.firstFrame.then(() => startOffline());
 
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
 // frame. The write-up comes at once after it (it goes on saving the setup), the self-check

@@ -28,13 +28,16 @@ export function launchBrowser() {
 /**
  * Options of a new browser context: a 1280 × 900 desktop at device scale 1 that asks for
  * reduced motion, so the page starts paused (tests that need playback press Play) and an
- * idle page leaves the two cores to the test; `extra` adds or overrides options.
+ * idle page leaves the two cores to the test; `extra` adds or overrides options. Service
+ * workers are blocked, as in a browser without them: each page load would otherwise fetch
+ * the whole page into a cache in the background; offline.e2e.js allows them.
  */
 export function contextOptions(extra = {}) {
   return {
     viewport: { width: 1280, height: 900 },
     deviceScaleFactor: 1,
     reducedMotion: 'reduce',
+    serviceWorkers: 'block',
     ...extra,
   };
 }

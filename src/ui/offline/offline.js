@@ -1,0 +1,81 @@
+// Offline after one visit: registers the service worker the build writes (vite.config.js,
+// VitePWA), which precaches the built page, and offers a newer version when the course site
+// has one. The offer is never forced: the person's setup and code are saved as they go, and
+// the page reloads only when they press Reload. Nothing is registered on the dev server,
+// from file:// or in a browser without service workers: the page then works as before.
+import { Workbox } from 'workbox-window';
+import { h } from '../dom.js';
+
+export const UPDATE_READY = 'A new version of this page is available.';
+export const UPDATED_ELSEWHERE =
+  'This page was updated in another tab; reload to use the new version here too.';
+/** Least time between two checks for a new version when the tab comes back into view. */
+export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
+
+/**
+ * Registers `./sw.js` (relative to the page, so it works from any sub-folder) and shows the
+ * update offer in a status element added to `parent`. Returns `{ workbox, notice }`, or null
+ * when nothing was registered. `reload` and `createWorkbox` are replaced in tests.
+ */
+export function startOffline({
+  parent = document.body,
+  location = window.location,
+  serviceWorker = navigator.serviceWorker,
+  reload = () => location.reload(),
+  createWorkbox = (url) => new Workbox(url),
+  now = () => performance.now(),
+} = {}) {
+  if (!serviceWorker || !/^https?:$/.test(location.protocol)) return null;
+  const workbox = createWorkbox('./sw.js');
+  const text = h('span', { class: 'update-notice-text' });
+  const later = h('button', { type: 'button', text: 'Later', onclick: () => hide() });
+  const update = h('button', { type: 'button', text: 'Reload', onclick: () => accept() });
+  const notice = h('div', { class: 'update-notice', role: 'status', hidden: true }, [
+    text,
+    update,
+    later,
+  ]);
+  parent.append(notice);
+  /** 'none' | 'offered' | 'accepted' | 'elsewhere' */
+  let state = 'none';
+
+  function show(sentence) {
+    text.textContent = sentence;
+    notice.hidden = false;
+  }
+  function hide() {
+    notice.hidden = true;
+  }
+  function accept() {
+    if (state === 'offered') {
+      state = 'accepted';
+      update.disabled = true;
+      // The waiting worker takes over; 'controlling' below then reloads this tab.
+      workbox.messageSkipWaiting();
+    } else reload();
+  }
+
+  workbox.addEventListener('waiting', () => {
+    if (state !== 'none') return;
+    state = 'offered';
+    show(UPDATE_READY);
+  });
+  workbox.addEventListener('controlling', (event) => {
+    if (state === 'accepted') reload();
+    else if (event.isUpdate || event.isExternal) {
+      // Another tab took the new version: this one runs the old code, whose lazy parts the
+      // new cache no longer holds.
+      state = 'elsewhere';
+      show(UPDATED_ELSEWHERE);
+    }
+  });
+  let checkedAt = now();
+  document.addEventListener('visibilitychange', () => {
+    if (document.visibilityState !== 'visible' || now() - checkedAt < CHECK_INTERVAL_MS) return;
+    checkedAt = now();
+    workbox.update().catch(() => {});
+  });
+  // A registration that fails (storage blocked, a broken sw.js) leaves the page as it is.
+  workbox.register().catch(() => {});
+  return { workbox, notice };
+}
