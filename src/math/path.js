@@ -186,34 +186,79 @@ export function validateScheme(scheme) {
  * Returns the dense frames of `keyframes` ([{ position: [x, y, z], rotation: R }]):
  * { positions, rotations, positionData, rotationData, count, step, scheme, levels, closed },
  * with (n − 1)·2^levels + 1 frames (n·2^levels when closed); `step` is the parameter step
- * between frames in keyframe units. Throws a clear Error for bad input.
+ * between frames in keyframe units. Throws a clear Error for bad input. With `keep`, the
+ * frames also keep every level, so that densifyUpdate can recompute only what a change of one
+ * keyframe reaches (the levels cost about as much memory again as the frames).
  * @param {Keyframe[]} keyframes
- * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean }} [options]
- *   scheme and levels are required (checked here)
+ * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean,
+ *   keep?: boolean }} [options] scheme and levels are required (checked here)
  * @returns {Frames}
  */
-export function densify(keyframes, { scheme, levels, tension, closed = false } = {}) {
+export function densify(keyframes, { scheme, levels, tension, closed = false, keep = false } = {}) {
   validateScheme(scheme);
   validateLevels(levels);
   validateKeyframes(keyframes, { closed });
   const w = validateTension(tension);
-  const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
-  const rotationWeight = scheme === 'linear' ? 0 : w;
-
   const n0 = keyframes.length;
-  const keyPos = new Float64Array(n0 * 3);
-  const keyRot = new Float64Array(n0 * 9);
-  keyframes.forEach((k, i) => {
-    keyPos.set(k.position, i * 3);
-    keyRot.set(k.rotation, i * 9);
-  });
-  const n = frameCount(n0, levels, closed);
-  const pos = densifyPositions(keyPos, n0, scheme, positionWeight, levels, closed);
-  const rot = densifyRotations(keyRot, n0, scheme, rotationWeight, levels, closed);
+  const path = createLevels(scheme, levels, closed, w, n0, keep);
+  keyframes.forEach((k, i) => path.setKeyframe(i, k));
+  path.run(ALL, ALL);
+  return framesOf(path, keep ? path : null);
+}
 
+/**
+ * The frames of `keyframes` after a change of one keyframe from those of `previous` (made by
+ * densify or densifyUpdate with `keep`, same scheme, levels, tension and closedness, and as
+ * many keyframes): bit for bit the frames densify gives, with only the frames the changed
+ * keyframe reaches recomputed, level by level. The result carries `changed`, the frame ranges
+ * [from, to] (inclusive) that differ from `previous`, or null when all may. `previous` keeps
+ * its own arrays but can no longer be updated. Returns null when no local update applies (the
+ * settings differ, another count, more than one keyframe changed, or `previous` was not kept):
+ * call densify then. Throws a clear Error for bad input and changes nothing.
+ * @param {Frames} previous
+ * @param {Keyframe[]} keyframes
+ * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean }} [options]
+ * @returns {Frames | null}
+ */
+export function densifyUpdate(
+  previous,
+  keyframes,
+  { scheme, levels, tension, closed = false } = {},
+) {
+  const path = kept.get(previous);
+  if (!path || scheme !== path.scheme || levels !== path.levels || closed !== path.closed) return null; // prettier-ignore
+  if (validateTension(tension) !== path.w || keyframes?.length !== path.n0) return null;
+  validateKeyframes(keyframes, { closed });
+  let index = -1;
+  for (let i = 0; i < path.n0; i++) {
+    if (path.holdsPosition(i, keyframes[i]) && path.holdsRotation(i, keyframes[i])) continue;
+    if (index >= 0) return null;
+    index = i;
+  }
+  kept.delete(previous);
+  if (index < 0) return framesOf(path, path, []);
+  const moved = !path.holdsPosition(index, keyframes[index]);
+  const turned = !path.holdsRotation(index, keyframes[index]);
+  path.copyOutputs();
+  path.setKeyframe(index, keyframes[index]);
+  const at = { lo: index, hi: index };
+  const changed = path.run(moved ? at : null, turned ? at : null);
+  return framesOf(path, path, changed);
+}
+
+/** The kept levels of frames made with `keep` (the latest frames of each only). */
+const kept = new WeakMap();
+
+/** The level ranges "every frame". */
+const ALL = Object.freeze({ lo: -Infinity, hi: Infinity });
+
+function framesOf(path, keep, changed = null) {
+  const n = path.count;
+  const pos = path.positionOutput();
+  const rot = path.rotationOutput();
   // The per-frame views are made on first use: the sketch reads the flat data directly.
   let positions, rotations;
-  return {
+  const frames = {
     get positions() {
       return (positions ??= views(pos, 3, n));
     },
@@ -223,11 +268,14 @@ export function densify(keyframes, { scheme, levels, tension, closed = false } =
     positionData: pos,
     rotationData: rot,
     count: n,
-    step: 1 / 2 ** levels,
-    scheme,
-    levels,
-    closed,
+    step: 1 / 2 ** path.levels,
+    scheme: path.scheme,
+    levels: path.levels,
+    closed: path.closed,
+    changed,
   };
+  if (keep) kept.set(frames, keep);
+  return frames;
 }
 
 function views(data, dim, n) {
@@ -237,8 +285,8 @@ function views(data, dim, n) {
 }
 
 /**
- * Scratch buffers, grown as needed and reused across levels and calls: densify allocates
- * only its two outputs (and small arrays near open ends of the wide rules).
+ * Scratch buffers, grown as needed and reused across levels and calls: densify without `keep`
+ * allocates only its two outputs (and small arrays near open ends of the wide rules).
  */
 const scratch = { a: new Float64Array(0), b: new Float64Array(0), c: new Float64Array(0) };
 
@@ -249,48 +297,10 @@ function grown(name, length) {
 
 /** The position steps of the schemes whose rule is not the 4-point family's. */
 const POSITION_STEP = {
-  'six-point': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
-  'log-exp-6': (src, n, dim, _w, closed, out) => sixPointFlat(src, n, dim, closed, out),
-  'b-spline': (src, n, dim, _w, closed, out) => bSplineFlat(src, n, dim, closed, out),
+  'six-point': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
+  'log-exp-6': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
+  'b-spline': (src, n, dim, _w, closed, out, lo, hi) => bSplineFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
 };
-
-/**
- * Runs `levels` steps of `step(src, n, dim, w, closed, out)` on n0 values of `dim` numbers,
- * between two scratch buffers, the last level into a new array, which it returns.
- */
-function levelsOf(step, values, n0, dim, w, levels, closed, names = ['a', 'b']) {
-  const total = frameCount(n0, levels, closed);
-  let src = values;
-  let n = n0;
-  for (let level = 0; level < levels; level++) {
-    const count = subdividedCount(n, closed);
-    const out = level === levels - 1 ? new Float64Array(total * dim) : grown(names[level % 2], count * dim); // prettier-ignore
-    step(src, n, dim, w, closed, out);
-    src = out;
-    n = count;
-  }
-  return levels === 0 ? values : src;
-}
-
-function densifyPositions(keyPos, n0, scheme, w, levels, closed) {
-  return levelsOf(POSITION_STEP[scheme] ?? subdivideFlat, keyPos, n0, 3, w, levels, closed);
-}
-
-function densifyRotations(keyRot, n0, scheme, w, levels, closed) {
-  if (levels === 0) return keyRot;
-  if (scheme === 'direct-r') return levelsOf(subdivideFlat, keyRot, n0, 9, w, levels, closed);
-  const rot = PHI_RULE[scheme]
-    ? phiLevels(keyRot, n0, PHI_RULE[scheme], w, levels, closed)
-    : quaternionLevels(keyRot, n0, QUATERNION_STEP[scheme], w, levels, closed);
-  // The keyframes stay exactly (the B-spline keeps only its open ends): their matrices are
-  // copied rather than rebuilt from φ or q, which would change them by rounding.
-  const stride = 2 ** levels;
-  for (let i = 0; i < n0; i++) {
-    if (scheme === 'b-spline' && (closed || (i > 0 && i < n0 - 1))) continue;
-    for (let k = 0; k < 9; k++) rot[i * stride * 9 + k] = keyRot[i * 9 + k];
-  }
-  return rot;
-}
 
 /** The rules on φ of the φ-schemes, as steps on n vectors of 3 numbers. */
 const PHI_RULE = {
@@ -299,93 +309,305 @@ const PHI_RULE = {
   'six-point': POSITION_STEP['six-point'],
 };
 
+/** The rotation rules' steps on unit quaternions (rules.js). */
+const QUATERNION_STEP = {
+  slerp: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
+  'log-exp': (Q, A, n, w, closed, out, lo, hi) =>
+    relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out, lo, hi),
+  'log-exp-6': (Q, A, n, _w, closed, out, lo, hi) =>
+    relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out, lo, hi),
+  'b-spline': (Q, A, n, _w, closed, out, lo, hi) =>
+    bSplineQuaternionStep(Q, A, n, closed, out, lo, hi),
+};
+
+/**
+ * How far a scheme's rotation rule reads on each side: the frames made from frame i (2i and
+ * 2i + 1 of the next level) read frames i − r … i + 1 + r of a level (and, for the
+ * relative-rotation rules, the intervals i − r … i + r), ends clamped, reflected or wrapped.
+ * Linear and SLERP read i and i + 1 (subdivideFlat's linear midpoints read no more); the
+ * 4-point rules i − 1 … i + 2, also at tension 0; the 6-point rules i − 2 … i + 3; the
+ * B-spline i − 1 … i + 1 (its moved frame 2i) and i, i + 1 (its midpoint). The positions of
+ * each scheme read as far as its rotations do. The tests check every scheme's local updates
+ * against densify bit for bit.
+ */
+const REACH = {
+  linear: 0,
+  'four-point': 1,
+  'direct-r': 1,
+  slerp: 0,
+  'log-exp': 1,
+  'six-point': 2,
+  'log-exp-6': 2,
+  'b-spline': 1,
+};
+
 /**
  * Below this |φ| a frame's φ is its own principal logarithm: log(exp(φ)) = φ to rounding,
  * far from the half turn where RToPhi would wrap it or flip its sign.
  */
 const PRINCIPAL_PHI = Math.PI - 1e-6;
 
-/**
- * The seed's method, R → φ, the rule on φ, φ → R for the new frames at every level, done
- * without the matrices in between: each frame keeps the φ it was made from (C, the
- * keyframes' RToPhi), and a level's rule reads the principal φ of every frame, log(exp(C)),
- * which is C itself below PRINCIPAL_PHI; only frames near or past a half turn go through the
- * matrix, as before. The matrices are built once at the end, R = exp(C), the same matrices
- * as each level's φ → R gave.
- */
-function phiLevels(keyRot, n0, rule, w, levels, closed) {
-  const total = frameCount(n0, levels, closed);
-  let made = grown('a', total * 3);
-  let next = grown('b', total * 3);
-  const principal = grown('c', total * 3);
-  for (let i = 0; i < n0; i++) RToPhiUnchecked(keyRot, made, i * 9, i * 3);
-  let n = n0;
-  for (let level = 0; level < levels; level++) {
-    const stride = 2 ** level;
-    for (let i = 0; i < n; i++) {
-      const o = i * 3;
-      const x = made[o], y = made[o + 1], z = made[o + 2]; // prettier-ignore
-      if (x * x + y * y + z * z < PRINCIPAL_PHI * PRINCIPAL_PHI || i % stride === 0) {
-        // Keyframes hold RToPhi of their matrix already.
-        principal[o] = x;
-        principal[o + 1] = y;
-        principal[o + 2] = z;
-      } else {
-        phiToRUnchecked(x, y, z, rotScratch);
-        RToPhiUnchecked(rotScratch, principal, 0, o);
-      }
-    }
-    rule(principal, n, 3, w, closed, next);
-    for (let i = 0; i < n; i++) {
-      next[6 * i] = made[3 * i];
-      next[6 * i + 1] = made[3 * i + 1];
-      next[6 * i + 2] = made[3 * i + 2];
-    }
-    [made, next] = [next, made];
-    n = subdividedCount(n, closed);
-  }
-  const rot = new Float64Array(total * 9);
-  for (let k = 0; k < total; k++) {
-    phiToRUnchecked(made[3 * k], made[3 * k + 1], made[3 * k + 2], rot, k * 9);
-  }
-  return rot;
-}
-
 const rotScratch = new Float64Array(9);
 
-/** The rotation rules' steps on unit quaternions (rules.js). */
-const QUATERNION_STEP = {
-  slerp: (Q, _A, n, _w, closed, out) => slerpQuaternionStep(Q, n, closed, out),
-  'log-exp': (Q, A, n, w, closed, out) =>
-    relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out),
-  'log-exp-6': (Q, A, n, _w, closed, out) =>
-    relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out),
-  'b-spline': (Q, A, n, _w, closed, out) => bSplineQuaternionStep(Q, A, n, closed, out),
-};
+/**
+ * The levels of one densify: for each level, the positions and the rotations in the form the
+ * scheme's rule works on, each level's made from the one before by `run`, for every frame or
+ * only those a change reaches. How the rotations run:
+ *   - direct-r: the nine entries, as the positions;
+ *   - the φ-schemes: the seed's method, R → φ, the rule on φ, φ → R for the new frames at
+ *     every level, done without the matrices in between: each frame keeps the φ it was made
+ *     from (made; the keyframes' RToPhi), and a level's rule reads the principal φ of every
+ *     frame, log(exp(made)), which is made itself below PRINCIPAL_PHI; only frames near or
+ *     past a half turn go through the matrix. R = exp(made) at the end, the same matrices as
+ *     each level's φ → R gave;
+ *   - the relative-rotation schemes: unit quaternions (Shepperd's method for the keyframes,
+ *     rotation.js) and the short arcs between them (adjacentQuaternions), the matrices once
+ *     at the end.
+ * The keyframes' matrices are copied into the output, never rebuilt from φ or q, which would
+ * change them by rounding (the B-spline keeps only its open ends). Without `keep` the inner
+ * levels live in shared scratch buffers and only the outputs are new.
+ */
+function createLevels(scheme, levels, closed, w, n0, keep) {
+  const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
+  const rotationWeight = scheme === 'linear' ? 0 : w;
+  const reach = REACH[scheme];
+  const counts = [n0];
+  for (let level = 0; level < levels; level++) counts.push(subdividedCount(counts[level], closed));
+  const count = counts[levels];
+  const kind = scheme === 'direct-r' ? 'entries' : PHI_RULE[scheme] ? 'phi' : 'quaternion';
+  // Level arrays: kept ones are allocated once; otherwise the inner levels alternate between
+  // two scratch buffers and only the last (an output) is new.
+  const level = (l, dim) => {
+    if (keep || l === 0 || l === levels) return new Float64Array(counts[l] * dim);
+    return grown(l % 2 ? 'a' : 'b', counts[l] * dim);
+  };
+  const inner = (l, dim) => (keep ? new Float64Array(counts[l] * dim) : grown('c', counts[l] * dim)); // prettier-ignore
+  let keyRot = new Float64Array(n0 * 9);
+  const pos = [];
+  const rot = [];
+  const aux = [];
+  let rotOut = null;
+  const rotDim = kind === 'entries' ? 9 : kind === 'phi' ? 3 : 4;
+  const positionStep = POSITION_STEP[scheme] ?? subdivideFlat;
+
+  function allocate(list, dim) {
+    for (let l = 0; l <= levels; l++) list.push(keep || l === 0 ? level(l, dim) : null);
+  }
+  allocate(pos, 3);
+  allocate(rot, rotDim);
+  if (kind !== 'entries') {
+    for (let l = 0; l < levels; l++) aux.push(keep ? inner(l, kind === 'phi' ? 3 : 4) : null);
+  }
+
+  /** The level arrays of a channel at l, made on first use without `keep`. */
+  const at = (list, l, dim) => (list[l] ??= level(l, dim));
+  const auxAt = (l) => aux[l] ?? inner(l, kind === 'phi' ? 3 : 4);
+
+  /**
+   * Runs the levels of one channel (`list`, `dim` numbers a frame) from the frames `range`
+   * of level 0 that changed: `stepLevel(l, n, changed, parts, out)` makes the frames of level
+   * l + 1 from frames `parts` ([lo, hi] ranges) of level l, whose frames `changed` changed.
+   * Returns the changed frames of the last level.
+   */
+  function runLevels(list, dim, range, stepLevel) {
+    let changed = range;
+    for (let l = 0; l < levels; l++) {
+      const n = counts[l];
+      const made = spread(changed, n, closed, reach);
+      stepLevel(l, n, changed, segments(made, n, closed), at(list, l + 1, dim));
+      changed = doubled(made, changed, n, closed);
+    }
+    return changed;
+  }
+
+  const runPositions = (range) =>
+    runLevels(pos, 3, range, (l, n, _changed, parts, out) => {
+      for (const [lo, hi] of parts) positionStep(pos[l], n, 3, positionWeight, closed, out, lo, hi); // prettier-ignore
+    });
+
+  const runEntries = (range) =>
+    runLevels(rot, 9, range, (l, n, _changed, parts, out) => {
+      for (const [lo, hi] of parts) subdivideFlat(rot[l], n, 9, rotationWeight, closed, out, lo, hi); // prettier-ignore
+    });
+
+  const runPhi = (range) =>
+    runLevels(rot, 3, range, (l, n, changed, parts, next) => {
+      const stride = 2 ** l;
+      const made = rot[l];
+      const principal = auxAt(l);
+      for (const [lo, hi] of segments(keep ? changed : ALL, n, closed)) {
+        for (let i = lo; i <= hi; i++) {
+          const o = i * 3;
+          const x = made[o], y = made[o + 1], z = made[o + 2]; // prettier-ignore
+          if (x * x + y * y + z * z < PRINCIPAL_PHI * PRINCIPAL_PHI || i % stride === 0) {
+            // Keyframes hold RToPhi of their matrix already.
+            principal[o] = x;
+            principal[o + 1] = y;
+            principal[o + 2] = z;
+          } else {
+            phiToRUnchecked(x, y, z, rotScratch);
+            RToPhiUnchecked(rotScratch, principal, 0, o);
+          }
+        }
+      }
+      for (const [lo, hi] of parts) {
+        PHI_RULE[scheme](principal, n, 3, rotationWeight, closed, next, lo, hi);
+        for (let i = lo; i <= hi; i++) {
+          next[6 * i] = made[3 * i];
+          next[6 * i + 1] = made[3 * i + 1];
+          next[6 * i + 2] = made[3 * i + 2];
+        }
+      }
+    });
+
+  const runQuaternions = (range) =>
+    runLevels(rot, 4, range, (l, n, changed, parts, next) => {
+      const A = auxAt(l);
+      // Interval j joins frames j and j + 1: those after a changed frame or ending at one.
+      const intervals = changed === ALL ? ALL : { lo: changed.lo - 1, hi: changed.hi };
+      for (const [lo, hi] of segments(keep ? intervals : ALL, n, closed)) {
+        adjacentQuaternions(rot[l], n, closed, A, lo, hi);
+      }
+      for (const [lo, hi] of parts) {
+        QUATERNION_STEP[scheme](rot[l], A, n, rotationWeight, closed, next, lo, hi);
+      }
+    });
+
+  /** Writes the output matrices of the frames in `range` (last level) from the rule's values. */
+  function finishRotations(range) {
+    const values = rot[levels];
+    rotOut ??= new Float64Array(count * 9);
+    for (const [lo, hi] of segments(range, count, closed)) {
+      if (kind === 'phi') {
+        for (let k = lo; k <= hi; k++) {
+          phiToRUnchecked(values[3 * k], values[3 * k + 1], values[3 * k + 2], rotOut, k * 9);
+        }
+      } else {
+        for (let k = lo; k <= hi; k++) quatToR(values, k * 4, rotOut, k * 9);
+      }
+    }
+    copyKeyframeMatrices(range);
+  }
+
+  function copyKeyframeMatrices(range) {
+    const stride = 2 ** levels;
+    const out = kind === 'entries' ? rot[levels] : rotOut;
+    for (let i = 0; i < n0; i++) {
+      if (scheme === 'b-spline' && (closed || (i > 0 && i < n0 - 1))) continue;
+      if (!inRange(range, i * stride, count, closed)) continue;
+      for (let k = 0; k < 9; k++) out[i * stride * 9 + k] = keyRot[i * 9 + k];
+    }
+  }
+
+  /** Whether every number of `k`'s position is the one held for keyframe i (−0 is not 0). */
+  function holds(data, o, values, length) {
+    for (let d = 0; d < length; d++) if (!Object.is(data[o + d], values[d])) return false;
+    return true;
+  }
+
+  return {
+    scheme,
+    levels,
+    closed,
+    w,
+    n0,
+    count,
+    /** Puts keyframe i in level 0: its position, its matrix and the rule's values of it. */
+    setKeyframe(i, k) {
+      pos[0].set(k.position, i * 3);
+      keyRot.set(k.rotation, i * 9);
+      if (kind === 'entries') rot[0].set(k.rotation, i * 9);
+      else if (kind === 'phi') RToPhiUnchecked(keyRot, rot[0], i * 9, i * 3);
+      else {
+        scaledQuaternionOfR(keyRot, rotScratch, i * 9);
+        for (let c = 0; c < 4; c++) rot[0][i * 4 + c] = rotScratch[c];
+        quatNormalize(rot[0], i * 4);
+      }
+    },
+    holdsPosition: (i, k) => holds(pos[0], i * 3, k.position, 3),
+    holdsRotation: (i, k) => holds(keyRot, i * 9, k.rotation, 9),
+    /**
+     * Recomputes the levels from the keyframes whose position changed (`moved`, a range of
+     * keyframes, ALL or null) and whose rotation changed (`turned`); returns the changed
+     * frame ranges [[from, to], …] of the output.
+     */
+    run(moved, turned) {
+      const changedPositions = moved && levels > 0 ? runPositions(moved) : moved;
+      let changedRotations = turned;
+      if (turned && levels > 0) {
+        if (kind === 'entries') {
+          changedRotations = runEntries(turned);
+          copyKeyframeMatrices(changedRotations);
+        } else {
+          changedRotations = kind === 'phi' ? runPhi(turned) : runQuaternions(turned);
+          finishRotations(changedRotations);
+        }
+      }
+      return [
+        ...segments(changedPositions, count, closed),
+        ...segments(changedRotations, count, closed),
+      ];
+    },
+    /** Gives the outputs new arrays (copies), so that the frames made before keep theirs. */
+    copyOutputs() {
+      pos[levels] = pos[levels].slice();
+      if (levels === 0) {
+        keyRot = keyRot.slice();
+        rot[0] = rot[0].slice();
+      } else if (kind === 'entries') rot[levels] = rot[levels].slice();
+      else rotOut = rotOut.slice();
+    },
+    positionOutput: () => pos[levels],
+    /** The output matrices: direct-r's entries, the keyframes' own at level 0, or rotOut. */
+    rotationOutput: () => (levels === 0 ? keyRot : kind === 'entries' ? rot[levels] : rotOut),
+  };
+}
 
 /**
- * The relative-rotation schemes on unit quaternions from level to level (quaternion.js):
- * the keyframes' quaternions (Shepperd's method, rotation.js), `levels` steps, and the
- * matrices once at the end.
+ * The frames i whose made frames (2i and 2i + 1 of the next level) can change when the frames
+ * in `range` of a level of n change, for a rule of reach r (REACH); ALL, or a range in
+ * unwrapped indices (taken mod n when closed), clamped to the level when open.
  */
-function quaternionLevels(keyRot, n0, step, w, levels, closed) {
-  const total = frameCount(n0, levels, closed);
-  let Q = grown('a', total * 4);
-  let next = grown('b', total * 4);
-  const A = grown('c', total * 4);
-  for (let i = 0; i < n0; i++) {
-    scaledQuaternionOfR(keyRot, rotScratch, i * 9);
-    for (let c = 0; c < 4; c++) Q[i * 4 + c] = rotScratch[c];
-    quatNormalize(Q, i * 4);
-  }
-  let n = n0;
-  for (let level = 0; level < levels; level++) {
-    adjacentQuaternions(Q, n, closed, A);
-    step(Q, A, n, w, closed, next);
-    [Q, next] = [next, Q];
-    n = subdividedCount(n, closed);
-  }
-  const rot = new Float64Array(total * 9);
-  for (let k = 0; k < total; k++) quatToR(Q, k * 4, rot, k * 9);
-  return rot;
+function spread(range, n, closed, reach) {
+  if (range === null || range === ALL) return range;
+  const lo = range.lo - 1 - reach;
+  const hi = range.hi + reach;
+  if (closed) return hi - lo + 1 >= n ? ALL : { lo, hi };
+  return { lo: Math.max(0, lo), hi: Math.min(n - 1, hi) };
+}
+
+/**
+ * The frames of the next level that can change when the frames `changed` of a level of n
+ * changed and the frames `spread` of it (spread(changed)) are made again: the odd frames
+ * between them, and the even ones (copies) from `changed` (the B-spline moves its even frames
+ * too, but never beyond the odd ones around them).
+ */
+function doubled(spread, changed, n, closed) {
+  if (spread === null || spread === ALL) return spread;
+  const lo = spread.lo < changed.lo ? 2 * spread.lo + 1 : 2 * changed.lo;
+  const hi = 2 * spread.hi + 1;
+  const next = subdividedCount(n, closed);
+  if (closed) return hi - lo + 1 >= next ? ALL : { lo, hi };
+  return { lo, hi: Math.min(next - 1, hi) };
+}
+
+/** A range of a level of n as plain index ranges [lo, hi] within 0 … n − 1 (none for null). */
+function segments(range, n, closed) {
+  if (range === null) return [];
+  if (range === ALL) return [[0, n - 1]];
+  if (!closed) return range.lo <= range.hi ? [[range.lo, range.hi]] : [];
+  const shift = Math.floor(range.lo / n) * n;
+  const lo = range.lo - shift;
+  const hi = range.hi - shift;
+  return hi < n
+    ? [[lo, hi]]
+    : [
+        [lo, n - 1],
+        [0, hi - n],
+      ];
+}
+
+/** Whether frame k of a level of n is in `range`. */
+function inRange(range, k, n, closed) {
+  return segments(range, n, closed).some(([lo, hi]) => k >= lo && k <= hi);
 }

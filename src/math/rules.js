@@ -86,19 +86,25 @@ const ghost = new Float64Array(16);
 /**
  * One step of the 6-point rule on n vectors of `dim` numbers (dim ≤ 16), flat in src, into
  * out (2n − 1 values, 2n closed). No checks.
+ * With `lo` and `hi`, only the values made from frame i for lo ≤ i ≤ hi are written (out[2i]
+ * and, where an interval follows i, out[2i + 1]), by the same arithmetic as a whole step
+ * (densify's local updates, path.js).
  * @template {Float64Array} T
  * @param {Float64Array} src
  * @param {number} n
  * @param {number} dim
  * @param {boolean} closed
  * @param {T} out
+ * @param {number} [lo]
+ * @param {number} [hi]
  * @returns {T}
  */
-export function sixPointFlat(src, n, dim, closed, out) {
-  const m = closed ? n : n - 1;
+export function sixPointFlat(src, n, dim, closed, out, lo = 0, hi = n - 1) {
+  const last = Math.min(hi, closed ? n - 1 : n - 2);
   const [w0, w1, w2] = SIX_POINT_WEIGHTS;
-  for (let i = 0; i < n; i++) for (let d = 0; d < dim; d++) out[2 * i * dim + d] = src[i * dim + d];
-  for (let i = 0; i < m; i++) {
+  for (let i = lo; i <= hi; i++)
+    for (let d = 0; d < dim; d++) out[2 * i * dim + d] = src[i * dim + d];
+  for (let i = lo; i <= last; i++) {
     const o = (2 * i + 1) * dim;
     if (i >= 2 && i + 3 < n) {
       // The interior: all six neighbours are real, open or closed; the weights are symmetric.
@@ -125,16 +131,21 @@ export function sixPointFlat(src, n, dim, closed, out) {
 /**
  * One step of the cubic B-spline rule on n vectors of `dim` numbers (dim ≤ 16), flat in src,
  * into out (2n − 1 values, 2n closed). No checks.
+ * With `lo` and `hi`, only the values made from frame i for lo ≤ i ≤ hi are written (out[2i]
+ * and, where an interval follows i, out[2i + 1]), by the same arithmetic as a whole step
+ * (densify's local updates, path.js).
  * @template {Float64Array} T
  * @param {Float64Array} src
  * @param {number} n
  * @param {number} dim
  * @param {boolean} closed
  * @param {T} out
+ * @param {number} [lo]
+ * @param {number} [hi]
  * @returns {T}
  */
-export function bSplineFlat(src, n, dim, closed, out) {
-  for (let i = 0; i < n; i++) {
+export function bSplineFlat(src, n, dim, closed, out, lo = 0, hi = n - 1) {
+  for (let i = lo; i <= hi; i++) {
     const o = 2 * i * dim;
     const p = i * dim;
     if (closed || (i > 0 && i < n - 1)) {
@@ -161,16 +172,20 @@ export function bSplineFlat(src, n, dim, closed, out) {
 
 /**
  * Writes the short-arc quaternions (w ≥ 0) of R_iᵀ R_{i+1} of n frames into A, one an
- * interval (n − 1 open, n closed), and returns the number of intervals.
+ * interval (n − 1 open, n closed), and returns the number of intervals. With `lo` and `hi`,
+ * only the intervals i with lo ≤ i ≤ hi.
  * @param {Float64Array} Q
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} A
+ * @param {number} [lo]
+ * @param {number} [hi]
  * @returns {number}
  */
-export function adjacentQuaternions(Q, n, closed, A) {
+export function adjacentQuaternions(Q, n, closed, A, lo = 0, hi = n - 1) {
   const m = closed ? n : n - 1;
-  for (let i = 0; i < m; i++) quatShortRelative(Q, i * 4, Q, wrapNear(i + 1, n) * 4, A, i * 4);
+  const last = Math.min(hi, m - 1);
+  for (let i = lo; i <= last; i++) quatShortRelative(Q, i * 4, Q, wrapNear(i + 1, n) * 4, A, i * 4);
   return m;
 }
 
@@ -230,9 +245,9 @@ function midpoint(Q, n, i, out, k) {
   quatNormalize(out, o);
 }
 
-/** Copies the n quaternions of Q to the even frames of out. */
-function copyEven(Q, n, out) {
-  for (let i = 0; i < n; i++) {
+/** Copies quaternions lo … hi of Q to the even frames of out. */
+function copyEven(Q, lo, hi, out) {
+  for (let i = lo; i <= hi; i++) {
     const a = i * 4;
     const b = 2 * a;
     out[b] = Q[a];
@@ -249,12 +264,14 @@ function copyEven(Q, n, out) {
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} out
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [hi]
  * @returns {Float64Array}
  */
-export function slerpQuaternionStep(Q, n, closed, out) {
-  copyEven(Q, n, out);
-  const m = closed ? n : n - 1;
-  for (let i = 0; i < m; i++) midpoint(Q, n, i, out, 2 * i + 1);
+export function slerpQuaternionStep(Q, n, closed, out, lo = 0, hi = n - 1) {
+  copyEven(Q, lo, hi, out);
+  const last = Math.min(hi, closed ? n - 1 : n - 2);
+  for (let i = lo; i <= last; i++) midpoint(Q, n, i, out, 2 * i + 1);
   return out;
 }
 
@@ -277,13 +294,26 @@ export function slerpQuaternionStep(Q, n, closed, out) {
  * @param {number} first offset of the first weight from i (−1 for 4-point, −2 for 6-point)
  * @param {'reflect' | 'clamp'} ends
  * @param {Float64Array} out
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [hi]
  * @returns {Float64Array}
  */
-export function relativeQuaternionStep(Q, A, n, closed, weights, first, ends, out) {
-  copyEven(Q, n, out);
-  const m = closed ? n : n - 1;
+export function relativeQuaternionStep(
+  Q,
+  A,
+  n,
+  closed,
+  weights,
+  first,
+  ends,
+  out,
+  lo = 0,
+  hi = n - 1,
+) {
+  copyEven(Q, lo, hi, out);
+  const last = Math.min(hi, closed ? n - 1 : n - 2);
   const rings = -first;
-  for (let i = 0; i < m; i++) {
+  for (let i = lo; i <= last; i++) {
     quatHalf(A, i * 4, h, 0);
     if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
       // Away from open ends: extend both arms by one adjacent arc a ring, in scalars.
@@ -362,16 +392,21 @@ let adjacentLogs = new Float64Array(0);
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} out
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [hi]
  * @returns {Float64Array}
  */
-export function bSplineQuaternionStep(Q, A, n, closed, out) {
+export function bSplineQuaternionStep(Q, A, n, closed, out, lo = 0, hi = n - 1) {
   const m = closed ? n : n - 1;
   if (adjacentLogs.length < m * 3) adjacentLogs = new Float64Array(m * 3);
   const L = adjacentLogs;
-  for (let i = 0; i < m; i++) {
+  // The logarithms frames lo … hi read: those of intervals lo − 1 … hi.
+  for (let j = lo - 1; j <= hi; j++) {
+    const i = closed ? wrapNear(j, n) : j;
+    if (i < 0 || i >= m) continue;
     quaternionToPhiUnchecked(A[i * 4], A[i * 4 + 1], A[i * 4 + 2], A[i * 4 + 3], L, i * 3);
   }
-  for (let i = 0; i < n; i++) {
+  for (let i = lo; i <= hi; i++) {
     const o = 2 * i * 4;
     if (!closed && (i === 0 || i === n - 1)) {
       for (let c = 0; c < 4; c++) out[o + c] = Q[i * 4 + c];

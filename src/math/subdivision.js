@@ -65,6 +65,9 @@ export function subdividedCount(n, closed = false) {
 /**
  * One subdivision step on n values of `dim` numbers stored flat in `src` (value i at
  * i·dim … i·dim + dim − 1), written to `out` (length subdividedCount(n)·dim). No checks.
+ * With `lo` and `hi`, only the values made from value i for lo ≤ i ≤ hi are written (out[2i],
+ * and out[2i + 1] when there is an interval after i), by the same arithmetic as a whole step:
+ * densify's local updates rely on it (path.js).
  * @template {Float64Array} T
  * @param {Float64Array} src
  * @param {number} n
@@ -72,18 +75,21 @@ export function subdividedCount(n, closed = false) {
  * @param {number} w
  * @param {boolean} closed
  * @param {T} out
+ * @param {number} [lo]
+ * @param {number} [hi]
  * @returns {T}
  */
-export function subdivideFlat(src, n, dim, w, closed, out) {
-  if (dim === 3) return subdivideFlat3(src, n, w, closed, out);
+export function subdivideFlat(src, n, dim, w, closed, out, lo = 0, hi = n - 1) {
+  if (dim === 3) return subdivideFlat3(src, n, w, closed, out, lo, hi);
   const a = -w;
   const b = 0.5 + w;
-  const m = closed ? n : n - 1;
-  for (let i = 0; i < n; i++) {
+  const last = Math.min(hi, closed ? n - 1 : n - 2);
+  for (let i = lo; i <= hi; i++) {
     const o = 2 * i * dim;
     for (let d = 0; d < dim; d++) out[o + d] = src[i * dim + d];
   }
-  for (let i = 0; i < m; i++) {
+  if (w === 0) return linearFlat(src, n, dim, closed, out, lo, last);
+  for (let i = lo; i <= last; i++) {
     let i0, i2, i3;
     if (closed) {
       i0 = (i + n - 1) % n;
@@ -103,17 +109,33 @@ export function subdivideFlat(src, n, dim, w, closed, out) {
   return out;
 }
 
+/**
+ * The midpoints of the linear rule (w = 0) for intervals lo … last: without the outer
+ * neighbours, whose weight −0 would only pass on the sign of a zero (and turn an overflow of
+ * their sum into NaN), so that a midpoint reads its two ends alone.
+ */
+function linearFlat(src, n, dim, closed, out, lo, last) {
+  for (let i = lo; i <= last; i++) {
+    const p1 = i * dim;
+    const p2 = (i + 1 < n ? i + 1 : 0) * dim;
+    const o = (2 * i + 1) * dim;
+    for (let d = 0; d < dim; d++) out[o + d] = 0.5 * (src[p1 + d] + src[p2 + d]);
+  }
+  return out;
+}
+
 /** subdivideFlat for vectors of 3 numbers (positions, φ), written out: the hot case. */
-function subdivideFlat3(src, n, w, closed, out) {
+function subdivideFlat3(src, n, w, closed, out, lo, hi) {
   const a = -w;
   const b = 0.5 + w;
-  const m = closed ? n : n - 1;
-  for (let i = 0; i < n; i++) {
+  const last = Math.min(hi, closed ? n - 1 : n - 2);
+  for (let i = lo; i <= hi; i++) {
     out[6 * i] = src[3 * i];
     out[6 * i + 1] = src[3 * i + 1];
     out[6 * i + 2] = src[3 * i + 2];
   }
-  for (let i = 0; i < m; i++) {
+  if (w === 0) return linearFlat(src, n, 3, closed, out, lo, last);
+  for (let i = lo; i <= last; i++) {
     // Neighbours i − 1 and i + 2 wrap when closed and are clamped to the ends when open.
     const p0 = 3 * (i > 0 ? i - 1 : closed ? n - 1 : 0);
     const p1 = 3 * i;
