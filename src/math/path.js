@@ -543,10 +543,10 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
           finishRotations(changedRotations);
         }
       }
-      return [
+      return merged([
         ...segments(changedPositions, count, closed),
         ...segments(changedRotations, count, closed),
-      ];
+      ]);
     },
     /** Gives the outputs new arrays (copies), so that the frames made before keep theirs. */
     copyOutputs() {
@@ -605,6 +605,18 @@ function segments(range, n, closed) {
         [lo, n - 1],
         [0, hi - n],
       ];
+}
+
+/** The ranges [lo, hi] of `parts`, sorted, with those that overlap or touch joined. */
+function merged(parts) {
+  const sorted = parts.slice().sort((a, b) => a[0] - b[0]);
+  const out = [];
+  for (const [lo, hi] of sorted) {
+    const last = out[out.length - 1];
+    if (last && lo <= last[1] + 1) last[1] = Math.max(last[1], hi);
+    else out.push([lo, hi]);
+  }
+  return out;
 }
 
 /** Whether frame k of a level of n is in `range`. */

@@ -128,11 +128,8 @@ describe('densifyUpdate', () => {
           // A local rule changes a part of the path only (reach REACH, path.js).
           expect(changed).toBeLessThan(2 * frames.count);
           if (scheme === 'linear' && !closed && index === 11) {
-            // Linear: the two intervals beside the keyframe, on positions and rotations.
-            expect(updated.changed).toEqual([
-              [10 * 64 + 1, 12 * 64 - 1],
-              [10 * 64 + 1, 12 * 64 - 1],
-            ]);
+            // Linear: the two intervals beside the keyframe, positions and rotations alike.
+            expect(updated.changed).toEqual([[10 * 64 + 1, 12 * 64 - 1]]);
           }
         }
       }
