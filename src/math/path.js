@@ -78,7 +78,8 @@ import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '
  * @typedef {import('./types.js').Keyframe} Keyframe
  * @typedef {{ readonly positions: Float64Array[], readonly rotations: Float64Array[],
  *   positionData: Float64Array, rotationData: Float64Array, count: number, step: number,
- *   scheme: string, levels: number, closed: boolean }} Frames the dense frames of densify
+ *   scheme: string, levels: number, closed: boolean, changed: number[][] | null }} Frames the
+ *   dense frames of densify (changed: the frame ranges a local update rewrote, see densifyUpdate)
  */
 
 /**
@@ -543,7 +544,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
           finishRotations(changedRotations);
         }
       }
-      return merged([
+      return joinRanges([
         ...segments(changedPositions, count, closed),
         ...segments(changedRotations, count, closed),
       ]);
@@ -607,8 +608,12 @@ function segments(range, n, closed) {
       ];
 }
 
-/** The ranges [lo, hi] of `parts`, sorted, with those that overlap or touch joined. */
-function merged(parts) {
+/**
+ * The ranges [lo, hi] of `parts`, sorted, with those that overlap or touch joined.
+ * @param {number[][]} parts
+ * @returns {number[][]}
+ */
+export function joinRanges(parts) {
   const sorted = parts.slice().sort((a, b) => a[0] - b[0]);
   const out = [];
   for (const [lo, hi] of sorted) {

@@ -23,7 +23,17 @@ export function packColor(r, g, b, a) {
 
 /** Creates an empty batch with room for `capacity` segments (it grows when needed). */
 export function createLineBatch(capacity = 1024) {
-  const batch = { count: 0, capacity: 0, buffer: null, f32: null, u8: null, u32: null, version: 0 };
+  const batch = {
+    count: 0,
+    capacity: 0,
+    buffer: null,
+    f32: null,
+    u8: null,
+    u32: null,
+    version: 0,
+    /** Segments rewritten in place since the last upload, [from, to], or null (lineLayer.js). */
+    dirty: null,
+  };
   reserve(batch, capacity);
   return batch;
 }
@@ -46,6 +56,13 @@ export function reserve(batch, capacity) {
 export function clearBatch(batch) {
   batch.count = 0;
   batch.version++;
+  batch.dirty = null;
+}
+
+/** Records that segments from … to were rewritten in place: only they are uploaded again. */
+export function markRewritten(batch, from, to) {
+  const d = batch.dirty;
+  batch.dirty = d ? [Math.min(d[0], from), Math.max(d[1], to)] : [from, to];
 }
 
 /**

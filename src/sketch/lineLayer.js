@@ -134,6 +134,19 @@ export function createLineLayer(gl) {
           gl.bufferSubData(gl.ARRAY_BUFFER, 0, batch.u8, 0, bytes);
         }
         slot.version = batch.version;
+        batch.dirty = null;
+      } else if (batch.dirty) {
+        // Segments rewritten in place (a drag): only their bytes go to the GPU.
+        const [from, to] = batch.dirty;
+        gl.bindBuffer(gl.ARRAY_BUFFER, slot.buffer);
+        gl.bufferSubData(
+          gl.ARRAY_BUFFER,
+          from * SEGMENT_BYTES,
+          batch.u8,
+          from * SEGMENT_BYTES,
+          (to - from + 1) * SEGMENT_BYTES,
+        );
+        batch.dirty = null;
       }
       viewProj32.set(viewProj);
       gl.uniformMatrix4fv(uViewProj, false, viewProj32);

@@ -1,6 +1,6 @@
 // What the line layer shows, written into line batches: the path through the dense
 // positions, ghost triads (each frame's R applied to the body axes) and the ground grid.
-import { packColor, pushSegment, reserve, SEGMENT_BYTES } from './lineBatch.js';
+import { markRewritten, packColor, pushSegment, reserve, SEGMENT_BYTES } from './lineBatch.js';
 
 const FLOATS = SEGMENT_BYTES / 4;
 
@@ -106,11 +106,25 @@ export function writePathFlat(batch, data, count, { color, width, closed = false
   const segments = closed ? count : count - 1;
   if (segments <= 0) return;
   reserve(batch, batch.count + segments);
-  const colour = packColor(...color);
+  fillPath(batch, batch.count, data, count, packColor(...color), width, 0, segments - 1);
+  batch.count += segments;
+}
+
+/**
+ * Rewrites, in place, segments first … last of a path that writePathFlat wrote at segment
+ * `at` of `batch` with the same options (segment k joins frames k and k + 1), and marks them
+ * for upload: what a drag changes, without the rest of the path.
+ */
+export function rewritePathFlat(batch, data, count, { color, width }, first, last, at = 0) {
+  fillPath(batch, at, data, count, packColor(...color), width, first, last);
+  markRewritten(batch, at + first, at + last);
+}
+
+function fillPath(batch, at, data, count, colour, width, first, last) {
   const f = batch.f32;
   const u32 = batch.u32;
-  let i = batch.count * FLOATS;
-  for (let k = 0; k < segments; k++) {
+  let i = (at + first) * FLOATS;
+  for (let k = first; k <= last; k++) {
     const a = 3 * k;
     const b = k + 1 === count ? 0 : a + 3;
     f[i] = data[a];
@@ -123,29 +137,50 @@ export function writePathFlat(batch, data, count, { color, width, closed = false
     u32[i + 7] = colour;
     i += FLOATS;
   }
-  batch.count += segments;
 }
 
 /**
  * Like writeTriads, for frames stored flat (densify's `positionData`, 3 numbers a frame, and
  * `rotationData`, 9 a frame).
  */
-export function writeTriadsFlat(
+export function writeTriadsFlat(batch, positionData, rotationData, count, options) {
+  const stride = options.stride ?? 1;
+  const triads = Math.ceil(count / stride);
+  reserve(batch, batch.count + 3 * triads);
+  fillTriads(batch, batch.count, positionData, rotationData, options, 0, triads - 1);
+  batch.count += 3 * triads;
+}
+
+/**
+ * Rewrites, in place, the triads of frames from … to of triads that writeTriadsFlat wrote at
+ * segment `at` of `batch` with the same options, and marks them for upload.
+ */
+export function rewriteTriadsFlat(batch, positionData, rotationData, options, from, to, at = 0) {
+  const stride = options.stride ?? 1;
+  const first = Math.ceil(from / stride);
+  const last = Math.floor(to / stride);
+  if (last < first) return;
+  fillTriads(batch, at, positionData, rotationData, options, first, last);
+  markRewritten(batch, at + 3 * first, at + 3 * last + 2);
+}
+
+function fillTriads(
   batch,
+  at,
   positionData,
   rotationData,
-  count,
   { stride = 1, size, width, alpha, tint = 0, color = null },
+  first,
+  last,
 ) {
-  reserve(batch, batch.count + 3 * Math.ceil(count / stride));
   const colours = AXIS_COLORS.map((c) =>
     packColor(...(color ?? c).map((x) => x + (1 - x) * tint), alpha),
   );
   const f = batch.f32;
   const u32 = batch.u32;
-  let i = batch.count * FLOATS;
-  let drawn = 0;
-  for (let k = 0; k < count; k += stride) {
+  let i = (at + 3 * first) * FLOATS;
+  for (let j = first; j <= last; j++) {
+    const k = j * stride;
     const p = 3 * k;
     const r = 9 * k;
     for (let axis = 0; axis < 3; axis++) {
@@ -160,7 +195,5 @@ export function writeTriadsFlat(
       u32[i + 7] = colours[axis];
       i += FLOATS;
     }
-    drawn += 3;
   }
-  batch.count += drawn;
 }

@@ -4,6 +4,8 @@
 import { clearBatch, createLineBatch } from './lineBatch.js';
 import {
   ghostStride,
+  rewritePathFlat,
+  rewriteTriadsFlat,
   writeGrid,
   writePath,
   writePathFlat,
@@ -33,21 +35,39 @@ export function createSceneBatches() {
   return batches;
 }
 
+const PATH_STYLE = { color: PATH_COLOR, width: 2.5 };
+const ghostStyle = (stride) => ({ stride, size: GHOST_SIZE, width: 1.6, alpha: 0.75, tint: 0.45 });
+
 /** Rewrites the path and ghost batches from densify's `frames` (read from its flat arrays). */
 export function rebuildFrames(batches, frames, closed) {
   const { positionData, rotationData, count } = frames;
   clearBatch(batches.path);
-  writePathFlat(batches.path, positionData, count, { color: PATH_COLOR, width: 2.5, closed });
+  writePathFlat(batches.path, positionData, count, { ...PATH_STYLE, closed });
   clearBatch(batches.ghosts);
   const stride = ghostStride(count, MAX_GHOSTS);
   batches.ghostStride = stride;
-  writeTriadsFlat(batches.ghosts, positionData, rotationData, count, {
-    stride,
-    size: GHOST_SIZE,
-    width: 1.6,
-    alpha: 0.75,
-    tint: 0.45,
-  });
+  writeTriadsFlat(batches.ghosts, positionData, rotationData, count, ghostStyle(stride));
+}
+
+/**
+ * Rewrites only the segments of the frames `changed` ([[from, to], …], as densifyUpdate names
+ * them) in the batches rebuildFrames wrote for frames of the same count: the path segments
+ * that start or end at a changed frame, and the ghosts at changed frames.
+ */
+export function updateFrames(batches, frames, closed, changed) {
+  const { positionData, rotationData, count } = frames;
+  const segments = closed ? count : count - 1;
+  const style = ghostStyle(batches.ghostStride);
+  for (const [from, to] of changed) {
+    // Segment k joins frames k and k + 1; on a closed path the last one joins back to 0.
+    if (from > 0)
+      rewritePathFlat(batches.path, positionData, count, PATH_STYLE, from - 1, Math.min(to, segments - 1)); // prettier-ignore
+    else {
+      rewritePathFlat(batches.path, positionData, count, PATH_STYLE, 0, Math.min(to, segments - 1)); // prettier-ignore
+      if (closed) rewritePathFlat(batches.path, positionData, count, PATH_STYLE, segments - 1, segments - 1); // prettier-ignore
+    }
+    rewriteTriadsFlat(batches.ghosts, positionData, rotationData, style, from, to);
+  }
 }
 
 /** Rewrites the overlay batch from the store's overlays ([id, { frames, color, closed }]). */

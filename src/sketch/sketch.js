@@ -13,7 +13,12 @@ import { createLineLayer } from './lineLayer.js';
 import { createMeshLayer, meshFromGeometry } from './meshLayer.js';
 import { writePoses } from './poseLayer.js';
 import { buildPoseMesh } from './poseModel.js';
-import { createSceneBatches, rebuildFrames, rebuildOverlays } from './sceneBatches.js';
+import {
+  createSceneBatches,
+  rebuildFrames,
+  rebuildOverlays,
+  updateFrames,
+} from './sceneBatches.js';
 import { createSceneCamera } from './sceneCamera.js';
 import { attachTouchInput } from './touchInput.js';
 
@@ -72,7 +77,10 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         const t0 = performance.now();
         const computeMs = store.framesVersion !== drawnFrames ? store.lastComputeMs : 0;
         if (store.framesVersion !== drawnFrames) {
-          rebuildFrames(batches, store.frames, store.closed);
+          // A drag changes a part of the path: only its segments are written and uploaded.
+          const changed = drawnFrames >= 0 ? store.framesChangedSince(drawnFrames) : null;
+          if (changed) updateFrames(batches, store.frames, store.closed, changed);
+          else rebuildFrames(batches, store.frames, store.closed);
           misses.rebuild(store);
         }
         if (store.overlaysVersion !== drawnOverlays) rebuildOverlays(batches, store.overlays);

@@ -2,8 +2,10 @@
 // dense frames of any scheme (at the current level or an earlier pass) and their diagnostics.
 // The store computes the shown and compared frames at once on every change (so bad input
 // throws before anything changes) and the rest on first use; each lives until the next change.
+// A change of one keyframe (a drag) recomputes only the frames it reaches (densifyUpdate),
+// and the frames say which ones changed, so that the sketch rewrites only those.
 import { diagnose, keyframeDetours } from '../math/diagnostics.js';
-import { densify, INTERPOLATING } from '../math/path.js';
+import { densify, densifyUpdate, INTERPOLATING, joinRanges } from '../math/path.js';
 import { keyframeMisses } from '../math/smoothness.js';
 import { createRollingMedian } from './rollingMedian.js';
 
@@ -23,6 +25,9 @@ export const KEYFRAME_MISS_COLOR = '#9c36b5';
  *   largestDistance: number, largestAngle: number, largestNearest: number }} KeyframeDistances
  */
 
+/** How many recomputations back `changedSince` can tell which frames changed. */
+const CHANGE_LOG = 8;
+
 /** Creates the cache of derived data, with the timings of its eager recomputations. */
 export function createDerived() {
   const computeTimes = createRollingMedian(60);
@@ -37,6 +42,11 @@ export function createDerived() {
   let detours = null;
   /** @type {KeyframeDistances | null | undefined} */
   let distances;
+  /** The shown and compared frames of the current setup, kept for local updates. */
+  let shownFrames = null;
+  let comparedFrames = null;
+  /** The changed frame ranges of the latest recomputations, latest last (null: all). */
+  const changes = [];
 
   const key = (/** @type {string} */ scheme, /** @type {number} */ levels) => `${scheme}@${levels}`;
 
@@ -49,11 +59,17 @@ export function createDerived() {
   function compute(next) {
     const t0 = performance.now();
     const options = { levels: next.levels, closed: next.closed };
-    const shown = densify(next.keyframes, { ...options, scheme: next.scheme });
+    const shown = framesFor(shownFrames, next.keyframes, { ...options, scheme: next.scheme });
     const compareFrames = next.compare
-      ? densify(next.keyframes, { ...options, scheme: next.compare })
+      ? framesFor(comparedFrames, next.keyframes, { ...options, scheme: next.compare })
       : null;
     return { setup: next, frames: shown, compareFrames, ms: performance.now() - t0 };
+  }
+
+  /** The frames of `keyframes`: updated from `previous` where only one keyframe changed. */
+  function framesFor(previous, keyframes, options) {
+    const updated = previous && densifyUpdate(previous, keyframes, options);
+    return updated ?? densify(keyframes, { ...options, keep: true });
   }
 
   /**
@@ -62,6 +78,10 @@ export function createDerived() {
    */
   function accept(computed) {
     setup = computed.setup;
+    shownFrames = computed.frames;
+    comparedFrames = computed.compareFrames;
+    changes.push(computed.frames.changed ?? null);
+    if (changes.length > CHANGE_LOG) changes.shift();
     frames = new Map([[key(setup.scheme, setup.levels), computed.frames]]);
     if (computed.compareFrames) {
       frames.set(key(/** @type {string} */ (setup.compare), setup.levels), computed.compareFrames);
@@ -104,9 +124,26 @@ export function createDerived() {
     return d;
   }
 
+  /**
+   * The frame ranges [[from, to], …] of the shown frames that the last `count` recomputations
+   * changed, joined; null when they may all have changed (a new setup, too many to tell).
+   * @param {number} count
+   * @returns {number[][] | null}
+   */
+  function changedSince(count) {
+    if (count > changes.length) return null;
+    const parts = [];
+    for (const part of changes.slice(changes.length - count)) {
+      if (part === null) return null;
+      parts.push(...part);
+    }
+    return joinRanges(parts);
+  }
+
   return {
     compute,
     accept,
+    changedSince,
     framesOf,
     diagnosticsOf,
     /** Where φ takes the long way between consecutive keyframes (diagnostics.js). */

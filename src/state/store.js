@@ -195,6 +195,14 @@ export function createStore({ preset = 'default' } = {}) {
     get framesVersion() {
       return framesVersion;
     },
+    /**
+     * The ranges [[from, to], …] of the shown frames changed since framesVersion was
+     * `version` (a local update of one keyframe names them), or null: all may have changed.
+     * @param {number} version
+     */
+    framesChangedSince(version) {
+      return derived.changedSince(framesVersion - version);
+    },
     /** Increases whenever an overlay is set, changed or removed. */
     get overlaysVersion() {
       return overlaysVersion;
