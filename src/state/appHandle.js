@@ -35,8 +35,9 @@ export function createAppHandle(store, view) {
   app.resetStats = () => view.resetStats();
   /** Frames every keyframe and the whole path (the "Fit view" control). */
   app.fitView = () => view.fitView();
-  // A new scene (a preset, an imported file, a link, setKeyframes) is framed at once.
-  for (const name of ['setKeyframes', 'loadPreset', 'loadSnapshot']) {
+  // A new scene (a preset, an imported file, a link, another tab's change, setKeyframes) is
+  // framed at once.
+  for (const name of ['setKeyframes', 'loadPreset', 'loadSnapshot', 'restoreSnapshot']) {
     app[name] = (...args) => {
       const result = store[name](...args);
       view.fitView();

@@ -109,6 +109,7 @@ export function createStore({ preset = 'default' } = {}) {
     if (failure) throw failure;
   }
 
+  /** What an undo step of the keyframes holds: the keyframes, `closed` and the selection. */
   function editValue() {
     return {
       keyframes: copyKeyframes(state.keyframes),
@@ -117,7 +118,51 @@ export function createStore({ preset = 'default' } = {}) {
     };
   }
 
+  /** The settings a snapshot sets besides the keyframes and `closed`. */
+  function settingsValue() {
+    return {
+      scheme: state.scheme,
+      levels: state.levels,
+      compare: state.compare,
+      view: { ...state.view },
+      speed: clock.speed,
+      loop: clock.loop,
+    };
+  }
+
+  /**
+   * The value an undo or redo of `entry` swaps in for: an entry that holds settings (a
+   * loaded snapshot) is swapped with the current settings too.
+   */
+  function valueLike(entry) {
+    return entry.settings ? { ...editValue(), settings: settingsValue() } : editValue();
+  }
+
+  /** Applies a whole snapshot (validated), with the selection kept where it can be. */
+  function applySnapshot(s, selected = Math.max(state.selected, 0)) {
+    apply({
+      keyframes: s.keyframes,
+      closed: s.closed,
+      selected: Math.min(selected, s.keyframes.length - 1),
+      scheme: s.scheme,
+      levels: s.levels,
+      compare: s.compare,
+      view: { ...s.view },
+    });
+    clock.setSpeed(s.speed);
+    clock.setLoop(s.loop);
+    notify('keyframes');
+    notify('settings');
+    notify('view');
+  }
+
   function restore(value) {
+    const { settings } = value;
+    if (settings) {
+      const { keyframes, closed, selected } = value;
+      applySnapshot({ ...settings, keyframes: copyKeyframes(keyframes), closed }, selected);
+      return;
+    }
     apply({
       keyframes: copyKeyframes(value.keyframes),
       closed: value.closed,
@@ -434,7 +479,7 @@ export function createStore({ preset = 'default' } = {}) {
      */
     undo() {
       this.endGesture();
-      const value = history.undo(editValue());
+      const value = history.undo(valueLike);
       if (value) restore(value);
       return value !== null;
     },
@@ -443,7 +488,7 @@ export function createStore({ preset = 'default' } = {}) {
      */
     redo() {
       this.endGesture();
-      const value = history.redo(editValue());
+      const value = history.redo(valueLike);
       if (value) restore(value);
       return value !== null;
     },
@@ -527,27 +572,30 @@ export function createStore({ preset = 'default' } = {}) {
       };
     },
     /**
-     * Applies a snapshot (one undo step for its keyframes), or throws and changes nothing.
+     * Applies a snapshot as the user's edit (an imported file, the console): one undo step
+     * that takes back everything it set. Throws and changes nothing on bad input.
      * @param {*} snapshot any value
      */
     loadSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
-      const before = editValue();
-      apply({
-        keyframes: s.keyframes,
-        closed: s.closed,
-        selected: Math.min(Math.max(state.selected, 0), s.keyframes.length - 1),
-        scheme: s.scheme,
-        levels: s.levels,
-        compare: s.compare,
-        view: { ...s.view },
-      });
-      clock.setSpeed(s.speed);
-      clock.setLoop(s.loop);
+      this.endGesture();
+      const before = { ...editValue(), settings: settingsValue() };
+      applySnapshot(s);
       history.record(before);
-      notify('keyframes');
-      notify('settings');
-      notify('view');
+    },
+    /**
+     * Shows a snapshot as a new start, not as an edit: a restored save, another tab's change,
+     * "Back to my setup". The undo history is cleared (undo must not take the page back to
+     * what it showed before, which may be another tab's or the default setup) and a gesture
+     * under way is dropped (its keyframe may no longer exist). Throws and changes nothing on
+     * bad input.
+     * @param {*} snapshot any value
+     */
+    restoreSnapshot(snapshot) {
+      const s = validateSnapshot(snapshot, DEFAULTS);
+      gesture = null;
+      history.clear();
+      applySnapshot(s);
     },
   };
 

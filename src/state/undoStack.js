@@ -1,5 +1,6 @@
-// A bounded undo/redo history of whole values (here: the keyframe list and the closed flag).
-// Each entry is the value *before* an edit; undo swaps it with the current value.
+// A bounded undo/redo history of whole values (here: the keyframe list and the closed flag,
+// and for a loaded snapshot its settings too). Each entry is the value *before* an edit; undo
+// swaps it with the current value.
 import { UNDO_LIMIT } from '../math/limits.js';
 
 /** Most steps kept, the oldest dropped first (the reason is in src/math/limits.js). */
@@ -8,6 +9,8 @@ export { UNDO_LIMIT };
 /**
  * Creates an empty history. `record(before)` is called before every edit with the value the
  * edit replaces; `undo(current)` / `redo(current)` return the value to restore, or null.
+ * `current` is the value now, or a function giving it for the entry about to be restored
+ * (so that an entry holding more than usual is swapped with as much).
  * @param {number} [limit]
  */
 export function createUndoStack(limit = UNDO_LIMIT) {
@@ -23,14 +26,16 @@ export function createUndoStack(limit = UNDO_LIMIT) {
     /** Returns the value before the last edit (and keeps `current` for redo), or null. */
     undo(current) {
       if (past.length === 0) return null;
-      future.push(current);
-      return past.pop();
+      const entry = past.pop();
+      future.push(typeof current === 'function' ? current(entry) : current);
+      return entry;
     },
     /** Returns the value the last undo replaced (and keeps `current` for undo), or null. */
     redo(current) {
       if (future.length === 0) return null;
-      past.push(current);
-      return future.pop();
+      const entry = future.pop();
+      past.push(typeof current === 'function' ? current(entry) : current);
+      return entry;
     },
     get canUndo() {
       return past.length > 0;

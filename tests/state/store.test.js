@@ -256,6 +256,59 @@ describe('snapshots', () => {
     expect(b.frames.positions.length).toBe(a.frames.positions.length);
   });
 
+  /** A snapshot unlike the default in every field a file can set. */
+  function importedSetup() {
+    const other = createStore({ preset: 'closed-loop' });
+    other.setScheme('slerp');
+    other.setLevels(2);
+    other.setCompare('linear');
+    other.setView('ghosts', false);
+    other.setSpeed(1.25);
+    other.setLoop(false);
+    return other.getSnapshot();
+  }
+
+  it('takes back everything a loaded snapshot set with one undo, and redoes it', () => {
+    const store = createStore();
+    store.updateKeyframe(0, { position: [1, 2, 3] });
+    const before = store.getSnapshot();
+    store.loadSnapshot(importedSetup());
+    expect(store.getSnapshot()).toEqual(importedSetup());
+    expect(store.undo()).toBe(true);
+    expect(store.getSnapshot()).toEqual(before);
+    expect(store.redo()).toBe(true);
+    expect(store.getSnapshot()).toEqual(importedSetup());
+    // The step before the import is a keyframe edit: it takes back the keyframe only.
+    store.undo();
+    store.setLevels(5);
+    store.undo();
+    expect(store.keyframes).toEqual(createStore().keyframes);
+    expect(store.levels).toBe(5);
+  });
+
+  it('shows a restored snapshot as a new start: no undo step, and the history is cleared', () => {
+    const store = createStore();
+    store.updateKeyframe(0, { position: [1, 2, 3] });
+    store.restoreSnapshot(importedSetup());
+    expect(store.getSnapshot()).toEqual(importedSetup());
+    expect(store.canUndo).toBe(false);
+    expect(store.undo()).toBe(false);
+    expect(store.getSnapshot()).toEqual(importedSetup());
+  });
+
+  it('drops a gesture under way when a snapshot is restored, so its edits go no further', () => {
+    const store = createStore();
+    store.beginGesture();
+    store.updateKeyframe(3, { position: [1, 2, 3] });
+    const other = importedSetup();
+    other.keyframes = other.keyframes.slice(0, 3);
+    store.restoreSnapshot(other);
+    expect(store.inGesture).toBe(false);
+    store.endGesture();
+    expect(store.canUndo).toBe(false);
+    expect(store.keyframes).toEqual(other.keyframes);
+  });
+
   it('refuses a bad snapshot and changes nothing', () => {
     const store = createStore();
     const before = store.getSnapshot();

@@ -7,6 +7,11 @@
 //   removed only when the user discards it; while it cannot be kept aside, nothing is saved.
 // - Several tabs: every tab that shows the user's own setup follows the latest change made in
 //   any of them (the `storage` event); a tab showing a shared setup keeps it.
+// - One history a tab: what the page shows without the user editing it (a restored save or
+//   link, another tab's change, "Back to my setup") is not an undo step and starts the undo
+//   history again (store.restoreSnapshot). Following another tab clears this tab's history
+//   rather than rebasing it: its steps hold whole keyframe lists from before the other tab's
+//   change, so undoing one would write that change away in both tabs.
 // Without storage (site data blocked) the page works and says once that saving is off.
 // No DOM here: banner.js shows this state, so the rules are tested in Node.
 import { linkFor, readLink, withoutLink } from '../../state/links.js';
@@ -42,7 +47,7 @@ const unreadableOf = ({ reason, kept }) => ({ reason, kept });
 
 /**
  * Restores the setup on load, before the sketch's first frame: a link first, then this
- * browser's save. `app` needs only getSnapshot and loadSnapshot (the store will do). Returns
+ * browser's save. `app` needs only getSnapshot and restoreSnapshot (the store will do). Returns
  * what startSavedWork continues from; the messages for the person wait in `notes` until the
  * page's status line exists. `storage` may be null (blocked).
  * @returns {Restored}
@@ -59,7 +64,7 @@ export function restoreSetup(app, { storage, location, history }) {
     const opened = openSaved(storage);
     if (opened.kind === 'saved') {
       try {
-        app.loadSnapshot(opened.snapshot);
+        app.restoreSnapshot(opened.snapshot);
         return 'storage';
       } catch (err) {
         unreadable = { reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }; // prettier-ignore
@@ -83,7 +88,7 @@ export function restoreSetup(app, { storage, location, history }) {
   }
   if (fromLink) {
     try {
-      app.loadSnapshot(fromLink);
+      app.restoreSnapshot(fromLink);
       shared = true;
       origin = 'link';
       notes.push({
@@ -229,7 +234,7 @@ export function startSavedWork(
       const opened = storage ? openSaved(storage) : { kind: 'none' };
       applyingRemote = true;
       try {
-        app.loadSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
+        app.restoreSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
       } finally {
         applyingRemote = false;
       }
@@ -285,7 +290,7 @@ export function startSavedWork(
       }
       applyingRemote = true;
       try {
-        app.loadSnapshot(snapshot);
+        app.restoreSnapshot(snapshot);
       } finally {
         applyingRemote = false;
       }

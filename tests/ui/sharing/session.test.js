@@ -86,6 +86,20 @@ describe('startSavedWork on load', () => {
     expect(storage.items.size).toBe(0);
   });
 
+  it('restores the saved setup as a new start: Undo has nothing to take back', async () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app } = openPage({ storage });
+    expect(app.canUndo).toBe(false);
+    expect(app.undo()).toBe(false);
+    await settle();
+    expect(saved(storage)).toEqual(mySetup());
+  });
+
+  it('opens a link as a new start too', () => {
+    const { app } = openPage({ href: linkFor(sharedSetup(), PAGE) });
+    expect(app.canUndo).toBe(false);
+  });
+
   it('refuses a bad link, says why in one sentence, and opens the saved setup', () => {
     const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
     const { app, status, location, session } = openPage({ href: `${PAGE}?state=abc$`, storage });
@@ -343,6 +357,41 @@ describe('two tabs', () => {
     await settle();
     expect(a.app.keyframes[0].position).toEqual([1.5, 0, 0]);
     expect(saved(storage).keyframes[0].position).toEqual([1.5, 0, 0]);
+  });
+
+  it('keep undo within a tab: following another tab’s change is no step and clears the history', async () => {
+    const a = openTab();
+    const b = openTab();
+    b.app.setLevels(2);
+    b.app.updateKeyframe(1, { position: [0.5, 0.5, 0.5] });
+    await settle();
+    a.app.updateKeyframe(0, { position: [1.5, 0, 0] });
+    await settle();
+    expect(b.app.keyframes[0].position).toEqual([1.5, 0, 0]);
+    expect(b.app.canUndo).toBe(false);
+    expect(b.app.undo()).toBe(false);
+    await settle();
+    expect(a.app.keyframes[0].position).toEqual([1.5, 0, 0]);
+    expect(saved(storage).keyframes[0].position).toEqual([1.5, 0, 0]);
+    // The tab that made the edit can still take it back, and the other follows.
+    expect(a.app.undo()).toBe(true);
+    await settle();
+    expect(b.app.keyframes[0].position).toEqual(createStore().keyframes[0].position);
+  });
+
+  it('end a drag whose keyframe another tab deleted, without a step', async () => {
+    const a = openTab();
+    const b = openTab();
+    const last = a.app.keyframeCount - 1;
+    a.app.beginGesture();
+    a.app.updateKeyframe(last, { position: [1, 1, 1] });
+    await settle();
+    b.app.deleteKeyframe(last);
+    await settle();
+    expect(a.app.keyframeCount).toBe(last);
+    expect(a.app.inGesture).toBe(false);
+    a.app.endGesture();
+    expect(a.app.canUndo).toBe(false);
   });
 
   it('leave a tab showing a shared setup alone, and “Back to my setup” takes the latest', async () => {
