@@ -110,6 +110,12 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
     /** Moves or turns the grabbed keyframe for the pointer now at (x, y). */
     handleDrag(x, y) {
       if (!dragging) return;
+      // The store dropped the gesture (another tab's change replaced the keyframes; undo):
+      // the grabbed keyframe may be gone, so the drag ends here.
+      if (!store.inGesture) {
+        dragging = null;
+        return;
+      }
       const { index, mode } = dragging;
       if (mode === 'turn') {
         const { centre, startVector, startRotation } = dragging;
