@@ -117,6 +117,10 @@ export function validateKeyframeCount(count, closed = false) {
 export function validateKeyframes(list, { closed = false } = {}) {
   if (!Array.isArray(list)) refuse(MESSAGES.keyframesNotList());
   validateKeyframeCount(list.length, closed);
+  // A sparse list (`[, kf]`, `new Array(3)`): map would skip its holes and keep them.
+  for (let i = 0; i < list.length; i++) {
+    if (!(i in list)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));
+  }
   return list.map((kf, i) => validateKeyframe(kf, `Keyframe ${i + 1}`));
 }
 

@@ -49,6 +49,8 @@ export const MESSAGES = Object.freeze({
     `${what}: the matrix is not a rotation (det R = ${d.toPrecision(6)}, ` +
     `‖RᵀR − I‖ = ${e.toExponential(2)}; a rotation has det 1 and RᵀR = I).`,
   keyframesNotList: () => 'The keyframes must be a list.',
+  keyframeMissing: (what) =>
+    `${what} is missing: the list has an empty place there (as in [, keyframe]).`,
   tooFewKeyframes: (least, got, closed) =>
     closed
       ? `A closed path needs at least ${least} keyframes, not ${got}.`

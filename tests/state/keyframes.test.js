@@ -123,6 +123,25 @@ describe('validateKeyframes on input from outside', () => {
     );
   });
 
+  it('refuses a list with holes and things that only look like lists, naming the place', () => {
+    const [a, b, c] = list();
+    // eslint-disable-next-line no-sparse-arrays
+    expect(refusalOf(() => validateKeyframes([, b]))).toBe(
+      'Keyframe 1 is missing: the list has an empty place there (as in [, keyframe]).',
+    );
+    const gap = [a, b, c];
+    delete gap[1];
+    expect(refusalOf(() => validateKeyframes(gap))).toMatch(/^Keyframe 2 is missing/);
+    expect(refusalOf(() => validateKeyframes(new Array(3)))).toMatch(/^Keyframe 1 is missing/);
+    expect(refusalOf(() => validateKeyframes({ length: 2, 0: a, 1: b }))).toBe(
+      'The keyframes must be a list.',
+    );
+    // eslint-disable-next-line no-sparse-arrays
+    expect(refusalOf(() => validateKeyframes([a, { position: [1, , 3], rotation: I }]))).toBe(
+      'Keyframe 2: the position, entry 2, is not a number.',
+    );
+  });
+
   it('refuses NaN, infinities, strings and null among the numbers', () => {
     const cases = [
       [(k) => (k[0].position = [0, NaN, 0]), 'Keyframe 1: the position, entry 2, is not a finite number (NaN).'], // prettier-ignore

@@ -184,6 +184,16 @@ describe('editing keyframes', () => {
     );
   });
 
+  it('refuses setKeyframes with a hole, so a save never holds null', () => {
+    const store = createStore();
+    const before = store.getSnapshot();
+    // eslint-disable-next-line no-sparse-arrays
+    expect(() => store.setKeyframes([, store.keyframes[0]])).toThrow(/^Keyframe 1 is missing/);
+    expect(() => store.setKeyframes(new Array(3))).toThrow(/^Keyframe 1 is missing/);
+    expect(store.getSnapshot()).toEqual(before);
+    expect(JSON.stringify(store.keyframes)).not.toContain('null');
+  });
+
   it('refuses setKeyframes with a single keyframe and keeps the old ones', () => {
     const store = createStore();
     const before = store.keyframes;
