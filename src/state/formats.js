@@ -28,7 +28,13 @@ function checkEnvelope(data, format, what) {
     refuse(`${what} is not of the format ${format} (its format is ${got}).`);
   }
   const v = data.version;
-  if (!Number.isInteger(v)) refuse(`${what} has no format version.`);
+  if (v === undefined) refuse(`${what} has no format version.`);
+  if (typeof v !== 'number') {
+    refuse(`${what} has the format version ${quote(v, 20)}, which is not a number: this page reads version ${FORMAT_VERSION}.`); // prettier-ignore
+  }
+  if (!Number.isInteger(v)) {
+    refuse(`${what} has the format version ${v}, which is not a whole number: this page reads version ${FORMAT_VERSION}.`); // prettier-ignore
+  }
   if (v < FORMAT_VERSION) {
     refuse(`${what} uses format version ${v}, an old format this page no longer reads.`);
   }

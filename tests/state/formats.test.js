@@ -48,6 +48,17 @@ describe('serializeState and parseState', () => {
     expect(refusalOf(() => parseState(none))).toBe('The file has no format version.');
   });
 
+  it('says a version that is not a whole number, or not a number, is one, instead of calling it missing', () => {
+    const half = JSON.stringify({ format: STATE_FORMAT, version: 1.5, state: snapshot() });
+    expect(refusalOf(() => parseState(half))).toBe(
+      'The file has the format version 1.5, which is not a whole number: this page reads version 1.',
+    );
+    const text = JSON.stringify({ format: STATE_FORMAT, version: '1', state: snapshot() });
+    expect(refusalOf(() => parseState(text, 'The link'))).toBe(
+      'The link has the format version “1”, which is not a number: this page reads version 1.',
+    );
+  });
+
   it('refuse text longer than the limit, and read text just at it', () => {
     const text = serializeState(snapshot());
     const padded = text + ' '.repeat(MAX_TEXT_LENGTH - text.length);

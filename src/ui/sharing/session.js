@@ -174,6 +174,10 @@ export function startSavedWork(
     if (problem && !warned) {
       warned = true;
       status.error(`${problem} Use “Copy link” or “Export setup” to keep it.`);
+    } else if (!problem && warned) {
+      // The error said saving had stopped: it must not stay once saving works again.
+      warned = false;
+      status.info('Your setup is saved in this browser again.');
     }
   }
 

@@ -309,6 +309,33 @@ describe('an unreadable save', () => {
   });
 });
 
+describe('storage that refuses to save for a while', () => {
+  it('says so once, and takes the error back once saving works again', async () => {
+    const storage = memoryStorage();
+    const setItem = storage.setItem;
+    storage.setItem = () => {
+      throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
+    };
+    const { app, status } = openPage({ storage });
+    app.setLevels(2);
+    await settle();
+    app.setLevels(3);
+    await settle();
+    expect(status.messages).toEqual([
+      [
+        'error',
+        'The setup could not be saved in this browser (QuotaExceededError). ' +
+          'Use “Copy link” or “Export setup” to keep it.',
+      ],
+    ]);
+    storage.setItem = setItem;
+    app.setLevels(5);
+    await settle();
+    expect(saved(storage).levels).toBe(5);
+    expect(status.messages.at(-1)).toEqual(['info', 'Your setup is saved in this browser again.']);
+  });
+});
+
 describe('storage blocked', () => {
   it('lets the page work without saving, and the page’s note says so', async () => {
     const { app, session, status } = openPage({ storage: null });
