@@ -1,6 +1,6 @@
 // The user's own setup in this browser's localStorage, and what is kept aside: a saved setup
-// that cannot be read is moved to a backup key (never overwritten) until the user discards
-// it. Storage may be blocked (reading window.localStorage throws), full or refused: every
+// that cannot be read is copied to a backup key of its own (never overwritten; a second,
+// different one gets the next key) until the user discards it. Storage may be blocked (reading window.localStorage throws), full or refused: every
 // function here then reports the problem and the page goes on without saving.
 import { parseState, serializeState } from './formats.js';
 import { InputError, messageOf } from './messages.js';
@@ -66,23 +66,46 @@ export function loadFromStorage(storage) {
   return parseSaved(text);
 }
 
-/** The unreadable save kept aside, `{ text }`, or null when there is none. */
-export function readBackup(storage) {
+/** The key of the n-th unreadable save kept aside (n from 1: the first is BACKUP_KEY). */
+export function backupKey(n) {
+  return n === 1 ? BACKUP_KEY : `${BACKUP_KEY}-${n}`;
+}
+
+/** Whether `key` is one of the backup keys. */
+export function isBackupKey(key) {
+  return key === BACKUP_KEY || Boolean(key?.startsWith(`${BACKUP_KEY}-`));
+}
+
+/** Most unreadable saves kept aside at once; one more pauses saving until one is discarded. */
+export const MAX_BACKUPS = 8;
+
+/** The unreadable saves kept aside, oldest first, as `{ key, text }` (none when unreadable). */
+export function readBackups(storage) {
+  const backups = [];
   try {
-    const text = storage.getItem(BACKUP_KEY);
-    return text === null ? null : { text };
+    for (let n = 1; n <= MAX_BACKUPS; n++) {
+      const text = storage.getItem(backupKey(n));
+      if (text !== null) backups.push({ key: backupKey(n), text });
+    }
   } catch {
-    return null;
+    return [];
   }
+  return backups;
+}
+
+/** The first unreadable save kept aside, `{ key, text }`, or null when there is none. */
+export function readBackup(storage) {
+  return readBackups(storage)[0] ?? null;
 }
 
 /**
  * Opens this browser's saved setup. Returns one of
  *   { kind: 'none' }                     nothing saved
  *   { kind: 'saved', snapshot }          a readable setup
- *   { kind: 'unreadable', reason, kept } a save that cannot be read; `kept` says whether its
- *                                        text is now safe under BACKUP_KEY, so that saving
- *                                        over STORAGE_KEY loses nothing
+ *   { kind: 'unreadable', reason, text, key }
+ *                                        a save that cannot be read; `key` is the backup key
+ *                                        its text is now safe under (so that saving over
+ *                                        STORAGE_KEY loses nothing), or null
  *   { kind: 'blocked', reason }          storage cannot be read at all
  */
 export function openSaved(storage) {
@@ -96,35 +119,38 @@ export function openSaved(storage) {
   try {
     return { kind: 'saved', snapshot: parseSaved(text) };
   } catch (err) {
-    return { kind: 'unreadable', reason: messageOf(err), kept: keepAside(storage, text) };
+    return { kind: 'unreadable', reason: messageOf(err), text, key: keepAside(storage, text) };
   }
 }
 
 /**
- * Puts an unreadable text under BACKUP_KEY unless another unreadable text is already there
- * (that one is never overwritten). Returns true when `text` is safe there.
+ * Puts an unreadable text aside under a backup key of its own: the key already holding the
+ * same text, or the first free one (a text kept there is never overwritten). Returns the key
+ * `text` is safe under, or null when it could not be kept (storage full, MAX_BACKUPS kept).
  */
 export function keepAside(storage, text) {
-  const backup = readBackup(storage);
-  if (backup) return backup.text === text;
-  return writeText(storage, BACKUP_KEY, text) === null && readBackup(storage)?.text === text;
+  const backups = readBackups(storage);
+  const same = backups.find((b) => b.text === text);
+  if (same) return same.key;
+  for (let n = 1; n <= MAX_BACKUPS; n++) {
+    const key = backupKey(n);
+    if (backups.some((b) => b.key === key)) continue;
+    if (writeText(storage, key, text) !== null) return null;
+    return readBackups(storage).some((b) => b.key === key && b.text === text) ? key : null;
+  }
+  return null;
 }
 
 /**
- * Forgets the unreadable save: the backup and, when the user's own key still holds an
- * unreadable text, that too. Returns null, or the reason it could not be removed.
+ * Forgets one unreadable save, `{ key, text }` as the banner shows it: its backup key, when
+ * that still holds this text, and the user's own key when it holds this same text. Nothing
+ * else is removed (another unreadable save stays until it is discarded too). Returns null,
+ * or the reason it could not be removed.
  */
-export function discardUnreadable(storage) {
+export function discardUnreadable(storage, { key, text }) {
   try {
-    storage.removeItem(BACKUP_KEY);
-    const text = storage.getItem(STORAGE_KEY);
-    if (text !== null) {
-      try {
-        parseSaved(text);
-      } catch {
-        storage.removeItem(STORAGE_KEY);
-      }
-    }
+    if (key !== null && storage.getItem(key) === text) storage.removeItem(key);
+    if (storage.getItem(STORAGE_KEY) === text) storage.removeItem(STORAGE_KEY);
     return null;
   } catch (err) {
     return `The unreadable save could not be removed (${err?.name || 'storage error'}).`;

@@ -2,13 +2,16 @@ import { describe, expect, it } from 'vitest';
 import { serializeState } from '../../src/state/formats.js';
 import {
   BACKUP_KEY,
+  MAX_BACKUPS,
   STORAGE_KEY,
+  backupKey,
   browserStorage,
   discardUnreadable,
   keepAside,
   loadFromStorage,
   openSaved,
   readBackup,
+  readBackups,
   saveToStorage,
 } from '../../src/state/storage.js';
 import { memoryStorage } from '../helpers/memoryStorage.js';
@@ -76,7 +79,7 @@ describe('openSaved', () => {
     const good = memoryStorage({ [STORAGE_KEY]: serializeState(snapshot()) });
     expect(openSaved(good)).toEqual({ kind: 'saved', snapshot: { version: 1, ...snapshot() } });
     const bad = openSaved(memoryStorage({ [STORAGE_KEY]: DAMAGED }));
-    expect(bad).toMatchObject({ kind: 'unreadable', kept: true });
+    expect(bad).toMatchObject({ kind: 'unreadable', text: DAMAGED, key: BACKUP_KEY });
     expect(bad.reason).toMatch(/^The setup saved in this browser is not valid JSON/);
     expect(openSaved(memoryStorage({}, { failOn: ['getItem'] })).kind).toBe('blocked');
   });
@@ -90,27 +93,52 @@ describe('openSaved', () => {
 });
 
 describe('keepAside', () => {
-  it('never overwrites another unreadable text already kept', () => {
+  it('never overwrites another unreadable text already kept: a second one gets the next key', () => {
     const storage = memoryStorage({ [BACKUP_KEY]: 'first' });
-    expect(keepAside(storage, 'second')).toBe(false);
+    expect(keepAside(storage, 'second')).toBe(backupKey(2));
     expect(storage.items.get(BACKUP_KEY)).toBe('first');
-    expect(keepAside(storage, 'first')).toBe(true);
+    expect(storage.items.get(backupKey(2))).toBe('second');
+    expect(keepAside(storage, 'first')).toBe(BACKUP_KEY);
+    expect(keepAside(storage, 'second')).toBe(backupKey(2));
+    expect(readBackups(storage)).toEqual([
+      { key: BACKUP_KEY, text: 'first' },
+      { key: backupKey(2), text: 'second' },
+    ]);
   });
 
   it('says the text is not safe when the backup cannot be written', () => {
-    expect(keepAside(memoryStorage({}, { failOn: ['setItem'] }), 'text')).toBe(false);
+    expect(keepAside(memoryStorage({}, { failOn: ['setItem'] }), 'text')).toBe(null);
+  });
+
+  it('says the text is not safe once MAX_BACKUPS are kept, and overwrites none of them', () => {
+    const storage = memoryStorage();
+    for (let n = 1; n <= MAX_BACKUPS; n++) keepAside(storage, `text ${n}`);
+    expect(keepAside(storage, 'one more')).toBe(null);
+    expect(readBackups(storage).map((b) => b.text)).toEqual(
+      Array.from({ length: MAX_BACKUPS }, (_, i) => `text ${i + 1}`),
+    );
   });
 });
 
 describe('discardUnreadable', () => {
-  it('removes the backup and an unreadable own save, but never a readable one', () => {
-    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, [BACKUP_KEY]: DAMAGED });
-    expect(discardUnreadable(storage)).toBe(null);
-    expect(storage.items.size).toBe(0);
+  it('removes the text it is given, under its key and the user’s own, and nothing else', () => {
+    const storage = memoryStorage({
+      [STORAGE_KEY]: DAMAGED,
+      [BACKUP_KEY]: 'an older one',
+      [backupKey(2)]: DAMAGED,
+    });
+    expect(discardUnreadable(storage, { key: backupKey(2), text: DAMAGED })).toBe(null);
+    expect([...storage.items]).toEqual([[BACKUP_KEY, 'an older one']]);
+  });
+
+  it('never removes a readable save, nor a key that now holds another text', () => {
     const good = serializeState(snapshot());
     const mixed = memoryStorage({ [STORAGE_KEY]: good, [BACKUP_KEY]: DAMAGED });
-    discardUnreadable(mixed);
+    discardUnreadable(mixed, { key: BACKUP_KEY, text: DAMAGED });
     expect(mixed.items.get(STORAGE_KEY)).toBe(good);
     expect(readBackup(mixed)).toBe(null);
+    const changed = memoryStorage({ [BACKUP_KEY]: 'another' });
+    discardUnreadable(changed, { key: BACKUP_KEY, text: DAMAGED });
+    expect(changed.items.get(BACKUP_KEY)).toBe('another');
   });
 });

@@ -72,7 +72,10 @@ export function createSavedWorkBanners(session, { download }) {
         `${state.unreadable.reason} ` +
         (state.unreadable.kept
           ? 'Your changes are saved as usual; the unreadable text stays aside.'
-          : 'Nothing is saved in this browser until you discard it, so that it is not overwritten.');
+          : 'Nothing is saved in this browser until you discard it, so that it is not overwritten.') +
+        (state.unreadable.more > 0
+          ? ` ${state.unreadable.more} more unreadable ${state.unreadable.more === 1 ? 'save is' : 'saves are'} kept aside, shown once this one is discarded.`
+          : '');
     }
     // Storage that turned out unreadable at load is as good as blocked: say so in the note.
     const note = document.getElementById('saving-note');

@@ -3,8 +3,10 @@
 //   until they choose "Keep it" (the shared one, with their edits, becomes their own) or
 //   "Back to my setup". Meanwhile the address bar carries the shared setup with the edits, so
 //   a reload shows it again.
-// - A saved setup that cannot be read is kept under a backup key, offered for download, and
-//   removed only when the user discards it; while it cannot be kept aside, nothing is saved.
+// - A saved setup that cannot be read is kept under a backup key of its own (a second,
+//   different one under the next key), offered for download, and removed only when the user
+//   discards it; while it cannot be kept aside, nothing is saved. The banner shows one at a
+//   time, and its Download and Discard act on exactly the text it shows.
 // - Several tabs: every tab that shows the user's own setup follows the latest change made in
 //   any of them (the `storage` event); a tab showing a shared setup keeps it.
 // - One history a tab: what the page shows without the user editing it (a restored save or
@@ -17,13 +19,14 @@
 import { linkFor, readLink, withoutLink } from '../../state/links.js';
 import { messageOf } from '../../state/messages.js';
 import {
-  BACKUP_KEY,
   STORAGE_KEY,
   discardUnreadable,
+  isBackupKey,
   keepAside,
   openSaved,
   parseSaved,
   readBackup,
+  readBackups,
   saveToStorage,
 } from '../../state/storage.js';
 
@@ -35,11 +38,16 @@ export const SAVING_OFF =
   'Saving is off: this browser blocks this page from keeping data, so your setup will not ' +
   'come back after a reload. Use “Copy link” or “Export setup” to keep it.';
 
-/** What the banner says of a save that cannot be read: { reason, kept (aside, as a backup) }. */
-const unreadableOf = ({ reason, kept }) => ({ reason, kept });
+/**
+ * The save that cannot be read, as the banner shows it: why, its text (what "Download" gives
+ * and "Discard" removes), and the backup key it is kept under (kept: it has one).
+ * @param {{ reason: string, text: string, key: string | null }} opened
+ */
+const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key !== null });
 
 /**
- * @typedef {{ shared: boolean, origin: string, unreadable: { reason: string, kept: boolean } | null,
+ * @typedef {{ shared: boolean, origin: string,
+ *   unreadable: { reason: string, text: string, key: string | null, kept: boolean } | null,
  *   storage: Storage | null, notes: { kind: 'info' | 'error', text: string }[],
  *   fallback: object, framesVersion: number }} Restored what restoreSetup found and did (fallback:
  *   the page's starting setup; framesVersion: the app's, once restored)
@@ -67,7 +75,8 @@ export function restoreSetup(app, { storage, location, history }) {
         app.restoreSnapshot(opened.snapshot);
         return 'storage';
       } catch (err) {
-        unreadable = { reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }; // prettier-ignore
+        const text = storage.getItem(STORAGE_KEY);
+        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
         return 'bad-storage';
       }
     }
@@ -122,7 +131,7 @@ export function restoreSetup(app, { storage, location, history }) {
 /**
  * Keeps saving the setup that restoreSetup restored (`restored`; without it, restores now).
  * `storage` may be null (blocked). Returns the session: `state()` ({ shared, savingOff,
- * paused, unreadable: { reason, kept } | null, origin }), `keep()`, `backToMine()`,
+ * paused, unreadable: { reason, kept, more } | null, origin }), `keep()`, `backToMine()`,
  * `discard()`, `unreadableText()`, `onStorage(event)` and `subscribe(fn)` for the banner.
  */
 export function startSavedWork(
@@ -150,7 +159,7 @@ export function startSavedWork(
     return url.href;
   };
 
-  /** Shows the backup kept by an earlier visit, with the reason it could not be read. */
+  /** Shows the oldest backup kept aside (unless one is shown), with why it cannot be read. */
   function findBackup() {
     const backup = storage && readBackup(storage);
     if (!backup || unreadable) return;
@@ -161,7 +170,7 @@ export function startSavedWork(
     } catch (err) {
       reason = messageOf(err);
     }
-    unreadable = { reason, kept: true };
+    unreadable = unreadableOf({ reason, text: backup.text, key: backup.key });
   }
 
   for (const note of start.notes) status[note.kind](note.text);
@@ -206,11 +215,17 @@ export function startSavedWork(
 
   const session = {
     state() {
+      const shown = unreadable && {
+        reason: unreadable.reason,
+        kept: unreadable.kept,
+        // Other unreadable saves kept aside, shown once this one is discarded.
+        more: storage ? readBackups(storage).filter((b) => b.key !== unreadable.key).length : 0,
+      };
       return {
         shared,
         savingOff: !storage,
         paused: Boolean(storage && unreadable && !unreadable.kept),
-        unreadable: unreadable && { ...unreadable },
+        unreadable: shown,
         origin,
       };
     },
@@ -250,36 +265,38 @@ export function startSavedWork(
       );
       changed();
     },
-    /** The text of the unreadable save, for "Download the unreadable save". */
+    /** The text of the unreadable save the banner shows, for "Download the unreadable save". */
     unreadableText() {
-      if (!storage) return null;
-      const backup = readBackup(storage);
-      if (backup) return backup.text;
-      try {
-        return storage.getItem(STORAGE_KEY);
-      } catch {
-        return null;
-      }
+      return unreadable?.text ?? null;
     },
-    /** "Discard": forgets the unreadable save; saving goes on over the user's key. */
+    /**
+     * "Discard": forgets the unreadable save the banner shows (and nothing else); the next
+     * one kept aside, if any, is shown, and saving goes on over the user's key.
+     */
     discard() {
       if (!unreadable || !storage) return;
-      const problem = discardUnreadable(storage);
+      const problem = discardUnreadable(storage, unreadable);
       if (problem) {
         status.error(problem);
         return;
       }
       unreadable = null;
-      status.info('The unreadable save was discarded.');
+      findBackup();
+      status.info(
+        unreadable
+          ? 'The unreadable save was discarded. Another one is kept aside: it is shown now.'
+          : 'The unreadable save was discarded.',
+      );
       save();
       changed();
     },
     /** Follows changes made in another tab of this page (window's `storage` event). */
     onStorage(event) {
       if (!storage || event.storageArea !== storage) return;
-      if (event.key === BACKUP_KEY) {
-        if (event.newValue === null && unreadable?.kept) unreadable = null;
-        else if (event.newValue !== null) findBackup();
+      if (isBackupKey(event.key)) {
+        // Another tab discarded the one shown here: show the next one kept aside, if any.
+        if (event.newValue === null && unreadable?.key === event.key) unreadable = null;
+        findBackup();
         changed();
         return;
       }
@@ -288,7 +305,8 @@ export function startSavedWork(
       try {
         snapshot = parseSaved(event.newValue);
       } catch (err) {
-        unreadable = { reason: messageOf(err), kept: keepAside(storage, event.newValue) };
+        const text = event.newValue;
+        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
         changed();
         return;
       }

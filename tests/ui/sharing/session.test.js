@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { serializeState } from '../../../src/state/formats.js';
 import { linkFor, toBase64Url } from '../../../src/state/links.js';
-import { BACKUP_KEY, STORAGE_KEY } from '../../../src/state/storage.js';
+import { BACKUP_KEY, MAX_BACKUPS, STORAGE_KEY, backupKey } from '../../../src/state/storage.js';
 import { createStore } from '../../../src/state/store.js';
 import {
   ADDRESS_DELAY,
@@ -296,16 +296,44 @@ describe('an unreadable save', () => {
     expect(openPage({ storage }).session.state().unreadable).toBe(null);
   });
 
-  it('pauses saving while it cannot be kept aside, so it is not overwritten', async () => {
+  it('keeps a second, different unreadable save too, and shows, downloads and discards only it', async () => {
     const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, [BACKUP_KEY]: 'an older one' });
     const { app, session } = openPage({ storage });
+    expect(session.state()).toMatchObject({ paused: false, unreadable: { kept: true, more: 1 } });
+    expect(session.state().unreadable.reason).toMatch(/is not valid JSON/);
+    expect(session.unreadableText()).toBe(DAMAGED);
+    expect(storage.items.get(backupKey(2))).toBe(DAMAGED);
+    app.setLevels(2);
+    await settle();
+    expect(saved(storage).levels).toBe(2);
+    // Discard takes away the one shown; the older one is shown next, and stays.
+    session.discard();
+    expect(storage.items.has(backupKey(2))).toBe(false);
+    expect(storage.items.get(BACKUP_KEY)).toBe('an older one');
+    expect(session.unreadableText()).toBe('an older one');
+    expect(session.state().unreadable).toMatchObject({ kept: true, more: 0 });
+    expect(session.state().unreadable.reason).toMatch(/is not valid JSON/);
+    session.discard();
+    expect(session.state().unreadable).toBe(null);
+    expect(storage.items.has(BACKUP_KEY)).toBe(false);
+    expect(saved(storage).levels).toBe(2);
+  });
+
+  it('pauses saving while it cannot be kept aside, and then Discard removes only it', async () => {
+    const full = Object.fromEntries(
+      Array.from({ length: MAX_BACKUPS }, (_, i) => [backupKey(i + 1), `old ${i + 1}`]),
+    );
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, ...full });
+    const { app, session } = openPage({ storage });
     expect(session.state()).toMatchObject({ paused: true, unreadable: { kept: false } });
+    expect(session.unreadableText()).toBe(DAMAGED);
     app.setLevels(2);
     await settle();
     expect(storage.items.get(STORAGE_KEY)).toBe(DAMAGED);
-    expect(storage.items.get(BACKUP_KEY)).toBe('an older one');
     session.discard();
     expect(saved(storage).levels).toBe(2);
+    for (const [key, text] of Object.entries(full)) expect(storage.items.get(key)).toBe(text);
+    expect(session.unreadableText()).toBe('old 1');
   });
 });
 
