@@ -34,6 +34,7 @@ const store = createStore();
 // data; every part then works without saving.
 const restored = restoreSetup(store, {
   storage: browserStorage(),
+  tabStorage: browserStorage(window, 'sessionStorage'),
   location: window.location,
   history: window.history,
 });

@@ -1,11 +1,26 @@
-// Links that carry a setup: the state file's JSON, base64url-encoded into one query
-// parameter of the page's address, so a link works from any static server with no back end.
+// Links that carry a setup: the state file's JSON, base64url-encoded into the fragment of the
+// page's address (`#state=…`), so a link works from any static server with no back end. The
+// fragment is never sent to the server: a long setup cannot make the request too long for
+// it (nginx and Apache refuse request lines over 8 KiB), and no setup ends in its logs.
+// Links made before it carry the setup in the query (`?state=…`): they are still read.
 import { MAX_TEXT_LENGTH } from '../math/limits.js';
 import { parseState, serializeState } from './formats.js';
 import { refuse } from './messages.js';
 
-/** The URL query parameter that carries a shared setup. */
+/** The name that carries a shared setup: `#state=…` (and, in old links, `?state=…`). */
 export const LINK_PARAM = 'state';
+const LINK_HASH = `#${LINK_PARAM}=`;
+
+/**
+ * Longest link "Copy link" offers: beyond it, chats, mail and forms often cut a link short
+ * (and servers refused the old `?state=` form), so the page offers the setup as a file.
+ */
+export const MAX_LINK_LENGTH = 8000;
+
+/** Whether a `#fragment` (location.hash, with its #) carries a setup rather than a section. */
+export function isLinkHash(hash) {
+  return typeof hash === 'string' && hash.startsWith(LINK_HASH);
+}
 
 /** UTF-8 text → base64url (no padding). */
 export function toBase64Url(text) {
@@ -31,12 +46,18 @@ export function fromBase64Url(code, what = 'The link') {
   }
 }
 
-/** The shareable address of `snapshot` on the page at `pageUrl` (other parameters kept). */
+/** The shareable address of `snapshot` on the page at `pageUrl` (its query kept). */
 export function linkFor(snapshot, pageUrl) {
-  const url = new URL(pageUrl);
-  url.hash = '';
-  url.searchParams.set(LINK_PARAM, toBase64Url(serializeState(snapshot)));
+  const url = new URL(withoutLink(pageUrl));
+  url.hash = `${LINK_PARAM}=${toBase64Url(serializeState(snapshot))}`;
   return url.href;
+}
+
+/** The setup part of an address (fragment first, then an old link's query), or null. */
+function codeOf(pageUrl) {
+  const url = new URL(pageUrl);
+  if (isLinkHash(url.hash)) return url.hash.slice(LINK_HASH.length);
+  return url.searchParams.get(LINK_PARAM);
 }
 
 /**
@@ -44,7 +65,7 @@ export function linkFor(snapshot, pageUrl) {
  * snapshot when it is good, and throws an InputError saying what is wrong otherwise.
  */
 export function readLink(pageUrl) {
-  const code = new URL(pageUrl).searchParams.get(LINK_PARAM);
+  const code = codeOf(pageUrl);
   if (code === null) return null;
   // base64 makes 4 characters of 3 bytes: longer than this cannot be a setup's text.
   if (code.length > Math.ceil((MAX_TEXT_LENGTH * 4) / 3)) {
@@ -53,9 +74,19 @@ export function readLink(pageUrl) {
   return parseState(fromBase64Url(code), 'The link');
 }
 
-/** The address without the setup parameter (what the address bar shows once it is applied). */
+/** Whether the address carries its setup in the query, as links made before the fragment. */
+export function isOldLink(pageUrl) {
+  return new URL(pageUrl).searchParams.has(LINK_PARAM);
+}
+
+/**
+ * The address without the setup (what the address bar shows once it is applied): the
+ * `#state=` fragment and an old link's `?state=` go; other parameters and a #section stay.
+ */
 export function withoutLink(pageUrl) {
   const url = new URL(pageUrl);
   url.searchParams.delete(LINK_PARAM);
-  return url.href;
+  if (isLinkHash(url.hash)) url.hash = '';
+  // An empty fragment would leave a bare # in the address.
+  return url.href.replace(/#$/, '');
 }

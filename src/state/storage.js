@@ -13,12 +13,14 @@ export const BACKUP_KEY = 'pose-interpolation:state-unreadable';
 export const SAVED_NAME = 'The setup saved in this browser';
 
 /**
- * window.localStorage, or null when the browser blocks site data (reading the property then
- * throws a SecurityError) or offers no storage.
+ * window.localStorage (or `name`, 'sessionStorage'), or null when the browser blocks site
+ * data (reading the property then throws a SecurityError) or offers no storage.
+ * @param {any} [win]
+ * @param {'localStorage' | 'sessionStorage'} [name]
  */
-export function browserStorage(win = globalThis) {
+export function browserStorage(win = globalThis, name = 'localStorage') {
   try {
-    const storage = win.localStorage;
+    const storage = win[name];
     return storage ?? null;
   } catch {
     return null;

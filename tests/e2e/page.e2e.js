@@ -256,7 +256,8 @@ describe('the class page', () => {
     const link = await page.getByRole('textbox', { name: 'Link to this setup' }).inputValue();
     const clipboard = await page.evaluate(() => navigator.clipboard.readText());
     expect(clipboard).toBe(link);
-    expect(link).toMatch(/\?state=[A-Za-z0-9_-]+$/);
+    // The setup rides in the fragment, which the server never sees.
+    expect(link).toMatch(/^[^?]*#state=[A-Za-z0-9_-]+$/);
     const before = await setupOf(page);
     await context.clearPermissions();
 

@@ -148,7 +148,7 @@ describe('saved work', () => {
     // Changing the shared setup saves nothing over the user's own …
     await schemeRadio(page, 'Linear').check();
     await poll(() => page.url()).toMatch(/state=/);
-    await poll(async () => JSON.parse(atobUrl(new URL(page.url()).searchParams.get('state'))).state.scheme).toBe('linear'); // prettier-ignore
+    await poll(async () => JSON.parse(atobUrl(new URL(page.url()).hash.slice('#state='.length))).state.scheme).toBe('linear'); // prettier-ignore
     expect(await stored(page)).toBe(myText);
     // … and a reload shows the shared setup with the change again.
     await page.reload();

@@ -2,12 +2,16 @@ import { describe, expect, it } from 'vitest';
 import { MAX_TEXT_LENGTH } from '../../src/math/limits.js';
 import { serializeState } from '../../src/state/formats.js';
 import {
+  MAX_LINK_LENGTH,
   fromBase64Url,
+  isLinkHash,
+  isOldLink,
   linkFor,
   readLink,
   toBase64Url,
   withoutLink,
 } from '../../src/state/links.js';
+import { phiToR } from '../../src/math/rotation.js';
 import { PAGE, snapshot } from './fixtures.js';
 import { refusalOf } from './refusal.js';
 
@@ -39,8 +43,41 @@ describe('linkFor and readLink', () => {
     const s = snapshot();
     s.keyframes[1].position = [0.1 + 0.2, 1 / 3, -Math.PI * 1e-7];
     const link = linkFor(s, PAGE + '#rodrigues');
-    expect(link.startsWith(PAGE + '?state=')).toBe(true);
+    expect(link).toMatch(new RegExp(`^${PAGE}#state=[A-Za-z0-9_-]+$`));
     expect(readLink(link)).toEqual({ version: 1, ...s });
+  });
+
+  it('carry the setup in the fragment, so the server is asked for the page alone', () => {
+    const s = snapshot();
+    // 24 keyframes turned about oblique axes, every digit kept: over 8 KiB of link.
+    s.keyframes = Array.from({ length: 24 }, (_, i) => ({
+      position: [Math.sin(i) * 3, Math.cos(i) / 3, (i + 1) / 9],
+      rotation: Array.from(phiToR([Math.sin(i), Math.cos(i), i / 10])),
+    }));
+    const link = linkFor(s, PAGE + '?lang=en');
+    const url = new URL(link);
+    // What a server sees (and logs): the path and the query, never the fragment.
+    expect(url.pathname + url.search).toBe(new URL(PAGE).pathname + '?lang=en');
+    expect(link.length).toBeGreaterThan(MAX_LINK_LENGTH);
+    expect(readLink(link)).toEqual({ version: 1, ...s });
+  });
+
+  it('still read links made with the setup in the query, and say they are old', () => {
+    const s = snapshot();
+    const old = `${PAGE}?state=${toBase64Url(serializeState(s))}#near-pi`;
+    expect(isOldLink(old)).toBe(true);
+    expect(readLink(old)).toEqual({ version: 1, ...s });
+    expect(withoutLink(old)).toBe(`${PAGE}#near-pi`);
+    expect(isOldLink(linkFor(s, PAGE))).toBe(false);
+  });
+
+  it('tell a fragment that carries a setup from a section of the page', () => {
+    expect(isLinkHash('#state=abc')).toBe(true);
+    expect(isLinkHash('#near-pi')).toBe(false);
+    expect(isLinkHash('#statement')).toBe(false);
+    expect(isLinkHash('')).toBe(false);
+    expect(withoutLink(`${PAGE}#near-pi`)).toBe(`${PAGE}#near-pi`);
+    expect(withoutLink(linkFor(snapshot(), PAGE))).toBe(PAGE);
   });
 
   it('keep the other parameters of the address', () => {

@@ -1,9 +1,13 @@
 // Jumps within the write-up. Its sections far from the viewport are skipped and hold an
 // estimated height (content-visibility: auto in src/styles/page.css), so a jump to an in-page
-// link's target would land where the estimates put it, sections away on a phone.
+// link's target would land where the estimates put it, sections away on a phone. A `#state=`
+// fragment is a shared setup (src/state/links.js, opened by the saved-work session), not a
+// section to jump to.
+import { isLinkHash } from '../../state/links.js';
 
 /** The element a `#fragment` names, or null (also for a fragment that is not valid %-encoding). */
 function targetOf(doc, hash) {
+  if (isLinkHash(hash)) return null;
   let id = hash.slice(1);
   try {
     id = decodeURIComponent(id);
@@ -23,6 +27,7 @@ export function renderSectionsBeforeJumps(root, { doc = document, win = window }
     if (event.target?.closest?.('a[href^="#"]')) renderAll();
   };
   const onHashChange = () => {
+    if (isLinkHash(win.location.hash)) return;
     renderAll();
     // The browser has already scrolled by the estimates: scroll again, now that they are gone.
     targetOf(doc, win.location.hash)?.scrollIntoView();

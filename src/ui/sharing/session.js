@@ -16,10 +16,12 @@
 //   change, so undoing one would write that change away in both tabs.
 // Without storage (site data blocked) the page works and says once that saving is off.
 // No DOM here: banner.js shows this state, so the rules are tested in Node.
-import { linkFor, readLink, withoutLink } from '../../state/links.js';
+import { parseState, serializeState } from '../../state/formats.js';
+import { isLinkHash, isOldLink, linkFor, readLink, withoutLink } from '../../state/links.js';
 import { messageOf } from '../../state/messages.js';
 import {
   STORAGE_KEY,
+  browserStorage,
   discardUnreadable,
   isBackupKey,
   keepAside,
@@ -32,6 +34,35 @@ import {
 
 /** Milliseconds without change before the address bar is brought up to date (shared mode). */
 export const ADDRESS_DELAY = 300;
+
+/**
+ * The tab's sessionStorage key of a shared setup's edits when the tab was left (pagehide):
+ * a reload asks the server for the address as it was, which may be older than the edits
+ * (ADDRESS_DELAY), so the reload takes them from here when its address is that one.
+ */
+export const PENDING_KEY = 'pose-interpolation:shared-edits';
+
+/** Keeps the shared setup shown, for a reload of one of `addresses` (pagehide). */
+function keepPending(tabStorage, addresses, snapshot) {
+  try {
+    tabStorage?.setItem(PENDING_KEY, JSON.stringify({ addresses, text: serializeState(snapshot) })); // prettier-ignore
+  } catch {
+    // Without the tab's storage the address bar (up to ADDRESS_DELAY old) is what is kept.
+  }
+}
+
+/** The edits kept by keepPending for the address `href` (and forgets them), or null. */
+function takePending(tabStorage, href) {
+  try {
+    const text = tabStorage?.getItem(PENDING_KEY);
+    if (!text) return null;
+    tabStorage.removeItem(PENDING_KEY);
+    const pending = JSON.parse(text);
+    return pending.addresses.includes(href) ? parseState(pending.text) : null;
+  } catch {
+    return null;
+  }
+}
 
 /** Sentence shown once when the browser keeps no data for the page. */
 export const SAVING_OFF =
@@ -48,7 +79,8 @@ const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key 
 /**
  * @typedef {{ shared: boolean, origin: string,
  *   unreadable: { reason: string, text: string, key: string | null, kept: boolean } | null,
- *   storage: Storage | null, notes: { kind: 'info' | 'error', text: string }[],
+ *   storage: Storage | null, tabStorage: Storage | null,
+ *   notes: { kind: 'info' | 'error', text: string }[],
  *   fallback: object, framesVersion: number }} Restored what restoreSetup found and did (fallback:
  *   the page's starting setup; framesVersion: the app's, once restored)
  */
@@ -57,10 +89,11 @@ const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key 
  * Restores the setup on load, before the sketch's first frame: a link first, then this
  * browser's save. `app` needs only getSnapshot and restoreSnapshot (the store will do). Returns
  * what startSavedWork continues from; the messages for the person wait in `notes` until the
- * page's status line exists. `storage` may be null (blocked).
+ * page's status line exists. `storage` may be null (blocked); `tabStorage` is the tab's
+ * sessionStorage (or null), where a shared setup's edits wait for a reload.
  * @returns {Restored}
  */
-export function restoreSetup(app, { storage, location, history }) {
+export function restoreSetup(app, { storage, location, history, tabStorage = null }) {
   const fallback = app.getSnapshot();
   let shared = false;
   let unreadable = null;
@@ -97,9 +130,14 @@ export function restoreSetup(app, { storage, location, history }) {
   }
   if (fromLink) {
     try {
-      app.restoreSnapshot(fromLink);
+      const edited = takePending(tabStorage, location.href);
+      app.restoreSnapshot(edited ?? fromLink);
       shared = true;
       origin = 'link';
+      // The address carries what is shown, in the fragment (an old link had it in the query).
+      if (edited || isOldLink(location.href)) {
+        history.replaceState(history.state, '', linkFor(app.getSnapshot(), location.href));
+      }
       notes.push({
         kind: 'info',
         text: 'Opened the setup shared in the link. Your own setup is kept as it was.',
@@ -125,23 +163,34 @@ export function restoreSetup(app, { storage, location, history }) {
     if (opened.kind === 'blocked') storage = null;
   }
   const framesVersion = app.framesVersion ?? 0;
-  return { shared, origin, unreadable, storage, notes, fallback, framesVersion };
+  return { shared, origin, unreadable, storage, tabStorage, notes, fallback, framesVersion };
 }
 
 /**
  * Keeps saving the setup that restoreSetup restored (`restored`; without it, restores now).
- * `storage` may be null (blocked). Returns the session: `state()` ({ shared, savingOff,
- * paused, unreadable: { reason, kept, more } | null, origin }), `keep()`, `backToMine()`,
- * `discard()`, `unreadableText()`, `onStorage(event)` and `subscribe(fn)` for the banner.
+ * `storage` may be null (blocked); `win` (the window) brings the `storage`, `pagehide` and
+ * `hashchange` events and the tab's sessionStorage. Returns the session: `state()` ({ shared,
+ * savingOff, paused, unreadable: { reason, kept, more } | null, origin }), `keep()`,
+ * `backToMine()`, `discard()`, `unreadableText()`, `onStorage(event)`, `onPageHide()`,
+ * `onHashChange()` and `subscribe(fn)` for the banner.
  */
 export function startSavedWork(
   app,
-  { storage, location, history, status, win = null, restored = null },
+  {
+    storage,
+    location,
+    history,
+    status,
+    win = null,
+    tabStorage = win && browserStorage(win, 'sessionStorage'),
+    restored = null,
+  },
 ) {
   const listeners = new Set();
-  const start = restored ?? restoreSetup(app, { storage, location, history });
+  const start = restored ?? restoreSetup(app, { storage, location, history, tabStorage });
   const fallback = start.fallback;
   storage = start.storage;
+  tabStorage = start.tabStorage ?? tabStorage;
   let shared = start.shared;
   let unreadable = start.unreadable;
   const origin = start.origin;
@@ -152,12 +201,8 @@ export function startSavedWork(
 
   const changed = () => listeners.forEach((fn) => fn(session.state()));
   const setAddress = (href) => history.replaceState(history.state, '', href);
-  /** The current address carrying the current setup (the #section kept). */
-  const sharedAddress = () => {
-    const url = new URL(linkFor(app.getSnapshot(), location.href));
-    url.hash = new URL(location.href).hash;
-    return url.href;
-  };
+  /** The current address carrying the current setup (in the fragment, so no #section). */
+  const sharedAddress = () => linkFor(app.getSnapshot(), location.href);
 
   /** Shows the oldest backup kept aside (unless one is shown), with why it cannot be read. */
   function findBackup() {
@@ -211,6 +256,30 @@ export function startSavedWork(
     shared = false;
     clearTimeout(addressTimer);
     setAddress(withoutLink(location.href));
+  }
+
+  /** Shows the setup of a link given to this tab without a load (a new `#state=` fragment). */
+  function openLink() {
+    let snapshot;
+    try {
+      snapshot = readLink(location.href);
+    } catch (err) {
+      setAddress(shared ? sharedAddress() : withoutLink(location.href));
+      status.error(`This link could not be opened: ${messageOf(err)} Nothing was changed.`);
+      return;
+    }
+    // Edits of the user's own setup waiting for their save are saved first.
+    if (pending) save();
+    clearTimeout(addressTimer);
+    applyingRemote = true;
+    try {
+      app.restoreSnapshot(snapshot);
+    } finally {
+      applyingRemote = false;
+    }
+    shared = true;
+    status.info('Opened the setup shared in the link. Your own setup is kept as it was.');
+    changed();
   }
 
   const session = {
@@ -290,6 +359,28 @@ export function startSavedWork(
       save();
       changed();
     },
+    /**
+     * The tab is left (a reload, another page, closing): a shared setup's edits not yet in
+     * the address go into it (for Back) and into the tab's storage (for a reload, whose
+     * address is the one before this), and the user's own edits are saved now.
+     */
+    onPageHide() {
+      if (pending) save();
+      if (!shared) return;
+      clearTimeout(addressTimer);
+      const before = location.href;
+      setAddress(sharedAddress());
+      keepPending(tabStorage, [before, location.href], app.getSnapshot());
+    },
+    /**
+     * A new #fragment without a load: a `#state=` link is opened as a link on load would be;
+     * a jump to a section while a shared setup is shown puts that setup back in the address
+     * (after ADDRESS_DELAY, once the jump is done), so a reload still shows it.
+     */
+    onHashChange() {
+      if (isLinkHash(new URL(location.href).hash)) openLink();
+      else if (shared) follow();
+    },
     /** Follows changes made in another tab of this page (window's `storage` event). */
     onStorage(event) {
       if (!storage || event.storageArea !== storage) return;
@@ -321,5 +412,7 @@ export function startSavedWork(
     },
   };
   win?.addEventListener('storage', (event) => session.onStorage(event));
+  win?.addEventListener('pagehide', () => session.onPageHide());
+  win?.addEventListener('hashchange', () => session.onHashChange());
   return session;
 }

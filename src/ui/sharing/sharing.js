@@ -3,7 +3,7 @@
 // nothing. Restoring and saving the setup is session.js.
 import { MAX_FILE_BYTES } from '../../math/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
-import { linkFor } from '../../state/links.js';
+import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
 import { MESSAGES, messageOf, refuse } from '../../state/messages.js';
 import { SAVING_OFF } from './session.js';
 import { downloadName, framesToCsv, framesToJson } from './formats.js';
@@ -58,6 +58,22 @@ export function applyImport(app, text, fileName) {
 }
 
 /**
+ * The link "Copy link" offers for `snapshot` on the page at `pageUrl`: `{ link }`, or
+ * `{ tooLong }` (the sentence to show) when it is longer than MAX_LINK_LENGTH.
+ */
+export function linkToShare(snapshot, pageUrl) {
+  const link = linkFor(snapshot, pageUrl);
+  if (link.length <= MAX_LINK_LENGTH) return { link };
+  const count = (n) => n.toLocaleString('en-US');
+  return {
+    tooLong:
+      `This setup makes a link of ${count(link.length)} characters, more than the ` +
+      `${count(MAX_LINK_LENGTH)} a link can safely carry (chats, mail and forms cut longer ` +
+      'ones short). Use “Export setup” to share it as a file instead.',
+  };
+}
+
+/**
  * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
  * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
  */
@@ -72,8 +88,14 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   });
 
   const copyLink = async () => {
-    const link = linkFor(app.getSnapshot(), location.href);
-    linkField.value = link;
+    const { link, tooLong } = linkToShare(app.getSnapshot(), location.href);
+    linkField.value = link ?? '';
+    linkField.dataset.tooLong = String(Boolean(tooLong));
+    if (tooLong) {
+      status.error(tooLong);
+      exportSetup.focus();
+      return;
+    }
     try {
       await navigator.clipboard.writeText(link);
       status.info(`Link copied (${link.length} characters). Anyone who opens it sees this setup.`);
@@ -109,6 +131,16 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   const settings = () => readSettings(app);
   const button = (label, onclick, extra = {}) =>
     h('button', { type: 'button', onclick, ...extra }, label);
+  const exportSetup = button(
+    'Export setup',
+    () =>
+      download(
+        downloadName(settings(), 'setup', 'json'),
+        serializeState(app.getSnapshot()),
+        'application/json',
+      ),
+    { id: 'export-setup' },
+  );
 
   const savePng = () => {
     const canvas = app.canvas;
@@ -158,16 +190,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
       ),
       button('Import keyframes…', () => fileInput.click(), { id: 'import-keyframes' }),
       fileInput,
-      button(
-        'Export setup',
-        () =>
-          download(
-            downloadName(settings(), 'setup', 'json'),
-            serializeState(app.getSnapshot()),
-            'application/json',
-          ),
-        { id: 'export-setup' },
-      ),
+      exportSetup,
       button(
         'Export frames (CSV)',
         () =>

@@ -53,6 +53,15 @@ describe('renderSectionsBeforeJumps', () => {
     expect(page.scrolled).toEqual(['%E0%A4%A']);
   });
 
+  it('takes a #state= fragment (a shared setup) for no jump, even with an element of that id', () => {
+    const page = fakePage(['state=abc']);
+    page.hash('#state=abc');
+    expect(page.rendered()).toBe(false);
+    expect(page.scrolled).toEqual([]);
+    page.hash('#near-pi');
+    expect(page.rendered()).toBe(true);
+  });
+
   it('scrolls nowhere for an empty fragment or one that names nothing', () => {
     const empty = fakePage(['']);
     empty.hash('#');

@@ -54,11 +54,11 @@ function sharedSetup() {
 }
 
 /** Opens the page: a fresh store, the session, its status line. */
-function openPage({ href = PAGE, storage = memoryStorage(), win = null } = {}) {
+function openPage({ href = PAGE, storage = memoryStorage(), win = null, tabStorage = null } = {}) {
   const app = createStore();
   const status = fakeStatus();
   const bar = addressBar(href);
-  const session = startSavedWork(app, { storage, status, win, ...bar });
+  const session = startSavedWork(app, { storage, status, win, tabStorage, ...bar });
   return { app, status, session, storage, ...bar };
 }
 
@@ -224,17 +224,86 @@ describe('a shared link', () => {
     expect(storage.items.get(STORAGE_KEY)).toBe(mine);
   });
 
-  it('keeps the edited shared setup in the address, so a reload shows it again', async () => {
+  it('keeps the edited shared setup in the address, so a reload shows it again', () => {
     vi.useFakeTimers();
     try {
-      const { app, location } = openPage({ href: linkTo(sharedSetup()) + '#near-pi' });
+      const { app, location } = openPage({ href: linkTo(sharedSetup()) });
       app.setScheme('log-exp');
       vi.advanceTimersByTime(ADDRESS_DELAY + 1);
-      expect(location.href).toMatch(/#near-pi$/);
+      expect(location.href).toMatch(/^[^?]*#state=[A-Za-z0-9_-]+$/);
       const reload = openPage({ href: location.href });
       expect(reload.app.scheme).toBe('log-exp');
       expect(reload.app.keyframes).toEqual(sharedSetup().keyframes);
       expect(reload.session.state().shared).toBe(true);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
+  it('keeps an edit made just before the tab is left, for a reload of the older address', () => {
+    vi.useFakeTimers();
+    try {
+      const tabStorage = memoryStorage();
+      const win = { addEventListener() {} };
+      const first = openPage({ href: linkTo(sharedSetup()), tabStorage, win });
+      const loaded = first.location.href;
+      first.app.setScheme('log-exp');
+      // Left within ADDRESS_DELAY: the reload asks for the address as it was at load.
+      first.session.onPageHide();
+      expect(first.location.href).not.toBe(loaded);
+      const reload = openPage({ href: loaded, tabStorage, win });
+      expect(reload.app.scheme).toBe('log-exp');
+      expect(reload.session.state().shared).toBe(true);
+      expect(reload.location.href).toBe(first.location.href);
+      // Kept for that one reload only, and never for another link.
+      expect(openPage({ href: loaded, tabStorage, win }).app.scheme).toBe(sharedSetup().scheme);
+      first.session.onPageHide();
+      const other = { ...sharedSetup(), levels: 1 };
+      expect(openPage({ href: linkTo(other), tabStorage, win }).app.getSnapshot()).toEqual(other);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
+  it('opens an old ?state= link and writes the address in the fragment form', () => {
+    const code = toBase64Url(serializeState(sharedSetup()));
+    const { app, location, session } = openPage({ href: `${PAGE}?state=${code}&lang=en` });
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(session.state().shared).toBe(true);
+    expect(location.href).toBe(linkFor(sharedSetup(), `${PAGE}?lang=en`));
+    expect(new URL(location.href).searchParams.has('state')).toBe(false);
+  });
+
+  it('opens a #state= fragment given to the open page as a link, keeping the user’s save', () => {
+    const mine = serializeState(mySetup());
+    const storage = memoryStorage({ [STORAGE_KEY]: mine });
+    const { app, session, location, status } = openPage({ href: `${PAGE}#near-pi`, storage });
+    location.href = linkTo(sharedSetup());
+    session.onHashChange();
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(app.canUndo).toBe(false);
+    expect(session.state().shared).toBe(true);
+    expect(status.messages.at(-1)[1]).toMatch(/^Opened the setup shared in the link\./);
+    expect(storage.items.get(STORAGE_KEY)).toBe(mine);
+    // A bad one is refused and leaves the address.
+    location.href = `${PAGE}#state=abc$`;
+    session.onHashChange();
+    expect(status.messages.at(-1)).toEqual([
+      'error',
+      'This link could not be opened: The link is damaged: its state part has characters or a length base64 cannot have. Nothing was changed.', // prettier-ignore
+    ]);
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(location.href).toBe(linkTo(sharedSetup()));
+  });
+
+  it('puts the shared setup back in the address after a jump to a section', () => {
+    vi.useFakeTimers();
+    try {
+      const { session, location } = openPage({ href: linkTo(sharedSetup()) });
+      location.href = `${PAGE}#near-pi`;
+      session.onHashChange();
+      vi.advanceTimersByTime(ADDRESS_DELAY + 1);
+      expect(location.href).toBe(linkTo(sharedSetup()));
     } finally {
       vi.useRealTimers();
     }

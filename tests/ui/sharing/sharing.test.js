@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { serializeKeyframes, serializeState } from '../../../src/state/formats.js';
 import { createStore } from '../../../src/state/store.js';
-import { applyImport } from '../../../src/ui/sharing/sharing.js';
+import { phiToR } from '../../../src/math/rotation.js';
+import { MAX_LINK_LENGTH, readLink } from '../../../src/state/links.js';
+import { applyImport, linkToShare } from '../../../src/ui/sharing/sharing.js';
 
 /** A saved setup unlike the store's default. */
 function otherSetup() {
@@ -26,6 +28,17 @@ describe('applyImport', () => {
     expect(app.getSnapshot()).toEqual(otherSetup());
   });
 
+  it('is taken back by one undo, everything the file set included', () => {
+    const app = createStore();
+    app.updateKeyframe(0, { position: [0.5, 0.5, 0.5] });
+    const before = app.getSnapshot();
+    applyImport(app, serializeState(otherSetup()), 's.json');
+    app.undo();
+    expect(app.getSnapshot()).toEqual(before);
+    app.redo();
+    expect(app.getSnapshot()).toEqual(otherSetup());
+  });
+
   it('throws, changing nothing, on a bad file', () => {
     const app = createStore();
     const before = app.getSnapshot();
@@ -33,5 +46,33 @@ describe('applyImport', () => {
       'The file “x.json” is not a pose-interpolation/keyframes object.',
     );
     expect(app.getSnapshot()).toEqual(before);
+  });
+});
+
+describe('linkToShare', () => {
+  const PAGE = 'https://example.org/pose/';
+
+  it('gives the link of an ordinary setup', () => {
+    const snapshot = otherSetup();
+    const { link, tooLong } = linkToShare(snapshot, PAGE);
+    expect(tooLong).toBe(undefined);
+    expect(readLink(link)).toEqual(snapshot);
+  });
+
+  it('offers the file instead of a link longer than MAX_LINK_LENGTH, saying how long', () => {
+    const app = createStore();
+    app.setKeyframes(
+      Array.from({ length: 24 }, (_, i) => ({
+        position: [Math.sin(i) * 3, Math.cos(i) / 3, (i + 1) / 9],
+        rotation: Array.from(phiToR([Math.sin(i), Math.cos(i), i / 10])),
+      })),
+    );
+    const { link, tooLong } = linkToShare(app.getSnapshot(), PAGE);
+    expect(link).toBe(undefined);
+    expect(tooLong).toMatch(
+      new RegExp(
+        `^This setup makes a link of [\\d,]+ characters, more than the ${MAX_LINK_LENGTH.toLocaleString('en-US')} .*Use “Export setup” to share it as a file instead\\.$`,
+      ),
+    );
   });
 });
