@@ -27,3 +27,62 @@ export function saveCode(code, storage = globalThis.localStorage) {
     return error instanceof Error ? error.message : String(error);
   }
 }
+
+/**
+ * Keeps one tab's code box and the saved code in step with the other tabs of the page. It
+ * remembers `known`, the code this tab last read from or wrote to storage (the box shows
+ * `fallback`, the template, while nothing is saved):
+ * - `edited(text)` saves the box's text unless the saved code is no longer `known` (another
+ *   tab saved newer code since): an older tab never writes over newer code. Returns
+ *   { kind: 'saved' }, { kind: 'behind' } (not saved, so the newer code stays) or
+ *   { kind: 'problem', problem } (storage refused).
+ * - `changedElsewhere(event, shown)` takes a `storage` event: the new code to show when the
+ *   box holds nothing unsaved ({ kind: 'follow', text }), { kind: 'behind' } when it does
+ *   (its text is not replaced), or null for an event about something else.
+ * - `reset(text)` saves text the user chose to put back (the template), whatever is saved.
+ * @param {Storage | null} storage
+ * @param {string} fallback
+ */
+export function createCodeKeeper(storage, fallback) {
+  let known = storage ? loadCode(storage) : null;
+  let behind = false;
+  return {
+    /** What the box shows with nothing unsaved: the code last read or written, or fallback. */
+    get text() {
+      return known ?? fallback;
+    },
+    /** Whether another tab saved code this box does not show (nothing is saved until reload). */
+    get behind() {
+      return behind;
+    },
+    edited(text) {
+      const stored = loadCode(storage);
+      if (behind || (stored !== null && stored !== known)) {
+        behind = true;
+        return { kind: 'behind' };
+      }
+      const problem = saveCode(text, storage);
+      if (problem) return { kind: 'problem', problem };
+      known = text;
+      return { kind: 'saved' };
+    },
+    changedElsewhere(event, shown) {
+      if (!storage || event.storageArea !== storage || event.key !== CODE_KEY) return null;
+      if (event.newValue === null || event.newValue === known) return null;
+      if (behind || shown !== (known ?? fallback)) {
+        behind = true;
+        return { kind: 'behind' };
+      }
+      known = event.newValue;
+      return { kind: 'follow', text: known };
+    },
+    reset(text) {
+      const problem = saveCode(text, storage);
+      if (!problem) {
+        known = text;
+        behind = false;
+      }
+      return problem;
+    },
+  };
+}

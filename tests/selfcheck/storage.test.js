@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { CODE_KEY, loadCode, saveCode } from '../../src/selfcheck/storage.js';
-import { memoryStorage } from '../helpers/memoryStorage.js';
+import { CODE_KEY, createCodeKeeper, loadCode, saveCode } from '../../src/selfcheck/storage.js';
+import { memoryStorage, sharedTabs } from '../helpers/memoryStorage.js';
 
 describe('saveCode and loadCode', () => {
   it('keep the code under the documented key', () => {
@@ -26,5 +26,77 @@ describe('saveCode and loadCode', () => {
     expect(saveCode('x', full)).toBe('QuotaExceededError');
     expect(loadCode(full)).toBeNull();
     expect(saveCode('x', undefined)).toBe('this browser offers no local storage');
+  });
+});
+
+describe('createCodeKeeper', () => {
+  const TEMPLATE = 'function phiToR(phi) { /* yours */ }';
+
+  /** Two tabs of the page, each with its code box (the text it shows) and its keeper. */
+  function twoTabs(entries = {}) {
+    const tabs = sharedTabs(memoryStorage(entries));
+    const open = () => {
+      const win = tabs.open();
+      const keeper = createCodeKeeper(win.storage, TEMPLATE);
+      const tab = { keeper, box: keeper.text, results: [], storage: win.storage };
+      win.addEventListener('storage', (event) => {
+        const result = keeper.changedElsewhere(event, tab.box);
+        if (result) tab.results.push(result.kind);
+        if (result?.kind === 'follow') tab.box = result.text;
+      });
+      /** The student types `text` into this tab's box. */
+      tab.type = (text) => {
+        tab.box = text;
+        return keeper.edited(text).kind;
+      };
+      return tab;
+    };
+    return { a: open(), b: open() };
+  }
+
+  it('shows the saved code, or the template when none is saved', () => {
+    expect(createCodeKeeper(memoryStorage(), TEMPLATE).text).toBe(TEMPLATE);
+    expect(createCodeKeeper(memoryStorage({ [CODE_KEY]: 'mine' }), TEMPLATE).text).toBe('mine');
+  });
+
+  it('makes an open tab follow the code saved in another, as the setup does', () => {
+    const { a, b } = twoTabs();
+    expect(a.type('my code')).toBe('saved');
+    expect(b.box).toBe('my code');
+    expect(b.type('my code ')).toBe('saved');
+    expect(a.box).toBe('my code ');
+    expect(a.storage.getItem(CODE_KEY)).toBe('my code ');
+  });
+
+  it('never lets an older tab save its template over newer code it did not see', () => {
+    const { a, b } = twoTabs();
+    // Tab b missed a's change (a frozen tab, an event never delivered): it still shows the template.
+    b.keeper.changedElsewhere = () => null;
+    a.type('the student’s code');
+    expect(b.box).toBe(TEMPLATE);
+    expect(b.type(`${TEMPLATE} `)).toBe('behind');
+    expect(a.storage.getItem(CODE_KEY)).toBe('the student’s code');
+    expect(b.type(`${TEMPLATE}  `)).toBe('behind');
+    expect(a.storage.getItem(CODE_KEY)).toBe('the student’s code');
+    expect(b.keeper.behind).toBe(true);
+  });
+
+  it('keeps a box with unsaved text as it is when another tab saves, and says it is behind', () => {
+    const storage = memoryStorage({ [CODE_KEY]: 'v1' });
+    const keeper = createCodeKeeper(storage, TEMPLATE);
+    const event = { key: CODE_KEY, newValue: 'v2', storageArea: storage };
+    expect(keeper.changedElsewhere(event, 'v1 with an edit not saved')).toEqual({ kind: 'behind' });
+    expect(keeper.edited('v1 with more')).toEqual({ kind: 'behind' });
+    expect(keeper.changedElsewhere({ ...event, key: 'other' }, 'v1')).toBe(null);
+  });
+
+  it('saves the template again on reset, and saving goes on', () => {
+    const storage = memoryStorage({ [CODE_KEY]: 'v1' });
+    const keeper = createCodeKeeper(storage, TEMPLATE);
+    storage.setItem(CODE_KEY, 'v2');
+    expect(keeper.edited('v1!')).toEqual({ kind: 'behind' });
+    expect(keeper.reset(TEMPLATE)).toBe(null);
+    expect(keeper.edited(`${TEMPLATE}!`)).toEqual({ kind: 'saved' });
+    expect(storage.getItem(CODE_KEY)).toBe(`${TEMPLATE}!`);
   });
 });

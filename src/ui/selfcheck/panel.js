@@ -1,12 +1,13 @@
 /**
  * The panel "Check your own functions": a student pastes phiToR and RTophi, runs the checks
  * (in a worker, with a time limit), reads which cases fail and why, and animates the sketch
- * with their functions. The code is kept in localStorage. Call `initSelfCheck(app)` once
+ * with their functions. The code is kept in localStorage and follows the page's other tabs
+ * (an older tab never saves over newer code). Call `initSelfCheck(app)` once
  * from src/main.js; it fills `<section id="self-check">` (created if the page has none).
  */
 import '../../styles/selfcheck.css';
 import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
-import { loadCode, saveCode } from '../../selfcheck/storage.js';
+import { createCodeKeeper } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';
 import { h, sectionById } from '../dom.js';
@@ -19,7 +20,7 @@ import { renderSubdivideResults } from './subdivide.js';
  * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
  * scheme, subscribe, setOverlay) and returns `{ runChecks(), animate(), section }`.
  */
-export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
+export function initSelfCheck(app, { storage = globalThis.localStorage, win = globalThis } = {}) {
   const section = sectionById('self-check', 'Check your own functions');
   section.classList.add('self-check');
   section.setAttribute('aria-labelledby', 'self-check-title');
@@ -34,8 +35,8 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
     rows: 24,
     'aria-describedby': 'self-check-about',
   });
-  const saved = loadCode(storage);
-  code.value = saved ?? TEMPLATE;
+  const keeper = createCodeKeeper(storage, TEMPLATE);
+  code.value = keeper.text;
 
   const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
   const savedNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
@@ -87,11 +88,33 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
 
   const animation = createAnimation(app, animationBox, { report, getSource: () => code.value });
 
+  function note(text, kind = 'ok') {
+    savedNote.textContent = text;
+    savedNote.dataset.kind = kind;
+  }
+  const BEHIND =
+    'Your code was changed in another tab after this one showed it, so this tab no longer ' +
+    'saves it (the newer code stays saved). Reload this tab to see the newer code; copy ' +
+    'anything you typed here first.';
+
   code.addEventListener('input', () => {
     // Without storage the page has already said, once, that saving is off.
-    const problem = storage ? saveCode(code.value, storage) : null;
-    savedNote.textContent = problem ? `Could not keep your code in this browser: ${problem}` : '';
-    savedNote.dataset.kind = problem ? 'error' : 'ok';
+    if (!storage) return;
+    const result = keeper.edited(code.value);
+    if (result.kind === 'behind') note(BEHIND, 'error');
+    else if (result.kind === 'problem') {
+      note(`Could not keep your code in this browser: ${result.problem}`, 'error');
+    } else note('');
+  });
+  win?.addEventListener?.('storage', (event) => {
+    const result = keeper.changedElsewhere(event, code.value);
+    if (result?.kind === 'behind') note(BEHIND, 'error');
+    else if (result?.kind === 'follow') {
+      const at = code.selectionStart;
+      code.value = result.text;
+      code.setSelectionRange(at, at);
+      note('Your code was changed in another tab; this box shows the change too.');
+    }
   });
 
   async function busy(button, work) {
@@ -142,7 +165,8 @@ export function initSelfCheck(app, { storage = globalThis.localStorage } = {}) {
       return;
     }
     code.value = TEMPLATE;
-    const problem = saveCode(code.value, storage);
+    const problem = keeper.reset(code.value);
+    note('');
     results.replaceChildren();
     subdivideResults.replaceChildren();
     subdivideStatus.textContent = '';
