@@ -2,21 +2,27 @@
 // pressing Enter, opening a shared link beside their own setup, two tabs, an unreadable save,
 // and a browser that blocks site data.
 import { readFile } from 'node:fs/promises';
-import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { linkFor } from '../../src/state/links.js';
-import { contextOptions, launchBrowser } from './browser.js';
+import {
+  BACKUP_KEY,
+  MY_KEYFRAMES,
+  STORAGE_KEY,
+  atobUrl,
+  cell,
+  makeMySetup,
+  newContext,
+  openTab,
+  openTwoTabs,
+  poll,
+  ready,
+  schemeRadio,
+  snapshotOf,
+  stored,
+  useBrowser,
+} from './savedWorkHelpers.js';
 
-const STORAGE_KEY = 'pose-interpolation:state';
-const BACKUP_KEY = 'pose-interpolation:state-unreadable';
 const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{"keyframes":[{"pos';
-
-/** Column-major rotation about z by `a` radians. */
-const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
-const MY_KEYFRAMES = [
-  { position: [-2, 0, 0], rotation: rotZ(0.3) },
-  { position: [1 / 3, 1.5, 0.5], rotation: rotZ(2.5) },
-  { position: [2, -0.5, 0], rotation: rotZ(-2.8) },
-];
 
 /** A whole setup unlike the page's default, every field given. */
 const THEIR_SETUP = {
@@ -30,63 +36,11 @@ const THEIR_SETUP = {
   loop: true,
 };
 
-const contexts = new Set();
-const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options });
-
-/** A new browser context (one "browser profile"); `init` runs before the page's scripts. */
-async function newContext(browser, init) {
-  const context = await browser.newContext(contextOptions());
-  contexts.add(context);
-  // Room for a busy machine: software WebGL on two shared cores can make a load slow.
-  context.setDefaultTimeout(150_000);
-  context.setDefaultNavigationTimeout(150_000);
-  if (init) await context.addInitScript(init);
-  return context;
-}
-
-/** Opens `url` in `context`, recording errors; waits for the sketch and the write-up. */
-async function openTab(context, url = inject('baseURL')) {
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(url);
-  await ready(page);
-  return { page, errors };
-}
-
-async function ready(page) {
-  await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
-  await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
-}
-
-const cell = (page, name) => page.locator('#app').getByRole('textbox', { name, exact: true });
-const schemeRadio = (page, name) =>
-  page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
-const stored = (page, key = STORAGE_KEY) => page.evaluate((k) => localStorage.getItem(k), key);
-const snapshotOf = (page) => page.evaluate(() => window.app.getSnapshot());
-
-/** Gives the page the user's own setup and waits until it is saved. */
-async function makeMySetup(page) {
-  await page.evaluate((k) => window.app.setKeyframes(k), MY_KEYFRAMES);
-  await schemeRadio(page, 'SLERP').check();
-  await poll(async () => JSON.parse((await stored(page)) ?? 'null')?.state?.scheme).toBe('slerp');
-  return snapshotOf(page);
-}
+useBrowser();
 
 describe('saved work', () => {
-  let browser;
-  beforeAll(async () => {
-    browser = await launchBrowser();
-  });
-  afterAll(() => browser?.close());
-  afterEach(async () => {
-    for (const context of contexts) await context.close().catch(() => {});
-    contexts.clear();
-  }, 120_000);
-
   it('commits a typed value once on Enter, exactly as typed, as one undo step', async () => {
-    const { page, errors } = await openTab(await newContext(browser));
+    const { page, errors } = await openTab(await newContext());
     await page.evaluate(() => window.app.pause());
 
     const x = cell(page, 'Keyframe 2 x');
@@ -136,7 +90,7 @@ describe('saved work', () => {
     const theirs = { ...THEIR_SETUP, keyframes: MY_KEYFRAMES.slice().reverse() };
     const link = linkFor(theirs, inject('baseURL'));
 
-    const context = await newContext(browser);
+    const context = await newContext();
     const { page, errors } = await openTab(context);
     const mine = await makeMySetup(page);
     const myText = await stored(page);
@@ -178,9 +132,7 @@ describe('saved work', () => {
   }, 480_000);
 
   it('keeps two open tabs on the same setup: a change in one shows in the other', async () => {
-    const context = await newContext(browser);
-    const a = await openTab(context);
-    const b = await openTab(context);
+    const { a, b } = await openTwoTabs();
     await schemeRadio(a.page, 'Linear').check();
     await poll(() => b.page.evaluate(() => window.app.scheme)).toBe('linear');
     expect(await b.page.locator('#page-status .status-info').textContent()).toMatch(
@@ -201,7 +153,7 @@ describe('saved work', () => {
       sessionStorage.setItem('seeded', '1');
       localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
     }`;
-    const context = await newContext(browser, { content: seed });
+    const context = await newContext({ content: seed });
     const { page, errors } = await openTab(context);
     const banner = page.getByRole('region', { name: /could not be read/ });
     await poll(() => banner.isVisible()).toBe(true);
@@ -233,7 +185,7 @@ describe('saved work', () => {
   }, 240_000);
 
   it('works with site data blocked, and says once that saving is off', async () => {
-    const context = await newContext(browser, () => {
+    const context = await newContext(() => {
       // What Chromium does when the user blocks site data: reading localStorage throws.
       Object.defineProperty(window, 'localStorage', {
         get() {
@@ -264,8 +216,3 @@ describe('saved work', () => {
     expect(errors).toEqual([]);
   }, 150_000);
 });
-
-/** base64url → text, in Node. */
-function atobUrl(code) {
-  return Buffer.from(code, 'base64url').toString('utf8');
-}
