@@ -9,6 +9,19 @@ describe('createUndoStack', () => {
     expect(history.redo('a')).toBe('b');
   });
 
+  it('asks a function for the current value of the entry it restores, so both hold as much', () => {
+    const history = createUndoStack();
+    history.record({ keyframes: 'k0', settings: 's0' });
+    const asked = [];
+    const current = (entry) => {
+      asked.push(entry);
+      return entry.settings ? { keyframes: 'k1', settings: 's1' } : { keyframes: 'k1' };
+    };
+    expect(history.undo(current)).toEqual({ keyframes: 'k0', settings: 's0' });
+    expect(asked).toEqual([{ keyframes: 'k0', settings: 's0' }]);
+    expect(history.redo(current)).toEqual({ keyframes: 'k1', settings: 's1' });
+  });
+
   it('undoes several edits in reverse order', () => {
     const history = createUndoStack();
     history.record('a');
