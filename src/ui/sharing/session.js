@@ -268,6 +268,8 @@ export function startSavedWork(
       status.error(`This link could not be opened: ${messageOf(err)} Nothing was changed.`);
       return;
     }
+    // Back to an entry of this tab's own address (after a jump to a section): nothing new.
+    if (shared && serializeState(snapshot) === serializeState(app.getSnapshot())) return;
     // Edits of the user's own setup waiting for their save are saved first.
     if (pending) save();
     clearTimeout(addressTimer);

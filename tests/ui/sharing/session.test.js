@@ -299,11 +299,19 @@ describe('a shared link', () => {
   it('puts the shared setup back in the address after a jump to a section', () => {
     vi.useFakeTimers();
     try {
-      const { session, location } = openPage({ href: linkTo(sharedSetup()) });
+      const { app, session, location, status } = openPage({ href: linkTo(sharedSetup()) });
+      app.updateKeyframe(0, { position: [0.25, 0, 0] });
+      vi.advanceTimersByTime(ADDRESS_DELAY + 1);
+      const edited = location.href;
       location.href = `${PAGE}#near-pi`;
       session.onHashChange();
       vi.advanceTimersByTime(ADDRESS_DELAY + 1);
-      expect(location.href).toBe(linkTo(sharedSetup()));
+      expect(location.href).toBe(edited);
+      // Back to that address: the setup shown already, so nothing happens (its undo stays).
+      const said = status.messages.length;
+      session.onHashChange();
+      expect(status.messages).toHaveLength(said);
+      expect(app.canUndo).toBe(true);
     } finally {
       vi.useRealTimers();
     }
