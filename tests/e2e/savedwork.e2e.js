@@ -184,6 +184,38 @@ describe('saved work', () => {
     expect(errors).toEqual([]);
   }, 240_000);
 
+  it('keeps a second, different unreadable save too: Download and Discard act on the one shown', async () => {
+    const OLDER = '{"format":"pose-interpolation/state","version":"one"}';
+    const seed = `if (!sessionStorage.getItem('seeded')) {
+      sessionStorage.setItem('seeded', '1');
+      localStorage.setItem(${JSON.stringify(BACKUP_KEY)}, ${JSON.stringify(OLDER)});
+      localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
+    }`;
+    const context = await newContext({ content: seed });
+    const { page, errors } = await openTab(context);
+    const banner = page.getByRole('region', { name: /could not be read/ });
+    await poll(() => banner.isVisible()).toBe(true);
+    expect(await banner.textContent()).toMatch(/is not valid JSON.* 1 more unreadable save is kept aside/); // prettier-ignore
+    expect(await stored(page, `${BACKUP_KEY}-2`)).toBe(DAMAGED);
+    expect(await stored(page, BACKUP_KEY)).toBe(OLDER);
+
+    const downloadText = async () => {
+      const downloading = page.waitForEvent('download');
+      await page.getByRole('button', { name: 'Download the unreadable save' }).click();
+      return readFile(await (await downloading).path(), 'utf8');
+    };
+    expect(await downloadText()).toBe(DAMAGED);
+    await page.getByRole('button', { name: 'Discard' }).click();
+    await poll(() => banner.textContent()).toMatch(/format version “one”, which is not a number/);
+    expect(await stored(page, `${BACKUP_KEY}-2`)).toBe(null);
+    expect(await stored(page, BACKUP_KEY)).toBe(OLDER);
+    expect(await downloadText()).toBe(OLDER);
+    await page.getByRole('button', { name: 'Discard' }).click();
+    await poll(() => banner.isVisible()).toBe(false);
+    expect(await stored(page, BACKUP_KEY)).toBe(null);
+    expect(errors).toEqual([]);
+  }, 240_000);
+
   it('works with site data blocked, and says once that saving is off', async () => {
     const context = await newContext(() => {
       // What Chromium does when the user blocks site data: reading localStorage throws.
