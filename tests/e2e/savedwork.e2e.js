@@ -38,6 +38,21 @@ const THEIR_SETUP = {
 
 useBrowser();
 
+/**
+ * Opens the page in a new profile whose localStorage holds `entries` on the first visit only
+ * (a reload finds what the page made of them), and waits for the unreadable-save banner.
+ */
+async function openWithUnreadable(entries) {
+  const seed = `if (!sessionStorage.getItem('seeded')) {
+    sessionStorage.setItem('seeded', '1');
+    for (const [k, v] of Object.entries(${JSON.stringify(entries)})) localStorage.setItem(k, v);
+  }`;
+  const { page, errors } = await openTab(await newContext({ content: seed }));
+  const banner = page.getByRole('region', { name: /could not be read/ });
+  await poll(() => banner.isVisible()).toBe(true);
+  return { page, errors, banner };
+}
+
 describe('saved work', () => {
   it('commits a typed value once on Enter, exactly as typed, as one undo step', async () => {
     const { page, errors } = await openTab(await newContext());
@@ -148,15 +163,8 @@ describe('saved work', () => {
   }, 240_000);
 
   it('keeps an unreadable save until the user discards it, and offers it for download', async () => {
-    // Only on the first visit: a save written by something this page cannot read.
-    const seed = `if (!sessionStorage.getItem('seeded')) {
-      sessionStorage.setItem('seeded', '1');
-      localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
-    }`;
-    const context = await newContext({ content: seed });
-    const { page, errors } = await openTab(context);
-    const banner = page.getByRole('region', { name: /could not be read/ });
-    await poll(() => banner.isVisible()).toBe(true);
+    // A save written by something this page cannot read.
+    const { page, errors, banner } = await openWithUnreadable({ [STORAGE_KEY]: DAMAGED });
     expect(await banner.textContent()).toMatch(/is not valid JSON/);
     expect(await stored(page, BACKUP_KEY)).toBe(DAMAGED);
 
@@ -186,15 +194,10 @@ describe('saved work', () => {
 
   it('keeps a second, different unreadable save too: Download and Discard act on the one shown', async () => {
     const OLDER = '{"format":"pose-interpolation/state","version":"one"}';
-    const seed = `if (!sessionStorage.getItem('seeded')) {
-      sessionStorage.setItem('seeded', '1');
-      localStorage.setItem(${JSON.stringify(BACKUP_KEY)}, ${JSON.stringify(OLDER)});
-      localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
-    }`;
-    const context = await newContext({ content: seed });
-    const { page, errors } = await openTab(context);
-    const banner = page.getByRole('region', { name: /could not be read/ });
-    await poll(() => banner.isVisible()).toBe(true);
+    const { page, errors, banner } = await openWithUnreadable({
+      [BACKUP_KEY]: OLDER,
+      [STORAGE_KEY]: DAMAGED,
+    });
     expect(await banner.textContent()).toMatch(/is not valid JSON.* 1 more unreadable save is kept aside/); // prettier-ignore
     expect(await stored(page, `${BACKUP_KEY}-2`)).toBe(DAMAGED);
     expect(await stored(page, BACKUP_KEY)).toBe(OLDER);
