@@ -138,8 +138,11 @@ export function createStore({ preset = 'default' } = {}) {
     return entry.settings ? { ...editValue(), settings: settingsValue() } : editValue();
   }
 
-  /** Applies a whole snapshot (validated), with the selection kept where it can be. */
-  function applySnapshot(s, selected = Math.max(state.selected, 0)) {
+  /**
+   * Applies a whole snapshot (validated), with the selection kept where it can be, and
+   * notifies once `record` (the undo history's part) has run, so listeners see canUndo.
+   */
+  function applySnapshot(s, { selected = Math.max(state.selected, 0), record = () => {} } = {}) {
     apply({
       keyframes: s.keyframes,
       closed: s.closed,
@@ -151,6 +154,7 @@ export function createStore({ preset = 'default' } = {}) {
     });
     clock.setSpeed(s.speed);
     clock.setLoop(s.loop);
+    record();
     notify('keyframes');
     notify('settings');
     notify('view');
@@ -160,7 +164,7 @@ export function createStore({ preset = 'default' } = {}) {
     const { settings } = value;
     if (settings) {
       const { keyframes, closed, selected } = value;
-      applySnapshot({ ...settings, keyframes: copyKeyframes(keyframes), closed }, selected);
+      applySnapshot({ ...settings, keyframes: copyKeyframes(keyframes), closed }, { selected });
       return;
     }
     apply({
@@ -580,8 +584,7 @@ export function createStore({ preset = 'default' } = {}) {
       const s = validateSnapshot(snapshot, DEFAULTS);
       this.endGesture();
       const before = { ...editValue(), settings: settingsValue() };
-      applySnapshot(s);
-      history.record(before);
+      applySnapshot(s, { record: () => history.record(before) });
     },
     /**
      * Shows a snapshot as a new start, not as an edit: a restored save, another tab's change,
@@ -594,8 +597,7 @@ export function createStore({ preset = 'default' } = {}) {
     restoreSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
       gesture = null;
-      history.clear();
-      applySnapshot(s);
+      applySnapshot(s, { record: () => history.clear() });
     },
   };
 

@@ -296,6 +296,17 @@ describe('snapshots', () => {
     expect(store.levels).toBe(5);
   });
 
+  it('tells its listeners of a loaded snapshot once its undo step is there', () => {
+    const store = createStore();
+    const seen = [];
+    store.subscribe((app) => seen.push(app.canUndo));
+    store.loadSnapshot(importedSetup());
+    expect(seen).toEqual([true, true, true]);
+    seen.length = 0;
+    store.restoreSnapshot(importedSetup());
+    expect(seen).toEqual([false, false, false]);
+  });
+
   it('shows a restored snapshot as a new start: no undo step, and the history is cleared', () => {
     const store = createStore();
     store.updateKeyframe(0, { position: [1, 2, 3] });
