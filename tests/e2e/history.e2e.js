@@ -77,6 +77,34 @@ describe('one history a tab', () => {
     expect([...a.errors, ...b.errors]).toEqual([]);
   }, 240_000);
 
+  it('takes back everything an imported setup file set with one Undo', async () => {
+    const { page, errors } = await openTab(await newContext());
+    const before = await snapshotOf(page);
+    const imported = {
+      ...before,
+      keyframes: manyKeyframes().slice(0, 5),
+      scheme: 'slerp',
+      levels: 2,
+      closed: true,
+      compare: 'linear',
+      view: { ...before.view, ghosts: false },
+    };
+    const file = JSON.stringify({ format: 'pose-interpolation/state', version: 1, state: imported }); // prettier-ignore
+    await page.locator('#import-file').setInputFiles({
+      name: 'setup.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(file),
+    });
+    await poll(() => page.locator('#page-status .status-info').textContent()).toBe(
+      'Loaded the setup from “setup.json”.',
+    );
+    expect(await snapshotOf(page)).toEqual(imported);
+    await undoButton(page).click();
+    await poll(() => snapshotOf(page)).toEqual(before);
+    await poll(async () => JSON.parse(await stored(page)).state).toEqual(before);
+    expect(errors).toEqual([]);
+  }, 240_000);
+
   it('ends a drag whose keyframe another tab deleted, without an error or a step', async () => {
     const { a, b } = await openTwoTabs();
     await a.page.evaluate(() => window.app.pause());
