@@ -1,6 +1,7 @@
 // One history a tab, and links in the fragment, in Chromium with two tabs of one browser
 // profile: Undo after a load or after following another tab takes back nothing that was not
-// done in this tab; the self-check's code follows the other tab; a shared setup's edit
+// done in this tab, and after an import everything it set; the self-check's code follows the
+// other tab; a shared setup's edit
 // survives a reload at once; a long setup's link is refused for a file and a long shared link
 // opens without its setup reaching the server; a drag survives another tab deleting its
 // keyframe.
