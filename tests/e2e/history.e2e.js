@@ -1,10 +1,9 @@
 // One history a tab, and links in the fragment, in Chromium with two tabs of one browser
 // profile: Undo after a load or after following another tab takes back nothing that was not
 // done in this tab, and after an import everything it set; the self-check's code follows the
-// other tab; a shared setup's edit
-// survives a reload at once; a long setup's link is refused for a file and a long shared link
-// opens without its setup reaching the server; a drag survives another tab deleting its
-// keyframe.
+// other tab; a shared setup's edit survives a reload at once; a long setup's link is refused
+// for a file and a long shared link opens without its setup reaching the server; a drag
+// survives another tab deleting its keyframe.
 import { describe, expect, inject, it } from 'vitest';
 import { phiToR } from '../../src/math/rotation.js';
 import { linkFor } from '../../src/state/links.js';
