@@ -2,21 +2,27 @@
 // pressing Enter, opening a shared link beside their own setup, two tabs, an unreadable save,
 // and a browser that blocks site data.
 import { readFile } from 'node:fs/promises';
-import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { linkFor } from '../../src/state/links.js';
-import { contextOptions, launchBrowser } from './browser.js';
+import {
+  BACKUP_KEY,
+  MY_KEYFRAMES,
+  STORAGE_KEY,
+  atobUrl,
+  cell,
+  makeMySetup,
+  newContext,
+  openTab,
+  openTwoTabs,
+  poll,
+  ready,
+  schemeRadio,
+  snapshotOf,
+  stored,
+  useBrowser,
+} from './savedWorkHelpers.js';
 
-const STORAGE_KEY = 'pose-interpolation:state';
-const BACKUP_KEY = 'pose-interpolation:state-unreadable';
 const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{"keyframes":[{"pos';
-
-/** Column-major rotation about z by `a` radians. */
-const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
-const MY_KEYFRAMES = [
-  { position: [-2, 0, 0], rotation: rotZ(0.3) },
-  { position: [1 / 3, 1.5, 0.5], rotation: rotZ(2.5) },
-  { position: [2, -0.5, 0], rotation: rotZ(-2.8) },
-];
 
 /** A whole setup unlike the page's default, every field given. */
 const THEIR_SETUP = {
@@ -30,63 +36,26 @@ const THEIR_SETUP = {
   loop: true,
 };
 
-const contexts = new Set();
-const poll = (fn, options = {}) => expect.poll(fn, { timeout: 20_000, ...options });
+useBrowser();
 
-/** A new browser context (one "browser profile"); `init` runs before the page's scripts. */
-async function newContext(browser, init) {
-  const context = await browser.newContext(contextOptions());
-  contexts.add(context);
-  // Room for a busy machine: software WebGL on two shared cores can make a load slow.
-  context.setDefaultTimeout(150_000);
-  context.setDefaultNavigationTimeout(150_000);
-  if (init) await context.addInitScript(init);
-  return context;
-}
-
-/** Opens `url` in `context`, recording errors; waits for the sketch and the write-up. */
-async function openTab(context, url = inject('baseURL')) {
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  await page.goto(url);
-  await ready(page);
-  return { page, errors };
-}
-
-async function ready(page) {
-  await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
-  await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
-}
-
-const cell = (page, name) => page.locator('#app').getByRole('textbox', { name, exact: true });
-const schemeRadio = (page, name) =>
-  page.getByRole('group', { name: 'Sketch controls' }).getByRole('radio', { name, exact: true });
-const stored = (page, key = STORAGE_KEY) => page.evaluate((k) => localStorage.getItem(k), key);
-const snapshotOf = (page) => page.evaluate(() => window.app.getSnapshot());
-
-/** Gives the page the user's own setup and waits until it is saved. */
-async function makeMySetup(page) {
-  await page.evaluate((k) => window.app.setKeyframes(k), MY_KEYFRAMES);
-  await schemeRadio(page, 'SLERP').check();
-  await poll(async () => JSON.parse((await stored(page)) ?? 'null')?.state?.scheme).toBe('slerp');
-  return snapshotOf(page);
+/**
+ * Opens the page in a new profile whose localStorage holds `entries` on the first visit only
+ * (a reload finds what the page made of them), and waits for the unreadable-save banner.
+ */
+async function openWithUnreadable(entries) {
+  const seed = `if (!sessionStorage.getItem('seeded')) {
+    sessionStorage.setItem('seeded', '1');
+    for (const [k, v] of Object.entries(${JSON.stringify(entries)})) localStorage.setItem(k, v);
+  }`;
+  const { page, errors } = await openTab(await newContext({ content: seed }));
+  const banner = page.getByRole('region', { name: /could not be read/ });
+  await poll(() => banner.isVisible()).toBe(true);
+  return { page, errors, banner };
 }
 
 describe('saved work', () => {
-  let browser;
-  beforeAll(async () => {
-    browser = await launchBrowser();
-  });
-  afterAll(() => browser?.close());
-  afterEach(async () => {
-    for (const context of contexts) await context.close().catch(() => {});
-    contexts.clear();
-  }, 120_000);
-
   it('commits a typed value once on Enter, exactly as typed, as one undo step', async () => {
-    const { page, errors } = await openTab(await newContext(browser));
+    const { page, errors } = await openTab(await newContext());
     await page.evaluate(() => window.app.pause());
 
     const x = cell(page, 'Keyframe 2 x');
@@ -136,7 +105,7 @@ describe('saved work', () => {
     const theirs = { ...THEIR_SETUP, keyframes: MY_KEYFRAMES.slice().reverse() };
     const link = linkFor(theirs, inject('baseURL'));
 
-    const context = await newContext(browser);
+    const context = await newContext();
     const { page, errors } = await openTab(context);
     const mine = await makeMySetup(page);
     const myText = await stored(page);
@@ -148,7 +117,7 @@ describe('saved work', () => {
     // Changing the shared setup saves nothing over the user's own …
     await schemeRadio(page, 'Linear').check();
     await poll(() => page.url()).toMatch(/state=/);
-    await poll(async () => JSON.parse(atobUrl(new URL(page.url()).searchParams.get('state'))).state.scheme).toBe('linear'); // prettier-ignore
+    await poll(async () => JSON.parse(atobUrl(new URL(page.url()).hash.slice('#state='.length))).state.scheme).toBe('linear'); // prettier-ignore
     expect(await stored(page)).toBe(myText);
     // … and a reload shows the shared setup with the change again.
     await page.reload();
@@ -178,9 +147,7 @@ describe('saved work', () => {
   }, 480_000);
 
   it('keeps two open tabs on the same setup: a change in one shows in the other', async () => {
-    const context = await newContext(browser);
-    const a = await openTab(context);
-    const b = await openTab(context);
+    const { a, b } = await openTwoTabs();
     await schemeRadio(a.page, 'Linear').check();
     await poll(() => b.page.evaluate(() => window.app.scheme)).toBe('linear');
     expect(await b.page.locator('#page-status .status-info').textContent()).toMatch(
@@ -196,15 +163,8 @@ describe('saved work', () => {
   }, 240_000);
 
   it('keeps an unreadable save until the user discards it, and offers it for download', async () => {
-    // Only on the first visit: a save written by something this page cannot read.
-    const seed = `if (!sessionStorage.getItem('seeded')) {
-      sessionStorage.setItem('seeded', '1');
-      localStorage.setItem(${JSON.stringify(STORAGE_KEY)}, ${JSON.stringify(DAMAGED)});
-    }`;
-    const context = await newContext(browser, { content: seed });
-    const { page, errors } = await openTab(context);
-    const banner = page.getByRole('region', { name: /could not be read/ });
-    await poll(() => banner.isVisible()).toBe(true);
+    // A save written by something this page cannot read.
+    const { page, errors, banner } = await openWithUnreadable({ [STORAGE_KEY]: DAMAGED });
     expect(await banner.textContent()).toMatch(/is not valid JSON/);
     expect(await stored(page, BACKUP_KEY)).toBe(DAMAGED);
 
@@ -232,8 +192,35 @@ describe('saved work', () => {
     expect(errors).toEqual([]);
   }, 240_000);
 
+  it('keeps a second, different unreadable save too: Download and Discard act on the one shown', async () => {
+    const OLDER = '{"format":"pose-interpolation/state","version":"one"}';
+    const { page, errors, banner } = await openWithUnreadable({
+      [BACKUP_KEY]: OLDER,
+      [STORAGE_KEY]: DAMAGED,
+    });
+    expect(await banner.textContent()).toMatch(/is not valid JSON.* 1 more unreadable save is kept aside/); // prettier-ignore
+    expect(await stored(page, `${BACKUP_KEY}-2`)).toBe(DAMAGED);
+    expect(await stored(page, BACKUP_KEY)).toBe(OLDER);
+
+    const downloadText = async () => {
+      const downloading = page.waitForEvent('download');
+      await page.getByRole('button', { name: 'Download the unreadable save' }).click();
+      return readFile(await (await downloading).path(), 'utf8');
+    };
+    expect(await downloadText()).toBe(DAMAGED);
+    await page.getByRole('button', { name: 'Discard' }).click();
+    await poll(() => banner.textContent()).toMatch(/format version “one”, which is not a number/);
+    expect(await stored(page, `${BACKUP_KEY}-2`)).toBe(null);
+    expect(await stored(page, BACKUP_KEY)).toBe(OLDER);
+    expect(await downloadText()).toBe(OLDER);
+    await page.getByRole('button', { name: 'Discard' }).click();
+    await poll(() => banner.isVisible()).toBe(false);
+    expect(await stored(page, BACKUP_KEY)).toBe(null);
+    expect(errors).toEqual([]);
+  }, 240_000);
+
   it('works with site data blocked, and says once that saving is off', async () => {
-    const context = await newContext(browser, () => {
+    const context = await newContext(() => {
       // What Chromium does when the user blocks site data: reading localStorage throws.
       Object.defineProperty(window, 'localStorage', {
         get() {
@@ -264,8 +251,3 @@ describe('saved work', () => {
     expect(errors).toEqual([]);
   }, 150_000);
 });
-
-/** base64url → text, in Node. */
-function atobUrl(code) {
-  return Buffer.from(code, 'base64url').toString('utf8');
-}

@@ -3,51 +3,97 @@
 //   until they choose "Keep it" (the shared one, with their edits, becomes their own) or
 //   "Back to my setup". Meanwhile the address bar carries the shared setup with the edits, so
 //   a reload shows it again.
-// - A saved setup that cannot be read is kept under a backup key, offered for download, and
-//   removed only when the user discards it; while it cannot be kept aside, nothing is saved.
+// - A saved setup that cannot be read is kept under a backup key of its own (a second,
+//   different one under the next key), offered for download, and removed only when the user
+//   discards it; while it cannot be kept aside, nothing is saved. The banner shows one at a
+//   time, and its Download and Discard act on exactly the text it shows.
 // - Several tabs: every tab that shows the user's own setup follows the latest change made in
 //   any of them (the `storage` event); a tab showing a shared setup keeps it.
+// - One history a tab: what the page shows without the user editing it (a restored save or
+//   link, another tab's change, "Back to my setup") is not an undo step and starts the undo
+//   history again (store.restoreSnapshot). Following another tab clears this tab's history
+//   rather than rebasing it: its steps hold whole keyframe lists from before the other tab's
+//   change, so undoing one would write that change away in both tabs.
 // Without storage (site data blocked) the page works and says once that saving is off.
 // No DOM here: banner.js shows this state, so the rules are tested in Node.
-import { linkFor, readLink, withoutLink } from '../../state/links.js';
+import { parseState, serializeState } from '../../state/formats.js';
+import { isLinkHash, isOldLink, linkFor, readLink, withoutLink } from '../../state/links.js';
 import { messageOf } from '../../state/messages.js';
 import {
-  BACKUP_KEY,
   STORAGE_KEY,
+  browserStorage,
   discardUnreadable,
+  isBackupKey,
   keepAside,
   openSaved,
   parseSaved,
   readBackup,
+  readBackups,
   saveToStorage,
 } from '../../state/storage.js';
 
 /** Milliseconds without change before the address bar is brought up to date (shared mode). */
 export const ADDRESS_DELAY = 300;
 
+/**
+ * The tab's sessionStorage key of a shared setup's edits when the tab was left (pagehide):
+ * a reload asks the server for the address as it was, which may be older than the edits
+ * (ADDRESS_DELAY), so the reload takes them from here when its address is that one.
+ */
+export const PENDING_KEY = 'pose-interpolation:shared-edits';
+
+/** Keeps the shared setup shown, for a reload of one of `addresses` (pagehide). */
+function keepPending(tabStorage, addresses, snapshot) {
+  try {
+    tabStorage?.setItem(PENDING_KEY, JSON.stringify({ addresses, text: serializeState(snapshot) })); // prettier-ignore
+  } catch {
+    // Without the tab's storage the address bar (up to ADDRESS_DELAY old) is what is kept.
+  }
+}
+
+/** The edits kept by keepPending for the address `href` (and forgets them), or null. */
+function takePending(tabStorage, href) {
+  try {
+    const text = tabStorage?.getItem(PENDING_KEY);
+    if (!text) return null;
+    tabStorage.removeItem(PENDING_KEY);
+    const pending = JSON.parse(text);
+    return pending.addresses.includes(href) ? parseState(pending.text) : null;
+  } catch {
+    return null;
+  }
+}
+
 /** Sentence shown once when the browser keeps no data for the page. */
 export const SAVING_OFF =
   'Saving is off: this browser blocks this page from keeping data, so your setup will not ' +
   'come back after a reload. Use “Copy link” or “Export setup” to keep it.';
 
-/** What the banner says of a save that cannot be read: { reason, kept (aside, as a backup) }. */
-const unreadableOf = ({ reason, kept }) => ({ reason, kept });
+/**
+ * The save that cannot be read, as the banner shows it: why, its text (what "Download" gives
+ * and "Discard" removes), and the backup key it is kept under (kept: it has one).
+ * @param {{ reason: string, text: string, key: string | null }} opened
+ */
+const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key !== null });
 
 /**
- * @typedef {{ shared: boolean, origin: string, unreadable: { reason: string, kept: boolean } | null,
- *   storage: Storage | null, notes: { kind: 'info' | 'error', text: string }[],
+ * @typedef {{ shared: boolean, origin: string,
+ *   unreadable: { reason: string, text: string, key: string | null, kept: boolean } | null,
+ *   storage: Storage | null, tabStorage: Storage | null,
+ *   notes: { kind: 'info' | 'error', text: string }[],
  *   fallback: object, framesVersion: number }} Restored what restoreSetup found and did (fallback:
  *   the page's starting setup; framesVersion: the app's, once restored)
  */
 
 /**
  * Restores the setup on load, before the sketch's first frame: a link first, then this
- * browser's save. `app` needs only getSnapshot and loadSnapshot (the store will do). Returns
+ * browser's save. `app` needs only getSnapshot and restoreSnapshot (the store will do). Returns
  * what startSavedWork continues from; the messages for the person wait in `notes` until the
- * page's status line exists. `storage` may be null (blocked).
+ * page's status line exists. `storage` may be null (blocked); `tabStorage` is the tab's
+ * sessionStorage (or null), where a shared setup's edits wait for a reload.
  * @returns {Restored}
  */
-export function restoreSetup(app, { storage, location, history }) {
+export function restoreSetup(app, { storage, location, history, tabStorage = null }) {
   const fallback = app.getSnapshot();
   let shared = false;
   let unreadable = null;
@@ -59,10 +105,11 @@ export function restoreSetup(app, { storage, location, history }) {
     const opened = openSaved(storage);
     if (opened.kind === 'saved') {
       try {
-        app.loadSnapshot(opened.snapshot);
+        app.restoreSnapshot(opened.snapshot);
         return 'storage';
       } catch (err) {
-        unreadable = { reason: messageOf(err), kept: keepAside(storage, storage.getItem(STORAGE_KEY)) }; // prettier-ignore
+        const text = storage.getItem(STORAGE_KEY);
+        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
         return 'bad-storage';
       }
     }
@@ -83,9 +130,14 @@ export function restoreSetup(app, { storage, location, history }) {
   }
   if (fromLink) {
     try {
-      app.loadSnapshot(fromLink);
+      const edited = takePending(tabStorage, location.href);
+      app.restoreSnapshot(edited ?? fromLink);
       shared = true;
       origin = 'link';
+      // The address carries what is shown, in the fragment (an old link had it in the query).
+      if (edited || isOldLink(location.href)) {
+        history.replaceState(history.state, '', linkFor(app.getSnapshot(), location.href));
+      }
       notes.push({
         kind: 'info',
         text: 'Opened the setup shared in the link. Your own setup is kept as it was.',
@@ -111,23 +163,34 @@ export function restoreSetup(app, { storage, location, history }) {
     if (opened.kind === 'blocked') storage = null;
   }
   const framesVersion = app.framesVersion ?? 0;
-  return { shared, origin, unreadable, storage, notes, fallback, framesVersion };
+  return { shared, origin, unreadable, storage, tabStorage, notes, fallback, framesVersion };
 }
 
 /**
  * Keeps saving the setup that restoreSetup restored (`restored`; without it, restores now).
- * `storage` may be null (blocked). Returns the session: `state()` ({ shared, savingOff,
- * paused, unreadable: { reason, kept } | null, origin }), `keep()`, `backToMine()`,
- * `discard()`, `unreadableText()`, `onStorage(event)` and `subscribe(fn)` for the banner.
+ * `storage` may be null (blocked); `win` (the window) brings the `storage`, `pagehide` and
+ * `hashchange` events and the tab's sessionStorage. Returns the session: `state()` ({ shared,
+ * savingOff, paused, unreadable: { reason, kept, more } | null, origin }), `keep()`,
+ * `backToMine()`, `discard()`, `unreadableText()`, `onStorage(event)`, `onPageHide()`,
+ * `onHashChange()` and `subscribe(fn)` for the banner.
  */
 export function startSavedWork(
   app,
-  { storage, location, history, status, win = null, restored = null },
+  {
+    storage,
+    location,
+    history,
+    status,
+    win = null,
+    tabStorage = win && browserStorage(win, 'sessionStorage'),
+    restored = null,
+  },
 ) {
   const listeners = new Set();
-  const start = restored ?? restoreSetup(app, { storage, location, history });
+  const start = restored ?? restoreSetup(app, { storage, location, history, tabStorage });
   const fallback = start.fallback;
   storage = start.storage;
+  tabStorage = start.tabStorage ?? tabStorage;
   let shared = start.shared;
   let unreadable = start.unreadable;
   const origin = start.origin;
@@ -138,14 +201,10 @@ export function startSavedWork(
 
   const changed = () => listeners.forEach((fn) => fn(session.state()));
   const setAddress = (href) => history.replaceState(history.state, '', href);
-  /** The current address carrying the current setup (the #section kept). */
-  const sharedAddress = () => {
-    const url = new URL(linkFor(app.getSnapshot(), location.href));
-    url.hash = new URL(location.href).hash;
-    return url.href;
-  };
+  /** The current address carrying the current setup (in the fragment, so no #section). */
+  const sharedAddress = () => linkFor(app.getSnapshot(), location.href);
 
-  /** Shows the backup kept by an earlier visit, with the reason it could not be read. */
+  /** Shows the oldest backup kept aside (unless one is shown), with why it cannot be read. */
   function findBackup() {
     const backup = storage && readBackup(storage);
     if (!backup || unreadable) return;
@@ -156,7 +215,7 @@ export function startSavedWork(
     } catch (err) {
       reason = messageOf(err);
     }
-    unreadable = { reason, kept: true };
+    unreadable = unreadableOf({ reason, text: backup.text, key: backup.key });
   }
 
   for (const note of start.notes) status[note.kind](note.text);
@@ -169,6 +228,10 @@ export function startSavedWork(
     if (problem && !warned) {
       warned = true;
       status.error(`${problem} Use “Copy link” or “Export setup” to keep it.`);
+    } else if (!problem && warned) {
+      // The error said saving had stopped: it must not stay once saving works again.
+      warned = false;
+      status.info('Your setup is saved in this browser again.');
     }
   }
 
@@ -195,13 +258,45 @@ export function startSavedWork(
     setAddress(withoutLink(location.href));
   }
 
+  /** Shows the setup of a link given to this tab without a load (a new `#state=` fragment). */
+  function openLink() {
+    let snapshot;
+    try {
+      snapshot = readLink(location.href);
+    } catch (err) {
+      setAddress(shared ? sharedAddress() : withoutLink(location.href));
+      status.error(`This link could not be opened: ${messageOf(err)} Nothing was changed.`);
+      return;
+    }
+    // Back to an entry of this tab's own address (after a jump to a section): nothing new.
+    if (shared && serializeState(snapshot) === serializeState(app.getSnapshot())) return;
+    // Edits of the user's own setup waiting for their save are saved first.
+    if (pending) save();
+    clearTimeout(addressTimer);
+    applyingRemote = true;
+    try {
+      app.restoreSnapshot(snapshot);
+    } finally {
+      applyingRemote = false;
+    }
+    shared = true;
+    status.info('Opened the setup shared in the link. Your own setup is kept as it was.');
+    changed();
+  }
+
   const session = {
     state() {
+      const shown = unreadable && {
+        reason: unreadable.reason,
+        kept: unreadable.kept,
+        // Other unreadable saves kept aside, shown once this one is discarded.
+        more: storage ? readBackups(storage).filter((b) => b.key !== unreadable.key).length : 0,
+      };
       return {
         shared,
         savingOff: !storage,
         paused: Boolean(storage && unreadable && !unreadable.kept),
-        unreadable: unreadable && { ...unreadable },
+        unreadable: shown,
         origin,
       };
     },
@@ -229,7 +324,7 @@ export function startSavedWork(
       const opened = storage ? openSaved(storage) : { kind: 'none' };
       applyingRemote = true;
       try {
-        app.loadSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
+        app.restoreSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
       } finally {
         applyingRemote = false;
       }
@@ -241,36 +336,60 @@ export function startSavedWork(
       );
       changed();
     },
-    /** The text of the unreadable save, for "Download the unreadable save". */
+    /** The text of the unreadable save the banner shows, for "Download the unreadable save". */
     unreadableText() {
-      if (!storage) return null;
-      const backup = readBackup(storage);
-      if (backup) return backup.text;
-      try {
-        return storage.getItem(STORAGE_KEY);
-      } catch {
-        return null;
-      }
+      return unreadable?.text ?? null;
     },
-    /** "Discard": forgets the unreadable save; saving goes on over the user's key. */
+    /**
+     * "Discard": forgets the unreadable save the banner shows (and nothing else); the next
+     * one kept aside, if any, is shown, and saving goes on over the user's key.
+     */
     discard() {
       if (!unreadable || !storage) return;
-      const problem = discardUnreadable(storage);
+      const problem = discardUnreadable(storage, unreadable);
       if (problem) {
         status.error(problem);
         return;
       }
       unreadable = null;
-      status.info('The unreadable save was discarded.');
+      findBackup();
+      status.info(
+        unreadable
+          ? 'The unreadable save was discarded. Another one is kept aside: it is shown now.'
+          : 'The unreadable save was discarded.',
+      );
       save();
       changed();
+    },
+    /**
+     * The tab is left (a reload, another page, closing): a shared setup's edits not yet in
+     * the address go into it (for Back) and into the tab's storage (for a reload, whose
+     * address is the one before this), and the user's own edits are saved now.
+     */
+    onPageHide() {
+      if (pending) save();
+      if (!shared) return;
+      clearTimeout(addressTimer);
+      const before = location.href;
+      setAddress(sharedAddress());
+      keepPending(tabStorage, [before, location.href], app.getSnapshot());
+    },
+    /**
+     * A new #fragment without a load: a `#state=` link is opened as a link on load would be;
+     * a jump to a section while a shared setup is shown puts that setup back in the address
+     * (after ADDRESS_DELAY, once the jump is done), so a reload still shows it.
+     */
+    onHashChange() {
+      if (isLinkHash(new URL(location.href).hash)) openLink();
+      else if (shared) follow();
     },
     /** Follows changes made in another tab of this page (window's `storage` event). */
     onStorage(event) {
       if (!storage || event.storageArea !== storage) return;
-      if (event.key === BACKUP_KEY) {
-        if (event.newValue === null && unreadable?.kept) unreadable = null;
-        else if (event.newValue !== null) findBackup();
+      if (isBackupKey(event.key)) {
+        // Another tab discarded the one shown here: show the next one kept aside, if any.
+        if (event.newValue === null && unreadable?.key === event.key) unreadable = null;
+        findBackup();
         changed();
         return;
       }
@@ -279,13 +398,14 @@ export function startSavedWork(
       try {
         snapshot = parseSaved(event.newValue);
       } catch (err) {
-        unreadable = { reason: messageOf(err), kept: keepAside(storage, event.newValue) };
+        const text = event.newValue;
+        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
         changed();
         return;
       }
       applyingRemote = true;
       try {
-        app.loadSnapshot(snapshot);
+        app.restoreSnapshot(snapshot);
       } finally {
         applyingRemote = false;
       }
@@ -294,5 +414,7 @@ export function startSavedWork(
     },
   };
   win?.addEventListener('storage', (event) => session.onStorage(event));
+  win?.addEventListener('pagehide', () => session.onPageHide());
+  win?.addEventListener('hashchange', () => session.onHashChange());
   return session;
 }

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { serializeState } from '../../../src/state/formats.js';
 import { linkFor, toBase64Url } from '../../../src/state/links.js';
-import { BACKUP_KEY, STORAGE_KEY } from '../../../src/state/storage.js';
+import { BACKUP_KEY, MAX_BACKUPS, STORAGE_KEY, backupKey } from '../../../src/state/storage.js';
 import { createStore } from '../../../src/state/store.js';
 import {
   ADDRESS_DELAY,
@@ -54,11 +54,11 @@ function sharedSetup() {
 }
 
 /** Opens the page: a fresh store, the session, its status line. */
-function openPage({ href = PAGE, storage = memoryStorage(), win = null } = {}) {
+function openPage({ href = PAGE, storage = memoryStorage(), win = null, tabStorage = null } = {}) {
   const app = createStore();
   const status = fakeStatus();
   const bar = addressBar(href);
-  const session = startSavedWork(app, { storage, status, win, ...bar });
+  const session = startSavedWork(app, { storage, status, win, tabStorage, ...bar });
   return { app, status, session, storage, ...bar };
 }
 
@@ -84,6 +84,20 @@ describe('startSavedWork on load', () => {
     app.setTime(0.5);
     await settle();
     expect(storage.items.size).toBe(0);
+  });
+
+  it('restores the saved setup as a new start: Undo has nothing to take back', async () => {
+    const storage = memoryStorage({ [STORAGE_KEY]: serializeState(mySetup()) });
+    const { app } = openPage({ storage });
+    expect(app.canUndo).toBe(false);
+    expect(app.undo()).toBe(false);
+    await settle();
+    expect(saved(storage)).toEqual(mySetup());
+  });
+
+  it('opens a link as a new start too', () => {
+    const { app } = openPage({ href: linkFor(sharedSetup(), PAGE) });
+    expect(app.canUndo).toBe(false);
   });
 
   it('refuses a bad link, says why in one sentence, and opens the saved setup', () => {
@@ -210,17 +224,94 @@ describe('a shared link', () => {
     expect(storage.items.get(STORAGE_KEY)).toBe(mine);
   });
 
-  it('keeps the edited shared setup in the address, so a reload shows it again', async () => {
+  it('keeps the edited shared setup in the address, so a reload shows it again', () => {
     vi.useFakeTimers();
     try {
-      const { app, location } = openPage({ href: linkTo(sharedSetup()) + '#near-pi' });
+      const { app, location } = openPage({ href: linkTo(sharedSetup()) });
       app.setScheme('log-exp');
       vi.advanceTimersByTime(ADDRESS_DELAY + 1);
-      expect(location.href).toMatch(/#near-pi$/);
+      expect(location.href).toMatch(/^[^?]*#state=[A-Za-z0-9_-]+$/);
       const reload = openPage({ href: location.href });
       expect(reload.app.scheme).toBe('log-exp');
       expect(reload.app.keyframes).toEqual(sharedSetup().keyframes);
       expect(reload.session.state().shared).toBe(true);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
+  it('keeps an edit made just before the tab is left, for a reload of the older address', () => {
+    vi.useFakeTimers();
+    try {
+      const tabStorage = memoryStorage();
+      const win = { addEventListener() {} };
+      const first = openPage({ href: linkTo(sharedSetup()), tabStorage, win });
+      const loaded = first.location.href;
+      first.app.setScheme('log-exp');
+      // Left within ADDRESS_DELAY: the reload asks for the address as it was at load.
+      first.session.onPageHide();
+      expect(first.location.href).not.toBe(loaded);
+      const reload = openPage({ href: loaded, tabStorage, win });
+      expect(reload.app.scheme).toBe('log-exp');
+      expect(reload.session.state().shared).toBe(true);
+      expect(reload.location.href).toBe(first.location.href);
+      // Kept for that one reload only, and never for another link.
+      expect(openPage({ href: loaded, tabStorage, win }).app.scheme).toBe(sharedSetup().scheme);
+      first.session.onPageHide();
+      const other = { ...sharedSetup(), levels: 1 };
+      expect(openPage({ href: linkTo(other), tabStorage, win }).app.getSnapshot()).toEqual(other);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
+  it('opens an old ?state= link and writes the address in the fragment form', () => {
+    const code = toBase64Url(serializeState(sharedSetup()));
+    const { app, location, session } = openPage({ href: `${PAGE}?state=${code}&lang=en` });
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(session.state().shared).toBe(true);
+    expect(location.href).toBe(linkFor(sharedSetup(), `${PAGE}?lang=en`));
+    expect(new URL(location.href).searchParams.has('state')).toBe(false);
+  });
+
+  it('opens a #state= fragment given to the open page as a link, keeping the user’s save', () => {
+    const mine = serializeState(mySetup());
+    const storage = memoryStorage({ [STORAGE_KEY]: mine });
+    const { app, session, location, status } = openPage({ href: `${PAGE}#near-pi`, storage });
+    location.href = linkTo(sharedSetup());
+    session.onHashChange();
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(app.canUndo).toBe(false);
+    expect(session.state().shared).toBe(true);
+    expect(status.messages.at(-1)[1]).toMatch(/^Opened the setup shared in the link\./);
+    expect(storage.items.get(STORAGE_KEY)).toBe(mine);
+    // A bad one is refused and leaves the address.
+    location.href = `${PAGE}#state=abc$`;
+    session.onHashChange();
+    expect(status.messages.at(-1)).toEqual([
+      'error',
+      'This link could not be opened: The link is damaged: its state part has characters or a length base64 cannot have. Nothing was changed.', // prettier-ignore
+    ]);
+    expect(app.getSnapshot()).toEqual(sharedSetup());
+    expect(location.href).toBe(linkTo(sharedSetup()));
+  });
+
+  it('puts the shared setup back in the address after a jump to a section', () => {
+    vi.useFakeTimers();
+    try {
+      const { app, session, location, status } = openPage({ href: linkTo(sharedSetup()) });
+      app.updateKeyframe(0, { position: [0.25, 0, 0] });
+      vi.advanceTimersByTime(ADDRESS_DELAY + 1);
+      const edited = location.href;
+      location.href = `${PAGE}#near-pi`;
+      session.onHashChange();
+      vi.advanceTimersByTime(ADDRESS_DELAY + 1);
+      expect(location.href).toBe(edited);
+      // Back to that address: the setup shown already, so nothing happens (its undo stays).
+      const said = status.messages.length;
+      session.onHashChange();
+      expect(status.messages).toHaveLength(said);
+      expect(app.canUndo).toBe(true);
     } finally {
       vi.useRealTimers();
     }
@@ -282,16 +373,71 @@ describe('an unreadable save', () => {
     expect(openPage({ storage }).session.state().unreadable).toBe(null);
   });
 
-  it('pauses saving while it cannot be kept aside, so it is not overwritten', async () => {
+  it('keeps a second, different unreadable save too, and shows, downloads and discards only it', async () => {
     const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, [BACKUP_KEY]: 'an older one' });
     const { app, session } = openPage({ storage });
+    expect(session.state()).toMatchObject({ paused: false, unreadable: { kept: true, more: 1 } });
+    expect(session.state().unreadable.reason).toMatch(/is not valid JSON/);
+    expect(session.unreadableText()).toBe(DAMAGED);
+    expect(storage.items.get(backupKey(2))).toBe(DAMAGED);
+    app.setLevels(2);
+    await settle();
+    expect(saved(storage).levels).toBe(2);
+    // Discard takes away the one shown; the older one is shown next, and stays.
+    session.discard();
+    expect(storage.items.has(backupKey(2))).toBe(false);
+    expect(storage.items.get(BACKUP_KEY)).toBe('an older one');
+    expect(session.unreadableText()).toBe('an older one');
+    expect(session.state().unreadable).toMatchObject({ kept: true, more: 0 });
+    expect(session.state().unreadable.reason).toMatch(/is not valid JSON/);
+    session.discard();
+    expect(session.state().unreadable).toBe(null);
+    expect(storage.items.has(BACKUP_KEY)).toBe(false);
+    expect(saved(storage).levels).toBe(2);
+  });
+
+  it('pauses saving while it cannot be kept aside, and then Discard removes only it', async () => {
+    const full = Object.fromEntries(
+      Array.from({ length: MAX_BACKUPS }, (_, i) => [backupKey(i + 1), `old ${i + 1}`]),
+    );
+    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED, ...full });
+    const { app, session } = openPage({ storage });
     expect(session.state()).toMatchObject({ paused: true, unreadable: { kept: false } });
+    expect(session.unreadableText()).toBe(DAMAGED);
     app.setLevels(2);
     await settle();
     expect(storage.items.get(STORAGE_KEY)).toBe(DAMAGED);
-    expect(storage.items.get(BACKUP_KEY)).toBe('an older one');
     session.discard();
     expect(saved(storage).levels).toBe(2);
+    for (const [key, text] of Object.entries(full)) expect(storage.items.get(key)).toBe(text);
+    expect(session.unreadableText()).toBe('old 1');
+  });
+});
+
+describe('storage that refuses to save for a while', () => {
+  it('says so once, and takes the error back once saving works again', async () => {
+    const storage = memoryStorage();
+    const setItem = storage.setItem;
+    storage.setItem = () => {
+      throw Object.assign(new Error('full'), { name: 'QuotaExceededError' });
+    };
+    const { app, status } = openPage({ storage });
+    app.setLevels(2);
+    await settle();
+    app.setLevels(3);
+    await settle();
+    expect(status.messages).toEqual([
+      [
+        'error',
+        'The setup could not be saved in this browser (QuotaExceededError). ' +
+          'Use “Copy link” or “Export setup” to keep it.',
+      ],
+    ]);
+    storage.setItem = setItem;
+    app.setLevels(5);
+    await settle();
+    expect(saved(storage).levels).toBe(5);
+    expect(status.messages.at(-1)).toEqual(['info', 'Your setup is saved in this browser again.']);
   });
 });
 
@@ -343,6 +489,41 @@ describe('two tabs', () => {
     await settle();
     expect(a.app.keyframes[0].position).toEqual([1.5, 0, 0]);
     expect(saved(storage).keyframes[0].position).toEqual([1.5, 0, 0]);
+  });
+
+  it('keep undo within a tab: following another tab’s change is no step and clears the history', async () => {
+    const a = openTab();
+    const b = openTab();
+    b.app.setLevels(2);
+    b.app.updateKeyframe(1, { position: [0.5, 0.5, 0.5] });
+    await settle();
+    a.app.updateKeyframe(0, { position: [1.5, 0, 0] });
+    await settle();
+    expect(b.app.keyframes[0].position).toEqual([1.5, 0, 0]);
+    expect(b.app.canUndo).toBe(false);
+    expect(b.app.undo()).toBe(false);
+    await settle();
+    expect(a.app.keyframes[0].position).toEqual([1.5, 0, 0]);
+    expect(saved(storage).keyframes[0].position).toEqual([1.5, 0, 0]);
+    // The tab that made the edit can still take it back, and the other follows.
+    expect(a.app.undo()).toBe(true);
+    await settle();
+    expect(b.app.keyframes[0].position).toEqual(createStore().keyframes[0].position);
+  });
+
+  it('end a drag whose keyframe another tab deleted, without a step', async () => {
+    const a = openTab();
+    const b = openTab();
+    const last = a.app.keyframeCount - 1;
+    a.app.beginGesture();
+    a.app.updateKeyframe(last, { position: [1, 1, 1] });
+    await settle();
+    b.app.deleteKeyframe(last);
+    await settle();
+    expect(a.app.keyframeCount).toBe(last);
+    expect(a.app.inGesture).toBe(false);
+    a.app.endGesture();
+    expect(a.app.canUndo).toBe(false);
   });
 
   it('leave a tab showing a shared setup alone, and “Back to my setup” takes the latest', async () => {
