@@ -47,6 +47,8 @@ export function createDerived() {
   let comparedFrames = null;
   /** The changed frame ranges of the latest recomputations, latest last (null: all). */
   const changes = [];
+  /** Whether a change of one keyframe is a local update (off: every change a full densify). */
+  let local = true;
 
   const key = (/** @type {string} */ scheme, /** @type {number} */ levels) => `${scheme}@${levels}`;
 
@@ -68,7 +70,7 @@ export function createDerived() {
 
   /** The frames of `keyframes`: updated from `previous` where only one keyframe changed. */
   function framesFor(previous, keyframes, options) {
-    const updated = previous && densifyUpdate(previous, keyframes, options);
+    const updated = local && previous ? densifyUpdate(previous, keyframes, options) : null;
     return updated ?? densify(keyframes, { ...options, keep: true });
   }
 
@@ -186,6 +188,13 @@ export function createDerived() {
     /** Forgets the recomputation timings (for benchmarks). */
     clearComputeTimes() {
       computeTimes.clear();
+    },
+    /**
+     * Turns local updates on (the default) or off, so that a benchmark times both in one page.
+     * @param {boolean} on
+     */
+    setLocalUpdates(on) {
+      local = Boolean(on);
     },
   };
 }

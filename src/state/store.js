@@ -307,6 +307,14 @@ export function createStore({ preset = 'default' } = {}) {
       derived.clearComputeTimes();
     },
     /**
+     * Local updates of a drag on (the default) or off: every change then densifies the whole
+     * path again and the sketch rewrites every segment (for benchmarks, bench/drag.js).
+     * @param {boolean} on
+     */
+    setLocalUpdates(on) {
+      derived.setLocalUpdates(on);
+    },
+    /**
      * Sets the `this` the subscribers receive (window.app once main.js has built it).
      * @param {object} handle
      */
