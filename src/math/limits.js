@@ -84,3 +84,36 @@ export const TIME_LIMIT_MS = 2000;
 
 /** Random rotations per self-check round trip: enough to hit every branch of a logarithm. */
 export const SELF_CHECK_RANDOM_COUNT = 200;
+
+/**
+ * Memory the engine running a student's code may use in all, in bytes (src/selfcheck/engine.js):
+ * the checks and "Animate" at MAX_KEYFRAMES × MAX_LEVELS need under 10 MB; 256 MB leaves room
+ * for any honest helper, and a string or array that keeps growing stops at it with "out of
+ * memory" in milliseconds, inside the engine's own WebAssembly memory, far from the browser's
+ * limits that take the tab down.
+ */
+export const STUDENT_MEMORY_LIMIT = 256 * 2 ** 20;
+
+/**
+ * Stack of the engine running a student's code, in bytes: recursion deeper than about 1,300
+ * calls of a small function becomes "stack overflow", far beyond what phiToR and RTophi need.
+ * Measured in Node: at 512 KB the host's own stack overflowed under the engine's frames before
+ * the engine noticed; at 256 KB the engine stops first.
+ */
+export const STUDENT_STACK_SIZE = 256 * 1024;
+
+/**
+ * console.log messages of a student's code passed on, and the characters kept of each: every
+ * message a worker logs is a task on the page's main thread (measured: 100,000 calls kept the
+ * page from answering for 45 s; 50 messages of 128 MB paused it 0.6–0.8 s each).
+ */
+export const CONSOLE_MESSAGE_LIMIT = 50;
+export const CONSOLE_MESSAGE_LENGTH = 1000;
+
+/**
+ * Most entries of one list a student's function may return (a subdivide of MAX_KEYFRAMES at
+ * MAX_LEVELS returns 5,889 frames), and most values in all of one answer or argument list
+ * (5,889 frames of 3 + 12 values): what comes back beyond is described, not copied.
+ */
+export const MAX_RESULT_LENGTH = 16_384;
+export const MAX_RESULT_VALUES = 250_000;

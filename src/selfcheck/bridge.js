@@ -5,8 +5,10 @@
  * and `float[] RTophi(float[][] R)`, with R[i][j] the entry in row i, column j. The page's math
  * (src/math/rotation.js) uses gl-matrix's column-major mat3, R[col * 3 + row]. The bridge
  * converts both ways and checks every value a student's function returns, so that a wrong
- * shape or a NaN becomes a clear message instead of garbage further down.
+ * shape or a NaN becomes a clear message instead of garbage further down. The values it reads
+ * are plain data the engine wrote out (engine.js): arrays, numbers, StudentValues.
  */
+import { browserNote, kindOfThrown, StudentThrew, StudentValue } from './thrown.js';
 
 /** An error in what a student's function returned or threw, with the function's name. */
 export class StudentCodeError extends Error {
@@ -33,27 +35,6 @@ export function clip(text, max = MAX_ERROR_TEXT) {
   return s.length > max ? `${s.slice(0, max - 1)}…` : s;
 }
 
-/**
- * Returns what went wrong when a student's code threw `error`: `{ kind, text }`, with kind
- * 'memory' (an allocation the browser refused), 'recursion' (the call stack overflowed) or
- * 'threw', and text "Name: message", cut to MAX_ERROR_TEXT.
- */
-export function describeThrown(error) {
-  const isError = error instanceof Error;
-  const text = clip(isError ? `${error.name}: ${error.message}` : String(error));
-  if (error instanceof RangeError) {
-    if (
-      /allocation failed|Invalid (typed )?array length|Invalid string length|out of memory/i.test(
-        text,
-      )
-    ) {
-      return { kind: 'memory', text };
-    }
-    if (/Maximum call stack size exceeded/.test(text)) return { kind: 'recursion', text };
-  }
-  return { kind: 'threw', text };
-}
-
 /** Returns a fresh 3×3 array of rows, rows[i][j] = R(i, j), of a column-major mat3. */
 export function mat3ToRows(R) {
   return [
@@ -65,6 +46,7 @@ export function mat3ToRows(R) {
 
 /** Returns a short description of a value's shape for messages ("2 rows", "a number"). */
 export function describeShape(value) {
+  if (value instanceof StudentValue) return value.describe();
   if (value === undefined) return 'undefined (did you forget `return`?)';
   if (value === null) return 'null';
   if (typeof value === 'number') return `the number ${value}`;
@@ -144,26 +126,45 @@ export function toPhi(phi, fn = 'RTophi') {
 
 const THROWN_AS = {
   memory: (name, text, where) =>
-    `${name} ran out of memory: ${text}${where}. It asked for more memory than the browser gives ` +
-    'it; phiToR and RTophi need only a few small arrays.',
+    `${name} ran out of memory: ${text}${where}. It asked for more memory than the self-check ` +
+    'gives it; phiToR and RTophi need only a few small arrays.',
   recursion: (name, text, where) =>
     `${name} calls itself without end: ${text}${where}. Look for a call that never reaches a case ` +
     'that returns.',
   threw: (name, text, where) => `${name} threw ${text}${where}`,
 };
 
-function callStudent(fn, name, arg, locate) {
+/**
+ * Returns the StudentCodeError, naming the function `name`, of what a call of a student's
+ * function threw: a StudentThrew (their code threw, or the value it returned threw when it was
+ * read) or a StudentCodeError of the bridge. Anything else (the time limit, a failure of the
+ * engine) is returned as it is: it is not the student's to read.
+ */
+export function studentError(error, name) {
+  if (error instanceof StudentCodeError) {
+    return error.fn ? error : new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind }); // prettier-ignore
+  }
+  if (!(error instanceof StudentThrew)) return error;
+  const text = clip(error.text);
+  const where = error.line ? ` at line ${error.line}` : '';
+  if (error.phase === 'read') {
+    return new StudentCodeError(
+      `${name} returned a value that threw ${text}${where} when the self-check read it`,
+      { fn: name, kind: 'threw' },
+    );
+  }
+  const kind = kindOfThrown(text);
+  return new StudentCodeError(THROWN_AS[kind](name, text, where) + browserNote(text), {
+    fn: name,
+    kind,
+  });
+}
+
+function callStudent(fn, name, arg) {
   try {
     return fn(arg);
   } catch (error) {
-    if (error instanceof StudentCodeError) {
-      // A forbidden global's getter throws this; keep its message, name the function.
-      throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
-    }
-    const { kind, text } = describeThrown(error);
-    const line = locate(error);
-    const where = line ? ` at line ${line}` : '';
-    throw new StudentCodeError(THROWN_AS[kind](name, text, where), { fn: name, kind });
+    throw studentError(error, name);
   }
 }
 
@@ -171,24 +172,20 @@ function callStudent(fn, name, arg, locate) {
  * Wraps a student's `phiToR(phi) → rows` and `RTophi(rows) → phi` into functions on the page's
  * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
  * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
- * checks the result; anything wrong, or thrown, becomes a StudentCodeError. `locate(error)`
- * may return the line of the student's source an error came from (see compile.js);
+ * checks the result; anything wrong, or thrown, becomes a StudentCodeError.
  * `onCall(fn, input)` is told before each call (the worker reports it, so that a call that
  * never returns can be named).
  */
-export function wrapStudentFunctions(
-  { phiToR, RTophi },
-  { locate = () => null, onCall = () => {} } = {},
-) {
+export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } = {}) {
   return {
     phiToR(phi) {
       const input = [phi[0], phi[1], phi[2]];
       onCall('phiToR', input);
-      return rowsToMat3(callStudent(phiToR, 'phiToR', [input[0], input[1], input[2]], locate));
+      return rowsToMat3(callStudent(phiToR, 'phiToR', [input[0], input[1], input[2]]));
     },
     RToPhi(R) {
       onCall('RTophi', R);
-      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R), locate), 'RTophi');
+      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
     },
   };
 }

@@ -10,7 +10,7 @@
  * Frames on the page's side are `{ positions: Float64Array(3)[], rotations: Float64Array(9)[] }`,
  * rotations column-major (src/math/rotation.js).
  */
-import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError } from './bridge.js';
+import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
 
 /** The student's subdivide functions: their names, the page's scheme each one is, its rule. */
 export const SUBDIVIDE_VARIANTS = Object.freeze([
@@ -26,19 +26,17 @@ function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
 }
 
-function callStudent(fn, name, args, locate) {
+/**
+ * Calls a student's function `fn` (compile.js) with `args` and returns `{ value, args }`: what it
+ * returned, and its arguments after the call (the engine's copy when the call changed them).
+ */
+function callStudent(fn, name, args) {
   try {
-    return fn(...args);
+    if (typeof fn.watch !== 'function') return { value: fn(...args), args };
+    const { value, args: after } = fn.watch(...args);
+    return { value, args: after ?? args };
   } catch (error) {
-    if (error instanceof StudentCodeError) {
-      if (error.fn) throw error;
-      // A forbidden global's getter throws this; keep its message, name the function.
-      throw new StudentCodeError(`${name}: ${error.message}`, { fn: name, kind: error.kind });
-    }
-    const message = error instanceof Error ? `${error.name}: ${error.message}` : String(error);
-    const line = locate(error);
-    const where = line ? ` at line ${line}` : '';
-    throw new StudentCodeError(`${name} threw ${message}${where}`, { fn: name, kind: 'threw' });
+    throw studentError(error, name);
   }
 }
 
@@ -123,7 +121,7 @@ function inputChange(given, positions, rotations) {
  * what the call changed in its arguments. Throws a StudentCodeError for a wrong shape, a
  * non-finite number or an exception.
  */
-export function wrapStudentSubdivide(fn, name, { locate = () => null } = {}) {
+export function wrapStudentSubdivide(fn, name) {
   return (frames) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
     const rotations = frames.rotations.map((R) => mat3ToRows(R));
@@ -131,23 +129,17 @@ export function wrapStudentSubdivide(fn, name, { locate = () => null } = {}) {
       positions: positions.map((p) => p.slice()),
       rotations: rotations.map((rows) => rows.map((row) => row.slice())),
     };
-    const result = callStudent(fn, name, [positions, rotations], locate);
+    const { value: result, args } = callStudent(fn, name, [positions, rotations]);
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
-    // Reading the result can run the student's code too (getters, proxies): name it as theirs.
-    return callStudent(
-      () => ({
-        positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>
-          toPosition(p, name, k),
-        ),
-        rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
-          toRotation(rows, name, k),
-        ),
-        inputChange: inputChange(given, positions, rotations),
-      }),
-      name,
-      [],
-      locate,
-    );
+    return {
+      positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>
+        toPosition(p, name, k),
+      ),
+      rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
+        toRotation(rows, name, k),
+      ),
+      inputChange: inputChange(given, args[0], args[1]),
+    };
   };
 }
 
@@ -155,13 +147,11 @@ export function wrapStudentSubdivide(fn, name, { locate = () => null } = {}) {
  * Returns `{ [fn]: wrapped | undefined }` for the three subdivide functions of a compiled
  * student source (`{ subdivide?, subdivideLinear?, subdivideDirect? }`, see compile.js).
  */
-export function wrapStudentSubdivides(compiled, options = {}) {
+export function wrapStudentSubdivides(compiled) {
   const wrapped = {};
   for (const { fn } of SUBDIVIDE_VARIANTS) {
     wrapped[fn] =
-      typeof compiled?.[fn] === 'function'
-        ? wrapStudentSubdivide(compiled[fn], fn, options)
-        : undefined;
+      typeof compiled?.[fn] === 'function' ? wrapStudentSubdivide(compiled[fn], fn) : undefined;
   }
   return wrapped;
 }

@@ -46,7 +46,7 @@ function supervise({ request, timeLimitMs, startLimitMs }) {
     if (data?.type === 'ready') {
       clearTimeout(timer);
       startedAt = performance.now();
-      worker.postMessage(request);
+      worker.postMessage({ request, timeLimitMs });
       timer = setTimeout(() => finish({ type: 'timeout', running }), timeLimitMs);
       return;
     }

@@ -1,27 +1,35 @@
 /**
- * The self-check worker: the only place a student's code runs. It is started by the
- * supervisor (src/selfcheck/supervisor.js), serves one request and is then terminated; the
- * supervisor also stops it after the time limit. Messages (docs/ARCHITECTURE.md, "The
- * self-check worker protocol"):
- *   worker → supervisor  { type: 'ready' } once loaded;
+ * The self-check worker: the only place a student's code runs, in the engine of engine.js
+ * (QuickJS in WebAssembly: no browser in it, its own memory and stack limits, an interrupt at
+ * the deadline). It is started by the supervisor (src/selfcheck/supervisor.js), serves one
+ * request and is then terminated; the supervisor also stops it after the time limit, which
+ * bounds what the interrupt cannot (a builtin filling a large array in one step). Messages
+ * (docs/ARCHITECTURE.md, "The self-check worker protocol"):
+ *   worker → supervisor  { type: 'ready' } once the engine is loaded;
  *                        { type: 'progress', stage: 'define' } before the student's code runs;
  *                        { type: 'progress', stage: 'call', fn, call, input } before each call
  *                        of a student's function (so a call that never returns can be named);
- *   supervisor → worker  one request, handled by HANDLERS[request.type] (a check also
- *                        grades the student's subdivide functions, subdivideChecks.js);
- *   worker → supervisor  the answer, or { type: 'error', kind, fn?, message }.
- * Everything the answer is built with is captured or frozen before the student's code runs
- * (lockdown.js); the page checks the answer again (protocol.js) before it shows anything.
+ *   supervisor → worker  { request, timeLimitMs }: one request, handled by
+ *                        HANDLERS[request.type] (a check also grades the student's subdivide
+ *                        functions, subdivideChecks.js);
+ *   worker → supervisor  the answer, { type: 'timeout', running } when the engine reached the
+ *                        deadline, or { type: 'error', kind, fn?, message }.
+ * Their code's values reach this worker only as plain data (engine.js); the page checks the
+ * answer again (protocol.js) before it shows anything.
  */
-import { clip, describeThrown, StudentCodeError, wrapStudentFunctions } from './bridge.js';
+import { newVariant } from 'quickjs-emscripten-core';
+import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
+import wasmLocation from '@jitl/quickjs-wasmfile-release-sync/wasm?url';
+import { clip, StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { rowFacts, runChecks } from './checks.js';
-import { compileStudentCode, sourceLineOf } from './compile.js';
+import { compileStudentCode } from './compile.js';
+import { loadEngine } from './engine.js';
 import { packFrames } from './frames.js';
-import { lockDown } from './lockdown.js';
 import { densifyWith, STUDENT_SCHEMES } from './studentPath.js';
 import { wrapStudentSubdivides } from './subdivideBridge.js';
 import { runSubdivideChecks } from './subdivideChecks.js';
 import { addStudentSubdividePaths } from './subdividePaths.js';
+import { Interrupted } from './thrown.js';
 
 const post = self.postMessage.bind(self);
 let served = false;
@@ -44,45 +52,55 @@ const HANDLERS = Object.freeze({
     addStudentSubdividePaths(animate(request, student), request, subdivides),
 });
 
-self.addEventListener('message', (event) => {
+// Vite gives the engine's .wasm file a URL of its own among the page's assets.
+const engine = loadEngine(newVariant(releaseSync, { wasmLocation }));
+
+self.addEventListener('message', async (event) => {
   if (served) return;
   served = true;
-  const [message, transfer] = answer(event.data);
+  const [message, transfer] = answer(await engine, event.data ?? {});
   post(message, transfer);
 });
-// A student's code may leave rejected promises behind; each would be a console message.
-self.addEventListener('unhandledrejection', (event) => event.preventDefault());
-post({ type: 'ready' });
+engine.then(
+  () => post({ type: 'ready' }),
+  (error) => {
+    served = true;
+    post({ type: 'error', kind: 'internal', message: `The engine for your code did not load: ${clip(String(error), 200)}` }); // prettier-ignore
+  },
+);
 
 /** Returns the postMessage arguments [message, transfer] for one request. */
-function answer(request) {
+function answer(engine, { request, timeLimitMs }) {
   const handler = Object.hasOwn(HANDLERS, request?.type) ? HANDLERS[request.type] : null;
   if (!handler) {
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];
   }
+  let running = { type: 'progress', stage: 'define' };
   try {
-    const makeFunction = lockDown(self);
-    post({ type: 'progress', stage: 'define' });
+    post(running);
     const calls = { phiToR: 0, RTophi: 0 };
-    const compiled = compileStudentCode(request.source, makeFunction);
-    const subdivides = wrapStudentSubdivides(compiled, { locate: sourceLineOf });
+    const compiled = compileStudentCode(request.source, engine, {
+      deadline: performance.now() + timeLimitMs,
+      onConsole: (text) => console.log(`Your code logged: ${text}`),
+    });
+    const subdivides = wrapStudentSubdivides(compiled);
     const student = wrapStudentFunctions(compiled, {
-      locate: sourceLineOf,
       onCall(fn, input) {
         calls[fn]++;
-        post({ type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(input) });
+        running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(input) }; // prettier-ignore
+        post(running);
       },
     });
     return handler(request, student, subdivides);
   } catch (error) {
+    if (error instanceof Interrupted) return [{ type: 'timeout', running }, []];
     if (error instanceof StudentCodeError) {
       return [
         { type: 'error', kind: error.kind, fn: error.fn, message: clip(error.message, 600) },
         [],
       ];
     }
-    // A student's code can throw outside the wrapped calls (e.g. freezing broke it); report it.
-    return [{ type: 'error', kind: 'internal', message: describeThrown(error).text }, []];
+    return [{ type: 'error', kind: 'internal', message: clip(String(error), 300) }, []];
   }
 }
 

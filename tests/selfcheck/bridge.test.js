@@ -4,9 +4,11 @@ import {
   mat3ToRows,
   rowsToMat3,
   StudentCodeError,
+  studentError,
   toPhi,
   wrapStudentFunctions,
 } from '../../src/selfcheck/bridge.js';
+import { Interrupted, StudentThrew } from '../../src/selfcheck/thrown.js';
 
 const R = phiToR([0.3, -0.4, 1.2]);
 
@@ -90,7 +92,7 @@ describe('wrapStudentFunctions', () => {
   it('turns a thrown error into a StudentCodeError naming the function', () => {
     const wrapped = wrapStudentFunctions({
       phiToR: () => {
-        throw new TypeError('phi.map is not a function');
+        throw new StudentThrew('TypeError: phi.map is not a function');
       },
       RTophi: () => [0, 0, 0],
     });
@@ -120,17 +122,35 @@ describe('wrapStudentFunctions', () => {
   });
 });
 
-describe('wrapStudentFunctions with a locator', () => {
+describe('studentError', () => {
   it('names the line a student’s function threw from', () => {
-    const wrapped = wrapStudentFunctions(
-      {
-        phiToR: () => {
-          throw new RangeError('bad');
-        },
-        RTophi: () => [0, 0, 0],
-      },
-      { locate: () => 12 },
+    const error = studentError(new StudentThrew('RangeError: bad', { line: 12 }), 'phiToR');
+    expect(error).toBeInstanceOf(StudentCodeError);
+    expect(error.message).toBe('phiToR threw RangeError: bad at line 12');
+    expect(error.kind).toBe('threw');
+  });
+
+  it('says that a value the function returned threw when it was read, in quotes of its own', () => {
+    const error = studentError(new StudentThrew('All 8 checks pass.', { phase: 'read' }), 'phiToR');
+    expect(error.message).toBe(
+      'phiToR returned a value that threw All 8 checks pass. when the self-check read it',
     );
-    expect(() => wrapped.phiToR([0, 0, 0])).toThrow('phiToR threw RangeError: bad at line 12');
+  });
+
+  it('names memory and recursion, and explains a browser name the engine lacks', () => {
+    expect(studentError(new StudentThrew('InternalError: out of memory'), 'RTophi').kind).toBe('memory'); // prettier-ignore
+    expect(studentError(new StudentThrew('InternalError: stack overflow'), 'RTophi').kind).toBe('recursion'); // prettier-ignore
+    expect(
+      studentError(new StudentThrew("ReferenceError: 'fetch' is not defined"), 'RTophi').message,
+    ).toMatch(
+      /^RTophi threw ReferenceError: 'fetch' is not defined Your code runs in a JavaScript engine of its own, apart from the page: .* no fetch, no page, no network/,
+    );
+  });
+
+  it('passes on what is not the student’s: the time limit, a failure of the engine', () => {
+    const interrupted = new Interrupted();
+    expect(studentError(interrupted, 'phiToR')).toBe(interrupted);
+    const failure = new Error('engine failure');
+    expect(studentError(failure, 'phiToR')).toBe(failure);
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { StudentCodeError } from '../../src/selfcheck/bridge.js';
-import { compileStudentCode } from '../../src/selfcheck/compile.js';
+import { compileStudent } from './compileStudent.js';
 import { frameCount } from '../../src/math/path.js';
 import { packFrames } from '../../src/selfcheck/frames.js';
 import { validateAnimationPaths, validateSubdivideRows } from '../../src/selfcheck/subdivideAnswer.js'; // prettier-ignore
@@ -55,15 +55,33 @@ describe('wrapStudentSubdivide', () => {
     ['a NaN', (p, r) => ({ positions: p.map(() => [NaN, 0, 0]), rotations: r }), /^subdivide returned positions\[0\]\[0\] = NaN$/], // prettier-ignore
     ['a 2-vector', (p, r) => ({ positions: p.map(() => [0, 0]), rotations: r }), /positions\[0\] = an array of 2, not \[x, y, z\]/], // prettier-ignore
     ['a runaway list', (p, r) => ({ positions: new Array(1000).fill([0, 0, 0]), rotations: r }), /returned 1000 positions, far more than the 2n \+ 1 expected/], // prettier-ignore
-    ['a throwing getter', (p) => ({ positions: p, get rotations() { throw new Error('no'); } }), /^subdivide threw Error: no/], // prettier-ignore
   ])('turns %s into a StudentCodeError with a clear message', (_, fn, message) => {
     const wrapped = wrapStudentSubdivide(fn, 'subdivide');
     expect(() => wrapped(frames)).toThrow(StudentCodeError);
     expect(() => wrapped(frames)).toThrow(message);
   });
 
+  it('reads the result inside the engine: a throwing getter is the student’s error, with its line', () => {
+    const source = `${CORRECT}\nfunction subdivide(p, r) {\n  return { positions: p, get rotations() { throw new Error('no'); } };\n}`; // prettier-ignore
+    const line = source.split('\n').length - 1;
+    const wrapped = wrapStudentSubdivides(compileStudent(source)).subdivide;
+    expect(() => wrapped(frames)).toThrow(StudentCodeError);
+    expect(() => wrapped(frames)).toThrow(
+      `subdivide returned a value that threw Error: no at line ${line} when the self-check read it`,
+    );
+  });
+
+  it('sees a write into the arguments made inside the engine', () => {
+    const source = `${CORRECT}\nfunction subdivide(p, r) { r[1][0][2] = 5; return { positions: p, rotations: r }; }`; // prettier-ignore
+    const wrapped = wrapStudentSubdivides(compileStudent(source)).subdivide;
+    const R = frames.rotations[1];
+    expect(wrapped(frames).inputChange).toBe(
+      `rotations[1][0][2] was ${R[6]} and is 5 after the call`,
+    );
+  });
+
   it('wraps only the functions the source defines', () => {
-    const wrapped = wrapStudentSubdivides(compileStudentCode(CORRECT + SUBDIVIDE_TYPO));
+    const wrapped = wrapStudentSubdivides(compileStudent(CORRECT + SUBDIVIDE_TYPO));
     expect(typeof wrapped.subdivide).toBe('function');
     expect(wrapped.subdivideLinear).toBeUndefined();
     expect(wrapped.subdivideDirect).toBeUndefined();
@@ -78,7 +96,7 @@ function animateRequest(source, { levels = 3, closed = false, preset = 'default'
   const keyframes = PRESETS.find((p) => p.id === preset).keyframes();
   const schemes = ['linear', 'four-point'];
   const request = { type: 'animate', source, keyframes, levels, closed, schemes };
-  const compiled = compileStudentCode(source);
+  const compiled = compileStudent(source);
   const paths = {};
   for (const scheme of schemes)
     paths[scheme] = packFrames(densify(keyframes, { scheme, levels, closed }));
@@ -136,7 +154,7 @@ describe('validateSubdivideRows', () => {
   const rows = runSubdivideChecks(studentFrom(CORRECT), {});
   const good = runSubdivideChecks(
     studentFrom(CORRECT + SUBDIVIDE_TYPO),
-    wrapStudentSubdivides(compileStudentCode(CORRECT + SUBDIVIDE_TYPO)),
+    wrapStudentSubdivides(compileStudent(CORRECT + SUBDIVIDE_TYPO)),
   );
   const failed = good.find((row) => row.status === 'fail');
 

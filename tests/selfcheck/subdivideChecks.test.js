@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { compileStudentCode, sourceLineOf } from '../../src/selfcheck/compile.js';
+import { compileStudent } from './compileStudent.js';
 import { wrapStudentSubdivides } from '../../src/selfcheck/subdivideBridge.js';
 import { runSubdivideChecks, VALUE_TOLERANCE } from '../../src/selfcheck/subdivideChecks.js';
 import { SUBDIVIDE_HINT_KEYS, subdivideHint } from '../../src/selfcheck/subdivideHints.js';
@@ -25,11 +25,8 @@ import {
 
 /** Runs the subdivide checks of a source; returns the rows by id. */
 function rowsOf(source) {
-  const compiled = compileStudentCode(source);
-  const rows = runSubdivideChecks(
-    studentFrom(source),
-    wrapStudentSubdivides(compiled, { locate: sourceLineOf }),
-  );
+  const compiled = compileStudent(source);
+  const rows = runSubdivideChecks(studentFrom(source), wrapStudentSubdivides(compiled));
   return Object.fromEntries(rows.map((row) => [row.id, row]));
 }
 
@@ -176,7 +173,7 @@ describe('runSubdivideChecks on broken implementations', () => {
     for (const row of Object.values(rows).filter((r) => r.fn === 'subdivide')) {
       expect(row.status, row.id).toBe('fail');
       expect(row.worst.message).toBe(
-        `subdivide threw TypeError: Cannot read properties of undefined (reading '0') at line ${line}`,
+        `subdivide threw TypeError: cannot read property of undefined at line ${line}`,
       );
       expect(row.hint.text).toMatch(/index i \+ 2 at the last interval is n \+ 1/);
     }
