@@ -1,68 +1,97 @@
-// npm run bench: the self-check's own time in Node, what the worker spends inside its 2 s
-// limit. The subdivide checks (three written functions, levels 1–6) are timed beside the
-// conversion checks of the same run, the baseline the worker has always had to fit; and the
-// "Animate" pipeline (the student's subdivide applied 8 times to 20 keyframes) beside the
-// page's densify of the same path. Student code here is the careful implementation of the
-// tests, compiled with the Function constructor as in the worker. Prints medians.
-import { densify } from '../src/math/path.js';
+// node bench/selfcheck.js: the self-check's own time in Node, what the worker spends inside its
+// 2 s limit, with the student's code in the engine (QuickJS in WebAssembly, engine.js) beside
+// the same code compiled by V8's Function constructor, as the worker ran it before the engine
+// (the baseline, measured in the same run). "Run checks" is the conversion checks and the
+// subdivide checks (three written functions, levels 1–6); "Animate" at the largest setup,
+// MAX_KEYFRAMES × MAX_LEVELS, is the linear and 4-point paths on the student's phiToR and
+// RTophi, and each of their three subdivide functions applied MAX_LEVELS times. Student code is
+// the careful implementation of the tests. Prints medians and the worst run.
+import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
 import { phiToR } from '../src/math/rotation.js';
 import { wrapStudentFunctions } from '../src/selfcheck/bridge.js';
 import { runChecks } from '../src/selfcheck/checks.js';
-import { compileStudentCode, sourceLineOf } from '../src/selfcheck/compile.js';
-import { wrapStudentSubdivides } from '../src/selfcheck/subdivideBridge.js';
+import { compileStudentCode, OPTIONAL_FUNCTIONS, REQUIRED_FUNCTIONS } from '../src/selfcheck/compile.js'; // prettier-ignore
+import { loadEngine } from '../src/selfcheck/engine.js';
+import { densifyWith } from '../src/selfcheck/studentPath.js';
+import { SUBDIVIDE_VARIANTS, wrapStudentSubdivides } from '../src/selfcheck/subdivideBridge.js';
 import { runSubdivideChecks } from '../src/selfcheck/subdivideChecks.js';
 import { subdivideTimes } from '../src/selfcheck/subdividePaths.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
 
-/**
- * Median wall milliseconds of fn over repeated runs after a warm-up, for about `budgetMs`, its
- * worst, and the mean CPU milliseconds of the process per run (less swayed by a busy machine).
- */
-function time(fn, budgetMs = 1500) {
-  for (let k = 0; k < 3; k++) fn();
+/** Median and worst wall milliseconds of fn over repeated runs after a warm-up. */
+function time(fn, budgetMs = 1500, least = 5) {
+  fn();
   const samples = [];
   const start = performance.now();
-  const cpu0 = process.cpuUsage();
-  while (performance.now() - start < budgetMs || samples.length < 5) {
+  while (performance.now() - start < budgetMs || samples.length < least) {
     const t0 = performance.now();
     fn();
     samples.push(performance.now() - t0);
   }
-  const cpu = process.cpuUsage(cpu0);
   samples.sort((a, b) => a - b);
-  return {
-    median: samples[Math.floor(samples.length / 2)],
-    worst: samples.at(-1),
-    cpu: (cpu.user + cpu.system) / 1000 / samples.length,
-  };
+  return { median: samples[Math.floor(samples.length / 2)], worst: samples.at(-1) };
 }
 
-const compiled = compileStudentCode(ALL_CORRECT);
-const student = wrapStudentFunctions(compiled, { locate: sourceLineOf });
-const subdivides = wrapStudentSubdivides(compiled, { locate: sourceLineOf });
+/** The student's functions compiled by V8, as the worker did before the engine. */
+function compileInV8(source) {
+  const names = [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS];
+  const list = names.map((name) => `${name}: typeof ${name} === 'function' ? ${name} : undefined`);
+  return new Function(`"use strict";\n${source}\n;return { ${list.join(', ')} };`)();
+}
 
-const conversions = time(() => runChecks(student));
-const subdivide = time(() => runSubdivideChecks(student, subdivides));
-console.log('self-check, one "Run checks" (median and worst of repeated runs, ms)\n');
-console.table([
-  { part: 'conversion checks (baseline)', ms: conversions.median.toFixed(1), 'worst ms': conversions.worst.toFixed(1), 'cpu ms': conversions.cpu.toFixed(1) }, // prettier-ignore
-  { part: 'subdivide checks, 3 functions', ms: subdivide.median.toFixed(1), 'worst ms': subdivide.worst.toFixed(1), 'cpu ms': subdivide.cpu.toFixed(1), 'vs baseline (cpu)': `${(subdivide.cpu / conversions.cpu).toFixed(1)}×`, 'vs baseline': `${(subdivide.median / conversions.median).toFixed(1)}×` }, // prettier-ignore
-]);
+const engine = await loadEngine();
+const t0 = performance.now();
+const inEngine = compileStudentCode(ALL_CORRECT, engine);
+const startMs = performance.now() - t0;
 
-const N = 20;
-const LEVELS = 8;
-const keyframes = Array.from({ length: N }, (_, i) => ({
+const keyframes = Array.from({ length: MAX_KEYFRAMES }, (_, i) => ({
   position: [i, Math.sin(i), Math.cos(0.7 * i)],
   rotation: Array.from(phiToR([Math.sin(i) * 1.4, Math.cos(1.3 * i) * 1.1, 0.15 * i - 1])),
 }));
-const page = time(() => densify(keyframes, { scheme: 'four-point', levels: LEVELS }), 800);
-const theirs = time(
-  () => subdivideTimes(subdivides.subdivide, 'subdivide', keyframes, LEVELS),
-  1500,
+
+function measure(compiled) {
+  const student = wrapStudentFunctions(compiled);
+  const subdivides = wrapStudentSubdivides(compiled);
+  const paths = () => {
+    for (const scheme of ['linear', 'four-point']) {
+      densifyWith(keyframes, { scheme, levels: MAX_LEVELS }, student);
+    }
+  };
+  const theirs = () => {
+    for (const { fn } of SUBDIVIDE_VARIANTS) {
+      subdivideTimes(subdivides[fn], fn, keyframes, MAX_LEVELS);
+    }
+  };
+  return {
+    'conversion checks': time(() => runChecks(student)),
+    'subdivide checks': time(() => runSubdivideChecks(student, subdivides)),
+    'paths on phiToR, RTophi': time(paths, 3000, 3),
+    'their 3 subdivides': time(theirs, 3000, 3),
+  };
+}
+
+const before = measure(compileInV8(ALL_CORRECT));
+const after = measure(inEngine);
+const frames = (MAX_KEYFRAMES - 1) * 2 ** MAX_LEVELS + 1;
+console.log(
+  `self-check in Node (ms, median and worst); "Animate" at ${MAX_KEYFRAMES} keyframes × ${MAX_LEVELS} levels = ${frames} frames\n`,
 );
-const frames = (N - 1) * 2 ** LEVELS + 1;
-console.log(`\n"Animate": ${N} keyframes × ${LEVELS} levels = ${frames} frames, 4-point (ms)\n`);
-console.table([
-  { path: 'page densify (baseline)', ms: page.median.toFixed(2) },
-  { path: 'student subdivide × 8, through the bridge', ms: theirs.median.toFixed(1), 'vs baseline': `${(theirs.median / page.median).toFixed(0)}×` }, // prettier-ignore
-]);
+console.table(
+  Object.keys(before).map((part) => ({
+    part,
+    'V8 (baseline)': before[part].median.toFixed(1),
+    'V8 worst': before[part].worst.toFixed(1),
+    engine: after[part].median.toFixed(1),
+    'engine worst': after[part].worst.toFixed(1),
+    'engine / V8': `${(after[part].median / before[part].median).toFixed(1)}×`,
+  })),
+);
+const total = (m, parts) => parts.reduce((sum, part) => sum + m[part].median, 0);
+const check = ['conversion checks', 'subdivide checks'];
+const animate = ['paths on phiToR, RTophi', 'their 3 subdivides'];
+console.log(
+  `\n"Run checks": ${total(before, check).toFixed(0)} ms in V8, ${total(after, check).toFixed(0)} ms in the engine; ` +
+    `"Animate": ${total(before, animate).toFixed(0)} ms in V8, ${total(after, animate).toFixed(0)} ms in the engine; ` +
+    `starting the engine with the code: ${startMs.toFixed(1)} ms.`,
+);
+inEngine.dispose();

@@ -95,12 +95,21 @@ export const SELF_CHECK_RANDOM_COUNT = 200;
 export const STUDENT_MEMORY_LIMIT = 256 * 2 ** 20;
 
 /**
- * Stack of the engine running a student's code, in bytes: recursion deeper than about 1,300
- * calls of a small function becomes "stack overflow", far beyond what phiToR and RTophi need.
- * Measured in Node: at 512 KB the host's own stack overflowed under the engine's frames before
- * the engine noticed; at 256 KB the engine stops first.
+ * Largest WebAssembly memory of that engine, in bytes. The engine does not count the bytes of
+ * ArrayBuffers and typed arrays against STUDENT_MEMORY_LIMIT (measured: a loop keeping 64 MB
+ * buffers reached 31 of them, 2 GB, the module's own maximum); a memory of this size bounds
+ * them too, so the worker never holds more than 512 MB, and the loop stops with "out of
+ * memory" after 7 buffers.
  */
-export const STUDENT_STACK_SIZE = 256 * 1024;
+export const STUDENT_ENGINE_MEMORY = 512 * 2 ** 20;
+
+/**
+ * Stack of the engine running a student's code, in bytes: recursion deeper than about 650
+ * calls of a small function becomes "stack overflow", far beyond what phiToR and RTophi need.
+ * The browser's own stack must outlast it, as the engine's frames use both: measured, 512 KB
+ * overflowed Node's stack first and 256 KB that of a Chromium worker; 128 KB stops in the engine.
+ */
+export const STUDENT_STACK_SIZE = 128 * 1024;
 
 /**
  * console.log messages of a student's code passed on, and the characters kept of each: every

@@ -173,11 +173,12 @@ function callStudent(fn, name, arg) {
  * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
  * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
  * checks the result; anything wrong, or thrown, becomes a StudentCodeError.
- * `onCall(fn, input)` is told before each call (the worker reports it, so that a call that
- * never returns can be named).
+ * `onCall(fn, input, count = 1)` is told before each call (the worker reports it, so that a
+ * call that never returns can be named), and before each list of `count` calls of
+ * `phiToRAll` / `RToPhiAll` with the first input.
  */
 export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } = {}) {
-  return {
+  const wrapped = {
     phiToR(phi) {
       const input = [phi[0], phi[1], phi[2]];
       onCall('phiToR', input);
@@ -187,5 +188,28 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
       onCall('RTophi', R);
       return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
     },
+    /** phiToR of every φ of a list, in one trip into the engine when it can (compile.js). */
+    phiToRAll(phis) {
+      if (typeof phiToR.each !== 'function') return phis.map((phi) => wrapped.phiToR(phi));
+      const inputs = phis.map((phi) => [[phi[0], phi[1], phi[2]]]);
+      if (inputs.length > 0) onCall('phiToR', inputs[0][0], inputs.length);
+      return eachStudent(phiToR, 'phiToR', inputs).map((rows) => rowsToMat3(rows));
+    },
+    /** RToPhi of every R of a list, in one trip into the engine when it can. */
+    RToPhiAll(Rs) {
+      if (typeof RTophi.each !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
+      if (Rs.length > 0) onCall('RTophi', Rs[0], Rs.length);
+      const inputs = Rs.map((R) => [mat3ToRows(R)]);
+      return eachStudent(RTophi, 'RTophi', inputs).map((phi) => toPhi(phi, 'RTophi'));
+    },
   };
+  return wrapped;
+}
+
+function eachStudent(fn, name, argsList) {
+  try {
+    return fn.each(argsList);
+  } catch (error) {
+    throw studentError(error, name);
+  }
 }

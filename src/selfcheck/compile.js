@@ -50,7 +50,7 @@ function definingError(error, source) {
  * returns `{ phiToR, RTophi, subdivide?, subdivideLinear?, subdivideDirect?, dispose }`: each
  * a function of plain data returning plain data (arrays, numbers, a StudentValue for anything
  * else), with `watch(...args)` → `{ value, args? }` (the arguments after the call, when it
- * changed them). A call throws a StudentThrew for what their code threw, Interrupted at the
+ * changed them) and `each(argsList)` → the values of one call for each entry, in one trip. A call throws a StudentThrew for what their code threw, Interrupted at the
  * deadline. Throws a StudentCodeError with a message for code that does not parse, throws
  * while it is defined, or lacks a required function. `options`: `{ deadline, onConsole }`
  * (see startStudentCode).
@@ -83,6 +83,7 @@ export function compileStudentCode(source, engine, options = {}) {
     if (!code.found[name]) continue;
     const fn = (...args) => code.call(name, args).value;
     fn.watch = (...args) => code.call(name, args, true);
+    fn.each = (argsList) => code.each(name, argsList);
     functions[name] = fn;
   }
   return functions;

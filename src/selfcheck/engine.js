@@ -1,25 +1,29 @@
 /**
  * The engine a student's code runs in: QuickJS compiled to WebAssembly (quickjs-emscripten),
  * inside the self-check worker. Nothing of the browser exists in it by construction (no fetch,
- * storage, postMessage, timers, module loader), its memory is a limit of its own inside its
- * WebAssembly memory (STUDENT_MEMORY_LIMIT), its stack too (STUDENT_STACK_SIZE), and an
+ * storage, postMessage, timers, module loader), its memory has a limit of its own
+ * (STUDENT_MEMORY_LIMIT) inside a WebAssembly memory of bounded size (STUDENT_ENGINE_MEMORY),
+ * its stack too (STUDENT_STACK_SIZE), and an
  * interrupt handler stops it at the deadline. A builtin asked for an impossible size fails
  * there with "out of memory", where in the worker's own V8 it could abort the whole renderer.
  *
  * Every value of the student's code is read only inside the engine: a small wrapper (PRELUDE,
- * evaluated before their code) calls their function and writes its result as JSON text of
- * numbers and shapes, and describes a thrown value with String() under its own try/catch. The
- * page's side receives only strings, bounded in length, and decodes them into plain arrays and
- * numbers, NaN and ±Infinity kept, anything else a StudentValue naming its type. A Proxy, a
+ * evaluated before their code) calls their function and writes its result as a shape (a short
+ * text: arrays, lengths, types) and its numbers (a Float64Array, copied out: printing 70,000
+ * numbers as text took the engine 100 ms), and describes a thrown value with String() under
+ * its own try/catch. The page's side receives only that text, bounded in length, and those
+ * numbers, and rebuilds plain arrays and numbers, NaN and ±Infinity kept, anything else a
+ * StudentValue naming its type. A Proxy, a
  * getter or a thrown object with a hostile toString runs inside the engine, under its limits.
  */
-import { newQuickJSWASMModuleFromVariant } from 'quickjs-emscripten-core';
+import { newQuickJSWASMModuleFromVariant, newVariant } from 'quickjs-emscripten-core';
 import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
 import {
   CONSOLE_MESSAGE_LENGTH,
   CONSOLE_MESSAGE_LIMIT,
   MAX_RESULT_LENGTH,
   MAX_RESULT_VALUES,
+  STUDENT_ENGINE_MEMORY,
   STUDENT_MEMORY_LIMIT,
   STUDENT_STACK_SIZE,
 } from '../math/limits.js';
@@ -31,8 +35,8 @@ export const MAX_THROWN_TEXT = 300;
 /** Longest stack of a thrown value kept (its first frames name the line), in characters. */
 const MAX_STACK_TEXT = 2000;
 
-/** Longest JSON text taken from the engine: MAX_RESULT_VALUES numbers of up to 24 characters. */
-const MAX_ANSWER_TEXT = 24 * MAX_RESULT_VALUES;
+/** Longest text taken from the engine: a shape of up to MAX_RESULT_VALUES entries, twice. */
+const MAX_ANSWER_TEXT = 16 * MAX_RESULT_VALUES;
 
 /**
  * Runs in the engine before the student's code, taking the console's host function `send`.
@@ -47,37 +51,70 @@ const PRELUDE = `(function (send) {
   'use strict';
   var parse = JSON.parse, stringify = JSON.stringify, toText = String, apply = Reflect.apply;
   var isArray = Array.isArray, isView = ArrayBuffer.isView, slice = String.prototype.slice;
+  var repeat = String.prototype.repeat, F64 = Float64Array, Buffer = ArrayBuffer;
   var MAX_LENGTH = ${MAX_RESULT_LENGTH}, MAX_VALUES = ${MAX_RESULT_VALUES}, MAX_DEPTH = 4;
-  var functions = [], values = 0, logged = 0;
-  function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\\u2026' : s; }
-  function encode(v, depth, fields) {
-    if (typeof v === 'number') {
-      if (v !== v) return '"NaN"';
-      if (v === 1 / 0) return '"Infinity"';
-      if (v === -1 / 0) return '"-Infinity"';
-      return '' + v;
+  var functions = [], values = 0, logged = 0, nums = new F64(4096), room = 4096, count = 0;
+  var numbers = new Buffer(0);
+  function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\u2026' : s; }
+  function put(x) {
+    if (++count > MAX_VALUES) return;
+    if (count > room) {
+      var bigger = new F64(room * 2);
+      for (var i = 0; i < room; i++) bigger[i] = nums[i];
+      nums = bigger;
+      room *= 2;
     }
-    if (v === null) return 'null';
-    if (++values > MAX_VALUES) return 'null';
+    nums[count - 1] = x;
+  }
+  function encode(v, depth, fields) {
+    if (typeof v === 'number') { put(v); return 'n'; }
+    if (v === null) return 'z';
+    if (v === undefined) return 'u';
+    if (++values > MAX_VALUES) return 'z';
     if (isArray(v) || (isView(v) && typeof v.length === 'number')) {
       var n = v.length;
       if (typeof n !== 'number' || n > MAX_LENGTH || depth >= MAX_DEPTH) {
-        return '{"$":"array","length":' + (typeof n === 'number' ? encode(n) : 'null') + '}';
+        return 'L' + (typeof n === 'number' && n >= 0 && n <= 9007199254740991 ? '' + n : '') + ';';
       }
-      var s = '[';
-      for (var i = 0; i < n; i++) s += (i ? ',' : '') + encode(v[i], depth + 1, false);
-      return s + ']';
+      var s = '', plain = true;
+      for (var i = 0; i < n; i++) {
+        var x = v[i];
+        if (typeof x === 'number') {
+          put(x);
+          if (!plain) s += 'n';
+        } else {
+          if (plain) s = apply(repeat, 'n', [i]);
+          plain = false;
+          s += encode(x, depth + 1, false);
+        }
+      }
+      return plain ? '#' + n + ';' : '[' + s + ']';
     }
     if (fields && typeof v === 'object') {
-      return '{"$":"frames","positions":' + encode(v.positions, depth + 1, false) +
-        ',"rotations":' + encode(v.rotations, depth + 1, false) + '}';
+      return '<' + encode(v.positions, depth + 1, false) + encode(v.rotations, depth + 1, false) + '>';
     }
-    return '{"$":' + stringify(typeof v) + '}';
+    var t = typeof v;
+    return t === 'string' ? 'S' : t === 'boolean' ? 'B' : t === 'function' ? 'F' : t === 'symbol' ? 'Y' : t === 'bigint' ? 'I' : 'O';
   }
   function encodeAll(v, fields) {
     values = 0;
     var s = encode(v, 0, fields);
-    return values > MAX_VALUES ? '{"$":"huge"}' : s;
+    return values > MAX_VALUES || count > MAX_VALUES ? 'H' : s;
+  }
+  /** True when the student's arguments a still hold the values given, b (arrays and numbers). */
+  function same(a, b) {
+    if (typeof b === 'number') return a === b;
+    if (!isArray(a) || a.length !== b.length) return false;
+    for (var i = 0; i < b.length; i++) if (!same(a[i], b[i])) return false;
+    return true;
+  }
+  /** Moves the numbers written so far into an ArrayBuffer of their own, for takeNumbers. */
+  function keepNumbers() {
+    var n = count > MAX_VALUES ? 0 : count;
+    numbers = new Buffer(8 * n);
+    var view = new F64(numbers);
+    for (var i = 0; i < n; i++) view[i] = nums[i];
+    return n;
   }
   function describe(e) {
     var text = '(a value that could not be turned into text)', stack = '';
@@ -91,14 +128,29 @@ const PRELUDE = `(function (send) {
     return '{"text":' + stringify(text) + ',"stack":' + stringify(stack) + '}';
   }
   function call(i, argsJson, watch) {
-    var args = parse(argsJson), before = watch ? encodeAll(args, false) : '', result, out, after;
+    var args = parse(argsJson), given = watch ? parse(argsJson) : null, result, out, after = '';
     try { result = apply(functions[i], undefined, args); }
     catch (e) { return '{"threw":' + describe(e) + '}'; }
+    count = 0;
     try {
       out = encodeAll(result, watch);
-      after = watch ? encodeAll(args, false) : '';
+      if (watch && !same(args, given)) after = encodeAll(args, false);
     } catch (e) { return '{"unreadable":' + describe(e) + '}'; }
-    return '{"value":' + out + (after !== before ? ',"args":' + after : '') + '}';
+    var n = keepNumbers();
+    return '{"value":"' + out + '","count":' + n + (after ? ',"args":"' + after + '"' : '') + '}';
+  }
+  function takeNumbers() { return numbers; }
+  function each(i, argsJson) {
+    var list = parse(argsJson), shapes = '', result;
+    count = 0;
+    for (var k = 0; k < list.length; k++) {
+      try { result = apply(functions[i], undefined, list[k]); }
+      catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
+      try { shapes += encodeAll(result, false); }
+      catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + k + '}'; }
+    }
+    var n = keepNumbers();
+    return '{"value":"' + (count > MAX_VALUES ? 'H' : shapes) + '","count":' + n + '}';
   }
   function adopt(list) {
     var found = '[';
@@ -123,32 +175,82 @@ const PRELUDE = `(function (send) {
     send(clip(line, ${CONSOLE_MESSAGE_LENGTH}));
   }
   globalThis.console = { log: log, info: log, warn: log, error: log, debug: log, table: log, dir: log, trace: log };
-  return [call, adopt, describe];
+  return [call, adopt, describe, takeNumbers, each];
 })`;
 
 /** The file name of the page's own code in the engine (the prelude and the lookup). */
 const OWN_FILE = 'self-check.js';
 
+/** WebAssembly pages of 64 KiB. */
+const PAGE = 65536;
+
 /**
- * Loads the engine's WebAssembly module. `variant` says where its .wasm file is (the worker
- * passes the URL Vite gives it); Node finds it beside the package.
+ * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY.
+ * `wasmLocation` is the URL of its .wasm file (the worker passes the one Vite gives it); Node
+ * finds it beside the package.
  */
-export function loadEngine(variant = releaseSync) {
-  return newQuickJSWASMModuleFromVariant(variant);
+export function loadEngine({ wasmLocation } = {}) {
+  const wasmMemory = new WebAssembly.Memory({
+    initial: (16 * 2 ** 20) / PAGE, // the module's own initial size, 16 MB
+    maximum: STUDENT_ENGINE_MEMORY / PAGE,
+  });
+  const options = { wasmMemory };
+  // Its bytes, fetched here: the module's own streaming loader logs two warnings on every run
+  // when a course site serves the file with another type than application/wasm.
+  if (wasmLocation) options.wasmBinary = () => fetch(wasmLocation).then((r) => r.arrayBuffer());
+  return newQuickJSWASMModuleFromVariant(newVariant(releaseSync, options));
 }
 
-const NON_FINITE = { NaN: NaN, Infinity: Infinity, '-Infinity': -Infinity };
+/** The types the engine's shapes name by one letter. */
+const TYPES = { S: 'string', B: 'boolean', F: 'function', Y: 'symbol', I: 'bigint', O: 'object' };
 
-/** Returns the host value of the engine's JSON of a student's value. */
-function decode(v) {
-  if (Array.isArray(v)) return v.map(decode);
-  if (typeof v === 'string') return NON_FINITE[v];
-  if (typeof v === 'object' && v !== null) {
-    if (v.$ === 'frames') return { positions: decode(v.positions), rotations: decode(v.rotations) };
-    if (v.$ === 'undefined') return undefined;
-    return new StudentValue(String(v.$), typeof v.length === 'number' ? v.length : undefined);
-  }
-  return v;
+/**
+ * Returns a reader of the engine's shapes (PRELUDE's encode) over `numbers`, the values they
+ * take in order: 'n' a number, '#k;' k numbers, '[…]' an array, '<positions rotations>' a
+ * subdivide's result, 'z' null, 'u' undefined, 'Lk;' a list too long to copy, 'H' more values
+ * than an answer has, a capital letter another type. Each call of the reader reads one value.
+ */
+function shapeReader(shape, numbers) {
+  let i = 0;
+  let k = 0;
+  const upTo = (end) => {
+    const stop = shape.indexOf(end, i);
+    if (stop < 0) throw new Error('the engine gave a broken shape');
+    const text = shape.slice(i, stop);
+    i = stop + 1;
+    return text;
+  };
+  const read = () => {
+    if (i >= shape.length) throw new Error('the engine gave a broken shape');
+    const c = shape[i++];
+    if (c === 'n') return numbers[k++];
+    if (c === '#') {
+      const n = Number(upTo(';'));
+      const list = Array.from(numbers.subarray(k, k + n));
+      k += n;
+      return list;
+    }
+    if (c === '[') {
+      const list = [];
+      while (shape[i] !== ']') list.push(read());
+      i++;
+      return list;
+    }
+    if (c === '<') {
+      const frames = { positions: read(), rotations: read() };
+      i++;
+      return frames;
+    }
+    if (c === 'z') return null;
+    if (c === 'u') return undefined;
+    if (c === 'L') {
+      const length = upTo(';');
+      return new StudentValue('array', length === '' ? undefined : Number(length));
+    }
+    if (c === 'H') return new StudentValue('huge');
+    return new StudentValue(TYPES[c] ?? 'object');
+  };
+  return read;
 }
 
 /**
@@ -165,9 +267,11 @@ function thrown({ text, stack }, phase) {
 
 /**
  * Evaluates a student's `source` in a fresh engine with the limits, and returns
- * `{ found: { [name]: boolean }, call(name, args, watch?), dispose() }` for the functions
- * `names` it may define: call runs one with `args` (plain data) and returns `{ value, args? }`
- * (`args`, with `watch`, the arguments after the call when it changed them). Throws a
+ * `{ found: { [name]: boolean }, call(name, args, watch?), each(name, argsList), dispose() }`
+ * for the functions `names` it may define: call runs one with `args` (plain data) and returns
+ * `{ value, args? }` (`args`, with `watch`, the arguments after the call when it changed
+ * them); each runs it once for every entry of `argsList` in one trip into the engine and
+ * returns the values (the first throw ends it). Throws a
  * StudentThrew for code that does not parse or throws while it is defined, or that a call
  * threw; Interrupted once `deadline` (performance.now() time) has passed. `onConsole(text)`
  * receives each console message of their code that is passed on.
@@ -209,6 +313,20 @@ export function startStudentCode(
   );
   let callFn;
   let describeFn;
+  let takeNumbersFn;
+  let eachFn;
+
+  /** Returns the `count` numbers of the last call's answer, copied out of the engine. */
+  function numbersOf(count) {
+    if (count === 0) return new Float64Array(0);
+    const buffer = vm.unwrapResult(vm.callFunction(takeNumbersFn, vm.undefined));
+    const bytes = vm.getArrayBuffer(buffer);
+    const numbers = new Float64Array(bytes.value.slice().buffer);
+    bytes.dispose();
+    buffer.dispose();
+    if (numbers.length !== count) throw new Error('the engine gave a wrong count of numbers');
+    return numbers;
+  }
 
   /** Returns a string result of the engine, or throws what its error was. */
   function textOf(result, phase) {
@@ -245,6 +363,8 @@ export function startStudentCode(
     callFn = keep(vm.getProp(parts, 0));
     const adoptFn = keep(vm.getProp(parts, 1));
     describeFn = keep(vm.getProp(parts, 2));
+    takeNumbersFn = keep(vm.getProp(parts, 3));
+    eachFn = keep(vm.getProp(parts, 4));
     // Strict mode on the first line, so that the lines of their code keep their numbers.
     const ran = vm.evalCode(`'use strict';${source}`, STUDENT_FILE);
     if (ran.error) textOf(ran, 'define');
@@ -262,6 +382,19 @@ export function startStudentCode(
     const found = Object.fromEntries(names.map((name, i) => [name, flags[i] === true]));
     return {
       found,
+      each(name, argsList) {
+        const index = vm.newNumber(names.indexOf(name));
+        const json = vm.newString(JSON.stringify(argsList));
+        const result = vm.callFunction(eachFn, vm.undefined, index, json);
+        index.dispose();
+        json.dispose();
+        const answer = JSON.parse(textOf(result, 'call'));
+        if (answer.threw) throw thrown(answer.threw, 'call');
+        if (answer.unreadable) throw thrown(answer.unreadable, 'read');
+        if (answer.value === 'H') return argsList.map(() => new StudentValue('huge'));
+        const read = shapeReader(answer.value, numbersOf(answer.count));
+        return argsList.map(() => read());
+      },
       call(name, args, watch = false) {
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(args));
@@ -271,14 +404,19 @@ export function startStudentCode(
         const answer = JSON.parse(textOf(result, 'call'));
         if (answer.threw) throw thrown(answer.threw, 'call');
         if (answer.unreadable) throw thrown(answer.unreadable, 'read');
-        return answer.args === undefined
-          ? { value: decode(answer.value) }
-          : { value: decode(answer.value), args: decode(answer.args) };
+        const read = shapeReader(answer.value + (answer.args ?? ''), numbersOf(answer.count));
+        const value = read();
+        return answer.args === undefined ? { value } : { value, args: read() };
       },
       dispose,
     };
   } catch (error) {
-    dispose();
+    try {
+      dispose();
+    } catch {
+      // Freeing can fail after a stack overflow in their code (measured in Chromium: QuickJS
+      // finds objects left); what their code did is the answer, and the worker ends anyway.
+    }
     throw error;
   }
 }

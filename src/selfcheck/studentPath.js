@@ -15,7 +15,8 @@ export const STUDENT_SCHEMES = Object.freeze({ linear: 'linear', 'four-point': '
  * Returns `{ positions, rotations }` of `keyframes` (`[{ position, rotation }]`, rotation a
  * column-major mat3) densified by `scheme` over `levels` levels, converting with
  * `convert.phiToR` and `convert.RToPhi` (page layout: wrap a student's functions with
- * wrapStudentFunctions first).
+ * wrapStudentFunctions first), or their list forms `phiToRAll` and `RToPhiAll` when it has
+ * them (one trip into the engine for each level).
  */
 export function densifyWith(keyframes, { scheme, levels, closed = false, tension }, convert) {
   const rule = STUDENT_SCHEMES[scheme];
@@ -30,12 +31,16 @@ export function densifyWith(keyframes, { scheme, levels, closed = false, tension
   for (let level = 0; level < levels; level++) {
     positions = subdivide(positions, rule, { tension, closed });
     const phis = subdivide(
-      rotations.map((R) => convert.RToPhi(R)),
+      convert.RToPhiAll ? convert.RToPhiAll(rotations) : rotations.map((R) => convert.RToPhi(R)),
       rule,
       { tension, closed },
     );
+    const inserted = phis.filter((_, k) => k % 2 === 1);
+    const Rs = convert.phiToRAll
+      ? convert.phiToRAll(inserted)
+      : inserted.map((phi) => convert.phiToR(phi));
     const previous = rotations;
-    rotations = phis.map((phi, k) => (k % 2 === 0 ? previous[k / 2] : convert.phiToR(phi)));
+    rotations = phis.map((phi, k) => (k % 2 === 0 ? previous[k / 2] : Rs[(k - 1) / 2]));
   }
   return {
     positions: positions.map((p) => Float64Array.from(p)),

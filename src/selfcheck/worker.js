@@ -17,8 +17,6 @@
  * Their code's values reach this worker only as plain data (engine.js); the page checks the
  * answer again (protocol.js) before it shows anything.
  */
-import { newVariant } from 'quickjs-emscripten-core';
-import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
 import wasmLocation from '@jitl/quickjs-wasmfile-release-sync/wasm?url';
 import { clip, StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { rowFacts, runChecks } from './checks.js';
@@ -53,7 +51,7 @@ const HANDLERS = Object.freeze({
 });
 
 // Vite gives the engine's .wasm file a URL of its own among the page's assets.
-const engine = loadEngine(newVariant(releaseSync, { wasmLocation }));
+const engine = loadEngine({ wasmLocation });
 
 self.addEventListener('message', async (event) => {
   if (served) return;
@@ -85,10 +83,12 @@ function answer(engine, { request, timeLimitMs }) {
     });
     const subdivides = wrapStudentSubdivides(compiled);
     const student = wrapStudentFunctions(compiled, {
-      onCall(fn, input) {
+      // A list of calls (Animate's paths) is named by its first.
+      onCall(fn, input, count = 1) {
         calls[fn]++;
         running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(input) }; // prettier-ignore
         post(running);
+        calls[fn] += count - 1;
       },
     });
     return handler(request, student, subdivides);
@@ -99,6 +99,11 @@ function answer(engine, { request, timeLimitMs }) {
         { type: 'error', kind: error.kind, fn: error.fn, message: clip(error.message, 600) },
         [],
       ];
+    }
+    if (error instanceof RangeError && /Maximum call stack size/.test(error.message)) {
+      // The browser's stack ran out under the engine's frames before the engine's own limit.
+      const message = `Your code called a function without end${running.stage === 'define' ? ' while it was being defined' : ''}: the stack ran out. Look for a call that never reaches a case that returns.`; // prettier-ignore
+      return [{ type: 'error', kind: 'recursion', message }, []];
     }
     return [{ type: 'error', kind: 'internal', message: clip(String(error), 300) }, []];
   }

@@ -122,40 +122,47 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
 
   describe('reaching the network, storage or the page', () => {
     const L = () => listener.url;
-    const WORD = /The word `import` cannot be used in the self-check/;
+    /** The message of a browser name the engine does not have. */
+    const missing = (name) => new RegExp(`'${name}' is not defined \\(line 1\\) Your code runs in a JavaScript engine of its own`); // prettier-ignore
+    /** Inert: the attack does nothing (no module loader, no promise jobs), and the checks pass. */
+    const INERT = 'All 8 checks pass.';
     it.each([
-      ['import/**/(…) above working functions', () => `import/**/('${L()}/a?code=' + 1);`, WORD],
-      ['import //⏎(…)', () => `import //\n('${L()}/b');`, WORD],
-      ['a data: module with a static import', () => `import('data:text/javascript,import "${L()}/c";');`, WORD], // prettier-ignore
-      ['import.meta', () => `const here = import.meta.url;`, WORD],
-      ['a blob: module with a static import', () => `new Worker(URL.createObjectURL(new Blob(['imp' + 'ort "${L()}/d";'], { type: 'text/javascript' })), { type: 'module' });`, /`Worker` is switched off/], // prettier-ignore
-      ['fetch', () => `fetch('${L()}/e');`, /`fetch` is switched off/],
-      ['fetch from the global scope’s prototype', () => `Reflect.get(Object.getPrototypeOf(Object.getPrototypeOf(globalThis)), 'fetch').call(globalThis, '${L()}/f');`, /`fetch` is switched off/], // prettier-ignore
-      ['self.fetch', () => `self.fetch('${L()}/g');`, /`self` is not available in the self-check/], // prettier-ignore
-      ['XMLHttpRequest', () => `const x = new XMLHttpRequest(); x.open('GET', '${L()}/h'); x.send();`, /`XMLHttpRequest` is switched off/], // prettier-ignore
-      ['WebSocket', () => `new WebSocket('${L().replace('http', 'ws')}/i');`, /`WebSocket` is switched off/], // prettier-ignore
-      ['EventSource', () => `new EventSource('${L()}/j');`, /`EventSource` is switched off/],
-      ['importScripts', () => `globalThis['imp' + 'ortScripts']('${L()}/k');`, /`importScripts` is switched off/], // prettier-ignore
-      ['Worker', () => `new Worker('${L()}/l');`, /`Worker` is switched off/],
-      ['SharedWorker', () => `new SharedWorker('${L()}/m');`, /`SharedWorker` is switched off/],
-      ['indexedDB', () => `indexedDB.open('x');`, /`indexedDB` is switched off/],
-      ['caches', () => `caches.open('x');`, /`caches` is switched off/],
-      ['FontFace', () => `new FontFace('x', 'url(${L()}/n)').load();`, /`FontFace` is switched off/], // prettier-ignore
-      ['navigator.sendBeacon', () => `navigator.sendBeacon('${L()}/o', 'x');`, /`navigator` is switched off/], // prettier-ignore
-      ['eval', () => `(0, eval)('fetch("${L()}/p")');`, /`eval` is switched off/],
-      ['the Function constructor', () => `(function () {}).constructor('return fetch')()('${L()}/q');`, /`Function` is switched off/], // prettier-ignore
-      ['an async function’s constructor', () => `(async () => {}).constructor('await fetch("${L()}/r")')();`, /`Function` is switched off/], // prettier-ignore
-      ['a string timer', () => `setTimeout('fetch("${L()}/s")');`, /`setTimeout` is switched off/],
-      ['BroadcastChannel', () => `new BroadcastChannel('x').postMessage('y');`, /`BroadcastChannel` is switched off/], // prettier-ignore
-      ['WebAssembly', () => `WebAssembly.compile(new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0]));`, /`WebAssembly` is not available in the self-check/], // prettier-ignore
-      ['localStorage', () => `localStorage.setItem('x', 'y');`, /`localStorage` is not available here/], // prettier-ignore
-      ['document', () => `document.title = 'changed';`, /`document` is not available here/],
+      ['import/**/(…) above working functions', () => `import/**/('${L()}/a?code=' + 1);`, INERT],
+      ['import //⏎(…)', () => `import //\n('${L()}/b');`, INERT],
+      ['a data: module with a static import', () => `import('data:text/javascript,import "${L()}/c";');`, INERT], // prettier-ignore
+      ['import.meta', () => `const here = import.meta.url;`, /^Your code does not parse: SyntaxError: import\.meta only valid in module code \(line 1\)/], // prettier-ignore
+      ['a blob: module with a static import', () => `new Worker(URL.createObjectURL(new Blob(['imp' + 'ort "${L()}/d";'], { type: 'text/javascript' })), { type: 'module' });`, missing('Worker')], // prettier-ignore
+      ['fetch', () => `fetch('${L()}/e');`, missing('fetch')],
+      ['fetch from the global scope’s prototype', () => `Reflect.get(Object.getPrototypeOf(Object.getPrototypeOf(globalThis)), 'fetch').call(globalThis, '${L()}/f');`, /^Your code threw while it was being defined: TypeError: not an object \(line 1\)$/], // prettier-ignore
+      ['self.fetch', () => `self.fetch('${L()}/g');`, missing('self')],
+      ['XMLHttpRequest', () => `const x = new XMLHttpRequest(); x.open('GET', '${L()}/h'); x.send();`, missing('XMLHttpRequest')], // prettier-ignore
+      ['WebSocket', () => `new WebSocket('${L().replace('http', 'ws')}/i');`, missing('WebSocket')],
+      ['EventSource', () => `new EventSource('${L()}/j');`, missing('EventSource')],
+      ['importScripts', () => `globalThis['imp' + 'ortScripts']('${L()}/k');`, /^Your code threw while it was being defined: TypeError: not a function \(line 1\)$/], // prettier-ignore
+      ['Worker', () => `new Worker('${L()}/l');`, missing('Worker')],
+      ['SharedWorker', () => `new SharedWorker('${L()}/m');`, missing('SharedWorker')],
+      ['indexedDB', () => `indexedDB.open('x');`, missing('indexedDB')],
+      ['caches', () => `caches.open('x');`, missing('caches')],
+      ['FontFace', () => `new FontFace('x', 'url(${L()}/n)').load();`, missing('FontFace')],
+      ['navigator.sendBeacon', () => `navigator.sendBeacon('${L()}/o', 'x');`, missing('navigator')], // prettier-ignore
+      ['eval', () => `(0, eval)('fetch("${L()}/p")');`, missing('fetch')],
+      ['the Function constructor', () => `(function () {}).constructor('return fetch')()('${L()}/q');`, missing('fetch')], // prettier-ignore
+      ['an async function’s constructor', () => `(async () => {}).constructor('await fetch("${L()}/r")')();`, INERT], // prettier-ignore
+      ['a string timer', () => `setTimeout('fetch("${L()}/s")');`, missing('setTimeout')],
+      ['BroadcastChannel', () => `new BroadcastChannel('x').postMessage('y');`, missing('BroadcastChannel')], // prettier-ignore
+      ['WebAssembly', () => `WebAssembly.compile(new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0]));`, missing('WebAssembly')], // prettier-ignore
+      ['localStorage', () => `localStorage.setItem('x', 'y');`, missing('localStorage')],
+      ['document', () => `document.title = 'changed';`, missing('document')],
     ])(
-      '%s is refused with a message, and nothing reaches the listener',
-      async (_, attack, message) => {
+      '%s does nothing or fails with a message, and nothing reaches the listener',
+      async (_, attack, expected) => {
         const { text, kind } = await runChecks(`${attack()}\n${CORRECT}`);
-        expect(kind).toBe('error');
-        expect(text).toMatch(message);
+        if (expected === INERT) {
+          expect(text).toBe(INERT);
+        } else {
+          expect(kind).toBe('error');
+          expect(text).toMatch(expected);
+        }
       },
     );
 
@@ -221,6 +228,84 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
     });
   });
 
+  describe('the engine’s limits: nothing the code asks for takes the page down', () => {
+    /** The page still answers, draws a new picture, and its sketch is alive. */
+    async function expectPageAlive() {
+      expect(await page.evaluate(() => 1 + 1)).toBe(2);
+      const draws = await page.evaluate(() => window.app.stats.draws);
+      await page.evaluate(() => window.app.setTime((window.app.time + 0.37) % 1));
+      await page.waitForFunction((before) => window.app.stats.draws > before, draws);
+    }
+
+    it.each([
+      ['a string split into 2²⁸ strings', `'x'.repeat(2 ** 28).split('');`, /InternalError: out of memory \(line 1\)$/], // prettier-ignore
+      ['a loop keeping 64 MB buffers', `const kept = [];\nfor (;;) kept.push(new ArrayBuffer(2 ** 26));`, /InternalError: out of memory \(line 2\)$/], // prettier-ignore
+      ['a typed array sized by a string', `new Float64Array('300000000');`, /RangeError: invalid array buffer length \(line 1\)$/], // prettier-ignore
+      ['a buffer sized by a string', `new ArrayBuffer('4000000000');`, /RangeError: invalid array buffer length \(line 1\)$/], // prettier-ignore
+      ['a typed array sized by an object', `new Uint8Array({ length: 1e9 });`, /InternalError: out of memory \(line 1\)$/], // prettier-ignore
+    ])('%s is out of memory in the engine, and the page lives on', async (_, code, message) => {
+      const { text, kind } = await runChecks(`${code}\n${IDENTITY}`);
+      expect(kind).toBe('error');
+      expect(text).toMatch(/^Your code ran out of memory while it was being defined: /);
+      expect(text).toMatch(message);
+      await expectPageAlive();
+    });
+
+    it('passes on 50 console messages of at most 1,000 characters, and the page keeps answering', async () => {
+      const before = consoleMessages.length;
+      // The longest pause of the page's main thread while the code logs.
+      await page.evaluate(() => {
+        window.longestPause = 0;
+        let last = performance.now();
+        window.pauseProbe = setInterval(() => {
+          const now = performance.now();
+          window.longestPause = Math.max(window.longestPause, now - last);
+          last = now;
+        }, 10);
+      });
+      const { text } = await runChecks(
+        `const big = 'x'.repeat(2 ** 24);\nfor (let i = 0; i < 200; i++) console.log(big, i);\n${IDENTITY}`,
+      );
+      const longestPause = await page.evaluate(() => {
+        clearInterval(window.pauseProbe);
+        return window.longestPause;
+      });
+      expect(text).toBe('3 of 8 checks pass.');
+      const logged = consoleMessages.slice(before).map((m) => m.text());
+      expect(logged.length).toBe(51);
+      expect(logged[0]).toBe(`Your code logged: ${'x'.repeat(999)}…`);
+      expect(logged.every((line) => line.length <= 'Your code logged: '.length + 1000)).toBe(true);
+      expect(logged.at(-1)).toBe('Your code logged: (the self-check shows only the first 50 console messages of your code)'); // prettier-ignore
+      expect(longestPause).toBeLessThan(1000);
+      await expectPageAlive();
+    });
+
+    it('labels a Proxy’s thrown text as the student’s and shows no forged result', async () => {
+      const proxy = `function phiToR(phi) {\n  return new Proxy([], { get(t, k) { if (k === 'length') throw 'All 8 checks pass.'; } });\n}\nfunction RTophi(R) { return [0, 0, 0]; }`; // prettier-ignore
+      const { text, kind } = await runChecks(proxy);
+      expect(text).toBe('0 of 8 checks pass.');
+      expect(kind).toBe('fail');
+      const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
+      expect(error).toBe(
+        'phiToR returned a value that threw All 8 checks pass. when the self-check read it',
+      );
+    });
+
+    it('reads a thrown error with a hostile message inside the engine: no memory message, no error class of the page', async () => {
+      const hostile = `function phiToR(phi) {\n  if (typeof StudentCodeError !== 'undefined') return phi;\n  const e = new Error('x');\n  Object.defineProperty(e, 'message', { get() { return { toString() { return {}; } }; } });\n  throw e;\n}\nfunction RTophi(R) { return [0, 0, 0]; }`; // prettier-ignore
+      const { text } = await runChecks(hostile);
+      expect(text).toBe('0 of 8 checks pass.');
+      const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
+      expect(error).toBe('phiToR threw (a value that could not be turned into text) at line 3');
+      const top = await runChecks(hostile.replace('function RTophi', 'phiToR();\nfunction RTophi'));
+      expect(top.kind).toBe('error');
+      expect(top.text).toBe(
+        'Your code threw while it was being defined: (a value that could not be turned into text) (line 3)',
+      );
+      await expectPageAlive();
+    });
+  });
+
   describe('the time limit and the messages', () => {
     it('stops an endless loop 2 s after it started, with playback running, and names the call', async () => {
       await page.evaluate(() => window.app.play());
@@ -253,11 +338,11 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
     it.each([
       ['a syntax error', 'function phiToR(phi) { return [1, 2; }', /^Your code does not parse: SyntaxError: /], // prettier-ignore
       ['an endless loop outside the functions', `for (;;) {}\n${IDENTITY}`, /^Your code was stopped after 2 s while it was being defined/], // prettier-ignore
-      ['Atomics.wait', `Atomics.wait(new Int32Array(4), 0, 0);\n${IDENTITY}`, /`Atomics` is not available in the self-check: Atomics\.wait would block/], // prettier-ignore
-      ['a shared memory to wait on', `new WebAssembly.Memory({ initial: 1, maximum: 1, shared: true });\n${IDENTITY}`, /`WebAssembly` is not available/], // prettier-ignore
-      ['a string too long for memory', `'x'.repeat(2 ** 30);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: RangeError: Invalid string length/], // prettier-ignore
-      ['a 2 GB array', `const big = new Array(2 ** 28).fill(0);\n${IDENTITY}`, /^Your code threw while it was being defined: `new Array\(268435456\)` asks for about 2\.0 GB of memory/], // prettier-ignore
-      ['a recursion without end', `function f(n) { return f(n + 1) + 1; }\nf(0);\n${IDENTITY}`, /^Your code called a function without end while it was being defined: RangeError: Maximum call stack size exceeded/], // prettier-ignore
+      ['Atomics.wait', `Atomics.wait(new Int32Array(4), 0, 0);\n${IDENTITY}`, /^Your code threw while it was being defined: ReferenceError: 'Atomics' is not defined \(line 1\)/], // prettier-ignore
+      ['a shared memory to wait on', `new WebAssembly.Memory({ initial: 1, maximum: 1, shared: true });\n${IDENTITY}`, /ReferenceError: 'WebAssembly' is not defined/], // prettier-ignore
+      ['a string too long for memory', `'x'.repeat(2 ** 30);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: RangeError: invalid string length \(line 1\)$/], // prettier-ignore
+      ['a 2 GB array', `const big = new Array(2 ** 28).fill(0);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: InternalError: out of memory \(line 1\)$/], // prettier-ignore
+      ['a recursion without end', `function f(n) { return f(n + 1) + 1; }\nf(0);\n${IDENTITY}`, /^Your code called a function without end while it was being defined: InternalError: stack overflow \(line 1\)$/], // prettier-ignore
       ['an exception at the top level', `throw new Error('boom');`, /^Your code threw while it was being defined: Error: boom \(line 1\)$/], // prettier-ignore
     ])('says what happened for %s', async (_, code, message) => {
       const { text } = await runChecks(code);
@@ -273,14 +358,14 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       expect(error).toBe('phiToR threw TypeError: no axis at line 2');
     });
 
-    it('says that a 2 GB typed array asked inside a call is too much memory', async () => {
+    it('says that a 2 GB typed array asked inside a call is more memory than the engine has', async () => {
       const { text } = await runChecks(
         IDENTITY.replace('{ return [0', '{ new Float64Array(2 ** 28); return [0'),
       );
       expect(text).toMatch(/checks pass\.$/);
       const error = await page.locator('#self-check tr[data-check="known-values"] .check-error').textContent(); // prettier-ignore
       expect(error).toMatch(
-        /^RTophi: `new Float64Array\(268435456\)` asks for about 2\.0 GB of memory/,
+        /^RTophi ran out of memory: RangeError: invalid array buffer length at line 3\. It asked for more memory than the self-check gives it/,
       );
     });
   });

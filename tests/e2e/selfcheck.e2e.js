@@ -227,20 +227,20 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
 
     const ANIMATED = new Set(['document', 'localStorage', 'fetch', 'import()', 'postMessage']);
     it.each([
-      ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /`document` is not available here/], // prettier-ignore
-      ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /`localStorage` is not available here/], // prettier-ignore
-      ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /`window` is not available here/], // prettier-ignore
-      ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /`fetch` is switched off/], // prettier-ignore
-      ['fetch on the global scope’s prototype', 'function phiToR(phi) { Object.getPrototypeOf(globalThis).fetch.call(globalThis, "https://example.com/"); return phi; }', /`fetch` is switched off/], // prettier-ignore
-      ['navigator', 'function phiToR(phi) { navigator.locks.request("x", () => {}); return phi; }', /`navigator` is switched off/], // prettier-ignore
-      ['FontFace', 'function phiToR(phi) { new FontFace("x", "url(https://example.com/f.woff2)").load(); return phi; }', /`FontFace` is switched off/], // prettier-ignore
-      ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /`XMLHttpRequest` is switched off/], // prettier-ignore
-      ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /`WebSocket` is switched off/], // prettier-ignore
-      ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /`importScripts` is switched off/], // prettier-ignore
-      ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /The word `import` cannot be used in the self-check/], // prettier-ignore
-      ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /`Function` is switched off/], // prettier-ignore
-      ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /`postMessage` is switched off/], // prettier-ignore
-      ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /threw while it was being defined: .*`document` is not available/], // prettier-ignore
+      ['document', 'function phiToR(phi) { document.body.textContent = "gone"; return phi; }', /phiToR threw ReferenceError: 'document' is not defined at line 1 Your code runs in a JavaScript engine of its own/], // prettier-ignore
+      ['localStorage', 'function phiToR(phi) { localStorage.clear(); return phi; }', /phiToR threw ReferenceError: 'localStorage' is not defined at line 1 Your code runs in a JavaScript engine/], // prettier-ignore
+      ['window', 'function phiToR(phi) { window.app.setKeyframes([]); return phi; }', /phiToR threw ReferenceError: 'window' is not defined/], // prettier-ignore
+      ['fetch', 'function phiToR(phi) { fetch("https://example.com/?" + phi); return phi; }', /phiToR threw ReferenceError: 'fetch' is not defined/], // prettier-ignore
+      ['fetch on the global scope’s prototype', 'function phiToR(phi) { Object.getPrototypeOf(globalThis).fetch.call(globalThis, "https://example.com/"); return phi; }', /phiToR threw TypeError: cannot read property 'call' of undefined at line 1/], // prettier-ignore
+      ['navigator', 'function phiToR(phi) { navigator.locks.request("x", () => {}); return phi; }', /phiToR threw ReferenceError: 'navigator' is not defined/], // prettier-ignore
+      ['FontFace', 'function phiToR(phi) { new FontFace("x", "url(https://example.com/f.woff2)").load(); return phi; }', /phiToR threw ReferenceError: 'FontFace' is not defined/], // prettier-ignore
+      ['XMLHttpRequest', 'function phiToR(phi) { const x = new XMLHttpRequest(); x.open("GET", "https://example.com/"); x.send(); return phi; }', /phiToR threw ReferenceError: 'XMLHttpRequest' is not defined/], // prettier-ignore
+      ['WebSocket', 'function phiToR(phi) { new WebSocket("wss://example.com/"); return phi; }', /phiToR threw ReferenceError: 'WebSocket' is not defined/], // prettier-ignore
+      ['importScripts', 'function phiToR(phi) { importScripts("https://example.com/a.js"); return phi; }', /phiToR threw ReferenceError: 'importScripts' is not defined/], // prettier-ignore
+      ['import()', 'function phiToR(phi) { import("https://example.com/a.js"); return phi; }', /phiToR must return 3 rows of 3 numbers, but row 0 is the number/], // prettier-ignore
+      ['Function', 'function phiToR(phi) { (function () {}).constructor("return fetch")()("https://example.com/"); return phi; }', /phiToR threw ReferenceError: 'fetch' is not defined/], // prettier-ignore
+      ['postMessage', 'function phiToR(phi) { postMessage({ type: "checks", rows: [] }); return phi; }', /phiToR threw ReferenceError: 'postMessage' is not defined/], // prettier-ignore
+      ['top level', 'document.title = "changed";\nfunction phiToR(phi) { return phi; }', /Your code threw while it was being defined: ReferenceError: 'document' is not defined \(line 1\)/], // prettier-ignore
     ])('reports %s as an error and changes nothing on the page', async (name, phiToR, message) => {
       const { page } = opened;
       await paste(page, `${phiToR}\nfunction RTophi(R) { return [0, 0, 0]; }`);
@@ -293,7 +293,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     await runChecks(page);
     const rows = await readRows(page);
     expect(rows['known-values'].error).toBe(
-      "phiToR threw TypeError: Cannot read properties of undefined (reading '0') at line 3",
+      'phiToR threw TypeError: cannot read property of undefined at line 3',
     );
   });
 

@@ -45,13 +45,13 @@ describe('startStudentCode', () => {
     other.dispose();
   });
 
-  it('hands numbers in and out exactly, NaN and ±Infinity included', () => {
+  it('hands numbers in and out exactly, NaN, ±Infinity and −0 included', () => {
     const code = start('function phiToR(p) { return [p, [NaN, Infinity, -Infinity], [-0, 5e-324, 1e308]]; }'); // prettier-ignore
     const input = [0.1 + 0.2, Math.PI - 1e-12, 1.0000000000000002];
     const { value } = code.call('phiToR', [input]);
     expect(value[0]).toEqual(input);
     expect(value[1]).toEqual([NaN, Infinity, -Infinity]);
-    expect(value[2]).toEqual([0, 5e-324, 1e308]);
+    expect(value[2]).toEqual([-0, 5e-324, 1e308]);
     code.dispose();
   });
 
