@@ -81,8 +81,9 @@ export function compileStudentCode(source, engine, options = {}) {
   const functions = { dispose: code.dispose };
   for (const name of NAMES) {
     if (!code.found[name]) continue;
-    const fn = (...args) => code.call(name, args).value;
-    fn.watch = (...args) => code.call(name, args, true);
+    const frames = OPTIONAL_FUNCTIONS.includes(name);
+    const fn = (...args) => code.call(name, args, { frames }).value;
+    fn.watch = (...args) => code.call(name, args, { watch: true, frames });
     fn.each = (argsList) => code.each(name, argsList);
     functions[name] = fn;
   }

@@ -51,11 +51,13 @@ const PRELUDE = `(function (send) {
   'use strict';
   var parse = JSON.parse, stringify = JSON.stringify, toText = String, apply = Reflect.apply;
   var isArray = Array.isArray, isView = ArrayBuffer.isView, slice = String.prototype.slice;
-  var repeat = String.prototype.repeat, F64 = Float64Array, Buffer = ArrayBuffer;
+  var repeat = String.prototype.repeat, join = Array.prototype.join;
+  var F64 = Float64Array, Buffer = ArrayBuffer;
   var MAX_LENGTH = ${MAX_RESULT_LENGTH}, MAX_VALUES = ${MAX_RESULT_VALUES}, MAX_DEPTH = 4;
   var functions = [], values = 0, logged = 0, nums = new F64(4096), room = 4096, count = 0;
   var numbers = new Buffer(0);
   function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\u2026' : s; }
+  var SHORT = ['#0;', '#1;', '#2;', '#3;', '#4;', '#5;', '#6;', '#7;', '#8;', '#9;'];
   function put(x) {
     if (++count > MAX_VALUES) return;
     if (count > room) {
@@ -76,19 +78,38 @@ const PRELUDE = `(function (send) {
       if (typeof n !== 'number' || n > MAX_LENGTH || depth >= MAX_DEPTH) {
         return 'L' + (typeof n === 'number' && n >= 0 && n <= 9007199254740991 ? '' + n : '') + ';';
       }
-      var s = '', plain = true;
+      // Parts joined once: the engine copies a string at every +=, quadratic in a long list.
+      // A short list of numbers inside (a position, a row of R) is written here, without a
+      // call of encode: the engine's calls cost more than the numbers.
+      var parts = null, piece;
       for (var i = 0; i < n; i++) {
         var x = v[i];
         if (typeof x === 'number') {
           put(x);
-          if (!plain) s += 'n';
-        } else {
-          if (plain) s = apply(repeat, 'n', [i]);
-          plain = false;
-          s += encode(x, depth + 1, false);
+          if (parts) parts[parts.length] = 'n';
+          continue;
         }
+        piece = null;
+        if (isArray(x) && depth + 1 < MAX_DEPTH) {
+          var m = x.length, j = 0, from = count;
+          if (typeof m === 'number' && m < SHORT.length) {
+            for (; j < m; j++) {
+              var y = x[j];
+              if (typeof y !== 'number') break;
+              put(y);
+            }
+            if (j === m) {
+              ++values;
+              piece = SHORT[m];
+            } else count = from;
+          }
+        }
+        if (!parts) parts = ['[', apply(repeat, 'n', [i])];
+        parts[parts.length] = piece === null ? encode(x, depth + 1, false) : piece;
       }
-      return plain ? '#' + n + ';' : '[' + s + ']';
+      if (!parts) return '#' + n + ';';
+      parts[parts.length] = ']';
+      return apply(join, parts, ['']);
     }
     if (fields && typeof v === 'object') {
       return '<' + encode(v.positions, depth + 1, false) + encode(v.rotations, depth + 1, false) + '>';
@@ -101,11 +122,13 @@ const PRELUDE = `(function (send) {
     var s = encode(v, 0, fields);
     return values > MAX_VALUES || count > MAX_VALUES ? 'H' : s;
   }
-  /** True when the student's arguments a still hold the values given, b (arrays and numbers). */
+  /** True when the student's arguments a still hold the values given, b (arrays of numbers). */
   function same(a, b) {
-    if (typeof b === 'number') return a === b;
     if (!isArray(a) || a.length !== b.length) return false;
-    for (var i = 0; i < b.length; i++) if (!same(a[i], b[i])) return false;
+    for (var i = 0; i < b.length; i++) {
+      var x = b[i];
+      if (typeof x === 'number' ? a[i] !== x : !same(a[i], x)) return false;
+    }
     return true;
   }
   /** Moves the numbers written so far into an ArrayBuffer of their own, for takeNumbers. */
@@ -127,13 +150,13 @@ const PRELUDE = `(function (send) {
     } catch (x) {}
     return '{"text":' + stringify(text) + ',"stack":' + stringify(stack) + '}';
   }
-  function call(i, argsJson, watch) {
+  function call(i, argsJson, watch, frames) {
     var args = parse(argsJson), given = watch ? parse(argsJson) : null, result, out, after = '';
     try { result = apply(functions[i], undefined, args); }
     catch (e) { return '{"threw":' + describe(e) + '}'; }
     count = 0;
     try {
-      out = encodeAll(result, watch);
+      out = encodeAll(result, frames);
       if (watch && !same(args, given)) after = encodeAll(args, false);
     } catch (e) { return '{"unreadable":' + describe(e) + '}'; }
     var n = keepNumbers();
@@ -141,16 +164,16 @@ const PRELUDE = `(function (send) {
   }
   function takeNumbers() { return numbers; }
   function each(i, argsJson) {
-    var list = parse(argsJson), shapes = '', result;
+    var list = parse(argsJson), shapes = [], result;
     count = 0;
     for (var k = 0; k < list.length; k++) {
       try { result = apply(functions[i], undefined, list[k]); }
       catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
-      try { shapes += encodeAll(result, false); }
+      try { shapes[k] = encodeAll(result, false); }
       catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + k + '}'; }
     }
     var n = keepNumbers();
-    return '{"value":"' + (count > MAX_VALUES ? 'H' : shapes) + '","count":' + n + '}';
+    return '{"value":"' + (count > MAX_VALUES ? 'H' : apply(join, shapes, [''])) + '","count":' + n + '}';
   }
   function adopt(list) {
     var found = '[';
@@ -226,7 +249,7 @@ function shapeReader(shape, numbers) {
     if (c === 'n') return numbers[k++];
     if (c === '#') {
       const n = Number(upTo(';'));
-      const list = Array.from(numbers.subarray(k, k + n));
+      const list = n === 3 ? [numbers[k], numbers[k + 1], numbers[k + 2]] : Array.from(numbers.subarray(k, k + n)); // prettier-ignore
       k += n;
       return list;
     }
@@ -267,10 +290,10 @@ function thrown({ text, stack }, phase) {
 
 /**
  * Evaluates a student's `source` in a fresh engine with the limits, and returns
- * `{ found: { [name]: boolean }, call(name, args, watch?), each(name, argsList), dispose() }`
- * for the functions `names` it may define: call runs one with `args` (plain data) and returns
- * `{ value, args? }` (`args`, with `watch`, the arguments after the call when it changed
- * them); each runs it once for every entry of `argsList` in one trip into the engine and
+ * `{ found: { [name]: boolean }, call(name, args, { watch, frames }), each(name, argsList),
+ * dispose() }` for the functions `names` it may define: call runs one with `args` (plain data)
+ * and returns `{ value, args? }` (`args`, with `watch`, the arguments after the call when it
+ * changed them; with `frames`, an object result is read as `{ positions, rotations }`); each runs it once for every entry of `argsList` in one trip into the engine and
  * returns the values (the first throw ends it). Throws a
  * StudentThrew for code that does not parse or throws while it is defined, or that a call
  * threw; Interrupted once `deadline` (performance.now() time) has passed. `onConsole(text)`
@@ -395,10 +418,11 @@ export function startStudentCode(
         const read = shapeReader(answer.value, numbersOf(answer.count));
         return argsList.map(() => read());
       },
-      call(name, args, watch = false) {
+      call(name, args, { watch = false, frames = false } = {}) {
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(args));
-        const result = vm.callFunction(callFn, vm.undefined, index, json, watch ? vm.true : vm.false); // prettier-ignore
+        const flags = [watch ? vm.true : vm.false, frames ? vm.true : vm.false];
+        const result = vm.callFunction(callFn, vm.undefined, index, json, ...flags);
         index.dispose();
         json.dispose();
         const answer = JSON.parse(textOf(result, 'call'));

@@ -30,9 +30,9 @@ function isArrayLike(value) {
  * Calls a student's function `fn` (compile.js) with `args` and returns `{ value, args }`: what it
  * returned, and its arguments after the call (the engine's copy when the call changed them).
  */
-function callStudent(fn, name, args) {
+function callStudent(fn, name, args, watch) {
   try {
-    if (typeof fn.watch !== 'function') return { value: fn(...args), args };
+    if (!watch || typeof fn.watch !== 'function') return { value: fn(...args), args };
     const { value, args: after } = fn.watch(...args);
     return { value, args: after ?? args };
   } catch (error) {
@@ -116,20 +116,21 @@ function inputChange(given, positions, rotations) {
 
 /**
  * Wraps a student's subdivide function `fn` (named `name`) into
- * `(frames) → { positions, rotations, inputChange }` on the page's layout: `positions` and
- * `rotations` as the student returned them (any count), `inputChange` null or a sentence on
- * what the call changed in its arguments. Throws a StudentCodeError for a wrong shape, a
+ * `(frames, { watch = true }) → { positions, rotations, inputChange }` on the page's layout:
+ * `positions` and `rotations` as the student returned them (any count), `inputChange` null or
+ * a sentence on what the call changed in its arguments (always null without `watch`, which
+ * saves the engine a copy of the arguments: "Animate" does not grade them). Throws a StudentCodeError for a wrong shape, a
  * non-finite number or an exception.
  */
 export function wrapStudentSubdivide(fn, name) {
-  return (frames) => {
+  return (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
     const rotations = frames.rotations.map((R) => mat3ToRows(R));
     const given = {
       positions: positions.map((p) => p.slice()),
       rotations: rotations.map((rows) => rows.map((row) => row.slice())),
     };
-    const { value: result, args } = callStudent(fn, name, [positions, rotations]);
+    const { value: result, args } = callStudent(fn, name, [positions, rotations], watch);
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
     return {
       positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>

@@ -18,7 +18,7 @@ export function subdivideTimes(wrapped, fn, keyframes, levels) {
   let frames = framesOf(keyframes);
   for (let level = 1; level <= levels; level++) {
     const m = frames.positions.length;
-    const result = wrapped(frames);
+    const result = wrapped(frames, { watch: false });
     const p = result.positions.length;
     const r = result.rotations.length;
     if (p !== 2 * m - 1 || r !== 2 * m - 1) {
