@@ -5,7 +5,11 @@
 // subdivide checks (three written functions, levels 1–6); "Animate" at the largest setup,
 // MAX_KEYFRAMES × MAX_LEVELS, is the linear and 4-point paths on the student's phiToR and
 // RTophi, and each of their three subdivide functions applied MAX_LEVELS times. Student code is
-// the careful implementation of the tests. Prints medians and the worst run.
+// the careful implementation of the tests. Prints medians, the worst run, and the first run,
+// which is what a fresh worker meets. Takes about 30 s, so it is not part of npm run bench.
+// Measured in Chromium on the built page (the supervisor's elapsedMs), Animate at 24 × 8 with
+// the three subdivides took 855–1,709 ms in the V8 worker and 1,506–1,729 ms or more than the
+// 2 s limit in the engine; with the conversions only, 604–1,123 ms and 537–744 ms.
 import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
 import { phiToR } from '../src/math/rotation.js';
 import { wrapStudentFunctions } from '../src/selfcheck/bridge.js';
@@ -18,9 +22,14 @@ import { runSubdivideChecks } from '../src/selfcheck/subdivideChecks.js';
 import { subdivideTimes } from '../src/selfcheck/subdividePaths.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
 
-/** Median and worst wall milliseconds of fn over repeated runs after a warm-up. */
+/**
+ * Milliseconds of fn: its first run (as in the worker, which is fresh for every request, with
+ * the engine's WebAssembly not yet optimised by V8), and the median and worst of repeated runs.
+ */
 function time(fn, budgetMs = 1500, least = 5) {
+  const first0 = performance.now();
   fn();
+  const first = performance.now() - first0;
   const samples = [];
   const start = performance.now();
   while (performance.now() - start < budgetMs || samples.length < least) {
@@ -29,7 +38,7 @@ function time(fn, budgetMs = 1500, least = 5) {
     samples.push(performance.now() - t0);
   }
   samples.sort((a, b) => a - b);
-  return { median: samples[Math.floor(samples.length / 2)], worst: samples.at(-1) };
+  return { first, median: samples[Math.floor(samples.length / 2)], worst: samples.at(-1) };
 }
 
 /** The student's functions compiled by V8, as the worker did before the engine. */
@@ -80,18 +89,20 @@ console.table(
   Object.keys(before).map((part) => ({
     part,
     'V8 (baseline)': before[part].median.toFixed(1),
-    'V8 worst': before[part].worst.toFixed(1),
+    'V8 first': before[part].first.toFixed(1),
     engine: after[part].median.toFixed(1),
+    'engine first': after[part].first.toFixed(1),
     'engine worst': after[part].worst.toFixed(1),
     'engine / V8': `${(after[part].median / before[part].median).toFixed(1)}×`,
   })),
 );
-const total = (m, parts) => parts.reduce((sum, part) => sum + m[part].median, 0);
+const total = (m, parts, key = 'median') => parts.reduce((sum, part) => sum + m[part][key], 0);
 const check = ['conversion checks', 'subdivide checks'];
 const animate = ['paths on phiToR, RTophi', 'their 3 subdivides'];
 console.log(
   `\n"Run checks": ${total(before, check).toFixed(0)} ms in V8, ${total(after, check).toFixed(0)} ms in the engine; ` +
     `"Animate": ${total(before, animate).toFixed(0)} ms in V8, ${total(after, animate).toFixed(0)} ms in the engine; ` +
-    `starting the engine with the code: ${startMs.toFixed(1)} ms.`,
+    `starting the engine with the code: ${startMs.toFixed(1)} ms; first runs: ` +
+    `"Run checks" ${total(after, check, 'first').toFixed(0)} ms, "Animate" ${total(after, animate, 'first').toFixed(0)} ms in the engine.`,
 );
 inEngine.dispose();
