@@ -1,0 +1,446 @@
+/**
+ * The engine a student's code runs in: QuickJS compiled to WebAssembly (quickjs-emscripten),
+ * inside the self-check worker. Nothing of the browser exists in it by construction (no fetch,
+ * storage, postMessage, timers, module loader), its memory has a limit of its own
+ * (STUDENT_MEMORY_LIMIT) inside a WebAssembly memory of bounded size (STUDENT_ENGINE_MEMORY),
+ * its stack too (STUDENT_STACK_SIZE), and an
+ * interrupt handler stops it at the deadline. A builtin asked for an impossible size fails
+ * there with "out of memory", where in the worker's own V8 it could abort the whole renderer.
+ *
+ * Every value of the student's code is read only inside the engine: a small wrapper (PRELUDE,
+ * evaluated before their code) calls their function and writes its result as a shape (a short
+ * text: arrays, lengths, types) and its numbers (a Float64Array, copied out: printing 70,000
+ * numbers as text took the engine 100 ms), and describes a thrown value with String() under
+ * its own try/catch. The page's side receives only that text, bounded in length, and those
+ * numbers, and rebuilds plain arrays and numbers, NaN and ±Infinity kept, anything else a
+ * StudentValue naming its type. A Proxy, a
+ * getter or a thrown object with a hostile toString runs inside the engine, under its limits.
+ */
+import { newQuickJSWASMModuleFromVariant, newVariant } from 'quickjs-emscripten-core';
+import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
+import {
+  CONSOLE_MESSAGE_LENGTH,
+  CONSOLE_MESSAGE_LIMIT,
+  MAX_RESULT_LENGTH,
+  MAX_RESULT_VALUES,
+  STUDENT_ENGINE_MEMORY,
+  STUDENT_MEMORY_LIMIT,
+  STUDENT_STACK_SIZE,
+} from '../math/limits.js';
+import { Interrupted, sourceLineOf, STUDENT_FILE, StudentThrew, StudentValue } from './thrown.js';
+
+/** Longest text of a thrown value kept, in characters. */
+export const MAX_THROWN_TEXT = 300;
+
+/** Longest stack of a thrown value kept (its first frames name the line), in characters. */
+const MAX_STACK_TEXT = 2000;
+
+/** Longest text taken from the engine: a shape of up to MAX_RESULT_VALUES entries, twice. */
+const MAX_ANSWER_TEXT = 16 * MAX_RESULT_VALUES;
+
+/**
+ * Runs in the engine before the student's code, taking the console's host function `send`.
+ * It captures every builtin it uses first, so that what the student's code changes later
+ * (JSON, Array.prototype, String.prototype…) cannot change how it reads their values. Returns
+ * [call, adopt, describe]: call(i, argsJson, watch) calls the student's function i and returns
+ * '{"value": …}' (with '"args": …' when `watch` and the call changed its arguments),
+ * '{"threw": …}' or '{"unreadable": …}'; adopt(list) keeps the student's functions; describe(e)
+ * is '{"text", "stack"}' of a thrown value.
+ */
+const PRELUDE = `(function (send) {
+  'use strict';
+  var parse = JSON.parse, stringify = JSON.stringify, toText = String, apply = Reflect.apply;
+  var isArray = Array.isArray, isView = ArrayBuffer.isView, slice = String.prototype.slice;
+  var repeat = String.prototype.repeat, join = Array.prototype.join;
+  var F64 = Float64Array, Buffer = ArrayBuffer;
+  var MAX_LENGTH = ${MAX_RESULT_LENGTH}, MAX_VALUES = ${MAX_RESULT_VALUES}, MAX_DEPTH = 4;
+  var functions = [], values = 0, logged = 0, nums = new F64(4096), room = 4096, count = 0;
+  var numbers = new Buffer(0);
+  function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\u2026' : s; }
+  var SHORT = ['#0;', '#1;', '#2;', '#3;', '#4;', '#5;', '#6;', '#7;', '#8;', '#9;'];
+  function put(x) {
+    if (++count > MAX_VALUES) return;
+    if (count > room) {
+      var bigger = new F64(room * 2);
+      for (var i = 0; i < room; i++) bigger[i] = nums[i];
+      nums = bigger;
+      room *= 2;
+    }
+    nums[count - 1] = x;
+  }
+  function encode(v, depth, fields) {
+    if (typeof v === 'number') { put(v); return 'n'; }
+    if (v === null) return 'z';
+    if (v === undefined) return 'u';
+    if (++values > MAX_VALUES) return 'z';
+    if (isArray(v) || (isView(v) && typeof v.length === 'number')) {
+      var n = v.length;
+      if (typeof n !== 'number' || n > MAX_LENGTH || depth >= MAX_DEPTH) {
+        return 'L' + (typeof n === 'number' && n >= 0 && n <= 9007199254740991 ? '' + n : '') + ';';
+      }
+      // Parts joined once: the engine copies a string at every +=, quadratic in a long list.
+      // A short list of numbers inside (a position, a row of R) is written here, without a
+      // call of encode: the engine's calls cost more than the numbers.
+      var parts = null, piece;
+      for (var i = 0; i < n; i++) {
+        var x = v[i];
+        if (typeof x === 'number') {
+          put(x);
+          if (parts) parts[parts.length] = 'n';
+          continue;
+        }
+        piece = null;
+        if (isArray(x) && depth + 1 < MAX_DEPTH) {
+          var m = x.length, j = 0, from = count;
+          if (typeof m === 'number' && m < SHORT.length) {
+            for (; j < m; j++) {
+              var y = x[j];
+              if (typeof y !== 'number') break;
+              put(y);
+            }
+            if (j === m) {
+              ++values;
+              piece = SHORT[m];
+            } else count = from;
+          }
+        }
+        if (!parts) parts = ['[', apply(repeat, 'n', [i])];
+        parts[parts.length] = piece === null ? encode(x, depth + 1, false) : piece;
+      }
+      if (!parts) return '#' + n + ';';
+      parts[parts.length] = ']';
+      return apply(join, parts, ['']);
+    }
+    if (fields && typeof v === 'object') {
+      return '<' + encode(v.positions, depth + 1, false) + encode(v.rotations, depth + 1, false) + '>';
+    }
+    var t = typeof v;
+    return t === 'string' ? 'S' : t === 'boolean' ? 'B' : t === 'function' ? 'F' : t === 'symbol' ? 'Y' : t === 'bigint' ? 'I' : 'O';
+  }
+  function encodeAll(v, fields) {
+    values = 0;
+    var s = encode(v, 0, fields);
+    return values > MAX_VALUES || count > MAX_VALUES ? 'H' : s;
+  }
+  /** True when the student's arguments a still hold the values given, b (arrays of numbers). */
+  function same(a, b) {
+    if (!isArray(a) || a.length !== b.length) return false;
+    for (var i = 0; i < b.length; i++) {
+      var x = b[i];
+      if (typeof x === 'number' ? a[i] !== x : !same(a[i], x)) return false;
+    }
+    return true;
+  }
+  /** Moves the numbers written so far into an ArrayBuffer of their own, for takeNumbers. */
+  function keepNumbers() {
+    var n = count > MAX_VALUES ? 0 : count;
+    numbers = new Buffer(8 * n);
+    var view = new F64(numbers);
+    for (var i = 0; i < n; i++) view[i] = nums[i];
+    return n;
+  }
+  function describe(e) {
+    var text = '(a value that could not be turned into text)', stack = '';
+    try { text = clip(toText(e), ${MAX_THROWN_TEXT}); } catch (x) {}
+    try {
+      if ((typeof e === 'object' && e !== null) || typeof e === 'function') {
+        var s = e.stack;
+        if (typeof s === 'string') stack = clip(s, ${MAX_STACK_TEXT});
+      }
+    } catch (x) {}
+    return '{"text":' + stringify(text) + ',"stack":' + stringify(stack) + '}';
+  }
+  function call(i, argsJson, watch, frames) {
+    var args = parse(argsJson), given = watch ? parse(argsJson) : null, result, out, after = '';
+    try { result = apply(functions[i], undefined, args); }
+    catch (e) { return '{"threw":' + describe(e) + '}'; }
+    count = 0;
+    try {
+      out = encodeAll(result, frames);
+      if (watch && !same(args, given)) after = encodeAll(args, false);
+    } catch (e) { return '{"unreadable":' + describe(e) + '}'; }
+    var n = keepNumbers();
+    return '{"value":"' + out + '","count":' + n + (after ? ',"args":"' + after + '"' : '') + '}';
+  }
+  function takeNumbers() { return numbers; }
+  function each(i, argsJson) {
+    var list = parse(argsJson), shapes = [], result;
+    count = 0;
+    for (var k = 0; k < list.length; k++) {
+      try { result = apply(functions[i], undefined, list[k]); }
+      catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
+      try { shapes[k] = encodeAll(result, false); }
+      catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + k + '}'; }
+    }
+    var n = keepNumbers();
+    return '{"value":"' + (count > MAX_VALUES ? 'H' : apply(join, shapes, [''])) + '","count":' + n + '}';
+  }
+  function adopt(list) {
+    var found = '[';
+    for (var i = 0; i < list.length; i++) {
+      functions[i] = list[i];
+      found += (i ? ',' : '') + (typeof list[i] === 'function');
+    }
+    return found + ']';
+  }
+  function log() {
+    if (logged > ${CONSOLE_MESSAGE_LIMIT}) return;
+    if (++logged > ${CONSOLE_MESSAGE_LIMIT}) {
+      send('(the self-check shows only the first ${CONSOLE_MESSAGE_LIMIT} console messages of your code)');
+      return;
+    }
+    var line = '';
+    for (var k = 0; k < arguments.length && line.length < ${CONSOLE_MESSAGE_LENGTH}; k++) {
+      var part;
+      try { part = toText(arguments[k]); } catch (x) { part = '(a value that could not be turned into text)'; }
+      line += (k ? ' ' : '') + clip(part, ${CONSOLE_MESSAGE_LENGTH} - line.length);
+    }
+    send(clip(line, ${CONSOLE_MESSAGE_LENGTH}));
+  }
+  globalThis.console = { log: log, info: log, warn: log, error: log, debug: log, table: log, dir: log, trace: log };
+  return [call, adopt, describe, takeNumbers, each];
+})`;
+
+/** The file name of the page's own code in the engine (the prelude and the lookup). */
+const OWN_FILE = 'self-check.js';
+
+/** WebAssembly pages of 64 KiB. */
+const PAGE = 65536;
+
+/**
+ * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY.
+ * `wasmLocation` is the URL of its .wasm file (the worker passes the one Vite gives it); Node
+ * finds it beside the package.
+ */
+export function loadEngine({ wasmLocation } = {}) {
+  const wasmMemory = new WebAssembly.Memory({
+    initial: (16 * 2 ** 20) / PAGE, // the module's own initial size, 16 MB
+    maximum: STUDENT_ENGINE_MEMORY / PAGE,
+  });
+  const options = { wasmMemory };
+  // Its bytes, fetched here: the module's own streaming loader logs two warnings on every run
+  // when a course site serves the file with another type than application/wasm.
+  if (wasmLocation) options.wasmBinary = () => fetch(wasmLocation).then((r) => r.arrayBuffer());
+  return newQuickJSWASMModuleFromVariant(newVariant(releaseSync, options));
+}
+
+/** The types the engine's shapes name by one letter. */
+const TYPES = { S: 'string', B: 'boolean', F: 'function', Y: 'symbol', I: 'bigint', O: 'object' };
+
+/**
+ * Returns a reader of the engine's shapes (PRELUDE's encode) over `numbers`, the values they
+ * take in order: 'n' a number, '#k;' k numbers, '[…]' an array, '<positions rotations>' a
+ * subdivide's result, 'z' null, 'u' undefined, 'Lk;' a list too long to copy, 'H' more values
+ * than an answer has, a capital letter another type. Each call of the reader reads one value.
+ */
+function shapeReader(shape, numbers) {
+  let i = 0;
+  let k = 0;
+  const upTo = (end) => {
+    const stop = shape.indexOf(end, i);
+    if (stop < 0) throw new Error('the engine gave a broken shape');
+    const text = shape.slice(i, stop);
+    i = stop + 1;
+    return text;
+  };
+  const read = () => {
+    if (i >= shape.length) throw new Error('the engine gave a broken shape');
+    const c = shape[i++];
+    if (c === 'n') return numbers[k++];
+    if (c === '#') {
+      const n = Number(upTo(';'));
+      const list = n === 3 ? [numbers[k], numbers[k + 1], numbers[k + 2]] : Array.from(numbers.subarray(k, k + n)); // prettier-ignore
+      k += n;
+      return list;
+    }
+    if (c === '[') {
+      const list = [];
+      while (shape[i] !== ']') list.push(read());
+      i++;
+      return list;
+    }
+    if (c === '<') {
+      const frames = { positions: read(), rotations: read() };
+      i++;
+      return frames;
+    }
+    if (c === 'z') return null;
+    if (c === 'u') return undefined;
+    if (c === 'L') {
+      const length = upTo(';');
+      return new StudentValue('array', length === '' ? undefined : Number(length));
+    }
+    if (c === 'H') return new StudentValue('huge');
+    return new StudentValue(TYPES[c] ?? 'object');
+  };
+  return read;
+}
+
+/**
+ * Returns the StudentThrew of a '{"text", "stack"}' description. A SyntaxError while the code
+ * is defined with no frame of running code ("at <eval>") in its stack is the parser's.
+ */
+function thrown({ text, stack }, phase) {
+  const parsing = phase === 'define' && /^SyntaxError/.test(text) && !/<eval>/.test(stack);
+  return new StudentThrew(String(text), {
+    line: sourceLineOf(stack),
+    phase: parsing ? 'parse' : phase,
+  });
+}
+
+/**
+ * Evaluates a student's `source` in a fresh engine with the limits, and returns
+ * `{ found: { [name]: boolean }, call(name, args, { watch, frames }), each(name, argsList),
+ * dispose() }` for the functions `names` it may define: call runs one with `args` (plain data)
+ * and returns `{ value, args? }` (`args`, with `watch`, the arguments after the call when it
+ * changed them; with `frames`, an object result is read as `{ positions, rotations }`); each runs it once for every entry of `argsList` in one trip into the engine and
+ * returns the values (the first throw ends it). Throws a
+ * StudentThrew for code that does not parse or throws while it is defined, or that a call
+ * threw; Interrupted once `deadline` (performance.now() time) has passed. `onConsole(text)`
+ * receives each console message of their code that is passed on.
+ */
+export function startStudentCode(
+  engine,
+  source,
+  names,
+  { deadline: until = Infinity, onConsole = () => {} } = {},
+) {
+  let deadline = until;
+  const runtime = engine.newRuntime();
+  runtime.setMemoryLimit(STUDENT_MEMORY_LIMIT);
+  runtime.setMaxStackSize(STUDENT_STACK_SIZE);
+  runtime.setInterruptHandler(() => performance.now() > deadline);
+  const vm = runtime.newContext();
+  const handles = [];
+  /** Frees the engine: first every promise job their code left, each stopped at once. */
+  const dispose = () => {
+    deadline = -Infinity;
+    for (const handle of handles) if (handle.alive) handle.dispose();
+    while (runtime.hasPendingJob()) {
+      const ran = runtime.executePendingJobs();
+      if (ran.error) ran.error.dispose();
+    }
+    vm.dispose();
+    runtime.dispose();
+  };
+  let consoleMessages = 0;
+  const keep = (handle) => (handles.push(handle), handle);
+  const send = keep(
+    vm.newFunction('send', (text) => {
+      if (consoleMessages++ > CONSOLE_MESSAGE_LIMIT || vm.typeof(text) !== 'string') return;
+      const line = vm.getString(text);
+      onConsole(
+        line.length > CONSOLE_MESSAGE_LENGTH ? line.slice(0, CONSOLE_MESSAGE_LENGTH) : line,
+      );
+    }),
+  );
+  let callFn;
+  let describeFn;
+  let takeNumbersFn;
+  let eachFn;
+
+  /** Returns the `count` numbers of the last call's answer, copied out of the engine. */
+  function numbersOf(count) {
+    if (count === 0) return new Float64Array(0);
+    const buffer = vm.unwrapResult(vm.callFunction(takeNumbersFn, vm.undefined));
+    const bytes = vm.getArrayBuffer(buffer);
+    const numbers = new Float64Array(bytes.value.slice().buffer);
+    bytes.dispose();
+    buffer.dispose();
+    if (numbers.length !== count) throw new Error('the engine gave a wrong count of numbers');
+    return numbers;
+  }
+
+  /** Returns a string result of the engine, or throws what its error was. */
+  function textOf(result, phase) {
+    if (result.error) {
+      const error = result.error;
+      if (performance.now() > deadline) {
+        error.dispose();
+        throw new Interrupted();
+      }
+      // Only what escaped the wrapper's own try/catch comes here: their code's top level, or
+      // the engine's memory running out while the wrapper handled something else.
+      let description = { text: 'InternalError: out of memory', stack: '' };
+      if (describeFn) {
+        const described = vm.callFunction(describeFn, vm.undefined, error);
+        if (described.value) {
+          description = JSON.parse(vm.getString(described.value));
+          described.value.dispose();
+        } else described.error.dispose();
+      }
+      error.dispose();
+      throw thrown(description, phase);
+    }
+    const text = vm.typeof(result.value) === 'string' ? vm.getString(result.value) : '';
+    result.value.dispose();
+    if (text.length > MAX_ANSWER_TEXT) {
+      throw new StudentThrew('the value returned is too large to read', { phase: 'read' });
+    }
+    return text;
+  }
+
+  try {
+    const prelude = keep(vm.unwrapResult(vm.evalCode(PRELUDE, OWN_FILE)));
+    const parts = keep(vm.unwrapResult(vm.callFunction(prelude, vm.undefined, send)));
+    callFn = keep(vm.getProp(parts, 0));
+    const adoptFn = keep(vm.getProp(parts, 1));
+    describeFn = keep(vm.getProp(parts, 2));
+    takeNumbersFn = keep(vm.getProp(parts, 3));
+    eachFn = keep(vm.getProp(parts, 4));
+    // Strict mode on the first line, so that the lines of their code keep their numbers.
+    const ran = vm.evalCode(`'use strict';${source}`, STUDENT_FILE);
+    if (ran.error) textOf(ran, 'define');
+    ran.value.dispose();
+    const list = keep(
+      vm.unwrapResult(
+        vm.evalCode(
+          `[${names.map((name) => `typeof ${name} === 'function' ? ${name} : undefined`).join(', ')}]`,
+          OWN_FILE,
+        ),
+      ),
+    );
+    const adopted = vm.callFunction(adoptFn, vm.undefined, list);
+    const flags = JSON.parse(textOf(adopted, 'define'));
+    const found = Object.fromEntries(names.map((name, i) => [name, flags[i] === true]));
+    return {
+      found,
+      each(name, argsList) {
+        const index = vm.newNumber(names.indexOf(name));
+        const json = vm.newString(JSON.stringify(argsList));
+        const result = vm.callFunction(eachFn, vm.undefined, index, json);
+        index.dispose();
+        json.dispose();
+        const answer = JSON.parse(textOf(result, 'call'));
+        if (answer.threw) throw thrown(answer.threw, 'call');
+        if (answer.unreadable) throw thrown(answer.unreadable, 'read');
+        if (answer.value === 'H') return argsList.map(() => new StudentValue('huge'));
+        const read = shapeReader(answer.value, numbersOf(answer.count));
+        return argsList.map(() => read());
+      },
+      call(name, args, { watch = false, frames = false } = {}) {
+        const index = vm.newNumber(names.indexOf(name));
+        const json = vm.newString(JSON.stringify(args));
+        const flags = [watch ? vm.true : vm.false, frames ? vm.true : vm.false];
+        const result = vm.callFunction(callFn, vm.undefined, index, json, ...flags);
+        index.dispose();
+        json.dispose();
+        const answer = JSON.parse(textOf(result, 'call'));
+        if (answer.threw) throw thrown(answer.threw, 'call');
+        if (answer.unreadable) throw thrown(answer.unreadable, 'read');
+        const read = shapeReader(answer.value + (answer.args ?? ''), numbersOf(answer.count));
+        const value = read();
+        return answer.args === undefined ? { value } : { value, args: read() };
+      },
+      dispose,
+    };
+  } catch (error) {
+    try {
+      dispose();
+    } catch {
+      // Freeing can fail after a stack overflow in their code (measured in Chromium: QuickJS
+      // finds objects left); what their code did is the answer, and the worker ends anyway.
+    }
+    throw error;
+  }
+}
