@@ -20,6 +20,12 @@ export const START_LIMIT_MS = 15000;
  */
 const PAGE_MARGIN_MS = 10000;
 
+/**
+ * The engine's WebAssembly.Module, compiled by the first worker and handed to every later
+ * one (worker.js's startEngine): the page keeps it, never instantiates it.
+ */
+let engineModule = null;
+
 /** Starts the self-check's supervisor (Vite bundles it, and the worker it starts, as files). */
 export function createSupervisor() {
   return new Worker(new URL('./supervisor.js', import.meta.url), { type: 'module' });
@@ -62,9 +68,13 @@ export function runInWorker(
       () => finish({ type: 'error', kind: 'internal', message: 'The self-check did not answer.' }),
       startLimitMs + timeLimitMs + PAGE_MARGIN_MS,
     );
-    worker.addEventListener('message', (event) =>
-      finish(readAnswer(request, event.data, { timeLimitMs })),
-    );
+    worker.addEventListener('message', (event) => {
+      if (event.data?.type === 'engine') {
+        if (event.data.module instanceof WebAssembly.Module) engineModule = event.data.module;
+        return;
+      }
+      finish(readAnswer(request, event.data, { timeLimitMs }));
+    });
     worker.addEventListener('error', (event) => {
       event.preventDefault();
       finish({ type: 'error', kind: 'internal', message: event.message || 'The worker failed.' });
@@ -72,7 +82,7 @@ export function runInWorker(
     worker.addEventListener('messageerror', () =>
       finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
     );
-    worker.postMessage({ request, timeLimitMs, startLimitMs });
+    worker.postMessage({ request, timeLimitMs, startLimitMs, engineModule });
   });
   return { result, cancel: () => finish({ type: 'cancelled', message: 'Cancelled.' }) };
 }

@@ -208,11 +208,11 @@ const OWN_FILE = 'self-check.js';
 const PAGE = 65536;
 
 /**
- * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY.
- * `wasmLocation` is the URL of its .wasm file (the worker passes the one Vite gives it); Node
- * finds it beside the package.
+ * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY:
+ * `wasmModule`, a compiled WebAssembly.Module (the worker's, compileEngine), or else the file
+ * at `wasmLocation` (the URL Vite gives the worker); Node finds it beside the package.
  */
-export function loadEngine({ wasmLocation } = {}) {
+export function loadEngine({ wasmLocation, wasmModule } = {}) {
   const wasmMemory = new WebAssembly.Memory({
     initial: (16 * 2 ** 20) / PAGE, // the module's own initial size, 16 MB
     maximum: STUDENT_ENGINE_MEMORY / PAGE,
@@ -220,8 +220,20 @@ export function loadEngine({ wasmLocation } = {}) {
   const options = { wasmMemory };
   // Its bytes, fetched here: the module's own streaming loader logs two warnings on every run
   // when a course site serves the file with another type than application/wasm.
-  if (wasmLocation) options.wasmBinary = () => fetch(wasmLocation).then((r) => r.arrayBuffer());
+  if (wasmModule) options.wasmModule = wasmModule;
+  else if (wasmLocation) options.wasmBinary = () => fetch(wasmLocation).then((r) => r.arrayBuffer()); // prettier-ignore
   return newQuickJSWASMModuleFromVariant(newVariant(releaseSync, options));
+}
+
+/**
+ * Compiles the engine's .wasm file at `wasmLocation` into a WebAssembly.Module. Fetched as
+ * bytes: the streaming compiler refuses (and the module's own loader then logs warnings) when
+ * a course site serves the file with another type than application/wasm.
+ */
+export async function compileEngine(wasmLocation) {
+  const response = await fetch(wasmLocation);
+  if (!response.ok) throw new Error(`${wasmLocation} answered ${response.status}`);
+  return WebAssembly.compile(await response.arrayBuffer());
 }
 
 /** The types the engine's shapes name by one letter. */

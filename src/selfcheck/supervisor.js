@@ -18,7 +18,7 @@ const post = self.postMessage.bind(self);
 
 self.addEventListener('message', (event) => supervise(event.data ?? {}), { once: true });
 
-function supervise({ request, timeLimitMs, startLimitMs }) {
+function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) {
   let worker;
   let timer = 0;
   let startedAt = 0;
@@ -41,8 +41,15 @@ function supervise({ request, timeLimitMs, startLimitMs }) {
     () => finish({ type: 'error', kind: 'internal', message: 'The worker did not start.' }),
     startLimitMs,
   );
+  // The engine's compiled module, when the page has one from an earlier request.
+  worker.postMessage({ type: 'engine', module: engineModule });
   worker.addEventListener('message', (message) => {
     const data = message.data;
+    if (data?.type === 'engine') {
+      // A module the worker compiled: the page keeps it for the next requests.
+      post(data);
+      return;
+    }
     if (data?.type === 'ready') {
       clearTimeout(timer);
       startedAt = performance.now();

@@ -21,7 +21,7 @@ import wasmLocation from '@jitl/quickjs-wasmfile-release-sync/wasm?url';
 import { clip, StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { rowFacts, runChecks } from './checks.js';
 import { compileStudentCode } from './compile.js';
-import { loadEngine } from './engine.js';
+import { compileEngine, loadEngine } from './engine.js';
 import { packFrames } from './frames.js';
 import { densifyWith, STUDENT_SCHEMES } from './studentPath.js';
 import { wrapStudentSubdivides } from './subdivideBridge.js';
@@ -50,22 +50,41 @@ const HANDLERS = Object.freeze({
     addStudentSubdividePaths(animate(request, student), request, subdivides),
 });
 
-// Vite gives the engine's .wasm file a URL of its own among the page's assets.
-const engine = loadEngine({ wasmLocation });
+/** The engine, once the supervisor's first message says how to load it (startEngine). */
+let engine = null;
 
 self.addEventListener('message', async (event) => {
-  if (served) return;
+  const data = event.data ?? {};
+  if (data.type === 'engine') {
+    if (!engine) startEngine(data.module);
+    return;
+  }
+  if (served || !engine) return;
   served = true;
-  const [message, transfer] = answer(await engine, event.data ?? {});
+  const [message, transfer] = answer(await engine, data);
   post(message, transfer);
 });
-engine.then(
-  () => post({ type: 'ready' }),
-  (error) => {
-    served = true;
-    post({ type: 'error', kind: 'internal', message: `The engine for your code did not load: ${clip(String(error), 200)}` }); // prettier-ignore
-  },
-);
+
+/**
+ * Loads the engine from `module`, the WebAssembly.Module an earlier worker compiled (the
+ * page keeps it: V8 shares its compiled and optimised code between workers, so the student's
+ * code does not run in freshly compiled code at every request), or compiles the .wasm file
+ * Vite gives a URL among the page's assets, and hands the module to the page for next time.
+ */
+function startEngine(module) {
+  const compiled = module instanceof WebAssembly.Module ? Promise.resolve(module) : null;
+  engine = (compiled ?? compileEngine(wasmLocation)).then((wasmModule) => {
+    if (!compiled) post({ type: 'engine', module: wasmModule });
+    return loadEngine({ wasmModule });
+  });
+  engine.then(
+    () => post({ type: 'ready' }),
+    (error) => {
+      served = true;
+      post({ type: 'error', kind: 'internal', message: `The engine for your code did not load: ${clip(String(error), 200)}` }); // prettier-ignore
+    },
+  );
+}
 
 /** Returns the postMessage arguments [message, transfer] for one request. */
 function answer(engine, { request, timeLimitMs }) {
