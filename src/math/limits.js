@@ -77,10 +77,28 @@ export const UNDO_LIMIT = 200;
 export const MAX_SOURCE_LENGTH = 100_000;
 
 /**
- * How long a student's code may run, in ms: a correct implementation passes every check in
- * well under 100 ms, so 2 s only stops code that loops or hangs.
+ * How long a student's code may run for "Run checks", in ms. In the engine (QuickJS in
+ * WebAssembly, src/selfcheck/engine.js) a careful implementation passes the conversion checks
+ * in 0.2 s here and, with its three subdivide functions, every check in 0.5–1.2 s (Chromium,
+ * bench/selfcheck.js), so 2 s stops code that loops or hangs.
  */
 export const TIME_LIMIT_MS = 2000;
+
+/**
+ * How long a student's code may run for "Animate with my functions", per dense frame of the
+ * page's path, in ms, and never less than TIME_LIMIT_MS (animateTimeLimitMs). Animate runs
+ * their conversions along two paths and each of their subdivide functions `levels` times: at
+ * MAX_KEYFRAMES × MAX_LEVELS (5,889 frames) that took 1.2–1.6 s here, near a fixed 2 s limit
+ * (a run in three timed out), and a phone is about 4× slower. One ms a frame gives that
+ * setup 5.9 s; the default 6 × 4 setup (81 frames) keeps 2 s. It runs in a worker, so the page
+ * stays fluid meanwhile, and a newer keyframe change cancels it.
+ */
+export const ANIMATE_TIME_PER_FRAME_MS = 1;
+
+/** The time limit of "Animate with my functions" for a path of `frames` dense frames, in ms. */
+export function animateTimeLimitMs(frames) {
+  return Math.max(TIME_LIMIT_MS, Math.ceil(frames * ANIMATE_TIME_PER_FRAME_MS));
+}
 
 /** Random rotations per self-check round trip: enough to hit every branch of a logarithm. */
 export const SELF_CHECK_RANDOM_COUNT = 200;

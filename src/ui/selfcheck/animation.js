@@ -4,6 +4,8 @@
  * in its own colour, and the largest deviation of each from the page's path is shown. Any
  * failure removes the overlay and leaves the reference path running.
  */
+import { animateTimeLimitMs } from '../../math/limits.js';
+import { frameCount } from '../../math/path.js';
 import { runInWorker } from '../../selfcheck/client.js';
 import { unpackFrames } from '../../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../../selfcheck/studentPath.js';
@@ -139,7 +141,8 @@ export function createAnimation(app, container, { report, getSource }) {
       radios.forEach((radio) => (radio.checked = radio.value === app.scheme));
     }
     const request = animationRequest(app, source);
-    const run = runInWorker(request);
+    const frames = frameCount(request.keyframes.length, request.levels, request.closed);
+    const run = runInWorker(request, { timeLimitMs: animateTimeLimitMs(frames) });
     current = run;
     const answer = await run.result;
     deviations.dataset.elapsedMs = String(Math.round(answer.elapsedMs));

@@ -7,6 +7,7 @@
  */
 import '../../styles/selfcheck.css';
 import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
+import { ANIMATE_TIME_PER_FRAME_MS } from '../../math/limits.js';
 import { createCodeKeeper } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';
@@ -62,7 +63,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
         'They are checked on the cases that break naive code and can drive the animation. ' +
         'You may add subdivide, subdivideLinear and subdivideDirect (see the end of the template): each one you write is checked too, and animated. ' +
-        `Your code runs in a JavaScript engine of its own (QuickJS, in a worker), with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s. ` +
+        `Your code runs in a JavaScript engine of its own (QuickJS, in a worker), with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s (“Animate” on a long path: ${ANIMATE_TIME_PER_FRAME_MS} ms a frame of the path). ` +
         'It is kept in this browser only.',
     ]),
     h('label', {
