@@ -38,8 +38,14 @@ await page.evaluate(() => {
 });
 await frames(5);
 
-async function dragMoves(scheme, moves = 40) {
-  await page.evaluate((id) => window.app.setScheme(id), scheme);
+async function dragMoves(scheme, moves = 40, local = true) {
+  await page.evaluate(
+    ([id, on]) => {
+      window.app.setLocalUpdates(on);
+      window.app.setScheme(id);
+    },
+    [scheme, local],
+  );
   await frames(2);
   await page.evaluate(() => window.app.resetStats());
   const box = await page.locator('#sketch canvas').boundingBox();
@@ -81,7 +87,11 @@ const rows = [];
 for (const scheme of SCHEMES.map((s) => s.id)) {
   const s = await dragMoves(scheme);
   rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
+  // The same drag with every move a full densify and a rewrite of every segment.
+  const f = await dragMoves(scheme, 40, false);
+  rows.push([`  same, full recompute`, f.updateMs, f.computeMs, f.fillMs, null, f.ghostStride]);
 }
+await page.evaluate(() => window.app.setLocalUpdates(true));
 const idle = await idleDraws();
 rows.push(['draw(), every layer', null, null, null, idle.drawMs, idle.ghostStride]);
 await page.evaluate(() => window.app.setCompare('direct-r'));
@@ -172,7 +182,7 @@ for (const [name, update, compute, fill, draw, stride] of rows) {
   );
 }
 console.log(
-  'goals: update ≤ 2 ms for every scheme, draw() ≤ 0.6 ms of JavaScript with every layer',
+  'goals: update ≤ 2 ms for every scheme and ≤ 0.35× the full recompute, draw() ≤ 0.6 ms of JavaScript with every layer',
 );
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();

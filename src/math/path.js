@@ -240,7 +240,7 @@ export function densifyUpdate(
   if (index < 0) return framesOf(path, path, []);
   const moved = !path.holdsPosition(index, keyframes[index]);
   const turned = !path.holdsRotation(index, keyframes[index]);
-  path.copyOutputs();
+  path.copyOutputs(moved, turned);
   path.setKeyframe(index, keyframes[index]);
   const at = { lo: index, hi: index };
   const changed = path.run(moved ? at : null, turned ? at : null);
@@ -549,13 +549,18 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         ...segments(changedRotations, count, closed),
       ]);
     },
-    /** Gives the outputs new arrays (copies), so that the frames made before keep theirs. */
-    copyOutputs() {
-      pos[levels] = pos[levels].slice();
+    /**
+     * Gives the outputs about to change new arrays (copies), so that the frames made before
+     * keep theirs: the positions when `moved`, the rotations when `turned` (an output that
+     * does not change is shared with them, and nothing writes it).
+     */
+    copyOutputs(moved, turned) {
+      if (moved || levels === 0) pos[levels] = pos[levels].slice();
       if (levels === 0) {
         keyRot = keyRot.slice();
         rot[0] = rot[0].slice();
-      } else if (kind === 'entries') rot[levels] = rot[levels].slice();
+      } else if (!turned) return;
+      else if (kind === 'entries') rot[levels] = rot[levels].slice();
       else rotOut = rotOut.slice();
     },
     positionOutput: () => pos[levels],
