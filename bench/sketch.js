@@ -22,23 +22,28 @@ await page.waitForFunction(() => document.getElementById('record')?.dataset.load
 
 const frames = (n) => nextFrames(page, n);
 
-/** 20 keyframes on a helix with sizeable, varied turns (deterministic). */
-await page.evaluate(() => {
-  const list = Array.from({ length: 20 }, (_, k) => {
-    const a = k * 0.55;
-    return {
-      position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
-      phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
-    };
+/** 20 keyframes on a helix with sizeable, varied turns (deterministic), paused at t = 0.4. */
+async function useSetup() {
+  await page.evaluate(() => {
+    const list = Array.from({ length: 20 }, (_, k) => {
+      const a = k * 0.55;
+      return {
+        position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
+        phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
+      };
+    });
+    window.app.setKeyframes(list);
+    window.app.setLevels(8);
+    window.app.pause();
+    window.app.setTime(0.4);
   });
-  window.app.setKeyframes(list);
-  window.app.setLevels(8);
-  window.app.pause();
-  window.app.setTime(0.4);
-});
-await frames(5);
+  await frames(5);
+}
+await useSetup();
 
 async function dragMoves(scheme, moves = 40, local = true) {
+  // The same keyframes and camera for every drag: the dragged keyframe is where it was.
+  await useSetup();
   await page.evaluate(
     ([id, on]) => {
       window.app.setLocalUpdates(on);
