@@ -14,6 +14,7 @@ import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
+import { helixKeyframes } from './helix.js';
 
 const THROTTLE = 4;
 const MOVES = 40;
@@ -37,19 +38,15 @@ const cdp = await context.newCDPSession(page);
 await cdp.send('Emulation.setCPUThrottlingRate', { rate: THROTTLE });
 
 async function useSetup(n) {
-  await settled((count) => {
-    const list = Array.from({ length: count }, (_, k) => {
-      const a = k * 0.55;
-      return {
-        position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
-        phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
-      };
-    });
-    window.app.setKeyframes(list);
-    window.app.setLevels(8);
-    window.app.pause();
-    window.app.setTime(0.4);
-  }, n);
+  await settled(
+    ({ list }) => {
+      window.app.setKeyframes(list);
+      window.app.setLevels(8);
+      window.app.pause();
+      window.app.setTime(0.4);
+    },
+    { list: helixKeyframes(n) },
+  );
 }
 
 /** Runs `action` in the page and waits until the write-up has refreshed after it and is idle. */

@@ -9,6 +9,7 @@ import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
+import { showHelix } from './helix.js';
 
 const args = process.argv.slice(2);
 const dist = args.find((a) => a.startsWith('--dist='))?.slice('--dist='.length) ?? 'dist';
@@ -39,25 +40,10 @@ async function writeupSettled() {
   );
 }
 
-/** n keyframes on a helix with sizeable, varied turns (deterministic). */
+/** n keyframes × levels on the benchmarks' helix (bench/helix.js). */
 async function setUp(n, levels) {
   const done = writeupSettled();
-  await page.evaluate(
-    ({ count, lv }) => {
-      const list = Array.from({ length: count }, (_, k) => {
-        const a = k * 0.55;
-        return {
-          position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
-          phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
-        };
-      });
-      window.app.setKeyframes(list);
-      window.app.setLevels(lv);
-      window.app.pause();
-      window.app.setTime(0.4);
-    },
-    { count: n, lv: levels },
-  );
+  await showHelix(page, n, levels);
   await done;
 }
 

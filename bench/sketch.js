@@ -9,6 +9,7 @@ import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
+import { showHelix } from './helix.js';
 
 if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
 const server = await startStaticServer('dist');
@@ -22,21 +23,9 @@ await page.waitForFunction(() => document.getElementById('record')?.dataset.load
 
 const frames = (n) => nextFrames(page, n);
 
-/** 20 keyframes on a helix with sizeable, varied turns (deterministic), paused at t = 0.4. */
+/** 20 keyframes × 8 levels on the benchmarks' helix, paused at t = 0.4. */
 async function useSetup() {
-  await page.evaluate(() => {
-    const list = Array.from({ length: 20 }, (_, k) => {
-      const a = k * 0.55;
-      return {
-        position: [4 * Math.cos(a), 4 * Math.sin(a), 0.3 + k * 0.12],
-        phi: [0.9 * Math.sin(k), 0.7 * Math.cos(1.3 * k), 1.1 + 0.1 * k],
-      };
-    });
-    window.app.setKeyframes(list);
-    window.app.setLevels(8);
-    window.app.pause();
-    window.app.setTime(0.4);
-  });
+  await showHelix(page, 20);
   await frames(5);
 }
 await useSetup();

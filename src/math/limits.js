@@ -12,14 +12,17 @@ export const MIN_KEYFRAMES = 2;
 export const MIN_KEYFRAMES_CLOSED = 3;
 
 /**
- * Most keyframes: 24, so 5,889 frames at MAX_LEVELS. Measured by bench/limits.js (headless
- * Chromium, software WebGL, 2 shared cores): at 24 × 8 draw() takes 1.8 ms and a drag move
- * 3.2 ms (medians), 5 ms a frame, so a laptop three times slower still draws at 60 Hz; at
- * 32 × 8 it is 6.1 ms. The write-up's refresh (90 ms) and slower figures (260 ms) wait for the
- * end of a drag (src/ui/page/page.js), so they never stall one. A class example needs far
- * fewer: the presets use 4 to 6.
+ * Most keyframes: 32, so 7,937 frames at MAX_LEVELS. A drag recomputes and rewrites only the
+ * frames the dragged keyframe reaches (densifyUpdate, path.js), so its cost no longer grows
+ * with the count: measured by bench/drag.js under 4× CPU throttling (a mid-range phone), a
+ * drag move's update and draw() take 2.0–4.8 ms at 32 × 8 for every scheme (the full
+ * recompute took 9.7–19.6 ms there), within 10 ms of a 60 Hz frame. The limit had been 24 while
+ * every move densified the whole path. The write-up's refresh and its slower figures wait for
+ * the end of a drag (src/ui/page/page.js), so they never stall one, and the self-check's
+ * "Animate" at 32 × 8 with three subdivide functions took 1.7–1.8 s here, within its limit
+ * (ANIMATE_TIME_PER_FRAME_MS). A class example needs far fewer: the presets use 4 to 6.
  */
-export const MAX_KEYFRAMES = 24;
+export const MAX_KEYFRAMES = 32;
 
 /**
  * Most subdivision levels: each level doubles the frames; 8 levels put 256 frames in each

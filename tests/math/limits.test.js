@@ -86,6 +86,7 @@ describe('animateTimeLimitMs', () => {
     expect(animateTimeLimitMs(2000)).toBe(2000);
     expect(animateTimeLimitMs(2001)).toBe(2001);
     // The largest setup: MAX_KEYFRAMES × MAX_LEVELS, closed.
-    expect(animateTimeLimitMs(frameCount(MAX_KEYFRAMES, limits.MAX_LEVELS, true))).toBe(6144);
+    expect(MAX_KEYFRAMES).toBe(32);
+    expect(animateTimeLimitMs(frameCount(MAX_KEYFRAMES, limits.MAX_LEVELS, true))).toBe(8192);
   });
 });

@@ -105,7 +105,7 @@ describe('densifyUpdate', () => {
   });
 
   it.each(IDS)(
-    'is exact for %s at 24 keyframes × 6 levels, open and closed, on the first, a middle and the last keyframe',
+    'is exact for %s at MAX_KEYFRAMES keyframes × 6 levels, open and closed, on the first, a middle and the last keyframe',
     (scheme) => {
       const keyframes = Array.from({ length: MAX_KEYFRAMES }, (_, i) => ({
         position: [i, Math.sin(i), 0.3 * Math.cos(2 * i)],
