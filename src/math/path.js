@@ -112,6 +112,14 @@ export const SCHEME_AVERAGES = Object.freeze([
   { id: 'relative', label: 'relative rotations' },
 ]);
 
+/** The schemes that average φ itself (SCHEMES' `averages`), and so take the long way where φ does. */
+export const PHI_SCHEMES = Object.freeze(SCHEMES.filter((s) => s.averages === 'phi').map((s) => s.id)); // prettier-ignore
+
+/** The schemes that combine relative rotations, unchanged by where φ's branch lies. */
+export const RELATIVE_SCHEMES = Object.freeze(
+  SCHEMES.filter((s) => s.averages === 'relative').map((s) => s.id),
+);
+
 /** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */
 export const INTERPOLATING = Object.freeze(
   SCHEMES.map((s) => s.id).filter((id) => id !== 'b-spline'),

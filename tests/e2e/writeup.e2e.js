@@ -208,6 +208,17 @@ describe('the write-up’s figures', () => {
     ).toBeCloseTo(180, 6);
     await schemeRadio(page, 'SLERP').check();
     await poll(() => page.locator('#plot-speed figcaption').textContent()).not.toMatch(/shaded/);
+    // Every scheme that averages φ takes the long way there, the 6-point one too; the
+    // relative-rotation ones do not.
+    await schemeRadio(page, '6-point').check();
+    await poll(() => page.locator('#plot-speed figcaption').textContent()).toMatch(
+      /shaded: 1 interval where φ takes the long way/,
+    );
+    await schemeRadio(page, 'Log-exp 6-point').check();
+    await poll(() => page.locator('#plot-speed figcaption').textContent()).not.toMatch(/shaded/);
+    expect(await page.locator('[data-half-turns]').first().textContent()).toMatch(
+      /the Linear, 4-point and 6-point schemes, which average φ, swing the object round there; SLERP, Log-exp 4-point, Log-exp 6-point and B-spline do not\./,
+    );
   });
 
   it('loads the “Same axis” preset with 4-point from the Show it button', async () => {

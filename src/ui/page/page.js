@@ -4,7 +4,7 @@
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
 import './tex.js';
-import { SCHEMES } from '../../math/path.js';
+import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../math/path.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import {
   createAccelerationPlot,
@@ -18,7 +18,7 @@ import {
   createStepThrough,
 } from './figures/index.js';
 import { browserStorage } from '../../state/storage.js';
-import { messageOf } from '../../state/messages.js';
+import { listWords, messageOf } from '../../state/messages.js';
 import {
   createSavedWorkBanners,
   createSharingToolbar,
@@ -67,8 +67,8 @@ const CONTENTS = [
 
 const DEG = 180 / Math.PI;
 
-/** The schemes that average φ itself, and so take the long way where φ does. */
-const PHI_SCHEMES = new Set(['linear', 'four-point']);
+/** The labels of `ids` as one phrase ("Linear, 4-point and 6-point"). */
+const labelsOf = (ids) => listWords(ids.map((id) => SCHEMES.find((s) => s.id === id).label));
 
 /**
  * Says, for the current keyframes, where averaging φ takes the long way round, and where
@@ -86,7 +86,8 @@ function describeDetours(element, detours, keyframeCount) {
             `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
         )
         .join('; ') +
-      ': the linear and 4-point schemes swing the object round there, SLERP and log-exp do not.'
+      `: the ${labelsOf(PHI_SCHEMES)} schemes, which average φ, swing the object round there; ` +
+      `${labelsOf(RELATIVE_SCHEMES)} do not.`
     : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
       '“Crossing θ = π” preset to see the long way.';
   const halfTurns = detours.filter((d) => d.nearHalfTurn);
@@ -274,7 +275,7 @@ export function initPage(
     }
     const current = { label: labelOf(settings.scheme), diag: currentDiag };
     const longWays = app.keyframeDetours.filter((d) => d.longWay);
-    const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.has(s));
+    const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.includes(s));
     plots.update({
       current,
       compare,

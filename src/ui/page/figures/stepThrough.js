@@ -10,7 +10,7 @@ import {
   phiToR,
   RToPhiUnchecked,
 } from '../../../math/rotation.js';
-import { SCHEMES } from '../../../math/path.js';
+import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../../math/path.js';
 import { SIX_POINT_WEIGHTS } from '../../../math/rules.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
@@ -267,9 +267,9 @@ const baseName = (base) => (base === 'M' ? 'M' : `R_${base}`);
 const minus = (x) => String(x).replace('-', '−');
 
 /** The schemes whose step combines relative rotations log(baseᵀ R_j). */
-const RELATIVE = new Set(['slerp', 'log-exp', 'log-exp-6', 'b-spline']);
+const RELATIVE = new Set(RELATIVE_SCHEMES);
 /** The schemes whose step combines φ = RToPhi(R). */
-const PHI = new Set(['linear', 'four-point', 'six-point']);
+const PHI = new Set(PHI_SCHEMES);
 
 /** What each scheme's step does, in words (the B-spline's by its even or odd rule). */
 function ruleText(scheme, info) {
