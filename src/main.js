@@ -19,7 +19,13 @@ import {
 } from './ui/controls/index.js';
 import { loadPart } from './ui/lazy.js';
 import { browserStorage } from './state/storage.js';
-import { restoreSetup } from './ui/sharing/session.js';
+import {
+  createSavedWorkBanners,
+  createStatus,
+  download,
+  restoreSetup,
+  startSavedWork,
+} from './ui/sharing/index.js';
 import { startOffline } from './ui/offline/index.js';
 
 const message = document.getElementById('app-message');
@@ -66,17 +72,33 @@ if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches) app.pause()
 // the build the browser tests make).
 if (import.meta.env.MODE === 'production') view.firstFrame.then(() => startOffline());
 
+// Saving starts here, with the restore, not with the write-up: if the write-up's chunk cannot
+// be loaded, every change is still saved. Its status line goes into the write-up's toolbar,
+// or above the sketch when the write-up is missing.
+const status = createStatus();
+const savedWork = startSavedWork(app, {
+  storage,
+  location: window.location,
+  history: window.history,
+  status,
+  win: window,
+  restored,
+});
+document.getElementById('app').before(createSavedWorkBanners(savedWork, { download }));
+
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
-// frame. The write-up comes at once after it (it goes on saving the setup), the self-check
-// and the recorder when they near the viewport or the browser is idle.
+// frame. The write-up comes at once after it, the self-check and the recorder when they near
+// the viewport or the browser is idle.
 const byId = (id) => document.getElementById(id);
 loadPart(
   byId('writeup'),
   'write-up',
-  () => import('./ui/page/index.js').then((m) => m.initPage(app, { storage, restored })),
+  () => import('./ui/page/index.js').then((m) => m.initPage(app, { storage, status, savedWork })),
   view.firstFrame,
   { soon: true },
-);
+).then((page) => {
+  if (!page) document.getElementById('app').before(status.element);
+});
 loadPart(
   byId('self-check'),
   'self-check',

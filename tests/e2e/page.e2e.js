@@ -242,6 +242,18 @@ describe('the class page', () => {
     await page.waitForFunction(() => document.getElementById('writeup').dataset.loadError);
     expect(await page.evaluate(() => window.app.stats.draws)).toBeGreaterThan(0);
     expect(await setupOf(page)).toEqual(before);
+    // Saving does not depend on the write-up: an edit made now is there after a reload.
+    await page.evaluate(() => window.app.setLevels(2));
+    await poll(() =>
+      page.evaluate(
+        () => JSON.parse(localStorage.getItem('pose-interpolation:state')).state.levels,
+      ),
+    ).toBe(2);
+    await page.reload();
+    await page.waitForFunction(() => document.getElementById('writeup').dataset.loadError);
+    expect(await page.evaluate(() => window.app.levels)).toBe(2);
+    // The status line, which the write-up's toolbar would hold, is shown above the sketch.
+    expect(await page.evaluate(() => document.querySelector('#page-status')?.nextElementSibling?.id)).toBe('app'); // prettier-ignore
     await context.close();
   }, 120_000);
 

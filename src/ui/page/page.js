@@ -164,9 +164,10 @@ export function initPage(
     location = window.location,
     history = window.history,
     restored = null,
+    status = createStatus(),
+    savedWork = null,
   } = {},
 ) {
-  const status = createStatus();
   const toolbar = createSharingToolbar(app, {
     status,
     location,
@@ -345,16 +346,13 @@ export function initPage(
     slowTimer = setTimeout(slowLater, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
   };
 
-  const savedWork = startSavedWork(app, {
-    storage,
-    location,
-    history,
-    status,
-    win: window,
-    restored,
-  });
-  const banners = createSavedWorkBanners(savedWork, { download });
-  (document.getElementById('app') ?? root).before(banners);
+  // main.js starts the saved-work session before the write-up; started here only without it.
+  if (!savedWork) {
+    savedWork = startSavedWork(app, { storage, location, history, status, win: window, restored });
+    (document.getElementById('app') ?? root).before(
+      createSavedWorkBanners(savedWork, { download }),
+    );
+  }
   // Only keyframes and settings change what the page shows; view changes include the page's
   // own overlays, which must not trigger a recomputation of themselves.
   app.subscribe((_app, change) => {

@@ -2,4 +2,4 @@
 // tabs and unreadable saves (session.js), and its banners.
 export { applyImport, createSharingToolbar, createStatus, download } from './sharing.js';
 export { createSavedWorkBanners } from './banner.js';
-export { SAVING_OFF, startSavedWork } from './session.js';
+export { restoreSetup, SAVING_OFF, startSavedWork } from './session.js';
