@@ -4,6 +4,7 @@
 import { densify, SCHEMES } from '../src/math/path.js';
 import { phiToR, toRows } from '../src/math/rotation.js';
 import { densifyBaseline } from './baseline.js';
+import { cpuTime } from './cpuTime.js';
 
 const N = 20;
 const LEVELS = 8;
@@ -16,24 +17,7 @@ const baselineKeyframes = keyframes.map((k) => ({
   rotation: toRows(k.rotation),
 }));
 
-/**
- * Median milliseconds of one call of fn, for about `budgetMs`, after a warm-up. Counted in
- * CPU time of this process (batches of `batch` calls, process.cpuUsage has ~1 ms grain), so
- * that other processes on a busy machine do not inflate the figures.
- */
-function time(fn, budgetMs = 600, batch = 10) {
-  for (let k = 0; k < 5; k++) fn();
-  const samples = [];
-  const start = performance.now();
-  while (performance.now() - start < budgetMs || samples.length < 10) {
-    const before = process.cpuUsage();
-    for (let k = 0; k < batch; k++) fn();
-    const used = process.cpuUsage(before);
-    samples.push((used.user + used.system) / 1000 / batch);
-  }
-  samples.sort((a, b) => a - b);
-  return samples[Math.floor(samples.length / 2)];
-}
+const time = cpuTime;
 
 const frames = (N - 1) * 2 ** LEVELS + 1;
 console.log(

@@ -4,25 +4,12 @@
 // CPU time), after checking that both give the same frames bit for bit.
 import { densify, densifyUpdate, SCHEMES } from '../src/math/path.js';
 import { phiToR } from '../src/math/rotation.js';
+import { cpuTime } from './cpuTime.js';
 
 const LEVELS = 8;
 const INDEX = 10;
 
-/** Median CPU milliseconds of fn(k) over rounds of `batch` calls, for about `budgetMs`. */
-function time(fn, budgetMs = 400, batch = 20) {
-  let k = 0;
-  for (; k < 10; k++) fn(k);
-  const samples = [];
-  const start = performance.now();
-  while (performance.now() - start < budgetMs || samples.length < 10) {
-    const before = process.cpuUsage();
-    for (let b = 0; b < batch; b++) fn(k++);
-    const used = process.cpuUsage(before);
-    samples.push((used.user + used.system) / 1000 / batch);
-  }
-  samples.sort((a, b) => a - b);
-  return samples[Math.floor(samples.length / 2)];
-}
+const time = (fn) => cpuTime(fn, 400, 20);
 
 const setup = (n) =>
   Array.from({ length: n }, (_, i) => ({

@@ -390,27 +390,20 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
     if (keep || l === 0 || l === levels) return new Float64Array(counts[l] * dim);
     return grown(l % 2 ? 'a' : 'b', counts[l] * dim);
   };
-  const inner = (l, dim) => (keep ? new Float64Array(counts[l] * dim) : grown('c', counts[l] * dim)); // prettier-ignore
-  let keyRot = new Float64Array(n0 * 9);
-  const pos = [];
-  const rot = [];
-  const aux = [];
-  let rotOut = null;
   const rotDim = kind === 'entries' ? 9 : kind === 'phi' ? 3 : 4;
+  // Per level, the φ-schemes' principal φ and the relative-rotation schemes' short arcs.
+  const auxDim = kind === 'phi' ? 3 : 4;
   const positionStep = POSITION_STEP[scheme] ?? subdivideFlat;
+  let keyRot = new Float64Array(n0 * 9);
+  let rotOut = null;
+  const pos = [level(0, 3)];
+  const rot = [level(0, rotDim)];
+  const aux = [];
 
-  function allocate(list, dim) {
-    for (let l = 0; l <= levels; l++) list.push(keep || l === 0 ? level(l, dim) : null);
-  }
-  allocate(pos, 3);
-  allocate(rot, rotDim);
-  if (kind !== 'entries') {
-    for (let l = 0; l < levels; l++) aux.push(keep ? inner(l, kind === 'phi' ? 3 : 4) : null);
-  }
-
-  /** The level arrays of a channel at l, made on first use without `keep`. */
+  /** The arrays of level l, made by the first run (the full one) and kept with `keep`. */
   const at = (list, l, dim) => (list[l] ??= level(l, dim));
-  const auxAt = (l) => aux[l] ?? inner(l, kind === 'phi' ? 3 : 4);
+  const auxAt = (l) =>
+    (aux[l] ??= keep ? new Float64Array(counts[l] * auxDim) : grown('c', counts[l] * auxDim));
 
   /**
    * Runs the levels of one channel (`list`, `dim` numbers a frame) from the frames `range`

@@ -56,16 +56,14 @@ export function rebuildFrames(batches, frames, closed) {
  */
 export function updateFrames(batches, frames, closed, changed) {
   const { positionData, rotationData, count } = frames;
-  const segments = closed ? count : count - 1;
+  const last = (closed ? count : count - 1) - 1;
   const style = ghostStyle(batches.ghostStride);
+  const path = (first, end) =>
+    rewritePathFlat(batches.path, positionData, count, PATH_STYLE, first, end);
   for (const [from, to] of changed) {
     // Segment k joins frames k and k + 1; on a closed path the last one joins back to 0.
-    if (from > 0)
-      rewritePathFlat(batches.path, positionData, count, PATH_STYLE, from - 1, Math.min(to, segments - 1)); // prettier-ignore
-    else {
-      rewritePathFlat(batches.path, positionData, count, PATH_STYLE, 0, Math.min(to, segments - 1)); // prettier-ignore
-      if (closed) rewritePathFlat(batches.path, positionData, count, PATH_STYLE, segments - 1, segments - 1); // prettier-ignore
-    }
+    path(Math.max(0, from - 1), Math.min(to, last));
+    if (from === 0 && closed) path(last, last);
     rewriteTriadsFlat(batches.ghosts, positionData, rotationData, style, from, to);
   }
 }

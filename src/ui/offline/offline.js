@@ -14,19 +14,12 @@ export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
 
 /**
  * Registers `./sw.js` (relative to the page, so it works from any sub-folder) and shows the
- * update offer in a status element added to `parent`. Returns `{ workbox, notice }`, or null
- * when nothing was registered. `reload` and `createWorkbox` are replaced in tests.
+ * update offer in a status element at the end of the page (tests/e2e/offline.e2e.js).
  */
-export function startOffline({
-  parent = document.body,
-  location = window.location,
-  serviceWorker = navigator.serviceWorker,
-  reload = () => location.reload(),
-  createWorkbox = (url) => new Workbox(url),
-  now = () => performance.now(),
-} = {}) {
-  if (!serviceWorker || !/^https?:$/.test(location.protocol)) return null;
-  const workbox = createWorkbox('./sw.js');
+export function startOffline() {
+  if (!navigator.serviceWorker || !/^https?:$/.test(location.protocol)) return;
+  const workbox = new Workbox('./sw.js');
+  const reload = () => location.reload();
   const text = h('span', { class: 'update-notice-text' });
   const later = h('button', { type: 'button', text: 'Later', onclick: () => hide() });
   const update = h('button', { type: 'button', text: 'Reload', onclick: () => accept() });
@@ -35,7 +28,7 @@ export function startOffline({
     update,
     later,
   ]);
-  parent.append(notice);
+  document.body.append(notice);
   /** 'none' | 'offered' | 'accepted' | 'elsewhere' */
   let state = 'none';
 
@@ -69,13 +62,13 @@ export function startOffline({
       show(UPDATED_ELSEWHERE);
     }
   });
-  let checkedAt = now();
+  let checkedAt = performance.now();
   document.addEventListener('visibilitychange', () => {
-    if (document.visibilityState !== 'visible' || now() - checkedAt < CHECK_INTERVAL_MS) return;
-    checkedAt = now();
+    if (document.visibilityState !== 'visible' || performance.now() - checkedAt < CHECK_INTERVAL_MS)
+      return;
+    checkedAt = performance.now();
     workbox.update().catch(() => {});
   });
   // A registration that fails (storage blocked, a broken sw.js) leaves the page as it is.
   workbox.register().catch(() => {});
-  return { workbox, notice };
 }
