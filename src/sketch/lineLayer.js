@@ -3,6 +3,7 @@
 // keeps its own program and vertex array object, so p5's attribute bookkeeping (which lives in
 // the default vertex array) is untouched. p5 caches the program it last bound and the blend
 // switch, so both are restored after drawing.
+import { createProgram } from './glProgram.js';
 import { SEGMENT_BYTES } from './lineBatch.js';
 
 const VERTEX = `#version 300 es
@@ -52,16 +53,6 @@ void main() {
   outColor = vColor * coverage;
 }`;
 
-function compile(gl, type, source) {
-  const shader = gl.createShader(type);
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
-    throw new Error(`line shader: ${gl.getShaderInfoLog(shader)}`);
-  }
-  return shader;
-}
-
 /**
  * Creates the layer on a WebGL2 context. Returns { draw(batch, viewProj, density) }:
  * uploads the batch when its version changed since the last draw, then draws it.
@@ -70,13 +61,7 @@ export function createLineLayer(gl) {
   if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext)) {
     throw new Error('the line layer needs a WebGL2 context');
   }
-  const program = gl.createProgram();
-  gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, VERTEX));
-  gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, FRAGMENT));
-  gl.linkProgram(program);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
-    throw new Error(`line program: ${gl.getProgramInfoLog(program)}`);
-  }
+  const program = createProgram(gl, VERTEX, FRAGMENT, 'line');
   const loc = (name) => gl.getAttribLocation(program, name);
   const uViewProj = gl.getUniformLocation(program, 'uViewProj');
   const uViewport = gl.getUniformLocation(program, 'uViewport');

@@ -3,9 +3,11 @@
 // which at 20 keyframes took most of a frame's budget. The mesh is the plane of poseModel.js,
 // built once by p5's buildGeometry and read back; each instance carries its 3×3 matrix (which
 // need not be a rotation: direct-R frames show their shear), its position and body colour.
-// Lighting follows p5's default (ambientLight(120) and the two directional lights of
-// sketch.js): colour = base · (ambient + 0.73 · Σ max(0, −L·N) · C), computed in world space.
-// Like lineLayer.js it keeps its own program and vertex array, and restores what p5 caches.
+// Lighting follows p5's lighting shader for the lights of sketch.js (an ambient light and two
+// directional lights): colour = base · (ambient + DIFFUSE_FACTOR · Σ max(0, −L·N) · C),
+// computed in world space. Like lineLayer.js it keeps its own program and vertex array, and
+// restores what p5 caches.
+import { createProgram } from './glProgram.js';
 
 const VERTEX = `#version 300 es
 in vec3 aPosition;
@@ -29,6 +31,9 @@ void main() {
 
 const FRAGMENT = `#version 300 es
 precision mediump float;
+// p5 2.4's diffuseFactor (its lighting shader, src/webgl/shaders/lighting.glsl), by which p5
+// scales the sum of its diffuse lights: the models are lit as p5's own lights would light them.
+const float DIFFUSE_FACTOR = 0.73;
 in vec3 vNormal;
 in vec3 vColor;
 uniform vec3 uAmbient;
@@ -39,7 +44,7 @@ void main() {
   vec3 n = normalize(gl_FrontFacing ? vNormal : -vNormal);
   vec3 diffuse = vec3(0.0);
   for (int j = 0; j < 2; j++) diffuse += max(0.0, dot(-uLightDir[j], n)) * uLightColor[j];
-  outColor = vec4(vColor * (uAmbient + 0.73 * diffuse), 1.0);
+  outColor = vec4(vColor * (uAmbient + DIFFUSE_FACTOR * diffuse), 1.0);
 }`;
 
 /** Floats per instance: the matrix's three columns, the position, the body colour. */
@@ -49,16 +54,6 @@ const VERTEX_FLOATS = 10;
 /** Marker colours (0..255) the mesh is built with, to tell body and trim from fixed colours. */
 export const BODY_MARKER = [1, 2, 3];
 export const TRIM_MARKER = [4, 5, 6];
-
-function compile(gl, type, source) {
-  const shader = gl.createShader(type);
-  gl.shaderSource(shader, source);
-  gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
-    throw new Error(`mesh shader: ${gl.getShaderInfoLog(shader)}`);
-  }
-  return shader;
-}
 
 /**
  * The interleaved vertices and triangle indices of a p5.Geometry built with BODY_MARKER and
@@ -100,13 +95,7 @@ export function writeInstance(out, k, R, ro, position, po, scale, body) {
  * directions: [[x, y, z] × 2], colors: [[r, g, b] × 2] } in 0..1.
  */
 export function createMeshLayer(gl, mesh) {
-  const program = gl.createProgram();
-  gl.attachShader(program, compile(gl, gl.VERTEX_SHADER, VERTEX));
-  gl.attachShader(program, compile(gl, gl.FRAGMENT_SHADER, FRAGMENT));
-  gl.linkProgram(program);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
-    throw new Error(`mesh program: ${gl.getProgramInfoLog(program)}`);
-  }
+  const program = createProgram(gl, VERTEX, FRAGMENT, 'mesh');
   const loc = (name) => gl.getAttribLocation(program, name);
   const uniform = (name) => gl.getUniformLocation(program, name);
   const uViewProj = uniform('uViewProj');

@@ -1,5 +1,5 @@
 // An orbit camera around a target in a z-up world: yaw about z, pitch above the ground plane,
-// distance from the target. Pure numbers; the sketch turns them into p5's camera().
+// distance from the target. Pure numbers; sceneCamera.js turns them into the view matrix.
 import { orbitAxes } from './fitView.js';
 
 /** Pitch stays this far from straight up/down, where the up vector would be undefined. */

@@ -1,7 +1,8 @@
-// The p5 camera of the scene, driven by an orbit (yaw, pitch, distance) in a z-up world, and
-// the matrices picking needs. p5 flips y in its projection (screen y down, a mirror image of
-// a right-handed world); yScale = −1 undoes that so the world is drawn right-handed, as in
-// the assignment's figures.
+// The camera of the scene, driven by an orbit (yaw, pitch, distance) in a z-up world: the view
+// and projection matrices the line and mesh layers draw with and picking inverts. p5 draws
+// nothing in 3D here (the layers do), so the matrices are gl-matrix's lookAt and perspective,
+// OpenGL's conventions: clip y points up, so the world is drawn right-handed, as in the
+// assignment's figures (p5's own camera flips y, screen y down, which mirrors the world).
 import { mat4 } from 'gl-matrix';
 import { fitOrbit } from './fitView.js';
 import { createOrbit, eyeOf, limitOrbit, orbitBy, panBy, zoomBy } from './orbitCamera.js';
@@ -14,12 +15,28 @@ const NEAR_RANGE = [0.05, 1];
 const FAR_SHARE = 4;
 const FAR = 400;
 
-/** Creates the camera on sketch `p` and makes it current. */
-export function createSceneCamera(p) {
+/** The world's up direction (z up), which the camera keeps upright. */
+const UP = [0, 0, 1];
+
+/**
+ * @typedef {object} CameraMatrices
+ * @property {Float64Array} view world → camera, column-major
+ * @property {Float64Array} viewProj world → clip space (projection · view), column-major
+ * @property {Float64Array} inverse the inverse of viewProj (picking's rays)
+ * @property {number} width canvas width in CSS pixels
+ * @property {number} height canvas height in CSS pixels
+ * @property {number} version increases whenever the matrices change
+ */
+
+/**
+ * Creates the camera of a canvas whose size in CSS pixels `size` reads (p5's `width` and
+ * `height`); the matrices follow the orbit and the size at every `update()`.
+ * @param {{ readonly width: number, readonly height: number }} size
+ */
+export function createSceneCamera(size) {
   const orbit = createOrbit();
-  const cam = p.createCamera();
-  p.setCamera(cam);
-  cam.yScale = -1;
+  const projection = new Float64Array(16);
+  /** @type {CameraMatrices} */
   const matrices = {
     view: new Float64Array(16),
     viewProj: new Float64Array(16),
@@ -36,18 +53,19 @@ export function createSceneCamera(p) {
   let drawn = '';
   function update() {
     const [tx, ty, tz] = orbit.target;
-    const key = `${orbit.yaw},${orbit.pitch},${orbit.distance},${tx},${ty},${tz},${p.width},${p.height}`;
+    const { width, height } = size;
+    const key = `${orbit.yaw},${orbit.pitch},${orbit.distance},${tx},${ty},${tz},${width},${height}`;
     if (key === drawn) return;
     drawn = key;
     matrices.version++;
-    matrices.width = p.width;
-    matrices.height = p.height;
+    matrices.width = width;
+    matrices.height = height;
     const near = Math.min(NEAR_RANGE[1], Math.max(NEAR_RANGE[0], orbit.distance * NEAR_SHARE));
-    cam.perspective(FOV, p.width / p.height, near, Math.max(FAR, orbit.distance * FAR_SHARE));
+    const far = Math.max(FAR, orbit.distance * FAR_SHARE);
+    mat4.perspective(projection, FOV, width / height, near, far);
     eyeOf(orbit, eye);
-    cam.camera(eye[0], eye[1], eye[2], tx, ty, tz, 0, 0, 1);
-    matrices.view.set(cam.cameraMatrix.mat4);
-    mat4.multiply(matrices.viewProj, cam.projMatrix.mat4, cam.cameraMatrix.mat4);
+    mat4.lookAt(matrices.view, eye, orbit.target, UP);
+    mat4.multiply(matrices.viewProj, projection, matrices.view);
     mat4.invert(matrices.inverse, matrices.viewProj);
   }
 
@@ -69,7 +87,7 @@ export function createSceneCamera(p) {
     },
     /** Moves the target in the view plane for a drag of (dx, dy) CSS pixels. */
     panBy(dx, dy) {
-      panBy(orbit, dx, dy, p.height, FOV);
+      panBy(orbit, dx, dy, size.height, FOV);
       movedByUser = true;
       update();
     },
@@ -82,7 +100,7 @@ export function createSceneCamera(p) {
         yaw: orbit.yaw,
         pitch: orbit.pitch,
         fovY: FOV,
-        aspect: p.width / p.height,
+        aspect: size.width / size.height,
       });
       movedByUser = false;
       if (!framing) return false;

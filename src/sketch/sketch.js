@@ -1,5 +1,6 @@
-// The p5 sketch (WEBGL, instance mode). It only orchestrates: draw() advances playback, then
-// shows each layer; pointer and key handlers delegate to the drag controller and the camera.
+// The p5 sketch (WEBGL, instance mode). It only orchestrates: its animation loop (tick)
+// advances playback and the camera and has p5 call draw() when the picture changed; draw()
+// shows each layer. Pointer and key handlers delegate to the drag controller and the camera.
 // The dense frames come from the store; draw() only reads them, and the line batches are
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
@@ -23,7 +24,10 @@ import { createSceneCamera } from './sceneCamera.js';
 import { attachTouchInput } from './touchInput.js';
 
 const BACKGROUND = [248, 249, 250];
-/** p5's ambientLight(120) and two directional lights, for the solid models (meshLayer.js). */
+/**
+ * The lights of the solid models (meshLayer.js): what p5's ambientLight(120) and these two
+ * directionalLight() calls would give.
+ */
 const LIGHTS = {
   ambient: [120 / 255, 120 / 255, 120 / 255],
   directions: [
@@ -35,6 +39,33 @@ const LIGHTS = {
     [90 / 255, 90 / 255, 100 / 255],
   ],
 };
+/**
+ * p5's WebGL context attributes (its setAttributes() reference) with antialiasing on, which p5
+ * leaves off outside Safari; the line layer draws its own soft edges, the models need it.
+ */
+const CONTEXT_ATTRIBUTES = {
+  alpha: true,
+  depth: true,
+  stencil: true,
+  antialias: true,
+  premultipliedAlpha: true,
+  preserveDrawingBuffer: true,
+};
+
+/**
+ * A canvas that already holds an antialiased WebGL2 context, for p5's createCanvas(…, canvas):
+ * a canvas keeps the first context made on it, so p5's own getContext() gets this one. p5 2.4
+ * offers no other way: setAttributes() before createCanvas() fails (the renderer is still
+ * p5's 2D one) and after it makes the WebGL context a second time (100–250 ms of a slow
+ * machine's first frame).
+ * @returns {HTMLCanvasElement}
+ */
+function antialiasedCanvas() {
+  const canvas = document.createElement('canvas');
+  canvas.getContext('webgl2', CONTEXT_ATTRIBUTES);
+  return canvas;
+}
+
 /** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
 const HEIGHT_CHANGE_IGNORED = 120;
 
@@ -94,11 +125,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       p.setup = () => {
         try {
           const size = canvasSize();
-          // The context's attributes are given before the canvas is made: p5's setAttributes()
-          // after createCanvas() makes the WebGL context a second time (100–250 ms of a slow
-          // machine's first frame). p5 merges these with its defaults (WebGL 2 and the rest).
-          p._glAttributes = { antialias: true };
-          p.createCanvas(size.width, size.height, p.WEBGL);
+          p.createCanvas(size.width, size.height, p.WEBGL, antialiasedCanvas());
           p.pixelDensity(Math.min(2, window.devicePixelRatio || 1));
           camera = createSceneCamera(p);
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
