@@ -1,12 +1,15 @@
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
+import { paletteCss } from './build/palette-css.js';
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
   plugins: [
     p5Offline(),
+    // The colours of src/styles/palette.js as CSS custom properties ('virtual:palette.css').
+    paletteCss(),
     // A service worker that precaches the built page, so that after one visit the page, the
     // self-check (its workers and QuickJS's WebAssembly) and the recorder work with the
     // network off, on a course site that sends no cache headers. A new build is offered, never

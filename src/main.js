@@ -2,6 +2,7 @@
 // (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
 // The parts below the sketch (the write-up with KaTeX, its uPlot plots, the self-check and the
 // recorder) are separate chunks, loaded after the sketch's first frame (src/ui/lazy.js).
+import 'virtual:palette.css';
 import './styles/page.css';
 import './styles/app.css';
 import './styles/lazy.css';

@@ -4,24 +4,25 @@
 // that distance and the angle between the two orientations. The store computes the misses
 // (app.keyframeDistances); this layer only draws them, over the models (no depth test), so
 // that a keyframe's model or the moving object never hides its line.
-import { KEYFRAME_MISS_COLOR } from '../state/derived.js';
+import { RAD2DEG } from '../math/angles.js';
+import { parseColor } from '../state/overlays.js';
+import { SKETCH } from '../styles/palette.js';
 import { clearBatch, createLineBatch, pushSegment } from './lineBatch.js';
 
-const DEG = 180 / Math.PI;
 /** A miss shorter than this (world units) and smaller than MIN_ANGLE gets neither line nor tag. */
 const MIN_DISTANCE = 1e-9;
 const MIN_ANGLE = 1e-9;
 const LINE_WIDTH = 2;
 /** The dot at the frame the line ends at (a segment of length 0 is drawn as a square). */
 const DOT_WIDTH = 7;
-const COLOR = [1, 3, 5].map((i) => parseInt(KEYFRAME_MISS_COLOR.slice(i, i + 2), 16) / 255);
+const COLOR = parseColor(SKETCH.misses);
 
 /** Whether a keyframe's miss is large enough to show. */
 const shown = (miss) => miss.distance > MIN_DISTANCE || miss.angle > MIN_ANGLE;
 
 /** The tag of one miss: distance (3 decimals) and angle (1 decimal, degrees). */
 export function missText(miss) {
-  return `${miss.distance.toFixed(3)} · ${(miss.angle * DEG).toFixed(1)}°`;
+  return `${miss.distance.toFixed(3)} · ${(miss.angle * RAD2DEG).toFixed(1)}°`;
 }
 
 /**
@@ -83,7 +84,7 @@ export function createKeyframeMisses(container) {
       while (tags.length < misses.length) {
         const span = document.createElement('span');
         span.className = 'keyframe-label keyframe-miss';
-        span.style.color = KEYFRAME_MISS_COLOR;
+        span.style.color = SKETCH.misses;
         span.style.fontWeight = '400';
         layer.append(span);
         tags.push(span);

@@ -1,15 +1,13 @@
 // What the line layer shows, written into line batches: the path through the dense
 // positions, ghost triads (each frame's R applied to the body axes) and the ground grid.
+import { parseColor } from '../state/overlays.js';
+import { LIGHT } from '../styles/palette.js';
 import { markRewritten, packColor, pushSegment, reserve, SEGMENT_BYTES } from './lineBatch.js';
 
 const FLOATS = SEGMENT_BYTES / 4;
 
-/** Axis colours of the triads: x red, y green, z blue. */
-export const AXIS_COLORS = [
-  [0.86, 0.16, 0.16],
-  [0.12, 0.62, 0.2],
-  [0.15, 0.35, 0.9],
-];
+/** Axis colours of the triads ([r, g, b] in 0..1, the palette's): x red, y green, z blue. */
+export const AXIS_COLORS = [LIGHT.axisX, LIGHT.axisY, LIGHT.axisZ].map(parseColor);
 
 /**
  * Appends the polyline through `positions` (a closed loop also joins the last to the first).

@@ -2,14 +2,17 @@
 // the moving object at the current frame, and each overlay's object in its colour. They are
 // written as instances of meshLayer.js (one draw call for all of them).
 import { INTERPOLATING } from '../math/path.js';
+import { parseColor } from '../state/overlays.js';
 import { frameIndexAt } from '../state/playback.js';
+import { LIGHT, SKETCH } from '../styles/palette.js';
 import { INSTANCE_FLOATS, writeInstance } from './meshLayer.js';
 import { MODEL_SCALE } from './poseModel.js';
 
-export const KEYFRAME_COLOR = [0.99, 0.49, 0.08];
-export const HOVER_COLOR = [1, 0.83, 0.23];
-export const SELECTED_COLOR = [0.91, 0.35, 0.05];
-export const OBJECT_COLOR = [0.66, 0.8, 0.95];
+/** The body colours ([r, g, b] in 0..1) of the palette's keyframe, hovered, selected and object. */
+export const KEYFRAME_COLOR = parseColor(LIGHT.keyframe);
+const HOVER_COLOR = parseColor(SKETCH.hovered);
+const SELECTED_COLOR = parseColor(SKETCH.selected);
+const OBJECT_COLOR = parseColor(SKETCH.object);
 
 /** Grows `instances` (a Float32Array) to hold `count` instances; returns it or a new one. */
 function ensureRoom(instances, count) {

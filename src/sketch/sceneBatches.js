@@ -1,6 +1,8 @@
 // What the line layer draws, rebuilt only when the frames or the overlays change: the path
 // through every dense frame, ghost triads at a subset of frames, and the overlays' paths and
 // ghosts in their own colours. The ground grid is written once.
+import { parseColor } from '../state/overlays.js';
+import { SKETCH } from '../styles/palette.js';
 import { clearBatch, createLineBatch } from './lineBatch.js';
 import {
   ghostStride,
@@ -18,7 +20,8 @@ import {
 export const MAX_GHOSTS = 320;
 /** Most ghosts drawn per overlay. */
 export const MAX_OVERLAY_GHOSTS = 130;
-const PATH_COLOR = [0.2, 0.23, 0.27, 0.9];
+const PATH_COLOR = [...parseColor(SKETCH.path), 0.9];
+const GRID_COLOR = [...parseColor(SKETCH.grid), 0.35];
 const GHOST_SIZE = 0.42;
 
 /** Creates the batches; `grid` is filled now, the others by the rebuild functions. */
@@ -30,7 +33,7 @@ export function createSceneBatches() {
     overlays: createLineBatch(2048),
     ghostStride: 1,
   };
-  writeGrid(batches.grid, { half: 6, step: 1, color: [0.55, 0.58, 0.62, 0.35], width: 1 });
+  writeGrid(batches.grid, { half: 6, step: 1, color: GRID_COLOR, width: 1 });
   writeWorldAxes(batches.grid, { length: 1.5, width: 2 });
   return batches;
 }

@@ -5,6 +5,7 @@
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
+import { SKETCH } from '../styles/palette.js';
 import { attachCanvasInput } from './canvasInput.js';
 import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
@@ -23,7 +24,6 @@ import {
 import { createSceneCamera } from './sceneCamera.js';
 import { attachTouchInput } from './touchInput.js';
 
-const BACKGROUND = [248, 249, 250];
 /**
  * The lights of the solid models (meshLayer.js): what p5's ambientLight(120) and these two
  * directionalLight() calls would give.
@@ -217,7 +217,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         drawnKey = key;
         refreshBatches();
         const t1 = performance.now();
-        p.background(...BACKGROUND);
+        p.background(SKETCH.canvas);
         const density = p.pixelDensity();
         const { viewProj } = camera.matrices;
         lines.draw(batches.grid, viewProj, density);

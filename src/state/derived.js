@@ -17,9 +17,6 @@ import { createRollingMedian } from './rollingMedian.js';
  * @typedef {{ setup: Setup, frames: Frames, compareFrames: Frames | null, ms: number }} Computed
  */
 
-/** The colour of the marks from each keyframe to an approximating path (sketch, legend). */
-export const KEYFRAME_MISS_COLOR = '#9c36b5';
-
 /**
  * @typedef {{ scheme: string, levels: number, misses: import('../math/smoothness.js').KeyframeMiss[],
  *   largestDistance: number, largestAngle: number, largestNearest: number }} KeyframeDistances

@@ -16,6 +16,7 @@ import {
 } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
+import { LIGHT } from '../styles/palette.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
 import {
@@ -30,8 +31,6 @@ import { createUndoStack } from './undoStack.js';
 
 /** Overlay id used by compare mode. */
 export const COMPARE_OVERLAY = 'compare';
-/** Colour of the compare overlay. */
-export const COMPARE_COLOR = '#d6336c';
 
 const DEFAULTS = {
   scheme: 'four-point',
@@ -86,7 +85,7 @@ export function createStore({ preset = 'default' } = {}) {
     if (computed.compareFrames) {
       overlays.set(COMPARE_OVERLAY, {
         frames: computed.compareFrames,
-        color: parseColor(COMPARE_COLOR),
+        color: parseColor(LIGHT.compare),
         label: `Compare: ${SCHEMES.find((x) => x.id === state.compare).label}`,
         closed: state.closed,
       });

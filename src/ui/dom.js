@@ -1,6 +1,7 @@
 // The page's one element builder: text always goes in as text nodes (never innerHTML), and
 // formulas are typeset from the page's own TeX strings by the typesetter the write-up installs
 // (src/ui/page/tex.js, KaTeX), so the sketch's controls use this module without loading KaTeX.
+import { cssProperty, LIGHT } from '../styles/palette.js';
 
 /** A marker for inline math inside `h` children. */
 export const m = (tex) => ({ tex, display: false });
@@ -102,8 +103,17 @@ export function sectionById(id, label) {
   );
 }
 
-/** Reads a CSS custom property of the document (theme colours for canvases). */
-export function cssColor(name, fallback) {
+/** The light palette by CSS custom property ('--compare' → its colour). */
+const LIGHT_BY_PROPERTY = new Map(Object.entries(LIGHT).map(([role, c]) => [cssProperty(role), c]));
+
+/**
+ * The colour a canvas draws for the palette's custom property `name` ('--compare') in the
+ * page's current scheme, or its light colour (src/styles/palette.js) before the stylesheet
+ * applies.
+ * @param {string} name
+ * @returns {string}
+ */
+export function cssColor(name) {
   const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  return value || fallback;
+  return value || LIGHT_BY_PROPERTY.get(name) || '';
 }

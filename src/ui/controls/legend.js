@@ -1,14 +1,16 @@
 // The legend under the sketch: what each colour means, with one entry per overlay and one for
 // the marks of an approximating scheme's misses of the keyframes (app.keyframeDistances).
-import { KEYFRAME_MISS_COLOR } from '../../state/derived.js';
+import { RAD2DEG } from '../../math/angles.js';
 import { SCHEMES } from '../../math/path.js';
+import { LIGHT, SKETCH } from '../../styles/palette.js';
 import { h } from '../dom.js';
 
+/** The sketch's fixed colours, from the palette the sketch draws with. */
 const FIXED = [
-  ['#fd7e14', 'keyframes'],
-  ['#343a40', 'path'],
-  ['#a8ccf2', 'moving object'],
-  ['#c5ccd3', 'ghosts: light triads, x red, y green, z blue'],
+  [LIGHT.keyframe, 'keyframes'],
+  [SKETCH.path, 'path'],
+  [SKETCH.object, 'moving object'],
+  [SKETCH.ghosts, 'ghosts: light triads, x red, y green, z blue'],
 ];
 
 const hex = (rgb) =>
@@ -24,7 +26,7 @@ const hex = (rgb) =>
 export function missesText(distances) {
   if (!distances) return '';
   const label = SCHEMES.find((s) => s.id === distances.scheme)?.label ?? distances.scheme;
-  const deg = (distances.largestAngle * 180) / Math.PI;
+  const deg = distances.largestAngle * RAD2DEG;
   return (
     `${label} misses the keyframes: thin lines from each keyframe to the frame at its time, ` +
     `up to ${distances.largestDistance.toFixed(3)} away and ${deg.toFixed(1)}° turned; the ` +
@@ -50,7 +52,7 @@ export function createLegend(app, container) {
     list.replaceChildren(
       ...FIXED.map(([color, text]) => item(color, text)),
       ...app.overlays.map(([, overlay]) => item(hex(overlay.color), overlay.label)),
-      ...(misses ? [item(KEYFRAME_MISS_COLOR, misses)] : []),
+      ...(misses ? [item(SKETCH.misses, misses)] : []),
     );
   }
   app.subscribe((_, change) => {

@@ -10,11 +10,11 @@ import { makePlot } from './plots.js';
 
 const DEG = 180 / Math.PI;
 const theme = () => ({
-  fg: cssColor('--fg', '#222'),
-  grid: cssColor('--grid', 'rgba(0,0,0,0.1)'),
-  current: cssColor('--current', '#0a5fbf'),
-  compare: cssColor('--compare', '#c0392b'),
-  warn: cssColor('--warn', '#b35c00'),
+  fg: cssColor('--fg'),
+  grid: cssColor('--grid'),
+  current: cssColor('--current'),
+  compare: cssColor('--compare'),
+  warn: cssColor('--warn'),
 });
 
 /**

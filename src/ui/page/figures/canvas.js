@@ -5,18 +5,14 @@ import { cssColor } from '../../dom.js';
 /** The theme colours the figures draw with, read from the page's CSS. */
 export function figureColours() {
   return {
-    fg: cssColor('--fg', '#222'),
-    muted: cssColor('--muted', '#666'),
-    grid: cssColor('--grid', 'rgba(0,0,0,0.15)'),
-    current: cssColor('--current', '#0a5fbf'),
-    compare: cssColor('--compare', '#c0392b'),
-    warn: cssColor('--warn', '#a35200'),
-    keyframe: cssColor('--keyframe', '#e08a00'),
-    axes: [
-      cssColor('--axis-x', '#d33'),
-      cssColor('--axis-y', '#2a2'),
-      cssColor('--axis-z', '#36f'),
-    ],
+    fg: cssColor('--fg'),
+    muted: cssColor('--muted'),
+    grid: cssColor('--grid'),
+    current: cssColor('--current'),
+    compare: cssColor('--compare'),
+    warn: cssColor('--warn'),
+    keyframe: cssColor('--keyframe'),
+    axes: [cssColor('--axis-x'), cssColor('--axis-y'), cssColor('--axis-z')],
   };
 }
 

@@ -131,10 +131,10 @@ export function createDirectR() {
       const ctx = canvas.getContext('2d');
       ctx.clearRect(0, 0, canvas.width, canvas.height);
       const colours = {
-        fg: cssColor('--fg', '#222'),
-        x: cssColor('--axis-x', '#d33'),
-        y: cssColor('--axis-y', '#2a2'),
-        z: cssColor('--axis-z', '#36f'),
+        fg: cssColor('--fg'),
+        x: cssColor('--axis-x'),
+        y: cssColor('--axis-y'),
+        z: cssColor('--axis-z'),
       };
       drawCube(ctx, M, 110, 120, 48, colours);
       drawCube(ctx, Q, 330, 120, 48, colours);

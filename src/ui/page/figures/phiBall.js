@@ -73,8 +73,8 @@ export function createPhiBall() {
       const [u, v, d] = project(x, y, z, yaw, pitch);
       return [c + u * scale, c - v * scale, d];
     };
-    const fg = cssColor('--fg', '#222');
-    const grid = cssColor('--grid', 'rgba(0,0,0,0.15)');
+    const fg = cssColor('--fg');
+    const grid = cssColor('--grid');
 
     // The sphere θ = π and three great circles.
     ctx.strokeStyle = fg;
@@ -98,9 +98,9 @@ export function createPhiBall() {
     }
     // Axes.
     const axes = [
-      ['x', [1, 0, 0], cssColor('--axis-x', '#d33')],
-      ['y', [0, 1, 0], cssColor('--axis-y', '#2a2')],
-      ['z', [0, 0, 1], cssColor('--axis-z', '#36f')],
+      ['x', [1, 0, 0], cssColor('--axis-x')],
+      ['y', [0, 1, 0], cssColor('--axis-y')],
+      ['z', [0, 0, 1], cssColor('--axis-z')],
     ];
     ctx.font = '12px system-ui, sans-serif';
     for (const [name, dir, colour] of axes) {
@@ -142,11 +142,11 @@ export function createPhiBall() {
       ctx.setLineDash([]);
       ctx.globalAlpha = 1;
     };
-    if (data.compare) drawPath(data.compare, cssColor('--compare', '#c0392b'), 1.5);
-    drawPath(data.current, cssColor('--current', '#0a5fbf'), 2);
+    if (data.compare) drawPath(data.compare, cssColor('--compare'), 1.5);
+    drawPath(data.current, cssColor('--current'), 2);
 
     // Keyframes: filled discs with their numbers.
-    ctx.fillStyle = cssColor('--keyframe', '#e08a00');
+    ctx.fillStyle = cssColor('--keyframe');
     ctx.strokeStyle = fg;
     data.keyframePhi.forEach((p, k) => {
       const [sx, sy] = toScreen(p[0], p[1], p[2]);
@@ -156,7 +156,7 @@ export function createPhiBall() {
       ctx.stroke();
       ctx.fillStyle = fg;
       ctx.fillText(String(k + 1), sx + 7, sy + 4);
-      ctx.fillStyle = cssColor('--keyframe', '#e08a00');
+      ctx.fillStyle = cssColor('--keyframe');
     });
   };
 
@@ -172,7 +172,7 @@ export function createPhiBall() {
     const i = Math.min(frame, phi.length / 3 - 1);
     if (i >= 0) {
       const [sx, sy] = toScreen(phi[i * 3], phi[i * 3 + 1], phi[i * 3 + 2]);
-      ctx.strokeStyle = cssColor('--current', '#0a5fbf');
+      ctx.strokeStyle = cssColor('--current');
       ctx.lineWidth = 2.5;
       ctx.beginPath();
       ctx.arc(sx, sy, 7, 0, 2 * Math.PI);

@@ -13,11 +13,11 @@ const DEG = 180 / Math.PI;
 /** Theme colours, re-read when the system theme changes. */
 function readTheme() {
   return {
-    fg: cssColor('--fg', '#222'),
-    grid: cssColor('--grid', 'rgba(0,0,0,0.1)'),
-    current: cssColor('--current', '#0a5fbf'),
-    compare: cssColor('--compare', '#c0392b'),
-    warn: cssColor('--warn', '#b35c00'),
+    fg: cssColor('--fg'),
+    grid: cssColor('--grid'),
+    current: cssColor('--current'),
+    compare: cssColor('--compare'),
+    warn: cssColor('--warn'),
   };
 }
 

@@ -1,0 +1,77 @@
+import { describe, expect, it } from 'vitest';
+import { parseColor } from '../../src/state/overlays.js';
+import { cssProperty, DARK, LIGHT, paletteCss, SKETCH } from '../../src/styles/palette.js';
+
+/** WCAG 2 relative luminance of '#rrggbb'. */
+function luminance(hex) {
+  const [r, g, b] = parseColor(hex).map((c) =>
+    c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4,
+  );
+  return 0.2126 * r + 0.7152 * g + 0.0722 * b;
+}
+
+/** WCAG 2 contrast ratio of two '#rrggbb' colours (1 to 21). */
+function contrast(a, b) {
+  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
+const SCHEMES = { light: LIGHT, dark: { ...LIGHT, ...DARK } };
+/** Roles drawn as text (4.5:1) and as lines or marks (3:1) on the page background. */
+const TEXT = ['fg', 'muted', 'link', 'warn', 'errorFg'];
+const MARKS = ['current', 'compare', 'axisX', 'axisY', 'axisZ'];
+
+describe('the palette', () => {
+  for (const [scheme, colors] of Object.entries(SCHEMES)) {
+    it(`gives text 4.5:1 against the ${scheme} page`, () => {
+      for (const role of TEXT) expect(contrast(colors[role], colors.bg), role).toBeGreaterThan(4.5);
+    });
+
+    it(`gives the plots' lines and the axes 3:1 against the ${scheme} page`, () => {
+      for (const role of MARKS) expect(contrast(colors[role], colors.bg), role).toBeGreaterThan(3);
+    });
+  }
+
+  it('has one compare colour in both schemes, which the sketch draws on its stage', () => {
+    expect(DARK).not.toHaveProperty('compare');
+    expect(contrast(LIGHT.compare, SKETCH.canvas)).toBeGreaterThan(3);
+  });
+
+  it('gives the marks of the sketch 3:1 against its canvas', () => {
+    for (const role of ['path', 'misses', 'selected']) {
+      expect(contrast(SKETCH[role], SKETCH.canvas), role).toBeGreaterThan(3);
+    }
+  });
+
+  it('gives every dark role a light one', () => {
+    for (const role of Object.keys(DARK)) expect(LIGHT).toHaveProperty(role);
+  });
+});
+
+describe('cssProperty', () => {
+  it('names a role as a CSS custom property in kebab case', () => {
+    expect(cssProperty('compare')).toBe('--compare');
+    expect(cssProperty('errorBg')).toBe('--error-bg');
+    expect(cssProperty('axisX')).toBe('--axis-x');
+  });
+});
+
+describe('paletteCss', () => {
+  const css = paletteCss();
+  const [light, dark] = css.split('@media (prefers-color-scheme: dark)');
+
+  it('declares every light role on :root and every dark role under the dark scheme', () => {
+    for (const [role, color] of Object.entries(LIGHT)) {
+      expect(light).toContain(`${cssProperty(role)}: ${color};`);
+    }
+    for (const [role, color] of Object.entries(DARK)) {
+      expect(dark).toContain(`${cssProperty(role)}: ${color};`);
+    }
+  });
+
+  it("keeps the sketch's stage light in both schemes", () => {
+    expect(light).toContain(`--stage-bg: ${LIGHT.bg};`);
+    expect(light).toContain(`--stage-fg: ${LIGHT.fg};`);
+    expect(dark).not.toContain('--stage-');
+  });
+});
