@@ -4,6 +4,8 @@
 // [ and ] select the previous or next keyframe, arrow keys nudge the selected one.
 import { nearestRotation } from '../math/rotation.js';
 import { nudge } from './keyNudge.js';
+
+/** @typedef {import('./keyframeDrag.js').DragMode} DragMode */
 import { intervalOfFrame, nearestFrameOnScreen } from './pathPick.js';
 
 /** Radians of zoom per wheel pixel (as a factor exp(deltaY · ZOOM_RATE)). */
@@ -14,10 +16,20 @@ const PATH_PICK_RADIUS = 10;
 /**
  * Listens on `canvas`. `getDragMode()` is 'move' or 'turn' (Shift swaps them).
  * Returns { get orbiting } for the cursor.
+ * @param {HTMLCanvasElement} canvas
+ * @param {{ store: import('../state/appHandle.js').Store,
+ *   camera: import('./sceneCamera.js').SceneCamera,
+ *   drag: import('./keyframeDrag.js').KeyframeDrag, getDragMode: () => DragMode,
+ *   say?: (text: string, kind?: string) => void }} parts
  */
 export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, say }) {
+  /** @type {{ x: number, y: number } | null} */
   let orbiting = null;
 
+  /**
+   * @param {MouseEvent} event
+   * @returns {[number, number]}
+   */
   const pointerPosition = (event) => {
     const rect = canvas.getBoundingClientRect();
     return [event.clientX - rect.left, event.clientY - rect.top];
@@ -32,8 +44,10 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
   }
 
   // Touches are handled by touchInput.js (drag, orbit, pinch, long press).
+  /** @param {PointerEvent} event */
   const isTouch = (event) => event.pointerType === 'touch';
 
+  /** @param {PointerEvent} event */
   function handlePointerDown(event) {
     if (event.button !== 0 || isTouch(event)) return;
     canvas.focus({ preventScroll: true });
@@ -45,6 +59,7 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
     event.preventDefault();
   }
 
+  /** @param {PointerEvent} event */
   function handlePointerMove(event) {
     if (isTouch(event)) return;
     const [x, y] = pointerPosition(event);
@@ -56,6 +71,7 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
     updateCursor();
   }
 
+  /** @param {PointerEvent} event */
   function handlePointerUp(event) {
     if (isTouch(event)) return;
     drag.stopDragging();
@@ -65,12 +81,16 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
     updateCursor();
   }
 
+  /** @param {WheelEvent} event */
   function handleWheel(event) {
     event.preventDefault();
     camera.zoomBy(Math.exp(Math.max(-1, Math.min(1, event.deltaY * ZOOM_RATE))));
   }
 
-  /** A double-click on the path inserts a keyframe there, in the interval it falls in. */
+  /**
+   * A double-click on the path inserts a keyframe there, in the interval it falls in.
+   * @param {MouseEvent} event
+   */
   function handleDoubleClick(event) {
     const [x, y] = pointerPosition(event);
     if (drag.keyframeAt(x, y) >= 0) return;
@@ -85,10 +105,11 @@ export function attachCanvasInput(canvas, { store, camera, drag, getDragMode, sa
       store.insertKeyframe(after, { position: Array.from(positions[k]), rotation });
       say?.(`Added keyframe ${after + 2} on the path.`);
     } catch (err) {
-      say?.(err.message, 'error');
+      say?.(err instanceof Error ? err.message : String(err), 'error');
     }
   }
 
+  /** @param {KeyboardEvent} event */
   function handleKey(event) {
     if (event.ctrlKey || event.metaKey || event.altKey) return;
     if (event.key === '[' || event.key === ']') {

@@ -14,6 +14,9 @@ export const MAX_HEIGHT_PER_WIDTH = 1.1;
 /**
  * The canvas's { width, height } in CSS pixels for a container `containerWidth` wide in a
  * window `windowHeight` high: 1200 × 540 on a 1280 × 900 desktop, 374 × 411 on a 390 × 844 phone.
+ * @param {number} containerWidth
+ * @param {number} windowHeight
+ * @returns {{ width: number, height: number }}
  */
 export function canvasSizeFor(containerWidth, windowHeight) {
   const width = Math.max(MIN_WIDTH, Math.floor(containerWidth));

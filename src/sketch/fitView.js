@@ -12,7 +12,12 @@ export const FIT_FILL = 0.86;
 /** World radius kept around every point: keyframe models reach about this far. */
 export const FIT_PADDING = 0.8;
 
-/** The camera's forward, right and up unit vectors for an orbit's yaw and pitch (z up). */
+/**
+ * The camera's forward, right and up unit vectors for an orbit's yaw and pitch (z up).
+ * @param {number} yaw
+ * @param {number} pitch
+ * @returns {{ forward: number[], right: number[], up: number[] }}
+ */
 export function orbitAxes(yaw, pitch) {
   const cp = Math.cos(pitch);
   const forward = [-cp * Math.cos(yaw), -cp * Math.sin(yaw), -Math.sin(pitch)];
@@ -32,6 +37,11 @@ export function orbitAxes(yaw, pitch) {
  * points) for an orbit of `yaw`, `pitch`, a vertical field of view `fovY` (radians) and
  * `aspect` = width / height. `padding` is a world radius kept around each point, `fill` the
  * share of the picture they may use. Null when there is no point.
+ * @param {ArrayLike<number>} data
+ * @param {number} count
+ * @param {{ yaw: number, pitch: number, fovY: number, aspect: number, padding?: number,
+ *   fill?: number }} view
+ * @returns {{ target: number[], distance: number } | null}
  */
 export function fitOrbit(
   data,

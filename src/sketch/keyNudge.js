@@ -8,11 +8,17 @@ export const NUDGE_STEP = 0.1;
 /** Degrees one Shift+arrow press turns a keyframe. */
 export const NUDGE_DEGREES = 5;
 
+/** @type {Record<string, [number, number]>} */
 const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
 /**
  * The change { position } or { rotation } that key `key` (with `shift`) makes to keyframe
  * `kf` seen through the view matrix `view`, or null when the key is not an arrow.
+ * @param {import('../math/types.js').Keyframe} kf
+ * @param {string} key
+ * @param {boolean} shift
+ * @param {import('./picking.js').Mat4} view
+ * @returns {{ position: number[] } | { rotation: number[] } | null}
  */
 export function nudge(kf, key, shift, view) {
   const step = ARROWS[key];
@@ -25,6 +31,9 @@ export function nudge(kf, key, shift, view) {
     return { rotation: Array.from(multiply(Q, kf.rotation)) };
   }
   return {
-    position: kf.position.map((x, k) => x + NUDGE_STEP * (step[0] * right[k] + step[1] * up[k])),
+    position: Array.from(
+      kf.position,
+      (x, k) => x + NUDGE_STEP * (step[0] * right[k] + step[1] * up[k]),
+    ),
   };
 }

@@ -12,6 +12,12 @@ import {
 } from './picking.js';
 import { multiply } from '../math/rotation.js';
 
+/**
+ * @typedef {import('./picking.js').Vec3} Vec3
+ * @typedef {'move' | 'turn'} DragMode
+ * @typedef {ReturnType<typeof createKeyframeDrag>} KeyframeDrag
+ */
+
 /** Smallest pick radius around a keyframe's centre, CSS pixels. */
 const MIN_PICK_RADIUS = 14;
 /** World radius of a keyframe for picking (about half the plane's length). */
@@ -22,28 +28,48 @@ const TRACKBALL_RADIUS = 90;
 /**
  * Creates the drag controller for `store` seen through `camera` (sceneCamera).
  * `isPickable()` says whether keyframes can be grabbed (they are hidden otherwise).
+ * @param {import('../state/appHandle.js').Store} store
+ * @param {import('./sceneCamera.js').SceneCamera} camera
+ * @param {{ isPickable?: () => boolean }} [options]
  */
 export function createKeyframeDrag(store, camera, { isPickable = () => true } = {}) {
+  /**
+   * @type {{ mode: DragMode, index: number, normal: number[], dragOffset: number[],
+   *   startRotation: import('../math/types.js').Mat3, centre: ArrayLike<number>,
+   *   startVector: number[] } | null}
+   */
   let dragging = null;
   let hovered = -1;
 
-  /** Keyframe i's centre in CSS pixels, [x, y, depth], or null when behind the camera. */
+  /**
+   * Keyframe i's centre in CSS pixels, [x, y, depth], or null when behind the camera.
+   * @param {ArrayLike<number>} position
+   */
   function screenPosition(position) {
     const { viewProj, width, height } = camera.matrices;
     return projectToScreen(viewProj, position, width, height, [0, 0, 0]);
   }
 
+  /**
+   * The pick radius, CSS pixels, of a keyframe at `position` drawn at `centre`.
+   * @param {ArrayLike<number>} position
+   * @param {ArrayLike<number> | null} centre
+   */
   function pickRadius(position, centre) {
     if (!centre) return 0;
     const { view } = camera.matrices;
     // Camera right in world space: the first row of the view rotation.
     const right = [view[0], view[4], view[8]];
-    const edge = position.map((x, k) => x + PICK_WORLD_RADIUS * right[k]);
+    const edge = Array.from(position, (x, k) => x + PICK_WORLD_RADIUS * right[k]);
     const e = screenPosition(edge);
     return e ? Math.max(MIN_PICK_RADIUS, Math.hypot(e[0] - centre[0], e[1] - centre[1])) : 0;
   }
 
-  /** Index of the keyframe under CSS pixel (x, y), or −1. */
+  /**
+   * Index of the keyframe under CSS pixel (x, y), or −1.
+   * @param {number} x
+   * @param {number} y
+   */
   function keyframeAt(x, y) {
     if (!isPickable()) return -1;
     const keyframes = store.keyframes;
@@ -65,11 +91,16 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
     keyframeAt,
     screenPosition,
 
-    /** Updates the hovered keyframe for a pointer at (x, y); returns its index or −1. */
+    /**
+     * Updates the hovered keyframe for a pointer at (x, y); returns its index or −1.
+     * @param {number} x
+     * @param {number} y
+     */
     handleHover(x, y) {
       hovered = dragging ? dragging.index : keyframeAt(x, y);
       return hovered;
     },
+    /** Forgets the hovered keyframe unless one is being dragged. */
     clearHover() {
       if (!dragging) hovered = -1;
     },
@@ -77,6 +108,9 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
     /**
      * Grabs the keyframe under (x, y), if any, to move it (mode 'move') or turn it ('turn').
      * Returns true when a keyframe was grabbed (the camera must then stay still).
+     * @param {number} x
+     * @param {number} y
+     * @param {DragMode} mode
      */
     handlePress(x, y, mode) {
       const index = keyframeAt(x, y);
@@ -92,11 +126,12 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
       );
       const hit = intersectRayPlane(ray, kf.position, normal) ?? kf.position;
       const centre = screenPosition(kf.position);
+      if (!centre) return false;
       dragging = {
         mode,
         index,
         normal,
-        dragOffset: kf.position.map((v, k) => v - hit[k]),
+        dragOffset: Array.from(kf.position, (v, k) => v - hit[k]),
         startRotation: kf.rotation,
         centre,
         startVector: trackballVector(x, y, centre[0], centre[1], TRACKBALL_RADIUS),
@@ -107,7 +142,11 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
       return true;
     },
 
-    /** Moves or turns the grabbed keyframe for the pointer now at (x, y). */
+    /**
+     * Moves or turns the grabbed keyframe for the pointer now at (x, y).
+     * @param {number} x
+     * @param {number} y
+     */
     handleDrag(x, y) {
       if (!dragging) return;
       // The store dropped the gesture (another tab's change replaced the keyframes; undo):
@@ -129,7 +168,8 @@ export function createKeyframeDrag(store, camera, { isPickable = () => true } = 
       const kf = store.keyframes[index];
       const hit = intersectRayPlane(ray, kf.position, dragging.normal);
       if (!hit) return;
-      const position = hit.map((v, k) => v + dragging.dragOffset[k]);
+      const { dragOffset } = dragging;
+      const position = hit.map((v, k) => v + dragOffset[k]);
       try {
         store.updateKeyframe(index, { position });
       } catch {

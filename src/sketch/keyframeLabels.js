@@ -1,12 +1,16 @@
 // Keyframe numbers over the canvas (HTML, so they stay sharp and match the keyframe table),
 // moved only when the keyframes, the camera or the canvas size change.
 
-/** Creates the labels in `container` (which must be positioned); returns { update }. */
+/**
+ * Creates the labels in `container` (which must be positioned); returns { update }.
+ * @param {HTMLElement} container
+ */
 export function createKeyframeLabels(container) {
   const layer = document.createElement('div');
   layer.className = 'keyframe-labels';
   layer.setAttribute('aria-hidden', 'true');
   container.append(layer);
+  /** @type {HTMLSpanElement[]} */
   const labels = [];
   let key = '';
 
@@ -14,6 +18,9 @@ export function createKeyframeLabels(container) {
     /**
      * Places label i at the i-th of `positionsNow()` ([x, y] in CSS pixels, or null to hide
      * it). `version` identifies the inputs; nothing is done when it has not changed.
+     * @param {string} version
+     * @param {() => (ArrayLike<number> | null)[]} positionsNow
+     * @param {number} selected the selected keyframe's index, or −1
      */
     update(version, positionsNow, selected) {
       if (version === key) return;

@@ -17,10 +17,22 @@ const LINE_WIDTH = 2;
 const DOT_WIDTH = 7;
 const COLOR = parseColor(SKETCH.misses);
 
-/** Whether a keyframe's miss is large enough to show. */
+/**
+ * @typedef {import('../math/smoothness.js').KeyframeMiss} KeyframeMiss
+ * @typedef {import('../state/derived.js').KeyframeDistances} KeyframeDistances
+ */
+
+/**
+ * Whether a keyframe's miss is large enough to show.
+ * @param {{ distance: number, angle: number }} miss
+ */
 const shown = (miss) => miss.distance > MIN_DISTANCE || miss.angle > MIN_ANGLE;
 
-/** The tag of one miss: distance (3 decimals) and angle (1 decimal, degrees). */
+/**
+ * The tag of one miss: distance (3 decimals) and angle (1 decimal, degrees).
+ * @param {{ distance: number, angle: number }} miss
+ * @returns {string}
+ */
 export function missText(miss) {
   return `${miss.distance.toFixed(3)} · ${(miss.angle * RAD2DEG).toFixed(1)}°`;
 }
@@ -30,8 +42,10 @@ export function missText(miss) {
  * large enough to see, the segment from the keyframe's position to the frame at its time.
  * with a dot at that frame. Returns the number of keyframes marked.
  * @param {ReturnType<typeof createLineBatch>} batch
- * @param {{ misses: { point: number[], distance: number, angle: number }[] } | null} distances
+ * @param {{ misses: { index: number, point: ArrayLike<number>, distance: number,
+ *   angle: number }[] } | null} distances
  * @param {{ position: ArrayLike<number> }[]} keyframes
+ * @returns {number}
  */
 export function writeKeyframeMisses(batch, distances, keyframes) {
   if (!distances) return 0;
@@ -52,6 +66,7 @@ export function writeKeyframeMisses(batch, distances, keyframes) {
  * Creates the layer: its line batch and its tags over the canvas in `container` (which must be
  * positioned). Returns { batch, rebuild(store), draw(lines, gl, viewProj, density),
  * place(version, screenPosition, visible) }.
+ * @param {HTMLElement} container
  */
 export function createKeyframeMisses(container) {
   const batch = createLineBatch(32);
@@ -59,14 +74,23 @@ export function createKeyframeMisses(container) {
   layer.className = 'keyframe-labels keyframe-misses';
   layer.setAttribute('aria-hidden', 'true');
   container.append(layer);
+  /** @type {HTMLSpanElement[]} */
   const tags = [];
+  /** @type {KeyframeDistances | null} */
   let distances = null;
+  /** @type {import('../math/types.js').Keyframe[]} */
   let keyframes = [];
   let key = '';
 
   return {
     batch,
-    /** Draws the lines with the line layer `lines` over everything drawn so far. */
+    /**
+     * Draws the lines with the line layer `lines` over everything drawn so far.
+     * @param {ReturnType<typeof import('./lineLayer.js').createLineLayer>} lines
+     * @param {WebGLRenderingContext | WebGL2RenderingContext} gl
+     * @param {ArrayLike<number>} viewProj
+     * @param {number} density
+     */
     draw(lines, gl, viewProj, density) {
       if (batch.count === 0) return;
       const depth = gl.isEnabled(gl.DEPTH_TEST);
@@ -74,7 +98,10 @@ export function createKeyframeMisses(container) {
       lines.draw(batch, viewProj, density);
       if (depth) gl.enable(gl.DEPTH_TEST);
     },
-    /** Rewrites the lines and tag texts from the store's current misses. */
+    /**
+     * Rewrites the lines and tag texts from the store's current misses.
+     * @param {import('../state/appHandle.js').Store} store
+     */
     rebuild(store) {
       distances = store.keyframeDistances;
       keyframes = store.keyframes;
@@ -99,6 +126,9 @@ export function createKeyframeMisses(container) {
     /**
      * Places each tag below its keyframe; `screenPosition(point)` gives [x, y] CSS pixels or
      * null. `version` identifies the camera and frames: nothing is done when it has not changed.
+     * @param {string} version
+     * @param {(point: ArrayLike<number>) => ArrayLike<number> | null} screenPosition
+     * @param {boolean} visible
      */
     place(version, screenPosition, visible) {
       if (version === key) return;

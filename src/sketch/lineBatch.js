@@ -10,8 +10,26 @@ const packBytes = new Uint8Array(4);
 const packWord = new Uint32Array(packBytes.buffer);
 
 /**
+ * @typedef {object} LineBatch
+ * @property {number} count segments written
+ * @property {number} capacity segments there is room for
+ * @property {ArrayBuffer} buffer the segments, SEGMENT_BYTES each
+ * @property {Float32Array} f32 `buffer` as floats (ends and width)
+ * @property {Uint8Array} u8 `buffer` as bytes (what is uploaded)
+ * @property {Uint32Array} u32 `buffer` as words (the packed colours)
+ * @property {number} version increases when the batch is rewritten from its start
+ * @property {[number, number] | null} dirty segments rewritten in place since the last
+ *   upload, [from, to], or null (lineLayer.js)
+ */
+
+/**
  * The colour (r, g, b, a) in 0..1 as the 4 bytes the layer reads (premultiplied by alpha),
  * packed into one 32-bit word in the platform's byte order.
+ * @param {number} r
+ * @param {number} g
+ * @param {number} b
+ * @param {number} a
+ * @returns {number}
  */
 export function packColor(r, g, b, a) {
   packBytes[0] = Math.round(r * a * 255);
@@ -21,45 +39,58 @@ export function packColor(r, g, b, a) {
   return packWord[0];
 }
 
-/** Creates an empty batch with room for `capacity` segments (it grows when needed). */
-export function createLineBatch(capacity = 1024) {
-  const batch = {
-    count: 0,
-    capacity: 0,
-    buffer: null,
-    f32: null,
-    u8: null,
-    u32: null,
-    version: 0,
-    /** Segments rewritten in place since the last upload, [from, to], or null (lineLayer.js). */
-    dirty: null,
+/**
+ * The memory of `capacity` segments and its three views.
+ * @param {number} capacity
+ */
+function allocate(capacity) {
+  const buffer = new ArrayBuffer(capacity * SEGMENT_BYTES);
+  return {
+    capacity,
+    buffer,
+    u8: new Uint8Array(buffer),
+    f32: new Float32Array(buffer),
+    u32: new Uint32Array(buffer),
   };
-  reserve(batch, capacity);
-  return batch;
 }
 
-/** Makes room for at least `capacity` segments, keeping the ones written. */
+/**
+ * Creates an empty batch with room for `capacity` segments (it grows when needed).
+ * @param {number} [capacity]
+ * @returns {LineBatch}
+ */
+export function createLineBatch(capacity = 1024) {
+  return { count: 0, version: 0, dirty: null, ...allocate(capacity) };
+}
+
+/**
+ * Makes room for at least `capacity` segments, keeping the ones written.
+ * @param {LineBatch} batch
+ * @param {number} capacity
+ */
 export function reserve(batch, capacity) {
   if (capacity <= batch.capacity) return;
-  const size = Math.max(capacity, batch.capacity * 2);
-  const buffer = new ArrayBuffer(size * SEGMENT_BYTES);
-  const u8 = new Uint8Array(buffer);
-  if (batch.u8) u8.set(batch.u8.subarray(0, batch.count * SEGMENT_BYTES));
-  batch.buffer = buffer;
-  batch.u8 = u8;
-  batch.f32 = new Float32Array(buffer);
-  batch.u32 = new Uint32Array(buffer);
-  batch.capacity = size;
+  const grown = allocate(Math.max(capacity, batch.capacity * 2));
+  grown.u8.set(batch.u8.subarray(0, batch.count * SEGMENT_BYTES));
+  Object.assign(batch, grown);
 }
 
-/** Forgets every segment (the memory stays). */
+/**
+ * Forgets every segment (the memory stays).
+ * @param {LineBatch} batch
+ */
 export function clearBatch(batch) {
   batch.count = 0;
   batch.version++;
   batch.dirty = null;
 }
 
-/** Records that segments from … to were rewritten in place: only they are uploaded again. */
+/**
+ * Records that segments from … to were rewritten in place: only they are uploaded again.
+ * @param {LineBatch} batch
+ * @param {number} from
+ * @param {number} to
+ */
 export function markRewritten(batch, from, to) {
   const d = batch.dirty;
   batch.dirty = d ? [Math.min(d[0], from), Math.max(d[1], to)] : [from, to];
@@ -68,6 +99,18 @@ export function markRewritten(batch, from, to) {
 /**
  * Appends the segment a→b, `width` CSS pixels wide, colour (r, g, b, a) in 0..1.
  * Colours are stored premultiplied by alpha, as p5's canvas expects.
+ * @param {LineBatch} batch
+ * @param {number} ax
+ * @param {number} ay
+ * @param {number} az
+ * @param {number} bx
+ * @param {number} by
+ * @param {number} bz
+ * @param {number} width
+ * @param {number} r
+ * @param {number} g
+ * @param {number} b
+ * @param {number} a
  */
 export function pushSegment(batch, ax, ay, az, bx, by, bz, width, r, g, b, a) {
   if (batch.count === batch.capacity) reserve(batch, batch.count + 1);

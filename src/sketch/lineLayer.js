@@ -6,6 +6,8 @@
 import { createProgram } from './glProgram.js';
 import { SEGMENT_BYTES } from './lineBatch.js';
 
+/** @typedef {import('./lineBatch.js').LineBatch} LineBatch */
+
 const VERTEX = `#version 300 es
 in vec2 aCorner;      // x: 0 at the start, 1 at the end; y: -1 or +1 across the line
 in vec3 aStart;
@@ -56,12 +58,18 @@ void main() {
 /**
  * Creates the layer on a WebGL2 context. Returns { draw(batch, viewProj, density) }:
  * uploads the batch when its version changed since the last draw, then draws it.
+ * @param {WebGL2RenderingContext | WebGLRenderingContext} context p5's drawingContext
  */
-export function createLineLayer(gl) {
-  if (typeof WebGL2RenderingContext === 'undefined' || !(gl instanceof WebGL2RenderingContext)) {
+export function createLineLayer(context) {
+  if (
+    typeof WebGL2RenderingContext === 'undefined' ||
+    !(context instanceof WebGL2RenderingContext)
+  ) {
     throw new Error('the line layer needs a WebGL2 context');
   }
+  const gl = context;
   const program = createProgram(gl, VERTEX, FRAGMENT, 'line');
+  /** @param {string} name */
   const loc = (name) => gl.getAttribLocation(program, name);
   const uViewProj = gl.getUniformLocation(program, 'uViewProj');
   const uViewport = gl.getUniformLocation(program, 'uViewport');
@@ -73,7 +81,9 @@ export function createLineLayer(gl) {
   const viewProj32 = new Float32Array(16);
 
   // One vertex array and instance buffer per batch, created on first use.
+  /** @type {WeakMap<LineBatch, { vao: WebGLVertexArrayObject, buffer: WebGLBuffer, version: number, capacity: number }>} */
   const slots = new WeakMap();
+  /** @param {LineBatch} batch */
   function slotFor(batch) {
     let slot = slots.get(batch);
     if (slot) return slot;
@@ -84,6 +94,13 @@ export function createLineLayer(gl) {
     gl.enableVertexAttribArray(loc('aCorner'));
     gl.vertexAttribPointer(loc('aCorner'), 2, gl.FLOAT, false, 0, 0);
     gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+    /**
+     * @param {string} name
+     * @param {number} size
+     * @param {number} type
+     * @param {boolean} normalized
+     * @param {number} offset
+     */
     const attrib = (name, size, type, normalized, offset) => {
       const l = loc(name);
       gl.enableVertexAttribArray(l);
@@ -101,7 +118,12 @@ export function createLineLayer(gl) {
   }
 
   return {
-    /** Draws `batch` with the camera's projection · view matrix (column-major). */
+    /**
+     * Draws `batch` with the camera's projection · view matrix (column-major).
+     * @param {LineBatch} batch
+     * @param {ArrayLike<number>} viewProj
+     * @param {number} [density] drawing-buffer pixels per CSS pixel
+     */
     draw(batch, viewProj, density = 1) {
       if (batch.count === 0) return;
       const slot = slotFor(batch);

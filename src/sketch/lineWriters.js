@@ -6,12 +6,30 @@ import { markRewritten, packColor, pushSegment, reserve, SEGMENT_BYTES } from '.
 
 const FLOATS = SEGMENT_BYTES / 4;
 
+/**
+ * @typedef {import('./lineBatch.js').LineBatch} LineBatch
+ * @typedef {ArrayLike<number>} Vec3 [x, y, z]
+ * @typedef {object} PathStyle
+ * @property {number[]} color [r, g, b, a] in 0..1
+ * @property {number} width CSS pixels
+ * @property {boolean} [closed] whether the last frame joins the first
+ * @typedef {object} TriadStyle
+ * @property {number} [stride] a triad at every stride-th frame
+ * @property {number} size the length of a unit column, world units
+ * @property {number} width CSS pixels
+ * @property {number} alpha 0..1
+ * @property {number} [tint] mixes each colour toward white (0 = pure, 1 = white)
+ * @property {ArrayLike<number> | null} [color] one [r, g, b] for all three axes
+ */
+
 /** Axis colours of the triads ([r, g, b] in 0..1, the palette's): x red, y green, z blue. */
 export const AXIS_COLORS = [LIGHT.axisX, LIGHT.axisY, LIGHT.axisZ].map(parseColor);
 
 /**
  * Appends the polyline through `positions` (a closed loop also joins the last to the first).
- * `color` is [r, g, b, a] in 0..1.
+ * @param {LineBatch} batch
+ * @param {Vec3[]} positions
+ * @param {PathStyle} style
  */
 export function writePath(batch, positions, { color, width, closed = false }) {
   const n = positions.length;
@@ -30,6 +48,11 @@ export function writePath(batch, positions, { color, width, closed = false }) {
  * 1 (every frame) when they fit, else the smallest power of two that fits, so the ghosts
  * shown always include every keyframe (keyframes sit at multiples of 2^levels).
  */
+/**
+ * @param {number} frameCount
+ * @param {number} maxGhosts
+ * @returns {number}
+ */
 export function ghostStride(frameCount, maxGhosts) {
   let stride = 1;
   while (Math.ceil(frameCount / stride) > maxGhosts) stride *= 2;
@@ -37,25 +60,29 @@ export function ghostStride(frameCount, maxGhosts) {
 }
 
 /**
+ * The three axis colours of a triad style, [r, g, b] each: the axis colours or `color`,
+ * mixed toward white by `tint`.
+ * @param {TriadStyle} style
+ * @returns {number[][]}
+ */
+function triadColors({ tint = 0, color = null }) {
+  return AXIS_COLORS.map((c) => Array.from(color ?? c, (x) => x + (1 - x) * tint));
+}
+
+/**
  * Appends a triad at every `stride`-th frame: from the position, the three columns of R
  * times `size` (so a matrix that is not a rotation shows its shrinking and shear).
- * `tint` mixes each axis colour toward white (0 = pure, 1 = white); `colors` replaces the
- * axis colours by one [r, g, b] for all three.
+ * @param {LineBatch} batch
+ * @param {Vec3[]} positions
+ * @param {ArrayLike<number>[]} rotations column-major 3×3 matrices
+ * @param {TriadStyle} style
  */
-export function writeTriads(
-  batch,
-  positions,
-  rotations,
-  { stride = 1, size, width, alpha, tint = 0, color = null, skip = 0 },
-) {
+export function writeTriads(batch, positions, rotations, style) {
+  const { stride = 1, size, width, alpha } = style;
   const n = positions.length;
   reserve(batch, batch.count + 3 * Math.ceil(n / stride));
-  const palette = AXIS_COLORS.map((c) => {
-    const base = color ?? c;
-    return base.map((x) => x + (1 - x) * tint);
-  });
+  const palette = triadColors(style);
   for (let k = 0; k < n; k += stride) {
-    if (skip > 0 && k % skip === 0) continue;
     const p = positions[k];
     const R = rotations[k];
     for (let axis = 0; axis < 3; axis++) {
@@ -78,7 +105,11 @@ export function writeTriads(
   }
 }
 
-/** Appends a square grid in the z = 0 plane, `half` units each way, `step` apart. */
+/**
+ * Appends a square grid in the z = 0 plane, `half` units each way, `step` apart.
+ * @param {LineBatch} batch
+ * @param {{ half: number, step: number, color: number[], width: number }} style
+ */
 export function writeGrid(batch, { half, step, color, width }) {
   const [r, g, b, a] = color;
   for (let x = -half; x <= half + 1e-9; x += step) {
@@ -87,7 +118,11 @@ export function writeGrid(batch, { half, step, color, width }) {
   }
 }
 
-/** Appends the world axes from the origin, `length` units long, in the triad colours. */
+/**
+ * Appends the world axes from the origin, `length` units long, in the triad colours.
+ * @param {LineBatch} batch
+ * @param {{ length: number, width: number }} style
+ */
 export function writeWorldAxes(batch, { length, width }) {
   AXIS_COLORS.forEach(([r, g, b], axis) => {
     const e = [0, 0, 0];
@@ -97,14 +132,24 @@ export function writeWorldAxes(batch, { length, width }) {
 }
 
 /**
+ * The packed colour of a path style.
+ * @param {PathStyle} style
+ */
+const pathColor = ({ color }) => packColor(color[0], color[1], color[2], color[3]);
+
+/**
  * Like writePath, for positions stored flat (3 numbers a frame, as densify's `positionData`):
  * one tight loop over one typed array, for the 4,865-frame paths of a drag.
+ * @param {LineBatch} batch
+ * @param {ArrayLike<number>} data
+ * @param {number} count frames
+ * @param {PathStyle} style
  */
-export function writePathFlat(batch, data, count, { color, width, closed = false }) {
-  const segments = closed ? count : count - 1;
+export function writePathFlat(batch, data, count, style) {
+  const segments = style.closed ? count : count - 1;
   if (segments <= 0) return;
   reserve(batch, batch.count + segments);
-  fillPath(batch, batch.count, data, count, packColor(...color), width, 0, segments - 1);
+  fillPath(batch, batch.count, data, count, pathColor(style), style.width, 0, segments - 1);
   batch.count += segments;
 }
 
@@ -112,12 +157,29 @@ export function writePathFlat(batch, data, count, { color, width, closed = false
  * Rewrites, in place, segments first … last of a path that writePathFlat wrote at segment
  * `at` of `batch` with the same options (segment k joins frames k and k + 1), and marks them
  * for upload: what a drag changes, without the rest of the path.
+ * @param {LineBatch} batch
+ * @param {ArrayLike<number>} data
+ * @param {number} count frames
+ * @param {PathStyle} style
+ * @param {number} first
+ * @param {number} last
+ * @param {number} [at]
  */
-export function rewritePathFlat(batch, data, count, { color, width }, first, last, at = 0) {
-  fillPath(batch, at, data, count, packColor(...color), width, first, last);
+export function rewritePathFlat(batch, data, count, style, first, last, at = 0) {
+  fillPath(batch, at, data, count, pathColor(style), style.width, first, last);
   markRewritten(batch, at + first, at + last);
 }
 
+/**
+ * @param {LineBatch} batch
+ * @param {number} at
+ * @param {ArrayLike<number>} data
+ * @param {number} count
+ * @param {number} colour packed
+ * @param {number} width
+ * @param {number} first
+ * @param {number} last
+ */
 function fillPath(batch, at, data, count, colour, width, first, last) {
   const f = batch.f32;
   const u32 = batch.u32;
@@ -140,6 +202,11 @@ function fillPath(batch, at, data, count, colour, width, first, last) {
 /**
  * Like writeTriads, for frames stored flat (densify's `positionData`, 3 numbers a frame, and
  * `rotationData`, 9 a frame).
+ * @param {LineBatch} batch
+ * @param {ArrayLike<number>} positionData
+ * @param {ArrayLike<number>} rotationData
+ * @param {number} count frames
+ * @param {TriadStyle} options
  */
 export function writeTriadsFlat(batch, positionData, rotationData, count, options) {
   const stride = options.stride ?? 1;
@@ -152,6 +219,13 @@ export function writeTriadsFlat(batch, positionData, rotationData, count, option
 /**
  * Rewrites, in place, the triads of frames from … to of triads that writeTriadsFlat wrote at
  * segment `at` of `batch` with the same options, and marks them for upload.
+ * @param {LineBatch} batch
+ * @param {ArrayLike<number>} positionData
+ * @param {ArrayLike<number>} rotationData
+ * @param {TriadStyle} options
+ * @param {number} from
+ * @param {number} to
+ * @param {number} [at]
  */
 export function rewriteTriadsFlat(batch, positionData, rotationData, options, from, to, at = 0) {
   const stride = options.stride ?? 1;
@@ -162,18 +236,18 @@ export function rewriteTriadsFlat(batch, positionData, rotationData, options, fr
   markRewritten(batch, at + 3 * first, at + 3 * last + 2);
 }
 
-function fillTriads(
-  batch,
-  at,
-  positionData,
-  rotationData,
-  { stride = 1, size, width, alpha, tint = 0, color = null },
-  first,
-  last,
-) {
-  const colours = AXIS_COLORS.map((c) =>
-    packColor(...(color ?? c).map((x) => x + (1 - x) * tint), alpha),
-  );
+/**
+ * @param {LineBatch} batch
+ * @param {number} at
+ * @param {ArrayLike<number>} positionData
+ * @param {ArrayLike<number>} rotationData
+ * @param {TriadStyle} style
+ * @param {number} first
+ * @param {number} last
+ */
+function fillTriads(batch, at, positionData, rotationData, style, first, last) {
+  const { stride = 1, size, width, alpha } = style;
+  const colours = triadColors(style).map(([r, g, b]) => packColor(r, g, b, alpha));
   const f = batch.f32;
   const u32 = batch.u32;
   let i = (at + 3 * first) * FLOATS;

@@ -52,16 +52,32 @@ export const INSTANCE_FLOATS = 15;
 /** Floats per vertex: position, normal, fixed colour, tint. */
 const VERTEX_FLOATS = 10;
 /** Marker colours (0..255) the mesh is built with, to tell body and trim from fixed colours. */
+/** @type {[number, number, number]} */
 export const BODY_MARKER = [1, 2, 3];
+/** @type {[number, number, number]} */
 export const TRIM_MARKER = [4, 5, 6];
 
 /**
+ * @typedef {{ vertices: Float32Array, indices: Uint16Array | Uint32Array }} Mesh
+ * @typedef {{ x: number, y: number, z: number }} Point
+ * @typedef {{ vertices: Point[], vertexNormals: Point[], vertexColors: number[],
+ *   faces: number[][] }} GeometryData what meshFromGeometry reads of a p5.Geometry
+ * @typedef {object} Lights in 0..1
+ * @property {number[]} ambient [r, g, b]
+ * @property {number[][]} directions two [x, y, z], any length
+ * @property {number[][]} colors two [r, g, b]
+ */
+
+/**
  * The interleaved vertices and triangle indices of a p5.Geometry built with BODY_MARKER and
- * TRIM_MARKER fills: { vertices: Float32Array, indices: Uint16Array | Uint32Array }.
+ * TRIM_MARKER fills.
+ * @param {GeometryData} geometry
+ * @returns {Mesh}
  */
 export function meshFromGeometry(geometry) {
   const { vertices, vertexNormals, vertexColors, faces } = geometry;
   const data = new Float32Array(vertices.length * VERTEX_FLOATS);
+  /** @param {number[]} c @param {number[]} marker */
   const same = (c, marker) => marker.every((m, k) => Math.round(c[k] * 255) === m);
   vertices.forEach((v, i) => {
     const n = vertexNormals[i];
@@ -77,6 +93,14 @@ export function meshFromGeometry(geometry) {
  * Writes instance k of `out` (a Float32Array of INSTANCE_FLOATS per instance): the 3×3
  * column-major R scaled by `scale`, at `position`, with `body` colour ([r, g, b] in 0..1).
  * `rotations` and `positions` may be flat arrays read at offsets ro and po.
+ * @param {Float32Array} out
+ * @param {number} k
+ * @param {ArrayLike<number>} R
+ * @param {number} ro
+ * @param {ArrayLike<number>} position
+ * @param {number} po
+ * @param {number} scale
+ * @param {ArrayLike<number>} body
  */
 export function writeInstance(out, k, R, ro, position, po, scale, body) {
   const o = k * INSTANCE_FLOATS;
@@ -93,10 +117,14 @@ export function writeInstance(out, k, R, ro, position, po, scale, body) {
  * Creates the layer on WebGL2 context `gl` for `mesh` (meshFromGeometry). Returns
  * { draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],
  * directions: [[x, y, z] × 2], colors: [[r, g, b] × 2] } in 0..1.
+ * @param {WebGL2RenderingContext} gl
+ * @param {Mesh} mesh
  */
 export function createMeshLayer(gl, mesh) {
   const program = createProgram(gl, VERTEX, FRAGMENT, 'mesh');
+  /** @param {string} name */
   const loc = (name) => gl.getAttribLocation(program, name);
+  /** @param {string} name */
   const uniform = (name) => gl.getUniformLocation(program, name);
   const uViewProj = uniform('uViewProj');
   const uAmbient = uniform('uAmbient');
@@ -108,6 +136,7 @@ export function createMeshLayer(gl, mesh) {
   const vertexBuffer = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, vertexBuffer);
   gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
+  /** @param {string} name @param {number} size @param {number} offset */
   const perVertex = (name, size, offset) => {
     gl.enableVertexAttribArray(loc(name));
     gl.vertexAttribPointer(loc(name), size, gl.FLOAT, false, VERTEX_FLOATS * 4, offset * 4);
@@ -118,6 +147,7 @@ export function createMeshLayer(gl, mesh) {
   perVertex('aTint', 1, 9);
   const instanceBuffer = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
+  /** @param {string} name @param {number} offset */
   const perInstance = (name, offset) => {
     gl.enableVertexAttribArray(loc(name));
     gl.vertexAttribPointer(loc(name), 3, gl.FLOAT, false, INSTANCE_FLOATS * 4, offset * 4);
@@ -138,7 +168,13 @@ export function createMeshLayer(gl, mesh) {
   const lightData = { dir: new Float32Array(6), color: new Float32Array(6) };
 
   return {
-    /** Draws the first `count` instances of `instances` (see writeInstance). */
+    /**
+     * Draws the first `count` instances of `instances` (see writeInstance).
+     * @param {Float32Array} instances
+     * @param {number} count
+     * @param {ArrayLike<number>} viewProj
+     * @param {Lights} lights
+     */
     draw(instances, count, viewProj, lights) {
       if (count === 0) return;
       const previousProgram = gl.getParameter(gl.CURRENT_PROGRAM);

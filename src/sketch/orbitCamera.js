@@ -12,7 +12,19 @@ export const ORBIT_SENSITIVITY = 0.008;
  */
 export const DISTANCE_RANGE = [1.5, 400];
 
-/** A camera looking at the origin from the front-right, slightly above. */
+/**
+ * @typedef {object} Orbit
+ * @property {number} yaw radians about z
+ * @property {number} pitch radians above the ground plane
+ * @property {number} distance from the target, world units
+ * @property {number[]} target [x, y, z]
+ */
+
+/**
+ * A camera looking at the origin from the front-right, slightly above.
+ * @param {{ yaw?: number, pitch?: number, distance?: number, target?: ArrayLike<number> }} [start]
+ * @returns {Orbit}
+ */
 export function createOrbit({
   yaw = -1.15,
   pitch = 0.52,
@@ -22,21 +34,33 @@ export function createOrbit({
   return { yaw, pitch, distance, target: Array.from(target) };
 }
 
-/** Keeps the pitch and the distance of `orbit` within their ranges; returns `orbit`. */
+/**
+ * Keeps the pitch and the distance of `orbit` within their ranges; returns `orbit`.
+ * @param {Orbit} orbit
+ */
 export function limitOrbit(orbit) {
   orbit.pitch = Math.max(-PITCH_LIMIT, Math.min(PITCH_LIMIT, orbit.pitch));
   orbit.distance = Math.max(DISTANCE_RANGE[0], Math.min(DISTANCE_RANGE[1], orbit.distance));
   return orbit;
 }
 
-/** Turns the camera for a drag of (dx, dy) CSS pixels; returns `orbit`. */
+/**
+ * Turns the camera for a drag of (dx, dy) CSS pixels; returns `orbit`.
+ * @param {Orbit} orbit
+ * @param {number} dx
+ * @param {number} dy
+ */
 export function orbitBy(orbit, dx, dy) {
   orbit.yaw -= dx * ORBIT_SENSITIVITY;
   orbit.pitch += dy * ORBIT_SENSITIVITY;
   return limitOrbit(orbit);
 }
 
-/** Moves the camera nearer (factor < 1) or farther (factor > 1), within DISTANCE_RANGE. */
+/**
+ * Moves the camera nearer (factor < 1) or farther (factor > 1), within DISTANCE_RANGE.
+ * @param {Orbit} orbit
+ * @param {number} factor
+ */
 export function zoomBy(orbit, factor) {
   orbit.distance *= factor;
   return limitOrbit(orbit);
@@ -46,6 +70,11 @@ export function zoomBy(orbit, factor) {
  * Moves the target in the view plane for a drag of (dx, dy) CSS pixels on a canvas
  * `height` pixels high with vertical field of view `fovY`: the scene follows the pointer
  * at the target's depth. Returns `orbit`.
+ * @param {Orbit} orbit
+ * @param {number} dx
+ * @param {number} dy
+ * @param {number} height
+ * @param {number} fovY
  */
 export function panBy(orbit, dx, dy, height, fovY) {
   const { yaw, pitch, distance, target } = orbit;
@@ -55,7 +84,11 @@ export function panBy(orbit, dx, dy, height, fovY) {
   return orbit;
 }
 
-/** The eye position of `orbit`. */
+/**
+ * The eye position of `orbit`.
+ * @param {Orbit} orbit
+ * @param {Float64Array} [out]
+ */
 export function eyeOf(orbit, out = new Float64Array(3)) {
   const { yaw, pitch, distance, target } = orbit;
   out[0] = target[0] + distance * Math.cos(pitch) * Math.cos(yaw);

@@ -4,6 +4,14 @@ import { projectToScreen } from './picking.js';
 /**
  * Index of the dense frame whose position is drawn nearest to CSS pixel (mx, my), if within
  * `radius` pixels; −1 otherwise.
+ * @param {import('./picking.js').Vec3[]} positions
+ * @param {import('./picking.js').Mat4} viewProj
+ * @param {number} width
+ * @param {number} height
+ * @param {number} mx
+ * @param {number} my
+ * @param {number} radius
+ * @returns {number}
  */
 export function nearestFrameOnScreen(positions, viewProj, width, height, mx, my, radius) {
   const s = new Float64Array(3);
@@ -23,6 +31,9 @@ export function nearestFrameOnScreen(positions, viewProj, width, height, mx, my,
 /**
  * The keyframe interval that dense frame k lies in (the index of the keyframe before it),
  * with 2^levels frames per interval.
+ * @param {number} k
+ * @param {number} levels
+ * @returns {number}
  */
 export function intervalOfFrame(k, levels) {
   return Math.floor(k / 2 ** levels);

@@ -14,7 +14,11 @@ const HOVER_COLOR = parseColor(SKETCH.hovered);
 const SELECTED_COLOR = parseColor(SKETCH.selected);
 const OBJECT_COLOR = parseColor(SKETCH.object);
 
-/** Grows `instances` (a Float32Array) to hold `count` instances; returns it or a new one. */
+/**
+ * Grows `instances` to hold `count` instances; returns it or a new one.
+ * @param {Float32Array} instances
+ * @param {number} count
+ */
 function ensureRoom(instances, count) {
   if (instances.length >= count * INSTANCE_FLOATS) return instances;
   const grown = new Float32Array(2 * count * INSTANCE_FLOATS);
@@ -26,10 +30,18 @@ function ensureRoom(instances, count) {
  * Writes the instances to draw: the keyframes when `showKeyframes` (`hovered` is the index
  * under the pointer or −1), then the moving object and the overlays' objects at the current
  * playback time when `showObjects`. Returns { instances (maybe grown), count }.
+ * @param {Float32Array} instances
+ * @param {import('../state/appHandle.js').Store} store
+ * @param {{ hovered: number, showKeyframes: boolean, showObjects: boolean }} show
+ * @returns {{ instances: Float32Array, count: number }}
  */
 export function writePoses(instances, store, { hovered, showKeyframes, showObjects }) {
   let count = 0;
-  const overlays = showObjects ? store.overlays.map(([, overlay]) => overlay) : [];
+  const overlays = showObjects
+    ? store.overlays.map(
+        ([, overlay]) => /** @type {import('./sceneBatches.js').Overlay} */ (overlay),
+      )
+    : [];
   const keyframeCount = showKeyframes ? store.keyframeCount : 0;
   const out = ensureRoom(instances, keyframeCount + (showObjects ? 1 + overlays.length : 0));
   // Keyframe i is dense frame i·2^levels in every interpolating scheme: read it there, with no

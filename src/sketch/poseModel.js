@@ -9,8 +9,20 @@ export const MODEL_SCALE = 1.3;
 /** Length of the triad arrows in model units. */
 export const TRIAD_LENGTH = 0.75;
 
-const rgb = (c) => c.map((x) => Math.round(x * 255));
+/** @typedef {import('p5').default} P5 */
 
+/**
+ * 0..1 → 0..255.
+ * @param {number[]} c [r, g, b]
+ * @returns {[number, number, number]}
+ */
+const rgb = (c) => [Math.round(c[0] * 255), Math.round(c[1] * 255), Math.round(c[2] * 255)];
+
+/**
+ * @param {P5} p
+ * @param {number} axis 0, 1, 2
+ * @param {number[]} color [r, g, b] in 0..1
+ */
 function arrow(p, axis, color) {
   // p5's cylinder and cone stand along +y; turn them onto the wanted axis.
   p.push();
@@ -24,6 +36,11 @@ function arrow(p, axis, color) {
   p.pop();
 }
 
+/**
+ * @param {P5} p
+ * @param {[number, number, number]} body [r, g, b] in 0..255
+ * @param {[number, number, number]} trim [r, g, b] in 0..255
+ */
 function plane(p, body, trim) {
   p.fill(...body);
   p.box(0.9, 0.13, 0.13); // fuselage
@@ -49,11 +66,15 @@ function plane(p, body, trim) {
 /**
  * The plane with its triad as one p5.Geometry whose body and trim carry meshLayer.js's marker
  * colours, so that one mesh serves every body colour (meshFromGeometry reads it back).
+ * @param {P5} p
+ * @returns {import('./meshLayer.js').GeometryData}
  */
 export function buildPoseMesh(p) {
-  return p.buildGeometry(() => {
+  const geometry = p.buildGeometry(() => {
     p.noStroke();
     plane(p, BODY_MARKER, TRIM_MARKER);
     AXIS_COLORS.forEach((c, axis) => arrow(p, axis, c));
   });
+  // p5 2.4's types leave vertexColors out of p5.Geometry and type the rest as any.
+  return /** @type {import('./meshLayer.js').GeometryData} */ (/** @type {unknown} */ (geometry));
 }

@@ -24,7 +24,23 @@ const PATH_COLOR = [...parseColor(SKETCH.path), 0.9];
 const GRID_COLOR = [...parseColor(SKETCH.grid), 0.35];
 const GHOST_SIZE = 0.42;
 
-/** Creates the batches; `grid` is filled now, the others by the rebuild functions. */
+/**
+ * @typedef {import('./lineBatch.js').LineBatch} LineBatch
+ * @typedef {import('../math/path.js').Frames} Frames
+ * @typedef {{ grid: LineBatch, path: LineBatch, ghosts: LineBatch, overlays: LineBatch,
+ *   ghostStride: number }} SceneBatches
+ * @typedef {object} Overlay an overlay of the store (state/overlays.js checked it)
+ * @property {{ positions: number[][], rotations: number[][], positionData?: Float64Array,
+ *   rotationData?: Float64Array }} frames
+ * @property {number[]} color [r, g, b] in 0..1
+ * @property {boolean} closed
+ * @property {string} label
+ */
+
+/**
+ * Creates the batches; `grid` is filled now, the others by the rebuild functions.
+ * @returns {SceneBatches}
+ */
 export function createSceneBatches() {
   const batches = {
     grid: createLineBatch(128),
@@ -39,9 +55,15 @@ export function createSceneBatches() {
 }
 
 const PATH_STYLE = { color: PATH_COLOR, width: 2.5 };
+/** @param {number} stride */
 const ghostStyle = (stride) => ({ stride, size: GHOST_SIZE, width: 1.6, alpha: 0.75, tint: 0.45 });
 
-/** Rewrites the path and ghost batches from densify's `frames` (read from its flat arrays). */
+/**
+ * Rewrites the path and ghost batches from densify's `frames` (read from its flat arrays).
+ * @param {SceneBatches} batches
+ * @param {Frames} frames
+ * @param {boolean} closed
+ */
 export function rebuildFrames(batches, frames, closed) {
   const { positionData, rotationData, count } = frames;
   clearBatch(batches.path);
@@ -56,11 +78,16 @@ export function rebuildFrames(batches, frames, closed) {
  * Rewrites only the segments of the frames `changed` ([[from, to], …], as densifyUpdate names
  * them) in the batches rebuildFrames wrote for frames of the same count: the path segments
  * that start or end at a changed frame, and the ghosts at changed frames.
+ * @param {SceneBatches} batches
+ * @param {Frames} frames
+ * @param {boolean} closed
+ * @param {number[][]} changed
  */
 export function updateFrames(batches, frames, closed, changed) {
   const { positionData, rotationData, count } = frames;
   const last = (closed ? count : count - 1) - 1;
   const style = ghostStyle(batches.ghostStride);
+  /** @param {number} first @param {number} end */
   const path = (first, end) =>
     rewritePathFlat(batches.path, positionData, count, PATH_STYLE, first, end);
   for (const [from, to] of changed) {
@@ -71,7 +98,11 @@ export function updateFrames(batches, frames, closed, changed) {
   }
 }
 
-/** Rewrites the overlay batch from the store's overlays ([id, { frames, color, closed }]). */
+/**
+ * Rewrites the overlay batch from the store's overlays ([id, { frames, color, closed }]).
+ * @param {SceneBatches} batches
+ * @param {[string, Overlay][]} overlays
+ */
 export function rebuildOverlays(batches, overlays) {
   clearBatch(batches.overlays);
   for (const [, { frames, color, closed }] of overlays) {
@@ -86,11 +117,10 @@ export function rebuildOverlays(batches, overlays) {
       color,
     };
     // Frames from densify carry flat arrays; overlays built by hand may only have the lists.
-    const flat =
-      frames.positionData?.length === 3 * count && frames.rotationData?.length === 9 * count;
-    if (flat) {
-      writePathFlat(batches.overlays, frames.positionData, count, path);
-      writeTriadsFlat(batches.overlays, frames.positionData, frames.rotationData, count, ghosts);
+    const { positionData, rotationData } = frames;
+    if (positionData?.length === 3 * count && rotationData?.length === 9 * count) {
+      writePathFlat(batches.overlays, positionData, count, path);
+      writeTriadsFlat(batches.overlays, positionData, rotationData, count, ghosts);
     } else {
       writePath(batches.overlays, frames.positions, path);
       writeTriads(batches.overlays, frames.positions, frames.rotations, ghosts);

@@ -28,6 +28,8 @@ const UP = [0, 0, 1];
  * @property {number} version increases whenever the matrices change
  */
 
+/** @typedef {ReturnType<typeof createSceneCamera>} SceneCamera */
+
 /**
  * Creates the camera of a canvas whose size in CSS pixels `size` reads (p5's `width` and
  * `height`); the matrices follow the orbit and the size at every `update()`.
@@ -73,19 +75,30 @@ export function createSceneCamera(size) {
   return {
     matrices,
     update,
-    /** Turns the camera for a drag of (dx, dy) CSS pixels. */
+    /**
+     * Turns the camera for a drag of (dx, dy) CSS pixels.
+     * @param {number} dx
+     * @param {number} dy
+     */
     orbitBy(dx, dy) {
       orbitBy(orbit, dx, dy);
       movedByUser = true;
       update();
     },
-    /** Zooms by `factor` (< 1 nearer). */
+    /**
+     * Zooms by `factor` (< 1 nearer).
+     * @param {number} factor
+     */
     zoomBy(factor) {
       zoomBy(orbit, factor);
       movedByUser = true;
       update();
     },
-    /** Moves the target in the view plane for a drag of (dx, dy) CSS pixels. */
+    /**
+     * Moves the target in the view plane for a drag of (dx, dy) CSS pixels.
+     * @param {number} dx
+     * @param {number} dy
+     */
     panBy(dx, dy) {
       panBy(orbit, dx, dy, size.height, FOV);
       movedByUser = true;
@@ -94,6 +107,8 @@ export function createSceneCamera(size) {
     /**
      * Frames the points of `data` (flat x, y, z, `count` of them) for the canvas's aspect
      * ratio, keeping the camera's yaw and pitch. Returns whether the camera changed.
+     * @param {ArrayLike<number>} data
+     * @param {number} count
      */
     fit(data, count) {
       const framing = fitOrbit(data, count, {
@@ -113,6 +128,7 @@ export function createSceneCamera(size) {
     /**
      * Puts the camera at `next` ({ yaw, pitch, distance, target }, as `orbit` gives it), with
      * the pitch and distance kept within their ranges; counts as a move by the person.
+     * @param {{ yaw: number, pitch: number, distance: number, target: number[] }} next
      */
     set(next) {
       const { yaw, pitch, distance, target } = next ?? {};

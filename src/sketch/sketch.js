@@ -25,6 +25,32 @@ import { createSceneCamera } from './sceneCamera.js';
 import { attachTouchInput } from './touchInput.js';
 
 /**
+ * @typedef {import('./keyframeDrag.js').DragMode} DragMode
+ * @typedef {object} SketchStats
+ * @property {number} updateMs median of recompute + batch rewrite, ms
+ * @property {number} drawMs median of draw(), ms
+ * @property {number} computeMs the store's median recompute, ms
+ * @property {number} fillMs median of the batch rewrite, ms
+ * @property {number} ghostStride a ghost at every ghostStride-th frame
+ * @property {number} draws pictures drawn so far
+ * @property {number} segments line segments in the batches
+ * @typedef {object} SketchView what the sketch adds to window.app (state/appHandle.js)
+ * @property {HTMLCanvasElement} canvas
+ * @property {(i: number) => { x: number, y: number } | null} screenPositionOf
+ * @property {(point: import('./picking.js').Vec3) => { x: number, y: number } | null} screenPositionOfPoint
+ * @property {SketchStats} stats
+ * @property {() => void} resetStats
+ * @property {import('./orbitCamera.js').Orbit} camera
+ * @property {(orbit: import('./orbitCamera.js').Orbit) => void} setCamera
+ * @property {number} hovered
+ * @property {DragMode} dragMode
+ * @property {(mode: string) => void} setDragMode
+ * @property {() => boolean} fitView
+ * @property {Promise<void>} firstFrame resolves after the first draw()
+ * @property {import('p5').default} p5 the p5 instance, for console experiments
+ */
+
+/**
  * The lights of the solid models (meshLayer.js): what p5's ambientLight(120) and these two
  * directionalLight() calls would give.
  */
@@ -57,13 +83,13 @@ const CONTEXT_ATTRIBUTES = {
  * a canvas keeps the first context made on it, so p5's own getContext() gets this one. p5 2.4
  * offers no other way: setAttributes() before createCanvas() fails (the renderer is still
  * p5's 2D one) and after it makes the WebGL context a second time (100–250 ms of a slow
- * machine's first frame).
- * @returns {HTMLCanvasElement}
+ * machine's first frame). `gl` is null where the browser has no WebGL2.
+ * @returns {{ canvas: HTMLCanvasElement, gl: WebGL2RenderingContext | null }}
  */
 function antialiasedCanvas() {
   const canvas = document.createElement('canvas');
-  canvas.getContext('webgl2', CONTEXT_ATTRIBUTES);
-  return canvas;
+  const gl = canvas.getContext('webgl2', CONTEXT_ATTRIBUTES);
+  return { canvas, gl: /** @type {WebGL2RenderingContext | null} */ (gl) };
 }
 
 /** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
@@ -74,27 +100,44 @@ const HEIGHT_CHANGE_IGNORED = 120;
  * `onTouchMode(mode)` hears what a finger on a keyframe will do. Resolves, once p5's setup has
  * run, to the view handle: { canvas, screenPositionOf(i), stats, camera, dragMode, setDragMode,
  * hovered, fitView(), firstFrame (a promise), p5 }.
+ * @param {import('../state/appHandle.js').Store} store
+ * @param {HTMLElement} container
+ * @param {{ say?: (text: string, kind?: string) => void,
+ *   onTouchMode?: (mode: DragMode | null) => void }} [options]
+ * @returns {Promise<SketchView>}
  */
 export function createSketch(store, container, { say, onTouchMode } = {}) {
   return new Promise((resolve, reject) => {
     new p5((p) => {
+      const { canvas, gl } = antialiasedCanvas();
+      /** @type {import('./sceneCamera.js').SceneCamera} */
       let camera;
+      /** @type {import('./keyframeDrag.js').KeyframeDrag} */
       let drag;
+      /** @type {ReturnType<typeof createLineLayer>} */
       let lines;
+      /** @type {import('./sceneBatches.js').SceneBatches} */
       let batches;
+      /** @type {ReturnType<typeof createMeshLayer> | undefined} */
       let meshes;
+      /** @type {Float32Array} */
       let instances = new Float32Array(0);
+      /** @type {ReturnType<typeof createKeyframeLabels>} */
       let labels;
+      /** @type {ReturnType<typeof createKeyframeMisses>} */
       let misses;
       let drawnFrames = -1;
       let drawnOverlays = -1;
+      /** @type {DragMode} */
       let dragMode = 'move';
       const drawTimes = createRollingMedian(60);
       const updateTimes = createRollingMedian(60);
       const fillTimes = createRollingMedian(60);
       let windowHeight = window.innerHeight;
       const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
-      let resolveFirstFrame;
+      /** @type {(() => void) | null} */
+      let resolveFirstFrame = null;
+      /** @type {Promise<void>} */
       const firstFrame = new Promise((resolve) => (resolveFirstFrame = resolve));
 
       /** Frames every keyframe and the whole path; returns whether the camera changed. */
@@ -103,6 +146,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         return camera.fit(positionData, count);
       }
 
+      /** Rewrites the line batches the store's frames or overlays changed since the last draw. */
       function refreshBatches() {
         if (store.framesVersion === drawnFrames && store.overlaysVersion === drawnOverlays) return;
         const t0 = performance.now();
@@ -125,16 +169,16 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       p.setup = () => {
         try {
           const size = canvasSize();
-          p.createCanvas(size.width, size.height, p.WEBGL, antialiasedCanvas());
+          if (!gl) throw new Error('the sketch needs a WebGL2 context');
+          p.createCanvas(size.width, size.height, p.WEBGL, canvas);
           p.pixelDensity(Math.min(2, window.devicePixelRatio || 1));
           camera = createSceneCamera(p);
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
-          lines = createLineLayer(p.drawingContext);
+          lines = createLineLayer(gl);
           batches = createSceneBatches();
-          meshes = createMeshLayer(p.drawingContext, meshFromGeometry(buildPoseMesh(p)));
+          meshes = createMeshLayer(gl, meshFromGeometry(buildPoseMesh(p)));
           labels = createKeyframeLabels(container);
           misses = createKeyframeMisses(container);
-          const canvas = p.canvas;
           canvas.tabIndex = 0;
           canvas.setAttribute('role', 'img');
           canvas.setAttribute(
@@ -183,6 +227,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       let drawnKey = '';
       /** Pictures drawn since the start (stats.draws). */
       let drawCount = 0;
+      /** @param {import('../state/appHandle.js').Store['view']} view */
       function pictureKey(view) {
         const { version } = camera.matrices;
         return (
@@ -198,7 +243,9 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
        * an empty draw() makes the browser composite the canvas again (most of a slow
        * machine's time, measured: 180 % of a core here, against 14 % for this loop).
        */
+      /** @type {number | null} */
       let lastTick = null;
+      /** @param {DOMHighResTimeStamp} now */
       function tick(now) {
         requestAnimationFrame(tick);
         const dt = lastTick === null ? 0 : (now - lastTick) / 1000;
@@ -209,7 +256,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       }
 
       p.draw = () => {
-        if (!meshes) return;
+        if (!meshes || !gl) return;
         const view = store.view;
         camera.update();
         const key = pictureKey(view);
@@ -231,7 +278,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         });
         instances = poses.instances;
         meshes.draw(instances, poses.count, viewProj, LIGHTS);
-        if (view.keyframes) misses.draw(lines, p.drawingContext, viewProj, density);
+        if (view.keyframes) misses.draw(lines, gl, viewProj, density);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';
@@ -252,17 +299,24 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       };
 
       const handle = {
+        /** The canvas p5 draws on. */
         get canvas() {
-          return p.canvas;
+          return canvas;
         },
-        /** Keyframe i's centre in CSS pixels relative to the canvas, { x, y }, or null. */
+        /**
+         * Keyframe i's centre in CSS pixels relative to the canvas, { x, y }, or null.
+         * @param {number} i
+         */
         screenPositionOf(i) {
           const kf = store.keyframes[i];
           if (!kf) throw new RangeError(`no keyframe ${i} (there are ${store.keyframeCount})`);
           const s = drag.screenPosition(kf.position);
           return s ? { x: s[0], y: s[1] } : null;
         },
-        /** World point [x, y, z] in CSS pixels relative to the canvas, { x, y }, or null. */
+        /**
+         * World point [x, y, z] in CSS pixels relative to the canvas, { x, y }, or null.
+         * @param {import('./picking.js').Vec3} point
+         */
         screenPositionOfPoint(point) {
           const s = drag.screenPosition(point);
           return s ? { x: s[0], y: s[1] } : null;
@@ -290,20 +344,29 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           fillTimes.clear();
           store.clearComputeTimes();
         },
+        /** A copy of the camera's orbit: { yaw, pitch, distance, target }. */
         get camera() {
           return camera.orbit;
         },
-        /** Puts the camera at an orbit as `camera` gives it (console experiments, tests). */
+        /**
+         * Puts the camera at an orbit as `camera` gives it (console experiments, tests).
+         * @param {import('./orbitCamera.js').Orbit} orbit
+         */
         setCamera(orbit) {
           camera.set(orbit);
         },
+        /** The keyframe under the pointer, or −1. */
         get hovered() {
           return drag.hovered;
         },
+        /** What dragging a keyframe does: 'move' or 'turn'. */
         get dragMode() {
           return dragMode;
         },
-        /** 'move' (Shift turns) or 'turn' (Shift moves). */
+        /**
+         * 'move' (Shift turns) or 'turn' (Shift moves).
+         * @param {string} mode
+         */
         setDragMode(mode) {
           if (mode !== 'move' && mode !== 'turn')
             throw new Error(`drag mode must be 'move' or 'turn'`);

@@ -8,24 +8,38 @@ export const TOUCH_SLOP = 8;
 /** Milliseconds a finger must rest on a keyframe for the drag to turn it. */
 export const LONG_PRESS_MS = 450;
 
+/** @typedef {import('./keyframeDrag.js').DragMode} DragMode */
+
 /**
  * Listens on `canvas` for touches. `getDragMode()` is 'move' or 'turn'; `onModeChange(mode)`
  * reports the pending touch's mode ('move', 'turn', or null when no keyframe is held), so the
  * page can say what the finger will do.
+ * @param {HTMLCanvasElement} canvas
+ * @param {{ camera: import('./sceneCamera.js').SceneCamera,
+ *   drag: import('./keyframeDrag.js').KeyframeDrag, getDragMode: () => DragMode,
+ *   onModeChange?: (mode: DragMode | null) => void }} parts
  */
 export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChange }) {
-  /** Active touches: pointerId → [x, y] in canvas CSS pixels. */
+  /** @type {Map<number, number[]>} Active touches: pointerId → [x, y] in canvas CSS pixels. */
   const touches = new Map();
-  /** One finger: { kind: 'keyframe' | 'orbit', start, last, mode, started, downAt, timer }. */
+  /**
+   * One finger: on a keyframe (its mode, whether the drag started, when it came down, the
+   * long press's timer) or orbiting.
+   * @type {{ kind: 'keyframe', start: number[], last: number[], mode: DragMode,
+   *   started: boolean, downAt: number, timer: number }
+   *   | { kind: 'orbit', start: number[], last: number[] } | null}
+   */
   let single = null;
-  /** Two fingers: the distance and midpoint of the previous move. */
+  /** @type {{ distance: number, mid: number[] } | null} Two fingers: the previous move's. */
   let pinch = null;
 
+  /** @param {PointerEvent} event */
   const positionOf = (event) => {
     const rect = canvas.getBoundingClientRect();
     return [event.clientX - rect.left, event.clientY - rect.top];
   };
 
+  /** @param {DragMode | null} mode */
   function setMode(mode) {
     canvas.dataset.touchMode = mode ?? '';
     onModeChange?.(mode);
@@ -33,8 +47,10 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
 
   function endSingle() {
     if (!single) return;
-    clearTimeout(single.timer);
-    if (single.started) drag.stopDragging();
+    if (single.kind === 'keyframe') {
+      clearTimeout(single.timer);
+      if (single.started) drag.stopDragging();
+    }
     single = null;
     setMode(null);
   }
@@ -47,6 +63,7 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
     };
   }
 
+  /** @param {PointerEvent} event */
   function handleDown(event) {
     if (event.pointerType !== 'touch') return;
     event.preventDefault();
@@ -58,13 +75,14 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
       if (index >= 0) {
         const mode = getDragMode();
         const downAt = event.timeStamp;
-        single = { kind: 'keyframe', start: at, last: at, mode, started: false, downAt, timer: 0 };
+        const press = { kind: /** @type {const} */ ('keyframe'), start: at, last: at, mode };
+        single = { ...press, started: false, downAt, timer: 0 };
         // A finger that rests on the keyframe turns it; one that moves at once moves it. The
         // timer only tells the person; the drag decides from the events' own times, so a busy
         // page that is late with its timers cannot change what a quick drag does.
         if (mode === 'move') {
           single.timer = setTimeout(() => {
-            if (single && !single.started) setMode('turn');
+            if (single?.kind === 'keyframe' && !single.started) setMode('turn');
           }, LONG_PRESS_MS);
         }
         setMode(mode);
@@ -78,6 +96,7 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
     if (touches.size === 2) pinch = pinchState();
   }
 
+  /** @param {PointerEvent} event */
   function handleMove(event) {
     if (event.pointerType !== 'touch' || !touches.has(event.pointerId)) return;
     event.preventDefault();
@@ -115,6 +134,7 @@ export function attachTouchInput(canvas, { camera, drag, getDragMode, onModeChan
     drag.handleDrag(at[0], at[1]);
   }
 
+  /** @param {PointerEvent} event */
   function handleUp(event) {
     if (event.pointerType !== 'touch' || !touches.has(event.pointerId)) return;
     touches.delete(event.pointerId);

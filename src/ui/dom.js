@@ -3,16 +3,35 @@
 // (src/ui/page/tex.js, KaTeX), so the sketch's controls use this module without loading KaTeX.
 import { cssProperty, LIGHT } from '../styles/palette.js';
 
-/** A marker for inline math inside `h` children. */
+/**
+ * @typedef {{ tex: string, display: boolean }} MathMarker
+ * @typedef {string | number | boolean | null | undefined | Node | MathMarker | unknown[]} Child
+ *   what `h` and `append` take as children (null, undefined and false are skipped)
+ * @typedef {Record<string, unknown>} Props attributes, `on*` listeners, `dataset`, `text`
+ */
+
+/**
+ * A marker for inline math inside `h` children.
+ * @param {string} tex
+ * @returns {MathMarker}
+ */
 export const m = (tex) => ({ tex, display: false });
-/** A marker for a display formula inside `h` children. */
+/**
+ * A marker for a display formula inside `h` children.
+ * @param {string} tex
+ * @returns {MathMarker}
+ */
 export const M = (tex) => ({ tex, display: true });
 
+/** @type {(tex: string, display: boolean) => Node} */
 let typesetter = () => {
   throw new TypeError('h: a math child needs the typesetter of src/ui/page/tex.js');
 };
 
-/** Installs `fn(tex, display)`, which returns an element, as the typesetter of math children. */
+/**
+ * Installs `fn(tex, display)`, which returns an element, as the typesetter of math children.
+ * @param {(tex: string, display: boolean) => Node} fn
+ */
 export function useTypesetter(fn) {
   typesetter = fn;
 }
@@ -21,35 +40,57 @@ export function useTypesetter(fn) {
  * Creates an element. `props`: attributes (`class`, `id`, `aria-*`, …; `on*` functions become
  * listeners; `dataset` an object). Children: strings (text), numbers, math markers, nodes,
  * arrays of those, or null/false (skipped).
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {Props | null} [props]
+ * @param {...Child} children
+ * @returns {HTMLElementTagNameMap[K]}
  */
 export function h(tag, props = {}, ...children) {
   const el = document.createElement(tag);
   for (const [key, value] of Object.entries(props ?? {})) {
     if (value === undefined || value === null || value === false) continue;
     if (key.startsWith('on') && typeof value === 'function') {
-      el.addEventListener(key.slice(2).toLowerCase(), value);
+      el.addEventListener(key.slice(2).toLowerCase(), /** @type {EventListener} */ (value));
     } else if (key === 'dataset') Object.assign(el.dataset, value);
-    else if (key === 'text') el.textContent = value;
+    else if (key === 'text') el.textContent = String(value);
     else el.setAttribute(key, value === true ? '' : String(value));
   }
   append(el, children);
   return el;
 }
 
-/** Appends `children` (as in `h`) to `el`. */
+/**
+ * Whether `child` is a math marker (m, M).
+ * @param {unknown} child
+ * @returns {child is MathMarker}
+ */
+const isMath = (child) =>
+  typeof child === 'object' && child !== null && typeof Reflect.get(child, 'tex') === 'string';
+
+/**
+ * Appends `children` (as in `h`) to `el`.
+ * @template {Element} E
+ * @param {E} el
+ * @param {Child[]} children
+ * @returns {E}
+ */
 export function append(el, children) {
-  for (const child of children.flat(Infinity)) {
+  for (const child of /** @type {unknown[]} */ (children.flat(Infinity))) {
     if (child === null || child === undefined || child === false) continue;
     if (typeof child === 'string' || typeof child === 'number') {
       el.appendChild(document.createTextNode(String(child)));
     } else if (child instanceof Node) el.appendChild(child);
-    else if (typeof child.tex === 'string') el.appendChild(typesetter(child.tex, child.display));
+    else if (isMath(child)) el.appendChild(typesetter(child.tex, child.display));
     else throw new TypeError('h: unsupported child');
   }
   return el;
 }
 
-/** Returns a table head with one row of column headers (strings or math markers). */
+/**
+ * Returns a table head with one row of column headers (strings or math markers).
+ * @param {...Child} labels
+ */
 export function tableHead(...labels) {
   return h(
     'thead',
@@ -62,13 +103,24 @@ export function tableHead(...labels) {
   );
 }
 
-/** Replaces the children of `el`. */
+/**
+ * Replaces the children of `el`.
+ * @template {Element} E
+ * @param {E} el
+ * @param {...Child} children
+ * @returns {E}
+ */
 export function replace(el, ...children) {
   el.replaceChildren();
   return append(el, children);
 }
 
-/** Formats a number for the page: fixed digits for moderate values, exponent otherwise. */
+/**
+ * Formats a number for the page: fixed digits for moderate values, exponent otherwise.
+ * @param {number} x
+ * @param {number} [digits]
+ * @returns {string}
+ */
 export function fmt(x, digits = 4) {
   if (!Number.isFinite(x)) return String(x);
   if (x === 0) return '0';
@@ -84,18 +136,28 @@ export function fmt(x, digits = 4) {
   return `${mantissa} × 10${sup}`;
 }
 
+/** @type {Record<string, string>} */
 const SUPERSCRIPT = {
   '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹',
 }; // prettier-ignore
 
 let nextId = 0;
-/** A unique id for label/input pairs. */
+/**
+ * A unique id for label/input pairs.
+ * @param {string} prefix
+ * @returns {string}
+ */
 export function uid(prefix) {
   nextId += 1;
   return `${prefix}-${nextId}`;
 }
 
-/** Returns the element with `id`, creating a `<section id>` at the end of `<body>` if missing. */
+/**
+ * Returns the element with `id`, creating a `<section id>` at the end of `<body>` if missing.
+ * @param {string} id
+ * @param {string} label
+ * @returns {HTMLElement}
+ */
 export function sectionById(id, label) {
   return (
     document.getElementById(id) ??

@@ -8,6 +8,7 @@ import { MAX_LEVELS, SPEED_RANGE } from '../../state/settings.js';
 import { messageOf } from '../../state/messages.js';
 import { h, uid } from '../dom.js';
 
+/** @type {Record<'keyframes' | 'ghosts' | 'path' | 'object', string>} */
 const LAYER_LABELS = {
   keyframes: 'Keyframes',
   ghosts: 'Ghosts',
@@ -20,9 +21,15 @@ const TIME_STEPS = 1000;
 /**
  * Builds the controls into `container` for `app`; `say(message, kind)` shows a message to
  * the user (kind 'error' for refusals). Returns { update() }.
+ * @param {import('../../state/appHandle.js').App} app
+ * @param {HTMLElement} container
+ * @param {(text: string, kind?: string) => void} say
  */
 export function createControls(app, container, say) {
-  /** Runs `action`; a thrown error becomes a message and nothing else changes. */
+  /**
+   * Runs `action`; a thrown error becomes a message and nothing else changes.
+   * @param {() => unknown} action
+   */
   const attempt = (action) => {
     try {
       action();
@@ -101,7 +108,8 @@ export function createControls(app, container, say) {
   ]);
 
   // Layers.
-  const layerBoxes = Object.entries(LAYER_LABELS).map(([layer, text]) => {
+  const layerBoxes = Object.entries(LAYER_LABELS).map(([name, text]) => {
+    const layer = /** @type {keyof typeof LAYER_LABELS} */ (name);
     const input = h('input', {
       type: 'checkbox',
       id: uid('layer'),
@@ -129,7 +137,7 @@ export function createControls(app, container, say) {
       onchange: () => {
         if (preset.value === '') return;
         const chosen = app.presets.find((p) => p.id === preset.value);
-        if (attempt(() => app.loadPreset(preset.value))) {
+        if (chosen && attempt(() => app.loadPreset(preset.value))) {
           presetNote.textContent = chosen.note;
           say(`Loaded the preset “${chosen.label}”.`);
         }
@@ -190,6 +198,7 @@ export function createControls(app, container, say) {
   ]);
 
   // Editing.
+  /** @param {string} text @param {() => unknown} action */
   const button = (text, action) =>
     h('button', { type: 'button', text, onclick: () => attempt(action) });
   const fit = button('Fit view', () => app.fitView());
@@ -256,23 +265,26 @@ export function createControls(app, container, say) {
  * `n` with a comma every three digits (4,865). Not toLocaleString: the first use of the
  * browser's number formatting costs 30–85 ms here, before the sketch's first frame.
  */
+/** @param {number} n */
 const withCommas = (n) => String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
 
 /**
  * The scheme radios in a table: a row a rule, a column what it averages (stacked on a phone,
  * src/styles/devices.css).
+ * @param {{ id: string, input: HTMLInputElement, label: HTMLLabelElement }[]} radios
  */
 function schemeGrid(radios) {
+  /** @param {string} rule @param {string} averages */
   const cell = (rule, averages) => {
     const found = SCHEMES.filter((s) => s.rule === rule && s.averages === averages);
-    const label = SCHEME_AVERAGES.find((a) => a.id === averages).label;
+    const label = SCHEME_AVERAGES.find((a) => a.id === averages)?.label ?? averages;
     return h(
       'td',
       // On a phone the grid is stacked, a rule a row: each choice then says what it averages.
       { 'data-averages': found.length ? label : null },
       found.map((s) => {
-        const { input, label } = radios.find((r) => r.id === s.id);
-        return h('span', { class: 'choice' }, [input, label]);
+        const radio = radios.find((r) => r.id === s.id);
+        return h('span', { class: 'choice' }, radio ? [radio.input, radio.label] : []);
       }),
     );
   };

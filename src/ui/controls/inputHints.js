@@ -3,6 +3,7 @@
 // and then follows the last pointer pressed; <html data-input="touch|mouse"> lets CSS hide
 // the other input's words (class "mouse-only" / "touch-only").
 
+/** @type {Record<string, string>} */
 const HINTS = {
   mouse:
     'Drag an orange keyframe to move it, Shift+drag to turn it; drag empty space to orbit, ' +
@@ -12,12 +13,20 @@ const HINTS = {
     'empty space to orbit, pinch to zoom and pan.',
 };
 
-/** The hint for `input` ('mouse' or 'touch'). */
+/**
+ * The hint for `input` ('mouse' or 'touch').
+ * @param {string | undefined} input
+ * @returns {string}
+ */
 export function pointerHint(input) {
-  return HINTS[input] ?? HINTS.mouse;
+  return (input && HINTS[input]) || HINTS.mouse;
 }
 
-/** 'touch' when the primary pointer is coarse (a finger), else 'mouse'. */
+/**
+ * 'touch' when the primary pointer is coarse (a finger), else 'mouse'.
+ * @param {Window} [win]
+ * @returns {'touch' | 'mouse'}
+ */
 export function guessInput(win = window) {
   return win.matchMedia?.('(pointer: coarse)').matches ? 'touch' : 'mouse';
 }
@@ -25,6 +34,9 @@ export function guessInput(win = window) {
 /**
  * Marks <html> with the input in use and calls `onChange(input, previous)` whenever a press
  * comes from the other kind of pointer. Returns the current input.
+ * @param {(input: string, previous: string | undefined) => void} onChange
+ * @param {Document} [doc]
+ * @returns {string}
  */
 export function followInput(onChange, doc = document) {
   const root = doc.documentElement;
@@ -40,5 +52,5 @@ export function followInput(onChange, doc = document) {
     },
     { capture: true, passive: true },
   );
-  return root.dataset.input;
+  return root.dataset.input ?? 'mouse';
 }

@@ -8,6 +8,15 @@ import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../state/keyframes.
 import { MESSAGES, messageOf } from '../../state/messages.js';
 import { h } from '../dom.js';
 
+/**
+ * @typedef {{ key: string, label: string, group: 'position' | 'axis' | 'angle',
+ *   index: number, digits: number }} Field one column of the table
+ * @typedef {{ position: ArrayLike<number>, axis: number[], angle: number[] }} Shown what a
+ *   row shows: position, φ's axis and angle (degrees)
+ * @typedef {{ text: string, value: number }} Typed
+ */
+
+/** @type {Field[]} */
 const FIELDS = [
   { key: 'x', label: 'x', group: 'position', index: 0, digits: 2 },
   { key: 'y', label: 'y', group: 'position', index: 1, digits: 2 },
@@ -27,6 +36,8 @@ const THOUSANDS = /^[+-]?[1-9]\d{0,2},\d{3}$/;
  * Reads a typed number ("1.5", "-2", "1e-3"; a comma is read as a decimal point, "0,25"):
  * `{ value }`, or `{ problem }` with the sentence saying why it is not taken ("1,000" is
  * refused because it reads as a thousand or as one).
+ * @param {unknown} text
+ * @returns {{ value: number, problem?: undefined } | { problem: string, value?: undefined }}
  */
 export function readTypedNumber(text) {
   const typed = String(text).trim();
@@ -38,7 +49,12 @@ export function readTypedNumber(text) {
   return { value };
 }
 
-/** A value rounded to `digits` decimals for a cell, with no "-0.00". */
+/**
+ * A value rounded to `digits` decimals for a cell, with no "-0.00".
+ * @param {number} value
+ * @param {number} digits
+ * @returns {string}
+ */
 export function formatCell(value, digits) {
   const s = value.toFixed(digits);
   return s === `-${(0).toFixed(digits)}` ? (0).toFixed(digits) : s;
@@ -48,6 +64,10 @@ export function formatCell(value, digits) {
  * What a cell shows for `value`: the text typed there, `typed = { text, value }`, while the
  * value is still the one typed (to rounding of the conversion to R and back), else the
  * value rounded to `digits`.
+ * @param {Typed | undefined} typed
+ * @param {number} value
+ * @param {number} digits
+ * @returns {string}
  */
 export function textFor(typed, value, digits) {
   if (typed && Math.abs(typed.value - value) <= 1e-9 * Math.max(1, Math.abs(value))) {
@@ -56,12 +76,21 @@ export function textFor(typed, value, digits) {
   return formatCell(value, digits);
 }
 
+/**
+ * @param {import('../../math/types.js').Keyframe} kf
+ * @returns {Shown}
+ */
 function displayValues(kf) {
   const { axis, angle } = toAxisAngleDegrees(kf.rotation);
   return { position: kf.position, axis, angle: [angle] };
 }
 
-/** Builds the panel into `container`; `say(message, kind)` shows messages. */
+/**
+ * Builds the panel into `container`; `say(message, kind)` shows messages.
+ * @param {import('../../state/appHandle.js').App} app
+ * @param {HTMLElement} container
+ * @param {(text: string, kind?: string) => void} say
+ */
 export function createKeyframePanel(app, container, say) {
   const tbody = h('tbody');
   const table = h('table', { class: 'keyframe-table' }, [
@@ -80,46 +109,55 @@ export function createKeyframePanel(app, container, say) {
     tbody,
   ]);
   container.append(table);
+  /** @type {{ tr: HTMLTableRowElement, inputs: HTMLInputElement[] }[]} */
   let rows = [];
-  /** Per cell: the text last typed and committed there, and the value it stands for. */
+  /** @type {WeakMap<HTMLInputElement, Typed>} Per cell: the text last typed and committed. */
   const typedText = new WeakMap();
-  /** Per cell: the text the page last put there (a change event with it commits nothing). */
+  /** @type {WeakMap<HTMLInputElement, string>} Per cell: the text the page last put there. */
   const shownText = new WeakMap();
 
+  /** @param {HTMLInputElement} input @param {Field} field @param {number} value */
   function cellText(input, field, value) {
     const text = textFor(typedText.get(input), value, field.digits);
     if (text !== typedText.get(input)?.text) typedText.delete(input);
     return text;
   }
 
+  /** @param {HTMLInputElement} input @param {Field} field @param {number} value */
   function show(input, field, value) {
     const text = cellText(input, field, value);
     if (input.value !== text) input.value = text;
     shownText.set(input, text);
   }
 
-  /** Commits the text of one cell, once: nothing happens when it is what the cell shows. */
+  /**
+   * Commits the text of one cell, once: nothing happens when it is what the cell shows.
+   * @param {number} i
+   * @param {Field} field
+   * @param {HTMLInputElement} input
+   */
   function commit(i, field, input) {
     if (input.value === shownText.get(input)) return;
     // Read once: the update below redraws the table, this cell included.
     const text = input.value.trim();
-    const { value, problem } = readTypedNumber(text);
+    const read = readTypedNumber(text);
     const name = `Keyframe ${i + 1} ${field.label}`;
     const kf = app.keyframes[i];
     const shown = displayValues(kf);
     const before = shown[field.group][field.index];
     const restore = () => show(input, field, before);
-    if (problem) {
-      say(`${problem} ${name} stays ${cellText(input, field, before)}.`, 'error');
+    if (read.problem !== undefined) {
+      say(`${read.problem} ${name} stays ${cellText(input, field, before)}.`, 'error');
       restore();
       return;
     }
+    const { value } = read;
     const previous = typedText.get(input);
     // Kept before the update, so that the redraw it causes shows the digits typed.
     typedText.set(input, { text, value });
     try {
       if (field.group === 'position') {
-        const position = kf.position.slice();
+        const position = Array.from(kf.position);
         position[field.index] = value;
         app.updateKeyframe(i, { position });
       } else {
@@ -160,7 +198,7 @@ export function createKeyframePanel(app, container, say) {
           },
           // Enter commits at once; the change event the browser may send after it then
           // finds the cell showing what it holds and commits nothing.
-          onkeydown: (event) => {
+          onkeydown: (/** @type {KeyboardEvent} */ event) => {
             if (event.key === 'Enter') commit(i, field, input);
           },
         });

@@ -5,6 +5,8 @@ import { SCHEMES } from '../../math/path.js';
 import { LIGHT, SKETCH } from '../../styles/palette.js';
 import { h } from '../dom.js';
 
+/** @typedef {import('../../sketch/sceneBatches.js').Overlay} Overlay */
+
 /** The sketch's fixed colours, from the palette the sketch draws with. */
 const FIXED = [
   [LIGHT.keyframe, 'keyframes'],
@@ -13,6 +15,10 @@ const FIXED = [
   [SKETCH.ghosts, 'ghosts: light triads, x red, y green, z blue'],
 ];
 
+/**
+ * [r, g, b] in 0..1 as '#rrggbb'.
+ * @param {number[]} rgb
+ */
 const hex = (rgb) =>
   `#${rgb
     .map((c) =>
@@ -22,7 +28,11 @@ const hex = (rgb) =>
     )
     .join('')}`;
 
-/** The legend's entry for the marks from the keyframes to an approximating path, or ''. */
+/**
+ * The legend's entry for the marks from the keyframes to an approximating path, or ''.
+ * @param {import('../../state/derived.js').KeyframeDistances | null} distances
+ * @returns {string}
+ */
 export function missesText(distances) {
   if (!distances) return '';
   const label = SCHEMES.find((s) => s.id === distances.scheme)?.label ?? distances.scheme;
@@ -35,10 +45,15 @@ export function missesText(distances) {
   );
 }
 
-/** Builds the legend into `container` and keeps it in step with the overlays. */
+/**
+ * Builds the legend into `container` and keeps it in step with the overlays.
+ * @param {import('../../state/appHandle.js').App} app
+ * @param {HTMLElement} container
+ */
 export function createLegend(app, container) {
   const list = h('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' });
   container.append(list);
+  /** @param {string} color @param {string} text */
   const item = (color, text) =>
     h('li', {}, [
       h('span', { class: 'swatch', style: `background:${color}`, 'aria-hidden': 'true' }),
@@ -51,7 +66,9 @@ export function createLegend(app, container) {
     shown = `${app.overlaysVersion}:${misses}`;
     list.replaceChildren(
       ...FIXED.map(([color, text]) => item(color, text)),
-      ...app.overlays.map(([, overlay]) => item(hex(overlay.color), overlay.label)),
+      ...app.overlays.map(([, overlay]) =>
+        item(hex(/** @type {Overlay} */ (overlay).color), overlay.label),
+      ),
       ...(misses ? [item(SKETCH.misses, misses)] : []),
     );
   }

@@ -3,17 +3,30 @@
 // undo and keys.
 import { messageOf } from '../../state/messages.js';
 
+/**
+ * Whether `target` takes text of its own (its keys and undo stay its own).
+ * @param {EventTarget | null} target
+ */
 function isTextField(target) {
   if (!(target instanceof HTMLElement)) return false;
   if (target.isContentEditable || target.tagName === 'TEXTAREA' || target.tagName === 'SELECT')
     return true;
   return (
-    target.tagName === 'INPUT' && !['checkbox', 'radio', 'range', 'button'].includes(target.type)
+    target instanceof HTMLInputElement &&
+    !['checkbox', 'radio', 'range', 'button'].includes(target.type)
   );
 }
 
-/** Listens on `doc` for the shortcuts; `say(message, kind)` reports refusals. */
+/**
+ * Listens on `doc` for the shortcuts; `say(message, kind)` reports refusals. Returns the
+ * function that stops listening.
+ * @param {import('../../state/appHandle.js').App} app
+ * @param {(text: string, kind?: string) => void} say
+ * @param {Document} [doc]
+ * @returns {() => void}
+ */
 export function installShortcuts(app, say, doc = document) {
+  /** @param {KeyboardEvent} event */
   const handleKey = (event) => {
     if (isTextField(event.target) || event.altKey) return;
     const mod = event.ctrlKey || event.metaKey;
