@@ -29,8 +29,23 @@ import {
 } from './ui/sharing/index.js';
 import { startOffline } from './ui/offline/index.js';
 
-const message = document.getElementById('app-message');
-/** Shows a short message under the sketch; kind 'error' marks a refusal. */
+/**
+ * The element of index.html with `id`.
+ * @param {string} id
+ * @returns {HTMLElement}
+ */
+function byId(id) {
+  const element = document.getElementById(id);
+  if (!element) throw new Error(`index.html has no #${id}`);
+  return element;
+}
+
+const message = byId('app-message');
+/**
+ * Shows a short message under the sketch; kind 'error' marks a refusal.
+ * @param {string} text
+ * @param {string} [kind]
+ */
 function say(text, kind = 'info') {
   message.textContent = text;
   message.dataset.kind = kind;
@@ -47,18 +62,19 @@ const restored = restoreSetup(store, {
   history: window.history,
 });
 const storage = restored.storage;
+/** @param {string | null} mode */
 const onTouchMode = (mode) => {
   if (mode === 'turn') say('Turning the keyframe: drag to turn it, lift the finger to stop.');
 };
-const sketchElement = document.getElementById('sketch');
+const sketchElement = byId('sketch');
 const view = await createSketch(store, sketchElement, { say, onTouchMode });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
 
-createLegend(app, document.getElementById('app-legend'));
-createControls(app, document.getElementById('controls'), say);
-createKeyframePanel(app, document.getElementById('keyframe-panel'), say);
+createLegend(app, byId('app-legend'));
+createControls(app, byId('controls'), say);
+createKeyframePanel(app, byId('keyframe-panel'), say);
 installShortcuts(app, say);
 const input = followInput((next, previous) => {
   // Swap the pointer hint for the other input's, unless another message replaced it.
@@ -85,12 +101,11 @@ const savedWork = startSavedWork(app, {
   win: window,
   restored,
 });
-document.getElementById('app').before(createSavedWorkBanners(savedWork, { download }));
+byId('app').before(createSavedWorkBanners(savedWork, { download }));
 
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
 // frame. The write-up comes at once after it, the self-check and the recorder when they near
 // the viewport or the browser is idle.
-const byId = (id) => document.getElementById(id);
 loadPart(
   byId('writeup'),
   'write-up',
@@ -98,7 +113,7 @@ loadPart(
   view.firstFrame,
   { soon: true },
 ).then((page) => {
-  if (!page) document.getElementById('app').before(status.element);
+  if (!page) byId('app').before(status.element);
 });
 loadPart(
   byId('self-check'),

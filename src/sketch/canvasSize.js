@@ -1,8 +1,9 @@
 // The canvas's size for its container and the screen: the full width of the container, and a
 // height that suits the screen rather than a fixed number of pixels.
 
-/** Smallest canvas width and height, CSS pixels (a 320 px phone less the page's margins). */
+/** Smallest canvas width, CSS pixels (a 320 px phone less the page's margins). */
 export const MIN_WIDTH = 200;
+/** Smallest canvas height, CSS pixels. */
 export const MIN_HEIGHT = 240;
 /** Largest canvas height, CSS pixels (a 4K screen). */
 export const MAX_HEIGHT = 1100;

@@ -9,6 +9,7 @@ const NEAR_VIEWPORT = '800px';
 /** Longest wait (ms) for an idle moment before a part is loaded anyway. */
 const IDLE_TIMEOUT = 1500;
 
+/** @param {() => void} fn */
 const idle = (fn) =>
   window.requestIdleCallback
     ? window.requestIdleCallback(fn, { timeout: IDLE_TIMEOUT })
@@ -18,30 +19,36 @@ const idle = (fn) =>
  * Resolves once `after` has resolved and then either `element` comes within NEAR_VIEWPORT of
  * the viewport or the browser is idle; with `soon`, in the next task after `after` (which,
  * after the first frame's draw(), runs once that frame is painted).
+ * @param {Element} element
+ * @param {Promise<unknown>} after
+ * @param {{ soon?: boolean }} [options]
+ * @returns {Promise<void>}
  */
 export function whenNeeded(element, after, { soon = false } = {}) {
   if (soon) return after.then(() => new Promise((resolve) => setTimeout(resolve, 0)));
   return after.then(
     () =>
-      new Promise((resolve) => {
-        let done = false;
-        const finish = () => {
-          if (done) return;
-          done = true;
-          observer?.disconnect();
-          resolve();
-        };
-        const observer = window.IntersectionObserver
-          ? new IntersectionObserver(
-              (entries) => entries.some((e) => e.isIntersecting) && finish(),
-              {
-                rootMargin: NEAR_VIEWPORT,
-              },
-            )
-          : null;
-        observer?.observe(element);
-        idle(finish);
-      }),
+      /** @type {Promise<void>} */ (
+        new Promise((resolve) => {
+          let done = false;
+          const finish = () => {
+            if (done) return;
+            done = true;
+            observer?.disconnect();
+            resolve();
+          };
+          const observer = window.IntersectionObserver
+            ? new IntersectionObserver(
+                (entries) => entries.some((e) => e.isIntersecting) && finish(),
+                {
+                  rootMargin: NEAR_VIEWPORT,
+                },
+              )
+            : null;
+          observer?.observe(element);
+          idle(finish);
+        })
+      ),
   );
 }
 
@@ -49,6 +56,13 @@ export function whenNeeded(element, after, { soon = false } = {}) {
  * Loads the part shown in `element` once it is needed (see whenNeeded; `options.soon`): `load()`
  * imports the chunk and builds the part. Sets element.dataset.loaded when it is built.
  * Resolves to what `load` returned, or null after showing why it failed.
+ * @template T
+ * @param {HTMLElement} element
+ * @param {string} what the part's name in the failure's sentence
+ * @param {() => Promise<T>} load
+ * @param {Promise<unknown>} after
+ * @param {{ soon?: boolean }} [options]
+ * @returns {Promise<T | null>}
  */
 export async function loadPart(element, what, load, after, options) {
   await whenNeeded(element, after, options);
@@ -57,12 +71,13 @@ export async function loadPart(element, what, load, after, options) {
     element.dataset.loaded = 'true';
     return part;
   } catch (err) {
+    const message = err instanceof Error ? err.message : String(err);
     const note = document.createElement('p');
     note.className = 'part-error';
     note.setAttribute('role', 'alert');
-    note.textContent = `The ${what} could not be loaded (${err.message}). Reload the page to try again.`;
+    note.textContent = `The ${what} could not be loaded (${message}). Reload the page to try again.`;
     element.append(note);
-    element.dataset.loadError = err.message;
+    element.dataset.loadError = message;
     console.error(err);
     return null;
   }

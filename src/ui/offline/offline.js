@@ -6,7 +6,9 @@
 import { Workbox } from 'workbox-window';
 import { h } from '../dom.js';
 
+/** The offer of a new build. */
 export const UPDATE_READY = 'A new version of this page is available.';
+/** What a tab says when another tab took the new build. */
 export const UPDATED_ELSEWHERE =
   'This page was updated in another tab; reload to use the new version here too.';
 /** Least time between two checks for a new version when the tab comes back into view. */
@@ -32,6 +34,7 @@ export function startOffline() {
   /** 'none' | 'offered' | 'accepted' | 'elsewhere' */
   let state = 'none';
 
+  /** @param {string} sentence */
   function show(sentence) {
     text.textContent = sentence;
     notice.hidden = false;

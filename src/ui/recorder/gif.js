@@ -6,15 +6,21 @@
 import { applyPalette, GIFEncoder, quantize } from 'gifenc';
 import { drawNow, loopSeconds } from './playback.js';
 
-/** Frames per second of the GIF, and the most frames one GIF may have. */
+/** Frames per second of the GIF. */
 export const GIF_FPS = 20;
+/** The most frames one GIF may have. */
 export const GIF_MAX_FRAMES = 150;
 
-/** Widths offered for the GIF in pixels, and the default (the canvas is never scaled up). */
+/** Widths offered for the GIF in pixels (the canvas is never scaled up). */
 export const GIF_WIDTHS = Object.freeze([320, 480, 640, 800]);
+/** The width offered first. */
 export const GIF_WIDTH = 480;
 
-/** Returns how many frames and what delay (ms) a loop of `seconds` gets. */
+/**
+ * Returns how many frames and what delay (ms) a loop of `seconds` gets.
+ * @param {number} seconds
+ * @returns {{ frames: number, delayMs: number }}
+ */
 export function gifTiming(seconds) {
   const frames = Math.max(2, Math.min(GIF_MAX_FRAMES, Math.round(seconds * GIF_FPS)));
   return { frames, delayMs: Math.max(20, Math.round((seconds * 1000) / frames)) };
@@ -24,12 +30,17 @@ export function gifTiming(seconds) {
  * Steps `app` through one loop and resolves to the GIF as a Blob, `width` pixels wide.
  * `onProgress(fraction)` is called after each frame; `signal.aborted` stops early. The caller saves and restores
  * playback.
+ * @param {import('./playback.js').App} app
+ * @param {{ onProgress?: (fraction: number) => void, signal?: AbortSignal, width?: number }}
+ *   [options]
+ * @returns {Promise<Blob>}
  */
 export async function recordGif(
   app,
   { onProgress = () => {}, signal, width: wanted = GIF_WIDTH } = {},
 ) {
   const source = app.canvas;
+  if (!source) throw new Error('there is no sketch to record');
   const scale = Math.min(1, wanted / source.width);
   const width = Math.max(1, Math.round(source.width * scale));
   const height = Math.max(1, Math.round(source.height * scale));
@@ -37,6 +48,7 @@ export async function recordGif(
   copy.width = width;
   copy.height = height;
   const context = copy.getContext('2d', { willReadFrequently: true });
+  if (!context) throw new Error('this browser gives no 2D canvas to copy the frames into');
   const { frames, delayMs } = gifTiming(loopSeconds(app));
   const gif = GIFEncoder();
   app.pause();

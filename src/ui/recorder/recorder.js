@@ -10,7 +10,11 @@ import { GIF_WIDTH, GIF_WIDTHS, recordGif } from './gif.js';
 import { restorePlayback, savePlayback } from './playback.js';
 import { recordWebm, webmType } from './webm.js';
 
-/** Returns a byte count as "1.2 MB" or "830 kB". */
+/**
+ * Returns a byte count as "1.2 MB" or "830 kB".
+ * @param {number} bytes
+ * @returns {string}
+ */
 export function formatBytes(bytes) {
   if (bytes >= 1e6) return `${(bytes / 1e6).toFixed(1)} MB`;
   return `${Math.max(1, Math.round(bytes / 1e3))} kB`;
@@ -20,6 +24,8 @@ export function formatBytes(bytes) {
  * Builds the record panel for `app` (canvas, keyframes, closed, speed, scheme, time, playing,
  * play, pause, setTime) and returns `{ record(kind), section }` with kind 'webm' or 'gif';
  * `record` resolves to the Blob, or null when it failed or was stopped.
+ * @param {import('./playback.js').App} app
+ * @returns {{ section: HTMLElement, record: (kind: 'webm' | 'gif') => Promise<Blob | null> }}
  */
 export function initRecorder(app) {
   const section = sectionById('record', 'Record the animation');
@@ -60,14 +66,18 @@ export function initRecorder(app) {
     output,
   );
 
+  /** @type {AbortController | null} */
   let controller = null;
+  /** @type {string[]} */
   const urls = [];
 
+  /** @param {string} text @param {string} [kind] */
   function report(text, kind = 'ok') {
     status.textContent = text;
     status.dataset.kind = kind;
   }
 
+  /** @param {'webm' | 'gif'} kind @param {Blob} blob */
   function show(kind, blob) {
     for (const url of urls.splice(0)) URL.revokeObjectURL(url);
     const url = URL.createObjectURL(blob);
@@ -91,9 +101,10 @@ export function initRecorder(app) {
     );
   }
 
+  /** @param {'webm' | 'gif'} kind */
   async function record(kind) {
     if (controller) return null;
-    controller = new AbortController();
+    const { signal } = (controller = new AbortController());
     const saved = savePlayback(app);
     webmButton.disabled = gifButton.disabled = gifWidth.disabled = true;
     stopButton.disabled = false;
@@ -101,27 +112,27 @@ export function initRecorder(app) {
     progress.value = 0;
     const label = kind === 'webm' ? 'video' : 'GIF';
     report(`Recording the ${label}…`, 'busy');
+    /** @param {number} fraction */
     const onProgress = (fraction) => {
       progress.value = fraction;
       report(`Recording the ${label}: ${Math.round(fraction * 100)} %`, 'busy');
     };
     let blob;
     try {
-      const recordLoop = kind === 'webm' ? recordWebm : recordGif;
-      blob = await recordLoop(app, {
-        onProgress,
-        signal: controller.signal,
-        width: Number(gifWidth.value),
-      });
+      blob =
+        kind === 'webm'
+          ? await recordWebm(app, { onProgress, signal })
+          : await recordGif(app, { onProgress, signal, width: Number(gifWidth.value) });
       show(kind, blob);
       report(
-        controller.signal.aborted
+        signal.aborted
           ? `Stopped: the ${label} holds the part recorded so far.`
           : `The ${label} is ready (${formatBytes(blob.size)}).`,
         'ok',
       );
     } catch (error) {
-      report(`The ${label} could not be recorded: ${error.message}`, 'error');
+      const message = error instanceof Error ? error.message : String(error);
+      report(`The ${label} could not be recorded: ${message}`, 'error');
       blob = null;
     } finally {
       restorePlayback(app, saved);

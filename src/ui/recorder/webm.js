@@ -8,7 +8,10 @@ import { loopSeconds, nextDrawn } from './playback.js';
 /** Frames per second asked of the canvas stream. */
 export const WEBM_FPS = 30;
 
-/** Returns the first WebM type this browser's MediaRecorder can write, or null. */
+/**
+ * Returns the first WebM type this browser's MediaRecorder can write, or null.
+ * @returns {string | null}
+ */
 export function webmType() {
   if (typeof MediaRecorder === 'undefined') return null;
   return (
@@ -22,12 +25,17 @@ export function webmType() {
  * Plays one loop of `app` from time 0 while recording `app.canvas`, and resolves to the
  * WebM Blob. `onProgress(fraction)` follows the loop; `signal.aborted` stops early. The caller
  * saves and restores playback.
+ * @param {import('./playback.js').App} app
+ * @param {{ onProgress?: (fraction: number) => void, signal?: AbortSignal }} [options]
+ * @returns {Promise<Blob>}
  */
 export async function recordWebm(app, { onProgress = () => {}, signal } = {}) {
   const type = webmType();
   if (!type) throw new Error('this browser cannot record video (no MediaRecorder for WebM)');
+  if (!app.canvas) throw new Error('there is no sketch to record');
   const stream = app.canvas.captureStream(WEBM_FPS);
   const recorder = new MediaRecorder(stream, { mimeType: type, videoBitsPerSecond: 5_000_000 });
+  /** @type {Blob[]} */
   const chunks = [];
   recorder.addEventListener('dataavailable', (event) => {
     if (event.data.size > 0) chunks.push(event.data);

@@ -8,6 +8,9 @@ import { h } from '../dom.js';
 /**
  * Builds the banners for `session` and keeps them in step with it. `download(name, text, type)`
  * offers a file. Returns the element to place near the top of the page.
+ * @param {ReturnType<typeof import('./session.js').startSavedWork>} session
+ * @param {{ download: (name: string, text: string, type: string) => void }} options
+ * @returns {HTMLElement}
  */
 export function createSavedWorkBanners(session, { download }) {
   const keep = h('button', { type: 'button', id: 'shared-keep', onclick: () => act(session.keep) }, 'Keep it'); // prettier-ignore
@@ -55,15 +58,21 @@ export function createSavedWorkBanners(session, { download }) {
   );
   const element = h('div', { id: 'saved-work', class: 'saved-work' }, shared, unreadable);
 
+  /**
+   * Runs a banner's action, then keeps the focus on the page.
+   * @param {() => void} fn
+   */
   function act(fn) {
     const hadFocus = element.contains(document.activeElement);
     fn();
     // A hidden banner keeps focus on its button until the next rendering: move it now.
-    if (hadFocus && document.activeElement?.closest('.banner')?.hidden !== false) {
+    const banner = document.activeElement?.closest('.banner');
+    if (hadFocus && !(banner instanceof HTMLElement && banner.hidden === false)) {
       document.getElementById('copy-link')?.focus();
     }
   }
 
+  /** @param {import('./session.js').SessionState} state */
   function show(state) {
     shared.hidden = !state.shared;
     unreadable.hidden = !state.unreadable;

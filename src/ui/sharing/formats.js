@@ -5,7 +5,17 @@ import { det } from '../../math/rotation.js';
 
 const ENTRY_NAMES = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => `r${r}${c}`));
 
-/** CSV of dense frames ({ positions, rotations, step }): one row a frame, with t and det R. */
+/**
+ * @typedef {{ positions: ArrayLike<number>[], rotations: import('../../math/types.js').Mat3[],
+ *   step: number }} DenseFrames what the formats read of densify's frames
+ * @typedef {{ scheme: string, levels: number, closed?: boolean }} FileSettings
+ */
+
+/**
+ * CSV of dense frames ({ positions, rotations, step }): one row a frame, with t and det R.
+ * @param {DenseFrames} frames
+ * @returns {string}
+ */
 export function framesToCsv(frames) {
   const head = ['index', 't', 'x', 'y', 'z', ...ENTRY_NAMES, 'detR'].join(',');
   const rows = frames.positions.map((p, i) => {
@@ -16,7 +26,12 @@ export function framesToCsv(frames) {
   return `${head}\n${rows.join('\n')}\n`;
 }
 
-/** JSON of dense frames with the settings that made them; rotations as rows. */
+/**
+ * JSON of dense frames with the settings that made them; rotations as rows.
+ * @param {DenseFrames} frames
+ * @param {FileSettings} settings
+ * @returns {string}
+ */
 export function framesToJson(frames, settings) {
   return JSON.stringify(
     {
@@ -40,7 +55,13 @@ export function framesToJson(frames, settings) {
   );
 }
 
-/** A file name for a download: `pose-<scheme>-<levels>levels.<ext>`. */
+/**
+ * A file name for a download: `pose-<what>-<scheme>-<levels>levels.<ext>`.
+ * @param {FileSettings} settings
+ * @param {string} what what the file holds ('setup', 'frames', …)
+ * @param {string} ext
+ * @returns {string}
+ */
 export function downloadName(settings, what, ext) {
   return `pose-${what}-${settings.scheme}-${settings.levels}levels.${ext}`;
 }

@@ -32,6 +32,12 @@ import {
   saveToStorage,
 } from '../../state/storage.js';
 
+/**
+ * @typedef {{ shared: boolean, savingOff: boolean, paused: boolean,
+ *   unreadable: { reason: string, kept: boolean, more: number } | null, origin: string }}
+ *   SessionState what the banners show
+ */
+
 /** Milliseconds without change before the address bar is brought up to date (shared mode). */
 export const ADDRESS_DELAY = 300;
 
@@ -42,7 +48,21 @@ export const ADDRESS_DELAY = 300;
  */
 export const PENDING_KEY = 'pose-interpolation:shared-edits';
 
-/** Keeps the shared setup shown, for a reload of one of `addresses` (pagehide). */
+/**
+ * @typedef {import('../../state/appHandle.js').Store} Store
+ * @typedef {{ readonly href: string }} Address the window's location, or one a test gives
+ * @typedef {{ readonly state: unknown,
+ *   replaceState(data: unknown, unused: string, url?: string | URL | null): void }} AddressBar
+ * @typedef {{ info(text: string): void, error(text: string): void }} Status the status line
+ * @typedef {{ reason: string, text: string, key: string | null, kept: boolean }} Unreadable
+ */
+
+/**
+ * Keeps the shared setup shown, for a reload of one of `addresses` (pagehide).
+ * @param {Storage | null} tabStorage
+ * @param {string[]} addresses
+ * @param {import('../../state/snapshot.js').Snapshot} snapshot
+ */
 function keepPending(tabStorage, addresses, snapshot) {
   try {
     tabStorage?.setItem(PENDING_KEY, JSON.stringify({ addresses, text: serializeState(snapshot) })); // prettier-ignore
@@ -51,11 +71,15 @@ function keepPending(tabStorage, addresses, snapshot) {
   }
 }
 
-/** The edits kept by keepPending for the address `href` (and forgets them), or null. */
+/**
+ * The edits kept by keepPending for the address `href` (and forgets them), or null.
+ * @param {Storage | null} tabStorage
+ * @param {string} href
+ */
 function takePending(tabStorage, href) {
   try {
     const text = tabStorage?.getItem(PENDING_KEY);
-    if (!text) return null;
+    if (!tabStorage || !text) return null;
     tabStorage.removeItem(PENDING_KEY);
     const pending = JSON.parse(text);
     return pending.addresses.includes(href) ? parseState(pending.text) : null;
@@ -73,12 +97,21 @@ export const SAVING_OFF =
  * The save that cannot be read, as the banner shows it: why, its text (what "Download" gives
  * and "Discard" removes), and the backup key it is kept under (kept: it has one).
  * @param {{ reason: string, text: string, key: string | null }} opened
+ * @returns {Unreadable}
  */
 const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key !== null });
 
 /**
+ * An `unreadable` answer of openSaved (storage.js), whose fields its inferred type leaves
+ * optional.
+ * @param {ReturnType<typeof openSaved>} opened
+ */
+const asUnreadable = (opened) =>
+  /** @type {{ reason: string, text: string, key: string | null }} */ (opened);
+
+/**
  * @typedef {{ shared: boolean, origin: string,
- *   unreadable: { reason: string, text: string, key: string | null, kept: boolean } | null,
+ *   unreadable: Unreadable | null,
  *   storage: Storage | null, tabStorage: Storage | null,
  *   notes: { kind: 'info' | 'error', text: string }[],
  *   fallback: object, framesVersion: number }} Restored what restoreSetup found and did (fallback:
@@ -91,13 +124,18 @@ const unreadableOf = ({ reason, text, key }) => ({ reason, text, key, kept: key 
  * what startSavedWork continues from; the messages for the person wait in `notes` until the
  * page's status line exists. `storage` may be null (blocked); `tabStorage` is the tab's
  * sessionStorage (or null), where a shared setup's edits wait for a reload.
+ * @param {Store} app
+ * @param {{ storage: Storage | null, location: Address, history: AddressBar,
+ *   tabStorage?: Storage | null }} where
  * @returns {Restored}
  */
 export function restoreSetup(app, { storage, location, history, tabStorage = null }) {
   const fallback = app.getSnapshot();
   let shared = false;
+  /** @type {Unreadable | null} */
   let unreadable = null;
   let origin = 'none';
+  /** @type {Restored['notes']} */
   const notes = [];
 
   function applyOwn() {
@@ -108,13 +146,14 @@ export function restoreSetup(app, { storage, location, history, tabStorage = nul
         app.restoreSnapshot(opened.snapshot);
         return 'storage';
       } catch (err) {
-        const text = storage.getItem(STORAGE_KEY);
+        // The save openSaved has just read: it is there.
+        const text = /** @type {string} */ (storage.getItem(STORAGE_KEY));
         unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
         return 'bad-storage';
       }
     }
     if (opened.kind === 'unreadable') {
-      unreadable = unreadableOf(opened);
+      unreadable = unreadableOf(asUnreadable(opened));
       return 'bad-storage';
     }
     if (opened.kind === 'blocked') storage = null;
@@ -159,7 +198,7 @@ export function restoreSetup(app, { storage, location, history, tabStorage = nul
   } else if (storage) {
     // The user's own save is not loaded, but an unreadable one is still kept aside now.
     const opened = openSaved(storage);
-    if (opened.kind === 'unreadable') unreadable = unreadableOf(opened);
+    if (opened.kind === 'unreadable') unreadable = unreadableOf(asUnreadable(opened));
     if (opened.kind === 'blocked') storage = null;
   }
   const framesVersion = app.framesVersion ?? 0;
@@ -173,6 +212,9 @@ export function restoreSetup(app, { storage, location, history, tabStorage = nul
  * savingOff, paused, unreadable: { reason, kept, more } | null, origin }), `keep()`,
  * `backToMine()`, `discard()`, `unreadableText()`, `onStorage(event)`, `onPageHide()`,
  * `onHashChange()` and `subscribe(fn)` for the banner.
+ * @param {Store} app
+ * @param {{ storage: Storage | null, location: Address, history: AddressBar, status: Status,
+ *   win?: Window | null, tabStorage?: Storage | null, restored?: Restored | null }} where
  */
 export function startSavedWork(
   app,
@@ -186,6 +228,7 @@ export function startSavedWork(
     restored = null,
   },
 ) {
+  /** @type {Set<(state: SessionState) => void>} */
   const listeners = new Set();
   const start = restored ?? restoreSetup(app, { storage, location, history, tabStorage });
   const fallback = start.fallback;
@@ -197,9 +240,11 @@ export function startSavedWork(
   let applyingRemote = false;
   let pending = false;
   let warned = false;
-  let addressTimer = null;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let addressTimer;
 
   const changed = () => listeners.forEach((fn) => fn(session.state()));
+  /** @param {string} href */
   const setAddress = (href) => history.replaceState(history.state, '', href);
   /** The current address carrying the current setup (in the fragment, so no #section). */
   const sharedAddress = () => linkFor(app.getSnapshot(), location.href);
@@ -285,12 +330,17 @@ export function startSavedWork(
   }
 
   const session = {
+    /**
+     * What the banners show.
+     * @returns {SessionState}
+     */
     state() {
+      const key = unreadable?.key;
       const shown = unreadable && {
         reason: unreadable.reason,
         kept: unreadable.kept,
         // Other unreadable saves kept aside, shown once this one is discarded.
-        more: storage ? readBackups(storage).filter((b) => b.key !== unreadable.key).length : 0,
+        more: storage ? readBackups(storage).filter((b) => b.key !== key).length : 0,
       };
       return {
         shared,
@@ -300,6 +350,10 @@ export function startSavedWork(
         origin,
       };
     },
+    /**
+     * Calls `fn(state)` at every change of the session; returns the unsubscribe function.
+     * @param {(state: SessionState) => void} fn
+     */
     subscribe(fn) {
       listeners.add(fn);
       return () => listeners.delete(fn);
@@ -328,7 +382,7 @@ export function startSavedWork(
       } finally {
         applyingRemote = false;
       }
-      if (opened.kind === 'unreadable') unreadable = unreadableOf(opened);
+      if (opened.kind === 'unreadable') unreadable = unreadableOf(asUnreadable(opened));
       status.info(
         opened.kind === 'saved'
           ? 'Back to your own setup.'
@@ -383,10 +437,13 @@ export function startSavedWork(
       if (isLinkHash(new URL(location.href).hash)) openLink();
       else if (shared) follow();
     },
-    /** Follows changes made in another tab of this page (window's `storage` event). */
+    /**
+     * Follows changes made in another tab of this page (window's `storage` event).
+     * @param {StorageEvent} event
+     */
     onStorage(event) {
       if (!storage || event.storageArea !== storage) return;
-      if (isBackupKey(event.key)) {
+      if (event.key !== null && isBackupKey(event.key)) {
         // Another tab discarded the one shown here: show the next one kept aside, if any.
         if (event.newValue === null && unreadable?.key === event.key) unreadable = null;
         findBackup();
