@@ -6,7 +6,7 @@
 // scheme. Contrast against the page background (WCAG: 4.5:1 for text, 3:1 for marks) is
 // checked by tests/styles/palette.test.js.
 
-/** The light scheme, by role (CSS colours; the sketch reads the '#rrggbb' ones). */
+/** The light scheme, by role ('#rrggbb', or '#rrggbbaa' for the translucent grid). */
 export const LIGHT = Object.freeze({
   bg: '#fbfbf8',
   fg: '#1d1d1f',
@@ -22,7 +22,7 @@ export const LIGHT = Object.freeze({
   warn: '#a35200',
   errorBg: '#fde8e6',
   errorFg: '#8a1c10',
-  grid: 'rgba(0, 0, 0, 0.12)',
+  grid: '#0000001f',
   /** The keyframes: the sketch's models, the legend and the figures' keyframe marks. */
   keyframe: '#fd7e14',
   /** The body axes x, y, z: the sketch's triads and the figures' axes and their labels. */
@@ -43,7 +43,7 @@ export const DARK = Object.freeze({
   warn: '#ffb35c',
   errorBg: '#47201b',
   errorFg: '#ffd2cb',
-  grid: 'rgba(255, 255, 255, 0.14)',
+  grid: '#ffffff24',
   keyframe: '#ffb02e',
   axisX: '#ff6b66',
   axisY: '#5fd46e',

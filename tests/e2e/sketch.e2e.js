@@ -13,6 +13,7 @@ import {
   waitForParts,
 } from './sketchHelpers.js';
 import { expectClose as expectCloseTo } from '../helpers/close.js';
+import { cssProperty, DARK, LIGHT, SKETCH } from '../../src/styles/palette.js';
 
 const SCHEMES = [
   ['Linear', 'linear'],
@@ -65,8 +66,9 @@ describe('the interactive sketch', () => {
     );
     expect(members).toEqual([]);
     expect(await page.evaluate(() => window.app.canvas instanceof HTMLCanvasElement)).toBe(true);
-    // The context was made with the page's attributes (src/sketch/sketch.js sets them before
-    // createCanvas): WebGL 2, antialiased lines, a buffer kept between pictures.
+    // The context was made with the page's attributes (src/sketch/sketch.js makes it on the
+    // canvas it hands to createCanvas): WebGL 2, antialiased lines, a buffer kept between
+    // pictures.
     const attributes = await page.evaluate(() => ({
       webgl2: window.app.canvas.getContext('webgl2') !== null,
       ...window.app.canvas.getContext('webgl2').getContextAttributes(),
@@ -78,6 +80,34 @@ describe('the interactive sketch', () => {
     });
     expect(opened.consoleErrors).toEqual([]);
     expect(opened.externalRequests).toEqual([]);
+  });
+
+  it('takes its colours from the palette: the CSS properties in both schemes, the legend', async () => {
+    /** The page's custom property of each role, in the scheme the page shows now. */
+    const properties = (roles) =>
+      page.evaluate(
+        (names) =>
+          names.map((name) =>
+            getComputedStyle(document.documentElement).getPropertyValue(name).trim(),
+          ),
+        roles.map(cssProperty),
+      );
+    const roles = Object.keys(LIGHT);
+    try {
+      expect(await properties(roles)).toEqual(roles.map((role) => LIGHT[role]));
+      await page.emulateMedia({ colorScheme: 'dark' });
+      expect(await properties(roles)).toEqual(roles.map((role) => DARK[role] ?? LIGHT[role]));
+    } finally {
+      await page.emulateMedia({ colorScheme: 'light' });
+    }
+    const swatches = await page.evaluate(() =>
+      [...document.querySelectorAll('.app-legend .swatch')]
+        .slice(0, 4)
+        .map((s) => getComputedStyle(s).backgroundColor),
+    );
+    const rgb = (hex) =>
+      `rgb(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(', ')})`;
+    expect(swatches).toEqual([LIGHT.keyframe, SKETCH.path, SKETCH.object, SKETCH.ghosts].map(rgb));
   });
 
   it('draws a scene that is not blank, with the keyframes in their own colour', async () => {
