@@ -2,9 +2,9 @@
 // figures import them; the CSS custom properties (--bg, --compare, …) are generated from them
 // at build time (build/palette-css.js, `import 'virtual:palette.css'` in main.js), so no
 // stylesheet holds a second copy. The sketch's stage stays light in both schemes (page.css),
-// so the sketch reads LIGHT and SKETCH; the page's own text and figures follow the system's
-// scheme. Contrast against the page background (WCAG: 4.5:1 for text, 3:1 for marks) is
-// checked by tests/styles/palette.test.js.
+// so the sketch reads LIGHT and SKETCH and its panel's CSS STAGE; the page's own text and
+// figures follow the system's scheme. Contrast against the page background (WCAG: 4.5:1 for
+// text, 3:1 for marks) is checked by tests/styles/palette.test.js.
 
 /** The light scheme, by role ('#rrggbb', or '#rrggbbaa' for the translucent grid). */
 export const LIGHT = Object.freeze({
@@ -70,6 +70,30 @@ export const SKETCH = Object.freeze({
 });
 
 /**
+ * The sketch panel's own UI on its light stage (app.css, devices.css), as --stage-… custom
+ * properties.
+ */
+export const STAGE = Object.freeze({
+  bg: LIGHT.bg,
+  fg: LIGHT.fg,
+  /** Notes, captions, the legend and the message line. */
+  muted: '#495057',
+  /** A refusal in the message line. */
+  error: '#c92a2a',
+  /** Focus rings of the canvas and the controls. */
+  focus: '#4dabf7',
+  /** The stage's frames and rules. */
+  border: '#dee2e6',
+  /** Buttons: their border and face. */
+  control: '#adb5bd',
+  button: '#f8f9fa',
+  /** The selected keyframe's row in the table: the sketch's selected keyframe. */
+  selected: SKETCH.selected,
+  /** The keyframe numbers over the canvas. */
+  label: '#d9480f',
+});
+
+/**
  * The CSS custom property of `role` ('compare' → '--compare', 'errorBg' → '--error-bg').
  * @param {string} role a key of LIGHT
  * @returns {string}
@@ -85,14 +109,14 @@ const declarations = (colors, indent) =>
     .join('');
 
 /**
- * The stylesheet of the palette: LIGHT's roles on :root, DARK's under
- * `prefers-color-scheme: dark`, and --stage-bg / --stage-fg, the light stage the sketch keeps.
+ * The stylesheet of the palette: LIGHT's roles and STAGE's (as --stage-…) on :root, DARK's
+ * under `prefers-color-scheme: dark` (the stage stays light).
  * @returns {string}
  */
 export function paletteCss() {
+  const stage = Object.fromEntries(Object.entries(STAGE).map(([r, c]) => [`stage-${r}`, c]));
   return (
-    `:root {\n${declarations(LIGHT, '  ')}` +
-    `  --stage-bg: ${LIGHT.bg};\n  --stage-fg: ${LIGHT.fg};\n}\n\n` +
+    `:root {\n${declarations(LIGHT, '  ')}${declarations(stage, '  ')}}\n\n` +
     `@media (prefers-color-scheme: dark) {\n  :root {\n${declarations(DARK, '    ')}  }\n}\n`
   );
 }

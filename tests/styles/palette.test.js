@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { parseColor } from '../../src/state/overlays.js';
-import { cssProperty, DARK, LIGHT, paletteCss, SKETCH } from '../../src/styles/palette.js';
+import { cssProperty, DARK, LIGHT, paletteCss, SKETCH, STAGE } from '../../src/styles/palette.js';
 
 /** WCAG 2 relative luminance of '#rrggbb'. */
 function luminance(hex) {
@@ -43,6 +43,13 @@ describe('the palette', () => {
     }
   });
 
+  it("gives the stage's text 4.5:1 and its selected row 3:1 against the stage", () => {
+    for (const role of ['fg', 'muted', 'error']) {
+      expect(contrast(STAGE[role], STAGE.bg), role).toBeGreaterThan(4.5);
+    }
+    expect(contrast(STAGE.selected, STAGE.bg)).toBeGreaterThan(3);
+  });
+
   it('gives every dark role a light one', () => {
     for (const role of Object.keys(DARK)) expect(LIGHT).toHaveProperty(role);
   });
@@ -69,9 +76,11 @@ describe('paletteCss', () => {
     }
   });
 
-  it("keeps the sketch's stage light in both schemes", () => {
+  it("declares the stage's roles once, as --stage-…, light in both schemes", () => {
+    for (const [role, color] of Object.entries(STAGE)) {
+      expect(light).toContain(`${cssProperty(`stage-${role}`)}: ${color};`);
+    }
     expect(light).toContain(`--stage-bg: ${LIGHT.bg};`);
-    expect(light).toContain(`--stage-fg: ${LIGHT.fg};`);
     expect(dark).not.toContain('--stage-');
   });
 });
