@@ -1,12 +1,25 @@
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
+import { writeup } from './build/writeup.js';
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
   plugins: [
     p5Offline(),
+    // The write-up's Markdown (writeup/*.md), typeset here with the numbers it quotes computed
+    // by the page's own src/math in Node (src/ui/page/quotes.js).
+    writeup({
+      dir: 'writeup',
+      data: async () => {
+        const [{ quotes }, { SLOT_NAMES }] = await Promise.all([
+          import('./src/ui/page/quotes.js'),
+          import('./src/ui/page/slots.js'),
+        ]);
+        return { quotes: quotes(), slots: SLOT_NAMES };
+      },
+    }),
     // A service worker that precaches the built page, so that after one visit the page, the
     // self-check (its workers and QuickJS's WebAssembly) and the recorder work with the
     // network off, on a course site that sends no cache headers. A new build is offered, never

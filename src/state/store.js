@@ -323,7 +323,7 @@ export function createStore({ preset = 'default' } = {}) {
     },
 
     /**
-     * @param {(app: object, change: { kind: 'keyframes' | 'settings' | 'view' | 'playback' }) => void} fn
+     * @param {(app: object, change: { kind: 'keyframes' | 'settings' | 'view' | 'playback' | 'gesture' }) => void} fn
      * @returns {() => boolean} unsubscribes
      */
     subscribe(fn) {
@@ -490,6 +490,8 @@ export function createStore({ preset = 'default' } = {}) {
       const { before, changed } = gesture;
       gesture = null;
       if (changed) history.record(before);
+      // The write-up's slower figures wait for this while a drag lasts.
+      notify('gesture');
     },
     get inGesture() {
       return gesture !== null;

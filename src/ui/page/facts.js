@@ -15,13 +15,14 @@ import {
 } from '../../math/rotation.js';
 import { FOUR_POINT_TENSION, subdivide } from '../../math/subdivision.js';
 import { PRESETS } from '../../state/presets.js';
+import { DEG2RAD } from '../../math/angles.js';
+import { angularAcceleration } from '../../math/smoothness.js';
 import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from './figures/rodriguesTable.js';
 
-const DEG = Math.PI / 180;
 /** The oblique axis of the write-up's numerical examples, as in the Rodrigues table. */
 const AXIS = [2, -3, 6].map((x) => x / 7);
 const along = (theta) => AXIS.map((x) => x * theta);
-const about = (axis, degrees) => Array.from(phiToR(axis.map((x) => x * degrees * DEG)));
+const about = (axis, degrees) => Array.from(phiToR(axis.map((x) => x * degrees * DEG2RAD)));
 const pose = (position, rotation) => ({ position, rotation });
 const presetKeyframes = (id) => PRESETS.find((p) => p.id === id).keyframes();
 const relError = (a, b) => Math.hypot(...a.map((x, k) => x - b[k])) / Math.hypot(...b);
@@ -137,11 +138,11 @@ export function sameAxisSpeeds(levels = 5) {
   const keyframes = presetKeyframes('same-axis');
   const speed = Array.from(
     diagnose(densify(keyframes, { scheme: 'four-point', levels })).angularSpeed,
-    (w) => w / DEG,
+    (w) => w / DEG2RAD,
   );
   const peak = Math.max(...speed);
   return {
-    uniform: angleBetween(keyframes[0].rotation, keyframes[1].rotation) / DEG,
+    uniform: angleBetween(keyframes[0].rotation, keyframes[1].rotation) / DEG2RAD,
     atEnds: Math.max(speed[0], speed[speed.length - 1]),
     peak,
     peakAt: (speed.indexOf(peak) + 0.5) / 2 ** levels,
@@ -159,10 +160,10 @@ export function directRAverages(nudge = 1e-6) {
   const repaired = (alpha) => {
     const A = phiToR([0, 0, alpha]);
     const B = phiToR([0, 0, -alpha]);
-    return angleBetween(nearestRotation(A.map((x, e) => (x + B[e]) / 2)), phiToR([0, 0, 0])) / DEG;
+    return angleBetween(nearestRotation(A.map((x, e) => (x + B[e]) / 2)), phiToR([0, 0, 0])) / DEG2RAD;
   };
-  const A = phiToR([0, 0, 170 * DEG]);
-  const B = phiToR([0, 0, 190 * DEG]);
+  const A = phiToR([0, 0, 170 * DEG2RAD]);
+  const B = phiToR([0, 0, 190 * DEG2RAD]);
   const right = phiToR([0, 0, Math.PI]);
   const mid = A.map((x, e) => (x + B[e]) / 2);
   const phiMid = Array.from(RToPhi(A), (x, k) => (x + RToPhi(B)[k]) / 2);
@@ -170,8 +171,8 @@ export function directRAverages(nudge = 1e-6) {
     nudge,
     below: repaired(Math.PI / 2 - nudge),
     above: repaired(Math.PI / 2 + nudge),
-    at170: angleBetween(nearestRotation(mid), right) / DEG,
-    phiAt170: angleBetween(phiToR(phiMid), right) / DEG,
+    at170: angleBetween(nearestRotation(mid), right) / DEG2RAD,
+    phiAt170: angleBetween(phiToR(phiMid), right) / DEG2RAD,
   };
 }
 
@@ -255,7 +256,7 @@ export function reDerivingPhi(sets, levels = 3) {
         largest = Math.max(largest, angleBetween(rederived[i], kept.subarray(i * 9, i * 9 + 9)));
       }
     }
-    return largest / DEG;
+    return largest / DEG2RAD;
   };
   return { linear: gap('linear', 0), fourPoint: gap('four-point', FOUR_POINT_TENSION), levels };
 }
@@ -268,13 +269,13 @@ export function reDerivingPhi(sets, levels = 3) {
  */
 export function fullTurns(turns = [0, 170, 340, 510], levels = 4) {
   const rotations = turns.map((d) => about([0, 0, 1], d));
-  const zOf = (flat) => Array.from({ length: turns.length }, (_, i) => flat[i * 3 + 2] / DEG);
+  const zOf = (flat) => Array.from({ length: turns.length }, (_, i) => flat[i * 3 + 2] / DEG2RAD);
   const nearest = unwrapPhi(rotations, nearestBranch);
   const kept = subdividePhiKept(nearest, turns.length, levels, 0).rotations;
   const perFrame = (turns[1] - turns[0]) / 2 ** levels;
   let fromUniform = 0;
   for (let i = 0; i < kept.length / 9; i++) {
-    const uniform = phiToR([0, 0, (turns[0] + i * perFrame) * DEG]);
+    const uniform = phiToR([0, 0, (turns[0] + i * perFrame) * DEG2RAD]);
     fromUniform = Math.max(fromUniform, angleBetween(kept.subarray(i * 9, i * 9 + 9), uniform));
   }
   return {
@@ -282,7 +283,7 @@ export function fullTurns(turns = [0, 170, 340, 510], levels = 4) {
     principal: zOf(unwrapPhi(rotations, (p, _ref, out) => out.set(p))),
     oneAlternative: zOf(unwrapPhi(rotations, nearerOfTwo)),
     nearest: zOf(nearest),
-    fromUniform: fromUniform / DEG,
+    fromUniform: fromUniform / DEG2RAD,
   };
 }
 
@@ -292,14 +293,14 @@ export function fullTurns(turns = [0, 170, 340, 510], levels = 4) {
  */
 export function longWay() {
   const [d] = keyframeDetours([about([0, 0, 1], 170), about([0, 0, 1], 190)]);
-  return { turn: d.angle / DEG, phiDistance: d.phiDistance / DEG };
+  return { turn: d.angle / DEG2RAD, phiDistance: d.phiDistance / DEG2RAD };
 }
 
 /** Largest angle (degrees) between two lists of rotations frame by frame. */
 function largestAngle(A, B) {
   let largest = 0;
   for (let i = 0; i < A.length; i++) largest = Math.max(largest, angleBetween(A[i], B[i]));
-  return largest / DEG;
+  return largest / DEG2RAD;
 }
 
 /**
@@ -346,22 +347,23 @@ export function velocityCorner(levels = 4) {
   const omega = angularVelocities(frames.rotations, frames.step);
   const turning = turningAngles(omega);
   const middle = 2 ** levels;
-  const speed = (i) => Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) / DEG;
+  const speed = (i) => Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) / DEG2RAD;
   let elsewhere = 0;
   turning.forEach((a, i) => {
-    if (i !== middle - 1) elsewhere = Math.max(elsewhere, a / DEG);
+    if (i !== middle - 1) elsewhere = Math.max(elsewhere, a / DEG2RAD);
   });
   return {
     before: speed(middle - 1),
     after: speed(middle),
-    turn: turning[middle - 1] / DEG,
+    turn: turning[middle - 1] / DEG2RAD,
     elsewhere,
     levels,
   };
 }
 
 /**
- * Log-exp anchored at R_i run forwards and on the reversed keyframes: the largest angle
+ * Log-exp (anchored at M, the SLERP midpoint of R_i and R_{i+1}) run forwards and on the
+ * reversed keyframes: the largest angle
  * (degrees) between the two paths (the reversed one read backwards), for turns of 30° about
  * x, y, z, x in the body frame (`thirty`) and for the "Non-commuting" preset.
  */
@@ -432,5 +434,239 @@ export function computeFacts() {
     frames: phiAveragingFrames(),
     velocity: velocityCorner(),
     reversal: logExpReversal(),
+    nearPiLaw: nearPiLaw(),
+    phiToRUnderflow: phiToRUnderflow(),
+    logExpUniform: logExpUniform(),
+    logExpOuterReach: logExpOuterReach(),
+    logExp6Sensitivity: logExp6Sensitivity(),
+    sixPointDifferences: sixPointDifferences(),
+    sixPointQuintic: sixPointQuintic(),
+    endRules: endRules(),
+    crossingSixPoint: presetAcceleration('crossing-pi', 'six-point'),
+    crossingLogExp6: presetAcceleration('crossing-pi', 'log-exp-6'),
+    fourPointGrowth: fourPointGrowth(),
+    expOfSum: expOfSum(),
   };
+}
+
+/** Keyframes turning uniformly by `perInterval` degrees about z, one a unit apart in x. */
+const uniformTurn = (n, perInterval, nudge = () => 0) =>
+  Array.from({ length: n }, (_, k) => pose([k, 0, 0], about([0, 0, 1], perInterval * k + nudge(k))));
+
+/**
+ * The textbook length law near θ = π: { lawDelta, lawError, lawPredicted } at δ = `lawDelta`
+ * (the length error and 10⁻¹⁶/δ²), `minusOne` the largest δ of a sweep (10 a decade from
+ * 10⁻⁶ down) at which the trace rounds to exactly −1, and below it { tinyDelta, tinyError,
+ * tinyPredicted }: the error and πδ / sin(fl(π)), the length when θ comes out as π.
+ */
+export function nearPiLaw(lawDelta = 1e-6, tinyDelta = 1e-10) {
+  const [law, tiny] = nearPiRows([lawDelta, tinyDelta]);
+  let minusOne = 0;
+  for (const delta of logSweep(-6, -12, 10)) {
+    const R = phiToR(along(Math.PI - delta));
+    if (R[0] + R[4] + R[8] === -1) {
+      minusOne = delta;
+      break;
+    }
+  }
+  return {
+    lawDelta,
+    lawError: law.lengthError,
+    lawPredicted: 1e-16 / lawDelta ** 2,
+    minusOne,
+    tinyDelta,
+    tinyError: tiny.lengthError,
+    tinyPredicted: (Math.PI * tinyDelta) / Math.sin(Math.PI),
+  };
+}
+
+/**
+ * phiToR as written, (6.2) with (1 − cos θ)/θ²: the largest θ of a sweep (10 a decade from
+ * 10⁻¹⁵⁰ down to 10⁻³⁰⁰) at which it gives NaN, where θ² underflows to 0.
+ */
+export function phiToRUnderflow() {
+  for (const theta of logSweep(-150, -300, 10)) {
+    if (Number.isNaN(textbookPhiToR(along(theta))[4])) return theta;
+  }
+  return 0;
+}
+
+/**
+ * Log-exp on a uniform turn about z, `n` keyframes at `levels`: for each turn per interval
+ * (degrees) the largest angle (degrees) from the uniform turn on the first and last interval
+ * (`ends`, where the clamped rule repeats the end keyframe) and two intervals or more from
+ * either end (`inside`).
+ */
+export function logExpUniform(turns = [40, 120, 179.9], n = 8, levels = 6) {
+  return turns.map((perInterval) => {
+    const { rotations } = densify(uniformTurn(n, perInterval), { scheme: 'log-exp', levels });
+    let ends = 0;
+    let inside = 0;
+    rotations.forEach((R, i) => {
+      const t = i / 2 ** levels;
+      const off = angleBetween(R, phiToR([0, 0, perInterval * t * DEG2RAD])) / DEG2RAD;
+      if (t <= 1 || t >= n - 2) ends = Math.max(ends, off);
+      if (t >= 2 && t <= n - 3) inside = Math.max(inside, off);
+    });
+    return { perInterval, ends, inside };
+  });
+}
+
+/**
+ * How far log-exp's outer parents are from its anchor M on a uniform turn of `perInterval`
+ * degrees: { ratio } the angle between M and R_{i+2} over the turn per interval, { reachesPi }
+ * the turn per interval (degrees) at which that angle reaches 180°.
+ */
+export function logExpOuterReach(perInterval = 10) {
+  const R = (k) => about([0, 0, 1], perInterval * k);
+  const M = about([0, 0, 1], perInterval * 1.5);
+  const ratio = angleBetween(M, R(3)) / DEG2RAD / perInterval;
+  return { ratio, reachesPi: 180 / ratio };
+}
+
+/**
+ * Log-exp 6-point on a uniform turn of `perInterval` degrees, 8 keyframes, keyframe 4 turned
+ * by ±`nudge` degrees more: the largest angle (degrees) between the frames with and without
+ * the nudge, for +nudge (`plus`) and −nudge (`minus`).
+ */
+export function logExp6Sensitivity(perInterval = 144, nudge = 0.01, levels = 5) {
+  const run = (d) =>
+    densify(
+      uniformTurn(8, perInterval, (k) => (k === 4 ? d : 0)),
+      { scheme: 'log-exp-6', levels },
+    ).rotations;
+  const base = run(0);
+  const plus = run(nudge);
+  const minus = run(-nudge);
+  return {
+    perInterval,
+    nudge,
+    plus: largestAngle(plus, base),
+    minus: largestAngle(minus, base),
+    levels,
+  };
+}
+
+/** Positions x = p(t) at t = 0 … n − 1 with identity rotations, as keyframes. */
+const scalarKeyframes = (n, p) =>
+  Array.from({ length: n }, (_, k) => pose([p(k), 0, 0], about([0, 0, 1], 0)));
+
+/** Positions (x only) of `scheme` after `levels` passes on x = p(t), t = 0 … n − 1. */
+function scalarPath(scheme, n, p, levels, closed = false) {
+  const f = densify(scalarKeyframes(n, p), { scheme, levels, closed });
+  return Array.from({ length: f.count }, (_, i) => f.positionData[i * 3]);
+}
+
+/**
+ * The 6-point rule's divided differences on one bump (x = 1 at one keyframe of a closed loop
+ * of 10, 0 elsewhere): the largest |Δ²x|/h² and |Δ³x|/h³ at `levels` − 1 and `levels`, and their
+ * growth from one level to the next (`secondGrowth`, `thirdGrowth`).
+ */
+export function sixPointDifferences(levels = 8) {
+  const largest = (L, order) => {
+    let x = scalarPath('six-point', 10, (k) => (k === 5 ? 1 : 0), L, true);
+    const h = 1 / 2 ** L;
+    for (let o = 0; o < order; o++) x = x.map((v, i) => x[(i + 1) % x.length] - v);
+    return Math.max(...x.map(Math.abs)) / h ** order;
+  };
+  const second = [largest(levels - 1, 2), largest(levels, 2)];
+  const third = [largest(levels - 1, 3), largest(levels, 3)];
+  return {
+    second,
+    third,
+    secondGrowth: second[1] / second[0],
+    thirdGrowth: third[1] / third[0],
+    levels,
+  };
+}
+
+/**
+ * The 6-point rule on a quintic, x = p(t) at t = 0 … 11 (open ends, reflected ghosts), at
+ * `levels`: the largest error on each keyframe interval, and `exactFrom`, the number of
+ * intervals from an end beyond which the error is rounding (below 1e-9 of the values' size).
+ */
+export function sixPointQuintic(levels = 6) {
+  const n = 12;
+  const p = (t) => ((t - 5.5) / 5.5) ** 5;
+  const x = scalarPath('six-point', n, p, levels);
+  const per = 2 ** levels;
+  const errors = Array.from({ length: n - 1 }, (_, k) => {
+    let e = 0;
+    for (let j = 0; j <= per; j++) e = Math.max(e, Math.abs(x[k * per + j] - p(k + j / per)));
+    return e;
+  });
+  let exactFrom = 0;
+  while (exactFrom < errors.length / 2 && errors[exactFrom] > 1e-9) exactFrom++;
+  return { errors, exactFrom, levels };
+}
+
+/**
+ * End rules on straight lines and parabolas (x = t and x = t², t = 0 … 7, `levels` passes): the
+ * largest error of the clamped 4-point rule and of the 6-point rule with reflected ghosts.
+ */
+export function endRules(levels = 6) {
+  const err = (scheme, p) => {
+    const x = scalarPath(scheme, 8, p, levels);
+    return Math.max(...x.map((v, i) => Math.abs(v - p(i / 2 ** levels))));
+  };
+  const line = (t) => t;
+  const parabola = (t) => t * t;
+  return {
+    clampedLine: err('four-point', line),
+    reflectedLine: err('six-point', line),
+    clampedParabola: err('four-point', parabola),
+    reflectedParabola: err('six-point', parabola),
+    levels,
+  };
+}
+
+/** The largest |ω̇| (radians per interval²) of `scheme` on preset `id` at each of `levels`. */
+export function presetAcceleration(id, scheme, levels = [3, 8]) {
+  const preset = PRESETS.find((p) => p.id === id);
+  return levels.map(
+    (L) =>
+      angularAcceleration(densify(preset.keyframes(), { scheme, levels: L, closed: preset.closed }))
+        .largest,
+  );
+}
+
+/**
+ * The 4-point rule's largest |ω̇| on the default keyframes at `levels` − 1 and `levels`: over
+ * the whole path (where it is largest: at the clamped ends) and off the first and last
+ * interval (`inside`), and on the closed loop: the ratio of the whole path's from one level to
+ * the next (`wholeRatio`), and the steps of the others (`insideStep`, `closedStep`).
+ */
+export function fourPointGrowth(levels = 8) {
+  const largestInside = (id, L) => {
+    const preset = PRESETS.find((p) => p.id === id);
+    const keyframes = preset.keyframes();
+    const a = angularAcceleration(densify(keyframes, { scheme: 'four-point', levels: L, closed: preset.closed })); // prettier-ignore
+    const last = keyframes.length - 1;
+    let inside = 0;
+    a.t.forEach((t, j) => {
+      if (preset.closed || (t >= 1 && t <= last - 1)) inside = Math.max(inside, a.acceleration[j]);
+    });
+    return { whole: a.largest, inside };
+  };
+  const [a, b] = [largestInside('default', levels - 1), largestInside('default', levels)];
+  const [c, d] = [largestInside('closed-loop', levels - 1), largestInside('closed-loop', levels)];
+  return {
+    wholeRatio: b.whole / a.whole,
+    insideStep: b.inside - a.inside,
+    closedStep: d.inside - c.inside,
+    levels,
+  };
+}
+
+/**
+ * exp(a)·exp(b) against exp(a + b) for a quarter turn about x and one about y: the angle
+ * (degrees) between them; and the same for two turns about one axis (0 to rounding).
+ */
+export function expOfSum(degrees = 90) {
+  const a = [degrees * DEG2RAD, 0, 0];
+  const b = [0, degrees * DEG2RAD, 0];
+  const apart = angleBetween(multiply(phiToR(a), phiToR(b)), phiToR([a[0], b[1], 0]));
+  const c = [0, 0, 0.5];
+  const parallel = angleBetween(multiply(phiToR(c), phiToR(c)), phiToR([0, 0, 1]));
+  return { degrees, apart: apart / DEG2RAD, parallel: parallel / DEG2RAD };
 }

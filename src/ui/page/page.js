@@ -1,24 +1,15 @@
 // The class page around the sketch: "Save and share", the live views (plots, φ-ball) and the
-// write-up (sections 1–6) with its live parts. One entry point, initPage(app), called from
-// src/main.js once `app` exists. Everything it shows is derived from `app` after each change.
+// write-up (sections 1–7, writeup/*.md typeset by the build: build/writeup.js) with its live
+// figures. One entry point, initPage(app), called from src/main.js once `app` exists. The
+// figures follow the store's events (src/ui/page/liveFigures.js has their one contract).
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
+// The live figures' own formulas (the step-through's matrices, table headers) are typeset in
+// the browser; the write-up's text comes typeset from the build.
 import './tex.js';
-import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../math/path.js';
-import { RToPhiUnchecked } from '../../math/rotation.js';
-import {
-  createAccelerationPlot,
-  createDirectR,
-  createInvariance,
-  createPhiBall,
-  createPlots,
-  createRodriguesTable,
-  createSideBySide,
-  createSmoothnessTable,
-  createStepThrough,
-} from './figures/index.js';
+import sections from 'virtual:writeup';
 import { browserStorage } from '../../state/storage.js';
-import { listWords, messageOf } from '../../state/messages.js';
+import { messageOf } from '../../state/messages.js';
 import {
   createSavedWorkBanners,
   createSharingToolbar,
@@ -27,90 +18,63 @@ import {
   startSavedWork,
 } from '../sharing/index.js';
 import { h } from '../dom.js';
-import { computeFacts, slowFactsSteps } from './facts.js';
-import { createAntipodalFigure } from './figures/antipodalFigure.js';
-import { createColumnsFigure } from './figures/columnsFigure.js';
-import {
-  createCrossingsNote,
-  createNearPiTable,
-  createReDerivingNote,
-} from './figures/factTables.js';
-import { createGeodesicFigure } from './figures/geodesicFigure.js';
-import { createVelocityFigure } from './figures/velocityFigure.js';
+import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
+import { createLiveFigures } from './liveFigures.js';
 import { createPresentToggle } from './present.js';
-import { buildSections } from './sections/index.js';
-import { readSettings } from '../setup.js';
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
 /**
  * A refresh of the live views that took longer than this (ms) is too slow to repeat at every
  * animation frame of a drag (at 20 keyframes it takes about 20 ms at 5 levels and 100–300 ms
- * at 8 here, mostly diagnosing the direct-R frames); the views then wait for a pause of
- * PAUSE_DELAY ms in the changes instead, and the sketch keeps its frame rate.
+ * at 8 here, mostly diagnosing the direct-R frames); the views then wait for the end of the
+ * drag (the store's 'gesture' event) or, outside a drag, for a pause of PAUSE_DELAY ms in the
+ * changes, and the sketch keeps its frame rate.
  */
 const FRAME_BUDGET = 6;
 const PAUSE_DELAY = 150;
 
-const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
+/**
+ * A pass over the figures yields to the browser once it has run this long (ms), so that no
+ * task of the write-up holds the main thread for long (the bench: bench/longTasks.js).
+ */
+const SLICE = 12;
 
-const CONTENTS = [
-  ['problem', 'The problem'],
-  ['rodrigues', 'Rotation matrix ⇄ rotation vector'],
-  ['subdivision', 'Subdivision'],
-  ['direct-r', 'What goes wrong with direct-R'],
-  ['strange-movements', 'Strange movements'],
-  ['smoothness', 'Linear vs 4-point'],
-  ['smoother', 'Smoother than 4-point'],
-];
-
-const DEG = 180 / Math.PI;
-
-/** The labels of `ids` as one phrase ("Linear, 4-point and 6-point"). */
-const labelsOf = (ids) => listWords(ids.map((id) => SCHEMES.find((s) => s.id === id).label));
+/** Resolves in a new task, so that the browser can paint and handle input in between. */
+const nextTask = () =>
+  // @ts-ignore: scheduler.yield is not in TypeScript's DOM types yet
+  globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((r) => setTimeout(r, 0)); // prettier-ignore
 
 /**
- * Says, for the current keyframes, where averaging φ takes the long way round, and where
- * consecutive keyframes are nearly a half turn apart (the shortest arc is then ambiguous).
+ * The element of a rendered section (the build's HTML: the course's own text, typeset by
+ * KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot replaced by its
+ * figure's element; a figure is made the first time its slot goes in, and kept in `figures`.
+ * @param {{ html: string }} section
+ * @param {Record<string, () => import('./liveFigures.js').Figure>} factories
+ * @param {Map<string, import('./liveFigures.js').Figure>} figures
  */
-function describeDetours(element, detours, keyframeCount) {
-  const longWays = detours.filter((d) => d.longWay);
-  element.dataset.count = String(longWays.length);
-  element.textContent = longWays.length
-    ? 'For the current keyframes, φ takes the long way ' +
-      longWays
-        .map(
-          (d) =>
-            `from keyframe ${d.index + 1} to ${((d.index + 1) % keyframeCount) + 1} (|Δφ| = ${(d.phiDistance * DEG).toFixed(0)}° ` +
-            `for a turn of ${(d.angle * DEG).toFixed(0)}°)`,
-        )
-        .join('; ') +
-      `: the ${labelsOf(PHI_SCHEMES)} schemes, which average φ, swing the object round there; ` +
-      `${labelsOf(RELATIVE_SCHEMES)} do not.`
-    : 'For the current keyframes, φ takes the short way between every two keyframes: load the ' +
-      '“Crossing θ = π” preset to see the long way.';
-  const halfTurns = detours.filter((d) => d.nearHalfTurn);
-  element.dataset.halfTurns = String(halfTurns.length);
-  if (halfTurns.length) element.textContent += ' ' + halfTurnNote(halfTurns, keyframeCount);
-}
-
-/** The note on keyframes nearly a half turn apart, where no scheme can promise a side. */
-function halfTurnNote(halfTurns, n) {
-  const pairs = halfTurns.map(
-    (d) => `${d.index + 1} to ${((d.index + 1) % n) + 1} (${(d.angle * DEG).toFixed(1)}°)`,
-  );
-  return (
-    `Keyframes ${pairs.join('; ')} are nearly a half turn apart: the shortest arc between ` +
-    'them is almost ambiguous, so every scheme, SLERP and log-exp too, can swing round the ' +
-    'other way at a small turn of either (shaded in the plots).'
-  );
+function sectionElement(section, factories, figures) {
+  const template = document.createElement('template');
+  template.innerHTML = section.html;
+  const element = /** @type {HTMLElement} */ (template.content.firstElementChild);
+  for (const slot of element.querySelectorAll('[data-figure]')) {
+    const name = /** @type {HTMLElement} */ (slot).dataset.figure ?? '';
+    const make = factories[name];
+    if (!make) throw new Error(`The write-up places a figure "${name}" the page does not have`);
+    if (!figures.has(name)) figures.set(name, make());
+    slot.replaceWith(/** @type {import('./liveFigures.js').Figure} */ (figures.get(name)).element);
+  }
+  return element;
 }
 
 /**
  * Computes the write-up's slower figures in small batches between frames, so the page stays
  * responsive, once the reader comes near either of their notes (a page load never pays for
  * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
+ * @param {HTMLElement} root
+ * @param {{ crossingsNote: any, reDerivingNote: any }} notes
+ * @param {any} status
  */
 function fillSlowFactsWhenNear(root, notes, status) {
   const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
@@ -129,7 +93,12 @@ function fillSlowFactsWhenNear(root, notes, status) {
   for (const target of targets) observer.observe(target);
 }
 
-/** Computes the slower figures in batches between frames and fills their notes. */
+/**
+ * Computes the slower figures in batches between frames and fills their notes.
+ * @param {HTMLElement} root
+ * @param {{ crossingsNote: any, reDerivingNote: any }} notes
+ * @param {any} status
+ */
 function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
   const steps = slowFactsSteps();
   const next = () => {
@@ -144,7 +113,7 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
       root.dataset.slowFacts = 'ready';
     } catch (err) {
       status.error(
-        `The write-up's figures on random keyframes could not be computed: ${err.message}`,
+        `The write-up's figures on random keyframes could not be computed: ${messageOf(err)}`,
       );
     }
   };
@@ -154,12 +123,16 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
 /**
  * Builds the page into `root` (default #writeup), goes on saving the setup that main.js
  * restored (`restored`, from restoreSetup; without it the setup is restored here), and keeps
- * every live part in step with `app`. Returns the parts and `stats` ({ updateMs }).
+ * every live part in step with `app`. The sections go in one task each; resolves, once they
+ * are all in, to the parts and `stats` ({ updateMs, slowMs }).
+ * @param {any} app the store
+ * @param {{ root?: HTMLElement, storage?: any, location?: Location, history?: History,
+ *   restored?: any, status?: any, savedWork?: any }} [options]
  */
-export function initPage(
+export async function initPage(
   app,
   {
-    root = document.getElementById('writeup'),
+    root = /** @type {HTMLElement} */ (document.getElementById('writeup')),
     storage = browserStorage(),
     location = window.location,
     history = window.history,
@@ -174,22 +147,16 @@ export function initPage(
     savingOff: !storage,
     extras: [createPresentToggle(storage)],
   });
-  const plots = createPlots();
-  const ball = createPhiBall();
-  const step = createStepThrough(app);
-  const directR = createDirectR();
-  const invariance = createInvariance(app);
-  const sideBySide = createSideBySide(app, status);
-  const smoothness = createSmoothnessTable(app);
-  const acceleration = createAccelerationPlot(app);
-  const detours = h('p', { id: 'keyframe-detours', class: 'live-note', 'aria-live': 'polite' });
-  const facts = computeFacts();
-  const geodesic = createGeodesicFigure();
-  const columns = createColumnsFigure();
-  const antipodal = createAntipodalFigure();
-  const velocity = createVelocityFigure();
-  const crossingsNote = createCrossingsNote();
-  const reDerivingNote = createReDerivingNote();
+  const { live: views, factories, notes } = createLiveFigures(app, {
+    status,
+    onShowSameAxis: () => {
+      app.loadPreset('same-axis');
+      app.setScheme('four-point');
+      status.info('Loaded “Same axis” with 4-point: see the angular-speed plot.');
+    },
+  });
+  /** @type {Map<string, import('./liveFigures.js').Figure>} */
+  const figures = new Map(Object.entries(views));
 
   const live = h(
     'section',
@@ -201,7 +168,7 @@ export function initPage(
       'For the scheme shown in the sketch (and the comparison scheme in compare mode). ',
       'The lines follow the animation; dashed lines mark jumps across θ = π.',
     ),
-    h('div', { class: 'live-grid' }, plots.element, ball.element),
+    h('div', { class: 'live-grid' }, views.plots.element, views.ball.element),
   );
   const contents = h(
     'nav',
@@ -209,142 +176,12 @@ export function initPage(
     h(
       'ol',
       {},
-      CONTENTS.map(([id, title]) => h('li', {}, h('a', { href: `#${id}` }, title))),
+      sections.map((s) => h('li', {}, h('a', { href: `#${s.id}` }, s.title))),
     ),
   );
-  const sections = buildSections(
-    {
-      rodriguesTable: createRodriguesTable(),
-      nearPiTable: createNearPiTable(facts.nearPi),
-      geodesic: geodesic.element,
-      columns: columns.element,
-      antipodal: antipodal.element,
-      velocity: velocity.element,
-      crossings: crossingsNote.element,
-      reDeriving: reDerivingNote.element,
-      showSameAxis: h(
-        'p',
-        {},
-        h(
-          'button',
-          {
-            type: 'button',
-            id: 'show-same-axis',
-            onclick: () => {
-              app.loadPreset('same-axis');
-              app.setScheme('four-point');
-              status.info('Loaded “Same axis” with 4-point: see the angular-speed plot.');
-            },
-          },
-          'Show it: load “Same axis” with 4-point',
-        ),
-      ),
-      stepThrough: step.element,
-      directR: directR.element,
-      repair: directR.repairElement,
-      invariance: invariance.element,
-      detours,
-      sideBySide: sideBySide.element,
-      smoothnessTable: smoothness.element,
-      acceleration: acceleration.element,
-    },
-    facts,
-  );
-  root.replaceChildren(toolbar, live, h('article', { class: 'writeup' }, contents, ...sections));
-  antipodal.show(150);
+  const article = h('article', { class: 'writeup' }, contents);
+  root.replaceChildren(toolbar, live, article);
   renderSectionsBeforeJumps(root);
-  fillSlowFactsWhenNear(root, { crossingsNote, reDerivingNote }, status);
-
-  const stats = { updateMs: 0, slowMs: 0 };
-  // The store's direct-R frames and diagnostics (the shown ones when the sketch shows direct-R).
-  const directRShown = () => ({
-    frames: app.framesOf('direct-r'),
-    diag: app.diagnosticsOf('direct-r'),
-  });
-
-  /** Recomputes what depends on the keyframes and settings (once per animation frame). */
-  const refresh = () => {
-    const start = performance.now();
-    const settings = readSettings(app);
-    const currentDiag = app.diagnosticsOf(settings.scheme);
-    let compare = null;
-    if (settings.compareScheme) {
-      compare = {
-        label: labelOf(settings.compareScheme),
-        diag: app.diagnosticsOf(settings.compareScheme),
-      };
-    }
-    const current = { label: labelOf(settings.scheme), diag: currentDiag };
-    const longWays = app.keyframeDetours.filter((d) => d.longWay);
-    const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.includes(s));
-    plots.update({
-      current,
-      compare,
-      longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
-    });
-    acceleration.update({ label: current.label });
-    ball.update({
-      current: { label: current.label, ...currentDiag },
-      compare: compare && { label: compare.label, ...compare.diag },
-      keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))),
-    });
-    directR.update(settings, directRShown());
-    describeDetours(detours, app.keyframeDetours, settings.keyframes.length);
-    geodesic.update(settings.keyframes);
-    columns.update(settings.keyframes);
-    velocity.update(app.frames, current.label);
-    step.update();
-    stats.updateMs = performance.now() - start;
-    root.dataset.updateMs = stats.updateMs.toFixed(2);
-  };
-
-  /** The slower figures: invariance for five schemes, the repaired direct-R. */
-  const refreshSlow = () => {
-    // The repair reuses the direct-R frames of the fast refresh: bring those up to date first.
-    if (dirty || fastPending) {
-      clearTimeout(fastTimer);
-      fastPending = false;
-      dirty = false;
-      refresh();
-    }
-    const start = performance.now();
-    const settings = readSettings(app);
-    invariance.update();
-    smoothness.update();
-    directR.updateRepair(settings, app.framesOf('log-exp'), directRShown());
-    stats.slowMs = performance.now() - start;
-    root.dataset.slowMs = stats.slowMs.toFixed(2);
-    root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);
-  };
-
-  let dirty = true;
-  let slowTimer = null;
-  let fastTimer = null;
-  let fastPending = false;
-  // A heavy refresh waits for the end of a drag (not only a pause in it), so that the sketch
-  // keeps its frame rate while a keyframe is held at the limits of src/math/limits.js.
-  const fastLater = () => {
-    if (app.inGesture) fastTimer = setTimeout(fastLater, PAUSE_DELAY);
-    else {
-      fastPending = false;
-      dirty = true;
-    }
-  };
-  const slowLater = () => {
-    if (app.inGesture && Math.max(stats.updateMs, stats.slowMs) > FRAME_BUDGET) {
-      slowTimer = setTimeout(slowLater, PAUSE_DELAY);
-    } else refreshSlow();
-  };
-  const markDirty = () => {
-    const heavy = stats.updateMs > FRAME_BUDGET;
-    clearTimeout(fastTimer);
-    if (heavy) {
-      fastPending = true;
-      fastTimer = setTimeout(fastLater, PAUSE_DELAY);
-    } else dirty = true;
-    clearTimeout(slowTimer);
-    slowTimer = setTimeout(slowLater, heavy ? 2 * PAUSE_DELAY : SLOW_DELAY);
-  };
 
   // main.js starts the saved-work session before the write-up; started here only without it.
   if (!savedWork) {
@@ -353,30 +190,135 @@ export function initPage(
       createSavedWorkBanners(savedWork, { download }),
     );
   }
-  // Only keyframes and settings change what the page shows; view changes include the page's
-  // own overlays, which must not trigger a recomputation of themselves.
-  app.subscribe((_app, change) => {
-    if (change?.kind !== 'playback' && change?.kind !== 'view') markDirty();
-  });
-  markDirty();
 
-  const tick = () => {
-    if (dirty) {
-      dirty = false;
+  // One section a task, its figures made with it: no task of the write-up holds the main
+  // thread for the whole text.
+  for (const section of sections) {
+    await nextTask();
+    article.append(sectionElement(section, factories, figures));
+  }
+  fillSlowFactsWhenNear(root, notes, status);
+  if (import.meta.hot) {
+    // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
+    // move into the new text, still live.
+    import.meta.hot.on('writeup:section', (/** @type {{ id: string, html: string }} */ s) => {
+      document.getElementById(s.id)?.replaceWith(sectionElement(s, factories, figures));
+    });
+  }
+
+  const stats = { updateMs: 0, slowMs: 0 };
+  /** @type {Record<'update' | 'updateSlow', number>} */
+  const generation = { update: 0, updateSlow: 0 };
+  /**
+   * Runs `method` of every figure, yielding between figures once a slice of SLICE ms is used
+   * (a new pass of the same method started meanwhile replaces this one). Resolves to the
+   * milliseconds the figures took, or null when replaced.
+   * @param {'update' | 'updateSlow'} method
+   */
+  const runPass = async (method) => {
+    const id = ++generation[method];
+    let slice = performance.now();
+    let total = 0;
+    for (const figure of [...figures.values()]) {
+      const run = figure[method];
+      if (!run) continue;
+      if (performance.now() - slice > SLICE) {
+        await nextTask();
+        if (id !== generation[method]) return null;
+        slice = performance.now();
+      }
+      const start = performance.now();
       try {
-        refresh();
+        run(app);
       } catch (err) {
         status.error(`The live figures could not be updated. ${messageOf(err)}`);
       }
+      total += performance.now() - start;
     }
-    const i = app.frameIndex ?? 0;
-    plots.setTime(i / 2 ** app.levels);
-    acceleration.setTime(i / 2 ** app.levels);
-    ball.setFrame(i);
-    step.followFrame(i);
-    requestAnimationFrame(tick);
+    return id === generation[method] ? total : null;
   };
-  requestAnimationFrame(tick);
 
-  return { status, plots, ball, step, directR, invariance, sideBySide, stats, refresh, savedWork };
+  /** Brings every figure up to date with the keyframes and settings. */
+  const refresh = async () => {
+    const ms = await runPass('update');
+    if (ms === null) return;
+    stats.updateMs = ms;
+    root.dataset.updateMs = ms.toFixed(2);
+    showTime();
+  };
+  /** The slower figures: invariance for every scheme, the repaired direct-R, smoothness. */
+  const refreshSlow = async () => {
+    const ms = await runPass('updateSlow');
+    if (ms === null) return;
+    stats.slowMs = ms;
+    root.dataset.slowMs = ms.toFixed(2);
+    root.dataset.updated = String(Number(root.dataset.updated ?? 0) + 1);
+  };
+  /** Playback time, in keyframe intervals, to every figure that follows it. */
+  const showTime = () => {
+    timeDue = false;
+    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
+    for (const figure of figures.values()) figure.setTime?.(t);
+  };
+
+  let fastDue = false;
+  let slowDue = false;
+  let frameRequested = false;
+  let timeDue = false;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let fastTimer;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let slowTimer;
+  const heavy = () => Math.max(stats.updateMs, stats.slowMs) > FRAME_BUDGET;
+  // At most one animation frame is requested at a time, and only when something is due.
+  const onFrame = () => {
+    frameRequested = false;
+    if (fastDue && !(app.inGesture && stats.updateMs > FRAME_BUDGET)) {
+      fastDue = false;
+      clearTimeout(fastTimer);
+      refresh();
+    } else if (timeDue) showTime();
+  };
+  const requestFrame = () => {
+    if (frameRequested) return;
+    frameRequested = true;
+    requestAnimationFrame(onFrame);
+  };
+  const scheduleSlow = () => {
+    clearTimeout(slowTimer);
+    slowDue = true;
+    slowTimer = setTimeout(() => {
+      // Held until the gesture's end when it would cost the drag its frame rate.
+      if (app.inGesture && heavy()) return;
+      slowDue = false;
+      refreshSlow();
+    }, SLOW_DELAY);
+  };
+  const markDirty = () => {
+    fastDue = true;
+    if (stats.updateMs <= FRAME_BUDGET) requestFrame();
+    else if (!app.inGesture) {
+      // A slow refresh outside a drag (keys held down, a slider) waits for a pause.
+      clearTimeout(fastTimer);
+      fastTimer = setTimeout(requestFrame, PAUSE_DELAY);
+    }
+    scheduleSlow();
+  };
+  const gestureEnded = () => {
+    if (fastDue) requestFrame();
+    if (slowDue) scheduleSlow();
+  };
+
+  // Only keyframes and settings change what the figures show; view changes include the page's
+  // own overlays, which must not trigger a recomputation of themselves.
+  app.subscribe((/** @type {any} */ _app, /** @type {{ kind: string }} */ change) => {
+    if (change.kind === 'keyframes' || change.kind === 'settings') markDirty();
+    else if (change.kind === 'playback') {
+      timeDue = true;
+      requestFrame();
+    } else if (change.kind === 'gesture') gestureEnded();
+  });
+  markDirty();
+
+  return { status, figures, stats, refresh, savedWork };
 }

@@ -6,8 +6,12 @@ import { fmt, h, m, replace, tableHead } from '../../dom.js';
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
 const deltaLabel = (d) => `π − ${fmt(d, 1).replace(/^1\.0 × /, '')}`;
 
-/** The near-π table from facts.nearPi rows. */
-export function createNearPiTable(rows) {
+/**
+ * The near-π table from facts.js's nearPiRows, with `law` (nearPiLaw) for its caption.
+ * @param {ReturnType<typeof import('../facts.js').nearPiRows>} rows
+ * @param {ReturnType<typeof import('../facts.js').nearPiLaw>} law
+ */
+export function createNearPiTable(rows, law) {
   return h(
     'figure',
     { class: 'table-figure', id: 'near-pi-table' },
@@ -48,9 +52,10 @@ export function createNearPiTable(rows) {
       m('10^{-16}'),
       ', the length error of (5.8) + (6.8) grows like ',
       m('10^{-16}/\\delta^2'),
-      '; from about ',
-      m('\\delta = 10^{-8}'),
-      ' the trace rounds to −1 and the length is anything. The atan2 form keeps the length; its ',
+      `; from about δ = ${fmt(law.minusOne, 2)} the trace rounds to exactly −1, θ comes out as π `,
+      'and the length as about ',
+      m('\\pi\\delta/\\sin(\\mathrm{fl}(\\pi))'),
+      '. The atan2 form keeps the length; its ',
       'axis, taken from the skew part alone, loses digits like ',
       m('10^{-16}/\\delta'),
       '.',

@@ -1,0 +1,135 @@
+// The main thread during a page load, beside a bare p5 WEBGL page drawing one box
+// (bench/bare), both built by Vite and served from 127.0.0.1, each load in a fresh browser
+// context, the two pages alternating in the same run. A PerformanceObserver on `longtask`
+// (buffered, installed before the page's scripts) records every task over 50 ms from
+// navigation until the page is ready (the page: the sketch's first frame and the write-up
+// built and refreshed, `#writeup[data-updated]`; the bare page: its first frame) and AFTER ms
+// more. Both pages animate, as a visitor sees them. Printed: the longest task and the total blocking time
+// (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
+// throttling (a mid-range phone); then the page unthrottled: its longest task after the
+// sketch's first frame, which is when the write-up is built.
+// Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build of
+// the page to measure instead of dist/, e.g. one of an older commit)
+import { mkdtemp, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { build } from 'vite';
+import { p5Offline } from '../build/p5-offline.js';
+import { launchBrowser } from '../tests/e2e/browser.js';
+import { startStaticServer } from '../tests/e2e/static-server.js';
+
+const runsArg = process.argv.indexOf('--runs');
+const RUNS = runsArg > 0 ? Number(process.argv[runsArg + 1]) : 5;
+const dirArg = process.argv.indexOf('--dir');
+const DIST = dirArg > 0 ? process.argv[dirArg + 1] : 'dist';
+/** Milliseconds measured after the page is ready. */
+const AFTER = 2000;
+/** The longest a load may take (ms). */
+const LIMIT = 60_000;
+
+if (!process.argv.includes('--no-build') && dirArg < 0) await build({ logLevel: 'warn' });
+const bareDir = await mkdtemp(join(tmpdir(), 'bare-p5-'));
+await build({
+  configFile: false,
+  root: new URL('./bare', import.meta.url).pathname,
+  base: './',
+  logLevel: 'warn',
+  plugins: [p5Offline()],
+  build: { outDir: bareDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2500 },
+});
+
+const page = await startStaticServer(DIST);
+const bare = await startStaticServer(bareDir);
+const browser = await launchBrowser();
+
+/**
+ * Loads `url` in a fresh context at `rate`× CPU throttling and returns the long tasks
+ * ({ start, duration } in ms from navigation) and the first sketch frame's time.
+ * @param {string} url
+ * @param {number} rate
+ * @param {boolean} isPage whether to wait for the write-up too
+ */
+async function load(url, rate, isPage) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  await context.addInitScript(() => {
+    window.__longTasks = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) {
+        window.__longTasks.push({ start: e.startTime, duration: e.duration });
+      }
+    }).observe({ type: 'longtask', buffered: true });
+  });
+  const tab = await context.newPage();
+  const cdp = await context.newCDPSession(tab);
+  await cdp.send('Emulation.setCPUThrottlingRate', { rate });
+  await tab.goto(url, { timeout: LIMIT });
+  await tab.waitForFunction(
+    (needWriteup) =>
+      performance.getEntriesByName('first-sketch-frame').length > 0 &&
+      (!needWriteup || Number(document.getElementById('writeup')?.dataset.updated ?? 0) > 0),
+    isPage,
+    { timeout: LIMIT, polling: 100 },
+  );
+  // Then AFTER ms more of the page's own clock, for what the page does once it is ready.
+  await tab.evaluate((after) => {
+    window.__readyAt = performance.now();
+    return new Promise((resolve) => setTimeout(resolve, after));
+  }, AFTER);
+  const result = await tab.evaluate(() => ({
+    tasks: window.__longTasks.filter((t) => t.start < window.__readyAt + 2000),
+    readyAt: window.__readyAt,
+    firstFrame: performance.getEntriesByName('first-sketch-frame')[0].startTime,
+  }));
+  await context.close();
+  return result;
+}
+
+/** { longest, blocking } of a load's long tasks. */
+const summary = ({ tasks }) => ({
+  longest: Math.max(0, ...tasks.map((t) => t.duration)),
+  blocking: tasks.reduce((s, t) => s + Math.max(0, t.duration - 50), 0),
+});
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+await load(page.url, 1, true); // warm the server's file cache and the browser's compile cache
+await load(bare.url, 1, false);
+const runs = { page: [], bare: [] };
+for (let r = 0; r < RUNS; r++) {
+  const order = r % 2 ? ['bare', 'page'] : ['page', 'bare'];
+  for (const which of order) {
+    const isPage = which === 'page';
+    runs[which].push(summary(await load((isPage ? page : bare).url, 4, isPage)));
+  }
+}
+const afterFirstFrame = [];
+for (let r = 0; r < RUNS; r++) {
+  const { tasks, firstFrame } = await load(page.url, 1, true);
+  const later = tasks.filter((t) => t.start > firstFrame);
+  afterFirstFrame.push(Math.max(0, ...later.map((t) => t.duration)));
+}
+await browser.close();
+await page.close();
+await bare.close();
+await rm(bareDir, { recursive: true, force: true });
+
+const ms = (x) => `${x.toFixed(0).padStart(6)} ms`;
+const med = (which, key) => median(runs[which].map((s) => s[key]));
+console.log(`main thread during load, 4× CPU throttling, median of ${RUNS} fresh contexts each`);
+console.log('                             longest task   total blocking time');
+for (const [which, name] of [
+  ['page', `page (${DIST})`],
+  ['bare', 'bare p5 WEBGL, one box'],
+]) {
+  console.log(`  ${name.padEnd(26)} ${ms(med(which, 'longest'))}   ${ms(med(which, 'blocking'))}`);
+  console.log(
+    `    each run: ${runs[which].map((s) => `${s.longest.toFixed(0)}/${s.blocking.toFixed(0)}`).join(', ')}`,
+  );
+}
+console.log(
+  `  ratio page / bare          ${(med('page', 'longest') / med('bare', 'longest')).toFixed(2).padStart(6)}×      ` +
+    `${(med('page', 'blocking') / med('bare', 'blocking')).toFixed(2).padStart(6)}×   (goals ≤ 1×, ≤ 1.2×)`,
+);
+console.log(
+  `unthrottled, the page's longest task after the sketch's first frame (the write-up's): ` +
+    `${median(afterFirstFrame).toFixed(0)} ms (each run: ${afterFirstFrame.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 50 ms)`,
+);

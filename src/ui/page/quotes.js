@@ -1,0 +1,88 @@
+// Every number the write-up's Markdown quotes (`{{name}}` in writeup/*.md), formatted for the
+// text and computed from the pure functions of ./facts.js, in Node by the build
+// (build/writeup.js) with the page's own src/math. A name used in the text and missing here
+// stops the build.
+import { fmt } from '../dom.js';
+import { computeFacts } from './facts.js';
+
+/** Degrees with `digits` decimals, as "1.5°". @param {number} x @param {number} [digits] */
+const deg = (x, digits = 1) => `${fmt(x, digits)}°`;
+/** @param {number} x @param {number} [digits] */
+const num = (x, digits = 2) => fmt(x, digits);
+/** A power of ten as 10⁻³. @param {number} x */
+const decade = (x) => fmt(x, 2).replace(/^1\.0 × /, '');
+
+/**
+ * A number for a formula: TeX, as `1.2 \\cdot 10^{-16}`.
+ * @param {number} x
+ * @param {number} [digits] significant digits
+ */
+export const tex = (x, digits = 2) => {
+  const [mantissa, exponent] = x.toExponential(digits - 1).split('e');
+  return `${mantissa} \\cdot 10^{${Number(exponent)}}`;
+};
+
+/**
+ * The quotes by name, from `facts` (computeFacts() by default).
+ * @param {ReturnType<typeof computeFacts>} [facts]
+ * @returns {Record<string, string>}
+ */
+export function quotes(facts = computeFacts()) {
+  const f = facts;
+  /** @type {Record<string, string>} */
+  const q = {
+    'phiToRNearZero.largest': num(f.phiToRNearZero.largest),
+    'phiToRNearZero.from': decade(f.phiToRNearZero.from),
+    'phiToRNearZero.to': decade(f.phiToRNearZero.to),
+    'phiToRNearZero.atPi': num(f.phiToRNearZero.atPi),
+    'RToPhiNearZero.relative': num(f.RToPhiNearZero.relative),
+    'RToPhiNearZero.from': num(f.RToPhiNearZero.from),
+    'RToPhiNearZero.to': decade(f.RToPhiNearZero.to),
+    'RToPhiNearZero.traceThree': num(f.RToPhiNearZero.traceThree),
+    'fourPointEnd.firstInserted': num(f.fourPointEnd.firstInserted, 4),
+    'fourPointEnd.firstInserted16ths': String(f.fourPointEnd.firstInserted * 16),
+    'fourPointEnd.exponent': num(f.fourPointEnd.exponent, 2),
+    'fourPointEnd.overshootPercent': `${num((f.fourPointEnd.overshoot - 1) * 100, 1)}%`,
+    'fourPointEnd.overshootAt': num(f.fourPointEnd.overshootAt, 2),
+    'fourPointEnd.levels': String(f.fourPointEnd.levels),
+    'sameAxis.uniform': deg(f.sameAxis.uniform, 0),
+    'sameAxis.levels': String(f.sameAxis.levels),
+    'sameAxis.atEnds': deg(f.sameAxis.atEnds),
+    'sameAxis.peak': deg(f.sameAxis.peak),
+    'directR.at170': deg(f.directR.at170, 2),
+    'directR.phiAt170': deg(f.directR.phiAt170, 1),
+    'directR.nudge': num(f.directR.nudge, 0),
+    'directR.below': deg(f.directR.below, 0),
+    'directR.above': deg(f.directR.above, 0),
+    'negativeDet.det': num(f.negativeDet.det, 3),
+    'negativeDet.label': f.negativeDet.label,
+    'negativeDet.levels': String(f.negativeDet.levels),
+    'reversal.thirty': deg(f.reversal.thirty, 3),
+    'reversal.nonCommuting': deg(f.reversal.nonCommuting, 2),
+    'reversal.levels': String(f.reversal.levels),
+    'longWay.phiDistance': deg(f.longWay.phiDistance, 0),
+    'longWay.turn': deg(f.longWay.turn, 0),
+    'fullTurns.turns': f.fullTurns.turns.map((x) => deg(x, 0)).join(', '),
+    'fullTurns.principal': f.fullTurns.principal.map((x) => deg(x, 0)).join(', '),
+    'fullTurns.oneAlternative': f.fullTurns.oneAlternative.map((x) => deg(x, 0)).join(', '),
+    'fullTurns.nearest': f.fullTurns.nearest.map((x) => deg(x, 0)).join(', '),
+    'fullTurns.fromUniform': deg(f.fullTurns.fromUniform, 2),
+    'frames.conjugated': deg(f.frames.conjugated, 2),
+    'frames.left': deg(f.frames.left, 1),
+    'frames.levels': String(f.frames.levels),
+    'velocity.before': deg(f.velocity.before, 1),
+    'velocity.turn': deg(f.velocity.turn, 1),
+    'velocity.elsewhere': deg(f.velocity.elsewhere, 1),
+    'velocity.levels': String(f.velocity.levels),
+  };
+  Object.assign(q, {
+    phiToRUnderflow: num(f.phiToRUnderflow, 2),
+    'nearPiLaw.lawError': num(f.nearPiLaw.lawError, 3),
+    'nearPiLaw.lawPredicted': decade(f.nearPiLaw.lawPredicted),
+    'nearPiLaw.minusOne': tex(f.nearPiLaw.minusOne, 1),
+    'nearPiLaw.tinyError': num(f.nearPiLaw.tinyError, 3),
+    'nearPiLaw.tinyPredicted': num(f.nearPiLaw.tinyPredicted, 3),
+    sinPi: tex(Math.sin(Math.PI), 2),
+  });
+  return q;
+}
