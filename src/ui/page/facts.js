@@ -446,6 +446,7 @@ export function computeFacts() {
     crossingLogExp6: presetAcceleration('crossing-pi', 'log-exp-6'),
     fourPointGrowth: fourPointGrowth(),
     expOfSum: expOfSum(),
+    omegaFrames: omegaFrames(),
   };
 }
 
@@ -508,7 +509,7 @@ export function logExpUniform(turns = [40, 120, 179.9], n = 8, levels = 6) {
       if (t <= 1 || t >= n - 2) ends = Math.max(ends, off);
       if (t >= 2 && t <= n - 3) inside = Math.max(inside, off);
     });
-    return { perInterval, ends, inside };
+    return { perInterval, ends, inside, n, levels };
   });
 }
 
@@ -572,6 +573,7 @@ export function sixPointDifferences(levels = 8) {
   const second = [largest(levels - 1, 2), largest(levels, 2)];
   const third = [largest(levels - 1, 3), largest(levels, 3)];
   return {
+    previous: levels - 1,
     second,
     third,
     secondGrowth: second[1] / second[0],
@@ -597,7 +599,7 @@ export function sixPointQuintic(levels = 6) {
   });
   let exactFrom = 0;
   while (exactFrom < errors.length / 2 && errors[exactFrom] > 1e-9) exactFrom++;
-  return { errors, exactFrom, levels };
+  return { errors, exactFrom, keyframes: n, levels };
 }
 
 /**
@@ -620,14 +622,48 @@ export function endRules(levels = 6) {
   };
 }
 
-/** The largest |ω̇| (radians per interval²) of `scheme` on preset `id` at each of `levels`. */
+/**
+ * The largest |ω̇| (radians per interval²) of `scheme` on preset `id` at each of `levels`:
+ * { levels, largest }.
+ */
 export function presetAcceleration(id, scheme, levels = [3, 8]) {
   const preset = PRESETS.find((p) => p.id === id);
-  return levels.map(
+  const largest = levels.map(
     (L) =>
       angularAcceleration(densify(preset.keyframes(), { scheme, levels: L, closed: preset.closed }))
         .largest,
   );
+  return { levels, largest };
+}
+
+/**
+ * The angular velocity in the world frame, log(R_{k+1} R_kᵀ)/h, against the body frame's,
+ * log(R_kᵀ R_{k+1})/h, on the default keyframes with 4-point at `levels`: the largest
+ * difference of their lengths (`speedGap`, radians per interval) and of the largest |ω̇| of
+ * each, relative (`accelerationGap`).
+ */
+export function omegaFrames(levels = 6) {
+  const frames = densify(presetKeyframes('default'), { scheme: 'four-point', levels });
+  const world = angularVelocities(frames.rotations, frames.step);
+  const body = angularAcceleration(frames);
+  let speedGap = 0;
+  for (let k = 0; k + 1 < frames.rotations.length; k++) {
+    const Rk = frames.rotations[k];
+    const rel = multiply(transpose(Rk), frames.rotations[k + 1]);
+    const b = Math.hypot(...RToPhi(rel)) / frames.step;
+    const w = Math.hypot(world[k * 3], world[k * 3 + 1], world[k * 3 + 2]);
+    speedGap = Math.max(speedGap, Math.abs(b - w));
+  }
+  let worldLargest = 0;
+  for (let k = 1; k + 1 < frames.rotations.length; k++) {
+    const d = [0, 1, 2].map((j) => world[k * 3 + j] - world[(k - 1) * 3 + j]);
+    worldLargest = Math.max(worldLargest, Math.hypot(...d) / frames.step);
+  }
+  return {
+    speedGap,
+    accelerationGap: Math.abs(worldLargest - body.largest) / body.largest,
+    levels,
+  };
 }
 
 /**
@@ -651,6 +687,7 @@ export function fourPointGrowth(levels = 8) {
   const [a, b] = [largestInside('default', levels - 1), largestInside('default', levels)];
   const [c, d] = [largestInside('closed-loop', levels - 1), largestInside('closed-loop', levels)];
   return {
+    previous: levels - 1,
     wholeRatio: b.whole / a.whole,
     insideStep: b.inside - a.inside,
     closedStep: d.inside - c.inside,

@@ -4,6 +4,7 @@
 // stops the build.
 import { fmt } from '../dom.js';
 import { computeFacts } from './facts.js';
+import { ROUNDING_ACCELERATION } from './figures/smoothnessTable.js';
 
 /** Degrees with `digits` decimals, as "1.5°". @param {number} x @param {number} [digits] */
 const deg = (x, digits = 1) => `${fmt(x, digits)}°`;
@@ -11,6 +12,10 @@ const deg = (x, digits = 1) => `${fmt(x, digits)}°`;
 const num = (x, digits = 2) => fmt(x, digits);
 /** A power of ten as 10⁻³. @param {number} x */
 const decade = (x) => fmt(x, 2).replace(/^1\.0 × /, '');
+
+/** "a, b and c". @param {string[]} items */
+const listOf = (items) =>
+  items.length < 2 ? items.join('') : `${items.slice(0, -1).join(', ')} and ${items.at(-1)}`;
 
 /**
  * A number for a formula: TeX, as `1.2 \\cdot 10^{-16}`.
@@ -83,6 +88,46 @@ export function quotes(facts = computeFacts()) {
     'nearPiLaw.tinyError': num(f.nearPiLaw.tinyError, 3),
     'nearPiLaw.tinyPredicted': num(f.nearPiLaw.tinyPredicted, 3),
     sinPi: tex(Math.sin(Math.PI), 2),
+    'logExpOuterReach.ratio': num(f.logExpOuterReach.ratio, 2),
+    'logExpOuterReach.reachesPi': deg(f.logExpOuterReach.reachesPi, 0),
+    'fourPointGrowth.previous': String(f.fourPointGrowth.previous),
+    'fourPointGrowth.levels': String(f.fourPointGrowth.levels),
+    'fourPointGrowth.wholeRatio': num(f.fourPointGrowth.wholeRatio, 2),
+    'fourPointGrowth.insideStep': `+${num(f.fourPointGrowth.insideStep, 1)}`,
+    'fourPointGrowth.closedStep': `+${num(f.fourPointGrowth.closedStep, 1)}`,
+    'sixPointQuintic.exactFrom': String(f.sixPointQuintic.exactFrom),
+    'sixPointQuintic.setup': `x = ((t − 5.5)/5.5)⁵ on ${f.sixPointQuintic.keyframes} keyframes at ${f.sixPointQuintic.levels} levels`,
+    'sixPointDifferences.previous': String(f.sixPointDifferences.previous),
+    'sixPointDifferences.levels': String(f.sixPointDifferences.levels),
+    'sixPointDifferences.secondGrowth': num(f.sixPointDifferences.secondGrowth, 3),
+    'sixPointDifferences.thirdGrowth': num(f.sixPointDifferences.thirdGrowth, 3),
+    'sixPointDifferences.holderOfSecond': num(1 - Math.log2(f.sixPointDifferences.thirdGrowth), 2),
+    'crossingSixPoint.from': String(f.crossingSixPoint.levels[0]),
+    'crossingSixPoint.to': String(f.crossingSixPoint.levels[1]),
+    'crossingSixPoint.first': num(f.crossingSixPoint.largest[0], 0),
+    'crossingSixPoint.last': num(f.crossingSixPoint.largest[1], 4),
+    'crossingLogExp6.first': num(f.crossingLogExp6.largest[0], 2),
+    'crossingLogExp6.last': num(f.crossingLogExp6.largest[1], 2),
+    'logExp6Sensitivity.perInterval': deg(f.logExp6Sensitivity.perInterval, 0),
+    'logExp6Sensitivity.nudge': deg(f.logExp6Sensitivity.nudge, 2),
+    'logExp6Sensitivity.plus': deg(f.logExp6Sensitivity.plus, 1),
+    'logExp6Sensitivity.minus': deg(f.logExp6Sensitivity.minus, 1),
+    'endRules.levels': String(f.endRules.levels),
+    'endRules.clampedLine': num(f.endRules.clampedLine, 3),
+    'endRules.clampedParabola': num(f.endRules.clampedParabola, 2),
+    'endRules.reflectedLine': num(f.endRules.reflectedLine, 2),
+    'endRules.reflectedParabola': num(f.endRules.reflectedParabola, 2),
+    roundingFloor: num(ROUNDING_ACCELERATION, 0),
+    'expOfSum.degrees': deg(f.expOfSum.degrees, 0),
+    'expOfSum.apart': deg(f.expOfSum.apart, 1),
+    'expOfSum.parallel': deg(f.expOfSum.parallel, 0),
+    'omegaFrames.speedGap': num(f.omegaFrames.speedGap, 1),
+    'omegaFrames.accelerationGap': num(f.omegaFrames.accelerationGap, 2),
+    'omegaFrames.levels': String(f.omegaFrames.levels),
+    'logExpUniform.setup': `${f.logExpUniform[0].n} keyframes at ${f.logExpUniform[0].levels} levels`,
+    'logExpUniform.turns': listOf(f.logExpUniform.map((r) => deg(r.perInterval, 1))),
+    'logExpUniform.inside': `at most ${deg(Math.max(...f.logExpUniform.map((r) => r.inside)), 1)}`,
+    'logExpUniform.ends': listOf(f.logExpUniform.map((r) => deg(r.ends, 1))),
   });
   return q;
 }

@@ -5,7 +5,25 @@ import { SCHEMES } from '../../../math/path.js';
 import { SUMMARY_LEVELS, summarizeSmoothness } from '../../../math/smoothness.js';
 import { fmt, h, replace } from '../../dom.js';
 
-const DEG = 180 / Math.PI;
+import { RAD2DEG } from '../../../math/angles.js';
+
+/**
+ * A largest |ω̇| below this (radians per interval²) is rounding, not acceleration: the rules
+ * that reproduce a uniform turn give at most 1.5 · 10⁻¹⁰ on "Same axis" and "Closed loop" at
+ * 8 levels (tests/ui/page/figures/smoothnessTable.test.js), and a real acceleration here is
+ * of order 0.1 or more.
+ */
+export const ROUNDING_ACCELERATION = 1e-6;
+
+/**
+ * How the largest |ω̇| behaves as the levels grow: 'rounding' when it stays below
+ * ROUNDING_ACCELERATION at every level, else 'grows' or 'bounded' as summarizeSmoothness says.
+ * @param {{ largest: number[], grows: boolean }} summary
+ */
+export function growthLabel({ largest, grows }) {
+  if (Math.max(...largest) < ROUNDING_ACCELERATION) return '0 (rounding)';
+  return grows ? 'grows' : 'bounded';
+}
 /** Direct-R gives no rotations, so it has no angular acceleration. */
 const MEASURED = SCHEMES.filter((s) => s.id !== 'direct-r');
 
@@ -43,13 +61,13 @@ export function createSmoothnessTable(app) {
           { 'data-scheme': id, 'data-value': JSON.stringify(s) },
           h('th', { scope: 'row' }, label),
           s.largest.map((x) => h('td', {}, fmt(x, 2))),
-          h('td', {}, s.grows ? 'grows' : 'bounded'),
+          h('td', {}, growthLabel(s)),
           h(
             'td',
             {},
             hit
               ? 'hit'
-              : `missed by up to ${fmt(s.keyframeAngle * DEG, 3)}°, ${fmt(s.keyframeDistance, 3)}`,
+              : `missed by up to ${fmt(s.keyframeAngle * RAD2DEG, 3)}°, ${fmt(s.keyframeDistance, 3)}`,
           ),
           h('td', {}, fmt(s.overshoot, 3)),
         );
