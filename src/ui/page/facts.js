@@ -410,14 +410,6 @@ export function* slowFactsSteps(batch = 20) {
   return { sets: sets.length, angles: NEAR_PI_ANGLES, crossings, reDeriving };
 }
 
-/** The slow figures at once (for tests and scripts). */
-export function computeSlowFacts() {
-  const steps = slowFactsSteps();
-  for (;;) {
-    const next = steps.next();
-    if (next.done) return next.value;
-  }
-}
 
 /** Every other figure above (a few ms each): the write-up reads them when it is built. */
 export function computeFacts() {

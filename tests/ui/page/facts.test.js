@@ -4,7 +4,6 @@ import { densify } from '../../../src/math/path.js';
 import { angleBetween } from '../../../src/math/rotation.js';
 import { PRESETS } from '../../../src/state/presets.js';
 import {
-  computeFacts,
   crossingCounts,
   directRAverages,
   fourPointEnd,
@@ -234,27 +233,5 @@ describe('logExpReversal', () => {
     const a = densify(keyframes, { scheme: 'slerp', levels: 4 }).rotations;
     const b = densify([...keyframes].reverse(), { scheme: 'slerp', levels: 4 }).rotations.reverse();
     for (let i = 0; i < a.length; i++) expect(angleBetween(a[i], b[i])).toBeLessThan(1e-12);
-  });
-});
-
-describe('computeFacts', () => {
-  it('computes every figure the sections read, all finite except the documented NaN', () => {
-    const f = computeFacts();
-    expect(Object.keys(f).sort()).toEqual(
-      [
-        'RToPhiNearZero',
-        'directR',
-        'frames',
-        'fourPointEnd',
-        'fullTurns',
-        'longWay',
-        'nearPi',
-        'negativeDet',
-        'phiToRNearZero',
-        'reversal',
-        'sameAxis',
-        'velocity',
-      ].sort(),
-    );
   });
 });

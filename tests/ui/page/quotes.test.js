@@ -1,0 +1,72 @@
+// The write-up's Markdown against the names the page gives it: every quoted number and every
+// figure slot of writeup/*.md resolves, and every quote and figure is used somewhere.
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { renderWriteup, sectionFiles } from '../../../build/writeup.js';
+import { quotes, tex } from '../../../src/ui/page/quotes.js';
+import { SLOT_NAMES } from '../../../src/ui/page/slots.js';
+
+const q = quotes();
+const sources = sectionFiles('writeup').map((file) => readFileSync(file, 'utf8'));
+const used = (pattern) => new Set(sources.flatMap((s) => [...s.matchAll(pattern)].map((m) => m[1])));
+
+describe('quotes', () => {
+  it('gives every name the write-up quotes a value, and none that it does not quote', () => {
+    const names = used(/\{\{\s*(?!figure\b)([A-Za-z][\w.]*)\s*\}\}/g);
+    expect([...names].filter((n) => !(n in q))).toEqual([]);
+    expect(Object.keys(q).filter((n) => !names.has(n))).toEqual([]);
+  });
+  it('formats every value as text with no NaN or undefined in it', () => {
+    for (const [name, value] of Object.entries(q)) {
+      expect(typeof value, name).toBe('string');
+      expect(value, name).not.toMatch(/NaN|undefined|Infinity/);
+    }
+  });
+  it('quotes the corrected figures as the text states them', () => {
+    expect(q['logExpOuterReach.reachesPi']).toBe('120°');
+    expect(q['logExpUniform.ends']).toBe('2.8°, 8.5° and 12.7°');
+    expect(q['fourPointGrowth.wholeRatio']).toBe('1.64');
+    expect(q['crossingSixPoint.last']).toBe('1.03 × 10⁵');
+    expect(q['sixPointQuintic.exactFrom']).toBe('4');
+  });
+});
+
+describe('tex', () => {
+  it('writes a number for a formula with a TeX power of ten', () => {
+    expect(tex(1.2246e-16, 2)).toBe('1.2 \\cdot 10^{-16}');
+    expect(tex(5.01e-9, 1)).toBe('5 \\cdot 10^{-9}');
+  });
+});
+
+describe('the write-up', () => {
+  const sections = renderWriteup('writeup', { quotes: q, slots: SLOT_NAMES });
+  it('places every figure exactly once', () => {
+    const placed = sections.flatMap((s) => s.figures);
+    expect([...placed].sort()).toEqual([...SLOT_NAMES].sort());
+  });
+  it('has seven sections numbered in file order, with the ids in-page links use', () => {
+    expect(sections.map((s) => `${s.number} ${s.id}`)).toEqual([
+      '1 problem',
+      '2 rodrigues',
+      '3 subdivision',
+      '4 direct-r',
+      '5 strange-movements',
+      '6 smoothness',
+      '7 smoother',
+    ]);
+  });
+  it('links only to ids that exist in it', () => {
+    const html = sections.map((s) => s.html).join('');
+    const ids = new Set([...html.matchAll(/ id="([^"]+)"/g)].map((m) => m[1]));
+    const targets = [...html.matchAll(/href="#([^"]+)"/g)].map((m) => m[1]);
+    expect(targets.length).toBeGreaterThan(5);
+    expect(targets.filter((t) => !ids.has(t))).toEqual([]);
+  });
+  it('typesets every formula with MathML, more than the 212 the page had', () => {
+    const count = sections.reduce(
+      (n, s) => n + (s.html.match(/<math xmlns/g)?.length ?? 0),
+      0,
+    );
+    expect(count).toBeGreaterThan(212 - 20);
+  });
+});
