@@ -20,6 +20,7 @@
 // section in the open page (src/ui/page/page.js listens for `writeup:section`).
 import { readdirSync, readFileSync } from 'node:fs';
 import { basename, join, relative, resolve } from 'node:path';
+import process from 'node:process';
 import katex from 'katex';
 import MarkdownIt from 'markdown-it';
 import texmath from 'markdown-it-texmath';
@@ -47,10 +48,6 @@ export class WriteupError extends Error {
     this.line = line;
   }
 }
-
-/** @param {string} text */
-const escapeHtml = (text) =>
-  text.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 
 /** @param {string} tex @param {boolean} displayMode @param {(message: string) => never} fail */
 function typeset(tex, displayMode, fail) {
@@ -100,7 +97,9 @@ export function fillPlaceholders(source, { file, quotes, slots }) {
     if (slot) {
       const name = slot[1];
       if (!slots.includes(name)) {
-        fail(`{{figure ${name}}}: no figure is called "${name}" (the figures: ${slots.join(', ')})`);
+        fail(
+          `{{figure ${name}}}: no figure is called "${name}" (the figures: ${slots.join(', ')})`,
+        );
       }
       if (figures.includes(name)) fail(`{{figure ${name}}} is placed twice in this section`);
       figures.push(name);
@@ -161,7 +160,11 @@ function typesetTokens(tokens, file) {
 function takeTitle(tokens, file) {
   const open = tokens[0];
   if (open?.type !== 'heading_open' || open.tag !== 'h1') {
-    throw new WriteupError(file, (open?.map?.[0] ?? 0) + 1, 'a section starts with its title, “# Title”');
+    throw new WriteupError(
+      file,
+      (open?.map?.[0] ?? 0) + 1,
+      'a section starts with its title, “# Title”',
+    );
   }
   const title = tokens[1].content;
   tokens.splice(0, 3);
@@ -170,7 +173,11 @@ function takeTitle(tokens, file) {
     if (token.type !== 'heading_open' && token.type !== 'heading_close') continue;
     const level = Number(token.tag.slice(1));
     if (level === 1) {
-      throw new WriteupError(file, (token.map?.[0] ?? 0) + 1, 'a section has one “# Title”; use ## below it');
+      throw new WriteupError(
+        file,
+        (token.map?.[0] ?? 0) + 1,
+        'a section has one “# Title”; use ## below it',
+      );
     }
     token.tag = `h${level + 1}`;
     if (token.type === 'heading_open') {
@@ -299,7 +306,10 @@ export function writeup({ dir = 'writeup', data }) {
         server.ws.send({ type: 'custom', event: 'writeup:section', data: sent });
       } catch (err) {
         const e = /** @type {Error} */ (err);
-        server.ws.send({ type: 'error', err: { message: e.message, stack: '', plugin: 'writeup' } });
+        server.ws.send({
+          type: 'error',
+          err: { message: e.message, stack: '', plugin: 'writeup' },
+        });
       }
       return [];
     },

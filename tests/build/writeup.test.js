@@ -15,15 +15,21 @@ describe('renderWriteup', () => {
   const [intro, more] = render('good');
   it('numbers the sections in file order and takes the id from the file name', () => {
     expect([intro.id, intro.number, more.id, more.number]).toEqual(['intro', 1, 'more', 2]);
-    expect(intro.html).toMatch(/^<section id="intro" class="writeup-section" aria-labelledby="intro-title">/);
-    expect(intro.html).toContain('<h2 id="intro-title"><span class="section-number">1.</span> Intro with');
+    expect(intro.html).toMatch(
+      /^<section id="intro" class="writeup-section" aria-labelledby="intro-title">/,
+    );
+    expect(intro.html).toContain(
+      '<h2 id="intro-title"><span class="section-number">1.</span> Intro with',
+    );
   });
   it('fills a placeholder with its quote', () => {
     expect(intro.html).toContain('The turn is 40° about');
     expect(intro.html).not.toContain('{{');
   });
   it('typesets inline and display math with KaTeX to HTML and MathML, with its tag', () => {
-    expect(intro.html).toMatch(/<span class="math-inline"><span class="katex"><span class="katex-mathml"><math/);
+    expect(intro.html).toMatch(
+      /<span class="math-inline"><span class="katex"><span class="katex-mathml"><math/,
+    );
     expect(intro.html).toMatch(/<div class="math-display"><span class="katex-display">/);
     expect(intro.html).toContain('katex-tag');
     // The title's formula too.
@@ -61,7 +67,11 @@ describe('renderWriteup on bad source', () => {
   });
   it('names the file and line of TeX that KaTeX refuses, with KaTeX’s message', () => {
     const message = failure('bad-tex');
-    expect(message).toMatch(new RegExp(`^${FIXTURES}/bad-tex/01-a.md:4: TeX that KaTeX refuses in \\$\\\\frac\\{1\\}\\{\\$: KaTeX parse error`));
+    expect(message).toMatch(
+      new RegExp(
+        `^${FIXTURES}/bad-tex/01-a.md:4: TeX that KaTeX refuses in \\$\\\\frac\\{1\\}\\{\\$: KaTeX parse error`,
+      ),
+    );
   });
   it('names the line of a $ that opens no formula', () => {
     expect(failure('open-dollar')).toMatch(
@@ -69,7 +79,9 @@ describe('renderWriteup on bad source', () => {
     );
   });
   it('asks for a title when a section has none', () => {
-    expect(failure('no-title')).toBe(`${FIXTURES}/no-title/01-a.md:1: a section starts with its title, “# Title”`);
+    expect(failure('no-title')).toBe(
+      `${FIXTURES}/no-title/01-a.md:1: a section starts with its title, “# Title”`,
+    );
   });
 });
 
@@ -108,7 +120,9 @@ describe('the plugin', () => {
     writeFileSync(file, '# More\n\n{{nope}}\n');
     await plugin.handleHotUpdate({ file, server });
     expect(sent[1].type).toBe('error');
-    expect(sent[1].err.message).toBe('02-more.md:3: unknown placeholder {{nope}} (the names are in src/ui/page/quotes.js)');
+    expect(sent[1].err.message).toBe(
+      '02-more.md:3: unknown placeholder {{nope}} (the names are in src/ui/page/quotes.js)',
+    );
     rmSync(dir, { recursive: true });
   });
   it('leaves other files to Vite', async () => {

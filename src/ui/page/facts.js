@@ -160,7 +160,9 @@ export function directRAverages(nudge = 1e-6) {
   const repaired = (alpha) => {
     const A = phiToR([0, 0, alpha]);
     const B = phiToR([0, 0, -alpha]);
-    return angleBetween(nearestRotation(A.map((x, e) => (x + B[e]) / 2)), phiToR([0, 0, 0])) / DEG2RAD;
+    return (
+      angleBetween(nearestRotation(A.map((x, e) => (x + B[e]) / 2)), phiToR([0, 0, 0])) / DEG2RAD
+    );
   };
   const A = phiToR([0, 0, 170 * DEG2RAD]);
   const B = phiToR([0, 0, 190 * DEG2RAD]);
@@ -410,7 +412,6 @@ export function* slowFactsSteps(batch = 20) {
   return { sets: sets.length, angles: NEAR_PI_ANGLES, crossings, reDeriving };
 }
 
-
 /** Every other figure above (a few ms each): the write-up reads them when it is built. */
 export function computeFacts() {
   return {
@@ -444,7 +445,9 @@ export function computeFacts() {
 
 /** Keyframes turning uniformly by `perInterval` degrees about z, one a unit apart in x. */
 const uniformTurn = (n, perInterval, nudge = () => 0) =>
-  Array.from({ length: n }, (_, k) => pose([k, 0, 0], about([0, 0, 1], perInterval * k + nudge(k))));
+  Array.from({ length: n }, (_, k) =>
+    pose([k, 0, 0], about([0, 0, 1], perInterval * k + nudge(k))),
+  );
 
 /**
  * The textbook length law near θ = π: { lawDelta, lawError, lawPredicted } at δ = `lawDelta`

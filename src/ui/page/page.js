@@ -147,7 +147,11 @@ export async function initPage(
     savingOff: !storage,
     extras: [createPresentToggle(storage)],
   });
-  const { live: views, factories, notes } = createLiveFigures(app, {
+  const {
+    live: views,
+    factories,
+    notes,
+  } = createLiveFigures(app, {
     status,
     onShowSameAxis: () => {
       app.loadPreset('same-axis');

@@ -8,7 +8,8 @@ import { SLOT_NAMES } from '../../../src/ui/page/slots.js';
 
 const q = quotes();
 const sources = sectionFiles('writeup').map((file) => readFileSync(file, 'utf8'));
-const used = (pattern) => new Set(sources.flatMap((s) => [...s.matchAll(pattern)].map((m) => m[1])));
+const used = (pattern) =>
+  new Set(sources.flatMap((s) => [...s.matchAll(pattern)].map((m) => m[1])));
 
 describe('quotes', () => {
   it('gives every name the write-up quotes a value, and none that it does not quote', () => {
@@ -63,10 +64,7 @@ describe('the write-up', () => {
     expect(targets.filter((t) => !ids.has(t))).toEqual([]);
   });
   it('typesets every formula with MathML, more than the 212 the page had', () => {
-    const count = sections.reduce(
-      (n, s) => n + (s.html.match(/<math xmlns/g)?.length ?? 0),
-      0,
-    );
+    const count = sections.reduce((n, s) => n + (s.html.match(/<math xmlns/g)?.length ?? 0), 0);
     expect(count).toBeGreaterThan(212 - 20);
   });
 });
