@@ -185,7 +185,11 @@ describe('the class page', () => {
     ]) {
       expect(await page.locator(`#${id} h2`).count(), id).toBe(1);
     }
-    expect(await page.locator('#writeup .katex').count()).toBeGreaterThan(60);
+    // At least the 212 formulas of the write-up before it was typeset at build time, each with
+    // MathML for screen readers.
+    const formulas = await page.locator('#writeup .katex').count();
+    expect(formulas).toBeGreaterThanOrEqual(212);
+    expect(await page.locator('#writeup .katex > .katex-mathml > math').count()).toBe(formulas);
     // The seed's equation numbers are typeset as tags.
     const tags = (await page.locator('#writeup .katex-display .katex-tag').allTextContents()).map(
       (t) => t.replace(/\s/g, ''),

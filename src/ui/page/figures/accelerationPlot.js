@@ -5,10 +5,9 @@
 // corners of a C⁰ or C¹ path; a C² path's stay bounded.
 import { MAX_LEVELS } from '../../../math/limits.js';
 import { angularAcceleration } from '../../../math/smoothness.js';
+import { RAD2DEG } from '../../../math/angles.js';
 import { cssColor, fmt, h } from '../../dom.js';
-import { makePlot } from './plots.js';
-
-const DEG = 180 / Math.PI;
+import { whenNeeded } from '../../lazy.js';
 const theme = () => ({
   fg: cssColor('--fg', '#222'),
   grid: cssColor('--grid', 'rgba(0,0,0,0.1)'),
@@ -31,7 +30,10 @@ export function accelerationAt(app, levels) {
 
 /**
  * The plots and their level slider. Returns { element, update({ label }), setTime(t),
- * setLevel(levels) } (setLevel: as if the reader moved the slider).
+ * setLevel(levels), plotsReady } (setLevel: as if the reader moved the slider). The slider
+ * and the largest |ω̇| are there at once; the two plots come with uPlot (./plots.js, the
+ * plots' own chunk) once the figure nears the viewport or the browser is idle, and
+ * `plotsReady` resolves then.
  */
 export function createAccelerationPlot(app) {
   const accelerationHost = h('div', { class: 'plot-host' });
@@ -77,25 +79,36 @@ export function createAccelerationPlot(app) {
   let label = '';
   let range = [0, 1];
   const common = { log: false, theme, markers: () => [], bands: () => [], xRange: () => range };
-  const acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
-  const turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
+  /** @type {{ plot: any, cursor: HTMLElement } | null} */
+  let acceleration = null;
+  /** @type {{ plot: any, cursor: HTMLElement } | null} */
+  let turn = null;
   let lastT = 0;
-  const place = ({ plot, cursor }) => {
-    const x = plot.valToPos(lastT, 'x');
-    cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
+  const place = (/** @type {{ plot: any, cursor: HTMLElement } | null} */ p) => {
+    if (!p) return;
+    const x = p.plot.valToPos(lastT, 'x');
+    p.cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
   };
   // The plots follow their box's width, as the speed plot does (phones included).
   const resize = () => {
-    for (const [p, host] of [
+    for (const [p, host] of /** @type {const} */ ([
       [acceleration, accelerationHost],
       [turn, turnHost],
-    ]) {
+    ])) {
+      if (!p) continue;
       const width = Math.max(240, Math.floor(host.clientWidth));
       p.plot.setSize({ width, height: Math.round(Math.min(240, Math.max(160, width * 0.5))) });
       place(p);
     }
   };
-  new ResizeObserver(resize).observe(element);
+  const plotsReady = whenNeeded(element, Promise.resolve())
+    .then(() => import('./plots.js'))
+    .then(({ makePlot }) => {
+      acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
+      turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
+      new ResizeObserver(resize).observe(element);
+      if (label) draw();
+    });
   const draw = () => {
     const levels = chosen ?? app.levels;
     slider.value = String(levels);
@@ -104,12 +117,12 @@ export function createAccelerationPlot(app) {
     const { frames } = a;
     const t = Array.from(a.t);
     range = t.length > 1 ? [t[0], t[t.length - 1]] : [0, 1];
-    acceleration.plot.setData([t, Array.from(a.acceleration), t.map(() => null)]);
-    turn.plot.setData([t, Array.from(a.turn, (x) => x * DEG), t.map(() => null)]);
+    acceleration?.plot.setData([t, Array.from(a.acceleration), t.map(() => null)]);
+    turn?.plot.setData([t, Array.from(a.turn, (x) => x * RAD2DEG), t.map(() => null)]);
     caption.textContent =
       `${label} at ${frames.levels} levels: largest |ω̇| ${a.largest.toFixed(2)} at t = ` +
       `${a.largestAt.toFixed(3)}. Move the level: the spikes of linear and 4-point rules ` +
-      'grow, those of the 6-point and B-spline rules stay.';
+      'grow; those of the C² rules stay where what they average is smooth (not 6-point on φ near θ = π).';
     largestText.textContent = `largest |ω̇| = ${fmt(a.largest, 2)} rad per interval²`;
     largestText.dataset.value = String(a.largest);
     largestText.dataset.levels = String(frames.levels);
@@ -119,6 +132,7 @@ export function createAccelerationPlot(app) {
     element.dataset.value = String(a.largest);
     element.dataset.levels = String(frames.levels);
     for (const p of [acceleration, turn]) {
+      if (!p) continue;
       p.plot.root.setAttribute('role', 'img');
       p.plot.root.setAttribute('aria-label', caption.textContent);
       place(p);
@@ -135,6 +149,7 @@ export function createAccelerationPlot(app) {
   });
   return {
     element,
+    plotsReady,
     /** Shows the scheme shown (`label` its name) at the slider's level. */
     update({ label: name }) {
       label = name;

@@ -2,6 +2,7 @@
 // rotation. A slider turns the object 0–360° about one axis; its φ = log R runs out to the
 // surface, leaves the ball at 180° and comes back at the opposite point, while the object turns
 // on smoothly.
+import { DEG2RAD } from '../../../math/angles.js';
 import { phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { fmt, h, m, replace } from '../../dom.js';
 import {
@@ -14,7 +15,6 @@ import {
   prepareCanvas,
 } from './canvas.js';
 
-const DEG = Math.PI / 180;
 /** The axis of the figure: oblique, and seen side-on in the φ-ball's default view. */
 export const ANTIPODAL_AXIS = [1, 2, 2].map((x) => x / 3);
 
@@ -23,10 +23,10 @@ export const ANTIPODAL_AXIS = [1, 2, 2].map((x) => x / 3);
  * (degrees, |φ|), flipped (φ points along −axis: the point came back on the other side) }.
  */
 export function antipodalState(degrees, axis = ANTIPODAL_AXIS) {
-  const R = phiToR(axis.map((x) => x * degrees * DEG));
+  const R = phiToR(axis.map((x) => x * degrees * DEG2RAD));
   const phi = RToPhiUnchecked(R, new Float64Array(3));
   const along = phi[0] * axis[0] + phi[1] * axis[1] + phi[2] * axis[2];
-  return { R, phi, theta: Math.hypot(...phi) / DEG, flipped: along < 0 };
+  return { R, phi, theta: Math.hypot(...phi) / DEG2RAD, flipped: along < 0 };
 }
 
 /** The φ of the turns 0°, 1°, … up to `degrees` about `axis`, flat (3 numbers a degree). */

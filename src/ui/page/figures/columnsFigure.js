@@ -2,11 +2,11 @@
 // draws them for a keyframe and turns it by G (a quarter turn about z) on either side: G·R
 // turns the object about the world's z axis, R·G about its own z axis. It also gives RᵢᵀRⱼ,
 // the turn from one keyframe to the next in the first one's own frame.
+import { RAD2DEG } from '../../../math/angles.js';
 import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { fmt, h, m, replace } from '../../dom.js';
 import { ballView, drawTriad, figureColours, prepareCanvas } from './canvas.js';
 
-const DEG = 180 / Math.PI;
 /** The turn G of the figure: a quarter turn about the world's (or the object's) z axis. */
 export const QUARTER_TURN_Z = phiToR([0, 0, Math.PI / 2]);
 
@@ -137,7 +137,7 @@ export function createColumnsFigure() {
         ? [
             m(`\\mathbf{R}_{${i + 1}}^\\mathsf{T}\\mathbf{R}_{${i + 2}}`),
             ` is the turn from keyframe ${i + 1} to ${i + 2} in keyframe ${i + 1}’s own frame: `,
-            `${fmt(rel.angle * DEG, 2)}° about (${rel.axis.map((x) => fmt(x, 3)).join(', ')}) of its own axes.`,
+            `${fmt(rel.angle * RAD2DEG, 2)}° about (${rel.axis.map((x) => fmt(x, 3)).join(', ')}) of its own axes.`,
           ]
         : '',
     );

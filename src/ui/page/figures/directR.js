@@ -2,11 +2,10 @@
 // the worst |det R − 1|, the smallest and largest singular values and ‖RᵀR − I‖_F; a picture
 // of a cube under the worst matrix beside its nearest rotation; and the repair by the nearest
 // rotation compared with log-exp.
+import { RAD2DEG } from '../../../math/angles.js';
 import { angleBetween, apply, det, nearestRotation } from '../../../math/rotation.js';
 import { cssColor, fmt, h, replace } from '../../dom.js';
 import { project } from './phiBall.js';
-
-const DEG = 180 / Math.PI;
 
 /**
  * The direct-R figures of the direct-R `frames` and their diagnostics `diag` (the store's
@@ -145,7 +144,10 @@ export function createDirectR() {
       const text =
         `Left: a cube under the direct-R matrix at t = ${fmt(tWorst, 4)}, the frame with the ` +
         `smallest singular value (${fmt(w.sigmaMin, 3)}, det ${fmt(det(M), 3)}). ` +
-        'Right: the same cube under the nearest rotation (polar factor).';
+        'Right: the same cube under the nearest rotation ' +
+        (det(M) > 0
+          ? '(the polar factor UVᵀ).'
+          : '(U diag(1, 1, −1) Vᵀ: with det < 0 the polar factor UVᵀ would be a reflection).');
       caption.textContent = text;
       canvas.setAttribute('aria-label', text);
     },
@@ -156,7 +158,7 @@ export function createDirectR() {
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =
         `For the current keyframes, repaired direct-R differs from log-exp by up to ` +
-        `${fmt(r.largestAngle * DEG, 3)}° (at t = ${fmt(r.at * state.figures.frames.step, 4)}); ` +
+        `${fmt(r.largestAngle * RAD2DEG, 3)}° (at t = ${fmt(r.at * state.figures.frames.step, 4)}); ` +
         `the smallest det of the unrepaired matrices is ${fmt(r.smallestDet, 4)}` +
         (r.smallestDet <= 0.05
           ? ': close to singular, where the nearest rotation is no longer well defined.'

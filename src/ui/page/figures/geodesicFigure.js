@@ -1,6 +1,7 @@
 // What the right answer is: between two keyframes, the φ-linear path (straight in φ) against
 // SLERP (constant angular velocity ω along the shortest arc), drawn in the φ-ball with the ω
 // arrow, for any pair of consecutive keyframes of the current setup.
+import { RAD2DEG } from '../../../math/angles.js';
 import { angularVelocities, slerp, worldTurn } from '../../../math/geodesic.js';
 import { angleBetween, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
 import { fmt, h, m, replace } from '../../dom.js';
@@ -13,8 +14,6 @@ import {
   figureColours,
   prepareCanvas,
 } from './canvas.js';
-
-const DEG = 180 / Math.PI;
 
 /**
  * Compares the two paths from R0 to R1 at `samples` values of t in [0, 1]: { linear, slerp }
@@ -69,7 +68,7 @@ export function geodesicComparison(R0, R1, samples = 33) {
   };
 }
 
-const vec = (v) => `(${Array.from(v, (x) => fmt(x * DEG, 1)).join(', ')})°`;
+const vec = (v) => `(${Array.from(v, (x) => fmt(x * RAD2DEG, 1)).join(', ')})°`;
 
 /** The figure. Returns { element, update(keyframes) }. */
 export function createGeodesicFigure() {
@@ -116,30 +115,30 @@ export function createGeodesicFigure() {
       ctx.arc(x, y, 4.5, 0, 2 * Math.PI);
       ctx.fill();
     }
-    element.dataset.largestAngle = String(c.largestAngle * DEG);
+    element.dataset.largestAngle = String(c.largestAngle * RAD2DEG);
     element.dataset.parallel = String(c.parallel);
-    const omegaDeg = Math.hypot(...c.omega) * DEG;
+    const omegaDeg = Math.hypot(...c.omega) * RAD2DEG;
     replace(
       caption,
       `Keyframe ${i + 1} to ${i + 2} in the φ-ball: the φ-linear path (red, dashed) and SLERP `,
       `(blue), whose world angular velocity ω = log(R${i + 2} R${i + 1}ᵀ)`,
       ` = ${vec(c.omega)} per interval (arrow; ${fmt(omegaDeg, 1)}° per interval) is the same `,
-      `at every t, to ${fmt(c.spread * DEG, 2)}°. `,
+      `at every t, to ${fmt(c.spread * RAD2DEG, 2)}°. `,
       c.parallel && c.largestAngle < 1e-9
         ? [
             'Here ',
             m('\\vec\\phi_i \\parallel \\vec\\phi_{i+1}'),
             ': the straight line is the geodesic, and the two paths agree (largest angle ',
-            `between them ${fmt(c.largestAngle * DEG, 2)}°).`,
+            `between them ${fmt(c.largestAngle * RAD2DEG, 2)}°).`,
           ]
         : c.parallel
           ? [
               'Here ',
               m('\\vec\\phi_i \\parallel \\vec\\phi_{i+1}'),
               ' but the straight line goes the long way round, through φ = 0: the two paths ',
-              `differ by up to ${fmt(c.largestAngle * DEG, 3)}°.`,
+              `differ by up to ${fmt(c.largestAngle * RAD2DEG, 3)}°.`,
             ]
-          : `The two disagree by up to ${fmt(c.largestAngle * DEG, 3)}° (at t = ${fmt(c.at, 3)}): ` +
+          : `The two disagree by up to ${fmt(c.largestAngle * RAD2DEG, 3)}° (at t = ${fmt(c.at, 3)}): ` +
             'a straight line in φ is not the shortest arc.',
     );
     canvas.setAttribute('aria-label', caption.textContent);

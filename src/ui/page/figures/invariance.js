@@ -1,12 +1,12 @@
 // The invariance control: turn every keyframe by the same rotation G (x ↦ Gx, R ↦ GR) and
 // compare S(G·R), the scheme run on the turned keyframes, with G·S(R), the original path
 // turned afterwards. A scheme that does not depend on the world frame gives the same frames.
+import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
 import { fmt, h, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 
-const DEG = 180 / Math.PI;
 export const AXES = {
   x: [1, 0, 0],
   y: [0, 1, 0],
@@ -19,7 +19,7 @@ export const OVERLAY_TURNED_AFTER = 'invariance-turned-after';
 /** The rotation G by `degrees` about the named axis. */
 export function rotationG(axis, degrees) {
   const u = AXES[axis];
-  const a = degrees / DEG;
+  const a = degrees / RAD2DEG;
   return phiToR([u[0] * a, u[1] * a, u[2] * a]);
 }
 
@@ -145,7 +145,7 @@ export function createInvariance(app) {
             h(
               'td',
               {},
-              gap.angle === undefined ? '— (not rotations)' : `${fmt(gap.angle * DEG, 3)}°`,
+              gap.angle === undefined ? '— (not rotations)' : `${fmt(gap.angle * RAD2DEG, 3)}°`,
             ),
             h('td', {}, fmt(gap.entries, 3)),
           ),
@@ -159,7 +159,7 @@ export function createInvariance(app) {
       `${mine.label}: ` +
       (invariant
         ? `S(G·R) and G·S(R) agree (largest entry difference ${fmt(mine.gap.entries, 2)}, rounding only).`
-        : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * DEG, 3)}°: the path depends on the world frame.`);
+        : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * RAD2DEG, 3)}°: the path depends on the world frame.`);
     if (overlay.checked) {
       const closed = settings.closed;
       app.setOverlay(OVERLAY_TURNED_FIRST, mine.gap.turnedFirst, {

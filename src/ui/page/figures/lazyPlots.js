@@ -1,7 +1,8 @@
 // The live plots as a separate chunk (uPlot): createPlots() returns at once the interface of
 // plots.js's createPlots, with an element that reserves the plots' room; uPlot and the plots
 // are loaded when that element nears the viewport or the browser is idle (src/ui/lazy.js),
-// then shown with the latest data and time.
+// then shown with the latest data and time. plots.js is imported only dynamically (here and by
+// accelerationPlot.js), so uPlot stays out of the write-up's chunk.
 import { loadPart } from '../../lazy.js';
 
 /** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */

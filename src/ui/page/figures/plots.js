@@ -2,13 +2,13 @@
 // current scheme and, in compare mode, the comparison scheme; a cursor line that follows the
 // animation; dashed markers where φ jumps across θ = π; shaded bands over the keyframe
 // intervals whose keyframes are nearly a half turn apart (the shortest arc is ambiguous).
+import { RAD2DEG } from '../../../math/angles.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { cssColor, h } from '../../dom.js';
 
 /** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
 export const DET_FLOOR = 1e-17;
-const DEG = 180 / Math.PI;
 
 /** Theme colours, re-read when the system theme changes. */
 function readTheme() {
@@ -27,7 +27,7 @@ function readTheme() {
  * ends where it started: its first frame is repeated at the end of t, one step on.
  */
 export function plotSeries(diag) {
-  const speed = Array.from(diag.angularSpeed, (w) => w * DEG);
+  const speed = Array.from(diag.angularSpeed, (w) => w * RAD2DEG);
   const detDeviation = Array.from(diag.det, (d) => Math.max(DET_FLOOR, Math.abs(d - 1)));
   const t = Array.from(diag.t);
   if (diag.closed && t.length > 1) {

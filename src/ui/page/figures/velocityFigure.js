@@ -1,11 +1,10 @@
 // Angular velocity against angular speed, for the path the sketch shows: the speed |ω| (what
 // the speed plot shows) and the angle by which ω turns from one dense interval to the next.
 // At a linear path's keyframe ω can turn abruptly while the speed stays the same.
+import { RAD2DEG } from '../../../math/angles.js';
 import { angularVelocities, turningAngles } from '../../../math/geodesic.js';
 import { fmt, h, replace } from '../../dom.js';
 import { figureColours, prepareCanvas } from './canvas.js';
-
-const DEG = 180 / Math.PI;
 
 /**
  * The series of `frames` ({ rotations, step }): { speedT, speed } (degrees per keyframe
@@ -18,9 +17,9 @@ export function velocitySeries(frames) {
   const n = omega.length / 3;
   const speedT = Array.from({ length: n }, (_, i) => (i + 0.5) * step);
   const speed = speedT.map(
-    (_, i) => Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) * DEG,
+    (_, i) => Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) * RAD2DEG,
   );
-  const turning = Array.from(turningAngles(omega), (a) => a * DEG);
+  const turning = Array.from(turningAngles(omega), (a) => a * RAD2DEG);
   const turnT = turning.map((_, i) => (i + 1) * step);
   let largest = 0;
   let at = 0;
