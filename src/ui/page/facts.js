@@ -19,16 +19,47 @@ import { DEG2RAD } from '../../math/angles.js';
 import { angularAcceleration } from '../../math/smoothness.js';
 import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from './figures/rodriguesTable.js';
 
+/** @typedef {import('../../math/types.js').Keyframe} Keyframe */
+/** @typedef {ArrayLike<number>} Numbers */
+
 /** The oblique axis of the write-up's numerical examples, as in the Rodrigues table. */
 const AXIS = [2, -3, 6].map((x) => x / 7);
+/** φ of a turn by `theta` about AXIS. @param {number} theta */
 const along = (theta) => AXIS.map((x) => x * theta);
+/** R of a turn by `degrees` about `axis`. @param {number[]} axis @param {number} degrees */
 const about = (axis, degrees) => Array.from(phiToR(axis.map((x) => x * degrees * DEG2RAD)));
-const pose = (position, rotation) => ({ position, rotation });
-const presetKeyframes = (id) => PRESETS.find((p) => p.id === id).keyframes();
+/** @param {number[]} position @param {number[]} rotation @returns {Keyframe} */
+const pose = (position, rotation) => /** @type {Keyframe} */ ({ position, rotation });
+/** @param {string} id */
+const presetOf = (id) => {
+  const preset = PRESETS.find((p) => p.id === id);
+  if (!preset) throw new Error(`facts: no preset "${id}"`);
+  return preset;
+};
+/** @param {string} id @returns {Keyframe[]} */
+const presetKeyframes = (id) => /** @type {Keyframe[]} */ (presetOf(id).keyframes());
+/** @param {number[]} a @param {number[]} b */
 const relError = (a, b) => Math.hypot(...a.map((x, k) => x - b[k])) / Math.hypot(...b);
+/** @param {Numbers} A @param {Numbers} B */
 const largestEntryDifference = (A, B) => Math.max(...Array.from(A, (x, e) => Math.abs(x - B[e])));
 
-/** Angles from 10^from down to 10^to, `perDecade` a decade. */
+/**
+ * The principal φ itself, as unwrapPhi's choice (RTophi's φ, as the seed takes it).
+ * @param {Float64Array} phi
+ * @param {Float64Array} _reference
+ * @param {Float64Array<ArrayBuffer>} [out]
+ */
+const keepPrincipal = (phi, _reference, out = new Float64Array(3)) => {
+  out.set(phi);
+  return out;
+};
+
+/**
+ * Angles from 10^from down to 10^to, `perDecade` a decade.
+ * @param {number} from
+ * @param {number} to
+ * @param {number} perDecade
+ */
 function logSweep(from, to, perDecade) {
   const out = [];
   for (let k = 0; k <= (from - to) * perDecade; k++) out.push(10 ** (from - k / perDecade));
@@ -157,7 +188,7 @@ export function sameAxisSpeeds(levels = 5) {
  * right midpoint (180°).
  */
 export function directRAverages(nudge = 1e-6) {
-  const repaired = (alpha) => {
+  const repaired = (/** @type {number} */ alpha) => {
     const A = phiToR([0, 0, alpha]);
     const B = phiToR([0, 0, -alpha]);
     return (
@@ -182,7 +213,7 @@ export function directRAverages(nudge = 1e-6) {
 export function smallestDirectRDet(levels = 4) {
   let best = { det: Infinity, label: '' };
   for (const preset of PRESETS) {
-    const frames = densify(preset.keyframes(), {
+    const frames = densify(presetKeyframes(preset.id), {
       scheme: 'direct-r',
       levels,
       closed: preset.closed,
@@ -195,7 +226,10 @@ export function smallestDirectRDet(levels = 4) {
   return { ...best, levels };
 }
 
-/** A small seeded generator (mulberry32), so the random sets are the same at every build. */
+/**
+ * A small seeded generator (mulberry32), so the random sets are the same at every build.
+ * @param {number} seed
+ */
 export function seededRandom(seed) {
   let a = seed >>> 0;
   return () => {
@@ -227,12 +261,20 @@ export function nearPiSets(count = 200, seed = 13) {
   );
 }
 
-/** Jumps of φ across θ = π ({ scheme: count }) over `sets` at `levels`. */
+/**
+ * Jumps of φ across θ = π ({ scheme: count }) over `sets` at `levels`.
+ * @param {Keyframe[][]} sets
+ * @param {number} [levels]
+ * @param {string[]} [schemes]
+ * @returns {{ sets: number, levels: number, [scheme: string]: number }}
+ */
 export function crossingCounts(sets, levels = 3, schemes = ['linear', 'four-point']) {
+  /** @type {{ sets: number, levels: number, [scheme: string]: number }} */
   const out = { sets: sets.length, levels };
   for (const scheme of schemes) {
     out[scheme] = sets.reduce(
-      (sum, keyframes) => sum + diagnose(densify(keyframes, { scheme, levels })).crossings.length,
+      (/** @type {number} */ sum, keyframes) =>
+        sum + diagnose(densify(keyframes, { scheme, levels })).crossings.length,
       0,
     );
   }
@@ -243,15 +285,18 @@ export function crossingCounts(sets, levels = 3, schemes = ['linear', 'four-poin
  * Re-deriving φ at every pass (the seed's subdivide) against keeping the φ of the keyframes and
  * subdividing them: the largest angle (degrees) between the two paths, for linear and 4-point,
  * over `sets` at `levels`.
+ * @param {Keyframe[][]} sets
+ * @param {number} [levels]
  */
 export function reDerivingPhi(sets, levels = 3) {
+  /** @param {string} scheme @param {number} w */
   const gap = (scheme, w) => {
     let largest = 0;
     for (const keyframes of sets) {
       const rederived = densify(keyframes, { scheme, levels }).rotations;
       const phi = unwrapPhi(
         keyframes.map((k) => k.rotation),
-        (p, _ref, out) => out.set(p),
+        keepPrincipal,
       );
       const kept = subdividePhiKept(phi, keyframes.length, levels, w).rotations;
       for (let i = 0; i < rederived.length; i++) {
@@ -271,7 +316,8 @@ export function reDerivingPhi(sets, levels = 3) {
  */
 export function fullTurns(turns = [0, 170, 340, 510], levels = 4) {
   const rotations = turns.map((d) => about([0, 0, 1], d));
-  const zOf = (flat) => Array.from({ length: turns.length }, (_, i) => flat[i * 3 + 2] / DEG2RAD);
+  const zOf = (/** @type {ArrayLike<number>} */ flat) =>
+    Array.from({ length: turns.length }, (_, i) => flat[i * 3 + 2] / DEG2RAD);
   const nearest = unwrapPhi(rotations, nearestBranch);
   const kept = subdividePhiKept(nearest, turns.length, levels, 0).rotations;
   const perFrame = (turns[1] - turns[0]) / 2 ** levels;
@@ -282,7 +328,7 @@ export function fullTurns(turns = [0, 170, 340, 510], levels = 4) {
   }
   return {
     turns,
-    principal: zOf(unwrapPhi(rotations, (p, _ref, out) => out.set(p))),
+    principal: zOf(unwrapPhi(rotations, keepPrincipal)),
     oneAlternative: zOf(unwrapPhi(rotations, nearerOfTwo)),
     nearest: zOf(nearest),
     fromUniform: fromUniform / DEG2RAD,
@@ -298,7 +344,11 @@ export function longWay() {
   return { turn: d.angle / DEG2RAD, phiDistance: d.phiDistance / DEG2RAD };
 }
 
-/** Largest angle (degrees) between two lists of rotations frame by frame. */
+/**
+ * Largest angle (degrees) between two lists of rotations frame by frame.
+ * @param {import('../../math/types.js').Mat3[]} A
+ * @param {import('../../math/types.js').Mat3[]} B
+ */
 function largestAngle(A, B) {
   let largest = 0;
   for (let i = 0; i < A.length; i++) largest = Math.max(largest, angleBetween(A[i], B[i]));
@@ -317,16 +367,19 @@ export function phiAveragingFrames(levels = 4) {
     90,
   );
   const Gt = transpose(G);
-  const run = (ks) => densify(ks, { scheme: 'four-point', levels }).rotations;
+  const run = (/** @type {Keyframe[]} */ ks) =>
+    densify(ks, { scheme: 'four-point', levels }).rotations;
   const plain = run(keyframes);
-  const turned = (f) => run(keyframes.map((k) => pose(k.position, Array.from(f(k.rotation)))));
+  /** @param {(R: any) => any} f */
+  const turned = (f) =>
+    run(keyframes.map((k) => pose(Array.from(k.position), Array.from(f(k.rotation)))));
   return {
     conjugated: largestAngle(
-      turned((R) => multiply(multiply(G, R), Gt)),
+      turned((/** @type {any} */ R) => multiply(multiply(G, R), Gt)),
       plain.map((R) => multiply(multiply(G, R), Gt)),
     ),
     left: largestAngle(
-      turned((R) => multiply(G, R)),
+      turned((/** @type {any} */ R) => multiply(G, R)),
       plain.map((R) => multiply(G, R)),
     ),
     levels,
@@ -349,7 +402,8 @@ export function velocityCorner(levels = 4) {
   const omega = angularVelocities(frames.rotations, frames.step);
   const turning = turningAngles(omega);
   const middle = 2 ** levels;
-  const speed = (i) => Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) / DEG2RAD;
+  const speed = (/** @type {number} */ i) =>
+    Math.hypot(omega[i * 3], omega[i * 3 + 1], omega[i * 3 + 2]) / DEG2RAD;
   let elsewhere = 0;
   turning.forEach((a, i) => {
     if (i !== middle - 1) elsewhere = Math.max(elsewhere, a / DEG2RAD);
@@ -370,7 +424,7 @@ export function velocityCorner(levels = 4) {
  * x, y, z, x in the body frame (`thirty`) and for the "Non-commuting" preset.
  */
 export function logExpReversal(levels = 5) {
-  const gap = (keyframes) => {
+  const gap = (/** @type {Keyframe[]} */ keyframes) => {
     const a = densify(keyframes, { scheme: 'log-exp', levels }).rotations;
     const b = densify([...keyframes].reverse(), { scheme: 'log-exp', levels }).rotations;
     return largestAngle(a, [...b].reverse());
@@ -443,8 +497,13 @@ export function computeFacts() {
   };
 }
 
-/** Keyframes turning uniformly by `perInterval` degrees about z, one a unit apart in x. */
-const uniformTurn = (n, perInterval, nudge = () => 0) =>
+/**
+ * Keyframes turning uniformly by `perInterval` degrees about z, one a unit apart in x.
+ * @param {number} n
+ * @param {number} perInterval
+ * @param {(k: number) => number} [nudge] degrees added to keyframe k
+ */
+const uniformTurn = (n, perInterval, nudge = (k) => 0 * k) =>
   Array.from({ length: n }, (_, k) =>
     pose([k, 0, 0], about([0, 0, 1], perInterval * k + nudge(k))),
   );
@@ -514,7 +573,7 @@ export function logExpUniform(turns = [40, 120, 179.9], n = 8, levels = 6) {
  * the turn per interval (degrees) at which that angle reaches 180°.
  */
 export function logExpOuterReach(perInterval = 10) {
-  const R = (k) => about([0, 0, 1], perInterval * k);
+  const R = (/** @type {number} */ k) => about([0, 0, 1], perInterval * k);
   const M = about([0, 0, 1], perInterval * 1.5);
   const ratio = angleBetween(M, R(3)) / DEG2RAD / perInterval;
   return { ratio, reachesPi: 180 / ratio };
@@ -526,7 +585,7 @@ export function logExpOuterReach(perInterval = 10) {
  * the nudge, for +nudge (`plus`) and −nudge (`minus`).
  */
 export function logExp6Sensitivity(perInterval = 144, nudge = 0.01, levels = 5) {
-  const run = (d) =>
+  const run = (/** @type {number} */ d) =>
     densify(
       uniformTurn(8, perInterval, (k) => (k === 4 ? d : 0)),
       { scheme: 'log-exp-6', levels },
@@ -543,11 +602,22 @@ export function logExp6Sensitivity(perInterval = 144, nudge = 0.01, levels = 5) 
   };
 }
 
-/** Positions x = p(t) at t = 0 … n − 1 with identity rotations, as keyframes. */
+/**
+ * Positions x = p(t) at t = 0 … n − 1 with identity rotations, as keyframes.
+ * @param {number} n
+ * @param {(t: number) => number} p
+ */
 const scalarKeyframes = (n, p) =>
   Array.from({ length: n }, (_, k) => pose([p(k), 0, 0], about([0, 0, 1], 0)));
 
-/** Positions (x only) of `scheme` after `levels` passes on x = p(t), t = 0 … n − 1. */
+/**
+ * Positions (x only) of `scheme` after `levels` passes on x = p(t), t = 0 … n − 1.
+ * @param {string} scheme
+ * @param {number} n
+ * @param {(t: number) => number} p
+ * @param {number} levels
+ * @param {boolean} [closed]
+ */
 function scalarPath(scheme, n, p, levels, closed = false) {
   const f = densify(scalarKeyframes(n, p), { scheme, levels, closed });
   return Array.from({ length: f.count }, (_, i) => f.positionData[i * 3]);
@@ -559,7 +629,7 @@ function scalarPath(scheme, n, p, levels, closed = false) {
  * growth from one level to the next (`secondGrowth`, `thirdGrowth`).
  */
 export function sixPointDifferences(levels = 8) {
-  const largest = (L, order) => {
+  const largest = (/** @type {number} */ L, /** @type {number} */ order) => {
     let x = scalarPath('six-point', 10, (k) => (k === 5 ? 1 : 0), L, true);
     const h = 1 / 2 ** L;
     for (let o = 0; o < order; o++) x = x.map((v, i) => x[(i + 1) % x.length] - v);
@@ -584,7 +654,7 @@ export function sixPointDifferences(levels = 8) {
  */
 export function sixPointQuintic(levels = 6) {
   const n = 12;
-  const p = (t) => ((t - 5.5) / 5.5) ** 5;
+  const p = (/** @type {number} */ t) => ((t - 5.5) / 5.5) ** 5;
   const x = scalarPath('six-point', n, p, levels);
   const per = 2 ** levels;
   const errors = Array.from({ length: n - 1 }, (_, k) => {
@@ -602,12 +672,13 @@ export function sixPointQuintic(levels = 6) {
  * largest error of the clamped 4-point rule and of the 6-point rule with reflected ghosts.
  */
 export function endRules(levels = 6) {
+  /** @param {string} scheme @param {(t: number) => number} p */
   const err = (scheme, p) => {
     const x = scalarPath(scheme, 8, p, levels);
     return Math.max(...x.map((v, i) => Math.abs(v - p(i / 2 ** levels))));
   };
-  const line = (t) => t;
-  const parabola = (t) => t * t;
+  const line = (/** @type {number} */ t) => t;
+  const parabola = (/** @type {number} */ t) => t * t;
   return {
     clampedLine: err('four-point', line),
     reflectedLine: err('six-point', line),
@@ -620,13 +691,17 @@ export function endRules(levels = 6) {
 /**
  * The largest |ω̇| (radians per interval²) of `scheme` on preset `id` at each of `levels`:
  * { levels, largest }.
+ * @param {string} id
+ * @param {string} scheme
+ * @param {number[]} [levels]
  */
 export function presetAcceleration(id, scheme, levels = [3, 8]) {
-  const preset = PRESETS.find((p) => p.id === id);
+  const preset = presetOf(id);
   const largest = levels.map(
     (L) =>
-      angularAcceleration(densify(preset.keyframes(), { scheme, levels: L, closed: preset.closed }))
-        .largest,
+      angularAcceleration(
+        densify(presetKeyframes(id), { scheme, levels: L, closed: preset.closed }),
+      ).largest,
   );
   return { levels, largest };
 }
@@ -668,9 +743,10 @@ export function omegaFrames(levels = 6) {
  * the next (`wholeRatio`), and the steps of the others (`insideStep`, `closedStep`).
  */
 export function fourPointGrowth(levels = 8) {
+  /** @param {string} id @param {number} L */
   const largestInside = (id, L) => {
-    const preset = PRESETS.find((p) => p.id === id);
-    const keyframes = preset.keyframes();
+    const preset = presetOf(id);
+    const keyframes = presetKeyframes(id);
     const a = angularAcceleration(densify(keyframes, { scheme: 'four-point', levels: L, closed: preset.closed })); // prettier-ignore
     const last = keyframes.length - 1;
     let inside = 0;

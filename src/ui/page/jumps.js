@@ -5,7 +5,11 @@
 // section to jump to.
 import { isLinkHash } from '../../state/links.js';
 
-/** The element a `#fragment` names, or null (also for a fragment that is not valid %-encoding). */
+/**
+ * The element a `#fragment` names, or null (also for a fragment that is not valid %-encoding).
+ * @param {Document} doc
+ * @param {string} hash
+ */
 function targetOf(doc, hash) {
   if (isLinkHash(hash)) return null;
   let id = hash.slice(1);
@@ -21,10 +25,12 @@ function targetOf(doc, hash) {
  * Before the first jump (an in-page link followed by click or Enter, or a new #fragment in
  * the address), renders every section of `root` for good (`root.sections-rendered`, one
  * layout of the whole write-up), so that the jump lands on its target.
+ * @param {HTMLElement} root
+ * @param {{ doc?: Document, win?: Window }} [options]
  */
 export function renderSectionsBeforeJumps(root, { doc = document, win = window } = {}) {
-  const onClick = (event) => {
-    if (event.target?.closest?.('a[href^="#"]')) renderAll();
+  const onClick = (/** @type {Event} */ event) => {
+    if (/** @type {any} */ (event.target)?.closest?.('a[href^="#"]')) renderAll();
   };
   const onHashChange = () => {
     if (isLinkHash(win.location.hash)) return;

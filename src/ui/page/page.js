@@ -58,7 +58,7 @@ function sectionElement(section, factories, figures) {
   const template = document.createElement('template');
   template.innerHTML = section.html;
   const element = /** @type {HTMLElement} */ (template.content.firstElementChild);
-  for (const slot of element.querySelectorAll('[data-figure]')) {
+  for (const slot of Array.from(element.querySelectorAll('[data-figure]'))) {
     const name = /** @type {HTMLElement} */ (slot).dataset.figure ?? '';
     const make = factories[name];
     if (!make) throw new Error(`The write-up places a figure "${name}" the page does not have`);
@@ -141,12 +141,16 @@ export async function initPage(
     savedWork = null,
   } = {},
 ) {
-  const toolbar = createSharingToolbar(app, {
-    status,
-    location,
-    savingOff: !storage,
-    extras: [createPresentToggle(storage)],
-  });
+  // (sharing.js types `extras` from its default, [], as never[].)
+  const toolbar = createSharingToolbar(
+    app,
+    /** @type {any} */ ({
+      status,
+      location,
+      savingOff: !storage,
+      extras: [createPresentToggle(storage)],
+    }),
+  );
   const {
     live: views,
     factories,
@@ -189,7 +193,14 @@ export async function initPage(
 
   // main.js starts the saved-work session before the write-up; started here only without it.
   if (!savedWork) {
-    savedWork = startSavedWork(app, { storage, location, history, status, win: window, restored });
+    savedWork = startSavedWork(app, {
+      storage,
+      location,
+      history,
+      status,
+      win: /** @type {any} */ (window),
+      restored,
+    });
     (document.getElementById('app') ?? root).before(
       createSavedWorkBanners(savedWork, { download }),
     );

@@ -3,12 +3,15 @@ import { h } from '../dom.js';
 
 const KEY = 'pose-interpolation:present';
 
-/** Sets or clears present mode on the document. */
+/** Sets or clears present mode on the document. @param {boolean} on */
 export function setPresent(on) {
   document.documentElement.classList.toggle('present', on);
 }
 
-/** The toggle button (aria-pressed). */
+/**
+ * The toggle button (aria-pressed), remembered in `storage` when there is one.
+ * @param {Storage | null} storage
+ */
 export function createPresentToggle(storage) {
   let on = false;
   try {

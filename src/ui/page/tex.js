@@ -3,7 +3,11 @@
 import katex from 'katex';
 import { useTypesetter } from '../dom.js';
 
-/** Typesets `tex` into a new element (span inline, div display); throws on TeX errors. */
+/**
+ * Typesets `tex` into a new element (span inline, div display); throws on TeX errors.
+ * @param {string} tex
+ * @param {boolean} [display]
+ */
 export function typeset(tex, display = false) {
   const el = document.createElement(display ? 'div' : 'span');
   el.className = display ? 'math-display' : 'math-inline';
