@@ -4,10 +4,13 @@
 // (buffered, installed before the page's scripts) records every task over 50 ms from
 // navigation until the page is ready (the page: the sketch's first frame and the write-up
 // built and refreshed, `#writeup[data-updated]`; the bare page: its first frame) and AFTER ms
-// more. Both pages animate, as a visitor sees them. Printed: the longest task and the total blocking time
+// more. Both pages animate, as a visitor sees them. A third load, the page with its write-up's
+// chunk refused (the rest of the page works without it), gives the write-up's own share: the
+// page's figures less that one's. Printed: the longest task and the total blocking time
 // (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
-// throttling (a mid-range phone); then the page unthrottled: its longest task after the
-// sketch's first frame, which is when the write-up is built.
+// throttling (a mid-range phone); then the page unthrottled and paused (reduced motion, so the
+// sketch draws no frame of its own meanwhile): its longest task from the write-up's first
+// section to its first refresh.
 // Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build of
 // the page to measure instead of dist/, e.g. one of an older commit)
 import { mkdtemp, rm } from 'node:fs/promises';
@@ -48,9 +51,19 @@ const browser = await launchBrowser();
  * @param {string} url
  * @param {number} rate
  * @param {boolean} isPage whether to wait for the write-up too
+ * @param {{ withoutWriteup?: boolean, reducedMotion?: 'reduce' | 'no-preference' }} [options]
  */
-async function load(url, rate, isPage) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+async function load(
+  url,
+  rate,
+  isPage,
+  { withoutWriteup = false, reducedMotion = 'no-preference' } = {},
+) {
+  const context = await browser.newContext({
+    viewport: { width: 1280, height: 900 },
+    reducedMotion,
+  });
+  if (withoutWriteup) await context.route(/\/assets\/page-[^/]*\.js$/, (route) => route.abort());
   await context.addInitScript(() => {
     window.__longTasks = [];
     new PerformanceObserver((list) => {
@@ -66,7 +79,9 @@ async function load(url, rate, isPage) {
   await tab.waitForFunction(
     (needWriteup) =>
       performance.getEntriesByName('first-sketch-frame').length > 0 &&
-      (!needWriteup || Number(document.getElementById('writeup')?.dataset.updated ?? 0) > 0),
+      (!needWriteup ||
+        Number(document.getElementById('writeup')?.dataset.updated ?? 0) > 0 ||
+        document.getElementById('writeup')?.dataset.loadError !== undefined),
     isPage,
     { timeout: LIMIT, polling: 100 },
   );
@@ -76,8 +91,9 @@ async function load(url, rate, isPage) {
     return new Promise((resolve) => setTimeout(resolve, after));
   }, AFTER);
   const result = await tab.evaluate(() => ({
-    tasks: window.__longTasks.filter((t) => t.start < window.__readyAt + 2000),
+    tasks: window.__longTasks,
     readyAt: window.__readyAt,
+    writeupStart: performance.getEntriesByName('writeup-sections')[0]?.startTime ?? NaN,
     firstFrame: performance.getEntriesByName('first-sketch-frame')[0].startTime,
   }));
   await context.close();
@@ -93,19 +109,22 @@ const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 await load(page.url, 1, true); // warm the server's file cache and the browser's compile cache
 await load(bare.url, 1, false);
-const runs = { page: [], bare: [] };
+const runs = { page: [], without: [], bare: [] };
 for (let r = 0; r < RUNS; r++) {
-  const order = r % 2 ? ['bare', 'page'] : ['page', 'bare'];
+  const order = r % 2 ? ['bare', 'without', 'page'] : ['page', 'without', 'bare'];
   for (const which of order) {
-    const isPage = which === 'page';
-    runs[which].push(summary(await load((isPage ? page : bare).url, 4, isPage)));
+    const isPage = which !== 'bare';
+    const url = (isPage ? page : bare).url;
+    runs[which].push(summary(await load(url, 4, isPage, { withoutWriteup: which === 'without' })));
   }
 }
-const afterFirstFrame = [];
+const writeupTasks = [];
 for (let r = 0; r < RUNS; r++) {
-  const { tasks, firstFrame } = await load(page.url, 1, true);
-  const later = tasks.filter((t) => t.start > firstFrame);
-  afterFirstFrame.push(Math.max(0, ...later.map((t) => t.duration)));
+  const { tasks, writeupStart, firstFrame, readyAt } = await load(page.url, 1, true, { reducedMotion: 'reduce' }); // prettier-ignore
+  // A build without the mark (an older one, --dir): from the sketch's first frame.
+  const start = Number.isNaN(writeupStart) ? firstFrame : writeupStart;
+  const its = tasks.filter((t) => t.start + t.duration > start && t.start < readyAt);
+  writeupTasks.push(Math.max(0, ...its.map((t) => t.duration)));
 }
 await browser.close();
 await page.close();
@@ -118,6 +137,7 @@ console.log(`main thread during load, 4× CPU throttling, median of ${RUNS} fres
 console.log('                             longest task   total blocking time');
 for (const [which, name] of [
   ['page', `page (${DIST})`],
+  ['without', 'page, write-up refused'],
   ['bare', 'bare p5 WEBGL, one box'],
 ]) {
   console.log(`  ${name.padEnd(26)} ${ms(med(which, 'longest'))}   ${ms(med(which, 'blocking'))}`);
@@ -130,6 +150,10 @@ console.log(
     `${(med('page', 'blocking') / med('bare', 'blocking')).toFixed(2).padStart(6)}×   (goals ≤ 1×, ≤ 1.2×)`,
 );
 console.log(
-  `unthrottled, the page's longest task after the sketch's first frame (the write-up's): ` +
-    `${median(afterFirstFrame).toFixed(0)} ms (each run: ${afterFirstFrame.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 50 ms)`,
+  `  the write-up's share        ${ms(med('page', 'longest') - med('without', 'longest'))}   ` +
+    `${ms(med('page', 'blocking') - med('without', 'blocking'))}   (page less page without it)`,
+);
+console.log(
+  `unthrottled and paused, the longest task from the write-up's first section to its first ` +
+    `refresh: ${median(writeupTasks).toFixed(0)} ms (each run: ${writeupTasks.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 50 ms)`,
 );

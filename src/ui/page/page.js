@@ -208,6 +208,8 @@ export async function initPage(
 
   // One section a task, its figures made with it: no task of the write-up holds the main
   // thread for the whole text.
+  // The bench's mark (bench/longTasks.js): where the write-up's own tasks begin.
+  performance.mark('writeup-sections');
   for (const section of sections) {
     await nextTask();
     article.append(sectionElement(section, factories, figures));

@@ -34,6 +34,7 @@ export function accelerationAt(app, levels) {
  * and the largest |ω̇| are there at once; the two plots come with uPlot (./plots.js, the
  * plots' own chunk) once the figure nears the viewport or the browser is idle, and
  * `plotsReady` resolves then.
+ * @param {any} app the store
  */
 export function createAccelerationPlot(app) {
   const accelerationHost = h('div', { class: 'plot-host' });
@@ -75,6 +76,7 @@ export function createAccelerationPlot(app) {
     caption,
   );
   // null: the plots follow the sketch's level; a number once the reader moved the slider.
+  /** @type {number | null} */
   let chosen = null;
   let label = '';
   let range = [0, 1];
@@ -103,7 +105,9 @@ export function createAccelerationPlot(app) {
   };
   const plotsReady = whenNeeded(element, Promise.resolve())
     .then(() => import('./plots.js'))
-    .then(({ makePlot }) => {
+    .then((/** @type {any} */ plots) => {
+      /** @type {(host: HTMLElement, options: any) => { plot: any, cursor: HTMLElement }} */
+      const makePlot = plots.makePlot;
       acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
       turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
       new ResizeObserver(resize).observe(element);
@@ -151,17 +155,17 @@ export function createAccelerationPlot(app) {
     element,
     plotsReady,
     /** Shows the scheme shown (`label` its name) at the slider's level. */
-    update({ label: name }) {
+    update(/** @type {{ label: string }} */ { label: name }) {
       label = name;
       draw();
     },
     /** Shows `levels` (0 … MAX_LEVELS) as if the reader had moved the slider there. */
-    setLevel(levels) {
+    setLevel(/** @type {number} */ levels) {
       slider.value = String(levels);
       slider.dispatchEvent(new Event('input'));
     },
     /** Moves the cursor line to parameter t. */
-    setTime(t) {
+    setTime(/** @type {number} */ t) {
       if (t === lastT) return;
       lastT = Math.min(range[1], Math.max(range[0], t));
       place(acceleration);

@@ -21,6 +21,8 @@ export const ANTIPODAL_AXIS = [1, 2, 2].map((x) => x / 3);
 /**
  * The object turned by `degrees` about the unit `axis`: { R, phi (log R, |φ| ≤ π), theta
  * (degrees, |φ|), flipped (φ points along −axis: the point came back on the other side) }.
+ * @param {number} degrees
+ * @param {number[]} [axis]
  */
 export function antipodalState(degrees, axis = ANTIPODAL_AXIS) {
   const R = phiToR(axis.map((x) => x * degrees * DEG2RAD));
@@ -29,7 +31,11 @@ export function antipodalState(degrees, axis = ANTIPODAL_AXIS) {
   return { R, phi, theta: Math.hypot(...phi) / DEG2RAD, flipped: along < 0 };
 }
 
-/** The φ of the turns 0°, 1°, … up to `degrees` about `axis`, flat (3 numbers a degree). */
+/**
+ * The φ of the turns 0°, 1°, … up to `degrees` about `axis`, flat (3 numbers a degree).
+ * @param {number} degrees
+ * @param {number[]} [axis]
+ */
 export function antipodalTrail(degrees, axis = ANTIPODAL_AXIS) {
   const n = Math.floor(degrees) + 1;
   const out = new Float64Array(n * 3);
@@ -64,7 +70,7 @@ export function createAntipodalFigure() {
     caption,
   );
 
-  const show = (degrees) => {
+  const show = (/** @type {number} */ degrees) => {
     const d = Math.max(0, Math.min(360, Math.round(degrees)));
     const state = antipodalState(d);
     const colours = figureColours();

@@ -3,7 +3,9 @@
 // φ at every pass), which take a moment and are filled in once computed.
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
 
+/** A table cell's text. @param {number} x @param {number} [digits] */
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
+/** @param {number} d */
 const deltaLabel = (d) => `π − ${fmt(d, 1).replace(/^1\.0 × /, '')}`;
 
 /**
@@ -69,6 +71,10 @@ export function createCrossingsNote() {
   element.textContent = 'Counting jumps across θ = π on random keyframes near θ = π…';
   return {
     element,
+    /**
+     * @param {{ sets: number, levels: number, linear: number, 'four-point': number }} c
+     * @param {{ from: number, to: number }} angles
+     */
     fill(c, angles) {
       element.dataset.linear = String(c.linear);
       element.dataset.fourPoint = String(c['four-point']);
@@ -89,6 +95,10 @@ export function createReDerivingNote() {
   element.textContent = 'Comparing the two ways on random keyframes near θ = π…';
   return {
     element,
+    /**
+     * @param {{ linear: number, fourPoint: number, levels: number }} r
+     * @param {number} sets
+     */
     fill(r, sets) {
       element.dataset.linear = String(r.linear);
       element.dataset.fourPoint = String(r.fourPoint);

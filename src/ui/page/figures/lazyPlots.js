@@ -10,8 +10,11 @@ export function createPlots() {
   const element = document.createElement('div');
   element.className = 'plots-slot';
   element.id = 'plots-slot';
+  /** @type {any} */
   let real = null;
+  /** @type {any} */
   let lastData = null;
+  /** @type {number | null} */
   let lastT = null;
   const ready = new Promise((resolve) => requestAnimationFrame(resolve));
   loadPart(
@@ -29,11 +32,11 @@ export function createPlots() {
   );
   return {
     element,
-    update(data) {
+    update(/** @type {any} */ data) {
       lastData = data;
       real?.update(data);
     },
-    setTime(t) {
+    setTime(/** @type {number} */ t) {
       lastT = t;
       real?.setTime(t);
     },

@@ -4,7 +4,10 @@
 import { hat, multiply, phiToR, RToPhi } from '../../../math/rotation.js';
 import { fmt, h, m, tableHead } from '../../dom.js';
 
-/** The textbook RTophi: eq. 5.8 and 6.8 as written, with no care at the ends. */
+/**
+ * The textbook RTophi: eq. 5.8 and 6.8 as written, with no care at the ends.
+ * @param {ArrayLike<number>} R column-major
+ */
 export function textbookRToPhi(R) {
   const theta = Math.acos(Math.min(1, Math.max(-1, (R[0] + R[4] + R[8] - 1) / 2)));
   const s = 2 * Math.sin(theta);
@@ -12,7 +15,10 @@ export function textbookRToPhi(R) {
   return u.map((x) => theta * x);
 }
 
-/** The textbook phiToR: eq. 6.2 as written, sin θ/θ and (1 − cos θ)/θ² with no series. */
+/**
+ * The textbook phiToR: eq. 6.2 as written, sin θ/θ and (1 − cos θ)/θ² with no series.
+ * @param {number[]} phi
+ */
 export function textbookPhiToR(phi) {
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   const A = Math.sin(theta) / theta;
@@ -25,6 +31,7 @@ export function textbookPhiToR(phi) {
 /**
  * The atan2 form of RTophi: θ = atan2(½‖vee(R − Rᵀ)‖, ½(tr R − 1)) and φ = θ·v/‖v‖ with
  * v = ½ vee(R − Rᵀ), the axis still from the skew part only.
+ * @param {ArrayLike<number>} R column-major
  */
 export function atan2RToPhi(R) {
   const v = [0.5 * (R[5] - R[7]), 0.5 * (R[6] - R[2]), 0.5 * (R[1] - R[3])];
@@ -33,14 +40,22 @@ export function atan2RToPhi(R) {
   return v.map((x) => (s === 0 ? 0 : (x * theta) / s));
 }
 
-/** Error of φ' against φ, allowing −φ at θ = π (the same rotation). */
+/**
+ * Error of φ' against φ, allowing −φ at θ = π (the same rotation).
+ * @param {number[]} phi
+ * @param {number[]} exact
+ * @param {boolean} atPi
+ */
 export function phiError(phi, exact, atPi) {
-  const d = (sign) => Math.hypot(...phi.map((x, k) => x - sign * exact[k]));
+  const d = (/** @type {number} */ sign) => Math.hypot(...phi.map((x, k) => x - sign * exact[k]));
   const e = atPi ? Math.min(d(1), d(-1)) : d(1);
   return Number.isNaN(e) ? NaN : e;
 }
 
-/** The test angles: tiny, small, ordinary, within 1e-10 of π, and π. */
+/**
+ * The test angles: tiny, small, ordinary, within 1e-10 of π, and π.
+ * @type {[string, number][]}
+ */
 export const TABLE_ANGLES = [
   ['10⁻¹²', 1e-12],
   ['10⁻⁸', 1e-8],
@@ -69,7 +84,7 @@ export function tableRows() {
 /** The table as a figure. */
 export function createRodriguesTable() {
   const rows = tableRows();
-  const cell = (e) => (Number.isNaN(e) ? 'NaN' : e === 0 ? '0' : fmt(e, 3));
+  const cell = (/** @type {number} */ e) => (Number.isNaN(e) ? 'NaN' : e === 0 ? '0' : fmt(e, 3));
   return h(
     'figure',
     { class: 'table-figure', id: 'rodrigues-table' },

@@ -3,17 +3,26 @@
 import { h, replace } from '../../dom.js';
 import { messageOf } from '../../../state/messages.js';
 
-const nextFrame = () => new Promise((resolve) => requestAnimationFrame(() => resolve()));
+const nextFrame = () =>
+  /** @type {Promise<void>} */ (new Promise((resolve) => requestAnimationFrame(() => resolve())));
 
-/** Resolves to a PNG Blob of the canvas. */
+/** Resolves to a PNG Blob of the canvas. @param {HTMLCanvasElement} canvas */
 const capture = (canvas) =>
   new Promise((resolve, reject) =>
-    canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture failed'))), 'image/png'),
+    canvas.toBlob(
+      (/** @type {Blob | null} */ b) => (b ? resolve(b) : reject(new Error('capture failed'))),
+      'image/png',
+    ),
   );
 
-/** The panel. Returns { element, captureBoth() }. */
+/**
+ * The panel. Returns { element, captureBoth() }.
+ * @param {any} app the store
+ * @param {any} status the page's status line
+ */
 export function createSideBySide(app, status) {
   const gallery = h('div', { class: 'side-by-side', id: 'side-by-side' });
+  /** @type {string[]} */
   const urls = [];
   const captureBoth = async () => {
     if (!app.canvas) {

@@ -27,7 +27,10 @@ export function growthLabel({ largest, grows }) {
 /** Direct-R gives no rotations, so it has no angular acceleration. */
 const MEASURED = SCHEMES.filter((s) => s.id !== 'direct-r');
 
-/** The smoothness table. Returns { element, update() }. */
+/**
+ * The smoothness table. Returns { element, update() }.
+ * @param {any} app the store
+ */
 export function createSmoothnessTable(app) {
   const body = h('tbody');
   const element = h(
