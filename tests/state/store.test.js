@@ -416,3 +416,19 @@ describe('keyframeDetours', () => {
     expect(store.keyframeDetours.some((d) => d.longWay)).toBe(true);
   });
 });
+
+describe('endGesture', () => {
+  it('tells subscribers once that a gesture ended, and nothing when none was under way', () => {
+    const store = createStore();
+    const kinds = [];
+    store.subscribe((_app, { kind }) => kinds.push(kind));
+    store.endGesture();
+    expect(kinds).toEqual([]);
+    store.beginGesture();
+    expect(store.inGesture).toBe(true);
+    store.endGesture();
+    store.endGesture();
+    expect(kinds).toEqual(['gesture']);
+    expect(store.inGesture).toBe(false);
+  });
+});
