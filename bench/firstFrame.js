@@ -5,12 +5,11 @@
 // bundle: what the page loads before its first frame and what comes later as chunks.
 // Usage: node bench/firstFrame.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build
 // of the page to time instead of dist/, e.g. one of an older commit)
-import { mkdtemp, readdir, readFile, rm, stat } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
+import { readdir, readFile, rm, stat } from 'node:fs/promises';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { build } from 'vite';
-import { p5Offline } from '../build/p5-offline.js';
+import { buildBarePage } from './barePage.js';
 import { launchBrowser } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -20,15 +19,7 @@ const dirArg = process.argv.indexOf('--dir');
 const DIST = dirArg > 0 ? process.argv[dirArg + 1] : 'dist';
 
 if (!process.argv.includes('--no-build') && dirArg < 0) await build({ logLevel: 'warn' });
-const bareDir = await mkdtemp(join(tmpdir(), 'bare-p5-'));
-await build({
-  configFile: false,
-  root: new URL('./bare', import.meta.url).pathname,
-  base: './',
-  logLevel: 'warn',
-  plugins: [p5Offline()],
-  build: { outDir: bareDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2500 },
-});
+const bareDir = await buildBarePage();
 
 const page = await startStaticServer(DIST);
 const bare = await startStaticServer(bareDir);

@@ -13,11 +13,9 @@
 // section to its first refresh.
 // Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build of
 // the page to measure instead of dist/, e.g. one of an older commit)
-import { mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { rm } from 'node:fs/promises';
 import { build } from 'vite';
-import { p5Offline } from '../build/p5-offline.js';
+import { buildBarePage } from './barePage.js';
 import { launchBrowser } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -31,15 +29,7 @@ const AFTER = 2000;
 const LIMIT = 60_000;
 
 if (!process.argv.includes('--no-build') && dirArg < 0) await build({ logLevel: 'warn' });
-const bareDir = await mkdtemp(join(tmpdir(), 'bare-p5-'));
-await build({
-  configFile: false,
-  root: new URL('./bare', import.meta.url).pathname,
-  base: './',
-  logLevel: 'warn',
-  plugins: [p5Offline()],
-  build: { outDir: bareDir, emptyOutDir: true, target: 'es2022', chunkSizeWarningLimit: 2500 },
-});
+const bareDir = await buildBarePage();
 
 const page = await startStaticServer(DIST);
 const bare = await startStaticServer(bareDir);
