@@ -10,12 +10,20 @@ import { ballView, drawTriad, figureColours, prepareCanvas } from './canvas.js';
 /** The turn G of the figure: a quarter turn about the world's (or the object's) z axis. */
 export const QUARTER_TURN_Z = phiToR([0, 0, Math.PI / 2]);
 
-/** Returns the three columns of R (its x, y and z body axes in world coordinates). */
+/**
+ * Returns the three columns of R (its x, y and z body axes in world coordinates).
+ * @param {ArrayLike<number>} R column-major
+ */
 export function columnsOf(R) {
   return [0, 1, 2].map((c) => [R[c * 3], R[c * 3 + 1], R[c * 3 + 2]]);
 }
 
-/** Returns G·R (side 'world': turned about world axes) or R·G (side 'body': about its own). */
+/**
+ * Returns G·R (side 'world': turned about world axes) or R·G (side 'body': about its own).
+ * @param {import('../../../math/types.js').Mat3} R
+ * @param {import('../../../math/types.js').Mat3} G
+ * @param {'world' | 'body'} side
+ */
 export function turnedBy(R, G, side) {
   return side === 'world' ? multiply(G, R) : multiply(R, G);
 }
@@ -23,6 +31,8 @@ export function turnedBy(R, G, side) {
 /**
  * The turn from keyframe rotation Ri to Rj: { phi } = log(Riᵀ Rj) in Ri's own frame, with
  * { axis } (unit, or zeros) and { angle } in radians.
+ * @param {import('../../../math/types.js').Mat3} Ri
+ * @param {import('../../../math/types.js').Mat3} Rj
  */
 export function relativeTurn(Ri, Rj) {
   const phi = RToPhiUnchecked(multiplyTransposeA(Ri, Rj), new Float64Array(3));
@@ -30,14 +40,20 @@ export function relativeTurn(Ri, Rj) {
   return { phi, angle, axis: Array.from(phi, (x) => (angle === 0 ? 0 : x / angle)) };
 }
 
-/** TeX of the 3×3 matrix R (column-major), three decimals (rounding-level entries as 0). */
+/**
+ * TeX of the 3×3 matrix R (column-major), three decimals (rounding-level entries as 0).
+ * @param {ArrayLike<number>} R
+ */
 export function matrixTex(R) {
-  const entry = (x) => (Math.abs(x) < 5e-4 ? '0' : fmt(x, 3));
+  const entry = (/** @type {number} */ x) => (Math.abs(x) < 5e-4 ? '0' : fmt(x, 3));
   const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => entry(R[c * 3 + r])).join(' & '));
   return `\\begin{pmatrix}${rows.join(' \\\\ ')}\\end{pmatrix}`;
 }
 
-/** A signature of the keyframes' rotations, to redraw only when they change. */
+/**
+ * A signature of the keyframes' rotations, to redraw only when they change.
+ * @param {{ rotation: ArrayLike<number> }[]} keyframes
+ */
 export const rotationsKey = (keyframes) =>
   keyframes.map((k) => Array.from(k.rotation).join(',')).join(';');
 
@@ -74,8 +90,10 @@ export function createColumnsFigure() {
     h('div', { class: 'columns-row' }, canvas, h('div', {}, matrix, legend)),
     caption,
   );
+  /** @type {{ rotation: any }[]} */
   let keyframes = [];
   let chosen = 1;
+  /** @type {string | null} */
   let drawnKey = null;
 
   const side = () => radios.find((r) => r.input.checked)?.input.value ?? 'none';
@@ -155,7 +173,7 @@ export function createColumnsFigure() {
   return {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
-    update(next) {
+    update(/** @type {{ rotation: any }[]} */ next) {
       const key = rotationsKey(next);
       if (key === drawnKey) return;
       drawnKey = key;

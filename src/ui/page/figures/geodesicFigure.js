@@ -21,6 +21,9 @@ import {
  * interval), `largestAngle` (radians, between the two frames at the same t), `at` (that t),
  * `parallel` (φ0 ∥ φ1, where the straight line is the geodesic), and the spread of SLERP's
  * angular velocity (largest |ω_k − ω|, radians per interval: rounding for a geodesic).
+ * @param {import('../../../math/types.js').Mat3} R0
+ * @param {import('../../../math/types.js').Mat3} R1
+ * @param {number} [samples]
  */
 export function geodesicComparison(R0, R1, samples = 33) {
   const phi0 = RToPhiUnchecked(R0, new Float64Array(3));
@@ -68,6 +71,7 @@ export function geodesicComparison(R0, R1, samples = 33) {
   };
 }
 
+/** A rotation vector in degrees, as text. @param {ArrayLike<number>} v */
 const vec = (v) => `(${Array.from(v, (x) => fmt(x * RAD2DEG, 1)).join(', ')})°`;
 
 /** The figure. Returns { element, update(keyframes) }. */
@@ -87,9 +91,11 @@ export function createGeodesicFigure() {
     canvas,
     caption,
   );
+  /** @type {{ rotation: any }[]} */
   let keyframes = [];
   // First shown: keyframes 2 and 3, since a path from R = I (φ = 0) is straight in φ.
   let chosen = 1;
+  /** @type {string | null} */
   let drawnKey = null;
 
   const draw = () => {
@@ -151,7 +157,7 @@ export function createGeodesicFigure() {
   return {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
-    update(next) {
+    update(/** @type {{ rotation: any }[]} */ next) {
       const key = rotationsKey(next);
       if (key === drawnKey) return;
       drawnKey = key;
