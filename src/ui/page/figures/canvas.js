@@ -1,4 +1,6 @@
 // Shared drawing helpers of the write-up's small canvas figures.
+/** @typedef {(...xyz: number[]) => number[]} View φ (x, y, z) to canvas [u, v] */
+/** @typedef {ReturnType<typeof figureColours>} Colours */
 import { project } from './phiBall.js';
 import { cssColor } from '../../dom.js';
 
@@ -23,6 +25,10 @@ export function figureColours() {
 /**
  * Sizes `canvas` to `width` × `height` CSS pixels at the device's pixel ratio and returns its
  * 2D context, cleared, with CSS-pixel coordinates.
+ * @param {HTMLCanvasElement} canvas
+ * @param {number} width
+ * @param {number} height
+ * @returns {CanvasRenderingContext2D}
  */
 export function prepareCanvas(canvas, width, height) {
   const dpr = globalThis.devicePixelRatio || 1;
@@ -33,21 +39,34 @@ export function prepareCanvas(canvas, width, height) {
   canvas.style.maxWidth = '100%';
   canvas.style.height = 'auto';
   canvas.style.aspectRatio = `${width} / ${height}`;
-  const ctx = canvas.getContext('2d');
+  const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
   ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
   ctx.clearRect(0, 0, width, height);
   return ctx;
 }
 
-/** The φ-ball's default view: a function from φ (x, y, z) to canvas [u, v] around (cx, cy). */
+/**
+ * The φ-ball's default view: a function from φ (x, y, z) to canvas [u, v] around (cx, cy).
+ * @param {number} cx
+ * @param {number} cy
+ * @param {number} scale
+ * @param {number} [yaw]
+ * @param {number} [pitch]
+ * @returns {View}
+ */
 export function ballView(cx, cy, scale, yaw = -0.6, pitch = 0.35) {
-  return (x, y, z) => {
+  return (/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ z) => {
     const [u, v] = project(x, y, z, yaw, pitch);
     return [cx + u * scale, cy - v * scale];
   };
 }
 
-/** Draws the sphere |φ| = π and the three coordinate axes of the ball, as the φ-ball does. */
+/**
+ * Draws the sphere |φ| = π and the three coordinate axes of the ball, as the φ-ball does.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {View} view
+ * @param {Colours} colours
+ */
 export function drawBall(ctx, view, colours) {
   const [cx, cy] = view(0, 0, 0);
   const [ex] = view(Math.PI, 0, 0);
@@ -74,7 +93,15 @@ export function drawBall(ctx, view, colours) {
   });
 }
 
-/** Draws the polyline of flat 3-vectors `phi` through `view`, breaking it where it jumps by more than π. */
+/**
+ * Draws the polyline of flat 3-vectors `phi` through `view`, breaking it where it jumps by more than π.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {View} view
+ * @param {ArrayLike<number>} phi
+ * @param {string} colour
+ * @param {number} [width]
+ * @param {number[]} [dash]
+ */
 export function drawPhiPath(ctx, view, phi, colour, width = 2, dash = []) {
   ctx.strokeStyle = colour;
   ctx.lineWidth = width;
@@ -97,7 +124,16 @@ export function drawPhiPath(ctx, view, phi, colour, width = 2, dash = []) {
   ctx.setLineDash([]);
 }
 
-/** Draws an arrow from (x0, y0) to (x1, y1). */
+/**
+ * Draws an arrow from (x0, y0) to (x1, y1).
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {number} x0
+ * @param {number} y0
+ * @param {number} x1
+ * @param {number} y1
+ * @param {string} colour
+ * @param {number} [width]
+ */
 export function drawArrow(ctx, x0, y0, x1, y1, colour, width = 2) {
   const a = Math.atan2(y1 - y0, x1 - x0);
   ctx.strokeStyle = colour;
@@ -115,7 +151,14 @@ export function drawArrow(ctx, x0, y0, x1, y1, colour, width = 2) {
   ctx.fill();
 }
 
-/** Draws the three columns of the 3×3 matrix R as body axes from `origin`, coloured x, y, z. */
+/**
+ * Draws the three columns of the 3×3 matrix R as body axes from `origin`, coloured x, y, z.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {View} view
+ * @param {ArrayLike<number>} R column-major
+ * @param {Colours} colours
+ * @param {{ origin?: number[], length?: number, width?: number, alpha?: number }} [options]
+ */
 export function drawTriad(
   ctx,
   view,

@@ -10,6 +10,7 @@ import { figureColours, prepareCanvas } from './canvas.js';
  * The series of `frames` ({ rotations, step }): { speedT, speed } (degrees per keyframe
  * interval at the middle of each dense interval), { turnT, turning } (degrees ω turns between
  * consecutive intervals, at the frame between them), and the largest turn { largest, at }.
+ * @param {{ rotations: import('../../../math/types.js').Mat3[], step?: number }} frames
  */
 export function velocitySeries(frames) {
   const step = frames.step ?? 1;
@@ -32,12 +33,23 @@ export function velocitySeries(frames) {
   return { speedT, speed, turnT, turning, largest, at };
 }
 
-/** Draws one series as a polyline in the box { x, y, w, h } scaled to [0, tMax] × [0, yMax]. */
+/** @typedef {{ x: number, y: number, w: number, h: number }} Box */
+
+/**
+ * Draws one series as a polyline in the box { x, y, w, h } scaled to [0, tMax] × [0, yMax].
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {Box} box
+ * @param {number[]} ts
+ * @param {number[]} ys
+ * @param {number} tMax
+ * @param {number} yMax
+ * @param {string} colour
+ */
 function drawSeries(ctx, box, ts, ys, tMax, yMax, colour) {
   ctx.strokeStyle = colour;
   ctx.lineWidth = 2;
   ctx.beginPath();
-  ts.forEach((t, i) => {
+  ts.forEach((/** @type {number} */ t, /** @type {number} */ i) => {
     const x = box.x + (t / tMax) * box.w;
     const y = box.y + box.h - (ys[i] / yMax) * box.h;
     if (i === 0) ctx.moveTo(x, y);
@@ -55,7 +67,10 @@ export function createVelocityFigure() {
   return {
     element,
     /** Redraws for the frames the sketch shows. */
-    update(frames, label) {
+    update(
+      /** @type {{ rotations: import('../../../math/types.js').Mat3[], step?: number }} */ frames,
+      /** @type {string} */ label,
+    ) {
       const s = velocitySeries(frames);
       const colours = figureColours();
       const ctx = prepareCanvas(canvas, 520, 230);
@@ -65,10 +80,10 @@ export function createVelocityFigure() {
       const bottom = { x: 48, y: 128, w: 460, h: 80 };
       const speedMax = Math.max(1, ...s.speed) * 1.1;
       const turnMax = Math.max(1, ...s.turning) * 1.1;
-      for (const [box, title, yMax] of [
+      for (const [box, title, yMax] of /** @type {[Box, string, number][]} */ ([
         [top, 'angular speed |ω|, ° per interval', speedMax],
         [bottom, 'turn of ω between consecutive frames, °', turnMax],
-      ]) {
+      ])) {
         ctx.strokeStyle = colours.grid;
         ctx.lineWidth = 1;
         ctx.strokeRect(box.x, box.y, box.w, box.h);
