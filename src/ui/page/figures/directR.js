@@ -12,6 +12,7 @@ import { project } from './phiBall.js';
  * framesOf / diagnosticsOf): { frames, diag, worst: { detDeviation, sigmaMin, sigmaMax,
  * orthogonality }, worstIndex (the frame with the smallest singular value), notRotations
  * (frames with ‖RᵀR − I‖ > 1e-9) }.
+ * @param {{ frames: any, diag: any }} shown the store's direct-R frames and diagnostics
  */
 export function directRFigures({ frames, diag }) {
   let worstIndex = 0;
@@ -28,6 +29,8 @@ export function directRFigures({ frames, diag }) {
  * same keyframes and settings: { largestAngle (radians, between repaired direct-R and log-exp
  * frames), at (its frame), smallestDet (of the direct-R matrices; the projection breaks down
  * when it nears 0) }.
+ * @param {{ frames: { rotations: import('../../../math/types.js').Mat3[] } }} figures
+ * @param {{ rotations: import('../../../math/types.js').Mat3[] }} reference
  */
 export function repairFigures(figures, reference) {
   let largestAngle = 0;
@@ -50,10 +53,19 @@ const CUBE_EDGES = [
 ]; // prettier-ignore
 const CUBE = Array.from({ length: 8 }, (_, k) => [k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1]);
 
-/** Draws a cube under matrix M (with its axes) in one half of the canvas. */
+/**
+ * Draws a cube under matrix M (with its axes) in one half of the canvas.
+ * @param {CanvasRenderingContext2D} ctx
+ * @param {import('../../../math/types.js').Mat3} M
+ * @param {number} cx
+ * @param {number} cy
+ * @param {number} scale
+ * @param {{ fg: string, x: string, y: string, z: string }} colours
+ */
 function drawCube(ctx, M, cx, cy, scale, colours) {
   // The default view of the φ-ball, so the two pictures are seen from the same side.
-  const view = (p) => {
+  /** @returns {[number, number]} */
+  const view = (/** @type {ArrayLike<number>} */ p) => {
     const [u, v] = project(p[0], p[1], p[2], -0.6, 0.35);
     return [cx + scale * u, cy - scale * v];
   };
@@ -94,8 +106,10 @@ export function createDirectR() {
     list,
     h('figure', { class: 'cube-figure' }, canvas, caption),
   );
+  /** @type {{ figures: ReturnType<typeof directRFigures> | null }} */
   const state = { figures: null };
 
+  /** @param {string} key @param {string} label @param {number} value @param {string} text */
   const item = (key, label, value, text) => [
     h('dt', {}, label),
     h('dd', { dataset: { figure: key, value: String(value) } }, text),
@@ -106,7 +120,7 @@ export function createDirectR() {
     repairElement: repair,
     state,
     /** Shows the figures of the direct-R frames and diagnostics `shown`. */
-    update(settings, shown) {
+    update(/** @type {any} */ settings, /** @type {{ frames: any, diag: any }} */ shown) {
       const f = directRFigures(shown);
       state.figures = f;
       const w = f.worst;
@@ -152,13 +166,18 @@ export function createDirectR() {
       canvas.setAttribute('aria-label', text);
     },
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
-    updateRepair(settings, logExp, shown) {
+    updateRepair(
+      /** @type {any} */ settings,
+      /** @type {{ rotations: import('../../../math/types.js').Mat3[] }} */ logExp,
+      /** @type {{ frames: any, diag: any }} */ shown,
+    ) {
       if (state.figures?.frames !== shown.frames) this.update(settings, shown);
-      const r = repairFigures(state.figures, logExp);
+      const figures = /** @type {ReturnType<typeof directRFigures>} */ (state.figures);
+      const r = repairFigures(figures, logExp);
       repair.dataset.largestAngle = String(r.largestAngle);
       repair.textContent =
         `For the current keyframes, repaired direct-R differs from log-exp by up to ` +
-        `${fmt(r.largestAngle * RAD2DEG, 3)}° (at t = ${fmt(r.at * state.figures.frames.step, 4)}); ` +
+        `${fmt(r.largestAngle * RAD2DEG, 3)}° (at t = ${fmt(r.at * figures.frames.step, 4)}); ` +
         `the smallest det of the unrepaired matrices is ${fmt(r.smallestDet, 4)}` +
         (r.smallestDet <= 0.05
           ? ': close to singular, where the nearest rotation is no longer well defined.'

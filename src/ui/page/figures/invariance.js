@@ -16,14 +16,22 @@ export const AXES = {
 export const OVERLAY_TURNED_FIRST = 'invariance-turned-first';
 export const OVERLAY_TURNED_AFTER = 'invariance-turned-after';
 
-/** The rotation G by `degrees` about the named axis. */
+/**
+ * The rotation G by `degrees` about the named axis.
+ * @param {keyof typeof AXES} axis
+ * @param {number} degrees
+ */
 export function rotationG(axis, degrees) {
   const u = AXES[axis];
   const a = degrees / RAD2DEG;
   return phiToR([u[0] * a, u[1] * a, u[2] * a]);
 }
 
-/** Keyframes turned by G. */
+/**
+ * Keyframes turned by G.
+ * @param {{ position: any, rotation: any }[]} keyframes
+ * @param {import('../../../math/types.js').Mat3} G
+ */
 export function turnKeyframes(keyframes, G) {
   return keyframes.map((k) => ({
     position: Array.from(apply(G, k.position)),
@@ -31,11 +39,15 @@ export function turnKeyframes(keyframes, G) {
   }));
 }
 
-/** Frames ({ positions, rotations }) turned by G. */
+/**
+ * Frames ({ positions, rotations }) turned by G.
+ * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {import('../../../math/types.js').Mat3} G
+ */
 export function turnFrames(frames, G) {
   return {
-    positions: frames.positions.map((p) => apply(G, p)),
-    rotations: frames.rotations.map((R) => multiply(G, R)),
+    positions: frames.positions.map((/** @type {any} */ p) => apply(G, p)),
+    rotations: frames.rotations.map((/** @type {any} */ R) => multiply(G, R)),
     step: frames.step,
   };
 }
@@ -45,6 +57,10 @@ export function turnFrames(frames, G) {
  * radians; for direct-R undefined), entries (largest |entry| difference), position }. `frames`
  * is S(R), the frames of `keyframes` with these settings (the store's framesOf); S(G·R), of
  * keyframes the user never set, is computed here.
+ * @param {any[]} keyframes
+ * @param {import('../../../math/types.js').Mat3} G
+ * @param {{ scheme: string, levels: number, closed?: boolean }} settings
+ * @param {{ positions: any[], rotations: any[], step?: number }} frames
  */
 export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
@@ -70,7 +86,10 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
   };
 }
 
-/** The panel. Returns { element, update(app) }. */
+/**
+ * The panel. Returns { element, update(app) }.
+ * @param {any} app the store
+ */
 export function createInvariance(app) {
   const axis = h(
     'select',
@@ -152,7 +171,7 @@ export function createInvariance(app) {
         ),
       ),
     );
-    const mine = rows.find((r) => r.id === settings.scheme);
+    const mine = /** @type {(typeof rows)[number]} */ (rows.find((r) => r.id === settings.scheme));
     const invariant = mine.gap.entries < 1e-9;
     summary.dataset.entries = String(mine.gap.entries);
     summary.textContent =
