@@ -25,6 +25,7 @@ function readTheme() {
  * The plot data of one diagnosed path: speed (degrees per keyframe interval) against the
  * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t. A closed path
  * ends where it started: its first frame is repeated at the end of t, one step on.
+ * @param {any} diag diagnose()'s result
  */
 export function plotSeries(diag) {
   const speed = Array.from(diag.angularSpeed, (w) => w * RAD2DEG);
@@ -38,7 +39,12 @@ export function plotSeries(diag) {
   return { speedT: Array.from(diag.speedT), speed, t, detDeviation, logDet };
 }
 
-/** The keyframe intervals [t0, t1] to shade: nearly a half turn apart, in either path. */
+/**
+ * The keyframe intervals [t0, t1] to shade: nearly a half turn apart, in either path.
+ * @param {any} current diagnose()'s result
+ * @param {any} [compare]
+ * @returns {number[][]}
+ */
 export function halfTurnBands(current, compare) {
   const bands = new Map();
   for (const diag of [current, compare]) {
@@ -47,14 +53,21 @@ export function halfTurnBands(current, compare) {
   return [...bands.values()];
 }
 
-/** Creates one uPlot in `host`. */
+/**
+ * Creates one uPlot in `host`.
+ * @param {HTMLElement} host
+ * @param {{ title: string, yLabel: string, log: boolean, theme: () => any,
+ *   markers: () => number[], xRange: () => number[], bands?: () => number[][] }} options
+ */
 export function makePlot(host, { title, yLabel, log, theme, markers, xRange, bands = () => [] }) {
+  /** @param {string} label @param {string} key */
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
     width: 2,
     points: { show: false },
   });
+  /** @type {any} */
   const opts = {
     title,
     width: 400,
@@ -63,7 +76,13 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
       x: { time: false, range: () => xRange() },
       // log10 values from the rounding floor up to at least 1, so rotations lie flat at the bottom.
       y: log
-        ? { range: (_u, _min, max) => [Math.log10(DET_FLOOR), Math.max(0, Math.ceil(max))] }
+        ? {
+            range: (
+              /** @type {any} */ _u,
+              /** @type {number} */ _min,
+              /** @type {number} */ max,
+            ) => [Math.log10(DET_FLOOR), Math.max(0, Math.ceil(max))],
+          }
         : {},
     },
     legend: { live: false },
@@ -79,7 +98,10 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
         label: yLabel,
         stroke: () => theme().fg,
         incrs: log ? [1, 2, 4, 8] : undefined,
-        values: log ? (_u, splits) => splits.map((v) => (v === 0 ? '1' : `1e${v}`)) : undefined,
+        values: log
+          ? (/** @type {any} */ _u, /** @type {number[]} */ splits) =>
+              splits.map((v) => (v === 0 ? '1' : `1e${v}`))
+          : undefined,
         grid: { stroke: () => theme().grid },
         ticks: { stroke: () => theme().grid },
         size: 60,
@@ -88,7 +110,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
     series: [{}, series('current', 'current'), series('compare', 'compare')],
     hooks: {
       draw: [
-        (u) => {
+        (/** @type {any} */ u) => {
           const { ctx } = u;
           ctx.save();
           // Shaded: keyframes nearly a half turn apart, and where a φ-scheme takes the long way.
@@ -134,9 +156,12 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
  */
 export function createPlots() {
   let theme = readTheme();
+  /** @type {number[]} */
   let crossingTimes = [];
+  /** @type {number[][]} */
   let halfTurns = [];
   const markers = () => crossingTimes;
+  /** @type {number[][]} */
   let longWays = [];
   const bands = () => halfTurns.concat(longWays);
   const speedHost = h('div', { class: 'plot-host' });
@@ -170,7 +195,7 @@ export function createPlots() {
   let lastT = 0;
   let range = [0, 1];
 
-  const placeCursor = ({ plot, cursor }) => {
+  const placeCursor = (/** @type {{ plot: any, cursor: HTMLElement }} */ { plot, cursor }) => {
     const x = plot.valToPos(lastT, 'x');
     cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
   };
@@ -198,13 +223,23 @@ export function createPlots() {
      * Shows the diagnostics of the current (and compare) path; `longWays` lists [t0, t1]
      * intervals to shade on the speed plot.
      */
-    update({ current, compare, longWays: bands = [] }) {
+    update(
+      /** @type {{ current: { label: string, diag: any }, compare: { label: string, diag: any } | null, longWays?: number[][] }} */ {
+        current,
+        compare,
+        longWays: bands = [],
+      },
+    ) {
       longWays = bands;
       theme = readTheme();
       const a = plotSeries(current.diag);
       const b = compare ? plotSeries(compare.diag) : null;
-      crossingTimes = current.diag.crossings.map((c) => c.t);
-      if (compare) crossingTimes = crossingTimes.concat(compare.diag.crossings.map((c) => c.t));
+      crossingTimes = current.diag.crossings.map((/** @type {{ t: number }} */ c) => c.t);
+      if (compare) {
+        crossingTimes = crossingTimes.concat(
+          compare.diag.crossings.map((/** @type {{ t: number }} */ c) => c.t),
+        );
+      }
       halfTurns = halfTurnBands(current.diag, compare?.diag);
       range = [a.t[0], a.t[a.t.length - 1]];
       element.classList.toggle('no-compare', !compare);
@@ -212,9 +247,11 @@ export function createPlots() {
         p.series[1].label = current.label;
         p.series[2].label = compare ? compare.label : 'compare off';
         p.setSeries(2, { show: Boolean(compare) });
-        p.root.querySelectorAll('.u-legend .u-label').forEach((el, k) => {
-          el.textContent = p.series[k + 1]?.label ?? el.textContent;
-        });
+        p.root
+          .querySelectorAll('.u-legend .u-label')
+          .forEach((/** @type {Element} */ el, /** @type {number} */ k) => {
+            el.textContent = String(p.series[k + 1]?.label ?? el.textContent);
+          });
       }
       speed.plot.setData([a.speedT, a.speed, b ? b.speed : a.speed.map(() => null)]);
       detPlot.plot.setData([a.t, a.logDet, b ? b.logDet : a.t.map(() => null)]);
@@ -244,7 +281,7 @@ export function createPlots() {
       placeCursor(detPlot);
     },
     /** Moves the cursor line to parameter t. */
-    setTime(t) {
+    setTime(/** @type {number} */ t) {
       if (t === lastT) return;
       lastT = Math.min(range[1], Math.max(range[0], t));
       placeCursor(speed);
