@@ -12,6 +12,12 @@ const KEY_STEP = 0.1;
  * Projects φ (x, y, z) for a view turned by `yaw` about the vertical axis and `pitch` about the
  * horizontal one. Returns [u, v, depth]: u to the right, v up, depth towards the viewer.
  * With yaw = pitch = 0 the viewer looks along +y, with x to the right and z up.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {number} yaw
+ * @param {number} pitch
+ * @returns {number[]}
  */
 export function project(x, y, z, yaw, pitch) {
   const cy = Math.cos(yaw), sy = Math.sin(yaw); // prettier-ignore
@@ -47,14 +53,17 @@ export function createPhiBall() {
   );
   let yaw = -0.6;
   let pitch = 0.35;
+  /** @type {any} */
   let data = null;
   let frame = 0;
+  /** @type {{ x: number, y: number, yaw: number, pitch: number } | null} */
   let dragging = null;
 
   // The ball and paths are drawn once per change into `layer`; each animation frame only
   // copies it and adds the ring of the animated frame.
   const layer = document.createElement('canvas');
-  let toScreen = null;
+  /** @type {(...xyz: number[]) => number[]} φ to canvas pixels, set by drawStatic */
+  let toScreen = () => [0, 0];
   const drawStatic = () => {
     const dpr = devicePixelRatio || 1;
     const size = Math.max(160, Math.floor(canvas.clientWidth || 280));
@@ -64,12 +73,12 @@ export function createPhiBall() {
         target.height = size * dpr;
       }
     }
-    const ctx = layer.getContext('2d');
+    const ctx = /** @type {CanvasRenderingContext2D} */ (layer.getContext('2d'));
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, size, size);
     const scale = (size / 2 - 14) / Math.PI;
     const c = size / 2;
-    toScreen = (x, y, z) => {
+    toScreen = (/** @type {number[]} */ ...[x, y, z]) => {
       const [u, v, d] = project(x, y, z, yaw, pitch);
       return [c + u * scale, c - v * scale, d];
     };
@@ -105,7 +114,7 @@ export function createPhiBall() {
     ctx.font = '12px system-ui, sans-serif';
     for (const [name, dir, colour] of axes) {
       const [x0, y0] = toScreen(0, 0, 0);
-      const [x1, y1] = toScreen(...dir.map((d) => d * Math.PI));
+      const [x1, y1] = toScreen(...dir.map((/** @type {number} */ d) => d * Math.PI));
       ctx.strokeStyle = colour;
       ctx.fillStyle = colour;
       ctx.beginPath();
@@ -117,7 +126,11 @@ export function createPhiBall() {
     if (!data) return;
 
     // Segments in three batches (front, behind the centre plane, jumps): three strokes a path.
-    const drawPath = (path, colour, width) => {
+    const drawPath = (
+      /** @type {{ phi: ArrayLike<number>, crossings: { index: number }[], closed: boolean }} */ path,
+      /** @type {string} */ colour,
+      /** @type {number} */ width,
+    ) => {
       const { phi, crossings, closed } = path;
       const jumps = new Set(crossings.map((cr) => cr.index));
       const n = phi.length / 3;
@@ -148,7 +161,7 @@ export function createPhiBall() {
     // Keyframes: filled discs with their numbers.
     ctx.fillStyle = cssColor('--keyframe', '#e08a00');
     ctx.strokeStyle = fg;
-    data.keyframePhi.forEach((p, k) => {
+    data.keyframePhi.forEach((/** @type {ArrayLike<number>} */ p, /** @type {number} */ k) => {
       const [sx, sy] = toScreen(p[0], p[1], p[2]);
       ctx.beginPath();
       ctx.arc(sx, sy, 5, 0, 2 * Math.PI);
@@ -180,11 +193,11 @@ export function createPhiBall() {
     }
   };
 
-  canvas.addEventListener('pointerdown', (e) => {
+  canvas.addEventListener('pointerdown', (/** @type {PointerEvent} */ e) => {
     dragging = { x: e.clientX, y: e.clientY, yaw, pitch };
     canvas.setPointerCapture(e.pointerId);
   });
-  canvas.addEventListener('pointermove', (e) => {
+  canvas.addEventListener('pointermove', (/** @type {PointerEvent} */ e) => {
     if (!dragging) return;
     yaw = dragging.yaw + (e.clientX - dragging.x) * DRAG_RATE;
     pitch = Math.max(-1.5, Math.min(1.5, dragging.pitch + (e.clientY - dragging.y) * DRAG_RATE));
@@ -196,7 +209,8 @@ export function createPhiBall() {
   };
   canvas.addEventListener('pointerup', stop);
   canvas.addEventListener('pointercancel', stop);
-  canvas.addEventListener('keydown', (e) => {
+  canvas.addEventListener('keydown', (/** @type {KeyboardEvent} */ e) => {
+    /** @type {Record<string, number[]>} */
     const turns = {
       ArrowLeft: [-KEY_STEP, 0],
       ArrowRight: [KEY_STEP, 0],
@@ -220,7 +234,7 @@ export function createPhiBall() {
     element,
     canvas,
     /** Shows new paths. */
-    update(next) {
+    update(/** @type {any} */ next) {
       data = next;
       const jumps = next.current.crossings.length;
       const text =
@@ -237,7 +251,7 @@ export function createPhiBall() {
       draw();
     },
     /** Marks dense frame i as the animated one. */
-    setFrame(i) {
+    setFrame(/** @type {number} */ i) {
       if (i === frame) return;
       frame = i;
       draw();
