@@ -66,6 +66,13 @@ describe('logExpUniform', () => {
   it('reproduces the turn to rounding two intervals or more from either end, up to 179.9°', () => {
     for (const r of rows) expect(r.inside).toBeLessThan(2e-13);
   });
+  it('reproduces it two intervals in at every turn per interval swept up to 179.99°', () => {
+    const turns = [...Array.from({ length: 17 }, (_, k) => 10 * (k + 1)), 175, 179, 179.9, 179.99];
+    for (const r of logExpUniform(turns, 8, 5)) {
+      expect(r.inside, `${r.perInterval}°`).toBeLessThan(2e-13);
+      expect(r.ends, `${r.perInterval}°`).toBeGreaterThan(0.5);
+    }
+  });
   it('reproduces it all round a closed loop (8 keyframes at 40° a step, 5 levels)', () => {
     const keyframes = Array.from({ length: 9 }, (_, k) => ({
       position: [Math.cos(k), Math.sin(k), 0],
