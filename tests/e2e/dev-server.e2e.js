@@ -1,5 +1,6 @@
 // The README's first command starts Vite's dev server: the page must work there too,
 // with p5's modules served one by one through the offline plugin.
+import { readFileSync, writeFileSync } from 'node:fs';
 import { createServer } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
@@ -27,6 +28,45 @@ describe('the page on the dev server (npm run dev)', () => {
     expect(await page.evaluate(() => window.app.keyframes.length)).toBeGreaterThanOrEqual(2);
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
+    await context.close();
+  });
+
+  it('shows a saved write-up section in the open page, its live figure kept', async () => {
+    const { port } = server.httpServer.address();
+    const { page, context, consoleErrors } = await openPage(browser, `http://127.0.0.1:${port}/`);
+    await page.waitForFunction(() => document.querySelector('#smoothness #velocity-figure'), null, {
+      timeout: 90_000,
+    });
+    // A handle on the figure's element: the same node must be in the new text.
+    await page.evaluate(() => {
+      window.__velocityFigure = document.getElementById('velocity-figure');
+    });
+    const file = 'writeup/06-smoothness.md';
+    const before = readFileSync(file, 'utf8');
+    const added = 'A sentence an instructor just added.';
+    try {
+      writeFileSync(file, before.replace('\n\n', `\n\n${added}\n\n`));
+      await page.waitForFunction(
+        (text) => document.getElementById('smoothness')?.textContent.includes(text),
+        added,
+        { timeout: 30_000 },
+      );
+      expect(
+        await page.evaluate(
+          () =>
+            document.querySelector('#smoothness #velocity-figure') === window.__velocityFigure &&
+            document.querySelectorAll('#smoothness').length === 1,
+        ),
+      ).toBe(true);
+    } finally {
+      writeFileSync(file, before);
+    }
+    await page.waitForFunction(
+      (text) => !document.getElementById('smoothness')?.textContent.includes(text),
+      added,
+      { timeout: 30_000 },
+    );
+    expect(consoleErrors).toEqual([]);
     await context.close();
   });
 });
