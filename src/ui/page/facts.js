@@ -669,7 +669,9 @@ export function sixPointQuintic(levels = 6) {
 
 /**
  * End rules on straight lines and parabolas (x = t and x = t², t = 0 … 7, `levels` passes): the
- * largest error of the clamped 4-point rule and of the 6-point rule with reflected ghosts.
+ * largest error of the clamped 4-point rule and of the 6-point rule with reflected ghosts; and
+ * `clampedCubicFrom`, the number of intervals from an open end after which the clamped 4-point
+ * rule reproduces a cubic to rounding again.
  */
 export function endRules(levels = 6) {
   /** @param {string} scheme @param {(t: number) => number} p */
@@ -679,7 +681,22 @@ export function endRules(levels = 6) {
   };
   const line = (/** @type {number} */ t) => t;
   const parabola = (/** @type {number} */ t) => t * t;
+  // The clamped 4-point rule on a cubic over 10 keyframes: the first interval, from an end,
+  // from which it is exact to rounding.
+  const cubic = (/** @type {number} */ t) => ((t - 4.5) / 4.5) ** 3;
+  const x = scalarPath('four-point', 10, cubic, levels);
+  const per = 2 ** levels;
+  let clampedCubicFrom = 0;
+  for (; clampedCubicFrom < 4; clampedCubicFrom++) {
+    let e = 0;
+    for (let j = 0; j <= per; j++) {
+      const i = clampedCubicFrom * per + j;
+      e = Math.max(e, Math.abs(x[i] - cubic(i / per)));
+    }
+    if (e < 1e-12) break;
+  }
   return {
+    clampedCubicFrom,
     clampedLine: err('four-point', line),
     reflectedLine: err('six-point', line),
     clampedParabola: err('four-point', parabola),

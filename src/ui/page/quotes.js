@@ -113,6 +113,7 @@ export function quotes(facts = computeFacts()) {
     'logExp6Sensitivity.plus': deg(f.logExp6Sensitivity.plus, 1),
     'logExp6Sensitivity.minus': deg(f.logExp6Sensitivity.minus, 1),
     'endRules.levels': String(f.endRules.levels),
+    'endRules.clampedCubicFrom': String(f.endRules.clampedCubicFrom),
     'endRules.clampedLine': num(f.endRules.clampedLine, 3),
     'endRules.clampedParabola': num(f.endRules.clampedParabola, 2),
     'endRules.reflectedLine': num(f.endRules.reflectedLine, 2),

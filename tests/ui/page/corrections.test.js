@@ -156,6 +156,9 @@ describe('endRules', () => {
     expect(e.reflectedLine).toBeLessThan(1e-14);
     expect(e.clampedLine).toBeGreaterThan(0.07);
   });
+  it('finds the clamped 4-point rule exact on a cubic again from 2 intervals from an end', () => {
+    expect(e.clampedCubicFrom).toBe(2);
+  });
   it('bends a parabola near the ends with either rule', () => {
     expect(e.reflectedParabola).toBeGreaterThan(0.1);
     expect(e.clampedParabola).toBeGreaterThan(1);
