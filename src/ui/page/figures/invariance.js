@@ -1,12 +1,12 @@
 // The invariance control: turn every keyframe by the same rotation G (x ↦ Gx, R ↦ GR) and
 // compare S(G·R), the scheme run on the turned keyframes, with G·S(R), the original path
 // turned afterwards. A scheme that does not depend on the world frame gives the same frames.
+import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
 import { fmt, h, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 
-const DEG = 180 / Math.PI;
 export const AXES = {
   x: [1, 0, 0],
   y: [0, 1, 0],
@@ -16,14 +16,22 @@ export const AXES = {
 export const OVERLAY_TURNED_FIRST = 'invariance-turned-first';
 export const OVERLAY_TURNED_AFTER = 'invariance-turned-after';
 
-/** The rotation G by `degrees` about the named axis. */
+/**
+ * The rotation G by `degrees` about the named axis.
+ * @param {keyof typeof AXES} axis
+ * @param {number} degrees
+ */
 export function rotationG(axis, degrees) {
   const u = AXES[axis];
-  const a = degrees / DEG;
+  const a = degrees / RAD2DEG;
   return phiToR([u[0] * a, u[1] * a, u[2] * a]);
 }
 
-/** Keyframes turned by G. */
+/**
+ * Keyframes turned by G.
+ * @param {{ position: any, rotation: any }[]} keyframes
+ * @param {import('../../../math/types.js').Mat3} G
+ */
 export function turnKeyframes(keyframes, G) {
   return keyframes.map((k) => ({
     position: Array.from(apply(G, k.position)),
@@ -31,11 +39,15 @@ export function turnKeyframes(keyframes, G) {
   }));
 }
 
-/** Frames ({ positions, rotations }) turned by G. */
+/**
+ * Frames ({ positions, rotations }) turned by G.
+ * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {import('../../../math/types.js').Mat3} G
+ */
 export function turnFrames(frames, G) {
   return {
-    positions: frames.positions.map((p) => apply(G, p)),
-    rotations: frames.rotations.map((R) => multiply(G, R)),
+    positions: frames.positions.map((/** @type {any} */ p) => apply(G, p)),
+    rotations: frames.rotations.map((/** @type {any} */ R) => multiply(G, R)),
     step: frames.step,
   };
 }
@@ -45,6 +57,10 @@ export function turnFrames(frames, G) {
  * radians; for direct-R undefined), entries (largest |entry| difference), position }. `frames`
  * is S(R), the frames of `keyframes` with these settings (the store's framesOf); S(G·R), of
  * keyframes the user never set, is computed here.
+ * @param {any[]} keyframes
+ * @param {import('../../../math/types.js').Mat3} G
+ * @param {{ scheme: string, levels: number, closed?: boolean }} settings
+ * @param {{ positions: any[], rotations: any[], step?: number }} frames
  */
 export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
@@ -70,7 +86,10 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
   };
 }
 
-/** The panel. Returns { element, update(app) }. */
+/**
+ * The panel. Returns { element, update(app) }.
+ * @param {any} app the store
+ */
 export function createInvariance(app) {
   const axis = h(
     'select',
@@ -145,21 +164,21 @@ export function createInvariance(app) {
             h(
               'td',
               {},
-              gap.angle === undefined ? '— (not rotations)' : `${fmt(gap.angle * DEG, 3)}°`,
+              gap.angle === undefined ? '— (not rotations)' : `${fmt(gap.angle * RAD2DEG, 3)}°`,
             ),
             h('td', {}, fmt(gap.entries, 3)),
           ),
         ),
       ),
     );
-    const mine = rows.find((r) => r.id === settings.scheme);
+    const mine = /** @type {(typeof rows)[number]} */ (rows.find((r) => r.id === settings.scheme));
     const invariant = mine.gap.entries < 1e-9;
     summary.dataset.entries = String(mine.gap.entries);
     summary.textContent =
       `${mine.label}: ` +
       (invariant
         ? `S(G·R) and G·S(R) agree (largest entry difference ${fmt(mine.gap.entries, 2)}, rounding only).`
-        : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * DEG, 3)}°: the path depends on the world frame.`);
+        : `S(G·R) and G·S(R) differ by up to ${fmt((mine.gap.angle ?? 0) * RAD2DEG, 3)}°: the path depends on the world frame.`);
     if (overlay.checked) {
       const closed = settings.closed;
       app.setOverlay(OVERLAY_TURNED_FIRST, mine.gap.turnedFirst, {

@@ -1,7 +1,8 @@
 // The live plots as a separate chunk (uPlot): createPlots() returns at once the interface of
 // plots.js's createPlots, with an element that reserves the plots' room; uPlot and the plots
 // are loaded when that element nears the viewport or the browser is idle (src/ui/lazy.js),
-// then shown with the latest data and time.
+// then shown with the latest data and time. plots.js is imported only dynamically (here and by
+// accelerationPlot.js), so uPlot stays out of the write-up's chunk.
 import { loadPart } from '../../lazy.js';
 
 /** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */
@@ -9,8 +10,11 @@ export function createPlots() {
   const element = document.createElement('div');
   element.className = 'plots-slot';
   element.id = 'plots-slot';
+  /** @type {any} */
   let real = null;
+  /** @type {any} */
   let lastData = null;
+  /** @type {number | null} */
   let lastT = null;
   const ready = new Promise((resolve) => requestAnimationFrame(resolve));
   loadPart(
@@ -28,11 +32,11 @@ export function createPlots() {
   );
   return {
     element,
-    update(data) {
+    update(/** @type {any} */ data) {
       lastData = data;
       real?.update(data);
     },
-    setTime(t) {
+    setTime(/** @type {number} */ t) {
       lastT = t;
       real?.setTime(t);
     },
