@@ -1,10 +1,19 @@
 // The toolbar "Save and share": "Copy link", export/import of keyframes and setups, export of
-// the dense frames and "Save PNG". Bad input is reported in the status line and changes
-// nothing. Restoring and saving the setup is session.js.
+// the dense frames (also as a TUM or CSV trajectory and as glTF) and "Save PNG"; keyframes
+// import from a JSON file or a trajectory. Bad input is reported in the status line and
+// changes nothing. Restoring and saving the setup is session.js.
 import { MAX_FILE_BYTES } from '../../math/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
 import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
 import { MESSAGES, messageOf, refuse } from '../../state/messages.js';
+import {
+  framesToTrajectoryCsv,
+  framesToTum,
+  keyframesFromTrajectory,
+  MAX_TRAJECTORY_LENGTH,
+  ordinal,
+  readTrajectoryKeyframes,
+} from '../../state/trajectory.js';
 import { SAVING_OFF } from './session.js';
 import { downloadName, framesToCsv, framesToJson } from './formats.js';
 import { readSettings } from '../setup.js';
@@ -39,15 +48,62 @@ export function download(name, content, type) {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-/** Reads a chosen file as text, refusing files too large to be a setup. */
+/** Whether a chosen file is read as JSON (a keyframes or setup file), not as a trajectory. */
+function isJsonFile(fileName, text) {
+  return /\.json$/i.test(fileName) || /^\s*[[{]/.test(text);
+}
+
+/** Reads a chosen file as text, refusing files too large to be a setup or a trajectory. */
 async function readFileText(file) {
-  if (file.size > MAX_FILE_BYTES) refuse(MESSAGES.fileTooLarge(file.name, file.size));
+  const most = /\.json$/i.test(file.name) ? MAX_FILE_BYTES : 4 * MAX_TRAJECTORY_LENGTH;
+  if (file.size > most) refuse(MESSAGES.fileTooLarge(file.name, file.size));
   return file.text();
 }
 
-/** Applies an imported file: keyframes replace the keyframes, a state file the whole setup. */
+/**
+ * An import that needs a choice first: a trajectory with more rows than the page takes.
+ * `accept()` imports its every `stride`-th row and returns what to say.
+ */
+export class ImportOffer extends Error {
+  /**
+   * @param {string} message
+   * @param {{ stride: number, count: number, accept: () => string }} offer
+   */
+  constructor(message, offer) {
+    super(message);
+    this.name = 'ImportOffer';
+    this.offer = offer;
+  }
+}
+
+/**
+ * Applies an imported file: keyframes replace the keyframes, a state file the whole setup, a
+ * TUM or CSV trajectory the keyframes (one a row). Returns what to say, or throws (changing
+ * nothing) an InputError, or an ImportOffer for a trajectory longer than the keyframe limit.
+ * @param {any} app
+ * @param {string} text
+ * @param {string} fileName
+ * @returns {string}
+ */
 export function applyImport(app, text, fileName) {
   const what = `The file “${fileName}”`;
+  if (!isJsonFile(fileName, text)) {
+    const read = readTrajectoryKeyframes(text, what);
+    const source = `${read.trajectory.format.toUpperCase()} file “${fileName}”`;
+    if ('keyframes' in read) {
+      app.setKeyframes(read.keyframes);
+      return `Loaded ${read.keyframes.length} keyframes from the ${source}.`;
+    }
+    const { stride, count, message } = read.tooMany;
+    throw new ImportOffer(message, {
+      stride,
+      count,
+      accept() {
+        app.setKeyframes(keyframesFromTrajectory(read.trajectory, stride));
+        return `Loaded ${count} keyframes, every ${ordinal(stride)} row of the ${source}.`;
+      },
+    });
+  }
   const parsed = parseImport(text, what);
   if (parsed.state) {
     app.loadSnapshot(parsed.state);
@@ -108,18 +164,44 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   const fileInput = h('input', {
     id: 'import-file',
     type: 'file',
-    accept: '.json,application/json',
+    accept: '.json,application/json,.txt,.tum,.csv,text/plain,text/csv',
     class: 'visually-hidden',
     tabindex: '-1',
     'aria-hidden': 'true',
   });
+  // A trajectory too long to import as it is: the every-k-th-row import, behind a button.
+  const offerButton = h('button', { type: 'button', id: 'import-offer', hidden: true });
+  let offer = null;
+  const withdrawOffer = () => {
+    offer = null;
+    offerButton.hidden = true;
+  };
+  offerButton.addEventListener('click', () => {
+    const accepted = offer;
+    withdrawOffer();
+    if (!accepted) return;
+    try {
+      status.info(accepted.accept());
+    } catch (err) {
+      status.error(`${messageOf(err)} Nothing was changed.`);
+    }
+  });
+
   fileInput.addEventListener('change', async () => {
     const file = fileInput.files?.[0];
     fileInput.value = '';
     if (!file) return;
+    withdrawOffer();
     try {
       status.info(applyImport(app, await readFileText(file), file.name));
     } catch (err) {
+      if (err instanceof ImportOffer) {
+        offer = err.offer;
+        offerButton.textContent = `Import every ${ordinal(offer.stride)} row (${offer.count} keyframes)`;
+        offerButton.hidden = false;
+        status.error(err.message);
+        return;
+      }
       const text = messageOf(err);
       const named = text.includes(`“${file.name}”`)
         ? text
@@ -207,9 +289,30 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
           ),
         { id: 'export-frames-json' },
       ),
+      button(
+        'Export trajectory (TUM)',
+        () =>
+          download(
+            downloadName(settings(), 'trajectory', 'txt'),
+            framesToTum(app.frames, { ...settings(), speed: app.speed }),
+            'text/plain',
+          ),
+        { id: 'export-tum' },
+      ),
+      button(
+        'Export trajectory (CSV)',
+        () =>
+          download(
+            downloadName(settings(), 'trajectory', 'csv'),
+            framesToTrajectoryCsv(app.frames, { speed: app.speed }),
+            'text/csv',
+          ),
+        { id: 'export-trajectory-csv' },
+      ),
       button('Save PNG', savePng, { id: 'save-png' }),
       ...extras,
     ),
     status.element,
+    offerButton,
   );
 }

@@ -1,0 +1,283 @@
+// The dense frames as a trajectory for other tools, and keyframes read back from one:
+//   TUM (the TUM RGB-D benchmark's format, read by evo and most robotics tools): one pose a
+//     line, `t tx ty tz qx qy qz qw`, separated by spaces, `#` starting a comment line;
+//   CSV: the same eight columns under the header `t,tx,ty,tz,qx,qy,qz,qw`.
+// t is in seconds at the page's playback speed (frame i at i · step / speed, step the
+// fraction of a keyframe interval between frames); the quaternion is written x, y, z, w, as
+// both formats have it, while src/math stores [w, x, y, z]: the two orders meet only here.
+// Numbers keep all their digits (JavaScript's shortest round-trip form).
+//
+// Reading never changes anything: it returns rows or throws an InputError that names the
+// line and what is wrong (a wrong number of columns, a value that is not a finite number, a
+// quaternion whose length is not 1 within QUATERNION_NORM_TOLERANCE). A quaternion closer to
+// unit length than that is renormalised. Files with more rows than MAX_KEYFRAMES are read in
+// full and `readTrajectoryKeyframes` says so, with the every-k-th-row import that fits.
+import { MAX_KEYFRAMES } from '../math/limits.js';
+import { RFromQuaternion, scaledQuaternionOfR } from '../math/rotation.js';
+import { validateKeyframeCount, validatePosition } from './keyframes.js';
+import { MESSAGES, quote, refuse } from './messages.js';
+
+/** The eight columns of both formats, in their order. */
+export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'qy', 'qz', 'qw']);
+
+/**
+ * How far from 1 the length of a read quaternion may be: what 7 written significant digits
+ * leave; a file further off is refused rather than silently renormalised.
+ */
+export const QUATERNION_NORM_TOLERANCE = 1e-6;
+
+/** The comment our TUM export writes to say every how many rows a keyframe is. */
+const STRIDE_COMMENT = /^#\s*keyframe every (\d+) rows?\b/i;
+
+/** A decimal number as people and programs write it: no hex, no empty text, no words. */
+const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+
+/**
+ * Longest trajectory text read, in characters: the page's own export at MAX_KEYFRAMES and
+ * MAX_LEVELS (7,937 frames of about 170 characters) is 1.4 MB; a file ten times the page's
+ * largest can only be a mistake.
+ */
+export const MAX_TRAJECTORY_LENGTH = 4_000_000;
+
+/**
+ * @typedef {{ positions: ArrayLike<ArrayLike<number>>, rotations: ArrayLike<ArrayLike<number>>,
+ *   step: number }} DenseFrames the page's dense frames (app.frames), rotations column-major
+ * @typedef {{ line: number, t: number, position: number[], quaternion: number[] }} TrajectoryRow
+ *   one pose read from a file; `quaternion` is [x, y, z, w], unit length
+ * @typedef {{ format: 'tum' | 'csv', rows: TrajectoryRow[], keyframeStride: number | null }} Trajectory
+ */
+
+/**
+ * The unit quaternion [x, y, z, w] (w ≥ 0) of a rotation matrix (column-major).
+ * @param {ArrayLike<number>} R
+ * @returns {number[]}
+ */
+export function quaternionXYZW(R) {
+  const q = scaledQuaternionOfR(R, new Float64Array(4));
+  const s = 1 / Math.hypot(q[0], q[1], q[2], q[3]);
+  return [q[1] * s, q[2] * s, q[3] * s, q[0] * s];
+}
+
+/**
+ * The rotation matrix (column-major) of a unit quaternion given as [x, y, z, w].
+ * @param {ArrayLike<number>} q
+ * @returns {import('../math/types.js').Mat3}
+ */
+export function rotationOfXYZW(q) {
+  return RFromQuaternion([q[3], q[0], q[1], q[2]]);
+}
+
+/**
+ * The time of each dense frame in seconds at `speed` keyframe intervals a second.
+ * @param {DenseFrames} frames
+ * @param {number} speed
+ * @returns {number[]}
+ */
+export function frameTimes(frames, speed) {
+  return Array.from(frames.positions, (_, i) => (i * frames.step) / speed);
+}
+
+/**
+ * The eight values of each frame: t, position, quaternion x y z w.
+ * @param {DenseFrames} frames
+ * @param {number} speed
+ * @returns {number[][]}
+ */
+function poseValues(frames, speed) {
+  const times = frameTimes(frames, speed);
+  return times.map((t, i) => {
+    const p = frames.positions[i];
+    return [t, p[0], p[1], p[2], ...quaternionXYZW(frames.rotations[i])];
+  });
+}
+
+/**
+ * TUM text of the dense frames: a comment header (what made them, and every how many rows a
+ * keyframe is, which the import offers back), then `t tx ty tz qx qy qz qw` a line.
+ * @param {DenseFrames} frames
+ * @param {{ speed: number, levels: number, scheme?: string, closed?: boolean }} options
+ * @returns {string}
+ */
+export function framesToTum(frames, { speed, levels, scheme = '', closed = false }) {
+  const head = [
+    `# pose-interpolation dense frames${scheme ? `, scheme ${scheme}` : ''}, ${levels} levels${closed ? ', closed path' : ''}`, // prettier-ignore
+    `# t in seconds at ${speed} keyframe intervals a second; quaternion x y z w`,
+    `# keyframe every ${2 ** levels} rows`,
+    `# ${TRAJECTORY_COLUMNS.join(' ')}`,
+  ];
+  const rows = poseValues(frames, speed).map((v) => v.join(' '));
+  return `${[...head, ...rows].join('\n')}\n`;
+}
+
+/**
+ * CSV text of the dense frames: the header `t,tx,ty,tz,qx,qy,qz,qw`, then a frame a line.
+ * @param {DenseFrames} frames
+ * @param {{ speed: number }} options
+ * @returns {string}
+ */
+export function framesToTrajectoryCsv(frames, { speed }) {
+  const rows = poseValues(frames, speed).map((v) => v.join(','));
+  return `${[TRAJECTORY_COLUMNS.join(','), ...rows].join('\n')}\n`;
+}
+
+/** `what, line n`: where a message points. */
+const at = (/** @type {string} */ what, /** @type {number} */ line) => `${what}, line ${line}`;
+
+/**
+ * Reads one value; `name` is its column, `where` the line.
+ * @param {string} token
+ * @param {string} name
+ * @param {string} where
+ * @returns {number}
+ */
+function readNumber(token, name, where) {
+  if (!NUMBER.test(token)) {
+    refuse(`${where}: the ${name} value ${quote(token, 30)} is not a number.`);
+  }
+  const value = Number(token);
+  if (!Number.isFinite(value)) refuse(`${where}: the ${name} value ${quote(token, 30)} is too large.`); // prettier-ignore
+  return value;
+}
+
+/**
+ * Reads the eight values of one line into a row, renormalising a nearly unit quaternion.
+ * @param {string[]} tokens
+ * @param {number} line
+ * @param {string} what
+ * @param {string} separator
+ * @returns {TrajectoryRow}
+ */
+function readRow(tokens, line, what, separator) {
+  const where = at(what, line);
+  if (tokens.length !== TRAJECTORY_COLUMNS.length) {
+    refuse(
+      `${where} has ${tokens.length} ${tokens.length === 1 ? 'value' : 'values'}, not ${TRAJECTORY_COLUMNS.length} ` +
+        `(${TRAJECTORY_COLUMNS.join(separator)}).`,
+    );
+  }
+  const v = tokens.map((token, k) => readNumber(token, TRAJECTORY_COLUMNS[k], where));
+  const position = validatePosition(v.slice(1, 4), where);
+  const q = v.slice(4, 8);
+  const norm = Math.hypot(q[0], q[1], q[2], q[3]);
+  if (!(Math.abs(norm - 1) <= QUATERNION_NORM_TOLERANCE)) {
+    refuse(
+      `${where}: the quaternion (qx, qy, qz, qw) has length ${norm.toPrecision(8)}, not 1 ` +
+        `(within ${QUATERNION_NORM_TOLERANCE}); a rotation is a unit quaternion.`,
+    );
+  }
+  return { line, t: v[0], position, quaternion: q.map((c) => c / norm) };
+}
+
+/**
+ * Reads a TUM or CSV trajectory (CSV when its first line that is not a comment or blank has
+ * a comma). Throws an InputError naming the line for anything it cannot read; `what` names
+ * the input ("The file “run.txt”").
+ * @param {string} text
+ * @param {string} [what]
+ * @returns {Trajectory}
+ */
+export function parseTrajectory(text, what = 'The file') {
+  if (typeof text !== 'string' || text.trim() === '') refuse(MESSAGES.textEmpty(what));
+  if (text.length > MAX_TRAJECTORY_LENGTH) {
+    refuse(MESSAGES.textTooLong(what, text.length, MAX_TRAJECTORY_LENGTH));
+  }
+  const lines = text.split(/\r\n|\r|\n/);
+  /** @type {TrajectoryRow[]} */
+  const rows = [];
+  let keyframeStride = null;
+  /** @type {'tum' | 'csv' | null} */
+  let format = null;
+  for (let i = 0; i < lines.length; i++) {
+    const line = lines[i].trim();
+    const stride = STRIDE_COMMENT.exec(line);
+    if (stride) keyframeStride = Number(stride[1]);
+    if (line === '' || line.startsWith('#')) continue;
+    if (format === null) {
+      format = line.includes(',') ? 'csv' : 'tum';
+      if (format === 'csv') {
+        const names = line.split(',').map((name) => name.trim().toLowerCase());
+        if (names.join(',') !== TRAJECTORY_COLUMNS.join(',')) {
+          refuse(
+            `${at(what, i + 1)}: a CSV trajectory starts with the header ` +
+              `${TRAJECTORY_COLUMNS.join(',')}, not ${quote(line, 60)}.`,
+          );
+        }
+        continue;
+      }
+    }
+    const tokens = format === 'csv' ? line.split(',').map((s) => s.trim()) : line.split(/\s+/);
+    rows.push(readRow(tokens, i + 1, what, format === 'csv' ? ',' : ' '));
+  }
+  if (rows.length === 0) refuse(`${what} has no poses (only comments, blank lines or a header).`);
+  return { format: /** @type {'tum' | 'csv'} */ (format), rows, keyframeStride };
+}
+
+/**
+ * The smallest k for which every k-th row (rows 0, k, 2k, …) is at most `most` rows; the
+ * file's own keyframe stride when it names one that fits.
+ * @param {number} count
+ * @param {number | null} preferred
+ * @param {number} [most]
+ * @returns {number}
+ */
+export function strideToFit(count, preferred, most = MAX_KEYFRAMES) {
+  const fits = (/** @type {number} */ k) => Math.ceil(count / k) <= most;
+  if (preferred !== null && preferred >= 1 && fits(preferred)) return preferred;
+  return Math.ceil(count / most);
+}
+
+/**
+ * Keyframes from every `stride`-th row of a trajectory (all rows with stride 1), checked as
+ * every keyframe list is (at least MIN_KEYFRAMES, at most MAX_KEYFRAMES).
+ * @param {Trajectory} trajectory
+ * @param {number} [stride]
+ * @returns {{ position: number[], rotation: number[] }[]}
+ */
+export function keyframesFromTrajectory(trajectory, stride = 1) {
+  const rows = trajectory.rows.filter((_, i) => i % stride === 0);
+  validateKeyframeCount(rows.length);
+  return rows.map((row) => ({
+    position: row.position.slice(),
+    rotation: Array.from(rotationOfXYZW(row.quaternion)),
+  }));
+}
+
+/**
+ * Reads keyframes from a TUM or CSV text: `{ keyframes }`, or, for more rows than the page
+ * takes, `{ tooMany: { rows, stride, count, message } }`, the every-`stride`-th-row import to
+ * offer (`count` keyframes). Throws an InputError, naming the line, for a file it cannot read.
+ * @param {string} text
+ * @param {string} [what]
+ * @returns {{ keyframes: { position: number[], rotation: number[] }[], trajectory: Trajectory }
+ *   | { tooMany: { rows: number, stride: number, count: number, message: string }, trajectory: Trajectory }}
+ */
+export function readTrajectoryKeyframes(text, what = 'The file') {
+  const trajectory = parseTrajectory(text, what);
+  const rows = trajectory.rows.length;
+  if (rows <= MAX_KEYFRAMES) return { keyframes: keyframesFromTrajectory(trajectory), trajectory };
+  const stride = strideToFit(rows, trajectory.keyframeStride);
+  const count = Math.ceil(rows / stride);
+  const own = stride === trajectory.keyframeStride ? ' (the file marks its keyframes so)' : '';
+  return {
+    trajectory,
+    tooMany: {
+      rows,
+      stride,
+      count,
+      message:
+        `${what} has ${rows} poses, more than the ${MAX_KEYFRAMES} keyframes the page takes. ` +
+        `Every ${ordinal(stride)} row${own} gives ${count} keyframes. Nothing was changed.`,
+    },
+  };
+}
+
+/**
+ * `1st`, `2nd`, `16th`: how the offer names every k-th row.
+ * @param {number} k
+ * @returns {string}
+ */
+export function ordinal(k) {
+  const tens = k % 100;
+  if (tens >= 11 && tens <= 13) return `${k}th`;
+  return `${k}${['th', 'st', 'nd', 'rd'][k % 10] ?? 'th'}`;
+}
