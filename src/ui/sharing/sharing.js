@@ -224,6 +224,20 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     { id: 'export-setup' },
   );
 
+  // The glTF writer (@gltf-transform/core) is loaded on the first press only.
+  const exportGlb = async () => {
+    const frames = app.frames;
+    const { keyframes, scheme, levels, closed } = settings();
+    try {
+      const { motionToGlb } = await import('./gltf.js');
+      const glb = await motionToGlb(frames, { speed: app.speed, keyframes, closed, scheme });
+      download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([glb], { type: 'model/gltf-binary' })); // prettier-ignore
+      status.info(`Saved the motion as glTF: ${frames.positions.length} frames at ${app.speed} keyframe intervals a second.`); // prettier-ignore
+    } catch (err) {
+      status.error(`The glTF file could not be made: ${messageOf(err)}`);
+    }
+  };
+
   const savePng = () => {
     const canvas = app.canvas;
     if (!canvas) {
@@ -309,6 +323,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
           ),
         { id: 'export-trajectory-csv' },
       ),
+      button('Export motion (glTF .glb)', exportGlb, { id: 'export-glb' }),
       button('Save PNG', savePng, { id: 'save-png' }),
       ...extras,
     ),
