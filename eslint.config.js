@@ -14,6 +14,8 @@ export default [
       'no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],
     },
   },
+  // The downloadable project's p5 sketch: a classic script in p5's global mode.
+  { files: ['src/project/site/**'], languageOptions: { sourceType: 'script' } },
   {
     files: ['tests/**', 'bench/**', 'scripts/**', '*.config.js'],
     languageOptions: { globals: { ...globals.node, ...globals.browser } },

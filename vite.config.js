@@ -51,6 +51,8 @@ export default defineConfig({
   },
   test: {
     include: ['tests/**/*.test.js'],
+    // The project download's style.css is read as text (src/project/index.js).
+    css: { include: [/src[\\/]project[\\/]site[\\/]/] },
     exclude: ['tests/e2e/**', 'node_modules/**'],
   },
 });
