@@ -1,5 +1,6 @@
 /**
- * Keeping the student's code in localStorage, so a reload loses nothing. Storage can be
+ * Keeping the student's code, and their discussion ("What went wrong, in your words"), in
+ * localStorage, so a reload loses nothing. Storage can be
  * unavailable (private windows, a full quota, a blocked origin): every function here then
  * reports the problem instead of throwing, and the text on screen is never touched.
  */
@@ -7,21 +8,37 @@
 /** The localStorage key of the student's code. */
 export const CODE_KEY = 'pose-interpolation:self-check-code';
 
-/** Returns the saved code, or null when there is none or storage cannot be read. */
-export function loadCode(storage = globalThis.localStorage) {
+/** The localStorage key of the student's discussion, kept beside the code. */
+export const DISCUSSION_KEY = 'pose-interpolation:self-check-discussion';
+
+/**
+ * Returns the saved code (or the text under `key`), or null when there is none or storage
+ * cannot be read.
+ * @param {Storage | null | undefined} [storage]
+ * @param {string} [key]
+ * @returns {string | null}
+ */
+export function loadCode(storage = globalThis.localStorage, key = CODE_KEY) {
   try {
-    const value = storage?.getItem(CODE_KEY);
+    const value = storage?.getItem(key);
     return typeof value === 'string' ? value : null;
   } catch {
     return null;
   }
 }
 
-/** Saves the code; returns null on success or a message saying why it could not be saved. */
-export function saveCode(code, storage = globalThis.localStorage) {
+/**
+ * Saves the code (or the text under `key`); returns null on success or a message saying why
+ * it could not be saved.
+ * @param {string} code
+ * @param {Storage | null | undefined} [storage]
+ * @param {string} [key]
+ * @returns {string | null}
+ */
+export function saveCode(code, storage = globalThis.localStorage, key = CODE_KEY) {
   try {
     if (!storage) return 'this browser offers no local storage';
-    storage.setItem(CODE_KEY, code);
+    storage.setItem(key, code);
     return null;
   } catch (error) {
     return error instanceof Error ? error.message : String(error);
@@ -40,11 +57,13 @@ export function saveCode(code, storage = globalThis.localStorage) {
  *   box holds nothing unsaved ({ kind: 'follow', text }), { kind: 'behind' } when it does
  *   (its text is not replaced), or null for an event about something else.
  * - `reset(text)` saves text the user chose to put back (the template), whatever is saved.
+ * `key` keeps another text the same way (DISCUSSION_KEY: the discussion box).
  * @param {Storage | null} storage
  * @param {string} fallback
+ * @param {string} [key]
  */
-export function createCodeKeeper(storage, fallback) {
-  let known = storage ? loadCode(storage) : null;
+export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
+  let known = storage ? loadCode(storage, key) : null;
   let behind = false;
   return {
     /** What the box shows with nothing unsaved: the code last read or written, or fallback. */
@@ -55,19 +74,24 @@ export function createCodeKeeper(storage, fallback) {
     get behind() {
       return behind;
     },
+    /** @param {string} text */
     edited(text) {
-      const stored = loadCode(storage);
+      const stored = loadCode(storage, key);
       if (behind || (stored !== null && stored !== known)) {
         behind = true;
         return { kind: 'behind' };
       }
-      const problem = saveCode(text, storage);
+      const problem = saveCode(text, storage, key);
       if (problem) return { kind: 'problem', problem };
       known = text;
       return { kind: 'saved' };
     },
+    /**
+     * @param {StorageEvent} event
+     * @param {string} shown
+     */
     changedElsewhere(event, shown) {
-      if (!storage || event.storageArea !== storage || event.key !== CODE_KEY) return null;
+      if (!storage || event.storageArea !== storage || event.key !== key) return null;
       if (event.newValue === null || event.newValue === known) return null;
       if (behind || shown !== (known ?? fallback)) {
         behind = true;
@@ -76,8 +100,9 @@ export function createCodeKeeper(storage, fallback) {
       known = event.newValue;
       return { kind: 'follow', text: known };
     },
+    /** @param {string} text */
     reset(text) {
-      const problem = saveCode(text, storage);
+      const problem = saveCode(text, storage, key);
       if (!problem) {
         known = text;
         behind = false;

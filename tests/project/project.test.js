@@ -9,6 +9,7 @@ import {
   resultsHtml,
 } from '../../src/project/project.js';
 import { defaultKeyframes } from '../helpers/app.js';
+import { STUDENT_PROJECT_FILES } from './files.js';
 
 const DATE = new Date('2026-04-09T12:00:00Z');
 const PNG = new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10, 1, 2, 3]);
@@ -41,19 +42,7 @@ describe('buildProjectZip', () => {
     const { name, bytes, files } = buildProjectZip(student());
     expect(name).toBe('interpolation.zip');
     expect(Object.keys(unzip(bytes)).sort()).toEqual(files.sort());
-    expect(files.sort()).toEqual(
-      [
-        'images/four-point.png',
-        'images/linear.png',
-        'index.html',
-        'keyframes.js',
-        'p5.license.txt',
-        'p5.min.js',
-        'sketch.js',
-        'student.js',
-        'style.css',
-      ].map((f) => `interpolation/${f}`),
-    );
+    expect(files.sort()).toEqual(STUDENT_PROJECT_FILES.map((f) => `interpolation/${f}`));
   });
   it('ships sketch.js and style.css as they are in src/project/site/', () => {
     const out = unzip(buildProjectZip(student()).bytes);

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { CODE_KEY, createCodeKeeper, loadCode, saveCode } from '../../src/selfcheck/storage.js';
+import {
+  CODE_KEY,
+  createCodeKeeper,
+  DISCUSSION_KEY,
+  loadCode,
+  saveCode,
+} from '../../src/selfcheck/storage.js';
 import { memoryStorage, sharedTabs } from '../helpers/memoryStorage.js';
 
 describe('saveCode and loadCode', () => {
@@ -98,5 +104,30 @@ describe('createCodeKeeper', () => {
     expect(keeper.reset(TEMPLATE)).toBe(null);
     expect(keeper.edited(`${TEMPLATE}!`)).toEqual({ kind: 'saved' });
     expect(storage.getItem(CODE_KEY)).toBe(`${TEMPLATE}!`);
+  });
+});
+
+describe('createCodeKeeper with DISCUSSION_KEY', () => {
+  it('keeps the discussion under its own key, apart from the code', () => {
+    const tabs = sharedTabs(memoryStorage({ [CODE_KEY]: 'my code' }));
+    const a = tabs.open();
+    const b = tabs.open();
+    const code = createCodeKeeper(a.storage, 'template');
+    const mine = createCodeKeeper(a.storage, '', DISCUSSION_KEY);
+    const theirs = createCodeKeeper(b.storage, '', DISCUSSION_KEY);
+    const followed = [];
+    b.addEventListener('storage', (event) => followed.push(theirs.changedElsewhere(event, theirs.text))); // prettier-ignore
+    expect(mine.text).toBe('');
+    expect(mine.edited('Direct R shrinks the plane.')).toEqual({ kind: 'saved' });
+    expect(a.storage.getItem(DISCUSSION_KEY)).toBe('Direct R shrinks the plane.');
+    expect(code.text).toBe('my code');
+    expect(a.storage.getItem(CODE_KEY)).toBe('my code');
+    expect(followed).toEqual([{ kind: 'follow', text: 'Direct R shrinks the plane.' }]);
+  });
+
+  it('ignores a change of the code: it is not the discussion', () => {
+    const storage = memoryStorage();
+    const keeper = createCodeKeeper(storage, '', DISCUSSION_KEY);
+    expect(keeper.changedElsewhere({ key: CODE_KEY, newValue: 'x', storageArea: storage }, '')).toBe(null); // prettier-ignore
   });
 });

@@ -1,18 +1,23 @@
 /**
  * The panel "Check your own functions": a student pastes phiToR and RTophi, runs the checks
  * (in a worker, with a time limit), reads which cases fail and why, and animates the sketch
- * with their functions. The code is kept in localStorage and follows the page's other tabs
- * (an older tab never saves over newer code). Call `initSelfCheck(app)` once
+ * with their functions, writes what went wrong in their own words beside the code, and
+ * downloads the assignment's web site (project.js). The code and the discussion are kept in
+ * localStorage and follow the page's other tabs (an older tab never saves over newer text).
+ * Call `initSelfCheck(app)` once
  * from src/main.js; it fills `<section id="self-check">` (created if the page has none).
  */
 import '../../styles/selfcheck.css';
+import '../../styles/project.css';
 import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
 import { ANIMATE_TIME_PER_FRAME_MS } from '../../math/limits.js';
-import { createCodeKeeper } from '../../selfcheck/storage.js';
+import { createCodeKeeper, DISCUSSION_KEY } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';
 import { h, sectionById } from '../dom.js';
 import { summarize } from './format.js';
+import { keepBox } from './keep.js';
+import { checkReport, createProjectDownloads } from './project.js';
 import { createResetDialog } from './reset.js';
 import { renderResults } from './results.js';
 import { renderSubdivideResults } from './subdivide.js';
@@ -38,6 +43,17 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   });
   const keeper = createCodeKeeper(storage, TEMPLATE);
   code.value = keeper.text;
+  const discussion = h('textarea', {
+    id: 'self-check-discussion',
+    class: 'self-check-discussion',
+    rows: 6,
+    'aria-describedby': 'self-check-discussion-about',
+  });
+  const discussionKeeper = createCodeKeeper(storage, '', DISCUSSION_KEY);
+  discussion.value = discussionKeeper.text;
+  const discussionNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
+  /** The latest run's results for the project's page (null until the checks have run). */
+  let lastReport = null;
 
   const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
   const savedNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
@@ -52,6 +68,11 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   const resetButton = h('button', { type: 'button', text: 'Reset template' });
   const animationBox = h('div', { class: 'self-check-animation' });
   const reset = createResetDialog();
+  const projectDownloads = createProjectDownloads(app, {
+    getCode: () => code.value,
+    getDiscussion: () => discussion.value,
+    getReport: () => lastReport,
+  });
 
   section.append(
     h('h2', { id: 'self-check-title', text: 'Check your own functions' }),
@@ -73,14 +94,33 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     }),
     code,
     savedNote,
+    h('label', {
+      for: discussion.id,
+      class: 'self-check-code-label',
+      text: 'What went wrong, in your words',
+    }),
+    h('p', {
+      id: 'self-check-discussion-about',
+      class: 'self-check-about',
+      text: 'For your project’s web page: what you saw go wrong (with direct R, near θ = π, at the ends) and why. Kept in this browser with your code.',
+    }),
+    discussion,
+    discussionNote,
     h('div', { class: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
     subdivideStatus,
     results,
     subdivideResults,
     animationBox,
+    projectDownloads.element,
     reset.dialog,
   );
+
+  function discussionNoteText(text, kind = 'ok') {
+    discussionNote.textContent = text;
+    discussionNote.dataset.kind = kind;
+  }
+  keepBox(discussion, discussionKeeper, { storage, win, note: discussionNoteText, what: 'Your discussion' }); // prettier-ignore
 
   function report(text, kind = 'ok') {
     status.textContent = text;
@@ -93,30 +133,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     savedNote.textContent = text;
     savedNote.dataset.kind = kind;
   }
-  const BEHIND =
-    'Your code was changed in another tab after this one showed it, so this tab no longer ' +
-    'saves it (the newer code stays saved). Reload this tab to see the newer code; copy ' +
-    'anything you typed here first.';
-
-  code.addEventListener('input', () => {
-    // Without storage the page has already said, once, that saving is off.
-    if (!storage) return;
-    const result = keeper.edited(code.value);
-    if (result.kind === 'behind') note(BEHIND, 'error');
-    else if (result.kind === 'problem') {
-      note(`Could not keep your code in this browser: ${result.problem}`, 'error');
-    } else note('');
-  });
-  win?.addEventListener?.('storage', (event) => {
-    const result = keeper.changedElsewhere(event, code.value);
-    if (result?.kind === 'behind') note(BEHIND, 'error');
-    else if (result?.kind === 'follow') {
-      const at = code.selectionStart;
-      code.value = result.text;
-      code.setSelectionRange(at, at);
-      note('Your code was changed in another tab; this box shows the change too.');
-    }
-  });
+  keepBox(code, keeper, { storage, win, note, what: 'Your code' });
 
   async function busy(button, work) {
     section.setAttribute('aria-busy', 'true');
@@ -147,6 +164,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       subdivideStatus.textContent = subdivide.summary;
       const allPass = answer.rows.every((row) => row.status === 'pass');
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
+      lastReport = checkReport(answer, [summarize(answer.rows), subdivide.summary].join(' ').trim(), new Date()); // prettier-ignore
       return answer;
     });
   }

@@ -1,0 +1,203 @@
+// "Download my project" and "Download the starter project", in Chromium, as a student and an
+// instructor would use them: paste a careful solution, write a discussion, run the checks,
+// animate, capture linear and 4-point, press the button, unzip the file, and open its
+// index.html from file:// with the network watched. The site must draw (keyframes in orange,
+// the path, the moving object), log no error, request nothing but its own files, and draw the
+// same dense path as the page's "Animate with my functions" to 1e-12.
+import { mkdtemp, mkdir, readFile, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { unzipSync } from 'fflate';
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { contextOptions, launchBrowser, openPage } from './browser.js';
+import { paste, runChecks } from './selfcheckHelpers.js';
+import { CORRECT } from '../selfcheck/students.js';
+import { STUDENT_PROJECT_FILES } from '../project/files.js';
+
+const DISCUSSION = 'Direct R (eq. 6) averages the entries of R: the plane <shrinks> & shears.';
+
+/** Presses `name` and resolves to the downloaded zip's bytes. */
+async function downloadZip(page, name) {
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: 60_000 }),
+    page.getByRole('button', { name }).click(),
+  ]);
+  return { name: download.suggestedFilename(), bytes: await readFile(await download.path()) };
+}
+
+/** Unzips `bytes` into a fresh folder; resolves to { dir, files }. */
+async function unzipTo(bytes) {
+  const dir = await mkdtemp(join(tmpdir(), 'project-'));
+  const entries = unzipSync(new Uint8Array(bytes));
+  for (const [path, content] of Object.entries(entries)) {
+    await mkdir(dirname(join(dir, path)), { recursive: true });
+    await writeFile(join(dir, path), content);
+  }
+  return { dir, files: Object.keys(entries).sort() };
+}
+
+/**
+ * Opens `file` (an index.html) from file:// in a fresh context and waits for the sketch's
+ * path and a few drawn frames. Resolves to { page, requests, consoleErrors }.
+ */
+async function openSite(browser, file) {
+  const context = await browser.newContext(contextOptions({ reducedMotion: 'no-preference' }));
+  const page = await context.newPage();
+  const requests = [];
+  const consoleErrors = [];
+  page.on('request', (request) => requests.push(request.url()));
+  page.on('console', (msg) => {
+    if (msg.type() === 'error') consoleErrors.push(msg.text());
+  });
+  page.on('pageerror', (err) => consoleErrors.push(String(err)));
+  await page.goto(pathToFileURL(file).href, { timeout: 90_000 });
+  await page.waitForFunction(() => window.path && window.frameCount > 3, null, { timeout: 90_000 });
+  return { context, page, requests, consoleErrors };
+}
+
+/** Counts the canvas's pixels: all not background, orange (keyframes), blue (the path). */
+function countPixels(page) {
+  return page.evaluate(() => {
+    const source = document.querySelector('#sketch canvas');
+    const copy = document.createElement('canvas');
+    copy.width = source.width;
+    copy.height = source.height;
+    const ctx = copy.getContext('2d');
+    ctx.drawImage(source, 0, 0);
+    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+    let drawn = 0;
+    let orange = 0;
+    let blue = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+      if (Math.abs(r - 250) + Math.abs(g - 250) + Math.abs(b - 250) > 30) drawn++;
+      if (r > 180 && g > 70 && g < 170 && b < 90) orange++;
+      if (b > 180 && r < 90 && g > 100 && g < 180) blue++;
+    }
+    return { drawn, orange, blue };
+  });
+}
+
+/** The largest difference between the site's window.path (R as rows) and frames (column-major). */
+function worstDifference(site, frames) {
+  let worst = 0;
+  for (let i = 0; i < frames.positions.length; i++) {
+    for (let k = 0; k < 3; k++) {
+      worst = Math.max(worst, Math.abs(site.positions[i][k] - frames.positions[i][k]));
+      for (let j = 0; j < 3; j++) {
+        worst = Math.max(worst, Math.abs(site.rotations[i][k][j] - frames.rotations[i][j * 3 + k]));
+      }
+    }
+  }
+  return worst;
+}
+
+describe('the project downloads', { timeout: 400_000 }, () => {
+  let browser;
+  let opened;
+  const folders = [];
+  beforeAll(async () => {
+    browser = await launchBrowser();
+    opened = await openPage(browser, inject('baseURL'));
+    await opened.page.waitForFunction(() => window.app?.canvas);
+    await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
+  });
+  afterAll(async () => {
+    expect(opened?.consoleErrors).toEqual([]);
+    expect(opened?.externalRequests).toEqual([]);
+    await browser?.close();
+    await Promise.all(folders.map((dir) => rm(dir, { recursive: true, force: true })));
+  });
+
+  it('keeps the discussion in this browser, as the code is kept', async () => {
+    const { page } = opened;
+    await page.getByLabel('What went wrong, in your words').fill(DISCUSSION);
+    expect(
+      await page.evaluate(() => localStorage.getItem('pose-interpolation:self-check-discussion')),
+    ).toBe(DISCUSSION);
+    await page.reload();
+    await page.getByRole('button', { name: 'Run checks' }).waitFor();
+    expect(await page.getByLabel('What went wrong, in your words').inputValue()).toBe(DISCUSSION);
+  });
+
+  it('zips a site that draws the student’s own path, offline, from file://', async () => {
+    const { page } = opened;
+    await page.evaluate(() => window.app.setScheme('four-point'));
+    await paste(page, CORRECT);
+    expect(await runChecks(page)).toBe('All 8 checks pass.');
+    await page.getByRole('button', { name: 'Animate with my functions' }).click();
+    await page.waitForFunction(() => window.app.overlays.some(([id]) => id === 'self-check'));
+    const studentPath = await page.evaluate(() => {
+      const [, { frames }] = window.app.overlays.find(([id]) => id === 'self-check');
+      return {
+        positions: frames.positions.map((p) => Array.from(p)),
+        rotations: frames.rotations.map((R) => Array.from(R)),
+      };
+    });
+    // The captures of the write-up's side-by-side figure go into the project's images.
+    const capture = page.locator('#capture-side-by-side');
+    await capture.scrollIntoViewIfNeeded();
+    await capture.click();
+    await page.waitForFunction(() => document.querySelectorAll('#side-by-side figure').length === 2); // prettier-ignore
+
+    const zip = await downloadZip(page, 'Download my project');
+    expect(zip.name).toBe('interpolation.zip');
+    const { dir, files } = await unzipTo(zip.bytes);
+    folders.push(dir);
+    const names = files.map((f) => f.replace(/^interpolation\//, ''));
+    expect(names).toEqual(STUDENT_PROJECT_FILES);
+    console.log(`interpolation.zip: ${zip.bytes.length} bytes, ${names.join(', ')}`);
+    expect(await readFile(join(dir, 'interpolation/student.js'), 'utf8')).toBe(CORRECT);
+    const html = await readFile(join(dir, 'interpolation/index.html'), 'utf8');
+    expect(html).toContain('the plane &lt;shrinks&gt; &amp; shears.');
+    expect(html).toContain('All 8 checks pass.');
+    expect(html).toMatch(/<time datetime="\d{4}-\d\d-\d\dT/);
+    expect(html).toContain('<img src="images/linear.png"');
+
+    const site = await openSite(browser, join(dir, 'interpolation/index.html'));
+    const sitePath = await site.page.evaluate(() => ({ mode: window.pathMode, ...window.path }));
+    expect(sitePath.mode).toBe('four-point');
+    expect(sitePath.positions.length).toBe(studentPath.positions.length);
+    expect(worstDifference(sitePath, studentPath)).toBeLessThanOrEqual(1e-12);
+    const pixels = await countPixels(site.page);
+    expect(pixels.orange).toBeGreaterThan(200);
+    expect(pixels.blue).toBeGreaterThan(50);
+    // The other two paths come from keys 1 and 3, as the page says.
+    await site.page.keyboard.press('1');
+    expect(await site.page.evaluate(() => window.pathMode)).toBe('linear');
+    await site.page.getByRole('button', { name: '3 Direct R (eq. 6)' }).click();
+    expect(await site.page.evaluate(() => window.pathMode)).toBe('direct-r');
+    expect(await site.page.evaluate(() => document.getElementById('sketch-status').textContent)).toBe('Direct R: the rule in sketch.js, 4 levels.'); // prettier-ignore
+    const own = files.filter((f) => !f.endsWith('.txt')).map((f) => pathToFileURL(join(dir, f)).href); // prettier-ignore
+    expect(site.requests.filter((url) => !own.includes(url))).toEqual([]);
+    expect(site.consoleErrors).toEqual([]);
+    await site.context.close();
+  });
+
+  it('zips a starter that runs before any function is written', async () => {
+    const { page } = opened;
+    const zip = await downloadZip(page, 'Download the starter project');
+    expect(zip.name).toBe('interpolation-starter.zip');
+    const { dir, files } = await unzipTo(zip.bytes);
+    folders.push(dir);
+    expect(files.some((f) => f.includes('images/'))).toBe(false);
+    const student = await readFile(join(dir, 'interpolation-starter/student.js'), 'utf8');
+    expect(student).toMatch(/function phiToR\(phi\) \{\n {2}const R = \[/);
+
+    const site = await openSite(browser, join(dir, 'interpolation-starter/index.html'));
+    const keyframes = await page.evaluate(() => window.app.keyframes.length);
+    const levels = await page.evaluate(() => window.app.levels);
+    const path = await site.page.evaluate(() => window.path);
+    expect(path.positions.length).toBe((keyframes - 1) * 2 ** levels + 1);
+    // The template's phiToR gives the identity: inserted frames do not turn.
+    expect(path.rotations[1]).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, 1]]); // prettier-ignore
+    const pixels = await countPixels(site.page);
+    expect(pixels.orange).toBeGreaterThan(200);
+    expect(pixels.drawn).toBeGreaterThan(pixels.orange);
+    const own = files.map((f) => pathToFileURL(join(dir, f)).href);
+    expect(site.requests.filter((url) => !own.includes(url))).toEqual([]);
+    expect(site.consoleErrors).toEqual([]);
+    await site.context.close();
+  });
+});
