@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { unzipSync } from 'fflate';
+import validator from 'gltf-validator';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { contextOptions, launchBrowser, openPage } from './browser.js';
 import { paste, runChecks } from './selfcheckHelpers.js';
@@ -17,7 +18,7 @@ import { STUDENT_PROJECT_FILES } from '../project/files.js';
 
 const DISCUSSION = 'Direct R (eq. 6) averages the entries of R: the plane <shrinks> & shears.';
 
-/** Presses `name` and resolves to the downloaded zip's bytes. */
+/** Presses `name` and resolves to the downloaded file's name and bytes. */
 async function downloadZip(page, name) {
   const [download] = await Promise.all([
     page.waitForEvent('download', { timeout: 60_000 }),
@@ -147,7 +148,6 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     folders.push(dir);
     const names = files.map((f) => f.replace(/^interpolation\//, ''));
     expect(names).toEqual(STUDENT_PROJECT_FILES);
-    console.log(`interpolation.zip: ${zip.bytes.length} bytes, ${names.join(', ')}`);
     expect(await readFile(join(dir, 'interpolation/student.js'), 'utf8')).toBe(CORRECT);
     const html = await readFile(join(dir, 'interpolation/index.html'), 'utf8');
     expect(html).toContain('the plane &lt;shrinks&gt; &amp; shears.');
@@ -159,7 +159,9 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     const sitePath = await site.page.evaluate(() => ({ mode: window.pathMode, ...window.path }));
     expect(sitePath.mode).toBe('four-point');
     expect(sitePath.positions.length).toBe(studentPath.positions.length);
-    expect(worstDifference(sitePath, studentPath)).toBeLessThanOrEqual(1e-12);
+    const worst = worstDifference(sitePath, studentPath);
+    console.log(`interpolation.zip: ${zip.bytes.length} bytes (${names.join(', ')}); largest difference from the page's path ${worst}`); // prettier-ignore
+    expect(worst).toBeLessThanOrEqual(1e-12);
     const pixels = await countPixels(site.page);
     expect(pixels.orange).toBeGreaterThan(200);
     expect(pixels.blue).toBeGreaterThan(50);
@@ -179,6 +181,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     const { page } = opened;
     const zip = await downloadZip(page, 'Download the starter project');
     expect(zip.name).toBe('interpolation-starter.zip');
+    console.log(`interpolation-starter.zip: ${zip.bytes.length} bytes`);
     const { dir, files } = await unzipTo(zip.bytes);
     folders.push(dir);
     expect(files.some((f) => f.includes('images/'))).toBe(false);
@@ -199,5 +202,56 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     expect(site.requests.filter((url) => !own.includes(url))).toEqual([]);
     expect(site.consoleErrors).toEqual([]);
     await site.context.close();
+  });
+  it('exports the motion as TUM and imports it back, every 16th row, to 1e-12', async () => {
+    const { page } = opened;
+    await page.evaluate(() => window.app.setLevels(4));
+    const before = await page.evaluate(() => window.app.keyframes);
+    const tum = await downloadZip(page, 'Export trajectory (TUM)');
+    expect(tum.name).toMatch(/^pose-trajectory-.*\.txt$/);
+    await page.evaluate(() => window.app.setKeyframes(window.app.keyframes.slice(0, 2)));
+    await page.setInputFiles('#import-file', { name: tum.name, mimeType: 'text/plain', buffer: tum.bytes }); // prettier-ignore
+    const offer = page.locator('#import-offer');
+    await offer.waitFor();
+    expect(await page.locator('#page-status .status-error').textContent()).toMatch(
+      /has \d+ poses, more than the 32 keyframes the page takes\. Every 16th row \(the file marks its keyframes so\) gives \d+ keyframes\. Nothing was changed\./,
+    );
+    expect(await page.evaluate(() => window.app.keyframes.length)).toBe(2);
+    await offer.click();
+    expect(await page.locator('#page-status .status-info').textContent()).toMatch(/every 16th row of the TUM file/); // prettier-ignore
+    const after = await page.evaluate(() => window.app.keyframes);
+    expect(after.length).toBe(before.length);
+    let worst = 0;
+    after.forEach((kf, i) => {
+      kf.position.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - before[i].position[k]))));
+      kf.rotation.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - before[i].rotation[k]))));
+    });
+    expect(worst).toBeLessThanOrEqual(1e-12);
+  });
+
+  it('refuses a trajectory with a bad row, naming the line, and changes nothing', async () => {
+    const { page } = opened;
+    const before = await page.evaluate(() => window.app.keyframes);
+    const text = '# t tx ty tz qx qy qz qw\n0 0 0 0 0 0 0 1\n\n1 1 0 0 0 0 NaN 1\n';
+    await page.setInputFiles('#import-file', { name: 'bad.txt', mimeType: 'text/plain', buffer: Buffer.from(text) }); // prettier-ignore
+    await page.waitForFunction(() => /line 4/.test(document.querySelector('#page-status .status-error').textContent)); // prettier-ignore
+    expect(await page.locator('#page-status .status-error').textContent()).toBe(
+      'The file “bad.txt”, line 4: the qz value “NaN” is not a number. Nothing was changed.',
+    );
+    expect(await page.evaluate(() => window.app.keyframes)).toEqual(before);
+  });
+
+  it('exports a .glb that the glTF Validator passes, with every dense frame', async () => {
+    const { page } = opened;
+    const frames = await page.evaluate(() => window.app.frames.positions.length);
+    const glb = await downloadZip(page, 'Export motion (glTF .glb)');
+    expect(glb.name).toMatch(/^pose-motion-.*\.glb$/);
+    const report = await validator.validateBytes(new Uint8Array(glb.bytes));
+    expect(report.issues.numErrors).toBe(0);
+    expect(report.issues.numWarnings).toBe(0);
+    expect(report.info.animationCount).toBe(1);
+    const json = JSON.parse(new TextDecoder().decode(glb.bytes.subarray(20, 20 + glb.bytes.readUInt32LE(12)))); // prettier-ignore
+    const input = json.accessors[json.animations[0].samplers[0].input];
+    expect(input.count).toBe(frames);
   });
 });

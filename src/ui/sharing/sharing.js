@@ -6,14 +6,6 @@ import { MAX_FILE_BYTES } from '../../math/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
 import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
 import { MESSAGES, messageOf, refuse } from '../../state/messages.js';
-import {
-  framesToTrajectoryCsv,
-  framesToTum,
-  keyframesFromTrajectory,
-  MAX_TRAJECTORY_LENGTH,
-  ordinal,
-  readTrajectoryKeyframes,
-} from '../../state/trajectory.js';
 import { SAVING_OFF } from './session.js';
 import { downloadName, framesToCsv, framesToJson } from './formats.js';
 import { readSettings } from '../setup.js';
@@ -48,38 +40,37 @@ export function download(name, content, type) {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-/** Whether a chosen file is read as JSON (a keyframes or setup file), not as a trajectory. */
-function isJsonFile(fileName, text) {
-  return /\.json$/i.test(fileName) || /^\s*[[{]/.test(text);
-}
-
-/** Reads a chosen file as text, refusing files too large to be a setup or a trajectory. */
-async function readFileText(file) {
-  const most = /\.json$/i.test(file.name) ? MAX_FILE_BYTES : 4 * MAX_TRAJECTORY_LENGTH;
+/**
+ * Reads a chosen file as text, refusing files larger than `most` bytes (default: too large
+ * to be a setup).
+ * @param {File} file
+ * @param {number} [most]
+ * @returns {Promise<string>}
+ */
+async function readFileText(file, most = MAX_FILE_BYTES) {
   if (file.size > most) refuse(MESSAGES.fileTooLarge(file.name, file.size));
   return file.text();
 }
 
 /**
- * An import that needs a choice first: a trajectory with more rows than the page takes.
- * `accept()` imports its every `stride`-th row and returns what to say.
+ * Applies a chosen file: JSON (by its name, or its first character) as applyImport does, any
+ * other text as a TUM or CSV trajectory (trajectoryImport.js, loaded then). Resolves to what
+ * to say; rejects as they do.
+ * @param {any} app
+ * @param {File} file
+ * @returns {Promise<string>}
  */
-export class ImportOffer extends Error {
-  /**
-   * @param {string} message
-   * @param {{ stride: number, count: number, accept: () => string }} offer
-   */
-  constructor(message, offer) {
-    super(message);
-    this.name = 'ImportOffer';
-    this.offer = offer;
-  }
+async function importFile(app, file) {
+  if (/\.json$/i.test(file.name)) return applyImport(app, await readFileText(file), file.name);
+  const trajectories = await import('./trajectoryImport.js');
+  const text = await readFileText(file, trajectories.MAX_TRAJECTORY_FILE_BYTES);
+  if (/^\s*[[{]/.test(text)) return applyImport(app, text, file.name);
+  return trajectories.applyTrajectoryImport(app, text, file.name);
 }
 
 /**
- * Applies an imported file: keyframes replace the keyframes, a state file the whole setup, a
- * TUM or CSV trajectory the keyframes (one a row). Returns what to say, or throws (changing
- * nothing) an InputError, or an ImportOffer for a trajectory longer than the keyframe limit.
+ * Applies an imported JSON file: keyframes replace the keyframes, a state file the whole
+ * setup. Returns what to say, or throws an InputError and changes nothing.
  * @param {any} app
  * @param {string} text
  * @param {string} fileName
@@ -87,23 +78,6 @@ export class ImportOffer extends Error {
  */
 export function applyImport(app, text, fileName) {
   const what = `The file “${fileName}”`;
-  if (!isJsonFile(fileName, text)) {
-    const read = readTrajectoryKeyframes(text, what);
-    const source = `${read.trajectory.format.toUpperCase()} file “${fileName}”`;
-    if ('keyframes' in read) {
-      app.setKeyframes(read.keyframes);
-      return `Loaded ${read.keyframes.length} keyframes from the ${source}.`;
-    }
-    const { stride, count, message } = read.tooMany;
-    throw new ImportOffer(message, {
-      stride,
-      count,
-      accept() {
-        app.setKeyframes(keyframesFromTrajectory(read.trajectory, stride));
-        return `Loaded ${count} keyframes, every ${ordinal(stride)} row of the ${source}.`;
-      },
-    });
-  }
   const parsed = parseImport(text, what);
   if (parsed.state) {
     app.loadSnapshot(parsed.state);
@@ -193,11 +167,11 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     if (!file) return;
     withdrawOffer();
     try {
-      status.info(applyImport(app, await readFileText(file), file.name));
+      status.info(await importFile(app, file));
     } catch (err) {
-      if (err instanceof ImportOffer) {
+      if (err?.name === 'ImportOffer') {
         offer = err.offer;
-        offerButton.textContent = `Import every ${ordinal(offer.stride)} row (${offer.count} keyframes)`;
+        offerButton.textContent = `Import every ${err.ordinal} row (${offer.count} keyframes)`;
         offerButton.hidden = false;
         status.error(err.message);
         return;
@@ -223,6 +197,18 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
       ),
     { id: 'export-setup' },
   );
+
+  // The trajectory writers are loaded with the first export or trajectory import.
+  const exportTrajectory = async (/** @type {'tum' | 'csv'} */ format) => {
+    const frames = app.frames;
+    const s = settings();
+    const { framesToTum, framesToTrajectoryCsv } = await import('./trajectoryImport.js');
+    if (format === 'tum') {
+      download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
+    } else {
+      download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+    }
+  };
 
   // The glTF writer (@gltf-transform/core) is loaded on the first press only.
   const exportGlb = async () => {
@@ -303,26 +289,10 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
           ),
         { id: 'export-frames-json' },
       ),
-      button(
-        'Export trajectory (TUM)',
-        () =>
-          download(
-            downloadName(settings(), 'trajectory', 'txt'),
-            framesToTum(app.frames, { ...settings(), speed: app.speed }),
-            'text/plain',
-          ),
-        { id: 'export-tum' },
-      ),
-      button(
-        'Export trajectory (CSV)',
-        () =>
-          download(
-            downloadName(settings(), 'trajectory', 'csv'),
-            framesToTrajectoryCsv(app.frames, { speed: app.speed }),
-            'text/csv',
-          ),
-        { id: 'export-trajectory-csv' },
-      ),
+      button('Export trajectory (TUM)', () => exportTrajectory('tum'), { id: 'export-tum' }),
+      button('Export trajectory (CSV)', () => exportTrajectory('csv'), {
+        id: 'export-trajectory-csv',
+      }),
       button('Export motion (glTF .glb)', exportGlb, { id: 'export-glb' }),
       button('Save PNG', savePng, { id: 'save-png' }),
       ...extras,
