@@ -33,7 +33,7 @@ export function keepBox(box, keeper, { storage, win, note, what }) {
     if (result?.kind === 'behind') note(behind, 'error');
     else if (result?.kind === 'follow') {
       const at = box.selectionStart;
-      box.value = result.text;
+      box.value = /** @type {string} */ (result.text);
       box.setSelectionRange(at, at);
       note(`${what} was changed in another tab; this box shows the change too.`);
     }

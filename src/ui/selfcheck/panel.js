@@ -25,6 +25,8 @@ import { renderSubdivideResults } from './subdivide.js';
 /**
  * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
  * scheme, subscribe, setOverlay) and returns `{ runChecks(), animate(), section }`.
+ * @param {any} app
+ * @param {{ storage?: Storage | null, win?: any }} [options]
  */
 export function initSelfCheck(app, { storage = globalThis.localStorage, win = globalThis } = {}) {
   const section = sectionById('self-check', 'Check your own functions');
@@ -52,7 +54,10 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   const discussionKeeper = createCodeKeeper(storage, '', DISCUSSION_KEY);
   discussion.value = discussionKeeper.text;
   const discussionNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
-  /** The latest run's results for the project's page (null until the checks have run). */
+  /**
+   * The latest run's results for the project's page (null until the checks have run).
+   * @type {import('../../project/project.js').CheckReport | null}
+   */
   let lastReport = null;
 
   const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
@@ -116,25 +121,32 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     reset.dialog,
   );
 
-  function discussionNoteText(text, kind = 'ok') {
+  function discussionNoteText(/** @type {string} */ text, kind = 'ok') {
     discussionNote.textContent = text;
     discussionNote.dataset.kind = kind;
   }
   keepBox(discussion, discussionKeeper, { storage, win, note: discussionNoteText, what: 'Your discussion' }); // prettier-ignore
 
-  function report(text, kind = 'ok') {
+  function report(/** @type {string} */ text, kind = 'ok') {
     status.textContent = text;
     status.dataset.kind = kind;
   }
 
   const animation = createAnimation(app, animationBox, { report, getSource: () => code.value });
 
-  function note(text, kind = 'ok') {
+  function note(/** @type {string} */ text, kind = 'ok') {
     savedNote.textContent = text;
     savedNote.dataset.kind = kind;
   }
   keepBox(code, keeper, { storage, win, note, what: 'Your code' });
 
+  /**
+   * Runs `work` with `button` disabled and the section marked busy.
+   * @template T
+   * @param {HTMLButtonElement} button
+   * @param {() => Promise<T>} work
+   * @returns {Promise<T>}
+   */
   async function busy(button, work) {
     section.setAttribute('aria-busy', 'true');
     button.disabled = true;
@@ -162,7 +174,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       const subdivide = renderSubdivideResults(answer.subdivideRows);
       subdivideResults.replaceChildren(subdivide.element);
       subdivideStatus.textContent = subdivide.summary;
-      const allPass = answer.rows.every((row) => row.status === 'pass');
+      const allPass = answer.rows.every((/** @type {{ status: string }} */ row) => row.status === 'pass'); // prettier-ignore
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
       lastReport = checkReport(answer, [summarize(answer.rows), subdivide.summary].join(' ').trim(), new Date()); // prettier-ignore
       return answer;

@@ -77,7 +77,7 @@ async function pngOf(img) {
  */
 export async function sideBySideCaptures(root = document) {
   const captures = [];
-  for (const figure of root.querySelectorAll('#side-by-side figure')) {
+  for (const figure of Array.from(root.querySelectorAll('#side-by-side figure'))) {
     const img = figure.querySelector('img');
     const label = figure.querySelector('figcaption')?.textContent ?? '';
     const scheme = CAPTURE_SCHEMES.find(([start]) => label.startsWith(start))?.[1];
@@ -122,7 +122,10 @@ export function createProjectDownloads(app, { getCode, getDiscussion, getReport 
         speed: app.speed,
         date: new Date(),
       });
-      download(zip.name, new Blob([zip.bytes], { type: 'application/zip' }));
+      download(
+        zip.name,
+        new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (zip.bytes)], { type: 'application/zip' }),
+      );
       status.dataset.kind = 'ok';
       status.dataset.files = zip.files.join(' ');
       status.textContent = `Saved ${zip.name} (${Math.round(zip.bytes.length / 1024)} kB, ${zip.files.length} files): open index.html in its folder.`; // prettier-ignore

@@ -18,10 +18,12 @@ export function createStatus() {
   const element = h('div', { class: 'status', id: 'page-status' }, info, error);
   return {
     element,
+    /** @param {string} message */
     info(message) {
       error.textContent = '';
       info.textContent = message;
     },
+    /** @param {string} message */
     error(message) {
       info.textContent = '';
       error.textContent = message;
@@ -29,7 +31,12 @@ export function createStatus() {
   };
 }
 
-/** Offers `text` (or a Blob) as a download called `name`. */
+/**
+ * Offers `content` (text, or a Blob) as a download called `name`.
+ * @param {string} name
+ * @param {string | Blob} content
+ * @param {string} [type] the MIME type of text
+ */
 export function download(name, content, type) {
   const blob = content instanceof Blob ? content : new Blob([content], { type });
   const url = URL.createObjectURL(blob);
@@ -90,11 +97,14 @@ export function applyImport(app, text, fileName) {
 /**
  * The link "Copy link" offers for `snapshot` on the page at `pageUrl`: `{ link }`, or
  * `{ tooLong }` (the sentence to show) when it is longer than MAX_LINK_LENGTH.
+ * @param {any} snapshot
+ * @param {string} pageUrl
+ * @returns {{ link: string, tooLong?: undefined } | { tooLong: string, link?: undefined }}
  */
 export function linkToShare(snapshot, pageUrl) {
   const link = linkFor(snapshot, pageUrl);
   if (link.length <= MAX_LINK_LENGTH) return { link };
-  const count = (n) => n.toLocaleString('en-US');
+  const count = (/** @type {number} */ n) => n.toLocaleString('en-US');
   return {
     tooLong:
       `This setup makes a link of ${count(link.length)} characters, more than the ` +
@@ -106,6 +116,9 @@ export function linkToShare(snapshot, pageUrl) {
 /**
  * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
  * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
+ * @param {any} app
+ * @param {{ status: ReturnType<typeof createStatus>, location: Location, savingOff?: boolean,
+ *   extras?: HTMLElement[] }} options
  */
 export function createSharingToolbar(app, { status, location, savingOff = false, extras = [] }) {
   const linkField = h('input', {
@@ -126,6 +139,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
       exportSetup.focus();
       return;
     }
+    if (link === undefined) return;
     try {
       await navigator.clipboard.writeText(link);
       status.info(`Link copied (${link.length} characters). Anyone who opens it sees this setup.`);
@@ -145,6 +159,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   });
   // A trajectory too long to import as it is: the every-k-th-row import, behind a button.
   const offerButton = h('button', { type: 'button', id: 'import-offer', hidden: true });
+  /** @type {{ stride: number, count: number, accept: () => string } | null} */
   let offer = null;
   const withdrawOffer = () => {
     offer = null;
@@ -169,11 +184,12 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     try {
       status.info(await importFile(app, file));
     } catch (err) {
-      if (err?.name === 'ImportOffer') {
-        offer = err.offer;
-        offerButton.textContent = `Import every ${err.ordinal} row (${offer.count} keyframes)`;
+      if (err instanceof Error && err.name === 'ImportOffer') {
+        const asked = /** @type {import('./trajectoryImport.js').ImportOffer} */ (err);
+        offer = asked.offer;
+        offerButton.textContent = `Import every ${asked.ordinal} row (${offer.count} keyframes)`;
         offerButton.hidden = false;
-        status.error(err.message);
+        status.error(asked.message);
         return;
       }
       const text = messageOf(err);
@@ -185,8 +201,11 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   });
 
   const settings = () => readSettings(app);
-  const button = (label, onclick, extra = {}) =>
-    h('button', { type: 'button', onclick, ...extra }, label);
+  const button = (
+    /** @type {string} */ label,
+    /** @type {() => unknown} */ onclick,
+    /** @type {Record<string, string>} */ extra = {},
+  ) => h('button', { type: 'button', onclick, ...extra }, label);
   const exportSetup = button(
     'Export setup',
     () =>
@@ -217,7 +236,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     try {
       const { motionToGlb } = await import('./gltf.js');
       const glb = await motionToGlb(frames, { speed: app.speed, keyframes, closed, scheme });
-      download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([glb], { type: 'model/gltf-binary' })); // prettier-ignore
+      download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (glb)], { type: 'model/gltf-binary' })); // prettier-ignore
       status.info(`Saved the motion as glTF: ${frames.positions.length} frames at ${app.speed} keyframe intervals a second.`); // prettier-ignore
     } catch (err) {
       status.error(`The glTF file could not be made: ${messageOf(err)}`);
@@ -230,7 +249,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
       status.error('There is no sketch to capture yet.');
       return;
     }
-    canvas.toBlob((blob) => {
+    canvas.toBlob((/** @type {Blob | null} */ blob) => {
       if (!blob) status.error('The browser could not capture the sketch.');
       else {
         download(downloadName(settings(), 'sketch', 'png'), blob);
