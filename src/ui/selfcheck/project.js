@@ -95,7 +95,8 @@ export async function sideBySideCaptures(root = document) {
  *   getReport: () => CheckReport | null }} panel
  */
 export function createProjectDownloads(app, { getCode, getDiscussion, getReport }) {
-  const status = h('p', { class: 'self-check-project-status', role: 'status', 'aria-live': 'polite' }); // prettier-ignore
+  // A live region without the status role: the panel's own status line is its one `status`.
+  const status = h('p', { class: 'self-check-project-status', 'aria-live': 'polite' });
   const mine = h('button', { type: 'button', id: 'download-project', text: 'Download my project' }); // prettier-ignore
   const starter = h('button', { type: 'button', id: 'download-starter', text: 'Download the starter project' }); // prettier-ignore
 
