@@ -19,7 +19,7 @@ import { STUDENT_PROJECT_FILES } from '../project/files.js';
 const DISCUSSION = 'Direct R (eq. 6) averages the entries of R: the plane <shrinks> & shears.';
 
 /** Presses `name` and resolves to the downloaded file's name and bytes. */
-async function downloadZip(page, name) {
+async function downloadFile(page, name) {
   const [download] = await Promise.all([
     page.waitForEvent('download', { timeout: 60_000 }),
     page.getByRole('button', { name }).click(),
@@ -142,7 +142,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     await capture.click();
     await page.waitForFunction(() => document.querySelectorAll('#side-by-side figure').length === 2); // prettier-ignore
 
-    const zip = await downloadZip(page, 'Download my project');
+    const zip = await downloadFile(page, 'Download my project');
     expect(zip.name).toBe('interpolation.zip');
     const { dir, files } = await unzipTo(zip.bytes);
     folders.push(dir);
@@ -179,7 +179,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
 
   it('zips a starter that runs before any function is written', async () => {
     const { page } = opened;
-    const zip = await downloadZip(page, 'Download the starter project');
+    const zip = await downloadFile(page, 'Download the starter project');
     expect(zip.name).toBe('interpolation-starter.zip');
     console.log(`interpolation-starter.zip: ${zip.bytes.length} bytes`);
     const { dir, files } = await unzipTo(zip.bytes);
@@ -207,7 +207,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     const { page } = opened;
     await page.evaluate(() => window.app.setLevels(4));
     const before = await page.evaluate(() => window.app.keyframes);
-    const tum = await downloadZip(page, 'Export trajectory (TUM)');
+    const tum = await downloadFile(page, 'Export trajectory (TUM)');
     expect(tum.name).toMatch(/^pose-trajectory-.*\.txt$/);
     await page.evaluate(() => window.app.setKeyframes(window.app.keyframes.slice(0, 2)));
     await page.setInputFiles('#import-file', { name: tum.name, mimeType: 'text/plain', buffer: tum.bytes }); // prettier-ignore
@@ -244,7 +244,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   it('exports a .glb that the glTF Validator passes, with every dense frame', async () => {
     const { page } = opened;
     const frames = await page.evaluate(() => window.app.frames.positions.length);
-    const glb = await downloadZip(page, 'Export motion (glTF .glb)');
+    const glb = await downloadFile(page, 'Export motion (glTF .glb)');
     expect(glb.name).toMatch(/^pose-motion-.*\.glb$/);
     const report = await validator.validateBytes(new Uint8Array(glb.bytes));
     expect(report.issues.numErrors).toBe(0);
