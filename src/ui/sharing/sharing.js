@@ -1,6 +1,7 @@
 // The toolbar "Save and share": "Copy link", export/import of keyframes and setups, export of
-// the dense frames and "Save PNG". Bad input is reported in the status line and changes
-// nothing. Restoring and saving the setup is session.js.
+// the dense frames (also as a TUM or CSV trajectory and as glTF) and "Save PNG"; keyframes
+// import from a JSON file or a trajectory. Bad input is reported in the status line and
+// changes nothing. Restoring and saving the setup is session.js.
 import { MAX_FILE_BYTES } from '../../math/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
 import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
@@ -17,10 +18,12 @@ export function createStatus() {
   const element = h('div', { class: 'status', id: 'page-status' }, info, error);
   return {
     element,
+    /** @param {string} message */
     info(message) {
       error.textContent = '';
       info.textContent = message;
     },
+    /** @param {string} message */
     error(message) {
       info.textContent = '';
       error.textContent = message;
@@ -28,7 +31,12 @@ export function createStatus() {
   };
 }
 
-/** Offers `text` (or a Blob) as a download called `name`. */
+/**
+ * Offers `content` (text, or a Blob) as a download called `name`.
+ * @param {string} name
+ * @param {string | Blob} content
+ * @param {string} [type] the MIME type of text
+ */
 export function download(name, content, type) {
   const blob = content instanceof Blob ? content : new Blob([content], { type });
   const url = URL.createObjectURL(blob);
@@ -39,13 +47,42 @@ export function download(name, content, type) {
   setTimeout(() => URL.revokeObjectURL(url), 10_000);
 }
 
-/** Reads a chosen file as text, refusing files too large to be a setup. */
-async function readFileText(file) {
-  if (file.size > MAX_FILE_BYTES) refuse(MESSAGES.fileTooLarge(file.name, file.size));
+/**
+ * Reads a chosen file as text, refusing files larger than `most` bytes (default: too large
+ * to be a setup).
+ * @param {File} file
+ * @param {number} [most]
+ * @returns {Promise<string>}
+ */
+async function readFileText(file, most = MAX_FILE_BYTES) {
+  if (file.size > most) refuse(MESSAGES.fileTooLarge(file.name, file.size));
   return file.text();
 }
 
-/** Applies an imported file: keyframes replace the keyframes, a state file the whole setup. */
+/**
+ * Applies a chosen file: JSON (by its name, or its first character) as applyImport does, any
+ * other text as a TUM or CSV trajectory (trajectoryImport.js, loaded then). Resolves to what
+ * to say; rejects as they do.
+ * @param {any} app
+ * @param {File} file
+ * @returns {Promise<string>}
+ */
+async function importFile(app, file) {
+  if (/\.json$/i.test(file.name)) return applyImport(app, await readFileText(file), file.name);
+  const trajectories = await import('./trajectoryImport.js');
+  const text = await readFileText(file, trajectories.MAX_TRAJECTORY_FILE_BYTES);
+  if (/^\s*[[{]/.test(text)) return applyImport(app, text, file.name);
+  return trajectories.applyTrajectoryImport(app, text, file.name);
+}
+
+/**
+ * Applies an imported JSON file: keyframes replace the keyframes, a state file the whole
+ * setup. Returns what to say, or throws an InputError and changes nothing.
+ * @param {any} app
+ * @param {string} text
+ * @param {string} fileName
+ * @returns {string}
+ */
 export function applyImport(app, text, fileName) {
   const what = `The file “${fileName}”`;
   const parsed = parseImport(text, what);
@@ -60,11 +97,14 @@ export function applyImport(app, text, fileName) {
 /**
  * The link "Copy link" offers for `snapshot` on the page at `pageUrl`: `{ link }`, or
  * `{ tooLong }` (the sentence to show) when it is longer than MAX_LINK_LENGTH.
+ * @param {any} snapshot
+ * @param {string} pageUrl
+ * @returns {{ link: string, tooLong?: undefined } | { tooLong: string, link?: undefined }}
  */
 export function linkToShare(snapshot, pageUrl) {
   const link = linkFor(snapshot, pageUrl);
   if (link.length <= MAX_LINK_LENGTH) return { link };
-  const count = (n) => n.toLocaleString('en-US');
+  const count = (/** @type {number} */ n) => n.toLocaleString('en-US');
   return {
     tooLong:
       `This setup makes a link of ${count(link.length)} characters, more than the ` +
@@ -76,6 +116,9 @@ export function linkToShare(snapshot, pageUrl) {
 /**
  * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
  * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
+ * @param {any} app
+ * @param {{ status: ReturnType<typeof createStatus>, location: Location, savingOff?: boolean,
+ *   extras?: HTMLElement[] }} options
  */
 export function createSharingToolbar(app, { status, location, savingOff = false, extras = [] }) {
   const linkField = h('input', {
@@ -96,6 +139,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
       exportSetup.focus();
       return;
     }
+    if (link === undefined) return;
     try {
       await navigator.clipboard.writeText(link);
       status.info(`Link copied (${link.length} characters). Anyone who opens it sees this setup.`);
@@ -108,18 +152,46 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   const fileInput = h('input', {
     id: 'import-file',
     type: 'file',
-    accept: '.json,application/json',
+    accept: '.json,application/json,.txt,.tum,.csv,text/plain,text/csv',
     class: 'visually-hidden',
     tabindex: '-1',
     'aria-hidden': 'true',
   });
+  // A trajectory too long to import as it is: the every-k-th-row import, behind a button.
+  const offerButton = h('button', { type: 'button', id: 'import-offer', hidden: true });
+  /** @type {{ stride: number, count: number, accept: () => string } | null} */
+  let offer = null;
+  const withdrawOffer = () => {
+    offer = null;
+    offerButton.hidden = true;
+  };
+  offerButton.addEventListener('click', () => {
+    const accepted = offer;
+    withdrawOffer();
+    if (!accepted) return;
+    try {
+      status.info(accepted.accept());
+    } catch (err) {
+      status.error(`${messageOf(err)} Nothing was changed.`);
+    }
+  });
+
   fileInput.addEventListener('change', async () => {
     const file = fileInput.files?.[0];
     fileInput.value = '';
     if (!file) return;
+    withdrawOffer();
     try {
-      status.info(applyImport(app, await readFileText(file), file.name));
+      status.info(await importFile(app, file));
     } catch (err) {
+      if (err instanceof Error && err.name === 'ImportOffer') {
+        const asked = /** @type {import('./trajectoryImport.js').ImportOffer} */ (err);
+        offer = asked.offer;
+        offerButton.textContent = `Import every ${asked.ordinal} row (${offer.count} keyframes)`;
+        offerButton.hidden = false;
+        status.error(asked.message);
+        return;
+      }
       const text = messageOf(err);
       const named = text.includes(`“${file.name}”`)
         ? text
@@ -129,8 +201,11 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   });
 
   const settings = () => readSettings(app);
-  const button = (label, onclick, extra = {}) =>
-    h('button', { type: 'button', onclick, ...extra }, label);
+  const button = (
+    /** @type {string} */ label,
+    /** @type {() => unknown} */ onclick,
+    /** @type {Record<string, string>} */ extra = {},
+  ) => h('button', { type: 'button', onclick, ...extra }, label);
   const exportSetup = button(
     'Export setup',
     () =>
@@ -142,13 +217,39 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     { id: 'export-setup' },
   );
 
+  // The trajectory writers are loaded with the first export or trajectory import.
+  const exportTrajectory = async (/** @type {'tum' | 'csv'} */ format) => {
+    const frames = app.frames;
+    const s = settings();
+    const { framesToTum, framesToTrajectoryCsv } = await import('./trajectoryImport.js');
+    if (format === 'tum') {
+      download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
+    } else {
+      download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+    }
+  };
+
+  // The glTF writer (@gltf-transform/core) is loaded on the first press only.
+  const exportGlb = async () => {
+    const frames = app.frames;
+    const { keyframes, scheme, levels, closed } = settings();
+    try {
+      const { motionToGlb } = await import('./gltf.js');
+      const glb = await motionToGlb(frames, { speed: app.speed, keyframes, closed, scheme });
+      download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (glb)], { type: 'model/gltf-binary' })); // prettier-ignore
+      status.info(`Saved the motion as glTF: ${frames.positions.length} frames at ${app.speed} keyframe intervals a second.`); // prettier-ignore
+    } catch (err) {
+      status.error(`The glTF file could not be made: ${messageOf(err)}`);
+    }
+  };
+
   const savePng = () => {
     const canvas = app.canvas;
     if (!canvas) {
       status.error('There is no sketch to capture yet.');
       return;
     }
-    canvas.toBlob((blob) => {
+    canvas.toBlob((/** @type {Blob | null} */ blob) => {
       if (!blob) status.error('The browser could not capture the sketch.');
       else {
         download(downloadName(settings(), 'sketch', 'png'), blob);
@@ -207,9 +308,15 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
           ),
         { id: 'export-frames-json' },
       ),
+      button('Export trajectory (TUM)', () => exportTrajectory('tum'), { id: 'export-tum' }),
+      button('Export trajectory (CSV)', () => exportTrajectory('csv'), {
+        id: 'export-trajectory-csv',
+      }),
+      button('Export motion (glTF .glb)', exportGlb, { id: 'export-glb' }),
       button('Save PNG', savePng, { id: 'save-png' }),
       ...extras,
     ),
     status.element,
+    offerButton,
   );
 }
