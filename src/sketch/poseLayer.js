@@ -12,7 +12,7 @@ import { MODEL_SCALE } from './poseModel.js';
 export const KEYFRAME_COLOR = parseColor(LIGHT.keyframe);
 const HOVER_COLOR = parseColor(SKETCH.hovered);
 const SELECTED_COLOR = parseColor(SKETCH.selected);
-const OBJECT_COLOR = parseColor(SKETCH.object);
+export const OBJECT_COLOR = parseColor(SKETCH.object);
 
 /**
  * Grows `instances` to hold `count` instances; returns it or a new one.
