@@ -96,7 +96,10 @@ export function createColumnsFigure() {
   /** @type {string | null} */
   let drawnKey = null;
 
-  const side = () => radios.find((r) => r.input.checked)?.input.value ?? 'none';
+  const side = () =>
+    /** @type {'body' | 'world' | 'none'} */ (
+      radios.find((r) => r.input.checked)?.input.value ?? 'none'
+    );
 
   const draw = () => {
     const i = Math.min(chosen, keyframes.length - 1);

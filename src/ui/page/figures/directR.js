@@ -141,7 +141,7 @@ export function createDirectR() {
       list.dataset.levels = String(settings.levels);
       const M = f.frames.rotations[f.worstIndex];
       const Q = nearestRotation(M);
-      const ctx = canvas.getContext('2d');
+      const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
       ctx.clearRect(0, 0, canvas.width, canvas.height);
       const colours = {
         fg: cssColor('--fg'),

@@ -137,7 +137,8 @@ export function createInvariance(app) {
     table,
   );
 
-  const G = () => rotationG(axis.value, Number(angle.value));
+  const G = () =>
+    rotationG(/** @type {'x' | 'y' | 'z' | 'oblique'} */ (axis.value), Number(angle.value));
 
   const refresh = () => {
     const settings = readSettings(app);

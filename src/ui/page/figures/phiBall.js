@@ -106,6 +106,7 @@ export function createPhiBall() {
       ctx.stroke();
     }
     // Axes.
+    /** @type {[string, number[], string][]} */
     const axes = [
       ['x', [1, 0, 0], cssColor('--axis-x')],
       ['y', [0, 1, 0], cssColor('--axis-y')],
@@ -174,7 +175,7 @@ export function createPhiBall() {
   };
 
   const draw = () => {
-    const ctx = canvas.getContext('2d');
+    const ctx = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d'));
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, canvas.width, canvas.height);
     ctx.drawImage(layer, 0, 0);

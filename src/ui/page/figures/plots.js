@@ -201,10 +201,12 @@ export function createPlots() {
   };
 
   const resize = () => {
-    for (const [p, host] of [
+    /** @type {[ReturnType<typeof makePlot>, HTMLElement][]} */
+    const hosts = [
       [speed, speedHost],
       [detPlot, detHost],
-    ]) {
+    ];
+    for (const [p, host] of hosts) {
       const width = Math.max(240, Math.floor(host.clientWidth));
       p.plot.setSize({ width, height: Math.round(Math.min(240, Math.max(160, width * 0.5))) });
       placeCursor(p);
