@@ -73,6 +73,18 @@ import {
 } from './rules.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
+import {
+  AVERAGES,
+  INTERPOLATING,
+  PHI_SCHEMES,
+  RELATIVE_SCHEMES,
+  ruleOf,
+  RULES,
+  SCHEME_IDS,
+  schemeLabel,
+  schemeOf,
+  SCHEMES,
+} from './schemes.js';
 
 /**
  * @typedef {import('./types.js').Keyframe} Keyframe
@@ -82,50 +94,9 @@ import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '
  *   dense frames of densify (changed: the frame ranges a local update rewrote, see densifyUpdate)
  */
 
-/**
- * The schemes, in the order the page lists them, with their labels, the subdivision rule
- * and what it averages (φ as in the assignment, the entries of R, or relative rotations).
- */
-export const SCHEMES = Object.freeze([
-  { id: 'linear', label: 'Linear', rule: 'linear', averages: 'phi' },
-  { id: 'four-point', label: '4-point', rule: 'four-point', averages: 'phi' },
-  { id: 'direct-r', label: 'Direct R', rule: 'four-point', averages: 'entries' },
-  { id: 'slerp', label: 'SLERP', rule: 'linear', averages: 'relative' },
-  { id: 'log-exp', label: 'Log-exp 4-point', rule: 'four-point', averages: 'relative' },
-  { id: 'six-point', label: '6-point', rule: 'six-point', averages: 'phi' },
-  { id: 'log-exp-6', label: 'Log-exp 6-point', rule: 'six-point', averages: 'relative' },
-  { id: 'b-spline', label: 'B-spline', rule: 'b-spline', averages: 'relative' },
-]);
-
-/** The rules of SCHEMES, with their labels and what kind of rule they are. */
-export const SCHEME_RULES = Object.freeze([
-  { id: 'linear', label: 'Linear (C⁰)' },
-  { id: 'four-point', label: '4-point (C¹)' },
-  { id: 'six-point', label: '6-point (C²)' },
-  { id: 'b-spline', label: 'B-spline (C², approximating)' },
-]);
-
-/** What the rules of SCHEMES average, with labels. */
-export const SCHEME_AVERAGES = Object.freeze([
-  { id: 'phi', label: 'φ' },
-  { id: 'entries', label: 'entries of R' },
-  { id: 'relative', label: 'relative rotations' },
-]);
-
-/** The schemes that average φ itself (SCHEMES' `averages`), and so take the long way where φ does. */
-export const PHI_SCHEMES = Object.freeze(SCHEMES.filter((s) => s.averages === 'phi').map((s) => s.id)); // prettier-ignore
-
-/** The schemes that combine relative rotations, unchanged by where φ's branch lies. */
-export const RELATIVE_SCHEMES = Object.freeze(
-  SCHEMES.filter((s) => s.averages === 'relative').map((s) => s.id),
-);
-
-/** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */
-export const INTERPOLATING = Object.freeze(
-  SCHEMES.map((s) => s.id).filter((id) => id !== 'b-spline'),
-);
-
-const SCHEME_IDS = SCHEMES.map((s) => s.id);
+export { INTERPOLATING, PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES, schemeLabel };
+/** The rules and what they average, as the controls' table lists them (schemes.js). */
+export { AVERAGES as SCHEME_AVERAGES, RULES as SCHEME_RULES };
 
 /** The most subdivision levels and keyframes densify accepts (reasons in limits.js). */
 export { MAX_KEYFRAMES, MAX_LEVELS };
@@ -304,50 +275,23 @@ function grown(name, length) {
   return scratch[name];
 }
 
-/** The position steps of the schemes whose rule is not the 4-point family's. */
-const POSITION_STEP = {
+/** The steps of the rules on n vectors of `dim` numbers, keyed by rule (schemes.js). */
+const VECTOR_STEP = {
+  linear: subdivideFlat,
+  'four-point': subdivideFlat,
   'six-point': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
-  'log-exp-6': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
   'b-spline': (src, n, dim, _w, closed, out, lo, hi) => bSplineFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
 };
 
-/** The rules on φ of the φ-schemes, as steps on n vectors of 3 numbers. */
-const PHI_RULE = {
-  linear: subdivideFlat,
-  'four-point': subdivideFlat,
-  'six-point': POSITION_STEP['six-point'],
-};
-
-/** The rotation rules' steps on unit quaternions (rules.js). */
+/** The steps of the rules on unit quaternions (rules.js), keyed by rule: linear is SLERP. */
 const QUATERNION_STEP = {
-  slerp: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
-  'log-exp': (Q, A, n, w, closed, out, lo, hi) =>
+  linear: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
+  'four-point': (Q, A, n, w, closed, out, lo, hi) =>
     relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out, lo, hi),
-  'log-exp-6': (Q, A, n, _w, closed, out, lo, hi) =>
+  'six-point': (Q, A, n, _w, closed, out, lo, hi) =>
     relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out, lo, hi),
   'b-spline': (Q, A, n, _w, closed, out, lo, hi) =>
     bSplineQuaternionStep(Q, A, n, closed, out, lo, hi),
-};
-
-/**
- * How far a scheme's rotation rule reads on each side: the frames made from frame i (2i and
- * 2i + 1 of the next level) read frames i − r … i + 1 + r of a level (and, for the
- * relative-rotation rules, the intervals i − r … i + r), ends clamped, reflected or wrapped.
- * Linear and SLERP read i and i + 1 (subdivideFlat's linear midpoints read no more); the
- * 4-point rules i − 1 … i + 2, also at tension 0; the 6-point rules i − 2 … i + 3; the
- * B-spline i − 1 … i + 1 (its moved frame 2i) and i, i + 1 (its midpoint). The positions of
- * each scheme read as far as its rotations do. The tests check every scheme's local updates
- * against densify bit for bit.
- */
-const REACH = {
-  linear: 0,
-  'four-point': 1,
-  'direct-r': 1,
-  slerp: 0,
-  'log-exp': 1,
-  'six-point': 2,
-  'log-exp-6': 2,
-  'b-spline': 1,
 };
 
 /**
@@ -377,13 +321,15 @@ const rotScratch = new Float64Array(9);
  * levels live in shared scratch buffers and only the outputs are new.
  */
 function createLevels(scheme, levels, closed, w, n0, keep) {
-  const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
-  const rotationWeight = scheme === 'linear' ? 0 : w;
-  const reach = REACH[scheme];
+  const rule = ruleOf(scheme);
+  // The linear rule is the 4-point one at w = 0 (subdivideFlat); the others ignore w.
+  const ruleWeight = rule.id === 'linear' ? 0 : w;
+  const { reach } = rule;
   const counts = [n0];
   for (let level = 0; level < levels; level++) counts.push(subdividedCount(counts[level], closed));
   const count = counts[levels];
-  const kind = scheme === 'direct-r' ? 'entries' : PHI_RULE[scheme] ? 'phi' : 'quaternion';
+  const { averages } = /** @type {import('./schemes.js').Scheme} */ (schemeOf(scheme));
+  const kind = averages === 'entries' ? 'entries' : averages === 'phi' ? 'phi' : 'quaternion';
   // Level arrays: kept ones are allocated once; otherwise the inner levels alternate between
   // two scratch buffers and only the last (an output) is new.
   const level = (l, dim) => {
@@ -393,7 +339,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
   const rotDim = kind === 'entries' ? 9 : kind === 'phi' ? 3 : 4;
   // Per level, the φ-schemes' principal φ and the relative-rotation schemes' short arcs.
   const auxDim = kind === 'phi' ? 3 : 4;
-  const positionStep = POSITION_STEP[scheme] ?? subdivideFlat;
+  const step = VECTOR_STEP[rule.id];
   let keyRot = new Float64Array(n0 * 9);
   let rotOut = null;
   const pos = [level(0, 3)];
@@ -424,12 +370,12 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
 
   const runPositions = (range) =>
     runLevels(pos, 3, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) positionStep(pos[l], n, 3, positionWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(pos[l], n, 3, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
   const runEntries = (range) =>
     runLevels(rot, 9, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) subdivideFlat(rot[l], n, 9, rotationWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(rot[l], n, 9, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
   const runPhi = (range) =>
@@ -453,7 +399,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         }
       }
       for (const [lo, hi] of parts) {
-        PHI_RULE[scheme](principal, n, 3, rotationWeight, closed, next, lo, hi);
+        step(principal, n, 3, ruleWeight, closed, next, lo, hi);
         for (let i = lo; i <= hi; i++) {
           next[6 * i] = made[3 * i];
           next[6 * i + 1] = made[3 * i + 1];
@@ -471,7 +417,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         adjacentQuaternions(rot[l], n, closed, A, lo, hi);
       }
       for (const [lo, hi] of parts) {
-        QUATERNION_STEP[scheme](rot[l], A, n, rotationWeight, closed, next, lo, hi);
+        QUATERNION_STEP[rule.id](rot[l], A, n, ruleWeight, closed, next, lo, hi);
       }
     });
 
@@ -495,7 +441,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
     const stride = 2 ** levels;
     const out = kind === 'entries' ? rot[levels] : rotOut;
     for (let i = 0; i < n0; i++) {
-      if (scheme === 'b-spline' && (closed || (i > 0 && i < n0 - 1))) continue;
+      if (!rule.interpolating && (closed || (i > 0 && i < n0 - 1))) continue;
       if (!inRange(range, i * stride, count, closed)) continue;
       for (let k = 0; k < 9; k++) out[i * stride * 9 + k] = keyRot[i * 9 + k];
     }
@@ -572,7 +518,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
 
 /**
  * The frames i whose made frames (2i and 2i + 1 of the next level) can change when the frames
- * in `range` of a level of n change, for a rule of reach r (REACH); ALL, or a range in
+ * in `range` of a level of n change, for a rule of reach r (its `reach`, schemes.js); ALL, or a range in
  * unwrapped indices (taken mod n when closed), clamped to the level when open.
  */
 function spread(range, n, closed, reach) {

@@ -6,10 +6,13 @@
  * their R, as in path.js. The rule itself is the page's `subdivide`; only the conversions
  * are the student's.
  */
+import { SCHEMES } from '../math/schemes.js';
 import { subdivide } from '../math/subdivision.js';
 
 /** The schemes that can run on a student's phiToR and RTophi, with their subdivision rule. */
-export const STUDENT_SCHEMES = Object.freeze({ linear: 'linear', 'four-point': 'four-point' });
+export const STUDENT_SCHEMES = Object.freeze(
+  Object.fromEntries(SCHEMES.filter((s) => s.exercise?.conversions).map((s) => [s.id, s.rule])),
+);
 
 /**
  * Returns `{ positions, rotations }` of `keyframes` (`[{ position, rotation }]`, rotation a

@@ -29,7 +29,7 @@ const CHECK_IDS = new Set([
 ]);
 const STATUSES = new Set(['pass', 'fail', 'missing']);
 const ANCHORS = new Set(Object.values(SUBDIVIDE_ANCHORS));
-const PATH_SCHEMES = new Set(['linear', 'four-point', 'direct-r']);
+const PATH_SCHEMES = new Set(Object.values(SCHEME_OF));
 
 function fail(what) {
   throw new Error(`The self-check sent back a malformed answer (${what}).`);

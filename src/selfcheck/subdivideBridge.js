@@ -10,14 +10,11 @@
  * Frames on the page's side are `{ positions: Float64Array(3)[], rotations: Float64Array(9)[] }`,
  * rotations column-major (src/math/rotation.js).
  */
+import { EXERCISES } from '../math/schemes.js';
 import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
 
 /** The student's subdivide functions: their names, the page's scheme each one is, its rule. */
-export const SUBDIVIDE_VARIANTS = Object.freeze([
-  { fn: 'subdivide', scheme: 'four-point', label: '4-point rule on x and φ (eqs. 3–5)' },
-  { fn: 'subdivideLinear', scheme: 'linear', label: 'linear rule on x and φ (eqs. 1, 2)' },
-  { fn: 'subdivideDirect', scheme: 'direct-r', label: '4-point rule on the entries of R (eq. 6)' },
-]);
+export const SUBDIVIDE_VARIANTS = EXERCISES;
 
 /** Most frames a call may return, relative to the 2n + 1 it should (a runaway list stops here). */
 const EXTRA_FRAMES = 64;

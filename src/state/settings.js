@@ -1,18 +1,10 @@
 // The settings a user picks, with their allowed values (limits from src/math/limits.js).
 import { MAX_LEVELS, SPEED_RANGE } from '../math/limits.js';
+import { SCHEME_IDS } from '../math/schemes.js';
 import { MESSAGES, refuse } from './messages.js';
 
-/** Scheme ids, in the order the controls list them (see src/math/path.js). */
-export const SCHEME_IDS = [
-  'linear',
-  'four-point',
-  'direct-r',
-  'slerp',
-  'log-exp',
-  'six-point',
-  'log-exp-6',
-  'b-spline',
-];
+/** Scheme ids, in the order the controls list them (the registry, src/math/schemes.js). */
+export { SCHEME_IDS };
 /** The layers a user can show or hide. */
 export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
 export { MAX_LEVELS, SPEED_RANGE };

@@ -3,7 +3,7 @@
 // Derived data (the dense frames of the shown and compared schemes, other schemes' frames,
 // earlier passes, diagnostics) comes from derived.js, computed when the keyframes or a
 // setting change and read by the views; the playback clock is playback.js's.
-import { SCHEMES } from '../math/path.js';
+import { schemeLabel } from '../math/schemes.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
 import {
@@ -87,7 +87,7 @@ export function createStore({ preset = 'default' } = {}) {
       overlays.set(COMPARE_OVERLAY, {
         frames: computed.compareFrames,
         color: parseColor(COMPARE_COLOR),
-        label: `Compare: ${SCHEMES.find((x) => x.id === state.compare).label}`,
+        label: `Compare: ${schemeLabel(state.compare)}`,
         closed: state.closed,
       });
       overlaysVersion++;
