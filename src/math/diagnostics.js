@@ -17,6 +17,7 @@
  * turn of either keyframe can make the path go round the other way. Both functions flag
  * such intervals (`nearHalfTurns`, `nearHalfTurn`).
  */
+import { DEG2RAD } from './angles.js';
 import { singularValues } from './eigen.js';
 import {
   angleBetween,
@@ -32,7 +33,7 @@ import {
 const ROTATION_EPSILON = 1e-12;
 
 /** Keyframes turned by more than π minus this (5°) are flagged as nearly a half turn apart. */
-export const NEAR_HALF_TURN = (5 * Math.PI) / 180;
+export const NEAR_HALF_TURN = 5 * DEG2RAD;
 
 const sigma = new Float64Array(3);
 

@@ -14,6 +14,16 @@
  *   SLERP midpoint of q_0 and q_1 (q_0·q_1 ≥ 0): normalize(q_0 + q_1); the half of a short-arc
  *     relative rotation q (w ≥ 0): normalize([1 + w, v]), which has no cancellation at any
  *     angle up to pi (1 + w ≥ 1)
+ *
+ * Two differences from gl-matrix's `quat`, on purpose:
+ *   - the order is [w, x, y, z], scalar first (Shepperd's method and the assignment write
+ *     q = (w, v)); gl-matrix stores [x, y, z, w], so never pass these to `quat` functions;
+ *   - every function takes (array, offset) pairs, inputs first and `out, o` last, so that the
+ *     rules' hot loops work inside one flat Float64Array of a whole level and allocate
+ *     nothing. This is src/math's one documented exception to gl-matrix's `out`-first order:
+ *     the matrix and vector functions (rotation.js) take `out` last and optional.
+ * This module holds the one quaternion product (quatMultiply) and the one quaternion → matrix
+ * (quatToR) of the page; rotation.js's RFromQuaternion is its allocating form.
  */
 /** Below this angle quatExp takes cos(theta/2) and sin(theta/2)/theta from their series. */
 export const SERIES_ANGLE = 1 / 16;
@@ -36,6 +46,23 @@ export function quatMultiply(a, ao, b, bo, out, o) {
   out[o + 1] = aw * bx + ax * bw + ay * bz - az * by;
   out[o + 2] = aw * by - ax * bz + ay * bw + az * bx;
   out[o + 3] = aw * bz + ax * by - ay * bx + az * bw;
+  return out;
+}
+
+/**
+ * Writes conj(q) = [w, −x, −y, −z] (the inverse of a unit quaternion) into out[o … o + 3] and
+ * returns out; out may alias q.
+ * @param {Float64Array} q
+ * @param {number} qo
+ * @param {Float64Array} out
+ * @param {number} o
+ * @returns {Float64Array}
+ */
+export function quatConjugate(q, qo, out, o) {
+  out[o] = q[qo];
+  out[o + 1] = -q[qo + 1];
+  out[o + 2] = -q[qo + 2];
+  out[o + 3] = -q[qo + 3];
   return out;
 }
 
@@ -128,11 +155,12 @@ export function quatHalf(q, qo, out, o) {
 /**
  * Writes the rotation matrix (column-major) of the unit quaternion at q[qo …] into
  * out[o … o + 8] and returns out.
- * @param {Float64Array} q
+ * @template {Float64Array | number[]} T
+ * @param {ArrayLike<number>} q
  * @param {number} qo
- * @param {Float64Array} out
+ * @param {T} out
  * @param {number} o
- * @returns {Float64Array}
+ * @returns {T}
  */
 export function quatToR(q, qo, out, o) {
   const w = q[qo], x = q[qo + 1], y = q[qo + 2], z = q[qo + 3]; // prettier-ignore

@@ -3,6 +3,7 @@ import { mat3, vec3 } from 'gl-matrix';
 import { nearestRotationQuaternion } from './eigen.js';
 import { ROTATION_TOLERANCE } from './limits.js';
 import { polarFactor } from './polar.js';
+import { quatMultiply, quatToR } from './quaternion.js';
 
 /** @typedef {import('./types.js').Mat3} Mat3 @typedef {import('./types.js').Vec3} Vec3 */
 
@@ -10,7 +11,10 @@ import { polarFactor } from './polar.js';
  * Rotation matrices and rotation vectors.
  *
  * Layout: a matrix is 9 numbers in gl-matrix's mat3 order, column-major, R[col * 3 + row];
- * a vector is 3 numbers. Results are Float64Array unless an `out` is passed.
+ * a vector is 3 numbers. Results are Float64Array unless an `out` is passed: unlike
+ * gl-matrix, `out` comes last and is optional (a new Float64Array when left out), and the
+ * *Unchecked kernels take (array, offset) pairs as quaternion.js does. A matrix as people
+ * write it, 3 rows of 3, converts with fromRows and toRows (the one pair of the page).
  *
  * Notation of the assignment: phi = theta * u, theta = |phi| the angle, u the unit axis.
  *
@@ -498,16 +502,8 @@ export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
  * quaternionToPhiUnchecked, |phi| < 2pi and above pi when the product has w < 0.
  */
 export function logOfQuaternionProduct(a, ao, c, co, out, o = 0) {
-  const aw = a[ao], ax = a[ao + 1], ay = a[ao + 2], az = a[ao + 3]; // prettier-ignore
-  const cw = c[co], cx = c[co + 1], cy = c[co + 2], cz = c[co + 3]; // prettier-ignore
-  return quaternionToPhiUnchecked(
-    aw * cw - ax * cx - ay * cy - az * cz,
-    aw * cx + ax * cw + ay * cz - az * cy,
-    aw * cy - ax * cz + ay * cw + az * cx,
-    aw * cz + ax * cy - ay * cx + az * cw,
-    out,
-    o,
-  );
+  const q = quatMultiply(a, ao, c, co, scratchQ, 0);
+  return quaternionToPhiUnchecked(q[0], q[1], q[2], q[3], out, o);
 }
 
 /**
@@ -545,17 +541,7 @@ const scratchM = new Float64Array(9);
  * @returns {Mat3}
  */
 export function RFromQuaternion(q, out = new Float64Array(9)) {
-  const w = q[0], x = q[1], y = q[2], z = q[3]; // prettier-ignore
-  out[0] = 1 - 2 * (y * y + z * z);
-  out[1] = 2 * (x * y + w * z);
-  out[2] = 2 * (x * z - w * y);
-  out[3] = 2 * (x * y - w * z);
-  out[4] = 1 - 2 * (x * x + z * z);
-  out[5] = 2 * (y * z + w * x);
-  out[6] = 2 * (x * z + w * y);
-  out[7] = 2 * (y * z - w * x);
-  out[8] = 1 - 2 * (x * x + y * y);
-  return out;
+  return quatToR(q, 0, out, 0);
 }
 
 /**

@@ -45,7 +45,14 @@
  * ghosts (which continue uniform rotation), up to the open ends too.
  * The B-spline needs only adjacent arcs: below π a turn.
  */
-import { quatExp, quatHalf, quatMultiply, quatNormalize, quatShortRelative } from './quaternion.js';
+import {
+  quatConjugate,
+  quatExp,
+  quatHalf,
+  quatMultiply,
+  quatNormalize,
+  quatShortRelative,
+} from './quaternion.js';
 import { logScale, quaternionToPhiUnchecked } from './rotation.js';
 
 /** The 6-point weights on x(i−2) … x(i+3). */
@@ -189,31 +196,22 @@ export function adjacentQuaternions(Q, n, closed, A, lo = 0, hi = n - 1) {
   return m;
 }
 
-/** Writes a ⊗ conj(b) into out[o …] (out may alias a). */
-function multiplyConj(a, ao, b, bo, out, o) {
-  const aw = a[ao], ax = a[ao + 1], ay = a[ao + 2], az = a[ao + 3]; // prettier-ignore
-  const bw = b[bo], bx = -b[bo + 1], by = -b[bo + 2], bz = -b[bo + 3]; // prettier-ignore
-  out[o] = aw * bw - ax * bx - ay * by - az * bz;
-  out[o + 1] = aw * bx + ax * bw + ay * bz - az * by;
-  out[o + 2] = aw * by - ax * bz + ay * bw + az * bx;
-  out[o + 3] = aw * bz + ax * by - ay * bx + az * bw;
-}
-
 /**
  * Returns the quaternion of R_aᵀ R_j (a a real frame, j any), continued along the short arcs
  * between them; past an open end, R_j is the geodesic reflection of a real frame through the
  * end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The general case, for the intervals near open ends.
  */
 function continuedRelative(A, n, closed, a, j) {
+  const back = new Float64Array(4);
   if (!closed && (j < 0 || j > n - 1)) {
     const e = j < 0 ? 0 : n - 1;
     const q = continuedRelative(A, n, closed, a, e);
-    multiplyConj(q, 0, continuedRelative(A, n, closed, e, 2 * e - j), 0, q, 0);
-    return q;
+    const mirror = continuedRelative(A, n, closed, e, 2 * e - j);
+    return quatMultiply(q, 0, quatConjugate(mirror, 0, mirror, 0), 0, q, 0);
   }
   const q = Float64Array.of(1, 0, 0, 0);
   if (j > a) for (let k = a; k < j; k++) quatMultiply(q, 0, A, wrap(k, n) * 4, q, 0);
-  else for (let k = a - 1; k >= j; k--) multiplyConj(q, 0, A, wrap(k, n) * 4, q, 0);
+  else for (let k = a - 1; k >= j; k--) quatMultiply(q, 0, quatConjugate(A, wrap(k, n) * 4, back, 0), 0, q, 0); // prettier-ignore
   return q;
 }
 
@@ -316,35 +314,18 @@ export function relativeQuaternionStep(
   for (let i = lo; i <= last; i++) {
     quatHalf(A, i * 4, h, 0);
     if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
-      // Away from open ends: extend both arms by one adjacent arc a ring, in scalars.
-      const hw = h[0], hx = h[1], hy = h[2], hz = h[3]; // prettier-ignore
+      // Away from open ends: extend both arms by one adjacent arc a ring.
       let sx = 0, sy = 0, sz = 0; // prettier-ignore
-      let rw = hw, rx = hx, ry = hy, rz = hz; // prettier-ignore
-      let lw = hw, lx = -hx, ly = -hy, lz = -hz; // prettier-ignore
+      arm.set(h, 0);
+      quatConjugate(h, 0, arm, 4);
       for (let r = 1; r <= rings; r++) {
-        const b = wrapNear(i + r, n) * 4;
-        const bw = A[b], bx = A[b + 1], by = A[b + 2], bz = A[b + 3]; // prettier-ignore
-        const rw2 = rw * bw - rx * bx - ry * by - rz * bz;
-        const rx2 = rw * bx + rx * bw + ry * bz - rz * by;
-        const ry2 = rw * by - rx * bz + ry * bw + rz * bx;
-        rz = rw * bz + rx * by - ry * bx + rz * bw;
-        rw = rw2;
-        rx = rx2;
-        ry = ry2;
-        const c = wrapNear(i - r, n) * 4;
-        const cw = A[c], cx = -A[c + 1], cy = -A[c + 2], cz = -A[c + 3]; // prettier-ignore
-        const lw2 = lw * cw - lx * cx - ly * cy - lz * cz;
-        const lx2 = lw * cx + lx * cw + ly * cz - lz * cy;
-        const ly2 = lw * cy - lx * cz + ly * cw + lz * cx;
-        lz = lw * cz + lx * cy - ly * cx + lz * cw;
-        lw = lw2;
-        lx = lx2;
-        ly = ly2;
-        const kr = weights[1 - first + r] * logScale(rw, rx, ry, rz);
-        const kl = weights[-first - r] * logScale(lw, lx, ly, lz);
-        sx += kr * rx + kl * lx;
-        sy += kr * ry + kl * ly;
-        sz += kr * rz + kl * lz;
+        quatMultiply(arm, 0, A, wrapNear(i + r, n) * 4, arm, 0);
+        quatMultiply(arm, 4, quatConjugate(A, wrapNear(i - r, n) * 4, hConj, 0), 0, arm, 4);
+        const kr = weights[1 - first + r] * logScale(arm[0], arm[1], arm[2], arm[3]);
+        const kl = weights[-first - r] * logScale(arm[4], arm[5], arm[6], arm[7]);
+        sx += kr * arm[1] + kl * arm[5];
+        sy += kr * arm[2] + kl * arm[6];
+        sz += kr * arm[3] + kl * arm[7];
       }
       sum[0] = sx;
       sum[1] = sy;
@@ -353,10 +334,7 @@ export function relativeQuaternionStep(
       sum[0] = 0;
       sum[1] = 0;
       sum[2] = 0;
-      hConj[0] = h[0];
-      hConj[1] = -h[1];
-      hConj[2] = -h[2];
-      hConj[3] = -h[3];
+      quatConjugate(h, 0, hConj, 0);
       for (let r = 1; r <= rings; r++) {
         let right = i + 1 + r;
         let left = i - r;

@@ -8,6 +8,7 @@
  * shape or a NaN becomes a clear message instead of garbage further down. The values it reads
  * are plain data the engine wrote out (engine.js): arrays, numbers, StudentValues.
  */
+import { fromRows, toRows } from '../math/rotation.js';
 import { browserNote, kindOfThrown, StudentThrew, StudentValue } from './thrown.js';
 
 /** An error in what a student's function returned or threw, with the function's name. */
@@ -33,15 +34,6 @@ export const MAX_ERROR_TEXT = 300;
 export function clip(text, max = MAX_ERROR_TEXT) {
   const s = String(text);
   return s.length > max ? `${s.slice(0, max - 1)}…` : s;
-}
-
-/** Returns a fresh 3×3 array of rows, rows[i][j] = R(i, j), of a column-major mat3. */
-export function mat3ToRows(R) {
-  return [
-    [R[0], R[3], R[6]],
-    [R[1], R[4], R[7]],
-    [R[2], R[5], R[8]],
-  ];
 }
 
 /** Returns a short description of a value's shape for messages ("2 rows", "a number"). */
@@ -70,7 +62,6 @@ export function rowsToMat3(rows, fn = 'phiToR') {
       { fn, kind: 'shape' },
     );
   }
-  const out = new Float64Array(9);
   for (let i = 0; i < 3; i++) {
     const row = rows[i];
     if (!isArrayLike(row) || row.length !== 3) {
@@ -93,10 +84,9 @@ export function rowsToMat3(rows, fn = 'phiToR') {
       if (!Number.isFinite(v)) {
         throw new StudentCodeError(`${fn} returned R[${i}][${j}] = ${v}`, { fn, kind: 'nan' });
       }
-      out[j * 3 + i] = v;
     }
   }
-  return out;
+  return fromRows(rows);
 }
 
 /** Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one. */
@@ -186,7 +176,7 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
     },
     RToPhi(R) {
       onCall('RTophi', R);
-      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
+      return toPhi(callStudent(RTophi, 'RTophi', toRows(R)), 'RTophi');
     },
     /** phiToR of every φ of a list, in one trip into the engine when it can (compile.js). */
     phiToRAll(phis) {
@@ -199,7 +189,7 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
     RToPhiAll(Rs) {
       if (typeof RTophi.each !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
       if (Rs.length > 0) onCall('RTophi', Rs[0], Rs.length);
-      const inputs = Rs.map((R) => [mat3ToRows(R)]);
+      const inputs = Rs.map((R) => [toRows(R)]);
       return eachStudent(RTophi, 'RTophi', inputs).map((phi) => toPhi(phi, 'RTophi'));
     },
   };

@@ -4,7 +4,7 @@
  * the exact numbers. Matrices here are column-major mat3 (the bridge turns them into rows).
  */
 import { phiToR } from '../math/rotation.js';
-import { randomPhi, seededRandom } from './random.js';
+import { randomPhi, seededRandom } from '../math/random.js';
 import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../math/limits.js';
 
 /** Seed of the random rotations, fixed so that every run checks the same inputs. */

@@ -4,8 +4,8 @@
  * compared with the page's own functions (src/math/rotation.js). Each check gives one row:
  * pass or fail, the worst error, the input that produced it, and a hint when it fails.
  */
-import { identity, phiToR, RFromQuaternion, RToPhi } from '../math/rotation.js';
-import { clip, mat3ToRows, StudentCodeError } from './bridge.js';
+import { identity, phiToR, RFromQuaternion, RToPhi, toRows } from '../math/rotation.js';
+import { clip, StudentCodeError } from './bridge.js';
 import {
   beyondPiCases,
   halfTurnCases,
@@ -23,7 +23,7 @@ import {
   smallRotationError,
   vectorDistance,
 } from './measures.js';
-import { seededRandom } from './random.js';
+import { seededRandom } from '../math/random.js';
 
 /** Largest error a check accepts: absolute, or relative to θ for the small angles. */
 export const TOLERANCE = 1e-9;
@@ -218,7 +218,7 @@ function isWorse(error, than) {
 
 /** Returns an input as the student sees it: φ as 3 numbers, R as 3 rows. */
 export function reportable({ phi, R }) {
-  return phi ? { phi: Array.from(phi) } : { R: mat3ToRows(R) };
+  return phi ? { phi: Array.from(phi) } : { R: toRows(R) };
 }
 
 /** Runs every check and returns the rows, in order. */

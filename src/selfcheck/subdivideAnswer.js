@@ -9,6 +9,7 @@
 import { frameCount } from '../math/path.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
+import { isPlainObject } from '../state/objects.js';
 
 /** Most rows the subdivide checks can give (three functions, seven checks each). */
 export const MAX_ROWS = 24;
@@ -50,12 +51,6 @@ function number(value, what, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
   if (typeof value !== 'number' || Number.isNaN(value)) fail(what);
   return value;
-}
-
-function isPlainObject(value) {
-  return (
-    value !== null && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype
-  );
 }
 
 function finite(value, what) {

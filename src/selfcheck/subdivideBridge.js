@@ -11,7 +11,8 @@
  * rotations column-major (src/math/rotation.js).
  */
 import { EXERCISES } from '../math/schemes.js';
-import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
+import { toRows } from '../math/rotation.js';
+import { describeShape, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
 
 /** The student's subdivide functions: their names, the page's scheme each one is, its rule. */
 export const SUBDIVIDE_VARIANTS = EXERCISES;
@@ -122,7 +123,7 @@ function inputChange(given, positions, rotations) {
 export function wrapStudentSubdivide(fn, name) {
   return (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
-    const rotations = frames.rotations.map((R) => mat3ToRows(R));
+    const rotations = frames.rotations.map((R) => toRows(R));
     const given = {
       positions: positions.map((p) => p.slice()),
       rotations: rotations.map((rows) => rows.map((row) => row.slice())),

@@ -17,8 +17,8 @@
  *   lines (linear) / cubics (4-point)  the rule reproduces straight lines / cubics
  * subdivideDirect's rotations are graded by averages-r alone; its positions by the others.
  */
-import { multiply, phiToR } from '../math/rotation.js';
-import { mat3ToRows, StudentCodeError } from './bridge.js';
+import { multiply, phiToR, toRows } from '../math/rotation.js';
+import { StudentCodeError } from './bridge.js';
 import { TOLERANCE } from './checks.js';
 import { matrixDistance, vectorDistance } from './measures.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
@@ -120,8 +120,8 @@ function rotationDetail(label, frame, yours, rule) {
     label,
     frame,
     quantity: 'rotation',
-    yours: mat3ToRows(yours),
-    rule: mat3ToRows(rule),
+    yours: toRows(yours),
+    rule: toRows(rule),
   });
 }
 

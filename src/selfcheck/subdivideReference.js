@@ -13,7 +13,7 @@
 import { phiToR } from '../math/rotation.js';
 import { FOUR_POINT_TENSION, subdivideFlat } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
-import { randomPhi, seededRandom } from './random.js';
+import { randomPhi, seededRandom } from '../math/random.js';
 
 /** The weight w of each variant's rule (subdivision.js): [positions, rotations]. */
 const WEIGHTS = Object.freeze({

@@ -13,12 +13,11 @@ import { MAX_TEXT_LENGTH } from '../math/limits.js';
 import { validateKeyframes } from './keyframes.js';
 import { MESSAGES, quote, refuse } from './messages.js';
 import { validateSnapshot } from './snapshot.js';
+import { isPlainObject } from './objects.js';
 
 export const FORMAT_VERSION = 1;
 export const STATE_FORMAT = 'pose-interpolation/state';
 export const KEYFRAMES_FORMAT = 'pose-interpolation/keyframes';
-
-const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /** Checks the envelope's format name and version; `what` names the input ("The link"). */
 function checkEnvelope(data, format, what) {

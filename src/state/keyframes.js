@@ -7,7 +7,8 @@ import {
   POSITION_LIMIT,
   ROTATION_TOLERANCE,
 } from '../math/limits.js';
-import { det, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
+import { DEG2RAD, RAD2DEG } from '../math/angles.js';
+import { det, fromRows, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
 import { MESSAGES, refuse } from './messages.js';
 
 export { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED, POSITION_LIMIT };
@@ -74,7 +75,7 @@ function validateRotation(rotation, what) {
   let R = rotation;
   if (Array.isArray(R) && R.length === 3 && R.every(isList)) {
     const rows = R.map((row, r) => checkNumbers(row, 3, `${what}: row ${r + 1} of the rotation`));
-    R = [0, 1, 2].flatMap((c) => rows.map((row) => row[c]));
+    R = fromRows(rows);
   }
   R = checkNumbers(R, 9, `${what}: the rotation`);
   const d = det(R);
@@ -134,7 +135,7 @@ export function toAxisAngleDegrees(R) {
   const phi = RToPhi(Array.from(R));
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   if (theta === 0) return { axis: [0, 0, 1], angle: 0 };
-  return { axis: [phi[0] / theta, phi[1] / theta, phi[2] / theta], angle: (theta * 180) / Math.PI };
+  return { axis: [phi[0] / theta, phi[1] / theta, phi[2] / theta], angle: theta * RAD2DEG };
 }
 
 /**
@@ -148,6 +149,6 @@ export function fromAxisAngleDegrees(axis, angle) {
   if (typeof angle !== 'number' || !Number.isFinite(angle)) refuse(MESSAGES.angleNotNumber());
   const length = Math.hypot(axis[0], axis[1], axis[2]);
   if (length < 1e-9) refuse(MESSAGES.axisZero());
-  const s = (angle * Math.PI) / 180 / length;
+  const s = (angle * DEG2RAD) / length;
   return Array.from(phiToR([axis[0] * s, axis[1] * s, axis[2] * s]));
 }

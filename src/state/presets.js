@@ -1,5 +1,6 @@
 // Keyframe sets chosen to show what each scheme does. The world is z-up; the object's nose is
 // its x axis (red), its left wing y (green), its top z (blue).
+import { DEG2RAD } from '../math/angles.js';
 import { multiply } from '../math/rotation.js';
 import { fromAxisAngleDegrees } from './keyframes.js';
 
@@ -88,7 +89,7 @@ export const PRESETS = [
     closed: true,
     keyframes: () =>
       Array.from({ length: 6 }, (_, k) => {
-        const a = (k * 60 * Math.PI) / 180;
+        const a = k * 60 * DEG2RAD;
         return pose(
           [3 * Math.cos(a), 3 * Math.sin(a), 1 + 0.5 * Math.sin(2 * a)],
           [Z, k * 60 + 90],

@@ -3,6 +3,7 @@
 // console: the same mistake gets the same message wherever it is caught.
 import { validateKeyframes } from './keyframes.js';
 import { MESSAGES, refuse } from './messages.js';
+import { isPlainObject } from './objects.js';
 import {
   validateBoolean,
   validateLayer,
@@ -20,8 +21,6 @@ import {
 
 /** Format version written into every snapshot. */
 export const SNAPSHOT_VERSION = 1;
-
-const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
  * Checks a snapshot and returns a clean copy, or throws an InputError saying what is wrong.

@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { phiToR, toRows } from '../../src/math/rotation.js';
 import {
-  mat3ToRows,
   rowsToMat3,
   StudentCodeError,
   studentError,
@@ -12,24 +11,13 @@ import { Interrupted, StudentThrew } from '../../src/selfcheck/thrown.js';
 
 const R = phiToR([0.3, -0.4, 1.2]);
 
-describe('mat3ToRows', () => {
-  it('puts entry (i, j) of the column-major matrix at rows[i][j]', () => {
-    expect(mat3ToRows(R)).toEqual(toRows(R));
-    expect(mat3ToRows([0, 1, 2, 3, 4, 5, 6, 7, 8])).toEqual([
-      [0, 3, 6],
-      [1, 4, 7],
-      [2, 5, 8],
-    ]);
-  });
-});
-
 describe('rowsToMat3', () => {
-  it('is the inverse of mat3ToRows', () => {
-    expect(Array.from(rowsToMat3(mat3ToRows(R)))).toEqual(Array.from(R));
+  it('is the inverse of toRows', () => {
+    expect(Array.from(rowsToMat3(toRows(R)))).toEqual(Array.from(R));
   });
 
   it('accepts rows that are typed arrays', () => {
-    const rows = mat3ToRows(R).map((row) => Float64Array.from(row));
+    const rows = toRows(R).map((row) => Float64Array.from(row));
     expect(Array.from(rowsToMat3(rows))).toEqual(Array.from(R));
   });
 

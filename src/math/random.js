@@ -1,9 +1,14 @@
 /**
- * A small seeded random generator, so that the self-check's "random" rotations are the same
- * on every run and a failure can be reproduced from the input shown.
+ * The page's one seeded random generator (mulberry32) and the random rotations drawn with it,
+ * so that the self-check's "random" rotations and the write-up's random sets are the same on
+ * every run, and a failure can be reproduced from the input shown.
  */
 
-/** Returns a function that yields uniform numbers in [0, 1) from the 32-bit seed (mulberry32). */
+/**
+ * Returns a function that yields uniform numbers in [0, 1) from the 32-bit seed (mulberry32).
+ * @param {number} seed
+ * @returns {() => number}
+ */
 export function seededRandom(seed) {
   let a = seed >>> 0;
   return () => {
@@ -15,7 +20,11 @@ export function seededRandom(seed) {
   };
 }
 
-/** Returns a uniformly distributed unit 3-vector drawn with `random`. */
+/**
+ * Returns a uniformly distributed unit 3-vector drawn with `random`.
+ * @param {() => number} random
+ * @returns {number[]}
+ */
 export function randomAxis(random) {
   for (;;) {
     const x = 2 * random() - 1;
@@ -27,7 +36,13 @@ export function randomAxis(random) {
   }
 }
 
-/** Returns a rotation vector with a uniform axis and an angle uniform in [minAngle, maxAngle). */
+/**
+ * Returns a rotation vector with a uniform axis and an angle uniform in [minAngle, maxAngle).
+ * @param {() => number} random
+ * @param {number} minAngle
+ * @param {number} maxAngle
+ * @returns {number[]}
+ */
 export function randomPhi(random, minAngle, maxAngle) {
   const u = randomAxis(random);
   const theta = minAngle + (maxAngle - minAngle) * random();
