@@ -45,8 +45,10 @@ export const ROTATION_TOLERANCE = 1e-6;
 
 /**
  * Range of the 4-point tension w, weights (−w, ½ + w, ½ + w, −w): w = 0 is linear; the limit
- * curves are C¹ for 0 < w < (√5 − 1)/8 (Dyn, Levin & Gregory 1987), and stop being smooth
- * above it. The assignment's w = 1/16 lies well inside.
+ * curves are C¹ for 0 < w < (√5 − 1)/8 (Dyn, Levin & Gregory 1987). That bound is sufficient
+ * only, the one the proof gives: the difference scheme's contraction reaches 1 near w ≈ 0.1927,
+ * so the curves stay C¹ a little beyond it. The page stops at the proven bound; the
+ * assignment's w = 1/16 lies well inside.
  */
 export const TENSION_RANGE = Object.freeze([0, (Math.sqrt(5) - 1) / 8]);
 
@@ -62,13 +64,6 @@ export const MAX_TEXT_LENGTH = 200_000;
 
 /** Largest file read from disk, in bytes (UTF-8 may take up to 4 bytes a character). */
 export const MAX_FILE_BYTES = 4 * MAX_TEXT_LENGTH;
-
-/**
- * Longest text of a setting kept in a snapshot besides the known ones, and most entries of a
- * list or an object there: room for any setting the page has, none for a payload.
- */
-export const MAX_SETTING_LENGTH = 200;
-export const MAX_SETTING_ENTRIES = 100;
 
 /** Undo steps kept: a long session of edits, at a few kB each. */
 export const UNDO_LIMIT = 200;

@@ -5,8 +5,9 @@
  *     − 25 x(i+2) + 3 x(i+3)) / 256; the inputs stay. It reproduces polynomials up to degree 5
  *     (the weights are the values at 1/2 of the quintic through the six points), and its limit
  *     is C²: its refinement mask a(z) = (1 + z)⁶ b(z) / z⁵ has the factor (1 + z)⁶, and the
- *     difference scheme of b(z)·2³ contracts, so third divided differences stay bounded
- *     (Dyn, Gregory & Levin 1987; Weissman 1989).
+ *     scheme of the second divided differences converges (Dyn, Gregory & Levin 1987; Weissman
+ *     1989), which is what C² needs. The third divided differences do not stay bounded: they
+ *     grow by about 1.125 a level (tests/math/rules.test.js measures it).
  *   cubic B-spline (approximating, Lane–Riesenfeld): new even x'(2i) = (x(i−1) + 6 x(i) +
  *     x(i+1)) / 8, new odd x'(2i+1) = (x(i) + x(i+1)) / 2. Mask (1 + z)⁴ / 8: C², every new
  *     point a convex combination of old ones (no overshoot), but the keyframes move.

@@ -18,6 +18,7 @@
  * subdivideDirect's rotations are graded by averages-r alone; its positions by the others.
  */
 import { multiply, phiToR, toRows } from '../math/rotation.js';
+import { ruleOf } from '../math/schemes.js';
 import { StudentCodeError } from './bridge.js';
 import { TOLERANCE } from './checks.js';
 import { matrixDistance, vectorDistance } from './measures.js';
@@ -286,7 +287,11 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
         break;
       }
       const result = run.value;
-      const phiHint = direct || level === 1 ? 'levels' : 'levels-phi';
+      // Re-deriving φ matters only where a rule can average φ past π: the linear rule's
+      // midpoints stay in the ball |φ| ≤ π (RTophi gives them back, to 1e-13°), so there a
+      // wrong later level is never the kept φ of 'levels-phi'.
+      const keptPhi = !direct && level > 1 && ruleOf(scheme).id !== 'linear';
+      const phiHint = keptPhi ? 'levels-phi' : 'levels';
       compareKept(levels, label, frames, result);
       compareInserted(levels, label, result, reference.value, insertedIndices(m, 'inner'), {
         rotations: !direct,

@@ -18,13 +18,7 @@ import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
-import {
-  MAX_LEVELS,
-  validateBoolean,
-  validateLayer,
-  validateLevels,
-  validateScheme,
-} from './settings.js';
+import { validateBoolean, validateLayer, validateLevels, validateScheme } from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -620,5 +614,3 @@ export function createStore({ preset = 'default' } = {}) {
   apply({});
   return store;
 }
-
-export { MAX_LEVELS };

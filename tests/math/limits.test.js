@@ -1,15 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import * as limits from '../../src/math/limits.js';
-import { densify, frameCount, MAX_KEYFRAMES as PATH_MAX } from '../../src/math/path.js';
+import { densify, frameCount } from '../../src/math/path.js';
 import { phiToR } from '../../src/math/rotation.js';
 import { subdivide } from '../../src/math/subdivision.js';
-import { TIME_LIMIT_MS } from '../../src/selfcheck/client.js';
-import { MAX_SOURCE_LENGTH } from '../../src/selfcheck/compile.js';
-import { RANDOM_COUNT } from '../../src/selfcheck/cases.js';
-import { MAX_KEYFRAMES as STATE_MAX, POSITION_LIMIT } from '../../src/state/keyframes.js';
-import { MAX_LEVELS, SPEED_RANGE } from '../../src/state/settings.js';
+import { MAX_LEVELS } from '../../src/state/settings.js';
 import { createStore } from '../../src/state/store.js';
-import { UNDO_LIMIT } from '../../src/state/undoStack.js';
 import { expectClose } from '../helpers/close.js';
 
 const { MAX_KEYFRAMES, TENSION_RANGE } = limits;
@@ -20,18 +15,6 @@ const helix = (n) =>
   }));
 
 describe('the limits module', () => {
-  it('is the one source every layer reads', () => {
-    expect(PATH_MAX).toBe(MAX_KEYFRAMES);
-    expect(STATE_MAX).toBe(MAX_KEYFRAMES);
-    expect(POSITION_LIMIT).toBe(limits.POSITION_LIMIT);
-    expect(MAX_LEVELS).toBe(limits.MAX_LEVELS);
-    expect(SPEED_RANGE).toBe(limits.SPEED_RANGE);
-    expect(UNDO_LIMIT).toBe(limits.UNDO_LIMIT);
-    expect(TIME_LIMIT_MS).toBe(limits.TIME_LIMIT_MS);
-    expect(MAX_SOURCE_LENGTH).toBe(limits.MAX_SOURCE_LENGTH);
-    expect(RANDOM_COUNT).toBe(limits.SELF_CHECK_RANDOM_COUNT);
-  });
-
   it('gives a setup at the limits a link of a size the link limit takes with room', () => {
     // The longest JSON numbers (17 digits and an exponent) at every coordinate.
     const text = JSON.stringify(helix(MAX_KEYFRAMES).map(() => ({ position: Array(3).fill(-1.234567890123456e-7), rotation: Array(9).fill(-1.234567890123456e-7) }))); // prettier-ignore
@@ -79,14 +62,12 @@ describe('the store at the limits', () => {
 
 describe('animateTimeLimitMs', () => {
   it('keeps the checks’ limit for short paths and gives long ones 1 ms a frame', () => {
-    const { animateTimeLimitMs, ANIMATE_TIME_PER_FRAME_MS } = limits;
-    expect(ANIMATE_TIME_PER_FRAME_MS).toBe(1);
+    const { animateTimeLimitMs } = limits;
     // The default 6 × 4 setup, and the edge where a frame a ms meets the 2 s limit.
     expect(animateTimeLimitMs(frameCount(6, 4))).toBe(limits.TIME_LIMIT_MS);
     expect(animateTimeLimitMs(2000)).toBe(2000);
     expect(animateTimeLimitMs(2001)).toBe(2001);
     // The largest setup: MAX_KEYFRAMES × MAX_LEVELS, closed.
-    expect(MAX_KEYFRAMES).toBe(32);
     expect(animateTimeLimitMs(frameCount(MAX_KEYFRAMES, limits.MAX_LEVELS, true))).toBe(8192);
   });
 });

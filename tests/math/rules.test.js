@@ -57,6 +57,32 @@ describe('sixPointFlat', () => {
       1e-13,
     );
   });
+
+  it('makes second divided differences converge (C²) while the third grow by 9/8 a level', () => {
+    // The limit of a delta is the rule's basic function: C² but not C³.
+    let x = Float64Array.from([0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0]);
+    const second = [];
+    const third = [];
+    for (let level = 1; level <= 12; level++) {
+      const n = x.length;
+      x = sixPointFlat(x, n, 1, true, new Float64Array(2 * n));
+      const h = 2 ** level;
+      let d2 = 0;
+      let d3 = 0;
+      for (let i = 0; i < 2 * n; i++) {
+        const [a, b, c, d] = [0, 1, 2, 3].map((k) => x[(i + k) % (2 * n)]);
+        d2 = Math.max(d2, Math.abs(c - 2 * b + a) * h ** 2);
+        d3 = Math.max(d3, Math.abs(d - 3 * c + 3 * b - a) * h ** 3);
+      }
+      second.push(d2);
+      third.push(d3);
+    }
+    // Each level's change of the second differences is about half the one before.
+    const steps = second.slice(1).map((v, k) => v - second[k]);
+    expect(steps.at(-1)).toBeLessThan(0.6 * steps.at(-2));
+    expect(steps.at(-1)).toBeLessThan(0.01);
+    expectClose(third.at(-1) / third.at(-2), 1.125, 2e-3);
+  });
 });
 
 describe('densify with six-point', () => {

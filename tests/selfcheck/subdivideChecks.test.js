@@ -15,6 +15,7 @@ import {
   SUBDIVIDE_FIXED_N,
   SUBDIVIDE_IN_PLACE,
   SUBDIVIDE_LINEAR,
+  SUBDIVIDE_LINEAR_FIXED_PHI,
   SUBDIVIDE_LINEAR_PHI_KEPT,
   SUBDIVIDE_ONE_TOO_MANY,
   SUBDIVIDE_PAST_END,
@@ -221,6 +222,15 @@ describe('runSubdivideChecks on broken implementations', () => {
     expect(failing(rows)).toEqual(['subdivideLinear:levels']);
     expect(rows['subdivideLinear:levels'].worst.label).toMatch(/every rotation turned by 0\.4 rad/);
     expect(rows['subdivideLinear:levels'].hint.text).toMatch(/RTophi\(R\) again/);
+  });
+
+  it('gives the linear rule’s later levels the levels hint, never the kept-φ one', () => {
+    // The linear rule keeps φ in the ball, so a kept φ cannot explain a wrong level 2.
+    const rows = rowsOf(CORRECT + SUBDIVIDE_LINEAR_FIXED_PHI);
+    const levels = rows['subdivideLinear:levels'];
+    expect(levels.status).toBe('fail');
+    expect(levels.worst.quantity).toBe('rotation');
+    expect(levels.hint).toEqual(subdivideHint('levels'));
   });
 
   it('fails only “averages R” for a subdivideDirect that averages φ, saying its frames are rotations', () => {

@@ -139,5 +139,12 @@ export const SUBDIVIDE_PHI_KEPT = keepingPhi(SUBDIVIDE, 'subdivide');
 /** The linear subdivide, keeping φ between passes. */
 export const SUBDIVIDE_LINEAR_PHI_KEPT = keepingPhi(SUBDIVIDE_LINEAR, 'subdivideLinear');
 
+/** The linear subdivide reading φ(min(i + 1, 3)): right for four keyframes, wrong past them. */
+export const SUBDIVIDE_LINEAR_FIXED_PHI = replaced(
+  SUBDIVIDE_LINEAR,
+  'mid(phis[i], phis[i + 1])',
+  'mid(phis[i], phis[Math.min(i + 1, 3)])',
+);
+
 /** subdivideDirect written as the 4-point rule on φ: its frames are rotations. */
 export const SUBDIVIDE_DIRECT_AS_PHI = replaced(SUBDIVIDE, 'function subdivide(', 'function subdivideDirect('); // prettier-ignore
