@@ -298,7 +298,7 @@ const QUATERNION_STEP = {
  * Below this |φ| a frame's φ is its own principal logarithm: log(exp(φ)) = φ to rounding,
  * far from the half turn where RToPhi would wrap it or flip its sign.
  */
-const PRINCIPAL_PHI = Math.PI - 1e-6;
+export const PRINCIPAL_PHI = Math.PI - 1e-6;
 
 const rotScratch = new Float64Array(9);
 

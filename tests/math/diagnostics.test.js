@@ -138,7 +138,14 @@ describe('nearHalfTurns', () => {
       [2, 2, 3],
     ]);
     expectClose(d.nearHalfTurns[0].angle, 176 * deg, 1e-13);
-    expect(NEAR_HALF_TURN).toBeCloseTo(5 * deg, 15);
+  });
+
+  it('flags a turn of 175° + ε and not one of 175° − ε (π − NEAR_HALF_TURN)', () => {
+    const edge = Math.PI - NEAR_HALF_TURN;
+    expectClose(edge, 175 * deg, 1e-15);
+    const turn = (theta) => [phiToR([0, 0, 0]), phiToR([0, 0, theta])];
+    expect(keyframeDetours(turn(edge + 1e-9))[0].nearHalfTurn).toBe(true);
+    expect(keyframeDetours(turn(edge - 1e-9))[0].nearHalfTurn).toBe(false);
   });
 
   it('flags the closing interval of a closed path', () => {

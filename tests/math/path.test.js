@@ -1,7 +1,15 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
-import { densify, frameCount, INTERPOLATING, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import {
+  densify,
+  frameCount,
+  INTERPOLATING,
+  MAX_KEYFRAMES,
+  PHI_SCHEMES,
+  PRINCIPAL_PHI,
+  SCHEMES,
+} from '../../src/math/path.js';
 import { densifyBaseline } from '../../bench/baseline.js';
 import {
   angleBetween,
@@ -491,6 +499,32 @@ describe('densify, carrying φ and quaternions from level to level', () => {
           const gap = fastPathGap(chainOf(6, turn), scheme, 4, closed);
           expect(gap, `${name}, closed = ${closed}`).toBeLessThanOrEqual(1e-12);
         }
+      }
+    },
+  );
+
+  it.each(PHI_SCHEMES)(
+    'agrees with the matrix steps where a made φ is just below PRINCIPAL_PHI, just above it and past π, %s',
+    (scheme) => {
+      // The next level reads a made φ as it is below PRINCIPAL_PHI, and through its matrix above
+      // (past π, that is the φ on the other side). Keyframes about z at angles c, a, a, c put
+      // |φ| = target at frame 3 of the first level: (18a − 2c)/16 with the 4-point weights,
+      // (294a − 38c)/256 with the 6-point ones (its ghosts are 2c − a); the linear rule's
+      // midpoints never pass π, so it gets two keyframes just either side of the target.
+      const a = Math.PI - 1e-4;
+      const targets = [PRINCIPAL_PHI - 1e-9, PRINCIPAL_PHI + 1e-9, Math.PI + 1e-7];
+      for (const target of scheme === 'linear' ? targets.slice(0, 2) : targets) {
+        const angles =
+          scheme === 'linear'
+            ? [0, target - 1e-7, target + 1e-7] // midpoints of |φ| ≤ π stay below π
+            : scheme === 'four-point'
+              ? [9 * a - 8 * target, a, a, 9 * a - 8 * target]
+              : [(294 * a - 256 * target) / 38, a, a, (294 * a - 256 * target) / 38];
+        const keyframes = angles.map((t, k) => ({ position: [k, 0, 0], rotation: phiToR([0, 0, t]) })); // prettier-ignore
+        const R = densify(keyframes, { scheme, levels: 1 }).rotations[3];
+        const made = target <= Math.PI ? target : 2 * Math.PI - target;
+        expectClose(angleBetween(phiToR([0, 0, 0]), R), made, 1e-12);
+        expect(fastPathGap(keyframes, scheme, 3, false), `|φ| = ${target}`).toBeLessThanOrEqual(1e-12); // prettier-ignore
       }
     },
   );

@@ -2,7 +2,13 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { nearestRotationQuaternion } from '../../src/math/eigen.js';
 import { polarFactor } from '../../src/math/polar.js';
-import { fromRows, multiply, phiToR, RFromQuaternion } from '../../src/math/rotation.js';
+import {
+  fromRows,
+  multiply,
+  nearestRotation,
+  phiToR,
+  RFromQuaternion,
+} from '../../src/math/rotation.js';
 import { maxAbsDiff } from '../helpers/close.js';
 import { rotationVector } from '../helpers/rotations.js';
 
@@ -39,5 +45,17 @@ describe('polarFactor', () => {
     const out = new Float64Array(9);
     expect(polarFactor(fromRows([[-1, 0, 0], [0, 1, 0], [0, 0, 1]]), out)).toBe(false); // prettier-ignore
     expect(polarFactor(fromRows([[1, 0, 0], [0, 1, 0], [0, 0, 0]]), out)).toBe(false); // prettier-ignore
+  });
+
+  it('takes a nearly singular matrix just above its cut-off and declines one just below', () => {
+    // diag(1, 1, s): det = s against 1e-10 ‖M‖³, so the cut-off is s ≈ 1e-10 · 2^1.5.
+    const cut = 1e-10 * 2 ** 1.5;
+    const out = new Float64Array(9);
+    expect(polarFactor(fromRows([[1, 0, 0], [0, 1, 0], [0, 0, 1.01 * cut]]), out)).toBe(true); // prettier-ignore
+    expect(maxAbsDiff(out, [1, 0, 0, 0, 1, 0, 0, 0, 1])).toBeLessThan(1e-14);
+    expect(polarFactor(fromRows([[1, 0, 0], [0, 1, 0], [0, 0, 0.99 * cut]]), out)).toBe(false); // prettier-ignore
+    // Below it nearestRotation still finds the identity, by the eigenvector method.
+    const M = fromRows([[1, 0, 0], [0, 1, 0], [0, 0, 0.99 * cut]]); // prettier-ignore
+    expect(maxAbsDiff(nearestRotation(M), [1, 0, 0, 0, 1, 0, 0, 0, 1])).toBeLessThan(1e-14);
   });
 });

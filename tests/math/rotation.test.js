@@ -17,6 +17,7 @@ import {
   logScale,
   quaternionToPhiUnchecked,
   SERIES_HALF_TAN,
+  SMALL_ANGLE,
   RFromQuaternion,
   RToPhi,
   toRows,
@@ -57,6 +58,35 @@ describe('phiToR', () => {
 
   it('gives the identity, with no NaN, for phi = 0', () => {
     expect(Array.from(phiToR([0, 0, 0]))).toEqual(Array.from(identity()));
+  });
+
+  it.each([1e-162, 1e-300, 5e-324])(
+    'is exact at theta = %s, where (1 − cos θ)/θ² would be 0/0 = NaN',
+    (theta) => {
+      // R = I + θ[u]× to rounding: θ² is far below one ulp of 1.
+      expect(Array.from(phiToR([0, 0, theta]))).toEqual([1, theta, 0, -theta, 1, 0, 0, 0, 1]);
+      expect(Array.from(phiToR([theta, 0, 0]))).toEqual([1, 0, 0, 0, 1, theta, 0, -theta, 1]);
+      const R = phiToR([theta, -theta, theta]);
+      expect(Array.from(R)).toEqual([1, theta, theta, -theta, 1, theta, -theta, -theta, 1]);
+    },
+  );
+
+  it('agrees with the series to the last digits on both sides of SMALL_ANGLE', () => {
+    // The reference: A, B and cos θ from their series to θ⁶, exact to 1e-30 at θ = 1e-4.
+    const reference = (phi) => {
+      const t2 = phi[0] ** 2 + phi[1] ** 2 + phi[2] ** 2;
+      const A = 1 - (t2 / 6) * (1 - (t2 / 20) * (1 - t2 / 42));
+      const B = 0.5 - (t2 / 24) * (1 - (t2 / 30) * (1 - t2 / 56));
+      const K = hat(phi);
+      const K2 = multiply(K, K);
+      return identity().map((v, k) => v + A * K[k] + B * K2[k]);
+    };
+    const u = [2, -3, 6].map((c) => c / 7);
+    for (const scale of [1 - 1e-9, 1 - 1e-15, 1, 1 + 1e-15, 1 + 1e-9]) {
+      const phi = u.map((c) => c * SMALL_ANGLE * scale);
+      expect(maxAbsDiff(phiToR(phi), reference(phi)), `θ = SMALL_ANGLE · ${scale}`).toBeLessThan(4e-16); // prettier-ignore
+      expect(orthogonalityError(phiToR(phi))).toBeLessThan(1e-15);
+    }
   });
 
   it.each(EDGE_CASES)('matches the quaternion formula at %s', (_name, theta, axis) => {
