@@ -52,15 +52,9 @@
  * are returned as views into two flat Float64Arrays (`positionData`, 3 numbers a frame;
  * `rotationData`, 9 a frame).
  */
-import { InputError } from './errors.js';
+import { InputError, MATH_MESSAGES } from './errors.js';
 import { quatNormalize, quatToR } from './quaternion.js';
-import {
-  assertRotation,
-  assertVector3,
-  phiToRUnchecked,
-  RToPhiUnchecked,
-  scaledQuaternionOfR,
-} from './rotation.js';
+import { phiToRUnchecked, RToPhiUnchecked, scaledQuaternionOfR } from './rotation.js';
 import {
   adjacentQuaternions,
   bSplineFlat,
@@ -80,10 +74,10 @@ import {
   RELATIVE_SCHEMES,
   ruleOf,
   RULES,
-  SCHEME_IDS,
   schemeLabel,
   schemeOf,
   SCHEMES,
+  validateScheme,
 } from './schemes.js';
 
 /**
@@ -98,9 +92,6 @@ export { INTERPOLATING, PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES, schemeLabel };
 /** The rules and what they average, as the controls' table lists them (schemes.js). */
 export { AVERAGES as SCHEME_AVERAGES, RULES as SCHEME_RULES };
 
-/** The most subdivision levels and keyframes densify accepts (reasons in limits.js). */
-export { MAX_KEYFRAMES, MAX_LEVELS };
-
 /**
  * Returns the number of frames `levels` steps make of n keyframes.
  * @param {number} n
@@ -113,53 +104,49 @@ export function frameCount(n, levels, closed = false) {
 }
 
 /**
- * Throws a clear Error unless `keyframes` is a valid list; returns it.
- * @param {*} keyframes any value
+ * Throws an InputError unless a path of `count` keyframes (closed or not) is allowed: the one
+ * check of the count, for densify and the state alike.
+ * @param {number} count
+ * @param {boolean} [closed]
+ */
+export function validateKeyframeCount(count, closed = false) {
+  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+  if (count < least) throw new InputError(MATH_MESSAGES.tooFewKeyframes(least, count, closed));
+  if (count > MAX_KEYFRAMES) {
+    throw new InputError(MATH_MESSAGES.tooManyKeyframes(count, MAX_KEYFRAMES));
+  }
+}
+
+/**
+ * Throws an InputError unless `keyframes` is a list of an allowed length; returns it. The
+ * keyframes themselves are not checked here: densify takes them as state/keyframes.js's
+ * validateKeyframes returns them (finite positions, rotation matrices), the one check of a
+ * keyframe, which calls this one for the list.
+ * @param {unknown} keyframes any value
  * @param {{ closed?: boolean }} [options]
  * @returns {Keyframe[]}
  */
-export function validateKeyframes(keyframes, { closed = false } = {}) {
-  if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
-  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
-  if (keyframes.length < least) {
-    throw new InputError(
-      `at least ${least} keyframes are needed${closed ? ' for a closed path' : ''}, got ${keyframes.length}`,
-    );
-  }
-  if (keyframes.length > MAX_KEYFRAMES) {
-    throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are allowed, got ${keyframes.length}`);
-  }
-  keyframes.forEach((k, i) => {
-    if (k == null || typeof k !== 'object')
-      throw new TypeError(`keyframe ${i + 1} is not an object`);
-    assertVector3(k.position, `keyframe ${i + 1}: position`);
-    assertRotation(k.rotation, `keyframe ${i + 1}: rotation`);
-  });
+export function validateKeyframeList(keyframes, { closed = false } = {}) {
+  if (!Array.isArray(keyframes)) throw new InputError(MATH_MESSAGES.keyframesNotList());
+  validateKeyframeCount(keyframes.length, closed);
   return keyframes;
 }
 
 /**
- * Throws a clear RangeError unless `levels` is an integer in [0, MAX_LEVELS].
- * @param {*} levels any value
+ * Throws an InputError unless `levels` is an integer in [0, MAX_LEVELS]; returns it.
+ * @param {unknown} levels any value
  * @returns {number}
  */
 export function validateLevels(levels) {
-  if (!Number.isInteger(levels) || levels < 0 || levels > MAX_LEVELS) {
-    throw new InputError(`levels must be a whole number from 0 to ${MAX_LEVELS}, got ${levels}`);
+  if (
+    typeof levels !== 'number' ||
+    !Number.isInteger(levels) ||
+    levels < 0 ||
+    levels > MAX_LEVELS
+  ) {
+    throw new InputError(MATH_MESSAGES.levels(MAX_LEVELS));
   }
   return levels;
-}
-
-/**
- * Throws a clear RangeError unless `scheme` is one of SCHEMES' ids.
- * @param {*} scheme any value
- * @returns {string}
- */
-export function validateScheme(scheme) {
-  if (!SCHEME_IDS.includes(scheme)) {
-    throw new InputError(`unknown scheme "${scheme}"; expected one of ${SCHEME_IDS.join(', ')}`);
-  }
-  return scheme;
 }
 
 /**
@@ -177,7 +164,7 @@ export function validateScheme(scheme) {
 export function densify(keyframes, { scheme, levels, tension, closed = false, keep = false } = {}) {
   validateScheme(scheme);
   validateLevels(levels);
-  validateKeyframes(keyframes, { closed });
+  validateKeyframeList(keyframes, { closed });
   const w = validateTension(tension);
   const n0 = keyframes.length;
   const path = createLevels(scheme, levels, closed, w, n0, keep);
@@ -208,7 +195,7 @@ export function densifyUpdate(
   const path = kept.get(previous);
   if (!path || scheme !== path.scheme || levels !== path.levels || closed !== path.closed) return null; // prettier-ignore
   if (validateTension(tension) !== path.w || keyframes?.length !== path.n0) return null;
-  validateKeyframes(keyframes, { closed });
+  validateKeyframeList(keyframes, { closed });
   let index = -1;
   for (let i = 0; i < path.n0; i++) {
     if (path.holdsPosition(i, keyframes[i]) && path.holdsRotation(i, keyframes[i])) continue;

@@ -11,6 +11,7 @@
  *   'relative' relative rotations from the SLERP midpoint (rules.js), unchanged by φ's branch.
  * Colours are the palette's business (src/styles), by scheme id.
  */
+import { InputError, MATH_MESSAGES } from './errors.js';
 
 /**
  * @typedef {'linear' | 'four-point' | 'six-point' | 'b-spline'} RuleId
@@ -147,6 +148,20 @@ export function schemeOf(id) {
  */
 export function schemeLabel(id) {
   return schemeOf(id)?.label ?? id;
+}
+
+/**
+ * Throws an InputError unless `id` is a scheme id; returns it. `what` names it in the message
+ * ('scheme' or 'comparison scheme').
+ * @param {unknown} id any value
+ * @param {string} [what]
+ * @returns {string}
+ */
+export function validateScheme(id, what = 'scheme') {
+  if (typeof id !== 'string' || !SCHEME_IDS.includes(id)) {
+    throw new InputError(MATH_MESSAGES.unknownScheme(what, id, SCHEME_IDS));
+  }
+  return id;
 }
 
 /**

@@ -5,13 +5,10 @@
  */
 import { phiToR } from '../math/rotation.js';
 import { randomPhi, seededRandom } from '../math/random.js';
-import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../math/limits.js';
+import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../state/limits.js';
 
 /** Seed of the random rotations, fixed so that every run checks the same inputs. */
 export const RANDOM_SEED = 2605;
-
-/** Random rotations of the round trips and the orthogonality check (src/math/limits.js). */
-export { RANDOM_COUNT };
 
 /** Axes the edge cases turn about: the coordinate axes and oblique ones. */
 export const AXES = Object.freeze([

@@ -11,7 +11,6 @@ import {
   halfTurnCases,
   knownCases,
   nearPiCases,
-  RANDOM_COUNT,
   randomPhis,
   smallAngleCases,
 } from './cases.js';
@@ -24,6 +23,7 @@ import {
   vectorDistance,
 } from './measures.js';
 import { seededRandom } from '../math/random.js';
+import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../state/limits.js';
 
 /** Largest error a check accepts: absolute, or relative to θ for the small angles. */
 export const TOLERANCE = 1e-9;

@@ -6,10 +6,7 @@
  * a message in the panel.
  */
 import { readAnswer } from './protocol.js';
-import { TIME_LIMIT_MS } from '../math/limits.js';
-
-/** How long a student's code may run, in ms (the reason is in src/math/limits.js). */
-export { TIME_LIMIT_MS };
+import { TIME_LIMIT_MS } from '../state/limits.js';
 
 /** How long the worker itself may take to start (loading its module), in ms. */
 export const START_LIMIT_MS = 15000;

@@ -5,7 +5,7 @@
  */
 import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
-import { MAX_SOURCE_LENGTH } from '../math/limits.js';
+import { MAX_SOURCE_LENGTH } from '../state/limits.js';
 import { browserNote, kindOfThrown, StudentThrew } from './thrown.js';
 
 /** The functions a student's code must define, by the assignment's names. */
@@ -17,9 +17,6 @@ export const OPTIONAL_FUNCTIONS = Object.freeze([
   'subdivideLinear',
   'subdivideDirect',
 ]);
-
-/** Longest code accepted, in characters (the reason is in src/math/limits.js). */
-export { MAX_SOURCE_LENGTH };
 
 const NAMES = [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS];
 

@@ -26,7 +26,7 @@ import {
   STUDENT_ENGINE_MEMORY,
   STUDENT_MEMORY_LIMIT,
   STUDENT_STACK_SIZE,
-} from '../math/limits.js';
+} from '../state/limits.js';
 import { Interrupted, sourceLineOf, STUDENT_FILE, StudentThrew, StudentValue } from './thrown.js';
 
 /** Longest text of a thrown value kept, in characters. */

@@ -9,7 +9,7 @@
 //     where `state` is what app.getSnapshot() returns (docs/ARCHITECTURE.md).
 //   keyframes file: { format: 'pose-interpolation/keyframes', version: 1,
 //                     rotationLayout: 'column-major', keyframes: [{ position, rotation }] }
-import { MAX_TEXT_LENGTH } from '../math/limits.js';
+import { MAX_TEXT_LENGTH } from './limits.js';
 import { validateKeyframes } from './keyframes.js';
 import { MESSAGES, quote, refuse } from './messages.js';
 import { validateSnapshot } from './snapshot.js';

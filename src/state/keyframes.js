@@ -1,17 +1,11 @@
 // Keyframes as the state holds them: { position: [x, y, z], rotation: R } with R a mat3
 // (9 numbers, column-major). Validation, copying and the axis–angle form the panel shows.
-import {
-  MAX_KEYFRAMES,
-  MIN_KEYFRAMES,
-  MIN_KEYFRAMES_CLOSED,
-  POSITION_LIMIT,
-  ROTATION_TOLERANCE,
-} from '../math/limits.js';
 import { DEG2RAD, RAD2DEG } from '../math/angles.js';
+import { ROTATION_TOLERANCE } from '../math/limits.js';
+import { validateKeyframeList } from '../math/path.js';
 import { det, fromRows, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
+import { POSITION_LIMIT } from './limits.js';
 import { MESSAGES, refuse } from './messages.js';
-
-export { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED, POSITION_LIMIT };
 
 /**
  * @typedef {import('../math/types.js').Keyframe} Keyframe
@@ -104,20 +98,14 @@ export function validateKeyframe(kf, what = 'The keyframe') {
   return { position, rotation };
 }
 
-/** Throws an InputError unless a path of `count` keyframes (closed or not) is allowed. */
-export function validateKeyframeCount(count, closed = false) {
-  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
-  if (count < least) refuse(MESSAGES.tooFewKeyframes(least, count, closed));
-  if (count > MAX_KEYFRAMES) refuse(MESSAGES.tooManyKeyframes(count, MAX_KEYFRAMES));
-}
-
 /**
  * Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws an
- * InputError. `closed` asks for the closed path's minimum.
+ * InputError. `closed` asks for the closed path's minimum. The list and its length are the
+ * math's check (validateKeyframeList of src/math/path.js); every keyframe is checked only here,
+ * and densify trusts what this returns.
  */
 export function validateKeyframes(list, { closed = false } = {}) {
-  if (!Array.isArray(list)) refuse(MESSAGES.keyframesNotList());
-  validateKeyframeCount(list.length, closed);
+  validateKeyframeList(list, { closed });
   // A sparse list (`[, kf]`, `new Array(3)`): map would skip its holes and keep them.
   for (let i = 0; i < list.length; i++) {
     if (!(i in list)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));

@@ -3,7 +3,7 @@
 // fragment is never sent to the server: a long setup cannot make the request too long for
 // it (nginx and Apache refuse request lines over 8 KiB), and no setup ends in its logs.
 // Links made before it carry the setup in the query (`?state=…`): they are still read.
-import { MAX_TEXT_LENGTH } from '../math/limits.js';
+import { MAX_TEXT_LENGTH } from './limits.js';
 import { parseState, serializeState } from './formats.js';
 import { refuse } from './messages.js';
 

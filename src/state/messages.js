@@ -3,9 +3,9 @@
 // message is a whole sentence, in words a person uses (never an internal name), and the same
 // mistake gets the same sentence wherever it is caught, because every layer builds it here.
 
-import { asSentence, InputError } from '../math/errors.js';
+import { asSentence, InputError, listWords, MATH_MESSAGES, quote } from '../math/errors.js';
 
-export { asSentence, InputError };
+export { asSentence, InputError, listWords, quote };
 
 /**
  * Throws an InputError with `message`.
@@ -22,20 +22,9 @@ export function messageOf(err) {
   return asSentence(err?.message ?? String(err));
 }
 
-/** `a, b, c and d`. */
-export function listWords(words) {
-  const w = words.map(String);
-  return w.length < 2 ? w.join('') : `${w.slice(0, -1).join(', ')} and ${w.at(-1)}`;
-}
-
-/** A value from outside, quoted and cut short, safe to put in a message (shown as text). */
-export function quote(value, max = 40) {
-  const s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
-  return `“${s.length > max ? `${s.slice(0, max)}…` : s}”`;
-}
-
-/** The sentences themselves, one per kind of mistake. */
+/** The sentences themselves, one per kind of mistake (the math's own among them). */
 export const MESSAGES = Object.freeze({
+  ...MATH_MESSAGES,
   notAList: (what, length) => `${what} must be a list of ${length} numbers.`,
   wrongLength: (what, length, got) => `${what} must have ${length} numbers, not ${got}.`,
   notANumber: (what, entry) => `${what}, entry ${entry}, is not a number.`,
@@ -48,14 +37,8 @@ export const MESSAGES = Object.freeze({
   notRotation: (what, d, e) =>
     `${what}: the matrix is not a rotation (det R = ${d.toPrecision(6)}, ` +
     `‖RᵀR − I‖ = ${e.toExponential(2)}; a rotation has det 1 and RᵀR = I).`,
-  keyframesNotList: () => 'The keyframes must be a list.',
   keyframeMissing: (what) =>
     `${what} is missing: the list has an empty place there (as in [, keyframe]).`,
-  tooFewKeyframes: (least, got, closed) =>
-    closed
-      ? `A closed path needs at least ${least} keyframes, not ${got}.`
-      : `At least ${least} keyframes are needed, not ${got}.`,
-  tooManyKeyframes: (got, most) => `Too many keyframes: ${got}; the page takes at most ${most}.`,
   cannotDelete: (least, closed) =>
     `A${closed ? ' closed' : 'n open'} path needs at least ${least} keyframes, so none was deleted.`,
   cannotInsert: (most) => `The page takes at most ${most} keyframes, so none was added.`,
@@ -63,9 +46,6 @@ export const MESSAGES = Object.freeze({
   setupNotObject: () => 'The setup must be an object of settings.',
   setupVersion: (got, known) =>
     `The setup has version ${quote(got, 20)}, which this page does not read (it reads version ${known}).`,
-  unknownScheme: (what, value, ids) =>
-    `Unknown ${what} ${quote(value)}; known schemes: ${listWords(ids)}.`,
-  levels: (most) => `The subdivision levels must be a whole number from 0 to ${most}.`,
   trueOrFalse: (name) => `The setting “${name}” must be true or false.`,
   viewNotObject: () => 'The setting “view” must give each layer as true (shown) or false (hidden).',
   unknownLayer: (value, layers) =>
@@ -73,8 +53,6 @@ export const MESSAGES = Object.freeze({
   layerOnOff: (layer) => `The layer “${layer}” must be shown (true) or hidden (false).`,
   speed: (/** @type {readonly number[]} */ [low, high]) =>
     `The speed must be a number from ${low} to ${high} keyframe intervals a second.`,
-  tension: ([low, high]) =>
-    `The tension must be a number from ${low} to ${high.toFixed(3)} (the assignment uses 1/16).`,
   axisNotNumbers: () => 'The axis must be three finite numbers.',
   axisZero: () => 'The axis must not be zero.',
   angleNotNumber: () => 'The angle must be a finite number of degrees.',

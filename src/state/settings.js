@@ -1,27 +1,12 @@
-// The settings a user picks, with their allowed values (limits from src/math/limits.js).
-import { MAX_LEVELS, SPEED_RANGE } from '../math/limits.js';
-import { SCHEME_IDS } from '../math/schemes.js';
+// The settings a user picks, with their allowed values (the page's limits in limits.js). The
+// scheme and the levels are checked by the math's own validators, validateScheme
+// (src/math/schemes.js) and validateLevels (src/math/path.js), the one check of each, which
+// densify calls too.
+import { SPEED_RANGE } from './limits.js';
 import { MESSAGES, refuse } from './messages.js';
 
-/** Scheme ids, in the order the controls list them (the registry, src/math/schemes.js). */
-export { SCHEME_IDS };
 /** The layers a user can show or hide. */
 export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
-export { MAX_LEVELS, SPEED_RANGE };
-
-/** Throws an InputError unless `id` is a scheme id; `what` is 'scheme' or 'comparison scheme'. */
-export function validateScheme(id, what = 'scheme') {
-  if (!SCHEME_IDS.includes(id)) refuse(MESSAGES.unknownScheme(what, id, SCHEME_IDS));
-  return id;
-}
-
-/** Throws an InputError unless `n` is an integer from 0 to MAX_LEVELS; returns it. */
-export function validateLevels(n) {
-  if (typeof n !== 'number' || !Number.isInteger(n) || n < 0 || n > MAX_LEVELS) {
-    refuse(MESSAGES.levels(MAX_LEVELS));
-  }
-  return n;
-}
 
 /** Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it. */
 export function validateSpeed(speed) {

@@ -4,13 +4,9 @@
 import { validateKeyframes } from './keyframes.js';
 import { MESSAGES, refuse } from './messages.js';
 import { isPlainObject } from './objects.js';
-import {
-  validateBoolean,
-  validateLayer,
-  validateLevels,
-  validateScheme,
-  validateSpeed,
-} from './settings.js';
+import { validateLevels } from '../math/path.js';
+import { validateScheme } from '../math/schemes.js';
+import { validateBoolean, validateLayer, validateSpeed } from './settings.js';
 
 /**
  * What the user set, as saved and shared (docs/ARCHITECTURE.md).

@@ -6,19 +6,15 @@
 import { schemeLabel } from '../math/schemes.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
-import {
-  copyKeyframes,
-  MIN_KEYFRAMES,
-  MIN_KEYFRAMES_CLOSED,
-  MAX_KEYFRAMES,
-  validateKeyframes,
-  validateKeyframe,
-} from './keyframes.js';
+import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
+import { copyKeyframes, validateKeyframes, validateKeyframe } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
-import { validateBoolean, validateLayer, validateLevels, validateScheme } from './settings.js';
+import { validateKeyframeCount, validateLevels } from '../math/path.js';
+import { validateScheme } from '../math/schemes.js';
+import { validateBoolean, validateLayer } from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -359,9 +355,7 @@ export function createStore({ preset = 'default' } = {}) {
     setClosed(closed) {
       validateBoolean(closed, 'closed');
       if (closed === state.closed) return;
-      if (closed && state.keyframes.length < MIN_KEYFRAMES_CLOSED) {
-        refuse(MESSAGES.tooFewKeyframes(MIN_KEYFRAMES_CLOSED, state.keyframes.length, true));
-      }
+      if (closed) validateKeyframeCount(state.keyframes.length, true);
       commitKeyframes(state.keyframes, { closed });
     },
     /**

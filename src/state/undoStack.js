@@ -1,10 +1,7 @@
 // A bounded undo/redo history of whole values (here: the keyframe list and the closed flag,
 // and for a loaded snapshot its settings too). Each entry is the value *before* an edit; undo
 // swaps it with the current value.
-import { UNDO_LIMIT } from '../math/limits.js';
-
-/** Most steps kept, the oldest dropped first (the reason is in src/math/limits.js). */
-export { UNDO_LIMIT };
+import { UNDO_LIMIT } from './limits.js';
 
 /**
  * Creates an empty history. `record(before)` is called before every edit with the value the

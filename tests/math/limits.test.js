@@ -1,13 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import * as limits from '../../src/math/limits.js';
+import * as pageLimits from '../../src/state/limits.js';
 import { densify, frameCount } from '../../src/math/path.js';
 import { phiToR } from '../../src/math/rotation.js';
 import { subdivide } from '../../src/math/subdivision.js';
-import { MAX_LEVELS } from '../../src/state/settings.js';
 import { createStore } from '../../src/state/store.js';
 import { expectClose } from '../helpers/close.js';
 
-const { MAX_KEYFRAMES, TENSION_RANGE } = limits;
+const { MAX_KEYFRAMES, MAX_LEVELS, TENSION_RANGE } = limits;
 const helix = (n) =>
   Array.from({ length: n }, (_, k) => ({
     position: [Math.cos(k), Math.sin(k), k / n],
@@ -18,7 +18,7 @@ describe('the limits module', () => {
   it('gives a setup at the limits a link of a size the link limit takes with room', () => {
     // The longest JSON numbers (17 digits and an exponent) at every coordinate.
     const text = JSON.stringify(helix(MAX_KEYFRAMES).map(() => ({ position: Array(3).fill(-1.234567890123456e-7), rotation: Array(9).fill(-1.234567890123456e-7) }))); // prettier-ignore
-    expect(text.length * 2).toBeLessThan(limits.MAX_TEXT_LENGTH);
+    expect(text.length * 2).toBeLessThan(pageLimits.MAX_TEXT_LENGTH);
   });
 });
 
@@ -62,9 +62,9 @@ describe('the store at the limits', () => {
 
 describe('animateTimeLimitMs', () => {
   it('keeps the checks’ limit for short paths and gives long ones 1 ms a frame', () => {
-    const { animateTimeLimitMs } = limits;
+    const { animateTimeLimitMs } = pageLimits;
     // The default 6 × 4 setup, and the edge where a frame a ms meets the 2 s limit.
-    expect(animateTimeLimitMs(frameCount(6, 4))).toBe(limits.TIME_LIMIT_MS);
+    expect(animateTimeLimitMs(frameCount(6, 4))).toBe(pageLimits.TIME_LIMIT_MS);
     expect(animateTimeLimitMs(2000)).toBe(2000);
     expect(animateTimeLimitMs(2001)).toBe(2001);
     // The largest setup: MAX_KEYFRAMES × MAX_LEVELS, closed.

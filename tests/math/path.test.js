@@ -5,12 +5,12 @@ import {
   densify,
   frameCount,
   INTERPOLATING,
-  MAX_KEYFRAMES,
   PHI_SCHEMES,
   PRINCIPAL_PHI,
   SCHEMES,
 } from '../../src/math/path.js';
 import { densifyBaseline } from '../../bench/baseline.js';
+import { MAX_KEYFRAMES } from '../../src/math/limits.js';
 import {
   angleBetween,
   det,
@@ -211,32 +211,23 @@ describe('densify', () => {
     expect(angleBetween(midS, phiToR([0, 0, Math.PI]))).toBeLessThan(1e-14);
   });
 
-  it('refuses bad input with a clear message', () => {
+  // A keyframe itself (finite position, rotation matrix) is the state's one check
+  // (tests/state/keyframes.test.js); densify takes the keyframes it returns.
+  it('refuses a bad list, scheme, level or tension with the page’s sentence', () => {
     const one = [LARGE_TURNS[0]];
     expect(() => densify(one, { scheme: 'linear', levels: 1 })).toThrow(
-      /at least 2 keyframes are needed, got 1/i,
+      'At least 2 keyframes are needed, not 1.',
     );
     expect(() =>
       densify(LARGE_TURNS.slice(0, 2), { scheme: 'linear', levels: 1, closed: true }),
-    ).toThrow(/closed/);
+    ).toThrow('A closed path needs at least 3 keyframes, not 2.');
     expect(() => densify(LARGE_TURNS, { scheme: 'cubic', levels: 1 })).toThrow(
-      /unknown scheme "cubic"/i,
+      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 9 })).toThrow(
-      /from 0 to 8, got 9/,
+      'The subdivision levels must be a whole number from 0 to 8.',
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 1.5 })).toThrow(/whole number/);
-    const nan = [
-      ...LARGE_TURNS.slice(0, 3),
-      { position: [0, NaN, 0], rotation: phiToR([0, 0, 0]) },
-    ];
-    expect(() => densify(nan, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 4: position must be 3 finite numbers/i,
-    );
-    const scaled = [LARGE_TURNS[0], { position: [1, 0, 0], rotation: [2, 0, 0, 0, 2, 0, 0, 0, 2] }];
-    expect(() => densify(scaled, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 2: rotation is not a rotation matrix/i,
-    );
     // A tension of 1e308 used to give NaN frames; the page only ever uses 0 and 1/16.
     for (const scheme of IDS) {
       expect(() => densify(LARGE_TURNS, { scheme, levels: 1, tension: 1e308 })).toThrow(
@@ -248,9 +239,11 @@ describe('densify', () => {
     );
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
     expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(
-      new RegExp(`at most ${MAX_KEYFRAMES} keyframes`, 'i'),
+      `Too many keyframes: ${MAX_KEYFRAMES + 1}; the page takes at most ${MAX_KEYFRAMES}.`,
     );
-    expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
+    expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(
+      'The keyframes must be a list.',
+    );
   });
 });
 

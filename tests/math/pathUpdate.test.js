@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { densify, densifyUpdate, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import { MAX_KEYFRAMES } from '../../src/math/limits.js';
+import { densify, densifyUpdate, SCHEMES } from '../../src/math/path.js';
 import { phiToR } from '../../src/math/rotation.js';
 import { FOUR_POINT_TENSION } from '../../src/math/subdivision.js';
 
@@ -192,18 +193,5 @@ describe('densifyUpdate', () => {
       expect(densifyUpdate(frames, moved(keyframes, 1), options)).not.toBeNull();
       expect(densifyUpdate(frames, moved(keyframes, 2), options)).toBeNull();
     });
-  });
-
-  it('throws a clear error for a bad keyframe and leaves the frames updatable', () => {
-    const keyframes = [
-      { position: [0, 0, 0], rotation: Array.from(phiToR([0, 0, 0])) },
-      { position: [1, 0, 0], rotation: Array.from(phiToR([0, 0, 1])) },
-    ];
-    const options = { scheme: 'slerp', levels: 2 };
-    const frames = densify(keyframes, { ...options, keep: true });
-    const bad = [keyframes[0], { ...keyframes[1], position: [NaN, 0, 0] }];
-    expect(() => densifyUpdate(frames, bad, options)).toThrow(/Keyframe 2: position/);
-    const good = [keyframes[0], { ...keyframes[1], position: [2, 0, 0] }];
-    expectDensify(densifyUpdate(frames, good, options), good, options);
   });
 });

@@ -12,7 +12,7 @@ import {
   SCHEMES,
 } from '../../src/math/schemes.js';
 import { densify } from '../../src/math/path.js';
-import { validateScheme } from '../../src/state/settings.js';
+import { validateScheme } from '../../src/math/schemes.js';
 import { STUDENT_SCHEMES } from '../../src/selfcheck/studentPath.js';
 import { keyframes } from '../state/fixtures.js';
 

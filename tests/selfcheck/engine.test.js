@@ -4,7 +4,7 @@ import {
   CONSOLE_MESSAGE_LENGTH,
   CONSOLE_MESSAGE_LIMIT,
   MAX_RESULT_LENGTH,
-} from '../../src/math/limits.js';
+} from '../../src/state/limits.js';
 import { Interrupted, StudentThrew, StudentValue } from '../../src/selfcheck/thrown.js';
 import { engine } from './compileStudent.js';
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_TEXT_LENGTH } from '../../src/math/limits.js';
+import { MAX_TEXT_LENGTH } from '../../src/state/limits.js';
 import { serializeState } from '../../src/state/formats.js';
 import {
   MAX_LINK_LENGTH,

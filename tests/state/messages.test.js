@@ -69,7 +69,6 @@ describe('MESSAGES', () => {
       MESSAGES.unknownLayer('fog', ['path', 'object']),
       MESSAGES.layerOnOff('path'),
       MESSAGES.speed([0.05, 8]),
-      MESSAGES.tension([0, 0.154]),
       MESSAGES.axisNotNumbers(),
       MESSAGES.axisZero(),
       MESSAGES.angleNotNumber(),

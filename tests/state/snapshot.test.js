@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { MAX_KEYFRAMES, POSITION_LIMIT } from '../../src/math/limits.js';
+import { MAX_KEYFRAMES } from '../../src/math/limits.js';
+import { POSITION_LIMIT } from '../../src/state/limits.js';
 import { parseImport, parseState, serializeState } from '../../src/state/formats.js';
 import { validateKeyframes } from '../../src/state/keyframes.js';
 import { readLink, toBase64Url } from '../../src/state/links.js';

@@ -3,8 +3,13 @@
 // follow every change of state through app.subscribe.
 import { SCHEME_AVERAGES, SCHEME_RULES, SCHEMES } from '../../math/path.js';
 import { frameCount } from '../../math/path.js';
-import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../../math/limits.js';
-import { MAX_LEVELS, SPEED_RANGE } from '../../state/settings.js';
+import {
+  MAX_KEYFRAMES,
+  MAX_LEVELS,
+  MIN_KEYFRAMES,
+  MIN_KEYFRAMES_CLOSED,
+} from '../../math/limits.js';
+import { SPEED_RANGE } from '../../state/limits.js';
 import { messageOf } from '../../state/messages.js';
 import { h, uid } from '../dom.js';
 

@@ -3,7 +3,7 @@
 // step), and the cell keeps showing what was typed while the value is unchanged. A bad value
 // is refused with a message and the old value is put back; the rows follow dragging, undo
 // and presets through app.subscribe.
-import { POSITION_LIMIT } from '../../math/limits.js';
+import { POSITION_LIMIT } from '../../state/limits.js';
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../state/keyframes.js';
 import { MESSAGES, messageOf } from '../../state/messages.js';
 import { h } from '../dom.js';

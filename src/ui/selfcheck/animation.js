@@ -4,7 +4,7 @@
  * in its own colour, and the largest deviation of each from the page's path is shown. Any
  * failure removes the overlay and leaves the reference path running.
  */
-import { animateTimeLimitMs } from '../../math/limits.js';
+import { animateTimeLimitMs } from '../../state/limits.js';
 import { frameCount } from '../../math/path.js';
 import { runInWorker } from '../../selfcheck/client.js';
 import { unpackFrames } from '../../selfcheck/frames.js';

@@ -6,8 +6,8 @@
  * from src/main.js; it fills `<section id="self-check">` (created if the page has none).
  */
 import '../../styles/selfcheck.css';
-import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
-import { ANIMATE_TIME_PER_FRAME_MS } from '../../math/limits.js';
+import { runInWorker } from '../../selfcheck/client.js';
+import { ANIMATE_TIME_PER_FRAME_MS, TIME_LIMIT_MS } from '../../state/limits.js';
 import { createCodeKeeper } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';

@@ -1,7 +1,7 @@
 // The toolbar "Save and share": "Copy link", export/import of keyframes and setups, export of
 // the dense frames and "Save PNG". Bad input is reported in the status line and changes
 // nothing. Restoring and saving the setup is session.js.
-import { MAX_FILE_BYTES } from '../../math/limits.js';
+import { MAX_FILE_BYTES } from '../../state/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
 import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
 import { MESSAGES, messageOf, refuse } from '../../state/messages.js';
