@@ -82,6 +82,11 @@ import {
 
 /**
  * @typedef {import('./types.js').Keyframe} Keyframe
+ * @typedef {{ phiToR: (phi: number[]) => ArrayLike<number>,
+ *   RToPhi: (R: Float64Array) => ArrayLike<number>,
+ *   phiToRAll?: (phis: number[][]) => ArrayLike<number>[],
+ *   RToPhiAll?: (Rs: Float64Array[]) => ArrayLike<number>[] }} Conversions R ↔ φ for densify's
+ *   `convert` (a student's, on the page's layout)
  * @typedef {{ readonly positions: Float64Array[], readonly rotations: Float64Array[],
  *   positionData: Float64Array, rotationData: Float64Array, count: number, step: number,
  *   scheme: string, levels: number, closed: boolean, changed: number[][] | null }} Frames the
@@ -156,18 +161,44 @@ export function validateLevels(levels) {
  * between frames in keyframe units. Throws a clear Error for bad input. With `keep`, the
  * frames also keep every level, so that densifyUpdate can recompute only what a change of one
  * keyframe reaches (the levels cost about as much memory again as the frames).
+ *
+ * With `convert` (a φ-scheme only, and not with `keep`), the rotations take the assignment's
+ * steps literally with those conversions: at every level each frame's R → φ by
+ * `convert.RToPhi`, the rule on φ, and φ → R of the new frames by `convert.phiToR` (or their
+ * list forms `RToPhiAll(Rs)` and `phiToRAll(phis)` when given, one call a level). This is
+ * how the self-check runs a student's functions (src/selfcheck/studentPath.js).
  * @param {Keyframe[]} keyframes
  * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean,
- *   keep?: boolean }} [options] scheme and levels are required (checked here)
+ *   keep?: boolean, convert?: Conversions }} [options] scheme and levels are required
  * @returns {Frames}
  */
-export function densify(keyframes, { scheme, levels, tension, closed = false, keep = false } = {}) {
-  validateScheme(scheme);
-  validateLevels(levels);
-  validateKeyframeList(keyframes, { closed });
+export function densify(keyframes, options = {}) {
+  validateScheme(options.scheme);
+  validateLevels(options.levels);
+  validateKeyframeList(keyframes, { closed: options.closed });
+  return densifyUnchecked(keyframes, options);
+}
+
+/**
+ * densify without the checks of the scheme, the levels and the keyframe count, for the
+ * self-check's single passes over the longer frame lists a student's subdivide returns
+ * (src/selfcheck/subdivideReference.js). The tension is still checked.
+ * @param {Keyframe[]} keyframes
+ * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean,
+ *   keep?: boolean, convert?: Conversions }} options
+ * @returns {Frames}
+ */
+export function densifyUnchecked(
+  keyframes,
+  { scheme, levels, tension, closed = false, keep = false, convert },
+) {
   const w = validateTension(tension);
+  const s = /** @type {import('./schemes.js').Scheme} */ (schemeOf(scheme));
+  if (convert && (s.averages !== 'phi' || keep)) {
+    throw new InputError(`densify converts R and φ only for the φ-schemes, without keep`);
+  }
   const n0 = keyframes.length;
-  const path = createLevels(scheme, levels, closed, w, n0, keep);
+  const path = createLevels(s.id, /** @type {number} */ (levels), closed, w, n0, keep, convert ?? null); // prettier-ignore
   keyframes.forEach((k, i) => path.setKeyframe(i, k));
   path.run(ALL, ALL);
   return framesOf(path, keep ? path : null);
@@ -307,7 +338,7 @@ const rotScratch = new Float64Array(9);
  * change them by rounding (the B-spline keeps only its open ends). Without `keep` the inner
  * levels live in shared scratch buffers and only the outputs are new.
  */
-function createLevels(scheme, levels, closed, w, n0, keep) {
+function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   const rule = ruleOf(scheme);
   // The linear rule is the 4-point one at w = 0 (subdivideFlat); the others ignore w.
   const ruleWeight = rule.id === 'linear' ? 0 : w;
@@ -316,16 +347,19 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
   for (let level = 0; level < levels; level++) counts.push(subdividedCount(counts[level], closed));
   const count = counts[levels];
   const { averages } = /** @type {import('./schemes.js').Scheme} */ (schemeOf(scheme));
-  const kind = averages === 'entries' ? 'entries' : averages === 'phi' ? 'phi' : 'quaternion';
+  const kind =
+    averages === 'entries' ? 'entries' : averages === 'relative' ? 'quaternion' : convert ? 'converted' : 'phi'; // prettier-ignore
   // Level arrays: kept ones are allocated once; otherwise the inner levels alternate between
   // two scratch buffers and only the last (an output) is new.
   const level = (l, dim) => {
     if (keep || l === 0 || l === levels) return new Float64Array(counts[l] * dim);
     return grown(l % 2 ? 'a' : 'b', counts[l] * dim);
   };
-  const rotDim = kind === 'entries' ? 9 : kind === 'phi' ? 3 : 4;
+  // The matrices themselves ('entries', 'converted'), φ or unit quaternions.
+  const matrices = kind === 'entries' || kind === 'converted';
+  const rotDim = matrices ? 9 : kind === 'phi' ? 3 : 4;
   // Per level, the φ-schemes' principal φ and the relative-rotation schemes' short arcs.
-  const auxDim = kind === 'phi' ? 3 : 4;
+  const auxDim = kind === 'quaternion' ? 4 : 3;
   const step = VECTOR_STEP[rule.id];
   let keyRot = new Float64Array(n0 * 9);
   let rotOut = null;
@@ -395,6 +429,28 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
       }
     });
 
+  // The assignment's steps with given conversions: R → φ of every frame, the rule, φ → R of the
+  // new frames; the frames already there keep their R.
+  const runConverted = (range) =>
+    runLevels(rot, 9, range, (l, n, _changed, parts, next) => {
+      const conversions = /** @type {Conversions} */ (convert);
+      const Rs = Array.from({ length: n }, (_, i) => rot[l].subarray(i * 9, i * 9 + 9));
+      const phis = conversions.RToPhiAll
+        ? conversions.RToPhiAll(Rs)
+        : Rs.map((R) => conversions.RToPhi(R));
+      const principal = auxAt(l);
+      phis.forEach((phi, i) => principal.set(phi, i * 3));
+      const made = new Float64Array(subdividedCount(n, closed) * 3);
+      for (const [lo, hi] of parts) step(principal, n, 3, ruleWeight, closed, made, lo, hi);
+      const inserted = [];
+      for (let k = 1; k < made.length / 3; k += 2) inserted.push(Array.from(made.subarray(k * 3, k * 3 + 3))); // prettier-ignore
+      const newRs = conversions.phiToRAll
+        ? conversions.phiToRAll(inserted)
+        : inserted.map((phi) => conversions.phiToR(phi));
+      for (let i = 0; i < n; i++) next.set(Rs[i], 2 * i * 9);
+      newRs.forEach((R, k) => next.set(R, (2 * k + 1) * 9));
+    });
+
   const runQuaternions = (range) =>
     runLevels(rot, 4, range, (l, n, changed, parts, next) => {
       const A = auxAt(l);
@@ -426,7 +482,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
 
   function copyKeyframeMatrices(range) {
     const stride = 2 ** levels;
-    const out = kind === 'entries' ? rot[levels] : rotOut;
+    const out = matrices ? rot[levels] : rotOut;
     for (let i = 0; i < n0; i++) {
       if (!rule.interpolating && (closed || (i > 0 && i < n0 - 1))) continue;
       if (!inRange(range, i * stride, count, closed)) continue;
@@ -451,7 +507,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
     setKeyframe(i, k) {
       pos[0].set(k.position, i * 3);
       keyRot.set(k.rotation, i * 9);
-      if (kind === 'entries') rot[0].set(k.rotation, i * 9);
+      if (matrices) rot[0].set(k.rotation, i * 9);
       else if (kind === 'phi') RToPhiUnchecked(keyRot, rot[0], i * 9, i * 3);
       else {
         scaledQuaternionOfR(keyRot, rotScratch, i * 9);
@@ -470,8 +526,8 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
       const changedPositions = moved && levels > 0 ? runPositions(moved) : moved;
       let changedRotations = turned;
       if (turned && levels > 0) {
-        if (kind === 'entries') {
-          changedRotations = runEntries(turned);
+        if (matrices) {
+          changedRotations = kind === 'entries' ? runEntries(turned) : runConverted(turned);
           copyKeyframeMatrices(changedRotations);
         } else {
           changedRotations = kind === 'phi' ? runPhi(turned) : runQuaternions(turned);
@@ -494,12 +550,12 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         keyRot = keyRot.slice();
         rot[0] = rot[0].slice();
       } else if (!turned) return;
-      else if (kind === 'entries') rot[levels] = rot[levels].slice();
+      else if (matrices) rot[levels] = rot[levels].slice();
       else rotOut = rotOut.slice();
     },
     positionOutput: () => pos[levels],
     /** The output matrices: direct-r's entries, the keyframes' own at level 0, or rotOut. */
-    rotationOutput: () => (levels === 0 ? keyRot : kind === 'entries' ? rot[levels] : rotOut),
+    rotationOutput: () => (levels === 0 ? keyRot : matrices ? rot[levels] : rotOut),
   };
 }
 

@@ -59,9 +59,41 @@ import { logScale, quaternionToPhiUnchecked } from './rotation.js';
 /** The 6-point weights on x(i−2) … x(i+3). */
 export const SIX_POINT_WEIGHTS = Object.freeze([3 / 256, -25 / 256, 150 / 256, 150 / 256, -25 / 256, 3 / 256]); // prettier-ignore
 
-/** Returns the 4-point weights (−w, ½ + w, ½ + w, −w) on x(i−1) … x(i+2). */
+/** The cubic B-spline's weights: (1, 6, 1)/8 on x(i−1) … x(i+1) for its moved even frame 2i. */
+export const B_SPLINE_EVEN = Object.freeze([1 / 8, 6 / 8, 1 / 8]);
+
+/** The cubic B-spline's weights (1, 1)/2 on x(i), x(i+1) for its new odd frame 2i + 1. */
+export const B_SPLINE_ODD = Object.freeze([1 / 2, 1 / 2]);
+
+/**
+ * Returns the 4-point weights (−w, ½ + w, ½ + w, −w) on x(i−1) … x(i+2).
+ * @param {number} w
+ * @returns {number[]}
+ */
 export function fourPointWeights(w) {
   return [-w, 0.5 + w, 0.5 + w, -w];
+}
+
+/**
+ * @typedef {{ index: number, through?: number, of?: number }} Place where value j of a stencil
+ *   comes from: a real frame `index` (wrapped when closed), or a ghost past an open end
+ *   (`index` = j), the point reflection of frame `of` through the end frame `through`
+ */
+
+/**
+ * Returns the place of value j (any integer) among n frames: a real frame, wrapped when
+ * closed, or a ghost past an open end, the reflection of frame 2e − j through the end e (which
+ * is itself a ghost, reflected again through the other end, only on tiny paths).
+ * @param {number} j
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {Place}
+ */
+export function neighbour(j, n, closed) {
+  if (closed) return { index: wrap(j, n) };
+  if (j >= 0 && j < n) return { index: j };
+  const e = j < 0 ? 0 : n - 1;
+  return { index: j, through: e, of: 2 * e - j };
 }
 
 /** The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1. */
@@ -76,17 +108,26 @@ function wrapNear(j, n) {
 
 /**
  * Writes value j (any integer) of n vectors of `dim` numbers in src into out[o …], with the
- * reflected ghosts of the end rule when open, wrapped when closed.
+ * reflected ghosts of the end rule when open (neighbour), wrapped when closed; returns out.
+ * @template {Float64Array | number[]} T
+ * @param {ArrayLike<number>} src
+ * @param {number} n
+ * @param {number} dim
+ * @param {number} j
+ * @param {boolean} closed
+ * @param {T} out
+ * @param {number} o
+ * @returns {T}
  */
-function valueAt(src, n, dim, j, closed, out, o) {
-  if (closed || (j >= 0 && j < n)) {
-    const p = (closed ? wrap(j, n) : j) * dim;
-    for (let d = 0; d < dim; d++) out[o + d] = src[p + d];
-    return;
+export function valueAt(src, n, dim, j, closed, out, o) {
+  const { index, through, of } = neighbour(j, n, closed);
+  if (through === undefined || of === undefined) {
+    for (let d = 0; d < dim; d++) out[o + d] = src[index * dim + d];
+    return out;
   }
-  const e = j < 0 ? 0 : n - 1;
-  valueAt(src, n, dim, 2 * e - j, closed, out, o);
-  for (let d = 0; d < dim; d++) out[o + d] = 2 * src[e * dim + d] - out[o + d];
+  valueAt(src, n, dim, of, closed, out, o);
+  for (let d = 0; d < dim; d++) out[o + d] = 2 * src[through * dim + d] - out[o + d];
+  return out;
 }
 
 const ghost = new Float64Array(16);
@@ -198,22 +239,51 @@ export function adjacentQuaternions(Q, n, closed, A, lo = 0, hi = n - 1) {
 }
 
 /**
- * Returns the quaternion of R_aᵀ R_j (a a real frame, j any), continued along the short arcs
- * between them; past an open end, R_j is the geodesic reflection of a real frame through the
- * end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The general case, for the intervals near open ends.
+ * Returns the unit quaternion of R_aᵀ R_j (a a real frame, j any; A the adjacentQuaternions of
+ * the frames), continued along the short arcs between them; past an open end, R_j is the
+ * geodesic reflection of a real frame through the end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The
+ * general case, for the intervals near open ends and for the step-through's explanations.
+ * @param {Float64Array} A
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} a
+ * @param {number} j
+ * @returns {Float64Array}
  */
-function continuedRelative(A, n, closed, a, j) {
+export function continuedRelative(A, n, closed, a, j) {
   const back = new Float64Array(4);
-  if (!closed && (j < 0 || j > n - 1)) {
-    const e = j < 0 ? 0 : n - 1;
-    const q = continuedRelative(A, n, closed, a, e);
-    const mirror = continuedRelative(A, n, closed, e, 2 * e - j);
+  const { through, of } = neighbour(j, n, closed);
+  if (through !== undefined && of !== undefined) {
+    const q = continuedRelative(A, n, closed, a, through);
+    const mirror = continuedRelative(A, n, closed, through, of);
     return quatMultiply(q, 0, quatConjugate(mirror, 0, mirror, 0), 0, q, 0);
   }
   const q = Float64Array.of(1, 0, 0, 0);
   if (j > a) for (let k = a; k < j; k++) quatMultiply(q, 0, A, wrap(k, n) * 4, q, 0);
   else for (let k = a - 1; k >= j; k--) quatMultiply(q, 0, quatConjugate(A, wrap(k, n) * 4, back, 0), 0, q, 0); // prettier-ignore
   return q;
+}
+
+/**
+ * Writes the unit quaternion of Mᵀ R_j into out[o …] and returns out: M is the SLERP midpoint
+ * of frames i and i + 1 (M = R_i h, h the half of the short arc A_i), R_j any frame of the
+ * stencil, ghosts included, continued along the arcs (continuedRelative): h A_{i+1} … for
+ * j > i, conj(h) conj(A_{i−1}) … for j ≤ i. Its logarithm (quaternionToPhiUnchecked, on the
+ * continued branch) is what the relative-rotation rules weight.
+ * @param {Float64Array} A
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} i
+ * @param {number} j
+ * @param {Float64Array} out
+ * @param {number} o
+ * @returns {Float64Array}
+ */
+export function midpointRelative(A, n, closed, i, j, out, o) {
+  const half = quatHalf(A, i * 4, new Float64Array(4), 0);
+  if (j > i) return quatMultiply(half, 0, continuedRelative(A, n, closed, i + 1, j), 0, out, o);
+  quatConjugate(half, 0, half, 0);
+  return quatMultiply(half, 0, continuedRelative(A, n, closed, i, j), 0, out, o);
 }
 
 const h = new Float64Array(4);
@@ -335,7 +405,6 @@ export function relativeQuaternionStep(
       sum[0] = 0;
       sum[1] = 0;
       sum[2] = 0;
-      quatConjugate(h, 0, hConj, 0);
       for (let r = 1; r <= rings; r++) {
         let right = i + 1 + r;
         let left = i - r;
@@ -343,8 +412,8 @@ export function relativeQuaternionStep(
           right = Math.min(n - 1, right);
           left = Math.max(0, left);
         }
-        quatMultiply(h, 0, continuedRelative(A, n, closed, i + 1, right), 0, arm, 0);
-        quatMultiply(hConj, 0, continuedRelative(A, n, closed, i, left), 0, arm, 4);
+        midpointRelative(A, n, closed, i, right, arm, 0);
+        midpointRelative(A, n, closed, i, left, arm, 4);
         addLog(arm, 0, weights[1 - first + r]);
         addLog(arm, 4, weights[-first - r]);
       }

@@ -202,7 +202,7 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
   const end = k === 1 ? 0 : m - 1;
   const near = (a, b, distance) => distance(a, b) <= 1e-9;
   const positions = frames.positions.map((p) => Array.from(p));
-  const phis = scheme === 'four-point' ? reference.phis.filter((_, j) => j % 2 === 0) : null;
+  const phis = scheme === 'four-point' ? frames.rotations.map((R) => Array.from(student.RToPhi(R))) : null; // prettier-ignore
   const p = result.positions[k];
   const R = result.rotations[k];
   const positionRight = near(p, reference.positions[k], vectorDistance);

@@ -1,7 +1,8 @@
 /**
  * What a student's subdivide should return, and the keyframes it is checked on.
  *
- * One pass of each rule on open frames (n + 1 in, 2n + 1 out, the inputs at even indices):
+ * One pass of each rule on open frames (n + 1 in, 2n + 1 out, the inputs at even indices),
+ * densify's own (src/math/path.js):
  *   four-point  x by eq. (3); R → φ with the student's RTophi, φ by eq. (4), φ → R with their
  *               phiToR for the inserted frames (as path.js does with the page's functions);
  *   linear      x by eq. (1), φ by eq. (2), converted the same way;
@@ -11,36 +12,11 @@
  * checks grade the conversions).
  */
 import { phiToR } from '../math/rotation.js';
-import { FOUR_POINT_TENSION, subdivideFlat } from '../math/subdivision.js';
+import { densifyUnchecked } from '../math/path.js';
+import { schemeOf } from '../math/schemes.js';
+import { FOUR_POINT_TENSION } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
 import { randomPhi, seededRandom } from '../math/random.js';
-
-/** The weight w of each variant's rule (subdivision.js): [positions, rotations]. */
-const WEIGHTS = Object.freeze({
-  'four-point': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
-  linear: [0, 0],
-  'direct-r': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
-});
-
-/**
- * Returns one open pass of the rule with weight w on a list of values of `dim` numbers, as plain
- * arrays (many small typed-array views cost more than the pass itself).
- */
-function subdivideList(values, dim, w) {
-  const n = values.length;
-  const src = new Float64Array(n * dim);
-  for (let i = 0; i < n; i++) {
-    for (let d = 0; d < dim; d++) src[i * dim + d] = values[i][d];
-  }
-  const out = subdivideFlat(src, n, dim, w, false, new Float64Array((2 * n - 1) * dim));
-  const list = new Array(2 * n - 1);
-  for (let k = 0; k < list.length; k++) {
-    const v = new Array(dim);
-    for (let d = 0; d < dim; d++) v[d] = out[k * dim + d];
-    list[k] = v;
-  }
-  return list;
-}
 
 /** Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`. */
 export function framesOf(keyframes) {
@@ -51,25 +27,27 @@ export function framesOf(keyframes) {
 }
 
 /**
- * Returns one pass of `scheme` ('four-point', 'linear', 'direct-r') on `frames`, converting with
- * `convert.RToPhi` / `convert.phiToR` (page layout), as `{ positions, rotations, phis }`
- * (`phis`: the rule's φ at every index, null for direct-r).
+ * Returns one open pass of `scheme` ('four-point', 'linear', 'direct-r') on `frames`, as
+ * densify makes it with the student's `convert.RToPhi` / `convert.phiToR` (page layout):
+ * `{ positions, rotations }` (no conversions for direct-r, which averages the entries of R).
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} convert
+ * @returns {{ positions: Float64Array[], rotations: Float64Array[] }}
  */
 export function referencePass(frames, scheme, convert) {
-  const [positionWeight, rotationWeight] = WEIGHTS[scheme];
-  const positions = subdivideList(frames.positions, 3, positionWeight);
-  if (scheme === 'direct-r') {
-    return { positions, rotations: subdivideList(frames.rotations, 9, rotationWeight), phis: null };
-  }
-  const phis = subdivideList(
-    frames.rotations.map((R) => convert.RToPhi(R)),
-    3,
-    rotationWeight,
-  );
-  const rotations = phis.map((phi, k) =>
-    k % 2 === 0 ? frames.rotations[k / 2] : convert.phiToR(phi),
-  );
-  return { positions, rotations, phis };
+  const keyframes = frames.positions.map((position, i) => ({
+    position,
+    rotation: frames.rotations[i],
+  }));
+  const direct = schemeOf(scheme)?.averages === 'entries';
+  const { positions, rotations } = densifyUnchecked(keyframes, {
+    scheme,
+    levels: 1,
+    tension: FOUR_POINT_TENSION,
+    convert: direct ? undefined : convert,
+  });
+  return { positions, rotations };
 }
 
 /**

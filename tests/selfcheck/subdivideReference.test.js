@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { phiToR, RToPhi } from '../../src/math/rotation.js';
+import { subdivide } from '../../src/math/subdivision.js';
 import {
   assignmentFrames,
   cubicCases,
@@ -73,10 +74,15 @@ describe('endValueWith', () => {
 
 describe('the keyframes of the checks', () => {
   it('near π: the 4-point rule overshoots |φ| > π, so the next pass re-derives a shorter φ', () => {
-    const pass = referencePass(nearHalfTurnFrames(), 'four-point', page);
-    const longest = Math.max(...pass.phis.map((phi) => Math.hypot(...phi)));
+    const frames = nearHalfTurnFrames();
+    const pass = referencePass(frames, 'four-point', page);
+    const phis = subdivide(
+      frames.rotations.map((R) => RToPhi(R)),
+      'four-point',
+    );
+    const longest = Math.max(...phis.map((phi) => Math.hypot(...phi)));
     expect(longest).toBeGreaterThan(Math.PI);
-    const k = pass.phis.findIndex((phi) => Math.hypot(...phi) === longest);
+    const k = phis.findIndex((phi) => Math.hypot(...phi) === longest);
     expect(Math.hypot(...RToPhi(pass.rotations[k]))).toBeLessThan(Math.PI);
   });
 

@@ -8,11 +8,7 @@ import {
   transpose,
 } from '../../../../src/math/rotation.js';
 import { largestDifference } from '../../../../src/ui/page/figures/stepThrough.js';
-import {
-  B_SPLINE_EVEN,
-  B_SPLINE_ODD,
-  neighbour,
-} from '../../../../src/ui/page/figures/stepThroughRules.js';
+import { B_SPLINE_EVEN, B_SPLINE_ODD, neighbour } from '../../../../src/math/rules.js';
 import { expectClose } from '../../../helpers/close.js';
 import { defaultKeyframes } from '../../../helpers/app.js';
 import { explain } from '../../../helpers/explain.js';
