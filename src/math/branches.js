@@ -11,7 +11,13 @@ import { subdividedCount, subdivideFlat } from './subdivision.js';
 
 const TWO_PI = 2 * Math.PI;
 
-/** Returns, of the vectors (theta + 2πk)u equal as rotations to phi = theta·u, the one nearest to `reference`. */
+/** @typedef {import('./types.js').Mat3} Mat3 */
+
+/**
+ * Returns, of the vectors (theta + 2πk)u equal as rotations to phi = theta·u, the one nearest to `reference`.
+ * @param {ArrayLike<number>} phi
+ * @param {ArrayLike<number>} reference
+ */
 export function nearestBranch(phi, reference, out = new Float64Array(3)) {
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   if (theta === 0) {
@@ -31,10 +37,17 @@ export function nearestBranch(phi, reference, out = new Float64Array(3)) {
   return out;
 }
 
-/** Returns, of phi and its one alternative phi − 2π phi/|phi|, the one nearer to `reference`. */
+/**
+ * Returns, of phi and its one alternative phi − 2π phi/|phi|, the one nearer to `reference`.
+ * @param {ArrayLike<number>} phi
+ * @param {ArrayLike<number>} reference
+ */
 export function nearerOfTwo(phi, reference, out = new Float64Array(3)) {
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   const k = theta === 0 ? 0 : 1 - TWO_PI / theta;
+  /**
+   * @param {any} s
+   */
   const d = (s) => Math.hypot(s * phi[0] - reference[0], s * phi[1] - reference[1], s * phi[2] - reference[2]); // prettier-ignore
   const s = d(k) < d(1) ? k : 1;
   out[0] = s * phi[0];
@@ -47,6 +60,7 @@ export function nearerOfTwo(phi, reference, out = new Float64Array(3)) {
  * Returns the rotation vectors of `rotations` (flat, 3 numbers each) with each one chosen by
  * `choose(phi, previous, out)` against the one before it (default nearestBranch); the first
  * is RToPhi's.
+ * @param {Mat3[]} rotations
  */
 export function unwrapPhi(rotations, choose = nearestBranch) {
   const n = rotations.length;
@@ -64,6 +78,10 @@ export function unwrapPhi(rotations, choose = nearestBranch) {
  * Returns `levels` passes of subdivision with tension w (0: linear, 1/16: 4-point) applied to
  * the rotation vectors `phi` (flat, n keyframes) kept from pass to pass, never re-derived:
  * { phi (flat), rotations (flat, 9 numbers a frame), count }.
+ * @param {Float64Array} phi
+ * @param {number} n
+ * @param {number} levels
+ * @param {number} w
  */
 export function subdividePhiKept(phi, n, levels, w, closed = false) {
   let values = phi;

@@ -37,7 +37,12 @@ export const NEAR_HALF_TURN = 5 * DEG2RAD;
 
 const sigma = new Float64Array(3);
 
-/** Returns |a − b| for 3-vectors stored flat at offsets i and j. */
+/**
+ * Returns |a − b| for 3-vectors stored flat at offsets i and j.
+ * @param {Float64Array} data
+ * @param {number} i
+ * @param {number} j
+ */
 function distance3(data, i, j) {
   return Math.hypot(data[i] - data[j], data[i + 1] - data[j + 1], data[i + 2] - data[j + 2]);
 }
@@ -141,6 +146,9 @@ export function diagnose(frames) {
 /**
  * The keyframe intervals of a dense path whose keyframes (every 1/step-th frame) are within
  * NEAR_HALF_TURN of π apart, as { index, t0, t1, angle }; none when 1/step is not whole.
+ * @param {Mat3[]} rotations
+ * @param {number} step
+ * @param {boolean} closed
  */
 function findNearHalfTurns(rotations, step, closed) {
   const stride = Math.round(1 / step);

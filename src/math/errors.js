@@ -3,7 +3,10 @@
 // src/state/messages.js adds them to the page's MESSAGES, so the state calls the math's
 // validators for these mistakes and each has one check and one sentence.
 
-/** `text` with a capital first letter and a full stop (kept if it ends in . ! or ?). */
+/**
+ * `text` with a capital first letter and a full stop (kept if it ends in . ! or ?).
+ * @param {string} text
+ */
 export function asSentence(text) {
   const t = String(text).trim();
   if (t === '') return t;

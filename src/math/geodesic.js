@@ -21,14 +21,25 @@ const relPhi = new Float64Array(3);
 const E = new Float64Array(9);
 const Rt = new Float64Array(9);
 
-/** Returns R0 exp(t log(R0ᵀ R1)), the point at t ∈ [0, 1] of the shortest arc from R0 to R1. */
+/** @typedef {import('./types.js').Mat3} Mat3 */
+
+/**
+ * Returns R0 exp(t log(R0ᵀ R1)), the point at t ∈ [0, 1] of the shortest arc from R0 to R1.
+ * @param {Mat3} R0
+ * @param {Mat3} R1
+ * @param {number} t
+ */
 export function slerp(R0, R1, t, out = new Float64Array(9)) {
   RToPhiUnchecked(multiplyTransposeA(R0, R1, rel), relPhi);
   phiToRUnchecked(t * relPhi[0], t * relPhi[1], t * relPhi[2], E);
   return multiply(R0, E, out);
 }
 
-/** Returns log(B Aᵀ): the turn from A to B as a world-frame rotation vector (radians). */
+/**
+ * Returns log(B Aᵀ): the turn from A to B as a world-frame rotation vector (radians).
+ * @param {Mat3} A
+ * @param {Mat3} B
+ */
 export function worldTurn(A, B, out = new Float64Array(3)) {
   multiply(B, transpose(A, Rt), rel);
   return RToPhiUnchecked(rel, out);
@@ -37,6 +48,7 @@ export function worldTurn(A, B, out = new Float64Array(3)) {
 /**
  * Returns the world angular velocities of consecutive frames, flat (3 numbers per interval,
  * n − 1 intervals): omega_i = log(R_{i+1} R_iᵀ) / step, in radians per keyframe interval.
+ * @param {Mat3[]} rotations
  */
 export function angularVelocities(rotations, step = 1) {
   const n = rotations.length;
@@ -55,6 +67,7 @@ export function angularVelocities(rotations, step = 1) {
  * Returns the angle (radians, in [0, pi]) between each two consecutive angular velocities of
  * `omega` (flat, as angularVelocities returns): how much the axis of turning changes. An
  * interval that does not turn (|omega| = 0) has no axis; its angles count as 0.
+ * @param {ArrayLike<number>} omega
  */
 export function turningAngles(omega) {
   const n = omega.length / 3;

@@ -82,6 +82,7 @@ import {
 
 /**
  * @typedef {import('./types.js').Keyframe} Keyframe
+ * @typedef {import('./schemes.js').RuleId} RuleId
  * @typedef {{ phiToR: (phi: number[]) => ArrayLike<number>,
  *   RToPhi: (R: Float64Array) => ArrayLike<number>,
  *   phiToRAll?: (phis: number[][]) => ArrayLike<number>[],
@@ -193,7 +194,7 @@ export function densifyUnchecked(
   { scheme, levels, tension, closed = false, keep = false, convert },
 ) {
   const w = validateTension(tension);
-  const s = /** @type {import('./schemes.js').Scheme} */ (schemeOf(scheme));
+  const s = /** @type {import('./schemes.js').Scheme} */ (schemeOf(/** @type {string} */ (scheme)));
   if (convert && (s.averages !== 'phi' || keep)) {
     throw new InputError(`densify converts R and φ only for the φ-schemes, without keep`);
   }
@@ -244,18 +245,38 @@ export function densifyUpdate(
   return framesOf(path, path, changed);
 }
 
-/** The kept levels of frames made with `keep` (the latest frames of each only). */
+/**
+ * @typedef {{ lo: number, hi: number }} Range frames lo … hi of a level (unwrapped when closed)
+ * @typedef {Range | null} Reach a range, ALL, or null for none
+ * @typedef {ReturnType<typeof createLevels>} Levels
+ * @typedef {(src: Float64Array, n: number, dim: number, w: number, closed: boolean,
+ *   out: Float64Array, lo?: number, hi?: number) => Float64Array} VectorStep
+ * @typedef {(Q: Float64Array, A: Float64Array, n: number, w: number, closed: boolean,
+ *   out: Float64Array, lo?: number, hi?: number) => Float64Array} QuaternionStep
+ */
+
+/** @type {WeakMap<Frames, Levels>} The kept levels of frames made with `keep` (the latest frames of each only). */
 const kept = new WeakMap();
 
 /** The level ranges "every frame". */
 const ALL = Object.freeze({ lo: -Infinity, hi: Infinity });
 
+/**
+ * @param {Levels} path
+ * @param {Levels | null} keep
+ * @param {number[][] | null} [changed]
+ * @returns {Frames}
+ */
 function framesOf(path, keep, changed = null) {
   const n = path.count;
   const pos = path.positionOutput();
-  const rot = path.rotationOutput();
+  const rot = /** @type {Float64Array} */ (path.rotationOutput());
   // The per-frame views are made on first use: the sketch reads the flat data directly.
-  let positions, rotations;
+  /** @type {Float64Array[] | undefined} */
+  let positions;
+  /** @type {Float64Array[] | undefined} */
+  let rotations;
+  /** @type {Frames} */
   const frames = {
     get positions() {
       return (positions ??= views(pos, 3, n));
@@ -276,6 +297,12 @@ function framesOf(path, keep, changed = null) {
   return frames;
 }
 
+/**
+ * @param {Float64Array} data
+ * @param {number} dim
+ * @param {number} n
+ * @returns {Float64Array[]}
+ */
 function views(data, dim, n) {
   const list = new Array(n);
   for (let i = 0; i < n; i++) list[i] = data.subarray(i * dim, (i + 1) * dim);
@@ -288,12 +315,17 @@ function views(data, dim, n) {
  */
 const scratch = { a: new Float64Array(0), b: new Float64Array(0), c: new Float64Array(0) };
 
+/**
+ * @param {'a' | 'b' | 'c'} name
+ * @param {number} length
+ * @returns {Float64Array}
+ */
 function grown(name, length) {
   if (scratch[name].length < length) scratch[name] = new Float64Array(length);
   return scratch[name];
 }
 
-/** The steps of the rules on n vectors of `dim` numbers, keyed by rule (schemes.js). */
+/** @type {Record<RuleId, VectorStep>} The steps of the rules on n vectors of `dim` numbers, keyed by rule (schemes.js). */
 const VECTOR_STEP = {
   linear: subdivideFlat,
   'four-point': subdivideFlat,
@@ -302,6 +334,7 @@ const VECTOR_STEP = {
 };
 
 /** The steps of the rules on unit quaternions (rules.js), keyed by rule: linear is SLERP. */
+/** @type {Record<RuleId, QuaternionStep>} */
 const QUATERNION_STEP = {
   linear: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
   'four-point': (Q, A, n, w, closed, out, lo, hi) =>
@@ -337,6 +370,13 @@ const rotScratch = new Float64Array(9);
  * The keyframes' matrices are copied into the output, never rebuilt from φ or q, which would
  * change them by rounding (the B-spline keeps only its open ends). Without `keep` the inner
  * levels live in shared scratch buffers and only the outputs are new.
+ * @param {string} scheme
+ * @param {number} levels
+ * @param {boolean} closed
+ * @param {number} w
+ * @param {number} n0
+ * @param {boolean} keep
+ * @param {Conversions | null} convert
  */
 function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   const rule = ruleOf(scheme);
@@ -351,6 +391,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
     averages === 'entries' ? 'entries' : averages === 'relative' ? 'quaternion' : convert ? 'converted' : 'phi'; // prettier-ignore
   // Level arrays: kept ones are allocated once; otherwise the inner levels alternate between
   // two scratch buffers and only the last (an output) is new.
+  /** @type {(l: number, dim: number) => Float64Array} */
   const level = (l, dim) => {
     if (keep || l === 0 || l === levels) return new Float64Array(counts[l] * dim);
     return grown(l % 2 ? 'a' : 'b', counts[l] * dim);
@@ -362,13 +403,17 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   const auxDim = kind === 'quaternion' ? 4 : 3;
   const step = VECTOR_STEP[rule.id];
   let keyRot = new Float64Array(n0 * 9);
+  /** @type {Float64Array | null} */
   let rotOut = null;
   const pos = [level(0, 3)];
   const rot = [level(0, rotDim)];
+  /** @type {Float64Array[]} */
   const aux = [];
 
   /** The arrays of level l, made by the first run (the full one) and kept with `keep`. */
+  /** @type {(list: Float64Array[], l: number, dim: number) => Float64Array} */
   const at = (list, l, dim) => (list[l] ??= level(l, dim));
+  /** @type {(l: number) => Float64Array} */
   const auxAt = (l) =>
     (aux[l] ??= keep ? new Float64Array(counts[l] * auxDim) : grown('c', counts[l] * auxDim));
 
@@ -377,6 +422,11 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
    * of level 0 that changed: `stepLevel(l, n, changed, parts, out)` makes the frames of level
    * l + 1 from frames `parts` ([lo, hi] ranges) of level l, whose frames `changed` changed.
    * Returns the changed frames of the last level.
+   * @param {Float64Array[]} list
+   * @param {number} dim
+   * @param {Reach} range
+   * @param {(l: number, n: number, changed: Reach, parts: number[][], out: Float64Array) => void} stepLevel
+   * @returns {Reach}
    */
   function runLevels(list, dim, range, stepLevel) {
     let changed = range;
@@ -389,16 +439,19 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
     return changed;
   }
 
+  /** @param {Reach} range */
   const runPositions = (range) =>
     runLevels(pos, 3, range, (l, n, _changed, parts, out) => {
       for (const [lo, hi] of parts) step(pos[l], n, 3, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
+  /** @param {Reach} range */
   const runEntries = (range) =>
     runLevels(rot, 9, range, (l, n, _changed, parts, out) => {
       for (const [lo, hi] of parts) step(rot[l], n, 9, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
+  /** @param {Reach} range */
   const runPhi = (range) =>
     runLevels(rot, 3, range, (l, n, changed, parts, next) => {
       const stride = 2 ** l;
@@ -431,6 +484,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
 
   // The assignment's steps with given conversions: R → φ of every frame, the rule, φ → R of the
   // new frames; the frames already there keep their R.
+  /** @param {Reach} range */
   const runConverted = (range) =>
     runLevels(rot, 9, range, (l, n, _changed, parts, next) => {
       const conversions = /** @type {Conversions} */ (convert);
@@ -451,11 +505,13 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
       newRs.forEach((R, k) => next.set(R, (2 * k + 1) * 9));
     });
 
+  /** @param {Reach} range */
   const runQuaternions = (range) =>
     runLevels(rot, 4, range, (l, n, changed, parts, next) => {
       const A = auxAt(l);
       // Interval j joins frames j and j + 1: those after a changed frame or ending at one.
-      const intervals = changed === ALL ? ALL : { lo: changed.lo - 1, hi: changed.hi };
+      const c = /** @type {Range} */ (changed);
+      const intervals = c === ALL ? ALL : { lo: c.lo - 1, hi: c.hi };
       for (const [lo, hi] of segments(keep ? intervals : ALL, n, closed)) {
         adjacentQuaternions(rot[l], n, closed, A, lo, hi);
       }
@@ -464,25 +520,29 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
       }
     });
 
-  /** Writes the output matrices of the frames in `range` (last level) from the rule's values. */
+  /**
+   * Writes the output matrices of the frames in `range` (last level) from the rule's values.
+   * @param {Reach} range
+   */
   function finishRotations(range) {
     const values = rot[levels];
-    rotOut ??= new Float64Array(count * 9);
+    const out = (rotOut ??= new Float64Array(count * 9));
     for (const [lo, hi] of segments(range, count, closed)) {
       if (kind === 'phi') {
         for (let k = lo; k <= hi; k++) {
-          phiToRUnchecked(values[3 * k], values[3 * k + 1], values[3 * k + 2], rotOut, k * 9);
+          phiToRUnchecked(values[3 * k], values[3 * k + 1], values[3 * k + 2], out, k * 9);
         }
       } else {
-        for (let k = lo; k <= hi; k++) quatToR(values, k * 4, rotOut, k * 9);
+        for (let k = lo; k <= hi; k++) quatToR(values, k * 4, out, k * 9);
       }
     }
     copyKeyframeMatrices(range);
   }
 
+  /** @param {Reach} range */
   function copyKeyframeMatrices(range) {
     const stride = 2 ** levels;
-    const out = matrices ? rot[levels] : rotOut;
+    const out = /** @type {Float64Array} */ (matrices ? rot[levels] : rotOut);
     for (let i = 0; i < n0; i++) {
       if (!rule.interpolating && (closed || (i > 0 && i < n0 - 1))) continue;
       if (!inRange(range, i * stride, count, closed)) continue;
@@ -490,7 +550,13 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
     }
   }
 
-  /** Whether every number of `k`'s position is the one held for keyframe i (−0 is not 0). */
+  /**
+   * Whether every number of `values` is the one held at data[o …] (−0 is not 0).
+   * @param {Float64Array} data
+   * @param {number} o
+   * @param {ArrayLike<number>} values
+   * @param {number} length
+   */
   function holds(data, o, values, length) {
     for (let d = 0; d < length; d++) if (!Object.is(data[o + d], values[d])) return false;
     return true;
@@ -503,7 +569,11 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
     w,
     n0,
     count,
-    /** Puts keyframe i in level 0: its position, its matrix and the rule's values of it. */
+    /**
+     * Puts keyframe i in level 0: its position, its matrix and the rule's values of it.
+     * @param {number} i
+     * @param {Keyframe} k
+     */
     setKeyframe(i, k) {
       pos[0].set(k.position, i * 3);
       keyRot.set(k.rotation, i * 9);
@@ -515,12 +585,17 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
         quatNormalize(rot[0], i * 4);
       }
     },
+    /** @type {(i: number, k: Keyframe) => boolean} */
     holdsPosition: (i, k) => holds(pos[0], i * 3, k.position, 3),
+    /** @type {(i: number, k: Keyframe) => boolean} */
     holdsRotation: (i, k) => holds(keyRot, i * 9, k.rotation, 9),
     /**
      * Recomputes the levels from the keyframes whose position changed (`moved`, a range of
      * keyframes, ALL or null) and whose rotation changed (`turned`); returns the changed
      * frame ranges [[from, to], …] of the output.
+     * @param {Reach} moved
+     * @param {Reach} turned
+     * @returns {number[][]}
      */
     run(moved, turned) {
       const changedPositions = moved && levels > 0 ? runPositions(moved) : moved;
@@ -543,6 +618,8 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
      * Gives the outputs about to change new arrays (copies), so that the frames made before
      * keep theirs: the positions when `moved`, the rotations when `turned` (an output that
      * does not change is shared with them, and nothing writes it).
+     * @param {boolean} moved
+     * @param {boolean} turned
      */
     copyOutputs(moved, turned) {
       if (moved || levels === 0) pos[levels] = pos[levels].slice();
@@ -551,7 +628,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
         rot[0] = rot[0].slice();
       } else if (!turned) return;
       else if (matrices) rot[levels] = rot[levels].slice();
-      else rotOut = rotOut.slice();
+      else rotOut = /** @type {Float64Array} */ (rotOut).slice();
     },
     positionOutput: () => pos[levels],
     /** The output matrices: direct-r's entries, the keyframes' own at level 0, or rotOut. */
@@ -561,8 +638,13 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
 
 /**
  * The frames i whose made frames (2i and 2i + 1 of the next level) can change when the frames
- * in `range` of a level of n change, for a rule of reach r (its `reach`, schemes.js); ALL, or a range in
- * unwrapped indices (taken mod n when closed), clamped to the level when open.
+ * in `range` of a level of n change, for a rule of reach r (its `reach`, schemes.js); ALL,
+ * or a range in unwrapped indices (taken mod n when closed), clamped to the level when open.
+ * @param {Reach} range
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} reach
+ * @returns {Reach}
  */
 function spread(range, n, closed, reach) {
   if (range === null || range === ALL) return range;
@@ -577,9 +659,14 @@ function spread(range, n, closed, reach) {
  * changed and the frames `spread` of it (spread(changed)) are made again: the odd frames
  * between them, and the even ones (copies) from `changed` (the B-spline moves its even frames
  * too, but never beyond the odd ones around them).
+ * @param {Reach} spread
+ * @param {Reach} changed
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {Reach}
  */
 function doubled(spread, changed, n, closed) {
-  if (spread === null || spread === ALL) return spread;
+  if (spread === null || spread === ALL || changed === null) return spread;
   const lo = spread.lo < changed.lo ? 2 * spread.lo + 1 : 2 * changed.lo;
   const hi = 2 * spread.hi + 1;
   const next = subdividedCount(n, closed);
@@ -587,7 +674,13 @@ function doubled(spread, changed, n, closed) {
   return { lo, hi: Math.min(next - 1, hi) };
 }
 
-/** A range of a level of n as plain index ranges [lo, hi] within 0 … n − 1 (none for null). */
+/**
+ * A range of a level of n as plain index ranges [lo, hi] within 0 … n − 1 (none for null).
+ * @param {Reach} range
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {number[][]}
+ */
 function segments(range, n, closed) {
   if (range === null) return [];
   if (range === ALL) return [[0, n - 1]];
@@ -619,7 +712,14 @@ export function joinRanges(parts) {
   return out;
 }
 
-/** Whether frame k of a level of n is in `range`. */
+/**
+ * Whether frame k of a level of n is in `range`.
+ * @param {Reach} range
+ * @param {number} k
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {boolean}
+ */
 function inRange(range, k, n, closed) {
   return segments(range, n, closed).some(([lo, hi]) => k >= lo && k <= hi);
 }

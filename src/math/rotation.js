@@ -273,6 +273,9 @@ export function assertVector3(v, what = 'phi') {
   return v;
 }
 
+/**
+ * @param {ArrayLike<number>} v
+ */
 function describe(v) {
   if (v == null) return String(v);
   if (typeof v.length === 'number') return `${v.length} entries`;
@@ -282,6 +285,9 @@ function describe(v) {
 /**
  * Returns |(x, y, z)| with no overflow or underflow of the squares: the components are
  * divided by the largest before squaring. Infinity only when the norm itself overflows.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
  */
 export function norm3(x, y, z) {
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
@@ -335,6 +341,11 @@ export function phiToRUnchecked(x, y, z, out, o = 0) {
  * phiToR for a finite phi whose theta² overflows: R = cos(theta) I + sin(theta) [u]x +
  * (1 − cos(theta)) u uᵀ with the unit axis u and the half angle theta / 2 formed from the
  * components divided by the largest, so neither overflows (theta itself may, above 1.8e308).
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {Mat3} out
+ * @param {number} o
  */
 function phiToRHuge(x, y, z, out, o) {
   const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
@@ -377,6 +388,8 @@ export function phiToR(phi, out = new Float64Array(9)) {
  * Shepperd's method: the largest of 4w², 4x², 4y², 4z² comes from the diagonal, and the
  * three other components from off-diagonal sums or differences divided by it, so no
  * division is by a small number.
+ * @param {Mat3} R
+ * @param {Float64Array} q
  */
 export function scaledQuaternionOfR(R, q, o = 0) {
   const m00 = R[o], m10 = R[o + 1], m20 = R[o + 2], m01 = R[o + 3], m11 = R[o + 4], m21 = R[o + 5], m02 = R[o + 6], m12 = R[o + 7], m22 = R[o + 8]; // prettier-ignore
@@ -445,6 +458,11 @@ export function RToPhiUnchecked(R, out, ro = 0, o = 0) {
  * Writes phi = 2 atan2(|v|, w) v / |v| of a positive multiple of the quaternion (w, v) into
  * out[o … o + 2] and returns out. With w ≥ 0, |phi| ∈ [0, pi] (the principal logarithm);
  * with w < 0, |phi| ∈ (pi, 2pi): the representative phi − 2pi phi/|phi| of the same rotation.
+ * @param {number} w
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {Vec3} out
  */
 export function quaternionToPhiUnchecked(w, x, y, z, out, o = 0) {
   const k = logScale(w, x, y, z);
@@ -489,6 +507,9 @@ const scratchQB = new Float64Array(4);
  * Returns log(Aᵀ C) on the branch that continues the short arcs A → B → C: the logarithm of
  * the quaternion product of Aᵀ B and Bᵀ C (each with w ≥ 0), |phi| < 2pi. This is how
  * log-exp takes the logarithm of R_iᵀ R_{i+2} (see path.js); no checks.
+ * @param {Mat3} A
+ * @param {Mat3} B
+ * @param {Mat3} C
  */
 export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
   const a = scaledQuaternionOfR(multiplyTransposeA(A, B, scratchM), scratchQA);
@@ -500,6 +521,11 @@ export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
  * Writes the logarithm of the product q_a·q_c of the quaternions stored at a[ao … ao + 3] and
  * c[co … co + 3] ([w, x, y, z], any positive scale) into out[o … o + 2] and returns out; by
  * quaternionToPhiUnchecked, |phi| < 2pi and above pi when the product has w < 0.
+ * @param {Float64Array} a
+ * @param {number} ao
+ * @param {Float64Array} c
+ * @param {any} co
+ * @param {Float64Array} out
  */
 export function logOfQuaternionProduct(a, ao, c, co, out, o = 0) {
   const q = quatMultiply(a, ao, c, co, scratchQ, 0);

@@ -96,12 +96,20 @@ export function neighbour(j, n, closed) {
   return { index: j, through: e, of: 2 * e - j };
 }
 
-/** The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1. */
+/**
+ * The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1.
+ * @param {number} j
+ * @param {number} n
+ */
 function wrap(j, n) {
   return ((j % n) + n) % n;
 }
 
-/** wrap for −n ≤ j < 2n, the stencils' reach, without the slow integer divisions. */
+/**
+ * wrap for −n ≤ j < 2n, the stencils' reach, without the slow integer divisions.
+ * @param {number} j
+ * @param {number} n
+ */
 function wrapNear(j, n) {
   return j < 0 ? j + n : j >= n ? j - n : j;
 }
@@ -292,7 +300,12 @@ const arm = new Float64Array(8);
 const sum = new Float64Array(3);
 const e = new Float64Array(4);
 
-/** Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum. */
+/**
+ * Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum.
+ * @param {Float64Array} q
+ * @param {number} o
+ * @param {number} weight
+ */
 function addLog(q, o, weight) {
   const k = weight * logScale(q[o], q[o + 1], q[o + 2], q[o + 3]);
   sum[0] += k * q[o + 1];
@@ -303,6 +316,11 @@ function addLog(q, o, weight) {
 /**
  * Writes the SLERP midpoint of frames i and i + 1 (wrapped) of Q, normalize(q_i ± q_{i+1})
  * with the sign of the short arc, into out at frame k.
+ * @param {Float64Array} Q
+ * @param {number} n
+ * @param {number} i
+ * @param {Float64Array} out
+ * @param {number} k
  */
 function midpoint(Q, n, i, out, k) {
   const a = i * 4;
@@ -314,7 +332,13 @@ function midpoint(Q, n, i, out, k) {
   quatNormalize(out, o);
 }
 
-/** Copies quaternions lo … hi of Q to the even frames of out. */
+/**
+ * Copies quaternions lo … hi of Q to the even frames of out.
+ * @param {Float64Array} Q
+ * @param {number} lo
+ * @param {number} hi
+ * @param {Float64Array} out
+ */
 function copyEven(Q, lo, hi, out) {
   for (let i = lo; i <= hi; i++) {
     const a = i * 4;

@@ -87,8 +87,11 @@ export const SUMMARY_LEVELS = Object.freeze([4, 5, 6, 7, 8]);
  */
 export function summarizeSmoothness(keyframes, framesAt) {
   const largest = SUMMARY_LEVELS.map((levels) => angularAcceleration(framesAt(levels)).largest);
+  /**
+   * @param {number} L
+   */
   const at = (L) => largest[SUMMARY_LEVELS.indexOf(L)];
-  const finest = framesAt(SUMMARY_LEVELS.at(-1));
+  const finest = framesAt(SUMMARY_LEVELS[SUMMARY_LEVELS.length - 1]);
   const misses = keyframeMisses(keyframes, finest);
   const keyframeAngle = Math.max(0, ...misses.map((miss) => miss.angle));
   const keyframeDistance = Math.max(0, ...misses.map((miss) => miss.distance));
@@ -139,7 +142,15 @@ export function keyframeMisses(keyframes, { positionData, rotationData, count, s
   });
 }
 
-/** The distance from (x, y, z) to the polyline through `count` points stored flat in `data`. */
+/**
+ * The distance from (x, y, z) to the polyline through `count` points stored flat in `data`.
+ * @param {number} x
+ * @param {number} y
+ * @param {number} z
+ * @param {Float64Array} data
+ * @param {number} count
+ * @param {boolean} closed
+ */
 function distanceToPolyline(x, y, z, data, count, closed) {
   const segments = closed ? count : count - 1;
   if (segments <= 0) return Math.hypot(data[0] - x, data[1] - y, data[2] - z);

@@ -20,7 +20,10 @@ export const FOUR_POINT_TENSION = 1 / 16;
 /** The largest tension accepted, not included (the reason is in limits.js). */
 export const MAX_TENSION = TENSION_RANGE[1];
 
-/** Returns the tension (default FOUR_POINT_TENSION), throwing an InputError unless 0 ≤ w < MAX_TENSION. */
+/**
+ * Returns the tension (default FOUR_POINT_TENSION), throwing an InputError unless 0 ≤ w < MAX_TENSION.
+ * @param {unknown} tension
+ */
 export function validateTension(tension) {
   const w = tension ?? FOUR_POINT_TENSION;
   if (typeof w !== 'number' || !Number.isFinite(w)) {
@@ -113,6 +116,15 @@ export function subdivideFlat(src, n, dim, w, closed, out, lo = 0, hi = n - 1) {
  * The midpoints of the linear rule (w = 0) for intervals lo … last: without the outer
  * neighbours, whose weight −0 would only pass on the sign of a zero (and turn an overflow of
  * their sum into NaN), so that a midpoint reads its two ends alone.
+ * @param {Float64Array} src
+ * @param {number} n
+ * @param {number} dim
+ * @template {Float64Array} T
+ * @param {boolean} closed
+ * @param {T} out
+ * @param {number} lo
+ * @param {number} last
+ * @returns {T}
  */
 function linearFlat(src, n, dim, closed, out, lo, last) {
   for (let i = lo; i <= last; i++) {
@@ -124,7 +136,18 @@ function linearFlat(src, n, dim, closed, out, lo, last) {
   return out;
 }
 
-/** subdivideFlat for vectors of 3 numbers (positions, φ), written out: the hot case. */
+/**
+ * subdivideFlat for vectors of 3 numbers (positions, φ), written out: the hot case.
+ * @param {Float64Array} src
+ * @param {number} n
+ * @param {number} w
+ * @template {Float64Array} T
+ * @param {boolean} closed
+ * @param {T} out
+ * @param {number} lo
+ * @param {number} hi
+ * @returns {T}
+ */
 function subdivideFlat3(src, n, w, closed, out, lo, hi) {
   const a = -w;
   const b = 0.5 + w;
@@ -187,6 +210,9 @@ export function subdivide(values, rule, { tension, closed = false } = {}) {
   );
 }
 
+/**
+ * @param {unknown} values
+ */
 function describeCount(values) {
   return Array.isArray(values) ? `${values.length}` : `${typeof values}`;
 }
