@@ -27,19 +27,26 @@ export function createAppHandle(store, view) {
     hovered: { get: () => view.hovered, enumerable: true },
     dragMode: { get: () => view.dragMode, enumerable: true },
   });
-  app.screenPositionOf = (i) => view.screenPositionOf(i);
-  app.screenPositionOfPoint = (point) => view.screenPositionOfPoint(point);
+  app.screenPositionOf = (/** @type {number} */ i) => view.screenPositionOf(i);
+  app.screenPositionOfPoint = (/** @type {ArrayLike<number>} */ point) =>
+    view.screenPositionOfPoint(point);
   app.p5 = view.p5;
-  app.setDragMode = (mode) => view.setDragMode(mode);
-  app.setCamera = (orbit) => view.setCamera(orbit);
+  app.setDragMode = (/** @type {string} */ mode) => view.setDragMode(mode);
+  app.setCamera = (/** @type {object} */ orbit) => view.setCamera(orbit);
   app.resetStats = () => view.resetStats();
   /** Frames every keyframe and the whole path (the "Fit view" control). */
   app.fitView = () => view.fitView();
   // A new scene (a preset, an imported file, a link, another tab's change, setKeyframes) is
   // framed at once.
-  for (const name of ['setKeyframes', 'loadPreset', 'loadSnapshot', 'restoreSnapshot']) {
-    app[name] = (...args) => {
-      const result = store[name](...args);
+  for (const name of /** @type {const} */ ([
+    'setKeyframes',
+    'loadPreset',
+    'loadSnapshot',
+    'restoreSnapshot',
+  ])) {
+    const method = /** @type {(...args: unknown[]) => unknown} */ (store[name]);
+    /** @type {Record<string, unknown>} */ (app)[name] = (/** @type {unknown[]} */ ...args) => {
+      const result = method(...args);
       view.fitView();
       return result;
     };

@@ -32,8 +32,8 @@ const CHANGE_LOG = 8;
 export function createDerived() {
   const computeTimes = createRollingMedian(60);
   let lastComputeMs = 0;
-  /** @type {Setup | null} */
-  let setup = null;
+  // The current setup, set by the first accept: the store accepts one before any read.
+  let setup = /** @type {Setup} */ (/** @type {unknown} */ (null));
   /** @type {Map<string, Frames>} */
   let frames = new Map();
   /** @type {Map<string, Diagnostics>} */
@@ -43,9 +43,11 @@ export function createDerived() {
   /** @type {KeyframeDistances | null | undefined} */
   let distances;
   /** The shown and compared frames of the current setup, kept for local updates. */
+  /** @type {Frames | null} */
   let shownFrames = null;
+  /** @type {Frames | null} */
   let comparedFrames = null;
-  /** The changed frame ranges of the latest recomputations, latest last (null: all). */
+  /** @type {(number[][] | null)[]} The changed frame ranges of the latest recomputations, latest last (null: all). */
   const changes = [];
   /** Whether a change of one keyframe is a local update (off: every change a full densify). */
   let local = true;
@@ -68,7 +70,12 @@ export function createDerived() {
     return { setup: next, frames: shown, compareFrames, ms: performance.now() - t0 };
   }
 
-  /** The frames of `keyframes`: updated from `previous` where only one keyframe changed. */
+  /**
+   * The frames of `keyframes`: updated from `previous` where only one keyframe changed.
+   * @param {Frames | null} previous
+   * @param {import('../math/types.js').Keyframe[]} keyframes
+   * @param {{ scheme: string, levels: number, closed: boolean }} options
+   */
   function framesFor(previous, keyframes, options) {
     const updated = local && previous ? densifyUpdate(previous, keyframes, options) : null;
     return updated ?? densify(keyframes, { ...options, keep: true });

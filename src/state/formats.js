@@ -19,7 +19,12 @@ export const FORMAT_VERSION = 1;
 export const STATE_FORMAT = 'pose-interpolation/state';
 export const KEYFRAMES_FORMAT = 'pose-interpolation/keyframes';
 
-/** Checks the envelope's format name and version; `what` names the input ("The link"). */
+/**
+ * Checks the envelope's format name and version; `what` names the input ("The link").
+ * @param {Float64Array} data
+ * @param {string} format
+ * @param {string} what
+ */
 function checkEnvelope(data, format, what) {
   if (!isPlainObject(data)) refuse(`${what} is not a ${format} object.`);
   if (data.format !== format) {
@@ -45,7 +50,11 @@ function checkEnvelope(data, format, what) {
   }
 }
 
-/** Parses JSON text, with a message naming `what` when it is not JSON. */
+/**
+ * Parses JSON text, with a message naming `what` when it is not JSON.
+ * @param {string} text
+ * @param {string} what
+ */
 export function parseJson(text, what) {
   if (typeof text !== 'string' || text.trim() === '') refuse(MESSAGES.textEmpty(what));
   if (text.length > MAX_TEXT_LENGTH) {
@@ -54,11 +63,15 @@ export function parseJson(text, what) {
   try {
     return JSON.parse(text);
   } catch (err) {
-    return refuse(MESSAGES.notJson(what, err.message));
+    return refuse(MESSAGES.notJson(what, /** @type {Error} */ (err).message));
   }
 }
 
-/** Deep copy turning typed arrays into plain arrays, so JSON keeps every digit. */
+/**
+ * Deep copy turning typed arrays into plain arrays, so JSON keeps every digit.
+ * @param {unknown} value
+ * @returns {unknown}
+ */
 function plainCopy(value) {
   if (ArrayBuffer.isView(value))
     return Array.from(/** @type {Float64Array} */ (/** @type {unknown} */ (value)));
@@ -69,24 +82,36 @@ function plainCopy(value) {
   return value;
 }
 
-/** The JSON-able state envelope of a snapshot. */
+/**
+ * The JSON-able state envelope of a snapshot.
+ * @param {import('./snapshot.js').Snapshot} snapshot
+ */
 export function stateEnvelope(snapshot) {
   return { format: STATE_FORMAT, version: FORMAT_VERSION, state: plainCopy(snapshot) };
 }
 
-/** JSON text of the state file for a snapshot. */
+/**
+ * JSON text of the state file for a snapshot.
+ * @param {import('./snapshot.js').Snapshot} snapshot
+ */
 export function serializeState(snapshot) {
   return JSON.stringify(stateEnvelope(snapshot));
 }
 
-/** Parses a state file's text (or an already parsed object): the clean snapshot, or throws. */
+/**
+ * Parses a state file's text (or an already parsed object): the clean snapshot, or throws.
+ * @param {any} input any value (checked here)
+ */
 export function parseState(input, what = 'The file') {
   const data = typeof input === 'string' ? parseJson(input, what) : input;
   checkEnvelope(data, STATE_FORMAT, what);
   return validateSnapshot(data.state);
 }
 
-/** JSON text of a keyframes file. */
+/**
+ * JSON text of a keyframes file.
+ * @param {import('../math/types.js').Keyframe[]} keyframes
+ */
 export function serializeKeyframes(keyframes) {
   return JSON.stringify(
     {
@@ -103,6 +128,7 @@ export function serializeKeyframes(keyframes) {
 /**
  * Parses an imported file: a keyframes file gives `{ keyframes }`, a state file gives
  * `{ state }`. Throws an InputError on anything else.
+ * @param {string} text
  */
 export function parseImport(text, what = 'The file') {
   const data = parseJson(text, what);

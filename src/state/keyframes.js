@@ -32,14 +32,19 @@ export function copyKeyframes(list) {
 
 /**
  * An array or a typed array (a plain boolean, so `value` keeps its type).
- * @param {any} value
+ * @param {any} value any value (checked here)
  * @returns {boolean}
  */
 export function isList(value) {
   return Array.isArray(value) || ArrayBuffer.isView(value);
 }
 
-/** Checks `length` finite numbers and returns them as a plain array; `what` names them. */
+/**
+ * Checks `length` finite numbers and returns them as a plain array; `what` names them.
+ * @param {any} value any value (checked here)
+ * @param {number} length
+ * @param {string} what
+ */
 function checkNumbers(value, length, what) {
   if (!isList(value)) refuse(MESSAGES.notAList(what, length));
   if (value.length !== length) refuse(MESSAGES.wrongLength(what, length, value.length));
@@ -64,7 +69,11 @@ export function validatePosition(position, what = 'The keyframe') {
   return out;
 }
 
-/** Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major. */
+/**
+ * Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major.
+ * @param {any} rotation any value (checked here)
+ * @param {string} what
+ */
 function validateRotation(rotation, what) {
   let R = rotation;
   if (Array.isArray(R) && R.length === 3 && R.every(isList)) {
@@ -84,6 +93,7 @@ function validateRotation(rotation, what) {
  * Checks one keyframe and returns a plain copy, or throws an InputError naming `what`.
  * Accepts `rotation` (9 numbers column-major, or 3 rows) or, for console users, `phi`
  * (3 numbers, θu).
+ * @param {any} kf any value (checked here)
  */
 export function validateKeyframe(kf, what = 'The keyframe') {
   if (kf === null || typeof kf !== 'object' || Array.isArray(kf)) {
@@ -103,6 +113,7 @@ export function validateKeyframe(kf, what = 'The keyframe') {
  * InputError. `closed` asks for the closed path's minimum. The list and its length are the
  * math's check (validateKeyframeList of src/math/path.js); every keyframe is checked only here,
  * and densify trusts what this returns.
+ * @param {any} list any value (checked here)
  */
 export function validateKeyframes(list, { closed = false } = {}) {
   validateKeyframeList(list, { closed });
@@ -110,7 +121,9 @@ export function validateKeyframes(list, { closed = false } = {}) {
   for (let i = 0; i < list.length; i++) {
     if (!(i in list)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));
   }
-  return list.map((kf, i) => validateKeyframe(kf, `Keyframe ${i + 1}`));
+  return list.map((/** @type {unknown} */ kf, /** @type {number} */ i) =>
+    validateKeyframe(kf, `Keyframe ${i + 1}`),
+  );
 }
 
 /**
@@ -129,6 +142,8 @@ export function toAxisAngleDegrees(R) {
 /**
  * R from an axis (any non-zero length, normalised here) and an angle in degrees.
  * Throws an InputError for a zero or non-finite axis or a non-finite angle.
+ * @param {ArrayLike<number>} axis
+ * @param {number} angle
  */
 export function fromAxisAngleDegrees(axis, angle) {
   if (!isList(axis) || axis.length !== 3 || !Array.from(axis).every(Number.isFinite)) {

@@ -51,7 +51,10 @@ export const TIME_LIMIT_MS = 2000;
  */
 export const ANIMATE_TIME_PER_FRAME_MS = 1;
 
-/** The time limit of "Animate with my functions" for a path of `frames` dense frames, in ms. */
+/**
+ * The time limit of "Animate with my functions" for a path of `frames` dense frames, in ms.
+ * @param {number} frames
+ */
 export function animateTimeLimitMs(frames) {
   return Math.max(TIME_LIMIT_MS, Math.ceil(frames * ANIMATE_TIME_PER_FRAME_MS));
 }

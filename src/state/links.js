@@ -17,12 +17,18 @@ const LINK_HASH = `#${LINK_PARAM}=`;
  */
 export const MAX_LINK_LENGTH = 8000;
 
-/** Whether a `#fragment` (location.hash, with its #) carries a setup rather than a section. */
+/**
+ * Whether a `#fragment` (location.hash, with its #) carries a setup rather than a section.
+ * @param {string} hash
+ */
 export function isLinkHash(hash) {
   return typeof hash === 'string' && hash.startsWith(LINK_HASH);
 }
 
-/** UTF-8 text → base64url (no padding). */
+/**
+ * UTF-8 text → base64url (no padding).
+ * @param {string} text
+ */
 export function toBase64Url(text) {
   const bytes = new TextEncoder().encode(text);
   let binary = '';
@@ -32,7 +38,10 @@ export function toBase64Url(text) {
   return btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
 }
 
-/** base64url → UTF-8 text, or throws an InputError. */
+/**
+ * base64url → UTF-8 text, or throws an InputError.
+ * @param {string} code
+ */
 export function fromBase64Url(code, what = 'The link') {
   if (!/^[A-Za-z0-9_-]*$/.test(code) || code.length % 4 === 1) {
     refuse(`${what} is damaged: its state part has characters or a length base64 cannot have.`);
@@ -46,14 +55,21 @@ export function fromBase64Url(code, what = 'The link') {
   }
 }
 
-/** The shareable address of `snapshot` on the page at `pageUrl` (its query kept). */
+/**
+ * The shareable address of `snapshot` on the page at `pageUrl` (its query kept).
+ * @param {import('./snapshot.js').Snapshot} snapshot
+ * @param {string} pageUrl
+ */
 export function linkFor(snapshot, pageUrl) {
   const url = new URL(withoutLink(pageUrl));
   url.hash = `${LINK_PARAM}=${toBase64Url(serializeState(snapshot))}`;
   return url.href;
 }
 
-/** The setup part of an address (fragment first, then an old link's query), or null. */
+/**
+ * The setup part of an address (fragment first, then an old link's query), or null.
+ * @param {string} pageUrl
+ */
 function codeOf(pageUrl) {
   const url = new URL(pageUrl);
   if (isLinkHash(url.hash)) return url.hash.slice(LINK_HASH.length);
@@ -63,6 +79,7 @@ function codeOf(pageUrl) {
 /**
  * Reads the setup carried by a page address. Returns null when there is none, the clean
  * snapshot when it is good, and throws an InputError saying what is wrong otherwise.
+ * @param {string} pageUrl
  */
 export function readLink(pageUrl) {
   const code = codeOf(pageUrl);
@@ -74,7 +91,10 @@ export function readLink(pageUrl) {
   return parseState(fromBase64Url(code), 'The link');
 }
 
-/** Whether the address carries its setup in the query, as links made before the fragment. */
+/**
+ * Whether the address carries its setup in the query, as links made before the fragment.
+ * @param {string} pageUrl
+ */
 export function isOldLink(pageUrl) {
   return new URL(pageUrl).searchParams.has(LINK_PARAM);
 }
@@ -82,6 +102,7 @@ export function isOldLink(pageUrl) {
 /**
  * The address without the setup (what the address bar shows once it is applied): the
  * `#state=` fragment and an old link's `?state=` go; other parameters and a #section stay.
+ * @param {string} pageUrl
  */
 export function withoutLink(pageUrl) {
   const url = new URL(pageUrl);

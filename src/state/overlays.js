@@ -26,7 +26,7 @@ export function parseColor(color) {
 }
 
 /**
- * @param {any} value
+ * @param {any} value any value (checked here)
  * @param {number} length
  */
 function isFiniteArray(value, length) {
@@ -50,10 +50,10 @@ export function validateFrames(frames, what = 'The overlay') {
   if (positions.length === 0 || positions.length !== rotations.length) {
     refuse(`${what}: the positions and rotations must be non-empty lists of equal length.`);
   }
-  positions.forEach((p, i) => {
+  positions.forEach((/** @type {unknown} */ p, /** @type {number} */ i) => {
     if (!isFiniteArray(p, 3)) refuse(`${what}: position ${i + 1} must be 3 finite numbers.`);
   });
-  rotations.forEach((R, i) => {
+  rotations.forEach((/** @type {unknown} */ R, /** @type {number} */ i) => {
     if (!isFiniteArray(R, 9)) refuse(`${what}: rotation ${i + 1} must be 9 finite numbers.`);
   });
   return frames;

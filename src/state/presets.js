@@ -8,6 +8,10 @@ const X = [1, 0, 0];
 const Y = [0, 1, 0];
 const Z = [0, 0, 1];
 
+/**
+ * @param {ArrayLike<number>} position
+ * @param {...[number[], number]} turns
+ */
 function pose(position, ...turns) {
   // turns are [axis, degrees] pairs, applied in the body frame from left to right.
   let R = fromAxisAngleDegrees(Z, 0);

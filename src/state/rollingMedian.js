@@ -5,8 +5,10 @@
  * @param {number} [size]
  */
 export function createRollingMedian(size = 60) {
+  /** @type {number[]} */
   const samples = [];
   return {
+    /** @param {number} x */
     add(x) {
       samples.push(x);
       if (samples.length > size) samples.shift();

@@ -8,7 +8,10 @@ import { MESSAGES, refuse } from './messages.js';
 /** The layers a user can show or hide. */
 export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
 
-/** Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it. */
+/**
+ * Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it.
+ * @param {number} speed
+ */
 export function validateSpeed(speed) {
   if (typeof speed !== 'number' || !(speed >= SPEED_RANGE[0] && speed <= SPEED_RANGE[1])) {
     refuse(MESSAGES.speed(SPEED_RANGE));
@@ -16,13 +19,21 @@ export function validateSpeed(speed) {
   return speed;
 }
 
-/** Throws an InputError unless `value` is true or false; `name` is the setting's name. */
+/**
+ * Throws an InputError unless `value` is true or false; `name` is the setting's name.
+ * @param {any} value any value (checked here)
+ * @param {string} name
+ */
 export function validateBoolean(value, name) {
   if (typeof value !== 'boolean') refuse(MESSAGES.trueOrFalse(name));
   return value;
 }
 
-/** Throws an InputError unless `layer` is a view layer and `on` true or false. */
+/**
+ * Throws an InputError unless `layer` is a view layer and `on` true or false.
+ * @param {string} layer
+ * @param {unknown} on
+ */
 export function validateLayer(layer, on) {
   if (!VIEW_LAYERS.includes(layer)) refuse(MESSAGES.unknownLayer(layer, VIEW_LAYERS));
   if (typeof on !== 'boolean') refuse(MESSAGES.layerOnOff(layer));

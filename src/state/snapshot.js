@@ -23,15 +23,25 @@ export const SNAPSHOT_VERSION = 1;
  * A missing field takes its value in `defaults`; with no default it stays missing (so a file
  * that gives only keyframes and levels is read as just that). Fields the page does not know
  * are left out.
+ * @param {any} snapshot any value
+ * @param {Record<string, any>} [defaults]
+ * @returns {Partial<Snapshot> & { version: number }}
  */
 export function validateSnapshot(snapshot, defaults = {}) {
   if (!isPlainObject(snapshot)) refuse(MESSAGES.setupNotObject());
   if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
     refuse(MESSAGES.setupVersion(snapshot.version, SNAPSHOT_VERSION));
   }
+  /**
+   * @param {string} key
+   */
   const has = (key) => snapshot[key] !== undefined || defaults[key] !== undefined;
+  /**
+   * @param {string} key
+   */
   const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
   if (snapshot.keyframes === undefined) refuse(MESSAGES.noKeyframes());
+  /** @type {Partial<Snapshot> & { version: number }} */
   const clean = { version: SNAPSHOT_VERSION };
   const closed = has('closed') ? validateBoolean(pick('closed'), 'closed') : false;
   clean.keyframes = validateKeyframes(snapshot.keyframes, { closed });
@@ -43,12 +53,13 @@ export function validateSnapshot(snapshot, defaults = {}) {
     clean.compare = compare === null ? null : validateScheme(compare, 'comparison scheme');
   }
   if (has('view')) {
+    /** @type {Record<string, boolean>} */
     const view = { ...defaults.view };
     const given = pick('view');
     if (!isPlainObject(given)) refuse(MESSAGES.viewNotObject());
     for (const [layer, on] of Object.entries(given)) {
       validateLayer(layer, on);
-      view[layer] = on;
+      view[layer] = /** @type {boolean} */ (on);
     }
     clean.view = view;
   }

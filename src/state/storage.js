@@ -27,33 +27,49 @@ export function browserStorage(win = globalThis, name = 'localStorage') {
   }
 }
 
-/** Reads `key`: its text, null when there is none, or throws an InputError. */
+/**
+ * Reads `key`: its text, null when there is none, or throws an InputError.
+ * @param {Storage} storage
+ * @param {string} key
+ */
 function readText(storage, key) {
   try {
     return storage.getItem(key);
   } catch (err) {
     throw new InputError(
-      `${SAVED_NAME} cannot be read (${err?.name || 'storage error'}: storage is blocked).`,
+      `${SAVED_NAME} cannot be read (${/** @type {Error | undefined} */ (err)?.name || 'storage error'}: storage is blocked).`,
     );
   }
 }
 
-/** Writes `key`; returns null, or the reason it could not be written. */
+/**
+ * Writes `key`; returns null, or the reason it could not be written.
+ * @param {Storage} storage
+ * @param {string} key
+ * @param {string} text
+ */
 function writeText(storage, key, text) {
   try {
     storage.setItem(key, text);
     return null;
   } catch (err) {
-    return `The setup could not be saved in this browser (${err?.name || 'storage error'}).`;
+    return `The setup could not be saved in this browser (${/** @type {Error | undefined} */ (err)?.name || 'storage error'}).`;
   }
 }
 
-/** Saves a snapshot as the user's own setup; returns null, or the reason it was not saved. */
+/**
+ * Saves a snapshot as the user's own setup; returns null, or the reason it was not saved.
+ * @param {Storage} storage
+ * @param {import('./snapshot.js').Snapshot} snapshot
+ */
 export function saveToStorage(storage, snapshot) {
   return writeText(storage, STORAGE_KEY, serializeState(snapshot));
 }
 
-/** Reads a stored text as a setup: the clean snapshot, or throws an InputError. */
+/**
+ * Reads a stored text as a setup: the clean snapshot, or throws an InputError.
+ * @param {string} text
+ */
 export function parseSaved(text) {
   return parseState(text, SAVED_NAME);
 }
@@ -61,6 +77,7 @@ export function parseSaved(text) {
 /**
  * The snapshot saved by an earlier visit: null when there is none, the clean snapshot, or a
  * thrown InputError when what is stored cannot be used.
+ * @param {Storage} storage
  */
 export function loadFromStorage(storage) {
   const text = readText(storage, STORAGE_KEY);
@@ -68,12 +85,18 @@ export function loadFromStorage(storage) {
   return parseSaved(text);
 }
 
-/** The key of the n-th unreadable save kept aside (n from 1: the first is BACKUP_KEY). */
+/**
+ * The key of the n-th unreadable save kept aside (n from 1: the first is BACKUP_KEY).
+ * @param {number} n
+ */
 export function backupKey(n) {
   return n === 1 ? BACKUP_KEY : `${BACKUP_KEY}-${n}`;
 }
 
-/** Whether `key` is one of the backup keys. */
+/**
+ * Whether `key` is one of the backup keys.
+ * @param {string} key
+ */
 export function isBackupKey(key) {
   return key === BACKUP_KEY || Boolean(key?.startsWith(`${BACKUP_KEY}-`));
 }
@@ -81,7 +104,10 @@ export function isBackupKey(key) {
 /** Most unreadable saves kept aside at once; one more pauses saving until one is discarded. */
 export const MAX_BACKUPS = 8;
 
-/** The unreadable saves kept aside, oldest first, as `{ key, text }` (none when unreadable). */
+/**
+ * The unreadable saves kept aside, oldest first, as `{ key, text }` (none when unreadable).
+ * @param {Storage} storage
+ */
 export function readBackups(storage) {
   const backups = [];
   try {
@@ -95,7 +121,10 @@ export function readBackups(storage) {
   return backups;
 }
 
-/** The first unreadable save kept aside, `{ key, text }`, or null when there is none. */
+/**
+ * The first unreadable save kept aside, `{ key, text }`, or null when there is none.
+ * @param {Storage} storage
+ */
 export function readBackup(storage) {
   return readBackups(storage)[0] ?? null;
 }
@@ -109,6 +138,7 @@ export function readBackup(storage) {
  *                                        its text is now safe under (so that saving over
  *                                        STORAGE_KEY loses nothing), or null
  *   { kind: 'blocked', reason }          storage cannot be read at all
+ * @param {Storage} storage
  */
 export function openSaved(storage) {
   let text;
@@ -129,6 +159,8 @@ export function openSaved(storage) {
  * Puts an unreadable text aside under a backup key of its own: the key already holding the
  * same text, or the first free one (a text kept there is never overwritten). Returns the key
  * `text` is safe under, or null when it could not be kept (storage full, MAX_BACKUPS kept).
+ * @param {Storage} storage
+ * @param {string} text
  */
 export function keepAside(storage, text) {
   const backups = readBackups(storage);
@@ -148,6 +180,8 @@ export function keepAside(storage, text) {
  * that still holds this text, and the user's own key when it holds this same text. Nothing
  * else is removed (another unreadable save stays until it is discarded too). Returns null,
  * or the reason it could not be removed.
+ * @param {Storage} storage
+ * @param {{ key: string | null, text: string }} unreadable
  */
 export function discardUnreadable(storage, { key, text }) {
   try {
@@ -155,6 +189,6 @@ export function discardUnreadable(storage, { key, text }) {
     if (storage.getItem(STORAGE_KEY) === text) storage.removeItem(STORAGE_KEY);
     return null;
   } catch (err) {
-    return `The unreadable save could not be removed (${err?.name || 'storage error'}).`;
+    return `The unreadable save could not be removed (${/** @type {Error | undefined} */ (err)?.name || 'storage error'}).`;
   }
 }

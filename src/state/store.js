@@ -54,13 +54,19 @@ export function createStore({ preset = 'default' } = {}) {
   const overlays = new Map();
   const listeners = new Set();
   const history = createUndoStack();
-  let frames = null;
+  /** @type {import('../math/path.js').Frames} */
+  let frames = /** @type {any} */ (null); // set by the first commit, below
   let framesVersion = 0;
   let overlaysVersion = 0;
+  /** @type {any} */
   let gesture = null;
+  /** @type {any} */
   let app = null;
 
-  /** Applies `changes` to the state once their frames are computed (all or nothing). */
+  /**
+   * Applies `changes` to the state once their frames are computed (all or nothing).
+   * @param {any} changes any value (checked here)
+   */
   function apply(changes) {
     const next = { ...state, ...changes };
     const computed = derived.compute({
@@ -77,7 +83,7 @@ export function createStore({ preset = 'default' } = {}) {
       overlays.set(COMPARE_OVERLAY, {
         frames: computed.compareFrames,
         color: parseColor(COMPARE_COLOR),
-        label: `Compare: ${schemeLabel(state.compare)}`,
+        label: `Compare: ${schemeLabel(computed.setup.compare ?? '')}`,
         closed: state.closed,
       });
       overlaysVersion++;
@@ -87,6 +93,9 @@ export function createStore({ preset = 'default' } = {}) {
     framesVersion++;
   }
 
+  /**
+   * @param {string} kind
+   */
   function notify(kind) {
     let failure = null;
     for (const fn of [...listeners]) {
@@ -123,6 +132,7 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * The value an undo or redo of `entry` swaps in for: an entry that holds settings (a
    * loaded snapshot) is swapped with the current settings too.
+   * @param {{ settings?: unknown }} entry
    */
   function valueLike(entry) {
     return entry.settings ? { ...editValue(), settings: settingsValue() } : editValue();
@@ -131,6 +141,7 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * Applies a whole snapshot (validated), with the selection kept where it can be, and
    * notifies once `record` (the undo history's part) has run, so listeners see canUndo.
+   * @param {any} s any value (checked here)
    */
   function applySnapshot(s, { selected = Math.max(state.selected, 0), record = () => {} } = {}) {
     apply({
@@ -150,6 +161,9 @@ export function createStore({ preset = 'default' } = {}) {
     notify('view');
   }
 
+  /**
+   * @param {any} value any value (checked here)
+   */
   function restore(value) {
     const { settings } = value;
     if (settings) {
@@ -165,7 +179,10 @@ export function createStore({ preset = 'default' } = {}) {
     notify('keyframes');
   }
 
-  /** Applies an edit of the keyframes, recording one undo step unless inside a gesture. */
+  /**
+   * Applies an edit of the keyframes, recording one undo step unless inside a gesture.
+   * @param {import('../math/types.js').Keyframe[]} keyframes
+   */
   function commitKeyframes(keyframes, { closed = state.closed, selected = state.selected } = {}) {
     const before = editValue();
     apply({ keyframes, closed, selected: Math.max(-1, Math.min(selected, keyframes.length - 1)) });
@@ -174,6 +191,9 @@ export function createStore({ preset = 'default' } = {}) {
     notify('keyframes');
   }
 
+  /**
+   * @param {number} i
+   */
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
       refuse(`There is no keyframe ${i} (there are ${state.keyframes.length}, numbered from 0).`);
@@ -364,8 +384,9 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setView(layer, on) {
       validateLayer(layer, on);
-      if (state.view[layer] === on) return;
-      state.view[layer] = on;
+      const view = /** @type {Record<string, boolean>} */ (state.view);
+      if (view[layer] === on) return;
+      view[layer] = on;
       notify('view');
     },
 
@@ -389,7 +410,8 @@ export function createStore({ preset = 'default' } = {}) {
         { position: position ?? current.position, rotation: rotation ?? current.rotation },
         `Keyframe ${i + 1}`,
       );
-      const same = (a, b) => a.every((x, k) => x === b[k]);
+      /** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => boolean} */
+      const same = (a, b) => Array.prototype.every.call(a, (x, k) => x === b[k]);
       if (same(next.position, current.position) && same(next.rotation, current.rotation)) return;
       const keyframes = state.keyframes.slice();
       keyframes[i] = next;
@@ -421,7 +443,9 @@ export function createStore({ preset = 'default' } = {}) {
         } else {
           const a = state.keyframes[n - 2].position;
           const b = state.keyframes[n - 1].position;
-          const position = b.map((x, d) => Math.max(-40, Math.min(40, 2 * x - a[d])));
+          const position = b.map((/** @type {number} */ x, /** @type {number} */ d) =>
+            Math.max(-40, Math.min(40, 2 * x - a[d])),
+          );
           kf = { position, rotation: state.keyframes[n - 1].rotation };
         }
       }

@@ -11,23 +11,34 @@ import { UNDO_LIMIT } from './limits.js';
  * @param {number} [limit]
  */
 export function createUndoStack(limit = UNDO_LIMIT) {
+  /** @type {unknown[]} */
   const past = [];
+  /** @type {unknown[]} */
   const future = [];
   return {
-    /** Remembers the value an edit is about to replace and forgets the redo branch. */
+    /**
+     * Remembers the value an edit is about to replace and forgets the redo branch.
+     * @param {unknown} before
+     */
     record(before) {
       past.push(before);
       if (past.length > limit) past.shift();
       future.length = 0;
     },
-    /** Returns the value before the last edit (and keeps `current` for redo), or null. */
+    /**
+     * Returns the value before the last edit (and keeps `current` for redo), or null.
+     * @param {unknown} current the value now, or a function of the entry giving it
+     */
     undo(current) {
       if (past.length === 0) return null;
       const entry = past.pop();
       future.push(typeof current === 'function' ? current(entry) : current);
       return entry;
     },
-    /** Returns the value the last undo replaced (and keeps `current` for undo), or null. */
+    /**
+     * Returns the value the last undo replaced (and keeps `current` for undo), or null.
+     * @param {unknown} current the value now, or a function of the entry giving it
+     */
     redo(current) {
       if (future.length === 0) return null;
       const entry = future.pop();
