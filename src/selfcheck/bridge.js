@@ -30,13 +30,19 @@ Object.defineProperty(StudentCodeError.prototype, 'name', { value: 'StudentCodeE
 /** Longest text of a student's error kept in a message, in characters. */
 export const MAX_ERROR_TEXT = 300;
 
-/** Returns `text` cut to `max` characters, with an ellipsis when it was longer. */
+/**
+ * Returns `text` cut to `max` characters, with an ellipsis when it was longer.
+ * @param {string} text
+ */
 export function clip(text, max = MAX_ERROR_TEXT) {
   const s = String(text);
   return s.length > max ? `${s.slice(0, max - 1)}…` : s;
 }
 
-/** Returns a short description of a value's shape for messages ("2 rows", "a number"). */
+/**
+ * Returns a short description of a value's shape for messages ("2 rows", "a number").
+ * @param {any} value
+ */
 export function describeShape(value) {
   if (value instanceof StudentValue) return value.describe();
   if (value === undefined) return 'undefined (did you forget `return`?)';
@@ -46,6 +52,9 @@ export function describeShape(value) {
   return `a ${typeof value}`;
 }
 
+/**
+ * @param {any} value
+ */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
 }
@@ -54,6 +63,7 @@ function isArrayLike(value) {
  * Returns the column-major Float64Array(9) of a student's 3×3 array of rows, or throws a
  * StudentCodeError saying what is wrong with its shape or entries. NaN and ±Infinity are
  * reported as such (`kind: 'nan'`), since they are the usual symptom of a division by zero.
+ * @param {any} rows
  */
 export function rowsToMat3(rows, fn = 'phiToR') {
   if (!isArrayLike(rows) || rows.length !== 3) {
@@ -89,7 +99,10 @@ export function rowsToMat3(rows, fn = 'phiToR') {
   return fromRows(rows);
 }
 
-/** Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one. */
+/**
+ * Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one.
+ * @param {ArrayLike<number>} phi
+ */
 export function toPhi(phi, fn = 'RTophi') {
   if (!isArrayLike(phi) || phi.length !== 3) {
     throw new StudentCodeError(`${fn} must return 3 numbers, but returned ${describeShape(phi)}`, {
@@ -129,6 +142,8 @@ const THROWN_AS = {
  * function threw: a StudentThrew (their code threw, or the value it returned threw when it was
  * read) or a StudentCodeError of the bridge. Anything else (the time limit, a failure of the
  * engine) is returned as it is: it is not the student's to read.
+ * @param {unknown} error
+ * @param {string} name
  */
 export function studentError(error, name) {
   if (error instanceof StudentCodeError) {
@@ -150,6 +165,11 @@ export function studentError(error, name) {
   });
 }
 
+/**
+ * @param {string} fn
+ * @param {string} name
+ * @param {any} arg
+ */
 function callStudent(fn, name, arg) {
   try {
     return fn(arg);
@@ -196,6 +216,11 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
   return wrapped;
 }
 
+/**
+ * @param {string} fn
+ * @param {string} name
+ * @param {any} argsList
+ */
 function eachStudent(fn, name, argsList) {
   try {
     return fn.each(argsList);

@@ -37,22 +37,33 @@ export const NEAR_PI_ANGLES = Object.freeze([
   { label: 'π − 1e-12', theta: Math.PI - 1e-12 },
 ]);
 
-/** Returns v / |v|. */
+/**
+ * Returns v / |v|.
+ * @param {ArrayLike<number>} v
+ */
 export function normalize(v) {
   const n = Math.hypot(v[0], v[1], v[2]);
   return [v[0] / n, v[1] / n, v[2] / n];
 }
 
-/** Returns θ·u. */
+/**
+ * Returns θ·u.
+ * @param {ArrayLike<number>} u
+ * @param {number} theta
+ */
 export function scale(u, theta) {
   return [theta * u[0], theta * u[1], theta * u[2]];
 }
 
-/** Returns the rotation by exactly π about the unit axis u, 2uuᵀ − I, column-major. */
+/**
+ * Returns the rotation by exactly π about the unit axis u, 2uuᵀ − I, column-major.
+ * @param {ArrayLike<number>} u
+ */
 export function halfTurn(u) {
   const R = new Float64Array(9);
   for (let col = 0; col < 3; col++) {
-    for (let row = 0; row < 3; row++) R[col * 3 + row] = 2 * u[row] * u[col] - (row === col);
+    for (let row = 0; row < 3; row++)
+      R[col * 3 + row] = 2 * u[row] * u[col] - (row === col ? 1 : 0);
   }
   return R;
 }

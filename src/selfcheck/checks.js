@@ -28,17 +28,31 @@ import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../state/limits.js';
 /** Largest error a check accepts: absolute, or relative to θ for the small angles. */
 export const TOLERANCE = 1e-9;
 
-/** A probe of phiToR at φ, scored by `measure(R)`. */
+/**
+ * A probe of phiToR at φ, scored by `measure(R)`.
+ * @param {string} label
+ * @param {ArrayLike<number>} phi
+ * @param {any} measure
+ */
 function phiProbe(label, phi, measure) {
   return { fn: 'phiToR', label, input: { phi }, run: (s) => measure(s.phiToR(phi)) };
 }
 
-/** A probe of RTophi at R, scored by `measure(phi)`. */
+/**
+ * A probe of RTophi at R, scored by `measure(phi)`.
+ * @param {string} label
+ * @param {ArrayLike<number>} R
+ * @param {any} measure
+ */
 function rProbe(label, R, measure) {
   return { fn: 'RTophi', label, input: { R }, run: (s) => measure(s.RToPhi(R)) };
 }
 
-/** Random rotation matrices, uniform over all rotations (normalised Gaussian quaternions). */
+/**
+ * Random rotation matrices, uniform over all rotations (normalised Gaussian quaternions).
+ * @param {number} count
+ * @param {number} seed
+ */
 function randomRotations(count, seed) {
   const random = seededRandom(seed);
   const gauss = () => Math.sqrt(-2 * Math.log(1 - random())) * Math.cos(2 * Math.PI * random());
@@ -147,6 +161,8 @@ export const CHECKS = Object.freeze([
 /**
  * Returns the hint of a failed check: the one for the function that failed, RTophi's when
  * both did (its near-π and small-angle care is the usual cause), else the check's general one.
+ * @param {any} checkId
+ * @param {any} failedFns
  */
 export function hintForFailure(checkId, failedFns) {
   const fns = failedFns.filter((fn) => fn !== 'both');
@@ -160,6 +176,8 @@ export function hintForFailure(checkId, failedFns) {
  * and failures in inputs), where `worst` is
  * `{ index, error, label, fn, input, message? }` (the first exception, else the largest
  * error; index is the probe's place in `check.probes()`).
+ * @param {any} check
+ * @param {import('../math/path.js').Conversions} student
  */
 export function runCheck(check, student, tolerance = TOLERANCE) {
   const probes = check.probes();
@@ -210,7 +228,11 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
   };
 }
 
-/** NaN is worse than any number; otherwise the larger error is worse. */
+/**
+ * NaN is worse than any number; otherwise the larger error is worse.
+ * @param {unknown} error
+ * @param {any} than
+ */
 function isWorse(error, than) {
   if (Number.isNaN(than)) return false;
   return Number.isNaN(error) || error > than;
@@ -221,7 +243,10 @@ export function reportable({ phi, R }) {
   return phi ? { phi: Array.from(phi) } : { R: toRows(R) };
 }
 
-/** Runs every check and returns the rows, in order. */
+/**
+ * Runs every check and returns the rows, in order.
+ * @param {import('../math/path.js').Conversions} student
+ */
 export function runChecks(student, tolerance = TOLERANCE) {
   return CHECKS.map((check) => runCheck(check, student, tolerance));
 }
@@ -230,6 +255,7 @@ export function runChecks(student, tolerance = TOLERANCE) {
  * Returns the facts of a row that only the worker knows, as it sends them to the page:
  * `{ id, count, failures, status, failedFns, worst: { index, error, fn, message? } }`. The page
  * adds the rest from its own tables (protocol.js).
+ * @param {any} row
  */
 export function rowFacts(row) {
   const worst = row.worst && {

@@ -20,7 +20,11 @@ export const OPTIONAL_FUNCTIONS = Object.freeze([
 
 const NAMES = [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS];
 
-/** Returns the StudentCodeError of code that did not parse or threw while it was defined. */
+/**
+ * Returns the StudentCodeError of code that did not parse or threw while it was defined.
+ * @param {unknown} error
+ * @param {string} source
+ */
 function definingError(error, source) {
   const where = error.line ? ` (line ${error.line})` : '';
   if (error.phase === 'parse') {
@@ -51,6 +55,8 @@ function definingError(error, source) {
  * deadline. Throws a StudentCodeError with a message for code that does not parse, throws
  * while it is defined, or lacks a required function. `options`: `{ deadline, onConsole }`
  * (see startStudentCode).
+ * @param {string} source
+ * @param {any} engine
  */
 export function compileStudentCode(source, engine, options = {}) {
   if (typeof source !== 'string') {

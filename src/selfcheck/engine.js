@@ -229,6 +229,7 @@ export function loadEngine({ wasmLocation, wasmModule } = {}) {
  * Compiles the engine's .wasm file at `wasmLocation` into a WebAssembly.Module. Fetched as
  * bytes: the streaming compiler refuses (and the module's own loader then logs warnings) when
  * a course site serves the file with another type than application/wasm.
+ * @param {any} wasmLocation
  */
 export async function compileEngine(wasmLocation) {
   const response = await fetch(wasmLocation);
@@ -244,10 +245,15 @@ const TYPES = { S: 'string', B: 'boolean', F: 'function', Y: 'symbol', I: 'bigin
  * take in order: 'n' a number, '#k;' k numbers, '[…]' an array, '<positions rotations>' a
  * subdivide's result, 'z' null, 'u' undefined, 'Lk;' a list too long to copy, 'H' more values
  * than an answer has, a capital letter another type. Each call of the reader reads one value.
+ * @param {any} shape
+ * @param {any} numbers
  */
 function shapeReader(shape, numbers) {
   let i = 0;
   let k = 0;
+  /**
+   * @param {any} end
+   */
   const upTo = (end) => {
     const stop = shape.indexOf(end, i);
     if (stop < 0) throw new Error('the engine gave a broken shape');
@@ -291,6 +297,7 @@ function shapeReader(shape, numbers) {
 /**
  * Returns the StudentThrew of a '{"text", "stack"}' description. A SyntaxError while the code
  * is defined with no frame of running code ("at <eval>") in its stack is the parser's.
+ * @param {any} phase
  */
 function thrown({ text, stack }, phase) {
   const parsing = phase === 'define' && /^SyntaxError/.test(text) && !/<eval>/.test(stack);
@@ -336,6 +343,9 @@ export function startStudentCode(
     runtime.dispose();
   };
   let consoleMessages = 0;
+  /**
+   * @param {any} handle
+   */
   const keep = (handle) => (handles.push(handle), handle);
   const send = keep(
     vm.newFunction('send', (text) => {
@@ -351,7 +361,10 @@ export function startStudentCode(
   let takeNumbersFn;
   let eachFn;
 
-  /** Returns the `count` numbers of the last call's answer, copied out of the engine. */
+  /**
+   * Returns the `count` numbers of the last call's answer, copied out of the engine.
+   * @param {number} count
+   */
   function numbersOf(count) {
     if (count === 0) return new Float64Array(0);
     const buffer = vm.unwrapResult(vm.callFunction(takeNumbersFn, vm.undefined));
@@ -363,7 +376,11 @@ export function startStudentCode(
     return numbers;
   }
 
-  /** Returns a string result of the engine, or throws what its error was. */
+  /**
+   * Returns a string result of the engine, or throws what its error was.
+   * @param {any} result
+   * @param {any} phase
+   */
   function textOf(result, phase) {
     if (result.error) {
       const error = result.error;

@@ -4,7 +4,10 @@
  * one transfer, and unpacked again with every number checked.
  */
 
-/** Returns `{ count, positions: Float64Array(3n), rotations: Float64Array(9n) }`. */
+/**
+ * Returns `{ count, positions: Float64Array(3n), rotations: Float64Array(9n) }`.
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ */
 export function packFrames({ positions, rotations }) {
   const count = positions.length;
   const flatPositions = new Float64Array(3 * count);
@@ -20,6 +23,7 @@ export function packFrames({ positions, rotations }) {
  * Returns `{ positions, rotations }` from packed frames, the arrays views into the packed
  * buffers. Throws a RangeError when the sizes disagree or a number is not finite, so that a
  * broken result never reaches the sketch.
+ * @param {any} packed
  */
 export function unpackFrames(packed) {
   const { count, positions, rotations } = packed ?? {};

@@ -133,9 +133,12 @@ const HINTS = {
 /**
  * Returns the hint `{ text, anchor, linkText }` for a failed check, choosing the one for the
  * function that failed, or the check's general hint.
+ * @param {string} checkId
+ * @param {string} fn
  */
 export function hintFor(checkId, fn) {
-  const byFn = HINTS[checkId];
+  /** @type {Record<string, { text: string, anchor: string, linkText: string }> | undefined} */
+  const byFn = /** @type {Record<string, any>} */ (HINTS)[checkId];
   if (!byFn) return null;
   return byFn[fn] ?? byFn.any ?? byFn.RTophi ?? null;
 }

@@ -5,14 +5,22 @@
  */
 import { mat3 } from 'gl-matrix';
 
-/** Returns max |A_k − B_k| over the nine entries. */
+/**
+ * Returns max |A_k − B_k| over the nine entries.
+ * @param {ArrayLike<number>} A
+ * @param {ArrayLike<number>} B
+ */
 export function matrixDistance(A, B) {
   let worst = 0;
   for (let k = 0; k < 9; k++) worst = maxOrNaN(worst, Math.abs(A[k] - B[k]));
   return worst;
 }
 
-/** Returns max |a_k − b_k| over the three components. */
+/**
+ * Returns max |a_k − b_k| over the three components.
+ * @param {any} a
+ * @param {any} b
+ */
 export function vectorDistance(a, b) {
   let worst = 0;
   for (let k = 0; k < 3; k++) worst = maxOrNaN(worst, Math.abs(a[k] - b[k]));
@@ -24,6 +32,9 @@ export function vectorDistance(a, b) {
  * the skew parts vee(A − Aᵀ)/2 (which carry the rotation, of size θ) divided by θ, or the
  * absolute difference of the entries, whichever is larger. Entries near 1 cannot be closer
  * than rounding (2e-16) however small θ is, so only the skew part is measured relatively.
+ * @param {ArrayLike<number>} A
+ * @param {ArrayLike<number>} B
+ * @param {number} theta
  */
 export function smallRotationError(A, B, theta) {
   const sx = 0.5 * (A[5] - A[7] - (B[5] - B[7]));
@@ -37,6 +48,8 @@ export function smallRotationError(A, B, theta) {
  * Returns the distance from φ to the nearest rotation vector of the same rotation as φRef:
  * φRef itself, or, for angles within `window` of π, its antipode φRef − 2π·u (for θ = π
  * exactly, −φRef), since both name the same rotation there.
+ * @param {ArrayLike<number>} phi
+ * @param {any} phiRef
  */
 export function phiDistanceModHalfTurn(phi, phiRef, window = 1e-6) {
   const direct = vectorDistance(phi, phiRef);
@@ -47,7 +60,10 @@ export function phiDistanceModHalfTurn(phi, phiRef, window = 1e-6) {
   return minOrNaN(direct, vectorDistance(phi, antipode));
 }
 
-/** Returns ‖RᵀR − I‖ (largest entry) and |det R − 1|, whichever is larger. */
+/**
+ * Returns ‖RᵀR − I‖ (largest entry) and |det R − 1|, whichever is larger.
+ * @param {ArrayLike<number>} R
+ */
 export function rotationDefect(R) {
   let worst = 0;
   for (let i = 0; i < 3; i++) {
@@ -56,13 +72,24 @@ export function rotationDefect(R) {
       worst = maxOrNaN(worst, Math.abs(g - (i === j ? 1 : 0)));
     }
   }
-  return maxOrNaN(worst, Math.abs(mat3.determinant(R) - 1));
+  return maxOrNaN(
+    worst,
+    Math.abs(mat3.determinant(/** @type {import('gl-matrix').ReadonlyMat3} */ (R)) - 1),
+  );
 }
 
+/**
+ * @param {any} a
+ * @param {any} b
+ */
 function maxOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.max(a, b);
 }
 
+/**
+ * @param {any} a
+ * @param {any} b
+ */
 function minOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.min(a, b);
 }

@@ -47,30 +47,48 @@ const FUNCTION_NAMES = Object.freeze(['phiToR', 'RTophi', 'both']);
 /** An answer that does not have the shape the page expects; its message says what it lacks. */
 export class InvalidAnswer extends Error {}
 
-/** Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds. */
+/**
+ * Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds.
+ * @param {any} condition
+ * @param {string} what
+ */
 export function assertAnswer(condition, what) {
   if (!condition) throw new InvalidAnswer(what);
 }
 
-/** Returns true for a plain object (as structured cloning makes them), not null or an array. */
+/**
+ * Returns true for a plain object (as structured cloning makes them), not null or an array.
+ * @param {any} value
+ */
 export function isRecord(value) {
   return typeof value === 'object' && value !== null && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
 }
 
-/** Returns true for a whole number from 0 to `max`. */
+/**
+ * Returns true for a whole number from 0 to `max`.
+ * @param {any} value
+ * @param {number} max
+ */
 export function isCount(value, max) {
   return Number.isInteger(value) && value >= 0 && value <= max;
 }
 
 const probeCache = new Map();
 
-/** The probes of a check, computed once on the page (they are the same on every run). */
+/**
+ * The probes of a check, computed once on the page (they are the same on every run).
+ * @param {any} check
+ */
 function probesOf(check) {
   if (!probeCache.has(check.id)) probeCache.set(check.id, check.probes());
   return probeCache.get(check.id);
 }
 
-/** Returns the full row of `check` from the worker's facts (see runCheck in checks.js). */
+/**
+ * Returns the full row of `check` from the worker's facts (see runCheck in checks.js).
+ * @param {any} check
+ * @param {any} facts
+ */
 function readRow(check, facts) {
   const probes = probesOf(check);
   assertAnswer(isRecord(facts) && facts.id === check.id, `row of ${check.id}`);
@@ -118,6 +136,10 @@ function readRow(check, facts) {
   };
 }
 
+/**
+ * @param {any} request
+ * @param {any} answer
+ */
 function readChecks(request, answer) {
   const rows = answer.rows;
   assertAnswer(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
@@ -138,6 +160,10 @@ const SCHEME_OF_FN = Object.freeze(
 /** Longest list of notes on the student's subdivide paths (one a function, and one more). */
 const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
 
+/**
+ * @param {any} request
+ * @param {any} answer
+ */
 function readPaths(request, answer) {
   const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
@@ -195,6 +221,9 @@ export const ANSWERS = Object.freeze({
   animate: { type: 'paths', read: readPaths },
 });
 
+/**
+ * @param {any} input
+ */
 function formatInput(input) {
   if (input.length === 3) return `phi = [${input.join(', ')}]`;
   return `R = [[${input[0]}, ${input[3]}, ${input[6]}], [${input[1]}, ${input[4]}, ${input[7]}], [${input[2]}, ${input[5]}, ${input[8]}]]`; // prettier-ignore
@@ -203,6 +232,8 @@ function formatInput(input) {
 /**
  * Returns the message of a time-out, from the worker's last progress report `running`:
  * what was running when the limit ended it.
+ * @param {any} running
+ * @param {number} timeLimitMs
  */
 export function timeoutMessage(running, timeLimitMs) {
   const limit = `${timeLimitMs / 1000} s`;
@@ -235,6 +266,9 @@ export function timeoutMessage(running, timeLimitMs) {
   return `Your code ran for more than ${limit} and was stopped. ${loop}`;
 }
 
+/**
+ * @param {string} text
+ */
 function crashMessage(text) {
   const detail = typeof text === 'string' && text ? ` (${clip(text, 200)})` : '';
   return (
@@ -249,6 +283,8 @@ function crashMessage(text) {
  * `request`: the validated answer with `elapsedMs`, or `{ type: 'timeout', message }`, or
  * `{ type: 'error', kind, fn?, message }` — also when the answer does not fit, with kind
  * 'invalid' and a message saying what did not.
+ * @param {any} request
+ * @param {any} answer
  */
 export function readAnswer(request, answer, { timeLimitMs }) {
   const elapsedMs =

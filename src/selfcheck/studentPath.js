@@ -35,6 +35,8 @@ export function densifyWith(keyframes, { scheme, levels, closed = false, tension
 /**
  * Returns the largest difference between two equally long frame lists, over every position
  * coordinate and rotation entry, with the frame where it occurs: `{ deviation, frame }`.
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
  */
 export function largestDeviation(frames, reference) {
   let deviation = 0;

@@ -32,33 +32,58 @@ const STATUSES = new Set(['pass', 'fail', 'missing']);
 const ANCHORS = new Set(Object.values(SUBDIVIDE_ANCHORS));
 const PATH_SCHEMES = new Set(Object.values(SCHEME_OF));
 
+/**
+ * @param {string} what
+ */
 function fail(what) {
   throw new Error(`The self-check sent back a malformed answer (${what}).`);
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ * @param {number} most
+ */
 function text(value, what, most, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
   if (typeof value !== 'string' || value.length > most) fail(what);
   return value;
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ * @param {number} most
+ */
 function integer(value, what, most) {
   if (!Number.isInteger(value) || value < 0 || value > most) fail(what);
   return value;
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ */
 function number(value, what, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
   if (typeof value !== 'number' || Number.isNaN(value)) fail(what);
   return value;
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ */
 function finite(value, what) {
   if (!Number.isFinite(value)) fail(what);
   return value;
 }
 
-/** A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only. */
+/**
+ * A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only.
+ * @param {any} value
+ * @param {string} what
+ */
 function values(value, what) {
   if (!Array.isArray(value) || value.length !== 3) fail(what);
   return value.map((entry) => {
@@ -68,6 +93,10 @@ function values(value, what) {
   });
 }
 
+/**
+ * @param {any} worst
+ * @param {string} what
+ */
 function worstOf(worst, what) {
   if (worst === null || worst === undefined) return null;
   if (!isPlainObject(worst)) fail(what);
@@ -86,6 +115,10 @@ function worstOf(worst, what) {
   return out;
 }
 
+/**
+ * @param {any} hint
+ * @param {string} what
+ */
 function hintOf(hint, what) {
   if (hint === null || hint === undefined) return null;
   if (!isPlainObject(hint) || !ANCHORS.has(hint.anchor)) fail(`${what} link`);
@@ -96,7 +129,10 @@ function hintOf(hint, what) {
   };
 }
 
-/** Returns a checked copy of one row of runSubdivideChecks, or throws. */
+/**
+ * Returns a checked copy of one row of runSubdivideChecks, or throws.
+ * @param {any} row
+ */
 export function validateSubdivideRow(row, index = 0) {
   const what = `row ${index + 1}`;
   if (!isPlainObject(row)) fail(what);
@@ -127,7 +163,10 @@ export function validateSubdivideRow(row, index = 0) {
   return out;
 }
 
-/** Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws. */
+/**
+ * Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws.
+ * @param {any} rows
+ */
 export function validateSubdivideRows(rows) {
   if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
   return rows.map((row, i) => validateSubdivideRow(row, i));
@@ -138,6 +177,8 @@ export function validateSubdivideRows(rows) {
  * known schemes only, each with the frame count the request makes, a deviation and its frame
  * in range, and `source`/`fn` naming a subdivide function of that scheme. Returns
  * `{ paths, notes }` (the frames themselves are unpacked and checked by unpackFrames), or throws.
+ * @param {any} answer
+ * @param {any} request
  */
 export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;

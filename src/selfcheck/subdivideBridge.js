@@ -20,6 +20,9 @@ export const SUBDIVIDE_VARIANTS = EXERCISES;
 /** Most frames a call may return, relative to the 2n + 1 it should (a runaway list stops here). */
 const EXTRA_FRAMES = 64;
 
+/**
+ * @param {any} value
+ */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
 }
@@ -27,6 +30,10 @@ function isArrayLike(value) {
 /**
  * Calls a student's function `fn` (compile.js) with `args` and returns `{ value, args }`: what it
  * returned, and its arguments after the call (the engine's copy when the call changed them).
+ * @param {string} fn
+ * @param {string} name
+ * @param {any} args
+ * @param {boolean} watch
  */
 function callStudent(fn, name, args, watch) {
   try {
@@ -38,11 +45,20 @@ function callStudent(fn, name, args, watch) {
   }
 }
 
+/**
+ * @param {string} message
+ * @param {string} fn
+ */
 function shapeError(message, fn) {
   return new StudentCodeError(message, { fn, kind: 'shape' });
 }
 
-/** Returns the Float64Array(3) of a returned position, or throws saying what is wrong. */
+/**
+ * Returns the Float64Array(3) of a returned position, or throws saying what is wrong.
+ * @param {number} p
+ * @param {string} fn
+ * @param {number} k
+ */
 function toPosition(p, fn, k) {
   if (!isArrayLike(p) || p.length !== 3) {
     throw shapeError(`${fn} returned positions[${k}] = ${describeShape(p)}, not [x, y, z]`, fn);
@@ -63,6 +79,11 @@ function toPosition(p, fn, k) {
   return out;
 }
 
+/**
+ * @param {any} rows
+ * @param {string} fn
+ * @param {number} k
+ */
 function toRotation(rows, fn, k) {
   try {
     return rowsToMat3(rows, fn);
@@ -72,7 +93,13 @@ function toRotation(rows, fn, k) {
   }
 }
 
-/** Returns the list `value` of a result, checked to be a list of at most `most` entries. */
+/**
+ * Returns the list `value` of a result, checked to be a list of at most `most` entries.
+ * @param {any} result
+ * @param {string} key
+ * @param {string} fn
+ * @param {number} most
+ */
 function resultList(result, key, fn, most) {
   const list = result?.[key];
   if (!isArrayLike(list)) {
@@ -87,7 +114,12 @@ function resultList(result, key, fn, most) {
   return list;
 }
 
-/** Returns a description of the first difference between the arrays given and the arrays now. */
+/**
+ * Returns a description of the first difference between the arrays given and the arrays now.
+ * @param {any} given
+ * @param {ArrayLike<number>[]} positions
+ * @param {ArrayLike<number>[]} rotations
+ */
 function inputChange(given, positions, rotations) {
   if (positions.length !== given.positions.length) {
     return `positions had ${given.positions.length} entries and has ${positions.length} after the call`;
@@ -119,6 +151,8 @@ function inputChange(given, positions, rotations) {
  * a sentence on what the call changed in its arguments (always null without `watch`, which
  * saves the engine a copy of the arguments: "Animate" does not grade them). Throws a StudentCodeError for a wrong shape, a
  * non-finite number or an exception.
+ * @param {string} fn
+ * @param {string} name
  */
 export function wrapStudentSubdivide(fn, name) {
   return (frames, { watch = true } = {}) => {
@@ -145,6 +179,7 @@ export function wrapStudentSubdivide(fn, name) {
 /**
  * Returns `{ [fn]: wrapped | undefined }` for the three subdivide functions of a compiled
  * student source (`{ subdivide?, subdivideLinear?, subdivideDirect? }`, see compile.js).
+ * @param {any} compiled
  */
 export function wrapStudentSubdivides(compiled) {
   const wrapped = {};

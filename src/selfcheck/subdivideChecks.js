@@ -112,10 +112,23 @@ class Tally {
   }
 }
 
+/**
+ * @param {string} label
+ * @param {number} frame
+ * @param {any} quantity
+ * @param {any} yours
+ * @param {any} rule
+ */
 function vectorDetail(label, frame, quantity, yours, rule) {
   return () => ({ label, frame, quantity, yours: Array.from(yours), rule: Array.from(rule) });
 }
 
+/**
+ * @param {string} label
+ * @param {number} frame
+ * @param {any} yours
+ * @param {any} rule
+ */
 function rotationDetail(label, frame, yours, rule) {
   return () => ({
     label,
@@ -126,7 +139,10 @@ function rotationDetail(label, frame, yours, rule) {
   });
 }
 
-/** Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`. */
+/**
+ * Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`.
+ * @param {any} work
+ */
 function attempt(work) {
   try {
     return { value: work() };
@@ -136,10 +152,18 @@ function attempt(work) {
   }
 }
 
+/**
+ * @param {any} result
+ * @param {number} m
+ */
 function hasCount(result, m) {
   return result.positions.length === 2 * m - 1 && result.rotations.length === 2 * m - 1;
 }
 
+/**
+ * @param {any} result
+ * @param {number} m
+ */
 function countMessage(result, m) {
   const p = result.positions.length;
   const r = result.rotations.length;
@@ -147,15 +171,28 @@ function countMessage(result, m) {
   return `${m} frames in, ${out} out (2n + 1 = ${2 * m - 1} expected)`;
 }
 
-/** Inserted indices i (frame 2i + 1) of m frames: the ends, or the ones between them. */
+/**
+ * Inserted indices i (frame 2i + 1) of m frames: the ends, or the ones between them.
+ * @param {number} m
+ * @param {any} which
+ */
 function insertedIndices(m, which) {
   const all = Array.from({ length: m - 1 }, (_, i) => i);
   if (which === 'all') return all;
+  /**
+   * @param {number} [i]
+   */
   const isEnd = (i) => i === 0 || i === m - 2;
   return all.filter((i) => (which === 'ends' ? isEnd(i) : !isEnd(i)));
 }
 
-/** Compares the kept frames (even indices) of a result with its input. */
+/**
+ * Compares the kept frames (even indices) of a result with its input.
+ * @param {any} tally
+ * @param {string} label
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {any} result
+ */
 function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   frames.positions.forEach((p, i) => {
     const q = result.positions[2 * i];
@@ -196,10 +233,21 @@ function compareInserted(
 /**
  * Returns the end reading (END_READINGS) that the student's end frame `k` matches, for x and
  * φ together (each is either that reading or the rule), or null: `{ end: 'first' | 'last', reading }`.
+ * @param {any} result
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
+ * @param {number} k
+ * @param {import('../math/path.js').Conversions} student
+ * @param {string} scheme
  */
 function matchEndReading(result, frames, reference, k, student, scheme) {
   const m = frames.positions.length;
   const end = k === 1 ? 0 : m - 1;
+  /**
+   * @param {any} a
+   * @param {any} b
+   * @param {any} distance
+   */
   const near = (a, b, distance) => distance(a, b) <= 1e-9;
   const positions = frames.positions.map((p) => Array.from(p));
   const phis = scheme === 'four-point' ? frames.rotations.map((R) => Array.from(student.RToPhi(R))) : null; // prettier-ignore
@@ -223,7 +271,13 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
   return null;
 }
 
-/** The single-pass runs of a variant: `{ label, frames, result, reference, failure }`. */
+/**
+ * The single-pass runs of a variant: `{ label, frames, result, reference, failure }`.
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} calls
+ */
 function singlePasses(wrapped, scheme, student, calls) {
   return singlePassCases().map(({ label, frames }) => {
     const run = attempt(() => wrapped(frames));
@@ -241,7 +295,12 @@ function singlePasses(wrapped, scheme, student, calls) {
   });
 }
 
-/** The worst |det R − 1| over frames, kept as `{ deviation, det, label, frame }`. */
+/**
+ * The worst |det R − 1| over frames, kept as `{ deviation, det, label, frame }`.
+ * @param {any} worst
+ * @param {ArrayLike<number>[]} rotations
+ * @param {string} label
+ */
 function trackDet(worst, rotations, label) {
   for (let k = 0; k < rotations.length; k++) {
     const R = rotations[k];
@@ -258,6 +317,12 @@ function trackDet(worst, rotations, label) {
  * Applies the variant to each repeated case its number of times (levels 1 … 6), each pass graded against the rule on
  * its own input; and, for the φ rules, feeds the frames of the second pass back with every
  * rotation turned by TURN (a subdivide that keeps its φ from the last call misses the turn).
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} tallies
+ * @param {any} calls
+ * @param {any} det
  */
 function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
   const direct = scheme === 'direct-r';
@@ -317,6 +382,14 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
   }
 }
 
+/**
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} previous
+ * @param {number} levels
+ * @param {any} calls
+ */
 function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   const G = phiToR(TURN.phi);
   const frames = {
@@ -340,7 +413,13 @@ function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   });
 }
 
-/** Runs the line or cubic check: frames `indices` of one pass against the curve at t = k/2. */
+/**
+ * Runs the line or cubic check: frames `indices` of one pass against the curve at t = k/2.
+ * @param {any} tally
+ * @param {any} cases
+ * @param {any} wrapped
+ * @param {any} indices
+ */
 function curveCheck(tally, cases, wrapped, indices) {
   for (const { label, position, phi, frames } of cases) {
     const run = attempt(() => wrapped(frames));
@@ -363,7 +442,12 @@ function curveCheck(tally, cases, wrapped, indices) {
   }
 }
 
-/** Returns the rows of one written variant. */
+/**
+ * Returns the rows of one written variant.
+ * @param {any} variant
+ * @param {any} wrapped
+ * @param {import('../math/path.js').Conversions} student
+ */
 function variantRows(variant, wrapped, student) {
   const { scheme } = variant;
   const direct = scheme === 'direct-r';
@@ -443,7 +527,12 @@ function variantRows(variant, wrapped, student) {
   return CHECKS_OF[scheme].map((id) => rowOf(variant, id, tallies[id], { det }));
 }
 
-/** Returns the hint of a failed check, choosing the one its first failure calls for. */
+/**
+ * Returns the hint of a failed check, choosing the one its first failure calls for.
+ * @param {string} id
+ * @param {any} tally
+ * @param {any} det
+ */
 function hintOf(id, tally, det) {
   if (tally.hintKey === 'threw') return subdivideHint('threw');
   if (id === 'ends' && tally.reading) {
@@ -461,7 +550,10 @@ function hintOf(id, tally, det) {
   return subdivideHint(tally.hintKey ?? id) ?? subdivideHint(id);
 }
 
-/** The note under the averages-R row: the worst det, and whether that is what we expect. */
+/**
+ * The note under the averages-R row: the worst det, and whether that is what we expect.
+ * @param {any} det
+ */
 function detNote(det) {
   if (!(det.deviation >= 0)) return null;
   const value = Number.isFinite(det.det) ? det.det.toPrecision(6) : String(det.det);
@@ -472,6 +564,11 @@ function detNote(det) {
   return `Your frames are all rotations (the worst det R is ${value}, ${where}). Averaging the entries of R directly (eq. 6) should not give rotations.`;
 }
 
+/**
+ * @param {any} variant
+ * @param {string} id
+ * @param {any} tally
+ */
 function rowOf(variant, id, tally, { det }) {
   const [title, generalWhat] = CHECK_TEXT[id];
   const what = VARIANT_TEXT[variant.scheme]?.[id] ?? generalWhat;
@@ -517,6 +614,8 @@ function missingRow({ fn, label }) {
  * `{ phiToR, RToPhi }` (bridge.js), `subdivides` the wrapped `{ subdivide?, subdivideLinear?,
  * subdivideDirect? }` (subdivideBridge.js). Returns the rows, grouped by function in the order
  * of SUBDIVIDE_VARIANTS; plain JSON-able data.
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} subdivides
  */
 export function runSubdivideChecks(student, subdivides) {
   return SUBDIVIDE_VARIANTS.flatMap((variant) => {

@@ -115,9 +115,16 @@ const HINTS = {
   },
 };
 
-/** Returns the hint `{ text, anchor, linkText }` with key `key`, or null. */
+/**
+ * Returns the hint `{ text, anchor, linkText }` with key `key`, or null.
+ * @param {string} key
+ */
 export function subdivideHint(key) {
-  return HINTS[key] ?? null;
+  return (
+    /** @type {Record<string, { text: string, anchor: string, linkText: string }>} */ (
+      /** @type {unknown} */ (HINTS)
+    )[key] ?? null
+  );
 }
 
 /** The keys of every subdivide hint. */

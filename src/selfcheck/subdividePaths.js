@@ -13,6 +13,10 @@ import { framesOf } from './subdivideReference.js';
 /**
  * Returns `{ positions, rotations }` of `keyframes` put through a wrapped student subdivide
  * `levels` times. Throws a StudentCodeError when a pass does not return 2n + 1 frames.
+ * @param {any} wrapped
+ * @param {string} fn
+ * @param {import('../math/types.js').Keyframe[]} keyframes
+ * @param {number} levels
  */
 export function subdivideTimes(wrapped, fn, keyframes, levels) {
   let frames = framesOf(keyframes);
@@ -39,6 +43,8 @@ export function subdivideTimes(wrapped, fn, keyframes, levels) {
  * deviation itself, protocol.js). A function that fails leaves the path made with the page's
  * rule (or none, for direct R) and a sentence in `message.subdivideNotes`. Closed paths keep
  * the page's rule: the assignment's subdivide is for open ones.
+ * @param {any} request
+ * @param {any} subdivides
  */
 export function addStudentSubdividePaths([message, transfer], request, subdivides) {
   if (message?.type !== 'paths') return [message, transfer];

@@ -18,7 +18,10 @@ import { FOUR_POINT_TENSION } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
 import { randomPhi, seededRandom } from '../math/random.js';
 
-/** Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`. */
+/**
+ * Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`.
+ * @param {import('../math/types.js').Keyframe[]} keyframes
+ */
 export function framesOf(keyframes) {
   return {
     positions: keyframes.map((k) => Float64Array.from(k.position)),
@@ -37,8 +40,8 @@ export function framesOf(keyframes) {
  */
 export function referencePass(frames, scheme, convert) {
   const keyframes = frames.positions.map((position, i) => ({
-    position,
-    rotation: frames.rotations[i],
+    position: Array.from(position),
+    rotation: Array.from(frames.rotations[i]),
   }));
   const direct = schemeOf(scheme)?.averages === 'entries';
   const { positions, rotations } = densifyUnchecked(keyframes, {
@@ -60,17 +63,18 @@ export const END_READINGS = Object.freeze([
   {
     id: 'zero',
     text: 'as 0 (an entry past the end of the list)',
-    value: (values) => values[0].map(() => 0),
+    value: (/** @type {ArrayLike<number>[]} */ values) => Array.from(values[0], () => 0),
   },
   {
     id: 'wrap',
     text: 'as the value at the other end (wrapping around, as for a closed loop)',
-    value: (values, end) => Array.from(values[end === 0 ? values.length - 1 : 0]),
+    value: (/** @type {ArrayLike<number>[]} */ values, /** @type {number} */ end) =>
+      Array.from(values[end === 0 ? values.length - 1 : 0]),
   },
   {
     id: 'extrapolated',
     text: 'extrapolated, 2x(n) − x(n−1)',
-    value: (values, end) => {
+    value: (/** @type {ArrayLike<number>[]} */ values, /** @type {number} */ end) => {
       const inner = values[end === 0 ? 1 : end - 1];
       return Array.from(values[end], (v, d) => 2 * v - inner[d]);
     },
@@ -80,6 +84,10 @@ export const END_READINGS = Object.freeze([
 /**
  * Returns the 4-point value inserted next to the end `end` (0 or the last index) of `values`
  * when the missing neighbour is `outside` instead of the end value itself.
+ * @param {ArrayLike<number>[]} values
+ * @param {number} end
+ * @param {ArrayLike<number>} outside
+ * @returns {number[]}
  */
 export function endValueWith(values, end, outside) {
   const last = values.length - 1;
@@ -92,7 +100,8 @@ export function endValueWith(values, end, outside) {
 
 /** The assignment's four keyframes (the page's default set). */
 export function assignmentFrames() {
-  return framesOf(PRESETS.find((p) => p.id === 'default').keyframes());
+  const preset = /** @type {(typeof PRESETS)[number]} */ (PRESETS.find((p) => p.id === 'default'));
+  return framesOf(preset.keyframes());
 }
 
 /** Seed of the random keyframe sets, fixed so that every run checks the same inputs. */
@@ -163,7 +172,12 @@ export const TURN = Object.freeze({
   phi: [0.4 / 3, 0.8 / 3, 0.8 / 3],
 });
 
-/** Returns x(t) = a + b t + c t² + d t³ (c = d = 0 for a line) at t for coefficient rows. */
+/**
+ * Returns x(t) = a + b t + c t² + d t³ (c = d = 0 for a line) at t for coefficient rows.
+ * @param {number[][]} rows
+ * @param {number} t
+ * @returns {number[]}
+ */
 export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {
   return a.map((_, k) => a[k] + t * (b[k] + t * (c[k] + t * d[k])));
 }
@@ -171,9 +185,15 @@ export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {
 /**
  * Keyframes on polynomial curves, x(t) and φ(t) for t = 0, 1, 2, 3, with |φ| < 2.4 < π so that
  * RTophi gives φ back: `{ label, position, phi, frames }`, `position`/`phi` the coefficient rows.
+ * @param {string} kind
+ * @param {any} degree
+ * @param {number} seed
  */
 function curveCases(kind, degree, seed) {
   const random = seededRandom(seed);
+  /**
+   * @param {number} scale
+   */
   const row = (scale) => [0, 1, 2].map(() => scale * (2 * random() - 1));
   return Array.from({ length: 3 }, (_, s) => {
     const position = [row(3), row(1), row(0.5), row(0.2)].slice(0, degree + 1);

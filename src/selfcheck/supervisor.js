@@ -24,6 +24,9 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
   let startedAt = 0;
   let running = null;
   let done = false;
+  /**
+   * @param {string} message
+   */
   const finish = (message, transfer = []) => {
     if (done) return;
     done = true;
@@ -77,7 +80,10 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
   );
 }
 
-/** The frame buffers of a 'paths' answer, handed on to the page without a copy. */
+/**
+ * The frame buffers of a 'paths' answer, handed on to the page without a copy.
+ * @param {Float64Array} data
+ */
 function buffersOf(data) {
   if (data?.type !== 'paths' || typeof data.paths !== 'object' || data.paths === null) return [];
   const buffers = [];

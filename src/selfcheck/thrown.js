@@ -14,6 +14,10 @@ export const STUDENT_FILE = 'student.js';
  * 'call' (a call of one of their functions) or 'read' (reading the value a call returned).
  */
 export class StudentThrew extends Error {
+  /**
+   * @param {string} text
+   * @param {{ line?: number | null, phase?: string }} [where]
+   */
   constructor(text, { line = null, phase = 'call' } = {}) {
     super(text);
     this.text = text;
@@ -25,6 +29,10 @@ Object.defineProperty(StudentThrew.prototype, 'name', { value: 'StudentThrew' })
 
 /** A student's value that is not plain data, as the engine described it: its type (and length). */
 export class StudentValue {
+  /**
+   * @param {string} type
+   * @param {number} [length]
+   */
   constructor(type, length) {
     this.type = type;
     this.length = length;
@@ -49,6 +57,7 @@ Object.defineProperty(Interrupted.prototype, 'name', { value: 'Interrupted' });
 /**
  * Returns the line of the student's source an engine stack points to (1-based): the first
  * frame in their file, "at phiToR (student.js:3:20)", or null.
+ * @param {any} stack
  */
 export function sourceLineOf(stack) {
   const match = new RegExp(`${STUDENT_FILE.replace('.', '\\.')}:(\\d+)`).exec(String(stack ?? ''));
@@ -58,6 +67,7 @@ export function sourceLineOf(stack) {
 /**
  * Returns the kind of a thrown value's text: 'memory' (the engine's memory limit, or a size no
  * buffer, array or string may have), 'recursion' (its stack limit) or 'threw'.
+ * @param {string} text
  */
 export function kindOfThrown(text) {
   if (
@@ -82,6 +92,7 @@ const BROWSER_NAMES = new Set(['document', 'window', 'self', 'localStorage', 'se
 /**
  * Returns a sentence to add to a thrown text that names a browser global the engine lacks
  * ("ReferenceError: 'fetch' is not defined"), or ''.
+ * @param {string} text
  */
 export function browserNote(text) {
   const name = /^ReferenceError: '?([\w$]+)'? is not defined/.exec(text)?.[1];

@@ -70,6 +70,7 @@ self.addEventListener('message', async (event) => {
  * page keeps it: V8 shares its compiled and optimised code between workers, so the student's
  * code does not run in freshly compiled code at every request), or compiles the .wasm file
  * Vite gives a URL among the page's assets, and hands the module to the page for next time.
+ * @param {any} module
  */
 function startEngine(module) {
   const compiled = module instanceof WebAssembly.Module ? Promise.resolve(module) : null;
@@ -86,7 +87,10 @@ function startEngine(module) {
   );
 }
 
-/** Returns the postMessage arguments [message, transfer] for one request. */
+/**
+ * Returns the postMessage arguments [message, transfer] for one request.
+ * @param {any} engine
+ */
 function answer(engine, { request, timeLimitMs }) {
   const handler = Object.hasOwn(HANDLERS, request?.type) ? HANDLERS[request.type] : null;
   if (!handler) {
@@ -128,6 +132,10 @@ function answer(engine, { request, timeLimitMs }) {
   }
 }
 
+/**
+ * @param {any} request
+ * @param {import('../math/path.js').Conversions} student
+ */
 function animate(request, student) {
   const paths = {};
   const transfer = [];

@@ -9,7 +9,7 @@ const Y = [0, 1, 0];
 const Z = [0, 0, 1];
 
 /**
- * @param {ArrayLike<number>} position
+ * @param {number[]} position
  * @param {...[number[], number]} turns
  */
 function pose(position, ...turns) {
@@ -22,7 +22,7 @@ function pose(position, ...turns) {
 
 /**
  * The presets offered in the list: id, label, what it shows, closed flag and keyframes.
- * @type {{ id: string, label: string, note: string, closed: boolean, keyframes: () => object[] }[]}
+ * @type {{ id: string, label: string, note: string, closed: boolean, keyframes: () => import('../math/types.js').Keyframe[] }[]}
  */
 export const PRESETS = [
   {
