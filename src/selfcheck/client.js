@@ -21,6 +21,7 @@ const PAGE_MARGIN_MS = 10000;
  * The engine's WebAssembly.Module, compiled by the first worker and handed to every later
  * one (worker.js's startEngine): the page keeps it, never instantiates it.
  */
+/** @type {WebAssembly.Module | null} */
 let engineModule = null;
 
 /** Starts the self-check's supervisor (Vite bundles it, and the worker it starts, as files). */
@@ -34,6 +35,8 @@ export function createSupervisor() {
  * `timeLimitMs` of the student's code, or `{ type: 'error', kind, message }`; each with
  * `elapsedMs`, the time the student's code ran. The workers are terminated in every case.
  * Returns `{ result, cancel }`.
+ * @param {any} request
+ * @param {{ timeLimitMs?: number, startLimitMs?: number, createWorker?: () => Worker }} [options]
  */
 export function runInWorker(
   request,
@@ -43,8 +46,10 @@ export function runInWorker(
     createWorker = createSupervisor,
   } = {},
 ) {
-  let finish;
+  /** @type {(answer: any) => void} */
+  let finish = () => {};
   const result = new Promise((resolve) => {
+    /** @type {Worker | undefined} */
     let worker;
     let timer = 0;
     let done = false;

@@ -22,7 +22,7 @@ const NAMES = [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS];
 
 /**
  * Returns the StudentCodeError of code that did not parse or threw while it was defined.
- * @param {unknown} error
+ * @param {import('./thrown.js').StudentThrew} error
  * @param {string} source
  */
 function definingError(error, source) {
@@ -81,13 +81,15 @@ export function compileStudentCode(source, engine, options = {}) {
       { kind: 'compile' },
     );
   }
+  /** @type {Record<string, any>} */
   const functions = { dispose: code.dispose };
   for (const name of NAMES) {
     if (!code.found[name]) continue;
     const frames = OPTIONAL_FUNCTIONS.includes(name);
-    const fn = (...args) => code.call(name, args, { frames }).value;
-    fn.watch = (...args) => code.call(name, args, { watch: true, frames });
-    fn.each = (argsList) => code.each(name, argsList);
+    /** @type {any} */
+    const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
+    fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
+    fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);
     functions[name] = fn;
   }
   return functions;

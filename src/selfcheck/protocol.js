@@ -49,8 +49,9 @@ export class InvalidAnswer extends Error {}
 
 /**
  * Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds.
- * @param {any} condition
+ * @param {unknown} condition
  * @param {string} what
+ * @returns {asserts condition}
  */
 export function assertAnswer(condition, what) {
   if (!condition) throw new InvalidAnswer(what);
@@ -112,6 +113,7 @@ function readRow(check, facts) {
   );
   assertAnswer(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
   const probe = probes[worst.index];
+  /** @type {Record<string, unknown>} */
   const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
   if (worst.message !== undefined) {
     assertAnswer(typeof worst.message === 'string' && !pass, `message of ${check.id}`);
@@ -147,7 +149,7 @@ function readChecks(request, answer) {
   try {
     subdivideRows = validateSubdivideRows(answer.subdivideRows);
   } catch (error) {
-    throw new InvalidAnswer(`well-formed rows for the subdivide functions (${error.message})`);
+    throw new InvalidAnswer(`well-formed rows for the subdivide functions (${/** @type {Error} */ (error).message})`); // prettier-ignore
   }
   return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])), subdivideRows };
 }
@@ -165,7 +167,10 @@ const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
  * @param {any} answer
  */
 function readPaths(request, answer) {
-  const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
+  /** @type {string[]} */
+  const schemes = request.schemes.filter((/** @type {string} */ scheme) =>
+    Object.hasOwn(STUDENT_SCHEMES, scheme),
+  );
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
   // Direct R is drawn only from the student's own subdivideDirect, on an open path.
   const direct = sent.includes('direct-r') && !request.closed;
@@ -173,6 +178,7 @@ function readPaths(request, answer) {
     sent.length === schemes.length + (direct ? 1 : 0) && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
+  /** @type {Record<string, any>} */
   const paths = {};
   for (const scheme of direct ? [...schemes, 'direct-r'] : schemes) {
     const packed = answer.paths[scheme];
@@ -180,7 +186,8 @@ function readPaths(request, answer) {
     const fromSubdivide = packed.source !== undefined || packed.fn !== undefined;
     if (fromSubdivide || scheme === 'direct-r') {
       assertAnswer(
-        packed.source === 'subdivide' && SCHEME_OF_FN[packed.fn] === scheme,
+        packed.source === 'subdivide' &&
+          /** @type {Record<string, string>} */ (SCHEME_OF_FN)[packed.fn] === scheme,
         `the function that made the ${scheme} path`,
       );
     }
@@ -196,7 +203,7 @@ function readPaths(request, answer) {
     try {
       frames = unpackFrames(packed);
     } catch (error) {
-      throw new InvalidAnswer(`the ${scheme} path (${error.message})`);
+      throw new InvalidAnswer(`the ${scheme} path (${/** @type {Error} */ (error).message})`);
     }
     const { deviation, frame } = largestDeviation(frames, reference);
     const { count, positions, rotations } = packed;
@@ -205,13 +212,15 @@ function readPaths(request, answer) {
   }
   const notes = answer.subdivideNotes ?? [];
   assertAnswer(
-    Array.isArray(notes) && notes.length <= MAX_NOTES && notes.every((n) => typeof n === 'string'),
+    Array.isArray(notes) &&
+      notes.length <= MAX_NOTES &&
+      notes.every((/** @type {unknown} */ n) => typeof n === 'string'),
     'notes on the subdivide paths',
   );
   return {
     type: 'paths',
     paths,
-    subdivideNotes: notes.map((note) => clip(note, MAX_MESSAGE_LENGTH)),
+    subdivideNotes: notes.map((/** @type {string} */ note) => clip(note, MAX_MESSAGE_LENGTH)),
   };
 }
 
@@ -285,6 +294,7 @@ function crashMessage(text) {
  * 'invalid' and a message saying what did not.
  * @param {any} request
  * @param {any} answer
+ * @param {{ timeLimitMs: number }} limits
  */
 export function readAnswer(request, answer, { timeLimitMs }) {
   const elapsedMs =
@@ -304,7 +314,8 @@ export function readAnswer(request, answer, { timeLimitMs }) {
       const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
       return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
     }
-    const expected = Object.hasOwn(ANSWERS, request.type) ? ANSWERS[request.type] : null;
+    const answers = /** @type {Record<string, { type: string, read: (request: any, answer: any) => object }>} */ (ANSWERS); // prettier-ignore
+    const expected = Object.hasOwn(answers, request.type) ? answers[request.type] : null;
     assertAnswer(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
     return { ...expected.read(request, answer), elapsedMs };
   } catch (error) {

@@ -34,6 +34,7 @@ const PATH_SCHEMES = new Set(Object.values(SCHEME_OF));
 
 /**
  * @param {string} what
+ * @returns {never}
  */
 function fail(what) {
   throw new Error(`The self-check sent back a malformed answer (${what}).`);
@@ -86,10 +87,10 @@ function finite(value, what) {
  */
 function values(value, what) {
   if (!Array.isArray(value) || value.length !== 3) fail(what);
-  return value.map((entry) => {
+  return value.map((/** @type {unknown} */ entry) => {
     if (!Array.isArray(entry)) return finite(entry, what);
     if (entry.length !== 3) fail(what);
-    return entry.map((v) => finite(v, what));
+    return entry.map((/** @type {unknown} */ v) => finite(v, what));
   });
 }
 
@@ -100,6 +101,7 @@ function values(value, what) {
 function worstOf(worst, what) {
   if (worst === null || worst === undefined) return null;
   if (!isPlainObject(worst)) fail(what);
+  /** @type {Record<string, unknown>} */
   const out = {
     error: number(worst.error, `${what} error`, { optional: true }),
     label: text(worst.label, `${what} label`, 300),
@@ -159,7 +161,8 @@ export function validateSubdivideRow(row, index = 0) {
     hint: hintOf(row.hint, `${what} hint`),
     note: text(row.note, `${what} note`, 600, { optional: true }),
   };
-  if (row.worstDet !== undefined) out.worstDet = number(row.worstDet, `${what} det`);
+  if (row.worstDet !== undefined)
+    /** @type {Record<string, unknown>} */ (out).worstDet = number(row.worstDet, `${what} det`);
   return out;
 }
 
@@ -169,7 +172,9 @@ export function validateSubdivideRow(row, index = 0) {
  */
 export function validateSubdivideRows(rows) {
   if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
-  return rows.map((row, i) => validateSubdivideRow(row, i));
+  return rows.map((/** @type {unknown} */ row, /** @type {number} */ i) =>
+    validateSubdivideRow(row, i),
+  );
 }
 
 /**
@@ -184,17 +189,19 @@ export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;
   if (!isPlainObject(paths)) fail('paths');
   const count = frameCount(request.keyframes.length, request.levels, request.closed);
+  /** @type {Record<string, Record<string, unknown>>} */
   const out = {};
   for (const [scheme, path] of Object.entries(paths)) {
     if (!PATH_SCHEMES.has(scheme) || !isPlainObject(path)) fail(`path ${scheme}`);
     if (path.frames?.count !== count) fail(`${scheme} frame count`);
+    /** @type {Record<string, unknown>} */
     const checked = {
       frames: path.frames,
       deviation: number(path.deviation, `${scheme} deviation`),
       frame: integer(path.frame, `${scheme} frame`, count - 1),
     };
     if (path.source !== undefined || path.fn !== undefined) {
-      if (path.source !== 'subdivide' || SCHEME_OF[path.fn] !== scheme) fail(`${scheme} source`);
+      if (path.source !== 'subdivide' || /** @type {Record<string, string>} */ (SCHEME_OF)[String(path.fn)] !== scheme) fail(`${scheme} source`); // prettier-ignore
       checked.source = 'subdivide';
       checked.fn = path.fn;
     } else if (scheme === 'direct-r') {
@@ -204,5 +211,10 @@ export function validateAnimationPaths(answer, request) {
   }
   const notes = answer.subdivideNotes ?? [];
   if (!Array.isArray(notes) || notes.length > SUBDIVIDE_VARIANTS.length + 1) fail('notes');
-  return { paths: out, notes: notes.map((note, i) => text(note, `note ${i + 1}`, 1000)) };
+  return {
+    paths: out,
+    notes: notes.map((/** @type {unknown} */ note, /** @type {number} */ i) =>
+      text(note, `note ${i + 1}`, 1000),
+    ),
+  };
 }

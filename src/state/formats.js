@@ -21,7 +21,7 @@ export const KEYFRAMES_FORMAT = 'pose-interpolation/keyframes';
 
 /**
  * Checks the envelope's format name and version; `what` names the input ("The link").
- * @param {Float64Array} data
+ * @param {any} data any value (checked here)
  * @param {string} format
  * @param {string} what
  */

@@ -5,7 +5,7 @@
  * Whether `value` is a plain object ({…} as JSON.parse or structuredClone make it, or one
  * with no prototype): not null, not an array, not a class instance.
  * @param {unknown} value
- * @returns {value is Record<string, unknown>}
+ * @returns {value is Record<string, any>}
  */
 export function isPlainObject(value) {
   if (value === null || typeof value !== 'object') return false;
