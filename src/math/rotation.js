@@ -204,7 +204,7 @@ export function fromRows(rows, out = new Float64Array(9)) {
 
 /**
  * Returns the 3×3 array of rows, rows[i][j] = R(i, j), of a column-major matrix.
- * @param {Mat3} R
+ * @param {ArrayLike<number>} R
  * @returns {number[][]}
  */
 export function toRows(R) {

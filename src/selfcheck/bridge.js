@@ -9,6 +9,7 @@
  * are plain data the engine wrote out (engine.js): arrays, numbers, StudentValues.
  */
 import { fromRows, toRows } from '../math/rotation.js';
+/** @typedef {import('./compile.js').StudentFunction} StudentFunction */
 import { browserNote, kindOfThrown, StudentThrew, StudentValue } from './thrown.js';
 
 /** An error in what a student's function returned or threw, with the function's name. */
@@ -48,7 +49,9 @@ export function describeShape(value) {
   if (value === undefined) return 'undefined (did you forget `return`?)';
   if (value === null) return 'null';
   if (typeof value === 'number') return `the number ${value}`;
-  if (ArrayBuffer.isView(value) || Array.isArray(value)) return `an array of ${value.length}`;
+  if (ArrayBuffer.isView(value) || Array.isArray(value)) {
+    return `an array of ${/** @type {ArrayLike<unknown>} */ (value).length}`;
+  }
   return `a ${typeof value}`;
 }
 
@@ -101,7 +104,8 @@ export function rowsToMat3(rows, fn = 'phiToR') {
 
 /**
  * Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one.
- * @param {ArrayLike<number>} phi
+ * @param {any} phi a student's value
+ * @param {string} [fn]
  */
 export function toPhi(phi, fn = 'RTophi') {
   if (!isArrayLike(phi) || phi.length !== 3) {
@@ -127,6 +131,7 @@ export function toPhi(phi, fn = 'RTophi') {
   return out;
 }
 
+/** @type {Record<string, (name: string, text: string, where: string) => string>} */
 const THROWN_AS = {
   memory: (name, text, where) =>
     `${name} ran out of memory: ${text}${where}. It asked for more memory than the self-check ` +
@@ -166,7 +171,7 @@ export function studentError(error, name) {
 }
 
 /**
- * @param {string} fn
+ * @param {StudentFunction} fn
  * @param {string} name
  * @param {any} arg
  */
@@ -186,44 +191,60 @@ function callStudent(fn, name, arg) {
  * `onCall(fn, input, count = 1)` is told before each call (the worker reports it, so that a
  * call that never returns can be named), and before each list of `count` calls of
  * `phiToRAll` / `RToPhiAll` with the first input.
+ * @param {{ phiToR: StudentFunction, RTophi: StudentFunction }} functions
+ * @param {{ onCall?: (fn: string, input: unknown, count?: number) => void }} [options]
+ * @returns {Required<import('../math/path.js').Conversions>}
  */
 export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } = {}) {
   const wrapped = {
+    /** @param {ArrayLike<number>} phi */
     phiToR(phi) {
       const input = [phi[0], phi[1], phi[2]];
       onCall('phiToR', input);
       return rowsToMat3(callStudent(phiToR, 'phiToR', [input[0], input[1], input[2]]));
     },
+    /** @param {ArrayLike<number>} R */
     RToPhi(R) {
       onCall('RTophi', R);
       return toPhi(callStudent(RTophi, 'RTophi', toRows(R)), 'RTophi');
     },
-    /** phiToR of every φ of a list, in one trip into the engine when it can (compile.js). */
+    /**
+     * phiToR of every φ of a list, in one trip into the engine when it can (compile.js).
+     * @param {ArrayLike<number>[]} phis
+     */
     phiToRAll(phis) {
       if (typeof phiToR.each !== 'function') return phis.map((phi) => wrapped.phiToR(phi));
       const inputs = phis.map((phi) => [[phi[0], phi[1], phi[2]]]);
       if (inputs.length > 0) onCall('phiToR', inputs[0][0], inputs.length);
-      return eachStudent(phiToR, 'phiToR', inputs).map((rows) => rowsToMat3(rows));
+      return eachStudent(phiToR, 'phiToR', inputs).map((/** @type {unknown} */ rows) =>
+        rowsToMat3(rows),
+      );
     },
-    /** RToPhi of every R of a list, in one trip into the engine when it can. */
+    /**
+     * RToPhi of every R of a list, in one trip into the engine when it can.
+     * @param {ArrayLike<number>[]} Rs
+     */
     RToPhiAll(Rs) {
       if (typeof RTophi.each !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
       if (Rs.length > 0) onCall('RTophi', Rs[0], Rs.length);
       const inputs = Rs.map((R) => [toRows(R)]);
-      return eachStudent(RTophi, 'RTophi', inputs).map((phi) => toPhi(phi, 'RTophi'));
+      return eachStudent(RTophi, 'RTophi', inputs).map((/** @type {unknown} */ phi) =>
+        toPhi(phi, 'RTophi'),
+      );
     },
   };
   return wrapped;
 }
 
 /**
- * @param {string} fn
+ * @param {StudentFunction} fn
  * @param {string} name
- * @param {any} argsList
+ * @param {any[][]} argsList
+ * @returns {any[]}
  */
 function eachStudent(fn, name, argsList) {
   try {
-    return fn.each(argsList);
+    return /** @type {NonNullable<StudentFunction['each']>} */ (fn.each)(argsList);
   } catch (error) {
     throw studentError(error, name);
   }

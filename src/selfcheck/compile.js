@@ -5,6 +5,12 @@
  */
 import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
+/**
+ * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
+ *   each?: (argsList: any[][]) => any[] }} StudentFunction a compiled function of a student's
+ *   code: plain calls, and `watch` (with its arguments after the call) and `each` (many calls
+ *   in one trip into the engine)
+ */
 import { MAX_SOURCE_LENGTH } from '../state/limits.js';
 import { browserNote, kindOfThrown, StudentThrew } from './thrown.js';
 

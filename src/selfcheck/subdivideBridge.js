@@ -30,9 +30,9 @@ function isArrayLike(value) {
 /**
  * Calls a student's function `fn` (compile.js) with `args` and returns `{ value, args }`: what it
  * returned, and its arguments after the call (the engine's copy when the call changed them).
- * @param {string} fn
+ * @param {import('./compile.js').StudentFunction} fn
  * @param {string} name
- * @param {any} args
+ * @param {any[]} args
  * @param {boolean} watch
  */
 function callStudent(fn, name, args, watch) {
@@ -55,7 +55,7 @@ function shapeError(message, fn) {
 
 /**
  * Returns the Float64Array(3) of a returned position, or throws saying what is wrong.
- * @param {number} p
+ * @param {any} p a student's value
  * @param {string} fn
  * @param {number} k
  */
@@ -88,8 +88,9 @@ function toRotation(rows, fn, k) {
   try {
     return rowsToMat3(rows, fn);
   } catch (error) {
-    error.message = `rotations[${k}]: ${error.message}`;
-    throw error;
+    const e = /** @type {Error} */ (error);
+    e.message = `rotations[${k}]: ${e.message}`;
+    throw e;
   }
 }
 
@@ -117,8 +118,8 @@ function resultList(result, key, fn, most) {
 /**
  * Returns a description of the first difference between the arrays given and the arrays now.
  * @param {any} given
- * @param {ArrayLike<number>[]} positions
- * @param {ArrayLike<number>[]} rotations
+ * @param {any[]} positions the student's arguments after the call
+ * @param {any[]} rotations
  */
 function inputChange(given, positions, rotations) {
   if (positions.length !== given.positions.length) {
@@ -151,10 +152,14 @@ function inputChange(given, positions, rotations) {
  * a sentence on what the call changed in its arguments (always null without `watch`, which
  * saves the engine a copy of the arguments: "Animate" does not grade them). Throws a StudentCodeError for a wrong shape, a
  * non-finite number or an exception.
- * @param {string} fn
+ * @param {import('./compile.js').StudentFunction} fn
  * @param {string} name
  */
 export function wrapStudentSubdivide(fn, name) {
+  /**
+   * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+   * @param {{ watch?: boolean }} [options]
+   */
   return (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
     const rotations = frames.rotations.map((R) => toRows(R));
@@ -182,6 +187,7 @@ export function wrapStudentSubdivide(fn, name) {
  * @param {any} compiled
  */
 export function wrapStudentSubdivides(compiled) {
+  /** @type {Record<string, ReturnType<typeof wrapStudentSubdivide> | undefined>} */
   const wrapped = {};
   for (const { fn } of SUBDIVIDE_VARIANTS) {
     wrapped[fn] =
