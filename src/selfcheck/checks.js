@@ -6,6 +6,10 @@
  */
 import { identity, phiToR, RFromQuaternion, RToPhi, toRows } from '../math/rotation.js';
 import { clip, StudentCodeError } from './bridge.js';
+/**
+ * @typedef {{ phiToR: (phi: ArrayLike<number>) => Float64Array,
+ *   RToPhi: (R: ArrayLike<number>) => Float64Array }} Conversions the functions a probe runs
+ */
 import {
   beyondPiCases,
   halfTurnCases,
@@ -32,20 +36,30 @@ export const TOLERANCE = 1e-9;
  * A probe of phiToR at φ, scored by `measure(R)`.
  * @param {string} label
  * @param {ArrayLike<number>} phi
- * @param {any} measure
+ * @param {(R: Float64Array) => number} measure
  */
 function phiProbe(label, phi, measure) {
-  return { fn: 'phiToR', label, input: { phi }, run: (s) => measure(s.phiToR(phi)) };
+  return {
+    fn: 'phiToR',
+    label,
+    input: { phi },
+    run: (/** @type {Conversions} */ s) => measure(s.phiToR(phi)),
+  };
 }
 
 /**
  * A probe of RTophi at R, scored by `measure(phi)`.
  * @param {string} label
  * @param {ArrayLike<number>} R
- * @param {any} measure
+ * @param {(phi: Float64Array) => number} measure
  */
 function rProbe(label, R, measure) {
-  return { fn: 'RTophi', label, input: { R }, run: (s) => measure(s.RToPhi(R)) };
+  return {
+    fn: 'RTophi',
+    label,
+    input: { R },
+    run: (/** @type {Conversions} */ s) => measure(s.RToPhi(R)),
+  };
 }
 
 /**
@@ -71,8 +85,8 @@ export const CHECKS = Object.freeze([
     what: '90° about x, y and z; 120° about (1, 1, 1)/√3, which permutes the axes',
     probes: () =>
       knownCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
-        rProbe(label, R, (phis) => vectorDistance(phis, RToPhi(R))),
+        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
+        rProbe(label, R, (/** @type {Float64Array} */ phis) => vectorDistance(phis, RToPhi(R))),
       ]),
   },
   {
@@ -93,13 +107,13 @@ export const CHECKS = Object.freeze([
         fn: 'both',
         label: `RTophi(phiToR(φ)), ${label}`,
         input: { phi },
-        run: (s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
+        run: (/** @type {Conversions} */ s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
       })),
       ...randomRotations(RANDOM_COUNT, 7).map(({ label, R }) => ({
         fn: 'both',
         label: `phiToR(RTophi(R)), ${label}`,
         input: { R },
-        run: (s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
+        run: (/** @type {Conversions} */ s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
       })),
     ],
   },
@@ -109,8 +123,12 @@ export const CHECKS = Object.freeze([
     what: 'θ from 1e-4 down to 1e-12, on coordinate and oblique axes (error relative to θ)',
     probes: () =>
       smallAngleCases().flatMap(({ label, phi, theta, R }) => [
-        phiProbe(label, phi, (Rs) => smallRotationError(Rs, R, theta)),
-        rProbe(label, R, (phis) => vectorDistance(phis, RToPhi(R)) / theta),
+        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => smallRotationError(Rs, R, theta)),
+        rProbe(
+          label,
+          R,
+          (/** @type {Float64Array} */ phis) => vectorDistance(phis, RToPhi(R)) / theta,
+        ),
       ]),
   },
   {
@@ -119,11 +137,13 @@ export const CHECKS = Object.freeze([
     what: 'θ within 1e-8 of π (π − 1e-8 … π − 1e-12, and π + 1e-9 for phiToR)',
     probes: () => [
       ...nearPiCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (Rs) => matrixDistance(Rs, R)),
-        rProbe(label, R, (phis) => phiDistanceModHalfTurn(phis, RToPhi(R))),
+        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, R)),
+        rProbe(label, R, (/** @type {Float64Array} */ phis) =>
+          phiDistanceModHalfTurn(phis, RToPhi(R)),
+        ),
       ]),
       ...beyondPiCases().map(({ label, phi }) =>
-        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
+        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
       ),
     ],
   },
@@ -133,8 +153,10 @@ export const CHECKS = Object.freeze([
     what: 'half turns, R = 2uuᵀ − I, on coordinate and oblique axes (φ and −φ both accepted)',
     probes: () =>
       halfTurnCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
-        rProbe(label, R, (phis) => phiDistanceModHalfTurn(phis, RToPhi(R))),
+        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
+        rProbe(label, R, (/** @type {Float64Array} */ phis) =>
+          phiDistanceModHalfTurn(phis, RToPhi(R)),
+        ),
       ]),
   },
   {
@@ -142,8 +164,12 @@ export const CHECKS = Object.freeze([
     title: 'The zero vector',
     what: 'phiToR(0, 0, 0) = I and RTophi(I) = (0, 0, 0)',
     probes: () => [
-      phiProbe('φ = (0, 0, 0)', [0, 0, 0], (Rs) => matrixDistance(Rs, identity())),
-      rProbe('R = I', identity(), (phis) => vectorDistance(phis, [0, 0, 0])),
+      phiProbe('φ = (0, 0, 0)', [0, 0, 0], (/** @type {Float64Array} */ Rs) =>
+        matrixDistance(Rs, identity()),
+      ),
+      rProbe('R = I', identity(), (/** @type {Float64Array} */ phis) =>
+        vectorDistance(phis, [0, 0, 0]),
+      ),
     ],
   },
   {
@@ -161,8 +187,8 @@ export const CHECKS = Object.freeze([
 /**
  * Returns the hint of a failed check: the one for the function that failed, RTophi's when
  * both did (its near-π and small-angle care is the usual cause), else the check's general one.
- * @param {any} checkId
- * @param {any} failedFns
+ * @param {string} checkId
+ * @param {string[]} failedFns
  */
 export function hintForFailure(checkId, failedFns) {
   const fns = failedFns.filter((fn) => fn !== 'both');
@@ -230,17 +256,20 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
 
 /**
  * NaN is worse than any number; otherwise the larger error is worse.
- * @param {unknown} error
- * @param {any} than
+ * @param {number} error
+ * @param {number} than
  */
 function isWorse(error, than) {
   if (Number.isNaN(than)) return false;
   return Number.isNaN(error) || error > than;
 }
 
-/** Returns an input as the student sees it: φ as 3 numbers, R as 3 rows. */
+/**
+ * Returns an input as the student sees it: φ as 3 numbers, R as 3 rows.
+ * @param {{ phi?: ArrayLike<number>, R?: ArrayLike<number> }} input
+ */
 export function reportable({ phi, R }) {
-  return phi ? { phi: Array.from(phi) } : { R: toRows(R) };
+  return phi ? { phi: Array.from(phi) } : { R: toRows(/** @type {ArrayLike<number>} */ (R)) };
 }
 
 /**
