@@ -43,8 +43,10 @@ export function subdivideTimes(wrapped, fn, keyframes, levels) {
  * deviation itself, protocol.js). A function that fails leaves the path made with the page's
  * rule (or none, for direct R) and a sentence in `message.subdivideNotes`. Closed paths keep
  * the page's rule: the assignment's subdivide is for open ones.
+ * @param {[any, Transferable[]]} answer the message and its transfer list
  * @param {any} request
  * @param {any} subdivides
+ * @returns {[any, Transferable[]]}
  */
 export function addStudentSubdividePaths([message, transfer], request, subdivides) {
   if (message?.type !== 'paths') return [message, transfer];

@@ -14,18 +14,27 @@
  *                     ({ stage: 'define' } or { stage: 'call', fn, call, input }), or
  *                     { type: 'error', kind: 'crashed' | 'internal', message }.
  */
-const post = self.postMessage.bind(self);
+/** @type {(message: unknown, transfer?: Transferable[]) => void} */
+const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
 
 self.addEventListener('message', (event) => supervise(event.data ?? {}), { once: true });
 
+/**
+ * @param {{ request: unknown, timeLimitMs: number, startLimitMs: number,
+ *   engineModule?: WebAssembly.Module | null }} start what the page sent
+ */
 function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) {
+  /** @type {Worker | undefined} */
   let worker;
+  /** @type {ReturnType<typeof setTimeout> | 0} */
   let timer = 0;
   let startedAt = 0;
+  /** @type {unknown} */
   let running = null;
   let done = false;
   /**
-   * @param {string} message
+   * @param {object} message
+   * @param {Transferable[]} [transfer]
    */
   const finish = (message, transfer = []) => {
     if (done) return;
@@ -45,8 +54,9 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
     startLimitMs,
   );
   // The engine's compiled module, when the page has one from an earlier request.
-  worker.postMessage({ type: 'engine', module: engineModule });
-  worker.addEventListener('message', (message) => {
+  const started = worker;
+  started.postMessage({ type: 'engine', module: engineModule });
+  started.addEventListener('message', (message) => {
     const data = message.data;
     if (data?.type === 'engine') {
       // A module the worker compiled: the page keeps it for the next requests.
@@ -56,7 +66,7 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
     if (data?.type === 'ready') {
       clearTimeout(timer);
       startedAt = performance.now();
-      worker.postMessage({ request, timeLimitMs });
+      started.postMessage({ request, timeLimitMs });
       timer = setTimeout(() => finish({ type: 'timeout', running }), timeLimitMs);
       return;
     }
@@ -66,7 +76,7 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
     }
     finish(data ?? { type: 'error', kind: 'internal', message: 'empty answer' }, buffersOf(data));
   });
-  worker.addEventListener('error', (error) => {
+  started.addEventListener('error', (error) => {
     error.preventDefault();
     finish({
       type: 'error',
@@ -75,17 +85,19 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
       running,
     });
   });
-  worker.addEventListener('messageerror', () =>
+  started.addEventListener('messageerror', () =>
     finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
   );
 }
 
 /**
  * The frame buffers of a 'paths' answer, handed on to the page without a copy.
- * @param {Float64Array} data
+ * @param {any} data the worker's answer
+ * @returns {ArrayBufferLike[]}
  */
 function buffersOf(data) {
   if (data?.type !== 'paths' || typeof data.paths !== 'object' || data.paths === null) return [];
+  /** @type {ArrayBufferLike[]} */
   const buffers = [];
   for (const path of Object.values(data.paths)) {
     for (const array of [path?.positions, path?.rotations]) {

@@ -17,6 +17,7 @@
  * Their code's values reach this worker only as plain data (engine.js); the page checks the
  * answer again (protocol.js) before it shows anything.
  */
+/// <reference types="vite/client" />
 import wasmLocation from '@jitl/quickjs-wasmfile-release-sync/wasm?url';
 import { clip, StudentCodeError, wrapStudentFunctions } from './bridge.js';
 import { rowFacts, runChecks } from './checks.js';
@@ -29,7 +30,8 @@ import { runSubdivideChecks } from './subdivideChecks.js';
 import { addStudentSubdividePaths } from './subdividePaths.js';
 import { Interrupted } from './thrown.js';
 
-const post = self.postMessage.bind(self);
+/** @type {(message: unknown, transfer?: Transferable[]) => void} */
+const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
 let served = false;
 
 /**
@@ -37,6 +39,11 @@ let served = false;
  * RToPhi } on the page's layout, see bridge.js). Each returns `[message, transfer]`. A new
  * kind of check adds its handler here and its answer's validation in protocol.js.
  */
+/**
+ * @typedef {(request: any, student: Required<import('../math/path.js').Conversions>,
+ *   subdivides: ReturnType<typeof wrapStudentSubdivides>) => [object, Transferable[]]} Handler
+ */
+/** @type {Readonly<Record<string, Handler>>} */
 const HANDLERS = Object.freeze({
   check: (request, student, subdivides) => [
     {
@@ -50,7 +57,7 @@ const HANDLERS = Object.freeze({
     addStudentSubdividePaths(animate(request, student), request, subdivides),
 });
 
-/** The engine, once the supervisor's first message says how to load it (startEngine). */
+/** @type {Promise<any> | null} The engine, once the supervisor's first message says how to load it (startEngine). */
 let engine = null;
 
 self.addEventListener('message', async (event) => {
@@ -90,26 +97,30 @@ function startEngine(module) {
 /**
  * Returns the postMessage arguments [message, transfer] for one request.
  * @param {any} engine
+ * @param {{ request: any, timeLimitMs: number }} message
+ * @returns {[object, Transferable[]]}
  */
 function answer(engine, { request, timeLimitMs }) {
   const handler = Object.hasOwn(HANDLERS, request?.type) ? HANDLERS[request.type] : null;
   if (!handler) {
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];
   }
+  /** @type {{ type: string, stage: string, fn?: string, call?: number, input?: number[] }} */
   let running = { type: 'progress', stage: 'define' };
   try {
     post(running);
+    /** @type {Record<string, number>} */
     const calls = { phiToR: 0, RTophi: 0 };
     const compiled = compileStudentCode(request.source, engine, {
       deadline: performance.now() + timeLimitMs,
-      onConsole: (text) => console.log(`Your code logged: ${text}`),
+      onConsole: (/** @type {string} */ text) => console.log(`Your code logged: ${text}`),
     });
     const subdivides = wrapStudentSubdivides(compiled);
-    const student = wrapStudentFunctions(compiled, {
+    const student = wrapStudentFunctions(/** @type {any} */ (compiled), {
       // A list of calls (Animate's paths) is named by its first.
       onCall(fn, input, count = 1) {
         calls[fn]++;
-        running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(input) }; // prettier-ignore
+        running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(/** @type {ArrayLike<number>} */ (input)) }; // prettier-ignore
         post(running);
         calls[fn] += count - 1;
       },
@@ -136,8 +147,11 @@ function answer(engine, { request, timeLimitMs }) {
  * @param {any} request
  * @param {import('../math/path.js').Conversions} student
  */
+/** @returns {[object, Transferable[]]} */
 function animate(request, student) {
+  /** @type {Record<string, ReturnType<typeof packFrames>>} */
   const paths = {};
+  /** @type {Transferable[]} */
   const transfer = [];
   for (const scheme of request.schemes) {
     if (!Object.hasOwn(STUDENT_SCHEMES, scheme)) continue;
