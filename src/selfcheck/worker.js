@@ -144,10 +144,11 @@ function answer(engine, { request, timeLimitMs }) {
 }
 
 /**
+ * The page's φ-scheme paths of the request's keyframes made with the student's conversions.
  * @param {any} request
  * @param {import('../math/path.js').Conversions} student
+ * @returns {[object, Transferable[]]}
  */
-/** @returns {[object, Transferable[]]} */
 function animate(request, student) {
   /** @type {Record<string, ReturnType<typeof packFrames>>} */
   const paths = {};

@@ -25,7 +25,7 @@ import {
 } from '../../../math/rules.js';
 
 /**
- * @typedef {{ positionData: Float64Array, rotations: ArrayLike<number>[], count: number,
+ * @typedef {{ positionData: Float64Array, rotations: Float64Array[], count: number,
  *   step: number }} Pass the frames of the pass before (densify's Frames)
  * @typedef {import('../../../math/rules.js').Place & { t: number, weight: number,
  *   phi?: number[], relative?: number[], R: number[] }} Parent a parent of the explained frame
@@ -83,7 +83,8 @@ function quaternionsOf(previous, closed) {
  * @param {number} [o]
  * @returns {number[]}
  */
-const qlog = (q, o = 0) => quaternionToPhiUnchecked(q[o], q[o + 1], q[o + 2], q[o + 3], [0, 0, 0]);
+const qlog = (q, o = 0) =>
+  /** @type {number[]} */ (quaternionToPhiUnchecked(q[o], q[o + 1], q[o + 2], q[o + 3], [0, 0, 0]));
 
 /**
  * Σ w·v over the parents' `key` vectors.
