@@ -211,12 +211,14 @@ const PAGE = 65536;
  * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY:
  * `wasmModule`, a compiled WebAssembly.Module (the worker's, compileEngine), or else the file
  * at `wasmLocation` (the URL Vite gives the worker); Node finds it beside the package.
+ * @param {{ wasmLocation?: string, wasmModule?: WebAssembly.Module }} [where]
  */
 export function loadEngine({ wasmLocation, wasmModule } = {}) {
   const wasmMemory = new WebAssembly.Memory({
     initial: (16 * 2 ** 20) / PAGE, // the module's own initial size, 16 MB
     maximum: STUDENT_ENGINE_MEMORY / PAGE,
   });
+  /** @type {{ wasmMemory: WebAssembly.Memory, wasmModule?: WebAssembly.Module, wasmBinary?: () => Promise<ArrayBuffer> }} */
   const options = { wasmMemory };
   // Its bytes, fetched here: the module's own streaming loader logs two warnings on every run
   // when a course site serves the file with another type than application/wasm.
@@ -261,6 +263,7 @@ function shapeReader(shape, numbers) {
     i = stop + 1;
     return text;
   };
+  /** @type {() => any} */
   const read = () => {
     if (i >= shape.length) throw new Error('the engine gave a broken shape');
     const c = shape[i++];
@@ -272,6 +275,7 @@ function shapeReader(shape, numbers) {
       return list;
     }
     if (c === '[') {
+      /** @type {unknown[]} */
       const list = [];
       while (shape[i] !== ']') list.push(read());
       i++;
@@ -289,7 +293,7 @@ function shapeReader(shape, numbers) {
       return new StudentValue('array', length === '' ? undefined : Number(length));
     }
     if (c === 'H') return new StudentValue('huge');
-    return new StudentValue(TYPES[c] ?? 'object');
+    return new StudentValue(/** @type {Record<string, string>} */ (TYPES)[c] ?? 'object');
   };
   return read;
 }
@@ -317,6 +321,10 @@ function thrown({ text, stack }, phase) {
  * StudentThrew for code that does not parse or throws while it is defined, or that a call
  * threw; Interrupted once `deadline` (performance.now() time) has passed. `onConsole(text)`
  * receives each console message of their code that is passed on.
+ * @param {any} engine a QuickJS WebAssembly module (loadEngine)
+ * @param {string} source
+ * @param {readonly string[]} names
+ * @param {{ deadline?: number, onConsole?: (text: string) => void }} [options]
  */
 export function startStudentCode(
   engine,
@@ -330,6 +338,7 @@ export function startStudentCode(
   runtime.setMaxStackSize(STUDENT_STACK_SIZE);
   runtime.setInterruptHandler(() => performance.now() > deadline);
   const vm = runtime.newContext();
+  /** @type {any[]} */
   const handles = [];
   /** Frees the engine: first every promise job their code left, each stopped at once. */
   const dispose = () => {
@@ -348,7 +357,7 @@ export function startStudentCode(
    */
   const keep = (handle) => (handles.push(handle), handle);
   const send = keep(
-    vm.newFunction('send', (text) => {
+    vm.newFunction('send', (/** @type {any} */ text) => {
       if (consoleMessages++ > CONSOLE_MESSAGE_LIMIT || vm.typeof(text) !== 'string') return;
       const line = vm.getString(text);
       onConsole(
@@ -356,9 +365,13 @@ export function startStudentCode(
       );
     }),
   );
+  /** @type {any} */
   let callFn;
+  /** @type {any} */
   let describeFn;
+  /** @type {any} */
   let takeNumbersFn;
+  /** @type {any} */
   let eachFn;
 
   /**
@@ -424,7 +437,7 @@ export function startStudentCode(
     const list = keep(
       vm.unwrapResult(
         vm.evalCode(
-          `[${names.map((name) => `typeof ${name} === 'function' ? ${name} : undefined`).join(', ')}]`,
+          `[${names.map((/** @type {string} */ name) => `typeof ${name} === 'function' ? ${name} : undefined`).join(', ')}]`,
           OWN_FILE,
         ),
       ),
@@ -434,6 +447,10 @@ export function startStudentCode(
     const found = Object.fromEntries(names.map((name, i) => [name, flags[i] === true]));
     return {
       found,
+      /**
+       * @param {string} name
+       * @param {unknown[][]} argsList
+       */
       each(name, argsList) {
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(argsList));
@@ -447,6 +464,11 @@ export function startStudentCode(
         const read = shapeReader(answer.value, numbersOf(answer.count));
         return argsList.map(() => read());
       },
+      /**
+       * @param {string} name
+       * @param {unknown[]} args
+       * @param {{ watch?: boolean, frames?: boolean }} [options]
+       */
       call(name, args, { watch = false, frames = false } = {}) {
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(args));
