@@ -84,9 +84,9 @@ import {
  * @typedef {import('./types.js').Keyframe} Keyframe
  * @typedef {import('./schemes.js').RuleId} RuleId
  * @typedef {{ phiToR: (phi: number[]) => ArrayLike<number>,
- *   RToPhi: (R: Float64Array) => ArrayLike<number>,
+ *   RToPhi: (R: ArrayLike<number>) => ArrayLike<number>,
  *   phiToRAll?: (phis: number[][]) => ArrayLike<number>[],
- *   RToPhiAll?: (Rs: Float64Array[]) => ArrayLike<number>[] }} Conversions R ↔ φ for densify's
+ *   RToPhiAll?: (Rs: ArrayLike<number>[]) => ArrayLike<number>[] }} Conversions R ↔ φ for densify's
  *   `convert` (a student's, on the page's layout)
  * @typedef {{ readonly positions: Float64Array[], readonly rotations: Float64Array[],
  *   positionData: Float64Array, rotationData: Float64Array, count: number, step: number,

@@ -69,6 +69,7 @@ const VARIANT_TEXT = {
 };
 
 /** The checks of each variant, in the order they are shown. */
+/** @type {Record<string, string[]>} */
 const CHECKS_OF = {
   'four-point': ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'cubics'],
   linear: ['count', 'even', 'values', 'levels', 'inputs', 'lines'],
@@ -77,16 +78,27 @@ const CHECKS_OF = {
 
 /** A running count of one check's comparisons: the first failure, else the largest error. */
 class Tally {
+  /** @param {number} tolerance */
   constructor(tolerance) {
     this.tolerance = tolerance;
     this.count = 0;
     this.failures = 0;
+    /** @type {Record<string, any> | null} */
     this.first = null;
+    /** @type {Record<string, any> | null} */
     this.largest = null;
+    /** @type {string | null} */
     this.hintKey = null;
+    /** @type {unknown} the end reading a failed end rule matches (matchEndReading) */
+    this.reading = null;
   }
 
-  /** Counts one comparison; `detail()` (called only when needed) describes it. */
+  /**
+   * Counts one comparison; `detail()` (called only when needed) describes it.
+   * @param {number} error
+   * @param {() => object} detail
+   * @param {string | null} [hintKey]
+   */
   add(error, detail, hintKey = null) {
     this.count++;
     const failed = !(error <= this.tolerance);
@@ -101,7 +113,12 @@ class Tally {
     }
   }
 
-  /** Counts one failure described by a sentence (an exception, a wrong count). */
+  /**
+   * Counts one failure described by a sentence (an exception, a wrong count).
+   * @param {string} label
+   * @param {string} message
+   * @param {string | null} [hintKey]
+   */
   fail(label, message, hintKey = null) {
     this.count++;
     this.failures++;
@@ -206,7 +223,16 @@ function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   });
 }
 
-/** Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`. */
+/**
+ * Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`.
+ * @param {Tally} tally
+ * @param {string} label
+ * @param {any} result the student's frames
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
+ * @param {number[]} indices
+ * @param {{ positions?: boolean, rotations?: boolean, hintKey?: string | null,
+ *   positionHintKey?: string | null }} [options]
+ */
 function compareInserted(
   tally,
   label,
@@ -387,14 +413,14 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
  * @param {string} scheme
  * @param {import('../math/path.js').Conversions} student
  * @param {any} previous
- * @param {number} levels
- * @param {any} calls
+ * @param {Tally} levels
+ * @param {object[]} calls
  */
 function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   const G = phiToR(TURN.phi);
   const frames = {
     positions: previous.positions,
-    rotations: previous.rotations.map((R) => multiply(G, R)),
+    rotations: previous.rotations.map((/** @type {Float64Array} */ R) => multiply(G, R)),
   };
   const m = frames.positions.length;
   const label = `the frames of level 2 again, every rotation turned by ${TURN.label}`;
@@ -451,10 +477,12 @@ function curveCheck(tally, cases, wrapped, indices) {
 function variantRows(variant, wrapped, student) {
   const { scheme } = variant;
   const direct = scheme === 'direct-r';
+  /** @type {Record<string, Tally>} */
   const tallies = {};
   for (const id of CHECKS_OF[scheme]) {
     tallies[id] = new Tally(id === 'lines' || id === 'cubics' ? TOLERANCE : VALUE_TOLERANCE);
   }
+  /** @type {{ label: string, inputChange?: string | null, thrown?: string }[]} */
   const calls = [];
   const det = { deviation: -1, det: NaN, label: '', frame: 0 };
   const singles = singlePasses(wrapped, scheme, student, calls);
@@ -493,7 +521,7 @@ function variantRows(variant, wrapped, student) {
         hintKey: 'ends',
       });
       if (before === 0 && tallies.ends.failures > 0) {
-        const k = tallies.ends.first.frame;
+        const k = /** @type {Record<string, any>} */ (tallies.ends.first).frame;
         tallies.ends.reading = matchEndReading(result, run.frames, reference, k, student, scheme);
       }
     }
@@ -567,12 +595,14 @@ function detNote(det) {
 /**
  * @param {any} variant
  * @param {string} id
- * @param {any} tally
+ * @param {Tally} tally
+ * @param {{ det: { deviation: number, det: number, label: string, frame: number } }} measured
  */
 function rowOf(variant, id, tally, { det }) {
-  const [title, generalWhat] = CHECK_TEXT[id];
-  const what = VARIANT_TEXT[variant.scheme]?.[id] ?? generalWhat;
+  const [title, generalWhat] = /** @type {Record<string, string[]>} */ (CHECK_TEXT)[id];
+  const what = /** @type {Record<string, Record<string, string>>} */ (VARIANT_TEXT)[variant.scheme]?.[id] ?? generalWhat; // prettier-ignore
   const status = tally.failures > 0 ? 'fail' : 'pass';
+  /** @type {Record<string, any>} */
   const row = {
     id: `${variant.fn}:${id}`,
     fn: variant.fn,
@@ -591,7 +621,10 @@ function rowOf(variant, id, tally, { det }) {
   return row;
 }
 
-/** The row of a subdivide function the student has not written. */
+/**
+ * The row of a subdivide function the student has not written.
+ * @param {{ fn: string, label: string }} variant
+ */
 function missingRow({ fn, label }) {
   return {
     id: `${fn}:missing`,
