@@ -44,9 +44,12 @@ export function createAppHandle(store, view) {
     'loadSnapshot',
     'restoreSnapshot',
   ])) {
-    const method = /** @type {(...args: unknown[]) => unknown} */ (store[name]);
+    // Called on the store: its methods call each other through `this`.
+    const methods = /** @type {Record<string, (...args: unknown[]) => unknown>} */ (
+      /** @type {unknown} */ (store)
+    );
     /** @type {Record<string, unknown>} */ (app)[name] = (/** @type {unknown[]} */ ...args) => {
-      const result = method(...args);
+      const result = methods[name](...args);
       view.fitView();
       return result;
     };
