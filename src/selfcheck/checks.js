@@ -9,6 +9,8 @@ import { clip, StudentCodeError } from './bridge.js';
 /**
  * @typedef {{ phiToR: (phi: ArrayLike<number>) => Float64Array,
  *   RToPhi: (R: ArrayLike<number>) => Float64Array }} Conversions the functions a probe runs
+ * @typedef {{ fn: string, label: string, input: { phi?: ArrayLike<number>, R?: ArrayLike<number> },
+ *   run: (s: Conversions) => number }} Probe one input of a check and how to score it
  */
 import {
   beyondPiCases,
@@ -37,14 +39,10 @@ export const TOLERANCE = 1e-9;
  * @param {string} label
  * @param {ArrayLike<number>} phi
  * @param {(R: Float64Array) => number} measure
+ * @returns {Probe}
  */
 function phiProbe(label, phi, measure) {
-  return {
-    fn: 'phiToR',
-    label,
-    input: { phi },
-    run: (/** @type {Conversions} */ s) => measure(s.phiToR(phi)),
-  };
+  return { fn: 'phiToR', label, input: { phi }, run: (s) => measure(s.phiToR(phi)) };
 }
 
 /**
@@ -52,14 +50,10 @@ function phiProbe(label, phi, measure) {
  * @param {string} label
  * @param {ArrayLike<number>} R
  * @param {(phi: Float64Array) => number} measure
+ * @returns {Probe}
  */
 function rProbe(label, R, measure) {
-  return {
-    fn: 'RTophi',
-    label,
-    input: { R },
-    run: (/** @type {Conversions} */ s) => measure(s.RToPhi(R)),
-  };
+  return { fn: 'RTophi', label, input: { R }, run: (s) => measure(s.RToPhi(R)) };
 }
 
 /**
@@ -85,8 +79,8 @@ export const CHECKS = Object.freeze([
     what: '90° about x, y and z; 120° about (1, 1, 1)/√3, which permutes the axes',
     probes: () =>
       knownCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
-        rProbe(label, R, (/** @type {Float64Array} */ phis) => vectorDistance(phis, RToPhi(R))),
+        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
+        rProbe(label, R, (phis) => vectorDistance(phis, RToPhi(R))),
       ]),
   },
   {
@@ -123,12 +117,8 @@ export const CHECKS = Object.freeze([
     what: 'θ from 1e-4 down to 1e-12, on coordinate and oblique axes (error relative to θ)',
     probes: () =>
       smallAngleCases().flatMap(({ label, phi, theta, R }) => [
-        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => smallRotationError(Rs, R, theta)),
-        rProbe(
-          label,
-          R,
-          (/** @type {Float64Array} */ phis) => vectorDistance(phis, RToPhi(R)) / theta,
-        ),
+        phiProbe(label, phi, (Rs) => smallRotationError(Rs, R, theta)),
+        rProbe(label, R, (phis) => vectorDistance(phis, RToPhi(R)) / theta),
       ]),
   },
   {
@@ -137,13 +127,11 @@ export const CHECKS = Object.freeze([
     what: 'θ within 1e-8 of π (π − 1e-8 … π − 1e-12, and π + 1e-9 for phiToR)',
     probes: () => [
       ...nearPiCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, R)),
-        rProbe(label, R, (/** @type {Float64Array} */ phis) =>
-          phiDistanceModHalfTurn(phis, RToPhi(R)),
-        ),
+        phiProbe(label, phi, (Rs) => matrixDistance(Rs, R)),
+        rProbe(label, R, (phis) => phiDistanceModHalfTurn(phis, RToPhi(R))),
       ]),
       ...beyondPiCases().map(({ label, phi }) =>
-        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
+        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
       ),
     ],
   },
@@ -153,10 +141,8 @@ export const CHECKS = Object.freeze([
     what: 'half turns, R = 2uuᵀ − I, on coordinate and oblique axes (φ and −φ both accepted)',
     probes: () =>
       halfTurnCases().flatMap(({ label, phi, R }) => [
-        phiProbe(label, phi, (/** @type {Float64Array} */ Rs) => matrixDistance(Rs, phiToR(phi))),
-        rProbe(label, R, (/** @type {Float64Array} */ phis) =>
-          phiDistanceModHalfTurn(phis, RToPhi(R)),
-        ),
+        phiProbe(label, phi, (Rs) => matrixDistance(Rs, phiToR(phi))),
+        rProbe(label, R, (phis) => phiDistanceModHalfTurn(phis, RToPhi(R))),
       ]),
   },
   {
@@ -164,12 +150,8 @@ export const CHECKS = Object.freeze([
     title: 'The zero vector',
     what: 'phiToR(0, 0, 0) = I and RTophi(I) = (0, 0, 0)',
     probes: () => [
-      phiProbe('φ = (0, 0, 0)', [0, 0, 0], (/** @type {Float64Array} */ Rs) =>
-        matrixDistance(Rs, identity()),
-      ),
-      rProbe('R = I', identity(), (/** @type {Float64Array} */ phis) =>
-        vectorDistance(phis, [0, 0, 0]),
-      ),
+      phiProbe('φ = (0, 0, 0)', [0, 0, 0], (Rs) => matrixDistance(Rs, identity())),
+      rProbe('R = I', identity(), (phis) => vectorDistance(phis, [0, 0, 0])),
     ],
   },
   {
