@@ -572,3 +572,40 @@ describe('densify, carrying φ and quaternions from level to level', () => {
     }
   });
 });
+
+describe('densify with conversions', () => {
+  const keyframes = chainOf(5, (k) => [0.3 * k, -0.7, 1.1 + 0.2 * k]);
+
+  it.each(PHI_SCHEMES)(
+    'gives the page’s %s path to rounding with the page’s own conversions',
+    (scheme) => {
+      for (const closed of [false, true]) {
+        const mine = densify(keyframes, { scheme, levels: 4, closed, convert: { phiToR, RToPhi } });
+        const page = densify(keyframes, { scheme, levels: 4, closed });
+        // densify carries φ from level to level; the conversions re-derive it: 1e-15 apart.
+        expect(maxAbsDiff(mine.rotationData, page.rotationData)).toBeLessThan(1e-14);
+        expect(Array.from(mine.positionData)).toEqual(Array.from(page.positionData));
+      }
+    },
+  );
+
+  it('calls the list forms once a level, and converts only the inserted frames back', () => {
+    const calls = { RToPhiAll: 0, phiToRAll: 0, inserted: 0 };
+    const convert = {
+      phiToR,
+      RToPhi,
+      RToPhiAll: (Rs) => (calls.RToPhiAll++, Rs.map((R) => RToPhi(R))),
+      phiToRAll: (phis) => (calls.phiToRAll++, (calls.inserted += phis.length), phis.map((p) => phiToR(p))), // prettier-ignore
+    };
+    const frames = densify(keyframes, { scheme: 'four-point', levels: 3, convert });
+    expect(calls).toEqual({ RToPhiAll: 3, phiToRAll: 3, inserted: frames.count - keyframes.length }); // prettier-ignore
+  });
+
+  it('refuses conversions for a scheme that does not average φ, and with keep', () => {
+    const convert = { phiToR, RToPhi };
+    expect(() => densify(keyframes, { scheme: 'slerp', levels: 1, convert })).toThrow(/φ-schemes/);
+    expect(() => densify(keyframes, { scheme: 'linear', levels: 1, convert, keep: true })).toThrow(
+      /without keep/,
+    );
+  });
+});
