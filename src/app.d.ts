@@ -9,9 +9,9 @@ import type { KeyframeDistances } from './state/derived.js';
 import type { Orbit } from './sketch/orbitCamera.js';
 import type { SketchStats } from './sketch/sketch.js';
 
-/** What one change of state was: app.subscribe's callbacks hear it. */
+/** What one change of state was: app.subscribe's callbacks hear it ('gesture': a drag ended). */
 export interface Change {
-  kind: 'keyframes' | 'settings' | 'view' | 'playback';
+  kind: 'keyframes' | 'settings' | 'view' | 'playback' | 'gesture';
 }
 
 /** A keyframe as setKeyframes takes it: a rotation matrix (column-major) or φ = θu. */

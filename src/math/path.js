@@ -52,15 +52,9 @@
  * are returned as views into two flat Float64Arrays (`positionData`, 3 numbers a frame;
  * `rotationData`, 9 a frame).
  */
-import { InputError } from './errors.js';
+import { InputError, MATH_MESSAGES } from './errors.js';
 import { quatNormalize, quatToR } from './quaternion.js';
-import {
-  assertRotation,
-  assertVector3,
-  phiToRUnchecked,
-  RToPhiUnchecked,
-  scaledQuaternionOfR,
-} from './rotation.js';
+import { phiToRUnchecked, RToPhiUnchecked, scaledQuaternionOfR } from './rotation.js';
 import {
   adjacentQuaternions,
   bSplineFlat,
@@ -73,62 +67,36 @@ import {
 } from './rules.js';
 import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
 import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
+import {
+  AVERAGES,
+  INTERPOLATING,
+  PHI_SCHEMES,
+  RELATIVE_SCHEMES,
+  ruleOf,
+  RULES,
+  schemeLabel,
+  schemeOf,
+  SCHEMES,
+  validateScheme,
+} from './schemes.js';
 
 /**
  * @typedef {import('./types.js').Keyframe} Keyframe
+ * @typedef {import('./schemes.js').RuleId} RuleId
+ * @typedef {{ phiToR: (phi: number[]) => ArrayLike<number>,
+ *   RToPhi: (R: ArrayLike<number>) => ArrayLike<number>,
+ *   phiToRAll?: (phis: number[][]) => ArrayLike<number>[],
+ *   RToPhiAll?: (Rs: ArrayLike<number>[]) => ArrayLike<number>[] }} Conversions R ↔ φ for densify's
+ *   `convert` (a student's, on the page's layout)
  * @typedef {{ readonly positions: Float64Array[], readonly rotations: Float64Array[],
  *   positionData: Float64Array, rotationData: Float64Array, count: number, step: number,
  *   scheme: string, levels: number, closed: boolean, changed: number[][] | null }} Frames the
  *   dense frames of densify (changed: the frame ranges a local update rewrote, see densifyUpdate)
  */
 
-/**
- * The schemes, in the order the page lists them, with their labels, the subdivision rule
- * and what it averages (φ as in the assignment, the entries of R, or relative rotations).
- */
-export const SCHEMES = Object.freeze([
-  { id: 'linear', label: 'Linear', rule: 'linear', averages: 'phi' },
-  { id: 'four-point', label: '4-point', rule: 'four-point', averages: 'phi' },
-  { id: 'direct-r', label: 'Direct R', rule: 'four-point', averages: 'entries' },
-  { id: 'slerp', label: 'SLERP', rule: 'linear', averages: 'relative' },
-  { id: 'log-exp', label: 'Log-exp 4-point', rule: 'four-point', averages: 'relative' },
-  { id: 'six-point', label: '6-point', rule: 'six-point', averages: 'phi' },
-  { id: 'log-exp-6', label: 'Log-exp 6-point', rule: 'six-point', averages: 'relative' },
-  { id: 'b-spline', label: 'B-spline', rule: 'b-spline', averages: 'relative' },
-]);
-
-/** The rules of SCHEMES, with their labels and what kind of rule they are. */
-export const SCHEME_RULES = Object.freeze([
-  { id: 'linear', label: 'Linear (C⁰)' },
-  { id: 'four-point', label: '4-point (C¹)' },
-  { id: 'six-point', label: '6-point (C²)' },
-  { id: 'b-spline', label: 'B-spline (C², approximating)' },
-]);
-
-/** What the rules of SCHEMES average, with labels. */
-export const SCHEME_AVERAGES = Object.freeze([
-  { id: 'phi', label: 'φ' },
-  { id: 'entries', label: 'entries of R' },
-  { id: 'relative', label: 'relative rotations' },
-]);
-
-/** The schemes that average φ itself (SCHEMES' `averages`), and so take the long way where φ does. */
-export const PHI_SCHEMES = Object.freeze(SCHEMES.filter((s) => s.averages === 'phi').map((s) => s.id)); // prettier-ignore
-
-/** The schemes that combine relative rotations, unchanged by where φ's branch lies. */
-export const RELATIVE_SCHEMES = Object.freeze(
-  SCHEMES.filter((s) => s.averages === 'relative').map((s) => s.id),
-);
-
-/** The schemes whose paths pass through the keyframes (all but the approximating B-spline). */
-export const INTERPOLATING = Object.freeze(
-  SCHEMES.map((s) => s.id).filter((id) => id !== 'b-spline'),
-);
-
-const SCHEME_IDS = SCHEMES.map((s) => s.id);
-
-/** The most subdivision levels and keyframes densify accepts (reasons in limits.js). */
-export { MAX_KEYFRAMES, MAX_LEVELS };
+export { INTERPOLATING, PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES, schemeLabel };
+/** The rules and what they average, as the controls' table lists them (schemes.js). */
+export { AVERAGES as SCHEME_AVERAGES, RULES as SCHEME_RULES };
 
 /**
  * Returns the number of frames `levels` steps make of n keyframes.
@@ -142,53 +110,49 @@ export function frameCount(n, levels, closed = false) {
 }
 
 /**
- * Throws a clear Error unless `keyframes` is a valid list; returns it.
- * @param {*} keyframes any value
+ * Throws an InputError unless a path of `count` keyframes (closed or not) is allowed: the one
+ * check of the count, for densify and the state alike.
+ * @param {number} count
+ * @param {boolean} [closed]
+ */
+export function validateKeyframeCount(count, closed = false) {
+  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
+  if (count < least) throw new InputError(MATH_MESSAGES.tooFewKeyframes(least, count, closed));
+  if (count > MAX_KEYFRAMES) {
+    throw new InputError(MATH_MESSAGES.tooManyKeyframes(count, MAX_KEYFRAMES));
+  }
+}
+
+/**
+ * Throws an InputError unless `keyframes` is a list of an allowed length; returns it. The
+ * keyframes themselves are not checked here: densify takes them as state/keyframes.js's
+ * validateKeyframes returns them (finite positions, rotation matrices), the one check of a
+ * keyframe, which calls this one for the list.
+ * @param {unknown} keyframes any value
  * @param {{ closed?: boolean }} [options]
  * @returns {Keyframe[]}
  */
-export function validateKeyframes(keyframes, { closed = false } = {}) {
-  if (!Array.isArray(keyframes)) throw new TypeError('keyframes must be an array');
-  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
-  if (keyframes.length < least) {
-    throw new InputError(
-      `at least ${least} keyframes are needed${closed ? ' for a closed path' : ''}, got ${keyframes.length}`,
-    );
-  }
-  if (keyframes.length > MAX_KEYFRAMES) {
-    throw new InputError(`at most ${MAX_KEYFRAMES} keyframes are allowed, got ${keyframes.length}`);
-  }
-  keyframes.forEach((k, i) => {
-    if (k == null || typeof k !== 'object')
-      throw new TypeError(`keyframe ${i + 1} is not an object`);
-    assertVector3(k.position, `keyframe ${i + 1}: position`);
-    assertRotation(k.rotation, `keyframe ${i + 1}: rotation`);
-  });
+export function validateKeyframeList(keyframes, { closed = false } = {}) {
+  if (!Array.isArray(keyframes)) throw new InputError(MATH_MESSAGES.keyframesNotList());
+  validateKeyframeCount(keyframes.length, closed);
   return keyframes;
 }
 
 /**
- * Throws a clear RangeError unless `levels` is an integer in [0, MAX_LEVELS].
- * @param {*} levels any value
+ * Throws an InputError unless `levels` is an integer in [0, MAX_LEVELS]; returns it.
+ * @param {unknown} levels any value
  * @returns {number}
  */
 export function validateLevels(levels) {
-  if (!Number.isInteger(levels) || levels < 0 || levels > MAX_LEVELS) {
-    throw new InputError(`levels must be a whole number from 0 to ${MAX_LEVELS}, got ${levels}`);
+  if (
+    typeof levels !== 'number' ||
+    !Number.isInteger(levels) ||
+    levels < 0 ||
+    levels > MAX_LEVELS
+  ) {
+    throw new InputError(MATH_MESSAGES.levels(MAX_LEVELS));
   }
   return levels;
-}
-
-/**
- * Throws a clear RangeError unless `scheme` is one of SCHEMES' ids.
- * @param {*} scheme any value
- * @returns {string}
- */
-export function validateScheme(scheme) {
-  if (!SCHEME_IDS.includes(scheme)) {
-    throw new InputError(`unknown scheme "${scheme}"; expected one of ${SCHEME_IDS.join(', ')}`);
-  }
-  return scheme;
 }
 
 /**
@@ -198,18 +162,44 @@ export function validateScheme(scheme) {
  * between frames in keyframe units. Throws a clear Error for bad input. With `keep`, the
  * frames also keep every level, so that densifyUpdate can recompute only what a change of one
  * keyframe reaches (the levels cost about as much memory again as the frames).
+ *
+ * With `convert` (a φ-scheme only, and not with `keep`), the rotations take the assignment's
+ * steps literally with those conversions: at every level each frame's R → φ by
+ * `convert.RToPhi`, the rule on φ, and φ → R of the new frames by `convert.phiToR` (or their
+ * list forms `RToPhiAll(Rs)` and `phiToRAll(phis)` when given, one call a level). This is
+ * how the self-check runs a student's functions (src/selfcheck/studentPath.js).
  * @param {Keyframe[]} keyframes
  * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean,
- *   keep?: boolean }} [options] scheme and levels are required (checked here)
+ *   keep?: boolean, convert?: Conversions }} [options] scheme and levels are required
  * @returns {Frames}
  */
-export function densify(keyframes, { scheme, levels, tension, closed = false, keep = false } = {}) {
-  validateScheme(scheme);
-  validateLevels(levels);
-  validateKeyframes(keyframes, { closed });
+export function densify(keyframes, options = {}) {
+  validateScheme(options.scheme);
+  validateLevels(options.levels);
+  validateKeyframeList(keyframes, { closed: options.closed });
+  return densifyUnchecked(keyframes, options);
+}
+
+/**
+ * densify without the checks of the scheme, the levels and the keyframe count, for the
+ * self-check's single passes over the longer frame lists a student's subdivide returns
+ * (src/selfcheck/subdivideReference.js). The tension is still checked.
+ * @param {Keyframe[]} keyframes
+ * @param {{ scheme?: string, levels?: number, tension?: number, closed?: boolean,
+ *   keep?: boolean, convert?: Conversions }} options
+ * @returns {Frames}
+ */
+export function densifyUnchecked(
+  keyframes,
+  { scheme, levels, tension, closed = false, keep = false, convert },
+) {
   const w = validateTension(tension);
+  const s = /** @type {import('./schemes.js').Scheme} */ (schemeOf(/** @type {string} */ (scheme)));
+  if (convert && (s.averages !== 'phi' || keep)) {
+    throw new InputError(`densify converts R and φ only for the φ-schemes, without keep`);
+  }
   const n0 = keyframes.length;
-  const path = createLevels(scheme, levels, closed, w, n0, keep);
+  const path = createLevels(s.id, /** @type {number} */ (levels), closed, w, n0, keep, convert ?? null); // prettier-ignore
   keyframes.forEach((k, i) => path.setKeyframe(i, k));
   path.run(ALL, ALL);
   return framesOf(path, keep ? path : null);
@@ -237,7 +227,7 @@ export function densifyUpdate(
   const path = kept.get(previous);
   if (!path || scheme !== path.scheme || levels !== path.levels || closed !== path.closed) return null; // prettier-ignore
   if (validateTension(tension) !== path.w || keyframes?.length !== path.n0) return null;
-  validateKeyframes(keyframes, { closed });
+  validateKeyframeList(keyframes, { closed });
   let index = -1;
   for (let i = 0; i < path.n0; i++) {
     if (path.holdsPosition(i, keyframes[i]) && path.holdsRotation(i, keyframes[i])) continue;
@@ -255,18 +245,38 @@ export function densifyUpdate(
   return framesOf(path, path, changed);
 }
 
-/** The kept levels of frames made with `keep` (the latest frames of each only). */
+/**
+ * @typedef {{ lo: number, hi: number }} Range frames lo … hi of a level (unwrapped when closed)
+ * @typedef {Range | null} Reach a range, ALL, or null for none
+ * @typedef {ReturnType<typeof createLevels>} Levels
+ * @typedef {(src: Float64Array, n: number, dim: number, w: number, closed: boolean,
+ *   out: Float64Array, lo?: number, hi?: number) => Float64Array} VectorStep
+ * @typedef {(Q: Float64Array, A: Float64Array, n: number, w: number, closed: boolean,
+ *   out: Float64Array, lo?: number, hi?: number) => Float64Array} QuaternionStep
+ */
+
+/** @type {WeakMap<Frames, Levels>} The kept levels of frames made with `keep` (the latest frames of each only). */
 const kept = new WeakMap();
 
 /** The level ranges "every frame". */
 const ALL = Object.freeze({ lo: -Infinity, hi: Infinity });
 
+/**
+ * @param {Levels} path
+ * @param {Levels | null} keep
+ * @param {number[][] | null} [changed]
+ * @returns {Frames}
+ */
 function framesOf(path, keep, changed = null) {
   const n = path.count;
   const pos = path.positionOutput();
-  const rot = path.rotationOutput();
+  const rot = /** @type {Float64Array} */ (path.rotationOutput());
   // The per-frame views are made on first use: the sketch reads the flat data directly.
-  let positions, rotations;
+  /** @type {Float64Array[] | undefined} */
+  let positions;
+  /** @type {Float64Array[] | undefined} */
+  let rotations;
+  /** @type {Frames} */
   const frames = {
     get positions() {
       return (positions ??= views(pos, 3, n));
@@ -287,6 +297,12 @@ function framesOf(path, keep, changed = null) {
   return frames;
 }
 
+/**
+ * @param {Float64Array} data
+ * @param {number} dim
+ * @param {number} n
+ * @returns {Float64Array[]}
+ */
 function views(data, dim, n) {
   const list = new Array(n);
   for (let i = 0; i < n; i++) list[i] = data.subarray(i * dim, (i + 1) * dim);
@@ -299,62 +315,41 @@ function views(data, dim, n) {
  */
 const scratch = { a: new Float64Array(0), b: new Float64Array(0), c: new Float64Array(0) };
 
+/**
+ * @param {'a' | 'b' | 'c'} name
+ * @param {number} length
+ * @returns {Float64Array}
+ */
 function grown(name, length) {
   if (scratch[name].length < length) scratch[name] = new Float64Array(length);
   return scratch[name];
 }
 
-/** The position steps of the schemes whose rule is not the 4-point family's. */
-const POSITION_STEP = {
+/** @type {Record<RuleId, VectorStep>} The steps of the rules on n vectors of `dim` numbers, keyed by rule (schemes.js). */
+const VECTOR_STEP = {
+  linear: subdivideFlat,
+  'four-point': subdivideFlat,
   'six-point': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
-  'log-exp-6': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
   'b-spline': (src, n, dim, _w, closed, out, lo, hi) => bSplineFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
 };
 
-/** The rules on φ of the φ-schemes, as steps on n vectors of 3 numbers. */
-const PHI_RULE = {
-  linear: subdivideFlat,
-  'four-point': subdivideFlat,
-  'six-point': POSITION_STEP['six-point'],
-};
-
-/** The rotation rules' steps on unit quaternions (rules.js). */
+/** The steps of the rules on unit quaternions (rules.js), keyed by rule: linear is SLERP. */
+/** @type {Record<RuleId, QuaternionStep>} */
 const QUATERNION_STEP = {
-  slerp: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
-  'log-exp': (Q, A, n, w, closed, out, lo, hi) =>
+  linear: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
+  'four-point': (Q, A, n, w, closed, out, lo, hi) =>
     relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out, lo, hi),
-  'log-exp-6': (Q, A, n, _w, closed, out, lo, hi) =>
+  'six-point': (Q, A, n, _w, closed, out, lo, hi) =>
     relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out, lo, hi),
   'b-spline': (Q, A, n, _w, closed, out, lo, hi) =>
     bSplineQuaternionStep(Q, A, n, closed, out, lo, hi),
 };
 
 /**
- * How far a scheme's rotation rule reads on each side: the frames made from frame i (2i and
- * 2i + 1 of the next level) read frames i − r … i + 1 + r of a level (and, for the
- * relative-rotation rules, the intervals i − r … i + r), ends clamped, reflected or wrapped.
- * Linear and SLERP read i and i + 1 (subdivideFlat's linear midpoints read no more); the
- * 4-point rules i − 1 … i + 2, also at tension 0; the 6-point rules i − 2 … i + 3; the
- * B-spline i − 1 … i + 1 (its moved frame 2i) and i, i + 1 (its midpoint). The positions of
- * each scheme read as far as its rotations do. The tests check every scheme's local updates
- * against densify bit for bit.
- */
-const REACH = {
-  linear: 0,
-  'four-point': 1,
-  'direct-r': 1,
-  slerp: 0,
-  'log-exp': 1,
-  'six-point': 2,
-  'log-exp-6': 2,
-  'b-spline': 1,
-};
-
-/**
  * Below this |φ| a frame's φ is its own principal logarithm: log(exp(φ)) = φ to rounding,
  * far from the half turn where RToPhi would wrap it or flip its sign.
  */
-const PRINCIPAL_PHI = Math.PI - 1e-6;
+export const PRINCIPAL_PHI = Math.PI - 1e-6;
 
 const rotScratch = new Float64Array(9);
 
@@ -375,33 +370,50 @@ const rotScratch = new Float64Array(9);
  * The keyframes' matrices are copied into the output, never rebuilt from φ or q, which would
  * change them by rounding (the B-spline keeps only its open ends). Without `keep` the inner
  * levels live in shared scratch buffers and only the outputs are new.
+ * @param {string} scheme
+ * @param {number} levels
+ * @param {boolean} closed
+ * @param {number} w
+ * @param {number} n0
+ * @param {boolean} keep
+ * @param {Conversions | null} convert
  */
-function createLevels(scheme, levels, closed, w, n0, keep) {
-  const positionWeight = scheme === 'linear' || scheme === 'slerp' ? 0 : w;
-  const rotationWeight = scheme === 'linear' ? 0 : w;
-  const reach = REACH[scheme];
+function createLevels(scheme, levels, closed, w, n0, keep, convert) {
+  const rule = ruleOf(scheme);
+  // The linear rule is the 4-point one at w = 0 (subdivideFlat); the others ignore w.
+  const ruleWeight = rule.id === 'linear' ? 0 : w;
+  const { reach } = rule;
   const counts = [n0];
   for (let level = 0; level < levels; level++) counts.push(subdividedCount(counts[level], closed));
   const count = counts[levels];
-  const kind = scheme === 'direct-r' ? 'entries' : PHI_RULE[scheme] ? 'phi' : 'quaternion';
+  const { averages } = /** @type {import('./schemes.js').Scheme} */ (schemeOf(scheme));
+  const kind =
+    averages === 'entries' ? 'entries' : averages === 'relative' ? 'quaternion' : convert ? 'converted' : 'phi'; // prettier-ignore
   // Level arrays: kept ones are allocated once; otherwise the inner levels alternate between
   // two scratch buffers and only the last (an output) is new.
+  /** @type {(l: number, dim: number) => Float64Array} */
   const level = (l, dim) => {
     if (keep || l === 0 || l === levels) return new Float64Array(counts[l] * dim);
     return grown(l % 2 ? 'a' : 'b', counts[l] * dim);
   };
-  const rotDim = kind === 'entries' ? 9 : kind === 'phi' ? 3 : 4;
+  // The matrices themselves ('entries', 'converted'), φ or unit quaternions.
+  const matrices = kind === 'entries' || kind === 'converted';
+  const rotDim = matrices ? 9 : kind === 'phi' ? 3 : 4;
   // Per level, the φ-schemes' principal φ and the relative-rotation schemes' short arcs.
-  const auxDim = kind === 'phi' ? 3 : 4;
-  const positionStep = POSITION_STEP[scheme] ?? subdivideFlat;
+  const auxDim = kind === 'quaternion' ? 4 : 3;
+  const step = VECTOR_STEP[rule.id];
   let keyRot = new Float64Array(n0 * 9);
+  /** @type {Float64Array | null} */
   let rotOut = null;
   const pos = [level(0, 3)];
   const rot = [level(0, rotDim)];
+  /** @type {Float64Array[]} */
   const aux = [];
 
   /** The arrays of level l, made by the first run (the full one) and kept with `keep`. */
+  /** @type {(list: Float64Array[], l: number, dim: number) => Float64Array} */
   const at = (list, l, dim) => (list[l] ??= level(l, dim));
+  /** @type {(l: number) => Float64Array} */
   const auxAt = (l) =>
     (aux[l] ??= keep ? new Float64Array(counts[l] * auxDim) : grown('c', counts[l] * auxDim));
 
@@ -410,6 +422,11 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
    * of level 0 that changed: `stepLevel(l, n, changed, parts, out)` makes the frames of level
    * l + 1 from frames `parts` ([lo, hi] ranges) of level l, whose frames `changed` changed.
    * Returns the changed frames of the last level.
+   * @param {Float64Array[]} list
+   * @param {number} dim
+   * @param {Reach} range
+   * @param {(l: number, n: number, changed: Reach, parts: number[][], out: Float64Array) => void} stepLevel
+   * @returns {Reach}
    */
   function runLevels(list, dim, range, stepLevel) {
     let changed = range;
@@ -422,16 +439,19 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
     return changed;
   }
 
+  /** @param {Reach} range */
   const runPositions = (range) =>
     runLevels(pos, 3, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) positionStep(pos[l], n, 3, positionWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(pos[l], n, 3, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
+  /** @param {Reach} range */
   const runEntries = (range) =>
     runLevels(rot, 9, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) subdivideFlat(rot[l], n, 9, rotationWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(rot[l], n, 9, ruleWeight, closed, out, lo, hi); // prettier-ignore
     });
 
+  /** @param {Reach} range */
   const runPhi = (range) =>
     runLevels(rot, 3, range, (l, n, changed, parts, next) => {
       const stride = 2 ** l;
@@ -453,7 +473,7 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         }
       }
       for (const [lo, hi] of parts) {
-        PHI_RULE[scheme](principal, n, 3, rotationWeight, closed, next, lo, hi);
+        step(principal, n, 3, ruleWeight, closed, next, lo, hi);
         for (let i = lo; i <= hi; i++) {
           next[6 * i] = made[3 * i];
           next[6 * i + 1] = made[3 * i + 1];
@@ -462,46 +482,81 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
       }
     });
 
+  // The assignment's steps with given conversions: R → φ of every frame, the rule, φ → R of the
+  // new frames; the frames already there keep their R.
+  /** @param {Reach} range */
+  const runConverted = (range) =>
+    runLevels(rot, 9, range, (l, n, _changed, parts, next) => {
+      const conversions = /** @type {Conversions} */ (convert);
+      const Rs = Array.from({ length: n }, (_, i) => rot[l].subarray(i * 9, i * 9 + 9));
+      const phis = conversions.RToPhiAll
+        ? conversions.RToPhiAll(Rs)
+        : Rs.map((R) => conversions.RToPhi(R));
+      const principal = auxAt(l);
+      phis.forEach((phi, i) => principal.set(phi, i * 3));
+      const made = new Float64Array(subdividedCount(n, closed) * 3);
+      for (const [lo, hi] of parts) step(principal, n, 3, ruleWeight, closed, made, lo, hi);
+      const inserted = [];
+      for (let k = 1; k < made.length / 3; k += 2) inserted.push(Array.from(made.subarray(k * 3, k * 3 + 3))); // prettier-ignore
+      const newRs = conversions.phiToRAll
+        ? conversions.phiToRAll(inserted)
+        : inserted.map((phi) => conversions.phiToR(phi));
+      for (let i = 0; i < n; i++) next.set(Rs[i], 2 * i * 9);
+      newRs.forEach((R, k) => next.set(R, (2 * k + 1) * 9));
+    });
+
+  /** @param {Reach} range */
   const runQuaternions = (range) =>
     runLevels(rot, 4, range, (l, n, changed, parts, next) => {
       const A = auxAt(l);
       // Interval j joins frames j and j + 1: those after a changed frame or ending at one.
-      const intervals = changed === ALL ? ALL : { lo: changed.lo - 1, hi: changed.hi };
+      const c = /** @type {Range} */ (changed);
+      const intervals = c === ALL ? ALL : { lo: c.lo - 1, hi: c.hi };
       for (const [lo, hi] of segments(keep ? intervals : ALL, n, closed)) {
         adjacentQuaternions(rot[l], n, closed, A, lo, hi);
       }
       for (const [lo, hi] of parts) {
-        QUATERNION_STEP[scheme](rot[l], A, n, rotationWeight, closed, next, lo, hi);
+        QUATERNION_STEP[rule.id](rot[l], A, n, ruleWeight, closed, next, lo, hi);
       }
     });
 
-  /** Writes the output matrices of the frames in `range` (last level) from the rule's values. */
+  /**
+   * Writes the output matrices of the frames in `range` (last level) from the rule's values.
+   * @param {Reach} range
+   */
   function finishRotations(range) {
     const values = rot[levels];
-    rotOut ??= new Float64Array(count * 9);
+    const out = (rotOut ??= new Float64Array(count * 9));
     for (const [lo, hi] of segments(range, count, closed)) {
       if (kind === 'phi') {
         for (let k = lo; k <= hi; k++) {
-          phiToRUnchecked(values[3 * k], values[3 * k + 1], values[3 * k + 2], rotOut, k * 9);
+          phiToRUnchecked(values[3 * k], values[3 * k + 1], values[3 * k + 2], out, k * 9);
         }
       } else {
-        for (let k = lo; k <= hi; k++) quatToR(values, k * 4, rotOut, k * 9);
+        for (let k = lo; k <= hi; k++) quatToR(values, k * 4, out, k * 9);
       }
     }
     copyKeyframeMatrices(range);
   }
 
+  /** @param {Reach} range */
   function copyKeyframeMatrices(range) {
     const stride = 2 ** levels;
-    const out = kind === 'entries' ? rot[levels] : rotOut;
+    const out = /** @type {Float64Array} */ (matrices ? rot[levels] : rotOut);
     for (let i = 0; i < n0; i++) {
-      if (scheme === 'b-spline' && (closed || (i > 0 && i < n0 - 1))) continue;
+      if (!rule.interpolating && (closed || (i > 0 && i < n0 - 1))) continue;
       if (!inRange(range, i * stride, count, closed)) continue;
       for (let k = 0; k < 9; k++) out[i * stride * 9 + k] = keyRot[i * 9 + k];
     }
   }
 
-  /** Whether every number of `k`'s position is the one held for keyframe i (−0 is not 0). */
+  /**
+   * Whether every number of `values` is the one held at data[o …] (−0 is not 0).
+   * @param {Float64Array} data
+   * @param {number} o
+   * @param {ArrayLike<number>} values
+   * @param {number} length
+   */
   function holds(data, o, values, length) {
     for (let d = 0; d < length; d++) if (!Object.is(data[o + d], values[d])) return false;
     return true;
@@ -514,11 +569,15 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
     w,
     n0,
     count,
-    /** Puts keyframe i in level 0: its position, its matrix and the rule's values of it. */
+    /**
+     * Puts keyframe i in level 0: its position, its matrix and the rule's values of it.
+     * @param {number} i
+     * @param {Keyframe} k
+     */
     setKeyframe(i, k) {
       pos[0].set(k.position, i * 3);
       keyRot.set(k.rotation, i * 9);
-      if (kind === 'entries') rot[0].set(k.rotation, i * 9);
+      if (matrices) rot[0].set(k.rotation, i * 9);
       else if (kind === 'phi') RToPhiUnchecked(keyRot, rot[0], i * 9, i * 3);
       else {
         scaledQuaternionOfR(keyRot, rotScratch, i * 9);
@@ -526,19 +585,24 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         quatNormalize(rot[0], i * 4);
       }
     },
+    /** @type {(i: number, k: Keyframe) => boolean} */
     holdsPosition: (i, k) => holds(pos[0], i * 3, k.position, 3),
+    /** @type {(i: number, k: Keyframe) => boolean} */
     holdsRotation: (i, k) => holds(keyRot, i * 9, k.rotation, 9),
     /**
      * Recomputes the levels from the keyframes whose position changed (`moved`, a range of
      * keyframes, ALL or null) and whose rotation changed (`turned`); returns the changed
      * frame ranges [[from, to], …] of the output.
+     * @param {Reach} moved
+     * @param {Reach} turned
+     * @returns {number[][]}
      */
     run(moved, turned) {
       const changedPositions = moved && levels > 0 ? runPositions(moved) : moved;
       let changedRotations = turned;
       if (turned && levels > 0) {
-        if (kind === 'entries') {
-          changedRotations = runEntries(turned);
+        if (matrices) {
+          changedRotations = kind === 'entries' ? runEntries(turned) : runConverted(turned);
           copyKeyframeMatrices(changedRotations);
         } else {
           changedRotations = kind === 'phi' ? runPhi(turned) : runQuaternions(turned);
@@ -554,6 +618,8 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
      * Gives the outputs about to change new arrays (copies), so that the frames made before
      * keep theirs: the positions when `moved`, the rotations when `turned` (an output that
      * does not change is shared with them, and nothing writes it).
+     * @param {boolean} moved
+     * @param {boolean} turned
      */
     copyOutputs(moved, turned) {
       if (moved || levels === 0) pos[levels] = pos[levels].slice();
@@ -561,19 +627,24 @@ function createLevels(scheme, levels, closed, w, n0, keep) {
         keyRot = keyRot.slice();
         rot[0] = rot[0].slice();
       } else if (!turned) return;
-      else if (kind === 'entries') rot[levels] = rot[levels].slice();
-      else rotOut = rotOut.slice();
+      else if (matrices) rot[levels] = rot[levels].slice();
+      else rotOut = /** @type {Float64Array} */ (rotOut).slice();
     },
     positionOutput: () => pos[levels],
     /** The output matrices: direct-r's entries, the keyframes' own at level 0, or rotOut. */
-    rotationOutput: () => (levels === 0 ? keyRot : kind === 'entries' ? rot[levels] : rotOut),
+    rotationOutput: () => (levels === 0 ? keyRot : matrices ? rot[levels] : rotOut),
   };
 }
 
 /**
  * The frames i whose made frames (2i and 2i + 1 of the next level) can change when the frames
- * in `range` of a level of n change, for a rule of reach r (REACH); ALL, or a range in
- * unwrapped indices (taken mod n when closed), clamped to the level when open.
+ * in `range` of a level of n change, for a rule of reach r (its `reach`, schemes.js); ALL,
+ * or a range in unwrapped indices (taken mod n when closed), clamped to the level when open.
+ * @param {Reach} range
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} reach
+ * @returns {Reach}
  */
 function spread(range, n, closed, reach) {
   if (range === null || range === ALL) return range;
@@ -588,9 +659,14 @@ function spread(range, n, closed, reach) {
  * changed and the frames `spread` of it (spread(changed)) are made again: the odd frames
  * between them, and the even ones (copies) from `changed` (the B-spline moves its even frames
  * too, but never beyond the odd ones around them).
+ * @param {Reach} spread
+ * @param {Reach} changed
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {Reach}
  */
 function doubled(spread, changed, n, closed) {
-  if (spread === null || spread === ALL) return spread;
+  if (spread === null || spread === ALL || changed === null) return spread;
   const lo = spread.lo < changed.lo ? 2 * spread.lo + 1 : 2 * changed.lo;
   const hi = 2 * spread.hi + 1;
   const next = subdividedCount(n, closed);
@@ -598,7 +674,13 @@ function doubled(spread, changed, n, closed) {
   return { lo, hi: Math.min(next - 1, hi) };
 }
 
-/** A range of a level of n as plain index ranges [lo, hi] within 0 … n − 1 (none for null). */
+/**
+ * A range of a level of n as plain index ranges [lo, hi] within 0 … n − 1 (none for null).
+ * @param {Reach} range
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {number[][]}
+ */
 function segments(range, n, closed) {
   if (range === null) return [];
   if (range === ALL) return [[0, n - 1]];
@@ -630,7 +712,14 @@ export function joinRanges(parts) {
   return out;
 }
 
-/** Whether frame k of a level of n is in `range`. */
+/**
+ * Whether frame k of a level of n is in `range`.
+ * @param {Reach} range
+ * @param {number} k
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {boolean}
+ */
 function inRange(range, k, n, closed) {
   return segments(range, n, closed).some(([lo, hi]) => k >= lo && k <= hi);
 }

@@ -5,8 +5,9 @@
  *     − 25 x(i+2) + 3 x(i+3)) / 256; the inputs stay. It reproduces polynomials up to degree 5
  *     (the weights are the values at 1/2 of the quintic through the six points), and its limit
  *     is C²: its refinement mask a(z) = (1 + z)⁶ b(z) / z⁵ has the factor (1 + z)⁶, and the
- *     difference scheme of b(z)·2³ contracts, so third divided differences stay bounded
- *     (Dyn, Gregory & Levin 1987; Weissman 1989).
+ *     scheme of the second divided differences converges (Dyn, Gregory & Levin 1987; Weissman
+ *     1989), which is what C² needs. The third divided differences do not stay bounded: they
+ *     grow by about 1.125 a level (tests/math/rules.test.js measures it).
  *   cubic B-spline (approximating, Lane–Riesenfeld): new even x'(2i) = (x(i−1) + 6 x(i) +
  *     x(i+1)) / 8, new odd x'(2i+1) = (x(i) + x(i+1)) / 2. Mask (1 + z)⁴ / 8: C², every new
  *     point a convex combination of old ones (no overshoot), but the keyframes move.
@@ -45,40 +46,96 @@
  * ghosts (which continue uniform rotation), up to the open ends too.
  * The B-spline needs only adjacent arcs: below π a turn.
  */
-import { quatExp, quatHalf, quatMultiply, quatNormalize, quatShortRelative } from './quaternion.js';
+import {
+  quatConjugate,
+  quatExp,
+  quatHalf,
+  quatMultiply,
+  quatNormalize,
+  quatShortRelative,
+} from './quaternion.js';
 import { logScale, quaternionToPhiUnchecked } from './rotation.js';
 
 /** The 6-point weights on x(i−2) … x(i+3). */
 export const SIX_POINT_WEIGHTS = Object.freeze([3 / 256, -25 / 256, 150 / 256, 150 / 256, -25 / 256, 3 / 256]); // prettier-ignore
 
-/** Returns the 4-point weights (−w, ½ + w, ½ + w, −w) on x(i−1) … x(i+2). */
+/** The cubic B-spline's weights: (1, 6, 1)/8 on x(i−1) … x(i+1) for its moved even frame 2i. */
+export const B_SPLINE_EVEN = Object.freeze([1 / 8, 6 / 8, 1 / 8]);
+
+/** The cubic B-spline's weights (1, 1)/2 on x(i), x(i+1) for its new odd frame 2i + 1. */
+export const B_SPLINE_ODD = Object.freeze([1 / 2, 1 / 2]);
+
+/**
+ * Returns the 4-point weights (−w, ½ + w, ½ + w, −w) on x(i−1) … x(i+2).
+ * @param {number} w
+ * @returns {number[]}
+ */
 export function fourPointWeights(w) {
   return [-w, 0.5 + w, 0.5 + w, -w];
 }
 
-/** The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1. */
+/**
+ * @typedef {{ index: number, through?: number, of?: number }} Place where value j of a stencil
+ *   comes from: a real frame `index` (wrapped when closed), or a ghost past an open end
+ *   (`index` = j), the point reflection of frame `of` through the end frame `through`
+ */
+
+/**
+ * Returns the place of value j (any integer) among n frames: a real frame, wrapped when
+ * closed, or a ghost past an open end, the reflection of frame 2e − j through the end e (which
+ * is itself a ghost, reflected again through the other end, only on tiny paths).
+ * @param {number} j
+ * @param {number} n
+ * @param {boolean} closed
+ * @returns {Place}
+ */
+export function neighbour(j, n, closed) {
+  if (closed) return { index: wrap(j, n) };
+  if (j >= 0 && j < n) return { index: j };
+  const e = j < 0 ? 0 : n - 1;
+  return { index: j, through: e, of: 2 * e - j };
+}
+
+/**
+ * The index j (any integer) of a closed loop of n values, wrapped into 0 … n − 1.
+ * @param {number} j
+ * @param {number} n
+ */
 function wrap(j, n) {
   return ((j % n) + n) % n;
 }
 
-/** wrap for −n ≤ j < 2n, the stencils' reach, without the slow integer divisions. */
+/**
+ * wrap for −n ≤ j < 2n, the stencils' reach, without the slow integer divisions.
+ * @param {number} j
+ * @param {number} n
+ */
 function wrapNear(j, n) {
   return j < 0 ? j + n : j >= n ? j - n : j;
 }
 
 /**
  * Writes value j (any integer) of n vectors of `dim` numbers in src into out[o …], with the
- * reflected ghosts of the end rule when open, wrapped when closed.
+ * reflected ghosts of the end rule when open (neighbour), wrapped when closed; returns out.
+ * @template {Float64Array | number[]} T
+ * @param {ArrayLike<number>} src
+ * @param {number} n
+ * @param {number} dim
+ * @param {number} j
+ * @param {boolean} closed
+ * @param {T} out
+ * @param {number} o
+ * @returns {T}
  */
-function valueAt(src, n, dim, j, closed, out, o) {
-  if (closed || (j >= 0 && j < n)) {
-    const p = (closed ? wrap(j, n) : j) * dim;
-    for (let d = 0; d < dim; d++) out[o + d] = src[p + d];
-    return;
+export function valueAt(src, n, dim, j, closed, out, o) {
+  const { index, through, of } = neighbour(j, n, closed);
+  if (through === undefined || of === undefined) {
+    for (let d = 0; d < dim; d++) out[o + d] = src[index * dim + d];
+    return out;
   }
-  const e = j < 0 ? 0 : n - 1;
-  valueAt(src, n, dim, 2 * e - j, closed, out, o);
-  for (let d = 0; d < dim; d++) out[o + d] = 2 * src[e * dim + d] - out[o + d];
+  valueAt(src, n, dim, of, closed, out, o);
+  for (let d = 0; d < dim; d++) out[o + d] = 2 * src[through * dim + d] - out[o + d];
+  return out;
 }
 
 const ghost = new Float64Array(16);
@@ -189,32 +246,52 @@ export function adjacentQuaternions(Q, n, closed, A, lo = 0, hi = n - 1) {
   return m;
 }
 
-/** Writes a ⊗ conj(b) into out[o …] (out may alias a). */
-function multiplyConj(a, ao, b, bo, out, o) {
-  const aw = a[ao], ax = a[ao + 1], ay = a[ao + 2], az = a[ao + 3]; // prettier-ignore
-  const bw = b[bo], bx = -b[bo + 1], by = -b[bo + 2], bz = -b[bo + 3]; // prettier-ignore
-  out[o] = aw * bw - ax * bx - ay * by - az * bz;
-  out[o + 1] = aw * bx + ax * bw + ay * bz - az * by;
-  out[o + 2] = aw * by - ax * bz + ay * bw + az * bx;
-  out[o + 3] = aw * bz + ax * by - ay * bx + az * bw;
-}
-
 /**
- * Returns the quaternion of R_aᵀ R_j (a a real frame, j any), continued along the short arcs
- * between them; past an open end, R_j is the geodesic reflection of a real frame through the
- * end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The general case, for the intervals near open ends.
+ * Returns the unit quaternion of R_aᵀ R_j (a a real frame, j any; A the adjacentQuaternions of
+ * the frames), continued along the short arcs between them; past an open end, R_j is the
+ * geodesic reflection of a real frame through the end, R_eᵀ R_{e−k} = (R_eᵀ R_{e+k})⁻¹. The
+ * general case, for the intervals near open ends and for the step-through's explanations.
+ * @param {Float64Array} A
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} a
+ * @param {number} j
+ * @returns {Float64Array}
  */
-function continuedRelative(A, n, closed, a, j) {
-  if (!closed && (j < 0 || j > n - 1)) {
-    const e = j < 0 ? 0 : n - 1;
-    const q = continuedRelative(A, n, closed, a, e);
-    multiplyConj(q, 0, continuedRelative(A, n, closed, e, 2 * e - j), 0, q, 0);
-    return q;
+export function continuedRelative(A, n, closed, a, j) {
+  const back = new Float64Array(4);
+  const { through, of } = neighbour(j, n, closed);
+  if (through !== undefined && of !== undefined) {
+    const q = continuedRelative(A, n, closed, a, through);
+    const mirror = continuedRelative(A, n, closed, through, of);
+    return quatMultiply(q, 0, quatConjugate(mirror, 0, mirror, 0), 0, q, 0);
   }
   const q = Float64Array.of(1, 0, 0, 0);
   if (j > a) for (let k = a; k < j; k++) quatMultiply(q, 0, A, wrap(k, n) * 4, q, 0);
-  else for (let k = a - 1; k >= j; k--) multiplyConj(q, 0, A, wrap(k, n) * 4, q, 0);
+  else for (let k = a - 1; k >= j; k--) quatMultiply(q, 0, quatConjugate(A, wrap(k, n) * 4, back, 0), 0, q, 0); // prettier-ignore
   return q;
+}
+
+/**
+ * Writes the unit quaternion of Mᵀ R_j into out[o …] and returns out: M is the SLERP midpoint
+ * of frames i and i + 1 (M = R_i h, h the half of the short arc A_i), R_j any frame of the
+ * stencil, ghosts included, continued along the arcs (continuedRelative): h A_{i+1} … for
+ * j > i, conj(h) conj(A_{i−1}) … for j ≤ i. Its logarithm (quaternionToPhiUnchecked, on the
+ * continued branch) is what the relative-rotation rules weight.
+ * @param {Float64Array} A
+ * @param {number} n
+ * @param {boolean} closed
+ * @param {number} i
+ * @param {number} j
+ * @param {Float64Array} out
+ * @param {number} o
+ * @returns {Float64Array}
+ */
+export function midpointRelative(A, n, closed, i, j, out, o) {
+  const half = quatHalf(A, i * 4, new Float64Array(4), 0);
+  if (j > i) return quatMultiply(half, 0, continuedRelative(A, n, closed, i + 1, j), 0, out, o);
+  quatConjugate(half, 0, half, 0);
+  return quatMultiply(half, 0, continuedRelative(A, n, closed, i, j), 0, out, o);
 }
 
 const h = new Float64Array(4);
@@ -223,7 +300,12 @@ const arm = new Float64Array(8);
 const sum = new Float64Array(3);
 const e = new Float64Array(4);
 
-/** Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum. */
+/**
+ * Adds weight · log(q) (q at q[o …], |log| < 2π on the continued branch) to sum.
+ * @param {Float64Array} q
+ * @param {number} o
+ * @param {number} weight
+ */
 function addLog(q, o, weight) {
   const k = weight * logScale(q[o], q[o + 1], q[o + 2], q[o + 3]);
   sum[0] += k * q[o + 1];
@@ -234,6 +316,11 @@ function addLog(q, o, weight) {
 /**
  * Writes the SLERP midpoint of frames i and i + 1 (wrapped) of Q, normalize(q_i ± q_{i+1})
  * with the sign of the short arc, into out at frame k.
+ * @param {Float64Array} Q
+ * @param {number} n
+ * @param {number} i
+ * @param {Float64Array} out
+ * @param {number} k
  */
 function midpoint(Q, n, i, out, k) {
   const a = i * 4;
@@ -245,7 +332,13 @@ function midpoint(Q, n, i, out, k) {
   quatNormalize(out, o);
 }
 
-/** Copies quaternions lo … hi of Q to the even frames of out. */
+/**
+ * Copies quaternions lo … hi of Q to the even frames of out.
+ * @param {Float64Array} Q
+ * @param {number} lo
+ * @param {number} hi
+ * @param {Float64Array} out
+ */
 function copyEven(Q, lo, hi, out) {
   for (let i = lo; i <= hi; i++) {
     const a = i * 4;
@@ -316,35 +409,18 @@ export function relativeQuaternionStep(
   for (let i = lo; i <= last; i++) {
     quatHalf(A, i * 4, h, 0);
     if (closed || (i - rings >= 0 && i + 1 + rings <= n - 1)) {
-      // Away from open ends: extend both arms by one adjacent arc a ring, in scalars.
-      const hw = h[0], hx = h[1], hy = h[2], hz = h[3]; // prettier-ignore
+      // Away from open ends: extend both arms by one adjacent arc a ring.
       let sx = 0, sy = 0, sz = 0; // prettier-ignore
-      let rw = hw, rx = hx, ry = hy, rz = hz; // prettier-ignore
-      let lw = hw, lx = -hx, ly = -hy, lz = -hz; // prettier-ignore
+      arm.set(h, 0);
+      quatConjugate(h, 0, arm, 4);
       for (let r = 1; r <= rings; r++) {
-        const b = wrapNear(i + r, n) * 4;
-        const bw = A[b], bx = A[b + 1], by = A[b + 2], bz = A[b + 3]; // prettier-ignore
-        const rw2 = rw * bw - rx * bx - ry * by - rz * bz;
-        const rx2 = rw * bx + rx * bw + ry * bz - rz * by;
-        const ry2 = rw * by - rx * bz + ry * bw + rz * bx;
-        rz = rw * bz + rx * by - ry * bx + rz * bw;
-        rw = rw2;
-        rx = rx2;
-        ry = ry2;
-        const c = wrapNear(i - r, n) * 4;
-        const cw = A[c], cx = -A[c + 1], cy = -A[c + 2], cz = -A[c + 3]; // prettier-ignore
-        const lw2 = lw * cw - lx * cx - ly * cy - lz * cz;
-        const lx2 = lw * cx + lx * cw + ly * cz - lz * cy;
-        const ly2 = lw * cy - lx * cz + ly * cw + lz * cx;
-        lz = lw * cz + lx * cy - ly * cx + lz * cw;
-        lw = lw2;
-        lx = lx2;
-        ly = ly2;
-        const kr = weights[1 - first + r] * logScale(rw, rx, ry, rz);
-        const kl = weights[-first - r] * logScale(lw, lx, ly, lz);
-        sx += kr * rx + kl * lx;
-        sy += kr * ry + kl * ly;
-        sz += kr * rz + kl * lz;
+        quatMultiply(arm, 0, A, wrapNear(i + r, n) * 4, arm, 0);
+        quatMultiply(arm, 4, quatConjugate(A, wrapNear(i - r, n) * 4, hConj, 0), 0, arm, 4);
+        const kr = weights[1 - first + r] * logScale(arm[0], arm[1], arm[2], arm[3]);
+        const kl = weights[-first - r] * logScale(arm[4], arm[5], arm[6], arm[7]);
+        sx += kr * arm[1] + kl * arm[5];
+        sy += kr * arm[2] + kl * arm[6];
+        sz += kr * arm[3] + kl * arm[7];
       }
       sum[0] = sx;
       sum[1] = sy;
@@ -353,10 +429,6 @@ export function relativeQuaternionStep(
       sum[0] = 0;
       sum[1] = 0;
       sum[2] = 0;
-      hConj[0] = h[0];
-      hConj[1] = -h[1];
-      hConj[2] = -h[2];
-      hConj[3] = -h[3];
       for (let r = 1; r <= rings; r++) {
         let right = i + 1 + r;
         let left = i - r;
@@ -364,8 +436,8 @@ export function relativeQuaternionStep(
           right = Math.min(n - 1, right);
           left = Math.max(0, left);
         }
-        quatMultiply(h, 0, continuedRelative(A, n, closed, i + 1, right), 0, arm, 0);
-        quatMultiply(hConj, 0, continuedRelative(A, n, closed, i, left), 0, arm, 4);
+        midpointRelative(A, n, closed, i, right, arm, 0);
+        midpointRelative(A, n, closed, i, left, arm, 4);
         addLog(arm, 0, weights[1 - first + r]);
         addLog(arm, 4, weights[-first - r]);
       }

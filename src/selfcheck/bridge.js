@@ -8,6 +8,8 @@
  * shape or a NaN becomes a clear message instead of garbage further down. The values it reads
  * are plain data the engine wrote out (engine.js): arrays, numbers, StudentValues.
  */
+import { fromRows, toRows } from '../math/rotation.js';
+/** @typedef {import('./compile.js').StudentFunction} StudentFunction */
 import { browserNote, kindOfThrown, StudentThrew, StudentValue } from './thrown.js';
 
 /** An error in what a student's function returned or threw, with the function's name. */
@@ -29,31 +31,33 @@ Object.defineProperty(StudentCodeError.prototype, 'name', { value: 'StudentCodeE
 /** Longest text of a student's error kept in a message, in characters. */
 export const MAX_ERROR_TEXT = 300;
 
-/** Returns `text` cut to `max` characters, with an ellipsis when it was longer. */
+/**
+ * Returns `text` cut to `max` characters, with an ellipsis when it was longer.
+ * @param {string} text
+ */
 export function clip(text, max = MAX_ERROR_TEXT) {
   const s = String(text);
   return s.length > max ? `${s.slice(0, max - 1)}…` : s;
 }
 
-/** Returns a fresh 3×3 array of rows, rows[i][j] = R(i, j), of a column-major mat3. */
-export function mat3ToRows(R) {
-  return [
-    [R[0], R[3], R[6]],
-    [R[1], R[4], R[7]],
-    [R[2], R[5], R[8]],
-  ];
-}
-
-/** Returns a short description of a value's shape for messages ("2 rows", "a number"). */
+/**
+ * Returns a short description of a value's shape for messages ("2 rows", "a number").
+ * @param {any} value
+ */
 export function describeShape(value) {
   if (value instanceof StudentValue) return value.describe();
   if (value === undefined) return 'undefined (did you forget `return`?)';
   if (value === null) return 'null';
   if (typeof value === 'number') return `the number ${value}`;
-  if (ArrayBuffer.isView(value) || Array.isArray(value)) return `an array of ${value.length}`;
+  if (ArrayBuffer.isView(value) || Array.isArray(value)) {
+    return `an array of ${/** @type {ArrayLike<unknown>} */ (value).length}`;
+  }
   return `a ${typeof value}`;
 }
 
+/**
+ * @param {any} value
+ */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
 }
@@ -62,6 +66,7 @@ function isArrayLike(value) {
  * Returns the column-major Float64Array(9) of a student's 3×3 array of rows, or throws a
  * StudentCodeError saying what is wrong with its shape or entries. NaN and ±Infinity are
  * reported as such (`kind: 'nan'`), since they are the usual symptom of a division by zero.
+ * @param {any} rows
  */
 export function rowsToMat3(rows, fn = 'phiToR') {
   if (!isArrayLike(rows) || rows.length !== 3) {
@@ -70,7 +75,6 @@ export function rowsToMat3(rows, fn = 'phiToR') {
       { fn, kind: 'shape' },
     );
   }
-  const out = new Float64Array(9);
   for (let i = 0; i < 3; i++) {
     const row = rows[i];
     if (!isArrayLike(row) || row.length !== 3) {
@@ -93,13 +97,16 @@ export function rowsToMat3(rows, fn = 'phiToR') {
       if (!Number.isFinite(v)) {
         throw new StudentCodeError(`${fn} returned R[${i}][${j}] = ${v}`, { fn, kind: 'nan' });
       }
-      out[j * 3 + i] = v;
     }
   }
-  return out;
+  return fromRows(rows);
 }
 
-/** Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one. */
+/**
+ * Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one.
+ * @param {any} phi a student's value
+ * @param {string} [fn]
+ */
 export function toPhi(phi, fn = 'RTophi') {
   if (!isArrayLike(phi) || phi.length !== 3) {
     throw new StudentCodeError(`${fn} must return 3 numbers, but returned ${describeShape(phi)}`, {
@@ -124,6 +131,7 @@ export function toPhi(phi, fn = 'RTophi') {
   return out;
 }
 
+/** @type {Record<string, (name: string, text: string, where: string) => string>} */
 const THROWN_AS = {
   memory: (name, text, where) =>
     `${name} ran out of memory: ${text}${where}. It asked for more memory than the self-check ` +
@@ -139,6 +147,8 @@ const THROWN_AS = {
  * function threw: a StudentThrew (their code threw, or the value it returned threw when it was
  * read) or a StudentCodeError of the bridge. Anything else (the time limit, a failure of the
  * engine) is returned as it is: it is not the student's to read.
+ * @param {unknown} error
+ * @param {string} name
  */
 export function studentError(error, name) {
   if (error instanceof StudentCodeError) {
@@ -160,6 +170,11 @@ export function studentError(error, name) {
   });
 }
 
+/**
+ * @param {StudentFunction} fn
+ * @param {string} name
+ * @param {any} arg
+ */
 function callStudent(fn, name, arg) {
   try {
     return fn(arg);
@@ -176,39 +191,60 @@ function callStudent(fn, name, arg) {
  * `onCall(fn, input, count = 1)` is told before each call (the worker reports it, so that a
  * call that never returns can be named), and before each list of `count` calls of
  * `phiToRAll` / `RToPhiAll` with the first input.
+ * @param {{ phiToR: StudentFunction, RTophi: StudentFunction }} functions
+ * @param {{ onCall?: (fn: string, input: unknown, count?: number) => void }} [options]
+ * @returns {Required<import('../math/path.js').Conversions>}
  */
 export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } = {}) {
   const wrapped = {
+    /** @param {ArrayLike<number>} phi */
     phiToR(phi) {
       const input = [phi[0], phi[1], phi[2]];
       onCall('phiToR', input);
       return rowsToMat3(callStudent(phiToR, 'phiToR', [input[0], input[1], input[2]]));
     },
+    /** @param {ArrayLike<number>} R */
     RToPhi(R) {
       onCall('RTophi', R);
-      return toPhi(callStudent(RTophi, 'RTophi', mat3ToRows(R)), 'RTophi');
+      return toPhi(callStudent(RTophi, 'RTophi', toRows(R)), 'RTophi');
     },
-    /** phiToR of every φ of a list, in one trip into the engine when it can (compile.js). */
+    /**
+     * phiToR of every φ of a list, in one trip into the engine when it can (compile.js).
+     * @param {ArrayLike<number>[]} phis
+     */
     phiToRAll(phis) {
       if (typeof phiToR.each !== 'function') return phis.map((phi) => wrapped.phiToR(phi));
       const inputs = phis.map((phi) => [[phi[0], phi[1], phi[2]]]);
       if (inputs.length > 0) onCall('phiToR', inputs[0][0], inputs.length);
-      return eachStudent(phiToR, 'phiToR', inputs).map((rows) => rowsToMat3(rows));
+      return eachStudent(phiToR, 'phiToR', inputs).map((/** @type {unknown} */ rows) =>
+        rowsToMat3(rows),
+      );
     },
-    /** RToPhi of every R of a list, in one trip into the engine when it can. */
+    /**
+     * RToPhi of every R of a list, in one trip into the engine when it can.
+     * @param {ArrayLike<number>[]} Rs
+     */
     RToPhiAll(Rs) {
       if (typeof RTophi.each !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
       if (Rs.length > 0) onCall('RTophi', Rs[0], Rs.length);
-      const inputs = Rs.map((R) => [mat3ToRows(R)]);
-      return eachStudent(RTophi, 'RTophi', inputs).map((phi) => toPhi(phi, 'RTophi'));
+      const inputs = Rs.map((R) => [toRows(R)]);
+      return eachStudent(RTophi, 'RTophi', inputs).map((/** @type {unknown} */ phi) =>
+        toPhi(phi, 'RTophi'),
+      );
     },
   };
   return wrapped;
 }
 
+/**
+ * @param {StudentFunction} fn
+ * @param {string} name
+ * @param {any[][]} argsList
+ * @returns {any[]}
+ */
 function eachStudent(fn, name, argsList) {
   try {
-    return fn.each(argsList);
+    return /** @type {NonNullable<StudentFunction['each']>} */ (fn.each)(argsList);
   } catch (error) {
     throw studentError(error, name);
   }

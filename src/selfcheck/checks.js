@@ -4,14 +4,19 @@
  * compared with the page's own functions (src/math/rotation.js). Each check gives one row:
  * pass or fail, the worst error, the input that produced it, and a hint when it fails.
  */
-import { identity, phiToR, RFromQuaternion, RToPhi } from '../math/rotation.js';
-import { clip, mat3ToRows, StudentCodeError } from './bridge.js';
+import { identity, phiToR, RFromQuaternion, RToPhi, toRows } from '../math/rotation.js';
+import { clip, StudentCodeError } from './bridge.js';
+/**
+ * @typedef {{ phiToR: (phi: ArrayLike<number>) => Float64Array,
+ *   RToPhi: (R: ArrayLike<number>) => Float64Array }} Conversions the functions a probe runs
+ * @typedef {{ fn: string, label: string, input: { phi?: ArrayLike<number>, R?: ArrayLike<number> },
+ *   run: (s: Conversions) => number }} Probe one input of a check and how to score it
+ */
 import {
   beyondPiCases,
   halfTurnCases,
   knownCases,
   nearPiCases,
-  RANDOM_COUNT,
   randomPhis,
   smallAngleCases,
 } from './cases.js';
@@ -23,22 +28,39 @@ import {
   smallRotationError,
   vectorDistance,
 } from './measures.js';
-import { seededRandom } from './random.js';
+import { seededRandom } from '../math/random.js';
+import { SELF_CHECK_RANDOM_COUNT as RANDOM_COUNT } from '../state/limits.js';
 
 /** Largest error a check accepts: absolute, or relative to θ for the small angles. */
 export const TOLERANCE = 1e-9;
 
-/** A probe of phiToR at φ, scored by `measure(R)`. */
+/**
+ * A probe of phiToR at φ, scored by `measure(R)`.
+ * @param {string} label
+ * @param {ArrayLike<number>} phi
+ * @param {(R: Float64Array) => number} measure
+ * @returns {Probe}
+ */
 function phiProbe(label, phi, measure) {
   return { fn: 'phiToR', label, input: { phi }, run: (s) => measure(s.phiToR(phi)) };
 }
 
-/** A probe of RTophi at R, scored by `measure(phi)`. */
+/**
+ * A probe of RTophi at R, scored by `measure(phi)`.
+ * @param {string} label
+ * @param {ArrayLike<number>} R
+ * @param {(phi: Float64Array) => number} measure
+ * @returns {Probe}
+ */
 function rProbe(label, R, measure) {
   return { fn: 'RTophi', label, input: { R }, run: (s) => measure(s.RToPhi(R)) };
 }
 
-/** Random rotation matrices, uniform over all rotations (normalised Gaussian quaternions). */
+/**
+ * Random rotation matrices, uniform over all rotations (normalised Gaussian quaternions).
+ * @param {number} count
+ * @param {number} seed
+ */
 function randomRotations(count, seed) {
   const random = seededRandom(seed);
   const gauss = () => Math.sqrt(-2 * Math.log(1 - random())) * Math.cos(2 * Math.PI * random());
@@ -79,13 +101,13 @@ export const CHECKS = Object.freeze([
         fn: 'both',
         label: `RTophi(phiToR(φ)), ${label}`,
         input: { phi },
-        run: (s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
+        run: (/** @type {Conversions} */ s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
       })),
       ...randomRotations(RANDOM_COUNT, 7).map(({ label, R }) => ({
         fn: 'both',
         label: `phiToR(RTophi(R)), ${label}`,
         input: { R },
-        run: (s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
+        run: (/** @type {Conversions} */ s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
       })),
     ],
   },
@@ -147,6 +169,8 @@ export const CHECKS = Object.freeze([
 /**
  * Returns the hint of a failed check: the one for the function that failed, RTophi's when
  * both did (its near-π and small-angle care is the usual cause), else the check's general one.
+ * @param {string} checkId
+ * @param {string[]} failedFns
  */
 export function hintForFailure(checkId, failedFns) {
   const fns = failedFns.filter((fn) => fn !== 'both');
@@ -160,6 +184,8 @@ export function hintForFailure(checkId, failedFns) {
  * and failures in inputs), where `worst` is
  * `{ index, error, label, fn, input, message? }` (the first exception, else the largest
  * error; index is the probe's place in `check.probes()`).
+ * @param {any} check
+ * @param {import('../math/path.js').Conversions} student
  */
 export function runCheck(check, student, tolerance = TOLERANCE) {
   const probes = check.probes();
@@ -210,18 +236,28 @@ export function runCheck(check, student, tolerance = TOLERANCE) {
   };
 }
 
-/** NaN is worse than any number; otherwise the larger error is worse. */
+/**
+ * NaN is worse than any number; otherwise the larger error is worse.
+ * @param {number} error
+ * @param {number} than
+ */
 function isWorse(error, than) {
   if (Number.isNaN(than)) return false;
   return Number.isNaN(error) || error > than;
 }
 
-/** Returns an input as the student sees it: φ as 3 numbers, R as 3 rows. */
+/**
+ * Returns an input as the student sees it: φ as 3 numbers, R as 3 rows.
+ * @param {{ phi?: ArrayLike<number>, R?: ArrayLike<number> }} input
+ */
 export function reportable({ phi, R }) {
-  return phi ? { phi: Array.from(phi) } : { R: mat3ToRows(R) };
+  return phi ? { phi: Array.from(phi) } : { R: toRows(/** @type {ArrayLike<number>} */ (R)) };
 }
 
-/** Runs every check and returns the rows, in order. */
+/**
+ * Runs every check and returns the rows, in order.
+ * @param {import('../math/path.js').Conversions} student
+ */
 export function runChecks(student, tolerance = TOLERANCE) {
   return CHECKS.map((check) => runCheck(check, student, tolerance));
 }
@@ -230,6 +266,7 @@ export function runChecks(student, tolerance = TOLERANCE) {
  * Returns the facts of a row that only the worker knows, as it sends them to the page:
  * `{ id, count, failures, status, failedFns, worst: { index, error, fn, message? } }`. The page
  * adds the rest from its own tables (protocol.js).
+ * @param {any} row
  */
 export function rowFacts(row) {
   const worst = row.worst && {

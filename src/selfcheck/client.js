@@ -6,10 +6,7 @@
  * a message in the panel.
  */
 import { readAnswer } from './protocol.js';
-import { TIME_LIMIT_MS } from '../math/limits.js';
-
-/** How long a student's code may run, in ms (the reason is in src/math/limits.js). */
-export { TIME_LIMIT_MS };
+import { TIME_LIMIT_MS } from '../state/limits.js';
 
 /** How long the worker itself may take to start (loading its module), in ms. */
 export const START_LIMIT_MS = 15000;
@@ -24,6 +21,7 @@ const PAGE_MARGIN_MS = 10000;
  * The engine's WebAssembly.Module, compiled by the first worker and handed to every later
  * one (worker.js's startEngine): the page keeps it, never instantiates it.
  */
+/** @type {WebAssembly.Module | null} */
 let engineModule = null;
 
 /** Starts the self-check's supervisor (Vite bundles it, and the worker it starts, as files). */
@@ -37,6 +35,8 @@ export function createSupervisor() {
  * `timeLimitMs` of the student's code, or `{ type: 'error', kind, message }`; each with
  * `elapsedMs`, the time the student's code ran. The workers are terminated in every case.
  * Returns `{ result, cancel }`.
+ * @param {any} request
+ * @param {{ timeLimitMs?: number, startLimitMs?: number, createWorker?: () => Worker }} [options]
  */
 export function runInWorker(
   request,
@@ -46,8 +46,10 @@ export function runInWorker(
     createWorker = createSupervisor,
   } = {},
 ) {
-  let finish;
+  /** @type {(answer: any) => void} */
+  let finish = () => {};
   const result = new Promise((resolve) => {
+    /** @type {Worker | undefined} */
     let worker;
     let timer = 0;
     let done = false;

@@ -5,7 +5,13 @@
  */
 import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
-import { MAX_SOURCE_LENGTH } from '../math/limits.js';
+/**
+ * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
+ *   each?: (argsList: any[][]) => any[] }} StudentFunction a compiled function of a student's
+ *   code: plain calls, and `watch` (with its arguments after the call) and `each` (many calls
+ *   in one trip into the engine)
+ */
+import { MAX_SOURCE_LENGTH } from '../state/limits.js';
 import { browserNote, kindOfThrown, StudentThrew } from './thrown.js';
 
 /** The functions a student's code must define, by the assignment's names. */
@@ -18,12 +24,13 @@ export const OPTIONAL_FUNCTIONS = Object.freeze([
   'subdivideDirect',
 ]);
 
-/** Longest code accepted, in characters (the reason is in src/math/limits.js). */
-export { MAX_SOURCE_LENGTH };
-
 const NAMES = [...REQUIRED_FUNCTIONS, ...OPTIONAL_FUNCTIONS];
 
-/** Returns the StudentCodeError of code that did not parse or threw while it was defined. */
+/**
+ * Returns the StudentCodeError of code that did not parse or threw while it was defined.
+ * @param {import('./thrown.js').StudentThrew} error
+ * @param {string} source
+ */
 function definingError(error, source) {
   const where = error.line ? ` (line ${error.line})` : '';
   if (error.phase === 'parse') {
@@ -54,6 +61,8 @@ function definingError(error, source) {
  * deadline. Throws a StudentCodeError with a message for code that does not parse, throws
  * while it is defined, or lacks a required function. `options`: `{ deadline, onConsole }`
  * (see startStudentCode).
+ * @param {string} source
+ * @param {any} engine
  */
 export function compileStudentCode(source, engine, options = {}) {
   if (typeof source !== 'string') {
@@ -78,13 +87,15 @@ export function compileStudentCode(source, engine, options = {}) {
       { kind: 'compile' },
     );
   }
+  /** @type {Record<string, any>} */
   const functions = { dispose: code.dispose };
   for (const name of NAMES) {
     if (!code.found[name]) continue;
     const frames = OPTIONAL_FUNCTIONS.includes(name);
-    const fn = (...args) => code.call(name, args, { frames }).value;
-    fn.watch = (...args) => code.call(name, args, { watch: true, frames });
-    fn.each = (argsList) => code.each(name, argsList);
+    /** @type {any} */
+    const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
+    fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
+    fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);
     functions[name] = fn;
   }
   return functions;

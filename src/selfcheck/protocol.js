@@ -47,30 +47,49 @@ const FUNCTION_NAMES = Object.freeze(['phiToR', 'RTophi', 'both']);
 /** An answer that does not have the shape the page expects; its message says what it lacks. */
 export class InvalidAnswer extends Error {}
 
-/** Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds. */
+/**
+ * Throws an InvalidAnswer saying the answer did not have `what`, unless `condition` holds.
+ * @param {unknown} condition
+ * @param {string} what
+ * @returns {asserts condition}
+ */
 export function assertAnswer(condition, what) {
   if (!condition) throw new InvalidAnswer(what);
 }
 
-/** Returns true for a plain object (as structured cloning makes them), not null or an array. */
+/**
+ * Returns true for a plain object (as structured cloning makes them), not null or an array.
+ * @param {any} value
+ */
 export function isRecord(value) {
   return typeof value === 'object' && value !== null && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
 }
 
-/** Returns true for a whole number from 0 to `max`. */
+/**
+ * Returns true for a whole number from 0 to `max`.
+ * @param {any} value
+ * @param {number} max
+ */
 export function isCount(value, max) {
   return Number.isInteger(value) && value >= 0 && value <= max;
 }
 
 const probeCache = new Map();
 
-/** The probes of a check, computed once on the page (they are the same on every run). */
+/**
+ * The probes of a check, computed once on the page (they are the same on every run).
+ * @param {any} check
+ */
 function probesOf(check) {
   if (!probeCache.has(check.id)) probeCache.set(check.id, check.probes());
   return probeCache.get(check.id);
 }
 
-/** Returns the full row of `check` from the worker's facts (see runCheck in checks.js). */
+/**
+ * Returns the full row of `check` from the worker's facts (see runCheck in checks.js).
+ * @param {any} check
+ * @param {any} facts
+ */
 function readRow(check, facts) {
   const probes = probesOf(check);
   assertAnswer(isRecord(facts) && facts.id === check.id, `row of ${check.id}`);
@@ -94,6 +113,7 @@ function readRow(check, facts) {
   );
   assertAnswer(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
   const probe = probes[worst.index];
+  /** @type {Record<string, unknown>} */
   const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
   if (worst.message !== undefined) {
     assertAnswer(typeof worst.message === 'string' && !pass, `message of ${check.id}`);
@@ -118,6 +138,10 @@ function readRow(check, facts) {
   };
 }
 
+/**
+ * @param {any} request
+ * @param {any} answer
+ */
 function readChecks(request, answer) {
   const rows = answer.rows;
   assertAnswer(Array.isArray(rows) && rows.length === CHECKS.length, `${CHECKS.length} rows`);
@@ -125,7 +149,7 @@ function readChecks(request, answer) {
   try {
     subdivideRows = validateSubdivideRows(answer.subdivideRows);
   } catch (error) {
-    throw new InvalidAnswer(`well-formed rows for the subdivide functions (${error.message})`);
+    throw new InvalidAnswer(`well-formed rows for the subdivide functions (${/** @type {Error} */ (error).message})`); // prettier-ignore
   }
   return { type: 'checks', rows: CHECKS.map((check, k) => readRow(check, rows[k])), subdivideRows };
 }
@@ -138,8 +162,15 @@ const SCHEME_OF_FN = Object.freeze(
 /** Longest list of notes on the student's subdivide paths (one a function, and one more). */
 const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
 
+/**
+ * @param {any} request
+ * @param {any} answer
+ */
 function readPaths(request, answer) {
-  const schemes = request.schemes.filter((scheme) => Object.hasOwn(STUDENT_SCHEMES, scheme));
+  /** @type {string[]} */
+  const schemes = request.schemes.filter((/** @type {string} */ scheme) =>
+    Object.hasOwn(STUDENT_SCHEMES, scheme),
+  );
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
   // Direct R is drawn only from the student's own subdivideDirect, on an open path.
   const direct = sent.includes('direct-r') && !request.closed;
@@ -147,6 +178,7 @@ function readPaths(request, answer) {
     sent.length === schemes.length + (direct ? 1 : 0) && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
+  /** @type {Record<string, any>} */
   const paths = {};
   for (const scheme of direct ? [...schemes, 'direct-r'] : schemes) {
     const packed = answer.paths[scheme];
@@ -154,7 +186,8 @@ function readPaths(request, answer) {
     const fromSubdivide = packed.source !== undefined || packed.fn !== undefined;
     if (fromSubdivide || scheme === 'direct-r') {
       assertAnswer(
-        packed.source === 'subdivide' && SCHEME_OF_FN[packed.fn] === scheme,
+        packed.source === 'subdivide' &&
+          /** @type {Record<string, string>} */ (SCHEME_OF_FN)[packed.fn] === scheme,
         `the function that made the ${scheme} path`,
       );
     }
@@ -170,7 +203,7 @@ function readPaths(request, answer) {
     try {
       frames = unpackFrames(packed);
     } catch (error) {
-      throw new InvalidAnswer(`the ${scheme} path (${error.message})`);
+      throw new InvalidAnswer(`the ${scheme} path (${/** @type {Error} */ (error).message})`);
     }
     const { deviation, frame } = largestDeviation(frames, reference);
     const { count, positions, rotations } = packed;
@@ -179,13 +212,15 @@ function readPaths(request, answer) {
   }
   const notes = answer.subdivideNotes ?? [];
   assertAnswer(
-    Array.isArray(notes) && notes.length <= MAX_NOTES && notes.every((n) => typeof n === 'string'),
+    Array.isArray(notes) &&
+      notes.length <= MAX_NOTES &&
+      notes.every((/** @type {unknown} */ n) => typeof n === 'string'),
     'notes on the subdivide paths',
   );
   return {
     type: 'paths',
     paths,
-    subdivideNotes: notes.map((note) => clip(note, MAX_MESSAGE_LENGTH)),
+    subdivideNotes: notes.map((/** @type {string} */ note) => clip(note, MAX_MESSAGE_LENGTH)),
   };
 }
 
@@ -195,6 +230,9 @@ export const ANSWERS = Object.freeze({
   animate: { type: 'paths', read: readPaths },
 });
 
+/**
+ * @param {any} input
+ */
 function formatInput(input) {
   if (input.length === 3) return `phi = [${input.join(', ')}]`;
   return `R = [[${input[0]}, ${input[3]}, ${input[6]}], [${input[1]}, ${input[4]}, ${input[7]}], [${input[2]}, ${input[5]}, ${input[8]}]]`; // prettier-ignore
@@ -203,6 +241,8 @@ function formatInput(input) {
 /**
  * Returns the message of a time-out, from the worker's last progress report `running`:
  * what was running when the limit ended it.
+ * @param {any} running
+ * @param {number} timeLimitMs
  */
 export function timeoutMessage(running, timeLimitMs) {
   const limit = `${timeLimitMs / 1000} s`;
@@ -235,6 +275,9 @@ export function timeoutMessage(running, timeLimitMs) {
   return `Your code ran for more than ${limit} and was stopped. ${loop}`;
 }
 
+/**
+ * @param {string} text
+ */
 function crashMessage(text) {
   const detail = typeof text === 'string' && text ? ` (${clip(text, 200)})` : '';
   return (
@@ -249,6 +292,9 @@ function crashMessage(text) {
  * `request`: the validated answer with `elapsedMs`, or `{ type: 'timeout', message }`, or
  * `{ type: 'error', kind, fn?, message }` — also when the answer does not fit, with kind
  * 'invalid' and a message saying what did not.
+ * @param {any} request
+ * @param {any} answer
+ * @param {{ timeLimitMs: number }} limits
  */
 export function readAnswer(request, answer, { timeLimitMs }) {
   const elapsedMs =
@@ -268,7 +314,8 @@ export function readAnswer(request, answer, { timeLimitMs }) {
       const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
       return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
     }
-    const expected = Object.hasOwn(ANSWERS, request.type) ? ANSWERS[request.type] : null;
+    const answers = /** @type {Record<string, { type: string, read: (request: any, answer: any) => object }>} */ (ANSWERS); // prettier-ignore
+    const expected = Object.hasOwn(answers, request.type) ? answers[request.type] : null;
     assertAnswer(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
     return { ...expected.read(request, answer), elapsedMs };
   } catch (error) {

@@ -9,6 +9,7 @@
 import { frameCount } from '../math/path.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
+import { isPlainObject } from '../state/objects.js';
 
 /** Most rows the subdivide checks can give (three functions, seven checks each). */
 export const MAX_ROWS = 24;
@@ -29,53 +30,78 @@ const CHECK_IDS = new Set([
 ]);
 const STATUSES = new Set(['pass', 'fail', 'missing']);
 const ANCHORS = new Set(Object.values(SUBDIVIDE_ANCHORS));
-const PATH_SCHEMES = new Set(['linear', 'four-point', 'direct-r']);
+const PATH_SCHEMES = new Set(Object.values(SCHEME_OF));
 
+/**
+ * @param {string} what
+ * @returns {never}
+ */
 function fail(what) {
   throw new Error(`The self-check sent back a malformed answer (${what}).`);
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ * @param {number} most
+ */
 function text(value, what, most, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
   if (typeof value !== 'string' || value.length > most) fail(what);
   return value;
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ * @param {number} most
+ */
 function integer(value, what, most) {
   if (!Number.isInteger(value) || value < 0 || value > most) fail(what);
   return value;
 }
 
+/**
+ * @param {any} value
+ * @param {string} what
+ */
 function number(value, what, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
   if (typeof value !== 'number' || Number.isNaN(value)) fail(what);
   return value;
 }
 
-function isPlainObject(value) {
-  return (
-    value !== null && typeof value === 'object' && Object.getPrototypeOf(value) === Object.prototype
-  );
-}
-
+/**
+ * @param {any} value
+ * @param {string} what
+ */
 function finite(value, what) {
   if (!Number.isFinite(value)) fail(what);
   return value;
 }
 
-/** A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only. */
+/**
+ * A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only.
+ * @param {any} value
+ * @param {string} what
+ */
 function values(value, what) {
   if (!Array.isArray(value) || value.length !== 3) fail(what);
-  return value.map((entry) => {
+  return value.map((/** @type {unknown} */ entry) => {
     if (!Array.isArray(entry)) return finite(entry, what);
     if (entry.length !== 3) fail(what);
-    return entry.map((v) => finite(v, what));
+    return entry.map((/** @type {unknown} */ v) => finite(v, what));
   });
 }
 
+/**
+ * @param {any} worst
+ * @param {string} what
+ */
 function worstOf(worst, what) {
   if (worst === null || worst === undefined) return null;
   if (!isPlainObject(worst)) fail(what);
+  /** @type {Record<string, unknown>} */
   const out = {
     error: number(worst.error, `${what} error`, { optional: true }),
     label: text(worst.label, `${what} label`, 300),
@@ -91,6 +117,10 @@ function worstOf(worst, what) {
   return out;
 }
 
+/**
+ * @param {any} hint
+ * @param {string} what
+ */
 function hintOf(hint, what) {
   if (hint === null || hint === undefined) return null;
   if (!isPlainObject(hint) || !ANCHORS.has(hint.anchor)) fail(`${what} link`);
@@ -101,7 +131,10 @@ function hintOf(hint, what) {
   };
 }
 
-/** Returns a checked copy of one row of runSubdivideChecks, or throws. */
+/**
+ * Returns a checked copy of one row of runSubdivideChecks, or throws.
+ * @param {any} row
+ */
 export function validateSubdivideRow(row, index = 0) {
   const what = `row ${index + 1}`;
   if (!isPlainObject(row)) fail(what);
@@ -128,14 +161,20 @@ export function validateSubdivideRow(row, index = 0) {
     hint: hintOf(row.hint, `${what} hint`),
     note: text(row.note, `${what} note`, 600, { optional: true }),
   };
-  if (row.worstDet !== undefined) out.worstDet = number(row.worstDet, `${what} det`);
+  if (row.worstDet !== undefined)
+    /** @type {Record<string, unknown>} */ (out).worstDet = number(row.worstDet, `${what} det`);
   return out;
 }
 
-/** Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws. */
+/**
+ * Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws.
+ * @param {any} rows
+ */
 export function validateSubdivideRows(rows) {
   if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
-  return rows.map((row, i) => validateSubdivideRow(row, i));
+  return rows.map((/** @type {unknown} */ row, /** @type {number} */ i) =>
+    validateSubdivideRow(row, i),
+  );
 }
 
 /**
@@ -143,22 +182,26 @@ export function validateSubdivideRows(rows) {
  * known schemes only, each with the frame count the request makes, a deviation and its frame
  * in range, and `source`/`fn` naming a subdivide function of that scheme. Returns
  * `{ paths, notes }` (the frames themselves are unpacked and checked by unpackFrames), or throws.
+ * @param {any} answer
+ * @param {any} request
  */
 export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;
   if (!isPlainObject(paths)) fail('paths');
   const count = frameCount(request.keyframes.length, request.levels, request.closed);
+  /** @type {Record<string, Record<string, unknown>>} */
   const out = {};
   for (const [scheme, path] of Object.entries(paths)) {
     if (!PATH_SCHEMES.has(scheme) || !isPlainObject(path)) fail(`path ${scheme}`);
     if (path.frames?.count !== count) fail(`${scheme} frame count`);
+    /** @type {Record<string, unknown>} */
     const checked = {
       frames: path.frames,
       deviation: number(path.deviation, `${scheme} deviation`),
       frame: integer(path.frame, `${scheme} frame`, count - 1),
     };
     if (path.source !== undefined || path.fn !== undefined) {
-      if (path.source !== 'subdivide' || SCHEME_OF[path.fn] !== scheme) fail(`${scheme} source`);
+      if (path.source !== 'subdivide' || /** @type {Record<string, string>} */ (SCHEME_OF)[String(path.fn)] !== scheme) fail(`${scheme} source`); // prettier-ignore
       checked.source = 'subdivide';
       checked.fn = path.fn;
     } else if (scheme === 'direct-r') {
@@ -168,5 +211,10 @@ export function validateAnimationPaths(answer, request) {
   }
   const notes = answer.subdivideNotes ?? [];
   if (!Array.isArray(notes) || notes.length > SUBDIVIDE_VARIANTS.length + 1) fail('notes');
-  return { paths: out, notes: notes.map((note, i) => text(note, `note ${i + 1}`, 1000)) };
+  return {
+    paths: out,
+    notes: notes.map((/** @type {unknown} */ note, /** @type {number} */ i) =>
+      text(note, `note ${i + 1}`, 1000),
+    ),
+  };
 }

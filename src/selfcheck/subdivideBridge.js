@@ -10,18 +10,19 @@
  * Frames on the page's side are `{ positions: Float64Array(3)[], rotations: Float64Array(9)[] }`,
  * rotations column-major (src/math/rotation.js).
  */
-import { describeShape, mat3ToRows, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
+import { EXERCISES } from '../math/schemes.js';
+import { toRows } from '../math/rotation.js';
+import { describeShape, rowsToMat3, StudentCodeError, studentError } from './bridge.js';
 
 /** The student's subdivide functions: their names, the page's scheme each one is, its rule. */
-export const SUBDIVIDE_VARIANTS = Object.freeze([
-  { fn: 'subdivide', scheme: 'four-point', label: '4-point rule on x and φ (eqs. 3–5)' },
-  { fn: 'subdivideLinear', scheme: 'linear', label: 'linear rule on x and φ (eqs. 1, 2)' },
-  { fn: 'subdivideDirect', scheme: 'direct-r', label: '4-point rule on the entries of R (eq. 6)' },
-]);
+export const SUBDIVIDE_VARIANTS = EXERCISES;
 
 /** Most frames a call may return, relative to the 2n + 1 it should (a runaway list stops here). */
 const EXTRA_FRAMES = 64;
 
+/**
+ * @param {any} value
+ */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
 }
@@ -29,6 +30,10 @@ function isArrayLike(value) {
 /**
  * Calls a student's function `fn` (compile.js) with `args` and returns `{ value, args }`: what it
  * returned, and its arguments after the call (the engine's copy when the call changed them).
+ * @param {import('./compile.js').StudentFunction} fn
+ * @param {string} name
+ * @param {any[]} args
+ * @param {boolean} watch
  */
 function callStudent(fn, name, args, watch) {
   try {
@@ -40,11 +45,20 @@ function callStudent(fn, name, args, watch) {
   }
 }
 
+/**
+ * @param {string} message
+ * @param {string} fn
+ */
 function shapeError(message, fn) {
   return new StudentCodeError(message, { fn, kind: 'shape' });
 }
 
-/** Returns the Float64Array(3) of a returned position, or throws saying what is wrong. */
+/**
+ * Returns the Float64Array(3) of a returned position, or throws saying what is wrong.
+ * @param {any} p a student's value
+ * @param {string} fn
+ * @param {number} k
+ */
 function toPosition(p, fn, k) {
   if (!isArrayLike(p) || p.length !== 3) {
     throw shapeError(`${fn} returned positions[${k}] = ${describeShape(p)}, not [x, y, z]`, fn);
@@ -65,16 +79,28 @@ function toPosition(p, fn, k) {
   return out;
 }
 
+/**
+ * @param {any} rows
+ * @param {string} fn
+ * @param {number} k
+ */
 function toRotation(rows, fn, k) {
   try {
     return rowsToMat3(rows, fn);
   } catch (error) {
-    error.message = `rotations[${k}]: ${error.message}`;
-    throw error;
+    const e = /** @type {Error} */ (error);
+    e.message = `rotations[${k}]: ${e.message}`;
+    throw e;
   }
 }
 
-/** Returns the list `value` of a result, checked to be a list of at most `most` entries. */
+/**
+ * Returns the list `value` of a result, checked to be a list of at most `most` entries.
+ * @param {any} result
+ * @param {string} key
+ * @param {string} fn
+ * @param {number} most
+ */
 function resultList(result, key, fn, most) {
   const list = result?.[key];
   if (!isArrayLike(list)) {
@@ -89,7 +115,12 @@ function resultList(result, key, fn, most) {
   return list;
 }
 
-/** Returns a description of the first difference between the arrays given and the arrays now. */
+/**
+ * Returns a description of the first difference between the arrays given and the arrays now.
+ * @param {any} given
+ * @param {any[]} positions the student's arguments after the call
+ * @param {any[]} rotations
+ */
 function inputChange(given, positions, rotations) {
   if (positions.length !== given.positions.length) {
     return `positions had ${given.positions.length} entries and has ${positions.length} after the call`;
@@ -121,11 +152,17 @@ function inputChange(given, positions, rotations) {
  * a sentence on what the call changed in its arguments (always null without `watch`, which
  * saves the engine a copy of the arguments: "Animate" does not grade them). Throws a StudentCodeError for a wrong shape, a
  * non-finite number or an exception.
+ * @param {import('./compile.js').StudentFunction} fn
+ * @param {string} name
  */
 export function wrapStudentSubdivide(fn, name) {
+  /**
+   * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+   * @param {{ watch?: boolean }} [options]
+   */
   return (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
-    const rotations = frames.rotations.map((R) => mat3ToRows(R));
+    const rotations = frames.rotations.map((R) => toRows(R));
     const given = {
       positions: positions.map((p) => p.slice()),
       rotations: rotations.map((rows) => rows.map((row) => row.slice())),
@@ -147,8 +184,10 @@ export function wrapStudentSubdivide(fn, name) {
 /**
  * Returns `{ [fn]: wrapped | undefined }` for the three subdivide functions of a compiled
  * student source (`{ subdivide?, subdivideLinear?, subdivideDirect? }`, see compile.js).
+ * @param {any} compiled
  */
 export function wrapStudentSubdivides(compiled) {
+  /** @type {Record<string, ReturnType<typeof wrapStudentSubdivide> | undefined>} */
   const wrapped = {};
   for (const { fn } of SUBDIVIDE_VARIANTS) {
     wrapped[fn] =

@@ -17,8 +17,9 @@
  *   lines (linear) / cubics (4-point)  the rule reproduces straight lines / cubics
  * subdivideDirect's rotations are graded by averages-r alone; its positions by the others.
  */
-import { multiply, phiToR } from '../math/rotation.js';
-import { mat3ToRows, StudentCodeError } from './bridge.js';
+import { multiply, phiToR, toRows } from '../math/rotation.js';
+import { ruleOf } from '../math/schemes.js';
+import { StudentCodeError } from './bridge.js';
 import { TOLERANCE } from './checks.js';
 import { matrixDistance, vectorDistance } from './measures.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
@@ -68,6 +69,7 @@ const VARIANT_TEXT = {
 };
 
 /** The checks of each variant, in the order they are shown. */
+/** @type {Record<string, string[]>} */
 const CHECKS_OF = {
   'four-point': ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'cubics'],
   linear: ['count', 'even', 'values', 'levels', 'inputs', 'lines'],
@@ -76,16 +78,27 @@ const CHECKS_OF = {
 
 /** A running count of one check's comparisons: the first failure, else the largest error. */
 class Tally {
+  /** @param {number} tolerance */
   constructor(tolerance) {
     this.tolerance = tolerance;
     this.count = 0;
     this.failures = 0;
+    /** @type {Record<string, any> | null} */
     this.first = null;
+    /** @type {Record<string, any> | null} */
     this.largest = null;
+    /** @type {string | null} */
     this.hintKey = null;
+    /** @type {unknown} the end reading a failed end rule matches (matchEndReading) */
+    this.reading = null;
   }
 
-  /** Counts one comparison; `detail()` (called only when needed) describes it. */
+  /**
+   * Counts one comparison; `detail()` (called only when needed) describes it.
+   * @param {number} error
+   * @param {() => object} detail
+   * @param {string | null} [hintKey]
+   */
   add(error, detail, hintKey = null) {
     this.count++;
     const failed = !(error <= this.tolerance);
@@ -100,7 +113,12 @@ class Tally {
     }
   }
 
-  /** Counts one failure described by a sentence (an exception, a wrong count). */
+  /**
+   * Counts one failure described by a sentence (an exception, a wrong count).
+   * @param {string} label
+   * @param {string} message
+   * @param {string | null} [hintKey]
+   */
   fail(label, message, hintKey = null) {
     this.count++;
     this.failures++;
@@ -111,21 +129,37 @@ class Tally {
   }
 }
 
+/**
+ * @param {string} label
+ * @param {number} frame
+ * @param {any} quantity
+ * @param {any} yours
+ * @param {any} rule
+ */
 function vectorDetail(label, frame, quantity, yours, rule) {
   return () => ({ label, frame, quantity, yours: Array.from(yours), rule: Array.from(rule) });
 }
 
+/**
+ * @param {string} label
+ * @param {number} frame
+ * @param {any} yours
+ * @param {any} rule
+ */
 function rotationDetail(label, frame, yours, rule) {
   return () => ({
     label,
     frame,
     quantity: 'rotation',
-    yours: mat3ToRows(yours),
-    rule: mat3ToRows(rule),
+    yours: toRows(yours),
+    rule: toRows(rule),
   });
 }
 
-/** Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`. */
+/**
+ * Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`.
+ * @param {any} work
+ */
 function attempt(work) {
   try {
     return { value: work() };
@@ -135,10 +169,18 @@ function attempt(work) {
   }
 }
 
+/**
+ * @param {any} result
+ * @param {number} m
+ */
 function hasCount(result, m) {
   return result.positions.length === 2 * m - 1 && result.rotations.length === 2 * m - 1;
 }
 
+/**
+ * @param {any} result
+ * @param {number} m
+ */
 function countMessage(result, m) {
   const p = result.positions.length;
   const r = result.rotations.length;
@@ -146,15 +188,28 @@ function countMessage(result, m) {
   return `${m} frames in, ${out} out (2n + 1 = ${2 * m - 1} expected)`;
 }
 
-/** Inserted indices i (frame 2i + 1) of m frames: the ends, or the ones between them. */
+/**
+ * Inserted indices i (frame 2i + 1) of m frames: the ends, or the ones between them.
+ * @param {number} m
+ * @param {any} which
+ */
 function insertedIndices(m, which) {
   const all = Array.from({ length: m - 1 }, (_, i) => i);
   if (which === 'all') return all;
+  /**
+   * @param {number} [i]
+   */
   const isEnd = (i) => i === 0 || i === m - 2;
   return all.filter((i) => (which === 'ends' ? isEnd(i) : !isEnd(i)));
 }
 
-/** Compares the kept frames (even indices) of a result with its input. */
+/**
+ * Compares the kept frames (even indices) of a result with its input.
+ * @param {any} tally
+ * @param {string} label
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {any} result
+ */
 function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   frames.positions.forEach((p, i) => {
     const q = result.positions[2 * i];
@@ -168,7 +223,16 @@ function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   });
 }
 
-/** Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`. */
+/**
+ * Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`.
+ * @param {Tally} tally
+ * @param {string} label
+ * @param {any} result the student's frames
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
+ * @param {number[]} indices
+ * @param {{ positions?: boolean, rotations?: boolean, hintKey?: string | null,
+ *   positionHintKey?: string | null }} [options]
+ */
 function compareInserted(
   tally,
   label,
@@ -195,13 +259,24 @@ function compareInserted(
 /**
  * Returns the end reading (END_READINGS) that the student's end frame `k` matches, for x and
  * φ together (each is either that reading or the rule), or null: `{ end: 'first' | 'last', reading }`.
+ * @param {any} result
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
+ * @param {number} k
+ * @param {import('../math/path.js').Conversions} student
+ * @param {string} scheme
  */
 function matchEndReading(result, frames, reference, k, student, scheme) {
   const m = frames.positions.length;
   const end = k === 1 ? 0 : m - 1;
+  /**
+   * @param {any} a
+   * @param {any} b
+   * @param {any} distance
+   */
   const near = (a, b, distance) => distance(a, b) <= 1e-9;
   const positions = frames.positions.map((p) => Array.from(p));
-  const phis = scheme === 'four-point' ? reference.phis.filter((_, j) => j % 2 === 0) : null;
+  const phis = scheme === 'four-point' ? frames.rotations.map((R) => Array.from(student.RToPhi(R))) : null; // prettier-ignore
   const p = result.positions[k];
   const R = result.rotations[k];
   const positionRight = near(p, reference.positions[k], vectorDistance);
@@ -222,7 +297,13 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
   return null;
 }
 
-/** The single-pass runs of a variant: `{ label, frames, result, reference, failure }`. */
+/**
+ * The single-pass runs of a variant: `{ label, frames, result, reference, failure }`.
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} calls
+ */
 function singlePasses(wrapped, scheme, student, calls) {
   return singlePassCases().map(({ label, frames }) => {
     const run = attempt(() => wrapped(frames));
@@ -240,7 +321,12 @@ function singlePasses(wrapped, scheme, student, calls) {
   });
 }
 
-/** The worst |det R − 1| over frames, kept as `{ deviation, det, label, frame }`. */
+/**
+ * The worst |det R − 1| over frames, kept as `{ deviation, det, label, frame }`.
+ * @param {any} worst
+ * @param {ArrayLike<number>[]} rotations
+ * @param {string} label
+ */
 function trackDet(worst, rotations, label) {
   for (let k = 0; k < rotations.length; k++) {
     const R = rotations[k];
@@ -257,6 +343,12 @@ function trackDet(worst, rotations, label) {
  * Applies the variant to each repeated case its number of times (levels 1 … 6), each pass graded against the rule on
  * its own input; and, for the φ rules, feeds the frames of the second pass back with every
  * rotation turned by TURN (a subdivide that keeps its φ from the last call misses the turn).
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} tallies
+ * @param {any} calls
+ * @param {any} det
  */
 function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
   const direct = scheme === 'direct-r';
@@ -286,7 +378,11 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
         break;
       }
       const result = run.value;
-      const phiHint = direct || level === 1 ? 'levels' : 'levels-phi';
+      // Re-deriving φ matters only where a rule can average φ past π: the linear rule's
+      // midpoints stay in the ball |φ| ≤ π (RTophi gives them back, to 1e-13°), so there a
+      // wrong later level is never the kept φ of 'levels-phi'.
+      const keptPhi = !direct && level > 1 && ruleOf(scheme).id !== 'linear';
+      const phiHint = keptPhi ? 'levels-phi' : 'levels';
       compareKept(levels, label, frames, result);
       compareInserted(levels, label, result, reference.value, insertedIndices(m, 'inner'), {
         rotations: !direct,
@@ -312,11 +408,19 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
   }
 }
 
+/**
+ * @param {any} wrapped
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} previous
+ * @param {Tally} levels
+ * @param {object[]} calls
+ */
 function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   const G = phiToR(TURN.phi);
   const frames = {
     positions: previous.positions,
-    rotations: previous.rotations.map((R) => multiply(G, R)),
+    rotations: previous.rotations.map((/** @type {Float64Array} */ R) => multiply(G, R)),
   };
   const m = frames.positions.length;
   const label = `the frames of level 2 again, every rotation turned by ${TURN.label}`;
@@ -335,7 +439,13 @@ function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   });
 }
 
-/** Runs the line or cubic check: frames `indices` of one pass against the curve at t = k/2. */
+/**
+ * Runs the line or cubic check: frames `indices` of one pass against the curve at t = k/2.
+ * @param {any} tally
+ * @param {any} cases
+ * @param {any} wrapped
+ * @param {any} indices
+ */
 function curveCheck(tally, cases, wrapped, indices) {
   for (const { label, position, phi, frames } of cases) {
     const run = attempt(() => wrapped(frames));
@@ -358,14 +468,21 @@ function curveCheck(tally, cases, wrapped, indices) {
   }
 }
 
-/** Returns the rows of one written variant. */
+/**
+ * Returns the rows of one written variant.
+ * @param {any} variant
+ * @param {any} wrapped
+ * @param {import('../math/path.js').Conversions} student
+ */
 function variantRows(variant, wrapped, student) {
   const { scheme } = variant;
   const direct = scheme === 'direct-r';
+  /** @type {Record<string, Tally>} */
   const tallies = {};
   for (const id of CHECKS_OF[scheme]) {
     tallies[id] = new Tally(id === 'lines' || id === 'cubics' ? TOLERANCE : VALUE_TOLERANCE);
   }
+  /** @type {{ label: string, inputChange?: string | null, thrown?: string }[]} */
   const calls = [];
   const det = { deviation: -1, det: NaN, label: '', frame: 0 };
   const singles = singlePasses(wrapped, scheme, student, calls);
@@ -404,7 +521,7 @@ function variantRows(variant, wrapped, student) {
         hintKey: 'ends',
       });
       if (before === 0 && tallies.ends.failures > 0) {
-        const k = tallies.ends.first.frame;
+        const k = /** @type {Record<string, any>} */ (tallies.ends.first).frame;
         tallies.ends.reading = matchEndReading(result, run.frames, reference, k, student, scheme);
       }
     }
@@ -438,7 +555,12 @@ function variantRows(variant, wrapped, student) {
   return CHECKS_OF[scheme].map((id) => rowOf(variant, id, tallies[id], { det }));
 }
 
-/** Returns the hint of a failed check, choosing the one its first failure calls for. */
+/**
+ * Returns the hint of a failed check, choosing the one its first failure calls for.
+ * @param {string} id
+ * @param {any} tally
+ * @param {any} det
+ */
 function hintOf(id, tally, det) {
   if (tally.hintKey === 'threw') return subdivideHint('threw');
   if (id === 'ends' && tally.reading) {
@@ -456,7 +578,10 @@ function hintOf(id, tally, det) {
   return subdivideHint(tally.hintKey ?? id) ?? subdivideHint(id);
 }
 
-/** The note under the averages-R row: the worst det, and whether that is what we expect. */
+/**
+ * The note under the averages-R row: the worst det, and whether that is what we expect.
+ * @param {any} det
+ */
 function detNote(det) {
   if (!(det.deviation >= 0)) return null;
   const value = Number.isFinite(det.det) ? det.det.toPrecision(6) : String(det.det);
@@ -467,10 +592,17 @@ function detNote(det) {
   return `Your frames are all rotations (the worst det R is ${value}, ${where}). Averaging the entries of R directly (eq. 6) should not give rotations.`;
 }
 
+/**
+ * @param {any} variant
+ * @param {string} id
+ * @param {Tally} tally
+ * @param {{ det: { deviation: number, det: number, label: string, frame: number } }} measured
+ */
 function rowOf(variant, id, tally, { det }) {
-  const [title, generalWhat] = CHECK_TEXT[id];
-  const what = VARIANT_TEXT[variant.scheme]?.[id] ?? generalWhat;
+  const [title, generalWhat] = /** @type {Record<string, string[]>} */ (CHECK_TEXT)[id];
+  const what = /** @type {Record<string, Record<string, string>>} */ (VARIANT_TEXT)[variant.scheme]?.[id] ?? generalWhat; // prettier-ignore
   const status = tally.failures > 0 ? 'fail' : 'pass';
+  /** @type {Record<string, any>} */
   const row = {
     id: `${variant.fn}:${id}`,
     fn: variant.fn,
@@ -489,7 +621,10 @@ function rowOf(variant, id, tally, { det }) {
   return row;
 }
 
-/** The row of a subdivide function the student has not written. */
+/**
+ * The row of a subdivide function the student has not written.
+ * @param {{ fn: string, label: string }} variant
+ */
 function missingRow({ fn, label }) {
   return {
     id: `${fn}:missing`,
@@ -512,6 +647,8 @@ function missingRow({ fn, label }) {
  * `{ phiToR, RToPhi }` (bridge.js), `subdivides` the wrapped `{ subdivide?, subdivideLinear?,
  * subdivideDirect? }` (subdivideBridge.js). Returns the rows, grouped by function in the order
  * of SUBDIVIDE_VARIANTS; plain JSON-able data.
+ * @param {import('../math/path.js').Conversions} student
+ * @param {any} subdivides
  */
 export function runSubdivideChecks(student, subdivides) {
   return SUBDIVIDE_VARIANTS.flatMap((variant) => {

@@ -1,7 +1,8 @@
 /**
  * What a student's subdivide should return, and the keyframes it is checked on.
  *
- * One pass of each rule on open frames (n + 1 in, 2n + 1 out, the inputs at even indices):
+ * One pass of each rule on open frames (n + 1 in, 2n + 1 out, the inputs at even indices),
+ * densify's own (src/math/path.js):
  *   four-point  x by eq. (3); R → φ with the student's RTophi, φ by eq. (4), φ → R with their
  *               phiToR for the inserted frames (as path.js does with the page's functions);
  *   linear      x by eq. (1), φ by eq. (2), converted the same way;
@@ -11,38 +12,16 @@
  * checks grade the conversions).
  */
 import { phiToR } from '../math/rotation.js';
-import { FOUR_POINT_TENSION, subdivideFlat } from '../math/subdivision.js';
+import { densifyUnchecked } from '../math/path.js';
+import { schemeOf } from '../math/schemes.js';
+import { FOUR_POINT_TENSION } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
-import { randomPhi, seededRandom } from './random.js';
-
-/** The weight w of each variant's rule (subdivision.js): [positions, rotations]. */
-const WEIGHTS = Object.freeze({
-  'four-point': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
-  linear: [0, 0],
-  'direct-r': [FOUR_POINT_TENSION, FOUR_POINT_TENSION],
-});
+import { randomPhi, seededRandom } from '../math/random.js';
 
 /**
- * Returns one open pass of the rule with weight w on a list of values of `dim` numbers, as plain
- * arrays (many small typed-array views cost more than the pass itself).
+ * Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`.
+ * @param {import('../math/types.js').Keyframe[]} keyframes
  */
-function subdivideList(values, dim, w) {
-  const n = values.length;
-  const src = new Float64Array(n * dim);
-  for (let i = 0; i < n; i++) {
-    for (let d = 0; d < dim; d++) src[i * dim + d] = values[i][d];
-  }
-  const out = subdivideFlat(src, n, dim, w, false, new Float64Array((2 * n - 1) * dim));
-  const list = new Array(2 * n - 1);
-  for (let k = 0; k < list.length; k++) {
-    const v = new Array(dim);
-    for (let d = 0; d < dim; d++) v[d] = out[k * dim + d];
-    list[k] = v;
-  }
-  return list;
-}
-
-/** Returns frames `{ positions, rotations }` (Float64Arrays) of keyframes `[{ position, rotation }]`. */
 export function framesOf(keyframes) {
   return {
     positions: keyframes.map((k) => Float64Array.from(k.position)),
@@ -51,25 +30,27 @@ export function framesOf(keyframes) {
 }
 
 /**
- * Returns one pass of `scheme` ('four-point', 'linear', 'direct-r') on `frames`, converting with
- * `convert.RToPhi` / `convert.phiToR` (page layout), as `{ positions, rotations, phis }`
- * (`phis`: the rule's φ at every index, null for direct-r).
+ * Returns one open pass of `scheme` ('four-point', 'linear', 'direct-r') on `frames`, as
+ * densify makes it with the student's `convert.RToPhi` / `convert.phiToR` (page layout):
+ * `{ positions, rotations }` (no conversions for direct-r, which averages the entries of R).
+ * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+ * @param {string} scheme
+ * @param {import('../math/path.js').Conversions} convert
+ * @returns {{ positions: Float64Array[], rotations: Float64Array[] }}
  */
 export function referencePass(frames, scheme, convert) {
-  const [positionWeight, rotationWeight] = WEIGHTS[scheme];
-  const positions = subdivideList(frames.positions, 3, positionWeight);
-  if (scheme === 'direct-r') {
-    return { positions, rotations: subdivideList(frames.rotations, 9, rotationWeight), phis: null };
-  }
-  const phis = subdivideList(
-    frames.rotations.map((R) => convert.RToPhi(R)),
-    3,
-    rotationWeight,
-  );
-  const rotations = phis.map((phi, k) =>
-    k % 2 === 0 ? frames.rotations[k / 2] : convert.phiToR(phi),
-  );
-  return { positions, rotations, phis };
+  const keyframes = frames.positions.map((position, i) => ({
+    position: Array.from(position),
+    rotation: Array.from(frames.rotations[i]),
+  }));
+  const direct = schemeOf(scheme)?.averages === 'entries';
+  const { positions, rotations } = densifyUnchecked(keyframes, {
+    scheme,
+    levels: 1,
+    tension: FOUR_POINT_TENSION,
+    convert: direct ? undefined : convert,
+  });
+  return { positions, rotations };
 }
 
 /**
@@ -82,17 +63,18 @@ export const END_READINGS = Object.freeze([
   {
     id: 'zero',
     text: 'as 0 (an entry past the end of the list)',
-    value: (values) => values[0].map(() => 0),
+    value: (/** @type {ArrayLike<number>[]} */ values) => Array.from(values[0], () => 0),
   },
   {
     id: 'wrap',
     text: 'as the value at the other end (wrapping around, as for a closed loop)',
-    value: (values, end) => Array.from(values[end === 0 ? values.length - 1 : 0]),
+    value: (/** @type {ArrayLike<number>[]} */ values, /** @type {number} */ end) =>
+      Array.from(values[end === 0 ? values.length - 1 : 0]),
   },
   {
     id: 'extrapolated',
     text: 'extrapolated, 2x(n) − x(n−1)',
-    value: (values, end) => {
+    value: (/** @type {ArrayLike<number>[]} */ values, /** @type {number} */ end) => {
       const inner = values[end === 0 ? 1 : end - 1];
       return Array.from(values[end], (v, d) => 2 * v - inner[d]);
     },
@@ -102,6 +84,10 @@ export const END_READINGS = Object.freeze([
 /**
  * Returns the 4-point value inserted next to the end `end` (0 or the last index) of `values`
  * when the missing neighbour is `outside` instead of the end value itself.
+ * @param {ArrayLike<number>[]} values
+ * @param {number} end
+ * @param {ArrayLike<number>} outside
+ * @returns {number[]}
  */
 export function endValueWith(values, end, outside) {
   const last = values.length - 1;
@@ -114,7 +100,8 @@ export function endValueWith(values, end, outside) {
 
 /** The assignment's four keyframes (the page's default set). */
 export function assignmentFrames() {
-  return framesOf(PRESETS.find((p) => p.id === 'default').keyframes());
+  const preset = /** @type {(typeof PRESETS)[number]} */ (PRESETS.find((p) => p.id === 'default'));
+  return framesOf(preset.keyframes());
 }
 
 /** Seed of the random keyframe sets, fixed so that every run checks the same inputs. */
@@ -185,7 +172,12 @@ export const TURN = Object.freeze({
   phi: [0.4 / 3, 0.8 / 3, 0.8 / 3],
 });
 
-/** Returns x(t) = a + b t + c t² + d t³ (c = d = 0 for a line) at t for coefficient rows. */
+/**
+ * Returns x(t) = a + b t + c t² + d t³ (c = d = 0 for a line) at t for coefficient rows.
+ * @param {number[][]} rows
+ * @param {number} t
+ * @returns {number[]}
+ */
 export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {
   return a.map((_, k) => a[k] + t * (b[k] + t * (c[k] + t * d[k])));
 }
@@ -193,9 +185,15 @@ export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {
 /**
  * Keyframes on polynomial curves, x(t) and φ(t) for t = 0, 1, 2, 3, with |φ| < 2.4 < π so that
  * RTophi gives φ back: `{ label, position, phi, frames }`, `position`/`phi` the coefficient rows.
+ * @param {string} kind
+ * @param {any} degree
+ * @param {number} seed
  */
 function curveCases(kind, degree, seed) {
   const random = seededRandom(seed);
+  /**
+   * @param {number} scale
+   */
   const row = (scale) => [0, 1, 2].map(() => scale * (2 * random() - 1));
   return Array.from({ length: 3 }, (_, s) => {
     const position = [row(3), row(1), row(0.5), row(0.2)].slice(0, degree + 1);

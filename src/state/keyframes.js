@@ -1,16 +1,11 @@
 // Keyframes as the state holds them: { position: [x, y, z], rotation: R } with R a mat3
 // (9 numbers, column-major). Validation, copying and the axis–angle form the panel shows.
-import {
-  MAX_KEYFRAMES,
-  MIN_KEYFRAMES,
-  MIN_KEYFRAMES_CLOSED,
-  POSITION_LIMIT,
-  ROTATION_TOLERANCE,
-} from '../math/limits.js';
-import { det, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
+import { DEG2RAD, RAD2DEG } from '../math/angles.js';
+import { ROTATION_TOLERANCE } from '../math/limits.js';
+import { validateKeyframeList } from '../math/path.js';
+import { det, fromRows, orthogonalityError, phiToR, RToPhi } from '../math/rotation.js';
+import { POSITION_LIMIT } from './limits.js';
 import { MESSAGES, refuse } from './messages.js';
-
-export { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED, POSITION_LIMIT };
 
 /**
  * @typedef {import('../math/types.js').Keyframe} Keyframe
@@ -37,14 +32,19 @@ export function copyKeyframes(list) {
 
 /**
  * An array or a typed array (a plain boolean, so `value` keeps its type).
- * @param {any} value
+ * @param {any} value any value (checked here)
  * @returns {boolean}
  */
 export function isList(value) {
   return Array.isArray(value) || ArrayBuffer.isView(value);
 }
 
-/** Checks `length` finite numbers and returns them as a plain array; `what` names them. */
+/**
+ * Checks `length` finite numbers and returns them as a plain array; `what` names them.
+ * @param {any} value any value (checked here)
+ * @param {number} length
+ * @param {string} what
+ */
 function checkNumbers(value, length, what) {
   if (!isList(value)) refuse(MESSAGES.notAList(what, length));
   if (value.length !== length) refuse(MESSAGES.wrongLength(what, length, value.length));
@@ -69,12 +69,16 @@ export function validatePosition(position, what = 'The keyframe') {
   return out;
 }
 
-/** Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major. */
+/**
+ * Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major.
+ * @param {any} rotation any value (checked here)
+ * @param {string} what
+ */
 function validateRotation(rotation, what) {
   let R = rotation;
   if (Array.isArray(R) && R.length === 3 && R.every(isList)) {
     const rows = R.map((row, r) => checkNumbers(row, 3, `${what}: row ${r + 1} of the rotation`));
-    R = [0, 1, 2].flatMap((c) => rows.map((row) => row[c]));
+    R = fromRows(rows);
   }
   R = checkNumbers(R, 9, `${what}: the rotation`);
   const d = det(R);
@@ -89,6 +93,7 @@ function validateRotation(rotation, what) {
  * Checks one keyframe and returns a plain copy, or throws an InputError naming `what`.
  * Accepts `rotation` (9 numbers column-major, or 3 rows) or, for console users, `phi`
  * (3 numbers, θu).
+ * @param {any} kf any value (checked here)
  */
 export function validateKeyframe(kf, what = 'The keyframe') {
   if (kf === null || typeof kf !== 'object' || Array.isArray(kf)) {
@@ -103,25 +108,22 @@ export function validateKeyframe(kf, what = 'The keyframe') {
   return { position, rotation };
 }
 
-/** Throws an InputError unless a path of `count` keyframes (closed or not) is allowed. */
-export function validateKeyframeCount(count, closed = false) {
-  const least = closed ? MIN_KEYFRAMES_CLOSED : MIN_KEYFRAMES;
-  if (count < least) refuse(MESSAGES.tooFewKeyframes(least, count, closed));
-  if (count > MAX_KEYFRAMES) refuse(MESSAGES.tooManyKeyframes(count, MAX_KEYFRAMES));
-}
-
 /**
  * Checks a keyframe list (length, every keyframe) and returns a plain copy, or throws an
- * InputError. `closed` asks for the closed path's minimum.
+ * InputError. `closed` asks for the closed path's minimum. The list and its length are the
+ * math's check (validateKeyframeList of src/math/path.js); every keyframe is checked only here,
+ * and densify trusts what this returns.
+ * @param {any} list any value (checked here)
  */
 export function validateKeyframes(list, { closed = false } = {}) {
-  if (!Array.isArray(list)) refuse(MESSAGES.keyframesNotList());
-  validateKeyframeCount(list.length, closed);
+  validateKeyframeList(list, { closed });
   // A sparse list (`[, kf]`, `new Array(3)`): map would skip its holes and keep them.
   for (let i = 0; i < list.length; i++) {
     if (!(i in list)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));
   }
-  return list.map((kf, i) => validateKeyframe(kf, `Keyframe ${i + 1}`));
+  return list.map((/** @type {unknown} */ kf, /** @type {number} */ i) =>
+    validateKeyframe(kf, `Keyframe ${i + 1}`),
+  );
 }
 
 /**
@@ -134,12 +136,14 @@ export function toAxisAngleDegrees(R) {
   const phi = RToPhi(Array.from(R));
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   if (theta === 0) return { axis: [0, 0, 1], angle: 0 };
-  return { axis: [phi[0] / theta, phi[1] / theta, phi[2] / theta], angle: (theta * 180) / Math.PI };
+  return { axis: [phi[0] / theta, phi[1] / theta, phi[2] / theta], angle: theta * RAD2DEG };
 }
 
 /**
  * R from an axis (any non-zero length, normalised here) and an angle in degrees.
  * Throws an InputError for a zero or non-finite axis or a non-finite angle.
+ * @param {ArrayLike<number>} axis
+ * @param {number} angle
  */
 export function fromAxisAngleDegrees(axis, angle) {
   if (!isList(axis) || axis.length !== 3 || !Array.from(axis).every(Number.isFinite)) {
@@ -148,6 +152,6 @@ export function fromAxisAngleDegrees(axis, angle) {
   if (typeof angle !== 'number' || !Number.isFinite(angle)) refuse(MESSAGES.angleNotNumber());
   const length = Math.hypot(axis[0], axis[1], axis[2]);
   if (length < 1e-9) refuse(MESSAGES.axisZero());
-  const s = (angle * Math.PI) / 180 / length;
+  const s = (angle * DEG2RAD) / length;
   return Array.from(phiToR([axis[0] * s, axis[1] * s, axis[2] * s]));
 }

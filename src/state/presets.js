@@ -1,5 +1,6 @@
 // Keyframe sets chosen to show what each scheme does. The world is z-up; the object's nose is
 // its x axis (red), its left wing y (green), its top z (blue).
+import { DEG2RAD } from '../math/angles.js';
 import { multiply } from '../math/rotation.js';
 import { fromAxisAngleDegrees } from './keyframes.js';
 
@@ -7,6 +8,10 @@ const X = [1, 0, 0];
 const Y = [0, 1, 0];
 const Z = [0, 0, 1];
 
+/**
+ * @param {number[]} position
+ * @param {...[number[], number]} turns
+ */
 function pose(position, ...turns) {
   // turns are [axis, degrees] pairs, applied in the body frame from left to right.
   let R = fromAxisAngleDegrees(Z, 0);
@@ -17,7 +22,7 @@ function pose(position, ...turns) {
 
 /**
  * The presets offered in the list: id, label, what it shows, closed flag and keyframes.
- * @type {{ id: string, label: string, note: string, closed: boolean, keyframes: () => object[] }[]}
+ * @type {{ id: string, label: string, note: string, closed: boolean, keyframes: () => import('../math/types.js').Keyframe[] }[]}
  */
 export const PRESETS = [
   {
@@ -88,7 +93,7 @@ export const PRESETS = [
     closed: true,
     keyframes: () =>
       Array.from({ length: 6 }, (_, k) => {
-        const a = (k * 60 * Math.PI) / 180;
+        const a = k * 60 * DEG2RAD;
         return pose(
           [3 * Math.cos(a), 3 * Math.sin(a), 1 + 0.5 * Math.sin(2 * a)],
           [Z, k * 60 + 90],

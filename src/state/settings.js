@@ -1,37 +1,17 @@
-// The settings a user picks, with their allowed values (limits from src/math/limits.js).
-import { MAX_LEVELS, SPEED_RANGE } from '../math/limits.js';
+// The settings a user picks, with their allowed values (the page's limits in limits.js). The
+// scheme and the levels are checked by the math's own validators, validateScheme
+// (src/math/schemes.js) and validateLevels (src/math/path.js), the one check of each, which
+// densify calls too.
+import { SPEED_RANGE } from './limits.js';
 import { MESSAGES, refuse } from './messages.js';
 
-/** Scheme ids, in the order the controls list them (see src/math/path.js). */
-export const SCHEME_IDS = [
-  'linear',
-  'four-point',
-  'direct-r',
-  'slerp',
-  'log-exp',
-  'six-point',
-  'log-exp-6',
-  'b-spline',
-];
 /** The layers a user can show or hide. */
 export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
-export { MAX_LEVELS, SPEED_RANGE };
 
-/** Throws an InputError unless `id` is a scheme id; `what` is 'scheme' or 'comparison scheme'. */
-export function validateScheme(id, what = 'scheme') {
-  if (!SCHEME_IDS.includes(id)) refuse(MESSAGES.unknownScheme(what, id, SCHEME_IDS));
-  return id;
-}
-
-/** Throws an InputError unless `n` is an integer from 0 to MAX_LEVELS; returns it. */
-export function validateLevels(n) {
-  if (typeof n !== 'number' || !Number.isInteger(n) || n < 0 || n > MAX_LEVELS) {
-    refuse(MESSAGES.levels(MAX_LEVELS));
-  }
-  return n;
-}
-
-/** Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it. */
+/**
+ * Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it.
+ * @param {number} speed
+ */
 export function validateSpeed(speed) {
   if (typeof speed !== 'number' || !(speed >= SPEED_RANGE[0] && speed <= SPEED_RANGE[1])) {
     refuse(MESSAGES.speed(SPEED_RANGE));
@@ -39,13 +19,21 @@ export function validateSpeed(speed) {
   return speed;
 }
 
-/** Throws an InputError unless `value` is true or false; `name` is the setting's name. */
+/**
+ * Throws an InputError unless `value` is true or false; `name` is the setting's name.
+ * @param {any} value any value (checked here)
+ * @param {string} name
+ */
 export function validateBoolean(value, name) {
   if (typeof value !== 'boolean') refuse(MESSAGES.trueOrFalse(name));
   return value;
 }
 
-/** Throws an InputError unless `layer` is a view layer and `on` true or false. */
+/**
+ * Throws an InputError unless `layer` is a view layer and `on` true or false.
+ * @param {string} layer
+ * @param {unknown} on
+ */
 export function validateLayer(layer, on) {
   if (!VIEW_LAYERS.includes(layer)) refuse(MESSAGES.unknownLayer(layer, VIEW_LAYERS));
   if (typeof on !== 'boolean') refuse(MESSAGES.layerOnOff(layer));

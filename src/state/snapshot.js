@@ -3,13 +3,10 @@
 // console: the same mistake gets the same message wherever it is caught.
 import { validateKeyframes } from './keyframes.js';
 import { MESSAGES, refuse } from './messages.js';
-import {
-  validateBoolean,
-  validateLayer,
-  validateLevels,
-  validateScheme,
-  validateSpeed,
-} from './settings.js';
+import { isPlainObject } from './objects.js';
+import { validateLevels } from '../math/path.js';
+import { validateScheme } from '../math/schemes.js';
+import { validateBoolean, validateLayer, validateSpeed } from './settings.js';
 
 /**
  * What the user set, as saved and shared (docs/ARCHITECTURE.md).
@@ -21,22 +18,30 @@ import {
 /** Format version written into every snapshot. */
 export const SNAPSHOT_VERSION = 1;
 
-const isPlainObject = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
-
 /**
  * Checks a snapshot and returns a clean copy, or throws an InputError saying what is wrong.
  * A missing field takes its value in `defaults`; with no default it stays missing (so a file
  * that gives only keyframes and levels is read as just that). Fields the page does not know
  * are left out.
+ * @param {any} snapshot any value
+ * @param {Record<string, any>} [defaults]
+ * @returns {Partial<Snapshot> & { version: number }}
  */
 export function validateSnapshot(snapshot, defaults = {}) {
   if (!isPlainObject(snapshot)) refuse(MESSAGES.setupNotObject());
   if (snapshot.version !== undefined && snapshot.version !== SNAPSHOT_VERSION) {
     refuse(MESSAGES.setupVersion(snapshot.version, SNAPSHOT_VERSION));
   }
+  /**
+   * @param {string} key
+   */
   const has = (key) => snapshot[key] !== undefined || defaults[key] !== undefined;
+  /**
+   * @param {string} key
+   */
   const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
   if (snapshot.keyframes === undefined) refuse(MESSAGES.noKeyframes());
+  /** @type {Partial<Snapshot> & { version: number }} */
   const clean = { version: SNAPSHOT_VERSION };
   const closed = has('closed') ? validateBoolean(pick('closed'), 'closed') : false;
   clean.keyframes = validateKeyframes(snapshot.keyframes, { closed });
@@ -48,12 +53,13 @@ export function validateSnapshot(snapshot, defaults = {}) {
     clean.compare = compare === null ? null : validateScheme(compare, 'comparison scheme');
   }
   if (has('view')) {
+    /** @type {Record<string, boolean>} */
     const view = { ...defaults.view };
     const given = pick('view');
     if (!isPlainObject(given)) refuse(MESSAGES.viewNotObject());
     for (const [layer, on] of Object.entries(given)) {
       validateLayer(layer, on);
-      view[layer] = on;
+      view[layer] = /** @type {boolean} */ (on);
     }
     clean.view = view;
   }

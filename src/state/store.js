@@ -3,29 +3,19 @@
 // Derived data (the dense frames of the shown and compared schemes, other schemes' frames,
 // earlier passes, diagnostics) comes from derived.js, computed when the keyframes or a
 // setting change and read by the views; the playback clock is playback.js's.
-import { SCHEMES } from '../math/path.js';
+import { schemeLabel } from '../math/schemes.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
-import {
-  copyKeyframes,
-  MIN_KEYFRAMES,
-  MIN_KEYFRAMES_CLOSED,
-  MAX_KEYFRAMES,
-  validateKeyframes,
-  validateKeyframe,
-} from './keyframes.js';
+import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
+import { copyKeyframes, validateKeyframes, validateKeyframe } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
 import { LIGHT } from '../styles/palette.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
-import {
-  MAX_LEVELS,
-  validateBoolean,
-  validateLayer,
-  validateLevels,
-  validateScheme,
-} from './settings.js';
+import { validateKeyframeCount, validateLevels } from '../math/path.js';
+import { validateScheme } from '../math/schemes.js';
+import { validateBoolean, validateLayer } from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
@@ -63,13 +53,19 @@ export function createStore({ preset = 'default' } = {}) {
   const overlays = new Map();
   const listeners = new Set();
   const history = createUndoStack();
-  let frames = null;
+  /** @type {import('../math/path.js').Frames} */
+  let frames = /** @type {any} */ (null); // set by the first commit, below
   let framesVersion = 0;
   let overlaysVersion = 0;
+  /** @type {any} */
   let gesture = null;
+  /** @type {any} */
   let app = null;
 
-  /** Applies `changes` to the state once their frames are computed (all or nothing). */
+  /**
+   * Applies `changes` to the state once their frames are computed (all or nothing).
+   * @param {any} changes any value (checked here)
+   */
   function apply(changes) {
     const next = { ...state, ...changes };
     const computed = derived.compute({
@@ -86,7 +82,7 @@ export function createStore({ preset = 'default' } = {}) {
       overlays.set(COMPARE_OVERLAY, {
         frames: computed.compareFrames,
         color: parseColor(LIGHT.compare),
-        label: `Compare: ${SCHEMES.find((x) => x.id === state.compare).label}`,
+        label: `Compare: ${schemeLabel(computed.setup.compare ?? '')}`,
         closed: state.closed,
       });
       overlaysVersion++;
@@ -96,6 +92,9 @@ export function createStore({ preset = 'default' } = {}) {
     framesVersion++;
   }
 
+  /**
+   * @param {string} kind
+   */
   function notify(kind) {
     let failure = null;
     for (const fn of [...listeners]) {
@@ -132,6 +131,7 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * The value an undo or redo of `entry` swaps in for: an entry that holds settings (a
    * loaded snapshot) is swapped with the current settings too.
+   * @param {{ settings?: unknown }} entry
    */
   function valueLike(entry) {
     return entry.settings ? { ...editValue(), settings: settingsValue() } : editValue();
@@ -140,6 +140,7 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * Applies a whole snapshot (validated), with the selection kept where it can be, and
    * notifies once `record` (the undo history's part) has run, so listeners see canUndo.
+   * @param {any} s any value (checked here)
    */
   function applySnapshot(s, { selected = Math.max(state.selected, 0), record = () => {} } = {}) {
     apply({
@@ -159,6 +160,9 @@ export function createStore({ preset = 'default' } = {}) {
     notify('view');
   }
 
+  /**
+   * @param {any} value any value (checked here)
+   */
   function restore(value) {
     const { settings } = value;
     if (settings) {
@@ -174,7 +178,10 @@ export function createStore({ preset = 'default' } = {}) {
     notify('keyframes');
   }
 
-  /** Applies an edit of the keyframes, recording one undo step unless inside a gesture. */
+  /**
+   * Applies an edit of the keyframes, recording one undo step unless inside a gesture.
+   * @param {import('../math/types.js').Keyframe[]} keyframes
+   */
   function commitKeyframes(keyframes, { closed = state.closed, selected = state.selected } = {}) {
     const before = editValue();
     apply({ keyframes, closed, selected: Math.max(-1, Math.min(selected, keyframes.length - 1)) });
@@ -183,6 +190,9 @@ export function createStore({ preset = 'default' } = {}) {
     notify('keyframes');
   }
 
+  /**
+   * @param {number} i
+   */
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
       refuse(`There is no keyframe ${i} (there are ${state.keyframes.length}, numbered from 0).`);
@@ -364,9 +374,7 @@ export function createStore({ preset = 'default' } = {}) {
     setClosed(closed) {
       validateBoolean(closed, 'closed');
       if (closed === state.closed) return;
-      if (closed && state.keyframes.length < MIN_KEYFRAMES_CLOSED) {
-        refuse(MESSAGES.tooFewKeyframes(MIN_KEYFRAMES_CLOSED, state.keyframes.length, true));
-      }
+      if (closed) validateKeyframeCount(state.keyframes.length, true);
       commitKeyframes(state.keyframes, { closed });
     },
     /**
@@ -375,8 +383,9 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setView(layer, on) {
       validateLayer(layer, on);
-      if (state.view[layer] === on) return;
-      state.view[layer] = on;
+      const view = /** @type {Record<string, boolean>} */ (state.view);
+      if (view[layer] === on) return;
+      view[layer] = on;
       notify('view');
     },
 
@@ -400,7 +409,8 @@ export function createStore({ preset = 'default' } = {}) {
         { position: position ?? current.position, rotation: rotation ?? current.rotation },
         `Keyframe ${i + 1}`,
       );
-      const same = (a, b) => a.every((x, k) => x === b[k]);
+      /** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => boolean} */
+      const same = (a, b) => Array.prototype.every.call(a, (x, k) => x === b[k]);
       if (same(next.position, current.position) && same(next.rotation, current.rotation)) return;
       const keyframes = state.keyframes.slice();
       keyframes[i] = next;
@@ -432,7 +442,9 @@ export function createStore({ preset = 'default' } = {}) {
         } else {
           const a = state.keyframes[n - 2].position;
           const b = state.keyframes[n - 1].position;
-          const position = b.map((x, d) => Math.max(-40, Math.min(40, 2 * x - a[d])));
+          const position = b.map((/** @type {number} */ x, /** @type {number} */ d) =>
+            Math.max(-40, Math.min(40, 2 * x - a[d])),
+          );
           kf = { position, rotation: state.keyframes[n - 1].rotation };
         }
       }
@@ -621,5 +633,3 @@ export function createStore({ preset = 'default' } = {}) {
   apply({});
   return store;
 }
-
-export { MAX_LEVELS };

@@ -14,7 +14,8 @@
 // full and `readTrajectoryKeyframes` says so, with the every-k-th-row import that fits.
 import { MAX_KEYFRAMES } from '../math/limits.js';
 import { RFromQuaternion, scaledQuaternionOfR } from '../math/rotation.js';
-import { validateKeyframeCount, validatePosition } from './keyframes.js';
+import { validateKeyframeCount } from '../math/path.js';
+import { validatePosition } from './keyframes.js';
 import { MESSAGES, quote, refuse } from './messages.js';
 
 /** The eight columns of both formats, in their order. */

@@ -1,8 +1,16 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
-import { densify, frameCount, INTERPOLATING, MAX_KEYFRAMES, SCHEMES } from '../../src/math/path.js';
+import {
+  densify,
+  frameCount,
+  INTERPOLATING,
+  PHI_SCHEMES,
+  PRINCIPAL_PHI,
+  SCHEMES,
+} from '../../src/math/path.js';
 import { densifyBaseline } from '../../bench/baseline.js';
+import { MAX_KEYFRAMES } from '../../src/math/limits.js';
 import {
   angleBetween,
   det,
@@ -203,32 +211,23 @@ describe('densify', () => {
     expect(angleBetween(midS, phiToR([0, 0, Math.PI]))).toBeLessThan(1e-14);
   });
 
-  it('refuses bad input with a clear message', () => {
+  // A keyframe itself (finite position, rotation matrix) is the state's one check
+  // (tests/state/keyframes.test.js); densify takes the keyframes it returns.
+  it('refuses a bad list, scheme, level or tension with the page’s sentence', () => {
     const one = [LARGE_TURNS[0]];
     expect(() => densify(one, { scheme: 'linear', levels: 1 })).toThrow(
-      /at least 2 keyframes are needed, got 1/i,
+      'At least 2 keyframes are needed, not 1.',
     );
     expect(() =>
       densify(LARGE_TURNS.slice(0, 2), { scheme: 'linear', levels: 1, closed: true }),
-    ).toThrow(/closed/);
+    ).toThrow('A closed path needs at least 3 keyframes, not 2.');
     expect(() => densify(LARGE_TURNS, { scheme: 'cubic', levels: 1 })).toThrow(
-      /unknown scheme "cubic"/i,
+      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 9 })).toThrow(
-      /from 0 to 8, got 9/,
+      'The subdivision levels must be a whole number from 0 to 8.',
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 1.5 })).toThrow(/whole number/);
-    const nan = [
-      ...LARGE_TURNS.slice(0, 3),
-      { position: [0, NaN, 0], rotation: phiToR([0, 0, 0]) },
-    ];
-    expect(() => densify(nan, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 4: position must be 3 finite numbers/i,
-    );
-    const scaled = [LARGE_TURNS[0], { position: [1, 0, 0], rotation: [2, 0, 0, 0, 2, 0, 0, 0, 2] }];
-    expect(() => densify(scaled, { scheme: 'linear', levels: 1 })).toThrow(
-      /keyframe 2: rotation is not a rotation matrix/i,
-    );
     // A tension of 1e308 used to give NaN frames; the page only ever uses 0 and 1/16.
     for (const scheme of IDS) {
       expect(() => densify(LARGE_TURNS, { scheme, levels: 1, tension: 1e308 })).toThrow(
@@ -240,9 +239,11 @@ describe('densify', () => {
     );
     const many = Array.from({ length: MAX_KEYFRAMES + 1 }, () => LARGE_TURNS[0]);
     expect(() => densify(many, { scheme: 'linear', levels: 0 })).toThrow(
-      new RegExp(`at most ${MAX_KEYFRAMES} keyframes`, 'i'),
+      `Too many keyframes: ${MAX_KEYFRAMES + 1}; the page takes at most ${MAX_KEYFRAMES}.`,
     );
-    expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(/must be an array/);
+    expect(() => densify('keyframes', { scheme: 'linear', levels: 0 })).toThrow(
+      'The keyframes must be a list.',
+    );
   });
 });
 
@@ -495,6 +496,32 @@ describe('densify, carrying φ and quaternions from level to level', () => {
     },
   );
 
+  it.each(PHI_SCHEMES)(
+    'agrees with the matrix steps where a made φ is just below PRINCIPAL_PHI, just above it and past π, %s',
+    (scheme) => {
+      // The next level reads a made φ as it is below PRINCIPAL_PHI, and through its matrix above
+      // (past π, that is the φ on the other side). Keyframes about z at angles c, a, a, c put
+      // |φ| = target at frame 3 of the first level: (18a − 2c)/16 with the 4-point weights,
+      // (294a − 38c)/256 with the 6-point ones (its ghosts are 2c − a); the linear rule's
+      // midpoints never pass π, so it gets two keyframes just either side of the target.
+      const a = Math.PI - 1e-4;
+      const targets = [PRINCIPAL_PHI - 1e-9, PRINCIPAL_PHI + 1e-9, Math.PI + 1e-7];
+      for (const target of scheme === 'linear' ? targets.slice(0, 2) : targets) {
+        const angles =
+          scheme === 'linear'
+            ? [0, target - 1e-7, target + 1e-7] // midpoints of |φ| ≤ π stay below π
+            : scheme === 'four-point'
+              ? [9 * a - 8 * target, a, a, 9 * a - 8 * target]
+              : [(294 * a - 256 * target) / 38, a, a, (294 * a - 256 * target) / 38];
+        const keyframes = angles.map((t, k) => ({ position: [k, 0, 0], rotation: phiToR([0, 0, t]) })); // prettier-ignore
+        const R = densify(keyframes, { scheme, levels: 1 }).rotations[3];
+        const made = target <= Math.PI ? target : 2 * Math.PI - target;
+        expectClose(angleBetween(phiToR([0, 0, 0]), R), made, 1e-12);
+        expect(fastPathGap(keyframes, scheme, 3, false), `|φ| = ${target}`).toBeLessThanOrEqual(1e-12); // prettier-ignore
+      }
+    },
+  );
+
   it.each(IDS)('agrees with the matrix steps at the ends: 2 and 3 keyframes, %s', (scheme) => {
     const turn = (k) => [0.4 * k, -0.7, 1.1];
     expect(fastPathGap(chainOf(2, turn), scheme, 5, false)).toBeLessThanOrEqual(1e-12);
@@ -543,5 +570,42 @@ describe('densify, carrying φ and quaternions from level to level', () => {
       );
       expect(gap, scheme).toBeLessThanOrEqual(1e-12);
     }
+  });
+});
+
+describe('densify with conversions', () => {
+  const keyframes = chainOf(5, (k) => [0.3 * k, -0.7, 1.1 + 0.2 * k]);
+
+  it.each(PHI_SCHEMES)(
+    'gives the page’s %s path to rounding with the page’s own conversions',
+    (scheme) => {
+      for (const closed of [false, true]) {
+        const mine = densify(keyframes, { scheme, levels: 4, closed, convert: { phiToR, RToPhi } });
+        const page = densify(keyframes, { scheme, levels: 4, closed });
+        // densify carries φ from level to level; the conversions re-derive it: 1e-15 apart.
+        expect(maxAbsDiff(mine.rotationData, page.rotationData)).toBeLessThan(1e-14);
+        expect(Array.from(mine.positionData)).toEqual(Array.from(page.positionData));
+      }
+    },
+  );
+
+  it('calls the list forms once a level, and converts only the inserted frames back', () => {
+    const calls = { RToPhiAll: 0, phiToRAll: 0, inserted: 0 };
+    const convert = {
+      phiToR,
+      RToPhi,
+      RToPhiAll: (Rs) => (calls.RToPhiAll++, Rs.map((R) => RToPhi(R))),
+      phiToRAll: (phis) => (calls.phiToRAll++, (calls.inserted += phis.length), phis.map((p) => phiToR(p))), // prettier-ignore
+    };
+    const frames = densify(keyframes, { scheme: 'four-point', levels: 3, convert });
+    expect(calls).toEqual({ RToPhiAll: 3, phiToRAll: 3, inserted: frames.count - keyframes.length }); // prettier-ignore
+  });
+
+  it('refuses conversions for a scheme that does not average φ, and with keep', () => {
+    const convert = { phiToR, RToPhi };
+    expect(() => densify(keyframes, { scheme: 'slerp', levels: 1, convert })).toThrow(/φ-schemes/);
+    expect(() => densify(keyframes, { scheme: 'linear', levels: 1, convert, keep: true })).toThrow(
+      /without keep/,
+    );
   });
 });

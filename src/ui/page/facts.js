@@ -45,8 +45,8 @@ const largestEntryDifference = (A, B) => Math.max(...Array.from(A, (x, e) => Mat
 
 /**
  * The principal φ itself, as unwrapPhi's choice (RTophi's φ, as the seed takes it).
- * @param {Float64Array} phi
- * @param {Float64Array} _reference
+ * @param {ArrayLike<number>} phi
+ * @param {ArrayLike<number>} _reference
  * @param {Float64Array<ArrayBuffer>} [out]
  */
 const keepPrincipal = (phi, _reference, out = new Float64Array(3)) => {

@@ -120,7 +120,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       element: plots.element,
       update() {
         const { settings, current, compare } = shownDiagnostics(app);
-        const shaded = [settings.scheme, settings.compareScheme].some((s) => PHI_SCHEMES.includes(s)); // prettier-ignore
+        const shaded = [settings.scheme, settings.compareScheme].some((s) => s !== null && PHI_SCHEMES.includes(s)); // prettier-ignore
         const longWays = app.keyframeDetours.filter((/** @type {any} */ d) => d.longWay);
         plots.update({
           current,

@@ -9,8 +9,8 @@
  */
 import '../../styles/selfcheck.css';
 import '../../styles/project.css';
-import { runInWorker, TIME_LIMIT_MS } from '../../selfcheck/client.js';
-import { ANIMATE_TIME_PER_FRAME_MS } from '../../math/limits.js';
+import { runInWorker } from '../../selfcheck/client.js';
+import { ANIMATE_TIME_PER_FRAME_MS, TIME_LIMIT_MS } from '../../state/limits.js';
 import { createCodeKeeper, DISCUSSION_KEY } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';

@@ -39,6 +39,7 @@ export function checkReport(answer, summary, date) {
     status: String(row.status),
     error: errorText(row),
   }));
+  /** @type {ReturnType<typeof validateSubdivideRows>} */
   let subdivideRows = [];
   try {
     subdivideRows = validateSubdivideRows(answer.subdivideRows ?? []);
@@ -46,7 +47,12 @@ export function checkReport(answer, summary, date) {
     // The panel says why they cannot be shown; the project leaves them out.
   }
   for (const row of subdivideRows) {
-    rows.push({ group: row.fn, title: row.title, status: row.status, error: errorText(row) });
+    rows.push({
+      group: String(row.fn),
+      title: String(row.title),
+      status: String(row.status),
+      error: errorText(row),
+    });
   }
   return { date: date.toISOString(), summary, rows };
 }

@@ -2,7 +2,7 @@
 // the dense frames (also as a TUM or CSV trajectory and as glTF) and "Save PNG"; keyframes
 // import from a JSON file or a trajectory. Bad input is reported in the status line and
 // changes nothing. Restoring and saving the setup is session.js.
-import { MAX_FILE_BYTES } from '../../math/limits.js';
+import { MAX_FILE_BYTES } from '../../state/limits.js';
 import { parseImport, serializeKeyframes, serializeState } from '../../state/formats.js';
 import { linkFor, MAX_LINK_LENGTH } from '../../state/links.js';
 import { MESSAGES, messageOf, refuse } from '../../state/messages.js';
