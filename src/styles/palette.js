@@ -67,6 +67,8 @@ export const SKETCH = Object.freeze({
   grid: '#8c949e',
   /** The lines and tags from each keyframe to an approximating path (keyframeMisses.js). */
   misses: '#9c36b5',
+  /** The student's own path and object, drawn by the self-check's "Animate with my functions". */
+  student: '#1098ad',
 });
 
 /**

@@ -10,30 +10,40 @@ import { runInWorker } from '../../selfcheck/client.js';
 import { unpackFrames } from '../../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../../selfcheck/studentPath.js';
 import { validateAnimationPaths } from '../../selfcheck/subdivideAnswer.js';
+import { SKETCH } from '../../styles/palette.js';
+import { schemeLabel } from '../../math/schemes.js';
 import { h } from '../dom.js';
-import { formatError, formatNumber, schemeLabel } from './format.js';
+import { formatError, formatNumber } from './format.js';
 
 /** The overlay id of the student's path. */
 export const OVERLAY_ID = 'self-check';
 
 /** The colour of the student's path and object. */
-export const OVERLAY_COLOR = '#1098ad';
+export const OVERLAY_COLOR = SKETCH.student;
 
 /** The paths the panel can draw: linear and 4-point, and direct R when subdivideDirect is written. */
 const ANIMATED_SCHEMES = [...Object.keys(STUDENT_SCHEMES), 'direct-r'];
 
-/** Returns "(frame 12, t = 1.5)": where a path deviates most, as a frame and in keyframe units. */
+/**
+ * Returns "(frame 12, t = 1.5)": where a path deviates most, as a frame and in keyframe units.
+ * @param {{ source?: unknown, frame: number }} p
+ * @param {number} levels
+ */
 function whereText(p, levels) {
   if (!p.source) return `(frame ${p.frame})`;
   return `(frame ${p.frame}, t = ${formatNumber(p.frame / 2 ** levels)})`;
 }
 
 /** Returns the accessible name of a path's radio: "My linear path", "My direct-R path". */
-function radioLabel(scheme) {
+function radioLabel(/** @type {string} */ scheme) {
   return `My ${scheme === 'direct-r' ? 'direct-R' : schemeLabel(scheme).toLowerCase()} path`;
 }
 
-/** Returns the request that asks the worker for the student's paths of the app's keyframes. */
+/**
+ * Returns the request that asks the worker for the student's paths of the app's keyframes.
+ * @param {import('../../app.js').PoseApp} app
+ * @param {string} source the student's code
+ */
 export function animationRequest(app, source) {
   return {
     type: 'animate',
@@ -52,9 +62,14 @@ export function animationRequest(app, source) {
  * Builds the animation controls into `container` and returns
  * `{ animate(source) → Promise<answer>, hide(), get shown() }`. `report(text, kind)` shows
  * a message in the panel.
+ * @param {import('../../app.js').PoseApp} app
+ * @param {HTMLElement} container
+ * @param {{ report: (text: string, kind: string) => void, getSource: () => string }} options
  */
 export function createAnimation(app, container, { report, getSource }) {
+  /** The checked paths by scheme, and `closed` (null while none is drawn). @type {Record<string, any> | null} */
   let paths = null;
+  /** @type {{ cancel(): void, result: Promise<any> } | null} */
   let current = null;
   let shown = false;
   const radios = ANIMATED_SCHEMES.map((scheme) =>
@@ -66,7 +81,9 @@ export function createAnimation(app, container, { report, getSource }) {
       disabled: scheme === 'direct-r',
     }),
   );
-  const directRadio = radios.find((radio) => radio.value === 'direct-r');
+  const directRadio = /** @type {HTMLInputElement} */ (
+    radios.find((radio) => radio.value === 'direct-r')
+  );
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
   const fieldset = h('fieldset', { class: 'self-check-scheme' }, [
@@ -116,6 +133,10 @@ export function createAnimation(app, container, { report, getSource }) {
     app.setOverlay(OVERLAY_ID, null);
   }
 
+  /**
+   * @param {{ paths: Record<string, any>, notes: (string | null)[] }} checked
+   * @param {number} levels
+   */
   function showDeviations(checked, levels) {
     deviations.textContent =
       'Largest deviation from the page’s path: ' +
@@ -126,6 +147,7 @@ export function createAnimation(app, container, { report, getSource }) {
         })
         .join(', ') +
       '.';
+    /** @type {Record<string, string>} */
     const keys = { linear: 'linear', 'four-point': 'fourPoint', 'direct-r': 'directR' };
     for (const [scheme, p] of Object.entries(checked.paths)) {
       deviations.dataset[keys[scheme]] = String(p.deviation);
@@ -134,6 +156,7 @@ export function createAnimation(app, container, { report, getSource }) {
     notes.textContent = checked.notes.join(' ');
   }
 
+  /** @param {string} source */
   async function animate(source) {
     current?.cancel();
     // Beside the page's path of the same scheme when the page shows linear or 4-point.
@@ -165,8 +188,9 @@ export function createAnimation(app, container, { report, getSource }) {
       draw();
     } catch (error) {
       hide();
-      report(`Your path could not be drawn: ${error.message}`, 'error');
-      return { type: 'error', message: error.message };
+      const message = error instanceof Error ? error.message : String(error);
+      report(`Your path could not be drawn: ${message}`, 'error');
+      return { type: 'error', message };
     }
     showDeviations(checked, request.levels);
     const { fn } = paths[chosenScheme()];
@@ -197,7 +221,8 @@ export function createAnimation(app, container, { report, getSource }) {
   });
 
   // Keyframes or levels changed: the drawn path is stale, so compute it again (debounced).
-  let pending = 0;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let pending;
   app.subscribe?.((_app, change) => {
     if (!shown || (change?.kind !== 'keyframes' && change?.kind !== 'settings')) return;
     clearTimeout(pending);

@@ -4,7 +4,10 @@
  * be pasted back into a console to reproduce a failure.
  */
 
-/** Returns an error for display: "2.2e-16", "0", "NaN", or "—" when there is none. */
+/**
+ * Returns an error for display: "2.2e-16", "0", "NaN", or "—" when there is none.
+ * @param {number | null | undefined} error
+ */
 export function formatError(error) {
   if (error === null || error === undefined) return '—';
   if (Number.isNaN(error)) return 'NaN';
@@ -13,12 +16,18 @@ export function formatError(error) {
   return error.toExponential(1).replace('e+', 'e');
 }
 
-/** Returns a number as the shortest text that reads back to the same double. */
+/**
+ * Returns a number as the shortest text that reads back to the same double.
+ * @param {number} x
+ */
 export function formatNumber(x) {
   return Object.is(x, -0) ? '-0' : String(x);
 }
 
-/** Returns an input `{ phi }` or `{ R }` as code text: "phi = [a, b, c]" or "R = [[…], …]". */
+/**
+ * Returns an input `{ phi }` or `{ R }` as code text: "phi = [a, b, c]" or "R = [[…], …]".
+ * @param {{ phi?: number[], R?: number[][] } | null | undefined} input
+ */
 export function formatInput(input) {
   if (!input) return '';
   if (input.phi) return `phi = [${input.phi.map(formatNumber).join(', ')}]`;
@@ -27,15 +36,12 @@ export function formatInput(input) {
   return '';
 }
 
-/** Returns the summary line of a run: "All 8 checks pass." or "5 of 8 checks pass." */
+/**
+ * Returns the summary line of a run: "All 8 checks pass." or "5 of 8 checks pass."
+ * @param {{ status: string }[]} rows
+ */
 export function summarize(rows) {
   const passed = rows.filter((row) => row.status === 'pass').length;
   if (passed === rows.length) return `All ${rows.length} checks pass.`;
   return `${passed} of ${rows.length} checks pass.`;
-}
-
-/** Returns the label of a scheme id the student's functions can run: "Linear", "4-point", "Direct R". */
-export function schemeLabel(scheme) {
-  if (scheme === 'direct-r') return 'Direct R';
-  return scheme === 'linear' ? 'Linear' : '4-point';
 }

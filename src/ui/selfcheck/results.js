@@ -6,12 +6,18 @@
 import { h } from '../dom.js';
 import { formatError, formatInput } from './format.js';
 
-/** Returns "60 inputs", or "12 of 60 inputs fail" for a failed check. */
+/**
+ * Returns "60 inputs", or "12 of 60 inputs fail" for a failed check.
+ * @param {{ count: number, failures?: number }} row
+ */
 export function inputsText({ count, failures = 0 }) {
   return failures > 0 ? `${failures} of ${count} inputs fail` : `${count} inputs`;
 }
 
-/** Returns the `<table>` of the rows of a run (see src/selfcheck/checks.js). */
+/**
+ * Returns the `<table>` of the rows of a run (see src/selfcheck/checks.js).
+ * @param {any[]} rows the checked rows of a run
+ */
 export function renderResults(rows) {
   const body = h('tbody');
   for (const row of rows) {

@@ -11,15 +11,24 @@ import { h } from '../dom.js';
 import { formatError, formatNumber } from './format.js';
 import { inputsText } from './results.js';
 
+/** @type {Record<string, string>} */
 const STATUS_TEXT = { pass: '✓ Pass', fail: '✗ Fail', missing: '○ Not written yet' };
 
-/** Returns a position or a rotation (3 rows) as code text. */
+/**
+ * Returns a position or a rotation (3 rows) as code text.
+ * @param {number[] | number[][]} values
+ */
 export function formatValues(values) {
-  const list = (v) => `[${v.map(formatNumber).join(', ')}]`;
-  return Array.isArray(values[0]) ? `[${values.map(list).join(', ')}]` : list(values);
+  const list = (/** @type {number[]} */ v) => `[${v.map(formatNumber).join(', ')}]`;
+  return Array.isArray(values[0])
+    ? `[${/** @type {number[][]} */ (values).map(list).join(', ')}]`
+    : list(/** @type {number[]} */ (values));
 }
 
-/** Returns the "where" text of a row's worst case: the input, the frame and both values. */
+/**
+ * Returns the "where" text of a row's worst case: the input, the frame and both values.
+ * @param {any} worst a checked row's worst case (src/selfcheck/subdivideAnswer.js)
+ */
 export function whereText(worst) {
   if (!worst) return '';
   const parts = [worst.label];
@@ -33,7 +42,11 @@ export function whereText(worst) {
   return parts.join('; ');
 }
 
-/** Returns the summary of one function's rows: "subdivide: 6 of 7 checks pass." */
+/**
+ * Returns the summary of one function's rows: "subdivide: 6 of 7 checks pass."
+ * @param {string} fn
+ * @param {{ status: unknown }[]} rows
+ */
 export function summarizeFunction(fn, rows) {
   if (rows.length === 1 && rows[0].status === 'missing') return `${fn}: not written yet.`;
   const passed = rows.filter((row) => row.status === 'pass').length;
@@ -41,6 +54,7 @@ export function summarizeFunction(fn, rows) {
   return `${fn}: ${passed} of ${rows.length} checks pass.`;
 }
 
+/** @param {any} row a checked row (src/selfcheck/subdivideAnswer.js) */
 function rowElements(row) {
   const worst = row.worst;
   const error = worst?.message ?? (row.status === 'missing' ? '—' : formatError(worst?.error));
@@ -93,13 +107,14 @@ function rowElements(row) {
  * Returns `{ element, summary }`: the element showing the subdivide rows of a run and the
  * sentence summing them up (for the panel's status), or a message saying why they cannot be
  * shown when the answer is malformed.
+ * @param {unknown} untrustedRows the worker's rows, checked here
  */
 export function renderSubdivideResults(untrustedRows) {
   let rows;
   try {
     rows = validateSubdivideRows(untrustedRows ?? []);
   } catch (error) {
-    const message = `Your subdivide results cannot be shown: ${error.message}`;
+    const message = `Your subdivide results cannot be shown: ${error instanceof Error ? error.message : String(error)}`;
     return {
       element: h('p', {
         class: 'self-check-subdivide-error',
