@@ -17,10 +17,30 @@ import { fmt, h, m, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 import { explainBSpline, explainSixPoint } from './stepThroughRules.js';
 
+/**
+ * A parent of an inserted frame: its index in the previous pass (a ghost's may be outside it),
+ * time, weight, matrix, and what the rule combines of it (φ, or the relative log).
+ * @typedef {{ index: number, t: number, weight: number, R: number[], phi?: number[],
+ *   relative?: number[], through?: number, of?: number }} Parent
+ */
+/**
+ * An inserted or moved frame, explained (see explainFrame).
+ * @typedef {{ kind: 'inserted' | 'moved', pass: number, indexInPass: number, t: number,
+ *   parents: Parent[], base?: string | number, combined: number[], position: number[],
+ *   R: number[], keyframe?: number, rule?: string, end?: boolean }} Explained
+ */
+/** @typedef {{ kind: 'keyframe', keyframe: number }} KeyframeExplained */
+/**
+ * The frames of one pass, as the store's framesOf gives them.
+ * @typedef {{ count: number, step: number, positions: ArrayLike<number>[],
+ *   rotations: ArrayLike<number>[] }} PassFrames
+ */
+/** @typedef {{ scheme: string, levels: number, closed: boolean }} StepSettings */
+
 const W = FOUR_POINT_TENSION;
 const FOUR_POINT_WEIGHTS = [-W, 0.5 + W, 0.5 + W, -W];
 
-/** Number of times 2 divides i (i > 0). */
+/** Number of times 2 divides i (i > 0). @param {number} i */
 function twos(i) {
   let k = 0;
   while (i % 2 === 0) {
@@ -31,7 +51,8 @@ function twos(i) {
 }
 
 /** log(R) as a plain array. */
-const logOf = (R) => Array.from(RToPhiUnchecked(R, new Float64Array(3)));
+const logOf = (/** @type {import('../../../math/types.js').Mat3} */ R) =>
+  Array.from(RToPhiUnchecked(R, new Float64Array(3)));
 
 /**
  * Explains frame `index` of the path with { scheme, levels, closed }; `framesAt(level)` gives
@@ -45,20 +66,24 @@ const logOf = (R) => Array.from(RToPhiUnchecked(R, new Float64Array(3)));
  * every pass: its even frames are { kind: 'moved', rule: 'even', keyframe? (when at keyframe
  * k's time), end (an open end, which stays) … } and its odd ones { kind: 'inserted', rule:
  * 'odd', … }, both of the last pass.
+ * @param {{ scheme: string, levels: number, closed?: boolean }} settings
+ * @param {number} index
+ * @param {(level: number) => any} framesAt
+ * @returns {Explained | KeyframeExplained}
  */
 export function explainFrame({ scheme, levels, closed = false }, index, framesAt) {
   const perKey = 2 ** levels;
   if (scheme === 'b-spline') {
     if (levels === 0) return { kind: 'keyframe', keyframe: index };
     const info = explainBSpline(framesAt(levels - 1), index, closed);
-    return {
+    return /** @type {Explained} */ ({
       kind: info.rule === 'even' ? 'moved' : 'inserted',
       pass: levels,
       indexInPass: index,
       t: index / perKey,
       ...(index % perKey === 0 ? { keyframe: index / perKey } : {}),
       ...info,
-    };
+    });
   }
   if (index % perKey === 0) return { kind: 'keyframe', keyframe: index / perKey };
   const pass = levels - twos(index);
@@ -68,9 +93,9 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
   const p = (indexInPass - 1) / 2;
   if (scheme === 'six-point' || scheme === 'log-exp-6') {
     const info = explainSixPoint(scheme, previous, p, closed);
-    return { kind: 'inserted', pass, indexInPass, t: index / perKey, ...info };
+    return /** @type {Explained} */ ({ kind: 'inserted', pass, indexInPass, t: index / perKey, ...info }); // prettier-ignore
   }
-  const at = (q) => (closed ? (q + n) % n : Math.min(n - 1, Math.max(0, q)));
+  const at = (/** @type {number} */ q) => (closed ? (q + n) % n : Math.min(n - 1, Math.max(0, q)));
   const twoPoint = scheme === 'linear' || scheme === 'slerp';
   const indices = twoPoint ? [p, p + 1].map(at) : [p - 1, p, p + 1, p + 2].map(at);
   const weights = twoPoint ? [0.5, 0.5] : FOUR_POINT_WEIGHTS;
@@ -81,19 +106,25 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
     positionParents.reduce((s, q, k) => s + positionWeights[k] * previous.positions[q][c], 0),
   );
   const step = previous.step;
-  const parents = indices.map((q, k) => ({
-    index: q,
-    t: q * step,
-    weight: weights[k],
-    R: Array.from(previous.rotations[q]),
-  }));
+  const parents = indices.map(
+    (q, k) =>
+      /** @type {Parent} */ ({
+        index: q,
+        t: q * step,
+        weight: weights[k],
+        R: Array.from(previous.rotations[q]),
+      }),
+  );
 
+  /** @type {number[]} */
   let combined;
+  /** @type {number[]} */
   let R;
+  /** @type {string | number | undefined} */
   let base;
   if (scheme === 'linear' || scheme === 'four-point') {
     for (const parent of parents) parent.phi = logOf(previous.rotations[parent.index]);
-    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.phi[c], 0));
+    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * (q.phi ?? [])[c], 0)); // prettier-ignore
     R = Array.from(phiToR(combined));
   } else if (scheme === 'direct-r') {
     combined = Array.from({ length: 9 }, (_, e) =>
@@ -112,11 +143,11 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
     base = 'M';
     left.relative = logOf(multiplyTransposeA(M, left.R));
     right.relative = logOf(multiplyTransposeA(M, right.R));
-    const outer = (q, inner) =>
+    const outer = (/** @type {Parent} */ q, /** @type {Parent} */ inner) =>
       q.index === inner.index ? inner.relative : Array.from(continuedRelativeLog(M, inner.R, q.R));
     outerLeft.relative = outer(outerLeft, left);
     outerRight.relative = outer(outerRight, right);
-    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.relative[c], 0));
+    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * (q.relative ?? [])[c], 0)); // prettier-ignore
     R = Array.from(multiply(M, phiToR(combined)));
   } else {
     // SLERP: relative rotations log(R_pᵀ R_j) from the left parent p.
@@ -125,10 +156,10 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
     for (const parent of parents) {
       parent.relative = logOf(multiplyTransposeA(Rb, previous.rotations[parent.index]));
     }
-    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * q.relative[c], 0));
+    combined = [0, 1, 2].map((c) => parents.reduce((s, q) => s + q.weight * (q.relative ?? [])[c], 0)); // prettier-ignore
     R = Array.from(multiply(Rb, phiToR(combined)));
   }
-  return {
+  return /** @type {Explained} */ ({
     kind: 'inserted',
     pass,
     indexInPass,
@@ -138,36 +169,46 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
     combined,
     position,
     R,
-  };
+  });
 }
 
-/** Largest |entry| difference of two 9-arrays. */
+/**
+ * Largest |entry| difference of two 9-arrays.
+ * @param {ArrayLike<number>} A
+ * @param {ArrayLike<number>} B
+ */
 export function largestDifference(A, B) {
   let d = 0;
   for (let e = 0; e < 9; e++) d = Math.max(d, Math.abs(A[e] - B[e]));
   return d;
 }
 
-const vec = (v) => `(${Array.from(v, (x) => fmt(x, 4)).join(', ')})`;
-const matrixTex = (R) =>
+const vec = (/** @type {ArrayLike<number>} */ v) =>
+  `(${Array.from(v, (x) => fmt(x, 4)).join(', ')})`;
+const matrixTex = (/** @type {ArrayLike<number>} */ R) =>
   `\\begin{pmatrix}${[0, 1, 2]
     .map((r) => [0, 1, 2].map((c) => fmt(R[c * 3 + r], 3)).join(' & '))
     .join(' \\\\ ')}\\end{pmatrix}`;
 /** The weights as fractions: the 4-point rule's sixteenths, the 6-point rule's 256ths. */
-const FRACTIONS = new Map([
-  [-W, '−1/16'],
-  [0.5 + W, '9/16'],
-  [0.5, '1/2'],
-  [1 / 8, '1/8'],
-  [6 / 8, '6/8'],
-  ...SIX_POINT_WEIGHTS.map((w) => [w, `${Math.round(w * 256)}/256`.replace('-', '−')]),
-]);
-const weightText = (w) => FRACTIONS.get(w) ?? fmt(w, 4).replace('-', '−');
+const FRACTIONS = new Map(
+  /** @type {[number, string][]} */ ([
+    [-W, '−1/16'],
+    [0.5 + W, '9/16'],
+    [0.5, '1/2'],
+    [1 / 8, '1/8'],
+    [6 / 8, '6/8'],
+    ...SIX_POINT_WEIGHTS.map((w) => [w, `${Math.round(w * 256)}/256`.replace('-', '−')]),
+  ]),
+);
+const weightText = (/** @type {number} */ w) => FRACTIONS.get(w) ?? fmt(w, 4).replace('-', '−');
 
 /** The schemes the step-through explains: every scheme of the page. */
 export const STEPPED = SCHEMES.map((s) => s.id);
 
-/** The step-through panel. Returns { element, update(app), followFrame(i) }. */
+/**
+ * The step-through panel. Returns { element, update(app), followFrame(i) }.
+ * @param {any} app the store
+ */
 export function createStepThrough(app) {
   const range = h('input', {
     id: 'step-frame',
@@ -202,8 +243,12 @@ export function createStepThrough(app) {
     output,
   );
 
+  /** @type {number | null} */
   let current = null;
-  /** Shows frame `index`; `typed`: it comes from the number field (else a refresh shows it). */
+  /**
+   * Shows frame `index`; `typed`: it comes from the number field (else a refresh shows it).
+   * @param {number} index
+   */
   const show = (index, typed = false) => {
     const frames = app.frames;
     const count = frames.rotations.length;
@@ -253,7 +298,7 @@ export function createStepThrough(app) {
       show(Math.min(current, count - 1));
       range.setAttribute('aria-valuetext', `frame ${current} of ${count - 1}`);
     },
-    followFrame(i) {
+    followFrame(/** @type {number} */ i) {
       if (follow.checked && i !== current) show(i);
     },
     show,
@@ -261,10 +306,11 @@ export function createStepThrough(app) {
 }
 
 /** The name of the rotation the relative rotations start from: R_p, or M (log-exp). */
-const baseName = (base) => (base === 'M' ? 'M' : `R_${base}`);
+const baseName = (/** @type {string | number | undefined} */ base) =>
+  base === 'M' ? 'M' : `R_${base}`;
 
 /** A number as text with a true minus sign. */
-const minus = (x) => String(x).replace('-', '−');
+const minus = (/** @type {unknown} */ x) => String(x).replace('-', '−');
 
 /** The schemes whose step combines relative rotations log(baseᵀ R_j). */
 const RELATIVE = new Set(RELATIVE_SCHEMES);
@@ -272,6 +318,7 @@ const RELATIVE = new Set(RELATIVE_SCHEMES);
 const PHI = new Set(PHI_SCHEMES);
 
 /** What each scheme's step does, in words (the B-spline's by its even or odd rule). */
+/** @param {string} scheme @param {{ rule?: string }} info */
 function ruleText(scheme, info) {
   switch (scheme) {
     case 'linear':
@@ -304,12 +351,19 @@ function ruleText(scheme, info) {
 }
 
 /** How far a frame is from the keyframe at its time, or '' (no miss known). */
-const missText = (miss) =>
+const missText = (/** @type {{ distance: number, angle: number } | null} */ miss) =>
   miss
     ? ` (it is ${miss.distance.toFixed(3)} away from it and turned by ${((miss.angle * 180) / Math.PI).toFixed(1)}°, the grape line in the sketch)`
     : '';
 
 /** The first sentence: which pass made the frame, how, and from what. */
+/**
+ * @param {Explained} info
+ * @param {StepSettings} settings
+ * @param {number} index
+ * @param {number} count
+ * @param {{ distance: number, angle: number } | null} miss
+ */
 function introText(info, settings, index, count, miss) {
   const prevPass = info.pass - 1;
   const from = `Its parents are frames of pass ${prevPass}${prevPass === 0 ? ' (the keyframes)' : ''}:`;
@@ -333,6 +387,7 @@ function introText(info, settings, index, count, miss) {
 }
 
 /** How the stencil met the ends, or null when it stayed inside the path. */
+/** @param {Explained} info @param {StepSettings} settings */
 function endText(info, settings) {
   const ghosts = info.parents.filter((q) => q.through !== undefined);
   if (ghosts.length) {
@@ -353,6 +408,14 @@ function endText(info, settings) {
 }
 
 /** The explanation of an inserted (or moved) frame as page elements. */
+/**
+ * @param {Explained} info
+ * @param {StepSettings} settings
+ * @param {number} index
+ * @param {number} count
+ * @param {number} difference
+ * @param {{ distance: number, angle: number } | null} miss
+ */
 function describe(info, settings, index, count, difference, miss) {
   const { scheme } = settings;
   const prevPass = info.pass - 1;
@@ -374,7 +437,11 @@ function describe(info, settings, index, count, difference, miss) {
         q.through === undefined ? '' : `, ghost of ${minus(q.of)}`,
       ),
       h('td', {}, weightText(q.weight)),
-      h('td', {}, scheme === 'direct-r' ? m(matrixTex(q.R)) : vec(relative ? q.relative : q.phi)),
+      h(
+        'td',
+        {},
+        scheme === 'direct-r' ? m(matrixTex(q.R)) : vec((relative ? q.relative : q.phi) ?? []),
+      ),
     ),
   );
   const resultLine =
