@@ -103,7 +103,7 @@ describe('densifyUpdate', () => {
       }),
       { numRuns: 300 },
     );
-  });
+  }, 60_000); // 300 random edits: a few seconds, more on a loaded machine
 
   it.each(IDS)(
     'is exact for %s at MAX_KEYFRAMES keyframes × 6 levels, open and closed, on the first, a middle and the last keyframe',

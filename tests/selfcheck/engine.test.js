@@ -164,17 +164,19 @@ describe('startStudentCode', () => {
     code.dispose();
   });
 
-  it('runs 10,000 calls of a small phiToR in a fraction of the time limit', () => {
+  // Its speed (about 16 µs a call; the checks make about 1,200 calls) is bench/selfcheck.js's.
+  it('runs 10,000 calls of a small phiToR in one engine, each answer its own', () => {
     const code = start('function phiToR(p) { return [[1, 0, p[0]], [0, 1, 0], [0, 0, 1]]; }', {
       ms: 60_000,
     });
-    const t0 = performance.now();
+    let wrong = 0;
     let last;
-    for (let i = 0; i < 10_000; i++) last = code.call('phiToR', [[i, 0, 0]]).value;
-    const elapsed = performance.now() - t0;
+    for (let i = 0; i < 10_000; i++) {
+      last = code.call('phiToR', [[i, 0, 0]]).value;
+      if (last[0][2] !== i) wrong++;
+    }
     code.dispose();
+    expect(wrong).toBe(0);
     expect(last).toEqual([[1, 0, 9999], [0, 1, 0], [0, 0, 1]]); // prettier-ignore
-    // About 16 µs a call here (bench/selfcheck.js): the checks make about 1,200 calls.
-    expect(elapsed).toBeLessThan(1000);
   });
 });
