@@ -10,7 +10,7 @@ import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limi
 import { copyKeyframes, validateKeyframes, validateKeyframe } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { parseColor, validateFrames } from './overlays.js';
-import { LIGHT } from '../styles/palette.js';
+import { LIGHT, SKETCH } from '../styles/palette.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
 import { validateKeyframeCount, validateLevels } from '../math/path.js';
@@ -570,7 +570,11 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] } | null} overlayFrames
      * @param {{ color?: string | number[], label?: string, closed?: boolean }} [options]
      */
-    setOverlay(id, overlayFrames, { color = '#7048e8', label = String(id), closed = false } = {}) {
+    setOverlay(
+      id,
+      overlayFrames,
+      { color = SKETCH.overlay, label = String(id), closed = false } = {},
+    ) {
       if (typeof id !== 'string' || id === '')
         refuse('An overlay needs a name (a string that is not empty).');
       if (overlayFrames === null) {

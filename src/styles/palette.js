@@ -69,6 +69,11 @@ export const SKETCH = Object.freeze({
   misses: '#9c36b5',
   /** The student's own path and object, drawn by the self-check's "Animate with my functions". */
   student: '#1098ad',
+  /** An overlay path given no colour (app.setOverlay). */
+  overlay: '#7048e8',
+  /** The invariance figure's two paths in the sketch: S(G·R), turned first, and G·S(R), after. */
+  turnedFirst: '#8e44ad',
+  turnedAfter: '#16a085',
 });
 
 /**

@@ -38,7 +38,15 @@ describe('the palette', () => {
   });
 
   it('gives the marks of the sketch 3:1 against its canvas', () => {
-    for (const role of ['path', 'misses', 'selected']) {
+    for (const role of [
+      'path',
+      'misses',
+      'selected',
+      'student',
+      'overlay',
+      'turnedFirst',
+      'turnedAfter',
+    ]) {
       expect(contrast(SKETCH[role], SKETCH.canvas), role).toBeGreaterThan(3);
     }
   });

@@ -1,7 +1,7 @@
 // The legend under the sketch: what each colour means, with one entry per overlay and one for
 // the marks of an approximating scheme's misses of the keyframes (app.keyframeDistances).
 import { RAD2DEG } from '../../math/angles.js';
-import { SCHEMES } from '../../math/path.js';
+import { schemeLabel } from '../../math/schemes.js';
 import { LIGHT, SKETCH } from '../../styles/palette.js';
 import { h } from '../dom.js';
 
@@ -35,7 +35,7 @@ const hex = (rgb) =>
  */
 export function missesText(distances) {
   if (!distances) return '';
-  const label = SCHEMES.find((s) => s.id === distances.scheme)?.label ?? distances.scheme;
+  const label = schemeLabel(distances.scheme);
   const deg = distances.largestAngle * RAD2DEG;
   return (
     `${label} misses the keyframes: thin lines from each keyframe to the frame at its time, ` +

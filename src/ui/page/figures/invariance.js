@@ -1,6 +1,7 @@
 // The invariance control: turn every keyframe by the same rotation G (x ↦ Gx, R ↦ GR) and
 // compare S(G·R), the scheme run on the turned keyframes, with G·S(R), the original path
 // turned afterwards. A scheme that does not depend on the world frame gives the same frames.
+import { SKETCH } from '../../../styles/palette.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
@@ -183,12 +184,12 @@ export function createInvariance(app) {
     if (overlay.checked) {
       const closed = settings.closed;
       app.setOverlay(OVERLAY_TURNED_FIRST, mine.gap.turnedFirst, {
-        color: '#8e44ad',
+        color: SKETCH.turnedFirst,
         label: 'S(G·R)',
         closed,
       });
       app.setOverlay(OVERLAY_TURNED_AFTER, mine.gap.turnedAfter, {
-        color: '#16a085',
+        color: SKETCH.turnedAfter,
         label: 'G·S(R)',
         closed,
       });
