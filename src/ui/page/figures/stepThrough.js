@@ -11,7 +11,8 @@ import {
   RToPhiUnchecked,
 } from '../../../math/rotation.js';
 import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../../math/path.js';
-import { SIX_POINT_WEIGHTS } from '../../../math/rules.js';
+import { ruleOf } from '../../../math/schemes.js';
+import { fourPointWeights, SIX_POINT_WEIGHTS } from '../../../math/rules.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
@@ -38,7 +39,7 @@ import { explainBSpline, explainSixPoint } from './stepThroughRules.js';
 /** @typedef {{ scheme: string, levels: number, closed: boolean }} StepSettings */
 
 const W = FOUR_POINT_TENSION;
-const FOUR_POINT_WEIGHTS = [-W, 0.5 + W, 0.5 + W, -W];
+const FOUR_POINT_WEIGHTS = fourPointWeights(W);
 
 /** Number of times 2 divides i (i > 0). @param {number} i */
 function twos(i) {
@@ -91,16 +92,16 @@ export function explainFrame({ scheme, levels, closed = false }, index, framesAt
   const previous = framesAt(pass - 1);
   const n = previous.count;
   const p = (indexInPass - 1) / 2;
-  if (scheme === 'six-point' || scheme === 'log-exp-6') {
+  const rule = ruleOf(scheme).id;
+  if (rule === 'six-point') {
     const info = explainSixPoint(scheme, previous, p, closed);
     return /** @type {Explained} */ ({ kind: 'inserted', pass, indexInPass, t: index / perKey, ...info }); // prettier-ignore
   }
   const at = (/** @type {number} */ q) => (closed ? (q + n) % n : Math.min(n - 1, Math.max(0, q)));
-  const twoPoint = scheme === 'linear' || scheme === 'slerp';
+  const twoPoint = rule === 'linear';
   const indices = twoPoint ? [p, p + 1].map(at) : [p - 1, p, p + 1, p + 2].map(at);
   const weights = twoPoint ? [0.5, 0.5] : FOUR_POINT_WEIGHTS;
-  const positionWeights =
-    scheme === 'linear' || scheme === 'slerp' ? [0, 0.5, 0.5, 0] : FOUR_POINT_WEIGHTS;
+  const positionWeights = twoPoint ? [0, 0.5, 0.5, 0] : FOUR_POINT_WEIGHTS;
   const positionParents = [p - 1, p, p + 1, p + 2].map(at);
   const position = [0, 1, 2].map((c) =>
     positionParents.reduce((s, q, k) => s + positionWeights[k] * previous.positions[q][c], 0),
