@@ -40,6 +40,11 @@ function byId(id) {
   return element;
 }
 
+/** Resolves in a new task, so that the browser can paint and handle input in between. */
+const nextTask = () =>
+  // @ts-ignore: scheduler.yield is not in TypeScript's DOM types yet
+  globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((r) => setTimeout(r, 0)); // prettier-ignore
+
 const message = byId('app-message');
 /**
  * Shows a short message under the sketch; kind 'error' marks a refusal.
@@ -67,31 +72,22 @@ const onTouchMode = (mode) => {
   if (mode === 'turn') say('Turning the keyframe: drag to turn it, lift the finger to stop.');
 };
 const sketchElement = byId('sketch');
+// The start-up runs in several tasks, so that none holds the main thread for long on a slow
+// phone (bench/longTasks.js): this module's evaluation, p5's setup, then the controls, each
+// part in its own task. Playback and the first frame wait for none of them.
+await nextTask();
 const view = await createSketch(store, sketchElement, { say, onTouchMode });
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;
-
-createLegend(app, byId('app-legend'));
-createControls(app, byId('controls'), say);
-createKeyframePanel(app, byId('keyframe-panel'), say);
-installShortcuts(app, say);
-const input = followInput((next, previous) => {
-  // Swap the pointer hint for the other input's, unless another message replaced it.
-  if (message.textContent === pointerHint(previous)) say(pointerHint(next));
-});
-say(pointerHint(input));
-// A person who asked their system for reduced motion gets a still object until they press Play.
+// A person who asked their system for reduced motion gets a still object until they press Play
+// (before the sketch's first animation frame).
 if (window.matchMedia?.('(prefers-reduced-motion: reduce)').matches) app.pause();
 
-// Offline after one visit: the service worker precaches the built page after the first frame
-// (there is none on the dev server; MODE, not PROD, which follows NODE_ENV and so is false in
-// the build the browser tests make).
-if (import.meta.env.MODE === 'production') view.firstFrame.then(() => startOffline());
-
-// Saving starts here, with the restore, not with the write-up: if the write-up's chunk cannot
-// be loaded, every change is still saved. Its status line goes into the write-up's toolbar,
-// or above the sketch when the write-up is missing.
+// Saving starts here, in the task that made the sketch and before any control exists, not
+// with the write-up: no edit is made before it, and if the write-up's chunk cannot be loaded,
+// every change is still saved. Its status line goes into the write-up's toolbar, or above the
+// sketch when the write-up is missing.
 const status = createStatus();
 const savedWork = startSavedWork(app, {
   storage,
@@ -102,6 +98,24 @@ const savedWork = startSavedWork(app, {
   restored,
 });
 byId('app').before(createSavedWorkBanners(savedWork, { download }));
+
+await nextTask();
+createLegend(app, byId('app-legend'));
+await nextTask();
+createControls(app, byId('controls'), say);
+await nextTask();
+createKeyframePanel(app, byId('keyframe-panel'), say);
+installShortcuts(app, say);
+const input = followInput((next, previous) => {
+  // Swap the pointer hint for the other input's, unless another message replaced it.
+  if (message.textContent === pointerHint(previous)) say(pointerHint(next));
+});
+say(pointerHint(input));
+
+// Offline after one visit: the service worker precaches the built page after the first frame
+// (there is none on the dev server; MODE, not PROD, which follows NODE_ENV and so is false in
+// the build the browser tests make).
+if (import.meta.env.MODE === 'production') view.firstFrame.then(() => startOffline());
 
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
 // frame. The write-up comes at once after it, the self-check and the recorder when they near
