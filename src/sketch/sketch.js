@@ -171,12 +171,13 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           const size = canvasSize();
           if (!gl) throw new Error('the sketch needs a WebGL2 context');
           p.createCanvas(size.width, size.height, p.WEBGL, canvas);
-          p.pixelDensity(Math.min(2, window.devicePixelRatio || 1));
+          // (p5 sizes its buffers again at every call: only when its default differs.)
+          const density = Math.min(2, window.devicePixelRatio || 1);
+          if (p.pixelDensity() !== density) p.pixelDensity(density);
           camera = createSceneCamera(p);
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
           lines = createLineLayer(gl);
           batches = createSceneBatches();
-          meshes = createMeshLayer(gl, meshFromGeometry(buildPoseMesh(p)));
           labels = createKeyframeLabels(container);
           misses = createKeyframeMisses(container);
           canvas.tabIndex = 0;
@@ -200,6 +201,16 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           new ResizeObserver(resize).observe(container);
           p.noLoop();
           requestAnimationFrame(tick);
+          // The object's mesh is built in a task of its own, not in p5's setup (a long task on
+          // a slow phone, bench/longTasks.js); draw() draws nothing until it exists.
+          setTimeout(() => {
+            try {
+              meshes = createMeshLayer(gl, meshFromGeometry(buildPoseMesh(p)));
+            } catch (err) {
+              console.error(err);
+              say?.(`The sketch could not build its object: ${err instanceof Error ? err.message : err}`, 'error'); // prettier-ignore
+            }
+          });
         } catch (err) {
           reject(err);
           return;

@@ -47,6 +47,97 @@ const nextTask = () =>
   globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((r) => setTimeout(r, 0)); // prettier-ignore
 
 /**
+ * Resolves in a new task after the browser's next frame (its style, layout and paint), or
+ * after 100 ms when the page draws no frames (a tab in the background).
+ */
+const afterNextFrame = () =>
+  /** @type {Promise<void>} */ (
+    new Promise((resolve) => {
+      const timer = setTimeout(resolve, 100);
+      requestAnimationFrame(() => {
+        clearTimeout(timer);
+        setTimeout(resolve, 0);
+      });
+    })
+  );
+
+/**
+ * About how many elements of a section go into the page between two frames. The browser lays
+ * a new section out once (the typeset math most of it, ~50 µs an element here) before
+ * `content-visibility: auto` skips it far from the viewport, and a section is up to 4,000
+ * elements: in pieces, no frame lays out a whole section.
+ */
+const PIECE = 300;
+
+/** The number of elements in `node`, itself included. @param {Node} node */
+const sizeOf = (node) => (node instanceof Element ? 1 + node.getElementsByTagName('*').length : 0); // prettier-ignore
+
+/**
+ * The insertions that put `nodes` back into `parent`, in order, each with its size: a list
+ * larger than PIECE goes in empty, then its items, so that a long list is split too.
+ * @param {Node} parent
+ * @param {Node[]} nodes
+ * @returns {Generator<{ parent: Node, node: Node, size: number }>}
+ */
+function* insertions(parent, nodes) {
+  for (const node of nodes) {
+    const size = sizeOf(node);
+    if (size > PIECE && (node.nodeName === 'UL' || node.nodeName === 'OL')) {
+      const items = Array.from(node.childNodes);
+      /** @type {Element} */ (node).replaceChildren();
+      yield { parent, node, size: 1 };
+      yield* insertions(node, items);
+    } else yield { parent, node, size };
+  }
+}
+
+/**
+ * Appends `section` to `article` in pieces of about PIECE elements, a frame after each. Its id
+ * is in the page from the first piece.
+ * @param {HTMLElement} article
+ * @param {HTMLElement} section
+ */
+async function appendSection(article, section) {
+  const children = Array.from(section.childNodes);
+  section.replaceChildren();
+  article.append(section);
+  let size = 0;
+  for (const step of insertions(section, children)) {
+    if (size > 0 && size + step.size > PIECE) {
+      await afterNextFrame();
+      size = 0;
+    }
+    step.parent.appendChild(step.node);
+    size += step.size;
+  }
+  await afterNextFrame();
+}
+
+/**
+ * The faces of KaTeX's fonts the write-up's text uses (its CSS loads a face at its first use).
+ * Loaded before the first section goes in: a face that arrived later would have the browser
+ * lay the typeset sections out again, all in one frame.
+ */
+const MATH_FONTS = [
+  '400 1em KaTeX_Main',
+  '700 1em KaTeX_Main',
+  'italic 400 1em KaTeX_Math',
+  'italic 700 1em KaTeX_Math',
+  '400 1em KaTeX_SansSerif',
+  '400 1em KaTeX_Size1',
+  '400 1em KaTeX_Size2',
+];
+/** The longest wait (ms) for the fonts: without them the sections still go in. */
+const FONT_WAIT = 3000;
+
+/** Resolves once MATH_FONTS are loaded, have failed, or FONT_WAIT ms have passed. */
+function mathFontsLoaded() {
+  if (!document.fonts?.load) return Promise.resolve();
+  const loads = Promise.all(MATH_FONTS.map((font) => document.fonts.load(font).catch(() => [])));
+  return Promise.race([loads, new Promise((resolve) => setTimeout(resolve, FONT_WAIT))]);
+}
+
+/**
  * The element of a rendered section (the build's HTML: the course's own text, typeset by
  * KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot replaced by its
  * figure's element; a figure is made the first time its slot goes in, and kept in `figures`.
@@ -123,7 +214,8 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
 /**
  * Builds the page into `root` (default #writeup), goes on saving the setup that main.js
  * restored (`restored`, from restoreSetup; without it the setup is restored here), and keeps
- * every live part in step with `app`. The sections go in one task each; resolves, once they
+ * every live part in step with `app`. The sections go in one task each, those near the
+ * viewport in several (appendSection); resolves, once they
  * are all in, to the parts and `stats` ({ updateMs, slowMs }).
  * @param {any} app the store
  * @param {{ root?: HTMLElement, storage?: any, location?: Location, history?: History,
@@ -210,9 +302,10 @@ export async function initPage(
   // thread for the whole text.
   // The bench's mark (bench/longTasks.js): where the write-up's own tasks begin.
   performance.mark('writeup-sections');
+  await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    article.append(sectionElement(section, factories, figures));
+    await appendSection(article, sectionElement(section, factories, figures));
   }
   fillSlowFactsWhenNear(root, notes, status);
   if (import.meta.hot) {
