@@ -4,7 +4,9 @@
 // (buffered, installed before the page's scripts) records every task over 50 ms from
 // navigation until the page is ready (the page: the sketch's first frame and the write-up
 // built and refreshed, `#writeup[data-updated]`; the bare page: its first frame) and AFTER ms
-// more. Both pages animate, as a visitor sees them. A third load, the page with its write-up's
+// more. The page plays its animation, as a visitor sees it (a CDP trace shows each frame's
+// commit at 40–120 ms of main-thread time at 4× here); the bare page draws its one frame and
+// stops. A third load, the page with its write-up's
 // chunk refused (the rest of the page works without it), gives the write-up's own share: the
 // page's figures less that one's. Printed: the longest task and the total blocking time
 // (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
