@@ -1,18 +1,17 @@
 // The main thread during a page load, beside a bare p5 WEBGL page drawing one box
 // (bench/bare), both built by Vite and served from 127.0.0.1, each load in a fresh browser
-// context, the two pages alternating in the same run. A PerformanceObserver on `longtask`
+// context, the pages alternating in the same run. A PerformanceObserver on `longtask`
 // (buffered, installed before the page's scripts) records every task over 50 ms from
 // navigation until the page is ready (the page: the sketch's first frame and the write-up
 // built and refreshed, `#writeup[data-updated]`; the bare page: its first frame) and AFTER ms
-// more. The page plays its animation, as a visitor sees it (a CDP trace shows each frame's
-// commit at 40–120 ms of main-thread time at 4× here); the bare page draws its one frame and
-// stops. A third load, the page with its write-up's
-// chunk refused (the rest of the page works without it), gives the write-up's own share: the
-// page's figures less that one's. Printed: the longest task and the total blocking time
-// (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
-// throttling (a mid-range phone); then the page unthrottled and paused (reduced motion, so the
-// sketch draws no frame of its own meanwhile): its longest task from the write-up's first
-// section to its first refresh.
+// more. Two like-for-like pairs: the page playing its animation, as a visitor sees it, beside
+// the bare page turning its box every frame (p5's default loop); and the page paused (reduced
+// motion) beside the bare page drawing its one frame. A fifth load, the page with its
+// write-up's chunk refused (the rest of the page works without it), gives the write-up's own
+// share: the page's figures less that one's. Printed: the longest task and the total blocking
+// time (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
+// throttling (a mid-range phone); then the page unthrottled and paused: its longest task from
+// the write-up's first section to its first refresh.
 // Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build of
 // the page to measure instead of dist/, e.g. one of an older commit)
 import { rm } from 'node:fs/promises';
@@ -101,13 +100,21 @@ const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 await load(page.url, 1, true); // warm the server's file cache and the browser's compile cache
 await load(bare.url, 1, false);
-const runs = { page: [], without: [], bare: [] };
+// Two like-for-like pairs: the page playing beside the bare page turning its box every frame
+// (?loop), and the page paused (reduced motion: it draws when something changes) beside the
+// bare page drawing one frame.
+const KINDS = ['page', 'without', 'paused', 'bareLoop', 'bare'];
+const runs = Object.fromEntries(KINDS.map((k) => [k, []]));
 for (let r = 0; r < RUNS; r++) {
-  const order = r % 2 ? ['bare', 'without', 'page'] : ['page', 'without', 'bare'];
+  const order = r % 2 ? [...KINDS].reverse() : KINDS;
   for (const which of order) {
-    const isPage = which !== 'bare';
-    const url = (isPage ? page : bare).url;
-    runs[which].push(summary(await load(url, 4, isPage, { withoutWriteup: which === 'without' })));
+    const isPage = !which.startsWith('bare');
+    const url = isPage ? page.url : `${bare.url}${which === 'bareLoop' ? '?loop' : ''}`;
+    const options = {
+      withoutWriteup: which === 'without',
+      reducedMotion: /** @type {const} */ (which === 'paused' ? 'reduce' : 'no-preference'),
+    };
+    runs[which].push(summary(await load(url, 4, isPage, options)));
   }
 }
 const writeupTasks = [];
@@ -128,19 +135,26 @@ const med = (which, key) => median(runs[which].map((s) => s[key]));
 console.log(`main thread during load, 4× CPU throttling, median of ${RUNS} fresh contexts each`);
 console.log('                             longest task   total blocking time');
 for (const [which, name] of [
-  ['page', `page (${DIST})`],
+  ['page', `page (${DIST}), playing`],
   ['without', 'page, write-up refused'],
-  ['bare', 'bare p5 WEBGL, one box'],
+  ['bareLoop', 'bare p5, box every frame'],
+  ['paused', 'page, paused'],
+  ['bare', 'bare p5, one frame'],
 ]) {
   console.log(`  ${name.padEnd(26)} ${ms(med(which, 'longest'))}   ${ms(med(which, 'blocking'))}`);
   console.log(
     `    each run: ${runs[which].map((s) => `${s.longest.toFixed(0)}/${s.blocking.toFixed(0)}`).join(', ')}`,
   );
 }
-console.log(
-  `  ratio page / bare          ${(med('page', 'longest') / med('bare', 'longest')).toFixed(2).padStart(6)}×      ` +
-    `${(med('page', 'blocking') / med('bare', 'blocking')).toFixed(2).padStart(6)}×   (goals ≤ 1×, ≤ 1.2×)`,
-);
+for (const [a, b, name] of [
+  ['page', 'bareLoop', 'playing / bare, every frame'],
+  ['paused', 'bare', 'paused / bare, one frame'],
+]) {
+  console.log(
+    `  ratio ${name.padEnd(28)} ${(med(a, 'longest') / med(b, 'longest')).toFixed(2).padStart(5)}×      ` +
+      `${(med(a, 'blocking') / med(b, 'blocking')).toFixed(2).padStart(6)}×   (goals ≤ 1×, ≤ 1.2×)`,
+  );
+}
 console.log(
   `  the write-up's share        ${ms(med('page', 'longest') - med('without', 'longest'))}   ` +
     `${ms(med('page', 'blocking') - med('without', 'blocking'))}   (page less page without it)`,

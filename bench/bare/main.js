@@ -1,7 +1,10 @@
 // The first-frame baseline of bench/firstFrame.js: the same p5 build as the page
 // (src/sketch/p5.js), a WEBGL canvas of the page's size (p5's default context attributes:
-// one context, made once), one box, one frame.
+// one context, made once), one box, one frame; with ?loop, the box turning every frame, as p5
+// draws by default (bench/longTasks.js compares the playing page with it too).
 import p5 from '../../src/sketch/p5.js';
+
+const loop = new URLSearchParams(location.search).has('loop');
 
 new p5((p) => {
   p.setup = () => {
@@ -11,9 +14,9 @@ new p5((p) => {
     p.background(248, 249, 250);
     p.normalMaterial();
     p.rotateX(0.5);
-    p.rotateY(0.7);
+    p.rotateY(0.7 + (loop ? p.frameCount * 0.02 : 0));
     p.box(120);
-    performance.mark('first-sketch-frame');
-    p.noLoop();
+    if (p.frameCount === 1) performance.mark('first-sketch-frame');
+    if (!loop) p.noLoop();
   };
 }, document.getElementById('sketch'));
