@@ -59,6 +59,10 @@ describe('the page on the dev server (npm run dev)', () => {
         ),
       ).toBe(true);
     } finally {
+      // A second save within moments of the first reaches Vite's file watcher as one change
+      // (seen here: the restore went unnoticed), so the file is put back a second later, as
+      // an instructor's next save would be.
+      await new Promise((resolve) => setTimeout(resolve, 1000));
       writeFileSync(file, before);
     }
     await page.waitForFunction(

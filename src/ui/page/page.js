@@ -298,6 +298,16 @@ export async function initPage(
     );
   }
 
+  if (import.meta.hot) {
+    // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
+    // move into the new text, still live. Heard from before the first section goes in, so a
+    // save while the sections are still going in is not missed: one not yet in goes in as saved.
+    import.meta.hot.on('writeup:section', (/** @type {{ id: string, html: string }} */ s) => {
+      const k = sections.findIndex((x) => x.id === s.id);
+      if (k >= 0) sections[k] = { ...sections[k], ...s };
+      document.getElementById(s.id)?.replaceWith(sectionElement(s, factories, figures));
+    });
+  }
   // One section a task, its figures made with it: no task of the write-up holds the main
   // thread for the whole text.
   // The bench's mark (bench/longTasks.js): where the write-up's own tasks begin.
@@ -308,13 +318,6 @@ export async function initPage(
     await appendSection(article, sectionElement(section, factories, figures));
   }
   fillSlowFactsWhenNear(root, notes, status);
-  if (import.meta.hot) {
-    // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
-    // move into the new text, still live.
-    import.meta.hot.on('writeup:section', (/** @type {{ id: string, html: string }} */ s) => {
-      document.getElementById(s.id)?.replaceWith(sectionElement(s, factories, figures));
-    });
-  }
 
   const stats = { updateMs: 0, slowMs: 0 };
   /** @type {Record<'update' | 'updateSlow', number>} */
