@@ -19,6 +19,7 @@ import {
   pointerHint,
 } from './ui/controls/index.js';
 import { loadPart } from './ui/lazy.js';
+import { nextTask } from './ui/tasks.js';
 import { browserStorage } from './state/storage.js';
 import {
   createSavedWorkBanners,
@@ -39,11 +40,6 @@ function byId(id) {
   if (!element) throw new Error(`index.html has no #${id}`);
   return element;
 }
-
-/** Resolves in a new task, so that the browser can paint and handle input in between. */
-const nextTask = () =>
-  // @ts-ignore: scheduler.yield is not in TypeScript's DOM types yet
-  globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((r) => setTimeout(r, 0)); // prettier-ignore
 
 const message = byId('app-message');
 /**

@@ -37,30 +37,31 @@ function arrow(p, axis, color) {
 }
 
 /**
+ * The plane's boxes in model units: centre, size, and whether it is drawn in the body's colour
+ * or its trim's. The sketch draws them (buildPoseMesh) and the glTF export writes them.
+ * @type {readonly { centre: number[], size: number[], part: 'body' | 'trim' }[]}
+ */
+export const PLANE_BOXES = [
+  { centre: [0, 0, 0], size: [0.9, 0.13, 0.13], part: 'body' }, // fuselage
+  { centre: [0.46, 0, 0], size: [0.06, 0.1, 0.1], part: 'trim' }, // nose
+  { centre: [0.05, 0, 0.02], size: [0.26, 1.1, 0.03], part: 'body' }, // wings
+  { centre: [-0.38, 0, 0.03], size: [0.14, 0.42, 0.025], part: 'body' }, // tail plane
+  { centre: [-0.38, 0, 0.15], size: [0.14, 0.025, 0.22], part: 'trim' }, // fin (up = +z)
+];
+
+/**
  * @param {P5} p
  * @param {[number, number, number]} body [r, g, b] in 0..255
  * @param {[number, number, number]} trim [r, g, b] in 0..255
  */
 function plane(p, body, trim) {
-  p.fill(...body);
-  p.box(0.9, 0.13, 0.13); // fuselage
-  p.push();
-  p.translate(0.46, 0, 0);
-  p.fill(...trim);
-  p.box(0.06, 0.1, 0.1); // nose
-  p.pop();
-  p.fill(...body);
-  p.push();
-  p.translate(0.05, 0, 0.02);
-  p.box(0.26, 1.1, 0.03); // wings
-  p.pop();
-  p.push();
-  p.translate(-0.38, 0, 0.03);
-  p.box(0.14, 0.42, 0.025); // tail plane
-  p.translate(0, 0, 0.12);
-  p.fill(...trim);
-  p.box(0.14, 0.025, 0.22); // fin (up = +z)
-  p.pop();
+  for (const { centre, size, part } of PLANE_BOXES) {
+    p.push();
+    p.translate(centre[0], centre[1], centre[2]);
+    p.fill(...(part === 'body' ? body : trim));
+    p.box(size[0], size[1], size[2]);
+    p.pop();
+  }
 }
 
 /**

@@ -10,9 +10,9 @@ import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { unzipSync } from 'fflate';
 import validator from 'gltf-validator';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { contextOptions, launchBrowser, openPage } from './browser.js';
-import { paste, runChecks } from './selfcheckHelpers.js';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { contextOptions, launchBrowser } from './browser.js';
+import { openSelfCheck, paste, runChecks } from './selfcheckHelpers.js';
 import { CORRECT } from '../selfcheck/students.js';
 import { STUDENT_PROJECT_FILES } from '../project/files.js';
 
@@ -100,9 +100,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   const folders = [];
   beforeAll(async () => {
     browser = await launchBrowser();
-    opened = await openPage(browser, inject('baseURL'));
-    await opened.page.waitForFunction(() => window.app?.canvas);
-    await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
+    opened = await openSelfCheck(browser);
   });
   afterAll(async () => {
     expect(opened?.consoleErrors).toEqual([]);

@@ -1,8 +1,8 @@
 // The self-check panel in Chromium, used as a student would: paste code into the labelled
 // text area, press the buttons, read the rows; and the page around it must not notice.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
-import { paste, runChecks } from './selfcheckHelpers.js';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchBrowser } from './browser.js';
+import { openSelfCheck, paste, runChecks } from './selfcheckHelpers.js';
 import { nextFrames } from './sketchHelpers.js';
 import { CORRECT, ENDLESS, NAIVE, NAIVE_UNGUARDED } from '../selfcheck/students.js';
 
@@ -17,12 +17,7 @@ const CHECK_IDS = [
   'shapes',
 ];
 
-async function open(browser) {
-  const opened = await openPage(browser, inject('baseURL'));
-  await opened.page.waitForFunction(() => window.app?.canvas);
-  await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
-  return opened;
-}
+const open = openSelfCheck;
 
 /** Returns { id: { status, error, hint, link } } from the results table. */
 function readRows(page) {

@@ -1,4 +1,15 @@
-// Helpers of the self-check's browser tests: typing a student's code and running the checks.
+// Helpers of the self-check's browser tests: opening the page at its self-check, typing a
+// student's code and running the checks.
+import { inject } from 'vitest';
+import { openPage } from './browser.js';
+
+/** Opens the page in a new context of `browser` and waits for the sketch and the panel. */
+export async function openSelfCheck(browser) {
+  const opened = await openPage(browser, inject('baseURL'));
+  await opened.page.waitForFunction(() => window.app?.canvas);
+  await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
+  return opened;
+}
 
 /** Puts `code` in the self-check's code box, as a student pasting it. */
 export async function paste(page, code) {

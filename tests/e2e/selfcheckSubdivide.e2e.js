@@ -1,10 +1,10 @@
 // The student's subdivide functions in the self-check panel, in Chromium, used as a student
 // would: paste code into the labelled text area, press the buttons, read the rows and the
 // hints, follow a hint's link from the keyboard, animate and pick the path to draw.
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchBrowser } from './browser.js';
 import { CORRECT } from '../selfcheck/students.js';
-import { paste, runChecks } from './selfcheckHelpers.js';
+import { openSelfCheck, paste, runChecks } from './selfcheckHelpers.js';
 import { ALL_CORRECT, SUBDIVIDE_DIRECT_AS_PHI, SUBDIVIDE_TYPO } from '../selfcheck/subdivideStudents.js'; // prettier-ignore
 import { axeOn } from './axe.js';
 
@@ -60,9 +60,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   let opened;
   beforeAll(async () => {
     browser = await launchBrowser();
-    opened = await openPage(browser, inject('baseURL'));
-    await opened.page.waitForFunction(() => window.app?.canvas);
-    await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
+    opened = await openSelfCheck(browser);
   });
   afterAll(async () => {
     expect(opened?.consoleErrors).toEqual([]);

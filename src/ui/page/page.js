@@ -2,6 +2,7 @@
 // write-up (sections 1–7, writeup/*.md typeset by the build: build/writeup.js) with its live
 // figures. One entry point, initPage(app), called from src/main.js once `app` exists. The
 // figures follow the store's events (src/ui/page/liveFigures.js has their one contract).
+import { nextTask } from '../tasks.js';
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
 // The live figures' own formulas (the step-through's matrices, table headers) are typeset in
@@ -40,11 +41,6 @@ const PAUSE_DELAY = 150;
  * task of the write-up holds the main thread for long (the bench: bench/longTasks.js).
  */
 const SLICE = 12;
-
-/** Resolves in a new task, so that the browser can paint and handle input in between. */
-const nextTask = () =>
-  // @ts-ignore: scheduler.yield is not in TypeScript's DOM types yet
-  globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((r) => setTimeout(r, 0)); // prettier-ignore
 
 /**
  * Resolves in a new task after the browser's next frame (its style, layout and paint), or

@@ -12,20 +12,8 @@
 // the page's own coordinates, so the channels are the dense frames themselves.
 import { Document, WebIO } from '@gltf-transform/core';
 import { KEYFRAME_COLOR, OBJECT_COLOR } from '../../sketch/poseLayer.js';
-import { MODEL_SCALE } from '../../sketch/poseModel.js';
+import { MODEL_SCALE, PLANE_BOXES } from '../../sketch/poseModel.js';
 import { frameTimes, quaternionXYZW } from '../../state/trajectory.js';
-
-/**
- * The boxes of the plane in poseModel.js (centre and size in model units, before
- * MODEL_SCALE), and whether each is body or trim.
- */
-const PLANE_BOXES = [
-  { centre: [0, 0, 0], size: [0.9, 0.13, 0.13], part: 'body' }, // fuselage
-  { centre: [0.46, 0, 0], size: [0.06, 0.1, 0.1], part: 'trim' }, // nose
-  { centre: [0.05, 0, 0.02], size: [0.26, 1.1, 0.03], part: 'body' }, // wings
-  { centre: [-0.38, 0, 0.03], size: [0.14, 0.42, 0.025], part: 'body' }, // tail plane
-  { centre: [-0.38, 0, 0.15], size: [0.14, 0.025, 0.22], part: 'trim' }, // fin (up = +z)
-];
 
 /** The trim's colour (nose and fin). */
 const TRIM_COLOR = [0.2, 0.25, 0.35];
