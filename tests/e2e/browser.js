@@ -73,3 +73,24 @@ export async function openPage(
   await page.goto(url, { timeout: 90_000 });
   return { context, page, consoleErrors, externalRequests };
 }
+
+/**
+ * Renders every section of the write-up for good, as following a link of its contents does
+ * (the click on it is heard, its jump prevented, so the address and the scroll stay). The
+ * figures of a far section are otherwise brought up to date only when the reader comes near
+ * (src/ui/page/shownSections.js); after this they follow every change, for tests that read
+ * them wherever the page is scrolled.
+ * @param {import('playwright-core').Page} page
+ */
+export async function renderAllSections(page) {
+  await page.evaluate(() => {
+    const link = document.querySelector('#writeup nav.contents a');
+    link?.addEventListener('click', (event) => event.preventDefault(), { once: true });
+    link?.dispatchEvent(new MouseEvent('click', { bubbles: true, cancelable: true }));
+  });
+  await page.waitForFunction(
+    () =>
+      document.getElementById('writeup')?.classList.contains('sections-rendered') &&
+      !document.querySelector('[data-figures-owed]'),
+  );
+}

@@ -5,7 +5,7 @@ import { cp, mkdtemp, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from 'vitest';
-import { contextOptions, launchBrowser } from './browser.js';
+import { contextOptions, launchBrowser, renderAllSections } from './browser.js';
 import { nextFrames } from './sketchHelpers.js';
 import { startStaticServer } from './static-server.js';
 import { axeOn } from './axe.js';
@@ -68,6 +68,9 @@ async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } 
 async function ready(page) {
   await page.waitForFunction(() => window.app?.canvas && document.querySelector('#rodrigues'));
   await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0);
+  // The tests read figures wherever the page is scrolled (writeup.e2e.js checks that a far
+  // section's figures wait for the reader).
+  await renderAllSections(page);
 }
 
 /** The plots are a chunk of their own, built when they near the viewport or at idle time. */

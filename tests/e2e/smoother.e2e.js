@@ -2,7 +2,7 @@
 // own level slider, the B-spline's misses drawn in the sketch, and the step-through of the
 // 6-point and B-spline rules. One page for every test; playback stays paused.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
+import { launchBrowser, openPage, renderAllSections } from './browser.js';
 import { nextFrames } from './sketchHelpers.js';
 
 /** expect.poll with room for a busy machine. */
@@ -124,6 +124,7 @@ describe('smoother than 4-point', () => {
       window.app.setTime(0.4);
     });
     await page.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0, null, { timeout: 90_000 }); // prettier-ignore
+    await renderAllSections(page);
     await page.locator('#plot-acceleration').scrollIntoViewIfNeeded();
   }, 180_000);
   afterAll(async () => {

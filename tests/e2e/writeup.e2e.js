@@ -63,6 +63,31 @@ describe('the write-up’s figures', () => {
     ).toBe(height);
   });
 
+  it('brings a far section’s figures up to date when the reader comes near, not before', async () => {
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const plot = page.locator('#plot-acceleration');
+    const owed = () => page.evaluate(() => document.getElementById('smoother').hasAttribute('data-figures-owed')); // prettier-ignore
+    const levels = await page.evaluate(() => window.app.levels);
+    const next = levels === 3 ? 4 : 3;
+    const before = await updated(page);
+    await page.evaluate((n) => window.app.setLevels(n), next);
+    await poll(() => updated(page)).toBeGreaterThan(before);
+    // Far away (the section is skipped), the acceleration plot still shows the old level and
+    // its section says it owes it a refresh; the live views at the top follow at once.
+    expect(await owed()).toBe(true);
+    expect(await plot.getAttribute('data-levels')).not.toBe(String(next));
+    await plot.scrollIntoViewIfNeeded();
+    await poll(() => plot.getAttribute('data-levels')).toBe(String(next));
+    expect(await owed()).toBe(false);
+    expect(Number(await plot.getAttribute('data-value'))).toBeGreaterThan(0);
+    // Near, it follows each change as it comes.
+    const again = await updated(page);
+    await page.evaluate((n) => window.app.setLevels(n), levels);
+    await poll(() => updated(page)).toBeGreaterThan(again);
+    await poll(() => plot.getAttribute('data-levels')).toBe(String(levels));
+    await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
   it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
     expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
       undefined,

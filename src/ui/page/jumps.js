@@ -24,11 +24,15 @@ function targetOf(doc, hash) {
 /**
  * Before the first jump (an in-page link followed by click or Enter, or a new #fragment in
  * the address), renders every section of `root` for good (`root.sections-rendered`, one
- * layout of the whole write-up), so that the jump lands on its target.
+ * layout of the whole write-up), so that the jump lands on its target; then calls
+ * `onRenderAll`.
  * @param {HTMLElement} root
- * @param {{ doc?: Document, win?: Window }} [options]
+ * @param {{ doc?: Document, win?: Window, onRenderAll?: () => void }} [options]
  */
-export function renderSectionsBeforeJumps(root, { doc = document, win = window } = {}) {
+export function renderSectionsBeforeJumps(
+  root,
+  { doc = document, win = window, onRenderAll = () => {} } = {},
+) {
   const onClick = (/** @type {Event} */ event) => {
     if (/** @type {any} */ (event.target)?.closest?.('a[href^="#"]')) renderAll();
   };
@@ -42,6 +46,7 @@ export function renderSectionsBeforeJumps(root, { doc = document, win = window }
     root.classList.add('sections-rendered');
     doc.removeEventListener('click', onClick, true);
     win.removeEventListener('hashchange', onHashChange);
+    onRenderAll();
   };
   doc.addEventListener('click', onClick, true);
   win.addEventListener('hashchange', onHashChange);

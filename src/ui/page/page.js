@@ -21,6 +21,7 @@ import {
 import { h } from '../dom.js';
 import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
+import { watchShownSections } from './shownSections.js';
 import { createLiveFigures } from './liveFigures.js';
 import { createPresentToggle } from './present.js';
 
@@ -58,48 +59,57 @@ const afterNextFrame = () =>
   );
 
 /**
- * About how many elements of a section go into the page between two frames. The browser lays
- * a new section out once (the typeset math most of it, ~50 µs an element here) before
- * `content-visibility: auto` skips it far from the viewport, and a section is up to 4,000
- * elements: in pieces, no frame lays out a whole section.
+ * About how many elements of a section go into the page between two frames: NEAR for a
+ * section near the viewport, which the browser lays out as it goes in (the typeset math most
+ * of it, ~0.1 ms an element on a phone-class CPU: bench/longTasks.js), FAR for one it skips
+ * (`content-visibility: auto`), which costs only its insertion. A section is up to 4,400
+ * elements.
  */
-const PIECE = 300;
+const PIECE = { near: 100, far: 1500 };
 
 /** The number of elements in `node`, itself included. @param {Node} node */
 const sizeOf = (node) => (node instanceof Element ? 1 + node.getElementsByTagName('*').length : 0); // prettier-ignore
 
 /**
  * The insertions that put `nodes` back into `parent`, in order, each with its size: a list
- * larger than PIECE goes in empty, then its items, so that a long list is split too.
+ * larger than `piece` elements goes in empty, then its items, so that a long list is split too.
  * @param {Node} parent
  * @param {Node[]} nodes
+ * @param {number} piece
  * @returns {Generator<{ parent: Node, node: Node, size: number }>}
  */
-function* insertions(parent, nodes) {
+function* insertions(parent, nodes, piece) {
   for (const node of nodes) {
     const size = sizeOf(node);
-    if (size > PIECE && (node.nodeName === 'UL' || node.nodeName === 'OL')) {
+    if (size > piece && (node.nodeName === 'UL' || node.nodeName === 'OL')) {
       const items = Array.from(node.childNodes);
       /** @type {Element} */ (node).replaceChildren();
       yield { parent, node, size: 1 };
-      yield* insertions(node, items);
+      yield* insertions(node, items, piece);
     } else yield { parent, node, size };
   }
 }
 
 /**
- * Appends `section` to `article` in pieces of about PIECE elements, a frame after each. Its id
- * is in the page from the first piece.
+ * Appends `section` to `article` in pieces (PIECE), a frame after each. Its id is in the page
+ * from the first piece.
  * @param {HTMLElement} article
  * @param {HTMLElement} section
+ * @param {import('./shownSections.js').ShownSections} shown
  */
-async function appendSection(article, section) {
+async function appendSection(article, section, shown) {
   const children = Array.from(section.childNodes);
   section.replaceChildren();
   article.append(section);
+  // The browser lays a `content-visibility: auto` element's contents out in the frame that
+  // first finds whether it is near the viewport: the section goes in empty for that frame,
+  // and the frame after, when the browser has said what it found (shownSections.js).
+  await afterNextFrame();
+  await afterNextFrame();
+  const piece = shown.isShown(section) ? PIECE.near : PIECE.far;
   let size = 0;
-  for (const step of insertions(section, children)) {
-    if (size > 0 && size + step.size > PIECE) {
+  for (const step of insertions(section, children, piece)) {
+    if (size > 0 && size + step.size > piece) {
       await afterNextFrame();
       size = 0;
     }
@@ -276,8 +286,17 @@ export async function initPage(
     ),
   );
   const article = h('article', { class: 'writeup' }, contents);
+  /**
+   * The figure passes owed by figures in sections the browser skips, paid when the section
+   * nears the viewport (shownSections.js): figure → the methods owed.
+   * @type {Map<import('./liveFigures.js').Figure, Set<'update' | 'updateSlow'>>}
+   */
+  const owed = new Map();
+  const shown = watchShownSections(article, { onShown: (section) => payOwed(section) });
   root.replaceChildren(toolbar, live, article);
-  renderSectionsBeforeJumps(root);
+  renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
+  // Printing renders every section: the figures are brought up to date first.
+  window.addEventListener('beforeprint', () => payOwed(null, { now: true }));
 
   // main.js starts the saved-work session before the write-up; started here only without it.
   if (!savedWork) {
@@ -311,7 +330,7 @@ export async function initPage(
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    await appendSection(article, sectionElement(section, factories, figures));
+    await appendSection(article, sectionElement(section, factories, figures), shown);
   }
   fillSlowFactsWhenNear(root, notes, status);
 
@@ -331,21 +350,75 @@ export async function initPage(
     for (const figure of [...figures.values()]) {
       const run = figure[method];
       if (!run) continue;
+      if (!shown.isShown(figure.element)) {
+        owe(figure, method);
+        continue;
+      }
       if (performance.now() - slice > SLICE) {
         await nextTask();
         if (id !== generation[method]) return null;
         slice = performance.now();
       }
       const start = performance.now();
-      try {
-        run(app);
-      } catch (err) {
-        status.error(`The live figures could not be updated. ${messageOf(err)}`);
-      }
+      runFigure(figure, method);
       total += performance.now() - start;
     }
     return id === generation[method] ? total : null;
   };
+
+  /**
+   * Runs `method` of `figure`; it is then no longer owed.
+   * @param {import('./liveFigures.js').Figure} figure
+   * @param {'update' | 'updateSlow'} method
+   */
+  function runFigure(figure, method) {
+    owed.get(figure)?.delete(method);
+    try {
+      figure[method]?.(app);
+    } catch (err) {
+      status.error(`The live figures could not be updated. ${messageOf(err)}`);
+    }
+  }
+  /**
+   * Records that `figure`, in a skipped section, has not run `method`.
+   * @param {import('./liveFigures.js').Figure} figure
+   * @param {'update' | 'updateSlow'} method
+   */
+  function owe(figure, method) {
+    const methods = owed.get(figure) ?? new Set();
+    owed.set(figure, methods.add(method));
+    figure.element.closest('.writeup-section')?.setAttribute('data-figures-owed', '');
+  }
+  /**
+   * Brings the figures of `section` (of every section: null) up to date and gives them the
+   * playback time, yielding between figures once a slice of SLICE ms is used (`now`: at once,
+   * for printing). A section with no figure owed left loses its `data-figures-owed`.
+   * @param {Element | null} section
+   * @param {{ now?: boolean }} [options]
+   */
+  async function payOwed(section, { now = false } = {}) {
+    const due = [...owed.keys()].filter((f) => !section || section.contains(f.element));
+    let slice = performance.now();
+    for (const method of /** @type {const} */ (['update', 'updateSlow'])) {
+      for (const figure of due) {
+        if (!owed.get(figure)?.has(method)) continue;
+        if (!now && performance.now() - slice > SLICE) {
+          await nextTask();
+          slice = performance.now();
+          if (!owed.get(figure)?.has(method)) continue;
+        }
+        runFigure(figure, method);
+      }
+    }
+    for (const figure of due) if (owed.get(figure)?.size === 0) owed.delete(figure);
+    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
+    for (const figure of figures.values()) {
+      if (!section || section.contains(figure.element)) figure.setTime?.(t);
+    }
+    for (const s of Array.from(article.querySelectorAll('[data-figures-owed]'))) {
+      if (![...owed.keys()].some((f) => s.contains(f.element))) s.removeAttribute('data-figures-owed'); // prettier-ignore
+    }
+  }
 
   /** Brings every figure up to date with the keyframes and settings. */
   const refresh = async () => {
@@ -367,7 +440,10 @@ export async function initPage(
   const showTime = () => {
     timeDue = false;
     const t = (app.frameIndex ?? 0) / 2 ** app.levels;
-    for (const figure of figures.values()) figure.setTime?.(t);
+    for (const figure of figures.values()) {
+      // A figure in a skipped section is given the time when its section is shown (payOwed).
+      if (figure.setTime && shown.isShown(figure.element)) figure.setTime(t);
+    }
   };
 
   let fastDue = false;

@@ -2,14 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { renderSectionsBeforeJumps } from '../../../src/ui/page/jumps.js';
 
 /** A write-up, its document (with elements by id) and its window, as plain event targets. */
-function fakePage(ids = []) {
+function fakePage(ids = [], onRenderAll = undefined) {
   const classes = new Set();
   const root = { classList: { add: (c) => classes.add(c) } };
   const scrolled = [];
   const elements = new Map(ids.map((id) => [id, { scrollIntoView: () => scrolled.push(id) }]));
   const doc = Object.assign(new EventTarget(), { getElementById: (id) => elements.get(id) ?? null }); // prettier-ignore
   const win = Object.assign(new EventTarget(), { location: { hash: '' } });
-  renderSectionsBeforeJumps(root, { doc, win });
+  renderSectionsBeforeJumps(root, { doc, win, onRenderAll });
   /** Dispatches a click whose target has `closest` answer `link`. */
   const click = (link) => {
     const event = new Event('click');
@@ -78,5 +78,13 @@ describe('renderSectionsBeforeJumps', () => {
     page.hash('#smoother');
     page.click({ href: '#smoother' });
     expect(page.scrolled).toEqual(['problem']);
+  });
+
+  it('says once that every section is rendered (the figures of skipped sections then update)', () => {
+    let said = 0;
+    const page = fakePage(['problem'], () => said++);
+    page.click({ href: '#problem' });
+    page.hash('#problem');
+    expect(said).toBe(1);
   });
 });

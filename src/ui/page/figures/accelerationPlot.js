@@ -8,6 +8,7 @@ import { angularAcceleration } from '../../../math/smoothness.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { cssColor, fmt, h } from '../../dom.js';
 import { whenNeeded } from '../../lazy.js';
+import { nextTask } from '../../tasks.js';
 const theme = () => ({
   fg: cssColor('--fg'),
   grid: cssColor('--grid'),
@@ -32,8 +33,10 @@ export function accelerationAt(app, levels) {
  * The plots and their level slider. Returns { element, update({ label }), setTime(t),
  * setLevel(levels), plotsReady } (setLevel: as if the reader moved the slider). The slider
  * and the largest |ω̇| are there at once; the two plots come with uPlot (./plots.js, the
- * plots' own chunk) once the figure nears the viewport or the browser is idle, and
- * `plotsReady` resolves then.
+ * plots' own chunk, fetched once the figure nears the viewport or the browser is idle) at the
+ * first update, and `plotsReady` resolves then. (The page updates a figure when its section
+ * nears the viewport: a plot made in a section the browser skips would have it compute the
+ * style of the whole section at once.)
  * @param {any} app the store
  */
 export function createAccelerationPlot(app) {
@@ -103,12 +106,19 @@ export function createAccelerationPlot(app) {
       place(p);
     }
   };
-  const plotsReady = whenNeeded(element, Promise.resolve())
-    .then(() => import('./plots.js'))
-    .then((/** @type {any} */ plots) => {
+  const plotsChunk = whenNeeded(element, Promise.resolve()).then(() => import('./plots.js'));
+  /** @type {() => void} */
+  let firstUpdate = () => {};
+  const updated = new Promise((resolve) => (firstUpdate = () => resolve(undefined)));
+  const plotsReady = Promise.all([plotsChunk, updated])
+    .then(([plots]) => plots)
+    .then(async (/** @type {any} */ plots) => {
       /** @type {(host: HTMLElement, options: any) => { plot: any, cursor: HTMLElement }} */
       const makePlot = plots.makePlot;
+      // A task for each plot (bench/longTasks.js).
+      await nextTask();
       acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
+      await nextTask();
       turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
       new ResizeObserver(resize).observe(element);
       if (label) draw();
@@ -158,6 +168,7 @@ export function createAccelerationPlot(app) {
     update(/** @type {{ label: string }} */ { label: name }) {
       label = name;
       draw();
+      firstUpdate();
     },
     /** Shows `levels` (0 … MAX_LEVELS) as if the reader had moved the slider there. */
     setLevel(/** @type {number} */ levels) {

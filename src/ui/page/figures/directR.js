@@ -97,7 +97,16 @@ function drawCube(ctx, M, cx, cy, scale, colours) {
  */
 export function createDirectR() {
   const list = h('dl', { class: 'figures', id: 'direct-r-figures' });
-  const canvas = h('canvas', { class: 'cube-picture', width: '440', height: '220', role: 'img' });
+  // Labelled before its first drawing too (a far section's figures are drawn when it nears
+  // the viewport, and a screen reader reads them before that).
+  const canvas = h('canvas', {
+    class: 'cube-picture',
+    width: '440',
+    height: '220',
+    role: 'img',
+    'aria-label':
+      'A cube under the direct-R frame furthest from a rotation, and under the nearest rotation.',
+  });
   const caption = h('figcaption', {});
   const repair = h('p', { id: 'direct-r-repair', class: 'figures-note' });
   const element = h(

@@ -4,6 +4,7 @@
 // then shown with the latest data and time. plots.js is imported only dynamically (here and by
 // accelerationPlot.js), so uPlot stays out of the write-up's chunk.
 import { loadPart } from '../../lazy.js';
+import { nextTask } from '../../tasks.js';
 
 /** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */
 export function createPlots() {
@@ -21,9 +22,13 @@ export function createPlots() {
     element,
     'plots',
     () =>
-      import('./plots.js').then((m) => {
+      // The chunk's evaluation, the plots' making and their first drawing are a task each
+      // (one task of them all is 200 ms on a phone-class CPU: bench/longTasks.js).
+      import('./plots.js').then(async (m) => {
+        await nextTask();
         real = m.createPlots();
         element.append(real.element);
+        await nextTask();
         if (lastData) real.update(lastData);
         if (lastT !== null) real.setTime(lastT);
         return real;

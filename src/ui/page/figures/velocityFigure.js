@@ -60,7 +60,13 @@ function drawSeries(ctx, box, ts, ys, tMax, yMax, colour) {
 
 /** The figure. Returns { element, update(frames, label) }. */
 export function createVelocityFigure() {
-  const canvas = h('canvas', { class: 'figure-canvas wide', role: 'img' });
+  // Labelled before its first drawing too (a far section's figures are drawn when it nears
+  // the viewport, and a screen reader reads them before that).
+  const canvas = h('canvas', {
+    class: 'figure-canvas wide',
+    role: 'img',
+    'aria-label': 'The angular velocity ω along the path the sketch shows.',
+  });
   const caption = h('figcaption', { id: 'velocity-caption', 'aria-live': 'polite' });
   const element = h('figure', { class: 'live-figure', id: 'velocity-figure' }, canvas, caption);
 
