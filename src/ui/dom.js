@@ -1,7 +1,7 @@
 // The page's one element builder: text always goes in as text nodes (never innerHTML), and
 // formulas are typeset from the page's own TeX strings by the typesetter the write-up installs
 // (src/ui/page/tex.js, KaTeX), so the sketch's controls use this module without loading KaTeX.
-import { cssProperty, LIGHT } from '../styles/palette.js';
+import { cssProperty, DARK, LIGHT } from '../styles/palette.js';
 
 /**
  * @typedef {{ tex: string, display: boolean }} MathMarker
@@ -104,6 +104,16 @@ export function tableHead(...labels) {
 }
 
 /**
+ * Sets the text of `el` when it differs: writing the same text again still replaces its text
+ * node, which the browser lays out and paints again.
+ * @param {Node} el
+ * @param {string} text
+ */
+export function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/**
  * Replaces the children of `el`.
  * @template {Element} E
  * @param {E} el
@@ -165,17 +175,24 @@ export function sectionById(id, label) {
   );
 }
 
-/** The light palette by CSS custom property ('--compare' → its colour). */
-const LIGHT_BY_PROPERTY = new Map(Object.entries(LIGHT).map(([role, c]) => [cssProperty(role), c]));
+/** @param {Readonly<Record<string, string>>} colors */
+const byProperty = (colors) =>
+  new Map(Object.entries(colors).map(([role, c]) => [cssProperty(role), c]));
+const LIGHT_BY_PROPERTY = byProperty(LIGHT);
+const DARK_BY_PROPERTY = byProperty({ ...LIGHT, ...DARK });
 
 /**
  * The colour a canvas draws for the palette's custom property `name` ('--compare') in the
- * page's current scheme, or its light colour (src/styles/palette.js) before the stylesheet
- * applies.
+ * page's current scheme. The page's CSS takes these properties from src/styles/palette.js
+ * alone (build/palette-css.js), light or dark as the system asks, so they are read from the
+ * palette: a getComputedStyle here would have the browser compute the style of every element
+ * waiting for it, the write-up's skipped sections included (bench/longTasks.js).
  * @param {string} name
  * @returns {string}
  */
 export function cssColor(name) {
-  const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  return value || LIGHT_BY_PROPERTY.get(name) || '';
+  const dark = globalThis.matchMedia?.('(prefers-color-scheme: dark)').matches;
+  const color = (dark ? DARK_BY_PROPERTY : LIGHT_BY_PROPERTY).get(name);
+  if (color === undefined) throw new Error(`${name} is not a colour of the palette`);
+  return color;
 }

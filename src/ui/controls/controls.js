@@ -11,7 +11,7 @@ import {
 } from '../../math/limits.js';
 import { SPEED_RANGE } from '../../state/limits.js';
 import { messageOf } from '../../state/messages.js';
-import { h, uid } from '../dom.js';
+import { h, setText, uid } from '../dom.js';
 
 /** @type {Record<'keyframes' | 'ghosts' | 'path' | 'object', string>} */
 const LAYER_LABELS = {
@@ -186,6 +186,9 @@ export function createControls(app, container, say) {
       attempt(() => app.setTime(Number(time.value) / TIME_STEPS));
     },
   });
+  /** The time slider's width in CSS pixels. */
+  let timeWidth = 0;
+  new ResizeObserver(([entry]) => (timeWidth = entry.contentRect.width)).observe(time);
   const loopId = uid('loop');
   const loop = h('input', {
     type: 'checkbox',
@@ -253,11 +256,17 @@ export function createControls(app, container, say) {
     turn.checked = app.dragMode === 'turn';
   }
 
+  // At every animation frame while playing: what did not change is not written, since a new
+  // text node or slider value has the browser lay out and paint the page again
+  // (bench/longTasks.js).
   function updatePlayback() {
-    play.textContent = app.playing ? 'Pause' : 'Play';
-    if (document.activeElement !== time) time.value = String(Math.round(app.time * TIME_STEPS));
+    setText(play, app.playing ? 'Pause' : 'Play');
+    // Playing, the slider moves when its thumb would move a pixel.
+    const at = Math.round(app.time * TIME_STEPS);
+    const moved = Math.abs(at - Number(time.value)) * timeWidth >= TIME_STEPS;
+    if (document.activeElement !== time && (moved || !app.playing)) time.value = String(at);
     if (document.activeElement !== speed) speed.value = String(app.speed);
-    speedOut.textContent = `${app.speed.toFixed(2)} keyframes/s`;
+    setText(speedOut, `${app.speed.toFixed(2)} keyframes/s`);
     loop.checked = app.loop;
   }
 
