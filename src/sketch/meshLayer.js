@@ -50,44 +50,15 @@ void main() {
 /** Floats per instance: the matrix's three columns, the position, the body colour. */
 export const INSTANCE_FLOATS = 15;
 /** Floats per vertex: position, normal, fixed colour, tint. */
-const VERTEX_FLOATS = 10;
-/** Marker colours (0..255) the mesh is built with, to tell body and trim from fixed colours. */
-/** @type {[number, number, number]} */
-export const BODY_MARKER = [1, 2, 3];
-/** @type {[number, number, number]} */
-export const TRIM_MARKER = [4, 5, 6];
-
+export const VERTEX_FLOATS = 10;
 /**
- * @typedef {{ vertices: Float32Array, indices: Uint16Array | Uint32Array }} Mesh
- * @typedef {{ x: number, y: number, z: number }} Point
- * @typedef {{ vertices: Point[], vertexNormals: Point[], vertexColors: number[],
- *   faces: number[][] }} GeometryData what meshFromGeometry reads of a p5.Geometry
+ * @typedef {{ vertices: Float32Array, indices: Uint16Array | Uint32Array }} Mesh VERTEX_FLOATS
+ *   floats a vertex (position, normal, fixed colour, tint), and the triangles' indices
  * @typedef {object} Lights in 0..1
  * @property {number[]} ambient [r, g, b]
  * @property {number[][]} directions two [x, y, z], any length
  * @property {number[][]} colors two [r, g, b]
  */
-
-/**
- * The interleaved vertices and triangle indices of a p5.Geometry built with BODY_MARKER and
- * TRIM_MARKER fills.
- * @param {GeometryData} geometry
- * @returns {Mesh}
- */
-export function meshFromGeometry(geometry) {
-  const { vertices, vertexNormals, vertexColors, faces } = geometry;
-  const data = new Float32Array(vertices.length * VERTEX_FLOATS);
-  /** @param {number[]} c @param {number[]} marker */
-  const same = (c, marker) => marker.every((m, k) => Math.round(c[k] * 255) === m);
-  vertices.forEach((v, i) => {
-    const n = vertexNormals[i];
-    const c = vertexColors.slice(i * 4, i * 4 + 3);
-    const tint = same(c, BODY_MARKER) ? 1 : same(c, TRIM_MARKER) ? 2 : 0;
-    data.set([v.x, v.y, v.z, n.x, n.y, n.z, c[0], c[1], c[2], tint], i * VERTEX_FLOATS);
-  });
-  const Index = vertices.length > 65535 ? Uint32Array : Uint16Array;
-  return { vertices: data, indices: Index.from(faces.flat()) };
-}
 
 /**
  * Writes instance k of `out` (a Float32Array of INSTANCE_FLOATS per instance): the 3×3
@@ -114,7 +85,7 @@ export function writeInstance(out, k, R, ro, position, po, scale, body) {
 }
 
 /**
- * Creates the layer on WebGL2 context `gl` for `mesh` (meshFromGeometry). Returns
+ * Creates the layer on WebGL2 context `gl` for `mesh` (poseModel.js's buildPoseMesh). Returns
  * { draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],
  * directions: [[x, y, z] × 2], colors: [[r, g, b] × 2] } in 0..1.
  * @param {WebGL2RenderingContext} gl

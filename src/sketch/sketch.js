@@ -12,7 +12,7 @@ import { createKeyframeDrag } from './keyframeDrag.js';
 import { createKeyframeLabels } from './keyframeLabels.js';
 import { createKeyframeMisses } from './keyframeMisses.js';
 import { createLineLayer } from './lineLayer.js';
-import { createMeshLayer, meshFromGeometry } from './meshLayer.js';
+import { createMeshLayer } from './meshLayer.js';
 import { writePoses } from './poseLayer.js';
 import { buildPoseMesh } from './poseModel.js';
 import {
@@ -205,7 +205,7 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
           // a slow phone, bench/longTasks.js); draw() draws nothing until it exists.
           setTimeout(() => {
             try {
-              meshes = createMeshLayer(gl, meshFromGeometry(buildPoseMesh(p)));
+              meshes = createMeshLayer(gl, buildPoseMesh());
             } catch (err) {
               console.error(err);
               say?.(`The sketch could not build its object: ${err instanceof Error ? err.message : err}`, 'error'); // prettier-ignore
