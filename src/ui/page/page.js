@@ -65,14 +65,20 @@ const afterNextFrame = () =>
  * (`content-visibility: auto`), which costs only its insertion. A section is up to 4,400
  * elements.
  */
-const PIECE = { near: 100, far: 1500 };
+const PIECE = { near: 50, far: 1500 };
 
 /** The number of elements in `node`, itself included. @param {Node} node */
 const sizeOf = (node) => (node instanceof Element ? 1 + node.getElementsByTagName('*').length : 0); // prettier-ignore
 
+/** The elements of the build's text that may go in a child at a time (a `.katex` is a span). */
+const SPLIT = new Set(['UL', 'OL', 'DL', 'P', 'BLOCKQUOTE', 'TABLE', 'TBODY']);
+/** The live figures' elements (sectionElement), which go in whole. */
+const LIVE = new WeakSet();
+
 /**
- * The insertions that put `nodes` back into `parent`, in order, each with its size: a list
- * larger than `piece` elements goes in empty, then its items, so that a long list is split too.
+ * The insertions that put `nodes` back into `parent`, in order, each with its size: an element
+ * of the text (SPLIT) larger than `piece` elements goes in empty, then its children, so that a
+ * long list, table or paragraph is split too.
  * @param {Node} parent
  * @param {Node[]} nodes
  * @param {number} piece
@@ -81,11 +87,11 @@ const sizeOf = (node) => (node instanceof Element ? 1 + node.getElementsByTagNam
 function* insertions(parent, nodes, piece) {
   for (const node of nodes) {
     const size = sizeOf(node);
-    if (size > piece && (node.nodeName === 'UL' || node.nodeName === 'OL')) {
-      const items = Array.from(node.childNodes);
+    if (size > piece && SPLIT.has(node.nodeName) && !LIVE.has(node)) {
+      const children = Array.from(node.childNodes);
       /** @type {Element} */ (node).replaceChildren();
       yield { parent, node, size: 1 };
-      yield* insertions(node, items, piece);
+      yield* insertions(node, children, piece);
     } else yield { parent, node, size };
   }
 }
@@ -160,7 +166,9 @@ function sectionElement(section, factories, figures) {
     const make = factories[name];
     if (!make) throw new Error(`The write-up places a figure "${name}" the page does not have`);
     if (!figures.has(name)) figures.set(name, make());
-    slot.replaceWith(/** @type {import('./liveFigures.js').Figure} */ (figures.get(name)).element);
+    const figure = /** @type {import('./liveFigures.js').Figure} */ (figures.get(name));
+    LIVE.add(figure.element);
+    slot.replaceWith(figure.element);
   }
   return element;
 }
