@@ -19,7 +19,7 @@ import {
   pointerHint,
 } from './ui/controls/index.js';
 import { loadPart } from './ui/lazy.js';
-import { nextTask } from './ui/tasks.js';
+import { afterNextFrame, nextTask } from './ui/tasks.js';
 import { browserStorage } from './state/storage.js';
 import {
   createSavedWorkBanners,
@@ -99,7 +99,9 @@ await nextTask();
 createLegend(app, byId('app-legend'));
 await nextTask();
 createControls(app, byId('controls'), say);
-await nextTask();
+// The controls and the keyframe panel are laid out in frames of their own (one frame of both
+// is a 125–165 ms task at 4× CPU throttling).
+await afterNextFrame();
 createKeyframePanel(app, byId('keyframe-panel'), say);
 installShortcuts(app, say);
 const input = followInput((next, previous) => {

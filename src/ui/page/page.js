@@ -2,7 +2,7 @@
 // write-up (sections 1–7, writeup/*.md typeset by the build: build/writeup.js) with its live
 // figures. One entry point, initPage(app), called from src/main.js once `app` exists. The
 // figures follow the store's events (src/ui/page/liveFigures.js has their one contract).
-import { nextTask } from '../tasks.js';
+import { afterNextFrame, nextTask } from '../tasks.js';
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
 // The live figures' own formulas (the step-through's matrices, table headers) are typeset in
@@ -42,21 +42,6 @@ const PAUSE_DELAY = 150;
  * task of the write-up holds the main thread for long (the bench: bench/longTasks.js).
  */
 const SLICE = 12;
-
-/**
- * Resolves in a new task after the browser's next frame (its style, layout and paint), or
- * after 100 ms when the page draws no frames (a tab in the background).
- */
-const afterNextFrame = () =>
-  /** @type {Promise<void>} */ (
-    new Promise((resolve) => {
-      const timer = setTimeout(resolve, 100);
-      requestAnimationFrame(() => {
-        clearTimeout(timer);
-        setTimeout(resolve, 0);
-      });
-    })
-  );
 
 /**
  * About how many elements of a section go into the page between two frames: NEAR for a

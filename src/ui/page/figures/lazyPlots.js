@@ -26,7 +26,7 @@ export function createPlots() {
       // (one task of them all is 200 ms on a phone-class CPU: bench/longTasks.js).
       import('./plots.js').then(async (m) => {
         await nextTask();
-        real = m.createPlots();
+        real = await m.createPlots();
         element.append(real.element);
         await nextTask();
         if (lastData) real.update(lastData);

@@ -6,6 +6,7 @@ import { RAD2DEG } from '../../../math/angles.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { cssColor, h } from '../../dom.js';
+import { nextTask } from '../../tasks.js';
 
 /** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
 export const DET_FLOOR = 1e-17;
@@ -151,10 +152,11 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
 }
 
 /**
- * Creates the plots. Returns { element, update({ current, compare }), setTime(t) } where
- * current/compare are { scheme, label, diag } (compare may be null).
+ * Creates the plots, one a task (a uPlot's making and first drawing is 40–80 ms on a
+ * phone-class CPU: bench/longTasks.js). Resolves to { element, update({ current, compare }),
+ * setTime(t) } where current/compare are { scheme, label, diag } (compare may be null).
  */
-export function createPlots() {
+export async function createPlots() {
   let theme = readTheme();
   /** @type {number[]} */
   let crossingTimes = [];
@@ -174,6 +176,8 @@ export function createPlots() {
     h('figure', { class: 'plot', id: 'plot-speed' }, speedHost, speedCaption),
     h('figure', { class: 'plot', id: 'plot-det' }, detHost, detCaption),
   );
+  let lastT = 0;
+  let range = [0, 1];
   const speed = makePlot(speedHost, {
     title: 'Angular speed',
     yLabel: '° per interval',
@@ -183,6 +187,7 @@ export function createPlots() {
     bands,
     xRange: () => range,
   });
+  await nextTask();
   const detPlot = makePlot(detHost, {
     title: '|det R − 1| (log scale)',
     yLabel: '|det R − 1|',
@@ -192,8 +197,6 @@ export function createPlots() {
     bands: () => halfTurns,
     xRange: () => range,
   });
-  let lastT = 0;
-  let range = [0, 1];
 
   const placeCursor = (/** @type {{ plot: any, cursor: HTMLElement }} */ { plot, cursor }) => {
     const x = plot.valToPos(lastT, 'x');
