@@ -232,6 +232,9 @@ export async function initPage(
     savedWork = null,
   } = {},
 ) {
+  // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
+  // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
+  await nextTask();
   // (sharing.js types `extras` from its default, [], as never[].)
   const toolbar = createSharingToolbar(
     app,
@@ -320,6 +323,7 @@ export async function initPage(
   // thread for the whole text.
   // The bench's mark (bench/longTasks.js): where the write-up's own tasks begin.
   performance.mark('writeup-sections');
+  await nextTask();
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
