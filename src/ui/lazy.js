@@ -9,8 +9,11 @@ const NEAR_VIEWPORT = '800px';
 /** Longest wait (ms) for an idle moment before a part is loaded anyway. */
 const IDLE_TIMEOUT = 1500;
 
-/** @param {() => void} fn */
-const idle = (fn) =>
+/**
+ * Runs `fn` when the browser is next idle (at the latest IDLE_TIMEOUT ms from now).
+ * @param {() => void} fn
+ */
+export const idle = (fn) =>
   window.requestIdleCallback
     ? window.requestIdleCallback(fn, { timeout: IDLE_TIMEOUT })
     : setTimeout(fn, 1);

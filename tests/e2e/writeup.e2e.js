@@ -18,6 +18,24 @@ const schemeRadio = (page, name) =>
 const updated = (page) =>
   page.evaluate(() => Number(document.getElementById('writeup').dataset.updated ?? 0));
 
+/**
+ * Scrolls to the top and waits until the browser skips section `id` and the page has heard so
+ * (the event comes with a frame).
+ */
+async function scrollToTopUntilSkipped(page, id) {
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await poll(() =>
+    page.evaluate(
+      (sel) =>
+        document
+          .getElementById(sel)
+          .firstElementChild.checkVisibility({ contentVisibilityAuto: true }),
+      id,
+    ),
+  ).toBe(false);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 50))))); // prettier-ignore
+}
+
 describe('the write-up’s figures', () => {
   let browser;
   let page;
@@ -64,7 +82,7 @@ describe('the write-up’s figures', () => {
   });
 
   it('brings a far section’s figures up to date when the reader comes near, not before', async () => {
-    await page.evaluate(() => window.scrollTo(0, 0));
+    await scrollToTopUntilSkipped(page, 'smoother');
     const plot = page.locator('#plot-acceleration');
     const owed = () => page.evaluate(() => document.getElementById('smoother').hasAttribute('data-figures-owed')); // prettier-ignore
     const levels = await page.evaluate(() => window.app.levels);
@@ -86,6 +104,24 @@ describe('the write-up’s figures', () => {
     await poll(() => updated(page)).toBeGreaterThan(again);
     await poll(() => plot.getAttribute('data-levels')).toBe(String(levels));
     await page.evaluate(() => window.scrollTo(0, 0));
+  });
+
+  it('brings far figures up to date anyway after five quiet seconds, without the reader coming near', async () => {
+    await scrollToTopUntilSkipped(page, 'smoother');
+    const plot = page.locator('#plot-acceleration');
+    const levels = await page.evaluate(() => window.app.levels);
+    const next = levels === 3 ? 4 : 3;
+    const before = await updated(page);
+    const changed = Date.now();
+    await page.evaluate((n) => window.app.setLevels(n), next);
+    await poll(() => updated(page)).toBeGreaterThan(before);
+    expect(await plot.getAttribute('data-levels')).not.toBe(String(next));
+    await poll(() => plot.getAttribute('data-levels')).toBe(String(next));
+    // Not before the quiet time (5 s after the last figure pass owed it, the slow one's).
+    expect(Date.now() - changed).toBeGreaterThan(5000);
+    await poll(() => page.evaluate(() => document.querySelector('[data-figures-owed]'))).toBe(null);
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    await page.evaluate((n) => window.app.setLevels(n), levels);
   });
 
   it('fills in the figures on random near-π keyframes once the reader comes near', async () => {

@@ -22,6 +22,7 @@ import { h } from '../dom.js';
 import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
 import { watchShownSections } from './shownSections.js';
+import { idle } from '../lazy.js';
 import { createLiveFigures } from './liveFigures.js';
 import { createPresentToggle } from './present.js';
 
@@ -42,6 +43,8 @@ const PAUSE_DELAY = 150;
  * task of the write-up holds the main thread for long (the bench: bench/longTasks.js).
  */
 const SLICE = 12;
+/** Milliseconds without a change after which far figures catch up anyway (catchUpLater). */
+const CATCH_UP = 5000;
 
 /**
  * About how many elements of a section go into the page between two frames: NEAR for a
@@ -385,6 +388,26 @@ export async function initPage(
     const methods = owed.get(figure) ?? new Set();
     owed.set(figure, methods.add(method));
     figure.element.closest('.writeup-section')?.setAttribute('data-figures-owed', '');
+    catchUpLater();
+  }
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let catchUpTimer;
+  /**
+   * After CATCH_UP ms without a change, the figures still owed are brought up to date anyway,
+   * one when the browser is idle, so that a far figure's text is true for a reader who does
+   * not scroll to it (a screen reader, find-in-page); loading and drags do not pay for it.
+   */
+  function catchUpLater() {
+    clearTimeout(catchUpTimer);
+    catchUpTimer = setTimeout(() => idle(catchUpOne), CATCH_UP);
+  }
+  function catchUpOne() {
+    const [figure] = owed.keys();
+    if (!figure) return;
+    payFigures([figure], { now: true }).then(() => {
+      figure.setTime?.((app.frameIndex ?? 0) / 2 ** app.levels);
+      if (owed.size) idle(catchUpOne);
+    });
   }
   /**
    * Brings the figures of `section` (of every section: null) up to date and gives them the
@@ -394,7 +417,19 @@ export async function initPage(
    * @param {{ now?: boolean }} [options]
    */
   async function payOwed(section, { now = false } = {}) {
-    const due = [...owed.keys()].filter((f) => !section || section.contains(f.element));
+    const inSection = (/** @type {import('./liveFigures.js').Figure} */ f) =>
+      !section || section.contains(f.element);
+    await payFigures([...owed.keys()].filter(inSection), { now });
+    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
+    for (const figure of figures.values()) if (inSection(figure)) figure.setTime?.(t);
+  }
+  /**
+   * Runs what each of `due` owes, yielding as payOwed says; then the sections with no figure
+   * owed lose their `data-figures-owed`.
+   * @param {import('./liveFigures.js').Figure[]} due
+   * @param {{ now: boolean }} options
+   */
+  async function payFigures(due, { now }) {
     let slice = performance.now();
     for (const method of /** @type {const} */ (['update', 'updateSlow'])) {
       for (const figure of due) {
@@ -408,10 +443,6 @@ export async function initPage(
       }
     }
     for (const figure of due) if (owed.get(figure)?.size === 0) owed.delete(figure);
-    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
-    for (const figure of figures.values()) {
-      if (!section || section.contains(figure.element)) figure.setTime?.(t);
-    }
     for (const s of Array.from(article.querySelectorAll('[data-figures-owed]'))) {
       if (![...owed.keys()].some((f) => s.contains(f.element))) s.removeAttribute('data-figures-owed'); // prettier-ignore
     }
