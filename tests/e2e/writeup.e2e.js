@@ -19,20 +19,25 @@ const updated = (page) =>
   page.evaluate(() => Number(document.getElementById('writeup').dataset.updated ?? 0));
 
 /**
+ * Whether the browser renders the contents of section `id` (content-visibility: auto;
+ * checkVisibility says whether it skips them, the heading one of them).
+ */
+const rendered = (page, id) =>
+  page.evaluate(
+    (sel) =>
+      document
+        .getElementById(sel)
+        .firstElementChild.checkVisibility({ contentVisibilityAuto: true }),
+    id,
+  );
+
+/**
  * Scrolls to the top and waits until the browser skips section `id` and the page has heard so
  * (the event comes with a frame).
  */
 async function scrollToTopUntilSkipped(page, id) {
   await page.evaluate(() => window.scrollTo(0, 0));
-  await poll(() =>
-    page.evaluate(
-      (sel) =>
-        document
-          .getElementById(sel)
-          .firstElementChild.checkVisibility({ contentVisibilityAuto: true }),
-      id,
-    ),
-  ).toBe(false);
+  await poll(() => rendered(page, id)).toBe(false);
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 50))))); // prettier-ignore
 }
 
@@ -52,30 +57,21 @@ describe('the write-up’s figures', () => {
   afterAll(() => browser?.close());
 
   it('renders a far section only once the reader comes near it, and keeps its real height', async () => {
-    // content-visibility: auto; checkVisibility says whether the browser skips the contents
-    // of the section (the heading is one of them).
-    const rendered = (id) =>
-      page.evaluate(
-        (sel) =>
-          document
-            .getElementById(sel)
-            .firstElementChild.checkVisibility({ contentVisibilityAuto: true }),
-        id,
-      );
+    const renderedHere = (id) => rendered(page, id);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
-    expect(await rendered('smoother')).toBe(false);
-    expect(await rendered('direct-r')).toBe(false);
+    expect(await renderedHere('smoother')).toBe(false);
+    expect(await renderedHere('direct-r')).toBe(false);
     // Its text is in the page all along (find-in-page and screen readers reach it).
     expect(await page.locator('#smoother').textContent()).toMatch(/B-spline/);
     await page.locator('#smoother').scrollIntoViewIfNeeded();
-    await poll(() => rendered('smoother')).toBe(true);
+    await poll(() => renderedHere('smoother')).toBe(true);
     const height = await page.evaluate(
       () => document.getElementById('smoother').getBoundingClientRect().height,
     );
     expect(height).not.toBe(2000);
     expect(height).toBeGreaterThan(500);
     await page.evaluate(() => window.scrollTo(0, 0));
-    await poll(() => rendered('smoother')).toBe(false);
+    await poll(() => renderedHere('smoother')).toBe(false);
     expect(
       await page.evaluate(() => document.getElementById('smoother').getBoundingClientRect().height),
     ).toBe(height);
