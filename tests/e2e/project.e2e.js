@@ -10,9 +10,9 @@ import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { unzipSync } from 'fflate';
 import validator from 'gltf-validator';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { contextOptions, launchBrowser } from './browser.js';
-import { openSelfCheck, paste, runChecks } from './selfcheckHelpers.js';
+import { afterAll, describe, expect, it } from 'vitest';
+import { contextOptions } from './browser.js';
+import { paste, runChecks, useSelfCheckPage } from './selfcheckHelpers.js';
 import { CORRECT } from '../selfcheck/students.js';
 import { STUDENT_PROJECT_FILES } from '../project/files.js';
 
@@ -95,22 +95,12 @@ function worstDifference(site, frames) {
 }
 
 describe('the project downloads', { timeout: 400_000 }, () => {
-  let browser;
-  let opened;
+  const shared = useSelfCheckPage();
   const folders = [];
-  beforeAll(async () => {
-    browser = await launchBrowser();
-    opened = await openSelfCheck(browser);
-  });
-  afterAll(async () => {
-    expect(opened?.consoleErrors).toEqual([]);
-    expect(opened?.externalRequests).toEqual([]);
-    await browser?.close();
-    await Promise.all(folders.map((dir) => rm(dir, { recursive: true, force: true })));
-  });
+  afterAll(() => Promise.all(folders.map((dir) => rm(dir, { recursive: true, force: true }))));
 
   it('keeps the discussion in this browser, as the code is kept', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await page.getByLabel('What went wrong, in your words').fill(DISCUSSION);
     expect(
       await page.evaluate(() => localStorage.getItem('pose-interpolation:self-check-discussion')),
@@ -121,7 +111,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   });
 
   it('zips a site that draws the student’s own path, offline, from file://', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await page.evaluate(() => window.app.setScheme('four-point'));
     await paste(page, CORRECT);
     expect(await runChecks(page)).toBe('All 8 checks pass.');
@@ -153,7 +143,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     expect(html).toMatch(/<time datetime="\d{4}-\d\d-\d\dT/);
     expect(html).toContain('<img src="images/linear.png"');
 
-    const site = await openSite(browser, join(dir, 'interpolation/index.html'));
+    const site = await openSite(shared.browser, join(dir, 'interpolation/index.html'));
     const sitePath = await site.page.evaluate(() => ({ mode: window.pathMode, ...window.path }));
     expect(sitePath.mode).toBe('four-point');
     expect(sitePath.positions.length).toBe(studentPath.positions.length);
@@ -176,7 +166,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   });
 
   it('zips a starter that runs before any function is written', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     const zip = await downloadFile(page, 'Download the starter project');
     expect(zip.name).toBe('interpolation-starter.zip');
     console.log(`interpolation-starter.zip: ${zip.bytes.length} bytes`);
@@ -186,7 +176,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     const student = await readFile(join(dir, 'interpolation-starter/student.js'), 'utf8');
     expect(student).toMatch(/function phiToR\(phi\) \{\n {2}const R = \[/);
 
-    const site = await openSite(browser, join(dir, 'interpolation-starter/index.html'));
+    const site = await openSite(shared.browser, join(dir, 'interpolation-starter/index.html'));
     const keyframes = await page.evaluate(() => window.app.keyframes.length);
     const levels = await page.evaluate(() => window.app.levels);
     const path = await site.page.evaluate(() => window.path);
@@ -202,7 +192,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     await site.context.close();
   });
   it('exports the motion as TUM and imports it back, every 16th row, to 1e-12', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await page.evaluate(() => window.app.setLevels(4));
     const before = await page.evaluate(() => window.app.keyframes);
     const tum = await downloadFile(page, 'Export trajectory (TUM)');
@@ -228,7 +218,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   });
 
   it('refuses a trajectory with a bad row, naming the line, and changes nothing', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     const before = await page.evaluate(() => window.app.keyframes);
     const text = '# t tx ty tz qx qy qz qw\n0 0 0 0 0 0 0 1\n\n1 1 0 0 0 0 NaN 1\n';
     await page.setInputFiles('#import-file', { name: 'bad.txt', mimeType: 'text/plain', buffer: Buffer.from(text) }); // prettier-ignore
@@ -240,7 +230,7 @@ describe('the project downloads', { timeout: 400_000 }, () => {
   });
 
   it('exports a .glb that the glTF Validator passes, with every dense frame', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     const frames = await page.evaluate(() => window.app.frames.positions.length);
     const glb = await downloadFile(page, 'Export motion (glTF .glb)');
     expect(glb.name).toMatch(/^pose-motion-.*\.glb$/);

@@ -1,7 +1,7 @@
 // Helpers of the self-check's browser tests: opening the page at its self-check, typing a
 // student's code and running the checks.
-import { inject } from 'vitest';
-import { openPage } from './browser.js';
+import { afterAll, beforeAll, expect, inject } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
 
 /** Opens the page in a new context of `browser` and waits for the sketch and the panel. */
 export async function openSelfCheck(browser) {
@@ -9,6 +9,26 @@ export async function openSelfCheck(browser) {
   await opened.page.waitForFunction(() => window.app?.canvas);
   await opened.page.getByRole('button', { name: 'Run checks' }).waitFor();
   return opened;
+}
+
+/**
+ * One page at its self-check for the tests of a describe block: opened before the first
+ * (beforeAll), and afterwards checked for console errors and requests off its origin, then
+ * closed (afterAll). Returns { browser, opened }, filled before the first test.
+ */
+export function useSelfCheckPage() {
+  /** @type {{ browser: any, opened: any }} */
+  const shared = { browser: null, opened: null };
+  beforeAll(async () => {
+    shared.browser = await launchBrowser();
+    shared.opened = await openSelfCheck(shared.browser);
+  });
+  afterAll(async () => {
+    expect(shared.opened?.consoleErrors).toEqual([]);
+    expect(shared.opened?.externalRequests).toEqual([]);
+    await shared.browser?.close();
+  });
+  return shared;
 }
 
 /** Puts `code` in the self-check's code box, as a student pasting it. */

@@ -1,10 +1,9 @@
 // The student's subdivide functions in the self-check panel, in Chromium, used as a student
 // would: paste code into the labelled text area, press the buttons, read the rows and the
 // hints, follow a hint's link from the keyboard, animate and pick the path to draw.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchBrowser } from './browser.js';
+import { describe, expect, it } from 'vitest';
 import { CORRECT } from '../selfcheck/students.js';
-import { openSelfCheck, paste, runChecks } from './selfcheckHelpers.js';
+import { paste, runChecks, useSelfCheckPage } from './selfcheckHelpers.js';
 import { ALL_CORRECT, SUBDIVIDE_DIRECT_AS_PHI, SUBDIVIDE_TYPO } from '../selfcheck/subdivideStudents.js'; // prettier-ignore
 import { axeOn } from './axe.js';
 
@@ -56,20 +55,10 @@ const overlay = (page) =>
 
 // Each page load costs seconds of software WebGL on a busy machine: the tests share one page.
 describe('the student’s subdivide in the self-check panel', { timeout: 180_000 }, () => {
-  let browser;
-  let opened;
-  beforeAll(async () => {
-    browser = await launchBrowser();
-    opened = await openSelfCheck(browser);
-  });
-  afterAll(async () => {
-    expect(opened?.consoleErrors).toEqual([]);
-    expect(opened?.externalRequests).toEqual([]);
-    await browser?.close();
-  });
+  const shared = useSelfCheckPage();
 
   it('says “not written yet” for each subdivide function the code does not define', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await paste(page, CORRECT);
     await runSubdivideChecks(page);
     expect(await page.locator('#self-check [role="status"]').first().textContent()).toBe(
@@ -88,7 +77,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   });
 
   it('passes every check of correct subdivide functions, and says direct R’s frames are not rotations', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await paste(page, ALL_CORRECT);
     await runSubdivideChecks(page);
     expect(await page.locator('.self-check-subdivide-summary').textContent()).toBe(
@@ -120,7 +109,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   });
 
   it('fails the end rule of x(n+1) read as 0 with the typo hint, whose link works from the keyboard', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await paste(page, CORRECT + SUBDIVIDE_TYPO);
     await runSubdivideChecks(page);
     const rows = await readRows(page);
@@ -144,7 +133,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   });
 
   it('fails only “Averages R” for a subdivideDirect that averages φ', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await paste(page, CORRECT + SUBDIVIDE_DIRECT_AS_PHI);
     await runSubdivideChecks(page);
     const rows = await readRows(page);
@@ -157,7 +146,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   });
 
   it('animates with the student’s own subdivide functions, beside the page’s path', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await page.evaluate(() => {
       window.app.setScheme('four-point');
       window.app.setLevels(3);
@@ -196,7 +185,7 @@ describe('the student’s subdivide in the self-check panel', { timeout: 180_000
   });
 
   it('shows how far a wrong end rule takes the path, and where', async () => {
-    const { page } = opened;
+    const { page } = shared.opened;
     await page.evaluate(() => window.app.setScheme('four-point'));
     await paste(page, CORRECT + SUBDIVIDE_TYPO);
     await page.getByRole('button', { name: 'Animate with my functions' }).click();

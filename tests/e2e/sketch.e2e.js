@@ -82,6 +82,39 @@ describe('the interactive sketch', () => {
     expect(opened.externalRequests).toEqual([]);
   });
 
+  it('moves the time slider with playback: exact when paused, less than a pixel behind while playing', async () => {
+    const slider = () =>
+      page.evaluate(() => {
+        const input = document.querySelector('#controls .playback input[type=range]');
+        return {
+          value: Number(input.value),
+          max: Number(input.max),
+          at: window.app.time * Number(input.max),
+          width: input.getBoundingClientRect().width,
+        };
+      });
+    await page.evaluate(() => {
+      window.app.pause();
+      window.app.setTime(0.37);
+    });
+    await expect.poll(async () => (await slider()).value).toBe(370);
+    await page.evaluate(() => window.app.play());
+    const seen = new Set();
+    for (let k = 0; k < 12; k++) {
+      await nextFrames(page, 3);
+      const { value, max, at, width } = await slider();
+      seen.add(value);
+      // The thumb is where the time puts it, to less than a pixel (max / width steps).
+      expect(Math.abs(value - at)).toBeLessThan(max / width + 1);
+    }
+    expect(seen.size).toBeGreaterThan(1);
+    await page.evaluate(() => {
+      window.app.pause();
+      window.app.setTime(0);
+    });
+    await expect.poll(async () => (await slider()).value).toBe(0);
+  });
+
   it('takes its colours from the palette: the CSS properties in both schemes, the legend', async () => {
     /** The page's custom property of each role, in the scheme the page shows now. */
     const properties = (roles) =>

@@ -47,9 +47,9 @@ const SLICE = 12;
 const CATCH_UP = 5000;
 
 /**
- * About how many elements of a section go into the page between two frames: NEAR for a
+ * About how many elements of a section go into the page between two frames: `near` for a
  * section near the viewport, which the browser lays out as it goes in (the typeset math most
- * of it, ~0.1 ms an element on a phone-class CPU: bench/longTasks.js), FAR for one it skips
+ * of it, ~0.1 ms an element on a phone-class CPU: bench/longTasks.js), `far` for one it skips
  * (`content-visibility: auto`), which costs only its insertion. A section is up to 4,400
  * elements.
  */
@@ -367,6 +367,13 @@ export async function initPage(
   };
 
   /**
+   * The playback time in keyframe intervals, as the figures' setTime takes it. (A declaration:
+   * payOwed, which calls it, runs from the first section on, before this line.)
+   */
+  function playbackTime() {
+    return (app.frameIndex ?? 0) / 2 ** app.levels;
+  }
+  /**
    * Runs `method` of `figure`; it is then no longer owed.
    * @param {import('./liveFigures.js').Figure} figure
    * @param {'update' | 'updateSlow'} method
@@ -405,7 +412,7 @@ export async function initPage(
     const [figure] = owed.keys();
     if (!figure) return;
     payFigures([figure], { now: true }).then(() => {
-      figure.setTime?.((app.frameIndex ?? 0) / 2 ** app.levels);
+      figure.setTime?.(playbackTime());
       if (owed.size) idle(catchUpOne);
     });
   }
@@ -420,7 +427,7 @@ export async function initPage(
     const inSection = (/** @type {import('./liveFigures.js').Figure} */ f) =>
       !section || section.contains(f.element);
     await payFigures([...owed.keys()].filter(inSection), { now });
-    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
+    const t = playbackTime();
     for (const figure of figures.values()) if (inSection(figure)) figure.setTime?.(t);
   }
   /**
@@ -467,7 +474,7 @@ export async function initPage(
   /** Playback time, in keyframe intervals, to every figure that follows it. */
   const showTime = () => {
     timeDue = false;
-    const t = (app.frameIndex ?? 0) / 2 ** app.levels;
+    const t = playbackTime();
     for (const figure of figures.values()) {
       // A figure in a skipped section is given the time when its section is shown (payOwed).
       if (figure.setTime && shown.isShown(figure.element)) figure.setTime(t);

@@ -107,12 +107,11 @@ export function createAccelerationPlot(app) {
     }
   };
   const plotsChunk = whenNeeded(element, Promise.resolve()).then(() => import('./plots.js'));
-  /** @type {() => void} */
+  /** @type {(value?: unknown) => void} */
   let firstUpdate = () => {};
-  const updated = new Promise((resolve) => (firstUpdate = () => resolve(undefined)));
-  const plotsReady = Promise.all([plotsChunk, updated])
-    .then(([plots]) => plots)
-    .then(async (/** @type {any} */ plots) => {
+  const updated = new Promise((resolve) => (firstUpdate = resolve));
+  const plotsReady = Promise.all([plotsChunk, updated]).then(
+    async (/** @type {[any, unknown]} */ [plots]) => {
       /** @type {(host: HTMLElement, options: any) => { plot: any, cursor: HTMLElement }} */
       const makePlot = plots.makePlot;
       // A task for each plot (bench/longTasks.js).
@@ -122,7 +121,8 @@ export function createAccelerationPlot(app) {
       turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
       new ResizeObserver(resize).observe(element);
       if (label) draw();
-    });
+    },
+  );
   const draw = () => {
     const levels = chosen ?? app.levels;
     slider.value = String(levels);
