@@ -19,7 +19,7 @@ import {
   pointerHint,
 } from './ui/controls/index.js';
 import { loadPart } from './ui/lazy.js';
-import { afterNextFrame, nextTask } from './ui/tasks.js';
+import { afterNextFrame, nextTask } from './tasks.js';
 import { browserStorage } from './state/storage.js';
 import {
   createSavedWorkBanners,

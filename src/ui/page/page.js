@@ -2,7 +2,7 @@
 // write-up (sections 1–7, writeup/*.md typeset by the build: build/writeup.js) with its live
 // figures. One entry point, initPage(app), called from src/main.js once `app` exists. The
 // figures follow the store's events (src/ui/page/liveFigures.js has their one contract).
-import { afterNextFrame, nextTask } from '../tasks.js';
+import { afterNextFrame, nextTask } from '../../tasks.js';
 import 'katex/dist/katex.min.css';
 import '../../styles/page.css';
 // The live figures' own formulas (the step-through's matrices, table headers) are typeset in

@@ -8,7 +8,7 @@ import { angularAcceleration } from '../../../math/smoothness.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { cssColor, fmt, h } from '../../dom.js';
 import { whenNeeded } from '../../lazy.js';
-import { nextTask } from '../../tasks.js';
+import { nextTask } from '../../../tasks.js';
 const theme = () => ({
   fg: cssColor('--fg'),
   grid: cssColor('--grid'),

@@ -4,7 +4,7 @@
 // then shown with the latest data and time. plots.js is imported only dynamically (here and by
 // accelerationPlot.js), so uPlot stays out of the write-up's chunk.
 import { loadPart } from '../../lazy.js';
-import { nextTask } from '../../tasks.js';
+import { nextTask } from '../../../tasks.js';
 
 /** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */
 export function createPlots() {

@@ -6,7 +6,7 @@ import { RAD2DEG } from '../../../math/angles.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { cssColor, h } from '../../dom.js';
-import { nextTask } from '../../tasks.js';
+import { nextTask } from '../../../tasks.js';
 
 /** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
 export const DET_FLOOR = 1e-17;

@@ -1,4 +1,5 @@
-/** Yielding the main thread between pieces of work (the start-up, the write-up's sections). */
+// Yielding the main thread between pieces of work (the sketch's start, the start-up, the
+// write-up's sections).
 
 /**
  * Resolves in a new task, so that the browser can paint and handle input in between.
