@@ -56,7 +56,7 @@ void main() {
 }`;
 
 /**
- * Creates the layer on a WebGL2 context. Returns { draw(batch, viewProj, density) }:
+ * Creates the layer on a WebGL2 context. Returns { ready(), draw(batch, viewProj, density) }:
  * uploads the batch when its version changed since the last draw, then draws it.
  * @param {WebGL2RenderingContext | WebGLRenderingContext} context p5's drawingContext
  */
@@ -68,12 +68,12 @@ export function createLineLayer(context) {
     throw new Error('the line layer needs a WebGL2 context');
   }
   const gl = context;
-  const program = createProgram(gl, VERTEX, FRAGMENT, 'line');
+  const { program, ready } = createProgram(gl, VERTEX, FRAGMENT, 'line');
   /** @param {string} name */
   const loc = (name) => gl.getAttribLocation(program, name);
-  const uViewProj = gl.getUniformLocation(program, 'uViewProj');
-  const uViewport = gl.getUniformLocation(program, 'uViewport');
-  const uDensity = gl.getUniformLocation(program, 'uDensity');
+  // Looked up at the first draw, once the program is linked (glProgram.js).
+  /** @type {{ viewProj: WebGLUniformLocation | null, viewport: WebGLUniformLocation | null, density: WebGLUniformLocation | null } | null} */
+  let uniforms = null;
   const corners = new Float32Array([0, -1, 1, -1, 1, 1, 0, -1, 1, 1, 0, 1]);
   const cornerBuffer = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, cornerBuffer);
@@ -118,6 +118,8 @@ export function createLineLayer(context) {
   }
 
   return {
+    /** Whether the layer can draw (false while its program compiles; see glProgram.js). */
+    ready,
     /**
      * Draws `batch` with the camera's projection · view matrix (column-major).
      * @param {LineBatch} batch
@@ -126,6 +128,11 @@ export function createLineLayer(context) {
      */
     draw(batch, viewProj, density = 1) {
       if (batch.count === 0) return;
+      uniforms ??= {
+        viewProj: gl.getUniformLocation(program, 'uViewProj'),
+        viewport: gl.getUniformLocation(program, 'uViewport'),
+        density: gl.getUniformLocation(program, 'uDensity'),
+      };
       const slot = slotFor(batch);
       const blending = gl.isEnabled(gl.BLEND);
       const previousProgram = gl.getParameter(gl.CURRENT_PROGRAM);
@@ -156,9 +163,9 @@ export function createLineLayer(context) {
         batch.dirty = null;
       }
       viewProj32.set(viewProj);
-      gl.uniformMatrix4fv(uViewProj, false, viewProj32);
-      gl.uniform2f(uViewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.uniform1f(uDensity, density);
+      gl.uniformMatrix4fv(uniforms.viewProj, false, viewProj32);
+      gl.uniform2f(uniforms.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.uniform1f(uniforms.density, density);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, batch.count);

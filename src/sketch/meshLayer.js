@@ -1,7 +1,7 @@
 // The solid models (keyframes, the moving object, overlay objects) in one instanced WebGL2
 // draw call: p5's push / applyMatrix / model / pop cost about 60 µs of JavaScript per model,
-// which at 20 keyframes took most of a frame's budget. The mesh is the plane of poseModel.js,
-// built once by p5's buildGeometry and read back; each instance carries its 3×3 matrix (which
+// which at 20 keyframes took most of a frame's budget. The mesh is the plane of poseModel.js
+// (buildPoseMesh), uploaded once; each instance carries its 3×3 matrix (which
 // need not be a rotation: direct-R frames show their shear), its position and body colour.
 // Lighting follows p5's lighting shader for the lights of sketch.js (an ambient light and two
 // directional lights): colour = base · (ambient + DIFFUSE_FACTOR · Σ max(0, −L·N) · C),
@@ -86,59 +86,75 @@ export function writeInstance(out, k, R, ro, position, po, scale, body) {
 
 /**
  * Creates the layer on WebGL2 context `gl` for `mesh` (poseModel.js's buildPoseMesh). Returns
- * { draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],
+ * { ready(), draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],
  * directions: [[x, y, z] × 2], colors: [[r, g, b] × 2] } in 0..1.
  * @param {WebGL2RenderingContext} gl
  * @param {Mesh} mesh
  */
 export function createMeshLayer(gl, mesh) {
-  const program = createProgram(gl, VERTEX, FRAGMENT, 'mesh');
-  /** @param {string} name */
-  const loc = (name) => gl.getAttribLocation(program, name);
-  /** @param {string} name */
-  const uniform = (name) => gl.getUniformLocation(program, name);
-  const uViewProj = uniform('uViewProj');
-  const uAmbient = uniform('uAmbient');
-  const uLightDir = uniform('uLightDir');
-  const uLightColor = uniform('uLightColor');
-
-  const vao = gl.createVertexArray();
-  gl.bindVertexArray(vao);
+  const { program, ready } = createProgram(gl, VERTEX, FRAGMENT, 'mesh');
   const vertexBuffer = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, vertexBuffer);
   gl.bufferData(gl.ARRAY_BUFFER, mesh.vertices, gl.STATIC_DRAW);
-  /** @param {string} name @param {number} size @param {number} offset */
-  const perVertex = (name, size, offset) => {
-    gl.enableVertexAttribArray(loc(name));
-    gl.vertexAttribPointer(loc(name), size, gl.FLOAT, false, VERTEX_FLOATS * 4, offset * 4);
-  };
-  perVertex('aPosition', 3, 0);
-  perVertex('aNormal', 3, 3);
-  perVertex('aColor', 3, 6);
-  perVertex('aTint', 1, 9);
   const instanceBuffer = gl.createBuffer();
-  gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
-  /** @param {string} name @param {number} offset */
-  const perInstance = (name, offset) => {
-    gl.enableVertexAttribArray(loc(name));
-    gl.vertexAttribPointer(loc(name), 3, gl.FLOAT, false, INSTANCE_FLOATS * 4, offset * 4);
-    gl.vertexAttribDivisor(loc(name), 1);
-  };
-  perInstance('aCol0', 0);
-  perInstance('aCol1', 3);
-  perInstance('aCol2', 6);
-  perInstance('aOffset', 9);
-  perInstance('aBody', 12);
   const indexBuffer = gl.createBuffer();
-  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
-  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
-  gl.bindVertexArray(null);
+  gl.bindBuffer(gl.ARRAY_BUFFER, null);
+
+  /**
+   * The vertex array and uniform locations, made at the first draw: asking for a location
+   * waits for the program's link (glProgram.js).
+   */
+  function bind() {
+    /** @param {string} name */
+    const loc = (name) => gl.getAttribLocation(program, name);
+    /** @param {string} name */
+    const uniform = (name) => gl.getUniformLocation(program, name);
+    const vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, vertexBuffer);
+    /** @param {string} name @param {number} size @param {number} offset */
+    const perVertex = (name, size, offset) => {
+      gl.enableVertexAttribArray(loc(name));
+      gl.vertexAttribPointer(loc(name), size, gl.FLOAT, false, VERTEX_FLOATS * 4, offset * 4);
+    };
+    perVertex('aPosition', 3, 0);
+    perVertex('aNormal', 3, 3);
+    perVertex('aColor', 3, 6);
+    perVertex('aTint', 1, 9);
+    gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
+    /** @param {string} name @param {number} offset */
+    const perInstance = (name, offset) => {
+      gl.enableVertexAttribArray(loc(name));
+      gl.vertexAttribPointer(loc(name), 3, gl.FLOAT, false, INSTANCE_FLOATS * 4, offset * 4);
+      gl.vertexAttribDivisor(loc(name), 1);
+    };
+    perInstance('aCol0', 0);
+    perInstance('aCol1', 3);
+    perInstance('aCol2', 6);
+    perInstance('aOffset', 9);
+    perInstance('aBody', 12);
+    // The element buffer belongs to the vertex array: bound while it is.
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indexBuffer);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, mesh.indices, gl.STATIC_DRAW);
+    gl.bindVertexArray(null);
+    return {
+      vao,
+      viewProj: uniform('uViewProj'),
+      ambient: uniform('uAmbient'),
+      lightDir: uniform('uLightDir'),
+      lightColor: uniform('uLightColor'),
+    };
+  }
+  /** @type {ReturnType<typeof bind> | null} */
+  let bound = null;
   const indexType = mesh.indices instanceof Uint32Array ? gl.UNSIGNED_INT : gl.UNSIGNED_SHORT;
   let capacity = 0;
   const viewProj32 = new Float32Array(16);
   const lightData = { dir: new Float32Array(6), color: new Float32Array(6) };
 
   return {
+    /** Whether the layer can draw (false while its program compiles; see glProgram.js). */
+    ready,
     /**
      * Draws the first `count` instances of `instances` (see writeInstance).
      * @param {Float32Array} instances
@@ -148,6 +164,8 @@ export function createMeshLayer(gl, mesh) {
      */
     draw(instances, count, viewProj, lights) {
       if (count === 0) return;
+      bound ??= bind();
+      const { vao } = bound;
       const previousProgram = gl.getParameter(gl.CURRENT_PROGRAM);
       const depth = gl.isEnabled(gl.DEPTH_TEST);
       const blending = gl.isEnabled(gl.BLEND);
@@ -161,15 +179,15 @@ export function createMeshLayer(gl, mesh) {
       }
       gl.bufferSubData(gl.ARRAY_BUFFER, 0, instances, 0, count * INSTANCE_FLOATS);
       viewProj32.set(viewProj);
-      gl.uniformMatrix4fv(uViewProj, false, viewProj32);
-      gl.uniform3fv(uAmbient, lights.ambient);
+      gl.uniformMatrix4fv(bound.viewProj, false, viewProj32);
+      gl.uniform3fv(bound.ambient, lights.ambient);
       lights.directions.forEach((d, j) => {
         const length = Math.hypot(d[0], d[1], d[2]);
         for (let k = 0; k < 3; k++) lightData.dir[j * 3 + k] = d[k] / length;
         lightData.color.set(lights.colors[j], j * 3);
       });
-      gl.uniform3fv(uLightDir, lightData.dir);
-      gl.uniform3fv(uLightColor, lightData.color);
+      gl.uniform3fv(bound.lightDir, lightData.dir);
+      gl.uniform3fv(bound.lightColor, lightData.color);
       gl.enable(gl.DEPTH_TEST);
       gl.disable(gl.BLEND);
       gl.disable(gl.CULL_FACE);

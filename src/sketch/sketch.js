@@ -6,6 +6,7 @@
 import p5 from './p5.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
 import { SKETCH } from '../styles/palette.js';
+import { nextTask } from '../tasks.js';
 import { attachCanvasInput } from './canvasInput.js';
 import { canvasSizeFor } from './canvasSize.js';
 import { createKeyframeDrag } from './keyframeDrag.js';
@@ -106,10 +107,14 @@ const HEIGHT_CHANGE_IGNORED = 120;
  *   onTouchMode?: (mode: DragMode | null) => void }} [options]
  * @returns {Promise<SketchView>}
  */
-export function createSketch(store, container, { say, onTouchMode } = {}) {
+export async function createSketch(store, container, { say, onTouchMode } = {}) {
+  // The start goes in tasks of their own, none long on a slow phone (bench/longTasks.js): the
+  // WebGL context; p5's instance; its canvas; the layers and input; the object's mesh. The
+  // first picture waits for the layers' programs (glProgram.js).
+  const { canvas, gl } = antialiasedCanvas();
+  await nextTask();
   return new Promise((resolve, reject) => {
     new p5((p) => {
-      const { canvas, gl } = antialiasedCanvas();
       /** @type {import('./sceneCamera.js').SceneCamera} */
       let camera;
       /** @type {import('./keyframeDrag.js').KeyframeDrag} */
@@ -126,6 +131,8 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
       let labels;
       /** @type {ReturnType<typeof createKeyframeMisses>} */
       let misses;
+      /** Set when a layer's program failed: the sketch then draws nothing. */
+      let broken = false;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       /** @type {DragMode} */
@@ -166,14 +173,16 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         updateTimes.add(computeMs + fillMs);
       }
 
-      p.setup = () => {
+      p.setup = async () => {
         try {
-          const size = canvasSize();
           if (!gl) throw new Error('the sketch needs a WebGL2 context');
+          await nextTask();
+          const size = canvasSize();
           p.createCanvas(size.width, size.height, p.WEBGL, canvas);
           // (p5 sizes its buffers again at every call: only when its default differs.)
           const density = Math.min(2, window.devicePixelRatio || 1);
           if (p.pixelDensity() !== density) p.pixelDensity(density);
+          await nextTask();
           camera = createSceneCamera(p);
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
           lines = createLineLayer(gl);
@@ -248,6 +257,23 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         );
       }
 
+      let ready = false;
+      /**
+       * Whether the mesh exists and both layers' programs are linked (the first picture waits
+       * for them, glProgram.js). A program that failed is reported once; nothing is drawn.
+       */
+      function layersReady() {
+        if (ready || broken || !meshes) return ready;
+        try {
+          ready = lines.ready() && meshes.ready();
+        } catch (err) {
+          broken = true;
+          console.error(err);
+          say?.(`The sketch cannot draw: ${err instanceof Error ? err.message : err}`, 'error');
+        }
+        return ready;
+      }
+
       /**
        * The sketch's own animation loop (p5's is off): it advances playback and has p5 draw
        * only when the picture changed. p5 clears its depth buffer before every draw(), so even
@@ -263,11 +289,12 @@ export function createSketch(store, container, { say, onTouchMode } = {}) {
         lastTick = now;
         store.advance(dt);
         camera.update();
-        if (pictureKey(store.view) !== drawnKey) p.redraw();
+        // (Until the layers can draw, p5 is not asked to: each redraw shows the canvas again.)
+        if (layersReady() && pictureKey(store.view) !== drawnKey) p.redraw();
       }
 
       p.draw = () => {
-        if (!meshes || !gl) return;
+        if (!layersReady() || !meshes || !gl) return;
         const view = store.view;
         camera.update();
         const key = pictureKey(view);
