@@ -31,6 +31,16 @@ const rendered = (page, id) =>
     id,
   );
 
+/** The form fields of section `id` in the page, and the stand-ins of those kept out of it. */
+const fields = (page, id) =>
+  page.evaluate((sel) => {
+    const section = document.getElementById(sel);
+    return {
+      fields: section.querySelectorAll('input, select, textarea').length,
+      standIns: section.querySelectorAll('.field-stand-in').length,
+    };
+  }, id);
+
 /**
  * Scrolls to the top and waits until the browser skips section `id` and the page has heard so
  * (the event comes with a frame).
@@ -56,6 +66,19 @@ describe('the write-up’s figures', () => {
   }, 180_000);
   afterAll(() => browser?.close());
 
+  it('keeps a far section’s form fields out of the page, behind stand-ins', async () => {
+    // (First: five quiet seconds after the first refresh, the catch-up puts them back.)
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    expect(await rendered(page, 'strange-movements')).toBe(false);
+    // A field that goes into the page has Chromium lay out the skipped section it is in.
+    const far = await fields(page, 'strange-movements');
+    expect(far.fields).toBe(0);
+    expect(far.standIns).toBeGreaterThanOrEqual(4);
+    // The sections near the top at load went in with theirs.
+    expect(await fields(page, 'problem')).toEqual({ fields: expect.any(Number), standIns: 0 });
+    expect((await fields(page, 'problem')).fields).toBeGreaterThanOrEqual(5);
+  });
+
   it('renders a far section only once the reader comes near it, and keeps its real height', async () => {
     const renderedHere = (id) => rendered(page, id);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
@@ -63,8 +86,16 @@ describe('the write-up’s figures', () => {
     expect(await renderedHere('direct-r')).toBe(false);
     // Its text is in the page all along (find-in-page and screen readers reach it).
     expect(await page.locator('#smoother').textContent()).toMatch(/B-spline/);
+    const held = await fields(page, 'smoother');
+    expect(held.fields).toBe(0);
+    expect(held.standIns).toBeGreaterThan(0);
     await page.locator('#smoother').scrollIntoViewIfNeeded();
     await poll(() => renderedHere('smoother')).toBe(true);
+    // Its form fields are back, labelled and shown.
+    await poll(() => fields(page, 'smoother')).toEqual({ fields: held.standIns, standIns: 0 });
+    const slider = page.locator('#smoother input[type="range"]').first();
+    expect(await slider.evaluate((el) => el.labels.length)).toBeGreaterThan(0);
+    expect(await slider.isVisible()).toBe(true);
     const height = await page.evaluate(
       () => document.getElementById('smoother').getBoundingClientRect().height,
     );
@@ -116,6 +147,9 @@ describe('the write-up’s figures', () => {
     // Not before the quiet time (5 s after the last figure pass owed it, the slow one's).
     expect(Date.now() - changed).toBeGreaterThan(5000);
     await poll(() => page.evaluate(() => document.querySelector('[data-figures-owed]'))).toBe(null);
+    // The far sections' form fields are back too, one section an idle moment.
+    await poll(() => page.evaluate(() => document.querySelectorAll('.field-stand-in').length)).toBe(0); // prettier-ignore
+    expect((await fields(page, 'strange-movements')).fields).toBeGreaterThanOrEqual(4);
     expect(await page.evaluate(() => window.scrollY)).toBe(0);
     await page.evaluate((n) => window.app.setLevels(n), levels);
   });

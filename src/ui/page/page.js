@@ -85,13 +85,65 @@ function* insertions(parent, nodes, piece) {
 }
 
 /**
+ * The form fields (input, select, textarea) of the sections the browser skips, kept out of the
+ * page behind stand-ins until their section is shown. Fields that go into the page have
+ * Chromium look over the page's forms about 100 ms later (its autofill), and that look lays
+ * out the whole section a field is in, skipped or not: 25–35 ms a section unthrottled here,
+ * 100–140 ms at 4× CPU (bench/longTasks.js), for controls no one sees yet. They go back when
+ * their section nears the viewport, before a jump or printing, or at the catch-up.
+ */
+function createFieldHold() {
+  /** @type {Map<Element, [Element, Element][]>} section → [stand-in, field] */
+  const held = new Map();
+  return {
+    /**
+     * Puts a stand-in in place of each field of `nodes`, the contents of `section`.
+     * @param {Element} section
+     * @param {Node[]} nodes
+     */
+    hold(section, nodes) {
+      /** @type {[Element, Element][]} */
+      const pairs = [];
+      for (const node of nodes) {
+        if (!(node instanceof Element)) continue;
+        for (const field of Array.from(node.querySelectorAll('input, select, textarea'))) {
+          const standIn = document.createElement('span');
+          standIn.className = 'field-stand-in';
+          field.replaceWith(standIn);
+          pairs.push([standIn, field]);
+        }
+      }
+      if (pairs.length) held.set(section, pairs);
+    },
+    /**
+     * Puts back the fields of `section` (of every section: null).
+     * @param {Element | null} section
+     */
+    release(section) {
+      for (const [s, pairs] of held) {
+        if (section && s !== section) continue;
+        for (const [standIn, field] of pairs) standIn.replaceWith(field);
+        held.delete(s);
+      }
+    },
+    /** Puts back the fields of one section; returns false when none was held. */
+    releaseNext() {
+      const [section] = held.keys();
+      if (section) this.release(section);
+      return Boolean(section);
+    },
+  };
+}
+
+/**
  * Appends `section` to `article` in pieces (PIECE), a frame after each. Its id is in the page
- * from the first piece.
+ * from the first piece. A section the browser skips goes in with its fields held (`fields`).
  * @param {HTMLElement} article
  * @param {HTMLElement} section
  * @param {import('./shownSections.js').ShownSections} shown
+ * @param {ReturnType<typeof createFieldHold>} fields
  */
-async function appendSection(article, section, shown) {
+async function appendSection(article, section, shown, fields) {
   const children = Array.from(section.childNodes);
   section.replaceChildren();
   article.append(section);
@@ -100,7 +152,9 @@ async function appendSection(article, section, shown) {
   // and the frame after, when the browser has said what it found (shownSections.js).
   await afterNextFrame();
   await afterNextFrame();
-  const piece = shown.isShown(section) ? PIECE.near : PIECE.far;
+  const near = shown.isShown(section);
+  const piece = near ? PIECE.near : PIECE.far;
+  if (!near) fields.hold(section, children);
   let size = 0;
   for (const step of insertions(section, children, piece)) {
     if (size > 0 && size + step.size > piece) {
@@ -291,11 +345,20 @@ export async function initPage(
    * @type {Map<import('./liveFigures.js').Figure, Set<'update' | 'updateSlow'>>}
    */
   const owed = new Map();
-  const shown = watchShownSections(article, { onShown: (section) => payOwed(section) });
+  const fields = createFieldHold();
+  const shown = watchShownSections(article, {
+    onShown: (section) => {
+      fields.release(section);
+      payOwed(section);
+    },
+  });
   root.replaceChildren(toolbar, live, article);
   renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
   // Printing renders every section: the figures are brought up to date first.
-  window.addEventListener('beforeprint', () => payOwed(null, { now: true }));
+  window.addEventListener('beforeprint', () => {
+    fields.release(null);
+    payOwed(null, { now: true });
+  });
 
   // main.js starts the saved-work session before the write-up; started here only without it.
   if (!savedWork) {
@@ -319,7 +382,9 @@ export async function initPage(
     import.meta.hot.on('writeup:section', (/** @type {{ id: string, html: string }} */ s) => {
       const k = sections.findIndex((x) => x.id === s.id);
       if (k >= 0) sections[k] = { ...sections[k], ...s };
-      document.getElementById(s.id)?.replaceWith(sectionElement(s, factories, figures));
+      const old = document.getElementById(s.id);
+      if (old) fields.release(old);
+      old?.replaceWith(sectionElement(s, factories, figures));
     });
   }
   // One section a task, its figures made with it: no task of the write-up holds the main
@@ -330,7 +395,7 @@ export async function initPage(
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    await appendSection(article, sectionElement(section, factories, figures), shown);
+    await appendSection(article, sectionElement(section, factories, figures), shown, fields);
   }
   fillSlowFactsWhenNear(root, notes, status);
 
@@ -410,7 +475,11 @@ export async function initPage(
   }
   function catchUpOne() {
     const [figure] = owed.keys();
-    if (!figure) return;
+    if (!figure) {
+      if (fields.releaseNext()) idle(catchUpOne);
+      return;
+    }
+    fields.release(figure.element.closest('.writeup-section'));
     payFigures([figure], { now: true }).then(() => {
       figure.setTime?.(playbackTime());
       if (owed.size) idle(catchUpOne);
