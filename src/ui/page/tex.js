@@ -4,6 +4,10 @@
 // own, loaded when the first figure asks for a formula, so it is in neither the first bundle
 // nor the write-up's chunk; until it is in, each formula shows its TeX as text.
 import { useTypesetter } from '../dom.js';
+import { nextTask } from '../../tasks.js';
+
+/** Milliseconds of typesetting a task (load). */
+const SLICE = 12;
 
 /** @type {typeof import('katex').default | null} */
 let katex = null;
@@ -32,11 +36,24 @@ function render(el, tex, display) {
   }
 }
 
-/** Loads KaTeX once and typesets every formula that waited for it. */
+/**
+ * Loads KaTeX once and typesets every formula that waited for it, in tasks of at most about
+ * SLICE ms (the figures of a section ask for a few dozen at once: one task of them was over
+ * 100 ms at 4× CPU, bench/longTasks.js).
+ */
 function load() {
-  loading ??= import('katex').then((m) => {
+  loading ??= import('katex').then(async (m) => {
+    await nextTask();
     katex = m.default;
-    for (const [el, tex, display] of pending.splice(0)) render(el, tex, display);
+    let slice = performance.now();
+    while (pending.length) {
+      if (performance.now() - slice > SLICE) {
+        await nextTask();
+        slice = performance.now();
+      }
+      const [el, tex, display] = /** @type {[HTMLElement, string, boolean]} */ (pending.shift());
+      render(el, tex, display);
+    }
   });
   return loading;
 }
