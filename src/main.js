@@ -18,7 +18,7 @@ import {
   installShortcuts,
   pointerHint,
 } from './ui/controls/index.js';
-import { loadPart } from './ui/lazy.js';
+import { idle, loadPart } from './ui/lazy.js';
 import { afterNextFrame, nextTask } from './tasks.js';
 import { browserStorage } from './state/storage.js';
 import {
@@ -110,11 +110,6 @@ const input = followInput((next, previous) => {
 });
 say(pointerHint(input));
 
-// Offline after one visit: the service worker precaches the built page after the first frame
-// (there is none on the dev server; MODE, not PROD, which follows NODE_ENV and so is false in
-// the build the browser tests make).
-if (import.meta.env.MODE === 'production') view.firstFrame.then(() => startOffline());
-
 // The parts of the page around the sketch: one chunk each, built after the sketch's first
 // frame. The write-up comes at once after it, the self-check and the recorder when they near
 // the viewport or the browser is idle.
@@ -126,6 +121,12 @@ loadPart(
   { soon: true },
 ).then((page) => {
   if (!page) byId('app').before(status.element);
+  // Offline after one visit: the service worker precaches the built page once the write-up is
+  // in (or failed) and the browser is idle; started at the first frame, its thread took a
+  // core from the GPU process and the write-up (a two-core phone) for 100–200 ms of the load.
+  // None on the dev server (MODE, not PROD, which follows NODE_ENV and so is false in the
+  // build the browser tests make).
+  if (import.meta.env.MODE === 'production') idle(() => startOffline());
 });
 loadPart(
   byId('self-check'),
