@@ -84,6 +84,8 @@ export function writeInstance(out, k, R, ro, position, po, scale, body) {
   out[o + 14] = body[2];
 }
 
+/** @typedef {ReturnType<typeof createMeshLayer>} MeshLayer */
+
 /**
  * Creates the layer on WebGL2 context `gl` for `mesh` (poseModel.js's buildPoseMesh). Returns
  * { ready(), draw(instances, count, viewProj, lights) }; `lights` is { ambient: [r, g, b],

@@ -257,21 +257,84 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
         );
       }
 
-      let ready = false;
       /**
-       * Whether the mesh exists and both layers' programs are linked (the first picture waits
-       * for them, glProgram.js). A program that failed is reported once; nothing is drawn.
+       * Draws the line and mesh layers of the picture (after p5's background) into the bound
+       * framebuffer.
+       * @param {WebGL2RenderingContext} gl
+       * @param {import('./meshLayer.js').MeshLayer} mesh
+       */
+      function drawLayers(gl, mesh) {
+        const view = store.view;
+        const density = p.pixelDensity();
+        const { viewProj } = camera.matrices;
+        lines.draw(batches.grid, viewProj, density);
+        if (view.path) lines.draw(batches.path, viewProj, density);
+        if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
+        lines.draw(batches.overlays, viewProj, density);
+        const poses = writePoses(instances, store, {
+          hovered: drag.hovered,
+          showKeyframes: view.keyframes,
+          showObjects: view.object,
+        });
+        instances = poses.instances;
+        mesh.draw(instances, poses.count, viewProj, LIGHTS);
+        if (view.keyframes) misses.draw(lines, gl, viewProj, density);
+      }
+
+      /**
+       * Draws the picture once into a 1 × 1 framebuffer of the canvas's kind (its samples,
+       * colour and depth formats), a frame before the first picture. The GPU builds a
+       * program's pipeline for a kind of target at its first draw there (SwiftShader here,
+       * many phone drivers too); built meanwhile, it no longer holds up the first picture's
+       * commit, which waits for the GPU (160–190 ms of it at 4× CPU here, bench/longTasks.js).
+       * @param {WebGL2RenderingContext} gl
+       * @param {import('./meshLayer.js').MeshLayer} mesh
+       */
+      function warmUp(gl, mesh) {
+        const samples = gl.getParameter(gl.SAMPLES);
+        const framebuffer = gl.createFramebuffer();
+        const color = gl.createRenderbuffer();
+        const depth = gl.createRenderbuffer();
+        gl.bindRenderbuffer(gl.RENDERBUFFER, color);
+        gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.RGBA8, 1, 1);
+        gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+        gl.renderbufferStorageMultisample(gl.RENDERBUFFER, samples, gl.DEPTH24_STENCIL8, 1, 1);
+        gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, color);
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, depth); // prettier-ignore
+        const viewport = gl.getParameter(gl.VIEWPORT);
+        gl.viewport(0, 0, 1, 1);
+        refreshBatches();
+        drawLayers(gl, mesh);
+        gl.viewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        gl.deleteFramebuffer(framebuffer);
+        gl.deleteRenderbuffer(color);
+        gl.deleteRenderbuffer(depth);
+      }
+
+      /** 'compiling' → 'warming' (a frame) → 'ready' */
+      let layers = 'compiling';
+      /**
+       * Whether the mesh exists and both layers' programs are linked and warmed up (the first
+       * picture waits for them: glProgram.js, warmUp). A program that failed is reported
+       * once; nothing is drawn.
        */
       function layersReady() {
-        if (ready || broken || !meshes) return ready;
+        if (layers === 'ready' || broken || !meshes || !gl) return layers === 'ready';
         try {
-          ready = lines.ready() && meshes.ready();
+          if (layers === 'warming') layers = 'ready';
+          else if (lines.ready() && meshes.ready()) {
+            warmUp(gl, meshes);
+            layers = 'warming';
+          }
         } catch (err) {
           broken = true;
           console.error(err);
           say?.(`The sketch cannot draw: ${err instanceof Error ? err.message : err}`, 'error');
         }
-        return ready;
+        return layers === 'ready';
       }
 
       /**
@@ -303,20 +366,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
         refreshBatches();
         const t1 = performance.now();
         p.background(SKETCH.canvas);
-        const density = p.pixelDensity();
-        const { viewProj } = camera.matrices;
-        lines.draw(batches.grid, viewProj, density);
-        if (view.path) lines.draw(batches.path, viewProj, density);
-        if (view.ghosts) lines.draw(batches.ghosts, viewProj, density);
-        lines.draw(batches.overlays, viewProj, density);
-        const poses = writePoses(instances, store, {
-          hovered: drag.hovered,
-          showKeyframes: view.keyframes,
-          showObjects: view.object,
-        });
-        instances = poses.instances;
-        meshes.draw(instances, poses.count, viewProj, LIGHTS);
-        if (view.keyframes) misses.draw(lines, gl, viewProj, density);
+        drawLayers(gl, meshes);
         const labelKey = view.keyframes
           ? `${camera.matrices.version}:${store.framesVersion}:${store.selected}`
           : 'hidden';
