@@ -9,6 +9,7 @@ import { RAD2DEG } from '../../../math/angles.js';
 import { cssColor, fmt, h } from '../../dom.js';
 import { whenNeeded } from '../../lazy.js';
 import { nextTask } from '../../../tasks.js';
+import { loadPlots } from './lazyPlots.js';
 const theme = () => ({
   fg: cssColor('--fg'),
   grid: cssColor('--grid'),
@@ -106,7 +107,7 @@ export function createAccelerationPlot(app) {
       place(p);
     }
   };
-  const plotsChunk = whenNeeded(element, Promise.resolve()).then(() => import('./plots.js'));
+  const plotsChunk = whenNeeded(element, Promise.resolve()).then(loadPlots);
   /** @type {(value?: unknown) => void} */
   let firstUpdate = () => {};
   const updated = new Promise((resolve) => (firstUpdate = resolve));
