@@ -192,14 +192,16 @@ function mathFontsLoaded() {
 }
 
 /**
- * The element of a rendered section (the build's HTML: the course's own text, typeset by
- * KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot replaced by its
- * figure's element; a figure is made the first time its slot goes in, and kept in `figures`.
+ * Resolves to the element of a rendered section (the build's HTML: the course's own text,
+ * typeset by KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot
+ * replaced by its figure's element; a figure is made the first time its slot goes in, and kept
+ * in `figures`. The parsing and each figure's making are a task each (one task of a section's
+ * were 58–71 ms at 4× CPU: bench/longTasks.js).
  * @param {{ html: string }} section
  * @param {Record<string, () => import('./liveFigures.js').Figure>} factories
  * @param {Map<string, import('./liveFigures.js').Figure>} figures
  */
-function sectionElement(section, factories, figures) {
+async function sectionElement(section, factories, figures) {
   const template = document.createElement('template');
   template.innerHTML = section.html;
   const element = /** @type {HTMLElement} */ (template.content.firstElementChild);
@@ -207,7 +209,10 @@ function sectionElement(section, factories, figures) {
     const name = /** @type {HTMLElement} */ (slot).dataset.figure ?? '';
     const make = factories[name];
     if (!make) throw new Error(`The write-up places a figure "${name}" the page does not have`);
-    if (!figures.has(name)) figures.set(name, make());
+    if (!figures.has(name)) {
+      await nextTask();
+      figures.set(name, make());
+    }
     const figure = /** @type {import('./liveFigures.js').Figure} */ (figures.get(name));
     LIVE.add(figure.element);
     slot.replaceWith(figure.element);
@@ -384,7 +389,7 @@ export async function initPage(
       if (k >= 0) sections[k] = { ...sections[k], ...s };
       const old = document.getElementById(s.id);
       if (old) fields.release(old);
-      old?.replaceWith(sectionElement(s, factories, figures));
+      sectionElement(s, factories, figures).then((element) => old?.replaceWith(element));
     });
   }
   // One section a task, its figures made with it: no task of the write-up holds the main
@@ -395,7 +400,7 @@ export async function initPage(
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    await appendSection(article, sectionElement(section, factories, figures), shown, fields);
+    await appendSection(article, await sectionElement(section, factories, figures), shown, fields);
   }
   fillSlowFactsWhenNear(root, notes, status);
 
