@@ -312,6 +312,44 @@ describe('the write-up’s figures', () => {
     );
   });
 
+  it('while playing, draws only the figures on the screen; the others follow when they come on it, or at the pause', async () => {
+    const pixels = () => page.evaluate(() => document.querySelector('#phi-ball canvas').toDataURL()); // prettier-ignore
+    const below = () => page.evaluate(() => document.getElementById('phi-ball').getBoundingClientRect().top > innerHeight); // prettier-ignore
+    const frameIndex = () => page.evaluate(() => window.app.frameIndex);
+    const twoFrames = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))); // prettier-ignore
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.evaluate(() => window.app.setTime(0));
+    await twoFrames();
+    const still = await pixels();
+    // The φ-ball's section is rendered (it is the first), but the ball is below the screen.
+    expect(await rendered(page, 'problem')).toBe(true);
+    expect(await below()).toBe(true);
+    await page.evaluate(() => window.app.play());
+    const start = await frameIndex();
+    await poll(() => frameIndex()).toBeGreaterThan(start + 2);
+    expect(await pixels()).toBe(still);
+    // On the screen it follows the animation.
+    await page.locator('#phi-ball').scrollIntoViewIfNeeded();
+    await poll(() => pixels()).not.toBe(still);
+    const seen = await pixels();
+    await poll(() => pixels()).not.toBe(seen);
+    // Off it again, it stops; the pause gives it the time playback stopped at.
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await poll(() => below()).toBe(true);
+    await twoFrames();
+    const left = await pixels();
+    const leftAt = await frameIndex();
+    await poll(() => frameIndex()).toBeGreaterThan(leftAt + 2);
+    expect(await pixels()).toBe(left);
+    await page.evaluate(() => window.app.pause());
+    await poll(() => pixels()).not.toBe(left);
+    const atPause = await pixels();
+    // (Set to the time it paused at, the ball is drawn the same.)
+    await page.evaluate(() => window.app.setTime(window.app.time));
+    await twoFrames();
+    expect(await pixels()).toBe(atPause);
+  });
+
   it('loads the “Same axis” preset with 4-point from the Show it button', async () => {
     await page.getByRole('button', { name: 'Show it: load “Same axis” with 4-point' }).click();
     await poll(() => page.evaluate(() => window.app.scheme)).toBe('four-point');

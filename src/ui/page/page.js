@@ -136,6 +136,48 @@ function createFieldHold() {
 }
 
 /**
+ * Which of the figures that follow the playback time are on the screen. While playing, only
+ * those are drawn each frame (the φ-ball's and the step-through's canvases): the others, near but off the screen, took most of a playing
+ * frame's time beside the sketch on a phone-class CPU (bench/longTasks.js). `onShown(figure)`
+ * is called when one comes on the screen.
+ * @param {(figure: import('./liveFigures.js').Figure) => void} onShown
+ */
+function watchOnScreen(onShown) {
+  /** @type {WeakSet<import('./liveFigures.js').Figure>} */
+  const visible = new WeakSet();
+  /** @type {WeakMap<Element, import('./liveFigures.js').Figure>} */
+  const figureOf = new WeakMap();
+  const observer =
+    typeof IntersectionObserver === 'undefined'
+      ? null
+      : new IntersectionObserver((entries) => {
+          for (const entry of entries) {
+            const figure = figureOf.get(entry.target);
+            if (!figure) continue;
+            // A figure without a box of its own (display: contents, the plots) is taken as
+            // on the screen: its parts are not watched.
+            const { width, height } = entry.boundingClientRect;
+            if (!entry.isIntersecting && (width > 0 || height > 0)) visible.delete(figure);
+            else if (!visible.has(figure)) {
+              visible.add(figure);
+              onShown(figure);
+            }
+          }
+        });
+  return {
+    /** @param {import('./liveFigures.js').Figure} figure */
+    watch(figure) {
+      if (figureOf.has(figure.element)) return;
+      figureOf.set(figure.element, figure);
+      if (observer) observer.observe(figure.element);
+      else visible.add(figure);
+    },
+    /** @param {import('./liveFigures.js').Figure} figure */
+    has: (figure) => visible.has(figure),
+  };
+}
+
+/**
  * Appends `section` to `article` in pieces (PIECE), a frame after each. Its id is in the page
  * from the first piece. A section the browser skips goes in with its fields held (`fields`).
  * @param {HTMLElement} article
@@ -351,6 +393,9 @@ export async function initPage(
    */
   const owed = new Map();
   const fields = createFieldHold();
+  const onScreen = watchOnScreen((figure) => {
+    if (app.playing && shown.isShown(figure.element)) figure.setTime?.(playbackTime());
+  });
   const shown = watchShownSections(article, {
     onShown: (section) => {
       fields.release(section);
@@ -401,6 +446,7 @@ export async function initPage(
   for (const section of sections) {
     await nextTask();
     await appendSection(article, await sectionElement(section, factories, figures), shown, fields);
+    for (const figure of figures.values()) if (figure.setTime) onScreen.watch(figure);
   }
   fillSlowFactsWhenNear(root, notes, status);
 
@@ -549,9 +595,12 @@ export async function initPage(
   const showTime = () => {
     timeDue = false;
     const t = playbackTime();
+    const playing = app.playing;
     for (const figure of figures.values()) {
-      // A figure in a skipped section is given the time when its section is shown (payOwed).
-      if (figure.setTime && shown.isShown(figure.element)) figure.setTime(t);
+      // A figure in a skipped section is given the time when its section is shown (payOwed);
+      // while playing, one off the screen when it comes on it, or when playback stops.
+      if (!figure.setTime || !shown.isShown(figure.element)) continue;
+      if (!playing || onScreen.has(figure)) figure.setTime(t);
     }
   };
 
