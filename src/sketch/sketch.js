@@ -131,8 +131,6 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
       let labels;
       /** @type {ReturnType<typeof createKeyframeMisses>} */
       let misses;
-      /** Set when a layer's program failed: the sketch then draws nothing. */
-      let broken = false;
       let drawnFrames = -1;
       let drawnOverlays = -1;
       /** @type {DragMode} */
@@ -314,7 +312,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
         gl.deleteRenderbuffer(depth);
       }
 
-      /** 'compiling' → 'warming' (a frame) → 'ready' */
+      /** 'compiling' → 'warming' (a frame) → 'ready', or 'broken' (a program failed) */
       let layers = 'compiling';
       /**
        * Whether the mesh exists and both layers' programs are linked and warmed up (the first
@@ -322,7 +320,8 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
        * once; nothing is drawn.
        */
       function layersReady() {
-        if (layers === 'ready' || broken || !meshes || !gl) return layers === 'ready';
+        if (layers === 'ready') return true;
+        if (layers === 'broken' || !meshes || !gl) return false;
         try {
           if (layers === 'warming') layers = 'ready';
           else if (lines.ready() && meshes.ready()) {
@@ -330,7 +329,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
             layers = 'warming';
           }
         } catch (err) {
-          broken = true;
+          layers = 'broken';
           console.error(err);
           say?.(`The sketch cannot draw: ${err instanceof Error ? err.message : err}`, 'error');
         }

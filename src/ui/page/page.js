@@ -137,9 +137,9 @@ function createFieldHold() {
 
 /**
  * Which of the figures that follow the playback time are on the screen. While playing, only
- * those are drawn each frame (the φ-ball's and the step-through's canvases): the others, near but off the screen, took most of a playing
- * frame's time beside the sketch on a phone-class CPU (bench/longTasks.js). `onShown(figure)`
- * is called when one comes on the screen.
+ * those are drawn each frame: a canvas redrawn near but off the screen (the φ-ball's) adds to
+ * every playing frame (at 4× CPU, from 5 to 8 s of a playing load: TBT 1,113–1,157 ms with it,
+ * 637–931 without). `onShown(figure)` is called when one comes on the screen.
  * @param {(figure: import('./liveFigures.js').Figure) => void} onShown
  */
 function watchOnScreen(onShown) {
