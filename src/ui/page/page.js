@@ -530,10 +530,12 @@ export async function initPage(
       if (fields.releaseNext()) idle(catchUpOne);
       return;
     }
-    fields.release(figure.element.closest('.writeup-section'));
+    const section = figure.element.closest('.writeup-section');
+    if (section) fields.release(section);
     payFigures([figure], { now: true }).then(() => {
       figure.setTime?.(playbackTime());
-      if (owed.size) idle(catchUpOne);
+      // On until no figure is owed and no section holds fields.
+      idle(catchUpOne);
     });
   }
   /**
