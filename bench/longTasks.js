@@ -12,8 +12,12 @@
 // time (Σ of each long task's time beyond 50 ms), medians over the runs, under CDP's 4× CPU
 // throttling (a mid-range phone); then the page unthrottled and paused: its longest task from
 // the write-up's first section to its first refresh.
-// Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build of
-// the page to measure instead of dist/, e.g. one of an older commit)
+// The browser composites on the GPU (SwiftShader's GL here), as a phone does. With
+// --software-compositing (the tests' default: it costs the two cores less), the main thread
+// reads each WebGL frame back when it commits it: a cost a phone does not have, larger for
+// the page's antialiased (multisampled) canvas than for the bare page's.
+// Usage: node bench/longTasks.js [--no-build] [--runs N] [--dir DIR] [--software-compositing]
+// (DIR: another build of the page to measure instead of dist/, e.g. one of an older commit)
 import { rm } from 'node:fs/promises';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
@@ -24,6 +28,7 @@ const runsArg = process.argv.indexOf('--runs');
 const RUNS = runsArg > 0 ? Number(process.argv[runsArg + 1]) : 5;
 const dirArg = process.argv.indexOf('--dir');
 const DIST = dirArg > 0 ? process.argv[dirArg + 1] : 'dist';
+const COMPOSITING = process.argv.includes('--software-compositing') ? 'software' : 'gpu';
 /** Milliseconds measured after the page is ready. */
 const AFTER = 2000;
 /** The longest a load may take (ms). */
@@ -34,7 +39,7 @@ const bareDir = await buildBarePage();
 
 const page = await startStaticServer(DIST);
 const bare = await startStaticServer(bareDir);
-const browser = await launchBrowser();
+const browser = await launchBrowser({ compositing: COMPOSITING });
 
 /**
  * Loads `url` in a fresh context at `rate`× CPU throttling and returns the long tasks
@@ -132,7 +137,10 @@ await rm(bareDir, { recursive: true, force: true });
 
 const ms = (x) => `${x.toFixed(0).padStart(6)} ms`;
 const med = (which, key) => median(runs[which].map((s) => s[key]));
-console.log(`main thread during load, 4× CPU throttling, median of ${RUNS} fresh contexts each`);
+console.log(
+  `main thread during load, 4× CPU throttling, compositing on the ${COMPOSITING === 'gpu' ? 'GPU' : 'CPU (software)'}, ` +
+    `median of ${RUNS} fresh contexts each`,
+);
 console.log('                             longest task   total blocking time');
 for (const [which, name] of [
   ['page', `page (${DIST}), playing`],

@@ -10,17 +10,22 @@ const FLAGS = [
   '--disable-component-update',
   '--disable-sync',
   '--no-first-run',
-  // There is no GPU here: WebGL runs in SwiftShader either way, and compositing the page in
-  // software (not through SwiftShader's GL) cuts the GPU process's CPU time per page load from
-  // about 1.5 s to 0.25 s on this two-core machine. The canvas's pixels are the same.
-  '--disable-gpu-compositing',
 ];
 
-/** Starts headless Chromium (CHROMIUM_PATH or /usr/bin/chromium). */
-export function launchBrowser() {
+/**
+ * Starts headless Chromium (CHROMIUM_PATH or /usr/bin/chromium). There is no GPU here: WebGL
+ * runs in SwiftShader either way. By default the page is composited in software, not through
+ * SwiftShader's GL: that cuts the GPU process's CPU time per page load from about 1.5 s to
+ * 0.25 s on this two-core machine, and the canvas's pixels are the same. But then the main
+ * thread reads the WebGL canvas back at every frame it commits, which no phone does (a phone
+ * composites on its GPU): `compositing: 'gpu'` is for the benches that measure the main thread
+ * as on a phone.
+ * @param {{ compositing?: 'software' | 'gpu' }} [options]
+ */
+export function launchBrowser({ compositing = 'software' } = {}) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: FLAGS,
+    args: compositing === 'gpu' ? FLAGS : [...FLAGS, '--disable-gpu-compositing'],
     headless: true,
   });
 }
