@@ -3,12 +3,15 @@ import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
 import { paletteCss } from './build/palette-css.js';
 import { writeup } from './build/writeup.js';
+import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
   plugins: [
     p5Offline(),
+    // uPlot's load-time Intl formatters made at first use, which the plots never reach.
+    uplotLazyIntl(),
     // The colours of src/styles/palette.js as CSS custom properties ('virtual:palette.css').
     paletteCss(),
     // The write-up's Markdown (writeup/*.md), typeset here with the numbers it quotes computed
@@ -50,7 +53,8 @@ export default defineConfig({
   // The dev server would pre-bundle p5 without plugins, so p5 is served module by module
   // through them; its CommonJS dependencies still need pre-bundling to be importable.
   optimizeDeps: {
-    exclude: ['p5'],
+    // uPlot too, so that the dev server serves it through uplotLazyIntl.
+    exclude: ['p5', 'uplot'],
     include: [
       'p5 > @japont/unicode-range',
       'p5 > escodegen',

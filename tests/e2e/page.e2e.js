@@ -32,6 +32,26 @@ async function watchCsp(context) {
   });
 }
 
+/**
+ * Counts the browser number formatters the page makes (window.__numberFormats): the first in a
+ * page costs 84–96 ms of one task at 4× CPU, so the page makes none (src/ui/numbers.js).
+ */
+async function countNumberFormats(context) {
+  await context.addInitScript(() => {
+    window.__numberFormats = 0;
+    const made = () => window.__numberFormats++;
+    Intl.NumberFormat = new Proxy(Intl.NumberFormat, {
+      construct: (target, args) => (made(), Reflect.construct(target, args)),
+      apply: (target, self, args) => (made(), Reflect.apply(target, self, args)),
+    });
+    const toLocale = Number.prototype.toLocaleString;
+    Number.prototype.toLocaleString = function (...args) {
+      made();
+      return toLocale.apply(this, args);
+    };
+  });
+}
+
 /** Contexts opened by the current test, closed after it even when it fails. */
 const openContexts = new Set();
 
@@ -46,6 +66,7 @@ async function open(browser, url = inject('baseURL'), { colorScheme = 'light' } 
   context.setDefaultTimeout(90_000);
   context.setDefaultNavigationTimeout(90_000);
   await watchCsp(context);
+  await countNumberFormats(context);
   const origin = new URL(url).origin;
   const consoleErrors = [];
   const externalRequests = [];
@@ -536,6 +557,8 @@ describe('the class page', () => {
       positions.add(await cursor());
     }
     expect(positions.size).toBeGreaterThan(1);
+    // The axes' tick labels are the page's own: uPlot made no number formatter for them.
+    expect(await page.evaluate(() => window.__numberFormats)).toBe(0);
   }, 120_000);
 
   it('plots |ω̇| for the scheme clicked and tables which rules stay bounded as L grows', async () => {
@@ -569,6 +592,7 @@ describe('the class page', () => {
       positions.add(await cursor());
     }
     expect(positions.size).toBeGreaterThan(1);
+    expect(await page.evaluate(() => window.__numberFormats)).toBe(0);
   }, 120_000);
 
   it('shows the φ-ball, marks a θ = π crossing, and turns with the arrow keys', async () => {

@@ -12,6 +12,7 @@ import {
 import { SPEED_RANGE } from '../../state/limits.js';
 import { messageOf } from '../../state/messages.js';
 import { h, setText, uid } from '../dom.js';
+import { withCommas } from '../numbers.js';
 
 /** @type {Record<'keyframes' | 'ghosts' | 'path' | 'object', string>} */
 const LAYER_LABELS = {
@@ -274,13 +275,6 @@ export function createControls(app, container, say) {
   update();
   return { update };
 }
-
-/**
- * `n` with a comma every three digits (4,865). Not toLocaleString: the first use of the
- * browser's number formatting costs 30–85 ms here, before the sketch's first frame.
- */
-/** @param {number} n */
-const withCommas = (n) => String(n).replace(/\B(?=(\d{3})+(?!\d))/g, ',');
 
 /**
  * The scheme radios in a table: a row a rule, a column what it averages (stacked on a phone,

@@ -10,6 +10,7 @@ import { SAVING_OFF } from './session.js';
 import { downloadName, framesToCsv, framesToJson } from './formats.js';
 import { readSettings } from '../setup.js';
 import { h } from '../dom.js';
+import { withCommas } from '../numbers.js';
 
 /** A status line with a polite region for news and an alert region for errors. */
 export function createStatus() {
@@ -104,11 +105,10 @@ export function applyImport(app, text, fileName) {
 export function linkToShare(snapshot, pageUrl) {
   const link = linkFor(snapshot, pageUrl);
   if (link.length <= MAX_LINK_LENGTH) return { link };
-  const count = (/** @type {number} */ n) => n.toLocaleString('en-US');
   return {
     tooLong:
-      `This setup makes a link of ${count(link.length)} characters, more than the ` +
-      `${count(MAX_LINK_LENGTH)} a link can safely carry (chats, mail and forms cut longer ` +
+      `This setup makes a link of ${withCommas(link.length)} characters, more than the ` +
+      `${withCommas(MAX_LINK_LENGTH)} a link can safely carry (chats, mail and forms cut longer ` +
       'ones short). Use “Export setup” to share it as a file instead.',
   };
 }

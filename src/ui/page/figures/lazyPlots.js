@@ -9,16 +9,12 @@ import { nextTask } from '../../../tasks.js';
 /** @type {Promise<typeof import('./plots.js')> | null} */
 let chunk = null;
 /**
- * plots.js and uPlot, loaded once. uPlot makes an Intl.NumberFormat as its module is
- * evaluated, and the first one in a page sets up the browser's number formatting: 85–97 ms
- * of a 106 ms task at 4× CPU (bench/longTasks.js). It is made first, in a task of its own.
+ * plots.js and uPlot, loaded once, in a task after the one that asks. (uPlot's load-time
+ * Intl formatters are made lazy at build time, build/uplot-lazy-intl.js: the first one in a
+ * page cost 84–96 ms of one task at 4× CPU.)
  */
 export function loadPlots() {
-  chunk ??= nextTask().then(async () => {
-    new Intl.NumberFormat(navigator.language);
-    await nextTask();
-    return import('./plots.js');
-  });
+  chunk ??= nextTask().then(() => import('./plots.js'));
   return chunk;
 }
 

@@ -6,6 +6,7 @@ import { RAD2DEG } from '../../../math/angles.js';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { cssColor, h } from '../../dom.js';
+import { tickLabel } from '../../numbers.js';
 import { nextTask } from '../../../tasks.js';
 
 /** |det R − 1| below this is drawn at this value, so the log scale shows rounding level. */
@@ -61,13 +62,27 @@ export function halfTurnBands(current, compare) {
  *   markers: () => number[], xRange: () => number[], bands?: () => number[][] }} options
  */
 export function makePlot(host, { title, yLabel, log, theme, markers, xRange, bands = () => [] }) {
+  // Every value uPlot shows is formatted here: uPlot's own formatting uses an Intl.NumberFormat,
+  // made at its first use (build/uplot-lazy-intl.js), which then never comes.
+  /** The legend's value (it is not live: it shows none while the cursor is away). */
+  const legendValue = (/** @type {any} */ _u, /** @type {number | null} */ v) =>
+    v == null ? '' : tickLabel(v, 1e-3);
   /** @param {string} label @param {string} key */
   const series = (label, key) => ({
     label,
     stroke: () => theme()[key],
     width: 2,
     points: { show: false },
+    value: legendValue,
   });
+  /** Tick labels with as many decimals as their spacing needs. */
+  const ticks = (
+    /** @type {any} */ _u,
+    /** @type {number[]} */ splits,
+    /** @type {number} */ _axis,
+    /** @type {number} */ _space,
+    /** @type {number} */ step,
+  ) => splits.map((v) => (v == null ? '' : tickLabel(v, step)));
   /** @type {any} */
   const opts = {
     title,
@@ -92,6 +107,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
       {
         label: 't (keyframe intervals)',
         stroke: () => theme().fg,
+        values: ticks,
         grid: { stroke: () => theme().grid },
         ticks: { stroke: () => theme().grid },
       },
@@ -102,13 +118,13 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
         values: log
           ? (/** @type {any} */ _u, /** @type {number[]} */ splits) =>
               splits.map((v) => (v === 0 ? '1' : `1e${v}`))
-          : undefined,
+          : ticks,
         grid: { stroke: () => theme().grid },
         ticks: { stroke: () => theme().grid },
         size: 60,
       },
     ],
-    series: [{}, series('current', 'current'), series('compare', 'compare')],
+    series: [{ value: legendValue }, series('current', 'current'), series('compare', 'compare')],
     hooks: {
       draw: [
         (/** @type {any} */ u) => {
