@@ -115,6 +115,11 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
   await nextTask();
   return new Promise((resolve, reject) => {
     new p5((p) => {
+      // No p5 loading animation: p5 2.4 lays a 2D canvas the size of the sketch's over it
+      // while setup() runs, and this setup() yields between tasks, so it would be drawn (a
+      // full-canvas fill and p5's logo) and placed (a forced layout) at every frame until the
+      // first picture. The page says itself what is not there yet.
+      p.loadingAnimation();
       /** @type {import('./sceneCamera.js').SceneCamera} */
       let camera;
       /** @type {import('./keyframeDrag.js').KeyframeDrag} */

@@ -1,5 +1,5 @@
 import { afterAll, beforeAll, beforeEach, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
+import { contextOptions, launchBrowser, openPage } from './browser.js';
 import {
   changedPixels,
   dragOnCanvas,
@@ -81,6 +81,37 @@ describe('the interactive sketch', () => {
     expect(opened.consoleErrors).toEqual([]);
     expect(opened.externalRequests).toEqual([]);
   });
+
+  it("starts without p5's loading animation: no canvas laid over the sketch while it loads", async () => {
+    const context = await browser.newContext(contextOptions());
+    try {
+      await context.addInitScript(() => {
+        window.__canvasesAdded = [];
+        new MutationObserver((records) => {
+          for (const r of records)
+            for (const node of r.addedNodes)
+              if (node instanceof HTMLCanvasElement && node.closest('#sketch'))
+                window.__canvasesAdded.push(node.className || node.id);
+        }).observe(document, { childList: true, subtree: true });
+      });
+      const fresh = await context.newPage();
+      await fresh.goto(inject('baseURL'));
+      await fresh.waitForFunction(
+        () => performance.getEntriesByName('first-sketch-frame').length > 0,
+        null,
+        { timeout: 90_000 },
+      );
+      const added = await fresh.evaluate(() => window.__canvasesAdded);
+      // p5's own 2D canvas of setup (replaced at once) and the sketch's: no loading-indicator.
+      expect(added.some((name) => /loading/i.test(name))).toBe(false);
+      expect(added.length).toBeGreaterThan(0);
+      expect(await fresh.locator('#sketch canvas').count()).toBe(
+        await fresh.locator('#sketch canvas.p5Canvas').count(),
+      );
+    } finally {
+      await context.close();
+    }
+  }, 120_000);
 
   it('moves the time slider with playback: exact when paused, less than a pixel behind while playing', async () => {
     const slider = () =>
