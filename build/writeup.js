@@ -2,7 +2,8 @@
 // built: this plugin serves them as the module `virtual:writeup`, an array of
 // { id, number, title, html } in file-name order, with every formula already rendered by KaTeX
 // to HTML + MathML, so the page ships the HTML and KaTeX's CSS and fonts, not KaTeX's JavaScript
-// for the text.
+// for the text. A section's HTML has marks (PART_BREAK) between top-level blocks about every
+// 32 kB, where the page may parse it in parts.
 //
 // Toolchain: markdown-it with markdown-it-texmath. markdown-it is one small, well-kept parser
 // with a token stream that keeps each block's source lines (which the errors below need);
@@ -24,6 +25,7 @@ import process from 'node:process';
 import katex from 'katex';
 import MarkdownIt from 'markdown-it';
 import texmath from 'markdown-it-texmath';
+import { PART_BREAK } from '../src/ui/page/parts.js';
 
 const VIRTUAL_ID = 'virtual:writeup';
 const RESOLVED_ID = '\0' + VIRTUAL_ID;
@@ -33,6 +35,11 @@ const PLACEHOLDER = /\{\{([^{}]*)\}\}/g;
 const NAME = /^\s*([A-Za-z][\w.]*)\s*$/;
 const SLOT_LINE = /^\s*\{\{\s*figure\s+([A-Za-z][\w-]*)\s*\}\}\s*$/;
 const HEADING_ID = /\s*\{#([a-z][a-z0-9-]*)\}\s*$/;
+/**
+ * About how many characters of HTML a part of a section holds (PART_BREAK): ~14 ms of parsing
+ * at 4× CPU here (160 kB took 62–73 ms).
+ */
+const PART_CHARS = 32_000;
 
 /** A mistake in a section's source: `file:line: message`. */
 export class WriteupError extends Error {
@@ -195,13 +202,46 @@ function takeTitle(tokens, file) {
 }
 
 /**
+ * The HTML of `tokens` with PART_BREAK between top-level blocks, so that a part holds at most
+ * PART_CHARS characters unless one block alone is longer (a block is never split): without
+ * the marks, what rendering them at once gives.
+ * @param {any[]} tokens
+ * @param {object} env
+ * @param {number} [partChars]
+ */
+function renderInParts(tokens, env, partChars = PART_CHARS) {
+  /** @type {string[]} */
+  const blocks = [];
+  let start = 0;
+  for (let i = 1; i <= tokens.length; i++) {
+    // A top-level block starts at i: an opening token, or one that is a whole block.
+    if (i < tokens.length && (tokens[i].level !== 0 || tokens[i].nesting === -1)) continue;
+    blocks.push(markdown.renderer.render(tokens.slice(start, i), markdown.options, env));
+    start = i;
+  }
+  /** @type {string[]} */
+  const parts = [];
+  let part = '';
+  for (const block of blocks) {
+    if (part && part.length + block.length > partChars) {
+      parts.push(part);
+      part = '';
+    }
+    part += block;
+  }
+  if (part) parts.push(part);
+  return parts.join(PART_BREAK);
+}
+
+/**
  * Renders one section file.
  * @param {string} file the path shown in errors
  * @param {string} source the file's Markdown
- * @param {{ quotes: Record<string, string>, slots: readonly string[], number?: number }} data
+ * @param {{ quotes: Record<string, string>, slots: readonly string[], number?: number,
+ *   partChars?: number }} data `partChars`: the parts' length (PART_CHARS)
  * @returns {{ id: string, number: number, title: string, html: string, figures: string[] }}
  */
-export function renderSection(file, source, { quotes, slots, number = 1 }) {
+export function renderSection(file, source, { quotes, slots, number = 1, partChars }) {
   const match = SECTION_FILE.exec(basename(file));
   if (!match) throw new WriteupError(file, 1, 'a section file is named NN-id.md (01-problem.md)');
   const id = match[2];
@@ -213,7 +253,7 @@ export function renderSection(file, source, { quotes, slots, number = 1 }) {
   const titleTokens = markdown.parseInline(titleSource, env);
   typesetTokens(titleTokens, file);
   const title = markdown.renderer.render(titleTokens, markdown.options, env);
-  const body = markdown.renderer.render(tokens, markdown.options, env);
+  const body = renderInParts(tokens, env, partChars);
   const html =
     `<section id="${id}" class="writeup-section" aria-labelledby="${id}-title">` +
     `<h2 id="${id}-title"><span class="section-number">${number}.</span> ${title}</h2>` +

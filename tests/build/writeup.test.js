@@ -5,7 +5,8 @@ import { cpSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { renderWriteup, writeup } from '../../build/writeup.js';
+import { renderSection, renderWriteup, writeup } from '../../build/writeup.js';
+import { PART_BREAK } from '../../src/ui/page/parts.js';
 
 const FIXTURES = 'tests/build/fixtures/writeup';
 const data = { quotes: { turn: '40°' }, slots: ['ball'] };
@@ -43,6 +44,46 @@ describe('renderWriteup', () => {
   });
   it('gives the contents a title as text', () => {
     expect(intro.title).toBe('Intro with \\theta');
+  });
+});
+
+describe("a section's parts (parsed a task each by the page)", () => {
+  // 60 paragraphs with math, a list and a long display formula: about 40 kB of HTML.
+  const long = [
+    '# A long section',
+    ...Array.from(
+      { length: 60 },
+      (_, k) => `Paragraph ${k}: the turn $\\theta_{${k}} = ${k}°$ about $\\mathbf{u}$.`,
+    ),
+    '- one\n- two\n- three',
+    `$$${Array.from({ length: 40 }, (_, k) => `x_{${k}}`).join(' + ')}$$`,
+  ].join('\n\n');
+  const whole = renderSection('writeup/09-long.md', long, { ...data, partChars: Infinity }).html;
+  const inParts = renderSection('writeup/09-long.md', long, { ...data, partChars: 4000 }).html;
+  const parts = inParts.split(PART_BREAK);
+
+  it('are the HTML rendered at once, with marks between them', () => {
+    expect(whole).not.toContain(PART_BREAK);
+    expect(parts.length).toBeGreaterThan(5);
+    expect(parts.join('')).toBe(whole);
+  });
+
+  it('hold at most partChars characters, unless one block alone is longer', () => {
+    for (const part of parts.slice(0, -1)) {
+      const blocks = part.split(/(?=<(?:p|ul|div class="math-display")[ >])/).filter(Boolean);
+      expect(part.length <= 4000 || blocks.length === 1).toBe(true);
+    }
+  });
+
+  it('break only between top-level blocks: each part after the first starts a block', () => {
+    for (const part of parts.slice(1)) expect(part).toMatch(/^<(p|ul|div class="math-display")>/);
+    expect(parts[0]).toMatch(/^<section id="long"/);
+    expect(parts.at(-1)).toMatch(/<\/section>$/);
+  });
+
+  it('are one for a section shorter than partChars (edge case)', () => {
+    const [intro] = render('good');
+    expect(intro.html).not.toContain(PART_BREAK);
   });
 });
 

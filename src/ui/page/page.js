@@ -21,6 +21,7 @@ import {
 import { h } from '../dom.js';
 import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
+import { PART_BREAK } from './parts.js';
 import { watchShownSections } from './shownSections.js';
 import { idle } from '../lazy.js';
 import { createLiveFigures } from './liveFigures.js';
@@ -237,16 +238,24 @@ function mathFontsLoaded() {
  * Resolves to the element of a rendered section (the build's HTML: the course's own text,
  * typeset by KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot
  * replaced by its figure's element; a figure is made the first time its slot goes in, and kept
- * in `figures`. The parsing and each figure's making are a task each (one task of a section's
- * were 58–71 ms at 4× CPU: bench/longTasks.js).
+ * in `figures`. Each part of the HTML (PART_BREAK) is parsed in a task, and each figure is
+ * made in a task (one task of a section's were 58–71 ms at 4× CPU: bench/longTasks.js).
  * @param {{ html: string }} section
  * @param {Record<string, () => import('./liveFigures.js').Figure>} factories
  * @param {Map<string, import('./liveFigures.js').Figure>} figures
  */
 async function sectionElement(section, factories, figures) {
+  const [first, ...rest] = section.html.split(PART_BREAK);
   const template = document.createElement('template');
-  template.innerHTML = section.html;
+  template.innerHTML = first;
   const element = /** @type {HTMLElement} */ (template.content.firstElementChild);
+  for (const part of rest) {
+    await nextTask();
+    // The section's other blocks (the last part ends with its stray `</section>`).
+    const more = document.createElement('template');
+    more.innerHTML = part;
+    element.append(more.content);
+  }
   for (const slot of Array.from(element.querySelectorAll('[data-figure]'))) {
     const name = /** @type {HTMLElement} */ (slot).dataset.figure ?? '';
     const make = factories[name];
