@@ -84,11 +84,19 @@ const CONTEXT_ATTRIBUTES = {
  * a canvas keeps the first context made on it, so p5's own getContext() gets this one. p5 2.4
  * offers no other way: setAttributes() before createCanvas() fails (the renderer is still
  * p5's 2D one) and after it makes the WebGL context a second time (100–250 ms of a slow
- * machine's first frame). `gl` is null where the browser has no WebGL2.
+ * machine's first frame). `gl` is null where the browser has no WebGL2. The canvas is
+ * `width` × `height` device pixels from the start: the size p5's createCanvas() gives it, so
+ * that its drawing buffer (multisampled: colour, depth and stencil) is made once, not made at
+ * the default 300 × 150 and made again there. Resized in createCanvas(), its first questions
+ * to the GPU waited 90–200 ms for that at 4× CPU with GPU compositing (bench/longTasks.js).
+ * @param {number} width
+ * @param {number} height
  * @returns {{ canvas: HTMLCanvasElement, gl: WebGL2RenderingContext | null }}
  */
-function antialiasedCanvas() {
+function antialiasedCanvas(width, height) {
   const canvas = document.createElement('canvas');
+  canvas.width = width;
+  canvas.height = height;
   const gl = canvas.getContext('webgl2', CONTEXT_ATTRIBUTES);
   return { canvas, gl: /** @type {WebGL2RenderingContext | null} */ (gl) };
 }
@@ -111,7 +119,10 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
   // The start goes in tasks of their own, none long on a slow phone (bench/longTasks.js): the
   // WebGL context; p5's instance; its canvas; the layers and input; the object's mesh. The
   // first picture waits for the layers' programs (glProgram.js).
-  const { canvas, gl } = antialiasedCanvas();
+  // p5 sizes its canvas at ceil(devicePixelRatio) first (a phone's 3 is brought to 2 below).
+  const first = canvasSizeFor(container.clientWidth || 960, window.innerHeight);
+  const p5Density = Math.ceil(window.devicePixelRatio || 1);
+  const { canvas, gl } = antialiasedCanvas(first.width * p5Density, first.height * p5Density);
   await nextTask();
   return new Promise((resolve, reject) => {
     new p5((p) => {
