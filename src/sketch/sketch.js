@@ -119,8 +119,10 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
   // The start goes in tasks of their own, none long on a slow phone (bench/longTasks.js): the
   // WebGL context; p5's instance; its canvas; the layers and input; the object's mesh. The
   // first picture waits for the layers' programs (glProgram.js).
+  let windowHeight = window.innerHeight;
+  const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
   // p5 sizes its canvas at ceil(devicePixelRatio) first (a phone's 3 is brought to 2 below).
-  const first = canvasSizeFor(container.clientWidth || 960, window.innerHeight);
+  const first = canvasSize();
   const p5Density = Math.ceil(window.devicePixelRatio || 1);
   const { canvas, gl } = antialiasedCanvas(first.width * p5Density, first.height * p5Density);
   await nextTask();
@@ -154,8 +156,6 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
       const drawTimes = createRollingMedian(60);
       const updateTimes = createRollingMedian(60);
       const fillTimes = createRollingMedian(60);
-      let windowHeight = window.innerHeight;
-      const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
       /** @type {(() => void) | null} */
       let resolveFirstFrame = null;
       /** @type {Promise<void>} */
