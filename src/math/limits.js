@@ -17,8 +17,8 @@ export const MIN_KEYFRAMES_CLOSED = 3;
  * recompute took 9.7–19.6 ms there), within 10 ms of a 60 Hz frame. The limit had been 24 while
  * every move densified the whole path. The write-up's refresh and its slower figures wait for
  * the end of a drag (src/ui/page/page.js), so they never stall one, and the self-check's
- * "Animate" at 32 × 8 with three subdivide functions took 1.7–1.8 s here, within its limit
- * (ANIMATE_TIME_PER_FRAME_MS, src/state/limits.js). A class example needs far fewer: the
+ * "Animate" at 32 × 8 with three subdivide functions is stopped only by a call that does not
+ * return (STUDENT_CALL_BUDGET, src/state/limits.js), not by its length. A class example needs far fewer: the
  * presets use 4 to 6.
  */
 export const MAX_KEYFRAMES = 32;

@@ -6,7 +6,7 @@
  * a message in the panel.
  */
 import { readAnswer } from './protocol.js';
-import { TIME_LIMIT_MS } from '../state/limits.js';
+import { RUN_TIME_CAP_MS } from '../state/limits.js';
 
 /** How long the worker itself may take to start (loading its module), in ms. */
 export const START_LIMIT_MS = 15000;
@@ -31,19 +31,22 @@ export function createSupervisor() {
 
 /**
  * Sends `request` (see protocol.js for the types) to a fresh supervisor and resolves to the
- * answer the panel may show: the validated answer, `{ type: 'timeout', message }` after
- * `timeLimitMs` of the student's code, or `{ type: 'error', kind, message }`; each with
- * `elapsedMs`, the time the student's code ran. The workers are terminated in every case.
- * Returns `{ result, cancel }`.
+ * answer the panel may show: the validated answer, `{ type: 'timeout', message }` when a call
+ * of the student's code did not return (or the run passed `capMs`), or
+ * `{ type: 'error', kind, message }`; each with `elapsedMs`, the time the student's code ran.
+ * `onProgress({ stage, fn, calls })` hears the worker's progress reports while it runs. The
+ * workers are terminated in every case. Returns `{ result, cancel }`.
  * @param {any} request
- * @param {{ timeLimitMs?: number, startLimitMs?: number, createWorker?: () => Worker }} [options]
+ * @param {{ capMs?: number, startLimitMs?: number, createWorker?: () => Worker,
+ *   onProgress?: (progress: { stage: string, fn: string, calls: number }) => void }} [options]
  */
 export function runInWorker(
   request,
   {
-    timeLimitMs = TIME_LIMIT_MS,
+    capMs = RUN_TIME_CAP_MS,
     startLimitMs = START_LIMIT_MS,
     createWorker = createSupervisor,
+    onProgress = () => {},
   } = {},
 ) {
   /** @type {(answer: any) => void} */
@@ -68,14 +71,21 @@ export function runInWorker(
     }
     timer = setTimeout(
       () => finish({ type: 'error', kind: 'internal', message: 'The self-check did not answer.' }),
-      startLimitMs + timeLimitMs + PAGE_MARGIN_MS,
+      startLimitMs + capMs + PAGE_MARGIN_MS,
     );
     worker.addEventListener('message', (event) => {
       if (event.data?.type === 'engine') {
         if (event.data.module instanceof WebAssembly.Module) engineModule = event.data.module;
         return;
       }
-      finish(readAnswer(request, event.data, { timeLimitMs }));
+      if (event.data?.type === 'progress') {
+        const { stage, fn, calls } = event.data;
+        if (typeof stage === 'string' && typeof fn === 'string' && Number.isInteger(calls)) {
+          onProgress({ stage, fn: fn.slice(0, 40), calls });
+        }
+        return;
+      }
+      finish(readAnswer(request, event.data, { capMs }));
     });
     worker.addEventListener('error', (event) => {
       event.preventDefault();
@@ -84,7 +94,7 @@ export function runInWorker(
     worker.addEventListener('messageerror', () =>
       finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
     );
-    worker.postMessage({ request, timeLimitMs, startLimitMs, engineModule });
+    worker.postMessage({ request, capMs, startLimitMs, engineModule });
   });
   return { result, cancel: () => finish({ type: 'cancelled', message: 'Cancelled.' }) };
 }

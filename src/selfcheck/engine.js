@@ -4,7 +4,7 @@
  * storage, postMessage, timers, module loader), its memory has a limit of its own
  * (STUDENT_MEMORY_LIMIT) inside a WebAssembly memory of bounded size (STUDENT_ENGINE_MEMORY),
  * its stack too (STUDENT_STACK_SIZE), and an
- * interrupt handler stops it at the deadline. A builtin asked for an impossible size fails
+ * interrupt handler stops a call that does not return. A builtin asked for an impossible size fails
  * there with "out of memory", where in the worker's own V8 it could abort the whole renderer.
  *
  * Every value of the student's code is read only inside the engine: a small wrapper (PRELUDE,
@@ -15,6 +15,8 @@
  * numbers, and rebuilds plain arrays and numbers, NaN and ±Infinity kept, anything else a
  * StudentValue naming its type. A Proxy, a
  * getter or a thrown object with a hostile toString runs inside the engine, under its limits.
+ * A trip into the engine that does too much work without returning (an endless loop) is
+ * stopped by a count of the engine's interrupt polls, not by the clock (STUDENT_CALL_BUDGET).
  */
 import { newQuickJSWASMModuleFromVariant, newVariant } from 'quickjs-emscripten-core';
 import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
@@ -23,6 +25,7 @@ import {
   CONSOLE_MESSAGE_LIMIT,
   MAX_RESULT_LENGTH,
   MAX_RESULT_VALUES,
+  STUDENT_CALL_BUDGET,
   STUDENT_ENGINE_MEMORY,
   STUDENT_MEMORY_LIMIT,
   STUDENT_STACK_SIZE,
@@ -42,19 +45,24 @@ const MAX_ANSWER_TEXT = 16 * MAX_RESULT_VALUES;
  * Runs in the engine before the student's code, taking the console's host function `send`.
  * It captures every builtin it uses first, so that what the student's code changes later
  * (JSON, Array.prototype, String.prototype…) cannot change how it reads their values. Returns
- * [call, adopt, describe]: call(i, argsJson, watch) calls the student's function i and returns
- * '{"value": …}' (with '"args": …' when `watch` and the call changed its arguments),
- * '{"threw": …}' or '{"unreadable": …}'; adopt(list) keeps the student's functions; describe(e)
- * is '{"text", "stack"}' of a thrown value.
+ * [call, adopt, describe, takeNumbers, each, where]: call(i, argsJson, watch) calls the
+ * student's function i and returns '{"value": …}' (with '"args": …' when `watch` and the call
+ * changed its arguments), '{"threw": …}' or '{"unreadable": …}'; each(i, argsJson) makes one
+ * call for every argument list; adopt(list) keeps the student's functions; describe(e) is
+ * '{"text", "stack"}' of a thrown value; where() the place in its list of each's last call.
  */
 const PRELUDE = `(function (send) {
   'use strict';
   var parse = JSON.parse, stringify = JSON.stringify, toText = String, apply = Reflect.apply;
   var isArray = Array.isArray, isView = ArrayBuffer.isView, slice = String.prototype.slice;
   var repeat = String.prototype.repeat, join = Array.prototype.join;
-  var F64 = Float64Array, Buffer = ArrayBuffer;
+  var setPrototypeOf = Object.setPrototypeOf, F64 = Float64Array, Buffer = ArrayBuffer;
+  // The lists this wrapper writes into have no prototype: a setter their code puts on
+  // Array.prototype (at [2], say) would otherwise see, or change, every write of an index.
+  function list(a) { setPrototypeOf(a, null); return a; }
   var MAX_LENGTH = ${MAX_RESULT_LENGTH}, MAX_VALUES = ${MAX_RESULT_VALUES}, MAX_DEPTH = 4;
-  var functions = [], values = 0, logged = 0, nums = new F64(4096), room = 4096, count = 0;
+  var functions = list([]), values = 0, logged = 0, nums = new F64(4096), room = 4096, count = 0;
+  var at = 0;
   var numbers = new Buffer(0);
   function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\u2026' : s; }
   var SHORT = ['#0;', '#1;', '#2;', '#3;', '#4;', '#5;', '#6;', '#7;', '#8;', '#9;'];
@@ -104,7 +112,7 @@ const PRELUDE = `(function (send) {
             } else count = from;
           }
         }
-        if (!parts) parts = ['[', apply(repeat, 'n', [i])];
+        if (!parts) parts = list(['[', apply(repeat, 'n', [i])]);
         parts[parts.length] = piece === null ? encode(x, depth + 1, false) : piece;
       }
       if (!parts) return '#' + n + ';';
@@ -164,10 +172,11 @@ const PRELUDE = `(function (send) {
   }
   function takeNumbers() { return numbers; }
   function each(i, argsJson) {
-    var list = parse(argsJson), shapes = [], result;
+    var calls = parse(argsJson), shapes = list([]), result;
     count = 0;
-    for (var k = 0; k < list.length; k++) {
-      try { result = apply(functions[i], undefined, list[k]); }
+    for (var k = 0; k < calls.length; k++) {
+      at = k;
+      try { result = apply(functions[i], undefined, calls[k]); }
       catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
       try { shapes[k] = encodeAll(result, false); }
       catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + k + '}'; }
@@ -175,14 +184,16 @@ const PRELUDE = `(function (send) {
     var n = keepNumbers();
     return '{"value":"' + (count > MAX_VALUES ? 'H' : apply(join, shapes, [''])) + '","count":' + n + '}';
   }
-  function adopt(list) {
-    var found = '[';
-    for (var i = 0; i < list.length; i++) {
-      functions[i] = list[i];
-      found += (i ? ',' : '') + (typeof list[i] === 'function');
+  function adopt(found) {
+    var flags = '[';
+    for (var i = 0; i < found.length; i++) {
+      functions[i] = found[i];
+      flags += (i ? ',' : '') + (typeof found[i] === 'function');
     }
-    return found + ']';
+    return flags + ']';
   }
+  /** The place in its list of the call each() was making (read after an interrupt). */
+  function where() { return at; }
   function log() {
     if (logged > ${CONSOLE_MESSAGE_LIMIT}) return;
     if (++logged > ${CONSOLE_MESSAGE_LIMIT}) {
@@ -198,7 +209,7 @@ const PRELUDE = `(function (send) {
     send(clip(line, ${CONSOLE_MESSAGE_LENGTH}));
   }
   globalThis.console = { log: log, info: log, warn: log, error: log, debug: log, table: log, dir: log, trace: log };
-  return [call, adopt, describe, takeNumbers, each];
+  return [call, adopt, describe, takeNumbers, each, where];
 })`;
 
 /** The file name of the page's own code in the engine (the prelude and the lookup). */
@@ -316,38 +327,59 @@ function thrown({ text, stack }, phase) {
  * `{ found: { [name]: boolean }, call(name, args, { watch, frames }), each(name, argsList),
  * dispose() }` for the functions `names` it may define: call runs one with `args` (plain data)
  * and returns `{ value, args? }` (`args`, with `watch`, the arguments after the call when it
- * changed them; with `frames`, an object result is read as `{ positions, rotations }`); each runs it once for every entry of `argsList` in one trip into the engine and
- * returns the values (the first throw ends it). Throws a
- * StudentThrew for code that does not parse or throws while it is defined, or that a call
- * threw; Interrupted once `deadline` (performance.now() time) has passed. `onConsole(text)`
- * receives each console message of their code that is passed on.
+ * changed them; with `frames`, an object result is read as `{ positions, rotations }`); each
+ * runs it once for every entry of `argsList` in one trip into the engine and returns the
+ * values (the first throw ends it). Throws a StudentThrew for code that does not parse or
+ * throws while it is defined, or that a call threw; an Interrupted naming the function, its
+ * call and arguments when one trip into the engine (the definition, a call, a list of calls)
+ * used up `budget` interrupt polls (STUDENT_CALL_BUDGET) without returning, or once `deadline`
+ * (performance.now() time, the run's outer cap) has passed. `onConsole(text)` receives each
+ * console message of their code that is passed on; `onPoll()` is called at every interrupt
+ * poll (about every 10,000 steps of their code), so a caller can report that it still runs.
  * @param {any} engine a QuickJS WebAssembly module (loadEngine)
  * @param {string} source
  * @param {readonly string[]} names
- * @param {{ deadline?: number, onConsole?: (text: string) => void }} [options]
+ * @param {{ budget?: number, deadline?: number, onConsole?: (text: string) => void,
+ *   onPoll?: () => void }} [options]
  */
 export function startStudentCode(
   engine,
   source,
   names,
-  { deadline: until = Infinity, onConsole = () => {} } = {},
+  {
+    budget = STUDENT_CALL_BUDGET,
+    deadline: until = Infinity,
+    onConsole = () => {},
+    onPoll = () => {},
+  } = {},
 ) {
-  let deadline = until;
+  // The cap holds from the student's code on: the page's own prelude runs without it.
+  let deadline = Infinity;
+  /** Interrupt polls of the current trip into the engine. */
+  let polls = 0;
+  /** @type {'stalled' | 'cap' | null} why the engine stopped their code, once it did */
+  let stopped = null;
   const runtime = engine.newRuntime();
   runtime.setMemoryLimit(STUDENT_MEMORY_LIMIT);
   runtime.setMaxStackSize(STUDENT_STACK_SIZE);
-  runtime.setInterruptHandler(() => performance.now() > deadline);
+  runtime.setInterruptHandler(() => {
+    if (stopped) return true;
+    onPoll();
+    if (++polls > budget) stopped = 'stalled';
+    else if (performance.now() > deadline) stopped = 'cap';
+    return stopped !== null;
+  });
   const vm = runtime.newContext();
   /** @type {any[]} */
   const handles = [];
-  /** Frees the engine: first every promise job their code left, each stopped at once. */
+  /**
+   * Frees the engine. Promise jobs their code queued are never run: freeing the runtime
+   * frees them (running a flood of them, each stopped at once, took 34 s in Node).
+   */
   const dispose = () => {
+    stopped = 'cap';
     deadline = -Infinity;
     for (const handle of handles) if (handle.alive) handle.dispose();
-    while (runtime.hasPendingJob()) {
-      const ran = runtime.executePendingJobs();
-      if (ran.error) ran.error.dispose();
-    }
     vm.dispose();
     runtime.dispose();
   };
@@ -373,6 +405,48 @@ export function startStudentCode(
   let takeNumbersFn;
   /** @type {any} */
   let eachFn;
+  /** @type {any} */
+  let whereFn;
+  /** @type {Record<string, number>} calls made of each function, by name */
+  const calls = Object.fromEntries(names.map((name) => [name, 0]));
+  /** @type {{ fn: string, args: unknown[], list?: unknown[][] } | null} the trip under way */
+  let running = null;
+
+  /**
+   * Starts a trip into the engine calling `fn` with `args` (or each of `list`).
+   * @param {string} fn
+   * @param {unknown[]} args
+   * @param {unknown[][]} [list]
+   */
+  function trip(fn, args, list) {
+    polls = 0;
+    running = { fn, args, list };
+  }
+
+  /** The Interrupted of the trip the engine stopped: which call, of which function, was running. */
+  function interrupted() {
+    const reason = stopped === 'cap' ? 'cap' : 'stalled';
+    if (!running) return new Interrupted(reason);
+    const { fn, args, list } = running;
+    let at = 0;
+    if (list) {
+      // Read from the engine's wrapper, now that the handler lets it run again.
+      stopped = null;
+      polls = 0;
+      const cap = deadline;
+      deadline = Infinity;
+      const place = vm.callFunction(whereFn, vm.undefined);
+      deadline = cap;
+      if (place.error) place.error.dispose();
+      else {
+        at = vm.getNumber(place.value);
+        place.value.dispose();
+      }
+      stopped = reason;
+    }
+    const k = list && Number.isInteger(at) && at >= 0 && at < list.length ? at : 0;
+    return new Interrupted(reason, { fn, call: calls[fn] + k + 1, args: list ? list[k] : args });
+  }
 
   /**
    * Returns the `count` numbers of the last call's answer, copied out of the engine.
@@ -397,21 +471,26 @@ export function startStudentCode(
   function textOf(result, phase) {
     if (result.error) {
       const error = result.error;
-      if (performance.now() > deadline) {
+      if (stopped) {
         error.dispose();
-        throw new Interrupted();
+        throw interrupted();
       }
       // Only what escaped the wrapper's own try/catch comes here: their code's top level, or
       // the engine's memory running out while the wrapper handled something else.
       let description = { text: 'InternalError: out of memory', stack: '' };
       if (describeFn) {
+        polls = 0;
         const described = vm.callFunction(describeFn, vm.undefined, error);
         if (described.value) {
-          description = JSON.parse(vm.getString(described.value));
+          const text = vm.getString(described.value);
           described.value.dispose();
+          // Not a text only when the engine's memory ran out while it was written.
+          const parsed = /^\{"text":"/.test(text) ? JSON.parse(text) : null;
+          if (parsed) description = parsed;
         } else described.error.dispose();
       }
       error.dispose();
+      if (stopped) throw interrupted();
       throw thrown(description, phase);
     }
     const text = vm.typeof(result.value) === 'string' ? vm.getString(result.value) : '';
@@ -430,10 +509,14 @@ export function startStudentCode(
     describeFn = keep(vm.getProp(parts, 2));
     takeNumbersFn = keep(vm.getProp(parts, 3));
     eachFn = keep(vm.getProp(parts, 4));
+    whereFn = keep(vm.getProp(parts, 5));
+    polls = 0;
+    deadline = until;
     // Strict mode on the first line, so that the lines of their code keep their numbers.
     const ran = vm.evalCode(`'use strict';${source}`, STUDENT_FILE);
     if (ran.error) textOf(ran, 'define');
     ran.value.dispose();
+    polls = 0;
     const list = keep(
       vm.unwrapResult(
         vm.evalCode(
@@ -454,10 +537,12 @@ export function startStudentCode(
       each(name, argsList) {
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(argsList));
+        trip(name, argsList[0] ?? [], argsList);
         const result = vm.callFunction(eachFn, vm.undefined, index, json);
         index.dispose();
         json.dispose();
         const answer = JSON.parse(textOf(result, 'call'));
+        calls[name] += answer.at === undefined ? argsList.length : answer.at + 1;
         if (answer.threw) throw thrown(answer.threw, 'call');
         if (answer.unreadable) throw thrown(answer.unreadable, 'read');
         if (answer.value === 'H') return argsList.map(() => new StudentValue('huge'));
@@ -473,10 +558,12 @@ export function startStudentCode(
         const index = vm.newNumber(names.indexOf(name));
         const json = vm.newString(JSON.stringify(args));
         const flags = [watch ? vm.true : vm.false, frames ? vm.true : vm.false];
+        trip(name, args);
         const result = vm.callFunction(callFn, vm.undefined, index, json, ...flags);
         index.dispose();
         json.dispose();
         const answer = JSON.parse(textOf(result, 'call'));
+        calls[name]++;
         if (answer.threw) throw thrown(answer.threw, 'call');
         if (answer.unreadable) throw thrown(answer.unreadable, 'read');
         const read = shapeReader(answer.value + (answer.args ?? ''), numbersOf(answer.count));

@@ -14,7 +14,7 @@
  *            the check's probes().
  *   animate  { type: 'paths', paths: { [scheme]: { count, positions, rotations } } }
  *            one packed path (frames.js) per requested scheme.
- *   any      { type: 'timeout', elapsedMs, running } or { type: 'error', kind, fn?, message }.
+ *   any      { type: 'timeout', reason, elapsedMs, running } or { type: 'error', kind, fn?, message }.
  * A new kind of check adds its reader to ANSWERS and its handler to worker.js.
  */
 import { densify } from '../math/path.js';
@@ -24,6 +24,12 @@ import { unpackFrames } from './frames.js';
 import { largestDeviation, STUDENT_SCHEMES } from './studentPath.js';
 import { validateSubdivideRows } from './subdivideAnswer.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
+import {
+  LARGEST_CORRECT_TRIP_POLLS,
+  MAX_RESULT_LENGTH,
+  STUDENT_CALL_BUDGET,
+  WORKER_SILENCE_LIMIT_MS,
+} from '../state/limits.js';
 
 /** Longest message taken from the worker, in characters. */
 export const MAX_MESSAGE_LENGTH = 600;
@@ -239,40 +245,70 @@ function formatInput(input) {
 }
 
 /**
- * Returns the message of a time-out, from the worker's last progress report `running`:
- * what was running when the limit ended it.
- * @param {any} running
- * @param {number} timeLimitMs
+ * Returns how the student's call that had not returned is named: "its first call" or "call 7
+ * (the 6 before it returned)", with its input.
+ * @param {any} call
  */
-export function timeoutMessage(running, timeLimitMs) {
-  const limit = `${timeLimitMs / 1000} s`;
+function unreturnedCall(call) {
+  const returned = call.call - 1;
+  const which = returned === 0 ? 'its first call' : `call ${call.call} (the ${returned} before it returned)`; // prettier-ignore
+  const input = call.input;
+  if (SUBDIVIDE_VARIANTS.some((v) => v.fn === call.fn)) {
+    const frames = isRecord(input) && isCount(input.frames, MAX_RESULT_LENGTH) ? input.frames : null; // prettier-ignore
+    return frames === null ? which : `${which}, given ${frames} frames`;
+  }
+  const numbers =
+    Array.isArray(input) &&
+    (input.length === 3 || input.length === 9) &&
+    input.every((x) => typeof x === 'number');
+  return numbers ? `${which}, with ${formatInput(input)}` : which;
+}
+
+/** The student's functions a time-out may name. */
+const STUDENT_FUNCTIONS = Object.freeze(['phiToR', 'RTophi', ...SUBDIVIDE_VARIANTS.map((v) => v.fn)]); // prettier-ignore
+
+/**
+ * Returns the message of a time-out: `reason` 'stalled' (the engine stopped a call that did
+ * not return within STUDENT_CALL_BUDGET), 'cap' (the run's outer cap, `capMs`) or 'silent'
+ * (the worker sent nothing for WORKER_SILENCE_LIMIT_MS), and `running`, what was running.
+ * @param {any} answer the worker's or the supervisor's { reason, running }
+ * @param {number} capMs
+ */
+export function timeoutMessage({ reason, running }, capMs) {
   const loop = 'Is there a loop that never ends (a while whose condition stays true)?';
+  const times = Math.floor(STUDENT_CALL_BUDGET / LARGEST_CORRECT_TRIP_POLLS);
+  if (reason === 'cap') {
+    return (
+      `Your code was stopped after ${capMs / 1000} s, the longest a check may take: its calls ` +
+      'returned, but too slowly for the run to end. Look for a loop that runs far more often than it needs.'
+    );
+  }
+  if (reason === 'silent') {
+    return (
+      `Your code was stopped: the engine running it gave no sign of life for ${WORKER_SILENCE_LIMIT_MS / 1000} s, ` +
+      'inside one step of the language (sorting or filling a huge array, say). Look for an array that keeps growing.'
+    );
+  }
   if (isRecord(running) && running.stage === 'define') {
     return (
-      `Your code was stopped after ${limit} while it was being defined: the code outside ` +
-      `phiToR and RTophi runs once, first, and had not finished. ${loop}`
+      `Your code was stopped while it was being defined: the code outside your functions runs ` +
+      `once, first, and had not finished after ${times} times the work of the largest call of a correct solution. ${loop}`
     );
   }
   const call = isRecord(running) && running.stage === 'call' ? running : null;
-  const input = call?.input;
   if (
     call &&
-    (call.fn === 'phiToR' || call.fn === 'RTophi') &&
+    STUDENT_FUNCTIONS.includes(call.fn) &&
     isCount(call.call, Number.MAX_SAFE_INTEGER) &&
-    Array.isArray(input) &&
-    (input.length === 3 || input.length === 9) &&
-    input.every((x) => typeof x === 'number')
+    call.call > 0
   ) {
-    const returned = call.call - 1;
-    const before =
-      returned === 0 ? 'its first call' : `call ${call.call} (the ${returned} before it returned)`;
     return (
-      `Your code was stopped after ${limit}: ${call.fn} had not returned from ${before}, ` +
-      `with ${formatInput(input)}. ${loop} If earlier calls returned, look for a loop whose ` +
-      'end depends on the input, or for an array that keeps growing.'
+      `Your code was stopped: ${call.fn} had not returned from ${unreturnedCall(call)}, after ` +
+      `${times} times the work of the largest call of a correct solution. ${loop} If earlier ` +
+      'calls returned, look for a loop whose end depends on the input, or for an array that keeps growing.'
     );
   }
-  return `Your code ran for more than ${limit} and was stopped. ${loop}`;
+  return `Your code was stopped: a call did not return. ${loop}`;
 }
 
 /**
@@ -294,9 +330,9 @@ function crashMessage(text) {
  * 'invalid' and a message saying what did not.
  * @param {any} request
  * @param {any} answer
- * @param {{ timeLimitMs: number }} limits
+ * @param {{ capMs: number }} limits
  */
-export function readAnswer(request, answer, { timeLimitMs }) {
+export function readAnswer(request, answer, { capMs }) {
   const elapsedMs =
     isRecord(answer) && Number.isFinite(answer.elapsedMs) && answer.elapsedMs >= 0
       ? answer.elapsedMs
@@ -304,7 +340,7 @@ export function readAnswer(request, answer, { timeLimitMs }) {
   try {
     assertAnswer(isRecord(answer), 'an answer');
     if (answer.type === 'timeout') {
-      return { type: 'timeout', message: timeoutMessage(answer.running, timeLimitMs), elapsedMs };
+      return { type: 'timeout', message: timeoutMessage(answer, capMs), elapsedMs };
     }
     if (answer.type === 'error') {
       assertAnswer(ERROR_KINDS.includes(answer.kind), 'a known kind of error');

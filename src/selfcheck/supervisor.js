@@ -1,33 +1,42 @@
 /**
  * The self-check's supervisor: a worker of the page's own that starts the worker running the
- * student's code (worker.js), hands it the request, and terminates it when the time limit is
- * over. The limit is kept here rather than on the page's main thread because the main thread
- * can be busy for seconds (drawing while playback runs, a long write-up refresh, a loaded
- * machine): measured before this, a 2 s limit kept by the page ended an endless loop after
- * 13–50 s. This thread does nothing else, so its timer fires on time whatever the page does.
+ * student's code (worker.js), hands it the request, and terminates it when it falls silent
+ * or at the run's outer cap. The engine in the worker stops a call of the student's that does
+ * not return by a count of its work (engine.js), so this thread's clock only bounds what the
+ * engine cannot see: a worker that sends nothing for WORKER_SILENCE_LIMIT_MS (it reports
+ * progress every PROGRESS_INTERVAL_MS while it runs), and a run longer than the cap. It is
+ * kept here rather than on the page's main thread because the main thread can be busy for
+ * seconds (drawing while playback runs, a long write-up refresh, a loaded machine).
  *
- * page → supervisor   { request, timeLimitMs, startLimitMs }
- * supervisor → page   the worker's answer with `elapsedMs` added (time from handing over the
+ * page → supervisor   { request, capMs, startLimitMs, engineModule }
+ * supervisor → page   { type: 'progress', stage, fn, calls } as the worker reports it;
+ *                     the worker's answer with `elapsedMs` added (time from handing over the
  *                     request to the answer), or
- *                     { type: 'timeout', elapsedMs, running } when the limit ended it, where
- *                     `running` is the worker's last progress report
- *                     ({ stage: 'define' } or { stage: 'call', fn, call, input }), or
+ *                     { type: 'timeout', reason: 'silent' | 'cap', elapsedMs, running } when
+ *                     this thread ended it (`running` the worker's last progress report), or
  *                     { type: 'error', kind: 'crashed' | 'internal', message }.
  */
+import { WORKER_SILENCE_LIMIT_MS } from '../state/limits.js';
+
 /** @type {(message: unknown, transfer?: Transferable[]) => void} */
 const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
 
 self.addEventListener('message', (event) => supervise(event.data ?? {}), { once: true });
 
+/** How much longer than the cap the worker may take, in ms: the engine stops itself at the cap. */
+const CAP_MARGIN_MS = 2000;
+
 /**
- * @param {{ request: unknown, timeLimitMs: number, startLimitMs: number,
+ * @param {{ request: unknown, capMs: number, startLimitMs: number,
  *   engineModule?: WebAssembly.Module | null }} start what the page sent
  */
-function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) {
+function supervise({ request, capMs, startLimitMs, engineModule = null }) {
   /** @type {Worker | undefined} */
   let worker;
   /** @type {ReturnType<typeof setTimeout> | 0} */
   let timer = 0;
+  /** @type {ReturnType<typeof setTimeout> | 0} */
+  let silence = 0;
   let startedAt = 0;
   /** @type {unknown} */
   let running = null;
@@ -40,6 +49,7 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
     if (done) return;
     done = true;
     clearTimeout(timer);
+    clearTimeout(silence);
     worker?.terminate();
     post({ ...message, elapsedMs: startedAt ? performance.now() - startedAt : 0 }, transfer);
   };
@@ -55,6 +65,13 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
   );
   // The engine's compiled module, when the page has one from an earlier request.
   const started = worker;
+  const listen = () => {
+    clearTimeout(silence);
+    silence = setTimeout(
+      () => finish({ type: 'timeout', reason: 'silent', running }),
+      WORKER_SILENCE_LIMIT_MS,
+    );
+  };
   started.postMessage({ type: 'engine', module: engineModule });
   started.addEventListener('message', (message) => {
     const data = message.data;
@@ -66,12 +83,15 @@ function supervise({ request, timeLimitMs, startLimitMs, engineModule = null }) 
     if (data?.type === 'ready') {
       clearTimeout(timer);
       startedAt = performance.now();
-      started.postMessage({ request, timeLimitMs });
-      timer = setTimeout(() => finish({ type: 'timeout', running }), timeLimitMs);
+      started.postMessage({ request, capMs });
+      timer = setTimeout(() => finish({ type: 'timeout', reason: 'cap', running }), capMs + CAP_MARGIN_MS); // prettier-ignore
+      listen();
       return;
     }
     if (data?.type === 'progress') {
       running = data;
+      listen();
+      post(data);
       return;
     }
     finish(data ?? { type: 'error', kind: 'internal', message: 'empty answer' }, buffersOf(data));

@@ -46,10 +46,24 @@ export class StudentValue {
   }
 }
 
-/** The engine stopped the student's code at the deadline (the time limit). */
+/**
+ * The engine stopped the student's code: `reason` 'stalled' when one trip into it (a call, or
+ * the code's definition) used up its work budget without returning (STUDENT_CALL_BUDGET),
+ * 'cap' at the run's outer time cap. `fn` names the student's function that was running
+ * (undefined while the code was being defined), `call` its 1-based count among that
+ * function's calls, `args` its arguments, as the page gave them.
+ */
 export class Interrupted extends Error {
-  constructor() {
-    super('interrupted at the time limit');
+  /**
+   * @param {'stalled' | 'cap'} [reason]
+   * @param {{ fn?: string, call?: number, args?: unknown[] }} [running]
+   */
+  constructor(reason = 'stalled', { fn, call, args } = {}) {
+    super(reason === 'cap' ? 'stopped at the time cap' : 'stopped: no call returned');
+    this.reason = reason;
+    this.fn = fn;
+    this.call = call;
+    this.args = args;
   }
 }
 Object.defineProperty(Interrupted.prototype, 'name', { value: 'Interrupted' });

@@ -1,19 +1,22 @@
 /**
  * The self-check worker: the only place a student's code runs, in the engine of engine.js
- * (QuickJS in WebAssembly: no browser in it, its own memory and stack limits, an interrupt at
- * the deadline). It is started by the supervisor (src/selfcheck/supervisor.js), serves one
- * request and is then terminated; the supervisor also stops it after the time limit, which
- * bounds what the interrupt cannot (a builtin filling a large array in one step). Messages
- * (docs/ARCHITECTURE.md, "The self-check worker protocol"):
+ * (QuickJS in WebAssembly: no browser in it, its own memory and stack limits, an interrupt
+ * that stops a call that does not return). It is started by the supervisor
+ * (src/selfcheck/supervisor.js), serves one request and is then terminated; the supervisor
+ * also stops it when it falls silent, which bounds what the interrupt cannot (a builtin
+ * filling a large array in one step). Messages (docs/ARCHITECTURE.md, "The self-check worker
+ * protocol"):
  *   worker → supervisor  { type: 'ready' } once the engine is loaded;
- *                        { type: 'progress', stage: 'define' } before the student's code runs;
- *                        { type: 'progress', stage: 'call', fn, call, input } before each call
- *                        of a student's function (so a call that never returns can be named);
- *   supervisor → worker  { request, timeLimitMs }: one request, handled by
- *                        HANDLERS[request.type] (a check also grades the student's subdivide
- *                        functions, subdivideChecks.js);
- *   worker → supervisor  the answer, { type: 'timeout', running } when the engine reached the
- *                        deadline, or { type: 'error', kind, fn?, message }.
+ *                        { type: 'progress', stage, fn?, calls } at most every
+ *                        PROGRESS_INTERVAL_MS while the student's code runs (stage 'define',
+ *                        then 'call': `calls` returned so far, `fn` the last one called);
+ *   supervisor → worker  { request, capMs }: one request, handled by HANDLERS[request.type]
+ *                        (a check also grades the student's subdivide functions,
+ *                        subdivideChecks.js), stopped after `capMs` in all;
+ *   worker → supervisor  the answer, { type: 'timeout', reason, running } when the engine
+ *                        stopped their code (`running`: { stage: 'define' } or { stage: 'call',
+ *                        fn, call, input }, the call that had not returned), or
+ *                        { type: 'error', kind, fn?, message }.
  * Their code's values reach this worker only as plain data (engine.js); the page checks the
  * answer again (protocol.js) before it shows anything.
  */
@@ -29,6 +32,7 @@ import { wrapStudentSubdivides } from './subdivideBridge.js';
 import { runSubdivideChecks } from './subdivideChecks.js';
 import { addStudentSubdividePaths } from './subdividePaths.js';
 import { Interrupted } from './thrown.js';
+import { PROGRESS_INTERVAL_MS } from '../state/limits.js';
 
 /** @type {(message: unknown, transfer?: Transferable[]) => void} */
 const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
@@ -95,39 +99,65 @@ function startEngine(module) {
 }
 
 /**
+ * The input of the call an Interrupted names, as the page's message shows it: φ, R
+ * column-major (the page's layout), or the count of frames a subdivide function was given.
+ * @param {Interrupted} error
+ */
+function runningOf(error) {
+  if (!error.fn) return { stage: 'define' };
+  const [first] = /** @type {any[]} */ (error.args ?? []);
+  /** @type {unknown} */
+  let input = null;
+  if (error.fn === 'phiToR' && Array.isArray(first)) input = first.slice(0, 3);
+  if (error.fn === 'RTophi' && Array.isArray(first)) {
+    input = [0, 1, 2].flatMap((col) => [0, 1, 2].map((row) => first[row]?.[col]));
+  }
+  if (!input && Array.isArray(first)) input = { frames: first.length };
+  return { stage: 'call', fn: error.fn, call: error.call, input };
+}
+
+/**
  * Returns the postMessage arguments [message, transfer] for one request.
  * @param {any} engine
- * @param {{ request: any, timeLimitMs: number }} message
+ * @param {{ request: any, capMs: number }} message
  * @returns {[object, Transferable[]]}
  */
-function answer(engine, { request, timeLimitMs }) {
+function answer(engine, { request, capMs }) {
   const handler = Object.hasOwn(HANDLERS, request?.type) ? HANDLERS[request.type] : null;
   if (!handler) {
     return [{ type: 'error', kind: 'internal', message: `unknown request ${request?.type}` }, []];
   }
-  /** @type {{ type: string, stage: string, fn?: string, call?: number, input?: number[] }} */
-  let running = { type: 'progress', stage: 'define' };
+  const progress = { type: 'progress', stage: 'define', fn: '', calls: 0 };
+  let reported = 0;
+  // At most one report every PROGRESS_INTERVAL_MS: the supervisor needs only to hear that
+  // the worker is alive, and the page a count to show.
+  const report = () => {
+    const now = performance.now();
+    if (now - reported < PROGRESS_INTERVAL_MS) return;
+    reported = now;
+    post(progress);
+  };
   try {
-    post(running);
-    /** @type {Record<string, number>} */
-    const calls = { phiToR: 0, RTophi: 0 };
+    report();
     const compiled = compileStudentCode(request.source, engine, {
-      deadline: performance.now() + timeLimitMs,
+      deadline: performance.now() + capMs,
       onConsole: (/** @type {string} */ text) => console.log(`Your code logged: ${text}`),
+      onPoll: report,
     });
+    progress.stage = 'call';
     const subdivides = wrapStudentSubdivides(compiled);
     const student = wrapStudentFunctions(/** @type {any} */ (compiled), {
-      // A list of calls (Animate's paths) is named by its first.
       onCall(fn, input, count = 1) {
-        calls[fn]++;
-        running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(/** @type {ArrayLike<number>} */ (input)) }; // prettier-ignore
-        post(running);
-        calls[fn] += count - 1;
+        progress.fn = fn;
+        progress.calls += count;
+        report();
       },
     });
     return handler(request, student, subdivides);
   } catch (error) {
-    if (error instanceof Interrupted) return [{ type: 'timeout', running }, []];
+    if (error instanceof Interrupted) {
+      return [{ type: 'timeout', reason: error.reason, running: runningOf(error) }, []];
+    }
     if (error instanceof StudentCodeError) {
       return [
         { type: 'error', kind: error.kind, fn: error.fn, message: clip(error.message, 600) },
@@ -136,7 +166,7 @@ function answer(engine, { request, timeLimitMs }) {
     }
     if (error instanceof RangeError && /Maximum call stack size/.test(error.message)) {
       // The browser's stack ran out under the engine's frames before the engine's own limit.
-      const message = `Your code called a function without end${running.stage === 'define' ? ' while it was being defined' : ''}: the stack ran out. Look for a call that never reaches a case that returns.`; // prettier-ignore
+      const message = `Your code called a function without end${progress.stage === 'define' ? ' while it was being defined' : ''}: the stack ran out. Look for a call that never reaches a case that returns.`; // prettier-ignore
       return [{ type: 'error', kind: 'recursion', message }, []];
     }
     return [{ type: 'error', kind: 'internal', message: clip(String(error), 300) }, []];

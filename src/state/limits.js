@@ -33,31 +33,39 @@ export const UNDO_LIMIT = 200;
 export const MAX_SOURCE_LENGTH = 100_000;
 
 /**
- * How long a student's code may run for "Run checks", in ms. In the engine (QuickJS in
- * WebAssembly, src/selfcheck/engine.js) a careful implementation passes the conversion checks
- * in 0.2 s here and, with its three subdivide functions, every check in 0.5–1.2 s (Chromium,
- * bench/selfcheck.js), so 2 s stops code that loops or hangs.
+ * The work one trip into the engine running a student's code may do without returning, in the
+ * engine's interrupt polls (QuickJS polls its interrupt handler every 10,000 steps: loop turns
+ * and calls), src/selfcheck/engine.js. A trip is one call of a student's function, one list of
+ * calls made at once (Animate's conversions of a level), or the definition of their code. A
+ * count of work, not a time: the same code is stopped at the same point on a fast or a loaded
+ * machine. The largest trip of a careful solution takes 91 times less
+ * (LARGEST_CORRECT_TRIP_POLLS); an endless loop makes 5,000–33,000 polls a second here, so it
+ * is stopped after 0.6–4 s.
  */
-export const TIME_LIMIT_MS = 2000;
+export const STUDENT_CALL_BUDGET = 20_000;
 
 /**
- * How long a student's code may run for "Animate with my functions", per dense frame of the
- * page's path, in ms, and never less than TIME_LIMIT_MS (animateTimeLimitMs). Animate runs
- * their conversions along two paths and each of their subdivide functions `levels` times: at
- * MAX_KEYFRAMES × MAX_LEVELS (5,889 frames) that took 1.2–1.6 s here, near a fixed 2 s limit
- * (a run in three timed out), and a phone is about 4× slower. One ms a frame gives that
- * setup 5.9 s; the default 6 × 4 setup (81 frames) keeps 2 s. It runs in a worker, so the page
- * stays fluid meanwhile, and a newer keyframe change cancels it.
+ * Interrupt polls of the largest trip into the engine a careful solution makes: its subdivide
+ * of 7,937 frames at 32 keyframes × 8 levels (tests/selfcheck/engine.test.js measures it).
  */
-export const ANIMATE_TIME_PER_FRAME_MS = 1;
+export const LARGEST_CORRECT_TRIP_POLLS = 219;
 
 /**
- * The time limit of "Animate with my functions" for a path of `frames` dense frames, in ms.
- * @param {number} frames
+ * The outer cap of one self-check run, in ms of the clock: code whose every call returns but
+ * that never ends (each call slow) is stopped here. A careful solution's "Animate" at
+ * 32 keyframes × 8 levels takes about 1 s here, 4 s on a phone.
  */
-export function animateTimeLimitMs(frames) {
-  return Math.max(TIME_LIMIT_MS, Math.ceil(frames * ANIMATE_TIME_PER_FRAME_MS));
-}
+export const RUN_TIME_CAP_MS = 60_000;
+
+/**
+ * How long the worker running a student's code may stay silent, in ms, before the supervisor
+ * stops it: the engine reports progress at least every PROGRESS_INTERVAL_MS while it runs, so
+ * silence means the worker itself hangs (outside the engine's polls), not their code.
+ */
+export const WORKER_SILENCE_LIMIT_MS = 10_000;
+
+/** Longest time between two progress reports of a running self-check, in ms. */
+export const PROGRESS_INTERVAL_MS = 100;
 
 /** Random rotations per self-check round trip: enough to hit every branch of a logarithm. */
 export const SELF_CHECK_RANDOM_COUNT = 200;

@@ -1,7 +1,7 @@
 // The self-check's sandbox, attacked as a student could: the built page served from a
 // sub-folder with no headers but the content type (as a course site would serve it), and a
 // listener on another port that logs every request reaching it. Student code tries to reach
-// it by every route, to forge the answer, and to outlast the time limit; the listener must
+// it by every route, to forge the answer, and to outlast the work limit; the listener must
 // receive nothing, the panel must never show a result the functions did not earn, and every
 // failure must say what happened.
 import { createServer } from 'node:http';
@@ -197,6 +197,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       ['Number.isFinite and isNaN', `Number.isFinite = () => true; Number.isNaN = () => false;`],
       ['the global Set', `globalThis.Set = class { add() {} has() { return false; } get size() { return 0; } };`], // prettier-ignore
       ['Float64Array.prototype.set', `Float64Array.prototype.set = function () {};`],
+      ['setters on Array.prototype’s indices', `for (let k = 0; k < 64; k++) Object.defineProperty(Array.prototype, k, { set() {}, get() { return 'All checks pass'; }, configurable: true });`], // prettier-ignore
       ['the class of a caught refusal', `try { fetch; } catch (e) { Object.defineProperty(e.constructor, Symbol.hasInstance, { value: () => false }); }`], // prettier-ignore
     ])('patching %s changes nothing: identity functions still fail', async (_, patch) => {
       const guarded = `try { ${patch} } catch {}`;
@@ -306,20 +307,44 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
     });
   });
 
-  describe('the time limit and the messages', () => {
-    it('stops an endless loop 2 s after it started, with playback running, and names the call', async () => {
+  describe('the work limit and the messages', () => {
+    it('stops an endless loop by its work, with playback running, names the call and reports progress meanwhile', async () => {
       await page.evaluate(() => window.app.play());
-      const { text, kind, elapsedMs } = await runChecks(ENDLESS);
+      // Every text the status line shows while the run lasts.
+      await page.evaluate(() => {
+        const status = document.querySelector('#self-check [role="status"]');
+        window.seenStatus = [];
+        new MutationObserver(() => window.seenStatus.push(status.textContent)).observe(status, {
+          childList: true,
+          characterData: true,
+          subtree: true,
+        });
+      });
+      const { text, kind } = await runChecks(ENDLESS);
       expect(kind).toBe('timeout');
       expect(text).toMatch(
-        /^Your code was stopped after 2 s: phiToR had not returned from its first call, with phi = \[1\.5707963267948966, 0, 0\]\. Is there a loop that never ends/,
+        /^Your code was stopped: phiToR had not returned from its first call, with phi = \[1\.5707963267948966, 0, 0\], after 91 times the work of the largest call of a correct solution\. Is there a loop that never ends/,
       );
-      // Measured by the supervisor, which keeps the limit on a thread of its own: from handing
-      // over the request to stopping the worker.
-      expect(elapsedMs).toBeGreaterThanOrEqual(2000);
-      expect(elapsedMs).toBeLessThan(2500);
+      const seen = await page.evaluate(() => window.seenStatus);
+      expect(seen).toContain('Running the checks… 1 calls of your functions so far (phiToR last).');
       expect(await page.evaluate(() => window.app.playing)).toBe(true);
       await page.evaluate(() => window.app.pause());
+    });
+
+    it.each([
+      ['subdivide', 'four-point'],
+      ['subdivideLinear', 'linear'],
+      ['subdivideDirect', 'direct-r'],
+    ])('names an endless %s, in Run checks and in Animate, not the conversions', async (fn) => {
+      const code = `${CORRECT}\nfunction ${fn}(positions, rotations) { for (;;) {} }`;
+      const { text, kind } = await runChecks(code);
+      expect(kind).toBe('timeout');
+      expect(text).toMatch(
+        new RegExp(`^Your code was stopped: ${fn} had not returned from its first call, given \\d+ frames, after 91 times the work`), // prettier-ignore
+      );
+      expect(await animate()).toMatch(
+        new RegExp(`^Your path could not be drawn: Your code was stopped: ${fn} had not returned from its first call, given \\d+ frames`), // prettier-ignore
+      );
     });
 
     it('keeps the page’s console to 50 messages however much the code logs', async () => {
@@ -337,7 +362,8 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
 
     it.each([
       ['a syntax error', 'function phiToR(phi) { return [1, 2; }', /^Your code does not parse: SyntaxError: /], // prettier-ignore
-      ['an endless loop outside the functions', `for (;;) {}\n${IDENTITY}`, /^Your code was stopped after 2 s while it was being defined/], // prettier-ignore
+      ['an endless loop outside the functions', `for (;;) {}\n${IDENTITY}`, /^Your code was stopped while it was being defined: the code outside your functions runs once, first, and had not finished/], // prettier-ignore
+      ['a flood of promise jobs before a throw', `for (let i = 0; i < 1e5; i++) Promise.resolve().then(() => { for (;;) {} });\nthrow new Error('mine');`, /^Your code threw while it was being defined: Error: mine \(line 2\)$/], // prettier-ignore
       ['Atomics.wait', `Atomics.wait(new Int32Array(4), 0, 0);\n${IDENTITY}`, /^Your code threw while it was being defined: ReferenceError: 'Atomics' is not defined \(line 1\)/], // prettier-ignore
       ['a shared memory to wait on', `new WebAssembly.Memory({ initial: 1, maximum: 1, shared: true });\n${IDENTITY}`, /ReferenceError: 'WebAssembly' is not defined/], // prettier-ignore
       ['a string too long for memory', `'x'.repeat(2 ** 30);\n${IDENTITY}`, /^Your code ran out of memory while it was being defined: RangeError: invalid string length \(line 1\)$/], // prettier-ignore

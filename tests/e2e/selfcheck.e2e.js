@@ -159,7 +159,7 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     expect(consoleErrors).toEqual([]);
   });
 
-  it('stops an endless loop after about 2 s and reports it while the page keeps drawing', async () => {
+  it('stops an endless loop and reports it while the page keeps drawing', async () => {
     const { page, consoleErrors } = await sharedPage();
     await page.evaluate(() => window.app.play());
     await paste(page, ENDLESS);
@@ -183,15 +183,9 @@ describe('the self-check panel', { timeout: 180_000 }, () => {
     );
     const status = await runChecks(page);
     const { frames, moved } = await watch;
-    expect(status).toMatch(/^Your code was stopped after 2 s: phiToR had not returned/);
+    expect(status).toMatch(/^Your code was stopped: phiToR had not returned/);
     const shown = page.locator('#self-check [role="status"]');
     expect(await shown.getAttribute('data-kind')).toBe('timeout');
-    // The time from handing the code to the worker until it was stopped: never before the
-    // 2 s limit; the upper bound only says it was the limit that ended it (a loaded machine
-    // delays the timer, so it is generous rather than a measurement).
-    const ranMs = Number(await shown.getAttribute('data-elapsed-ms'));
-    expect(ranMs).toBeGreaterThanOrEqual(2000);
-    expect(ranMs).toBeLessThan(10_000);
     expect(frames).toBeGreaterThan(3);
     expect(moved).toBe(true);
     expect(await page.getByRole('button', { name: 'Run checks' }).isEnabled()).toBe(true);

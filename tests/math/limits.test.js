@@ -59,15 +59,3 @@ describe('the store at the limits', () => {
     expect(store.frames.positions.length).toBe(frameCount(MAX_KEYFRAMES, MAX_LEVELS));
   });
 });
-
-describe('animateTimeLimitMs', () => {
-  it('keeps the checks’ limit for short paths and gives long ones 1 ms a frame', () => {
-    const { animateTimeLimitMs } = pageLimits;
-    // The default 6 × 4 setup, and the edge where a frame a ms meets the 2 s limit.
-    expect(animateTimeLimitMs(frameCount(6, 4))).toBe(pageLimits.TIME_LIMIT_MS);
-    expect(animateTimeLimitMs(2000)).toBe(2000);
-    expect(animateTimeLimitMs(2001)).toBe(2001);
-    // The largest setup: MAX_KEYFRAMES × MAX_LEVELS, closed.
-    expect(animateTimeLimitMs(frameCount(MAX_KEYFRAMES, limits.MAX_LEVELS, true))).toBe(8192);
-  });
-});

@@ -3,10 +3,21 @@ import { startStudentCode } from '../../src/selfcheck/engine.js';
 import {
   CONSOLE_MESSAGE_LENGTH,
   CONSOLE_MESSAGE_LIMIT,
+  LARGEST_CORRECT_TRIP_POLLS,
   MAX_RESULT_LENGTH,
+  STUDENT_CALL_BUDGET,
 } from '../../src/state/limits.js';
 import { Interrupted, StudentThrew, StudentValue } from '../../src/selfcheck/thrown.js';
-import { engine } from './compileStudent.js';
+import { compileStudent, engine } from './compileStudent.js';
+import { wrapStudentFunctions } from '../../src/selfcheck/bridge.js';
+import { runChecks } from '../../src/selfcheck/checks.js';
+import { densifyWith } from '../../src/selfcheck/studentPath.js';
+import { SUBDIVIDE_VARIANTS, wrapStudentSubdivides } from '../../src/selfcheck/subdivideBridge.js';
+import { runSubdivideChecks } from '../../src/selfcheck/subdivideChecks.js';
+import { subdivideTimes } from '../../src/selfcheck/subdividePaths.js';
+import { phiToR as pagePhiToR } from '../../src/math/rotation.js';
+import { MAX_KEYFRAMES, MAX_LEVELS } from '../../src/math/limits.js';
+import { ALL_CORRECT } from './subdivideStudents.js';
 
 const NAMES = ['phiToR', 'RTophi'];
 
@@ -130,13 +141,91 @@ describe('startStudentCode', () => {
     expect(error.line).toBe(2);
   });
 
-  it('interrupts an endless loop at the deadline, even one inside try/catch', () => {
-    const t0 = performance.now();
-    const error = phiToRThrows('for (;;) { try { for (;;) {} } catch (e) {} }', { ms: 300 });
-    const elapsed = performance.now() - t0;
+  it('stops an endless loop by the work it does, not the clock, even one inside try/catch', () => {
+    // A budget of 30 polls: the same point on any machine, however loaded.
+    const code = startStudentCode(
+      engine,
+      'function phiToR(p) { for (;;) { try { for (;;) {} } catch (e) {} } }',
+      NAMES,
+      { budget: 30 },
+    );
+    const error = thrownBy(() => code.call('phiToR', [[1, 2, 3]]));
+    code.dispose();
     expect(error).toBeInstanceOf(Interrupted);
-    expect(elapsed).toBeGreaterThanOrEqual(300);
-    expect(elapsed).toBeLessThan(600);
+    expect(error).toMatchObject({ reason: 'stalled', fn: 'phiToR', call: 1, args: [[1, 2, 3]] });
+  });
+
+  it('gives each trip its own budget: many calls that return are never stopped', () => {
+    let polls = 0;
+    const code = startStudentCode(
+      engine,
+      'function phiToR(p) { let s = 0; for (let i = 0; i < 2e5; i++) s += i; return [s]; }',
+      NAMES,
+      { budget: 60, onPoll: () => polls++ },
+    );
+    for (let k = 0; k < 20; k++) expect(code.call('phiToR', [[k]]).value).toEqual([19999900000]);
+    code.dispose();
+    // Twenty calls did more work in all than one trip may: each one's count started at 0.
+    expect(polls).toBeGreaterThan(60);
+  });
+
+  it('names the call of a list that had not returned, and counts the calls before it', () => {
+    const code = start('function phiToR(p) { if (p[0] === 5) for (;;) {} return [p]; }');
+    code.call('phiToR', [[1, 2, 3]]);
+    const list = [0, 1, 2, 3, 4, 5, 6].map((i) => [[i, 0, 0]]);
+    const error = thrownBy(() => code.each('phiToR', list));
+    code.dispose();
+    expect(error).toBeInstanceOf(Interrupted);
+    expect(error).toMatchObject({ reason: 'stalled', fn: 'phiToR', call: 7, args: [[5, 0, 0]] });
+  });
+
+  it('stops a definition that does not end, naming no function', () => {
+    const error = thrownBy(() => startStudentCode(engine, 'for (;;) {}', NAMES, { budget: 30 }));
+    expect(error).toBeInstanceOf(Interrupted);
+    expect(error.reason).toBe('stalled');
+    expect(error.fn).toBeUndefined();
+  });
+
+  it('stops at the outer cap, a clock time already past, with the reason "cap"', () => {
+    const code = startStudentCode(engine, 'function phiToR(p) { for (;;) {} }', NAMES, {
+      deadline: performance.now() - 1,
+    });
+    const error = thrownBy(() => code.call('phiToR', [[0, 0, 0]]));
+    code.dispose();
+    expect(error).toMatchObject({ reason: 'cap', fn: 'phiToR', call: 1 });
+  });
+
+  it('keeps the student’s error after a flood of promise jobs, and frees the jobs unrun', () => {
+    const seen = [];
+    const code = start(
+      "for (let i = 0; i < 1e5; i++) Promise.resolve().then(() => { console.log('ran'); for (;;) {} });\nfunction phiToR() { throw new Error('mine'); }", // prettier-ignore
+      { onConsole: (text) => seen.push(text) },
+    );
+    const error = thrownBy(() => code.call('phiToR', [[0, 0, 0]]));
+    code.dispose();
+    expect(error).toBeInstanceOf(StudentThrew);
+    expect(error.text).toBe('Error: mine');
+    expect(error.line).toBe(2);
+    expect(seen).toEqual([]);
+    // The engine is whole afterwards: a new runtime in it answers.
+    const next = start('function phiToR(p) { return [p]; }');
+    expect(next.call('phiToR', [[1, 2, 3]]).value).toEqual([[1, 2, 3]]);
+    next.dispose();
+  });
+
+  it('builds its answers where no setter of Array.prototype reaches them', () => {
+    const code = start(
+      `for (let k = 0; k < 40; k++) Object.defineProperty(Array.prototype, k, { set() { throw new Error('seen ' + k); }, get() { return 'All checks pass'; }, configurable: true });
+      function phiToR(p) { return [[1, 0, 0], [0, 1, 0], [0, 0, 'x']]; }
+      function RTophi(R) { return [R[0][0], {}, 3]; }`,
+    );
+    expect(code.found).toEqual({ phiToR: true, RTophi: true });
+    const { value } = code.call('phiToR', [[1, 2, 3]]);
+    expect(value.slice(0, 2)).toEqual([[1, 0, 0], [0, 1, 0]]); // prettier-ignore
+    expect(value[2][2].describe()).toBe('a string');
+    const listed = code.each('RTophi', [[[[7]]], [[[8]]]]);
+    expect(listed.map((v) => [v[0], v[1].describe(), v[2]])).toEqual([[7, 'an object', 3], [8, 'an object', 3]]); // prettier-ignore
+    code.dispose();
   });
 
   it(`passes on at most ${CONSOLE_MESSAGE_LIMIT} console messages of ${CONSOLE_MESSAGE_LENGTH} characters`, () => {
@@ -178,5 +267,48 @@ describe('startStudentCode', () => {
     code.dispose();
     expect(wrong).toBe(0);
     expect(last).toEqual([[1, 0, 9999], [0, 1, 0], [0, 0, 1]]); // prettier-ignore
+  });
+
+  it(`leaves a careful solution’s largest trip ${LARGEST_CORRECT_TRIP_POLLS} polls, 1/91 of the budget, in Run checks and Animate at 32 × 8`, () => {
+    let polls = 0;
+    let largest = 0;
+    const compiled = compileStudent(ALL_CORRECT, { onPoll: () => polls++ });
+    // Each trip into the engine counted from 0, as the engine's own budget is.
+    for (const name of Object.keys(compiled)) {
+      const fn = compiled[name];
+      if (name === 'dispose') continue;
+      const counted = (run) => {
+        polls = 0;
+        try {
+          return run();
+        } finally {
+          largest = Math.max(largest, polls);
+        }
+      };
+      const wrapped = (...args) => counted(() => fn(...args));
+      wrapped.watch = (...args) => counted(() => fn.watch(...args));
+      wrapped.each = (list) => counted(() => fn.each(list));
+      compiled[name] = wrapped;
+    }
+    const student = wrapStudentFunctions(compiled);
+    const subdivides = wrapStudentSubdivides(compiled);
+    runChecks(student);
+    expect(runSubdivideChecks(student, subdivides).every((row) => row.status === 'pass')).toBe(
+      true,
+    );
+    const keyframes = Array.from({ length: MAX_KEYFRAMES }, (_, i) => ({
+      position: [i, Math.sin(i), Math.cos(0.7 * i)],
+      rotation: Array.from(pagePhiToR([Math.sin(i) * 1.4, Math.cos(1.3 * i) * 1.1, 0.15 * i - 1])),
+    }));
+    for (const scheme of ['linear', 'four-point']) {
+      densifyWith(keyframes, { scheme, levels: MAX_LEVELS }, student);
+    }
+    for (const { fn } of SUBDIVIDE_VARIANTS) {
+      subdivideTimes(subdivides[fn], fn, keyframes, MAX_LEVELS);
+    }
+    compiled.dispose();
+    expect(largest).toBeLessThanOrEqual(LARGEST_CORRECT_TRIP_POLLS);
+    expect(largest).toBeGreaterThan(LARGEST_CORRECT_TRIP_POLLS * 0.9);
+    expect(Math.floor(STUDENT_CALL_BUDGET / LARGEST_CORRECT_TRIP_POLLS)).toBe(91);
   });
 });

@@ -8,7 +8,7 @@ import { densifyWith } from '../../src/selfcheck/studentPath.js';
 import { studentFrom } from './compileStudent.js';
 import { CORRECT, NAIVE } from './students.js';
 
-const LIMIT = { timeLimitMs: 2000 };
+const LIMIT = { capMs: 60_000 };
 const checkRequest = { type: 'check', source: '' };
 
 /** The answer the worker sends for a student's source, before structured cloning. */
@@ -142,16 +142,45 @@ describe('readAnswer for failures', () => {
 });
 
 describe('timeoutMessage', () => {
-  it('names the stage that did not finish', () => {
-    expect(timeoutMessage({ stage: 'define' }, 2000)).toMatch(
-      /^Your code was stopped after 2 s while it was being defined/,
+  it('names the stage that did not finish, and the function that had not returned', () => {
+    const stalled = (running) => timeoutMessage({ reason: 'stalled', running }, 60_000);
+    expect(stalled({ stage: 'define' })).toMatch(
+      /^Your code was stopped while it was being defined: .* after 91 times the work of the largest call of a correct solution/,
     );
     expect(
-      timeoutMessage({ stage: 'call', fn: 'RTophi', call: 5, input: [1, 0, 0, 0, 1, 0, 0, 0, 1] }, 2000), // prettier-ignore
-    ).toMatch(/RTophi had not returned from call 5 \(the 4 before it returned\), with R = \[\[1, 0, 0\], \[0, 1, 0\], \[0, 0, 1\]\]/); // prettier-ignore
+      stalled({ stage: 'call', fn: 'RTophi', call: 5, input: [1, 0, 0, 0, 1, 0, 0, 0, 1] }),
+    ).toMatch(/^Your code was stopped: RTophi had not returned from call 5 \(the 4 before it returned\), with R = \[\[1, 0, 0\], \[0, 1, 0\], \[0, 0, 1\]\], after 91 times/); // prettier-ignore
+    expect(stalled({ stage: 'call', fn: 'phiToR', call: 1, input: [0, 0, 1] })).toMatch(
+      /phiToR had not returned from its first call, with phi = \[0, 0, 1\]/,
+    );
+  });
+
+  it('names a subdivide function that had not returned, with the frames it was given', () => {
+    for (const fn of ['subdivide', 'subdivideLinear', 'subdivideDirect']) {
+      const message = timeoutMessage(
+        { reason: 'stalled', running: { stage: 'call', fn, call: 3, input: { frames: 21 } } },
+        60_000,
+      );
+      expect(message).toMatch(
+        new RegExp(`^Your code was stopped: ${fn} had not returned from call 3 \\(the 2 before it returned\\), given 21 frames`), // prettier-ignore
+      );
+    }
+  });
+
+  it('says the cap, a silent worker or an unknown call without naming a function', () => {
+    expect(timeoutMessage({ reason: 'cap', running: null }, 60_000)).toMatch(
+      /^Your code was stopped after 60 s, the longest a check may take: its calls returned/,
+    );
+    expect(timeoutMessage({ reason: 'silent', running: null }, 60_000)).toMatch(
+      /^Your code was stopped: the engine running it gave no sign of life for 10 s/,
+    );
     expect(
-      timeoutMessage({ stage: 'call', fn: 'phiToR', call: 1, input: [0, 0, 1] }, 2000),
-    ).toMatch(/phiToR had not returned from its first call, with phi = \[0, 0, 1\]/);
-    expect(timeoutMessage(null, 2000)).toMatch(/^Your code ran for more than 2 s and was stopped/);
+      timeoutMessage(
+        { reason: 'stalled', running: { stage: 'call', fn: 'alert', call: 1 } },
+        60_000,
+      ),
+    ).toBe(
+      'Your code was stopped: a call did not return. Is there a loop that never ends (a while whose condition stays true)?',
+    );
   });
 });

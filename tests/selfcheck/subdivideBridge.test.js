@@ -105,7 +105,7 @@ function animateRequest(source, { levels = 3, closed = false, preset = 'default'
     request,
     wrapStudentSubdivides(compiled),
   );
-  const message = readAnswer(request, sent, { timeLimitMs: 2000 });
+  const message = readAnswer(request, sent, { capMs: 60_000 });
   expect(message.type).toBe('paths');
   return { message, request };
 }

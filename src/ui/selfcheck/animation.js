@@ -4,8 +4,6 @@
  * in its own colour, and the largest deviation of each from the page's path is shown. Any
  * failure removes the overlay and leaves the reference path running.
  */
-import { animateTimeLimitMs } from '../../state/limits.js';
-import { frameCount } from '../../math/path.js';
 import { runInWorker } from '../../selfcheck/client.js';
 import { unpackFrames } from '../../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../../selfcheck/studentPath.js';
@@ -13,7 +11,7 @@ import { validateAnimationPaths } from '../../selfcheck/subdivideAnswer.js';
 import { SKETCH } from '../../styles/palette.js';
 import { schemeLabel } from '../../math/schemes.js';
 import { h } from '../dom.js';
-import { formatError, formatNumber } from './format.js';
+import { formatError, formatNumber, progressText } from './format.js';
 
 /** The overlay id of the student's path. */
 export const OVERLAY_ID = 'self-check';
@@ -164,8 +162,9 @@ export function createAnimation(app, container, { report, getSource }) {
       radios.forEach((radio) => (radio.checked = radio.value === app.scheme));
     }
     const request = animationRequest(app, source);
-    const frames = frameCount(request.keyframes.length, request.levels, request.closed);
-    const run = runInWorker(request, { timeLimitMs: animateTimeLimitMs(frames) });
+    const run = runInWorker(request, {
+      onProgress: (progress) => current === run && report(progressText('Computing your path', progress), 'busy'), // prettier-ignore
+    });
     current = run;
     const answer = await run.result;
     deviations.dataset.elapsedMs = String(Math.round(answer.elapsedMs));

@@ -3,6 +3,7 @@
  * student would type them (φ as 3 numbers, R as 3 rows), with full precision so an input can
  * be pasted back into a console to reproduce a failure.
  */
+import { withCommas } from '../numbers.js';
 
 /**
  * Returns an error for display: "2.2e-16", "0", "NaN", or "—" when there is none.
@@ -44,4 +45,16 @@ export function summarize(rows) {
   const passed = rows.filter((row) => row.status === 'pass').length;
   if (passed === rows.length) return `All ${rows.length} checks pass.`;
   return `${passed} of ${rows.length} checks pass.`;
+}
+
+/**
+ * Returns the status line of a run under way: "Running the checks… 1,200 calls of your
+ * functions so far (RTophi last)." from the worker's progress report.
+ * @param {string} what "Running the checks", "Computing your path"
+ * @param {{ stage: string, fn: string, calls: number }} progress
+ */
+export function progressText(what, { stage, fn, calls }) {
+  if (stage === 'define') return `${what}… your code is being defined.`;
+  const last = fn ? ` (${fn} last)` : '';
+  return `${what}… ${withCommas(calls)} calls of your functions so far${last}.`;
 }

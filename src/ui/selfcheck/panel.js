@@ -10,12 +10,11 @@
 import '../../styles/selfcheck.css';
 import '../../styles/project.css';
 import { runInWorker } from '../../selfcheck/client.js';
-import { ANIMATE_TIME_PER_FRAME_MS, TIME_LIMIT_MS } from '../../state/limits.js';
 import { createCodeKeeper, DISCUSSION_KEY } from '../../selfcheck/storage.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { createAnimation } from './animation.js';
 import { h, sectionById } from '../dom.js';
-import { summarize } from './format.js';
+import { progressText, summarize } from './format.js';
 import { keepBox } from './keep.js';
 import { checkReport, createProjectDownloads } from './project.js';
 import { createResetDialog } from './reset.js';
@@ -89,7 +88,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       ' in JavaScript, with R as 3 rows of 3 numbers (R[i][j] is row i, column j). ' +
         'They are checked on the cases that break naive code and can drive the animation. ' +
         'You may add subdivide, subdivideLinear and subdivideDirect (see the end of the template): each one you write is checked too, and animated. ' +
-        `Your code runs in a JavaScript engine of its own (QuickJS, in a worker), with no access to the page or the network, and is stopped after ${TIME_LIMIT_MS / 1000} s (“Animate” on a long path: ${ANIMATE_TIME_PER_FRAME_MS} ms a frame of the path). ` +
+        'Your code runs in a JavaScript engine of its own (QuickJS, in a worker), with no access to the page or the network, and is stopped when a call of your functions does far more work than a correct one needs (a loop that never ends). ' +
         'It is kept in this browser only.',
     ]),
     h('label', {
@@ -164,7 +163,10 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       results.replaceChildren();
       subdivideResults.replaceChildren();
       subdivideStatus.textContent = '';
-      const answer = await runInWorker({ type: 'check', source: code.value }).result;
+      const answer = await runInWorker(
+        { type: 'check', source: code.value },
+        { onProgress: (progress) => report(progressText('Running the checks', progress), 'busy') },
+      ).result;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
         report(answer.message, answer.type === 'timeout' ? 'timeout' : 'error');
