@@ -16,7 +16,9 @@ import { strToU8, zipSync } from 'fflate';
  * @typedef {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} KeyframeLike
  *   rotation column-major, as in src/math
  * @typedef {{ group: string, title: string, status: string, error: string }} ResultRow
- * @typedef {{ date: string, summary: string, rows: ResultRow[] }} CheckReport
+ * @typedef {{ date: string, summary: string, rows: ResultRow[], sha256?: string }} CheckReport
+ *   the results of the checks run on the code of SHA-256 `sha256` (student.js, as packed);
+ *   no rows when the run ended without results (its message is the summary)
  * @typedef {{ scheme: string, label: string, png: Uint8Array }} Capture
  * @typedef {{ index: string, sketch: string, style: string, p5: string, p5License: string,
  *   p5Version: string }} SiteSources the site's fixed files (src/project/site/) and p5
@@ -77,10 +79,15 @@ export function keyframesScript({ keyframes, levels, closed, speed, date }) {
  */
 export function resultsHtml(report, kind) {
   if (kind === 'starter') return note('Run the checks on the class page and their results go here.'); // prettier-ignore
-  if (!report || report.rows.length === 0) {
+  if (!report) {
     return note('No check results: the checks were not run before this project was downloaded.');
   }
   const when = new Date(report.date);
+  const code = report.sha256
+    ? ` on the student.js of this project (SHA-256 <code>${escapeHtml(report.sha256)}</code>)`
+    : '';
+  const checked = `<p>Checked on <time datetime="${escapeHtml(report.date)}">${escapeHtml(when.toUTCString())}</time>${code}: ${escapeHtml(report.summary)}</p>`; // prettier-ignore
+  if (report.rows.length === 0) return checked;
   const rows = report.rows.map(
     (row) =>
       `<tr class="${row.status === 'fail' ? 'fail' : ''}"><td>${escapeHtml(row.group)}</td>` +
@@ -88,7 +95,7 @@ export function resultsHtml(report, kind) {
       `<td>${escapeHtml(row.error)}</td></tr>`,
   );
   return [
-    `<p>Checked on <time datetime="${escapeHtml(report.date)}">${escapeHtml(when.toUTCString())}</time>: ${escapeHtml(report.summary)}</p>`, // prettier-ignore
+    checked,
     '<table>',
     '<thead><tr><th>Function</th><th>Check</th><th>Result</th><th>Worst error</th></tr></thead>',
     `<tbody>${rows.join('')}</tbody>`,

@@ -13,7 +13,8 @@ import validator from 'gltf-validator';
 import { afterAll, describe, expect, it } from 'vitest';
 import { contextOptions } from './browser.js';
 import { paste, runChecks, useSelfCheckPage } from './selfcheckHelpers.js';
-import { CORRECT } from '../selfcheck/students.js';
+import { createHash } from 'node:crypto';
+import { CORRECT, ENDLESS, NAIVE } from '../selfcheck/students.js';
 import { STUDENT_PROJECT_FILES } from '../project/files.js';
 
 const DISCUSSION = 'Direct R (eq. 6) averages the entries of R: the plane <shrinks> & shears.';
@@ -163,6 +164,44 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     expect(site.requests.filter((url) => !own.includes(url))).toEqual([]);
     expect(site.consoleErrors).toEqual([]);
     await site.context.close();
+  });
+
+  it('packs the results of exactly the code it packs: checked again after an edit, with its SHA-256', async () => {
+    const { page } = shared.opened;
+    await paste(page, NAIVE);
+    const naive = await runChecks(page);
+    expect(naive).toMatch(/^\d of 8 checks pass\.$/);
+    expect(await page.locator('#self-check').getAttribute('data-checked')).toBe('current');
+    // An edit after the run: the page says the results are of the code before it.
+    await paste(page, CORRECT);
+    expect(await page.locator('#self-check').getAttribute('data-checked')).toBe('stale');
+    await expect.poll(() => page.locator('.self-check-stale').textContent()).toMatch(/^Not checked since the last edit/); // prettier-ignore
+    const zip = await downloadFile(page, 'Download my project');
+    const { dir } = await unzipTo(zip.bytes);
+    folders.push(dir);
+    expect(await readFile(join(dir, 'interpolation/student.js'), 'utf8')).toBe(CORRECT);
+    const html = await readFile(join(dir, 'interpolation/index.html'), 'utf8');
+    const sha = createHash('sha256').update(CORRECT).digest('hex');
+    expect(html).toContain(`on the student.js of this project (SHA-256 <code>${sha}</code>): All 8 checks pass.`); // prettier-ignore
+    expect(html).not.toContain(naive);
+    // The panel shows the run the download made, of the code in the box.
+    expect(await page.locator('#self-check [role="status"]').first().textContent()).toBe('All 8 checks pass.'); // prettier-ignore
+    expect(await page.locator('#self-check').getAttribute('data-checked')).toBe('current');
+  });
+
+  it('packs a stopped run as its message, never the results of an earlier run', async () => {
+    const { page } = shared.opened;
+    await paste(page, CORRECT);
+    expect(await runChecks(page)).toBe('All 8 checks pass.');
+    await paste(page, ENDLESS);
+    expect(await runChecks(page)).toMatch(/^Your code was stopped: phiToR had not returned/);
+    const zip = await downloadFile(page, 'Download my project');
+    const { dir } = await unzipTo(zip.bytes);
+    folders.push(dir);
+    const html = await readFile(join(dir, 'interpolation/index.html'), 'utf8');
+    const sha = createHash('sha256').update(ENDLESS).digest('hex');
+    expect(html).toContain(`(SHA-256 <code>${sha}</code>): Your code was stopped: phiToR had not returned`); // prettier-ignore
+    expect(html).not.toContain('checks pass');
   });
 
   it('zips a starter that runs before any function is written', async () => {

@@ -96,6 +96,17 @@ describe('projectFiles', () => {
       'datetime="2026-04-09T12:00:00.000Z"',
     );
   });
+  it('names the code the results belong to by its SHA-256, and shows a run without results as its message', () => {
+    const sha256 = 'ab'.repeat(32);
+    const report = { ...student().report, sha256 };
+    expect(resultsHtml(report, 'student')).toContain(
+      `on the student.js of this project (SHA-256 <code>${sha256}</code>): All 8 checks pass.</p>\n<table>`,
+    );
+    const stopped = { ...report, summary: 'Your code was stopped: <phiToR> had not returned', rows: [] }; // prettier-ignore
+    const html = resultsHtml(stopped, 'student');
+    expect(html).toMatch(/: Your code was stopped: &lt;phiToR&gt; had not returned<\/p>$/);
+    expect(html).not.toContain('<table>');
+  });
 });
 
 describe('keyframesScript', () => {

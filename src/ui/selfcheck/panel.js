@@ -54,12 +54,14 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   discussion.value = discussionKeeper.text;
   const discussionNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
   /**
-   * The latest run's results for the project's page (null until the checks have run).
-   * @type {import('../../project/project.js').CheckReport | null}
+   * The latest run's results for the project's page, with the code they belong to (null
+   * until the checks have run; a run that failed or was stopped leaves its message).
+   * @type {{ source: string, report: import('../../project/project.js').CheckReport } | null}
    */
   let lastReport = null;
 
   const status = h('p', { class: 'self-check-status', role: 'status', 'aria-live': 'polite' });
+  const staleNote = h('p', { class: 'self-check-stale', 'aria-live': 'polite' });
   const savedNote = h('p', { class: 'self-check-saved', 'aria-live': 'polite' });
   const results = h('div', { class: 'self-check-results-box' });
   const subdivideResults = h('div', { class: 'self-check-subdivide-box' });
@@ -75,7 +77,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   const projectDownloads = createProjectDownloads(app, {
     getCode: () => code.value,
     getDiscussion: () => discussion.value,
-    getReport: () => lastReport,
+    getReport: reportFor,
   });
 
   section.append(
@@ -112,6 +114,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     discussionNote,
     h('div', { class: 'self-check-actions' }, [runButton, animateButton, resetButton]),
     status,
+    staleNote,
     subdivideStatus,
     results,
     subdivideResults,
@@ -157,19 +160,44 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     }
   }
 
-  async function runChecks() {
+  /** Says, under the status line, whether the results shown are of the code in the box. */
+  function showStaleness() {
+    const stale = lastReport !== null && lastReport.source !== code.value;
+    staleNote.textContent = stale
+      ? 'Not checked since the last edit: these results are of your code before it. Run the checks again (“Download my project” does it for you).'
+      : '';
+    section.dataset.checked = lastReport === null ? 'never' : stale ? 'stale' : 'current';
+  }
+  code.addEventListener('input', showStaleness);
+
+  /**
+   * Resolves to the check results of exactly `source`: the last run's when it was of this
+   * code, or else those of a run made now (shown in the panel too).
+   * @param {string} source
+   */
+  async function reportFor(source) {
+    if (lastReport?.source !== source) await runChecks(source);
+    return lastReport?.source === source ? lastReport.report : null;
+  }
+
+  async function runChecks(source = code.value) {
     return busy(runButton, async () => {
       report('Running the checks…', 'busy');
       results.replaceChildren();
       subdivideResults.replaceChildren();
       subdivideStatus.textContent = '';
+      // A run under way has no results yet: the last run's are not shown as this code's.
+      lastReport = null;
+      showStaleness();
       const answer = await runInWorker(
-        { type: 'check', source: code.value },
+        { type: 'check', source },
         { onProgress: (progress) => report(progressText('Running the checks', progress), 'busy') },
       ).result;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
         report(answer.message, answer.type === 'timeout' ? 'timeout' : 'error');
+        lastReport = { source, report: checkReport(answer, answer.message, new Date(), source) };
+        showStaleness();
         return answer;
       }
       results.replaceChildren(renderResults(answer.rows));
@@ -178,7 +206,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       subdivideStatus.textContent = subdivide.summary;
       const allPass = answer.rows.every((/** @type {{ status: string }} */ row) => row.status === 'pass'); // prettier-ignore
       report(summarize(answer.rows), allPass ? 'ok' : 'fail');
-      lastReport = checkReport(answer, [summarize(answer.rows), subdivide.summary].join(' ').trim(), new Date()); // prettier-ignore
+      const summary = [summarize(answer.rows), subdivide.summary].join(' ').trim();
+      lastReport = { source, report: checkReport(answer, summary, new Date(), source) };
+      showStaleness();
       return answer;
     });
   }
@@ -190,7 +220,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     });
   }
 
-  runButton.addEventListener('click', runChecks);
+  runButton.addEventListener('click', () => runChecks());
   animateButton.addEventListener('click', animate);
   resetButton.addEventListener('click', async () => {
     if (!(await reset.ask())) {
@@ -198,6 +228,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       return;
     }
     code.value = TEMPLATE;
+    showStaleness();
     const problem = keeper.reset(code.value);
     note('');
     results.replaceChildren();

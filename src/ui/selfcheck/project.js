@@ -5,6 +5,7 @@
  * side-by-side figure, and the page's keyframes and settings. The zip writer and p5.min.js
  * are loaded on the first press only.
  */
+import { sha256Hex } from '../../project/sha256.js';
 import { validateSubdivideRows } from '../../selfcheck/subdivideAnswer.js';
 import { TEMPLATE } from '../../selfcheck/template.js';
 import { h } from '../dom.js';
@@ -23,14 +24,22 @@ const CAPTURE_SCHEMES = [
 ];
 
 /**
- * The check results of a run, as the project's page shows them: one row per check of the
- * conversions and of each subdivide function, with its worst error in words.
- * @param {{ rows: any[], subdivideRows?: any[] }} answer the worker's 'checks' answer
+ * The check results of a run on `source`, as the project's page shows them: one row per check
+ * of the conversions and of each subdivide function, with its worst error in words, and the
+ * SHA-256 of the code they belong to. A run that ended without results (a time-out, code that
+ * does not parse) has no rows, and its message as the summary.
+ * @param {{ type: string, message?: string, rows?: any[], subdivideRows?: any[] }} answer the
+ *   panel's answer of the run
  * @param {string} summary the panel's summary line
  * @param {Date} date
+ * @param {string} source the code that was checked
  * @returns {CheckReport}
  */
-export function checkReport(answer, summary, date) {
+export function checkReport(answer, summary, date, source) {
+  const sha256 = sha256Hex(source);
+  if (answer.type !== 'checks' || !answer.rows) {
+    return { date: date.toISOString(), summary: String(answer.message ?? summary), rows: [], sha256 }; // prettier-ignore
+  }
   const errorText = (/** @type {any} */ row) =>
     row.worst?.message ?? (row.status === 'missing' ? '—' : formatError(row.worst?.error));
   const rows = answer.rows.map((row) => ({
@@ -54,7 +63,7 @@ export function checkReport(answer, summary, date) {
       error: errorText(row),
     });
   }
-  return { date: date.toISOString(), summary, rows };
+  return { date: date.toISOString(), summary, rows, sha256 };
 }
 
 /**
@@ -94,11 +103,13 @@ export async function sideBySideCaptures(root = document) {
 }
 
 /**
- * The two download buttons and their status line. `getCode`, `getDiscussion` and
- * `getReport` read the panel; `app` gives the keyframes, levels, closed and speed.
+ * The two download buttons and their status line. `getCode` and `getDiscussion` read the
+ * panel; `getReport(code)` resolves to the results of the checks run on exactly `code` (the
+ * panel runs them again when the code changed since its last run); `app` gives the
+ * keyframes, levels, closed and speed.
  * @param {any} app
  * @param {{ getCode: () => string, getDiscussion: () => string,
- *   getReport: () => CheckReport | null }} panel
+ *   getReport: (code: string) => Promise<CheckReport | null> }} panel
  */
 export function createProjectDownloads(app, { getCode, getDiscussion, getReport }) {
   // A live region without the status role: the panel's own status line is its one `status`.
@@ -115,13 +126,16 @@ export function createProjectDownloads(app, { getCode, getDiscussion, getReport 
     status.dataset.kind = 'busy';
     status.textContent = 'Making the zip…';
     try {
+      const code = kind === 'student' ? getCode() : TEMPLATE;
+      const report = kind === 'student' ? await getReport(code) : null;
+      status.textContent = 'Making the zip…';
       const captures = kind === 'student' ? await sideBySideCaptures() : [];
       const { buildProjectZip } = await import('../../project/index.js');
       const zip = buildProjectZip({
         kind,
-        code: kind === 'student' ? getCode() : TEMPLATE,
+        code,
         discussion: kind === 'student' ? getDiscussion() : '',
-        report: kind === 'student' ? getReport() : null,
+        report,
         captures,
         keyframes: app.keyframes,
         levels: app.levels,
@@ -154,7 +168,7 @@ export function createProjectDownloads(app, { getCode, getDiscussion, getReport 
       class: 'self-check-about',
       text:
         'Your project is the assignment’s web site as a zip: index.html with the applet, your ' +
-        'discussion, your latest check results and the linear and 4-point captures, sketch.js, ' +
+        'discussion, the check results of the code it packs (run again if you edited it since) and the linear and 4-point captures, sketch.js, ' +
         'your code as student.js, style.css and p5.min.js. It opens from the folder, offline, ' +
         'and uploads to the p5.js web editor or any web host. The starter is the same site ' +
         'with the template’s empty functions, for a class.',

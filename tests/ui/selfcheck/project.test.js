@@ -1,4 +1,5 @@
 // The check results the project's page shows, from a real run of the checks in the engine.
+import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
 import { runChecks } from '../../../src/selfcheck/checks.js';
 import { wrapStudentSubdivides } from '../../../src/selfcheck/subdivideBridge.js';
@@ -13,6 +14,7 @@ import { SUBDIVIDE } from '../../selfcheck/subdivideStudents.js';
 function answerOf(source) {
   const student = studentFrom(source);
   return {
+    type: 'checks',
     rows: runChecks(student),
     subdivideRows: runSubdivideChecks(student, wrapStudentSubdivides(compileStudent(source))),
   };
@@ -22,11 +24,18 @@ describe('checkReport', () => {
   const date = new Date('2026-04-09T10:00:00Z');
   const source = NAIVE + SUBDIVIDE;
   const answer = answerOf(source);
-  const report = checkReport(answer, '5 of 8 checks pass.', date);
+  const report = checkReport(answer, '5 of 8 checks pass.', date, source);
 
-  it('keeps the date and the summary', () => {
+  it('keeps the date and the summary, and names the code checked by its SHA-256', () => {
     expect(report.date).toBe('2026-04-09T10:00:00.000Z');
     expect(report.summary).toBe('5 of 8 checks pass.');
+    expect(report.sha256).toBe(createHash('sha256').update(source).digest('hex'));
+  });
+
+  it('keeps no rows of a run that ended without results, and says why', () => {
+    const message = 'Your code was stopped: phiToR had not returned from its first call.';
+    const stopped = checkReport({ type: 'timeout', message }, '', date, source);
+    expect(stopped).toEqual({ date: date.toISOString(), summary: message, rows: [], sha256: report.sha256 }); // prettier-ignore
   });
 
   it('has a row per conversion check, then per subdivide check, grouped by function', () => {
@@ -49,7 +58,7 @@ describe('checkReport', () => {
   });
 
   it('leaves out subdivide rows it cannot read, keeping the conversion rows', () => {
-    const bad = checkReport({ rows: answer.rows, subdivideRows: [{ nonsense: true }] }, 'x', date);
+    const bad = checkReport({ type: 'checks', rows: answer.rows, subdivideRows: [{ nonsense: true }] }, 'x', date, source); // prettier-ignore
     expect(bad.rows).toHaveLength(answer.rows.length);
   });
 });
