@@ -1,11 +1,15 @@
 /**
- * The page's side of the self-check: start a fresh supervisor for each request (which starts
- * the worker that runs the student's code and keeps its time limit, see supervisor.js), read
- * its answer with the page's own checks (protocol.js), and always come back with an answer
- * (never a rejection), so a broken, endless or hostile implementation can only ever produce
- * a message in the panel.
+ * The page's side of the self-check: one supervisor for the page's life (which keeps warm the
+ * workers that run the student's code and keeps their limits, see supervisor.js), a request
+ * at a time per run, its answer read with the page's own checks (protocol.js), and always an
+ * answer (never a rejection), so a broken, endless or hostile implementation can only ever
+ * produce a message in the panel.
  */
+/// <reference types="vite/client" />
+// The URL of the supervisor's script (Vite bundles it, and the worker it starts, as files).
+import SUPERVISOR_URL from './supervisor.js?worker&url';
 import { readAnswer } from './protocol.js';
+import { loadFailureMessage, LOAD_ERROR } from './loadFailure.js';
 import { RUN_TIME_CAP_MS } from '../state/limits.js';
 
 /** How long the worker itself may take to start (loading its module), in ms. */
@@ -13,29 +17,91 @@ export const START_LIMIT_MS = 15000;
 
 /**
  * How much longer than the limits the page waits for the supervisor before giving up on it,
- * in ms: the supervisor keeps the time limit; this is only for a supervisor that died.
+ * in ms: the supervisor keeps the limits; this is only for a supervisor that died.
  */
 const PAGE_MARGIN_MS = 10000;
 
 /**
- * The engine's WebAssembly.Module, compiled by the first worker and handed to every later
- * one (worker.js's startEngine): the page keeps it, never instantiates it.
+ * The engine's WebAssembly.Module, compiled by the first worker and handed to a supervisor
+ * started again: the page keeps it, never instantiates it.
  */
 /** @type {WebAssembly.Module | null} */
 let engineModule = null;
 
-/** Starts the self-check's supervisor (Vite bundles it, and the worker it starts, as files). */
+/**
+ * The page's address has `?self-check=cold`: every run starts a supervisor and a worker of
+ * its own, as the self-check did before it kept them warm (bench/selfcheckPage.js measures
+ * both in one run).
+ */
+const COLD =
+  typeof location !== 'undefined' && new URLSearchParams(location.search).get('self-check') === 'cold'; // prettier-ignore
+
+/** Starts the self-check's supervisor. */
 export function createSupervisor() {
-  return new Worker(new URL('./supervisor.js', import.meta.url), { type: 'module' });
+  return new Worker(SUPERVISOR_URL, { type: 'module' });
 }
 
 /**
- * Sends `request` (see protocol.js for the types) to a fresh supervisor and resolves to the
+ * @typedef {{ finish: (answer: any) => void, onProgress: (progress: any) => void,
+ *   request: any, capMs: number }} Pending a run waiting for its answer
+ */
+
+/** @type {{ worker: Worker, pending: Map<number, Pending> } | null} */
+let connection = null;
+let nextId = 1;
+
+/**
+ * The supervisor, started on the first request; started again after it failed.
+ * @param {() => Worker} createWorker
+ */
+function connect(createWorker) {
+  if (connection) return connection;
+  const worker = createWorker();
+  /** @type {Map<number, Pending>} */
+  const pending = new Map();
+  const made = { worker, pending };
+  connection = made;
+  worker.addEventListener('message', (event) => {
+    const data = event.data;
+    if (data?.type === 'engine') {
+      if (data.module instanceof WebAssembly.Module) engineModule = data.module;
+      return;
+    }
+    const run = pending.get(data?.id);
+    if (!run) return;
+    if (data.type === 'progress') {
+      const { stage, fn, calls } = data;
+      if (typeof stage === 'string' && typeof fn === 'string' && Number.isInteger(calls)) {
+        run.onProgress({ stage, fn: fn.slice(0, 40), calls });
+      }
+      return;
+    }
+    run.finish(data.type === 'cancelled' ? { type: 'cancelled', message: 'Cancelled.' } : readAnswer(run.request, data, { capMs: run.capMs })); // prettier-ignore
+  });
+  /** Ends every run under way with `message`, and drops this supervisor. */
+  const fail = (/** @type {string} */ message) => {
+    if (connection === made) connection = null;
+    worker.terminate();
+    for (const run of [...pending.values()]) run.finish({ type: 'error', kind: LOAD_ERROR, message }); // prettier-ignore
+  };
+  worker.addEventListener('error', (event) => {
+    event.preventDefault();
+    // The supervisor runs none of the student's code: its script did not load.
+    loadFailureMessage(SUPERVISOR_URL).then(fail);
+  });
+  worker.addEventListener('messageerror', () => fail('The self-check’s answer could not be read.')); // prettier-ignore
+  worker.postMessage({ type: 'init', engineModule, warm: !COLD });
+  return made;
+}
+
+/**
+ * Sends `request` (see protocol.js for the types) to the supervisor and resolves to the
  * answer the panel may show: the validated answer, `{ type: 'timeout', message }` when a call
  * of the student's code did not return (or the run passed `capMs`), or
- * `{ type: 'error', kind, message }`; each with `elapsedMs`, the time the student's code ran.
- * `onProgress({ stage, fn, calls })` hears the worker's progress reports while it runs. The
- * workers are terminated in every case. Returns `{ result, cancel }`.
+ * `{ type: 'error', kind, message }` (kind 'load' when the self-check's own files did not
+ * load); each with `elapsedMs`, the time the student's code ran. `onProgress({ stage, fn,
+ * calls })` hears the worker's progress reports while it runs. Returns `{ result, cancel }`:
+ * cancel() ends the run (its worker is terminated).
  * @param {any} request
  * @param {{ capMs?: number, startLimitMs?: number, createWorker?: () => Worker,
  *   onProgress?: (progress: { stage: string, fn: string, calls: number }) => void }} [options]
@@ -49,52 +115,50 @@ export function runInWorker(
     onProgress = () => {},
   } = {},
 ) {
+  const id = nextId++;
   /** @type {(answer: any) => void} */
   let finish = () => {};
+  /** @type {ReturnType<typeof connect> | null} */
+  let supervisor = null;
   const result = new Promise((resolve) => {
-    /** @type {Worker | undefined} */
-    let worker;
     let timer = 0;
     let done = false;
     finish = (answer) => {
       if (done) return;
       done = true;
       clearTimeout(timer);
-      worker?.terminate();
+      supervisor?.pending.delete(id);
+      if (COLD && supervisor) {
+        supervisor.worker.terminate();
+        if (connection === supervisor) connection = null;
+      }
       resolve({ elapsedMs: 0, ...answer });
     };
     try {
-      worker = createWorker();
+      supervisor = connect(createWorker);
+      if (COLD) connection = null;
     } catch (error) {
-      finish({ type: 'error', kind: 'internal', message: `The worker could not start: ${error}` });
+      finish({ type: 'error', kind: LOAD_ERROR, message: `The self-check could not start (none of your code ran): ${error}` }); // prettier-ignore
       return;
     }
+    supervisor.pending.set(id, { finish, onProgress, request, capMs });
+    const started = supervisor;
     timer = setTimeout(
-      () => finish({ type: 'error', kind: 'internal', message: 'The self-check did not answer.' }),
+      () => {
+        // A supervisor that gives no answer at all has died: the next run starts another.
+        if (connection === started) connection = null;
+        started.worker.terminate();
+        finish({ type: 'error', kind: 'internal', message: 'The self-check did not answer. Try again.' }); // prettier-ignore
+      },
       startLimitMs + capMs + PAGE_MARGIN_MS,
     );
-    worker.addEventListener('message', (event) => {
-      if (event.data?.type === 'engine') {
-        if (event.data.module instanceof WebAssembly.Module) engineModule = event.data.module;
-        return;
-      }
-      if (event.data?.type === 'progress') {
-        const { stage, fn, calls } = event.data;
-        if (typeof stage === 'string' && typeof fn === 'string' && Number.isInteger(calls)) {
-          onProgress({ stage, fn: fn.slice(0, 40), calls });
-        }
-        return;
-      }
-      finish(readAnswer(request, event.data, { capMs }));
-    });
-    worker.addEventListener('error', (event) => {
-      event.preventDefault();
-      finish({ type: 'error', kind: 'internal', message: event.message || 'The worker failed.' });
-    });
-    worker.addEventListener('messageerror', () =>
-      finish({ type: 'error', kind: 'internal', message: 'The answer could not be read.' }),
-    );
-    worker.postMessage({ request, capMs, startLimitMs, engineModule });
+    supervisor.worker.postMessage({ type: 'run', id, request, capMs, startLimitMs });
   });
-  return { result, cancel: () => finish({ type: 'cancelled', message: 'Cancelled.' }) };
+  return {
+    result,
+    cancel: () => {
+      supervisor?.worker.postMessage({ type: 'cancel', id });
+      finish({ type: 'cancelled', message: 'Cancelled.' });
+    },
+  };
 }

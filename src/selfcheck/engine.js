@@ -222,6 +222,7 @@ const PAGE = 65536;
  * Loads the engine's WebAssembly module, in a memory of at most STUDENT_ENGINE_MEMORY:
  * `wasmModule`, a compiled WebAssembly.Module (the worker's, compileEngine), or else the file
  * at `wasmLocation` (the URL Vite gives the worker); Node finds it beside the package.
+ * Resolves to the QuickJS module, with `wasmMemory`, its WebAssembly memory.
  * @param {{ wasmLocation?: string, wasmModule?: WebAssembly.Module }} [where]
  */
 export function loadEngine({ wasmLocation, wasmModule } = {}) {
@@ -235,7 +236,10 @@ export function loadEngine({ wasmLocation, wasmModule } = {}) {
   // when a course site serves the file with another type than application/wasm.
   if (wasmModule) options.wasmModule = wasmModule;
   else if (wasmLocation) options.wasmBinary = () => fetch(wasmLocation).then((r) => r.arrayBuffer()); // prettier-ignore
-  return newQuickJSWASMModuleFromVariant(newVariant(releaseSync, options));
+  return newQuickJSWASMModuleFromVariant(newVariant(releaseSync, options)).then((engine) =>
+    // Its memory, whose size a worker reads before keeping the engine for another run.
+    Object.assign(engine, { wasmMemory }),
+  );
 }
 
 /**

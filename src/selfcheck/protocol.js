@@ -45,6 +45,7 @@ export const ERROR_KINDS = Object.freeze([
   'recursion',
   'output',
   'crashed',
+  'load',
   'internal',
 ]);
 
