@@ -1,5 +1,5 @@
-// node bench/selfcheck.js: the self-check's own time in Node, what the worker spends inside its
-// 2 s limit, with the student's code in the engine (QuickJS in WebAssembly, engine.js) beside
+// node bench/selfcheck.js: the self-check's own time in Node, what the worker spends on a run,
+// with the student's code in the engine (QuickJS in WebAssembly, engine.js) beside
 // the same code compiled by V8's Function constructor, as the worker ran it before the engine
 // (the baseline, measured in the same run). "Run checks" is the conversion checks and the
 // subdivide checks (three written functions, levels 1–6); "Animate" at the largest setup,

@@ -66,6 +66,7 @@ const PRELUDE = `(function (send) {
   var numbers = new Buffer(0);
   function clip(s, n) { return s.length > n ? apply(slice, s, [0, n - 1]) + '\u2026' : s; }
   var SHORT = ['#0;', '#1;', '#2;', '#3;', '#4;', '#5;', '#6;', '#7;', '#8;', '#9;'];
+  var MATRIX = '[#3;#3;#3;]';
   function put(x) {
     if (++count > MAX_VALUES) return;
     if (count > room) {
@@ -109,6 +110,21 @@ const PRELUDE = `(function (send) {
             if (j === m) {
               ++values;
               piece = SHORT[m];
+            } else count = from;
+          }
+          // A 3 × 3 matrix of rows (a rotation of a subdivide's answer), also without a call.
+          if (piece === null && j === 0 && m === 3 && depth + 2 < MAX_DEPTH) {
+            var rows = 0;
+            for (; rows < 3; rows++) {
+              var row = x[rows];
+              if (!isArray(row) || row.length !== 3) break;
+              var a = row[0], b = row[1], c = row[2];
+              if (typeof a !== 'number' || typeof b !== 'number' || typeof c !== 'number') break;
+              put(a); put(b); put(c);
+            }
+            if (rows === 3) {
+              values += 4;
+              piece = MATRIX;
             } else count = from;
           }
         }

@@ -163,10 +163,13 @@ export function wrapStudentSubdivide(fn, name) {
   return (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
     const rotations = frames.rotations.map((R) => toRows(R));
-    const given = {
-      positions: positions.map((p) => p.slice()),
-      rotations: rotations.map((rows) => rows.map((row) => row.slice())),
-    };
+    // Without `watch` the engine's copy of the arguments is not read back: nothing to compare.
+    const given = watch
+      ? {
+          positions: positions.map((p) => p.slice()),
+          rotations: rotations.map((rows) => rows.map((row) => row.slice())),
+        }
+      : null;
     const { value: result, args } = callStudent(fn, name, [positions, rotations], watch);
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
     return {
@@ -176,7 +179,7 @@ export function wrapStudentSubdivide(fn, name) {
       rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
         toRotation(rows, name, k),
       ),
-      inputChange: inputChange(given, args[0], args[1]),
+      inputChange: given ? inputChange(given, args[0], args[1]) : null,
     };
   };
 }

@@ -38,7 +38,7 @@ export const MAX_SOURCE_LENGTH = 100_000;
  * and calls), src/selfcheck/engine.js. A trip is one call of a student's function, one list of
  * calls made at once (Animate's conversions of a level), or the definition of their code. A
  * count of work, not a time: the same code is stopped at the same point on a fast or a loaded
- * machine. The largest trip of a careful solution takes 91 times less
+ * machine. The largest trip of a careful solution takes 112 times less
  * (LARGEST_CORRECT_TRIP_POLLS); an endless loop makes 5,000–33,000 polls a second here, so it
  * is stopped after 0.6–4 s.
  */
@@ -48,7 +48,7 @@ export const STUDENT_CALL_BUDGET = 20_000;
  * Interrupt polls of the largest trip into the engine a careful solution makes: its subdivide
  * of 7,937 frames at 32 keyframes × 8 levels (tests/selfcheck/engine.test.js measures it).
  */
-export const LARGEST_CORRECT_TRIP_POLLS = 219;
+export const LARGEST_CORRECT_TRIP_POLLS = 177;
 
 /**
  * The outer cap of one self-check run, in ms of the clock: code whose every call returns but

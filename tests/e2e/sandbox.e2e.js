@@ -323,7 +323,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       const { text, kind } = await runChecks(ENDLESS);
       expect(kind).toBe('timeout');
       expect(text).toMatch(
-        /^Your code was stopped: phiToR had not returned from its first call, with phi = \[1\.5707963267948966, 0, 0\], after 91 times the work of the largest call of a correct solution\. Is there a loop that never ends/,
+        /^Your code was stopped: phiToR had not returned from its first call, with phi = \[1\.5707963267948966, 0, 0\], after 112 times the work of the largest call of a correct solution\. Is there a loop that never ends/,
       );
       const seen = await page.evaluate(() => window.seenStatus);
       expect(seen).toContain('Running the checks… 1 calls of your functions so far (phiToR last).');
@@ -340,7 +340,7 @@ describe('the self-check sandbox on the built page', { timeout: 240_000 }, () =>
       const { text, kind } = await runChecks(code);
       expect(kind).toBe('timeout');
       expect(text).toMatch(
-        new RegExp(`^Your code was stopped: ${fn} had not returned from its first call, given \\d+ frames, after 91 times the work`), // prettier-ignore
+        new RegExp(`^Your code was stopped: ${fn} had not returned from its first call, given \\d+ frames, after 112 times the work`), // prettier-ignore
       );
       expect(await animate()).toMatch(
         new RegExp(`^Your path could not be drawn: Your code was stopped: ${fn} had not returned from its first call, given \\d+ frames`), // prettier-ignore

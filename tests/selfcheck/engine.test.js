@@ -66,6 +66,20 @@ describe('startStudentCode', () => {
     code.dispose();
   });
 
+  it('reads a 3 × 3 matrix of rows exactly, and one with a row that is not 3 numbers as it is', () => {
+    const code = start(
+      "function phiToR(k) { return [[[[1, 2, 3], [4, 5, 6], [7, 8, 9]], [[1, 2, 3], [4, 5, 6], [7, 8, 'x']], [[1, 2, 3], [4, 5], [7, 8, 9, 10]], [[1, 2, 3], [4, 5, 6], [-0, NaN, 1e308]]][k]]; }", // prettier-ignore
+    );
+    const values = [0, 1, 2, 3].map((k) => code.call('phiToR', [k]).value[0]);
+    code.dispose();
+    expect(values[0]).toEqual([[1, 2, 3], [4, 5, 6], [7, 8, 9]]); // prettier-ignore
+    expect(values[1].slice(0, 2)).toEqual([[1, 2, 3], [4, 5, 6]]); // prettier-ignore
+    expect(values[1][2].slice(0, 2)).toEqual([7, 8]);
+    expect(values[1][2][2].describe()).toBe('a string');
+    expect(values[2]).toEqual([[1, 2, 3], [4, 5], [7, 8, 9, 10]]); // prettier-ignore
+    expect(values[3]).toEqual([[1, 2, 3], [4, 5, 6], [-0, NaN, 1e308]]); // prettier-ignore
+  });
+
   it('describes anything but arrays and numbers by its type, and typed arrays as arrays', () => {
     const code = start(
       "function phiToR(k) { return [undefined, null, 'x', {}, () => 1, new Float64Array([1, 2]), Symbol('s')][k]; }", // prettier-ignore
@@ -269,7 +283,7 @@ describe('startStudentCode', () => {
     expect(last).toEqual([[1, 0, 9999], [0, 1, 0], [0, 0, 1]]); // prettier-ignore
   });
 
-  it(`leaves a careful solution’s largest trip ${LARGEST_CORRECT_TRIP_POLLS} polls, 1/91 of the budget, in Run checks and Animate at 32 × 8`, () => {
+  it(`leaves a careful solution’s largest trip ${LARGEST_CORRECT_TRIP_POLLS} polls, 1/112 of the budget, in Run checks and Animate at 32 × 8`, () => {
     let polls = 0;
     let largest = 0;
     const compiled = compileStudent(ALL_CORRECT, { onPoll: () => polls++ });
@@ -309,6 +323,6 @@ describe('startStudentCode', () => {
     compiled.dispose();
     expect(largest).toBeLessThanOrEqual(LARGEST_CORRECT_TRIP_POLLS);
     expect(largest).toBeGreaterThan(LARGEST_CORRECT_TRIP_POLLS * 0.9);
-    expect(Math.floor(STUDENT_CALL_BUDGET / LARGEST_CORRECT_TRIP_POLLS)).toBe(91);
+    expect(Math.floor(STUDENT_CALL_BUDGET / LARGEST_CORRECT_TRIP_POLLS)).toBe(112);
   });
 });

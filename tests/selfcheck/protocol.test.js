@@ -145,11 +145,11 @@ describe('timeoutMessage', () => {
   it('names the stage that did not finish, and the function that had not returned', () => {
     const stalled = (running) => timeoutMessage({ reason: 'stalled', running }, 60_000);
     expect(stalled({ stage: 'define' })).toMatch(
-      /^Your code was stopped while it was being defined: .* after 91 times the work of the largest call of a correct solution/,
+      /^Your code was stopped while it was being defined: .* after 112 times the work of the largest call of a correct solution/,
     );
     expect(
       stalled({ stage: 'call', fn: 'RTophi', call: 5, input: [1, 0, 0, 0, 1, 0, 0, 0, 1] }),
-    ).toMatch(/^Your code was stopped: RTophi had not returned from call 5 \(the 4 before it returned\), with R = \[\[1, 0, 0\], \[0, 1, 0\], \[0, 0, 1\]\], after 91 times/); // prettier-ignore
+    ).toMatch(/^Your code was stopped: RTophi had not returned from call 5 \(the 4 before it returned\), with R = \[\[1, 0, 0\], \[0, 1, 0\], \[0, 0, 1\]\], after 112 times/); // prettier-ignore
     expect(stalled({ stage: 'call', fn: 'phiToR', call: 1, input: [0, 0, 1] })).toMatch(
       /phiToR had not returned from its first call, with phi = \[0, 0, 1\]/,
     );
