@@ -112,20 +112,9 @@ const PRELUDE = `(function (send) {
               piece = SHORT[m];
             } else count = from;
           }
-          // A 3 × 3 matrix of rows (a rotation of a subdivide's answer), also without a call.
-          if (piece === null && j === 0 && m === 3 && depth + 2 < MAX_DEPTH) {
-            var rows = 0;
-            for (; rows < 3; rows++) {
-              var row = x[rows];
-              if (!isArray(row) || row.length !== 3) break;
-              var a = row[0], b = row[1], c = row[2];
-              if (typeof a !== 'number' || typeof b !== 'number' || typeof c !== 'number') break;
-              put(a); put(b); put(c);
-            }
-            if (rows === 3) {
-              values += 4;
-              piece = MATRIX;
-            } else count = from;
+          // A 3 × 3 matrix of rows (a rotation of a subdivide's answer), in one call.
+          if (piece === null && j === 0 && m === 3 && depth + 2 < MAX_DEPTH && matrix(x)) {
+            piece = MATRIX;
           }
         }
         if (!parts) parts = list(['[', apply(repeat, 'n', [i])]);
@@ -140,6 +129,23 @@ const PRELUDE = `(function (send) {
     }
     var t = typeof v;
     return t === 'string' ? 'S' : t === 'boolean' ? 'B' : t === 'function' ? 'F' : t === 'symbol' ? 'Y' : t === 'bigint' ? 'I' : 'O';
+  }
+  /** Writes x when it is 3 rows of 3 numbers (a rotation) and returns true; else writes nothing. */
+  function matrix(x) {
+    var from = count, rows = 0;
+    for (; rows < 3; rows++) {
+      var row = x[rows];
+      if (!isArray(row) || row.length !== 3) break;
+      var a = row[0], b = row[1], c = row[2];
+      if (typeof a !== 'number' || typeof b !== 'number' || typeof c !== 'number') break;
+      put(a); put(b); put(c);
+    }
+    if (rows === 3) {
+      values += 4;
+      return true;
+    }
+    count = from;
+    return false;
   }
   function encodeAll(v, fields) {
     values = 0;
@@ -194,7 +200,9 @@ const PRELUDE = `(function (send) {
       at = k;
       try { result = apply(functions[i], undefined, calls[k]); }
       catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
-      try { shapes[k] = encodeAll(result, false); }
+      // phiToR's answers, rotations, are written without the encoder's calls.
+      values = 0;
+      try { shapes[k] = isArray(result) && result.length === 3 && matrix(result) ? MATRIX : encodeAll(result, false); }
       catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + k + '}'; }
     }
     var n = keepNumbers();

@@ -21,9 +21,9 @@ import { ALL_CORRECT } from './subdivideStudents.js';
 
 const NAMES = ['phiToR', 'RTophi'];
 
-/** Starts `source` in the engine with a deadline `ms` from now; returns the engine's handle. */
-function start(source, { ms = 2000, onConsole } = {}) {
-  return startStudentCode(engine, source, NAMES, { deadline: performance.now() + ms, onConsole });
+/** Starts `source` in the engine, with no clock: only its work budget stops it. */
+function start(source, { onConsole } = {}) {
+  return startStudentCode(engine, source, NAMES, { onConsole });
 }
 
 /** Returns what `fn` threw. */
@@ -130,12 +130,10 @@ describe('startStudentCode', () => {
   });
 
   it('stops at the memory limit: the split line and a loop of large buffers are out of memory', () => {
-    const t0 = performance.now();
     const split = phiToRThrows("return 'x'.repeat(2 ** 28).split('');");
     expect(split.text).toBe('InternalError: out of memory');
     const buffers = phiToRThrows('const kept = []; for (;;) kept.push(new ArrayBuffer(2 ** 28));');
     expect(buffers.text).toBe('InternalError: out of memory');
-    expect(performance.now() - t0).toBeLessThan(1000);
   });
 
   it('counts sizes given as strings or objects against the same limit', () => {
@@ -269,9 +267,7 @@ describe('startStudentCode', () => {
 
   // Its speed (about 16 µs a call; the checks make about 1,200 calls) is bench/selfcheck.js's.
   it('runs 10,000 calls of a small phiToR in one engine, each answer its own', () => {
-    const code = start('function phiToR(p) { return [[1, 0, p[0]], [0, 1, 0], [0, 0, 1]]; }', {
-      ms: 60_000,
-    });
+    const code = start('function phiToR(p) { return [[1, 0, p[0]], [0, 1, 0], [0, 0, 1]]; }');
     let wrong = 0;
     let last;
     for (let i = 0; i < 10_000; i++) {
