@@ -7,9 +7,11 @@ import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
 /**
  * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
- *   each?: (argsList: any[][]) => any[] }} StudentFunction a compiled function of a student's
- *   code: plain calls, and `watch` (with its arguments after the call) and `each` (many calls
- *   in one trip into the engine)
+ *   each?: (argsList: any[][]) => any[],
+ *   times?: (args: any[], levels: number) => { value: any, level: number } }} StudentFunction
+ *   a compiled function of a student's code: plain calls, and `watch` (with its arguments
+ *   after the call), `each` (many calls in one trip into the engine) and, for a subdivide
+ *   function, `times` (its passes in one trip, engine.js)
  */
 import { MAX_SOURCE_LENGTH } from '../state/limits.js';
 import { browserNote, kindOfThrown, StudentThrew } from './thrown.js';
@@ -96,6 +98,10 @@ export function compileStudentCode(source, engine, options = {}) {
     const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
     fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
     fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);
+    if (frames) {
+      fn.times = (/** @type {unknown[]} */ args, /** @type {number} */ levels) =>
+        code.times(name, args, levels);
+    }
     functions[name] = fn;
   }
   return functions;

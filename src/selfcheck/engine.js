@@ -42,7 +42,8 @@ const MAX_STACK_TEXT = 2000;
 const MAX_ANSWER_TEXT = 16 * MAX_RESULT_VALUES;
 
 /**
- * Runs in the engine before the student's code, taking the console's host function `send`.
+ * Runs in the engine before the student's code, taking the console's host function `send`
+ * and `next`, which starts a new work budget (a pass of times).
  * It captures every builtin it uses first, so that what the student's code changes later
  * (JSON, Array.prototype, String.prototype…) cannot change how it reads their values. Returns
  * [call, adopt, describe, takeNumbers, each, where]: call(i, argsJson, watch) calls the
@@ -51,12 +52,13 @@ const MAX_ANSWER_TEXT = 16 * MAX_RESULT_VALUES;
  * call for every argument list; adopt(list) keeps the student's functions; describe(e) is
  * '{"text", "stack"}' of a thrown value; where() the place in its list of each's last call.
  */
-const PRELUDE = `(function (send) {
+const PRELUDE = `(function (send, next) {
   'use strict';
   var parse = JSON.parse, stringify = JSON.stringify, toText = String, apply = Reflect.apply;
   var isArray = Array.isArray, isView = ArrayBuffer.isView, slice = String.prototype.slice;
   var repeat = String.prototype.repeat, join = Array.prototype.join;
   var setPrototypeOf = Object.setPrototypeOf, F64 = Float64Array, Buffer = ArrayBuffer;
+  var ArrayProto = Array.prototype;
   // The lists this wrapper writes into have no prototype: a setter their code puts on
   // Array.prototype (at [2], say) would otherwise see, or change, every write of an index.
   function list(a) { setPrototypeOf(a, null); return a; }
@@ -216,6 +218,54 @@ const PRELUDE = `(function (send) {
     }
     return flags + ']';
   }
+  /** The shape of m frames of a subdivide's answer, as encode writes it. */
+  function frameShape(m) {
+    return '<[' + apply(repeat, '#3;', [m]) + '][' + apply(repeat, MATRIX, [m]) + ']>';
+  }
+  /** True when the first 12 m numbers written (m frames) are all finite. */
+  function finite(m) {
+    for (var q = 0; q < 12 * m; q++) {
+      var x = nums[q];
+      if (x !== x || x === 1 / 0 || x === -1 / 0) return false;
+    }
+    return true;
+  }
+  /** Fresh arrays of the m frames just written, as the page would hand them: [positions, rotations]. */
+  function rebuild(m) {
+    var P = list([]), Q = list([]), q = 0, k;
+    for (k = 0; k < m; k++, q += 3) P[k] = [nums[q], nums[q + 1], nums[q + 2]];
+    for (k = 0; k < m; k++, q += 9) {
+      Q[k] = [[nums[q], nums[q + 1], nums[q + 2]], [nums[q + 3], nums[q + 4], nums[q + 5]], [nums[q + 6], nums[q + 7], nums[q + 8]]];
+    }
+    setPrototypeOf(P, ArrayProto);
+    setPrototypeOf(Q, ArrayProto);
+    return [P, Q];
+  }
+  /**
+   * Applies the student's subdivide function i, levels times, to the frames of argsJson, each
+   * pass given fresh arrays of the last one's answer, and returns the answer of the last pass,
+   * or of the first whose answer is not 2m - 1 frames of finite numbers (the page reads that
+   * one as it reads any call), with "at", the pass (from 0).
+   */
+  function times(i, argsJson, levels) {
+    var args = parse(argsJson), m = args[0].length, out = '', level = 0;
+    for (;; level++) {
+      at = level;
+      // Each pass has the work budget of a call of its own.
+      if (level > 0) next();
+      var result;
+      try { result = apply(functions[i], undefined, args); }
+      catch (e) { return '{"threw":' + describe(e) + ',"at":' + level + '}'; }
+      count = 0;
+      try { out = encodeAll(result, true); }
+      catch (e) { return '{"unreadable":' + describe(e) + ',"at":' + level + '}'; }
+      m = 2 * m - 1;
+      if (level + 1 >= levels || out !== frameShape(m) || !finite(m)) break;
+      args = rebuild(m);
+    }
+    var n = keepNumbers();
+    return '{"value":"' + out + '","count":' + n + ',"at":' + level + '}';
+  }
   /** The place in its list of the call each() was making (read after an interrupt). */
   function where() { return at; }
   function log() {
@@ -233,7 +283,7 @@ const PRELUDE = `(function (send) {
     send(clip(line, ${CONSOLE_MESSAGE_LENGTH}));
   }
   globalThis.console = { log: log, info: log, warn: log, error: log, debug: log, table: log, dir: log, trace: log };
-  return [call, adopt, describe, takeNumbers, each, where];
+  return [call, adopt, describe, takeNumbers, each, where, times];
 })`;
 
 /** The file name of the page's own code in the engine (the prelude and the lookup). */
@@ -362,13 +412,14 @@ function thrown({ text, stack }, phase) {
  * call and arguments when one trip into the engine (the definition, a call, a list of calls)
  * used up `budget` interrupt polls (STUDENT_CALL_BUDGET) without returning, or once `deadline`
  * (performance.now() time, the run's outer cap) has passed. `onConsole(text)` receives each
- * console message of their code that is passed on; `onPoll()` is called at every interrupt
- * poll (about every 10,000 steps of their code), so a caller can report that it still runs.
+ * console message of their code that is passed on; `onPoll(polls)` is called at every
+ * interrupt poll (about every 10,000 steps of their code) with the polls of the current trip
+ * so far, so a caller can report that it still runs.
  * @param {any} engine a QuickJS WebAssembly module (loadEngine)
  * @param {string} source
  * @param {readonly string[]} names
  * @param {{ budget?: number, deadline?: number, onConsole?: (text: string) => void,
- *   onPoll?: () => void }} [options]
+ *   onPoll?: (polls: number) => void }} [options]
  */
 export function startStudentCode(
   engine,
@@ -392,8 +443,8 @@ export function startStudentCode(
   runtime.setMaxStackSize(STUDENT_STACK_SIZE);
   runtime.setInterruptHandler(() => {
     if (stopped) return true;
-    onPoll();
-    if (++polls > budget) stopped = 'stalled';
+    onPoll(++polls);
+    if (polls > budget) stopped = 'stalled';
     else if (performance.now() > deadline) stopped = 'cap';
     return stopped !== null;
   });
@@ -425,6 +476,12 @@ export function startStudentCode(
       );
     }),
   );
+  // A pass of a subdivide made inside the engine (times) starts: its budget starts again.
+  const nextPass = keep(
+    vm.newFunction('next', () => {
+      polls = 0;
+    }),
+  );
   /** @type {any} */
   let callFn;
   /** @type {any} */
@@ -435,29 +492,36 @@ export function startStudentCode(
   let eachFn;
   /** @type {any} */
   let whereFn;
+  /** @type {any} */
+  let timesFn;
   /** @type {Record<string, number>} calls made of each function, by name */
   const calls = Object.fromEntries(names.map((name) => [name, 0]));
-  /** @type {{ fn: string, args: unknown[], list?: unknown[][] } | null} the trip under way */
+  /**
+   * @type {{ fn: string, args: unknown[], list?: unknown[][], passes?: boolean } | null} the
+   *   trip under way: a call, a list of calls, or the passes of a subdivide (times)
+   */
   let running = null;
 
   /**
-   * Starts a trip into the engine calling `fn` with `args` (or each of `list`).
+   * Starts a trip into the engine calling `fn` with `args` (or each of `list`; `passes` for
+   * times).
    * @param {string} fn
    * @param {unknown[]} args
    * @param {unknown[][]} [list]
+   * @param {boolean} [passes]
    */
-  function trip(fn, args, list) {
+  function trip(fn, args, list, passes = false) {
     polls = 0;
-    running = { fn, args, list };
+    running = { fn, args, list, passes };
   }
 
   /** The Interrupted of the trip the engine stopped: which call, of which function, was running. */
   function interrupted() {
     const reason = stopped === 'cap' ? 'cap' : 'stalled';
     if (!running) return new Interrupted(reason);
-    const { fn, args, list } = running;
+    const { fn, args, list, passes } = running;
     let at = 0;
-    if (list) {
+    if (list || passes) {
       // Read from the engine's wrapper, now that the handler lets it run again.
       stopped = null;
       polls = 0;
@@ -471,6 +535,12 @@ export function startStudentCode(
         place.value.dispose();
       }
       stopped = reason;
+    }
+    if (passes) {
+      // Pass `at` was given the frames of the one before: (m - 1) 2^at + 1 of them.
+      const k = Number.isInteger(at) && at >= 0 && at < 64 ? at : 0;
+      const m = /** @type {unknown[]} */ (args[0]).length;
+      return new Interrupted(reason, { fn, call: calls[fn] + k + 1, frames: (m - 1) * 2 ** k + 1 }); // prettier-ignore
     }
     const k = list && Number.isInteger(at) && at >= 0 && at < list.length ? at : 0;
     return new Interrupted(reason, { fn, call: calls[fn] + k + 1, args: list ? list[k] : args });
@@ -531,13 +601,14 @@ export function startStudentCode(
 
   try {
     const prelude = keep(vm.unwrapResult(vm.evalCode(PRELUDE, OWN_FILE)));
-    const parts = keep(vm.unwrapResult(vm.callFunction(prelude, vm.undefined, send)));
+    const parts = keep(vm.unwrapResult(vm.callFunction(prelude, vm.undefined, send, nextPass)));
     callFn = keep(vm.getProp(parts, 0));
     const adoptFn = keep(vm.getProp(parts, 1));
     describeFn = keep(vm.getProp(parts, 2));
     takeNumbersFn = keep(vm.getProp(parts, 3));
     eachFn = keep(vm.getProp(parts, 4));
     whereFn = keep(vm.getProp(parts, 5));
+    timesFn = keep(vm.getProp(parts, 6));
     polls = 0;
     deadline = until;
     // Strict mode on the first line, so that the lines of their code keep their numbers.
@@ -576,6 +647,31 @@ export function startStudentCode(
         if (answer.value === 'H') return argsList.map(() => new StudentValue('huge'));
         const read = shapeReader(answer.value, numbersOf(answer.count));
         return argsList.map(() => read());
+      },
+      /**
+       * Applies subdivide function `name` `levels` times (levels ≥ 1) to `args` ([positions,
+       * rotations]) in one trip, each pass given fresh arrays of the last one's answer, and
+       * returns `{ value, level }`: the answer of the last pass, or of the first pass whose
+       * answer is not 2m − 1 frames of finite numbers, and that pass's number (from 1).
+       * @param {string} name
+       * @param {unknown[]} args
+       * @param {number} levels
+       */
+      times(name, args, levels) {
+        const index = vm.newNumber(names.indexOf(name));
+        const json = vm.newString(JSON.stringify(args));
+        const count = vm.newNumber(levels);
+        trip(name, args, undefined, true);
+        const result = vm.callFunction(timesFn, vm.undefined, index, json, count);
+        index.dispose();
+        json.dispose();
+        count.dispose();
+        const answer = JSON.parse(textOf(result, 'call'));
+        calls[name] += answer.at + 1;
+        if (answer.threw) throw thrown(answer.threw, 'call');
+        if (answer.unreadable) throw thrown(answer.unreadable, 'read');
+        const value = shapeReader(answer.value, numbersOf(answer.count))();
+        return { value, level: answer.at + 1 };
       },
       /**
        * @param {string} name

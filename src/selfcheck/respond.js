@@ -55,6 +55,7 @@ function runningOf(error) {
     input = [0, 1, 2].flatMap((col) => [0, 1, 2].map((row) => first[row]?.[col]));
   }
   if (!input && Array.isArray(first)) input = { frames: first.length };
+  if (!input && Number.isInteger(error.frames)) input = { frames: error.frames };
   return { stage: 'call', fn: error.fn, call: error.call, input };
 }
 

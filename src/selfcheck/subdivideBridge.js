@@ -146,6 +146,24 @@ function inputChange(given, positions, rotations) {
 }
 
 /**
+ * Returns the checked `{ positions, rotations }` of a student's subdivide result, on the
+ * page's layout, given `most` frames at most.
+ * @param {any} result
+ * @param {string} name
+ * @param {number} most
+ */
+function readFrames(result, name, most) {
+  return {
+    positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>
+      toPosition(p, name, k),
+    ),
+    rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
+      toRotation(rows, name, k),
+    ),
+  };
+}
+
+/**
  * Wraps a student's subdivide function `fn` (named `name`) into
  * `(frames, { watch = true }) → { positions, rotations, inputChange }` on the page's layout:
  * `positions` and `rotations` as the student returned them (any count), `inputChange` null or
@@ -160,7 +178,7 @@ export function wrapStudentSubdivide(fn, name) {
    * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
    * @param {{ watch?: boolean }} [options]
    */
-  return (frames, { watch = true } = {}) => {
+  const wrapped = (frames, { watch = true } = {}) => {
     const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
     const rotations = frames.rotations.map((R) => toRows(R));
     // Without `watch` the engine's copy of the arguments is not read back: nothing to compare.
@@ -173,15 +191,33 @@ export function wrapStudentSubdivide(fn, name) {
     const { value: result, args } = callStudent(fn, name, [positions, rotations], watch);
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
     return {
-      positions: Array.from(resultList(result, 'positions', name, most), (p, k) =>
-        toPosition(p, name, k),
-      ),
-      rotations: Array.from(resultList(result, 'rotations', name, most), (rows, k) =>
-        toRotation(rows, name, k),
-      ),
+      ...readFrames(result, name, most),
       inputChange: given ? inputChange(given, args[0], args[1]) : null,
     };
   };
+  /**
+   * The function's passes over `frames`, `levels` of them, in one trip into the engine (each
+   * given fresh arrays of the last one's answer, as the page would give them): returns
+   * `{ positions, rotations, level }`, the checked answer of the last pass, or of the first
+   * that did not answer 2m − 1 frames of finite numbers, and that pass's number. Null when
+   * the compiled function cannot (the page then makes the passes).
+   * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
+   * @param {number} levels at least 1
+   */
+  wrapped.times = (frames, levels) => {
+    if (typeof fn.times !== 'function') return null;
+    const positions = frames.positions.map((p) => [p[0], p[1], p[2]]);
+    const rotations = frames.rotations.map((R) => toRows(R));
+    let answer;
+    try {
+      answer = fn.times([positions, rotations], levels);
+    } catch (error) {
+      throw studentError(error, name);
+    }
+    const given = (frames.positions.length - 1) * 2 ** (answer.level - 1) + 1;
+    return { ...readFrames(answer.value, name, 2 * given + EXTRA_FRAMES), level: answer.level };
+  };
+  return wrapped;
 }
 
 /**

@@ -20,20 +20,40 @@ import { framesOf } from './subdivideReference.js';
  */
 export function subdivideTimes(wrapped, fn, keyframes, levels) {
   let frames = framesOf(keyframes);
-  for (let level = 1; level <= levels; level++) {
+  // The passes in one trip into the engine when it can: only the answer of the last (or of
+  // the first that is not 2m − 1 finite frames, checked below as any pass) comes out.
+  const inside = levels >= 1 && wrapped.times ? wrapped.times(frames, levels) : null;
+  let from = 1;
+  if (inside) {
+    const m = (frames.positions.length - 1) * 2 ** (inside.level - 1) + 1;
+    frames = checkedPass(inside, fn, m, inside.level);
+    from = inside.level + 1;
+  }
+  for (let level = from; level <= levels; level++) {
     const m = frames.positions.length;
-    const result = wrapped(frames, { watch: false });
-    const p = result.positions.length;
-    const r = result.rotations.length;
-    if (p !== 2 * m - 1 || r !== 2 * m - 1) {
-      throw new StudentCodeError(
-        `${fn} returned ${p} positions and ${r} rotations for ${m} frames at level ${level} (2n + 1 = ${2 * m - 1} expected)`,
-        { fn, kind: 'shape' },
-      );
-    }
-    frames = result;
+    frames = checkedPass(wrapped(frames, { watch: false }), fn, m, level);
   }
   return frames;
+}
+
+/**
+ * Returns `result`, a pass's answer for `m` frames, or throws a StudentCodeError when it does
+ * not have 2m − 1 frames.
+ * @param {{ positions: any[], rotations: any[] }} result
+ * @param {string} fn
+ * @param {number} m
+ * @param {number} level
+ */
+function checkedPass(result, fn, m, level) {
+  const p = result.positions.length;
+  const r = result.rotations.length;
+  if (p !== 2 * m - 1 || r !== 2 * m - 1) {
+    throw new StudentCodeError(
+      `${fn} returned ${p} positions and ${r} rotations for ${m} frames at level ${level} (2n + 1 = ${2 * m - 1} expected)`,
+      { fn, kind: 'shape' },
+    );
+  }
+  return result;
 }
 
 /**

@@ -51,19 +51,21 @@ export class StudentValue {
  * the code's definition) used up its work budget without returning (STUDENT_CALL_BUDGET),
  * 'cap' at the run's outer time cap. `fn` names the student's function that was running
  * (undefined while the code was being defined), `call` its 1-based count among that
- * function's calls, `args` its arguments, as the page gave them.
+ * function's calls, `args` its arguments, as the page gave them (or `frames`, the count of
+ * frames given to a subdivide's pass made inside the engine, engine.js's times).
  */
 export class Interrupted extends Error {
   /**
    * @param {'stalled' | 'cap'} [reason]
-   * @param {{ fn?: string, call?: number, args?: unknown[] }} [running]
+   * @param {{ fn?: string, call?: number, args?: unknown[], frames?: number }} [running]
    */
-  constructor(reason = 'stalled', { fn, call, args } = {}) {
+  constructor(reason = 'stalled', { fn, call, args, frames } = {}) {
     super(reason === 'cap' ? 'stopped at the time cap' : 'stopped: no call returned');
     this.reason = reason;
     this.fn = fn;
     this.call = call;
     this.args = args;
+    this.frames = frames;
   }
 }
 Object.defineProperty(Interrupted.prototype, 'name', { value: 'Interrupted' });

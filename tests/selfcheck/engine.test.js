@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { thrownBy } from '../helpers/thrown.js';
 import { startStudentCode } from '../../src/selfcheck/engine.js';
 import {
   CONSOLE_MESSAGE_LENGTH,
@@ -24,16 +25,6 @@ const NAMES = ['phiToR', 'RTophi'];
 /** Starts `source` in the engine, with no clock: only its work budget stops it. */
 function start(source, { onConsole } = {}) {
   return startStudentCode(engine, source, NAMES, { onConsole });
-}
-
-/** Returns what `fn` threw. */
-function thrownBy(fn) {
-  try {
-    fn();
-  } catch (error) {
-    return error;
-  }
-  throw new Error('nothing was thrown');
 }
 
 /** Calls phiToR of `body` (the function's body) once and returns what it threw. */
@@ -280,26 +271,12 @@ describe('startStudentCode', () => {
   });
 
   it(`leaves a careful solution’s largest trip ${LARGEST_CORRECT_TRIP_POLLS} polls, 1/112 of the budget, in Run checks and Animate at 32 × 8`, () => {
-    let polls = 0;
     let largest = 0;
-    const compiled = compileStudent(ALL_CORRECT, { onPoll: () => polls++ });
-    // Each trip into the engine counted from 0, as the engine's own budget is.
-    for (const name of Object.keys(compiled)) {
-      const fn = compiled[name];
-      if (name === 'dispose') continue;
-      const counted = (run) => {
-        polls = 0;
-        try {
-          return run();
-        } finally {
-          largest = Math.max(largest, polls);
-        }
-      };
-      const wrapped = (...args) => counted(() => fn(...args));
-      wrapped.watch = (...args) => counted(() => fn.watch(...args));
-      wrapped.each = (list) => counted(() => fn.each(list));
-      compiled[name] = wrapped;
-    }
+    // The engine's own count of the trip under way (a pass of a subdivide made inside the
+    // engine starts its own), at every poll.
+    const compiled = compileStudent(ALL_CORRECT, {
+      onPoll: (polls) => (largest = Math.max(largest, polls)),
+    });
     const student = wrapStudentFunctions(compiled);
     const subdivides = wrapStudentSubdivides(compiled);
     runChecks(student);
