@@ -213,10 +213,12 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
      * @param {ArrayLike<number>[]} phis
      */
     phiToRAll(phis) {
-      if (typeof phiToR.each !== 'function') return phis.map((phi) => wrapped.phiToR(phi));
-      const inputs = phis.map((phi) => [[phi[0], phi[1], phi[2]]]);
-      if (inputs.length > 0) onCall('phiToR', inputs[0][0], inputs.length);
-      return eachStudent(phiToR, 'phiToR', inputs).map((/** @type {unknown} */ rows) =>
+      if (typeof phiToR.eachPacked !== 'function') return phis.map((phi) => wrapped.phiToR(phi)); // prettier-ignore
+      // The φ go in as numbers, 3 a call, without JSON.
+      const numbers = new Float64Array(3 * phis.length);
+      phis.forEach((phi, k) => numbers.set([phi[0], phi[1], phi[2]], 3 * k));
+      if (phis.length > 0) onCall('phiToR', [phis[0][0], phis[0][1], phis[0][2]], phis.length);
+      return eachStudent(phiToR, 'phiToR', numbers, 3).map((/** @type {unknown} */ rows) =>
         rowsToMat3(rows),
       );
     },
@@ -225,10 +227,16 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
      * @param {ArrayLike<number>[]} Rs
      */
     RToPhiAll(Rs) {
-      if (typeof RTophi.each !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
+      if (typeof RTophi.eachPacked !== 'function') return Rs.map((R) => wrapped.RToPhi(R));
       if (Rs.length > 0) onCall('RTophi', Rs[0], Rs.length);
-      const inputs = Rs.map((R) => [toRows(R)]);
-      return eachStudent(RTophi, 'RTophi', inputs).map((/** @type {unknown} */ phi) =>
+      // Each R goes in as its rows, 9 numbers a call (R[i][j] at 3i + j), without JSON.
+      const numbers = new Float64Array(9 * Rs.length);
+      Rs.forEach((R, k) => {
+        for (let i = 0; i < 3; i++) {
+          for (let j = 0; j < 3; j++) numbers[9 * k + 3 * i + j] = R[3 * j + i];
+        }
+      });
+      return eachStudent(RTophi, 'RTophi', numbers, 9).map((/** @type {unknown} */ phi) =>
         toPhi(phi, 'RTophi'),
       );
     },
@@ -239,12 +247,13 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
 /**
  * @param {StudentFunction} fn
  * @param {string} name
- * @param {any[][]} argsList
+ * @param {Float64Array} numbers the calls' arguments, `width` numbers a call
+ * @param {3 | 9} width
  * @returns {any[]}
  */
-function eachStudent(fn, name, argsList) {
+function eachStudent(fn, name, numbers, width) {
   try {
-    return /** @type {NonNullable<StudentFunction['each']>} */ (fn.each)(argsList);
+    return /** @type {NonNullable<StudentFunction['eachPacked']>} */ (fn.eachPacked)(numbers, width); // prettier-ignore
   } catch (error) {
     throw studentError(error, name);
   }

@@ -8,6 +8,7 @@ import { startStudentCode } from './engine.js';
 /**
  * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
  *   each?: (argsList: any[][]) => any[],
+ *   eachPacked?: (numbers: Float64Array, width: 3 | 9) => any[],
  *   times?: (args: any[], levels: number) => { value: any, level: number } }} StudentFunction
  *   a compiled function of a student's code: plain calls, and `watch` (with its arguments
  *   after the call), `each` (many calls in one trip into the engine) and, for a subdivide
@@ -98,6 +99,8 @@ export function compileStudentCode(source, engine, options = {}) {
     const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
     fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
     fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);
+    fn.eachPacked = (/** @type {Float64Array} */ numbers, /** @type {3 | 9} */ width) =>
+      code.eachPacked(name, numbers, width);
     if (frames) {
       fn.times = (/** @type {unknown[]} */ args, /** @type {number} */ levels) =>
         code.times(name, args, levels);

@@ -196,11 +196,27 @@ const PRELUDE = `(function (send, next) {
   }
   function takeNumbers() { return numbers; }
   function each(i, argsJson) {
-    var calls = parse(argsJson), shapes = list([]), result;
+    var calls = parse(argsJson);
+    return eachOf(i, calls.length, function (k) { return calls[k]; });
+  }
+  /**
+   * each() of numbers packed in an ArrayBuffer, \`width\` a call: 3 (phiToR's φ) or 9 (RTophi's
+   * R, rows one after the other), with no JSON to parse.
+   */
+  function eachPacked(i, buffer, width) {
+    var input = new F64(buffer);
+    return eachOf(i, (input.length / width) | 0, function (k) {
+      var q = k * width;
+      if (width === 3) return [[input[q], input[q + 1], input[q + 2]]];
+      return [[[input[q], input[q + 1], input[q + 2]], [input[q + 3], input[q + 4], input[q + 5]], [input[q + 6], input[q + 7], input[q + 8]]]];
+    });
+  }
+  function eachOf(i, calls, argsAt) {
+    var shapes = list([]), result;
     count = 0;
-    for (var k = 0; k < calls.length; k++) {
+    for (var k = 0; k < calls; k++) {
       at = k;
-      try { result = apply(functions[i], undefined, calls[k]); }
+      try { result = apply(functions[i], undefined, argsAt(k)); }
       catch (e) { return '{"threw":' + describe(e) + ',"at":' + k + '}'; }
       // phiToR's answers, rotations, are written without the encoder's calls.
       values = 0;
@@ -283,7 +299,7 @@ const PRELUDE = `(function (send, next) {
     send(clip(line, ${CONSOLE_MESSAGE_LENGTH}));
   }
   globalThis.console = { log: log, info: log, warn: log, error: log, debug: log, table: log, dir: log, trace: log };
-  return [call, adopt, describe, takeNumbers, each, where, times];
+  return [call, adopt, describe, takeNumbers, each, where, times, eachPacked];
 })`;
 
 /** The file name of the page's own code in the engine (the prelude and the lookup). */
@@ -494,10 +510,13 @@ export function startStudentCode(
   let whereFn;
   /** @type {any} */
   let timesFn;
+  /** @type {any} */
+  let eachPackedFn;
   /** @type {Record<string, number>} calls made of each function, by name */
   const calls = Object.fromEntries(names.map((name) => [name, 0]));
   /**
-   * @type {{ fn: string, args: unknown[], list?: unknown[][], passes?: boolean } | null} the
+   * @type {{ fn: string, args: unknown[], list?: { length: number, at: (k: number) => any },
+   *   passes?: boolean } | null} the
    *   trip under way: a call, a list of calls, or the passes of a subdivide (times)
    */
   let running = null;
@@ -507,7 +526,7 @@ export function startStudentCode(
    * times).
    * @param {string} fn
    * @param {unknown[]} args
-   * @param {unknown[][]} [list]
+   * @param {{ length: number, at: (k: number) => any }} [list] the argument lists, by place
    * @param {boolean} [passes]
    */
   function trip(fn, args, list, passes = false) {
@@ -543,7 +562,7 @@ export function startStudentCode(
       return new Interrupted(reason, { fn, call: calls[fn] + k + 1, frames: (m - 1) * 2 ** k + 1 }); // prettier-ignore
     }
     const k = list && Number.isInteger(at) && at >= 0 && at < list.length ? at : 0;
-    return new Interrupted(reason, { fn, call: calls[fn] + k + 1, args: list ? list[k] : args });
+    return new Interrupted(reason, { fn, call: calls[fn] + k + 1, args: list ? list.at(k) : args }); // prettier-ignore
   }
 
   /**
@@ -599,6 +618,21 @@ export function startStudentCode(
     return text;
   }
 
+  /**
+   * The values of a list of `n` calls of `name` from the wrapper's answer (each, eachPacked).
+   * @param {string} name
+   * @param {any} answer
+   * @param {number} n
+   */
+  function listAnswer(name, answer, n) {
+    calls[name] += answer.at === undefined ? n : answer.at + 1;
+    if (answer.threw) throw thrown(answer.threw, 'call');
+    if (answer.unreadable) throw thrown(answer.unreadable, 'read');
+    if (answer.value === 'H') return Array.from({ length: n }, () => new StudentValue('huge'));
+    const read = shapeReader(answer.value, numbersOf(answer.count));
+    return Array.from({ length: n }, () => read());
+  }
+
   try {
     const prelude = keep(vm.unwrapResult(vm.evalCode(PRELUDE, OWN_FILE)));
     const parts = keep(vm.unwrapResult(vm.callFunction(prelude, vm.undefined, send, nextPass)));
@@ -609,6 +643,7 @@ export function startStudentCode(
     eachFn = keep(vm.getProp(parts, 4));
     whereFn = keep(vm.getProp(parts, 5));
     timesFn = keep(vm.getProp(parts, 6));
+    eachPackedFn = keep(vm.getProp(parts, 7));
     polls = 0;
     deadline = until;
     // Strict mode on the first line, so that the lines of their code keep their numbers.
@@ -640,13 +675,31 @@ export function startStudentCode(
         const result = vm.callFunction(eachFn, vm.undefined, index, json);
         index.dispose();
         json.dispose();
-        const answer = JSON.parse(textOf(result, 'call'));
-        calls[name] += answer.at === undefined ? argsList.length : answer.at + 1;
-        if (answer.threw) throw thrown(answer.threw, 'call');
-        if (answer.unreadable) throw thrown(answer.unreadable, 'read');
-        if (answer.value === 'H') return argsList.map(() => new StudentValue('huge'));
-        const read = shapeReader(answer.value, numbersOf(answer.count));
-        return argsList.map(() => read());
+        return listAnswer(name, JSON.parse(textOf(result, 'call')), argsList.length);
+      },
+      /**
+       * each() of calls whose one argument each is `width` numbers of `numbers` in turn: φ
+       * (width 3) or R as rows (width 9, row after row), handed in as an ArrayBuffer.
+       * @param {string} name
+       * @param {Float64Array} numbers
+       * @param {3 | 9} width
+       */
+      eachPacked(name, numbers, width) {
+        const calls = Math.floor(numbers.length / width);
+        /** @param {number} k */
+        const argsAt = (k) => {
+          const n = Array.from(numbers.subarray(k * width, k * width + width));
+          return width === 3 ? [n] : [[n.slice(0, 3), n.slice(3, 6), n.slice(6, 9)]];
+        };
+        const index = vm.newNumber(names.indexOf(name));
+        const buffer = vm.newArrayBuffer(numbers.slice().buffer);
+        const size = vm.newNumber(width);
+        trip(name, argsAt(0), { length: calls, at: argsAt });
+        const result = vm.callFunction(eachPackedFn, vm.undefined, index, buffer, size);
+        index.dispose();
+        buffer.dispose();
+        size.dispose();
+        return listAnswer(name, JSON.parse(textOf(result, 'call')), calls);
       },
       /**
        * Applies subdivide function `name` `levels` times (levels ≥ 1) to `args` ([positions,

@@ -48,7 +48,7 @@ export const STUDENT_CALL_BUDGET = 20_000;
  * Interrupt polls of the largest trip into the engine a careful solution makes: its subdivide
  * of 7,937 frames at 32 keyframes × 8 levels (tests/selfcheck/engine.test.js measures it).
  */
-export const LARGEST_CORRECT_TRIP_POLLS = 177;
+export const LARGEST_CORRECT_TRIP_POLLS = 178;
 
 /**
  * The outer cap of one self-check run, in ms of the clock: code whose every call returns but

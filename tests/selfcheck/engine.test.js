@@ -182,6 +182,25 @@ describe('startStudentCode', () => {
     expect(error).toMatchObject({ reason: 'stalled', fn: 'phiToR', call: 7, args: [[5, 0, 0]] });
   });
 
+  it('hands packed numbers in as φ or as rows, exactly, and names a packed call that did not return', () => {
+    const code = start(
+      'function phiToR(p) { return [p]; }\nfunction RTophi(R) { if (R[2][2] === 5) for (;;) {} return R; }',
+    );
+    const phis = new Float64Array([-0, NaN, 1e-300, 1, 2, 3]);
+    const out = code.eachPacked('phiToR', phis, 3);
+    expect(out).toEqual([[[-0, NaN, 1e-300]], [[1, 2, 3]]]);
+    expect(Object.is(out[0][0][0], -0)).toBe(true);
+    const rows = code.eachPacked('RTophi', new Float64Array([1, 2, 3, 4, 5, 6, 7, 8, 9]), 9);
+    expect(rows).toEqual([[[1, 2, 3], [4, 5, 6], [7, 8, 9]]]); // prettier-ignore
+    const looping = new Float64Array(27).fill(1);
+    looping[9 + 8] = 5;
+    const error = thrownBy(() => code.eachPacked('RTophi', looping, 9));
+    code.dispose();
+    expect(error).toBeInstanceOf(Interrupted);
+    // RTophi's first call was the list before; this list's second call did not return.
+    expect(error).toMatchObject({ fn: 'RTophi', call: 3, args: [[[1, 1, 1], [1, 1, 1], [1, 1, 5]]] }); // prettier-ignore
+  });
+
   it('stops a definition that does not end, naming no function', () => {
     const error = thrownBy(() => startStudentCode(engine, 'for (;;) {}', NAMES, { budget: 30 }));
     expect(error).toBeInstanceOf(Interrupted);
