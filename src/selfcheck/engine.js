@@ -532,6 +532,15 @@ export function startStudentCode(
   function trip(fn, args, list, passes = false) {
     polls = 0;
     running = { fn, args, list, passes };
+    // The cap is read at each poll, about every 10,000 steps of their code, which a call that
+    // spends its time in builtins (a string of 100 MB made at each call) makes only every
+    // thousand calls: read here too, so a run ends within one trip of its cap.
+    if (performance.now() > deadline) {
+      stopped = 'cap';
+      // Its first call had not started: no place in the list to read from the engine.
+      running = { fn, args: list ? list.at(0) : args };
+      throw interrupted();
+    }
   }
 
   /** The Interrupted of the trip the engine stopped: which call, of which function, was running. */

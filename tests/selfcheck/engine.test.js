@@ -217,6 +217,18 @@ describe('startStudentCode', () => {
     expect(error).toMatchObject({ reason: 'cap', fn: 'phiToR', call: 1 });
   });
 
+  it('stops at the outer cap when a trip starts, though their code made no poll since', () => {
+    // A call of a few steps makes no poll: only the start of the trip can see the cap.
+    const code = startStudentCode(engine, 'function phiToR(p) { return [p[0]]; }', NAMES, {
+      deadline: performance.now() - 1,
+    });
+    const error = thrownBy(() => code.call('phiToR', [[0, 0, 0]]));
+    const listed = thrownBy(() => code.each('phiToR', [[[1, 0, 0]], [[2, 0, 0]]]));
+    code.dispose();
+    expect(error).toMatchObject({ reason: 'cap', fn: 'phiToR', call: 1 });
+    expect(listed).toMatchObject({ reason: 'cap', fn: 'phiToR', call: 1, args: [[1, 0, 0]] });
+  });
+
   it('keeps the student’s error after a flood of promise jobs, and frees the jobs unrun', () => {
     const seen = [];
     const code = start(
