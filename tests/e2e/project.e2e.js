@@ -204,6 +204,39 @@ describe('the project downloads', { timeout: 400_000 }, () => {
     expect(html).not.toContain('checks pass');
   });
 
+  it('packs and shows the run the download made when the code was edited during a run, the earlier run cancelled', async () => {
+    const { page } = shared.opened;
+    const status = page.locator('#self-check [role="status"]').first();
+    await paste(page, ENDLESS);
+    await page.getByRole('button', { name: 'Run checks' }).click();
+    await expect.poll(() => status.textContent()).toMatch(/^Running the checks/);
+    await paste(page, CORRECT);
+    const zip = await downloadFile(page, 'Download my project');
+    const { dir } = await unzipTo(zip.bytes);
+    folders.push(dir);
+    const html = await readFile(join(dir, 'interpolation/index.html'), 'utf8');
+    const sha = createHash('sha256').update(CORRECT).digest('hex');
+    expect(html).toContain(`(SHA-256 <code>${sha}</code>): All 8 checks pass.`);
+    // The endless run was cancelled when the download's run started: nothing runs now, and
+    // no later answer of the code before the edit replaces the results shown. The signal that
+    // it would have ended: a run of the same code, started after it, doing the same work.
+    await page.waitForFunction(() => !document.querySelector('#self-check')?.hasAttribute('aria-busy')); // prettier-ignore
+    expect(await status.textContent()).toBe('All 8 checks pass.');
+    await page.evaluate(() => {
+      const line = document.querySelector('#self-check [role="status"]');
+      window.statusTexts = [];
+      new MutationObserver(() => window.statusTexts.push(line.textContent)).observe(line, {
+        childList: true,
+        characterData: true,
+        subtree: true,
+      });
+    });
+    await paste(page, ENDLESS);
+    expect(await runChecks(page)).toMatch(/^Your code was stopped: phiToR had not returned/);
+    const stops = await page.evaluate(() => window.statusTexts.filter((t) => t.startsWith('Your code was stopped')).length); // prettier-ignore
+    expect(stops).toBe(1);
+  });
+
   it('zips a starter that runs before any function is written', async () => {
     const { page } = shared.opened;
     const zip = await downloadFile(page, 'Download the starter project');

@@ -142,6 +142,9 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   }
   keepBox(code, keeper, { storage, win, note, what: 'Your code' });
 
+  /** @type {Map<HTMLButtonElement, number>} the works under way of each button */
+  const holds = new Map();
+
   /**
    * Runs `work` with `button` disabled and the section marked busy.
    * @template T
@@ -152,11 +155,15 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
   async function busy(button, work) {
     section.setAttribute('aria-busy', 'true');
     button.disabled = true;
+    holds.set(button, (holds.get(button) ?? 0) + 1);
     try {
       return await work();
     } finally {
-      button.disabled = false;
-      section.removeAttribute('aria-busy');
+      // A cancelled run ends while the one that replaced it goes on: the last to end frees.
+      const left = /** @type {number} */ (holds.get(button)) - 1;
+      holds.set(button, left);
+      if (left === 0) button.disabled = false;
+      if ([...holds.values()].every((n) => n === 0)) section.removeAttribute('aria-busy');
     }
   }
 
@@ -180,7 +187,17 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     return lastReport?.source === source ? lastReport.report : null;
   }
 
+  /** @type {{ cancel: () => void } | null} the run of the checks under way, the latest */
+  let current = null;
+
+  /**
+   * Runs the checks on `source` and shows their results. A run started while another is under
+   * way ("Download my project" after an edit) cancels it: only the latest run's answer is
+   * shown and kept, never that of the code before the edit, whenever it would end.
+   * @param {string} [source]
+   */
   async function runChecks(source = code.value) {
+    current?.cancel();
     return busy(runButton, async () => {
       report('Running the checks…', 'busy');
       results.replaceChildren();
@@ -189,10 +206,14 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       // A run under way has no results yet: the last run's are not shown as this code's.
       lastReport = null;
       showStaleness();
-      const answer = await runInWorker(
+      const run = runInWorker(
         { type: 'check', source },
-        { onProgress: (progress) => report(progressText('Running the checks', progress), 'busy') },
-      ).result;
+        { onProgress: (progress) => current === run && report(progressText('Running the checks', progress), 'busy') }, // prettier-ignore
+      );
+      current = run;
+      const answer = await run.result;
+      if (current !== run) return answer;
+      current = null;
       status.dataset.elapsedMs = String(Math.round(answer.elapsedMs));
       if (answer.type !== 'checks') {
         report(answer.message, answer.type === 'timeout' ? 'timeout' : 'error');
