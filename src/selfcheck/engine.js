@@ -589,6 +589,12 @@ export function startStudentCode(
     return numbers;
   }
 
+  /** True when the engine's WebAssembly memory has grown to within a tenth of its maximum. */
+  function memoryFull() {
+    const bytes = engine.wasmMemory?.buffer.byteLength ?? 0;
+    return bytes > 0.9 * STUDENT_ENGINE_MEMORY;
+  }
+
   /**
    * Returns a string result of the engine, or throws what its error was.
    * @param {any} result
@@ -617,6 +623,12 @@ export function startStudentCode(
       }
       error.dispose();
       if (stopped) throw interrupted();
+      // The engine throws null when it cannot even make its out-of-memory error: its
+      // WebAssembly memory full (a flood of a million promise jobs fills it before the limit
+      // of STUDENT_MEMORY_LIMIT is reached, as the engine counts it).
+      if (description.text === 'null' && description.stack === '' && memoryFull()) {
+        description = { text: 'InternalError: out of memory', stack: '' };
+      }
       throw thrown(description, phase);
     }
     const text = vm.typeof(result.value) === 'string' ? vm.getString(result.value) : '';

@@ -229,6 +229,17 @@ describe('startStudentCode', () => {
     expect(listed).toMatchObject({ reason: 'cap', fn: 'phiToR', call: 1, args: [[1, 0, 0]] });
   });
 
+  it('says the memory ran out, not that their code threw null, when a flood of promise jobs fills it', () => {
+    const error = thrownBy(
+      () =>
+      start("for (let i = 0; i < 1e6; i++) Promise.resolve().then(() => {});\nthrow new Error('mine');"), // prettier-ignore
+    );
+    expect(error).toBeInstanceOf(StudentThrew);
+    expect(error.text).toBe('InternalError: out of memory');
+    // A null their code throws is theirs.
+    expect(phiToRThrows('throw null;').text).toBe('null');
+  });
+
   it('keeps the student’s error after a flood of promise jobs, and frees the jobs unrun', () => {
     const seen = [];
     const code = start(
