@@ -2,6 +2,7 @@
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
 
 const TYPES = {
   '.html': 'text/html; charset=utf-8',
@@ -19,9 +20,13 @@ const TYPES = {
 
 /**
  * Serves `root` at http://127.0.0.1:<free port><prefix> (a sub-folder, as a course site would
- * put the page) and resolves to { url, close }. Sends no headers but the content type.
+ * put the page) and resolves to { url, close }. Sends no headers but the content type (and,
+ * with `gzip`, the encoding of a body compressed for a browser that accepts gzip, as course
+ * sites' servers do).
+ * @param {string} root
+ * @param {{ prefix?: string, gzip?: boolean }} [options]
  */
-export function startStaticServer(root, { prefix = '/' } = {}) {
+export function startStaticServer(root, { prefix = '/', gzip = false } = {}) {
   const base = resolve(root);
   const server = createServer(async (req, res) => {
     const full = decodeURIComponent(new URL(req.url, 'http://x').pathname);
@@ -38,8 +43,14 @@ export function startStaticServer(root, { prefix = '/' } = {}) {
     try {
       if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
       const body = await readFile(file);
-      res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
-      res.end(body);
+      const type = TYPES[extname(file)] ?? 'application/octet-stream';
+      if (gzip && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+        res.writeHead(200, { 'content-type': type, 'content-encoding': 'gzip' });
+        res.end(gzipSync(body, { level: 9 }));
+      } else {
+        res.writeHead(200, { 'content-type': type });
+        res.end(body);
+      }
     } catch {
       res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
     }
