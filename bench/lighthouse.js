@@ -14,6 +14,7 @@ import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
+import { CHROMIUM_FLAGS } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
 const runsArg = process.argv.indexOf('--runs');
@@ -21,17 +22,8 @@ const RUNS = runsArg > 0 ? Number(process.argv[runsArg + 1]) : 3;
 const dirArg = process.argv.indexOf('--dir');
 const DIST = dirArg > 0 ? process.argv[dirArg + 1] : 'dist';
 
-/** Chromium's flags here: as root, offline, WebGL in SwiftShader (tests/e2e/browser.js). */
-const FLAGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
+/** Chromium's flags here (tests/e2e/browser.js): as root, offline, WebGL in SwiftShader. */
+const FLAGS = ['--headless=new', ...CHROMIUM_FLAGS];
 
 /**
  * @typedef {{ score: number, tbt: number, lcp: number, tti: number, bytes: number,

@@ -2,7 +2,8 @@
 // watchers for console errors and for requests that leave the page's origin.
 import { chromium } from 'playwright-core';
 
-const FLAGS = [
+/** The flags Chromium needs here: as root, offline, WebGL in SwiftShader. */
+export const CHROMIUM_FLAGS = [
   '--no-sandbox',
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
@@ -25,7 +26,7 @@ const FLAGS = [
 export function launchBrowser({ compositing = 'software' } = {}) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    args: compositing === 'gpu' ? FLAGS : [...FLAGS, '--disable-gpu-compositing'],
+    args: compositing === 'gpu' ? CHROMIUM_FLAGS : [...CHROMIUM_FLAGS, '--disable-gpu-compositing'],
     headless: true,
   });
 }
