@@ -2,6 +2,7 @@ import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
 import { paletteCss } from './build/palette-css.js';
+import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
 
@@ -14,6 +15,9 @@ export default defineConfig({
     uplotLazyIntl(),
     // The colours of src/styles/palette.js as CSS custom properties ('virtual:palette.css').
     paletteCss(),
+    // The live figures' own formulas typeset here ('virtual:prerendered-tex'), so the page
+    // loads no KaTeX JavaScript for them.
+    texPrerender(),
     // The write-up's Markdown (writeup/*.md), typeset here with the numbers it quotes computed
     // by the page's own src/math in Node (src/ui/page/quotes.js).
     writeup({

@@ -4,7 +4,8 @@
 import { cssProperty, DARK, LIGHT } from '../styles/palette.js';
 
 /**
- * @typedef {{ tex: string, display: boolean }} MathMarker
+ * @typedef {{ tex: string, display: boolean, values?: readonly string[] }} MathMarker a formula:
+ *   its TeX, or with `values` a template of src/ui/page/texTemplates.js and its slots' values
  * @typedef {string | number | boolean | null | undefined | Node | MathMarker | unknown[]} Child
  *   what `h` and `append` take as children (null, undefined and false are skipped)
  * @typedef {Record<string, unknown>} Props attributes, `on*` listeners, `dataset`, `text`
@@ -23,14 +24,25 @@ export const m = (tex) => ({ tex, display: false });
  */
 export const M = (tex) => ({ tex, display: true });
 
-/** @type {(tex: string, display: boolean) => Node} */
+/**
+ * A marker for inline math made from a TeX template (src/ui/page/texTemplates.js: `#k` is
+ * values[k], put in as text).
+ * @param {string} template
+ * @param {readonly string[]} values
+ * @returns {MathMarker}
+ */
+export const mt = (template, values) => ({ tex: template, display: false, values });
+
+/** @typedef {(tex: string, display: boolean, values?: readonly string[]) => Node} Typesetter */
+/** @type {Typesetter} */
 let typesetter = () => {
   throw new TypeError('h: a math child needs the typesetter of src/ui/page/tex.js');
 };
 
 /**
- * Installs `fn(tex, display)`, which returns an element, as the typesetter of math children.
- * @param {(tex: string, display: boolean) => Node} fn
+ * Installs `fn(tex, display, values)`, which returns an element, as the typesetter of math
+ * children.
+ * @param {Typesetter} fn
  */
 export function useTypesetter(fn) {
   typesetter = fn;
@@ -81,7 +93,7 @@ export function append(el, children) {
     if (typeof child === 'string' || typeof child === 'number') {
       el.appendChild(document.createTextNode(String(child)));
     } else if (child instanceof Node) el.appendChild(child);
-    else if (isMath(child)) el.appendChild(typesetter(child.tex, child.display));
+    else if (isMath(child)) el.appendChild(typesetter(child.tex, child.display, child.values));
     else throw new TypeError('h: unsupported child');
   }
   return el;

@@ -9,6 +9,8 @@ import { contextOptions, launchBrowser, renderAllSections } from './browser.js';
 import { nextFrames } from './sketchHelpers.js';
 import { startStaticServer } from './static-server.js';
 import { axeOn } from './axe.js';
+import { fmt } from '../../src/ui/dom.js';
+import { fillTemplate, MATRIX } from '../../src/ui/page/texTemplates.js';
 
 /** Column-major rotation about z by `a` radians. */
 const rotZ = (a) => [Math.cos(a), Math.sin(a), 0, -Math.sin(a), Math.cos(a), 0, 0, 0, 1];
@@ -227,6 +229,55 @@ describe('the class page', () => {
     expect(consoleErrors).toEqual([]);
     expect(externalRequests).toEqual([]);
     expect(failedRequests).toEqual([]);
+  }, 120_000);
+
+  it("shows the figures' own formulas typeset at build, numbers filled in, with no KaTeX JavaScript requested", async () => {
+    const { page, context } = await open(browser);
+    const requested = [];
+    // open() has loaded the page and built every section; later requests are seen here, and
+    // the earlier ones are in the resource timing entries.
+    page.on('request', (r) => requested.push(r.url()));
+    await page.evaluate(() => window.app.setScheme('direct-r'));
+    await page.getByLabel('Frame number').fill('5');
+    await page.getByLabel('Frame number').press('Enter');
+    const output = page.locator('.step-output');
+    await poll(() => output.textContent()).toMatch(/Frame 5 of \d+ .* was inserted by pass/);
+    const shown = await page.evaluate(() => {
+      const formulas = [...document.querySelectorAll('#writeup .step-output .katex')];
+      const last = formulas.at(-1);
+      return {
+        count: formulas.length,
+        html: last?.querySelector('.katex-html')?.textContent ?? '',
+        tex: last?.querySelector('annotation')?.textContent ?? '',
+        mathml: last?.querySelector('math')?.textContent ?? '',
+        R: Array.from(window.app.frames.rotations[5]),
+      };
+    });
+    // The four parents' matrices and the result, each a typeset matrix with its numbers.
+    expect(shown.count).toBe(5);
+    const entries = shown.R.map((x) => fmt(x, 3));
+    expect(shown.tex).toBe(fillTemplate(MATRIX, entries));
+    for (const text of [shown.html, shown.mathml]) {
+      expect(text).not.toMatch(/777\d{4}|#\d/);
+      for (const entry of entries) expect(text).toContain(entry.replace(/^-/, '\u2212'));
+    }
+    // The columns figure's matrix and its relative turn, also typeset.
+    const columns = await page.evaluate(() =>
+      [...document.querySelectorAll('#writeup .katex annotation')]
+        .map((a) => a.textContent)
+        .filter((t) => /^\\mathbf\{R\}(_\{\d+\}| = )/.test(t ?? '')),
+    );
+    expect(columns.some((t) => t.startsWith('\\mathbf{R} = \\begin{pmatrix}'))).toBe(true);
+    const turn = columns
+      .map((t) => /^\\mathbf\{R\}_\{(\d+)\}\^\\mathsf\{T\}\\mathbf\{R\}_\{(\d+)\}$/.exec(t ?? ''))
+      .find(Boolean);
+    expect(turn).toBeTruthy();
+    expect(Number(turn?.[2])).toBe(Number(turn?.[1]) + 1);
+    const loaded = await page.evaluate(() =>
+      performance.getEntriesByType('resource').map((e) => e.name),
+    );
+    expect([...loaded, ...requested].filter((u) => /katex[^/]*\.js/i.test(u))).toEqual([]);
+    await context.close();
   }, 120_000);
 
   it('keeps every live view in step, with no error, as levels and keyframes change', async () => {

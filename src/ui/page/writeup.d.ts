@@ -5,3 +5,10 @@ declare module 'virtual:writeup' {
   const sections: { id: string; number: number; title: string; html: string }[];
   export default sections;
 }
+
+// The live figures' formulas, typeset by the build (build/tex-prerender.js): 'I:' or 'D:'
+// (inline, display) and the TeX → KaTeX's HTML of it.
+declare module 'virtual:prerendered-tex' {
+  const formulas: Map<string, string>;
+  export default formulas;
+}

@@ -4,7 +4,8 @@
 // the turn from one keyframe to the next in the first one's own frame.
 import { RAD2DEG } from '../../../math/angles.js';
 import { multiply, multiplyTransposeA, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
-import { fmt, h, m, replace } from '../../dom.js';
+import { fmt, h, mt, replace } from '../../dom.js';
+import { matrixValues, NAMED_MATRIX, RELATIVE_TURN } from '../texTemplates.js';
 import { ballView, drawTriad, figureColours, prepareCanvas } from './canvas.js';
 
 /** The turn G of the figure: a quarter turn about the world's (or the object's) z axis. */
@@ -41,13 +42,12 @@ export function relativeTurn(Ri, Rj) {
 }
 
 /**
- * TeX of the 3×3 matrix R (column-major), three decimals (rounding-level entries as 0).
+ * The values of the matrix template's slots for R (column-major), three decimals
+ * (rounding-level entries as 0).
  * @param {ArrayLike<number>} R
  */
-export function matrixTex(R) {
-  const entry = (/** @type {number} */ x) => (Math.abs(x) < 5e-4 ? '0' : fmt(x, 3));
-  const rows = [0, 1, 2].map((r) => [0, 1, 2].map((c) => entry(R[c * 3 + r])).join(' & '));
-  return `\\begin{pmatrix}${rows.join(' \\\\ ')}\\end{pmatrix}`;
+export function matrixEntries(R) {
+  return matrixValues(R, (x) => (Math.abs(x) < 5e-4 ? '0' : fmt(x, 3)));
 }
 
 /**
@@ -124,9 +124,7 @@ export function createColumnsFigure() {
     drawTriad(ctx, view, shown, colours, { width: 3 });
     replace(
       matrix,
-      m(
-        `${s === 'none' ? '\\mathbf{R}' : s === 'world' ? '\\mathbf{G}\\mathbf{R}' : '\\mathbf{R}\\mathbf{G}'} = ${matrixTex(shown)}`,
-      ),
+      mt(NAMED_MATRIX[s === 'none' ? 'R' : s === 'world' ? 'GR' : 'RG'], matrixEntries(shown)),
     );
     replace(
       legend,
@@ -156,7 +154,7 @@ export function createColumnsFigure() {
           : '',
       rel
         ? [
-            m(`\\mathbf{R}_{${i + 1}}^\\mathsf{T}\\mathbf{R}_{${i + 2}}`),
+            mt(RELATIVE_TURN, [String(i + 1), String(i + 2)]),
             ` is the turn from keyframe ${i + 1} to ${i + 2} in keyframe ${i + 1}’s own frame: `,
             `${fmt(rel.angle * RAD2DEG, 2)}° about (${rel.axis.map((x) => fmt(x, 3)).join(', ')}) of its own axes.`,
           ]

@@ -14,7 +14,8 @@ import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../../math/path.js';
 import { ruleOf } from '../../../math/schemes.js';
 import { fourPointWeights, SIX_POINT_WEIGHTS } from '../../../math/rules.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
-import { fmt, h, m, replace, tableHead } from '../../dom.js';
+import { fmt, h, mt, replace, tableHead } from '../../dom.js';
+import { MATRIX, matrixValues } from '../texTemplates.js';
 import { readSettings } from '../../setup.js';
 import { explainBSpline, explainSixPoint } from './stepThroughRules.js';
 
@@ -186,10 +187,8 @@ export function largestDifference(A, B) {
 
 const vec = (/** @type {ArrayLike<number>} */ v) =>
   `(${Array.from(v, (x) => fmt(x, 4)).join(', ')})`;
-const matrixTex = (/** @type {ArrayLike<number>} */ R) =>
-  `\\begin{pmatrix}${[0, 1, 2]
-    .map((r) => [0, 1, 2].map((c) => fmt(R[c * 3 + r], 3)).join(' & '))
-    .join(' \\\\ ')}\\end{pmatrix}`;
+/** The matrix R (column-major) typeset, three decimals. */
+const matrixMath = (/** @type {ArrayLike<number>} */ R) => mt(MATRIX, matrixValues(R, (x) => fmt(x, 3))); // prettier-ignore
 /** The weights as fractions: the 4-point rule's sixteenths, the 6-point rule's 256ths. */
 const FRACTIONS = new Map(
   /** @type {[number, string][]} */ ([
@@ -441,19 +440,19 @@ function describe(info, settings, index, count, difference, miss) {
       h(
         'td',
         {},
-        scheme === 'direct-r' ? m(matrixTex(q.R)) : vec((relative ? q.relative : q.phi) ?? []),
+        scheme === 'direct-r' ? matrixMath(q.R) : vec((relative ? q.relative : q.phi) ?? []),
       ),
     ),
   );
   const resultLine =
     scheme === 'direct-r'
-      ? ['R = Σ w·R = ', m(matrixTex(info.R))]
+      ? ['R = Σ w·R = ', matrixMath(info.R)]
       : relative
         ? [
             `Σ w·log = ${vec(info.combined)}, R = ${baseName(info.base)} · exp(Σ w·log) = `,
-            m(matrixTex(info.R)),
+            matrixMath(info.R),
           ]
-        : [`φ = Σ w·φ = ${vec(info.combined)}, R = phiToR(φ) = `, m(matrixTex(info.R))];
+        : [`φ = Σ w·φ = ${vec(info.combined)}, R = phiToR(φ) = `, matrixMath(info.R)];
   const ends = endText(info, settings);
   return [
     h('p', {}, introText(info, settings, index, count, miss)),

@@ -2,12 +2,13 @@ import { describe, expect, it } from 'vitest';
 import { apply, multiply, phiToR } from '../../../../src/math/rotation.js';
 import {
   columnsOf,
-  matrixTex,
+  matrixEntries,
   QUARTER_TURN_Z,
   relativeTurn,
   rotationsKey,
   turnedBy,
 } from '../../../../src/ui/page/figures/columnsFigure.js';
+import { fillTemplate, MATRIX } from '../../../../src/ui/page/texTemplates.js';
 import { expectClose } from '../../../helpers/close.js';
 
 const R = phiToR([0.7, -0.4, 1.3]);
@@ -56,18 +57,25 @@ describe('relativeTurn', () => {
   });
 });
 
-describe('matrixTex', () => {
-  it('writes the rows of the column-major matrix', () => {
-    const tex = matrixTex([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+describe('matrixEntries', () => {
+  it('writes the rows of the column-major matrix into the template', () => {
+    const tex = fillTemplate(MATRIX, matrixEntries([1, 2, 3, 4, 5, 6, 7, 8, 9]));
     expect(tex).toBe('\\begin{pmatrix}1 & 4 & 7 \\\\ 2 & 5 & 8 \\\\ 3 & 6 & 9\\end{pmatrix}');
   });
-});
 
-describe('matrixTex at rounding level', () => {
-  it('writes entries below half the last digit as 0', () => {
-    expect(matrixTex([1, 3.9e-17, 0, -2e-4, 1, 0, 0, 0, 1])).toBe(
-      '\\begin{pmatrix}1 & 0 & 0 \\\\ 0 & 1 & 0 \\\\ 0 & 0 & 1\\end{pmatrix}',
-    );
+  it('writes entries below half the last digit as 0 (rounding level)', () => {
+    expect(matrixEntries([1, 3.9e-17, 0, -2e-4, 1, 0, 0, 0, 1])).toEqual([
+      '1',
+      '0',
+      '0',
+      '0',
+      '1',
+      '0',
+      '0',
+      '0',
+      '1',
+    ]);
+    expect(matrixEntries([-0.5, 6e-4, 0, 0, 1, 0, 0, 0, 1]).slice(0, 2)).toEqual(['-0.5', '6.0 × 10⁻⁴']);
   });
 });
 
