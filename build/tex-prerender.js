@@ -42,7 +42,7 @@ export function formulaLiterals(source) {
 }
 
 /** @param {string} dir @returns {Promise<string[]>} the .js files under dir */
-async function jsFiles(dir) {
+export async function jsFiles(dir) {
   const entries = await readdir(dir, { withFileTypes: true });
   const nested = await Promise.all(
     entries.map((e) =>

@@ -1,25 +1,9 @@
-import { readdir, readFile } from 'node:fs/promises';
-import { join } from 'node:path';
+import { readFile } from 'node:fs/promises';
 import { describe, expect, it } from 'vitest';
-import { formulaLiterals, prerenderedFormulas } from '../../build/tex-prerender.js';
+import { formulaLiterals, jsFiles, prerenderedFormulas } from '../../build/tex-prerender.js';
 import { sentinel, TEMPLATES } from '../../src/ui/page/texTemplates.js';
 
 const UI = new URL('../../src/ui/', import.meta.url).pathname;
-
-/** @returns {Promise<string[]>} */
-async function jsFiles(dir) {
-  const entries = await readdir(dir, { withFileTypes: true });
-  const nested = await Promise.all(
-    entries.map((e) =>
-      e.isDirectory()
-        ? jsFiles(join(dir, e.name))
-        : e.name.endsWith('.js')
-          ? [join(dir, e.name)]
-          : [],
-    ),
-  );
-  return nested.flat();
-}
 
 describe('formulaLiterals', () => {
   it('reads single-, double- and back-quoted formulas with their escapes, inline and display', () => {
