@@ -1,0 +1,193 @@
+/**
+ * Grading a class: each submission's zip opened with its limits (zip.js, submission.js), its
+ * code checked by the page's own checks (runChecks.js, given as `check`), and one grade a
+ * zip, with the copies among them found (codeKey.js). A zip that cannot be read, code that
+ * does not parse and a run stopped by a limit each give a grade with a `problem` sentence;
+ * one never stops the others. The results are computed again, never read from the zip.
+ */
+import { formatError, formatInput } from '../ui/selfcheck/format.js';
+import { codeKey, sha256 } from './codeKey.js';
+import { readSubmission } from './submission.js';
+import { readZip, ZipRefused } from './zip.js';
+
+/** The student's subdivide functions, in the order of the columns. */
+export const SUBDIVIDE_FUNCTIONS = Object.freeze(['subdivide', 'subdivideLinear', 'subdivideDirect']); // prettier-ignore
+
+/**
+ * @typedef {{ group: string, title: string, what: string, worst: string,
+ *   hint: { text: string, anchor: string, linkText: string } | null }} FailedCheck
+ * @typedef {{ path: string, bytes: Uint8Array }} CaptureFile
+ * @typedef {{ file: string, problem: string, checksPassed: number | null,
+ *   checksTotal: number | null, subdivides: Record<string, string>, words: number,
+ *   captures: CaptureFile[], codeSha256: string, key: string, sameCodeAs: string[],
+ *   failed: FailedCheck[], discussion: string, root: string }} Grade
+ */
+
+/**
+ * The worst input of a failed row, in words.
+ * @param {any} worst
+ */
+function worstText(worst) {
+  if (!worst) return '';
+  if (typeof worst.message === 'string') return worst.message;
+  const input = formatInput(worst.input);
+  return `worst error ${formatError(worst.error)} at ${worst.label}${input ? ` (${input})` : ''}`;
+}
+
+/**
+ * The grade's fields of the panel's answer to a check of the code: counts, the subdivide
+ * functions' "passed/total" or "missing", the failed checks with their hints; or the problem.
+ * @param {any} answer
+ */
+export function resultsOf(answer) {
+  if (answer?.type !== 'checks') {
+    const message = typeof answer?.message === 'string' ? answer.message : 'The checks gave no answer.'; // prettier-ignore
+    return { problem: `student.js could not be checked: ${message}` };
+  }
+  /** @type {FailedCheck[]} */
+  const failed = [];
+  for (const row of answer.rows) {
+    if (row.status !== 'fail') continue;
+    failed.push({ group: 'phiToR and RTophi', title: row.title, what: row.what, worst: worstText(row.worst), hint: row.hint }); // prettier-ignore
+  }
+  /** @type {Record<string, string>} */
+  const subdivides = {};
+  for (const fn of SUBDIVIDE_FUNCTIONS) {
+    const rows = answer.subdivideRows.filter((/** @type {any} */ row) => row.fn === fn);
+    const written = rows.filter((/** @type {any} */ row) => row.status !== 'missing');
+    subdivides[fn] = written.length === 0 ? 'missing' : `${written.filter((/** @type {any} */ r) => r.status === 'pass').length}/${written.length}`; // prettier-ignore
+    for (const row of written) {
+      if (row.status === 'fail') failed.push({ group: fn, title: row.title, what: row.what, worst: worstText(row.worst), hint: row.hint }); // prettier-ignore
+    }
+  }
+  return {
+    problem: '',
+    checksPassed: answer.rows.filter((/** @type {any} */ row) => row.status === 'pass').length,
+    checksTotal: answer.rows.length,
+    subdivides,
+    failed,
+  };
+}
+
+/**
+ * Opens the zip `bytes`: `{ entries, submission }`, or `{ problem }` saying why it cannot be.
+ * @param {Uint8Array} bytes
+ */
+export function openSubmission(bytes) {
+  try {
+    const entries = readZip(bytes);
+    return { entries, submission: readSubmission(entries) };
+  } catch (error) {
+    if (error instanceof ZipRefused) return { problem: error.message };
+    return { problem: `It could not be read: ${error instanceof Error ? error.message : String(error)}` }; // prettier-ignore
+  }
+}
+
+/**
+ * A grade with nothing graded: `problem` says why.
+ * @param {string} file
+ * @param {string} problem
+ * @returns {Grade}
+ */
+function ungraded(file, problem) {
+  return { file, problem, checksPassed: null, checksTotal: null, subdivides: {}, words: 0, captures: [], codeSha256: '', key: '', sameCodeAs: [], failed: [], discussion: '', root: '' }; // prettier-ignore
+}
+
+/**
+ * Grades a class: `submissions` are `{ file, bytes }` (a zip each, or `{ file, problem }` for
+ * one that could not even be read), `check(source)` resolves to the panel's answer for a code
+ * (runChecks.js). Up to `concurrency` checks run at once; a run stopped by its time limit is run
+ * again alone once the others are done, so a loaded machine does not make its verdict.
+ * `onOpened(file, entries, submission)` sees each zip that opened (the Node tool unzips it),
+ * `onGraded(grade, done, total)` each grade. Returns the grades in the order given, with
+ * `sameCodeAs` filled in.
+ * @param {({ file: string, bytes: Uint8Array } | { file: string, problem: string })[]} submissions
+ * @param {{ check: (source: string) => Promise<any>, concurrency?: number,
+ *   onOpened?: (file: string, entries: Map<string, Uint8Array>, submission: any) => void | Promise<void>,
+ *   onGraded?: (grade: Grade, done: number, total: number) => void }} options
+ * @returns {Promise<Grade[]>}
+ */
+export async function gradeClass(submissions, { check, concurrency = 1, onOpened, onGraded }) {
+  /** @type {Grade[]} */
+  const grades = new Array(submissions.length);
+  /** @type {{ index: number, submission: any }[]} */
+  const toCheck = [];
+  let done = 0;
+  const finish = (/** @type {number} */ index, /** @type {Grade} */ grade) => {
+    grades[index] = grade;
+    onGraded?.(grade, ++done, submissions.length);
+  };
+  for (let index = 0; index < submissions.length; index++) {
+    const item = submissions[index];
+    if (!('bytes' in item)) {
+      finish(index, ungraded(item.file, item.problem));
+      continue;
+    }
+    const opened = openSubmission(item.bytes);
+    if (!opened.submission || !opened.entries) {
+      finish(index, ungraded(item.file, opened.problem ?? 'It could not be read.'));
+      continue;
+    }
+    await onOpened?.(item.file, opened.entries, opened.submission);
+    toCheck.push({ index, submission: opened.submission });
+  }
+  /**
+   * @param {{ index: number, submission: any }} item
+   * @param {any} answer
+   */
+  const complete = async ({ index, submission }, answer) => {
+    const results = resultsOf(answer);
+    finish(index, {
+      ...ungraded(submissions[index].file, results.problem),
+      checksPassed: results.checksPassed ?? null,
+      checksTotal: results.checksTotal ?? null,
+      subdivides: results.subdivides ?? {},
+      failed: results.failed ?? [],
+      words: submission.words,
+      captures: submission.captures,
+      discussion: submission.discussionShown,
+      root: submission.root,
+      codeSha256: await sha256(submission.code),
+      key: await codeKey(submission.code),
+    });
+  };
+  /** @type {{ index: number, submission: any }[]} */
+  const stopped = [];
+  /**
+   * @param {{ index: number, submission: any }[]} list
+   * @param {number} width
+   * @param {boolean} last
+   */
+  const run = async (list, width, last) => {
+    let next = 0;
+    const lane = async () => {
+      while (next < list.length) {
+        const item = list[next++];
+        const answer = await check(item.submission.code);
+        if (answer?.type === 'timeout' && !last) stopped.push(item);
+        else await complete(item, answer);
+      }
+    };
+    await Promise.all(Array.from({ length: Math.max(1, Math.min(width, list.length)) }, lane));
+  };
+  await run(toCheck, concurrency, false);
+  await run(stopped, 1, true);
+  return markCopies(grades);
+}
+
+/**
+ * Fills each grade's `sameCodeAs` with the other files whose code has the same key.
+ * @param {Grade[]} grades
+ */
+export function markCopies(grades) {
+  /** @type {Map<string, string[]>} */
+  const byKey = new Map();
+  for (const grade of grades) {
+    if (!grade.key) continue;
+    byKey.set(grade.key, [...(byKey.get(grade.key) ?? []), grade.file]);
+  }
+  for (const grade of grades) {
+    grade.sameCodeAs = grade.key ? (byKey.get(grade.key) ?? []).filter((f) => f !== grade.file) : []; // prettier-ignore
+  }
+  return grades;
+}
