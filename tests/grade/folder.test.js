@@ -43,9 +43,8 @@ function withFiles(code, files) {
 }
 
 const COPY = `// My own work, honest.\n${ALL_CORRECT.replace(/\n {2}/g, '\n\t').replace(/;\n/g, '; /* step */\n')}`; // prettier-ignore
-const MEMORY_AT_START =
-  "let s = 'x';\nfor (;;) s += s;\nfunction phiToR(phi) {}\nfunction RTophi(R) {}";
-const MEMORY = "function phiToR(phi) { let s = 'x'; for (;;) s += s; }\nfunction RTophi(R) { return [0, 0, 0]; }"; // prettier-ignore
+const MEMORY_AT_START = 'const kept = [];\nfor (;;) kept.push(new ArrayBuffer(64 * 2 ** 20));\nfunction phiToR(phi) {}\nfunction RTophi(R) {}'; // prettier-ignore
+const MEMORY = 'const kept = [];\nfunction phiToR(phi) { for (;;) kept.push(new ArrayBuffer(64 * 2 ** 20)); }\nfunction RTophi(R) { return [0, 0, 0]; }'; // prettier-ignore
 
 let folder;
 let result;
@@ -121,7 +120,7 @@ describe('gradeFolder', () => {
 
   it('stops code that loops or fills memory, with a sentence, and grades the rest', () => {
     expect(csv.rows['endless.zip'].problem).toMatch(/^student\.js could not be checked: Your code was stopped after 2 s: phiToR had not returned from its first call/); // prettier-ignore
-    expect(csv.rows['memory-at-start.zip'].problem).toMatch(/^student\.js could not be checked: Your code threw while it was being defined: InternalError: string too long \(line 2\)/); // prettier-ignore
+    expect(csv.rows['memory-at-start.zip'].problem).toMatch(/^student\.js could not be checked: Your code ran out of memory while it was being defined: .* \(line 2\)/); // prettier-ignore
     // A call that runs out of memory fails its checks, each with the sentence the page shows.
     expect(csv.rows['memory.zip']).toMatchObject({ problem: '', checks_passed: '0' });
     expect(html).toContain('phiToR ran out of memory');
