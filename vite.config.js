@@ -1,3 +1,4 @@
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
@@ -67,6 +68,13 @@ export default defineConfig({
   },
   build: {
     target: 'es2022',
+    // The class page, and the instructors' "Grade submissions" page (src/ui/grade/).
+    rolldownOptions: {
+      input: {
+        main: fileURLToPath(new URL('./index.html', import.meta.url)),
+        grade: fileURLToPath(new URL('./grade.html', import.meta.url)),
+      },
+    },
     chunkSizeWarningLimit: 2500,
   },
   test: {

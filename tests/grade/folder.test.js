@@ -10,30 +10,7 @@ import { COLUMNS } from '../../src/grade/csv.js';
 import { gradeFolder } from '../../scripts/grade/folder.js';
 import { ENDLESS, NAIVE, NAIVE_UNGUARDED } from '../selfcheck/students.js';
 import { ALL_CORRECT } from '../selfcheck/subdivideStudents.js';
-import { projectInput } from './projects.js';
-
-/** Rows of a CSV text as objects by its header (RFC 4180 quoting). */
-export function parseCsv(text) {
-  const rows = [];
-  let row = [];
-  let cell = '';
-  let quoted = false;
-  const body = text.replace(/^\ufeff/, '');
-  for (let i = 0; i < body.length; i++) {
-    const c = body[i];
-    if (quoted) {
-      if (c === '"' && body[i + 1] === '"') ((cell += '"'), i++);
-      else if (c === '"') quoted = false;
-      else cell += c;
-    } else if (c === '"') quoted = true;
-    else if (c === ',') (row.push(cell), (cell = ''));
-    else if (c === '\r' && body[i + 1] === '\n')
-      row.push(cell), rows.push(row), (row = []), (cell = ''), i++; // prettier-ignore
-    else cell += c;
-  }
-  const [header, ...rest] = rows;
-  return { header, rows: Object.fromEntries(rest.map((r) => [r[0], Object.fromEntries(header.map((h, k) => [h, r[k]]))])) }; // prettier-ignore
-}
+import { parseCsv, projectInput } from './projects.js';
 
 const zipOf = (code, discussion = '') => buildProjectZip(projectInput(code, discussion)).bytes;
 

@@ -7,8 +7,11 @@ import { p5WithoutTranslationFetch } from '../../src/project/p5File.js';
 import { PROJECT_FOLDER, projectFiles, zipFiles } from '../../src/project/project.js';
 import { phiToR } from '../../src/math/rotation.js';
 
-/** Bytes that start as a PNG does (the grader counts a capture by its signature). */
-export const PNG = new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10, 0, 0, 0, 13, 73, 72, 68, 82]);
+/** A 1 × 1 PNG, as a capture (the grader counts a capture by its signature). */
+export const PNG = Uint8Array.from(
+  atob('iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mNk+M9QDwADhgGAWjR9awAAAABJRU5ErkJggg=='), // prettier-ignore
+  (c) => c.charCodeAt(0),
+);
 
 /**
  * The input of "Download my project" for `code` and `discussion`, with two captures.
@@ -60,4 +63,27 @@ export function diskSources() {
 export function diskProjectZip(code, discussion, sources = diskSources()) {
   const input = projectInput(code, discussion);
   return zipFiles(projectFiles(input, sources), { folder: PROJECT_FOLDER, date: input.date });
+}
+
+/** Rows of a CSV text as objects by its header (RFC 4180 quoting). */
+export function parseCsv(text) {
+  const rows = [];
+  let row = [];
+  let cell = '';
+  let quoted = false;
+  const body = text.replace(/^\ufeff/, '');
+  for (let i = 0; i < body.length; i++) {
+    const c = body[i];
+    if (quoted) {
+      if (c === '"' && body[i + 1] === '"') ((cell += '"'), i++);
+      else if (c === '"') quoted = false;
+      else cell += c;
+    } else if (c === '"') quoted = true;
+    else if (c === ',') (row.push(cell), (cell = ''));
+    else if (c === '\r' && body[i + 1] === '\n')
+      row.push(cell), rows.push(row), (row = []), (cell = ''), i++; // prettier-ignore
+    else cell += c;
+  }
+  const [header, ...rest] = rows;
+  return { header, rows: Object.fromEntries(rest.map((r) => [r[0], Object.fromEntries(header.map((h, k) => [h, r[k]]))])) }; // prettier-ignore
 }
