@@ -1,11 +1,15 @@
 // The "Grade submissions" page (grade.html) in Chromium, as an instructor uses it: choose the
 // class's zips, wait for the table, sort it, open a student's failed checks, download the CSV.
 // The zips are made by the page's own "Download my project" code (buildProjectZip).
-import { readFile } from 'node:fs/promises';
+import { mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import { strToU8, unzipSync, zipSync } from 'fflate';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { buildProjectZip } from '../../src/project/index.js';
-import { launchBrowser, openPage } from './browser.js';
+import { gradeFolder } from '../../scripts/grade/folder.js';
+import { contextOptions, launchBrowser, openPage } from './browser.js';
 import { NAIVE_UNGUARDED } from '../selfcheck/students.js';
 import { ALL_CORRECT } from '../selfcheck/subdivideStudents.js';
 import { parseCsv, projectInput } from '../grade/projects.js';
@@ -34,7 +38,7 @@ afterAll(async () => {
 
 /** The cells of the table's submission rows, in the order shown. */
 const rowsShown = (page) =>
-  page.$$eval('#grade-table tbody.grade', (bodies) =>
+  page.$$eval('tbody.grade', (bodies) =>
     bodies.map((b) => Array.from(b.rows[0].cells, (c) => c.textContent)),
   );
 
@@ -99,5 +103,37 @@ describe('the Grade submissions page', () => {
   it('logs no error and sends nothing off the page', () => {
     expect(opened.consoleErrors).toEqual([]);
     expect(opened.externalRequests).toEqual([]);
+  });
+});
+
+describe('grades.html of npm run grade, opened from its folder', () => {
+  let folder;
+  let context;
+  let page;
+  const errors = [];
+  beforeAll(async () => {
+    folder = await mkdtemp(join(tmpdir(), 'grades-html-'));
+    for (const { name, buffer } of FILES) await writeFile(join(folder, name), buffer);
+    await gradeFolder(folder, { workers: 1 });
+    context = await browser.newContext(contextOptions());
+    page = await context.newPage();
+    page.on('console', (msg) => msg.type() === 'error' && errors.push(msg.text()));
+    page.on('pageerror', (error) => errors.push(String(error)));
+    await page.goto(pathToFileURL(join(folder, 'grades.html')).href);
+  }, 120_000);
+  afterAll(async () => {
+    await context?.close();
+    await rm(folder, { recursive: true, force: true });
+  });
+
+  it('sorts under its own content security policy and shows the unzipped captures', async () => {
+    await page.getByRole('button', { name: 'checks_passed' }).click();
+    await expect.poll(() => page.locator('th[aria-sort="ascending"]').textContent()).toBe('checks_passed'); // prettier-ignore
+    expect((await rowsShown(page)).map((cells) => cells[1])).toEqual(['', '', '4', '8', '8']);
+    const body = page.locator('tbody.grade', { has: page.locator('th', { hasText: 'correct.zip' }) }); // prettier-ignore
+    await body.locator('summary').first().click();
+    await expect.poll(() => body.locator('.captures img').evaluateAll((imgs) => imgs.map((i) => i.complete && i.naturalWidth))).toEqual([1, 1]); // prettier-ignore
+    expect(await body.getByRole('link', { name: 'Run their site' }).getAttribute('href')).toBe('submissions/correct/interpolation/index.html'); // prettier-ignore
+    expect(errors).toEqual([]);
   });
 });
