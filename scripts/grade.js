@@ -1,15 +1,22 @@
 // npm run grade -- FOLDER [--workers N] [--no-unzip]: grades every .zip of FOLDER (a class's
 // "Download my project" zips) with the page's checks and writes FOLDER/grades.csv and
 // FOLDER/grades.html (scripts/grade/folder.js).
+import { stat } from 'node:fs/promises';
 import { availableParallelism } from 'node:os';
 import { gradeFolder } from './grade/folder.js';
 
 const args = process.argv.slice(2);
-const folder = args.find((a) => !a.startsWith('--'));
 const workersAt = args.indexOf('--workers');
+const folder = args.find((a, k) => !a.startsWith('--') && !(workersAt >= 0 && k === workersAt + 1));
 const workers = workersAt >= 0 ? Number(args[workersAt + 1]) : availableParallelism();
 if (!folder || !(Number.isInteger(workers) && workers >= 1)) {
   console.error('Usage: npm run grade -- FOLDER [--workers N] [--no-unzip]\n  FOLDER holds the students’ .zip files.'); // prettier-ignore
+  process.exit(2);
+}
+try {
+  if (!(await stat(folder)).isDirectory()) throw new Error('not a folder');
+} catch {
+  console.error(`${folder} is not a folder: give the folder that holds the students’ .zip files.`);
   process.exit(2);
 }
 const started = performance.now();
