@@ -110,32 +110,17 @@ function ungraded(file, problem) {
 export async function gradeClass(submissions, { check, concurrency = 1, onOpened, onGraded }) {
   /** @type {Grade[]} */
   const grades = new Array(submissions.length);
-  /** @type {{ index: number, submission: any }[]} */
-  const toCheck = [];
   let done = 0;
   const finish = (/** @type {number} */ index, /** @type {Grade} */ grade) => {
     grades[index] = grade;
     onGraded?.(grade, ++done, submissions.length);
   };
-  for (let index = 0; index < submissions.length; index++) {
-    const item = submissions[index];
-    if (!('bytes' in item)) {
-      finish(index, ungraded(item.file, item.problem));
-      continue;
-    }
-    const opened = openSubmission(item.bytes);
-    if (!opened.submission || !opened.entries) {
-      finish(index, ungraded(item.file, opened.problem ?? 'It could not be read.'));
-      continue;
-    }
-    await onOpened?.(item.file, opened.entries, opened.submission);
-    toCheck.push({ index, submission: opened.submission });
-  }
   /**
-   * @param {{ index: number, submission: any }} item
+   * @param {number} index
+   * @param {any} submission
    * @param {any} answer
    */
-  const complete = async ({ index, submission }, answer) => {
+  const complete = async (index, submission, answer) => {
     const results = resultsOf(answer);
     finish(index, {
       ...ungraded(submissions[index].file, results.problem),
@@ -153,25 +138,26 @@ export async function gradeClass(submissions, { check, concurrency = 1, onOpened
   };
   /** @type {{ index: number, submission: any }[]} */
   const stopped = [];
-  /**
-   * @param {{ index: number, submission: any }[]} list
-   * @param {number} width
-   * @param {boolean} last
-   */
-  const run = async (list, width, last) => {
-    let next = 0;
-    const lane = async () => {
-      while (next < list.length) {
-        const item = list[next++];
-        const answer = await check(item.submission.code);
-        if (answer?.type === 'timeout' && !last) stopped.push(item);
-        else await complete(item, answer);
-      }
-    };
-    await Promise.all(Array.from({ length: Math.max(1, Math.min(width, list.length)) }, lane));
-  };
-  await run(toCheck, concurrency, false);
-  await run(stopped, 1, true);
+  // Each lane opens its next zip and checks it, so that opening and unzipping overlap the
+  // checks of the other lanes.
+  await inLanes(submissions.length, concurrency, async (index) => {
+    const item = submissions[index];
+    if (!('bytes' in item)) return finish(index, ungraded(item.file, item.problem));
+    const { entries, submission, problem } = openSubmission(item.bytes);
+    if (!entries || !submission) return finish(index, ungraded(item.file, problem ?? 'It could not be read.')); // prettier-ignore
+    try {
+      await onOpened?.(item.file, entries, submission);
+    } catch (error) {
+      return finish(index, ungraded(item.file, `It could not be unzipped: ${error instanceof Error ? error.message : String(error)}`)); // prettier-ignore
+    }
+    const answer = await check(submission.code);
+    if (answer?.type === 'timeout') stopped.push({ index, submission });
+    else await complete(index, submission, answer);
+  });
+  await inLanes(stopped.length, 1, async (k) => {
+    const { index, submission } = stopped[k];
+    await complete(index, submission, await check(submission.code));
+  });
   return markCopies(grades);
 }
 
@@ -190,4 +176,18 @@ export function markCopies(grades) {
     grade.sameCodeAs = grade.key ? (byKey.get(grade.key) ?? []).filter((f) => f !== grade.file) : []; // prettier-ignore
   }
   return grades;
+}
+
+/**
+ * Runs `work(0)` … `work(count − 1)` with at most `width` of them under way at once.
+ * @param {number} count
+ * @param {number} width
+ * @param {(index: number) => Promise<unknown>} work
+ */
+async function inLanes(count, width, work) {
+  let next = 0;
+  const lane = async () => {
+    while (next < count) await work(next++);
+  };
+  await Promise.all(Array.from({ length: Math.max(1, Math.min(width, count)) }, lane));
 }
