@@ -100,6 +100,30 @@ describe('the Grade submissions page', () => {
     expect(rows['bomb.zip'].problem).toMatch(/zip bomb/);
   });
 
+  it('grades a folder chosen with “A folder”, naming each zip by its path in it', async () => {
+    const { page } = opened;
+    const dir = await mkdtemp(join(tmpdir(), 'class-'));
+    await writeFile(join(dir, 'naive.zip'), FILES[0].buffer);
+    await writeFile(join(dir, 'notes.txt'), 'not a zip');
+    await page.getByLabel('A folder').setInputFiles(dir);
+    await page.waitForSelector('#grade-table[data-graded="1"]', { timeout: 90_000 });
+    const rows = await rowsShown(page);
+    expect(rows.map((cells) => cells.slice(0, 2))).toEqual([[`${dir.split('/').pop()}/naive.zip`, '4']]); // prettier-ignore
+    await rm(dir, { recursive: true, force: true });
+  });
+
+  it('grades zips dropped on it', async () => {
+    const { page } = opened;
+    const zips = [FILES[1], FILES[3]].map((f) => ({ name: f.name, bytes: Array.from(f.buffer) }));
+    await page.evaluate((list) => {
+      const transfer = new DataTransfer();
+      for (const { name, bytes } of list) transfer.items.add(new File([new Uint8Array(bytes)], name, { type: 'application/zip' })); // prettier-ignore
+      document.getElementById('grade-drop').dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true })); // prettier-ignore
+    }, zips);
+    await page.waitForSelector('#grade-table[data-graded="2"]', { timeout: 90_000 });
+    expect((await rowsShown(page)).map((cells) => cells.slice(0, 2))).toEqual([['broken.zip', ''], ['correct.zip', '8']]); // prettier-ignore
+  });
+
   it('logs no error and sends nothing off the page', () => {
     expect(opened.consoleErrors).toEqual([]);
     expect(opened.externalRequests).toEqual([]);
