@@ -22,16 +22,20 @@ const START_LIMIT_MS = 15_000;
 const RESOURCE_LIMITS = { maxOldGenerationSizeMb: 512, stackSizeMb: 4 };
 
 /**
- * Starts a pool of `size` threads.
- * @param {{ size?: number }} [options]
+ * Starts a pool of `size` threads running `script` (checkWorker.js; tests give others).
+ * @param {{ size?: number, script?: URL }} [options]
  */
-export function createCheckPool({ size = availableParallelism() } = {}) {
+export function createCheckPool({
+  size = availableParallelism(),
+  script = new URL('./checkWorker.js', import.meta.url),
+} = {}) {
+  // prettier-ignore
   const queue = [];
   const slots = [];
   let nextId = 0;
   let closed = false;
 
-  const spawn = () => new Worker(new URL('./checkWorker.js', import.meta.url), { resourceLimits: RESOURCE_LIMITS }); // prettier-ignore
+  const spawn = () => new Worker(script, { resourceLimits: RESOURCE_LIMITS });
 
   function startSlot() {
     const slot = { worker: spawn(), job: null, timer: null, running: null };
