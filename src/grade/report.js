@@ -75,11 +75,17 @@ export function gradesTableHtml(grades, links = {}) {
   const head = COLUMNS.map((c) => `<th scope="col"><button type="button">${escapeHtml(c)}</button></th>`).join(''); // prettier-ignore
   const bodies = grades.map((grade) => {
     const cells = gradeCells(grade).map((value, k) => {
-      const text = escapeHtml(value === null ? '' : String(value));
+      const full = value === null ? '' : String(value);
       const tag = k === 0 ? 'th scope="row"' : 'td';
-      return `<${tag} data-sort="${escapeHtml(sortKey(COLUMNS[k], value))}">${text}</${tag.slice(0, 2)}>`;
+      const sort = `data-sort="${escapeHtml(sortKey(COLUMNS[k], value))}"`;
+      // The digest is shown by its first 12 digits and a problem by its first 100 characters,
+      // whole in the cell's title, the row's details and the CSV.
+      const shown = { code_sha256: 12, problem: 100 }[COLUMNS[k]];
+      if (shown && full.length > shown) return `<td ${sort} title="${escapeHtml(full)}">${escapeHtml(full.slice(0, shown))}…</td>`; // prettier-ignore
+      return `<${tag} ${sort}>${escapeHtml(full)}</${tag.slice(0, 2)}>`;
     });
-    const summary = grade.problem ? 'The problem' : `${grade.failed.length} failed check${grade.failed.length === 1 ? '' : 's'}, discussion and captures`; // prettier-ignore
+    const failed = grade.failed.length;
+    const summary = grade.problem ? 'The problem' : `${failed === 0 ? 'Every check passes' : `${failed} failed check${failed === 1 ? '' : 's'}`}, the discussion and the captures`; // prettier-ignore
     return (
       `<tbody class="grade${grade.problem ? ' has-problem' : ''}"><tr>${cells.join('')}</tr>` +
       `<tr class="grade-details"><td colspan="${COLUMNS.length}"><details><summary>${escapeHtml(summary)}</summary>\n${detailsHtml(grade, links)}\n</details></td></tr></tbody>` // prettier-ignore

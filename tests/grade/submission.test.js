@@ -23,7 +23,8 @@ describe('readSubmission', () => {
     expect(s.discussion).toBe(discussion);
     expect(s.words).toBe(10);
     expect(s.captures.map((c) => c.path)).toEqual(['interpolation/images/four-point.png', 'interpolation/images/linear.png']); // prettier-ignore
-  });
+    // The first zip made loads p5.min.js (1.1 MB) into the project's files.
+  }, 60_000);
 
   it('finds no discussion in a project without one (the page writes a note instead)', () => {
     const s = readSubmission(readZip(buildProjectZip(projectInput('x', '')).bytes));

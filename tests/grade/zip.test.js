@@ -25,14 +25,16 @@ const refusal = (bytes) => {
   return null;
 };
 
-describe('readZip', () => {
+// Several tests inflate 16–80 MB: on a loaded machine that takes seconds.
+describe('readZip', { timeout: 60_000 }, () => {
   it('reads a zip of "Download my project" as fflate does, entry for entry', () => {
     const { bytes } = buildProjectZip(projectInput('function phiToR() {}'));
     const entries = readZip(bytes);
     const reference = unzipSync(bytes);
     expect([...entries.keys()].sort()).toEqual(Object.keys(reference).sort());
     for (const [path, content] of entries) expect(content).toEqual(reference[path]);
-  });
+    // The first zip made loads p5.min.js (1.1 MB) into the project's files.
+  }, 60_000);
 
   it('stops a zip bomb while inflating, whatever size its directory claims', () => {
     const bomb = zipSync({ 'a/student.js': strToU8('x'), 'a/zeros.bin': new Uint8Array(MAX_ENTRY_BYTES + 1) }); // prettier-ignore
