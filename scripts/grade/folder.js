@@ -63,7 +63,7 @@ export async function gradeFolder(folder, { workers, unzip = true, onGraded } = 
     if (!info.isFile()) submissions.push({ file, problem: 'It is not a file.' });
     else if (info.size > MAX_ZIP_BYTES)
       submissions.push({ file, problem: `The zip is ${Math.round(info.size / 2 ** 20)} MB, more than the ${MAX_ZIP_BYTES / 2 ** 20} MB a submission may have.` }); // prettier-ignore
-    else submissions.push({ file, bytes: new Uint8Array(await readFile(join(root, file))) });
+    else submissions.push({ file, read: async () => new Uint8Array(await readFile(join(root, file))) }); // prettier-ignore
   }
   const taken = new Set();
   const folders = new Map();
@@ -74,6 +74,7 @@ export async function gradeFolder(folder, { workers, unzip = true, onGraded } = 
     grades = await gradeClass(submissions, {
       check: pool.check,
       concurrency: pool.size,
+      keepCaptures: false,
       onGraded,
       onOpened: unzip
         ? async (file, entries, submission) => {

@@ -94,20 +94,27 @@ function ungraded(file, problem) {
 }
 
 /**
- * Grades a class: `submissions` are `{ file, bytes }` (a zip each, or `{ file, problem }` for
- * one that could not even be read), `check(source)` resolves to the panel's answer for a code
+ * Grades a class: `submissions` are `{ file, read }` (`read()` resolves to a zip's bytes, read
+ * only when its lane comes to it, so that a class of large zips is never in memory at once),
+ * `{ file, bytes }`, or `{ file, problem }` for one that cannot even be read; `check(source)` resolves to the panel's answer for a code
  * (runChecks.js). Up to `concurrency` checks run at once; a run stopped by its time limit is run
  * again alone once the others are done, so a loaded machine does not make its verdict.
- * `onOpened(file, entries, submission)` sees each zip that opened (the Node tool unzips it),
+ * `keepCaptures: false` keeps only the captures' paths (the Node tool links the unzipped files;
+ * a class's images are then never all in memory). `onOpened(file, entries, submission)` sees
+ * each zip that opened (the Node tool unzips it),
  * `onGraded(grade, done, total)` each grade. Returns the grades in the order given, with
  * `sameCodeAs` filled in.
- * @param {({ file: string, bytes: Uint8Array } | { file: string, problem: string })[]} submissions
- * @param {{ check: (source: string) => Promise<any>, concurrency?: number,
+ * @param {({ file: string, read: () => Promise<Uint8Array> } | { file: string, bytes: Uint8Array } | { file: string, problem: string })[]} submissions
+ * @param {{ check: (source: string) => Promise<any>, concurrency?: number, keepCaptures?: boolean,
  *   onOpened?: (file: string, entries: Map<string, Uint8Array>, submission: any) => void | Promise<void>,
  *   onGraded?: (grade: Grade, done: number, total: number) => void }} options
  * @returns {Promise<Grade[]>}
  */
-export async function gradeClass(submissions, { check, concurrency = 1, onOpened, onGraded }) {
+export async function gradeClass(
+  submissions,
+  { check, concurrency = 1, keepCaptures = true, onOpened, onGraded },
+) {
+  // prettier-ignore
   /** @type {Grade[]} */
   const grades = new Array(submissions.length);
   let done = 0;
@@ -129,7 +136,7 @@ export async function gradeClass(submissions, { check, concurrency = 1, onOpened
       subdivides: results.subdivides ?? {},
       failed: results.failed ?? [],
       words: submission.words,
-      captures: submission.captures,
+      captures: keepCaptures ? submission.captures : submission.captures.map((/** @type {CaptureFile} */ c) => ({ path: c.path, bytes: new Uint8Array(0) })), // prettier-ignore
       discussion: submission.discussionShown,
       root: submission.root,
       codeSha256: await sha256(submission.code),
@@ -142,8 +149,14 @@ export async function gradeClass(submissions, { check, concurrency = 1, onOpened
   // checks of the other lanes.
   await inLanes(submissions.length, concurrency, async (index) => {
     const item = submissions[index];
-    if (!('bytes' in item)) return finish(index, ungraded(item.file, item.problem));
-    const { entries, submission, problem } = openSubmission(item.bytes);
+    if ('problem' in item) return finish(index, ungraded(item.file, item.problem));
+    let bytes;
+    try {
+      bytes = 'bytes' in item ? item.bytes : await item.read();
+    } catch (error) {
+      return finish(index, ungraded(item.file, `It could not be read: ${error instanceof Error ? error.message : String(error)}`)); // prettier-ignore
+    }
+    const { entries, submission, problem } = openSubmission(bytes);
     if (!entries || !submission) return finish(index, ungraded(item.file, problem ?? 'It could not be read.')); // prettier-ignore
     try {
       await onOpened?.(item.file, entries, submission);

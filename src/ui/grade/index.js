@@ -43,17 +43,16 @@ async function droppedZips(transfer) {
 }
 
 /**
- * The submissions of a list of files: bytes, or a problem for a file too large to read.
+ * The submissions of a list of files, each read when it is graded, or a problem for a file
+ * too large to read.
  * @param {{ name: string, file: File }[]} files
  */
-async function submissionsOf(files) {
+function submissionsOf(files) {
   const sorted = [...files].sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
-  return Promise.all(
-    sorted.map(async ({ name, file }) =>
-      file.size > MAX_ZIP_BYTES
-        ? { file: name, problem: `The zip is ${Math.round(file.size / 2 ** 20)} MB, more than the ${MAX_ZIP_BYTES / 2 ** 20} MB a submission may have.` } // prettier-ignore
-        : { file: name, bytes: new Uint8Array(await file.arrayBuffer()) },
-    ),
+  return sorted.map(({ name, file }) =>
+    file.size > MAX_ZIP_BYTES
+      ? { file: name, problem: `The zip is ${Math.round(file.size / 2 ** 20)} MB, more than the ${MAX_ZIP_BYTES / 2 ** 20} MB a submission may have.` } // prettier-ignore
+      : { file: name, read: async () => new Uint8Array(await file.arrayBuffer()) },
   );
 }
 
@@ -94,7 +93,7 @@ function initGradePage(root = /** @type {HTMLElement} */ (document.getElementByI
       return;
     }
     status.textContent = `Reading ${chosen.length} zip${chosen.length === 1 ? '' : 's'}…`;
-    const submissions = await submissionsOf(chosen);
+    const submissions = submissionsOf(chosen);
     const cores = navigator.hardwareConcurrency || 2;
     const grades = await gradeClass(submissions, {
       check: checkInPageWorker,
