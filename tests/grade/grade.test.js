@@ -1,0 +1,52 @@
+import { strToU8, zipSync } from 'fflate';
+import { describe, expect, it } from 'vitest';
+import { gradeClass, resultsOf } from '../../src/grade/grade.js';
+
+const zip = (code) => zipSync({ 'interpolation/student.js': strToU8(code) });
+const CHECKS = { type: 'checks', rows: [{ status: 'pass' }, { status: 'fail', title: 'Near π', what: 'θ near π', worst: { message: 'RTophi returned NaN' }, hint: { text: 'Use the symmetric part.', anchor: '#near-pi', linkText: 'Numerical care near θ = π' } }], subdivideRows: [{ fn: 'subdivide', status: 'pass' }, { fn: 'subdivide', status: 'fail', title: 'Ends', what: 'ends', worst: { error: 0.5, label: 'four keyframes' }, hint: null }, { fn: 'subdivideLinear', status: 'missing' }, { fn: 'subdivideDirect', status: 'missing' }] }; // prettier-ignore
+const TIMEOUT = { type: 'timeout', message: 'Your code was stopped after 2 s.' };
+
+describe('resultsOf', () => {
+  it('counts the conversion rows and each written subdivide function’s rows', () => {
+    const r = resultsOf(CHECKS);
+    expect([r.checksPassed, r.checksTotal, r.subdivides]).toEqual([1, 2, { subdivide: '1/2', subdivideLinear: 'missing', subdivideDirect: 'missing' }]); // prettier-ignore
+    expect(r.failed.map((f) => [f.group, f.title, f.worst])).toEqual([['phiToR and RTophi', 'Near π', 'RTophi returned NaN'], ['subdivide', 'Ends', 'worst error 5.0e-1 at four keyframes']]); // prettier-ignore
+  });
+  it('makes any other answer a problem', () => {
+    expect(resultsOf(TIMEOUT)).toEqual({ problem: 'student.js could not be checked: Your code was stopped after 2 s.' }); // prettier-ignore
+  });
+});
+
+describe('gradeClass', () => {
+  it('runs a submission stopped by its time limit once more, alone, after the others', async () => {
+    const calls = [];
+    let running = 0;
+    let most = 0;
+    const check = async (code) => {
+      calls.push(code);
+      most = Math.max(most, ++running);
+      await new Promise((resolve) => setTimeout(resolve, 1));
+      running--;
+      if (code === 'slow') return calls.filter((c) => c === 'slow').length === 1 ? TIMEOUT : CHECKS;
+      return code === 'loops' ? TIMEOUT : CHECKS;
+    };
+    const submissions = ['a', 'slow', 'loops', 'b', 'c'].map((code) => ({ file: `${code}.zip`, read: async () => zip(code) })); // prettier-ignore
+    const grades = await gradeClass(submissions, { check, concurrency: 2 });
+    expect(most).toBe(2);
+    expect(calls.slice(5).sort()).toEqual(['loops', 'slow']);
+    expect(grades.map((g) => [g.file, g.checksPassed, g.problem])).toEqual([['a.zip', 1, ''], ['slow.zip', 1, ''], ['loops.zip', null, 'student.js could not be checked: Your code was stopped after 2 s.'], ['b.zip', 1, ''], ['c.zip', 1, '']]); // prettier-ignore
+  });
+
+  it('gives a zip that cannot be read or unzipped a problem and grades the others', async () => {
+    const check = async () => CHECKS;
+    const grades = await gradeClass(
+      [
+        { file: 'gone.zip', read: () => Promise.reject(new Error('ENOENT')) },
+        { file: 'disk.zip', bytes: zip('x') },
+        { file: 'ok.zip', bytes: zip('y') },
+      ],
+      { check, onOpened: (file) => { if (file === 'disk.zip') throw new Error('no space left'); } }, // prettier-ignore
+    );
+    expect(grades.map((g) => g.problem)).toEqual(['It could not be read: ENOENT', 'It could not be unzipped: no space left', '']); // prettier-ignore
+  });
+});
