@@ -9,6 +9,7 @@ import { strToU8, unzipSync, zipSync } from 'fflate';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { buildProjectZip } from '../../src/project/index.js';
 import { gradeFolder } from '../../scripts/grade/folder.js';
+import { axeOn } from './axe.js';
 import { contextOptions, launchBrowser, openPage } from './browser.js';
 import { NAIVE_UNGUARDED } from '../selfcheck/students.js';
 import { ALL_CORRECT } from '../selfcheck/subdivideStudents.js';
@@ -122,6 +123,14 @@ describe('the Grade submissions page', () => {
     }, zips);
     await page.waitForSelector('#grade-table[data-graded="2"]', { timeout: 90_000 });
     expect((await rowsShown(page)).map((cells) => cells.slice(0, 2))).toEqual([['broken.zip', ''], ['correct.zip', '8']]); // prettier-ignore
+  });
+
+  it('has no serious or critical accessibility violations (axe-core), a row opened', async () => {
+    const { page } = opened;
+    await page.locator('tbody.grade summary').last().click();
+    const results = await axeOn(page).analyze();
+    const bad = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical'); // prettier-ignore
+    expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]); // prettier-ignore
   });
 
   it('logs no error and sends nothing off the page', () => {
