@@ -87,6 +87,47 @@ function createMarkdown() {
 
 const markdown = createMarkdown();
 
+/** A filled number that an operator beside it would split: a product (2.6 × 10⁸) or signed. */
+const COMPOUND = /\\cdot|\\times|[×·]|^\s*[-−+]/;
+/** TeX commands that separate a number from what follows: relations, spaces, brackets. */
+const SEPARATING_COMMANDS =
+  /^(approx|sim|simeq|le|leq|ge|geq|ne|neq|lt|gt|to|in|quad|qquad|mapsto|colon|text|left|right|bigl|bigr|Bigl|Bigr|biggl|biggr)$/;
+/** Operators that bind at least as tightly as a product, as they may stand before a number… */
+const OPERATOR_BEFORE = /(\\cdot|\\times|[/×·*^_]|[-−]|[A-Za-z0-9}])\s*$/;
+/** …and after it (a letter or an opening bracket right after it multiplies). */
+const OPERATOR_AFTER = /^\s*(\\cdot|\\times|[/×·*^_!]|[A-Za-z0-9(\\])/;
+
+/**
+ * The operator beside the placeholder at line[start … end) that would take only part of
+ * `value`, if value is a product or signed and no bracket encloses it; '' otherwise. Words
+ * beside a number in the text are not operators: a letter counts only inside a formula,
+ * where juxtaposition multiplies, and a minus before only for a signed value.
+ * @param {string} line
+ * @param {number} start
+ * @param {number} end
+ * @param {string} value
+ */
+export function unbracketedOperator(line, start, end, value) {
+  if (!COMPOUND.test(value)) return '';
+  const inMath = (line.slice(0, start).match(/(?<!\\)\$/g)?.length ?? 0) % 2 === 1;
+  const head = line.slice(0, start);
+  const tail = line.slice(end);
+  // A TeX command beside it: a relation or a space separates, a symbol (\pi) multiplies.
+  const commandBefore = /\\([A-Za-z]+)\s*$/.exec(head)?.[1];
+  const commandAfter = /^\s*\\([A-Za-z]+)/.exec(tail)?.[1];
+  const before = commandBefore
+    ? SEPARATING_COMMANDS.test(commandBefore) ? '' : `\\${commandBefore}` // prettier-ignore
+    : (OPERATOR_BEFORE.exec(head)?.[1] ?? '');
+  const after = commandAfter
+    ? SEPARATING_COMMANDS.test(commandAfter) ? '' : `\\${commandAfter}` // prettier-ignore
+    : (OPERATOR_AFTER.exec(tail)?.[1] ?? '');
+  const letter = (/** @type {string} */ op) => /^[A-Za-z0-9}(]$/.test(op);
+  const signed = /^\s*[-−+]/.test(value);
+  if (before && (inMath || !letter(before)) && (signed || !/^[-−]$/.test(before))) return before;
+  if (after && (inMath || !letter(after))) return after;
+  return '';
+}
+
 /**
  * Replaces each `{{name}}` of `source` by `quotes[name]` and each `{{figure name}}` line by the
  * figure's slot element, line by line (so line numbers stay those of the file).
@@ -112,14 +153,22 @@ export function fillPlaceholders(source, { file, quotes, slots }) {
       figures.push(name);
       return `<div class="figure-slot" data-figure="${name}"></div>`;
     }
-    return line.replace(PLACEHOLDER, (whole, inner) => {
+    return line.replace(PLACEHOLDER, (whole, inner, at) => {
       if (/^\s*figure\b/.test(inner)) fail(`${whole}: a figure slot stands on a line of its own`);
       const name = NAME.exec(inner)?.[1];
       if (!name) fail(`${whole} is not a placeholder: write {{name}} or {{figure name}}`);
       if (!Object.hasOwn(quotes, /** @type {string} */ (name))) {
         fail(`unknown placeholder ${whole} (the names are in src/ui/page/quotes.js)`);
       }
-      return quotes[/** @type {string} */ (name)];
+      const value = quotes[/** @type {string} */ (name)];
+      const operator = unbracketedOperator(line, at, at + whole.length, value);
+      if (operator) {
+        fail(
+          `${whole} is “${value}”, a product or a signed number, next to “${operator}”: ` +
+            `write (${whole}) so that the operator takes the whole number`,
+        );
+      }
+      return value;
     });
   });
   return { text: lines.join('\n'), figures };

@@ -3,7 +3,9 @@
  *
  *   6-point (interpolating): x(i + 1/2) = (3 x(i−2) − 25 x(i−1) + 150 x(i) + 150 x(i+1)
  *     − 25 x(i+2) + 3 x(i+3)) / 256; the inputs stay. It reproduces polynomials up to degree 5
- *     (the weights are the values at 1/2 of the quintic through the six points), and its limit
+ *     (the weights are the values at 1/2 of the quintic through the six points) on a closed
+ *     loop and 4 intervals or more from an open end, whose reflected ghosts continue only
+ *     straight lines (tests/writeup/claims-07-smoother.test.js measures it), and its limit
  *     is C²: its refinement mask a(z) = (1 + z)⁶ b(z) / z⁵ has the factor (1 + z)⁶, and the
  *     scheme of the second divided differences converges (Dyn, Gregory & Levin 1987; Weissman
  *     1989), which is what C² needs. The third divided differences do not stay bounded: they
@@ -38,12 +40,15 @@
  * the continued one while the continued angle is below 2π. From the midpoint the farthest
  * keyframe of the 4-point stencil is 1½ intervals away, of the 6-point 2½: the outer
  * logarithms are on the continued branch for turns below π a turn (the adjacent arcs' own
- * limit) with the 4-point rule and below 2π / 2.5 = 144° a turn with the 6-point rule; past
- * 144° the 6-point rule's outermost logarithms wrap by 2π, and a small change of keyframes
- * near there can jump the path. Uniform rotation is still exact below π a turn with both
- * rules (the two outermost logarithms wrap by opposite multiples of 2π, which cancel under
- * the equal weights), everywhere on a closed loop and, with the 6-point rule's reflected
- * ghosts (which continue uniform rotation), up to the open ends too.
+ * limit) with the 4-point rule and below 2π / 2.5 = 144° a turn with the 6-point rule. Past
+ * a whole turn the quaternion logarithm wraps by 4π (q and −q are told apart: a continued
+ * 361° comes out as −359°), so once one of the 6-point rule's outermost parents is more than
+ * a whole turn from M and the opposite one is not, the inserted frame moves by 3/256 · 4π ≈
+ * 8.4°, and a small change of keyframes near there can jump the path. Uniform rotation is
+ * still exact below π a turn with both rules (the two outermost logarithms wrap together, by
+ * opposite multiples of 4π, which cancel under the equal weights), except at exactly 144° a
+ * turn, where the branch of both is a toss-up; everywhere on a closed loop and, with the
+ * 6-point rule's reflected ghosts (which continue uniform rotation), up to the open ends too.
  * The B-spline needs only adjacent arcs: below π a turn.
  */
 import {

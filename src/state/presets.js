@@ -65,7 +65,7 @@ export const PRESETS = [
   {
     id: 'large-turns',
     label: 'Large turns',
-    note: 'Consecutive keyframes differ by more than 150°: direct R shrinks and shears.',
+    note: 'Consecutive keyframes differ by 160°, 178° and 90°: direct R shrinks and shears.',
     closed: false,
     keyframes: () => [
       pose([-3, 0, 1]),

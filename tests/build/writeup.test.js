@@ -5,12 +5,21 @@ import { cpSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { renderSection, renderWriteup, writeup } from '../../build/writeup.js';
+import { fillPlaceholders, renderSection, renderWriteup, writeup } from '../../build/writeup.js';
 import { PART_BREAK } from '../../src/ui/page/parts.js';
 
 const FIXTURES = 'tests/build/fixtures/writeup';
 const data = { quotes: { turn: '40°' }, slots: ['ball'] };
 const render = (name) => renderWriteup(join(FIXTURES, name), data);
+/** The message `run` throws, or 'no error'. @param {() => unknown} run */
+const messageOf = (run) => {
+  try {
+    run();
+  } catch (err) {
+    return err.message;
+  }
+  return 'no error';
+};
 
 describe('renderWriteup', () => {
   const [intro, more] = render('good');
@@ -88,14 +97,7 @@ describe("a section's parts (parsed a task each by the page)", () => {
 });
 
 describe('renderWriteup on bad source', () => {
-  const failure = (name) => {
-    try {
-      render(name);
-    } catch (err) {
-      return err.message;
-    }
-    return 'no error';
-  };
+  const failure = (name) => messageOf(() => render(name));
   it('names the file and line of an unknown placeholder, and the placeholder', () => {
     expect(failure('unknown-placeholder')).toBe(
       `${FIXTURES}/unknown-placeholder/01-a.md:4: unknown placeholder {{angel}} (the names are in src/ui/page/quotes.js)`,
@@ -122,6 +124,31 @@ describe('renderWriteup on bad source', () => {
   it('asks for a title when a section has none', () => {
     expect(failure('no-title')).toBe(
       `${FIXTURES}/no-title/01-a.md:1: a section starts with its title, “# Title”`,
+    );
+  });
+});
+
+describe('a filled number beside an operator', () => {
+  const quotes = { small: '1.2 \\cdot 10^{-16}', big: '2.6 × 10⁸', plain: '7', signed: '−3' };
+  const fill = (line) => fillPlaceholders(line, { file: 'a.md', quotes, slots: [] }).text;
+  const refused = (line) => messageOf(() => fill(line));
+  it('stops the build where an operator would take only part of a product', () => {
+    expect(refused('$\\pi\\delta/{{small}}$')).toBe(
+      'a.md:1: {{small}} is “1.2 \\cdot 10^{-16}”, a product or a signed number, next to “/”: write ({{small}}) so that the operator takes the whole number',
+    );
+    expect(refused('$\\pi{{small}}$')).toMatch(/next to “\\pi”/);
+    expect(refused('$2{{small}}$')).toMatch(/next to “2”/);
+    expect(refused('$x^{{small}}$')).toMatch(/next to “\^”/);
+    expect(refused('$\\sqrt{{small}}$')).toMatch(/next to “\\sqrt”/);
+    expect(refused('$ {{small}}^2$')).toMatch(/next to “\^”/);
+    expect(refused('about {{big}}/16 of it')).toMatch(/next to “\/”/);
+    expect(refused('x − {{signed}}')).toMatch(/next to “−”/);
+  });
+  it('fills it in brackets, beside a relation or a sum, and in the words of the text', () => {
+    expect(fill('$\\pi\\delta/({{small}})$')).toBe('$\\pi\\delta/(1.2 \\cdot 10^{-16})$');
+    expect(fill('$-1 - {{small}}$, $\\approx {{small}}$, $t^{ {{small}} }$')).toContain('t^{ 1.2');
+    expect(fill('off by {{big}} at most, {{plain}}/16 and ×{{plain}}')).toBe(
+      'off by 2.6 × 10⁸ at most, 7/16 and ×7',
     );
   });
 });

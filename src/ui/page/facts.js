@@ -6,10 +6,12 @@ import { angularVelocities, turningAngles } from '../../math/geodesic.js';
 import { densify } from '../../math/path.js';
 import {
   angleBetween,
+  continuedRelativeLog,
   det,
   multiply,
   nearestRotation,
   phiToR,
+  quaternionToPhiUnchecked,
   RToPhi,
   transpose,
 } from '../../math/rotation.js';
@@ -17,6 +19,7 @@ import { FOUR_POINT_TENSION, subdivide } from '../../math/subdivision.js';
 import { PRESETS } from '../../state/presets.js';
 import { DEG2RAD } from '../../math/angles.js';
 import { angularAcceleration } from '../../math/smoothness.js';
+import { SIX_POINT_WEIGHTS } from '../../math/rules.js';
 import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from './figures/rodriguesTable.js';
 
 /** @typedef {import('../../math/types.js').Keyframe} Keyframe */
@@ -103,6 +106,18 @@ export function RToPhiNearZero(to = 1e-4) {
     from = Math.min(from, theta);
   }
   return { relative, from, to, traceThree };
+}
+
+/**
+ * θ from arccos of the trace (eq. 5.8) at small angles: for each θ of `thetas`, the error of
+ * the computed θ ({ theta, error, scaled: error·θ }, the error against 10⁻¹⁶/θ).
+ */
+export function arccosNearZero(thetas = [1e-4, 1e-6]) {
+  return thetas.map((theta) => {
+    const R = phiToR(along(theta));
+    const error = Math.abs(Math.acos(Math.min(1, (R[0] + R[4] + R[8] - 1) / 2)) - theta);
+    return { theta, error, scaled: error * theta };
+  });
 }
 
 /** The distances δ = π − θ of the near-π table. */
@@ -471,6 +486,7 @@ export function computeFacts() {
   return {
     phiToRNearZero: phiToRNearZero(),
     RToPhiNearZero: RToPhiNearZero(),
+    arccosNearZero: arccosNearZero(),
     nearPi: nearPiRows(),
     fourPointEnd: fourPointEnd(),
     sameAxis: sameAxisSpeeds(),
@@ -494,6 +510,11 @@ export function computeFacts() {
     fourPointGrowth: fourPointGrowth(),
     expOfSum: expOfSum(),
     omegaFrames: omegaFrames(),
+    anchoredAtRi: anchoredAtRiReversal(),
+    kink: kinkSecondDifference(),
+    sixPointConvergence: sixPointConvergence(),
+    crossingFrames: crossingFrames(),
+    largeTurns: presetTurns('large-turns'),
   };
 }
 
@@ -509,29 +530,60 @@ const uniformTurn = (n, perInterval, nudge = (k) => 0 * k) =>
   );
 
 /**
- * The textbook length law near θ = π: { lawDelta, lawError, lawPredicted } at δ = `lawDelta`
- * (the length error and 10⁻¹⁶/δ²), `minusOne` the largest δ of a sweep (10 a decade from
- * 10⁻⁶ down) at which the trace rounds to exactly −1, and below it { tinyDelta, tinyError,
- * tinyPredicted }: the error and πδ / sin(fl(π)), the length when θ comes out as π.
+ * The textbook RTophi at θ = π − δ, as rounding sees it: { delta, tracePlusOne (the computed
+ * tr R + 1, δ² in exact arithmetic), cosine (the computed (tr R − 1)/2 before clamping),
+ * thetaGap (π − the computed θ), lengthError }.
+ * @param {number} delta
  */
-export function nearPiLaw(lawDelta = 1e-6, tinyDelta = 1e-10) {
-  const [law, tiny] = nearPiRows([lawDelta, tinyDelta]);
-  let minusOne = 0;
-  for (const delta of logSweep(-6, -12, 10)) {
-    const R = phiToR(along(Math.PI - delta));
-    if (R[0] + R[4] + R[8] === -1) {
-      minusOne = delta;
-      break;
-    }
+export function nearPiRounding(delta) {
+  const theta = Math.PI - delta;
+  const R = phiToR(along(theta));
+  const trace = R[0] + R[4] + R[8];
+  const computed = Math.acos(Math.min(1, Math.max(-1, (trace - 1) / 2)));
+  return {
+    delta,
+    tracePlusOne: trace + 1,
+    cosine: (trace - 1) / 2,
+    thetaGap: Math.PI - computed,
+    lengthError: Math.hypot(...textbookRToPhi(R)) - theta,
+  };
+}
+
+/**
+ * The textbook length law near θ = π: { lawDelta, lawError, lawPredicted } at δ = `lawDelta`
+ * (the length error and 10⁻¹⁶/δ²); `edge`, the smallest δ of a sweep (20 a decade from 10⁻⁶
+ * down) above which at every δ of the sweep the computed cos θ is above −1 and the error is
+ * within a factor `within` of the law; and the three ways the table's δ below the edge round:
+ * `clamped` (the trace below −1, clamped: θ = π), `minusOne` (the trace −1 exactly: θ = π),
+ * each with the length πδ / sin(fl(π)) it predicts, and `above` (one rounding step above −1:
+ * θ well short of π, the length collapses), each the first such δ of NEAR_PI_DELTAS.
+ */
+export function nearPiLaw(lawDelta = 1e-6, within = 10) {
+  const law = nearPiRounding(lawDelta);
+  const lawOf = (/** @type {number} */ d) => 1e-16 / d ** 2;
+  let edge = 1e-6;
+  for (const delta of logSweep(-6, -9, 20)) {
+    const r = nearPiRounding(delta);
+    const ratio = Math.abs(r.lengthError) / lawOf(delta);
+    if (!(r.cosine > -1 && ratio < within && ratio > 1 / within)) break;
+    edge = delta;
   }
+  const below = NEAR_PI_DELTAS.filter((d) => d < edge).map(nearPiRounding);
+  /** @param {string} what @param {(r: ReturnType<typeof nearPiRounding>) => boolean} test */
+  const first = (what, test) => {
+    const r = below.find(test);
+    if (!r) throw new Error(`facts: no δ of the near-π table where the trace is ${what}`);
+    return { ...r, predicted: (Math.PI * r.delta) / Math.sin(Math.PI) };
+  };
   return {
     lawDelta,
-    lawError: law.lengthError,
-    lawPredicted: 1e-16 / lawDelta ** 2,
-    minusOne,
-    tinyDelta,
-    tinyError: tiny.lengthError,
-    tinyPredicted: (Math.PI * tinyDelta) / Math.sin(Math.PI),
+    lawError: Math.abs(law.lengthError),
+    lawPredicted: lawOf(lawDelta),
+    within,
+    edge,
+    clamped: first('below −1', (r) => r.tracePlusOne < 0),
+    minusOne: first('−1', (r) => r.tracePlusOne === 0),
+    above: first('above −1', (r) => r.tracePlusOne > 0),
   };
 }
 
@@ -549,21 +601,23 @@ export function phiToRUnderflow() {
 /**
  * Log-exp on a uniform turn about z, `n` keyframes at `levels`: for each turn per interval
  * (degrees) the largest angle (degrees) from the uniform turn on the first and last interval
- * (`ends`, where the clamped rule repeats the end keyframe) and two intervals or more from
- * either end (`inside`).
+ * (`ends`, where the clamped rule repeats the end keyframe), on the second and the one before
+ * last (`second`, one interval in), and two intervals or more from either end (`inside`).
  */
 export function logExpUniform(turns = [40, 120, 179.9], n = 8, levels = 6) {
   return turns.map((perInterval) => {
     const { rotations } = densify(uniformTurn(n, perInterval), { scheme: 'log-exp', levels });
     let ends = 0;
+    let second = 0;
     let inside = 0;
     rotations.forEach((R, i) => {
       const t = i / 2 ** levels;
       const off = angleBetween(R, phiToR([0, 0, perInterval * t * DEG2RAD])) / DEG2RAD;
       if (t <= 1 || t >= n - 2) ends = Math.max(ends, off);
+      else if (t <= 2 || t >= n - 3) second = Math.max(second, off);
       if (t >= 2 && t <= n - 3) inside = Math.max(inside, off);
     });
-    return { perInterval, ends, inside, n, levels };
+    return { perInterval, ends, second, inside, n, levels };
   });
 }
 
@@ -580,24 +634,48 @@ export function logExpOuterReach(perInterval = 10) {
 }
 
 /**
- * Log-exp 6-point on a uniform turn of `perInterval` degrees, 8 keyframes, keyframe 4 turned
- * by ±`nudge` degrees more: the largest angle (degrees) between the frames with and without
- * the nudge, for +nudge (`plus`) and −nudge (`minus`).
+ * Keyframes about z whose consecutive turns are `turns` (degrees), one a unit apart in x.
+ * @param {number[]} turns
  */
-export function logExp6Sensitivity(perInterval = 144, nudge = 0.01, levels = 5) {
-  const run = (/** @type {number} */ d) =>
-    densify(
-      uniformTurn(8, perInterval, (k) => (k === 4 ? d : 0)),
-      { scheme: 'log-exp-6', levels },
-    ).rotations;
-  const base = run(0);
-  const plus = run(nudge);
-  const minus = run(-nudge);
+const turnsAboutZ = (turns) => {
+  let angle = 0;
+  return [0, ...turns].map((t, k) => pose([k, 0, 0], about([0, 0, 1], (angle += t))));
+};
+
+/**
+ * Log-exp 6-point where its outer parents, 2.5 intervals from M, reach a whole turn:
+ * `uniform`, for each turn per interval of `turns` (degrees, 8 keyframes), the largest angle
+ * (degrees) from the uniform turn (`off`) and how far frames move when keyframe 4 is turned
+ * by `nudge` degrees more (`moved`); `uneven`, the turns 150°, 150°, 150°, x, 150°, 150°, 150°
+ * with x at `uneven.x[0]` and `uneven.x[1]` (on either side of 135°, where the outer parents
+ * of the interval before x are a whole turn from M): the largest angle between the two paths
+ * (`moved`); `wrapStep`, 3/256 of a 4π wrap of one outer logarithm, in degrees;
+ * `continued361`, the z component (degrees) of the logarithm of a turn of 361° about z
+ * continued as a quaternion (−359°: the wrap by 4π).
+ */
+export function logExp6Sensitivity(turns = [143.9, 144, 144.1], nudge = 0.01, levels = 5) {
+  const run = (/** @type {Keyframe[]} */ keyframes) =>
+    densify(keyframes, { scheme: 'log-exp-6', levels }).rotations;
+  const uniform = turns.map((perInterval) => {
+    const base = run(uniformTurn(8, perInterval));
+    const exact = base.map((_, i) => phiToR([0, 0, ((perInterval * i) / 2 ** levels) * DEG2RAD]));
+    const nudged = run(uniformTurn(8, perInterval, (k) => (k === 4 ? nudge : 0)));
+    return { perInterval, off: largestAngle(base, exact), moved: largestAngle(nudged, base) };
+  });
+  const x = [134.99, 135.01];
+  const around = 150;
+  const turnsWith = (/** @type {number} */ t) => [around, around, around, t, around, around, around]; // prettier-ignore
+  const [a, b] = x.map((t) => run(turnsAboutZ(turnsWith(t))));
+  // A turn of 361° about z continued as a quaternion: its logarithm is on the branch below 2π.
+  const half = (361 / 2) * DEG2RAD;
+  const continued = new Float64Array(3);
+  quaternionToPhiUnchecked(Math.cos(half), 0, 0, Math.sin(half), continued);
   return {
-    perInterval,
+    uniform,
     nudge,
-    plus: largestAngle(plus, base),
-    minus: largestAngle(minus, base),
+    uneven: { x, around, keyframes: turnsWith(0).length + 1, moved: largestAngle(a, b) },
+    continued361: continued[2] / DEG2RAD,
+    wrapStep: (SIX_POINT_WEIGHTS[0] * 4 * Math.PI) / DEG2RAD,
     levels,
   };
 }
@@ -776,6 +854,8 @@ export function fourPointGrowth(levels = 8) {
   const [c, d] = [largestInside('closed-loop', levels - 1), largestInside('closed-loop', levels)];
   return {
     previous: levels - 1,
+    inside: [a.inside, b.inside],
+    closed: [c.inside, d.inside],
     wholeRatio: b.whole / a.whole,
     insideStep: b.inside - a.inside,
     closedStep: d.inside - c.inside,
@@ -784,14 +864,141 @@ export function fourPointGrowth(levels = 8) {
 }
 
 /**
- * exp(a)·exp(b) against exp(a + b) for a quarter turn about x and one about y: the angle
- * (degrees) between them; and the same for two turns about one axis (0 to rounding).
+ * exp(a)·exp(b) against exp(a + b), the angle (degrees) between them, for a = 2π·`scale` x̂
+ * and b = 2π·`scale` (−½, √3/2, 0): 0 to rounding at scale 1, where a, b and a + b are all
+ * whole turns.
+ * @param {number} scale
  */
-export function expOfSum(degrees = 90) {
+function fullTurnsGap(scale) {
+  const a = [2 * Math.PI * scale, 0, 0];
+  const b = [-Math.PI * scale, Math.sqrt(3) * Math.PI * scale, 0];
+  const sum = a.map((x, k) => x + b[k]);
+  return angleBetween(multiply(phiToR(a), phiToR(b)), phiToR(sum)) / DEG2RAD;
+}
+
+/**
+ * exp(a)·exp(b) against exp(a + b) for a quarter turn about x and one about y: the angle
+ * (degrees) between them; the same for two turns about one axis (0 to rounding); and for
+ * the two whole turns of fullTurnsGap, exactly (`fullTurns`, rounding) and shortened by the
+ * fraction `shortenedBy` (`fullTurnsInside`).
+ */
+export function expOfSum(degrees = 90, shortenedBy = 0.01) {
   const a = [degrees * DEG2RAD, 0, 0];
   const b = [0, degrees * DEG2RAD, 0];
   const apart = angleBetween(multiply(phiToR(a), phiToR(b)), phiToR([a[0], b[1], 0]));
   const c = [0, 0, 0.5];
   const parallel = angleBetween(multiply(phiToR(c), phiToR(c)), phiToR([0, 0, 1]));
-  return { degrees, apart: apart / DEG2RAD, parallel: parallel / DEG2RAD };
+  return {
+    degrees,
+    apart: apart / DEG2RAD,
+    parallel: parallel / DEG2RAD,
+    fullTurns: fullTurnsGap(1),
+    fullTurnsInside: fullTurnsGap(1 - shortenedBy),
+    shortenedBy,
+  };
+}
+
+/**
+ * One pass of log-exp 4-point anchored at R_i instead of M: the frame between R_i and R_{i+1}
+ * is R_i exp(Σ_j w_j log(R_iᵀ R_j)), the log of R_iᵀ R_{i+2} on the branch that continues the
+ * short arcs, open ends clamped.
+ * @param {import('../../math/types.js').Mat3[]} rotations
+ */
+function anchoredAtRiPass(rotations) {
+  const n = rotations.length;
+  const w = FOUR_POINT_TENSION;
+  /** @type {import('../../math/types.js').Mat3[]} */
+  const out = [];
+  for (let i = 0; i < n; i++) {
+    out.push(rotations[i]);
+    if (i === n - 1) break;
+    const Ri = rotations[i];
+    const log = (/** @type {number} */ j) => RToPhi(multiply(transpose(Ri), rotations[j]));
+    const before = log(Math.max(0, i - 1));
+    const next = log(i + 1);
+    const after =
+      i + 2 <= n - 1 ? continuedRelativeLog(Ri, rotations[i + 1], rotations[i + 2]) : next;
+    const sum = [0, 1, 2].map((k) => -w * before[k] + (0.5 + w) * next[k] - w * after[k]);
+    out.push(multiply(Ri, phiToR(sum)));
+  }
+  return out;
+}
+
+/**
+ * Log-exp 4-point anchored at R_i (anchoredAtRiPass) run forwards and on the reversed
+ * keyframes, `levels` passes: the largest angle (degrees) between the two paths, the reversed
+ * one read backwards, on the "Non-commuting" and "Default" presets.
+ */
+export function anchoredAtRiReversal(levels = 5) {
+  const run = (/** @type {import('../../math/types.js').Mat3[]} */ rotations) => {
+    let frames = rotations;
+    for (let l = 0; l < levels; l++) frames = anchoredAtRiPass(frames);
+    return frames;
+  };
+  const gap = (/** @type {string} */ id) => {
+    const rotations = presetKeyframes(id).map((k) => Float64Array.from(k.rotation));
+    return largestAngle(run(rotations), run([...rotations].reverse()).reverse());
+  };
+  return { nonCommuting: gap('non-commuting'), default: gap('default'), levels };
+}
+
+/**
+ * f(t) = t|t|, C¹ with no second derivative at 0, sampled with step h = 2^−L on [−1, 1]: the
+ * largest |Δ²f|/h² at each of `levels` (2 at every level: bounded, though f″(0) does not exist).
+ */
+export function kinkSecondDifference(levels = [3, 4, 5, 6, 7, 8, 9, 10]) {
+  const f = (/** @type {number} */ t) => t * Math.abs(t);
+  const largest = levels.map((L) => {
+    const count = 2 ** (L + 1);
+    let m = 0;
+    for (let k = 0; k + 2 <= count; k++) {
+      const t = -1 + k / 2 ** L;
+      const h = 1 / 2 ** L;
+      m = Math.max(m, Math.abs(f(t + 2 * h) - 2 * f(t + h) + f(t)) / h ** 2);
+    }
+    return m;
+  });
+  return { levels, largest };
+}
+
+/**
+ * The 6-point rule on the default keyframes, its largest |ω̇| (radians per interval²) at each
+ * of `levels`, and each step's size over the step before (`stepRatios`: below 1 and steady,
+ * the values converge).
+ */
+export function sixPointConvergence(levels = [3, 4, 5, 6, 7, 8]) {
+  const { largest } = presetAcceleration('default', 'six-point', levels);
+  const steps = largest.slice(1).map((x, k) => x - largest[k]);
+  return { levels, largest, stepRatios: steps.slice(1).map((d, k) => d / steps[k]) };
+}
+
+/**
+ * On the "Crossing θ = π" preset at `levels`: the largest angle (degrees) between consecutive
+ * 6-point frames (`adjacent`) and between the 6-point and the log-exp 6-point frames at the
+ * same time (`fromLogExp6`).
+ */
+export function crossingFrames(levels = 8) {
+  const frames = (/** @type {string} */ scheme) =>
+    densify(presetKeyframes('crossing-pi'), { scheme, levels }).rotations;
+  const six = frames('six-point');
+  return {
+    adjacent: largestAngle(six.slice(1), six.slice(0, -1)),
+    fromLogExp6: largestAngle(six, frames('log-exp-6')),
+    levels,
+  };
+}
+
+/**
+ * The angles (degrees) between consecutive keyframes of preset `id`, wrapped round when the
+ * preset is closed.
+ * @param {string} id
+ */
+export function presetTurns(id) {
+  const keyframes = presetKeyframes(id);
+  const count = presetOf(id).closed ? keyframes.length : keyframes.length - 1;
+  return Array.from(
+    { length: count },
+    (_, k) =>
+      angleBetween(keyframes[k].rotation, keyframes[(k + 1) % keyframes.length].rotation) / DEG2RAD,
+  );
 }

@@ -8,6 +8,17 @@ import { ROUNDING_ACCELERATION } from './figures/smoothnessTable.js';
 
 /** Degrees with `digits` decimals, as "1.5°". @param {number} x @param {number} [digits] */
 const deg = (x, digits = 1) => `${fmt(x, digits)}°`;
+/** An angle that is rounding, as "0° (rounding)", checked. @param {number} x */
+const roundingDeg = (x) => {
+  if (!(Math.abs(x) < 1e-9)) throw new Error(`quotes: ${x}° is not rounding`);
+  return '0° (rounding)';
+};
+/** The one value of `xs`, checked to be the same for all. @param {number[]} xs @param {number} digits */
+const sameAtEvery = (xs, digits) => {
+  if (xs.some((x) => x !== xs[0]))
+    throw new Error(`quotes: ${xs.join(', ')} are not all one value`);
+  return fmt(xs[0], digits);
+};
 /** @param {number} x @param {number} [digits] */
 const num = (x, digits = 2) => fmt(x, digits);
 /** A power of ten as 10⁻³. @param {number} x */
@@ -27,6 +38,12 @@ export const tex = (x, digits = 2) => {
   return `${mantissa} \\cdot 10^{${Number(exponent)}}`;
 };
 
+/** A power of ten for a formula, as `10^{-8}` (other numbers as tex()). @param {number} x */
+export const texPower = (x) => {
+  const exponent = Math.round(Math.log10(x));
+  return x === 10 ** exponent ? `10^{${exponent}}` : tex(x, 2);
+};
+
 /**
  * The quotes by name, from `facts` (computeFacts() by default).
  * @param {ReturnType<typeof computeFacts>} [facts]
@@ -34,6 +51,10 @@ export const tex = (x, digits = 2) => {
  */
 export function quotes(facts = computeFacts()) {
   const f = facts;
+  // Log-exp 6-point's turns per interval beside the whole-turn edge (144°) and at it.
+  const aside = f.logExp6Sensitivity.uniform.filter((r) => r.perInterval !== 144);
+  const at = f.logExp6Sensitivity.uniform.find((r) => r.perInterval === 144);
+  if (!at) throw new Error('quotes: logExp6Sensitivity has no row at 144°');
   /** @type {Record<string, string>} */
   const q = {
     'phiToRNearZero.largest': num(f.phiToRNearZero.largest),
@@ -84,10 +105,24 @@ export function quotes(facts = computeFacts()) {
     phiToRUnderflow: num(f.phiToRUnderflow, 2),
     'nearPiLaw.lawError': num(f.nearPiLaw.lawError, 3),
     'nearPiLaw.lawPredicted': decade(f.nearPiLaw.lawPredicted),
-    'nearPiLaw.minusOne': tex(f.nearPiLaw.minusOne, 1),
-    'nearPiLaw.tinyError': num(f.nearPiLaw.tinyError, 3),
-    'nearPiLaw.tinyPredicted': num(f.nearPiLaw.tinyPredicted, 3),
+    'nearPiLaw.edge': decade(f.nearPiLaw.edge),
+    'nearPiLaw.within': num(f.nearPiLaw.within, 0),
+    traceStep: num(f.nearPiLaw.above.tracePlusOne, 2),
+    'nearPiLaw.clamped.delta': texPower(f.nearPiLaw.clamped.delta),
+    'nearPiLaw.clamped.step': tex(-f.nearPiLaw.clamped.tracePlusOne, 2),
+    'nearPiLaw.clamped.error': num(f.nearPiLaw.clamped.lengthError, 2),
+    'nearPiLaw.clamped.predicted': num(f.nearPiLaw.clamped.predicted, 2),
+    'nearPiLaw.minusOne.delta': texPower(f.nearPiLaw.minusOne.delta),
+    'nearPiLaw.minusOne.error': num(f.nearPiLaw.minusOne.lengthError, 2),
+    'nearPiLaw.minusOne.predicted': num(f.nearPiLaw.minusOne.predicted, 2),
+    'nearPiLaw.above.delta': texPower(f.nearPiLaw.above.delta),
+    'nearPiLaw.above.step': tex(f.nearPiLaw.above.tracePlusOne, 2),
+    'nearPiLaw.above.thetaGap': tex(f.nearPiLaw.above.thetaGap, 2),
+    'nearPiLaw.above.error': num(Math.abs(f.nearPiLaw.above.lengthError), 3),
     sinPi: tex(Math.sin(Math.PI), 2),
+    'arccosNearZero.errors': listOf(
+      f.arccosNearZero.map((r, k) => `${num(r.error, 2)} at ${k ? '' : 'θ = '}${decade(r.theta)}`),
+    ),
     'logExpOuterReach.ratio': num(f.logExpOuterReach.ratio, 2),
     'logExpOuterReach.reachesPi': deg(f.logExpOuterReach.reachesPi, 0),
     'fourPointGrowth.previous': String(f.fourPointGrowth.previous),
@@ -108,10 +143,34 @@ export function quotes(facts = computeFacts()) {
     'crossingSixPoint.last': num(f.crossingSixPoint.largest[1], 4),
     'crossingLogExp6.first': num(f.crossingLogExp6.largest[0], 2),
     'crossingLogExp6.last': num(f.crossingLogExp6.largest[1], 2),
-    'logExp6Sensitivity.perInterval': deg(f.logExp6Sensitivity.perInterval, 0),
     'logExp6Sensitivity.nudge': deg(f.logExp6Sensitivity.nudge, 2),
-    'logExp6Sensitivity.plus': deg(f.logExp6Sensitivity.plus, 1),
-    'logExp6Sensitivity.minus': deg(f.logExp6Sensitivity.minus, 1),
+    'logExp6Sensitivity.wrapStep': deg(f.logExp6Sensitivity.wrapStep, 1),
+    'logExp6Sensitivity.aside': listOf(aside.map((r) => deg(r.perInterval, 1))),
+    'logExp6Sensitivity.asideOff': `at most ${deg(Math.max(...aside.map((r) => r.off)), 1)}`,
+    'logExp6Sensitivity.asideMoved': deg(Math.max(...aside.map((r) => r.moved)), 4),
+    'logExp6Sensitivity.continued361': deg(f.logExp6Sensitivity.continued361, 0),
+    'logExp6Sensitivity.unevenTurns': listOf(
+      ['', '', '', 'x', '', '', ''].map((t) => t || deg(f.logExp6Sensitivity.uneven.around, 0)),
+    ).replace(/ and /, ', '),
+    'logExp6Sensitivity.unevenKeyframes': String(f.logExp6Sensitivity.uneven.keyframes),
+    largeTurns: listOf(f.largeTurns.map((x) => deg(x, 0))),
+    'logExp6Sensitivity.at': deg(at.perInterval, 0),
+    'logExp6Sensitivity.atOff': deg(at.off, 2),
+    'logExp6Sensitivity.unevenBelow': deg(f.logExp6Sensitivity.uneven.x[0], 2),
+    'logExp6Sensitivity.unevenAbove': deg(f.logExp6Sensitivity.uneven.x[1], 2),
+    'logExp6Sensitivity.unevenMoved': deg(f.logExp6Sensitivity.uneven.moved, 2),
+    'crossingFrames.fromLogExp6': deg(f.crossingFrames.fromLogExp6, 0),
+    'crossingFrames.adjacent': deg(f.crossingFrames.adjacent, 0),
+    'crossingFrames.levels': String(f.crossingFrames.levels),
+    'kink.largest': sameAtEvery(f.kink.largest, 4),
+    'kink.from': String(f.kink.levels[0]),
+    'kink.to': String(f.kink.levels.at(-1)),
+    'sixPointConvergence.largest': listOf(f.sixPointConvergence.largest.map((x) => num(x, 2))),
+    'sixPointConvergence.levels': listOf(f.sixPointConvergence.levels.map(String)),
+    'sixPointConvergence.stepRatio': `${num(Math.min(...f.sixPointConvergence.stepRatios), 3)} to ${num(Math.max(...f.sixPointConvergence.stepRatios), 3)}`,
+    'fourPointEnd.growth': num(2 ** (2 - f.fourPointEnd.exponent), 2),
+    'fourPointGrowth.insideFrom': num(f.fourPointGrowth.inside[0], 1),
+    'fourPointGrowth.insideTo': num(f.fourPointGrowth.inside[1], 1),
     'endRules.levels': String(f.endRules.levels),
     'endRules.clampedCubicFrom': String(f.endRules.clampedCubicFrom),
     'endRules.clampedLine': num(f.endRules.clampedLine, 3),
@@ -122,6 +181,9 @@ export function quotes(facts = computeFacts()) {
     'expOfSum.degrees': deg(f.expOfSum.degrees, 0),
     'expOfSum.apart': deg(f.expOfSum.apart, 1),
     'expOfSum.parallel': deg(f.expOfSum.parallel, 0),
+    'expOfSum.fullTurns': roundingDeg(f.expOfSum.fullTurns),
+    'expOfSum.fullTurnsInside': deg(f.expOfSum.fullTurnsInside, 2),
+    'expOfSum.shortenedBy': `${num(f.expOfSum.shortenedBy * 100, 0)}%`,
     'omegaFrames.speedGap': num(f.omegaFrames.speedGap, 1),
     'omegaFrames.accelerationGap': num(f.omegaFrames.accelerationGap, 2),
     'omegaFrames.levels': String(f.omegaFrames.levels),
@@ -129,6 +191,10 @@ export function quotes(facts = computeFacts()) {
     'logExpUniform.turns': listOf(f.logExpUniform.map((r) => deg(r.perInterval, 1))),
     'logExpUniform.inside': `at most ${deg(Math.max(...f.logExpUniform.map((r) => r.inside)), 1)}`,
     'logExpUniform.ends': listOf(f.logExpUniform.map((r) => deg(r.ends, 1))),
+    'logExpUniform.second': listOf(f.logExpUniform.map((r) => deg(r.second, 2))),
+    'anchoredAtRi.nonCommuting': deg(f.anchoredAtRi.nonCommuting, 2),
+    'anchoredAtRi.default': deg(f.anchoredAtRi.default, 2),
+    'anchoredAtRi.levels': String(f.anchoredAtRi.levels),
   });
   return q;
 }

@@ -33,13 +33,9 @@ describe('nearPiLaw', () => {
       expect(row.scaled).toBeLessThan(1e-15);
     }
   });
-  it('finds the trace rounded to −1 between δ = 1e-8 and 1e-9', () => {
-    expect(law.minusOne).toBeLessThan(1e-8);
-    expect(law.minusOne).toBeGreaterThan(1e-9);
-  });
-  it('gives the length πδ / sin(fl π) below that, 2.57·10⁶ at δ = 1e-10, not the law’s 10⁴', () => {
-    expect(Math.abs(law.tinyError - law.tinyPredicted) / law.tinyPredicted).toBeLessThan(1e-4);
-    expectClose(law.tinyError / 1e6, 2.565, 0.001);
+  it('finds the edge of the law between δ = 1e-8 and 3e-8', () => {
+    expect(law.edge).toBeGreaterThan(1e-8);
+    expect(law.edge).toBeLessThan(3e-8);
   });
 });
 
@@ -96,13 +92,16 @@ describe('logExpOuterReach', () => {
 });
 
 describe('logExp6Sensitivity', () => {
-  it('moves frames by 8.4° and 16.9° for ±0.01° on one keyframe at 144° per interval', () => {
+  it('moves frames by 0.01° for a 0.01° nudge beside 144° per interval, 8.45° at 144°', () => {
     const s = logExp6Sensitivity();
-    expectClose(s.plus, 8.446, 0.001);
-    expectClose(s.minus, 16.881, 0.001);
+    expectClose(
+      s.uniform.map((r) => r.moved),
+      [0.01, 8.4456, 0.01],
+      1e-4,
+    );
   });
   it('moves them by a fraction of the nudge away from 144° (120° per interval)', () => {
-    expect(logExp6Sensitivity(120).plus).toBeLessThan(0.05);
+    expect(logExp6Sensitivity([120]).uniform[0].moved).toBeLessThan(0.0101);
   });
 });
 

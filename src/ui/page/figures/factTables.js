@@ -2,11 +2,14 @@
 // θ = π, and the two experiments on random near-π keyframes (jumps across θ = π, re-deriving
 // φ at every pass), which take a moment and are filled in once computed.
 import { fmt, h, m, replace, tableHead } from '../../dom.js';
+import { tex } from '../quotes.js';
 
 /** A table cell's text. @param {number} x @param {number} [digits] */
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
+/** A power of ten as 10⁻⁸. @param {number} d */
+const decadeLabel = (d) => fmt(d, 1).replace(/^1\.0 × /, '');
 /** @param {number} d */
-const deltaLabel = (d) => `π − ${fmt(d, 1).replace(/^1\.0 × /, '')}`;
+const deltaLabel = (d) => `π − ${decadeLabel(d)}`;
 
 /**
  * The near-π table from facts.js's nearPiRows, with `law` (nearPiLaw) for its caption.
@@ -54,10 +57,16 @@ export function createNearPiTable(rows, law) {
       m('10^{-16}'),
       ', the length error of (5.8) + (6.8) grows like ',
       m('10^{-16}/\\delta^2'),
-      `; from about δ = ${fmt(law.minusOne, 2)} the trace rounds to exactly −1, θ comes out as π `,
-      'and the length as about ',
+      `, down to about δ = ${fmt(law.edge, 1)}. Below that the trace is at rounding distance `,
+      'from −1: where ',
+      m('(\\operatorname{tr}\\mathbf{R} - 1)/2'),
+      ' rounds to −1, θ comes out as π and the length as about ',
       m('\\pi\\delta/\\sin(\\mathrm{fl}(\\pi))'),
-      '. The atan2 form keeps the length; its ',
+      ` (δ = ${decadeLabel(law.clamped.delta)} and ${decadeLabel(law.minusOne.delta)}); `,
+      'where it rounds one step above −1, θ comes out as ',
+      m(`\\pi - ${tex(law.above.thetaGap, 2)}`),
+      ` and the length collapses (δ = ${decadeLabel(law.above.delta)}: off by nearly π). `,
+      'The atan2 form keeps the length; its ',
       'axis, taken from the skew part alone, loses digits like ',
       m('10^{-16}/\\delta'),
       '.',
