@@ -85,27 +85,34 @@ export function phiToRNearZero(from = 1e-3, to = 1e-12) {
 }
 
 /**
- * RTophi as written for small angles: { relative, from, to, traceThree } where `relative` is
- * the largest relative error of φ for θ from `from` up to `to`, `from` the smallest angle of
- * the sweep at which the trace still differs from 3, and `traceThree` the largest angle of the
- * sweep at which the trace rounds to exactly 3 (and φ comes out as 0/0).
+ * RTophi as written for small angles, over a sweep of `perDecade` angles a decade from `to`
+ * down to 10⁻¹²: { relative, from, to, count, traceThree, alwaysThree } where `relative` is
+ * the largest relative error of φ over the `count` angles of the sweep from `from` up to `to`,
+ * `from` the smallest angle of the sweep above which the trace never rounds to 3,
+ * `traceThree` the largest angle of the sweep at which the trace rounds to exactly 3 (and φ
+ * comes out as 0/0), and `alwaysThree` the largest angle below which it does at every angle
+ * of the sweep.
  */
-export function RToPhiNearZero(to = 1e-4) {
+export function RToPhiNearZero(to = 1e-4, perDecade = 500) {
   let relative = 0;
   let from = to;
+  let count = 0;
   let traceThree = 0;
-  for (const theta of logSweep(Math.log10(to), -12, 50)) {
+  let alwaysThree = 0;
+  for (const theta of logSweep(Math.log10(to), -12, perDecade)) {
     const phi = along(theta);
     const R = phiToR(phi);
-    if (R[0] + R[4] + R[8] === 3) {
+    const three = R[0] + R[4] + R[8] === 3;
+    if (three) {
       traceThree = Math.max(traceThree, theta);
-      continue;
-    }
-    if (theta < traceThree) continue;
+      if (!alwaysThree) alwaysThree = theta;
+    } else alwaysThree = 0;
+    if (three || traceThree) continue;
     relative = Math.max(relative, relError(textbookRToPhi(R), phi));
-    from = Math.min(from, theta);
+    from = theta;
+    count++;
   }
-  return { relative, from, to, traceThree };
+  return { relative, from, to, count, traceThree, alwaysThree };
 }
 
 /**
@@ -118,6 +125,16 @@ export function arccosNearZero(thetas = [1e-4, 1e-6]) {
     const error = Math.abs(Math.acos(Math.min(1, (R[0] + R[4] + R[8] - 1) / 2)) - theta);
     return { theta, error, scaled: error * theta };
   });
+}
+
+/**
+ * The atan2 form's axis, from the skew part alone, at θ = fl(π) about AXIS, where the skew
+ * part R − Rᵀ is rounding: the angle (degrees) between it and the true axis, either sign.
+ */
+export function atan2AxisAtPi() {
+  const phi = atan2RToPhi(phiToR(along(Math.PI)));
+  const cos = Math.abs(phi.reduce((sum, x, k) => sum + x * AXIS[k], 0)) / Math.hypot(...phi);
+  return Math.acos(Math.min(1, cos)) / DEG2RAD;
 }
 
 /** The distances δ = π − θ of the near-π table. */
@@ -487,6 +504,7 @@ export function computeFacts() {
     phiToRNearZero: phiToRNearZero(),
     RToPhiNearZero: RToPhiNearZero(),
     arccosNearZero: arccosNearZero(),
+    atan2AxisAtPi: atan2AxisAtPi(),
     nearPi: nearPiRows(),
     fourPointEnd: fourPointEnd(),
     sameAxis: sameAxisSpeeds(),
@@ -588,14 +606,19 @@ export function nearPiLaw(lawDelta = 1e-6, within = 10) {
 }
 
 /**
- * phiToR as written, (6.2) with (1 − cos θ)/θ²: the largest θ of a sweep (10 a decade from
- * 10⁻¹⁵⁰ down to 10⁻³⁰⁰) at which it gives NaN, where θ² underflows to 0.
+ * phiToR as written, (6.2) with (1 − cos θ)/θ²: the largest θ at which it gives NaN, where θ²
+ * underflows to 0 (by bisection between 10⁻¹⁶³ and 10⁻¹⁶¹, to 14 digits).
  */
 export function phiToRUnderflow() {
-  for (const theta of logSweep(-150, -300, 10)) {
-    if (Number.isNaN(textbookPhiToR(along(theta))[4])) return theta;
+  const isNaNAt = (/** @type {number} */ theta) => Number.isNaN(textbookPhiToR(along(theta))[4]);
+  let [lo, hi] = [1e-163, 1e-161];
+  if (!isNaNAt(lo) || isNaNAt(hi)) throw new Error('facts: phiToR underflows outside the bracket');
+  while (hi - lo > 1e-14 * lo) {
+    const mid = (lo + hi) / 2;
+    if (isNaNAt(mid)) lo = mid;
+    else hi = mid;
   }
-  return 0;
+  return lo;
 }
 
 /**

@@ -40,10 +40,10 @@ describe('nearPiLaw', () => {
 });
 
 describe('phiToRUnderflow', () => {
-  it('finds the textbook phiToR NaN from θ ≈ 1.3e-162 down, and finite just above', () => {
+  it('finds the textbook phiToR NaN from θ ≈ 1.57e-162 down, where θ² underflows', () => {
     const theta = phiToRUnderflow();
-    expect(theta).toBeGreaterThan(1e-162);
-    expect(theta).toBeLessThan(1.5e-162);
+    expect(theta).toBeGreaterThan(1.5e-162);
+    expect(theta).toBeLessThan(1.6e-162);
     expect(Number.isNaN(textbookPhiToR([theta, 0, 0])[4])).toBe(true);
     expect(Number.isNaN(textbookPhiToR([theta / 10, 0, 0])[4])).toBe(true);
     expect(textbookPhiToR([1e-161, 0, 0])[4]).toBe(1);

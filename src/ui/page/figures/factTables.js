@@ -51,7 +51,7 @@ export function createNearPiTable(rows, law) {
     h(
       'figcaption',
       {},
-      'Computed in your browser when the page was built, about the axis (2, −3, 6)/7, with ',
+      'Computed in your browser as the page loads, about the axis (2, −3, 6)/7, with ',
       m('\\delta = \\pi - \\theta'),
       '. Where the middle column stays near ',
       m('10^{-16}'),
