@@ -3,9 +3,10 @@
  *
  *   6-point (interpolating): x(i + 1/2) = (3 x(i−2) − 25 x(i−1) + 150 x(i) + 150 x(i+1)
  *     − 25 x(i+2) + 3 x(i+3)) / 256; the inputs stay. It reproduces polynomials up to degree 5
- *     (the weights are the values at 1/2 of the quintic through the six points) on a closed
- *     loop and 4 intervals or more from an open end, whose reflected ghosts continue only
- *     straight lines (tests/writeup/claims-07-smoother.test.js measures it), and its limit
+ *     (the weights are the values at 1/2 of the quintic through the six points) away from
+ *     open ends: a quintic comes out exact from 4 intervals from an open end on, since the
+ *     reflected ghosts continue only straight lines (tests/writeup/claims-07-smoother.test.js
+ *     measures it), and its limit
  *     is C²: its refinement mask a(z) = (1 + z)⁶ b(z) / z⁵ has the factor (1 + z)⁶, and the
  *     scheme of the second divided differences converges (Dyn, Gregory & Levin 1987; Weissman
  *     1989), which is what C² needs. The third divided differences do not stay bounded: they

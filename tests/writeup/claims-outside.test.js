@@ -1,0 +1,95 @@
+// The sentences outside the write-up that state a number or where a guarantee holds (the
+// README, the notes of the presets, the guarantees in src/math/rules.js), computed.
+import { describe, expect } from 'vitest';
+import { densify } from '../../src/math/path.js';
+import { angleBetween, phiToR, quaternionToPhiUnchecked } from '../../src/math/rotation.js';
+import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
+import { subdivideFlat } from '../../src/math/subdivision.js';
+import { TENSION_RANGE } from '../../src/math/limits.js';
+import { PRESETS } from '../../src/state/presets.js';
+import { logExp6Sensitivity, logExpUniform, presetTurns, sixPointQuintic } from '../../src/ui/page/facts.js';
+import { expectClose } from '../helpers/close.js';
+import { claimsOf } from './claims.js';
+
+const DEG = Math.PI / 180;
+
+/**
+ * How the 4-point rule with tension w treats its velocity's jumps: the largest jump between
+ * consecutive first divided differences of a bump on a closed loop, at level L over L − 1.
+ */
+function velocityJumpRatio(w, L = 14) {
+  let n = 16;
+  let x = new Float64Array(n);
+  x[8] = 1;
+  const jumps = [];
+  for (let level = 1; level <= L; level++) {
+    const out = new Float64Array(2 * n);
+    subdivideFlat(x, n, 1, w, true, out);
+    x = out;
+    n *= 2;
+    let m = 0;
+    for (let i = 0; i < n; i++) m = Math.max(m, Math.abs(x[(i + 2) % n] - 2 * x[(i + 1) % n] + x[i]) * 2 ** level); // prettier-ignore
+    jumps.push(m);
+  }
+  return jumps.at(-1) / jumps.at(-2);
+}
+
+describe('README', () => {
+  const { claim } = claimsOf('README.md');
+  claim(
+    'which bends the two intervals at each open end (8 keyframes at 6 levels: 2.8°, 8.5° and 12.7° off on the first at 40°, 120° and 179.9° per interval, 0.18°, 0.55° and 0.82° on the second)',
+    () => {
+      const rows = logExpUniform();
+      expect(rows.map((r) => [r.n, r.levels, r.perInterval])).toEqual([[8, 6, 40], [8, 6, 120], [8, 6, 179.9]]); // prettier-ignore
+      expectClose(rows.map((r) => r.ends), [2.8, 8.5, 12.7], 0.05);
+      expectClose(rows.map((r) => r.second), [0.18, 0.55, 0.82], 0.005);
+      for (const r of rows) expect(r.inside).toBeLessThan(2e-13);
+    },
+  );
+  claim(
+    '(√5 − 1)/8 ≈ 0.1545, the bound up to which the 4-point rule is proven C¹ (it stays C¹ to about 0.19;',
+    () => {
+      expectClose(TENSION_RANGE[1], 0.1545, 0.0001);
+      // The velocity's jumps shrink a level at 0.19 (C¹) and grow at 0.195 (not).
+      expect(velocityJumpRatio(0.15)).toBeLessThan(0.9);
+      expect(velocityJumpRatio(0.19)).toBeLessThan(1);
+      expect(velocityJumpRatio(0.195)).toBeGreaterThan(1);
+    },
+  );
+});
+
+describe('the presets’ notes', () => {
+  const { claim } = claimsOf('src/state/presets.js');
+  claim('Consecutive keyframes differ by 160°, 178° and 90°: direct R shrinks and shears.', () => {
+    expectClose(presetTurns('large-turns'), [160, 178, 90], 0.5);
+    expect(PRESETS.find((p) => p.id === 'large-turns').note).toContain('160°, 178° and 90°');
+  });
+});
+
+describe('src/math/rules.js', () => {
+  const { claim } = claimsOf('src/math/rules.js');
+  claim('open ends: a quintic comes out exact from 4 intervals from an open end on, since the', () => {
+    expect(sixPointQuintic().exactFrom).toBe(4);
+  });
+  claim('a whole turn the quaternion logarithm wraps by 4π (q and −q are told apart: a continued', () => {
+    const half = (361 / 2) * DEG;
+    const out = new Float64Array(3);
+    quaternionToPhiUnchecked(Math.cos(half), 0, 0, Math.sin(half), out);
+    expectClose(out[2] / DEG, 361 - 720, 1e-9);
+  });
+  claim('a whole turn from M and the opposite one is not, the inserted frame moves by 3/256 · 4π ≈', () => {
+    expectClose((SIX_POINT_WEIGHTS[0] * 4 * Math.PI) / DEG, 8.4375, 1e-12);
+    expectClose(logExp6Sensitivity().uneven.moved, 8.44, 0.03);
+  });
+  claim('opposite multiples of 4π, which cancel under the equal weights), except at exactly 144° a', () => {
+    const [below, at, above] = logExp6Sensitivity().uniform;
+    expect(below.off).toBeLessThan(1e-12);
+    expect(above.off).toBeLessThan(1e-12);
+    expect(at.off).toBeGreaterThan(8);
+    // Exact up to the open ends with reflected ghosts, below π a turn.
+    const keyframes = Array.from({ length: 8 }, (_, k) => ({ position: [k, 0, 0], rotation: Array.from(phiToR([0, 0, 170 * k * DEG])) })); // prettier-ignore
+    const frames = densify(keyframes, { scheme: 'log-exp-6', levels: 5 }).rotations;
+    const off = Math.max(...frames.map((R, i) => angleBetween(R, phiToR([0, 0, ((170 * i) / 32) * DEG]))));
+    expect(off / DEG).toBeLessThan(1e-12);
+  });
+});
