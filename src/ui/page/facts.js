@@ -755,7 +755,8 @@ export function sixPointDifferences(levels = 8) {
  */
 export function sixPointQuintic(levels = 6) {
   const n = 12;
-  const p = (/** @type {number} */ t) => ((t - 5.5) / 5.5) ** 5;
+  const centre = (n - 1) / 2;
+  const p = (/** @type {number} */ t) => ((t - centre) / centre) ** 5;
   const x = scalarPath('six-point', n, p, levels);
   const per = 2 ** levels;
   const errors = Array.from({ length: n - 1 }, (_, k) => {
@@ -765,7 +766,7 @@ export function sixPointQuintic(levels = 6) {
   });
   let exactFrom = 0;
   while (exactFrom < errors.length / 2 && errors[exactFrom] > 1e-9) exactFrom++;
-  return { errors, exactFrom, keyframes: n, levels };
+  return { errors, exactFrom, keyframes: n, centre, levels };
 }
 
 /**

@@ -51,10 +51,9 @@ export const texPower = (x) => {
  */
 export function quotes(facts = computeFacts()) {
   const f = facts;
-  // Log-exp 6-point's turns per interval beside the whole-turn edge (144°) and at it.
-  const aside = f.logExp6Sensitivity.uniform.filter((r) => r.perInterval !== 144);
-  const at = f.logExp6Sensitivity.uniform.find((r) => r.perInterval === 144);
-  if (!at) throw new Error('quotes: logExp6Sensitivity has no row at 144°');
+  // Log-exp 6-point's turns per interval just below the whole-turn edge, at it and above.
+  const [below, at, above] = f.logExp6Sensitivity.uniform;
+  const aside = [below, above];
   /** @type {Record<string, string>} */
   const q = {
     'phiToRNearZero.largest': num(f.phiToRNearZero.largest),
@@ -134,7 +133,7 @@ export function quotes(facts = computeFacts()) {
     'fourPointGrowth.insideStep': `+${num(f.fourPointGrowth.insideStep, 1)}`,
     'fourPointGrowth.closedStep': `+${num(f.fourPointGrowth.closedStep, 1)}`,
     'sixPointQuintic.exactFrom': String(f.sixPointQuintic.exactFrom),
-    'sixPointQuintic.setup': `x = ((t − 5.5)/5.5)⁵ on ${f.sixPointQuintic.keyframes} keyframes at ${f.sixPointQuintic.levels} levels`,
+    'sixPointQuintic.setup': `x = ((t − ${num(f.sixPointQuintic.centre, 1)})/${num(f.sixPointQuintic.centre, 1)})⁵ on ${f.sixPointQuintic.keyframes} keyframes at ${f.sixPointQuintic.levels} levels`,
     'sixPointDifferences.previous': String(f.sixPointDifferences.previous),
     'sixPointDifferences.levels': String(f.sixPointDifferences.levels),
     'sixPointDifferences.secondGrowth': num(f.sixPointDifferences.secondGrowth, 3),

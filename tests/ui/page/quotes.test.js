@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { renderWriteup, sectionFiles } from '../../../build/writeup.js';
+import { computeFacts } from '../../../src/ui/page/facts.js';
 import { quotes, tex } from '../../../src/ui/page/quotes.js';
 import { SLOT_NAMES } from '../../../src/ui/page/slots.js';
 
@@ -29,6 +30,51 @@ describe('quotes', () => {
     expect(q['fourPointGrowth.wholeRatio']).toBe('1.64');
     expect(q['crossingSixPoint.last']).toBe('1.03 × 10⁵');
     expect(q['sixPointQuintic.exactFrom']).toBe('4');
+  });
+});
+
+describe('quotes computed from the facts', () => {
+  /** The paths of the numbers in `value`, as lists of keys. */
+  const numberPaths = (value, path = []) =>
+    typeof value === 'number'
+      ? [path]
+      : value && typeof value === 'object'
+        ? Object.entries(value).flatMap(([k, v]) => numberPaths(v, [...path, k]))
+        : [];
+  /** A copy of `value` with the number at `path` replaced by `f` of it. */
+  const withNumber = (value, [key, ...rest], f) => {
+    const copy = Array.isArray(value) ? [...value] : { ...value };
+    copy[key] = rest.length ? withNumber(value[key], rest, f) : f(value[key]);
+    return copy;
+  };
+  // Quotes that are not a number of the facts by design: the page's own rounding floor,
+  // sin(fl(π)), a figure that quotes() checks to be rounding and then words as such, and a
+  // preset's label.
+  const NOT_FACTS = ['roundingFloor', 'sinPi', 'expOfSum.fullTurns', 'negativeDet.label'];
+  it('changes every quote when a number it quotes changes: no number is typed in', () => {
+    const facts = computeFacts();
+    const plain = quotes(facts);
+    const changed = new Set();
+    const move = (x) => x * 1.37 + 0.0137;
+    // One number at a time, then every number of one fact at once (for quotes that check
+    // several numbers to agree).
+    const variants = [
+      ...numberPaths(facts).map((path) => withNumber(facts, path, move)),
+      ...Object.keys(facts).map((key) =>
+        numberPaths(facts[key]).reduce((f, path) => withNumber(f, [key, ...path], move), facts),
+      ),
+    ];
+    for (const variant of variants) {
+      let q;
+      try {
+        q = quotes(variant);
+      } catch {
+        continue; // a check of quotes() refused the moved figure (a rounding no longer rounding)
+      }
+      for (const name of Object.keys(plain)) if (q[name] !== plain[name]) changed.add(name);
+    }
+    expect(Object.keys(plain).filter((n) => !changed.has(n) && !NOT_FACTS.includes(n))).toEqual([]);
+    expect(NOT_FACTS.filter((n) => changed.has(n))).toEqual([]);
   });
 });
 
