@@ -30,6 +30,15 @@ const length = (v) => Math.hypot(...v);
 const sweep = (from, to, perDecade) =>
   Array.from({ length: (from - to) * perDecade + 1 }, (_, k) => 10 ** (from - k / perDecade));
 const trace = (R) => R[0] + R[4] + R[8];
+/** The angle (radians) between φ and AXIS, accurate for small angles. */
+const offAxis = (phi) => {
+  const cross = [
+    phi[1] * AXIS[2] - phi[2] * AXIS[1],
+    phi[2] * AXIS[0] - phi[0] * AXIS[2],
+    phi[0] * AXIS[1] - phi[1] * AXIS[0],
+  ];
+  return Math.atan2(length(cross), phi.reduce((s, x, k) => s + x * AXIS[k], 0));
+};
 
 describe('section 2: rotation matrix ⇄ rotation vector', () => {
   claim(
@@ -227,6 +236,17 @@ describe('section 2: rotation matrix ⇄ rotation vector', () => {
     }
   });
   claim(
+    'The textbook φ keeps the direction, to about $10^{-16}/\\delta$ (the table’s fourth column), and gets the wrong length:',
+    () => {
+      for (const d of [1e-4, 1e-6, 1e-8, 1e-12]) {
+        const phi = textbookRToPhi(phiToR(along(Math.PI - d)));
+        const off = offAxis(phi);
+        expect(off * d, `δ = ${d}`).toBeLessThan(3e-16);
+        expect(Math.abs(length(phi) - (Math.PI - d)), `δ = ${d}`).toBeGreaterThan(1e-13);
+      }
+    },
+  );
+  claim(
     'so with $\\delta = \\pi - \\theta$ the rounding of the trace becomes an error of about $10^{-16}/\\delta$ in θ, and dividing by the wrong $\\sin\\theta$ turns it into an error of about $10^{-16}/\\delta^2$ in the length: {{nearPiLaw.lawError}} at $\\theta = \\pi - 10^{-6}$, where the law gives {{nearPiLaw.lawPredicted}}.',
     () => {
       for (const d of [1e-4, 1e-5, 1e-6, 1e-7]) {
@@ -300,12 +320,7 @@ describe('section 2: rotation matrix ⇄ rotation vector', () => {
     () => {
       for (const d of [1e-4, 1e-6, 1e-8]) {
         const phi = atan2RToPhi(phiToR(along(Math.PI - d)));
-        const cross = [
-          phi[1] * AXIS[2] - phi[2] * AXIS[1],
-          phi[2] * AXIS[0] - phi[0] * AXIS[2],
-          phi[0] * AXIS[1] - phi[1] * AXIS[0],
-        ];
-        const off = Math.atan2(length(cross), phi.reduce((s, x, k) => s + x * AXIS[k], 0));
+        const off = offAxis(phi);
         expect(off, `δ = ${d}`).toBeLessThan(3e-16 / d);
       }
       expect(atan2AxisAtPi()).toBeGreaterThan(1);

@@ -6,7 +6,13 @@ import { densify } from '../../src/math/path.js';
 import { angleBetween, phiToR } from '../../src/math/rotation.js';
 import { subdivide } from '../../src/math/subdivision.js';
 import { PRESETS } from '../../src/state/presets.js';
-import { fourPointEnd, nearPiSets, reDerivingPhi, sameAxisSpeeds } from '../../src/ui/page/facts.js';
+import {
+  endRules,
+  fourPointEnd,
+  nearPiSets,
+  reDerivingPhi,
+  sameAxisSpeeds,
+} from '../../src/ui/page/facts.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 
@@ -24,7 +30,7 @@ describe('section 3: the linear and 4-point rules', () => {
     expect(angleBetween(mid, phiToR([0.6, 0.1, 0.15]))).toBeLessThan(1e-15);
   });
   claim(
-    'Its weights are those of the cubic through the four points, evaluated at the middle, so away from open ends it reproduces cubic motion exactly.',
+    'Its weights are those of the cubic through the four points, evaluated at the middle, so away from open ends, from {{endRules.clampedCubicFrom}} intervals from an open end on, it reproduces cubic motion exactly.',
     () => {
       // Lagrange weights of the cubic through t = −1, 0, 1, 2, at t = ½.
       const nodes = [-1, 0, 1, 2];
@@ -39,6 +45,8 @@ describe('section 3: the linear and 4-point rules', () => {
       const err = column(x).map((v, i) => Math.abs(v - cubic(i / 16)));
       expect(Math.max(...err.slice(2 * 16, 5 * 16 + 1))).toBeLessThan(1e-12);
       expect(Math.max(...err.slice(0, 16))).toBeGreaterThan(1e-3);
+      expect(Math.max(...err.slice(16, 2 * 16 + 1))).toBeGreaterThan(1e-9); // the second: not yet
+      expect(endRules().clampedCubicFrom).toBe(2);
     },
   );
   claim(

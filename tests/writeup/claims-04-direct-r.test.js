@@ -44,7 +44,7 @@ describe('section 4: direct-R and its repair', () => {
     expect(Math.abs(det(M) - 1)).toBeGreaterThan(0.1);
   });
   claim(
-    'For $\\alpha < 90^\\circ$ this does not turn the object at all but squashes it by $\\cos\\alpha$ across the axis: $\\det = \\cos^2\\alpha < 1$, and at $\\alpha = 90^\\circ$ the object is flattened onto a line.',
+    'For $0 < \\alpha < 90^\\circ$ this does not turn the object at all but squashes it by $\\cos\\alpha$ across the axis: $\\det = \\cos^2\\alpha < 1$, and at $\\alpha = 90^\\circ$ the object is flattened onto a line.',
     () => {
       for (const a of [10, 60, 89.9]) {
         const M = mean(Rz(a), Rz(-a));

@@ -81,7 +81,7 @@ describe('section 6: linear vs 4-point', () => {
     },
   );
   claim(
-    'For keyframes −40° about x, the identity and +40° about y, the linear speed is {{velocity.before}} per interval on both sides of the middle keyframe, while $\\boldsymbol\\omega$ turns by {{velocity.turn}} there (and by {{velocity.elsewhere}} anywhere else; {{velocity.levels}} levels, computed when this page was built).',
+    'for keyframes −40° about x, the identity and +40° about y, the linear speed is {{velocity.before}} per interval on both sides of the middle keyframe, while $\\boldsymbol\\omega$ turns by {{velocity.turn}} there (and by {{velocity.elsewhere}} anywhere else; {{velocity.levels}} levels, computed when this page was built).',
     () => {
       const v = corner();
       expect(v.levels).toBe(4);
