@@ -287,6 +287,22 @@ describe('section 7: smoother than 4-point', () => {
     },
   );
   claim(
+    'differ by $\\mathbf{R}_{k+1}$ times the difference of the body ones.',
+    () => {
+      const frames = densify(keyframesOf('default'), { scheme: 'four-point', levels: 4 }).rotations;
+      const body = (k) => RToPhi(multiply(transpose(frames[k]), frames[k + 1]));
+      const world = (k) => RToPhi(multiply(frames[k + 1], transpose(frames[k])));
+      const apply = (R, v) => [0, 1, 2].map((r) => R[r] * v[0] + R[3 + r] * v[1] + R[6 + r] * v[2]);
+      for (const k of [3, 20, 40]) {
+        const dWorld = world(k + 1).map((x, c) => x - world(k)[c]);
+        const dBody = body(k + 1).map((x, c) => x - body(k)[c]);
+        expectClose(dWorld, apply(frames[k + 1], dBody), 1e-15);
+        // Not R_k: the difference turned by R_k misses by a turn of the dense step.
+        expect(Math.hypot(...apply(frames[k], dBody).map((x, c) => x - dWorld[c]))).toBeGreaterThan(1e-6);
+      }
+    },
+  );
+  claim(
     'So $|\\dot{\\boldsymbol\\omega}|$ is the same in either frame: the largest of the two agree to {{omegaFrames.accelerationGap}} (relative) on the default keyframes with 4-point at {{omegaFrames.levels}} levels.',
     () => {
       expect(omegaFrames().accelerationGap).toBeLessThan(1e-13);
