@@ -198,7 +198,7 @@ describe('section 7: smoother than 4-point', () => {
     },
   );
   claim(
-    'on $x = t$ over 8 keyframes at {{endRules.levels}} levels the 4-point path is off by up to {{endRules.clampedLine}}, on $x = t^2$ by {{endRules.clampedParabola}}, near the ends only: from {{endRules.clampedCubicFrom}} intervals from an end on, it reproduces cubics to rounding again. Reflected ghosts (the 6-point rules, the B-spline) keep straight lines exact ({{endRules.reflectedLine}}) and nothing more: $x = t^2$ is off by {{endRules.reflectedParabola}} near the ends.',
+    'on $x = t$ over 8 keyframes at {{endRules.levels}} levels the 4-point path is off by up to {{endRules.clampedLine}}, on $x = t^2$ by {{endRules.clampedParabola}}, near the ends only: from {{endRules.clampedCubicFrom}} intervals from an end on, it reproduces cubics to rounding again. Reflected ghosts (the 6-point rules, the B-spline) keep straight lines exact ({{endRules.reflectedLine}}) and nothing more: with the 6-point rule $x = t^2$ is off by {{endRules.reflectedParabola}} near the ends; the B-spline, which does not pass through its keyframes, is off by {{endRules.bSplineParabola}} everywhere from one interval from each end on (its limit of $t^2$ is $t^2 + \\tfrac13$ there).',
     () => {
       const e = endRules();
       expect([e.levels, e.clampedCubicFrom]).toEqual([6, 2]);
@@ -206,6 +206,16 @@ describe('section 7: smoother than 4-point', () => {
       expect(e.reflectedLine).toBeLessThan(1e-12);
       const bLine = xs('b-spline', (t) => t, 8, 6);
       expect(Math.max(...bLine.map((v, i) => Math.abs(v - i / 64)))).toBeLessThan(1e-12);
+      // The B-spline on t²: at level L every frame from t = 1 to t = 6 is t² + (1 − 4^−L)/3 (its
+      // limit t² + 1/3), and the error falls to 0 only towards the end keyframes.
+      for (const L of [4, 6]) {
+        const b = xs('b-spline', (t) => t * t, 8, L);
+        const per = 2 ** L;
+        const inner = b.slice(per, 6 * per + 1).map((v, j) => v - ((j + per) / per) ** 2);
+        expectClose(inner, inner.map(() => (1 - 4 ** -L) / 3), 1e-12);
+        expect(b[1] - (1 / per) ** 2).toBeLessThan(1.5 / per);
+      }
+      expectClose(e.bSplineParabola, (1 - 4 ** -6) / 3, 1e-12);
     },
   );
   claim(

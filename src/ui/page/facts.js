@@ -771,7 +771,8 @@ export function sixPointQuintic(levels = 6) {
 
 /**
  * End rules on straight lines and parabolas (x = t and x = t², t = 0 … 7, `levels` passes): the
- * largest error of the clamped 4-point rule and of the 6-point rule with reflected ghosts; and
+ * largest error of the clamped 4-point rule, of the 6-point rule with reflected ghosts, and of
+ * the B-spline on the parabola (`bSplineParabola`, reflected too, but approximating); and
  * `clampedCubicFrom`, the number of intervals from an open end after which the clamped 4-point
  * rule reproduces a cubic to rounding again.
  */
@@ -803,6 +804,8 @@ export function endRules(levels = 6) {
     reflectedLine: err('six-point', line),
     clampedParabola: err('four-point', parabola),
     reflectedParabola: err('six-point', parabola),
+    // The B-spline reflects too but does not interpolate: off on t² everywhere, not near the ends.
+    bSplineParabola: err('b-spline', parabola),
     levels,
   };
 }

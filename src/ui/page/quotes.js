@@ -179,6 +179,7 @@ export function quotes(facts = computeFacts()) {
     'endRules.clampedParabola': num(f.endRules.clampedParabola, 2),
     'endRules.reflectedLine': num(f.endRules.reflectedLine, 2),
     'endRules.reflectedParabola': num(f.endRules.reflectedParabola, 2),
+    'endRules.bSplineParabola': num(f.endRules.bSplineParabola, 2),
     roundingFloor: num(ROUNDING_ACCELERATION, 0),
     'expOfSum.degrees': deg(f.expOfSum.degrees, 0),
     'expOfSum.apart': deg(f.expOfSum.apart, 1),
