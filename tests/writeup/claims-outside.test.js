@@ -7,7 +7,14 @@ import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { subdivideFlat } from '../../src/math/subdivision.js';
 import { TENSION_RANGE } from '../../src/math/limits.js';
 import { PRESETS } from '../../src/state/presets.js';
-import { logExp6Sensitivity, logExpUniform, presetTurns, sixPointQuintic } from '../../src/ui/page/facts.js';
+import {
+  kinkSecondDifference,
+  logExp6Sensitivity,
+  logExpUniform,
+  presetAcceleration,
+  presetTurns,
+  sixPointQuintic,
+} from '../../src/ui/page/facts.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 
@@ -37,6 +44,21 @@ function velocityJumpRatio(w, L = 14) {
 describe('README', () => {
   const { claim } = claimsOf('README.md');
   claim(
+    'B-spline (geodesic averages) are C² where what they average is smooth: 6-point and the B-spline by their masks, the rotation rules by proximity to them on dense enough keyframes (`src/math/rules.js`). The page measures the consequence, a largest angular acceleration that settles as the levels grow (`src/math/smoothness.js`); bounded alone would show only a Lipschitz velocity (t|t| is bounded and not C²).',
+    () => {
+      // Settles: on the default keyframes each step of the largest |ω̇| is a steady fraction
+      // below 1 of the one before, for the 6-point rule, log-exp 6-point and the B-spline.
+      for (const scheme of ['six-point', 'log-exp-6', 'b-spline']) {
+        const { largest } = presetAcceleration('default', scheme, [4, 5, 6, 7, 8]);
+        const steps = largest.slice(1).map((x, k) => x - largest[k]);
+        for (let k = 1; k < steps.length; k++)
+          expect(Math.abs(steps[k]), scheme).toBeLessThanOrEqual(0.7 * Math.abs(steps[k - 1]) + 1e-9);
+      }
+      // Bounded and not C²: t|t|'s largest second divided difference is 2 at every level.
+      expect(kinkSecondDifference().largest.every((x) => Math.abs(x - 2) < 1e-9)).toBe(true);
+    },
+  );
+  claim(
     'which bends the two intervals at each open end (8 keyframes at 6 levels: 2.8°, 8.5° and 12.7° off on the first at 40°, 120° and 179.9° per interval, 0.18°, 0.55° and 0.82° on the second)',
     () => {
       const rows = logExpUniform();
@@ -47,9 +69,11 @@ describe('README', () => {
     },
   );
   claim(
-    '(√5 − 1)/8 ≈ 0.1545, the bound up to which the 4-point rule is proven C¹ (it stays C¹ to about 0.19;',
+    '(√5 − 1)/8 ≈ 0.1545, the bound up to which the 4-point rule is proven C¹ for tensions above 0 (0 is the linear rule, C⁰; it stays C¹ to about 0.19;',
     () => {
       expectClose(TENSION_RANGE[1], 0.1545, 0.0001);
+      // At tension 0 the velocity's jumps at the keyframes stay (linear: corners).
+      expectClose(velocityJumpRatio(0), 1, 1e-9);
       // The velocity's jumps shrink a level at 0.19 (C¹) and grow at 0.195 (not).
       expect(velocityJumpRatio(0.15)).toBeLessThan(0.9);
       expect(velocityJumpRatio(0.19)).toBeLessThan(1);
