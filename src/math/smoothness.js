@@ -4,10 +4,13 @@
  *   ω_k = log(R_kᵀ R_{k+1}) / h      (body frame, h the parameter step: one keyframe interval = 1)
  *   ω̇_k = (ω_k − ω_{k−1}) / h          at frame k, between the two intervals that meet there
  *
- * A C² path has a bounded |ω̇| as the levels grow; a C¹ path's largest |ω̇| grows slowly with
- * the level (at the points where the limit's second derivative does not exist), a C⁰ path's
- * doubles with each level (its corners). The angle between consecutive ω shows corners too:
- * it shrinks like h for a C¹ path and stays for a C⁰ path.
+ * A C² path's largest |ω̇| converges as the levels grow, but bounded alone shows only a
+ * Lipschitz ω (t|t| is bounded and not C²). Where a C¹ limit has no second derivative the
+ * largest |ω̇| grows, more slowly than doubling: by 2^(2−α) a level where it starts like t^α
+ * (1 < α < 2; ×1.64 at the 4-point rule's clamped ends), by a steady step for the 4-point rule
+ * inside. A C⁰ path's doubles with each level (its corners). The angle between consecutive ω
+ * shows corners too: it stays for a C⁰ path and shrinks for a C¹ one, halving with each level
+ * only once ω is Lipschitz (the B-spline: ×0.50; the 4-point rule: ×0.56 on the defaults).
  */
 import { angleBetween, RToPhiUnchecked } from './rotation.js';
 

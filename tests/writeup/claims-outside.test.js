@@ -2,12 +2,15 @@
 // README, the notes of the presets, the guarantees in src/math/rules.js), computed.
 import { describe, expect } from 'vitest';
 import { densify } from '../../src/math/path.js';
+import { angularAcceleration } from '../../src/math/smoothness.js';
 import { angleBetween, phiToR, quaternionToPhiUnchecked } from '../../src/math/rotation.js';
 import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { subdivideFlat } from '../../src/math/subdivision.js';
 import { TENSION_RANGE } from '../../src/math/limits.js';
 import { PRESETS } from '../../src/state/presets.js';
 import {
+  fourPointEnd,
+  fourPointGrowth,
   kinkSecondDifference,
   logExp6Sensitivity,
   logExpUniform,
@@ -115,5 +118,30 @@ describe('src/math/rules.js', () => {
     const frames = densify(keyframes, { scheme: 'log-exp-6', levels: 5 }).rotations;
     const off = Math.max(...frames.map((R, i) => angleBetween(R, phiToR([0, 0, ((170 * i) / 32) * DEG]))));
     expect(off / DEG).toBeLessThan(1e-12);
+  });
+});
+
+describe('src/math/smoothness.js', () => {
+  const { claim } = claimsOf('src/math/smoothness.js');
+  /** The largest angle (radians) between consecutive ω of `scheme` on the defaults at L. */
+  const largestTurn = (/** @type {string} */ scheme, /** @type {number} */ L) =>
+    Math.max(...angularAcceleration(densify(PRESETS[0].keyframes(), { scheme, levels: L })).turn);
+  claim("Lipschitz ω (t|t| is bounded and not C²)", () => {
+    expect(kinkSecondDifference().largest.every((x) => Math.abs(x - 2) < 1e-9)).toBe(true);
+  });
+  claim('by 2^(2−α) a level where it starts like t^α * (1 < α < 2; ×1.64 at the 4-point rule\'s clamped ends), by a steady step for the 4-point rule * inside.', () => {
+    const g = fourPointGrowth();
+    expectClose(g.wholeRatio, 2 ** (2 - fourPointEnd().exponent), 0.01);
+    expectClose(g.wholeRatio, 1.64, 0.005);
+    expectClose(g.insideStep, fourPointGrowth(6).insideStep, 0.01);
+  });
+  claim('A C⁰ path\'s doubles with each level (its corners).', () => {
+    const linear = presetAcceleration('default', 'linear', [7, 8]).largest;
+    expectClose(linear[1] / linear[0], 2, 0.01);
+  });
+  claim('it stays for a C⁰ path and shrinks for a C¹ one, halving with each level * only once ω is Lipschitz (the B-spline: ×0.50; the 4-point rule: ×0.56 on the defaults).', () => {
+    expectClose(largestTurn('linear', 8) / largestTurn('linear', 7), 1, 0.01);
+    expectClose(largestTurn('b-spline', 8) / largestTurn('b-spline', 7), 0.5, 0.005);
+    expectClose(largestTurn('four-point', 8) / largestTurn('four-point', 7), 0.56, 0.005);
   });
 });
