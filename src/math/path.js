@@ -30,12 +30,17 @@
  * representative ψ − 2π ψ/|ψ| that continues them (likewise Mᵀ R_{i−1}). Then:
  *   - log-exp is continuous in the keyframes wherever consecutive keyframes are less than π
  *     apart, open or closed; the outer logarithms stay below 1½ π, away from a full turn,
- *     and a keyframe turned by δ moves no frame by more than δ for turns about one axis up to
- *     179.9° (measured; anchored at R_i, R_iᵀR_{i+2} came near a full turn and frames moved
- *     by up to 10δ at 179°);
+ *     and a keyframe turned by δ moves frames by about δ, not more (measured: by at most δ
+ *     for turns of 0, 0, θ, θ about one axis with the last keyframe turned about another, θ
+ *     up to 179.9°; by up to 1.006δ on a uniform turn of 179.9° with one keyframe turned
+ *     across the axis; anchored at R_i, R_iᵀR_{i+2} came near a full turn and frames moved by
+ *     up to 10δ at 179°);
  *   - uniform rotation about a fixed axis at any angle below π per interval is reproduced
- *     to rounding on the interior (frames whose 4-point stencil reaches no clamped open end)
- *     and everywhere on a closed loop; log-exp-6 reproduces it everywhere (rules.js);
+ *     to rounding two keyframe intervals or more from a clamped open end (the end's bent
+ *     frames are parents at the next level: the second interval is bent from level 2 on,
+ *     0.16° at 40° per interval, though no stencil there reaches the end) and everywhere
+ *     on a closed loop; log-exp-6 reproduces it everywhere but at exactly 144° per interval
+ *     (rules.js);
  *   - at consecutive keyframes exactly π apart the shortest arc is not unique, for SLERP as
  *     for log-exp, and near π a small turn of a keyframe can flip it (diagnostics.js flags
  *     such intervals).

@@ -3,7 +3,7 @@
 import { describe, expect } from 'vitest';
 import { densify } from '../../src/math/path.js';
 import { angularAcceleration } from '../../src/math/smoothness.js';
-import { angleBetween, phiToR, quaternionToPhiUnchecked } from '../../src/math/rotation.js';
+import { angleBetween, multiply, phiToR, quaternionToPhiUnchecked } from '../../src/math/rotation.js';
 import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { subdivideFlat } from '../../src/math/subdivision.js';
 import { TENSION_RANGE } from '../../src/math/limits.js';
@@ -143,5 +143,39 @@ describe('src/math/smoothness.js', () => {
     expectClose(largestTurn('linear', 8) / largestTurn('linear', 7), 1, 0.01);
     expectClose(largestTurn('b-spline', 8) / largestTurn('b-spline', 7), 0.5, 0.005);
     expectClose(largestTurn('four-point', 8) / largestTurn('four-point', 7), 0.56, 0.005);
+  });
+});
+
+describe('src/math/path.js', () => {
+  const { claim } = claimsOf('src/math/path.js');
+  /** 8 keyframes turning by `turn` degrees about z, keyframe `k` then turned by δ about `axis`. */
+  const nudged = (/** @type {number} */ turn, /** @type {number} */ k, /** @type {number[]} */ axis, /** @type {number} */ delta) => // prettier-ignore
+    Array.from({ length: 8 }, (_, j) => {
+      let R = phiToR([0, 0, turn * j * DEG]);
+      if (j === k) R = multiply(phiToR(axis.map((x) => x * delta)), R);
+      return { position: [j, 0, 0], rotation: R };
+    });
+  claim('by up to 1.006δ on a uniform turn of 179.9° with one keyframe turned * across the axis;', () => {
+    const delta = 0.01 * DEG;
+    let gain = 0;
+    for (const k of [0, 1, 3, 4, 7]) {
+      const a = densify(nudged(179.9, -1, [1, 0, 0], 0), { scheme: 'log-exp', levels: 5 }).rotations;
+      const b = densify(nudged(179.9, k, [1, 0, 0], delta), { scheme: 'log-exp', levels: 5 }).rotations;
+      a.forEach((R, i) => (gain = Math.max(gain, angleBetween(R, b[i]) / delta)));
+    }
+    expectClose(gain, 1.006, 0.0005);
+  });
+  claim('the second interval is bent from level 2 on, * 0.16° at 40° per interval, though no stencil there reaches the end)', () => {
+    const [one, two] = [1, 2].map((L) => logExpUniform([40], 8, L)[0]);
+    expect(one.second).toBeLessThan(1e-12);
+    expectClose(two.second, 0.156, 0.001);
+    for (const r of [one, two]) expect(r.inside).toBeLessThan(1e-12);
+  });
+  claim('log-exp-6 reproduces it everywhere but at exactly 144° per interval', () => {
+    const [below, at, above] = logExp6Sensitivity().uniform;
+    expect(Math.max(below.off, above.off)).toBeLessThan(1e-11);
+    expect(at.off).toBeGreaterThan(8);
+    for (const r of logExp6Sensitivity([20, 60, 100, 130, 150, 170, 179.9]).uniform)
+      expect(r.off, `${r.perInterval}°`).toBeLessThan(1e-10);
   });
 });
