@@ -100,7 +100,7 @@ describe('section 5: strange movements', () => {
     },
   );
   claim(
-    'Every vector $(\\theta + 2\\pi k)\\,\\mathbf{u}$, for every whole $k$, and every $(2\\pi k - \\theta)(-\\mathbf{u})$ too, is a logarithm of the same rotation; `RTophi` picks the principal one, the shortest.',
+    'Every vector $(\\theta + 2\\pi k)\\,\\mathbf{u}$, for every whole $k$, is a logarithm of the same rotation (those with $k < 0$ point along $-\\mathbf{u}$: $(\\theta - 2\\pi)\\,\\mathbf{u} = (2\\pi - \\theta)(-\\mathbf{u})$), and of the identity every vector whose length is a whole number of turns, in any direction; `RTophi` picks the principal one, the shortest.',
     () => {
       const theta = 50;
       for (const k of [-2, -1, 1, 2]) {
@@ -108,6 +108,9 @@ describe('section 5: strange movements', () => {
         expectClose(turn(360 * k - theta, u.map((x) => -x)), turn(theta), 1e-13);
       }
       expectClose(length(RToPhi(turn(theta))), theta * DEG, 1e-15);
+      // The identity: whole turns about any axis.
+      for (const k of [1, 2, 3])
+        for (const axis of [u, [0.6, 0, 0.8], [0, -1, 0]]) expectClose(turn(360 * k, axis), turn(0), 1e-14);
     },
   );
   claim(
