@@ -6,6 +6,7 @@ import { angularVelocities, turningAngles } from '../../src/math/geodesic.js';
 import { densify } from '../../src/math/path.js';
 import { angleBetween, multiply, phiToR, RToPhi, transpose } from '../../src/math/rotation.js';
 import { subdivide } from '../../src/math/subdivision.js';
+import { angularAcceleration } from '../../src/math/smoothness.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { velocityCorner } from '../../src/ui/page/facts.js';
 import { expectClose } from '../helpers/close.js';
@@ -28,7 +29,7 @@ const corner = () => velocityCorner();
 
 describe('section 6: linear vs 4-point', () => {
   claim(
-    'Repeated linear subdivision converges to the polygon through the keyframes (in $\\vec\\phi$ as in $\\mathbf{x}$): the path has a corner at every keyframe, and the angular velocity jumps there.',
+    'Repeated linear subdivision converges to the polygon through the keyframes (in $\\vec\\phi$ as in $\\mathbf{x}$): the path has a corner at every keyframe where the step before it and the step after it differ, and the angular velocity jumps there (on “Same axis”, a uniform turn, there is none).',
     () => {
       // On the polygon: the jump of the velocity at the bump stays 2 at every level.
       for (const L of [3, 6]) {
@@ -37,6 +38,10 @@ describe('section 6: linear vs 4-point', () => {
         expectClose(velocityJump(x, L), 2, 1e-12);
       }
       expectClose(corner().turn, 90, 1e-9);
+      // No corner where the steps agree: linear on "Same axis" has no angular acceleration.
+      const sameAxis = PRESETS.find((p) => p.id === 'same-axis');
+      const flat = densify(sameAxis.keyframes(), { scheme: 'linear', levels: 6 });
+      expect(angularAcceleration(flat).largest).toBeLessThan(1e-9);
     },
   );
   claim(

@@ -319,7 +319,7 @@ describe('section 7: smoother than 4-point', () => {
     },
   );
   claim(
-    'it doubles with each level for linear and SLERP (the corners at the keyframes), grows more slowly for the 4-point rules, and stays put for the $C^2$ rules where their averages are smooth: log-exp 6-point and the B-spline everywhere the keyframes are less than a half turn apart, 6-point only while φ stays away from θ = π.',
+    'it doubles with each level for linear and SLERP (the corners at the keyframes), grows more slowly for the 4-point rules, and settles for the $C^2$ rules where their averages are smooth (each level changes it less than the one before, by a steady factor): log-exp 6-point and the B-spline everywhere the keyframes are less than a half turn apart, 6-point only while φ stays away from θ = π.',
     () => {
       const ratio = (id, scheme) => largest(id, scheme, 8) / largest(id, scheme, 7);
       for (const scheme of ['linear', 'slerp']) expectClose(ratio('default', scheme), 2, 0.01);
@@ -334,6 +334,25 @@ describe('section 7: smoother than 4-point', () => {
       }
       expect(ratio('default', 'six-point')).toBeLessThan(1.01);
       expect(ratio('crossing-pi', 'six-point')).toBeGreaterThan(1.05);
+      // Uneven turns past log-exp 6-point's 144° edge (150°, 150°, 150°, 134.99°, …: the path
+      // jumps by 8.46° at level 1) and 175° about changing axes: it settles all the same.
+      const chain = (turns, axes) => {
+        let R = phiToR([0, 0, 0]);
+        return [0, ...turns].map((t, k) => {
+          if (k > 0) R = multiply(R, phiToR(axes[(k - 1) % axes.length].map((x) => x * t * DEG)));
+          return { position: [k, 0, 0], rotation: R };
+        });
+      };
+      const cases = [
+        chain([150, 150, 150, 134.99, 150, 150, 150], [[0, 0, 1]]),
+        chain([175, 175, 175, 175, 175, 175], [[0, 0, 1], [1, 0, 0], [0, 1, 0]]),
+      ];
+      for (const keyframes of cases)
+        for (const scheme of ['log-exp-6', 'b-spline']) {
+          const values = [5, 6, 7, 8].map((L) => angularAcceleration(densify(keyframes, { scheme, levels: L })).largest); // prettier-ignore
+          const steps = values.slice(1).map((x, k) => Math.abs(x - values[k]));
+          for (let k = 1; k < steps.length; k++) expect(steps[k], scheme).toBeLessThanOrEqual(0.7 * steps[k - 1] + 1e-9); // prettier-ignore
+        }
     },
   );
   claim(
