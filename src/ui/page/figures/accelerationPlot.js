@@ -137,7 +137,7 @@ export function createAccelerationPlot(app) {
     caption.textContent =
       `${label} at ${frames.levels} levels: largest |ω̇| ${a.largest.toFixed(2)} at t = ` +
       `${a.largestAt.toFixed(3)}. Move the level: the spikes of linear and 4-point rules ` +
-      'grow; those of the C² rules stay where what they average is smooth (not 6-point on φ near θ = π).';
+      'grow; those of the C² rules settle where what they average is smooth (not 6-point on φ near θ = π).';
     largestText.textContent = `largest |ω̇| = ${fmt(a.largest, 2)} rad per interval²`;
     largestText.dataset.value = String(a.largest);
     largestText.dataset.levels = String(frames.levels);
