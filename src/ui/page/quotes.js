@@ -199,5 +199,8 @@ export function quotes(facts = computeFacts()) {
     'anchoredAtRi.default': deg(f.anchoredAtRi.default, 2),
     'anchoredAtRi.levels': String(f.anchoredAtRi.levels),
   });
+  // A negative number in the text gets a minus sign, not a hyphen (TeX quotes keep theirs).
+  for (const [name, value] of Object.entries(q))
+    if (!value.includes('\\')) q[name] = value.replace(/(^|[^\w.])-(?=\d)/g, '$1\u2212');
   return q;
 }

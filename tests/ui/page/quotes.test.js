@@ -24,6 +24,12 @@ describe('quotes', () => {
       expect(value, name).not.toMatch(/NaN|undefined|Infinity/);
     }
   });
+  it('writes negative numbers in the text with a minus sign, not a hyphen', () => {
+    expect(q['negativeDet.det']).toMatch(/^\u2212\d/);
+    expect(q['logExp6Sensitivity.continued361']).toBe('\u2212359°');
+    expect(q['fullTurns.principal']).toContain('\u221220°');
+    expect(Object.values(q).filter((v) => !v.includes('\\') && /(^|[^\w.])-\d/.test(v))).toEqual([]);
+  });
   it('quotes the corrected figures as the text states them', () => {
     expect(q['logExpOuterReach.reachesPi']).toBe('120°');
     expect(q['logExpUniform.ends']).toBe('2.8°, 8.5° and 12.7°');
