@@ -47,6 +47,26 @@ function velocityJumpRatio(w, L = 14) {
 describe('README', () => {
   const { claim } = claimsOf('README.md');
   claim(
+    'take the long way round where the motion passes θ = π (4-point also where its overshoot does), not where it only comes near (the page says where).',
+    () => {
+      // Turns about z: the φ-rules against the same rule on the angle itself (no ball).
+      const detour = (/** @type {number[]} */ angles, /** @type {string} */ scheme) => {
+        const keyframes = angles.map((a) => ({ position: [a, 0, 0], rotation: phiToR([0, 0, a * DEG]) })); // prettier-ignore
+        const f = densify(keyframes, { scheme, levels: 4 });
+        let most = 0;
+        for (let i = 0; i < f.count; i++)
+          most = Math.max(most, angleBetween(f.rotations[i], phiToR([0, 0, f.positionData[3 * i] * DEG])) / DEG); // prettier-ignore
+        return most;
+      };
+      for (const scheme of ['linear', 'four-point']) {
+        expect(detour([150, 165, 179, 172], scheme), scheme).toBeLessThan(1e-9); // near π, not past
+        expectClose(detour([150, 170, 190, 210], scheme), 180, 1e-9); // past π
+      }
+      expect(detour([140, 170, 179.5, 179.5, 170], 'linear')).toBeLessThan(1e-9);
+      expect(detour([140, 170, 179.5, 179.5, 170], 'four-point')).toBeGreaterThan(170); // overshoot past π
+    },
+  );
+  claim(
     'B-spline (geodesic averages) are C² where what they average is smooth: 6-point and the B-spline by their masks, the rotation rules by proximity to them on dense enough keyframes (`src/math/rules.js`). The page measures the consequence, a largest angular acceleration that settles as the levels grow (`src/math/smoothness.js`); bounded alone would show only a Lipschitz velocity (t|t| is bounded and not C²).',
     () => {
       // Settles: on the default keyframes each step of the largest |ω̇| is a steady fraction
