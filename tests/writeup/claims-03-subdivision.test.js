@@ -73,6 +73,18 @@ describe('section 3: the linear and 4-point rules', () => {
       // Converged: two more passes change the exponent by < 1e-4, the overshoot by < 1e-5.
       expectClose([b.exponent, b.overshoot, b.overshootAt], [c.exponent, c.overshoot, c.overshootAt], 2e-4); // prettier-ignore
       expectClose([b.exponent, b.overshoot], [1.286, 1.1551], 0.0005);
+      // The exponent is the end's own: the clamped rule's local matrix on x(0) … x(3) has the
+      // eigenvalues 1, (9 ± √17)/32 and −1/16, and x ~ t^α with 2^−α = (9 + √17)/32.
+      const S = [[16, 0, 0, 0], [8, 9, -1, 0], [0, 16, 0, 0], [-1, 9, 9, -1]].map((r) => r.map((x) => x / 16)); // prettier-ignore
+      const lambda = (9 + Math.sqrt(17)) / 32;
+      const det4 = (M) => {
+        const minor = (A, c) => A.slice(1).map((r) => r.filter((_, j) => j !== c));
+        const d = (A) => (A.length === 1 ? A[0][0] : A[0].reduce((s, x, c) => s + (c % 2 ? -1 : 1) * x * d(minor(A, c)), 0)); // prettier-ignore
+        return d(M);
+      };
+      for (const ev of [1, lambda, (9 - Math.sqrt(17)) / 32, -1 / 16])
+        expect(Math.abs(det4(S.map((r, i) => r.map((x, j) => x - (i === j ? ev : 0)))))).toBeLessThan(1e-15); // prettier-ignore
+      expectClose(b.exponent, -Math.log2(lambda), 0.0005);
       // From rest: the speed over the first dense interval falls as the passes go on.
       const firstSpeed = (L) => {
         let x = values((t) => t, 4);
