@@ -1,6 +1,7 @@
 // The sentences outside the write-up that state a number or where a guarantee holds (the
 // README, the notes of the presets, the guarantees in src/math/rules.js), computed.
 import { describe, expect } from 'vitest';
+import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
 import { angularAcceleration } from '../../src/math/smoothness.js';
 import { angleBetween, multiply, phiToR, quaternionToPhiUnchecked } from '../../src/math/rotation.js';
@@ -82,6 +83,36 @@ describe('README', () => {
     },
   );
   claim(
+    'θ = π” preset its largest |ω̇| goes from 100 at level 3 to 1.03·10⁵ at level 8 (the',
+    () => {
+      const { levels, largest } = presetAcceleration('crossing-pi', 'six-point');
+      expect(levels).toEqual([3, 8]);
+      expectClose(largest[0], 100, 0.5);
+      expectClose(largest[1] / 1e5, 1.03, 0.005);
+    },
+  );
+  claim(
+    'turn with the keyframes when every one is turned by the same G on either side (S(GR) = G S(R), S(RG) = S(R) G)',
+    () => {
+      const keyframes = PRESETS[0].keyframes();
+      const G = phiToR([0.7, -0.4, 1.1]);
+      for (const scheme of ['slerp', 'log-exp', 'log-exp-6', 'b-spline']) {
+        const path = densify(keyframes, { scheme, levels: 4 }).rotations;
+        const turned = (/** @type {boolean} */ left) =>
+          densify(keyframes.map((k) => ({ ...k, rotation: left ? multiply(G, k.rotation) : multiply(k.rotation, G) })), { scheme, levels: 4 }).rotations; // prettier-ignore
+        const [l, r] = [turned(true), turned(false)];
+        path.forEach((R, i) => {
+          expect(angleBetween(l[i], multiply(G, R)), scheme).toBeLessThan(1e-12);
+          expect(angleBetween(r[i], multiply(R, G)), scheme).toBeLessThan(1e-12);
+        });
+      }
+    },
+  );
+  claim('(measured ≤ 5e-12° up to 179.9° per interval)', () => {
+    const turns = Array.from({ length: 35 }, (_, k) => 5 * (k + 1)).concat([179.9]);
+    for (const r of logExpUniform(turns)) expect(r.inside, `${r.perInterval}°`).toBeLessThan(5e-12);
+  });
+  claim(
     'which bends the two intervals at each open end (8 keyframes at 6 levels: 2.8°, 8.5° and 12.7° off on the first at 40°, 120° and 179.9° per interval, 0.18°, 0.55° and 0.82° on the second)',
     () => {
       const rows = logExpUniform();
@@ -91,6 +122,9 @@ describe('README', () => {
       for (const r of rows) expect(r.inside).toBeLessThan(2e-13);
     },
   );
+  claim('Within 5° of a half turn the shortest arc is nearly ambiguous for every scheme', () => {
+    expectClose(NEAR_HALF_TURN, 5 * DEG, 1e-15);
+  });
   claim(
     '(√5 − 1)/8 ≈ 0.1545, the bound up to which the 4-point rule is proven C¹ for tensions above 0 (0 is the linear rule, C⁰; it stays C¹ to about 0.19;',
     () => {
