@@ -263,7 +263,7 @@ describe('section 2: rotation matrix ⇄ rotation vector', () => {
     },
   );
   claim(
-    'must be several times the trace’s rounding step, {{traceStep}}, which here holds for δ down to about {{nearPiLaw.edge}} (the error stays within a factor {{nearPiLaw.within}} of the law).',
+    'must stay above the trace’s rounding step, {{traceStep}}: here the error stays within a factor {{nearPiLaw.within}} of the law for δ down to about {{nearPiLaw.edge}}, where $\\delta^2$ is only {{nearPiLaw.edgeSteps}} steps.',
     () => {
       const law = nearPiLaw();
       const ok = (d) => {
@@ -281,6 +281,7 @@ describe('section 2: rotation matrix ⇄ rotation vector', () => {
       expect(law.above.tracePlusOne).toBe(2 ** -52);
       expect(law.edge ** 2 / 2 ** -52).toBeGreaterThan(1);
       expect(law.edge ** 2 / 2 ** -52).toBeLessThan(3);
+      expectClose(law.edgeSteps, law.edge ** 2 / law.above.tracePlusOne, 1e-12);
     },
   );
   claim(

@@ -599,6 +599,8 @@ export function nearPiLaw(lawDelta = 1e-6, within = 10) {
     lawPredicted: lawOf(lawDelta),
     within,
     edge,
+    // tr R + 1 ≈ δ² at the edge, in rounding steps of the trace near −1 (2^−52).
+    edgeSteps: edge ** 2 / 2 ** -52,
     clamped: first('below −1', (r) => r.tracePlusOne < 0),
     minusOne: first('−1', (r) => r.tracePlusOne === 0),
     above: first('above −1', (r) => r.tracePlusOne > 0),

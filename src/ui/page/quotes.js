@@ -109,6 +109,7 @@ export function quotes(facts = computeFacts()) {
     'nearPiLaw.lawPredicted': decade(f.nearPiLaw.lawPredicted),
     'nearPiLaw.edge': decade(f.nearPiLaw.edge),
     'nearPiLaw.within': num(f.nearPiLaw.within, 0),
+    'nearPiLaw.edgeSteps': num(f.nearPiLaw.edgeSteps, 1),
     traceStep: num(f.nearPiLaw.above.tracePlusOne, 2),
     'nearPiLaw.clamped.delta': texPower(f.nearPiLaw.clamped.delta),
     'nearPiLaw.clamped.step': tex(-f.nearPiLaw.clamped.tracePlusOne, 2),
