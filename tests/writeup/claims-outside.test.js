@@ -1,5 +1,6 @@
 // The sentences outside the write-up that state a number or where a guarantee holds (the
-// README, the notes of the presets, the guarantees in src/math/rules.js), computed.
+// README, the notes of the presets, the guarantees in src/math/rules.js, path.js and smoothness.js),
+// computed.
 import { describe, expect } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
