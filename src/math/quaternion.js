@@ -6,8 +6,9 @@
  *
  *   product (Hamilton): R(a ⊗ b) = R(a) R(b), so R_iᵀ R_j is the rotation of conj(q_i) ⊗ q_j
  *   log(q) = 2 atan2(|v|, w) v / |v|   (quaternionToPhiUnchecked in rotation.js): accurate at
- *     every angle, |phi| ≤ pi when w ≥ 0 and in (pi, 2pi) when w < 0, the representative that
- *     continues a product of short arcs past a half turn (see path.js)
+ *     every angle, |phi| ≤ pi when w ≥ 0 and in (pi, 2pi] when w < 0, the representative that
+ *     continues a product of short arcs past a half turn (see path.js); but q = (−1, 0), a
+ *     whole turn, has no axis left and gives phi = 0, the toss-up at exactly a whole turn
  *   exp(phi) = [cos(theta/2), sin(theta/2)/theta · phi], with the Taylor series of both
  *     below SERIES_ANGLE: as accurate as sin and cos there (the quotient would lose digits
  *     for tiny theta), and cheaper, for the many small turns of dense paths

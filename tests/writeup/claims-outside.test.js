@@ -234,3 +234,19 @@ describe('src/math/path.js', () => {
       expect(r.off, `${r.perInterval}°`).toBeLessThan(1e-10);
   });
 });
+
+describe('src/math/quaternion.js', () => {
+  const { claim } = claimsOf('src/math/quaternion.js');
+  claim('|phi| ≤ pi when w ≥ 0 and in (pi, 2pi] when w < 0', () => {
+    const out = new Float64Array(3);
+    const len = (/** @type {number} */ w, /** @type {number} */ s) => Math.hypot(...quaternionToPhiUnchecked(w, s, 0, 0, out)); // prettier-ignore
+    expectClose(len(0, 1), Math.PI, 1e-15);
+    expect(len(1e-12, Math.sqrt(1 - 1e-24))).toBeLessThanOrEqual(Math.PI);
+    expect(len(-1e-12, Math.sqrt(1 - 1e-24))).toBeGreaterThan(Math.PI);
+    expectClose(len(-1, 1e-17), 2 * Math.PI, 1e-15);
+  });
+  claim('q = (−1, 0), a * whole turn, has no axis left and gives phi = 0', () => {
+    const out = quaternionToPhiUnchecked(-1, 0, 0, 0, new Float64Array(3));
+    expect(Array.from(out)).toEqual([0, 0, 0]);
+  });
+});
