@@ -28,7 +28,9 @@ describe('quotes', () => {
     expect(q['negativeDet.det']).toMatch(/^\u2212\d/);
     expect(q['logExp6Sensitivity.continued361']).toBe('\u2212359°');
     expect(q['fullTurns.principal']).toContain('\u221220°');
-    expect(Object.values(q).filter((v) => !v.includes('\\') && /(^|[^\w.])-\d/.test(v))).toEqual([]);
+    expect(Object.values(q).filter((v) => !v.includes('\\') && /(^|[^\w.])-\d/.test(v))).toEqual(
+      [],
+    );
   });
   it('quotes the corrected figures as the text states them', () => {
     expect(q['logExpOuterReach.reachesPi']).toBe('120°');
