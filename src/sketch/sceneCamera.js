@@ -32,10 +32,12 @@ const UP = [0, 0, 1];
 
 /**
  * Creates the camera of a canvas whose size in CSS pixels `size` reads (p5's `width` and
- * `height`); the matrices follow the orbit and the size at every `update()`.
+ * `height`); the matrices follow the orbit and the size at every `update()`, which calls
+ * `onChange` when they changed.
  * @param {{ readonly width: number, readonly height: number }} size
+ * @param {{ onChange?: () => void }} [options]
  */
-export function createSceneCamera(size) {
+export function createSceneCamera(size, { onChange } = {}) {
   const orbit = createOrbit();
   const projection = new Float64Array(16);
   /** @type {CameraMatrices} */
@@ -69,6 +71,7 @@ export function createSceneCamera(size) {
     mat4.lookAt(matrices.view, eye, orbit.target, UP);
     mat4.multiply(matrices.viewProj, projection, matrices.view);
     mat4.invert(matrices.inverse, matrices.viewProj);
+    onChange?.();
   }
 
   update();

@@ -1,6 +1,7 @@
 // The p5 sketch (WEBGL, instance mode). It only orchestrates: its animation loop (tick)
 // advances playback and the camera and has p5 call draw() when the picture changed; draw()
-// shows each layer. Pointer and key handlers delegate to the drag controller and the camera.
+// shows each layer. The loop rests while nothing moves: it runs while playing or while the
+// layers get ready, and a change of the store, the camera, the size or the pointer wakes it. Pointer and key handlers delegate to the drag controller and the camera.
 // The dense frames come from the store; draw() only reads them, and the line batches are
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
@@ -34,6 +35,7 @@ import { attachTouchInput } from './touchInput.js';
  * @property {number} fillMs median of the batch rewrite, ms
  * @property {number} ghostStride a ghost at every ghostStride-th frame
  * @property {number} draws pictures drawn so far
+ * @property {number} frames animation frames the loop asked for so far
  * @property {number} segments line segments in the batches
  * @typedef {object} SketchView what the sketch adds to window.app (state/appHandle.js)
  * @property {HTMLCanvasElement} canvas
@@ -197,7 +199,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
           const density = Math.min(2, window.devicePixelRatio || 1);
           if (p.pixelDensity() !== density) p.pixelDensity(density);
           await nextTask();
-          camera = createSceneCamera(p);
+          camera = createSceneCamera(p, { onChange: wake });
           drag = createKeyframeDrag(store, camera, { isPickable: () => store.view.keyframes });
           lines = createLineLayer(gl);
           batches = createSceneBatches();
@@ -223,12 +225,27 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
           fitView();
           new ResizeObserver(resize).observe(container);
           p.noLoop();
-          requestAnimationFrame(tick);
+          store.subscribe(wake);
+          // Hovering changes the picture (the hovered keyframe) without changing the store.
+          for (const type of [
+            'pointermove',
+            'pointerdown',
+            'pointerup',
+            'pointerleave',
+            'wheel',
+            'keydown',
+            'touchstart',
+            'touchmove',
+          ])
+            // prettier-ignore
+            canvas.addEventListener(type, wake, { passive: true });
+          wake();
           // The object's mesh is built in a task of its own, not in p5's setup (a long task on
           // a slow phone, bench/longTasks.js); draw() draws nothing until it exists.
           setTimeout(() => {
             try {
               meshes = createMeshLayer(gl, buildPoseMesh());
+              wake();
             } catch (err) {
               console.error(err);
               say?.(`The sketch could not build its object: ${err instanceof Error ? err.message : err}`, 'error'); // prettier-ignore
@@ -243,6 +260,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
 
       /** Follows the container's width and the window's height; refits unless the camera moved. */
       function resize() {
+        wake();
         if (Math.abs(window.innerHeight - windowHeight) >= HEIGHT_CHANGE_IGNORED)
           windowHeight = window.innerHeight;
         const { width, height } = canvasSize();
@@ -356,19 +374,40 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
        * The sketch's own animation loop (p5's is off): it advances playback and has p5 draw
        * only when the picture changed. p5 clears its depth buffer before every draw(), so even
        * an empty draw() makes the browser composite the canvas again (most of a slow
-       * machine's time, measured: 180 % of a core here, against 14 % for this loop).
+       * machine's time, measured: 180 % of a core here, against 14 % for this loop). It asks
+       * for the next frame only while something moves (`moving()`), so a paused, untouched
+       * page asks for none (a phone's battery); `wake()` starts it again.
        */
       /** @type {number | null} */
       let lastTick = null;
+      /** @type {number | null} */
+      let pendingFrame = null;
+      /** Frames asked for by the loop so far (stats.frames). */
+      let frameCount = 0;
+      /** Asks for the next frame of the loop, unless one is asked for already. */
+      function wake() {
+        if (pendingFrame !== null) return;
+        frameCount++;
+        pendingFrame = requestAnimationFrame(tick);
+      }
+      /** Whether the loop must go on: playing, the layers getting ready, a picture owed. */
+      function moving() {
+        if (store.playing) return true;
+        if (layers === 'broken') return false;
+        return layers !== 'ready' || pictureKey(store.view) !== drawnKey;
+      }
       /** @param {DOMHighResTimeStamp} now */
       function tick(now) {
-        requestAnimationFrame(tick);
+        pendingFrame = null;
+        // After a rest the clock starts again from here (no jump by the time it rested).
         const dt = lastTick === null ? 0 : (now - lastTick) / 1000;
         lastTick = now;
         store.advance(dt);
         camera.update();
         // (Until the layers can draw, p5 is not asked to: each redraw shows the canvas again.)
         if (layersReady() && pictureKey(store.view) !== drawnKey) p.redraw();
+        if (moving()) wake();
+        else lastTick = null;
       }
 
       p.draw = () => {
@@ -433,6 +472,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
             fillMs: fillTimes.median(),
             ghostStride: batches.ghostStride,
             draws: drawCount,
+            frames: frameCount,
             segments:
               batches.path.count +
               batches.ghosts.count +

@@ -146,6 +146,57 @@ describe('the interactive sketch', () => {
     await expect.poll(async () => (await slider()).value).toBe(0);
   });
 
+  it('rests while paused and untouched: no animation frame asked for, woken by a change or the pointer', async () => {
+    /** Animation frames the whole page asks for in `ms` of page time, and the sketch's own. */
+    const framesAsked = (ms) =>
+      page.evaluate(
+        (wait) =>
+          new Promise((resolve) => {
+            const own = window.requestAnimationFrame;
+            let page = 0;
+            window.requestAnimationFrame = (callback) => {
+              page++;
+              return own.call(window, callback);
+            };
+            const sketch = window.app.stats.frames;
+            setTimeout(() => {
+              window.requestAnimationFrame = own;
+              resolve({ page, sketch: window.app.stats.frames - sketch });
+            }, wait);
+          }),
+        ms,
+      );
+    // Let the pictures owed by resetPage be drawn, until a quiet half second.
+    await expect.poll(async () => (await framesAsked(500)).sketch, { timeout: 20_000 }).toBe(0);
+    const quiet = await framesAsked(2000);
+    // The goal is at most 2 a second for the whole page; the sketch itself asks for none.
+    expect(quiet.sketch).toBe(0);
+    expect(quiet.page).toBeLessThanOrEqual(4);
+    // A change of the store wakes it: the picture at the new time is drawn.
+    const draws = await page.evaluate(() => window.app.stats.draws);
+    await page.evaluate(() => window.app.setTime(0.6));
+    await expect.poll(() => page.evaluate(() => window.app.stats.draws)).toBeGreaterThan(draws);
+    // So does the pointer: hovering keyframe 0 draws it highlighted.
+    const box = await page.locator('#sketch canvas.p5Canvas').boundingBox();
+    const at = await page.evaluate(() => window.app.screenPositionOf(0));
+    await page.mouse.move(box.x + at.x, box.y + at.y);
+    await expect.poll(() => page.evaluate(() => window.app.hovered)).toBe(0);
+    const hoverDraws = await page.evaluate(() => window.app.stats.draws);
+    expect(hoverDraws).toBeGreaterThan(draws);
+    // Playing runs the loop at every frame, and the clock does not jump by the rest it had.
+    const before = await page.evaluate(() => window.app.time);
+    await page.evaluate(() => window.app.play());
+    await nextFrames(page, 6);
+    const playing = await page.evaluate(() => ({
+      time: window.app.time,
+      frames: window.app.stats.frames,
+    }));
+    expect(playing.time).not.toBe(before);
+    await nextFrames(page, 6);
+    expect(await page.evaluate(() => window.app.stats.frames)).toBeGreaterThan(playing.frames);
+    await page.evaluate(() => window.app.pause());
+  });
+
   it('takes its colours from the palette: the CSS properties in both schemes, the legend', async () => {
     /** The page's custom property of each role, in the scheme the page shows now. */
     const properties = (roles) =>

@@ -80,3 +80,23 @@ describe('createSceneCamera', () => {
     expectClose(ndc(camera.matrices.viewProj, [0, halfHeight, 0])[0], 500 / 400, 1e-12);
   });
 });
+
+describe('createSceneCamera onChange', () => {
+  it('is called once for each change of the matrices and never when nothing changed', () => {
+    const size = { width: 800, height: 500 };
+    let calls = 0;
+    const camera = createSceneCamera(size, { onChange: () => calls++ });
+    expect(calls).toBe(1);
+    camera.update();
+    expect(calls).toBe(1);
+    camera.orbitBy(10, 0);
+    expect(calls).toBe(2);
+    camera.update();
+    expect(calls).toBe(2);
+    size.width = 640;
+    camera.update();
+    expect(calls).toBe(3);
+    camera.set(camera.orbit);
+    expect(calls).toBe(3);
+  });
+});
