@@ -55,17 +55,8 @@
 import { InputError, MATH_MESSAGES } from './errors.js';
 import { quatNormalize, quatToR } from './quaternion.js';
 import { phiToRUnchecked, RToPhiUnchecked, scaledQuaternionOfR } from './rotation.js';
-import {
-  adjacentQuaternions,
-  bSplineFlat,
-  bSplineQuaternionStep,
-  fourPointWeights,
-  relativeQuaternionStep,
-  SIX_POINT_WEIGHTS,
-  sixPointFlat,
-  slerpQuaternionStep,
-} from './rules.js';
-import { subdividedCount, subdivideFlat, validateTension } from './subdivision.js';
+import { adjacentQuaternions } from './rules.js';
+import { subdividedCount, validateTension } from './subdivision.js';
 import { MAX_KEYFRAMES, MAX_LEVELS, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from './limits.js';
 import {
   AVERAGES,
@@ -249,10 +240,6 @@ export function densifyUpdate(
  * @typedef {{ lo: number, hi: number }} Range frames lo … hi of a level (unwrapped when closed)
  * @typedef {Range | null} Reach a range, ALL, or null for none
  * @typedef {ReturnType<typeof createLevels>} Levels
- * @typedef {(src: Float64Array, n: number, dim: number, w: number, closed: boolean,
- *   out: Float64Array, lo?: number, hi?: number) => Float64Array} VectorStep
- * @typedef {(Q: Float64Array, A: Float64Array, n: number, w: number, closed: boolean,
- *   out: Float64Array, lo?: number, hi?: number) => Float64Array} QuaternionStep
  */
 
 /** @type {WeakMap<Frames, Levels>} The kept levels of frames made with `keep` (the latest frames of each only). */
@@ -325,26 +312,6 @@ function grown(name, length) {
   return scratch[name];
 }
 
-/** @type {Record<RuleId, VectorStep>} The steps of the rules on n vectors of `dim` numbers, keyed by rule (schemes.js). */
-const VECTOR_STEP = {
-  linear: subdivideFlat,
-  'four-point': subdivideFlat,
-  'six-point': (src, n, dim, _w, closed, out, lo, hi) => sixPointFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
-  'b-spline': (src, n, dim, _w, closed, out, lo, hi) => bSplineFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
-};
-
-/** The steps of the rules on unit quaternions (rules.js), keyed by rule: linear is SLERP. */
-/** @type {Record<RuleId, QuaternionStep>} */
-const QUATERNION_STEP = {
-  linear: (Q, _A, n, _w, closed, out, lo, hi) => slerpQuaternionStep(Q, n, closed, out, lo, hi),
-  'four-point': (Q, A, n, w, closed, out, lo, hi) =>
-    relativeQuaternionStep(Q, A, n, closed, fourPointWeights(w), -1, 'clamp', out, lo, hi),
-  'six-point': (Q, A, n, _w, closed, out, lo, hi) =>
-    relativeQuaternionStep(Q, A, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out, lo, hi),
-  'b-spline': (Q, A, n, _w, closed, out, lo, hi) =>
-    bSplineQuaternionStep(Q, A, n, closed, out, lo, hi),
-};
-
 /**
  * Below this |φ| a frame's φ is its own principal logarithm: log(exp(φ)) = φ to rounding,
  * far from the half turn where RToPhi would wrap it or flip its sign.
@@ -380,8 +347,6 @@ const rotScratch = new Float64Array(9);
  */
 function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   const rule = ruleOf(scheme);
-  // The linear rule is the 4-point one at w = 0 (subdivideFlat); the others ignore w.
-  const ruleWeight = rule.id === 'linear' ? 0 : w;
   const { reach } = rule;
   const counts = [n0];
   for (let level = 0; level < levels; level++) counts.push(subdividedCount(counts[level], closed));
@@ -401,7 +366,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   const rotDim = matrices ? 9 : kind === 'phi' ? 3 : 4;
   // Per level, the φ-schemes' principal φ and the relative-rotation schemes' short arcs.
   const auxDim = kind === 'quaternion' ? 4 : 3;
-  const step = VECTOR_STEP[rule.id];
+  const step = rule.vectorStep;
   let keyRot = new Float64Array(n0 * 9);
   /** @type {Float64Array | null} */
   let rotOut = null;
@@ -442,13 +407,13 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
   /** @param {Reach} range */
   const runPositions = (range) =>
     runLevels(pos, 3, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) step(pos[l], n, 3, ruleWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(pos[l], n, 3, w, closed, out, lo, hi); // prettier-ignore
     });
 
   /** @param {Reach} range */
   const runEntries = (range) =>
     runLevels(rot, 9, range, (l, n, _changed, parts, out) => {
-      for (const [lo, hi] of parts) step(rot[l], n, 9, ruleWeight, closed, out, lo, hi); // prettier-ignore
+      for (const [lo, hi] of parts) step(rot[l], n, 9, w, closed, out, lo, hi); // prettier-ignore
     });
 
   /** @param {Reach} range */
@@ -473,7 +438,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
         }
       }
       for (const [lo, hi] of parts) {
-        step(principal, n, 3, ruleWeight, closed, next, lo, hi);
+        step(principal, n, 3, w, closed, next, lo, hi);
         for (let i = lo; i <= hi; i++) {
           next[6 * i] = made[3 * i];
           next[6 * i + 1] = made[3 * i + 1];
@@ -495,7 +460,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
       const principal = auxAt(l);
       phis.forEach((phi, i) => principal.set(phi, i * 3));
       const made = new Float64Array(subdividedCount(n, closed) * 3);
-      for (const [lo, hi] of parts) step(principal, n, 3, ruleWeight, closed, made, lo, hi);
+      for (const [lo, hi] of parts) step(principal, n, 3, w, closed, made, lo, hi);
       const inserted = [];
       for (let k = 1; k < made.length / 3; k += 2) inserted.push(Array.from(made.subarray(k * 3, k * 3 + 3))); // prettier-ignore
       const newRs = conversions.phiToRAll
@@ -516,7 +481,7 @@ function createLevels(scheme, levels, closed, w, n0, keep, convert) {
         adjacentQuaternions(rot[l], n, closed, A, lo, hi);
       }
       for (const [lo, hi] of parts) {
-        QUATERNION_STEP[rule.id](rot[l], A, n, ruleWeight, closed, next, lo, hi);
+        rule.quaternionStep(rot[l], A, n, w, closed, next, lo, hi);
       }
     });
 

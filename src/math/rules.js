@@ -1,5 +1,8 @@
 /**
- * The wider and the approximating subdivision rules, on vectors and on rotations.
+ * The steps of the subdivision rules, on vectors and on rotations (schemes.js's RULES names
+ * them with their stencils): one step for every interpolating rule on vectors
+ * (interpolatingFlat: linear, 4-point, 6-point), the B-spline's, and on unit quaternions
+ * SLERP, the relative-rotation step of the 4-point and 6-point rules and the B-spline's.
  *
  *   6-point (interpolating): x(i + 1/2) = (3 x(i−2) − 25 x(i−1) + 150 x(i) + 150 x(i+1)
  *     − 25 x(i+2) + 3 x(i+3)) / 256; the inputs stay. It reproduces polynomials up to degree 5
@@ -64,6 +67,9 @@ export const B_SPLINE_EVEN = Object.freeze([1 / 8, 6 / 8, 1 / 8]);
 
 /** The cubic B-spline's weights (1, 1)/2 on x(i), x(i+1) for its new odd frame 2i + 1. */
 export const B_SPLINE_ODD = Object.freeze([1 / 2, 1 / 2]);
+
+/** The tension of the assignment's 4-point rule: weights (−1, 9, 9, −1) / 16. */
+export const FOUR_POINT_TENSION = 1 / 16;
 
 /**
  * Returns the 4-point weights (−w, ½ + w, ½ + w, −w) on x(i−1) … x(i+2).
@@ -138,11 +144,53 @@ export function valueAt(src, n, dim, j, closed, out, o) {
   return out;
 }
 
-const ghost = new Float64Array(16);
+/**
+ * Writes value j (any integer) of n vectors of `dim` numbers in src into out[o …] under the
+ * end rule `ends` of an open path: 'clamp', the end value itself (the assignment's eq. 3);
+ * 'reflect', the reflected ghosts of valueAt. Wrapped when closed. Returns out.
+ * @template {Float64Array | number[]} T
+ * @param {ArrayLike<number>} src
+ * @param {number} n
+ * @param {number} dim
+ * @param {number} j
+ * @param {'clamp' | 'reflect'} ends
+ * @param {boolean} closed
+ * @param {T} out
+ * @param {number} o
+ * @returns {T}
+ */
+export function stencilValue(src, n, dim, j, ends, closed, out, o) {
+  if (closed || ends === 'reflect') return valueAt(src, n, dim, j, closed, out, o);
+  const index = j < 0 ? 0 : j >= n ? n - 1 : j;
+  for (let d = 0; d < dim; d++) out[o + d] = src[index * dim + d];
+  return out;
+}
 
 /**
- * One step of the 6-point rule on n vectors of `dim` numbers (dim ≤ 16), flat in src, into
- * out (2n − 1 values, 2n closed). No checks.
+ * Returns the place of value j (any integer) among n frames under the end rule `ends`: for
+ * 'clamp' the end frame itself past an open end, for 'reflect' a ghost (neighbour).
+ * @param {number} j
+ * @param {number} n
+ * @param {'clamp' | 'reflect'} ends
+ * @param {boolean} closed
+ * @returns {Place}
+ */
+export function stencilPlace(j, n, ends, closed) {
+  if (closed || ends === 'reflect') return neighbour(j, n, closed);
+  return { index: j < 0 ? 0 : j >= n ? n - 1 : j };
+}
+
+const left = new Float64Array(16);
+const right = new Float64Array(16);
+
+/**
+ * One step of an interpolating rule on n vectors of `dim` numbers (dim ≤ 16), flat in src,
+ * into out (2n − 1 values, 2n closed): the inputs stay at even indices, and the value between
+ * i and i + 1 is Σ_k weights[k] x(i − r + 1 + k), r = weights.length / 2, with the symmetric
+ * `weights` (linear (1, 1)/2, 4-point (−w, ½ + w, ½ + w, −w), 6-point (3, −25, 150, 150,
+ * −25, 3)/256) and the end rule `ends` past an open end (stencilValue). No checks.
+ * Outer rings of weight 0 are not read (the 4-point rule at w = 0 is the linear rule: a
+ * midpoint reads its two ends alone, and an overflow of the outer sum cannot turn into NaN).
  * With `lo` and `hi`, only the values made from frame i for lo ≤ i ≤ hi are written (out[2i]
  * and, where an interval follows i, out[2i + 1]), by the same arithmetic as a whole step
  * (densify's local updates, path.js).
@@ -150,36 +198,47 @@ const ghost = new Float64Array(16);
  * @param {Float64Array} src
  * @param {number} n
  * @param {number} dim
+ * @param {readonly number[]} weights
+ * @param {'clamp' | 'reflect'} ends
  * @param {boolean} closed
  * @param {T} out
  * @param {number} [lo]
  * @param {number} [hi]
  * @returns {T}
  */
-export function sixPointFlat(src, n, dim, closed, out, lo = 0, hi = n - 1) {
+export function interpolatingFlat(src, n, dim, weights, ends, closed, out, lo = 0, hi = n - 1) {
+  const rings = weights.length / 2;
+  let skip = 0;
+  while (skip < rings - 1 && weights[skip] === 0) skip++;
+  // The rings read, outermost first: ring r pairs x(i − r) and x(i + 1 + r) with weights[rings − 1 − r].
+  const outer = rings - 1 - skip;
   const last = Math.min(hi, closed ? n - 1 : n - 2);
-  const [w0, w1, w2] = SIX_POINT_WEIGHTS;
-  for (let i = lo; i <= hi; i++)
+  for (let i = lo; i <= hi; i++) {
     for (let d = 0; d < dim; d++) out[2 * i * dim + d] = src[i * dim + d];
+  }
   for (let i = lo; i <= last; i++) {
     const o = (2 * i + 1) * dim;
-    if (i >= 2 && i + 3 < n) {
-      // The interior: all six neighbours are real, open or closed; the weights are symmetric.
-      const p = i * dim;
+    if (i - outer >= 0 && i + 1 + outer < n) {
+      // The interior: every neighbour is real, open or closed.
+      const q = i * dim;
       for (let d = 0; d < dim; d++) {
-        const q = p + d;
-        out[o + d] =
-          w0 * (src[q - 2 * dim] + src[q + 3 * dim]) +
-          w1 * (src[q - dim] + src[q + 2 * dim]) +
-          w2 * (src[q] + src[q + dim]);
+        const p = q + d;
+        let s = weights[skip] * (src[p - outer * dim] + src[p + (outer + 1) * dim]);
+        for (let r = outer - 1; r >= 0; r--) {
+          s += weights[rings - 1 - r] * (src[p - r * dim] + src[p + (r + 1) * dim]);
+        }
+        out[o + d] = s;
       }
       continue;
     }
-    for (let d = 0; d < dim; d++) out[o + d] = 0;
-    for (let k = 0; k < 6; k++) {
-      valueAt(src, n, dim, i - 2 + k, closed, ghost, 0);
-      const w = SIX_POINT_WEIGHTS[k];
-      for (let d = 0; d < dim; d++) out[o + d] += w * ghost[d];
+    for (let r = outer; r >= 0; r--) {
+      stencilValue(src, n, dim, i - r, ends, closed, left, 0);
+      stencilValue(src, n, dim, i + 1 + r, ends, closed, right, 0);
+      const w = weights[rings - 1 - r];
+      for (let d = 0; d < dim; d++) {
+        const s = w * (left[d] + right[d]);
+        out[o + d] = r === outer ? s : out[o + d] + s;
+      }
     }
   }
   return out;
@@ -357,7 +416,7 @@ function copyEven(Q, lo, hi, out) {
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} out
- * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see interpolatingFlat)
  * @param {number} [hi]
  * @returns {Float64Array}
  */
@@ -387,7 +446,7 @@ export function slerpQuaternionStep(Q, n, closed, out, lo = 0, hi = n - 1) {
  * @param {number} first offset of the first weight from i (−1 for 4-point, −2 for 6-point)
  * @param {'reflect' | 'clamp'} ends
  * @param {Float64Array} out
- * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see interpolatingFlat)
  * @param {number} [hi]
  * @returns {Float64Array}
  */
@@ -464,7 +523,7 @@ let adjacentLogs = new Float64Array(0);
  * @param {number} n
  * @param {boolean} closed
  * @param {Float64Array} out
- * @param {number} [lo] with hi: only the frames made from frames lo … hi (see sixPointFlat)
+ * @param {number} [lo] with hi: only the frames made from frames lo … hi (see interpolatingFlat)
  * @param {number} [hi]
  * @returns {Float64Array}
  */

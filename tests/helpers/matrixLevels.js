@@ -9,7 +9,7 @@ import {
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from '../../src/math/rotation.js';
-import { SIX_POINT_WEIGHTS, sixPointFlat } from '../../src/math/rules.js';
+import { interpolatingFlat, SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { FOUR_POINT_TENSION, subdivideFlat } from '../../src/math/subdivision.js';
 
 const wrap = (j, n) => ((j % n) + n) % n;
@@ -115,7 +115,7 @@ const w = FOUR_POINT_TENSION;
 const STEP = {
   linear: (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => subdivideFlat(p, m, 3, 0, c, o)), // prettier-ignore
   'four-point': (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => subdivideFlat(p, m, 3, w, c, o)), // prettier-ignore
-  'six-point': (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => sixPointFlat(p, m, 3, c, o)), // prettier-ignore
+  'six-point': (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => interpolatingFlat(p, m, 3, SIX_POINT_WEIGHTS, 'reflect', c, o)), // prettier-ignore
   'direct-r': (rot, n, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
   slerp: (rot, n, closed, out) => relativeStep(rot, n, closed, [0.5, 0.5], 0, 'clamp', out),
   'log-exp': (rot, n, closed, out) => relativeStep(rot, n, closed, [-w, 0.5 + w, 0.5 + w, -w], -1, 'clamp', out), // prettier-ignore

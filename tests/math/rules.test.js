@@ -2,7 +2,10 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { densify } from '../../src/math/path.js';
 import { angleBetween, multiply, phiToR } from '../../src/math/rotation.js';
-import { sixPointFlat } from '../../src/math/rules.js';
+import { ruleById } from '../../src/math/schemes.js';
+
+const sixPointFlat = (src, n, dim, closed, out) =>
+  ruleById('six-point').vectorStep(src, n, dim, 0, closed, out);
 import { angularAcceleration, summarizeSmoothness } from '../../src/math/smoothness.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { expectClose } from '../helpers/close.js';
@@ -47,7 +50,7 @@ const randomKeyframes = (n, maxTurn) =>
       });
     });
 
-describe('sixPointFlat', () => {
+describe('the 6-point rule’s vector step', () => {
   it('uses the weights (3, −25, 150, 150, −25, 3) / 256', () => {
     const src = Float64Array.from([0, 0, 1, 0, 0, 0, 0, 0]);
     const out = sixPointFlat(src, 8, 1, true, new Float64Array(16));

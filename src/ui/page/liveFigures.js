@@ -4,7 +4,7 @@
 // the slower measurements (after a pause in the changes), `setTime(t)` the playback time, t in
 // keyframe intervals. Each figure reads what it shows from `app` (the store derives and caches
 // the frames and diagnostics), so the page only forwards the store's events.
-import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../math/path.js';
+import { PHI_SCHEMES, RELATIVE_SCHEMES, schemeLabel } from '../../math/path.js';
 import { RAD2DEG } from '../../math/angles.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import { listWords } from '../../state/messages.js';
@@ -40,10 +40,8 @@ import { nearPiLaw, nearPiRows } from './facts.js';
  * @property {(t: number) => void} [setTime] playback time, in keyframe intervals
  */
 
-/** @param {string} id */
-const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
 /** The labels of `ids` as one phrase ("Linear, 4-point and 6-point"). @param {readonly string[]} ids */
-const labelsOf = (ids) => listWords(ids.map(labelOf));
+const labelsOf = (ids) => listWords(ids.map(schemeLabel));
 
 /** The frame index at time t of the shown path. @param {any} app @param {number} t */
 const frameAt = (app, t) => Math.round(t * 2 ** app.levels);
@@ -88,9 +86,12 @@ export function describeDetours(element, detours, keyframeCount) {
 /** Diagnostics of the shown scheme and of the compared one. @param {any} app */
 function shownDiagnostics(app) {
   const settings = readSettings(app);
-  const current = { label: labelOf(settings.scheme), diag: app.diagnosticsOf(settings.scheme) };
+  const current = { label: schemeLabel(settings.scheme), diag: app.diagnosticsOf(settings.scheme) };
   const compare = settings.compareScheme
-    ? { label: labelOf(settings.compareScheme), diag: app.diagnosticsOf(settings.compareScheme) }
+    ? {
+        label: schemeLabel(settings.compareScheme),
+        diag: app.diagnosticsOf(settings.compareScheme),
+      }
     : null;
   return { settings, current, compare };
 }
@@ -212,7 +213,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       const velocity = createVelocityFigure();
       return {
         element: velocity.element,
-        update: () => velocity.update(app.frames, labelOf(app.scheme)),
+        update: () => velocity.update(app.frames, schemeLabel(app.scheme)),
       };
     },
     sideBySide: () => ({ element: createSideBySide(app, status).element }),
@@ -220,7 +221,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       const acceleration = createAccelerationPlot(app);
       return {
         element: acceleration.element,
-        update: () => acceleration.update({ label: labelOf(app.scheme) }),
+        update: () => acceleration.update({ label: schemeLabel(app.scheme) }),
         setTime: (t) => acceleration.setTime(t),
       };
     },

@@ -4,6 +4,7 @@
 import { SKETCH } from '../../../styles/palette.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
+import { ROTATION_SCHEMES } from '../../../math/schemes.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
 import { fmt, h, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
@@ -66,6 +67,8 @@ export function turnFrames(frames, G) {
 export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
   const turnedAfter = turnFrames(frames, G);
+  // The angle between two frames is defined only where they are rotations (not direct-R's).
+  const rotations = ROTATION_SCHEMES.includes(scheme);
   let angle = 0;
   let entries = 0;
   let position = 0;
@@ -73,7 +76,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
     const A = turnedFirst.rotations[i];
     const B = turnedAfter.rotations[i];
     for (let e = 0; e < 9; e++) entries = Math.max(entries, Math.abs(A[e] - B[e]));
-    if (scheme !== 'direct-r') angle = Math.max(angle, angleBetween(A, B));
+    if (rotations) angle = Math.max(angle, angleBetween(A, B));
     const p = turnedFirst.positions[i];
     const q = turnedAfter.positions[i];
     position = Math.max(position, Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
@@ -81,7 +84,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
   return {
     turnedFirst,
     turnedAfter,
-    angle: scheme === 'direct-r' ? undefined : angle,
+    angle: rotations ? angle : undefined,
     entries,
     position,
   };

@@ -1,5 +1,6 @@
-// Side-by-side images of the sketch with the linear and the 4-point scheme, captured from the
+// Side-by-side images of the sketch with the assignment's two schemes (linear and 4-point), captured from the
 // canvas for a report (the assignment's extra credit 3). The user's scheme is restored.
+import { ASSIGNMENT_SCHEMES, schemeLabel } from '../../../math/schemes.js';
 import { h, replace } from '../../dom.js';
 import { messageOf } from '../../../state/messages.js';
 
@@ -32,10 +33,8 @@ export function createSideBySide(app, status) {
     const before = app.scheme;
     const shots = [];
     try {
-      for (const [scheme, label] of [
-        ['linear', 'Linear'],
-        ['four-point', '4-point'],
-      ]) {
+      for (const scheme of ASSIGNMENT_SCHEMES) {
+        const label = schemeLabel(scheme);
         app.setScheme(scheme);
         await nextFrame();
         await nextFrame();

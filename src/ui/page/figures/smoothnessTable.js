@@ -24,8 +24,8 @@ export function growthLabel({ largest, grows }) {
   if (Math.max(...largest) < ROUNDING_ACCELERATION) return '0 (rounding)';
   return grows ? 'grows' : 'bounded';
 }
-/** Direct-R gives no rotations, so it has no angular acceleration. */
-const MEASURED = SCHEMES.filter((s) => s.id !== 'direct-r');
+/** Only the schemes whose frames are rotations have an angular acceleration (not direct-R). */
+const MEASURED = SCHEMES.filter((s) => s.rotations);
 
 /**
  * The smoothness table. Returns { element, update() }.

@@ -1,7 +1,14 @@
 import { describe, expect, it } from 'vitest';
-import { densify, SCHEMES } from '../../../../src/math/path.js';
+import { densify } from '../../../../src/math/path.js';
 import { phiToR } from '../../../../src/math/rotation.js';
-import { largestDifference, STEPPED } from '../../../../src/ui/page/figures/stepThrough.js';
+import { readFileSync } from 'node:fs';
+import { SCHEME_IDS } from '../../../../src/math/schemes.js';
+import {
+  endText,
+  explainFrame,
+  introText,
+  largestDifference,
+} from '../../../../src/ui/page/figures/stepThrough.js';
 import { defaultKeyframes } from '../../../helpers/app.js';
 import { explain } from '../../../helpers/explain.js';
 
@@ -50,9 +57,8 @@ describe('explainFrame', () => {
     }
   });
 
-  it('reproduces every inserted frame of densify, for every scheme it steps, to rounding', () => {
-    expect(STEPPED).toEqual(SCHEMES.map((s) => s.id));
-    for (const id of STEPPED) {
+  it('reproduces every inserted frame of densify, for every scheme, to rounding', () => {
+    for (const id of SCHEME_IDS) {
       for (const closed of [false, true]) {
         const levels = 3;
         const frames = densify(keyframes, { scheme: id, levels, closed });
@@ -100,6 +106,64 @@ describe('explainFrame', () => {
         16,
     );
     info.combined.forEach((x, c) => expect(Math.abs(x - expected[c])).toBeLessThan(1e-15));
+  });
+});
+
+// The explanations as the step-through gave them before the rules carried their own (every
+// scheme, open and closed, four keyframes, five at 150° a turn, two), rounded to 13 digits.
+const before = JSON.parse(
+  readFileSync(new URL('./fixtures/explained.json', import.meta.url), 'utf8'),
+);
+const SETS = {
+  default: keyframes,
+  uniform150: Array.from({ length: 5 }, (_, k) => ({
+    position: [k, 0, 0],
+    rotation: Array.from(phiToR([0, 0, (150 * k * Math.PI) / 180])),
+  })),
+  two: keyframes.slice(0, 2),
+};
+
+/** The largest difference between two explanations' numbers; throws where their shapes differ. */
+function gap(a, b, where) {
+  if (typeof a === 'number' || typeof b === 'number') {
+    if (typeof a !== 'number' || typeof b !== 'number') throw new Error(`${where}: ${a} vs ${b}`);
+    return Math.abs(a - b);
+  }
+  if (a === null || typeof a !== 'object') {
+    if (a !== b) throw new Error(`${where}: ${a} vs ${b}`);
+    return 0;
+  }
+  const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
+  let worst = 0;
+  for (const k of keys) worst = Math.max(worst, gap(a[k], b[k], `${where}.${k}`));
+  return worst;
+}
+
+describe('explainFrame against the explanations given before', () => {
+  it('covers every scheme, open and closed', () => {
+    expect(new Set(before.map((r) => r.scheme))).toEqual(new Set(SCHEME_IDS));
+    expect(before.filter((r) => r.closed).length).toBeGreaterThan(0);
+  });
+
+  it('gives the same parents, weights, values and results (1e-12) and the same sentences', () => {
+    let worst = 0;
+    for (const row of before) {
+      const settings = { scheme: row.scheme, levels: row.levels, closed: row.closed };
+      const info = explain(SETS[row.set], settings, row.index);
+      // Only direct-R shows its parents' matrices, and only they were kept.
+      if (info.parents && row.scheme !== 'direct-r') for (const q of info.parents) delete q.R;
+      const where = `${row.set} ${row.scheme} closed ${row.closed} frame ${row.index}`;
+      worst = Math.max(worst, gap(JSON.parse(JSON.stringify(info)), row.info, where));
+      if (info.kind === 'keyframe') continue;
+      const count = info.t === undefined ? 0 : before.filter((r) => r.set === row.set && r.scheme === row.scheme && r.closed === row.closed).length; // prettier-ignore
+      expect(introText(info, settings, row.index, count, null), where).toBe(row.intro);
+      expect(endText(info, settings), where).toBe(row.ends);
+    }
+    expect(worst).toBeLessThan(1e-12);
+  });
+
+  it('refuses an unknown scheme rather than explaining it as another', () => {
+    expect(() => explainFrame({ scheme: 'cubic', levels: 2 }, 1, () => densify(keyframes, { scheme: 'linear', levels: 1 }))).toThrow(/no scheme "cubic"/); // prettier-ignore
   });
 });
 

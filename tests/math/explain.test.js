@@ -1,17 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { densify } from '../../../../src/math/path.js';
-import {
-  angleBetween,
-  multiply,
-  phiToR,
-  RToPhi,
-  transpose,
-} from '../../../../src/math/rotation.js';
-import { largestDifference } from '../../../../src/ui/page/figures/stepThrough.js';
-import { B_SPLINE_EVEN, B_SPLINE_ODD, neighbour } from '../../../../src/math/rules.js';
-import { expectClose } from '../../../helpers/close.js';
-import { defaultKeyframes } from '../../../helpers/app.js';
-import { explain } from '../../../helpers/explain.js';
+import { densify } from '../../src/math/path.js';
+import { angleBetween, multiply, phiToR, RToPhi, transpose } from '../../src/math/rotation.js';
+import { largestDifference } from '../../src/ui/page/figures/stepThrough.js';
+import { B_SPLINE_EVEN, B_SPLINE_ODD, neighbour } from '../../src/math/rules.js';
+import { expectClose } from '../helpers/close.js';
+import { defaultKeyframes } from '../helpers/app.js';
+import { explain } from '../helpers/explain.js';
 
 const keyframes = defaultKeyframes();
 const SIX = [3, -25, 150, 150, -25, 3].map((w) => w / 256);
