@@ -216,21 +216,16 @@ export function interpolatingFlat(src, n, dim, weights, ends, closed, out, lo = 
   for (let i = lo; i <= hi; i++) {
     for (let d = 0; d < dim; d++) out[2 * i * dim + d] = src[i * dim + d];
   }
+  // The interior, where every neighbour is real (open or closed), and the frames near the
+  // ends or the seam of a closed loop, where the end rule or the wrap supplies them.
+  const from = Math.max(lo, outer);
+  const to = Math.min(last, n - 2 - outer);
   for (let i = lo; i <= last; i++) {
-    const o = (2 * i + 1) * dim;
-    if (i - outer >= 0 && i + 1 + outer < n) {
-      // The interior: every neighbour is real, open or closed.
-      const q = i * dim;
-      for (let d = 0; d < dim; d++) {
-        const p = q + d;
-        let s = weights[skip] * (src[p - outer * dim] + src[p + (outer + 1) * dim]);
-        for (let r = outer - 1; r >= 0; r--) {
-          s += weights[rings - 1 - r] * (src[p - r * dim] + src[p + (r + 1) * dim]);
-        }
-        out[o + d] = s;
-      }
+    if (i >= from && i <= to) {
+      i = to;
       continue;
     }
+    const o = (2 * i + 1) * dim;
     for (let r = outer; r >= 0; r--) {
       stencilValue(src, n, dim, i - r, ends, closed, left, 0);
       stencilValue(src, n, dim, i + 1 + r, ends, closed, right, 0);
@@ -238,6 +233,58 @@ export function interpolatingFlat(src, n, dim, weights, ends, closed, out, lo = 
       for (let d = 0; d < dim; d++) {
         const s = w * (left[d] + right[d]);
         out[o + d] = r === outer ? s : out[o + d] + s;
+      }
+    }
+  }
+  if (from > to) return out;
+  // Written out for up to three rings, and for vectors of 3 numbers (positions, φ) component
+  // by component, which V8 runs about twice as fast as the loop over the rings and d.
+  const a = weights[rings - 1];
+  const b = outer > 0 ? weights[rings - 2] : 0;
+  const c = outer > 1 ? weights[rings - 3] : 0;
+  if (dim === 3 && outer === 0) {
+    for (let i = from; i <= to; i++) {
+      const p = 3 * i;
+      const o = 6 * i + 3;
+      out[o] = a * (src[p] + src[p + 3]);
+      out[o + 1] = a * (src[p + 1] + src[p + 4]);
+      out[o + 2] = a * (src[p + 2] + src[p + 5]);
+    }
+  } else if (dim === 3 && outer === 1) {
+    for (let i = from; i <= to; i++) {
+      const p = 3 * i;
+      const o = 6 * i + 3;
+      out[o] = b * (src[p - 3] + src[p + 6]) + a * (src[p] + src[p + 3]);
+      out[o + 1] = b * (src[p - 2] + src[p + 7]) + a * (src[p + 1] + src[p + 4]);
+      out[o + 2] = b * (src[p - 1] + src[p + 8]) + a * (src[p + 2] + src[p + 5]);
+    }
+  } else if (dim === 3 && outer === 2) {
+    for (let i = from; i <= to; i++) {
+      const p = 3 * i;
+      const o = 6 * i + 3;
+      out[o] = c * (src[p - 6] + src[p + 9]) + b * (src[p - 3] + src[p + 6]) + a * (src[p] + src[p + 3]); // prettier-ignore
+      out[o + 1] = c * (src[p - 5] + src[p + 10]) + b * (src[p - 2] + src[p + 7]) + a * (src[p + 1] + src[p + 4]); // prettier-ignore
+      out[o + 2] = c * (src[p - 4] + src[p + 11]) + b * (src[p - 1] + src[p + 8]) + a * (src[p + 2] + src[p + 5]); // prettier-ignore
+    }
+  } else if (outer <= 1) {
+    const d2 = 2 * dim;
+    for (let i = from; i <= to; i++) {
+      const o = (2 * i + 1) * dim;
+      for (let d = 0, q = i * dim; d < dim; d++, q++) {
+        const inner = a * (src[q] + src[q + dim]);
+        out[o + d] = outer === 0 ? inner : b * (src[q - dim] + src[q + d2]) + inner;
+      }
+    }
+  } else {
+    for (let i = from; i <= to; i++) {
+      const o = (2 * i + 1) * dim;
+      for (let d = 0; d < dim; d++) {
+        const q = i * dim + d;
+        let s = weights[skip] * (src[q - outer * dim] + src[q + (outer + 1) * dim]);
+        for (let r = outer - 1; r >= 0; r--) {
+          s += weights[rings - 1 - r] * (src[q - r * dim] + src[q + (r + 1) * dim]);
+        }
+        out[o + d] = s;
       }
     }
   }

@@ -19,6 +19,7 @@ import {
   B_SPLINE_ODD,
   bSplineFlat,
   bSplineQuaternionStep,
+  FOUR_POINT_TENSION,
   fourPointWeights,
   interpolatingFlat,
   relativeQuaternionStep,
@@ -41,13 +42,15 @@ import {
  *   the rule on n unit quaternions Q with their short arcs A (rules.js)
  * @typedef {{ readonly id: RuleId, readonly label: string, readonly reach: number,
  *   readonly ends: 'clamp' | 'reflect', readonly interpolating: boolean,
- *   readonly stencil: Stencil, readonly moved: Stencil | null,
+ *   readonly stencil: Stencil, readonly moved: Stencil | null, readonly convex: boolean,
  *   readonly relativeTo: 'left' | 'midpoint', readonly vectorStep: VectorStep,
  *   readonly quaternionStep: QuaternionStep,
  *   readonly explain: (averages: Averages, previous: Pass, k: number, closed: boolean,
  *     w: number) => Explanation }} Rule a subdivision rule: `stencil`, what the frame inserted
  *   after frame i reads (offsets from i and weights), `moved`, what a moved old frame reads
- *   (approximating rules only); `reach`, how many frames past i and i + 1 it reads on each
+ *   (approximating rules only); `convex`, whether every weight is ≥ 0 (at the assignment's
+ *   tension), so that a made value lies in the convex hull of what it reads (the linear
+ *   rule's midpoints of φ stay in the ball |φ| ≤ π); `reach`, how many frames past i and i + 1 it reads on each
  *   side; `ends`, the open end rule its steps use (clamp: the end value repeated, the
  *   assignment's eq. 3; reflect: point reflections through the end, rules.js);
  *   `relativeTo`, where its quaternion step measures relative rotations from (the left
@@ -57,7 +60,7 @@ import {
  *   readonly conversions: boolean }} Exercise a student's function of the self-check: its
  *   name, the scheme it implements, what it does, and whether the page can also run that
  *   scheme on the student's phiToR and RTophi
- * @typedef {{ readonly id: string, readonly label: string, readonly rule: RuleId,
+ * @typedef {{ readonly id: string, readonly label: string, readonly name: string, readonly rule: RuleId,
  *   readonly averages: Averages, readonly interpolating: boolean, readonly rotations: boolean,
  *   readonly assignment: boolean, readonly exercise: Exercise | null,
  *   readonly explain: { readonly step: string, readonly moved: string | null } }} Scheme
@@ -104,6 +107,7 @@ function interpolatingRule({
     interpolating: true,
     stencil,
     moved: null,
+    convex: weights(FOUR_POINT_TENSION).every((x) => x >= 0),
     relativeTo,
     vectorStep: (src, n, dim, w, closed, out, lo, hi) =>
       interpolatingFlat(src, n, dim, weights(w), ends, closed, out, lo, hi),
@@ -168,6 +172,7 @@ export const RULES = Object.freeze(
         interpolating: false,
         stencil: bSplineStencil,
         moved: bSplineMoved,
+        convex: true,
         relativeTo: 'left',
         vectorStep: (src, n, dim, _w, closed, out, lo, hi) => bSplineFlat(src, n, dim, closed, out, lo, hi), // prettier-ignore
         quaternionStep: (Q, A, n, _w, closed, out, lo, hi) => bSplineQuaternionStep(Q, A, n, closed, out, lo, hi), // prettier-ignore
@@ -273,16 +278,24 @@ export const EXERCISES = Object.freeze(
  * @param {string} label
  * @param {RuleId} rule
  * @param {Averages} averages
- * @param {{ step: string, moved?: string, assignment?: boolean }} texts what its step does
- *   (the step-through), and whether it is one of the assignment's own two schemes
+ * @param {{ step: string, moved?: string, name?: string, assignment?: boolean }} texts what
+ *   its step does (the step-through), its name within a sentence (the label in lower case
+ *   unless given), and whether it is one of the assignment's own two schemes
  * @returns {Scheme}
  */
-function scheme(id, label, rule, averages, { step, moved, assignment = false }) {
+function scheme(
+  id,
+  label,
+  rule,
+  averages,
+  { step, moved, name = label.toLowerCase(), assignment = false },
+) {
+  // prettier-ignore
   const { interpolating } = ruleById(rule);
   const { rotations } = averagesOf(averages);
   const exercise = EXERCISES.find((e) => e.scheme === id) ?? null;
   const explain = Object.freeze({ step, moved: moved ?? null });
-  return Object.freeze({ id, label, rule, averages, interpolating, rotations, assignment, exercise, explain }); // prettier-ignore
+  return Object.freeze({ id, label, name, rule, averages, interpolating, rotations, assignment, exercise, explain }); // prettier-ignore
 }
 
 /** The schemes, in the order the page lists them. */
@@ -290,7 +303,7 @@ function scheme(id, label, rule, averages, { step, moved, assignment = false }) 
 export const SCHEMES = Object.freeze([
   scheme('linear', 'Linear', 'linear', 'phi', { step: 'the linear rule (2) on φ', assignment: true }),
   scheme('four-point', '4-point', 'four-point', 'phi', { step: 'the 4-point rule (4) on φ', assignment: true }),
-  scheme('direct-r', 'Direct R', 'four-point', 'entries', { step: 'the 4-point rule (6) on the entries of R' }),
+  scheme('direct-r', 'Direct R', 'four-point', 'entries', { step: 'the 4-point rule (6) on the entries of R', name: 'direct-R' }),
   scheme('slerp', 'SLERP', 'linear', 'relative', { step: 'SLERP: half of the relative rotation to the next frame' }),
   scheme('log-exp', 'Log-exp 4-point', 'four-point', 'relative', {
     step: 'log-exp: the 4-point weights on the rotations relative to M, the SLERP midpoint of the two middle parents (the outer ones on the branch that continues the arcs, past π when they add up past π)',
@@ -326,6 +339,12 @@ export const ROTATION_SCHEMES = Object.freeze(idsWhere((s) => s.rotations));
 export const ASSIGNMENT_SCHEMES = Object.freeze(idsWhere((s) => s.assignment));
 
 /**
+ * The schemes of the self-check whose path comes only from the student's subdivide function:
+ * the page cannot run them on the student's phiToR and RTophi (direct-R has no φ).
+ */
+export const SUBDIVIDE_ONLY = Object.freeze(idsWhere((s) => s.exercise?.conversions === false));
+
+/**
  * @param {(s: Scheme) => boolean} test
  * @returns {string[]}
  */
@@ -349,6 +368,16 @@ export function schemeOf(id) {
  */
 export function schemeLabel(id) {
   return schemeOf(id)?.label ?? id;
+}
+
+/**
+ * Returns the name of scheme `id` within a sentence ("4-point", "direct-R"), or `id` itself
+ * for an unknown one.
+ * @param {string} id
+ * @returns {string}
+ */
+export function schemeName(id) {
+  return schemeOf(id)?.name ?? id;
 }
 
 /**

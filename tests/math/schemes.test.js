@@ -1,17 +1,23 @@
 import { describe, expect, it } from 'vitest';
 import {
+  ASSIGNMENT_SCHEMES,
   EXERCISES,
   INTERPOLATING,
   PHI_SCHEMES,
   RELATIVE_SCHEMES,
-  ruleOf,
+  ROTATION_SCHEMES,
+  ruleById,
   RULES,
   SCHEME_IDS,
   schemeLabel,
+  schemeName,
   schemeOf,
   SCHEMES,
+  SUBDIVIDE_ONLY,
 } from '../../src/math/schemes.js';
 import { densify } from '../../src/math/path.js';
+import { FOUR_POINT_TENSION, stencilValue } from '../../src/math/rules.js';
+import { expectClose } from '../helpers/close.js';
 import { validateScheme } from '../../src/math/schemes.js';
 import { STUDENT_SCHEMES } from '../../src/selfcheck/studentPath.js';
 import { keyframes } from '../state/fixtures.js';
@@ -24,14 +30,72 @@ describe('SCHEMES', () => {
       expect(densify(keyframes(), { scheme: id, levels: 1 }).count).toBe(2 * n - 1);
     }
   });
+});
 
-  it('gives every scheme a known rule and the rule its reach and end rule', () => {
-    for (const s of SCHEMES) {
-      const rule = ruleOf(s.id);
-      expect(RULES).toContain(rule);
-      expect(rule.reach).toBeGreaterThanOrEqual(0);
-      expect(['clamp', 'reflect']).toContain(rule.ends);
+/** n vectors of 2 numbers, flat, each a different value. */
+const sample = (n) => Float64Array.from({ length: 2 * n }, (_, k) => Math.sin(3.7 * k + 1) * 10);
+
+describe('RULES', () => {
+  it('makes each frame of a vector step from its stencil, under its own end rule', () => {
+    // The stencil (offsets, weights) and `ends` are what the step computes, open and closed,
+    // at every frame: near the ends (clamped or reflected ghosts) and around a closed seam.
+    for (const rule of RULES) {
+      for (const closed of [false, true]) {
+        for (const n of [3, 4, 9]) {
+          const src = sample(n);
+          const out = rule.vectorStep(src, n, 2, FOUR_POINT_TENSION, closed, new Float64Array(4 * n)); // prettier-ignore
+          const count = closed ? 2 * n : 2 * n - 1;
+          for (let k = 0; k < count; k++) {
+            const i = Math.floor(k / 2);
+            const stencil = k % 2 ? rule.stencil : rule.moved;
+            if (!stencil) {
+              expectClose(out.subarray(2 * k, 2 * k + 2), src.subarray(2 * i, 2 * i + 2), 0);
+              continue;
+            }
+            const open = !closed && k % 2 === 0 && (i === 0 || i === n - 1);
+            const expected = [0, 0];
+            stencil.offsets.forEach((offset, m) => {
+              const x = stencilValue(src, n, 2, i + offset, rule.ends, closed, [0, 0], 0);
+              for (let d = 0; d < 2; d++) expected[d] += stencil.weights(FOUR_POINT_TENSION)[m] * x[d]; // prettier-ignore
+            });
+            const where = `${rule.id}, n ${n}, closed ${closed}, frame ${k}`;
+            // An open end of an approximating rule stays (its ghosts average to it).
+            const want = open ? Array.from(src.subarray(2 * i, 2 * i + 2)) : expected;
+            expectClose(Array.from(out.subarray(2 * k, 2 * k + 2)), want, 1e-12, where);
+          }
+        }
+      }
     }
+  });
+
+  it('reaches as far as its stencils read past frames i and i + 1', () => {
+    expect(RULES.map((r) => [r.id, r.reach])).toEqual([
+      ['linear', 0],
+      ['four-point', 1],
+      ['six-point', 2],
+      ['b-spline', 1],
+    ]);
+  });
+
+  it('has weights that sum to 1 and are symmetric about the new frame', () => {
+    for (const rule of RULES) {
+      for (const stencil of [rule.stencil, rule.moved].filter(Boolean)) {
+        const w = stencil.weights(FOUR_POINT_TENSION);
+        expect(Math.abs(w.reduce((a, b) => a + b, 0) - 1), rule.id).toBeLessThan(1e-15);
+        expect([...w].reverse(), rule.id).toEqual([...w]);
+        expect(stencil.offsets[0] + stencil.offsets[stencil.offsets.length - 1]).toBe(
+          stencil === rule.moved ? 0 : 1,
+        );
+      }
+    }
+  });
+
+  it('calls a rule convex exactly when none of its weights is negative', () => {
+    expect(RULES.filter((r) => r.convex).map((r) => r.id)).toEqual(['linear', 'b-spline']);
+  });
+
+  it('refuses an unknown rule id with the known ones', () => {
+    expect(() => ruleById('cubic')).toThrow(/unknown subdivision rule "cubic"; expected one of linear, four-point, six-point, b-spline/i); // prettier-ignore
   });
 });
 
@@ -40,8 +104,19 @@ describe('PHI_SCHEMES', () => {
     expect(PHI_SCHEMES).toEqual(['linear', 'four-point', 'six-point']);
   });
 
-  it('shares no scheme with RELATIVE_SCHEMES', () => {
-    expect(PHI_SCHEMES.filter((id) => RELATIVE_SCHEMES.includes(id))).toEqual([]);
+  it('leaves direct-R in neither list, and every other scheme in one', () => {
+    const rest = SCHEME_IDS.filter((id) => !PHI_SCHEMES.includes(id));
+    expect(rest.filter((id) => !RELATIVE_SCHEMES.includes(id))).toEqual(['direct-r']);
+  });
+});
+
+describe('the derived sets', () => {
+  it('name the schemes whose frames are rotations, the assignment’s and the subdivide-only ones', () => {
+    expect(SCHEME_IDS.filter((id) => !ROTATION_SCHEMES.includes(id))).toEqual(['direct-r']);
+    expect(ASSIGNMENT_SCHEMES).toEqual(['linear', 'four-point']);
+    expect(SUBDIVIDE_ONLY).toEqual(['direct-r']);
+    expect(schemeName('direct-r')).toBe('direct-R');
+    expect(schemeName('log-exp')).toBe('log-exp 4-point');
   });
 });
 
