@@ -160,6 +160,9 @@ const POSITION = {
   },
 };
 
+/** The schemes the baseline knows, each written out the straightforward way. */
+export const BASELINE_SCHEMES = Object.keys(ORIENTATION);
+
 /** Densifies [{ position, rotation: float[3][3] }] the straightforward way. */
 export function densifyBaseline(keyframes, { scheme, levels }) {
   let positions = keyframes.map((k) => [...k.position]);

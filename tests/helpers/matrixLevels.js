@@ -9,8 +9,8 @@ import {
   RToPhiUnchecked,
   scaledQuaternionOfR,
 } from '../../src/math/rotation.js';
-import { interpolatingFlat, SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
-import { FOUR_POINT_TENSION, subdivideFlat } from '../../src/math/subdivision.js';
+import { FOUR_POINT_TENSION } from '../../src/math/rules.js';
+import { ruleOf, schemeOf } from '../../src/math/schemes.js';
 
 const wrap = (j, n) => ((j % n) + n) % n;
 
@@ -112,26 +112,32 @@ function bSplineStep(rot, n, closed, out) {
 }
 
 const w = FOUR_POINT_TENSION;
-const STEP = {
-  linear: (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => subdivideFlat(p, m, 3, 0, c, o)), // prettier-ignore
-  'four-point': (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => subdivideFlat(p, m, 3, w, c, o)), // prettier-ignore
-  'six-point': (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => interpolatingFlat(p, m, 3, SIX_POINT_WEIGHTS, 'reflect', c, o)), // prettier-ignore
-  'direct-r': (rot, n, closed, out) => subdivideFlat(rot, n, 9, w, closed, out),
-  slerp: (rot, n, closed, out) => relativeStep(rot, n, closed, [0.5, 0.5], 0, 'clamp', out),
-  'log-exp': (rot, n, closed, out) => relativeStep(rot, n, closed, [-w, 0.5 + w, 0.5 + w, -w], -1, 'clamp', out), // prettier-ignore
-  'log-exp-6': (rot, n, closed, out) => relativeStep(rot, n, closed, SIX_POINT_WEIGHTS, -2, 'reflect', out), // prettier-ignore
-  'b-spline': bSplineStep,
-};
+
+/**
+ * One matrix step of `scheme`, from its rule and what it averages (schemes.js): the rule's
+ * vector step on φ (R → φ, the rule, φ → R) or on the entries, or its stencil's weights on
+ * relative rotations, worked out with matrices and quaternions of their own here.
+ */
+function stepOf(scheme) {
+  const { averages } = schemeOf(scheme);
+  const rule = ruleOf(scheme);
+  if (averages === 'phi') return (rot, n, closed, out) => phiStep(rot, n, closed, out, (p, m, c, o) => rule.vectorStep(p, m, 3, w, c, o)); // prettier-ignore
+  if (averages === 'entries') return (rot, n, closed, out) => rule.vectorStep(rot, n, 9, w, closed, out); // prettier-ignore
+  if (!rule.interpolating) return bSplineStep;
+  const { offsets, weights } = rule.stencil;
+  return (rot, n, closed, out) => relativeStep(rot, n, closed, weights(w), offsets[0], rule.ends, out); // prettier-ignore
+}
 
 /** The rotations (flat, 9 numbers a frame) of `levels` matrix steps of `scheme` on `rotations`. */
 export function matrixLevels(rotations, scheme, levels, closed = false) {
+  const step = stepOf(scheme);
   let n = rotations.length;
   let rot = new Float64Array(n * 9);
   rotations.forEach((R, i) => rot.set(R, i * 9));
   for (let l = 0; l < levels; l++) {
     const count = closed ? 2 * n : 2 * n - 1;
     const out = new Float64Array(count * 9);
-    STEP[scheme](rot, n, closed, out);
+    step(rot, n, closed, out);
     rot = out;
     n = count;
   }

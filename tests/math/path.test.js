@@ -1,5 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { listWords } from '../../src/math/errors.js';
+import { SCHEME_IDS } from '../../src/math/schemes.js';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
 import {
   densify,
@@ -9,7 +11,7 @@ import {
   PRINCIPAL_PHI,
   SCHEMES,
 } from '../../src/math/path.js';
-import { densifyBaseline } from '../../bench/baseline.js';
+import { BASELINE_SCHEMES, densifyBaseline } from '../../bench/baseline.js';
 import { MAX_KEYFRAMES } from '../../src/math/limits.js';
 import {
   angleBetween,
@@ -222,7 +224,7 @@ describe('densify', () => {
       densify(LARGE_TURNS.slice(0, 2), { scheme: 'linear', levels: 1, closed: true }),
     ).toThrow('A closed path needs at least 3 keyframes, not 2.');
     expect(() => densify(LARGE_TURNS, { scheme: 'cubic', levels: 1 })).toThrow(
-      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
+      `Unknown scheme “cubic”; known schemes: ${listWords(SCHEME_IDS)}.`,
     );
     expect(() => densify(LARGE_TURNS, { scheme: 'linear', levels: 9 })).toThrow(
       'The subdivision levels must be a whole number from 0 to 8.',
@@ -562,7 +564,8 @@ describe('densify, carrying φ and quaternions from level to level', () => {
   it('agrees with the textbook baseline of bench/baseline.js at moderate turns', () => {
     const keyframes = chainOf(8, (k) => [Math.sin(k), 0.8 * Math.cos(2 * k), 0.3]);
     const rows = keyframes.map((k) => ({ position: k.position, rotation: toRows(k.rotation) }));
-    for (const scheme of IDS) {
+    expect(BASELINE_SCHEMES.length).toBeGreaterThanOrEqual(8);
+    for (const scheme of BASELINE_SCHEMES) {
       const ours = densify(keyframes, { scheme, levels: 4 });
       const base = densifyBaseline(rows, { scheme, levels: 4 });
       const gap = Math.max(

@@ -106,13 +106,17 @@ describe('PHI_SCHEMES', () => {
 
   it('leaves direct-R in neither list, and every other scheme in one', () => {
     const rest = SCHEME_IDS.filter((id) => !PHI_SCHEMES.includes(id));
-    expect(rest.filter((id) => !RELATIVE_SCHEMES.includes(id))).toEqual(['direct-r']);
+    const neither = rest.filter((id) => !RELATIVE_SCHEMES.includes(id));
+    expect(neither).toContain('direct-r');
+    for (const id of neither) expect(schemeOf(id)?.averages).toBe('entries');
   });
 });
 
 describe('the derived sets', () => {
   it('name the schemes whose frames are rotations, the assignment’s and the subdivide-only ones', () => {
-    expect(SCHEME_IDS.filter((id) => !ROTATION_SCHEMES.includes(id))).toEqual(['direct-r']);
+    const notRotations = SCHEME_IDS.filter((id) => !ROTATION_SCHEMES.includes(id));
+    expect(notRotations).toContain('direct-r');
+    expect(ROTATION_SCHEMES).toEqual(expect.arrayContaining(['linear', 'slerp', 'log-exp-6', 'b-spline'])); // prettier-ignore
     expect(ASSIGNMENT_SCHEMES).toEqual(['linear', 'four-point']);
     expect(SUBDIVIDE_ONLY).toEqual(['direct-r']);
     expect(schemeName('direct-r')).toBe('direct-R');

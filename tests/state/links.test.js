@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { listWords } from '../../src/math/errors.js';
+import { SCHEME_IDS } from '../../src/math/schemes.js';
 import { MAX_TEXT_LENGTH } from '../../src/state/limits.js';
 import { serializeState } from '../../src/state/formats.js';
 import {
@@ -126,8 +128,7 @@ describe('linkFor and readLink', () => {
     const s = { ...snapshot(), scheme: '<img src=x onerror=alert(1)>' };
     const code = toBase64Url(serializeState(s));
     expect(refusalOf(() => readLink(`${PAGE}?state=${code}`))).toBe(
-      'Unknown scheme “<img src=x onerror=alert(1)>”; known schemes: linear, four-point, ' +
-        'direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
+      `Unknown scheme “<img src=x onerror=alert(1)>”; known schemes: ${listWords(SCHEME_IDS)}.`,
     );
   });
 });

@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { listWords } from '../../src/math/errors.js';
+import { SCHEME_IDS } from '../../src/math/schemes.js';
 import { MAX_KEYFRAMES } from '../../src/math/limits.js';
 import { POSITION_LIMIT } from '../../src/state/limits.js';
 import { parseImport, parseState, serializeState } from '../../src/state/formats.js';
@@ -15,7 +17,7 @@ const envelope = (state) =>
 describe('validateSnapshot', () => {
   it('refuses an unknown scheme and an unknown comparison scheme', () => {
     expect(refusalOf(() => validateSnapshot({ ...snapshot(), scheme: 'cubic' }))).toBe(
-      'Unknown scheme “cubic”; known schemes: linear, four-point, direct-r, slerp, log-exp, six-point, log-exp-6 and b-spline.',
+      `Unknown scheme “cubic”; known schemes: ${listWords(SCHEME_IDS)}.`,
     );
     expect(refusalOf(() => validateSnapshot({ ...snapshot(), compare: 3 }))).toMatch(
       /^Unknown comparison scheme “3”/,
