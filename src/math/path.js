@@ -39,7 +39,7 @@
  *   - at consecutive keyframes exactly π apart the shortest arc is not unique, for SLERP as
  *     for log-exp, and near π a small turn of a keyframe can flip it (diagnostics.js flags
  *     such intervals).
- * The φ-schemes (linear, four-point) average φ itself and take the long way round wherever
+ * The φ-schemes (PHI_SCHEMES: linear, four-point, six-point) average φ itself and take the long way round wherever
  * consecutive φ are far apart in the ball, though the rotations are close (θ near π).
  *
  * How the levels run. The rotations are not rebuilt as matrices at every level: the φ-schemes

@@ -235,15 +235,6 @@ export function rotationProblem(M) {
 }
 
 /**
- * Returns true when M is a rotation matrix within the documented tolerances.
- * @param {*} M any value
- * @returns {boolean}
- */
-export function isRotation(M) {
-  return rotationProblem(M) === null;
-}
-
-/**
  * Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise.
  * @param {*} M any value
  * @param {string} [what]

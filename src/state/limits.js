@@ -44,10 +44,12 @@ export const TIME_LIMIT_MS = 2000;
  * How long a student's code may run for "Animate with my functions", per dense frame of the
  * page's path, in ms, and never less than TIME_LIMIT_MS (animateTimeLimitMs). Animate runs
  * their conversions along two paths and each of their subdivide functions `levels` times: at
- * MAX_KEYFRAMES × MAX_LEVELS (5,889 frames) that took 1.2–1.6 s here, near a fixed 2 s limit
- * (a run in three timed out), and a phone is about 4× slower. One ms a frame gives that
- * setup 5.9 s; the default 6 × 4 setup (81 frames) keeps 2 s. It runs in a worker, so the page
- * stays fluid meanwhile, and a newer keyframe change cancels it.
+ * 24 keyframes × MAX_LEVELS (5,889 frames, the keyframe limit then) that took 1.2–1.6 s here,
+ * near a fixed 2 s limit (a run in three timed out), and at MAX_KEYFRAMES × MAX_LEVELS (32 × 8,
+ * 7,937 frames, 8,192 closed) 1.7–1.8 s (src/math/limits.js); a phone is about 4× slower. One
+ * ms a frame gives that setup 7.9 s (8.2 s closed); the default 6 × 4 setup (81 frames) keeps
+ * 2 s. It runs in a worker, so the page stays fluid meanwhile, and a newer keyframe change
+ * cancels it.
  */
 export const ANIMATE_TIME_PER_FRAME_MS = 1;
 
@@ -98,8 +100,9 @@ export const CONSOLE_MESSAGE_LENGTH = 1000;
 
 /**
  * Most entries of one list a student's function may return (a subdivide of MAX_KEYFRAMES at
- * MAX_LEVELS returns 5,889 frames), and most values in all of one answer or argument list
- * (5,889 frames of 3 + 12 values): what comes back beyond is described, not copied.
+ * MAX_LEVELS returns 7,937 frames, 8,192 closed), and most values in all of one answer or
+ * argument list (8,192 frames of 3 + 12 values, 122,880): what comes back beyond is described,
+ * not copied.
  */
 export const MAX_RESULT_LENGTH = 16_384;
 export const MAX_RESULT_VALUES = 250_000;

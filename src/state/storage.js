@@ -75,17 +75,6 @@ export function parseSaved(text) {
 }
 
 /**
- * The snapshot saved by an earlier visit: null when there is none, the clean snapshot, or a
- * thrown InputError when what is stored cannot be used.
- * @param {Storage} storage
- */
-export function loadFromStorage(storage) {
-  const text = readText(storage, STORAGE_KEY);
-  if (text === null) return null;
-  return parseSaved(text);
-}
-
-/**
  * The key of the n-th unreadable save kept aside (n from 1: the first is BACKUP_KEY).
  * @param {number} n
  */

@@ -1,7 +1,8 @@
 // The page's colours, one per role, written once. The sketch, its legend and the write-up's
 // figures import them; the CSS custom properties (--bg, --compare, …) are generated from them
 // at build time (build/palette-css.js, `import 'virtual:palette.css'` in main.js), so no
-// stylesheet holds a second copy. The sketch's stage stays light in both schemes (page.css),
+// stylesheet holds a second copy (the stylesheets write only white and black, for overlays
+// and shadows: tests/styles/palette.test.js). The sketch's stage stays light in both schemes (page.css),
 // so the sketch reads LIGHT and SKETCH and its panel's CSS STAGE; the page's own text and
 // figures follow the system's scheme. Contrast against the page background (WCAG: 4.5:1 for
 // text, 3:1 for marks) is checked by tests/styles/palette.test.js.
@@ -22,6 +23,9 @@ export const LIGHT = Object.freeze({
   warn: '#a35200',
   errorBg: '#fde8e6',
   errorFg: '#8a1c10',
+  /** The self-check: a passing check's text, and the edge of a hint. */
+  ok: '#1f6f2c',
+  hint: '#e8590c',
   grid: '#0000001f',
   /** The keyframes: the sketch's models, the legend and the figures' keyframe marks. */
   keyframe: '#fd7e14',
@@ -43,6 +47,8 @@ export const DARK = Object.freeze({
   warn: '#ffb35c',
   errorBg: '#47201b',
   errorFg: '#ffd2cb',
+  ok: '#69db7c',
+  hint: '#ff922b',
   grid: '#ffffff24',
   keyframe: '#ffb02e',
   axisX: '#ff6b66',

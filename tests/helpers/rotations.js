@@ -1,6 +1,7 @@
 // The shared edge-case fixture for rotations: angles where naive code breaks,
 // about axis-aligned and oblique axes, and fast-check generators.
 import fc from 'fast-check';
+import { rotationProblem } from '../../src/math/rotation.js';
 
 export const EDGE_ANGLES = [
   ['0', 0],
@@ -59,3 +60,6 @@ export const unitQuaternion = fc
     const n = Math.hypot(...q);
     return q.map((c) => c / n);
   });
+
+/** Whether M is a rotation matrix within the documented tolerances (rotationProblem). */
+export const isRotation = (M) => rotationProblem(M) === null;

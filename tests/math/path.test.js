@@ -17,7 +17,6 @@ import {
   angleBetween,
   det,
   fromRows,
-  isRotation,
   multiply,
   orthogonalityError,
   phiToR,
@@ -27,7 +26,7 @@ import {
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
 import { logExpReference } from '../helpers/logExpReference.js';
 import { matrixLevels } from '../helpers/matrixLevels.js';
-import { EDGE_ANGLES, rotationVector, unitAxis } from '../helpers/rotations.js';
+import { EDGE_ANGLES, isRotation, rotationVector, unitAxis } from '../helpers/rotations.js';
 
 const deg = Math.PI / 180;
 const IDS = SCHEMES.map((s) => s.id);

@@ -8,7 +8,6 @@ import {
   fromRows,
   hat,
   identity,
-  isRotation,
   multiply,
   multiplyTransposeA,
   nearestRotation,
@@ -26,7 +25,13 @@ import {
   apply,
 } from '../../src/math/rotation.js';
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
-import { EDGE_CASES, rotationVector, unitAxis, unitQuaternion } from '../helpers/rotations.js';
+import {
+  EDGE_CASES,
+  isRotation,
+  rotationVector,
+  unitAxis,
+  unitQuaternion,
+} from '../helpers/rotations.js';
 
 /** R from the half-angle quaternion: an independent way to the same matrix. */
 function referenceR(theta, axis) {

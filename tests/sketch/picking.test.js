@@ -10,7 +10,8 @@ import {
   trackballVector,
   viewDirection,
 } from '../../src/sketch/picking.js';
-import { apply, isRotation } from '../../src/math/rotation.js';
+import { apply } from '../../src/math/rotation.js';
+import { isRotation } from '../helpers/rotations.js';
 import { expectClose } from '../helpers/close.js';
 
 const W = 800;

@@ -8,7 +8,6 @@ import {
   browserStorage,
   discardUnreadable,
   keepAside,
-  loadFromStorage,
   openSaved,
   readBackup,
   readBackups,
@@ -37,18 +36,14 @@ describe('browserStorage', () => {
   });
 });
 
-describe('saveToStorage and loadFromStorage', () => {
+describe('saveToStorage and openSaved', () => {
   it('restore exactly what was saved, to the last digit', () => {
     const storage = memoryStorage();
     const s = snapshot();
     s.keyframes[0].position = [1 / 3, 0.1 + 0.2, 1e-300];
     expect(saveToStorage(storage, s)).toBe(null);
     expect(storage.items.has(STORAGE_KEY)).toBe(true);
-    expect(loadFromStorage(storage)).toEqual({ version: 1, ...s });
-  });
-
-  it('return null when nothing was saved', () => {
-    expect(loadFromStorage(memoryStorage())).toBe(null);
+    expect(openSaved(storage)).toEqual({ kind: 'saved', snapshot: { version: 1, ...s } });
   });
 
   it('report, and do not throw, when the browser refuses to store', () => {
@@ -58,18 +53,12 @@ describe('saveToStorage and loadFromStorage', () => {
     );
   });
 
-  it('refuse stored text that was damaged, naming the storage', () => {
-    const storage = memoryStorage({ [STORAGE_KEY]: DAMAGED });
-    expect(refusalOf(() => loadFromStorage(storage))).toMatch(
-      /^The setup saved in this browser is not valid JSON/,
-    );
-  });
-
-  it('refuse storage that cannot be read at all', () => {
+  it('say why storage that cannot be read at all is blocked', () => {
     const blocked = memoryStorage({}, { failOn: ['getItem'] });
-    expect(refusalOf(() => loadFromStorage(blocked))).toBe(
-      'The setup saved in this browser cannot be read (SecurityError: storage is blocked).',
-    );
+    expect(openSaved(blocked)).toEqual({
+      kind: 'blocked',
+      reason: 'The setup saved in this browser cannot be read (SecurityError: storage is blocked).',
+    });
   });
 });
 

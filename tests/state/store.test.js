@@ -4,7 +4,7 @@ import { InputError } from '../../src/state/messages.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { diagnose, keyframeDetours } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
-import { isRotation } from '../../src/math/rotation.js';
+import { isRotation } from '../helpers/rotations.js';
 import { expectClose } from '../helpers/close.js';
 
 const I = [1, 0, 0, 0, 1, 0, 0, 0, 1];

@@ -18,8 +18,8 @@ function contrast(a, b) {
 
 const SCHEMES = { light: LIGHT, dark: { ...LIGHT, ...DARK } };
 /** Roles drawn as text (4.5:1) and as lines or marks (3:1) on the page background. */
-const TEXT = ['fg', 'muted', 'link', 'warn', 'errorFg'];
-const MARKS = ['current', 'compare', 'axisX', 'axisY', 'axisZ'];
+const TEXT = ['fg', 'muted', 'link', 'warn', 'errorFg', 'ok'];
+const MARKS = ['current', 'compare', 'axisX', 'axisY', 'axisZ', 'hint'];
 
 describe('the palette', () => {
   for (const [scheme, colors] of Object.entries(SCHEMES)) {
@@ -90,5 +90,30 @@ describe('paletteCss', () => {
     }
     expect(light).toContain(`--stage-bg: ${LIGHT.bg};`);
     expect(dark).not.toContain('--stage-');
+  });
+});
+
+/** A colour written in CSS: hex, rgb() or hsl(). */
+const COLOUR = /#[0-9a-f]{3,8}\b|(rgba?|hsla?)\([^)]*\)/gi;
+
+describe('the stylesheets', () => {
+  it('hold no colour of a role: only white or black, for overlays and shadows', async () => {
+    const { readFileSync, readdirSync } = await import('node:fs');
+    const folder = new URL('../../src/styles/', import.meta.url);
+    const neutral = /^(#fff|#000|rgba?\((255[ ,]+255[ ,]+255|0[ ,]+0[ ,]+0)\b.*)$/i;
+    for (const name of readdirSync(folder).filter((f) => f.endsWith('.css'))) {
+      const css = readFileSync(new URL(name, folder), 'utf8');
+      const colours = css.match(COLOUR) ?? [];
+      expect(
+        colours.filter((c) => !neutral.test(c)),
+        name,
+      ).toEqual([]);
+    }
+  });
+
+  it('finds a colour where one is written (the check above can fail)', () => {
+    const css = 'a { color: #c92a2a; background: rgb(0 0 0 / 35%); }';
+    const colours = css.match(COLOUR);
+    expect(colours).toEqual(['#c92a2a', 'rgb(0 0 0 / 35%)']);
   });
 });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { angleBetween, det, isRotation } from '../../../../src/math/rotation.js';
+import { angleBetween, det } from '../../../../src/math/rotation.js';
+import { isRotation } from '../../../helpers/rotations.js';
 import {
   invarianceGap,
   rotationG,
