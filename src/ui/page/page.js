@@ -11,13 +11,7 @@ import './tex.js';
 import sections from 'virtual:writeup';
 import { browserStorage } from '../../state/storage.js';
 import { messageOf } from '../../state/messages.js';
-import {
-  createSavedWorkBanners,
-  createSharingToolbar,
-  createStatus,
-  download,
-  startSavedWork,
-} from '../sharing/index.js';
+import { createSharingToolbar, createStatus } from '../sharing/index.js';
 import { h } from '../dom.js';
 import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
@@ -324,14 +318,13 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
 }
 
 /**
- * Builds the page into `root` (default #writeup), goes on saving the setup that main.js
- * restored (`restored`, from restoreSetup; without it the setup is restored here), and keeps
- * every live part in step with `app`. The sections go in one task each, those near the
+ * Builds the page into `root` (default #writeup) and keeps every live part in step with `app`;
+ * `savedWork` is the saved-work session main.js started before the write-up (startSavedWork). The sections go in one task each, those near the
  * viewport in several (appendSection); resolves, once they
  * are all in, to the parts and `stats` ({ updateMs, slowMs }).
  * @param {any} app the store
- * @param {{ root?: HTMLElement, storage?: any, location?: Location, history?: History,
- *   restored?: any, status?: any, savedWork?: any }} [options]
+ * @param {{ root?: HTMLElement, storage?: any, location?: Location, status?: any,
+ *   savedWork: any }} options
  */
 export async function initPage(
   app,
@@ -339,11 +332,9 @@ export async function initPage(
     root = /** @type {HTMLElement} */ (document.getElementById('writeup')),
     storage = browserStorage(),
     location = window.location,
-    history = window.history,
-    restored = null,
     status = createStatus(),
-    savedWork = null,
-  } = {},
+    savedWork,
+  },
 ) {
   // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
   // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
@@ -418,21 +409,6 @@ export async function initPage(
     fields.release(null);
     payOwed(null, { now: true });
   });
-
-  // main.js starts the saved-work session before the write-up; started here only without it.
-  if (!savedWork) {
-    savedWork = startSavedWork(app, {
-      storage,
-      location,
-      history,
-      status,
-      win: /** @type {any} */ (window),
-      restored,
-    });
-    (document.getElementById('app') ?? root).before(
-      createSavedWorkBanners(savedWork, { download }),
-    );
-  }
 
   if (import.meta.hot) {
     // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
