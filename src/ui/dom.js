@@ -88,6 +88,17 @@ export function append(el, children) {
 }
 
 /**
+ * Returns a figure's row of controls: the label `text` of the control with id `forId`, then
+ * `controls` (the control itself and what follows it).
+ * @param {string} text
+ * @param {string} forId
+ * @param {...Child} controls
+ */
+export function controlRow(text, forId, ...controls) {
+  return h('div', { class: 'control-row' }, h('label', { for: forId }, text), ...controls);
+}
+
+/**
  * Returns a table head with one row of column headers (strings or math markers).
  * @param {...Child} labels
  */

@@ -6,7 +6,7 @@
 import { MAX_LEVELS } from '../../../math/limits.js';
 import { angularAcceleration } from '../../../math/smoothness.js';
 import { RAD2DEG } from '../../../math/angles.js';
-import { cssColor, fmt, h } from '../../dom.js';
+import { controlRow, cssColor, fmt, h } from '../../dom.js';
 import { whenNeeded } from '../../lazy.js';
 import { nextTask } from '../../../tasks.js';
 import { loadPlots } from './lazyPlots.js';
@@ -66,10 +66,9 @@ export function createAccelerationPlot(app) {
   const element = h(
     'figure',
     { class: 'plots no-compare', id: 'plot-acceleration' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'acceleration-level' }, 'Level of these plots'),
+    controlRow(
+      'Level of these plots',
+      'acceleration-level',
       slider,
       largestText,
       followNote,

@@ -4,7 +4,7 @@
 // on smoothly.
 import { DEG2RAD } from '../../../math/angles.js';
 import { phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
-import { fmt, h, m, replace } from '../../dom.js';
+import { controlRow, fmt, h, m, replace } from '../../dom.js';
 import {
   ballView,
   drawArrow,
@@ -59,13 +59,7 @@ export function createAntipodalFigure() {
   const element = h(
     'figure',
     { class: 'live-figure', id: 'antipodal-figure' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'antipodal-angle' }, 'Turn about u = (1, 2, 2)/3 by'),
-      slider,
-      output,
-    ),
+    controlRow('Turn about u = (1, 2, 2)/3 by', 'antipodal-angle', slider, output),
     canvas,
     caption,
   );

@@ -4,7 +4,7 @@
 import { RAD2DEG } from '../../../math/angles.js';
 import { angularVelocities, slerp, worldTurn } from '../../../math/geodesic.js';
 import { angleBetween, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
-import { fmt, h, m, replace } from '../../dom.js';
+import { controlRow, fmt, h, m, replace } from '../../dom.js';
 import { rotationsKey } from './columnsFigure.js';
 import {
   ballView,
@@ -82,12 +82,7 @@ export function createGeodesicFigure() {
   const element = h(
     'figure',
     { class: 'live-figure', id: 'geodesic-figure' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'geodesic-interval' }, 'Between keyframes'),
-      select,
-    ),
+    controlRow('Between keyframes', 'geodesic-interval', select),
     canvas,
     caption,
   );

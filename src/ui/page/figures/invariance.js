@@ -6,7 +6,7 @@ import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
 import { ROTATION_SCHEMES } from '../../../math/schemes.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
-import { fmt, h, replace, tableHead } from '../../dom.js';
+import { controlRow, fmt, h, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 
 export const AXES = {
@@ -118,10 +118,9 @@ export function createInvariance(app) {
   const element = h(
     'div',
     { class: 'invariance', id: 'invariance' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'invariance-axis' }, 'Turn the world by G about'),
+    controlRow(
+      'Turn the world by G about',
+      'invariance-axis',
       axis,
       h('label', { for: 'invariance-angle' }, 'by'),
       angle,

@@ -6,7 +6,7 @@
 // panel says of it the scheme's and its averages' texts there.
 import { averagesOf, ruleOf, schemeOf } from '../../../math/schemes.js';
 import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
-import { fmt, h, m, replace, tableHead } from '../../dom.js';
+import { controlRow, fmt, h, m, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 
 /**
@@ -143,10 +143,9 @@ export function createStepThrough(app) {
   const element = h(
     'div',
     { class: 'step-through', id: 'step-through' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'step-frame' }, 'Frame'),
+    controlRow(
+      'Frame',
+      'step-frame',
       range,
       number,
       h('label', { class: 'inline' }, follow, ' follow the animation'),
