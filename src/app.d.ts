@@ -5,7 +5,11 @@
 import type { Frames } from './math/path.js';
 import type { Keyframe } from './math/types.js';
 import type { Snapshot } from './state/snapshot.js';
-import type { KeyframeDistances } from './state/derived.js';
+import type { Diagnostics, KeyframeDistances } from './state/derived.js';
+import type { keyframeDetours } from './math/diagnostics.js';
+
+/** What keyframeDetours says of two consecutive keyframes. */
+export type KeyframeDetour = ReturnType<typeof keyframeDetours>[number];
 import type { Orbit } from './sketch/orbitCamera.js';
 import type { SketchStats } from './sketch/sketch.js';
 
@@ -25,8 +29,8 @@ export interface OverlayFrames {
   rotations: ArrayLike<number>[];
 }
 
-/** The layers the sketch shows. */
-export interface View {
+/** The layers the sketch shows (app.view, app.setView). */
+export interface Layers {
   keyframes: boolean;
   ghosts: boolean;
   path: boolean;
@@ -42,7 +46,7 @@ export interface PoseApp {
   readonly levels: number;
   readonly closed: boolean;
   readonly compare: string | null;
-  readonly view: View;
+  readonly view: Layers;
   readonly selected: number;
   readonly time: number;
   readonly frameIndex: number;
@@ -58,43 +62,48 @@ export interface PoseApp {
   readonly overlaysVersion: number;
   readonly keyframeDistances: KeyframeDistances | null;
   framesOf(scheme: string, levels?: number): Frames;
+  /** The diagnostics (src/math/diagnostics.js) of framesOf(scheme), the shown scheme by default. */
+  diagnosticsOf(scheme?: string): Diagnostics;
+  /** For each two consecutive keyframes, whether φ takes the long way there. */
+  readonly keyframeDetours: KeyframeDetour[];
 
-  // Changes: each validates and throws an InputError with a sentence, changing nothing.
-  setScheme(id: string): unknown;
-  setLevels(n: number): unknown;
-  setCompare(id: string | null): unknown;
-  setClosed(closed: boolean): unknown;
-  setView(layer: keyof View, shown: boolean): unknown;
-  setKeyframes(keyframes: KeyframeInput[]): unknown;
-  select(i: number): unknown;
+  // Changes: each validates and throws an InputError with a sentence, changing nothing; none
+  // returns a value but undo and redo (whether anything changed).
+  setScheme(id: string): void;
+  setLevels(n: number): void;
+  setCompare(id: string | null): void;
+  setClosed(closed: boolean): void;
+  setView(layer: keyof Layers, shown: boolean): void;
+  setKeyframes(keyframes: KeyframeInput[]): void;
+  select(i: number): void;
   updateKeyframe(
     i: number,
     change: { position?: ArrayLike<number>; rotation?: ArrayLike<number> },
-  ): unknown;
+  ): void;
   insertKeyframe(
     after?: number,
     keyframe?: { position: ArrayLike<number>; rotation: ArrayLike<number> },
-  ): unknown;
-  deleteKeyframe(i?: number): unknown;
-  loadPreset(id: string): unknown;
+  ): void;
+  deleteKeyframe(i?: number): void;
+  loadPreset(id: string): void;
   undo(): boolean;
   redo(): boolean;
-  beginGesture(): unknown;
-  endGesture(): unknown;
-  play(): unknown;
-  pause(): unknown;
-  setSpeed(speed: number): unknown;
-  setLoop(loop: boolean): unknown;
-  setTime(t: number): unknown;
+  beginGesture(): void;
+  endGesture(): void;
+  play(): void;
+  pause(): void;
+  setSpeed(speed: number): void;
+  setLoop(loop: boolean): void;
+  setTime(t: number): void;
   setOverlay(
     id: string,
     frames: OverlayFrames | null,
     options?: { color?: string | number[]; label?: string; closed?: boolean },
-  ): unknown;
+  ): void;
   getSnapshot(): Snapshot;
-  loadSnapshot(snapshot: unknown): unknown;
-  restoreSnapshot(snapshot: unknown): unknown;
-  subscribe(fn: (app: object, change: Change) => void): () => unknown;
+  loadSnapshot(snapshot: unknown): void;
+  restoreSnapshot(snapshot: unknown): void;
+  subscribe(fn: (app: object, change: Change) => void): () => boolean;
 
   // What the sketch adds.
   readonly canvas: HTMLCanvasElement | null;
@@ -105,10 +114,10 @@ export interface PoseApp {
   readonly p5: object | null;
   screenPositionOf(i: number): { x: number; y: number } | null;
   screenPositionOfPoint(point: ArrayLike<number>): { x: number; y: number } | null;
-  setDragMode(mode: 'move' | 'turn'): unknown;
-  setCamera(orbit: Orbit): unknown;
-  fitView(): unknown;
-  resetStats(): unknown;
+  setDragMode(mode: 'move' | 'turn'): void;
+  setCamera(orbit: Orbit): void;
+  fitView(): void;
+  resetStats(): void;
 }
 
 declare global {

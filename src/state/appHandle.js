@@ -5,8 +5,8 @@
  *   screenPositionOf(i: number): { x: number, y: number } | null,
  *   screenPositionOfPoint(point: ArrayLike<number>): { x: number, y: number } | null,
  *   setDragMode(mode: string): void, setCamera(orbit: object): void, resetStats(): void,
- *   fitView(): void }} View what the sketch adds
- * @typedef {Store & View} App window.app: the store's state and methods and the sketch's view
+ *   fitView(): void }} SketchView what the sketch adds to the store (sketch.js)
+ * @typedef {Store & SketchView} App window.app: the store's state and methods and the sketch's view
  */
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
 // timings). Documented in docs/ARCHITECTURE.md and the README.
@@ -15,7 +15,7 @@
  * Builds the handle from the store and the sketch's view handle. Reading a property always
  * gives the current value (keyframes and snapshots as copies).
  * @param {Store} store
- * @param {View} view
+ * @param {SketchView} view
  * @returns {App}
  */
 export function createAppHandle(store, view) {

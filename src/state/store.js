@@ -54,12 +54,12 @@ export function createStore({ preset = 'default' } = {}) {
   const listeners = new Set();
   const history = createUndoStack();
   /** @type {import('../math/path.js').Frames} */
-  let frames = /** @type {any} */ (null); // set by the first commit, below
+  let frames = /** @type {import('../math/path.js').Frames} */ (/** @type {unknown} */ (null)); // set by the first commit, below
   let framesVersion = 0;
   let overlaysVersion = 0;
-  /** @type {any} */
+  /** @type {{ before: ReturnType<typeof editValue>, changed: boolean } | null} */
   let gesture = null;
-  /** @type {any} */
+  /** @type {object | null} */
   let app = null;
 
   /**

@@ -3,7 +3,7 @@
 /**
  * Returns { keyframes, scheme, levels, closed, compareScheme } of the app; compareScheme is
  * `app.compare` (null when compare mode is off).
- * @param {import('../state/appHandle.js').App} app
+ * @param {import('../app.js').PoseApp} app
  */
 export function readSettings(app) {
   return {

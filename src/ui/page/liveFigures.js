@@ -43,7 +43,7 @@ import { nearPiLaw, nearPiRows } from './facts.js';
 /** The labels of `ids` as one phrase ("Linear, 4-point and 6-point"). @param {readonly string[]} ids */
 const labelsOf = (ids) => listWords(ids.map(schemeLabel));
 
-/** The frame index at time t of the shown path. @param {any} app @param {number} t */
+/** The frame index at time t of the shown path. @param {import('../../app.js').PoseApp} app @param {number} t */
 const frameAt = (app, t) => Math.round(t * 2 ** app.levels);
 
 /**
@@ -83,7 +83,7 @@ export function describeDetours(element, detours, keyframeCount) {
   }
 }
 
-/** Diagnostics of the shown scheme and of the compared one. @param {any} app */
+/** Diagnostics of the shown scheme and of the compared one. @param {import('../../app.js').PoseApp} app */
 function shownDiagnostics(app) {
   const settings = readSettings(app);
   const current = { label: schemeLabel(settings.scheme), diag: app.diagnosticsOf(settings.scheme) };
@@ -100,10 +100,11 @@ function shownDiagnostics(app) {
  * The live figures: `live`, the views above the write-up (plots, φ-ball), made at once, and
  * `factories`, one per slot name of src/ui/page/slots.js, each making its Figure when its
  * section goes into the page; `notes`, the two paragraphs filled by the slow facts.
- * @param {any} app the store
- * @param {{ status: any, onShowSameAxis: () => void }} options
+ * @param {import('../../app.js').PoseApp} app the store
+ * @param {{ status: import('../sharing/sharing.js').Status, onShowSameAxis: () => void }} options
  * @returns {{ live: { plots: Figure, ball: Figure }, factories: Record<string, () => Figure>,
- *   notes: { crossingsNote: any, reDerivingNote: any } }}
+ *   notes: { crossingsNote: ReturnType<typeof createCrossingsNote>,
+ *     reDerivingNote: ReturnType<typeof createReDerivingNote> } }}
  */
 export function createLiveFigures(app, { status, onShowSameAxis }) {
   const plots = createPlots();

@@ -21,6 +21,11 @@ import { idle } from '../lazy.js';
 import { createLiveFigures } from './liveFigures.js';
 import { createPresentToggle } from './present.js';
 
+/**
+ * @typedef {import('../sharing/sharing.js').Status} Status
+ * @typedef {ReturnType<typeof createLiveFigures>} LiveFigures
+ */
+
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
 /**
@@ -270,8 +275,8 @@ async function sectionElement(section, factories, figures) {
  * responsive, once the reader comes near either of their notes (a page load never pays for
  * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
  * @param {HTMLElement} root
- * @param {{ crossingsNote: any, reDerivingNote: any }} notes
- * @param {any} status
+ * @param {LiveFigures['notes']} notes
+ * @param {Status} status
  */
 function fillSlowFactsWhenNear(root, notes, status) {
   const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
@@ -293,8 +298,8 @@ function fillSlowFactsWhenNear(root, notes, status) {
 /**
  * Computes the slower figures in batches between frames and fills their notes.
  * @param {HTMLElement} root
- * @param {{ crossingsNote: any, reDerivingNote: any }} notes
- * @param {any} status
+ * @param {LiveFigures['notes']} notes
+ * @param {Status} status
  */
 function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
   const steps = slowFactsSteps();
@@ -305,8 +310,10 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
         setTimeout(next, 0);
         return;
       }
-      crossingsNote.fill(step.value.crossings, step.value.angles);
-      reDerivingNote.fill(step.value.reDeriving, step.value.sets);
+      const { crossings, reDeriving, angles, sets } = step.value;
+      if (!crossings || !reDeriving) throw new Error('the experiments gave no result');
+      crossingsNote.fill(crossings, angles);
+      reDerivingNote.fill(reDeriving, sets);
       root.dataset.slowFacts = 'ready';
     } catch (err) {
       status.error(
@@ -322,8 +329,8 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
  * `savedWork` is the saved-work session main.js started before the write-up (startSavedWork). The sections go in one task each, those near the
  * viewport in several (appendSection); resolves, once they
  * are all in, to the parts and `stats` ({ updateMs, slowMs }).
- * @param {any} app the store
- * @param {{ root?: HTMLElement, storage?: any, location?: Location, status?: any,
+ * @param {import('../../app.js').PoseApp} app the store
+ * @param {{ root?: HTMLElement, storage?: any, location?: Location, status?: Status,
  *   savedWork: any }} options
  */
 export async function initPage(
@@ -339,16 +346,12 @@ export async function initPage(
   // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
   // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
   await nextTask();
-  // (sharing.js types `extras` from its default, [], as never[].)
-  const toolbar = createSharingToolbar(
-    app,
-    /** @type {any} */ ({
-      status,
-      location,
-      savingOff: !storage,
-      extras: [createPresentToggle(storage)],
-    }),
-  );
+  const toolbar = createSharingToolbar(app, {
+    status,
+    location,
+    savingOff: !storage,
+    extras: [createPresentToggle(storage)],
+  });
   const {
     live: views,
     factories,
@@ -641,7 +644,7 @@ export async function initPage(
 
   // Only keyframes and settings change what the figures show; view changes include the page's
   // own overlays, which must not trigger a recomputation of themselves.
-  app.subscribe((/** @type {any} */ _app, /** @type {{ kind: string }} */ change) => {
+  app.subscribe((_app, change) => {
     if (change.kind === 'keyframes' || change.kind === 'settings') markDirty();
     else if (change.kind === 'playback') {
       timeDue = true;

@@ -12,6 +12,8 @@ import { readSettings } from '../setup.js';
 import { h } from '../dom.js';
 import { withCommas } from '../numbers.js';
 
+/** @typedef {ReturnType<typeof createStatus>} Status the page's status line */
+
 /** A status line with a polite region for news and an alert region for errors. */
 export function createStatus() {
   const info = h('p', { class: 'status-info', role: 'status', 'aria-live': 'polite' });
@@ -64,7 +66,7 @@ async function readFileText(file, most = MAX_FILE_BYTES) {
  * Applies a chosen file: JSON (by its name, or its first character) as applyImport does, any
  * other text as a TUM or CSV trajectory (trajectoryImport.js, loaded then). Resolves to what
  * to say; rejects as they do.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {File} file
  * @returns {Promise<string>}
  */
@@ -79,7 +81,7 @@ async function importFile(app, file) {
 /**
  * Applies an imported JSON file: keyframes replace the keyframes, a state file the whole
  * setup. Returns what to say, or throws an InputError and changes nothing.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {string} text
  * @param {string} fileName
  * @returns {string}
@@ -116,7 +118,7 @@ export function linkToShare(snapshot, pageUrl) {
 /**
  * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
  * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {{ status: ReturnType<typeof createStatus>, location: Location, savingOff?: boolean,
  *   extras?: HTMLElement[] }} options
  */

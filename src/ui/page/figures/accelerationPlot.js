@@ -38,7 +38,7 @@ export function accelerationAt(app, levels) {
  * first update, and `plotsReady` resolves then. (The page updates a figure when its section
  * nears the viewport: a plot made in a section the browser skips would have it compute the
  * style of the whole section at once.)
- * @param {any} app the store
+ * @param {import('../../../app.js').PoseApp} app the store
  */
 export function createAccelerationPlot(app) {
   const accelerationHost = h('div', { class: 'plot-host' });

@@ -1,5 +1,5 @@
 // Shared drawing helpers of the write-up's small canvas figures.
-/** @typedef {(...xyz: number[]) => number[]} View φ (x, y, z) to canvas [u, v] */
+/** @typedef {(...xyz: number[]) => number[]} Projection φ (x, y, z) to canvas [u, v] */
 /** @typedef {ReturnType<typeof figureColours>} Colours */
 import { project } from './phiBall.js';
 import { cssColor } from '../../dom.js';
@@ -48,7 +48,7 @@ export function prepareCanvas(canvas, width, height) {
  * @param {number} scale
  * @param {number} [yaw]
  * @param {number} [pitch]
- * @returns {View}
+ * @returns {Projection}
  */
 export function ballView(cx, cy, scale, yaw = -0.6, pitch = 0.35) {
   return (/** @type {number} */ x, /** @type {number} */ y, /** @type {number} */ z) => {
@@ -60,7 +60,7 @@ export function ballView(cx, cy, scale, yaw = -0.6, pitch = 0.35) {
 /**
  * Draws the sphere |φ| = π and the three coordinate axes of the ball, as the φ-ball does.
  * @param {CanvasRenderingContext2D} ctx
- * @param {View} view
+ * @param {Projection} view
  * @param {Colours} colours
  */
 export function drawBall(ctx, view, colours) {
@@ -92,7 +92,7 @@ export function drawBall(ctx, view, colours) {
 /**
  * Draws the polyline of flat 3-vectors `phi` through `view`, breaking it where it jumps by more than π.
  * @param {CanvasRenderingContext2D} ctx
- * @param {View} view
+ * @param {Projection} view
  * @param {ArrayLike<number>} phi
  * @param {string} colour
  * @param {number} [width]
@@ -150,7 +150,7 @@ export function drawArrow(ctx, x0, y0, x1, y1, colour, width = 2) {
 /**
  * Draws the three columns of the 3×3 matrix R as body axes from `origin`, coloured x, y, z.
  * @param {CanvasRenderingContext2D} ctx
- * @param {View} view
+ * @param {Projection} view
  * @param {ArrayLike<number>} R column-major
  * @param {Colours} colours
  * @param {{ origin?: number[], length?: number, width?: number, alpha?: number }} [options]

@@ -72,7 +72,7 @@ export function createCrossingsNote() {
   return {
     element,
     /**
-     * @param {{ sets: number, levels: number, linear: number, 'four-point': number }} c
+     * @param {{ [scheme: string]: number, sets: number, levels: number }} c counts by scheme id
      * @param {{ from: number, to: number }} angles
      */
     fill(c, angles) {

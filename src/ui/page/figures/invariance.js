@@ -92,7 +92,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
 
 /**
  * The panel. Returns { element, update(app) }.
- * @param {any} app the store
+ * @param {import('../../../app.js').PoseApp} app the store
  */
 export function createInvariance(app) {
   const axis = h(

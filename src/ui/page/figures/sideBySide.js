@@ -18,8 +18,8 @@ const capture = (canvas) =>
 
 /**
  * The panel. Returns { element, captureBoth() }.
- * @param {any} app the store
- * @param {any} status the page's status line
+ * @param {import('../../../app.js').PoseApp} app the store
+ * @param {import('../../sharing/sharing.js').Status} status the page's status line
  */
 export function createSideBySide(app, status) {
   const gallery = h('div', { class: 'side-by-side', id: 'side-by-side' });

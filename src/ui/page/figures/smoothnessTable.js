@@ -29,7 +29,7 @@ const MEASURED = SCHEMES.filter((s) => s.rotations);
 
 /**
  * The smoothness table. Returns { element, update() }.
- * @param {any} app the store
+ * @param {import('../../../app.js').PoseApp} app the store
  */
 export function createSmoothnessTable(app) {
   const body = h('tbody');

@@ -118,7 +118,7 @@ function weightText(w, denominator) {
 
 /**
  * The step-through panel. Returns { element, update(app), followFrame(i) }.
- * @param {any} app the store
+ * @param {import('../../../app.js').PoseApp} app the store
  */
 export function createStepThrough(app) {
   const range = h('input', {
