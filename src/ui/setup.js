@@ -1,5 +1,7 @@
 // The user's setup as the page's live parts need it, read through `app`.
 
+/** @typedef {ReturnType<typeof readSettings>} Settings what readSettings gives */
+
 /**
  * Returns { keyframes, scheme, levels, closed, compareScheme } of the app; compareScheme is
  * `app.compare` (null when compare mode is off).

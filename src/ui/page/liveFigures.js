@@ -35,8 +35,8 @@ import { nearPiLaw, nearPiRows } from './facts.js';
 /**
  * @typedef {object} Figure
  * @property {HTMLElement} element
- * @property {(app: any) => void} [update] after a change of the keyframes or settings
- * @property {(app: any) => void} [updateSlow] the slower measurements, after a pause
+ * @property {(app: import('../../app.js').PoseApp) => void} [update] after a change of the keyframes or settings
+ * @property {(app: import('../../app.js').PoseApp) => void} [updateSlow] the slower measurements, after a pause
  * @property {(t: number) => void} [setTime] playback time, in keyframe intervals
  */
 
@@ -123,11 +123,11 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       update() {
         const { settings, current, compare } = shownDiagnostics(app);
         const shaded = [settings.scheme, settings.compareScheme].some((s) => s !== null && PHI_SCHEMES.includes(s)); // prettier-ignore
-        const longWays = app.keyframeDetours.filter((/** @type {any} */ d) => d.longWay);
+        const longWays = app.keyframeDetours.filter((d) => d.longWay);
         plots.update({
           current,
           compare,
-          longWays: shaded ? longWays.map((/** @type {any} */ d) => [d.index, d.index + 1]) : [],
+          longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
         });
       },
       setTime: (/** @type {number} */ t) => plots.setTime(t),
@@ -139,7 +139,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
         ball.update({
           current: { label: current.label, ...current.diag },
           compare: compare && { label: compare.label, ...compare.diag },
-          keyframePhi: settings.keyframes.map((/** @type {any} */ k) => RToPhiUnchecked(k.rotation, new Float64Array(3))), // prettier-ignore
+          keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))), // prettier-ignore
         });
       },
       setTime: (/** @type {number} */ t) => ball.setFrame(frameAt(app, t)),

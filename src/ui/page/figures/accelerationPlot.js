@@ -22,7 +22,7 @@ const theme = () => ({
  * The angular acceleration of the shown scheme's path at `levels` passes, for the current
  * keyframes (the store's frames, computed once per change): angularAcceleration's result
  * with the frames.
- * @param {{ scheme: string, framesOf(scheme: string, levels?: number): any }} app
+ * @param {{ scheme: string, framesOf(scheme: string, levels?: number): import('../../../math/path.js').Frames }} app
  * @param {number} levels
  */
 export function accelerationAt(app, levels) {
@@ -84,12 +84,12 @@ export function createAccelerationPlot(app) {
   let label = '';
   let range = [0, 1];
   const common = { log: false, theme, markers: () => [], bands: () => [], xRange: () => range };
-  /** @type {{ plot: any, cursor: HTMLElement } | null} */
+  /** @type {{ plot: import('uplot'), cursor: HTMLElement } | null} */
   let acceleration = null;
-  /** @type {{ plot: any, cursor: HTMLElement } | null} */
+  /** @type {{ plot: import('uplot'), cursor: HTMLElement } | null} */
   let turn = null;
   let lastT = 0;
-  const place = (/** @type {{ plot: any, cursor: HTMLElement } | null} */ p) => {
+  const place = (/** @type {{ plot: import('uplot'), cursor: HTMLElement } | null} */ p) => {
     if (!p) return;
     const x = p.plot.valToPos(lastT, 'x');
     p.cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
@@ -110,19 +110,16 @@ export function createAccelerationPlot(app) {
   /** @type {(value?: unknown) => void} */
   let firstUpdate = () => {};
   const updated = new Promise((resolve) => (firstUpdate = resolve));
-  const plotsReady = Promise.all([plotsChunk, updated]).then(
-    async (/** @type {[any, unknown]} */ [plots]) => {
-      /** @type {(host: HTMLElement, options: any) => { plot: any, cursor: HTMLElement }} */
-      const makePlot = plots.makePlot;
-      // A task for each plot (bench/longTasks.js).
-      await nextTask();
-      acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
-      await nextTask();
-      turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
-      new ResizeObserver(resize).observe(element);
-      if (label) draw();
-    },
-  );
+  const plotsReady = Promise.all([plotsChunk, updated]).then(async ([plots]) => {
+    const { makePlot } = plots;
+    // A task for each plot (bench/longTasks.js).
+    await nextTask();
+    acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
+    await nextTask();
+    turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
+    new ResizeObserver(resize).observe(element);
+    if (label) draw();
+  });
   const draw = () => {
     const levels = chosen ?? app.levels;
     slider.value = String(levels);

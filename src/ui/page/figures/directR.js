@@ -12,7 +12,7 @@ import { project } from './phiBall.js';
  * framesOf / diagnosticsOf): { frames, diag, worst: { detDeviation, sigmaMin, sigmaMax,
  * orthogonality }, worstIndex (the frame with the smallest singular value), notRotations
  * (frames with ‖RᵀR − I‖ > 1e-9) }.
- * @param {{ frames: any, diag: any }} shown the store's direct-R frames and diagnostics
+ * @param {{ frames: import('../../../math/path.js').Frames, diag: import('../../../state/derived.js').Diagnostics }} shown the store's direct-R frames and diagnostics
  */
 export function directRFigures({ frames, diag }) {
   let worstIndex = 0;
@@ -129,7 +129,10 @@ export function createDirectR() {
     repairElement: repair,
     state,
     /** Shows the figures of the direct-R frames and diagnostics `shown`. */
-    update(/** @type {any} */ settings, /** @type {{ frames: any, diag: any }} */ shown) {
+    update(
+      /** @type {import('../../setup.js').Settings} */ settings,
+      /** @type {{ frames: import('../../../math/path.js').Frames, diag: import('../../../state/derived.js').Diagnostics }} */ shown,
+    ) {
       const f = directRFigures(shown);
       state.figures = f;
       const w = f.worst;
@@ -176,9 +179,9 @@ export function createDirectR() {
     },
     /** Recomputes the repair figures (slower: a nearest rotation per frame). */
     updateRepair(
-      /** @type {any} */ settings,
+      /** @type {import('../../setup.js').Settings} */ settings,
       /** @type {{ rotations: import('../../../math/types.js').Mat3[] }} */ logExp,
-      /** @type {{ frames: any, diag: any }} */ shown,
+      /** @type {{ frames: import('../../../math/path.js').Frames, diag: import('../../../state/derived.js').Diagnostics }} */ shown,
     ) {
       if (state.figures?.frames !== shown.frames) this.update(settings, shown);
       const figures = /** @type {ReturnType<typeof directRFigures>} */ (state.figures);

@@ -31,7 +31,7 @@ export function rotationG(axis, degrees) {
 
 /**
  * Keyframes turned by G.
- * @param {{ position: any, rotation: any }[]} keyframes
+ * @param {import('../../../math/types.js').Keyframe[]} keyframes
  * @param {import('../../../math/types.js').Mat3} G
  */
 export function turnKeyframes(keyframes, G) {
@@ -43,13 +43,15 @@ export function turnKeyframes(keyframes, G) {
 
 /**
  * Frames ({ positions, rotations }) turned by G.
- * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: import('../../../math/types.js').Mat3[], step?: number }} frames
  * @param {import('../../../math/types.js').Mat3} G
  */
 export function turnFrames(frames, G) {
   return {
-    positions: frames.positions.map((/** @type {any} */ p) => apply(G, p)),
-    rotations: frames.rotations.map((/** @type {any} */ R) => multiply(G, R)),
+    positions: frames.positions.map((p) =>
+      apply(G, /** @type {import('../../../math/types.js').Vec3} */ (p)),
+    ),
+    rotations: frames.rotations.map((R) => multiply(G, R)),
     step: frames.step,
   };
 }
@@ -59,10 +61,10 @@ export function turnFrames(frames, G) {
  * radians; for direct-R undefined), entries (largest |entry| difference), position }. `frames`
  * is S(R), the frames of `keyframes` with these settings (the store's framesOf); S(G·R), of
  * keyframes the user never set, is computed here.
- * @param {any[]} keyframes
+ * @param {import('../../../math/types.js').Keyframe[]} keyframes
  * @param {import('../../../math/types.js').Mat3} G
  * @param {{ scheme: string, levels: number, closed?: boolean }} settings
- * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: import('../../../math/types.js').Mat3[], step?: number }} frames
  */
 export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });

@@ -18,14 +18,16 @@ export function loadPlots() {
   return chunk;
 }
 
+/** @typedef {Awaited<ReturnType<typeof import('./plots.js').createPlots>>} Plots */
+
 /** Same as plots.js's createPlots(): { element, update(data), setTime(t), resize(), plots }. */
 export function createPlots() {
   const element = document.createElement('div');
   element.className = 'plots-slot';
   element.id = 'plots-slot';
-  /** @type {any} */
+  /** @type {Plots | null} */
   let real = null;
-  /** @type {any} */
+  /** @type {Parameters<Plots['update']>[0] | null} */
   let lastData = null;
   /** @type {number | null} */
   let lastT = null;
@@ -49,7 +51,7 @@ export function createPlots() {
   );
   return {
     element,
-    update(/** @type {any} */ data) {
+    update(/** @type {Parameters<Plots['update']>[0]} */ data) {
       lastData = data;
       real?.update(data);
     },

@@ -27,7 +27,7 @@ function readTheme() {
  * The plot data of one diagnosed path: speed (degrees per keyframe interval) against the
  * midpoints speedT, and log10 |det R − 1| (floored at DET_FLOOR) against t. A closed path
  * ends where it started: its first frame is repeated at the end of t, one step on.
- * @param {any} diag diagnose()'s result
+ * @param {import('../../../state/derived.js').Diagnostics} diag diagnose()'s result
  */
 export function plotSeries(diag) {
   const speed = Array.from(diag.angularSpeed, (w) => w * RAD2DEG);
@@ -43,8 +43,8 @@ export function plotSeries(diag) {
 
 /**
  * The keyframe intervals [t0, t1] to shade: nearly a half turn apart, in either path.
- * @param {any} current diagnose()'s result
- * @param {any} [compare]
+ * @param {import('../../../state/derived.js').Diagnostics} current diagnose()'s result
+ * @param {import('../../../state/derived.js').Diagnostics | null} [compare]
  * @returns {number[][]}
  */
 export function halfTurnBands(current, compare) {
@@ -58,14 +58,14 @@ export function halfTurnBands(current, compare) {
 /**
  * Creates one uPlot in `host`.
  * @param {HTMLElement} host
- * @param {{ title: string, yLabel: string, log: boolean, theme: () => any,
+ * @param {{ title: string, yLabel: string, log: boolean, theme: () => Record<string, string>,
  *   markers: () => number[], xRange: () => number[], bands?: () => number[][] }} options
  */
 export function makePlot(host, { title, yLabel, log, theme, markers, xRange, bands = () => [] }) {
   // Every value uPlot shows is formatted here: uPlot's own formatting uses an Intl.NumberFormat,
   // made at its first use (build/uplot-lazy-intl.js), which then never comes.
   /** The legend's value (it is not live: it shows none while the cursor is away). */
-  const legendValue = (/** @type {any} */ _u, /** @type {number | null} */ v) =>
+  const legendValue = (/** @type {uPlot} */ _u, /** @type {number | null} */ v) =>
     v == null ? '' : tickLabel(v, 1e-3);
   /** @param {string} label @param {string} key */
   const series = (label, key) => ({
@@ -77,7 +77,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
   });
   /** Tick labels with as many decimals as their spacing needs. */
   const ticks = (
-    /** @type {any} */ _u,
+    /** @type {uPlot} */ _u,
     /** @type {number[]} */ splits,
     /** @type {number} */ _axis,
     /** @type {number} */ _space,
@@ -94,7 +94,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
       y: log
         ? {
             range: (
-              /** @type {any} */ _u,
+              /** @type {uPlot} */ _u,
               /** @type {number} */ _min,
               /** @type {number} */ max,
             ) => [Math.log10(DET_FLOOR), Math.max(0, Math.ceil(max))],
@@ -116,7 +116,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
         stroke: () => theme().fg,
         incrs: log ? [1, 2, 4, 8] : undefined,
         values: log
-          ? (/** @type {any} */ _u, /** @type {number[]} */ splits) =>
+          ? (/** @type {uPlot} */ _u, /** @type {number[]} */ splits) =>
               splits.map((v) => (v === 0 ? '1' : `1e${v}`))
           : ticks,
         grid: { stroke: () => theme().grid },
@@ -127,7 +127,7 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
     series: [{ value: legendValue }, series('current', 'current'), series('compare', 'compare')],
     hooks: {
       draw: [
-        (/** @type {any} */ u) => {
+        (/** @type {uPlot} */ u) => {
           const { ctx } = u;
           ctx.save();
           // Shaded: keyframes nearly a half turn apart, and where a φ-scheme takes the long way.
@@ -214,7 +214,7 @@ export async function createPlots() {
     xRange: () => range,
   });
 
-  const placeCursor = (/** @type {{ plot: any, cursor: HTMLElement }} */ { plot, cursor }) => {
+  const placeCursor = (/** @type {{ plot: uPlot, cursor: HTMLElement }} */ { plot, cursor }) => {
     const x = plot.valToPos(lastT, 'x');
     cursor.style.transform = `translateX(${Number.isFinite(x) ? x : -10}px)`;
   };
@@ -245,7 +245,7 @@ export async function createPlots() {
      * intervals to shade on the speed plot.
      */
     update(
-      /** @type {{ current: { label: string, diag: any }, compare: { label: string, diag: any } | null, longWays?: number[][] }} */ {
+      /** @type {{ current: { label: string, diag: import('../../../state/derived.js').Diagnostics }, compare: { label: string, diag: import('../../../state/derived.js').Diagnostics } | null, longWays?: number[][] }} */ {
         current,
         compare,
         longWays: bands = [],
