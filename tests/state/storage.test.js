@@ -15,7 +15,6 @@ import {
 } from '../../src/state/storage.js';
 import { memoryStorage } from '../helpers/memoryStorage.js';
 import { snapshot } from './fixtures.js';
-import { refusalOf } from './refusal.js';
 
 const DAMAGED = '{"format":"pose-interpolation/state","version":1,"state":{';
 
