@@ -57,9 +57,10 @@ import {
  *   parent, or the SLERP midpoint M); `explain(averages, previous, k, closed, w)`, frame k of
  *   the pass it made from `previous` (explain.js)
  * @typedef {{ readonly fn: string, readonly scheme: string, readonly label: string,
- *   readonly conversions: boolean }} Exercise a student's function of the self-check: its
- *   name, the scheme it implements, what it does, and whether the page can also run that
- *   scheme on the student's phiToR and RTophi
+ *   readonly conversions: boolean, readonly checks: readonly string[] }} Exercise a student's
+ *   function of the self-check: its name, the scheme it implements, what it does, whether the
+ *   page can also run that scheme on the student's phiToR and RTophi, and the self-check's
+ *   checks of it (src/selfcheck/subdivideChecks.js), in the order it shows them
  * @typedef {{ readonly id: string, readonly label: string, readonly name: string, readonly rule: RuleId,
  *   readonly averages: Averages, readonly interpolating: boolean, readonly rotations: boolean,
  *   readonly assignment: boolean, readonly exercise: Exercise | null,
@@ -257,18 +258,21 @@ export const EXERCISES = Object.freeze(
       scheme: 'four-point',
       label: '4-point rule on x and φ (eqs. 3–5)',
       conversions: true,
+      checks: ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'cubics'],
     },
     {
       fn: 'subdivideLinear',
       scheme: 'linear',
       label: 'linear rule on x and φ (eqs. 1, 2)',
       conversions: true,
+      checks: ['count', 'even', 'values', 'levels', 'inputs', 'lines'],
     },
     {
       fn: 'subdivideDirect',
       scheme: 'direct-r',
       label: '4-point rule on the entries of R (eq. 6)',
       conversions: false,
+      checks: ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'averages-r'],
     },
   ]).map((e) => Object.freeze(e)),
 );

@@ -148,3 +148,16 @@ describe('the lists derived from the registry', () => {
     for (const e of EXERCISES) expect(schemeOf(e.scheme)?.exercise).toBe(e);
   });
 });
+
+describe('EXERCISES', () => {
+  it('give each function the checks the self-check runs on it, the same as before', async () => {
+    const { readFileSync } = await import('node:fs');
+    const source = readFileSync(new URL('../../src/selfcheck/subdivideChecks.js', import.meta.url), 'utf8'); // prettier-ignore
+    for (const e of EXERCISES) {
+      // The self-check's own table, until it reads the registry.
+      const row = source.match(new RegExp(`'?${e.scheme}'?: \\[([^\\]]*)\\]`));
+      if (row) expect(e.checks.join(', '), e.fn).toBe(row[1].replaceAll("'", ''));
+      expect(e.checks.slice(0, 3)).toEqual(['count', 'even', 'values']);
+    }
+  });
+});
