@@ -46,7 +46,7 @@ export function nearerOfTwo(phi, reference, out = new Float64Array(3)) {
   const theta = Math.hypot(phi[0], phi[1], phi[2]);
   const k = theta === 0 ? 0 : 1 - TWO_PI / theta;
   /**
-   * @param {any} s
+   * @param {number} s
    */
   const d = (s) => Math.hypot(s * phi[0] - reference[0], s * phi[1] - reference[1], s * phi[2] - reference[2]); // prettier-ignore
   const s = d(k) < d(1) ? k : 1;

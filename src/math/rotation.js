@@ -515,7 +515,7 @@ export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
  * @param {Float64Array} a
  * @param {number} ao
  * @param {Float64Array} c
- * @param {any} co
+ * @param {number} co
  * @param {Float64Array} out
  */
 export function logOfQuaternionProduct(a, ao, c, co, out, o = 0) {

@@ -331,7 +331,7 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
  * are all in, to the parts and `stats` ({ updateMs, slowMs }).
  * @param {import('../../app.js').PoseApp} app the store
  * @param {{ root?: HTMLElement, storage?: any, location?: Location, status?: Status,
- *   savedWork: any }} options
+ *   savedWork: ReturnType<typeof import('../sharing/session.js').startSavedWork> }} options
  */
 export async function initPage(
   app,

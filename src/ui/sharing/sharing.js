@@ -100,7 +100,7 @@ export function applyImport(app, text, fileName) {
 /**
  * The link "Copy link" offers for `snapshot` on the page at `pageUrl`: `{ link }`, or
  * `{ tooLong }` (the sentence to show) when it is longer than MAX_LINK_LENGTH.
- * @param {any} snapshot
+ * @param {import('../../state/snapshot.js').Snapshot} snapshot
  * @param {string} pageUrl
  * @returns {{ link: string, tooLong?: undefined } | { tooLong: string, link?: undefined }}
  */

@@ -90,7 +90,7 @@ export function createColumnsFigure() {
     h('div', { class: 'columns-row' }, canvas, h('div', {}, matrix, legend)),
     caption,
   );
-  /** @type {{ rotation: any }[]} */
+  /** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */
   let keyframes = [];
   let chosen = 1;
   /** @type {string | null} */
@@ -176,7 +176,7 @@ export function createColumnsFigure() {
   return {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
-    update(/** @type {{ rotation: any }[]} */ next) {
+    update(/** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */ next) {
       const key = rotationsKey(next);
       if (key === drawnKey) return;
       drawnKey = key;

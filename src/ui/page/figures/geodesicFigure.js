@@ -86,7 +86,7 @@ export function createGeodesicFigure() {
     canvas,
     caption,
   );
-  /** @type {{ rotation: any }[]} */
+  /** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */
   let keyframes = [];
   // First shown: keyframes 2 and 3, since a path from R = I (φ = 0) is straight in φ.
   let chosen = 1;
@@ -152,7 +152,7 @@ export function createGeodesicFigure() {
   return {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
-    update(/** @type {{ rotation: any }[]} */ next) {
+    update(/** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */ next) {
       const key = rotationsKey(next);
       if (key === drawnKey) return;
       drawnKey = key;

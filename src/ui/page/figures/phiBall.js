@@ -4,6 +4,14 @@
 // leaves the picture on one side and comes back on the other: the jump is drawn dashed.
 import { cssColor, h } from '../../dom.js';
 
+/**
+ * What the ball shows: the shown and compared paths' diagnostics with their labels, and the
+ * keyframes' φ.
+ * @typedef {{ label: string } & import('../../../state/derived.js').Diagnostics} LabelledDiagnostics
+ * @typedef {{ current: LabelledDiagnostics, compare: LabelledDiagnostics | null,
+ *   keyframePhi: ArrayLike<number>[] }} BallData
+ */
+
 /** Radians the view turns per pixel of drag and per arrow key press. */
 const DRAG_RATE = 0.01;
 const KEY_STEP = 0.1;
@@ -53,7 +61,7 @@ export function createPhiBall() {
   );
   let yaw = -0.6;
   let pitch = 0.35;
-  /** @type {any} */
+  /** @type {BallData | null} */
   let data = null;
   let frame = 0;
   /** @type {{ x: number, y: number, yaw: number, pitch: number } | null} */
@@ -235,7 +243,7 @@ export function createPhiBall() {
     element,
     canvas,
     /** Shows new paths. */
-    update(/** @type {any} */ next) {
+    update(/** @type {BallData} */ next) {
       data = next;
       const jumps = next.current.crossings.length;
       const text =
