@@ -4,8 +4,9 @@
 import { SKETCH } from '../../../styles/palette.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { densify, SCHEMES } from '../../../math/path.js';
+import { ROTATION_SCHEMES } from '../../../math/schemes.js';
 import { angleBetween, apply, multiply, phiToR } from '../../../math/rotation.js';
-import { fmt, h, replace, tableHead } from '../../dom.js';
+import { controlRow, fmt, h, replace, tableHead } from '../../dom.js';
 import { readSettings } from '../../setup.js';
 
 export const AXES = {
@@ -30,7 +31,7 @@ export function rotationG(axis, degrees) {
 
 /**
  * Keyframes turned by G.
- * @param {{ position: any, rotation: any }[]} keyframes
+ * @param {import('../../../math/types.js').Keyframe[]} keyframes
  * @param {import('../../../math/types.js').Mat3} G
  */
 export function turnKeyframes(keyframes, G) {
@@ -42,13 +43,15 @@ export function turnKeyframes(keyframes, G) {
 
 /**
  * Frames ({ positions, rotations }) turned by G.
- * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: import('../../../math/types.js').Mat3[], step?: number }} frames
  * @param {import('../../../math/types.js').Mat3} G
  */
 export function turnFrames(frames, G) {
   return {
-    positions: frames.positions.map((/** @type {any} */ p) => apply(G, p)),
-    rotations: frames.rotations.map((/** @type {any} */ R) => multiply(G, R)),
+    positions: frames.positions.map((p) =>
+      apply(G, /** @type {import('../../../math/types.js').Vec3} */ (p)),
+    ),
+    rotations: frames.rotations.map((R) => multiply(G, R)),
     step: frames.step,
   };
 }
@@ -58,14 +61,16 @@ export function turnFrames(frames, G) {
  * radians; for direct-R undefined), entries (largest |entry| difference), position }. `frames`
  * is S(R), the frames of `keyframes` with these settings (the store's framesOf); S(G·R), of
  * keyframes the user never set, is computed here.
- * @param {any[]} keyframes
+ * @param {import('../../../math/types.js').Keyframe[]} keyframes
  * @param {import('../../../math/types.js').Mat3} G
  * @param {{ scheme: string, levels: number, closed?: boolean }} settings
- * @param {{ positions: any[], rotations: any[], step?: number }} frames
+ * @param {{ positions: ArrayLike<number>[], rotations: import('../../../math/types.js').Mat3[], step?: number }} frames
  */
 export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, frames) {
   const turnedFirst = densify(turnKeyframes(keyframes, G), { scheme, levels, closed });
   const turnedAfter = turnFrames(frames, G);
+  // The angle between two frames is defined only where they are rotations (not direct-R's).
+  const rotations = ROTATION_SCHEMES.includes(scheme);
   let angle = 0;
   let entries = 0;
   let position = 0;
@@ -73,7 +78,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
     const A = turnedFirst.rotations[i];
     const B = turnedAfter.rotations[i];
     for (let e = 0; e < 9; e++) entries = Math.max(entries, Math.abs(A[e] - B[e]));
-    if (scheme !== 'direct-r') angle = Math.max(angle, angleBetween(A, B));
+    if (rotations) angle = Math.max(angle, angleBetween(A, B));
     const p = turnedFirst.positions[i];
     const q = turnedAfter.positions[i];
     position = Math.max(position, Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
@@ -81,7 +86,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
   return {
     turnedFirst,
     turnedAfter,
-    angle: scheme === 'direct-r' ? undefined : angle,
+    angle: rotations ? angle : undefined,
     entries,
     position,
   };
@@ -89,7 +94,7 @@ export function invarianceGap(keyframes, G, { scheme, levels, closed = false }, 
 
 /**
  * The panel. Returns { element, update(app) }.
- * @param {any} app the store
+ * @param {import('../../../app.js').PoseApp} app the store
  */
 export function createInvariance(app) {
   const axis = h(
@@ -115,10 +120,9 @@ export function createInvariance(app) {
   const element = h(
     'div',
     { class: 'invariance', id: 'invariance' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'invariance-axis' }, 'Turn the world by G about'),
+    controlRow(
+      'Turn the world by G about',
+      'invariance-axis',
       axis,
       h('label', { for: 'invariance-angle' }, 'by'),
       angle,
