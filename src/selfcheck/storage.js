@@ -53,9 +53,10 @@ export function saveCode(code, storage = globalThis.localStorage, key = CODE_KEY
  *   tab saved newer code since): an older tab never writes over newer code. Returns
  *   { kind: 'saved' }, { kind: 'behind' } (not saved, so the newer code stays) or
  *   { kind: 'problem', problem } (storage refused).
- * - `changedElsewhere(event, shown)` takes a `storage` event: the new code to show when the
- *   box holds nothing unsaved ({ kind: 'follow', text }), { kind: 'behind' } when it does
- *   (its text is not replaced), or null for an event about something else.
+ * - `changedElsewhere(event, shown)` takes a `storage` event: the code stored now, to show
+ *   when the box holds nothing unsaved ({ kind: 'follow', text }), { kind: 'behind' } when
+ *   it does (its text is not replaced), or null for an event about something else or when
+ *   what is stored is what this tab last saved.
  * - `reset(text)` saves text the user chose to put back (the template), whatever is saved.
  * `key` keeps another text the same way (DISCUSSION_KEY: the discussion box).
  * @param {Storage | null} storage
@@ -92,12 +93,16 @@ export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
      */
     changedElsewhere(event, shown) {
       if (!storage || event.storageArea !== storage || event.key !== key) return null;
-      if (event.newValue === null || event.newValue === known) return null;
+      // What is stored now, not the event's value: when two tabs save at the same moment,
+      // each hears of the other's text, but only the one saved last is still stored, and
+      // both tabs must show that one.
+      const stored = loadCode(storage, key);
+      if (stored === null || stored === known) return null;
       if (behind || shown !== (known ?? fallback)) {
         behind = true;
         return { kind: 'behind' };
       }
-      known = event.newValue;
+      known = stored;
       return { kind: 'follow', text: known };
     },
     /** @param {string} text */

@@ -1,3 +1,4 @@
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   CODE_KEY,
@@ -6,6 +7,7 @@ import {
   loadCode,
   saveCode,
 } from '../../src/selfcheck/storage.js';
+import { laggingTabs } from '../helpers/laggingStorage.js';
 import { memoryStorage, sharedTabs } from '../helpers/memoryStorage.js';
 
 describe('saveCode and loadCode', () => {
@@ -90,6 +92,7 @@ describe('createCodeKeeper', () => {
   it('keeps a box with unsaved text as it is when another tab saves, and says it is behind', () => {
     const storage = memoryStorage({ [CODE_KEY]: 'v1' });
     const keeper = createCodeKeeper(storage, TEMPLATE);
+    storage.setItem(CODE_KEY, 'v2');
     const event = { key: CODE_KEY, newValue: 'v2', storageArea: storage };
     expect(keeper.changedElsewhere(event, 'v1 with an edit not saved')).toEqual({ kind: 'behind' });
     expect(keeper.edited('v1 with more')).toEqual({ kind: 'behind' });
@@ -129,5 +132,43 @@ describe('createCodeKeeper with DISCUSSION_KEY', () => {
     const storage = memoryStorage();
     const keeper = createCodeKeeper(storage, '', DISCUSSION_KEY);
     expect(keeper.changedElsewhere({ key: CODE_KEY, newValue: 'x', storageArea: storage }, '')).toBe(null); // prettier-ignore
+  });
+});
+
+describe('createCodeKeeper in tabs that type at the same moment', () => {
+  /** A tab of `browser` whose box follows its keeper as the panel's does (keep.js). */
+  function openTab(browser, key) {
+    const win = browser.open();
+    const keeper = createCodeKeeper(win.storage, 'template', key);
+    const tab = { box: keeper.text };
+    win.addEventListener('storage', (event) => {
+      const result = keeper.changedElsewhere(event, tab.box);
+      if (result?.kind === 'follow') tab.box = result.text;
+    });
+    tab.type = (text) => {
+      tab.box = text;
+      keeper.edited(text);
+    };
+    return tab;
+  }
+
+  it('end with both boxes showing the text that is stored, never each other’s', () => {
+    for (const key of [CODE_KEY, DISCUSSION_KEY]) {
+      fc.assert(
+        fc.property(fc.array(fc.nat(), { maxLength: 20 }), (picks) => {
+          const browser = laggingTabs();
+          const a = openTab(browser, key);
+          const b = openTab(browser, key);
+          a.type('typed in a');
+          b.type('typed in b');
+          let k = 0;
+          while (browser.step((n) => (picks.length ? picks[k++ % picks.length] % n : 0)));
+          const stored = browser.store.get(key);
+          expect(['typed in a', 'typed in b']).toContain(stored);
+          expect([a.box, b.box]).toEqual([stored, stored]);
+        }),
+        { numRuns: 100 },
+      );
+    }
   });
 });

@@ -7,8 +7,10 @@
 //   different one under the next key), offered for download, and removed only when the user
 //   discards it; while it cannot be kept aside, nothing is saved. The banner shows one at a
 //   time, and its Download and Discard act on exactly the text it shows.
-// - Several tabs: every tab that shows the user's own setup follows the latest change made in
-//   any of them (the `storage` event); a tab showing a shared setup keeps it.
+// - Several tabs: every tab that shows the user's own setup shows one setup, made of the
+//   changes of all of them: a change is merged, part by part, into what is stored
+//   (src/state/setupSync.js), at every edit and at every `storage` event, and what this tab
+//   has that the stored version lacks is written back. A tab showing a shared setup keeps it.
 // - One history a tab: what the page shows without the user editing it (a restored save or
 //   link, another tab's change, "Back to my setup") is not an undo step and starts the undo
 //   history again (store.restoreSnapshot). Following another tab clears this tab's history
@@ -29,8 +31,16 @@ import {
   parseSaved,
   readBackup,
   readBackups,
-  saveToStorage,
 } from '../../state/storage.js';
+import {
+  lastCounter,
+  mergeSynced,
+  readSynced,
+  recordChanges,
+  sameSetup,
+  synced,
+  writeSynced,
+} from '../../state/setupSync.js';
 
 /**
  * @typedef {{ shared: boolean, savingOff: boolean, paused: boolean,
@@ -87,6 +97,9 @@ function takePending(tabStorage, href) {
     return null;
   }
 }
+
+/** A new id for this tab's changes (the stamps of src/state/setupSync.js). */
+const newTabId = () => Math.random().toString(36).slice(2, 12);
 
 /** Sentence shown once when the browser keeps no data for the page. */
 export const SAVING_OFF =
@@ -214,7 +227,8 @@ export function restoreSetup(app, { storage, location, history, tabStorage = nul
  * `onHashChange()` and `subscribe(fn)` for the banner.
  * @param {Store} app
  * @param {{ storage: Storage | null, location: Address, history: AddressBar, status: Status,
- *   win?: Window | null, tabStorage?: Storage | null, restored?: Restored | null }} where
+ *   win?: Window | null, tabStorage?: Storage | null, restored?: Restored | null,
+ *   tabId?: string }} where (tabId: the id this tab's changes carry)
  */
 export function startSavedWork(
   app,
@@ -226,6 +240,7 @@ export function startSavedWork(
     win = null,
     tabStorage = win && browserStorage(win, 'sessionStorage'),
     restored = null,
+    tabId = newTabId(),
   },
 ) {
   /** @type {Set<(state: SessionState) => void>} */
@@ -266,10 +281,67 @@ export function startSavedWork(
   for (const note of start.notes) status[note.kind](note.text);
   findBackup();
 
-  function save() {
-    pending = false;
+  /**
+   * The stored setup with its stamps (a text without them read over `over`), or null when
+   * there is none or it cannot be read.
+   * @param {import('../../state/setupSync.js').Synced | null} over
+   */
+  function storedSynced(over) {
+    try {
+      const text = storage?.getItem(STORAGE_KEY);
+      return text ? readSynced(text, over, tabId) : null;
+    } catch {
+      return null;
+    }
+  }
+  /**
+   * What this tab last merged with the stored setup: the user's own setup with its stamps
+   * (the page's starting setup, nobody's change, when nothing is saved).
+   */
+  let known = storedSynced(null) ?? synced(shared ? fallback : app.getSnapshot());
+  let syncing = false;
+  let again = false;
+
+  /**
+   * Shows `snapshot` (the merge of this tab's edits with another tab's) without an undo step.
+   * @param {Partial<import('../../state/snapshot.js').Snapshot>} snapshot
+   */
+  function showMerged(snapshot) {
+    applyingRemote = true;
+    try {
+      app.restoreSnapshot(snapshot);
+    } finally {
+      applyingRemote = false;
+    }
+    status.info('Your setup was changed in another tab; this tab shows the change too.');
+    changed();
+  }
+
+  /** Merges this tab's setup with the stored one, writes what the stored one lacks, shows the result. */
+  function syncOnce() {
     if (!storage || shared || (unreadable && !unreadable.kept)) return;
-    const problem = saveToStorage(storage, app.getSnapshot());
+    const shown = app.getSnapshot();
+    let text = null;
+    try {
+      text = storage.getItem(STORAGE_KEY);
+    } catch {
+      // Read like an empty storage: the write below says what is wrong.
+    }
+    let stored = null;
+    if (text !== null) {
+      try {
+        stored = readSynced(text, known, tabId);
+      } catch (err) {
+        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
+        changed();
+        if (!unreadable.kept) return;
+      }
+    }
+    const mine = recordChanges(known, shown, tabId, stored ? lastCounter(stored) : 0);
+    const next = stored ? mergeSynced(mine, stored) : mine;
+    const out = writeSynced(next);
+    const problem = out === text ? null : writeText(out);
+    known = next;
     if (problem && !warned) {
       warned = true;
       status.error(`${problem} Use “Copy link” or “Export setup” to keep it.`);
@@ -277,6 +349,38 @@ export function startSavedWork(
       // The error said saving had stopped: it must not stay once saving works again.
       warned = false;
       status.info('Your setup is saved in this browser again.');
+    }
+    if (!sameSetup(next.snapshot, shown)) showMerged(next.snapshot);
+  }
+
+  /**
+   * @param {string} text
+   * @returns {string | null} null, or why it could not be written
+   */
+  function writeText(text) {
+    try {
+      /** @type {Storage} */ (storage).setItem(STORAGE_KEY, text);
+      return null;
+    } catch (err) {
+      return `The setup could not be saved in this browser (${/** @type {Error | undefined} */ (err)?.name || 'storage error'}).`;
+    }
+  }
+
+  /** Saves this tab's changes merged with the other tabs' (again if a write of theirs came meanwhile). */
+  function save() {
+    pending = false;
+    if (syncing) {
+      again = true;
+      return;
+    }
+    syncing = true;
+    try {
+      do {
+        again = false;
+        syncOnce();
+      } while (again);
+    } finally {
+      syncing = false;
     }
   }
 
@@ -367,6 +471,8 @@ export function startSavedWork(
       else if (unreadable && !unreadable.kept) {
         status.info('You keep this setup; it is saved once the unreadable save is discarded.');
       } else {
+        // The shared setup replaces every part of the stored one where they differ.
+        known = storedSynced(known) ?? known;
         save();
         status.info('This setup is now your own, saved in this browser.');
       }
@@ -377,6 +483,7 @@ export function startSavedWork(
       if (!shared) return;
       leaveShared();
       const opened = storage ? openSaved(storage) : { kind: 'none' };
+      known = storedSynced(known) ?? synced(fallback);
       applyingRemote = true;
       try {
         app.restoreSnapshot(opened.kind === 'saved' ? opened.snapshot : fallback);
@@ -452,23 +559,8 @@ export function startSavedWork(
         return;
       }
       if (event.key !== STORAGE_KEY || event.newValue === null || shared) return;
-      let snapshot;
-      try {
-        snapshot = parseSaved(event.newValue);
-      } catch (err) {
-        const text = event.newValue;
-        unreadable = unreadableOf({ reason: messageOf(err), text, key: keepAside(storage, text) });
-        changed();
-        return;
-      }
-      applyingRemote = true;
-      try {
-        app.restoreSnapshot(snapshot);
-      } finally {
-        applyingRemote = false;
-      }
-      status.info('Your setup was changed in another tab; this tab shows the change too.');
-      changed();
+      // What is stored now (not the event's value: a later write may be there already).
+      save();
     },
   };
   win?.addEventListener('storage', (event) => session.onStorage(event));
