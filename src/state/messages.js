@@ -80,6 +80,9 @@ export const MESSAGES = Object.freeze({
   /** @type {(text: string) => string} */
   typedAmbiguous: (text) =>
     `${quote(text)} could mean ${text.replace(/,/g, '')} or ${text.replace(',', '.')}: type it without the comma, or with a decimal point.`,
+  /** @type {(i: number, text: string) => string} */
+  rowGone: (i, text) =>
+    `Keyframe ${i + 1} was removed (in another tab, or by undo) while you were typing in its row: ${quote(text)} was not applied.`,
   /** @type {(text: string) => string} */
   typedTooLarge: (text) => `${quote(text)} is too large.`,
   /** @type {(what: string) => string} */

@@ -3,7 +3,7 @@
 // edits when they touched different keyframes and one of the two when they touched the same;
 // and the self-check's code and discussion boxes end showing the same text, the one stored.
 import { describe, expect, it } from 'vitest';
-import { CODE_KEY, STORAGE_KEY, openTwoTabs, poll, useBrowser } from './savedWorkHelpers.js';
+import { CODE_KEY, STORAGE_KEY, cell, openTwoTabs, poll, useBrowser } from './savedWorkHelpers.js';
 
 useBrowser();
 
@@ -93,4 +93,33 @@ describe('two tabs editing at the same moment', () => {
     }
     expect([...a.errors, ...b.errors]).toEqual([]);
   }, 600_000);
+});
+
+describe('a row another tab deletes', () => {
+  it('says the value typed into it was not applied, with no error', async () => {
+    const { a, b } = await openTwoTabs();
+    const x = cell(a.page, 'Keyframe 4 x');
+    await x.fill('1.5');
+    await b.page.evaluate(() => window.app.deleteKeyframe(3));
+    await poll(() => a.page.evaluate(() => window.app.keyframeCount)).toBe(3);
+    await a.page.keyboard.press('Enter');
+    await poll(() => a.page.locator('#app-message').textContent()).toMatch(
+      /Keyframe 4 was removed .* while you were typing in its row: “1\.5” was not applied\./,
+    );
+    expect(a.errors).toEqual([]);
+    expect((await a.page.evaluate(() => window.app.keyframes)).map((kf) => kf.position[0])).not.toContain(1.5); // prettier-ignore
+  }, 240_000);
+
+  it('keeps the text typed in a row that is still there, in its cell, focused', async () => {
+    const { a, b } = await openTwoTabs();
+    const x = cell(a.page, 'Keyframe 2 x');
+    await x.fill('1.25');
+    await b.page.evaluate(() => window.app.deleteKeyframe(3));
+    await poll(() => a.page.evaluate(() => window.app.keyframeCount)).toBe(3);
+    expect(await cell(a.page, 'Keyframe 2 x').inputValue()).toBe('1.25');
+    await a.page.keyboard.press('Enter');
+    await poll(() => a.page.evaluate(() => window.app.keyframes[1].position[0])).toBe(1.25);
+    await poll(() => b.page.evaluate(() => window.app.keyframes[1].position[0])).toBe(1.25);
+    expect([...a.errors, ...b.errors]).toEqual([]);
+  }, 240_000);
 });

@@ -115,6 +115,8 @@ export function createKeyframePanel(app, container, say) {
   const typedText = new WeakMap();
   /** @type {WeakMap<HTMLInputElement, string>} Per cell: the text the page last put there. */
   const shownText = new WeakMap();
+  /** True while build() takes the old rows away (the browser may commit a focused cell then). */
+  let rebuilding = false;
 
   /** @param {HTMLInputElement} input @param {Field} field @param {number} value */
   function cellText(input, field, value) {
@@ -137,12 +139,16 @@ export function createKeyframePanel(app, container, say) {
    * @param {HTMLInputElement} input
    */
   function commit(i, field, input) {
-    if (input.value === shownText.get(input)) return;
+    if (rebuilding || input.value === shownText.get(input)) return;
     // Read once: the update below redraws the table, this cell included.
     const text = input.value.trim();
     const read = readTypedNumber(text);
     const name = `Keyframe ${i + 1} ${field.label}`;
     const kf = app.keyframes[i];
+    if (!kf) {
+      say(MESSAGES.rowGone(i, text), 'error');
+      return;
+    }
     const shown = displayValues(kf);
     const before = shown[field.group][field.index];
     const restore = () => show(input, field, before);
@@ -183,8 +189,27 @@ export function createKeyframePanel(app, container, say) {
     }
   }
 
+  /** The cell being typed in, with text not yet committed: `{ i, k, text }`, or null. */
+  function typing() {
+    for (const [i, { inputs }] of rows.entries()) {
+      const k = inputs.findIndex((input) => input === document.activeElement);
+      if (k >= 0 && inputs[k].value !== shownText.get(inputs[k])) {
+        return { i, k, text: inputs[k].value };
+      }
+    }
+    return null;
+  }
+
   function build() {
-    tbody.replaceChildren();
+    // The list changed length (another tab, undo) while a cell was being typed in: its text
+    // goes into the same cell of the new rows, or, when that row is gone, is said not applied.
+    const typed = typing();
+    rebuilding = true;
+    try {
+      tbody.replaceChildren();
+    } finally {
+      rebuilding = false;
+    }
     rows = app.keyframes.map((_, i) => {
       const inputs = FIELDS.map((field) => {
         const input = h('input', {
@@ -209,6 +234,14 @@ export function createKeyframePanel(app, container, say) {
       tbody.append(tr);
       return { tr, inputs };
     });
+    if (!typed) return;
+    const input = rows[typed.i]?.inputs[typed.k];
+    if (!input) {
+      say(MESSAGES.rowGone(typed.i, typed.text.trim()), 'error');
+      return;
+    }
+    input.value = typed.text;
+    input.focus();
   }
 
   function update() {
