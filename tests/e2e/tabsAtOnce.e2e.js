@@ -95,13 +95,18 @@ describe('two tabs editing at the same moment', () => {
   }, 600_000);
 });
 
+/** Two tabs; `text` typed (not committed) into `name` of tab a while tab b deletes keyframe 4. */
+async function typeWhileDeleted(name, text) {
+  const tabs = await openTwoTabs();
+  await cell(tabs.a.page, name).fill(text);
+  await tabs.b.page.evaluate(() => window.app.deleteKeyframe(3));
+  await poll(() => tabs.a.page.evaluate(() => window.app.keyframeCount)).toBe(3);
+  return tabs;
+}
+
 describe('a row another tab deletes', () => {
   it('says the value typed into it was not applied, with no error', async () => {
-    const { a, b } = await openTwoTabs();
-    const x = cell(a.page, 'Keyframe 4 x');
-    await x.fill('1.5');
-    await b.page.evaluate(() => window.app.deleteKeyframe(3));
-    await poll(() => a.page.evaluate(() => window.app.keyframeCount)).toBe(3);
+    const { a } = await typeWhileDeleted('Keyframe 4 x', '1.5');
     await a.page.keyboard.press('Enter');
     await poll(() => a.page.locator('#app-message').textContent()).toMatch(
       /Keyframe 4 was removed .* while you were typing in its row: “1\.5” was not applied\./,
@@ -111,11 +116,7 @@ describe('a row another tab deletes', () => {
   }, 240_000);
 
   it('keeps the text typed in a row that is still there, in its cell, focused', async () => {
-    const { a, b } = await openTwoTabs();
-    const x = cell(a.page, 'Keyframe 2 x');
-    await x.fill('1.25');
-    await b.page.evaluate(() => window.app.deleteKeyframe(3));
-    await poll(() => a.page.evaluate(() => window.app.keyframeCount)).toBe(3);
+    const { a, b } = await typeWhileDeleted('Keyframe 2 x', '1.25');
     expect(await cell(a.page, 'Keyframe 2 x').inputValue()).toBe('1.25');
     await a.page.keyboard.press('Enter');
     await poll(() => a.page.evaluate(() => window.app.keyframes[1].position[0])).toBe(1.25);
