@@ -32,7 +32,10 @@ export function listWords(words) {
  */
 export function quote(value, max = 40) {
   const s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
-  return `“${s.length > max ? `${s.slice(0, max)}…` : s}”`;
+  const cut = s.length > max ? `${s.slice(0, max)}…` : s;
+  // Control characters (a binary file's bytes) are shown as escapes, never raw.
+  const shown = cut.replace(/\p{Cc}/gu, (c) => `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`); // prettier-ignore
+  return `“${shown}”`;
 }
 
 /** The sentences of the mistakes the math refuses, one a kind of mistake. */

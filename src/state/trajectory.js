@@ -9,23 +9,59 @@
 //
 // Reading never changes anything: it returns rows or throws an InputError that names the
 // line and what is wrong (a wrong number of columns, a value that is not a finite number, a
-// quaternion whose length is not 1 within QUATERNION_NORM_TOLERANCE). A quaternion closer to
-// unit length than that is renormalised. Files with more rows than MAX_KEYFRAMES are read in
-// full and `readTrajectoryKeyframes` says so, with the every-k-th-row import that fits.
-import { MAX_KEYFRAMES } from '../math/limits.js';
+// quaternion whose length is not 1 within what its written digits allow, normTolerance).
+// A quaternion within that is renormalised, and the trajectory says by how much at most.
+// Files with more rows than MAX_KEYFRAMES are read in full and `readTrajectoryKeyframes` says
+// so, with the every-k-th-row import that fits. `trajectorySteps` reads in slices of
+// SLICE_ROWS lines, so that a page can read a large file without one long task.
+import { MAX_KEYFRAMES, MIN_KEYFRAMES } from '../math/limits.js';
 import { RFromQuaternion, scaledQuaternionOfR } from '../math/rotation.js';
 import { validateKeyframeCount } from '../math/path.js';
 import { validatePosition } from './keyframes.js';
+import { POSITION_LIMIT } from './limits.js';
 import { MESSAGES, quote, refuse } from './messages.js';
 
 /** The eight columns of both formats, in their order. */
 export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'qy', 'qz', 'qw']);
 
 /**
- * How far from 1 the length of a read quaternion may be: what 7 written significant digits
- * leave; a file further off is refused rather than silently renormalised.
+ * How far from 1 the length of a read quaternion may always be (what 7 written significant
+ * digits leave); one written with fewer decimals may be as far off as they allow
+ * (normTolerance). A file further off is refused rather than silently renormalised.
  */
 export const QUATERNION_NORM_TOLERANCE = 1e-6;
+
+/** Lines read between two pauses of trajectorySteps. */
+export const SLICE_ROWS = 5000;
+
+/** Room for the float64 rounding of a length computed at the edge of normTolerance. */
+const NORM_SLACK = 1e-12;
+
+/**
+ * The decimals a number is written with, when it has a decimal point: digits after the
+ * point, less its exponent (0.1234 and 1.234e-1 have 4); null for a whole number (0, 1, 1e3),
+ * which is taken as exact, as this page's own export writes 0 and 1.
+ * @param {string} token a decimal number (NUMBER)
+ * @returns {number | null}
+ */
+function decimalsOf(token) {
+  const [mantissa, exponent = '0'] = token.toLowerCase().split('e');
+  const point = mantissa.indexOf('.');
+  return point < 0 ? null : mantissa.length - point - 1 - Number(exponent);
+}
+
+/**
+ * How far from 1 the length of a unit quaternion can be once its four numbers are written
+ * with `decimals` decimals (null: exact): each rounding error e_i is at most ½·10^−d_i, and
+ * they move the length by at most ‖e‖ ≤ ½·√(Σ 10^−2d_i) (10^−4 for four numbers with 4
+ * decimals, as TUM RGB-D's ground truth has them); never below QUATERNION_NORM_TOLERANCE.
+ * @param {(number | null)[]} decimals
+ */
+export function normTolerance(decimals) {
+  let sum = 0;
+  for (const d of decimals) if (d !== null) sum += 10 ** (-2 * d);
+  return Math.max(QUATERNION_NORM_TOLERANCE, 0.5 * Math.sqrt(sum));
+}
 
 /** The comment our TUM export writes to say every how many rows a keyframe is. */
 const STRIDE_COMMENT = /^#\s*keyframe every (\d+) rows?\b/i;
@@ -43,9 +79,14 @@ export const MAX_TRAJECTORY_LENGTH = 4_000_000;
 /**
  * @typedef {{ positions: ArrayLike<ArrayLike<number>>, rotations: ArrayLike<ArrayLike<number>>,
  *   step: number }} DenseFrames the page's dense frames (app.frames), rotations column-major
- * @typedef {{ line: number, t: number, position: number[], quaternion: number[] }} TrajectoryRow
- *   one pose read from a file; `quaternion` is [x, y, z, w], unit length
- * @typedef {{ format: 'tum' | 'csv', rows: TrajectoryRow[], keyframeStride: number | null }} Trajectory
+ * @typedef {{ line: number, t: number, position: number[], quaternion: number[], off: number,
+ *   decimals: number }} TrajectoryRow one pose read from a file; `quaternion` is [x, y, z, w],
+ *   unit length, renormalised from a length `off` away from 1, its numbers written with at
+ *   least `decimals` decimals (Infinity: all whole numbers)
+ * @typedef {{ format: 'tum' | 'csv', rows: TrajectoryRow[], keyframeStride: number | null,
+ *   renormalised: { most: number, decimals: number } | null }} Trajectory `renormalised`: the
+ *   largest distance of a quaternion's length from 1 when over QUATERNION_NORM_TOLERANCE, and
+ *   the fewest decimals written
  */
 
 /**
@@ -160,27 +201,36 @@ function readRow(tokens, line, what, separator) {
   const position = validatePosition(v.slice(1, 4), where);
   const q = v.slice(4, 8);
   const norm = Math.hypot(q[0], q[1], q[2], q[3]);
-  if (!(Math.abs(norm - 1) <= QUATERNION_NORM_TOLERANCE)) {
+  const written = tokens.slice(4, 8).map(decimalsOf);
+  const tolerance = normTolerance(written);
+  const off = Math.abs(norm - 1);
+  const decimals = Math.min(...written.map((d) => d ?? Infinity));
+  if (!(off <= tolerance + NORM_SLACK)) {
+    const allows = tolerance > QUATERNION_NORM_TOLERANCE ? ', what its written decimals allow' : '';
     refuse(
       `${where}: the quaternion (qx, qy, qz, qw) has length ${norm.toPrecision(8)}, not 1 ` +
-        `(within ${QUATERNION_NORM_TOLERANCE}); a rotation is a unit quaternion.`,
+        `(within ${Number(tolerance.toPrecision(2))}${allows}); a rotation is a unit quaternion.`,
     );
   }
-  return { line, t: v[0], position, quaternion: q.map((c) => c / norm) };
+  return { line, t: v[0], position, quaternion: q.map((c) => c / norm), off, decimals };
 }
 
 /**
  * Reads a TUM or CSV trajectory (CSV when its first line that is not a comment or blank has
- * a comma). Throws an InputError naming the line for anything it cannot read; `what` names
- * the input ("The file “run.txt”").
+ * a comma), pausing (yield) after every SLICE_ROWS lines; returns the trajectory. Throws an
+ * InputError naming the line for anything it cannot read; `what` names the input
+ * ("The file “run.txt”").
  * @param {string} text
  * @param {string} [what]
- * @returns {Trajectory}
+ * @returns {Generator<number, Trajectory>} yields the lines read so far
  */
-export function parseTrajectory(text, what = 'The file') {
+export function* trajectorySteps(text, what = 'The file') {
   if (typeof text !== 'string' || text.trim() === '') refuse(MESSAGES.textEmpty(what));
   if (text.length > MAX_TRAJECTORY_LENGTH) {
     refuse(MESSAGES.textTooLong(what, text.length, MAX_TRAJECTORY_LENGTH));
+  }
+  if (text.includes('\u0000')) {
+    refuse(`${what} is not a text file (it holds binary data): a trajectory is text, a pose a line.`); // prettier-ignore
   }
   const lines = text.split(/\r\n|\r|\n/);
   /** @type {TrajectoryRow[]} */
@@ -188,7 +238,10 @@ export function parseTrajectory(text, what = 'The file') {
   let keyframeStride = null;
   /** @type {'tum' | 'csv' | null} */
   let format = null;
+  let most = 0;
+  let decimals = Infinity;
   for (let i = 0; i < lines.length; i++) {
+    if (i > 0 && i % SLICE_ROWS === 0) yield i;
     const line = lines[i].trim();
     const stride = STRIDE_COMMENT.exec(line);
     if (stride) keyframeStride = Number(stride[1]);
@@ -207,23 +260,45 @@ export function parseTrajectory(text, what = 'The file') {
       }
     }
     const tokens = format === 'csv' ? line.split(',').map((s) => s.trim()) : line.split(/\s+/);
-    rows.push(readRow(tokens, i + 1, what, format === 'csv' ? ',' : ' '));
+    const row = readRow(tokens, i + 1, what, format === 'csv' ? ',' : ' ');
+    rows.push(row);
+    most = Math.max(most, row.off);
+    decimals = Math.min(decimals, row.decimals);
   }
   if (rows.length === 0) refuse(`${what} has no poses (only comments, blank lines or a header).`);
-  return { format: /** @type {'tum' | 'csv'} */ (format), rows, keyframeStride };
+  const renormalised = most > QUATERNION_NORM_TOLERANCE ? { most, decimals } : null;
+  return { format: /** @type {'tum' | 'csv'} */ (format), rows, keyframeStride, renormalised };
+}
+
+/**
+ * Reads a TUM or CSV trajectory at once (trajectorySteps without its pauses).
+ * @param {string} text
+ * @param {string} [what]
+ * @returns {Trajectory}
+ */
+export function parseTrajectory(text, what = 'The file') {
+  const steps = trajectorySteps(text, what);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
 }
 
 /**
  * The smallest k for which every k-th row (rows 0, k, 2k, …) is at most `most` rows; the
- * file's own keyframe stride when it names one that fits.
- * @param {number} count
+ * file's own keyframe stride when it names one that fits and leaves at least `least` rows.
+ * @param {number} count more than `most`
  * @param {number | null} preferred
  * @param {number} [most]
+ * @param {number} [least]
  * @returns {number}
  */
-export function strideToFit(count, preferred, most = MAX_KEYFRAMES) {
-  const fits = (/** @type {number} */ k) => Math.ceil(count / k) <= most;
-  if (preferred !== null && preferred >= 1 && fits(preferred)) return preferred;
+export function strideToFit(count, preferred, most = MAX_KEYFRAMES, least = MIN_KEYFRAMES) {
+  const fits = (/** @type {number} */ k) =>
+    Math.ceil(count / k) <= most && Math.ceil(count / k) >= least;
+  if (preferred !== null && Number.isSafeInteger(preferred) && preferred >= 1 && fits(preferred)) {
+    return preferred;
+  }
   return Math.ceil(count / most);
 }
 
@@ -244,19 +319,19 @@ export function keyframesFromTrajectory(trajectory, stride = 1) {
 }
 
 /**
- * Reads keyframes from a TUM or CSV text: `{ keyframes }`, or, for more rows than the page
- * takes, `{ tooMany: { rows, stride, count, message } }`, the every-`stride`-th-row import to
- * offer (`count` keyframes). Throws an InputError, naming the line, for a file it cannot read.
- * @param {string} text
+ * Keyframes from a read trajectory: `{ keyframes }`, or, for more rows than the page takes,
+ * `{ tooMany: { rows, stride, count, message } }`, the every-`stride`-th-row import to offer
+ * (`count` keyframes, at least `least`).
+ * @param {Trajectory} trajectory
  * @param {string} [what]
+ * @param {number} [least] the fewest keyframes the page takes now (3 on a closed path)
  * @returns {{ keyframes: { position: number[], rotation: number[] }[], trajectory: Trajectory }
  *   | { tooMany: { rows: number, stride: number, count: number, message: string }, trajectory: Trajectory }}
  */
-export function readTrajectoryKeyframes(text, what = 'The file') {
-  const trajectory = parseTrajectory(text, what);
+export function keyframesOrOffer(trajectory, what = 'The file', least = MIN_KEYFRAMES) {
   const rows = trajectory.rows.length;
   if (rows <= MAX_KEYFRAMES) return { keyframes: keyframesFromTrajectory(trajectory), trajectory };
-  const stride = strideToFit(rows, trajectory.keyframeStride);
+  const stride = strideToFit(rows, trajectory.keyframeStride, MAX_KEYFRAMES, least);
   const count = Math.ceil(rows / stride);
   const own = stride === trajectory.keyframeStride ? ' (the file marks its keyframes so)' : '';
   return {
@@ -270,6 +345,60 @@ export function readTrajectoryKeyframes(text, what = 'The file') {
         `Every ${ordinal(stride)} row${own} gives ${count} keyframes. Nothing was changed.`,
     },
   };
+}
+
+/**
+ * Reads keyframes from a TUM or CSV text at once, as keyframesOrOffer gives them. Throws an
+ * InputError, naming the line, for a file it cannot read.
+ * @param {string} text
+ * @param {string} [what]
+ * @param {number} [least]
+ */
+export function readTrajectoryKeyframes(text, what = 'The file', least = MIN_KEYFRAMES) {
+  return keyframesOrOffer(parseTrajectory(text, what), what, least);
+}
+
+/**
+ * Paths less than this many units across (about three of the plane's lengths) are scaled up
+ * on import: their keyframes' planes would cover each other and the path.
+ */
+export const SMALL_PATH_SPAN = 4;
+
+/** How many units across a small path is made: about the page's presets' size (6–9). */
+export const SCENE_SPAN = 8;
+
+/**
+ * The smallest of 1, 2, 2.5 and 5 times a power of ten that is at least `x` (a factor a
+ * person can undo in their head).
+ * @param {number} x positive
+ */
+function roundFactor(x) {
+  const power = 10 ** Math.floor(Math.log10(x));
+  const step = [1, 2, 2.5, 5, 10].find((m) => m * power >= x * (1 - 1e-12)) ?? 10;
+  return step * power;
+}
+
+/**
+ * Keyframes of a path less than SMALL_PATH_SPAN across (the diagonal of their bounding box)
+ * scaled about its centre by a round factor, so that it is about SCENE_SPAN across; others as
+ * they are. Returns `{ keyframes, scale, span }` (scale 1: unchanged; span: the diagonal
+ * before). A path that would leave the scene (POSITION_LIMIT), or a single point, is kept.
+ * @param {{ position: number[], rotation: number[] }[]} keyframes
+ */
+export function fitToScene(keyframes) {
+  const axes = [0, 1, 2];
+  const low = axes.map((a) => Math.min(...keyframes.map((kf) => kf.position[a])));
+  const high = axes.map((a) => Math.max(...keyframes.map((kf) => kf.position[a])));
+  const span = Math.hypot(...axes.map((a) => high[a] - low[a]));
+  if (!(span > 0) || span >= SMALL_PATH_SPAN) return { keyframes, scale: 1, span };
+  const scale = roundFactor(SCENE_SPAN / span);
+  const centre = axes.map((a) => (low[a] + high[a]) / 2);
+  const scaled = keyframes.map((kf) => ({
+    position: kf.position.map((x, a) => centre[a] + scale * (x - centre[a])),
+    rotation: kf.rotation,
+  }));
+  const inside = scaled.every((kf) => kf.position.every((x) => Math.abs(x) <= POSITION_LIMIT));
+  return inside ? { keyframes: scaled, scale, span } : { keyframes, scale: 1, span };
 }
 
 /**

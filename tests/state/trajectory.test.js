@@ -12,7 +12,11 @@ import {
   quaternionXYZW,
   readTrajectoryKeyframes,
   rotationOfXYZW,
+  SLICE_ROWS,
+  fitToScene,
+  normTolerance,
   strideToFit,
+  trajectorySteps,
 } from '../../src/state/trajectory.js';
 import { expectClose } from '../helpers/close.js';
 import { defaultKeyframes } from '../helpers/app.js';
@@ -187,6 +191,75 @@ describe('strideToFit', () => {
     expect(strideToFit(81, null)).toBe(3);
     expect(strideToFit(1000, 2)).toBe(Math.ceil(1000 / MAX_KEYFRAMES));
     expect(strideToFit(MAX_KEYFRAMES + 1, null)).toBe(2);
+  });
+  it('never takes a file’s stride that leaves fewer than 2 (or `least`) rows', () => {
+    expect(strideToFit(100, 256)).toBe(4);
+    expect(strideToFit(100, 50)).toBe(50);
+    expect(strideToFit(100, 50, MAX_KEYFRAMES, 3)).toBe(4);
+    expect(strideToFit(100, 1e300)).toBe(4);
+  });
+});
+
+describe('a binary file given as a trajectory', () => {
+  it('is refused as not text when it holds NUL bytes, and never quoted with raw control characters', () => {
+    expectRefusal(() => parseTrajectory('\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR', 'The file “x.csv”'), /^The file “x\.csv” is not a text file \(it holds binary data\)/); // prettier-ignore
+    let message = '';
+    try {
+      parseTrajectory('t,tx,ty,tz,qx,qy,qz,qw\n\x1b[2J,\x07,0,0,0,0,0,1');
+    } catch (err) {
+      message = err.message;
+    }
+    expect(message).toBe('The file, line 2: the t value “\\x1b[2J” is not a number.');
+    expect(/\p{Cc}/u.test(message)).toBe(false);
+  });
+});
+
+describe('normTolerance', () => {
+  it('is 10⁻ᵈ for four numbers of d decimals, and whole numbers count as exact', () => {
+    expect(normTolerance([4, 4, 4, 4])).toBeCloseTo(1e-4, 18);
+    expect(normTolerance([null, null, null, 7])).toBe(1e-6);
+    expect(normTolerance([null, null, null, null])).toBe(1e-6);
+  });
+  it('accepts a 4-decimal quaternion off by 10⁻⁴ exactly and refuses one off by 2·10⁻⁴', () => {
+    const read = parseTrajectory('0 0 0 0 1.0001 0.0000 0.0000 0.0000');
+    expect(read.renormalised.decimals).toBe(4);
+    expect(Math.abs(read.renormalised.most - 1e-4)).toBeLessThan(1e-12);
+    expectRefusal(() => parseTrajectory('0 0 0 0 1.0002 0.0000 0.0000 0.0000'), /has length 1\.0002000, not 1 \(within 0\.0001, what its written decimals allow\)/); // prettier-ignore
+    expectRefusal(() => parseTrajectory('0 0 0 0 0.5001 0.5001 0.5001 0.5001'), /has length 1\.0002000/); // prettier-ignore
+  });
+  it('says nothing was renormalised for quaternions within 10⁻⁶', () => {
+    expect(parseTrajectory('0 0 0 0 0 0 0.6 0.8000001').renormalised).toBe(null);
+  });
+});
+
+describe('trajectorySteps', () => {
+  it('pauses after every SLICE_ROWS lines: 49 times for 250,000 rows', () => {
+    const text = '0 0 0 0 0 0 0 1\n'.repeat(250_000).trimEnd();
+    const steps = trajectorySteps(text);
+    let pauses = 0;
+    let step;
+    while (!(step = steps.next()).done) pauses++;
+    expect(SLICE_ROWS).toBe(5000);
+    expect(pauses).toBe(49);
+    expect(step.value.rows.length).toBe(250_000);
+  });
+});
+
+describe('fitToScene', () => {
+  const kf = (x) => ({ position: [x, 1, 2], rotation: [1, 0, 0, 0, 1, 0, 0, 0, 1] });
+  it('keeps a path 4 units across or more as it is', () => {
+    const fit = fitToScene([kf(-2), kf(2)]);
+    expect(fit.scale).toBe(1);
+    expect(fit.keyframes[1].position).toEqual([2, 1, 2]);
+  });
+  it('scales a smaller one about its centre by a round factor to about 8 units', () => {
+    const fit = fitToScene([kf(1), kf(1.5)]);
+    expect(fit.scale).toBe(20);
+    expect(fit.keyframes.map((k) => k.position[0])).toEqual([1.25 - 5, 1.25 + 5]);
+  });
+  it('keeps a single point, and a path that scaled would leave the scene', () => {
+    expect(fitToScene([kf(1), kf(1)]).scale).toBe(1);
+    expect(fitToScene([kf(49), kf(49.5)]).scale).toBe(1);
   });
 });
 
