@@ -69,7 +69,7 @@ export interface PoseApp {
   select(i: number): unknown;
   updateKeyframe(
     i: number,
-    change: { position?: ArrayLike<number>; rotation?: ArrayLike<number> },
+    change: { position?: ArrayLike<number>; rotation?: ArrayLike<number>; phi?: ArrayLike<number> },
   ): unknown;
   insertKeyframe(
     after?: number,

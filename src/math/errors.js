@@ -31,7 +31,13 @@ export function listWords(words) {
  * @returns {string}
  */
 export function quote(value, max = 40) {
-  const s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
+  let s;
+  try {
+    s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
+  } catch {
+    // A BigInt, or an object that refuses to be written as JSON.
+    s = typeof value === 'bigint' ? `${value}n` : Object.prototype.toString.call(value);
+  }
   const cut = s.length > max ? `${s.slice(0, max)}…` : s;
   // Control characters (a binary file's bytes) are shown as escapes, never raw.
   const shown = cut.replace(/\p{Cc}/gu, (c) => `\\x${c.charCodeAt(0).toString(16).padStart(2, '0')}`); // prettier-ignore

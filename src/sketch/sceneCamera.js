@@ -5,6 +5,7 @@
 // assignment's figures (p5's own camera flips y, screen y down, which mirrors the world).
 import { mat4 } from 'gl-matrix';
 import { fitOrbit } from './fitView.js';
+import { MESSAGES, refuse } from '../state/messages.js';
 import { createOrbit, eyeOf, limitOrbit, orbitBy, panBy, zoomBy } from './orbitCamera.js';
 
 /** Vertical field of view, radians. */
@@ -133,9 +134,8 @@ export function createSceneCamera(size) {
     set(next) {
       const { yaw, pitch, distance, target } = next ?? {};
       const numbers = [yaw, pitch, distance, ...(Array.isArray(target) ? target : [])];
-      if (numbers.length !== 6 || !numbers.every(Number.isFinite)) {
-        throw new TypeError('a camera needs finite yaw, pitch, distance and a target [x, y, z]');
-      }
+      if (numbers.length !== 6 || !numbers.every(Number.isFinite))
+        refuse(MESSAGES.cameraNotOrbit());
       limitOrbit(Object.assign(orbit, { yaw, pitch, distance, target: [...target] }));
       movedByUser = true;
       update();

@@ -5,6 +5,7 @@
 // rewritten only when the store's frames or overlays change.
 import p5 from './p5.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
+import { MESSAGES, refuse } from '../state/messages.js';
 import { SKETCH } from '../styles/palette.js';
 import { nextTask } from '../tasks.js';
 import { attachCanvasInput } from './canvasInput.js';
@@ -471,8 +472,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
          * @param {string} mode
          */
         setDragMode(mode) {
-          if (mode !== 'move' && mode !== 'turn')
-            throw new Error(`drag mode must be 'move' or 'turn'`);
+          if (mode !== 'move' && mode !== 'turn') refuse(MESSAGES.dragMode(mode));
           dragMode = mode;
         },
         fitView,

@@ -100,6 +100,7 @@ export function validateKeyframe(kf, what = 'The keyframe') {
     refuse(MESSAGES.keyframeNotObject(what));
   }
   const position = validatePosition(kf.position, what);
+  if (kf.rotation !== undefined && kf.phi !== undefined) refuse(MESSAGES.rotationAndPhi(what));
   let rotation;
   if (kf.rotation !== undefined) rotation = validateRotation(kf.rotation, what);
   else if (kf.phi !== undefined) {

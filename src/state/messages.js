@@ -57,6 +57,27 @@ export const MESSAGES = Object.freeze({
     `A${closed ? ' closed' : 'n open'} path needs at least ${least} keyframes, so none was deleted.`,
   /** @type {(most: number) => string} */
   cannotInsert: (most) => `The page takes at most ${most} keyframes, so none was added.`,
+  /** @type {(after: unknown, n: number) => string} */
+  noKeyframeToInsertAfter: (after, n) =>
+    `There is no keyframe ${quote(after, 20)} to insert after (there are ${n}, numbered from 0).`,
+  /** @type {(what: string) => string} */
+  changeNotObject: (what) =>
+    `The change of ${what} must be an object { position?, rotation?, phi? }.`,
+  /** @type {(what: string, key: string) => string} */
+  changeUnknown: (what, key) =>
+    `The change of ${what} has ${quote(key, 30)}, which a keyframe does not have (it has position, and rotation or phi).`,
+  /** @type {(what: string) => string} */
+  rotationAndPhi: (what) => `${what} gives both a rotation and phi: give one of them, not both.`,
+  /** @type {(most: number, got: number) => string} */
+  overlayTooLong: (most, got) =>
+    `An overlay has at most ${most} frames (the page's longest path), not ${got}.`,
+  /** @type {(most: number) => string} */
+  overlayLabel: (most) => `An overlay's label must be text of at most ${most} characters.`,
+  /** @type {() => string} */
+  cameraNotOrbit: () =>
+    'A camera must be { yaw, pitch, distance, target: [x, y, z] }, each a finite number.',
+  /** @type {(mode: unknown) => string} */
+  dragMode: (mode) => `The drag mode must be 'move' or 'turn', not ${quote(mode, 20)}.`,
   noKeyframes: () => 'The setup has no keyframes.',
   setupNotObject: () => 'The setup must be an object of settings.',
   /** @type {(got: unknown, known: number) => string} */

@@ -1,7 +1,15 @@
 // Overlays: extra paths and objects drawn in their own colour (compare mode, the invariance
 // view, the self-check). Checked here so the sketch can draw them without further tests.
 import { isList } from './keyframes.js';
-import { quote, refuse } from './messages.js';
+import { MAX_KEYFRAMES, MAX_LEVELS } from '../math/limits.js';
+import { frameCount } from '../math/path.js';
+import { MESSAGES, quote, refuse } from './messages.js';
+
+/** Most frames an overlay holds: the page's own longest path (a closed one at the limits). */
+export const MAX_OVERLAY_FRAMES = frameCount(MAX_KEYFRAMES, MAX_LEVELS, true);
+
+/** Longest label of an overlay (the legend shows it). */
+export const MAX_OVERLAY_LABEL = 80;
 
 /**
  * Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws.
@@ -47,6 +55,9 @@ export function validateFrames(frames, what = 'The overlay') {
     refuse(`${what} must be frames: { positions: [...], rotations: [...] }.`);
   }
   const { positions, rotations } = frames;
+  if (positions.length > MAX_OVERLAY_FRAMES) {
+    refuse(`${what}: ${MESSAGES.overlayTooLong(MAX_OVERLAY_FRAMES, positions.length)}`);
+  }
   if (positions.length === 0 || positions.length !== rotations.length) {
     refuse(`${what}: the positions and rotations must be non-empty lists of equal length.`);
   }

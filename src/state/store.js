@@ -9,7 +9,8 @@ import { createDerived } from './derived.js';
 import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
 import { copyKeyframes, validateKeyframes, validateKeyframe } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
-import { parseColor, validateFrames } from './overlays.js';
+import { MAX_OVERLAY_LABEL, parseColor, validateFrames } from './overlays.js';
+import { isPlainObject } from './objects.js';
 import { LIGHT, SKETCH } from '../styles/palette.js';
 import { createClock, frameIndexAt } from './playback.js';
 import { findPreset, PRESETS } from './presets.js';
@@ -397,17 +398,25 @@ export function createStore({ preset = 'default' } = {}) {
       commitKeyframes(validateKeyframes(list, { closed: state.closed }));
     },
     /**
-     * Changes keyframe i's position and/or rotation (validated). Inside a gesture (a drag)
-     * the changes are one undo step together.
+     * Changes keyframe i's position and/or rotation (or phi; validated). Inside a gesture (a
+     * drag) the changes are one undo step together.
      * @param {number} i
-     * @param {{ position?: ArrayLike<number>, rotation?: ArrayLike<number> }} change
+     * @param {{ position?: ArrayLike<number>, rotation?: ArrayLike<number>, phi?: ArrayLike<number> }} change
      */
-    updateKeyframe(i, { position, rotation }) {
+    updateKeyframe(i, change) {
       checkIndex(i);
+      const what = `Keyframe ${i + 1}`;
+      if (!isPlainObject(change)) refuse(MESSAGES.changeNotObject(what.toLowerCase()));
+      const unknown = Object.keys(change).find((k) => !['position', 'rotation', 'phi'].includes(k)); // prettier-ignore
+      if (unknown !== undefined) refuse(MESSAGES.changeUnknown(what.toLowerCase(), unknown));
       const current = state.keyframes[i];
+      const turned = change.rotation !== undefined || change.phi !== undefined;
       const next = validateKeyframe(
-        { position: position ?? current.position, rotation: rotation ?? current.rotation },
-        `Keyframe ${i + 1}`,
+        {
+          position: change.position ?? current.position,
+          ...(turned ? { rotation: change.rotation, phi: change.phi } : { rotation: current.rotation }), // prettier-ignore
+        },
+        what,
       );
       /** @type {(a: ArrayLike<number>, b: ArrayLike<number>) => boolean} */
       const same = (a, b) => Array.prototype.every.call(a, (x, k) => x === b[k]);
@@ -421,10 +430,13 @@ export function createStore({ preset = 'default' } = {}) {
      * @param {number} [after]
      * @param {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} [keyframe]
      */
-    insertKeyframe(after = state.selected, keyframe) {
-      if (state.keyframes.length >= MAX_KEYFRAMES) refuse(MESSAGES.cannotInsert(MAX_KEYFRAMES));
+    insertKeyframe(after, keyframe) {
       const n = state.keyframes.length;
-      const i = Number.isInteger(after) && after >= 0 && after < n ? after : n - 1;
+      // Given, `after` must be a keyframe; not given, it is the selected one (or the last).
+      const valid = (/** @type {unknown} */ k) => Number.isInteger(k) && Number(k) >= 0 && Number(k) < n; // prettier-ignore
+      if (after !== undefined && !valid(after)) refuse(MESSAGES.noKeyframeToInsertAfter(after, n));
+      if (state.keyframes.length >= MAX_KEYFRAMES) refuse(MESSAGES.cannotInsert(MAX_KEYFRAMES));
+      const i = after ?? (valid(state.selected) ? state.selected : n - 1);
       let kf = keyframe;
       if (kf === undefined) {
         // Between i and the next keyframe: the dense frame halfway along that interval;
@@ -586,6 +598,9 @@ export function createStore({ preset = 'default' } = {}) {
       }
       validateFrames(overlayFrames, `The overlay ${quote(id)}`);
       validateBoolean(closed, 'closed');
+      if (typeof label !== 'string' || label.length > MAX_OVERLAY_LABEL) {
+        refuse(MESSAGES.overlayLabel(MAX_OVERLAY_LABEL));
+      }
       const parsed = parseColor(color);
       overlays.set(id, { frames: overlayFrames, color: parsed, label: String(label), closed });
       overlaysVersion++;
