@@ -5,19 +5,14 @@ import { MAX_OVERLAY_FRAMES } from '../../src/state/overlays.js';
 import { quote } from '../../src/state/messages.js';
 import { createStore } from '../../src/state/store.js';
 import { createSceneCamera } from '../../src/sketch/sceneCamera.js';
+import { refusalOf } from './refusal.js';
 
 /** Expects `fn` to throw an InputError matching `pattern` and to leave `app` as it was. */
 function expectRefused(app, fn, pattern) {
   const before = JSON.stringify([app.getSnapshot(), app.overlays, app.selected]);
-  let error = null;
-  try {
-    fn();
-  } catch (err) {
-    error = err;
-  }
-  expect(error?.name).toBe('InputError');
-  expect(error.message).toMatch(pattern);
-  expect(error.message).toMatch(/[.!]$/);
+  const message = refusalOf(fn);
+  expect(message).toMatch(pattern);
+  expect(message).toMatch(/[.!]$/);
   expect(JSON.stringify([app.getSnapshot(), app.overlays, app.selected])).toBe(before);
 }
 
@@ -91,14 +86,7 @@ describe('setCamera', () => {
       { yaw: NaN, pitch: 0, distance: 1, target: [0, 0, 0] },
     ]) {
       // prettier-ignore
-      let error = null;
-      try {
-        camera.set(junk);
-      } catch (err) {
-        error = err;
-      }
-      expect(error?.name).toBe('InputError');
-      expect(error.message).toBe('A camera must be { yaw, pitch, distance, target: [x, y, z] }, each a finite number.'); // prettier-ignore
+      expect(refusalOf(() => camera.set(junk))).toBe('A camera must be { yaw, pitch, distance, target: [x, y, z] }, each a finite number.'); // prettier-ignore
     }
     expect(camera.orbit).toEqual(before);
   });
