@@ -30,6 +30,9 @@ import {
 } from './ui/sharing/index.js';
 import { startOffline } from './ui/offline/index.js';
 
+// The page's code has started: public/cache-repair.js checks the kept copy when it has not.
+document.documentElement.dataset.started = 'true';
+
 /**
  * The element of index.html with `id`.
  * @param {string} id

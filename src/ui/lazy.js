@@ -2,7 +2,10 @@
 // separate chunk (a dynamic import), requested when its element nears the viewport or when
 // the browser is next idle after the first frame, whichever comes first. When a part is built
 // its element gets data-loaded (the signal tests wait for); a part that fails to load says
-// so in its element, and the rest of the page keeps working.
+// so in its element, and the rest of the page keeps working. A chunk that fails to load
+// (importChunk) has the page's kept copy checked and repaired (public/cache-repair.js), the
+// page then reloading once; a tab whose code the site no longer has says to reload.
+import { InputError } from '../state/messages.js';
 
 /** How near the viewport (CSS pixels) a part's element must come for it to load at once. */
 const NEAR_VIEWPORT = '800px';
@@ -56,6 +59,46 @@ export function whenNeeded(element, after, { soon = false } = {}) {
 }
 
 /**
+ * What an older tab says when a part of its version is no longer on the site.
+ * @param {string} what the part ("the trajectory import")
+ */
+export const olderTab = (what) =>
+  `This tab is an older version of the page: reload to use ${what}.`;
+
+/**
+ * Whether `err` is a chunk that could not be loaded (not fetched, or not JavaScript).
+ * @param {unknown} err
+ */
+const isChunkFailure = (err) =>
+  err instanceof SyntaxError ||
+  (err instanceof TypeError && /dynamically imported module|importing a module script/i.test(err.message)); // prettier-ignore
+
+/**
+ * Runs `load` (a dynamic import and what is done with it). When the chunk cannot be loaded,
+ * the page's kept copy is checked: damaged files are put back from the site and the page
+ * reloads once (the promise then never settles); when the site no longer has this tab's
+ * version, it rejects with an InputError saying to reload to use `what`; otherwise with the
+ * error.
+ * @template T
+ * @param {string} what
+ * @param {() => Promise<T>} load
+ * @returns {Promise<T>}
+ */
+export async function importChunk(what, load) {
+  try {
+    return await load();
+  } catch (err) {
+    /** @type {any} */
+    const repairer = /** @type {any} */ (window).poseCacheRepair;
+    if (!isChunkFailure(err) || !repairer) throw err;
+    const { repaired } = await repairer.repair();
+    if (repaired.length && repairer.reloadOnce(repaired)) return new Promise(() => {});
+    if (await repairer.isOlderTab()) throw new InputError(olderTab(what));
+    throw err;
+  }
+}
+
+/**
  * Loads the part shown in `element` once it is needed (see whenNeeded; `options.soon`): `load()`
  * imports the chunk and builds the part. Sets element.dataset.loaded when it is built.
  * Resolves to what `load` returned, or null after showing why it failed.
@@ -70,7 +113,7 @@ export function whenNeeded(element, after, { soon = false } = {}) {
 export async function loadPart(element, what, load, after, options) {
   await whenNeeded(element, after, options);
   try {
-    const part = await load();
+    const part = await importChunk(`the ${what}`, load);
     element.dataset.loaded = 'true';
     return part;
   } catch (err) {

@@ -159,3 +159,96 @@ describe('when the course site changes', () => {
     }
   }, 240_000);
 });
+
+/** Replaces the kept copy of the first precached file whose path matches `pattern`; its URL. */
+const damageKept = (page, pattern, body) =>
+  page.evaluate(
+    async ([source, text]) => {
+      for (const name of await caches.keys()) {
+        const cache = await caches.open(name);
+        const request = (await cache.keys()).find((r) => new RegExp(source).test(new URL(r.url).pathname)); // prettier-ignore
+        if (!request) continue;
+        const type = request.url.endsWith('.wasm') ? 'application/wasm' : 'text/javascript';
+        await cache.put(request, new Response(text, { headers: { 'content-type': type } }));
+        return request.url;
+      }
+      return null;
+    },
+    [pattern.source, body],
+  );
+
+/** Whether the kept copy of `url` is the site's, byte for byte. */
+const keptIsSites = (page, url) =>
+  page.evaluate(async (u) => {
+    const kept = await caches.match(u);
+    const site = await fetch(`${u}?cache-check=test`, { cache: 'no-store' });
+    const [a, b] = await Promise.all([kept.arrayBuffer(), site.arrayBuffer()]);
+    return a.byteLength > 0 && a.byteLength === b.byteLength;
+  }, url);
+
+describe('a damaged copy of the page kept in the browser', () => {
+  it('is fetched again and the page reloads once, saying why: the entry, a lazy chunk, the .wasm', async () => {
+    const served = await site('damaged');
+    const context = await newContext();
+    try {
+      const { page, errors } = await openControlled(context, served.url);
+      const notice = page.locator('.cache-repair-notice');
+
+      // The entry chunk emptied: the page's code never starts until the copy is repaired.
+      const entry = await damageKept(page, /\/assets\/index-[^/]+\.js$/, '');
+      expect(entry).not.toBe(null);
+      await page.reload();
+      await expect
+        .poll(() => notice.textContent(), { timeout: 60_000 })
+        .toMatch(
+          /^Part of this page kept in this browser was damaged \(index-[^)]+\.js\); it was fetched again from the site, and the page was reloaded\.$/,
+        );
+      await waitForApp(page);
+      expect(await keptIsSites(page, entry)).toBe(true);
+
+      // A lazy chunk that is not JavaScript: the import that needs it repairs it and reloads.
+      const chunk = await damageKept(page, /\/assets\/trajectoryImport-[^/]+\.js$/, 'garbage(');
+      expect(chunk).not.toBe(null);
+      await page.setInputFiles('#import-file', { name: 'a.txt', mimeType: 'text/plain', buffer: Buffer.from('0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n') }); // prettier-ignore
+      await expect.poll(() => notice.textContent(), { timeout: 60_000 }).toMatch(/damaged \(trajectoryImport-[^)]+\.js\)/); // prettier-ignore
+      await waitForApp(page);
+      expect(await keptIsSites(page, chunk)).toBe(true);
+
+      // QuickJS's WebAssembly made garbage: a repair (as the self-check asks for one) puts it back.
+      const wasm = await damageKept(page, /\.wasm$/, 'not wasm');
+      expect(wasm).not.toBe(null);
+      const { repaired } = await page.evaluate(() => window.poseCacheRepair.repair());
+      expect(repaired).toEqual([new URL(wasm).pathname]);
+      expect(await keptIsSites(page, wasm)).toBe(true);
+      expect(errors.filter((e) => !/garbage|SyntaxError|Unexpected/.test(e))).toEqual([]);
+    } finally {
+      await context.close();
+      await served.close();
+    }
+  }, 300_000);
+
+  it('an older tab says to reload when the site no longer has its chunks', async () => {
+    const served = await site('older');
+    const context = await browser.newContext(contextOptions());
+    try {
+      const page = await context.newPage();
+      await page.goto(served.url);
+      await waitForApp(page);
+      await ready(page);
+      // The site now has another version: this tab's entry and chunks are gone from it.
+      await page.route(/\/assets\/(index|trajectoryImport|gltf)-[^/]+\.js/, (route) => route.fulfill({ status: 404, body: '' })); // prettier-ignore
+      await page.setInputFiles('#import-file', { name: 'a.txt', mimeType: 'text/plain', buffer: Buffer.from('0 0 0 0 0 0 0 1\n') }); // prettier-ignore
+      const error = page.locator('#page-status .status-error');
+      await expect
+        .poll(() => error.textContent(), { timeout: 60_000 })
+        .toBe('The file “a.txt” was not loaded: This tab is an older version of the page: reload to use the trajectory import. Nothing was changed.'); // prettier-ignore
+      await page.getByRole('button', { name: 'Export motion (glTF .glb)' }).click();
+      await expect
+        .poll(() => error.textContent(), { timeout: 60_000 })
+        .toBe('The glTF file could not be made: This tab is an older version of the page: reload to use the glTF export.'); // prettier-ignore
+    } finally {
+      await context.close();
+      await served.close();
+    }
+  }, 300_000);
+});

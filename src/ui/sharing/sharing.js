@@ -11,6 +11,7 @@ import { downloadName, framesToCsv, framesToJson } from './formats.js';
 import { readSettings } from '../setup.js';
 import { h } from '../dom.js';
 import { withCommas } from '../numbers.js';
+import { importChunk } from '../lazy.js';
 
 /** A status line with a polite region for news and an alert region for errors. */
 export function createStatus() {
@@ -70,7 +71,7 @@ async function readFileText(file, most = MAX_FILE_BYTES) {
  */
 async function importFile(app, file) {
   if (/\.json$/i.test(file.name)) return applyImport(app, await readFileText(file), file.name);
-  const trajectories = await import('./trajectoryImport.js');
+  const trajectories = await importChunk('the trajectory import', () => import('./trajectoryImport.js')); // prettier-ignore
   const text = await readFileText(file, trajectories.MAX_TRAJECTORY_FILE_BYTES);
   if (/^\s*[[{]/.test(text)) return applyImport(app, text, file.name);
   return trajectories.applyTrajectoryImport(app, text, file.name);
@@ -221,11 +222,15 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   const exportTrajectory = async (/** @type {'tum' | 'csv'} */ format) => {
     const frames = app.frames;
     const s = settings();
-    const { framesToTum, framesToTrajectoryCsv } = await import('./trajectoryImport.js');
-    if (format === 'tum') {
-      download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
-    } else {
-      download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+    try {
+      const { framesToTum, framesToTrajectoryCsv } = await importChunk('the trajectory export', () => import('./trajectoryImport.js')); // prettier-ignore
+      if (format === 'tum') {
+        download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
+      } else {
+        download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+      }
+    } catch (err) {
+      status.error(`The trajectory file could not be made: ${messageOf(err)}`);
     }
   };
 
@@ -234,7 +239,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     const frames = app.frames;
     const { keyframes, scheme, levels, closed } = settings();
     try {
-      const { motionToGlb } = await import('./gltf.js');
+      const { motionToGlb } = await importChunk('the glTF export', () => import('./gltf.js'));
       const glb = await motionToGlb(frames, { speed: app.speed, keyframes, closed, scheme });
       download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (glb)], { type: 'model/gltf-binary' })); // prettier-ignore
       status.info(`Saved the motion as glTF: ${frames.positions.length} frames at ${app.speed} keyframe intervals a second.`); // prettier-ignore

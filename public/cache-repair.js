@@ -1,0 +1,154 @@
+// Repairs the copy of the page that the service worker keeps (src/ui/offline/), and tells an
+// older tab that the course site has a newer version. A classic script, loaded before the
+// page's modules, so that it runs even when their code is damaged in the cache:
+// - once the page has loaded, if its code never started (no data-started on <html>: an empty
+//   or broken chunk kept in the cache), it checks the kept copy and reloads once;
+// - `window.poseCacheRepair.repair()`, called by the page when a chunk fails to load (or the
+//   self-check's engine fails to start), compares every hashed file of the kept copy with the
+//   site's (fetched past the cache) and puts the site's copy in place of a damaged one; a
+//   hashed file is never changed by a new build, so a difference can only be damage;
+// - `window.poseCacheRepair.isOlderTab()` tells whether the site no longer has this tab's
+//   code (a new version was put on it, or taken by another tab).
+// The page reloads once after a repair (not again within a minute for the same files), and
+// says why after the reload.
+(() => {
+  const REPAIRED_KEY = 'pose-interpolation:cache-repaired';
+  const RELOADED_KEY = 'pose-interpolation:cache-repair-reload';
+  /** No second reload within this time of the first: a repair that did not help says so. */
+  const RELOAD_GUARD_MS = 60_000;
+  /** Built files whose names carry a hash of their content (Vite's `assets/`). */
+  const HASHED = /\/assets\/[^/]+-[A-Za-z0-9_-]{8,}\.(js|css|wasm|woff2|svg)$/;
+
+  const session = (() => {
+    try {
+      return window.sessionStorage;
+    } catch {
+      return null;
+    }
+  })();
+
+  /** Shows `text` in a status line at the end of the page (the update notice's style). */
+  function say(text) {
+    const show = () => {
+      const note = document.createElement('p');
+      note.className = 'update-notice cache-repair-notice';
+      note.setAttribute('role', 'status');
+      note.textContent = text;
+      document.body.append(note);
+    };
+    if (document.body) show();
+    else document.addEventListener('DOMContentLoaded', show);
+  }
+
+  /** The same bytes? */
+  function same(a, b) {
+    if (a.byteLength !== b.byteLength) return false;
+    const x = new Uint8Array(a);
+    const y = new Uint8Array(b);
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return false;
+    return true;
+  }
+
+  /** `url` fetched from the site itself, past the service worker's copy and the HTTP cache. */
+  function fromSite(url) {
+    const fresh = new URL(url);
+    fresh.searchParams.set('cache-check', String(Date.now()));
+    return fetch(fresh, { cache: 'no-store' });
+  }
+
+  /** The precaches of this page's service worker. */
+  async function precaches() {
+    if (!('caches' in window)) return [];
+    const names = await caches.keys();
+    return Promise.all(names.filter((n) => n.includes('precache')).map((n) => caches.open(n)));
+  }
+
+  /**
+   * Compares every hashed file kept in the precache with the site's and replaces the damaged
+   * ones. Resolves to { repaired, missing }: the paths put back, and those the site no longer
+   * has (a newer version is on it). Offline, or without a cache, nothing is compared.
+   */
+  async function repair() {
+    const repaired = [];
+    const missing = [];
+    for (const cache of await precaches()) {
+      for (const request of await cache.keys()) {
+        if (!HASHED.test(new URL(request.url).pathname)) continue;
+        let response;
+        try {
+          response = await fromSite(request.url);
+        } catch {
+          continue;
+        }
+        const path = new URL(request.url).pathname;
+        if (response.status === 404) missing.push(path);
+        if (!response.ok) continue;
+        const kept = await cache.match(request);
+        const [now, before] = await Promise.all([
+          response.clone().arrayBuffer(),
+          kept ? kept.arrayBuffer() : null,
+        ]);
+        if (before && same(now, before)) continue;
+        await cache.put(request, response);
+        repaired.push(path);
+      }
+    }
+    return { repaired, missing };
+  }
+
+  /** Whether the site no longer has this tab's code (its entry script). */
+  async function isOlderTab() {
+    const entry = document.querySelector('script[type="module"][src]');
+    if (!entry) return false;
+    const src = /** @type {HTMLScriptElement} */ (entry).src;
+    try {
+      const response = await fromSite(src);
+      return response.status === 404;
+    } catch {
+      return false;
+    }
+  }
+
+  /**
+   * Reloads once to use what `repair` put back; false when the page reloaded for a repair of
+   * one of these files in the last minute (the repair did not help, so no loop).
+   */
+  function reloadOnce(repaired) {
+    let last = { at: 0, files: [] };
+    try {
+      last = JSON.parse(session?.getItem(RELOADED_KEY) ?? '') ?? last;
+    } catch {
+      // None kept, or not readable: reload.
+    }
+    const again = repaired.some((file) => last.files?.includes(file));
+    if (again && Date.now() - last.at < RELOAD_GUARD_MS) return false;
+    session?.setItem(RELOADED_KEY, JSON.stringify({ at: Date.now(), files: repaired }));
+    session?.setItem(REPAIRED_KEY, JSON.stringify(repaired));
+    location.reload();
+    return true;
+  }
+
+  const repaired = session?.getItem(REPAIRED_KEY);
+  if (repaired) {
+    session?.removeItem(REPAIRED_KEY);
+    const files = JSON.parse(repaired);
+    say(
+      `Part of this page kept in this browser was damaged (${files.length === 1 ? files[0].replace(/.*\//, '') : `${files.length} files`}); ` +
+        'it was fetched again from the site, and the page was reloaded.',
+    );
+  }
+
+  window.poseCacheRepair = { repair, isOlderTab, reloadOnce };
+
+  window.addEventListener('load', async () => {
+    if (document.documentElement.dataset.started) return;
+    // The page's code did not start: its first module never ran.
+    const result = await repair();
+    if (result.repaired.length && reloadOnce(result.repaired)) return;
+    if (await isOlderTab()) {
+      say('This tab is an older version of the page: reload to use the new version.');
+    } else {
+      say('The page’s code could not be started. Reload the page to try again.');
+    }
+  });
+})();
