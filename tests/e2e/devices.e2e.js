@@ -174,6 +174,25 @@ describe('the page on a touch screen', () => {
       expect(opened.consoleErrors).toEqual([]);
     });
 
+    it('shows the keyframe table’s caption whole, inside the screen', async () => {
+      const caption = await page.evaluate(() => {
+        const element = document.querySelector('#app .keyframe-table caption');
+        const range = document.createRange();
+        range.selectNodeContents(element);
+        const lines = [...range.getClientRects()];
+        return {
+          right: Math.max(...lines.map((r) => r.right)),
+          left: Math.min(...lines.map((r) => r.left)),
+          table: document.querySelector('#app .keyframe-table').scrollWidth,
+          name: element.textContent,
+        };
+      });
+      expect(caption.name).toMatch(/^Keyframes:/);
+      expect(caption.table).toBeGreaterThan(PHONE.width);
+      expect(caption.left).toBeGreaterThanOrEqual(0);
+      expect(caption.right).toBeLessThanOrEqual(PHONE.width);
+    });
+
     it('builds the write-up, plots, self-check and recorder after the first frame', async () => {
       const parts = await page.evaluate(() => ({
         katex: document.querySelectorAll('#writeup .katex').length,

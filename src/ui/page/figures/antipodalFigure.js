@@ -54,7 +54,12 @@ export function createAntipodalFigure() {
     value: '150',
   });
   const output = h('output', { for: 'antipodal-angle', id: 'antipodal-angle-text' }, '150°');
-  const canvas = h('canvas', { class: 'figure-canvas wide', role: 'img' });
+  // Labelled from the start (a screen reader may reach it before its first drawing).
+  const canvas = h('canvas', {
+    class: 'figure-canvas wide',
+    role: 'img',
+    'aria-label': 'The rotation vector φ as the angle passes the half turn.',
+  });
   const caption = h('figcaption', { id: 'antipodal-caption', 'aria-live': 'polite' });
   const element = h(
     'figure',

@@ -73,7 +73,12 @@ export function createColumnsFigure() {
     });
     return { input, element: h('label', { class: 'inline' }, input, ` ${label}`) };
   });
-  const canvas = h('canvas', { class: 'figure-canvas', role: 'img' });
+  // Labelled from the start (a screen reader may reach it before its first drawing).
+  const canvas = h('canvas', {
+    class: 'figure-canvas',
+    role: 'img',
+    'aria-label': 'The axes of the chosen keyframe, the columns of its R, as three arrows.',
+  });
   const matrix = h('div', { class: 'columns-matrix', id: 'columns-matrix' });
   const legend = h('p', { class: 'columns-legend' });
   const caption = h('figcaption', { id: 'columns-caption', 'aria-live': 'polite' });

@@ -77,7 +77,12 @@ const vec = (v) => `(${Array.from(v, (x) => fmt(x * RAD2DEG, 1)).join(', ')})°`
 /** The figure. Returns { element, update(keyframes) }. */
 export function createGeodesicFigure() {
   const select = h('select', { id: 'geodesic-interval' });
-  const canvas = h('canvas', { class: 'figure-canvas', role: 'img' });
+  // Labelled from the start (a screen reader may reach it before its first drawing).
+  const canvas = h('canvas', {
+    class: 'figure-canvas',
+    role: 'img',
+    'aria-label': 'Between two keyframes: the straight line in φ beside the shortest arc.',
+  });
   const caption = h('figcaption', { id: 'geodesic-caption', 'aria-live': 'polite' });
   const element = h(
     'figure',
