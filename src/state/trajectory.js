@@ -32,7 +32,7 @@ export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'q
 export const QUATERNION_NORM_TOLERANCE = 1e-6;
 
 /** Lines read between two pauses of trajectorySteps. */
-export const SLICE_ROWS = 5000;
+export const SLICE_ROWS = 2000;
 
 /** Room for the float64 rounding of a length computed at the edge of normTolerance. */
 const NORM_SLACK = 1e-12;
@@ -232,7 +232,6 @@ export function* trajectorySteps(text, what = 'The file') {
   if (text.includes('\u0000')) {
     refuse(`${what} is not a text file (it holds binary data): a trajectory is text, a pose a line.`); // prettier-ignore
   }
-  const lines = text.split(/\r\n|\r|\n/);
   /** @type {TrajectoryRow[]} */
   const rows = [];
   let keyframeStride = null;
@@ -240,9 +239,14 @@ export function* trajectorySteps(text, what = 'The file') {
   let format = null;
   let most = 0;
   let decimals = Infinity;
-  for (let i = 0; i < lines.length; i++) {
+  // Line by line, without splitting the whole text at once (one long task for a large file).
+  const breaks = /\r\n|\r|\n/g;
+  for (let i = 0, start = 0; start <= text.length; i++) {
     if (i > 0 && i % SLICE_ROWS === 0) yield i;
-    const line = lines[i].trim();
+    const found = breaks.exec(text);
+    const end = found ? found.index : text.length;
+    const line = text.slice(start, end).trim();
+    start = found ? breaks.lastIndex : text.length + 1;
     const stride = STRIDE_COMMENT.exec(line);
     if (stride) keyframeStride = Number(stride[1]);
     if (line === '' || line.startsWith('#')) continue;

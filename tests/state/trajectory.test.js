@@ -233,14 +233,14 @@ describe('normTolerance', () => {
 });
 
 describe('trajectorySteps', () => {
-  it('pauses after every SLICE_ROWS lines: 49 times for 250,000 rows', () => {
+  it('pauses after every SLICE_ROWS lines: 124 times for 250,000 rows', () => {
     const text = '0 0 0 0 0 0 0 1\n'.repeat(250_000).trimEnd();
     const steps = trajectorySteps(text);
     let pauses = 0;
     let step;
     while (!(step = steps.next()).done) pauses++;
-    expect(SLICE_ROWS).toBe(5000);
-    expect(pauses).toBe(49);
+    expect(SLICE_ROWS).toBe(2000);
+    expect(pauses).toBe(124);
     expect(step.value.rows.length).toBe(250_000);
   });
 });
