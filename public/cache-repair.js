@@ -19,13 +19,31 @@
   /** Built files whose names carry a hash of their content (Vite's `assets/`). */
   const HASHED = /\/assets\/[^/]+-[A-Za-z0-9_-]{8,}\.(js|css|wasm|woff2|svg)$/;
 
-  const session = (() => {
-    try {
-      return window.sessionStorage;
-    } catch {
-      return null;
-    }
-  })();
+  /** The tab's sessionStorage, read and written without throwing (it may be blocked). */
+  const session = {
+    getItem(key) {
+      try {
+        return window.sessionStorage.getItem(key);
+      } catch {
+        return null;
+      }
+    },
+    setItem(key, value) {
+      try {
+        window.sessionStorage.setItem(key, value);
+      } catch {
+        // Without it a repair reloads and says nothing after; the next load finds the kept
+        // copy equal to the site's, so it does not reload again.
+      }
+    },
+    removeItem(key) {
+      try {
+        window.sessionStorage.removeItem(key);
+      } catch {
+        // As above.
+      }
+    },
+  };
 
   /** Shows `text` in a status line at the end of the page (the update notice's style). */
   function say(text) {
@@ -116,24 +134,29 @@
   function reloadOnce(repaired) {
     let last = { at: 0, files: [] };
     try {
-      last = JSON.parse(session?.getItem(RELOADED_KEY) ?? '') ?? last;
+      last = JSON.parse(session.getItem(RELOADED_KEY) ?? '') ?? last;
     } catch {
       // None kept, or not readable: reload.
     }
     const again = repaired.some((file) => last.files?.includes(file));
     if (again && Date.now() - last.at < RELOAD_GUARD_MS) return false;
-    session?.setItem(RELOADED_KEY, JSON.stringify({ at: Date.now(), files: repaired }));
-    session?.setItem(REPAIRED_KEY, JSON.stringify(repaired));
+    session.setItem(RELOADED_KEY, JSON.stringify({ at: Date.now(), files: repaired }));
+    session.setItem(REPAIRED_KEY, JSON.stringify(repaired));
     location.reload();
     return true;
   }
 
-  const repaired = session?.getItem(REPAIRED_KEY);
+  const repaired = session.getItem(REPAIRED_KEY);
   if (repaired) {
-    session?.removeItem(REPAIRED_KEY);
-    const files = JSON.parse(repaired);
+    session.removeItem(REPAIRED_KEY);
+    let files = [];
+    try {
+      files = JSON.parse(repaired);
+    } catch {
+      // Not written by this script: say it without the file's name.
+    }
     say(
-      `Part of this page kept in this browser was damaged (${files.length === 1 ? files[0].replace(/.*\//, '') : `${files.length} files`}); ` +
+      `Part of this page kept in this browser was damaged (${files.length === 1 ? String(files[0]).replace(/.*\//, '') : `${files.length} files`}); ` +
         'it was fetched again from the site, and the page was reloaded.',
     );
   }
