@@ -310,6 +310,12 @@ export function startSavedWork(
     applyingRemote = true;
     try {
       app.restoreSnapshot(snapshot);
+    } catch (err) {
+      // A merge this page cannot show (parts of two setups that do not fit together): this
+      // tab's setup stays and is saved again at once, over the other tab's (save's loop).
+      status.error(`A change made in another tab could not be shown here: ${messageOf(err)}`);
+      again = true;
+      return;
     } finally {
       applyingRemote = false;
     }
