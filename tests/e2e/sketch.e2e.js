@@ -272,7 +272,7 @@ describe('the interactive sketch', () => {
     });
     expect(set.camera.pitch).toBeLessThan(Math.PI / 2);
     expect(set.camera.distance).toBe(400);
-    expect(set.refusal).toMatch(/^TypeError: a camera needs finite yaw/);
+    expect(set.refusal).toBe('InputError: A camera must be { yaw, pitch, distance, target: [x, y, z] }, each a finite number.'); // prettier-ignore
     expect(set.after).toEqual(set.camera);
   }, 150_000);
 
