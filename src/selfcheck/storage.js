@@ -50,7 +50,9 @@ export function saveCode(code, storage = globalThis.localStorage, key = CODE_KEY
  * remembers `known`, the code this tab last read from or wrote to storage (the box shows
  * `fallback`, the template, while nothing is saved):
  * - `edited(text)` saves the box's text unless the saved code is no longer `known` (another
- *   tab saved newer code since): an older tab never writes over newer code. Returns
+ *   tab saved newer code since): an older tab never writes over newer code; when that other
+ *   tab saved at the same moment (this tab has not heard of it yet), its text wins: the
+ *   coming `storage` event makes this box follow it, so both tabs end with one text. Returns
  *   { kind: 'saved' }, { kind: 'behind' } (not saved, so the newer code stays) or
  *   { kind: 'problem', problem } (storage refused).
  * - `changedElsewhere(event, shown)` takes a `storage` event: the code stored now, to show
@@ -65,7 +67,11 @@ export function saveCode(code, storage = globalThis.localStorage, key = CODE_KEY
  */
 export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
   let known = storage ? loadCode(storage, key) : null;
+  /** The stored text as this tab last heard of it (read, written, or told by an event). */
+  let heard = known;
   let behind = false;
+  /** An edit was refused because another tab had saved at that moment, not yet heard of. */
+  let racing = false;
   return {
     /** What the box shows with nothing unsaved: the code last read or written, or fallback. */
     get text() {
@@ -79,12 +85,18 @@ export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
     edited(text) {
       const stored = loadCode(storage, key);
       if (behind || (stored !== null && stored !== known)) {
-        behind = true;
+        // Saved by another tab at the same moment (its event is still on its way): this edit
+        // is not saved, and the event makes the box show that tab's text. A change this tab
+        // was told of and did not show, or that is still unheard at the next edit (a frozen
+        // tab's, an event never delivered), leaves it behind.
+        if (!behind && !racing && stored !== heard) racing = true;
+        else behind = true;
         return { kind: 'behind' };
       }
       const problem = saveCode(text, storage, key);
       if (problem) return { kind: 'problem', problem };
       known = text;
+      heard = text;
       return { kind: 'saved' };
     },
     /**
@@ -97,11 +109,13 @@ export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
       // each hears of the other's text, but only the one saved last is still stored, and
       // both tabs must show that one.
       const stored = loadCode(storage, key);
+      heard = stored;
       if (stored === null || stored === known) return null;
-      if (behind || shown !== (known ?? fallback)) {
+      if (behind || (shown !== (known ?? fallback) && !racing)) {
         behind = true;
         return { kind: 'behind' };
       }
+      racing = false;
       known = stored;
       return { kind: 'follow', text: known };
     },
@@ -110,7 +124,9 @@ export function createCodeKeeper(storage, fallback, key = CODE_KEY) {
       const problem = saveCode(text, storage, key);
       if (!problem) {
         known = text;
+        heard = text;
         behind = false;
+        racing = false;
       }
       return problem;
     },

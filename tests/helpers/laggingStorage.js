@@ -4,7 +4,8 @@
 // the store's changes in the store's order (its own as an acknowledgement, the others' as a
 // `storage` event, with the other tab's value). While a tab's own write of a key is on its way,
 // a change of that key made before it in the store is not applied to its copy (its own write
-// comes later) but still fires its event, as Chromium's CachedStorageArea does. `step(pick)` moves one message on, the one `pick(n)` (0 ≤ result < n) chooses.
+// comes later) but still fires its event, as Chromium's CachedStorageArea does; the event is a
+// task of its own, after the copy has changed. `step(pick)` moves one message on, the one `pick(n)` (0 ≤ result < n) chooses.
 
 /** The browser's store and its tabs. */
 export function laggingTabs(entries = {}) {
@@ -19,6 +20,7 @@ export function laggingTabs(entries = {}) {
     const tab = {
       listeners: [],
       inbox: [],
+      events: [],
       addEventListener(type, fn) {
         if (type === 'storage') this.listeners.push(fn);
       },
@@ -49,7 +51,8 @@ export function laggingTabs(entries = {}) {
         if (value === null) copy.delete(key);
         else copy.set(key, value);
       }
-      for (const fn of tab.listeners) fn({ key, oldValue, newValue: value, storageArea: tab.storage }); // prettier-ignore
+      // The event is a task of its own: the tab may run another (an edit) before it.
+      tab.events.push({ key, oldValue, newValue: value, storageArea: tab.storage });
     };
     outboxes.set(tab, []);
     tabs.push(tab);
@@ -62,6 +65,7 @@ export function laggingTabs(entries = {}) {
     for (const tab of tabs) {
       if (outboxes.get(tab).length) moves.push({ kind: 'write', tab });
       if (tab.inbox.length) moves.push({ kind: 'news', tab });
+      if (tab.events.length) moves.push({ kind: 'event', tab });
     }
     return moves;
   }
@@ -80,8 +84,11 @@ export function laggingTabs(entries = {}) {
       if (value === null) store.delete(key);
       else store.set(key, value);
       for (const tab of tabs) tab.inbox.push({ own: tab === move.tab, key, oldValue, value });
-    } else {
+    } else if (move.kind === 'news') {
       move.tab.receive(move.tab.inbox.shift());
+    } else {
+      const event = move.tab.events.shift();
+      for (const fn of move.tab.listeners) fn(event);
     }
     return true;
   }

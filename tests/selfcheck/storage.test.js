@@ -140,7 +140,7 @@ describe('createCodeKeeper in tabs that type at the same moment', () => {
   function openTab(browser, key) {
     const win = browser.open();
     const keeper = createCodeKeeper(win.storage, 'template', key);
-    const tab = { box: keeper.text };
+    const tab = { box: keeper.text, win };
     win.addEventListener('storage', (event) => {
       const result = keeper.changedElsewhere(event, tab.box);
       if (result?.kind === 'follow') tab.box = result.text;
@@ -160,6 +160,8 @@ describe('createCodeKeeper in tabs that type at the same moment', () => {
           const a = openTab(browser, key);
           const b = openTab(browser, key);
           a.type('typed in a');
+          // Tab b types at once, or once a's text is in its copy but before a's event has run.
+          if (picks[0] % 2) while (b.win.events.length === 0 && browser.step(() => 0));
           b.type('typed in b');
           let k = 0;
           while (browser.step((n) => (picks.length ? picks[k++ % picks.length] % n : 0)));
