@@ -78,7 +78,7 @@ export interface PoseApp {
   select(i: number): void;
   updateKeyframe(
     i: number,
-    change: { position?: ArrayLike<number>; rotation?: ArrayLike<number> },
+    change: { position?: ArrayLike<number>; rotation?: ArrayLike<number>; phi?: ArrayLike<number> },
   ): void;
   insertKeyframe(
     after?: number,
