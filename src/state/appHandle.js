@@ -9,7 +9,7 @@
  * @typedef {Store & SketchView} App window.app: the store's state and methods and the sketch's view
  */
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
-// timings). Documented in docs/ARCHITECTURE.md and the README.
+// timings). Documented in docs/ARCHITECTURE.md and docs/GUIDE.md.
 
 /**
  * Builds the handle from the store and the sketch's view handle. Reading a property always

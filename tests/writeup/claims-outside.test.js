@@ -1,5 +1,5 @@
 // The sentences outside the write-up that state a number or where a guarantee holds (the
-// README, the notes of the presets, the guarantees in src/math/rules.js, path.js and smoothness.js),
+// docs/GUIDE.md, the notes of the presets, the guarantees in src/math/rules.js, path.js and smoothness.js),
 // computed.
 import { describe, expect } from 'vitest';
 import { NEAR_HALF_TURN } from '../../src/math/diagnostics.js';
@@ -46,8 +46,8 @@ function velocityJumpRatio(w, L = 14) {
   return jumps.at(-1) / jumps.at(-2);
 }
 
-describe('README', () => {
-  const { claim } = claimsOf('README.md');
+describe('docs/GUIDE.md', () => {
+  const { claim } = claimsOf('docs/GUIDE.md');
   claim(
     'take the long way round where the motion passes θ = π (4-point also where its overshoot does), not where it only comes near (the page says where).',
     () => {
