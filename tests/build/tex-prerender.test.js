@@ -37,11 +37,12 @@ describe('prerenderedFormulas', () => {
         literals++;
         expect(entries.has(`${display ? 'D' : 'I'}:${tex}`), `${file}: ${tex}`).toBe(true);
       }
-      // Every call of the builder's m or M with a literal argument is read (none missed by
-      // the pattern): count the calls that open with a quote.
-      const calls = source.match(/(?<![\w$.])[mM]\(\s*['"`]/g) ?? [];
-      const dynamic = source.match(/(?<![\w$.])[mM]\(\s*`[^`]*\$\{/g) ?? [];
-      expect(formulaLiterals(source).length, file).toBe(calls.length - dynamic.length);
+      // Every call of the builder's m or M is a literal the pattern reads: a formula made at
+      // run time would need KaTeX's JavaScript, and is written as a template (mt) instead.
+      const calls = source.match(/(?<![\w$.])[mM]\(/g) ?? [];
+      expect(formulaLiterals(source).length, `${file}: a formula made at run time`).toBe(
+        calls.length,
+      );
     }
     expect(literals).toBeGreaterThan(10);
     for (const template of TEMPLATES) expect(entries.has(`I:${template}`)).toBe(true);

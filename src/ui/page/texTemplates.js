@@ -20,8 +20,28 @@ export const NAMED_MATRIX = Object.freeze({
 /** The turn from keyframe #0 to keyframe #1 in #0's own frame. */
 export const RELATIVE_TURN = '\\mathbf{R}_{#0}^\\mathsf{T}\\mathbf{R}_{#1}';
 
+/** π less a small number in scientific notation: #0 · 10^#1 (scientific). */
+export const PI_MINUS = '\\pi - #0 \\cdot 10^{#1}';
+
 /** Every template, as the build typesets them (inline). */
-export const TEMPLATES = Object.freeze([MATRIX, ...Object.values(NAMED_MATRIX), RELATIVE_TURN]);
+export const TEMPLATES = Object.freeze([
+  MATRIX,
+  ...Object.values(NAMED_MATRIX),
+  RELATIVE_TURN,
+  PI_MINUS,
+]);
+
+/**
+ * The mantissa (`digits` significant digits) and the exponent of x in scientific notation, as
+ * the slots #0 and #1 of PI_MINUS take them.
+ * @param {number} x
+ * @param {number} [digits]
+ * @returns {string[]}
+ */
+export function scientific(x, digits = 2) {
+  const [mantissa, exponent] = x.toExponential(digits - 1).split('e');
+  return [mantissa, String(Number(exponent))];
+}
 
 /**
  * The values of MATRIX's slots for the column-major matrix R, each written by `entry`.

@@ -1,8 +1,8 @@
 // Small tables and notes of the figures in src/ui/page/facts.js: the textbook RTophi near
 // θ = π, and the two experiments on random near-π keyframes (jumps across θ = π, re-deriving
 // φ at every pass), which take a moment and are filled in once computed.
-import { fmt, h, m, replace, tableHead } from '../../dom.js';
-import { tex } from '../quotes.js';
+import { fmt, h, m, mt, replace, tableHead } from '../../dom.js';
+import { PI_MINUS, scientific } from '../texTemplates.js';
 
 /** A table cell's text. @param {number} x @param {number} [digits] */
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
@@ -64,7 +64,7 @@ export function createNearPiTable(rows, law) {
       m('\\pi\\delta/\\sin(\\mathrm{fl}(\\pi))'),
       ` (δ = ${decadeLabel(law.clamped.delta)} and ${decadeLabel(law.minusOne.delta)}); `,
       'where it rounds one step above −1, θ comes out as ',
-      m(`\\pi - ${tex(law.above.thetaGap, 2)}`),
+      mt(PI_MINUS, scientific(law.above.thetaGap, 2)),
       ` and the length collapses (δ = ${decadeLabel(law.above.delta)}: off by nearly π). `,
       'The atan2 form keeps the length; its ',
       'axis, taken from the skew part alone, loses digits like ',
