@@ -75,7 +75,7 @@ export default defineConfig({
     // The class page, and the instructors' "Grade submissions" page (src/ui/grade/).
     rolldownOptions: {
       input: {
-        main: fileURLToPath(new URL('./index.html', import.meta.url)),
+        index: fileURLToPath(new URL('./index.html', import.meta.url)),
         grade: fileURLToPath(new URL('./grade.html', import.meta.url)),
       },
     },
