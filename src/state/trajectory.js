@@ -31,6 +31,13 @@ export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'q
  */
 export const QUATERNION_NORM_TOLERANCE = 1e-6;
 
+/**
+ * The most a quaternion's length may be off 1 whatever its decimals: what two written decimals
+ * allow. Few decimals, or an exponent that moves the point (0.0e1 has none), would otherwise
+ * let any length through, a zero one (no rotation at all) too.
+ */
+export const MAX_QUATERNION_NORM_TOLERANCE = 1e-2;
+
 /** Lines read between two pauses of trajectorySteps. */
 export const SLICE_ROWS = 2000;
 
@@ -54,13 +61,14 @@ function decimalsOf(token) {
  * How far from 1 the length of a unit quaternion can be once its four numbers are written
  * with `decimals` decimals (null: exact): each rounding error e_i is at most ½·10^−d_i, and
  * they move the length by at most ‖e‖ ≤ ½·√(Σ 10^−2d_i) (10^−4 for four numbers with 4
- * decimals, as TUM RGB-D's ground truth has them); never below QUATERNION_NORM_TOLERANCE.
+ * decimals, as TUM RGB-D's ground truth has them); never below QUATERNION_NORM_TOLERANCE nor
+ * above MAX_QUATERNION_NORM_TOLERANCE.
  * @param {(number | null)[]} decimals
  */
 export function normTolerance(decimals) {
   let sum = 0;
   for (const d of decimals) if (d !== null) sum += 10 ** (-2 * d);
-  return Math.max(QUATERNION_NORM_TOLERANCE, 0.5 * Math.sqrt(sum));
+  return Math.min(MAX_QUATERNION_NORM_TOLERANCE, Math.max(QUATERNION_NORM_TOLERANCE, 0.5 * Math.sqrt(sum))); // prettier-ignore
 }
 
 /** The comment our TUM export writes to say every how many rows a keyframe is. */

@@ -227,6 +227,15 @@ describe('normTolerance', () => {
     expectRefusal(() => parseTrajectory('0 0 0 0 1.0002 0.0000 0.0000 0.0000'), /has length 1\.0002000, not 1 \(within 0\.0001, what its written decimals allow\)/); // prettier-ignore
     expectRefusal(() => parseTrajectory('0 0 0 0 0.5001 0.5001 0.5001 0.5001'), /has length 1\.0002000/); // prettier-ignore
   });
+  it('allows at most 10⁻² whatever the decimals, so that a zero or far-off quaternion is refused', () => {
+    expect(normTolerance([0, 0, 0, 0])).toBe(1e-2);
+    expect(normTolerance([-8, null, null, null])).toBe(1e-2);
+    // 0.0e1 has no decimal: without the cap a zero quaternion passed and became NaN rotations.
+    expectRefusal(() => parseTrajectory('0 0 0 0 0.0e1 0.0e1 0.0e1 0.0e1\n1 1 0 0 0 0 0 1'), /has length 0\.0000000, not 1 \(within 0\.01, what its written decimals allow\)/); // prettier-ignore
+    expectRefusal(() => parseTrajectory('0 0 0 0 0.0e9 0 0 5\n1 1 0 0 0 0 0 1'), /has length 5\.0000000, not 1 \(within 0\.01/); // prettier-ignore
+    expectRefusal(() => parseTrajectory('0 0 0 0 0.5 0.5 0.5 0.6\n1 1 0 0 0 0 0 1'), /has length 1\.0535654/); // prettier-ignore
+    expect(parseTrajectory('0 0 0 0 0.00 0.00 0.00 1.01').renormalised.decimals).toBe(2);
+  });
   it('says nothing was renormalised for quaternions within 10⁻⁶', () => {
     expect(parseTrajectory('0 0 0 0 0 0 0.6 0.8000001').renormalised).toBe(null);
   });
