@@ -7,6 +7,7 @@
  */
 import { formatError, formatInput } from '../ui/selfcheck/format.js';
 import { codeKey, sha256 } from './codeKey.js';
+import { MAX_CAPTURE_BYTES_KEPT } from './limits.js';
 import { readSubmission } from './submission.js';
 import { readZip, ZipRefused } from './zip.js';
 
@@ -100,24 +101,41 @@ function ungraded(file, problem) {
  * (runChecks.js). Up to `concurrency` checks run at once; a run stopped by its time limit is run
  * again alone once the others are done, so a loaded machine does not make its verdict.
  * `keepCaptures: false` keeps only the captures' paths (the Node tool links the unzipped files;
- * a class's images are then never all in memory). `onOpened(file, entries, submission)` sees
+ * a class's images are then never all in memory); with `true` the captures' bytes are kept up
+ * to `captureBytes` over the class, those past it with their paths only (empty bytes). `onOpened(file, entries, submission)` sees
  * each zip that opened (the Node tool unzips it),
  * `onGraded(grade, done, total)` each grade. Returns the grades in the order given, with
  * `sameCodeAs` filled in.
  * @param {({ file: string, read: () => Promise<Uint8Array> } | { file: string, bytes: Uint8Array } | { file: string, problem: string })[]} submissions
- * @param {{ check: (source: string) => Promise<any>, concurrency?: number, keepCaptures?: boolean,
+ * @param {{ check: (source: string) => Promise<any>, concurrency?: number, keepCaptures?: boolean, captureBytes?: number,
  *   onOpened?: (file: string, entries: Map<string, Uint8Array>, submission: any) => void | Promise<void>,
  *   onGraded?: (grade: Grade, done: number, total: number) => void }} options
  * @returns {Promise<Grade[]>}
  */
 export async function gradeClass(
   submissions,
-  { check, concurrency = 1, keepCaptures = true, onOpened, onGraded },
+  {
+    check,
+    concurrency = 1,
+    keepCaptures = true,
+    captureBytes = MAX_CAPTURE_BYTES_KEPT,
+    onOpened,
+    onGraded,
+  },
 ) {
   // prettier-ignore
   /** @type {Grade[]} */
   const grades = new Array(submissions.length);
   let done = 0;
+  let kept = 0;
+  /** The capture `c` as kept: its bytes while the class's captures fit in captureBytes. */
+  const keep = (/** @type {CaptureFile} */ c) => {
+    if (keepCaptures && kept + c.bytes.length <= captureBytes) {
+      kept += c.bytes.length;
+      return c;
+    }
+    return { path: c.path, bytes: new Uint8Array(0) };
+  };
   const finish = (/** @type {number} */ index, /** @type {Grade} */ grade) => {
     grades[index] = grade;
     onGraded?.(grade, ++done, submissions.length);
@@ -136,7 +154,7 @@ export async function gradeClass(
       subdivides: results.subdivides ?? {},
       failed: results.failed ?? [],
       words: submission.words,
-      captures: keepCaptures ? submission.captures : submission.captures.map((/** @type {CaptureFile} */ c) => ({ path: c.path, bytes: new Uint8Array(0) })), // prettier-ignore
+      captures: submission.captures,
       discussion: submission.discussionShown,
       root: submission.root,
       codeSha256: await sha256(submission.code),
@@ -158,6 +176,8 @@ export async function gradeClass(
     }
     const { entries, submission, problem } = openSubmission(bytes);
     if (!entries || !submission) return finish(index, ungraded(item.file, problem ?? 'It could not be read.')); // prettier-ignore
+    // Before the check, so that a submission waiting to be run again holds no more either.
+    submission.captures = submission.captures.map(keep);
     try {
       await onOpened?.(item.file, entries, submission);
     } catch (error) {

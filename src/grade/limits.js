@@ -18,3 +18,10 @@ export const MAX_TOTAL_BYTES = 64 * 2 ** 20;
 
 /** Longest discussion kept for the report, in characters (the words are counted in all of it). */
 export const MAX_DISCUSSION_SHOWN = 20_000;
+
+/**
+ * Most bytes of captures the "Grade submissions" page keeps for a class (it shows them from
+ * memory): a project's two captures are a few hundred kB, but a zip of 60 kB can inflate to
+ * 64 MB of PNG, and a few dozen of those would fill the tab. Captures past it are named, not shown.
+ */
+export const MAX_CAPTURE_BYTES_KEPT = 256 * 2 ** 20;

@@ -59,7 +59,7 @@ function detailsHtml(grade, { captureUrl, siteUrl, pageUrl }) {
     const figures = grade.captures.map((c) => {
       const url = captureUrl?.(grade, c);
       const name = escapeHtml(c.path.slice(grade.root.length));
-      return url ? `<figure><img src="${escapeHtml(url)}" alt="${name}" /><figcaption>${name}</figcaption></figure>` : `<p>${name}</p>`; // prettier-ignore
+      return url ? `<figure><img src="${escapeHtml(url)}" alt="${name}" /><figcaption>${name}</figcaption></figure>` : `<p>${name} (not shown)</p>`; // prettier-ignore
     });
     parts.push(figures.length ? `<div class="captures">${figures.join('')}</div>` : '<p>No captures.</p>'); // prettier-ignore
   }

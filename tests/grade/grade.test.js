@@ -37,6 +37,21 @@ describe('gradeClass', () => {
     expect(grades.map((g) => [g.file, g.checksPassed, g.problem])).toEqual([['a.zip', 1, ''], ['slow.zip', 1, ''], ['loops.zip', null, 'student.js could not be checked: Your code was stopped after 2 s.'], ['b.zip', 1, ''], ['c.zip', 1, '']]); // prettier-ignore
   });
 
+  it('keeps the bytes of captures only up to captureBytes over the class, counting every capture', async () => {
+    // 2 MB of PNG inflate from about 2 kB (a zip may hold 64 MB of them: a few dozen such
+    // zips would fill the page's memory).
+    const png = new Uint8Array(2 * 2 ** 20);
+    png.set([137, 80, 78, 71, 13, 10, 26, 10]);
+    const bomb = zipSync({ 'student.js': strToU8('x'), 'images/a.png': png, 'images/b.png': png }, { level: 9 }); // prettier-ignore
+    expect(bomb.length).toBeLessThan(20_000);
+    const submissions = Array.from({ length: 6 }, (_, k) => ({ file: `s${k}.zip`, bytes: bomb }));
+    const grades = await gradeClass(submissions, { check: async () => CHECKS, captureBytes: 9 * 2 ** 20 }); // prettier-ignore
+    const kept = grades.flatMap((g) => g.captures).reduce((sum, c) => sum + c.bytes.length, 0);
+    expect(kept).toBe(4 * 2 * 2 ** 20);
+    expect(grades.map((g) => g.captures.length)).toEqual(new Array(6).fill(2));
+    expect(grades[5].captures.map((c) => [c.path, c.bytes.length])).toEqual([['images/a.png', 0], ['images/b.png', 0]]); // prettier-ignore
+  });
+
   it('gives a zip that cannot be read or unzipped a problem and grades the others', async () => {
     const check = async () => CHECKS;
     const grades = await gradeClass(

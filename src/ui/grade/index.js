@@ -106,6 +106,7 @@ function initGradePage(root = /** @type {HTMLElement} */ (document.getElementByI
     const html = gradesTableHtml(grades, {
       pageUrl: './index.html',
       captureUrl: (_, capture) => {
+        if (capture.bytes.length === 0) return null;
         const url = URL.createObjectURL(new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (capture.bytes)], { type: 'image/png' })); // prettier-ignore
         urls.push(url);
         return url;
