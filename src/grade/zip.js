@@ -123,6 +123,10 @@ export function readZip(bytes) {
   const decoder = new TextDecoder();
   /** @type {Map<string, Uint8Array>} */
   const entries = new Map();
+  /** @type {Map<string, string>} the files' paths, by their lower case */
+  const files = new Map();
+  /** @type {Set<string>} the folders of the paths read, in lower case */
+  const dirs = new Set();
   let total = 0;
   let at = directoryAt;
   for (let k = 0; k < count; k++) {
@@ -141,7 +145,17 @@ export function readZip(bytes) {
     if (path === null) continue;
     if (flags & 1) throw new ZipRefused(`${path} is encrypted: the grader reads only plain zips.`);
     if (compressed === 0xffffffff || size === 0xffffffff || local === 0xffffffff) throw new ZipRefused('It is a ZIP64 file, which no submission needs.'); // prettier-ignore
-    if (entries.has(path)) throw new ZipRefused(`It holds two entries named ${path}.`);
+    // Names compared without case, and each folder of a path as a name: the unzipped copy of
+    // `npm run grade` must be writable on any disk, a case-blind one too.
+    const lower = path.toLowerCase();
+    if (files.has(lower)) throw new ZipRefused(`It holds two entries named ${path}${files.get(lower) === path ? '' : ` and ${files.get(lower)}`}.`); // prettier-ignore
+    const folders = lower.split('/').slice(0, -1).map((_, k, parts) => parts.slice(0, k + 1).join('/')); // prettier-ignore
+    for (const folder of folders) {
+      if (files.has(folder)) throw new ZipRefused(`It holds ${files.get(folder)} both as a file and as the folder of ${path}.`); // prettier-ignore
+      dirs.add(folder);
+    }
+    if (dirs.has(lower)) throw new ZipRefused(`It holds ${path} both as a file and as a folder of other entries.`); // prettier-ignore
+    files.set(lower, path);
     if (local + 30 > bytes.length || u32(local) !== 0x04034b50) throw new ZipRefused(`It is damaged: the entry ${path} is not where its directory says.`); // prettier-ignore
     const dataAt = local + 30 + u16(local + 26) + u16(local + 28);
     if (dataAt + compressed > bytes.length) throw new ZipRefused(`It is damaged: the entry ${path} is cut short.`); // prettier-ignore

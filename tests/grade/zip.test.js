@@ -27,6 +27,14 @@ const refusal = (bytes) => {
 
 // Several tests inflate 16–80 MB: on a loaded machine that takes seconds.
 describe('readZip', { timeout: 60_000 }, () => {
+  it('refuses names that differ only in case, and a name both a file and a folder, in either order', () => {
+    // Each could be graded in the page but not unzipped by `npm run grade` (EEXIST), on a
+    // case-blind disk the first too: the two tools would disagree.
+    expect(refusal(zipSync({ 'student.js': strToU8('x'), 'Student.js': strToU8('y') }))).toBe('It holds two entries named Student.js and student.js.'); // prettier-ignore
+    expect(refusal(zipSync({ 'student.js': strToU8('x'), a: strToU8('x'), 'a/b': strToU8('y') }))).toBe('It holds a both as a file and as the folder of a/b.'); // prettier-ignore
+    expect(refusal(zipSync({ 'student.js': strToU8('x'), 'A/b': strToU8('y'), a: strToU8('x') }))).toBe('It holds a both as a file and as a folder of other entries.'); // prettier-ignore
+    expect([...readZip(zipSync({ 'a/b': strToU8('x'), 'a/c/d': strToU8('y'), 'ab': strToU8('z') })).keys()]).toEqual(['a/b', 'a/c/d', 'ab']); // prettier-ignore
+  });
   it('reads a zip of "Download my project" as fflate does, entry for entry', () => {
     const { bytes } = buildProjectZip(projectInput('function phiToR() {}'));
     const entries = readZip(bytes);
