@@ -8,6 +8,9 @@
  *   fitView(): void }} SketchView what the sketch adds to the store (sketch.js)
  * @typedef {Store & SketchView} App window.app: the store's state and methods and the sketch's view
  */
+import { checkNumbers } from './keyframes.js';
+import { MESSAGES, refuse } from './messages.js';
+
 // window.app: the store's methods plus what only the sketch knows (canvas, screen positions,
 // timings). Documented in docs/ARCHITECTURE.md and the README.
 
@@ -27,9 +30,14 @@ export function createAppHandle(store, view) {
     hovered: { get: () => view.hovered, enumerable: true },
     dragMode: { get: () => view.dragMode, enumerable: true },
   });
-  app.screenPositionOf = (/** @type {number} */ i) => view.screenPositionOf(i);
+  // Checked here as the store checks its arguments: an InputError with a sentence.
+  app.screenPositionOf = (/** @type {number} */ i) => {
+    const n = store.keyframeCount;
+    if (!Number.isInteger(i) || i < 0 || i >= n) refuse(MESSAGES.noKeyframe(i, n));
+    return view.screenPositionOf(i);
+  };
   app.screenPositionOfPoint = (/** @type {ArrayLike<number>} */ point) =>
-    view.screenPositionOfPoint(point);
+    view.screenPositionOfPoint(checkNumbers(point, 3, 'The point'));
   app.p5 = view.p5;
   app.setDragMode = (/** @type {string} */ mode) => view.setDragMode(mode);
   app.setCamera = (/** @type {object} */ orbit) => view.setCamera(orbit);

@@ -45,7 +45,7 @@ export function isList(value) {
  * @param {number} length
  * @param {string} what
  */
-function checkNumbers(value, length, what) {
+export function checkNumbers(value, length, what) {
   if (!isList(value)) refuse(MESSAGES.notAList(what, length));
   if (value.length !== length) refuse(MESSAGES.wrongLength(what, length, value.length));
   const out = Array.from(value);

@@ -57,6 +57,8 @@ export const MESSAGES = Object.freeze({
     `A${closed ? ' closed' : 'n open'} path needs at least ${least} keyframes, so none was deleted.`,
   /** @type {(most: number) => string} */
   cannotInsert: (most) => `The page takes at most ${most} keyframes, so none was added.`,
+  /** @type {(i: unknown, n: number) => string} */
+  noKeyframe: (i, n) => `There is no keyframe ${String(i)} (there are ${n}, numbered from 0).`,
   /** @type {(after: unknown, n: number) => string} */
   noKeyframeToInsertAfter: (after, n) =>
     `There is no keyframe ${quote(after, 20)} to insert after (there are ${n}, numbered from 0).`,

@@ -196,7 +196,7 @@ export function createStore({ preset = 'default' } = {}) {
    */
   function checkIndex(i) {
     if (!Number.isInteger(i) || i < 0 || i >= state.keyframes.length) {
-      refuse(`There is no keyframe ${i} (there are ${state.keyframes.length}, numbered from 0).`);
+      refuse(MESSAGES.noKeyframe(i, state.keyframes.length));
     }
   }
 

@@ -6,6 +6,7 @@ import { quote } from '../../src/state/messages.js';
 import { createStore } from '../../src/state/store.js';
 import { createSceneCamera } from '../../src/sketch/sceneCamera.js';
 import { refusalOf } from './refusal.js';
+import { createTestApp } from '../helpers/app.js';
 
 /** Expects `fn` to throw an InputError matching `pattern` and to leave `app` as it was. */
 function expectRefused(app, fn, pattern) {
@@ -71,6 +72,19 @@ describe('setOverlay', () => {
     const app = createStore();
     expectRefused(app, () => app.setOverlay('mine', frames(2), { label: 42 }), /label must be text of at most 80 characters/); // prettier-ignore
     expectRefused(app, () => app.setOverlay('x'.repeat(81), frames(2)), /label must be text/);
+  });
+});
+
+describe('screenPositionOf and screenPositionOfPoint', () => {
+  it('refuse what is no keyframe or no point with an InputError, as the store does', () => {
+    const app = createTestApp();
+    for (const i of [1e9, -1, 1.5, '1', NaN, null]) {
+      expect(refusalOf(() => app.screenPositionOf(i))).toBe(`There is no keyframe ${String(i)} (there are 4, numbered from 0).`); // prettier-ignore
+    }
+    expect(refusalOf(() => app.screenPositionOfPoint(null))).toBe('The point must be a list of 3 numbers.'); // prettier-ignore
+    expect(refusalOf(() => app.screenPositionOfPoint([NaN, 0, 0]))).toMatch(/^The point, entry 1, is not a finite number/); // prettier-ignore
+    expect(app.screenPositionOf(3)).toBe(null);
+    expect(app.screenPositionOfPoint([0, 0, 0])).toBe(null);
   });
 });
 
