@@ -67,6 +67,17 @@
     return true;
   }
 
+  /**
+   * Whether the site's `response` for the built file `path` says the site no longer has it:
+   * a 404, or a web page in its place (a host that answers every unknown path with its
+   * index.html), which is never put in the cache.
+   */
+  function gone(response, path) {
+    if (response.status === 404) return true;
+    const type = response.headers.get('content-type') ?? '';
+    return response.ok && /text\/html/i.test(type) && !/\.html?$/i.test(path);
+  }
+
   /** `url` fetched from the site itself, past the service worker's copy and the HTTP cache. */
   function fromSite(url) {
     const fresh = new URL(url);
@@ -99,7 +110,10 @@
           continue;
         }
         const path = new URL(request.url).pathname;
-        if (response.status === 404) missing.push(path);
+        if (gone(response, path)) {
+          missing.push(path);
+          continue;
+        }
         if (!response.ok) continue;
         const kept = await cache.match(request);
         const [now, before] = await Promise.all([
@@ -120,8 +134,7 @@
     if (!entry) return false;
     const src = /** @type {HTMLScriptElement} */ (entry).src;
     try {
-      const response = await fromSite(src);
-      return response.status === 404;
+      return gone(await fromSite(src), new URL(src).pathname);
     } catch {
       return false;
     }

@@ -1,0 +1,75 @@
+// public/cache-repair.js run in a sandbox: its window, caches and fetch are stand-ins, so
+// that what it puts in the kept copy and what it tells the page can be read.
+import { readFileSync } from 'node:fs';
+import { runInNewContext } from 'node:vm';
+import { describe, expect, it } from 'vitest';
+
+const SOURCE = readFileSync(new URL('../../public/cache-repair.js', import.meta.url), 'utf8');
+const SITE = 'https://course.example/pi/';
+const ENTRY = `${SITE}assets/index-AbCdEf12.js`;
+
+/**
+ * Runs the script with a precache holding `kept` (url → text) and a site answering
+ * `site(url)` ({ status, type, body }); returns its window and the cache.
+ */
+function load(kept, site) {
+  const cache = new Map(Object.entries(kept));
+  const response = (body, status = 200, type = 'text/javascript') => ({
+    status,
+    ok: status >= 200 && status < 300,
+    headers: { get: (name) => (name.toLowerCase() === 'content-type' ? type : null) },
+    arrayBuffer: async () => new TextEncoder().encode(body).buffer,
+    clone() {
+      return this;
+    },
+    body,
+  });
+  const caches = {
+    keys: async () => ['workbox-precache-v2'],
+    open: async () => ({
+      keys: async () => [...cache.keys()].map((url) => ({ url })),
+      match: async (request) => (cache.has(request.url) ? response(cache.get(request.url)) : undefined), // prettier-ignore
+      put: async (request, r) => void cache.set(request.url, r.body),
+    }),
+  };
+  const fetch = async (url) => {
+    const plain = new URL(url);
+    plain.searchParams.delete('cache-check');
+    const { status = 200, type = 'text/javascript', body = '' } = site(plain.href);
+    return response(body, status, type);
+  };
+  const window = {
+    caches,
+    sessionStorage: { getItem: () => null, setItem() {}, removeItem() {} },
+    addEventListener() {},
+  };
+  const document = {
+    body: null,
+    documentElement: { dataset: {} },
+    addEventListener() {},
+    querySelector: () => ({ src: ENTRY }),
+  };
+  runInNewContext(SOURCE, { window, document, caches, fetch, URL, location: { reload() {} }, Date, JSON, Promise, Uint8Array, String }); // prettier-ignore
+  return { repairer: window.poseCacheRepair, cache };
+}
+
+describe('cache-repair.js', () => {
+  it('puts the site’s copy in place of a damaged kept file', async () => {
+    const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }));
+    expect(await repairer.repair()).toEqual({ repaired: ['/pi/assets/index-AbCdEf12.js'], missing: [] }); // prettier-ignore
+    expect(cache.get(ENTRY)).toBe('code');
+  });
+  it('takes a web page served in place of a built file as missing: never kept, the tab older', async () => {
+    // A host that answers every unknown path with its index.html (status 200), after a new
+    // version replaced this tab's files.
+    const page = () => ({ type: 'text/html; charset=utf-8', body: '<!doctype html>' });
+    const { repairer, cache } = load({ [ENTRY]: 'code' }, page);
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: ['/pi/assets/index-AbCdEf12.js'] }); // prettier-ignore
+    expect(cache.get(ENTRY)).toBe('code');
+    expect(await repairer.isOlderTab()).toBe(true);
+  });
+  it('says a tab is not older while the site has its entry', async () => {
+    const { repairer } = load({}, () => ({ body: 'code' }));
+    expect(await repairer.isOlderTab()).toBe(false);
+  });
+});
