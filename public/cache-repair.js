@@ -121,7 +121,13 @@
           kept ? kept.arrayBuffer() : null,
         ]);
         if (before && same(now, before)) continue;
-        await cache.put(request, response);
+        try {
+          await cache.put(request, response);
+        } catch {
+          // The browser's storage is full or blocked: the damaged file stays; the page says
+          // its code could not start.
+          continue;
+        }
         repaired.push(path);
       }
     }

@@ -12,7 +12,7 @@ const ENTRY = `${SITE}assets/index-AbCdEf12.js`;
  * Runs the script with a precache holding `kept` (url → text) and a site answering
  * `site(url)` ({ status, type, body }); returns its window and the cache.
  */
-function load(kept, site) {
+function load(kept, site, { full = false } = {}) {
   const cache = new Map(Object.entries(kept));
   const response = (body, status = 200, type = 'text/javascript') => ({
     status,
@@ -29,7 +29,10 @@ function load(kept, site) {
     open: async () => ({
       keys: async () => [...cache.keys()].map((url) => ({ url })),
       match: async (request) => (cache.has(request.url) ? response(cache.get(request.url)) : undefined), // prettier-ignore
-      put: async (request, r) => void cache.set(request.url, r.body),
+      put: async (request, r) => {
+        if (full) throw new Error('QuotaExceededError');
+        cache.set(request.url, r.body);
+      },
     }),
   };
   const fetch = async (url) => {
@@ -67,6 +70,11 @@ describe('cache-repair.js', () => {
     expect(await repairer.repair()).toEqual({ repaired: [], missing: ['/pi/assets/index-AbCdEf12.js'] }); // prettier-ignore
     expect(cache.get(ENTRY)).toBe('code');
     expect(await repairer.isOlderTab()).toBe(true);
+  });
+  it('resolves with nothing repaired when the cache refuses the site’s copy (storage full)', async () => {
+    const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { full: true });
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: [] });
+    expect(cache.get(ENTRY)).toBe('');
   });
   it('says a tab is not older while the site has its entry', async () => {
     const { repairer } = load({}, () => ({ body: 'code' }));
