@@ -100,8 +100,15 @@
   async function repair() {
     const repaired = [];
     const missing = [];
-    for (const cache of await precaches()) {
-      for (const request of await cache.keys()) {
+    /** @type {[Cache, readonly Request[]][]} */
+    let kept = [];
+    try {
+      kept = await Promise.all((await precaches()).map(async (c) => [c, await c.keys()]));
+    } catch {
+      // Storage blocked (a private window's policy): there is no kept copy to compare.
+    }
+    for (const [cache, requests] of kept) {
+      for (const request of requests) {
         if (!HASHED.test(new URL(request.url).pathname)) continue;
         let response;
         try {

@@ -12,7 +12,7 @@ const ENTRY = `${SITE}assets/index-AbCdEf12.js`;
  * Runs the script with a precache holding `kept` (url → text) and a site answering
  * `site(url)` ({ status, type, body }); returns its window and the cache.
  */
-function load(kept, site, { full = false } = {}) {
+function load(kept, site, { full = false, blocked = false } = {}) {
   const cache = new Map(Object.entries(kept));
   const response = (body, status = 200, type = 'text/javascript') => ({
     status,
@@ -25,7 +25,10 @@ function load(kept, site, { full = false } = {}) {
     body,
   });
   const caches = {
-    keys: async () => ['workbox-precache-v2'],
+    keys: async () => {
+      if (blocked) throw new Error('SecurityError');
+      return ['workbox-precache-v2'];
+    },
     open: async () => ({
       keys: async () => [...cache.keys()].map((url) => ({ url })),
       match: async (request) => (cache.has(request.url) ? response(cache.get(request.url)) : undefined), // prettier-ignore
@@ -75,6 +78,10 @@ describe('cache-repair.js', () => {
     const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { full: true });
     expect(await repairer.repair()).toEqual({ repaired: [], missing: [] });
     expect(cache.get(ENTRY)).toBe('');
+  });
+  it('resolves with nothing repaired when the caches cannot be opened (storage blocked)', async () => {
+    const { repairer } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { blocked: true });
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: [] });
   });
   it('says a tab is not older while the site has its entry', async () => {
     const { repairer } = load({}, () => ({ body: 'code' }));
