@@ -19,23 +19,50 @@ const NAMED = /** @type {Record<string, string>} */ ({ amp: '&', lt: '<', gt: '>
  * @param {string} html
  */
 export function htmlToText(html) {
-  return html
-    .replace(/<br\s*\/?>/gi, '\n')
-    .replace(/<[^>]*>/g, '')
-    .replace(/&(#x[0-9a-f]+|#[0-9]+|[a-z]+);/gi, (whole, ref) => {
+  return withoutTags(html.replace(/<br\s*\/?>/gi, '\n')).replace(
+    /&(#x[0-9a-f]+|#[0-9]+|[a-z]+);/gi,
+    (whole, ref) => {
       if (ref[0] !== '#') return NAMED[ref.toLowerCase()] ?? whole;
       const code = ref[1] === 'x' || ref[1] === 'X' ? parseInt(ref.slice(2), 16) : Number(ref.slice(1)); // prettier-ignore
       return code > 0 && code <= 0x10ffff && !(code >= 0xd800 && code <= 0xdfff) ? String.fromCodePoint(code) : '\ufffd'; // prettier-ignore
-    });
+    },
+  );
 }
 
 /**
- * The discussion of a project's index.html, as plain text ('' when there is none).
+ * `html` with its tags (from a `<` to the next `>`) dropped; a `<` with no `>` after it
+ * stays. One pass: the regular expression /<[^>]*>/g takes time growing as the square of a
+ * run of `<` without `>` (a submission's 16 MB of them would never end).
+ * @param {string} html
+ */
+function withoutTags(html) {
+  const parts = [];
+  let at = 0;
+  for (;;) {
+    const open = html.indexOf('<', at);
+    const close = open < 0 ? -1 : html.indexOf('>', open);
+    if (close < 0) break;
+    parts.push(html.slice(at, open));
+    at = close + 1;
+  }
+  parts.push(html.slice(at));
+  return parts.join('');
+}
+
+/**
+ * The discussion of a project's index.html, as plain text ('' when there is none): from the
+ * first `<div class="discussion">` to the `</div>` after it, found in one pass each (a lazy
+ * regular expression across both retries from every opening tag when no `</div>` follows).
  * @param {string} html
  */
 export function discussionOf(html) {
-  const match = /<div\s+class="discussion"\s*>([\s\S]*?)<\/div>/i.exec(html);
-  return match ? htmlToText(match[1]).trim() : '';
+  const open = /<div\s+class="discussion"\s*>/i.exec(html);
+  if (!open) return '';
+  const from = open.index + open[0].length;
+  const close = /<\/div>/gi;
+  close.lastIndex = from;
+  const end = close.exec(html);
+  return end ? htmlToText(html.slice(from, end.index)).trim() : '';
 }
 
 /**

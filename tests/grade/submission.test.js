@@ -1,4 +1,5 @@
 import { strToU8, zipSync } from 'fflate';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { buildProjectZip } from '../../src/project/index.js';
 import {
@@ -61,6 +62,21 @@ describe('htmlToText', () => {
 describe('discussionOf', () => {
   it('reads the first discussion block only', () => {
     expect(discussionOf('<div class="discussion">\n a &lt;b&gt; \n</div><div class="discussion">x</div>')).toBe('a <b>'); // prettier-ignore
+  });
+  it('reads as the regular expressions /<div…>([\\s\\S]*?)<\\/div>/i and /<[^>]*>/g do, on any text of tags', () => {
+    const lazy = (html) => {
+      const m = /<div\s+class="discussion"\s*>([\s\S]*?)<\/div>/i.exec(html);
+      // The tags gone (nothing of them is left for htmlToText), then its references decoded.
+      return m ? htmlToText(m[1].replace(/<br\s*\/?>/gi, '\n').replace(/<[^>]*>/g, '')).trim() : ''; // prettier-ignore
+    };
+    const piece = fc.constantFrom('<', '>', '<div class="discussion">', '<DIV class="discussion" >', '</div>', '</DIV>', '<b>', 'a', ' ', '<br>', '&lt;'); // prettier-ignore
+    fc.assert(fc.property(fc.array(piece, { maxLength: 30 }), (parts) => discussionOf(parts.join('')) === lazy(parts.join(''))), { numRuns: 500 }); // prettier-ignore
+  });
+  it('reads 4 MB of “<” without “>”, and 2 MB of opening tags without an end, at once', () => {
+    // Each took time growing as the square of its length: 80 000 “<” took 6 s.
+    const open = '<div class="discussion">';
+    expect(discussionOf(`${open}a${'<'.repeat(4 * 2 ** 20)}</div>`)).toBe(`a${'<'.repeat(4 * 2 ** 20)}`); // prettier-ignore
+    expect(discussionOf(open.repeat(2 ** 21 / open.length))).toBe('');
   });
 });
 
