@@ -20,6 +20,7 @@ import { validateKeyframeCount } from '../math/path.js';
 import { validatePosition } from './keyframes.js';
 import { POSITION_LIMIT } from './limits.js';
 import { MESSAGES, quote, refuse } from './messages.js';
+import { DECIMAL_NUMBER } from './numberText.js';
 
 /** The eight columns of both formats, in their order. */
 export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'qy', 'qz', 'qw']);
@@ -48,7 +49,7 @@ const NORM_SLACK = 1e-12;
  * The decimals a number is written with, when it has a decimal point: digits after the
  * point, less its exponent (0.1234 and 1.234e-1 have 4); null for a whole number (0, 1, 1e3),
  * which is taken as exact, as this page's own export writes 0 and 1.
- * @param {string} token a decimal number (NUMBER)
+ * @param {string} token a decimal number (DECIMAL_NUMBER)
  * @returns {number | null}
  */
 function decimalsOf(token) {
@@ -73,9 +74,6 @@ export function normTolerance(decimals) {
 
 /** The comment our TUM export writes to say every how many rows a keyframe is. */
 const STRIDE_COMMENT = /^#\s*keyframe every (\d+) rows?\b/i;
-
-/** A decimal number as people and programs write it: no hex, no empty text, no words. */
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
 /**
  * Longest trajectory text read, in characters: the page's own export at MAX_KEYFRAMES and
@@ -181,7 +179,7 @@ const at = (/** @type {string} */ what, /** @type {number} */ line) => `${what},
  * @returns {number}
  */
 function readNumber(token, name, where) {
-  if (!NUMBER.test(token)) {
+  if (!DECIMAL_NUMBER.test(token)) {
     refuse(`${where}: the ${name} value ${quote(token, 30)} is not a number.`);
   }
   const value = Number(token);

@@ -7,6 +7,7 @@ import { POSITION_LIMIT } from '../../state/limits.js';
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../state/keyframes.js';
 import { MESSAGES, messageOf } from '../../state/messages.js';
 import { h } from '../dom.js';
+import { DECIMAL_NUMBER } from '../../state/numberText.js';
 
 /**
  * @typedef {{ key: string, label: string, group: 'position' | 'axis' | 'angle',
@@ -27,8 +28,6 @@ const FIELDS = [
   { key: 'angle', label: 'angle (degrees)', group: 'angle', index: 0, digits: 1 },
 ];
 
-/** A number as typed: digits with one optional decimal point and an exponent. */
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 /** "1,000" and "-12,500": a thousands separator in English, a decimal comma elsewhere. */
 const THOUSANDS = /^[+-]?[1-9]\d{0,2},\d{3}$/;
 
@@ -43,7 +42,7 @@ export function readTypedNumber(text) {
   const typed = String(text).trim();
   if (THOUSANDS.test(typed)) return { problem: MESSAGES.typedAmbiguous(typed) };
   const t = typed.replace(',', '.');
-  if (!NUMBER.test(t)) return { problem: MESSAGES.typedNotNumber(typed) };
+  if (!DECIMAL_NUMBER.test(t)) return { problem: MESSAGES.typedNotNumber(typed) };
   const value = Number(t);
   if (!Number.isFinite(value)) return { problem: MESSAGES.typedTooLarge(typed) };
   return { value };
