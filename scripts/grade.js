@@ -20,11 +20,18 @@ try {
   process.exit(2);
 }
 const started = performance.now();
-const { grades, csv, html } = await gradeFolder(folder, {
-  workers,
-  unzip: !args.includes('--no-unzip'),
-  onGraded: (grade, done, total) =>
-    console.log(`${done}/${total} ${grade.file}: ${grade.problem || `${grade.checksPassed}/${grade.checksTotal} checks`}`), // prettier-ignore
-});
+let graded;
+try {
+  graded = await gradeFolder(folder, {
+    workers,
+    unzip: !args.includes('--no-unzip'),
+    onGraded: (grade, done, total) =>
+      console.log(`${done}/${total} ${grade.file}: ${grade.problem || `${grade.checksPassed}/${grade.checksTotal} checks`}`), // prettier-ignore
+  });
+} catch (error) {
+  console.error(error instanceof Error ? error.message : String(error));
+  process.exit(1);
+}
+const { grades, csv, html } = graded;
 const problems = grades.filter((g) => g.problem).length;
 console.log(`\n${grades.length} zips graded in ${((performance.now() - started) / 1000).toFixed(1)} s with ${workers} worker thread${workers === 1 ? '' : 's'}, ${problems} with a problem.\nWrote ${csv}\nWrote ${html}`); // prettier-ignore

@@ -2,7 +2,7 @@
 // (pool.js), each unzipped into FOLDER/submissions/<name>/ (so that grades.html can link each
 // student's site and captures), and FOLDER/grades.csv and FOLDER/grades.html written. The
 // grading itself is src/grade/grade.js's, the same as the "Grade submissions" page's.
-import { mkdir, readdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
+import { lstat, mkdir, readdir, readFile, rm, stat, writeFile } from 'node:fs/promises';
 import { dirname, join, resolve, sep } from 'node:path';
 import { gradeClass } from '../../src/grade/grade.js';
 import { gradesCsv } from '../../src/grade/csv.js';
@@ -47,6 +47,24 @@ async function unzipInto(base, entries) {
 }
 
 /**
+ * Throws when `path` (FOLDER/submissions) is a link or a file: each submission's folder in it
+ * is emptied before it is unzipped, and through a link that would empty folders elsewhere
+ * (a student's "Documents.zip" would take the linked folder's Documents).
+ * @param {string} path
+ */
+async function refuseLinkedSubmissions(path) {
+  let info;
+  try {
+    info = await lstat(path);
+  } catch {
+    return;
+  }
+  if (info.isSymbolicLink() || !info.isDirectory()) {
+    throw new Error(`${path} is ${info.isSymbolicLink() ? 'a link' : 'not a folder'}: the grader unzips each submission into a folder of its own there, emptied first. Move it away, or grade with --no-unzip.`); // prettier-ignore
+  }
+}
+
+/**
  * Grades every .zip of `folder` and writes grades.csv and grades.html there. Returns
  * `{ grades, csv, html }` (the paths written). `workers`: threads (one a core by default);
  * `unzip`: whether to unzip each submission (for the links of grades.html);
@@ -56,6 +74,7 @@ async function unzipInto(base, entries) {
  */
 export async function gradeFolder(folder, { workers, unzip = true, onGraded } = {}) {
   const root = resolve(folder);
+  if (unzip) await refuseLinkedSubmissions(join(root, SUBMISSIONS));
   const files = (await readdir(root)).filter((name) => /\.zip$/i.test(name)).sort();
   const submissions = [];
   for (const file of files) {
