@@ -67,6 +67,17 @@
     return true;
   }
 
+  /**
+   * Whether the site's `response` for the built file `path` says the site no longer has it:
+   * a 404, or a web page in its place (a host that answers every unknown path with its
+   * index.html), which is never put in the cache.
+   */
+  function gone(response, path) {
+    if (response.status === 404) return true;
+    const type = response.headers.get('content-type') ?? '';
+    return response.ok && /text\/html/i.test(type) && !/\.html?$/i.test(path);
+  }
+
   /** `url` fetched from the site itself, past the service worker's copy and the HTTP cache. */
   function fromSite(url) {
     const fresh = new URL(url);
@@ -89,8 +100,15 @@
   async function repair() {
     const repaired = [];
     const missing = [];
-    for (const cache of await precaches()) {
-      for (const request of await cache.keys()) {
+    /** @type {[Cache, readonly Request[]][]} */
+    let kept = [];
+    try {
+      kept = await Promise.all((await precaches()).map(async (c) => [c, await c.keys()]));
+    } catch {
+      // Storage blocked (a private window's policy): there is no kept copy to compare.
+    }
+    for (const [cache, requests] of kept) {
+      for (const request of requests) {
         if (!HASHED.test(new URL(request.url).pathname)) continue;
         let response;
         try {
@@ -99,7 +117,10 @@
           continue;
         }
         const path = new URL(request.url).pathname;
-        if (response.status === 404) missing.push(path);
+        if (gone(response, path)) {
+          missing.push(path);
+          continue;
+        }
         if (!response.ok) continue;
         const kept = await cache.match(request);
         const [now, before] = await Promise.all([
@@ -107,7 +128,13 @@
           kept ? kept.arrayBuffer() : null,
         ]);
         if (before && same(now, before)) continue;
-        await cache.put(request, response);
+        try {
+          await cache.put(request, response);
+        } catch {
+          // The browser's storage is full or blocked: the damaged file stays; the page says
+          // its code could not start.
+          continue;
+        }
         repaired.push(path);
       }
     }
@@ -120,8 +147,7 @@
     if (!entry) return false;
     const src = /** @type {HTMLScriptElement} */ (entry).src;
     try {
-      const response = await fromSite(src);
-      return response.status === 404;
+      return gone(await fromSite(src), new URL(src).pathname);
     } catch {
       return false;
     }

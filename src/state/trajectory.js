@@ -20,6 +20,7 @@ import { validateKeyframeCount } from '../math/path.js';
 import { validatePosition } from './keyframes.js';
 import { POSITION_LIMIT } from './limits.js';
 import { MESSAGES, quote, refuse } from './messages.js';
+import { DECIMAL_NUMBER } from './numberText.js';
 
 /** The eight columns of both formats, in their order. */
 export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'qy', 'qz', 'qw']);
@@ -31,6 +32,13 @@ export const TRAJECTORY_COLUMNS = Object.freeze(['t', 'tx', 'ty', 'tz', 'qx', 'q
  */
 export const QUATERNION_NORM_TOLERANCE = 1e-6;
 
+/**
+ * The most a quaternion's length may be off 1 whatever its decimals: what two written decimals
+ * allow. Few decimals, or an exponent that moves the point (0.0e1 has none), would otherwise
+ * let any length through, a zero one (no rotation at all) too.
+ */
+export const MAX_QUATERNION_NORM_TOLERANCE = 1e-2;
+
 /** Lines read between two pauses of trajectorySteps. */
 export const SLICE_ROWS = 2000;
 
@@ -41,7 +49,7 @@ const NORM_SLACK = 1e-12;
  * The decimals a number is written with, when it has a decimal point: digits after the
  * point, less its exponent (0.1234 and 1.234e-1 have 4); null for a whole number (0, 1, 1e3),
  * which is taken as exact, as this page's own export writes 0 and 1.
- * @param {string} token a decimal number (NUMBER)
+ * @param {string} token a decimal number (DECIMAL_NUMBER)
  * @returns {number | null}
  */
 function decimalsOf(token) {
@@ -54,20 +62,18 @@ function decimalsOf(token) {
  * How far from 1 the length of a unit quaternion can be once its four numbers are written
  * with `decimals` decimals (null: exact): each rounding error e_i is at most ½·10^−d_i, and
  * they move the length by at most ‖e‖ ≤ ½·√(Σ 10^−2d_i) (10^−4 for four numbers with 4
- * decimals, as TUM RGB-D's ground truth has them); never below QUATERNION_NORM_TOLERANCE.
+ * decimals, as TUM RGB-D's ground truth has them); never below QUATERNION_NORM_TOLERANCE nor
+ * above MAX_QUATERNION_NORM_TOLERANCE.
  * @param {(number | null)[]} decimals
  */
 export function normTolerance(decimals) {
   let sum = 0;
   for (const d of decimals) if (d !== null) sum += 10 ** (-2 * d);
-  return Math.max(QUATERNION_NORM_TOLERANCE, 0.5 * Math.sqrt(sum));
+  return Math.min(MAX_QUATERNION_NORM_TOLERANCE, Math.max(QUATERNION_NORM_TOLERANCE, 0.5 * Math.sqrt(sum))); // prettier-ignore
 }
 
 /** The comment our TUM export writes to say every how many rows a keyframe is. */
 const STRIDE_COMMENT = /^#\s*keyframe every (\d+) rows?\b/i;
-
-/** A decimal number as people and programs write it: no hex, no empty text, no words. */
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 
 /**
  * Longest trajectory text read, in characters: the page's own export at MAX_KEYFRAMES and
@@ -173,7 +179,7 @@ const at = (/** @type {string} */ what, /** @type {number} */ line) => `${what},
  * @returns {number}
  */
 function readNumber(token, name, where) {
-  if (!NUMBER.test(token)) {
+  if (!DECIMAL_NUMBER.test(token)) {
     refuse(`${where}: the ${name} value ${quote(token, 30)} is not a number.`);
   }
   const value = Number(token);
