@@ -5,8 +5,9 @@
  * does not parse and a run stopped by a limit each give a grade with a `problem` sentence;
  * one never stops the others. The results are computed again, never read from the zip.
  */
-import { formatError, formatInput } from '../ui/selfcheck/format.js';
+import { formatError, formatInput } from '../selfcheck/format.js';
 import { codeKey, sha256 } from './codeKey.js';
+import { stoppedByClock } from './runChecks.js';
 import { readSubmission } from './submission.js';
 import { readZip, ZipRefused } from './zip.js';
 
@@ -97,8 +98,10 @@ function ungraded(file, problem) {
  * Grades a class: `submissions` are `{ file, read }` (`read()` resolves to a zip's bytes, read
  * only when its lane comes to it, so that a class of large zips is never in memory at once),
  * `{ file, bytes }`, or `{ file, problem }` for one that cannot even be read; `check(source)` resolves to the panel's answer for a code
- * (runChecks.js). Up to `concurrency` checks run at once; a run stopped by its time limit is run
- * again alone once the others are done, so a loaded machine does not make its verdict.
+ * (runChecks.js). Up to `concurrency` checks run at once. A run stopped by the engine's work
+ * budget gives that answer on any machine and is final; one stopped by a clock (the outer cap,
+ * or a worker silent too long) is run again alone once the others are done, so a loaded
+ * machine does not make its verdict.
  * `keepCaptures: false` keeps only the captures' paths (the Node tool links the unzipped files;
  * a class's images are then never all in memory). `onOpened(file, entries, submission)` sees
  * each zip that opened (the Node tool unzips it),
@@ -164,7 +167,7 @@ export async function gradeClass(
       return finish(index, ungraded(item.file, `It could not be unzipped: ${error instanceof Error ? error.message : String(error)}`)); // prettier-ignore
     }
     const answer = await check(submission.code);
-    if (answer?.type === 'timeout') stopped.push({ index, submission });
+    if (stoppedByClock(answer)) stopped.push({ index, submission });
     else await complete(index, submission, answer);
   });
   await inLanes(stopped.length, 1, async (k) => {

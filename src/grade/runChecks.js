@@ -1,52 +1,51 @@
 /**
- * The grader's one way into the self-check: the same checks, in the same engine, under the
- * same limits as "Run checks" on the page. Nothing else of src/grade imports src/selfcheck.
+ * The grader's one way to run the self-check: the same checks, in the same engine, under the
+ * same limits as "Run checks" on the page, and the page's own reading of every answer.
  *
  * - In the page, `checkInPageWorker(source)` sends the page's own 'check' request to the
  *   self-check's supervisor and worker (client.js's runInWorker): the very path of the panel.
- * - In Node, a worker thread calls `checkInEngine(source, onProgress)`: a fresh engine
- *   (engine.js's loadEngine: QuickJS in WebAssembly, its memory, stack and interrupt limits),
- *   the student's code compiled and run through the conversion and subdivide checks as the
- *   page's worker does, and the same facts it sends (rowFacts, the subdivide rows). The
- *   thread that started it keeps the time limit (as the page's supervisor does: it ends the
- *   thread at CHECK_TIME_LIMIT_MS) and reads the facts with `readCheckAnswer`, the page's own
- *   reading (protocol.js's readAnswer: every field checked, the hints taken from the page's
- *   tables).
- * Either way the answer is the panel's: `{ type: 'checks', rows, subdivideRows }`, or
- * `{ type: 'timeout' | 'error', message }`.
+ * - In Node, a worker thread calls `checkInEngine(source, { capMs, onProgress })`, which is
+ *   checkSource.js's checkSource: a fresh engine, the work budget of each call into it
+ *   (STUDENT_CALL_BUDGET), its memory and stack limits and the outer cap, and the page's
+ *   readAnswer. The thread that started it keeps the clocks the page's supervisor keeps and
+ *   the engine cannot (scripts/grade/pool.js): silence for WORKER_SILENCE_LIMIT_MS, and the
+ *   cap; it reads its own stops with `readStop`.
+ * Either way the answer is the panel's: `{ type: 'checks', rows, subdivideRows, elapsedMs }`,
+ * or `{ type: 'timeout' | 'error', message, elapsedMs }`.
  */
-import { readAnswer } from '../selfcheck/protocol.js';
-import { TIME_LIMIT_MS } from '../state/limits.js';
+import { readAnswer, timeoutMessage } from '../selfcheck/protocol.js';
+import { RUN_TIME_CAP_MS, WORKER_SILENCE_LIMIT_MS } from '../state/limits.js';
 
-/** The time a submission's code may run, as for "Run checks" on the page, in ms. */
-export const CHECK_TIME_LIMIT_MS = TIME_LIMIT_MS;
+/** The outer cap of a submission's run, as for "Run checks" on the page, in ms. */
+export const CHECK_CAP_MS = RUN_TIME_CAP_MS;
 
-/**
- * The page's request of a check of `source`.
- * @param {string} source
- */
-const checkRequest = (source) => ({ type: 'check', source });
+/** How long a thread running a submission may stay silent, as the page's worker, in ms. */
+export const CHECK_SILENCE_LIMIT_MS = WORKER_SILENCE_LIMIT_MS;
 
 /**
- * The answer the panel would show for the facts `answer` a check of `source` sent back.
+ * The panel's answer for a run the thread's keeper stopped, as the page's supervisor reports
+ * its own stops: `facts` is `{ type: 'timeout', reason: 'silent' | 'cap' }` or
+ * `{ type: 'error', kind: 'crashed' | 'internal', message }`.
  * @param {string} source
- * @param {any} answer
+ * @param {object} facts
+ * @param {number} [capMs]
  */
-export function readCheckAnswer(source, answer) {
-  return readAnswer(checkRequest(source), answer, { timeLimitMs: CHECK_TIME_LIMIT_MS });
+export function readStop(source, facts, capMs = CHECK_CAP_MS) {
+  return readAnswer({ type: 'check', source }, facts, { capMs });
 }
 
 /**
- * The facts of a run stopped by its time limit, `running` the last progress reported.
- * @param {unknown} running
+ * Whether `answer` is a run stopped by a clock (the cap, or a silent worker), which a loaded
+ * machine can cause, rather than by the engine's count of work, which gives the same answer
+ * on any machine: the page's sentences for those two stops.
+ * @param {any} answer
+ * @param {number} [capMs]
  */
-export const timeoutFacts = (running) => ({ type: 'timeout', running });
-
-/**
- * The facts of a run whose thread stopped without an answer.
- * @param {string} message
- */
-export const crashFacts = (message) => ({ type: 'error', kind: 'crashed', message });
+export function stoppedByClock(answer, capMs = CHECK_CAP_MS) {
+  if (answer?.type !== 'timeout') return false;
+  const clocks = ['cap', 'silent'].map((reason) => timeoutMessage({ reason, running: null }, capMs)); // prettier-ignore
+  return clocks.includes(answer.message);
+}
 
 /**
  * Checks `source` in the page's self-check worker and resolves to the panel's answer.
@@ -54,66 +53,16 @@ export const crashFacts = (message) => ({ type: 'error', kind: 'crashed', messag
  */
 export async function checkInPageWorker(source) {
   const { runInWorker } = await import('../selfcheck/client.js');
-  return runInWorker(checkRequest(source), { timeLimitMs: CHECK_TIME_LIMIT_MS }).result;
+  return runInWorker({ type: 'check', source }, { capMs: CHECK_CAP_MS }).result;
 }
 
 /**
- * Runs the checks of `source` in a fresh engine, as the page's worker serves a 'check'
- * request, and returns the facts it would send (read them with readCheckAnswer).
- * `onProgress(running)` is told what runs ({ stage: 'define' } or { stage: 'call', fn, call,
- * input }), for the message of a run its thread stops.
+ * Checks `source` in a fresh engine, as the page's worker serves a 'check' request, and
+ * resolves to the panel's answer; `onProgress` hears the worker's progress reports.
  * @param {string} source
- * @param {(running: object) => void} [onProgress]
+ * @param {{ capMs?: number, onProgress?: (progress: object) => void }} [options]
  */
-export async function checkInEngine(source, onProgress = () => {}) {
-  const [{ clip, StudentCodeError, wrapStudentFunctions }, { rowFacts, runChecks }, { compileStudentCode }, { loadEngine }, { wrapStudentSubdivides }, { runSubdivideChecks }, { Interrupted }] = await Promise.all([
-    import('../selfcheck/bridge.js'),
-    import('../selfcheck/checks.js'),
-    import('../selfcheck/compile.js'),
-    import('../selfcheck/engine.js'),
-    import('../selfcheck/subdivideBridge.js'),
-    import('../selfcheck/subdivideChecks.js'),
-    import('../selfcheck/thrown.js'),
-  ]); // prettier-ignore
-  const engine = await loadEngine();
-  /** @type {Record<string, any>} */
-  let running = { type: 'progress', stage: 'define' };
-  onProgress(running);
-  /** @type {Record<string, number>} */
-  const calls = { phiToR: 0, RTophi: 0 };
-  /** @type {any} */
-  let compiled = null;
-  try {
-    compiled = compileStudentCode(source, engine, {
-      deadline: performance.now() + CHECK_TIME_LIMIT_MS,
-    });
-    const student = wrapStudentFunctions(compiled, {
-      onCall(fn, input, count = 1) {
-        calls[fn]++;
-        running = { type: 'progress', stage: 'call', fn, call: calls[fn], input: Array.from(/** @type {ArrayLike<number>} */ (input)) }; // prettier-ignore
-        onProgress(running);
-        calls[fn] += count - 1;
-      },
-    });
-    return {
-      type: 'checks',
-      rows: runChecks(student).map(rowFacts),
-      subdivideRows: runSubdivideChecks(student, wrapStudentSubdivides(compiled)),
-    };
-  } catch (error) {
-    if (error instanceof Interrupted) return timeoutFacts(running);
-    if (error instanceof StudentCodeError) {
-      return { type: 'error', kind: error.kind, fn: error.fn, message: clip(error.message, 600) };
-    }
-    if (error instanceof RangeError && /Maximum call stack size/.test(error.message)) {
-      return { type: 'error', kind: 'recursion', message: 'Your code called a function without end: the stack ran out. Look for a call that never reaches a case that returns.' }; // prettier-ignore
-    }
-    return { type: 'error', kind: 'internal', message: clip(String(error), 300) };
-  } finally {
-    try {
-      compiled?.dispose();
-    } catch {
-      // An engine stopped by a limit may refuse to be disposed; it is dropped with the thread.
-    }
-  }
+export async function checkInEngine(source, { capMs = CHECK_CAP_MS, onProgress } = {}) {
+  const { checkSource } = await import('../selfcheck/checkSource.js');
+  return checkSource(source, { capMs, onProgress });
 }

@@ -8,7 +8,8 @@
  *
  * What a page's supervisor adds and this does not: a clock on a worker that falls silent
  * inside one builtin step (sorting a huge array, say). A grader that must bound those too runs
- * this in a worker thread or a child process with a time limit of its own.
+ * this in a worker thread or a child process that hears `onProgress` and ends the thread when
+ * it falls silent for WORKER_SILENCE_LIMIT_MS (scripts/grade/pool.js).
  */
 import { loadEngine } from './engine.js';
 import { readAnswer } from './protocol.js';
@@ -21,14 +22,21 @@ import { RUN_TIME_CAP_MS } from '../state/limits.js';
  * (rows as protocol.js's readRow builds them, subdivideRows as subdivideAnswer.js's
  * validateSubdivideRows), `{ type: 'timeout', message, elapsedMs }`, or `{ type: 'error',
  * kind, fn?, message, elapsedMs }`. Never rejects for anything the code does.
- * `onConsole(text)` receives each console message of the code that is passed on.
+ * `onConsole(text)` receives each console message of the code that is passed on;
+ * `onProgress(progress)` the progress reports the page's worker sends, `{ type: 'progress',
+ * stage, fn, calls }`, at most every PROGRESS_INTERVAL_MS while the code runs (the first as
+ * it starts): a sign of life for a thread that runs this.
  * @param {string} source the student's code (student.js), as text
- * @param {{ capMs?: number, onConsole?: (text: string) => void }} [options]
+ * @param {{ capMs?: number, onConsole?: (text: string) => void,
+ *   onProgress?: (progress: object) => void }} [options]
  */
-export async function checkSource(source, { capMs = RUN_TIME_CAP_MS, onConsole = () => {} } = {}) {
+export async function checkSource(
+  source,
+  { capMs = RUN_TIME_CAP_MS, onConsole = () => {}, onProgress = () => {} } = {},
+) {
   const request = { type: 'check', source };
   const engine = await loadEngine();
   const startedAt = performance.now();
-  const [message] = answerRequest(engine, { request, capMs }, { log: onConsole });
+  const [message] = answerRequest(engine, { request, capMs }, { log: onConsole, post: onProgress });
   return readAnswer(request, { ...message, elapsedMs: performance.now() - startedAt }, { capMs });
 }
