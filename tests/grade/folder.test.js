@@ -96,7 +96,7 @@ describe('gradeFolder', () => {
   });
 
   it('stops code that loops or fills memory, with a sentence, and grades the rest', () => {
-    expect(csv.rows['endless.zip'].problem).toMatch(/^student\.js could not be checked: Your code was stopped after 2 s: phiToR had not returned from its first call/); // prettier-ignore
+    expect(csv.rows['endless.zip'].problem).toMatch(/^student\.js could not be checked: Your code was stopped: phiToR had not returned from its first call, with phi = \[.*\], after 112 times the work of the largest call of a correct solution/); // prettier-ignore
     expect(csv.rows['memory-at-start.zip'].problem).toMatch(/^student\.js could not be checked: Your code ran out of memory while it was being defined: .* \(line 2\)/); // prettier-ignore
     // A call that runs out of memory fails its checks, each with the sentence the page shows.
     expect(csv.rows['memory.zip']).toMatchObject({ problem: '', checks_passed: '0' });
