@@ -11,7 +11,7 @@ import { buildProjectZip } from '../../src/project/index.js';
 import { gradeFolder } from '../../scripts/grade/folder.js';
 import { axeOn } from './axe.js';
 import { contextOptions, launchBrowser, openPage } from './browser.js';
-import { NAIVE_UNGUARDED } from '../selfcheck/students.js';
+import { ENDLESS, NAIVE_UNGUARDED } from '../selfcheck/students.js';
 import { ALL_CORRECT } from '../selfcheck/subdivideStudents.js';
 import { parseCsv, projectInput } from '../grade/projects.js';
 
@@ -123,6 +123,20 @@ describe('the Grade submissions page', () => {
     }, zips);
     await page.waitForSelector('#grade-table[data-graded="2"]', { timeout: 90_000 });
     expect((await rowsShown(page)).map((cells) => cells.slice(0, 2))).toEqual([['broken.zip', ''], ['correct.zip', '8']]); // prettier-ignore
+  });
+
+  it('stops a submission that loops by the engine’s work, with the page’s sentence naming the function, and grades the other', async () => {
+    const { page } = opened;
+    await page.getByLabel('Zips').setInputFiles([{ name: 'endless.zip', mimeType: 'application/zip', buffer: zipOf(ENDLESS) }, FILES[1]]); // prettier-ignore
+    await page.waitForSelector('#grade-table[data-graded="2"]', { timeout: 90_000 });
+    const rows = Object.fromEntries((await rowsShown(page)).map((cells) => [cells[0], cells]));
+    expect(rows['correct.zip'].slice(1, 3)).toEqual(['8', '8']);
+    expect(rows['endless.zip'][1]).toBe('');
+    expect(rows['endless.zip'][10]).toMatch(/^student\.js could not be checked: Your code was stopped: phiToR had not returned from its first call,…$/); // prettier-ignore
+    // The cell shows the first 100 characters; the row opens on the whole sentence.
+    const body = page.locator('tbody.grade', { has: page.locator('th', { hasText: 'endless.zip' }) }); // prettier-ignore
+    await body.locator('summary').click();
+    expect(await body.locator('.problem').textContent()).toMatch(/^student\.js could not be checked: Your code was stopped: phiToR had not returned from its first call, with phi = \[.*\], after 112 times the work of the largest call of a correct solution/); // prettier-ignore
   });
 
   it('has no serious or critical accessibility violations (axe-core), a row opened', async () => {
