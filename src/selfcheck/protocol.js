@@ -18,6 +18,7 @@
  * A new kind of check adds its reader to ANSWERS and its handler to worker.js.
  */
 import { densify } from '../math/path.js';
+import { SUBDIVIDE_ONLY } from '../math/schemes.js';
 import { clip } from './bridge.js';
 import { CHECKS, hintForFailure, reportable, TOLERANCE } from './checks.js';
 import { unpackFrames } from './frames.js';
@@ -180,18 +181,18 @@ function readPaths(request, answer) {
   );
   const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
   // Direct R is drawn only from the student's own subdivideDirect, on an open path.
-  const direct = sent.includes('direct-r') && !request.closed;
+  const extra = request.closed ? [] : SUBDIVIDE_ONLY.filter((s) => sent.includes(s));
   assertAnswer(
-    sent.length === schemes.length + (direct ? 1 : 0) && schemes.every((s) => sent.includes(s)),
+    sent.length === schemes.length + extra.length && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
   /** @type {Record<string, any>} */
   const paths = {};
-  for (const scheme of direct ? [...schemes, 'direct-r'] : schemes) {
+  for (const scheme of [...schemes, ...extra]) {
     const packed = answer.paths[scheme];
     assertAnswer(isRecord(packed), `the ${scheme} path`);
     const fromSubdivide = packed.source !== undefined || packed.fn !== undefined;
-    if (fromSubdivide || scheme === 'direct-r') {
+    if (fromSubdivide || SUBDIVIDE_ONLY.includes(scheme)) {
       assertAnswer(
         packed.source === 'subdivide' &&
           /** @type {Record<string, string>} */ (SCHEME_OF_FN)[packed.fn] === scheme,

@@ -7,6 +7,7 @@
  * the panel shows.
  */
 import { frameCount } from '../math/path.js';
+import { SUBDIVIDE_ONLY } from '../math/schemes.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
 import { isPlainObject } from '../state/objects.js';
@@ -204,8 +205,8 @@ export function validateAnimationPaths(answer, request) {
       if (path.source !== 'subdivide' || /** @type {Record<string, string>} */ (SCHEME_OF)[String(path.fn)] !== scheme) fail(`${scheme} source`); // prettier-ignore
       checked.source = 'subdivide';
       checked.fn = path.fn;
-    } else if (scheme === 'direct-r') {
-      fail('direct-r source');
+    } else if (SUBDIVIDE_ONLY.includes(scheme)) {
+      fail(`${scheme} source`);
     }
     out[scheme] = checked;
   }

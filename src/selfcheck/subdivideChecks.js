@@ -18,7 +18,7 @@
  * subdivideDirect's rotations are graded by averages-r alone; its positions by the others.
  */
 import { multiply, phiToR, toRows } from '../math/rotation.js';
-import { ruleOf } from '../math/schemes.js';
+import { ruleOf, schemeOf } from '../math/schemes.js';
 import { StudentCodeError } from './bridge.js';
 import { TOLERANCE } from './checks.js';
 import { matrixDistance, vectorDistance } from './measures.js';
@@ -68,13 +68,23 @@ const VARIANT_TEXT = {
   },
 };
 
-/** The checks of each variant, in the order they are shown. */
-/** @type {Record<string, string[]>} */
-const CHECKS_OF = {
-  'four-point': ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'cubics'],
-  linear: ['count', 'even', 'values', 'levels', 'inputs', 'lines'],
-  'direct-r': ['count', 'even', 'values', 'ends', 'levels', 'inputs', 'averages-r'],
-};
+/**
+ * Returns the checks of the variant of `scheme`, in the order they are shown (its exercise in
+ * the registry); throws for a scheme that is no exercise.
+ * @param {string} scheme
+ * @returns {readonly string[]}
+ */
+function checksOf(scheme) {
+  const exercise = schemeOf(scheme)?.exercise;
+  if (!exercise) throw new RangeError(`scheme "${scheme}" has no subdivide exercise`);
+  return exercise.checks;
+}
+
+/**
+ * Whether `scheme` averages the entries of R (direct R), whose frames are not rotations.
+ * @param {string} scheme
+ */
+const averagesEntries = (scheme) => schemeOf(scheme)?.rotations === false;
 
 /** A running count of one check's comparisons: the first failure, else the largest error. */
 class Tally {
@@ -276,7 +286,7 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
    */
   const near = (a, b, distance) => distance(a, b) <= 1e-9;
   const positions = frames.positions.map((p) => Array.from(p));
-  const phis = scheme === 'four-point' ? frames.rotations.map((R) => Array.from(student.RToPhi(R))) : null; // prettier-ignore
+  const phis = ruleOf(scheme).reach > 0 && schemeOf(scheme)?.averages === 'phi' ? frames.rotations.map((R) => Array.from(student.RToPhi(R))) : null; // prettier-ignore
   const p = result.positions[k];
   const R = result.rotations[k];
   const positionRight = near(p, reference.positions[k], vectorDistance);
@@ -351,7 +361,7 @@ function trackDet(worst, rotations, label) {
  * @param {any} det
  */
 function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
-  const direct = scheme === 'direct-r';
+  const direct = averagesEntries(scheme);
   const levels = tallies.levels;
   for (const [
     index,
@@ -381,7 +391,7 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
       // Re-deriving φ matters only where a rule can average φ past π: the linear rule's
       // midpoints stay in the ball |φ| ≤ π (RTophi gives them back, to 1e-13°), so there a
       // wrong later level is never the kept φ of 'levels-phi'.
-      const keptPhi = !direct && level > 1 && ruleOf(scheme).id !== 'linear';
+      const keptPhi = !direct && level > 1 && !ruleOf(scheme).convex;
       const phiHint = keptPhi ? 'levels-phi' : 'levels';
       compareKept(levels, label, frames, result);
       compareInserted(levels, label, result, reference.value, insertedIndices(m, 'inner'), {
@@ -476,20 +486,21 @@ function curveCheck(tally, cases, wrapped, indices) {
  */
 function variantRows(variant, wrapped, student) {
   const { scheme } = variant;
-  const direct = scheme === 'direct-r';
+  const direct = averagesEntries(scheme);
   /** @type {Record<string, Tally>} */
   const tallies = {};
-  for (const id of CHECKS_OF[scheme]) {
+  const checks = checksOf(scheme);
+  for (const id of checks) {
     tallies[id] = new Tally(id === 'lines' || id === 'cubics' ? TOLERANCE : VALUE_TOLERANCE);
   }
   /** @type {{ label: string, inputChange?: string | null, thrown?: string }[]} */
   const calls = [];
   const det = { deviation: -1, det: NaN, label: '', frame: 0 };
   const singles = singlePasses(wrapped, scheme, student, calls);
-  const singleChecks = CHECKS_OF[scheme].filter((id) =>
+  const singleChecks = checks.filter((id) =>
     ['count', 'even', 'values', 'ends', 'averages-r'].includes(id),
   );
-  const valueIndices = scheme === 'linear' ? 'all' : 'inner';
+  const valueIndices = ruleOf(scheme).reach === 0 ? 'all' : 'inner';
   for (const run of singles) {
     const m = run.frames.positions.length;
     if (run.failure) {
@@ -511,7 +522,7 @@ function variantRows(variant, wrapped, student) {
       insertedIndices(m, valueIndices),
       {
         rotations: !direct,
-        hintKey: scheme === 'linear' ? 'values-linear' : 'values',
+        hintKey: ruleOf(scheme).reach === 0 ? 'values-linear' : 'values',
       },
     );
     if (tallies.ends) {
@@ -552,7 +563,7 @@ function variantRows(variant, wrapped, student) {
   if (tallies.inputs.first) tallies.inputs.first.error = null;
   if (tallies.lines) curveCheck(tallies.lines, lineCases(), wrapped, [0, 1, 2, 3, 4, 5, 6]);
   if (tallies.cubics) curveCheck(tallies.cubics, cubicCases(), wrapped, [3]);
-  return CHECKS_OF[scheme].map((id) => rowOf(variant, id, tallies[id], { det }));
+  return checks.map((id) => rowOf(variant, id, tallies[id], { det }));
 }
 
 /**

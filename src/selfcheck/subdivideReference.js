@@ -13,7 +13,7 @@
  */
 import { phiToR } from '../math/rotation.js';
 import { densifyUnchecked } from '../math/path.js';
-import { schemeOf } from '../math/schemes.js';
+import { ruleById, schemeOf } from '../math/schemes.js';
 import { FOUR_POINT_TENSION } from '../math/subdivision.js';
 import { PRESETS } from '../state/presets.js';
 import { randomPhi, seededRandom } from '../math/random.js';
@@ -95,7 +95,8 @@ export function endValueWith(values, end, outside) {
     end === 0
       ? [values[0], values[1], values[2] ?? values[1]]
       : [values[last], values[last - 1], values[last - 2] ?? values[last - 1]];
-  return Array.from(a, (_, d) => (-outside[d] + 9 * a[d] + 9 * b[d] - c[d]) / 16);
+  const [wo, wa, wb, wc] = ruleById('four-point').stencil.weights(FOUR_POINT_TENSION);
+  return Array.from(a, (_, d) => wo * outside[d] + wa * a[d] + wb * b[d] + wc * c[d]);
 }
 
 /** The assignment's four keyframes (the page's default set). */

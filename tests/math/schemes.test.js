@@ -150,14 +150,9 @@ describe('the lists derived from the registry', () => {
 });
 
 describe('EXERCISES', () => {
-  it('give each function the checks the self-check runs on it, the same as before', async () => {
-    const { readFileSync } = await import('node:fs');
-    const source = readFileSync(new URL('../../src/selfcheck/subdivideChecks.js', import.meta.url), 'utf8'); // prettier-ignore
+  it('give each function the single-pass checks first: count, even, values', () => {
     for (const e of EXERCISES) {
-      // The self-check's own table, until it reads the registry.
-      const row = source.match(new RegExp(`'?${e.scheme}'?: \\[([^\\]]*)\\]`));
-      if (row) expect(e.checks.join(', '), e.fn).toBe(row[1].replaceAll("'", ''));
-      expect(e.checks.slice(0, 3)).toEqual(['count', 'even', 'values']);
+      expect(e.checks.slice(0, 3), e.fn).toEqual(['count', 'even', 'values']);
     }
   });
 });

@@ -9,7 +9,7 @@ import { unpackFrames } from '../../selfcheck/frames.js';
 import { STUDENT_SCHEMES } from '../../selfcheck/studentPath.js';
 import { validateAnimationPaths } from '../../selfcheck/subdivideAnswer.js';
 import { SKETCH } from '../../styles/palette.js';
-import { schemeLabel } from '../../math/schemes.js';
+import { schemeLabel, schemeName, SUBDIVIDE_ONLY } from '../../math/schemes.js';
 import { h } from '../dom.js';
 import { formatError, formatNumber, progressText } from './format.js';
 
@@ -20,7 +20,7 @@ export const OVERLAY_ID = 'self-check';
 export const OVERLAY_COLOR = SKETCH.student;
 
 /** The paths the panel can draw: linear and 4-point, and direct R when subdivideDirect is written. */
-const ANIMATED_SCHEMES = [...Object.keys(STUDENT_SCHEMES), 'direct-r'];
+const ANIMATED_SCHEMES = [...Object.keys(STUDENT_SCHEMES), ...SUBDIVIDE_ONLY];
 
 /**
  * Returns "(frame 12, t = 1.5)": where a path deviates most, as a frame and in keyframe units.
@@ -34,7 +34,7 @@ function whereText(p, levels) {
 
 /** Returns the accessible name of a path's radio: "My linear path", "My direct-R path". */
 function radioLabel(/** @type {string} */ scheme) {
-  return `My ${scheme === 'direct-r' ? 'direct-R' : schemeLabel(scheme).toLowerCase()} path`;
+  return `My ${schemeName(scheme)} path`;
 }
 
 /**
@@ -76,11 +76,11 @@ export function createAnimation(app, container, { report, getSource }) {
       name: 'self-check-scheme',
       value: scheme,
       id: `self-check-scheme-${scheme}`,
-      disabled: scheme === 'direct-r',
+      disabled: SUBDIVIDE_ONLY.includes(scheme),
     }),
   );
   const directRadio = /** @type {HTMLInputElement} */ (
-    radios.find((radio) => radio.value === 'direct-r')
+    radios.find((radio) => SUBDIVIDE_ONLY.includes(radio.value))
   );
   const initial = app.scheme in STUDENT_SCHEMES ? app.scheme : 'four-point';
   radios.forEach((radio) => (radio.checked = radio.value === initial));
@@ -145,11 +145,11 @@ export function createAnimation(app, container, { report, getSource }) {
         })
         .join(', ') +
       '.';
-    /** @type {Record<string, string>} */
-    const keys = { linear: 'linear', 'four-point': 'fourPoint', 'direct-r': 'directR' };
     for (const [scheme, p] of Object.entries(checked.paths)) {
-      deviations.dataset[keys[scheme]] = String(p.deviation);
-      deviations.dataset[`${keys[scheme]}Source`] = p.source ?? 'conversions';
+      // data-four-point, data-four-point-source, …
+      const key = scheme.replace(/-(\w)/g, (_, c) => c.toUpperCase());
+      deviations.dataset[key] = String(p.deviation);
+      deviations.dataset[`${key}Source`] = p.source ?? 'conversions';
     }
     notes.textContent = checked.notes.join(' ');
   }
@@ -182,8 +182,9 @@ export function createAnimation(app, container, { report, getSource }) {
       for (const [scheme, p] of Object.entries(checked.paths)) {
         paths[scheme] = { ...p, frames: unpackFrames(p.frames) };
       }
-      directRadio.disabled = !paths['direct-r'];
-      if (app.scheme === 'direct-r' && paths['direct-r']) directRadio.checked = true;
+      const direct = directRadio.value;
+      directRadio.disabled = !paths[direct];
+      if (app.scheme === direct && paths[direct]) directRadio.checked = true;
       draw();
     } catch (error) {
       hide();
