@@ -18,8 +18,8 @@ export function matrixDistance(A, B) {
 
 /**
  * Returns max |a_k − b_k| over the three components.
- * @param {any} a
- * @param {any} b
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
  */
 export function vectorDistance(a, b) {
   let worst = 0;
@@ -79,16 +79,16 @@ export function rotationDefect(R) {
 }
 
 /**
- * @param {any} a
- * @param {any} b
+ * @param {number} a
+ * @param {number} b
  */
 function maxOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.max(a, b);
 }
 
 /**
- * @param {any} a
- * @param {any} b
+ * @param {number} a
+ * @param {number} b
  */
 function minOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.min(a, b);

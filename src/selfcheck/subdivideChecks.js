@@ -36,6 +36,24 @@ import {
   TURN,
 } from './subdivideReference.js';
 
+/**
+ * @typedef {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} Frames
+ * @typedef {ReturnType<typeof import('./subdivideBridge.js').wrapStudentSubdivide>} Wrapped a
+ *   student's subdivide on the page's layout (subdivideBridge.js)
+ * @typedef {ReturnType<Wrapped>} Result what it returned, checked: `{ positions, rotations,
+ *   inputChange }`
+ * @typedef {import('../math/schemes.js').Exercise} Variant
+ * @typedef {{ label: string, frame?: number, quantity?: string, yours?: number[] | number[][],
+ *   rule?: number[] | number[][], message?: string }} Detail what a comparison looked at
+ * @typedef {Detail & { error: number | null }} Compared a comparison and its error (null for a
+ *   failure told by a sentence), as a row's `worst` shows it
+ * @typedef {{ deviation: number, det: number, label: string, frame: number }} WorstDet
+ * @typedef {{ label: string, inputChange?: string | null, thrown?: string }} Call
+ * @typedef {{ end: 'first' | 'last', reading: (typeof END_READINGS)[number] }} EndMatch
+ * @typedef {{ label: string, frames: Frames, failure: string | null, result?: Result,
+ *   reference?: Frames, wrongCount?: boolean }} SinglePass
+ */
+
 /** How close the student's frames must be to the rule's: only rounding separates them. */
 export const VALUE_TOLERANCE = 1e-12;
 
@@ -93,20 +111,20 @@ class Tally {
     this.tolerance = tolerance;
     this.count = 0;
     this.failures = 0;
-    /** @type {Record<string, any> | null} */
+    /** @type {Compared | null} */
     this.first = null;
-    /** @type {Record<string, any> | null} */
+    /** @type {(Detail & { error: number }) | null} */
     this.largest = null;
     /** @type {string | null} */
     this.hintKey = null;
-    /** @type {unknown} the end reading a failed end rule matches (matchEndReading) */
+    /** @type {EndMatch | null} the end reading a failed end rule matches (matchEndReading) */
     this.reading = null;
   }
 
   /**
    * Counts one comparison; `detail()` (called only when needed) describes it.
    * @param {number} error
-   * @param {() => object} detail
+   * @param {() => Detail} detail
    * @param {string | null} [hintKey]
    */
   add(error, detail, hintKey = null) {
@@ -142,9 +160,9 @@ class Tally {
 /**
  * @param {string} label
  * @param {number} frame
- * @param {any} quantity
- * @param {any} yours
- * @param {any} rule
+ * @param {string} quantity
+ * @param {ArrayLike<number>} yours
+ * @param {ArrayLike<number>} rule
  */
 function vectorDetail(label, frame, quantity, yours, rule) {
   return () => ({ label, frame, quantity, yours: Array.from(yours), rule: Array.from(rule) });
@@ -153,8 +171,8 @@ function vectorDetail(label, frame, quantity, yours, rule) {
 /**
  * @param {string} label
  * @param {number} frame
- * @param {any} yours
- * @param {any} rule
+ * @param {ArrayLike<number>} yours
+ * @param {ArrayLike<number>} rule
  */
 function rotationDetail(label, frame, yours, rule) {
   return () => ({
@@ -168,7 +186,9 @@ function rotationDetail(label, frame, yours, rule) {
 
 /**
  * Runs `work()`, returning its value or the StudentCodeError it threw as `{ error }`.
- * @param {any} work
+ * @template T
+ * @param {() => T} work
+ * @returns {{ value: T, error?: undefined } | { value?: undefined, error: StudentCodeError }}
  */
 function attempt(work) {
   try {
@@ -180,7 +200,7 @@ function attempt(work) {
 }
 
 /**
- * @param {any} result
+ * @param {Frames} result
  * @param {number} m
  */
 function hasCount(result, m) {
@@ -188,7 +208,7 @@ function hasCount(result, m) {
 }
 
 /**
- * @param {any} result
+ * @param {Frames} result
  * @param {number} m
  */
 function countMessage(result, m) {
@@ -201,7 +221,7 @@ function countMessage(result, m) {
 /**
  * Inserted indices i (frame 2i + 1) of m frames: the ends, or the ones between them.
  * @param {number} m
- * @param {any} which
+ * @param {'all' | 'ends' | 'inner'} which
  */
 function insertedIndices(m, which) {
   const all = Array.from({ length: m - 1 }, (_, i) => i);
@@ -215,10 +235,10 @@ function insertedIndices(m, which) {
 
 /**
  * Compares the kept frames (even indices) of a result with its input.
- * @param {any} tally
+ * @param {Tally} tally
  * @param {string} label
- * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
- * @param {any} result
+ * @param {Frames} frames
+ * @param {Frames} result
  */
 function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   frames.positions.forEach((p, i) => {
@@ -237,7 +257,7 @@ function compareKept(tally, label, frames, result, { rotations = true } = {}) {
  * Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`.
  * @param {Tally} tally
  * @param {string} label
- * @param {any} result the student's frames
+ * @param {Frames} result the student's frames
  * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
  * @param {number[]} indices
  * @param {{ positions?: boolean, rotations?: boolean, hintKey?: string | null,
@@ -269,20 +289,21 @@ function compareInserted(
 /**
  * Returns the end reading (END_READINGS) that the student's end frame `k` matches, for x and
  * φ together (each is either that reading or the rule), or null: `{ end: 'first' | 'last', reading }`.
- * @param {any} result
- * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} frames
- * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
+ * @param {Frames} result
+ * @param {Frames} frames
+ * @param {Frames} reference
  * @param {number} k
  * @param {import('../math/path.js').Conversions} student
  * @param {string} scheme
+ * @returns {EndMatch | null}
  */
 function matchEndReading(result, frames, reference, k, student, scheme) {
   const m = frames.positions.length;
   const end = k === 1 ? 0 : m - 1;
   /**
-   * @param {any} a
-   * @param {any} b
-   * @param {any} distance
+   * @param {ArrayLike<number>} a
+   * @param {ArrayLike<number>} b
+   * @param {(a: ArrayLike<number>, b: ArrayLike<number>) => number} distance
    */
   const near = (a, b, distance) => distance(a, b) <= 1e-9;
   const positions = frames.positions.map((p) => Array.from(p));
@@ -309,10 +330,11 @@ function matchEndReading(result, frames, reference, k, student, scheme) {
 
 /**
  * The single-pass runs of a variant: `{ label, frames, result, reference, failure }`.
- * @param {any} wrapped
+ * @param {Wrapped} wrapped
  * @param {string} scheme
  * @param {import('../math/path.js').Conversions} student
- * @param {any} calls
+ * @param {Call[]} calls
+ * @returns {SinglePass[]}
  */
 function singlePasses(wrapped, scheme, student, calls) {
   return singlePassCases().map(({ label, frames }) => {
@@ -333,7 +355,7 @@ function singlePasses(wrapped, scheme, student, calls) {
 
 /**
  * The worst |det R − 1| over frames, kept as `{ deviation, det, label, frame }`.
- * @param {any} worst
+ * @param {WorstDet} worst
  * @param {ArrayLike<number>[]} rotations
  * @param {string} label
  */
@@ -353,12 +375,12 @@ function trackDet(worst, rotations, label) {
  * Applies the variant to each repeated case its number of times (levels 1 … 6), each pass graded against the rule on
  * its own input; and, for the φ rules, feeds the frames of the second pass back with every
  * rotation turned by TURN (a subdivide that keeps its φ from the last call misses the turn).
- * @param {any} wrapped
+ * @param {Wrapped} wrapped
  * @param {string} scheme
  * @param {import('../math/path.js').Conversions} student
- * @param {any} tallies
- * @param {any} calls
- * @param {any} det
+ * @param {Record<string, Tally>} tallies
+ * @param {Call[]} calls
+ * @param {WorstDet} det
  */
 function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
   const direct = averagesEntries(scheme);
@@ -367,6 +389,7 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
     index,
     { label: caseLabel, frames: start, levels: passes },
   ] of repeatedCases().entries()) {
+    /** @type {Frames} */
     let frames = start;
     for (let level = 1; level <= passes; level++) {
       const m = frames.positions.length;
@@ -419,18 +442,18 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
 }
 
 /**
- * @param {any} wrapped
+ * @param {Wrapped} wrapped
  * @param {string} scheme
  * @param {import('../math/path.js').Conversions} student
- * @param {any} previous
+ * @param {Result} previous
  * @param {Tally} levels
- * @param {object[]} calls
+ * @param {Call[]} calls
  */
 function turnedPass(wrapped, scheme, student, previous, levels, calls) {
   const G = phiToR(TURN.phi);
   const frames = {
     positions: previous.positions,
-    rotations: previous.rotations.map((/** @type {Float64Array} */ R) => multiply(G, R)),
+    rotations: previous.rotations.map((R) => multiply(G, R)),
   };
   const m = frames.positions.length;
   const label = `the frames of level 2 again, every rotation turned by ${TURN.label}`;
@@ -451,10 +474,10 @@ function turnedPass(wrapped, scheme, student, previous, levels, calls) {
 
 /**
  * Runs the line or cubic check: frames `indices` of one pass against the curve at t = k/2.
- * @param {any} tally
- * @param {any} cases
- * @param {any} wrapped
- * @param {any} indices
+ * @param {Tally} tally
+ * @param {ReturnType<typeof lineCases>} cases
+ * @param {Wrapped} wrapped
+ * @param {number[]} indices
  */
 function curveCheck(tally, cases, wrapped, indices) {
   for (const { label, position, phi, frames } of cases) {
@@ -480,8 +503,8 @@ function curveCheck(tally, cases, wrapped, indices) {
 
 /**
  * Returns the rows of one written variant.
- * @param {any} variant
- * @param {any} wrapped
+ * @param {Variant} variant
+ * @param {Wrapped} wrapped
  * @param {import('../math/path.js').Conversions} student
  */
 function variantRows(variant, wrapped, student) {
@@ -493,7 +516,7 @@ function variantRows(variant, wrapped, student) {
   for (const id of checks) {
     tallies[id] = new Tally(id === 'lines' || id === 'cubics' ? TOLERANCE : VALUE_TOLERANCE);
   }
-  /** @type {{ label: string, inputChange?: string | null, thrown?: string }[]} */
+  /** @type {Call[]} */
   const calls = [];
   const det = { deviation: -1, det: NaN, label: '', frame: 0 };
   const singles = singlePasses(wrapped, scheme, student, calls);
@@ -507,13 +530,15 @@ function variantRows(variant, wrapped, student) {
       for (const id of singleChecks) tallies[id].fail(run.label, run.failure, 'threw');
       continue;
     }
+    // Past a failure, every run has the student's result, and past a wrong count the rule's.
+    const result = /** @type {Result} */ (run.result);
     if (run.wrongCount) {
-      tallies.count.fail(run.label, countMessage(run.result, m), 'count');
+      tallies.count.fail(run.label, countMessage(result, m), 'count');
       continue;
     }
-    tallies.count.add(0, () => ({ label: run.label, message: countMessage(run.result, m) }));
-    compareKept(tallies.even, run.label, run.frames, run.result);
-    const { result, reference } = run;
+    tallies.count.add(0, () => ({ label: run.label, message: countMessage(result, m) }));
+    compareKept(tallies.even, run.label, run.frames, result);
+    const reference = /** @type {Frames} */ (run.reference);
     compareInserted(
       tallies.values,
       run.label,
@@ -532,7 +557,7 @@ function variantRows(variant, wrapped, student) {
         hintKey: 'ends',
       });
       if (before === 0 && tallies.ends.failures > 0) {
-        const k = /** @type {Record<string, any>} */ (tallies.ends.first).frame;
+        const k = /** @type {number} */ (tallies.ends.first?.frame);
         tallies.ends.reading = matchEndReading(result, run.frames, reference, k, student, scheme);
       }
     }
@@ -569,8 +594,8 @@ function variantRows(variant, wrapped, student) {
 /**
  * Returns the hint of a failed check, choosing the one its first failure calls for.
  * @param {string} id
- * @param {any} tally
- * @param {any} det
+ * @param {Tally} tally
+ * @param {WorstDet} det
  */
 function hintOf(id, tally, det) {
   if (tally.hintKey === 'threw') return subdivideHint('threw');
@@ -591,7 +616,7 @@ function hintOf(id, tally, det) {
 
 /**
  * The note under the averages-R row: the worst det, and whether that is what we expect.
- * @param {any} det
+ * @param {WorstDet} det
  */
 function detNote(det) {
   if (!(det.deviation >= 0)) return null;
@@ -604,16 +629,16 @@ function detNote(det) {
 }
 
 /**
- * @param {any} variant
+ * @param {Variant} variant
  * @param {string} id
  * @param {Tally} tally
- * @param {{ det: { deviation: number, det: number, label: string, frame: number } }} measured
+ * @param {{ det: WorstDet }} measured
  */
 function rowOf(variant, id, tally, { det }) {
   const [title, generalWhat] = /** @type {Record<string, string[]>} */ (CHECK_TEXT)[id];
   const what = /** @type {Record<string, Record<string, string>>} */ (VARIANT_TEXT)[variant.scheme]?.[id] ?? generalWhat; // prettier-ignore
   const status = tally.failures > 0 ? 'fail' : 'pass';
-  /** @type {Record<string, any>} */
+  /** @type {Record<string, unknown>} */
   const row = {
     id: `${variant.fn}:${id}`,
     fn: variant.fn,
@@ -659,7 +684,7 @@ function missingRow({ fn, label }) {
  * subdivideDirect? }` (subdivideBridge.js). Returns the rows, grouped by function in the order
  * of SUBDIVIDE_VARIANTS; plain JSON-able data.
  * @param {import('../math/path.js').Conversions} student
- * @param {any} subdivides
+ * @param {Record<string, Wrapped | undefined> | null | undefined} subdivides
  */
 export function runSubdivideChecks(student, subdivides) {
   return SUBDIVIDE_VARIANTS.flatMap((variant) => {
