@@ -32,6 +32,15 @@ import {
   WORKER_SILENCE_LIMIT_MS,
 } from '../state/limits.js';
 
+/**
+ * @typedef {{ type: 'check', source: string }} CheckRequest
+ * @typedef {{ type: 'animate', source: string,
+ *   keyframes: import('../math/types.js').Keyframe[], levels: number, closed: boolean,
+ *   schemes: string[] }} AnimateRequest
+ * @typedef {CheckRequest | AnimateRequest} Request what the page asks the worker (its own, trusted)
+ * @typedef {Record<string, unknown>} Answer an answer as the worker sent it: nothing in it trusted
+ */
+
 /** Longest message taken from the worker, in characters. */
 export const MAX_MESSAGE_LENGTH = 600;
 
@@ -67,7 +76,8 @@ export function assertAnswer(condition, what) {
 
 /**
  * Returns true for a plain object (as structured cloning makes them), not null or an array.
- * @param {any} value
+ * @param {unknown} value
+ * @returns {value is Record<string, unknown>}
  */
 export function isRecord(value) {
   return typeof value === 'object' && value !== null && Object.getPrototypeOf(value) === Object.prototype; // prettier-ignore
@@ -75,28 +85,33 @@ export function isRecord(value) {
 
 /**
  * Returns true for a whole number from 0 to `max`.
- * @param {any} value
+ * @param {unknown} value
  * @param {number} max
+ * @returns {value is number}
  */
 export function isCount(value, max) {
-  return Number.isInteger(value) && value >= 0 && value <= max;
+  return typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= max;
 }
 
+/** @typedef {(typeof CHECKS)[number]} Check */
+
+/** @type {Map<string, import('./checks.js').Probe[]>} */
 const probeCache = new Map();
 
 /**
  * The probes of a check, computed once on the page (they are the same on every run).
- * @param {any} check
+ * @param {Check} check
+ * @returns {import('./checks.js').Probe[]}
  */
 function probesOf(check) {
   if (!probeCache.has(check.id)) probeCache.set(check.id, check.probes());
-  return probeCache.get(check.id);
+  return /** @type {import('./checks.js').Probe[]} */ (probeCache.get(check.id));
 }
 
 /**
  * Returns the full row of `check` from the worker's facts (see runCheck in checks.js).
- * @param {any} check
- * @param {any} facts
+ * @param {Check} check
+ * @param {unknown} facts
  */
 function readRow(check, facts) {
   const probes = probesOf(check);
@@ -119,7 +134,7 @@ function readRow(check, facts) {
     isRecord(worst) && isCount(worst.index, probes.length - 1),
     `worst input of ${check.id}`,
   );
-  assertAnswer(FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`);
+  assertAnswer(typeof worst.fn === 'string' && FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`); // prettier-ignore
   const probe = probes[worst.index];
   /** @type {Record<string, unknown>} */
   const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
@@ -147,8 +162,8 @@ function readRow(check, facts) {
 }
 
 /**
- * @param {any} request
- * @param {any} answer
+ * @param {CheckRequest} request
+ * @param {Answer} answer
  */
 function readChecks(request, answer) {
   const rows = answer.rows;
@@ -171,30 +186,32 @@ const SCHEME_OF_FN = Object.freeze(
 const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
 
 /**
- * @param {any} request
- * @param {any} answer
+ * @param {AnimateRequest} request
+ * @param {Answer} answer
  */
 function readPaths(request, answer) {
   /** @type {string[]} */
   const schemes = request.schemes.filter((/** @type {string} */ scheme) =>
     Object.hasOwn(STUDENT_SCHEMES, scheme),
   );
-  const sent = isRecord(answer.paths) ? Object.keys(answer.paths) : [];
+  const sentPaths = isRecord(answer.paths) ? answer.paths : {};
+  const sent = Object.keys(sentPaths);
   // Direct R is drawn only from the student's own subdivideDirect, on an open path.
   const extra = request.closed ? [] : SUBDIVIDE_ONLY.filter((s) => sent.includes(s));
   assertAnswer(
     sent.length === schemes.length + extra.length && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
-  /** @type {Record<string, any>} */
+  /** @type {Record<string, Record<string, unknown>>} */
   const paths = {};
   for (const scheme of [...schemes, ...extra]) {
-    const packed = answer.paths[scheme];
+    const packed = sentPaths[scheme];
     assertAnswer(isRecord(packed), `the ${scheme} path`);
     const fromSubdivide = packed.source !== undefined || packed.fn !== undefined;
     if (fromSubdivide || SUBDIVIDE_ONLY.includes(scheme)) {
       assertAnswer(
         packed.source === 'subdivide' &&
+          typeof packed.fn === 'string' &&
           /** @type {Record<string, string>} */ (SCHEME_OF_FN)[packed.fn] === scheme,
         `the function that made the ${scheme} path`,
       );
@@ -239,7 +256,7 @@ export const ANSWERS = Object.freeze({
 });
 
 /**
- * @param {any} input
+ * @param {number[]} input
  */
 function formatInput(input) {
   if (input.length === 3) return `phi = [${input.join(', ')}]`;
@@ -249,10 +266,10 @@ function formatInput(input) {
 /**
  * Returns how the student's call that had not returned is named: "its first call" or "call 7
  * (the 6 before it returned)", with its input.
- * @param {any} call
+ * @param {Record<string, unknown>} call what was running, its `call` a count from 1
  */
 function unreturnedCall(call) {
-  const returned = call.call - 1;
+  const returned = Number(call.call) - 1;
   const which = returned === 0 ? 'its first call' : `call ${call.call} (the ${returned} before it returned)`; // prettier-ignore
   const input = call.input;
   if (SUBDIVIDE_VARIANTS.some((v) => v.fn === call.fn)) {
@@ -273,7 +290,8 @@ const STUDENT_FUNCTIONS = Object.freeze(['phiToR', 'RTophi', ...SUBDIVIDE_VARIAN
  * Returns the message of a time-out: `reason` 'stalled' (the engine stopped a call that did
  * not return within STUDENT_CALL_BUDGET), 'cap' (the run's outer cap, `capMs`) or 'silent'
  * (the worker sent nothing for WORKER_SILENCE_LIMIT_MS), and `running`, what was running.
- * @param {any} answer the worker's or the supervisor's { reason, running }
+ * @param {{ reason?: unknown, running?: unknown }} answer the worker's or the supervisor's
+ *   { reason, running }
  * @param {number} capMs
  */
 export function timeoutMessage({ reason, running }, capMs) {
@@ -300,6 +318,7 @@ export function timeoutMessage({ reason, running }, capMs) {
   const call = isRecord(running) && running.stage === 'call' ? running : null;
   if (
     call &&
+    typeof call.fn === 'string' &&
     STUDENT_FUNCTIONS.includes(call.fn) &&
     isCount(call.call, Number.MAX_SAFE_INTEGER) &&
     call.call > 0
@@ -330,13 +349,16 @@ function crashMessage(text) {
  * `request`: the validated answer with `elapsedMs`, or `{ type: 'timeout', message }`, or
  * `{ type: 'error', kind, fn?, message }` — also when the answer does not fit, with kind
  * 'invalid' and a message saying what did not.
- * @param {any} request
- * @param {any} answer
+ * @param {{ type: string, source: string }} request the page's own (a Request)
+ * @param {unknown} answer
  * @param {{ capMs: number }} limits
  */
 export function readAnswer(request, answer, { capMs }) {
   const elapsedMs =
-    isRecord(answer) && Number.isFinite(answer.elapsedMs) && answer.elapsedMs >= 0
+    isRecord(answer) &&
+    typeof answer.elapsedMs === 'number' &&
+    Number.isFinite(answer.elapsedMs) &&
+    answer.elapsedMs >= 0
       ? answer.elapsedMs
       : 0;
   try {
@@ -345,17 +367,17 @@ export function readAnswer(request, answer, { capMs }) {
       return { type: 'timeout', message: timeoutMessage(answer, capMs), elapsedMs };
     }
     if (answer.type === 'error') {
-      assertAnswer(ERROR_KINDS.includes(answer.kind), 'a known kind of error');
+      assertAnswer(typeof answer.kind === 'string' && ERROR_KINDS.includes(answer.kind), 'a known kind of error'); // prettier-ignore
       assertAnswer(typeof answer.message === 'string', 'an error message');
       const message =
         answer.kind === 'crashed' ? crashMessage(answer.message) : clip(answer.message, MAX_MESSAGE_LENGTH); // prettier-ignore
       const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
       return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
     }
-    const answers = /** @type {Record<string, { type: string, read: (request: any, answer: any) => object }>} */ (ANSWERS); // prettier-ignore
+    const answers = /** @type {Record<string, { type: string, read: (request: Request, answer: Answer) => object }>} */ (ANSWERS); // prettier-ignore
     const expected = Object.hasOwn(answers, request.type) ? answers[request.type] : null;
     assertAnswer(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
-    return { ...expected.read(request, answer), elapsedMs };
+    return { ...expected.read(/** @type {Request} */ (request), answer), elapsedMs };
   } catch (error) {
     if (!(error instanceof InvalidAnswer)) throw error;
     return {
