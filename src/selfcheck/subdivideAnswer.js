@@ -42,9 +42,10 @@ function fail(what) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  * @param {number} most
+ * @returns {string | null}
  */
 function text(value, what, most, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
@@ -53,18 +54,22 @@ function text(value, what, most, { optional = false } = {}) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  * @param {number} most
+ * @returns {number}
  */
 function integer(value, what, most) {
-  if (!Number.isInteger(value) || value < 0 || value > most) fail(what);
+  if (typeof value !== 'number' || !Number.isInteger(value) || value < 0 || value > most) {
+    fail(what);
+  }
   return value;
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
+ * @returns {number | null}
  */
 function number(value, what, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
@@ -73,17 +78,18 @@ function number(value, what, { optional = false } = {}) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
+ * @returns {number}
  */
 function finite(value, what) {
-  if (!Number.isFinite(value)) fail(what);
+  if (typeof value !== 'number' || !Number.isFinite(value)) fail(what);
   return value;
 }
 
 /**
  * A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only.
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  */
 function values(value, what) {
@@ -96,7 +102,7 @@ function values(value, what) {
 }
 
 /**
- * @param {any} worst
+ * @param {unknown} worst
  * @param {string} what
  */
 function worstOf(worst, what) {
@@ -119,7 +125,7 @@ function worstOf(worst, what) {
 }
 
 /**
- * @param {any} hint
+ * @param {unknown} hint
  * @param {string} what
  */
 function hintOf(hint, what) {
@@ -134,7 +140,7 @@ function hintOf(hint, what) {
 
 /**
  * Returns a checked copy of one row of runSubdivideChecks, or throws.
- * @param {any} row
+ * @param {unknown} row
  */
 export function validateSubdivideRow(row, index = 0) {
   const what = `row ${index + 1}`;
@@ -169,7 +175,7 @@ export function validateSubdivideRow(row, index = 0) {
 
 /**
  * Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws.
- * @param {any} rows
+ * @param {unknown} rows
  */
 export function validateSubdivideRows(rows) {
   if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
@@ -183,8 +189,9 @@ export function validateSubdivideRows(rows) {
  * known schemes only, each with the frame count the request makes, a deviation and its frame
  * in range, and `source`/`fn` naming a subdivide function of that scheme. Returns
  * `{ paths, notes }` (the frames themselves are unpacked and checked by unpackFrames), or throws.
- * @param {any} answer
- * @param {any} request
+ * @param {{ paths?: unknown, subdivideNotes?: unknown } | null | undefined} answer as the
+ *   worker sent it
+ * @param {{ keyframes: readonly unknown[], levels: number, closed: boolean }} request
  */
 export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;
@@ -210,7 +217,7 @@ export function validateAnimationPaths(answer, request) {
     }
     out[scheme] = checked;
   }
-  const notes = answer.subdivideNotes ?? [];
+  const notes = answer?.subdivideNotes ?? [];
   if (!Array.isArray(notes) || notes.length > SUBDIVIDE_VARIANTS.length + 1) fail('notes');
   return {
     paths: out,
