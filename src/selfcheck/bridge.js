@@ -42,7 +42,7 @@ export function clip(text, max = MAX_ERROR_TEXT) {
 
 /**
  * Returns a short description of a value's shape for messages ("2 rows", "a number").
- * @param {any} value
+ * @param {unknown} value
  */
 export function describeShape(value) {
   if (value instanceof StudentValue) return value.describe();
@@ -56,7 +56,8 @@ export function describeShape(value) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
+ * @returns {value is ArrayLike<unknown>}
  */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
@@ -66,7 +67,7 @@ function isArrayLike(value) {
  * Returns the column-major Float64Array(9) of a student's 3×3 array of rows, or throws a
  * StudentCodeError saying what is wrong with its shape or entries. NaN and ±Infinity are
  * reported as such (`kind: 'nan'`), since they are the usual symptom of a division by zero.
- * @param {any} rows
+ * @param {unknown} rows
  */
 export function rowsToMat3(rows, fn = 'phiToR') {
   if (!isArrayLike(rows) || rows.length !== 3) {
@@ -99,12 +100,13 @@ export function rowsToMat3(rows, fn = 'phiToR') {
       }
     }
   }
-  return fromRows(rows);
+  // Checked above: 3 rows of 3 finite numbers.
+  return fromRows(/** @type {number[][]} */ (rows));
 }
 
 /**
  * Returns the Float64Array(3) of a student's φ, or throws a StudentCodeError on a bad one.
- * @param {any} phi a student's value
+ * @param {unknown} phi a student's value
  * @param {string} [fn]
  */
 export function toPhi(phi, fn = 'RTophi') {
@@ -173,7 +175,7 @@ export function studentError(error, name) {
 /**
  * @param {StudentFunction} fn
  * @param {string} name
- * @param {any} arg
+ * @param {unknown} arg
  */
 function callStudent(fn, name, arg) {
   try {
@@ -249,7 +251,7 @@ export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } =
  * @param {string} name
  * @param {Float64Array} numbers the calls' arguments, `width` numbers a call
  * @param {3 | 9} width
- * @returns {any[]}
+ * @returns {unknown[]}
  */
 function eachStudent(fn, name, numbers, width) {
   try {

@@ -6,10 +6,11 @@
 import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
 /**
- * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
- *   each?: (argsList: any[][]) => any[],
- *   eachPacked?: (numbers: Float64Array, width: 3 | 9) => any[],
- *   times?: (args: any[], levels: number) => { value: any, level: number } }} StudentFunction
+ * @typedef {((...args: unknown[]) => unknown) & {
+ *   watch?: (...args: unknown[]) => { value: unknown, args?: unknown[] },
+ *   each?: (argsList: unknown[][]) => unknown[],
+ *   eachPacked?: (numbers: Float64Array, width: 3 | 9) => unknown[],
+ *   times?: (args: unknown[], levels: number) => { value: unknown, level: number } }} StudentFunction
  *   a compiled function of a student's code: plain calls, and `watch` (with its arguments
  *   after the call), `each` (many calls in one trip into the engine) and, for a subdivide
  *   function, `times` (its passes in one trip, engine.js)

@@ -21,7 +21,8 @@ export const SUBDIVIDE_VARIANTS = EXERCISES;
 const EXTRA_FRAMES = 64;
 
 /**
- * @param {any} value
+ * @param {unknown} value
+ * @returns {value is ArrayLike<unknown>}
  */
 function isArrayLike(value) {
   return Array.isArray(value) || (ArrayBuffer.isView(value) && !(value instanceof DataView));
@@ -32,7 +33,7 @@ function isArrayLike(value) {
  * returned, and its arguments after the call (the engine's copy when the call changed them).
  * @param {import('./compile.js').StudentFunction} fn
  * @param {string} name
- * @param {any[]} args
+ * @param {unknown[]} args
  * @param {boolean} watch
  */
 function callStudent(fn, name, args, watch) {
@@ -55,7 +56,7 @@ function shapeError(message, fn) {
 
 /**
  * Returns the Float64Array(3) of a returned position, or throws saying what is wrong.
- * @param {any} p a student's value
+ * @param {unknown} p a student's value
  * @param {string} fn
  * @param {number} k
  */
@@ -65,22 +66,23 @@ function toPosition(p, fn, k) {
   }
   const out = new Float64Array(3);
   for (let d = 0; d < 3; d++) {
-    if (typeof p[d] !== 'number') {
-      throw shapeError(`${fn} returned positions[${k}][${d}] = ${describeShape(p[d])}`, fn);
+    const v = p[d];
+    if (typeof v !== 'number') {
+      throw shapeError(`${fn} returned positions[${k}][${d}] = ${describeShape(v)}`, fn);
     }
-    if (!Number.isFinite(p[d])) {
-      throw new StudentCodeError(`${fn} returned positions[${k}][${d}] = ${p[d]}`, {
+    if (!Number.isFinite(v)) {
+      throw new StudentCodeError(`${fn} returned positions[${k}][${d}] = ${v}`, {
         fn,
         kind: 'nan',
       });
     }
-    out[d] = p[d];
+    out[d] = v;
   }
   return out;
 }
 
 /**
- * @param {any} rows
+ * @param {unknown} rows
  * @param {string} fn
  * @param {number} k
  */
@@ -96,13 +98,13 @@ function toRotation(rows, fn, k) {
 
 /**
  * Returns the list `value` of a result, checked to be a list of at most `most` entries.
- * @param {any} result
+ * @param {unknown} result
  * @param {string} key
  * @param {string} fn
  * @param {number} most
  */
 function resultList(result, key, fn, most) {
-  const list = result?.[key];
+  const list = /** @type {Record<string, unknown> | null | undefined} */ (result)?.[key];
   if (!isArrayLike(list)) {
     throw shapeError(
       `${fn} must return { positions, rotations }, but its ${key} is ${describeShape(list)}`,
@@ -115,11 +117,13 @@ function resultList(result, key, fn, most) {
   return list;
 }
 
+/** @typedef {ArrayLike<ArrayLike<unknown> | undefined>} Rows a student's list, as read back */
+
 /**
  * Returns a description of the first difference between the arrays given and the arrays now.
- * @param {any} given
- * @param {any[]} positions the student's arguments after the call
- * @param {any[]} rotations
+ * @param {{ positions: number[][], rotations: number[][][] }} given
+ * @param {Rows} positions the student's arguments after the call (arrays, as they were given)
+ * @param {ArrayLike<Rows | undefined>} rotations
  */
 function inputChange(given, positions, rotations) {
   if (positions.length !== given.positions.length) {
@@ -148,7 +152,7 @@ function inputChange(given, positions, rotations) {
 /**
  * Returns the checked `{ positions, rotations }` of a student's subdivide result, on the
  * page's layout, given `most` frames at most.
- * @param {any} result
+ * @param {unknown} result
  * @param {string} name
  * @param {number} most
  */
@@ -192,7 +196,8 @@ export function wrapStudentSubdivide(fn, name) {
     const most = 2 * frames.positions.length + EXTRA_FRAMES;
     return {
       ...readFrames(result, name, most),
-      inputChange: given ? inputChange(given, args[0], args[1]) : null,
+      // prettier-ignore
+      inputChange: given ? inputChange(given, /** @type {Rows} */ (args[0]), /** @type {ArrayLike<Rows>} */ (args[1])) : null,
     };
   };
   /**
@@ -223,7 +228,7 @@ export function wrapStudentSubdivide(fn, name) {
 /**
  * Returns `{ [fn]: wrapped | undefined }` for the three subdivide functions of a compiled
  * student source (`{ subdivide?, subdivideLinear?, subdivideDirect? }`, see compile.js).
- * @param {any} compiled
+ * @param {Partial<Record<string, import('./compile.js').StudentFunction>> | null | undefined} compiled
  */
 export function wrapStudentSubdivides(compiled) {
   /** @type {Record<string, ReturnType<typeof wrapStudentSubdivide> | undefined>} */
