@@ -18,6 +18,12 @@
  * A trip into the engine that does too much work without returning (an endless loop) is
  * stopped by a count of the engine's interrupt polls, not by the clock (STUDENT_CALL_BUDGET).
  */
+/**
+ * @typedef {import('quickjs-emscripten-core').QuickJSHandle} QuickJSHandle
+ * @typedef {{ text: string, stack: string }} Described what their code threw (PRELUDE's describe)
+ * @typedef {{ at?: number, threw?: Described, unreadable?: Described, value: string,
+ *   count: number }} ListAnswer the wrapper's answer to a list of calls (PRELUDE's each)
+ */
 import { newQuickJSWASMModuleFromVariant, newVariant } from 'quickjs-emscripten-core';
 import releaseSync from '@jitl/quickjs-wasmfile-release-sync';
 import {
@@ -336,7 +342,7 @@ export function loadEngine({ wasmLocation, wasmModule } = {}) {
  * Compiles the engine's .wasm file at `wasmLocation` into a WebAssembly.Module. Fetched as
  * bytes: the streaming compiler refuses (and the module's own loader then logs warnings) when
  * a course site serves the file with another type than application/wasm.
- * @param {any} wasmLocation
+ * @param {string | URL} wasmLocation
  */
 export async function compileEngine(wasmLocation) {
   const response = await fetch(wasmLocation);
@@ -352,14 +358,14 @@ const TYPES = { S: 'string', B: 'boolean', F: 'function', Y: 'symbol', I: 'bigin
  * take in order: 'n' a number, '#k;' k numbers, '[…]' an array, '<positions rotations>' a
  * subdivide's result, 'z' null, 'u' undefined, 'Lk;' a list too long to copy, 'H' more values
  * than an answer has, a capital letter another type. Each call of the reader reads one value.
- * @param {any} shape
- * @param {any} numbers
+ * @param {string} shape
+ * @param {Float64Array} numbers
  */
 function shapeReader(shape, numbers) {
   let i = 0;
   let k = 0;
   /**
-   * @param {any} end
+   * @param {string} end
    */
   const upTo = (end) => {
     const stop = shape.indexOf(end, i);
@@ -368,7 +374,7 @@ function shapeReader(shape, numbers) {
     i = stop + 1;
     return text;
   };
-  /** @type {() => any} */
+  /** @type {() => unknown} */
   const read = () => {
     if (i >= shape.length) throw new Error('the engine gave a broken shape');
     const c = shape[i++];
@@ -406,7 +412,8 @@ function shapeReader(shape, numbers) {
 /**
  * Returns the StudentThrew of a '{"text", "stack"}' description. A SyntaxError while the code
  * is defined with no frame of running code ("at <eval>") in its stack is the parser's.
- * @param {any} phase
+ * @param {Described} description
+ * @param {'define' | 'call' | 'read'} phase
  */
 function thrown({ text, stack }, phase) {
   const parsing = phase === 'define' && /^SyntaxError/.test(text) && !/<eval>/.test(stack);
@@ -431,7 +438,8 @@ function thrown({ text, stack }, phase) {
  * console message of their code that is passed on; `onPoll(polls)` is called at every
  * interrupt poll (about every 10,000 steps of their code) with the polls of the current trip
  * so far, so a caller can report that it still runs.
- * @param {any} engine a QuickJS WebAssembly module (loadEngine)
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine a QuickJS WebAssembly
+ *   module (loadEngine)
  * @param {string} source
  * @param {readonly string[]} names
  * @param {{ budget?: number, deadline?: number, onConsole?: (text: string) => void,
@@ -465,7 +473,7 @@ export function startStudentCode(
     return stopped !== null;
   });
   const vm = runtime.newContext();
-  /** @type {any[]} */
+  /** @type {QuickJSHandle[]} */
   const handles = [];
   /**
    * Frees the engine. Promise jobs their code queued are never run: freeing the runtime
@@ -480,11 +488,11 @@ export function startStudentCode(
   };
   let consoleMessages = 0;
   /**
-   * @param {any} handle
+   * @param {QuickJSHandle} handle
    */
   const keep = (handle) => (handles.push(handle), handle);
   const send = keep(
-    vm.newFunction('send', (/** @type {any} */ text) => {
+    vm.newFunction('send', (/** @type {QuickJSHandle} */ text) => {
       if (consoleMessages++ > CONSOLE_MESSAGE_LIMIT || vm.typeof(text) !== 'string') return;
       const line = vm.getString(text);
       onConsole(
@@ -498,24 +506,24 @@ export function startStudentCode(
       polls = 0;
     }),
   );
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let callFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let describeFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let takeNumbersFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let eachFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let whereFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let timesFn;
-  /** @type {any} */
+  /** @type {QuickJSHandle} */
   let eachPackedFn;
   /** @type {Record<string, number>} calls made of each function, by name */
   const calls = Object.fromEntries(names.map((name) => [name, 0]));
   /**
-   * @type {{ fn: string, args: unknown[], list?: { length: number, at: (k: number) => any },
+   * @type {{ fn: string, args: unknown[], list?: { length: number, at: (k: number) => unknown[] | undefined },
    *   passes?: boolean } | null} the
    *   trip under way: a call, a list of calls, or the passes of a subdivide (times)
    */
@@ -526,7 +534,7 @@ export function startStudentCode(
    * times).
    * @param {string} fn
    * @param {unknown[]} args
-   * @param {{ length: number, at: (k: number) => any }} [list] the argument lists, by place
+   * @param {{ length: number, at: (k: number) => unknown[] | undefined }} [list] the argument lists, by place
    * @param {boolean} [passes]
    */
   function trip(fn, args, list, passes = false) {
@@ -582,8 +590,8 @@ export function startStudentCode(
 
   /**
    * Returns a string result of the engine, or throws what its error was.
-   * @param {any} result
-   * @param {any} phase
+   * @param {ReturnType<import('quickjs-emscripten-core').QuickJSContext['evalCode']>} result
+   * @param {'define' | 'call' | 'read'} phase
    */
   function textOf(result, phase) {
     if (result.error) {
@@ -598,13 +606,14 @@ export function startStudentCode(
       if (describeFn) {
         polls = 0;
         const described = vm.callFunction(describeFn, vm.undefined, error);
-        if (described.value) {
+        if (described.error) described.error.dispose();
+        else {
           const text = vm.getString(described.value);
           described.value.dispose();
           // Not a text only when the engine's memory ran out while it was written.
           const parsed = /^\{"text":"/.test(text) ? JSON.parse(text) : null;
           if (parsed) description = parsed;
-        } else described.error.dispose();
+        }
       }
       error.dispose();
       if (stopped) throw interrupted();
@@ -621,7 +630,7 @@ export function startStudentCode(
   /**
    * The values of a list of `n` calls of `name` from the wrapper's answer (each, eachPacked).
    * @param {string} name
-   * @param {any} answer
+   * @param {ListAnswer} answer
    * @param {number} n
    */
   function listAnswer(name, answer, n) {
@@ -649,7 +658,7 @@ export function startStudentCode(
     // Strict mode on the first line, so that the lines of their code keep their numbers.
     const ran = vm.evalCode(`'use strict';${source}`, STUDENT_FILE);
     if (ran.error) textOf(ran, 'define');
-    ran.value.dispose();
+    else ran.value.dispose();
     polls = 0;
     const list = keep(
       vm.unwrapResult(
