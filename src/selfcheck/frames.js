@@ -23,11 +23,14 @@ export function packFrames({ positions, rotations }) {
  * Returns `{ positions, rotations }` from packed frames, the arrays views into the packed
  * buffers. Throws a RangeError when the sizes disagree or a number is not finite, so that a
  * broken result never reaches the sketch.
- * @param {any} packed
+ * @param {unknown} packed as the worker sent it
  */
 export function unpackFrames(packed) {
+  /** @type {{ count?: unknown, positions?: unknown, rotations?: unknown }} */
   const { count, positions, rotations } = packed ?? {};
-  if (!Number.isInteger(count) || count < 1) throw new RangeError('frames: no frame count');
+  if (typeof count !== 'number' || !Number.isInteger(count) || count < 1) {
+    throw new RangeError('frames: no frame count');
+  }
   if (!(positions instanceof Float64Array) || positions.length !== 3 * count) {
     throw new RangeError(`frames: expected ${3 * count} position numbers`);
   }

@@ -49,7 +49,7 @@ export function smallRotationError(A, B, theta) {
  * φRef itself, or, for angles within `window` of π, its antipode φRef − 2π·u (for θ = π
  * exactly, −φRef), since both name the same rotation there.
  * @param {ArrayLike<number>} phi
- * @param {any} phiRef
+ * @param {ArrayLike<number>} phiRef
  */
 export function phiDistanceModHalfTurn(phi, phiRef, window = 1e-6) {
   const direct = vectorDistance(phi, phiRef);

@@ -187,7 +187,7 @@ export function polynomialAt([a, b, c = [0, 0, 0], d = [0, 0, 0]], t) {
  * Keyframes on polynomial curves, x(t) and φ(t) for t = 0, 1, 2, 3, with |φ| < 2.4 < π so that
  * RTophi gives φ back: `{ label, position, phi, frames }`, `position`/`phi` the coefficient rows.
  * @param {string} kind
- * @param {any} degree
+ * @param {number} degree
  * @param {number} seed
  */
 function curveCases(kind, degree, seed) {

@@ -73,7 +73,7 @@ Object.defineProperty(Interrupted.prototype, 'name', { value: 'Interrupted' });
 /**
  * Returns the line of the student's source an engine stack points to (1-based): the first
  * frame in their file, "at phiToR (student.js:3:20)", or null.
- * @param {any} stack
+ * @param {unknown} stack
  */
 export function sourceLineOf(stack) {
   const match = new RegExp(`${STUDENT_FILE.replace('.', '\\.')}:(\\d+)`).exec(String(stack ?? ''));
