@@ -66,7 +66,7 @@ function definingError(error, source) {
  * while it is defined, or lacks a required function. `options`: `{ deadline, onConsole }`
  * (see startStudentCode).
  * @param {string} source
- * @param {any} engine
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine
  */
 export function compileStudentCode(source, engine, options = {}) {
   if (typeof source !== 'string') {
@@ -91,12 +91,12 @@ export function compileStudentCode(source, engine, options = {}) {
       { kind: 'compile' },
     );
   }
-  /** @type {Record<string, any>} */
+  /** @type {Record<string, StudentFunction>} */
   const functions = { dispose: code.dispose };
   for (const name of NAMES) {
     if (!code.found[name]) continue;
     const frames = OPTIONAL_FUNCTIONS.includes(name);
-    /** @type {any} */
+    /** @type {StudentFunction} */
     const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
     fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
     fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);

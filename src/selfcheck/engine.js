@@ -754,7 +754,8 @@ export function startStudentCode(
         if (answer.unreadable) throw thrown(answer.unreadable, 'read');
         const read = shapeReader(answer.value + (answer.args ?? ''), numbersOf(answer.count));
         const value = read();
-        return answer.args === undefined ? { value } : { value, args: read() };
+        // The arguments after the call: a list ('[…]', PRELUDE's encode of the argument list).
+        return answer.args === undefined ? { value } : { value, args: /** @type {unknown[]} */ (read()) }; // prettier-ignore
       },
       dispose,
     };

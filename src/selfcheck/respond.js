@@ -65,13 +65,14 @@ function runningOf(error) {
  * the engine reported (not a stop, a stack overflow of the worker or a failure of its own),
  * and the student's runtime was freed. `post(progress)` receives `{ type: 'progress', stage,
  * fn, calls }` at most every PROGRESS_INTERVAL_MS while their code runs.
- * @param {any} engine a QuickJS module (loadEngine, engine.js)
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine a QuickJS module
+ *   (loadEngine, engine.js)
  * @param {{ request: any, capMs: number }} message
  * @param {{ post?: (progress: object) => void, log?: (text: string) => void }} [options]
  * @returns {[object, Transferable[], boolean]}
  */
 export function answerRequest(engine, message, { post = () => {}, log = () => {} } = {}) {
-  /** @type {{ compiled: any }} */
+  /** @type {{ compiled: ReturnType<typeof compileStudentCode> | null }} */
   const made = { compiled: null };
   const [reply, transfer, whole] = respond(engine, message, made, post, log);
   try {
@@ -85,9 +86,9 @@ export function answerRequest(engine, message, { post = () => {}, log = () => {}
 /**
  * The answer of `answer`, before the student's runtime is freed; `made.compiled` receives
  * their compiled code.
- * @param {any} engine
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine
  * @param {{ request: any, capMs: number }} message
- * @param {{ compiled: any }} made
+ * @param {{ compiled: ReturnType<typeof compileStudentCode> | null }} made
  * @param {(progress: object) => void} post
  * @param {(text: string) => void} log
  * @returns {[object, Transferable[], boolean]}
@@ -147,9 +148,9 @@ function respond(engine, { request, capMs }, made, post, log) {
 
 /**
  * The page's φ-scheme paths of the request's keyframes made with the student's conversions.
- * @param {any} request
+ * @param {import('./protocol.js').AnimateRequest} request
  * @param {import('../math/path.js').Conversions} student
- * @returns {[object, Transferable[]]}
+ * @returns {[import('./subdividePaths.js').PathsMessage, Transferable[]]}
  */
 function animate(request, student) {
   /** @type {Record<string, ReturnType<typeof packFrames>>} */

@@ -11,14 +11,21 @@ import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { framesOf } from './subdivideReference.js';
 
 /**
+ * @typedef {ReturnType<typeof import('./subdivideBridge.js').wrapStudentSubdivide>} Wrapped
+ * @typedef {{ type: string, paths: Record<string, object>, subdivideNotes?: string[] }}
+ *   PathsMessage the worker's answer to 'animate': packed paths by scheme
+ */
+
+/**
  * Returns `{ positions, rotations }` of `keyframes` put through a wrapped student subdivide
  * `levels` times. Throws a StudentCodeError when a pass does not return 2n + 1 frames.
- * @param {any} wrapped
+ * @param {Wrapped} wrapped
  * @param {string} fn
  * @param {import('../math/types.js').Keyframe[]} keyframes
  * @param {number} levels
  */
 export function subdivideTimes(wrapped, fn, keyframes, levels) {
+  /** @type {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} */
   let frames = framesOf(keyframes);
   // The passes in one trip into the engine when it can: only the answer of the last (or of
   // the first that is not 2m − 1 finite frames, checked below as any pass) comes out.
@@ -39,10 +46,12 @@ export function subdivideTimes(wrapped, fn, keyframes, levels) {
 /**
  * Returns `result`, a pass's answer for `m` frames, or throws a StudentCodeError when it does
  * not have 2m − 1 frames.
- * @param {{ positions: any[], rotations: any[] }} result
+ * @template {{ positions: unknown[], rotations: unknown[] }} T
+ * @param {T} result
  * @param {string} fn
  * @param {number} m
  * @param {number} level
+ * @returns {T}
  */
 function checkedPass(result, fn, m, level) {
   const p = result.positions.length;
@@ -63,10 +72,10 @@ function checkedPass(result, fn, m, level) {
  * deviation itself, protocol.js). A function that fails leaves the path made with the page's
  * rule (or none, for direct R) and a sentence in `message.subdivideNotes`. Closed paths keep
  * the page's rule: the assignment's subdivide is for open ones.
- * @param {[any, Transferable[]]} answer the message and its transfer list
- * @param {any} request
- * @param {any} subdivides
- * @returns {[any, Transferable[]]}
+ * @param {[PathsMessage, Transferable[]]} answer the message and its transfer list
+ * @param {import('./protocol.js').AnimateRequest} request
+ * @param {Record<string, Wrapped | undefined> | null | undefined} subdivides
+ * @returns {[PathsMessage, Transferable[]]}
  */
 export function addStudentSubdividePaths([message, transfer], request, subdivides) {
   if (message?.type !== 'paths') return [message, transfer];
@@ -80,7 +89,12 @@ export function addStudentSubdividePaths([message, transfer], request, subdivide
   for (const { fn, scheme } of request.closed ? [] : written) {
     let frames;
     try {
-      frames = subdivideTimes(subdivides[fn], fn, request.keyframes, request.levels);
+      frames = subdivideTimes(
+        /** @type {Wrapped} */ (subdivides?.[fn]),
+        fn,
+        request.keyframes,
+        request.levels,
+      );
     } catch (error) {
       if (!(error instanceof StudentCodeError)) throw error;
       const instead = message.paths[scheme] ? ' It is drawn with the page’s rule instead.' : '';
