@@ -12,6 +12,14 @@ import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
 import { isPlainObject } from '../state/objects.js';
 
+/**
+ * @typedef {{ error: number | null, label: string | null, message?: string | null,
+ *   frame?: number, quantity?: 'position' | 'rotation', yours?: number[] | number[][],
+ *   rule?: number[] | number[][] }}
+ *   CheckedWorst a checked row's worst case
+ * @typedef {ReturnType<typeof validateSubdivideRow> & { worstDet?: number | null }} CheckedRow
+ */
+
 /** Most rows the subdivide checks can give (three functions, seven checks each). */
 export const MAX_ROWS = 24;
 
@@ -94,9 +102,12 @@ function finite(value, what) {
  */
 function values(value, what) {
   if (!Array.isArray(value) || value.length !== 3) fail(what);
+  // Three numbers (a position) or three rows of three (a rotation), not a mix of both.
+  if (value.every((entry) => !Array.isArray(entry))) {
+    return value.map((/** @type {unknown} */ v) => finite(v, what));
+  }
   return value.map((/** @type {unknown} */ entry) => {
-    if (!Array.isArray(entry)) return finite(entry, what);
-    if (entry.length !== 3) fail(what);
+    if (!Array.isArray(entry) || entry.length !== 3) fail(what);
     return entry.map((/** @type {unknown} */ v) => finite(v, what));
   });
 }
@@ -108,7 +119,7 @@ function values(value, what) {
 function worstOf(worst, what) {
   if (worst === null || worst === undefined) return null;
   if (!isPlainObject(worst)) fail(what);
-  /** @type {Record<string, unknown>} */
+  /** @type {CheckedWorst} */
   const out = {
     error: number(worst.error, `${what} error`, { optional: true }),
     label: text(worst.label, `${what} label`, 300),

@@ -118,6 +118,21 @@ describe('runSubdivideChecks', () => {
     }
   });
 
+  it('refuses a worst case whose values mix numbers and rows (the panel reads one or the other)', () => {
+    const row = Object.values(rowsOf(CORRECT + SUBDIVIDE_TYPO)).find((r) => r.worst?.yours);
+    const copy = structuredClone(row);
+    expect(validateSubdivideRows([copy])).toHaveLength(1);
+    for (const mixed of [
+      [[1, 2, 3], 4, 5],
+      [1, [2, 3, 4], 5],
+    ]) {
+      copy.worst.yours = mixed;
+      expect(() => validateSubdivideRows([copy])).toThrow(
+        /malformed answer \(row 1 worst values\)/,
+      );
+    }
+  });
+
   it('leaves the template’s subdivide functions not written yet (they are in a comment)', () => {
     const rows = rowsOf(TEMPLATE);
     expect(Object.values(rows).map((r) => r.status)).toEqual(['missing', 'missing', 'missing']);

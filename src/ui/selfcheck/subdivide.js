@@ -27,7 +27,8 @@ export function formatValues(values) {
 
 /**
  * Returns the "where" text of a row's worst case: the input, the frame and both values.
- * @param {any} worst a checked row's worst case (src/selfcheck/subdivideAnswer.js)
+ * @param {import('../../selfcheck/subdivideAnswer.js').CheckedWorst | null} worst a checked
+ *   row's worst case
  */
 export function whereText(worst) {
   if (!worst) return '';
@@ -54,7 +55,7 @@ export function summarizeFunction(fn, rows) {
   return `${fn}: ${passed} of ${rows.length} checks pass.`;
 }
 
-/** @param {any} row a checked row (src/selfcheck/subdivideAnswer.js) */
+/** @param {import('../../selfcheck/subdivideAnswer.js').CheckedRow} row a checked row */
 function rowElements(row) {
   const worst = row.worst;
   const error = worst?.message ?? (row.status === 'missing' ? '—' : formatError(worst?.error));
