@@ -42,8 +42,10 @@ export function createSupervisor() {
 }
 
 /**
- * @typedef {{ finish: (answer: any) => void, onProgress: (progress: any) => void,
- *   request: any, capMs: number }} Pending a run waiting for its answer
+ * @typedef {{ stage: string, fn: string, calls: number }} Progress
+ * @typedef {{ type: string, source: string }} Request a request of protocol.js, the page's own
+ * @typedef {{ finish: (answer: any) => void, onProgress: (progress: Progress) => void,
+ *   request: Request, capMs: number }} Pending a run waiting for its answer
  */
 
 /** @type {{ worker: Worker, pending: Map<number, Pending> } | null} */
@@ -102,9 +104,9 @@ function connect(createWorker) {
  * load); each with `elapsedMs`, the time the student's code ran. `onProgress({ stage, fn,
  * calls })` hears the worker's progress reports while it runs. Returns `{ result, cancel }`:
  * cancel() ends the run (its worker is terminated).
- * @param {any} request
+ * @param {Request} request
  * @param {{ capMs?: number, startLimitMs?: number, createWorker?: () => Worker,
- *   onProgress?: (progress: { stage: string, fn: string, calls: number }) => void }} [options]
+ *   onProgress?: (progress: Progress) => void }} [options]
  */
 export function runInWorker(
   request,

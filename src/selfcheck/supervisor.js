@@ -33,7 +33,9 @@ import { loadFailureMessage, LOAD_ERROR } from './loadFailure.js';
 import { WORKER_SILENCE_LIMIT_MS } from '../state/limits.js';
 
 /** @type {(message: unknown, transfer?: Transferable[]) => void} */
-const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
+const post = /** @type {{ postMessage: (message: unknown, transfer?: Transferable[]) => void }} */ (
+  /** @type {unknown} */ (self)
+).postMessage.bind(self); // a worker's postMessage
 
 /** How much longer than the cap the worker may take, in ms: the engine stops itself at the cap. */
 const CAP_MARGIN_MS = 2000;
@@ -234,14 +236,17 @@ async function run({ id, request, capMs, startLimitMs: limit }) {
 
 /**
  * The frame buffers of a 'paths' answer, handed on to the page without a copy.
- * @param {any} data the worker's answer
+ * @param {{ type?: unknown, paths?: unknown } | null | undefined} data the worker's answer
  * @returns {ArrayBufferLike[]}
  */
 function buffersOf(data) {
   if (data?.type !== 'paths' || typeof data.paths !== 'object' || data.paths === null) return [];
   /** @type {ArrayBufferLike[]} */
   const buffers = [];
-  for (const path of Object.values(data.paths)) {
+  for (const path of Object.values(
+    /** @type {Record<string, { positions?: unknown, rotations?: unknown } | null>} */ (data.paths),
+  )) {
+    // prettier-ignore
     for (const array of [path?.positions, path?.rotations]) {
       if (ArrayBuffer.isView(array) && !buffers.includes(array.buffer)) buffers.push(array.buffer);
     }

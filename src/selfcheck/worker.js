@@ -36,7 +36,9 @@ import { answerRequest } from './respond.js';
 const REUSE_MEMORY_BYTES = 64 * 2 ** 20;
 
 /** @type {(message: unknown, transfer?: Transferable[]) => void} */
-const post = /** @type {any} */ (self).postMessage.bind(self); // a worker's postMessage
+const post = /** @type {{ postMessage: (message: unknown, transfer?: Transferable[]) => void }} */ (
+  /** @type {unknown} */ (self)
+).postMessage.bind(self); // a worker's postMessage
 
 /** @type {Promise<any> | null} The engine, once the supervisor's first message says how to load it (startEngine). */
 let engine = null;
@@ -65,7 +67,7 @@ self.addEventListener('message', async (event) => {
  * page keeps it: V8 shares its compiled and optimised code between workers, so the student's
  * code does not run in freshly compiled code at every request), or compiles the .wasm file
  * Vite gives a URL among the page's assets, and hands the module to the page for next time.
- * @param {any} module
+ * @param {unknown} module
  */
 function startEngine(module) {
   const compiled = module instanceof WebAssembly.Module ? Promise.resolve(module) : null;
