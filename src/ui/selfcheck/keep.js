@@ -10,7 +10,7 @@
  * text in those lines ("Your code", "Your discussion").
  * @param {HTMLTextAreaElement} box
  * @param {ReturnType<typeof import('../../selfcheck/storage.js').createCodeKeeper>} keeper
- * @param {{ storage: Storage | null, win: any, note: (text: string, kind?: string) => void,
+ * @param {{ storage: Storage | null, win: Pick<Window, 'addEventListener'> | null | undefined, note: (text: string, kind?: string) => void,
  *   what: string }} options
  */
 export function keepBox(box, keeper, { storage, win, note, what }) {

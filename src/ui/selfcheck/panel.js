@@ -24,8 +24,8 @@ import { renderSubdivideResults } from './subdivide.js';
 /**
  * Builds the self-check panel for `app` (the window.app handle: keyframes, levels, closed,
  * scheme, subscribe, setOverlay) and returns `{ runChecks(), animate(), section }`.
- * @param {any} app
- * @param {{ storage?: Storage | null, win?: any }} [options]
+ * @param {import('../../app.js').PoseApp} app
+ * @param {{ storage?: Storage | null, win?: Pick<Window, 'addEventListener'> | null }} [options]
  */
 export function initSelfCheck(app, { storage = globalThis.localStorage, win = globalThis } = {}) {
   const section = sectionById('self-check', 'Check your own functions');

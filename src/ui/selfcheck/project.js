@@ -107,7 +107,7 @@ export async function sideBySideCaptures(root = document) {
  * panel; `getReport(code)` resolves to the results of the checks run on exactly `code` (the
  * panel runs them again when the code changed since its last run); `app` gives the
  * keyframes, levels, closed and speed.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {{ getCode: () => string, getDiscussion: () => string,
  *   getReport: (code: string) => Promise<CheckReport | null> }} panel
  */
