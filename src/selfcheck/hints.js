@@ -138,7 +138,7 @@ const HINTS = {
  */
 export function hintFor(checkId, fn) {
   /** @type {Record<string, { text: string, anchor: string, linkText: string }> | undefined} */
-  const byFn = /** @type {Record<string, any>} */ (HINTS)[checkId];
+  const byFn = /** @type {Record<string, typeof byFn>} */ (HINTS)[checkId];
   if (!byFn) return null;
   return byFn[fn] ?? byFn.any ?? byFn.RTophi ?? null;
 }

@@ -17,6 +17,8 @@ import { addStudentSubdividePaths } from './subdividePaths.js';
 import { Interrupted } from './thrown.js';
 import { PROGRESS_INTERVAL_MS } from '../state/limits.js';
 
+/** @typedef {import('./compile.js').StudentFunction} StudentFunction */
+
 /**
  * What each request type computes with the student's wrapped functions, `student` ({ phiToR,
  * RToPhi } on the page's layout, see bridge.js). Each returns `[message, transfer]`. A new
@@ -47,7 +49,7 @@ const HANDLERS = Object.freeze({
  */
 function runningOf(error) {
   if (!error.fn) return { stage: 'define' };
-  const [first] = /** @type {any[]} */ (error.args ?? []);
+  const [first] = /** @type {unknown[]} */ (error.args ?? []);
   /** @type {unknown} */
   let input = null;
   if (error.fn === 'phiToR' && Array.isArray(first)) input = first.slice(0, 3);
@@ -118,13 +120,16 @@ function respond(engine, { request, capMs }, made, post, log) {
     made.compiled = compiled;
     progress.stage = 'call';
     const subdivides = wrapStudentSubdivides(compiled);
-    const student = wrapStudentFunctions(/** @type {any} */ (compiled), {
-      onCall(fn, input, count = 1) {
-        progress.fn = fn;
-        progress.calls += count;
-        report();
+    const student = wrapStudentFunctions(
+      /** @type {{ phiToR: StudentFunction, RTophi: StudentFunction }} */ (compiled),
+      {
+        onCall(fn, input, count = 1) {
+          progress.fn = fn;
+          progress.calls += count;
+          report();
+        },
       },
-    });
+    );
     return [...handler(request, student, subdivides), true];
   } catch (error) {
     if (error instanceof Interrupted) {

@@ -83,7 +83,7 @@ function startWorker() {
     worker = new Worker(WORKER_URL, { type: 'module' });
   } catch (error) {
     const message = `The self-check could not start its worker: ${error}`;
-    return { worker: /** @type {any} */ ({ terminate() {} }), ready: Promise.resolve(message), busy: false }; // prettier-ignore
+    return { worker: /** @type {Worker} */ (/** @type {unknown} */ ({ terminate() {} })), ready: Promise.resolve(message), busy: false }; // prettier-ignore
   }
   const ready = new Promise((resolve) => {
     const timer = setTimeout(() => resolve('The self-check’s worker did not start in time. Reload the page.'), startLimitMs); // prettier-ignore

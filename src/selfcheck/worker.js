@@ -40,7 +40,7 @@ const post = /** @type {{ postMessage: (message: unknown, transfer?: Transferabl
   /** @type {unknown} */ (self)
 ).postMessage.bind(self); // a worker's postMessage
 
-/** @type {Promise<any> | null} The engine, once the supervisor's first message says how to load it (startEngine). */
+/** @type {Promise<Awaited<ReturnType<typeof loadEngine>> | null> | null} The engine, once the supervisor's first message says how to load it (startEngine). */
 let engine = null;
 
 self.addEventListener('message', async (event) => {
