@@ -75,7 +75,10 @@ describe('matrixEntries', () => {
       '0',
       '1',
     ]);
-    expect(matrixEntries([-0.5, 6e-4, 0, 0, 1, 0, 0, 0, 1]).slice(0, 2)).toEqual(['-0.5', '6.0 × 10⁻⁴']);
+    expect(matrixEntries([-0.5, 6e-4, 0, 0, 1, 0, 0, 0, 1]).slice(0, 2)).toEqual([
+      '-0.5',
+      '6.0 × 10⁻⁴',
+    ]);
   });
 });
 
