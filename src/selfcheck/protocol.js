@@ -93,7 +93,10 @@ export function isCount(value, max) {
   return typeof value === 'number' && Number.isInteger(value) && value >= 0 && value <= max;
 }
 
-/** @typedef {(typeof CHECKS)[number]} Check */
+/**
+ * @typedef {(typeof CHECKS)[number]} Check
+ * @typedef {ReturnType<typeof readRow>} CheckRow a checked row of the conversions' checks
+ */
 
 /** @type {Map<string, import('./checks.js').Probe[]>} */
 const probeCache = new Map();
@@ -136,7 +139,7 @@ function readRow(check, facts) {
   );
   assertAnswer(typeof worst.fn === 'string' && FUNCTION_NAMES.includes(worst.fn), `function of ${check.id}`); // prettier-ignore
   const probe = probes[worst.index];
-  /** @type {Record<string, unknown>} */
+  /** @type {{ label: string, fn: string, input: ReturnType<typeof reportable>, error?: number | null, message?: string }} */
   const row = { label: probe.label, fn: worst.fn, input: reportable(probe.input) };
   if (worst.message !== undefined) {
     assertAnswer(typeof worst.message === 'string' && !pass, `message of ${check.id}`);

@@ -67,7 +67,7 @@ export function animationRequest(app, source) {
 export function createAnimation(app, container, { report, getSource }) {
   /** The checked paths by scheme, and `closed` (null while none is drawn). @type {Record<string, any> | null} */
   let paths = null;
-  /** @type {{ cancel(): void, result: Promise<any> } | null} */
+  /** @type {ReturnType<typeof runInWorker> | null} */
   let current = null;
   let shown = false;
   const radios = ANIMATED_SCHEMES.map((scheme) =>

@@ -28,7 +28,8 @@ const CAPTURE_SCHEMES = [
  * of the conversions and of each subdivide function, with its worst error in words, and the
  * SHA-256 of the code they belong to. A run that ended without results (a time-out, code that
  * does not parse) has no rows, and its message as the summary.
- * @param {{ type: string, message?: string, rows?: any[], subdivideRows?: any[] }} answer the
+ * @param {{ type: string, message?: string,
+ *   rows?: import('../../selfcheck/protocol.js').CheckRow[], subdivideRows?: unknown }} answer the
  *   panel's answer of the run
  * @param {string} summary the panel's summary line
  * @param {Date} date
@@ -40,7 +41,8 @@ export function checkReport(answer, summary, date, source) {
   if (answer.type !== 'checks' || !answer.rows) {
     return { date: date.toISOString(), summary: String(answer.message ?? summary), rows: [], sha256 }; // prettier-ignore
   }
-  const errorText = (/** @type {any} */ row) =>
+  /** @param {{ status: unknown, worst: { message?: string | null, error?: number | null } | null }} row either kind of checked row */
+  const errorText = (row) =>
     row.worst?.message ?? (row.status === 'missing' ? '—' : formatError(row.worst?.error));
   const rows = answer.rows.map((row) => ({
     group: 'phiToR and RTophi',

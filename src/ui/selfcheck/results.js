@@ -16,7 +16,7 @@ export function inputsText({ count, failures = 0 }) {
 
 /**
  * Returns the `<table>` of the rows of a run (see src/selfcheck/checks.js).
- * @param {any[]} rows the checked rows of a run
+ * @param {import('../../selfcheck/protocol.js').CheckRow[]} rows the checked rows of a run
  */
 export function renderResults(rows) {
   const body = h('tbody');
