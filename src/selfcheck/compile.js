@@ -6,10 +6,11 @@
 import { StudentCodeError } from './bridge.js';
 import { startStudentCode } from './engine.js';
 /**
- * @typedef {((...args: any[]) => any) & { watch?: (...args: any[]) => { value: any, args?: any[] },
- *   each?: (argsList: any[][]) => any[],
- *   eachPacked?: (numbers: Float64Array, width: 3 | 9) => any[],
- *   times?: (args: any[], levels: number) => { value: any, level: number } }} StudentFunction
+ * @typedef {((...args: unknown[]) => unknown) & {
+ *   watch?: (...args: unknown[]) => { value: unknown, args?: unknown[] },
+ *   each?: (argsList: unknown[][]) => unknown[],
+ *   eachPacked?: (numbers: Float64Array, width: 3 | 9) => unknown[],
+ *   times?: (args: unknown[], levels: number) => { value: unknown, level: number } }} StudentFunction
  *   a compiled function of a student's code: plain calls, and `watch` (with its arguments
  *   after the call), `each` (many calls in one trip into the engine) and, for a subdivide
  *   function, `times` (its passes in one trip, engine.js)
@@ -65,7 +66,7 @@ function definingError(error, source) {
  * while it is defined, or lacks a required function. `options`: `{ deadline, onConsole }`
  * (see startStudentCode).
  * @param {string} source
- * @param {any} engine
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine
  */
 export function compileStudentCode(source, engine, options = {}) {
   if (typeof source !== 'string') {
@@ -90,12 +91,12 @@ export function compileStudentCode(source, engine, options = {}) {
       { kind: 'compile' },
     );
   }
-  /** @type {Record<string, any>} */
+  /** @type {Record<string, StudentFunction>} */
   const functions = { dispose: code.dispose };
   for (const name of NAMES) {
     if (!code.found[name]) continue;
     const frames = OPTIONAL_FUNCTIONS.includes(name);
-    /** @type {any} */
+    /** @type {StudentFunction} */
     const fn = (/** @type {unknown[]} */ ...args) => code.call(name, args, { frames }).value;
     fn.watch = (/** @type {unknown[]} */ ...args) => code.call(name, args, { watch: true, frames });
     fn.each = (/** @type {unknown[][]} */ argsList) => code.each(name, argsList);

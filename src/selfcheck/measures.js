@@ -18,8 +18,8 @@ export function matrixDistance(A, B) {
 
 /**
  * Returns max |a_k − b_k| over the three components.
- * @param {any} a
- * @param {any} b
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
  */
 export function vectorDistance(a, b) {
   let worst = 0;
@@ -49,7 +49,7 @@ export function smallRotationError(A, B, theta) {
  * φRef itself, or, for angles within `window` of π, its antipode φRef − 2π·u (for θ = π
  * exactly, −φRef), since both name the same rotation there.
  * @param {ArrayLike<number>} phi
- * @param {any} phiRef
+ * @param {ArrayLike<number>} phiRef
  */
 export function phiDistanceModHalfTurn(phi, phiRef, window = 1e-6) {
   const direct = vectorDistance(phi, phiRef);
@@ -79,16 +79,16 @@ export function rotationDefect(R) {
 }
 
 /**
- * @param {any} a
- * @param {any} b
+ * @param {number} a
+ * @param {number} b
  */
 function maxOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.max(a, b);
 }
 
 /**
- * @param {any} a
- * @param {any} b
+ * @param {number} a
+ * @param {number} b
  */
 function minOrNaN(a, b) {
   return Number.isNaN(a) || Number.isNaN(b) ? NaN : Math.min(a, b);
