@@ -235,15 +235,6 @@ export function rotationProblem(M) {
 }
 
 /**
- * Returns true when M is a rotation matrix within the documented tolerances.
- * @param {*} M any value
- * @returns {boolean}
- */
-export function isRotation(M) {
-  return rotationProblem(M) === null;
-}
-
-/**
  * Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise.
  * @param {*} M any value
  * @param {string} [what]
@@ -524,7 +515,7 @@ export function continuedRelativeLog(A, B, C, out = new Float64Array(3)) {
  * @param {Float64Array} a
  * @param {number} ao
  * @param {Float64Array} c
- * @param {any} co
+ * @param {number} co
  * @param {Float64Array} out
  */
 export function logOfQuaternionProduct(a, ao, c, co, out, o = 0) {

@@ -17,6 +17,8 @@ import { addStudentSubdividePaths } from './subdividePaths.js';
 import { Interrupted } from './thrown.js';
 import { PROGRESS_INTERVAL_MS } from '../state/limits.js';
 
+/** @typedef {import('./compile.js').StudentFunction} StudentFunction */
+
 /**
  * What each request type computes with the student's wrapped functions, `student` ({ phiToR,
  * RToPhi } on the page's layout, see bridge.js). Each returns `[message, transfer]`. A new
@@ -47,7 +49,7 @@ const HANDLERS = Object.freeze({
  */
 function runningOf(error) {
   if (!error.fn) return { stage: 'define' };
-  const [first] = /** @type {any[]} */ (error.args ?? []);
+  const [first] = /** @type {unknown[]} */ (error.args ?? []);
   /** @type {unknown} */
   let input = null;
   if (error.fn === 'phiToR' && Array.isArray(first)) input = first.slice(0, 3);
@@ -65,13 +67,14 @@ function runningOf(error) {
  * the engine reported (not a stop, a stack overflow of the worker or a failure of its own),
  * and the student's runtime was freed. `post(progress)` receives `{ type: 'progress', stage,
  * fn, calls }` at most every PROGRESS_INTERVAL_MS while their code runs.
- * @param {any} engine a QuickJS module (loadEngine, engine.js)
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine a QuickJS module
+ *   (loadEngine, engine.js)
  * @param {{ request: any, capMs: number }} message
  * @param {{ post?: (progress: object) => void, log?: (text: string) => void }} [options]
  * @returns {[object, Transferable[], boolean]}
  */
 export function answerRequest(engine, message, { post = () => {}, log = () => {} } = {}) {
-  /** @type {{ compiled: any }} */
+  /** @type {{ compiled: ReturnType<typeof compileStudentCode> | null }} */
   const made = { compiled: null };
   const [reply, transfer, whole] = respond(engine, message, made, post, log);
   try {
@@ -85,9 +88,9 @@ export function answerRequest(engine, message, { post = () => {}, log = () => {}
 /**
  * The answer of `answer`, before the student's runtime is freed; `made.compiled` receives
  * their compiled code.
- * @param {any} engine
+ * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine
  * @param {{ request: any, capMs: number }} message
- * @param {{ compiled: any }} made
+ * @param {{ compiled: ReturnType<typeof compileStudentCode> | null }} made
  * @param {(progress: object) => void} post
  * @param {(text: string) => void} log
  * @returns {[object, Transferable[], boolean]}
@@ -117,13 +120,16 @@ function respond(engine, { request, capMs }, made, post, log) {
     made.compiled = compiled;
     progress.stage = 'call';
     const subdivides = wrapStudentSubdivides(compiled);
-    const student = wrapStudentFunctions(/** @type {any} */ (compiled), {
-      onCall(fn, input, count = 1) {
-        progress.fn = fn;
-        progress.calls += count;
-        report();
+    const student = wrapStudentFunctions(
+      /** @type {{ phiToR: StudentFunction, RTophi: StudentFunction }} */ (compiled),
+      {
+        onCall(fn, input, count = 1) {
+          progress.fn = fn;
+          progress.calls += count;
+          report();
+        },
       },
-    });
+    );
     return [...handler(request, student, subdivides), true];
   } catch (error) {
     if (error instanceof Interrupted) {
@@ -147,9 +153,9 @@ function respond(engine, { request, capMs }, made, post, log) {
 
 /**
  * The page's φ-scheme paths of the request's keyframes made with the student's conversions.
- * @param {any} request
+ * @param {import('./protocol.js').AnimateRequest} request
  * @param {import('../math/path.js').Conversions} student
- * @returns {[object, Transferable[]]}
+ * @returns {[import('./subdividePaths.js').PathsMessage, Transferable[]]}
  */
 function animate(request, student) {
   /** @type {Record<string, ReturnType<typeof packFrames>>} */

@@ -7,9 +7,18 @@
  * the panel shows.
  */
 import { frameCount } from '../math/path.js';
+import { SUBDIVIDE_ONLY } from '../math/schemes.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
 import { isPlainObject } from '../state/objects.js';
+
+/**
+ * @typedef {{ error: number | null, label: string | null, message?: string | null,
+ *   frame?: number, quantity?: 'position' | 'rotation', yours?: number[] | number[][],
+ *   rule?: number[] | number[][] }}
+ *   CheckedWorst a checked row's worst case
+ * @typedef {ReturnType<typeof validateSubdivideRow> & { worstDet?: number | null }} CheckedRow
+ */
 
 /** Most rows the subdivide checks can give (three functions, seven checks each). */
 export const MAX_ROWS = 24;
@@ -41,9 +50,10 @@ function fail(what) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  * @param {number} most
+ * @returns {string | null}
  */
 function text(value, what, most, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
@@ -52,18 +62,22 @@ function text(value, what, most, { optional = false } = {}) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  * @param {number} most
+ * @returns {number}
  */
 function integer(value, what, most) {
-  if (!Number.isInteger(value) || value < 0 || value > most) fail(what);
+  if (typeof value !== 'number' || !Number.isInteger(value) || value < 0 || value > most) {
+    fail(what);
+  }
   return value;
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
+ * @returns {number | null}
  */
 function number(value, what, { optional = false } = {}) {
   if (optional && (value === undefined || value === null)) return null;
@@ -72,36 +86,40 @@ function number(value, what, { optional = false } = {}) {
 }
 
 /**
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
+ * @returns {number}
  */
 function finite(value, what) {
-  if (!Number.isFinite(value)) fail(what);
+  if (typeof value !== 'number' || !Number.isFinite(value)) fail(what);
   return value;
 }
 
 /**
  * A position [x, y, z] or a rotation as 3 rows of 3: finite numbers only.
- * @param {any} value
+ * @param {unknown} value
  * @param {string} what
  */
 function values(value, what) {
   if (!Array.isArray(value) || value.length !== 3) fail(what);
+  // Three numbers (a position) or three rows of three (a rotation), not a mix of both.
+  if (value.every((entry) => !Array.isArray(entry))) {
+    return value.map((/** @type {unknown} */ v) => finite(v, what));
+  }
   return value.map((/** @type {unknown} */ entry) => {
-    if (!Array.isArray(entry)) return finite(entry, what);
-    if (entry.length !== 3) fail(what);
+    if (!Array.isArray(entry) || entry.length !== 3) fail(what);
     return entry.map((/** @type {unknown} */ v) => finite(v, what));
   });
 }
 
 /**
- * @param {any} worst
+ * @param {unknown} worst
  * @param {string} what
  */
 function worstOf(worst, what) {
   if (worst === null || worst === undefined) return null;
   if (!isPlainObject(worst)) fail(what);
-  /** @type {Record<string, unknown>} */
+  /** @type {CheckedWorst} */
   const out = {
     error: number(worst.error, `${what} error`, { optional: true }),
     label: text(worst.label, `${what} label`, 300),
@@ -118,7 +136,7 @@ function worstOf(worst, what) {
 }
 
 /**
- * @param {any} hint
+ * @param {unknown} hint
  * @param {string} what
  */
 function hintOf(hint, what) {
@@ -133,7 +151,7 @@ function hintOf(hint, what) {
 
 /**
  * Returns a checked copy of one row of runSubdivideChecks, or throws.
- * @param {any} row
+ * @param {unknown} row
  */
 export function validateSubdivideRow(row, index = 0) {
   const what = `row ${index + 1}`;
@@ -168,7 +186,7 @@ export function validateSubdivideRow(row, index = 0) {
 
 /**
  * Returns checked copies of the rows of runSubdivideChecks (at most MAX_ROWS), or throws.
- * @param {any} rows
+ * @param {unknown} rows
  */
 export function validateSubdivideRows(rows) {
   if (!Array.isArray(rows) || rows.length > MAX_ROWS) fail('rows');
@@ -182,8 +200,9 @@ export function validateSubdivideRows(rows) {
  * known schemes only, each with the frame count the request makes, a deviation and its frame
  * in range, and `source`/`fn` naming a subdivide function of that scheme. Returns
  * `{ paths, notes }` (the frames themselves are unpacked and checked by unpackFrames), or throws.
- * @param {any} answer
- * @param {any} request
+ * @param {{ paths?: unknown, subdivideNotes?: unknown } | null | undefined} answer as the
+ *   worker sent it
+ * @param {{ keyframes: readonly unknown[], levels: number, closed: boolean }} request
  */
 export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;
@@ -204,12 +223,12 @@ export function validateAnimationPaths(answer, request) {
       if (path.source !== 'subdivide' || /** @type {Record<string, string>} */ (SCHEME_OF)[String(path.fn)] !== scheme) fail(`${scheme} source`); // prettier-ignore
       checked.source = 'subdivide';
       checked.fn = path.fn;
-    } else if (scheme === 'direct-r') {
-      fail('direct-r source');
+    } else if (SUBDIVIDE_ONLY.includes(scheme)) {
+      fail(`${scheme} source`);
     }
     out[scheme] = checked;
   }
-  const notes = answer.subdivideNotes ?? [];
+  const notes = answer?.subdivideNotes ?? [];
   if (!Array.isArray(notes) || notes.length > SUBDIVIDE_VARIANTS.length + 1) fail('notes');
   return {
     paths: out,

@@ -5,6 +5,7 @@
 // assignment's figures (p5's own camera flips y, screen y down, which mirrors the world).
 import { mat4 } from 'gl-matrix';
 import { fitOrbit } from './fitView.js';
+import { MESSAGES, refuse } from '../state/messages.js';
 import { createOrbit, eyeOf, limitOrbit, orbitBy, panBy, zoomBy } from './orbitCamera.js';
 
 /** Vertical field of view, radians. */
@@ -32,10 +33,12 @@ const UP = [0, 0, 1];
 
 /**
  * Creates the camera of a canvas whose size in CSS pixels `size` reads (p5's `width` and
- * `height`); the matrices follow the orbit and the size at every `update()`.
+ * `height`); the matrices follow the orbit and the size at every `update()`, which calls
+ * `onChange` when they changed.
  * @param {{ readonly width: number, readonly height: number }} size
+ * @param {{ onChange?: () => void }} [options]
  */
-export function createSceneCamera(size) {
+export function createSceneCamera(size, { onChange } = {}) {
   const orbit = createOrbit();
   const projection = new Float64Array(16);
   /** @type {CameraMatrices} */
@@ -69,6 +72,7 @@ export function createSceneCamera(size) {
     mat4.lookAt(matrices.view, eye, orbit.target, UP);
     mat4.multiply(matrices.viewProj, projection, matrices.view);
     mat4.invert(matrices.inverse, matrices.viewProj);
+    onChange?.();
   }
 
   update();
@@ -133,9 +137,8 @@ export function createSceneCamera(size) {
     set(next) {
       const { yaw, pitch, distance, target } = next ?? {};
       const numbers = [yaw, pitch, distance, ...(Array.isArray(target) ? target : [])];
-      if (numbers.length !== 6 || !numbers.every(Number.isFinite)) {
-        throw new TypeError('a camera needs finite yaw, pitch, distance and a target [x, y, z]');
-      }
+      if (numbers.length !== 6 || !numbers.every(Number.isFinite))
+        refuse(MESSAGES.cameraNotOrbit());
       limitOrbit(Object.assign(orbit, { yaw, pitch, distance, target: [...target] }));
       movedByUser = true;
       update();

@@ -45,7 +45,7 @@ export function isList(value) {
  * @param {number} length
  * @param {string} what
  */
-function checkNumbers(value, length, what) {
+export function checkNumbers(value, length, what) {
   if (!isList(value)) refuse(MESSAGES.notAList(what, length));
   if (value.length !== length) refuse(MESSAGES.wrongLength(what, length, value.length));
   const out = Array.from(value);
@@ -100,6 +100,7 @@ export function validateKeyframe(kf, what = 'The keyframe') {
     refuse(MESSAGES.keyframeNotObject(what));
   }
   const position = validatePosition(kf.position, what);
+  if (kf.rotation !== undefined && kf.phi !== undefined) refuse(MESSAGES.rotationAndPhi(what));
   let rotation;
   if (kf.rotation !== undefined) rotation = validateRotation(kf.rotation, what);
   else if (kf.phi !== undefined) {

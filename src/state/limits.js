@@ -106,8 +106,9 @@ export const CONSOLE_MESSAGE_LENGTH = 1000;
 
 /**
  * Most entries of one list a student's function may return (a subdivide of MAX_KEYFRAMES at
- * MAX_LEVELS returns 5,889 frames), and most values in all of one answer or argument list
- * (5,889 frames of 3 + 12 values): what comes back beyond is described, not copied.
+ * MAX_LEVELS returns 7,937 frames, 8,192 closed), and most values in all of one answer or
+ * argument list (8,192 frames of 3 + 12 values, 122,880): what comes back beyond is described,
+ * not copied.
  */
 export const MAX_RESULT_LENGTH = 16_384;
 export const MAX_RESULT_VALUES = 250_000;

@@ -7,6 +7,7 @@ import { POSITION_LIMIT } from '../../state/limits.js';
 import { fromAxisAngleDegrees, toAxisAngleDegrees } from '../../state/keyframes.js';
 import { MESSAGES, messageOf } from '../../state/messages.js';
 import { h } from '../dom.js';
+import { DECIMAL_NUMBER } from '../../state/numberText.js';
 
 /**
  * @typedef {{ key: string, label: string, group: 'position' | 'axis' | 'angle',
@@ -27,8 +28,6 @@ const FIELDS = [
   { key: 'angle', label: 'angle (degrees)', group: 'angle', index: 0, digits: 1 },
 ];
 
-/** A number as typed: digits with one optional decimal point and an exponent. */
-const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 /** "1,000" and "-12,500": a thousands separator in English, a decimal comma elsewhere. */
 const THOUSANDS = /^[+-]?[1-9]\d{0,2},\d{3}$/;
 
@@ -43,7 +42,7 @@ export function readTypedNumber(text) {
   const typed = String(text).trim();
   if (THOUSANDS.test(typed)) return { problem: MESSAGES.typedAmbiguous(typed) };
   const t = typed.replace(',', '.');
-  if (!NUMBER.test(t)) return { problem: MESSAGES.typedNotNumber(typed) };
+  if (!DECIMAL_NUMBER.test(t)) return { problem: MESSAGES.typedNotNumber(typed) };
   const value = Number(t);
   if (!Number.isFinite(value)) return { problem: MESSAGES.typedTooLarge(typed) };
   return { value };
@@ -115,6 +114,8 @@ export function createKeyframePanel(app, container, say) {
   const typedText = new WeakMap();
   /** @type {WeakMap<HTMLInputElement, string>} Per cell: the text the page last put there. */
   const shownText = new WeakMap();
+  /** True while build() takes the old rows away (the browser may commit a focused cell then). */
+  let rebuilding = false;
 
   /** @param {HTMLInputElement} input @param {Field} field @param {number} value */
   function cellText(input, field, value) {
@@ -137,12 +138,16 @@ export function createKeyframePanel(app, container, say) {
    * @param {HTMLInputElement} input
    */
   function commit(i, field, input) {
-    if (input.value === shownText.get(input)) return;
+    if (rebuilding || input.value === shownText.get(input)) return;
     // Read once: the update below redraws the table, this cell included.
     const text = input.value.trim();
     const read = readTypedNumber(text);
     const name = `Keyframe ${i + 1} ${field.label}`;
     const kf = app.keyframes[i];
+    if (!kf) {
+      say(MESSAGES.rowGone(i, text), 'error');
+      return;
+    }
     const shown = displayValues(kf);
     const before = shown[field.group][field.index];
     const restore = () => show(input, field, before);
@@ -183,8 +188,27 @@ export function createKeyframePanel(app, container, say) {
     }
   }
 
+  /** The cell being typed in, with text not yet committed: `{ i, k, text }`, or null. */
+  function typing() {
+    for (const [i, { inputs }] of rows.entries()) {
+      const k = inputs.findIndex((input) => input === document.activeElement);
+      if (k >= 0 && inputs[k].value !== shownText.get(inputs[k])) {
+        return { i, k, text: inputs[k].value };
+      }
+    }
+    return null;
+  }
+
   function build() {
-    tbody.replaceChildren();
+    // The list changed length (another tab, undo) while a cell was being typed in: its text
+    // goes into the same cell of the new rows, or, when that row is gone, is said not applied.
+    const typed = typing();
+    rebuilding = true;
+    try {
+      tbody.replaceChildren();
+    } finally {
+      rebuilding = false;
+    }
     rows = app.keyframes.map((_, i) => {
       const inputs = FIELDS.map((field) => {
         const input = h('input', {
@@ -209,6 +233,14 @@ export function createKeyframePanel(app, container, say) {
       tbody.append(tr);
       return { tr, inputs };
     });
+    if (!typed) return;
+    const input = rows[typed.i]?.inputs[typed.k];
+    if (!input) {
+      say(MESSAGES.rowGone(typed.i, typed.text.trim()), 'error');
+      return;
+    }
+    input.value = typed.text;
+    input.focus();
   }
 
   function update() {

@@ -4,7 +4,7 @@
 // the slower measurements (after a pause in the changes), `setTime(t)` the playback time, t in
 // keyframe intervals. Each figure reads what it shows from `app` (the store derives and caches
 // the frames and diagnostics), so the page only forwards the store's events.
-import { PHI_SCHEMES, RELATIVE_SCHEMES, SCHEMES } from '../../math/path.js';
+import { PHI_SCHEMES, RELATIVE_SCHEMES, schemeLabel } from '../../math/path.js';
 import { RAD2DEG } from '../../math/angles.js';
 import { RToPhiUnchecked } from '../../math/rotation.js';
 import { listWords } from '../../state/messages.js';
@@ -35,17 +35,15 @@ import { nearPiLaw, nearPiRows } from './facts.js';
 /**
  * @typedef {object} Figure
  * @property {HTMLElement} element
- * @property {(app: any) => void} [update] after a change of the keyframes or settings
- * @property {(app: any) => void} [updateSlow] the slower measurements, after a pause
+ * @property {(app: import('../../app.js').PoseApp) => void} [update] after a change of the keyframes or settings
+ * @property {(app: import('../../app.js').PoseApp) => void} [updateSlow] the slower measurements, after a pause
  * @property {(t: number) => void} [setTime] playback time, in keyframe intervals
  */
 
-/** @param {string} id */
-const labelOf = (id) => SCHEMES.find((s) => s.id === id)?.label ?? id;
 /** The labels of `ids` as one phrase ("Linear, 4-point and 6-point"). @param {readonly string[]} ids */
-const labelsOf = (ids) => listWords(ids.map(labelOf));
+const labelsOf = (ids) => listWords(ids.map(schemeLabel));
 
-/** The frame index at time t of the shown path. @param {any} app @param {number} t */
+/** The frame index at time t of the shown path. @param {import('../../app.js').PoseApp} app @param {number} t */
 const frameAt = (app, t) => Math.round(t * 2 ** app.levels);
 
 /**
@@ -85,12 +83,15 @@ export function describeDetours(element, detours, keyframeCount) {
   }
 }
 
-/** Diagnostics of the shown scheme and of the compared one. @param {any} app */
+/** Diagnostics of the shown scheme and of the compared one. @param {import('../../app.js').PoseApp} app */
 function shownDiagnostics(app) {
   const settings = readSettings(app);
-  const current = { label: labelOf(settings.scheme), diag: app.diagnosticsOf(settings.scheme) };
+  const current = { label: schemeLabel(settings.scheme), diag: app.diagnosticsOf(settings.scheme) };
   const compare = settings.compareScheme
-    ? { label: labelOf(settings.compareScheme), diag: app.diagnosticsOf(settings.compareScheme) }
+    ? {
+        label: schemeLabel(settings.compareScheme),
+        diag: app.diagnosticsOf(settings.compareScheme),
+      }
     : null;
   return { settings, current, compare };
 }
@@ -99,10 +100,11 @@ function shownDiagnostics(app) {
  * The live figures: `live`, the views above the write-up (plots, φ-ball), made at once, and
  * `factories`, one per slot name of src/ui/page/slots.js, each making its Figure when its
  * section goes into the page; `notes`, the two paragraphs filled by the slow facts.
- * @param {any} app the store
- * @param {{ status: any, onShowSameAxis: () => void }} options
+ * @param {import('../../app.js').PoseApp} app the store
+ * @param {{ status: import('../sharing/sharing.js').Status, onShowSameAxis: () => void }} options
  * @returns {{ live: { plots: Figure, ball: Figure }, factories: Record<string, () => Figure>,
- *   notes: { crossingsNote: any, reDerivingNote: any } }}
+ *   notes: { crossingsNote: ReturnType<typeof createCrossingsNote>,
+ *     reDerivingNote: ReturnType<typeof createReDerivingNote> } }}
  */
 export function createLiveFigures(app, { status, onShowSameAxis }) {
   const plots = createPlots();
@@ -121,11 +123,11 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       update() {
         const { settings, current, compare } = shownDiagnostics(app);
         const shaded = [settings.scheme, settings.compareScheme].some((s) => s !== null && PHI_SCHEMES.includes(s)); // prettier-ignore
-        const longWays = app.keyframeDetours.filter((/** @type {any} */ d) => d.longWay);
+        const longWays = app.keyframeDetours.filter((d) => d.longWay);
         plots.update({
           current,
           compare,
-          longWays: shaded ? longWays.map((/** @type {any} */ d) => [d.index, d.index + 1]) : [],
+          longWays: shaded ? longWays.map((d) => [d.index, d.index + 1]) : [],
         });
       },
       setTime: (/** @type {number} */ t) => plots.setTime(t),
@@ -137,7 +139,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
         ball.update({
           current: { label: current.label, ...current.diag },
           compare: compare && { label: compare.label, ...compare.diag },
-          keyframePhi: settings.keyframes.map((/** @type {any} */ k) => RToPhiUnchecked(k.rotation, new Float64Array(3))), // prettier-ignore
+          keyframePhi: settings.keyframes.map((k) => RToPhiUnchecked(k.rotation, new Float64Array(3))), // prettier-ignore
         });
       },
       setTime: (/** @type {number} */ t) => ball.setFrame(frameAt(app, t)),
@@ -212,7 +214,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       const velocity = createVelocityFigure();
       return {
         element: velocity.element,
-        update: () => velocity.update(app.frames, labelOf(app.scheme)),
+        update: () => velocity.update(app.frames, schemeLabel(app.scheme)),
       };
     },
     sideBySide: () => ({ element: createSideBySide(app, status).element }),
@@ -220,7 +222,7 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       const acceleration = createAccelerationPlot(app);
       return {
         element: acceleration.element,
-        update: () => acceleration.update({ label: labelOf(app.scheme) }),
+        update: () => acceleration.update({ label: schemeLabel(app.scheme) }),
         setTime: (t) => acceleration.setTime(t),
       };
     },

@@ -11,13 +11,7 @@ import './tex.js';
 import sections from 'virtual:writeup';
 import { browserStorage } from '../../state/storage.js';
 import { messageOf } from '../../state/messages.js';
-import {
-  createSavedWorkBanners,
-  createSharingToolbar,
-  createStatus,
-  download,
-  startSavedWork,
-} from '../sharing/index.js';
+import { createSharingToolbar, createStatus } from '../sharing/index.js';
 import { h } from '../dom.js';
 import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
@@ -26,6 +20,11 @@ import { watchShownSections } from './shownSections.js';
 import { idle } from '../lazy.js';
 import { createLiveFigures } from './liveFigures.js';
 import { createPresentToggle } from './present.js';
+
+/**
+ * @typedef {import('../sharing/sharing.js').Status} Status
+ * @typedef {ReturnType<typeof createLiveFigures>} LiveFigures
+ */
 
 /** Milliseconds of quiet after a change before the slower figures are recomputed. */
 const SLOW_DELAY = 150;
@@ -276,8 +275,8 @@ async function sectionElement(section, factories, figures) {
  * responsive, once the reader comes near either of their notes (a page load never pays for
  * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
  * @param {HTMLElement} root
- * @param {{ crossingsNote: any, reDerivingNote: any }} notes
- * @param {any} status
+ * @param {LiveFigures['notes']} notes
+ * @param {Status} status
  */
 function fillSlowFactsWhenNear(root, notes, status) {
   const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
@@ -299,8 +298,8 @@ function fillSlowFactsWhenNear(root, notes, status) {
 /**
  * Computes the slower figures in batches between frames and fills their notes.
  * @param {HTMLElement} root
- * @param {{ crossingsNote: any, reDerivingNote: any }} notes
- * @param {any} status
+ * @param {LiveFigures['notes']} notes
+ * @param {Status} status
  */
 function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
   const steps = slowFactsSteps();
@@ -311,8 +310,10 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
         setTimeout(next, 0);
         return;
       }
-      crossingsNote.fill(step.value.crossings, step.value.angles);
-      reDerivingNote.fill(step.value.reDeriving, step.value.sets);
+      const { crossings, reDeriving, angles, sets } = step.value;
+      if (!crossings || !reDeriving) throw new Error('the experiments gave no result');
+      crossingsNote.fill(crossings, angles);
+      reDerivingNote.fill(reDeriving, sets);
       root.dataset.slowFacts = 'ready';
     } catch (err) {
       status.error(
@@ -324,14 +325,13 @@ function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
 }
 
 /**
- * Builds the page into `root` (default #writeup), goes on saving the setup that main.js
- * restored (`restored`, from restoreSetup; without it the setup is restored here), and keeps
- * every live part in step with `app`. The sections go in one task each, those near the
+ * Builds the page into `root` (default #writeup) and keeps every live part in step with `app`;
+ * `savedWork` is the saved-work session main.js started before the write-up (startSavedWork). The sections go in one task each, those near the
  * viewport in several (appendSection); resolves, once they
  * are all in, to the parts and `stats` ({ updateMs, slowMs }).
- * @param {any} app the store
- * @param {{ root?: HTMLElement, storage?: any, location?: Location, history?: History,
- *   restored?: any, status?: any, savedWork?: any }} [options]
+ * @param {import('../../app.js').PoseApp} app the store
+ * @param {{ root?: HTMLElement, storage?: any, location?: Location, status?: Status,
+ *   savedWork: ReturnType<typeof import('../sharing/session.js').startSavedWork> }} options
  */
 export async function initPage(
   app,
@@ -339,25 +339,19 @@ export async function initPage(
     root = /** @type {HTMLElement} */ (document.getElementById('writeup')),
     storage = browserStorage(),
     location = window.location,
-    history = window.history,
-    restored = null,
     status = createStatus(),
-    savedWork = null,
-  } = {},
+    savedWork,
+  },
 ) {
   // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
   // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
   await nextTask();
-  // (sharing.js types `extras` from its default, [], as never[].)
-  const toolbar = createSharingToolbar(
-    app,
-    /** @type {any} */ ({
-      status,
-      location,
-      savingOff: !storage,
-      extras: [createPresentToggle(storage)],
-    }),
-  );
+  const toolbar = createSharingToolbar(app, {
+    status,
+    location,
+    savingOff: !storage,
+    extras: [createPresentToggle(storage)],
+  });
   const {
     live: views,
     factories,
@@ -418,21 +412,6 @@ export async function initPage(
     fields.release(null);
     payOwed(null, { now: true });
   });
-
-  // main.js starts the saved-work session before the write-up; started here only without it.
-  if (!savedWork) {
-    savedWork = startSavedWork(app, {
-      storage,
-      location,
-      history,
-      status,
-      win: /** @type {any} */ (window),
-      restored,
-    });
-    (document.getElementById('app') ?? root).before(
-      createSavedWorkBanners(savedWork, { download }),
-    );
-  }
 
   if (import.meta.hot) {
     // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
@@ -665,7 +644,7 @@ export async function initPage(
 
   // Only keyframes and settings change what the figures show; view changes include the page's
   // own overlays, which must not trigger a recomputation of themselves.
-  app.subscribe((/** @type {any} */ _app, /** @type {{ kind: string }} */ change) => {
+  app.subscribe((_app, change) => {
     if (change.kind === 'keyframes' || change.kind === 'settings') markDirty();
     else if (change.kind === 'playback') {
       timeDue = true;

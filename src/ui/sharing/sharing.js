@@ -11,6 +11,9 @@ import { downloadName, framesToCsv, framesToJson } from './formats.js';
 import { readSettings } from '../setup.js';
 import { h } from '../dom.js';
 import { withCommas } from '../numbers.js';
+import { importChunk } from '../lazy.js';
+
+/** @typedef {ReturnType<typeof createStatus>} Status the page's status line */
 
 /** A status line with a polite region for news and an alert region for errors. */
 export function createStatus() {
@@ -64,13 +67,13 @@ async function readFileText(file, most = MAX_FILE_BYTES) {
  * Applies a chosen file: JSON (by its name, or its first character) as applyImport does, any
  * other text as a TUM or CSV trajectory (trajectoryImport.js, loaded then). Resolves to what
  * to say; rejects as they do.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {File} file
  * @returns {Promise<string>}
  */
 async function importFile(app, file) {
   if (/\.json$/i.test(file.name)) return applyImport(app, await readFileText(file), file.name);
-  const trajectories = await import('./trajectoryImport.js');
+  const trajectories = await importChunk('the trajectory import', () => import('./trajectoryImport.js')); // prettier-ignore
   const text = await readFileText(file, trajectories.MAX_TRAJECTORY_FILE_BYTES);
   if (/^\s*[[{]/.test(text)) return applyImport(app, text, file.name);
   return trajectories.applyTrajectoryImport(app, text, file.name);
@@ -79,7 +82,7 @@ async function importFile(app, file) {
 /**
  * Applies an imported JSON file: keyframes replace the keyframes, a state file the whole
  * setup. Returns what to say, or throws an InputError and changes nothing.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {string} text
  * @param {string} fileName
  * @returns {string}
@@ -98,7 +101,7 @@ export function applyImport(app, text, fileName) {
 /**
  * The link "Copy link" offers for `snapshot` on the page at `pageUrl`: `{ link }`, or
  * `{ tooLong }` (the sentence to show) when it is longer than MAX_LINK_LENGTH.
- * @param {any} snapshot
+ * @param {import('../../state/snapshot.js').Snapshot} snapshot
  * @param {string} pageUrl
  * @returns {{ link: string, tooLong?: undefined } | { tooLong: string, link?: undefined }}
  */
@@ -116,7 +119,7 @@ export function linkToShare(snapshot, pageUrl) {
 /**
  * The toolbar "Save and share": buttons, the link field, and `extras` (more buttons).
  * `savingOff` (storage blocked) makes its note say, once, that nothing is saved.
- * @param {any} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {{ status: ReturnType<typeof createStatus>, location: Location, savingOff?: boolean,
  *   extras?: HTMLElement[] }} options
  */
@@ -221,11 +224,15 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
   const exportTrajectory = async (/** @type {'tum' | 'csv'} */ format) => {
     const frames = app.frames;
     const s = settings();
-    const { framesToTum, framesToTrajectoryCsv } = await import('./trajectoryImport.js');
-    if (format === 'tum') {
-      download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
-    } else {
-      download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+    try {
+      const { framesToTum, framesToTrajectoryCsv } = await importChunk('the trajectory export', () => import('./trajectoryImport.js')); // prettier-ignore
+      if (format === 'tum') {
+        download(downloadName(s, 'trajectory', 'txt'), framesToTum(frames, { ...s, speed: app.speed }), 'text/plain'); // prettier-ignore
+      } else {
+        download(downloadName(s, 'trajectory', 'csv'), framesToTrajectoryCsv(frames, { speed: app.speed }), 'text/csv'); // prettier-ignore
+      }
+    } catch (err) {
+      status.error(`The trajectory file could not be made: ${messageOf(err)}`);
     }
   };
 
@@ -234,7 +241,7 @@ export function createSharingToolbar(app, { status, location, savingOff = false,
     const frames = app.frames;
     const { keyframes, scheme, levels, closed } = settings();
     try {
-      const { motionToGlb } = await import('./gltf.js');
+      const { motionToGlb } = await importChunk('the glTF export', () => import('./gltf.js'));
       const glb = await motionToGlb(frames, { speed: app.speed, keyframes, closed, scheme });
       download(downloadName({ scheme, levels }, 'motion', 'glb'), new Blob([/** @type {Uint8Array<ArrayBuffer>} */ (glb)], { type: 'model/gltf-binary' })); // prettier-ignore
       status.info(`Saved the motion as glTF: ${frames.positions.length} frames at ${app.speed} keyframe intervals a second.`); // prettier-ignore

@@ -4,7 +4,7 @@
 // on smoothly.
 import { DEG2RAD } from '../../../math/angles.js';
 import { phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
-import { fmt, h, m, replace } from '../../dom.js';
+import { controlRow, fmt, h, m, replace } from '../../dom.js';
 import {
   ballView,
   drawArrow,
@@ -54,18 +54,17 @@ export function createAntipodalFigure() {
     value: '150',
   });
   const output = h('output', { for: 'antipodal-angle', id: 'antipodal-angle-text' }, '150°');
-  const canvas = h('canvas', { class: 'figure-canvas wide', role: 'img' });
+  // Labelled from the start (a screen reader may reach it before its first drawing).
+  const canvas = h('canvas', {
+    class: 'figure-canvas wide',
+    role: 'img',
+    'aria-label': 'The rotation vector φ as the angle passes the half turn.',
+  });
   const caption = h('figcaption', { id: 'antipodal-caption', 'aria-live': 'polite' });
   const element = h(
     'figure',
     { class: 'live-figure', id: 'antipodal-figure' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'antipodal-angle' }, 'Turn about u = (1, 2, 2)/3 by'),
-      slider,
-      output,
-    ),
+    controlRow('Turn about u = (1, 2, 2)/3 by', 'antipodal-angle', slider, output),
     canvas,
     caption,
   );

@@ -1,12 +1,15 @@
 // Small tables and notes of the figures in src/ui/page/facts.js: the textbook RTophi near
 // θ = π, and the two experiments on random near-π keyframes (jumps across θ = π, re-deriving
 // φ at every pass), which take a moment and are filled in once computed.
-import { fmt, h, m, replace, tableHead } from '../../dom.js';
+import { fmt, h, m, mt, replace, tableHead } from '../../dom.js';
+import { PI_MINUS, scientific } from '../texTemplates.js';
 
 /** A table cell's text. @param {number} x @param {number} [digits] */
 const cell = (x, digits = 2) => (Number.isNaN(x) ? 'NaN' : x === 0 ? '0' : fmt(x, digits));
+/** A power of ten as 10⁻⁸. @param {number} d */
+const decadeLabel = (d) => fmt(d, 1).replace(/^1\.0 × /, '');
 /** @param {number} d */
-const deltaLabel = (d) => `π − ${fmt(d, 1).replace(/^1\.0 × /, '')}`;
+const deltaLabel = (d) => `π − ${decadeLabel(d)}`;
 
 /**
  * The near-π table from facts.js's nearPiRows, with `law` (nearPiLaw) for its caption.
@@ -48,16 +51,22 @@ export function createNearPiTable(rows, law) {
     h(
       'figcaption',
       {},
-      'Computed in your browser when the page was built, about the axis (2, −3, 6)/7, with ',
+      'Computed in your browser as the page loads, about the axis (2, −3, 6)/7, with ',
       m('\\delta = \\pi - \\theta'),
       '. Where the middle column stays near ',
       m('10^{-16}'),
       ', the length error of (5.8) + (6.8) grows like ',
       m('10^{-16}/\\delta^2'),
-      `; from about δ = ${fmt(law.minusOne, 2)} the trace rounds to exactly −1, θ comes out as π `,
-      'and the length as about ',
+      `, down to about δ = ${fmt(law.edge, 1)}. Below that the trace is at rounding distance `,
+      'from −1: where ',
+      m('(\\operatorname{tr}\\mathbf{R} - 1)/2'),
+      ' rounds to −1, θ comes out as π and the length as about ',
       m('\\pi\\delta/\\sin(\\mathrm{fl}(\\pi))'),
-      '. The atan2 form keeps the length; its ',
+      ` (δ = ${decadeLabel(law.clamped.delta)} and ${decadeLabel(law.minusOne.delta)}); `,
+      'where it rounds one step above −1, θ comes out as ',
+      mt(PI_MINUS, scientific(law.above.thetaGap, 2)),
+      ` and the length collapses (δ = ${decadeLabel(law.above.delta)}: off by nearly π). `,
+      'The atan2 form keeps the length; its ',
       'axis, taken from the skew part alone, loses digits like ',
       m('10^{-16}/\\delta'),
       '.',
@@ -72,7 +81,7 @@ export function createCrossingsNote() {
   return {
     element,
     /**
-     * @param {{ sets: number, levels: number, linear: number, 'four-point': number }} c
+     * @param {{ [scheme: string]: number, sets: number, levels: number }} c counts by scheme id
      * @param {{ from: number, to: number }} angles
      */
     fill(c, angles) {

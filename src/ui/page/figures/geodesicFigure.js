@@ -4,7 +4,7 @@
 import { RAD2DEG } from '../../../math/angles.js';
 import { angularVelocities, slerp, worldTurn } from '../../../math/geodesic.js';
 import { angleBetween, phiToR, RToPhiUnchecked } from '../../../math/rotation.js';
-import { fmt, h, m, replace } from '../../dom.js';
+import { controlRow, fmt, h, m, replace } from '../../dom.js';
 import { rotationsKey } from './columnsFigure.js';
 import {
   ballView,
@@ -77,21 +77,21 @@ const vec = (v) => `(${Array.from(v, (x) => fmt(x * RAD2DEG, 1)).join(', ')})°`
 /** The figure. Returns { element, update(keyframes) }. */
 export function createGeodesicFigure() {
   const select = h('select', { id: 'geodesic-interval' });
-  const canvas = h('canvas', { class: 'figure-canvas', role: 'img' });
+  // Labelled from the start (a screen reader may reach it before its first drawing).
+  const canvas = h('canvas', {
+    class: 'figure-canvas',
+    role: 'img',
+    'aria-label': 'Between two keyframes: the straight line in φ beside the shortest arc.',
+  });
   const caption = h('figcaption', { id: 'geodesic-caption', 'aria-live': 'polite' });
   const element = h(
     'figure',
     { class: 'live-figure', id: 'geodesic-figure' },
-    h(
-      'div',
-      { class: 'control-row' },
-      h('label', { for: 'geodesic-interval' }, 'Between keyframes'),
-      select,
-    ),
+    controlRow('Between keyframes', 'geodesic-interval', select),
     canvas,
     caption,
   );
-  /** @type {{ rotation: any }[]} */
+  /** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */
   let keyframes = [];
   // First shown: keyframes 2 and 3, since a path from R = I (φ = 0) is straight in φ.
   let chosen = 1;
@@ -157,7 +157,7 @@ export function createGeodesicFigure() {
   return {
     element,
     /** Redraws for new keyframes ([{ rotation }]). */
-    update(/** @type {{ rotation: any }[]} */ next) {
+    update(/** @type {{ rotation: import('../../../math/types.js').Mat3 }[]} */ next) {
       const key = rotationsKey(next);
       if (key === drawnKey) return;
       drawnKey = key;
