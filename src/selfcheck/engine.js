@@ -546,7 +546,7 @@ export function startStudentCode(
     if (performance.now() > deadline) {
       stopped = 'cap';
       // Its first call had not started: no place in the list to read from the engine.
-      running = { fn, args: list ? list.at(0) : args };
+      running = { fn, args: list ? (list.at(0) ?? []) : args };
       throw interrupted();
     }
   }
@@ -599,7 +599,8 @@ export function startStudentCode(
 
   /** True when the engine's WebAssembly memory has grown to within a tenth of its maximum. */
   function memoryFull() {
-    const bytes = engine.wasmMemory?.buffer.byteLength ?? 0;
+    const memory = /** @type {{ wasmMemory?: WebAssembly.Memory }} */ (engine).wasmMemory;
+    const bytes = memory?.buffer.byteLength ?? 0;
     return bytes > 0.9 * STUDENT_ENGINE_MEMORY;
   }
 
