@@ -86,5 +86,8 @@ export default defineConfig({
     // The project download's style.css is read as text (src/project/index.js).
     css: { include: [/src[\\/]project[\\/]site[\\/]/] },
     exclude: ['tests/e2e/**', 'node_modules/**'],
+    // No unit test asserts a time; the harness's own limit has room for CI's 2 shared cores,
+    // where the engine's heaviest cases (a million promise jobs) took 5–6 s with every core busy.
+    testTimeout: 60_000,
   },
 });
