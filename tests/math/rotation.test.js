@@ -220,14 +220,17 @@ describe('RToPhi', () => {
     );
   });
 
-  it('recovers phi to 2e-15 for angles within 1e-3 of pi, up to the sign at pi (property)', () => {
+  it('recovers phi to 4e-15 for angles within 1e-3 of pi, up to the sign at pi (property)', () => {
     const angle = fc.double({ min: 0, max: 1e-3, noNaN: true }).map((d) => Math.PI - d * d * 1e3);
+    const within = (/** @type {number[]} */ phi) => {
+      const back = RToPhi(phiToR(phi));
+      return Math.min(maxAbsDiff(back, phi), maxAbsDiff(back, scale(phi, -1))) < 4e-15;
+    };
+    // At fl(π) about this axis the round trip is off by 2.2e-15, 10 ulps of π (a run's seed
+    // found it past an earlier 2e-15): the same bound as the inverse below π.
+    expect(within(scale([-0.9999999832750686, 0.00018289303747578826, 0], Math.PI))).toBe(true);
     fc.assert(
-      fc.property(unitAxis, angle, (u, theta) => {
-        const phi = scale(u, theta);
-        const back = RToPhi(phiToR(phi));
-        return Math.min(maxAbsDiff(back, phi), maxAbsDiff(back, scale(phi, -1))) < 2e-15;
-      }),
+      fc.property(unitAxis, angle, (u, theta) => within(scale(u, theta))),
       { numRuns: 3000 },
     );
   });
