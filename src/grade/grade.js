@@ -23,23 +23,29 @@ export const SUBDIVIDE_FUNCTIONS = Object.freeze(['subdivide', 'subdivideLinear'
  *   checksTotal: number | null, subdivides: Record<string, string>, words: number,
  *   captures: CaptureFile[], codeSha256: string, key: string, sameCodeAs: string[],
  *   failed: FailedCheck[], discussion: string, root: string }} Grade
+ * @typedef {import('../selfcheck/client.js').RunAnswerTo<import('../selfcheck/protocol.js').CheckRequest>}
+ *   CheckAnswer the panel's answer to a check of the code (runChecks.js)
+ * @typedef {ReturnType<typeof readSubmission>} Submission
+ * @typedef {import('../selfcheck/protocol.js').CheckRow['worst']
+ *   | import('../selfcheck/subdivideAnswer.js').CheckedWorst | null} Worst a failed row's worst input
  */
 
 /**
  * The worst input of a failed row, in words.
- * @param {any} worst
+ * @param {Worst} worst
  */
 function worstText(worst) {
   if (!worst) return '';
   if (typeof worst.message === 'string') return worst.message;
-  const input = formatInput(worst.input);
+  // A subdivide row's worst case names no input.
+  const input = 'input' in worst ? formatInput(worst.input) : '';
   return `worst error ${formatError(worst.error)} at ${worst.label}${input ? ` (${input})` : ''}`;
 }
 
 /**
  * The grade's fields of the panel's answer to a check of the code: counts, the subdivide
  * functions' "passed/total" or "missing", the failed checks with their hints; or the problem.
- * @param {any} answer
+ * @param {CheckAnswer} answer
  */
 export function resultsOf(answer) {
   if (answer?.type !== 'checks') {
@@ -55,16 +61,16 @@ export function resultsOf(answer) {
   /** @type {Record<string, string>} */
   const subdivides = {};
   for (const fn of SUBDIVIDE_FUNCTIONS) {
-    const rows = answer.subdivideRows.filter((/** @type {any} */ row) => row.fn === fn);
-    const written = rows.filter((/** @type {any} */ row) => row.status !== 'missing');
-    subdivides[fn] = written.length === 0 ? 'missing' : `${written.filter((/** @type {any} */ r) => r.status === 'pass').length}/${written.length}`; // prettier-ignore
+    const rows = answer.subdivideRows.filter((row) => row.fn === fn);
+    const written = rows.filter((row) => row.status !== 'missing');
+    subdivides[fn] = written.length === 0 ? 'missing' : `${written.filter((r) => r.status === 'pass').length}/${written.length}`; // prettier-ignore
     for (const row of written) {
       if (row.status === 'fail') failed.push({ group: fn, title: row.title, what: row.what, worst: worstText(row.worst), hint: row.hint }); // prettier-ignore
     }
   }
   return {
     problem: '',
-    checksPassed: answer.rows.filter((/** @type {any} */ row) => row.status === 'pass').length,
+    checksPassed: answer.rows.filter((row) => row.status === 'pass').length,
     checksTotal: answer.rows.length,
     subdivides,
     failed,
@@ -110,8 +116,8 @@ function ungraded(file, problem) {
  * `onGraded(grade, done, total)` each grade. Returns the grades in the order given, with
  * `sameCodeAs` filled in.
  * @param {({ file: string, read: () => Promise<Uint8Array> } | { file: string, bytes: Uint8Array } | { file: string, problem: string })[]} submissions
- * @param {{ check: (source: string) => Promise<any>, concurrency?: number, keepCaptures?: boolean, captureBytes?: number,
- *   onOpened?: (file: string, entries: Map<string, Uint8Array>, submission: any) => void | Promise<void>,
+ * @param {{ check: (source: string) => Promise<CheckAnswer>, concurrency?: number, keepCaptures?: boolean, captureBytes?: number,
+ *   onOpened?: (file: string, entries: Map<string, Uint8Array>, submission: Submission) => void | Promise<void>,
  *   onGraded?: (grade: Grade, done: number, total: number) => void }} options
  * @returns {Promise<Grade[]>}
  */
@@ -145,8 +151,8 @@ export async function gradeClass(
   };
   /**
    * @param {number} index
-   * @param {any} submission
-   * @param {any} answer
+   * @param {Submission} submission
+   * @param {CheckAnswer} answer
    */
   const complete = async (index, submission, answer) => {
     const results = resultsOf(answer);
@@ -164,7 +170,7 @@ export async function gradeClass(
       key: await codeKey(submission.code),
     });
   };
-  /** @type {{ index: number, submission: any }[]} */
+  /** @type {{ index: number, submission: Submission }[]} */
   const stopped = [];
   // Each lane opens its next zip and checks it, so that opening and unzipping overlap the
   // checks of the other lanes.

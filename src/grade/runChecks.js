@@ -38,7 +38,7 @@ export function readStop(source, facts, capMs = CHECK_CAP_MS) {
  * Whether `answer` is a run stopped by a clock (the cap, or a silent worker), which a loaded
  * machine can cause, rather than by the engine's count of work, which gives the same answer
  * on any machine: the page's sentences for those two stops.
- * @param {any} answer
+ * @param {import('./grade.js').CheckAnswer} answer
  * @param {number} [capMs]
  */
 export function stoppedByClock(answer, capMs = CHECK_CAP_MS) {

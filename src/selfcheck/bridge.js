@@ -186,6 +186,11 @@ function callStudent(fn, name, arg) {
 }
 
 /**
+ * @typedef {ReturnType<typeof wrapStudentFunctions>} StudentConversions a student's phiToR and
+ *   RTophi on the page's layout (Float64Arrays out), also a `convert` of densify
+ */
+
+/**
  * Wraps a student's `phiToR(phi) → rows` and `RTophi(rows) → phi` into functions on the page's
  * layout: `phiToR(phi) → Float64Array(9)` (column-major) and `RToPhi(R) → Float64Array(3)`.
  * Each call hands the student fresh plain arrays (so changing them in place harms nothing) and
@@ -195,7 +200,6 @@ function callStudent(fn, name, arg) {
  * `phiToRAll` / `RToPhiAll` with the first input.
  * @param {{ phiToR: StudentFunction, RTophi: StudentFunction }} functions
  * @param {{ onCall?: (fn: string, input: unknown, count?: number) => void }} [options]
- * @returns {Required<import('../math/path.js').Conversions>}
  */
 export function wrapStudentFunctions({ phiToR, RTophi }, { onCall = () => {} } = {}) {
   const wrapped = {

@@ -34,6 +34,7 @@ export async function checkSource(
   source,
   { capMs = RUN_TIME_CAP_MS, onConsole = () => {}, onProgress = () => {} } = {},
 ) {
+  /** @type {import('./protocol.js').CheckRequest} */
   const request = { type: 'check', source };
   const engine = await loadEngine();
   const startedAt = performance.now();

@@ -7,10 +7,12 @@
 import { identity, phiToR, RFromQuaternion, RToPhi, toRows } from '../math/rotation.js';
 import { clip, StudentCodeError } from './bridge.js';
 /**
- * @typedef {{ phiToR: (phi: ArrayLike<number>) => Float64Array,
- *   RToPhi: (R: ArrayLike<number>) => Float64Array }} Conversions the functions a probe runs
+ * @typedef {{ phiToR: (phi: ArrayLike<number>) => ArrayLike<number>,
+ *   RToPhi: (R: ArrayLike<number>) => ArrayLike<number> }} ProbeConversions the functions a probe runs
  * @typedef {{ fn: string, label: string, input: { phi?: ArrayLike<number>, R?: ArrayLike<number> },
- *   run: (s: Conversions) => number }} Probe one input of a check and how to score it
+ *   run: (s: ProbeConversions) => number }} Probe one input of a check and how to score it
+ * @typedef {(typeof CHECKS)[number]} Check one check of the conversions: its probes and texts
+ * @typedef {ReturnType<typeof runCheck>} RunRow a check's row as the worker computes it
  */
 import {
   beyondPiCases,
@@ -38,7 +40,7 @@ export const TOLERANCE = 1e-9;
  * A probe of phiToR at φ, scored by `measure(R)`.
  * @param {string} label
  * @param {ArrayLike<number>} phi
- * @param {(R: Float64Array) => number} measure
+ * @param {(R: ArrayLike<number>) => number} measure
  * @returns {Probe}
  */
 function phiProbe(label, phi, measure) {
@@ -49,7 +51,7 @@ function phiProbe(label, phi, measure) {
  * A probe of RTophi at R, scored by `measure(phi)`.
  * @param {string} label
  * @param {ArrayLike<number>} R
- * @param {(phi: Float64Array) => number} measure
+ * @param {(phi: ArrayLike<number>) => number} measure
  * @returns {Probe}
  */
 function rProbe(label, R, measure) {
@@ -101,13 +103,13 @@ export const CHECKS = Object.freeze([
         fn: 'both',
         label: `RTophi(phiToR(φ)), ${label}`,
         input: { phi },
-        run: (/** @type {Conversions} */ s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
+        run: (/** @type {ProbeConversions} */ s) => vectorDistance(s.RToPhi(s.phiToR(phi)), phi),
       })),
       ...randomRotations(RANDOM_COUNT, 7).map(({ label, R }) => ({
         fn: 'both',
         label: `phiToR(RTophi(R)), ${label}`,
         input: { R },
-        run: (/** @type {Conversions} */ s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
+        run: (/** @type {ProbeConversions} */ s) => matrixDistance(s.phiToR(s.RToPhi(R)), R),
       })),
     ],
   },
@@ -184,8 +186,8 @@ export function hintForFailure(checkId, failedFns) {
  * and failures in inputs), where `worst` is
  * `{ index, error, label, fn, input, message? }` (the first exception, else the largest
  * error; index is the probe's place in `check.probes()`).
- * @param {any} check
- * @param {import('../math/path.js').Conversions} student
+ * @param {Check} check
+ * @param {ProbeConversions} student
  */
 export function runCheck(check, student, tolerance = TOLERANCE) {
   const probes = check.probes();
@@ -256,7 +258,7 @@ export function reportable({ phi, R }) {
 
 /**
  * Runs every check and returns the rows, in order.
- * @param {import('../math/path.js').Conversions} student
+ * @param {ProbeConversions} student
  */
 export function runChecks(student, tolerance = TOLERANCE) {
   return CHECKS.map((check) => runCheck(check, student, tolerance));
@@ -266,7 +268,7 @@ export function runChecks(student, tolerance = TOLERANCE) {
  * Returns the facts of a row that only the worker knows, as it sends them to the page:
  * `{ id, count, failures, status, failedFns, worst: { index, error, fn, message? } }`. The page
  * adds the rest from its own tables (protocol.js).
- * @param {any} row
+ * @param {RunRow} row
  */
 export function rowFacts(row) {
   const worst = row.worst && {

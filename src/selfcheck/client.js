@@ -43,8 +43,26 @@ export function createSupervisor() {
 
 /**
  * @typedef {{ stage: string, fn: string, calls: number }} Progress
- * @typedef {{ type: string, source: string }} Request a request of protocol.js, the page's own
- * @typedef {{ finish: (answer: any) => void, onProgress: (progress: Progress) => void,
+ * @typedef {import('./protocol.js').Request} Request
+ * @typedef {import('./protocol.js').ErrorAnswer} ErrorAnswer
+ * @typedef {{ type: 'cancelled', message: string, elapsedMs: number }} CancelledAnswer
+ * @typedef {import('./protocol.js').PanelAnswer | CancelledAnswer} RunAnswer what a run
+ *   resolves to
+ */
+/**
+ * What a run of a request of type `R` resolves to.
+ * @template {{ type: string }} R
+ * @typedef {import('./protocol.js').AnswerTo<R> | CancelledAnswer} RunAnswerTo
+ */
+/**
+ * A run under way (runInWorker): its answer, and how to cancel it.
+ * @template {{ type: string }} R
+ * @typedef {{ result: Promise<RunAnswerTo<R>>, cancel: () => void }} Run
+ */
+/**
+ * @typedef {RunAnswer | Omit<ErrorAnswer, 'elapsedMs'> | Omit<CancelledAnswer, 'elapsedMs'>}
+ *   Ending how a run ends: its answer, or the page's own error or cancel (elapsedMs 0)
+ * @typedef {{ finish: (answer: Ending) => void, onProgress: (progress: Progress) => void,
  *   request: Request, capMs: number }} Pending a run waiting for its answer
  */
 
@@ -104,9 +122,11 @@ function connect(createWorker) {
  * load); each with `elapsedMs`, the time the student's code ran. `onProgress({ stage, fn,
  * calls })` hears the worker's progress reports while it runs. Returns `{ result, cancel }`:
  * cancel() ends the run (its worker is terminated).
- * @param {Request} request
+ * @template {Request} R
+ * @param {R} request
  * @param {{ capMs?: number, startLimitMs?: number, createWorker?: () => Worker,
  *   onProgress?: (progress: Progress) => void }} [options]
+ * @returns {Run<R>}
  */
 export function runInWorker(
   request,
@@ -118,10 +138,11 @@ export function runInWorker(
   } = {},
 ) {
   const id = nextId++;
-  /** @type {(answer: any) => void} */
+  /** @type {(answer: Ending) => void} */
   let finish = () => {};
   /** @type {ReturnType<typeof connect> | null} */
   let supervisor = null;
+  /** @type {Promise<RunAnswer>} */
   const result = new Promise((resolve) => {
     let timer = 0;
     let done = false;
@@ -157,7 +178,8 @@ export function runInWorker(
     supervisor.worker.postMessage({ type: 'run', id, request, capMs, startLimitMs });
   });
   return {
-    result,
+    // The supervisor's answer is read by readAnswer for this request (see connect).
+    result: /** @type {Promise<RunAnswerTo<R>>} */ (result),
     cancel: () => {
       supervisor?.worker.postMessage({ type: 'cancel', id });
       finish({ type: 'cancelled', message: 'Cancelled.' });

@@ -94,8 +94,28 @@ export function isCount(value, max) {
 }
 
 /**
- * @typedef {(typeof CHECKS)[number]} Check
+ * @typedef {import('./checks.js').Check} Check
  * @typedef {ReturnType<typeof readRow>} CheckRow a checked row of the conversions' checks
+ * @typedef {{ frames: { count: unknown, positions: unknown, rotations: unknown },
+ *   deviation: number, frame: number, source?: 'subdivide', fn?: string }} SentPath a path
+ *   of an 'animate' answer, its frames still packed (checked again by validateAnimationPaths)
+ * The answers readAnswer gives the panel, each with `elapsedMs`, the time the student's code ran:
+ * @typedef {{ type: 'checks', rows: CheckRow[],
+ *   subdivideRows: ReturnType<typeof validateSubdivideRows>, elapsedMs: number }} ChecksAnswer
+ * @typedef {{ type: 'paths', paths: Record<string, SentPath>, subdivideNotes: string[],
+ *   elapsedMs: number }} PathsAnswer
+ * @typedef {{ type: 'timeout', message: string, elapsedMs: number }} TimeoutAnswer
+ * @typedef {{ type: 'error', kind: string, fn?: 'phiToR' | 'RTophi', message: string,
+ *   elapsedMs: number }} ErrorAnswer
+ * @typedef {ChecksAnswer | PathsAnswer | TimeoutAnswer | ErrorAnswer} PanelAnswer
+ */
+/**
+ * The answer readAnswer gives to a request of type `R`: the request's own kind, a time-out or
+ * an error.
+ * @template {{ type: string }} R
+ * @typedef {(R extends { type: 'animate' } ? PathsAnswer
+ *   : R extends { type: 'check' } ? ChecksAnswer : ChecksAnswer | PathsAnswer)
+ *   | TimeoutAnswer | ErrorAnswer} AnswerTo
  */
 
 /** @type {Map<string, import('./checks.js').Probe[]>} */
@@ -157,9 +177,9 @@ function readRow(check, facts) {
     tolerance: TOLERANCE,
     count: probes.length,
     failures: facts.failures,
-    status: facts.status,
+    status: pass ? 'pass' : 'fail',
     worst: { index: worst.index, ...row },
-    failedFns: [...failedFns],
+    failedFns: /** @type {string[]} */ ([...failedFns]),
     hint: pass ? null : hintForFailure(check.id, failedFns),
   };
 }
@@ -167,6 +187,7 @@ function readRow(check, facts) {
 /**
  * @param {CheckRequest} request
  * @param {Answer} answer
+ * @returns {Omit<ChecksAnswer, 'elapsedMs'>}
  */
 function readChecks(request, answer) {
   const rows = answer.rows;
@@ -191,6 +212,7 @@ const MAX_NOTES = SUBDIVIDE_VARIANTS.length + 1;
 /**
  * @param {AnimateRequest} request
  * @param {Answer} answer
+ * @returns {Omit<PathsAnswer, 'elapsedMs'>}
  */
 function readPaths(request, answer) {
   /** @type {string[]} */
@@ -205,7 +227,7 @@ function readPaths(request, answer) {
     sent.length === schemes.length + extra.length && schemes.every((s) => sent.includes(s)),
     `the paths ${schemes.join(', ')}`,
   );
-  /** @type {Record<string, Record<string, unknown>>} */
+  /** @type {Record<string, SentPath>} */
   const paths = {};
   for (const scheme of [...schemes, ...extra]) {
     const packed = sentPaths[scheme];
@@ -352,11 +374,25 @@ function crashMessage(text) {
  * `request`: the validated answer with `elapsedMs`, or `{ type: 'timeout', message }`, or
  * `{ type: 'error', kind, fn?, message }` — also when the answer does not fit, with kind
  * 'invalid' and a message saying what did not.
- * @param {{ type: string, source: string }} request the page's own (a Request)
+ * @template {{ type: string, source: string }} R
+ * @param {R} request the page's own (a Request)
  * @param {unknown} answer
  * @param {{ capMs: number }} limits
+ * @returns {AnswerTo<R>}
  */
 export function readAnswer(request, answer, { capMs }) {
+  // Read by the reader of the request's own type (ANSWERS), or a time-out or an error.
+  return /** @type {AnswerTo<R>} */ (readAny(request, answer, capMs));
+}
+
+/**
+ * readAnswer, for a request of any type.
+ * @param {{ type: string, source: string }} request
+ * @param {unknown} answer
+ * @param {number} capMs
+ * @returns {PanelAnswer}
+ */
+function readAny(request, answer, capMs) {
   const elapsedMs =
     isRecord(answer) &&
     typeof answer.elapsedMs === 'number' &&
@@ -377,7 +413,7 @@ export function readAnswer(request, answer, { capMs }) {
       const fn = answer.fn === 'phiToR' || answer.fn === 'RTophi' ? answer.fn : undefined;
       return { type: 'error', kind: answer.kind, ...(fn ? { fn } : {}), message, elapsedMs };
     }
-    const answers = /** @type {Record<string, { type: string, read: (request: Request, answer: Answer) => object }>} */ (ANSWERS); // prettier-ignore
+    const answers = /** @type {Record<string, { type: string, read: (request: Request, answer: Answer) => Omit<ChecksAnswer, 'elapsedMs'> | Omit<PathsAnswer, 'elapsedMs'> }>} */ (ANSWERS); // prettier-ignore
     const expected = Object.hasOwn(answers, request.type) ? answers[request.type] : null;
     assertAnswer(expected && answer.type === expected.type, `an answer of type ${expected?.type}`);
     return { ...expected.read(/** @type {Request} */ (request), answer), elapsedMs };

@@ -17,7 +17,10 @@ import { addStudentSubdividePaths } from './subdividePaths.js';
 import { Interrupted } from './thrown.js';
 import { PROGRESS_INTERVAL_MS } from '../state/limits.js';
 
-/** @typedef {import('./compile.js').StudentFunction} StudentFunction */
+/**
+ * @typedef {import('./compile.js').StudentFunction} StudentFunction
+ * @typedef {import('./protocol.js').Request} Request
+ */
 
 /**
  * What each request type computes with the student's wrapped functions, `student` ({ phiToR,
@@ -25,7 +28,7 @@ import { PROGRESS_INTERVAL_MS } from '../state/limits.js';
  * kind of check adds its handler here and its answer's validation in protocol.js.
  */
 /**
- * @typedef {(request: any, student: Required<import('../math/path.js').Conversions>,
+ * @typedef {(request: Request, student: import('./bridge.js').StudentConversions,
  *   subdivides: ReturnType<typeof wrapStudentSubdivides>) => [object, Transferable[]]} Handler
  */
 /** @type {Readonly<Record<string, Handler>>} */
@@ -38,8 +41,11 @@ const HANDLERS = Object.freeze({
     },
     [],
   ],
-  animate: (request, student, subdivides) =>
-    addStudentSubdividePaths(animate(request, student), request, subdivides),
+  // HANDLERS.animate is called for an 'animate' request only.
+  animate: (request, student, subdivides) => {
+    const animating = /** @type {import('./protocol.js').AnimateRequest} */ (request);
+    return addStudentSubdividePaths(animate(animating, student), animating, subdivides);
+  },
 });
 
 /**
@@ -69,7 +75,8 @@ function runningOf(error) {
  * fn, calls }` at most every PROGRESS_INTERVAL_MS while their code runs.
  * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine a QuickJS module
  *   (loadEngine, engine.js)
- * @param {{ request: any, capMs: number }} message
+ * @param {{ request: Request, capMs: number }} message the page's request (its type is
+ *   checked here against HANDLERS)
  * @param {{ post?: (progress: object) => void, log?: (text: string) => void }} [options]
  * @returns {[object, Transferable[], boolean]}
  */
@@ -89,7 +96,7 @@ export function answerRequest(engine, message, { post = () => {}, log = () => {}
  * The answer of `answer`, before the student's runtime is freed; `made.compiled` receives
  * their compiled code.
  * @param {import('quickjs-emscripten-core').QuickJSWASMModule} engine
- * @param {{ request: any, capMs: number }} message
+ * @param {{ request: Request, capMs: number }} message
  * @param {{ compiled: ReturnType<typeof compileStudentCode> | null }} made
  * @param {(progress: object) => void} post
  * @param {(text: string) => void} log

@@ -18,6 +18,9 @@ import { isPlainObject } from '../state/objects.js';
  *   rule?: number[] | number[][] }}
  *   CheckedWorst a checked row's worst case
  * @typedef {ReturnType<typeof validateSubdivideRow> & { worstDet?: number | null }} CheckedRow
+ * @typedef {{ frames: unknown, deviation: number | null, frame: number, source?: 'subdivide',
+ *   fn?: string }} CheckedPath a checked path of an 'animate' answer, its frames still packed
+ *   (unpackFrames checks them)
  */
 
 /** Most rows the subdivide checks can give (three functions, seven checks each). */
@@ -50,9 +53,25 @@ function fail(what) {
 }
 
 /**
+ * @overload
  * @param {unknown} value
  * @param {string} what
  * @param {number} most
+ * @returns {string}
+ */
+/**
+ * @overload
+ * @param {unknown} value
+ * @param {string} what
+ * @param {number} most
+ * @param {{ optional?: boolean }} options null when optional and missing
+ * @returns {string | null}
+ */
+/**
+ * @param {unknown} value
+ * @param {string} what
+ * @param {number} most
+ * @param {{ optional?: boolean }} [options]
  * @returns {string | null}
  */
 function text(value, what, most, { optional = false } = {}) {
@@ -75,8 +94,22 @@ function integer(value, what, most) {
 }
 
 /**
+ * @overload
  * @param {unknown} value
  * @param {string} what
+ * @returns {number}
+ */
+/**
+ * @overload
+ * @param {unknown} value
+ * @param {string} what
+ * @param {{ optional?: boolean }} options null when optional and missing
+ * @returns {number | null}
+ */
+/**
+ * @param {unknown} value
+ * @param {string} what
+ * @param {{ optional?: boolean }} [options]
  * @returns {number | null}
  */
 function number(value, what, { optional = false } = {}) {
@@ -208,12 +241,12 @@ export function validateAnimationPaths(answer, request) {
   const paths = answer?.paths;
   if (!isPlainObject(paths)) fail('paths');
   const count = frameCount(request.keyframes.length, request.levels, request.closed);
-  /** @type {Record<string, Record<string, unknown>>} */
+  /** @type {Record<string, CheckedPath>} */
   const out = {};
   for (const [scheme, path] of Object.entries(paths)) {
     if (!PATH_SCHEMES.has(scheme) || !isPlainObject(path)) fail(`path ${scheme}`);
     if (path.frames?.count !== count) fail(`${scheme} frame count`);
-    /** @type {Record<string, unknown>} */
+    /** @type {CheckedPath} */
     const checked = {
       frames: path.frames,
       deviation: number(path.deviation, `${scheme} deviation`),
@@ -222,7 +255,7 @@ export function validateAnimationPaths(answer, request) {
     if (path.source !== undefined || path.fn !== undefined) {
       if (path.source !== 'subdivide' || /** @type {Record<string, string>} */ (SCHEME_OF)[String(path.fn)] !== scheme) fail(`${scheme} source`); // prettier-ignore
       checked.source = 'subdivide';
-      checked.fn = path.fn;
+      checked.fn = String(path.fn);
     } else if (SUBDIVIDE_ONLY.includes(scheme)) {
       fail(`${scheme} source`);
     }

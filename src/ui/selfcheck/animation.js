@@ -13,6 +13,11 @@ import { schemeLabel, schemeName, SUBDIVIDE_ONLY } from '../../math/schemes.js';
 import { h } from '../dom.js';
 import { formatError, formatNumber, progressText } from './format.js';
 
+/**
+ * @typedef {Omit<import('../../selfcheck/subdivideAnswer.js').CheckedPath, 'frames'>
+ *   & { frames: ReturnType<typeof unpackFrames> }} DrawnPath a checked path, drawn
+ */
+
 /** The overlay id of the student's path. */
 export const OVERLAY_ID = 'self-check';
 
@@ -41,6 +46,7 @@ function radioLabel(/** @type {string} */ scheme) {
  * Returns the request that asks the worker for the student's paths of the app's keyframes.
  * @param {import('../../app.js').PoseApp} app
  * @param {string} source the student's code
+ * @returns {import('../../selfcheck/protocol.js').AnimateRequest}
  */
 export function animationRequest(app, source) {
   return {
@@ -65,9 +71,14 @@ export function animationRequest(app, source) {
  * @param {{ report: (text: string, kind: string) => void, getSource: () => string }} options
  */
 export function createAnimation(app, container, { report, getSource }) {
-  /** The checked paths by scheme, and `closed` (null while none is drawn). @type {Record<string, any> | null} */
+  /**
+   * The checked paths by scheme, their frames unpacked (null while none is drawn).
+   * @type {Record<string, DrawnPath> | null}
+   */
   let paths = null;
-  /** @type {ReturnType<typeof runInWorker> | null} */
+  /** Whether the drawn paths are of a closed loop. */
+  let pathsClosed = false;
+  /** @type {import('../../selfcheck/client.js').Run<import('../../selfcheck/protocol.js').AnimateRequest> | null} */
   let current = null;
   let shown = false;
   const radios = ANIMATED_SCHEMES.map((scheme) =>
@@ -111,7 +122,7 @@ export function createAnimation(app, container, { report, getSource }) {
     app.setOverlay(OVERLAY_ID, paths[scheme].frames, {
       color: OVERLAY_COLOR,
       label: `Your ${fn ?? 'functions'} (${schemeLabel(scheme)})`,
-      closed: paths.closed,
+      closed: pathsClosed,
     });
     shown = true;
     hideButton.disabled = false;
@@ -132,7 +143,7 @@ export function createAnimation(app, container, { report, getSource }) {
   }
 
   /**
-   * @param {{ paths: Record<string, any>, notes: (string | null)[] }} checked
+   * @param {ReturnType<typeof validateAnimationPaths>} checked
    * @param {number} levels
    */
   function showDeviations(checked, levels) {
@@ -162,6 +173,7 @@ export function createAnimation(app, container, { report, getSource }) {
       radios.forEach((radio) => (radio.checked = radio.value === app.scheme));
     }
     const request = animationRequest(app, source);
+    /** @type {import('../../selfcheck/client.js').Run<typeof request>} */
     const run = runInWorker(request, {
       onProgress: (progress) => current === run && report(progressText('Computing your path', progress), 'busy'), // prettier-ignore
     });
@@ -178,7 +190,8 @@ export function createAnimation(app, container, { report, getSource }) {
     let checked;
     try {
       checked = validateAnimationPaths(answer, request);
-      paths = { closed: request.closed };
+      paths = {};
+      pathsClosed = request.closed;
       for (const [scheme, p] of Object.entries(checked.paths)) {
         paths[scheme] = { ...p, frames: unpackFrames(p.frames) };
       }
@@ -206,7 +219,7 @@ export function createAnimation(app, container, { report, getSource }) {
     const { frame, frames } = paths[scheme];
     const count = frames.positions.length;
     app.pause?.();
-    app.setTime(paths.closed ? frame / count : frame / Math.max(1, count - 1));
+    app.setTime(pathsClosed ? frame / count : frame / Math.max(1, count - 1));
     report(
       `Paused at frame ${frame}, where your ${schemeLabel(scheme)} path is farthest from the page’s.`,
       'ok',

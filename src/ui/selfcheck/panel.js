@@ -206,6 +206,7 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       // A run under way has no results yet: the last run's are not shown as this code's.
       lastReport = null;
       showStaleness();
+      /** @type {import('../../selfcheck/client.js').Run<import('../../selfcheck/protocol.js').CheckRequest>} */
       const run = runInWorker(
         { type: 'check', source },
         { onProgress: (progress) => current === run && report(progressText('Running the checks', progress), 'busy') }, // prettier-ignore
