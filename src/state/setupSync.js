@@ -200,7 +200,7 @@ export function mergeSynced(a, b) {
     const from = later(stB, stA) ? b : a;
     fields[f] = latest(stA, stB);
     if (from.snapshot[key] !== undefined) {
-      /** @type {any} */ (snapshot)[key] = from.snapshot[key];
+      /** @type {Record<string, unknown>} */ (snapshot)[key] = from.snapshot[key];
     }
   }
   return { snapshot, stamps: { structure, keyframes: stampsKf, fields } };

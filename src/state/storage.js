@@ -15,7 +15,7 @@ export const SAVED_NAME = 'The setup saved in this browser';
 /**
  * window.localStorage (or `name`, 'sessionStorage'), or null when the browser blocks site
  * data (reading the property then throws a SecurityError) or offers no storage.
- * @param {any} [win]
+ * @param {{ localStorage?: Storage | null, sessionStorage?: Storage | null }} [win] a window
  * @param {'localStorage' | 'sessionStorage'} [name]
  */
 export function browserStorage(win = globalThis, name = 'localStorage') {

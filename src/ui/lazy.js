@@ -74,6 +74,12 @@ const isChunkFailure = (err) =>
   (err instanceof TypeError && /dynamically imported module|importing a module script/i.test(err.message)); // prettier-ignore
 
 /**
+ * @typedef {{ repair(): Promise<{ repaired: string[], missing: string[] }>,
+ *   reloadOnce(repaired: string[]): boolean, isOlderTab(): Promise<boolean> }} CacheRepair
+ *   what public/cache-repair.js puts on window (window.poseCacheRepair)
+ */
+
+/**
  * Runs `load` (a dynamic import and what is done with it). When the chunk cannot be loaded,
  * the page's kept copy is checked: damaged files are put back from the site and the page
  * reloads once (the promise then never settles); when the site no longer has this tab's
@@ -88,8 +94,7 @@ export async function importChunk(what, load) {
   try {
     return await load();
   } catch (err) {
-    /** @type {any} */
-    const repairer = /** @type {any} */ (window).poseCacheRepair;
+    const repairer = /** @type {Window & { poseCacheRepair?: CacheRepair }} */ (window).poseCacheRepair; // prettier-ignore
     if (!isChunkFailure(err) || !repairer) throw err;
     const { repaired } = await repairer.repair();
     if (repaired.length && repairer.reloadOnce(repaired)) return new Promise(() => {});

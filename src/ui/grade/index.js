@@ -22,21 +22,26 @@ import { h, replace } from '../dom.js';
 async function droppedZips(transfer) {
   /** @type {{ name: string, file: File }[]} */
   const found = [];
-  /** @param {any} entry */
+  /** @param {FileSystemEntry} entry */
   const walk = async (entry) => {
     if (entry.isFile) {
-      const file = await new Promise((resolve, reject) => entry.file(resolve, reject));
+      const fileEntry = /** @type {FileSystemFileEntry} */ (entry);
+      /** @type {File} */
+      const file = await new Promise((resolve, reject) => fileEntry.file(resolve, reject));
       found.push({ name: entry.fullPath.replace(/^\//, ''), file });
     } else if (entry.isDirectory) {
-      const reader = entry.createReader();
+      const reader = /** @type {FileSystemDirectoryEntry} */ (entry).createReader();
       for (;;) {
+        /** @type {FileSystemEntry[]} */
         const batch = await new Promise((resolve, reject) => reader.readEntries(resolve, reject));
         if (batch.length === 0) break;
         for (const child of batch) await walk(child);
       }
     }
   };
-  const entries = Array.from(transfer.items, (item) => item.webkitGetAsEntry?.()).filter(Boolean);
+  const entries = Array.from(transfer.items, (item) => item.webkitGetAsEntry?.()).filter(
+    (e) => !!e,
+  );
   if (entries.length > 0) for (const entry of entries) await walk(entry);
   else for (const file of Array.from(transfer.files)) found.push({ name: file.name, file });
   return found.filter(({ name }) => /\.zip$/i.test(name));

@@ -111,18 +111,16 @@ export async function motionToGlb(frames, { speed, keyframes, closed = false, sc
   const doc = new Document();
   doc.getRoot().getAsset().generator = 'pose-interpolation';
   const buffer = doc.createBuffer();
-  const accessor = (/** @type {string} */ type, /** @type {any} */ array) =>
-    doc
-      .createAccessor()
-      .setType(/** @type {any} */ (type))
-      .setArray(array)
-      .setBuffer(buffer);
+  const accessor = (
+    /** @type {import('@gltf-transform/core').GLTF.AccessorType} */ type,
+    /** @type {import('@gltf-transform/core').TypedArray} */ array,
+  ) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
   const material = (/** @type {string} */ name, /** @type {number[]} */ rgb) =>
     doc.createMaterial(name).setBaseColorFactor([rgb[0], rgb[1], rgb[2], 1]).setRoughnessFactor(0.7).setMetallicFactor(0); // prettier-ignore
   const solid = (
     /** @type {string} */ name,
     /** @type {{ centre: number[], size: number[] }[]} */ boxes,
-    /** @type {any} */ mat,
+    /** @type {import('@gltf-transform/core').Material} */ mat,
   ) => {
     const mesh = boxesMesh(boxes, 1);
     return doc
@@ -175,7 +173,7 @@ export async function motionToGlb(frames, { speed, keyframes, closed = false, sc
     rotations.push(frames.rotations[frameAt(i)]);
   }
   const input = accessor('SCALAR', new Float32Array(times));
-  const sampler = (/** @type {any} */ output) =>
+  const sampler = (/** @type {import('@gltf-transform/core').Accessor} */ output) =>
     doc.createAnimationSampler().setInput(input).setOutput(output).setInterpolation('LINEAR');
   const move = sampler(accessor('VEC3', translations));
   const turn = sampler(accessor('VEC4', continuousQuaternions(rotations)));
