@@ -10,7 +10,7 @@ import { frameCount } from '../math/path.js';
 import { SUBDIVIDE_ONLY } from '../math/schemes.js';
 import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { SUBDIVIDE_ANCHORS } from './subdivideHints.js';
-import { isPlainObject } from '../state/objects.js';
+import { isKnown, isPlainObject } from '../state/objects.js';
 
 /**
  * @typedef {{ error: number | null, label: string | null, message?: string | null,
@@ -174,7 +174,7 @@ function worstOf(worst, what) {
  */
 function hintOf(hint, what) {
   if (hint === null || hint === undefined) return null;
-  if (!isPlainObject(hint) || !ANCHORS.has(hint.anchor)) fail(`${what} link`);
+  if (!isPlainObject(hint) || !isKnown(ANCHORS, hint.anchor)) fail(`${what} link`);
   return {
     text: text(hint.text, `${what} text`, 2000),
     anchor: hint.anchor,
@@ -189,10 +189,14 @@ function hintOf(hint, what) {
 export function validateSubdivideRow(row, index = 0) {
   const what = `row ${index + 1}`;
   if (!isPlainObject(row)) fail(what);
-  if (!FNS.has(row.fn) || !CHECK_IDS.has(row.check) || row.id !== `${row.fn}:${row.check}`) {
+  if (
+    !isKnown(FNS, row.fn) ||
+    !isKnown(CHECK_IDS, row.check) ||
+    row.id !== `${row.fn}:${row.check}`
+  ) {
     fail(`${what} name`);
   }
-  if (!STATUSES.has(row.status) || (row.status === 'missing') !== (row.check === 'missing')) {
+  if (!isKnown(STATUSES, row.status) || (row.status === 'missing') !== (row.check === 'missing')) {
     fail(`${what} status`);
   }
   const count = integer(row.count, `${what} count`, 1e6);
@@ -245,7 +249,9 @@ export function validateAnimationPaths(answer, request) {
   const out = {};
   for (const [scheme, path] of Object.entries(paths)) {
     if (!PATH_SCHEMES.has(scheme) || !isPlainObject(path)) fail(`path ${scheme}`);
-    if (path.frames?.count !== count) fail(`${scheme} frame count`);
+    // Read only: unpackFrames checks the frames.
+    const frames = /** @type {{ count?: unknown } | null | undefined} */ (path.frames);
+    if (frames?.count !== count) fail(`${scheme} frame count`);
     /** @type {CheckedPath} */
     const checked = {
       frames: path.frames,

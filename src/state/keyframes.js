@@ -31,9 +31,9 @@ export function copyKeyframes(list) {
 }
 
 /**
- * An array or a typed array (a plain boolean, so `value` keeps its type).
- * @param {any} value any value (checked here)
- * @returns {boolean}
+ * An array or a typed array.
+ * @param {unknown} value any value
+ * @returns {value is ArrayLike<unknown>}
  */
 export function isList(value) {
   return Array.isArray(value) || ArrayBuffer.isView(value);
@@ -41,7 +41,7 @@ export function isList(value) {
 
 /**
  * Checks `length` finite numbers and returns them as a plain array; `what` names them.
- * @param {any} value any value (checked here)
+ * @param {unknown} value any value (checked here)
  * @param {number} length
  * @param {string} what
  */
@@ -53,13 +53,13 @@ export function checkNumbers(value, length, what) {
     if (typeof x !== 'number') refuse(MESSAGES.notANumber(what, i + 1));
     if (!Number.isFinite(x)) refuse(MESSAGES.notFinite(what, i + 1, x));
   });
-  return out;
+  return /** @type {number[]} */ (out); // each checked above
 }
 
 /**
  * Checks a position and returns it as a plain array, or throws an InputError naming `what`
  * ("Keyframe 2").
- * @param {ArrayLike<number>} position
+ * @param {unknown} position any value (checked here)
  * @param {string} [what]
  * @returns {number[]}
  */
@@ -71,16 +71,16 @@ export function validatePosition(position, what = 'The keyframe') {
 
 /**
  * Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major.
- * @param {any} rotation any value (checked here)
+ * @param {unknown} rotation any value (checked here)
  * @param {string} what
  */
 function validateRotation(rotation, what) {
-  let R = rotation;
-  if (Array.isArray(R) && R.length === 3 && R.every(isList)) {
-    const rows = R.map((row, r) => checkNumbers(row, 3, `${what}: row ${r + 1} of the rotation`));
-    R = fromRows(rows);
+  let input = rotation;
+  if (Array.isArray(input) && input.length === 3 && input.every(isList)) {
+    const rows = input.map((row, r) => checkNumbers(row, 3, `${what}: row ${r + 1} of the rotation`)); // prettier-ignore
+    input = fromRows(rows);
   }
-  R = checkNumbers(R, 9, `${what}: the rotation`);
+  const R = checkNumbers(input, 9, `${what}: the rotation`);
   const d = det(R);
   const e = orthogonalityError(R);
   if (Math.abs(d - 1) > ROTATION_TOLERANCE || e > ROTATION_TOLERANCE) {
@@ -93,18 +93,19 @@ function validateRotation(rotation, what) {
  * Checks one keyframe and returns a plain copy, or throws an InputError naming `what`.
  * Accepts `rotation` (9 numbers column-major, or 3 rows) or, for console users, `phi`
  * (3 numbers, θu).
- * @param {any} kf any value (checked here)
+ * @param {unknown} kf any value (checked here)
  */
 export function validateKeyframe(kf, what = 'The keyframe') {
   if (kf === null || typeof kf !== 'object' || Array.isArray(kf)) {
     refuse(MESSAGES.keyframeNotObject(what));
   }
-  const position = validatePosition(kf.position, what);
-  if (kf.rotation !== undefined && kf.phi !== undefined) refuse(MESSAGES.rotationAndPhi(what));
+  const k = /** @type {{ position?: unknown, rotation?: unknown, phi?: unknown }} */ (kf);
+  const position = validatePosition(k.position, what);
+  if (k.rotation !== undefined && k.phi !== undefined) refuse(MESSAGES.rotationAndPhi(what));
   let rotation;
-  if (kf.rotation !== undefined) rotation = validateRotation(kf.rotation, what);
-  else if (kf.phi !== undefined) {
-    rotation = Array.from(phiToR(checkNumbers(kf.phi, 3, `${what}: the rotation vector phi`)));
+  if (k.rotation !== undefined) rotation = validateRotation(k.rotation, what);
+  else if (k.phi !== undefined) {
+    rotation = Array.from(phiToR(checkNumbers(k.phi, 3, `${what}: the rotation vector phi`)));
   } else refuse(MESSAGES.keyframeNoRotation(what));
   return { position, rotation };
 }
@@ -114,17 +115,16 @@ export function validateKeyframe(kf, what = 'The keyframe') {
  * InputError. `closed` asks for the closed path's minimum. The list and its length are the
  * math's check (validateKeyframeList of src/math/path.js); every keyframe is checked only here,
  * and densify trusts what this returns.
- * @param {any} list any value (checked here)
+ * @param {unknown} list any value (checked here)
  */
 export function validateKeyframes(list, { closed = false } = {}) {
-  validateKeyframeList(list, { closed });
+  // An array of an allowed length (validateKeyframeList), its items checked below.
+  const items = /** @type {unknown[]} */ (validateKeyframeList(list, { closed }));
   // A sparse list (`[, kf]`, `new Array(3)`): map would skip its holes and keep them.
-  for (let i = 0; i < list.length; i++) {
-    if (!(i in list)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));
+  for (let i = 0; i < items.length; i++) {
+    if (!(i in items)) refuse(MESSAGES.keyframeMissing(`Keyframe ${i + 1}`));
   }
-  return list.map((/** @type {unknown} */ kf, /** @type {number} */ i) =>
-    validateKeyframe(kf, `Keyframe ${i + 1}`),
-  );
+  return items.map((kf, i) => validateKeyframe(kf, `Keyframe ${i + 1}`));
 }
 
 /**

@@ -5,10 +5,22 @@
  * Whether `value` is a plain object ({…} as JSON.parse or structuredClone make it, or one
  * with no prototype): not null, not an array, not a class instance.
  * @param {unknown} value
- * @returns {value is Record<string, any>}
+ * @returns {value is Record<string, unknown>}
  */
 export function isPlainObject(value) {
   if (value === null || typeof value !== 'object') return false;
   const proto = Object.getPrototypeOf(value);
   return proto === Object.prototype || proto === null;
+}
+
+/**
+ * Whether `value` is one of the known values in `known` (names, kinds): the check of a value
+ * read from outside against the page's own list.
+ * @template T
+ * @param {ReadonlySet<T>} known
+ * @param {unknown} value
+ * @returns {value is T}
+ */
+export function isKnown(known, value) {
+  return /** @type {ReadonlySet<unknown>} */ (known).has(value);
 }
