@@ -84,7 +84,7 @@ function plainCopy(value) {
 
 /**
  * The JSON-able state envelope of a snapshot.
- * @param {Partial<import('./snapshot.js').Snapshot>} snapshot
+ * @param {import('./snapshot.js').PartialSnapshot} snapshot
  */
 export function stateEnvelope(snapshot) {
   return { format: STATE_FORMAT, version: FORMAT_VERSION, state: plainCopy(snapshot) };
@@ -92,7 +92,7 @@ export function stateEnvelope(snapshot) {
 
 /**
  * JSON text of the state file for a snapshot.
- * @param {Partial<import('./snapshot.js').Snapshot>} snapshot
+ * @param {import('./snapshot.js').PartialSnapshot} snapshot
  */
 export function serializeState(snapshot) {
   return JSON.stringify(stateEnvelope(snapshot));

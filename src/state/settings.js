@@ -10,7 +10,7 @@ export const VIEW_LAYERS = ['keyframes', 'ghosts', 'path', 'object'];
 
 /**
  * Throws an InputError unless `speed` is a number within SPEED_RANGE; returns it.
- * @param {number} speed
+ * @param {unknown} speed any value (checked here)
  */
 export function validateSpeed(speed) {
   if (typeof speed !== 'number' || !(speed >= SPEED_RANGE[0] && speed <= SPEED_RANGE[1])) {
@@ -21,7 +21,7 @@ export function validateSpeed(speed) {
 
 /**
  * Throws an InputError unless `value` is true or false; `name` is the setting's name.
- * @param {any} value any value (checked here)
+ * @param {unknown} value any value (checked here)
  * @param {string} name
  */
 export function validateBoolean(value, name) {
@@ -33,6 +33,7 @@ export function validateBoolean(value, name) {
  * Throws an InputError unless `layer` is a view layer and `on` true or false.
  * @param {string} layer
  * @param {unknown} on
+ * @returns {asserts layer is keyof import('../app.js').Layers}
  */
 export function validateLayer(layer, on) {
   if (!VIEW_LAYERS.includes(layer)) refuse(MESSAGES.unknownLayer(layer, VIEW_LAYERS));

@@ -17,9 +17,10 @@ import { parseSaved } from './storage.js';
 
 /**
  * @typedef {import('./snapshot.js').Snapshot} Snapshot
+ * @typedef {import('./snapshot.js').PartialSnapshot} PartialSnapshot
  * @typedef {[number, string]} Stamp a Lamport counter and the id of the tab that made the change
  * @typedef {{ structure: Stamp, keyframes: Stamp[], fields: Record<string, Stamp> }} Stamps
- * @typedef {{ snapshot: Partial<Snapshot>, stamps: Stamps }} Synced a setup and its stamps
+ * @typedef {{ snapshot: PartialSnapshot, stamps: Stamps }} Synced a setup and its stamps
  */
 
 /** The settings merged one by one (`closed` goes with the keyframe list's shape). */
@@ -74,8 +75,8 @@ const keyframeText = (kf) => partText({ position: kf.position, rotation: kf.rota
 
 /**
  * Whether two setups show the same thing, part by part.
- * @param {Partial<Snapshot>} a
- * @param {Partial<Snapshot>} b
+ * @param {PartialSnapshot} a
+ * @param {PartialSnapshot} b
  */
 export function sameSetup(a, b) {
   const kfA = a.keyframes ?? [];
@@ -94,7 +95,7 @@ export function sameSetup(a, b) {
 
 /**
  * A setup nobody has changed yet (every stamp the origin), as a tab starts from.
- * @param {Partial<Snapshot>} snapshot
+ * @param {PartialSnapshot} snapshot
  * @returns {Synced}
  */
 export function synced(snapshot) {
@@ -124,7 +125,7 @@ export function lastCounter({ stamps }) {
  * `tab`, later than every counter of `doc` and than `floor` (the largest one read elsewhere).
  * A different number of keyframes or a different `closed` is a change of the list's shape.
  * @param {Synced} doc
- * @param {Partial<Snapshot>} snapshot
+ * @param {PartialSnapshot} snapshot
  * @param {string} tab
  * @param {number} [floor]
  * @returns {Synced}
@@ -162,7 +163,7 @@ export function recordChanges(doc, snapshot, tab, floor = 0) {
  * @returns {Synced}
  */
 export function mergeSynced(a, b) {
-  /** @type {Partial<Snapshot>} */
+  /** @type {PartialSnapshot} */
   const snapshot = { version: a.snapshot.version ?? b.snapshot.version };
   const kfA = a.snapshot.keyframes ?? [];
   const kfB = b.snapshot.keyframes ?? [];
@@ -227,7 +228,7 @@ function isStamp(value) {
  * The stamps stored beside a setup, or null when they are missing or not stamps of this
  * setup (a save of an older page, a text written by hand).
  * @param {unknown} stamps
- * @param {Partial<Snapshot>} snapshot
+ * @param {PartialSnapshot} snapshot
  * @returns {Stamps | null}
  */
 function readStamps(stamps, snapshot) {

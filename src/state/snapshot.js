@@ -11,21 +11,37 @@ import { validateBoolean, validateLayer, validateSpeed } from './settings.js';
 /**
  * What the user set, as saved and shared (docs/ARCHITECTURE.md).
  * @typedef {{ version?: number, keyframes: import('../math/types.js').Keyframe[], scheme: string,
- *   levels: number, closed: boolean, compare: string | null, view: Record<string, boolean>,
+ *   levels: number, closed: boolean, compare: string | null, view: import('../app.js').Layers,
  *   speed: number, loop: boolean }} Snapshot
+ * @typedef {Omit<Snapshot, 'version' | 'keyframes'>} SnapshotDefaults a value for each field
+ *   but the keyframes
+ * @typedef {Partial<Omit<Snapshot, 'view'>> & { view?: Partial<import('../app.js').Layers> }}
+ *   PartialSnapshot a snapshot that may leave fields out (a file that gives only keyframes
+ *   and levels)
  */
 
 /** Format version written into every snapshot. */
 export const SNAPSHOT_VERSION = 1;
 
 /**
+ * @overload
+ * @param {unknown} snapshot
+ * @param {SnapshotDefaults} defaults
+ * @returns {Snapshot & { version: number }}
+ */
+/**
+ * @overload
+ * @param {unknown} snapshot
+ * @returns {PartialSnapshot & { version: number }}
+ */
+/**
  * Checks a snapshot and returns a clean copy, or throws an InputError saying what is wrong.
  * A missing field takes its value in `defaults`; with no default it stays missing (so a file
  * that gives only keyframes and levels is read as just that). Fields the page does not know
  * are left out.
- * @param {any} snapshot any value
- * @param {Record<string, any>} [defaults]
- * @returns {Partial<Snapshot> & { version: number }}
+ * @param {unknown} snapshot any value (checked here)
+ * @param {Partial<SnapshotDefaults>} [defaults]
+ * @returns {PartialSnapshot & { version: number }}
  */
 export function validateSnapshot(snapshot, defaults = {}) {
   if (!isPlainObject(snapshot)) refuse(MESSAGES.setupNotObject());
@@ -33,15 +49,15 @@ export function validateSnapshot(snapshot, defaults = {}) {
     refuse(MESSAGES.setupVersion(snapshot.version, SNAPSHOT_VERSION));
   }
   /**
-   * @param {string} key
+   * @param {keyof SnapshotDefaults} key
    */
   const has = (key) => snapshot[key] !== undefined || defaults[key] !== undefined;
   /**
-   * @param {string} key
+   * @param {keyof SnapshotDefaults} key
    */
   const pick = (key) => (snapshot[key] === undefined ? defaults[key] : snapshot[key]);
   if (snapshot.keyframes === undefined) refuse(MESSAGES.noKeyframes());
-  /** @type {Partial<Snapshot> & { version: number }} */
+  /** @type {PartialSnapshot & { version: number }} */
   const clean = { version: SNAPSHOT_VERSION };
   const closed = has('closed') ? validateBoolean(pick('closed'), 'closed') : false;
   clean.keyframes = validateKeyframes(snapshot.keyframes, { closed });

@@ -20,9 +20,19 @@ import { validateBoolean, validateLayer } from './settings.js';
 import { SNAPSHOT_VERSION, validateSnapshot } from './snapshot.js';
 import { createUndoStack } from './undoStack.js';
 
+/**
+ * @typedef {import('../math/types.js').Keyframe} Keyframe
+ * @typedef {Omit<import('./snapshot.js').SnapshotDefaults, 'closed'>} Settings the settings a
+ *   loaded snapshot sets besides the keyframes and `closed`
+ * @typedef {{ keyframes: Keyframe[], closed: boolean, selected: number, settings?: Settings }}
+ *   UndoValue what an undo step holds: the keyframes, `closed` and the selection (and the
+ *   settings a loaded snapshot replaced)
+ */
+
 /** Overlay id used by compare mode. */
 export const COMPARE_OVERLAY = 'compare';
 
+/** @type {import('./snapshot.js').SnapshotDefaults} */
 const DEFAULTS = {
   scheme: 'four-point',
   levels: 4,
@@ -40,6 +50,8 @@ const DEFAULTS = {
  */
 export function createStore({ preset = 'default' } = {}) {
   const start = findPreset(preset) ?? PRESETS[0];
+  /** @type {{ keyframes: Keyframe[], scheme: string, levels: number, closed: boolean,
+   *   compare: string | null, view: import('../app.js').Layers, selected: number }} */
   const state = {
     keyframes: validateKeyframes(start.keyframes()),
     scheme: DEFAULTS.scheme,
@@ -53,6 +65,7 @@ export function createStore({ preset = 'default' } = {}) {
   const derived = createDerived();
   const overlays = new Map();
   const listeners = new Set();
+  /** @type {ReturnType<typeof createUndoStack<UndoValue>>} */
   const history = createUndoStack();
   /** @type {import('../math/path.js').Frames} */
   let frames = /** @type {import('../math/path.js').Frames} */ (/** @type {unknown} */ (null)); // set by the first commit, below
@@ -64,8 +77,9 @@ export function createStore({ preset = 'default' } = {}) {
   let app = null;
 
   /**
-   * Applies `changes` to the state once their frames are computed (all or nothing).
-   * @param {any} changes any value (checked here)
+   * Applies `changes` (checked by the caller) to the state once their frames are computed
+   * (all or nothing).
+   * @param {Partial<typeof state>} changes
    */
   function apply(changes) {
     const next = { ...state, ...changes };
@@ -108,7 +122,10 @@ export function createStore({ preset = 'default' } = {}) {
     if (failure) throw failure;
   }
 
-  /** What an undo step of the keyframes holds: the keyframes, `closed` and the selection. */
+  /**
+   * What an undo step of the keyframes holds: the keyframes, `closed` and the selection.
+   * @returns {UndoValue}
+   */
   function editValue() {
     return {
       keyframes: copyKeyframes(state.keyframes),
@@ -117,7 +134,10 @@ export function createStore({ preset = 'default' } = {}) {
     };
   }
 
-  /** The settings a snapshot sets besides the keyframes and `closed`. */
+  /**
+   * The settings a snapshot sets besides the keyframes and `closed`.
+   * @returns {Settings}
+   */
   function settingsValue() {
     return {
       scheme: state.scheme,
@@ -132,7 +152,8 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * The value an undo or redo of `entry` swaps in for: an entry that holds settings (a
    * loaded snapshot) is swapped with the current settings too.
-   * @param {{ settings?: unknown }} entry
+   * @param {UndoValue} entry
+   * @returns {UndoValue}
    */
   function valueLike(entry) {
     return entry.settings ? { ...editValue(), settings: settingsValue() } : editValue();
@@ -141,7 +162,7 @@ export function createStore({ preset = 'default' } = {}) {
   /**
    * Applies a whole snapshot (validated), with the selection kept where it can be, and
    * notifies once `record` (the undo history's part) has run, so listeners see canUndo.
-   * @param {any} s any value (checked here)
+   * @param {Omit<import('./snapshot.js').Snapshot, 'version'>} s
    */
   function applySnapshot(s, { selected = Math.max(state.selected, 0), record = () => {} } = {}) {
     apply({
@@ -162,7 +183,8 @@ export function createStore({ preset = 'default' } = {}) {
   }
 
   /**
-   * @param {any} value any value (checked here)
+   * Restores an undo or redo step's value (editValue, and for a loaded snapshot its settings).
+   * @param {UndoValue} value
    */
   function restore(value) {
     const { settings } = value;
@@ -384,9 +406,8 @@ export function createStore({ preset = 'default' } = {}) {
      */
     setView(layer, on) {
       validateLayer(layer, on);
-      const view = /** @type {Record<string, boolean>} */ (state.view);
-      if (view[layer] === on) return;
-      view[layer] = on;
+      if (state.view[layer] === on) return;
+      state.view[layer] = on;
       notify('view');
     },
 

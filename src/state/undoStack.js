@@ -8,17 +8,18 @@ import { UNDO_LIMIT } from './limits.js';
  * edit replaces; `undo(current)` / `redo(current)` return the value to restore, or null.
  * `current` is the value now, or a function giving it for the entry about to be restored
  * (so that an entry holding more than usual is swapped with as much).
+ * @template T
  * @param {number} [limit]
  */
 export function createUndoStack(limit = UNDO_LIMIT) {
-  /** @type {unknown[]} */
+  /** @type {T[]} */
   const past = [];
-  /** @type {unknown[]} */
+  /** @type {T[]} */
   const future = [];
   return {
     /**
      * Remembers the value an edit is about to replace and forgets the redo branch.
-     * @param {unknown} before
+     * @param {T} before
      */
     record(before) {
       past.push(before);
@@ -27,22 +28,24 @@ export function createUndoStack(limit = UNDO_LIMIT) {
     },
     /**
      * Returns the value before the last edit (and keeps `current` for redo), or null.
-     * @param {unknown} current the value now, or a function of the entry giving it
+     * @param {T | ((entry: T) => T)} current the value now, or a function of the entry giving it
+     * @returns {T | null}
      */
     undo(current) {
       if (past.length === 0) return null;
-      const entry = past.pop();
-      future.push(typeof current === 'function' ? current(entry) : current);
+      const entry = /** @type {T} */ (past.pop());
+      future.push(typeof current === 'function' ? /** @type {(entry: T) => T} */ (current)(entry) : current); // prettier-ignore
       return entry;
     },
     /**
      * Returns the value the last undo replaced (and keeps `current` for undo), or null.
-     * @param {unknown} current the value now, or a function of the entry giving it
+     * @param {T | ((entry: T) => T)} current the value now, or a function of the entry giving it
+     * @returns {T | null}
      */
     redo(current) {
       if (future.length === 0) return null;
-      const entry = future.pop();
-      past.push(typeof current === 'function' ? current(entry) : current);
+      const entry = /** @type {T} */ (future.pop());
+      past.push(typeof current === 'function' ? /** @type {(entry: T) => T} */ (current)(entry) : current); // prettier-ignore
       return entry;
     },
     get canUndo() {

@@ -304,7 +304,7 @@ export function startSavedWork(
 
   /**
    * Shows `snapshot` (the merge of this tab's edits with another tab's) without an undo step.
-   * @param {Partial<import('../../state/snapshot.js').Snapshot>} snapshot
+   * @param {import('../../state/snapshot.js').PartialSnapshot} snapshot
    */
   function showMerged(snapshot) {
     applyingRemote = true;
