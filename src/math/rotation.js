@@ -213,20 +213,24 @@ export function toRows(R) {
 
 /**
  * Returns why M is not a rotation matrix, or null when it is one (within the tolerances).
- * @param {*} M any value
+ * @param {unknown} M any value (checked here)
  * @returns {string | null}
  */
 export function rotationProblem(M) {
-  if (M == null || typeof M.length !== 'number') return 'is not an array of 9 numbers';
-  if (M.length !== 9) return `has ${M.length} entries instead of 9`;
+  const m = /** @type {{ length?: unknown, [k: number]: unknown } | null | undefined} */ (M);
+  if (m == null || typeof m.length !== 'number') return 'is not an array of 9 numbers';
+  if (m.length !== 9) return `has ${m.length} entries instead of 9`;
   for (let k = 0; k < 9; k++) {
-    if (typeof M[k] !== 'number' || !Number.isFinite(M[k])) {
+    const x = m[k];
+    if (typeof x !== 'number' || !Number.isFinite(x)) {
       return `has a non-finite entry at row ${(k % 3) + 1}, column ${Math.floor(k / 3) + 1}`;
     }
   }
-  const d = det(M);
+  // 9 finite numbers, checked above.
+  const R = /** @type {Mat3} */ (m);
+  const d = det(R);
   if (d <= 0) return `has determinant ${d.toPrecision(4)} ≤ 0 (a reflection or singular)`;
-  const e = orthogonalityError(M);
+  const e = orthogonalityError(R);
   if (e > ORTHOGONALITY_TOLERANCE) {
     return `is not orthogonal: ‖RᵀR − I‖ = ${e.toExponential(2)} > ${ORTHOGONALITY_TOLERANCE}`;
   }
@@ -236,23 +240,24 @@ export function rotationProblem(M) {
 
 /**
  * Throws a RangeError naming `what` when M is not a rotation matrix; returns M otherwise.
- * @param {*} M any value
+ * @param {unknown} M any value (checked here)
  * @param {string} [what]
  * @returns {Mat3}
  */
 export function assertRotation(M, what = 'R') {
   const problem = rotationProblem(M);
   if (problem) throw new InputError(`${what} is not a rotation matrix: it ${problem}`);
-  return M;
+  return /** @type {Mat3} */ (M);
 }
 
 /**
  * Throws a RangeError naming `what` unless v is 3 finite numbers.
- * @param {*} v any value
+ * @param {unknown} value any value (checked here)
  * @param {string} [what]
  * @returns {Vec3}
  */
-export function assertVector3(v, what = 'phi') {
+export function assertVector3(value, what = 'phi') {
+  const v = /** @type {{ length?: unknown, [k: number]: unknown } | null | undefined} */ (value);
   if (v == null || typeof v.length !== 'number' || v.length !== 3) {
     throw new InputError(`${what} must be 3 numbers, got ${describe(v)}`);
   }
@@ -261,11 +266,11 @@ export function assertVector3(v, what = 'phi') {
       throw new InputError(`${what} must be 3 finite numbers; entry ${k + 1} is ${v[k]}`);
     }
   }
-  return v;
+  return /** @type {Vec3} */ (value);
 }
 
 /**
- * @param {ArrayLike<number>} v
+ * @param {{ length?: unknown } | null | undefined} v
  */
 function describe(v) {
   if (v == null) return String(v);

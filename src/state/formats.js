@@ -21,9 +21,10 @@ export const KEYFRAMES_FORMAT = 'pose-interpolation/keyframes';
 
 /**
  * Checks the envelope's format name and version; `what` names the input ("The link").
- * @param {any} data any value (checked here)
+ * @param {unknown} data any value (checked here)
  * @param {string} format
  * @param {string} what
+ * @returns {asserts data is Record<string, unknown>}
  */
 function checkEnvelope(data, format, what) {
   if (!isPlainObject(data)) refuse(`${what} is not a ${format} object.`);
@@ -54,6 +55,7 @@ function checkEnvelope(data, format, what) {
  * Parses JSON text, with a message naming `what` when it is not JSON.
  * @param {string} text
  * @param {string} what
+ * @returns {unknown} the parsed value, for the caller to check
  */
 export function parseJson(text, what) {
   if (typeof text !== 'string' || text.trim() === '') refuse(MESSAGES.textEmpty(what));
@@ -100,7 +102,7 @@ export function serializeState(snapshot) {
 
 /**
  * Parses a state file's text (or an already parsed object): the clean snapshot, or throws.
- * @param {any} input any value (checked here)
+ * @param {unknown} input any value (checked here)
  */
 export function parseState(input, what = 'The file') {
   const data = typeof input === 'string' ? parseJson(input, what) : input;

@@ -13,7 +13,7 @@ export const MAX_OVERLAY_LABEL = 80;
 
 /**
  * Parses '#rrggbb', '#rgb' or [r, g, b] (0–255) into [r, g, b] in 0..1, or throws.
- * @param {*} color any value
+ * @param {unknown} color any value (checked here)
  * @returns {number[]} [r, g, b] in 0..1
  */
 export function parseColor(color) {
@@ -34,8 +34,10 @@ export function parseColor(color) {
 }
 
 /**
- * @param {any} value any value (checked here)
+ * Whether `value` is a list of `length` finite numbers.
+ * @param {unknown} value any value
  * @param {number} length
+ * @returns {value is ArrayLike<number>}
  */
 function isFiniteArray(value, length) {
   if (!isList(value) || value.length !== length) return false;
@@ -46,15 +48,16 @@ function isFiniteArray(value, length) {
 /**
  * Checks overlay frames `{ positions, rotations }` (equal lengths ≥ 1; 3 and 9 finite numbers
  * each; rotations need not be rotations, so direct-R can be overlaid). Throws an Error.
- * @param {any} frames any value
+ * @param {unknown} frames any value (checked here)
  * @param {string} [what]
  * @returns {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }}
  */
 export function validateFrames(frames, what = 'The overlay') {
-  if (!frames || !Array.isArray(frames.positions) || !Array.isArray(frames.rotations)) {
+  const given = /** @type {{ positions?: unknown, rotations?: unknown } | null | undefined} */ (frames); // prettier-ignore
+  if (!given || !Array.isArray(given.positions) || !Array.isArray(given.rotations)) {
     refuse(`${what} must be frames: { positions: [...], rotations: [...] }.`);
   }
-  const { positions, rotations } = frames;
+  const { positions, rotations } = given;
   if (positions.length > MAX_OVERLAY_FRAMES) {
     refuse(`${what}: ${MESSAGES.overlayTooLong(MAX_OVERLAY_FRAMES, positions.length)}`);
   }
@@ -67,5 +70,6 @@ export function validateFrames(frames, what = 'The overlay') {
   rotations.forEach((/** @type {unknown} */ R, /** @type {number} */ i) => {
     if (!isFiniteArray(R, 9)) refuse(`${what}: rotation ${i + 1} must be 9 finite numbers.`);
   });
-  return frames;
+  // Every position and rotation checked above.
+  return /** @type {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} */ (given);
 }

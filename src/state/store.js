@@ -647,7 +647,7 @@ export function createStore({ preset = 'default' } = {}) {
     /**
      * Applies a snapshot as the user's edit (an imported file, the console): one undo step
      * that takes back everything it set. Throws and changes nothing on bad input.
-     * @param {*} snapshot any value
+     * @param {unknown} snapshot any value (checked by validateSnapshot)
      */
     loadSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
@@ -661,7 +661,7 @@ export function createStore({ preset = 'default' } = {}) {
      * what it showed before, which may be another tab's or the default setup) and a gesture
      * under way is dropped (its keyframe may no longer exist). Throws and changes nothing on
      * bad input.
-     * @param {*} snapshot any value
+     * @param {unknown} snapshot any value (checked by validateSnapshot)
      */
     restoreSnapshot(snapshot) {
       const s = validateSnapshot(snapshot, DEFAULTS);
