@@ -12,6 +12,8 @@ import type { keyframeDetours } from './math/diagnostics.js';
 export type KeyframeDetour = ReturnType<typeof keyframeDetours>[number];
 import type { Orbit } from './sketch/orbitCamera.js';
 import type { SketchStats } from './sketch/sketch.js';
+import type { DragMode } from './sketch/keyframeDrag.js';
+import type p5 from 'p5';
 
 /** What one change of state was: app.subscribe's callbacks hear it ('gesture': a drag ended). */
 export interface Change {
@@ -27,6 +29,17 @@ export type KeyframeInput =
 export interface OverlayFrames {
   positions: ArrayLike<number>[];
   rotations: ArrayLike<number>[];
+}
+
+/**
+ * An overlay as the store keeps it (app.overlays), checked by src/state/overlays.js: its
+ * frames as given (densify's frames also carry their flat arrays), [r, g, b] in 0..1.
+ */
+export interface Overlay {
+  frames: OverlayFrames & { positionData?: Float64Array; rotationData?: Float64Array };
+  color: number[];
+  label: string;
+  closed: boolean;
 }
 
 /** The layers the sketch shows (app.view, app.setView). */
@@ -57,7 +70,7 @@ export interface PoseApp {
   readonly canRedo: boolean;
   readonly inGesture: boolean;
   readonly presets: { id: string; label: string; note: string; closed?: boolean }[];
-  readonly overlays: [unknown, unknown][];
+  readonly overlays: [string, Overlay][];
   readonly framesVersion: number;
   readonly overlaysVersion: number;
   readonly keyframeDistances: KeyframeDistances | null;
@@ -103,20 +116,24 @@ export interface PoseApp {
   getSnapshot(): Snapshot;
   loadSnapshot(snapshot: unknown): void;
   restoreSnapshot(snapshot: unknown): void;
+  /** `fn(app, change)` after every change; `app` is this handle (the bare store before main.js binds it). */
   subscribe(fn: (app: object, change: Change) => void): () => boolean;
 
   // What the sketch adds.
-  readonly canvas: HTMLCanvasElement | null;
-  readonly stats: SketchStats | object;
-  readonly camera: Orbit | object | null;
+  readonly canvas: HTMLCanvasElement;
+  readonly stats: SketchStats;
+  /** A copy of the orbit. */
+  readonly camera: Orbit;
   readonly hovered: number;
-  readonly dragMode: string;
-  readonly p5: object | null;
+  readonly dragMode: DragMode;
+  /** The p5 instance, for console experiments. */
+  readonly p5: p5;
   screenPositionOf(i: number): { x: number; y: number } | null;
   screenPositionOfPoint(point: ArrayLike<number>): { x: number; y: number } | null;
-  setDragMode(mode: 'move' | 'turn'): void;
+  setDragMode(mode: DragMode): void;
   setCamera(orbit: Orbit): void;
-  fitView(): void;
+  /** Frames every keyframe and the whole path; returns whether the camera moved. */
+  fitView(): boolean;
   resetStats(): void;
 }
 

@@ -26,7 +26,7 @@ import {
 
 /**
  * @typedef {'clamp' | 'reflect'} Ends
- * @typedef {'phi' | 'entries' | 'relative'} Averages
+ * @typedef {import('./schemes.js').Averages} Averages
  * @typedef {{ readonly offsets: readonly number[], readonly weights: (w: number) => readonly number[],
  *   readonly denominator: number }} Stencil the values a made frame reads, as offsets from
  *   frame i of the pass before (i the frame before the new one, or the moved one), with their

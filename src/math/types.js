@@ -5,6 +5,8 @@
  * @typedef {Float64Array | number[]} Mat3 a 3×3 matrix, 9 numbers, R[col * 3 + row]
  * @typedef {Float64Array | number[]} Vec3 3 numbers
  * @typedef {{ position: Vec3, rotation: Mat3 }} Keyframe a pose: position and rotation matrix
+ * @typedef {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} KeyframeLike a pose
+ *   as read from a caller: any 3 and 9 numbers (column-major)
  */
 
 export {};

@@ -13,7 +13,7 @@
 import { strToU8, zipSync } from 'fflate';
 
 /**
- * @typedef {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} KeyframeLike
+ * @typedef {import('../math/types.js').KeyframeLike} KeyframeLike
  *   rotation column-major, as in src/math
  * @typedef {{ group: string, title: string, status: string, error: string }} ResultRow
  * @typedef {{ date: string, summary: string, rows: ResultRow[], sha256?: string }} CheckReport

@@ -37,7 +37,7 @@ import {
 } from './subdivideReference.js';
 
 /**
- * @typedef {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} Frames
+ * @typedef {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} FrameLists
  * @typedef {ReturnType<typeof import('./subdivideBridge.js').wrapStudentSubdivide>} Wrapped a
  *   student's subdivide on the page's layout (subdivideBridge.js)
  * @typedef {ReturnType<Wrapped>} Result what it returned, checked: `{ positions, rotations,
@@ -50,8 +50,8 @@ import {
  * @typedef {{ deviation: number, det: number, label: string, frame: number }} WorstDet
  * @typedef {{ label: string, inputChange?: string | null, thrown?: string }} Call
  * @typedef {{ end: 'first' | 'last', reading: (typeof END_READINGS)[number] }} EndMatch
- * @typedef {{ label: string, frames: Frames, failure: string | null, result?: Result,
- *   reference?: Frames, wrongCount?: boolean }} SinglePass
+ * @typedef {{ label: string, frames: FrameLists, failure: string | null, result?: Result,
+ *   reference?: FrameLists, wrongCount?: boolean }} SinglePass
  */
 
 /** How close the student's frames must be to the rule's: only rounding separates them. */
@@ -200,7 +200,7 @@ function attempt(work) {
 }
 
 /**
- * @param {Frames} result
+ * @param {FrameLists} result
  * @param {number} m
  */
 function hasCount(result, m) {
@@ -208,7 +208,7 @@ function hasCount(result, m) {
 }
 
 /**
- * @param {Frames} result
+ * @param {FrameLists} result
  * @param {number} m
  */
 function countMessage(result, m) {
@@ -237,8 +237,8 @@ function insertedIndices(m, which) {
  * Compares the kept frames (even indices) of a result with its input.
  * @param {Tally} tally
  * @param {string} label
- * @param {Frames} frames
- * @param {Frames} result
+ * @param {FrameLists} frames
+ * @param {FrameLists} result
  */
 function compareKept(tally, label, frames, result, { rotations = true } = {}) {
   frames.positions.forEach((p, i) => {
@@ -257,7 +257,7 @@ function compareKept(tally, label, frames, result, { rotations = true } = {}) {
  * Compares inserted frames 2i + 1 of a result with the reference, for i in `indices`.
  * @param {Tally} tally
  * @param {string} label
- * @param {Frames} result the student's frames
+ * @param {FrameLists} result the student's frames
  * @param {{ positions: ArrayLike<number>[], rotations: ArrayLike<number>[] }} reference
  * @param {number[]} indices
  * @param {{ positions?: boolean, rotations?: boolean, hintKey?: string | null,
@@ -289,9 +289,9 @@ function compareInserted(
 /**
  * Returns the end reading (END_READINGS) that the student's end frame `k` matches, for x and
  * φ together (each is either that reading or the rule), or null: `{ end: 'first' | 'last', reading }`.
- * @param {Frames} result
- * @param {Frames} frames
- * @param {Frames} reference
+ * @param {FrameLists} result
+ * @param {FrameLists} frames
+ * @param {FrameLists} reference
  * @param {number} k
  * @param {import('../math/path.js').Conversions} student
  * @param {string} scheme
@@ -389,7 +389,7 @@ function repeatedPasses(wrapped, scheme, student, tallies, calls, det) {
     index,
     { label: caseLabel, frames: start, levels: passes },
   ] of repeatedCases().entries()) {
-    /** @type {Frames} */
+    /** @type {FrameLists} */
     let frames = start;
     for (let level = 1; level <= passes; level++) {
       const m = frames.positions.length;
@@ -538,7 +538,7 @@ function variantRows(variant, wrapped, student) {
     }
     tallies.count.add(0, () => ({ label: run.label, message: countMessage(result, m) }));
     compareKept(tallies.even, run.label, run.frames, result);
-    const reference = /** @type {Frames} */ (run.reference);
+    const reference = /** @type {FrameLists} */ (run.reference);
     compareInserted(
       tallies.values,
       run.label,

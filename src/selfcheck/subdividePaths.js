@@ -11,7 +11,7 @@ import { SUBDIVIDE_VARIANTS } from './subdivideBridge.js';
 import { framesOf } from './subdivideReference.js';
 
 /**
- * @typedef {ReturnType<typeof import('./subdivideBridge.js').wrapStudentSubdivide>} Wrapped
+ * @typedef {import('./subdivideChecks.js').Wrapped} Wrapped
  * @typedef {{ type: string, paths: Record<string, object>, subdivideNotes?: string[] }}
  *   PathsMessage the worker's answer to 'animate': packed paths by scheme
  */

@@ -13,7 +13,7 @@ import {
 import { multiply } from '../math/rotation.js';
 
 /**
- * @typedef {import('./picking.js').Vec3} Vec3
+ * @typedef {import('./picking.js').Point3} Point3
  * @typedef {'move' | 'turn'} DragMode
  * @typedef {ReturnType<typeof createKeyframeDrag>} KeyframeDrag
  */

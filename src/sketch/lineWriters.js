@@ -8,7 +8,6 @@ const FLOATS = SEGMENT_BYTES / 4;
 
 /**
  * @typedef {import('./lineBatch.js').LineBatch} LineBatch
- * @typedef {ArrayLike<number>} Vec3 [x, y, z]
  * @typedef {object} PathStyle
  * @property {number[]} color [r, g, b, a] in 0..1
  * @property {number} width CSS pixels
@@ -28,7 +27,7 @@ export const AXIS_COLORS = [LIGHT.axisX, LIGHT.axisY, LIGHT.axisZ].map(parseColo
 /**
  * Appends the polyline through `positions` (a closed loop also joins the last to the first).
  * @param {LineBatch} batch
- * @param {Vec3[]} positions
+ * @param {ArrayLike<number>[]} positions
  * @param {PathStyle} style
  */
 export function writePath(batch, positions, { color, width, closed = false }) {
@@ -73,7 +72,7 @@ function triadColors({ tint = 0, color = null }) {
  * Appends a triad at every `stride`-th frame: from the position, the three columns of R
  * times `size` (so a matrix that is not a rotation shows its shrinking and shear).
  * @param {LineBatch} batch
- * @param {Vec3[]} positions
+ * @param {ArrayLike<number>[]} positions
  * @param {ArrayLike<number>[]} rotations column-major 3×3 matrices
  * @param {TriadStyle} style
  */

@@ -4,7 +4,7 @@ import { projectToScreen } from './picking.js';
 /**
  * Index of the dense frame whose position is drawn nearest to CSS pixel (mx, my), if within
  * `radius` pixels; −1 otherwise.
- * @param {import('./picking.js').Vec3[]} positions
+ * @param {import('./picking.js').Point3[]} positions
  * @param {import('./picking.js').Mat4} viewProj
  * @param {number} width
  * @param {number} height

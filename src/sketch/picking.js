@@ -8,9 +8,9 @@ import { phiToR } from '../math/rotation.js';
 const clip = new Float64Array(4);
 
 /**
- * @typedef {Float64Array | Float32Array | number[]} Vec3 [x, y, z]
+ * @typedef {Float64Array | Float32Array | number[]} Point3 [x, y, z]
  * @typedef {Float64Array | number[]} Mat4 4×4, column-major
- * @typedef {{ origin: Vec3, direction: Vec3 }} Ray
+ * @typedef {{ origin: Point3, direction: Point3 }} Ray
  */
 
 /**
@@ -61,8 +61,8 @@ export function screenRay(invViewProj, x, y, width, height) {
 /**
  * Where `ray` meets the plane through `point` with normal `normal`, or null if parallel.
  * @param {Ray} ray
- * @param {Vec3} point
- * @param {Vec3} normal
+ * @param {Point3} point
+ * @param {Point3} normal
  * @returns {number[] | null}
  */
 export function intersectRayPlane(ray, point, normal) {
@@ -131,8 +131,8 @@ export function trackballVector(x, y, cx, cy, radius) {
 /**
  * The rotation (mat3) of the trackball drag from view-space unit vector a to b, expressed in
  * world space through the view matrix's rotation V: Q_world = Vᵀ · Q_view · V.
- * @param {Vec3} a
- * @param {Vec3} b
+ * @param {Point3} a
+ * @param {Point3} b
  * @param {Mat4} view
  * @returns {import('../math/types.js').Mat3}
  */

@@ -29,12 +29,7 @@ const GHOST_SIZE = 0.42;
  * @typedef {import('../math/path.js').Frames} Frames
  * @typedef {{ grid: LineBatch, path: LineBatch, ghosts: LineBatch, overlays: LineBatch,
  *   ghostStride: number }} SceneBatches
- * @typedef {object} Overlay an overlay of the store (state/overlays.js checked it)
- * @property {{ positions: number[][], rotations: number[][], positionData?: Float64Array,
- *   rotationData?: Float64Array }} frames
- * @property {number[]} color [r, g, b] in 0..1
- * @property {boolean} closed
- * @property {string} label
+ * @typedef {import('../app.js').Overlay} Overlay
  */
 
 /**

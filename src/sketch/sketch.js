@@ -41,7 +41,7 @@ import { attachTouchInput } from './touchInput.js';
  * @typedef {object} SketchView what the sketch adds to window.app (state/appHandle.js)
  * @property {HTMLCanvasElement} canvas
  * @property {(i: number) => { x: number, y: number } | null} screenPositionOf
- * @property {(point: import('./picking.js').Vec3) => { x: number, y: number } | null} screenPositionOfPoint
+ * @property {(point: import('./picking.js').Point3) => { x: number, y: number } | null} screenPositionOfPoint
  * @property {SketchStats} stats
  * @property {() => void} resetStats
  * @property {import('./orbitCamera.js').Orbit} camera
@@ -458,7 +458,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
         },
         /**
          * World point [x, y, z] in CSS pixels relative to the canvas, { x, y }, or null.
-         * @param {import('./picking.js').Vec3} point
+         * @param {import('./picking.js').Point3} point
          */
         screenPositionOfPoint(point) {
           const s = drag.screenPosition(point);

@@ -1,12 +1,7 @@
 /**
  * @typedef {ReturnType<typeof import('./store.js').createStore>} Store
- * @typedef {{ canvas: HTMLCanvasElement | null, stats: object, camera: object | null,
- *   hovered: number, dragMode: string, p5: object | null,
- *   screenPositionOf(i: number): { x: number, y: number } | null,
- *   screenPositionOfPoint(point: ArrayLike<number>): { x: number, y: number } | null,
- *   setDragMode(mode: string): void, setCamera(orbit: object): void, resetStats(): void,
- *   fitView(): void }} SketchView what the sketch adds to the store (sketch.js)
- * @typedef {Store & SketchView} App window.app: the store's state and methods and the sketch's view
+ * @typedef {import('../sketch/sketch.js').SketchView} SketchView what the sketch adds to the store
+ * @typedef {import('../app.js').PoseApp} PoseApp
  */
 import { checkNumbers } from './keyframes.js';
 import { MESSAGES, refuse } from './messages.js';
@@ -19,7 +14,7 @@ import { MESSAGES, refuse } from './messages.js';
  * gives the current value (keyframes and snapshots as copies).
  * @param {Store} store
  * @param {SketchView} view
- * @returns {App}
+ * @returns {PoseApp}
  */
 export function createAppHandle(store, view) {
   const app = Object.create(store);
@@ -39,8 +34,8 @@ export function createAppHandle(store, view) {
   app.screenPositionOfPoint = (/** @type {ArrayLike<number>} */ point) =>
     view.screenPositionOfPoint(checkNumbers(point, 3, 'The point'));
   app.p5 = view.p5;
-  app.setDragMode = (/** @type {string} */ mode) => view.setDragMode(mode);
-  app.setCamera = (/** @type {object} */ orbit) => view.setCamera(orbit);
+  app.setDragMode = (/** @type {SketchView['dragMode']} */ mode) => view.setDragMode(mode);
+  app.setCamera = (/** @type {SketchView['camera']} */ orbit) => view.setCamera(orbit);
   app.resetStats = () => view.resetStats();
   /** Frames every keyframe and the whole path (the "Fit view" control). */
   app.fitView = () => view.fitView();
@@ -62,5 +57,8 @@ export function createAppHandle(store, view) {
       return result;
     };
   }
-  return app;
+  // What tsc checks against PoseApp: the store's state and methods and the sketch's view.
+  /** @type {Store & Omit<SketchView, 'firstFrame'>} */
+  const handle = app;
+  return handle;
 }

@@ -22,9 +22,9 @@ import { createUndoStack } from './undoStack.js';
 
 /**
  * @typedef {import('../math/types.js').Keyframe} Keyframe
- * @typedef {Omit<import('./snapshot.js').SnapshotDefaults, 'closed'>} Settings the settings a
+ * @typedef {Omit<import('./snapshot.js').SnapshotDefaults, 'closed'>} SnapshotSettings the settings a
  *   loaded snapshot sets besides the keyframes and `closed`
- * @typedef {{ keyframes: Keyframe[], closed: boolean, selected: number, settings?: Settings }}
+ * @typedef {{ keyframes: Keyframe[], closed: boolean, selected: number, settings?: SnapshotSettings }}
  *   UndoValue what an undo step holds: the keyframes, `closed` and the selection (and the
  *   settings a loaded snapshot replaced)
  */
@@ -63,6 +63,7 @@ export function createStore({ preset = 'default' } = {}) {
   };
   const clock = createClock({ speed: DEFAULTS.speed, loop: DEFAULTS.loop });
   const derived = createDerived();
+  /** @type {Map<string, import('../app.js').Overlay>} */
   const overlays = new Map();
   const listeners = new Set();
   /** @type {ReturnType<typeof createUndoStack<UndoValue>>} */
@@ -136,7 +137,7 @@ export function createStore({ preset = 'default' } = {}) {
 
   /**
    * The settings a snapshot sets besides the keyframes and `closed`.
-   * @returns {Settings}
+   * @returns {SnapshotSettings}
    */
   function settingsValue() {
     return {

@@ -27,7 +27,7 @@ const TIME_STEPS = 1000;
 /**
  * Builds the controls into `container` for `app`; `say(message, kind)` shows a message to
  * the user (kind 'error' for refusals). Returns { update() }.
- * @param {import('../../state/appHandle.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {HTMLElement} container
  * @param {(text: string, kind?: string) => void} say
  */

@@ -86,7 +86,7 @@ function displayValues(kf) {
 
 /**
  * Builds the panel into `container`; `say(message, kind)` shows messages.
- * @param {import('../../state/appHandle.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {HTMLElement} container
  * @param {(text: string, kind?: string) => void} say
  */

@@ -47,7 +47,7 @@ export function missesText(distances) {
 
 /**
  * Builds the legend into `container` and keeps it in step with the overlays.
- * @param {import('../../state/appHandle.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {HTMLElement} container
  */
 export function createLegend(app, container) {

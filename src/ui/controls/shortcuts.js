@@ -20,7 +20,7 @@ function isTextField(target) {
 /**
  * Listens on `doc` for the shortcuts; `say(message, kind)` reports refusals. Returns the
  * function that stops listening.
- * @param {import('../../state/appHandle.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {(text: string, kind?: string) => void} say
  * @param {Document} [doc]
  * @returns {() => void}

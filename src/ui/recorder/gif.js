@@ -30,7 +30,7 @@ export function gifTiming(seconds) {
  * Steps `app` through one loop and resolves to the GIF as a Blob, `width` pixels wide.
  * `onProgress(fraction)` is called after each frame; `signal.aborted` stops early. The caller saves and restores
  * playback.
- * @param {import('./playback.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {{ onProgress?: (fraction: number) => void, signal?: AbortSignal, width?: number }}
  *   [options]
  * @returns {Promise<Blob>}

@@ -6,13 +6,13 @@
  */
 
 /**
- * @typedef {import('../../state/appHandle.js').App} App
+ * @typedef {import('../../app.js').PoseApp} PoseApp
  * @typedef {{ time: number, playing: boolean }} SavedPlayback
  */
 
 /**
  * Returns what playback is now: `{ time, playing }`.
- * @param {App} app
+ * @param {PoseApp} app
  * @returns {SavedPlayback}
  */
 export function savePlayback(app) {
@@ -21,7 +21,7 @@ export function savePlayback(app) {
 
 /**
  * Puts playback back to a saved `{ time, playing }`.
- * @param {App} app
+ * @param {PoseApp} app
  * @param {SavedPlayback} saved
  */
 export function restorePlayback(app, saved) {
@@ -32,7 +32,7 @@ export function restorePlayback(app, saved) {
 
 /**
  * Returns the number of keyframe intervals one loop runs through.
- * @param {App} app
+ * @param {PoseApp} app
  * @returns {number}
  */
 export function loopSegments(app) {
@@ -42,7 +42,7 @@ export function loopSegments(app) {
 
 /**
  * Returns the length of one loop at the app's speed (keyframe intervals a second), in s.
- * @param {App} app
+ * @param {PoseApp} app
  * @returns {number}
  */
 export function loopSeconds(app) {
@@ -64,7 +64,7 @@ export function nextDrawn() {
  * Has the sketch draw the current state now: `app.p5.redraw()` runs draw() at once, so the
  * canvas can be read in the same task (p5's WEBGL canvas keeps its drawing buffer). Without
  * it, waits for the next frames. Resolves when the canvas shows the current time.
- * @param {App} app
+ * @param {PoseApp} app
  */
 export async function drawNow(app) {
   const sketch = app.p5;

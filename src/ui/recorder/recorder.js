@@ -24,7 +24,7 @@ export function formatBytes(bytes) {
  * Builds the record panel for `app` (canvas, keyframes, closed, speed, scheme, time, playing,
  * play, pause, setTime) and returns `{ record(kind), section }` with kind 'webm' or 'gif';
  * `record` resolves to the Blob, or null when it failed or was stopped.
- * @param {import('./playback.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @returns {{ section: HTMLElement, record: (kind: 'webm' | 'gif') => Promise<Blob | null> }}
  */
 export function initRecorder(app) {

@@ -25,7 +25,7 @@ export function webmType() {
  * Plays one loop of `app` from time 0 while recording `app.canvas`, and resolves to the
  * WebM Blob. `onProgress(fraction)` follows the loop; `signal.aborted` stops early. The caller
  * saves and restores playback.
- * @param {import('./playback.js').App} app
+ * @param {import('../../app.js').PoseApp} app
  * @param {{ onProgress?: (fraction: number) => void, signal?: AbortSignal }} [options]
  * @returns {Promise<Blob>}
  */

@@ -7,13 +7,13 @@ const ENTRY_NAMES = [0, 1, 2].flatMap((r) => [0, 1, 2].map((c) => `r${r}${c}`));
 
 /**
  * @typedef {{ positions: ArrayLike<number>[], rotations: import('../../math/types.js').Mat3[],
- *   step: number }} DenseFrames what the formats read of densify's frames
+ *   step: number }} FileFrames what the formats read of densify's frames
  * @typedef {{ scheme: string, levels: number, closed?: boolean }} FileSettings
  */
 
 /**
  * CSV of dense frames ({ positions, rotations, step }): one row a frame, with t and det R.
- * @param {DenseFrames} frames
+ * @param {FileFrames} frames
  * @returns {string}
  */
 export function framesToCsv(frames) {
@@ -28,7 +28,7 @@ export function framesToCsv(frames) {
 
 /**
  * JSON of dense frames with the settings that made them; rotations as rows.
- * @param {DenseFrames} frames
+ * @param {FileFrames} frames
  * @param {FileSettings} settings
  * @returns {string}
  */

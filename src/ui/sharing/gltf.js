@@ -25,9 +25,8 @@ const MARKER_SIZE = 0.25;
 const Z_UP_TO_Y_UP = [-Math.SQRT1_2, 0, 0, Math.SQRT1_2];
 
 /**
- * @typedef {{ positions: ArrayLike<ArrayLike<number>>, rotations: ArrayLike<ArrayLike<number>>,
- *   step: number }} DenseFrames
- * @typedef {{ position: ArrayLike<number>, rotation: ArrayLike<number> }} KeyframeLike
+ * @typedef {import('../../state/trajectory.js').DenseFrames} DenseFrames
+ * @typedef {import('../../math/types.js').KeyframeLike} KeyframeLike
  */
 
 /**

@@ -59,11 +59,11 @@ export const ADDRESS_DELAY = 300;
 export const PENDING_KEY = 'pose-interpolation:shared-edits';
 
 /**
- * @typedef {import('../../state/appHandle.js').Store} Store
+ * @typedef {import('../../app.js').PoseApp} PoseApp
  * @typedef {{ readonly href: string }} Address the window's location, or one a test gives
  * @typedef {{ readonly state: unknown,
  *   replaceState(data: unknown, unused: string, url?: string | URL | null): void }} AddressBar
- * @typedef {{ info(text: string): void, error(text: string): void }} Status the status line
+ * @typedef {import('./sharing.js').Status} Status the status line
  * @typedef {{ reason: string, text: string, key: string | null, kept: boolean }} Unreadable
  */
 
@@ -133,11 +133,11 @@ const asUnreadable = (opened) =>
 
 /**
  * Restores the setup on load, before the sketch's first frame: a link first, then this
- * browser's save. `app` needs only getSnapshot and restoreSnapshot (the store will do). Returns
- * what startSavedWork continues from; the messages for the person wait in `notes` until the
- * page's status line exists. `storage` may be null (blocked); `tabStorage` is the tab's
+ * browser's save. `app` needs only getSnapshot and restoreSnapshot, and framesVersion when it
+ * has one (the store will do). Returns what startSavedWork continues from; the messages for
+ * the person wait in `notes` until the page's status line exists. `storage` may be null (blocked); `tabStorage` is the tab's
  * sessionStorage (or null), where a shared setup's edits wait for a reload.
- * @param {Store} app
+ * @param {Pick<PoseApp, 'getSnapshot' | 'restoreSnapshot'> & { framesVersion?: number }} app
  * @param {{ storage: Storage | null, location: Address, history: AddressBar,
  *   tabStorage?: Storage | null }} where
  * @returns {Restored}
@@ -225,7 +225,7 @@ export function restoreSetup(app, { storage, location, history, tabStorage = nul
  * savingOff, paused, unreadable: { reason, kept, more } | null, origin }), `keep()`,
  * `backToMine()`, `discard()`, `unreadableText()`, `onStorage(event)`, `onPageHide()`,
  * `onHashChange()` and `subscribe(fn)` for the banner.
- * @param {Store} app
+ * @param {PoseApp} app
  * @param {{ storage: Storage | null, location: Address, history: AddressBar, status: Status,
  *   win?: Window | null, tabStorage?: Storage | null, restored?: Restored | null,
  *   tabId?: string }} where (tabId: the id this tab's changes carry)
