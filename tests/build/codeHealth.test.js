@@ -108,16 +108,14 @@ const SCHEME_IDS = new Set(SCHEMES.map((s) => s.id));
 
 describe('the counting rules', () => {
   it('counts any in JSDoc type braces, nested ones included, and not in the prose', () => {
-    const text = [
-      '/**',
-      ' * Takes any value.',
-      ' * @param {{ a: { b: string }, c: any }} x any value',
-      ' * @returns {Promise<any>}',
-      ' */',
-      '// @type {any} in a line comment',
-      'const company = "any";',
-      'const y = /** @type {any} */ (x);',
-    ].join('\n');
+    const text = `/**
+ * Takes any value.
+ * @param {{ a: { b: string }, c: any }} x any value
+ * @returns {Promise<any>}
+ */
+// @type {any} in a line comment
+const company = "any";
+const y = /** @type {any} */ (x);`;
     expect(countAny('src/a.js', text)).toBe(3);
   });
 
@@ -127,14 +125,12 @@ describe('the counting rules', () => {
   });
 
   it('counts comparisons, cases and table keys of scheme ids, not other strings or shorthand', () => {
-    const text = [
-      "if (scheme === 'slerp') f();",
-      "if ('linear' != s) g();",
-      "switch (s) { case 'b-spline': break; case 'other': break; }",
-      "const TABLE = { linear: 1, 'four-point': 2, other: 3 };",
-      "const linear = 1; const data = { linear, scheme: 'linear' };",
-      "if (kind === 'move') h();",
-    ].join('\n');
+    const text = `if (scheme === 'slerp') f();
+if ('linear' != s) g();
+switch (s) { case 'b-spline': break; case 'other': break; }
+const TABLE = { linear: 1, 'four-point': 2, other: 3 };
+const linear = 1; const data = { linear, scheme: 'linear' };
+if (kind === 'move') h();`;
     expect(schemeBranches(text, SCHEME_IDS)).toEqual([
       "1: === 'slerp'",
       "2: != 'linear'",
