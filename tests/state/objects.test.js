@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { isPlainObject } from '../../src/state/objects.js';
+import { isKnown, isPlainObject } from '../../src/state/objects.js';
 
 describe('isPlainObject', () => {
   it('accepts what JSON.parse and structuredClone make, and objects with no prototype', () => {
@@ -21,6 +21,23 @@ describe('isPlainObject', () => {
       new Float64Array(3),
     ]) {
       expect(isPlainObject(value)).toBe(false);
+    }
+  });
+});
+
+describe('isKnown', () => {
+  const known = new Set(['pass', 'fail']);
+
+  it('accepts the known values, and only as they are (no conversion)', () => {
+    expect(isKnown(known, 'pass')).toBe(true);
+    expect(isKnown(known, 'fail')).toBe(true);
+    expect(isKnown(new Set([1]), '1')).toBe(false);
+    expect(isKnown(new Set(['1']), 1)).toBe(false);
+  });
+
+  it('refuses anything else: another string, a different case, an object, undefined', () => {
+    for (const value of ['missing', 'PASS', ['pass'], { pass: true }, undefined, null]) {
+      expect(isKnown(known, value)).toBe(false);
     }
   });
 });
