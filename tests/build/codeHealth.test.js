@@ -3,7 +3,7 @@
 // must stay at or under its limit; lower a limit when the code gets better, never raise it.
 // The counts are printed, so a run shows where they stand.
 import { readdirSync, readFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { Parser } from 'acorn';
 import { describe, expect, it } from 'vitest';
 import { SCHEMES } from '../../src/math/schemes.js';
@@ -104,6 +104,58 @@ function schemeBranches(text, ids) {
   return found;
 }
 
+/**
+ * The type names a module declares, each with the type it gives: a JSDoc typedef
+ * (`@typedef {…} Name`) of a .js file, a type or interface of a .d.ts file (not one inside
+ * `declare global`, which adds to a global type).
+ * @param {string} path
+ * @param {string} text
+ * @returns {{ name: string, type: string }[]}
+ */
+function typeNames(path, text) {
+  if (path.endsWith('.d.ts')) {
+    const global = text.indexOf('declare global');
+    const code = global < 0 ? text : text.slice(0, global);
+    return [...code.matchAll(/^\s*(?:export\s+)?(?:declare\s+)?(?:interface|type)\s+(\w+)/gm)].map(
+      (m) => ({ name: m[1], type: '' }),
+    );
+  }
+  const names = [];
+  for (const comment of text.match(/\/\*\*[\s\S]*?\*\//g) ?? []) {
+    for (const tag of comment.matchAll(/@typedef\s*/g)) {
+      const rest = comment.slice(tag.index + tag[0].length);
+      const type = rest.startsWith('{') ? (jsdocTypes(`@t ${rest}`)[0] ?? '') : '';
+      const name = rest.slice(type.length).match(/^\s*([A-Za-z_$][\w$]*)/)?.[1];
+      if (name) names.push({ name, type: type.replace(/\s*\n\s*\*\s*/g, ' ') });
+    }
+  }
+  return names;
+}
+
+/**
+ * The module whose type `name` of `path` is: its own, or, for a typedef that only imports
+ * the type of the same name (`@typedef {import('./x.js').Name} Name`), that module's, followed
+ * through such imports.
+ * @param {Map<string, Map<string, string>>} declared the type of each name, by module
+ * @param {string} path
+ * @param {string} name
+ */
+function originOf(declared, path, name) {
+  const seen = new Set();
+  let at = path;
+  while (!seen.has(at)) {
+    seen.add(at);
+    const type = declared.get(at)?.get(name) ?? '';
+    const alias = type.match(/^\{\s*import\(['"]([^'"]+)['"]\)\.([\w$]+)\s*\}$/);
+    if (!alias || alias[2] !== name) return at;
+    const target = join(dirname(at), alias[1]).replaceAll('\\', '/');
+    const file = [target, target.replace(/\.js$/, '.d.ts')].find((f) => declared.get(f)?.has(name));
+    if (!file) return target;
+    at = file;
+  }
+  return at;
+}
+
 const SCHEME_IDS = new Set(SCHEMES.map((s) => s.id));
 
 describe('the counting rules', () => {
@@ -140,6 +192,36 @@ if (kind === 'move') h();`;
     ]);
   });
 
+  it('finds each type name and follows a typedef that only imports one of the same name', () => {
+    const declared = new Map([
+      [
+        'src/a/x.js',
+        new Map([
+          ['Pose', '{{ position: number[] }}'],
+          ['Id', '{string}'],
+        ]),
+      ],
+      ['src/b/y.js', new Map([['Pose', "{import('../a/x.js').Pose}"]])],
+      ['src/b/z.js', new Map([['Pose', '{{ at: number }}']])],
+    ]);
+    expect(originOf(declared, 'src/b/y.js', 'Pose')).toBe('src/a/x.js');
+    expect(originOf(declared, 'src/b/z.js', 'Pose')).toBe('src/b/z.js');
+    const js = `/**
+ * @typedef {{ a: { b: number } }} Deep a comment
+ * @typedef {import('./x.js').Pose} Pose
+ * @typedef {object} Plain
+ * @property {number} n
+ */`;
+    expect(typeNames('src/b/y.js', js)).toEqual([
+      { name: 'Deep', type: '{{ a: { b: number } }}' },
+      { name: 'Pose', type: "{import('./x.js').Pose}" },
+      { name: 'Plain', type: '{object}' },
+    ]);
+    const dts =
+      'export interface App {}\ntype Local = 1;\ndeclare global {\n  interface Window {}\n}';
+    expect(typeNames('src/app.d.ts', dts).map((t) => t.name)).toEqual(['App', 'Local']);
+  });
+
   it('reads the scheme ids from the registry, so a new scheme is counted too', () => {
     expect([...SCHEME_IDS]).toContain('four-point');
     expect(SCHEME_IDS.size).toBe(SCHEMES.length);
@@ -163,6 +245,31 @@ describe('src', () => {
     );
     expect(files.length).toBeGreaterThan(100);
     expect(total).toBeLessThanOrEqual(ANY_LIMIT);
+  });
+
+  it('gives each type name one meaning: a type several modules use is declared once', () => {
+    /** @type {Map<string, Map<string, string>>} */
+    const declared = new Map(
+      files.map(([path, text]) => [
+        path,
+        new Map(typeNames(path, text).map(({ name, type }) => [name, type])),
+      ]),
+    );
+    /** @type {Map<string, Set<string>>} */
+    const origins = new Map();
+    for (const [path, names] of declared) {
+      for (const name of names.keys()) {
+        if (!origins.has(name)) origins.set(name, new Set());
+        origins.get(name)?.add(originOf(declared, path, name));
+      }
+    }
+    const clashes = [...origins].filter(([, from]) => from.size > 1);
+    console.log(
+      `type names in src: ${origins.size}, with more than one meaning: ${clashes.length}\n` +
+        clashes.map(([name, from]) => `  ${name}: ${[...from].join(', ')}`).join('\n'),
+    );
+    expect(origins.size).toBeGreaterThan(100);
+    expect(clashes).toEqual([]);
   });
 
   it(`has at most ${SCHEME_BRANCH_LIMIT} branches on scheme ids outside src/math/schemes.js`, () => {
