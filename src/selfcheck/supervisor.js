@@ -85,6 +85,7 @@ function startWorker() {
     const message = `The self-check could not start its worker: ${error}`;
     return { worker: /** @type {Worker} */ (/** @type {unknown} */ ({ terminate() {} })), ready: Promise.resolve(message), busy: false }; // prettier-ignore
   }
+  /** @type {Promise<string | null>} */
   const ready = new Promise((resolve) => {
     const timer = setTimeout(() => resolve('The self-check’s worker did not start in time. Reload the page.'), startLimitMs); // prettier-ignore
     /** @param {string | null} outcome */

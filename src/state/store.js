@@ -65,6 +65,7 @@ export function createStore({ preset = 'default' } = {}) {
   const derived = createDerived();
   /** @type {Map<string, import('../app.js').Overlay>} */
   const overlays = new Map();
+  /** @type {Set<(app: object, change: import('../app.js').Change) => void>} */
   const listeners = new Set();
   /** @type {ReturnType<typeof createUndoStack<UndoValue>>} */
   const history = createUndoStack();
@@ -109,7 +110,7 @@ export function createStore({ preset = 'default' } = {}) {
   }
 
   /**
-   * @param {string} kind
+   * @param {import('../app.js').Change['kind']} kind
    */
   function notify(kind) {
     let failure = null;
@@ -356,7 +357,7 @@ export function createStore({ preset = 'default' } = {}) {
     },
 
     /**
-     * @param {(app: object, change: { kind: 'keyframes' | 'settings' | 'view' | 'playback' | 'gesture' }) => void} fn
+     * @param {(app: object, change: import('../app.js').Change) => void} fn
      * @returns {() => boolean} unsubscribes
      */
     subscribe(fn) {

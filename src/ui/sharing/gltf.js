@@ -112,7 +112,7 @@ export async function motionToGlb(frames, { speed, keyframes, closed = false, sc
   const buffer = doc.createBuffer();
   const accessor = (
     /** @type {import('@gltf-transform/core').GLTF.AccessorType} */ type,
-    /** @type {import('@gltf-transform/core').TypedArray} */ array,
+    /** @type {Float32Array | Uint16Array} */ array,
   ) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
   const material = (/** @type {string} */ name, /** @type {number[]} */ rgb) =>
     doc.createMaterial(name).setBaseColorFactor([rgb[0], rgb[1], rgb[2], 1]).setRoughnessFactor(0.7).setMetallicFactor(0); // prettier-ignore
