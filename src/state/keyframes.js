@@ -70,6 +70,17 @@ export function validatePosition(position, what = 'The keyframe') {
 }
 
 /**
+ * The point one step beyond `b` along a → b (2b − a), each coordinate kept within
+ * ±POSITION_LIMIT, so a keyframe added past the end of a path is always one the page accepts.
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ * @returns {number[]}
+ */
+export function stepBeyond(a, b) {
+  return Array.from(b, (x, d) => Math.max(-POSITION_LIMIT, Math.min(POSITION_LIMIT, 2 * x - a[d])));
+}
+
+/**
  * Checks 9 numbers (or 3 rows of 3, as people type a matrix) are a rotation; column-major.
  * @param {unknown} rotation any value (checked here)
  * @param {string} what

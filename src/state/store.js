@@ -7,7 +7,7 @@ import { schemeLabel } from '../math/schemes.js';
 import { nearestRotation } from '../math/rotation.js';
 import { createDerived } from './derived.js';
 import { MAX_KEYFRAMES, MIN_KEYFRAMES, MIN_KEYFRAMES_CLOSED } from '../math/limits.js';
-import { copyKeyframes, validateKeyframes, validateKeyframe } from './keyframes.js';
+import { copyKeyframes, stepBeyond, validateKeyframes, validateKeyframe } from './keyframes.js';
 import { listWords, MESSAGES, quote, refuse } from './messages.js';
 import { MAX_OVERLAY_LABEL, parseColor, validateFrames } from './overlays.js';
 import { isPlainObject } from './objects.js';
@@ -475,11 +475,7 @@ export function createStore({ preset = 'default' } = {}) {
             rotation: Array.from(nearestRotation(frames.rotations[k])),
           };
         } else {
-          const a = state.keyframes[n - 2].position;
-          const b = state.keyframes[n - 1].position;
-          const position = b.map((/** @type {number} */ x, /** @type {number} */ d) =>
-            Math.max(-40, Math.min(40, 2 * x - a[d])),
-          );
+          const position = stepBeyond(state.keyframes[n - 2].position, state.keyframes[n - 1].position); // prettier-ignore
           kf = { position, rotation: state.keyframes[n - 1].rotation };
         }
       }

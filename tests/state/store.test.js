@@ -1,6 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { COMPARE_OVERLAY, createStore } from '../../src/state/store.js';
 import { InputError } from '../../src/state/messages.js';
+import { POSITION_LIMIT } from '../../src/state/limits.js';
 import { PRESETS } from '../../src/state/presets.js';
 import { diagnose, keyframeDetours } from '../../src/math/diagnostics.js';
 import { densify } from '../../src/math/path.js';
@@ -155,6 +156,19 @@ describe('editing keyframes', () => {
     expect(store.selected).toBe(2);
     expectClose(store.keyframes[2].position, middle, 0);
     expectClose(store.keyframes[2].rotation, turn, 1e-12);
+  });
+
+  it('adds a keyframe past the last one a step further on, kept inside the scene', () => {
+    // Edge: the step 2b − a would leave the scene (|x| > POSITION_LIMIT) on one axis only.
+    const store = createStore();
+    const last = store.keyframeCount - 1;
+    store.updateKeyframe(last - 1, { position: [POSITION_LIMIT - 10, 1, -2] });
+    store.updateKeyframe(last, { position: [POSITION_LIMIT - 1, 2, -3] });
+    store.select(last);
+    store.insertKeyframe();
+    expect(store.keyframeCount).toBe(last + 2);
+    expect(store.keyframes[last + 1].position).toEqual([POSITION_LIMIT, 3, -4]);
+    expect(store.keyframes[last + 1].rotation).toEqual(store.keyframes[last].rotation);
   });
 
   it('inserts a true rotation even on a direct-R path', () => {
