@@ -5,6 +5,7 @@ import { p5Offline } from './build/p5-offline.js';
 import { paletteCss } from './build/palette-css.js';
 import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
+import { figureData } from './build/figure-data.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
 
 export default defineConfig({
@@ -30,6 +31,11 @@ export default defineConfig({
         ]);
         return { quotes: quotes(), slots: SLOT_NAMES };
       },
+    }),
+    // The figures' fixed tables and seeded experiments, computed here by the same src/math
+    // ('virtual:figure-data'), so the reader's browser runs none of them.
+    figureData({
+      data: async () => (await import('./src/ui/page/facts/figureData.js')).figureData(),
     }),
     // A service worker that precaches the built page, so that after one visit the page, the
     // self-check (its workers and QuickJS's WebAssembly) and the recorder work with the

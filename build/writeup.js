@@ -14,7 +14,7 @@
 // done here, with KaTeX's errors thrown, not by texmath, which would print them into the page.
 //
 // In a file: `{{name}}` is a number the text quotes, filled from src/ui/page/quotes.js (itself
-// computed from src/ui/page/facts.js by the page's own src/math, in Node); `{{figure name}}`
+// computed from src/ui/page/facts/quoted.js by the page's own src/math, in Node); `{{figure name}}`
 // on a line of its own is a live figure's place (src/ui/page/slots.js). An unknown name, a
 // slot with no figure, TeX that KaTeX refuses or a `$` that opens no formula stops the build
 // with the file, the line and what is wrong. On the dev server a saved file re-renders its

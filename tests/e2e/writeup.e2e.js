@@ -1,8 +1,9 @@
 // The write-up's own figures in Chromium, used as a person would: the slider of the glued
 // ball, the G·R / R·G toggle, the pair of keyframes of the geodesic figure, the angular
 // velocity figure, the shaded long way on the speed plot, the "Show it" button, and the
-// figures computed after the page is shown, the sections rendered only near the viewport. One page, shared by the tests in order.
+// figures computed when the page is built, the sections rendered only near the viewport. One page, shared by the tests in order.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { nearPiExperiments } from '../../src/ui/page/facts/nearPiSets.js';
 import { launchBrowser, openPage } from './browser.js';
 
 /** expect.poll with room for a busy machine. */
@@ -154,20 +155,44 @@ describe('the write-up’s figures', () => {
     await page.evaluate((n) => window.app.setLevels(n), levels);
   });
 
-  it('fills in the figures on random near-π keyframes once the reader comes near', async () => {
-    expect(await page.evaluate(() => document.getElementById('writeup').dataset.slowFacts)).toBe(
-      undefined,
+  it('shows the figures on random near-π keyframes from the build’s data, far from the reader', async () => {
+    // Filled as the notes went into the page, without the reader coming near: nothing is
+    // computed in the page.
+    expect(await page.evaluate(() => window.scrollY)).toBe(0);
+    expect(await rendered(page, 'strange-movements')).toBe(false);
+    const { crossings, reDeriving, sets } = nearPiExperiments();
+    const note = page.locator('#crossings-note');
+    expect(await note.textContent()).toContain(
+      `Counted on ${sets} seeded random sets of 4 keyframes`,
     );
-    await page.locator('#re-deriving-note').scrollIntoViewIfNeeded();
-    await page.waitForFunction(
-      () => document.getElementById('writeup').dataset.slowFacts === 'ready',
+    expect(await note.textContent()).toMatch(/the linear rule jumps across θ = π 0 times/);
+    expect(Number(await note.getAttribute('data-linear'))).toBe(crossings.linear);
+    expect(Number(await note.getAttribute('data-four-point'))).toBe(crossings['four-point']);
+    expect(crossings['four-point']).toBeGreaterThan(0);
+    const reDerivingNote = page.locator('#re-deriving-note');
+    expect(Number(await reDerivingNote.getAttribute('data-linear'))).toBe(reDeriving.linear);
+    expect(Number(await reDerivingNote.getAttribute('data-four-point'))).toBe(reDeriving.fourPoint);
+    expect(reDeriving.linear).toBeLessThan(1e-9);
+    expect(reDeriving.fourPoint).toBeGreaterThan(1);
+  });
+
+  it('loads none of the code that computes the facts, with the figures that show them drawn', async () => {
+    await page.locator('#crossings-note').scrollIntoViewIfNeeded();
+    await page.locator('#rodrigues-table').scrollIntoViewIfNeeded();
+    // Every script the page has loaded so far, its chunks included.
+    const scripts = await page.evaluate(() =>
+      Promise.all(
+        performance
+          .getEntriesByType('resource')
+          .map((e) => e.name)
+          .filter((url) => new URL(url).pathname.endsWith('.js'))
+          .map(async (url) => ({ url, text: await (await fetch(url)).text() })),
+      ),
     );
-    const crossings = page.locator('#crossings-note');
-    expect(await crossings.textContent()).toMatch(/the linear rule jumps across θ = π 0 times/);
-    expect(Number(await crossings.getAttribute('data-four-point'))).toBeGreaterThan(0);
-    const note = page.locator('#re-deriving-note');
-    expect(Number(await note.getAttribute('data-linear'))).toBeLessThan(1e-9);
-    expect(Number(await note.getAttribute('data-four-point'))).toBeGreaterThan(1);
+    expect(scripts.map((s) => s.url).some((url) => /\/page-[\w-]+\.js$/.test(url))).toBe(true);
+    // Each module of src/ui/page/facts/ throws messages that begin so.
+    expect(scripts.filter((s) => s.text.includes('facts: ')).map((s) => s.url)).toEqual([]);
+    await page.evaluate(() => window.scrollTo(0, 0));
   });
 
   it('shows the whole focus ring of a control at the left edge of a section', async () => {

@@ -2,22 +2,10 @@
 // or where it holds, computed with src/math at that edge and just past it.
 import { describe, expect } from 'vitest';
 import { angleBetween, hat, multiply, phiToR, RToPhi, transpose, vee } from '../../src/math/rotation.js';
-import {
-  arccosNearZero,
-  atan2AxisAtPi,
-  expOfSum,
-  nearPiLaw,
-  nearPiRounding,
-  phiToRNearZero,
-  phiToRUnderflow,
-  RToPhiNearZero,
-  seededRandom,
-} from '../../src/ui/page/facts.js';
-import {
-  atan2RToPhi,
-  textbookPhiToR,
-  textbookRToPhi,
-} from '../../src/ui/page/figures/rodriguesTable.js';
+import { arccosNearZero, atan2AxisAtPi, expOfSum, phiToRNearZero, phiToRUnderflow, RToPhiNearZero } from '../../src/ui/page/facts/quoted.js';
+import { nearPiLaw, nearPiRounding } from '../../src/ui/page/facts/tables.js';
+import { seededRandom } from '../../src/math/random.js';
+import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from '../../src/ui/page/facts/textbook.js';
 import { expectClose, maxAbsDiff } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

@@ -6,13 +6,8 @@ import { densify } from '../../src/math/path.js';
 import { angleBetween, phiToR } from '../../src/math/rotation.js';
 import { subdivide } from '../../src/math/subdivision.js';
 import { PRESETS } from '../../src/state/presets.js';
-import {
-  endRules,
-  fourPointEnd,
-  nearPiSets,
-  reDerivingPhi,
-  sameAxisSpeeds,
-} from '../../src/ui/page/facts.js';
+import { endRules, fourPointEnd, sameAxisSpeeds } from '../../src/ui/page/facts/quoted.js';
+import { nearPiSets, reDerivingPhi } from '../../src/ui/page/facts/nearPiSets.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

@@ -16,14 +16,7 @@ import {
 } from '../../src/math/rotation.js';
 import { slerp } from '../../src/math/geodesic.js';
 import { PRESETS } from '../../src/state/presets.js';
-import {
-  anchoredAtRiReversal,
-  directRAverages,
-  logExpOuterReach,
-  logExpReversal,
-  logExpUniform,
-  smallestDirectRDet,
-} from '../../src/ui/page/facts.js';
+import { anchoredAtRiReversal, directRAverages, logExpOuterReach, logExpReversal, logExpUniform, smallestDirectRDet } from '../../src/ui/page/facts/quoted.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

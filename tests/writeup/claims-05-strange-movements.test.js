@@ -14,14 +14,8 @@ import {
   transpose,
 } from '../../src/math/rotation.js';
 import { PRESETS } from '../../src/state/presets.js';
-import {
-  crossingCounts,
-  fullTurns,
-  logExpOuterReach,
-  longWay,
-  nearPiSets,
-  phiAveragingFrames,
-} from '../../src/ui/page/facts.js';
+import { crossingCounts, nearPiSets } from '../../src/ui/page/facts/nearPiSets.js';
+import { fullTurns, logExpOuterReach, longWay, phiAveragingFrames } from '../../src/ui/page/facts/quoted.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

@@ -8,7 +8,7 @@ import { angleBetween, multiply, phiToR, RToPhi, transpose } from '../../src/mat
 import { subdivide } from '../../src/math/subdivision.js';
 import { angularAcceleration } from '../../src/math/smoothness.js';
 import { PRESETS } from '../../src/state/presets.js';
-import { velocityCorner } from '../../src/ui/page/facts.js';
+import { velocityCorner } from '../../src/ui/page/facts/quoted.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

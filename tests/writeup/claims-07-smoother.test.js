@@ -6,20 +6,7 @@ import { angleBetween, multiply, phiToR, RToPhi, transpose } from '../../src/mat
 import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { angularAcceleration } from '../../src/math/smoothness.js';
 import { PRESETS } from '../../src/state/presets.js';
-import {
-  crossingFrames,
-  endRules,
-  fourPointEnd,
-  fourPointGrowth,
-  kinkSecondDifference,
-  logExp6Sensitivity,
-  omegaFrames,
-  presetAcceleration,
-  presetTurns,
-  sixPointConvergence,
-  sixPointDifferences,
-  sixPointQuintic,
-} from '../../src/ui/page/facts.js';
+import { crossingFrames, endRules, fourPointEnd, fourPointGrowth, kinkSecondDifference, logExp6Sensitivity, omegaFrames, presetAcceleration, presetTurns, sixPointConvergence, sixPointDifferences, sixPointQuintic } from '../../src/ui/page/facts/quoted.js';
 import { ROUNDING_ACCELERATION } from '../../src/ui/page/figures/smoothnessTable.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';

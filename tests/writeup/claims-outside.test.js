@@ -10,16 +10,7 @@ import { SIX_POINT_WEIGHTS } from '../../src/math/rules.js';
 import { subdivideFlat } from '../../src/math/subdivision.js';
 import { TENSION_RANGE } from '../../src/math/limits.js';
 import { PRESETS } from '../../src/state/presets.js';
-import {
-  fourPointEnd,
-  fourPointGrowth,
-  kinkSecondDifference,
-  logExp6Sensitivity,
-  logExpUniform,
-  presetAcceleration,
-  presetTurns,
-  sixPointQuintic,
-} from '../../src/ui/page/facts.js';
+import { fourPointEnd, fourPointGrowth, kinkSecondDifference, logExp6Sensitivity, logExpUniform, presetAcceleration, presetTurns, sixPointQuintic } from '../../src/ui/page/facts/quoted.js';
 import { expectClose } from '../helpers/close.js';
 import { claimsOf } from './claims.js';
 

@@ -30,7 +30,7 @@ import {
 } from './figures/factTables.js';
 import { createGeodesicFigure } from './figures/geodesicFigure.js';
 import { createVelocityFigure } from './figures/velocityFigure.js';
-import { nearPiLaw, nearPiRows } from './facts.js';
+import figureData from 'virtual:figure-data';
 
 /**
  * @typedef {object} Figure
@@ -99,18 +99,14 @@ function shownDiagnostics(app) {
 /**
  * The live figures: `live`, the views above the write-up (plots, φ-ball), made at once, and
  * `factories`, one per slot name of src/ui/page/slots.js, each making its Figure when its
- * section goes into the page; `notes`, the two paragraphs filled by the slow facts.
+ * section goes into the page.
  * @param {import('../../app.js').PoseApp} app the store
  * @param {{ status: import('../sharing/sharing.js').Status, onShowSameAxis: () => void }} options
- * @returns {{ live: { plots: Figure, ball: Figure }, factories: Record<string, () => Figure>,
- *   notes: { crossingsNote: ReturnType<typeof createCrossingsNote>,
- *     reDerivingNote: ReturnType<typeof createReDerivingNote> } }}
+ * @returns {{ live: { plots: Figure, ball: Figure }, factories: Record<string, () => Figure> }}
  */
 export function createLiveFigures(app, { status, onShowSameAxis }) {
   const plots = createPlots();
   const ball = createPhiBall();
-  const crossingsNote = createCrossingsNote();
-  const reDerivingNote = createReDerivingNote();
   // The store's direct-R frames and diagnostics (the shown ones when the sketch shows direct-R).
   const directRShown = () => ({ frames: app.framesOf('direct-r'), diag: app.diagnosticsOf('direct-r') }); // prettier-ignore
   /** @type {ReturnType<typeof createDirectR> | null} */
@@ -156,8 +152,10 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       const geodesic = createGeodesicFigure();
       return { element: geodesic.element, update: () => geodesic.update(app.keyframes) };
     },
-    rodriguesTable: () => ({ element: createRodriguesTable() }),
-    nearPiTable: () => ({ element: createNearPiTable(nearPiRows(), nearPiLaw()) }),
+    rodriguesTable: () => ({ element: createRodriguesTable(figureData.rodrigues) }),
+    nearPiTable: () => ({
+      element: createNearPiTable(figureData.nearPi.rows, figureData.nearPi.law),
+    }),
     showSameAxis: () => ({
       element: h(
         'p',
@@ -169,8 +167,8 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
         ),
       ),
     }),
-    reDeriving: () => ({ element: reDerivingNote.element }),
-    crossings: () => ({ element: crossingsNote.element }),
+    reDeriving: () => ({ element: createReDerivingNote(figureData.nearPiSets) }),
+    crossings: () => ({ element: createCrossingsNote(figureData.nearPiSets) }),
     stepThrough() {
       const step = createStepThrough(app);
       return {
@@ -231,5 +229,5 @@ export function createLiveFigures(app, { status, onShowSameAxis }) {
       return { element: smoothness.element, updateSlow: () => smoothness.update() };
     },
   };
-  return { live, factories, notes: { crossingsNote, reDerivingNote } };
+  return { live, factories };
 }

@@ -13,7 +13,6 @@ import { browserStorage } from '../../state/storage.js';
 import { messageOf } from '../../state/messages.js';
 import { createSharingToolbar, createStatus } from '../sharing/index.js';
 import { h } from '../dom.js';
-import { slowFactsSteps } from './facts.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
 import { PART_BREAK } from './parts.js';
 import { watchShownSections } from './shownSections.js';
@@ -271,60 +270,6 @@ async function sectionElement(section, factories, figures) {
 }
 
 /**
- * Computes the write-up's slower figures in small batches between frames, so the page stays
- * responsive, once the reader comes near either of their notes (a page load never pays for
- * them), and fills the notes; sets `root.dataset.slowFacts` to 'ready' when done.
- * @param {HTMLElement} root
- * @param {LiveFigures['notes']} notes
- * @param {Status} status
- */
-function fillSlowFactsWhenNear(root, notes, status) {
-  const targets = [notes.crossingsNote.element, notes.reDerivingNote.element];
-  if (typeof IntersectionObserver !== 'function') {
-    fillSlowFacts(root, notes, status);
-    return;
-  }
-  const observer = new IntersectionObserver(
-    (entries) => {
-      if (!entries.some((e) => e.isIntersecting)) return;
-      observer.disconnect();
-      fillSlowFacts(root, notes, status);
-    },
-    { rootMargin: '600px 0px' },
-  );
-  for (const target of targets) observer.observe(target);
-}
-
-/**
- * Computes the slower figures in batches between frames and fills their notes.
- * @param {HTMLElement} root
- * @param {LiveFigures['notes']} notes
- * @param {Status} status
- */
-function fillSlowFacts(root, { crossingsNote, reDerivingNote }, status) {
-  const steps = slowFactsSteps();
-  const next = () => {
-    try {
-      const step = steps.next();
-      if (!step.done) {
-        setTimeout(next, 0);
-        return;
-      }
-      const { crossings, reDeriving, angles, sets } = step.value;
-      if (!crossings || !reDeriving) throw new Error('the experiments gave no result');
-      crossingsNote.fill(crossings, angles);
-      reDerivingNote.fill(reDeriving, sets);
-      root.dataset.slowFacts = 'ready';
-    } catch (err) {
-      status.error(
-        `The write-up's figures on random keyframes could not be computed: ${messageOf(err)}`,
-      );
-    }
-  };
-  setTimeout(next, 0);
-}
-
-/**
  * Builds the page into `root` (default #writeup) and keeps every live part in step with `app`;
  * `savedWork` is the saved-work session main.js started before the write-up (startSavedWork). The sections go in one task each, those near the
  * viewport in several (appendSection); resolves, once they
@@ -352,11 +297,7 @@ export async function initPage(
     savingOff: !storage,
     extras: [createPresentToggle(storage)],
   });
-  const {
-    live: views,
-    factories,
-    notes,
-  } = createLiveFigures(app, {
+  const { live: views, factories } = createLiveFigures(app, {
     status,
     onShowSameAxis: () => {
       app.loadPreset('same-axis');
@@ -436,7 +377,6 @@ export async function initPage(
     await appendSection(article, await sectionElement(section, factories, figures), shown, fields);
     for (const figure of figures.values()) if (figure.setTime) onScreen.watch(figure);
   }
-  fillSlowFactsWhenNear(root, notes, status);
 
   const stats = { updateMs: 0, slowMs: 0 };
   /** @type {Record<'update' | 'updateSlow', number>} */

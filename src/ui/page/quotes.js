@@ -1,9 +1,9 @@
 // Every number the write-up's Markdown quotes (`{{name}}` in writeup/*.md), formatted for the
-// text and computed from the pure functions of ./facts.js, in Node by the build
+// text and computed from the pure functions of ./facts/quoted.js, in Node by the build
 // (build/writeup.js) with the page's own src/math. A name used in the text and missing here
 // stops the build.
 import { fmt } from '../dom.js';
-import { computeFacts } from './facts.js';
+import { computeFacts } from './facts/quoted.js';
 import { ROUNDING_ACCELERATION } from './figures/smoothnessTable.js';
 
 /** Degrees with `digits` decimals, as "1.5°". @param {number} x @param {number} [digits] */

@@ -12,3 +12,10 @@ declare module 'virtual:prerendered-tex' {
   const formulas: Map<string, string>;
   export default formulas;
 }
+
+// The figures' data that depends on nothing the reader does, computed by the build
+// (build/figure-data.js) from src/ui/page/facts/figureData.js.
+declare module 'virtual:figure-data' {
+  const data: import('./facts/figureData.js').FigureData;
+  export default data;
+}

@@ -10,15 +10,14 @@ import {
   logExp6Sensitivity,
   logExpOuterReach,
   logExpUniform,
-  nearPiLaw,
-  nearPiRows,
   omegaFrames,
   phiToRUnderflow,
   presetAcceleration,
   sixPointDifferences,
   sixPointQuintic,
-} from '../../../src/ui/page/facts.js';
-import { textbookPhiToR } from '../../../src/ui/page/figures/rodriguesTable.js';
+} from '../../../src/ui/page/facts/quoted.js';
+import { nearPiLaw, nearPiRows } from '../../../src/ui/page/facts/tables.js';
+import { textbookPhiToR } from '../../../src/ui/page/facts/textbook.js';
 import { expectClose } from '../../helpers/close.js';
 
 describe('nearPiLaw', () => {

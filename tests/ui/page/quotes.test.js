@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { renderWriteup, sectionFiles } from '../../../build/writeup.js';
-import { computeFacts } from '../../../src/ui/page/facts.js';
+import { computeFacts } from '../../../src/ui/page/facts/quoted.js';
 import { quotes, tex } from '../../../src/ui/page/quotes.js';
 import { SLOT_NAMES } from '../../../src/ui/page/slots.js';
 

@@ -1,7 +1,8 @@
-// Small tables and notes of the figures in src/ui/page/facts.js: the textbook RTophi near
-// θ = π, and the two experiments on random near-π keyframes (jumps across θ = π, re-deriving
-// φ at every pass), which take a moment and are filled in once computed.
-import { fmt, h, m, mt, replace, tableHead } from '../../dom.js';
+// Small tables and notes of numbers computed when the page is built
+// (src/ui/page/facts/figureData.js, shipped as data): the textbook RTophi near θ = π, and the
+// two experiments on seeded random near-π keyframes (jumps across θ = π, re-deriving φ at
+// every pass).
+import { fmt, h, m, mt, tableHead } from '../../dom.js';
 import { PI_MINUS, scientific } from '../texTemplates.js';
 
 /** A table cell's text. @param {number} x @param {number} [digits] */
@@ -11,10 +12,13 @@ const decadeLabel = (d) => fmt(d, 1).replace(/^1\.0 × /, '');
 /** @param {number} d */
 const deltaLabel = (d) => `π − ${decadeLabel(d)}`;
 
+/** @typedef {import('../facts/figureData.js').FigureData} FigureData */
+
 /**
- * The near-π table from facts.js's nearPiRows, with `law` (nearPiLaw) for its caption.
- * @param {ReturnType<typeof import('../facts.js').nearPiRows>} rows
- * @param {ReturnType<typeof import('../facts.js').nearPiLaw>} law
+ * The near-π table from its rows (facts/tables.js's nearPiRows), with `law` (nearPiLaw) for
+ * its caption.
+ * @param {FigureData['nearPi']['rows']} rows
+ * @param {FigureData['nearPi']['law']} law
  */
 export function createNearPiTable(rows, law) {
   return h(
@@ -51,7 +55,7 @@ export function createNearPiTable(rows, law) {
     h(
       'figcaption',
       {},
-      'Computed in your browser as the page loads, about the axis (2, −3, 6)/7, with ',
+      'Computed by this page’s code when the page was built, about the axis (2, −3, 6)/7, with ',
       m('\\delta = \\pi - \\theta'),
       '. Where the middle column stays near ',
       m('10^{-16}'),
@@ -74,52 +78,33 @@ export function createNearPiTable(rows, law) {
   );
 }
 
-/** The paragraph on jumps across θ = π by rule, filled once facts.crossings is computed. */
-export function createCrossingsNote() {
-  const element = h('p', { id: 'crossings-note', class: 'live-note', 'aria-live': 'polite' });
-  element.textContent = 'Counting jumps across θ = π on random keyframes near θ = π…';
-  return {
-    element,
-    /**
-     * @param {{ [scheme: string]: number, sets: number, levels: number }} c counts by scheme id
-     * @param {{ from: number, to: number }} angles
-     */
-    fill(c, angles) {
-      element.dataset.linear = String(c.linear);
-      element.dataset.fourPoint = String(c['four-point']);
-      replace(
-        element,
-        `Counted just now on ${c.sets} random sets of 4 keyframes with angles from ${angles.from}° `,
-        `to ${angles.to}° `,
-        `about random axes, at ${c.levels} levels: the linear rule jumps across θ = π `,
-        `${c.linear} times, the 4-point rule ${c['four-point']} times.`,
-      );
-    },
-  };
+/**
+ * The paragraph on jumps across θ = π by rule on the near-π sets.
+ * @param {FigureData['nearPiSets']} experiments
+ */
+export function createCrossingsNote({ crossings: c, angles, sets }) {
+  return h(
+    'p',
+    { id: 'crossings-note', class: 'live-note', dataset: { linear: String(c.linear), fourPoint: String(c['four-point']) } }, // prettier-ignore
+    `Counted on ${sets} seeded random sets of 4 keyframes with angles from ${angles.from}° `,
+    `to ${angles.to}° about random axes, at ${c.levels} levels, when this page was built: `,
+    `the linear rule jumps across θ = π ${c.linear} times, the 4-point rule ${c['four-point']} times.`,
+  );
 }
 
-/** The paragraph on re-deriving φ at every pass, filled once facts.reDeriving is computed. */
-export function createReDerivingNote() {
-  const element = h('p', { id: 're-deriving-note', class: 'live-note', 'aria-live': 'polite' });
-  element.textContent = 'Comparing the two ways on random keyframes near θ = π…';
-  return {
-    element,
-    /**
-     * @param {{ linear: number, fourPoint: number, levels: number }} r
-     * @param {number} sets
-     */
-    fill(r, sets) {
-      element.dataset.linear = String(r.linear);
-      element.dataset.fourPoint = String(r.fourPoint);
-      replace(
-        element,
-        `Measured just now on the ${sets} random near-π sets below, at ${r.levels} levels: `,
-        're-deriving φ at every pass changes the linear path by at most ',
-        `${fmt(r.linear, 2)}° (rounding: a midpoint of two vectors in the ball stays in the ball, `,
-        'where RTophi gives it back unchanged), and the 4-point path by up to ',
-        `${fmt(r.fourPoint, 3)}°: its negative weights push frames past |φ| = π, RTophi returns `,
-        'them from the opposite side, and the next pass averages across the jump.',
-      );
-    },
-  };
+/**
+ * The paragraph on re-deriving φ at every pass on the near-π sets.
+ * @param {FigureData['nearPiSets']} experiments
+ */
+export function createReDerivingNote({ reDeriving: r, sets }) {
+  return h(
+    'p',
+    { id: 're-deriving-note', class: 'live-note', dataset: { linear: String(r.linear), fourPoint: String(r.fourPoint) } }, // prettier-ignore
+    `Measured on the ${sets} seeded random near-π sets below, at ${r.levels} levels, when this `,
+    'page was built: re-deriving φ at every pass changes the linear path by at most ',
+    `${fmt(r.linear, 2)}° (rounding: a midpoint of two vectors in the ball stays in the ball, `,
+    'where RTophi gives it back unchanged), and the 4-point path by up to ',
+    `${fmt(r.fourPoint, 3)}°: its negative weights push frames past |φ| = π, RTophi returns `,
+    'them from the opposite side, and the next pass averages across the jump.',
+  );
 }

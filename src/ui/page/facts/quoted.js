@@ -1,9 +1,10 @@
-// The figures the write-up quotes in its text, each computed by the page's math when the
-// write-up is built (never typed in). Pure functions: no DOM, so the tests run in Node.
-import { subdividePhiKept, nearerOfTwo, nearestBranch, unwrapPhi } from '../../math/branches.js';
-import { diagnose, keyframeDetours } from '../../math/diagnostics.js';
-import { angularVelocities, turningAngles } from '../../math/geodesic.js';
-import { densify } from '../../math/path.js';
+// The numbers the write-up quotes in its text (`{{name}}` in writeup/*.md, formatted by
+// src/ui/page/quotes.js), each computed by the page's math when the write-up is built (never
+// typed in). Pure functions: no DOM, so the tests run in Node.
+import { subdividePhiKept, nearerOfTwo, nearestBranch, unwrapPhi } from '../../../math/branches.js';
+import { diagnose, keyframeDetours } from '../../../math/diagnostics.js';
+import { angularVelocities, turningAngles } from '../../../math/geodesic.js';
+import { densify } from '../../../math/path.js';
 import {
   angleBetween,
   continuedRelativeLog,
@@ -14,60 +15,33 @@ import {
   quaternionToPhiUnchecked,
   RToPhi,
   transpose,
-} from '../../math/rotation.js';
-import { FOUR_POINT_TENSION, subdivide } from '../../math/subdivision.js';
-import { PRESETS } from '../../state/presets.js';
-import { DEG2RAD } from '../../math/angles.js';
-import { angularAcceleration } from '../../math/smoothness.js';
-import { SIX_POINT_WEIGHTS } from '../../math/rules.js';
-import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from './figures/rodriguesTable.js';
+} from '../../../math/rotation.js';
+import { FOUR_POINT_TENSION, subdivide } from '../../../math/subdivision.js';
+import { PRESETS } from '../../../state/presets.js';
+import { DEG2RAD } from '../../../math/angles.js';
+import { angularAcceleration } from '../../../math/smoothness.js';
+import { SIX_POINT_WEIGHTS } from '../../../math/rules.js';
+import {
+  about,
+  along,
+  AXIS,
+  keepPrincipal,
+  logSweep,
+  pose,
+  presetKeyframes,
+  presetOf,
+} from './shared.js';
+import { nearPiLaw, nearPiRows } from './tables.js';
+import { atan2RToPhi, textbookPhiToR, textbookRToPhi } from './textbook.js';
 
-/** @typedef {import('../../math/types.js').Keyframe} Keyframe */
+/** @typedef {import('../../../math/types.js').Keyframe} Keyframe */
+/** @typedef {import('../../../math/types.js').Mat3} Mat3 */
 /** @typedef {ArrayLike<number>} Numbers */
 
-/** The oblique axis of the write-up's numerical examples, as in the Rodrigues table. */
-const AXIS = [2, -3, 6].map((x) => x / 7);
-/** φ of a turn by `theta` about AXIS. @param {number} theta */
-const along = (theta) => AXIS.map((x) => x * theta);
-/** R of a turn by `degrees` about `axis`. @param {number[]} axis @param {number} degrees */
-const about = (axis, degrees) => Array.from(phiToR(axis.map((x) => x * degrees * DEG2RAD)));
-/** @param {number[]} position @param {number[]} rotation @returns {Keyframe} */
-const pose = (position, rotation) => /** @type {Keyframe} */ ({ position, rotation });
-/** @param {string} id */
-const presetOf = (id) => {
-  const preset = PRESETS.find((p) => p.id === id);
-  if (!preset) throw new Error(`facts: no preset "${id}"`);
-  return preset;
-};
-/** @param {string} id @returns {Keyframe[]} */
-const presetKeyframes = (id) => /** @type {Keyframe[]} */ (presetOf(id).keyframes());
 /** @param {number[]} a @param {number[]} b */
 const relError = (a, b) => Math.hypot(...a.map((x, k) => x - b[k])) / Math.hypot(...b);
 /** @param {Numbers} A @param {Numbers} B */
 const largestEntryDifference = (A, B) => Math.max(...Array.from(A, (x, e) => Math.abs(x - B[e])));
-
-/**
- * The principal φ itself, as unwrapPhi's choice (RTophi's φ, as the seed takes it).
- * @param {ArrayLike<number>} phi
- * @param {ArrayLike<number>} _reference
- * @param {Float64Array<ArrayBuffer>} [out]
- */
-const keepPrincipal = (phi, _reference, out = new Float64Array(3)) => {
-  out.set(phi);
-  return out;
-};
-
-/**
- * Angles from 10^from down to 10^to, `perDecade` a decade.
- * @param {number} from
- * @param {number} to
- * @param {number} perDecade
- */
-function logSweep(from, to, perDecade) {
-  const out = [];
-  for (let k = 0; k <= (from - to) * perDecade; k++) out.push(10 ** (from - k / perDecade));
-  return out;
-}
 
 /**
  * phiToR as written, near 0 and at π: { largest, from, to, atPi, atZero } where `largest` is
@@ -135,38 +109,6 @@ export function atan2AxisAtPi() {
   const phi = atan2RToPhi(phiToR(along(Math.PI)));
   const cos = Math.abs(phi.reduce((sum, x, k) => sum + x * AXIS[k], 0)) / Math.hypot(...phi);
   return Math.acos(Math.min(1, cos)) / DEG2RAD;
-}
-
-/** The distances δ = π − θ of the near-π table. */
-export const NEAR_PI_DELTAS = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
-
-/**
- * Near θ = π − δ: rows { delta, lengthError (of the textbook |φ|), scaled (lengthError·δ²),
- * directionError (radians, of the textbook φ), atan2Error, pageError (|φ' − φ|) }.
- */
-export function nearPiRows(deltas = NEAR_PI_DELTAS) {
-  return deltas.map((delta) => {
-    const theta = Math.PI - delta;
-    const phi = along(theta);
-    const R = phiToR(phi);
-    const textbook = textbookRToPhi(R);
-    const length = Math.hypot(...textbook);
-    const cross = [
-      textbook[1] * AXIS[2] - textbook[2] * AXIS[1],
-      textbook[2] * AXIS[0] - textbook[0] * AXIS[2],
-      textbook[0] * AXIS[1] - textbook[1] * AXIS[0],
-    ];
-    const dot = textbook.reduce((s, x, k) => s + x * AXIS[k], 0);
-    const lengthError = Math.abs(length - theta);
-    return {
-      delta,
-      lengthError,
-      scaled: lengthError * delta * delta,
-      directionError: Math.atan2(Math.hypot(...cross), dot),
-      atan2Error: Math.hypot(...atan2RToPhi(R).map((x, k) => x - phi[k])),
-      pageError: Math.hypot(...Array.from(RToPhi(R), (x, k) => x - phi[k])),
-    };
-  });
 }
 
 /**
@@ -259,88 +201,6 @@ export function smallestDirectRDet(levels = 4) {
 }
 
 /**
- * A small seeded generator (mulberry32), so the random sets are the same at every build.
- * @param {number} seed
- */
-export function seededRandom(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) | 0;
-    let t = Math.imul(a ^ (a >>> 15), 1 | a);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-
-/** The angles (degrees) of the keyframes of the near-π sets. */
-export const NEAR_PI_ANGLES = Object.freeze({ from: 165, to: 180 });
-
-/** The near-π sets: 4 keyframes each, random axes, angles in NEAR_PI_ANGLES. */
-export function nearPiSets(count = 200, seed = 13) {
-  const random = seededRandom(seed);
-  const unit = () => {
-    for (;;) {
-      const v = [random() * 2 - 1, random() * 2 - 1, random() * 2 - 1];
-      const n = Math.hypot(...v);
-      if (n > 0.1 && n <= 1) return v.map((x) => x / n);
-    }
-  };
-  return Array.from({ length: count }, () =>
-    Array.from({ length: 4 }, (_, k) => {
-      const { from, to } = NEAR_PI_ANGLES;
-      return pose([k, 0, 0], about(unit(), from + (to - from) * random()));
-    }),
-  );
-}
-
-/**
- * Jumps of φ across θ = π ({ scheme: count }) over `sets` at `levels`.
- * @param {Keyframe[][]} sets
- * @param {number} [levels]
- * @param {string[]} [schemes]
- * @returns {{ sets: number, levels: number, [scheme: string]: number }}
- */
-export function crossingCounts(sets, levels = 3, schemes = ['linear', 'four-point']) {
-  /** @type {{ sets: number, levels: number, [scheme: string]: number }} */
-  const out = { sets: sets.length, levels };
-  for (const scheme of schemes) {
-    out[scheme] = sets.reduce(
-      (/** @type {number} */ sum, keyframes) =>
-        sum + diagnose(densify(keyframes, { scheme, levels })).crossings.length,
-      0,
-    );
-  }
-  return out;
-}
-
-/**
- * Re-deriving φ at every pass (the seed's subdivide) against keeping the φ of the keyframes and
- * subdividing them: the largest angle (degrees) between the two paths, for linear and 4-point,
- * over `sets` at `levels`.
- * @param {Keyframe[][]} sets
- * @param {number} [levels]
- */
-export function reDerivingPhi(sets, levels = 3) {
-  /** @param {string} scheme @param {number} w */
-  const gap = (scheme, w) => {
-    let largest = 0;
-    for (const keyframes of sets) {
-      const rederived = densify(keyframes, { scheme, levels }).rotations;
-      const phi = unwrapPhi(
-        keyframes.map((k) => k.rotation),
-        keepPrincipal,
-      );
-      const kept = subdividePhiKept(phi, keyframes.length, levels, w).rotations;
-      for (let i = 0; i < rederived.length; i++) {
-        largest = Math.max(largest, angleBetween(rederived[i], kept.subarray(i * 9, i * 9 + 9)));
-      }
-    }
-    return largest / DEG2RAD;
-  };
-  return { linear: gap('linear', 0), fourPoint: gap('four-point', FOUR_POINT_TENSION), levels };
-}
-
-/**
  * Turns about z of 0°, 170°, 340°, 510°: the z component of φ (degrees) chosen by RToPhi, by
  * the nearer of φ and its one alternative, and by the nearest branch (θ + 2πk)u; and the
  * largest angle (degrees) between linear subdivision of the nearest branches, kept between
@@ -378,8 +238,8 @@ export function longWay() {
 
 /**
  * Largest angle (degrees) between two lists of rotations frame by frame.
- * @param {import('../../math/types.js').Mat3[]} A
- * @param {import('../../math/types.js').Mat3[]} B
+ * @param {Mat3[]} A
+ * @param {Mat3[]} B
  */
 function largestAngle(A, B) {
   let largest = 0;
@@ -402,16 +262,16 @@ export function phiAveragingFrames(levels = 4) {
   const run = (/** @type {Keyframe[]} */ ks) =>
     densify(ks, { scheme: 'four-point', levels }).rotations;
   const plain = run(keyframes);
-  /** @param {(R: any) => any} f */
+  /** @param {(R: Mat3) => Mat3} f */
   const turned = (f) =>
     run(keyframes.map((k) => pose(Array.from(k.position), Array.from(f(k.rotation)))));
   return {
     conjugated: largestAngle(
-      turned((/** @type {any} */ R) => multiply(multiply(G, R), Gt)),
+      turned((R) => multiply(multiply(G, R), Gt)),
       plain.map((R) => multiply(multiply(G, R), Gt)),
     ),
     left: largestAngle(
-      turned((/** @type {any} */ R) => multiply(G, R)),
+      turned((R) => multiply(G, R)),
       plain.map((R) => multiply(G, R)),
     ),
     levels,
@@ -474,31 +334,7 @@ export function logExpReversal(levels = 5) {
   return { thirty: gap(thirty), nonCommuting: gap(presetKeyframes('non-commuting')), levels };
 }
 
-/**
- * The figures above that take a moment (0.1–0.4 s), computed after the page is shown, in
- * batches of `batch` sets: a generator that yields between batches and returns { sets,
- * crossings, reDeriving } as crossingCounts and reDerivingPhi give them for all the sets.
- */
-export function* slowFactsSteps(batch = 20) {
-  const sets = nearPiSets();
-  let crossings = null;
-  let reDeriving = null;
-  for (let start = 0; start < sets.length; start += batch) {
-    const part = sets.slice(start, start + batch);
-    const c = crossingCounts(part);
-    const r = reDerivingPhi(part);
-    crossings = crossings
-      ? { ...c, sets: crossings.sets + c.sets, linear: crossings.linear + c.linear, 'four-point': crossings['four-point'] + c['four-point'] } // prettier-ignore
-      : c;
-    reDeriving = reDeriving
-      ? { ...r, linear: Math.max(reDeriving.linear, r.linear), fourPoint: Math.max(reDeriving.fourPoint, r.fourPoint) } // prettier-ignore
-      : r;
-    yield start + part.length;
-  }
-  return { sets: sets.length, angles: NEAR_PI_ANGLES, crossings, reDeriving };
-}
-
-/** Every other figure above (a few ms each): the write-up reads them when it is built. */
+/** Every figure above (a few ms each): the write-up reads them when it is built. */
 export function computeFacts() {
   return {
     phiToRNearZero: phiToRNearZero(),
@@ -546,66 +382,6 @@ const uniformTurn = (n, perInterval, nudge = (k) => 0 * k) =>
   Array.from({ length: n }, (_, k) =>
     pose([k, 0, 0], about([0, 0, 1], perInterval * k + nudge(k))),
   );
-
-/**
- * The textbook RTophi at θ = π − δ, as rounding sees it: { delta, tracePlusOne (the computed
- * tr R + 1, δ² in exact arithmetic), cosine (the computed (tr R − 1)/2 before clamping),
- * thetaGap (π − the computed θ), lengthError }.
- * @param {number} delta
- */
-export function nearPiRounding(delta) {
-  const theta = Math.PI - delta;
-  const R = phiToR(along(theta));
-  const trace = R[0] + R[4] + R[8];
-  const computed = Math.acos(Math.min(1, Math.max(-1, (trace - 1) / 2)));
-  return {
-    delta,
-    tracePlusOne: trace + 1,
-    cosine: (trace - 1) / 2,
-    thetaGap: Math.PI - computed,
-    lengthError: Math.hypot(...textbookRToPhi(R)) - theta,
-  };
-}
-
-/**
- * The textbook length law near θ = π: { lawDelta, lawError, lawPredicted } at δ = `lawDelta`
- * (the length error and 10⁻¹⁶/δ²); `edge`, the smallest δ of a sweep (20 a decade from 10⁻⁶
- * down) above which at every δ of the sweep the computed cos θ is above −1 and the error is
- * within a factor `within` of the law; and the three ways the table's δ below the edge round:
- * `clamped` (the trace below −1, clamped: θ = π), `minusOne` (the trace −1 exactly: θ = π),
- * each with the length πδ / sin(fl(π)) it predicts, and `above` (one rounding step above −1:
- * θ well short of π, the length collapses), each the first such δ of NEAR_PI_DELTAS.
- */
-export function nearPiLaw(lawDelta = 1e-6, within = 10) {
-  const law = nearPiRounding(lawDelta);
-  const lawOf = (/** @type {number} */ d) => 1e-16 / d ** 2;
-  let edge = 1e-6;
-  for (const delta of logSweep(-6, -9, 20)) {
-    const r = nearPiRounding(delta);
-    const ratio = Math.abs(r.lengthError) / lawOf(delta);
-    if (!(r.cosine > -1 && ratio < within && ratio > 1 / within)) break;
-    edge = delta;
-  }
-  const below = NEAR_PI_DELTAS.filter((d) => d < edge).map(nearPiRounding);
-  /** @param {string} what @param {(r: ReturnType<typeof nearPiRounding>) => boolean} test */
-  const first = (what, test) => {
-    const r = below.find(test);
-    if (!r) throw new Error(`facts: no δ of the near-π table where the trace is ${what}`);
-    return { ...r, predicted: (Math.PI * r.delta) / Math.sin(Math.PI) };
-  };
-  return {
-    lawDelta,
-    lawError: Math.abs(law.lengthError),
-    lawPredicted: lawOf(lawDelta),
-    within,
-    edge,
-    // tr R + 1 ≈ δ² at the edge, in rounding steps of the trace near −1 (2^−52).
-    edgeSteps: edge ** 2 / 2 ** -52,
-    clamped: first('below −1', (r) => r.tracePlusOne < 0),
-    minusOne: first('−1', (r) => r.tracePlusOne === 0),
-    above: first('above −1', (r) => r.tracePlusOne > 0),
-  };
-}
 
 /**
  * phiToR as written, (6.2) with (1 − cos θ)/θ²: the largest θ at which it gives NaN, where θ²
@@ -931,12 +707,12 @@ export function expOfSum(degrees = 90, shortenedBy = 0.01) {
  * One pass of log-exp 4-point anchored at R_i instead of M: the frame between R_i and R_{i+1}
  * is R_i exp(Σ_j w_j log(R_iᵀ R_j)), the log of R_iᵀ R_{i+2} on the branch that continues the
  * short arcs, open ends clamped.
- * @param {import('../../math/types.js').Mat3[]} rotations
+ * @param {Mat3[]} rotations
  */
 function anchoredAtRiPass(rotations) {
   const n = rotations.length;
   const w = FOUR_POINT_TENSION;
-  /** @type {import('../../math/types.js').Mat3[]} */
+  /** @type {Mat3[]} */
   const out = [];
   for (let i = 0; i < n; i++) {
     out.push(rotations[i]);
@@ -959,7 +735,7 @@ function anchoredAtRiPass(rotations) {
  * one read backwards, on the "Non-commuting" and "Default" presets.
  */
 export function anchoredAtRiReversal(levels = 5) {
-  const run = (/** @type {import('../../math/types.js').Mat3[]} */ rotations) => {
+  const run = (/** @type {Mat3[]} */ rotations) => {
     let frames = rotations;
     for (let l = 0; l < levels; l++) frames = anchoredAtRiPass(frames);
     return frames;

@@ -1,29 +1,22 @@
 // Each figure the write-up quotes, checked against the claim the text makes about it.
 import { describe, expect, it } from 'vitest';
-import { densify } from '../../../src/math/path.js';
-import { angleBetween } from '../../../src/math/rotation.js';
-import { PRESETS } from '../../../src/state/presets.js';
+import { densify } from '../../../../src/math/path.js';
+import { angleBetween } from '../../../../src/math/rotation.js';
+import { PRESETS } from '../../../../src/state/presets.js';
 import {
-  crossingCounts,
   directRAverages,
   fourPointEnd,
   fullTurns,
   logExpReversal,
   longWay,
-  NEAR_PI_ANGLES,
-  nearPiRows,
-  nearPiSets,
   phiAveragingFrames,
   phiToRNearZero,
-  reDerivingPhi,
   RToPhiNearZero,
   sameAxisSpeeds,
-  seededRandom,
-  slowFactsSteps,
   smallestDirectRDet,
   velocityCorner,
-} from '../../../src/ui/page/facts.js';
-import { expectClose } from '../../helpers/close.js';
+} from '../../../../src/ui/page/facts/quoted.js';
+import { expectClose } from '../../../helpers/close.js';
 
 describe('phiToRNearZero', () => {
   it('finds the textbook phiToR equal to the careful one to rounding from 1e-3 to 1e-12 and at π', () => {
@@ -50,30 +43,6 @@ describe('RToPhiNearZero', () => {
     expect(r.traceThree).toBeLessThan(5e-8);
     expect(r.from).toBeGreaterThan(r.traceThree);
     expect(r.from / r.traceThree).toBeLessThan(1.1);
-  });
-});
-
-describe('nearPiRows', () => {
-  const rows = Object.fromEntries(nearPiRows().map((r) => [r.delta, r]));
-
-  it('shows the textbook length error growing like 1e-16/δ² while arccos still sees δ', () => {
-    for (const d of [1e-4, 1e-6]) {
-      expect(rows[d].scaled).toBeGreaterThan(1e-17);
-      expect(rows[d].scaled).toBeLessThan(1e-15);
-    }
-  });
-
-  it('shows a wrong length of millions at π − 1e-10, with the right direction', () => {
-    expect(rows[1e-10].lengthError).toBeGreaterThan(1e6);
-    expect(rows[1e-10].directionError).toBeLessThan(1e-6);
-  });
-
-  it('shows the atan2 form right in length and the page exact at every δ', () => {
-    for (const r of Object.values(rows)) {
-      expect(r.pageError, String(r.delta)).toBeLessThan(1e-14);
-      // The atan2 form loses only the axis, about 1e-16/δ of it.
-      expect(r.atan2Error, String(r.delta)).toBeLessThan(1e-15 / r.delta);
-    }
   });
 });
 
@@ -126,62 +95,6 @@ describe('smallestDirectRDet', () => {
     const n = smallestDirectRDet();
     expect(n.det).toBeLessThan(0);
     expect(PRESETS.map((p) => p.label)).toContain(n.label);
-  });
-});
-
-describe('nearPiSets', () => {
-  it('is the same at every build (seeded) and has angles in NEAR_PI_ANGLES', () => {
-    const a = nearPiSets(5);
-    const b = nearPiSets(5);
-    expect(a).toEqual(b);
-    const identity = [1, 0, 0, 0, 1, 0, 0, 0, 1];
-    for (const set of a) {
-      for (const k of set) {
-        const angle = (angleBetween(identity, k.rotation) * 180) / Math.PI;
-        expect(angle).toBeGreaterThanOrEqual(NEAR_PI_ANGLES.from - 1e-9);
-        expect(angle).toBeLessThanOrEqual(NEAR_PI_ANGLES.to + 1e-9);
-      }
-    }
-  });
-
-  it('uses a generator of numbers in [0, 1)', () => {
-    const random = seededRandom(1);
-    for (let k = 0; k < 100; k++) {
-      const x = random();
-      expect(x >= 0 && x < 1).toBe(true);
-    }
-  });
-});
-
-describe('crossingCounts', () => {
-  it('finds no jump across θ = π for the linear rule and some for the 4-point rule', () => {
-    const c = crossingCounts(nearPiSets(60));
-    expect(c.linear).toBe(0);
-    expect(c['four-point']).toBeGreaterThan(0);
-  });
-});
-
-describe('reDerivingPhi', () => {
-  it('changes the linear path by rounding only and the 4-point path by degrees', () => {
-    const r = reDerivingPhi(nearPiSets(60));
-    expect(r.linear).toBeLessThan(1e-9);
-    expect(r.fourPoint).toBeGreaterThan(1);
-  });
-});
-
-describe('slowFactsSteps', () => {
-  it('yields between batches and sums to the figures of all the sets at once', () => {
-    const steps = slowFactsSteps(50);
-    const yielded = [];
-    let step = steps.next();
-    while (!step.done) {
-      yielded.push(step.value);
-      step = steps.next();
-    }
-    expect(yielded).toEqual([50, 100, 150, 200]);
-    const sets = nearPiSets();
-    expect(step.value.crossings).toEqual(crossingCounts(sets));
-    expect(step.value.reDeriving.fourPoint).toBe(reDerivingPhi(sets).fourPoint);
   });
 });
 
