@@ -25,9 +25,12 @@ export default defineConfig({
     writeup({
       dir: 'writeup',
       data: async () => {
+        // The figure registry is read by Node as it is (not bundled with this file): its
+        // figures' modules, which it only names, are the page's.
+        const slots = new URL('./src/ui/page/slots.js', import.meta.url).href;
         const [{ quotes }, { SLOT_NAMES }] = await Promise.all([
           import('./src/ui/page/quotes.js'),
-          import('./src/ui/page/slots.js'),
+          import(/* @vite-ignore */ slots),
         ]);
         return { quotes: quotes(), slots: SLOT_NAMES };
       },

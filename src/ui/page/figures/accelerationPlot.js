@@ -6,6 +6,7 @@
 import { MAX_LEVELS } from '../../../math/limits.js';
 import { angularAcceleration } from '../../../math/smoothness.js';
 import { RAD2DEG } from '../../../math/angles.js';
+import { schemeLabel } from '../../../math/path.js';
 import { controlRow, cssColor, fmt, h } from '../../dom.js';
 import { whenNeeded } from '../../lazy.js';
 import { nextTask } from '../../../tasks.js';
@@ -181,3 +182,13 @@ export function createAccelerationPlot(app) {
     },
   };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const accelerationFigure = ({ app }) => {
+  const acceleration = createAccelerationPlot(app);
+  return {
+    element: acceleration.element,
+    update: () => acceleration.update({ label: schemeLabel(app.scheme) }),
+    setTime: (t) => acceleration.setTime(t),
+  };
+};

@@ -142,3 +142,10 @@ export function createAntipodalFigure() {
   slider.addEventListener('input', () => show(Number(slider.value)));
   return { element, show };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const antipodalFigure = () => {
+  const antipodal = createAntipodalFigure();
+  antipodal.show(150);
+  return { element: antipodal.element };
+};

@@ -195,3 +195,9 @@ export function createColumnsFigure() {
     },
   };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const columnsFigure = ({ app }) => {
+  const columns = createColumnsFigure();
+  return { element: columns.element, update: () => columns.update(app.keyframes) };
+};

@@ -5,6 +5,7 @@
 import { RAD2DEG } from '../../../math/angles.js';
 import { angleBetween, apply, det, nearestRotation } from '../../../math/rotation.js';
 import { cssColor, fmt, h, replace } from '../../dom.js';
+import { readSettings } from '../../setup.js';
 import { project } from './phiBall.js';
 
 /**
@@ -197,3 +198,35 @@ export function createDirectR() {
     },
   };
 }
+
+/**
+ * The one panel of a store, shared by its two figures (the frames and their repair).
+ * @type {WeakMap<import('../../../app.js').PoseApp, ReturnType<typeof createDirectR>>}
+ */
+const panels = new WeakMap();
+/** @param {import('../../../app.js').PoseApp} app */
+const panelOf = (app) => {
+  const panel = panels.get(app) ?? createDirectR();
+  panels.set(app, panel);
+  return panel;
+};
+/** The store's direct-R frames and diagnostics. @param {import('../../../app.js').PoseApp} app */
+const directRShown = (app) => ({ frames: app.framesOf('direct-r'), diag: app.diagnosticsOf('direct-r') }); // prettier-ignore
+
+/** @type {import('../slots.js').MakeFigure} */
+export const directRFigure = ({ app }) => {
+  const panel = panelOf(app);
+  return {
+    element: panel.element,
+    update: () => panel.update(readSettings(app), directRShown(app)),
+  };
+};
+
+/** @type {import('../slots.js').MakeFigure} */
+export const repairFigure = ({ app }) => {
+  const panel = panelOf(app);
+  return {
+    element: panel.repairElement,
+    update: () => panel.updateRepair(readSettings(app), app.framesOf('log-exp'), directRShown(app)),
+  };
+};

@@ -2,6 +2,7 @@
 // (src/ui/page/facts/figureData.js, shipped as data): the textbook RTophi near θ = π, and the
 // two experiments on seeded random near-π keyframes (jumps across θ = π, re-deriving φ at
 // every pass).
+import figureData from 'virtual:figure-data';
 import { fmt, h, m, mt, tableHead } from '../../dom.js';
 import { PI_MINUS, scientific } from '../texTemplates.js';
 
@@ -108,3 +109,16 @@ export function createReDerivingNote({ reDeriving: r, sets }) {
     'them from the opposite side, and the next pass averages across the jump.',
   );
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const nearPiTableFigure = () => ({
+  element: createNearPiTable(figureData.nearPi.rows, figureData.nearPi.law),
+});
+
+/** @type {import('../slots.js').MakeFigure} */
+export const crossingsFigure = () => ({ element: createCrossingsNote(figureData.nearPiSets) });
+
+/** @type {import('../slots.js').MakeFigure} */
+export const reDerivingFigure = () => ({
+  element: createReDerivingNote(figureData.nearPiSets),
+});

@@ -174,3 +174,9 @@ export function createGeodesicFigure() {
     },
   };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const geodesicFigure = ({ app }) => {
+  const geodesic = createGeodesicFigure();
+  return { element: geodesic.element, update: () => geodesic.update(app.keyframes) };
+};

@@ -212,3 +212,9 @@ export function createInvariance(app) {
 
   return { element, update: refresh };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const invarianceFigure = ({ app }) => {
+  const invariance = createInvariance(app);
+  return { element: invariance.element, update: () => invariance.update() };
+};

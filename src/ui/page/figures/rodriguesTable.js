@@ -2,6 +2,7 @@
 // eq. 5.8; u by dividing by 2 sin θ, eq. 6.8) against the page's RToPhi, on the angles where
 // the textbook formulas break. Its rows are computed when the page is built
 // (src/ui/page/facts/tables.js's rodriguesRows, shipped as data).
+import figureData from 'virtual:figure-data';
 import { fmt, h, m, tableHead } from '../../dom.js';
 
 /**
@@ -50,3 +51,6 @@ export function createRodriguesTable(rows) {
     ),
   );
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const rodriguesTableFigure = () => ({ element: createRodriguesTable(figureData.rodrigues) });

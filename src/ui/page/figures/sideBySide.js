@@ -76,3 +76,8 @@ export function createSideBySide(app, status) {
   );
   return { element, captureBoth };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const sideBySideFigure = ({ app, status }) => ({
+  element: createSideBySide(app, status).element,
+});

@@ -79,3 +79,9 @@ export function createSmoothnessTable(app) {
   };
   return { element, update };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const smoothnessTableFigure = ({ app }) => {
+  const smoothness = createSmoothnessTable(app);
+  return { element: smoothness.element, update: () => smoothness.update() };
+};

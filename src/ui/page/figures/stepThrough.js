@@ -9,6 +9,7 @@ import { FOUR_POINT_TENSION } from '../../../math/subdivision.js';
 import { controlRow, fmt, h, mt, replace, tableHead } from '../../dom.js';
 import { MATRIX, matrixValues } from '../texTemplates.js';
 import { readSettings } from '../../setup.js';
+import { frameAt } from './playback.js';
 
 /**
  * @typedef {import('../../../math/explain.js').Parent} Parent
@@ -338,3 +339,13 @@ function describe(info, settings, index, count, difference, miss) {
     ),
   ];
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const stepThroughFigure = ({ app }) => {
+  const step = createStepThrough(app);
+  return {
+    element: step.element,
+    update: () => step.update(),
+    setTime: (t) => step.followFrame(frameAt(app, t)),
+  };
+};

@@ -2,6 +2,7 @@
 // the speed plot shows) and the angle by which ω turns from one dense interval to the next.
 // At a linear path's keyframe ω can turn abruptly while the speed stays the same.
 import { RAD2DEG } from '../../../math/angles.js';
+import { schemeLabel } from '../../../math/path.js';
 import { angularVelocities, turningAngles } from '../../../math/geodesic.js';
 import { fmt, h, replace } from '../../dom.js';
 import { figureColours, prepareCanvas } from './canvas.js';
@@ -126,3 +127,12 @@ export function createVelocityFigure() {
     },
   };
 }
+
+/** @type {import('../slots.js').MakeFigure} */
+export const velocityFigure = ({ app }) => {
+  const velocity = createVelocityFigure();
+  return {
+    element: velocity.element,
+    update: () => velocity.update(app.frames, schemeLabel(app.scheme)),
+  };
+};
