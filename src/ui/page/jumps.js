@@ -34,7 +34,8 @@ export function renderSectionsBeforeJumps(
   { doc = document, win = window, onRenderAll = () => {} } = {},
 ) {
   const onClick = (/** @type {Event} */ event) => {
-    if (/** @type {any} */ (event.target)?.closest?.('a[href^="#"]')) renderAll();
+    const target = /** @type {{ closest?: (selector: string) => unknown } | null} */ (event.target);
+    if (target?.closest?.('a[href^="#"]')) renderAll();
   };
   const onHashChange = () => {
     if (isLinkHash(win.location.hash)) return;

@@ -21,7 +21,8 @@ const SECTION = 'writeup-section';
  * taken as skipped until the browser says otherwise, and `onShown(section)` is called when it
  * is found near. A browser that does not skip sections, or does not say so, renders them all.
  * @param {HTMLElement} article
- * @param {{ onShown: (section: Element | null) => void, win?: any }} options
+ * @param {{ onShown: (section: Element | null) => void,
+ *   win?: { CSS?: { supports?: (property: string, value: string) => boolean } } }} options
  * @returns {ShownSections}
  */
 export function watchShownSections(article, { onShown, win = globalThis }) {
@@ -33,10 +34,11 @@ export function watchShownSections(article, { onShown, win = globalThis }) {
   let all = !skips;
   article.addEventListener(
     'contentvisibilityautostatechange',
-    (/** @type {any} */ event) => {
+    (event) => {
       const section = /** @type {Element} */ (event.target);
       if (!section.classList?.contains(SECTION)) return;
-      if (event.skipped) {
+      // A ContentVisibilityAutoStateChangeEvent: `skipped` says whether the browser skips it.
+      if (/** @type {Event & { skipped?: boolean }} */ (event).skipped) {
         shown.delete(section);
         return;
       }
