@@ -155,6 +155,34 @@ describe('the write-up’s figures', () => {
     await page.evaluate((n) => window.app.setLevels(n), levels);
   });
 
+  it('brings every far figure up to date, before printing', async () => {
+    await scrollToTopUntilSkipped(page, 'smoother');
+    const plot = page.locator('#plot-acceleration');
+    const levels = await page.evaluate(() => window.app.levels);
+    const next = levels === 3 ? 4 : 3;
+    // (The test before left the far figures owed the sketch's level.)
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+    expect(await plot.getAttribute('data-levels')).toBe(String(levels));
+    const before = await updated(page);
+    await page.evaluate((n) => window.app.setLevels(n), next);
+    await poll(() => updated(page)).toBeGreaterThan(before);
+    expect(await plot.getAttribute('data-levels')).not.toBe(String(next));
+    // The browser prints what `beforeprint`'s handlers leave: nothing may wait for a frame.
+    const printed = await page.evaluate(() => {
+      window.dispatchEvent(new Event('beforeprint'));
+      return {
+        levels: document.getElementById('plot-acceleration').getAttribute('data-levels'),
+        owed: document.querySelectorAll('[data-figures-owed]').length,
+      };
+    });
+    expect(printed).toEqual({ levels: String(next), owed: 0 });
+    const back = await updated(page);
+    await page.evaluate((n) => window.app.setLevels(n), levels);
+    await poll(() => updated(page)).toBeGreaterThan(back);
+    await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+    expect(await plot.getAttribute('data-levels')).toBe(String(levels));
+  });
+
   it('shows the figures on random near-π keyframes from the build’s data, far from the reader', async () => {
     // Filled as the notes went into the page, without the reader coming near: nothing is
     // computed in the page.
