@@ -19,6 +19,9 @@ import { createPresentToggle } from './present.js';
 import { createScheduler } from './scheduler.js';
 import { appendSection, createFieldHold, mathFontsLoaded, sectionElement } from './sections.js';
 import { LIVE_NAMES } from './slots.js';
+// The live views are made as the page starts: their module is fetched with this one, not
+// after it starts.
+import './figures/liveViews.js';
 
 /** @typedef {import('../sharing/sharing.js').Status} Status */
 
