@@ -1,6 +1,7 @@
 // The write-up's sections are Markdown files (writeup/NN-id.md), typeset here when the page is
 // built: this plugin serves them as the module `virtual:writeup`, an array of
-// { id, number, title, html } in file-name order, with every formula already rendered by KaTeX
+// { id, number, title, html, figures } in file-name order (`figures`: the names of the live
+// figures the section places, in order), with every formula already rendered by KaTeX
 // to HTML + MathML, so the page ships the HTML and KaTeX's CSS and fonts, not KaTeX's JavaScript
 // for the text. A section's HTML has marks (PART_BREAK) between top-level blocks about every
 // 32 kB, where the page may parse it in parts.
@@ -338,8 +339,7 @@ export function renderWriteup(dir, data, root = process.cwd()) {
 }
 
 /** The module's code: the sections as data. @param {ReturnType<typeof renderWriteup>} sections */
-const moduleCode = (sections) =>
-  `export default ${JSON.stringify(sections.map(({ figures: _f, ...s }) => s))};\n`;
+const moduleCode = (sections) => `export default ${JSON.stringify(sections)};\n`;
 
 /**
  * The Vite plugin.
@@ -391,8 +391,7 @@ export function writeup({ dir = 'writeup', data }) {
           ...(await load()),
           number: k + 1,
         });
-        const { figures: _f, ...sent } = section;
-        server.ws.send({ type: 'custom', event: 'writeup:section', data: sent });
+        server.ws.send({ type: 'custom', event: 'writeup:section', data: section });
       } catch (err) {
         const e = /** @type {Error} */ (err);
         server.ws.send({

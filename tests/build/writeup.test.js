@@ -161,13 +161,15 @@ describe('the plugin', () => {
     plugin.configResolved({ root: dir });
     return { dir, plugin };
   };
-  it('serves virtual:writeup as the rendered sections', async () => {
+  it('serves virtual:writeup as the rendered sections, with the figures each places', async () => {
     const { dir, plugin } = setup();
     const id = plugin.resolveId('virtual:writeup');
     const watched = [];
     const code = await plugin.load.call({ addWatchFile: (f) => watched.push(f) }, id);
     const sections = JSON.parse(code.replace(/^export default /, '').replace(/;\n$/, ''));
     expect(sections.map((s) => s.id)).toEqual(['intro', 'more']);
+    // With the figures each places, which the page loads before their sections go in.
+    expect(sections.map((s) => s.figures)).toEqual([['ball'], []]);
     expect(watched).toEqual([join(dir, '01-intro.md'), join(dir, '02-more.md')]);
     rmSync(dir, { recursive: true });
   });

@@ -73,9 +73,7 @@ export async function initPage(
   const scheduler = createScheduler({ app, status, root, article, shown, fields });
   // The write-up's figures' modules are asked for now, so that they load while the live
   // views and the first sections go in.
-  for (const section of sections) {
-    for (const [, name] of section.html.matchAll(/data-figure="([^"]*)"/g)) scheduler.preload(name);
-  }
+  for (const section of sections) for (const name of section.figures) scheduler.preload(name);
   const views = await Promise.all(LIVE_NAMES.map((name) => scheduler.figureOf(name)));
 
   const live = h(
@@ -107,7 +105,7 @@ export async function initPage(
     // `npm run dev`: a saved section file comes back typeset (build/writeup.js); its figures
     // move into the new text, still live. Heard from before the first section goes in, so a
     // save while the sections are still going in is not missed: one not yet in goes in as saved.
-    import.meta.hot.on('writeup:section', (/** @type {{ id: string, html: string }} */ s) => {
+    import.meta.hot.on('writeup:section', (/** @type {(typeof sections)[number]} */ s) => {
       const k = sections.findIndex((x) => x.id === s.id);
       if (k >= 0) sections[k] = { ...sections[k], ...s };
       const old = document.getElementById(s.id);
