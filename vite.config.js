@@ -5,6 +5,7 @@ import { p5Offline } from './build/p5-offline.js';
 import { paletteCss } from './build/palette-css.js';
 import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
+import { figureData } from './build/figure-data.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
 
 export default defineConfig({
@@ -24,12 +25,20 @@ export default defineConfig({
     writeup({
       dir: 'writeup',
       data: async () => {
+        // The figure registry is read by Node as it is (not bundled with this file): its
+        // figures' modules, which it only names, are the page's.
+        const slots = new URL('./src/ui/page/slots.js', import.meta.url).href;
         const [{ quotes }, { SLOT_NAMES }] = await Promise.all([
           import('./src/ui/page/quotes.js'),
-          import('./src/ui/page/slots.js'),
+          import(/* @vite-ignore */ slots),
         ]);
         return { quotes: quotes(), slots: SLOT_NAMES };
       },
+    }),
+    // The figures' fixed tables and seeded experiments, computed here by the same src/math
+    // ('virtual:figure-data'), so the reader's browser runs none of them.
+    figureData({
+      data: async () => (await import('./src/ui/page/facts/figureData.js')).figureData(),
     }),
     // A service worker that precaches the built page, so that after one visit the page, the
     // self-check (its workers and QuickJS's WebAssembly) and the recorder work with the

@@ -16,7 +16,7 @@ export const MIN_KEYFRAMES_CLOSED = 3;
  * drag move's update and draw() take 2.0–4.8 ms at 32 × 8 for every scheme (the full
  * recompute took 9.7–19.6 ms there), within 10 ms of a 60 Hz frame. The limit had been 24 while
  * every move densified the whole path. The write-up's refresh and its slower figures wait for
- * the end of a drag (src/ui/page/page.js), so they never stall one, and the self-check's
+ * the end of a drag (src/ui/page/scheduler.js), so they never stall one, and the self-check's
  * "Animate" at 32 × 8 with three subdivide functions is stopped only by a call that does not
  * return (STUDENT_CALL_BUDGET, src/state/limits.js), not by its length. A class example needs far fewer: the
  * presets use 4 to 6.

@@ -1,8 +1,11 @@
 /// <reference types="vite/client" />
 // The write-up's sections, typeset by the build (build/writeup.js) from writeup/*.md.
 declare module 'virtual:writeup' {
-  /** One section: its id (the anchor), position, title as text, and typeset HTML. */
-  const sections: { id: string; number: number; title: string; html: string }[];
+  /**
+   * One section: its id (the anchor), position, title as text, typeset HTML, and the names
+   * of the figures it places (src/ui/page/slots.js), in order.
+   */
+  const sections: { id: string; number: number; title: string; html: string; figures: string[] }[];
   export default sections;
 }
 
@@ -11,4 +14,11 @@ declare module 'virtual:writeup' {
 declare module 'virtual:prerendered-tex' {
   const formulas: Map<string, string>;
   export default formulas;
+}
+
+// The figures' data that depends on nothing the reader does, computed by the build
+// (build/figure-data.js) from src/ui/page/facts/figureData.js.
+declare module 'virtual:figure-data' {
+  const data: import('./facts/figureData.js').FigureData;
+  export default data;
 }

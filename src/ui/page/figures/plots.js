@@ -83,13 +83,13 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
     /** @type {number} */ _space,
     /** @type {number} */ step,
   ) => splits.map((v) => (v == null ? '' : tickLabel(v, step)));
-  /** @type {any} */
+  /** @type {uPlot.Options} */
   const opts = {
     title,
     width: 400,
     height: 200,
     scales: {
-      x: { time: false, range: () => xRange() },
+      x: { time: false, range: () => /** @type {[number, number]} */ (xRange()) },
       // log10 values from the rounding floor up to at least 1, so rotations lie flat at the bottom.
       y: log
         ? {
