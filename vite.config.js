@@ -2,6 +2,7 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
+import { firstScreen } from './build/first-screen.js';
 import { paletteCss } from './build/palette-css.js';
 import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
@@ -16,6 +17,9 @@ export default defineConfig({
     uplotLazyIntl(),
     // The colours of src/styles/palette.js as CSS custom properties ('virtual:palette.css').
     paletteCss(),
+    // The first screen's words (the pointer hint, the legend) written into index.html, so that
+    // they are painted before the page's JavaScript arrives.
+    firstScreen(),
     // The live figures' own formulas typeset here ('virtual:prerendered-tex'), so the page
     // loads no KaTeX JavaScript for them.
     texPrerender(),

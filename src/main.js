@@ -76,6 +76,8 @@ const sketchElement = byId('sketch');
 // part in its own task. Playback and the first frame wait for none of them.
 await nextTask();
 const view = await createSketch(store, sketchElement, { say, onTouchMode });
+// The canvas is in place at its size: the room src/styles/app.css kept for it is let go.
+sketchElement.dataset.sized = 'true';
 const app = createAppHandle(store, view);
 store.bindHandle(app);
 window.app = app;

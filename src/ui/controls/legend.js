@@ -7,8 +7,12 @@ import { h } from '../dom.js';
 
 /** @typedef {import('../../sketch/sceneBatches.js').Overlay} Overlay */
 
-/** The sketch's fixed colours, from the palette the sketch draws with. */
-const FIXED = [
+/**
+ * The sketch's fixed colours, from the palette the sketch draws with (also written into the
+ * built index.html, build/first-screen.js).
+ * @type {[string, string][]}
+ */
+export const FIXED = [
   [LIGHT.keyframe, 'keyframes'],
   [SKETCH.path, 'path'],
   [SKETCH.object, 'moving object'],
@@ -51,8 +55,10 @@ export function missesText(distances) {
  * @param {HTMLElement} container
  */
 export function createLegend(app, container) {
-  const list = h('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' });
-  container.append(list);
+  // The built page has the list with its fixed entries already (build/first-screen.js).
+  const list =
+    container.querySelector('ul.app-legend') ??
+    container.appendChild(h('ul', { class: 'app-legend', 'aria-label': 'Colours in the sketch' }));
   /** @param {string} color @param {string} text */
   const item = (color, text) =>
     h('li', {}, [
