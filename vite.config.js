@@ -8,6 +8,9 @@ import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
 
+/** The modules of the first screen's stylesheets (src/boot.js). */
+const FIRST_SCREEN_CSS = /virtual:palette\.css$|src[\\/]styles[\\/](page|app|lazy|devices)\.css$/;
+
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
@@ -81,6 +84,16 @@ export default defineConfig({
       input: {
         index: fileURLToPath(new URL('./index.html', import.meta.url)),
         grade: fileURLToPath(new URL('./grade.html', import.meta.url)),
+      },
+      output: {
+        codeSplitting: {
+          groups: [
+            // The stylesheets of the first screen as one file, linked first in the built HTML
+            // in the order src/boot.js imports them (page.css, which the write-up's chunk
+            // imports too, would otherwise be a file of its own linked after the others).
+            { name: 'styles', test: FIRST_SCREEN_CSS },
+          ],
+        },
       },
     },
     chunkSizeWarningLimit: 2500,

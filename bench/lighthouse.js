@@ -199,7 +199,9 @@ const pages = [
   { name: 'bare p5', file: 'bare', server: await serve(bareDir, '/course/bare/'), query: '?loop' },
 ];
 for (const [i, dir] of (DIRS.length ? DIRS : ['dist']).entries()) {
-  const name = DIRS.length > 1 ? dir.replace(/\/+$/, '').replace(/^.*\//, '') : 'the page';
+  // A build's name: its folder's, or its parent's for a folder named dist.
+  const parts = dir.split('/').filter((p) => p && p !== 'dist');
+  const name = DIRS.length > 1 ? (parts.at(-1) ?? dir) : 'the page';
   pages.push({
     name,
     file: `page${DIRS.length > 1 ? i + 1 : ''}`,

@@ -2,7 +2,9 @@
 // older tab that the course site has a newer version. A classic script, loaded before the
 // page's modules, so that it runs even when their code is damaged in the cache:
 // - once the page has loaded, if its code never started (no data-started on <html>: an empty
-//   or broken chunk kept in the cache), it checks the kept copy and reloads once;
+//   or broken entry kept in the cache), it checks the kept copy and reloads once; the entry
+//   (src/boot.js) asks for the same check, `checkStart()`, when the rest of the page's code
+//   does not start;
 // - `window.poseCacheRepair.repair()`, called by the page when a chunk fails to load (or the
 //   self-check's engine fails to start), compares every hashed file of the kept copy with the
 //   site's (fetched past the cache) and puts the site's copy in place of a damaged one; a
@@ -187,11 +189,11 @@
     );
   }
 
-  window.poseCacheRepair = { repair, isOlderTab, reloadOnce };
-
-  window.addEventListener('load', async () => {
-    if (document.documentElement.dataset.started) return;
-    // The page's code did not start: its first module never ran.
+  /**
+   * What is done when the page's code did not start: the kept copy is repaired and the page
+   * reloaded once, or it says why the code could not start.
+   */
+  async function checkStart() {
     const result = await repair();
     if (result.repaired.length && reloadOnce(result.repaired)) return;
     if (await isOlderTab()) {
@@ -199,5 +201,13 @@
     } else {
       say('The page’s code could not be started. Reload the page to try again.');
     }
+  }
+
+  window.poseCacheRepair = { repair, isOlderTab, reloadOnce, checkStart };
+
+  window.addEventListener('load', () => {
+    // The page's entry module never ran (src/boot.js, which checks the rest of the page's
+    // code itself once it has loaded it).
+    if (!document.documentElement.dataset.started) checkStart();
   });
 })();

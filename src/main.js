@@ -1,12 +1,8 @@
 // Wiring: create the state, the sketch and the controls, and expose them as window.app
 // (the handle the other parts of the page and the browser tests use; docs/ARCHITECTURE.md).
 // The parts below the sketch (the write-up with KaTeX, its uPlot plots, the self-check and the
-// recorder) are separate chunks, loaded after the sketch's first frame (src/ui/lazy.js).
-import 'virtual:palette.css';
-import './styles/page.css';
-import './styles/app.css';
-import './styles/lazy.css';
-import './styles/devices.css';
+// recorder) are separate chunks, loaded after the sketch's first frame (src/ui/lazy.js). It is
+// itself loaded by src/boot.js (with the page's stylesheets) after the page's first paint.
 import { createStore } from './state/store.js';
 import { createAppHandle } from './state/appHandle.js';
 import { createSketch } from './sketch/sketch.js';
@@ -30,7 +26,8 @@ import {
 } from './ui/sharing/index.js';
 import { startOffline } from './ui/offline/index.js';
 
-// The page's code has started: public/cache-repair.js checks the kept copy when it has not.
+// The page's code has started: src/boot.js has public/cache-repair.js check the kept copy when
+// it has not.
 document.documentElement.dataset.started = 'true';
 
 /**

@@ -187,7 +187,7 @@ const keptIsSites = (page, url) =>
   }, url);
 
 describe('a damaged copy of the page kept in the browser', () => {
-  it('is fetched again and the page reloads once, saying why: the entry, a lazy chunk, the .wasm', async () => {
+  it('is fetched again and the page reloads once, saying why: the entry, the code it loads, a lazy chunk, the .wasm', async () => {
     const served = await site('damaged');
     const context = await newContext();
     try {
@@ -205,6 +205,17 @@ describe('a damaged copy of the page kept in the browser', () => {
         );
       await waitForApp(page);
       expect(await keptIsSites(page, entry)).toBe(true);
+
+      // The page's code emptied (the chunk the entry loads after the first paint): the entry
+      // has the copy checked when that code does not start.
+      const code = await damageKept(page, /\/assets\/main-[^/]+\.js$/, '');
+      expect(code).not.toBe(null);
+      await page.reload();
+      await expect
+        .poll(() => notice.textContent(), { timeout: 60_000 })
+        .toMatch(/^Part of this page kept in this browser was damaged \(main-[^)]+\.js\);/);
+      await waitForApp(page);
+      expect(await keptIsSites(page, code)).toBe(true);
 
       // A lazy chunk that is not JavaScript: the import that needs it repairs it and reloads.
       const chunk = await damageKept(page, /\/assets\/trajectoryImport-[^/]+\.js$/, 'garbage(');
