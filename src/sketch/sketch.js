@@ -104,6 +104,30 @@ function antialiasedCanvas(width, height) {
   return { canvas, gl: /** @type {WebGL2RenderingContext | null} */ (gl) };
 }
 
+/**
+ * Runs `make` (p5's createCanvas) with window.devicePixelRatio reading `density`, a whole
+ * number. p5 2.4 makes its renderer at ceil(devicePixelRatio), and offers no way to choose
+ * another density before createCanvas(); pixelDensity() after it sizes the canvas again, which
+ * makes its multisampled drawing buffer again (260 ms of the main thread here, unthrottled, at
+ * a devicePixelRatio of 1.75 when the density was brought to 1.75; a 3 brought to 2 is sized
+ * again too). Where the property cannot be shadowed, `make` runs as it is (the caller then
+ * sets the density with pixelDensity()).
+ * @template T
+ * @param {number} density
+ * @param {() => T} make
+ * @returns {T}
+ */
+function withDensity(density, make) {
+  const own = Object.getOwnPropertyDescriptor(window, 'devicePixelRatio');
+  if (Math.ceil(window.devicePixelRatio || 1) === density || !own?.configurable) return make();
+  Object.defineProperty(window, 'devicePixelRatio', { configurable: true, get: () => density });
+  try {
+    return make();
+  } finally {
+    Object.defineProperty(window, 'devicePixelRatio', own);
+  }
+}
+
 /** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
 const HEIGHT_CHANGE_IGNORED = 120;
 
@@ -124,10 +148,11 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
   // first picture waits for the layers' programs (glProgram.js).
   let windowHeight = window.innerHeight;
   const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
-  // p5 sizes its canvas at ceil(devicePixelRatio) first (a phone's 3 is brought to 2 below).
+  // The canvas is made at the density it keeps, p5's own (the device's, rounded up) but 2 at
+  // most (a phone's 3 brought to 2), and p5's renderer is made at that density (withDensity).
   const first = canvasSize();
-  const p5Density = Math.ceil(window.devicePixelRatio || 1);
-  const { canvas, gl } = antialiasedCanvas(first.width * p5Density, first.height * p5Density);
+  const density = Math.min(2, Math.ceil(window.devicePixelRatio || 1));
+  const { canvas, gl } = antialiasedCanvas(first.width * density, first.height * density);
   await nextTask();
   return new Promise((resolve, reject) => {
     new p5((p) => {
@@ -195,9 +220,8 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
           if (!gl) throw new Error('the sketch needs a WebGL2 context');
           await nextTask();
           const size = canvasSize();
-          p.createCanvas(size.width, size.height, p.WEBGL, canvas);
-          // (p5 sizes its buffers again at every call: only when its default differs.)
-          const density = Math.min(2, window.devicePixelRatio || 1);
+          withDensity(density, () => p.createCanvas(size.width, size.height, p.WEBGL, canvas));
+          // (p5 sizes its buffers again at every call: only where withDensity could not work.)
           if (p.pixelDensity() !== density) p.pixelDensity(density);
           await nextTask();
           camera = createSceneCamera(p, { onChange: wake });

@@ -140,6 +140,59 @@ describe('the page on a touch screen', () => {
     await context.close();
   });
 
+  it('paints the pointer hint with the first frame, and moves nothing of the first screen when the code comes', async () => {
+    const { page, context, consoleErrors } = await openTouch(browser, PHONE);
+    // One observer of both (buffered): its first call has every entry queued so far, and
+    // there is always a largest contentful paint.
+    const seen = await page.evaluate(
+      () =>
+        new Promise((resolve) => {
+          const observer = new PerformanceObserver((list) => {
+            observer.disconnect();
+            const entries = list.getEntries();
+            resolve({
+              largest: entries
+                .filter((e) => e.entryType === 'largest-contentful-paint')
+                .map((e) => ({ id: e.element?.id, at: e.startTime })),
+              shifted: entries
+                .filter((e) => e.entryType === 'layout-shift')
+                .flatMap((e) => e.sources.map((s) => s.node?.id || s.node?.nodeName || '?')),
+              firstPaint: performance.getEntriesByName('first-contentful-paint')[0]?.startTime,
+            });
+          });
+          observer.observe({ type: 'largest-contentful-paint', buffered: true });
+          observer.observe({ type: 'layout-shift', buffered: true });
+        }),
+    );
+    // The touch hint, written into the HTML at build, is the largest text and is painted
+    // first; nothing larger comes after it.
+    expect(seen.largest).toEqual([{ id: 'app-message', at: seen.firstPaint }]);
+    expect(seen.shifted).toEqual([]);
+    expect(await page.locator('#app-message').textContent()).toMatch(/^Drag an orange keyframe with one finger/); // prettier-ignore
+    expect(await page.locator('#app-legend li').count()).toBe(4);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  it.each([
+    [1.75, 2],
+    [3, 2],
+  ])(
+    "draws at a devicePixelRatio of %f with p5's density %i, and leaves devicePixelRatio as it was",
+    async (ratio, density) => {
+      const device = { ...TOUCH, deviceScaleFactor: ratio };
+      const { page, context } = await openPage(browser, inject('baseURL'), { viewport: PHONE, device }); // prettier-ignore
+      await waitForApp(page);
+      const seen = await page.evaluate(() => {
+        const canvas = window.app.canvas;
+        return { width: canvas.width, css: canvas.clientWidth, ratio: window.devicePixelRatio };
+      });
+      expect(seen.width).toBe(Math.floor(seen.css * density));
+      expect(seen.ratio).toBe(ratio);
+      await context.close();
+    },
+  );
+
   it('keeps the desktop canvas and fits the view with the F key after a wheel zoom', async () => {
     const { page, context } = await openPage(browser, inject('baseURL'));
     await waitForApp(page);
