@@ -2,11 +2,15 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { p5Offline } from './build/p5-offline.js';
+import { firstScreen } from './build/first-screen.js';
 import { paletteCss } from './build/palette-css.js';
 import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
 import { figureData } from './build/figure-data.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
+
+/** The modules of the first screen's stylesheets (src/boot.js). */
+const FIRST_SCREEN_CSS = /virtual:palette\.css$|src[\\/]styles[\\/](page|app|lazy|devices)\.css$/;
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
@@ -17,6 +21,9 @@ export default defineConfig({
     uplotLazyIntl(),
     // The colours of src/styles/palette.js as CSS custom properties ('virtual:palette.css').
     paletteCss(),
+    // The first screen's words (the pointer hint, the legend) written into index.html, so that
+    // they are painted before the page's JavaScript arrives.
+    firstScreen(),
     // The live figures' own formulas typeset here ('virtual:prerendered-tex'), so the page
     // loads no KaTeX JavaScript for them.
     texPrerender(),
@@ -86,6 +93,16 @@ export default defineConfig({
       input: {
         index: fileURLToPath(new URL('./index.html', import.meta.url)),
         grade: fileURLToPath(new URL('./grade.html', import.meta.url)),
+      },
+      output: {
+        codeSplitting: {
+          groups: [
+            // The stylesheets of the first screen as one file, linked first in the built HTML
+            // in the order src/boot.js imports them (page.css, which the write-up's chunk
+            // imports too, would otherwise be a file of its own linked after the others).
+            { name: 'styles', test: FIRST_SCREEN_CSS },
+          ],
+        },
       },
     },
     chunkSizeWarningLimit: 2500,
