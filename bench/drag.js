@@ -1,5 +1,5 @@
 // A drag on a phone-class CPU: headless Chromium with CDP's 4× CPU throttling, a real mouse
-// drag of keyframe 10 at 20 and 24 keyframes × 8 levels, for every scheme, with local updates
+// drag of keyframe 10 at 20, 24 and 32 keyframes × 8 levels (DRAG_SETUPS), for every scheme, with local updates
 // (densifyUpdate and the sketch's in-place rewrites) and, in the same page, without them
 // (every move densifies the whole path and rewrites every segment). Prints the medians of
 // app.stats over the moves — update (densify + buffers) and draw() — their sum, and the
@@ -14,7 +14,9 @@ import { SCHEMES } from '../src/math/path.js';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
+import { DRAG_SETUPS } from './figures.js';
 import { helixKeyframes } from './helix.js';
+import { recordFigures } from './record.js';
 
 const THROTTLE = 4;
 const MOVES = 40;
@@ -105,7 +107,7 @@ const rows = [];
 // Not timed: the first drag compiles the whole drag path.
 await useSetup(20);
 await drag('four-point', true);
-for (const n of [20, 24]) {
+for (const n of DRAG_SETUPS) {
   for (const { id } of SCHEMES) {
     // The same keyframes, camera and place on screen for every drag.
     await useSetup(n);
@@ -133,7 +135,21 @@ for (const { setup, scheme, local, full } of rows) {
     `${setup.padEnd(8)} ${scheme.padEnd(12)} |       ${f(local.updateMs)}${f(local.drawMs)}${f(sum(local))}${f(local.longest)} |      ${f(full.updateMs)}${f(full.drawMs)}${f(sum(full))}${f(full.longest)} | ${(local.updateMs / full.updateMs).toFixed(2)}×`, // prettier-ignore
   );
 }
-console.log('goals under 4× throttling: update + draw ≤ 8 ms at 20 × 8, ≤ 10 ms at 24 × 8');
+console.log(
+  'goals under 4× throttling: update + draw ≤ 8 ms at 20 × 8, ≤ 10 ms at 24 × 8 and 32 × 8',
+);
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();
 await server.close();
+await recordFigures(
+  'drag',
+  Object.fromEntries(
+    rows.flatMap(({ setup, scheme, local, full }) => {
+      const name = `${setup.replace(' × ', 'x')}.${scheme}`;
+      return [
+        [`${name}.sum`, [local.updateMs + local.drawMs, full.updateMs + full.drawMs]],
+        [`${name}.longest`, [local.longest, full.longest]],
+      ];
+    }),
+  ),
+);

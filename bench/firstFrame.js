@@ -10,6 +10,7 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
+import { recordFigures } from './record.js';
 import { launchBrowser } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -103,3 +104,13 @@ for (const [name, what] of [
   );
 }
 await rm(bareDir, { recursive: true, force: true });
+// Another build's figures (--dir) are a comparison, not the record of this commit.
+if (dirArg < 0) {
+  await recordFigures('firstFrame', {
+    firstFrame: [p, b],
+    'eager.kB': sizes.eager.raw / 1000,
+    'eager.gzipKB': sizes.eager.gzip / 1000,
+    'lazy.kB': sizes.lazy.raw / 1000,
+    'lazy.gzipKB': sizes.lazy.gzip / 1000,
+  });
+}

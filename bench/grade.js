@@ -11,6 +11,7 @@ import { gradeFolder } from '../scripts/grade/folder.js';
 import { diskProjectZip, diskSources } from '../tests/grade/projects.js';
 import { CORRECT, NAIVE } from '../tests/selfcheck/students.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
+import { recordFigures } from './record.js';
 
 const COUNT = 100;
 const CODES = [ALL_CORRECT, CORRECT, NAIVE];
@@ -40,6 +41,12 @@ try {
   console.log(row('1 worker (baseline)', one));
   console.log(row(`${cores} workers (one a core)`, many));
   console.log(`\n  ${(one.seconds / many.seconds).toFixed(2)}× faster; same grades in both runs: ${JSON.stringify(one.summary) === JSON.stringify(many.summary)}; problems: ${one.problems} and ${many.problems}`); // prettier-ignore
+  if (JSON.stringify(one.summary) !== JSON.stringify(many.summary))
+    throw new Error('the two runs gave different grades: their times would compare nothing');
+  await recordFigures('grade', {
+    wall: [many.seconds, one.seconds],
+    perSubmission: [(many.seconds * 1000) / COUNT, (one.seconds * 1000) / COUNT],
+  });
 } finally {
   rmSync(folder, { recursive: true, force: true });
 }

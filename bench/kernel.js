@@ -10,6 +10,7 @@ import { densify } from '../src/math/path.js';
 import { phiToR, phiToRUnchecked, RToPhiUnchecked } from '../src/math/rotation.js';
 import { FOUR_POINT_TENSION } from '../src/math/subdivision.js';
 import { expectClose } from '../tests/helpers/close.js';
+import { recordFigures } from './record.js';
 
 const N = 20;
 const LEVELS = 8;
@@ -91,3 +92,4 @@ console.log(`  baseline: single-purpose kernel ${kernelMs.toFixed(3)} ms`);
 console.log(
   `  ratio                           ${(densifyMs / kernelMs).toFixed(2)}×   (goal ≤ 1.2×)`,
 );
+await recordFigures('kernel', { densify: [densifyMs, kernelMs] });

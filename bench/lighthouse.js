@@ -14,6 +14,7 @@ import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
+import { recordFigures } from './record.js';
 import { CHROMIUM_FLAGS } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -107,6 +108,8 @@ try {
 
 /** @param {Audit[]} list @param {keyof Omit<Audit, 'katex'>} key */
 const med = (list, key) => median(list.map((a) => a[key]));
+/** @param {keyof Omit<Audit, 'katex'>} key */
+const pair = (key, scale = 1) => /** @type {[number, number]} */ ([med(audits.page, key) / scale, med(audits.bare, key) / scale]); // prettier-ignore
 const rows = /** @type {const} */ ([
   ['performance score', 'score', (/** @type {number} */ v) => v.toFixed(0)],
   ['total blocking time', 'tbt', (/** @type {number} */ v) => `${v.toFixed(0)} ms`],
@@ -130,3 +133,14 @@ console.log(
   `KaTeX JavaScript among the page's requests: ${katex.length ? katex.join(', ') : 'none'}`,
 );
 console.log('Goals: TBT ≤ 1.2× the bare page, score ≥ the bare page, no KaTeX JavaScript.');
+// Another build's figures (--dir) are a comparison, not the record of this commit.
+if (dirArg < 0) {
+  await recordFigures('lighthouse', {
+    score: pair('score'),
+    tbt: pair('tbt'),
+    lcp: pair('lcp'),
+    tti: pair('tti'),
+    bytes: pair('bytes', 1000),
+    katexRequests: katex.length,
+  });
+}

@@ -8,14 +8,16 @@ import { build } from 'vite';
 import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
-import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
+import { MAX_LEVELS } from '../src/math/limits.js';
+import { LIMIT_COUNTS } from './figures.js';
 import { showHelix } from './helix.js';
+import { recordFigures } from './record.js';
 
 const args = process.argv.slice(2);
 const dist = args.find((a) => a.startsWith('--dist='))?.slice('--dist='.length) ?? 'dist';
 if (!args.includes('--no-build')) await build({ logLevel: 'warn', build: { outDir: dist } });
 const asked = args.filter((a) => /^\d+$/.test(a)).map(Number);
-const counts = asked.length ? asked : [8, 16, MAX_KEYFRAMES];
+const counts = asked.length ? asked : LIMIT_COUNTS;
 
 const server = await startStaticServer(dist);
 const browser = await launchBrowser();
@@ -112,8 +114,10 @@ console.log(
   'longest'.padStart(9),
 );
 const cases = [[6, 4], ...counts.map((n) => [n, MAX_LEVELS])];
+const results = [];
 for (const [i, [n, levels]] of cases.entries()) {
   const r = await measure(n, levels);
+  results.push(r);
   console.log(
     `${r.n} × ${r.levels}${i === 0 ? ' (baseline)' : ''}`.padEnd(20),
     String(r.frames).padStart(7),
@@ -129,3 +133,31 @@ for (const [i, [n, levels]] of cases.entries()) {
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();
 await server.close();
+
+/** The figures of one row, as bench/figures.js names them (LIMIT_FIGURES). */
+const values = (r) => ({
+  frames: r.frames,
+  draw: r.stats.drawMs,
+  move: r.stats.updateMs,
+  gapMedian: r.gapMedian,
+  gapMax: r.gapMax,
+  writeup: r.updateMs,
+  slowFigures: r.slowMs,
+  longest: r.longest,
+});
+// Only the default setups of this build make the record; asked counts or another build are a
+// comparison.
+if (!asked.length && dist === 'dist') {
+  const [base, ...rest] = results.map(values);
+  await recordFigures(
+    'limits',
+    Object.fromEntries(
+      rest.flatMap((row, i) =>
+        Object.entries(row).map(([key, v]) => [
+          `${counts[i]}x${MAX_LEVELS}.${key}`,
+          [v, base[key]],
+        ]),
+      ),
+    ),
+  );
+}

@@ -21,6 +21,7 @@
 import { rm } from 'node:fs/promises';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
+import { recordFigures } from './record.js';
 import { launchBrowser } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -171,3 +172,20 @@ console.log(
   `unthrottled and paused, the longest task from the write-up's first section to its first ` +
     `refresh: ${median(writeupTasks).toFixed(0)} ms (each run: ${writeupTasks.map((x) => x.toFixed(0)).join(', ')}; goal ≤ 50 ms)`,
 );
+// Another build's figures (--dir) are a comparison, not the record of this commit.
+if (dirArg < 0) {
+  const kinds = { page: 'bareLoop', without: 'bareLoop', paused: 'bare' };
+  await recordFigures(COMPOSITING === 'gpu' ? 'longTasks' : 'longTasksSoftware', {
+    ...Object.fromEntries(
+      Object.entries(kinds).flatMap(([kind, bareKind]) =>
+        ['longest', 'blocking'].map((key) => [
+          `${kind}.${key}`,
+          [med(kind, key), med(bareKind, key)],
+        ]),
+      ),
+    ),
+    'writeupShare.longest': med('page', 'longest') - med('without', 'longest'),
+    'writeupShare.blocking': med('page', 'blocking') - med('without', 'blocking'),
+    writeupTask: median(writeupTasks),
+  });
+}

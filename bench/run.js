@@ -5,6 +5,7 @@ import { densify, SCHEMES } from '../src/math/path.js';
 import { phiToR, toRows } from '../src/math/rotation.js';
 import { densifyBaseline } from './baseline.js';
 import { cpuTime } from './cpuTime.js';
+import { recordFigures } from './record.js';
 
 const N = 20;
 const LEVELS = 8;
@@ -34,6 +35,8 @@ function largestDifference(ours, base) {
   return worst;
 }
 
+/** @type {Record<string, number | [number, number]>} */
+const figures = {};
 const rows = SCHEMES.map(({ id }) => {
   const ours = time(() => densify(keyframes, { scheme: id, levels: LEVELS }));
   const base = time(
@@ -45,6 +48,8 @@ const rows = SCHEMES.map(({ id }) => {
     densify(keyframes, { scheme: id, levels: LEVELS }),
     densifyBaseline(baselineKeyframes, { scheme: id, levels: LEVELS }),
   );
+  figures[`${id}.ms`] = [ours, base];
+  figures[`${id}.maxDeltaR`] = same;
   return {
     scheme: id,
     ms: ours.toFixed(3),
@@ -65,3 +70,4 @@ console.log(
   `four-point output: ${(kept.positionData.byteLength + kept.rotationData.byteLength) / 1024} KiB of frame data` +
     ` (heap grew by ~${Math.round((after - before) / 1024)} KiB including views)`,
 );
+await recordFigures('run', figures);

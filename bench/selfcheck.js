@@ -7,9 +7,7 @@
 // RTophi, and each of their three subdivide functions applied MAX_LEVELS times. Student code is
 // the careful implementation of the tests. Prints medians, the worst run, and the first run,
 // which is what a fresh worker meets. Takes about 30 s, so it is not part of npm run bench.
-// Measured in Chromium on the built page (the supervisor's elapsedMs), Animate at 24 × 8 with
-// the three subdivides took 855–1,709 ms in the V8 worker and 1,506–1,729 ms or more than the
-// 2 s limit in the engine; with the conversions only, 604–1,123 ms and 537–744 ms.
+// bench/selfcheckPage.js times the same on the built page, from the click to the answer.
 import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
 import { phiToR } from '../src/math/rotation.js';
 import { wrapStudentFunctions } from '../src/selfcheck/bridge.js';
@@ -21,6 +19,7 @@ import { SUBDIVIDE_VARIANTS, wrapStudentSubdivides } from '../src/selfcheck/subd
 import { runSubdivideChecks } from '../src/selfcheck/subdivideChecks.js';
 import { subdivideTimes } from '../src/selfcheck/subdividePaths.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
+import { recordFigures } from './record.js';
 
 /**
  * Milliseconds of fn: its first run (as in the worker, which is fresh for every request, with
@@ -106,3 +105,19 @@ console.log(
     `"Run checks" ${total(after, check, 'first').toFixed(0)} ms, "Animate" ${total(after, animate, 'first').toFixed(0)} ms in the engine.`,
 );
 inEngine.dispose();
+const PARTS = {
+  conversionChecks: 'conversion checks',
+  subdivideChecks: 'subdivide checks',
+  paths: 'paths on phiToR, RTophi',
+  subdivides: 'their 3 subdivides',
+};
+await recordFigures('selfcheck', {
+  ...Object.fromEntries(
+    Object.entries(PARTS).map(([name, part]) => [name, [after[part].median, before[part].median]]),
+  ),
+  check: [total(after, check), total(before, check)],
+  animate: [total(after, animate), total(before, animate)],
+  'check.first': [total(after, check, 'first'), total(before, check, 'first')],
+  'animate.first': [total(after, animate, 'first'), total(before, animate, 'first')],
+  engineStart: startMs,
+});

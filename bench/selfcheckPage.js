@@ -6,19 +6,16 @@
 // careful solution of the tests. Each is measured beside the cold path in the same run (the
 // page opened with ?self-check=cold: a supervisor and a worker started for every run, as the
 // self-check did before it kept them warm), the two pages alternating. Prints the medians and
-// ranges of the runs after the first, and each page's first run, beside the figures measured
-// with the student's code in a V8 worker, before the QuickJS engine.
+// ranges of the runs after the first, and each page's first run.
 import { build } from 'vite';
 import { helixKeyframes } from './helix.js';
 import { launchBrowser, contextOptions } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 import { ALL_CORRECT } from '../tests/selfcheck/subdivideStudents.js';
+import { recordFigures } from './record.js';
 
 const runsArg = process.argv.indexOf('--runs');
 const RUNS = runsArg >= 0 ? Number(process.argv[runsArg + 1]) : 6;
-
-/** Measured in Chromium with the student's code in a V8 worker, before the QuickJS engine. */
-const V8_WORKER = { check: '123–166', animate: '855–1,709 (at 24 × 8)' };
 
 if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
 const site = await startStaticServer('dist');
@@ -94,7 +91,6 @@ console.log(
 console.table(
   Object.entries(ACTIONS).map(([action, button]) => ({
     action: action === 'check' ? `${button} (conversions + 3 subdivides)` : `${button}, 32 × 8`,
-    'V8 worker, before QuickJS': V8_WORKER[action],
     'cold (before)': `${Math.round(median(times.cold[action].slice(1)))} (${range(times.cold[action].slice(1))})`, // prettier-ignore
     'cold first': Math.round(times.cold[action][0]),
     'warm (after)': `${Math.round(median(times.warm[action].slice(1)))} (${range(times.warm[action].slice(1))})`, // prettier-ignore
@@ -104,3 +100,10 @@ console.table(
 await Promise.all(Object.values(pages).map(({ context }) => context.close()));
 await browser.close();
 await site.close();
+const later = (/** @type {number[]} */ list) => median(list.slice(1));
+await recordFigures('selfcheckPage', {
+  check: [later(times.warm.check), later(times.cold.check)],
+  animate: [later(times.warm.animate), later(times.cold.animate)],
+  'check.first': [times.warm.check[0], times.cold.check[0]],
+  'animate.first': [times.warm.animate[0], times.cold.animate[0]],
+});

@@ -10,6 +10,7 @@ import { launchBrowser, openPage } from '../tests/e2e/browser.js';
 import { nextFrames } from '../tests/e2e/sketchHelpers.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 import { showHelix } from './helix.js';
+import { recordFigures } from './record.js';
 
 if (!process.argv.includes('--no-build')) await build({ logLevel: 'warn' });
 const server = await startStaticServer('dist');
@@ -78,11 +79,15 @@ async function idleDraws(count = 40) {
 // compilation of the whole drag path.
 await dragMoves('four-point', 20);
 const rows = [];
+/** @type {Record<string, number | [number, number]>} */
+const figures = {};
 for (const scheme of SCHEMES.map((s) => s.id)) {
   const s = await dragMoves(scheme);
   rows.push([`drag move, ${scheme}`, s.updateMs, s.computeMs, s.fillMs, null, s.ghostStride]);
   // The same drag with every move a full densify and a rewrite of every segment.
   const f = await dragMoves(scheme, 40, false);
+  figures[`${scheme}.update`] = [s.updateMs, f.updateMs];
+  figures[`${scheme}.buffers`] = [s.fillMs, f.fillMs];
   rows.push([`  same, full recompute`, f.updateMs, f.computeMs, f.fillMs, null, f.ghostStride]);
 }
 await page.evaluate(() => window.app.setLocalUpdates(true));
@@ -181,3 +186,9 @@ console.log(
 if (consoleErrors.length) console.log('console errors:', consoleErrors);
 await browser.close();
 await server.close();
+await recordFigures('sketch', {
+  ...figures,
+  draw: [idle.drawMs, baselineMs],
+  drawCompare: [compareIdle.drawMs, baselineMs],
+  compareUpdate: compare.updateMs,
+});

@@ -1,10 +1,12 @@
-// npm run bench: what a drag of one keyframe costs the math core. For each scheme, at 20 and
-// 24 keyframes × 8 levels, a move and a turn of keyframe 10 (the middle, the worst case) by
+// npm run bench: what a drag of one keyframe costs the math core. For each scheme, at 20, 24
+// and 32 keyframes × 8 levels (DRAG_SETUPS), a move and a turn of keyframe 10 (the middle, the worst case) by
 // densifyUpdate beside the full densify of the same keyframes, timed in the same run (median
 // CPU time), after checking that both give the same frames bit for bit.
 import { densify, densifyUpdate, SCHEMES } from '../src/math/path.js';
 import { phiToR } from '../src/math/rotation.js';
 import { cpuTime } from './cpuTime.js';
+import { DRAG_SETUPS } from './figures.js';
+import { recordFigures } from './record.js';
 
 const LEVELS = 8;
 const INDEX = 10;
@@ -32,7 +34,9 @@ function edited(keyframes, k, turn) {
 const sameBits = (a, b) => a.length === b.length && a.every((x, i) => Object.is(x, b[i]));
 
 const rows = [];
-for (const n of [20, 24]) {
+/** @type {Record<string, [number, number]>} */
+const figures = {};
+for (const n of DRAG_SETUPS) {
   const keyframes = setup(n);
   for (const { id } of SCHEMES) {
     const options = { scheme: id, levels: LEVELS };
@@ -48,6 +52,7 @@ for (const n of [20, 24]) {
         frames = densifyUpdate(frames, edited(keyframes, k, turn), options);
       });
       const whole = time((k) => densify(edited(keyframes, k, turn), { ...options, keep: true }));
+      figures[`${n}x${LEVELS}.${id}.${turn ? 'turn' : 'move'}`] = [local, whole];
       const changed = frames.changed.reduce((sum, [a, b]) => sum + b - a + 1, 0);
       rows.push({
         setup: `${n} × ${LEVELS}`,
@@ -65,3 +70,4 @@ console.log(
   `A drag of keyframe ${INDEX}: densifyUpdate beside densify (keep) of the same keyframes, median CPU ms\n`,
 );
 console.table(rows);
+await recordFigures('update', figures);

@@ -1,0 +1,220 @@
+// The figures each benchmark writes into docs/benchmarks.json (bench/record.js), by benchmark
+// and figure name: what each measures, its unit and what its baseline (measured in the same
+// run) is. A comment or a doc that relies on a measured figure names it as
+// `docs/benchmarks.json: BENCHMARK.FIGURE`; tests/bench/figures.test.js checks that every such
+// name is declared here, and bench/record.js that a benchmark writes exactly these.
+import { MAX_KEYFRAMES, MAX_LEVELS } from '../src/math/limits.js';
+import { SCHEMES } from '../src/math/schemes.js';
+
+/**
+ * @typedef {{ what: string, unit: string, baseline?: string }} Figure
+ * @typedef {{ script: string, args?: string[], what: string, figures: Record<string, Figure> }} Benchmark
+ */
+
+const SCHEME_IDS = SCHEMES.map((s) => s.id);
+
+/**
+ * One figure for each of `names`, `name` put in the figure's name and description.
+ * @param {string[]} names
+ * @param {(name: string) => [string, Figure]} make
+ */
+const each = (names, make) => Object.fromEntries(names.map(make));
+
+/** The setups (keyframes × levels) bench/drag.js and bench/update.js drag at. */
+export const DRAG_SETUPS = [20, 24, MAX_KEYFRAMES];
+
+/** The setups bench/limits.js measures by default, beside the default 6 × 4. */
+export const LIMIT_COUNTS = [8, 16, MAX_KEYFRAMES];
+
+const LIMIT_FIGURES = {
+  frames: { what: 'frames of the path', unit: 'frames' },
+  draw: { what: 'median JavaScript time of one draw()', unit: 'ms' },
+  move: { what: 'median update of a drag move (densify + buffers)', unit: 'ms' },
+  gapMedian: { what: 'median gap between animation frames while dragging', unit: 'ms' },
+  gapMax: { what: 'longest gap between animation frames while dragging', unit: 'ms' },
+  writeup: { what: "the write-up's refresh after the drag (#writeup[data-update-ms])", unit: 'ms' },
+  slowFigures: { what: "the write-up's slower figures (#writeup[data-slow-ms])", unit: 'ms' },
+  longest: { what: 'longest main-thread task seen', unit: 'ms' },
+};
+
+const LOAD_KINDS = {
+  page: ['the page playing its animation', 'the bare p5 page turning its box every frame'],
+  without: ["the page playing, its write-up's chunk refused", 'the bare p5 page, box every frame'],
+  paused: ['the page paused (reduced motion)', 'the bare p5 page drawing one frame'],
+};
+
+/** The figures of bench/longTasks.js, either compositing. */
+const longTasks = (compositing) => ({
+  script: 'longTasks.js',
+  ...(compositing === 'software' ? { args: ['--software-compositing'] } : {}),
+  what:
+    `The main thread during a page load under 4× CPU throttling, compositing ${compositing === 'gpu' ? 'on the GPU (as a phone)' : 'in software (the tests’ default)'}, ` +
+    'beside a bare p5 WEBGL page; medians over fresh contexts.',
+  figures: {
+    ...Object.fromEntries(
+      Object.entries(LOAD_KINDS).flatMap(([kind, [what, baseline]]) => [
+        [`${kind}.longest`, { what: `longest task: ${what}`, unit: 'ms', baseline }],
+        [`${kind}.blocking`, { what: `total blocking time: ${what}`, unit: 'ms', baseline }],
+      ]),
+    ),
+    'writeupShare.longest': {
+      what: "the write-up's share of the longest task (page less page without it)",
+      unit: 'ms',
+    },
+    'writeupShare.blocking': {
+      what: "the write-up's share of the total blocking time (page less page without it)",
+      unit: 'ms',
+    },
+    writeupTask: {
+      what: "unthrottled and paused, the longest task from the write-up's first section to its first refresh",
+      unit: 'ms',
+    },
+  },
+});
+
+/** @type {Record<string, Benchmark>} */
+export const BENCHMARKS = {
+  run: {
+    script: 'run.js',
+    what: '`densify`, 20 keyframes × 8 levels (4,865 frames), each scheme, median CPU time in Node.',
+    figures: {
+      ...each(SCHEME_IDS, (id) => [
+        `${id}.ms`,
+        { what: `densify ${id}`, unit: 'ms', baseline: 'the straightforward float[][] code of bench/baseline.js' }, // prettier-ignore
+      ]),
+      ...each(SCHEME_IDS, (id) => [
+        `${id}.maxDeltaR`,
+        { what: `${id}: largest entry difference of R from the baseline's`, unit: '' },
+      ]),
+    },
+  },
+  kernel: {
+    script: 'kernel.js',
+    what: '`densify` four-point at 20 × 8 beside a single-purpose kernel of the seed’s algorithm on Float64Arrays.',
+    figures: {
+      densify: { what: 'densify four-point, median', unit: 'ms', baseline: 'the single-purpose kernel' }, // prettier-ignore
+    },
+  },
+  update: {
+    script: 'update.js',
+    what: 'A drag of keyframe 10 in Node: `densifyUpdate` beside the full `densify` (keep) of the same keyframes, median CPU time.',
+    figures: each(
+      DRAG_SETUPS.flatMap((n) => SCHEME_IDS.flatMap((id) => ['move', 'turn'].map((d) => `${n}x8.${id}.${d}`))), // prettier-ignore
+      (name) => [
+        name,
+        { what: `densifyUpdate, ${name.endsWith('turn') ? 'a move and turn' : 'a move'}`, unit: 'ms', baseline: 'the full densify' }, // prettier-ignore
+      ],
+    ),
+  },
+  grade: {
+    script: 'grade.js',
+    what: '`npm run grade` on 100 project zips (a third each: all correct, conversions only, naive).',
+    figures: {
+      wall: { what: 'wall time with one worker a core', unit: 's', baseline: 'one worker' },
+      perSubmission: { what: 'time a submission, one worker a core', unit: 'ms', baseline: 'one worker' }, // prettier-ignore
+    },
+  },
+  firstFrame: {
+    script: 'firstFrame.js',
+    what: 'Time from navigation start to the sketch’s first frame, fresh contexts, median; and the bundle.',
+    figures: {
+      firstFrame: { what: 'the page', unit: 'ms', baseline: 'the bare p5 WEBGL page drawing one box' }, // prettier-ignore
+      'eager.kB': { what: 'JS and CSS loaded before the first frame', unit: 'kB' },
+      'eager.gzipKB': { what: 'the same, gzipped', unit: 'kB' },
+      'lazy.kB': { what: 'JS and CSS chunks loaded after it', unit: 'kB' },
+      'lazy.gzipKB': { what: 'the same, gzipped', unit: 'kB' },
+    },
+  },
+  sketch: {
+    script: 'sketch.js',
+    what: 'The sketch in headless Chromium, unthrottled, 20 keyframes × 8 levels: medians over 40 frames.',
+    figures: {
+      ...each(SCHEME_IDS, (id) => [
+        `${id}.update`,
+        { what: `a drag move's update (densify + buffers), ${id}`, unit: 'ms', baseline: 'full recompute' }, // prettier-ignore
+      ]),
+      ...each(SCHEME_IDS, (id) => [
+        `${id}.buffers`,
+        { what: `of which the buffers, ${id}`, unit: 'ms', baseline: 'full recompute' },
+      ]),
+      draw: { what: 'one draw() with every layer', unit: 'ms', baseline: "p5's immediate-mode line()/vertex()" }, // prettier-ignore
+      drawCompare: { what: 'one draw() with a compare overlay', unit: 'ms', baseline: "p5's immediate-mode line()/vertex()" }, // prettier-ignore
+      compareUpdate: { what: "a drag move's update with a compare overlay", unit: 'ms' },
+    },
+  },
+  drag: {
+    script: 'drag.js',
+    what: 'A mouse drag of keyframe 10 in Chromium under 4× CPU throttling (a mid-range phone), medians over 40 moves, local updates beside the full recompute in the same page.',
+    figures: {
+      ...each(
+        DRAG_SETUPS.flatMap((n) => SCHEME_IDS.map((id) => `${n}x8.${id}`)),
+        (name) => [`${name}.sum`, { what: 'update + draw()', unit: 'ms', baseline: 'full recompute' }], // prettier-ignore
+      ),
+      ...each(
+        DRAG_SETUPS.flatMap((n) => SCHEME_IDS.map((id) => `${n}x8.${id}`)),
+        (name) => [`${name}.longest`, { what: 'longest main-thread task of the drag', unit: 'ms', baseline: 'full recompute' }], // prettier-ignore
+      ),
+    },
+  },
+  longTasks: longTasks('gpu'),
+  longTasksSoftware: longTasks('software'),
+  selfcheckPage: {
+    script: 'selfcheckPage.js',
+    what: 'The self-check on the built page, click to answer, the careful solution; median of the runs after the first.',
+    figures: {
+      check: { what: '"Run checks" (conversions + 3 subdivides), warm workers', unit: 'ms', baseline: 'cold: a supervisor and a worker started for every run' }, // prettier-ignore
+      animate: { what: '"Animate with my functions" at 32 × 8, warm workers', unit: 'ms', baseline: 'cold' }, // prettier-ignore
+      'check.first': { what: '"Run checks", the page’s first run', unit: 'ms', baseline: 'cold, first run' }, // prettier-ignore
+      'animate.first': { what: '"Animate", the page’s first run', unit: 'ms', baseline: 'cold, first run' }, // prettier-ignore
+    },
+  },
+  selfcheck: {
+    script: 'selfcheck.js',
+    what: `The self-check's own time in Node, the student's code in the engine (QuickJS), "Animate" at ${MAX_KEYFRAMES} × ${MAX_LEVELS}; medians.`,
+    figures: {
+      ...each(['conversionChecks', 'subdivideChecks', 'paths', 'subdivides'], (part) => [
+        part,
+        { what: `${part}, in the engine`, unit: 'ms', baseline: "the same code compiled by V8's Function" }, // prettier-ignore
+      ]),
+      check: { what: '"Run checks" (both check parts) in the engine', unit: 'ms', baseline: 'V8' },
+      animate: { what: '"Animate" (paths + subdivides) in the engine', unit: 'ms', baseline: 'V8' },
+      'check.first': { what: '"Run checks", first run in the engine', unit: 'ms', baseline: 'V8, first run' }, // prettier-ignore
+      'animate.first': { what: '"Animate", first run in the engine', unit: 'ms', baseline: 'V8, first run' }, // prettier-ignore
+      engineStart: { what: 'starting the engine with the code', unit: 'ms' },
+    },
+  },
+  lighthouse: {
+    script: 'lighthouse.js',
+    what: 'Lighthouse mobile audit (simulated 4× CPU, slow 4G), served gzipped; medians over the runs.',
+    figures: {
+      score: { what: 'performance score', unit: '', baseline: 'the bare p5 page, box every frame' },
+      tbt: { what: 'total blocking time', unit: 'ms', baseline: 'the bare p5 page' },
+      lcp: { what: 'largest contentful paint', unit: 'ms', baseline: 'the bare p5 page' },
+      tti: { what: 'time to interactive', unit: 'ms', baseline: 'the bare p5 page' },
+      bytes: { what: 'bytes transferred', unit: 'kB', baseline: 'the bare p5 page' },
+      katexRequests: { what: "requests for KaTeX's JavaScript", unit: '' },
+    },
+  },
+  limits: {
+    script: 'limits.js',
+    what: 'The page at its limits: a 30-move drag of keyframe 2 at the most levels, unthrottled; write-up figures after the drag.',
+    figures: each(
+      LIMIT_COUNTS.flatMap((n) => Object.keys(LIMIT_FIGURES).map((f) => `${n}x${MAX_LEVELS}.${f}`)),
+      (name) => [
+        name,
+        { ...LIMIT_FIGURES[/** @type {keyof typeof LIMIT_FIGURES} */ (name.split('.')[1])], baseline: 'the default setup, 6 × 4' }, // prettier-ignore
+      ],
+    ),
+  },
+};
+
+/** Every `BENCHMARK.FIGURE` name declared. */
+export const FIGURE_KEYS = Object.entries(BENCHMARKS).flatMap(([bench, { figures }]) =>
+  Object.keys(figures).map((name) => `${bench}.${name}`),
+);
+
+/**
+ * A reference in a comment or a doc: `docs/benchmarks.json: BENCHMARK.FIGURE` for one figure,
+ * `docs/benchmarks.json: BENCHMARK` for a benchmark's whole table.
+ */
+export const REFERENCE = /docs\/benchmarks\.json: ([a-z][\w-]*(?:\.[\w-]+)*)/g;
