@@ -5,8 +5,9 @@
 // app.stats over the moves — update (densify + buffers) and draw() — their sum, and the
 // longest main-thread task seen during the drag (PerformanceObserver, 'longtask'). Here that
 // task is the compositor's commit waiting for SwiftShader, the software WebGL of a machine
-// without a GPU (about 150 ms a frame in a trace, 'Commit' and 'GPUTask', the same with and
-// without local updates): a phone's GPU draws the same segments without it.
+// without a GPU ('Commit' and 'GPUTask' in a trace, the same with and without local updates:
+// docs/benchmarks.json: drag, SETUP.SCHEME.longest): a phone's GPU draws the same segments
+// without it.
 // Usage: node bench/drag.js [--no-build]   (prints a table; not a test)
 import { loadavg } from 'node:os';
 import { build } from 'vite';

@@ -158,6 +158,14 @@ export const BENCHMARKS = {
   },
   longTasks: longTasks('gpu'),
   longTasksSoftware: longTasks('software'),
+  rest: {
+    script: 'rest.js',
+    what: 'A paused, untouched page once ready and idle (reduced motion), over 5 s, beside the bare p5 page drawing its one frame; medians over fresh contexts.',
+    figures: {
+      framesPerSecond: { what: 'animation frames asked for a second', unit: '/s', baseline: 'the bare p5 page, one frame' }, // prettier-ignore
+      busyPercent: { what: "the main thread's busy time (CDP TaskDuration)", unit: '% of a core', baseline: 'the bare p5 page, one frame' }, // prettier-ignore
+    },
+  },
   selfcheckPage: {
     script: 'selfcheckPage.js',
     what: 'The self-check on the built page, click to answer, the careful solution; median of the runs after the first.',

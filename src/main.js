@@ -103,7 +103,7 @@ createLegend(app, byId('app-legend'));
 await nextTask();
 createControls(app, byId('controls'), say);
 // The controls and the keyframe panel are laid out in frames of their own (one frame of both
-// is a 125–165 ms task at 4× CPU throttling).
+// is a long task at 4× CPU throttling: docs/benchmarks.json: longTasks.paused.longest).
 await afterNextFrame();
 createKeyframePanel(app, byId('keyframe-panel'), say);
 installShortcuts(app, say);
@@ -126,7 +126,7 @@ loadPart(
   if (!page) byId('app').before(status.element);
   // Offline after one visit: the service worker precaches the built page once the write-up is
   // in (or failed) and the browser is idle; started at the first frame, its thread took a
-  // core from the GPU process and the write-up (a two-core phone) for 100–200 ms of the load.
+  // core from the GPU process and the write-up (a two-core phone) during the load.
   // None on the dev server (MODE, not PROD, which follows NODE_ENV and so is false in the
   // build the browser tests make).
   if (import.meta.env.MODE === 'production') idle(() => startOffline());

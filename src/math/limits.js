@@ -13,8 +13,9 @@ export const MIN_KEYFRAMES_CLOSED = 3;
  * Most keyframes: 32, so 7,937 frames at MAX_LEVELS. A drag recomputes and rewrites only the
  * frames the dragged keyframe reaches (densifyUpdate, path.js), so its cost no longer grows
  * with the count: measured by bench/drag.js under 4× CPU throttling (a mid-range phone), a
- * drag move's update and draw() take 2.0–4.8 ms at 32 × 8 for every scheme (the full
- * recompute took 9.7–19.6 ms there), within 10 ms of a 60 Hz frame. The limit had been 24 while
+ * drag move's update and draw() at 32 × 8 stay within 10 ms of a 60 Hz frame for every scheme,
+ * well under the full recompute (docs/benchmarks.json: drag, 32x8.SCHEME.sum). The limit had
+ * been 24 while
  * every move densified the whole path. The write-up's refresh and its slower figures wait for
  * the end of a drag (src/ui/page/page.js), so they never stall one, and the self-check's
  * "Animate" at 32 × 8 with three subdivide functions is stopped only by a call that does not

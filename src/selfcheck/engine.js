@@ -9,8 +9,9 @@
  *
  * Every value of the student's code is read only inside the engine: a small wrapper (PRELUDE,
  * evaluated before their code) calls their function and writes its result as a shape (a short
- * text: arrays, lengths, types) and its numbers (a Float64Array, copied out: printing 70,000
- * numbers as text took the engine 100 ms), and describes a thrown value with String() under
+ * text: arrays, lengths, types) and its numbers (a Float64Array, copied out: printing tens of
+ * thousands of numbers as text is slow in the engine), and describes a thrown value with
+ * String() under
  * its own try/catch. The page's side receives only that text, bounded in length, and those
  * numbers, and rebuilds plain arrays and numbers, NaN and ±Infinity kept, anything else a
  * StudentValue naming its type. A Proxy, a

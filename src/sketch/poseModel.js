@@ -1,8 +1,9 @@
 // The object whose pose is interpolated: a small plane (nose along its x axis, wings along y,
 // fin up z) carrying its own axis triad (x red, y green, z blue), so yaw, pitch and roll are
 // all visible. Its triangles are built here once (buildPoseMesh) and drawn by meshLayer.js in
-// any body colour. Not with p5's buildGeometry: that took 25 ms here, 100 ms of a phone-class
-// CPU's start-up (bench/longTasks.js), for five boxes, three cylinders and three cones.
+// any body colour. Not with p5's buildGeometry: that was a long task of a phone-class CPU's
+// start-up (docs/benchmarks.json: longTasks.paused.longest), for five boxes, three cylinders
+// and three cones.
 import { AXIS_COLORS } from './lineWriters.js';
 import { VERTEX_FLOATS } from './meshLayer.js';
 

@@ -86,12 +86,14 @@ const CONTEXT_ATTRIBUTES = {
  * A canvas that already holds an antialiased WebGL2 context, for p5's createCanvas(…, canvas):
  * a canvas keeps the first context made on it, so p5's own getContext() gets this one. p5 2.4
  * offers no other way: setAttributes() before createCanvas() fails (the renderer is still
- * p5's 2D one) and after it makes the WebGL context a second time (100–250 ms of a slow
- * machine's first frame). `gl` is null where the browser has no WebGL2. The canvas is
+ * p5's 2D one) and after it makes the WebGL context a second time (a delay of the first frame,
+ * docs/benchmarks.json: firstFrame.firstFrame). `gl` is null where the browser has no WebGL2.
+ * The canvas is
  * `width` × `height` device pixels from the start: the size p5's createCanvas() gives it, so
  * that its drawing buffer (multisampled: colour, depth and stencil) is made once, not made at
  * the default 300 × 150 and made again there. Resized in createCanvas(), its first questions
- * to the GPU waited 90–200 ms for that at 4× CPU with GPU compositing (bench/longTasks.js).
+ * to the GPU waited a long task for that at 4× CPU with GPU compositing
+ * (docs/benchmarks.json: longTasks.paused.longest).
  * @param {number} width
  * @param {number} height
  * @returns {{ canvas: HTMLCanvasElement, gl: WebGL2RenderingContext | null }}
@@ -319,7 +321,8 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
        * colour and depth formats), a frame before the first picture. The GPU builds a
        * program's pipeline for a kind of target at its first draw there (SwiftShader here,
        * many phone drivers too); built meanwhile, it no longer holds up the first picture's
-       * commit, which waits for the GPU (160–190 ms of it at 4× CPU here, bench/longTasks.js).
+       * commit, which waits for the GPU (a long task at 4× CPU here,
+       * docs/benchmarks.json: longTasks.paused.longest).
        * @param {WebGL2RenderingContext} gl
        * @param {import('./meshLayer.js').MeshLayer} mesh
        */
@@ -375,7 +378,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
        * The sketch's own animation loop (p5's is off): it advances playback and has p5 draw
        * only when the picture changed. p5 clears its depth buffer before every draw(), so even
        * an empty draw() makes the browser composite the canvas again (most of a slow
-       * machine's time, measured: 180 % of a core here, against 14 % for this loop). It asks
+       * machine's time, far more than this loop's own). It asks
        * for the next frame only while something moves (`moving()`), so a paused, untouched
        * page asks for none (a phone's battery); `wake()` starts it again.
        */

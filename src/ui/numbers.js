@@ -1,7 +1,8 @@
 // Numbers as the page writes them: a comma every three digits (4,865), and plot ticks with
 // as many decimals as their spacing needs. Not the browser's number formatting
 // (toLocaleString, Intl.NumberFormat): the first use of it in a page sets up its locale data,
-// 84–96 ms of one task at 4× CPU here, for what a regular expression does.
+// a long task at 4× CPU (docs/benchmarks.json: longTasks.page.longest), for what a regular
+// expression does.
 
 /**
  * A decimal numeral with a comma every three digits of its integer part ('-12345.5' →

@@ -30,8 +30,8 @@ import { createPresentToggle } from './present.js';
 const SLOW_DELAY = 150;
 /**
  * A refresh of the live views that took longer than this (ms) is too slow to repeat at every
- * animation frame of a drag (at 20 keyframes it takes about 20 ms at 5 levels and 100–300 ms
- * at 8 here, mostly diagnosing the direct-R frames); the views then wait for the end of the
+ * animation frame of a drag (a long path's takes far longer, mostly diagnosing the direct-R
+ * frames: docs/benchmarks.json: limits.16x8.writeup); the views then wait for the end of the
  * drag (the store's 'gesture' event) or, outside a drag, for a pause of PAUSE_DELAY ms in the
  * changes, and the sketch keeps its frame rate.
  */
@@ -49,7 +49,7 @@ const CATCH_UP = 5000;
 /**
  * About how many elements of a section go into the page between two frames: `near` for a
  * section near the viewport, which the browser lays out as it goes in (the typeset math most
- * of it, ~0.1 ms an element on a phone-class CPU: bench/longTasks.js), `far` for one it skips
+ * of it; see docs/benchmarks.json: longTasks.page.longest), `far` for one it skips
  * (`content-visibility: auto`), which costs only its insertion. A section is up to 4,400
  * elements.
  */
@@ -88,8 +88,8 @@ function* insertions(parent, nodes, piece) {
  * The form fields (input, select, textarea) of the sections the browser skips, kept out of the
  * page behind stand-ins until their section is shown. Fields that go into the page have
  * Chromium look over the page's forms about 100 ms later (its autofill), and that look lays
- * out the whole section a field is in, skipped or not: 25–35 ms a section unthrottled here,
- * 100–140 ms at 4× CPU (bench/longTasks.js), for controls no one sees yet. They go back when
+ * out the whole section a field is in, skipped or not: a long task a section at 4× CPU
+ * (docs/benchmarks.json: longTasks.page.longest), for controls not yet seen. They go back when
  * their section nears the viewport, before a jump or printing, or at the catch-up.
  */
 function createFieldHold() {
@@ -138,8 +138,8 @@ function createFieldHold() {
 /**
  * Which of the figures that follow the playback time are on the screen. While playing, only
  * those are drawn each frame: a canvas redrawn near but off the screen (the φ-ball's) adds to
- * every playing frame (at 4× CPU, from 5 to 8 s of a playing load: TBT 1,113–1,157 ms with it,
- * 637–931 without). `onShown(figure)` is called when one comes on the screen.
+ * every playing frame (at 4× CPU it was most of a playing load's total blocking time,
+ * docs/benchmarks.json: longTasks.page.blocking). `onShown(figure)` is called when one comes into view.
  * @param {(figure: import('./liveFigures.js').Figure) => void} onShown
  */
 function watchOnScreen(onShown) {
@@ -238,7 +238,8 @@ function mathFontsLoaded() {
  * typeset by KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot
  * replaced by its figure's element; a figure is made the first time its slot goes in, and kept
  * in `figures`. Each part of the HTML (PART_BREAK) is parsed in a task, and each figure is
- * made in a task (one task of a section's were 58–71 ms at 4× CPU: bench/longTasks.js).
+ * made in a task (a section's in one task were a long task at 4× CPU: docs/benchmarks.json:
+ * longTasks.writeupShare.longest).
  * @param {{ html: string }} section
  * @param {Record<string, () => import('./liveFigures.js').Figure>} factories
  * @param {Map<string, import('./liveFigures.js').Figure>} figures
@@ -344,7 +345,8 @@ export async function initPage(
   },
 ) {
   // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
-  // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
+  // (one task of them was a long task at 4× CPU:
+  // docs/benchmarks.json: longTasks.writeupShare.longest).
   await nextTask();
   const toolbar = createSharingToolbar(app, {
     status,

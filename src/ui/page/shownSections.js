@@ -2,7 +2,8 @@
 // skipped (content-visibility: auto in src/styles/page.css), and a figure in it is brought up
 // to date when the section nears the viewport, not before: drawing it while skipped has the
 // browser compute the style of the whole section at once (a canvas's font, a plot's size),
-// 20–40 ms a section on a phone-class CPU (bench/longTasks.js), for a figure no one sees yet.
+// a long task a section on a phone-class CPU (docs/benchmarks.json: longTasks.page.longest),
+// for a figure no one sees yet.
 
 /** The class of the write-up's sections (build/writeup.js). */
 const SECTION = 'writeup-section';

@@ -42,8 +42,8 @@ function render(el, tex, display) {
 
 /**
  * Loads KaTeX once and typesets every formula that waited for it, in tasks of at most about
- * SLICE ms (the figures of a section ask for a few dozen at once: one task of them was over
- * 100 ms at 4× CPU, bench/longTasks.js).
+ * SLICE ms (the figures of a section ask for a few dozen at once: one task of them was a long
+ * task at 4× CPU, docs/benchmarks.json: longTasks.writeupShare.longest).
  */
 function load() {
   loading ??= import('katex').then(async (m) => {

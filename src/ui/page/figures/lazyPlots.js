@@ -11,7 +11,7 @@ let chunk = null;
 /**
  * plots.js and uPlot, loaded once, in a task after the one that asks. (uPlot's load-time
  * Intl formatters are made lazy at build time, build/uplot-lazy-intl.js: the first one in a
- * page cost 84–96 ms of one task at 4× CPU.)
+ * page set up its locale data in a long task at 4× CPU.)
  */
 export function loadPlots() {
   chunk ??= nextTask().then(() => import('./plots.js'));
@@ -37,7 +37,8 @@ export function createPlots() {
     'plots',
     () =>
       // The chunk's evaluation, the plots' making and their first drawing are a task each
-      // (one task of them all is 200 ms on a phone-class CPU: bench/longTasks.js).
+      // (in one task, a long task on a phone-class CPU:
+      // docs/benchmarks.json: longTasks.writeupShare.longest).
       loadPlots().then(async (m) => {
         await nextTask();
         real = await m.createPlots();

@@ -168,8 +168,9 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
 }
 
 /**
- * Creates the plots, one a task (a uPlot's making and first drawing is 40–80 ms on a
- * phone-class CPU: bench/longTasks.js). Resolves to { element, update({ current, compare }),
+ * Creates the plots, one a task (a uPlot's making and first drawing is a long task on a
+ * phone-class CPU: docs/benchmarks.json: longTasks.writeupShare.longest). Resolves to
+ * { element, update({ current, compare }),
  * setTime(t) } where current/compare are { scheme, label, diag } (compare may be null).
  */
 export async function createPlots() {
