@@ -14,6 +14,14 @@ import { SCHEMES } from '../src/math/schemes.js';
 const SCHEME_IDS = SCHEMES.map((s) => s.id);
 
 /**
+ * A figure in milliseconds.
+ * @param {string} what
+ * @param {string} [baseline]
+ * @returns {Figure}
+ */
+const ms = (what, baseline) => ({ what, unit: 'ms', ...(baseline ? { baseline } : {}) });
+
+/**
  * One figure for each of `names`, `name` put in the figure's name and description.
  * @param {string[]} names
  * @param {(name: string) => [string, Figure]} make
@@ -28,13 +36,13 @@ export const LIMIT_COUNTS = [8, 16, MAX_KEYFRAMES];
 
 const LIMIT_FIGURES = {
   frames: { what: 'frames of the path', unit: 'frames' },
-  draw: { what: 'median JavaScript time of one draw()', unit: 'ms' },
-  move: { what: 'median update of a drag move (densify + buffers)', unit: 'ms' },
-  gapMedian: { what: 'median gap between animation frames while dragging', unit: 'ms' },
-  gapMax: { what: 'longest gap between animation frames while dragging', unit: 'ms' },
-  writeup: { what: "the write-up's refresh after the drag (#writeup[data-update-ms])", unit: 'ms' },
-  slowFigures: { what: "the write-up's slower figures (#writeup[data-slow-ms])", unit: 'ms' },
-  longest: { what: 'longest main-thread task seen', unit: 'ms' },
+  draw: ms('median JavaScript time of one draw()'),
+  move: ms('median update of a drag move (densify + buffers)'),
+  gapMedian: ms('median gap between animation frames while dragging'),
+  gapMax: ms('longest gap between animation frames while dragging'),
+  writeup: ms("the write-up's refresh after the drag (#writeup[data-update-ms])"),
+  slowFigures: ms("the write-up's slower figures (#writeup[data-slow-ms])"),
+  longest: ms('longest main-thread task seen'),
 };
 
 const LOAD_KINDS = {
@@ -80,7 +88,7 @@ export const BENCHMARKS = {
     figures: {
       ...each(SCHEME_IDS, (id) => [
         `${id}.ms`,
-        { what: `densify ${id}`, unit: 'ms', baseline: 'the straightforward float[][] code of bench/baseline.js' }, // prettier-ignore
+        ms(`densify ${id}`, 'the straightforward float[][] code of bench/baseline.js'),
       ]),
       ...each(SCHEME_IDS, (id) => [
         `${id}.maxDeltaR`,
@@ -92,7 +100,7 @@ export const BENCHMARKS = {
     script: 'kernel.js',
     what: '`densify` four-point at 20 × 8 beside a single-purpose kernel of the seed’s algorithm on Float64Arrays.',
     figures: {
-      densify: { what: 'densify four-point, median', unit: 'ms', baseline: 'the single-purpose kernel' }, // prettier-ignore
+      densify: ms('densify four-point, median', 'the single-purpose kernel'),
     },
   },
   update: {
@@ -102,7 +110,7 @@ export const BENCHMARKS = {
       DRAG_SETUPS.flatMap((n) => SCHEME_IDS.flatMap((id) => ['move', 'turn'].map((d) => `${n}x8.${id}.${d}`))), // prettier-ignore
       (name) => [
         name,
-        { what: `densifyUpdate, ${name.endsWith('turn') ? 'a move and turn' : 'a move'}`, unit: 'ms', baseline: 'the full densify' }, // prettier-ignore
+        ms(`densifyUpdate, ${name.endsWith('turn') ? 'a move and turn' : 'a move'}`, 'the full densify'), // prettier-ignore
       ],
     ),
   },
@@ -111,14 +119,14 @@ export const BENCHMARKS = {
     what: '`npm run grade` on 100 project zips (a third each: all correct, conversions only, naive).',
     figures: {
       wall: { what: 'wall time with one worker a core', unit: 's', baseline: 'one worker' },
-      perSubmission: { what: 'time a submission, one worker a core', unit: 'ms', baseline: 'one worker' }, // prettier-ignore
+      perSubmission: ms('time a submission, one worker a core', 'one worker'),
     },
   },
   firstFrame: {
     script: 'firstFrame.js',
     what: 'Time from navigation start to the sketch’s first frame, fresh contexts, median; and the bundle.',
     figures: {
-      firstFrame: { what: 'the page', unit: 'ms', baseline: 'the bare p5 WEBGL page drawing one box' }, // prettier-ignore
+      firstFrame: ms('the page', 'the bare p5 WEBGL page drawing one box'),
       'eager.kB': { what: 'JS and CSS loaded before the first frame', unit: 'kB' },
       'eager.gzipKB': { what: 'the same, gzipped', unit: 'kB' },
       'lazy.kB': { what: 'JS and CSS chunks loaded after it', unit: 'kB' },
@@ -131,15 +139,15 @@ export const BENCHMARKS = {
     figures: {
       ...each(SCHEME_IDS, (id) => [
         `${id}.update`,
-        { what: `a drag move's update (densify + buffers), ${id}`, unit: 'ms', baseline: 'full recompute' }, // prettier-ignore
+        ms(`a drag move's update (densify + buffers), ${id}`, 'full recompute'),
       ]),
       ...each(SCHEME_IDS, (id) => [
         `${id}.buffers`,
-        { what: `of which the buffers, ${id}`, unit: 'ms', baseline: 'full recompute' },
+        ms(`of which the buffers, ${id}`, 'full recompute'),
       ]),
-      draw: { what: 'one draw() with every layer', unit: 'ms', baseline: "p5's immediate-mode line()/vertex()" }, // prettier-ignore
-      drawCompare: { what: 'one draw() with a compare overlay', unit: 'ms', baseline: "p5's immediate-mode line()/vertex()" }, // prettier-ignore
-      compareUpdate: { what: "a drag move's update with a compare overlay", unit: 'ms' },
+      draw: ms('one draw() with every layer', "p5's immediate-mode line()/vertex()"),
+      drawCompare: ms('one draw() with a compare overlay', "p5's immediate-mode line()/vertex()"), // prettier-ignore
+      compareUpdate: ms("a drag move's update with a compare overlay"),
     },
   },
   drag: {
@@ -148,11 +156,11 @@ export const BENCHMARKS = {
     figures: {
       ...each(
         DRAG_SETUPS.flatMap((n) => SCHEME_IDS.map((id) => `${n}x8.${id}`)),
-        (name) => [`${name}.sum`, { what: 'update + draw()', unit: 'ms', baseline: 'full recompute' }], // prettier-ignore
+        (name) => [`${name}.sum`, ms('update + draw()', 'full recompute')],
       ),
       ...each(
         DRAG_SETUPS.flatMap((n) => SCHEME_IDS.map((id) => `${n}x8.${id}`)),
-        (name) => [`${name}.longest`, { what: 'longest main-thread task of the drag', unit: 'ms', baseline: 'full recompute' }], // prettier-ignore
+        (name) => [`${name}.longest`, ms('longest main-thread task of the drag', 'full recompute')], // prettier-ignore
       ),
     },
   },
@@ -170,10 +178,10 @@ export const BENCHMARKS = {
     script: 'selfcheckPage.js',
     what: 'The self-check on the built page, click to answer, the careful solution; median of the runs after the first.',
     figures: {
-      check: { what: '"Run checks" (conversions + 3 subdivides), warm workers', unit: 'ms', baseline: 'cold: a supervisor and a worker started for every run' }, // prettier-ignore
-      animate: { what: '"Animate with my functions" at 32 × 8, warm workers', unit: 'ms', baseline: 'cold' }, // prettier-ignore
-      'check.first': { what: '"Run checks", the page’s first run', unit: 'ms', baseline: 'cold, first run' }, // prettier-ignore
-      'animate.first': { what: '"Animate", the page’s first run', unit: 'ms', baseline: 'cold, first run' }, // prettier-ignore
+      check: ms('"Run checks" (conversions + 3 subdivides), warm workers', 'cold: a supervisor and a worker started for every run'), // prettier-ignore
+      animate: ms('"Animate with my functions" at 32 × 8, warm workers', 'cold'),
+      'check.first': ms('"Run checks", the page’s first run', 'cold, first run'),
+      'animate.first': ms('"Animate", the page’s first run', 'cold, first run'),
     },
   },
   selfcheck: {
@@ -182,13 +190,13 @@ export const BENCHMARKS = {
     figures: {
       ...each(['conversionChecks', 'subdivideChecks', 'paths', 'subdivides'], (part) => [
         part,
-        { what: `${part}, in the engine`, unit: 'ms', baseline: "the same code compiled by V8's Function" }, // prettier-ignore
+        ms(`${part}, in the engine`, "the same code compiled by V8's Function"),
       ]),
-      check: { what: '"Run checks" (both check parts) in the engine', unit: 'ms', baseline: 'V8' },
-      animate: { what: '"Animate" (paths + subdivides) in the engine', unit: 'ms', baseline: 'V8' },
-      'check.first': { what: '"Run checks", first run in the engine', unit: 'ms', baseline: 'V8, first run' }, // prettier-ignore
-      'animate.first': { what: '"Animate", first run in the engine', unit: 'ms', baseline: 'V8, first run' }, // prettier-ignore
-      engineStart: { what: 'starting the engine with the code', unit: 'ms' },
+      check: ms('"Run checks" (both check parts) in the engine', 'V8'),
+      animate: ms('"Animate" (paths + subdivides) in the engine', 'V8'),
+      'check.first': ms('"Run checks", first run in the engine', 'V8, first run'),
+      'animate.first': ms('"Animate", first run in the engine', 'V8, first run'),
+      engineStart: ms('starting the engine with the code'),
     },
   },
   lighthouse: {
@@ -196,9 +204,9 @@ export const BENCHMARKS = {
     what: 'Lighthouse mobile audit (simulated 4× CPU, slow 4G), served gzipped; medians over the runs.',
     figures: {
       score: { what: 'performance score', unit: '', baseline: 'the bare p5 page, box every frame' },
-      tbt: { what: 'total blocking time', unit: 'ms', baseline: 'the bare p5 page' },
-      lcp: { what: 'largest contentful paint', unit: 'ms', baseline: 'the bare p5 page' },
-      tti: { what: 'time to interactive', unit: 'ms', baseline: 'the bare p5 page' },
+      tbt: ms('total blocking time', 'the bare p5 page'),
+      lcp: ms('largest contentful paint', 'the bare p5 page'),
+      tti: ms('time to interactive', 'the bare p5 page'),
       bytes: { what: 'bytes transferred', unit: 'kB', baseline: 'the bare p5 page' },
       katexRequests: { what: "requests for KaTeX's JavaScript", unit: '' },
     },
