@@ -478,7 +478,7 @@ export function startStudentCode(
   const handles = [];
   /**
    * Frees the engine. Promise jobs their code queued are never run: freeing the runtime
-   * frees them (running a flood of them, each stopped at once, took 34 s in Node).
+   * frees them (running a flood of them, each stopped at once, took tens of seconds in Node).
    */
   const dispose = () => {
     stopped = 'cap';

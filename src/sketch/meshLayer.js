@@ -1,6 +1,6 @@
 // The solid models (keyframes, the moving object, overlay objects) in one instanced WebGL2
-// draw call: p5's push / applyMatrix / model / pop cost about 60 µs of JavaScript per model,
-// which at 20 keyframes took most of a frame's budget. The mesh is the plane of poseModel.js
+// draw call: p5's push / applyMatrix / model / pop, one model at a time, took most of a frame's
+// budget at 20 keyframes. The mesh is the plane of poseModel.js
 // (buildPoseMesh), uploaded once; each instance carries its 3×3 matrix (which
 // need not be a rotation: direct-R frames show their shear), its position and body colour.
 // Lighting follows p5's lighting shader for the lights of sketch.js (an ambient light and two

@@ -39,8 +39,8 @@ export const MAX_SOURCE_LENGTH = 100_000;
  * calls made at once (Animate's conversions of a level), or the definition of their code. A
  * count of work, not a time: the same code is stopped at the same point on a fast or a loaded
  * machine. The largest trip of a careful solution takes 112 times less
- * (LARGEST_CORRECT_TRIP_POLLS); an endless loop makes 5,000–33,000 polls a second here, so it
- * is stopped after 0.6–4 s.
+ * (LARGEST_CORRECT_TRIP_POLLS); an endless loop reaches the budget within seconds, sooner on a
+ * faster machine.
  */
 export const STUDENT_CALL_BUDGET = 20_000;
 
@@ -53,7 +53,8 @@ export const LARGEST_CORRECT_TRIP_POLLS = 178;
 /**
  * The outer cap of one self-check run, in ms of the clock: code whose every call returns but
  * that never ends (each call slow) is stopped here. A careful solution's "Animate" at
- * 32 keyframes × 8 levels takes about 1 s here, 4 s on a phone.
+ * 32 keyframes × 8 levels takes far less, on a phone too (here: docs/benchmarks.json:
+ * selfcheckPage.animate).
  */
 export const RUN_TIME_CAP_MS = 60_000;
 
@@ -99,7 +100,7 @@ export const STUDENT_STACK_SIZE = 128 * 1024;
 /**
  * console.log messages of a student's code passed on, and the characters kept of each: every
  * message a worker logs is a task on the page's main thread (measured: 100,000 calls kept the
- * page from answering for 45 s; 50 messages of 128 MB paused it 0.6–0.8 s each).
+ * page from answering for most of a minute; a message of 128 MB paused it for most of a second).
  */
 export const CONSOLE_MESSAGE_LIMIT = 50;
 export const CONSOLE_MESSAGE_LENGTH = 1000;

@@ -475,7 +475,7 @@ export function logExpReversal(levels = 5) {
 }
 
 /**
- * The figures above that take a moment (0.1–0.4 s), computed after the page is shown, in
+ * The figures above that take a moment, computed after the page is shown, in
  * batches of `batch` sets: a generator that yields between batches and returns { sets,
  * crossings, reDeriving } as crossingCounts and reDerivingPhi give them for all the sets.
  */
