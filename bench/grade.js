@@ -3,7 +3,8 @@
 // three subdivide functions, the careful conversions alone, the naive ones), each unzipped and
 // checked in its own engine: with one worker thread (the baseline) and with one a core, in
 // the same run, the folder graded afresh each time. Prints the wall time of each, the time a
-// submission, and checks that both runs gave the same grades.
+// submission, and checks that both runs gave the same grades. A first grading, not timed,
+// warms up.
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { availableParallelism, tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -35,6 +36,9 @@ async function timed(workers) {
 const cores = availableParallelism();
 console.log(`grade: ${COUNT} project zips (1/3 all correct with subdivides, 1/3 conversions only, 1/3 naive), unzipped and checked\n`); // prettier-ignore
 try {
+  // Not timed: the first grading of the folder also warms the main thread's code (the zips'
+  // reading and unzipping), which would otherwise count against whichever run comes first.
+  await timed(cores);
   const one = await timed(1);
   const many = await timed(cores);
   const row = (label, r) => `  ${label.padEnd(26)} ${r.seconds.toFixed(1).padStart(6)} s  ${((r.seconds * 1000) / COUNT).toFixed(0).padStart(5)} ms a submission`; // prettier-ignore
