@@ -110,6 +110,7 @@ await useSetup(20);
 await drag('four-point', true);
 for (const n of DRAG_SETUPS) {
   for (const { id } of SCHEMES) {
+    process.stderr.write(`dragging at ${n} × 8, ${id}…\n`);
     // The same keyframes, camera and place on screen for every drag.
     await useSetup(n);
     const local = await drag(id, true);
