@@ -138,8 +138,9 @@ function createFieldHold() {
 /**
  * Which of the figures that follow the playback time are on the screen. While playing, only
  * those are drawn each frame: a canvas redrawn near but off the screen (the φ-ball's) adds to
- * every playing frame (at 4× CPU it was most of a playing load's total blocking time,
- * docs/benchmarks.json: longTasks.page.blocking). `onShown(figure)` is called when one comes into view.
+ * every playing frame (at 4× CPU it added a large share to a playing load's total blocking
+ * time, docs/benchmarks.json: longTasks.page.blocking). `onShown(figure)` is called when one
+ * comes into view.
  * @param {(figure: import('./liveFigures.js').Figure) => void} onShown
  */
 function watchOnScreen(onShown) {
