@@ -92,7 +92,7 @@ const CONTEXT_ATTRIBUTES = {
  * `width` × `height` device pixels from the start: the size p5's createCanvas() gives it, so
  * that its drawing buffer (multisampled: colour, depth and stencil) is made once, not made at
  * the default 300 × 150 and made again there. Resized in createCanvas(), its first questions
- * to the GPU waited a long task for that at 4× CPU with GPU compositing
+ * to the GPU waited for that, a long task at 4× CPU with GPU compositing
  * (docs/benchmarks.json: longTasks.paused.longest).
  * @param {number} width
  * @param {number} height
