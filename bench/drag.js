@@ -134,7 +134,7 @@ console.log(
 for (const { setup, scheme, local, full } of rows) {
   const sum = (s) => s.updateMs + s.drawMs;
   console.log(
-    `${setup.padEnd(8)} ${scheme.padEnd(12)} |       ${f(local.updateMs)}${f(local.drawMs)}${f(sum(local))}${f(local.longest)} |      ${f(full.updateMs)}${f(full.drawMs)}${f(sum(full))}${f(full.longest)} | ${(local.updateMs / full.updateMs).toFixed(2)}×`, // prettier-ignore
+    `${setup.padEnd(8)} ${scheme.padEnd(12)} |       ${f(local.updateMs)}${f(local.drawMs)}${f(sum(local))} ${f(local.longest)} |      ${f(full.updateMs)}${f(full.drawMs)}${f(sum(full))} ${f(full.longest)} | ${(local.updateMs / full.updateMs).toFixed(2)}×`, // prettier-ignore
   );
 }
 console.log(
