@@ -23,6 +23,7 @@ import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
+import { recordFigures } from './record.js';
 import { CHROMIUM_FLAGS } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
@@ -236,6 +237,11 @@ try {
 
 /** @param {Audit[]} list @param {keyof Omit<Audit, 'katex' | 'lhr' | 'lcpElement'>} key */
 const med = (list, key) => median(list.map((a) => a[key]));
+/**
+ * The page's median and the bare page's (the first of `pages`), as the record takes them.
+ * @param {keyof Omit<Audit, 'katex' | 'lhr' | 'lcpElement'>} key
+ */
+const pair = (key, scale = 1) => /** @type {[number, number]} */ ([med(audits[1], key) / scale, med(audits[0], key) / scale]); // prettier-ignore
 const rows = /** @type {const} */ ([
   ['performance score', 'score', (/** @type {number} */ v) => v.toFixed(0)],
   ['total blocking time', 'tbt', (/** @type {number} */ v) => `${v.toFixed(0)} ms`],
@@ -277,3 +283,14 @@ if (!QUIET) {
   }
 }
 console.log('Goals: TBT ≤ 1.2× the bare page, score ≥ the bare page, no KaTeX JavaScript.');
+// Another build's figures (--dir) are a comparison, not the record of this commit.
+if (DIRS.length === 0) {
+  await recordFigures('lighthouse', {
+    score: pair('score'),
+    tbt: pair('tbt'),
+    lcp: pair('lcp'),
+    tti: pair('tti'),
+    bytes: pair('bytes', 1000),
+    katexRequests: new Set(audits[1].flatMap((a) => a.katex)).size,
+  });
+}

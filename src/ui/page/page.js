@@ -45,7 +45,8 @@ export async function initPage(
   },
 ) {
   // The chunk's evaluation, the page's making and the fonts' loading are tasks of their own
-  // (one task of them was 110–120 ms at 4× CPU throttling: bench/longTasks.js).
+  // (one task of them was a long task at 4× CPU:
+  // docs/benchmarks.json: longTasks.writeupShare.longest).
   await nextTask();
   const toolbar = createSharingToolbar(app, {
     status,

@@ -22,8 +22,8 @@ import { FIGURES } from './slots.js';
 const SLOW_DELAY = 150;
 /**
  * A refresh of the live views that took longer than this (ms) is too slow to repeat at every
- * animation frame of a drag (at 20 keyframes it takes about 20 ms at 5 levels and 100–300 ms
- * at 8 here, mostly diagnosing the direct-R frames); the views then wait for the end of the
+ * animation frame of a drag (a long path's takes far longer, mostly diagnosing the direct-R
+ * frames: docs/benchmarks.json: limits.16x8.writeup); the views then wait for the end of the
  * drag (the store's 'gesture' event) or, outside a drag, for a pause of PAUSE_DELAY ms in the
  * changes, and the sketch keeps its frame rate.
  */
@@ -41,8 +41,9 @@ const CATCH_UP = 5000;
 /**
  * Which of the figures that follow the playback time are on the screen. While playing, only
  * those are drawn each frame: a canvas redrawn near but off the screen (the φ-ball's) adds to
- * every playing frame (at 4× CPU, from 5 to 8 s of a playing load: TBT 1,113–1,157 ms with it,
- * 637–931 without). `onShown(figure)` is called when one comes on the screen.
+ * every playing frame (at 4× CPU it added a large share to a playing load's total blocking
+ * time, docs/benchmarks.json: longTasks.page.blocking). `onShown(figure)` is called when one
+ * comes on the screen.
  * @param {(figure: Figure) => void} onShown
  */
 function watchOnScreen(onShown) {

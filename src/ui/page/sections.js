@@ -8,7 +8,7 @@ import { PART_BREAK } from './parts.js';
 /**
  * About how many elements of a section go into the page between two frames: `near` for a
  * section near the viewport, which the browser lays out as it goes in (the typeset math most
- * of it, ~0.1 ms an element on a phone-class CPU: bench/longTasks.js), `far` for one it skips
+ * of it; see docs/benchmarks.json: longTasks.page.longest), `far` for one it skips
  * (`content-visibility: auto`), which costs only its insertion. A section is up to 4,400
  * elements.
  */
@@ -47,8 +47,8 @@ function* insertions(parent, nodes, piece) {
  * The form fields (input, select, textarea) of the sections the browser skips, kept out of the
  * page behind stand-ins until their section is shown. Fields that go into the page have
  * Chromium look over the page's forms about 100 ms later (its autofill), and that look lays
- * out the whole section a field is in, skipped or not: 25–35 ms a section unthrottled here,
- * 100–140 ms at 4× CPU (bench/longTasks.js), for controls no one sees yet. They go back when
+ * out the whole section a field is in, skipped or not: a long task a section at 4× CPU
+ * (docs/benchmarks.json: longTasks.page.longest), for controls not yet seen. They go back when
  * their section nears the viewport, before a jump or printing, or at the catch-up.
  */
 export function createFieldHold() {
@@ -155,9 +155,9 @@ export function mathFontsLoaded() {
  * typeset by KaTeX at build time, so it is parsed as HTML) with each `[data-figure]` slot
  * replaced by its figure's element, from `figures.figureOf(name)` (which makes a figure the
  * first time and then gives the same one). Each part of the HTML (PART_BREAK) is parsed in a
- * task, and each figure is made in a task (one task of a section's were 58–71 ms at 4× CPU:
- * bench/longTasks.js); the modules of the section's figures are asked for at once
- * (`figures.preload(name)`).
+ * task, and each figure is made in a task (a section's in one task were a long task at 4× CPU:
+ * docs/benchmarks.json: longTasks.writeupShare.longest); the modules of the section's figures
+ * are asked for at once (`figures.preload(name)`).
  * @param {{ html: string }} section
  * @param {{ preload: (name: string) => void,
  *   figureOf: (name: string) => Promise<import('./slots.js').Figure> }} figures
