@@ -62,7 +62,7 @@ describe('bench/figures.js', () => {
 });
 
 describe('docs/benchmarks.json', () => {
-  it('parses, and holds only declared benchmarks and figures, each a number beside its baseline', () => {
+  it('parses, and holds only declared benchmarks and figures (each one declared need not be measured yet), each a number beside its baseline', () => {
     const record = readRecord();
     for (const [id, entry] of Object.entries(record)) {
       const declared = BENCHMARKS[id];
@@ -71,7 +71,10 @@ describe('docs/benchmarks.json', () => {
       expect(entry.commit).toMatch(/^[0-9a-f]{7,}(\+changes)?$/);
       expect(entry.cores).toBeGreaterThan(0);
       expect(entry.load.start).toHaveLength(3);
-      expect(Object.keys(entry.figures).sort()).toEqual(Object.keys(declared.figures).sort());
+      // A figure declared since the last run (a new scheme's) is not measured yet: that is
+      // allowed, so that adding a scheme does not ask for every benchmark to be run again.
+      const undeclared = Object.keys(entry.figures).filter((name) => !(name in declared.figures));
+      expect(undeclared, `${id}: figures bench/figures.js does not declare`).toEqual([]);
       for (const [name, { value, baseline }] of Object.entries(entry.figures)) {
         expect(Number.isFinite(value), `${id}.${name}`).toBe(true);
         expect(baseline === undefined, `${id}.${name}: a baseline as declared`).toBe(
