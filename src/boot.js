@@ -49,6 +49,13 @@ function afterFirstPaint() {
   });
 }
 
+/** Has public/cache-repair.js check the kept copy, as it does when the entry fails at `load`. */
+function checkKeptCopy() {
+  /** @type {Window & { poseCacheRepair?: import('./ui/lazy.js').CacheRepair }} */
+  const page = window;
+  page.poseCacheRepair?.checkStart();
+}
+
 await afterFirstPaint();
 try {
   await import('./main.js');
@@ -56,11 +63,11 @@ try {
   // The page's code failed before it started (src/main.js or a chunk it needs could not be
   // loaded or run): the kept copy is checked, as when the entry itself fails.
   if (document.documentElement.dataset.started !== 'true') {
-    /** @type {any} */ (window).poseCacheRepair?.checkStart();
+    checkKeptCopy();
   }
   throw err;
 }
 // An empty chunk runs nothing and fails nothing.
 if (document.documentElement.dataset.started !== 'true') {
-  /** @type {any} */ (window).poseCacheRepair?.checkStart();
+  checkKeptCopy();
 }

@@ -75,7 +75,8 @@ const isChunkFailure = (err) =>
 
 /**
  * @typedef {{ repair(): Promise<{ repaired: string[], missing: string[] }>,
- *   reloadOnce(repaired: string[]): boolean, isOlderTab(): Promise<boolean> }} CacheRepair
+ *   reloadOnce(repaired: string[]): boolean, isOlderTab(): Promise<boolean>,
+ *   checkStart(): Promise<void> }} CacheRepair
  *   what public/cache-repair.js puts on window (window.poseCacheRepair)
  */
 

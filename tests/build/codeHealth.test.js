@@ -9,7 +9,7 @@ import { describe, expect, it } from 'vitest';
 import { SCHEMES } from '../../src/math/schemes.js';
 
 /** Most `any` allowed in the types of src (the word inside JSDoc braces, and in .d.ts code). */
-const ANY_LIMIT = 30;
+const ANY_LIMIT = 0;
 
 /** Most branches on scheme ids allowed outside src/math/schemes.js. */
 const SCHEME_BRANCH_LIMIT = 8;
