@@ -12,7 +12,7 @@ import { SCHEMES } from '../../src/math/schemes.js';
 const ANY_LIMIT = 0;
 
 /** Most branches on scheme ids allowed outside src/math/schemes.js. */
-const SCHEME_BRANCH_LIMIT = 8;
+const SCHEME_BRANCH_LIMIT = 6;
 
 /** The registry itself, and the student's own site (their code, not the page's). */
 const NOT_BRANCHES = ['src/math/schemes.js', 'src/project/site/'];
