@@ -1,6 +1,6 @@
 // The page's entry: its stylesheets (linked in the built HTML, so that the first frame is
 // styled) and, once that first frame has been painted, the page's code (src/main.js: p5, the
-// store, the sketch, the controls; about 230 kB compressed). The first screen's words are in
+// store, the sketch, the controls; about 240 kB compressed). The first screen's words are in
 // index.html (build/first-screen.js), so they are painted while that code is on its way
 // rather than after it has arrived and run, and the canvas's room is kept for it
 // (src/styles/app.css). The code is requested once the first contentful paint is reported,
