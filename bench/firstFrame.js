@@ -2,7 +2,9 @@
 // both built by Vite and served from 127.0.0.1, each load in a fresh browser context, the two
 // pages alternating in the same run. Both pages mark 'first-sketch-frame' at the end of their
 // first draw(); the figure is that mark's time from the start of navigation. Also prints the
-// bundle: what the page loads before its first frame and what comes later as chunks.
+// bundle: what the page loaded before its first frame (the files of dist/assets the browser
+// asked for before the mark: the HTML's own and those src/boot.js imports after the first
+// paint) and what comes later as chunks.
 // Usage: node bench/firstFrame.js [--no-build] [--runs N] [--dir DIR]   (DIR: another build
 // of the page to time instead of dist/, e.g. one of an older commit)
 import { readdir, readFile, rm, stat } from 'node:fs/promises';
@@ -26,6 +28,9 @@ const page = await startStaticServer(DIST);
 const bare = await startStaticServer(bareDir);
 const browser = await launchBrowser();
 
+/** The files of dist/assets asked for before the page's first frame, in the last load. */
+let beforeFirstFrame = new Set();
+
 /** Milliseconds from navigation start to the first frame, in a fresh context. */
 async function firstFrame(url) {
   const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
@@ -40,20 +45,28 @@ async function firstFrame(url) {
   });
   const tab = await context.newPage();
   await tab.goto(url, { timeout: 90_000 });
-  const ms = await tab.evaluate(
+  const { ms, assets } = await tab.evaluate(
     () =>
       new Promise((resolve) => {
+        const done = (/** @type {number} */ ms) => {
+          const assets = performance
+            .getEntriesByType('resource')
+            .filter((e) => e.startTime <= ms && new URL(e.name).pathname.includes('/assets/'))
+            .map((e) => new URL(e.name).pathname.split('/').pop());
+          resolve({ ms, assets });
+        };
         const read = () => {
           const [mark] = performance.getEntriesByName('first-sketch-frame');
-          if (mark) resolve(mark.startTime);
+          if (mark) done(mark.startTime);
           else if (window.__firstFrameFallback && !window.app.fitView) {
-            resolve(window.__firstFrameFallback);
+            done(window.__firstFrameFallback);
           } else requestAnimationFrame(read);
         };
         read();
       }),
   );
   await context.close();
+  if (url === page.url) beforeFirstFrame = new Set(assets);
   return ms;
 }
 
@@ -78,10 +91,8 @@ console.log(`  page (${DIST})`.padEnd(28) + `${p.toFixed(0).padStart(6)} ms`);
 console.log(`  bare p5 WEBGL, one box    ${b.toFixed(0).padStart(6)} ms`);
 console.log(`  ratio                     ${(p / b).toFixed(2).padStart(6)}×   (goal ≤ 1.2×)`);
 
-/** Sizes of the files in dist/assets, split by whether index.html loads them at once. */
-async function bundleSizes(dir) {
-  const html = await readFile(join(dir, 'index.html'), 'utf8');
-  const eager = new Set([...html.matchAll(/(?:src|href)="\.\/assets\/([^"]+)"/g)].map((m) => m[1]));
+/** Sizes of the files in dist/assets, split by whether the page asked for them before its first frame. */
+async function bundleSizes(dir, eager = beforeFirstFrame) {
   const rows = { eager: { raw: 0, gzip: 0 }, lazy: { raw: 0, gzip: 0 } };
   for (const name of await readdir(join(dir, 'assets'))) {
     if (!/\.(js|css)$/.test(name) || name.startsWith('worker-')) continue;
