@@ -3,7 +3,7 @@
 // Input.dispatchTouchEvent) that drag, orbit, pinch and turn, and the parts loaded after the
 // first frame still working.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchBrowser, openPage } from './browser.js';
+import { launchBrowser, openPage, renderAllSections } from './browser.js';
 import { nextFrames, waitForApp, waitForParts } from './sketchHelpers.js';
 
 const PHONE = { width: 390, height: 844 };
@@ -136,6 +136,38 @@ describe('the page on a touch screen', () => {
   it.each([320, 768])('has no sideways scrolling at %i px', async (width) => {
     const { page, context, consoleErrors } = await openTouch(browser, { width, height: 844 });
     await expectNoSidewaysScroll(page, width);
+    expect(consoleErrors).toEqual([]);
+    await context.close();
+  });
+
+  it('writes each equation number of the write-up beside or under its formula, never over it, from 320 px to a desktop', async () => {
+    const { page, context, consoleErrors } = await openTouch(browser, { width: 320, height: 700 });
+    await page.waitForSelector('#writeup[data-loaded]');
+    await renderAllSections(page);
+    const overlaps = [];
+    for (const width of [320, 390, 480, 560, 600, 640, 1400]) {
+      await page.setViewportSize({ width, height: 700 });
+      await nextFrames(page, 2);
+      const found = await page.evaluate(() =>
+        [...document.querySelectorAll('#writeup .katex-display .katex-tag')].flatMap((tag) => {
+          const t = tag.getBoundingClientRect();
+          // The display box clips what leaves it (it scrolls sideways only).
+          const box = tag.closest('.katex-display').getBoundingClientRect();
+          if (t.top < box.top - 0.5 || t.bottom > box.bottom + 0.5)
+            return [`${tag.textContent} cut off`];
+          const over = [...tag.parentElement.querySelectorAll(':scope > .katex-base')].some(
+            (part) => {
+              const b = part.getBoundingClientRect();
+              return b.right > t.left + 0.5 && b.left < t.right - 0.5 && b.bottom > t.top + 0.5 && b.top < t.bottom - 0.5; // prettier-ignore
+            },
+          );
+          return over ? [tag.textContent] : [];
+        }),
+      );
+      if (found.length) overlaps.push(`${width} px: ${found.join(' ')}`);
+    }
+    expect(await page.locator('#writeup .katex-display .katex-tag').count()).toBeGreaterThan(5);
+    expect(overlaps).toEqual([]);
     expect(consoleErrors).toEqual([]);
     await context.close();
   });
