@@ -97,6 +97,8 @@ export const STAGE = Object.freeze({
   focus: '#4dabf7',
   /** The stage's frames and rules. */
   border: '#dee2e6',
+  /** The canvas's room before the sketch has made its canvas: the canvas's own background. */
+  canvas: SKETCH.canvas,
   /** Buttons: their border and face. */
   control: '#adb5bd',
   button: '#f8f9fa',

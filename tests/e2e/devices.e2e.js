@@ -172,6 +172,39 @@ describe('the page on a touch screen', () => {
     await context.close();
   });
 
+  it.each([
+    ['a phone', PHONE, TOUCH],
+    ['a desktop', { width: 1280, height: 900 }, {}],
+  ])(
+    "keeps the canvas's room on %s before the code comes, framed and as large as the canvas",
+    async (_, viewport, device) => {
+      const options = { viewport, ...device, reducedMotion: 'reduce', serviceWorkers: 'block' };
+      const room = async (blockCode) => {
+        const context = await browser.newContext(options);
+        if (blockCode) await context.route(/\/assets\/main-[^/]*\.js$/, (route) => route.abort());
+        const page = await context.newPage();
+        await page.goto(inject('baseURL'), { waitUntil: 'load' });
+        if (!blockCode) await waitForApp(page);
+        const seen = await page.evaluate((blocked) => {
+          const element = document.getElementById('sketch');
+          const box = (blocked ? element : window.app.canvas).getBoundingClientRect();
+          return {
+            width: box.width,
+            height: box.height,
+            frame: getComputedStyle(element).boxShadow,
+          };
+        }, blockCode);
+        await context.close();
+        return seen;
+      };
+      const before = await room(true);
+      const canvas = await room(false);
+      expect(before.width).toBeCloseTo(canvas.width, 0);
+      expect(before.height).toBeCloseTo(canvas.height, 0);
+      expect(before.frame).not.toBe('none');
+    },
+  );
+
   it('paints the pointer hint with the first frame, and moves nothing of the first screen when the code comes', async () => {
     const { page, context, consoleErrors } = await openTouch(browser, PHONE);
     // One observer of both (buffered): its first call has every entry queued so far, and
