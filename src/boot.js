@@ -1,6 +1,6 @@
 // The page's entry: its stylesheets (linked in the built HTML, so that the first frame is
 // styled) and, once that first frame has been painted, the page's code (src/main.js: p5, the
-// store, the sketch, the controls; about 230 kB compressed). The first screen's words are in
+// store, the sketch, the controls; about 240 kB compressed). The first screen's words are in
 // index.html (build/first-screen.js), so they are painted while that code is on its way
 // rather than after it has arrived and run, and the canvas's room is kept for it
 // (src/styles/app.css). The code is requested once the first contentful paint is reported,
@@ -49,6 +49,13 @@ function afterFirstPaint() {
   });
 }
 
+/** Has public/cache-repair.js check the kept copy, as it does when the entry fails at `load`. */
+function checkKeptCopy() {
+  /** @type {Window & { poseCacheRepair?: import('./ui/lazy.js').CacheRepair }} */
+  const page = window;
+  page.poseCacheRepair?.checkStart();
+}
+
 await afterFirstPaint();
 try {
   await import('./main.js');
@@ -56,11 +63,11 @@ try {
   // The page's code failed before it started (src/main.js or a chunk it needs could not be
   // loaded or run): the kept copy is checked, as when the entry itself fails.
   if (document.documentElement.dataset.started !== 'true') {
-    /** @type {any} */ (window).poseCacheRepair?.checkStart();
+    checkKeptCopy();
   }
   throw err;
 }
 // An empty chunk runs nothing and fails nothing.
 if (document.documentElement.dataset.started !== 'true') {
-  /** @type {any} */ (window).poseCacheRepair?.checkStart();
+  checkKeptCopy();
 }
