@@ -8,7 +8,7 @@
 // printing, or after a quiet time anyway (src/ui/page/shownSections.js says which are shown).
 import { nextTask } from '../../tasks.js';
 import { messageOf } from '../../state/messages.js';
-import { idle } from '../lazy.js';
+import { idle, importChunk } from '../lazy.js';
 import { FIGURES } from './slots.js';
 
 /**
@@ -146,7 +146,12 @@ export function createScheduler({ app, status, root, article, shown, fields }) {
   };
   /** Starts loading the module of figure `name` (once). @param {string} name */
   const preload = (name) => {
-    if (Object.hasOwn(FIGURES, name) && !loads.has(name)) loads.set(name, FIGURES[name].load());
+    if (!Object.hasOwn(FIGURES, name) || loads.has(name)) return;
+    // A chunk that fails to load has the kept copy checked, as the page's other parts do.
+    const load = importChunk(`the figure “${FIGURES[name].description}”`, FIGURES[name].load);
+    // Its failure is reported where the figure is placed (sectionElement), not as unhandled.
+    load.catch(() => {});
+    loads.set(name, load);
   };
   /**
    * Resolves to the figure `name`, made (and due) the first time, the same one after.

@@ -3,7 +3,9 @@
 // in pieces between frames; a section the browser skips goes in with its form fields held out
 // of the page. The figures themselves are made and driven by the scheduler (scheduler.js).
 import { afterNextFrame, nextTask } from '../../tasks.js';
+import { messageOf } from '../../state/messages.js';
 import { PART_BREAK } from './parts.js';
+import { FIGURES } from './slots.js';
 
 /**
  * About how many elements of a section go into the page between two frames: `near` for a
@@ -180,9 +182,32 @@ export async function sectionElement(section, figures) {
   for (const slot of slots) figures.preload(slot.dataset.figure ?? '');
   for (const slot of slots) {
     await nextTask();
-    const figure = await figures.figureOf(slot.dataset.figure ?? '');
-    LIVE.add(figure.element);
-    slot.replaceWith(figure.element);
+    const name = slot.dataset.figure ?? '';
+    try {
+      const figure = await figures.figureOf(name);
+      LIVE.add(figure.element);
+      slot.replaceWith(figure.element);
+    } catch (err) {
+      // A figure that cannot be made (its module not fetched: offline after an update, a
+      // file gone from the site) says so in its place; the rest of the section goes in.
+      slot.replaceWith(missingFigure(name, err));
+    }
   }
   return element;
+}
+
+/**
+ * What stands in the place of figure `name` when it could not be made (`err`): a sentence
+ * naming the figure and why. It carries `data-figure-error` (the name).
+ * @param {string} name
+ * @param {unknown} err
+ */
+export function missingFigure(name, err) {
+  const what = Object.hasOwn(FIGURES, name) ? FIGURES[name].description : name;
+  const note = document.createElement('p');
+  note.className = 'part-error';
+  note.setAttribute('role', 'note');
+  note.dataset.figureError = name;
+  note.textContent = `The figure “${what}” could not be loaded (${messageOf(err)}). Reload the page to try again.`; // prettier-ignore
+  return note;
 }
