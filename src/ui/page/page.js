@@ -94,7 +94,7 @@ export async function initPage(
   );
   root.replaceChildren(toolbar, live, article);
   scheduler.placed();
-  renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
+  const jumps = renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
   // Printing renders every section: the figures are brought up to date first.
   window.addEventListener('beforeprint', () => {
     fields.release(null);
@@ -124,8 +124,11 @@ export async function initPage(
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    await appendSection(article, await sectionElement(section, scheduler), shown, fields);
+    const element = await sectionElement(section, scheduler);
+    await appendSection(article, element, shown, fields);
     scheduler.placed();
+    // Opened at this section's address: the page goes to it now that it is in.
+    jumps.arrived(element);
   }
   scheduler.start();
   const { figures, stats, refresh } = scheduler;

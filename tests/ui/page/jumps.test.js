@@ -2,14 +2,16 @@ import { describe, expect, it } from 'vitest';
 import { renderSectionsBeforeJumps } from '../../../src/ui/page/jumps.js';
 
 /** A write-up, its document (with elements by id) and its window, as plain event targets. */
-function fakePage(ids = [], onRenderAll = undefined) {
+function fakePage(ids = [], onRenderAll = undefined, { hash: opened = '', scrollY = 0 } = {}) {
   const classes = new Set();
   const root = { classList: { add: (c) => classes.add(c) } };
   const scrolled = [];
   const elements = new Map(ids.map((id) => [id, { scrollIntoView: () => scrolled.push(id) }]));
   const doc = Object.assign(new EventTarget(), { getElementById: (id) => elements.get(id) ?? null }); // prettier-ignore
-  const win = Object.assign(new EventTarget(), { location: { hash: '' } });
-  renderSectionsBeforeJumps(root, { doc, win, onRenderAll });
+  const win = Object.assign(new EventTarget(), { location: { hash: opened }, scrollY });
+  const jumps = renderSectionsBeforeJumps(root, { doc, win, onRenderAll });
+  /** A section that holds the elements `held` arrives. */
+  const arrive = (...held) => jumps.arrived({ contains: (e) => held.some((id) => elements.get(id) === e) }); // prettier-ignore
   /** Dispatches a click whose target has `closest` answer `link`. */
   const click = (link) => {
     const event = new Event('click');
@@ -20,7 +22,7 @@ function fakePage(ids = [], onRenderAll = undefined) {
     win.location.hash = value;
     win.dispatchEvent(new Event('hashchange'));
   };
-  return { rendered: () => classes.has('sections-rendered'), scrolled, click, hash };
+  return { rendered: () => classes.has('sections-rendered'), scrolled, click, hash, arrive, win };
 }
 
 describe('renderSectionsBeforeJumps', () => {
@@ -86,5 +88,37 @@ describe('renderSectionsBeforeJumps', () => {
     page.click({ href: '#problem' });
     page.hash('#problem');
     expect(said).toBe(1);
+  });
+
+  it('goes to the opened address’s target once the section holding it arrives, and once only', () => {
+    let said = 0;
+    const page = fakePage(['problem', 'smoothness', 'sigma'], () => said++, { hash: '#sigma' });
+    page.arrive('problem');
+    expect(page.scrolled).toEqual([]);
+    expect(page.rendered()).toBe(false);
+    page.arrive('smoothness', 'sigma');
+    expect(page.scrolled).toEqual(['sigma']);
+    expect(page.rendered()).toBe(true);
+    page.arrive('smoothness', 'sigma');
+    expect(page.scrolled).toEqual(['sigma']);
+    expect(said).toBe(1);
+  });
+
+  it('stays where a reader who scrolled before the section arrived is', () => {
+    const page = fakePage(['smoothness'], undefined, { hash: '#smoothness' });
+    page.win.scrollY = 400;
+    page.arrive('smoothness');
+    page.win.scrollY = 0;
+    page.arrive('smoothness');
+    expect(page.scrolled).toEqual([]);
+    expect(page.rendered()).toBe(false);
+  });
+
+  it('jumps nowhere on arrival when opened at no fragment or at a shared setup', () => {
+    for (const hash of ['', '#state=abc']) {
+      const page = fakePage(['state=abc'], undefined, { hash });
+      page.arrive('state=abc');
+      expect(page.scrolled).toEqual([]);
+    }
   });
 });
