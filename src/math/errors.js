@@ -33,7 +33,9 @@ export function listWords(words) {
 export function quote(value, max = 40) {
   let s;
   try {
-    s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
+    // A number as written (JSON would write NaN and ±Infinity as null, −0 as 0).
+    if (typeof value === 'number') s = Object.is(value, -0) ? '-0' : String(value);
+    else s = typeof value === 'string' ? value : (JSON.stringify(value) ?? String(value));
   } catch {
     // A BigInt, or an object that refuses to be written as JSON.
     s = typeof value === 'bigint' ? `${value}n` : Object.prototype.toString.call(value);

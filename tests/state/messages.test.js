@@ -38,6 +38,10 @@ describe('listWords and quote', () => {
   it('quote outside values cut short, strings as they are', () => {
     expect(quote('x'.repeat(50), 10)).toBe(`“${'x'.repeat(10)}…”`);
     expect(quote(3)).toBe('“3”');
+    // Numbers JSON cannot write: named as they are, not as null or 0.
+    expect(quote(NaN)).toBe('“NaN”');
+    expect(quote(-Infinity)).toBe('“-Infinity”');
+    expect(quote(-0)).toBe('“-0”');
     expect(quote({ a: 1 })).toBe('“{"a":1}”');
   });
 });
