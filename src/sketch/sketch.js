@@ -128,6 +128,34 @@ function withDensity(density, make) {
   }
 }
 
+/**
+ * The sketch's density at a device pixel ratio: p5's own (the ratio rounded up), but 2 at most
+ * (a phone's 3 brought to 2).
+ * @param {number} ratio
+ */
+const densityFor = (ratio) => Math.min(2, Math.ceil(ratio || 1));
+
+/**
+ * Calls `onChange` each time the device pixel ratio changes (the page zoomed, the window moved
+ * to another screen).
+ * @param {() => void} onChange
+ */
+function watchPixelRatio(onChange) {
+  if (!window.matchMedia) return;
+  const listen = () => {
+    const query = window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    query.addEventListener(
+      'change',
+      () => {
+        onChange();
+        listen();
+      },
+      { once: true },
+    );
+  };
+  listen();
+}
+
 /** A window height change smaller than this (a phone's address bar) keeps the canvas height. */
 const HEIGHT_CHANGE_IGNORED = 120;
 
@@ -151,7 +179,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
   // The canvas is made at the density it keeps, p5's own (the device's, rounded up) but 2 at
   // most (a phone's 3 brought to 2), and p5's renderer is made at that density (withDensity).
   const first = canvasSize();
-  const density = Math.min(2, Math.ceil(window.devicePixelRatio || 1));
+  const density = densityFor(window.devicePixelRatio);
   const { canvas, gl } = antialiasedCanvas(first.width * density, first.height * density);
   await nextTask();
   return new Promise((resolve, reject) => {
@@ -249,6 +277,7 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
           });
           fitView();
           new ResizeObserver(resize).observe(container);
+          watchPixelRatio(followRatio);
           p.noLoop();
           store.subscribe(wake);
           // Hovering changes the picture (the hovered keyframe) without changing the store.
@@ -283,9 +312,21 @@ export async function createSketch(store, container, { say, onTouchMode } = {}) 
         resolve(handle);
       };
 
+      /**
+       * Follows the device pixel ratio (a zoom, which also resizes the container, or another
+       * screen): the canvas is sized again at the ratio's density when that changed.
+       */
+      function followRatio() {
+        const next = densityFor(window.devicePixelRatio);
+        if (next === p.pixelDensity()) return;
+        p.pixelDensity(next);
+        wake();
+      }
+
       /** Follows the container's width and the window's height; refits unless the camera moved. */
       function resize() {
         wake();
+        followRatio();
         if (Math.abs(window.innerHeight - windowHeight) >= HEIGHT_CHANGE_IGNORED)
           windowHeight = window.innerHeight;
         const { width, height } = canvasSize();
