@@ -79,6 +79,9 @@ const isChunkFailure = (err) =>
  *   what public/cache-repair.js puts on window (window.poseCacheRepair)
  */
 
+/** The check of the kept copy under way, if any. @type {ReturnType<CacheRepair['repair']> | null} */
+let repairing = null;
+
 /**
  * Runs `load` (a dynamic import and what is done with it). When the chunk cannot be loaded,
  * the page's kept copy is checked: damaged files are put back from the site and the page
@@ -96,7 +99,9 @@ export async function importChunk(what, load) {
   } catch (err) {
     const repairer = /** @type {Window & { poseCacheRepair?: CacheRepair }} */ (window).poseCacheRepair; // prettier-ignore
     if (!isChunkFailure(err) || !repairer) throw err;
-    const { repaired } = await repairer.repair();
+    // Chunks that fail together (the write-up's figures, offline) share one check of the copy.
+    repairing ??= repairer.repair().finally(() => (repairing = null));
+    const { repaired } = await repairing;
     if (repaired.length && repairer.reloadOnce(repaired)) return new Promise(() => {});
     if (await repairer.isOlderTab()) throw new InputError(olderTab(what));
     throw err;
