@@ -196,11 +196,12 @@
   async function checkStart() {
     const result = await repair();
     if (result.repaired.length && reloadOnce(result.repaired)) return;
-    if (await isOlderTab()) {
-      say('This tab is an older version of the page: reload to use the new version.');
-    } else {
-      say('The page’s code could not be started. Reload the page to try again.');
-    }
+    const text = (await isOlderTab())
+      ? 'This tab is an older version of the page: reload to use the new version.'
+      : 'The page’s code could not be started. Reload the page to try again.';
+    say(text);
+    // The first screen's pointer hints (in the HTML) speak of a sketch that is not there.
+    document.getElementById('app-message')?.replaceChildren(text);
   }
 
   window.poseCacheRepair = { repair, isOlderTab, reloadOnce, checkStart };
