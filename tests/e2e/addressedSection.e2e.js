@@ -1,6 +1,6 @@
-// The page opened at a section's address (a link to section 5 sent to the class): the section
-// is not in the page when the browser looks for it (the write-up goes in after the page's
-// code starts), so the page goes to it once it is in, and the reader lands on its heading.
+// The page opened at an address in it (a link to section 5 sent to the class): the section is
+// not in the page when the browser looks for it (the write-up goes in after the page's code
+// starts), or is pushed down by the write-up, so the page goes to it once it is in place.
 import { describe, expect, inject, it } from 'vitest';
 import { launchBrowser, openPage } from './browser.js';
 
@@ -16,19 +16,25 @@ const topOf = (page, id) =>
     id,
   );
 
-describe('the page opened at a section’s address', () => {
-  it('lands on the section once it is in, though it was not when the page opened', async () => {
-    const browser = await launchBrowser();
-    try {
-      const { page } = await openPage(browser, `${inject('baseURL')}#strange-movements`);
-      page.setDefaultTimeout(90_000);
-      await page.waitForFunction(() => document.getElementById('writeup').dataset.loaded);
-      // The section's scroll-margin-top is 1rem: its top sits 16 px below the viewport's.
-      await expect.poll(() => topOf(page, 'strange-movements'), { timeout: 30_000 }).toBeLessThan(40); // prettier-ignore
-      expect(await topOf(page, 'strange-movements')).toBeGreaterThanOrEqual(0);
-      expect(await page.evaluate(() => window.scrollY)).toBeGreaterThan(1000);
-    } finally {
-      await browser.close();
-    }
-  }, 180_000);
+describe('the page opened at an address in it', () => {
+  // A section (not in the page when it opens), the live views (neither), the self-check
+  // (pushed down by the write-up going in above it).
+  it.each(['strange-movements', 'live', 'self-check'])(
+    'lands on #%s once it is in its place',
+    async (id) => {
+      const browser = await launchBrowser();
+      try {
+        const { page } = await openPage(browser, `${inject('baseURL')}#${id}`);
+        page.setDefaultTimeout(90_000);
+        await page.waitForFunction(() => document.getElementById('writeup').dataset.loaded);
+        // A section's scroll-margin-top is 1rem: its top sits 16 px below the viewport's.
+        await expect.poll(() => topOf(page, id), { timeout: 30_000 }).toBeLessThan(40);
+        expect(await topOf(page, id)).toBeGreaterThanOrEqual(-1);
+        expect(await page.evaluate(() => window.scrollY)).toBeGreaterThan(500);
+      } finally {
+        await browser.close();
+      }
+    },
+    180_000,
+  );
 });

@@ -25,19 +25,36 @@ function targetOf(doc, hash) {
  * Before the first jump (an in-page link followed by click or Enter, or a new #fragment in
  * the address), renders every section of `root` for good (`root.sections-rendered`, one
  * layout of the whole write-up), so that the jump lands on its target; then calls
- * `onRenderAll`. The page opened at a section's address (`page#smoothness`) has no section
- * yet when the browser looks for it: `arrived(section)`, called once a section is in, makes
- * that jump when the section holds the address's target and the reader has not scrolled.
+ * `onRenderAll`. The page opened at an address whose target is not in the page yet (a
+ * section, `page#smoothness`, or the live views) or lies below the write-up (the self-check,
+ * which the write-up going in pushes down) is not where the browser left the reader:
+ * `arrived(part)`, called once a part of the page is in, jumps to the target when `part` holds
+ * it, unless the reader has scrolled or pressed anything meanwhile, or the browser is putting
+ * them back where they were (a reload, a return).
  * @param {HTMLElement} root
  * @param {{ doc?: Document, win?: Window, onRenderAll?: () => void }} [options]
- * @returns {{ arrived: (section: Element) => void }}
+ * @returns {{ arrived: (part: Element) => void }}
  */
 export function renderSectionsBeforeJumps(
   root,
   { doc = document, win = window, onRenderAll = () => {} } = {},
 ) {
-  /** The address's target is still to be jumped to (the page was opened at it). */
-  let opening = Boolean(win.location.hash) && !isLinkHash(win.location.hash);
+  const opened = win.location.hash;
+  // The address's target when the page opened, outside what the write-up's code puts in
+  // `root`: the browser has scrolled to it.
+  const found = opened ? targetOf(doc, opened) : null;
+  const there = found && !root.contains(found) ? found : null;
+  /** The address's target is still to be jumped to. */
+  let opening =
+    Boolean(opened) &&
+    !isLinkHash(opened) &&
+    !restoring(win) &&
+    (there ? below(root, there) : win.scrollY === 0);
+  const stopOpening = () => {
+    opening = false;
+    for (const type of READER_INPUT) win.removeEventListener(type, stopOpening, true);
+  };
+  if (opening) for (const type of READER_INPUT) win.addEventListener(type, stopOpening, { capture: true, passive: true }); // prettier-ignore
   const onClick = (/** @type {Event} */ event) => {
     const target = /** @type {{ closest?: (selector: string) => unknown } | null} */ (event.target);
     if (target?.closest?.('a[href^="#"]')) renderAll();
@@ -50,7 +67,7 @@ export function renderSectionsBeforeJumps(
   };
   let rendered = false;
   const renderAll = () => {
-    opening = false;
+    stopOpening();
     if (rendered) return;
     rendered = true;
     root.classList.add('sections-rendered');
@@ -61,19 +78,33 @@ export function renderSectionsBeforeJumps(
   doc.addEventListener('click', onClick, true);
   win.addEventListener('hashchange', onHashChange);
   return {
-    arrived(section) {
+    arrived(part) {
       if (!opening) return;
-      const target = targetOf(doc, win.location.hash);
-      if (!target || !section.contains(target)) return;
-      // A reader who scrolled meanwhile has gone elsewhere: the page stays where they are.
-      if (win.scrollY > 0) opening = false;
-      else {
-        renderAll();
-        target.scrollIntoView();
-        holdInView(target, root, win);
+      const target = targetOf(doc, opened);
+      if (!target || !part.contains(target)) return;
+      // The browser never scrolled to a target that was not there: a reader did.
+      if (!there && win.scrollY > 0) {
+        stopOpening();
+        return;
       }
+      renderAll();
+      target.scrollIntoView();
+      holdInView(target, root, win);
     },
   };
+}
+
+/** Whether the browser is putting the reader back where they were (a reload, a return). */
+function restoring(/** @type {Window} */ win) {
+  const navigation = win.performance?.getEntriesByType?.('navigation')[0];
+  const type = /** @type {{ type?: string } | undefined} */ (navigation)?.type;
+  return type === 'reload' || type === 'back_forward';
+}
+
+/** Whether `element` comes after `root` in the page, outside it. */
+function below(/** @type {Element} */ root, /** @type {Element} */ element) {
+  // Node.DOCUMENT_POSITION_FOLLOWING
+  return Boolean(root.compareDocumentPosition(element) & 4) && !root.contains(element);
 }
 
 /** How long (ms) a target jumped to on arrival is kept in view while the page settles. */

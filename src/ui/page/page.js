@@ -95,6 +95,8 @@ export async function initPage(
   root.replaceChildren(toolbar, live, article);
   scheduler.placed();
   const jumps = renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
+  // Opened at the live views' address: they are in.
+  jumps.arrived(root);
   // Printing renders every section: the figures are brought up to date first.
   window.addEventListener('beforeprint', () => {
     fields.release(null);
@@ -127,10 +129,12 @@ export async function initPage(
     const element = await sectionElement(section, scheduler);
     await appendSection(article, element, shown, fields);
     scheduler.placed();
-    // Opened at this section's address: the page goes to it now that it is in.
+    // Opened at the address of this section or of something in it: the page goes to it.
     jumps.arrived(element);
   }
   scheduler.start();
+  // Opened at the address of a part below the write-up: the write-up has pushed it down.
+  jumps.arrived(document.body);
   const { figures, stats, refresh } = scheduler;
   return { status, figures, stats, refresh, savedWork };
 }

@@ -1,17 +1,40 @@
 import { describe, expect, it } from 'vitest';
 import { renderSectionsBeforeJumps } from '../../../src/ui/page/jumps.js';
 
-/** A write-up, its document (with elements by id) and its window, as plain event targets. */
-function fakePage(ids = [], onRenderAll = undefined, { hash: opened = '', scrollY = 0 } = {}) {
+/**
+ * A write-up, its document (with elements by id) and its window, as plain event targets. The
+ * page is opened at `hash`; the elements `ids` are in it from the start (those of `below` after
+ * the write-up), the others come with `arrive(...)`.
+ */
+function fakePage(
+  ids = [],
+  onRenderAll = undefined,
+  { hash: opened = '', scrollY = 0, below = [], inRoot = [], navigation = 'navigate' } = {},
+) {
   const classes = new Set();
-  const root = { classList: { add: (c) => classes.add(c) } };
   const scrolled = [];
-  const elements = new Map(ids.map((id) => [id, { scrollIntoView: () => scrolled.push(id) }]));
+  const elements = new Map();
+  const add = (id) => {
+    if (!elements.has(id)) elements.set(id, { id, scrollIntoView: () => scrolled.push(id) });
+  };
+  for (const id of [...ids, ...below, ...inRoot]) add(id);
+  const root = {
+    classList: { add: (c) => classes.add(c) },
+    compareDocumentPosition: (e) => (below.includes(e.id) ? 4 : 2),
+    contains: (e) => inRoot.includes(e.id),
+  };
   const doc = Object.assign(new EventTarget(), { getElementById: (id) => elements.get(id) ?? null }); // prettier-ignore
-  const win = Object.assign(new EventTarget(), { location: { hash: opened }, scrollY });
+  const win = Object.assign(new EventTarget(), {
+    location: { hash: opened },
+    scrollY,
+    performance: { getEntriesByType: () => [{ type: navigation }] },
+  });
   const jumps = renderSectionsBeforeJumps(root, { doc, win, onRenderAll });
-  /** A section that holds the elements `held` arrives. */
-  const arrive = (...held) => jumps.arrived({ contains: (e) => held.some((id) => elements.get(id) === e) }); // prettier-ignore
+  /** A part of the page that holds the elements `held` arrives (they are in from now on). */
+  const arrive = (...held) => {
+    held.forEach(add);
+    jumps.arrived({ contains: (e) => held.some((id) => elements.get(id) === e) });
+  };
   /** Dispatches a click whose target has `closest` answer `link`. */
   const click = (link) => {
     const event = new Event('click');
@@ -92,7 +115,7 @@ describe('renderSectionsBeforeJumps', () => {
 
   it('goes to the opened address’s target once the section holding it arrives, and once only', () => {
     let said = 0;
-    const page = fakePage(['problem', 'smoothness', 'sigma'], () => said++, { hash: '#sigma' });
+    const page = fakePage([], () => said++, { hash: '#sigma' });
     page.arrive('problem');
     expect(page.scrolled).toEqual([]);
     expect(page.rendered()).toBe(false);
@@ -104,19 +127,55 @@ describe('renderSectionsBeforeJumps', () => {
     expect(said).toBe(1);
   });
 
+  it('goes to a target below the write-up once the write-up is in, not to one above it', () => {
+    const page = fakePage([], undefined, { hash: '#self-check', below: ['self-check'], scrollY: 2666 }); // prettier-ignore
+    page.arrive('self-check');
+    expect(page.scrolled).toEqual(['self-check']);
+    const above = fakePage(['app'], undefined, { hash: '#app' });
+    above.arrive('app');
+    expect(above.scrolled).toEqual([]);
+    expect(above.rendered()).toBe(false);
+  });
+
+  it('goes to a target the write-up has already put in (the live views) when told it is in', () => {
+    const page = fakePage([], undefined, { hash: '#live', inRoot: ['live'] });
+    page.arrive('live');
+    expect(page.scrolled).toEqual(['live']);
+  });
+
   it('stays where a reader who scrolled before the section arrived is', () => {
-    const page = fakePage(['smoothness'], undefined, { hash: '#smoothness' });
+    const page = fakePage([], undefined, { hash: '#smoothness' });
     page.win.scrollY = 400;
     page.arrive('smoothness');
     page.win.scrollY = 0;
     page.arrive('smoothness');
     expect(page.scrolled).toEqual([]);
     expect(page.rendered()).toBe(false);
+    const before = fakePage([], undefined, { hash: '#smoothness', scrollY: 300 });
+    before.arrive('smoothness');
+    expect(before.scrolled).toEqual([]);
+  });
+
+  it('stays where a reader who pressed a key or turned the wheel is, wherever the target', () => {
+    for (const type of ['wheel', 'keydown', 'touchstart', 'pointerdown']) {
+      const page = fakePage([], undefined, { hash: '#self-check', below: ['self-check'] });
+      page.win.dispatchEvent(new Event(type));
+      page.arrive('self-check');
+      expect(page.scrolled).toEqual([]);
+    }
+  });
+
+  it('leaves a reload or a return to the browser, which puts the reader back', () => {
+    for (const navigation of ['reload', 'back_forward']) {
+      const page = fakePage([], undefined, { hash: '#smoothness', navigation });
+      page.arrive('smoothness');
+      expect(page.scrolled).toEqual([]);
+    }
   });
 
   it('jumps nowhere on arrival when opened at no fragment or at a shared setup', () => {
     for (const hash of ['', '#state=abc']) {
-      const page = fakePage(['state=abc'], undefined, { hash });
+      const page = fakePage([], undefined, { hash });
       page.arrive('state=abc');
       expect(page.scrolled).toEqual([]);
     }
