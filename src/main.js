@@ -17,6 +17,7 @@ import {
 import { idle, loadPart } from './ui/lazy.js';
 import { afterNextFrame, nextTask } from './tasks.js';
 import { browserStorage } from './state/storage.js';
+import { messageOf } from './state/messages.js';
 import {
   createSavedWorkBanners,
   createStatus,
@@ -72,7 +73,12 @@ const sketchElement = byId('sketch');
 // phone (bench/longTasks.js): this module's evaluation, p5's setup, then the controls, each
 // part in its own task. Playback and the first frame wait for none of them.
 await nextTask();
-const view = await createSketch(store, sketchElement, { say, onTouchMode });
+const view = await createSketch(store, sketchElement, { say, onTouchMode }).catch((err) => {
+  // No sketch (a browser without WebGL 2, or with it turned off): the first screen's pointer
+  // hint, in the HTML, must not speak of keyframes that are not there.
+  say(`The sketch could not start: ${messageOf(err)} This page cannot run in this browser; one with WebGL 2 turned on can run it.`, 'error'); // prettier-ignore
+  throw err;
+});
 // The canvas is in place at its size: the room src/styles/app.css kept for it is let go.
 sketchElement.dataset.sized = 'true';
 const app = createAppHandle(store, view);
