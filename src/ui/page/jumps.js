@@ -25,14 +25,36 @@ function targetOf(doc, hash) {
  * Before the first jump (an in-page link followed by click or Enter, or a new #fragment in
  * the address), renders every section of `root` for good (`root.sections-rendered`, one
  * layout of the whole write-up), so that the jump lands on its target; then calls
- * `onRenderAll`.
+ * `onRenderAll`. The page opened at an address whose target is not in the page yet (a
+ * section, `page#smoothness`, or the live views) or lies below the write-up (the self-check,
+ * which the write-up going in pushes down) is not where the browser left the reader:
+ * `arrived(part)`, called once a part of the page is in, jumps to the target when `part` holds
+ * it, unless the reader has scrolled or pressed anything meanwhile, or the browser is putting
+ * them back where they were (a reload, a return).
  * @param {HTMLElement} root
  * @param {{ doc?: Document, win?: Window, onRenderAll?: () => void }} [options]
+ * @returns {{ arrived: (part: Element) => void }}
  */
 export function renderSectionsBeforeJumps(
   root,
   { doc = document, win = window, onRenderAll = () => {} } = {},
 ) {
+  const opened = win.location.hash;
+  // The address's target when the page opened, outside what the write-up's code puts in
+  // `root`: the browser has scrolled to it.
+  const found = opened ? targetOf(doc, opened) : null;
+  const there = found && !root.contains(found) ? found : null;
+  /** The address's target is still to be jumped to. */
+  let opening =
+    Boolean(opened) &&
+    !isLinkHash(opened) &&
+    !restoring(win) &&
+    (there ? below(root, there) : win.scrollY === 0);
+  const stopOpening = () => {
+    opening = false;
+    for (const type of READER_INPUT) win.removeEventListener(type, stopOpening, true);
+  };
+  if (opening) for (const type of READER_INPUT) win.addEventListener(type, stopOpening, { capture: true, passive: true }); // prettier-ignore
   const onClick = (/** @type {Event} */ event) => {
     const target = /** @type {{ closest?: (selector: string) => unknown } | null} */ (event.target);
     if (target?.closest?.('a[href^="#"]')) renderAll();
@@ -43,7 +65,11 @@ export function renderSectionsBeforeJumps(
     // The browser has already scrolled by the estimates: scroll again, now that they are gone.
     targetOf(doc, win.location.hash)?.scrollIntoView();
   };
+  let rendered = false;
   const renderAll = () => {
+    stopOpening();
+    if (rendered) return;
+    rendered = true;
     root.classList.add('sections-rendered');
     doc.removeEventListener('click', onClick, true);
     win.removeEventListener('hashchange', onHashChange);
@@ -51,4 +77,60 @@ export function renderSectionsBeforeJumps(
   };
   doc.addEventListener('click', onClick, true);
   win.addEventListener('hashchange', onHashChange);
+  return {
+    arrived(part) {
+      if (!opening) return;
+      const target = targetOf(doc, opened);
+      if (!target || !part.contains(target)) return;
+      // The browser never scrolled to a target that was not there: a reader did.
+      if (!there && win.scrollY > 0) {
+        stopOpening();
+        return;
+      }
+      renderAll();
+      target.scrollIntoView();
+      holdInView(target, root, win);
+    },
+  };
+}
+
+/** Whether the browser is putting the reader back where they were (a reload, a return). */
+function restoring(/** @type {Window} */ win) {
+  const navigation = win.performance?.getEntriesByType?.('navigation')[0];
+  const type = /** @type {{ type?: string } | undefined} */ (navigation)?.type;
+  return type === 'reload' || type === 'back_forward';
+}
+
+/** Whether `element` comes after `root` in the page, outside it. */
+function below(/** @type {Element} */ root, /** @type {Element} */ element) {
+  // Node.DOCUMENT_POSITION_FOLLOWING
+  return Boolean(root.compareDocumentPosition(element) & 4) && !root.contains(element);
+}
+
+/** How long (ms) a target jumped to on arrival is kept in view while the page settles. */
+const SETTLE = 10_000;
+/** What the reader does to move elsewhere. */
+const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
+
+/**
+ * Keeps `target` at the top of the view while the page above it settles (held form fields
+ * going back, figures drawn for the first time, sections below going in), which the browser's
+ * scroll anchoring does not always make up for, until the reader does something or SETTLE ms
+ * have passed.
+ * @param {Element} target
+ * @param {HTMLElement} root
+ * @param {Window} win
+ */
+function holdInView(target, root, win) {
+  // (Node, where the unit tests run, has none.)
+  if (typeof ResizeObserver === 'undefined') return;
+  const observer = new ResizeObserver(() => target.scrollIntoView());
+  const stop = () => {
+    observer.disconnect();
+    clearTimeout(timer);
+    for (const type of READER_INPUT) win.removeEventListener(type, stop, true);
+  };
+  const timer = setTimeout(stop, SETTLE);
+  for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
+  for (const element of Array.from(root.children)) observer.observe(element);
 }

@@ -95,7 +95,9 @@ export async function initPage(
   );
   root.replaceChildren(toolbar, live, article);
   scheduler.placed();
-  renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
+  const jumps = renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
+  // Opened at the live views' address: they are in.
+  jumps.arrived(root);
   // Printing renders every section: the figures are brought up to date first.
   window.addEventListener('beforeprint', () => {
     fields.release(null);
@@ -125,10 +127,15 @@ export async function initPage(
   await mathFontsLoaded();
   for (const section of sections) {
     await nextTask();
-    await appendSection(article, await sectionElement(section, scheduler), shown, fields);
+    const element = await sectionElement(section, scheduler);
+    await appendSection(article, element, shown, fields);
     scheduler.placed();
+    // Opened at the address of this section or of something in it: the page goes to it.
+    jumps.arrived(element);
   }
   scheduler.start();
+  // Opened at the address of a part below the write-up: the write-up has pushed it down.
+  jumps.arrived(document.body);
   const { figures, stats, refresh } = scheduler;
   return { status, figures, stats, refresh, savedWork };
 }
