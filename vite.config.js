@@ -106,6 +106,11 @@ export default defineConfig({
       },
     },
     chunkSizeWarningLimit: 2500,
+    // No <link rel="modulepreload"> appended for a chunk's imports before it is imported: for
+    // the page's code (src/boot.js) they were 24 links appended in one task, a long task at
+    // 4× CPU (Lighthouse's mobile audit, bench/lighthouse.js), and the browser asks for the
+    // same files once it has the chunk. A chunk's stylesheets are still linked before it runs.
+    modulePreload: false,
   },
   test: {
     include: ['tests/**/*.test.js'],

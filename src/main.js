@@ -52,6 +52,8 @@ function say(text, kind = 'info') {
   message.dataset.kind = kind;
 }
 
+// The first path is computed in a task of its own, not in the one that evaluates this chunk.
+await nextTask();
 const store = createStore();
 // The saved or linked setup is restored before the sketch's first frame (the messages about
 // it wait for the write-up's status line). `storage` is null when the browser blocks site

@@ -2,7 +2,9 @@
 // (src/sketch/p5.js), a WEBGL canvas of the page's size (p5's default context attributes:
 // one context, made once), one box, one frame; with ?loop, the box turning every frame, as p5
 // draws by default (bench/longTasks.js compares the playing page with it too).
-import p5 from '../../src/sketch/p5.js';
+import { p5WithModules } from '../../src/sketch/p5.js';
+
+const p5 = p5WithModules();
 
 const loop = new URLSearchParams(location.search).has('loop');
 

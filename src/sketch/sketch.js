@@ -4,7 +4,7 @@
 // layers get ready, and a change of the store, the camera, the size or the pointer wakes it. Pointer and key handlers delegate to the drag controller and the camera.
 // The dense frames come from the store; draw() only reads them, and the line batches are
 // rewritten only when the store's frames or overlays change.
-import p5 from './p5.js';
+import { loadP5 } from './p5.js';
 import { createRollingMedian } from '../state/rollingMedian.js';
 import { MESSAGES, refuse } from '../state/messages.js';
 import { SKETCH } from '../styles/palette.js';
@@ -147,7 +147,9 @@ const HEIGHT_CHANGE_IGNORED = 120;
 export async function createSketch(store, container, { say, onTouchMode } = {}) {
   // The start goes in tasks of their own, none long on a slow phone (bench/longTasks.js): the
   // WebGL context; p5's instance; its canvas; the layers and input; the object's mesh. The
-  // first picture waits for the layers' programs (glProgram.js).
+  // first picture waits for the layers' programs (glProgram.js). p5's modules are added first,
+  // one a task (loadP5).
+  const p5 = await loadP5();
   let windowHeight = window.innerHeight;
   const canvasSize = () => canvasSizeFor(container.clientWidth || 960, windowHeight);
   // The canvas is made at the density it keeps, p5's own (the device's, rounded up) but 2 at
