@@ -106,14 +106,6 @@ export default defineConfig({
       },
     },
     chunkSizeWarningLimit: 2500,
-    // The HTML's own <link rel="modulepreload"> (the entry's imports) but none appended at
-    // run time for a chunk's imports before it is imported: for the page's code (src/boot.js)
-    // they were 24 links appended in one task, a long task at 4× CPU (Lighthouse's mobile
-    // audit, bench/lighthouse.js), and the browser asks for the same files once it has the
-    // chunk. A chunk's stylesheets are still linked before it runs.
-    modulePreload: {
-      resolveDependencies: (_file, deps, { hostType }) => (hostType === 'html' ? deps : []),
-    },
   },
   test: {
     include: ['tests/**/*.test.js'],
