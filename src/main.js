@@ -29,6 +29,8 @@ import { startOffline } from './ui/offline/index.js';
 // The page's code has started: src/boot.js has public/cache-repair.js check the kept copy when
 // it has not.
 document.documentElement.dataset.started = 'true';
+// The service worker this code came with (startOffline, much later, compares).
+const controllerAtStart = navigator.serviceWorker?.controller ?? null;
 
 /**
  * The element of index.html with `id`.
@@ -130,7 +132,7 @@ loadPart(
   // core from the GPU process and the write-up (a two-core phone) during the load.
   // None on the dev server (MODE, not PROD, which follows NODE_ENV and so is false in the
   // build the browser tests make).
-  if (import.meta.env.MODE === 'production') idle(() => startOffline());
+  if (import.meta.env.MODE === 'production') idle(() => startOffline({ controllerAtStart }));
 });
 loadPart(
   byId('self-check'),

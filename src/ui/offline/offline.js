@@ -17,8 +17,13 @@ export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
 /**
  * Registers `./sw.js` (relative to the page, so it works from any sub-folder) and shows the
  * update offer in a status element at the end of the page (tests/e2e/offline.e2e.js).
+ * `controllerAtStart` is the service worker that controlled the page when its code started
+ * (src/main.js): this runs later, once the write-up is in and the browser is idle, and a
+ * newer worker that took over meanwhile (another tab took the new version) has fired its
+ * 'controlling' before anything here listened.
+ * @param {{ controllerAtStart?: ServiceWorker | null }} [options]
  */
-export function startOffline() {
+export function startOffline({ controllerAtStart = null } = {}) {
   if (!navigator.serviceWorker || !/^https?:$/.test(location.protocol)) return;
   const workbox = new Workbox('./sw.js');
   const reload = () => location.reload();
@@ -73,5 +78,14 @@ export function startOffline() {
     workbox.update().catch(() => {});
   });
   // A registration that fails (storage blocked, a broken sw.js) leaves the page as it is.
-  workbox.register().catch(() => {});
+  workbox
+    .register()
+    .then(() => {
+      const controller = navigator.serviceWorker.controller;
+      if (state === 'none' && controllerAtStart && controller && controller !== controllerAtStart) {
+        state = 'elsewhere';
+        show(UPDATED_ELSEWHERE);
+      }
+    })
+    .catch(() => {});
 }
