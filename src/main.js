@@ -30,6 +30,8 @@ import { startOffline } from './ui/offline/index.js';
 // The page's code has started: src/boot.js has public/cache-repair.js check the kept copy when
 // it has not.
 document.documentElement.dataset.started = 'true';
+// The service worker this code came with (startOffline, much later, compares).
+const controllerAtStart = navigator.serviceWorker?.controller ?? null;
 
 /**
  * The element of index.html with `id`.
@@ -53,6 +55,8 @@ function say(text, kind = 'info') {
   message.dataset.kind = kind;
 }
 
+// The first path is computed in a task of its own, not in the one that evaluates this chunk.
+await nextTask();
 const store = createStore();
 // The saved or linked setup is restored before the sketch's first frame (the messages about
 // it wait for the write-up's status line). `storage` is null when the browser blocks site
@@ -134,7 +138,7 @@ loadPart(
   // core from the GPU process and the write-up (a two-core phone) during the load.
   // None on the dev server (MODE, not PROD, which follows NODE_ENV and so is false in the
   // build the browser tests make).
-  if (import.meta.env.MODE === 'production') idle(() => startOffline());
+  if (import.meta.env.MODE === 'production') idle(() => startOffline({ controllerAtStart }));
 });
 loadPart(
   byId('self-check'),
