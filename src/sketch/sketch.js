@@ -110,10 +110,10 @@ function antialiasedCanvas(width, height) {
  * Runs `make` (p5's createCanvas) with window.devicePixelRatio reading `density`, a whole
  * number. p5 2.4 makes its renderer at ceil(devicePixelRatio), and offers no way to choose
  * another density before createCanvas(); pixelDensity() after it sizes the canvas again, which
- * makes its multisampled drawing buffer again (260 ms of the main thread here, unthrottled, at
- * a devicePixelRatio of 1.75 when the density was brought to 1.75; a 3 brought to 2 is sized
- * again too). Where the property cannot be shadowed, `make` runs as it is (the caller then
- * sets the density with pixelDensity()).
+ * makes its multisampled drawing buffer again (a long task of the main thread at a fractional
+ * devicePixelRatio such as Lighthouse's 1.75; a 3 brought to 2 is sized again too: see
+ * docs/benchmarks.json: lighthouse). Where the property cannot be shadowed, `make` runs as it
+ * is (the caller then sets the density with pixelDensity()).
  * @template T
  * @param {number} density
  * @param {() => T} make
