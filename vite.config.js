@@ -8,14 +8,22 @@ import { texPrerender } from './build/tex-prerender.js';
 import { writeup } from './build/writeup.js';
 import { figureData } from './build/figure-data.js';
 import { uplotLazyIntl } from './build/uplot-lazy-intl.js';
+import { startChunk } from './build/start-chunk.js';
 
 /** The modules of the first screen's stylesheets (src/boot.js). */
 const FIRST_SCREEN_CSS = /virtual:palette\.css$|src[\\/]styles[\\/](page|app|lazy|devices)\.css$/;
+
+/** src/main.js's own modules as one chunk (build/start-chunk.js). */
+const start = startChunk({
+  entry: fileURLToPath(new URL('./src/main.js', import.meta.url)),
+  root: fileURLToPath(new URL('./src/', import.meta.url)),
+});
 
 export default defineConfig({
   // A relative base lets the built page run from any sub-folder of a class web site.
   base: './',
   plugins: [
+    start.plugin,
     p5Offline(),
     // uPlot's load-time Intl formatters made at first use, which the plots never reach.
     uplotLazyIntl(),
@@ -101,6 +109,10 @@ export default defineConfig({
             // in the order src/boot.js imports them (page.css, which the write-up's chunk
             // imports too, would otherwise be a file of its own linked after the others).
             { name: 'styles', test: FIRST_SCREEN_CSS },
+            // Vite's preload helper in a file of its own, which src/boot.js imports: the start
+            // chunk would otherwise take it with the modules that import it.
+            { name: 'preload-helper', test: /vite[\\/]preload-helper/, priority: 1 },
+            start.group,
           ],
         },
       },
