@@ -10,7 +10,8 @@
 // Then, for each page, what its median run's report names: the LCP element and the LCP's
 // phases, the long tasks, the main thread's work by kind and by script, unused JavaScript and
 // render-blocking resources (--quiet leaves this out). With --save DIR each run's whole report
-// is written there as JSON (page-1.json, bare-1.json, …), to be read in Lighthouse's viewer.
+// is written there as JSON (page-1.json, bare-1.json, …), to be read in Lighthouse's viewer,
+// with its trace beside it (page-1.trace.json, …: DevTools' Performance panel reads it).
 // Usage: node bench/lighthouse.js [--no-build] [--runs N] [--dir DIR]… [--save DIR] [--quiet]
 // (--dir: a build of the page to measure instead of dist/, e.g. one of an older commit; given
 // more than once, the builds are measured side by side in the same run, each alternating with
@@ -92,7 +93,11 @@ async function audit(url, save) {
     });
     if (!result) throw new Error(`Lighthouse gave no result for ${url}`);
     const { lhr } = result;
-    if (save) await writeFile(save, JSON.stringify(lhr));
+    if (save) {
+      await writeFile(save, JSON.stringify(lhr));
+      const trace = /** @type {any} */ (result.artifacts).Trace;
+      if (trace) await writeFile(save.replace(/\.json$/, '.trace.json'), JSON.stringify(trace));
+    }
     if (lhr.runtimeError) throw new Error(`Lighthouse: ${lhr.runtimeError.message}`);
     const value = (/** @type {string} */ id) => {
       const v = lhr.audits[id]?.numericValue;
