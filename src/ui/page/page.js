@@ -65,13 +65,14 @@ export async function initPage(
   );
   const article = h('article', { class: 'writeup' }, contents);
   const fields = createFieldHold();
-  const shown = watchShownSections(article, {
+  // The parts' events are heard on `root`: the live views are outside the article.
+  const shown = watchShownSections(root, {
     onShown: (section) => {
       fields.release(section);
       scheduler.payOwed(section);
     },
   });
-  const scheduler = createScheduler({ app, status, root, article, shown, fields });
+  const scheduler = createScheduler({ app, status, root, shown, fields });
   // The write-up's figures' modules are asked for now, so that they load while the live
   // views and the first sections go in.
   for (const section of sections) for (const name of section.figures) scheduler.preload(name);

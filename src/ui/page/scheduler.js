@@ -3,13 +3,15 @@
 // 'keyframes' and 'settings' make due the figures that follow them, whose `update` then runs
 // at the next animation frame (`fast`) or after a pause in the changes (`slow`); 'playback'
 // gives `setTime` to the figures that follow the time; 'gesture' (the end of a drag) releases
-// what a drag held back. A figure in a section the browser skips is not run but owed
-// (`data-figures-owed` on its section), and paid when the section nears the viewport, before
-// printing, or after a quiet time anyway (src/ui/page/shownSections.js says which are shown).
+// what a drag held back. A figure in a part the browser skips (a section, the live views) is
+// not run but owed (`data-figures-owed` on its part), and paid when the part nears the
+// viewport, before printing, or after a quiet time anyway (src/ui/page/shownSections.js says
+// which are shown).
 import { nextTask } from '../../tasks.js';
 import { messageOf } from '../../state/messages.js';
 import { idle, importChunk } from '../lazy.js';
 import { FIGURES } from './slots.js';
+import { PART_SELECTOR } from './shownSections.js';
 
 /**
  * @typedef {import('./slots.js').Figure} Figure
@@ -113,13 +115,13 @@ export function checkFigure(name, entry, figure) {
 /**
  * The scheduler of the page's figures.
  * @param {{ app: import('../../app.js').PoseApp, status: import('../sharing/sharing.js').Status,
- *   root: HTMLElement, article: HTMLElement,
- *   shown: import('./shownSections.js').ShownSections,
+ *   root: HTMLElement, shown: import('./shownSections.js').ShownSections,
  *   fields: { release: (section: Element | null) => void, releaseNext: () => boolean } }} options
- *   `root` gets the refresh signals (`data-updated`, `data-update-ms`, `data-slow-ms`);
- *   `article` holds the sections; `fields` the sections' held form fields (sections.js).
+ *   `root` holds the live views and the sections and gets the refresh signals
+ *   (`data-updated`, `data-update-ms`, `data-slow-ms`); `fields` the sections' held form
+ *   fields (sections.js).
  */
-export function createScheduler({ app, status, root, article, shown, fields }) {
+export function createScheduler({ app, status, root, shown, fields }) {
   const context = { app, status };
   /** @type {Map<string, Promise<MakeFigure>>} */
   const loads = new Map();
@@ -227,10 +229,10 @@ export function createScheduler({ app, status, root, article, shown, fields }) {
       status.error(`The live figures could not be updated. ${messageOf(err)}`);
     }
   }
-  /** Records that `figure`, in a skipped section, has not run. @param {Figure} figure */
+  /** Records that `figure`, in a skipped part, has not run. @param {Figure} figure */
   function owe(figure) {
     owed.add(figure);
-    figure.element.closest('.writeup-section')?.setAttribute('data-figures-owed', '');
+    figure.element.closest(PART_SELECTOR)?.setAttribute('data-figures-owed', '');
     catchUpLater();
   }
   /** @type {ReturnType<typeof setTimeout> | undefined} */
@@ -290,7 +292,7 @@ export function createScheduler({ app, status, root, article, shown, fields }) {
         runUpdate(figure);
       }
     }
-    for (const s of Array.from(article.querySelectorAll('[data-figures-owed]'))) {
+    for (const s of Array.from(root.querySelectorAll('[data-figures-owed]'))) {
       if (![...owed].some((f) => s.contains(f.element))) s.removeAttribute('data-figures-owed');
     }
   }

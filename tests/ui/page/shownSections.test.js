@@ -44,9 +44,19 @@ describe('watchShownSections', () => {
     expect(calls).toEqual([section]);
   });
 
-  it('counts an element outside every section as shown (the live views)', () => {
+  it('counts an element outside every part as shown (the toolbar)', () => {
     const { shown } = fakeArticle();
     expect(shown.isShown(element(null))).toBe(true);
+  });
+
+  it('takes the live views as a part: skipped until the browser finds them near', () => {
+    const { shown, calls, state } = fakeArticle();
+    const live = element(null, ['live']);
+    const plot = element(live);
+    expect(shown.isShown(plot)).toBe(false);
+    state(live, false);
+    expect(shown.isShown(plot)).toBe(true);
+    expect(calls).toEqual([live]);
   });
 
   it('ignores the events of elements that are not sections', () => {
