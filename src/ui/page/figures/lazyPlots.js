@@ -1,7 +1,7 @@
 // The live plots as a separate chunk (uPlot): createPlots() returns at once the interface of
 // plots.js's createPlots, with an element that reserves the plots' room; uPlot and the plots
-// are loaded when that element nears the viewport or the browser is idle (src/ui/lazy.js),
-// then shown with the latest data and time. plots.js is imported only dynamically (loadPlots,
+// are loaded after the first update, when that element nears the viewport or the browser is
+// idle (src/ui/lazy.js), then shown with the latest data and time. plots.js is imported only dynamically (loadPlots,
 // also used by accelerationPlot.js), so uPlot stays out of the write-up's chunk.
 import { loadPart } from '../../lazy.js';
 import { nextTask } from '../../../tasks.js';
@@ -31,7 +31,14 @@ export function createPlots() {
   let lastData = null;
   /** @type {number | null} */
   let lastT = null;
-  const ready = new Promise((resolve) => requestAnimationFrame(resolve));
+  // Loaded after the first update, which the page gives once the live views near the viewport
+  // (src/ui/page/shownSections.js), not at the first idle moment: on a phone they are two
+  // screens down, and uPlot's evaluation and the plots' making were a long task of the load.
+  /** @type {() => void} */
+  let updated = () => {};
+  const ready = new Promise((resolve) => (updated = () => resolve(undefined))).then(
+    () => new Promise((resolve) => requestAnimationFrame(resolve)),
+  );
   loadPart(
     element,
     'plots',
@@ -54,6 +61,7 @@ export function createPlots() {
     element,
     update(/** @type {Parameters<Plots['update']>[0]} */ data) {
       lastData = data;
+      updated();
       real?.update(data);
     },
     setTime(/** @type {number} */ t) {
