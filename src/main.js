@@ -25,7 +25,7 @@ import {
   restoreSetup,
   startSavedWork,
 } from './ui/sharing/index.js';
-import { startOffline } from './ui/offline/index.js';
+import { REGISTER_DELAY_MS, startOffline } from './ui/offline/index.js';
 
 // The page's code has started: src/boot.js has public/cache-repair.js check the kept copy when
 // it has not.
@@ -133,12 +133,15 @@ loadPart(
   { soon: true },
 ).then((page) => {
   if (!page) byId('app').before(status.element);
-  // Offline after one visit: the service worker precaches the built page once the write-up is
-  // in (or failed) and the browser is idle; started at the first frame, its thread took a
-  // core from the GPU process and the write-up (a two-core phone) during the load.
+  // Offline after one visit: the service worker precaches the built page REGISTER_DELAY_MS
+  // after the write-up is in (or failed), when the browser is idle; started at the first
+  // frame, and then at the first idle moment, its thread took a core from the GPU process and
+  // the page's frames (a two-core phone) during the load.
   // None on the dev server (MODE, not PROD, which follows NODE_ENV and so is false in the
   // build the browser tests make).
-  if (import.meta.env.MODE === 'production') idle(() => startOffline({ controllerAtStart }));
+  if (import.meta.env.MODE === 'production') {
+    setTimeout(() => idle(() => startOffline({ controllerAtStart })), REGISTER_DELAY_MS);
+  }
 });
 loadPart(
   byId('self-check'),

@@ -1,2 +1,2 @@
 // Offline after one visit and the offer of a newer version (service worker registration).
-export { startOffline } from './offline.js';
+export { REGISTER_DELAY_MS, startOffline } from './offline.js';

@@ -11,6 +11,15 @@ export const UPDATE_READY = 'A new version of this page is available.';
 /** What a tab says when another tab took the new build. */
 export const UPDATED_ELSEWHERE =
   'This page was updated in another tab; reload to use the new version here too.';
+/**
+ * Milliseconds after the write-up is in before the service worker is registered (then at the
+ * browser's next idle moment). Its precaching reads the whole built page (4 MB) on a thread of
+ * the page's own process: started at the first idle moment, its thread took 130–260 ms of CPU
+ * while the page was still loading (Lighthouse's mobile traces: bench/lighthouse.js --save),
+ * and on two cores the page's frames then waited for it (each then a long task at 4× CPU).
+ * A reader who stays a few seconds has the page offline all the same.
+ */
+export const REGISTER_DELAY_MS = 5000;
 /** Least time between two checks for a new version when the tab comes back into view. */
 export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
 
