@@ -74,8 +74,15 @@ export async function initPage(
   });
   const scheduler = createScheduler({ app, status, root, shown, fields });
   // The write-up's figures' modules are asked for now, so that they load while the live
-  // views and the first sections go in.
-  for (const section of sections) for (const name of section.figures) scheduler.preload(name);
+  // views and the first sections go in: one a task, as each asks for its own files (a
+  // `modulepreload` link each); all in one task, they were a long task of the load in
+  // Lighthouse's mobile traces (bench/lighthouse.js --save).
+  (async () => {
+    for (const name of sections.flatMap((section) => section.figures)) {
+      scheduler.preload(name);
+      await nextTask();
+    }
+  })();
   const views = await Promise.all(LIVE_NAMES.map((name) => scheduler.figureOf(name)));
 
   const live = h(
