@@ -3,7 +3,8 @@
 // box, a heading), both served gzipped from a sub-folder of 127.0.0.1 with no cache headers,
 // as a course site serves them, the two alternating, each run in a fresh Chromium. Lighthouse
 // simulates from each run's own trace, so single runs scatter widely here: the figures are
-// medians over the runs, and only the ratios of one run mean anything.
+// medians over the runs, and only the ratios of one run mean anything. Each page is first
+// opened once to check that it works (its canvas, no error): a broken sketch loads lighter.
 // Printed for each page: the performance score, total blocking time, largest contentful paint,
 // time to interactive, bytes transferred, and the requests for KaTeX's JavaScript (the
 // write-up's formulas are typeset at build; none should be among the load's requests).
@@ -25,7 +26,7 @@ import lighthouse from 'lighthouse';
 import { build } from 'vite';
 import { buildBarePage } from './barePage.js';
 import { recordFigures } from './record.js';
-import { CHROMIUM_FLAGS } from '../tests/e2e/browser.js';
+import { CHROMIUM_FLAGS, launchBrowser } from '../tests/e2e/browser.js';
 import { startStaticServer } from '../tests/e2e/static-server.js';
 
 const runsArg = process.argv.indexOf('--runs');
@@ -120,6 +121,50 @@ async function audit(url, save) {
     };
   } finally {
     await chrome.kill();
+  }
+}
+
+/**
+ * Throws unless the page at `url` works, so that no figure is of a broken build: within 20 s,
+ * on Lighthouse's phone, its canvas is in the page (the page: its sketch's, `window.app`),
+ * with no uncaught error and no error said under the sketch.
+ * @param {string} url
+ * @param {string} name
+ */
+async function checkWorks(url, name) {
+  const browser = await launchBrowser({ compositing: 'gpu' });
+  try {
+    const context = await browser.newContext({
+      viewport: { width: 412, height: 823 },
+      deviceScaleFactor: 1.75,
+      isMobile: true,
+      hasTouch: true,
+      serviceWorkers: 'block',
+    });
+    const page = await context.newPage();
+    /** @type {string[]} */
+    const errors = [];
+    page.on('pageerror', (err) => errors.push(err.message));
+    await page.goto(url);
+    const said = await page
+      .waitForFunction(
+        () => {
+          /** @type {any} */
+          const w = window;
+          const message = document.getElementById('app-message');
+          if (message?.dataset.kind === 'error') return message.textContent;
+          if (!message) return document.querySelector('canvas') ? 'ok' : null;
+          return w.app?.canvas ? 'ok' : null;
+        },
+        null,
+        { timeout: 20_000 },
+      )
+      .then((handle) => handle.jsonValue());
+    if (said !== 'ok' || errors.length) {
+      throw new Error(`${name} does not work: ${[said, ...errors].filter((e) => e !== 'ok').join('; ')}`); // prettier-ignore
+    }
+  } finally {
+    await browser.close();
   }
 }
 
@@ -219,6 +264,7 @@ for (const [i, dir] of (DIRS.length ? DIRS : ['dist']).entries()) {
 /** @type {Audit[][]} */
 const audits = pages.map(() => []);
 try {
+  for (const { name, server, query } of pages) await checkWorks(server.url + query, name);
   for (let run = 0; run < RUNS; run++) {
     // Each run in another order (rotated, and reversed every other run), so that no page
     // always runs on a warmer or a busier machine.
