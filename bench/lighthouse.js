@@ -316,6 +316,18 @@ for (const [label, key, show] of rows) {
     `${label.padEnd(26)}${values.map((v) => show(v).padStart(14)).join('')}   ${ratios.join(', ')}`,
   );
 }
+// Each run's own ratio of total blocking times (the page's to the bare page's of the same
+// run) and their spread: the simulated waits for the GPU process move from task to task and
+// in and out of the blocking window, so runs of one build scatter by more than a change.
+for (const [i, { name }] of pages.entries()) {
+  if (i === 0) continue;
+  const ratios = audits[i].map((a, run) => a.tbt / audits[0][run].tbt);
+  const sorted = [...ratios].sort((a, b) => a - b);
+  console.log(
+    `${name}'s TBT / the bare page's, run by run: ${ratios.map((r) => `${r.toFixed(2)}×`).join(', ')} ` +
+      `(median ${median(ratios).toFixed(2)}×, ${sorted[0].toFixed(2)}–${sorted.at(-1)?.toFixed(2)}×)`,
+  );
+}
 for (const [i, { name }] of pages.entries()) {
   if (i === 0) continue;
   const katex = [...new Set(audits[i].flatMap((a) => a.katex))];
