@@ -174,6 +174,24 @@ export function makePlot(host, { title, yLabel, log, theme, markers, xRange, ban
  * setTime(t) } where current/compare are { scheme, label, diag } (compare may be null).
  */
 export async function createPlots() {
+  const steps = plotSteps();
+  for (let step = steps.next(); ; step = steps.next()) {
+    if (step.done) return step.value;
+    await nextTask();
+  }
+}
+
+/**
+ * The same plots as createPlots, made at once: before printing, which prints what the
+ * `beforeprint` handlers leave (src/ui/page/figures/lazyPlots.js).
+ */
+export function createPlotsNow() {
+  const steps = plotSteps();
+  for (let step = steps.next(); ; step = steps.next()) if (step.done) return step.value;
+}
+
+/** The plots' making, in steps: it yields between the two plots. */
+function* plotSteps() {
   let theme = readTheme();
   /** @type {number[]} */
   let crossingTimes = [];
@@ -204,7 +222,7 @@ export async function createPlots() {
     bands,
     xRange: () => range,
   });
-  await nextTask();
+  yield;
   const detPlot = makePlot(detHost, {
     title: '|det R − 1| (log scale)',
     yLabel: '|det R − 1|',
