@@ -31,7 +31,7 @@ describe('the live views on a 390 × 844 phone', () => {
     // The plots' chunk is in (loaded when the browser is idle), their making still owed.
     await page.waitForFunction(() => document.getElementById('plots-slot').dataset.chunk === 'loaded'); // prettier-ignore
     // The browser prints what `beforeprint`'s handlers leave: nothing may wait for a frame.
-    const printed = await page.evaluate(() => {
+    const printed = await page.evaluate(async () => {
       const live = document.getElementById('live');
       const slot = document.getElementById('plots-slot');
       const before = {
@@ -40,11 +40,13 @@ describe('the live views on a 390 × 844 phone', () => {
         made: Boolean(slot.dataset.loaded),
       };
       window.dispatchEvent(new Event('beforeprint'));
+      // (Microtasks, which uPlot commits its sizes in, run before the browser prints.)
+      for (let k = 0; k < 20; k++) await Promise.resolve();
       const plots = [...live.querySelectorAll('.plot')];
       return {
         before,
         plots: plots.map((p) => p.querySelectorAll('.uplot canvas').length),
-        widths: plots.map((p) => Math.round(p.getBoundingClientRect().width)),
+        widths: plots.map((p) => Math.round(p.querySelector('.uplot').getBoundingClientRect().width)), // prettier-ignore
         speed: document.querySelector('#plot-speed figcaption')?.textContent ?? null,
         ball: document.querySelector('#phi-ball figcaption').textContent,
         loaded: slot.dataset.loaded,
