@@ -52,8 +52,7 @@ export function startChunk({ entry, root }) {
   };
   const group = {
     name: 'start',
-    test: (/** @type {string} */ id) =>
-      start.has(id) && id.startsWith(root) && !id.includes('node_modules') && !/\.css$/.test(id),
+    test: (/** @type {string} */ id) => start.has(id) && id.startsWith(root) && !/\.css$/.test(id),
   };
   return { plugin, group };
 }
