@@ -1,9 +1,10 @@
 // The live views (plots, φ-ball) on a 390 × 844 phone, where they are two screens below the
 // first and the browser skips them until the reader comes near (content-visibility: auto;
-// src/ui/page/shownSections.js): printed before the reader came near them. One page, opened
-// for this file.
+// src/ui/page/shownSections.js): printed before the reader came near them, and the plots'
+// chunk missing from the site. One page, opened for this file, and one of its own per test
+// whose chunk does not come.
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { contextOptions, launchBrowser, openPage } from './browser.js';
+import { contextOptions, launchBrowser, openPage, renderAllSections } from './browser.js';
 import { waitForApp } from './sketchHelpers.js';
 
 const PHONE = { width: 390, height: 844 };
@@ -105,4 +106,47 @@ describe('the live views on a 390 × 844 phone', () => {
       await context.close();
     }
   });
+
+  it('says where the plots would be when the site has no plots chunk (404), with no unhandled error', async () => {
+    const context = await browser.newContext(contextOptions({ viewport: PHONE, ...TOUCH }));
+    try {
+      await context.route(/\/assets\/plots-[^/]+\.js$/, (route) =>
+        route.fulfill({ status: 404, contentType: 'text/plain', body: 'Not found' }),
+      );
+      const missing = await context.newPage();
+      missing.setDefaultTimeout(90_000);
+      const pageErrors = [];
+      missing.on('pageerror', (err) => pageErrors.push(String(err)));
+      await missing.goto(inject('baseURL'), { timeout: 90_000 });
+      await waitForApp(missing);
+      await missing.waitForFunction(() => Number(document.getElementById('writeup').dataset.updated) > 0); // prettier-ignore
+      // The write-up's acceleration plot (made when its section is shown) and the live plots
+      // (made when the reader nears them).
+      await renderAllSections(missing);
+      await missing.locator('#live').scrollIntoViewIfNeeded();
+      await missing.waitForFunction(() =>
+        ['#plot-acceleration .plot-host', '#plots-slot'].every(
+          (selector) => document.querySelector(selector)?.dataset.loadError,
+        ),
+      );
+      const said = await missing.evaluate(() =>
+        ['#plot-acceleration', '#plots-slot'].map(
+          (selector) => document.querySelector(`${selector} .part-error`)?.textContent ?? null,
+        ),
+      );
+      for (const sentence of said) {
+        expect(sentence).toMatch(
+          /^The plots could not be loaded \(.+\)\. Reload the page to try again\.$/,
+        );
+      }
+      // The figure keeps what needs no plot: its slider and the largest |ω̇|.
+      expect(await missing.locator('#acceleration-largest').textContent()).toMatch(
+        /^largest \|ω̇\| = \d/,
+      );
+      expect(await missing.locator('#plot-acceleration .uplot').count()).toBe(0);
+      expect(pageErrors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  }, 180_000);
 });

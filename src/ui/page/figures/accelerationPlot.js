@@ -8,7 +8,7 @@ import { angularAcceleration } from '../../../math/smoothness.js';
 import { RAD2DEG } from '../../../math/angles.js';
 import { schemeLabel } from '../../../math/path.js';
 import { controlRow, cssColor, fmt, h } from '../../dom.js';
-import { whenNeeded } from '../../lazy.js';
+import { loadPart, whenNeeded } from '../../lazy.js';
 import { nextTask } from '../../../tasks.js';
 import { loadPlots } from './lazyPlots.js';
 const theme = () => ({
@@ -36,7 +36,8 @@ export function accelerationAt(app, levels) {
  * setLevel(levels), plotsReady } (setLevel: as if the reader moved the slider). The slider
  * and the largest |ω̇| are there at once; the two plots come with uPlot (./plots.js, the
  * plots' own chunk, fetched once the figure nears the viewport or the browser is idle) at the
- * first update, and `plotsReady` resolves then. (The page updates a figure when its section
+ * first update, and `plotsReady` resolves then (or, where uPlot's chunk cannot be loaded, once
+ * the figure says so). (The page updates a figure when its section
  * nears the viewport: a plot made in a section the browser skips would have it compute the
  * style of the whole section at once.)
  * @param {import('../../../app.js').PoseApp} app the store
@@ -108,19 +109,28 @@ export function createAccelerationPlot(app) {
     }
   };
   const plotsChunk = whenNeeded(element, Promise.resolve()).then(loadPlots);
+  // A chunk that cannot be loaded is said in the figure when the plots are made (below).
+  plotsChunk.catch(() => {});
   /** @type {(value?: unknown) => void} */
   let firstUpdate = () => {};
   const updated = new Promise((resolve) => (firstUpdate = resolve));
-  const plotsReady = Promise.all([plotsChunk, updated]).then(async ([plots]) => {
-    const { makePlot } = plots;
-    // A task for each plot (bench/longTasks.js).
-    await nextTask();
-    acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
-    await nextTask();
-    turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
-    new ResizeObserver(resize).observe(element);
-    if (label) draw();
-  });
+  // Made after the first update; a chunk that cannot be loaded (offline, a site missing it)
+  // is checked as the page's other parts are, and said where the first plot would be.
+  const plotsReady = loadPart(
+    accelerationHost,
+    'plots',
+    async () => {
+      const { makePlot } = await plotsChunk;
+      // A task for each plot (bench/longTasks.js).
+      await nextTask();
+      acceleration = makePlot(accelerationHost, { ...common, title: 'Angular acceleration |ω̇|', yLabel: 'rad per interval²' }); // prettier-ignore
+      await nextTask();
+      turn = makePlot(turnHost, { ...common, title: 'Angle between consecutive ω', yLabel: '°' }); // prettier-ignore
+      new ResizeObserver(resize).observe(element);
+      if (label) draw();
+    },
+    updated,
+  );
   const draw = () => {
     const levels = chosen ?? app.levels;
     slider.value = String(levels);
