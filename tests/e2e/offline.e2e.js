@@ -1,9 +1,11 @@
 // Offline after one visit, as a course site serves the page: from a sub-folder, with no cache
 // headers. After the first visit the server is stopped and the browser put offline; the page,
-// a shared link, the self-check (its workers) and the recorder must still work. Then the site
+// a shared link, the self-check (its workers) and the recorder must still work. A first visit
+// whose network drops before the worker is registered, or whose copy misses a file, keeps the
+// page once the network or the file is back. Then the site
 // changes: the page offers the new version, keeps the old one until asked, and the person's
 // setup survives the reload into it.
-import { cp, mkdtemp, readFile, rm, writeFile } from 'node:fs/promises';
+import { cp, mkdtemp, readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -96,6 +98,68 @@ describe('after one visit', () => {
       expect(errors).toEqual([]);
     } finally {
       await context.close();
+    }
+  }, 240_000);
+});
+
+describe('a first visit whose network drops before the page is kept', () => {
+  it('keeps the page once the network is back, and it then works offline', async () => {
+    const served = await site('flaky');
+    const context = await newContext();
+    try {
+      const page = await context.newPage();
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(String(e)));
+      await page.goto(served.url, { timeout: 90_000 });
+      await waitForApp(page);
+      await ready(page);
+      // The worker is registered REGISTER_DELAY_MS after the write-up: the network is gone by then.
+      await context.setOffline(true);
+      await page.waitForFunction(() => document.documentElement.dataset.offline === 'retry');
+      expect(await page.evaluate(() => navigator.serviceWorker.controller)).toBeNull();
+      // Back online: registered, and the page's files kept.
+      await context.setOffline(false);
+      await page.waitForFunction(() => navigator.serviceWorker.controller?.state === 'activated');
+      expect(await page.evaluate(() => document.documentElement.dataset.offline)).toBe(
+        'registered',
+      );
+      await served.close();
+      await context.setOffline(true);
+      await page.reload();
+      await waitForApp(page);
+      await ready(page);
+      expect(errors).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  }, 240_000);
+
+  it('tries again when a file of the page could not be fetched for the copy', async () => {
+    const served = await site('missing-file');
+    // One of the files the worker keeps is missing from the site for a while (a 404).
+    const font = (await readdir(join(served.root, 'assets'))).find((f) => f.endsWith('.woff2'));
+    const kept = join(served.root, 'assets', font);
+    await rename(kept, `${kept}.away`);
+    const context = await newContext();
+    try {
+      const page = await context.newPage();
+      await page.goto(served.url, { timeout: 90_000 });
+      await waitForApp(page);
+      await page.waitForFunction(() => document.documentElement.dataset.offline === 'retry');
+      expect(await page.evaluate(() => navigator.serviceWorker.controller)).toBeNull();
+      // The file is back; the next try (the browser back online) keeps the page.
+      await rename(`${kept}.away`, kept);
+      await context.setOffline(true);
+      await context.setOffline(false);
+      await page.waitForFunction(() => navigator.serviceWorker.controller?.state === 'activated');
+      expect(await page.evaluate(() => document.documentElement.dataset.offline)).toBe(
+        'registered',
+      );
+      // This tab's own worker, not another tab's: no word of an update.
+      expect(await page.locator('.update-notice').isHidden()).toBe(true);
+    } finally {
+      await context.close();
+      await served.close();
     }
   }, 240_000);
 });

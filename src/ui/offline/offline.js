@@ -29,12 +29,15 @@ export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
  * `controllerAtStart` is the service worker that controlled the page when its code started
  * (src/main.js): this runs later, once the write-up is in and the browser is idle, and a
  * newer worker that took over meanwhile (another tab took the new version) has fired its
- * 'controlling' before anything here listened.
+ * 'controlling' before anything here listened. A first registration that the network
+ * failed (sw.js not fetched, or the page's files not, so that the new worker is dropped) is
+ * tried again when the browser is back online or the tab comes back into view. Where it
+ * stands is `data-offline` on <html>: 'registering', 'registered', or 'retry' (waiting to try
+ * again).
  * @param {{ controllerAtStart?: ServiceWorker | null }} [options]
  */
 export function startOffline({ controllerAtStart = null } = {}) {
   if (!navigator.serviceWorker || !/^https?:$/.test(location.protocol)) return;
-  const workbox = new Workbox('./sw.js');
   const reload = () => location.reload();
   const text = h('span', { class: 'update-notice-text' });
   const later = h('button', { type: 'button', text: 'Later', onclick: () => hide() });
@@ -47,6 +50,11 @@ export function startOffline({ controllerAtStart = null } = {}) {
   document.body.append(notice);
   /** 'none' | 'offered' | 'accepted' | 'elsewhere' */
   let state = 'none';
+  /**
+   * The registration tried last: a new one for each try (Workbox tells its own worker from
+   * another tab's by the order of the installs it saw), the earlier ones no longer heard.
+   */
+  let workbox = new Workbox('./sw.js');
 
   /** @param {string} sentence */
   function show(sentence) {
@@ -64,21 +72,68 @@ export function startOffline({ controllerAtStart = null } = {}) {
       workbox.messageSkipWaiting();
     } else reload();
   }
+  /** @param {'registering' | 'registered' | 'retry'} stage */
+  const say = (stage) => (document.documentElement.dataset.offline = stage);
 
-  workbox.addEventListener('waiting', () => {
-    if (state !== 'none') return;
-    state = 'offered';
-    show(UPDATE_READY);
-  });
-  workbox.addEventListener('controlling', (event) => {
-    if (state === 'accepted') reload();
-    else if (event.isUpdate || event.isExternal) {
-      // Another tab took the new version: this one runs the old code, whose lazy parts the
-      // new cache no longer holds.
-      state = 'elsewhere';
-      show(UPDATED_ELSEWHERE);
-    }
-  });
+  function register() {
+    say('registering');
+    const mine = workbox;
+    const current = () => mine === workbox;
+    mine.addEventListener('waiting', () => {
+      if (!current() || state !== 'none') return;
+      state = 'offered';
+      show(UPDATE_READY);
+    });
+    mine.addEventListener('controlling', (event) => {
+      if (!current()) return;
+      if (state === 'accepted') reload();
+      else if (event.isUpdate || event.isExternal) {
+        // Another tab took the new version: this one runs the old code, whose lazy parts the
+        // new cache no longer holds.
+        state = 'elsewhere';
+        show(UPDATED_ELSEWHERE);
+      }
+    });
+    // The first worker of this page could not fetch the page's files: the browser drops it.
+    mine.addEventListener('redundant', (event) => {
+      if (current() && !event.isUpdate && !event.isExternal && !navigator.serviceWorker.controller)
+        retry();
+    });
+    mine
+      .register()
+      .then(() => {
+        if (!current()) return;
+        say('registered');
+        const controller = navigator.serviceWorker.controller;
+        if (
+          state === 'none' &&
+          controllerAtStart &&
+          controller &&
+          controller !== controllerAtStart
+        ) {
+          state = 'elsewhere';
+          show(UPDATED_ELSEWHERE);
+        }
+      })
+      // sw.js not fetched (offline, the site unreachable) is tried again; a registration the
+      // browser refuses (storage blocked) leaves the page as it is.
+      .catch((err) => current() && err instanceof TypeError && retry());
+  }
+
+  /** Tries again once the browser is back online or the tab back into view. */
+  function retry() {
+    say('retry');
+    const again = () => {
+      if (document.visibilityState !== 'visible') return;
+      window.removeEventListener('online', again);
+      document.removeEventListener('visibilitychange', again);
+      workbox = new Workbox('./sw.js');
+      register();
+    };
+    window.addEventListener('online', again);
+    document.addEventListener('visibilitychange', again);
+  }
+
   let checkedAt = performance.now();
   document.addEventListener('visibilitychange', () => {
     if (document.visibilityState !== 'visible' || performance.now() - checkedAt < CHECK_INTERVAL_MS)
@@ -86,15 +141,5 @@ export function startOffline({ controllerAtStart = null } = {}) {
     checkedAt = performance.now();
     workbox.update().catch(() => {});
   });
-  // A registration that fails (storage blocked, a broken sw.js) leaves the page as it is.
-  workbox
-    .register()
-    .then(() => {
-      const controller = navigator.serviceWorker.controller;
-      if (state === 'none' && controllerAtStart && controller && controller !== controllerAtStart) {
-        state = 'elsewhere';
-        show(UPDATED_ELSEWHERE);
-      }
-    })
-    .catch(() => {});
+  register();
 }
