@@ -1,10 +1,12 @@
 // Repairs the copy of the page that the service worker keeps (src/ui/offline/), and tells an
 // older tab that the course site has a newer version. A classic script, loaded before the
-// page's modules, so that it runs even when their code is damaged in the cache:
+// page's modules, so that it runs even when their code is damaged in the cache; the class page
+// (index.html) and the instructors' page (grade.html) load it:
 // - once the page has loaded, if its code never started (no data-started on <html>: an empty
-//   or broken entry kept in the cache), it checks the kept copy and reloads once; the entry
-//   (src/boot.js) asks for the same check, `checkStart()`, when the rest of the page's code
-//   does not start;
+//   or broken entry kept in the cache, or a module it imports), it checks the kept copy and
+//   reloads once; the class page's entry (src/boot.js) asks for the same check,
+//   `checkStart()`, when the rest of the page's code does not start; when nothing could be
+//   repaired, the page says why its code did not start;
 // - `window.poseCacheRepair.repair()`, called by the page when a chunk fails to load (or the
 //   self-check's engine fails to start), compares every hashed file of the kept copy with the
 //   site's (fetched past the cache) and puts the site's copy in place of a damaged one; a
@@ -96,12 +98,14 @@
 
   /**
    * Compares every hashed file kept in the precache with the site's and replaces the damaged
-   * ones. Resolves to { repaired, missing }: the paths put back, and those the site no longer
-   * has (a newer version is on it). Offline, or without a cache, nothing is compared.
+   * ones. Resolves to { repaired, missing, unreached }: the paths put back, those the site no
+   * longer has (a newer version is on it), and those it could not be asked for (offline).
+   * Without a cache, nothing is compared.
    */
   async function repair() {
     const repaired = [];
     const missing = [];
+    const unreached = [];
     /** @type {[Cache, readonly Request[]][]} */
     let kept = [];
     try {
@@ -111,14 +115,15 @@
     }
     for (const [cache, requests] of kept) {
       for (const request of requests) {
-        if (!HASHED.test(new URL(request.url).pathname)) continue;
+        const path = new URL(request.url).pathname;
+        if (!HASHED.test(path)) continue;
         let response;
         try {
           response = await fromSite(request.url);
         } catch {
+          unreached.push(path);
           continue;
         }
-        const path = new URL(request.url).pathname;
         if (gone(response, path)) {
           missing.push(path);
           continue;
@@ -140,7 +145,7 @@
         repaired.push(path);
       }
     }
-    return { repaired, missing };
+    return { repaired, missing, unreached };
   }
 
   /** Whether the site no longer has this tab's code (its entry script). */
@@ -196,9 +201,14 @@
   async function checkStart() {
     const result = await repair();
     if (result.repaired.length && reloadOnce(result.repaired)) return;
-    const text = (await isOlderTab())
-      ? 'This tab is an older version of the page: reload to use the new version.'
-      : 'The page’s code could not be started. Reload the page to try again.';
+    let text = 'The page’s code could not be started. Reload the page to try again.';
+    if (await isOlderTab()) {
+      text = 'This tab is an older version of the page: reload to use the new version.';
+    } else if (result.unreached.length) {
+      text =
+        'The page’s code could not be started, and the site could not be reached to check ' +
+        'the copy kept in this browser: you may be offline. Connect, then reload the page.';
+    }
     say(text);
     // The first screen's pointer hints (in the HTML) speak of a sketch that is not there.
     document.getElementById('app-message')?.replaceChildren(text);

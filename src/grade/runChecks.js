@@ -47,12 +47,18 @@ export function stoppedByClock(answer, capMs = CHECK_CAP_MS) {
   return clocks.includes(answer.message);
 }
 
+/** Imports the self-check's client, a chunk of its own in the page. */
+export const importClient = () => import('../selfcheck/client.js');
+
 /**
- * Checks `source` in the page's self-check worker and resolves to the panel's answer.
+ * Checks `source` in the page's self-check worker and resolves to the panel's answer;
+ * `load` imports the client (the page passes importClient through its check of a chunk that
+ * fails to load, src/ui/lazy.js's importChunk).
  * @param {string} source
+ * @param {typeof importClient} [load]
  */
-export async function checkInPageWorker(source) {
-  const { runInWorker } = await import('../selfcheck/client.js');
+export async function checkInPageWorker(source, load = importClient) {
+  const { runInWorker } = await load();
   return runInWorker({ type: 'check', source }, { capMs: CHECK_CAP_MS }).result;
 }
 

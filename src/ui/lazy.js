@@ -74,7 +74,7 @@ const isChunkFailure = (err) =>
   (err instanceof TypeError && /dynamically imported module|importing a module script/i.test(err.message)); // prettier-ignore
 
 /**
- * @typedef {{ repair(): Promise<{ repaired: string[], missing: string[] }>,
+ * @typedef {{ repair(): Promise<{ repaired: string[], missing: string[], unreached: string[] }>,
  *   reloadOnce(repaired: string[]): boolean, isOlderTab(): Promise<boolean>,
  *   checkStart(): Promise<void> }} CacheRepair
  *   what public/cache-repair.js puts on window (window.poseCacheRepair)

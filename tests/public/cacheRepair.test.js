@@ -10,9 +10,10 @@ const ENTRY = `${SITE}assets/index-AbCdEf12.js`;
 
 /**
  * Runs the script with a precache holding `kept` (url → text) and a site answering
- * `site(url)` ({ status, type, body }); returns its window and the cache.
+ * `site(url)` ({ status, type, body }), or none `offline`; returns its window, the cache and
+ * the text put in the page's message (`said`).
  */
-function load(kept, site, { full = false, blocked = false } = {}) {
+function load(kept, site, { full = false, blocked = false, offline = false } = {}) {
   const cache = new Map(Object.entries(kept));
   const response = (body, status = 200, type = 'text/javascript') => ({
     status,
@@ -39,6 +40,7 @@ function load(kept, site, { full = false, blocked = false } = {}) {
     }),
   };
   const fetch = async (url) => {
+    if (offline) throw new TypeError('Failed to fetch');
     const plain = new URL(url);
     plain.searchParams.delete('cache-check');
     const { status = 200, type = 'text/javascript', body = '' } = site(plain.href);
@@ -49,20 +51,22 @@ function load(kept, site, { full = false, blocked = false } = {}) {
     sessionStorage: { getItem: () => null, setItem() {}, removeItem() {} },
     addEventListener() {},
   };
+  const said = [];
   const document = {
     body: null,
     documentElement: { dataset: {} },
     addEventListener() {},
     querySelector: () => ({ src: ENTRY }),
+    getElementById: () => ({ replaceChildren: (text) => said.push(text) }),
   };
   runInNewContext(SOURCE, { window, document, caches, fetch, URL, location: { reload() {} }, Date, JSON, Promise, Uint8Array, String }); // prettier-ignore
-  return { repairer: window.poseCacheRepair, cache };
+  return { repairer: window.poseCacheRepair, cache, said };
 }
 
 describe('cache-repair.js', () => {
   it('puts the site’s copy in place of a damaged kept file', async () => {
     const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }));
-    expect(await repairer.repair()).toEqual({ repaired: ['/pi/assets/index-AbCdEf12.js'], missing: [] }); // prettier-ignore
+    expect(await repairer.repair()).toEqual({ repaired: ['/pi/assets/index-AbCdEf12.js'], missing: [], unreached: [] }); // prettier-ignore
     expect(cache.get(ENTRY)).toBe('code');
   });
   it('takes a web page served in place of a built file as missing: never kept, the tab older', async () => {
@@ -70,18 +74,33 @@ describe('cache-repair.js', () => {
     // version replaced this tab's files.
     const page = () => ({ type: 'text/html; charset=utf-8', body: '<!doctype html>' });
     const { repairer, cache } = load({ [ENTRY]: 'code' }, page);
-    expect(await repairer.repair()).toEqual({ repaired: [], missing: ['/pi/assets/index-AbCdEf12.js'] }); // prettier-ignore
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: ['/pi/assets/index-AbCdEf12.js'], unreached: [] }); // prettier-ignore
     expect(cache.get(ENTRY)).toBe('code');
     expect(await repairer.isOlderTab()).toBe(true);
   });
   it('resolves with nothing repaired when the cache refuses the site’s copy (storage full)', async () => {
     const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { full: true });
-    expect(await repairer.repair()).toEqual({ repaired: [], missing: [] });
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: [], unreached: [] });
     expect(cache.get(ENTRY)).toBe('');
   });
   it('resolves with nothing repaired when the caches cannot be opened (storage blocked)', async () => {
     const { repairer } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { blocked: true });
-    expect(await repairer.repair()).toEqual({ repaired: [], missing: [] });
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: [], unreached: [] });
+  });
+  it('names the files it could not ask the site for (offline), and changes none', async () => {
+    const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { offline: true });
+    expect(await repairer.repair()).toEqual({ repaired: [], missing: [], unreached: ['/pi/assets/index-AbCdEf12.js'] }); // prettier-ignore
+    expect(cache.get(ENTRY)).toBe('');
+  });
+  it('says the page could not start and the site could not be reached, offline', async () => {
+    const { repairer, said } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { offline: true });
+    await repairer.checkStart();
+    expect(said).toEqual(['The page’s code could not be started, and the site could not be reached to check the copy kept in this browser: you may be offline. Connect, then reload the page.']); // prettier-ignore
+  });
+  it('says the page could not start when the site has the same broken copy as the one kept', async () => {
+    const { repairer, said } = load({ [ENTRY]: 'garbage(' }, () => ({ body: 'garbage(' }));
+    await repairer.checkStart();
+    expect(said).toEqual(['The page’s code could not be started. Reload the page to try again.']); // prettier-ignore
   });
   it('says a tab is not older while the site has its entry', async () => {
     const { repairer } = load({}, () => ({ body: 'code' }));

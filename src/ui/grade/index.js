@@ -5,13 +5,35 @@
  * one submission at a time a spare core. The table is the one grades.html shows
  * (src/grade/report.js), with a link to download grades.csv. The files are read in the page
  * and never sent anywhere; the captures are shown from blob: URLs.
+ * A damaged copy of the page kept by the service worker is repaired as the class page's is
+ * (public/cache-repair.js, loaded before this module): at `load` when this module never ran,
+ * and when the checks' chunk fails to load (importChunk).
  */
 import { gradesCsv } from '../../grade/csv.js';
 import { gradeClass } from '../../grade/grade.js';
 import { enableSorting, GRADES_CSS, gradesTableHtml } from '../../grade/report.js';
-import { checkInPageWorker } from '../../grade/runChecks.js';
+import { checkInPageWorker, importClient } from '../../grade/runChecks.js';
 import { MAX_ZIP_BYTES } from '../../grade/limits.js';
+import { InputError, messageOf } from '../../state/messages.js';
 import { h, replace } from '../dom.js';
+import { importChunk } from '../lazy.js';
+
+// The page's code has started (it and every module it imports ran): public/cache-repair.js
+// checks the kept copy at `load` when it has not.
+document.documentElement.dataset.started = 'true';
+
+/**
+ * Imports the self-check's client. A chunk that fails to load has the kept copy checked and
+ * repaired (importChunk; the page then reloads once); otherwise an InputError says why.
+ */
+async function loadChecks() {
+  try {
+    return await importChunk('the checks', importClient);
+  } catch (err) {
+    if (err instanceof InputError) throw err;
+    throw new InputError(`The checks could not be loaded (${err instanceof Error ? err.message : String(err)}). Reload the page to try again.`); // prettier-ignore
+  }
+}
 
 /**
  * The .zip files of a drop: files as they are, folders read through (their entries' paths
@@ -100,13 +122,20 @@ function initGradePage(root = /** @type {HTMLElement} */ (document.getElementByI
     status.textContent = `Reading ${chosen.length} zip${chosen.length === 1 ? '' : 's'}…`;
     const submissions = submissionsOf(chosen);
     const cores = navigator.hardwareConcurrency || 2;
-    const grades = await gradeClass(submissions, {
-      check: checkInPageWorker,
-      concurrency: Math.max(1, Math.floor(cores / 2)),
-      onGraded: (_, done, total) => {
-        if (mine === run) status.textContent = `Graded ${done} of ${total}…`;
-      },
-    });
+    let grades;
+    try {
+      grades = await gradeClass(submissions, {
+        check: (source) => checkInPageWorker(source, loadChecks),
+        concurrency: Math.max(1, Math.floor(cores / 2)),
+        onGraded: (_, done, total) => {
+          if (mine === run) status.textContent = `Graded ${done} of ${total}…`;
+        },
+      });
+    } catch (err) {
+      if (mine === run) status.textContent = `No submission was graded. ${messageOf(err)}`;
+      console.error(err);
+      return;
+    }
     if (mine !== run) return;
     const html = gradesTableHtml(grades, {
       pageUrl: './index.html',
