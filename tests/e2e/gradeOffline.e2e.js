@@ -109,6 +109,7 @@ describe('grade.html kept by the class page’s service worker', () => {
       expect(entry).not.toBe(null);
       await page.goto(gradeUrl);
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toMatch(repairedSentence('grade')); // prettier-ignore
+      expect(await notice.isVisible()).toBe(true);
       await waitForForm(page);
       expect(await page.evaluate(() => !!navigator.serviceWorker.controller)).toBe(true);
       expect((await keptText(page, entry)).length).toBeGreaterThan(1000);
@@ -170,6 +171,7 @@ describe('grade.html whose site’s own copy is broken (no kept copy to repair)'
       await page.goto(gradeUrl, { timeout: 90_000 });
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toBe(COULD_NOT_START);
       expect(await notice.getAttribute('role')).toBe('status');
+      expect(await notice.isVisible()).toBe(true);
       expect(await page.locator('#grade-files').count()).toBe(0);
       await page.unroute(broken);
 

@@ -19,7 +19,8 @@ import { h, replace } from '../dom.js';
 import { importChunk } from '../lazy.js';
 
 // The page's code has started (it and every module it imports ran): public/cache-repair.js
-// checks the kept copy at `load` when it has not.
+// checks the kept copy at `load` when it has not. Neither this module nor any it imports awaits
+// at its top level, so this has run by `load` whenever they all could.
 document.documentElement.dataset.started = 'true';
 
 /**
