@@ -36,6 +36,33 @@ let engineModule = null;
 const COLD =
   typeof location !== 'undefined' && new URLSearchParams(location.search).get('self-check') === 'cold'; // prettier-ignore
 
+/**
+ * A run that ended because a file of the self-check's own did not load (its supervisor's or
+ * worker's script, the engine's WebAssembly): where the page keeps a copy of itself (the
+ * service worker's, checked by public/cache-repair.js), a damaged kept file is put back from
+ * the site and the page reloads once, the student's code kept (the promise then never
+ * settles); otherwise, and when nothing was damaged, `answer` as it is.
+ * @template T
+ * @param {T} answer
+ * @returns {Promise<T>}
+ */
+async function afterRepair(answer) {
+  /**
+   * @typedef {{ repair(): Promise<{ repaired: string[] }>,
+   *   reloadOnce(repaired: string[]): boolean }} CacheRepair what public/cache-repair.js offers
+   */
+  const repairer = /** @type {typeof globalThis & { poseCacheRepair?: CacheRepair }} */ (globalThis)
+    .poseCacheRepair;
+  if (!repairer) return answer;
+  try {
+    const { repaired } = await repairer.repair();
+    if (repaired.length && repairer.reloadOnce(repaired)) return new Promise(() => {});
+  } catch {
+    // The copy could not be checked: the answer's sentence stands.
+  }
+  return answer;
+}
+
 /** Starts the self-check's supervisor. */
 export function createSupervisor() {
   return new Worker(SUPERVISOR_URL, { type: 'module' });
@@ -155,7 +182,9 @@ export function runInWorker(
         supervisor.worker.terminate();
         if (connection === supervisor) connection = null;
       }
-      resolve({ elapsedMs: 0, ...answer });
+      const ended = { elapsedMs: 0, ...answer };
+      if (answer.type === 'error' && answer.kind === LOAD_ERROR) afterRepair(ended).then(resolve);
+      else resolve(ended);
     };
     try {
       supervisor = connect(createWorker);

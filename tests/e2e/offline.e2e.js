@@ -289,12 +289,21 @@ describe('a damaged copy of the page kept in the browser', () => {
       await waitForApp(page);
       expect(await keptIsSites(page, chunk)).toBe(true);
 
-      // QuickJS's WebAssembly made garbage: a repair (as the self-check asks for one) puts it back.
+      // QuickJS's WebAssembly made garbage: the self-check, which cannot start, has the copy
+      // repaired; the page reloads once and the checks then run.
       const wasm = await damageKept(page, /\.wasm$/, 'not wasm');
       expect(wasm).not.toBe(null);
-      const { repaired } = await page.evaluate(() => window.poseCacheRepair.repair());
-      expect(repaired).toEqual([new URL(wasm).pathname]);
+      await page.locator('#self-check').scrollIntoViewIfNeeded();
+      await page.getByLabel('Your phiToR and RTophi').waitFor();
+      await paste(page, CORRECT);
+      await page.getByRole('button', { name: 'Run checks' }).click();
+      await expect
+        .poll(() => notice.textContent(), { timeout: 60_000 })
+        .toMatch(/damaged \([^)]+\.wasm\); it was fetched again from the site/);
       expect(await keptIsSites(page, wasm)).toBe(true);
+      await waitForApp(page);
+      // The student's code was kept through the reload.
+      expect(await runChecks(page)).toMatch(/^All \d+ checks pass/);
       expect(errors.filter((e) => !/garbage|SyntaxError|Unexpected/.test(e))).toEqual([]);
     } finally {
       await context.close();
