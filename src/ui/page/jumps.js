@@ -33,7 +33,8 @@ function targetOf(doc, hash) {
  * them back where they were (a reload, a return).
  * @param {HTMLElement} root
  * @param {{ doc?: Document, win?: Window, onRenderAll?: () => void }} [options]
- * @returns {{ arrived: (part: Element) => void }}
+ * @returns {{ arrived: (part: Element) => void, renderAll: () => void }} (renderAll: every
+ *   section rendered for good now)
  */
 export function renderSectionsBeforeJumps(
   root,
@@ -89,13 +90,14 @@ export function renderSectionsBeforeJumps(
       }
       renderAll();
       target.scrollIntoView();
-      holdInView(target, root, win);
+      holdInView(() => target.scrollIntoView(), Array.from(root.children), win);
     },
+    renderAll,
   };
 }
 
 /** Whether the browser is putting the reader back where they were (a reload, a return). */
-function restoring(/** @type {Window} */ win) {
+export function restoring(/** @type {Window} */ win) {
   const navigation = win.performance?.getEntriesByType?.('navigation')[0];
   const type = /** @type {{ type?: string } | undefined} */ (navigation)?.type;
   return type === 'reload' || type === 'back_forward';
@@ -110,21 +112,22 @@ function below(/** @type {Element} */ root, /** @type {Element} */ element) {
 /** How long (ms) a target jumped to on arrival is kept in view while the page settles. */
 const SETTLE = 10_000;
 /** What the reader does to move elsewhere. */
-const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
+export const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
 
 /**
- * Keeps `target` at the top of the view while the page above it settles (held form fields
- * going back, figures drawn for the first time, sections below going in), which the browser's
- * scroll anchoring does not always make up for, until the reader does something or SETTLE ms
+ * Keeps a target where `keep()` puts it (at the top of the view for a jump) while the page
+ * above it settles (held form fields going back, figures drawn for the first time, sections
+ * below going in), which the browser's scroll anchoring does not always make up for: `keep`
+ * runs whenever one of `elements` changes size, until the reader does something or SETTLE ms
  * have passed.
- * @param {Element} target
- * @param {HTMLElement} root
+ * @param {() => void} keep
+ * @param {Element[]} elements
  * @param {Window} win
  */
-function holdInView(target, root, win) {
+export function holdInView(keep, elements, win) {
   // (Node, where the unit tests run, has none.)
   if (typeof ResizeObserver === 'undefined') return;
-  const observer = new ResizeObserver(() => target.scrollIntoView());
+  const observer = new ResizeObserver(keep);
   const stop = () => {
     observer.disconnect();
     clearTimeout(timer);
@@ -132,5 +135,5 @@ function holdInView(target, root, win) {
   };
   const timer = setTimeout(stop, SETTLE);
   for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
-  for (const element of Array.from(root.children)) observer.observe(element);
+  for (const element of elements) observer.observe(element);
 }

@@ -14,6 +14,7 @@ import { browserStorage } from '../../state/storage.js';
 import { createSharingToolbar, createStatus } from '../sharing/index.js';
 import { h } from '../dom.js';
 import { renderSectionsBeforeJumps } from './jumps.js';
+import { returnToPlace } from './place.js';
 import { watchShownSections } from './shownSections.js';
 import { createPresentToggle } from './present.js';
 import { createScheduler } from './scheduler.js';
@@ -56,7 +57,7 @@ export async function initPage(
   });
   const contents = h(
     'nav',
-    { class: 'contents', 'aria-label': 'Sections' },
+    { class: 'contents', id: 'contents', 'aria-label': 'Sections' },
     h(
       'ol',
       {},
@@ -104,8 +105,14 @@ export async function initPage(
   root.replaceChildren(toolbar, live, article);
   scheduler.placed();
   const jumps = renderSectionsBeforeJumps(root, { onRenderAll: () => shown.showAll() });
-  // Opened at the live views' address: they are in.
+  // Reloaded or returned to: the reader's place comes back once its part is in.
+  const place = returnToPlace(root, {
+    tabStorage: browserStorage(window, 'sessionStorage'),
+    renderAll: jumps.renderAll,
+  });
+  // Opened at the live views' address, or left in the toolbar or the live views: they are in.
   jumps.arrived(root);
+  place.arrived(root);
   // Printing renders every section: the figures are brought up to date first.
   window.addEventListener('beforeprint', () => {
     fields.release(null);
@@ -138,12 +145,17 @@ export async function initPage(
     const element = await sectionElement(section, scheduler);
     await appendSection(article, element, shown, fields);
     scheduler.placed();
-    // Opened at the address of this section or of something in it: the page goes to it.
+    // Opened at the address of this section or of something in it (or left there): the page
+    // goes to it.
     jumps.arrived(element);
+    place.arrived(element);
   }
   scheduler.start();
-  // Opened at the address of a part below the write-up: the write-up has pushed it down.
+  // Opened at the address of a part below the write-up (or left there): the write-up has
+  // pushed it down.
   jumps.arrived(document.body);
+  place.allIn();
+  place.arrived(document.body);
   const { figures, stats, refresh } = scheduler;
   return { status, figures, stats, refresh, savedWork };
 }

@@ -1,0 +1,188 @@
+// The reader's place across a reload of the page or a return to it (back/forward). The
+// write-up's code arrives after the first paint and its far sections hold estimated heights
+// (content-visibility: auto in src/styles/page.css), so the scrollY the browser puts back is
+// somewhere else of the write-up, often sections away on a phone. When the page is left
+// (pagehide, or the tab hidden: a phone may discard it), the part of the page at the top of the
+// view, the block of it there and their offsets are kept in the tab's sessionStorage, and the
+// browser is told not to restore the scroll itself (history.scrollRestoration, kept with the
+// history entry); the next load of that address, once the part is in, renders the sections
+// for good and puts the block back at its offset. A place above the write-up (the sketch,
+// the top of the page) is left to the browser, which gets it right: that part is laid out
+// before the write-up's code.
+import { holdInView, READER_INPUT, restoring } from './jumps.js';
+
+/** The tab's sessionStorage key of the reader's place when they left the page. */
+export const PLACE_KEY = 'pose-interpolation:reading-place';
+
+/**
+ * The parts of the page a place is taken in, in the page's order: those above the write-up
+ * (whose place the browser restores), the write-up's (page.js) and those below it (index.html).
+ */
+const PARTS = [
+  '#site-header',
+  '#saved-work',
+  '#app',
+  '#share',
+  '#live',
+  '#contents',
+  '#writeup .writeup-section',
+  '#self-check',
+  '#record',
+  '#site-footer',
+].join(', ');
+
+/**
+ * @typedef {{ href: string, part: string, partOffset: number, child: number, offset: number }}
+ *   Place the page at `href` had part `part` (an id) `partOffset` px from the top of the view,
+ *   and its element child number `child` (-1: none) `offset` px from it
+ */
+
+/**
+ * The index of the first of `boxes` (top and bottom in the view, in the page's order) that
+ * reaches below the top of the view, skipping empty ones; -1 when none does.
+ * @param {{ top: number, bottom: number }[]} boxes
+ */
+export function firstAtTop(boxes) {
+  return boxes.findIndex((box) => box.bottom > 0 && box.bottom > box.top);
+}
+
+/**
+ * The place stored as `text` when it is one for the address `href`, or null (none, another
+ * address's, or not a place).
+ * @param {string | null} text
+ * @param {string} href
+ * @returns {Place | null}
+ */
+export function placeFor(text, href) {
+  let place;
+  try {
+    place = JSON.parse(text ?? 'null');
+  } catch {
+    return null;
+  }
+  const valid =
+    place !== null &&
+    typeof place === 'object' &&
+    place.href === href &&
+    typeof place.part === 'string' &&
+    place.part !== '' &&
+    Number.isInteger(place.child) &&
+    place.child >= -1 &&
+    Number.isFinite(place.offset) &&
+    Number.isFinite(place.partOffset);
+  return valid ? place : null;
+}
+
+/**
+ * Where the reader is in `doc`: the part at the top of the view and its child there, or null
+ * when that part is above `root` (the write-up) or there is none.
+ * @param {Document} doc
+ * @param {HTMLElement} root
+ * @param {string} href
+ * @returns {Place | null}
+ */
+function placeIn(doc, root, href) {
+  const parts = Array.from(doc.querySelectorAll(PARTS));
+  const part = parts[firstAtTop(parts.map((p) => p.getBoundingClientRect()))];
+  // Node.DOCUMENT_POSITION_FOLLOWING: a part below the write-up
+  if (!part?.id || !(root.contains(part) || root.compareDocumentPosition(part) & 4)) return null;
+  const partOffset = part.getBoundingClientRect().top;
+  const children = Array.from(part.children);
+  // A part that begins below the top of the view is put back by its own top.
+  const child = partOffset > 0 ? -1 : firstAtTop(children.map((c) => c.getBoundingClientRect()));
+  const offset = child >= 0 ? children[child].getBoundingClientRect().top : partOffset;
+  return { href, part: part.id, partOffset, child, offset };
+}
+
+/**
+ * The address the page was loaded at (the address bar may have changed since: a shared
+ * setup's edits, src/ui/sharing/session.js).
+ * @param {Window} win
+ */
+function loadedAt(win) {
+  const navigation = win.performance?.getEntriesByType?.('navigation')[0];
+  return navigation?.name || win.location.href;
+}
+
+/**
+ * Keeps the reader's place in `root` (the write-up) and below it when the page is left, and
+ * puts it back on a reload or a return: `arrived(part)`, called once a part of the page is in,
+ * goes to the place when `part` holds its part, unless the reader has scrolled, pressed or
+ * focused anything meanwhile, and holds it there while the page settles; `allIn()` says the
+ * write-up is all in, from when a place is kept (before, the parts are not where they will
+ * be). `renderAll` renders every section for good (jumps.js), so that what is above the place
+ * has its real height.
+ * @param {HTMLElement} root
+ * @param {{ tabStorage: Storage | null, renderAll: () => void, doc?: Document, win?: Window }} options
+ */
+export function returnToPlace(root, { tabStorage, renderAll, doc = document, win = window }) {
+  const read = () => {
+    try {
+      return tabStorage?.getItem(PLACE_KEY) ?? null;
+    } catch {
+      return null;
+    }
+  };
+  const kept = restoring(win) ? read() : null;
+  const wanted = placeFor(kept, loadedAt(win));
+  // With the browser's own restoration off, any scroll before the place is there is the reader's.
+  const manual = win.history?.scrollRestoration === 'manual';
+  let pending = Boolean(wanted);
+  let landed = false;
+  let ready = false;
+  const stop = () => {
+    pending = false;
+    for (const type of READER_INPUT) win.removeEventListener(type, stop, true);
+  };
+  if (pending) for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
+
+  const leave = () => {
+    // The place is not reached yet, or the write-up around it not all in: the one kept
+    // stays, for the next load.
+    if (!ready && (pending || landed)) return;
+    const place = ready ? placeIn(doc, root, win.location.href) : null;
+    let stored = false;
+    try {
+      if (place) tabStorage?.setItem(PLACE_KEY, JSON.stringify(place));
+      else tabStorage?.removeItem(PLACE_KEY);
+      stored = Boolean(place && tabStorage);
+    } catch {
+      // Without the tab's storage the browser restores the scroll as it can.
+    }
+    try {
+      win.history.scrollRestoration = stored ? 'manual' : 'auto';
+    } catch {
+      // (A browser without the setting restores the scroll itself.)
+    }
+  };
+  win.addEventListener('pagehide', leave);
+  doc.addEventListener('visibilitychange', () => {
+    if (doc.visibilityState === 'hidden') leave();
+  });
+
+  return {
+    arrived(/** @type {Element} */ part) {
+      if (!pending || !wanted) return;
+      const held = doc.getElementById(wanted.part);
+      if (!held || !part.contains(held)) return;
+      stop();
+      const focused = doc.activeElement && doc.activeElement !== doc.body;
+      if ((manual && win.scrollY > 0) || focused) return;
+      landed = true;
+      renderAll();
+      const keep = () => {
+        const element = doc.getElementById(wanted.part);
+        if (!element) return;
+        const child = wanted.child >= 0 ? element.children[wanted.child] : undefined;
+        const top = (child ?? element).getBoundingClientRect().top;
+        const delta = top - (child ? wanted.offset : wanted.partOffset);
+        if (Math.abs(delta) >= 0.5) win.scrollBy({ top: delta, behavior: 'instant' });
+      };
+      keep();
+      holdInView(keep, Array.from(doc.body.children), win);
+    },
+    allIn() {
+      ready = true;
+    },
+  };
+}
