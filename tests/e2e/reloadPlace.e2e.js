@@ -1,0 +1,149 @@
+// A reader who reloads the page, or comes back to it, is back where they were: the same block
+// at the same offset from the top of the view (src/ui/page/place.js), though the write-up
+// arrives after the first paint and its far sections hold estimated heights.
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchBrowser, openPage } from './browser.js';
+
+const PHONE = { viewport: { width: 390, height: 844 }, device: { isMobile: true, hasTouch: true } };
+/** How far (CSS px) the block may be from where it was. */
+const TOLERANCE = 3;
+
+/**
+ * The top in the view (CSS px) of child `index` of `#id` and the page's scrollY, read after an
+ * animation frame.
+ */
+const topOf = (page, id, index) =>
+  page.evaluate(
+    ([id, index]) =>
+      new Promise((resolve) =>
+        requestAnimationFrame(() =>
+          resolve(document.getElementById(id).children[index].getBoundingClientRect().top),
+        ),
+      ),
+    [id, index],
+  );
+
+/** Scrolls child `index` of `#id` to `offset` px from the top of the view, as it stays once laid out. */
+async function scrollTo(page, id, index, offset) {
+  const place = () =>
+    page.evaluate(
+      ([id, index, offset]) => {
+        const child = document.getElementById(id).children[index];
+        window.scrollBy({ top: child.getBoundingClientRect().top - offset, behavior: 'instant' });
+      },
+      [id, index, offset],
+    );
+  // The sections brought near by the scroll take their real heights: scroll again until the
+  // block stays.
+  await expect
+    .poll(async () => {
+      await place();
+      return Math.abs((await topOf(page, id, index)) - offset);
+    })
+    .toBeLessThan(1);
+}
+
+const loaded = (page, id) =>
+  page.waitForFunction((id) => document.getElementById(id).dataset.loaded, id);
+
+/** Waits until child `index` of `#id` is `top` px (± TOLERANCE) from the top of the view. */
+const expectBack = (page, id, index, top) =>
+  expect
+    .poll(async () => Math.abs((await topOf(page, id, index)) - top), { timeout: 30_000 })
+    .toBeLessThanOrEqual(TOLERANCE);
+
+describe('the reader reloading the page or coming back to it', () => {
+  let browser;
+  beforeAll(async () => {
+    browser = await launchBrowser();
+  });
+  afterAll(() => browser?.close());
+
+  /** Opens the page (`device`: PHONE or desktop), its write-up in. */
+  async function open(device = {}) {
+    const opened = await openPage(browser, inject('baseURL'), device);
+    opened.page.setDefaultTimeout(90_000);
+    await loaded(opened.page, 'writeup');
+    return opened;
+  }
+
+  it.each([
+    ['on a desktop', {}],
+    ['on a phone', PHONE],
+  ])(
+    'is back at the same block of a section far down after a reload %s',
+    async (_, device) => {
+      const { context, page } = await open(device);
+      try {
+        const index = await page.evaluate(() =>
+          Math.floor(document.getElementById('smoothness').children.length / 2),
+        );
+        await scrollTo(page, 'smoothness', index, -40);
+        const top = await topOf(page, 'smoothness', index);
+        await page.reload();
+        await loaded(page, 'writeup');
+        await expectBack(page, 'smoothness', index, top);
+        // The page shows the write-up's real heights there, not the estimates.
+        expect(await page.evaluate(() => window.scrollY)).toBeGreaterThan(5000);
+      } finally {
+        await context.close();
+      }
+    },
+    180_000,
+  );
+
+  it('is back at the same block after following a link away and coming back', async () => {
+    const { context, page } = await open(PHONE);
+    try {
+      await scrollTo(page, 'direct-r', 3, 12);
+      const top = await topOf(page, 'direct-r', 3);
+      await page.goto(new URL('grade.html', inject('baseURL')).href);
+      await page.goBack();
+      await loaded(page, 'writeup');
+      await expectBack(page, 'direct-r', 3, top);
+    } finally {
+      await context.close();
+    }
+  }, 180_000);
+
+  it('stays at the top of the page when reloaded there', async () => {
+    const { context, page } = await open(PHONE);
+    try {
+      expect(await page.evaluate(() => window.scrollY)).toBe(0);
+      await page.reload();
+      await loaded(page, 'writeup');
+      await loaded(page, 'self-check');
+      const after = await page.evaluate(() => ({
+        y: window.scrollY,
+        restoration: history.scrollRestoration,
+      }));
+      // Left to the browser, which puts the top back.
+      expect(after).toEqual({ y: 0, restoration: 'auto' });
+    } finally {
+      await context.close();
+    }
+  }, 180_000);
+
+  it.each([
+    ['on a desktop', {}],
+    ['on a phone', PHONE],
+  ])(
+    'is back on the self-check below the write-up after a reload %s',
+    async (_, device) => {
+      const { context, page } = await open(device);
+      try {
+        await page.locator('#self-check').scrollIntoViewIfNeeded();
+        await loaded(page, 'self-check');
+        await scrollTo(page, 'self-check', 1, -20);
+        const top = await topOf(page, 'self-check', 1);
+        await page.reload();
+        await loaded(page, 'writeup');
+        await loaded(page, 'self-check');
+        await expectBack(page, 'self-check', 1, top);
+      } finally {
+        await context.close();
+      }
+    },
+    180_000,
+  );
+});
