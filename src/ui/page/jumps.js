@@ -90,7 +90,7 @@ export function renderSectionsBeforeJumps(
       }
       renderAll();
       target.scrollIntoView();
-      holdInView(() => target.scrollIntoView(), Array.from(root.children), win);
+      holdInView(() => target.scrollIntoView(), root.children, win);
     },
     renderAll,
   };
@@ -121,7 +121,7 @@ export const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
  * runs whenever one of `elements` changes size, until the reader does something or SETTLE ms
  * have passed.
  * @param {() => void} keep
- * @param {Element[]} elements
+ * @param {ArrayLike<Element>} elements
  * @param {Window} win
  */
 export function holdInView(keep, elements, win) {
@@ -135,5 +135,5 @@ export function holdInView(keep, elements, win) {
   };
   const timer = setTimeout(stop, SETTLE);
   for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
-  for (const element of elements) observer.observe(element);
+  for (const element of Array.from(elements)) observer.observe(element);
 }

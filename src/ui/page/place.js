@@ -179,7 +179,7 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
         if (Math.abs(delta) >= 0.5) win.scrollBy({ top: delta, behavior: 'instant' });
       };
       keep();
-      holdInView(keep, Array.from(doc.body.children), win);
+      holdInView(keep, doc.body.children, win);
     },
     allIn() {
       ready = true;
