@@ -106,6 +106,21 @@ describe('the reader reloading the page or coming back to it', () => {
     }
   }, 180_000);
 
+  it('is back at the same place of the sketch’s controls after a reload on a phone', async () => {
+    // The controls are made after the first paint: the browser's own restoration put them
+    // 1,450 px off.
+    const { context, page } = await open(PHONE);
+    try {
+      await scrollTo(page, 'app', 1, -375);
+      const top = await topOf(page, 'app', 1);
+      await page.reload();
+      await loaded(page, 'writeup');
+      await expectBack(page, 'app', 1, top);
+    } finally {
+      await context.close();
+    }
+  }, 180_000);
+
   it('stays at the top of the page when reloaded there', async () => {
     const { context, page } = await open(PHONE);
     try {

@@ -1,23 +1,20 @@
 // The reader's place across a reload of the page or a return to it (back/forward). The
 // write-up's code arrives after the first paint and its far sections hold estimated heights
-// (content-visibility: auto in src/styles/page.css), so the scrollY the browser puts back is
-// somewhere else of the write-up, often sections away on a phone. When the page is left
-// (pagehide, or the tab hidden: a phone may discard it), the part of the page at the top of the
-// view, the block of it there and their offsets are kept in the tab's sessionStorage, and the
-// browser is told not to restore the scroll itself (history.scrollRestoration, kept with the
-// history entry); the next load of that address, once the part is in, renders the sections
-// for good and puts the block back at its offset. A place above the write-up (the sketch,
-// the top of the page) is left to the browser, which gets it right: that part is laid out
-// before the write-up's code.
+// (content-visibility: auto in src/styles/page.css), and the sketch's controls are made after
+// that paint too, so the scrollY the browser puts back is somewhere else, often sections away
+// on a phone. When the page is left (pagehide, or the tab hidden: a phone may discard it), the
+// part of the page at the top of the view, the block of it there and their offsets are kept
+// in the tab's sessionStorage, and the browser is told not to restore the scroll itself
+// (history.scrollRestoration, kept with the history entry); the next load of that address,
+// once the part is in and what is above it laid out for good, puts the block back at its
+// offset. The top of the page is left to the browser, which keeps it.
+import { withoutLink } from '../../state/links.js';
 import { holdInView, READER_INPUT, restoring } from './jumps.js';
 
 /** The tab's sessionStorage key of the reader's place when they left the page. */
 export const PLACE_KEY = 'pose-interpolation:reading-place';
 
-/**
- * The parts of the page a place is taken in, in the page's order: those above the write-up
- * (whose place the browser restores), the write-up's (page.js) and those below it (index.html).
- */
+/** The parts of the page a place is taken in, in the page's order (index.html, page.js). */
 const PARTS = [
   '#site-header',
   '#saved-work',
@@ -33,8 +30,9 @@ const PARTS = [
 
 /**
  * @typedef {{ href: string, part: string, partOffset: number, child: number, offset: number }}
- *   Place the page at `href` had part `part` (an id) `partOffset` px from the top of the view,
- *   and its element child number `child` (-1: none) `offset` px from it
+ *   Place the page at `href` (without a shared setup's `#state=`, whose edits change the
+ *   address) had part `part` (an id) `partOffset` px from the top of the view, and its element
+ *   child number `child` (-1: none) `offset` px from it
  */
 
 /**
@@ -75,17 +73,15 @@ export function placeFor(text, href) {
 
 /**
  * Where the reader is in `doc`: the part at the top of the view and its child there, or null
- * when that part is above `root` (the write-up) or there is none.
+ * when there is none.
  * @param {Document} doc
- * @param {HTMLElement} root
  * @param {string} href
  * @returns {Place | null}
  */
-function placeIn(doc, root, href) {
+function placeIn(doc, href) {
   const parts = Array.from(doc.querySelectorAll(PARTS));
   const part = parts[firstAtTop(parts.map((p) => p.getBoundingClientRect()))];
-  // Node.DOCUMENT_POSITION_FOLLOWING: a part below the write-up
-  if (!part?.id || !(root.contains(part) || root.compareDocumentPosition(part) & 4)) return null;
+  if (!part?.id) return null;
   const partOffset = part.getBoundingClientRect().top;
   const children = Array.from(part.children);
   // A part that begins below the top of the view is put back by its own top.
@@ -95,23 +91,23 @@ function placeIn(doc, root, href) {
 }
 
 /**
- * The address the page was loaded at (the address bar may have changed since: a shared
- * setup's edits, src/ui/sharing/session.js).
+ * The address the page was loaded at, without a shared setup (the address bar may have
+ * changed since: a shared setup's edits, src/ui/sharing/session.js).
  * @param {Window} win
  */
 function loadedAt(win) {
   const navigation = win.performance?.getEntriesByType?.('navigation')[0];
-  return navigation?.name || win.location.href;
+  return withoutLink(navigation?.name || win.location.href);
 }
 
 /**
- * Keeps the reader's place in `root` (the write-up) and below it when the page is left, and
- * puts it back on a reload or a return: `arrived(part)`, called once a part of the page is in,
- * goes to the place when `part` holds its part, unless the reader has scrolled, pressed or
- * focused anything meanwhile, and holds it there while the page settles; `allIn()` says the
- * write-up is all in, from when a place is kept (before, the parts are not where they will
- * be). `renderAll` renders every section for good (jumps.js), so that what is above the place
- * has its real height.
+ * Keeps the reader's place when the page is left, but for the top of the page, and puts it
+ * back on a reload or a return: `arrived(part)`, called once a part of `root` (the write-up)
+ * is in, goes to the place when `part` holds its part or comes after it, unless the reader
+ * has scrolled, pressed or focused anything meanwhile, and holds it there while the page
+ * settles; `allIn()` says the write-up is all in, from when a place is kept (before, the parts
+ * are not where they will be). `renderAll` renders every section for good (jumps.js), so that
+ * the write-up above a place in it or below it has its real height.
  * @param {HTMLElement} root
  * @param {{ tabStorage: Storage | null, renderAll: () => void, doc?: Document, win?: Window }} options
  */
@@ -136,11 +132,33 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
   };
   if (pending) for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
 
+  // The place as of the last frame the page was scrolled in: while the page is being left,
+  // before pagehide, Chromium may have scrolled it (145 px up on a phone, in the sketch's
+  // controls).
+  /** @type {Place | null} */
+  let latest = null;
+  const note = () => {
+    latest = ready && win.scrollY > 0 ? placeIn(doc, withoutLink(win.location.href)) : null;
+  };
+  let queued = false;
+  win.addEventListener(
+    'scroll',
+    () => {
+      if (queued) return;
+      queued = true;
+      win.requestAnimationFrame(() => {
+        queued = false;
+        note();
+      });
+    },
+    { passive: true },
+  );
+
   const leave = () => {
     // The place is not reached yet, or the write-up around it not all in: the one kept
     // stays, for the next load.
     if (!ready && (pending || landed)) return;
-    const place = ready ? placeIn(doc, root, win.location.href) : null;
+    const place = latest && { ...latest, href: withoutLink(win.location.href) };
     let stored = false;
     try {
       if (place) tabStorage?.setItem(PLACE_KEY, JSON.stringify(place));
@@ -164,12 +182,14 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
     arrived(/** @type {Element} */ part) {
       if (!pending || !wanted) return;
       const held = doc.getElementById(wanted.part);
-      if (!held || !part.contains(held)) return;
+      // Node.DOCUMENT_POSITION_PRECEDING: the part is above `part`, in already.
+      const above = (/** @type {Element} */ of) => Boolean(held && of.compareDocumentPosition(held) & 2); // prettier-ignore
+      if (!held || !(part.contains(held) || above(part))) return;
       stop();
       const focused = doc.activeElement && doc.activeElement !== doc.body;
       if ((manual && win.scrollY > 0) || focused) return;
       landed = true;
-      renderAll();
+      if (!above(root)) renderAll();
       const keep = () => {
         const element = doc.getElementById(wanted.part);
         if (!element) return;
@@ -183,6 +203,7 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
     },
     allIn() {
       ready = true;
+      note();
     },
   };
 }

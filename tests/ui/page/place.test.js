@@ -3,6 +3,19 @@ import { PLACE_KEY, firstAtTop, placeFor, returnToPlace } from '../../../src/ui/
 
 const HREF = 'https://example.org/page/';
 
+/** A part of the page that has arrived holding `held` (fake elements). */
+const holding = (...held) =>
+  /** @type {any} */ ({
+    contains: (e) => held.includes(e),
+    compareDocumentPosition: (e) => (held.includes(e) ? 20 : 4),
+  });
+/** A part of the page that has arrived below `above` (fake elements). */
+const below = (...above) =>
+  /** @type {any} */ ({
+    contains: () => false,
+    compareDocumentPosition: (e) => (above.includes(e) ? 2 : 4),
+  });
+
 describe('firstAtTop', () => {
   it('is the first box that reaches below the top of the view', () => {
     expect(firstAtTop([{ top: -900, bottom: -100 }, { top: -100, bottom: 300 }, { top: 300, bottom: 900 }])).toBe(1); // prettier-ignore
@@ -103,6 +116,7 @@ function fakePage({
   restoration = 'manual',
   scrollY = 0,
   storage = fakeStorage(kept ? { [PLACE_KEY]: JSON.stringify(kept) } : {}),
+  loadedAt = HREF,
 } = {}) {
   const blocks = [box('', 0, 400), box('', 400, 300)];
   const section = box('smoothness', 0, 700, blocks);
@@ -126,10 +140,12 @@ function fakePage({
     location: { href: HREF },
     history: { scrollRestoration: restoration },
     scrollY,
-    performance: { getEntriesByType: () => [{ type: navigation, name: HREF }] },
+    performance: { getEntriesByType: () => [{ type: navigation, name: loadedAt }] },
+    // The frame after a scroll: at once.
+    requestAnimationFrame: (fn) => fn(),
     scrollBy: ({ top }) => {
       scrolled.push(top);
-      for (const e of [header, section, ...blocks]) e.top -= top;
+      scroll(top);
     },
   });
   const place = returnToPlace(/** @type {any} */ (root), {
@@ -138,11 +154,13 @@ function fakePage({
     doc: /** @type {any} */ (doc),
     win: /** @type {any} */ (win),
   });
-  /** Scrolls the page by `dy` (the reader). */
-  const scroll = (dy) => {
+  /** Scrolls the page by `dy` (the reader); `quiet`: without a scroll event. */
+  function scroll(dy, { quiet = false } = {}) {
+    win.scrollY += dy;
     for (const e of [header, section, ...blocks]) e.top -= dy;
-  };
-  return { place, section, blocks, scrolled, rendered: () => rendered, storage, win, doc, scroll };
+    if (!quiet) win.dispatchEvent(new Event('scroll'));
+  }
+  return { place, header, section, blocks, scrolled, rendered: () => rendered, storage, win, doc, scroll }; // prettier-ignore
 }
 
 const kept = { href: HREF, part: 'smoothness', partOffset: -900, child: 1, offset: -25 };
@@ -150,33 +168,33 @@ const kept = { href: HREF, part: 'smoothness', partOffset: -900, child: 1, offse
 describe('returnToPlace', () => {
   it('puts the block back at its offset once its part is in, the sections rendered for good', () => {
     const page = fakePage({ kept });
-    page.place.arrived(/** @type {any} */ ({ contains: () => false }));
+    page.place.arrived(holding());
     expect(page.scrolled).toEqual([]);
-    page.place.arrived(/** @type {any} */ ({ contains: (e) => e === page.section }));
+    page.place.arrived(holding(page.section));
     expect(page.rendered()).toBe(1);
     expect(page.blocks[1].top).toBe(-25);
     // Once: a later part does not move the reader again.
     page.scroll(500);
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.scrolled).toHaveLength(1);
   });
 
   it('puts the part back by its own offset when the block is not there', () => {
     const page = fakePage({ kept: { ...kept, child: 7 } });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.section.top).toBe(-900);
   });
 
   it('does nothing on a load that is not a reload or a return', () => {
     const page = fakePage({ kept, navigation: 'navigate' });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.scrolled).toEqual([]);
     expect(page.rendered()).toBe(0);
   });
 
   it('does nothing with a place kept for another address', () => {
     const page = fakePage({ kept: { ...kept, href: `${HREF}#smoother` } });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.scrolled).toEqual([]);
   });
 
@@ -185,27 +203,27 @@ describe('returnToPlace', () => {
     (type) => {
       const page = fakePage({ kept });
       page.win.dispatchEvent(new Event(type));
-      page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+      page.place.arrived(holding(page.header, page.section));
       expect(page.scrolled).toEqual([]);
     },
   );
 
   it('leaves the reader where they are when they scrolled (the browser restoring nothing)', () => {
     const page = fakePage({ kept, scrollY: 40 });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.scrolled).toEqual([]);
   });
 
   it('goes to the place from where the browser put the reader when it restores the scroll itself', () => {
     const page = fakePage({ kept, scrollY: 2600, restoration: 'auto' });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.blocks[1].top).toBe(-25);
   });
 
   it('leaves the reader where they are when something of the page has the focus', () => {
     const page = fakePage({ kept });
     page.doc.activeElement = /** @type {any} */ ({ id: 'play' });
-    page.place.arrived(/** @type {any} */ ({ contains: () => true }));
+    page.place.arrived(holding(page.header, page.section));
     expect(page.scrolled).toEqual([]);
   });
 
@@ -224,6 +242,21 @@ describe('returnToPlace', () => {
     expect(page.win.history.scrollRestoration).toBe('manual');
   });
 
+  it('keeps the place of the last frame scrolled, not one the page was moved to while being left', () => {
+    const page = fakePage({ navigation: 'navigate' });
+    page.place.allIn();
+    page.scroll(500);
+    page.scroll(-145, { quiet: true });
+    page.win.dispatchEvent(new Event('pagehide'));
+    expect(placeFor(page.storage.map.get(PLACE_KEY), HREF)).toMatchObject({ child: 1, offset: -100 }); // prettier-ignore
+  });
+
+  it('finds the place again at a shared setup’s address, edited since', () => {
+    const page = fakePage({ kept, loadedAt: `${HREF}#state=v1.edited` });
+    page.place.arrived(holding(page.section));
+    expect(page.blocks[1].top).toBe(-25);
+  });
+
   it('keeps the place when the tab is hidden', () => {
     const page = fakePage({ navigation: 'navigate' });
     page.place.allIn();
@@ -236,19 +269,33 @@ describe('returnToPlace', () => {
   it('keeps the part itself when it begins below the top of the view', () => {
     const page = fakePage({ navigation: 'navigate' });
     page.place.allIn();
+    page.scroll(100, { quiet: true });
     page.section.top = 30;
-    page.doc.getElementById('site-header').top = -100;
+    page.win.dispatchEvent(new Event('scroll'));
     page.win.dispatchEvent(new Event('pagehide'));
     expect(placeFor(page.storage.map.get(PLACE_KEY), HREF)).toMatchObject({ child: -1, offset: 30 }); // prettier-ignore
   });
 
-  it('leaves a place above the write-up to the browser', () => {
+  it('leaves the top of the page to the browser', () => {
     const page = fakePage({ kept, navigation: 'navigate' });
     page.place.allIn();
-    page.section.top = 60;
     page.win.dispatchEvent(new Event('pagehide'));
     expect(page.storage.map.has(PLACE_KEY)).toBe(false);
     expect(page.win.history.scrollRestoration).toBe('auto');
+  });
+
+  it('puts a place above the write-up back once the write-up is in, its sections left as they are', () => {
+    const left = fakePage({ navigation: 'navigate', restoration: 'auto' });
+    left.place.allIn();
+    left.scroll(20);
+    left.win.dispatchEvent(new Event('pagehide'));
+    const text = left.storage.map.get(PLACE_KEY);
+    expect(placeFor(text, HREF)).toMatchObject({ part: 'site-header', child: -1, offset: -20 });
+
+    const page = fakePage({ storage: fakeStorage({ [PLACE_KEY]: text }) });
+    page.place.arrived(below(page.header));
+    expect(page.header.top).toBe(-20);
+    expect(page.rendered()).toBe(0);
   });
 
   it('keeps no place before the write-up is all in, and keeps the one still to be reached', () => {
@@ -270,7 +317,7 @@ describe('returnToPlace', () => {
     page.scroll(300);
     expect(() => page.win.dispatchEvent(new Event('pagehide'))).not.toThrow();
     expect(page.win.history.scrollRestoration).toBe('auto');
-    expect(() => page.place.arrived(/** @type {any} */ ({ contains: () => true }))).not.toThrow();
+    expect(() => page.place.arrived(holding(page.header, page.section))).not.toThrow();
     expect(page.scrolled).toEqual([]);
   });
 
