@@ -52,6 +52,26 @@ const expectBack = (page, id, index, top) =>
     .poll(async () => Math.abs((await topOf(page, id, index)) - top), { timeout: 30_000 })
     .toBeLessThanOrEqual(TOLERANCE);
 
+/**
+ * Scrolls child `index` of `#id` to `offset`, has the reader leave the page and come back
+ * (`leave`, by default a reload), waits for the write-up (and `#wait`), and then until the
+ * child is back where it was.
+ */
+async function leaveAndComeBack(
+  page,
+  id,
+  index,
+  offset,
+  { leave = () => page.reload(), wait } = {},
+) {
+  await scrollTo(page, id, index, offset);
+  const top = await topOf(page, id, index);
+  await leave();
+  await loaded(page, 'writeup');
+  if (wait) await loaded(page, wait);
+  await expectBack(page, id, index, top);
+}
+
 describe('the reader reloading the page or coming back to it', () => {
   let browser;
   beforeAll(async () => {
@@ -78,11 +98,7 @@ describe('the reader reloading the page or coming back to it', () => {
         const index = await page.evaluate(() =>
           Math.floor(document.getElementById('smoothness').children.length / 2),
         );
-        await scrollTo(page, 'smoothness', index, -40);
-        const top = await topOf(page, 'smoothness', index);
-        await page.reload();
-        await loaded(page, 'writeup');
-        await expectBack(page, 'smoothness', index, top);
+        await leaveAndComeBack(page, 'smoothness', index, -40);
         // The page shows the write-up's real heights there, not the estimates.
         expect(await page.evaluate(() => window.scrollY)).toBeGreaterThan(5000);
       } finally {
@@ -95,12 +111,12 @@ describe('the reader reloading the page or coming back to it', () => {
   it('is back at the same block after following a link away and coming back', async () => {
     const { context, page } = await open(PHONE);
     try {
-      await scrollTo(page, 'direct-r', 3, 12);
-      const top = await topOf(page, 'direct-r', 3);
-      await page.goto(new URL('grade.html', inject('baseURL')).href);
-      await page.goBack();
-      await loaded(page, 'writeup');
-      await expectBack(page, 'direct-r', 3, top);
+      await leaveAndComeBack(page, 'direct-r', 3, 12, {
+        leave: async () => {
+          await page.goto(new URL('grade.html', inject('baseURL')).href);
+          await page.goBack();
+        },
+      });
     } finally {
       await context.close();
     }
@@ -111,11 +127,7 @@ describe('the reader reloading the page or coming back to it', () => {
     // 1,450 px off.
     const { context, page } = await open(PHONE);
     try {
-      await scrollTo(page, 'app', 1, -375);
-      const top = await topOf(page, 'app', 1);
-      await page.reload();
-      await loaded(page, 'writeup');
-      await expectBack(page, 'app', 1, top);
+      await leaveAndComeBack(page, 'app', 1, -375);
     } finally {
       await context.close();
     }
@@ -149,12 +161,7 @@ describe('the reader reloading the page or coming back to it', () => {
       try {
         await page.locator('#self-check').scrollIntoViewIfNeeded();
         await loaded(page, 'self-check');
-        await scrollTo(page, 'self-check', 1, -20);
-        const top = await topOf(page, 'self-check', 1);
-        await page.reload();
-        await loaded(page, 'writeup');
-        await loaded(page, 'self-check');
-        await expectBack(page, 'self-check', 1, top);
+        await leaveAndComeBack(page, 'self-check', 1, -20, { wait: 'self-check' });
       } finally {
         await context.close();
       }
