@@ -79,9 +79,9 @@ describe('the reader reloading the page or coming back to it', () => {
   });
   afterAll(() => browser?.close());
 
-  /** Opens the page (`device`: PHONE or desktop), its write-up in. */
-  async function open(device = {}) {
-    const opened = await openPage(browser, inject('baseURL'), device);
+  /** Opens the page (`device`: PHONE or desktop) at `hash`, its write-up in. */
+  async function open(device = {}, hash = '') {
+    const opened = await openPage(browser, `${inject('baseURL')}${hash}`, device);
     opened.page.setDefaultTimeout(90_000);
     await loaded(opened.page, 'writeup');
     return opened;
@@ -128,6 +128,18 @@ describe('the reader reloading the page or coming back to it', () => {
     const { context, page } = await open(PHONE);
     try {
       await leaveAndComeBack(page, 'app', 1, -375);
+    } finally {
+      await context.close();
+    }
+  }, 180_000);
+
+  it('is back where the reader scrolled to, not at the address’s section, after a reload', async () => {
+    // Opened at the self-check's address (in the page from the start, so the browser could
+    // scroll to it again), then scrolled up to section 2.
+    const { context, page } = await open(PHONE, '#self-check');
+    try {
+      await leaveAndComeBack(page, 'rodrigues', 4, -10);
+      expect(await page.evaluate(() => location.hash)).toBe('#self-check');
     } finally {
       await context.close();
     }
