@@ -82,11 +82,40 @@
     return response.ok && /text\/html/i.test(type) && !/\.html?$/i.test(path);
   }
 
-  /** `url` fetched from the site itself, past the service worker's copy and the HTTP cache. */
-  function fromSite(url) {
+  /**
+   * The longest a check of the kept copy takes, in ms: a site that accepts connections and
+   * never answers (a bad Wi-Fi) would otherwise hold it, and what waits for it, for good; the
+   * files not compared by then are taken as out of reach.
+   */
+  const CHECK_LIMIT_MS = 30_000;
+
+  /**
+   * `url` fetched from the site itself, past the service worker's copy and the HTTP cache, its
+   * body read, before `deadline` (a Date.now() time); rejects after it. Resolves to
+   * { response, body }.
+   */
+  function fromSite(url, deadline) {
     const fresh = new URL(url);
     fresh.searchParams.set('cache-check', String(Date.now()));
-    return fetch(fresh, { cache: 'no-store' });
+    const controller = typeof AbortController === 'function' ? new AbortController() : null;
+    return new Promise((resolve, reject) => {
+      const timer = setTimeout(
+        () => {
+          controller?.abort();
+          reject(new Error('The site did not answer in time.'));
+        },
+        Math.max(0, deadline - Date.now()),
+      );
+      fetch(fresh, { cache: 'no-store', signal: controller?.signal })
+        .then((response) =>
+          response
+            .clone()
+            .arrayBuffer()
+            .then((body) => ({ response, body })),
+        )
+        .then(resolve, reject)
+        .finally(() => clearTimeout(timer));
+    });
   }
 
   /** The precaches of this page's service worker. */
@@ -113,13 +142,15 @@
     } catch {
       // Storage blocked (a private window's policy): there is no kept copy to compare.
     }
+    const deadline = Date.now() + CHECK_LIMIT_MS;
     for (const [cache, requests] of kept) {
       for (const request of requests) {
         const path = new URL(request.url).pathname;
         if (!HASHED.test(path)) continue;
         let response;
+        let now;
         try {
-          response = await fromSite(request.url);
+          ({ response, body: now } = await fromSite(request.url, deadline));
         } catch {
           unreached.push(path);
           continue;
@@ -130,10 +161,7 @@
         }
         if (!response.ok) continue;
         const kept = await cache.match(request);
-        const [now, before] = await Promise.all([
-          response.clone().arrayBuffer(),
-          kept ? kept.arrayBuffer() : null,
-        ]);
+        const before = kept ? await kept.arrayBuffer() : null;
         if (before && same(now, before)) continue;
         try {
           await cache.put(request, response);
@@ -154,7 +182,8 @@
     if (!entry) return false;
     const src = /** @type {HTMLScriptElement} */ (entry).src;
     try {
-      return gone(await fromSite(src), new URL(src).pathname);
+      const { response } = await fromSite(src, Date.now() + CHECK_LIMIT_MS);
+      return gone(response, new URL(src).pathname);
     } catch {
       return false;
     }

@@ -37,30 +37,53 @@ const COLD =
   typeof location !== 'undefined' && new URLSearchParams(location.search).get('self-check') === 'cold'; // prettier-ignore
 
 /**
+ * The longest the check of the kept copy may hold a run's answer, in ms (a site that accepts
+ * connections and never answers); the check goes on, and its repair is used by a later run.
+ */
+export const REPAIR_WAIT_MS = 20_000;
+
+/**
+ * The one check of the kept copy a page makes for its self-check (see afterRepair).
+ * @type {Promise<{ repaired: string[] }> | null}
+ */
+let checked = null;
+
+/**
  * A run that ended because a file of the self-check's own did not load (its supervisor's or
  * worker's script, the engine's WebAssembly): where the page keeps a copy of itself (the
  * service worker's, checked by public/cache-repair.js), a damaged kept file is put back from
- * the site and the page reloads once, the student's code kept (the promise then never
- * settles); otherwise, and when nothing was damaged, `answer` as it is.
- * @template T
+ * the site and the page reloads once (the promise then never settles), unless `mayReload()`
+ * says that the page holds what a reload would lose (code the browser refused to keep): the
+ * answer then says to copy it first. The copy is checked once in the page's life (every file
+ * is fetched for it), and a check that takes longer than REPAIR_WAIT_MS leaves `answer` as it
+ * is; so does a copy with nothing damaged.
+ * @template {{ message: string }} T
  * @param {T} answer
+ * @param {() => boolean} mayReload
  * @returns {Promise<T>}
  */
-async function afterRepair(answer) {
-  /**
-   * @typedef {{ repair(): Promise<{ repaired: string[] }>,
-   *   reloadOnce(repaired: string[]): boolean }} CacheRepair what public/cache-repair.js offers
-   */
-  const repairer = /** @type {typeof globalThis & { poseCacheRepair?: CacheRepair }} */ (globalThis)
-    .poseCacheRepair;
+async function afterRepair(answer, mayReload) {
+  const repairer = /** @type {typeof globalThis & { poseCacheRepair?: import('../ui/lazy.js').CacheRepair }} */ (globalThis).poseCacheRepair; // prettier-ignore
   if (!repairer) return answer;
-  try {
-    const { repaired } = await repairer.repair();
-    if (repaired.length && repairer.reloadOnce(repaired)) return new Promise(() => {});
-  } catch {
-    // The copy could not be checked: the answer's sentence stands.
+  checked ??= repairer.repair().catch(() => ({ repaired: [] }));
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let timer;
+  const late = new Promise((resolve) => (timer = setTimeout(() => resolve(null), REPAIR_WAIT_MS)));
+  const result = /** @type {{ repaired: string[] } | null} */ (await Promise.race([checked, late]));
+  clearTimeout(timer);
+  if (!result?.repaired.length) return answer;
+  if (mayReload()) {
+    if (repairer.reloadOnce(result.repaired)) return new Promise(() => {});
+    // Reloaded for these files within the minute: the repair did not help.
+    return answer;
   }
-  return answer;
+  return {
+    ...answer,
+    message:
+      'The self-check could not start (none of your code ran): a file of it kept in this ' +
+      'browser was damaged, and it was fetched again from the site. Copy your code and your ' +
+      'discussion (this browser could not keep them), then reload the page.',
+  };
 }
 
 /** Starts the self-check's supervisor. */
@@ -147,12 +170,13 @@ function connect(createWorker) {
  * of the student's code did not return (or the run passed `capMs`), or
  * `{ type: 'error', kind, message }` (kind 'load' when the self-check's own files did not
  * load); each with `elapsedMs`, the time the student's code ran. `onProgress({ stage, fn,
- * calls })` hears the worker's progress reports while it runs. Returns `{ result, cancel }`:
+ * calls })` hears the worker's progress reports while it runs; `mayReload()` says whether
+ * the page may reload to repair its kept copy (afterRepair). Returns `{ result, cancel }`:
  * cancel() ends the run (its worker is terminated).
  * @template {Request} R
  * @param {R} request
  * @param {{ capMs?: number, startLimitMs?: number, createWorker?: () => Worker,
- *   onProgress?: (progress: Progress) => void }} [options]
+ *   onProgress?: (progress: Progress) => void, mayReload?: () => boolean }} [options]
  * @returns {Run<R>}
  */
 export function runInWorker(
@@ -162,6 +186,7 @@ export function runInWorker(
     startLimitMs = START_LIMIT_MS,
     createWorker = createSupervisor,
     onProgress = () => {},
+    mayReload = () => true,
   } = {},
 ) {
   const id = nextId++;
@@ -182,9 +207,9 @@ export function runInWorker(
         supervisor.worker.terminate();
         if (connection === supervisor) connection = null;
       }
-      const ended = { elapsedMs: 0, ...answer };
-      if (answer.type === 'error' && answer.kind === LOAD_ERROR) afterRepair(ended).then(resolve);
-      else resolve(ended);
+      if (answer.type === 'error' && answer.kind === LOAD_ERROR)
+        afterRepair({ elapsedMs: 0, ...answer }, mayReload).then(resolve);
+      else resolve({ elapsedMs: 0, ...answer });
     };
     try {
       supervisor = connect(createWorker);

@@ -311,6 +311,48 @@ describe('a damaged copy of the page kept in the browser', () => {
     }
   }, 300_000);
 
+  it('does not reload to repair the self-check while the browser refuses to keep the code', async () => {
+    const served = await site('damaged-unsaved');
+    const context = await newContext();
+    try {
+      const { page } = await openControlled(context, served.url);
+      // Another page of the course site filled the origin's storage.
+      await page.evaluate(() => {
+        const fill = (size) => {
+          try {
+            for (let n = 0; ; n++) localStorage.setItem(`other-app-${size}-${n}`, 'x'.repeat(size));
+          } catch {
+            // Full.
+          }
+        };
+        fill(100_000);
+        fill(1_000);
+        fill(10);
+      });
+      await damageKept(page, /\.wasm$/, 'not wasm');
+      await page.locator('#self-check').scrollIntoViewIfNeeded();
+      const box = page.getByLabel('Your phiToR and RTophi');
+      await box.waitFor();
+      await paste(page, CORRECT);
+      await expect.poll(() => page.locator('#self-check').textContent()).toMatch(/Could not keep your code in this browser/); // prettier-ignore
+      const navigations = [];
+      page.on(
+        'framenavigated',
+        (frame) => frame === page.mainFrame() && navigations.push(frame.url()),
+      );
+      expect(await runChecks(page)).toBe(
+        'The self-check could not start (none of your code ran): a file of it kept in this ' +
+          'browser was damaged, and it was fetched again from the site. Copy your code and your ' +
+          'discussion (this browser could not keep them), then reload the page.',
+      );
+      expect(navigations).toEqual([]);
+      expect(await box.inputValue()).toBe(CORRECT);
+    } finally {
+      await context.close();
+      await served.close();
+    }
+  }, 240_000);
+
   it('an older tab says to reload when the site no longer has its chunks', async () => {
     const served = await site('older');
     const context = await browser.newContext(contextOptions());

@@ -2,7 +2,7 @@
 // that what it puts in the kept copy and what it tells the page can be read.
 import { readFileSync } from 'node:fs';
 import { runInNewContext } from 'node:vm';
-import { describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 
 const SOURCE = readFileSync(new URL('../../public/cache-repair.js', import.meta.url), 'utf8');
 const SITE = 'https://course.example/pi/';
@@ -10,10 +10,10 @@ const ENTRY = `${SITE}assets/index-AbCdEf12.js`;
 
 /**
  * Runs the script with a precache holding `kept` (url → text) and a site answering
- * `site(url)` ({ status, type, body }), or none `offline`; returns its window, the cache and
+ * `site(url)` ({ status, type, body }), or none `offline`, or never (`silent`); returns its window, the cache and
  * the text put in the page's message (`said`).
  */
-function load(kept, site, { full = false, blocked = false, offline = false } = {}) {
+function load(kept, site, { full = false, blocked = false, offline = false, silent = false } = {}) {
   const cache = new Map(Object.entries(kept));
   const response = (body, status = 200, type = 'text/javascript') => ({
     status,
@@ -41,6 +41,8 @@ function load(kept, site, { full = false, blocked = false, offline = false } = {
   };
   const fetch = async (url) => {
     if (offline) throw new TypeError('Failed to fetch');
+    // A site that accepts the connection and never answers.
+    if (silent) return new Promise(() => {});
     const plain = new URL(url);
     plain.searchParams.delete('cache-check');
     const { status = 200, type = 'text/javascript', body = '' } = site(plain.href);
@@ -59,9 +61,13 @@ function load(kept, site, { full = false, blocked = false, offline = false } = {
     querySelector: () => ({ src: ENTRY }),
     getElementById: () => ({ replaceChildren: (text) => said.push(text) }),
   };
-  runInNewContext(SOURCE, { window, document, caches, fetch, URL, location: { reload() {} }, Date, JSON, Promise, Uint8Array, String }); // prettier-ignore
+  runInNewContext(SOURCE, { window, document, caches, fetch, URL, location: { reload() {} }, Date, JSON, Promise, Uint8Array, String, setTimeout, clearTimeout }); // prettier-ignore
   return { repairer: window.poseCacheRepair, cache, said };
 }
+
+afterEach(() => {
+  vi.useRealTimers();
+});
 
 describe('cache-repair.js', () => {
   it('puts the site’s copy in place of a damaged kept file', async () => {
@@ -86,6 +92,19 @@ describe('cache-repair.js', () => {
   it('resolves with nothing repaired when the caches cannot be opened (storage blocked)', async () => {
     const { repairer } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { blocked: true });
     expect(await repairer.repair()).toEqual({ repaired: [], missing: [], unreached: [] });
+  });
+  it('takes the files of a site that never answers as out of reach after 30 s, and changes none', async () => {
+    vi.useFakeTimers();
+    const other = `${SITE}assets/worker-AbCdEf12.js`;
+    const { repairer, cache } = load({ [ENTRY]: '', [other]: 'x' }, () => ({ body: 'code' }), { silent: true }); // prettier-ignore
+    let result = null;
+    repairer.repair().then((r) => (result = r));
+    await vi.advanceTimersByTimeAsync(29_000);
+    expect(result).toBe(null);
+    // (The second file is asked for once the first is given up, and given up at once.)
+    for (let k = 0; k < 3 && result === null; k++) await vi.advanceTimersByTimeAsync(1_000);
+    expect(result).toEqual({ repaired: [], missing: [], unreached: ['/pi/assets/index-AbCdEf12.js', '/pi/assets/worker-AbCdEf12.js'] }); // prettier-ignore
+    expect(cache.get(ENTRY)).toBe('');
   });
   it('names the files it could not ask the site for (offline), and changes none', async () => {
     const { repairer, cache } = load({ [ENTRY]: '' }, () => ({ body: 'code' }), { offline: true });

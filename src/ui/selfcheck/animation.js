@@ -68,9 +68,10 @@ export function animationRequest(app, source) {
  * a message in the panel.
  * @param {import('../../app.js').PoseApp} app
  * @param {HTMLElement} container
- * @param {{ report: (text: string, kind: string) => void, getSource: () => string }} options
+ * @param {{ report: (text: string, kind: string) => void, getSource: () => string,
+ *   mayReload?: () => boolean }} options mayReload: as runInWorker's
  */
-export function createAnimation(app, container, { report, getSource }) {
+export function createAnimation(app, container, { report, getSource, mayReload }) {
   /**
    * The checked paths by scheme, their frames unpacked (null while none is drawn).
    * @type {Record<string, DrawnPath> | null}
@@ -176,6 +177,7 @@ export function createAnimation(app, container, { report, getSource }) {
     /** @type {import('../../selfcheck/client.js').Run<typeof request>} */
     const run = runInWorker(request, {
       onProgress: (progress) => current === run && report(progressText('Computing your path', progress), 'busy'), // prettier-ignore
+      mayReload,
     });
     current = run;
     const answer = await run.result;

@@ -134,7 +134,13 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
     status.dataset.kind = kind;
   }
 
-  const animation = createAnimation(app, animationBox, { report, getSource: () => code.value });
+  /** Whether a reload (one that repairs the page's kept copy) loses nothing: the code and the discussion are kept. */
+  const mayReload = () => keeper.text === code.value && discussionKeeper.text === discussion.value; // prettier-ignore
+  const animation = createAnimation(app, animationBox, {
+    report,
+    getSource: () => code.value,
+    mayReload,
+  });
 
   function note(/** @type {string} */ text, kind = 'ok') {
     savedNote.textContent = text;
@@ -209,7 +215,10 @@ export function initSelfCheck(app, { storage = globalThis.localStorage, win = gl
       /** @type {import('../../selfcheck/client.js').Run<import('../../selfcheck/protocol.js').CheckRequest>} */
       const run = runInWorker(
         { type: 'check', source },
-        { onProgress: (progress) => current === run && report(progressText('Running the checks', progress), 'busy') }, // prettier-ignore
+        {
+          onProgress: (progress) => current === run && report(progressText('Running the checks', progress), 'busy'), // prettier-ignore
+          mayReload,
+        },
       );
       current = run;
       const answer = await run.result;
