@@ -134,6 +134,34 @@ describe('a first visit whose network drops before the page is kept', () => {
     }
   }, 240_000);
 
+  it('tries a site without sw.js (404) 4 times in a visit, not at every return', async () => {
+    const served = await site('no-worker');
+    await rm(join(served.root, 'sw.js'));
+    const context = await newContext();
+    try {
+      const page = await context.newPage();
+      // Counts the tries: each sets data-offline to 'registering'.
+      await page.addInitScript(() => {
+        window.tries = 0;
+        new MutationObserver(() => {
+          if (document.documentElement.dataset.offline === 'registering') window.tries++;
+        }).observe(document, { subtree: true, attributeFilter: ['data-offline'] });
+      });
+      await page.goto(served.url, { timeout: 90_000 });
+      await waitForApp(page);
+      await page.waitForFunction(() => document.documentElement.dataset.offline === 'retry');
+      for (let k = 0; k < 6; k++) {
+        await context.setOffline(true);
+        await context.setOffline(false);
+        await page.waitForFunction(() => ['retry', 'refused'].includes(document.documentElement.dataset.offline)); // prettier-ignore
+      }
+      expect(await page.evaluate(() => [window.tries, document.documentElement.dataset.offline])).toEqual([4, 'refused']); // prettier-ignore
+    } finally {
+      await context.close();
+      await served.close();
+    }
+  }, 240_000);
+
   it('tries again when a file of the page could not be fetched for the copy', async () => {
     const served = await site('missing-file');
     // One of the files the worker keeps is missing from the site for a while (a 404).

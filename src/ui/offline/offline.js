@@ -20,6 +20,11 @@ export const UPDATED_ELSEWHERE =
  * A reader who stays a few seconds has the page offline all the same.
  */
 export const REGISTER_DELAY_MS = 5000;
+/**
+ * The most tries of the first registration in a visit (the first and those when the browser
+ * came back online or the tab into view): a site without sw.js answers 404 every time.
+ */
+export const MAX_TRIES = 4;
 /** Least time between two checks for a new version when the tab comes back into view. */
 export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
 
@@ -32,8 +37,8 @@ export const CHECK_INTERVAL_MS = 10 * 60 * 1000;
  * 'controlling' before anything here listened. A first registration that the network
  * failed (sw.js not fetched, or the page's files not, so that the new worker is dropped) is
  * tried again when the browser is back online or the tab comes back into view. Where it
- * stands is `data-offline` on <html>: 'registering', 'registered', or 'retry' (waiting to try
- * again).
+ * stands is `data-offline` on <html>: 'registering', 'registered', 'retry' (waiting to try
+ * again, MAX_TRIES tries in all) or 'refused' (not tried again).
  * @param {{ controllerAtStart?: ServiceWorker | null }} [options]
  */
 export function startOffline({ controllerAtStart = null } = {}) {
@@ -72,10 +77,15 @@ export function startOffline({ controllerAtStart = null } = {}) {
       workbox.messageSkipWaiting();
     } else reload();
   }
-  /** @param {'registering' | 'registered' | 'retry'} stage */
+  /** @param {'registering' | 'registered' | 'retry' | 'refused'} stage */
   const say = (stage) => (document.documentElement.dataset.offline = stage);
+  /** Tries made so far (MAX_TRIES at most). */
+  let tries = 0;
+  /** A try is owed (the browser back online, the tab back into view). */
+  let owed = false;
 
   function register() {
+    tries++;
     say('registering');
     const mine = workbox;
     const current = () => mine === workbox;
@@ -94,14 +104,9 @@ export function startOffline({ controllerAtStart = null } = {}) {
         show(UPDATED_ELSEWHERE);
       }
     });
-    // The first worker of this page could not fetch the page's files: the browser drops it.
-    mine.addEventListener('redundant', (event) => {
-      if (current() && !event.isUpdate && !event.isExternal && !navigator.serviceWorker.controller)
-        retry();
-    });
     mine
       .register()
-      .then(() => {
+      .then((registration) => {
         if (!current()) return;
         say('registered');
         const controller = navigator.serviceWorker.controller;
@@ -114,17 +119,38 @@ export function startOffline({ controllerAtStart = null } = {}) {
           state = 'elsewhere';
           show(UPDATED_ELSEWHERE);
         }
+        // The first worker, this tab's or another's that was installing when this one
+        // registered, could not fetch the page's files: the browser drops it and the
+        // registration with it.
+        const installing = registration?.installing;
+        if (installing) {
+          installing.addEventListener('statechange', () => {
+            if (installing.state === 'redundant' && current() && !navigator.serviceWorker.controller) retry(); // prettier-ignore
+          });
+        } else if (!registration?.waiting && !registration?.active) retry();
       })
-      // sw.js not fetched (offline, the site unreachable) is tried again; a registration the
-      // browser refuses (storage blocked) leaves the page as it is.
-      .catch((err) => current() && err instanceof TypeError && retry());
+      .catch((err) => {
+        if (!current()) return;
+        // sw.js not fetched (offline, the site unreachable, a status other than 200) is
+        // tried again; a registration the browser refuses (storage blocked, a script that
+        // is not JavaScript) leaves the page as it is.
+        if (err instanceof TypeError) retry();
+        else say('refused');
+      });
   }
 
-  /** Tries again once the browser is back online or the tab back into view. */
+  /** Tries again once the browser is back online or the tab back into view, MAX_TRIES in all. */
   function retry() {
+    if (owed) return;
+    if (tries >= MAX_TRIES) {
+      say('refused');
+      return;
+    }
+    owed = true;
     say('retry');
     const again = () => {
       if (document.visibilityState !== 'visible') return;
+      owed = false;
       window.removeEventListener('online', again);
       document.removeEventListener('visibilitychange', again);
       workbox = new Workbox('./sw.js');
