@@ -95,6 +95,7 @@
    * { response, body }.
    */
   function fromSite(url, deadline) {
+    if (Date.now() >= deadline) return Promise.reject(new Error('No time left to ask the site.'));
     const fresh = new URL(url);
     fresh.searchParams.set('cache-check', String(Date.now()));
     const controller = typeof AbortController === 'function' ? new AbortController() : null;
