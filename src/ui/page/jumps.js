@@ -110,7 +110,7 @@ function below(/** @type {Element} */ root, /** @type {Element} */ element) {
 }
 
 /** How long (ms) a target jumped to on arrival is kept in view while the page settles. */
-const SETTLE = 10_000;
+export const SETTLE = 10_000;
 /** What the reader does to move elsewhere. */
 export const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
 
@@ -119,14 +119,15 @@ export const READER_INPUT = ['wheel', 'touchstart', 'keydown', 'pointerdown'];
  * above it settles (held form fields going back, figures drawn for the first time, sections
  * below going in), which the browser's scroll anchoring does not always make up for: `keep`
  * runs whenever one of `elements` changes size, until the reader does something or SETTLE ms
- * have passed.
+ * have passed. Returns stop(), which ends it sooner.
  * @param {() => void} keep
  * @param {ArrayLike<Element>} elements
  * @param {Window} win
+ * @returns {() => void}
  */
 export function holdInView(keep, elements, win) {
   // (Node, where the unit tests run, has none.)
-  if (typeof ResizeObserver === 'undefined') return;
+  if (typeof ResizeObserver === 'undefined') return () => {};
   const observer = new ResizeObserver(keep);
   const stop = () => {
     observer.disconnect();
@@ -136,4 +137,5 @@ export function holdInView(keep, elements, win) {
   const timer = setTimeout(stop, SETTLE);
   for (const type of READER_INPUT) win.addEventListener(type, stop, { capture: true, passive: true }); // prettier-ignore
   for (const element of Array.from(elements)) observer.observe(element);
+  return stop;
 }

@@ -9,7 +9,7 @@
 // once the part is in and what is above it laid out for good, puts the block back at its
 // offset. The top of the page is left to the browser, which keeps it.
 import { withoutLink } from '../../state/links.js';
-import { holdInView, READER_INPUT, restoring } from './jumps.js';
+import { holdInView, READER_INPUT, restoring, SETTLE } from './jumps.js';
 
 /** The tab's sessionStorage key of the reader's place when they left the page. */
 export const PLACE_KEY = 'pose-interpolation:reading-place';
@@ -91,6 +91,30 @@ function placeIn(doc, href) {
 }
 
 /**
+ * The tab's sessionStorage key of the place of the page's history entry: one place an entry, so
+ * that going back to an earlier visit of the same address finds that visit's place, not the
+ * last one's. The entry's id is kept in its history state (a shared setup's address changes
+ * keep it: src/ui/sharing/session.js replaces the address with the same state). Without
+ * history states, one place a tab (PLACE_KEY).
+ * @param {Window} win
+ */
+function placeKey(win) {
+  const history = win.history;
+  if (typeof history?.replaceState !== 'function') return PLACE_KEY;
+  const state = history.state !== null && typeof history.state === 'object' ? history.state : {};
+  let id = state.readingPlace;
+  if (typeof id !== 'string' || !/^[a-z0-9]{1,32}$/.test(id)) {
+    id = `${Date.now().toString(36)}${Math.random().toString(36).slice(2, 8)}`;
+    try {
+      history.replaceState({ ...state, readingPlace: id }, '');
+    } catch {
+      return PLACE_KEY;
+    }
+  }
+  return `${PLACE_KEY}:${id}`;
+}
+
+/**
  * The address the page was loaded at, without a shared setup (the address bar may have
  * changed since: a shared setup's edits, src/ui/sharing/session.js).
  * @param {Window} win
@@ -112,9 +136,10 @@ function loadedAt(win) {
  * @param {{ tabStorage: Storage | null, renderAll: () => void, doc?: Document, win?: Window }} options
  */
 export function returnToPlace(root, { tabStorage, renderAll, doc = document, win = window }) {
+  const key = placeKey(win);
   const read = () => {
     try {
-      return tabStorage?.getItem(PLACE_KEY) ?? null;
+      return tabStorage?.getItem(key) ?? null;
     } catch {
       return null;
     }
@@ -161,11 +186,17 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
     const place = latest && { ...latest, href: withoutLink(win.location.href) };
     let stored = false;
     try {
-      if (place) tabStorage?.setItem(PLACE_KEY, JSON.stringify(place));
-      else tabStorage?.removeItem(PLACE_KEY);
+      if (place) tabStorage?.setItem(key, JSON.stringify(place));
+      else tabStorage?.removeItem(key);
       stored = Boolean(place && tabStorage);
     } catch {
-      // Without the tab's storage the browser restores the scroll as it can.
+      // Without the tab's storage the browser restores the scroll as it can; an older place
+      // kept would be taken for this one.
+      try {
+        tabStorage?.removeItem(key);
+      } catch {
+        // (Storage blocked: nothing is read either.)
+      }
     }
     try {
       win.history.scrollRestoration = stored ? 'manual' : 'auto';
@@ -190,16 +221,35 @@ export function returnToPlace(root, { tabStorage, renderAll, doc = document, win
       if ((manual && win.scrollY > 0) || focused) return;
       landed = true;
       if (!above(root)) renderAll();
-      const keep = () => {
+      /** How far (px) the place's block is below where it was, or null when it has no box. */
+      const off = () => {
         const element = doc.getElementById(wanted.part);
-        if (!element) return;
+        const shown = (/** @type {Element | undefined} */ e) => e && e.getClientRects().length > 0; // prettier-ignore
+        if (!element || !shown(element)) return null;
         const child = wanted.child >= 0 ? element.children[wanted.child] : undefined;
-        const top = (child ?? element).getBoundingClientRect().top;
-        const delta = top - (child ? wanted.offset : wanted.partOffset);
-        if (Math.abs(delta) >= 0.5) win.scrollBy({ top: delta, behavior: 'instant' });
+        // A block without a box now (the layout changed since): the part's own top.
+        if (child && shown(child)) return child.getBoundingClientRect().top - wanted.offset;
+        return element.getBoundingClientRect().top - wanted.partOffset;
+      };
+      /** The scroll this code made last. */
+      let ownScroll = win.scrollY;
+      const keep = () => {
+        const delta = off();
+        if (delta !== null && Math.abs(delta) >= 0.5) win.scrollBy({ top: delta, behavior: 'instant' }); // prettier-ignore
+        ownScroll = win.scrollY;
       };
       keep();
-      holdInView(keep, doc.body.children, win);
+      const release = holdInView(keep, doc.body.children, win);
+      // A scroll this code did not make that moves the block (find in page, the scroll bar,
+      // a screen reader; the browser's scroll anchoring keeps it still) is the reader's.
+      const moved = () => {
+        const delta = off();
+        if (Math.abs(win.scrollY - ownScroll) < 1 || delta === null || Math.abs(delta) < 2) return;
+        release();
+        win.removeEventListener('scroll', moved);
+      };
+      win.addEventListener('scroll', moved, { passive: true });
+      setTimeout(() => win.removeEventListener('scroll', moved), SETTLE);
     },
     allIn() {
       ready = true;

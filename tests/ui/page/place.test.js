@@ -88,6 +88,10 @@ function box(id, top, height, children = [], { inRoot = true } = {}) {
     getBoundingClientRect() {
       return { top: this.top, bottom: this.top + height };
     },
+    // A box of height 0 is one without a box (display: none).
+    getClientRects() {
+      return height > 0 ? [this.getBoundingClientRect()] : [];
+    },
   };
 }
 
@@ -117,6 +121,7 @@ function fakePage({
   scrollY = 0,
   storage = fakeStorage(kept ? { [PLACE_KEY]: JSON.stringify(kept) } : {}),
   loadedAt = HREF,
+  history = { scrollRestoration: restoration },
 } = {}) {
   const blocks = [box('', 0, 400), box('', 400, 300)];
   const section = box('smoothness', 0, 700, blocks);
@@ -138,7 +143,7 @@ function fakePage({
   doc.activeElement = doc.body;
   const win = Object.assign(new EventTarget(), {
     location: { href: HREF },
-    history: { scrollRestoration: restoration },
+    history,
     scrollY,
     performance: { getEntriesByType: () => [{ type: navigation, name: loadedAt }] },
     // The frame after a scroll: at once.
@@ -183,6 +188,51 @@ describe('returnToPlace', () => {
     const page = fakePage({ kept: { ...kept, child: 7 } });
     page.place.arrived(holding(page.header, page.section));
     expect(page.section.top).toBe(-900);
+  });
+
+  it('puts the part back by its own offset when the block has no box now (the layout changed)', () => {
+    const page = fakePage({ kept });
+    page.blocks[1].getClientRects = () => [];
+    page.place.arrived(holding(page.header, page.section));
+    expect(page.section.top).toBe(-900);
+  });
+
+  it('keeps a place for each history entry: an earlier visit of the address finds its own', () => {
+    /** A history entry whose state holds `id` (or none yet). */
+    const entry = (id) => ({
+      scrollRestoration: 'manual',
+      state: id ? { readingPlace: id } : null,
+      replaceState(state) {
+        this.state = state;
+      },
+    });
+    const later = { ...kept, child: 0, offset: -10 };
+    const storage = () =>
+      fakeStorage({ [`${PLACE_KEY}:first`]: JSON.stringify(kept), [`${PLACE_KEY}:second`]: JSON.stringify(later) }); // prettier-ignore
+    const first = fakePage({ storage: storage(), history: entry('first') });
+    first.place.arrived(holding(first.header, first.section));
+    expect(first.blocks[1].top).toBe(-25);
+    const second = fakePage({ storage: storage(), history: entry('second') });
+    second.place.arrived(holding(second.header, second.section));
+    expect(second.blocks[0].top).toBe(-10);
+    // An entry without an id is given one, kept in its state with what it held.
+    const fresh = entry(null);
+    fresh.state = { other: 1 };
+    fakePage({ storage: storage(), history: fresh });
+    expect(fresh.state).toEqual({ other: 1, readingPlace: expect.stringMatching(/^[a-z0-9]+$/) });
+  });
+
+  it('drops the place kept before when the tab’s storage refuses the new one', () => {
+    const storage = fakeStorage({ [PLACE_KEY]: JSON.stringify(kept) });
+    storage.setItem = () => {
+      throw new DOMException('full', 'QuotaExceededError');
+    };
+    const page = fakePage({ storage, navigation: 'navigate', restoration: 'auto' });
+    page.place.allIn();
+    page.scroll(300);
+    page.win.dispatchEvent(new Event('pagehide'));
+    expect(storage.map.has(PLACE_KEY)).toBe(false);
+    expect(page.win.history.scrollRestoration).toBe('auto');
   });
 
   it('does nothing on a load that is not a reload or a return', () => {
