@@ -6,18 +6,14 @@
 // page, the checks' chunk it imports when grading) is fetched again from the site and the page
 // reloads once, saying so, as the class page does (public/cache-repair.js); where the site
 // cannot help (its own copy broken, or out of reach) the page says in words what is wrong.
-import { cp, mkdtemp, rm } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { buildProjectZip } from '../../src/project/index.js';
-import { contextOptions, launchBrowser } from './browser.js';
-import { startStaticServer } from './static-server.js';
+import { contextOptions } from './browser.js';
+import { damageKept, keptCopies } from './keptCopy.js';
 import { waitForApp } from './sketchHelpers.js';
 import { projectInput } from '../grade/projects.js';
 import { ALL_CORRECT } from '../selfcheck/subdivideStudents.js';
 
-const PREFIX = '/math2605/project2/';
 const ZIP = {
   name: 'correct.zip',
   mimeType: 'application/zip',
@@ -27,16 +23,7 @@ const COULD_NOT_START = 'The page’s code could not be started. Reload the page
 const OFFLINE =
   'The page’s code could not be started, and the site could not be reached to check the copy kept in this browser: you may be offline. Connect, then reload the page.'; // prettier-ignore
 
-let browser;
-let folder;
-beforeAll(async () => {
-  browser = await launchBrowser();
-  folder = await mkdtemp(join(tmpdir(), 'pose-grade-offline-'));
-}, 60_000);
-afterAll(async () => {
-  await browser?.close();
-  if (folder) await rm(folder, { recursive: true, force: true });
-});
+const copies = keptCopies('pose-grade-offline');
 
 /** The repair's sentence after the reload, naming the damaged file `name` (a RegExp source). */
 const repairedSentence = (name) =>
@@ -58,21 +45,11 @@ const GRADED = { cells: ['correct.zip', '8', '8'], status: 'Graded 1 submission,
  * Puts `body` in the service worker's cache in place of the first kept script whose file name
  * starts with `start` ('grade-': the grade page's entry); resolves to its URL, or null.
  */
-const damageKept = (page, start, body) =>
-  page.evaluate(
-    async ([prefix, text]) => {
-      for (const cacheName of await caches.keys()) {
-        const cache = await caches.open(cacheName);
-        for (const request of await cache.keys()) {
-          const file = new URL(request.url).pathname.split('/').pop();
-          if (!file.startsWith(prefix) || !file.endsWith('.js')) continue;
-          await cache.put(request, new Response(text, { headers: { 'content-type': 'text/javascript' } })); // prettier-ignore
-          return request.url;
-        }
-      }
-      return null;
-    },
-    [start, body],
+const damageScript = (page, start, body) =>
+  damageKept(
+    page,
+    new RegExp(`/(?=${start.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')})[^/]*\\.js$`),
+    body,
   );
 
 /** The kept copy of `url`, as text. */
@@ -88,11 +65,8 @@ const checksChunk = (page) =>
 
 describe('grade.html kept by the class page’s service worker', () => {
   it('repairs a damaged entry, start chunk and checks chunk, saying so, and grades offline', async () => {
-    const root = join(folder, 'site');
-    await cp('dist', root, { recursive: true });
-    const server = await startStaticServer(root, { prefix: PREFIX });
-    const context = await browser.newContext(contextOptions({ serviceWorkers: 'allow' }));
-    context.setDefaultTimeout(90_000);
+    const server = await copies.site('site');
+    const context = await copies.newContext();
     try {
       const page = await context.newPage();
       const outside = [];
@@ -105,7 +79,7 @@ describe('grade.html kept by the class page’s service worker', () => {
       const gradeUrl = `${server.url}grade.html`;
 
       // The entry emptied: its code never runs, the page loads blank but for its header.
-      const entry = await damageKept(page, 'grade-', '');
+      const entry = await damageScript(page, 'grade-', '');
       expect(entry).not.toBe(null);
       await page.goto(gradeUrl);
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toMatch(repairedSentence('grade')); // prettier-ignore
@@ -116,7 +90,7 @@ describe('grade.html kept by the class page’s service worker', () => {
       expect(await gradeCorrect(page)).toEqual(GRADED);
 
       // The start chunk (shared with the class page) not JavaScript: the entry never runs.
-      const start = await damageKept(page, 'start-', 'garbage(');
+      const start = await damageScript(page, 'start-', 'garbage(');
       expect(start).not.toBe(null);
       await page.reload();
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toMatch(repairedSentence('start')); // prettier-ignore
@@ -127,7 +101,7 @@ describe('grade.html kept by the class page’s service worker', () => {
       // and the page reloads; the zips are then chosen again.
       const checks = await checksChunk(page);
       expect(checks).toMatch(/^client-/);
-      const client = await damageKept(page, `${checks}.`, 'garbage(');
+      const client = await damageScript(page, `${checks}.`, 'garbage(');
       expect(client).not.toBe(null);
       await page.getByLabel('Zips').setInputFiles([ZIP]);
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toMatch(repairedSentence('client')); // prettier-ignore
@@ -144,7 +118,7 @@ describe('grade.html kept by the class page’s service worker', () => {
       expect(await gradeCorrect(page)).toEqual(GRADED);
 
       // Damaged again with the site out of reach: nothing can be repaired, and the page says why.
-      expect(await damageKept(page, 'grade-', '')).toBe(entry);
+      expect(await damageScript(page, 'grade-', '')).toBe(entry);
       await page.reload();
       await expect.poll(() => notice.textContent(), { timeout: 90_000 }).toBe(OFFLINE);
       expect(await page.locator('#grade-files').count()).toBe(0);
@@ -158,7 +132,7 @@ describe('grade.html kept by the class page’s service worker', () => {
 
 describe('grade.html whose site’s own copy is broken (no kept copy to repair)', () => {
   it('says in words that its code could not start, or that the checks could not be loaded', async () => {
-    const context = await browser.newContext(contextOptions());
+    const context = await copies.browser.newContext(contextOptions());
     context.setDefaultTimeout(90_000);
     try {
       const page = await context.newPage();

@@ -5,43 +5,18 @@
 // page once the network or the file is back. Then the site
 // changes: the page offers the new version, keeps the old one until asked, and the person's
 // setup survives the reload into it.
-import { cp, mkdtemp, readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
-import { tmpdir } from 'node:os';
+import { readdir, readFile, rename, rm, writeFile } from 'node:fs/promises';
 import { join } from 'node:path';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { linkFor } from '../../src/state/links.js';
-import { contextOptions, launchBrowser } from './browser.js';
+import { contextOptions } from './browser.js';
+import { damageKept, keptCopies } from './keptCopy.js';
 import { waitForApp } from './sketchHelpers.js';
 import { paste, runChecks } from './selfcheckHelpers.js';
 import { CORRECT } from '../selfcheck/students.js';
 
-const PREFIX = '/math2605/project2/';
-let browser;
-let folder;
-beforeAll(async () => {
-  browser = await launchBrowser();
-  folder = await mkdtemp(join(tmpdir(), 'pose-offline-'));
-}, 60_000);
-afterAll(async () => {
-  await browser?.close();
-  if (folder) await rm(folder, { recursive: true, force: true });
-});
-
-/** A copy of the built page in its own folder, served by its own server (which it stops). */
-async function site(name) {
-  const root = join(folder, name);
-  await cp('dist', root, { recursive: true });
-  const { startStaticServer } = await import('./static-server.js');
-  const server = await startStaticServer(root, { prefix: PREFIX });
-  return { root, ...server };
-}
-
-/** A context that lets the page register its service worker (the other tests block it). */
-async function newContext() {
-  const context = await browser.newContext(contextOptions({ serviceWorkers: 'allow' }));
-  context.setDefaultTimeout(90_000);
-  return context;
-}
+const copies = keptCopies('pose-offline');
+const { site, newContext } = copies;
 
 /** Opens `url` and waits until the service worker controls the page (its cache is full). */
 async function openControlled(context, url) {
@@ -252,23 +227,6 @@ describe('when the course site changes', () => {
   }, 240_000);
 });
 
-/** Replaces the kept copy of the first precached file whose path matches `pattern`; its URL. */
-const damageKept = (page, pattern, body) =>
-  page.evaluate(
-    async ([source, text]) => {
-      for (const name of await caches.keys()) {
-        const cache = await caches.open(name);
-        const request = (await cache.keys()).find((r) => new RegExp(source).test(new URL(r.url).pathname)); // prettier-ignore
-        if (!request) continue;
-        const type = request.url.endsWith('.wasm') ? 'application/wasm' : 'text/javascript';
-        await cache.put(request, new Response(text, { headers: { 'content-type': type } }));
-        return request.url;
-      }
-      return null;
-    },
-    [pattern.source, body],
-  );
-
 /** Whether the kept copy of `url` is the site's, byte for byte. */
 const keptIsSites = (page, url) =>
   page.evaluate(async (u) => {
@@ -383,7 +341,7 @@ describe('a damaged copy of the page kept in the browser', () => {
 
   it('an older tab says to reload when the site no longer has its chunks', async () => {
     const served = await site('older');
-    const context = await browser.newContext(contextOptions());
+    const context = await copies.browser.newContext(contextOptions());
     try {
       const page = await context.newPage();
       await page.goto(served.url);
